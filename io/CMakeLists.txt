@@ -1,0 +1,27 @@
+# io: the Model (vtkPartitionedDataSetCollection + vtkDataAssembly), its readers and writers,
+# and the JSON file formats (camera, ...). Links no Qt and no rendering module.
+add_library(cwio
+  cwAtomicFile.cxx
+  cwCamera.cxx
+  cwGltfReader.cxx
+  cwGltfWriter.cxx
+  cwInputError.cxx
+  cwMeshCheck.cxx
+  cwModel.cxx
+  cwModelReader.cxx
+  cwModelWriter.cxx
+  cwMrmlReader.cxx
+  cwObjReader.cxx
+  cwObjWriter.cxx
+  cwOffReader.cxx
+  cwVrmlReader.cxx
+  cwVtkFormatReaders.cxx
+  )
+generate_export_header(cwio BASE_NAME cwio EXPORT_FILE_NAME ${CMAKE_CURRENT_BINARY_DIR}/cwio_export.h)
+target_include_directories(cwio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(cwio
+  PUBLIC
+    VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
+  PRIVATE
+    VTK::IOCore VTK::IOLegacy VTK::IOXML VTK::IOXMLParser VTK::IOGeometry VTK::IOPLY
+    nlohmann_json::nlohmann_json)

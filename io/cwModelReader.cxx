@@ -1,0 +1,224 @@
+#include "cwModelReader.h"
+
+#include "cwFormatReaders.h"
+#include "cwMeshCheck.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+namespace fs = std::filesystem;
+
+namespace cw
+{
+
+std::string LowerExtension(const std::string& path)
+{
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+  return ext;
+}
+
+std::vector<std::string> MeshExtensions()
+{
+  return { ".glb", ".gltf", ".obj", ".ply", ".stl", ".off", ".vtk", ".vtp", ".wrl", ".mrml" };
+}
+
+bool IsMeshExtension(const std::string& ext)
+{
+  auto exts = MeshExtensions();
+  return std::find(exts.begin(), exts.end(), ext) != exts.end();
+}
+
+std::string PartNameFromPath(const std::string& path)
+{
+  return fs::path(path).stem().string();
+}
+
+std::string ReadFileBytes(const std::string& path, size_t maxBytes)
+{
+  std::error_code ec;
+  if (fs::is_directory(path, ec))
+  {
+    throw InputError(path, "", "is a folder, not a file");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+  {
+    throw InputError(path, "", std::string("cannot open: ") + std::strerror(errno));
+  }
+  in.seekg(0, std::ios::end);
+  std::streamoff size = in.tellg();
+  if (size < 0)
+  {
+    throw InputError(path, "", "cannot determine the file size");
+  }
+  if (static_cast<size_t>(size) > maxBytes)
+  {
+    throw InputError(path, "",
+      "file is " + std::to_string(size) + " bytes, over the limit of " +
+        std::to_string(maxBytes));
+  }
+  in.seekg(0, std::ios::beg);
+  std::string bytes(static_cast<size_t>(size), '\0');
+  if (size > 0 && !in.read(&bytes[0], size))
+  {
+    throw InputError(path, "", "read error");
+  }
+  return bytes;
+}
+
+namespace
+{
+std::vector<RawPart> ReadRawPartsOf(const std::string& path, Diagnostics& diag);
+}
+
+std::vector<RawPart> ReadRawParts(const std::string& path, Diagnostics& diag)
+{
+  std::vector<RawPart> parts = ReadRawPartsOf(path, diag);
+  for (auto& p : parts)
+  {
+    if (p.File.empty())
+    {
+      p.File = path;
+    }
+  }
+  return parts;
+}
+
+namespace
+{
+std::vector<RawPart> ReadRawPartsOf(const std::string& path, Diagnostics& diag)
+{
+  std::error_code ec;
+  if (!fs::exists(path, ec))
+  {
+    throw InputError(path, "", "no such file or folder");
+  }
+  if (fs::is_directory(path, ec))
+  {
+    return ReadDirectoryParts(path, diag);
+  }
+  const std::string ext = LowerExtension(path);
+  if (ext == ".glb" || ext == ".gltf")
+  {
+    return ReadGltfParts(path, diag);
+  }
+  if (ext == ".obj")
+  {
+    return ReadObjParts(path, diag);
+  }
+  if (ext == ".off")
+  {
+    return ReadOffParts(path, diag);
+  }
+  if (ext == ".wrl")
+  {
+    return ReadVrmlParts(path, diag);
+  }
+  if (ext == ".stl")
+  {
+    return ReadStlParts(path, diag);
+  }
+  if (ext == ".ply")
+  {
+    return ReadPlyParts(path, diag);
+  }
+  if (ext == ".vtk")
+  {
+    return ReadLegacyVtkParts(path, diag);
+  }
+  if (ext == ".vtp")
+  {
+    return ReadVtpParts(path, diag);
+  }
+  if (ext == ".mrml")
+  {
+    return ReadMrmlParts(path, diag);
+  }
+  std::string known;
+  for (const auto& e : MeshExtensions())
+  {
+    known += (known.empty() ? "" : " ") + e;
+  }
+  throw InputError(path, "",
+    "unknown file type '" + ext + "' (readable: " + known + ", or a folder of part files)");
+}
+} // namespace
+
+std::vector<RawPart> ReadDirectoryParts(const std::string& path, Diagnostics& diag)
+{
+  std::vector<std::string> files;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(path, ec))
+  {
+    if (entry.is_regular_file(ec))
+    {
+      files.push_back(entry.path().string());
+    }
+  }
+  if (ec)
+  {
+    throw InputError(path, "", "cannot list the folder: " + ec.message());
+  }
+  // Sorted, so part order (and so the renaming of duplicate names) is the same everywhere.
+  std::sort(files.begin(), files.end());
+  std::vector<RawPart> parts;
+  for (const auto& file : files)
+  {
+    const std::string ext = LowerExtension(file);
+    if (!IsMeshExtension(ext) || ext == ".mrml")
+    {
+      diag.Warn(file, "", "not a mesh file, skipped");
+      continue;
+    }
+    std::vector<RawPart> fileParts = ReadRawParts(file, diag);
+    const std::string stem = PartNameFromPath(file);
+    for (size_t k = 0; k < fileParts.size(); ++k)
+    {
+      RawPart& p = fileParts[k];
+      // One part per file, named after the file; a file holding several parts keeps their
+      // names below a group named after the file.
+      if (fileParts.size() == 1)
+      {
+        p.Name = stem;
+        p.Groups.clear();
+      }
+      else
+      {
+        p.Groups.insert(p.Groups.begin(), stem);
+      }
+      parts.push_back(std::move(p));
+    }
+  }
+  return parts;
+}
+
+vtkSmartPointer<vtkPartitionedDataSetCollection> ReadModel(
+  const std::string& path, Diagnostics* diagIn)
+{
+  Diagnostics local;
+  Diagnostics& diag = diagIn ? *diagIn : local;
+  std::vector<RawPart> raw = ReadRawParts(path, diag);
+  std::vector<RawPart> parts;
+  parts.reserve(raw.size());
+  for (auto& p : raw)
+  {
+    const std::string& file = p.File.empty() ? path : p.File;
+    p.Mesh = CleanPartMesh(p.Mesh, file, p.Name, diag);
+    if (p.Mesh)
+    {
+      parts.push_back(std::move(p));
+    }
+  }
+  if (parts.empty())
+  {
+    throw InputError(path, "", "no part with triangles in the model");
+  }
+  return BuildModel(parts);
+}
+
+} // namespace cw

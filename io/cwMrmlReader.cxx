@@ -1,0 +1,258 @@
+// 3D Slicer scenes (.mrml): the model nodes of the scene, with their names, display colours
+// and the model hierarchy (Slicer 4.x ModelHierarchy nodes) as groups. This is how the SPL
+// anatomy atlases ship. Files the scene references that are not there (Slicer bundles often
+// point at volumes or scene-view snapshots that were not shipped) are reported and skipped,
+// as Slicer itself does; non-model data (volumes, colour tables, snapshots) is skipped.
+#include "cwFormatReaders.h"
+#include "cwModelReader.h"
+
+#include <vtkCommand.h>
+#include <vtkNew.h>
+#include <vtkXMLDataElement.h>
+#include <vtkXMLDataParser.h>
+
+#include <filesystem>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace cw
+{
+namespace
+{
+
+struct Node
+{
+  std::string Tag;
+  std::map<std::string, std::string> Attributes;
+  std::string Get(const std::string& key) const
+  {
+    auto it = this->Attributes.find(key);
+    return it == this->Attributes.end() ? std::string() : it->second;
+  }
+};
+
+class ParserErrors : public vtkCommand
+{
+public:
+  static ParserErrors* New() { return new ParserErrors; }
+  void Execute(vtkObject*, unsigned long, void* data) override
+  {
+    if (this->First.empty() && data)
+    {
+      this->First = static_cast<const char*>(data);
+      auto pos = this->First.find("): ");
+      if (pos != std::string::npos)
+      {
+        this->First = this->First.substr(pos + 3);
+      }
+      while (!this->First.empty() && this->First.back() == '\n')
+      {
+        this->First.pop_back();
+      }
+    }
+  }
+  std::string First;
+};
+
+std::string PercentDecode(const std::string& s)
+{
+  std::string out;
+  for (size_t i = 0; i < s.size(); ++i)
+  {
+    if (s[i] == '%' && i + 2 < s.size() && std::isxdigit(static_cast<unsigned char>(s[i + 1])) &&
+      std::isxdigit(static_cast<unsigned char>(s[i + 2])))
+    {
+      out += static_cast<char>(std::stoi(s.substr(i + 1, 2), nullptr, 16));
+      i += 2;
+    }
+    else
+    {
+      out += s[i];
+    }
+  }
+  return out;
+}
+
+/// The first id of a reference attribute (Slicer allows a space-separated list).
+std::string FirstRef(const std::string& refs)
+{
+  std::istringstream in(refs);
+  std::string first;
+  in >> first;
+  return first;
+}
+
+/// A referenced file, relative to the scene's folder; Slicer percent-encodes names, sometimes
+/// twice: try the name as written, then decoded once and twice.
+std::string ResolveFile(const fs::path& sceneDir, const std::string& name)
+{
+  std::string candidate = name;
+  for (int round = 0; round < 3; ++round)
+  {
+    fs::path p(candidate);
+    if (p.is_relative())
+    {
+      p = sceneDir / p;
+    }
+    std::error_code ec;
+    if (fs::exists(p, ec))
+    {
+      return p.string();
+    }
+    candidate = PercentDecode(candidate);
+  }
+  return std::string();
+}
+
+bool ParseColor(const std::string& text, std::array<double, 3>& rgb)
+{
+  std::istringstream in(text);
+  double r, g, b;
+  if (!(in >> r >> g >> b))
+  {
+    return false;
+  }
+  rgb = { r, g, b };
+  return true;
+}
+
+} // namespace
+
+std::vector<RawPart> ReadMrmlParts(const std::string& path, Diagnostics& diag)
+{
+  (void)ReadFileBytes(path, size_t(256) << 20); // exists, is a file, sane size
+  vtkNew<vtkXMLDataParser> parser;
+  vtkNew<ParserErrors> errors;
+  parser->AddObserver(vtkCommand::ErrorEvent, errors);
+  parser->AddObserver(vtkCommand::WarningEvent, errors);
+  parser->SetFileName(path.c_str());
+  if (!parser->Parse() || !parser->GetRootElement())
+  {
+    throw InputError(path, "",
+      "not a valid MRML scene (XML): " + (errors->First.empty() ? "parse error" : errors->First));
+  }
+  vtkXMLDataElement* root = parser->GetRootElement();
+  if (std::string(root->GetName() ? root->GetName() : "") != "MRML")
+  {
+    throw InputError(path, "", "not a MRML scene: the root element is not <MRML>");
+  }
+
+  // Only the scene's own nodes (children of <MRML>): <SceneView> elements hold snapshots
+  // that repeat them.
+  std::map<std::string, Node> byId;
+  std::vector<std::string> order;
+  for (int i = 0; i < root->GetNumberOfNestedElements(); ++i)
+  {
+    vtkXMLDataElement* e = root->GetNestedElement(i);
+    Node n;
+    n.Tag = e->GetName() ? e->GetName() : "";
+    for (int a = 0; a < e->GetNumberOfAttributes(); ++a)
+    {
+      n.Attributes[e->GetAttributeName(a)] = e->GetAttributeValue(a) ? e->GetAttributeValue(a) : "";
+    }
+    std::string id = n.Get("id");
+    if (id.empty())
+    {
+      continue;
+    }
+    order.push_back(id);
+    byId[id] = std::move(n);
+  }
+  const fs::path sceneDir = fs::path(path).parent_path();
+
+  // Model hierarchy: model id -> its hierarchy node's parent (a group).
+  std::map<std::string, std::string> modelParent;
+  for (const auto& id : order)
+  {
+    const Node& n = byId[id];
+    if (n.Tag == "ModelHierarchy" && !n.Get("associatedNodeRef").empty())
+    {
+      modelParent[n.Get("associatedNodeRef")] = n.Get("parentNodeRef");
+    }
+  }
+  auto groupPath = [&](const std::string& modelId) {
+    std::vector<std::string> groups;
+    std::set<std::string> seen;
+    auto it = modelParent.find(modelId);
+    std::string cur = it == modelParent.end() ? std::string() : it->second;
+    while (!cur.empty() && !seen.count(cur) && byId.count(cur))
+    {
+      seen.insert(cur);
+      const Node& h = byId[cur];
+      groups.insert(groups.begin(), h.Get("name"));
+      cur = h.Get("parentNodeRef");
+    }
+    return groups;
+  };
+
+  std::set<std::string> modelStorage;
+  std::vector<RawPart> parts;
+  for (const auto& id : order)
+  {
+    const Node& n = byId[id];
+    if (n.Tag != "Model")
+    {
+      continue;
+    }
+    const std::string name = n.Get("name");
+    const std::string storageId = FirstRef(n.Get("storageNodeRef"));
+    modelStorage.insert(storageId);
+    auto storage = byId.find(storageId);
+    if (storage == byId.end() || storage->second.Get("fileName").empty())
+    {
+      diag.Warn(path, name, "model node has no storage node with a file name, skipped");
+      continue;
+    }
+    const std::string fileName = storage->second.Get("fileName");
+    const std::string file = ResolveFile(sceneDir, fileName);
+    if (file.empty())
+    {
+      diag.Warn(path, name, "model file '" + fileName + "' is not there, skipped");
+      continue;
+    }
+    std::vector<RawPart> fileParts = ReadRawParts(file, diag);
+    const std::vector<std::string> groups = groupPath(id);
+    std::array<double, 3> color{};
+    auto display = byId.find(FirstRef(n.Get("displayNodeRef")));
+    const bool hasColor =
+      display != byId.end() && ParseColor(display->second.Get("color"), color);
+    for (size_t k = 0; k < fileParts.size(); ++k)
+    {
+      RawPart& p = fileParts[k];
+      p.Name = fileParts.size() == 1 ? name : name + "_" + std::to_string(k + 1);
+      p.Groups = groups;
+      if (hasColor)
+      {
+        p.HasColor = true;
+        p.Color = color;
+      }
+      parts.push_back(std::move(p));
+    }
+  }
+
+  // Report the other files the scene references, as Slicer does when loading it.
+  for (const auto& id : order)
+  {
+    const Node& n = byId[id];
+    const std::string fileName = n.Get("fileName");
+    if (fileName.empty() || modelStorage.count(id))
+    {
+      continue;
+    }
+    if (ResolveFile(sceneDir, fileName).empty())
+    {
+      diag.Warn(path, "", n.Tag + " node '" + id + "' references '" + fileName +
+          "', which is not there; skipped");
+    }
+    else
+    {
+      diag.Warn(path, "", "non-model data '" + fileName + "' (" + n.Tag + ") skipped");
+    }
+  }
+  return parts;
+}
+
+} // namespace cw

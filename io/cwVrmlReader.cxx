@@ -1,0 +1,8 @@
+#include "cwFormatReaders.h"
+namespace cw
+{
+std::vector<RawPart> ReadVrmlParts(const std::string& path, Diagnostics&)
+{
+  throw InputError(path, "", "not built yet");
+}
+}
