@@ -37,6 +37,7 @@ include(GenerateExportHeader)
 add_subdirectory(io)
 add_subdirectory(widgets)
 add_subdirectory(app)
+add_subdirectory(tools)
 
 if(CUTAWAY_BUILD_TESTS)
   enable_testing()

@@ -7,6 +7,7 @@ add_library(cwio
   cwGltfWriter.cxx
   cwInputError.cxx
   cwMeshCheck.cxx
+  cwMeshInfo.cxx
   cwModel.cxx
   cwModelReader.cxx
   cwModelWriter.cxx
@@ -14,6 +15,7 @@ add_library(cwio
   cwObjReader.cxx
   cwObjWriter.cxx
   cwOffReader.cxx
+  cwPlyReader.cxx
   cwVrmlReader.cxx
   cwVtkFormatReaders.cxx
   )

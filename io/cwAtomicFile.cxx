@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <random>
 
@@ -14,8 +15,13 @@ namespace cw
 void AtomicWrite(const std::string& path, const std::function<bool(const std::string&)>& write)
 {
   std::random_device rd;
-  const std::string tmp =
-    path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(rd() % 100000);
+  // Same folder (rename is atomic only within a file system), hidden, and with the target's
+  // extension kept: some VTK writers append theirs otherwise.
+  const std::filesystem::path target(path);
+  const std::string tmp = (target.parent_path() /
+    ("." + target.stem().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
+      std::to_string(rd() % 100000) + target.extension().string()))
+                            .string();
   bool ok = false;
   std::string why;
   try

@@ -7,6 +7,7 @@
 #include <vtkAlgorithm.h>
 #include <vtkCommand.h>
 #include <vtkExecutive.h>
+#include <vtkLogger.h>
 #include <vtkSmartPointer.h>
 
 #include <string>
@@ -57,6 +58,33 @@ public:
   int Errors = 0;
   std::string First;
   std::string FirstWarning;
+};
+
+/// Collects what VTK code reports through vtkLogger while alive (vtkDataReader and vtkPLY log
+/// "Error reading binary data!" and carry on with zeros instead of failing the update).
+class ScopedVtkLogCapture
+{
+public:
+  ScopedVtkLogCapture()
+  {
+    vtkLogger::AddCallback(
+      "cw-log-capture", &ScopedVtkLogCapture::Handle, this, vtkLogger::VERBOSITY_WARNING);
+  }
+  ~ScopedVtkLogCapture() { vtkLogger::RemoveCallback("cw-log-capture"); }
+  ScopedVtkLogCapture(const ScopedVtkLogCapture&) = delete;
+  ScopedVtkLogCapture& operator=(const ScopedVtkLogCapture&) = delete;
+
+  std::string First;
+
+private:
+  static void Handle(void* self, const vtkLogger::Message& m)
+  {
+    auto* capture = static_cast<ScopedVtkLogCapture*>(self);
+    if (capture->First.empty() && m.message)
+    {
+      capture->First = m.message;
+    }
+  }
 };
 
 } // namespace cw

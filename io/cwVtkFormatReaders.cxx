@@ -1,11 +1,10 @@
-// Readers for the formats VTK reads well itself: STL, PLY, legacy VTK, VTP. Each is guarded
+// Readers for the formats VTK reads well itself: STL, legacy VTK, VTP. Each is guarded
 // by cheap structural checks first (VTK's readers trust sizes in headers) and its error
 // messages are captured and turned into an InputError naming the file.
 #include "cwFormatReaders.h"
 #include "cwVtkErrorCapture.h"
 
 #include <vtkNew.h>
-#include <vtkPLYReader.h>
 #include <vtkPolyDataReader.h>
 #include <vtkSTLReader.h>
 #include <vtkXMLPolyDataReader.h>
@@ -24,10 +23,16 @@ vtkSmartPointer<vtkPolyData> RunReader(Reader* reader, const std::string& path)
 {
   vtkNew<VtkErrorCapture> errors;
   errors->Watch(reader);
+  ScopedVtkLogCapture log;
   reader->Update();
   if (errors->Errors > 0)
   {
     throw InputError(path, "", errors->First.empty() ? "cannot be read" : errors->First);
+  }
+  if (!log.First.empty())
+  {
+    // The reader carried on after a read error: its output is not the file's content.
+    throw InputError(path, "", log.First);
   }
   vtkPolyData* out = reader->GetOutput();
   if (!out)
@@ -83,59 +88,6 @@ std::vector<RawPart> ReadStlParts(const std::string& path, Diagnostics&)
   vtkNew<vtkSTLReader> reader;
   reader->SetFileName(path.c_str());
   reader->MergingOn();
-  return OnePart(path, RunReader(reader.Get(), path));
-}
-
-std::vector<RawPart> ReadPlyParts(const std::string& path, Diagnostics&)
-{
-  // vtkPLY allocates what the header announces: check the announced counts fit the file.
-  const std::string bytes = ReadFileBytes(path);
-  if (bytes.compare(0, 3, "ply") != 0)
-  {
-    throw InputError(path, "", "not a PLY file (does not start with 'ply')");
-  }
-  const auto headerEnd = bytes.find("end_header");
-  if (headerEnd == std::string::npos)
-  {
-    throw InputError(path, "", "PLY header has no 'end_header'");
-  }
-  std::istringstream header(bytes.substr(0, headerEnd));
-  std::string line;
-  bool binary = false;
-  uint64_t minBytes = 0;
-  while (std::getline(header, line))
-  {
-    std::istringstream ls(line);
-    std::string word, name;
-    ls >> word;
-    if (word == "format")
-    {
-      std::string fmt;
-      ls >> fmt;
-      binary = fmt.rfind("binary", 0) == 0;
-      if (fmt != "ascii" && fmt != "binary_little_endian" && fmt != "binary_big_endian")
-      {
-        throw InputError(path, "", "unknown PLY format '" + fmt + "'");
-      }
-    }
-    else if (word == "element")
-    {
-      long long count = -1;
-      ls >> name >> count;
-      if (!ls || count < 0)
-      {
-        throw InputError(path, "", "bad PLY element line '" + line + "'");
-      }
-      // At least one byte (binary) or two characters (ASCII) per element.
-      minBytes += static_cast<uint64_t>(count) * (binary ? 1 : 2);
-    }
-  }
-  if (minBytes > bytes.size() - headerEnd)
-  {
-    throw InputError(path, "", "truncated PLY: the header announces more elements than the file holds");
-  }
-  vtkNew<vtkPLYReader> reader;
-  reader->SetFileName(path.c_str());
   return OnePart(path, RunReader(reader.Get(), path));
 }
 

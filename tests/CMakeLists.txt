@@ -26,6 +26,7 @@ endfunction()
 
 include(GoogleTest)
 add_subdirectory(unit)
+add_subdirectory(cli)
 if(TARGET cwrender)
   add_subdirectory(render)
 endif()

@@ -1,1 +1,9 @@
-# benchmarks
+# Google Benchmark programs (not run by ctest). Run e.g.
+#   build/tests/bench/bench_load --benchmark_min_time=2
+find_package(benchmark REQUIRED)
+add_executable(bench_load bench_load.cxx)
+target_link_libraries(bench_load PRIVATE cwio benchmark::benchmark)
+target_compile_definitions(bench_load PRIVATE
+  CUTAWAY_SHARED_DATA="${CUTAWAY_SHARED_DATA}"
+  CUTAWAY_ASSIMP_MODELS="${CUTAWAY_ASSIMP_MODELS}"
+  CUTAWAY_RESOURCES="${PROJECT_SOURCE_DIR}/resources")

@@ -1,5 +1,5 @@
 cw_add_gtest(test_model SOURCES test_model.cxx LIBS cwio LABELS unit)
-cw_add_gtest(test_readers SOURCES test_readers.cxx LIBS cwio LABELS unit)
+cw_add_gtest(test_readers SOURCES test_readers.cxx LIBS cwio VTK::FiltersSources VTK::IOGeometry VTK::IOPLY VTK::IOLegacy VTK::IOXML LABELS unit)
 cw_add_gtest(test_gltf SOURCES test_gltf.cxx LIBS cwio LABELS unit)
 cw_add_gtest(test_text_formats SOURCES test_text_formats.cxx LIBS cwio LABELS unit)
 cw_add_gtest(test_shared_data SOURCES test_shared_data.cxx LIBS cwio LABELS shared)

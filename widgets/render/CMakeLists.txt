@@ -1,1 +1,20 @@
-
+# widgets/render: offscreen and on-screen scene rendering (no Qt). Everything that touches
+# VTK's rendering modules lives here, so io/ and filters/ stay free of them.
+add_library(cwrender
+  cwDisplay.cxx
+  cwImageCompare.cxx
+  cwModelRenderer.cxx
+  )
+generate_export_header(cwrender BASE_NAME cwrender
+  EXPORT_FILE_NAME ${CMAKE_CURRENT_BINARY_DIR}/cwrender_export.h)
+target_include_directories(cwrender PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(cwrender
+  PUBLIC
+    cwio VTK::CommonCore VTK::CommonDataModel
+  PRIVATE
+    VTK::RenderingCore VTK::RenderingOpenGL2 VTK::FiltersCore VTK::IOImage VTK::ImagingCore
+    VTK::InteractionStyle VTK::RenderingFreeType)
+# The factory overrides (vtkOpenGLRenderer for vtkRenderer, ...) must be registered in the
+# library that creates render windows, or the first render crashes.
+vtk_module_autoinit(TARGETS cwrender MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle
+  VTK::RenderingFreeType)

@@ -1,0 +1,4 @@
+# The `cutaway` CLI end to end: exit codes, messages, JSON schema, no partial outputs.
+cw_add_gtest(test_cli SOURCES test_cli.cxx LIBS cwio nlohmann_json::nlohmann_json LABELS cli)
+target_compile_definitions(test_cli PRIVATE CUTAWAY_EXE="$<TARGET_FILE:cutaway>")
+add_dependencies(test_cli cutaway)

@@ -1,0 +1,15 @@
+# Offscreen image regression tests: fixed size, fixed camera, no multisampling, Mesa llvmpipe
+# under a private Xvfb (started by the test itself when there is no DISPLAY).
+add_executable(test_render test_render.cxx)
+target_link_libraries(test_render PRIVATE cwio cwrender GTest::gtest)
+target_include_directories(test_render PRIVATE ${CUTAWAY_TESTS_DIR}/common)
+target_compile_definitions(test_render PRIVATE
+  CUTAWAY_RESOURCES="${PROJECT_SOURCE_DIR}/resources"
+  CUTAWAY_ASSIMP_MODELS="${CUTAWAY_ASSIMP_MODELS}"
+  CUTAWAY_SHARED_DATA="${CUTAWAY_SHARED_DATA}"
+  CUTAWAY_TEST_DATA="${CUTAWAY_TEST_DATA}"
+  CUTAWAY_BASELINES="${CUTAWAY_TESTS_DIR}/baselines"
+  CUTAWAY_BINARY_DIR="${CMAKE_BINARY_DIR}")
+vtk_module_autoinit(TARGETS test_render MODULES ${VTK_LIBRARIES})
+# Discovery runs the binary too: it starts its own Xvfb, so no display is needed for that.
+gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render)

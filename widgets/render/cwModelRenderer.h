@@ -1,0 +1,57 @@
+// Plain offscreen renders of a Model: one actor per part in its colour (or a fixed palette),
+// fixed size, no multisampling, a fixed camera — the same picture on every machine running
+// Mesa's llvmpipe. Later passes (illustrative styles, labels) build on the same scene.
+#ifndef cwModelRenderer_h
+#define cwModelRenderer_h
+
+#include "cwCamera.h"
+#include "cwModel.h"
+#include "cwrender_export.h"
+
+#include <vtkImageData.h>
+#include <vtkSmartPointer.h>
+
+#include <optional>
+#include <string>
+
+class vtkRenderer;
+
+namespace cw
+{
+
+struct CWRENDER_EXPORT RenderOptions
+{
+  int Width = 800;   ///< pixels, 1..8192
+  int Height = 600;  ///< pixels, 1..8192
+  /// Camera to use; when unset, the default view: looking along -Y (from +Y; anterior
+  /// for RAS anatomy) with +Z up, framing the whole model.
+  std::optional<CameraParameters> Camera;
+  double Azimuth = 0.0;   ///< degrees about view-up, applied after the camera
+  double Elevation = 0.0; ///< degrees, applied after the azimuth
+  std::array<double, 3> Background{ { 1.0, 1.0, 1.0 } };
+};
+
+/// Colour for part i when the file gave none: a fixed, well-spread palette.
+CWRENDER_EXPORT std::array<double, 3> PaletteColor(unsigned int i);
+
+/// Adds one actor per part to the renderer.
+CWRENDER_EXPORT void AddModelActors(vtkRenderer* renderer, vtkPartitionedDataSetCollection* model);
+
+/// The default camera for a model (see RenderOptions::Camera), framing all of it.
+CWRENDER_EXPORT CameraParameters DefaultCamera(
+  vtkPartitionedDataSetCollection* model, double viewAngle = 30.0);
+
+/// Renders the model offscreen. EnsureDisplay() must have succeeded. usedCamera, when given,
+/// receives the camera after azimuth/elevation (for saving next to the image).
+CWRENDER_EXPORT vtkSmartPointer<vtkImageData> RenderModel(vtkPartitionedDataSetCollection* model,
+  const RenderOptions& options, CameraParameters* usedCamera = nullptr);
+
+/// Writes an RGB(A) image as PNG, atomically. Throws WriteError.
+CWRENDER_EXPORT void WritePng(vtkImageData* image, const std::string& path);
+
+/// Reads a PNG; nullptr when it cannot be read.
+CWRENDER_EXPORT vtkSmartPointer<vtkImageData> ReadPng(const std::string& path);
+
+} // namespace cw
+
+#endif
