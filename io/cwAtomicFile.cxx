@@ -47,16 +47,18 @@ void AtomicWrite(const std::string& path, const std::function<bool(const std::st
 
 void AtomicWriteBytes(const std::string& path, const std::string& bytes)
 {
-  AtomicWrite(path, [&](const std::string& tmp) {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out)
+  AtomicWrite(path,
+    [&](const std::string& tmp)
     {
-      throw std::runtime_error(std::strerror(errno));
-    }
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.flush();
-    return static_cast<bool>(out);
-  });
+      std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+      if (!out)
+      {
+        throw std::runtime_error(std::strerror(errno));
+      }
+      out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+      out.flush();
+      return static_cast<bool>(out);
+    });
 }
 
 } // namespace cw

@@ -21,7 +21,8 @@ std::array<double, 3> Vec3(const nlohmann::json& j, const char* key, const std::
   const auto& v = j[key];
   if (!v.is_array() || v.size() != 3)
   {
-    throw InputError(source, "", std::string("camera: \"") + key + "\" must be an array of 3 numbers");
+    throw InputError(
+      source, "", std::string("camera: \"") + key + "\" must be an array of 3 numbers");
   }
   std::array<double, 3> out{};
   for (size_t i = 0; i < 3; ++i)
@@ -74,7 +75,8 @@ CameraParameters ParseCamera(const std::string& text, const std::string& source)
   {
     throw InputError(source, "", "camera: \"position\" equals \"focal_point\"");
   }
-  const double up = c.ViewUp[0] * c.ViewUp[0] + c.ViewUp[1] * c.ViewUp[1] + c.ViewUp[2] * c.ViewUp[2];
+  const double up =
+    c.ViewUp[0] * c.ViewUp[0] + c.ViewUp[1] * c.ViewUp[1] + c.ViewUp[2] * c.ViewUp[2];
   if (up == 0)
   {
     throw InputError(source, "", "camera: \"view_up\" is the zero vector");

@@ -30,8 +30,7 @@ CWIO_EXPORT std::string PartNameFromPath(const std::string& path);
 
 /// Reads a whole file into memory, throwing InputError when it cannot be opened or read.
 /// maxBytes guards against reading devices or absurd files.
-CWIO_EXPORT std::string ReadFileBytes(
-  const std::string& path, size_t maxBytes = size_t(4) << 30);
+CWIO_EXPORT std::string ReadFileBytes(const std::string& path, size_t maxBytes = size_t(4) << 30);
 
 } // namespace cw
 

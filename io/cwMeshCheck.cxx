@@ -4,11 +4,11 @@
 #include <vtkCellArrayIterator.h>
 #include <vtkCellData.h>
 #include <vtkFieldData.h>
+#include <vtkIdList.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolygon.h>
-#include <vtkIdList.h>
 
 #include <cmath>
 #include <sstream>
@@ -94,7 +94,8 @@ vtkSmartPointer<vtkPolyData> CleanPartMesh(
   vtkNew<vtkCellArray> triangles;
   triangles->AllocateEstimate(mesh->GetNumberOfPolys(), 3);
   vtkIdType degenerate = 0;
-  auto addTriangle = [&](vtkIdType a, vtkIdType b, vtkIdType c) {
+  auto addTriangle = [&](vtkIdType a, vtkIdType b, vtkIdType c)
+  {
     double pa[3], pb[3], pc[3];
     points->GetPoint(a, pa);
     points->GetPoint(b, pb);

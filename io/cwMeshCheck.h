@@ -25,8 +25,8 @@ namespace cw
 ///    gives their count;
 /// Returns nullptr, after a warning, when no triangle is left (an empty part).
 /// Point data (normals, colours) is kept.
-CWIO_EXPORT vtkSmartPointer<vtkPolyData> CleanPartMesh(vtkPolyData* mesh, const std::string& file,
-  const std::string& part, Diagnostics& diag);
+CWIO_EXPORT vtkSmartPointer<vtkPolyData> CleanPartMesh(
+  vtkPolyData* mesh, const std::string& file, const std::string& part, Diagnostics& diag);
 
 } // namespace cw
 

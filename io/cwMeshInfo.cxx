@@ -26,7 +26,8 @@ struct PointHash
   size_t operator()(const PointKey& k) const
   {
     // +0.0 and -0.0 compare equal, so hash them alike.
-    auto h = [](double v) {
+    auto h = [](double v)
+    {
       if (v == 0.0)
       {
         v = 0.0;

@@ -52,8 +52,7 @@ std::string MakeValidNodeName(const std::string& name)
   {
     s += (std::isalnum(c) || c == '_' || c == '-' || c == '.') ? static_cast<char>(c) : '_';
   }
-  if (s.empty() || std::isdigit(static_cast<unsigned char>(s[0])) || s[0] == '-' ||
-    s[0] == '.')
+  if (s.empty() || std::isdigit(static_cast<unsigned char>(s[0])) || s[0] == '-' || s[0] == '.')
   {
     s = "_" + s;
   }
@@ -149,7 +148,7 @@ vtkPolyData* GetPartMesh(vtkPartitionedDataSetCollection* model, unsigned int i)
   }
   vtkPartitionedDataSet* pds = model->GetPartitionedDataSet(i);
   return pds && pds->GetNumberOfPartitions() > 0 ? vtkPolyData::SafeDownCast(pds->GetPartition(0))
-                                                  : nullptr;
+                                                 : nullptr;
 }
 
 bool GetPartColor(vtkPartitionedDataSetCollection* model, unsigned int i, double rgb[3])

@@ -29,9 +29,9 @@ namespace cw
 /// One part as a reader hands it over, before validation and naming.
 struct CWIO_EXPORT RawPart
 {
-  std::string Name;                 ///< as in the file; may be empty or repeated
-  std::string File;                 ///< the file it came from (set by ReadRawParts)
-  std::vector<std::string> Groups;  ///< group path from the root, outermost first
+  std::string Name;                  ///< as in the file; may be empty or repeated
+  std::string File;                  ///< the file it came from (set by ReadRawParts)
+  std::vector<std::string> Groups;   ///< group path from the root, outermost first
   vtkSmartPointer<vtkPolyData> Mesh; ///< any polygons; validated by CleanPartMesh
   bool HasColor = false;
   std::array<double, 3> Color{ { 0.8, 0.8, 0.8 } };

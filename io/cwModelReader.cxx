@@ -59,8 +59,7 @@ std::string ReadFileBytes(const std::string& path, size_t maxBytes)
   if (static_cast<size_t>(size) > maxBytes)
   {
     throw InputError(path, "",
-      "file is " + std::to_string(size) + " bytes, over the limit of " +
-        std::to_string(maxBytes));
+      "file is " + std::to_string(size) + " bytes, over the limit of " + std::to_string(maxBytes));
   }
   in.seekg(0, std::ios::beg);
   std::string bytes(static_cast<size_t>(size), '\0');

@@ -54,34 +54,37 @@ bool IsWritableExtension(const std::string& ext)
 void WritePartMesh(vtkPolyData* mesh, const std::string& path)
 {
   const std::string ext = LowerExtension(path);
-  AtomicWrite(path, [&](const std::string& tmp) {
-    if (ext == ".vtp")
+  AtomicWrite(path,
+    [&](const std::string& tmp)
     {
-      vtkNew<vtkXMLPolyDataWriter> w;
-      w->SetDataModeToAppended();
-      w->EncodeAppendedDataOff();
-      w->SetCompressorTypeToZLib();
-      return RunWriter(w.Get(), mesh, tmp);
-    }
-    if (ext == ".ply")
-    {
-      vtkNew<vtkPLYWriter> w;
-      w->SetFileTypeToBinary();
-      return RunWriter(w.Get(), mesh, tmp);
-    }
-    if (ext == ".stl")
-    {
-      vtkNew<vtkSTLWriter> w;
-      w->SetFileTypeToBinary();
-      return RunWriter(w.Get(), mesh, tmp);
-    }
-    if (ext == ".obj")
-    {
-      vtkNew<vtkOBJWriter> w;
-      return RunWriter(w.Get(), mesh, tmp);
-    }
-    throw WriteError(path + ": cannot write a part as '" + ext + "' (use .vtp, .ply, .stl or .obj)");
-  });
+      if (ext == ".vtp")
+      {
+        vtkNew<vtkXMLPolyDataWriter> w;
+        w->SetDataModeToAppended();
+        w->EncodeAppendedDataOff();
+        w->SetCompressorTypeToZLib();
+        return RunWriter(w.Get(), mesh, tmp);
+      }
+      if (ext == ".ply")
+      {
+        vtkNew<vtkPLYWriter> w;
+        w->SetFileTypeToBinary();
+        return RunWriter(w.Get(), mesh, tmp);
+      }
+      if (ext == ".stl")
+      {
+        vtkNew<vtkSTLWriter> w;
+        w->SetFileTypeToBinary();
+        return RunWriter(w.Get(), mesh, tmp);
+      }
+      if (ext == ".obj")
+      {
+        vtkNew<vtkOBJWriter> w;
+        return RunWriter(w.Get(), mesh, tmp);
+      }
+      throw WriteError(
+        path + ": cannot write a part as '" + ext + "' (use .vtp, .ply, .stl or .obj)");
+    });
 }
 
 void WriteModel(
@@ -94,8 +97,8 @@ void WriteModel(
     if (partFormat != ".vtp" && partFormat != ".ply" && partFormat != ".stl" &&
       partFormat != ".obj")
     {
-      throw WriteError(path + ": part format must be .vtp, .ply, .stl or .obj, not '" +
-        partFormat + "'");
+      throw WriteError(
+        path + ": part format must be .vtp, .ply, .stl or .obj, not '" + partFormat + "'");
     }
     fs::create_directories(path, ec);
     if (ec)

@@ -173,7 +173,8 @@ std::vector<RawPart> ReadMrmlParts(const std::string& path, Diagnostics& diag)
       modelParent[n.Get("associatedNodeRef")] = n.Get("parentNodeRef");
     }
   }
-  auto groupPath = [&](const std::string& modelId) {
+  auto groupPath = [&](const std::string& modelId)
+  {
     std::vector<std::string> groups;
     std::set<std::string> seen;
     auto it = modelParent.find(modelId);
@@ -217,8 +218,7 @@ std::vector<RawPart> ReadMrmlParts(const std::string& path, Diagnostics& diag)
     const std::vector<std::string> groups = groupPath(id);
     std::array<double, 3> color{};
     auto display = byId.find(FirstRef(n.Get("displayNodeRef")));
-    const bool hasColor =
-      display != byId.end() && ParseColor(display->second.Get("color"), color);
+    const bool hasColor = display != byId.end() && ParseColor(display->second.Get("color"), color);
     for (size_t k = 0; k < fileParts.size(); ++k)
     {
       RawPart& p = fileParts[k];
@@ -244,8 +244,8 @@ std::vector<RawPart> ReadMrmlParts(const std::string& path, Diagnostics& diag)
     }
     if (ResolveFile(sceneDir, fileName).empty())
     {
-      diag.Warn(path, "", n.Tag + " node '" + id + "' references '" + fileName +
-          "', which is not there; skipped");
+      diag.Warn(path, "",
+        n.Tag + " node '" + id + "' references '" + fileName + "', which is not there; skipped");
     }
     else
     {

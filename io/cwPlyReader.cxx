@@ -103,10 +103,7 @@ public:
   {
   }
 
-  double Read(Type t)
-  {
-    return this->Format == 0 ? this->ReadAscii() : this->ReadBinary(t);
-  }
+  double Read(Type t) { return this->Format == 0 ? this->ReadAscii() : this->ReadBinary(t); }
 
   size_t Remaining() const { return this->Bytes.size() - this->Pos; }
 
@@ -235,14 +232,16 @@ std::vector<RawPart> ReadPlyParts(const std::string& path, Diagnostics&)
     std::istringstream ls(line);
     std::string word;
     ls >> word;
-    auto bad = [&](const std::string& what) {
-      return InputError(path, "", "PLY header line " + std::to_string(lineNo) + ": " + what);
-    };
+    auto bad = [&](const std::string& what)
+    { return InputError(path, "", "PLY header line " + std::to_string(lineNo) + ": " + what); };
     if (word == "format")
     {
       std::string fmt;
       ls >> fmt;
-      format = fmt == "ascii" ? 0 : fmt == "binary_little_endian" ? 1 : fmt == "binary_big_endian" ? 2 : -2;
+      format = fmt == "ascii"           ? 0
+        : fmt == "binary_little_endian" ? 1
+        : fmt == "binary_big_endian"    ? 2
+                                        : -2;
       if (format == -2)
       {
         throw bad("unknown format '" + fmt + "'");
@@ -307,7 +306,8 @@ std::vector<RawPart> ReadPlyParts(const std::string& path, Diagnostics&)
   }
   if (minBytes > bytes.size() - std::min(bodyStart, bytes.size()))
   {
-    throw InputError(path, "", "truncated PLY: the header announces more elements than the file holds");
+    throw InputError(
+      path, "", "truncated PLY: the header announces more elements than the file holds");
   }
 
   vtkNew<vtkPoints> points;
@@ -332,7 +332,8 @@ std::vector<RawPart> ReadPlyParts(const std::string& path, Diagnostics&)
       ir = (n == "red" || n == "r") ? kk : ir;
       ig = (n == "green" || n == "g") ? kk : ig;
       ib = (n == "blue" || n == "b") ? kk : ib;
-      ilist = ((n == "vertex_indices" || n == "vertex_index") && e.Properties[k].IsList) ? kk : ilist;
+      ilist =
+        ((n == "vertex_indices" || n == "vertex_index") && e.Properties[k].IsList) ? kk : ilist;
     }
     const bool isVertex = e.Name == "vertex";
     const bool isFace = e.Name == "face";
@@ -357,8 +358,9 @@ std::vector<RawPart> ReadPlyParts(const std::string& path, Diagnostics&)
           const double count = body.Read(p.CountType);
           if (count < 0 || count > 1e6)
           {
-            throw InputError(path, "", "PLY " + e.Name + " " + std::to_string(i) +
-                ": bad list length " + std::to_string(count));
+            throw InputError(path, "",
+              "PLY " + e.Name + " " + std::to_string(i) + ": bad list length " +
+                std::to_string(count));
           }
           for (int c = 0; c < static_cast<int>(count); ++c)
           {

@@ -11,8 +11,8 @@
 #include <vtkCleanPolyData.h>
 #include <vtkFieldData.h>
 #include <vtkNew.h>
-#include <vtkQuadricDecimation.h>
 #include <vtkPolyDataNormals.h>
+#include <vtkQuadricDecimation.h>
 
 #include <filesystem>
 #include <fstream>

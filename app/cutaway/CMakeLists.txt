@@ -1,3 +1,10 @@
-add_executable(cutaway main.cxx)
+# The `cutaway` CLI: one file per subcommand (cwCommand<Name>.cxx), registered in main.cxx.
+add_executable(cutaway
+  main.cxx
+  cwCli.cxx
+  cwCommandConvert.cxx
+  cwCommandInfo.cxx
+  cwCommandRender.cxx
+  )
 target_link_libraries(cutaway PRIVATE cwio cwrender nlohmann_json::nlohmann_json CLI11::CLI11)
 vtk_module_autoinit(TARGETS cutaway MODULES ${VTK_LIBRARIES})

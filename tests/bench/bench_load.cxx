@@ -27,8 +27,8 @@ void Load(benchmark::State& state, const std::string& path)
   }
   state.counters["parts"] = parts;
   state.counters["triangles"] = static_cast<double>(triangles);
-  state.counters["triangles/s"] =
-    benchmark::Counter(static_cast<double>(triangles), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["triangles/s"] = benchmark::Counter(
+    static_cast<double>(triangles), benchmark::Counter::kIsIterationInvariantRate);
 }
 
 } // namespace
@@ -41,8 +41,8 @@ BENCHMARK_CAPTURE(Load, KneeAtlasScene,
 BENCHMARK_CAPTURE(Load, Engine,
   std::string(CUTAWAY_ASSIMP_MODELS) + "/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb")
   ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(Load, KneeSample,
-  std::string(CUTAWAY_RESOURCES) + "/knee-sample/knee-sample.mrml")
+BENCHMARK_CAPTURE(
+  Load, KneeSample, std::string(CUTAWAY_RESOURCES) + "/knee-sample/knee-sample.mrml")
   ->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -100,8 +100,8 @@ TEST(Cli, BadInputExit3WithOneLineNamingTheFile)
 {
   cwtest::TempDir dir;
   const std::string bad = cwtest::WriteText(dir.File("broken.stl"), "solid x\nfacet nonsense");
-  for (const std::string& sub : std::vector<std::string>{ "info ",
-         "render -o " + dir.File("o.png") + " ", "convert -o " + dir.File("o.glb") + " " })
+  for (const std::string& sub : std::vector<std::string>{
+         "info ", "render -o " + dir.File("o.png") + " ", "convert -o " + dir.File("o.glb") + " " })
   {
     Result r = RunCutaway(sub + bad);
     EXPECT_EQ(r.Code, 3) << sub << r.Err;
@@ -138,8 +138,8 @@ TEST(Cli, RenderWritesPngAndCamera)
 {
   cwtest::TempDir dir;
   const std::string png = dir.File("k.png"), cam = dir.File("k.json");
-  Result r = RunCutaway("render " + Sample() + " --size 160x120 --azimuth 30 -o " + png +
-    " --save-camera " + cam);
+  Result r = RunCutaway(
+    "render " + Sample() + " --size 160x120 --azimuth 30 -o " + png + " --save-camera " + cam);
   ASSERT_EQ(r.Code, 0) << r.Err;
   EXPECT_EQ(r.Out, png + "\n");
   const std::string bytes = cwtest::ReadText(png);
@@ -149,6 +149,7 @@ TEST(Cli, RenderWritesPngAndCamera)
   EXPECT_EQ(j["position"].size(), 3u);
   // The saved camera reproduces the render.
   const std::string png2 = dir.File("k2.png");
-  ASSERT_EQ(RunCutaway("render " + Sample() + " --size 160x120 -o " + png2 + " --camera " + cam).Code, 0);
+  ASSERT_EQ(
+    RunCutaway("render " + Sample() + " --size 160x120 -o " + png2 + " --camera " + cam).Code, 0);
   EXPECT_EQ(cwtest::ReadText(png2), bytes);
 }

@@ -22,8 +22,8 @@ public:
     std::random_device rd;
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     std::string name = info ? std::string(info->test_suite_name()) + "." + info->name() : "tmp";
-    this->Path = std::filesystem::path(CUTAWAY_BINARY_DIR) / "test-tmp" /
-      (name + "-" + std::to_string(rd()));
+    this->Path =
+      std::filesystem::path(CUTAWAY_BINARY_DIR) / "test-tmp" / (name + "-" + std::to_string(rd()));
     std::filesystem::create_directories(this->Path);
   }
   ~TempDir()
@@ -59,11 +59,11 @@ inline std::string SharedData(const std::string& rel)
 } // namespace cwtest
 
 /// Skips the current test, loudly, when a file of ../shared/data is absent.
-#define CW_REQUIRE_SHARED(var, rel)                                                               \
-  const std::string var = cwtest::SharedData(rel);                                                \
-  if (var.empty())                                                                                \
-  {                                                                                               \
-    GTEST_SKIP() << "SKIPPED: ../shared/data/" << (rel) << " is absent (shared-data suite)";    \
+#define CW_REQUIRE_SHARED(var, rel)                                                                \
+  const std::string var = cwtest::SharedData(rel);                                                 \
+  if (var.empty())                                                                                 \
+  {                                                                                                \
+    GTEST_SKIP() << "SKIPPED: ../shared/data/" << (rel) << " is absent (shared-data suite)";       \
   }
 
 #endif

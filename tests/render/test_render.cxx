@@ -17,8 +17,7 @@ const std::string OutputDir = std::string(CUTAWAY_BINARY_DIR) + "/test-output/re
 
 void ExpectMatchesBaseline(vtkImageData* image, const std::string& name)
 {
-  cw::ImageComparison r =
-    cw::CompareWithBaseline(image, CUTAWAY_BASELINES, name, OutputDir, 0.15);
+  cw::ImageComparison r = cw::CompareWithBaseline(image, CUTAWAY_BASELINES, name, OutputDir, 0.15);
   EXPECT_TRUE(r.Passed) << r.Message;
 }
 
@@ -54,8 +53,7 @@ cw::RenderOptions Options(const cw::CameraParameters& camera)
 
 TEST(Render, KneeSampleAnterior)
 {
-  auto model =
-    cw::ReadModel(std::string(CUTAWAY_RESOURCES) + "/knee-sample/knee-sample.mrml");
+  auto model = cw::ReadModel(std::string(CUTAWAY_RESOURCES) + "/knee-sample/knee-sample.mrml");
   cw::CameraParameters cam;
   cam.FocalPoint = { -5, -5, 0 };
   cam.Position = { -5, 380, 0 };
@@ -72,8 +70,7 @@ TEST(Render, KneeSampleAnterior)
 
 TEST(Render, KneeSamplePosteriorMedialElevated)
 {
-  auto model =
-    cw::ReadModel(std::string(CUTAWAY_RESOURCES) + "/knee-sample/knee-sample.mrml");
+  auto model = cw::ReadModel(std::string(CUTAWAY_RESOURCES) + "/knee-sample/knee-sample.mrml");
   cw::RenderOptions o = Options(cw::DefaultCamera(model));
   o.Azimuth = 150;
   o.Elevation = 20;
@@ -100,8 +97,7 @@ TEST(Render, Engine)
 TEST(Render, DifferentCameraDoesNotMatch)
 {
   // The comparison can fail: the anterior baseline against a posterior render.
-  auto model =
-    cw::ReadModel(std::string(CUTAWAY_RESOURCES) + "/knee-sample/knee-sample.mrml");
+  auto model = cw::ReadModel(std::string(CUTAWAY_RESOURCES) + "/knee-sample/knee-sample.mrml");
   cw::CameraParameters cam;
   cam.FocalPoint = { -5, -5, 0 };
   cam.Position = { -5, -390, 0 };

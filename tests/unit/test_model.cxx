@@ -64,12 +64,12 @@ TEST(Model, UniqueNamesAreDeterministic)
   EXPECT_EQ(cw::MakeUniqueNames({ "a", "b", "a", "a" }),
     (std::vector<std::string>{ "a", "b", "a_2", "a_3" }));
   // A later verbatim "a_2" keeps its name; the repeat of "a" skips it.
-  EXPECT_EQ(cw::MakeUniqueNames({ "a", "a", "a_2" }),
-    (std::vector<std::string>{ "a", "a_3", "a_2" }));
-  EXPECT_EQ(cw::MakeUniqueNames({ "", "x", "" }),
-    (std::vector<std::string>{ "part_1", "x", "part_3" }));
-  EXPECT_EQ(cw::MakeUniqueNames({ "part_2", "" }),
-    (std::vector<std::string>{ "part_2", "part_2_2" }));
+  EXPECT_EQ(
+    cw::MakeUniqueNames({ "a", "a", "a_2" }), (std::vector<std::string>{ "a", "a_3", "a_2" }));
+  EXPECT_EQ(
+    cw::MakeUniqueNames({ "", "x", "" }), (std::vector<std::string>{ "part_1", "x", "part_3" }));
+  EXPECT_EQ(
+    cw::MakeUniqueNames({ "part_2", "" }), (std::vector<std::string>{ "part_2", "part_2_2" }));
 }
 
 TEST(Model, BuildKeepsNamesColoursAndGroups)
@@ -321,7 +321,8 @@ TEST(Camera, ParsesAndRoundTrips)
 
 TEST(Camera, ErrorsNameTheField)
 {
-  auto problem = [](const std::string& json) {
+  auto problem = [](const std::string& json)
+  {
     try
     {
       cw::ParseCamera(json, "cam.json");
@@ -336,17 +337,17 @@ TEST(Camera, ErrorsNameTheField)
   EXPECT_NE(problem("{").find("not valid JSON"), std::string::npos);
   EXPECT_NE(problem(R"({"focal_point":[0,0,0],"view_up":[0,0,1]})").find("\"position\""),
     std::string::npos);
-  EXPECT_NE(problem(R"({"position":[1,0],"focal_point":[0,0,0],"view_up":[0,0,1]})")
-              .find("\"position\""),
+  EXPECT_NE(
+    problem(R"({"position":[1,0],"focal_point":[0,0,0],"view_up":[0,0,1]})").find("\"position\""),
     std::string::npos);
-  EXPECT_NE(problem(R"({"position":[1,0,"a"],"focal_point":[0,0,0],"view_up":[0,0,1]})")
-              .find("finite"),
+  EXPECT_NE(
+    problem(R"({"position":[1,0,"a"],"focal_point":[0,0,0],"view_up":[0,0,1]})").find("finite"),
     std::string::npos);
-  EXPECT_NE(problem(R"({"position":[0,0,0],"focal_point":[0,0,0],"view_up":[0,0,1]})")
-              .find("equals"),
+  EXPECT_NE(
+    problem(R"({"position":[0,0,0],"focal_point":[0,0,0],"view_up":[0,0,1]})").find("equals"),
     std::string::npos);
-  EXPECT_NE(problem(R"({"position":[1,0,0],"focal_point":[0,0,0],"view_up":[0,0,0]})")
-              .find("view_up"),
+  EXPECT_NE(
+    problem(R"({"position":[1,0,0],"focal_point":[0,0,0],"view_up":[0,0,0]})").find("view_up"),
     std::string::npos);
   EXPECT_NE(
     problem(R"({"position":[1,0,0],"focal_point":[0,0,0],"view_up":[0,0,1],"view_angle":0})")
@@ -360,14 +361,16 @@ TEST(AtomicFile, FailedWriteKeepsTheOldFile)
   const std::string path = dir.File("rig.json");
   cw::AtomicWriteBytes(path, "old");
   EXPECT_THROW(cw::AtomicWrite(path,
-                 [](const std::string& tmp) {
+                 [](const std::string& tmp)
+                 {
                    cwtest::WriteText(tmp, "half-writ");
                    return false;
                  }),
     cw::WriteError);
   EXPECT_EQ(cwtest::ReadText(path), "old");
   EXPECT_THROW(cw::AtomicWrite(path,
-                 [](const std::string& tmp) -> bool {
+                 [](const std::string& tmp) -> bool
+                 {
                    cwtest::WriteText(tmp, "half-writ");
                    throw std::runtime_error("disk full");
                  }),

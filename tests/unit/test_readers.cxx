@@ -133,9 +133,8 @@ INSTANTIATE_TEST_SUITE_P(Readers, VtkFormats,
   ::testing::Values(std::make_pair(".stl", true), std::make_pair(".stl", false),
     std::make_pair(".ply", true), std::make_pair(".ply", false), std::make_pair(".vtk", true),
     std::make_pair(".vtk", false), std::make_pair(".vtp", true), std::make_pair(".vtp", false)),
-  [](const auto& info) {
-    return info.param.first.substr(1) + (info.param.second ? "_binary" : "_ascii");
-  });
+  [](const auto& info)
+  { return info.param.first.substr(1) + (info.param.second ? "_binary" : "_ascii"); });
 
 TEST(Readers, CorruptFilesGiveInputErrors)
 {
@@ -188,23 +187,23 @@ TEST(Readers, LegacyVtkNaNAndHugeIndices)
   cwtest::TempDir dir;
   const std::string header = "# vtk DataFile Version 3.0\ntest\nASCII\nDATASET POLYDATA\n";
   // NaN in ASCII is a parse error; in binary files it reads, and validation must catch it.
-  const std::string nanText = cwtest::WriteText(dir.File("nan.vtk"),
-    header + "POINTS 3 float\n0 0 0 1 0 0 nan 1 0\nPOLYGONS 1 4\n3 0 1 2\n");
+  const std::string nanText = cwtest::WriteText(
+    dir.File("nan.vtk"), header + "POINTS 3 float\n0 0 0 1 0 0 nan 1 0\nPOLYGONS 1 4\n3 0 1 2\n");
   EXPECT_NE(ExpectInputError(nanText).find("nan"), std::string::npos);
   auto sphere = Sphere(8);
   sphere->GetPoints()->SetPoint(3, 0, std::nan(""), 0);
   for (const std::string ext : { ".vtk", ".vtp", ".ply" })
   {
     const std::string nanBinary = Write(sphere, dir.File("nanbin" + ext), true);
-    EXPECT_NE(ExpectInputError(nanBinary).find("point 3 has a non-finite coordinate"),
-      std::string::npos)
+    EXPECT_NE(
+      ExpectInputError(nanBinary).find("point 3 has a non-finite coordinate"), std::string::npos)
       << ext;
   }
   const std::string hugeFile = cwtest::WriteText(dir.File("huge.vtk"),
     header + "POINTS 3 float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n3 0 1 2000000000\n");
   EXPECT_NE(ExpectInputError(hugeFile).find("refers to point 2000000000"), std::string::npos);
-  const std::string noCells = cwtest::WriteText(
-    dir.File("nocells.vtk"), header + "POINTS 3 float\n0 0 0 1 0 0 0 1 0\n");
+  const std::string noCells =
+    cwtest::WriteText(dir.File("nocells.vtk"), header + "POINTS 3 float\n0 0 0 1 0 0 0 1 0\n");
   EXPECT_NE(ExpectInputError(noCells).find("no part with triangles"), std::string::npos);
   const std::string grid = cwtest::WriteText(dir.File("grid.vtk"),
     "# vtk DataFile Version 3.0\nx\nASCII\nDATASET STRUCTURED_POINTS\nDIMENSIONS 2 2 2\n");
@@ -261,7 +260,8 @@ TEST(Readers, MrmlSceneNamesColoursGroupsAndMissingFiles)
   std::filesystem::create_directories(dir.Path / "Data");
   Write(Sphere(), dir.File("Data/bone.vtp"));
   Write(Sphere(6), dir.File("Data/Bone%20Two.vtk"));
-  const std::string scene = cwtest::WriteText(dir.File("scene.mrml"), R"(<MRML version="Slicer4.4.0">
+  const std::string scene =
+    cwtest::WriteText(dir.File("scene.mrml"), R"(<MRML version="Slicer4.4.0">
  <ModelHierarchy id="h1" name="Skeleton"></ModelHierarchy>
  <ModelHierarchy id="h2" name="Leg" parentNodeRef="h1"></ModelHierarchy>
  <Model id="m1" name="tibia" storageNodeRef="s1" displayNodeRef="d1 d9"></Model>
@@ -296,8 +296,8 @@ TEST(Readers, MrmlSceneNamesColoursGroupsAndMissingFiles)
 
   EXPECT_NE(ExpectInputError(cwtest::WriteText(dir.File("bad.mrml"), "<MRML><Model")).find("XML"),
     std::string::npos);
-  EXPECT_NE(ExpectInputError(cwtest::WriteText(dir.File("html.mrml"), "<html></html>"))
-              .find("<MRML>"),
+  EXPECT_NE(
+    ExpectInputError(cwtest::WriteText(dir.File("html.mrml"), "<html></html>")).find("<MRML>"),
     std::string::npos);
 }
 
@@ -336,8 +336,8 @@ TEST(Writers, FolderAndSinglePartFormatsRoundTrip)
       // Folder order is sorted by file name; look parts up by name.
       const int j = cw::FindPart(model, cw::GetPartName(back, i));
       ASSERT_GE(j, 0) << cw::GetPartName(back, i);
-      EXPECT_EQ(cw::GetPartMesh(back, i)->GetNumberOfPolys(),
-        cw::GetPartMesh(model, j)->GetNumberOfPolys())
+      EXPECT_EQ(
+        cw::GetPartMesh(back, i)->GetNumberOfPolys(), cw::GetPartMesh(model, j)->GetNumberOfPolys())
         << fmt << " " << cw::GetPartName(back, i);
     }
   }

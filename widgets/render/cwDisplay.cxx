@@ -40,7 +40,8 @@ std::string FindXvfb()
   while (start <= dirs.size())
   {
     size_t end = dirs.find(':', start);
-    std::string dir = dirs.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    std::string dir =
+      dirs.substr(start, end == std::string::npos ? std::string::npos : end - start);
     std::string candidate = (dir.empty() ? "." : dir) + "/Xvfb";
     if (::access(candidate.c_str(), X_OK) == 0)
     {

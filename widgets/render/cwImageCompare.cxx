@@ -46,8 +46,8 @@ ImageComparison CompareWithBaseline(vtkImageData* image, const std::string& base
   if (a[0] != b[0] || a[1] != b[1])
   {
     std::ostringstream msg;
-    msg << "size " << a[0] << "x" << a[1] << " differs from the baseline's " << b[0] << "x"
-        << b[1] << " (" << baseline << ")";
+    msg << "size " << a[0] << "x" << a[1] << " differs from the baseline's " << b[0] << "x" << b[1]
+        << " (" << baseline << ")";
     result.Message = msg.str();
     return result;
   }

@@ -31,12 +31,18 @@ std::array<double, 3> PaletteColor(unsigned int i)
   const double p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
   switch (k)
   {
-    case 0: return { v, t, p };
-    case 1: return { q, v, p };
-    case 2: return { p, v, t };
-    case 3: return { p, q, v };
-    case 4: return { t, p, v };
-    default: return { v, p, q };
+    case 0:
+      return { v, t, p };
+    case 1:
+      return { q, v, p };
+    case 2:
+      return { p, v, t };
+    case 3:
+      return { p, q, v };
+    case 4:
+      return { t, p, v };
+    default:
+      return { v, p, q };
   }
 }
 
@@ -151,19 +157,21 @@ vtkSmartPointer<vtkImageData> RenderModel(vtkPartitionedDataSetCollection* model
 
 void WritePng(vtkImageData* image, const std::string& path)
 {
-  AtomicWrite(path, [&](const std::string& tmp) {
-    vtkNew<vtkPNGWriter> writer;
-    vtkNew<VtkErrorCapture> errors;
-    writer->AddObserver(vtkCommand::ErrorEvent, errors);
-    writer->SetInputData(image);
-    writer->SetFileName(tmp.c_str());
-    writer->Write();
-    if (errors->Errors > 0)
+  AtomicWrite(path,
+    [&](const std::string& tmp)
     {
-      throw WriteError(errors->First);
-    }
-    return true;
-  });
+      vtkNew<vtkPNGWriter> writer;
+      vtkNew<VtkErrorCapture> errors;
+      writer->AddObserver(vtkCommand::ErrorEvent, errors);
+      writer->SetInputData(image);
+      writer->SetFileName(tmp.c_str());
+      writer->Write();
+      if (errors->Errors > 0)
+      {
+        throw WriteError(errors->First);
+      }
+      return true;
+    });
 }
 
 vtkSmartPointer<vtkImageData> ReadPng(const std::string& path)

@@ -21,8 +21,8 @@ namespace cw
 
 struct CWRENDER_EXPORT RenderOptions
 {
-  int Width = 800;   ///< pixels, 1..8192
-  int Height = 600;  ///< pixels, 1..8192
+  int Width = 800;  ///< pixels, 1..8192
+  int Height = 600; ///< pixels, 1..8192
   /// Camera to use; when unset, the default view: looking along -Y (from +Y; anterior
   /// for RAS anatomy) with +Z up, framing the whole model.
   std::optional<CameraParameters> Camera;

@@ -1,0 +1,52 @@
+#include "cwCli.h"
+
+#include "cwDisplay.h"
+#include "cwModelReader.h"
+
+#include <iostream>
+#include <regex>
+
+namespace cwcli
+{
+
+vtkSmartPointer<vtkPartitionedDataSetCollection> LoadModel(
+  const std::string& path, cw::Diagnostics& diag, bool quiet)
+{
+  auto model = cw::ReadModel(path, &diag);
+  if (!quiet)
+  {
+    for (const auto& w : diag.Warnings)
+    {
+      std::cerr << "cutaway: warning: " << w << "\n";
+    }
+  }
+  return model;
+}
+
+std::pair<int, int> ParseSize(const std::string& text)
+{
+  std::smatch m;
+  static const std::regex re("^([0-9]{1,5})[xX]([0-9]{1,5})$");
+  if (!std::regex_match(text, m, re))
+  {
+    throw UsageError("--size must be WIDTHxHEIGHT, e.g. 800x600, not '" + text + "'");
+  }
+  const int w = std::stoi(m[1]), h = std::stoi(m[2]);
+  if (w < 1 || h < 1 || w > 8192 || h > 8192)
+  {
+    throw UsageError("--size must be between 1x1 and 8192x8192");
+  }
+  return { w, h };
+}
+
+std::string PrepareRendering()
+{
+  const std::string why = cw::EnsureDisplay();
+  if (why.empty())
+  {
+    cw::UseSoftwareRendering();
+  }
+  return why;
+}
+
+} // namespace cwcli

@@ -1,0 +1,59 @@
+// Shared pieces of the `cutaway` subcommands: exit codes, errors, loading with warnings.
+// Each subcommand lives in its own cwCommand<Name>.cxx and registers itself in main.cxx.
+#ifndef cwCli_h
+#define cwCli_h
+
+#include "cwInputError.h"
+#include "cwModel.h"
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace cwcli
+{
+
+/// Documented exit codes (README.md).
+enum ExitCode
+{
+  ExitOk = 0,
+  ExitUsage = 2,
+  ExitBadInput = 3,
+  ExitWriteFailed = 4,
+  ExitNoDisplay = 5
+};
+
+/// Bad arguments found after parsing (a malformed --size, ...): exit 2.
+struct UsageError : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+/// A registered subcommand: its CLI11 app and what runs when it was chosen.
+struct Command
+{
+  CLI::App* App = nullptr;
+  std::function<int()> Run;
+};
+
+/// Reads a model; prints its warnings to stderr unless quiet. Throws cw::InputError.
+vtkSmartPointer<vtkPartitionedDataSetCollection> LoadModel(
+  const std::string& path, cw::Diagnostics& diag, bool quiet = false);
+
+/// "800x600" -> {800, 600}; throws UsageError.
+std::pair<int, int> ParseSize(const std::string& text);
+
+/// Starts Xvfb when needed and selects llvmpipe; "" or the reason nothing can be rendered.
+std::string PrepareRendering();
+
+// One per subcommand file.
+Command RegisterInfo(CLI::App& app);
+Command RegisterRender(CLI::App& app);
+Command RegisterConvert(CLI::App& app);
+
+} // namespace cwcli
+
+#endif
