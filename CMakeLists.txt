@@ -35,6 +35,7 @@ find_package(CLI11 REQUIRED)
 include(GenerateExportHeader)
 
 add_subdirectory(io)
+add_subdirectory(filters)
 add_subdirectory(widgets)
 add_subdirectory(app)
 add_subdirectory(tools)
