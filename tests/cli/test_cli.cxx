@@ -153,3 +153,56 @@ TEST(Cli, RenderWritesPngAndCamera)
     RunCutaway("render " + Sample() + " --size 160x120 -o " + png2 + " --camera " + cam).Code, 0);
   EXPECT_EQ(cwtest::ReadText(png2), bytes);
 }
+
+TEST(Cli, BrokenGltfFilesOfAssimpExit3)
+{
+  const std::string root = std::string(CUTAWAY_ASSIMP_MODELS) + "/glTF2/";
+  ASSERT_TRUE(std::filesystem::exists(root)) << "install assimp-testmodels (the set-up does)";
+  for (const std::string rel :
+    { "IndexOutOfRange/IndexOutOfRange.gltf", "IndexOutOfRange/AllIndicesOutOfRange.gltf",
+      "BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb", "MissingBin/BoxTextured.gltf",
+      "RecursiveNodes/RecursiveNodes.gltf", "SchemaFailures/sceneWrongType.gltf",
+      "IncorrectVertexArrays/Cube.gltf", "TestNoRootNode/NoScene.gltf",
+      "TestNoRootNode/SceneWithoutNodes.gltf", "wrongTypes/badArray.gltf",
+      "wrongTypes/badNumber.gltf", "wrongTypes/badObject.gltf", "wrongTypes/badString.gltf",
+      "wrongTypes/badUint.gltf", "wrongTypes/badExtension.gltf" })
+  {
+    Result r = RunCutaway("info " + root + rel);
+    EXPECT_EQ(r.Code, 3) << rel << ": " << r.Err;
+    EXPECT_EQ(Lines(r.Err), 1) << rel << ": " << r.Err;
+    EXPECT_NE(r.Err.find(root + rel), std::string::npos) << r.Err;
+  }
+  Result engine =
+    RunCutaway("info --json " + root + "2CylinderEngine-glTF-Binary/2CylinderEngine.glb");
+  ASSERT_EQ(engine.Code, 0) << engine.Err;
+  auto j = nlohmann::json::parse(engine.Out);
+  EXPECT_EQ(j["parts"].size(), 115u);
+  EXPECT_EQ(j["closed_parts"], 26);
+}
+
+TEST(Cli, ConvertToGlbAndObjKeepsNamesAndColours)
+{
+  cwtest::TempDir dir;
+  for (const std::string ext : { ".glb", ".obj" })
+  {
+    const std::string out = dir.File("knee" + ext);
+    ASSERT_EQ(RunCutaway("convert " + Sample() + " -o " + out).Code, 0) << ext;
+    Result a = RunCutaway("info --json " + Sample());
+    Result b = RunCutaway("info --json " + out);
+    ASSERT_EQ(b.Code, 0) << b.Err;
+    auto ja = nlohmann::json::parse(a.Out), jb = nlohmann::json::parse(b.Out);
+    ASSERT_EQ(ja["parts"].size(), jb["parts"].size()) << ext;
+    for (size_t i = 0; i < ja["parts"].size(); ++i)
+    {
+      EXPECT_EQ(ja["parts"][i]["name"], jb["parts"][i]["name"]) << ext;
+      EXPECT_EQ(ja["parts"][i]["triangles"], jb["parts"][i]["triangles"]) << ext;
+      EXPECT_EQ(ja["parts"][i]["closed"], jb["parts"][i]["closed"]) << ext;
+      for (int c = 0; c < 3; ++c)
+      {
+        EXPECT_NEAR(
+          ja["parts"][i]["color"][c].get<double>(), jb["parts"][i]["color"][c].get<double>(), 1e-6)
+          << ext;
+      }
+    }
+  }
+}
