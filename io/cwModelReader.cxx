@@ -45,6 +45,11 @@ std::string ReadFileBytes(const std::string& path, size_t maxBytes)
   {
     throw InputError(path, "", "is a folder, not a file");
   }
+  if (fs::exists(path, ec) && !fs::is_regular_file(path, ec))
+  {
+    // A FIFO or a device would block or never end.
+    throw InputError(path, "", "is not a regular file");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in)
   {

@@ -17,6 +17,8 @@
 #include <cmath>
 #include <random>
 
+#include <sys/stat.h>
+
 namespace
 {
 
@@ -343,4 +345,12 @@ TEST(Writers, FolderAndSinglePartFormatsRoundTrip)
   }
   EXPECT_THROW(cw::WriteModel(model, dir.File("one.stl")), cw::WriteError);
   EXPECT_FALSE(std::filesystem::exists(dir.File("one.stl")));
+}
+
+TEST(Readers, FifoIsRefusedWithoutBlocking)
+{
+  cwtest::TempDir dir;
+  const std::string fifo = dir.File("pipe.obj");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_NE(ExpectInputError(fifo).find("not a regular file"), std::string::npos);
 }

@@ -1,0 +1,9 @@
+# libFuzzer targets for every reader (issue 11). Built only in a clang build with
+# -DCUTAWAY_FUZZ=ON (see ./dev fuzz): fuzz_<format> for each extension.
+set(CUTAWAY_FUZZ_FORMATS glb gltf obj ply stl off wrl mrml vtk vtp json)
+foreach(fmt ${CUTAWAY_FUZZ_FORMATS})
+  add_executable(fuzz_${fmt} fuzz_reader.cxx)
+  target_compile_definitions(fuzz_${fmt} PRIVATE CW_FUZZ_EXT=".${fmt}")
+  target_link_libraries(fuzz_${fmt} PRIVATE cwio)
+  target_link_options(fuzz_${fmt} PRIVATE -fsanitize=fuzzer)
+endforeach()
