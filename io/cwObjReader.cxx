@@ -1,5 +1,8 @@
 // Wavefront OBJ reader: every "o" or "g" statement starts a part named by its argument, with
-// its colour from the Kd of its material in the .mtl beside the file.
+// its colour from the Kd of its material in the .mtl beside the file. A file whose only part
+// was named by a "g" takes the file's name instead: exporters write a generic "g grp1" or
+// "g default" into single-object files (all BodyParts3D files do), and the file name is what
+// the user knows the part by.
 //
 // Hand-written rather than vtkOBJReader because that reader neither hands over o/g groups as
 // separate named parts nor says on which line a file is broken, and the Model needs both.
@@ -198,6 +201,7 @@ void ReadMtl(const std::string& mtlPath, const std::string& objPath,
 struct PartBuilder
 {
   std::string Name;
+  bool FromGroup = false; ///< named by a "g" statement (not "o")
   std::string MaterialName;
   bool HasMaterial = false;
   std::vector<vtkIdType> Offsets{ 0 };
@@ -322,6 +326,7 @@ private:
     {
       this->FinishPart();
       this->Current.Name = std::string(Trim(rest));
+      this->Current.FromGroup = kw == "g";
     }
     else if (kw == "usemtl")
     {
@@ -468,6 +473,10 @@ private:
 
   std::vector<RawPart> BuildParts()
   {
+    if (this->Finished.size() == 1 && this->Finished[0].FromGroup)
+    {
+      this->Finished[0].Name = PartNameFromPath(this->Path);
+    }
     std::vector<RawPart> parts;
     std::set<std::string> missing;
     int partIndex = 0;

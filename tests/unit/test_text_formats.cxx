@@ -918,8 +918,9 @@ TEST(SharedData, SkullObjsOneByOne)
   vtkIdType total = 0;
   for (const auto& file : files)
   {
-    // BodyParts3D files hold one group, "grp1", of triangles: the part has one triangle per
-    // "f" line (the small bones have a few hundred, the parietals several thousand).
+    // BodyParts3D files hold one group, "grp1", of triangles: the part takes the file's name
+    // and has one triangle per "f" line (the small bones have a few hundred, the parietals
+    // several thousand).
     const std::string text = cwtest::ReadText(file);
     vtkIdType faces = 0;
     for (size_t at = text.find("\nf "); at != std::string::npos; at = text.find("\nf ", at + 1))
@@ -929,7 +930,7 @@ TEST(SharedData, SkullObjsOneByOne)
     cw::Diagnostics diag;
     Model m = cw::ReadModel(file, &diag);
     ASSERT_EQ(cw::GetNumberOfParts(m), 1u) << file;
-    EXPECT_EQ(cw::GetPartName(m, 0), "grp1") << file;
+    EXPECT_EQ(cw::GetPartName(m, 0), cw::PartNameFromPath(file)) << file;
     EXPECT_GT(faces, 200) << file;
     EXPECT_EQ(cw::GetNumberOfTriangles(m), faces) << file;
     EXPECT_TRUE(diag.Warnings.empty()) << file << ": " << diag.Warnings.front();
@@ -972,3 +973,18 @@ TEST(SharedData, SkullFolderAsAModel)
 }
 
 } // namespace
+
+TEST(ObjNaming, OneGroupTakesTheFileNameButObjectsKeepTheirs)
+{
+  cwtest::TempDir dir;
+  const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  auto name = [&](const std::string& file, const std::string& text)
+  { return cw::GetPartName(cw::ReadModel(cwtest::WriteText(dir.File(file), text)), 0); };
+  EXPECT_EQ(name("mandible.obj", tri + "g grp1\nf 1 2 3\n"), "mandible");
+  EXPECT_EQ(name("single.obj", tri + "o Mandible\nf 1 2 3\n"), "Mandible");
+  EXPECT_EQ(name("bare.obj", tri + "f 1 2 3\n"), "bare");
+  auto two = cw::ReadModel(
+    cwtest::WriteText(dir.File("two.obj"), tri + "g left\nf 1 2 3\ng right\nf 1 3 2\n"));
+  EXPECT_EQ(cw::GetPartName(two, 0), "left");
+  EXPECT_EQ(cw::GetPartName(two, 1), "right");
+}
