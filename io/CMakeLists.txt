@@ -16,6 +16,7 @@ add_library(cwio
   cwObjWriter.cxx
   cwOffReader.cxx
   cwPlyReader.cxx
+  cwRig.cxx
   cwVrmlReader.cxx
   cwVtkFormatReaders.cxx
   )

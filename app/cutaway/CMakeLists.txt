@@ -5,6 +5,7 @@ add_executable(cutaway
   cwCommandConvert.cxx
   cwCommandInfo.cxx
   cwCommandRender.cxx
+  cwCommandRig.cxx
   )
-target_link_libraries(cutaway PRIVATE cwio cwrender nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(cutaway PRIVATE cwio cwrender cwrigging nlohmann_json::nlohmann_json CLI11::CLI11)
 vtk_module_autoinit(TARGETS cutaway MODULES ${VTK_LIBRARIES})

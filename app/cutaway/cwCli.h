@@ -53,6 +53,7 @@ std::string PrepareRendering();
 Command RegisterInfo(CLI::App& app);
 Command RegisterRender(CLI::App& app);
 Command RegisterConvert(CLI::App& app);
+Command RegisterRig(CLI::App& app);
 
 } // namespace cwcli
 

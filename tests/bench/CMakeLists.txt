@@ -7,3 +7,8 @@ target_compile_definitions(bench_load PRIVATE
   CUTAWAY_SHARED_DATA="${CUTAWAY_SHARED_DATA}"
   CUTAWAY_ASSIMP_MODELS="${CUTAWAY_ASSIMP_MODELS}"
   CUTAWAY_RESOURCES="${PROJECT_SOURCE_DIR}/resources")
+add_executable(bench_rigging bench_rigging.cxx)
+target_link_libraries(bench_rigging PRIVATE cwrigging cwio benchmark::benchmark)
+target_compile_definitions(bench_rigging PRIVATE
+  CUTAWAY_SHARED_DATA="${CUTAWAY_SHARED_DATA}"
+  CUTAWAY_ASSIMP_MODELS="${CUTAWAY_ASSIMP_MODELS}")

@@ -3,3 +3,5 @@ cw_add_gtest(test_readers SOURCES test_readers.cxx LIBS cwio VTK::FiltersSources
 cw_add_gtest(test_gltf SOURCES test_gltf.cxx LIBS cwio LABELS unit)
 cw_add_gtest(test_text_formats SOURCES test_text_formats.cxx LIBS cwio LABELS unit)
 cw_add_gtest(test_shared_data SOURCES test_shared_data.cxx LIBS cwio LABELS shared)
+cw_add_gtest(test_rigging SOURCES test_rigging.cxx LIBS cwrigging cwio nlohmann_json::nlohmann_json LABELS unit)
+cw_add_gtest(test_rigging_shared SOURCES test_rigging_shared.cxx LIBS cwrigging cwio LABELS shared)

@@ -1,0 +1,124 @@
+// `cutaway rig MODEL -o RIG.json [--type PART=TYPE ...] [--json]`: rigs every part (Li et al.
+// 2007, section 6): automatic type with a confidence, unless --type gives it, and the mapping
+// of that type (box frame, long-tube axis with frames, short-tube cylinder); writes the rig
+// file atomically. Prints a table, or with --json a summary with the typing measures.
+#include "cwCli.h"
+
+#include "cwRig.h"
+#include "cwRigModel.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+
+namespace cwcli
+{
+
+Command RegisterRig(CLI::App& app)
+{
+  struct Args
+  {
+    std::string Model, Out;
+    std::vector<std::string> Types;
+    bool Json = false;
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* sub =
+    app.add_subcommand("rig", "Type every part and compute its mapping; write a rig file");
+  sub->add_option("MODEL", a->Model, "Model file or folder of part files")->required();
+  sub->add_option("-o,--output", a->Out, "Rig file to write (JSON)")->required();
+  sub->add_option("--type", a->Types,
+    "PART=TYPE: give a part's type (box, long_tube, short_tube, shell) instead of the "
+    "automatic one; repeatable");
+  sub->add_flag("--json", a->Json, "Print a JSON summary instead of a table");
+
+  return { sub,
+    [a]()
+    {
+      cw::RigModelOptions options;
+      for (const std::string& t : a->Types)
+      {
+        const size_t eq = t.rfind('=');
+        cw::PartType type;
+        if (eq == std::string::npos || eq == 0)
+        {
+          throw UsageError("--type must be PART=TYPE, not '" + t + "'");
+        }
+        if (!cw::ParsePartType(t.substr(eq + 1), type))
+        {
+          throw UsageError("--type " + t + ": type must be box, long_tube, short_tube or shell");
+        }
+        options.Types[t.substr(0, eq)] = type;
+      }
+      cw::Diagnostics diag;
+      auto model = LoadModel(a->Model, diag, a->Json);
+      for (const auto& entry : options.Types)
+      {
+        if (cw::FindPart(model, entry.first) < 0)
+        {
+          throw UsageError("--type: the model has no part named '" + entry.first +
+            "' (`cutaway info " + a->Model + "` lists the parts)");
+        }
+      }
+      std::vector<cw::PartRigging> details;
+      const cw::Rig rig = cw::RigModel(model, a->Model, options, &details);
+      cw::WriteRig(rig, a->Out);
+
+      if (a->Json)
+      {
+        nlohmann::ordered_json out;
+        out["model"] = a->Model;
+        out["rig"] = a->Out;
+        out["parts"] = nlohmann::ordered_json::array();
+        for (size_t i = 0; i < rig.Parts.size(); ++i)
+        {
+          const auto& d = details[i];
+          const auto& m = d.Measures;
+          nlohmann::ordered_json p;
+          p["name"] = rig.Parts[i].Name;
+          p["type"] = cw::PartTypeName(rig.Parts[i].Type);
+          p["confidence"] = rig.Parts[i].Confidence;
+          p["auto"] = rig.Parts[i].Auto;
+          p["automatic_type"] = cw::PartTypeName(d.Typing.Type);
+          nlohmann::ordered_json prob;
+          for (int k = 0; k < 4; ++k)
+          {
+            prob[cw::PartTypeName(static_cast<cw::PartType>(k))] = d.Typing.Probabilities[k];
+          }
+          p["probabilities"] = prob;
+          p["measures"] = { { "thickness", m.Thickness },
+            { "cross_section_aspect", m.CrossSectionAspect }, { "slenderness", m.Slenderness },
+            { "curve_closure", m.CurveClosure }, { "curve_planarity", m.CurvePlanarity },
+            { "cylinder_residual", m.CylinderResidual },
+            { "cylinder_side_fraction", m.CylinderSideFraction },
+            { "cylinder_coverage", m.CylinderCoverage }, { "solidity", m.Solidity },
+            { "cylinder_aspect", m.CylinderAspect }, { "elongation", m.Elongation },
+            { "flatness", m.Flatness } };
+          out["parts"].push_back(p);
+        }
+        out["warnings"] = diag.Warnings;
+        std::cout << out.dump(2) << "\n";
+      }
+      else
+      {
+        std::cout << std::left << std::setw(44) << "part" << std::setw(12) << "type" << std::right
+                  << std::setw(11) << "confidence"
+                  << "  source\n";
+        for (const auto& p : rig.Parts)
+        {
+          char conf[16];
+          std::snprintf(conf, sizeof conf, "%.2f", p.Confidence);
+          std::cout << std::left << std::setw(44) << p.Name << std::setw(12)
+                    << cw::PartTypeName(p.Type) << std::right << std::setw(11) << conf << "  "
+                    << (p.Auto ? "auto" : "user") << "\n";
+        }
+        std::cout << rig.Parts.size() << " parts rigged, written to " << a->Out << "\n";
+      }
+      return static_cast<int>(ExitOk);
+    } };
+}
+
+} // namespace cwcli

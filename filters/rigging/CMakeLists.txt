@@ -1,0 +1,25 @@
+# filters/rigging: per-part mappings (Li et al. 2007, sections 5.1 and 6): box frames (hull
+# PCA), skeletal curves of long tubes (Verroust-Lazarus) with frames, cylinder fits of short
+# tubes, automatic part typing; the VTK adaptors vtkCwTubeAxisFilter and cw::RigModel.
+# Links no Qt and no rendering module.
+find_package(CGAL REQUIRED)
+
+add_library(cwrigging
+  cwBoxMapping.cxx
+  cwCylinderFit.cxx
+  cwPartRigging.cxx
+  cwPartTyping.cxx
+  cwRiggingMesh.cxx
+  cwRigModel.cxx
+  cwSkeletalCurve.cxx
+  vtkCwTubeAxisFilter.cxx
+  )
+generate_export_header(cwrigging BASE_NAME cwrigging
+  EXPORT_FILE_NAME ${CMAKE_CURRENT_BINARY_DIR}/cwrigging_export.h)
+target_include_directories(cwrigging PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(cwrigging
+  PUBLIC
+    cwio Eigen3::Eigen
+    VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
+  PRIVATE
+    CGAL::CGAL)
