@@ -12,3 +12,7 @@ target_link_libraries(bench_rigging PRIVATE cwrigging cwio benchmark::benchmark)
 target_compile_definitions(bench_rigging PRIVATE
   CUTAWAY_SHARED_DATA="${CUTAWAY_SHARED_DATA}"
   CUTAWAY_ASSIMP_MODELS="${CUTAWAY_ASSIMP_MODELS}")
+add_executable(bench_shape_search bench_shape_search.cxx)
+target_link_libraries(bench_shape_search PRIVATE cwshapesearch cwrender benchmark::benchmark)
+target_compile_definitions(bench_shape_search PRIVATE CUTAWAY_SHARED_DATA="${CUTAWAY_SHARED_DATA}")
+vtk_module_autoinit(TARGETS bench_shape_search MODULES ${VTK_LIBRARIES})

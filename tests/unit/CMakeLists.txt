@@ -5,3 +5,5 @@ cw_add_gtest(test_text_formats SOURCES test_text_formats.cxx LIBS cwio LABELS un
 cw_add_gtest(test_shared_data SOURCES test_shared_data.cxx LIBS cwio LABELS shared)
 cw_add_gtest(test_rigging SOURCES test_rigging.cxx LIBS cwrigging cwio nlohmann_json::nlohmann_json LABELS unit)
 cw_add_gtest(test_rigging_shared SOURCES test_rigging_shared.cxx LIBS cwrigging cwio LABELS shared)
+cw_add_gtest(test_shape_search SOURCES test_shape_search.cxx LIBS cwshapesearch LABELS unit)
+cw_add_gtest(test_shape_search_shared SOURCES test_shape_search_shared.cxx LIBS cwshapesearch LABELS shared)

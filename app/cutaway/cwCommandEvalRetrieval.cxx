@@ -1,0 +1,204 @@
+// `cutaway eval-retrieval DB --labels labels.csv [--plot PR.png] [--exact] [--json]`: every
+// labelled model of the index queries all the others; prints nearest neighbour, first tier,
+// second tier and DCG (Princeton Shape Benchmark definitions) for the SSD descriptor
+// (Funkhouser et al. 2004, section 5; compressed as in 7.2, or --exact for the full grids)
+// and for the D2 shape distribution, and draws their precision-recall curves.
+#include "cwCli.h"
+
+#include "cwModelReader.h"
+#include "cwModelRenderer.h"
+#include "cwRetrievalEvaluation.h"
+#include "cwShapeIndex.h"
+
+#include <vtkImageData.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <thread>
+
+namespace cwcli
+{
+
+namespace
+{
+// The index's messages start with the database path; InputError adds it again.
+std::string WithoutPrefix(const std::string& message, const std::string& database)
+{
+  const std::string prefix = database + ": ";
+  return message.rfind(prefix, 0) == 0 ? message.substr(prefix.size()) : message;
+}
+} // namespace
+
+Command RegisterEvalRetrieval(CLI::App& app)
+{
+  struct Args
+  {
+    std::string Database, Labels, Plot;
+    bool Exact = false, Json = false;
+    int Threads = 2;
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* sub =
+    app.add_subcommand("eval-retrieval", "Retrieval scores of SSD and D2 over a labelled index");
+  sub->add_option("DB", a->Database, "Database folder made by `cutaway index`")->required();
+  sub->add_option("--labels", a->Labels, "CSV with a header, rows class,relpath")
+    ->required()
+    ->check(CLI::ExistingFile);
+  sub->add_option("--plot", a->Plot, "Write the precision-recall curves as a PNG");
+  sub->add_flag(
+    "--exact", a->Exact, "Rank with the full SSD grids too (slow), besides the compressed");
+  sub->add_option("--threads", a->Threads, "Threads")
+    ->capture_default_str()
+    ->check(CLI::Range(1, 256));
+  sub->add_flag("--json", a->Json, "Print JSON");
+
+  return { sub,
+    [a]()
+    {
+      if (!a->Plot.empty() && cw::LowerExtension(a->Plot) != ".png")
+      {
+        throw UsageError("--plot must name a .png file, not '" + a->Plot + "'");
+      }
+      std::unique_ptr<cw::ShapeIndex> index;
+      std::vector<std::pair<std::string, std::string>> rows;
+      try
+      {
+        index = std::make_unique<cw::ShapeIndex>(a->Database);
+        rows = cw::ReadShapeLabels(a->Labels);
+      }
+      catch (const std::runtime_error& e)
+      {
+        throw cw::InputError(a->Database, "", WithoutPrefix(e.what(), a->Database));
+      }
+      std::map<std::string, std::string> labelOf;
+      for (const auto& [cls, rel] : rows)
+      {
+        labelOf[rel] = cls;
+      }
+      std::map<std::string, int> classId;
+      const std::size_t N = index->Size();
+      std::vector<int> classes(N, -1);
+      std::size_t labelled = 0;
+      for (std::size_t i = 0; i < N; ++i)
+      {
+        const auto it = labelOf.find(index->Entries()[i].Model);
+        if (it != labelOf.end())
+        {
+          classes[i] = classId.emplace(it->second, static_cast<int>(classId.size())).first->second;
+          ++labelled;
+        }
+      }
+      if (labelled < 2)
+      {
+        throw cw::InputError(a->Labels, "", "fewer than 2 models of the index are labelled");
+      }
+      const auto start = std::chrono::steady_clock::now();
+      std::vector<double> ssd(N * N), d2(N * N);
+      for (std::size_t q = 0; q < N; ++q)
+      {
+        cw::CompressedSsdDistances(index->Compressed(q), index->Compressed(0), N,
+          index->Dimensions(), ssd.data() + q * N, nullptr, a->Threads);
+        const auto hq = index->D2(q);
+        for (std::size_t i = 0; i < N; ++i)
+        {
+          d2[q * N + i] = cw::ShapeDistributionDistance(hq, index->D2(i));
+        }
+      }
+      struct Row
+      {
+        std::string Name;
+        cw::RetrievalScores Scores;
+        std::array<unsigned char, 3> Color;
+      };
+      std::vector<Row> table;
+      table.push_back({ "SSD", cw::EvaluateRetrieval(ssd, classes), { { 200, 30, 30 } } });
+      if (a->Exact)
+      {
+        std::vector<cw::SsdGrid> grids(N);
+        for (std::size_t i = 0; i < N; ++i)
+        {
+          grids[i] = index->Grid(i);
+        }
+        std::vector<double> exact(N * N);
+        std::vector<std::thread> pool;
+        for (int t = 0; t < a->Threads; ++t)
+        {
+          pool.emplace_back(
+            [&, t]()
+            {
+              for (std::size_t q = t; q < N; q += a->Threads)
+              {
+                for (std::size_t i = 0; i < N; ++i)
+                {
+                  exact[q * N + i] = cw::SsdDistance(grids[q], grids[i]).Distance;
+                }
+              }
+            });
+        }
+        for (auto& th : pool)
+        {
+          th.join();
+        }
+        table.push_back({ "SSD-FULL", cw::EvaluateRetrieval(exact, classes), { { 230, 140, 0 } } });
+      }
+      table.push_back({ "D2", cw::EvaluateRetrieval(d2, classes), { { 30, 60, 200 } } });
+      const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+      if (!a->Plot.empty())
+      {
+        std::vector<cw::PlotCurve> curves;
+        for (const auto& r : table)
+        {
+          curves.push_back({ r.Name, r.Color, r.Scores.Recall, r.Scores.Precision });
+        }
+        const int w = 640, h = 480;
+        const auto rgb = cw::DrawPrecisionRecallPlot(curves, w, h);
+        vtkNew<vtkImageData> image;
+        image->SetDimensions(w, h, 1);
+        image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+        std::copy(rgb.begin(), rgb.end(), static_cast<unsigned char*>(image->GetScalarPointer()));
+        cw::WritePng(image, a->Plot);
+      }
+      if (a->Json)
+      {
+        nlohmann::json out;
+        out["models"] = N;
+        out["labelled"] = labelled;
+        out["classes"] = classId.size();
+        out["seconds"] = seconds;
+        for (const auto& r : table)
+        {
+          out["descriptors"][r.Name] = { { "nearest_neighbor", r.Scores.NearestNeighbor },
+            { "first_tier", r.Scores.FirstTier }, { "second_tier", r.Scores.SecondTier },
+            { "dcg", r.Scores.Dcg }, { "queries", r.Scores.Queries }, { "recall", r.Scores.Recall },
+            { "precision", r.Scores.Precision } };
+        }
+        std::cout << out.dump(2) << "\n";
+      }
+      else
+      {
+        std::printf("%zu models, %zu labelled in %zu classes\n", N, labelled, classId.size());
+        std::printf("%-10s %8s %8s %8s %8s\n", "descriptor", "NN", "1st-tier", "2nd-tier", "DCG");
+        for (const auto& r : table)
+        {
+          std::printf("%-10s %7.1f%% %7.1f%% %7.1f%% %7.1f%%\n", r.Name.c_str(),
+            100 * r.Scores.NearestNeighbor, 100 * r.Scores.FirstTier, 100 * r.Scores.SecondTier,
+            100 * r.Scores.Dcg);
+        }
+        if (!a->Plot.empty())
+        {
+          std::printf("precision-recall plot: %s\n", a->Plot.c_str());
+        }
+      }
+      return static_cast<int>(ExitOk);
+    } };
+}
+
+} // namespace cwcli

@@ -1,0 +1,244 @@
+// `cutaway search DB (--query MESH [--select-part NAME]... [--select-faces FILE.json]
+//  [--weight W] | --text "words") [--top K] [--json]`: shape search by example, whole-object or
+// part-in-whole (Funkhouser et al. 2004, section 5), or text search over the keywords.
+// JSON: {"results":[{"model","distance","thumbnail"}],"seconds"}; a model of the index
+// queried with itself comes first at distance 0, whatever its selection.
+//
+// --select-faces FILE.json: [i, j, ...] (triangle indices over all parts, in part order) or
+// {"part": "NAME", "faces": [...]} (indices within that part) or a list of such objects.
+#include "cwCli.h"
+
+#include "cwShapeIndex.h"
+#include "cwShapeSearchModel.h"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+
+namespace cwcli
+{
+
+namespace
+{
+// The index's messages start with the database path; InputError adds it again.
+std::string WithoutPrefix(const std::string& message, const std::string& database)
+{
+  const std::string prefix = database + ": ";
+  return message.rfind(prefix, 0) == 0 ? message.substr(prefix.size()) : message;
+}
+} // namespace
+
+namespace
+{
+
+// Face indices over the whole model from a --select-faces file.
+std::vector<std::int64_t> ReadSelectedFaces(
+  const std::string& path, vtkPartitionedDataSetCollection* model)
+{
+  std::ifstream in(path);
+  if (!in)
+  {
+    throw cw::InputError(path, "", "cannot read the face selection");
+  }
+  nlohmann::json j;
+  try
+  {
+    j = nlohmann::json::parse(in);
+  }
+  catch (const nlohmann::json::exception& e)
+  {
+    throw cw::InputError(path, "", std::string("not JSON: ") + e.what());
+  }
+  std::vector<std::int64_t> faces;
+  auto addObject = [&](const nlohmann::json& o)
+  {
+    std::int64_t offset = 0;
+    if (o.contains("part"))
+    {
+      const std::string name = o.at("part").get<std::string>();
+      const int p = cw::FindPart(model, name);
+      if (p < 0)
+      {
+        throw cw::InputError(path, name, "the query model has no part of this name");
+      }
+      for (int i = 0; i < p; ++i)
+      {
+        offset += cw::GetPartMesh(model, static_cast<unsigned int>(i))->GetNumberOfPolys();
+      }
+    }
+    for (const auto& f : o.at("faces"))
+    {
+      faces.push_back(offset + f.get<std::int64_t>());
+    }
+  };
+  try
+  {
+    if (j.is_array() && (j.empty() || j[0].is_number()))
+    {
+      for (const auto& f : j)
+      {
+        faces.push_back(f.get<std::int64_t>());
+      }
+    }
+    else if (j.is_array())
+    {
+      for (const auto& o : j)
+      {
+        addObject(o);
+      }
+    }
+    else
+    {
+      addObject(j);
+    }
+  }
+  catch (const nlohmann::json::exception& e)
+  {
+    throw cw::InputError(
+      path, "", std::string("expected [indices] or {\"part\", \"faces\"}: ") + e.what());
+  }
+  return faces;
+}
+
+} // namespace
+
+Command RegisterSearch(CLI::App& app)
+{
+  struct Args
+  {
+    std::string Database, Query, Faces, Text;
+    std::vector<std::string> Parts;
+    double Weight = 10.0;
+    int Top = 10;
+    int Threads = 2;
+    bool Json = false;
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* sub = app.add_subcommand("search", "Search a shape index by example mesh or by text");
+  sub->add_option("DB", a->Database, "Database folder made by `cutaway index`")->required();
+  auto* query = sub->add_option("--query", a->Query, "Example model (any format `info` reads)");
+  auto* text = sub->add_option("--text", a->Text, "Words to find in file, folder and part names");
+  query->excludes(text);
+  sub->add_option("--select-part", a->Parts, "Part of the query to emphasize (repeatable)")
+    ->needs(query);
+  sub->add_option("--select-faces", a->Faces, "JSON file of query faces to emphasize")
+    ->needs(query)
+    ->check(CLI::ExistingFile);
+  sub->add_option("--weight", a->Weight, "Weight of the selected faces (section 7.2)")
+    ->capture_default_str()
+    ->check(CLI::Range(1.0, 1.0e6));
+  sub->add_option("--top", a->Top, "Number of results")
+    ->capture_default_str()
+    ->check(CLI::Range(1, 100000));
+  sub->add_option("--threads", a->Threads, "Threads for ranking")
+    ->capture_default_str()
+    ->check(CLI::Range(1, 256));
+  sub->add_flag("--json", a->Json, "Print JSON");
+
+  return { sub,
+    [a]()
+    {
+      if (a->Query.empty() == a->Text.empty())
+      {
+        throw UsageError("search needs exactly one of --query MESH or --text WORDS");
+      }
+      const auto start = std::chrono::steady_clock::now();
+      std::unique_ptr<cw::ShapeIndex> index;
+      try
+      {
+        index = std::make_unique<cw::ShapeIndex>(a->Database);
+      }
+      catch (const std::runtime_error& e)
+      {
+        throw cw::InputError(a->Database, "", WithoutPrefix(e.what(), a->Database));
+      }
+      std::vector<cw::ShapeSearchResult> results;
+      if (!a->Text.empty())
+      {
+        results = index->SearchText(a->Text, a->Top);
+      }
+      else
+      {
+        cw::Diagnostics diag;
+        auto model = LoadModel(a->Query, diag, a->Json);
+        std::vector<std::int64_t> faces;
+        if (!a->Faces.empty())
+        {
+          faces = ReadSelectedFaces(a->Faces, model);
+        }
+        cw::SurfaceMesh mesh;
+        try
+        {
+          mesh = cw::SurfaceFromModel(model, a->Parts, faces);
+        }
+        catch (const std::invalid_argument& e)
+        {
+          throw cw::InputError(a->Query, "", e.what());
+        }
+        if ((!a->Parts.empty() || !a->Faces.empty()) && mesh.Selected.empty())
+        {
+          throw cw::InputError(a->Query, "", "the selection holds no triangle");
+        }
+        cw::SsdParameters p;
+        p.GridSize = index->GridSize();
+        p.Weight = a->Weight;
+        cw::SsdGrid grid;
+        try
+        {
+          const auto n = cw::ComputeSsdNormalization(mesh, p);
+          grid = cw::ComputeSsdGrid(cw::RasterizeSurface(mesh, n, p), p.Weight);
+        }
+        catch (const std::invalid_argument& e)
+        {
+          throw cw::InputError(a->Query, "", e.what());
+        }
+        try
+        {
+          results = index->SearchShape(grid, a->Top, std::max(64, 4 * a->Top), a->Threads);
+        }
+        catch (const std::runtime_error& e)
+        {
+          throw cw::InputError(a->Database, "", WithoutPrefix(e.what(), a->Database));
+        }
+      }
+      const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (a->Json)
+      {
+        nlohmann::json out;
+        out["results"] = nlohmann::json::array();
+        for (const auto& r : results)
+        {
+          const auto& e = index->Entries()[r.Index];
+          nlohmann::json j = { { "model", e.Model }, { "distance", r.Distance },
+            { "thumbnail", index->ThumbnailPath(r.Index) } };
+          if (!e.Label.empty())
+          {
+            j["label"] = e.Label;
+          }
+          out["results"].push_back(j);
+        }
+        out["seconds"] = seconds;
+        std::cout << out.dump(2) << "\n";
+      }
+      else
+      {
+        int rank = 1;
+        for (const auto& r : results)
+        {
+          const auto& e = index->Entries()[r.Index];
+          std::cout << std::setw(4) << rank++ << "  " << std::setw(12) << std::setprecision(6)
+                    << r.Distance << "  " << e.Model
+                    << (e.Label.empty() ? "" : "  [" + e.Label + "]") << "\n";
+        }
+        std::cout << results.size() << " results in " << seconds << " s\n";
+      }
+      return static_cast<int>(ExitOk);
+    } };
+}
+
+} // namespace cwcli

@@ -1,0 +1,26 @@
+# filters/shape_search: shape-based and text retrieval (Funkhouser et al. 2004, sections 5,
+# 7.2, 7.3): the SSD descriptor (normalization, rasterization, exact EDT, axial flips), its
+# PCA compression, the D2 baseline, the shape index (a directory database), search and
+# retrieval evaluation; the VTK adaptor vtkCwSsdDescriptor. Links no Qt and no rendering
+# module: thumbnails come in through a callback (see cwShapeIndex.h).
+find_package(Threads REQUIRED)
+
+add_library(cwshapesearch
+  cwDistanceTransform.cxx
+  cwRetrievalEvaluation.cxx
+  cwShapeDistribution.cxx
+  cwShapeIndex.cxx
+  cwShapeSearchModel.cxx
+  cwSsdCompression.cxx
+  cwSsdDescriptor.cxx
+  vtkCwSsdDescriptor.cxx
+  )
+generate_export_header(cwshapesearch BASE_NAME cwshapesearch
+  EXPORT_FILE_NAME ${CMAKE_CURRENT_BINARY_DIR}/cwshapesearch_export.h)
+target_include_directories(cwshapesearch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(cwshapesearch
+  PUBLIC
+    cwio Eigen3::Eigen
+    VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
+  PRIVATE
+    nlohmann_json::nlohmann_json Threads::Threads)

@@ -1,0 +1,1088 @@
+#include "cwShapeIndex.h"
+
+#include "cwAtomicFile.h"
+#include "cwModelReader.h"
+#include "cwShapeSearchModel.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <cstring>
+#include <deque>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <numeric>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+#include <unordered_map>
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace cw
+{
+
+namespace
+{
+
+constexpr char RecordMagic[8] = { 'C', 'W', 'S', 'S', 'R', 'E', 'C', '1' };
+constexpr char DescriptorMagic[8] = { 'C', 'W', 'S', 'S', 'D', 'E', 'S', 'C' };
+constexpr std::uint32_t DescriptorVersion = 1;
+constexpr int CatalogVersion = 1;
+const char* const CatalogFormat = "cutaway-shape-index";
+
+std::uint64_t Fnv1a(const char* data, std::size_t n, std::uint64_t h = 1469598103934665603ull)
+{
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    h ^= static_cast<unsigned char>(data[i]);
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+template <typename T>
+void Put(std::string& out, const T& v)
+{
+  out.append(reinterpret_cast<const char*>(&v), sizeof v);
+}
+
+template <typename T>
+void PutArray(std::string& out, const std::vector<T>& v)
+{
+  Put(out, static_cast<std::uint32_t>(v.size()));
+  out.append(reinterpret_cast<const char*>(v.data()), sizeof(T) * v.size());
+}
+
+// Bounds-checked reader over a buffer.
+struct Cursor
+{
+  const std::string& Buf;
+  std::size_t Pos = 0;
+  bool Ok = true;
+
+  template <typename T>
+  T Get()
+  {
+    T v{};
+    if (this->Pos + sizeof v > this->Buf.size())
+    {
+      this->Ok = false;
+      return v;
+    }
+    std::memcpy(&v, this->Buf.data() + this->Pos, sizeof v);
+    this->Pos += sizeof v;
+    return v;
+  }
+  template <typename T>
+  std::vector<T> GetArray(std::size_t limit)
+  {
+    const std::uint32_t n = this->Get<std::uint32_t>();
+    if (!this->Ok || n > limit || this->Pos + sizeof(T) * n > this->Buf.size())
+    {
+      this->Ok = false;
+      return {};
+    }
+    std::vector<T> v(n);
+    std::memcpy(v.data(), this->Buf.data() + this->Pos, sizeof(T) * n);
+    this->Pos += sizeof(T) * n;
+    return v;
+  }
+};
+
+bool ReadWhole(const std::string& path, std::string& out)
+{
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+  {
+    return false;
+  }
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  out = ss.str();
+  return static_cast<bool>(in) || in.eof();
+}
+
+std::string RelativeModelPath(const fs::path& file, const fs::path& root)
+{
+  return file.lexically_relative(root).generic_string();
+}
+
+// The previous catalog, when there is one that parses.
+struct Catalog
+{
+  bool Valid = false;
+  nlohmann::json Json;
+};
+
+Catalog ReadCatalog(const std::string& db)
+{
+  Catalog c;
+  std::string text;
+  if (!ReadWhole((fs::path(db) / "catalog.json").string(), text))
+  {
+    return c;
+  }
+  try
+  {
+    c.Json = nlohmann::json::parse(text);
+    c.Valid =
+      c.Json.value("format", "") == CatalogFormat && c.Json.value("version", 0) == CatalogVersion;
+  }
+  catch (const std::exception&)
+  {
+    c.Valid = false;
+  }
+  return c;
+}
+
+// The descriptor matrix file: rows in catalog order.
+struct DescriptorFile
+{
+  std::uint32_t Count = 0, Dimensions = 0, D2Bins = 0;
+  std::vector<float> Compressed, D2;
+};
+
+void WriteDescriptorFile(const std::string& path, const DescriptorFile& d)
+{
+  std::string out;
+  out.append(DescriptorMagic, sizeof DescriptorMagic);
+  Put(out, DescriptorVersion);
+  Put(out, d.Count);
+  Put(out, d.Dimensions);
+  Put(out, d.D2Bins);
+  out.append(
+    reinterpret_cast<const char*>(d.Compressed.data()), sizeof(float) * d.Compressed.size());
+  out.append(reinterpret_cast<const char*>(d.D2.data()), sizeof(float) * d.D2.size());
+  Put(out, Fnv1a(out.data(), out.size()));
+  AtomicWriteBytes(path, out);
+}
+
+bool ReadDescriptorFile(const std::string& path, DescriptorFile& d)
+{
+  std::string buf;
+  if (!ReadWhole(path, buf) || buf.size() < 8 + 16 + 8 ||
+    std::memcmp(buf.data(), DescriptorMagic, 8) != 0)
+  {
+    return false;
+  }
+  std::uint64_t sum;
+  std::memcpy(&sum, buf.data() + buf.size() - 8, 8);
+  if (sum != Fnv1a(buf.data(), buf.size() - 8))
+  {
+    return false;
+  }
+  Cursor c{ buf, 8 };
+  const auto version = c.Get<std::uint32_t>();
+  d.Count = c.Get<std::uint32_t>();
+  d.Dimensions = c.Get<std::uint32_t>();
+  d.D2Bins = c.Get<std::uint32_t>();
+  const std::size_t nc = static_cast<std::size_t>(d.Count) * 16 * d.Dimensions;
+  const std::size_t nd = static_cast<std::size_t>(d.Count) * d.D2Bins;
+  if (!c.Ok || version != DescriptorVersion || c.Pos + 4 * (nc + nd) + 8 != buf.size())
+  {
+    return false;
+  }
+  d.Compressed.resize(nc);
+  d.D2.resize(nd);
+  std::memcpy(d.Compressed.data(), buf.data() + c.Pos, 4 * nc);
+  std::memcpy(d.D2.data(), buf.data() + c.Pos + 4 * nc, 4 * nd);
+  return true;
+}
+
+nlohmann::json EntryJson(const ShapeIndexEntry& e)
+{
+  return { { "id", e.Id }, { "model", e.Model }, { "label", e.Label }, { "thumbnail", e.Thumbnail },
+    { "keywords", e.Keywords }, { "size", e.Size }, { "mtime_ns", e.MTime }, { "parts", e.Parts },
+    { "triangles", e.Triangles } };
+}
+
+ShapeIndexEntry EntryFromJson(const nlohmann::json& j)
+{
+  ShapeIndexEntry e;
+  e.Id = j.at("id").get<std::string>();
+  e.Model = j.at("model").get<std::string>();
+  e.Label = j.value("label", "");
+  e.Thumbnail = j.value("thumbnail", "");
+  e.Keywords = j.value("keywords", std::vector<std::string>());
+  e.Size = j.value("size", std::uint64_t(0));
+  e.MTime = j.value("mtime_ns", std::int64_t(0));
+  e.Parts = j.value("parts", 0u);
+  e.Triangles = j.value("triangles", std::int64_t(0));
+  return e;
+}
+
+// An exclusive lock on DB/lock for the whole run; released when the process ends.
+class DatabaseLock
+{
+public:
+  explicit DatabaseLock(const std::string& db)
+  {
+    const std::string path = (fs::path(db) / "lock").string();
+    this->Fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (this->Fd < 0)
+    {
+      throw WriteError(path + ": cannot create the lock file: " + std::strerror(errno));
+    }
+    if (::flock(this->Fd, LOCK_EX | LOCK_NB) != 0)
+    {
+      ::close(this->Fd);
+      throw std::runtime_error(db + ": another `cutaway index` is updating this database");
+    }
+  }
+  ~DatabaseLock()
+  {
+    ::flock(this->Fd, LOCK_UN);
+    ::close(this->Fd);
+  }
+  DatabaseLock(const DatabaseLock&) = delete;
+  DatabaseLock& operator=(const DatabaseLock&) = delete;
+
+private:
+  int Fd = -1;
+};
+
+struct SourceFile
+{
+  fs::path Path;
+  std::string Relative;
+  std::string Id;
+  std::uint64_t Size = 0;
+  std::int64_t MTime = 0;
+};
+
+std::vector<SourceFile> WalkModels(const ShapeIndexOptions& o)
+{
+  std::error_code ec;
+  const fs::path root = fs::weakly_canonical(o.Root, ec);
+  if (ec || !fs::is_directory(root, ec))
+  {
+    throw std::runtime_error(o.Root + ": not a folder");
+  }
+  const fs::path db = fs::weakly_canonical(o.Database, ec);
+  std::vector<SourceFile> files;
+  for (auto it =
+         fs::recursive_directory_iterator(root, fs::directory_options::skip_permission_denied, ec);
+       it != fs::recursive_directory_iterator(); it.increment(ec))
+  {
+    if (ec)
+    {
+      break;
+    }
+    if (it->is_directory(ec) && it->path() == db)
+    {
+      it.disable_recursion_pending(); // the database inside the indexed folder
+      continue;
+    }
+    if (!it->is_regular_file(ec) || !IsMeshExtension(LowerExtension(it->path().string())))
+    {
+      continue;
+    }
+    SourceFile f;
+    f.Path = it->path();
+    f.Relative = RelativeModelPath(it->path(), root);
+    f.Id = ShapeIndexId(f.Relative);
+    f.Size = static_cast<std::uint64_t>(it->file_size(ec));
+    f.MTime = static_cast<std::int64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
+      it->last_write_time(ec).time_since_epoch())
+                                          .count());
+    files.push_back(std::move(f));
+  }
+  std::sort(files.begin(), files.end(),
+    [](const SourceFile& a, const SourceFile& b) { return a.Relative < b.Relative; });
+  return files;
+}
+
+std::map<std::string, std::string> LabelMap(const std::string& path)
+{
+  std::map<std::string, std::string> m;
+  if (!path.empty())
+  {
+    for (auto& [cls, rel] : ReadShapeLabels(path))
+    {
+      m[rel] = cls;
+    }
+  }
+  return m;
+}
+
+template <typename F>
+void ParallelFor(std::size_t count, int threads, F&& f)
+{
+  std::atomic<std::size_t> next{ 0 };
+  auto run = [&]()
+  {
+    for (std::size_t i = next++; i < count; i = next++)
+    {
+      f(i);
+    }
+  };
+  const int n = static_cast<int>(std::max<std::size_t>(1, std::min<std::size_t>(threads, count)));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < n; ++t)
+  {
+    pool.emplace_back(run);
+  }
+  run();
+  for (auto& t : pool)
+  {
+    t.join();
+  }
+}
+
+// Reads a model and computes its record (the expensive part; runs on worker threads).
+ShapeIndexRecord ComputeRecord(const SourceFile& f, const ShapeIndexOptions& o,
+  vtkSmartPointer<vtkPartitionedDataSetCollection>& model)
+{
+  ShapeIndexRecord r;
+  r.Entry.Id = f.Id;
+  r.Entry.Model = f.Relative;
+  r.Entry.Size = f.Size;
+  r.Entry.MTime = f.MTime;
+  try
+  {
+    Diagnostics diag;
+    model = ReadModel(f.Path.string(), &diag);
+    r.Entry.Parts = GetNumberOfParts(model);
+    r.Entry.Triangles = GetNumberOfTriangles(model);
+    r.Entry.Keywords = ModelKeywords(f.Relative, model);
+    const auto start = std::chrono::steady_clock::now();
+    const SurfaceMesh mesh = SurfaceFromModel(model);
+    const SsdNormalization n = ComputeSsdNormalization(mesh, o.Ssd);
+    r.Raster = RasterizeSurface(mesh, n, o.Ssd);
+    if (r.Raster.Boundary.empty())
+    {
+      throw std::invalid_argument("the surface covers no voxel of the grid");
+    }
+    r.D2 = ComputeShapeDistribution(mesh, o.D2);
+    r.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  catch (const std::exception& e)
+  {
+    r.Failed = true;
+    r.Error = e.what();
+    r.Raster = SsdRasterization();
+    r.D2.clear();
+    model = nullptr;
+  }
+  return r;
+}
+
+std::string RecordPath(const std::string& db, const std::string& id)
+{
+  return (fs::path(db) / "records" / (id + ".rec")).string();
+}
+
+// Removes the temporary files an interrupted atomic write may leave (".name.tmp-PID-N.ext").
+void RemoveStaleTemporaries(const fs::path& dir)
+{
+  std::error_code ec;
+  for (auto it = fs::directory_iterator(dir, ec); !ec && it != fs::directory_iterator();
+       it.increment(ec))
+  {
+    const std::string name = it->path().filename().string();
+    if (!name.empty() && name[0] == '.' && name.find(".tmp-") != std::string::npos)
+    {
+      std::error_code rm;
+      fs::remove(it->path(), rm);
+    }
+  }
+}
+
+} // namespace
+
+std::string ShapeIndexId(const std::string& relativePath)
+{
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx",
+    static_cast<unsigned long long>(Fnv1a(relativePath.data(), relativePath.size())));
+  return buf;
+}
+
+void WriteShapeIndexRecord(const ShapeIndexRecord& r, const std::string& path)
+{
+  nlohmann::json header = EntryJson(r.Entry);
+  header["failed"] = r.Failed;
+  header["error"] = r.Error;
+  header["seconds"] = r.Seconds;
+  const std::string h = header.dump();
+  std::string out;
+  out.append(RecordMagic, sizeof RecordMagic);
+  Put(out, static_cast<std::uint32_t>(h.size()));
+  out += h;
+  Put(out, static_cast<std::uint32_t>(r.Raster.GridSize));
+  PutArray(out, r.Raster.Boundary);
+  PutArray(out, r.Raster.Selected);
+  PutArray(out, r.D2);
+  Put(out, Fnv1a(out.data(), out.size()));
+  AtomicWriteBytes(path, out);
+}
+
+bool ReadShapeIndexRecord(const std::string& path, ShapeIndexRecord& r)
+{
+  std::string buf;
+  if (!ReadWhole(path, buf) || buf.size() < 8 + 4 + 8 ||
+    std::memcmp(buf.data(), RecordMagic, 8) != 0)
+  {
+    return false;
+  }
+  std::uint64_t sum;
+  std::memcpy(&sum, buf.data() + buf.size() - 8, 8);
+  if (sum != Fnv1a(buf.data(), buf.size() - 8))
+  {
+    return false;
+  }
+  Cursor c{ buf, 8 };
+  const std::uint32_t hn = c.Get<std::uint32_t>();
+  if (!c.Ok || c.Pos + hn > buf.size())
+  {
+    return false;
+  }
+  try
+  {
+    const auto header = nlohmann::json::parse(buf.substr(c.Pos, hn));
+    r.Entry = EntryFromJson(header);
+    r.Failed = header.value("failed", false);
+    r.Error = header.value("error", "");
+    r.Seconds = header.value("seconds", 0.0);
+  }
+  catch (const std::exception&)
+  {
+    return false;
+  }
+  c.Pos += hn;
+  r.Raster.GridSize = static_cast<int>(c.Get<std::uint32_t>());
+  const std::size_t limit = 256u * 256u * 256u;
+  r.Raster.Boundary = c.GetArray<std::uint32_t>(limit);
+  r.Raster.Selected = c.GetArray<std::uint32_t>(limit);
+  r.D2 = c.GetArray<float>(4096);
+  if (!c.Ok || c.Pos + 8 != buf.size())
+  {
+    return false;
+  }
+  const std::uint64_t cells =
+    static_cast<std::uint64_t>(r.Raster.GridSize) * r.Raster.GridSize * r.Raster.GridSize;
+  for (auto v : r.Raster.Boundary)
+  {
+    if (v >= cells)
+    {
+      return false;
+    }
+  }
+  return r.Failed || !r.Raster.Boundary.empty();
+}
+
+std::vector<std::pair<std::string, std::string>> ReadShapeLabels(const std::string& path)
+{
+  std::ifstream in(path);
+  if (!in)
+  {
+    throw std::runtime_error(path + ": cannot read the labels file");
+  }
+  std::vector<std::pair<std::string, std::string>> rows;
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line))
+  {
+    ++number;
+    if (!line.empty() && line.back() == '\r')
+    {
+      line.pop_back();
+    }
+    if (number == 1 || line.empty())
+    {
+      continue; // header
+    }
+    const auto comma = line.find(',');
+    if (comma == std::string::npos || comma == 0 || comma + 1 == line.size())
+    {
+      throw std::runtime_error(path + ": line " + std::to_string(number) +
+        ": expected 'class,relpath', got '" + line + "'");
+    }
+    rows.emplace_back(line.substr(0, comma), line.substr(comma + 1));
+  }
+  return rows;
+}
+
+ShapeIndexReport BuildShapeIndex(const ShapeIndexOptions& o)
+{
+  const auto start = std::chrono::steady_clock::now();
+  ShapeIndexReport report;
+  std::error_code ec;
+  for (const char* sub : { "", "records", "thumbnails" })
+  {
+    fs::create_directories(fs::path(o.Database) / sub, ec);
+    if (ec)
+    {
+      throw WriteError(o.Database + ": cannot create the database folder: " + ec.message());
+    }
+  }
+  std::unique_ptr<DatabaseLock> lock;
+  if (o.Shards <= 1)
+  {
+    lock = std::make_unique<DatabaseLock>(o.Database); // shards write disjoint records
+  }
+  const std::vector<SourceFile> files = WalkModels(o);
+  report.Files = files.size();
+  const auto labels = LabelMap(o.Labels);
+
+  // Which records are still valid: same size and mtime as the file now.
+  std::vector<std::size_t> todo;
+  for (std::size_t i = 0; i < files.size(); ++i)
+  {
+    if (o.Shards > 1 && static_cast<int>(i % o.Shards) != o.Shard)
+    {
+      continue;
+    }
+    ShapeIndexRecord old;
+    if (ReadShapeIndexRecord(RecordPath(o.Database, files[i].Id), old) &&
+      old.Entry.Model == files[i].Relative && old.Entry.Size == files[i].Size &&
+      old.Entry.MTime == files[i].MTime && (old.Failed || old.Raster.GridSize == o.Ssd.GridSize))
+    {
+      ++report.Reused;
+    }
+    else
+    {
+      todo.push_back(i);
+    }
+  }
+
+  // Workers read and describe models; this thread renders thumbnails (VTK rendering wants
+  // one thread) and commits records in completion order.
+  struct Done
+  {
+    std::size_t File;
+    ShapeIndexRecord Record;
+    vtkSmartPointer<vtkPartitionedDataSetCollection> Model;
+  };
+  std::mutex mutex;
+  std::condition_variable ready, space;
+  std::deque<Done> queue;
+  std::atomic<std::size_t> next{ 0 };
+  std::atomic<bool> stop{ false };
+  const int jobs = std::max(1, o.Jobs);
+  const std::size_t capacity = static_cast<std::size_t>(2 * jobs);
+  std::vector<std::thread> workers;
+  for (int t = 0; t < jobs && t < static_cast<int>(todo.size()); ++t)
+  {
+    workers.emplace_back(
+      [&]()
+      {
+        for (std::size_t k = next++; k < todo.size() && !stop; k = next++)
+        {
+          Done d;
+          d.File = todo[k];
+          d.Record = ComputeRecord(files[d.File], o, d.Model);
+          std::unique_lock<std::mutex> l(mutex);
+          space.wait(l, [&]() { return queue.size() < capacity || stop; });
+          if (stop)
+          {
+            return;
+          }
+          queue.push_back(std::move(d));
+          ready.notify_one();
+        }
+      });
+  }
+  auto stopWorkers = [&]()
+  {
+    {
+      std::lock_guard<std::mutex> l(mutex);
+      stop = true;
+    }
+    space.notify_all();
+    for (auto& w : workers)
+    {
+      w.join();
+    }
+    workers.clear();
+  };
+  try
+  {
+    for (std::size_t received = 0; received < todo.size(); ++received)
+    {
+      Done d;
+      {
+        std::unique_lock<std::mutex> l(mutex);
+        ready.wait(l, [&]() { return !queue.empty(); });
+        d = std::move(queue.front());
+        queue.pop_front();
+      }
+      space.notify_one();
+      ShapeIndexRecord& r = d.Record;
+      const auto label = labels.find(r.Entry.Model);
+      r.Entry.Label = label == labels.end() ? "" : label->second;
+      if (!r.Failed && o.Thumbnail)
+      {
+        const std::string rel = "thumbnails/" + r.Entry.Id + ".png";
+        try
+        {
+          o.Thumbnail(d.Model, (fs::path(o.Database) / rel).string());
+          r.Entry.Thumbnail = rel;
+        }
+        catch (const std::exception& e)
+        {
+          ++report.ThumbnailFailures;
+          report.Warnings.push_back(r.Entry.Model + ": no thumbnail: " + e.what());
+        }
+      }
+      d.Model = nullptr;
+      WriteShapeIndexRecord(r, RecordPath(o.Database, r.Entry.Id));
+      ++report.Computed;
+      if (r.Failed)
+      {
+        report.Warnings.push_back(r.Entry.Model + ": skipped: " + r.Error);
+      }
+      if (o.Progress &&
+        !o.Progress(
+          { "models", report.Reused + received + 1, report.Reused + todo.size(), r.Entry.Model }))
+      {
+        report.Cancelled = true;
+        break;
+      }
+    }
+  }
+  catch (...)
+  {
+    stopWorkers();
+    throw;
+  }
+  stopWorkers();
+  if (report.Cancelled || !o.Finalize || o.Shards > 1)
+  {
+    report.Seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return report;
+  }
+  lock.reset(); // FinalizeShapeIndex takes it again
+  ShapeIndexReport fin = FinalizeShapeIndex(o);
+  report.Failed = fin.Failed;
+  report.Removed = fin.Removed;
+  report.Retrained = fin.Retrained;
+  report.Cancelled = fin.Cancelled;
+  report.Warnings.insert(report.Warnings.end(), fin.Warnings.begin(), fin.Warnings.end());
+  report.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return report;
+}
+
+ShapeIndexReport FinalizeShapeIndex(const ShapeIndexOptions& o)
+{
+  const auto start = std::chrono::steady_clock::now();
+  ShapeIndexReport report;
+  DatabaseLock lock(o.Database);
+  const fs::path db(o.Database);
+  const std::vector<SourceFile> files = WalkModels(o);
+  const auto labels = LabelMap(o.Labels);
+  std::vector<ShapeIndexRecord> records;
+  nlohmann::json failed = nlohmann::json::array();
+  std::set<std::string> live;
+  for (const auto& f : files)
+  {
+    ShapeIndexRecord r;
+    if (!ReadShapeIndexRecord(RecordPath(o.Database, f.Id), r) || r.Entry.Model != f.Relative ||
+      r.Entry.Size != f.Size || r.Entry.MTime != f.MTime)
+    {
+      report.Warnings.push_back(
+        f.Relative + ": no up-to-date record (an unfinished shard?); left out");
+      continue;
+    }
+    live.insert(f.Id);
+    const auto label = labels.find(r.Entry.Model);
+    r.Entry.Label = label == labels.end() ? "" : label->second;
+    if (r.Failed)
+    {
+      failed.push_back({ { "model", r.Entry.Model }, { "error", r.Error } });
+      ++report.Failed;
+      continue;
+    }
+    r.Raster.Selected.clear();
+    records.push_back(std::move(r));
+  }
+  const std::size_t N = records.size();
+  const Catalog previous = ReadCatalog(o.Database);
+  const std::int64_t generation =
+    previous.Valid ? previous.Json.value("generation", std::int64_t(0)) + 1 : 1;
+
+  // The basis: reuse the old one while the database is about the size it was trained at.
+  std::shared_ptr<SsdBasis> basis;
+  std::string basisFile;
+  if (N > 0 && previous.Valid && !o.Retrain &&
+    previous.Json.value("requested_dimensions", 0) == o.Dimensions &&
+    previous.Json.value("grid", 0) == o.Ssd.GridSize && !previous.Json.value("basis", "").empty())
+  {
+    const double trainedAt = previous.Json.value("models_at_training", 0.0);
+    if (N <= 1.25 * trainedAt && N >= 0.8 * trainedAt)
+    {
+      try
+      {
+        basisFile = previous.Json.at("basis").get<std::string>();
+        basis = std::make_shared<SsdBasis>(LoadSsdBasis((db / basisFile).string()));
+      }
+      catch (const std::exception&)
+      {
+        basis.reset();
+      }
+    }
+  }
+  double modelsAtTraining = previous.Valid ? previous.Json.value("models_at_training", 0.0) : 0.0;
+  const int jobs = std::max(1, o.Jobs);
+  if (N > 0 && !basis)
+  {
+    report.Retrained = true;
+    const std::size_t M =
+      std::min<std::size_t>(N, static_cast<std::size_t>(std::max(1, o.PcaSample)));
+    std::vector<SsdDescriptor> sample(M);
+    std::atomic<std::size_t> done{ 0 };
+    ParallelFor(M, jobs,
+      [&](std::size_t j)
+      {
+        const std::size_t i = M == N ? j : j * N / M;
+        sample[j] = ToComponents(ComputeSsdGrid(records[i].Raster, 1.0));
+        sample[j].R.clear();
+        sample[j].R.shrink_to_fit();
+        ++done;
+      });
+    if (o.Progress && !o.Progress({ "basis", 0, 1, "" }))
+    {
+      report.Cancelled = true;
+      return report;
+    }
+    std::vector<const SsdDescriptor*> ptrs;
+    for (const auto& d : sample)
+    {
+      ptrs.push_back(&d);
+    }
+    basis = std::make_shared<SsdBasis>(TrainSsdBasis(ptrs, o.Dimensions, jobs));
+    basisFile = "basis-" + std::to_string(generation) + ".bin";
+    SaveSsdBasis(*basis, (db / basisFile).string());
+    modelsAtTraining = static_cast<double>(N);
+  }
+
+  // Compressed rows: copy unchanged rows computed with the same basis, compute the rest.
+  DescriptorFile out;
+  out.Count = static_cast<std::uint32_t>(N);
+  out.Dimensions = basis ? static_cast<std::uint32_t>(basis->Dimensions) : 0;
+  out.D2Bins = static_cast<std::uint32_t>(std::max(8, std::min(1024, o.D2.Bins)));
+  const std::size_t stride = 16 * static_cast<std::size_t>(out.Dimensions);
+  out.Compressed.assign(N * stride, 0.0f);
+  out.D2.assign(N * out.D2Bins, 0.0f);
+  std::vector<char> have(N, 0);
+  if (!report.Retrained && previous.Valid && basis)
+  {
+    DescriptorFile old;
+    if (ReadDescriptorFile((db / previous.Json.value("descriptors", "")).string(), old) &&
+      old.Dimensions == out.Dimensions && previous.Json.contains("models"))
+    {
+      std::unordered_map<std::string, std::size_t> row;
+      const auto& models = previous.Json.at("models");
+      for (std::size_t i = 0; i < models.size() && i < old.Count; ++i)
+      {
+        if (models[i].value("mtime_ns", std::int64_t(0)) != 0)
+        {
+          row[models[i].value("id", "") + "/" +
+            std::to_string(models[i].value("size", std::uint64_t(0))) + "/" +
+            std::to_string(models[i].value("mtime_ns", std::int64_t(0)))] = i;
+        }
+      }
+      for (std::size_t i = 0; i < N; ++i)
+      {
+        const auto& e = records[i].Entry;
+        const auto it =
+          row.find(e.Id + "/" + std::to_string(e.Size) + "/" + std::to_string(e.MTime));
+        if (it != row.end())
+        {
+          std::copy_n(old.Compressed.data() + it->second * stride, stride,
+            out.Compressed.data() + i * stride);
+          have[i] = 1;
+        }
+      }
+    }
+  }
+  std::atomic<std::size_t> compressed{ 0 };
+  std::atomic<bool> stop{ false };
+  std::mutex progressMutex;
+  ParallelFor(N, jobs,
+    [&](std::size_t i)
+    {
+      if (stop)
+      {
+        return;
+      }
+      const auto& d2 = records[i].D2;
+      std::copy_n(
+        d2.data(), std::min<std::size_t>(d2.size(), out.D2Bins), out.D2.data() + i * out.D2Bins);
+      if (!have[i])
+      {
+        CompressSsd(*basis, ToComponents(ComputeSsdGrid(records[i].Raster, 1.0)),
+          out.Compressed.data() + i * stride);
+      }
+      const std::size_t n = ++compressed;
+      if (o.Progress && (n % 16 == 0 || n == N))
+      {
+        std::lock_guard<std::mutex> l(progressMutex);
+        if (!o.Progress({ "compress", n, N, "" }))
+        {
+          stop = true;
+        }
+      }
+    });
+  if (stop)
+  {
+    report.Cancelled = true;
+    return report;
+  }
+  const std::string descriptorsFile = "descriptors-" + std::to_string(generation) + ".bin";
+  WriteDescriptorFile((db / descriptorsFile).string(), out);
+
+  nlohmann::json catalog;
+  catalog["format"] = CatalogFormat;
+  catalog["version"] = CatalogVersion;
+  catalog["generation"] = generation;
+  catalog["root"] = fs::weakly_canonical(o.Root).string();
+  catalog["grid"] = o.Ssd.GridSize;
+  catalog["weight"] = o.Ssd.Weight;
+  catalog["twice_rms_radius"] = o.Ssd.TwiceRmsRadius;
+  catalog["requested_dimensions"] = o.Dimensions;
+  catalog["dimensions"] = out.Dimensions;
+  catalog["d2_bins"] = out.D2Bins;
+  catalog["models_at_training"] = modelsAtTraining;
+  catalog["basis"] = basis ? basisFile : std::string();
+  catalog["descriptors"] = descriptorsFile;
+  catalog["models"] = nlohmann::json::array();
+  for (const auto& r : records)
+  {
+    catalog["models"].push_back(EntryJson(r.Entry));
+  }
+  catalog["failed"] = failed;
+  // The commit point: before this rename the previous catalog (and its files) stands.
+  AtomicWriteBytes((db / "catalog.json").string(), catalog.dump(1) + "\n");
+
+  // Clean up what the new catalog no longer names.
+  std::error_code ec, rm;
+  for (auto it = fs::directory_iterator(db, ec); !ec && it != fs::directory_iterator();
+       it.increment(ec))
+  {
+    const std::string name = it->path().filename().string();
+    const bool derived = (name.rfind("descriptors-", 0) == 0 || name.rfind("basis-", 0) == 0) &&
+      name != descriptorsFile && name != basisFile;
+    if (derived)
+    {
+      fs::remove(it->path(), rm);
+    }
+  }
+  for (const char* sub : { "records", "thumbnails" })
+  {
+    RemoveStaleTemporaries(db / sub);
+    for (auto it = fs::directory_iterator(db / sub, ec); !ec && it != fs::directory_iterator();
+         it.increment(ec))
+    {
+      const std::string name = it->path().filename().string();
+      if (name[0] != '.' && !live.count(it->path().stem().string()))
+      {
+        fs::remove(it->path(), rm);
+        report.Removed += std::string(sub) == "records" ? 1 : 0;
+      }
+    }
+  }
+  RemoveStaleTemporaries(db);
+  report.Files = files.size();
+  report.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return report;
+}
+
+ShapeIndex::ShapeIndex(const std::string& database)
+  : Database_(database)
+{
+  const Catalog c = ReadCatalog(database);
+  if (!c.Valid)
+  {
+    std::error_code ec;
+    throw std::runtime_error(database +
+      (fs::exists(fs::path(database) / "catalog.json", ec)
+          ? ": catalog.json is not a Cutaway shape index (format/version)"
+          : ": not a shape index (no catalog.json): run `cutaway index DIR -o " + database + "`"));
+  }
+  try
+  {
+    this->Root_ = c.Json.value("root", "");
+    this->GridSize_ = c.Json.value("grid", 64);
+    this->Dimensions_ = c.Json.value("dimensions", 0);
+    this->D2Bins_ = c.Json.value("d2_bins", 0);
+    this->BasisFile_ = c.Json.value("basis", "");
+    for (const auto& m : c.Json.at("models"))
+    {
+      this->Entries_.push_back(EntryFromJson(m));
+    }
+    DescriptorFile d;
+    if (!ReadDescriptorFile(
+          (fs::path(database) / c.Json.at("descriptors").get<std::string>()).string(), d) ||
+      d.Count != this->Entries_.size() || static_cast<int>(d.Dimensions) != this->Dimensions_ ||
+      static_cast<int>(d.D2Bins) != this->D2Bins_)
+    {
+      throw std::runtime_error("the descriptor file is missing or corrupt: rerun `cutaway index`");
+    }
+    this->Compressed_ = std::move(d.Compressed);
+    this->D2_ = std::move(d.D2);
+  }
+  catch (const nlohmann::json::exception& e)
+  {
+    throw std::runtime_error(database + ": catalog.json: " + e.what());
+  }
+  catch (const std::runtime_error& e)
+  {
+    throw std::runtime_error(database + ": " + e.what());
+  }
+}
+
+const float* ShapeIndex::Compressed(std::size_t i) const
+{
+  return this->Compressed_.data() + i * 16 * static_cast<std::size_t>(this->Dimensions_);
+}
+
+std::vector<float> ShapeIndex::D2(std::size_t i) const
+{
+  const auto* p = this->D2_.data() + i * this->D2Bins_;
+  return { p, p + this->D2Bins_ };
+}
+
+const SsdBasis& ShapeIndex::Basis() const
+{
+  if (!this->Basis_)
+  {
+    if (this->BasisFile_.empty())
+    {
+      throw std::runtime_error(this->Database_ + ": the index holds no model, so no basis");
+    }
+    this->Basis_ = std::make_shared<SsdBasis>(
+      LoadSsdBasis((fs::path(this->Database_) / this->BasisFile_).string()));
+  }
+  return *this->Basis_;
+}
+
+SsdGrid ShapeIndex::Grid(std::size_t i) const
+{
+  ShapeIndexRecord r;
+  const std::string path = RecordPath(this->Database_, this->Entries_.at(i).Id);
+  if (!ReadShapeIndexRecord(path, r) || r.Failed)
+  {
+    throw std::runtime_error(path + ": record missing or corrupt: rerun `cutaway index`");
+  }
+  r.Raster.Selected.clear();
+  return ComputeSsdGrid(r.Raster, 1.0);
+}
+
+std::string ShapeIndex::ThumbnailPath(std::size_t i) const
+{
+  const auto& t = this->Entries_.at(i).Thumbnail;
+  return t.empty() ? std::string() : (fs::path(this->Database_) / t).string();
+}
+
+long ShapeIndex::Find(const std::string& model) const
+{
+  for (std::size_t i = 0; i < this->Entries_.size(); ++i)
+  {
+    if (this->Entries_[i].Model == model)
+    {
+      return static_cast<long>(i);
+    }
+  }
+  return -1;
+}
+
+std::vector<ShapeSearchResult> ShapeIndex::SearchShape(
+  const SsdGrid& query, int top, int rerank, int threads) const
+{
+  const std::size_t N = this->Entries_.size();
+  if (N == 0)
+  {
+    return {};
+  }
+  if (query.GridSize != this->GridSize_)
+  {
+    throw std::invalid_argument("the query's grid size differs from the index's");
+  }
+  const std::vector<float> q = CompressSsd(this->Basis(), ToComponents(query));
+  std::vector<double> d(N);
+  std::vector<int> flips(N);
+  CompressedSsdDistances(
+    q.data(), this->Compressed_.data(), N, this->Dimensions_, d.data(), flips.data(), threads);
+  std::vector<std::size_t> order(N);
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  const std::size_t candidates =
+    std::min<std::size_t>(N, static_cast<std::size_t>(std::max(top, rerank)));
+  std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(candidates),
+    order.end(),
+    [&](std::size_t a, std::size_t b) { return d[a] < d[b] || (d[a] == d[b] && a < b); });
+  std::vector<ShapeSearchResult> results(candidates);
+  ParallelFor(candidates, threads,
+    [&](std::size_t k)
+    {
+      const std::size_t i = order[k];
+      const FlipDistance exact = SsdDistance(query, this->Grid(i));
+      results[k] = { i, exact.Distance, exact.Flip };
+    });
+  std::sort(results.begin(), results.end(),
+    [](const ShapeSearchResult& a, const ShapeSearchResult& b)
+    { return a.Distance < b.Distance || (a.Distance == b.Distance && a.Index < b.Index); });
+  results.resize(std::min<std::size_t>(results.size(), static_cast<std::size_t>(std::max(0, top))));
+  return results;
+}
+
+std::vector<ShapeSearchResult> ShapeIndex::SearchText(const std::string& text, int top) const
+{
+  std::vector<std::string> words = KeywordTokens(text);
+  std::sort(words.begin(), words.end());
+  words.erase(std::unique(words.begin(), words.end()), words.end());
+  if (words.empty())
+  {
+    return {};
+  }
+  const double N = static_cast<double>(this->Entries_.size());
+  std::vector<double> idf(words.size());
+  double total = 0.0;
+  for (std::size_t w = 0; w < words.size(); ++w)
+  {
+    std::size_t df = 0;
+    for (const auto& e : this->Entries_)
+    {
+      df += std::binary_search(e.Keywords.begin(), e.Keywords.end(), words[w]) ? 1 : 0;
+    }
+    idf[w] = std::log((N + 1.0) / (df + 0.5));
+    total += idf[w];
+  }
+  std::vector<ShapeSearchResult> results;
+  for (std::size_t i = 0; i < this->Entries_.size(); ++i)
+  {
+    const auto& k = this->Entries_[i].Keywords;
+    double matched = 0.0;
+    for (std::size_t w = 0; w < words.size(); ++w)
+    {
+      matched += std::binary_search(k.begin(), k.end(), words[w]) ? idf[w] : 0.0;
+    }
+    if (matched > 0.0)
+    {
+      results.push_back({ i, 1.0 - matched / total, 0 });
+    }
+  }
+  std::sort(results.begin(), results.end(),
+    [&](const ShapeSearchResult& a, const ShapeSearchResult& b)
+    {
+      return a.Distance < b.Distance ||
+        (a.Distance == b.Distance && this->Entries_[a.Index].Model < this->Entries_[b.Index].Model);
+    });
+  results.resize(std::min<std::size_t>(results.size(), static_cast<std::size_t>(std::max(0, top))));
+  return results;
+}
+
+} // namespace cw

@@ -1,0 +1,183 @@
+// The shape index: the database that `cutaway index` builds and `cutaway search` and
+// `cutaway eval-retrieval` read (Funkhouser et al. 2004, section 7.3: keywords, shape
+// descriptors and a 160x120 thumbnail per model; section 7.2: compressed descriptors).
+//
+// A directory, every file of which is written atomically (write beside, then rename); the
+// format is documented in README.md. Per model one record (records/<id>.rec: size and mtime
+// of the source file, keywords, the sparse rasterization, the D2 histogram; checksummed) and
+// one thumbnail. A run commits by renaming catalog.json, which names the descriptor matrix
+// and the basis it was computed with; everything else is derived from the records. So an
+// interrupted run (killed, cancelled, crashed) leaves the previous catalog valid, and the next
+// run reuses every record already written: indexing is incremental (only files whose size or
+// mtime changed are read) and resumable.
+#ifndef cwShapeIndex_h
+#define cwShapeIndex_h
+
+#include "cwShapeDistribution.h"
+#include "cwSsdCompression.h"
+#include "cwSsdDescriptor.h"
+#include "cwshapesearch_export.h"
+
+#include <vtkPartitionedDataSetCollection.h>
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace cw
+{
+
+/// One model of the index, as the catalog lists it.
+struct CWSHAPESEARCH_EXPORT ShapeIndexEntry
+{
+  std::string Id;        ///< 16 hex digits, FNV-1a of Model
+  std::string Model;     ///< path relative to the indexed folder, '/' separated
+  std::string Label;     ///< class from --labels, or ""
+  std::string Thumbnail; ///< relative to the database folder, or "" when none was made
+  std::vector<std::string> Keywords;
+  std::uint64_t Size = 0; ///< bytes of the source file
+  std::int64_t MTime = 0; ///< ns, file clock
+  unsigned int Parts = 0;
+  std::int64_t Triangles = 0;
+};
+
+/// What a record holds besides its entry.
+struct CWSHAPESEARCH_EXPORT ShapeIndexRecord
+{
+  ShapeIndexEntry Entry;
+  bool Failed = false;
+  std::string Error; ///< why the model could not be read (Failed)
+  SsdRasterization Raster;
+  std::vector<float> D2;
+  double Seconds = 0.0; ///< time to compute the descriptors
+};
+
+/// Record file I/O. Write is atomic (throws cw::WriteError); Read returns false for a
+/// missing, truncated or corrupt record (bad magic, checksum or sizes).
+CWSHAPESEARCH_EXPORT void WriteShapeIndexRecord(const ShapeIndexRecord& r, const std::string& path);
+CWSHAPESEARCH_EXPORT bool ReadShapeIndexRecord(const std::string& path, ShapeIndexRecord& r);
+
+/// FNV-1a 64 of a relative path as 16 hex digits: the record and thumbnail file name.
+CWSHAPESEARCH_EXPORT std::string ShapeIndexId(const std::string& relativePath);
+
+struct CWSHAPESEARCH_EXPORT ShapeIndexProgress
+{
+  std::string Stage; ///< "models", "basis", "compress"
+  std::size_t Done = 0;
+  std::size_t Total = 0;
+  std::string Model; ///< the model just finished (stage "models")
+};
+
+struct CWSHAPESEARCH_EXPORT ShapeIndexOptions
+{
+  std::string Root;     ///< folder to index (walked recursively)
+  std::string Database; ///< database folder (created)
+  std::string Labels;   ///< optional labels.csv: header, then rows class,relpath
+  int Jobs = 1;         ///< worker threads, >= 1
+  int Dimensions = 100; ///< PCA dimensions per component (section 7.2), 1..1000
+  int PcaSample = 512;  ///< models the basis is trained on at most (evenly spaced)
+  bool Retrain = false; ///< retrain the basis even when the old one still fits
+  SsdParameters Ssd;
+  ShapeDistributionParameters D2;
+  /// Renders the thumbnail of a model into a PNG path (throws on failure); called on the
+  /// thread that runs BuildShapeIndex. Empty: no thumbnails.
+  std::function<void(vtkPartitionedDataSetCollection*, const std::string&)> Thumbnail;
+  /// Called after each model and stage step; returning false stops the run (records written
+  /// so far are kept, the catalog is not touched).
+  std::function<bool(const ShapeIndexProgress&)> Progress;
+  /// Shard this run computes records for (model i belongs to shard i % Shards). With
+  /// Shards > 1 a run only writes its shard's records (no lock, no catalog); once every
+  /// shard has finished, one process calls FinalizeShapeIndex (the MPI scale-out: each rank
+  /// a shard, a barrier, rank 0 finalizes).
+  int Shard = 0;
+  int Shards = 1;
+  bool Finalize = true; ///< build basis, descriptors and catalog after the records
+};
+
+struct CWSHAPESEARCH_EXPORT ShapeIndexReport
+{
+  std::size_t Files = 0;    ///< model files found
+  std::size_t Reused = 0;   ///< records still valid (unchanged files)
+  std::size_t Computed = 0; ///< records (re)computed this run
+  std::size_t Failed = 0;   ///< files that could not be read (in the catalog's "failed")
+  std::size_t Removed = 0;  ///< records of files that are gone
+  std::size_t ThumbnailFailures = 0;
+  bool Cancelled = false;
+  bool Retrained = false;
+  double Seconds = 0.0;
+  std::vector<std::string> Warnings;
+};
+
+/// Builds or updates the index. Throws cw::WriteError when the database cannot be written,
+/// std::runtime_error when another run holds its lock or Root is not a folder.
+CWSHAPESEARCH_EXPORT ShapeIndexReport BuildShapeIndex(const ShapeIndexOptions& options);
+
+/// The finalization step alone (basis, descriptors, catalog), over the records present.
+CWSHAPESEARCH_EXPORT ShapeIndexReport FinalizeShapeIndex(const ShapeIndexOptions& options);
+
+struct CWSHAPESEARCH_EXPORT ShapeSearchResult
+{
+  std::size_t Index = 0; ///< into ShapeIndex::Entries()
+  double Distance = 0.0;
+  int Flip = 0;
+};
+
+/// A database opened for search (read-only).
+class CWSHAPESEARCH_EXPORT ShapeIndex
+{
+public:
+  /// Throws std::runtime_error naming the database and the problem (missing, corrupt,
+  /// unsupported version, or an index that never finished: rerun `cutaway index`).
+  explicit ShapeIndex(const std::string& database);
+
+  const std::string& Database() const { return this->Database_; }
+  const std::string& Root() const { return this->Root_; }
+  const std::vector<ShapeIndexEntry>& Entries() const { return this->Entries_; }
+  std::size_t Size() const { return this->Entries_.size(); }
+  int Dimensions() const { return this->Dimensions_; }
+  int GridSize() const { return this->GridSize_; }
+  const float* Compressed(std::size_t i) const;
+  const std::vector<float>& CompressedMatrix() const { return this->Compressed_; }
+  std::vector<float> D2(std::size_t i) const;
+  /// The basis (loaded on first use: it is large).
+  const SsdBasis& Basis() const;
+  /// The exact grids of model i, from its record. Throws std::runtime_error.
+  SsdGrid Grid(std::size_t i) const;
+  /// Full path of model i's thumbnail, or "".
+  std::string ThumbnailPath(std::size_t i) const;
+  /// Index of the entry with this relative model path, or -1.
+  long Find(const std::string& model) const;
+
+  /// The top models by SSD distance to the query grid (weighted for part-in-whole
+  /// queries): all models are ranked by their compressed descriptors, the first
+  /// max(rerank, top) are re-ranked exactly (so a model of the index comes first, at
+  /// distance 0, when queried with itself, whatever its selection).
+  std::vector<ShapeSearchResult> SearchShape(
+    const SsdGrid& query, int top = 10, int rerank = 64, int threads = 1) const;
+
+  /// Text search: models whose keywords contain words of the text, by
+  /// 1 - (idf of matched words / idf of all words) (0 = every word matched).
+  std::vector<ShapeSearchResult> SearchText(const std::string& text, int top = 10) const;
+
+private:
+  std::string Database_;
+  std::string Root_;
+  int Dimensions_ = 0;
+  int GridSize_ = 64;
+  int D2Bins_ = 0;
+  std::string BasisFile_;
+  std::vector<ShapeIndexEntry> Entries_;
+  std::vector<float> Compressed_;
+  std::vector<float> D2_;
+  mutable std::shared_ptr<SsdBasis> Basis_;
+};
+
+/// Rows "class,relpath" after a header line; relpath -> class. Throws std::runtime_error.
+CWSHAPESEARCH_EXPORT std::vector<std::pair<std::string, std::string>> ReadShapeLabels(
+  const std::string& path);
+
+} // namespace cw
+
+#endif

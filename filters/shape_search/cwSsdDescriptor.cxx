@@ -1,0 +1,418 @@
+#include "cwSsdDescriptor.h"
+
+#include "cwDistanceTransform.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace cw
+{
+
+std::array<double, 3> SsdNormalization::Apply(const std::array<double, 3>& p) const
+{
+  const double d[3] = { p[0] - this->Center[0], p[1] - this->Center[1], p[2] - this->Center[2] };
+  std::array<double, 3> g;
+  for (int r = 0; r < 3; ++r)
+  {
+    g[r] = this->Scale *
+        (this->Axes[3 * r] * d[0] + this->Axes[3 * r + 1] * d[1] + this->Axes[3 * r + 2] * d[2]) +
+      0.5 * this->GridSize;
+  }
+  return g;
+}
+
+SsdNormalization ComputeSsdNormalization(const SurfaceMesh& mesh, const SsdParameters& parameters)
+{
+  if (parameters.GridSize < 8 || parameters.GridSize > 256 || parameters.GridSize % 2 != 0)
+  {
+    throw std::invalid_argument("SSD grid size must be even and in 8..256");
+  }
+  // Moments about a provisional origin (the first point) to limit cancellation.
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  if (!mesh.Points.empty())
+  {
+    origin = Eigen::Vector3d(mesh.Points[0][0], mesh.Points[0][1], mesh.Points[0][2]);
+  }
+  double area = 0.0;
+  Eigen::Vector3d first = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
+  for (const auto& t : mesh.Triangles)
+  {
+    const Eigen::Vector3d a =
+      Eigen::Vector3d(mesh.Points[t[0]][0], mesh.Points[t[0]][1], mesh.Points[t[0]][2]) - origin;
+    const Eigen::Vector3d b =
+      Eigen::Vector3d(mesh.Points[t[1]][0], mesh.Points[t[1]][1], mesh.Points[t[1]][2]) - origin;
+    const Eigen::Vector3d c =
+      Eigen::Vector3d(mesh.Points[t[2]][0], mesh.Points[t[2]][1], mesh.Points[t[2]][2]) - origin;
+    const double A = 0.5 * (b - a).cross(c - a).norm();
+    if (!(A > 0.0))
+    {
+      continue;
+    }
+    const Eigen::Vector3d s = a + b + c;
+    area += A;
+    first += A / 3.0 * s;
+    // Exact second moment of a uniform triangle: A/12 (a a^T + b b^T + c c^T + s s^T).
+    second +=
+      A / 12.0 * (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose());
+  }
+  if (!(area > 0.0) || !std::isfinite(area))
+  {
+    throw std::invalid_argument("the surface has no area (no non-degenerate triangle)");
+  }
+  const Eigen::Vector3d mean = first / area;
+  const Eigen::Matrix3d cov = second / area - mean * mean.transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  SsdNormalization n;
+  n.GridSize = parameters.GridSize;
+  const Eigen::Vector3d centre = mean + origin;
+  for (int i = 0; i < 3; ++i)
+  {
+    n.Center[i] = centre[i];
+    // Eigen sorts ascending; the largest variance goes to x.
+    const Eigen::Vector3d axis = eig.eigenvectors().col(2 - i);
+    n.Variances[i] = std::max(0.0, eig.eigenvalues()[2 - i]);
+    for (int j = 0; j < 3; ++j)
+    {
+      n.Axes[3 * i + j] = axis[j];
+    }
+  }
+  const double meanVariance = n.Variances[0] + n.Variances[1] + n.Variances[2];
+  if (!(meanVariance > 0.0))
+  {
+    throw std::invalid_argument("the surface has no extent");
+  }
+  n.Scale = 0.5 * parameters.TwiceRmsRadius / std::sqrt(meanVariance);
+  return n;
+}
+
+SsdRasterization RasterizeSurface(
+  const SurfaceMesh& mesh, const SsdNormalization& normalization, const SsdParameters& parameters)
+{
+  const int n = normalization.GridSize;
+  const double h = std::clamp(parameters.SampleSpacing, 1e-3, 1.0);
+  std::vector<std::uint8_t> label(static_cast<std::size_t>(n) * n * n, 0);
+  std::vector<std::array<double, 3>> g(mesh.Points.size());
+  for (std::size_t i = 0; i < g.size(); ++i)
+  {
+    g[i] = normalization.Apply(mesh.Points[i]);
+  }
+  const bool anySelected = !mesh.Selected.empty();
+  auto mark = [&](const double* p, std::uint8_t value)
+  {
+    const double x = std::floor(p[0]), y = std::floor(p[1]), z = std::floor(p[2]);
+    if (x < 0 || y < 0 || z < 0 || x >= n || y >= n || z >= n)
+    {
+      return; // clipped: outlying surface beyond the grid
+    }
+    std::uint8_t& l = label[static_cast<std::size_t>(x) +
+      n * (static_cast<std::size_t>(y) + n * static_cast<std::size_t>(z))];
+    l = std::max(l, value);
+  };
+  for (std::size_t t = 0; t < mesh.Triangles.size(); ++t)
+  {
+    const std::uint8_t value = anySelected && mesh.Selected[t] ? 2 : 1;
+    // Scan the triangle in rows parallel to its longest edge p0p1, towards the opposite
+    // vertex p2: about area / h^2 samples, however thin the triangle.
+    const std::array<double, 3>* v[3] = { &g[mesh.Triangles[t][0]], &g[mesh.Triangles[t][1]],
+      &g[mesh.Triangles[t][2]] };
+    double len[3];
+    for (int e = 0; e < 3; ++e)
+    {
+      const auto& a = *v[e];
+      const auto& b = *v[(e + 1) % 3];
+      len[e] = std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+        (a[2] - b[2]) * (a[2] - b[2]));
+    }
+    const int e = static_cast<int>(std::max_element(len, len + 3) - len);
+    const auto& p0 = *v[e];
+    const auto& p1 = *v[(e + 1) % 3];
+    const auto& p2 = *v[(e + 2) % 3];
+    double u[3], w[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      u[k] = p1[k] - p0[k];
+      w[k] = p2[k] - p0[k];
+    }
+    const double cx = u[1] * w[2] - u[2] * w[1], cy = u[2] * w[0] - u[0] * w[2],
+                 cz = u[0] * w[1] - u[1] * w[0];
+    const double height = len[e] > 0 ? std::sqrt(cx * cx + cy * cy + cz * cz) / len[e] : 0.0;
+    if (!std::isfinite(height) || !std::isfinite(len[e]))
+    {
+      continue;
+    }
+    const int rows = std::max(1, static_cast<int>(std::ceil(height / h)));
+    for (int i = 0; i <= rows; ++i)
+    {
+      const double s = static_cast<double>(i) / rows;
+      double l[3], r[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        l[k] = p0[k] + s * (p2[k] - p0[k]);
+        r[k] = p1[k] + s * (p2[k] - p1[k]);
+      }
+      const double rowLen = (1.0 - s) * len[e];
+      const int steps = std::max(1, static_cast<int>(std::ceil(rowLen / h)));
+      for (int j = 0; j <= steps; ++j)
+      {
+        const double a = static_cast<double>(j) / steps;
+        const double p[3] = { l[0] + a * (r[0] - l[0]), l[1] + a * (r[1] - l[1]),
+          l[2] + a * (r[2] - l[2]) };
+        mark(p, value);
+      }
+    }
+  }
+  SsdRasterization raster;
+  raster.GridSize = n;
+  for (std::size_t i = 0; i < label.size(); ++i)
+  {
+    if (label[i])
+    {
+      raster.Boundary.push_back(static_cast<std::uint32_t>(i));
+      if (label[i] == 2)
+      {
+        raster.Selected.push_back(static_cast<std::uint32_t>(i));
+      }
+    }
+  }
+  return raster;
+}
+
+std::vector<float> AxialFlipComponents(const std::vector<float>& grid, int n)
+{
+  const int h = n / 2;
+  const std::size_t m = static_cast<std::size_t>(h) * h * h;
+  std::vector<float> out(8 * m);
+  const float norm = static_cast<float>(1.0 / std::sqrt(8.0));
+  auto at = [&](int x, int y, int z)
+  {
+    return grid[static_cast<std::size_t>(x) +
+      n * (static_cast<std::size_t>(y) + n * static_cast<std::size_t>(z))];
+  };
+  std::size_t o = 0;
+  for (int z = 0; z < h; ++z)
+  {
+    const int zp = h + z, zm = h - 1 - z;
+    for (int y = 0; y < h; ++y)
+    {
+      const int yp = h + y, ym = h - 1 - y;
+      for (int x = 0; x < h; ++x, ++o)
+      {
+        const int xp = h + x, xm = h - 1 - x;
+        // f[s]: bit 0 mirrors x, bit 1 y, bit 2 z.
+        float f[8] = { at(xp, yp, zp), at(xm, yp, zp), at(xp, ym, zp), at(xm, ym, zp),
+          at(xp, yp, zm), at(xm, yp, zm), at(xp, ym, zm), at(xm, ym, zm) };
+        // Walsh-Hadamard butterflies: F[c] = sum_s (-1)^popcount(c & s) f[s].
+        for (int bit = 1; bit < 8; bit <<= 1)
+        {
+          for (int s = 0; s < 8; ++s)
+          {
+            if (!(s & bit))
+            {
+              const float a = f[s], b = f[s | bit];
+              f[s] = a + b;
+              f[s | bit] = a - b;
+            }
+          }
+        }
+        for (int c = 0; c < 8; ++c)
+        {
+          out[c * m + o] = f[c] * norm;
+        }
+      }
+    }
+  }
+  return out;
+}
+
+SsdGrid ComputeSsdGrid(const SsdRasterization& raster, double weight)
+{
+  const int n = raster.GridSize;
+  if (raster.Boundary.empty())
+  {
+    throw std::invalid_argument("the surface covers no voxel of the grid");
+  }
+  const std::size_t total = static_cast<std::size_t>(n) * n * n;
+  std::vector<std::uint8_t> site(total, 0);
+  for (auto i : raster.Boundary)
+  {
+    site[i] = 1;
+  }
+  SsdGrid g;
+  g.GridSize = n;
+  g.Voxels = raster.Boundary;
+  g.Values.assign(g.Voxels.size(), 1.0f);
+  const double w = std::max(1.0, weight);
+  // Both lists are sorted: one merge pass marks the selected voxels.
+  std::size_t j = 0;
+  std::size_t selected = 0;
+  for (std::size_t i = 0; i < g.Voxels.size() && j < raster.Selected.size(); ++i)
+  {
+    while (j < raster.Selected.size() && raster.Selected[j] < g.Voxels[i])
+    {
+      ++j;
+    }
+    if (j < raster.Selected.size() && raster.Selected[j] == g.Voxels[i])
+    {
+      g.Values[i] = static_cast<float>(w);
+      ++selected;
+    }
+  }
+  const double rNorm = std::sqrt(
+    static_cast<double>(g.Voxels.size() - selected) + static_cast<double>(selected) * w * w);
+  for (float& v : g.Values)
+  {
+    v = static_cast<float>(v / rNorm);
+  }
+  g.E = SquaredDistanceTransform(site, n, n, n);
+  double eNorm2 = 0.0;
+  for (float v : g.E)
+  {
+    eNorm2 += static_cast<double>(v) * v;
+  }
+  const double eScale = eNorm2 > 0 ? 1.0 / std::sqrt(eNorm2) : 1.0;
+  for (float& v : g.E)
+  {
+    v = static_cast<float>(v * eScale);
+  }
+  return g;
+}
+
+SsdDescriptor ToComponents(const SsdGrid& grid)
+{
+  const int n = grid.GridSize;
+  std::vector<float> r(static_cast<std::size_t>(n) * n * n, 0.0f);
+  for (std::size_t i = 0; i < grid.Voxels.size(); ++i)
+  {
+    r[grid.Voxels[i]] = grid.Values[i];
+  }
+  SsdDescriptor d;
+  d.GridSize = n;
+  d.R = AxialFlipComponents(r, n);
+  d.E = AxialFlipComponents(grid.E, n);
+  return d;
+}
+
+SsdDescriptor ComputeSsdDescriptor(const SsdRasterization& raster, double weight)
+{
+  return ToComponents(ComputeSsdGrid(raster, weight));
+}
+
+namespace
+{
+// Voxel index under flip s (bit k reflects axis k about the grid centre).
+inline std::uint32_t FlipVoxel(std::uint32_t v, int s, int n)
+{
+  std::uint32_t x = v % n, y = (v / n) % n, z = v / (static_cast<std::uint32_t>(n) * n);
+  if (s & 1)
+  {
+    x = n - 1 - x;
+  }
+  if (s & 2)
+  {
+    y = n - 1 - y;
+  }
+  if (s & 4)
+  {
+    z = n - 1 - z;
+  }
+  return x + n * (y + n * z);
+}
+} // namespace
+
+FlipDistance SsdDistance(const SsdGrid& a, const SsdGrid& b)
+{
+  if (a.GridSize != b.GridSize)
+  {
+    throw std::invalid_argument("SSD grids of different sizes");
+  }
+  const int n = a.GridSize;
+  FlipDistance best;
+  best.Distance = std::numeric_limits<double>::infinity();
+  for (int s = 0; s < 8; ++s)
+  {
+    double d = 0.0;
+    for (std::size_t i = 0; i < a.Voxels.size(); ++i)
+    {
+      d += static_cast<double>(a.Values[i]) * b.E[FlipVoxel(a.Voxels[i], s, n)];
+    }
+    for (std::size_t i = 0; i < b.Voxels.size(); ++i)
+    {
+      d += static_cast<double>(b.Values[i]) * a.E[FlipVoxel(b.Voxels[i], s, n)];
+    }
+    if (d < best.Distance)
+    {
+      best.Distance = d;
+      best.Flip = s;
+    }
+  }
+  return best;
+}
+
+SsdDescriptor ComputeSsdDescriptor(
+  const SurfaceMesh& mesh, const SsdParameters& parameters, SsdRasterization* rasterOut)
+{
+  const SsdNormalization n = ComputeSsdNormalization(mesh, parameters);
+  SsdRasterization raster = RasterizeSurface(mesh, n, parameters);
+  SsdDescriptor d = ComputeSsdDescriptor(raster, parameters.Weight);
+  if (rasterOut)
+  {
+    *rasterOut = std::move(raster);
+  }
+  return d;
+}
+
+std::array<double, 8> ComponentDots(const SsdDescriptor& a, const SsdDescriptor& b)
+{
+  if (a.GridSize != b.GridSize || a.R.size() != b.R.size())
+  {
+    throw std::invalid_argument("SSD descriptors of different grid sizes");
+  }
+  std::array<double, 8> p{};
+  const std::size_t m = a.ComponentSize();
+  for (int c = 0; c < 8; ++c)
+  {
+    const float* ra = a.RComponent(c);
+    const float* ea = a.EComponent(c);
+    const float* rb = b.RComponent(c);
+    const float* eb = b.EComponent(c);
+    double sum = 0.0;
+    for (std::size_t i = 0; i < m; ++i)
+    {
+      sum += static_cast<double>(ra[i]) * eb[i] + static_cast<double>(ea[i]) * rb[i];
+    }
+    p[c] = sum;
+  }
+  return p;
+}
+
+FlipDistance MinimumOverFlips(const std::array<double, 8>& p)
+{
+  FlipDistance best;
+  best.Distance = std::numeric_limits<double>::infinity();
+  for (int s = 0; s < 8; ++s)
+  {
+    double d = 0.0;
+    for (int c = 0; c < 8; ++c)
+    {
+      d += FlipSign(c, s) * p[c];
+    }
+    if (d < best.Distance)
+    {
+      best.Distance = d;
+      best.Flip = s;
+    }
+  }
+  return best;
+}
+
+FlipDistance SsdDistance(const SsdDescriptor& a, const SsdDescriptor& b)
+{
+  return MinimumOverFlips(ComponentDots(a, b));
+}
+
+} // namespace cw
