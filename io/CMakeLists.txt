@@ -17,6 +17,7 @@ add_library(cwio
   cwOffReader.cxx
   cwPlyReader.cxx
   cwRig.cxx
+  cwStroke.cxx
   cwVrmlReader.cxx
   cwVtkFormatReaders.cxx
   )

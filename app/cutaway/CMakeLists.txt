@@ -6,9 +6,10 @@ add_executable(cutaway
   cwCommandInfo.cxx
   cwCommandRender.cxx
   cwCommandRig.cxx
+  cwCommandScissor.cxx
   cwCommandIndex.cxx
   cwCommandSearch.cxx
   cwCommandEvalRetrieval.cxx
   )
-target_link_libraries(cutaway PRIVATE cwio cwrender cwrigging cwshapesearch nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(cutaway PRIVATE cwio cwrender cwrigging cwscissors cwshapesearch nlohmann_json::nlohmann_json CLI11::CLI11)
 vtk_module_autoinit(TARGETS cutaway MODULES ${VTK_LIBRARIES})

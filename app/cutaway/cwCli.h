@@ -54,6 +54,7 @@ Command RegisterInfo(CLI::App& app);
 Command RegisterRender(CLI::App& app);
 Command RegisterConvert(CLI::App& app);
 Command RegisterRig(CLI::App& app);
+Command RegisterScissor(CLI::App& app);
 Command RegisterIndex(CLI::App& app);
 Command RegisterSearch(CLI::App& app);
 Command RegisterEvalRetrieval(CLI::App& app);

@@ -16,3 +16,7 @@ add_executable(bench_shape_search bench_shape_search.cxx)
 target_link_libraries(bench_shape_search PRIVATE cwshapesearch cwrender benchmark::benchmark)
 target_compile_definitions(bench_shape_search PRIVATE CUTAWAY_SHARED_DATA="${CUTAWAY_SHARED_DATA}")
 vtk_module_autoinit(TARGETS bench_shape_search MODULES ${VTK_LIBRARIES})
+# Intelligent scissors on a 100k-triangle mesh, 30-pixel-wide stroke (issue 8: <= 100 ms).
+add_executable(bench_scissors bench_scissors.cxx)
+target_link_libraries(bench_scissors PRIVATE cwscissors benchmark::benchmark)
+target_include_directories(bench_scissors PRIVATE ${CUTAWAY_TESTS_DIR}/common)
