@@ -1,8 +1,10 @@
 // `cutaway render MODEL -o OUT.png [--camera CAM.json] [--azimuth A] [--elevation E]
-//  [--size WxH] [--save-camera CAM.json]`: a plain offscreen render.
+//  [--size WxH] [--save-camera CAM.json] [--style plain|illustrative] [--labels [NAME ...]]`:
+//  an offscreen render, plain or illustrative (Li et al. 2007, 5.4), optionally labelled.
 #include "cwCli.h"
 
 #include "cwCamera.h"
+#include "cwIllustrationRenderer.h"
 #include "cwModelReader.h"
 #include "cwModelRenderer.h"
 
@@ -16,8 +18,9 @@ Command RegisterRender(CLI::App& app)
 {
   struct Args
   {
-    std::string Model, Camera, SaveCamera, Output, Size = "800x600";
+    std::string Model, Camera, SaveCamera, Output, Size = "800x600", Style = "plain";
     double Azimuth = 0, Elevation = 0;
+    std::vector<std::string> Labels;
   };
   auto a = std::make_shared<Args>();
   CLI::App* sub = app.add_subcommand("render", "Render a model offscreen to a PNG");
@@ -28,10 +31,29 @@ Command RegisterRender(CLI::App& app)
   sub->add_option("--elevation", a->Elevation, "Degrees up")->capture_default_str();
   sub->add_option("--size", a->Size, "Image size WxH")->capture_default_str();
   sub->add_option("--save-camera", a->SaveCamera, "Write the camera used as JSON");
+  sub->add_option("--style", a->Style, "plain | illustrative (edge shadows, depth cueing)")
+    ->capture_default_str();
+  CLI::Option* labels = sub->add_option(
+    "--labels", a->Labels, "Label these parts (by name; none given = every visible part)");
+  labels->expected(0, -1);
 
   return { sub,
-    [a]()
+    [a, labels]()
     {
+      cw::IllustrationStyle style;
+      if (!cw::StyleFromName(a->Style, style))
+      {
+        throw UsageError("--style must be plain or illustrative, not '" + a->Style + "'");
+      }
+      style.Labels.Enabled = labels->count() > 0;
+      // A bare --labels (label every part) reaches here as one empty name.
+      for (const std::string& name : a->Labels)
+      {
+        if (!name.empty())
+        {
+          style.Labels.Parts.push_back(name);
+        }
+      }
       cw::RenderOptions options;
       std::tie(options.Width, options.Height) = ParseSize(a->Size);
       if (cw::LowerExtension(a->Output) != ".png")
@@ -46,6 +68,13 @@ Command RegisterRender(CLI::App& app)
       options.Elevation = a->Elevation;
       cw::Diagnostics diag;
       auto model = LoadModel(a->Model, diag);
+      for (const std::string& name : style.Labels.Parts)
+      {
+        if (cw::FindPart(model, name) < 0)
+        {
+          throw UsageError("--labels: no part named '" + name + "' in " + a->Model);
+        }
+      }
       const std::string why = PrepareRendering();
       if (!why.empty())
       {
@@ -53,7 +82,7 @@ Command RegisterRender(CLI::App& app)
         return static_cast<int>(ExitNoDisplay);
       }
       cw::CameraParameters used;
-      auto image = cw::RenderModel(model, options, &used);
+      auto image = cw::RenderIllustration(model, options, style, &used);
       cw::WritePng(image, a->Output);
       if (!a->SaveCamera.empty())
       {

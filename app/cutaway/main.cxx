@@ -24,8 +24,8 @@ int main(int argc, char** argv)
   app.require_subcommand(1);
   app.set_version_flag("--version", "cutaway 0.1.0");
   const std::vector<Command> commands = { RegisterInfo(app), RegisterRender(app),
-    RegisterConvert(app), RegisterRig(app), RegisterScissor(app), RegisterIndex(app), RegisterSearch(app),
-    RegisterEvalRetrieval(app) };
+    RegisterConvert(app), RegisterRig(app), RegisterScissor(app), RegisterIndex(app),
+    RegisterSearch(app), RegisterEvalRetrieval(app) };
 
   try
   {

@@ -12,11 +12,19 @@ target_link_libraries(bench_rigging PRIVATE cwrigging cwio benchmark::benchmark)
 target_compile_definitions(bench_rigging PRIVATE
   CUTAWAY_SHARED_DATA="${CUTAWAY_SHARED_DATA}"
   CUTAWAY_ASSIMP_MODELS="${CUTAWAY_ASSIMP_MODELS}")
-add_executable(bench_shape_search bench_shape_search.cxx)
-target_link_libraries(bench_shape_search PRIVATE cwshapesearch cwrender benchmark::benchmark)
-target_compile_definitions(bench_shape_search PRIVATE CUTAWAY_SHARED_DATA="${CUTAWAY_SHARED_DATA}")
-vtk_module_autoinit(TARGETS bench_shape_search MODULES ${VTK_LIBRARIES})
 # Intelligent scissors on a 100k-triangle mesh, 30-pixel-wide stroke (issue 8: <= 100 ms).
 add_executable(bench_scissors bench_scissors.cxx)
 target_link_libraries(bench_scissors PRIVATE cwscissors benchmark::benchmark)
 target_include_directories(bench_scissors PRIVATE ${CUTAWAY_TESTS_DIR}/common)
+# Illustrative vs plain frame time at 800x600 on llvmpipe (issue 6: ratio <= 2). It starts its
+# own Xvfb: build/tests/bench/bench_render
+add_executable(bench_render bench_render.cxx)
+target_link_libraries(bench_render PRIVATE cwrender cwio benchmark::benchmark)
+target_compile_definitions(bench_render PRIVATE
+  CUTAWAY_SHARED_DATA="${CUTAWAY_SHARED_DATA}"
+  CUTAWAY_ASSIMP_MODELS="${CUTAWAY_ASSIMP_MODELS}")
+vtk_module_autoinit(TARGETS bench_render MODULES ${VTK_LIBRARIES})
+add_executable(bench_shape_search bench_shape_search.cxx)
+target_link_libraries(bench_shape_search PRIVATE cwshapesearch cwrender benchmark::benchmark)
+target_compile_definitions(bench_shape_search PRIVATE CUTAWAY_SHARED_DATA="${CUTAWAY_SHARED_DATA}")
+vtk_module_autoinit(TARGETS bench_shape_search MODULES ${VTK_LIBRARIES})

@@ -13,3 +13,17 @@ target_compile_definitions(test_render PRIVATE
 vtk_module_autoinit(TARGETS test_render MODULES ${VTK_LIBRARIES})
 # Discovery runs the binary too: it starts its own Xvfb, so no display is needed for that.
 gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render)
+
+# Illustrative style (edge shadows, edge shading, depth cueing, emphasis, labels): same pattern.
+add_executable(test_illustration test_illustration.cxx)
+target_link_libraries(test_illustration PRIVATE cwio cwrender VTK::FiltersSources GTest::gtest)
+target_include_directories(test_illustration PRIVATE ${CUTAWAY_TESTS_DIR}/common)
+target_compile_definitions(test_illustration PRIVATE
+  CUTAWAY_RESOURCES="${PROJECT_SOURCE_DIR}/resources"
+  CUTAWAY_ASSIMP_MODELS="${CUTAWAY_ASSIMP_MODELS}"
+  CUTAWAY_SHARED_DATA="${CUTAWAY_SHARED_DATA}"
+  CUTAWAY_TEST_DATA="${CUTAWAY_TEST_DATA}"
+  CUTAWAY_BASELINES="${CUTAWAY_TESTS_DIR}/baselines"
+  CUTAWAY_BINARY_DIR="${CMAKE_BINARY_DIR}")
+vtk_module_autoinit(TARGETS test_illustration MODULES ${VTK_LIBRARIES})
+gtest_discover_tests(test_illustration DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render)

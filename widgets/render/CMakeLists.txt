@@ -1,16 +1,29 @@
 # widgets/render: offscreen and on-screen scene rendering (no Qt). Everything that touches
 # VTK's rendering modules lives here, so io/ and filters/ stay free of them.
+
+# The VTK-free arithmetic of illustrative rendering (shadow falloff, label layout, names),
+# unit-tested without a display.
+add_library(cwillustration
+  cwIllustrationMath.cxx
+  cwIllustrationStyle.cxx
+  )
+generate_export_header(cwillustration BASE_NAME cwillustration
+  EXPORT_FILE_NAME ${CMAKE_CURRENT_BINARY_DIR}/cwillustration_export.h)
+target_include_directories(cwillustration PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+
 add_library(cwrender
   cwDisplay.cxx
   cwImageCompare.cxx
+  cwIllustrationRenderer.cxx
   cwModelRenderer.cxx
+  vtkCwIllustrationPass.cxx
   )
 generate_export_header(cwrender BASE_NAME cwrender
   EXPORT_FILE_NAME ${CMAKE_CURRENT_BINARY_DIR}/cwrender_export.h)
 target_include_directories(cwrender PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(cwrender
   PUBLIC
-    cwio VTK::CommonCore VTK::CommonDataModel
+    cwio cwillustration VTK::CommonCore VTK::CommonDataModel VTK::RenderingOpenGL2
   PRIVATE
     VTK::RenderingCore VTK::RenderingOpenGL2 VTK::FiltersCore VTK::IOImage VTK::ImagingCore
     VTK::InteractionStyle VTK::RenderingFreeType)

@@ -1,0 +1,80 @@
+// Illustrative renders of a Model (Li et al. 2007, sections 4.4, 5.4 and the end of 7.2): the
+// scene (target emphasis, cut surfaces drawn flat in their own colour), the image-space pass
+// (vtkCwIllustrationPass: edge shadows, edge shading, depth cueing), ID renders of the parts
+// and labels with leader lines. The plain style is cw::RenderModel, untouched.
+#ifndef cwIllustrationRenderer_h
+#define cwIllustrationRenderer_h
+
+#include "cwIllustrationMath.h"
+#include "cwIllustrationStyle.h"
+#include "cwModelRenderer.h"
+#include "cwrender_export.h"
+
+#include <vtkSmartPointer.h>
+
+#include <string>
+#include <vector>
+
+class vtkCwIllustrationPass;
+class vtkRenderer;
+
+namespace cw
+{
+
+/// Name of the cell-data array that marks cut faces (caps) of a part: 1 = cut surface.
+CWRENDER_EXPORT const char* CutSurfaceArrayName();
+
+/// Adds one actor per part, and a second one for the part's cut faces when its polydata carry
+/// "cut_surface" (tagged vtkCwIllustrationPass::CUT_SURFACE()). Non-targets are desaturated
+/// and lightened when style.Emphasis is on and names targets; cut faces take
+/// Emphasis.CutSurfaceColor, and are drawn flat (fully lit) when EdgeShading is on, so that
+/// the pass shades them only near their creases. Throws std::invalid_argument for an unknown
+/// target name.
+CWRENDER_EXPORT void AddIllustrationActors(
+  vtkRenderer* renderer, vtkPartitionedDataSetCollection* model, const IllustrationStyle& style);
+
+/// Makes the renderer draw through a vtkCwIllustrationPass over the standard render steps
+/// (camera, lights, opaque, translucent, volumes, overlay). Returns the pass.
+CWRENDER_EXPORT vtkSmartPointer<vtkCwIllustrationPass> InstallIllustrationPass(
+  vtkRenderer* renderer, const IllustrationStyle& style);
+
+/// Applies the camera of options (or the model's default camera), then azimuth and elevation.
+CWRENDER_EXPORT CameraParameters ApplyRenderCamera(
+  vtkRenderer* renderer, vtkPartitionedDataSetCollection* model, const RenderOptions& options);
+
+/// The ID render: each part drawn in a flat colour encoding its index, read back as a
+/// per-pixel part index image (-1 = background). parts: the indices to draw, empty = all;
+/// the others are left out (they do not occlude). Same camera and size rules as RenderModel.
+/// EnsureDisplay() must have succeeded.
+CWRENDER_EXPORT PartIdImage RenderPartIds(vtkPartitionedDataSetCollection* model,
+  const RenderOptions& options, const std::vector<int>& parts = {});
+
+/// What AddLabels did.
+struct CWRENDER_EXPORT LabelReport
+{
+  std::vector<int> Parts;         ///< part index per label asked for
+  std::vector<std::string> Texts; ///< readable names
+  std::vector<LabelAnchor> Anchors;
+  std::vector<LabelPlacement> Placements; ///< Placed = false: hidden part or no room
+};
+
+/// Lays out labels for the parts named in style.Parts (empty = every part with visible pixels
+/// in ids) and adds them to the renderer as overlay props: a vtkTextActor per label, leader
+/// lines and anchor dots through a vtkPolyDataMapper2D. The renderer must belong to a render
+/// window (for the text's size). Throws std::invalid_argument for an unknown name.
+CWRENDER_EXPORT LabelReport AddLabels(vtkRenderer* renderer, vtkPartitionedDataSetCollection* model,
+  const PartIdImage& ids, const LabelStyle& style);
+
+/// Renders the model offscreen in a style: style.Illustrative = false with labels off is
+/// exactly RenderModel. Labels (style.Labels.Enabled) are laid out on an ID render from the
+/// same camera; with Labels.FitView the camera zooms out first when the label columns would
+/// not fit beside the silhouette (usedCamera is then the zoomed camera). EnsureDisplay() must
+/// have succeeded.
+CWRENDER_EXPORT vtkSmartPointer<vtkImageData> RenderIllustration(
+  vtkPartitionedDataSetCollection* model, const RenderOptions& options,
+  const IllustrationStyle& style, CameraParameters* usedCamera = nullptr,
+  LabelReport* labels = nullptr);
+
+} // namespace cw
+
+#endif

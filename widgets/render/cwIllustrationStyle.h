@@ -1,0 +1,112 @@
+// The parameters of the illustrative rendering conventions of Li et al. 2007, section 4.4
+// (edge shadows, edge shading), section 5.4 (their implementation, real-time depth cueing,
+// label layout) and the end of section 7.2 (targets emphasised by desaturating the rest).
+// Plain structs, no VTK: the CLI, the studio and the tests fill them; vtkCwIllustrationPass and
+// cw::AddIllustrationActors read them. Every effect has an on/off switch.
+#ifndef cwIllustrationStyle_h
+#define cwIllustrationStyle_h
+
+#include "cwillustration_export.h"
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace cw
+{
+
+/// Edge shadows (5.4): the far side of a depth discontinuity is darkened by
+/// gamma = s * (|D_img - d_img| / D_img)^t, s and t interpolated by the depth discrepancy.
+struct CWILLUSTRATION_EXPORT EdgeShadowStyle
+{
+  bool Enabled = true;
+  double ImageRadius = 10.0;    ///< D_img: pixels, (0, 16], default 10
+  double DepthFraction = 0.005; ///< D_depth as a fraction of the model's mean bounding-box
+                                ///< dimension, (0, 1], default 0.005 (0.5 %)
+  double SMin = 0.6;            ///< darkening for large discrepancies, [0, 1], default 0.6
+  double SMax = 0.9;            ///< darkening for small discrepancies, [SMin, 1], default 0.9
+  double TMin = 1.0;            ///< falloff exponent for large discrepancies, > 0, default 1
+  double TMax = 3.0;            ///< falloff exponent for small discrepancies, >= TMin, default 3
+  /// Smallest depth jump that counts as a discontinuity, as a fraction of D_depth, [0, 1],
+  /// default 0.2; keeps touching parts (cartilage on bone) free of shadows.
+  double Threshold = 0.2;
+};
+
+/// Edge shading of cut surfaces (4.4, 5.4): a cut surface is drawn flat (fully lit) and shaded
+/// diffusely, from the per-pixel normal buffer, only near its creases, fading with the image
+/// distance from the crease. Needs parts whose polydata carry the cell array "cut_surface".
+struct CWILLUSTRATION_EXPORT EdgeShadingStyle
+{
+  bool Enabled = true;
+  double ImageRadius = 10.0; ///< width of the shaded band: pixels, (0, 16], default 10
+  double Strength = 1.0;     ///< weight of the diffuse value at the crease, [0, 1], default 1
+  double Ambient = 0.25;     ///< diffuse floor of a face turned away from the light, [0, 1]
+  /// Light direction in view coordinates (x right, y up, z towards the viewer), normalised
+  /// by the pass; default from the upper left, so faces facing the viewer still shade.
+  std::array<double, 3> LightDirection{ { -0.5, 0.6, 0.62 } };
+  double CreaseAngle = 30.0; ///< degrees between two cut faces that makes a crease, (0, 180)
+};
+
+/// Depth cueing (5.4): silhouette lines (depth buffer) and crease lines (normal buffer), and
+/// dimming and desaturation proportional to the distance from the viewer.
+struct CWILLUSTRATION_EXPORT DepthCueStyle
+{
+  bool Lines = true;
+  double LineDarkness = 0.75; ///< 1 = black lines, [0, 1], default 0.75
+  double CreaseAngle = 40.0;  ///< degrees between neighbouring normals for a crease line
+  bool Fade = true;
+  double Dimming = 0.45;     ///< fraction blended towards the background at the far end, [0, 1]
+  double Desaturation = 0.6; ///< fraction of saturation removed at the far end, [0, 1]
+};
+
+/// Target emphasis (7.2): non-target parts desaturated; cut surfaces in one colour.
+struct CWILLUSTRATION_EXPORT EmphasisStyle
+{
+  bool Enabled = true;
+  std::vector<std::string> Targets; ///< part names; none = no part is desaturated
+  double Desaturation = 0.75;       ///< of non-targets, [0, 1], default 0.75
+  double Lighten = 0.25;            ///< non-targets blended towards white, [0, 1]
+  bool ColorCutSurfaces = true;
+  std::array<double, 3> CutSurfaceColor{ { 0.93, 0.80, 0.72 } }; ///< RGB in [0, 1]
+};
+
+/// Labels (5.4, after Ali et al. 2005): two columns left and right, leaders that never cross.
+struct CWILLUSTRATION_EXPORT LabelStyle
+{
+  bool Enabled = false;
+  std::vector<std::string> Parts; ///< names to label; empty = every visible part
+  int FontSize = 12;              ///< points, [6, 72]
+  double Margin = 6.0;            ///< pixels from the image border
+  double Gap = 12.0;              ///< pixels between a label and the silhouette
+  double Spacing = 2.0;           ///< pixels between stacked labels
+  /// Zoom the camera out (at most to 0.4x) when the columns would not fit beside the
+  /// silhouette; the saved camera is the zoomed one.
+  bool FitView = true;
+  std::array<double, 3> TextColor{ { 0.1, 0.1, 0.1 } };
+  std::array<double, 3> LeaderColor{ { 0.15, 0.15, 0.15 } };
+};
+
+struct CWILLUSTRATION_EXPORT IllustrationStyle
+{
+  /// false: the plain renderer (cw::RenderModel), every effect below ignored.
+  bool Illustrative = true;
+  EdgeShadowStyle EdgeShadows;
+  EdgeShadingStyle EdgeShading;
+  DepthCueStyle DepthCue;
+  EmphasisStyle Emphasis;
+  LabelStyle Labels;
+};
+
+/// The plain style: no pass, no effect.
+CWILLUSTRATION_EXPORT IllustrationStyle PlainStyle();
+/// Every effect on, with the paper's defaults (labels stay off: they need names to show).
+CWILLUSTRATION_EXPORT IllustrationStyle IllustrativeStyle();
+/// Illustrative, every effect off: the pass runs but must leave the picture as plain draws it.
+CWILLUSTRATION_EXPORT IllustrationStyle NoEffectsStyle();
+
+/// "plain" | "illustrative" -> the style; false for any other name.
+CWILLUSTRATION_EXPORT bool StyleFromName(const std::string& name, IllustrationStyle& style);
+
+} // namespace cw
+
+#endif

@@ -1,0 +1,882 @@
+#include "vtkCwIllustrationPass.h"
+
+#include <vtkCamera.h>
+#include <vtkInformation.h>
+#include <vtkInformationIntegerKey.h>
+#include <vtkMath.h>
+#include <vtkObjectFactory.h>
+#include <vtkOpenGLError.h>
+#include <vtkOpenGLFramebufferObject.h>
+#include <vtkOpenGLPolyDataMapper.h>
+#include <vtkOpenGLQuadHelper.h>
+#include <vtkOpenGLRenderUtilities.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkOpenGLShaderCache.h>
+#include <vtkOpenGLState.h>
+#include <vtkProp.h>
+#include <vtkRenderState.h>
+#include <vtkRenderStepsPass.h>
+#include <vtkRenderer.h>
+#include <vtkShaderProgram.h>
+#include <vtkSmartPointer.h>
+#include <vtkTextureObject.h>
+
+#include <algorithm>
+#include <cmath>
+
+vtkStandardNewMacro(vtkCwIllustrationPass);
+vtkInformationKeyMacro(vtkCwIllustrationPass, CUT_SURFACE, Integer);
+
+namespace
+{
+
+enum QuadKind
+{
+  FeatureQuadKind = 0,
+  RowQuadKind = 1,
+  CompositeQuadKind = 2,
+  TileQuadKind = 3,
+  DilateQuadKind = 4
+};
+
+// Shared by the three full-screen passes: exact texel addressing and linear eye depth
+// (distance along the view axis; 1e30 for the background).
+const char* CommonDecl = R"GLSL(
+uniform sampler2D cwDepth;
+uniform float cwNear;
+uniform float cwFar;
+uniform int cwParallel;
+uniform float cwEps;
+ivec2 cwSize() { return textureSize(cwDepth, 0); }
+// The normal buffer holds the view-space normal's x and y (z >= 0: the mappers light both
+// sides, so visible normals face the viewer) and the cut-surface flag; its alpha stays 1 so
+// that blending, on for the scene, writes it unchanged.
+vec3 cwNormalOf(vec4 nf)
+{
+  vec2 xy = nf.xy * 2.0 - 1.0;
+  return vec3(xy, sqrt(max(0.0, 1.0 - dot(xy, xy))));
+}
+bool cwInside(ivec2 q) { ivec2 s = cwSize(); return q.x >= 0 && q.y >= 0 && q.x < s.x && q.y < s.y; }
+float cwLinearDepth(ivec2 q)
+{
+  // Clamped, not tested: the border pixels repeat (cheaper on llvmpipe than a branch).
+  float d = texelFetch(cwDepth, clamp(q, ivec2(0), cwSize() - 1), 0).r;
+  if (d >= 1.0) { return 1e30; }
+  if (cwParallel == 1) { return cwNear + d * (cwFar - cwNear); }
+  float zn = 2.0 * d - 1.0;
+  return 2.0 * cwNear * cwFar / (cwFar + cwNear - zn * (cwFar - cwNear));
+}
+)GLSL";
+
+// Pass 1. r: flags (1 near side of a depth discontinuity, 2 crease line, 4 crease of a cut
+// surface, 8 cut surface), g: linear depth, b: local depth slope per pixel.
+const char* FeatureDecl = R"GLSL(
+uniform sampler2D cwNormal;
+uniform float cwCosCrease;
+uniform float cwCosCutCrease;
+)GLSL";
+const char* FeatureImpl = R"GLSL(
+  ivec2 p = ivec2(texCoord * vec2(cwSize()));
+  float z = cwLinearDepth(p);
+  if (z > 1e29)
+  {
+    gl_FragData[0] = vec4(0.0, 1e30, 0.0, 0.0);
+    return;
+  }
+  vec4 nf = texelFetch(cwNormal, p, 0);
+  vec3 n = cwNormalOf(nf);
+  bool cut = nf.z > 0.5;
+  bool disc = false;
+  bool crease = false;
+  bool cutCrease = false;
+  float slope = 0.0;
+  ivec2 axes[2] = ivec2[2](ivec2(1, 0), ivec2(0, 1));
+  for (int a = 0; a < 2; ++a)
+  {
+    float zp = cwLinearDepth(p + axes[a]);
+    float zm = cwLinearDepth(p - axes[a]);
+    float zpp = cwLinearDepth(p + 2 * axes[a]);
+    float zmm = cwLinearDepth(p - 2 * axes[a]);
+    float dp = zp - z;
+    float dm = zm - z;
+    // The local slopes on this side (towards -e) and beyond the step (from +e to +2e); a
+    // background pixel gives none. A step is a discontinuity when it is much larger than both:
+    // creases and facets of a smooth surface change the slope, they do not jump.
+    float sNear = zm > 1e29 ? 0.0 : abs(dm);
+    float sFar = (zp > 1e29 || zpp > 1e29) ? 0.0 : abs(zpp - zp);
+    if (dp > cwEps + 2.0 * max(sNear, sFar)) { disc = true; }
+    sNear = zp > 1e29 ? 0.0 : abs(dp);
+    sFar = (zm > 1e29 || zmm > 1e29) ? 0.0 : abs(zmm - zm);
+    if (dm > cwEps + 2.0 * max(sNear, sFar)) { disc = true; }
+    float sp = zp > 1e29 ? 1e30 : abs(dp);
+    float sm = zm > 1e29 ? 1e30 : abs(dm);
+    float s = min(sp, sm);
+    slope = max(slope, s > 1e29 ? 0.0 : s);
+  }
+  ivec2 nbs[4] = ivec2[4](ivec2(1, 0), ivec2(-1, 0), ivec2(0, 1), ivec2(0, -1));
+  for (int i = 0; i < 4; ++i)
+  {
+    ivec2 q = p + nbs[i];
+    float zq = cwLinearDepth(q);
+    if (zq > 1e29)
+    {
+      cutCrease = cutCrease || cut;
+      continue;
+    }
+    if (abs(zq - z) > cwEps + 2.0 * slope)
+    {
+      // Across a depth jump: a nearer occluder does not make a crease of this surface.
+      if (zq > z) { cutCrease = cutCrease || cut; }
+      continue;
+    }
+    vec4 qf = texelFetch(cwNormal, q, 0);
+    vec3 qn = cwNormalOf(qf);
+    float c = dot(n, qn);
+    if (i == 0 || i == 2) { crease = crease || c < cwCosCrease; }
+    if (cut && (qf.z < 0.5 || c < cwCosCutCrease)) { cutCrease = true; }
+  }
+  float flags = (disc ? 1.0 : 0.0) + (crease ? 2.0 : 0.0) + (cutCrease ? 4.0 : 0.0) +
+    (cut ? 8.0 : 0.0);
+  gl_FragData[0] = vec4(flags, z, slope, 0.0);
+)GLSL";
+
+// Between 1 and 2: which 16x16 tiles hold discontinuity or cut-crease pixels, then the same
+// dilated by a tile, so that the searches (radius <= 16) skip the empty parts of the image.
+// On llvmpipe the searches are most of the cost, and most of an image is far from any edge.
+const char* TileDecl = R"GLSL(
+uniform sampler2D cwFeatures;
+)GLSL";
+const char* TileImpl = R"GLSL(
+  // gl_FragCoord addresses the tile; texCoord is read only to keep its input alive.
+  ivec2 t = ivec2(gl_FragCoord.xy) + ivec2(min(texCoord, vec2(0.0)));
+  ivec2 s = textureSize(cwFeatures, 0);
+  float found = 0.0;
+  for (int j = 0; j < 16; ++j)
+  {
+    for (int i = 0; i < 16; ++i)
+    {
+      ivec2 q = t * 16 + ivec2(i, j);
+      if (q.x < s.x && q.y < s.y && (int(texelFetch(cwFeatures, q, 0).r + 0.5) & 5) != 0)
+      {
+        found = 1.0;
+      }
+    }
+  }
+  gl_FragData[0] = vec4(found, 0.0, 0.0, 0.0);
+)GLSL";
+const char* DilateDecl = R"GLSL(
+uniform sampler2D cwTiles;
+)GLSL";
+const char* DilateImpl = R"GLSL(
+  ivec2 t = ivec2(gl_FragCoord.xy) + ivec2(min(texCoord, vec2(0.0)));
+  ivec2 s = textureSize(cwTiles, 0);
+  float found = 0.0;
+  for (int j = -1; j <= 1; ++j)
+  {
+    for (int i = -1; i <= 1; ++i)
+    {
+      ivec2 q = t + ivec2(i, j);
+      if (q.x >= 0 && q.y >= 0 && q.x < s.x && q.y < s.y)
+      {
+        found = max(found, texelFetch(cwTiles, q, 0).r);
+      }
+    }
+  }
+  gl_FragData[0] = vec4(found, 0.0, 0.0, 0.0);
+)GLSL";
+
+// Pass 2. Per pixel, along its row within cwRadius, two candidates for the column search
+// (output 0): r, g: |dx| (1e4 = none) and depth of the nearest discontinuity pixel; b, a: the
+// same for the discontinuity pixel nearest the viewer (the likeliest occluder of the pixels
+// around, when the nearest is the far surface's own edge). Output 1, r: |dx| to the nearest
+// cut-surface crease.
+const char* RowDecl = R"GLSL(
+uniform sampler2D cwFeatures;
+uniform sampler2D cwTiles;
+uniform int cwRadius;
+)GLSL";
+const char* RowImpl = R"GLSL(
+  ivec2 p = ivec2(texCoord * vec2(cwSize()));
+  vec4 best = vec4(1e4, 0.0, 1e4, 1e30);
+  float crease = 1e4;
+  if (texelFetch(cwTiles, p / 16, 0).r < 0.5)
+  {
+    gl_FragData[0] = best;
+    gl_FragData[1] = vec4(crease, 0.0, 0.0, 0.0);
+    return;
+  }
+  for (int dx = -cwRadius; dx <= cwRadius; ++dx)
+  {
+    ivec2 q = p + ivec2(dx, 0);
+    if (!cwInside(q)) { continue; }
+    vec4 f = texelFetch(cwFeatures, q, 0);
+    int flags = int(f.r + 0.5);
+    float ad = abs(float(dx));
+    if ((flags & 1) != 0)
+    {
+      if (ad < best.x) { best.xy = vec2(ad, f.g); }
+      if (f.g < best.w || (f.g == best.w && ad < best.z)) { best.zw = vec2(ad, f.g); }
+    }
+    if ((flags & 4) != 0 && ad < crease) { crease = ad; }
+  }
+  gl_FragData[0] = best;
+  gl_FragData[1] = vec4(crease, 0.0, 0.0, 0.0);
+)GLSL";
+
+// Pass 3: the column search, then the effects.
+const char* CompositeDecl = R"GLSL(
+uniform sampler2D cwColor;
+uniform sampler2D cwNormal;
+uniform sampler2D cwFeatures;
+uniform sampler2D cwRows;
+uniform sampler2D cwRowCreases;
+uniform sampler2D cwTiles;
+uniform int cwRadius;
+uniform int cwShadows;
+uniform float cwShadowRadius;
+uniform float cwShadowDepth;
+uniform float cwSMin;
+uniform float cwSMax;
+uniform float cwTMin;
+uniform float cwTMax;
+uniform int cwShading;
+uniform float cwShadingRadius;
+uniform float cwShadingStrength;
+uniform float cwShadingAmbient;
+uniform vec3 cwLight;
+uniform int cwLines;
+uniform float cwLineDarkness;
+uniform int cwFade;
+uniform float cwDimming;
+uniform float cwDesaturation;
+uniform float cwDepthMin;
+uniform float cwDepthMax;
+uniform vec3 cwBackground;
+uniform int cwCopyBackground;
+// cw::EdgeShadowGamma, section 5.4.
+float cwGamma(float dImg, float dDepth)
+{
+  if (dImg >= cwShadowRadius) { return 0.0; }
+  float alpha = clamp(dDepth / cwShadowDepth, 0.0, 1.0);
+  float s = (1.0 - alpha) * cwSMax + alpha * cwSMin;
+  float t = (1.0 - alpha) * cwTMax + alpha * cwTMin;
+  return s * pow(abs(cwShadowRadius - max(dImg, 0.0)) / cwShadowRadius, t);
+}
+)GLSL";
+const char* CompositeImpl = R"GLSL(
+  ivec2 p = ivec2(texCoord * vec2(cwSize()));
+  vec4 f = texelFetch(cwFeatures, p, 0);
+  float z = f.g;
+  if (z > 1e29)
+  {
+    // Background: already cleared to the renderer's background, unless that is a gradient or
+    // an image, which the scene pass drew.
+    if (cwCopyBackground == 0) { discard; }
+    gl_FragData[0] = texelFetch(cwColor, p, 0);
+    gl_FragDepth = 1.0;
+    return;
+  }
+  vec4 color = texelFetch(cwColor, p, 0);
+  // The scene's depth, from the linear depth (one texture read less).
+  gl_FragDepth = cwParallel == 1 ? (z - cwNear) / (cwFar - cwNear)
+    : 0.5 * ((cwFar + cwNear) / (cwFar - cwNear) - 2.0 * cwFar * cwNear / ((cwFar - cwNear) * z)) + 0.5;
+  vec3 rgb = color.rgb;
+  int flags = int(f.r + 0.5);
+  bool cut = (flags & 8) != 0;
+  float gamma = 0.0;
+  float creaseDist = 1e4;
+  // A far-side pixel on the near surface itself (a slanted one) is no shadow: its depth grows
+  // with the distance by its own slope.
+  float slope = f.b;
+  bool shade = cwShading == 1 && cut;
+  if ((cwShadows == 1 || shade) && texelFetch(cwTiles, p / 16, 0).r > 0.5)
+  {
+    // The nearest occluding discontinuity pixel decides (squared distances; one pow a pixel).
+    float bestD2 = 1e8;
+    float bestDepth = 0.0;
+    float creaseD2 = 1e8;
+    for (int dy = -cwRadius; dy <= cwRadius; ++dy)
+    {
+      ivec2 q = p + ivec2(0, dy);
+      if (!cwInside(q)) { continue; }
+      float fy2 = float(dy * dy);
+      if (cwShadows == 1)
+      {
+        vec4 r = texelFetch(cwRows, q, 0);
+        if (r.x < 1e3)
+        {
+          float d2 = r.x * r.x + fy2;
+          float dDepth = z - r.y;
+          if (d2 < bestD2 && dDepth > cwEps + 1.5 * slope * sqrt(d2)) { bestD2 = d2; bestDepth = dDepth; }
+          d2 = r.z * r.z + fy2;
+          dDepth = z - r.w;
+          if (d2 < bestD2 && dDepth > cwEps + 1.5 * slope * sqrt(d2)) { bestD2 = d2; bestDepth = dDepth; }
+        }
+      }
+      if (shade)
+      {
+        float c = texelFetch(cwRowCreases, q, 0).r;
+        if (c < 1e3) { creaseD2 = min(creaseD2, c * c + fy2); }
+      }
+    }
+    if (bestD2 < 1e7) { gamma = cwGamma(sqrt(bestD2), bestDepth); }
+    if (creaseD2 < 1e7) { creaseDist = sqrt(creaseD2); }
+  }
+  rgb *= 1.0 - gamma;
+  if (cwShading == 1 && cut && creaseDist < cwShadingRadius)
+  {
+    vec3 n = cwNormalOf(texelFetch(cwNormal, p, 0));
+    float diffuse = cwShadingAmbient + (1.0 - cwShadingAmbient) * max(dot(n, cwLight), 0.0);
+    float w = cwShadingStrength * (1.0 - creaseDist / cwShadingRadius);
+    rgb = mix(rgb, rgb * diffuse, w);
+  }
+  if (cwLines == 1 && (flags & 3) != 0) { rgb *= 1.0 - cwLineDarkness; }
+  if (cwFade == 1)
+  {
+    float t = clamp((z - cwDepthMin) / max(cwDepthMax - cwDepthMin, 1e-12), 0.0, 1.0);
+    float grey = dot(rgb, vec3(0.299, 0.587, 0.114));
+    rgb = mix(rgb, vec3(grey), cwDesaturation * t);
+    rgb = mix(rgb, cwBackground, cwDimming * t);
+  }
+  gl_FragData[0] = vec4(rgb, color.a);
+)GLSL";
+
+vtkTextureObject* NewTexture(vtkOpenGLRenderWindow* renWin, int internalFormat, int format,
+  int dataType, int components, int vtkType, int w, int h)
+{
+  vtkTextureObject* t = vtkTextureObject::New();
+  t->SetContext(renWin);
+  t->SetInternalFormat(internalFormat);
+  t->SetFormat(format);
+  t->SetDataType(dataType);
+  t->SetMinificationFilter(vtkTextureObject::Nearest);
+  t->SetMagnificationFilter(vtkTextureObject::Nearest);
+  t->SetWrapS(vtkTextureObject::ClampToEdge);
+  t->SetWrapT(vtkTextureObject::ClampToEdge);
+  t->Allocate2D(w, h, components, vtkType);
+  return t;
+}
+
+// Uniforms a program's compiler dropped (unused in that stage) are skipped, not errors.
+void SetI(vtkShaderProgram* prog, const char* name, int value)
+{
+  if (prog->IsUniformUsed(name))
+  {
+    prog->SetUniformi(name, value);
+  }
+}
+
+void SetF(vtkShaderProgram* prog, const char* name, float value)
+{
+  if (prog->IsUniformUsed(name))
+  {
+    prog->SetUniformf(name, value);
+  }
+}
+
+void Set3F(vtkShaderProgram* prog, const char* name, const float value[3])
+{
+  if (prog->IsUniformUsed(name))
+  {
+    prog->SetUniform3f(name, value);
+  }
+}
+
+template <class T>
+void Release(T*& object)
+{
+  if (object)
+  {
+    object->Delete();
+    object = nullptr;
+  }
+}
+
+} // namespace
+
+vtkCwIllustrationPass::vtkCwIllustrationPass() = default;
+
+vtkCwIllustrationPass::~vtkCwIllustrationPass()
+{
+  if (this->GBuffer || this->CompositeQuad)
+  {
+    vtkErrorMacro(<< "ReleaseGraphicsResources() was not called before destruction; "
+                  << "the render window must release its passes first");
+  }
+}
+
+void vtkCwIllustrationPass::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  const cw::IllustrationStyle& s = this->Style;
+  os << indent << "ModelSize: " << this->ModelSize << "\n";
+  os << indent << "EdgeShadows: " << (s.EdgeShadows.Enabled ? "on" : "off")
+     << " ImageRadius=" << s.EdgeShadows.ImageRadius
+     << " DepthFraction=" << s.EdgeShadows.DepthFraction << " S=[" << s.EdgeShadows.SMin << ", "
+     << s.EdgeShadows.SMax << "] T=[" << s.EdgeShadows.TMin << ", " << s.EdgeShadows.TMax
+     << "] Threshold=" << s.EdgeShadows.Threshold << "\n";
+  os << indent << "EdgeShading: " << (s.EdgeShading.Enabled ? "on" : "off")
+     << " ImageRadius=" << s.EdgeShading.ImageRadius << " Strength=" << s.EdgeShading.Strength
+     << " Ambient=" << s.EdgeShading.Ambient << " CreaseAngle=" << s.EdgeShading.CreaseAngle
+     << " Light=(" << s.EdgeShading.LightDirection[0] << ", " << s.EdgeShading.LightDirection[1]
+     << ", " << s.EdgeShading.LightDirection[2] << ")\n";
+  os << indent << "DepthCue: lines " << (s.DepthCue.Lines ? "on" : "off")
+     << " LineDarkness=" << s.DepthCue.LineDarkness << " CreaseAngle=" << s.DepthCue.CreaseAngle
+     << "; fade " << (s.DepthCue.Fade ? "on" : "off") << " Dimming=" << s.DepthCue.Dimming
+     << " Desaturation=" << s.DepthCue.Desaturation << "\n";
+}
+
+void vtkCwIllustrationPass::SetStyle(const cw::IllustrationStyle& style)
+{
+  auto clamp = [](double v, double lo, double hi) { return std::min(std::max(v, lo), hi); };
+  cw::IllustrationStyle s = style;
+  s.EdgeShadows.ImageRadius = clamp(s.EdgeShadows.ImageRadius, 0.5, 16.0);
+  s.EdgeShadows.DepthFraction = clamp(s.EdgeShadows.DepthFraction, 1e-6, 1.0);
+  s.EdgeShadows.SMin = clamp(s.EdgeShadows.SMin, 0.0, 1.0);
+  s.EdgeShadows.SMax = clamp(s.EdgeShadows.SMax, s.EdgeShadows.SMin, 1.0);
+  s.EdgeShadows.TMin = clamp(s.EdgeShadows.TMin, 1e-3, 100.0);
+  s.EdgeShadows.TMax = clamp(s.EdgeShadows.TMax, s.EdgeShadows.TMin, 100.0);
+  s.EdgeShadows.Threshold = clamp(s.EdgeShadows.Threshold, 0.0, 1.0);
+  s.EdgeShading.ImageRadius = clamp(s.EdgeShading.ImageRadius, 0.5, 16.0);
+  s.EdgeShading.Strength = clamp(s.EdgeShading.Strength, 0.0, 1.0);
+  s.EdgeShading.Ambient = clamp(s.EdgeShading.Ambient, 0.0, 1.0);
+  s.EdgeShading.CreaseAngle = clamp(s.EdgeShading.CreaseAngle, 0.1, 179.9);
+  s.DepthCue.LineDarkness = clamp(s.DepthCue.LineDarkness, 0.0, 1.0);
+  s.DepthCue.CreaseAngle = clamp(s.DepthCue.CreaseAngle, 0.1, 179.9);
+  s.DepthCue.Dimming = clamp(s.DepthCue.Dimming, 0.0, 1.0);
+  s.DepthCue.Desaturation = clamp(s.DepthCue.Desaturation, 0.0, 1.0);
+  this->Style = s;
+  this->Modified();
+}
+
+void vtkCwIllustrationPass::InitializeGraphicsResources(vtkOpenGLRenderWindow* renWin, int w, int h)
+{
+  if (!this->ColorTexture)
+  {
+    this->ColorTexture =
+      NewTexture(renWin, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, 4, VTK_UNSIGNED_CHAR, w, h);
+    this->NormalTexture =
+      NewTexture(renWin, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, 4, VTK_UNSIGNED_CHAR, w, h);
+    // Linear depth must keep well below D_depth (0.5 % of the model): 32-bit floats.
+    this->FeatureTexture = NewTexture(renWin, GL_RGBA32F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT, w, h);
+    this->RowTexture = NewTexture(renWin, GL_RGBA32F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT, w, h);
+    this->CreaseRowTexture = NewTexture(renWin, GL_R32F, GL_RED, GL_FLOAT, 1, VTK_FLOAT, w, h);
+    this->TileTexture =
+      NewTexture(renWin, GL_R32F, GL_RED, GL_FLOAT, 1, VTK_FLOAT, (w + 15) / 16, (h + 15) / 16);
+    this->DilatedTileTexture =
+      NewTexture(renWin, GL_R32F, GL_RED, GL_FLOAT, 1, VTK_FLOAT, (w + 15) / 16, (h + 15) / 16);
+    this->DepthTexture = vtkTextureObject::New();
+    this->DepthTexture->SetContext(renWin);
+    this->DepthTexture->SetMinificationFilter(vtkTextureObject::Nearest);
+    this->DepthTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
+    this->DepthTexture->AllocateDepth(w, h, vtkTextureObject::Float32);
+  }
+  if (!this->GBuffer)
+  {
+    this->GBuffer = vtkOpenGLFramebufferObject::New();
+    this->GBuffer->SetContext(renWin);
+    this->PostBuffer = vtkOpenGLFramebufferObject::New();
+    this->PostBuffer->SetContext(renWin);
+    this->TileBuffer = vtkOpenGLFramebufferObject::New();
+    this->TileBuffer->SetContext(renWin);
+  }
+  this->ColorTexture->Resize(w, h);
+  this->NormalTexture->Resize(w, h);
+  this->FeatureTexture->Resize(w, h);
+  this->RowTexture->Resize(w, h);
+  this->CreaseRowTexture->Resize(w, h);
+  this->TileTexture->Resize((w + 15) / 16, (h + 15) / 16);
+  this->DilatedTileTexture->Resize((w + 15) / 16, (h + 15) / 16);
+  this->DepthTexture->Resize(w, h);
+}
+
+void vtkCwIllustrationPass::RenderGBuffer(const vtkRenderState* s, int w, int h)
+{
+  // The overlay (labels) must not go through the effects: hold it back from the delegate and
+  // draw it after the composite.
+  vtkRenderStepsPass* steps = vtkRenderStepsPass::SafeDownCast(this->DelegatePass);
+  vtkSmartPointer<vtkRenderPass> overlay = steps ? steps->GetOverlayPass() : nullptr;
+  if (overlay)
+  {
+    steps->SetOverlayPass(nullptr);
+  }
+
+  this->PreRender(s);
+  this->GBuffer->SaveCurrentBindingsAndBuffers();
+  this->GBuffer->Bind();
+  this->GBuffer->AddColorAttachment(0, this->ColorTexture);
+  this->GBuffer->AddColorAttachment(1, this->NormalTexture);
+  this->GBuffer->ActivateDrawBuffers(2);
+  this->GBuffer->AddDepthAttachment(this->DepthTexture);
+  this->GBuffer->StartNonOrtho(w, h);
+
+  this->DelegatePass->Render(s);
+  this->NumberOfRenderedProps += this->DelegatePass->GetNumberOfRenderedProps();
+
+  this->GBuffer->UnBind();
+  this->GBuffer->RestorePreviousBindingsAndBuffers();
+  this->PostRender(s);
+
+  if (overlay)
+  {
+    steps->SetOverlayPass(overlay);
+  }
+}
+
+bool vtkCwIllustrationPass::RenderQuad(
+  vtkOpenGLRenderWindow* renWin, vtkOpenGLQuadHelper*& helper, int kind)
+{
+  if (!helper)
+  {
+    std::string fs = vtkOpenGLRenderUtilities::GetFullScreenQuadFragmentShaderTemplate();
+    std::string decl = CommonDecl;
+    std::string impl;
+    switch (kind)
+    {
+      case FeatureQuadKind:
+        decl += FeatureDecl;
+        impl = FeatureImpl;
+        break;
+      case RowQuadKind:
+        decl += RowDecl;
+        impl = RowImpl;
+        break;
+      case TileQuadKind:
+        decl += TileDecl;
+        impl = TileImpl;
+        break;
+      case DilateQuadKind:
+        decl += DilateDecl;
+        impl = DilateImpl;
+        break;
+      default:
+        decl += CompositeDecl;
+        impl = CompositeImpl;
+        break;
+    }
+    vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Decl", decl);
+    vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Impl", impl);
+    helper = new vtkOpenGLQuadHelper(
+      renWin, vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), fs.c_str(), "");
+  }
+  else
+  {
+    renWin->GetShaderCache()->ReadyShaderProgram(helper->Program);
+  }
+  if (!helper->Program || !helper->Program->GetCompiled())
+  {
+    vtkErrorMacro(<< "could not build the illustration shader " << kind
+                  << "; the OpenGL driver needs GLSL 1.50 (OpenGL 3.2)");
+    return false;
+  }
+  vtkShaderProgram* prog = helper->Program;
+  const cw::IllustrationStyle& st = this->Style;
+  const double depthRange = st.EdgeShadows.DepthFraction * this->FrameModelSize;
+  int radius = 0;
+  if (st.EdgeShadows.Enabled)
+  {
+    radius = std::max(radius, static_cast<int>(std::ceil(st.EdgeShadows.ImageRadius)));
+  }
+  if (st.EdgeShading.Enabled)
+  {
+    radius = std::max(radius, static_cast<int>(std::ceil(st.EdgeShading.ImageRadius)));
+  }
+
+  this->DepthTexture->Activate();
+  SetI(prog, "cwDepth", this->DepthTexture->GetTextureUnit());
+  SetF(prog, "cwNear", static_cast<float>(this->Near));
+  SetF(prog, "cwFar", static_cast<float>(this->Far));
+  SetI(prog, "cwParallel", this->Parallel);
+  SetF(prog, "cwEps", static_cast<float>(st.EdgeShadows.Threshold * depthRange));
+  if (kind == FeatureQuadKind)
+  {
+    this->NormalTexture->Activate();
+    SetI(prog, "cwNormal", this->NormalTexture->GetTextureUnit());
+    SetF(prog, "cwCosCrease",
+      static_cast<float>(std::cos(vtkMath::RadiansFromDegrees(st.DepthCue.CreaseAngle))));
+    SetF(prog, "cwCosCutCrease",
+      static_cast<float>(std::cos(vtkMath::RadiansFromDegrees(st.EdgeShading.CreaseAngle))));
+  }
+  else if (kind == RowQuadKind)
+  {
+    this->FeatureTexture->Activate();
+    this->DilatedTileTexture->Activate();
+    SetI(prog, "cwFeatures", this->FeatureTexture->GetTextureUnit());
+    SetI(prog, "cwTiles", this->DilatedTileTexture->GetTextureUnit());
+    SetI(prog, "cwRadius", radius);
+  }
+  else if (kind == TileQuadKind)
+  {
+    this->FeatureTexture->Activate();
+    SetI(prog, "cwFeatures", this->FeatureTexture->GetTextureUnit());
+  }
+  else if (kind == DilateQuadKind)
+  {
+    this->TileTexture->Activate();
+    SetI(prog, "cwTiles", this->TileTexture->GetTextureUnit());
+  }
+  else
+  {
+    this->ColorTexture->Activate();
+    this->NormalTexture->Activate();
+    this->FeatureTexture->Activate();
+    this->RowTexture->Activate();
+    this->CreaseRowTexture->Activate();
+    SetI(prog, "cwColor", this->ColorTexture->GetTextureUnit());
+    SetI(prog, "cwNormal", this->NormalTexture->GetTextureUnit());
+    SetI(prog, "cwFeatures", this->FeatureTexture->GetTextureUnit());
+    SetI(prog, "cwRows", this->RowTexture->GetTextureUnit());
+    SetI(prog, "cwRowCreases", this->CreaseRowTexture->GetTextureUnit());
+    this->DilatedTileTexture->Activate();
+    SetI(prog, "cwTiles", this->DilatedTileTexture->GetTextureUnit());
+    SetI(prog, "cwRadius", radius);
+    SetI(prog, "cwShadows", st.EdgeShadows.Enabled ? 1 : 0);
+    SetF(prog, "cwShadowRadius", static_cast<float>(st.EdgeShadows.ImageRadius));
+    SetF(prog, "cwShadowDepth", static_cast<float>(std::max(depthRange, 1e-30)));
+    SetF(prog, "cwSMin", static_cast<float>(st.EdgeShadows.SMin));
+    SetF(prog, "cwSMax", static_cast<float>(st.EdgeShadows.SMax));
+    SetF(prog, "cwTMin", static_cast<float>(st.EdgeShadows.TMin));
+    SetF(prog, "cwTMax", static_cast<float>(st.EdgeShadows.TMax));
+    SetI(prog, "cwShading", st.EdgeShading.Enabled ? 1 : 0);
+    SetF(prog, "cwShadingRadius", static_cast<float>(st.EdgeShading.ImageRadius));
+    SetF(prog, "cwShadingStrength", static_cast<float>(st.EdgeShading.Strength));
+    SetF(prog, "cwShadingAmbient", static_cast<float>(st.EdgeShading.Ambient));
+    double l[3] = { st.EdgeShading.LightDirection[0], st.EdgeShading.LightDirection[1],
+      st.EdgeShading.LightDirection[2] };
+    if (vtkMath::Normalize(l) == 0.0)
+    {
+      l[2] = 1.0;
+    }
+    float lf[3] = { static_cast<float>(l[0]), static_cast<float>(l[1]), static_cast<float>(l[2]) };
+    Set3F(prog, "cwLight", lf);
+    SetI(prog, "cwLines", st.DepthCue.Lines ? 1 : 0);
+    SetF(prog, "cwLineDarkness", static_cast<float>(st.DepthCue.LineDarkness));
+    SetI(prog, "cwFade", st.DepthCue.Fade ? 1 : 0);
+    SetF(prog, "cwDimming", static_cast<float>(st.DepthCue.Dimming));
+    SetF(prog, "cwDesaturation", static_cast<float>(st.DepthCue.Desaturation));
+    SetF(prog, "cwDepthMin", static_cast<float>(this->DepthMin));
+    SetF(prog, "cwDepthMax", static_cast<float>(this->DepthMax));
+    float bg[3] = { static_cast<float>(this->Background[0]),
+      static_cast<float>(this->Background[1]), static_cast<float>(this->Background[2]) };
+    Set3F(prog, "cwBackground", bg);
+    SetI(prog, "cwCopyBackground", this->CopyBackground);
+  }
+  helper->Render();
+  this->DepthTexture->Deactivate();
+  this->NormalTexture->Deactivate();
+  this->FeatureTexture->Deactivate();
+  this->ColorTexture->Deactivate();
+  this->RowTexture->Deactivate();
+  this->CreaseRowTexture->Deactivate();
+  this->TileTexture->Deactivate();
+  this->DilatedTileTexture->Deactivate();
+  return true;
+}
+
+void vtkCwIllustrationPass::Render(const vtkRenderState* s)
+{
+  vtkOpenGLClearErrorMacro();
+  this->NumberOfRenderedProps = 0;
+  vtkRenderer* r = s->GetRenderer();
+  vtkOpenGLRenderWindow* renWin = static_cast<vtkOpenGLRenderWindow*>(r->GetRenderWindow());
+  vtkOpenGLState* ostate = renWin->GetState();
+  vtkOpenGLState::ScopedglEnableDisable bsaver(ostate, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable dsaver(ostate, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglDepthFunc dfsaver(ostate);
+  if (!this->DelegatePass)
+  {
+    vtkWarningMacro(<< "no delegate: set a vtkRenderStepsPass as the delegate");
+    return;
+  }
+
+  int x, y, w, h;
+  r->GetTiledSizeAndOrigin(&w, &h, &x, &y);
+  this->InitializeGraphicsResources(renWin, w, h);
+
+  // Per-frame measures: clipping range, model size, depth range of the visible props.
+  vtkCamera* cam = r->GetActiveCamera();
+  cam->GetClippingRange(this->Near, this->Far);
+  this->Parallel = cam->GetParallelProjection() ? 1 : 0;
+  r->GetBackground(this->Background);
+  double b[6];
+  r->ComputeVisiblePropBounds(b);
+  if (b[0] <= b[1])
+  {
+    this->FrameModelSize = ((b[1] - b[0]) + (b[3] - b[2]) + (b[5] - b[4])) / 3.0;
+    double pos[3], dop[3];
+    cam->GetPosition(pos);
+    cam->GetDirectionOfProjection(dop);
+    this->DepthMin = VTK_DOUBLE_MAX;
+    this->DepthMax = -VTK_DOUBLE_MAX;
+    for (int i = 0; i < 8; ++i)
+    {
+      const double c[3] = { b[i & 1], b[2 + ((i >> 1) & 1)], b[4 + ((i >> 2) & 1)] };
+      const double d =
+        (c[0] - pos[0]) * dop[0] + (c[1] - pos[1]) * dop[1] + (c[2] - pos[2]) * dop[2];
+      this->DepthMin = std::min(this->DepthMin, d);
+      this->DepthMax = std::max(this->DepthMax, d);
+    }
+    this->DepthMin = std::max(this->DepthMin, this->Near);
+  }
+  else
+  {
+    this->FrameModelSize = 1.0;
+    this->DepthMin = this->Near;
+    this->DepthMax = this->Far;
+  }
+  if (this->ModelSize > 0)
+  {
+    this->FrameModelSize = this->ModelSize;
+  }
+
+  ostate->vtkglViewport(x, y, w, h);
+  ostate->vtkglScissor(x, y, w, h);
+  this->RenderGBuffer(s, w, h);
+
+  ostate->vtkglDisable(GL_BLEND);
+  ostate->vtkglDisable(GL_DEPTH_TEST);
+  // The intermediate images start at (0, 0) whatever the renderer's origin.
+  ostate->vtkglScissor(0, 0, w, h);
+  const bool needRows = this->Style.EdgeShadows.Enabled || this->Style.EdgeShading.Enabled;
+  this->PostBuffer->SaveCurrentBindingsAndBuffers();
+  this->PostBuffer->Bind();
+  this->PostBuffer->AddColorAttachment(0, this->FeatureTexture);
+  this->PostBuffer->ActivateDrawBuffers(1);
+  this->PostBuffer->StartNonOrtho(w, h);
+  bool ok = this->RenderQuad(renWin, this->FeatureQuad, FeatureQuadKind);
+  this->PostBuffer->UnBind();
+  this->PostBuffer->RestorePreviousBindingsAndBuffers();
+  if (ok && needRows)
+  {
+    const int tw = (w + 15) / 16, th = (h + 15) / 16;
+    this->TileBuffer->SaveCurrentBindingsAndBuffers();
+    this->TileBuffer->Bind();
+    this->TileBuffer->AddColorAttachment(0, this->TileTexture);
+    this->TileBuffer->ActivateDrawBuffers(1);
+    this->TileBuffer->StartNonOrtho(tw, th);
+    ok = this->RenderQuad(renWin, this->TileQuad, TileQuadKind);
+    this->TileBuffer->AddColorAttachment(0, this->DilatedTileTexture);
+    this->TileBuffer->ActivateDrawBuffers(1);
+    ok = ok && this->RenderQuad(renWin, this->DilateQuad, DilateQuadKind);
+    this->TileBuffer->UnBind();
+    this->TileBuffer->RestorePreviousBindingsAndBuffers();
+
+    this->PostBuffer->SaveCurrentBindingsAndBuffers();
+    this->PostBuffer->Bind();
+    this->PostBuffer->AddColorAttachment(0, this->RowTexture);
+    this->PostBuffer->AddColorAttachment(1, this->CreaseRowTexture);
+    this->PostBuffer->ActivateDrawBuffers(2);
+    this->PostBuffer->StartNonOrtho(w, h);
+    ok = ok && this->RenderQuad(renWin, this->RowQuad, RowQuadKind);
+    this->PostBuffer->UnBind();
+    this->PostBuffer->RestorePreviousBindingsAndBuffers();
+  }
+  if (!ok)
+  {
+    return;
+  }
+
+  // Composite into the renderer's framebuffer, with the scene's depth.
+  ostate->vtkglViewport(x, y, w, h);
+  ostate->vtkglScissor(x, y, w, h);
+  ostate->vtkglEnable(GL_DEPTH_TEST);
+  ostate->vtkglDepthFunc(GL_ALWAYS);
+  ostate->vtkglDepthMask(GL_TRUE);
+  ostate->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  // A plain background is a clear (cheap on every driver); the composite then skips it. The
+  // scissor keeps the clear inside this renderer's viewport.
+  vtkOpenGLState::ScopedglEnableDisable ssaver(ostate, GL_SCISSOR_TEST);
+  ostate->vtkglEnable(GL_SCISSOR_TEST);
+  this->CopyBackground = r->GetGradientBackground() || r->GetTexturedBackground() ? 1 : 0;
+  ostate->vtkglClearColor(static_cast<float>(this->Background[0]),
+    static_cast<float>(this->Background[1]), static_cast<float>(this->Background[2]),
+    static_cast<float>(r->GetBackgroundAlpha()));
+  ostate->vtkglClearDepth(1.0);
+  ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  this->RenderQuad(renWin, this->CompositeQuad, CompositeQuadKind);
+  ostate->vtkglDepthFunc(GL_LEQUAL);
+
+  vtkRenderStepsPass* steps = vtkRenderStepsPass::SafeDownCast(this->DelegatePass);
+  if (steps && steps->GetOverlayPass())
+  {
+    ostate->vtkglEnable(GL_BLEND);
+    steps->GetOverlayPass()->Render(s);
+    this->NumberOfRenderedProps += steps->GetOverlayPass()->GetNumberOfRenderedProps();
+  }
+  vtkOpenGLCheckErrorMacro("failed after Render");
+}
+
+bool vtkCwIllustrationPass::PreReplaceShaderValues(
+  std::string&, std::string&, std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp*)
+{
+  if (vtkOpenGLPolyDataMapper::SafeDownCast(mapper))
+  {
+    vtkShaderProgram::Substitute(fragmentShader, "//VTK::Light::Dec",
+      "//VTK::Light::Dec\nuniform float cwCutSurface;\n", false);
+    vtkShaderProgram::Substitute(fragmentShader, "//VTK::Light::Impl",
+      "//VTK::Light::Impl\n  //VTK::CwIllustration::Impl\n", false);
+  }
+  return true;
+}
+
+bool vtkCwIllustrationPass::PostReplaceShaderValues(
+  std::string&, std::string&, std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp*)
+{
+  if (vtkOpenGLPolyDataMapper::SafeDownCast(mapper))
+  {
+    // The mapper's (two-sided, normalised) view-space normal when it has one.
+    const bool hasNormal = fragmentShader.find("normalVCVSOutput") != std::string::npos;
+    vtkShaderProgram::Substitute(fragmentShader, "  //VTK::CwIllustration::Impl",
+      hasNormal ? "  gl_FragData[1] = vec4(normalize(normalVCVSOutput).xy * 0.5 + 0.5, "
+                  "cwCutSurface, 1.0);\n"
+                : "  gl_FragData[1] = vec4(0.5, 0.5, cwCutSurface, 1.0);\n",
+      false);
+  }
+  return true;
+}
+
+bool vtkCwIllustrationPass::SetShaderParameters(
+  vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkProp* prop, vtkOpenGLVertexArrayObject*)
+{
+  if (vtkOpenGLPolyDataMapper::SafeDownCast(mapper))
+  {
+    this->GBuffer->ActivateDrawBuffers(2);
+    if (program && program->IsUniformUsed("cwCutSurface"))
+    {
+      vtkInformation* keys = prop ? prop->GetPropertyKeys() : nullptr;
+      const int cut = keys && keys->Has(CUT_SURFACE()) ? keys->Get(CUT_SURFACE()) : 0;
+      program->SetUniformf("cwCutSurface", cut ? 1.0f : 0.0f);
+    }
+  }
+  else
+  {
+    this->GBuffer->ActivateDrawBuffers(1);
+  }
+  return true;
+}
+
+void vtkCwIllustrationPass::ReleaseGraphicsResources(vtkWindow* w)
+{
+  this->Superclass::ReleaseGraphicsResources(w);
+  delete this->FeatureQuad;
+  this->FeatureQuad = nullptr;
+  delete this->RowQuad;
+  this->RowQuad = nullptr;
+  delete this->TileQuad;
+  this->TileQuad = nullptr;
+  delete this->DilateQuad;
+  this->DilateQuad = nullptr;
+  delete this->CompositeQuad;
+  this->CompositeQuad = nullptr;
+  Release(this->GBuffer);
+  Release(this->PostBuffer);
+  Release(this->TileBuffer);
+  Release(this->TileTexture);
+  Release(this->DilatedTileTexture);
+  Release(this->ColorTexture);
+  Release(this->NormalTexture);
+  Release(this->DepthTexture);
+  Release(this->FeatureTexture);
+  Release(this->RowTexture);
+  Release(this->CreaseRowTexture);
+}

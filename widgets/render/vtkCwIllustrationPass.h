@@ -1,0 +1,122 @@
+/**
+ * @class vtkCwIllustrationPass
+ * @brief Illustrative image-space effects of Li et al. 2007 (sections 4.4 and 5.4) as one
+ * render pass over the normal scene: edge shadows, edge shading of cut surfaces, and real-time
+ * depth cueing (silhouette and crease lines, dimming and desaturation with distance).
+ *
+ * The delegate (usually a vtkRenderStepsPass) draws the scene into a G-buffer in one geometry
+ * pass: colour, a per-pixel normal buffer with a cut-surface flag (written by the polydata
+ * mappers through this pass's shader replacements, as vtkSSAOPass does in 9.1) and a depth
+ * texture. Three full-screen passes follow:
+ *  1. features: near-side depth-discontinuity pixels (with their depth and the local depth
+ *     slope), crease pixels of the normal buffer, crease pixels of cut surfaces;
+ *  (tiles: which 16x16 tiles hold edges, so that the searches skip the rest;)
+ *  2. rows: per pixel, along its row within the shadow / shading radius, the nearest
+ *     discontinuity, the discontinuity nearest the viewer and the nearest cut-surface crease;
+ *  3. composite: the same along the column, which gives the nearest feature in the disc
+ *     (a separable search: 2 (2R + 1) reads instead of (2R + 1)^2); then edge shadows
+ *     (gamma = s ((D_img - d_img) / D_img)^t, cw::EdgeShadowGamma), edge shading, lines and
+ *     fading, written to the renderer's framebuffer with the scene's depth.
+ * Overlay props (labels) are drawn afterwards, untouched by the effects.
+ *
+ * Target emphasis and the flat colouring of cut surfaces are properties of the actors (see
+ * cw::AddIllustrationActors); an actor drawing cut surfaces carries CUT_SURFACE() = 1 in its
+ * property keys.
+ *
+ * The model size (for D_depth) and the depth range used for fading are taken from the
+ * renderer's visible prop bounds every frame, so the pass needs no set-up beyond its style.
+ */
+#ifndef vtkCwIllustrationPass_h
+#define vtkCwIllustrationPass_h
+
+#include "cwIllustrationStyle.h"
+#include "cwrender_export.h"
+
+#include <vtkImageProcessingPass.h>
+
+class vtkInformationIntegerKey;
+class vtkOpenGLFramebufferObject;
+class vtkOpenGLQuadHelper;
+class vtkOpenGLRenderWindow;
+class vtkTextureObject;
+
+class CWRENDER_EXPORT vtkCwIllustrationPass : public vtkImageProcessingPass
+{
+public:
+  static vtkCwIllustrationPass* New();
+  vtkTypeMacro(vtkCwIllustrationPass, vtkImageProcessingPass);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The effects and their parameters (see cwIllustrationStyle.h for units, defaults and
+   * ranges). Emphasis and labels are ignored here: they belong to the scene.
+   */
+  void SetStyle(const cw::IllustrationStyle& style);
+  const cw::IllustrationStyle& GetStyle() const { return this->Style; }
+  ///@}
+
+  ///@{
+  /**
+   * The model size that D_depth is a fraction of; 0 (the default) = the mean bounding-box
+   * dimension of the renderer's visible props, measured every frame. Model units, >= 0.
+   */
+  vtkSetClampMacro(ModelSize, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(ModelSize, double);
+  ///@}
+
+  /**
+   * Integer key of an actor's property keys: 1 when the actor draws cut surfaces.
+   */
+  static vtkInformationIntegerKey* CUT_SURFACE();
+
+  void Render(const vtkRenderState* s) override;
+  void ReleaseGraphicsResources(vtkWindow* w) override;
+
+  bool PreReplaceShaderValues(std::string& vertexShader, std::string& geometryShader,
+    std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop) override;
+  bool PostReplaceShaderValues(std::string& vertexShader, std::string& geometryShader,
+    std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop) override;
+  bool SetShaderParameters(vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkProp* prop,
+    vtkOpenGLVertexArrayObject* VAO = nullptr) override;
+
+protected:
+  vtkCwIllustrationPass();
+  ~vtkCwIllustrationPass() override;
+
+  void InitializeGraphicsResources(vtkOpenGLRenderWindow* renWin, int w, int h);
+  void RenderGBuffer(const vtkRenderState* s, int w, int h);
+  bool RenderQuad(vtkOpenGLRenderWindow* renWin, vtkOpenGLQuadHelper*& helper, int kind);
+
+  cw::IllustrationStyle Style;
+  double ModelSize = 0.0;
+
+  vtkOpenGLFramebufferObject* GBuffer = nullptr;    // scene: colour, normals, depth
+  vtkOpenGLFramebufferObject* PostBuffer = nullptr; // features and rows
+  vtkOpenGLFramebufferObject* TileBuffer = nullptr; // 16x16 tiles holding edges
+  vtkTextureObject* ColorTexture = nullptr;
+  vtkTextureObject* NormalTexture = nullptr;
+  vtkTextureObject* DepthTexture = nullptr;
+  vtkTextureObject* FeatureTexture = nullptr;
+  vtkTextureObject* RowTexture = nullptr;
+  vtkTextureObject* CreaseRowTexture = nullptr;
+  vtkTextureObject* TileTexture = nullptr;
+  vtkTextureObject* DilatedTileTexture = nullptr;
+  vtkOpenGLQuadHelper* FeatureQuad = nullptr;
+  vtkOpenGLQuadHelper* RowQuad = nullptr;
+  vtkOpenGLQuadHelper* TileQuad = nullptr;
+  vtkOpenGLQuadHelper* DilateQuad = nullptr;
+  vtkOpenGLQuadHelper* CompositeQuad = nullptr;
+
+  // Per-frame values handed to the quads.
+  double Near = 0, Far = 1, DepthMin = 0, DepthMax = 1, FrameModelSize = 1;
+  int Parallel = 0;
+  int CopyBackground = 0;
+  double Background[3] = { 1, 1, 1 };
+
+private:
+  vtkCwIllustrationPass(const vtkCwIllustrationPass&) = delete;
+  void operator=(const vtkCwIllustrationPass&) = delete;
+};
+
+#endif
