@@ -6,6 +6,7 @@ add_library(cwio
   cwGltfReader.cxx
   cwGltfWriter.cxx
   cwInputError.cxx
+  cwLegacyVtkReader.cxx
   cwMeshCheck.cxx
   cwMeshInfo.cxx
   cwModel.cxx
@@ -20,12 +21,16 @@ add_library(cwio
   cwStroke.cxx
   cwVrmlReader.cxx
   cwVtkFormatReaders.cxx
+  cwVtpReader.cxx
   )
 generate_export_header(cwio BASE_NAME cwio EXPORT_FILE_NAME ${CMAKE_CURRENT_BINARY_DIR}/cwio_export.h)
 target_include_directories(cwio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+# zlib decompresses VTP data (vtkZLibDataCompressor); expat (VTK's, the system one) parses
+# the XML structure of VTP files.
+find_package(ZLIB REQUIRED)
 target_link_libraries(cwio
   PUBLIC
     VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   PRIVATE
     VTK::IOCore VTK::IOLegacy VTK::IOXML VTK::IOXMLParser VTK::IOGeometry VTK::IOPLY
-    nlohmann_json::nlohmann_json)
+    VTK::expat ZLIB::ZLIB nlohmann_json::nlohmann_json)

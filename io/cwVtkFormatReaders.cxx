@@ -1,13 +1,12 @@
-// Readers for the formats VTK reads well itself: STL, legacy VTK, VTP. Each is guarded
-// by cheap structural checks first (VTK's readers trust sizes in headers) and its error
-// messages are captured and turned into an InputError naming the file.
+// Readers for the formats VTK reads well itself: STL. It is guarded by cheap structural
+// checks first (VTK's readers trust sizes in headers) and its error messages are captured
+// and turned into an InputError naming the file. Legacy VTK and VTP have hand-written readers
+// (cwLegacyVtkReader.cxx, cwVtpReader.cxx): VTK's crashed on fuzzed files.
 #include "cwFormatReaders.h"
 #include "cwVtkErrorCapture.h"
 
 #include <vtkNew.h>
-#include <vtkPolyDataReader.h>
 #include <vtkSTLReader.h>
-#include <vtkXMLPolyDataReader.h>
 
 #include <algorithm>
 #include <cstring>
@@ -54,11 +53,6 @@ std::vector<RawPart> OnePart(const std::string& path, vtkSmartPointer<vtkPolyDat
   return parts;
 }
 
-size_t FileSize(const std::string& path)
-{
-  return ReadFileBytes(path, size_t(4) << 30).size();
-}
-
 } // namespace
 
 std::vector<RawPart> ReadStlParts(const std::string& path, Diagnostics&)
@@ -88,35 +82,6 @@ std::vector<RawPart> ReadStlParts(const std::string& path, Diagnostics&)
   vtkNew<vtkSTLReader> reader;
   reader->SetFileName(path.c_str());
   reader->MergingOn();
-  return OnePart(path, RunReader(reader.Get(), path));
-}
-
-std::vector<RawPart> ReadLegacyVtkParts(const std::string& path, Diagnostics&)
-{
-  const std::string bytes = ReadFileBytes(path);
-  if (bytes.compare(0, 23, "# vtk DataFile Version ") != 0)
-  {
-    throw InputError(path, "", "not a legacy VTK file (no '# vtk DataFile Version' line)");
-  }
-  if (bytes.find("POLYDATA") == std::string::npos)
-  {
-    throw InputError(path, "", "legacy VTK file does not hold POLYDATA");
-  }
-  vtkNew<vtkPolyDataReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->ReadAllScalarsOn();
-  return OnePart(path, RunReader(reader.Get(), path));
-}
-
-std::vector<RawPart> ReadVtpParts(const std::string& path, Diagnostics&)
-{
-  (void)FileSize(path); // existence and readability, with a clear message
-  vtkNew<vtkXMLPolyDataReader> reader;
-  reader->SetFileName(path.c_str());
-  if (!reader->CanReadFile(path.c_str()))
-  {
-    throw InputError(path, "", "not a VTK XML PolyData (.vtp) file");
-  }
   return OnePart(path, RunReader(reader.Get(), path));
 }
 

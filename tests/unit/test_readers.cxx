@@ -354,3 +354,500 @@ TEST(Readers, FifoIsRefusedWithoutBlocking)
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   EXPECT_NE(ExpectInputError(fifo).find("not a regular file"), std::string::npos);
 }
+
+// --- Hand-written legacy VTK and VTP readers (cwLegacyVtkReader.cxx, cwVtpReader.cxx) -----
+// VTK's own readers crashed on fuzzed files; these tests pin what replaced them: every
+// writer mode reads back exactly, and damaged files give an InputError, never a crash.
+
+#include "cwMeshCheck.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkFieldData.h>
+#include <vtkFloatArray.h>
+#include <vtkIntArray.h>
+#include <vtkPointData.h>
+#include <vtkPolyDataReader.h>
+#include <vtkStringArray.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <filesystem>
+
+namespace
+{
+
+/// A small sphere (triangles), or a wavy 6 x 4 grid (three triangle strips), with point
+/// normals and attributes of every kind the readers must skip.
+vtkSmartPointer<vtkPolyData> DecoratedSphere(bool strips)
+{
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  if (strips)
+  {
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkFloatArray> gridNormals;
+    gridNormals->SetNumberOfComponents(3);
+    for (int j = 0; j < 4; ++j)
+    {
+      for (int i = 0; i < 6; ++i)
+      {
+        points->InsertNextPoint(i, j, 0.1 * ((i * 7 + j * 3) % 5));
+        gridNormals->InsertNextTuple3(0, 0, 1);
+      }
+    }
+    vtkNew<vtkCellArray> rows;
+    for (int j = 0; j + 1 < 4; ++j)
+    {
+      rows->InsertNextCell(12);
+      for (int i = 0; i < 6; ++i)
+      {
+        rows->InsertCellPoint(j * 6 + i);
+        rows->InsertCellPoint((j + 1) * 6 + i);
+      }
+    }
+    pd->SetPoints(points);
+    pd->SetStrips(rows);
+    pd->GetPointData()->SetNormals(gridNormals);
+  }
+  else
+  {
+    vtkNew<vtkSphereSource> s;
+    s->SetThetaResolution(5);
+    s->SetPhiResolution(4);
+    s->Update();
+    pd->DeepCopy(s->GetOutput());
+  }
+  const vtkIdType np = pd->GetNumberOfPoints();
+  const vtkIdType nc = pd->GetNumberOfCells();
+  vtkNew<vtkFloatArray> scalars;
+  scalars->SetName("temperature");
+  vtkNew<vtkFloatArray> vectors;
+  vectors->SetName("flow");
+  vectors->SetNumberOfComponents(3);
+  vtkNew<vtkFloatArray> tcoords;
+  tcoords->SetName("uv");
+  tcoords->SetNumberOfComponents(2);
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    scalars->InsertNextValue(static_cast<float>(i));
+    vectors->InsertNextTuple3(i, -i, 2 * i);
+    tcoords->InsertNextTuple2(0.5 * i, 0.25);
+  }
+  pd->GetPointData()->SetScalars(scalars);
+  pd->GetPointData()->SetVectors(vectors);
+  pd->GetPointData()->SetTCoords(tcoords);
+  vtkNew<vtkUnsignedCharArray> colors;
+  colors->SetName("colors");
+  colors->SetNumberOfComponents(3);
+  vtkNew<vtkIntArray> cellIds;
+  cellIds->SetName("cellid");
+  cellIds->SetNumberOfComponents(2);
+  for (vtkIdType i = 0; i < nc; ++i)
+  {
+    colors->InsertNextTuple3(i % 256, 7, 200);
+    cellIds->InsertNextTuple2(i, -i);
+  }
+  pd->GetCellData()->SetScalars(colors);
+  pd->GetCellData()->AddArray(cellIds);
+  vtkNew<vtkStringArray> labels;
+  labels->SetName("labels");
+  labels->InsertNextValue("femur");
+  labels->InsertNextValue(std::string(70, 'x')); // a two-byte length in binary files
+  labels->InsertNextValue("");
+  pd->GetFieldData()->AddArray(labels);
+  vtkNew<vtkFloatArray> normals;
+  normals->SetName("Normals");
+  normals->DeepCopy(pd->GetPointData()->GetNormals());
+  pd->GetPointData()->SetNormals(normals);
+  return pd;
+}
+
+std::string WriteLegacy(vtkPolyData* pd, const std::string& path, bool binary, int version)
+{
+  vtkNew<vtkPolyDataWriter> w;
+  w->SetInputData(pd);
+  w->SetFileName(path.c_str());
+  w->SetFileVersion(version);
+  binary ? w->SetFileTypeToBinary() : w->SetFileTypeToASCII();
+  EXPECT_EQ(w->Write(), 1);
+  return path;
+}
+
+struct VtpMode
+{
+  int DataMode; // vtkXMLWriter::Ascii, Binary, Appended
+  bool Compressed;
+  bool Base64Appended;
+  bool Header64;
+  bool BigEndian;
+  std::string Name() const
+  {
+    static const char* modes[] = { "ascii", "binary", "appended" };
+    return std::string(modes[this->DataMode]) + (this->Compressed ? "_zlib" : "_raw") +
+      (this->Base64Appended ? "_b64" : "") + (this->Header64 ? "_h64" : "_h32") +
+      (this->BigEndian ? "_be" : "_le");
+  }
+};
+
+std::vector<VtpMode> AllVtpModes()
+{
+  std::vector<VtpMode> modes;
+  for (int dm = 0; dm < 3; ++dm)
+    for (bool z : { false, true })
+      for (bool b64 : { false, true })
+        for (bool h64 : { false, true })
+          for (bool be : { false, true })
+          {
+            if (dm != 2 && b64)
+            {
+              continue;
+            }
+            modes.push_back({ dm, z, b64, h64, be });
+          }
+  return modes;
+}
+
+std::string WriteVtp(vtkPolyData* pd, const std::string& path, const VtpMode& m)
+{
+  vtkNew<vtkXMLPolyDataWriter> w;
+  w->SetInputData(pd);
+  w->SetFileName(path.c_str());
+  w->SetDataMode(m.DataMode);
+  m.Compressed ? w->SetCompressorTypeToZLib() : w->SetCompressorTypeToNone();
+  w->SetEncodeAppendedData(m.Base64Appended);
+  m.Header64 ? w->SetHeaderTypeToUInt64() : w->SetHeaderTypeToUInt32();
+  m.BigEndian ? w->SetByteOrderToBigEndian() : w->SetByteOrderToLittleEndian();
+  EXPECT_EQ(w->Write(), 1);
+  return path;
+}
+
+/// The part as the reader hands it over (before cleaning).
+vtkPolyData* RawMesh(std::vector<cw::RawPart>& parts)
+{
+  EXPECT_EQ(parts.size(), 1u);
+  return parts.empty() ? nullptr : parts[0].Mesh.Get();
+}
+
+void ExpectSameCells(vtkCellArray* a, vtkCellArray* b, const std::string& what)
+{
+  const vtkIdType na = a ? a->GetNumberOfCells() : 0;
+  const vtkIdType nb = b ? b->GetNumberOfCells() : 0;
+  ASSERT_EQ(na, nb) << what;
+  if (na == 0)
+  {
+    return;
+  }
+  ASSERT_EQ(a->GetNumberOfConnectivityIds(), b->GetNumberOfConnectivityIds()) << what;
+  vtkNew<vtkIdList> ia, ib;
+  for (vtkIdType c = 0; c < na; ++c)
+  {
+    a->GetCellAtId(c, ia);
+    b->GetCellAtId(c, ib);
+    ASSERT_EQ(ia->GetNumberOfIds(), ib->GetNumberOfIds()) << what << " cell " << c;
+    for (vtkIdType k = 0; k < ia->GetNumberOfIds(); ++k)
+    {
+      ASSERT_EQ(ia->GetId(k), ib->GetId(k)) << what << " cell " << c;
+    }
+  }
+}
+
+/// Same points (exactly), same cells, same point normals.
+void ExpectSameGeometry(vtkPolyData* got, vtkPolyData* want, const std::string& what)
+{
+  ASSERT_NE(got, nullptr) << what;
+  ASSERT_EQ(got->GetNumberOfPoints(), want->GetNumberOfPoints()) << what;
+  for (vtkIdType i = 0; i < want->GetNumberOfPoints(); ++i)
+  {
+    double p[3], q[3];
+    got->GetPoint(i, p);
+    want->GetPoint(i, q);
+    ASSERT_EQ(p[0], q[0]) << what << " point " << i;
+    ASSERT_EQ(p[1], q[1]) << what << " point " << i;
+    ASSERT_EQ(p[2], q[2]) << what << " point " << i;
+  }
+  ExpectSameCells(got->GetPolys(), want->GetPolys(), what + " polys");
+  ExpectSameCells(got->GetStrips(), want->GetStrips(), what + " strips");
+  ExpectSameCells(got->GetVerts(), want->GetVerts(), what + " verts");
+  ExpectSameCells(got->GetLines(), want->GetLines(), what + " lines");
+  vtkDataArray* gn = got->GetPointData()->GetNormals();
+  vtkDataArray* wn = want->GetPointData()->GetNormals();
+  ASSERT_EQ(gn != nullptr, wn != nullptr) << what << " normals";
+  if (wn)
+  {
+    ASSERT_EQ(gn->GetNumberOfTuples(), wn->GetNumberOfTuples()) << what;
+    ASSERT_EQ(gn->GetNumberOfComponents(), 3) << what;
+    for (vtkIdType i = 0; i < wn->GetNumberOfTuples(); ++i)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        ASSERT_EQ(gn->GetComponent(i, c), wn->GetComponent(i, c)) << what << " normal " << i;
+      }
+    }
+  }
+}
+
+/// Every truncation and, with a fixed seed, many single-byte changes of a good file: each
+/// must read as a valid model or give an InputError.
+void MutateAndRead(const std::string& good, const std::string& ext, cwtest::TempDir& dir)
+{
+  const std::string bytes = cwtest::ReadText(good);
+  // Thousands of rewrites of one small file: in memory where the machine has /dev/shm (on a
+  // disk they take minutes).
+  std::error_code ec;
+  std::filesystem::path scratch = dir.Path;
+  if (std::filesystem::is_directory("/dev/shm", ec))
+  {
+    scratch = std::filesystem::path("/dev/shm") / dir.Path.filename();
+    std::filesystem::create_directories(scratch, ec);
+    if (ec)
+    {
+      scratch = dir.Path;
+    }
+  }
+  struct RemoveAtEnd
+  {
+    std::filesystem::path Dir;
+    bool Own;
+    ~RemoveAtEnd()
+    {
+      std::error_code e;
+      if (this->Own)
+      {
+        std::filesystem::remove_all(this->Dir, e);
+      }
+    }
+  } cleanup{ scratch, scratch != dir.Path };
+  const std::string path = (scratch / ("mutant" + ext)).string();
+  for (size_t cut = 0; cut < bytes.size(); ++cut)
+  {
+    cwtest::WriteText(path, bytes.substr(0, cut));
+    SCOPED_TRACE(good + " cut at " + std::to_string(cut));
+    ReadOrInputError(path);
+  }
+  std::mt19937 rng(20240611);
+  const char interesting[] = { '\0', '\n', ' ', '0', '9', '-', '_', '<', '>', '"', '=', 'A', '\x7f',
+    '\x80', '\xff' };
+  for (int trial = 0; trial < 400; ++trial)
+  {
+    std::string m = bytes;
+    const size_t at = rng() % m.size();
+    m[at] = (trial % 2) ? interesting[rng() % sizeof(interesting)] : static_cast<char>(rng());
+    cwtest::WriteText(path, m);
+    SCOPED_TRACE(good + " byte " + std::to_string(at) + " changed");
+    ReadOrInputError(path);
+  }
+}
+
+} // namespace
+
+TEST(HandWrittenVtkReaders, FuzzCrashFilesGiveInputErrors)
+{
+  const std::filesystem::path crashes = std::filesystem::path(CUTAWAY_TEST_DATA) / "fuzz-crashes";
+  int checked = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(crashes))
+  {
+    const std::string ext = cw::LowerExtension(entry.path().string());
+    if (ext == ".vtk" || ext == ".vtp")
+    {
+      SCOPED_TRACE(entry.path().string());
+      ExpectInputError(entry.path().string());
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 2);
+}
+
+TEST(HandWrittenVtkReaders, LegacyEveryLayoutReadsExactly)
+{
+  cwtest::TempDir dir;
+  for (bool strips : { false, true })
+  {
+    auto pd = DecoratedSphere(strips);
+    for (int version : { 42, 51 })
+    {
+      for (bool binary : { false, true })
+      {
+        const std::string name = std::string(strips ? "strips" : "polys") +
+          std::to_string(version) + (binary ? "b" : "a") + ".vtk";
+        const std::string path = WriteLegacy(pd, dir.File(name), binary, version);
+        cw::Diagnostics diag;
+        auto parts = cw::ReadLegacyVtkParts(path, diag);
+        // ASCII files hold rounded coordinates; compare them with VTK's reading of the file.
+        vtkNew<vtkPolyDataReader> vtkReader;
+        vtkReader->SetFileName(path.c_str());
+        vtkReader->Update();
+        ExpectSameGeometry(RawMesh(parts), vtkReader->GetOutput(), name);
+        if (binary)
+        {
+          ExpectSameGeometry(RawMesh(parts), pd, name + " vs source");
+        }
+        auto model = cw::ReadModel(path);
+        EXPECT_EQ(cw::GetNumberOfTriangles(model), strips ? 30 : pd->GetNumberOfPolys()) << name;
+        EXPECT_NE(cw::GetPartMesh(model, 0)->GetPointData()->GetNormals(), nullptr) << name;
+      }
+    }
+  }
+}
+
+TEST(HandWrittenVtkReaders, LegacyHandWrittenFilesAndErrors)
+{
+  cwtest::TempDir dir;
+  // Version 2.0, double points, vertices and lines (dropped), a polygon and a quad.
+  const std::string old = cwtest::WriteText(dir.File("old.vtk"),
+    "# vtk DataFile Version 2.0\nhand\nASCII\nDATASET POLYDATA\nPOINTS 5 double\n"
+    "0 0 0  1 0 0  1 1 0  0 1 0  +0.5 0.5 1e0\nVERTICES 1 2\n1 4\nLINES 1 3\n2 0 4\n"
+    "POLYGONS 2 9\n3 0 1 4\n4 0 1 2 3\nPOINT_DATA 5\nSCALARS s int 1\nLOOKUP_TABLE default\n"
+    "1 2 3 4 5\nFIELD extra 2\na 1 2 float\n1.5 2.5\nNULL_ARRAY\n");
+  cw::Diagnostics diag;
+  auto model = cw::ReadModel(old, &diag);
+  EXPECT_EQ(cw::GetNumberOfTriangles(model), 3);
+  // Version 5.1 with 32-bit offsets and a METADATA block after the points.
+  const std::string v51 = cwtest::WriteText(dir.File("v51.vtk"),
+    "# vtk DataFile Version 5.1\nhand\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n"
+    "0 0 0 1 0 0 0 1 0\nMETADATA\nINFORMATION 1\nNAME L2_NORM_RANGE LOCATION vtkDataArray\n"
+    "DATA 2 0 1\n\nPOLYGONS 2 3\nOFFSETS vtktypeint32\n0 3\nCONNECTIVITY vtktypeint32\n0 1 2\n");
+  EXPECT_EQ(cw::GetNumberOfTriangles(cw::ReadModel(v51)), 1);
+
+  const std::string header = "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\n";
+  const std::string grid = cwtest::WriteText(dir.File("grid.vtk"),
+    "# vtk DataFile Version 3.0\nx\nBINARY\nDATASET UNSTRUCTURED_GRID\nPOINTS 3 float\n");
+  EXPECT_NE(
+    ExpectInputError(grid).find("legacy VTK file does not hold POLYDATA"), std::string::npos);
+  // A record longer than the declared size: names the keyword and the line.
+  const std::string overrun = cwtest::WriteText(
+    dir.File("overrun.vtk"), header + "POINTS 3 float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 1 3\n3 0 1 2\n");
+  const std::string problem = ExpectInputError(overrun);
+  EXPECT_NE(problem.find("line 8"), std::string::npos) << problem;
+  EXPECT_NE(problem.find("POLYGONS"), std::string::npos) << problem;
+  // A count far beyond the file: refused before any allocation.
+  const std::string huge =
+    cwtest::WriteText(dir.File("huge.vtk"), header + "POINTS 4000000000000000000 float\n0 0 0\n");
+  EXPECT_NE(ExpectInputError(huge).find("bytes are left"), std::string::npos);
+  // Binary data cut short: the byte offset is named.
+  const std::string binCut = cwtest::WriteText(dir.File("bincut.vtk"),
+    "# vtk DataFile Version 4.0\nx\nBINARY\nDATASET POLYDATA\nPOINTS 3 float\n" +
+      std::string(20, '\0'));
+  EXPECT_NE(ExpectInputError(binCut).find("byte "), std::string::npos);
+  EXPECT_NE(ExpectInputError(cwtest::WriteText(dir.File("v6.vtk"),
+                               "# vtk DataFile Version 6.0\nx\nASCII\nDATASET POLYDATA\n"))
+              .find("unsupported version"),
+    std::string::npos);
+  const std::string unknown = cwtest::WriteText(
+    dir.File("unknown.vtk"), header + "POINTS 3 float\n0 0 0 1 0 0 0 1 0\nBANANAS 3\n");
+  EXPECT_NE(ExpectInputError(unknown).find("BANANAS: unknown keyword"), std::string::npos);
+}
+
+TEST(HandWrittenVtkReaders, VtpEveryWriterModeMatchesVtk)
+{
+  cwtest::TempDir dir;
+  for (bool strips : { false, true })
+  {
+    auto pd = DecoratedSphere(strips);
+    for (const VtpMode& m : AllVtpModes())
+    {
+      const std::string name = (strips ? "strips_" : "polys_") + m.Name() + ".vtp";
+      const std::string path = WriteVtp(pd, dir.File(name), m);
+      cw::Diagnostics diag;
+      auto parts = cw::ReadVtpParts(path, diag);
+      vtkNew<vtkXMLPolyDataReader> vtkReader;
+      vtkReader->SetFileName(path.c_str());
+      vtkReader->Update();
+      ExpectSameGeometry(RawMesh(parts), vtkReader->GetOutput(), name);
+      if (m.DataMode != 0)
+      {
+        ExpectSameGeometry(RawMesh(parts), pd, name + " vs source");
+      }
+      EXPECT_EQ(cw::GetNumberOfTriangles(cw::ReadModel(path)), strips ? 30 : pd->GetNumberOfPolys())
+        << name;
+    }
+  }
+}
+
+TEST(HandWrittenVtkReaders, VtpErrorsNameTheArray)
+{
+  cwtest::TempDir dir;
+  auto pd = DecoratedSphere(false);
+  const std::string good = WriteVtp(pd, dir.File("good.vtp"), { 2, false, false, false, false });
+  std::string bytes = cwtest::ReadText(good);
+  // Points' offset moved past the end of the appended data.
+  const size_t points = bytes.find("Name=\"Points\"");
+  ASSERT_NE(points, std::string::npos);
+  const size_t offset = bytes.find("offset=\"", points);
+  const size_t offsetEnd = bytes.find('"', offset + 8);
+  std::string moved = bytes;
+  moved.replace(offset + 8, offsetEnd - offset - 8, "99999999");
+  const std::string problem = ExpectInputError(cwtest::WriteText(dir.File("moved.vtp"), moved));
+  EXPECT_NE(problem.find("Points DataArray 'Points'"), std::string::npos) << problem;
+  EXPECT_NE(problem.find("outside the appended data"), std::string::npos) << problem;
+  // A Piece announcing far more points than the file holds.
+  std::string many = bytes;
+  const size_t np = many.find("NumberOfPoints=\"");
+  many.replace(np, 16, "NumberOfPoints=\"900000000");
+  EXPECT_NE(ExpectInputError(cwtest::WriteText(dir.File("many.vtp"), many)).find("Piece 0"),
+    std::string::npos);
+  EXPECT_NE(ExpectInputError(cwtest::WriteText(dir.File("grid.vtp"),
+                               "<VTKFile type=\"ImageData\"><ImageData/></VTKFile>"))
+              .find("not a VTK XML PolyData"),
+    std::string::npos);
+  EXPECT_NE(ExpectInputError(cwtest::WriteText(dir.File("doctype.vtp"),
+                               "<!DOCTYPE x [<!ENTITY a \"aaaa\">]><VTKFile type=\"PolyData\"/>"))
+              .find("DOCTYPE"),
+    std::string::npos);
+  EXPECT_NE(
+    ExpectInputError(
+      cwtest::WriteText(dir.File("lz4.vtp"),
+        "<VTKFile type=\"PolyData\" compressor=\"vtkLZ4DataCompressor\"><PolyData/></VTKFile>"))
+      .find("vtkLZ4DataCompressor"),
+    std::string::npos);
+}
+
+TEST(HandWrittenVtkReaders, DamagedFilesGiveInputErrorOrModel)
+{
+  cwtest::TempDir dir;
+  vtkNew<vtkSphereSource> s;
+  s->SetThetaResolution(4);
+  s->SetPhiResolution(3);
+  s->Update();
+  vtkPolyData* pd = s->GetOutput();
+  MutateAndRead(WriteLegacy(pd, dir.File("a42.vtk"), false, 42), ".vtk", dir);
+  MutateAndRead(WriteLegacy(pd, dir.File("b42.vtk"), true, 42), ".vtk", dir);
+  MutateAndRead(WriteLegacy(pd, dir.File("a51.vtk"), false, 51), ".vtk", dir);
+  MutateAndRead(WriteLegacy(pd, dir.File("b51.vtk"), true, 51), ".vtk", dir);
+  const VtpMode modes[] = { { 0, false, false, false, false }, { 1, false, false, false, false },
+    { 1, true, false, true, false }, { 2, false, false, false, false },
+    { 2, true, false, false, false }, { 2, false, true, false, true },
+    { 2, true, true, true, false } };
+  for (const VtpMode& m : modes)
+  {
+    MutateAndRead(WriteVtp(pd, dir.File(m.Name() + ".vtp"), m), ".vtp", dir);
+  }
+}
+
+TEST(HandWrittenVtkReaders, KneeSampleMatchesVtkReader)
+{
+  const std::filesystem::path data =
+    std::filesystem::path(CUTAWAY_RESOURCES) / "knee-sample" / "Data";
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(data))
+  {
+    if (entry.path().extension() != ".vtp")
+    {
+      continue;
+    }
+    const std::string path = entry.path().string();
+    cw::Diagnostics diag;
+    auto parts = cw::ReadVtpParts(path, diag);
+    vtkNew<vtkXMLPolyDataReader> vtkReader;
+    vtkReader->SetFileName(path.c_str());
+    vtkReader->Update();
+    ExpectSameGeometry(RawMesh(parts), vtkReader->GetOutput(), path);
+    cw::Diagnostics d1, d2;
+    auto ours = cw::CleanPartMesh(RawMesh(parts), path, "", d1);
+    auto theirs = cw::CleanPartMesh(vtkReader->GetOutput(), path, "", d2);
+    ASSERT_NE(ours, nullptr);
+    ASSERT_NE(theirs, nullptr);
+    EXPECT_EQ(ours->GetNumberOfPolys(), theirs->GetNumberOfPolys()) << path;
+    ++files;
+  }
+  EXPECT_EQ(files, 18);
+}
