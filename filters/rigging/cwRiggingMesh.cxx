@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <map>
 #include <numeric>
 #include <random>
 #include <unordered_map>
@@ -90,6 +91,149 @@ double TriangleArea(const TriangleMesh& mesh, const std::array<int, 3>& t)
 {
   const Eigen::Vector3d& a = mesh.Points[t[0]];
   return 0.5 * (mesh.Points[t[1]] - a).cross(mesh.Points[t[2]] - a).norm();
+}
+
+using HullKernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using HullPoint = HullKernel::Point_3;
+
+/// The hull in a form that depends on the hull alone. CGAL's quickhull orders its work by
+/// vertex address (a std::map keyed by handles in ch_quickhull_3_scan), so the order of its
+/// vertices and faces, the triangulation of facets with four or more exactly coplanar points
+/// (common in CAD parts: cylinder caps, flat sides) and whether a point on a facet or an edge
+/// becomes a vertex all followed the heap; the samples drawn from the hull, and the fits and
+/// types built on them, did too. Here coplanar neighbours (exact predicates) are merged into
+/// facets, each facet's boundary loses the vertices that lie on a segment of it, and is
+/// fanned from its lexicographically smallest vertex; vertices are sorted lexicographically
+/// and triangles sorted. A facet whose boundary is not one loop (not expected from a convex
+/// hull) keeps its triangles.
+TriangleMesh CanonicalHull(
+  const std::vector<HullPoint>& points, const std::vector<std::array<int, 3>>& triangles)
+{
+  const int count = static_cast<int>(triangles.size());
+  std::map<std::pair<int, int>, int> edgeTriangle; // directed edge -> its triangle
+  for (int t = 0; t < count; ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      edgeTriangle[{ triangles[t][k], triangles[t][(k + 1) % 3] }] = t;
+    }
+  }
+  auto twin = [&](int a, int b)
+  {
+    const auto it = edgeTriangle.find({ b, a });
+    return it == edgeTriangle.end() ? -1 : it->second;
+  };
+  std::vector<int> facet(count);
+  std::iota(facet.begin(), facet.end(), 0);
+  for (int t = 0; t < count; ++t)
+  {
+    const auto& tri = triangles[t];
+    for (int k = 0; k < 3; ++k)
+    {
+      const int u = twin(tri[k], tri[(k + 1) % 3]);
+      if (u < 0)
+      {
+        continue;
+      }
+      const auto& other = triangles[u];
+      const int apex = other[0] + other[1] + other[2] - tri[k] - tri[(k + 1) % 3];
+      if (CGAL::coplanar(points[tri[0]], points[tri[1]], points[tri[2]], points[apex]))
+      {
+        Unite(facet, t, u);
+      }
+    }
+  }
+  std::map<int, std::vector<int>> members; // facet root -> its triangles
+  for (int t = 0; t < count; ++t)
+  {
+    members[Find(facet, t)].push_back(t);
+  }
+  auto less = [&points](int a, int b) { return points[a] < points[b]; };
+
+  std::vector<std::array<int, 3>> fanned;
+  for (const auto& entry : members)
+  {
+    const std::vector<int>& group = entry.second;
+    const int root = entry.first;
+    std::map<int, int> next; // boundary loop, in the triangles' (outward) orientation
+    bool loop = true;
+    size_t boundaryEdges = 0;
+    for (int t : group)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const int a = triangles[t][k], b = triangles[t][(k + 1) % 3];
+        const int u = twin(a, b);
+        if (u < 0 || Find(facet, u) != root)
+        {
+          ++boundaryEdges;
+          loop = next.emplace(a, b).second && loop;
+        }
+      }
+    }
+    std::vector<int> ring;
+    if (loop && !next.empty())
+    {
+      int v = next.begin()->first;
+      do
+      {
+        ring.push_back(v);
+        const auto it = next.find(v);
+        v = it == next.end() ? -1 : it->second;
+      } while (v >= 0 && v != ring.front() && ring.size() <= boundaryEdges);
+      loop = v == ring.front() && ring.size() == boundaryEdges;
+    }
+    for (bool removed = loop; removed && ring.size() > 3;)
+    {
+      removed = false;
+      for (size_t i = 0; i < ring.size() && ring.size() > 3; ++i)
+      {
+        const size_t n = ring.size();
+        if (CGAL::collinear(
+              points[ring[(i + n - 1) % n]], points[ring[i]], points[ring[(i + 1) % n]]))
+        {
+          ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(i));
+          removed = true;
+        }
+      }
+    }
+    if (!loop || ring.size() < 3)
+    {
+      for (int t : group)
+      {
+        fanned.push_back(triangles[t]);
+      }
+      continue;
+    }
+    std::rotate(ring.begin(), std::min_element(ring.begin(), ring.end(), less), ring.end());
+    for (size_t k = 1; k + 1 < ring.size(); ++k)
+    {
+      fanned.push_back({ { ring[0], ring[k], ring[k + 1] } });
+    }
+  }
+
+  std::vector<int> used;
+  for (const auto& t : fanned)
+  {
+    used.insert(used.end(), t.begin(), t.end());
+  }
+  std::sort(used.begin(), used.end(), less);
+  used.erase(std::unique(used.begin(), used.end()), used.end());
+  std::vector<int> renumber(points.size(), -1);
+  TriangleMesh out;
+  for (int v : used)
+  {
+    renumber[v] = static_cast<int>(out.Points.size());
+    out.Points.emplace_back(points[v].x(), points[v].y(), points[v].z());
+  }
+  for (const auto& t : fanned)
+  {
+    std::array<int, 3> r{ { renumber[t[0]], renumber[t[1]], renumber[t[2]] } };
+    std::rotate(r.begin(), std::min_element(r.begin(), r.end()), r.end());
+    out.Triangles.push_back(r);
+  }
+  std::sort(out.Triangles.begin(), out.Triangles.end());
+  return out;
 }
 
 } // namespace
@@ -398,8 +542,7 @@ TriangleMesh ConvexHull(const std::vector<Eigen::Vector3d>& points)
     return out;
   }
 
-  using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-  using Point = Kernel::Point_3;
+  using Point = HullPoint;
   using Mesh = CGAL::Surface_mesh<Point>;
   std::vector<Point> cgalPoints;
   cgalPoints.reserve(points.size());
@@ -421,12 +564,13 @@ TriangleMesh ConvexHull(const std::vector<Eigen::Vector3d>& points)
     return out;
   }
   std::vector<int> index(hull.number_of_vertices() + hull.number_of_removed_vertices(), -1);
+  std::vector<Point> vertices;
   for (auto v : hull.vertices())
   {
-    index[v.idx()] = static_cast<int>(out.Points.size());
-    const Point& p = hull.point(v);
-    out.Points.emplace_back(p.x(), p.y(), p.z());
+    index[v.idx()] = static_cast<int>(vertices.size());
+    vertices.push_back(hull.point(v));
   }
+  std::vector<std::array<int, 3>> triangles;
   for (auto f : hull.faces())
   {
     std::vector<int> poly;
@@ -436,10 +580,10 @@ TriangleMesh ConvexHull(const std::vector<Eigen::Vector3d>& points)
     }
     for (size_t k = 1; k + 1 < poly.size(); ++k)
     {
-      out.Triangles.push_back({ { poly[0], poly[k], poly[k + 1] } });
+      triangles.push_back({ { poly[0], poly[k], poly[k + 1] } });
     }
   }
-  return out;
+  return CanonicalHull(vertices, triangles);
 }
 
 } // namespace cw

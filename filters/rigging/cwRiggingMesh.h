@@ -68,6 +68,9 @@ CWRIGGING_EXPORT bool SurfaceMoments(
 
 /// The convex hull (CGAL convex_hull_3) as a triangle mesh with outward faces. Empty when the
 /// points do not span a volume (fewer than 4, coplanar or collinear) or CGAL fails.
+/// Canonical: a function of the set of points alone, not of their order or of the heap (CGAL
+/// orders its work by address). Its vertices are the extreme points, sorted lexicographically;
+/// each planar facet is fanned from its lexicographically smallest corner; triangles sorted.
 CWRIGGING_EXPORT TriangleMesh ConvexHull(const std::vector<Eigen::Vector3d>& points);
 
 } // namespace cw

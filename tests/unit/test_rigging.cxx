@@ -26,9 +26,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <iostream>
+#include <memory>
+#include <random>
 
 namespace
 {
@@ -179,7 +182,8 @@ Curve Line(const Vector3d& a, const Vector3d& b)
   return [=](double s) { return Vector3d((1 - s) * a + s * b); };
 }
 
-/// Moves a mesh rigidly.
+/// Moves a mesh rigidly. (Pass Vector3d::Zero(), never {}, for no translation: Eigen's default
+/// constructor leaves the coefficients uninitialised, and the rigging then read stack garbage.)
 cw::TriangleMesh Transformed(
   cw::TriangleMesh mesh, const Eigen::Matrix3d& rotation, const Vector3d& translation)
 {
@@ -601,6 +605,73 @@ TEST(Sampling, IsDeterministicAndAreaWeighted)
   EXPECT_LT((cov - sampleCov).norm(), 0.02 * cov.norm());
 }
 
+// The hull depends on the points alone: CGAL's quickhull orders its work by vertex address,
+// so its triangulation of exactly coplanar facets and its vertex and face order once followed
+// the heap (and the input order), and so did the rigging built on the hull's samples.
+TEST(ConvexHull, IsCanonicalWhateverTheInputOrderAndHeap)
+{
+  // A 24-sided prism with exactly planar caps and sides, the caps' centres and the sides'
+  // midpoints among the points, and a 3 x 3 x 3 grid (corners, edge and face midpoints).
+  std::vector<Vector3d> prism;
+  for (int k = 0; k < 24; ++k)
+  {
+    const double a = 2 * Pi * k / 24;
+    for (double z : { 0.0, 0.5, 1.0 })
+    {
+      prism.emplace_back(std::cos(a), std::sin(a), z);
+    }
+  }
+  prism.emplace_back(0, 0, 0);
+  prism.emplace_back(0, 0, 1);
+  std::vector<Vector3d> grid;
+  for (int i = 0; i < 27; ++i)
+  {
+    grid.emplace_back(i % 3, (i / 3) % 3, i / 9);
+  }
+  struct Case
+  {
+    std::vector<Vector3d> Points;
+    size_t Vertices, Triangles;
+    double Area, Volume;
+  };
+  const double side = 2 * std::sin(Pi / 24);
+  const Case cases[] = {
+    // Each cap a 24-gon fanned into 22 triangles, each side rectangle into 2.
+    { prism, 48, 2 * 22 + 2 * 24, 2 * (12 * std::sin(2 * Pi / 24)) + 24 * side,
+      12 * std::sin(2 * Pi / 24) },
+    { grid, 8, 12, 24.0, 8.0 },
+  };
+  for (const Case& c : cases)
+  {
+    const cw::TriangleMesh hull = cw::ConvexHull(c.Points);
+    ASSERT_EQ(hull.Points.size(), c.Vertices);
+    ASSERT_EQ(hull.Triangles.size(), c.Triangles);
+    EXPECT_NEAR(cw::SurfaceArea(hull), c.Area, 1e-12);
+    EXPECT_NEAR(cw::ClosedVolume(hull), c.Volume, 1e-12);
+    EXPECT_TRUE(std::is_sorted(hull.Points.begin(), hull.Points.end(),
+      [](const Vector3d& a, const Vector3d& b)
+      { return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3); }));
+    std::mt19937 rng(7);
+    for (int trial = 0; trial < 8; ++trial)
+    {
+      std::vector<Vector3d> shuffled = c.Points;
+      std::shuffle(shuffled.begin(), shuffled.end(), rng);
+      std::vector<std::unique_ptr<char[]>> junk; // moves CGAL's blocks elsewhere in the heap
+      for (int i = 0; i < 64 * trial; ++i)
+      {
+        junk.emplace_back(new char[static_cast<size_t>(24 + 40 * i)]);
+      }
+      for (size_t i = 0; i < junk.size(); i += 2)
+      {
+        junk[i].reset();
+      }
+      const cw::TriangleMesh again = cw::ConvexHull(shuffled);
+      EXPECT_EQ(again.Points, hull.Points) << "trial " << trial;
+      EXPECT_EQ(again.Triangles, hull.Triangles) << "trial " << trial;
+    }
+  }
+}
+
 // --- typing -----------------------------------------------------------------------------------
 
 TEST(PartTyping, SyntheticShapes)
@@ -618,13 +689,13 @@ TEST(PartTyping, SyntheticShapes)
   cases.push_back({ "helix tube", Tube(Helix(30, 40, 1.25), 5, 400, 32), cw::PartType::LongTube });
   cases.push_back({ "straight rod", Transformed(Cylinder(3, 60, 32, 40), rot, Vector3d(1, 2, 3)),
     cw::PartType::LongTube });
-  cases.push_back({ "tilted short cylinder", Transformed(Cylinder(10, 12, 96, 6), rot, {}),
-    cw::PartType::ShortTube });
+  cases.push_back({ "tilted short cylinder",
+    Transformed(Cylinder(10, 12, 96, 6), rot, Vector3d::Zero()), cw::PartType::ShortTube });
   cases.push_back({ "flat disk", Cylinder(20, 4, 96, 2), cw::PartType::ShortTube });
   cases.push_back(
     { "C-shaped ring (meniscus-like)", Tube(Arc(20, 290), 4, 200, 24), cw::PartType::ShortTube });
-  cases.push_back(
-    { "rotated box", Transformed(Box(Vector3d(24, 18, 12), 10), rot, {}), cw::PartType::Box });
+  cases.push_back({ "rotated box",
+    Transformed(Box(Vector3d(24, 18, 12), 10), rot, Vector3d::Zero()), cw::PartType::Box });
   cases.push_back({ "cube", Box(Vector3d(20, 20, 20), 10), cw::PartType::Box });
   cases.push_back(
     { "bent sheet (cartilage-like)", BentSheet(30, 120, 40, 2, 40), cw::PartType::Shell });
@@ -864,8 +935,8 @@ TEST(RigFile, RiggedPartsWriteValidFiles)
   rig.Model = "synthetic";
   rig.Parts.push_back(cw::ToRigPart("arc", cw::ComputePartRigging(Tube(Arc(50, 120), 5, 80, 16))));
   rig.Parts.push_back(cw::ToRigPart("box", cw::ComputePartRigging(Box(Vector3d(4, 2, 1), 4))));
-  rig.Parts.push_back(cw::ToRigPart(
-    "disk", cw::ComputePartRigging(Transformed(Cylinder(10, 3, 64, 2), SomeRotation(), {}))));
+  rig.Parts.push_back(cw::ToRigPart("disk",
+    cw::ComputePartRigging(Transformed(Cylinder(10, 3, 64, 2), SomeRotation(), Vector3d::Zero()))));
   rig.Parts.push_back(
     cw::ToRigPart("sheet", cw::ComputePartRigging(BentSheet(30, 120, 40, 2, 20))));
   cw::WriteRig(rig, dir.File("r.json"));

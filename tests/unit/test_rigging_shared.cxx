@@ -11,9 +11,11 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <memory>
 
 namespace
 {
@@ -88,7 +90,8 @@ const std::map<std::string, cw::PartType>& KneeAnatomy()
 }
 
 /// Every mapping is geometrically sound: unit, orthogonal frames; axis points within the
-/// part's (slightly grown) bounds; positive cylinders.
+/// part's (slightly grown) bounds; positive cylinders whose base centre lies within a radius
+/// of those bounds.
 void ExpectSoundMappings(vtkPartitionedDataSetCollection* model, const cw::Rig& rig)
 {
   ASSERT_EQ(rig.Parts.size(), cw::GetNumberOfParts(model));
@@ -103,11 +106,11 @@ void ExpectSoundMappings(vtkPartitionedDataSetCollection* model, const cw::Rig& 
     const double grow = 0.05 *
       std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
         (b[5] - b[4]) * (b[5] - b[4]));
-    auto inside = [&](const cw::Vec3& q)
+    auto inside = [&](const cw::Vec3& q, double margin = 0.0)
     {
       for (int k = 0; k < 3; ++k)
       {
-        if (q[k] < b[2 * k] - grow || q[k] > b[2 * k + 1] + grow)
+        if (q[k] < b[2 * k] - grow - margin || q[k] > b[2 * k + 1] + grow + margin)
         {
           return false;
         }
@@ -129,10 +132,18 @@ void ExpectSoundMappings(vtkPartitionedDataSetCollection* model, const cw::Rig& 
     {
       EXPECT_GT(p.Cylinder.Radius, 0) << p.Name;
       EXPECT_GT(p.Cylinder.Length, 0) << p.Name;
-      EXPECT_TRUE(inside(p.Cylinder.Origin))
+      // The origin is the centre of the cylinder's base, on its axis, and the axis need not
+      // pass through the part's bounds: the axis of a C or of a partial ring runs through its
+      // empty centre, and the base of a tilted axis lies beside a slab (the engine's body_8,
+      // 23 mm outside its bounds, radius 92 mm). The origin is the foot on the axis of the
+      // part's lowest point, which lies on or within the fitted cylinder: so the origin is
+      // within a radius of the part's bounds.
+      EXPECT_TRUE(inside(p.Cylinder.Origin, p.Cylinder.Radius))
         << p.Name << " origin " << p.Cylinder.Origin[0] << " " << p.Cylinder.Origin[1] << " "
         << p.Cylinder.Origin[2] << " bounds " << b[0] << " " << b[1] << " " << b[2] << " " << b[3]
-        << " " << b[4] << " " << b[5];
+        << " " << b[4] << " " << b[5] << " direction " << p.Cylinder.Direction[0] << " "
+        << p.Cylinder.Direction[1] << " " << p.Cylinder.Direction[2] << " radius "
+        << p.Cylinder.Radius << " length " << p.Cylinder.Length;
     }
     else if (p.Type == cw::PartType::Box)
     {
@@ -168,6 +179,41 @@ std::map<cw::PartType, int> CountTypes(const cw::Rig& rig)
     ++count[p.Type];
   }
   return count;
+}
+
+/// Every number rigging computed for a part, bit for bit: the rig part (whatever its type)
+/// and the measures it was typed by.
+std::vector<double> RiggingNumbers(const cw::RigPart& p, const cw::PartRigging& r)
+{
+  std::vector<double> v = { static_cast<double>(p.Type), p.Confidence };
+  auto add = [&v](const cw::Vec3& x) { v.insert(v.end(), x.begin(), x.end()); };
+  add(p.Frame.Origin);
+  for (const auto& axis : p.Frame.Axes)
+  {
+    add(axis);
+  }
+  add(p.Frame.ExtentMin);
+  add(p.Frame.ExtentMax);
+  for (size_t k = 0; k < p.Tube.Points.size(); ++k)
+  {
+    add(p.Tube.Points[k]);
+    add(p.Tube.Normals[k]);
+  }
+  v.insert(v.end(), p.Tube.Radii.begin(), p.Tube.Radii.end());
+  add(p.Cylinder.Origin);
+  add(p.Cylinder.Direction);
+  v.insert(v.end(), { p.Cylinder.Radius, p.Cylinder.Length });
+  const cw::ShapeMeasures& m = r.Measures;
+  v.insert(v.end(),
+    { m.Area, m.Volume, m.Thickness, m.CrossSectionAspect, m.Slenderness, m.CurveClosure,
+      m.CurvePlanarity, m.CylinderResidual, m.CylinderSideFraction, m.CylinderAspect,
+      m.CylinderCoverage, m.Solidity, m.Elongation, m.Flatness });
+  return v;
+}
+
+bool SameBits(const std::vector<double>& a, const std::vector<double>& b)
+{
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
 
 } // namespace
@@ -274,4 +320,50 @@ TEST(RiggingShared, EngineRigsWithoutError)
   }
   std::cout << "[ figures  ] engine: " << repeated << " parts repeat an earlier one\n";
   EXPECT_GT(repeated, 20);
+}
+
+// Rigging is a function of the model alone: not of where the allocator puts things. CGAL's
+// convex_hull_3 orders its work by vertex address (a std::map keyed by handles), so the
+// hull's triangulation once followed the heap, and with it the hull samples, the cylinder
+// fits and some parts' types (the engine gave 21 or 22 short tubes depending on the process
+// environment). The engine is rigged twice, the second time with the heap fragmented by
+// blocks of many sizes, and every number must agree bit for bit.
+TEST(RiggingShared, EngineRiggingDoesNotDependOnTheHeap)
+{
+  const std::string path =
+    std::string(CUTAWAY_ASSIMP_MODELS) + "/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb";
+  if (!std::filesystem::exists(path))
+  {
+    GTEST_SKIP() << "SKIPPED: " << path << " is absent (install assimp-testmodels)";
+  }
+  auto model = cw::ReadModel(path);
+  std::vector<cw::PartRigging> first, second;
+  const cw::Rig a = cw::RigModel(model, path, {}, &first);
+
+  std::vector<std::unique_ptr<char[]>> junk;
+  for (int i = 0; i < 2000; ++i)
+  {
+    const size_t size = 16 + (static_cast<size_t>(i) * 7919) % 40000;
+    junk.emplace_back(new char[size]);
+    junk.back()[0] = static_cast<char>(i);
+  }
+  for (size_t i = 0; i < junk.size(); i += 2)
+  {
+    junk[i].reset(); // holes of every size, so the next run's blocks land elsewhere
+  }
+  const cw::Rig b = cw::RigModel(model, path, {}, &second);
+
+  ASSERT_EQ(a.Parts.size(), b.Parts.size());
+  int differing = 0;
+  for (size_t i = 0; i < a.Parts.size(); ++i)
+  {
+    const bool same =
+      SameBits(RiggingNumbers(a.Parts[i], first[i]), RiggingNumbers(b.Parts[i], second[i]));
+    differing += same ? 0 : 1;
+    EXPECT_TRUE(same) << a.Parts[i].Name << " was rigged differently the second time ("
+                      << cw::PartTypeName(a.Parts[i].Type) << ", then "
+                      << cw::PartTypeName(b.Parts[i].Type) << ")";
+  }
+  EXPECT_EQ(differing, 0);
+  EXPECT_TRUE(cw::RigToJson(a) == cw::RigToJson(b)); // (no EXPECT_EQ: its diff of two rigs is slow)
 }
