@@ -95,7 +95,10 @@ struct Cursor
       return {};
     }
     std::vector<T> v(n);
-    std::memcpy(v.data(), this->Buf.data() + this->Pos, sizeof(T) * n);
+    if (n > 0) // memcpy with the null data() of an empty vector is undefined
+    {
+      std::memcpy(v.data(), this->Buf.data() + this->Pos, sizeof(T) * n);
+    }
     this->Pos += sizeof(T) * n;
     return v;
   }
@@ -196,8 +199,14 @@ bool ReadDescriptorFile(const std::string& path, DescriptorFile& d)
   }
   d.Compressed.resize(nc);
   d.D2.resize(nd);
-  std::memcpy(d.Compressed.data(), buf.data() + c.Pos, 4 * nc);
-  std::memcpy(d.D2.data(), buf.data() + c.Pos + 4 * nc, 4 * nd);
+  if (nc > 0) // an empty DB: memcpy with the null data() of an empty vector is undefined
+  {
+    std::memcpy(d.Compressed.data(), buf.data() + c.Pos, 4 * nc);
+  }
+  if (nd > 0)
+  {
+    std::memcpy(d.D2.data(), buf.data() + c.Pos + 4 * nc, 4 * nd);
+  }
   return true;
 }
 
