@@ -1,11 +1,16 @@
-// `cutaway rig MODEL -o RIG.json [--type PART=TYPE ...] [--json]`: rigs every part (Li et al.
+// `cutaway rig MODEL -o RIG.json [--type PART=TYPE ...] [--json]
+//  [--render AXES.png [--size WxH] [--camera CAM.json]]`: rigs every part (Li et al.
 // 2007, section 6): automatic type with a confidence, unless --type gives it, and the mapping
 // of that type (box frame, long-tube axis with frames, short-tube cylinder); writes the rig
 // file atomically. Prints a table, or with --json a summary with the typing measures.
+// --render also draws the mappings over the semi-transparent model, to check them by eye.
 #include "cwCli.h"
 
+#include "cwCamera.h"
+#include "cwModelReader.h"
 #include "cwRig.h"
 #include "cwRigModel.h"
+#include "cwRigRenderer.h"
 
 #include <nlohmann/json.hpp>
 
@@ -21,7 +26,7 @@ Command RegisterRig(CLI::App& app)
 {
   struct Args
   {
-    std::string Model, Out;
+    std::string Model, Out, Render, Size = "800x600", Camera;
     std::vector<std::string> Types;
     bool Json = false;
   };
@@ -34,6 +39,10 @@ Command RegisterRig(CLI::App& app)
     "PART=TYPE: give a part's type (box, long_tube, short_tube, shell) instead of the "
     "automatic one; repeatable");
   sub->add_flag("--json", a->Json, "Print a JSON summary instead of a table");
+  sub->add_option(
+    "--render", a->Render, "Also render the mappings over the semi-transparent model to this PNG");
+  sub->add_option("--size", a->Size, "--render image size WxH")->capture_default_str();
+  sub->add_option("--camera", a->Camera, "--render camera JSON file (default: anterior view)");
 
   return { sub,
     [a]()
@@ -53,6 +62,23 @@ Command RegisterRig(CLI::App& app)
         }
         options.Types[t.substr(0, eq)] = type;
       }
+      cw::RenderOptions render;
+      if (!a->Render.empty())
+      {
+        std::tie(render.Width, render.Height) = ParseSize(a->Size);
+        if (cw::LowerExtension(a->Render) != ".png")
+        {
+          throw UsageError("--render must name a .png file, not '" + a->Render + "'");
+        }
+        if (!a->Camera.empty())
+        {
+          render.Camera = cw::ReadCamera(a->Camera);
+        }
+      }
+      else if (!a->Camera.empty())
+      {
+        throw UsageError("--camera needs --render");
+      }
       cw::Diagnostics diag;
       auto model = LoadModel(a->Model, diag, a->Json);
       for (const auto& entry : options.Types)
@@ -63,15 +89,33 @@ Command RegisterRig(CLI::App& app)
             "' (`cutaway info " + a->Model + "` lists the parts)");
         }
       }
+      // Before rigging, so that no display means no outputs at all.
+      if (!a->Render.empty())
+      {
+        const std::string why = PrepareRendering();
+        if (!why.empty())
+        {
+          std::cerr << "cutaway: error: " << why << "\n";
+          return static_cast<int>(ExitNoDisplay);
+        }
+      }
       std::vector<cw::PartRigging> details;
       const cw::Rig rig = cw::RigModel(model, a->Model, options, &details);
       cw::WriteRig(rig, a->Out);
+      if (!a->Render.empty())
+      {
+        cw::WritePng(cw::RenderRig(model, rig, render), a->Render);
+      }
 
       if (a->Json)
       {
         nlohmann::ordered_json out;
         out["model"] = a->Model;
         out["rig"] = a->Out;
+        if (!a->Render.empty())
+        {
+          out["render"] = a->Render;
+        }
         out["parts"] = nlohmann::ordered_json::array();
         for (size_t i = 0; i < rig.Parts.size(); ++i)
         {
@@ -116,6 +160,10 @@ Command RegisterRig(CLI::App& app)
                     << (p.Auto ? "auto" : "user") << "\n";
         }
         std::cout << rig.Parts.size() << " parts rigged, written to " << a->Out << "\n";
+        if (!a->Render.empty())
+        {
+          std::cout << "mappings rendered to " << a->Render << "\n";
+        }
       }
       return static_cast<int>(ExitOk);
     } };

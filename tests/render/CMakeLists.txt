@@ -27,3 +27,11 @@ target_compile_definitions(test_illustration PRIVATE
   CUTAWAY_BINARY_DIR="${CMAKE_BINARY_DIR}")
 vtk_module_autoinit(TARGETS test_illustration MODULES ${VTK_LIBRARIES})
 gtest_discover_tests(test_illustration DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render)
+
+# Rig overlays (issue 3): the knee sample's mappings drawn over its translucent parts.
+add_executable(test_rig_render test_rig_render.cxx)
+target_link_libraries(test_rig_render PRIVATE cwio cwrender cwrigging GTest::gtest)
+target_include_directories(test_rig_render PRIVATE ${CUTAWAY_TESTS_DIR}/common)
+target_compile_definitions(test_rig_render PRIVATE CUTAWAY_RESOURCES="${PROJECT_SOURCE_DIR}/resources" CUTAWAY_SHARED_DATA="${CUTAWAY_SHARED_DATA}" CUTAWAY_BASELINES="${CUTAWAY_TESTS_DIR}/baselines" CUTAWAY_BINARY_DIR="${CMAKE_BINARY_DIR}")
+vtk_module_autoinit(TARGETS test_rig_render MODULES ${VTK_LIBRARIES})
+gtest_discover_tests(test_rig_render DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render)

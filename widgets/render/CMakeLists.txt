@@ -31,3 +31,4 @@ target_link_libraries(cwrender
 # library that creates render windows, or the first render crashes.
 vtk_module_autoinit(TARGETS cwrender MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle
   VTK::RenderingFreeType)
+target_sources(cwrender PRIVATE cwRigRenderer.cxx) # rig overlays (issue 3)
