@@ -206,3 +206,19 @@ TEST(Cli, ConvertToGlbAndObjKeepsNamesAndColours)
     }
   }
 }
+
+TEST(Cli, StaleDisplayFallsBackToOwnXvfb)
+{
+  // DISPLAY naming a server that is gone (a closed ssh forward) must not abort the render.
+  cwtest::TempDir dir;
+  const std::string png = dir.File("stale.png");
+  Result r = RunCutaway("render " + Sample() + " --size 120x90 -o " + png);
+  ASSERT_EQ(r.Code, 0) << r.Err;
+  const char* old = std::getenv("DISPLAY");
+  const std::string saved = old ? old : "";
+  ::setenv("DISPLAY", ":987", 1);
+  Result stale = RunCutaway("render " + Sample() + " --size 120x90 -o " + png + ".2.png");
+  old ? ::setenv("DISPLAY", saved.c_str(), 1) : ::unsetenv("DISPLAY");
+  EXPECT_EQ(stale.Code, 0) << stale.Err;
+  EXPECT_EQ(cwtest::ReadText(png + ".2.png"), cwtest::ReadText(png));
+}

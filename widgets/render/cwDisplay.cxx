@@ -1,5 +1,7 @@
 #include "cwDisplay.h"
 
+#include <X11/Xlib.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -64,12 +66,33 @@ void UseSoftwareRendering()
   ::setenv("GALLIUM_DRIVER", "llvmpipe", 0);
 }
 
+/// True when an X server answers at DISPLAY (a stale DISPLAY would abort VTK's first render).
+bool DisplayAnswers()
+{
+  Display* d = XOpenDisplay(nullptr);
+  if (!d)
+  {
+    return false;
+  }
+  XCloseDisplay(d);
+  return true;
+}
+
 std::string EnsureDisplay()
 {
-  const char* display = std::getenv("DISPLAY");
-  if ((display && *display) || XvfbPid > 0)
+  if (XvfbPid > 0)
   {
     return std::string();
+  }
+  const char* display = std::getenv("DISPLAY");
+  if (display && *display)
+  {
+    if (DisplayAnswers())
+    {
+      return std::string();
+    }
+    // DISPLAY names a server that is gone (an ssh session's forward, a killed Xvfb): use our own.
+    ::unsetenv("DISPLAY");
   }
   const std::string xvfb = FindXvfb();
   if (xvfb.empty())

@@ -13,8 +13,9 @@
 namespace cw
 {
 
-/// Makes sure DISPLAY names a usable X server. Returns "" on success, else a one-line
-/// reason (Xvfb not installed, did not start, ...). Safe to call more than once.
+/// Makes sure DISPLAY names a usable X server: one that answers, else a private Xvfb. Returns
+/// "" on success, else a one-line reason (Xvfb not installed, did not start, ...). Safe to
+/// call more than once.
 CWRENDER_EXPORT std::string EnsureDisplay();
 
 /// Forces software rendering through Mesa's llvmpipe, so every machine draws the same image
