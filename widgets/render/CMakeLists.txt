@@ -11,8 +11,10 @@ generate_export_header(cwillustration BASE_NAME cwillustration
   EXPORT_FILE_NAME ${CMAKE_CURRENT_BINARY_DIR}/cwillustration_export.h)
 target_include_directories(cwillustration PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 
-# Xlib: EnsureDisplay checks that DISPLAY answers before trusting it.
+# Xlib: EnsureDisplay checks that DISPLAY answers before trusting it. OpenGL: the render
+# pass calls GL directly (glGetError in VTK's debug-build error checks).
 find_package(X11 REQUIRED)
+find_package(OpenGL REQUIRED)
 add_library(cwrender
   cwDisplay.cxx
   cwImageCompare.cxx
@@ -28,7 +30,7 @@ target_link_libraries(cwrender
     cwio cwillustration VTK::CommonCore VTK::CommonDataModel VTK::RenderingOpenGL2
   PRIVATE
     VTK::RenderingCore VTK::RenderingOpenGL2 VTK::FiltersCore VTK::IOImage VTK::ImagingCore
-    VTK::InteractionStyle VTK::RenderingFreeType X11::X11)
+    VTK::InteractionStyle VTK::RenderingFreeType X11::X11 OpenGL::GL)
 # The factory overrides (vtkOpenGLRenderer for vtkRenderer, ...) must be registered in the
 # library that creates render windows, or the first render crashes.
 vtk_module_autoinit(TARGETS cwrender MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle
