@@ -4,14 +4,23 @@
 // per model). Incremental and resumable: only new or changed files (size, mtime) are read,
 // and an interrupted run (Ctrl-C, kill, crash) keeps what it finished and never leaves the
 // database unreadable. Format: filters/shape_search/README.md.
+//
+// Under mpirun (`mpirun -np N cutaway index ...`) every rank describes the models of its shard
+// (the i-th model of the sorted walk belongs to rank i % N), the ranks meet, and rank 0 merges
+// the records into basis, descriptors and catalog: the same database one process builds. A
+// failure on any rank fails the run (each failed rank says so; rank 0 names them all) and
+// leaves the catalog as it was. Without mpirun no MPI call is made.
 #include "cwCli.h"
 
 #include "cwAtomicFile.h"
 #include "cwModelRenderer.h"
+#include "cwMpi.h"
 #include "cwShapeIndex.h"
 
+#include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <exception>
 #include <iostream>
 #include <memory>
 #include <thread>
@@ -27,6 +36,24 @@ volatile std::sig_atomic_t Interrupted = 0;
 void OnInterrupt(int)
 {
   Interrupted = 1;
+}
+
+/// What a failed BuildShapeIndex becomes on the command line: a WriteError stays one (exit
+/// 4), any other runtime_error is bad input naming the database (exit 3).
+[[noreturn]] void RethrowAsCliError(const std::exception_ptr& failure, const std::string& db)
+{
+  try
+  {
+    std::rethrow_exception(failure);
+  }
+  catch (const cw::WriteError&)
+  {
+    throw;
+  }
+  catch (const std::runtime_error& e)
+  {
+    throw cw::InputError(db, "", e.what());
+  }
 }
 } // namespace
 
@@ -117,41 +144,162 @@ Command RegisterIndex(CLI::App& app)
         }
         return Interrupted == 0;
       };
+      // Under mpirun each rank describes its shard (model i of the sorted walk goes to rank
+      // i % N), all wait for each other, and rank 0 merges the records into the catalog.
+      MpiWorld mpi;
+      const bool sharded = mpi.Size() > 1;
+      o.Shards = mpi.Size();
+      o.Shard = mpi.Rank();
+      const std::string who = sharded
+        ? "rank " + std::to_string(mpi.Rank()) + " of " + std::to_string(mpi.Size()) + ": "
+        : std::string();
+      if (sharded && mpi.Rank() != 0)
+      {
+        o.Progress = [](const cw::ShapeIndexProgress&) { return Interrupted == 0; };
+      }
+      const auto start = std::chrono::steady_clock::now();
       // Ctrl-C stops after the model in hand: its record is written, the catalog untouched.
       auto previous = std::signal(SIGINT, OnInterrupt);
       cw::ShapeIndexReport report;
+      std::exception_ptr failure;
       try
       {
         report = cw::BuildShapeIndex(o);
       }
-      catch (const std::runtime_error& e)
+      catch (...)
       {
-        std::signal(SIGINT, previous);
-        if (dynamic_cast<const cw::WriteError*>(&e))
-        {
-          throw;
-        }
-        throw cw::InputError(a->Database, "", e.what());
+        failure = std::current_exception();
       }
       std::signal(SIGINT, previous);
+      if (failure && !sharded)
+      {
+        RethrowAsCliError(failure, a->Database);
+      }
+      int code = ExitOk;
+      std::string error;
+      if (failure)
+      {
+        try
+        {
+          RethrowAsCliError(failure, a->Database);
+        }
+        catch (const cw::WriteError& e)
+        {
+          code = ExitWriteFailed;
+          error = e.what();
+        }
+        catch (const std::exception& e)
+        {
+          code = ExitBadInput;
+          error = e.what();
+        }
+        catch (...)
+        {
+          code = ExitBadInput;
+          error = "unknown error";
+        }
+      }
+      else if (report.Cancelled)
+      {
+        code = 130;
+        error = "interrupted";
+      }
+      if (sharded && code != ExitOk)
+      {
+        // One write, so that the ranks' lines do not interleave.
+        std::fputs(("cutaway: error: " + who + error + "\n").c_str(), stderr);
+      }
+      // Collective: the barrier before the merge, and every rank learns every rank's outcome.
+      const std::vector<long long> all = mpi.AllGather(
+        { code, static_cast<long long>(report.Reused), static_cast<long long>(report.Computed) });
+      std::string failedRanks;
+      int firstCode = ExitOk;
+      std::size_t reused = 0, computed = 0;
+      for (int r = 0; r < mpi.Size(); ++r)
+      {
+        const int c = static_cast<int>(all[3 * r]);
+        reused += static_cast<std::size_t>(all[3 * r + 1]);
+        computed += static_cast<std::size_t>(all[3 * r + 2]);
+        if (c != ExitOk)
+        {
+          failedRanks += (failedRanks.empty() ? "" : ", ") + std::to_string(r);
+          firstCode = firstCode == ExitOk ? c : firstCode;
+        }
+      }
       if (!a->Quiet)
       {
         for (const auto& w : report.Warnings)
         {
-          std::cerr << "cutaway: warning: " << w << "\n";
+          std::cerr << "cutaway: warning: " << who << w << "\n";
         }
       }
-      if (report.Cancelled)
+      if (firstCode == 130)
       {
-        std::cerr << "cutaway: interrupted: " << report.Computed
-                  << " models were described and kept; run the same command again to finish\n";
+        if (mpi.Rank() == 0)
+        {
+          std::cerr << "cutaway: interrupted: " << computed
+                    << " models were described and kept; run the same command again to finish\n";
+        }
         return 130;
+      }
+      if (firstCode != ExitOk)
+      {
+        if (mpi.Rank() == 0)
+        {
+          const bool several = failedRanks.find(',') != std::string::npos;
+          std::fputs(
+            ("cutaway: error: indexing failed on rank" + std::string(several ? "s " : " ") +
+              failedRanks + " of " + std::to_string(mpi.Size()) + "; the catalog was not changed\n")
+              .c_str(),
+            stderr);
+        }
+        return firstCode;
+      }
+      if (sharded)
+      {
+        if (mpi.Rank() != 0)
+        {
+          return static_cast<int>(ExitOk);
+        }
+        cw::ShapeIndexReport fin;
+        try
+        {
+          fin = cw::FinalizeShapeIndex(o);
+        }
+        catch (const std::runtime_error& e)
+        {
+          if (dynamic_cast<const cw::WriteError*>(&e))
+          {
+            throw cw::WriteError(who + e.what());
+          }
+          throw cw::InputError(a->Database, "", who + e.what());
+        }
+        if (!a->Quiet)
+        {
+          for (const auto& w : fin.Warnings)
+          {
+            std::cerr << "cutaway: warning: " << who << w << "\n";
+          }
+        }
+        report.Files = fin.Files;
+        report.Failed = fin.Failed;
+        report.Removed = fin.Removed;
+        report.Retrained = fin.Retrained;
+        report.Reused = reused;
+        report.Computed = computed;
+        report.Seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       }
       std::cout << "indexed " << report.Files - report.Failed << " of " << report.Files
                 << " models (" << report.Reused << " unchanged, " << report.Computed
                 << " described, " << report.Failed << " unreadable, " << report.Removed
                 << " removed" << (report.Retrained ? ", basis retrained" : "") << ") in "
-                << report.Seconds << " s -> " << a->Database << "\n";
+                << report.Seconds << " s";
+      if (sharded)
+      {
+        std::cout << " on " << mpi.Size() << " MPI ranks";
+      }
+      std::cout << " -> " << a->Database << "\n";
       return static_cast<int>(ExitOk);
     } };
 }
