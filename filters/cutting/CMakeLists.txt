@@ -1,0 +1,21 @@
+# filters/cutting: cutting volumes and capped cuts (Li et al. 2007, section 5.1): the VTK-free
+# kernels cw::CuttingVolume (box, transverse tube, wedge volumes from a part's mapping and a
+# normalized parameter range) and cw::CutPart (part minus volume with caps, CGAL
+# corefinement, generalized winding numbers for open parts), and its VTK adaptor
+# vtkCwCutFilter. Links no Qt and no rendering module.
+find_package(CGAL REQUIRED)
+
+add_library(cwcutting
+  cwCut.cxx
+  cwCuttingVolume.cxx
+  vtkCwCutFilter.cxx
+  )
+generate_export_header(cwcutting BASE_NAME cwcutting
+  EXPORT_FILE_NAME ${CMAKE_CURRENT_BINARY_DIR}/cwcutting_export.h)
+target_include_directories(cwcutting PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(cwcutting
+  PUBLIC
+    cwrigging cwio Eigen3::Eigen
+    VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
+  PRIVATE
+    CGAL::CGAL)

@@ -1,0 +1,304 @@
+#include "cwCuttingVolume.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+
+namespace cw
+{
+namespace
+{
+using Eigen::Vector2d;
+using Eigen::Vector3d;
+
+Vector3d V(const Vec3& a)
+{
+  return Vector3d(a[0], a[1], a[2]);
+}
+
+void FlipIfInside(TriangleMesh& mesh)
+{
+  if (SignedVolume(mesh) < 0.0)
+  {
+    for (auto& t : mesh.Triangles)
+    {
+      std::swap(t[1], t[2]);
+    }
+  }
+}
+
+bool ValidRange(double a, double b)
+{
+  return std::isfinite(a) && std::isfinite(b) && a >= 0.0 && b <= 1.0 && a < b;
+}
+
+/// A point and frame of the axis; Tangent = Normal x Binormal.
+struct Section
+{
+  Vector3d Point, Tangent, Normal, Binormal;
+};
+
+/// Sections at uniformly spaced arc length over [u0, u1] of the axis, the ends pushed out by
+/// margin (model units) where the range reaches the axis' ends.
+bool SampleAxis(const RigTubeAxis& axis, double u0, double u1, int count, double marginFraction,
+  std::vector<Section>& sections)
+{
+  const size_t n = axis.Points.size();
+  if (n < 2 || axis.Tangents.size() != n || axis.Normals.size() != n)
+  {
+    return false;
+  }
+  std::vector<double> s(n, 0.0);
+  for (size_t i = 1; i < n; ++i)
+  {
+    s[i] = s[i - 1] + (V(axis.Points[i]) - V(axis.Points[i - 1])).norm();
+  }
+  const double length = s.back();
+  if (!(length > 0.0))
+  {
+    return false;
+  }
+  sections.clear();
+  count = std::max(count, 2);
+  size_t segment = 0;
+  for (int k = 0; k < count; ++k)
+  {
+    const double target = length * (u0 + (u1 - u0) * k / (count - 1));
+    while (segment + 2 < n && s[segment + 1] < target)
+    {
+      ++segment;
+    }
+    const double span = s[segment + 1] - s[segment];
+    const double f = span > 0.0 ? std::clamp((target - s[segment]) / span, 0.0, 1.0) : 0.0;
+    Section c;
+    c.Point = (1 - f) * V(axis.Points[segment]) + f * V(axis.Points[segment + 1]);
+    c.Tangent =
+      ((1 - f) * V(axis.Tangents[segment]) + f * V(axis.Tangents[segment + 1])).normalized();
+    Vector3d normal = (1 - f) * V(axis.Normals[segment]) + f * V(axis.Normals[segment + 1]);
+    normal -= normal.dot(c.Tangent) * c.Tangent;
+    if (normal.norm() < 1e-12 || !c.Tangent.allFinite())
+    {
+      return false;
+    }
+    c.Normal = normal.normalized();
+    c.Binormal = c.Tangent.cross(c.Normal);
+    sections.push_back(c);
+  }
+  const double margin = marginFraction * length;
+  if (u0 <= 0.0)
+  {
+    sections.front().Point -= margin * sections.front().Tangent;
+  }
+  if (u1 >= 1.0)
+  {
+    sections.back().Point += margin * sections.back().Tangent;
+  }
+  return true;
+}
+
+/// Extrudes a polygon given counter-clockwise in each section's (normal, binormal) plane;
+/// capTriangles triangulate the polygon (counter-clockwise).
+TriangleMesh Extrude(const std::vector<Section>& sections, const std::vector<Vector2d>& polygon,
+  const std::vector<std::array<int, 3>>& capTriangles)
+{
+  TriangleMesh mesh;
+  const int m = static_cast<int>(polygon.size());
+  for (const Section& c : sections)
+  {
+    for (const Vector2d& p : polygon)
+    {
+      mesh.Points.push_back(c.Point + p.x() * c.Normal + p.y() * c.Binormal);
+    }
+  }
+  const int last = static_cast<int>(sections.size()) - 1;
+  for (int i = 0; i < last; ++i)
+  {
+    for (int j = 0; j < m; ++j)
+    {
+      const int a = i * m + j, b = i * m + (j + 1) % m;
+      const int c = a + m, d = b + m;
+      mesh.Triangles.push_back({ { a, b, d } });
+      mesh.Triangles.push_back({ { a, d, c } });
+    }
+  }
+  for (const auto& t : capTriangles)
+  {
+    mesh.Triangles.push_back({ { t[0], t[2], t[1] } });
+    mesh.Triangles.push_back({ { last * m + t[0], last * m + t[1], last * m + t[2] } });
+  }
+  FlipIfInside(mesh);
+  return mesh;
+}
+
+double LargestRadius(const RigTubeAxis& axis, const TubeCutParameters& parameters)
+{
+  if (parameters.Radius > 0.0)
+  {
+    return parameters.Radius;
+  }
+  double r = 0.0;
+  for (double x : axis.Radii)
+  {
+    r = std::max(r, x);
+  }
+  return r;
+}
+
+} // namespace
+
+double SignedVolume(const TriangleMesh& mesh)
+{
+  double v = 0.0;
+  for (const auto& t : mesh.Triangles)
+  {
+    v += mesh.Points[t[0]].dot(mesh.Points[t[1]].cross(mesh.Points[t[2]]));
+  }
+  return v / 6.0;
+}
+
+CuttingVolume BoxCuttingVolume(
+  const RigBoxFrame& frame, const ParameterRange& range, const BoxCutParameters& parameters)
+{
+  CuttingVolume volume;
+  const double lo[3] = { range.U0, range.V0, range.W0 };
+  const double hi[3] = { range.U1, range.V1, range.W1 };
+  double tMin[3], tMax[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    const double length = frame.ExtentMax[k] - frame.ExtentMin[k];
+    if (!ValidRange(lo[k], hi[k]) || !(length > 0.0) || V(frame.Axes[k]).norm() < 1e-12)
+    {
+      return volume;
+    }
+    const double margin = parameters.EndMargin * length;
+    tMin[k] = frame.ExtentMin[k] + lo[k] * length - (lo[k] <= 0.0 ? margin : 0.0);
+    tMax[k] = frame.ExtentMin[k] + hi[k] * length + (hi[k] >= 1.0 ? margin : 0.0);
+  }
+  for (int c = 0; c < 8; ++c)
+  {
+    Vector3d p = V(frame.Origin);
+    for (int k = 0; k < 3; ++k)
+    {
+      p += ((c >> k) & 1 ? tMax[k] : tMin[k]) * V(frame.Axes[k]).normalized();
+    }
+    volume.Mesh.Points.push_back(p);
+  }
+  const int quads[6][4] = { { 0, 4, 6, 2 }, { 1, 3, 7, 5 }, { 0, 1, 5, 4 }, { 2, 6, 7, 3 },
+    { 0, 2, 3, 1 }, { 4, 5, 7, 6 } };
+  for (const auto& q : quads)
+  {
+    volume.Mesh.Triangles.push_back({ { q[0], q[1], q[2] } });
+    volume.Mesh.Triangles.push_back({ { q[0], q[2], q[3] } });
+  }
+  FlipIfInside(volume.Mesh);
+  return volume;
+}
+
+CuttingVolume TransverseTubeCuttingVolume(
+  const RigTubeAxis& axis, const ParameterRange& range, const TubeCutParameters& parameters)
+{
+  CuttingVolume volume;
+  const double radius = LargestRadius(axis, parameters);
+  std::vector<Section> sections;
+  if (!ValidRange(range.U0, range.U1) || !(radius > 0.0) ||
+    !SampleAxis(axis, range.U0, range.U1, parameters.Sections, parameters.EndMargin, sections))
+  {
+    return volume;
+  }
+  const double h = parameters.RectangleScale * radius;
+  const std::vector<Vector2d> rectangle = { { -h, -h }, { h, -h }, { h, h }, { -h, h } };
+  volume.Mesh = Extrude(sections, rectangle, { { { 0, 1, 2 } }, { { 0, 2, 3 } } });
+  return volume;
+}
+
+CuttingVolume WedgeCuttingVolume(
+  const RigTubeAxis& axis, const ParameterRange& range, const TubeCutParameters& parameters)
+{
+  CuttingVolume volume;
+  const double radius = LargestRadius(axis, parameters);
+  const double turn = range.V1 - range.V0;
+  const bool full = turn >= 1.0 - 1e-12;
+  std::vector<Section> sections;
+  if (!ValidRange(range.U0, range.U1) || !ValidRange(range.V0, range.V1) ||
+    !ValidRange(range.W0, range.W1) || !(radius > 0.0) || (full && range.W0 > 0.0) ||
+    !SampleAxis(axis, range.U0, range.U1, parameters.Sections, parameters.EndMargin, sections))
+  {
+    return volume;
+  }
+  const double outer = range.W1 * radius * (range.W1 >= 1.0 ? parameters.OuterRadiusScale : 1.0);
+  const double inner = range.W0 * radius;
+  const double a0 = 2.0 * M_PI * range.V0, a1 = 2.0 * M_PI * range.V1;
+  const int k = std::max(1, static_cast<int>(std::ceil(parameters.SegmentsPerTurn * turn)));
+  auto at = [&](double r, int j)
+  {
+    const double a = a0 + (a1 - a0) * j / k;
+    return Vector2d(r * std::cos(a), r * std::sin(a));
+  };
+  std::vector<Vector2d> polygon;
+  std::vector<std::array<int, 3>> caps;
+  if (full)
+  {
+    for (int j = 0; j < k; ++j)
+    {
+      polygon.push_back(at(outer, j));
+    }
+    for (int j = 1; j + 1 < k; ++j)
+    {
+      caps.push_back({ { 0, j, j + 1 } });
+    }
+  }
+  else if (inner <= 0.0)
+  {
+    polygon.push_back(Vector2d::Zero());
+    for (int j = 0; j <= k; ++j)
+    {
+      polygon.push_back(at(outer, j));
+    }
+    for (int j = 1; j <= k; ++j)
+    {
+      caps.push_back({ { 0, j, j + 1 } });
+    }
+  }
+  else
+  {
+    for (int j = 0; j <= k; ++j)
+    {
+      polygon.push_back(at(outer, j));
+    }
+    for (int j = k; j >= 0; --j)
+    {
+      polygon.push_back(at(inner, j));
+    }
+    const int m = 2 * (k + 1);
+    for (int j = 0; j < k; ++j)
+    {
+      caps.push_back({ { j, j + 1, m - 2 - j } });
+      caps.push_back({ { j, m - 2 - j, m - 1 - j } });
+    }
+  }
+  volume.Mesh = Extrude(sections, polygon, caps);
+  return volume;
+}
+
+RigTubeAxis TubeAxisOfCylinder(const RigCylinderAxis& cylinder)
+{
+  RigTubeAxis axis;
+  const Vector3d o = V(cylinder.Origin);
+  const Vector3d d = V(cylinder.Direction).normalized();
+  Vector3d helper = std::abs(d.x()) < 0.9 ? Vector3d::UnitX() : Vector3d::UnitY();
+  const Vector3d n = (helper - helper.dot(d) * d).normalized();
+  const Vector3d b = d.cross(n);
+  for (int i = 0; i < 2; ++i)
+  {
+    const Vector3d p = o + (i * cylinder.Length) * d;
+    axis.Points.push_back({ { p.x(), p.y(), p.z() } });
+    axis.Tangents.push_back({ { d.x(), d.y(), d.z() } });
+    axis.Normals.push_back({ { n.x(), n.y(), n.z() } });
+    axis.Binormals.push_back({ { b.x(), b.y(), b.z() } });
+    axis.Radii.push_back(cylinder.Radius);
+  }
+  return axis;
+}
+
+} // namespace cw

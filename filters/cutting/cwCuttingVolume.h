@@ -1,0 +1,96 @@
+// Cutting volumes (Li et al. 2007, section 5.1, "Cutaway representation"): a cut is an
+// axis-aligned range in a part's parameter space; this maps it to a closed, outward-oriented
+// polyhedral solid in model space that CutPart subtracts from the part.
+//
+// Parameters are normalized to [0, 1] over the mapping's maximum extents:
+//  - box: u, v, w along the frame's axes from extent_min to extent_max ("Object-aligned box
+//    cutting volumes");
+//  - tubes: u along the axis by arc length from its first to its last point, v the angle as
+//    a fraction of a full turn from the frame's normal (towards the binormal), w the radius as
+//    a fraction of the largest radius ("Tubular cutting volumes"). A transverse cut is a u
+//    range: rectangles in the normal planes at uniformly spaced points of the axis, large
+//    enough to enclose the cross-section, connected and capped. A wedge is a (u, v, w) box: a
+//    planar wedge (annular sector when w0 > 0) extruded along the axis.
+// A range that reaches a maximum extent (0 or 1) is pushed past it by a margin, so a cut at
+// the extent goes cleanly through the part instead of leaving faces coplanar with its ends.
+// VTK-free.
+#ifndef cwCuttingVolume_h
+#define cwCuttingVolume_h
+
+#include "cwRig.h"
+#include "cwRiggingMesh.h"
+#include "cwcutting_export.h"
+
+namespace cw
+{
+
+/// An axis-aligned box in a mapping's normalized parameter space. Each range in [0, 1],
+/// lower <= upper. Defaults: the whole space.
+struct CWCUTTING_EXPORT ParameterRange
+{
+  double U0 = 0.0, U1 = 1.0;
+  double V0 = 0.0, V1 = 1.0;
+  double W0 = 0.0, W1 = 1.0;
+};
+
+/// A closed, outward-oriented triangle mesh in model space (section 5.1: "polyhedral solids").
+struct CWCUTTING_EXPORT CuttingVolume
+{
+  TriangleMesh Mesh;
+  bool IsValid() const { return !this->Mesh.Triangles.empty(); }
+};
+
+struct CWCUTTING_EXPORT BoxCutParameters
+{
+  /// How far a range reaching 0 or 1 is pushed past the extent, as a fraction of that axis'
+  /// extent length. Default 0.01; range [0, 1].
+  double EndMargin = 0.01;
+};
+
+struct CWCUTTING_EXPORT TubeCutParameters
+{
+  /// Sections (rectangles or wedges) placed uniformly by arc length over the u range, at
+  /// least 2. Default 32; range [2, 4096].
+  int Sections = 32;
+  /// Largest radius of the tube (model units), the w = 1 extent; 0 (default) takes the
+  /// largest of the axis' Radii. Range [0, inf).
+  double Radius = 0.0;
+  /// Transverse cuts: half the side of the rectangle, as a multiple of the largest radius,
+  /// so that it encloses the cross-section. Default 1.5; range [1, 100].
+  double RectangleScale = 1.5;
+  /// Wedges: the outer radius when w1 = 1, as a multiple of the largest radius, so that the
+  /// wedge cuts clean through the surface. Default 1.5; range [1, 100].
+  double OuterRadiusScale = 1.5;
+  /// Wedges: segments of the arc for a full turn. Default 128; range [8, 4096].
+  int SegmentsPerTurn = 128;
+  /// How far a u range reaching 0 or 1 is extended along the end tangent, as a fraction of
+  /// the curve length. Default 0.05; range [0, 1].
+  double EndMargin = 0.05;
+};
+
+/// The box (u, v, w) range of a box frame as an oriented box (12 triangles). Invalid for an
+/// empty range or a degenerate frame.
+CWCUTTING_EXPORT CuttingVolume BoxCuttingVolume(
+  const RigBoxFrame& frame, const ParameterRange& range, const BoxCutParameters& parameters = {});
+
+/// Transverse cut of a long tube over [range.U0, range.U1] (v and w ignored: their maximum
+/// extents). Invalid for fewer than 2 axis points, an empty u range or no radius.
+CWCUTTING_EXPORT CuttingVolume TransverseTubeCuttingVolume(
+  const RigTubeAxis& axis, const ParameterRange& range, const TubeCutParameters& parameters = {});
+
+/// Wedge cut of a tube: (u, v, w) range; v1 - v0 = 1 with w0 = 0 gives a round transverse
+/// cut. Invalid as TransverseTubeCuttingVolume, or for w1 <= w0, or a full turn with w0 > 0
+/// (a ring is not a wedge).
+CWCUTTING_EXPORT CuttingVolume WedgeCuttingVolume(
+  const RigTubeAxis& axis, const ParameterRange& range, const TubeCutParameters& parameters = {});
+
+/// A short tube's axis as a two-point tube axis (frames from the direction; Radii = radius),
+/// so its cuts are the long-tube cuts.
+CWCUTTING_EXPORT RigTubeAxis TubeAxisOfCylinder(const RigCylinderAxis& cylinder);
+
+/// Signed enclosed volume (divergence theorem); positive for outward-oriented closed meshes.
+CWCUTTING_EXPORT double SignedVolume(const TriangleMesh& mesh);
+
+} // namespace cw
+
+#endif

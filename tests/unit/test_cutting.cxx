@@ -1,0 +1,400 @@
+// Unit tests of the cutting kernels (Li et al. 2007, section 5.1): cutting volumes from
+// mappings and the capped cut, against analytic volumes and curve parameters.
+#include "cwCut.h"
+#include "cwCuttingVolume.h"
+#include "vtkCwCutFilter.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkCommand.h>
+#include <vtkDataArray.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+namespace
+{
+using Eigen::Vector3d;
+
+void OrientOutward(cw::TriangleMesh& m)
+{
+  if (cw::SignedVolume(m) < 0)
+  {
+    for (auto& t : m.Triangles)
+    {
+      std::swap(t[1], t[2]);
+    }
+  }
+}
+
+/// A tube of radius r around center(s), s in [0, 1], with frame normal(s) (binormal =
+/// tangent x normal is given as binormal(s)); capped with fans when capped.
+cw::TriangleMesh Tube(const std::function<Vector3d(double)>& center,
+  const std::function<Vector3d(double)>& normal, const std::function<Vector3d(double)>& binormal,
+  double r, int rings, int segments, bool capped)
+{
+  cw::TriangleMesh m;
+  for (int i = 0; i <= rings; ++i)
+  {
+    const double s = double(i) / rings;
+    for (int j = 0; j < segments; ++j)
+    {
+      const double a = 2 * M_PI * j / segments;
+      m.Points.push_back(center(s) + r * (std::cos(a) * normal(s) + std::sin(a) * binormal(s)));
+    }
+  }
+  auto id = [&](int i, int j) { return i * segments + (j % segments); };
+  for (int i = 0; i < rings; ++i)
+  {
+    for (int j = 0; j < segments; ++j)
+    {
+      m.Triangles.push_back({ { id(i, j), id(i, j + 1), id(i + 1, j + 1) } });
+      m.Triangles.push_back({ { id(i, j), id(i + 1, j + 1), id(i + 1, j) } });
+    }
+  }
+  if (capped)
+  {
+    const int c0 = static_cast<int>(m.Points.size());
+    m.Points.push_back(center(0));
+    m.Points.push_back(center(1));
+    for (int j = 0; j < segments; ++j)
+    {
+      m.Triangles.push_back({ { c0, id(0, j + 1), id(0, j) } });
+      m.Triangles.push_back({ { c0 + 1, id(rings, j), id(rings, j + 1) } });
+    }
+  }
+  return m;
+}
+
+cw::TriangleMesh Cylinder(double r, double h, int segments, bool capped)
+{
+  return Tube([h](double s) { return Vector3d(0, 0, s * h); },
+    [](double) { return Vector3d::UnitX(); }, [](double) { return Vector3d::UnitY(); }, r, 4,
+    segments, capped);
+}
+
+cw::TriangleMesh Sphere(double r, int rings, int segments)
+{
+  cw::TriangleMesh m;
+  m.Points.push_back(Vector3d(0, 0, r));
+  for (int i = 1; i < rings; ++i)
+  {
+    const double p = M_PI * i / rings;
+    for (int j = 0; j < segments; ++j)
+    {
+      const double a = 2 * M_PI * j / segments;
+      m.Points.push_back(
+        r * Vector3d(std::sin(p) * std::cos(a), std::sin(p) * std::sin(a), std::cos(p)));
+    }
+  }
+  m.Points.push_back(Vector3d(0, 0, -r));
+  const int bottom = static_cast<int>(m.Points.size()) - 1;
+  auto id = [&](int i, int j) { return 1 + (i - 1) * segments + (j % segments); };
+  for (int j = 0; j < segments; ++j)
+  {
+    m.Triangles.push_back({ { 0, id(1, j), id(1, j + 1) } });
+    m.Triangles.push_back({ { bottom, id(rings - 1, j + 1), id(rings - 1, j) } });
+    for (int i = 1; i + 1 < rings; ++i)
+    {
+      m.Triangles.push_back({ { id(i, j), id(i + 1, j), id(i + 1, j + 1) } });
+      m.Triangles.push_back({ { id(i, j), id(i + 1, j + 1), id(i, j + 1) } });
+    }
+  }
+  OrientOutward(m);
+  return m;
+}
+
+cw::RigBoxFrame Frame(const cw::Vec3& lo, const cw::Vec3& hi)
+{
+  cw::RigBoxFrame f;
+  f.ExtentMin = lo;
+  f.ExtentMax = hi;
+  return f;
+}
+
+class CylinderMinusWedge : public ::testing::TestWithParam<double>
+{
+};
+
+TEST_P(CylinderMinusWedge, VolumeIsAnalyticAndResultClosed)
+{
+  const double r = 1.0, h = 2.0, turn = GetParam();
+  const cw::TriangleMesh cylinder = Cylinder(r, h, 256, true);
+  ASSERT_GT(cw::SignedVolume(cylinder), 0);
+  cw::RigCylinderAxis c;
+  c.Radius = r;
+  c.Length = h;
+  cw::ParameterRange range;
+  range.V0 = 0.013; // off the cylinder's vertex angles, as a user's cut would be
+  range.V1 = range.V0 + turn;
+  const cw::CuttingVolume wedge = cw::WedgeCuttingVolume(cw::TubeAxisOfCylinder(c), range);
+  ASSERT_TRUE(wedge.IsValid());
+  EXPECT_TRUE(cw::IsClosedAndOriented(wedge.Mesh));
+  const cw::CutResult cut = cw::CutPart(cylinder, wedge.Mesh);
+  ASSERT_TRUE(cut.Ok) << cut.Error;
+  const double expected = (1.0 - turn) * M_PI * r * r * h;
+  const double error = std::abs(cw::SignedVolume(cut.Mesh) - expected) / expected;
+  std::printf("wedge %.3f turn: relative volume error %.2e, %d cap triangles\n", turn, error,
+    cut.NumberOfCapTriangles);
+  EXPECT_LT(error, 0.01);
+  EXPECT_TRUE(cw::IsClosedAndOriented(cut.Mesh));
+  EXPECT_GT(cut.NumberOfCapTriangles, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Turns, CylinderMinusWedge, ::testing::Values(0.125, 0.25, 0.6));
+
+TEST(SphereMinusBox, VolumeIsAnalyticAndResultClosed)
+{
+  const cw::TriangleMesh sphere = Sphere(1.0, 96, 192);
+  cw::ParameterRange range;
+  range.U0 = 0.65; // x >= 0.3 over extents [-1, 1]
+  const cw::CuttingVolume box = cw::BoxCuttingVolume(Frame({ -1, -1, -1 }, { 1, 1, 1 }), range);
+  ASSERT_TRUE(box.IsValid());
+  const cw::CutResult cut = cw::CutPart(sphere, box.Mesh);
+  ASSERT_TRUE(cut.Ok) << cut.Error;
+  const double capHeight = 0.7;
+  const double expected = 4.0 / 3.0 * M_PI - M_PI * capHeight * capHeight * (3.0 - capHeight) / 3.0;
+  const double error = std::abs(cw::SignedVolume(cut.Mesh) - expected) / expected;
+  std::printf("sphere minus box: relative volume error %.2e\n", error);
+  EXPECT_LT(error, 0.01);
+  EXPECT_TRUE(cw::IsClosedAndOriented(cut.Mesh));
+  for (size_t i = 0; i < cut.Mesh.Triangles.size(); ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      EXPECT_LE(cut.Mesh.Points[cut.Mesh.Triangles[i][k]].x(), 0.3 + 1e-9);
+    }
+  }
+}
+
+TEST(TransverseTubeCut, RemovesExactlyTheRequestedRangeOfABentTube)
+{
+  // A quarter torus: centreline of radius 5 in the xy plane, tube radius 0.5; u = angle / 90°.
+  const double R = 5.0, r = 0.5, quarter = M_PI / 2;
+  auto center = [&](double s) -> Vector3d
+  { return R * Vector3d(std::cos(quarter * s), std::sin(quarter * s), 0); };
+  auto normal = [&](double s)
+  { return Vector3d(-std::cos(quarter * s), -std::sin(quarter * s), 0); };
+  auto tangent = [&](double s)
+  { return Vector3d(-std::sin(quarter * s), std::cos(quarter * s), 0); };
+  auto binormal = [&](double s) -> Vector3d { return tangent(s).cross(normal(s)); };
+  // 120 rings: the cut planes pass through rings of vertices (the degenerate case);
+  // 121: they cross the tube between rings.
+  for (int rings : { 120, 121 })
+  {
+    SCOPED_TRACE(rings);
+    const cw::TriangleMesh tube = Tube(center, normal, binormal, r, rings, 48, true);
+    ASSERT_GT(cw::SignedVolume(tube), 0);
+    cw::RigTubeAxis axis;
+    const int n = 64;
+    for (int i = 0; i <= n; ++i)
+    {
+      const double s = double(i) / n;
+      auto v = [](const Vector3d& p) { return cw::Vec3{ { p.x(), p.y(), p.z() } }; };
+      axis.Points.push_back(v(center(s)));
+      axis.Tangents.push_back(v(tangent(s)));
+      axis.Normals.push_back(v(normal(s)));
+      axis.Binormals.push_back(v(binormal(s)));
+      axis.Radii.push_back(r);
+    }
+    cw::ParameterRange range;
+    range.U0 = 16.0 / n; // on axis vertices, where the chordal polyline meets the arc
+    range.U1 = 40.0 / n;
+    const cw::CuttingVolume volume = cw::TransverseTubeCuttingVolume(axis, range);
+    ASSERT_TRUE(volume.IsValid());
+    EXPECT_TRUE(cw::IsClosedAndOriented(volume.Mesh));
+    const cw::CutResult cut = cw::CutPart(tube, volume.Mesh);
+    ASSERT_TRUE(cut.Ok) << cut.Error;
+    EXPECT_TRUE(cw::IsClosedAndOriented(cut.Mesh));
+    auto parameter = [&](const Vector3d& p) { return std::atan2(p.y(), p.x()) / quarter; };
+    bool nearU0 = false, nearU1 = false;
+    double worst = 0.0;
+    for (size_t i = 0; i < cut.Mesh.Triangles.size(); ++i)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const double u = parameter(cut.Mesh.Points[cut.Mesh.Triangles[i][k]]);
+        const double inside = std::min(u - range.U0, range.U1 - u); // > 0: inside the cut
+        worst = std::max(worst, inside);
+        nearU0 = nearU0 || std::abs(u - range.U0) < 1e-9;
+        nearU1 = nearU1 || std::abs(u - range.U1) < 1e-9;
+        if (cut.CutSurface[i])
+        {
+          EXPECT_LT(std::min(std::abs(u - range.U0), std::abs(u - range.U1)), 1e-9);
+        }
+      }
+    }
+    std::printf("transverse cut: deepest remaining point %.2e inside the u range\n", worst);
+    EXPECT_LT(worst, 1e-9);
+    EXPECT_TRUE(nearU0);
+    EXPECT_TRUE(nearU1);
+    const double expected = (1.0 - (range.U1 - range.U0)) * cw::SignedVolume(tube);
+    EXPECT_NEAR(cw::SignedVolume(cut.Mesh), expected, 0.01 * expected);
+  }
+}
+
+TEST(OpenPartCut, CapsOnlyInsideThePart)
+{
+  // An uncapped tube (radius 1, z in [0, 2]) cut by a slab z in [0.8, 1.2] that reaches far
+  // beyond it: caps must be the two discs inside the tube, nothing outside it.
+  const cw::TriangleMesh tube = Cylinder(1.0, 2.0, 128, false);
+  ASSERT_FALSE(cw::IsClosedAndOriented(tube));
+  cw::ParameterRange range;
+  range.W0 = 0.4;
+  range.W1 = 0.6;
+  const cw::CuttingVolume slab = cw::BoxCuttingVolume(Frame({ -3, -3, 0 }, { 3, 3, 2 }), range);
+  const cw::CutResult cut = cw::CutPart(tube, slab.Mesh);
+  ASSERT_TRUE(cut.Ok) << cut.Error;
+  double capArea = 0.0;
+  for (size_t i = 0; i < cut.Mesh.Triangles.size(); ++i)
+  {
+    const auto& t = cut.Mesh.Triangles[i];
+    const Vector3d& a = cut.Mesh.Points[t[0]];
+    const Vector3d& b = cut.Mesh.Points[t[1]];
+    const Vector3d& c = cut.Mesh.Points[t[2]];
+    const Vector3d centroid = (a + b + c) / 3.0;
+    if (cut.CutSurface[i])
+    {
+      EXPECT_LT(centroid.head<2>().norm(), 1.0);
+      const Vector3d n = (b - a).cross(c - a);
+      capArea += 0.5 * n.norm();
+      // Outward from the remaining part: towards the removed slab's middle.
+      EXPECT_GT(n.z() * (1.0 - centroid.z()), 0.0);
+    }
+    else
+    {
+      EXPECT_FALSE(centroid.z() > 0.8 + 1e-9 && centroid.z() < 1.2 - 1e-9);
+    }
+  }
+  const double expected = 2.0 * 0.5 * 128 * std::sin(2 * M_PI / 128); // two polygonal discs
+  std::printf("open part: cap area error %.2e\n", std::abs(capArea - expected) / expected);
+  EXPECT_NEAR(capArea, expected, 0.01 * expected);
+}
+
+TEST(SphereMinusBox, InsideOutPartGetsCapsFacingItsWay)
+{
+  cw::TriangleMesh sphere = Sphere(1.0, 48, 96);
+  for (auto& t : sphere.Triangles)
+  {
+    std::swap(t[1], t[2]);
+  }
+  cw::ParameterRange range;
+  range.U0 = 0.65;
+  const cw::CutResult cut =
+    cw::CutPart(sphere, cw::BoxCuttingVolume(Frame({ -1, -1, -1 }, { 1, 1, 1 }), range).Mesh);
+  ASSERT_TRUE(cut.Ok) << cut.Error;
+  EXPECT_GT(cut.NumberOfCapTriangles, 0);
+  EXPECT_TRUE(cw::IsClosedAndOriented(cut.Mesh));
+  EXPECT_LT(cw::SignedVolume(cut.Mesh), 0.0); // still inside-out, consistently
+}
+
+TEST(CuttingVolume, InvalidRangesGiveNoVolume)
+{
+  cw::ParameterRange range;
+  range.U0 = 0.7;
+  range.U1 = 0.2;
+  EXPECT_FALSE(cw::BoxCuttingVolume(Frame({ 0, 0, 0 }, { 1, 1, 1 }), range).IsValid());
+  cw::RigTubeAxis axis;
+  EXPECT_FALSE(cw::TransverseTubeCuttingVolume(axis, {}).IsValid());
+  cw::ParameterRange ring;
+  ring.W0 = 0.5;
+  cw::RigCylinderAxis c;
+  EXPECT_FALSE(cw::WedgeCuttingVolume(cw::TubeAxisOfCylinder(c), ring).IsValid());
+}
+
+TEST(CutPart, EmptyPartAndMissedVolume)
+{
+  const cw::CuttingVolume box = cw::BoxCuttingVolume(Frame({ 5, 5, 5 }, { 6, 6, 6 }), {});
+  EXPECT_TRUE(cw::CutPart(cw::TriangleMesh(), box.Mesh).Ok);
+  const cw::TriangleMesh sphere = Sphere(1.0, 16, 32);
+  const cw::CutResult cut = cw::CutPart(sphere, box.Mesh);
+  ASSERT_TRUE(cut.Ok);
+  EXPECT_EQ(cut.NumberOfCapTriangles, 0);
+  EXPECT_EQ(cut.Mesh.Triangles.size(), sphere.Triangles.size());
+}
+
+vtkSmartPointer<vtkPolyData> ToPolyData(const cw::TriangleMesh& m)
+{
+  vtkNew<vtkPoints> points;
+  for (const auto& p : m.Points)
+  {
+    points->InsertNextPoint(p.data());
+  }
+  vtkNew<vtkCellArray> polys;
+  for (const auto& t : m.Triangles)
+  {
+    const vtkIdType ids[3] = { t[0], t[1], t[2] };
+    polys->InsertNextCell(3, ids);
+  }
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(points);
+  poly->SetPolys(polys);
+  return poly;
+}
+
+struct ErrorCounter : public vtkCommand
+{
+  static ErrorCounter* New() { return new ErrorCounter; }
+  void Execute(vtkObject*, unsigned long, void*) override { ++this->Errors; }
+  int Errors = 0;
+};
+
+TEST(vtkCwCutFilter, MarksCapsWithOutwardNormals)
+{
+  const cw::TriangleMesh tube = Cylinder(1.0, 2.0, 64, false);
+  cw::ParameterRange range;
+  range.W0 = 0.4;
+  range.W1 = 0.6;
+  const cw::CuttingVolume slab = cw::BoxCuttingVolume(Frame({ -3, -3, 0 }, { 3, 3, 2 }), range);
+  vtkNew<vtkCwCutFilter> filter;
+  vtkNew<ErrorCounter> errors;
+  filter->AddObserver(vtkCommand::ErrorEvent, errors);
+  filter->SetInputData(ToPolyData(tube));
+  filter->SetCuttingVolumeData(ToPolyData(slab.Mesh));
+  filter->Update();
+  EXPECT_EQ(errors->Errors, 0);
+  vtkPolyData* out = filter->GetOutput();
+  vtkDataArray* flags = out->GetCellData()->GetArray("cut_surface");
+  vtkDataArray* normals = out->GetCellData()->GetNormals();
+  ASSERT_NE(flags, nullptr);
+  ASSERT_NE(normals, nullptr);
+  int caps = 0;
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+  {
+    if (flags->GetTuple1(c) == 1)
+    {
+      ++caps;
+      double bounds[6];
+      out->GetCell(c)->GetBounds(bounds);
+      const double z = 0.5 * (bounds[4] + bounds[5]);
+      EXPECT_NEAR(std::abs(normals->GetComponent(c, 2)), 1.0, 1e-9);
+      EXPECT_GT(normals->GetComponent(c, 2) * (1.0 - z), 0.0); // out of the solid, into the cut
+    }
+  }
+  EXPECT_GT(caps, 0);
+
+  // An empty part gives an empty output; a missing volume is an error.
+  vtkNew<vtkCwCutFilter> empty;
+  vtkNew<ErrorCounter> emptyErrors;
+  empty->AddObserver(vtkCommand::ErrorEvent, emptyErrors);
+  empty->SetInputData(vtkNew<vtkPolyData>());
+  empty->SetCuttingVolumeData(ToPolyData(slab.Mesh));
+  empty->Update();
+  EXPECT_EQ(emptyErrors->Errors, 0);
+  EXPECT_EQ(empty->GetOutput()->GetNumberOfCells(), 0);
+  vtkNew<vtkCwCutFilter> noVolume;
+  vtkNew<ErrorCounter> noVolumeErrors;
+  noVolume->AddObserver(vtkCommand::ErrorEvent, noVolumeErrors);
+  noVolume->SetInputData(ToPolyData(tube));
+  noVolume->SetCuttingVolumeData(vtkNew<vtkPolyData>());
+  noVolume->Update();
+  EXPECT_EQ(noVolumeErrors->Errors, 1);
+}
+
+} // namespace
