@@ -18,9 +18,9 @@ add_library(cwio
   cwOffReader.cxx
   cwPlyReader.cxx
   cwRig.cxx
+  cwStlReader.cxx
   cwStroke.cxx
   cwVrmlReader.cxx
-  cwVtkFormatReaders.cxx
   cwVtpReader.cxx
   )
 generate_export_header(cwio BASE_NAME cwio EXPORT_FILE_NAME ${CMAKE_CURRENT_BINARY_DIR}/cwio_export.h)

@@ -15,6 +15,7 @@
 #include <vtkXMLPolyDataWriter.h>
 
 #include <cmath>
+#include <cstring>
 #include <random>
 
 #include <sys/stat.h>
@@ -647,7 +648,7 @@ TEST(HandWrittenVtkReaders, FuzzCrashFilesGiveInputErrors)
   for (const auto& entry : std::filesystem::directory_iterator(crashes))
   {
     const std::string ext = cw::LowerExtension(entry.path().string());
-    if (ext == ".vtk" || ext == ".vtp")
+    if (cw::IsMeshExtension(ext))
     {
       SCOPED_TRACE(entry.path().string());
       ExpectInputError(entry.path().string());
@@ -850,4 +851,39 @@ TEST(HandWrittenVtkReaders, KneeSampleMatchesVtkReader)
     ++files;
   }
   EXPECT_EQ(files, 18);
+}
+
+TEST(Readers, StlAsciiSolidsAndBinaryDetection)
+{
+  cwtest::TempDir dir;
+  const std::string facet = "facet normal 0 0 1\n outer loop\n  vertex 0 0 0\n  vertex 1 0 0\n"
+                            "  vertex 0 1 0\n endloop\nendfacet\n";
+  const std::string facet2 = "facet normal 0 0 1\n outer loop\n  vertex 1 0 0\n  vertex 1 1 0\n"
+                             "  vertex 0 1 0\n endloop\nendfacet\n";
+  // Two solids → two named parts; shared corners merged.
+  auto two = cw::ReadModel(cwtest::WriteText(dir.File("two.stl"),
+    "solid left\n" + facet + facet2 + "endsolid left\nsolid right\n" + facet + "endsolid right\n"));
+  ASSERT_EQ(cw::GetNumberOfParts(two), 2u);
+  EXPECT_EQ(cw::GetPartName(two, 0), "left");
+  EXPECT_EQ(cw::GetPartName(two, 1), "right");
+  EXPECT_EQ(cw::GetPartMesh(two, 0)->GetNumberOfPoints(), 4);
+  EXPECT_EQ(cw::GetPartMesh(two, 0)->GetNumberOfPolys(), 2);
+  // One solid takes the file's name.
+  auto one =
+    cw::ReadModel(cwtest::WriteText(dir.File("wedge.stl"), "solid x\n" + facet + "endsolid x\n"));
+  EXPECT_EQ(cw::GetPartName(one, 0), "wedge");
+  // A binary file whose 80-byte header starts with "solid" is still binary (its size fits).
+  std::string bin(84 + 50, '\0');
+  std::memcpy(&bin[0], "solid but binary", 16);
+  const uint32_t n = 1;
+  std::memcpy(&bin[80], &n, 4);
+  const float tri[12] = { 0, 0, 1, 0, 0, 0, 2, 0, 0, 0, 2, 0 };
+  std::memcpy(&bin[84], tri, sizeof tri);
+  auto b = cw::ReadModel(cwtest::WriteText(dir.File("bin.stl"), bin));
+  EXPECT_EQ(cw::GetNumberOfTriangles(b), 1);
+  // Malformed ASCII names the line.
+  EXPECT_NE(ExpectInputError(cwtest::WriteText(dir.File("bad.stl"),
+                               "solid x\nfacet normal 0 0 1\n outer loop\n  vertex 0 zero 0\n"))
+              .find("line 4"),
+    std::string::npos);
 }
