@@ -1,5 +1,6 @@
 // Runs the real `cutaway` binary: documented exit codes (0 ok, 2 usage, 3 bad input), one
 // line on stderr naming the file and the problem, JSON as documented, no partial outputs.
+#include "cwCliRun.h"
 #include "cwTestUtil.h"
 
 #include <nlohmann/json.hpp>
@@ -12,34 +13,8 @@
 namespace
 {
 
-struct Result
-{
-  int Code = -1;
-  std::string Out, Err;
-};
-
-Result RunCutaway(const std::string& args)
-{
-  cwtest::TempDir dir;
-  const std::string errFile = dir.File("stderr.txt");
-  const std::string cmd = std::string(CUTAWAY_EXE) + " " + args + " 2>" + errFile;
-  Result r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p)
-  {
-    return r;
-  }
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0)
-  {
-    r.Out.append(buf.data(), n);
-  }
-  int status = ::pclose(p);
-  r.Code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  r.Err = cwtest::ReadText(errFile);
-  return r;
-}
+using Result = cwtest::CliResult;
+using cwtest::RunCutaway;
 
 std::string Sample()
 {

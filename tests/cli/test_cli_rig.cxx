@@ -1,6 +1,7 @@
 // `cutaway rig` end to end on the bundled knee sample: the rig file has the fields issue 3
 // requires for every part (so that other tools can read it), --type overrides, usage errors
 // exit 2 and bad models exit 3 with one stderr line, leaving no rig file; --render writes a PNG.
+#include "cwCliRun.h"
 #include "cwRig.h"
 #include "cwTestUtil.h"
 
@@ -19,34 +20,8 @@ namespace
 
 const std::string KneeSample = std::string(CUTAWAY_RESOURCES) + "/knee-sample/knee-sample.mrml";
 
-struct Result
-{
-  int Code = -1;
-  std::string Out, Err;
-};
-
-Result RunCutaway(const std::string& args)
-{
-  cwtest::TempDir dir;
-  const std::string errFile = dir.File("stderr.txt");
-  const std::string cmd = std::string(CUTAWAY_EXE) + " " + args + " 2>" + errFile;
-  Result r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p)
-  {
-    return r;
-  }
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0)
-  {
-    r.Out.append(buf.data(), n);
-  }
-  const int status = ::pclose(p);
-  r.Code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  r.Err = cwtest::ReadText(errFile);
-  return r;
-}
+using Result = cwtest::CliResult;
+using cwtest::RunCutaway;
 
 size_t Lines(const std::string& text)
 {

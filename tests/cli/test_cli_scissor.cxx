@@ -1,5 +1,6 @@
 // `cutaway scissor` end to end: parts written and reported as documented, over-draw and laser
 // runs, bad stroke files and strokes off the mesh exit 3 naming the file, usage errors exit 2.
+#include "cwCliRun.h"
 #include "cwModelReader.h"
 #include "cwModelWriter.h"
 #include "cwScissorShapes.h"
@@ -21,34 +22,8 @@
 namespace
 {
 
-struct Result
-{
-  int Code = -1;
-  std::string Out, Err;
-};
-
-Result RunCutaway(const std::string& args)
-{
-  cwtest::TempDir dir;
-  const std::string errFile = dir.File("stderr.txt");
-  const std::string cmd = std::string(CUTAWAY_EXE) + " " + args + " 2>" + errFile;
-  Result r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p)
-  {
-    return r;
-  }
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0)
-  {
-    r.Out.append(buf.data(), n);
-  }
-  const int status = ::pclose(p);
-  r.Code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  r.Err = cwtest::ReadText(errFile);
-  return r;
-}
+using Result = cwtest::CliResult;
+using cwtest::RunCutaway;
 
 /// Two spheres meeting in a crease at x = 0 (written as .vtp) and strokes on it.
 struct Scene

@@ -254,23 +254,8 @@ CameraParameters ApplyRenderCamera(
   vtkRenderer* renderer, vtkPartitionedDataSetCollection* model, const RenderOptions& options)
 {
   // The same steps as RenderModel, so both styles frame a model identically.
-  const CameraParameters cam = options.Camera ? *options.Camera : DefaultCamera(model);
-  vtkCamera* camera = renderer->GetActiveCamera();
-  camera->SetPosition(cam.Position.data());
-  camera->SetFocalPoint(cam.FocalPoint.data());
-  camera->SetViewUp(cam.ViewUp.data());
-  camera->SetViewAngle(cam.ViewAngle);
-  camera->OrthogonalizeViewUp();
-  camera->Azimuth(options.Azimuth);
-  camera->Elevation(options.Elevation);
-  camera->OrthogonalizeViewUp();
-  renderer->ResetCameraClippingRange();
-  CameraParameters used;
-  camera->GetPosition(used.Position.data());
-  camera->GetFocalPoint(used.FocalPoint.data());
-  camera->GetViewUp(used.ViewUp.data());
-  used.ViewAngle = camera->GetViewAngle();
-  return used;
+  return ApplyCamera(renderer, options.Camera ? *options.Camera : DefaultCamera(model),
+    options.Azimuth, options.Elevation);
 }
 
 PartIdImage RenderPartIds(vtkPartitionedDataSetCollection* model, const RenderOptions& options,

@@ -112,6 +112,27 @@ CameraParameters DefaultCamera(vtkPartitionedDataSetCollection* model, double vi
   return cam;
 }
 
+CameraParameters ApplyCamera(
+  vtkRenderer* renderer, const CameraParameters& cam, double azimuth, double elevation)
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetPosition(cam.Position.data());
+  camera->SetFocalPoint(cam.FocalPoint.data());
+  camera->SetViewUp(cam.ViewUp.data());
+  camera->SetViewAngle(cam.ViewAngle);
+  camera->OrthogonalizeViewUp();
+  camera->Azimuth(azimuth);
+  camera->Elevation(elevation);
+  camera->OrthogonalizeViewUp();
+  renderer->ResetCameraClippingRange();
+  CameraParameters used;
+  camera->GetPosition(used.Position.data());
+  camera->GetFocalPoint(used.FocalPoint.data());
+  camera->GetViewUp(used.ViewUp.data());
+  used.ViewAngle = camera->GetViewAngle();
+  return used;
+}
+
 vtkSmartPointer<vtkImageData> RenderModel(vtkPartitionedDataSetCollection* model,
   const RenderOptions& options, CameraParameters* usedCamera)
 {
@@ -125,23 +146,11 @@ vtkSmartPointer<vtkImageData> RenderModel(vtkPartitionedDataSetCollection* model
   window->SetSize(options.Width, options.Height);
   window->AddRenderer(renderer);
 
-  const CameraParameters cam = options.Camera ? *options.Camera : DefaultCamera(model);
-  vtkCamera* camera = renderer->GetActiveCamera();
-  camera->SetPosition(cam.Position.data());
-  camera->SetFocalPoint(cam.FocalPoint.data());
-  camera->SetViewUp(cam.ViewUp.data());
-  camera->SetViewAngle(cam.ViewAngle);
-  camera->OrthogonalizeViewUp();
-  camera->Azimuth(options.Azimuth);
-  camera->Elevation(options.Elevation);
-  camera->OrthogonalizeViewUp();
-  renderer->ResetCameraClippingRange();
+  const CameraParameters used = ApplyCamera(renderer,
+    options.Camera ? *options.Camera : DefaultCamera(model), options.Azimuth, options.Elevation);
   if (usedCamera)
   {
-    camera->GetPosition(usedCamera->Position.data());
-    camera->GetFocalPoint(usedCamera->FocalPoint.data());
-    camera->GetViewUp(usedCamera->ViewUp.data());
-    usedCamera->ViewAngle = camera->GetViewAngle();
+    *usedCamera = used;
   }
 
   window->Render();

@@ -41,6 +41,12 @@ CWRENDER_EXPORT void AddModelActors(vtkRenderer* renderer, vtkPartitionedDataSet
 CWRENDER_EXPORT CameraParameters DefaultCamera(
   vtkPartitionedDataSetCollection* model, double viewAngle = 30.0);
 
+/// Sets the renderer's active camera to camera, then rotates it by azimuth and elevation
+/// (degrees) and resets the clipping range: the one camera set-up every render style shares,
+/// so renders with the same options line up pixel for pixel. Returns the resulting camera.
+CWRENDER_EXPORT CameraParameters ApplyCamera(
+  vtkRenderer* renderer, const CameraParameters& camera, double azimuth, double elevation);
+
 /// Renders the model offscreen. EnsureDisplay() must have succeeded. usedCamera, when given,
 /// receives the camera after azimuth/elevation (for saving next to the image).
 CWRENDER_EXPORT vtkSmartPointer<vtkImageData> RenderModel(vtkPartitionedDataSetCollection* model,

@@ -142,22 +142,10 @@ void SetupCamera(vtkRenderer* renderer, const CameraParameters& cam, const Rende
   CameraParameters* usedCamera)
 {
   // As RenderModel does, so a rig render and a plain render with the same options line up.
-  vtkCamera* camera = renderer->GetActiveCamera();
-  camera->SetPosition(cam.Position.data());
-  camera->SetFocalPoint(cam.FocalPoint.data());
-  camera->SetViewUp(cam.ViewUp.data());
-  camera->SetViewAngle(cam.ViewAngle);
-  camera->OrthogonalizeViewUp();
-  camera->Azimuth(options.Azimuth);
-  camera->Elevation(options.Elevation);
-  camera->OrthogonalizeViewUp();
-  renderer->ResetCameraClippingRange();
+  const CameraParameters used = ApplyCamera(renderer, cam, options.Azimuth, options.Elevation);
   if (usedCamera)
   {
-    camera->GetPosition(usedCamera->Position.data());
-    camera->GetFocalPoint(usedCamera->FocalPoint.data());
-    camera->GetViewUp(usedCamera->ViewUp.data());
-    usedCamera->ViewAngle = camera->GetViewAngle();
+    *usedCamera = used;
   }
 }
 

@@ -1,0 +1,49 @@
+// Runs the real `cutaway` binary (CUTAWAY_EXE, defined per test target) for CLI tests:
+// exit code, stdout and stderr.
+#ifndef cwCliRun_h
+#define cwCliRun_h
+
+#include "cwTestUtil.h"
+
+#include <array>
+#include <cstdio>
+#include <string>
+
+#include <sys/wait.h>
+
+namespace cwtest
+{
+
+struct CliResult
+{
+  int Code = -1; ///< exit code, or 128 + signal
+  std::string Out, Err;
+};
+
+/// Runs `cutaway ARGS` through the shell (args are pasted as written).
+inline CliResult RunCutaway(const std::string& args)
+{
+  TempDir dir;
+  const std::string errFile = dir.File("stderr.txt");
+  const std::string cmd = std::string(CUTAWAY_EXE) + " " + args + " 2>" + errFile;
+  CliResult r;
+  FILE* p = ::popen(cmd.c_str(), "r");
+  if (!p)
+  {
+    return r;
+  }
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0)
+  {
+    r.Out.append(buf.data(), n);
+  }
+  const int status = ::pclose(p);
+  r.Code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.Err = ReadText(errFile);
+  return r;
+}
+
+} // namespace cwtest
+
+#endif
