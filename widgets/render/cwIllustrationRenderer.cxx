@@ -82,24 +82,7 @@ std::pair<vtkSmartPointer<vtkPolyData>, vtkSmartPointer<vtkPolyData>> SplitCutSu
 
 vtkSmartPointer<vtkActor> MakeActor(vtkPolyData* mesh)
 {
-  // As AddModelActors: smooth shading with creases kept.
-  vtkNew<vtkPolyDataNormals> normals;
-  normals->SetInputData(mesh);
-  normals->SetFeatureAngle(40.0);
-  normals->SplittingOn();
-  normals->ConsistencyOff();
-  normals->AutoOrientNormalsOff();
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(normals->GetOutputPort());
-  mapper->ScalarVisibilityOff();
-  auto actor = vtkSmartPointer<vtkActor>::New();
-  actor->SetMapper(mapper);
-  actor->GetProperty()->SetDiffuse(0.8);
-  actor->GetProperty()->SetAmbient(0.15);
-  actor->GetProperty()->SetSpecular(0.15);
-  actor->GetProperty()->SetSpecularPower(20);
-  actor->GetProperty()->BackfaceCullingOff();
-  return actor;
+  return MakePartActor(mesh); // the plain style's actor, so both styles shade alike
 }
 
 std::array<double, 3> Deemphasise(

@@ -46,6 +46,29 @@ std::array<double, 3> PaletteColor(unsigned int i)
   }
 }
 
+vtkSmartPointer<vtkActor> MakePartActor(vtkPolyData* mesh)
+{
+  // Smooth shading with creases kept: CAD parts keep sharp edges, anatomy looks smooth.
+  vtkNew<vtkPolyDataNormals> normals;
+  normals->SetInputData(mesh);
+  normals->SetFeatureAngle(40.0);
+  normals->SplittingOn();
+  normals->ConsistencyOff();
+  normals->AutoOrientNormalsOff();
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(normals->GetOutputPort());
+  mapper->ScalarVisibilityOff();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetDiffuse(0.8);
+  actor->GetProperty()->SetAmbient(0.15);
+  actor->GetProperty()->SetSpecular(0.15);
+  actor->GetProperty()->SetSpecularPower(20);
+  // Open CAD surfaces show their back faces: light them like the front.
+  actor->GetProperty()->BackfaceCullingOff();
+  return actor;
+}
+
 void AddModelActors(vtkRenderer* renderer, vtkPartitionedDataSetCollection* model)
 {
   for (unsigned int i = 0; i < GetNumberOfParts(model); ++i)
@@ -55,18 +78,7 @@ void AddModelActors(vtkRenderer* renderer, vtkPartitionedDataSetCollection* mode
     {
       continue;
     }
-    // Smooth shading with creases kept: CAD parts keep sharp edges, anatomy looks smooth.
-    vtkNew<vtkPolyDataNormals> normals;
-    normals->SetInputData(mesh);
-    normals->SetFeatureAngle(40.0);
-    normals->SplittingOn();
-    normals->ConsistencyOff();
-    normals->AutoOrientNormalsOff();
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputConnection(normals->GetOutputPort());
-    mapper->ScalarVisibilityOff();
-    vtkNew<vtkActor> actor;
-    actor->SetMapper(mapper);
+    vtkSmartPointer<vtkActor> actor = MakePartActor(mesh);
     double rgb[3];
     if (!GetPartColor(model, i, rgb))
     {
@@ -76,12 +88,6 @@ void AddModelActors(vtkRenderer* renderer, vtkPartitionedDataSetCollection* mode
       rgb[2] = c[2];
     }
     actor->GetProperty()->SetColor(rgb);
-    actor->GetProperty()->SetDiffuse(0.8);
-    actor->GetProperty()->SetAmbient(0.15);
-    actor->GetProperty()->SetSpecular(0.15);
-    actor->GetProperty()->SetSpecularPower(20);
-    // Open CAD surfaces show their back faces: light them like the front.
-    actor->GetProperty()->BackfaceCullingOff();
     renderer->AddActor(actor);
   }
 }

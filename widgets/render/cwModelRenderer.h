@@ -14,6 +14,7 @@
 #include <optional>
 #include <string>
 
+class vtkActor;
 class vtkRenderer;
 
 namespace cw
@@ -33,6 +34,10 @@ struct CWRENDER_EXPORT RenderOptions
 
 /// Colour for part i when the file gave none: a fixed, well-spread palette.
 CWRENDER_EXPORT std::array<double, 3> PaletteColor(unsigned int i);
+
+/// The actor every render style draws a part's surface with: smooth normals with creases kept
+/// (40°), the material below, back faces lit; colour left to the caller.
+CWRENDER_EXPORT vtkSmartPointer<vtkActor> MakePartActor(vtkPolyData* mesh);
 
 /// Adds one actor per part to the renderer.
 CWRENDER_EXPORT void AddModelActors(vtkRenderer* renderer, vtkPartitionedDataSetCollection* model);
