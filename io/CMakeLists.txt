@@ -3,6 +3,7 @@
 add_library(cwio
   cwAtomicFile.cxx
   cwCamera.cxx
+  cwCutExport.cxx
   cwGltfReader.cxx
   cwGltfWriter.cxx
   cwInputError.cxx
