@@ -15,6 +15,7 @@
 #include <deque>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <numeric>
@@ -129,6 +130,37 @@ struct Catalog
   nlohmann::json Json;
 };
 
+/// j[key] as an integer of type T, fallback when absent. nlohmann's value<T>() converts a
+/// float or an out-of-range integer with undefined behaviour (found by fuzz_shapedb), so the
+/// type and range are checked here; throws std::runtime_error naming the key.
+template <typename T>
+T IntegerValue(const nlohmann::json& j, const char* key, T fallback)
+{
+  const auto it = j.find(key);
+  if (it == j.end())
+  {
+    return fallback;
+  }
+  bool ok = it->is_number_integer();
+  if (ok && it->is_number_unsigned())
+  {
+    ok = it->get<std::uint64_t>() <= static_cast<std::uint64_t>(std::numeric_limits<T>::max());
+  }
+  else if (ok)
+  {
+    const std::int64_t v = it->get<std::int64_t>();
+    ok = v >= static_cast<std::int64_t>(std::numeric_limits<T>::min()) &&
+      (v < 0 ||
+        static_cast<std::uint64_t>(v) <= static_cast<std::uint64_t>(std::numeric_limits<T>::max()));
+  }
+  if (!ok)
+  {
+    throw std::runtime_error(std::string("\"") + key + "\" must be an integer in range");
+  }
+  return static_cast<T>(it->is_number_unsigned() ? static_cast<T>(it->get<std::uint64_t>())
+                                                 : static_cast<T>(it->get<std::int64_t>()));
+}
+
 Catalog ReadCatalog(const std::string& db)
 {
   Catalog c;
@@ -140,8 +172,8 @@ Catalog ReadCatalog(const std::string& db)
   try
   {
     c.Json = nlohmann::json::parse(text);
-    c.Valid =
-      c.Json.value("format", "") == CatalogFormat && c.Json.value("version", 0) == CatalogVersion;
+    c.Valid = c.Json.value("format", "") == CatalogFormat && c.Json.is_object() &&
+      IntegerValue(c.Json, "version", 0) == CatalogVersion;
   }
   catch (const std::exception&)
   {
@@ -225,10 +257,10 @@ ShapeIndexEntry EntryFromJson(const nlohmann::json& j)
   e.Label = j.value("label", "");
   e.Thumbnail = j.value("thumbnail", "");
   e.Keywords = j.value("keywords", std::vector<std::string>());
-  e.Size = j.value("size", std::uint64_t(0));
-  e.MTime = j.value("mtime_ns", std::int64_t(0));
-  e.Parts = j.value("parts", 0u);
-  e.Triangles = j.value("triangles", std::int64_t(0));
+  e.Size = IntegerValue(j, "size", std::uint64_t(0));
+  e.MTime = IntegerValue(j, "mtime_ns", std::int64_t(0));
+  e.Parts = IntegerValue(j, "parts", 0u);
+  e.Triangles = IntegerValue(j, "triangles", std::int64_t(0));
   return e;
 }
 
@@ -721,14 +753,15 @@ ShapeIndexReport FinalizeShapeIndex(const ShapeIndexOptions& o)
   const std::size_t N = records.size();
   const Catalog previous = ReadCatalog(o.Database);
   const std::int64_t generation =
-    previous.Valid ? previous.Json.value("generation", std::int64_t(0)) + 1 : 1;
+    previous.Valid ? IntegerValue(previous.Json, "generation", std::int64_t(0)) + 1 : 1;
 
   // The basis: reuse the old one while the database is about the size it was trained at.
   std::shared_ptr<SsdBasis> basis;
   std::string basisFile;
   if (N > 0 && previous.Valid && !o.Retrain &&
-    previous.Json.value("requested_dimensions", 0) == o.Dimensions &&
-    previous.Json.value("grid", 0) == o.Ssd.GridSize && !previous.Json.value("basis", "").empty())
+    IntegerValue(previous.Json, "requested_dimensions", 0) == o.Dimensions &&
+    IntegerValue(previous.Json, "grid", 0) == o.Ssd.GridSize &&
+    !previous.Json.value("basis", "").empty())
   {
     const double trainedAt = previous.Json.value("models_at_training", 0.0);
     if (N <= 1.25 * trainedAt && N >= 0.8 * trainedAt)
@@ -797,11 +830,11 @@ ShapeIndexReport FinalizeShapeIndex(const ShapeIndexOptions& o)
       const auto& models = previous.Json.at("models");
       for (std::size_t i = 0; i < models.size() && i < old.Count; ++i)
       {
-        if (models[i].value("mtime_ns", std::int64_t(0)) != 0)
+        if (IntegerValue(models[i], "mtime_ns", std::int64_t(0)) != 0)
         {
           row[models[i].value("id", "") + "/" +
-            std::to_string(models[i].value("size", std::uint64_t(0))) + "/" +
-            std::to_string(models[i].value("mtime_ns", std::int64_t(0)))] = i;
+            std::to_string(IntegerValue(models[i], "size", std::uint64_t(0))) + "/" +
+            std::to_string(IntegerValue(models[i], "mtime_ns", std::int64_t(0)))] = i;
         }
       }
       for (std::size_t i = 0; i < N; ++i)
@@ -925,9 +958,14 @@ ShapeIndex::ShapeIndex(const std::string& database)
   try
   {
     this->Root_ = c.Json.value("root", "");
-    this->GridSize_ = c.Json.value("grid", 64);
-    this->Dimensions_ = c.Json.value("dimensions", 0);
-    this->D2Bins_ = c.Json.value("d2_bins", 0);
+    this->GridSize_ = IntegerValue(c.Json, "grid", 64);
+    this->Dimensions_ = IntegerValue(c.Json, "dimensions", 0);
+    this->D2Bins_ = IntegerValue(c.Json, "d2_bins", 0);
+    if (this->GridSize_ < 8 || this->GridSize_ > 256 || this->GridSize_ % 2 != 0 ||
+      this->Dimensions_ < 1 || this->Dimensions_ > 1000 || this->D2Bins_ < 0)
+    {
+      throw std::runtime_error("catalog.json: grid, dimensions or d2_bins out of range");
+    }
     this->BasisFile_ = c.Json.value("basis", "");
     for (const auto& m : c.Json.at("models"))
     {
@@ -986,6 +1024,12 @@ SsdGrid ShapeIndex::Grid(std::size_t i) const
   if (!ReadShapeIndexRecord(path, r) || r.Failed)
   {
     throw std::runtime_error(path + ": record missing or corrupt: rerun `cutaway index`");
+  }
+  if (r.Raster.GridSize != this->GridSize_)
+  {
+    // Found by fuzzing (fuzz_shapedb): a catalog edited or torn against its records.
+    throw std::runtime_error(path + ": record of grid " + std::to_string(r.Raster.GridSize) +
+      " in an index of grid " + std::to_string(this->GridSize_) + ": rerun `cutaway index`");
   }
   r.Raster.Selected.clear();
   return ComputeSsdGrid(r.Raster, 1.0);

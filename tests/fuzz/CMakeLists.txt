@@ -1,9 +1,19 @@
-# libFuzzer targets for every reader (issue 11). Built only in a clang build with
-# -DCUTAWAY_FUZZ=ON (see ./dev fuzz): fuzz_<format> for each extension.
-set(CUTAWAY_FUZZ_FORMATS glb gltf obj ply stl off wrl mrml vtk vtp json)
+# libFuzzer targets (issue 11). Built only in a clang build with -DCUTAWAY_FUZZ=ON (see
+# ./dev fuzz): fuzz_<format> for each model reader, fuzz_<kind> for the project's own formats;
+# each target's seed corpus is tests/fuzz/seeds/<format or kind>.
+set(CUTAWAY_FUZZ_FORMATS glb gltf obj ply stl off wrl mrml vtk vtp)
 foreach(fmt ${CUTAWAY_FUZZ_FORMATS})
   add_executable(fuzz_${fmt} fuzz_reader.cxx)
   target_compile_definitions(fuzz_${fmt} PRIVATE CW_FUZZ_EXT=".${fmt}")
   target_link_libraries(fuzz_${fmt} PRIVATE cwio)
   target_link_options(fuzz_${fmt} PRIVATE -fsanitize=fuzzer)
 endforeach()
+
+foreach(kind camera rig stroke shapedb)
+  string(TOUPPER ${kind} KIND)
+  add_executable(fuzz_${kind} fuzz_parser.cxx)
+  target_compile_definitions(fuzz_${kind} PRIVATE CW_FUZZ_${KIND})
+  target_link_libraries(fuzz_${kind} PRIVATE cwio)
+  target_link_options(fuzz_${kind} PRIVATE -fsanitize=fuzzer)
+endforeach()
+target_link_libraries(fuzz_shapedb PRIVATE cwshapesearch VTK::FiltersSources VTK::FiltersCore VTK::IOXML)

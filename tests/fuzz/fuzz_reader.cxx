@@ -2,7 +2,6 @@
 // extension (CW_FUZZ_EXT, set per target by CMake) and go through cw::ReadModel, the same path
 // the CLI takes. Anything but a model or a cw::InputError is a finding: a crash, a sanitizer
 // report, a hang (libFuzzer's -timeout) or another exception type (the abort below).
-#include "cwCamera.h"
 #include "cwModelReader.h"
 
 #include <vtkLogger.h>
@@ -42,25 +41,18 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   }
   try
   {
-    if (std::string(CW_FUZZ_EXT) == ".json")
+    cw::Diagnostics diag;
+    auto model = cw::ReadModel(path, &diag);
+    // A model that loads must be safe to use: touch every part's geometry.
+    for (unsigned int i = 0; i < cw::GetNumberOfParts(model); ++i)
     {
-      cw::ReadCamera(path);
-    }
-    else
-    {
-      cw::Diagnostics diag;
-      auto model = cw::ReadModel(path, &diag);
-      // A model that loads must be safe to use: touch every part's geometry.
-      for (unsigned int i = 0; i < cw::GetNumberOfParts(model); ++i)
+      vtkPolyData* mesh = cw::GetPartMesh(model, i);
+      if (!mesh || mesh->GetNumberOfPolys() == 0)
       {
-        vtkPolyData* mesh = cw::GetPartMesh(model, i);
-        if (!mesh || mesh->GetNumberOfPolys() == 0)
-        {
-          std::abort();
-        }
-        double b[6];
-        mesh->GetBounds(b);
+        std::abort();
       }
+      double b[6];
+      mesh->GetBounds(b);
     }
   }
   catch (const cw::InputError&)

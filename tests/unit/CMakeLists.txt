@@ -7,7 +7,7 @@ cw_add_gtest(test_rigging SOURCES test_rigging.cxx LIBS cwrigging cwio nlohmann_
 cw_add_gtest(test_rigging_shared SOURCES test_rigging_shared.cxx LIBS cwrigging cwio LABELS shared)
 cw_add_gtest(test_scissors SOURCES test_scissors.cxx LIBS cwscissors cwio VTK::RenderingCore LABELS unit)
 cw_add_gtest(test_scissors_shared SOURCES test_scissors_shared.cxx LIBS cwscissors cwio Eigen3::Eigen LABELS shared)
-cw_add_gtest(test_shape_search SOURCES test_shape_search.cxx LIBS cwshapesearch LABELS unit)
+cw_add_gtest(test_shape_search SOURCES test_shape_search.cxx LIBS cwshapesearch nlohmann_json::nlohmann_json LABELS unit)
 cw_add_gtest(test_illustration_math SOURCES test_illustration_math.cxx LIBS cwillustration LABELS unit)
 cw_add_gtest(test_shape_search_shared SOURCES test_shape_search_shared.cxx LIBS cwshapesearch LABELS shared)
 cw_add_gtest(test_cutting SOURCES test_cutting.cxx LIBS cwcutting cwrigging cwio LABELS unit)

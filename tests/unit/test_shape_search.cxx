@@ -23,6 +23,7 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -815,6 +816,56 @@ TEST(ShapeIndex, CorruptDatabasesAreReportedNotRead)
   cw::ShapeIndexRecord r;
   cwtest::WriteText(tmp.File("x.rec"), "CWSSREC1\x05");
   EXPECT_FALSE(cw::ReadShapeIndexRecord(tmp.File("x.rec"), r));
+}
+
+// Regressions found by fuzz_shapedb: a catalog whose integers are floats or out of range
+// (undefined behaviour in nlohmann's conversion), and a catalog whose grid disagrees with its
+// records (std::invalid_argument escaped from SearchShape), are reported as std::runtime_error
+// naming the database.
+TEST(ShapeIndex, CatalogFieldsOfTheWrongTypeOrGridAreReported)
+{
+  cwtest::TempDir tmp;
+  MakeModelFolder(tmp.Path / "models");
+  cw::ShapeIndexOptions o = Options(tmp.Path / "models", tmp.Path / "db");
+  o.Ssd.GridSize = 16;
+  o.Ssd.TwiceRmsRadius = 8.0;
+  o.Dimensions = 2;
+  cw::BuildShapeIndex(o);
+  const std::string catalogPath = (tmp.Path / "db" / "catalog.json").string();
+  std::ifstream in(catalogPath);
+  const nlohmann::json good = nlohmann::json::parse(in);
+  in.close();
+  ASSERT_EQ(cw::ShapeIndex((tmp.Path / "db").string()).GridSize(), 16);
+
+  const auto expectReported = [&](nlohmann::json catalog, const std::string& what)
+  {
+    cwtest::WriteText(catalogPath, catalog.dump());
+    try
+    {
+      cw::ShapeIndex index((tmp.Path / "db").string());
+      for (std::size_t i = 0; i < index.Size(); ++i)
+      {
+        index.SearchShape(index.Grid(i), 2, 2);
+      }
+      ADD_FAILURE() << what << ": accepted";
+    }
+    catch (const std::runtime_error& e)
+    {
+      EXPECT_NE(std::string(e.what()).find((tmp.Path / "db").string()), std::string::npos) << what;
+    }
+  };
+  nlohmann::json bad = good;
+  bad["models"][0]["mtime_ns"] = -4.6e19;
+  expectReported(bad, "float mtime");
+  bad = good;
+  bad["dimensions"] = 1e30;
+  expectReported(bad, "huge dimensions");
+  bad = good;
+  bad["grid"] = 32;
+  expectReported(bad, "grid differing from the records'");
+  bad = good;
+  bad["grid"] = 7;
+  expectReported(bad, "odd grid");
 }
 
 TEST(ShapeIndex, LabelsFile)
