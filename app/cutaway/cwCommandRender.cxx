@@ -1,6 +1,7 @@
 // `cutaway render MODEL -o OUT.png [--camera CAM.json] [--azimuth A] [--elevation E]
-//  [--size WxH] [--save-camera CAM.json] [--style plain|illustrative] [--labels [NAME ...]]`:
-//  an offscreen render, plain or illustrative (Li et al. 2007, 5.4), optionally labelled.
+//  [--size WxH] [--save-camera CAM.json] [--style plain|illustrative] [--labels [NAME ...]]
+//  [--targets NAME ...]`: an offscreen render, plain or illustrative (Li et al. 2007, 5.4),
+//  optionally labelled, with the targets emphasized (the other parts desaturated, 7.2).
 #include "cwCli.h"
 
 #include "cwCamera.h"
@@ -20,7 +21,7 @@ Command RegisterRender(CLI::App& app)
   {
     std::string Model, Camera, SaveCamera, Output, Size = "800x600", Style = "plain";
     double Azimuth = 0, Elevation = 0;
-    std::vector<std::string> Labels;
+    std::vector<std::string> Labels, Targets;
   };
   auto a = std::make_shared<Args>();
   CLI::App* sub = app.add_subcommand("render", "Render a model offscreen to a PNG");
@@ -36,6 +37,8 @@ Command RegisterRender(CLI::App& app)
   CLI::Option* labels = sub->add_option(
     "--labels", a->Labels, "Label these parts (by name; none given = every visible part)");
   labels->expected(0, -1);
+  sub->add_option("--targets", a->Targets,
+    "Emphasize these parts (illustrative style): every other part is desaturated");
 
   return { sub,
     [a, labels]()
@@ -53,6 +56,11 @@ Command RegisterRender(CLI::App& app)
         {
           style.Labels.Parts.push_back(name);
         }
+      }
+      style.Emphasis.Targets = a->Targets;
+      if (!a->Targets.empty() && !style.Illustrative)
+      {
+        throw UsageError("--targets needs --style illustrative");
       }
       cw::RenderOptions options;
       std::tie(options.Width, options.Height) = ParseSize(a->Size);
@@ -73,6 +81,13 @@ Command RegisterRender(CLI::App& app)
         if (cw::FindPart(model, name) < 0)
         {
           throw UsageError("--labels: no part named '" + name + "' in " + a->Model);
+        }
+      }
+      for (const std::string& name : a->Targets)
+      {
+        if (cw::FindPart(model, name) < 0)
+        {
+          throw UsageError("--targets: no part named '" + name + "' in " + a->Model);
         }
       }
       const std::string why = PrepareRendering();
