@@ -1,0 +1,478 @@
+#include "cwOptimalAlignment.h"
+
+#include "cwSo3Correlation.h"
+#include "cwSurfaceIcp.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace cw
+{
+
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+
+using Mat3 = Eigen::Matrix3d;
+
+Mat3 ToMat(const std::array<double, 9>& a)
+{
+  Mat3 m;
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      m(r, c) = a[3 * r + c];
+    }
+  }
+  return m;
+}
+
+std::array<double, 9> ToArray(const Mat3& m)
+{
+  std::array<double, 9> a;
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      a[3 * r + c] = m(r, c);
+    }
+  }
+  return a;
+}
+
+void CheckParameters(const AlignmentParameters& p)
+{
+  if (p.GridSize < 16 || p.GridSize > 256 || p.GridSize % 2 != 0)
+  {
+    throw std::invalid_argument("alignment grid size must be even and in 16..256");
+  }
+  if (p.Bandwidth < 4 || p.Bandwidth > 64)
+  {
+    throw std::invalid_argument("alignment bandwidth must be in 4..64");
+  }
+  if (p.Candidates < 1 || p.Candidates > 64)
+  {
+    throw std::invalid_argument("alignment candidates must be in 1..64");
+  }
+  if (!(p.RefineTolerance > 0.0) || p.RefineTolerance > 10.0)
+  {
+    throw std::invalid_argument("alignment refinement tolerance must be in (0, 10] degrees");
+  }
+}
+
+// One surface on its SSD grid: centre and scale (no rotation: the SO(3) search is global),
+// R (boundary voxels, unit norm) and E (squared distance transform, unit norm).
+struct PreparedSurface
+{
+  SsdNormalization Normalization; ///< with the principal axes (for PCA)
+  SsdGrid Grid;
+  std::vector<Eigen::Vector3d> Points; ///< voxel centres relative to the grid centre
+};
+
+PreparedSurface Prepare(const SurfaceMesh& mesh, const AlignmentParameters& p)
+{
+  SsdParameters sp;
+  sp.GridSize = p.GridSize;
+  // Section 7.2's "twice the mean variance is 32 voxels" of a 64^3 grid, at any grid size.
+  sp.TwiceRmsRadius = 0.5 * p.GridSize;
+  PreparedSurface s;
+  s.Normalization = ComputeSsdNormalization(mesh, sp);
+  SsdNormalization unrotated = s.Normalization;
+  unrotated.Axes = { { 1, 0, 0, 0, 1, 0, 0, 0, 1 } };
+  s.Grid = ComputeSsdGrid(RasterizeSurface(mesh, unrotated, sp), sp.Weight);
+  const std::uint32_t n = static_cast<std::uint32_t>(p.GridSize);
+  const double h = 0.5 * p.GridSize;
+  s.Points.reserve(s.Grid.Voxels.size());
+  for (const std::uint32_t v : s.Grid.Voxels)
+  {
+    s.Points.emplace_back((v % n) + 0.5 - h, ((v / n) % n) + 0.5 - h, (v / (n * n)) + 0.5 - h);
+  }
+  return s;
+}
+
+double Trilinear(const std::vector<float>& g, int n, const Eigen::Vector3d& p)
+{
+  const double x = std::clamp(p.x() - 0.5, 0.0, n - 1.0);
+  const double y = std::clamp(p.y() - 0.5, 0.0, n - 1.0);
+  const double z = std::clamp(p.z() - 0.5, 0.0, n - 1.0);
+  const int i = std::min(static_cast<int>(x), n - 2);
+  const int j = std::min(static_cast<int>(y), n - 2);
+  const int k = std::min(static_cast<int>(z), n - 2);
+  const double fx = x - i, fy = y - j, fz = z - k;
+  const std::size_t n2 = static_cast<std::size_t>(n) * n;
+  const std::size_t o = i + n * static_cast<std::size_t>(j) + n2 * k;
+  const double c00 = g[o] * (1 - fx) + g[o + 1] * fx;
+  const double c10 = g[o + n] * (1 - fx) + g[o + n + 1] * fx;
+  const double c01 = g[o + n2] * (1 - fx) + g[o + n2 + 1] * fx;
+  const double c11 = g[o + n2 + n] * (1 - fx) + g[o + n2 + n + 1] * fx;
+  return (c00 * (1 - fy) + c10 * fy) * (1 - fz) + (c01 * (1 - fy) + c11 * fy) * fz;
+}
+
+// d(G) = sum_v R_A(v) E_B(G v) + sum_u R_B(u) E_A(G^T u): the SSD distance of section 5 with
+// the source turned (and possibly reflected) by the orthonormal G about the grid centres.
+double VoxelDistance(const PreparedSurface& a, const PreparedSurface& b, const Mat3& G)
+{
+  const int n = a.Grid.GridSize;
+  const Eigen::Vector3d c = Eigen::Vector3d::Constant(0.5 * n);
+  double d = 0.0;
+  for (std::size_t i = 0; i < a.Points.size(); ++i)
+  {
+    d += a.Grid.Values[i] * Trilinear(b.Grid.E, n, G * a.Points[i] + c);
+  }
+  const Mat3 Gt = G.transpose();
+  for (std::size_t i = 0; i < b.Points.size(); ++i)
+  {
+    d += b.Grid.Values[i] * Trilinear(a.Grid.E, n, Gt * b.Points[i] + c);
+  }
+  return d;
+}
+
+Mat3 AxisRotation(int axis, double radians)
+{
+  return Eigen::AngleAxisd(radians, Eigen::Vector3d::Unit(axis)).toRotationMatrix();
+}
+
+// Pattern search over small rotations G <- Rot(axis, +-step) G, halving the step when no
+// move improves, down to the tolerance (degrees).
+double Refine(const PreparedSurface& a, const PreparedSurface& b, Mat3& G, double stepDegrees,
+  double toleranceDegrees, int maxEvaluations)
+{
+  double best = VoxelDistance(a, b, G);
+  int evaluations = 1;
+  double step = stepDegrees * Pi / 180.0;
+  const double tolerance = toleranceDegrees * Pi / 180.0;
+  while (step >= tolerance && evaluations < maxEvaluations)
+  {
+    double bestMove = best;
+    Mat3 bestG = G;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      for (const double sign : { -1.0, 1.0 })
+      {
+        const Mat3 candidate = AxisRotation(axis, sign * step) * G;
+        const double d = VoxelDistance(a, b, candidate);
+        ++evaluations;
+        if (d < bestMove)
+        {
+          bestMove = d;
+          bestG = candidate;
+        }
+      }
+    }
+    if (bestMove < best)
+    {
+      best = bestMove;
+      G = bestG;
+    }
+    else
+    {
+      step *= 0.5;
+    }
+  }
+  // Keep G orthonormal after many products.
+  Eigen::JacobiSVD<Mat3> svd(G, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  G = svd.matrixU() * svd.matrixV().transpose();
+  return best;
+}
+
+AlignmentResult Compose(
+  const PreparedSurface& source, const PreparedSurface& target, const Mat3& G, double distance)
+{
+  AlignmentResult r;
+  r.Scale = source.Normalization.Scale / target.Normalization.Scale;
+  const Eigen::Vector3d cs(
+    source.Normalization.Center[0], source.Normalization.Center[1], source.Normalization.Center[2]);
+  const Eigen::Vector3d ct(
+    target.Normalization.Center[0], target.Normalization.Center[1], target.Normalization.Center[2]);
+  const Eigen::Vector3d t = ct - r.Scale * (G * cs);
+  r.Rotation = ToArray(G);
+  r.Translation = { { t.x(), t.y(), t.z() } };
+  r.Mirror = G.determinant() < 0;
+  r.Distance = distance;
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      r.Matrix[4 * i + j] = r.Scale * G(i, j);
+    }
+    r.Matrix[4 * i + 3] = t[i];
+  }
+  r.Matrix[12] = r.Matrix[13] = r.Matrix[14] = 0.0;
+  r.Matrix[15] = 1.0;
+  return r;
+}
+
+// The SSD distance of section 5 at a source-to-target matrix: the moved source rasterized in
+// the target's grid, d = <R_A, E_B> + <E_A, R_B> (unit-norm grids, no interpolation).
+double SsdDistanceAt(const SurfaceMesh& source, const PreparedSurface& b,
+  const std::array<double, 16>& matrix, const AlignmentParameters& p)
+{
+  SsdParameters sp;
+  sp.GridSize = p.GridSize;
+  sp.TwiceRmsRadius = 0.5 * p.GridSize;
+  SsdNormalization unrotated = b.Normalization;
+  unrotated.Axes = { { 1, 0, 0, 0, 1, 0, 0, 0, 1 } };
+  const SsdRasterization raster = RasterizeSurface(TransformSurface(source, matrix), unrotated, sp);
+  if (raster.Boundary.empty())
+  {
+    return std::numeric_limits<double>::infinity();
+  }
+  const SsdGrid a = ComputeSsdGrid(raster, sp.Weight);
+  double d = 0.0;
+  for (std::size_t i = 0; i < a.Voxels.size(); ++i)
+  {
+    d += static_cast<double>(a.Values[i]) * b.Grid.E[a.Voxels[i]];
+  }
+  for (std::size_t i = 0; i < b.Grid.Voxels.size(); ++i)
+  {
+    d += static_cast<double>(b.Grid.Values[i]) * a.E[b.Grid.Voxels[i]];
+  }
+  return d;
+}
+
+// The result of a source-to-target similarity matrix.
+AlignmentResult FromMatrix(const std::array<double, 16>& m, double distance)
+{
+  AlignmentResult r;
+  r.Matrix = m;
+  Mat3 L;
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      L(i, j) = m[4 * i + j];
+    }
+    r.Translation[i] = m[4 * i + 3];
+  }
+  r.Scale = std::cbrt(std::abs(L.determinant()));
+  const Mat3 Q = L / r.Scale;
+  Eigen::JacobiSVD<Mat3> svd(Q, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  r.Rotation = ToArray(svd.matrixU() * svd.matrixV().transpose());
+  r.Mirror = L.determinant() < 0;
+  r.Distance = distance;
+  return r;
+}
+
+struct Candidate
+{
+  double Value;
+  Mat3 G;
+};
+
+// Local minima of the correlation grid ([j][a][c], alpha and gamma periodic).
+void CollectMinima(const std::vector<double>& c, int B, bool mirror, std::vector<Candidate>& out)
+{
+  const int N = 2 * B;
+  auto at = [&](int j, int a, int g)
+  { return c[(static_cast<std::size_t>(j) * N + ((a + N) % N)) * N + ((g + N) % N)]; };
+  Mat3 P = Mat3::Identity();
+  if (mirror)
+  {
+    P(0, 0) = -1.0;
+  }
+  for (int j = 0; j < N; ++j)
+  {
+    for (int a = 0; a < N; ++a)
+    {
+      for (int g = 0; g < N; ++g)
+      {
+        const double v = at(j, a, g);
+        bool minimum = true;
+        for (int dj = -1; dj <= 1 && minimum; ++dj)
+        {
+          if (j + dj < 0 || j + dj >= N)
+          {
+            continue;
+          }
+          for (int da = -1; da <= 1 && minimum; ++da)
+          {
+            for (int dg = -1; dg <= 1 && minimum; ++dg)
+            {
+              if ((dj || da || dg) && at(j + dj, a + da, g + dg) < v)
+              {
+                minimum = false;
+              }
+            }
+          }
+        }
+        if (minimum)
+        {
+          const auto e = So3GridAngles(a, j, g, B);
+          out.push_back({ v, ToMat(EulerZyzMatrix(e[0], e[1], e[2])) * P });
+        }
+      }
+    }
+  }
+}
+
+// Exact third moment of the area along axis u about centre c: for a linear function f on a
+// triangle of area A, int f^3 = A / 10 * sum_{i+j+k=3} f_a^i f_b^j f_c^k.
+double ThirdMoment(const SurfaceMesh& mesh, const Eigen::Vector3d& c, const Eigen::Vector3d& u)
+{
+  double sum = 0.0;
+  for (const auto& t : mesh.Triangles)
+  {
+    Eigen::Vector3d p[3];
+    double f[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      p[k] = Eigen::Vector3d(mesh.Points[t[k]][0], mesh.Points[t[k]][1], mesh.Points[t[k]][2]);
+      f[k] = u.dot(p[k] - c);
+    }
+    const double area = 0.5 * (p[1] - p[0]).cross(p[2] - p[0]).norm();
+    const double a = f[0], b = f[1], d = f[2];
+    const double h3 = a * a * a + b * b * b + d * d * d + a * a * (b + d) + b * b * (a + d) +
+      d * d * (a + b) + a * b * d;
+    sum += area / 10.0 * h3;
+  }
+  return sum;
+}
+
+// Principal axes (rows) directed to their heavier side.
+Mat3 PcaFrame(const SurfaceMesh& mesh, const SsdNormalization& n)
+{
+  const Eigen::Vector3d c(n.Center[0], n.Center[1], n.Center[2]);
+  Mat3 frame;
+  for (int i = 0; i < 3; ++i)
+  {
+    Eigen::Vector3d u(n.Axes[3 * i], n.Axes[3 * i + 1], n.Axes[3 * i + 2]);
+    if (ThirdMoment(mesh, c, u) < 0)
+    {
+      u = -u;
+    }
+    frame.row(i) = u.transpose();
+  }
+  return frame;
+}
+} // namespace
+
+AlignmentResult AlignOptimal(
+  const SurfaceMesh& source, const SurfaceMesh& target, const AlignmentParameters& parameters)
+{
+  CheckParameters(parameters);
+  const PreparedSurface a = Prepare(source, parameters);
+  const PreparedSurface b = Prepare(target, parameters);
+  const int n = parameters.GridSize;
+  const int B = parameters.Bandwidth;
+
+  const ShellHarmonics ra = SparseShellHarmonics(a.Grid.Voxels, a.Grid.Values, n, B);
+  const ShellHarmonics ea = DenseShellHarmonics(a.Grid.E, n, B);
+  const ShellHarmonics rb = SparseShellHarmonics(b.Grid.Voxels, b.Grid.Values, n, B);
+  const ShellHarmonics eb = DenseShellHarmonics(b.Grid.E, n, B);
+
+  std::vector<Candidate> candidates;
+  for (const bool mirror : { false, true })
+  {
+    if (mirror && !parameters.AllowMirror)
+    {
+      continue;
+    }
+    // C(g) = <R_A o g^-1, E_B> + <E_A o g^-1, R_B>, the reflected source's with mirror.
+    std::vector<std::complex<double>> terms;
+    AccumulateCorrelationTerms(mirror ? ReflectX(ra) : ra, eb, terms);
+    AccumulateCorrelationTerms(mirror ? ReflectX(ea) : ea, rb, terms);
+    CollectMinima(InverseSo3Transform(terms, B), B, mirror, candidates);
+  }
+  std::sort(candidates.begin(), candidates.end(),
+    [](const Candidate& x, const Candidate& y) { return x.Value < y.Value; });
+  if (candidates.size() > static_cast<std::size_t>(parameters.Candidates))
+  {
+    candidates.resize(parameters.Candidates);
+  }
+  const double correlationMinimum = candidates.empty() ? 0.0 : candidates.front().Value;
+
+  // Coarse refinement of every candidate (grid spacing down to 1 degree), then the best two
+  // to the tolerance.
+  const double spacing = 360.0 / (2 * B);
+  std::vector<std::pair<double, Mat3>> refined;
+  for (const Candidate& c : candidates)
+  {
+    Mat3 G = c.G;
+    const double d = Refine(a, b, G, 0.5 * spacing, std::max(1.0, parameters.RefineTolerance), 200);
+    refined.emplace_back(d, G);
+  }
+  std::sort(
+    refined.begin(), refined.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  double bestDistance = std::numeric_limits<double>::infinity();
+  Mat3 bestG = Mat3::Identity();
+  for (std::size_t i = 0; i < refined.size() && i < 2; ++i)
+  {
+    Mat3 G = refined[i].second;
+    const double d = Refine(a, b, G, 1.0, parameters.RefineTolerance, 400);
+    if (d < bestDistance)
+    {
+      bestDistance = d;
+      bestG = G;
+    }
+  }
+  AlignmentResult r = Compose(a, b, bestG, bestDistance);
+  r.Distance = SsdDistanceAt(source, b, r.Matrix, parameters);
+  if (parameters.Icp)
+  {
+    // ICP from the voxel optimum; kept when the SSD distance agrees it is better.
+    IcpParameters icpParameters;
+    icpParameters.Samples = parameters.IcpSamples;
+    const std::array<double, 16> icp = RefineByIcp(source, target, r.Matrix, icpParameters);
+    const double d = SsdDistanceAt(source, b, icp, parameters);
+    if (d <= r.Distance)
+    {
+      r = FromMatrix(icp, d);
+    }
+  }
+  r.CorrelationDistance = correlationMinimum;
+  return r;
+}
+
+AlignmentResult AlignPca(
+  const SurfaceMesh& source, const SurfaceMesh& target, const AlignmentParameters& parameters)
+{
+  CheckParameters(parameters);
+  const PreparedSurface a = Prepare(source, parameters);
+  const PreparedSurface b = Prepare(target, parameters);
+  const Mat3 G = PcaFrame(target, b.Normalization).transpose() * PcaFrame(source, a.Normalization);
+  AlignmentResult r = Compose(a, b, G, 0.0);
+  r.Distance = SsdDistanceAt(source, b, r.Matrix, parameters);
+  r.CorrelationDistance = r.Distance;
+  return r;
+}
+
+double RotationErrorDegrees(const std::array<double, 9>& a, const std::array<double, 9>& b)
+{
+  const Mat3 A = ToMat(a), Bm = ToMat(b);
+  if ((A.determinant() < 0) != (Bm.determinant() < 0))
+  {
+    return 180.0;
+  }
+  const double c = std::clamp(0.5 * ((A.transpose() * Bm).trace() - 1.0), -1.0, 1.0);
+  return std::acos(c) * 180.0 / Pi;
+}
+
+SurfaceMesh TransformSurface(const SurfaceMesh& mesh, const std::array<double, 16>& m)
+{
+  SurfaceMesh out = mesh;
+  for (auto& p : out.Points)
+  {
+    const double x = p[0], y = p[1], z = p[2];
+    for (int r = 0; r < 3; ++r)
+    {
+      p[r] = m[4 * r] * x + m[4 * r + 1] * y + m[4 * r + 2] * z + m[4 * r + 3];
+    }
+  }
+  const double det = m[0] * (m[5] * m[10] - m[6] * m[9]) - m[1] * (m[4] * m[10] - m[6] * m[8]) +
+    m[2] * (m[4] * m[9] - m[5] * m[8]);
+  if (det < 0)
+  {
+    for (auto& t : out.Triangles)
+    {
+      std::swap(t[1], t[2]);
+    }
+  }
+  return out;
+}
+
+} // namespace cw

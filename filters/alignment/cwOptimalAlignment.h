@@ -1,0 +1,94 @@
+// Optimal alignment of two surfaces (Funkhouser et al. 2004, section 6.1, Fig. 2e), and the
+// PCA baseline it is compared with in section 8.3. VTK-free kernel; the VTK adaptor is
+// vtkCwOptimalAligner.
+//
+// The transform minimizing the sum of squared distances between the surfaces (both ways):
+//  - translation: the source's area-weighted centre of mass onto the target's;
+//  - scale: isotropic, the source's mean variance (RMS distance from the centre) onto the
+//    target's (Horn 1987);
+//  - rotation and mirror: globally, without an initial guess. Both surfaces are rasterized
+//    (R) with their squared distance transforms (E) on 64^3 grids by filters/shape_search, and
+//    d(g) = <R_A o g^-1, E_B> + <E_A o g^-1, R_B>, the SSD distance of section 5 with the
+//    source turned by g, is computed for every g on a (2B)^3 grid of SO(3) at once by the
+//    SO(3) correlation of cwSo3Correlation.h (O(B^4)); the reflected source is correlated as
+//    well. The best local minima of both are then refined on the exact voxel form of d (the
+//    voxel-space ICP the paper describes: trilinear E, pattern search over rotations) to
+//    sub-degree steps, and the lowest wins; a surface ICP (rotation and translation, scale
+//    kept) finishes it when it lowers the SSD distance.
+//
+// PCA baseline (section 8.3, after Elad et al. 2001): the principal axes of both surfaces,
+// each axis directed to its "heavier" side (positive third moment of the area along it), and
+// the rotation (or reflection: the frames may differ in handedness) that maps one frame onto
+// the other.
+#ifndef cwOptimalAlignment_h
+#define cwOptimalAlignment_h
+
+#include "cwalignment_export.h"
+
+#include "cwSsdDescriptor.h"
+
+#include <array>
+
+namespace cw
+{
+
+struct CWALIGNMENT_EXPORT AlignmentParameters
+{
+  /// Voxels per side of the SSD grids. Default 64 (section 7.2); even, 16..256.
+  int GridSize = 64;
+  /// SO(3) bandwidth B: harmonics of degree < B, a (2B)^3 rotation grid (360 / 2B degrees in
+  /// the two z angles). Default 16; 4..64.
+  int Bandwidth = 16;
+  /// Consider reflected sources (mirror). Default true.
+  bool AllowMirror = true;
+  /// Local minima of the correlation refined (the lowest after refinement wins). Default 6;
+  /// 1..64.
+  int Candidates = 6;
+  /// Smallest step of the voxel refinement, degrees. Default 0.05; (0, 10].
+  double RefineTolerance = 0.05;
+  /// Finish with symmetric point-to-plane ICP on the surfaces (cwSurfaceIcp.h), kept only
+  /// when it lowers the SSD distance. Default true.
+  bool Icp = true;
+  /// Surface samples per side for ICP. Default 4000; >= 100.
+  int IcpSamples = 4000;
+};
+
+/// p_target = Scale * Rotation * p_source + Translation; Matrix is the same as a row-major
+/// 4 x 4. Rotation is orthonormal, with determinant -1 exactly when Mirror.
+struct CWALIGNMENT_EXPORT AlignmentResult
+{
+  std::array<double, 16> Matrix{ { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 } };
+  std::array<double, 9> Rotation{ { 1, 0, 0, 0, 1, 0, 0, 0, 1 } };
+  std::array<double, 3> Translation{ { 0, 0, 0 } };
+  double Scale = 1.0;
+  bool Mirror = false;
+  /// The SSD distance d(A, B) of section 5 at the result: the moved source rasterized in the
+  /// target's grid, unit-norm R and E, <R_A, E_B> + <E_A, R_B> (0 for a perfect match).
+  double Distance = 0.0;
+  /// The correlation minimum before refinement (band-limited estimate of the same distance).
+  double CorrelationDistance = 0.0;
+};
+
+/// The optimal alignment of section 6.1. Throws std::invalid_argument for a surface without
+/// area or bad parameters.
+CWALIGNMENT_EXPORT AlignmentResult AlignOptimal(
+  const SurfaceMesh& source, const SurfaceMesh& target, const AlignmentParameters& parameters = {});
+
+/// The PCA baseline with heaviest-side axis flips (section 8.3). Distance is measured as in
+/// AlignOptimal, so the two can be compared.
+CWALIGNMENT_EXPORT AlignmentResult AlignPca(
+  const SurfaceMesh& source, const SurfaceMesh& target, const AlignmentParameters& parameters = {});
+
+/// Angle in degrees of the rotation taking the orthonormal matrix a to b (a^T b); 180 when
+/// their determinants differ (one mirrors, the other does not).
+CWALIGNMENT_EXPORT double RotationErrorDegrees(
+  const std::array<double, 9>& a, const std::array<double, 9>& b);
+
+/// A copy of the surface with every point mapped by the row-major 4 x 4 matrix (triangles
+/// reversed when it mirrors, so normals stay outward).
+CWALIGNMENT_EXPORT SurfaceMesh TransformSurface(
+  const SurfaceMesh& mesh, const std::array<double, 16>& matrix);
+
+} // namespace cw
+
+#endif

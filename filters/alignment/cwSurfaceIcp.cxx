@@ -1,0 +1,233 @@
+#include "cwSurfaceIcp.h"
+
+#include <CGAL/Orthogonal_k_neighbor_search.h>
+#include <CGAL/Search_traits_3.h>
+#include <CGAL/Search_traits_adapter.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/property_map.h>
+
+#include <Eigen/Dense>
+
+#include <boost/iterator/counting_iterator.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+namespace cw
+{
+
+namespace
+{
+using Kernel = CGAL::Simple_cartesian<double>;
+using Point = Kernel::Point_3;
+using PointMap = CGAL::Pointer_property_map<Point>::type;
+using Traits = CGAL::Search_traits_adapter<std::size_t, PointMap, CGAL::Search_traits_3<Kernel>>;
+using Search = CGAL::Orthogonal_k_neighbor_search<Traits>;
+using Tree = Search::Tree;
+
+struct Samples
+{
+  std::vector<Eigen::Vector3d> Points;
+  std::vector<Eigen::Vector3d> Normals;
+};
+
+// Area-uniform samples with their face normals, after mapping by the affine (A, t).
+Samples Sample(const SurfaceMesh& mesh, int count, const Eigen::Matrix3d& A,
+  const Eigen::Vector3d& t, unsigned seed)
+{
+  std::vector<double> cumulative;
+  cumulative.reserve(mesh.Triangles.size());
+  double total = 0.0;
+  for (const auto& tri : mesh.Triangles)
+  {
+    const Eigen::Vector3d a(mesh.Points[tri[0]].data()), b(mesh.Points[tri[1]].data()),
+      c(mesh.Points[tri[2]].data());
+    total += 0.5 * (b - a).cross(c - a).norm();
+    cumulative.push_back(total);
+  }
+  Samples s;
+  if (!(total > 0.0))
+  {
+    return s;
+  }
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const Eigen::Matrix3d normalMap = A.inverse().transpose();
+  for (int i = 0; i < count; ++i)
+  {
+    const double x = u(rng) * total;
+    const std::size_t k = std::min<std::size_t>(
+      std::lower_bound(cumulative.begin(), cumulative.end(), x) - cumulative.begin(),
+      cumulative.size() - 1);
+    const auto& tri = mesh.Triangles[k];
+    const Eigen::Vector3d a(mesh.Points[tri[0]].data()), b(mesh.Points[tri[1]].data()),
+      c(mesh.Points[tri[2]].data());
+    double r1 = u(rng), r2 = u(rng);
+    if (r1 + r2 > 1.0)
+    {
+      r1 = 1.0 - r1;
+      r2 = 1.0 - r2;
+    }
+    const Eigen::Vector3d p = a + r1 * (b - a) + r2 * (c - a);
+    const Eigen::Vector3d n = normalMap * (b - a).cross(c - a);
+    if (!(n.norm() > 0.0))
+    {
+      continue;
+    }
+    s.Points.push_back(A * p + t);
+    s.Normals.push_back(n.normalized());
+  }
+  return s;
+}
+
+struct Pair
+{
+  Eigen::Vector3d P; ///< on the moving (source) side
+  Eigen::Vector3d Q; ///< on the fixed side
+  Eigen::Vector3d N; ///< plane normal at the fixed or the moving point
+  double Distance;
+};
+} // namespace
+
+std::array<double, 16> RefineByIcp(const SurfaceMesh& source, const SurfaceMesh& target,
+  const std::array<double, 16>& m, const IcpParameters& parameters)
+{
+  Eigen::Matrix3d L;
+  Eigen::Vector3d t;
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      L(r, c) = m[4 * r + c];
+    }
+    t[r] = m[4 * r + 3];
+  }
+  const int count = std::max(100, parameters.Samples);
+  // Source samples already mapped onto the target; both sides then move together.
+  Samples a = Sample(source, count, L, t, 1u);
+  const Samples b = Sample(target, count, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), 2u);
+  if (a.Points.size() < 10 || b.Points.size() < 10)
+  {
+    return m;
+  }
+  std::vector<Point> bp;
+  for (const auto& p : b.Points)
+  {
+    bp.emplace_back(p.x(), p.y(), p.z());
+  }
+  const PointMap bMap(bp.data());
+  const Tree bTree(boost::counting_iterator<std::size_t>(0),
+    boost::counting_iterator<std::size_t>(bp.size()), Tree::Splitter(), Traits(bMap));
+  const Search::Distance bDistance(bMap);
+
+  // Accumulated rigid motion (R, d) applied to the mapped source: x -> R x + d.
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d d = Eigen::Vector3d::Zero();
+  std::vector<Pair> pairs;
+  std::vector<Point> ap(a.Points.size());
+  for (int iteration = 0; iteration < parameters.Iterations; ++iteration)
+  {
+    pairs.clear();
+    std::vector<Eigen::Vector3d> moved(a.Points.size()), movedNormals(a.Points.size());
+    for (std::size_t i = 0; i < a.Points.size(); ++i)
+    {
+      moved[i] = R * a.Points[i] + d;
+      movedNormals[i] = R * a.Normals[i];
+      ap[i] = Point(moved[i].x(), moved[i].y(), moved[i].z());
+    }
+    // Source -> target (target's normal) ...
+    for (std::size_t i = 0; i < moved.size(); ++i)
+    {
+      const Search search(bTree, ap[i], 1, 0, true, bDistance);
+      const std::size_t j = search.begin()->first;
+      pairs.push_back({ moved[i], b.Points[j], b.Normals[j], std::sqrt(search.begin()->second) });
+    }
+    // ... and target -> source (the source's normal), so neither side's extra parts pull.
+    const PointMap aMap(ap.data());
+    const Tree aTree(boost::counting_iterator<std::size_t>(0),
+      boost::counting_iterator<std::size_t>(ap.size()), Tree::Splitter(), Traits(aMap));
+    const Search::Distance aDistance(aMap);
+    for (std::size_t j = 0; j < b.Points.size(); ++j)
+    {
+      const Point q(b.Points[j].x(), b.Points[j].y(), b.Points[j].z());
+      const Search search(aTree, q, 1, 0, true, aDistance);
+      const std::size_t i = search.begin()->first;
+      pairs.push_back(
+        { moved[i], b.Points[j], movedNormals[i], std::sqrt(search.begin()->second) });
+    }
+    std::vector<double> distances;
+    distances.reserve(pairs.size());
+    for (const auto& p : pairs)
+    {
+      distances.push_back(p.Distance);
+    }
+    std::nth_element(distances.begin(), distances.begin() + distances.size() / 2, distances.end());
+    const double median = distances[distances.size() / 2];
+    const double cutoff = parameters.Trim * std::max(median, 1e-12);
+    // Linearized point-to-plane: r = (p - q).n + w.(p x n) + dt.n about the centroid of the
+    // pairs (better conditioned).
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    int used = 0;
+    for (const auto& p : pairs)
+    {
+      if (p.Distance <= cutoff)
+      {
+        centre += p.P;
+        ++used;
+      }
+    }
+    if (used < 6)
+    {
+      break;
+    }
+    centre /= used;
+    Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
+    Eigen::Matrix<double, 6, 1> g = Eigen::Matrix<double, 6, 1>::Zero();
+    for (const auto& p : pairs)
+    {
+      if (p.Distance > cutoff)
+      {
+        continue;
+      }
+      Eigen::Matrix<double, 6, 1> J;
+      J.head<3>() = (p.P - centre).cross(p.N);
+      J.tail<3>() = p.N;
+      const double r = (p.P - p.Q).dot(p.N);
+      H += J * J.transpose();
+      g += J * r;
+    }
+    const Eigen::Matrix<double, 6, 1> x = H.ldlt().solve(-g);
+    if (!x.allFinite())
+    {
+      break;
+    }
+    const Eigen::Vector3d w = x.head<3>();
+    const double angle = w.norm();
+    const Eigen::Matrix3d dR = angle > 0 ? Eigen::AngleAxisd(angle, w / angle).toRotationMatrix()
+                                         : Eigen::Matrix3d::Identity();
+    // x -> dR (x - centre) + centre + dt
+    R = dR * R;
+    d = dR * (d - centre) + centre + x.tail<3>();
+    if (angle < 1e-6 && x.tail<3>().norm() < 1e-6 * std::max(median, 1e-12))
+    {
+      break;
+    }
+  }
+  // Final map: p -> R (L p + t) + d.
+  const Eigen::Matrix3d L2 = R * L;
+  const Eigen::Vector3d t2 = R * t + d;
+  std::array<double, 16> out = m;
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      out[4 * r + c] = L2(r, c);
+    }
+    out[4 * r + 3] = t2[r];
+  }
+  return out;
+}
+
+} // namespace cw

@@ -1,0 +1,90 @@
+/**
+ * @class vtkCwOptimalAligner
+ * @brief Places a part onto a target: the transform minimizing the sum of squared distances
+ * between the two surfaces (Funkhouser et al. 2004, section 6.1), or the PCA baseline.
+ *
+ * The VTK adaptor of cw::AlignOptimal / cw::AlignPca (cwOptimalAlignment.h). Input port 0: the
+ * source surface (vtkPolyData, its polygons); input port 1 (SetTargetConnection /
+ * SetTargetData): the target surface. Output: a copy of the source with its points mapped onto
+ * the target (polygon order reversed when the transform mirrors), and field data
+ * "AlignmentMatrix" (16 doubles, row-major 4 x 4 source-to-target), "AlignmentDistance" (the
+ * SSD distance at the result), "AlignmentMirror" (0 or 1). The same numbers come from
+ * GetMatrix(), GetDistance(), GetMirror() and GetResult().
+ */
+#ifndef vtkCwOptimalAligner_h
+#define vtkCwOptimalAligner_h
+
+#include "cwOptimalAlignment.h"
+#include "cwalignment_export.h"
+
+#include <vtkPolyDataAlgorithm.h>
+
+class CWALIGNMENT_EXPORT vtkCwOptimalAligner : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkCwOptimalAligner* New();
+  vtkTypeMacro(vtkCwOptimalAligner, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum Methods
+  {
+    SSD = 0, ///< SO(3) correlation of the SSD functions + refinement (section 6.1)
+    PCA = 1  ///< principal axes with heaviest-side flips (the section 8.3 baseline)
+  };
+
+  ///@{
+  /// How the rotation is found. Default SSD.
+  vtkSetClampMacro(Method, int, SSD, PCA);
+  vtkGetMacro(Method, int);
+  void SetMethodToSSD() { this->SetMethod(SSD); }
+  void SetMethodToPCA() { this->SetMethod(PCA); }
+  ///@}
+
+  ///@{
+  /// Voxels per side of the SSD grids. Default 64; even, 16..256 (odd sizes are rejected).
+  vtkSetClampMacro(GridSize, int, 16, 256);
+  vtkGetMacro(GridSize, int);
+  ///@}
+
+  ///@{
+  /// SO(3) bandwidth (harmonic degrees < B, a (2B)^3 rotation grid). Default 16; 4..64.
+  vtkSetClampMacro(Bandwidth, int, 4, 64);
+  vtkGetMacro(Bandwidth, int);
+  ///@}
+
+  ///@{
+  /// Consider mirrored sources. Default on.
+  vtkSetMacro(AllowMirror, bool);
+  vtkGetMacro(AllowMirror, bool);
+  vtkBooleanMacro(AllowMirror, bool);
+  ///@}
+
+  /// The target surface (input port 1).
+  void SetTargetConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+  void SetTargetData(vtkDataObject* target) { this->SetInputData(1, target); }
+
+  /// Results of the last update (identity, distance 0 before the first or for empty input).
+  const cw::AlignmentResult& GetResult() const { return this->Result; }
+  const double* GetMatrix() const { return this->Result.Matrix.data(); }
+  double GetDistance() const { return this->Result.Distance; }
+  bool GetMirror() const { return this->Result.Mirror; }
+
+protected:
+  vtkCwOptimalAligner();
+  ~vtkCwOptimalAligner() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int Method = SSD;
+  int GridSize = 64;
+  int Bandwidth = 16;
+  bool AllowMirror = true;
+  cw::AlignmentResult Result;
+
+private:
+  vtkCwOptimalAligner(const vtkCwOptimalAligner&) = delete;
+  void operator=(const vtkCwOptimalAligner&) = delete;
+};
+
+#endif

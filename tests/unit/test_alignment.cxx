@@ -1,0 +1,281 @@
+// Optimal alignment (Funkhouser et al. 2004, section 6.1) and its PCA baseline (section 8.3):
+// the SO(3) machinery against closed forms and direct evaluation, then the aligner on a
+// randomly turned, mirrored, scaled, moved, re-tessellated and noised copy of an asymmetric
+// surface, on a copy with a part cropped away, and on a rotation-only copy.
+#include "cwAlignmentTestShapes.h"
+#include "cwOptimalAlignment.h"
+#include "cwSo3Correlation.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <cstdlib>
+#include <random>
+
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+
+TEST(So3, WignerTableMatchesTheExplicitSum)
+{
+  const int B = 8;
+  for (const double beta : { 0.1, 1.0, 2.0, 3.0 })
+  {
+    const cw::WignerTable t(B, beta);
+    for (int l = 0; l < B; ++l)
+    {
+      for (int mp = -l; mp <= l; ++mp)
+      {
+        for (int m = -l; m <= l; ++m)
+        {
+          EXPECT_NEAR(t(l, mp, m), cw::WignerSmallD(l, mp, m, beta), 1e-10)
+            << l << " " << mp << " " << m << " " << beta;
+        }
+      }
+    }
+  }
+  // Closed forms: d^1_10 = -sin(b) / sqrt 2, d^1_11 = (1 + cos b) / 2, d^l_00 = P_l(cos b).
+  EXPECT_NEAR(cw::WignerSmallD(1, 1, 0, 0.7), -std::sin(0.7) / std::sqrt(2.0), 1e-14);
+  EXPECT_NEAR(cw::WignerSmallD(1, 1, 1, 0.7), 0.5 * (1 + std::cos(0.7)), 1e-14);
+  const double x = std::cos(0.7);
+  EXPECT_NEAR(cw::WignerSmallD(2, 0, 0, 0.7), 0.5 * (3 * x * x - 1), 1e-14);
+}
+
+TEST(So3, WignerMatricesAreOrthogonalAtHighDegree)
+{
+  const int B = 32;
+  const cw::WignerTable t(B, 1.234);
+  for (const int l : { 15, 31 })
+  {
+    double worst = 0.0;
+    for (int a = -l; a <= l; ++a)
+    {
+      for (int b = -l; b <= l; ++b)
+      {
+        double dot = 0.0;
+        for (int m = -l; m <= l; ++m)
+        {
+          dot += t(l, a, m) * t(l, b, m);
+        }
+        worst = std::max(worst, std::abs(dot - (a == b ? 1.0 : 0.0)));
+      }
+    }
+    EXPECT_LT(worst, 1e-9) << "degree " << l;
+  }
+}
+
+TEST(So3, HarmonicsOfAConstantAndOfALinearFunction)
+{
+  const int n = 16, B = 8;
+  std::vector<float> one(n * n * n, 1.0f), z(n * n * n);
+  for (int k = 0; k < n; ++k)
+  {
+    for (int i = 0; i < n * n; ++i)
+    {
+      z[i + n * n * k] = static_cast<float>(k + 0.5 - 0.5 * n);
+    }
+  }
+  const cw::ShellHarmonics c = cw::DenseShellHarmonics(one, n, B);
+  const cw::ShellHarmonics h = cw::DenseShellHarmonics(z, n, B);
+  for (int k = 0; k < n / 2; ++k)
+  {
+    for (int l = 0; l < B; ++l)
+    {
+      for (int m = -l; m <= l; ++m)
+      {
+        // 1 = sqrt(4 pi) Y_00; z = rho cos(theta) = rho sqrt(4 pi / 3) Y_10 (inside the
+        // grid, where trilinear interpolation is exact for a linear function).
+        const double expect1 = (l == 0) ? std::sqrt(4 * Pi) : 0.0;
+        EXPECT_NEAR(std::abs(c.Shells[k][cw::HarmonicIndex(l, m)]), expect1, 1e-9);
+        if (k < n / 2 - 1)
+        {
+          const double expectZ = (l == 1 && m == 0) ? (k + 0.5) * std::sqrt(4 * Pi / 3) : 0.0;
+          EXPECT_NEAR(h.Shells[k][cw::HarmonicIndex(l, m)].real(), expectZ, 1e-6);
+          EXPECT_NEAR(h.Shells[k][cw::HarmonicIndex(l, m)].imag(), 0.0, 1e-6);
+        }
+      }
+    }
+  }
+}
+
+// Smooth dense function (Gaussian blobs) and a few point masses: the SO(3) transform of their
+// correlation terms equals sum_v value_v h(R x_v) computed directly, on the whole grid, for the
+// rotation R = Rz(alpha) Ry(beta) Rz(gamma) of each grid point, and with the masses reflected.
+TEST(So3, CorrelationGridMatchesDirectEvaluation)
+{
+  const int n = 32, B = 12;
+  std::vector<float> h(n * n * n);
+  const double blobs[3][3] = { { 6, 2, -3 }, { -4, 5, 4 }, { 1, -6, 2 } };
+  auto smooth = [&](double x, double y, double z)
+  {
+    double s = 0.0;
+    for (const auto& b : blobs)
+    {
+      const double d2 = (x - b[0]) * (x - b[0]) + (y - b[1]) * (y - b[1]) + (z - b[2]) * (z - b[2]);
+      s += std::exp(-d2 / (2 * 25.0));
+    }
+    return s;
+  };
+  for (int k = 0; k < n; ++k)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      for (int i = 0; i < n; ++i)
+      {
+        h[i + n * (j + n * k)] =
+          static_cast<float>(smooth(i + 0.5 - n / 2.0, j + 0.5 - n / 2.0, k + 0.5 - n / 2.0));
+      }
+    }
+  }
+  const std::vector<std::uint32_t> voxels = { 16 + 32 * (20 + 32 * 18), 9 + 32 * (14 + 32 * 22),
+    22 + 32 * (11 + 32 * 12), 18 + 32 * (16 + 32 * 7) };
+  const std::vector<float> values = { 1.0f, 0.5f, 2.0f, 1.5f };
+  const cw::ShellHarmonics f = cw::SparseShellHarmonics(voxels, values, n, B);
+  const cw::ShellHarmonics eh = cw::DenseShellHarmonics(h, n, B);
+  for (const bool mirror : { false, true })
+  {
+    std::vector<std::complex<double>> terms;
+    cw::AccumulateCorrelationTerms(mirror ? cw::ReflectX(f) : f, eh, terms);
+    const std::vector<double> c = cw::InverseSo3Transform(terms, B);
+    const int N = 2 * B;
+    double worst = 0.0, scale = 0.0;
+    for (int j = 0; j < N; j += 3)
+    {
+      for (int a = 0; a < N; a += 2)
+      {
+        for (int g = 0; g < N; g += 5)
+        {
+          const auto e = cw::So3GridAngles(a, j, g, B);
+          const auto R = cw::EulerZyzMatrix(e[0], e[1], e[2]);
+          double direct = 0.0;
+          for (std::size_t v = 0; v < voxels.size(); ++v)
+          {
+            double p[3] = { voxels[v] % n + 0.5 - n / 2.0, (voxels[v] / n) % n + 0.5 - n / 2.0,
+              voxels[v] / (n * n) + 0.5 - n / 2.0 };
+            if (mirror)
+            {
+              p[0] = -p[0];
+            }
+            // The shell samples lie at radius k + 0.5 of the mass's shell k.
+            const double rho = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+            const double s = (std::floor(rho) + 0.5) / rho;
+            const double q[3] = { s * (R[0] * p[0] + R[1] * p[1] + R[2] * p[2]),
+              s * (R[3] * p[0] + R[4] * p[1] + R[5] * p[2]),
+              s * (R[6] * p[0] + R[7] * p[1] + R[8] * p[2]) };
+            direct += values[v] * smooth(q[0], q[1], q[2]);
+          }
+          const double got = c[(static_cast<std::size_t>(j) * N + a) * N + g];
+          worst = std::max(worst, std::abs(got - direct));
+          scale = std::max(scale, std::abs(direct));
+        }
+      }
+    }
+    EXPECT_LT(worst, 0.02 * scale) << (mirror ? "mirrored" : "plain");
+  }
+}
+
+// The 20-trial unit version of the 100-trial test (bench_alignment and
+// `cutaway eval-align` run more): a smaller grid and bandwidth keep it fast under ASan.
+cw::AlignmentParameters UnitParameters()
+{
+  cw::AlignmentParameters p;
+  p.GridSize = 32;
+  p.Bandwidth = 8;
+  p.Candidates = 4;
+  p.IcpSamples = 1000;
+  return p;
+}
+
+TEST(OptimalAlignment, RecoversAKnownRotationOfARotationOnlyCopy)
+{
+  const cw::SurfaceMesh source = cwtest::BumpyIcosphere(3);
+  const cwtest::Similarity truth = { cw::EulerZyzMatrix(0.7, 1.1, -2.3), 1.0, { 0, 0, 0 }, false };
+  const cw::SurfaceMesh target = cwtest::Transformed(source, truth);
+  cw::AlignmentParameters p = UnitParameters();
+  p.IcpSamples = 4000;
+  const cw::AlignmentResult r = cw::AlignOptimal(source, target, p);
+  EXPECT_FALSE(r.Mirror);
+  // The same triangles turned: ICP finishes on exact correspondences.
+  const double error = cw::RotationErrorDegrees(r.Rotation, truth.Orthonormal());
+  std::printf("rotation-only copy: error %.5f degrees, distance %.3g\n", error, r.Distance);
+  EXPECT_LT(error, 0.05);
+  EXPECT_NEAR(r.Scale, 1.0, 1e-9);
+  for (int i = 0; i < 3; ++i)
+  {
+    EXPECT_NEAR(r.Translation[i], 0.0, 1e-3);
+  }
+}
+
+TEST(OptimalAlignment, RandomTurnedMirroredRetessellatedNoisedCopies)
+{
+  std::mt19937 rng(20040808);
+  const cw::SurfaceMesh source = cwtest::BumpyIcosphere(3);
+  const int trials = 20;
+  int ssdOk = 0, pcaOk = 0, mirrored = 0;
+  double worst = 0.0;
+  for (int t = 0; t < trials; ++t)
+  {
+    const cwtest::Similarity truth = cwtest::RandomSimilarity(rng, t % 2 == 1);
+    mirrored += truth.Mirror;
+    const cw::SurfaceMesh target =
+      cwtest::Transformed(cwtest::Noised(cwtest::BumpyUvSphere(40, 80), rng, 0.005), truth);
+    const cw::AlignmentResult ssd = cw::AlignOptimal(source, target, UnitParameters());
+    const cw::AlignmentResult pca = cw::AlignPca(source, target, UnitParameters());
+    const double e = cw::RotationErrorDegrees(ssd.Rotation, truth.Orthonormal());
+    ssdOk += e <= 5.0;
+    pcaOk += cw::RotationErrorDegrees(pca.Rotation, truth.Orthonormal()) <= 5.0;
+    EXPECT_LE(e, 5.0) << "trial " << t << (truth.Mirror ? " (mirrored)" : "");
+    worst = std::max(worst, e);
+    EXPECT_EQ(ssd.Mirror, truth.Mirror) << "trial " << t;
+    EXPECT_NEAR(ssd.Scale, truth.Scale, 0.02 * truth.Scale) << "trial " << t;
+  }
+  EXPECT_EQ(mirrored, trials / 2);
+  EXPECT_GE(ssdOk, static_cast<int>(std::ceil(0.98 * trials)));
+  ::testing::Test::RecordProperty("ssd_within_5deg", ssdOk);
+  ::testing::Test::RecordProperty("pca_within_5deg", pcaOk);
+  std::printf(
+    "within 5 degrees of %d trials: SSD %d (worst %.2f), PCA %d\n", trials, ssdOk, worst, pcaOk);
+}
+
+TEST(OptimalAlignment, APartialCopyStillAligns)
+{
+  std::mt19937 rng(7);
+  const cw::SurfaceMesh source = cwtest::BumpyIcosphere(3);
+  for (int t = 0; t < 2; ++t)
+  {
+    const cwtest::Similarity truth = cwtest::RandomSimilarity(rng, t == 1);
+    // Crop a part away (the surface beyond x = 1.1: about an eighth of the area), then move.
+    const cw::SurfaceMesh cropped = cwtest::CroppedAbove(cwtest::BumpyUvSphere(40, 80), 0, 1.1);
+    ASSERT_LT(cropped.Triangles.size(), 40u * 80u * 2u * 95 / 100);
+    const cw::SurfaceMesh target = cwtest::Transformed(cropped, truth);
+    const cw::AlignmentResult r = cw::AlignOptimal(source, target, UnitParameters());
+    const double e = cw::RotationErrorDegrees(r.Rotation, truth.Orthonormal());
+    std::printf("partial copy %d: error %.2f degrees\n", t, e);
+    EXPECT_LE(e, 5.0) << "trial " << t;
+    EXPECT_EQ(r.Mirror, truth.Mirror);
+  }
+}
+
+TEST(OptimalAlignment, BadInputThrows)
+{
+  cw::SurfaceMesh empty;
+  EXPECT_THROW(cw::AlignOptimal(empty, cwtest::BumpyIcosphere(1)), std::invalid_argument);
+  cw::AlignmentParameters p;
+  p.GridSize = 33;
+  EXPECT_THROW(cw::AlignOptimal(cwtest::BumpyIcosphere(1), cwtest::BumpyIcosphere(1), p),
+    std::invalid_argument);
+}
+
+TEST(OptimalAlignment, TransformSurfaceAppliesTheMatrixAndKeepsOrientation)
+{
+  const cw::SurfaceMesh s = cwtest::BumpyIcosphere(1);
+  const cwtest::Similarity m = { cw::EulerZyzMatrix(0.3, 0.2, 0.1), 2.0, { 1, 2, 3 }, true };
+  const cw::SurfaceMesh t = cwtest::Transformed(s, m);
+  // Mirrored: triangle order reversed, so the signed volume keeps its sign.
+  EXPECT_GT(cwtest::SignedVolume(s), 0.0);
+  EXPECT_NEAR(
+    cwtest::SignedVolume(t), 8.0 * cwtest::SignedVolume(s), 1e-9 * cwtest::SignedVolume(t));
+}
+
+} // namespace
