@@ -58,6 +58,8 @@ Command RegisterScissor(CLI::App& app);
 Command RegisterIndex(CLI::App& app);
 Command RegisterSearch(CLI::App& app);
 Command RegisterEvalRetrieval(CLI::App& app);
+Command RegisterAlign(CLI::App& app);
+Command RegisterEvalAlign(CLI::App& app);
 
 } // namespace cwcli
 

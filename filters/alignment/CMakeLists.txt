@@ -8,6 +8,7 @@ pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 find_package(CGAL REQUIRED)
 
 add_library(cwalignment
+  cwAlignmentEvaluation.cxx
   cwOptimalAlignment.cxx
   cwSo3Correlation.cxx
   cwSurfaceIcp.cxx

@@ -441,6 +441,13 @@ AlignmentResult AlignPca(
   return r;
 }
 
+double SsdDistanceAtMatrix(const SurfaceMesh& source, const SurfaceMesh& target,
+  const std::array<double, 16>& matrix, const AlignmentParameters& parameters)
+{
+  CheckParameters(parameters);
+  return SsdDistanceAt(source, Prepare(target, parameters), matrix, parameters);
+}
+
 double RotationErrorDegrees(const std::array<double, 9>& a, const std::array<double, 9>& b)
 {
   const Mat3 A = ToMat(a), Bm = ToMat(b);

@@ -79,6 +79,11 @@ CWALIGNMENT_EXPORT AlignmentResult AlignOptimal(
 CWALIGNMENT_EXPORT AlignmentResult AlignPca(
   const SurfaceMesh& source, const SurfaceMesh& target, const AlignmentParameters& parameters = {});
 
+/// The SSD distance (as AlignmentResult::Distance) of the source moved by the row-major 4 x 4
+/// matrix onto the target.
+CWALIGNMENT_EXPORT double SsdDistanceAtMatrix(const SurfaceMesh& source, const SurfaceMesh& target,
+  const std::array<double, 16>& matrix, const AlignmentParameters& parameters = {});
+
 /// Angle in degrees of the rotation taking the orthonormal matrix a to b (a^T b); 180 when
 /// their determinants differ (one mirrors, the other does not).
 CWALIGNMENT_EXPORT double RotationErrorDegrees(

@@ -125,8 +125,16 @@ std::array<double, 16> RefineByIcp(const SurfaceMesh& source, const SurfaceMesh&
   // Accumulated rigid motion (R, d) applied to the mapped source: x -> R x + d.
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
   Eigen::Vector3d d = Eigen::Vector3d::Zero();
+  std::vector<Point> ap;
+  for (const auto& p : a.Points)
+  {
+    ap.emplace_back(p.x(), p.y(), p.z());
+  }
+  const PointMap aMap(ap.data());
+  const Tree aTree(boost::counting_iterator<std::size_t>(0),
+    boost::counting_iterator<std::size_t>(ap.size()), Tree::Splitter(), Traits(aMap));
+  const Search::Distance aDistance(aMap);
   std::vector<Pair> pairs;
-  std::vector<Point> ap(a.Points.size());
   for (int iteration = 0; iteration < parameters.Iterations; ++iteration)
   {
     pairs.clear();
@@ -135,24 +143,22 @@ std::array<double, 16> RefineByIcp(const SurfaceMesh& source, const SurfaceMesh&
     {
       moved[i] = R * a.Points[i] + d;
       movedNormals[i] = R * a.Normals[i];
-      ap[i] = Point(moved[i].x(), moved[i].y(), moved[i].z());
     }
     // Source -> target (target's normal) ...
     for (std::size_t i = 0; i < moved.size(); ++i)
     {
-      const Search search(bTree, ap[i], 1, 0, true, bDistance);
+      const Search search(
+        bTree, Point(moved[i].x(), moved[i].y(), moved[i].z()), 1, 0, true, bDistance);
       const std::size_t j = search.begin()->first;
       pairs.push_back({ moved[i], b.Points[j], b.Normals[j], std::sqrt(search.begin()->second) });
     }
-    // ... and target -> source (the source's normal), so neither side's extra parts pull.
-    const PointMap aMap(ap.data());
-    const Tree aTree(boost::counting_iterator<std::size_t>(0),
-      boost::counting_iterator<std::size_t>(ap.size()), Tree::Splitter(), Traits(aMap));
-    const Search::Distance aDistance(aMap);
+    // ... and target -> source (the source's normal), so neither side's extra parts pull:
+    // the fixed tree of the unmoved source samples, queried at R^T (q - d).
+    const Eigen::Matrix3d Rt = R.transpose();
     for (std::size_t j = 0; j < b.Points.size(); ++j)
     {
-      const Point q(b.Points[j].x(), b.Points[j].y(), b.Points[j].z());
-      const Search search(aTree, q, 1, 0, true, aDistance);
+      const Eigen::Vector3d back = Rt * (b.Points[j] - d);
+      const Search search(aTree, Point(back.x(), back.y(), back.z()), 1, 0, true, aDistance);
       const std::size_t i = search.begin()->first;
       pairs.push_back(
         { moved[i], b.Points[j], movedNormals[i], std::sqrt(search.begin()->second) });
@@ -210,7 +216,8 @@ std::array<double, 16> RefineByIcp(const SurfaceMesh& source, const SurfaceMesh&
     // x -> dR (x - centre) + centre + dt
     R = dR * R;
     d = dR * (d - centre) + centre + x.tail<3>();
-    if (angle < 1e-6 && x.tail<3>().norm() < 1e-6 * std::max(median, 1e-12))
+    // Converged: a step below 0.001 degree and a thousandth of the median pair distance.
+    if (angle < 2e-5 && x.tail<3>().norm() < 1e-3 * std::max(median, 1e-12))
     {
       break;
     }

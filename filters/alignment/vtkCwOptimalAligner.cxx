@@ -43,6 +43,51 @@ int vtkCwOptimalAligner::FillInputPortInformation(int, vtkInformation* info)
   return 1;
 }
 
+vtkSmartPointer<vtkPolyData> vtkCwOptimalAligner::TransformPolyData(
+  vtkPolyData* mesh, const std::array<double, 16>& m)
+{
+  auto output = vtkSmartPointer<vtkPolyData>::New();
+  output->ShallowCopy(mesh);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  const vtkIdType np = mesh->GetNumberOfPoints();
+  points->SetNumberOfPoints(np);
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    double x[3];
+    mesh->GetPoint(i, x);
+    double y[3];
+    for (int r = 0; r < 3; ++r)
+    {
+      y[r] = m[4 * r] * x[0] + m[4 * r + 1] * x[1] + m[4 * r + 2] * x[2] + m[4 * r + 3];
+    }
+    points->SetPoint(i, y);
+  }
+  output->SetPoints(points);
+  output->GetPointData()->SetNormals(nullptr);
+  output->GetCellData()->SetNormals(nullptr);
+  const double det = m[0] * (m[5] * m[10] - m[6] * m[9]) - m[1] * (m[4] * m[10] - m[6] * m[8]) +
+    m[2] * (m[4] * m[9] - m[5] * m[8]);
+  if (det < 0 && mesh->GetPolys())
+  {
+    // A mirror turns the faces inside out unless their vertex order is reversed.
+    vtkNew<vtkCellArray> polys;
+    auto it = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+    std::vector<vtkIdType> ids;
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+    {
+      vtkIdType count;
+      const vtkIdType* cell;
+      it->GetCurrentCell(count, cell);
+      ids.assign(cell, cell + count);
+      std::reverse(ids.begin(), ids.end());
+      polys->InsertNextCell(count, ids.data());
+    }
+    output->SetPolys(polys);
+  }
+  return output;
+}
+
 int vtkCwOptimalAligner::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -83,45 +128,8 @@ int vtkCwOptimalAligner::RequestData(
     this->Result = cw::AlignmentResult();
     return 0;
   }
-  output->ShallowCopy(source);
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  const vtkIdType np = source->GetNumberOfPoints();
-  points->SetNumberOfPoints(np);
+  output->ShallowCopy(TransformPolyData(source, this->Result.Matrix));
   const auto& m = this->Result.Matrix;
-  for (vtkIdType i = 0; i < np; ++i)
-  {
-    double x[3];
-    source->GetPoint(i, x);
-    double y[3];
-    for (int r = 0; r < 3; ++r)
-    {
-      y[r] = m[4 * r] * x[0] + m[4 * r + 1] * x[1] + m[4 * r + 2] * x[2] + m[4 * r + 3];
-    }
-    points->SetPoint(i, y);
-  }
-  output->SetPoints(points);
-  // Normals no longer apply; a mirror turns the faces inside out unless reordered.
-  output->GetPointData()->SetNormals(nullptr);
-  output->GetCellData()->SetNormals(nullptr);
-  if (this->Result.Mirror)
-  {
-    vtkNew<vtkCellArray> polys;
-    polys->AllocateExact(
-      source->GetNumberOfPolys(), source->GetPolys()->GetNumberOfConnectivityIds());
-    auto it = vtk::TakeSmartPointer(source->GetPolys()->NewIterator());
-    std::vector<vtkIdType> ids;
-    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-    {
-      vtkIdType count;
-      const vtkIdType* cell;
-      it->GetCurrentCell(count, cell);
-      ids.assign(cell, cell + count);
-      std::reverse(ids.begin(), ids.end());
-      polys->InsertNextCell(count, ids.data());
-    }
-    output->SetPolys(polys);
-  }
   vtkNew<vtkDoubleArray> matrix;
   matrix->SetName("AlignmentMatrix");
   matrix->SetNumberOfValues(16);

@@ -18,6 +18,9 @@
 #include "cwalignment_export.h"
 
 #include <vtkPolyDataAlgorithm.h>
+#include <vtkSmartPointer.h>
+
+#include <array>
 
 class CWALIGNMENT_EXPORT vtkCwOptimalAligner : public vtkPolyDataAlgorithm
 {
@@ -68,6 +71,11 @@ public:
   const double* GetMatrix() const { return this->Result.Matrix.data(); }
   double GetDistance() const { return this->Result.Distance; }
   bool GetMirror() const { return this->Result.Mirror; }
+
+  /// A copy of mesh with its points mapped by the row-major 4 x 4 matrix (double precision),
+  /// polygon order reversed when the matrix mirrors, normals dropped (they no longer apply).
+  static vtkSmartPointer<vtkPolyData> TransformPolyData(
+    vtkPolyData* mesh, const std::array<double, 16>& matrix);
 
 protected:
   vtkCwOptimalAligner();

@@ -31,3 +31,8 @@ vtk_module_autoinit(TARGETS bench_shape_search MODULES ${VTK_LIBRARIES})
 # Re-cut of a 20k-triangle part per cut type, exact path (issue 4: interactive goal <= 30 ms).
 add_executable(bench_cutting bench_cutting.cxx)
 target_link_libraries(bench_cutting PRIVATE cwcutting benchmark::benchmark)
+# Optimal alignment per pair at 64^3 (issue 10: goal <= 0.5 s), the PCA baseline, 100 trials.
+add_executable(bench_alignment bench_alignment.cxx)
+target_link_libraries(bench_alignment PRIVATE cwalignment cwio benchmark::benchmark)
+target_include_directories(bench_alignment PRIVATE ${CUTAWAY_TESTS_DIR}/common)
+target_compile_definitions(bench_alignment PRIVATE CUTAWAY_RESOURCES="${PROJECT_SOURCE_DIR}/resources")

@@ -1,9 +1,10 @@
 // Test surfaces for alignment: an asymmetric bumpy closed surface r(u) u (no rotational or
 // mirror symmetry), tessellated two different ways (icosphere, latitude-longitude), plus
-// random similarities, noise and cropping.
+// cropping (random similarities and noise: cwAlignmentEvaluation.h).
 #ifndef cwAlignmentTestShapes_h
 #define cwAlignmentTestShapes_h
 
+#include "cwAlignmentEvaluation.h"
 #include "cwOptimalAlignment.h"
 #include "cwSsdDescriptor.h"
 
@@ -16,43 +17,6 @@
 
 namespace cwtest
 {
-
-/// p -> Scale * Q * p + Translation, Q = Rotation (a proper rotation) times diag(-1, 1, 1)
-/// when Mirror.
-struct Similarity
-{
-  std::array<double, 9> Rotation{ { 1, 0, 0, 0, 1, 0, 0, 0, 1 } };
-  double Scale = 1.0;
-  std::array<double, 3> Translation{ { 0, 0, 0 } };
-  bool Mirror = false;
-
-  std::array<double, 9> Orthonormal() const
-  {
-    std::array<double, 9> q = this->Rotation;
-    if (this->Mirror)
-    {
-      q[0] = -q[0];
-      q[3] = -q[3];
-      q[6] = -q[6];
-    }
-    return q;
-  }
-  std::array<double, 16> Matrix() const
-  {
-    const auto q = this->Orthonormal();
-    std::array<double, 16> m{};
-    for (int r = 0; r < 3; ++r)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        m[4 * r + c] = this->Scale * q[3 * r + c];
-      }
-      m[4 * r + 3] = this->Translation[r];
-    }
-    m[15] = 1.0;
-    return m;
-  }
-};
 
 inline std::array<double, 3> BumpyPoint(double x, double y, double z)
 {
@@ -155,46 +119,7 @@ inline cw::SurfaceMesh BumpyUvSphere(int rings, int segments)
   return m;
 }
 
-/// Every point displaced by isotropic Gaussian noise of the given standard deviation.
-inline cw::SurfaceMesh Noised(cw::SurfaceMesh m, std::mt19937& rng, double sigma)
-{
-  std::normal_distribution<double> noise(0.0, sigma);
-  for (auto& p : m.Points)
-  {
-    for (double& c : p)
-    {
-      c += noise(rng);
-    }
-  }
-  return m;
-}
-
-/// A uniformly random rotation, scale in [0.5, 2], translation in [-5, 5]^3.
-inline Similarity RandomSimilarity(std::mt19937& rng, bool mirror)
-{
-  std::normal_distribution<double> g(0.0, 1.0);
-  double q[4];
-  double len = 0.0;
-  for (double& c : q)
-  {
-    c = g(rng);
-    len += c * c;
-  }
-  len = std::sqrt(len);
-  const double w = q[0] / len, x = q[1] / len, y = q[2] / len, z = q[3] / len;
-  Similarity s;
-  s.Rotation = { { 1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w),
-    2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w), 2 * (x * z - y * w),
-    2 * (y * z + x * w), 1 - 2 * (x * x + y * y) } };
-  std::uniform_real_distribution<double> logScale(std::log(0.5), std::log(2.0));
-  std::uniform_real_distribution<double> shift(-5.0, 5.0);
-  s.Scale = std::exp(logScale(rng));
-  s.Translation = { { shift(rng), shift(rng), shift(rng) } };
-  s.Mirror = mirror;
-  return s;
-}
-
-inline cw::SurfaceMesh Transformed(const cw::SurfaceMesh& m, const Similarity& s)
+inline cw::SurfaceMesh Transformed(const cw::SurfaceMesh& m, const cw::Similarity& s)
 {
   return cw::TransformSurface(m, s.Matrix());
 }

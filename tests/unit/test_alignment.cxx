@@ -190,7 +190,7 @@ cw::AlignmentParameters UnitParameters()
 TEST(OptimalAlignment, RecoversAKnownRotationOfARotationOnlyCopy)
 {
   const cw::SurfaceMesh source = cwtest::BumpyIcosphere(3);
-  const cwtest::Similarity truth = { cw::EulerZyzMatrix(0.7, 1.1, -2.3), 1.0, { 0, 0, 0 }, false };
+  const cw::Similarity truth = { cw::EulerZyzMatrix(0.7, 1.1, -2.3), 1.0, { 0, 0, 0 }, false };
   const cw::SurfaceMesh target = cwtest::Transformed(source, truth);
   cw::AlignmentParameters p = UnitParameters();
   p.IcpSamples = 4000;
@@ -216,10 +216,10 @@ TEST(OptimalAlignment, RandomTurnedMirroredRetessellatedNoisedCopies)
   double worst = 0.0;
   for (int t = 0; t < trials; ++t)
   {
-    const cwtest::Similarity truth = cwtest::RandomSimilarity(rng, t % 2 == 1);
+    const cw::Similarity truth = cw::RandomSimilarity(rng, t % 2 == 1);
     mirrored += truth.Mirror;
     const cw::SurfaceMesh target =
-      cwtest::Transformed(cwtest::Noised(cwtest::BumpyUvSphere(40, 80), rng, 0.005), truth);
+      cwtest::Transformed(cw::AddNoise(cwtest::BumpyUvSphere(40, 80), rng, 0.005), truth);
     const cw::AlignmentResult ssd = cw::AlignOptimal(source, target, UnitParameters());
     const cw::AlignmentResult pca = cw::AlignPca(source, target, UnitParameters());
     const double e = cw::RotationErrorDegrees(ssd.Rotation, truth.Orthonormal());
@@ -244,7 +244,7 @@ TEST(OptimalAlignment, APartialCopyStillAligns)
   const cw::SurfaceMesh source = cwtest::BumpyIcosphere(3);
   for (int t = 0; t < 2; ++t)
   {
-    const cwtest::Similarity truth = cwtest::RandomSimilarity(rng, t == 1);
+    const cw::Similarity truth = cw::RandomSimilarity(rng, t == 1);
     // Crop a part away (the surface beyond x = 1.1: about an eighth of the area), then move.
     const cw::SurfaceMesh cropped = cwtest::CroppedAbove(cwtest::BumpyUvSphere(40, 80), 0, 1.1);
     ASSERT_LT(cropped.Triangles.size(), 40u * 80u * 2u * 95 / 100);
@@ -270,7 +270,7 @@ TEST(OptimalAlignment, BadInputThrows)
 TEST(OptimalAlignment, TransformSurfaceAppliesTheMatrixAndKeepsOrientation)
 {
   const cw::SurfaceMesh s = cwtest::BumpyIcosphere(1);
-  const cwtest::Similarity m = { cw::EulerZyzMatrix(0.3, 0.2, 0.1), 2.0, { 1, 2, 3 }, true };
+  const cw::Similarity m = { cw::EulerZyzMatrix(0.3, 0.2, 0.1), 2.0, { 1, 2, 3 }, true };
   const cw::SurfaceMesh t = cwtest::Transformed(s, m);
   // Mirrored: triangle order reversed, so the signed volume keeps its sign.
   EXPECT_GT(cwtest::SignedVolume(s), 0.0);
