@@ -36,3 +36,6 @@ add_executable(bench_alignment bench_alignment.cxx)
 target_link_libraries(bench_alignment PRIVATE cwalignment cwio benchmark::benchmark)
 target_include_directories(bench_alignment PRIVATE ${CUTAWAY_TESTS_DIR}/common)
 target_compile_definitions(bench_alignment PRIVATE CUTAWAY_RESOURCES="${PROJECT_SOURCE_DIR}/resources")
+# Part attachment: join of two cylinders' open ends, with and without blending (issue 10).
+add_executable(bench_attach bench_attach.cxx)
+target_link_libraries(bench_attach PRIVATE cwattach benchmark::benchmark)
