@@ -12,9 +12,10 @@ add_executable(cutaway
   cwCommandEvalRetrieval.cxx
   cwCommandAlign.cxx
   cwCommandEvalAlign.cxx
+  cwCommandJoin.cxx
   cwMpi.cxx
   )
 # MPI only for the scale-out of `cutaway index` (cwMpi.h); Debian's VTK needs it anyway.
 find_package(MPI REQUIRED COMPONENTS C)
-target_link_libraries(cutaway PRIVATE cwio cwrender cwrigging cwscissors cwshapesearch cwalignment nlohmann_json::nlohmann_json CLI11::CLI11 MPI::MPI_C)
+target_link_libraries(cutaway PRIVATE cwio cwrender cwrigging cwscissors cwshapesearch cwalignment cwattach nlohmann_json::nlohmann_json CLI11::CLI11 MPI::MPI_C)
 vtk_module_autoinit(TARGETS cutaway MODULES ${VTK_LIBRARIES})

@@ -60,6 +60,7 @@ Command RegisterSearch(CLI::App& app);
 Command RegisterEvalRetrieval(CLI::App& app);
 Command RegisterAlign(CLI::App& app);
 Command RegisterEvalAlign(CLI::App& app);
+Command RegisterJoin(CLI::App& app);
 
 } // namespace cwcli
 

@@ -15,9 +15,7 @@
 
 vtkStandardNewMacro(vtkCwJoinParts);
 
-namespace
-{
-cw::TriangleMesh ToTriangles(vtkPolyData* input)
+cw::TriangleMesh vtkCwJoinParts::ToTriangleMesh(vtkPolyData* input)
 {
   vtkNew<vtkCleanPolyData> clean;
   clean->SetInputData(input);
@@ -45,7 +43,35 @@ cw::TriangleMesh ToTriangles(vtkPolyData* input)
   }
   return m;
 }
-} // namespace
+
+vtkSmartPointer<vtkPolyData> vtkCwJoinParts::ToPolyData(const cw::JoinResult& result)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(result.Mesh.Points.size()));
+  for (std::size_t i = 0; i < result.Mesh.Points.size(); ++i)
+  {
+    points->SetPoint(static_cast<vtkIdType>(i), result.Mesh.Points[i].data());
+  }
+  vtkNew<vtkCellArray> polys;
+  for (const auto& t : result.Mesh.Triangles)
+  {
+    const vtkIdType ids[3] = { t[0], t[1], t[2] };
+    polys->InsertNextCell(3, ids);
+  }
+  vtkNew<vtkUnsignedCharArray> origin;
+  origin->SetName("JoinOrigin");
+  origin->SetNumberOfValues(static_cast<vtkIdType>(result.Origin.size()));
+  for (std::size_t i = 0; i < result.Origin.size(); ++i)
+  {
+    origin->SetValue(static_cast<vtkIdType>(i), result.Origin[i]);
+  }
+  auto output = vtkSmartPointer<vtkPolyData>::New();
+  output->SetPoints(points);
+  output->SetPolys(polys);
+  output->GetCellData()->AddArray(origin);
+  return output;
+}
 
 vtkCwJoinParts::vtkCwJoinParts()
 {
@@ -94,7 +120,7 @@ int vtkCwJoinParts::RequestData(
   p.SmoothingIterations = this->SmoothingIterations;
   try
   {
-    this->Result = cw::JoinParts(ToTriangles(a), ToTriangles(b), p);
+    this->Result = cw::JoinParts(ToTriangleMesh(a), ToTriangleMesh(b), p);
   }
   catch (const std::exception& e)
   {
@@ -102,29 +128,7 @@ int vtkCwJoinParts::RequestData(
     this->Result = cw::JoinResult();
     return 0;
   }
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(static_cast<vtkIdType>(this->Result.Mesh.Points.size()));
-  for (std::size_t i = 0; i < this->Result.Mesh.Points.size(); ++i)
-  {
-    points->SetPoint(static_cast<vtkIdType>(i), this->Result.Mesh.Points[i].data());
-  }
-  vtkNew<vtkCellArray> polys;
-  for (const auto& t : this->Result.Mesh.Triangles)
-  {
-    const vtkIdType ids[3] = { t[0], t[1], t[2] };
-    polys->InsertNextCell(3, ids);
-  }
-  vtkNew<vtkUnsignedCharArray> origin;
-  origin->SetName("JoinOrigin");
-  origin->SetNumberOfValues(static_cast<vtkIdType>(this->Result.Origin.size()));
-  for (std::size_t i = 0; i < this->Result.Origin.size(); ++i)
-  {
-    origin->SetValue(static_cast<vtkIdType>(i), this->Result.Origin[i]);
-  }
-  output->SetPoints(points);
-  output->SetPolys(polys);
-  output->GetCellData()->AddArray(origin);
+  output->ShallowCopy(ToPolyData(this->Result));
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -16,6 +16,7 @@
 #include "cwattach_export.h"
 
 #include <vtkPolyDataAlgorithm.h>
+#include <vtkSmartPointer.h>
 
 class CWATTACH_EXPORT vtkCwJoinParts : public vtkPolyDataAlgorithm
 {
@@ -53,6 +54,11 @@ public:
   vtkSetClampMacro(SmoothingIterations, int, 0, 10000);
   vtkGetMacro(SmoothingIterations, int);
   ///@}
+
+  /// The polygons of a surface as indexed triangles (fan-triangulated, exactly coincident
+  /// points merged), and back.
+  static cw::TriangleMesh ToTriangleMesh(vtkPolyData* mesh);
+  static vtkSmartPointer<vtkPolyData> ToPolyData(const cw::JoinResult& result);
 
   /// Fillet size, orientation flip, closest pair of the last update.
   const cw::JoinResult& GetResult() const { return this->Result; }

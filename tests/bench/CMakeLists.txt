@@ -39,3 +39,4 @@ target_compile_definitions(bench_alignment PRIVATE CUTAWAY_RESOURCES="${PROJECT_
 # Part attachment: join of two cylinders' open ends, with and without blending (issue 10).
 add_executable(bench_attach bench_attach.cxx)
 target_link_libraries(bench_attach PRIVATE cwattach benchmark::benchmark)
+target_include_directories(bench_attach PRIVATE ${CUTAWAY_TESTS_DIR}/common)

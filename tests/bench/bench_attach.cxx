@@ -3,6 +3,7 @@
 // blending within a quarter radius of the seam (10 iterations).
 // Run: build/tests/bench/bench_attach
 #include "cwJoinParts.h"
+#include "cwJoinTestShapes.h"
 
 #include <benchmark/benchmark.h>
 
@@ -10,45 +11,11 @@
 
 namespace
 {
-cw::TriangleMesh Cylinder(
-  double radius, double z0, double z1, int segments, int rings, bool capAtStart)
-{
-  const double pi = 3.14159265358979323846;
-  cw::TriangleMesh m;
-  for (int r = 0; r <= rings; ++r)
-  {
-    for (int s = 0; s < segments; ++s)
-    {
-      const double a = 2 * pi * s / segments;
-      m.Points.push_back(
-        { { radius * std::cos(a), radius * std::sin(a), z0 + (z1 - z0) * r / rings } });
-    }
-  }
-  auto id = [&](int r, int s) { return r * segments + (s % segments); };
-  for (int r = 0; r < rings; ++r)
-  {
-    for (int s = 0; s < segments; ++s)
-    {
-      m.Triangles.push_back({ { id(r, s), id(r, s + 1), id(r + 1, s + 1) } });
-      m.Triangles.push_back({ { id(r, s), id(r + 1, s + 1), id(r + 1, s) } });
-    }
-  }
-  const int centre = static_cast<int>(m.Points.size());
-  m.Points.push_back({ { 0, 0, capAtStart ? z0 : z1 } });
-  for (int s = 0; s < segments; ++s)
-  {
-    m.Triangles.push_back(capAtStart
-        ? std::array<int, 3>{ { centre, id(0, s + 1), id(0, s) } }
-        : std::array<int, 3>{ { centre, id(rings, s), id(rings, s + 1) } });
-  }
-  return m;
-}
-
 void BM_Join(benchmark::State& state)
 {
   const int n = static_cast<int>(state.range(0));
-  const cw::TriangleMesh a = Cylinder(1.0, 0.0, 1.0, n, 32, true);
-  const cw::TriangleMesh b = Cylinder(0.9, 1.2, 2.2, n + 7, 32, false);
+  const cw::TriangleMesh a = cwtest::Cylinder(1.0, 0.0, 1.0, n, 32, true);
+  const cw::TriangleMesh b = cwtest::Cylinder(0.9, 1.2, 2.2, n + 7, 32, false);
   cw::JoinParameters p;
   p.SmoothingDistance = state.range(1) ? 0.25 : 0.0;
   for (auto _ : state)

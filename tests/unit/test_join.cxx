@@ -2,6 +2,7 @@
 // one closed, consistently oriented manifold without self-intersections (CGAL), with and
 // without blending, whichever way part B faces, and through the VTK adaptor.
 #include "cwJoinParts.h"
+#include "cwJoinTestShapes.h"
 #include "vtkCwJoinParts.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -24,47 +25,6 @@
 namespace
 {
 constexpr double Pi = 3.14159265358979323846;
-
-// A cylinder about z from z0 to z1, closed by a cap at z0 (capAtStart) or z1, open at the
-// other end, outward-facing; phase turns its vertices about the axis.
-cw::TriangleMesh Cylinder(
-  double radius, double z0, double z1, int segments, int rings, bool capAtStart, double phase = 0.0)
-{
-  cw::TriangleMesh m;
-  for (int r = 0; r <= rings; ++r)
-  {
-    const double z = z0 + (z1 - z0) * r / rings;
-    for (int s = 0; s < segments; ++s)
-    {
-      const double a = phase + 2 * Pi * s / segments;
-      m.Points.push_back({ { radius * std::cos(a), radius * std::sin(a), z } });
-    }
-  }
-  auto id = [&](int r, int s) { return r * segments + (s % segments); };
-  for (int r = 0; r < rings; ++r)
-  {
-    for (int s = 0; s < segments; ++s)
-    {
-      // Counter-clockwise seen from outside.
-      m.Triangles.push_back({ { id(r, s), id(r, s + 1), id(r + 1, s + 1) } });
-      m.Triangles.push_back({ { id(r, s), id(r + 1, s + 1), id(r + 1, s) } });
-    }
-  }
-  const int centre = static_cast<int>(m.Points.size());
-  m.Points.push_back({ { 0, 0, capAtStart ? z0 : z1 } });
-  for (int s = 0; s < segments; ++s)
-  {
-    if (capAtStart)
-    {
-      m.Triangles.push_back({ { centre, id(0, s + 1), id(0, s) } });
-    }
-    else
-    {
-      m.Triangles.push_back({ { centre, id(rings, s), id(rings, s + 1) } });
-    }
-  }
-  return m;
-}
 
 cw::TriangleMesh Flipped(cw::TriangleMesh m)
 {
@@ -160,7 +120,7 @@ bool SelfIntersects(const cw::TriangleMesh& m)
 
 TEST(JoinParts, BoundaryLoopsOfAnOpenCylinder)
 {
-  const cw::TriangleMesh a = Cylinder(1.0, 0.0, 1.0, 24, 4, true);
+  const cw::TriangleMesh a = cwtest::Cylinder(1.0, 0.0, 1.0, 24, 4, true);
   const auto loops = cw::BoundaryLoops(a);
   ASSERT_EQ(loops.size(), 1u);
   EXPECT_EQ(loops[0].size(), 24u);
@@ -172,10 +132,10 @@ TEST(JoinParts, BoundaryLoopsOfAnOpenCylinder)
 
 TEST(JoinParts, TheManifoldCheckCatchesOpenAndMisorientedMeshes)
 {
-  const cw::TriangleMesh a = Cylinder(1.0, 0.0, 1.0, 24, 4, true);
+  const cw::TriangleMesh a = cwtest::Cylinder(1.0, 0.0, 1.0, 24, 4, true);
   EXPECT_EQ(UnmatchedEdges(a), 24); // the open end
   // Two closed halves glued with one half reversed: every seam edge runs the same way twice.
-  const cw::TriangleMesh b = Cylinder(1.0, 1.3, 2.5, 24, 4, false);
+  const cw::TriangleMesh b = cwtest::Cylinder(1.0, 1.3, 2.5, 24, 4, false);
   cw::JoinResult good = cw::JoinParts(a, b);
   EXPECT_EQ(UnmatchedEdges(good.Mesh), 0);
   for (std::size_t i = 0; i < good.Mesh.Triangles.size(); ++i)
@@ -191,8 +151,8 @@ TEST(JoinParts, TheManifoldCheckCatchesOpenAndMisorientedMeshes)
 TEST(JoinParts, TwoCylindersOpenEndsMakeAClosedManifold)
 {
   // Different tessellations, turned against each other, a gap between the ends.
-  const cw::TriangleMesh a = Cylinder(1.0, 0.0, 1.0, 24, 4, true);
-  const cw::TriangleMesh b = Cylinder(0.9, 1.3, 2.5, 31, 5, false, 0.37);
+  const cw::TriangleMesh a = cwtest::Cylinder(1.0, 0.0, 1.0, 24, 4, true);
+  const cw::TriangleMesh b = cwtest::Cylinder(0.9, 1.3, 2.5, 31, 5, false, 0.37);
   const cw::JoinResult r = cw::JoinParts(a, b);
   EXPECT_FALSE(r.FlippedB);
   EXPECT_EQ(r.FilletTriangles, 24 + 31);
@@ -205,8 +165,8 @@ TEST(JoinParts, TwoCylindersOpenEndsMakeAClosedManifold)
 
 TEST(JoinParts, APartFacingTheOtherWayIsFlipped)
 {
-  const cw::TriangleMesh a = Cylinder(1.0, 0.0, 1.0, 24, 4, true);
-  const cw::TriangleMesh b = Flipped(Cylinder(1.0, 1.2, 2.0, 20, 3, false, 0.1));
+  const cw::TriangleMesh a = cwtest::Cylinder(1.0, 0.0, 1.0, 24, 4, true);
+  const cw::TriangleMesh b = Flipped(cwtest::Cylinder(1.0, 1.2, 2.0, 20, 3, false, 0.1));
   const cw::JoinResult r = cw::JoinParts(a, b);
   EXPECT_TRUE(r.FlippedB);
   ExpectClosedOrientedManifold(r.Mesh);
@@ -216,8 +176,8 @@ TEST(JoinParts, APartFacingTheOtherWayIsFlipped)
 
 TEST(JoinParts, BlendingNearTheSeamKeepsItWatertight)
 {
-  const cw::TriangleMesh a = Cylinder(1.0, 0.0, 1.0, 24, 8, true);
-  const cw::TriangleMesh b = Cylinder(0.6, 1.2, 2.4, 18, 8, false, 0.2);
+  const cw::TriangleMesh a = cwtest::Cylinder(1.0, 0.0, 1.0, 24, 8, true);
+  const cw::TriangleMesh b = cwtest::Cylinder(0.6, 1.2, 2.4, 18, 8, false, 0.2);
   cw::JoinParameters p;
   p.SmoothingDistance = 0.35;
   p.SmoothingWeight = 0.5;
@@ -236,7 +196,7 @@ TEST(JoinParts, AClosedPartHasNothingToJoin)
   cw::TriangleMesh tetra;
   tetra.Points = { { { 0, 0, 0 } }, { { 1, 0, 0 } }, { { 0, 1, 0 } }, { { 0, 0, 1 } } };
   tetra.Triangles = { { { 0, 2, 1 } }, { { 0, 1, 3 } }, { { 1, 2, 3 } }, { { 0, 3, 2 } } };
-  EXPECT_THROW(cw::JoinParts(tetra, Cylinder(1, 0, 1, 8, 1, true)), std::invalid_argument);
+  EXPECT_THROW(cw::JoinParts(tetra, cwtest::Cylinder(1, 0, 1, 8, 1, true)), std::invalid_argument);
 }
 
 vtkSmartPointer<vtkPolyData> ToPolyData(const cw::TriangleMesh& m)
@@ -260,8 +220,8 @@ vtkSmartPointer<vtkPolyData> ToPolyData(const cw::TriangleMesh& m)
 
 TEST(JoinParts, VtkFilterJoinsAndLabelsOrigins)
 {
-  const cw::TriangleMesh a = Cylinder(1.0, 0.0, 1.0, 16, 2, true);
-  const cw::TriangleMesh b = Cylinder(1.0, 1.5, 2.0, 12, 2, false);
+  const cw::TriangleMesh a = cwtest::Cylinder(1.0, 0.0, 1.0, 16, 2, true);
+  const cw::TriangleMesh b = cwtest::Cylinder(1.0, 1.5, 2.0, 12, 2, false);
   vtkNew<vtkCwJoinParts> join;
   join->SetInputData(ToPolyData(a));
   join->SetPartBData(ToPolyData(b));

@@ -1,0 +1,187 @@
+// `cutaway align` and `cutaway join` end to end: the JSON schema of the issue, the matrix
+// placing a turned, mirrored, scaled, moved copy onto its original, -o writing the moved
+// source, the PCA method, and the documented exit codes for bad input and usage; join writes
+// a closed surface.
+#include "cwAlignmentEvaluation.h"
+#include "cwAlignmentTestShapes.h"
+#include "cwCliRun.h"
+#include "cwJoinTestShapes.h"
+#include "cwModelReader.h"
+#include "cwModelWriter.h"
+#include "cwOptimalAlignment.h"
+#include "cwSo3Correlation.h"
+#include "cwTestUtil.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellArrayIterator.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+#include <nlohmann/json.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+namespace
+{
+
+using cwtest::RunCutaway;
+
+template <typename Mesh>
+void WriteVtp(const Mesh& m, const std::string& path)
+{
+  vtkNew<vtkPoints> pts;
+  for (const auto& p : m.Points)
+  {
+    pts->InsertNextPoint(p[0], p[1], p[2]);
+  }
+  vtkNew<vtkCellArray> polys;
+  for (const auto& t : m.Triangles)
+  {
+    const vtkIdType ids[3] = { static_cast<vtkIdType>(t[0]), static_cast<vtkIdType>(t[1]),
+      static_cast<vtkIdType>(t[2]) };
+    polys->InsertNextCell(3, ids);
+  }
+  vtkNew<vtkPolyData> pd;
+  pd->SetPoints(pts);
+  pd->SetPolys(polys);
+  cw::WritePartMesh(pd, path);
+}
+
+TEST(CliAlign, JsonMatrixPlacesTheSourceOntoATurnedMirroredCopy)
+{
+  cwtest::TempDir dir;
+  const cw::SurfaceMesh source = cwtest::BumpyIcosphere(3);
+  cw::Similarity truth;
+  truth.Rotation = cw::EulerZyzMatrix(2.1, 0.8, -0.4);
+  truth.Scale = 1.7;
+  truth.Translation = { { 3, -2, 10 } };
+  truth.Mirror = true;
+  const cw::SurfaceMesh target = cwtest::Transformed(source, truth);
+  WriteVtp(source, dir.File("source.vtp"));
+  WriteVtp(target, dir.File("target.vtp"));
+
+  const auto r = RunCutaway("align " + dir.File("source.vtp") + " " + dir.File("target.vtp") +
+    " --json -o " + dir.File("aligned.vtp"));
+  ASSERT_EQ(r.Code, 0) << r.Err;
+  const auto j = nlohmann::json::parse(r.Out);
+  for (const char* key :
+    { "matrix", "rotation", "translation", "scale", "mirror", "distance", "seconds" })
+  {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  ASSERT_EQ(j["matrix"].size(), 16u);
+  ASSERT_EQ(j["rotation"].size(), 9u);
+  ASSERT_EQ(j["translation"].size(), 3u);
+  EXPECT_TRUE(j["mirror"].get<bool>());
+  EXPECT_NEAR(j["scale"].get<double>(), 1.7, 1e-6);
+  const auto rotation = j["rotation"].get<std::array<double, 9>>();
+  EXPECT_LT(cw::RotationErrorDegrees(rotation, truth.Orthonormal()), 0.5);
+  // matrix = [scale * rotation | translation; 0 0 0 1]
+  const auto m = j["matrix"].get<std::array<double, 16>>();
+  for (int r3 = 0; r3 < 3; ++r3)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      EXPECT_NEAR(m[4 * r3 + c], j["scale"].get<double>() * rotation[3 * r3 + c], 1e-9);
+    }
+    EXPECT_NEAR(m[4 * r3 + 3], j["translation"][r3].get<double>(), 1e-9);
+  }
+  EXPECT_EQ(m[15], 1.0);
+  EXPECT_LT(j["distance"].get<double>(), 1e-3);
+
+  // The written source lies on the target, vertex by vertex (same triangles).
+  auto aligned = cw::ReadModel(dir.File("aligned.vtp"));
+  vtkPolyData* pd = cw::GetPartMesh(aligned, 0);
+  ASSERT_EQ(pd->GetNumberOfPoints(), static_cast<vtkIdType>(target.Points.size()));
+  double worst = 0.0;
+  for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    pd->GetPoint(i, p);
+    const auto& q = target.Points[i];
+    worst = std::max(worst, std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]));
+  }
+  EXPECT_LT(worst, 0.05); // the surface is about 5 units across at scale 1.7
+}
+
+TEST(CliAlign, PcaMethodAndHumanOutput)
+{
+  cwtest::TempDir dir;
+  const cw::SurfaceMesh source = cwtest::BumpyIcosphere(2);
+  cw::Similarity truth;
+  truth.Rotation = cw::EulerZyzMatrix(0.3, 1.0, 0.2);
+  WriteVtp(source, dir.File("a.vtp"));
+  WriteVtp(cwtest::Transformed(source, truth), dir.File("b.vtp"));
+  const auto r =
+    RunCutaway("align " + dir.File("a.vtp") + " " + dir.File("b.vtp") + " --method pca --json");
+  ASSERT_EQ(r.Code, 0) << r.Err;
+  const auto j = nlohmann::json::parse(r.Out);
+  EXPECT_LT(
+    cw::RotationErrorDegrees(j["rotation"].get<std::array<double, 9>>(), truth.Orthonormal()), 1.0);
+  const auto h = RunCutaway("align " + dir.File("a.vtp") + " " + dir.File("b.vtp"));
+  ASSERT_EQ(h.Code, 0) << h.Err;
+  EXPECT_NE(h.Out.find("SSD alignment"), std::string::npos) << h.Out;
+}
+
+TEST(CliAlign, BadInputAndUsage)
+{
+  cwtest::TempDir dir;
+  WriteVtp(cwtest::BumpyIcosphere(1), dir.File("a.vtp"));
+  const auto missing = RunCutaway("align " + dir.File("nope.vtp") + " " + dir.File("a.vtp"));
+  EXPECT_EQ(missing.Code, 3);
+  EXPECT_NE(missing.Err.find("nope.vtp"), std::string::npos) << missing.Err;
+  const auto method =
+    RunCutaway("align " + dir.File("a.vtp") + " " + dir.File("a.vtp") + " --method icp");
+  EXPECT_EQ(method.Code, 2);
+  const auto out =
+    RunCutaway("align " + dir.File("a.vtp") + " " + dir.File("a.vtp") + " -o " + dir.File("x.xyz"));
+  EXPECT_EQ(out.Code, 2);
+  EXPECT_FALSE(std::filesystem::exists(dir.File("x.xyz")));
+}
+
+TEST(CliJoin, TwoOpenCylindersBecomeOneClosedSurface)
+{
+  cwtest::TempDir dir;
+  WriteVtp(cwtest::Cylinder(1.0, 0.0, 1.0, 20, 3, true), dir.File("a.vtp"));
+  WriteVtp(cwtest::Cylinder(0.8, 1.4, 2.0, 27, 3, false, 0.3), dir.File("b.vtp"));
+  const auto r = RunCutaway("join " + dir.File("a.vtp") + " " + dir.File("b.vtp") + " -o " +
+    dir.File("joined.vtp") + " --smooth 0.2 --json");
+  ASSERT_EQ(r.Code, 0) << r.Err;
+  const auto j = nlohmann::json::parse(r.Out);
+  EXPECT_EQ(j["fillet_triangles"].get<int>(), 47);
+  EXPECT_FALSE(j["flipped_b"].get<bool>());
+  auto joined = cw::ReadModel(dir.File("joined.vtp"));
+  vtkPolyData* pd = cw::GetPartMesh(joined, 0);
+  std::map<std::pair<vtkIdType, vtkIdType>, int> directed;
+  auto it = vtk::TakeSmartPointer(pd->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      ++directed[{ ids[k], ids[(k + 1) % n] }];
+    }
+  }
+  int unmatched = 0;
+  for (const auto& [e, c] : directed)
+  {
+    unmatched += c != 1 || directed.count({ e.second, e.first }) != 1;
+  }
+  EXPECT_EQ(unmatched, 0);
+
+  // A closed part has no contour: exit 3 naming the files.
+  const auto closed = RunCutaway(
+    "join " + dir.File("joined.vtp") + " " + dir.File("b.vtp") + " -o " + dir.File("again.vtp"));
+  EXPECT_EQ(closed.Code, 3);
+  EXPECT_NE(closed.Err.find("boundary"), std::string::npos) << closed.Err;
+  EXPECT_FALSE(std::filesystem::exists(dir.File("again.vtp")));
+}
+
+} // namespace
