@@ -3,9 +3,10 @@
 // model under DIR (or every row of the labels file): the model against a randomly turned,
 // scaled, moved, re-tessellated and noised copy of itself, mirrored in every other trial,
 // aligned by the optimal SSD method (section 6.1) and by the PCA baseline (section 8.3).
-// Prints the share of trials within 5 and 10 degrees for each, and how often the SSD result
-// fits at least as well as the true transform (SSD distance within 5% of the truth's: a
-// rotation error there is a symmetry of the model, not a failure of the search).
+// Prints the share of trials within 5 and 10 degrees for each, and the share that fit like
+// the truth turned by 5 (10) degrees or better (SSD distance at most that of the truth turned
+// by that angle, within the angle counting too): a model with a symmetry (most are
+// mirror-symmetric) has several equally good placements, of which the angle counts only one.
 #include "cwCli.h"
 
 #include "cwAlignmentEvaluation.h"
@@ -31,7 +32,7 @@ Command RegisterEvalAlign(CLI::App& app)
   struct Args
   {
     std::string Directory, Labels;
-    int Trials = 1, Bandwidth = 16, Limit = 0;
+    int Trials = 1, Bandwidth = 16, Limit = 0, Candidates = 6;
     unsigned Seed = 2004;
     bool Json = false;
   };
@@ -50,6 +51,9 @@ Command RegisterEvalAlign(CLI::App& app)
   sub->add_option("--bandwidth", a->Bandwidth, "SO(3) bandwidth B")
     ->capture_default_str()
     ->check(CLI::Range(4, 64));
+  sub->add_option("--candidates", a->Candidates, "Correlation minima refined")
+    ->capture_default_str()
+    ->check(CLI::Range(1, 64));
   sub->add_option("--limit", a->Limit, "At most this many models (0: all)")
     ->capture_default_str()
     ->check(CLI::Range(0, 10000000));
@@ -102,8 +106,10 @@ Command RegisterEvalAlign(CLI::App& app)
       }
       cw::AlignmentParameters p;
       p.Bandwidth = a->Bandwidth;
+      p.Candidates = a->Candidates;
       std::mt19937 rng(a->Seed);
-      int trials = 0, ssd5 = 0, ssd10 = 0, pca5 = 0, pca10 = 0, fit = 0, count = 0;
+      int trials = 0, ssd5 = 0, ssd10 = 0, pca5 = 0, pca10 = 0, count = 0;
+      int ssdFit5 = 0, ssdFit10 = 0, pcaFit5 = 0, pcaFit10 = 0;
       double ssdSeconds = 0.0, pcaSeconds = 0.0;
       nlohmann::ordered_json rows = nlohmann::ordered_json::array();
       nlohmann::ordered_json failed = nlohmann::ordered_json::array();
@@ -145,13 +151,18 @@ Command RegisterEvalAlign(CLI::App& app)
           ssd10 += r.SsdError <= 10.0;
           pca5 += r.PcaError <= 5.0;
           pca10 += r.PcaError <= 10.0;
-          fit += r.Ssd.Distance <= 1.05 * r.TruthDistance + 1e-9;
+          // Within the angle, or fitting at least as well as the truth turned by it.
+          ssdFit5 += r.SsdError <= 5.0 || r.Ssd.Distance <= r.Distance5;
+          ssdFit10 += r.SsdError <= 10.0 || r.Ssd.Distance <= r.Distance10;
+          pcaFit5 += r.PcaError <= 5.0 || r.Pca.Distance <= r.Distance5;
+          pcaFit10 += r.PcaError <= 10.0 || r.Pca.Distance <= r.Distance10;
           ssdSeconds += r.SsdSeconds;
           pcaSeconds += r.PcaSeconds;
           rows.push_back({ { "model", rel }, { "mirror", mirror },
             { "ssd_error_degrees", r.SsdError }, { "pca_error_degrees", r.PcaError },
             { "ssd_distance", r.Ssd.Distance }, { "pca_distance", r.Pca.Distance },
-            { "truth_distance", r.TruthDistance }, { "ssd_seconds", r.SsdSeconds } });
+            { "truth_distance", r.TruthDistance }, { "distance_5", r.Distance5 },
+            { "distance_10", r.Distance10 }, { "ssd_seconds", r.SsdSeconds } });
         }
         if (!a->Json && trials > 0 && trials % 25 == 0)
         {
@@ -172,8 +183,10 @@ Command RegisterEvalAlign(CLI::App& app)
       out["bandwidth"] = a->Bandwidth;
       out["seed"] = a->Seed;
       out["ssd"] = { { "within_5", rate(ssd5) }, { "within_10", rate(ssd10) },
-        { "fits_as_well_as_truth", rate(fit) }, { "mean_seconds", ssdSeconds / trials } };
+        { "fits_like_5", rate(ssdFit5) }, { "fits_like_10", rate(ssdFit10) },
+        { "mean_seconds", ssdSeconds / trials } };
       out["pca"] = { { "within_5", rate(pca5) }, { "within_10", rate(pca10) },
+        { "fits_like_5", rate(pcaFit5) }, { "fits_like_10", rate(pcaFit10) },
         { "mean_seconds", pcaSeconds / trials } };
       out["failed"] = failed;
       out["seconds"] = seconds;
@@ -186,11 +199,14 @@ Command RegisterEvalAlign(CLI::App& app)
       {
         std::printf("%d trials on %zu models (%zu unreadable), B = %d, seed %u, %.1f s\n", trials,
           files.size() - failed.size(), failed.size(), a->Bandwidth, a->Seed, seconds);
-        std::printf("  SSD: %5.1f%% within 5 degrees, %5.1f%% within 10; %5.1f%% fit as well as "
-                    "the truth; %.3f s per alignment\n",
-          100 * rate(ssd5), 100 * rate(ssd10), 100 * rate(fit), ssdSeconds / trials);
-        std::printf("  PCA: %5.1f%% within 5 degrees, %5.1f%% within 10; %.3f s per alignment\n",
-          100 * rate(pca5), 100 * rate(pca10), pcaSeconds / trials);
+        std::printf("  SSD: %5.1f%% within 5 degrees, %5.1f%% within 10; fitting like the "
+                    "truth turned 5 / 10 degrees (or better): %5.1f%% / %5.1f%%; %.3f s a pair\n",
+          100 * rate(ssd5), 100 * rate(ssd10), 100 * rate(ssdFit5), 100 * rate(ssdFit10),
+          ssdSeconds / trials);
+        std::printf("  PCA: %5.1f%% within 5 degrees, %5.1f%% within 10; fitting like the "
+                    "truth turned 5 / 10 degrees (or better): %5.1f%% / %5.1f%%; %.3f s a pair\n",
+          100 * rate(pca5), 100 * rate(pca10), 100 * rate(pcaFit5), 100 * rate(pcaFit10),
+          pcaSeconds / trials);
       }
       return static_cast<int>(ExitOk);
     } };

@@ -137,6 +137,41 @@ AlignmentTrial RunAlignmentTrial(const SurfaceMesh& mesh, std::mt19937& rng, boo
   trial.SsdError = RotationErrorDegrees(trial.Ssd.Rotation, trial.Truth.Orthonormal());
   trial.PcaError = RotationErrorDegrees(trial.Pca.Rotation, trial.Truth.Orthonormal());
   trial.TruthDistance = SsdDistanceAtMatrix(mesh, target, trial.Truth.Matrix(), parameters);
+  const auto centre = ComputeSsdNormalization(target).Center;
+  for (const double degrees : { 5.0, 10.0 })
+  {
+    double sum = 0.0;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      // p -> c + Rot (M p - c)
+      const double a = degrees * 3.14159265358979323846 / 180.0;
+      std::array<double, 9> rot{ { 1, 0, 0, 0, 1, 0, 0, 0, 1 } };
+      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+      rot[3 * u + u] = std::cos(a);
+      rot[3 * u + v] = -std::sin(a);
+      rot[3 * v + u] = std::sin(a);
+      rot[3 * v + v] = std::cos(a);
+      const std::array<double, 16> m = trial.Truth.Matrix();
+      std::array<double, 16> turned = m;
+      for (int r = 0; r < 3; ++r)
+      {
+        double t = centre[r];
+        for (int c = 0; c < 3; ++c)
+        {
+          double l = 0.0;
+          for (int k = 0; k < 3; ++k)
+          {
+            l += rot[3 * r + k] * m[4 * k + c];
+          }
+          turned[4 * r + c] = l;
+          t += rot[3 * r + c] * (m[4 * c + 3] - centre[c]);
+        }
+        turned[4 * r + 3] = t;
+      }
+      sum += SsdDistanceAtMatrix(mesh, target, turned, parameters);
+    }
+    (degrees == 5.0 ? trial.Distance5 : trial.Distance10) = sum / 3.0;
+  }
   return trial;
 }
 

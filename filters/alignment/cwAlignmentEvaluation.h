@@ -47,6 +47,10 @@ struct CWALIGNMENT_EXPORT AlignmentTrial
   double SsdError = 180.0; ///< degrees (RotationErrorDegrees against the truth)
   double PcaError = 180.0;
   double TruthDistance = 0.0; ///< SSD distance at the true transform
+  /// SSD distance of the truth turned by 5 (10) degrees about the target's centre, averaged
+  /// over the x, y and z axes: a placement that fits at least this well is as good as one
+  /// within 5 (10) degrees, whichever symmetry of the model it picked.
+  double Distance5 = 0.0, Distance10 = 0.0;
   double SsdSeconds = 0.0, PcaSeconds = 0.0;
 };
 
