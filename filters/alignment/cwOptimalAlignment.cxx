@@ -455,8 +455,11 @@ double RotationErrorDegrees(const std::array<double, 9>& a, const std::array<dou
   {
     return 180.0;
   }
-  const double c = std::clamp(0.5 * ((A.transpose() * Bm).trace() - 1.0), -1.0, 1.0);
-  return std::acos(c) * 180.0 / Pi;
+  // atan2 of the sine (from the skew part) and cosine (from the trace): accurate near 0 and
+  // 180 degrees, where acos of the trace alone loses half the digits.
+  const Mat3 R = A.transpose() * Bm;
+  const Eigen::Vector3d v(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1));
+  return std::atan2(0.5 * v.norm(), 0.5 * (R.trace() - 1.0)) * 180.0 / Pi;
 }
 
 SurfaceMesh TransformSurface(const SurfaceMesh& mesh, const std::array<double, 16>& m)

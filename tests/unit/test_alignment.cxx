@@ -4,7 +4,16 @@
 // surface, on a copy with a part cropped away, and on a rotation-only copy.
 #include "cwAlignmentTestShapes.h"
 #include "cwOptimalAlignment.h"
+#include "cwShapeSearchModel.h"
 #include "cwSo3Correlation.h"
+#include "vtkCwOptimalAligner.h"
+
+#include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkExecutive.h>
+#include <vtkFieldData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
 
 #include <gtest/gtest.h>
 
@@ -276,6 +285,131 @@ TEST(OptimalAlignment, TransformSurfaceAppliesTheMatrixAndKeepsOrientation)
   EXPECT_GT(cwtest::SignedVolume(s), 0.0);
   EXPECT_NEAR(
     cwtest::SignedVolume(t), 8.0 * cwtest::SignedVolume(s), 1e-9 * cwtest::SignedVolume(t));
+}
+
+} // namespace
+
+namespace
+{
+
+TEST(AlignmentEvaluation, SubdivisionKeepsTheSurfaceAndRandomSimilaritiesAreRotations)
+{
+  const cw::SurfaceMesh m = cwtest::BumpyIcosphere(2);
+  const cw::SurfaceMesh s = cw::SubdivideMidpoints(m);
+  EXPECT_EQ(s.Triangles.size(), 4 * m.Triangles.size());
+  // Closed: V - E + F = 2 with E = 3F / 2; the volume of a flat-faced split is unchanged.
+  EXPECT_EQ(static_cast<long>(s.Points.size()) - 3 * static_cast<long>(s.Triangles.size()) / 2 +
+      static_cast<long>(s.Triangles.size()),
+    2);
+  EXPECT_NEAR(cwtest::SignedVolume(s), cwtest::SignedVolume(m), 1e-9);
+  std::mt19937 rng(3);
+  for (int i = 0; i < 10; ++i)
+  {
+    const cw::Similarity t = cw::RandomSimilarity(rng, i % 2 == 0);
+    const auto q = t.Orthonormal();
+    const double det = q[0] * (q[4] * q[8] - q[5] * q[7]) - q[1] * (q[3] * q[8] - q[5] * q[6]) +
+      q[2] * (q[3] * q[7] - q[4] * q[6]);
+    EXPECT_NEAR(det, t.Mirror ? -1.0 : 1.0, 1e-12);
+    EXPECT_NEAR(cw::RotationErrorDegrees(q, q), 0.0, 1e-9);
+
+    // q turned by 30 degrees about z: 30 degrees apart.
+    const auto z30 = cw::EulerZyzMatrix(30 * Pi / 180, 0, 0);
+    std::array<double, 9> turned{};
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          turned[3 * r + c] += q[3 * r + k] * z30[3 * k + c];
+        }
+      }
+    }
+    EXPECT_NEAR(cw::RotationErrorDegrees(q, turned), 30.0, 1e-9);
+    EXPECT_GE(t.Scale, 0.5);
+    EXPECT_LE(t.Scale, 2.0);
+  }
+}
+
+vtkSmartPointer<vtkPolyData> ToPolyData(const cw::SurfaceMesh& m)
+{
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  for (const auto& p : m.Points)
+  {
+    points->InsertNextPoint(p.data());
+  }
+  vtkNew<vtkCellArray> polys;
+  for (const auto& t : m.Triangles)
+  {
+    const vtkIdType ids[3] = { t[0], t[1], t[2] };
+    polys->InsertNextCell(3, ids);
+  }
+  pd->SetPoints(points);
+  pd->SetPolys(polys);
+  return pd;
+}
+
+TEST(OptimalAligner, FilterMovesTheSourceOntoTheTargetAndReportsTheMatrix)
+{
+  const cw::SurfaceMesh source = cwtest::BumpyIcosphere(2);
+  cw::Similarity truth;
+  truth.Rotation = cw::EulerZyzMatrix(1.0, 0.5, 2.0);
+  truth.Scale = 0.5;
+  truth.Translation = { { 1, 2, 3 } };
+  truth.Mirror = true;
+  const cw::SurfaceMesh target = cwtest::Transformed(source, truth);
+  vtkNew<vtkCwOptimalAligner> aligner;
+  aligner->SetInputData(ToPolyData(source));
+  aligner->SetTargetData(ToPolyData(target));
+  aligner->SetGridSize(32);
+  aligner->SetBandwidth(8);
+  aligner->Update();
+  vtkPolyData* out = aligner->GetOutput();
+  ASSERT_EQ(out->GetNumberOfPoints(), static_cast<vtkIdType>(target.Points.size()));
+  double worst = 0.0;
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    out->GetPoint(i, p);
+    const auto& q = target.Points[i];
+    worst = std::max(worst, std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]));
+  }
+  EXPECT_LT(worst, 0.01);
+  EXPECT_TRUE(aligner->GetMirror());
+  auto* matrix = vtkDoubleArray::SafeDownCast(out->GetFieldData()->GetArray("AlignmentMatrix"));
+  ASSERT_NE(matrix, nullptr);
+  ASSERT_EQ(matrix->GetNumberOfValues(), 16);
+  for (int i = 0; i < 16; ++i)
+  {
+    EXPECT_EQ(matrix->GetValue(i), aligner->GetMatrix()[i]);
+  }
+  ASSERT_NE(out->GetFieldData()->GetArray("AlignmentDistance"), nullptr);
+  ASSERT_NE(out->GetFieldData()->GetArray("AlignmentMirror"), nullptr);
+  // Mirrored: faces reversed, so the moved closed surface still encloses positive volume.
+  EXPECT_GT(cwtest::SignedVolume(cw::SurfaceFromPolyData(out)), 0.0);
+
+  aligner->SetMethodToPCA();
+  aligner->Update();
+  EXPECT_EQ(aligner->GetOutput()->GetNumberOfPoints(), out->GetNumberOfPoints());
+}
+
+TEST(OptimalAligner, EmptySourceGivesEmptyOutputAndAMissingTargetIsAnError)
+{
+  vtkNew<vtkCwOptimalAligner> aligner;
+  vtkNew<vtkPolyData> empty;
+  aligner->SetInputData(empty);
+  aligner->SetTargetData(empty);
+  aligner->Update();
+  EXPECT_EQ(aligner->GetOutput()->GetNumberOfPoints(), 0);
+
+  vtkNew<vtkCwOptimalAligner> noTarget;
+  noTarget->SetInputData(ToPolyData(cwtest::BumpyIcosphere(1)));
+  noTarget->SetTargetData(empty);
+  noTarget->GlobalWarningDisplayOff();
+  noTarget->GetExecutive()->GlobalWarningDisplayOff();
+  EXPECT_EQ(noTarget->GetExecutive()->Update(), 0);
+  noTarget->GlobalWarningDisplayOn();
 }
 
 } // namespace
