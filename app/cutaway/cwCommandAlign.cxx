@@ -91,7 +91,7 @@ Command RegisterAlign(CLI::App& app)
     ->check(CLI::IsMember({ "ssd", "pca" }));
   sub->add_option("--bandwidth", a->Bandwidth, "SO(3) bandwidth B ((2B)^3 rotations)")
     ->capture_default_str()
-    ->check(CLI::Range(4, 64));
+    ->check(CLI::Range(4, 32));
   sub->add_flag("--no-mirror", a->NoMirror, "Do not consider mirrored placements (ssd)");
   sub->add_flag("--json", a->Json, "Print JSON");
 

@@ -50,7 +50,7 @@ Command RegisterEvalAlign(CLI::App& app)
   sub->add_option("--seed", a->Seed, "Random seed")->capture_default_str();
   sub->add_option("--bandwidth", a->Bandwidth, "SO(3) bandwidth B")
     ->capture_default_str()
-    ->check(CLI::Range(4, 64));
+    ->check(CLI::Range(4, 32));
   sub->add_option("--candidates", a->Candidates, "Correlation minima refined")
     ->capture_default_str()
     ->check(CLI::Range(1, 64));

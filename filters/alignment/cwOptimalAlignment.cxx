@@ -51,9 +51,9 @@ void CheckParameters(const AlignmentParameters& p)
   {
     throw std::invalid_argument("alignment grid size must be even and in 16..256");
   }
-  if (p.Bandwidth < 4 || p.Bandwidth > 64)
+  if (p.Bandwidth < 4 || p.Bandwidth > 32)
   {
-    throw std::invalid_argument("alignment bandwidth must be in 4..64");
+    throw std::invalid_argument("alignment bandwidth must be in 4..32");
   }
   if (p.Candidates < 1 || p.Candidates > 64)
   {
@@ -95,11 +95,11 @@ PreparedSurface Prepare(const SurfaceMesh& mesh, const AlignmentParameters& p)
   return s;
 }
 
-double Trilinear(const std::vector<float>& g, int n, const Eigen::Vector3d& p)
+double Trilinear(const std::vector<float>& g, int n, double px, double py, double pz)
 {
-  const double x = std::clamp(p.x() - 0.5, 0.0, n - 1.0);
-  const double y = std::clamp(p.y() - 0.5, 0.0, n - 1.0);
-  const double z = std::clamp(p.z() - 0.5, 0.0, n - 1.0);
+  const double x = std::clamp(px - 0.5, 0.0, n - 1.0);
+  const double y = std::clamp(py - 0.5, 0.0, n - 1.0);
+  const double z = std::clamp(pz - 0.5, 0.0, n - 1.0);
   const int i = std::min(static_cast<int>(x), n - 2);
   const int j = std::min(static_cast<int>(y), n - 2);
   const int k = std::min(static_cast<int>(z), n - 2);
@@ -113,23 +113,37 @@ double Trilinear(const std::vector<float>& g, int n, const Eigen::Vector3d& p)
   return (c00 * (1 - fy) + c10 * fy) * (1 - fz) + (c01 * (1 - fy) + c11 * fy) * fz;
 }
 
+// sum_i value_i E(M p_i + c), M row-major 3 x 3 (plain loops: this is the refinement's inner
+// loop, and Eigen's small products are slow in unoptimized builds).
+double SumOver(const PreparedSurface& s, const std::vector<float>& E, const double* M, double c)
+{
+  const int n = s.Grid.GridSize;
+  double d = 0.0;
+  for (std::size_t i = 0; i < s.Points.size(); ++i)
+  {
+    const double x = s.Points[i].x(), y = s.Points[i].y(), z = s.Points[i].z();
+    d += s.Grid.Values[i] *
+      Trilinear(E, n, M[0] * x + M[1] * y + M[2] * z + c, M[3] * x + M[4] * y + M[5] * z + c,
+        M[6] * x + M[7] * y + M[8] * z + c);
+  }
+  return d;
+}
+
 // d(G) = sum_v R_A(v) E_B(G v) + sum_u R_B(u) E_A(G^T u): the SSD distance of section 5 with
 // the source turned (and possibly reflected) by the orthonormal G about the grid centres.
 double VoxelDistance(const PreparedSurface& a, const PreparedSurface& b, const Mat3& G)
 {
-  const int n = a.Grid.GridSize;
-  const Eigen::Vector3d c = Eigen::Vector3d::Constant(0.5 * n);
-  double d = 0.0;
-  for (std::size_t i = 0; i < a.Points.size(); ++i)
+  const double c = 0.5 * a.Grid.GridSize;
+  double M[9], Mt[9];
+  for (int r = 0; r < 3; ++r)
   {
-    d += a.Grid.Values[i] * Trilinear(b.Grid.E, n, G * a.Points[i] + c);
+    for (int k = 0; k < 3; ++k)
+    {
+      M[3 * r + k] = G(r, k);
+      Mt[3 * r + k] = G(k, r);
+    }
   }
-  const Mat3 Gt = G.transpose();
-  for (std::size_t i = 0; i < b.Points.size(); ++i)
-  {
-    d += b.Grid.Values[i] * Trilinear(a.Grid.E, n, Gt * b.Points[i] + c);
-  }
-  return d;
+  return SumOver(a, b.Grid.E, M, c) + SumOver(b, a.Grid.E, Mt, c);
 }
 
 Mat3 AxisRotation(int axis, double radians)

@@ -37,7 +37,8 @@ struct CWALIGNMENT_EXPORT AlignmentParameters
   /// Voxels per side of the SSD grids. Default 64 (section 7.2); even, 16..256.
   int GridSize = 64;
   /// SO(3) bandwidth B: harmonics of degree < B, a (2B)^3 rotation grid (360 / 2B degrees in
-  /// the two z angles). Default 16; 4..64.
+  /// the two z angles). Default 16; 4..32 (the Wigner-d tables, cached per bandwidth, take
+  /// 22 MB at 32 and grow as B^4).
   int Bandwidth = 16;
   /// Consider reflected sources (mirror). Default true.
   bool AllowMirror = true;

@@ -189,20 +189,39 @@ std::array<double, 16> RefineByIcp(const SurfaceMesh& source, const SurfaceMesh&
       break;
     }
     centre /= used;
-    Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
-    Eigen::Matrix<double, 6, 1> g = Eigen::Matrix<double, 6, 1>::Zero();
+    // Normal equations accumulated in plain arrays (Eigen's 6 x 6 outer products dominate
+    // unoptimized builds).
+    double h[6][6] = {}, gv[6] = {};
     for (const auto& p : pairs)
     {
       if (p.Distance > cutoff)
       {
         continue;
       }
-      Eigen::Matrix<double, 6, 1> J;
-      J.head<3>() = (p.P - centre).cross(p.N);
-      J.tail<3>() = p.N;
-      const double r = (p.P - p.Q).dot(p.N);
-      H += J * J.transpose();
-      g += J * r;
+      const Eigen::Vector3d arm = p.P - centre;
+      const double J[6] = { arm.y() * p.N.z() - arm.z() * p.N.y(),
+        arm.z() * p.N.x() - arm.x() * p.N.z(), arm.x() * p.N.y() - arm.y() * p.N.x(), p.N.x(),
+        p.N.y(), p.N.z() };
+      const double r = (p.P.x() - p.Q.x()) * p.N.x() + (p.P.y() - p.Q.y()) * p.N.y() +
+        (p.P.z() - p.Q.z()) * p.N.z();
+      for (int u = 0; u < 6; ++u)
+      {
+        for (int v = u; v < 6; ++v)
+        {
+          h[u][v] += J[u] * J[v];
+        }
+        gv[u] += J[u] * r;
+      }
+    }
+    Eigen::Matrix<double, 6, 6> H;
+    Eigen::Matrix<double, 6, 1> g;
+    for (int u = 0; u < 6; ++u)
+    {
+      for (int v = 0; v < 6; ++v)
+      {
+        H(u, v) = u <= v ? h[u][v] : h[v][u];
+      }
+      g[u] = gv[u];
     }
     const Eigen::Matrix<double, 6, 1> x = H.ldlt().solve(-g);
     if (!x.allFinite())

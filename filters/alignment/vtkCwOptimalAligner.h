@@ -50,8 +50,8 @@ public:
   ///@}
 
   ///@{
-  /// SO(3) bandwidth (harmonic degrees < B, a (2B)^3 rotation grid). Default 16; 4..64.
-  vtkSetClampMacro(Bandwidth, int, 4, 64);
+  /// SO(3) bandwidth (harmonic degrees < B, a (2B)^3 rotation grid). Default 16; 4..32.
+  vtkSetClampMacro(Bandwidth, int, 4, 32);
   vtkGetMacro(Bandwidth, int);
   ///@}
 

@@ -184,6 +184,14 @@ TEST(So3, CorrelationGridMatchesDirectEvaluation)
   }
 }
 
+// Unoptimized builds (the ASan + UBSan Debug stage) run fewer trials: the same checks, a few
+// seconds there; the Release suite runs them all.
+#ifdef NDEBUG
+constexpr int TrialScale = 4;
+#else
+constexpr int TrialScale = 1;
+#endif
+
 // The 20-trial unit version of the 100-trial test (bench_alignment and
 // `cutaway eval-align` run more): a smaller grid and bandwidth keep it fast under ASan.
 cw::AlignmentParameters UnitParameters()
@@ -220,7 +228,7 @@ TEST(OptimalAlignment, RandomTurnedMirroredRetessellatedNoisedCopies)
 {
   std::mt19937 rng(20040808);
   const cw::SurfaceMesh source = cwtest::BumpyIcosphere(3);
-  const int trials = 20;
+  const int trials = 5 * TrialScale; // 20 in Release
   int ssdOk = 0, pcaOk = 0, mirrored = 0;
   double worst = 0.0;
   for (int t = 0; t < trials; ++t)
@@ -251,7 +259,7 @@ TEST(OptimalAlignment, APartialCopyStillAligns)
 {
   std::mt19937 rng(7);
   const cw::SurfaceMesh source = cwtest::BumpyIcosphere(3);
-  for (int t = 0; t < 2; ++t)
+  for (int t = 0; t < (TrialScale > 1 ? 2 : 1); ++t)
   {
     const cw::Similarity truth = cw::RandomSimilarity(rng, t == 1);
     // Crop a part away (the surface beyond x = 1.1: about an eighth of the area), then move.
