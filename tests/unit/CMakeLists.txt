@@ -14,3 +14,4 @@ cw_add_gtest(test_cutting SOURCES test_cutting.cxx LIBS cwcutting cwrigging cwio
 cw_add_gtest(test_cut_export SOURCES test_cut_export.cxx LIBS cwio VTK::FiltersSources nlohmann_json::nlohmann_json LABELS unit)
 cw_add_gtest(test_alignment SOURCES test_alignment.cxx LIBS cwalignment LABELS unit)
 cw_add_gtest(test_join SOURCES test_join.cxx LIBS cwattach CGAL::CGAL LABELS unit)
+cw_add_gtest(test_alignment_shared SOURCES test_alignment_shared.cxx LIBS cwalignment cwio LABELS shared)
