@@ -1,9 +1,10 @@
-// `cutaway align SOURCE TARGET [--json] [-o ALIGNED] [--method ssd|pca] [--bandwidth B]
-//  [--no-mirror]`: places SOURCE onto TARGET (Funkhouser et al. 2004, section 6.1): the
-// similarity minimizing the sum of squared distances between the surfaces, rotation and
-// mirror found globally by SO(3) correlation (ssd, the default), or by principal axes with
-// heaviest-side flips (pca, the section 8.3 baseline). All parts of a model count as one
-// surface. JSON: {"matrix":[16, row-major],"rotation":[9],"translation":[3],"scale":s,
+// `cutaway align SOURCE (TARGET | --box CX,CY,CZ,SX,SY,SZ[,AXES...] ...) [--json] [-o ALIGNED]
+//  [--method ssd|pca] [--bandwidth B] [--no-mirror]`: places SOURCE onto TARGET (or into
+// inserted boxes: centre, edge lengths, optionally 9 numbers of axes as rows; Fig. 2e) (Funkhouser
+// et al. 2004, section 6.1): the similarity minimizing the sum of squared distances between the
+// surfaces, rotation and mirror found globally by SO(3) correlation (ssd, the default), or by
+// principal axes with heaviest-side flips (pca, the section 8.3 baseline). All parts of a model
+// count as one surface. JSON: {"matrix":[16, row-major],"rotation":[9],"translation":[3],"scale":s,
 // "mirror":bool,"distance":d,"seconds":t} with matrix = [scale * rotation | translation],
 // rotation orthonormal (determinant -1 when mirror), distance the SSD distance at the result.
 // -o writes the moved source: .vtp/.ply/.stl as one merged surface, .glb/.obj or a folder
@@ -21,6 +22,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -39,6 +41,54 @@ cw::SurfaceMesh Surface(vtkPartitionedDataSetCollection* model, const std::strin
     throw cw::InputError(path, "", "the model has no polygons to align");
   }
   return mesh;
+}
+
+// "cx,cy,cz,sx,sy,sz[,a00..a22]" -> the box's surface.
+cw::SurfaceMesh ParseBox(const std::string& text)
+{
+  std::vector<double> v;
+  std::size_t start = 0;
+  while (start <= text.size())
+  {
+    const std::size_t end = std::min(text.find(',', start), text.size());
+    try
+    {
+      std::size_t used = 0;
+      const std::string item = text.substr(start, end - start);
+      v.push_back(std::stod(item, &used));
+      if (used != item.size())
+      {
+        throw std::invalid_argument(item);
+      }
+    }
+    catch (const std::exception&)
+    {
+      throw UsageError("--box '" + text + "': expected comma-separated numbers");
+    }
+    start = end + 1;
+  }
+  if ((v.size() != 6 && v.size() != 15) || !(v[3] > 0 && v[4] > 0 && v[5] > 0))
+  {
+    throw UsageError("--box '" + text +
+      "': expected CX,CY,CZ,SX,SY,SZ (positive sizes), optionally followed by 9 axis numbers");
+  }
+  std::array<double, 9> axes{ { 1, 0, 0, 0, 1, 0, 0, 0, 1 } };
+  if (v.size() == 15)
+  {
+    std::copy(v.begin() + 6, v.end(), axes.begin());
+  }
+  return cw::BoxSurface({ { v[0], v[1], v[2] } }, { { v[3], v[4], v[5] } }, axes);
+}
+
+cw::SurfaceMesh AppendSurface(cw::SurfaceMesh a, const cw::SurfaceMesh& b)
+{
+  const auto offset = static_cast<std::uint32_t>(a.Points.size());
+  a.Points.insert(a.Points.end(), b.Points.begin(), b.Points.end());
+  for (auto t : b.Triangles)
+  {
+    a.Triangles.push_back({ { t[0] + offset, t[1] + offset, t[2] + offset } });
+  }
+  return a;
 }
 
 void WriteAligned(
@@ -77,6 +127,7 @@ Command RegisterAlign(CLI::App& app)
   struct Args
   {
     std::string Source, Target, Out, Method = "ssd";
+    std::vector<std::string> Boxes;
     int Bandwidth = 16;
     bool Json = false, NoMirror = false;
   };
@@ -84,7 +135,9 @@ Command RegisterAlign(CLI::App& app)
   CLI::App* sub = app.add_subcommand(
     "align", "Place a model onto another: optimal SSD alignment (or the PCA baseline)");
   sub->add_option("SOURCE", a->Source, "Model to move (any format `info` reads)")->required();
-  sub->add_option("TARGET", a->Target, "Model to place it onto")->required();
+  sub->add_option("TARGET", a->Target, "Model to place it onto (or --box)");
+  sub->add_option("--box", a->Boxes,
+    "Target box CX,CY,CZ,SX,SY,SZ[,9 axis numbers, rows] instead of TARGET (repeatable)");
   sub->add_option("-o,--output", a->Out, "Write the moved source (.vtp, .ply, .stl, .glb, .obj)");
   sub->add_option("--method", a->Method, "ssd (SO(3) correlation, section 6.1) or pca")
     ->capture_default_str()
@@ -103,11 +156,22 @@ Command RegisterAlign(CLI::App& app)
       {
         throw UsageError("-o: cannot write '" + a->Out + "' (use .vtp, .ply, .stl, .glb or .obj)");
       }
+      if (a->Target.empty() == a->Boxes.empty())
+      {
+        throw UsageError("align needs exactly one of TARGET or --box");
+      }
       cw::Diagnostics diag;
       auto source = LoadModel(a->Source, diag, a->Json);
-      auto target = LoadModel(a->Target, diag, a->Json);
       const cw::SurfaceMesh s = Surface(source, a->Source);
-      const cw::SurfaceMesh t = Surface(target, a->Target);
+      cw::SurfaceMesh t;
+      if (a->Boxes.empty())
+      {
+        t = Surface(LoadModel(a->Target, diag, a->Json), a->Target);
+      }
+      for (const std::string& text : a->Boxes)
+      {
+        t = AppendSurface(t, ParseBox(text));
+      }
       cw::AlignmentParameters p;
       p.Bandwidth = a->Bandwidth;
       p.AllowMirror = !a->NoMirror;
@@ -119,7 +183,8 @@ Command RegisterAlign(CLI::App& app)
       }
       catch (const std::invalid_argument& e)
       {
-        throw cw::InputError(a->Source + " / " + a->Target, "", e.what());
+        throw cw::InputError(
+          a->Source + " / " + (a->Target.empty() ? "--box" : a->Target), "", e.what());
       }
       const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -142,7 +207,7 @@ Command RegisterAlign(CLI::App& app)
       else
       {
         std::printf("%s alignment of %s onto %s (%.3f s)\n", a->Method == "pca" ? "PCA" : "SSD",
-          a->Source.c_str(), a->Target.c_str(), seconds);
+          a->Source.c_str(), a->Target.empty() ? "the boxes" : a->Target.c_str(), seconds);
         for (int i = 0; i < 4; ++i)
         {
           std::printf("  [% .6g % .6g % .6g % .6g]\n", r.Matrix[4 * i], r.Matrix[4 * i + 1],

@@ -476,6 +476,39 @@ double RotationErrorDegrees(const std::array<double, 9>& a, const std::array<dou
   return std::atan2(0.5 * v.norm(), 0.5 * (R.trace() - 1.0)) * 180.0 / Pi;
 }
 
+SurfaceMesh BoxSurface(const std::array<double, 3>& centre, const std::array<double, 3>& size,
+  const std::array<double, 9>& axes)
+{
+  SurfaceMesh box;
+  for (int k = 0; k < 8; ++k)
+  {
+    std::array<double, 3> p = centre;
+    for (int a = 0; a < 3; ++a)
+    {
+      const double s = ((k >> a) & 1 ? 0.5 : -0.5) * size[a];
+      for (int r = 0; r < 3; ++r)
+      {
+        p[r] += s * axes[3 * a + r];
+      }
+    }
+    box.Points.push_back(p);
+  }
+  // Corner k has bit a set on the + side of axis a; two triangles per face, outward for a
+  // right-handed frame.
+  box.Triangles = { { { 0, 2, 3 } }, { { 0, 3, 1 } }, { { 4, 5, 7 } }, { { 4, 7, 6 } },
+    { { 0, 1, 5 } }, { { 0, 5, 4 } }, { { 2, 6, 7 } }, { { 2, 7, 3 } }, { { 0, 4, 6 } },
+    { { 0, 6, 2 } }, { { 1, 3, 7 } }, { { 1, 7, 5 } } };
+  const Mat3 A = ToMat(axes);
+  if (A.determinant() < 0)
+  {
+    for (auto& t : box.Triangles)
+    {
+      std::swap(t[1], t[2]);
+    }
+  }
+  return box;
+}
+
 SurfaceMesh TransformSurface(const SurfaceMesh& mesh, const std::array<double, 16>& m)
 {
   SurfaceMesh out = mesh;

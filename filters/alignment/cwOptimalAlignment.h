@@ -90,6 +90,13 @@ CWALIGNMENT_EXPORT double SsdDistanceAtMatrix(const SurfaceMesh& source, const S
 CWALIGNMENT_EXPORT double RotationErrorDegrees(
   const std::array<double, 9>& a, const std::array<double, 9>& b);
 
+/// The closed surface of a box (12 outward triangles): centre, edge lengths along its axes,
+/// axes as the rows of an orthonormal matrix. A target for "align to an inserted box"
+/// (section 3, Fig. 2b, e); several boxes make one target when their surfaces are appended.
+CWALIGNMENT_EXPORT SurfaceMesh BoxSurface(const std::array<double, 3>& centre,
+  const std::array<double, 3>& size,
+  const std::array<double, 9>& axes = { { 1, 0, 0, 0, 1, 0, 0, 0, 1 } });
+
 /// A copy of the surface with every point mapped by the row-major 4 x 4 matrix (triangles
 /// reversed when it mirrors, so normals stay outward).
 CWALIGNMENT_EXPORT SurfaceMesh TransformSurface(

@@ -144,6 +144,26 @@ TEST(CliAlign, BadInputAndUsage)
   EXPECT_FALSE(std::filesystem::exists(dir.File("x.xyz")));
 }
 
+TEST(CliAlign, IntoAnInsertedBox)
+{
+  cwtest::TempDir dir;
+  WriteVtp(cw::SubdivideMidpoints(cw::BoxSurface({ { 0, 0, 0 } }, { { 3, 1, 0.5 } })),
+    dir.File("slab.vtp"));
+  const auto r = RunCutaway("align " + dir.File("slab.vtp") + " --box 5,-1,2,6,2,1 --json");
+  ASSERT_EQ(r.Code, 0) << r.Err;
+  const auto j = nlohmann::json::parse(r.Out);
+  EXPECT_NEAR(j["scale"].get<double>(), 2.0, 0.02);
+  EXPECT_NEAR(j["translation"][0].get<double>(), 5.0, 0.05);
+  // The long axis stays along x (up to sign).
+  EXPECT_GT(std::abs(j["rotation"][0].get<double>()), 0.99);
+  EXPECT_EQ(RunCutaway("align " + dir.File("slab.vtp") + " --box 1,2,3").Code, 2);
+  EXPECT_EQ(RunCutaway("align " + dir.File("slab.vtp")).Code, 2);
+  EXPECT_EQ(
+    RunCutaway("align " + dir.File("slab.vtp") + " " + dir.File("slab.vtp") + " --box 0,0,0,1,1,1")
+      .Code,
+    2);
+}
+
 TEST(CliJoin, TwoOpenCylindersBecomeOneClosedSurface)
 {
   cwtest::TempDir dir;

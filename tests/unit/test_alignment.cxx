@@ -274,6 +274,33 @@ TEST(OptimalAlignment, APartialCopyStillAligns)
   }
 }
 
+TEST(OptimalAlignment, APartGoesIntoAnInsertedBox)
+{
+  // Fig. 2e: a slab-shaped part (a re-tessellated 3 x 1 x 0.5 box) onto a box twice its size,
+  // turned and moved: the part's long, middle and short axes land on the box's (up to sign:
+  // the box is symmetric), at twice the scale, centred in it.
+  const cw::SurfaceMesh part = cw::SubdivideMidpoints(
+    cw::SubdivideMidpoints(cw::BoxSurface({ { 0, 0, 0 } }, { { 3, 1, 0.5 } })));
+  const auto axes = cw::EulerZyzMatrix(0.4, 1.2, -0.7);
+  const cw::SurfaceMesh box = cw::BoxSurface({ { 5, -1, 2 } }, { { 6, 2, 1 } }, axes);
+  EXPECT_GT(cwtest::SignedVolume(box), 0.0);
+  const cw::AlignmentResult r = cw::AlignOptimal(part, box, UnitParameters());
+  EXPECT_NEAR(r.Scale, 2.0, 0.02);
+  for (int a = 0; a < 3; ++a)
+  {
+    // Image of the part's axis a: column a of the rotation, against row a of the box's axes.
+    double dot = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      dot += r.Rotation[3 * k + a] * axes[3 * a + k];
+    }
+    EXPECT_GT(std::abs(dot), std::cos(5 * Pi / 180)) << "axis " << a;
+  }
+  EXPECT_NEAR(r.Translation[0], 5.0, 0.05);
+  EXPECT_NEAR(r.Translation[1], -1.0, 0.05);
+  EXPECT_NEAR(r.Translation[2], 2.0, 0.05);
+}
+
 TEST(OptimalAlignment, BadInputThrows)
 {
   cw::SurfaceMesh empty;
