@@ -27,7 +27,7 @@ namespace cwcli
 
 namespace
 {
-cw::TriangleMesh Surface(vtkPartitionedDataSetCollection* model, const std::string& path)
+cw::IndexedMesh Surface(vtkPartitionedDataSetCollection* model, const std::string& path)
 {
   vtkNew<vtkAppendPolyData> append;
   for (unsigned int i = 0; i < cw::GetNumberOfParts(model); ++i)
@@ -38,7 +38,7 @@ cw::TriangleMesh Surface(vtkPartitionedDataSetCollection* model, const std::stri
     }
   }
   append->Update();
-  cw::TriangleMesh m = vtkCwJoinParts::ToTriangleMesh(append->GetOutput());
+  cw::IndexedMesh m = vtkCwJoinParts::ToTriangleMesh(append->GetOutput());
   if (m.Triangles.empty())
   {
     throw cw::InputError(path, "", "the model has no polygons to join");
@@ -85,8 +85,8 @@ Command RegisterJoin(CLI::App& app)
       cw::Diagnostics diag;
       auto ma = LoadModel(a->A, diag, a->Json);
       auto mb = LoadModel(a->B, diag, a->Json);
-      const cw::TriangleMesh sa = Surface(ma, a->A);
-      const cw::TriangleMesh sb = Surface(mb, a->B);
+      const cw::IndexedMesh sa = Surface(ma, a->A);
+      const cw::IndexedMesh sb = Surface(mb, a->B);
       cw::JoinParameters p;
       p.SmoothingDistance = a->Smooth;
       p.SmoothingWeight = a->Weight;

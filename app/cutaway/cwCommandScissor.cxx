@@ -27,9 +27,9 @@ namespace cwcli
 namespace
 {
 
-cw::TriangleMesh ToTriangleMesh(vtkPolyData* mesh)
+cw::IndexedMesh ToTriangleMesh(vtkPolyData* mesh)
 {
-  cw::TriangleMesh m;
+  cw::IndexedMesh m;
   m.Points.resize(mesh->GetNumberOfPoints());
   for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
   {
@@ -51,7 +51,7 @@ cw::TriangleMesh ToTriangleMesh(vtkPolyData* mesh)
 
 /// The triangles of one part with their points, compacted.
 vtkSmartPointer<vtkPolyData> PartMesh(
-  const cw::TriangleMesh& mesh, const std::vector<int>& labels, int part)
+  const cw::IndexedMesh& mesh, const std::vector<int>& labels, int part)
 {
   std::vector<vtkIdType> map(mesh.Points.size(), -1);
   vtkNew<vtkPoints> points;
@@ -131,7 +131,7 @@ Command RegisterScissor(CLI::App& app)
         throw UsageError(a->Mesh + " has " + std::to_string(cw::GetNumberOfParts(model)) +
           " parts; name the one to cut with --part");
       }
-      const cw::TriangleMesh mesh = ToTriangleMesh(cw::GetPartMesh(model, part));
+      const cw::IndexedMesh mesh = ToTriangleMesh(cw::GetPartMesh(model, part));
 
       const auto start = std::chrono::steady_clock::now();
       std::unique_ptr<cw::IntelligentScissors> scissors;

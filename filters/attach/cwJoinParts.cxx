@@ -21,7 +21,7 @@ double Distance2(const std::array<double, 3>& p, const std::array<double, 3>& q)
 }
 
 // The vertex 10% of the contour's length around it from position start.
-int TenPercentAround(const TriangleMesh& m, const std::vector<int>& loop, std::size_t start)
+int TenPercentAround(const IndexedMesh& m, const std::vector<int>& loop, std::size_t start)
 {
   double length = 0.0;
   const std::size_t n = loop.size();
@@ -40,7 +40,7 @@ int TenPercentAround(const TriangleMesh& m, const std::vector<int>& loop, std::s
 }
 } // namespace
 
-std::vector<BoundaryLoop> BoundaryLoops(const TriangleMesh& mesh)
+std::vector<BoundaryLoop> BoundaryLoops(const IndexedMesh& mesh)
 {
   // Directed edge counts: a boundary edge a->b has no b->a.
   std::map<std::pair<int, int>, int> directed;
@@ -96,7 +96,7 @@ std::vector<BoundaryLoop> BoundaryLoops(const TriangleMesh& mesh)
   return loops;
 }
 
-JoinResult JoinParts(const TriangleMesh& a, const TriangleMesh& b, const JoinParameters& p)
+JoinResult JoinParts(const IndexedMesh& a, const IndexedMesh& b, const JoinParameters& p)
 {
   const std::vector<BoundaryLoop> la = BoundaryLoops(a);
   const std::vector<BoundaryLoop> lb = BoundaryLoops(b);

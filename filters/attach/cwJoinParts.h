@@ -39,7 +39,7 @@ using BoundaryLoop = std::vector<int>;
 /// The boundary loops of a triangle mesh (edges used by exactly one triangle), each in its
 /// triangles' edge order. Throws std::invalid_argument when the boundary is not a set of
 /// simple loops (a vertex with several boundary edges out).
-CWATTACH_EXPORT std::vector<BoundaryLoop> BoundaryLoops(const TriangleMesh& mesh);
+CWATTACH_EXPORT std::vector<BoundaryLoop> BoundaryLoops(const IndexedMesh& mesh);
 
 struct CWATTACH_EXPORT JoinParameters
 {
@@ -58,7 +58,7 @@ struct CWATTACH_EXPORT JoinParameters
 
 struct CWATTACH_EXPORT JoinResult
 {
-  TriangleMesh Mesh; ///< A's points, then B's; A's triangles, B's, then the fillet's
+  IndexedMesh Mesh; ///< A's points, then B's; A's triangles, B's, then the fillet's
   /// Per triangle: 0 from A, 1 from B, 2 fillet.
   std::vector<std::uint8_t> Origin;
   int FilletTriangles = 0;
@@ -70,7 +70,7 @@ struct CWATTACH_EXPORT JoinResult
 /// Joins B to A along a boundary contour of each. Throws std::invalid_argument when a mesh
 /// has no boundary loop or a loop index is out of range.
 CWATTACH_EXPORT JoinResult JoinParts(
-  const TriangleMesh& a, const TriangleMesh& b, const JoinParameters& parameters = {});
+  const IndexedMesh& a, const IndexedMesh& b, const JoinParameters& parameters = {});
 
 } // namespace cw
 

@@ -15,7 +15,7 @@
 
 vtkStandardNewMacro(vtkCwJoinParts);
 
-cw::TriangleMesh vtkCwJoinParts::ToTriangleMesh(vtkPolyData* input)
+cw::IndexedMesh vtkCwJoinParts::ToTriangleMesh(vtkPolyData* input)
 {
   vtkNew<vtkCleanPolyData> clean;
   clean->SetInputData(input);
@@ -23,7 +23,7 @@ cw::TriangleMesh vtkCwJoinParts::ToTriangleMesh(vtkPolyData* input)
   clean->SetTolerance(0.0);
   clean->Update();
   vtkPolyData* mesh = clean->GetOutput();
-  cw::TriangleMesh m;
+  cw::IndexedMesh m;
   m.Points.resize(mesh->GetNumberOfPoints());
   for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
   {

@@ -57,7 +57,7 @@ public:
 
   /// The polygons of a surface as indexed triangles (fan-triangulated, exactly coincident
   /// points merged), and back.
-  static cw::TriangleMesh ToTriangleMesh(vtkPolyData* mesh);
+  static cw::IndexedMesh ToTriangleMesh(vtkPolyData* mesh);
   static vtkSmartPointer<vtkPolyData> ToPolyData(const cw::JoinResult& result);
 
   /// Fillet size, orientation flip, closest pair of the last update.

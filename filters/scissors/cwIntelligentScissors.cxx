@@ -309,7 +309,7 @@ StrokeCosts ComputeStrokeCosts(
   return c;
 }
 
-IntelligentScissors::IntelligentScissors(const TriangleMesh& mesh, const ScissorParameters& p)
+IntelligentScissors::IntelligentScissors(const IndexedMesh& mesh, const ScissorParameters& p)
   : Parameters(p)
   , Graph(BuildScissorGraph(mesh, p.MergeTolerance))
 {
@@ -837,7 +837,7 @@ ScissorResult IntelligentScissors::Split() const
   return r;
 }
 
-ScissorResult ScissorCut(const TriangleMesh& mesh, const std::vector<Stroke>& strokes,
+ScissorResult ScissorCut(const IndexedMesh& mesh, const std::vector<Stroke>& strokes,
   const ScissorParameters& parameters, bool laser)
 {
   if (strokes.empty())

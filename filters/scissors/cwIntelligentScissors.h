@@ -118,7 +118,7 @@ class CWSCISSORS_EXPORT IntelligentScissors
 {
 public:
   /// Throws std::invalid_argument for an empty or invalid mesh.
-  IntelligentScissors(const TriangleMesh& mesh, const ScissorParameters& parameters);
+  IntelligentScissors(const IndexedMesh& mesh, const ScissorParameters& parameters);
 
   /// The least-cost closed contour through the stroke (4.2); replaces any previous contour.
   /// Throws std::invalid_argument when a cap holds no visible vertex or no closed contour
@@ -147,7 +147,7 @@ private:
 };
 
 /// One call: laser ? every stroke a laser cut : Cut(strokes[0]) then OverDraw(the rest).
-CWSCISSORS_EXPORT ScissorResult ScissorCut(const TriangleMesh& mesh,
+CWSCISSORS_EXPORT ScissorResult ScissorCut(const IndexedMesh& mesh,
   const std::vector<Stroke>& strokes, const ScissorParameters& parameters, bool laser = false);
 
 } // namespace cw

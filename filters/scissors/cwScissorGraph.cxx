@@ -159,7 +159,7 @@ int ScissorGraph::FindEdge(int a, int b) const
   return -1;
 }
 
-ScissorGraph BuildScissorGraph(const TriangleMesh& mesh, double mergeTolerance)
+ScissorGraph BuildScissorGraph(const IndexedMesh& mesh, double mergeTolerance)
 {
   ScissorGraph g;
   const int np = static_cast<int>(mesh.Points.size());

@@ -14,8 +14,9 @@
 namespace cw
 {
 
-/// A triangle mesh as plain arrays (what the kernel takes in).
-struct CWSCISSORS_EXPORT TriangleMesh
+/// A triangle mesh as plain arrays (what the scissors and the join take in). Not the rigging's
+/// cw::TriangleMesh (Eigen points): both are linked into one program, so one name each.
+struct CWSCISSORS_EXPORT IndexedMesh
 {
   std::vector<std::array<double, 3>> Points;
   std::vector<std::array<int, 3>> Triangles; ///< indices into Points
@@ -54,7 +55,7 @@ struct CWSCISSORS_EXPORT ScissorGraph
 /// (0: only exact duplicates). When the merged mesh encloses a negative volume its triangles
 /// are flipped, so that "concave" means a valley of the solid. Throws std::invalid_argument
 /// for out-of-range indices or non-finite points.
-CWSCISSORS_EXPORT ScissorGraph BuildScissorGraph(const TriangleMesh& mesh, double mergeTolerance);
+CWSCISSORS_EXPORT ScissorGraph BuildScissorGraph(const IndexedMesh& mesh, double mergeTolerance);
 
 /// Labels merged triangles by connected component across edges that are not cut; labels are
 /// 0.. in decreasing triangle count (ties: lowest triangle first). Returns the count.

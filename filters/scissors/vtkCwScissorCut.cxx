@@ -75,7 +75,7 @@ int vtkCwScissorCut::RequestData(
   }
 
   // Plain arrays for the kernel; every triangle remembers its input cell.
-  cw::TriangleMesh mesh;
+  cw::IndexedMesh mesh;
   const vtkIdType np = input->GetNumberOfPoints();
   mesh.Points.resize(np);
   for (vtkIdType i = 0; i < np; ++i)

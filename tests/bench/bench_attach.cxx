@@ -14,8 +14,8 @@ namespace
 void BM_Join(benchmark::State& state)
 {
   const int n = static_cast<int>(state.range(0));
-  const cw::TriangleMesh a = cwtest::Cylinder(1.0, 0.0, 1.0, n, 32, true);
-  const cw::TriangleMesh b = cwtest::Cylinder(0.9, 1.2, 2.2, n + 7, 32, false);
+  const cw::IndexedMesh a = cwtest::Cylinder(1.0, 0.0, 1.0, n, 32, true);
+  const cw::IndexedMesh b = cwtest::Cylinder(0.9, 1.2, 2.2, n + 7, 32, false);
   cw::JoinParameters p;
   p.SmoothingDistance = state.range(1) ? 0.25 : 0.0;
   for (auto _ : state)

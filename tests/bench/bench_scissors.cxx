@@ -10,9 +10,9 @@
 namespace
 {
 
-const cw::TriangleMesh& Mesh()
+const cw::IndexedMesh& Mesh()
 {
-  static const cw::TriangleMesh mesh = cwtest::TwoSpheres(0.7, 126, 200);
+  static const cw::IndexedMesh mesh = cwtest::TwoSpheres(0.7, 126, 200);
   return mesh;
 }
 

@@ -35,7 +35,7 @@ struct Scene
 
   Scene()
   {
-    const cw::TriangleMesh m = cwtest::TwoSpheres(0.7, 30, 64);
+    const cw::IndexedMesh m = cwtest::TwoSpheres(0.7, 30, 64);
     this->Triangles = m.Triangles.size();
     vtkNew<vtkPoints> pts;
     for (const auto& p : m.Points)

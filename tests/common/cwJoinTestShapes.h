@@ -11,10 +11,10 @@ namespace cwtest
 
 // A cylinder about z from z0 to z1, closed by a cap at z0 (capAtStart) or z1, open at the
 // other end, outward-facing; phase turns its vertices about the axis.
-inline cw::TriangleMesh Cylinder(
+inline cw::IndexedMesh Cylinder(
   double radius, double z0, double z1, int segments, int rings, bool capAtStart, double phase = 0.0)
 {
-  cw::TriangleMesh m;
+  cw::IndexedMesh m;
   for (int r = 0; r <= rings; ++r)
   {
     const double z = z0 + (z1 - z0) * r / rings;

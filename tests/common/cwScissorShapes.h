@@ -21,9 +21,9 @@ constexpr double Pi = 3.14159265358979323846;
 
 /// A surface of revolution about the x axis: profile (x, rho) from pole to pole (rho 0 at
 /// both ends), segments around. Outward triangles.
-inline cw::TriangleMesh Revolve(const std::vector<std::pair<double, double>>& profile, int segments)
+inline cw::IndexedMesh Revolve(const std::vector<std::pair<double, double>>& profile, int segments)
 {
-  cw::TriangleMesh m;
+  cw::IndexedMesh m;
   const int rings = static_cast<int>(profile.size()) - 2;
   m.Points.push_back({ { profile.front().first, 0, 0 } });
   for (int i = 1; i <= rings; ++i)
@@ -56,7 +56,7 @@ inline cw::TriangleMesh Revolve(const std::vector<std::pair<double, double>>& pr
 
 /// Unit spheres centred at x = -c and x = +c (c < 1), the crease a circle of radius
 /// sqrt(1 - c^2) in the plane x = 0; `steps` rings per sphere, the crease exactly a ring.
-inline cw::TriangleMesh TwoSpheres(double c, int steps, int segments)
+inline cw::IndexedMesh TwoSpheres(double c, int steps, int segments)
 {
   const double crease = std::acos(-c); // polar angle of the crease from each sphere's pole
   std::vector<std::pair<double, double>> profile;
@@ -75,7 +75,7 @@ inline cw::TriangleMesh TwoSpheres(double c, int steps, int segments)
 
 /// A finger along x from 0 to length: radius 1 with hemispherical tips and a knuckle groove
 /// (depth as a fraction of the radius) at x = grooveAt.
-inline cw::TriangleMesh Finger(
+inline cw::IndexedMesh Finger(
   double length, double grooveAt, double depth, int capSteps, int bodySteps, int segments)
 {
   std::vector<std::pair<double, double>> profile;
@@ -99,7 +99,7 @@ inline cw::TriangleMesh Finger(
 }
 
 /// Rotates every point by the matrix R (rows).
-inline void Rotate(cw::TriangleMesh& m, const std::array<V3, 3>& R)
+inline void Rotate(cw::IndexedMesh& m, const std::array<V3, 3>& R)
 {
   for (auto& p : m.Points)
   {
@@ -118,9 +118,9 @@ inline std::array<V3, 3> RotationZY(double a, double b)
 }
 
 /// Every triangle with its own three points (a triangle soup, as STL files hold).
-inline cw::TriangleMesh Soup(const cw::TriangleMesh& m)
+inline cw::IndexedMesh Soup(const cw::IndexedMesh& m)
 {
-  cw::TriangleMesh s;
+  cw::IndexedMesh s;
   for (const auto& t : m.Triangles)
   {
     const int base = static_cast<int>(s.Points.size());

@@ -26,7 +26,7 @@ namespace
 {
 constexpr double Pi = 3.14159265358979323846;
 
-cw::TriangleMesh Flipped(cw::TriangleMesh m)
+cw::IndexedMesh Flipped(cw::IndexedMesh m)
 {
   for (auto& t : m.Triangles)
   {
@@ -35,7 +35,7 @@ cw::TriangleMesh Flipped(cw::TriangleMesh m)
   return m;
 }
 
-double SignedVolume(const cw::TriangleMesh& m)
+double SignedVolume(const cw::IndexedMesh& m)
 {
   double v = 0.0;
   for (const auto& t : m.Triangles)
@@ -51,7 +51,7 @@ double SignedVolume(const cw::TriangleMesh& m)
 
 // Directed edges that are not matched by exactly one reverse edge (0: closed, consistently
 // oriented 2-manifold).
-int UnmatchedEdges(const cw::TriangleMesh& m)
+int UnmatchedEdges(const cw::IndexedMesh& m)
 {
   std::map<std::pair<int, int>, int> directed;
   for (const auto& t : m.Triangles)
@@ -71,7 +71,7 @@ int UnmatchedEdges(const cw::TriangleMesh& m)
 }
 
 // Closed, consistently oriented 2-manifold: every directed edge once, its reverse once.
-void ExpectClosedOrientedManifold(const cw::TriangleMesh& m)
+void ExpectClosedOrientedManifold(const cw::IndexedMesh& m)
 {
   std::map<std::pair<int, int>, int> directed;
   for (const auto& t : m.Triangles)
@@ -99,7 +99,7 @@ void ExpectClosedOrientedManifold(const cw::TriangleMesh& m)
   EXPECT_EQ(V - E + F, 2);
 }
 
-bool SelfIntersects(const cw::TriangleMesh& m)
+bool SelfIntersects(const cw::IndexedMesh& m)
 {
   using K = CGAL::Exact_predicates_inexact_constructions_kernel;
   std::vector<K::Point_3> points;
@@ -120,7 +120,7 @@ bool SelfIntersects(const cw::TriangleMesh& m)
 
 TEST(JoinParts, BoundaryLoopsOfAnOpenCylinder)
 {
-  const cw::TriangleMesh a = cwtest::Cylinder(1.0, 0.0, 1.0, 24, 4, true);
+  const cw::IndexedMesh a = cwtest::Cylinder(1.0, 0.0, 1.0, 24, 4, true);
   const auto loops = cw::BoundaryLoops(a);
   ASSERT_EQ(loops.size(), 1u);
   EXPECT_EQ(loops[0].size(), 24u);
@@ -132,10 +132,10 @@ TEST(JoinParts, BoundaryLoopsOfAnOpenCylinder)
 
 TEST(JoinParts, TheManifoldCheckCatchesOpenAndMisorientedMeshes)
 {
-  const cw::TriangleMesh a = cwtest::Cylinder(1.0, 0.0, 1.0, 24, 4, true);
+  const cw::IndexedMesh a = cwtest::Cylinder(1.0, 0.0, 1.0, 24, 4, true);
   EXPECT_EQ(UnmatchedEdges(a), 24); // the open end
   // Two closed halves glued with one half reversed: every seam edge runs the same way twice.
-  const cw::TriangleMesh b = cwtest::Cylinder(1.0, 1.3, 2.5, 24, 4, false);
+  const cw::IndexedMesh b = cwtest::Cylinder(1.0, 1.3, 2.5, 24, 4, false);
   cw::JoinResult good = cw::JoinParts(a, b);
   EXPECT_EQ(UnmatchedEdges(good.Mesh), 0);
   for (std::size_t i = 0; i < good.Mesh.Triangles.size(); ++i)
@@ -151,8 +151,8 @@ TEST(JoinParts, TheManifoldCheckCatchesOpenAndMisorientedMeshes)
 TEST(JoinParts, TwoCylindersOpenEndsMakeAClosedManifold)
 {
   // Different tessellations, turned against each other, a gap between the ends.
-  const cw::TriangleMesh a = cwtest::Cylinder(1.0, 0.0, 1.0, 24, 4, true);
-  const cw::TriangleMesh b = cwtest::Cylinder(0.9, 1.3, 2.5, 31, 5, false, 0.37);
+  const cw::IndexedMesh a = cwtest::Cylinder(1.0, 0.0, 1.0, 24, 4, true);
+  const cw::IndexedMesh b = cwtest::Cylinder(0.9, 1.3, 2.5, 31, 5, false, 0.37);
   const cw::JoinResult r = cw::JoinParts(a, b);
   EXPECT_FALSE(r.FlippedB);
   EXPECT_EQ(r.FilletTriangles, 24 + 31);
@@ -165,8 +165,8 @@ TEST(JoinParts, TwoCylindersOpenEndsMakeAClosedManifold)
 
 TEST(JoinParts, APartFacingTheOtherWayIsFlipped)
 {
-  const cw::TriangleMesh a = cwtest::Cylinder(1.0, 0.0, 1.0, 24, 4, true);
-  const cw::TriangleMesh b = Flipped(cwtest::Cylinder(1.0, 1.2, 2.0, 20, 3, false, 0.1));
+  const cw::IndexedMesh a = cwtest::Cylinder(1.0, 0.0, 1.0, 24, 4, true);
+  const cw::IndexedMesh b = Flipped(cwtest::Cylinder(1.0, 1.2, 2.0, 20, 3, false, 0.1));
   const cw::JoinResult r = cw::JoinParts(a, b);
   EXPECT_TRUE(r.FlippedB);
   ExpectClosedOrientedManifold(r.Mesh);
@@ -176,8 +176,8 @@ TEST(JoinParts, APartFacingTheOtherWayIsFlipped)
 
 TEST(JoinParts, BlendingNearTheSeamKeepsItWatertight)
 {
-  const cw::TriangleMesh a = cwtest::Cylinder(1.0, 0.0, 1.0, 24, 8, true);
-  const cw::TriangleMesh b = cwtest::Cylinder(0.6, 1.2, 2.4, 18, 8, false, 0.2);
+  const cw::IndexedMesh a = cwtest::Cylinder(1.0, 0.0, 1.0, 24, 8, true);
+  const cw::IndexedMesh b = cwtest::Cylinder(0.6, 1.2, 2.4, 18, 8, false, 0.2);
   cw::JoinParameters p;
   p.SmoothingDistance = 0.35;
   p.SmoothingWeight = 0.5;
@@ -193,13 +193,13 @@ TEST(JoinParts, BlendingNearTheSeamKeepsItWatertight)
 
 TEST(JoinParts, AClosedPartHasNothingToJoin)
 {
-  cw::TriangleMesh tetra;
+  cw::IndexedMesh tetra;
   tetra.Points = { { { 0, 0, 0 } }, { { 1, 0, 0 } }, { { 0, 1, 0 } }, { { 0, 0, 1 } } };
   tetra.Triangles = { { { 0, 2, 1 } }, { { 0, 1, 3 } }, { { 1, 2, 3 } }, { { 0, 3, 2 } } };
   EXPECT_THROW(cw::JoinParts(tetra, cwtest::Cylinder(1, 0, 1, 8, 1, true)), std::invalid_argument);
 }
 
-vtkSmartPointer<vtkPolyData> ToPolyData(const cw::TriangleMesh& m)
+vtkSmartPointer<vtkPolyData> ToPolyData(const cw::IndexedMesh& m)
 {
   auto pd = vtkSmartPointer<vtkPolyData>::New();
   vtkNew<vtkPoints> points;
@@ -220,8 +220,8 @@ vtkSmartPointer<vtkPolyData> ToPolyData(const cw::TriangleMesh& m)
 
 TEST(JoinParts, VtkFilterJoinsAndLabelsOrigins)
 {
-  const cw::TriangleMesh a = cwtest::Cylinder(1.0, 0.0, 1.0, 16, 2, true);
-  const cw::TriangleMesh b = cwtest::Cylinder(1.0, 1.5, 2.0, 12, 2, false);
+  const cw::IndexedMesh a = cwtest::Cylinder(1.0, 0.0, 1.0, 16, 2, true);
+  const cw::IndexedMesh b = cwtest::Cylinder(1.0, 1.5, 2.0, 12, 2, false);
   vtkNew<vtkCwJoinParts> join;
   join->SetInputData(ToPolyData(a));
   join->SetPartBData(ToPolyData(b));

@@ -42,7 +42,7 @@ V3 Cross(const V3& a, const V3& b)
 struct SphereScene
 {
   double C = 0.7;
-  cw::TriangleMesh Mesh;
+  cw::IndexedMesh Mesh;
   V3 Axis, U, W;
   double CreaseRadius;
   cw::Stroke View = cwtest::FrontView(640, 480, 5.0, 15.0);
@@ -198,7 +198,7 @@ TEST(DepthBuffer, NearSurfaceHidesFarPoints)
 
 TEST(ScissorGraph, MergesSoupAndMeasuresCrease)
 {
-  const cw::TriangleMesh indexed = cwtest::TwoSpheres(0.7, 10, 24);
+  const cw::IndexedMesh indexed = cwtest::TwoSpheres(0.7, 10, 24);
   const cw::ScissorGraph a = cw::BuildScissorGraph(indexed, 1e-7);
   const cw::ScissorGraph b = cw::BuildScissorGraph(cwtest::Soup(indexed), 1e-7);
   EXPECT_EQ(a.NumberOfPoints(), static_cast<int>(indexed.Points.size()));
@@ -231,7 +231,7 @@ TEST(ScissorGraph, MergesSoupAndMeasuresCrease)
   }
   EXPECT_EQ(creaseEdges, 24);
   // An inside-out copy gets the same angles (its volume is negative, so it is flipped).
-  cw::TriangleMesh inverted = indexed;
+  cw::IndexedMesh inverted = indexed;
   for (auto& t : inverted.Triangles)
   {
     std::swap(t[1], t[2]);
@@ -388,7 +388,7 @@ TEST(IntelligentScissors, OverDrawChangesTheContourOnlyNearTheOverDrawStroke)
 TEST(IntelligentScissors, FingerSplitsIntoTwoConnectedPartsAtTheKnuckle)
 {
   // A finger along x (length 8, knuckle groove at 3), as a triangle soup, tilted.
-  cw::TriangleMesh finger = cwtest::Soup(cwtest::Finger(8, 3, 0.25, 8, 60, 40));
+  cw::IndexedMesh finger = cwtest::Soup(cwtest::Finger(8, 3, 0.25, 8, 60, 40));
   cwtest::Rotate(finger, cwtest::RotationZY(0.2, -0.3));
   for (auto& p : finger.Points)
   {
@@ -423,7 +423,7 @@ TEST(IntelligentScissors, FingerSplitsIntoTwoConnectedPartsAtTheKnuckle)
 
 TEST(IntelligentScissors, LaserCutsThroughEverythingUnderTheStroke)
 {
-  const cw::TriangleMesh finger = cwtest::Finger(8, 3, 0.0, 8, 60, 40); // straight, no groove
+  const cw::IndexedMesh finger = cwtest::Finger(8, 3, 0.0, 8, 60, 40); // straight, no groove
   cw::Stroke s = cwtest::FrontView(800, 600, 16, 12);
   s.Camera.Position = { { 4, 0, 16 } };
   s.Camera.FocalPoint = { { 4, 0, 0 } };
@@ -464,7 +464,7 @@ TEST(IntelligentScissors, StrokeOffTheMeshIsAnErrorNamingTheCap)
     EXPECT_NE(std::string(e.what()).find("first point"), std::string::npos) << e.what();
   }
   EXPECT_THROW(cw::ScissorCut(scene.Mesh, {}, {}), std::invalid_argument);
-  EXPECT_THROW(cw::ScissorCut(cw::TriangleMesh{}, { s }, {}), std::invalid_argument);
+  EXPECT_THROW(cw::ScissorCut(cw::IndexedMesh{}, { s }, {}), std::invalid_argument);
 }
 
 TEST(Stroke, ParsesAndRoundTrips)
@@ -536,7 +536,7 @@ struct ErrorCounter
   }
 };
 
-vtkNew<vtkPolyData> ToPolyData(const cw::TriangleMesh& m)
+vtkNew<vtkPolyData> ToPolyData(const cw::IndexedMesh& m)
 {
   vtkNew<vtkPolyData> pd;
   vtkNew<vtkPoints> pts;

@@ -19,11 +19,11 @@
 namespace
 {
 
-cw::TriangleMesh Load(const std::string& path)
+cw::IndexedMesh Load(const std::string& path)
 {
   auto model = cw::ReadModel(path);
   vtkPolyData* pd = cw::GetPartMesh(model, 0);
-  cw::TriangleMesh m;
+  cw::IndexedMesh m;
   m.Points.resize(pd->GetNumberOfPoints());
   for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
   {
@@ -45,7 +45,7 @@ cw::TriangleMesh Load(const std::string& path)
 /// Cuts the mesh across the middle of its long axis, seen along its thinnest axis.
 void CutAcrossTheMiddle(const std::string& path)
 {
-  const cw::TriangleMesh mesh = Load(path);
+  const cw::IndexedMesh mesh = Load(path);
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (const auto& p : mesh.Points)
   {
