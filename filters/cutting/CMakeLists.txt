@@ -8,6 +8,8 @@ find_package(CGAL REQUIRED)
 add_library(cwcutting
   cwCut.cxx
   cwCuttingVolume.cxx
+  cwFastWindingNumber.cxx
+  cwInteractiveCut.cxx
   vtkCwCutFilter.cxx
   )
 generate_export_header(cwcutting BASE_NAME cwcutting

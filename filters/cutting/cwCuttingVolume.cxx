@@ -98,11 +98,14 @@ bool SampleAxis(const RigTubeAxis& axis, double u0, double u1, int count, double
 }
 
 /// Extrudes a polygon given counter-clockwise in each section's (normal, binormal) plane;
-/// capTriangles triangulate the polygon (counter-clockwise).
-TriangleMesh Extrude(const std::vector<Section>& sections, const std::vector<Vector2d>& polygon,
-  const std::vector<std::array<int, 3>>& capTriangles)
+/// capTriangles triangulate the polygon (counter-clockwise). pieces split the polygon into
+/// convex polygons (counter-clockwise vertex indices); each piece between two consecutive
+/// sections becomes a convex cell of the volume.
+CuttingVolume Extrude(const std::vector<Section>& sections, const std::vector<Vector2d>& polygon,
+  const std::vector<std::array<int, 3>>& capTriangles, const std::vector<std::vector<int>>& pieces)
 {
-  TriangleMesh mesh;
+  CuttingVolume volume;
+  TriangleMesh& mesh = volume.Mesh;
   const int m = static_cast<int>(polygon.size());
   for (const Section& c : sections)
   {
@@ -128,7 +131,58 @@ TriangleMesh Extrude(const std::vector<Section>& sections, const std::vector<Vec
     mesh.Triangles.push_back({ { last * m + t[0], last * m + t[1], last * m + t[2] } });
   }
   FlipIfInside(mesh);
-  return mesh;
+
+  // Cells. A side plane is computed from its edge's endpoints in a canonical order, so two
+  // pieces sharing it get exactly opposite planes (no slit between them).
+  auto at = [&](int section, int j) -> const Vector3d& { return mesh.Points[section * m + j]; };
+  for (int i = 0; i < last; ++i)
+  {
+    const Section& s0 = sections[i];
+    const Section& s1 = sections[i + 1];
+    for (const std::vector<int>& piece : pieces)
+    {
+      ConvexCell cell;
+      Vector3d center = Vector3d::Zero();
+      for (int j : piece)
+      {
+        center += at(i, j) + at(i + 1, j);
+      }
+      center /= 2.0 * piece.size();
+      cell.Planes.emplace_back(
+        -s0.Tangent.x(), -s0.Tangent.y(), -s0.Tangent.z(), -s0.Tangent.dot(s0.Point));
+      cell.Boundary.push_back(i == 0);
+      cell.Planes.emplace_back(
+        s1.Tangent.x(), s1.Tangent.y(), s1.Tangent.z(), s1.Tangent.dot(s1.Point));
+      cell.Boundary.push_back(i + 1 == last);
+      const int n = static_cast<int>(piece.size());
+      for (int e = 0; e < n; ++e)
+      {
+        const int a = piece[e], b = piece[(e + 1) % n];
+        const int lo = std::min(a, b), hi = std::max(a, b);
+        const Vector3d q[4] = { at(i, lo), at(i, hi), at(i + 1, hi), at(i + 1, lo) };
+        Vector3d normal = Vector3d::Zero(), centroid = Vector3d::Zero();
+        for (int k = 0; k < 4; ++k)
+        {
+          normal += q[k].cross(q[(k + 1) % 4]);
+          centroid += 0.25 * q[k];
+        }
+        if (normal.norm() < 1e-300)
+        {
+          continue;
+        }
+        normal.normalize();
+        Eigen::Vector4d plane(normal.x(), normal.y(), normal.z(), normal.dot(centroid));
+        if (normal.dot(center) - plane.w() > 0.0)
+        {
+          plane = -plane;
+        }
+        cell.Planes.push_back(plane);
+        cell.Boundary.push_back(b == (a + 1) % m); // an edge of the polygon itself
+      }
+      volume.Cells.push_back(std::move(cell));
+    }
+  }
+  return volume;
 }
 
 double LargestRadius(const RigTubeAxis& axis, const TubeCutParameters& parameters)
@@ -192,6 +246,16 @@ CuttingVolume BoxCuttingVolume(
     volume.Mesh.Triangles.push_back({ { q[0], q[2], q[3] } });
   }
   FlipIfInside(volume.Mesh);
+  ConvexCell cell;
+  for (int k = 0; k < 3; ++k)
+  {
+    const Vector3d a = V(frame.Axes[k]).normalized();
+    const double o = a.dot(V(frame.Origin));
+    cell.Planes.emplace_back(a.x(), a.y(), a.z(), o + tMax[k]);
+    cell.Planes.emplace_back(-a.x(), -a.y(), -a.z(), -(o + tMin[k]));
+    cell.Boundary.insert(cell.Boundary.end(), 2, 1);
+  }
+  volume.Cells.push_back(std::move(cell));
   return volume;
 }
 
@@ -208,7 +272,7 @@ CuttingVolume TransverseTubeCuttingVolume(
   }
   const double h = parameters.RectangleScale * radius;
   const std::vector<Vector2d> rectangle = { { -h, -h }, { h, -h }, { h, h }, { -h, h } };
-  volume.Mesh = Extrude(sections, rectangle, { { { 0, 1, 2 } }, { { 0, 2, 3 } } });
+  volume = Extrude(sections, rectangle, { { { 0, 1, 2 } }, { { 0, 2, 3 } } }, { { 0, 1, 2, 3 } });
   return volume;
 }
 
@@ -237,11 +301,14 @@ CuttingVolume WedgeCuttingVolume(
   };
   std::vector<Vector2d> polygon;
   std::vector<std::array<int, 3>> caps;
+  std::vector<std::vector<int>> pieces;
   if (full)
   {
+    pieces.emplace_back();
     for (int j = 0; j < k; ++j)
     {
       polygon.push_back(at(outer, j));
+      pieces.back().push_back(j);
     }
     for (int j = 1; j + 1 < k; ++j)
     {
@@ -259,6 +326,19 @@ CuttingVolume WedgeCuttingVolume(
     {
       caps.push_back({ { 0, j, j + 1 } });
     }
+    // Convex pieces: the sector split into sub-sectors of at most a quarter turn.
+    const int chunks = std::max(1, static_cast<int>(std::ceil(4.0 * turn - 1e-9)));
+    for (int q = 0; q < chunks; ++q)
+    {
+      const int j0 = static_cast<int>(std::lround(double(k) * q / chunks));
+      const int j1 = static_cast<int>(std::lround(double(k) * (q + 1) / chunks));
+      std::vector<int> piece = { 0 };
+      for (int j = j0; j <= j1; ++j)
+      {
+        piece.push_back(1 + j);
+      }
+      pieces.push_back(piece);
+    }
   }
   else
   {
@@ -275,10 +355,52 @@ CuttingVolume WedgeCuttingVolume(
     {
       caps.push_back({ { j, j + 1, m - 2 - j } });
       caps.push_back({ { j, m - 2 - j, m - 1 - j } });
+      pieces.push_back({ j, j + 1, m - 2 - j, m - 1 - j });
     }
   }
-  volume.Mesh = Extrude(sections, polygon, caps);
+  volume = Extrude(sections, polygon, caps, pieces);
   return volume;
+}
+
+ConvexCell ConvexCellOfMesh(const TriangleMesh& mesh, double tolerance)
+{
+  ConvexCell cell;
+  const double eps = tolerance * BoundingDiagonal(mesh.Points);
+  std::vector<Eigen::Vector4d> planes;
+  for (const auto& t : mesh.Triangles)
+  {
+    const Vector3d& a = mesh.Points[t[0]];
+    Vector3d n = (mesh.Points[t[1]] - a).cross(mesh.Points[t[2]] - a);
+    if (n.norm() == 0.0)
+    {
+      continue;
+    }
+    n.normalize();
+    const Eigen::Vector4d plane(n.x(), n.y(), n.z(), n.dot(a));
+    bool known = false;
+    for (const auto& p : planes)
+    {
+      known = known || ((p.head<3>() - n).norm() < 1e-9 && std::abs(p.w() - plane.w()) <= eps);
+    }
+    if (known)
+    {
+      continue;
+    }
+    for (const Vector3d& p : mesh.Points)
+    {
+      if (n.dot(p) - plane.w() > eps)
+      {
+        return ConvexCell(); // a point outside a face's plane: not convex
+      }
+    }
+    planes.push_back(plane);
+  }
+  if (planes.size() >= 4)
+  {
+    cell.Planes = planes;
+    cell.Boundary.assign(planes.size(), 1);
+  }
+  return cell;
 }
 
 RigTubeAxis TubeAxisOfCylinder(const RigCylinderAxis& cylinder)

@@ -33,12 +33,33 @@ struct CWCUTTING_EXPORT ParameterRange
   double W0 = 0.0, W1 = 1.0;
 };
 
-/// A closed, outward-oriented triangle mesh in model space (section 5.1: "polyhedral solids").
+/// A convex piece of a cutting volume: the intersection of half-spaces n . x <= d, each plane
+/// stored as (n, d) with n a unit vector pointing out of the piece. Boundary[k] is 1 where
+/// plane k's face lies on the volume's boundary (a cap can form there) and 0 where it is
+/// shared with a neighbouring piece (a tube's inner section planes).
+struct CWCUTTING_EXPORT ConvexCell
+{
+  std::vector<Eigen::Vector4d> Planes;
+  std::vector<unsigned char> Boundary;
+};
+
+/// A closed, outward-oriented triangle mesh in model space (section 5.1: "polyhedral solids"),
+/// and the same solid as a union of convex cells, which the interactive cut clips against
+/// (cwInteractiveCut.h). The cells' faces coincide with the mesh's where those are planar
+/// (box faces, section planes, a straight axis' wedge sides); a quad between two sections of a
+/// bent axis, triangulated in the mesh, is the plane through its corners' centroid with their
+/// Newell normal in the cell. Those faces lie outside the part by construction
+/// (RectangleScale, OuterRadiusScale), so the two agree where the part is cut.
 struct CWCUTTING_EXPORT CuttingVolume
 {
   TriangleMesh Mesh;
+  std::vector<ConvexCell> Cells;
   bool IsValid() const { return !this->Mesh.Triangles.empty(); }
 };
+
+/// The convex cell of a closed mesh that is convex (its faces' planes, all on the boundary);
+/// empty (no planes) when the mesh is not convex within tolerance (fraction of its diagonal).
+CWCUTTING_EXPORT ConvexCell ConvexCellOfMesh(const TriangleMesh& mesh, double tolerance = 1e-9);
 
 struct CWCUTTING_EXPORT BoxCutParameters
 {

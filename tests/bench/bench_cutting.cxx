@@ -6,6 +6,7 @@
 //   build/tests/bench/bench_cutting --benchmark_min_time=2
 #include "cwCut.h"
 #include "cwCuttingVolume.h"
+#include "cwInteractiveCut.h"
 
 #include <benchmark/benchmark.h>
 
@@ -136,6 +137,75 @@ void BM_WedgeCutTube(benchmark::State& state)
   }
 }
 BENCHMARK(BM_WedgeCutTube)->Unit(benchmark::kMillisecond);
+
+// The interactive path: the part is prepared once (its winding-number hierarchy), as while a
+// cut is dragged; each iteration builds the volume and re-cuts.
+void BM_InteractiveBoxCutSphere(benchmark::State& state)
+{
+  static const cw::TriangleMesh sphere = Sphere(100, 101);
+  const cw::InteractiveCutter cutter(sphere);
+  cw::RigBoxFrame frame;
+  frame.ExtentMin = { { -1, -1, -1 } };
+  frame.ExtentMax = { { 1, 1, 1 } };
+  double u = 0.6;
+  for (auto _ : state)
+  {
+    cw::ParameterRange range;
+    range.U0 = u;
+    u = u > 0.7 ? 0.6 : u + 0.0137;
+    const cw::CutResult cut = cutter.Cut(cw::BoxCuttingVolume(frame, range));
+    benchmark::DoNotOptimize(cut.Mesh.Triangles.data());
+  }
+  state.counters["triangles"] = static_cast<double>(sphere.Triangles.size());
+}
+BENCHMARK(BM_InteractiveBoxCutSphere)->Unit(benchmark::kMillisecond);
+
+void BM_InteractiveTransverseCutTube(benchmark::State& state)
+{
+  static const cw::TriangleMesh tube = Tube(207, 48);
+  const cw::InteractiveCutter cutter(tube);
+  double u = 0.3;
+  for (auto _ : state)
+  {
+    cw::ParameterRange range;
+    range.U0 = u;
+    range.U1 = u + 0.2;
+    u = u > 0.5 ? 0.3 : u + 0.0137;
+    const cw::CutResult cut = cutter.Cut(cw::TransverseTubeCuttingVolume(Axis(), range));
+    benchmark::DoNotOptimize(cut.Mesh.Triangles.data());
+  }
+  state.counters["triangles"] = static_cast<double>(tube.Triangles.size());
+}
+BENCHMARK(BM_InteractiveTransverseCutTube)->Unit(benchmark::kMillisecond);
+
+void BM_InteractiveWedgeCutTube(benchmark::State& state)
+{
+  static const cw::TriangleMesh tube = Tube(207, 48);
+  const cw::InteractiveCutter cutter(tube);
+  double v = 0.013;
+  for (auto _ : state)
+  {
+    cw::ParameterRange range;
+    range.V0 = v;
+    range.V1 = v + 0.25;
+    v = v > 0.3 ? 0.013 : v + 0.0137;
+    const cw::CutResult cut = cutter.Cut(cw::WedgeCuttingVolume(Axis(), range));
+    benchmark::DoNotOptimize(cut.Mesh.Triangles.data());
+  }
+}
+BENCHMARK(BM_InteractiveWedgeCutTube)->Unit(benchmark::kMillisecond);
+
+/// Preparing a part (once per part, when a drag starts).
+void BM_InteractivePrepare(benchmark::State& state)
+{
+  static const cw::TriangleMesh sphere = Sphere(100, 101);
+  for (auto _ : state)
+  {
+    const cw::InteractiveCutter cutter(sphere);
+    benchmark::DoNotOptimize(&cutter);
+  }
+}
+BENCHMARK(BM_InteractivePrepare)->Unit(benchmark::kMillisecond);
 
 } // namespace
 

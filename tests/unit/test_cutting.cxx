@@ -2,6 +2,8 @@
 // mappings and the capped cut, against analytic volumes and curve parameters.
 #include "cwCut.h"
 #include "cwCuttingVolume.h"
+#include "cwFastWindingNumber.h"
+#include "cwInteractiveCut.h"
 #include "vtkCwCutFilter.h"
 
 #include <vtkCellArray.h>
@@ -317,6 +319,193 @@ TEST(CutPart, EmptyPartAndMissedVolume)
   ASSERT_TRUE(cut.Ok);
   EXPECT_EQ(cut.NumberOfCapTriangles, 0);
   EXPECT_EQ(cut.Mesh.Triangles.size(), sphere.Triangles.size());
+}
+
+double CapArea(const cw::CutResult& cut)
+{
+  double area = 0.0;
+  for (size_t i = 0; i < cut.Mesh.Triangles.size(); ++i)
+  {
+    if (cut.CutSurface[i])
+    {
+      const auto& t = cut.Mesh.Triangles[i];
+      const Vector3d& a = cut.Mesh.Points[t[0]];
+      area += 0.5 * (cut.Mesh.Points[t[1]] - a).cross(cut.Mesh.Points[t[2]] - a).norm();
+    }
+  }
+  return area;
+}
+
+/// Volume and cap area of the interactive cut agree with the exact cut's (same picture up to
+/// tessellation); returns the interactive cut.
+cw::CutResult ExpectPathsAgree(const cw::TriangleMesh& part, const cw::CuttingVolume& volume)
+{
+  const cw::CutResult exact = cw::CutPart(part, volume.Mesh);
+  const cw::CutResult fast = cw::CutPartInteractive(part, volume);
+  EXPECT_TRUE(exact.Ok) << exact.Error;
+  EXPECT_TRUE(fast.Ok) << fast.Error;
+  const double v = cw::SignedVolume(exact.Mesh), a = CapArea(exact);
+  std::printf("interactive vs exact: volume %.6f vs %.6f, cap area %.6f vs %.6f\n",
+    cw::SignedVolume(fast.Mesh), v, CapArea(fast), a);
+  EXPECT_NEAR(cw::SignedVolume(fast.Mesh), v, 1e-3 * std::abs(v) + 1e-12);
+  EXPECT_NEAR(CapArea(fast), a, 1e-3 * a + 1e-12);
+  return fast;
+}
+
+TEST(InteractiveCut, CylinderMinusWedgeIsAnalytic)
+{
+  const double r = 1.0, h = 2.0;
+  const cw::TriangleMesh cylinder = Cylinder(r, h, 256, true);
+  cw::RigCylinderAxis c;
+  c.Radius = r;
+  c.Length = h;
+  for (double turn : { 0.125, 0.25, 0.6 })
+  {
+    SCOPED_TRACE(turn);
+    cw::ParameterRange range;
+    range.V0 = 0.013;
+    range.V1 = range.V0 + turn;
+    const cw::CuttingVolume wedge = cw::WedgeCuttingVolume(cw::TubeAxisOfCylinder(c), range);
+    ASSERT_FALSE(wedge.Cells.empty());
+    const cw::CutResult cut = ExpectPathsAgree(cylinder, wedge);
+    const double expected = (1.0 - turn) * M_PI * r * r * h;
+    EXPECT_NEAR(cw::SignedVolume(cut.Mesh), expected, 0.01 * expected);
+    // Caps: the two radial rectangles r x h.
+    EXPECT_NEAR(CapArea(cut), 2.0 * r * h, 0.01 * 2.0 * r * h);
+  }
+}
+
+TEST(InteractiveCut, SphereMinusBoxIsAnalytic)
+{
+  const cw::TriangleMesh sphere = Sphere(1.0, 96, 192);
+  cw::ParameterRange range;
+  range.U0 = 0.65;
+  const cw::CuttingVolume box = cw::BoxCuttingVolume(Frame({ -1, -1, -1 }, { 1, 1, 1 }), range);
+  const cw::CutResult cut = ExpectPathsAgree(sphere, box);
+  const double capHeight = 0.7;
+  const double expected = 4.0 / 3.0 * M_PI - M_PI * capHeight * capHeight * (3.0 - capHeight) / 3.0;
+  EXPECT_NEAR(cw::SignedVolume(cut.Mesh), expected, 0.01 * expected);
+  for (const auto& t : cut.Mesh.Triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      EXPECT_LE(cut.Mesh.Points[t[k]].x(), 0.3 + 1e-9);
+    }
+  }
+  // A cut normal points out of the remaining solid: +x, into the removed cap.
+  for (size_t i = 0; i < cut.Mesh.Triangles.size(); ++i)
+  {
+    if (cut.CutSurface[i])
+    {
+      const auto& t = cut.Mesh.Triangles[i];
+      const Vector3d& a = cut.Mesh.Points[t[0]];
+      EXPECT_GT((cut.Mesh.Points[t[1]] - a).cross(cut.Mesh.Points[t[2]] - a).x(), 0.0);
+    }
+  }
+  // A box wholly inside the sphere: its whole surface is cap, nothing of the sphere goes.
+  cw::ParameterRange inner;
+  inner.U0 = inner.V0 = inner.W0 = 0.4;
+  inner.U1 = inner.V1 = inner.W1 = 0.6;
+  const cw::CutResult hollow =
+    cw::CutPartInteractive(sphere, cw::BoxCuttingVolume(Frame({ -1, -1, -1 }, { 1, 1, 1 }), inner));
+  ASSERT_TRUE(hollow.Ok);
+  EXPECT_NEAR(CapArea(hollow), 6 * 0.4 * 0.4, 1e-9);
+  EXPECT_NEAR(cw::SignedVolume(hollow.Mesh), cw::SignedVolume(sphere) - 0.4 * 0.4 * 0.4, 1e-9);
+}
+
+TEST(InteractiveCut, TransverseCutRemovesTheRequestedRange)
+{
+  const double R = 5.0, r = 0.5, quarter = M_PI / 2;
+  auto center = [&](double s) -> Vector3d
+  { return R * Vector3d(std::cos(quarter * s), std::sin(quarter * s), 0); };
+  auto normal = [&](double s)
+  { return Vector3d(-std::cos(quarter * s), -std::sin(quarter * s), 0); };
+  auto tangent = [&](double s)
+  { return Vector3d(-std::sin(quarter * s), std::cos(quarter * s), 0); };
+  auto binormal = [&](double s) -> Vector3d { return tangent(s).cross(normal(s)); };
+  for (int rings : { 120, 121 })
+  {
+    SCOPED_TRACE(rings);
+    const cw::TriangleMesh tube = Tube(center, normal, binormal, r, rings, 48, true);
+    cw::RigTubeAxis axis;
+    const int n = 64;
+    for (int i = 0; i <= n; ++i)
+    {
+      const double s = double(i) / n;
+      auto v = [](const Vector3d& p) { return cw::Vec3{ { p.x(), p.y(), p.z() } }; };
+      axis.Points.push_back(v(center(s)));
+      axis.Tangents.push_back(v(tangent(s)));
+      axis.Normals.push_back(v(normal(s)));
+      axis.Binormals.push_back(v(binormal(s)));
+      axis.Radii.push_back(r);
+    }
+    cw::ParameterRange range;
+    range.U0 = 16.0 / n;
+    range.U1 = 40.0 / n;
+    const cw::CuttingVolume volume = cw::TransverseTubeCuttingVolume(axis, range);
+    const cw::CutResult cut = ExpectPathsAgree(tube, volume);
+    auto parameter = [&](const Vector3d& p) { return std::atan2(p.y(), p.x()) / quarter; };
+    double worst = 0.0;
+    for (size_t i = 0; i < cut.Mesh.Triangles.size(); ++i)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const double u = parameter(cut.Mesh.Points[cut.Mesh.Triangles[i][k]]);
+        worst = std::max(worst, std::min(u - range.U0, range.U1 - u));
+        if (cut.CutSurface[i])
+        {
+          EXPECT_LT(std::min(std::abs(u - range.U0), std::abs(u - range.U1)), 1e-9);
+        }
+      }
+    }
+    EXPECT_LT(worst, 1e-9);
+    const double expected = (1.0 - (range.U1 - range.U0)) * cw::SignedVolume(tube);
+    EXPECT_NEAR(cw::SignedVolume(cut.Mesh), expected, 0.01 * expected);
+  }
+}
+
+TEST(InteractiveCut, OpenPartGetsCapsOnlyInside)
+{
+  const cw::TriangleMesh tube = Cylinder(1.0, 2.0, 128, false);
+  cw::ParameterRange range;
+  range.W0 = 0.4;
+  range.W1 = 0.6;
+  const cw::CuttingVolume slab = cw::BoxCuttingVolume(Frame({ -3, -3, 0 }, { 3, 3, 2 }), range);
+  const cw::CutResult cut = ExpectPathsAgree(tube, slab);
+  for (size_t i = 0; i < cut.Mesh.Triangles.size(); ++i)
+  {
+    const auto& t = cut.Mesh.Triangles[i];
+    const Vector3d& a = cut.Mesh.Points[t[0]];
+    const Vector3d& b = cut.Mesh.Points[t[1]];
+    const Vector3d& c = cut.Mesh.Points[t[2]];
+    const Vector3d centroid = (a + b + c) / 3.0;
+    if (cut.CutSurface[i])
+    {
+      EXPECT_LT(centroid.head<2>().norm(), 1.0);
+      EXPECT_GT((b - a).cross(c - a).z() * (1.0 - centroid.z()), 0.0);
+    }
+    else
+    {
+      EXPECT_FALSE(centroid.z() > 0.8 + 1e-9 && centroid.z() < 1.2 - 1e-9);
+    }
+  }
+  const double expected = 2.0 * 0.5 * 128 * std::sin(2 * M_PI / 128);
+  EXPECT_NEAR(CapArea(cut), expected, 0.01 * expected);
+}
+
+TEST(FastWindingNumber, AgreesWithTheExactSum)
+{
+  const cw::TriangleMesh sphere = Sphere(1.0, 48, 96);
+  const cw::TriangleMesh open = Cylinder(1.0, 2.0, 64, false);
+  const cw::FastWindingNumber fastSphere(sphere), fastOpen(open);
+  for (const Vector3d& q : { Vector3d(0, 0, 0), Vector3d(0.5, 0.3, -0.2), Vector3d(0.99, 0, 0),
+         Vector3d(1.2, 0, 0), Vector3d(3, 4, 5), Vector3d(0, 0, 1.0), Vector3d(0.2, 0.1, 2.5) })
+  {
+    EXPECT_NEAR(fastSphere(q), cw::GeneralizedWindingNumber(sphere, q), 0.02) << q.transpose();
+    EXPECT_NEAR(fastOpen(q), cw::GeneralizedWindingNumber(open, q), 0.02) << q.transpose();
+  }
+  EXPECT_NEAR(fastSphere(Vector3d(0.1, 0.2, 0.3)), 1.0, 0.02);
+  EXPECT_NEAR(fastSphere(Vector3d(2, 0, 0)), 0.0, 0.02);
 }
 
 vtkSmartPointer<vtkPolyData> ToPolyData(const cw::TriangleMesh& m)

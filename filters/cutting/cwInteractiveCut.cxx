@@ -1,0 +1,528 @@
+#include "cwInteractiveCut.h"
+
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <unordered_map>
+
+namespace cw
+{
+namespace
+{
+using Eigen::Vector3d;
+using Eigen::Vector4d;
+using Polygon = std::vector<Vector3d>;
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+/// 1 + the output point of a CDT vertex; 0 for one made where two constraints cross (CGAL
+/// default-constructs infos: a plain int would be left uninitialised).
+struct VertexInfo
+{
+  int Id = 0;
+};
+using Vb = CGAL::Triangulation_vertex_base_with_info_2<VertexInfo, Kernel>;
+using Fb = CGAL::Constrained_triangulation_face_base_2<Kernel>;
+using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+using Cdt = CGAL::Constrained_Delaunay_triangulation_2<Kernel, Tds, CGAL::Exact_predicates_tag>;
+
+/// Distances within this of a plane count as on it (set per cut: 1e-12 of the part's
+/// diagonal). A point computed on a plane lies off it by rounding, either way; without this,
+/// the next cell, sharing the plane, would split a sliver off the piece again.
+thread_local double OnPlane = 0.0;
+
+double Side(const Vector4d& plane, const Vector3d& p)
+{
+  const double s = plane.x() * p.x() + plane.y() * p.y() + plane.z() * p.z() - plane.w();
+  return std::abs(s) <= OnPlane ? 0.0 : s;
+}
+
+/// Where the edge (a, b) crosses the plane (sa, sb: the signed distances, of opposite sides).
+/// Computed from the endpoints in lexicographic order, so the two triangles sharing an edge
+/// get the same point bit for bit; a vertex on the plane is returned as is.
+Vector3d Crossing(const Vector3d& a, double sa, const Vector3d& b, double sb)
+{
+  if (sa == 0.0)
+  {
+    return a;
+  }
+  if (sb == 0.0)
+  {
+    return b;
+  }
+  if (std::lexicographical_compare(b.data(), b.data() + 3, a.data(), a.data() + 3))
+  {
+    return b + (sb / (sb - sa)) * (a - b);
+  }
+  return a + (sa / (sa - sb)) * (b - a);
+}
+
+/// Splits p by the plane into the part on its inner side (<= 0) and the part outside (> 0).
+void Split(const Polygon& p, const Vector4d& plane, Polygon& in, Polygon& out)
+{
+  in.clear();
+  out.clear();
+  const size_t n = p.size();
+  double sa = Side(plane, p[0]);
+  for (size_t i = 0; i < n; ++i)
+  {
+    const Vector3d& a = p[i];
+    const Vector3d& b = p[(i + 1) % n];
+    const double sb = Side(plane, b);
+    (sa <= 0.0 ? in : out).push_back(a);
+    if ((sa <= 0.0) != (sb <= 0.0))
+    {
+      if (sa == 0.0)
+      {
+        out.push_back(a);
+      }
+      else if (sb == 0.0)
+      {
+        out.push_back(b);
+      }
+      else
+      {
+        const Vector3d x = Crossing(a, sa, b, sb);
+        in.push_back(x);
+        out.push_back(x);
+      }
+    }
+    sa = sb;
+  }
+}
+
+/// A convex cell prepared for one cut: its face outlines and bounding box.
+struct PreparedCell
+{
+  const ConvexCell* Cell = nullptr;
+  std::vector<Polygon> Faces; ///< per plane, counter-clockwise seen from outside
+  Vector3d Lo, Hi;
+};
+
+/// The face of a convex cell on plane k: a square much larger than the volume, in the plane,
+/// clipped by the cell's other planes. Counter-clockwise about the plane's normal.
+Polygon CellFace(const ConvexCell& cell, size_t k, const Vector3d& center, double size)
+{
+  const Vector3d n = cell.Planes[k].head<3>();
+  const Vector3d helper = std::abs(n.x()) < 0.9 ? Vector3d::UnitX() : Vector3d::UnitY();
+  const Vector3d e1 = n.cross(helper).normalized();
+  const Vector3d e2 = n.cross(e1);
+  const Vector3d o = center - Side(cell.Planes[k], center) * n;
+  Polygon face = { o - size * e1 - size * e2, o + size * e1 - size * e2, o + size * e1 + size * e2,
+    o - size * e1 + size * e2 };
+  Polygon in, out;
+  for (size_t j = 0; j < cell.Planes.size() && face.size() >= 3; ++j)
+  {
+    if (j != k)
+    {
+      Split(face, cell.Planes[j], in, out);
+      face.swap(in);
+    }
+  }
+  return face.size() >= 3 ? face : Polygon();
+}
+
+struct PointHash
+{
+  size_t operator()(const Vector3d& p) const
+  {
+    size_t h = 1469598103934665603ull;
+    for (int k = 0; k < 3; ++k)
+    {
+      std::uint64_t bits;
+      const double v = p[k] == 0.0 ? 0.0 : p[k]; // -0 and +0 alike
+      std::memcpy(&bits, &v, sizeof bits);
+      h = (h ^ bits) * 1099511628211ull;
+    }
+    return h;
+  }
+};
+struct PointEqual
+{
+  bool operator()(const Vector3d& a, const Vector3d& b) const
+  {
+    return a.x() == b.x() && a.y() == b.y() && a.z() == b.z();
+  }
+};
+
+/// The output under construction: points merged by identical coordinates.
+struct Output
+{
+  CutResult Result;
+  std::unordered_map<Vector3d, int, PointHash, PointEqual> Index;
+  double MinArea2 = 0.0; ///< twice the area below which a triangle is dropped, squared
+
+  int Point(const Vector3d& p)
+  {
+    auto it = this->Index.emplace(p, static_cast<int>(this->Result.Mesh.Points.size()));
+    if (it.second)
+    {
+      this->Result.Mesh.Points.push_back(p);
+    }
+    return it.first->second;
+  }
+  void Triangle(int a, int b, int c, unsigned char flag)
+  {
+    if (a == b || b == c || a == c)
+    {
+      return;
+    }
+    const auto& P = this->Result.Mesh.Points;
+    if ((P[b] - P[a]).cross(P[c] - P[a]).squaredNorm() <= this->MinArea2)
+    {
+      return;
+    }
+    this->Result.Mesh.Triangles.push_back({ { a, b, c } });
+    this->Result.CutSurface.push_back(flag);
+    this->Result.NumberOfCapTriangles += flag;
+  }
+  void Fan(const Polygon& p)
+  {
+    if (p.size() < 3)
+    {
+      return;
+    }
+    const int first = this->Point(p[0]);
+    int previous = this->Point(p[1]);
+    for (size_t j = 2; j < p.size(); ++j)
+    {
+      const int next = this->Point(p[j]);
+      this->Triangle(first, previous, next, 0);
+      previous = next;
+    }
+  }
+};
+
+/// Appends to kept the pieces of p outside the convex cell; false when that is p itself.
+bool Subtract(const Polygon& p, const ConvexCell& cell, std::vector<Polygon>& kept)
+{
+  Polygon current = p, in, out;
+  bool split = false;
+  for (const Vector4d& plane : cell.Planes)
+  {
+    bool allOut = true, allIn = true;
+    for (const Vector3d& v : current)
+    {
+      const double s = Side(plane, v);
+      allOut = allOut && s > 0.0;
+      allIn = allIn && s <= 0.0;
+    }
+    if (allOut)
+    {
+      kept.push_back(std::move(current));
+      return split;
+    }
+    if (allIn)
+    {
+      continue;
+    }
+    Split(current, plane, in, out);
+    split = true;
+    if (out.size() >= 3)
+    {
+      kept.push_back(out);
+    }
+    current.swap(in);
+    if (current.size() < 3)
+    {
+      return true;
+    }
+  }
+  return true; // what is left lies inside the cell: cut away
+}
+
+/// The caps on face k of a cell: the face triangulated with the part's cross-section as
+/// constraints; triangles inside the part kept.
+void Caps(const PreparedCell& prepared, size_t k, const std::vector<int>& candidates,
+  const InteractiveCutter& cutter, const CutParameters& parameters, double tolerance,
+  Output& output)
+{
+  const ConvexCell& cell = *prepared.Cell;
+  const Polygon& face = prepared.Faces[k];
+  if (face.size() < 3)
+  {
+    return;
+  }
+  const Vector4d& plane = cell.Planes[k];
+  const Vector3d n = plane.head<3>();
+  const Vector3d helper = std::abs(n.x()) < 0.9 ? Vector3d::UnitX() : Vector3d::UnitY();
+  const Vector3d e1 = n.cross(helper).normalized();
+  const Vector3d e2 = n.cross(e1);
+  const Vector3d o = face[0];
+  auto flat = [&](const Vector3d& p) { return Kernel::Point_2(e1.dot(p - o), e2.dot(p - o)); };
+
+  Cdt cdt;
+
+  // Points closer than snap are one vertex: a part vertex lying on the plane up to rounding
+  // gives cross-section segments of length ~1e-16 that must not leave a gap in the outline
+  // of a region (the flood below would leak through it).
+  const double snap = 1000.0 * tolerance;
+  std::map<std::array<long long, 3>, Vector3d> snapped;
+  auto vertex = [&](const Vector3d& p0)
+  {
+    const std::array<long long, 3> key{ { std::llround(p0.x() / snap), std::llround(p0.y() / snap),
+      std::llround(p0.z() / snap) } };
+    const Vector3d p = snapped.emplace(key, p0).first->second;
+    Cdt::Vertex_handle v = cdt.insert(flat(p));
+    if (v->info().Id == 0)
+    {
+      v->info().Id = 1 + output.Point(p);
+    }
+    return v;
+  };
+  std::vector<Cdt::Vertex_handle> outline;
+  for (const Vector3d& p : face)
+  {
+    outline.push_back(vertex(p));
+  }
+  for (size_t j = 0; j < outline.size(); ++j)
+  {
+    if (outline[j] != outline[(j + 1) % outline.size()])
+    {
+      cdt.insert_constraint(outline[j], outline[(j + 1) % outline.size()]);
+    }
+  }
+  // The part's cross-section in this plane, clipped to the face.
+  const TriangleMesh& part = cutter.Winding().Mesh();
+  for (int id : candidates)
+  {
+    const auto& t = part.Triangles[id];
+    const Vector3d* v[3] = { &part.Points[t[0]], &part.Points[t[1]], &part.Points[t[2]] };
+    const double s[3] = { Side(plane, *v[0]), Side(plane, *v[1]), Side(plane, *v[2]) };
+    Vector3d ends[2];
+    int count = 0;
+    for (int e = 0; e < 3 && count < 2; ++e)
+    {
+      const int a = e, b = (e + 1) % 3;
+      if ((s[a] <= 0.0) != (s[b] <= 0.0))
+      {
+        ends[count++] = Crossing(*v[a], s[a], *v[b], s[b]);
+      }
+    }
+    if (count < 2)
+    {
+      continue;
+    }
+    bool inside = true;
+    for (size_t j = 0; j < cell.Planes.size() && inside; ++j)
+    {
+      if (j == k)
+      {
+        continue;
+      }
+      const double s0 = Side(cell.Planes[j], ends[0]), s1 = Side(cell.Planes[j], ends[1]);
+      if (s0 > 0.0 && s1 > 0.0)
+      {
+        inside = false;
+      }
+      else if (s0 > 0.0 || s1 > 0.0)
+      {
+        const int outer = s0 > 0.0 ? 0 : 1;
+        ends[outer] = Crossing(ends[0], s0, ends[1], s1);
+      }
+    }
+    if (!inside)
+    {
+      continue;
+    }
+    const Cdt::Vertex_handle a = vertex(ends[0]), b = vertex(ends[1]);
+    if (a != b)
+    {
+      cdt.insert_constraint(a, b);
+    }
+  }
+
+  // Classify each triangle by the winding number at its centroid. (Not once per region
+  // between constraints: a segment end clipped onto the face's outline lands a rounding
+  // error off it, and a region would leak through that gap.)
+  auto lift = [&](const Kernel::Point_2& q) { return Vector3d(o + q.x() * e1 + q.y() * e2); };
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
+  {
+    const Kernel::Point_2 c =
+      CGAL::centroid(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point());
+    const double w = cutter.Winding()(lift(c));
+    if (!(std::abs(w) > parameters.WindingThreshold))
+    {
+      continue;
+    }
+    int ids[3];
+    for (int i = 0; i < 3; ++i)
+    {
+      Cdt::Vertex_handle v = f->vertex(i);
+      if (v->info().Id == 0) // made where two constraints cross
+      {
+        v->info().Id = 1 + output.Point(lift(v->point()));
+      }
+      ids[i] = v->info().Id - 1;
+    }
+    // Counter-clockwise in (e1, e2) faces along the cell's outward normal; a cap faces out
+    // of the remaining part, into the cell, for an outward part (w > 0).
+    if (w > 0)
+    {
+      output.Triangle(ids[0], ids[2], ids[1], 1);
+    }
+    else
+    {
+      output.Triangle(ids[0], ids[1], ids[2], 1);
+    }
+  }
+}
+
+} // namespace
+
+InteractiveCutter::InteractiveCutter(const TriangleMesh& part)
+  : Hierarchy(part)
+{
+  const double diagonal = BoundingDiagonal(part.Points);
+  this->Tolerance = 1e-12 * diagonal;
+}
+
+CutResult InteractiveCutter::Cut(const CuttingVolume& volume, const CutParameters& parameters) const
+{
+  const TriangleMesh& part = this->Hierarchy.Mesh();
+  OnPlane = this->Tolerance;
+  Output output;
+  output.MinArea2 = std::pow(this->Tolerance, 4);
+  if (part.Triangles.empty())
+  {
+    output.Result.Ok = true;
+    return output.Result;
+  }
+  if (volume.Cells.empty() || volume.Mesh.Points.empty())
+  {
+    output.Result.Error = "the cutting volume has no convex cells (the interactive cut needs "
+                          "a box, tube or wedge cutting volume, or a convex mesh)";
+    return output.Result;
+  }
+  Vector3d lo = volume.Mesh.Points[0], hi = lo;
+  for (const Vector3d& p : volume.Mesh.Points)
+  {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const Vector3d center = 0.5 * (lo + hi);
+  const double size = 2.0 * (hi - lo).norm() + 1.0;
+
+  // Cells, their faces and the part triangles near each.
+  std::vector<PreparedCell> cells(volume.Cells.size());
+  std::vector<std::vector<int>> candidates(cells.size());
+  std::vector<std::pair<int, int>> pairs; // (triangle, cell)
+  const Vector3d pad = Vector3d::Constant(this->Tolerance);
+  for (size_t c = 0; c < cells.size(); ++c)
+  {
+    PreparedCell& p = cells[c];
+    p.Cell = &volume.Cells[c];
+    if (p.Cell->Planes.size() != p.Cell->Boundary.size())
+    {
+      output.Result.Error = "a convex cell of the cutting volume has a plane without a "
+                            "boundary flag";
+      return output.Result;
+    }
+    p.Lo = Vector3d::Constant(HUGE_VAL);
+    p.Hi = -p.Lo;
+    for (size_t k = 0; k < p.Cell->Planes.size(); ++k)
+    {
+      p.Faces.push_back(CellFace(*p.Cell, k, center, size));
+      for (const Vector3d& v : p.Faces.back())
+      {
+        p.Lo = p.Lo.cwiseMin(v);
+        p.Hi = p.Hi.cwiseMax(v);
+      }
+    }
+    if (!(p.Lo.array() <= p.Hi.array()).all())
+    {
+      continue; // an empty cell
+    }
+    this->Hierarchy.Overlapping(p.Lo - pad, p.Hi + pad, candidates[c]);
+    for (int t : candidates[c])
+    {
+      pairs.emplace_back(t, static_cast<int>(c));
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+
+  // 1. The part's triangles minus the cells.
+  output.Result.Mesh.Points.reserve(part.Points.size() + 2 * pairs.size());
+  output.Index.reserve(part.Points.size() + 2 * pairs.size());
+  std::vector<int> original(part.Points.size(), -1);
+  auto point = [&](int i)
+  {
+    if (original[i] < 0)
+    {
+      original[i] = output.Point(part.Points[i]);
+    }
+    return original[i];
+  };
+  size_t next = 0;
+  std::vector<Polygon> pieces, remaining;
+  for (size_t t = 0; t < part.Triangles.size(); ++t)
+  {
+    const auto& tri = part.Triangles[t];
+    if (next >= pairs.size() || pairs[next].first != static_cast<int>(t))
+    {
+      output.Triangle(point(tri[0]), point(tri[1]), point(tri[2]), 0);
+      continue;
+    }
+    pieces.assign(1, { part.Points[tri[0]], part.Points[tri[1]], part.Points[tri[2]] });
+    bool touched = false;
+    for (; next < pairs.size() && pairs[next].first == static_cast<int>(t); ++next)
+    {
+      remaining.clear();
+      for (const Polygon& p : pieces)
+      {
+        touched = Subtract(p, volume.Cells[pairs[next].second], remaining) || touched;
+      }
+      pieces.swap(remaining);
+    }
+    if (!touched)
+    {
+      output.Triangle(point(tri[0]), point(tri[1]), point(tri[2]), 0);
+      continue;
+    }
+    for (const Polygon& p : pieces)
+    {
+      output.Fan(p);
+    }
+  }
+
+  // 2. Caps on the cells' boundary faces.
+  try
+  {
+    for (size_t c = 0; c < cells.size(); ++c)
+    {
+      if (!(cells[c].Lo.array() <= cells[c].Hi.array()).all())
+      {
+        continue;
+      }
+      for (size_t k = 0; k < cells[c].Cell->Planes.size(); ++k)
+      {
+        if (cells[c].Cell->Boundary[k])
+        {
+          Caps(cells[c], k, candidates[c], *this, parameters, this->Tolerance, output);
+        }
+      }
+    }
+  }
+  catch (const std::exception& e)
+  {
+    output.Result = CutResult();
+    output.Result.Error = std::string("the cap triangulation failed (") + e.what() + ")";
+    return output.Result;
+  }
+  output.Result.Ok = true;
+  return output.Result;
+}
+
+CutResult CutPartInteractive(
+  const TriangleMesh& part, const CuttingVolume& volume, const CutParameters& parameters)
+{
+  return InteractiveCutter(part).Cut(volume, parameters);
+}
+
+} // namespace cw
