@@ -8,6 +8,7 @@ find_package(CGAL REQUIRED)
 add_library(cwcutting
   cwCut.cxx
   cwCuttingVolume.cxx
+  cwCuttingVolumeData.cxx
   cwFastWindingNumber.cxx
   cwInteractiveCut.cxx
   vtkCwCutFilter.cxx

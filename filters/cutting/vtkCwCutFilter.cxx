@@ -1,6 +1,8 @@
 #include "vtkCwCutFilter.h"
 
 #include "cwCut.h"
+#include "cwCuttingVolumeData.h"
+#include "cwInteractiveCut.h"
 #include "cwRigModel.h"
 
 #include <vtkCellArray.h>
@@ -23,6 +25,8 @@ vtkCwCutFilter::vtkCwCutFilter()
   this->SetNumberOfInputPorts(2);
 }
 
+vtkCwCutFilter::~vtkCwCutFilter() = default;
+
 int vtkCwCutFilter::FillInputPortInformation(int port, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
@@ -34,6 +38,7 @@ void vtkCwCutFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "WindingThreshold: " << this->WindingThreshold << "\n";
+  os << indent << "Method: " << (this->Method == Exact ? "Exact" : "Interactive") << "\n";
 }
 
 int vtkCwCutFilter::RequestData(
@@ -63,7 +68,28 @@ int vtkCwCutFilter::RequestData(
   cw::CutResult cut;
   try
   {
-    cut = cw::CutPart(cw::ToTriangleMesh(part), cw::ToTriangleMesh(volume), parameters);
+    if (this->Method == Interactive)
+    {
+      const cw::CuttingVolume cells = cw::CuttingVolumeFromPolyData(volume);
+      if (cells.Cells.empty())
+      {
+        vtkErrorMacro(<< "the interactive cut needs the cutting volume's convex cells (make it "
+                         "with cw::CuttingVolumeToPolyData) or a convex volume; use "
+                         "SetMethodToExact for other volumes");
+        return 0;
+      }
+      if (!this->Cutter || this->CutterPart != part || this->CutterTime != part->GetMTime())
+      {
+        this->Cutter = std::make_unique<cw::InteractiveCutter>(cw::ToTriangleMesh(part));
+        this->CutterPart = part;
+        this->CutterTime = part->GetMTime();
+      }
+      cut = this->Cutter->Cut(cells, parameters);
+    }
+    else
+    {
+      cut = cw::CutPart(cw::ToTriangleMesh(part), cw::ToTriangleMesh(volume), parameters);
+    }
   }
   catch (const std::exception& e)
   {

@@ -12,9 +12,14 @@
  * a missing or open cutting volume, or self-intersecting input, is an error.
  *
  * How "inside" is decided for open parts: see cwCut.h (generalized winding number of the
- * part's triangles at each cap face's centroid, |w| > WindingThreshold). This is the exact
- * path (CGAL corefinement), for export; the interactive path (section 7.1 dragging, <= 30 ms)
- * is not implemented yet.
+ * part's triangles at each cap face's centroid, |w| > WindingThreshold).
+ *
+ * Two paths (SetMethod): Exact, CGAL corefinement (cwCut.h), for export; Interactive, the
+ * part clipped by the volume's convex cells and capped by constrained triangulations of their
+ * faces (cwInteractiveCut.h), fast enough to drag a cut (section 7.1). Both give the same
+ * picture up to tessellation. The interactive path needs the volume's convex cells in field
+ * data (cw::CuttingVolumeToPolyData) or a convex volume; it keeps the part's winding-number
+ * hierarchy between runs while the part (pointer and MTime) is unchanged.
  */
 #ifndef vtkCwCutFilter_h
 #define vtkCwCutFilter_h
@@ -22,6 +27,13 @@
 #include "cwcutting_export.h"
 
 #include <vtkPolyDataAlgorithm.h>
+
+#include <memory>
+
+namespace cw
+{
+class InteractiveCutter;
+}
 
 class CWCUTTING_EXPORT vtkCwCutFilter : public vtkPolyDataAlgorithm
 {
@@ -46,15 +58,36 @@ public:
   vtkGetMacro(WindingThreshold, double);
   ///@}
 
+  enum Methods
+  {
+    Exact = 0,
+    Interactive = 1
+  };
+  ///@{
+  /**
+   * Exact (CGAL corefinement; closed parts give closed results) or Interactive (convex
+   * clipping; for dragging). Default Exact.
+   */
+  vtkSetClampMacro(Method, int, Exact, Interactive);
+  vtkGetMacro(Method, int);
+  void SetMethodToExact() { this->SetMethod(Exact); }
+  void SetMethodToInteractive() { this->SetMethod(Interactive); }
+  ///@}
+
 protected:
   vtkCwCutFilter();
-  ~vtkCwCutFilter() override = default;
+  ~vtkCwCutFilter() override;
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double WindingThreshold = 0.5;
+  int Method = Exact;
 
 private:
+  std::unique_ptr<cw::InteractiveCutter> Cutter; ///< for CutterPart at CutterTime
+  const void* CutterPart = nullptr;
+  vtkMTimeType CutterTime = 0;
+
   vtkCwCutFilter(const vtkCwCutFilter&) = delete;
   void operator=(const vtkCwCutFilter&) = delete;
 };

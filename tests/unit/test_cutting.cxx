@@ -2,6 +2,7 @@
 // mappings and the capped cut, against analytic volumes and curve parameters.
 #include "cwCut.h"
 #include "cwCuttingVolume.h"
+#include "cwCuttingVolumeData.h"
 #include "cwFastWindingNumber.h"
 #include "cwInteractiveCut.h"
 #include "vtkCwCutFilter.h"
@@ -534,7 +535,11 @@ struct ErrorCounter : public vtkCommand
   int Errors = 0;
 };
 
-TEST(vtkCwCutFilter, MarksCapsWithOutwardNormals)
+class vtkCwCutFilterMethods : public ::testing::TestWithParam<int>
+{
+};
+
+TEST_P(vtkCwCutFilterMethods, MarksCapsWithOutwardNormals)
 {
   const cw::TriangleMesh tube = Cylinder(1.0, 2.0, 64, false);
   cw::ParameterRange range;
@@ -542,10 +547,13 @@ TEST(vtkCwCutFilter, MarksCapsWithOutwardNormals)
   range.W1 = 0.6;
   const cw::CuttingVolume slab = cw::BoxCuttingVolume(Frame({ -3, -3, 0 }, { 3, 3, 2 }), range);
   vtkNew<vtkCwCutFilter> filter;
+  filter->SetMethod(GetParam());
   vtkNew<ErrorCounter> errors;
   filter->AddObserver(vtkCommand::ErrorEvent, errors);
   filter->SetInputData(ToPolyData(tube));
-  filter->SetCuttingVolumeData(ToPolyData(slab.Mesh));
+  // The exact path takes the bare mesh; the interactive one its convex cells too (and
+  // finds the one cell of a bare convex mesh: the second update below).
+  filter->SetCuttingVolumeData(cw::CuttingVolumeToPolyData(slab));
   filter->Update();
   EXPECT_EQ(errors->Errors, 0);
   vtkPolyData* out = filter->GetOutput();
@@ -567,9 +575,14 @@ TEST(vtkCwCutFilter, MarksCapsWithOutwardNormals)
     }
   }
   EXPECT_GT(caps, 0);
+  filter->SetCuttingVolumeData(ToPolyData(slab.Mesh));
+  filter->Update();
+  EXPECT_EQ(errors->Errors, 0);
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfCells(), out->GetNumberOfCells());
 
   // An empty part gives an empty output; a missing volume is an error.
   vtkNew<vtkCwCutFilter> empty;
+  empty->SetMethod(GetParam());
   vtkNew<ErrorCounter> emptyErrors;
   empty->AddObserver(vtkCommand::ErrorEvent, emptyErrors);
   empty->SetInputData(vtkNew<vtkPolyData>());
@@ -578,12 +591,37 @@ TEST(vtkCwCutFilter, MarksCapsWithOutwardNormals)
   EXPECT_EQ(emptyErrors->Errors, 0);
   EXPECT_EQ(empty->GetOutput()->GetNumberOfCells(), 0);
   vtkNew<vtkCwCutFilter> noVolume;
+  noVolume->SetMethod(GetParam());
   vtkNew<ErrorCounter> noVolumeErrors;
   noVolume->AddObserver(vtkCommand::ErrorEvent, noVolumeErrors);
   noVolume->SetInputData(ToPolyData(tube));
   noVolume->SetCuttingVolumeData(vtkNew<vtkPolyData>());
   noVolume->Update();
   EXPECT_EQ(noVolumeErrors->Errors, 1);
+}
+
+INSTANTIATE_TEST_SUITE_P(Paths, vtkCwCutFilterMethods,
+  ::testing::Values(vtkCwCutFilter::Exact, vtkCwCutFilter::Interactive));
+
+TEST(vtkCwCutFilter, InteractiveNeedsConvexCells)
+{
+  // A non-convex volume without cells (a wedge of more than half a turn, bare mesh).
+  cw::RigCylinderAxis c;
+  cw::ParameterRange range;
+  range.V1 = 0.7;
+  const cw::CuttingVolume wedge = cw::WedgeCuttingVolume(cw::TubeAxisOfCylinder(c), range);
+  vtkNew<vtkCwCutFilter> filter;
+  filter->SetMethodToInteractive();
+  vtkNew<ErrorCounter> errors;
+  filter->AddObserver(vtkCommand::ErrorEvent, errors);
+  filter->SetInputData(ToPolyData(Cylinder(1.0, 1.0, 32, true)));
+  filter->SetCuttingVolumeData(ToPolyData(wedge.Mesh));
+  filter->Update();
+  EXPECT_EQ(errors->Errors, 1);
+  filter->SetCuttingVolumeData(cw::CuttingVolumeToPolyData(wedge));
+  filter->Update();
+  EXPECT_EQ(errors->Errors, 1);
+  EXPECT_GT(filter->GetOutput()->GetNumberOfCells(), 0);
 }
 
 } // namespace
