@@ -10,9 +10,11 @@ add_executable(cutaway
   cwCommandIndex.cxx
   cwCommandSearch.cxx
   cwCommandEvalRetrieval.cxx
+  cwCommandCut.cxx
   cwMpi.cxx
   )
 # MPI only for the scale-out of `cutaway index` (cwMpi.h); Debian's VTK needs it anyway.
 find_package(MPI REQUIRED COMPONENTS C)
 target_link_libraries(cutaway PRIVATE cwio cwrender cwrigging cwscissors cwshapesearch nlohmann_json::nlohmann_json CLI11::CLI11 MPI::MPI_C)
+target_link_libraries(cutaway PRIVATE cwcutting)
 vtk_module_autoinit(TARGETS cutaway MODULES ${VTK_LIBRARIES})

@@ -7,6 +7,8 @@ find_package(CGAL REQUIRED)
 
 add_library(cwcutting
   cwCut.cxx
+  cwBevel.cxx
+  cwCutModel.cxx
   cwCuttingVolume.cxx
   cwCuttingVolumeData.cxx
   cwFastWindingNumber.cxx

@@ -239,10 +239,37 @@ bool Subtract(const Polygon& p, const ConvexCell& cell, std::vector<Polygon>& ke
 
 /// The caps on face k of a cell: the face triangulated with the part's cross-section as
 /// constraints; triangles inside the part kept.
-void Caps(const PreparedCell& prepared, size_t k, const std::vector<int>& candidates,
-  const InteractiveCutter& cutter, const CutParameters& parameters, double tolerance,
-  Output& output)
+/// True when p lies strictly inside one of the cells other than skip (a boundary face of one
+/// cell covered by another: bevel cells, sections of a sharply bent axis).
+bool InsideOtherCell(
+  const std::vector<PreparedCell>& cells, size_t skip, const Vector3d& p, double tolerance)
 {
+  for (size_t c = 0; c < cells.size(); ++c)
+  {
+    if (c == skip || (p.array() < cells[c].Lo.array()).any() ||
+      (p.array() > cells[c].Hi.array()).any())
+    {
+      continue;
+    }
+    bool inside = true;
+    for (const Vector4d& plane : cells[c].Cell->Planes)
+    {
+      inside = inside &&
+        plane.x() * p.x() + plane.y() * p.y() + plane.z() * p.z() - plane.w() < -tolerance;
+    }
+    if (inside)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+void Caps(const std::vector<PreparedCell>& cells, size_t cellIndex, size_t k,
+  const std::vector<int>& candidates, const InteractiveCutter& cutter,
+  const CutParameters& parameters, double tolerance, Output& output)
+{
+  const PreparedCell& prepared = cells[cellIndex];
   const ConvexCell& cell = *prepared.Cell;
   const Polygon& face = prepared.Faces[k];
   if (face.size() < 3)
@@ -346,7 +373,12 @@ void Caps(const PreparedCell& prepared, size_t k, const std::vector<int>& candid
   {
     const Kernel::Point_2 c =
       CGAL::centroid(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point());
-    const double w = cutter.Winding()(lift(c));
+    const Vector3d centroid = lift(c);
+    if (cells.size() > 1 && InsideOtherCell(cells, cellIndex, centroid, 1000.0 * tolerance))
+    {
+      continue;
+    }
+    const double w = cutter.Winding()(centroid);
     if (!(std::abs(w) > parameters.WindingThreshold))
     {
       continue;
@@ -375,6 +407,12 @@ void Caps(const PreparedCell& prepared, size_t k, const std::vector<int>& candid
 }
 
 } // namespace
+
+std::vector<Eigen::Vector3d> ConvexCellFace(
+  const ConvexCell& cell, size_t k, const Eigen::Vector3d& center, double size)
+{
+  return k < cell.Planes.size() ? CellFace(cell, k, center, size) : Polygon();
+}
 
 InteractiveCutter::InteractiveCutter(const TriangleMesh& part)
   : Hierarchy(part)
@@ -504,7 +542,7 @@ CutResult InteractiveCutter::Cut(const CuttingVolume& volume, const CutParameter
       {
         if (cells[c].Cell->Boundary[k])
         {
-          Caps(cells[c], k, candidates[c], *this, parameters, this->Tolerance, output);
+          Caps(cells, c, k, candidates[c], *this, parameters, this->Tolerance, output);
         }
       }
     }

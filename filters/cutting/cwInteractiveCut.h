@@ -50,6 +50,12 @@ private:
   double Tolerance = 0.0;
 };
 
+/// The face of a convex cell on its plane k, counter-clockwise about the plane's normal:
+/// a square of half-side size about center's projection, clipped by the other planes. Empty
+/// when the face is empty (size must exceed the cell's extent).
+CWCUTTING_EXPORT std::vector<Eigen::Vector3d> ConvexCellFace(
+  const ConvexCell& cell, size_t k, const Eigen::Vector3d& center, double size);
+
 /// One-shot form of InteractiveCutter(part).Cut(volume, parameters).
 CWCUTTING_EXPORT CutResult CutPartInteractive(
   const TriangleMesh& part, const CuttingVolume& volume, const CutParameters& parameters = {});

@@ -1,0 +1,190 @@
+#include "cwCutModel.h"
+
+#include "cwBevel.h"
+#include "cwCuttingVolumeData.h"
+#include "cwModel.h"
+#include "vtkCwCutFilter.h"
+
+#include <vtkCommand.h>
+#include <vtkExecutive.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkPartitionedDataSet.h>
+#include <vtkPolyData.h>
+
+#include <map>
+
+namespace cw
+{
+
+namespace
+{
+/// Collects a filter's error messages (so they reach the CLI as one line, not VTK's log).
+struct ErrorText : public vtkCommand
+{
+  static ErrorText* New() { return new ErrorText; }
+  void Execute(vtkObject*, unsigned long, void* data) override
+  {
+    if (data && this->Text.empty()) // the filter's own message, not the executive's echo
+    {
+      // VTK prefixes "ERROR: In FILE, line N\nCLASS (ADDRESS): ".
+      std::string text = static_cast<const char*>(data);
+      const size_t start = text.find("): ");
+      text = start == std::string::npos ? text : text.substr(start + 3);
+      while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+      {
+        text.pop_back();
+      }
+      this->Text = text;
+    }
+  }
+  std::string Text;
+};
+} // namespace
+
+CuttingVolume PartCuttingVolume(
+  const RigPart& part, const PartCut& cut, const CutModelOptions& options)
+{
+  CuttingVolume volume;
+  std::string what;
+  switch (part.Type)
+  {
+    case PartType::Box:
+      volume = BoxCuttingVolume(part.Frame, cut.Range, options.Box);
+      what = "box";
+      break;
+    case PartType::Shell:
+      if (!part.HasFrame)
+      {
+        throw CutModelError(part.Name,
+          "part '" + part.Name +
+            "' is a shell without a frame in the rig: no box cut for it "
+            "(window cuts are not available yet)");
+      }
+      volume = BoxCuttingVolume(part.Frame, cut.Range, options.Box);
+      what = "box (shell frame)";
+      break;
+    case PartType::LongTube:
+    case PartType::ShortTube:
+    {
+      const RigTubeAxis axis =
+        part.Type == PartType::LongTube ? part.Tube : TubeAxisOfCylinder(part.Cylinder);
+      TubeCutParameters tube = options.Tube;
+      if (part.Type == PartType::ShortTube)
+      {
+        tube.Radius = part.Cylinder.Radius;
+      }
+      volume = cut.HasVW ? WedgeCuttingVolume(axis, cut.Range, tube)
+                         : TransverseTubeCuttingVolume(axis, cut.Range, tube);
+      what = cut.HasVW ? "wedge" : "transverse tube";
+      break;
+    }
+  }
+  if (!volume.IsValid())
+  {
+    throw CutModelError(part.Name,
+      "no " + what + " cutting volume for part '" + part.Name +
+        "' with that range (empty range, a full-turn ring, or a degenerate mapping)");
+  }
+  if (options.BevelDegrees > 0.0)
+  {
+    volume = BevelCuttingVolume(volume, options.ViewDirection, options.BevelDegrees);
+  }
+  return volume;
+}
+
+CutModelResult CutModel(vtkPartitionedDataSetCollection* model, const Rig& rig,
+  const std::vector<PartCut>& cuts, const CutModelOptions& options)
+{
+  CutModelResult result;
+  std::map<int, std::vector<const PartCut*>> byPart;
+  for (const PartCut& cut : cuts)
+  {
+    const int index = FindPart(model, cut.Part);
+    if (index < 0)
+    {
+      throw CutModelError(cut.Part, "the model has no part named '" + cut.Part + "'");
+    }
+    byPart[index].push_back(&cut);
+  }
+  std::map<std::string, const RigPart*> rigged;
+  for (const RigPart& p : rig.Parts)
+  {
+    rigged[p.Name] = &p;
+  }
+
+  result.Model = vtkSmartPointer<vtkPartitionedDataSetCollection>::New();
+  result.Model->ShallowCopy(model);
+  for (const auto& entry : byPart)
+  {
+    const std::string name = GetPartName(model, entry.first);
+    auto r = rigged.find(name);
+    if (r == rigged.end())
+    {
+      throw CutModelError(name, "the rig has no entry for part '" + name + "'");
+    }
+    vtkSmartPointer<vtkPolyData> mesh = GetPartMesh(model, entry.first);
+    if (!mesh)
+    {
+      throw CutModelError(name, "part '" + name + "' has no surface");
+    }
+    vtkSmartPointer<vtkPolyData> current = mesh;
+    for (const PartCut* cut : entry.second)
+    {
+      const CuttingVolume volume = PartCuttingVolume(*r->second, *cut, options);
+      // The exact path refuses self-intersecting parts (CGAL corefinement); the interactive
+      // path has no such precondition, so it stands in, with a warning.
+      std::string error;
+      vtkSmartPointer<vtkPolyData> cutMesh;
+      for (const bool interactive : { options.Interactive, true })
+      {
+        vtkNew<vtkCwCutFilter> filter;
+        vtkNew<ErrorText> errors;
+        filter->AddObserver(vtkCommand::ErrorEvent, errors);
+        filter->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
+        filter->SetMethod(interactive ? vtkCwCutFilter::Interactive : vtkCwCutFilter::Exact);
+        filter->SetInputData(current);
+        filter->SetCuttingVolumeData(CuttingVolumeToPolyData(volume));
+        filter->Update();
+        if (errors->Text.empty())
+        {
+          cutMesh = filter->GetOutput();
+          if (interactive && !options.Interactive)
+          {
+            result.Warnings.push_back(
+              "part '" + name + "': " + error + "; cut on the interactive path instead");
+          }
+          break;
+        }
+        error = errors->Text;
+        if (interactive)
+        {
+          break;
+        }
+      }
+      if (!cutMesh)
+      {
+        throw CutModelError(name, "cutting part '" + name + "' failed: " + error);
+      }
+      current = vtkSmartPointer<vtkPolyData>::New();
+      current->ShallowCopy(cutMesh);
+      if (current->GetNumberOfCells() == 0)
+      {
+        break;
+      }
+    }
+    current->GetFieldData()->PassData(mesh->GetFieldData()); // colour, source
+    auto parts = vtkSmartPointer<vtkPartitionedDataSet>::New();
+    parts->SetNumberOfPartitions(1);
+    parts->SetPartition(0, current);
+    result.Model->SetPartitionedDataSet(entry.first, parts);
+    result.CutParts.push_back(name);
+    if (current->GetNumberOfCells() == 0)
+    {
+      result.Removed.push_back(name);
+    }
+  }
+  return result;
+}
+
+} // namespace cw

@@ -1,0 +1,81 @@
+// Cuts applied to a whole model (Li et al. 2007, section 5.1): each cut names a part and a
+// range in its rig mapping; the part's cutting volume (box for box parts and framed shells,
+// transverse or wedge for long and short tubes) is made and subtracted with caps. Used by
+// `cutaway cut` and, later, the studio's controller; the rendering stays in widgets/render.
+#ifndef cwCutModel_h
+#define cwCutModel_h
+
+#include "cwCuttingVolume.h"
+#include "cwRig.h"
+#include "cwcutting_export.h"
+
+#include <vtkPartitionedDataSetCollection.h>
+#include <vtkSmartPointer.h>
+
+#include <Eigen/Core>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace cw
+{
+
+/// One cut: a part and a range. Ranges keep their defaults (0, 1) on the axes not given.
+struct CWCUTTING_EXPORT PartCut
+{
+  std::string Part;
+  ParameterRange Range;
+  /// The range gave v and w too (a tube's wedge instead of a transverse cut).
+  bool HasVW = false;
+};
+
+/// A part's cut could not be made: no such part, no rig entry, no mapping for the cut.
+struct CWCUTTING_EXPORT CutModelError : std::runtime_error
+{
+  CutModelError(std::string part, const std::string& problem)
+    : std::runtime_error(problem)
+    , Part(std::move(part))
+  {
+  }
+  std::string Part;
+};
+
+struct CWCUTTING_EXPORT CutModelOptions
+{
+  /// The interactive path (convex clipping) instead of the exact one (CGAL corefinement).
+  bool Interactive = false;
+  /// Bevel (section 7.1): faces of each cutting volume rotated toward the viewer by this
+  /// angle. Degrees; default 0; range [0, 60]. Needs ViewDirection.
+  double BevelDegrees = 0.0;
+  /// Unit vector from the model toward the camera (for the bevel).
+  Eigen::Vector3d ViewDirection = Eigen::Vector3d::UnitZ();
+  BoxCutParameters Box;
+  TubeCutParameters Tube;
+};
+
+struct CWCUTTING_EXPORT CutModelResult
+{
+  /// The model with the cut parts replaced by their cut surfaces (cells "cut_surface"); the
+  /// other parts shared with the input.
+  vtkSmartPointer<vtkPartitionedDataSetCollection> Model;
+  std::vector<std::string> CutParts; ///< parts that were cut, model order
+  std::vector<std::string> Removed;  ///< parts with nothing left, model order
+  /// Exact cuts that could not be made (self-intersecting part) and were made on the
+  /// interactive path instead, one line each.
+  std::vector<std::string> Warnings;
+};
+
+/// The cutting volume of a part's rig mapping for a range. Throws CutModelError.
+CWCUTTING_EXPORT CuttingVolume PartCuttingVolume(
+  const RigPart& part, const PartCut& cut, const CutModelOptions& options = {});
+
+/// Applies the cuts (several on one part apply in turn). Throws CutModelError for a part the
+/// model or the rig lacks, a range with no volume, or a cut that fails on both paths (naming
+/// the part).
+CWCUTTING_EXPORT CutModelResult CutModel(vtkPartitionedDataSetCollection* model, const Rig& rig,
+  const std::vector<PartCut>& cuts, const CutModelOptions& options = {});
+
+} // namespace cw
+
+#endif
