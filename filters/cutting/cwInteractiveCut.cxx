@@ -239,10 +239,10 @@ bool Subtract(const Polygon& p, const ConvexCell& cell, std::vector<Polygon>& ke
 
 /// The caps on face k of a cell: the face triangulated with the part's cross-section as
 /// constraints; triangles inside the part kept.
-/// True when p lies strictly inside one of the cells other than skip (a boundary face of one
-/// cell covered by another: bevel cells, sections of a sharply bent axis).
-bool InsideOtherCell(
-  const std::vector<PreparedCell>& cells, size_t skip, const Vector3d& p, double tolerance)
+/// True when p lies strictly inside one of the cells other than skip. Asked for a point just
+/// outside a boundary face of cell skip: the face is then covered by another cell (a bevel
+/// cell on an end face, sections of a sharply bent axis) and not on the volume's boundary.
+bool InsideOtherCell(const std::vector<PreparedCell>& cells, size_t skip, const Vector3d& p)
 {
   for (size_t c = 0; c < cells.size(); ++c)
   {
@@ -254,8 +254,8 @@ bool InsideOtherCell(
     bool inside = true;
     for (const Vector4d& plane : cells[c].Cell->Planes)
     {
-      inside = inside &&
-        plane.x() * p.x() + plane.y() * p.y() + plane.z() * p.z() - plane.w() < -tolerance;
+      inside =
+        inside && plane.x() * p.x() + plane.y() * p.y() + plane.z() * p.z() - plane.w() < 0.0;
     }
     if (inside)
     {
@@ -374,7 +374,7 @@ void Caps(const std::vector<PreparedCell>& cells, size_t cellIndex, size_t k,
     const Kernel::Point_2 c =
       CGAL::centroid(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point());
     const Vector3d centroid = lift(c);
-    if (cells.size() > 1 && InsideOtherCell(cells, cellIndex, centroid, 1000.0 * tolerance))
+    if (cells.size() > 1 && InsideOtherCell(cells, cellIndex, centroid + 1e6 * tolerance * n))
     {
       continue;
     }

@@ -1,5 +1,6 @@
 // Unit tests of the cutting kernels (Li et al. 2007, section 5.1): cutting volumes from
 // mappings and the capped cut, against analytic volumes and curve parameters.
+#include "cwBevel.h"
 #include "cwCut.h"
 #include "cwCuttingVolume.h"
 #include "cwCuttingVolumeData.h"
@@ -18,6 +19,7 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -507,6 +509,123 @@ TEST(FastWindingNumber, AgreesWithTheExactSum)
   }
   EXPECT_NEAR(fastSphere(Vector3d(0.1, 0.2, 0.3)), 1.0, 0.02);
   EXPECT_NEAR(fastSphere(Vector3d(2, 0, 0)), 0.0, 0.02);
+}
+
+TEST(Bevel, BoxSideFacesMakeTheRequestedAngle)
+{
+  const double degrees = 20.0, a = degrees * M_PI / 180.0;
+  const Vector3d view(0, 0, 1);
+  cw::ParameterRange range;
+  range.U0 = range.V0 = 0.375; // |x|, |y| < 0.5 of a 4 x 4 plate, through its thickness
+  range.U1 = range.V1 = 0.625;
+  const cw::CuttingVolume box = cw::BoxCuttingVolume(Frame({ -2, -2, -1 }, { 2, 2, 1 }), range);
+  const cw::CuttingVolume bevelled = cw::BevelCuttingVolume(box, view, degrees);
+  ASSERT_EQ(bevelled.Cells.size(), 1u);
+  ASSERT_EQ(bevelled.Cells[0].Planes.size(), 6u);
+  EXPECT_TRUE(cw::IsClosedAndOriented(bevelled.Mesh));
+  int sides = 0;
+  for (size_t k = 0; k < 6; ++k)
+  {
+    const Vector3d n0 = box.Cells[0].Planes[k].head<3>();
+    const Vector3d n1 = bevelled.Cells[0].Planes[k].head<3>();
+    if (std::abs(n0.z()) > 0.5)
+    {
+      EXPECT_NEAR((n1 - n0).norm(), 0.0, 1e-12); // faces the viewer: not bevelled
+      continue;
+    }
+    ++sides;
+    EXPECT_NEAR(std::acos(std::clamp(n0.dot(n1), -1.0, 1.0)), a, 1e-9);
+    EXPECT_NEAR(n1.dot(view), -std::sin(a), 1e-9); // the opening widens toward the viewer
+  }
+  EXPECT_EQ(sides, 4);
+  // It only grows: the unbevelled box lies inside.
+  for (const Vector3d& p : box.Mesh.Points)
+  {
+    for (const auto& plane : bevelled.Cells[0].Planes)
+    {
+      EXPECT_LE(plane.head<3>().dot(p) - plane.w(), 1e-9);
+    }
+  }
+
+  // A plate (4 x 4 x 1) cut by it: the side caps face the viewer by the bevel angle, on both
+  // paths, and the two agree.
+  const cw::TriangleMesh plate =
+    cw::BoxCuttingVolume(Frame({ -2, -2, -0.5 }, { 2, 2, 0.5 }), {}, { 0.0 }).Mesh;
+  const cw::CutResult exact = cw::CutPart(plate, bevelled.Mesh);
+  const cw::CutResult fast = cw::CutPartInteractive(plate, bevelled);
+  ASSERT_TRUE(exact.Ok) << exact.Error;
+  ASSERT_TRUE(fast.Ok) << fast.Error;
+  EXPECT_TRUE(cw::IsClosedAndOriented(exact.Mesh));
+  EXPECT_NEAR(cw::SignedVolume(fast.Mesh), cw::SignedVolume(exact.Mesh), 1e-9);
+  // Removed: a frustum, its sides 1 + 2 (z - z0) tan(a) from the pivots at the box's back,
+  // z0 = -1.02 (the box reaches past the frame's extent by its 1% end margin).
+  auto side = [&](double z) { return 1.0 + 2.0 * (z + 1.02) * std::tan(a); };
+  const double h = 1.0, s0 = side(-0.5), s1 = side(0.5);
+  const double removed = h / 3.0 * (s0 * s0 + s0 * s1 + s1 * s1);
+  EXPECT_NEAR(cw::SignedVolume(exact.Mesh), 16.0 - removed, 1e-9);
+  for (const cw::CutResult* cut : { &exact, &fast })
+  {
+    int capSides = 0;
+    for (size_t i = 0; i < cut->Mesh.Triangles.size(); ++i)
+    {
+      if (!cut->CutSurface[i])
+      {
+        continue;
+      }
+      const auto& t = cut->Mesh.Triangles[i];
+      const Vector3d& p = cut->Mesh.Points[t[0]];
+      const Vector3d n = (cut->Mesh.Points[t[1]] - p).cross(cut->Mesh.Points[t[2]] - p);
+      if (n.norm() < 1e-12)
+      {
+        continue;
+      }
+      EXPECT_NEAR(n.normalized().dot(view), std::sin(a), 1e-9);
+      ++capSides;
+    }
+    EXPECT_GE(capSides, 8);
+  }
+}
+
+TEST(Bevel, TransverseTubeCutEndsTurnTowardTheViewer)
+{
+  const cw::TriangleMesh cylinder = Cylinder(1.0, 4.0, 128, true);
+  cw::RigCylinderAxis c;
+  c.Length = 4.0;
+  cw::ParameterRange range;
+  range.U0 = 0.4;
+  range.U1 = 0.6;
+  const cw::CuttingVolume volume =
+    cw::TransverseTubeCuttingVolume(cw::TubeAxisOfCylinder(c), range);
+  const Vector3d view(1, 0, 0); // perpendicular to the axis (z)
+  const double degrees = 15.0, a = degrees * M_PI / 180.0;
+  const cw::CuttingVolume bevelled = cw::BevelCuttingVolume(volume, view, degrees);
+  ASSERT_TRUE(bevelled.IsValid());
+  EXPECT_EQ(bevelled.Cells.size(), volume.Cells.size() + 2);
+  EXPECT_TRUE(cw::IsClosedAndOriented(bevelled.Mesh));
+  const cw::CutResult cut = ExpectPathsAgree(cylinder, bevelled);
+  // Each end plane turns about the line of its rectangle farthest from the viewer (x = -1.5,
+  // RectangleScale 1.5): it removes tan(a) (x + 1.5) more at each point of the disc, tan(a)
+  // 1.5 pi in all per end.
+  const double plain = 0.8 * cw::SignedVolume(cylinder);
+  const double expected = plain - 2.0 * std::tan(a) * 1.5 * M_PI;
+  EXPECT_NEAR(cw::SignedVolume(cut.Mesh), expected, 0.01 * expected);
+  // The caps' normals turned toward the viewer by the angle.
+  int caps = 0;
+  for (size_t i = 0; i < cut.Mesh.Triangles.size(); ++i)
+  {
+    if (cut.CutSurface[i])
+    {
+      const auto& t = cut.Mesh.Triangles[i];
+      const Vector3d& p = cut.Mesh.Points[t[0]];
+      const Vector3d n = (cut.Mesh.Points[t[1]] - p).cross(cut.Mesh.Points[t[2]] - p);
+      if (n.norm() > 1e-12)
+      {
+        EXPECT_NEAR(n.normalized().dot(view), std::sin(a), 1e-9);
+        ++caps;
+      }
+    }
+  }
+  EXPECT_GT(caps, 0);
 }
 
 vtkSmartPointer<vtkPolyData> ToPolyData(const cw::TriangleMesh& m)
