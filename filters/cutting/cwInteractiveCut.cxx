@@ -2,6 +2,7 @@
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <Eigen/Geometry>
@@ -28,7 +29,14 @@ struct VertexInfo
   int Id = 0;
 };
 using Vb = CGAL::Triangulation_vertex_base_with_info_2<VertexInfo, Kernel>;
-using Fb = CGAL::Constrained_triangulation_face_base_2<Kernel>;
+/// The region of a CDT face and the winding number that classifies it.
+struct FaceInfo
+{
+  int Region = -1;
+  double Winding = 0.0;
+};
+using Fbi = CGAL::Triangulation_face_base_with_info_2<FaceInfo, Kernel>;
+using Fb = CGAL::Constrained_triangulation_face_base_2<Kernel, Fbi>;
 using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
 using Cdt = CGAL::Constrained_Delaunay_triangulation_2<Kernel, Tds, CGAL::Exact_predicates_tag>;
 
@@ -303,20 +311,10 @@ void Caps(const std::vector<PreparedCell>& cells, size_t cellIndex, size_t k,
     }
     return v;
   };
-  std::vector<Cdt::Vertex_handle> outline;
-  for (const Vector3d& p : face)
-  {
-    outline.push_back(vertex(p));
-  }
-  for (size_t j = 0; j < outline.size(); ++j)
-  {
-    if (outline[j] != outline[(j + 1) % outline.size()])
-    {
-      cdt.insert_constraint(outline[j], outline[(j + 1) % outline.size()]);
-    }
-  }
   // The part's cross-section in this plane, clipped to the face.
   const TriangleMesh& part = cutter.Winding().Mesh();
+  std::vector<std::pair<Cdt::Vertex_handle, Cdt::Vertex_handle>> segments;
+  std::vector<Vector3d> ends3;
   for (int id : candidates)
   {
     const auto& t = part.Triangles[id];
@@ -361,25 +359,161 @@ void Caps(const std::vector<PreparedCell>& cells, size_t cellIndex, size_t k,
     const Cdt::Vertex_handle a = vertex(ends[0]), b = vertex(ends[1]);
     if (a != b)
     {
-      cdt.insert_constraint(a, b);
+      segments.emplace_back(a, b);
+      ends3.push_back(ends[0]);
+      ends3.push_back(ends[1]);
     }
   }
+  // No cross-section on this face: it lies wholly inside the part or wholly outside; one
+  // winding number says which, and no triangulation is needed.
+  if (segments.empty())
+  {
+    Vector3d center = Vector3d::Zero();
+    for (const Vector3d& p : face)
+    {
+      center += p / static_cast<double>(face.size());
+    }
+    const double w = cutter.Winding()(center);
+    if (!(std::abs(w) > parameters.WindingThreshold))
+    {
+      return;
+    }
+    const int first = output.Point(face[0]);
+    for (size_t j = 1; j + 1 < face.size(); ++j)
+    {
+      const Vector3d centroid = (face[0] + face[j] + face[j + 1]) / 3.0;
+      if (cells.size() > 1 && InsideOtherCell(cells, cellIndex, centroid + 1e6 * tolerance * n))
+      {
+        continue;
+      }
+      const int b = output.Point(face[j]), c = output.Point(face[j + 1]);
+      if (w > 0)
+      {
+        output.Triangle(first, c, b, 1);
+      }
+      else
+      {
+        output.Triangle(first, b, c, 1);
+      }
+    }
+    return;
+  }
+  // The outline, through the segment ends clipped onto it: an end a rounding error off the
+  // outline would otherwise leave a gap that regions leak through.
+  const size_t m = face.size();
+  std::vector<std::vector<std::pair<double, Cdt::Vertex_handle>>> onEdge(m);
+  for (const Vector3d& p : ends3)
+  {
+    for (size_t j = 0; j < m; ++j)
+    {
+      const Vector3d d = face[(j + 1) % m] - face[j];
+      const double length2 = d.squaredNorm();
+      const double t = length2 > 0.0 ? (p - face[j]).dot(d) / length2 : 0.0;
+      if (t > 0.0 && t < 1.0 && (face[j] + t * d - p).norm() <= snap)
+      {
+        onEdge[j].emplace_back(t, vertex(p));
+        break;
+      }
+    }
+  }
+  std::vector<Cdt::Vertex_handle> outline;
+  for (size_t j = 0; j < m; ++j)
+  {
+    outline.push_back(vertex(face[j]));
+    std::sort(onEdge[j].begin(), onEdge[j].end(),
+      [](const auto& x, const auto& y) { return x.first < y.first; });
+    for (const auto& e : onEdge[j])
+    {
+      outline.push_back(e.second);
+    }
+  }
+  for (size_t j = 0; j < outline.size(); ++j)
+  {
+    if (outline[j] != outline[(j + 1) % outline.size()])
+    {
+      cdt.insert_constraint(outline[j], outline[(j + 1) % outline.size()]);
+    }
+  }
+  for (const auto& segment : segments)
+  {
+    cdt.insert_constraint(segment.first, segment.second);
+  }
 
-  // Classify each triangle by the winding number at its centroid. (Not once per region
-  // between constraints: a segment end clipped onto the face's outline lands a rounding
-  // error off it, and a region would leak through that gap.)
+  // Regions between constraints. A closed part's winding number is constant over a region; an
+  // open part's need not be (a region can pass from inside to outside through a hole). Each
+  // region is sampled at its largest triangles; if they agree the region takes their verdict,
+  // else each triangle is classified on its own.
   auto lift = [&](const Kernel::Point_2& q) { return Vector3d(o + q.x() * e1 + q.y() * e2); };
+  auto centroidOf = [&](Cdt::Face_handle f)
+  {
+    return lift(
+      CGAL::centroid(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point()));
+  };
+  auto areaOf = [](Cdt::Face_handle f)
+  {
+    return std::abs(
+      CGAL::area(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point()));
+  };
+  std::vector<std::vector<Cdt::Face_handle>> regions;
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
   {
-    const Kernel::Point_2 c =
-      CGAL::centroid(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point());
-    const Vector3d centroid = lift(c);
-    if (cells.size() > 1 && InsideOtherCell(cells, cellIndex, centroid + 1e6 * tolerance * n))
+    if (f->info().Region >= 0)
     {
       continue;
     }
-    const double w = cutter.Winding()(centroid);
-    if (!(std::abs(w) > parameters.WindingThreshold))
+    const int region = static_cast<int>(regions.size());
+    regions.emplace_back();
+    f->info().Region = region;
+    std::vector<Cdt::Face_handle> stack = { f };
+    while (!stack.empty())
+    {
+      Cdt::Face_handle g = stack.back();
+      stack.pop_back();
+      regions.back().push_back(g);
+      for (int i = 0; i < 3; ++i)
+      {
+        Cdt::Face_handle h = g->neighbor(i);
+        if (!cdt.is_infinite(h) && h->info().Region < 0 &&
+          !cdt.is_constrained(std::make_pair(g, i)))
+        {
+          h->info().Region = region;
+          stack.push_back(h);
+        }
+      }
+    }
+  }
+  const double threshold = parameters.WindingThreshold;
+  for (auto& faces : regions)
+  {
+    std::sort(faces.begin(), faces.end(),
+      [&](Cdt::Face_handle x, Cdt::Face_handle y) { return areaOf(x) > areaOf(y); });
+    const size_t samples = std::min<size_t>(3, faces.size());
+    double w0 = 0.0;
+    bool agree = true;
+    for (size_t i = 0; i < samples; ++i)
+    {
+      const double w = cutter.Winding()(centroidOf(faces[i]));
+      faces[i]->info().Winding = w;
+      if (i == 0)
+      {
+        w0 = w;
+      }
+      agree = agree && (std::abs(w) > threshold) == (std::abs(w0) > threshold) &&
+        (std::abs(w) <= threshold || (w > 0) == (w0 > 0));
+    }
+    for (size_t i = samples; i < faces.size(); ++i)
+    {
+      faces[i]->info().Winding = agree ? w0 : cutter.Winding()(centroidOf(faces[i]));
+    }
+  }
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
+  {
+    const double w = f->info().Winding;
+    if (!(std::abs(w) > threshold))
+    {
+      continue;
+    }
+    if (cells.size() > 1 && InsideOtherCell(cells, cellIndex, centroidOf(f) + 1e6 * tolerance * n))
     {
       continue;
     }
@@ -477,10 +611,28 @@ CutResult InteractiveCutter::Cut(const CuttingVolume& volume, const CutParameter
     {
       continue; // an empty cell
     }
-    this->Hierarchy.Overlapping(p.Lo - pad, p.Hi + pad, candidates[c]);
-    for (int t : candidates[c])
+    std::vector<int> overlapping;
+    this->Hierarchy.Overlapping(p.Lo - pad, p.Hi + pad, overlapping);
+    // Keep the triangles not wholly outside one of the cell's planes (a slab's bounding box
+    // holds much more than the slab).
+    for (int t : overlapping)
     {
-      pairs.emplace_back(t, static_cast<int>(c));
+      const auto& tri = part.Triangles[t];
+      bool away = false;
+      for (const Vector4d& plane : p.Cell->Planes)
+      {
+        if (Side(plane, part.Points[tri[0]]) > 0.0 && Side(plane, part.Points[tri[1]]) > 0.0 &&
+          Side(plane, part.Points[tri[2]]) > 0.0)
+        {
+          away = true;
+          break;
+        }
+      }
+      if (!away)
+      {
+        candidates[c].push_back(t);
+        pairs.emplace_back(t, static_cast<int>(c));
+      }
     }
   }
   std::sort(pairs.begin(), pairs.end());

@@ -28,6 +28,10 @@ add_executable(bench_shape_search bench_shape_search.cxx)
 target_link_libraries(bench_shape_search PRIVATE cwshapesearch cwrender benchmark::benchmark)
 target_compile_definitions(bench_shape_search PRIVATE CUTAWAY_SHARED_DATA="${CUTAWAY_SHARED_DATA}")
 vtk_module_autoinit(TARGETS bench_shape_search MODULES ${VTK_LIBRARIES})
-# Re-cut of a 20k-triangle part per cut type, exact path (issue 4: interactive goal <= 30 ms).
+# Re-cut of a 20k-triangle part per cut type, both paths (issue 4: interactive goal <= 30 ms),
+# and of the largest engine and knee-atlas part of each type.
 add_executable(bench_cutting bench_cutting.cxx)
 target_link_libraries(bench_cutting PRIVATE cwcutting benchmark::benchmark)
+target_compile_definitions(bench_cutting PRIVATE
+  CUTAWAY_SHARED_DATA="${CUTAWAY_SHARED_DATA}"
+  CUTAWAY_ASSIMP_MODELS="${CUTAWAY_ASSIMP_MODELS}")

@@ -5,12 +5,19 @@
 // the exact path (cw::CutPart, CGAL corefinement + winding-number caps). Run e.g.
 //   build/tests/bench/bench_cutting --benchmark_min_time=2
 #include "cwCut.h"
+#include "cwCutModel.h"
 #include "cwCuttingVolume.h"
 #include "cwInteractiveCut.h"
+#include "cwModelReader.h"
+#include "cwRigModel.h"
 
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
 
 namespace
 {
@@ -207,6 +214,133 @@ void BM_InteractivePrepare(benchmark::State& state)
 }
 BENCHMARK(BM_InteractivePrepare)->Unit(benchmark::kMillisecond);
 
+// Real parts: per model, the largest part of each mapping type, re-cut on both paths (the
+// exact path refuses self-intersecting CAD and atlas parts; that is reported as an error row).
+struct RealPart
+{
+  std::string Label;
+  cw::TriangleMesh Mesh;
+  cw::RigPart Rig;
+  cw::PartCut Cut;
+};
+
+void RealCut(benchmark::State& state, std::shared_ptr<RealPart> part, bool interactive)
+{
+  std::unique_ptr<cw::InteractiveCutter> cutter;
+  if (interactive)
+  {
+    cutter = std::make_unique<cw::InteractiveCutter>(part->Mesh);
+  }
+  double shift = 0.0;
+  int caps = 0;
+  for (auto _ : state)
+  {
+    cw::PartCut cut = part->Cut; // a drag: the range moves a little every frame
+    cut.Range.U0 += shift;
+    cut.Range.U1 += shift;
+    shift = shift > 0.05 ? 0.0 : shift + 0.0137;
+    const cw::CuttingVolume volume = cw::PartCuttingVolume(part->Rig, cut);
+    const cw::CutResult r =
+      interactive ? cutter->Cut(volume) : cw::CutPart(part->Mesh, volume.Mesh);
+    if (!r.Ok)
+    {
+      state.SkipWithError(("refused: " + r.Error).c_str());
+      return;
+    }
+    caps = r.NumberOfCapTriangles;
+    benchmark::DoNotOptimize(r.Mesh.Triangles.data());
+  }
+  state.counters["triangles"] = static_cast<double>(part->Mesh.Triangles.size());
+  state.counters["caps"] = caps;
+}
+
+void RegisterModel(const std::string& label, const std::string& path,
+  const std::map<std::string, cw::PartType>& types)
+{
+  if (!std::filesystem::exists(path))
+  {
+    std::fprintf(stderr, "bench_cutting: %s is absent; its benchmarks are skipped\n", path.c_str());
+    return;
+  }
+  auto model = cw::ReadModel(path);
+  cw::RigModelOptions options;
+  options.Types = types;
+  const cw::Rig rig = cw::RigModel(model, path, options);
+  // The largest part per cut kind.
+  struct Kind
+  {
+    const char* Name;
+    std::vector<cw::PartType> Types;
+    cw::PartCut Cut;
+  };
+  std::vector<Kind> kinds(3);
+  kinds[0] = { "box", { cw::PartType::Box }, {} };
+  kinds[0].Cut.Range.U0 = 0.4;
+  kinds[0].Cut.Range.U1 = 0.7;
+  kinds[1] = { "transverse", { cw::PartType::LongTube, cw::PartType::ShortTube }, {} };
+  kinds[1].Cut.Range.U0 = 0.3;
+  kinds[1].Cut.Range.U1 = 0.5;
+  kinds[2] = { "wedge", { cw::PartType::ShortTube, cw::PartType::LongTube }, {} };
+  kinds[2].Cut.HasVW = true;
+  kinds[2].Cut.Range.U0 = 0.1;
+  kinds[2].Cut.Range.U1 = 0.8;
+  kinds[2].Cut.Range.V0 = 0.013;
+  kinds[2].Cut.Range.V1 = 0.263;
+  for (const Kind& kind : kinds)
+  {
+    int best = -1;
+    size_t bestTriangles = 0;
+    // Short tubes first for wedges, long tubes first for transverse cuts.
+    for (cw::PartType type : kind.Types)
+    {
+      for (size_t i = 0; i < rig.Parts.size(); ++i)
+      {
+        if (rig.Parts[i].Type != type)
+        {
+          continue;
+        }
+        const int index = cw::FindPart(model, rig.Parts[i].Name);
+        const size_t n = index < 0 ? 0 : cw::GetPartMesh(model, index)->GetNumberOfPolys();
+        if (n > bestTriangles)
+        {
+          best = static_cast<int>(i);
+          bestTriangles = n;
+        }
+      }
+      if (best >= 0)
+      {
+        break;
+      }
+    }
+    if (best < 0)
+    {
+      continue;
+    }
+    auto part = std::make_shared<RealPart>();
+    part->Rig = rig.Parts[best];
+    part->Mesh = cw::ToTriangleMesh(cw::GetPartMesh(model, cw::FindPart(model, part->Rig.Name)));
+    part->Cut = kind.Cut;
+    part->Cut.Part = part->Rig.Name;
+    for (const bool interactive : { true, false })
+    {
+      const std::string name = std::string("Real/") + label + "/" + kind.Name + "/" +
+        part->Rig.Name + (interactive ? "/interactive" : "/exact");
+      benchmark::RegisterBenchmark(name.c_str(), RealCut, part, interactive)
+        ->Unit(benchmark::kMillisecond);
+    }
+  }
+}
+
 } // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv)
+{
+  benchmark::Initialize(&argc, argv);
+  RegisterModel("engine",
+    std::string(CUTAWAY_ASSIMP_MODELS) + "/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb",
+    { { "body_2", cw::PartType::ShortTube }, { "body_1", cw::PartType::Box } });
+  RegisterModel("knee-atlas", std::string(CUTAWAY_SHARED_DATA) + "/knee-atlas/Data", {});
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
