@@ -13,7 +13,9 @@ add_library(cwcutting
   cwCuttingVolumeData.cxx
   cwFastWindingNumber.cxx
   cwInteractiveCut.cxx
+  cwWindowCut.cxx
   vtkCwCutFilter.cxx
+  vtkCwWindowCutVolume.cxx
   )
 generate_export_header(cwcutting BASE_NAME cwcutting
   EXPORT_FILE_NAME ${CMAKE_CURRENT_BINARY_DIR}/cwcutting_export.h)

@@ -6,7 +6,9 @@
 #include "cwCuttingVolumeData.h"
 #include "cwFastWindingNumber.h"
 #include "cwInteractiveCut.h"
+#include "cwWindowCut.h"
 #include "vtkCwCutFilter.h"
+#include "vtkCwWindowCutVolume.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -628,6 +630,136 @@ TEST(Bevel, TransverseTubeCutEndsTurnTowardTheViewer)
   EXPECT_GT(caps, 0);
 }
 
+/// A closed hemispherical shell: outer radius 1, inner radius inner, z >= 0, rim at z = 0.
+cw::TriangleMesh HemisphericalShell(double inner, int rings, int segments)
+{
+  cw::TriangleMesh m;
+  auto id = [&](int sheet, int i, int j)
+  { return sheet * (rings * segments + 1) + (i == 0 ? 0 : 1 + (i - 1) * segments + j % segments); };
+  for (int sheet = 0; sheet < 2; ++sheet)
+  {
+    const double r = sheet == 0 ? 1.0 : inner;
+    m.Points.emplace_back(0, 0, r);
+    for (int i = 1; i <= rings; ++i)
+    {
+      const double p = 0.5 * M_PI * i / rings;
+      for (int j = 0; j < segments; ++j)
+      {
+        const double a = 2 * M_PI * j / segments;
+        m.Points.push_back(
+          r * Vector3d(std::sin(p) * std::cos(a), std::sin(p) * std::sin(a), std::cos(p)));
+      }
+    }
+  }
+  for (int sheet = 0; sheet < 2; ++sheet)
+  {
+    for (int j = 0; j < segments; ++j)
+    {
+      std::array<int, 3> t{ { id(sheet, 0, 0), id(sheet, 1, j), id(sheet, 1, j + 1) } };
+      if (sheet == 1)
+      {
+        std::swap(t[1], t[2]);
+      }
+      m.Triangles.push_back(t);
+      for (int i = 1; i < rings; ++i)
+      {
+        std::array<int, 3> a{ { id(sheet, i, j), id(sheet, i + 1, j), id(sheet, i + 1, j + 1) } };
+        std::array<int, 3> b{ { id(sheet, i, j), id(sheet, i + 1, j + 1), id(sheet, i, j + 1) } };
+        if (sheet == 1)
+        {
+          std::swap(a[1], a[2]);
+          std::swap(b[1], b[2]);
+        }
+        m.Triangles.push_back(a);
+        m.Triangles.push_back(b);
+      }
+    }
+  }
+  for (int j = 0; j < segments; ++j) // the rim
+  {
+    m.Triangles.push_back({ { id(0, rings, j), id(1, rings, j), id(1, rings, j + 1) } });
+    m.Triangles.push_back({ { id(0, rings, j), id(1, rings, j + 1), id(0, rings, j + 1) } });
+  }
+  OrientOutward(m);
+  return m;
+}
+
+TEST(FreeformWindow, OpensAndClosesMonotonicallyOnAHemisphericalShell)
+{
+  const cw::TriangleMesh shell = HemisphericalShell(0.92, 32, 96);
+  ASSERT_TRUE(cw::IsClosedAndOriented(shell));
+  // The bounding curve: the circle at 40 degrees from the pole, on the outer surface.
+  const double polar = 40.0 * M_PI / 180.0;
+  std::vector<Vector3d> curve;
+  for (int j = 0; j < 64; ++j)
+  {
+    const double a = 2 * M_PI * (j + 0.3) / 64;
+    curve.emplace_back(
+      std::sin(polar) * std::cos(a), std::sin(polar) * std::sin(a), std::cos(polar));
+  }
+  cw::FreeformWindowParameters parameters;
+  parameters.Offset = 0.1; // more than half the shell's thickness (0.08)
+  const cw::FreeformWindow window(shell, curve, parameters);
+  ASSERT_TRUE(window.IsValid());
+  EXPECT_EQ(window.PlanarArea(1.0), 0.0);
+  EXPECT_FALSE(window.Volume(1.0).IsValid());
+  EXPECT_NEAR(window.PlanarArea(0.0), M_PI * std::sin(polar) * std::sin(polar), 0.01);
+  double lastArea = HUGE_VAL, lastRemaining = 0.0;
+  const cw::InteractiveCutter cutter(shell);
+  for (double u : { 0.0, 0.3, 0.6, 0.85 })
+  {
+    SCOPED_TRACE(u);
+    const double area = window.PlanarArea(u);
+    EXPECT_LT(area, lastArea); // closes as u grows
+    lastArea = area;
+    for (const Vector3d& p : window.Boundary(u))
+    {
+      EXPECT_NEAR(p.norm(), 1.0, 2e-3); // on the outer surface
+    }
+    const cw::CuttingVolume volume = window.Volume(u);
+    ASSERT_TRUE(volume.IsValid());
+    EXPECT_TRUE(cw::IsClosedAndOriented(volume.Mesh));
+    const cw::CutResult exact = cw::CutPart(shell, volume.Mesh);
+    const cw::CutResult fast = cutter.Cut(volume);
+    ASSERT_TRUE(exact.Ok) << exact.Error;
+    ASSERT_TRUE(fast.Ok) << fast.Error;
+    EXPECT_TRUE(cw::IsClosedAndOriented(exact.Mesh));
+    // The shell's outer surface that remains: more as the window closes.
+    auto outer = [](const cw::CutResult& cut)
+    {
+      double a = 0.0;
+      for (size_t i = 0; i < cut.Mesh.Triangles.size(); ++i)
+      {
+        const auto& t = cut.Mesh.Triangles[i];
+        const Vector3d &p = cut.Mesh.Points[t[0]], &q = cut.Mesh.Points[t[1]],
+                       &r = cut.Mesh.Points[t[2]];
+        if (!cut.CutSurface[i] && ((p + q + r) / 3).norm() > 0.96)
+        {
+          a += 0.5 * (q - p).cross(r - p).norm();
+        }
+      }
+      return a;
+    };
+    const double remaining = outer(exact);
+    EXPECT_GT(remaining, lastRemaining);
+    lastRemaining = remaining;
+    EXPECT_NEAR(outer(fast), remaining, 0.01 * remaining);
+    EXPECT_GT(exact.NumberOfCapTriangles, 0); // the window's walls through the shell
+    EXPECT_NEAR(cw::SignedVolume(fast.Mesh), cw::SignedVolume(exact.Mesh),
+      0.01 * cw::SignedVolume(exact.Mesh));
+    if (u == 0.0)
+    {
+      // The whole window: the spherical cap above 40 degrees, 2 pi (1 - cos 40).
+      cw::CutResult whole;
+      whole.Mesh = shell;
+      whole.CutSurface.assign(shell.Triangles.size(), 0);
+      const double hemisphere = outer(whole);
+      EXPECT_NEAR(hemisphere - remaining, 2 * M_PI * (1 - std::cos(polar)),
+        0.03 * 2 * M_PI * (1 - std::cos(polar)));
+    }
+  }
+}
+
 vtkSmartPointer<vtkPolyData> ToPolyData(const cw::TriangleMesh& m)
 {
   vtkNew<vtkPoints> points;
@@ -741,6 +873,52 @@ TEST(vtkCwCutFilter, InteractiveNeedsConvexCells)
   filter->Update();
   EXPECT_EQ(errors->Errors, 1);
   EXPECT_GT(filter->GetOutput()->GetNumberOfCells(), 0);
+}
+
+TEST(vtkCwWindowCutVolume, FeedsTheCutAndFollowsU)
+{
+  const cw::TriangleMesh shell = HemisphericalShell(0.92, 24, 64);
+  vtkNew<vtkPoints> points;
+  for (int j = 0; j < 48; ++j)
+  {
+    const double a = 2 * M_PI * j / 48, polar = 0.6;
+    points->InsertNextPoint(
+      std::sin(polar) * std::cos(a), std::sin(polar) * std::sin(a), std::cos(polar));
+  }
+  vtkNew<vtkPolyData> curve;
+  curve->SetPoints(points);
+  vtkNew<vtkCwWindowCutVolume> window;
+  vtkNew<ErrorCounter> errors;
+  window->AddObserver(vtkCommand::ErrorEvent, errors);
+  window->SetInputData(ToPolyData(shell));
+  window->SetBoundingCurveData(curve);
+  window->SetOffset(0.1);
+  vtkNew<vtkCwCutFilter> cut;
+  cut->SetMethodToInteractive();
+  cut->AddObserver(vtkCommand::ErrorEvent, errors);
+  cut->SetInputData(ToPolyData(shell));
+  cut->SetCuttingVolumeConnection(window->GetOutputPort());
+  std::vector<vtkIdType> volumePoints;
+  for (double u : { 0.0, 0.5 })
+  {
+    window->SetU(u);
+    cut->Update();
+    EXPECT_GT(window->GetOutput()->GetNumberOfPolys(), 0);
+    vtkDataArray* flags = cut->GetOutput()->GetCellData()->GetArray("cut_surface");
+    ASSERT_NE(flags, nullptr);
+    double caps = 0;
+    for (vtkIdType c = 0; c < flags->GetNumberOfTuples(); ++c)
+    {
+      caps += flags->GetTuple1(c);
+    }
+    EXPECT_GT(caps, 0);
+    volumePoints.push_back(window->GetOutput()->GetNumberOfPoints());
+  }
+  EXPECT_EQ(errors->Errors, 0);
+  window->SetU(1.0);
+  window->Update();
+  EXPECT_EQ(window->GetOutput()->GetNumberOfPolys(), 0); // closed
+  EXPECT_GT(volumePoints[0], volumePoints[1]);           // a smaller region at u = 0.5
 }
 
 } // namespace
