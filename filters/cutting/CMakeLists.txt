@@ -1,8 +1,9 @@
-# filters/cutting: cutting volumes and capped cuts (Li et al. 2007, section 5.1): the VTK-free
-# kernels cw::CuttingVolume (box, transverse tube, wedge volumes from a part's mapping and a
-# normalized parameter range) and cw::CutPart (part minus volume with caps, CGAL
-# corefinement, generalized winding numbers for open parts), and its VTK adaptor
-# vtkCwCutFilter. Links no Qt and no rendering module.
+# filters/cutting: cutting volumes and capped cuts (Li et al. 2007, sections 5.1, 7.1): the
+# VTK-free kernels cw::CuttingVolume (box, transverse tube, wedge volumes from a part's mapping
+# and a normalized parameter range; freeform windows; bevel), cw::CutPart (exact: CGAL
+# corefinement, generalized winding numbers for open parts) and cw::InteractiveCutter (convex
+# clipping, fast winding numbers), their VTK adaptors vtkCwCutFilter and vtkCwWindowCutVolume,
+# and cw::CutModel. Links no Qt and no rendering module.
 find_package(CGAL REQUIRED)
 
 add_library(cwcutting
