@@ -439,10 +439,33 @@ void Caps(const std::vector<PreparedCell>& cells, size_t cellIndex, size_t k,
     cdt.insert_constraint(segment.first, segment.second);
   }
 
-  // Regions between constraints. A closed part's winding number is constant over a region; an
-  // open part's need not be (a region can pass from inside to outside through a hole). Each
-  // region is sampled at its largest triangles; if they agree the region takes their verdict,
-  // else each triangle is classified on its own.
+  // Regions between constraints. Where the cross-section is closed (every end of a segment
+  // inside the face shared by an even number of segments) the part's winding number is
+  // constant over a region, so the region is classified by its three largest triangles.
+  // Where it has loose ends (an open part's crack or hole crosses the plane) a region can
+  // pass from inside to outside through the gap: then every triangle is classified alone.
+  std::map<Cdt::Vertex_handle, int> degree;
+  for (const auto& segment : segments)
+  {
+    ++degree[segment.first];
+    ++degree[segment.second];
+  }
+  for (const auto& edge : onEdge)
+  {
+    for (const auto& e : edge)
+    {
+      degree.erase(e.second); // ends on the outline close against it
+    }
+  }
+  for (const Cdt::Vertex_handle& v : outline)
+  {
+    degree.erase(v);
+  }
+  bool closedSection = true;
+  for (const auto& d : degree)
+  {
+    closedSection = closedSection && d.second % 2 == 0;
+  }
   auto lift = [&](const Kernel::Point_2& q) { return Vector3d(o + q.x() * e1 + q.y() * e2); };
   auto centroidOf = [&](Cdt::Face_handle f)
   {
@@ -487,7 +510,7 @@ void Caps(const std::vector<PreparedCell>& cells, size_t cellIndex, size_t k,
   {
     std::sort(faces.begin(), faces.end(),
       [&](Cdt::Face_handle x, Cdt::Face_handle y) { return areaOf(x) > areaOf(y); });
-    const size_t samples = std::min<size_t>(3, faces.size());
+    const size_t samples = closedSection ? std::min<size_t>(3, faces.size()) : faces.size();
     double w0 = 0.0;
     bool agree = true;
     for (size_t i = 0; i < samples; ++i)
