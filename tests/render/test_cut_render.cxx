@@ -1,24 +1,32 @@
 // Image regression tests of cuts (Li et al. 2007, section 5.1, Fig. 13 and 15): the engine
 // with a transverse tube cut through a cylinder and a box cut through the crankcase, the knee
-// sample with a box cut through the tibia, cut surfaces coloured (illustrative style); and
+// sample with a box cut through the tibia and a freeform window through the infrapatellar fat
+// body, cut surfaces coloured (illustrative style); and
 // the interactive and exact paths giving the same picture of a sphere cut by a box and a
 // cylinder cut by a wedge. Fixed cameras, 400x300, no multisampling.
 #include "cwCutModel.h"
 #include "cwDisplay.h"
 #include "cwIllustrationRenderer.h"
 #include "cwImageCompare.h"
+#include "cwInteractiveCut.h"
 #include "cwModelReader.h"
 #include "cwModelRenderer.h"
 #include "cwRigModel.h"
+#include "cwWindowCut.h"
 
+#include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkCylinderSource.h>
 #include <vtkDataArray.h>
+#include <vtkFieldData.h>
 #include <vtkImageData.h>
+#include <vtkPartitionedDataSet.h>
+#include <vtkPoints.h>
 #include <vtkSphereSource.h>
 #include <vtkTransform.h>
 #include <vtkTransformPolyDataFilter.h>
 #include <vtkTriangleFilter.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <gtest/gtest.h>
 
@@ -159,6 +167,84 @@ TEST(CutRender, KneeBoxCutThroughTheTibia)
   cam.ViewUp = { 0, 0, 1 };
   auto image = cw::RenderIllustration(cut.Model, Options(cam, -90, 10), Illustrative());
   ExpectMatchesBaseline(image, "cut-knee-tibia");
+}
+
+TEST(CutRender, KneeWindowCutThroughTheInfrapatellarFatBody)
+{
+  auto knee = cw::ReadModel(std::string(CUTAWAY_RESOURCES) + "/knee-sample/knee-sample.mrml");
+  const cw::Rig rig = cw::RigModel(knee, "knee-sample", {});
+  const std::string name = "Model_9_infrapatellar_fat_body";
+  const cw::RigPart* shell = nullptr;
+  for (const cw::RigPart& p : rig.Parts)
+  {
+    shell = p.Name == name ? &p : shell;
+  }
+  ASSERT_NE(shell, nullptr);
+  ASSERT_TRUE(shell->HasFrame);
+  // The bounding curve: a circle of radius 12 mm, 20 mm off the part's centre (beside the
+  // patellar ligament), in the plane of its two largest principal axes; the window is lifted
+  // onto the surface facing along the third.
+  const cw::RigBoxFrame& f = shell->Frame;
+  Eigen::Vector3d center(f.Origin[0], f.Origin[1], f.Origin[2]), a0, a1;
+  for (int k = 0; k < 3; ++k)
+  {
+    center += 0.5 * (f.ExtentMin[k] + f.ExtentMax[k]) *
+      Eigen::Vector3d(f.Axes[k][0], f.Axes[k][1], f.Axes[k][2]);
+  }
+  a0 = Eigen::Vector3d(f.Axes[0][0], f.Axes[0][1], f.Axes[0][2]);
+  a1 = Eigen::Vector3d(f.Axes[1][0], f.Axes[1][1], f.Axes[1][2]);
+  std::vector<Eigen::Vector3d> curve;
+  for (int j = 0; j < 48; ++j)
+  {
+    const double t = 2 * M_PI * j / 48;
+    curve.push_back(center + 20.0 * a0 + 12.0 * (std::cos(t) * a0 + std::sin(t) * a1));
+  }
+  const int index = cw::FindPart(knee, name);
+  const cw::TriangleMesh part = cw::ToTriangleMesh(cw::GetPartMesh(knee, index));
+  cw::FreeformWindowParameters parameters;
+  parameters.Offset = f.ExtentMax[2] - f.ExtentMin[2]; // through the whole fat pad
+  const cw::FreeformWindow window(part, curve, parameters);
+  ASSERT_TRUE(window.IsValid());
+  const cw::CuttingVolume volume = window.Volume(0.2);
+  ASSERT_TRUE(volume.IsValid());
+  // The part self-intersects (the exact path refuses it): the interactive path.
+  const cw::CutResult cut = cw::CutPartInteractive(part, volume);
+  ASSERT_TRUE(cut.Ok) << cut.Error;
+  EXPECT_GT(cut.NumberOfCapTriangles, 0);
+  vtkNew<vtkPoints> points;
+  for (const auto& p : cut.Mesh.Points)
+  {
+    points->InsertNextPoint(p.data());
+  }
+  vtkNew<vtkCellArray> polys;
+  vtkNew<vtkUnsignedCharArray> flags;
+  flags->SetName("cut_surface");
+  for (size_t i = 0; i < cut.Mesh.Triangles.size(); ++i)
+  {
+    const vtkIdType ids[3] = { cut.Mesh.Triangles[i][0], cut.Mesh.Triangles[i][1],
+      cut.Mesh.Triangles[i][2] };
+    polys->InsertNextCell(3, ids);
+    flags->InsertNextValue(cut.CutSurface[i]);
+  }
+  vtkNew<vtkPolyData> mesh;
+  mesh->SetPoints(points);
+  mesh->SetPolys(polys);
+  mesh->GetCellData()->AddArray(flags);
+  mesh->GetFieldData()->PassData(cw::GetPartMesh(knee, index)->GetFieldData());
+  auto cutKnee = vtkSmartPointer<vtkPartitionedDataSetCollection>::New();
+  cutKnee->ShallowCopy(knee);
+  vtkNew<vtkPartitionedDataSet> partitions;
+  partitions->SetNumberOfPartitions(1);
+  partitions->SetPartition(0, mesh);
+  cutKnee->SetPartitionedDataSet(index, partitions);
+  cw::CameraParameters cam; // test_render's anterior view
+  cam.FocalPoint = { -5, -5, 0 };
+  cam.Position = { -5, 380, 0 };
+  cam.ViewUp = { 0, 0, 1 };
+  auto image = cw::RenderIllustration(cutKnee, Options(cam, 25, 10), Illustrative());
+  auto uncut = cw::RenderIllustration(knee, Options(cam, 25, 10), Illustrative());
+  EXPECT_GT(ChangedFraction(image, uncut, 12), 0.005);
+  ExpectMatchesBaseline(image, "cut-knee-window");
 }
 
 /// A closed sphere (box part) and a capped cylinder (short tube) with their mappings.
