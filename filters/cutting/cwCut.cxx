@@ -11,6 +11,7 @@
 
 #include <Eigen/Geometry>
 
+#include <chrono>
 #include <cmath>
 #include <exception>
 #include <map>
@@ -199,6 +200,38 @@ void Weld(CutResult& result, double tolerance)
   result.NumberOfCapTriangles = caps;
 }
 
+/// Thrown from the corefinement visitor to abandon a cut.
+struct Abandoned
+{
+  std::string Why;
+};
+
+/// Corefinement visitor that abandons the cut past a time limit or when asked to.
+struct Watchdog : PMP::Corefinement::Default_visitor<Mesh>
+{
+  const CutParameters* Parameters = nullptr;
+  std::chrono::steady_clock::time_point Start = std::chrono::steady_clock::now();
+
+  void Check() const
+  {
+    if (this->Parameters->Abort && this->Parameters->Abort())
+    {
+      throw Abandoned{ "aborted" };
+    }
+    if (this->Parameters->TimeLimit > 0.0 &&
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - this->Start).count() >
+        this->Parameters->TimeLimit)
+    {
+      throw Abandoned{ "the exact cut ran past its time limit of " +
+        std::to_string(this->Parameters->TimeLimit) + " s" };
+    }
+  }
+  void progress_filtering_intersections(double) const { this->Check(); }
+  void triangulating_faces_step() const { this->Check(); }
+  void edge_face_intersections_step() const { this->Check(); }
+  void intersection_of_coplanar_faces_step() const { this->Check(); }
+};
+
 /// The cut; capsPerRegion classifies volume faces once per region when the part is closed.
 CutResult CutWith(const TriangleMesh& part, const TriangleMesh& volume,
   const CutParameters& parameters, bool capsPerRegion)
@@ -227,8 +260,11 @@ CutResult CutWith(const TriangleMesh& part, const TriangleMesh& volume,
     const bool partClosed = capsPerRegion && CGAL::is_closed(tmPart);
     auto partCut = tmPart.add_property_map<Mesh::Edge_index, bool>("e:cw_cut", false).first;
     auto volumeCut = tmVolume.add_property_map<Mesh::Edge_index, bool>("e:cw_cut", false).first;
+    Watchdog watchdog;
+    watchdog.Parameters = &parameters;
     PMP::corefine(tmPart, tmVolume,
-      CGAL::parameters::throw_on_self_intersection(true).edge_is_constrained_map(partCut),
+      CGAL::parameters::throw_on_self_intersection(true).edge_is_constrained_map(partCut).visitor(
+        watchdog),
       CGAL::parameters::throw_on_self_intersection(true).edge_is_constrained_map(volumeCut));
     auto partRegion = tmPart.add_property_map<Mesh::Face_index, std::size_t>("f:cw_region").first;
     auto volumeRegion =
@@ -286,6 +322,11 @@ CutResult CutWith(const TriangleMesh& part, const TriangleMesh& volume,
       },
       1, index, result);
     result.Ok = true;
+  }
+  catch (const Abandoned& a)
+  {
+    result = CutResult();
+    result.Error = a.Why;
   }
   catch (const std::exception& e)
   {

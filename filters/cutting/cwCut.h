@@ -29,6 +29,7 @@
 #include "cwRiggingMesh.h"
 #include "cwcutting_export.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,11 @@ struct CWCUTTING_EXPORT CutParameters
   /// A volume face is a cap where |generalized winding number| of the part at its centroid
   /// exceeds this. Dimensionless; default 0.5; range (0, 1).
   double WindingThreshold = 0.5;
+  /// Seconds the corefinement may run before the cut gives up (an error, "time limit");
+  /// 0 (default) for no limit. Range [0, inf). Near-degenerate CAD input can take minutes.
+  double TimeLimit = 0.0;
+  /// Asked while corefining; true abandons the cut (an error, "aborted"). Optional.
+  std::function<bool()> Abort;
 };
 
 struct CWCUTTING_EXPORT CutResult

@@ -132,8 +132,8 @@ CutModelResult CutModel(vtkPartitionedDataSetCollection* model, const Rig& rig,
     for (const PartCut* cut : entry.second)
     {
       const CuttingVolume volume = PartCuttingVolume(*r->second, *cut, options);
-      // The exact path refuses self-intersecting parts (CGAL corefinement); the interactive
-      // path has no such precondition, so it stands in, with a warning.
+      // The exact path refuses self-intersecting parts (CGAL corefinement) and gives up past
+      // its time limit; the interactive path has neither, so it stands in, with a warning.
       std::string error;
       vtkSmartPointer<vtkPolyData> cutMesh;
       for (const bool interactive : { options.Interactive, true })
@@ -143,6 +143,7 @@ CutModelResult CutModel(vtkPartitionedDataSetCollection* model, const Rig& rig,
         filter->AddObserver(vtkCommand::ErrorEvent, errors);
         filter->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
         filter->SetMethod(interactive ? vtkCwCutFilter::Interactive : vtkCwCutFilter::Exact);
+        filter->SetTimeLimit(options.ExactTimeLimit);
         filter->SetInputData(current);
         filter->SetCuttingVolumeData(CuttingVolumeToPolyData(volume));
         filter->Update();

@@ -50,6 +50,9 @@ struct CWCUTTING_EXPORT CutModelOptions
   double BevelDegrees = 0.0;
   /// Unit vector from the model toward the camera (for the bevel).
   Eigen::Vector3d ViewDirection = Eigen::Vector3d::UnitZ();
+  /// Seconds an exact cut of one part may take before the part is cut on the interactive
+  /// path instead (with a warning). Default 30; 0 for no limit.
+  double ExactTimeLimit = 30.0;
   BoxCutParameters Box;
   TubeCutParameters Tube;
 };
@@ -61,8 +64,8 @@ struct CWCUTTING_EXPORT CutModelResult
   vtkSmartPointer<vtkPartitionedDataSetCollection> Model;
   std::vector<std::string> CutParts; ///< parts that were cut, model order
   std::vector<std::string> Removed;  ///< parts with nothing left, model order
-  /// Exact cuts that could not be made (self-intersecting part) and were made on the
-  /// interactive path instead, one line each.
+  /// Exact cuts that could not be made (self-intersecting part, time limit) and were made
+  /// on the interactive path instead, one line each.
   std::vector<std::string> Warnings;
 };
 

@@ -39,6 +39,7 @@ void vtkCwCutFilter::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "WindingThreshold: " << this->WindingThreshold << "\n";
   os << indent << "Method: " << (this->Method == Exact ? "Exact" : "Interactive") << "\n";
+  os << indent << "TimeLimit: " << this->TimeLimit << "\n";
 }
 
 int vtkCwCutFilter::RequestData(
@@ -65,6 +66,8 @@ int vtkCwCutFilter::RequestData(
   }
   cw::CutParameters parameters;
   parameters.WindingThreshold = this->WindingThreshold;
+  parameters.TimeLimit = this->TimeLimit;
+  parameters.Abort = [this]() { return this->GetAbortExecute() != 0; };
   cw::CutResult cut;
   try
   {

@@ -58,6 +58,15 @@ public:
   vtkGetMacro(WindingThreshold, double);
   ///@}
 
+  ///@{
+  /**
+   * Exact path: seconds the corefinement may run before the filter gives up with an error;
+   * 0 (default) for no limit. Range [0, inf). GetAbortExecute() is honoured inside it too.
+   */
+  vtkSetClampMacro(TimeLimit, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(TimeLimit, double);
+  ///@}
+
   enum Methods
   {
     Exact = 0,
@@ -82,6 +91,7 @@ protected:
 
   double WindingThreshold = 0.5;
   int Method = Exact;
+  double TimeLimit = 0.0;
 
 private:
   std::unique_ptr<cw::InteractiveCutter> Cutter; ///< for CutterPart at CutterTime

@@ -315,6 +315,30 @@ TEST(CuttingVolume, InvalidRangesGiveNoVolume)
   EXPECT_FALSE(cw::WedgeCuttingVolume(cw::TubeAxisOfCylinder(c), ring).IsValid());
 }
 
+TEST(CutPart, AbortAndTimeLimitStopTheCorefinement)
+{
+  const cw::TriangleMesh sphere = Sphere(1.0, 48, 96);
+  cw::ParameterRange range;
+  range.U0 = 0.65;
+  const cw::CuttingVolume box = cw::BoxCuttingVolume(Frame({ -1, -1, -1 }, { 1, 1, 1 }), range);
+  cw::CutParameters abort;
+  int asked = 0;
+  abort.Abort = [&asked]() { return ++asked > 0; };
+  const cw::CutResult aborted = cw::CutPart(sphere, box.Mesh, abort);
+  EXPECT_FALSE(aborted.Ok);
+  EXPECT_EQ(aborted.Error, "aborted");
+  EXPECT_GT(asked, 0);
+  EXPECT_TRUE(aborted.Mesh.Triangles.empty()); // no partial output
+  cw::CutParameters limit;
+  limit.TimeLimit = 1e-9;
+  const cw::CutResult late = cw::CutPart(sphere, box.Mesh, limit);
+  EXPECT_FALSE(late.Ok);
+  EXPECT_NE(late.Error.find("time limit"), std::string::npos) << late.Error;
+  cw::CutParameters generous;
+  generous.TimeLimit = 600;
+  EXPECT_TRUE(cw::CutPart(sphere, box.Mesh, generous).Ok);
+}
+
 TEST(CutPart, EmptyPartAndMissedVolume)
 {
   const cw::CuttingVolume box = cw::BoxCuttingVolume(Frame({ 5, 5, 5 }, { 6, 6, 6 }), {});
