@@ -61,6 +61,7 @@ Command RegisterEvalRetrieval(CLI::App& app);
 Command RegisterAlign(CLI::App& app);
 Command RegisterEvalAlign(CLI::App& app);
 Command RegisterJoin(CLI::App& app);
+Command RegisterCut(CLI::App& app);
 
 } // namespace cwcli
 

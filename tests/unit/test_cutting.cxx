@@ -1,8 +1,14 @@
 // Unit tests of the cutting kernels (Li et al. 2007, section 5.1): cutting volumes from
 // mappings and the capped cut, against analytic volumes and curve parameters.
+#include "cwBevel.h"
 #include "cwCut.h"
 #include "cwCuttingVolume.h"
+#include "cwCuttingVolumeData.h"
+#include "cwFastWindingNumber.h"
+#include "cwInteractiveCut.h"
+#include "cwWindowCut.h"
 #include "vtkCwCutFilter.h"
+#include "vtkCwWindowCutVolume.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -15,6 +21,7 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -308,6 +315,30 @@ TEST(CuttingVolume, InvalidRangesGiveNoVolume)
   EXPECT_FALSE(cw::WedgeCuttingVolume(cw::TubeAxisOfCylinder(c), ring).IsValid());
 }
 
+TEST(CutPart, AbortAndTimeLimitStopTheCorefinement)
+{
+  const cw::TriangleMesh sphere = Sphere(1.0, 48, 96);
+  cw::ParameterRange range;
+  range.U0 = 0.65;
+  const cw::CuttingVolume box = cw::BoxCuttingVolume(Frame({ -1, -1, -1 }, { 1, 1, 1 }), range);
+  cw::CutParameters abort;
+  int asked = 0;
+  abort.Abort = [&asked]() { return ++asked > 0; };
+  const cw::CutResult aborted = cw::CutPart(sphere, box.Mesh, abort);
+  EXPECT_FALSE(aborted.Ok);
+  EXPECT_EQ(aborted.Error, "aborted");
+  EXPECT_GT(asked, 0);
+  EXPECT_TRUE(aborted.Mesh.Triangles.empty()); // no partial output
+  cw::CutParameters limit;
+  limit.TimeLimit = 1e-9;
+  const cw::CutResult late = cw::CutPart(sphere, box.Mesh, limit);
+  EXPECT_FALSE(late.Ok);
+  EXPECT_NE(late.Error.find("time limit"), std::string::npos) << late.Error;
+  cw::CutParameters generous;
+  generous.TimeLimit = 600;
+  EXPECT_TRUE(cw::CutPart(sphere, box.Mesh, generous).Ok);
+}
+
 TEST(CutPart, EmptyPartAndMissedVolume)
 {
   const cw::CuttingVolume box = cw::BoxCuttingVolume(Frame({ 5, 5, 5 }, { 6, 6, 6 }), {});
@@ -317,6 +348,440 @@ TEST(CutPart, EmptyPartAndMissedVolume)
   ASSERT_TRUE(cut.Ok);
   EXPECT_EQ(cut.NumberOfCapTriangles, 0);
   EXPECT_EQ(cut.Mesh.Triangles.size(), sphere.Triangles.size());
+}
+
+double CapArea(const cw::CutResult& cut)
+{
+  double area = 0.0;
+  for (size_t i = 0; i < cut.Mesh.Triangles.size(); ++i)
+  {
+    if (cut.CutSurface[i])
+    {
+      const auto& t = cut.Mesh.Triangles[i];
+      const Vector3d& a = cut.Mesh.Points[t[0]];
+      area += 0.5 * (cut.Mesh.Points[t[1]] - a).cross(cut.Mesh.Points[t[2]] - a).norm();
+    }
+  }
+  return area;
+}
+
+/// Volume and cap area of the interactive cut agree with the exact cut's (same picture up to
+/// tessellation); returns the interactive cut.
+cw::CutResult ExpectPathsAgree(const cw::TriangleMesh& part, const cw::CuttingVolume& volume)
+{
+  const cw::CutResult exact = cw::CutPart(part, volume.Mesh);
+  const cw::CutResult fast = cw::CutPartInteractive(part, volume);
+  EXPECT_TRUE(exact.Ok) << exact.Error;
+  EXPECT_TRUE(fast.Ok) << fast.Error;
+  const double v = cw::SignedVolume(exact.Mesh), a = CapArea(exact);
+  std::printf("interactive vs exact: volume %.6f vs %.6f, cap area %.6f vs %.6f\n",
+    cw::SignedVolume(fast.Mesh), v, CapArea(fast), a);
+  EXPECT_NEAR(cw::SignedVolume(fast.Mesh), v, 1e-3 * std::abs(v) + 1e-12);
+  EXPECT_NEAR(CapArea(fast), a, 1e-3 * a + 1e-12);
+  return fast;
+}
+
+TEST(InteractiveCut, CylinderMinusWedgeIsAnalytic)
+{
+  const double r = 1.0, h = 2.0;
+  const cw::TriangleMesh cylinder = Cylinder(r, h, 256, true);
+  cw::RigCylinderAxis c;
+  c.Radius = r;
+  c.Length = h;
+  for (double turn : { 0.125, 0.25, 0.6 })
+  {
+    SCOPED_TRACE(turn);
+    cw::ParameterRange range;
+    range.V0 = 0.013;
+    range.V1 = range.V0 + turn;
+    const cw::CuttingVolume wedge = cw::WedgeCuttingVolume(cw::TubeAxisOfCylinder(c), range);
+    ASSERT_FALSE(wedge.Cells.empty());
+    const cw::CutResult cut = ExpectPathsAgree(cylinder, wedge);
+    const double expected = (1.0 - turn) * M_PI * r * r * h;
+    EXPECT_NEAR(cw::SignedVolume(cut.Mesh), expected, 0.01 * expected);
+    // Caps: the two radial rectangles r x h.
+    EXPECT_NEAR(CapArea(cut), 2.0 * r * h, 0.01 * 2.0 * r * h);
+  }
+}
+
+TEST(InteractiveCut, SphereMinusBoxIsAnalytic)
+{
+  const cw::TriangleMesh sphere = Sphere(1.0, 96, 192);
+  cw::ParameterRange range;
+  range.U0 = 0.65;
+  const cw::CuttingVolume box = cw::BoxCuttingVolume(Frame({ -1, -1, -1 }, { 1, 1, 1 }), range);
+  const cw::CutResult cut = ExpectPathsAgree(sphere, box);
+  const double capHeight = 0.7;
+  const double expected = 4.0 / 3.0 * M_PI - M_PI * capHeight * capHeight * (3.0 - capHeight) / 3.0;
+  EXPECT_NEAR(cw::SignedVolume(cut.Mesh), expected, 0.01 * expected);
+  for (const auto& t : cut.Mesh.Triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      EXPECT_LE(cut.Mesh.Points[t[k]].x(), 0.3 + 1e-9);
+    }
+  }
+  // A cut normal points out of the remaining solid: +x, into the removed cap.
+  for (size_t i = 0; i < cut.Mesh.Triangles.size(); ++i)
+  {
+    if (cut.CutSurface[i])
+    {
+      const auto& t = cut.Mesh.Triangles[i];
+      const Vector3d& a = cut.Mesh.Points[t[0]];
+      EXPECT_GT((cut.Mesh.Points[t[1]] - a).cross(cut.Mesh.Points[t[2]] - a).x(), 0.0);
+    }
+  }
+  // A box wholly inside the sphere: its whole surface is cap, nothing of the sphere goes.
+  cw::ParameterRange inner;
+  inner.U0 = inner.V0 = inner.W0 = 0.4;
+  inner.U1 = inner.V1 = inner.W1 = 0.6;
+  const cw::CutResult hollow =
+    cw::CutPartInteractive(sphere, cw::BoxCuttingVolume(Frame({ -1, -1, -1 }, { 1, 1, 1 }), inner));
+  ASSERT_TRUE(hollow.Ok);
+  EXPECT_NEAR(CapArea(hollow), 6 * 0.4 * 0.4, 1e-9);
+  EXPECT_NEAR(cw::SignedVolume(hollow.Mesh), cw::SignedVolume(sphere) - 0.4 * 0.4 * 0.4, 1e-9);
+}
+
+TEST(InteractiveCut, TransverseCutRemovesTheRequestedRange)
+{
+  const double R = 5.0, r = 0.5, quarter = M_PI / 2;
+  auto center = [&](double s) -> Vector3d
+  { return R * Vector3d(std::cos(quarter * s), std::sin(quarter * s), 0); };
+  auto normal = [&](double s)
+  { return Vector3d(-std::cos(quarter * s), -std::sin(quarter * s), 0); };
+  auto tangent = [&](double s)
+  { return Vector3d(-std::sin(quarter * s), std::cos(quarter * s), 0); };
+  auto binormal = [&](double s) -> Vector3d { return tangent(s).cross(normal(s)); };
+  for (int rings : { 120, 121 })
+  {
+    SCOPED_TRACE(rings);
+    const cw::TriangleMesh tube = Tube(center, normal, binormal, r, rings, 48, true);
+    cw::RigTubeAxis axis;
+    const int n = 64;
+    for (int i = 0; i <= n; ++i)
+    {
+      const double s = double(i) / n;
+      auto v = [](const Vector3d& p) { return cw::Vec3{ { p.x(), p.y(), p.z() } }; };
+      axis.Points.push_back(v(center(s)));
+      axis.Tangents.push_back(v(tangent(s)));
+      axis.Normals.push_back(v(normal(s)));
+      axis.Binormals.push_back(v(binormal(s)));
+      axis.Radii.push_back(r);
+    }
+    cw::ParameterRange range;
+    range.U0 = 16.0 / n;
+    range.U1 = 40.0 / n;
+    const cw::CuttingVolume volume = cw::TransverseTubeCuttingVolume(axis, range);
+    const cw::CutResult cut = ExpectPathsAgree(tube, volume);
+    auto parameter = [&](const Vector3d& p) { return std::atan2(p.y(), p.x()) / quarter; };
+    double worst = 0.0;
+    for (size_t i = 0; i < cut.Mesh.Triangles.size(); ++i)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const double u = parameter(cut.Mesh.Points[cut.Mesh.Triangles[i][k]]);
+        worst = std::max(worst, std::min(u - range.U0, range.U1 - u));
+        if (cut.CutSurface[i])
+        {
+          EXPECT_LT(std::min(std::abs(u - range.U0), std::abs(u - range.U1)), 1e-9);
+        }
+      }
+    }
+    EXPECT_LT(worst, 1e-9);
+    const double expected = (1.0 - (range.U1 - range.U0)) * cw::SignedVolume(tube);
+    EXPECT_NEAR(cw::SignedVolume(cut.Mesh), expected, 0.01 * expected);
+  }
+}
+
+TEST(InteractiveCut, OpenPartGetsCapsOnlyInside)
+{
+  const cw::TriangleMesh tube = Cylinder(1.0, 2.0, 128, false);
+  cw::ParameterRange range;
+  range.W0 = 0.4;
+  range.W1 = 0.6;
+  const cw::CuttingVolume slab = cw::BoxCuttingVolume(Frame({ -3, -3, 0 }, { 3, 3, 2 }), range);
+  const cw::CutResult cut = ExpectPathsAgree(tube, slab);
+  for (size_t i = 0; i < cut.Mesh.Triangles.size(); ++i)
+  {
+    const auto& t = cut.Mesh.Triangles[i];
+    const Vector3d& a = cut.Mesh.Points[t[0]];
+    const Vector3d& b = cut.Mesh.Points[t[1]];
+    const Vector3d& c = cut.Mesh.Points[t[2]];
+    const Vector3d centroid = (a + b + c) / 3.0;
+    if (cut.CutSurface[i])
+    {
+      EXPECT_LT(centroid.head<2>().norm(), 1.0);
+      EXPECT_GT((b - a).cross(c - a).z() * (1.0 - centroid.z()), 0.0);
+    }
+    else
+    {
+      EXPECT_FALSE(centroid.z() > 0.8 + 1e-9 && centroid.z() < 1.2 - 1e-9);
+    }
+  }
+  const double expected = 2.0 * 0.5 * 128 * std::sin(2 * M_PI / 128);
+  EXPECT_NEAR(CapArea(cut), expected, 0.01 * expected);
+}
+
+TEST(FastWindingNumber, AgreesWithTheExactSum)
+{
+  const cw::TriangleMesh sphere = Sphere(1.0, 48, 96);
+  const cw::TriangleMesh open = Cylinder(1.0, 2.0, 64, false);
+  const cw::FastWindingNumber fastSphere(sphere), fastOpen(open);
+  for (const Vector3d& q : { Vector3d(0, 0, 0), Vector3d(0.5, 0.3, -0.2), Vector3d(0.99, 0, 0),
+         Vector3d(1.2, 0, 0), Vector3d(3, 4, 5), Vector3d(0, 0, 1.0), Vector3d(0.2, 0.1, 2.5) })
+  {
+    EXPECT_NEAR(fastSphere(q), cw::GeneralizedWindingNumber(sphere, q), 0.02) << q.transpose();
+    EXPECT_NEAR(fastOpen(q), cw::GeneralizedWindingNumber(open, q), 0.02) << q.transpose();
+  }
+  EXPECT_NEAR(fastSphere(Vector3d(0.1, 0.2, 0.3)), 1.0, 0.02);
+  EXPECT_NEAR(fastSphere(Vector3d(2, 0, 0)), 0.0, 0.02);
+}
+
+TEST(Bevel, BoxSideFacesMakeTheRequestedAngle)
+{
+  const double degrees = 20.0, a = degrees * M_PI / 180.0;
+  const Vector3d view(0, 0, 1);
+  cw::ParameterRange range;
+  range.U0 = range.V0 = 0.375; // |x|, |y| < 0.5 of a 4 x 4 plate, through its thickness
+  range.U1 = range.V1 = 0.625;
+  const cw::CuttingVolume box = cw::BoxCuttingVolume(Frame({ -2, -2, -1 }, { 2, 2, 1 }), range);
+  const cw::CuttingVolume bevelled = cw::BevelCuttingVolume(box, view, degrees);
+  ASSERT_EQ(bevelled.Cells.size(), 1u);
+  ASSERT_EQ(bevelled.Cells[0].Planes.size(), 6u);
+  EXPECT_TRUE(cw::IsClosedAndOriented(bevelled.Mesh));
+  int sides = 0;
+  for (size_t k = 0; k < 6; ++k)
+  {
+    const Vector3d n0 = box.Cells[0].Planes[k].head<3>();
+    const Vector3d n1 = bevelled.Cells[0].Planes[k].head<3>();
+    if (std::abs(n0.z()) > 0.5)
+    {
+      EXPECT_NEAR((n1 - n0).norm(), 0.0, 1e-12); // faces the viewer: not bevelled
+      continue;
+    }
+    ++sides;
+    EXPECT_NEAR(std::acos(std::clamp(n0.dot(n1), -1.0, 1.0)), a, 1e-9);
+    EXPECT_NEAR(n1.dot(view), -std::sin(a), 1e-9); // the opening widens toward the viewer
+  }
+  EXPECT_EQ(sides, 4);
+  // It only grows: the unbevelled box lies inside.
+  for (const Vector3d& p : box.Mesh.Points)
+  {
+    for (const auto& plane : bevelled.Cells[0].Planes)
+    {
+      EXPECT_LE(plane.head<3>().dot(p) - plane.w(), 1e-9);
+    }
+  }
+
+  // A plate (4 x 4 x 1) cut by it: the side caps face the viewer by the bevel angle, on both
+  // paths, and the two agree.
+  const cw::TriangleMesh plate =
+    cw::BoxCuttingVolume(Frame({ -2, -2, -0.5 }, { 2, 2, 0.5 }), {}, { 0.0 }).Mesh;
+  const cw::CutResult exact = cw::CutPart(plate, bevelled.Mesh);
+  const cw::CutResult fast = cw::CutPartInteractive(plate, bevelled);
+  ASSERT_TRUE(exact.Ok) << exact.Error;
+  ASSERT_TRUE(fast.Ok) << fast.Error;
+  EXPECT_TRUE(cw::IsClosedAndOriented(exact.Mesh));
+  EXPECT_NEAR(cw::SignedVolume(fast.Mesh), cw::SignedVolume(exact.Mesh), 1e-9);
+  // Removed: a frustum, its sides 1 + 2 (z - z0) tan(a) from the pivots at the box's back,
+  // z0 = -1.02 (the box reaches past the frame's extent by its 1% end margin).
+  auto side = [&](double z) { return 1.0 + 2.0 * (z + 1.02) * std::tan(a); };
+  const double h = 1.0, s0 = side(-0.5), s1 = side(0.5);
+  const double removed = h / 3.0 * (s0 * s0 + s0 * s1 + s1 * s1);
+  EXPECT_NEAR(cw::SignedVolume(exact.Mesh), 16.0 - removed, 1e-9);
+  for (const cw::CutResult* cut : { &exact, &fast })
+  {
+    int capSides = 0;
+    for (size_t i = 0; i < cut->Mesh.Triangles.size(); ++i)
+    {
+      if (!cut->CutSurface[i])
+      {
+        continue;
+      }
+      const auto& t = cut->Mesh.Triangles[i];
+      const Vector3d& p = cut->Mesh.Points[t[0]];
+      const Vector3d n = (cut->Mesh.Points[t[1]] - p).cross(cut->Mesh.Points[t[2]] - p);
+      if (n.norm() < 1e-12)
+      {
+        continue;
+      }
+      EXPECT_NEAR(n.normalized().dot(view), std::sin(a), 1e-9);
+      ++capSides;
+    }
+    EXPECT_GE(capSides, 8);
+  }
+}
+
+TEST(Bevel, TransverseTubeCutEndsTurnTowardTheViewer)
+{
+  const cw::TriangleMesh cylinder = Cylinder(1.0, 4.0, 128, true);
+  cw::RigCylinderAxis c;
+  c.Length = 4.0;
+  cw::ParameterRange range;
+  range.U0 = 0.4;
+  range.U1 = 0.6;
+  const cw::CuttingVolume volume =
+    cw::TransverseTubeCuttingVolume(cw::TubeAxisOfCylinder(c), range);
+  const Vector3d view(1, 0, 0); // perpendicular to the axis (z)
+  const double degrees = 15.0, a = degrees * M_PI / 180.0;
+  const cw::CuttingVolume bevelled = cw::BevelCuttingVolume(volume, view, degrees);
+  ASSERT_TRUE(bevelled.IsValid());
+  EXPECT_EQ(bevelled.Cells.size(), volume.Cells.size() + 2);
+  EXPECT_TRUE(cw::IsClosedAndOriented(bevelled.Mesh));
+  const cw::CutResult cut = ExpectPathsAgree(cylinder, bevelled);
+  // Each end plane turns about the line of its rectangle farthest from the viewer (x = -1.5,
+  // RectangleScale 1.5): it removes tan(a) (x + 1.5) more at each point of the disc, tan(a)
+  // 1.5 pi in all per end.
+  const double plain = 0.8 * cw::SignedVolume(cylinder);
+  const double expected = plain - 2.0 * std::tan(a) * 1.5 * M_PI;
+  EXPECT_NEAR(cw::SignedVolume(cut.Mesh), expected, 0.01 * expected);
+  // The caps' normals turned toward the viewer by the angle.
+  int caps = 0;
+  for (size_t i = 0; i < cut.Mesh.Triangles.size(); ++i)
+  {
+    if (cut.CutSurface[i])
+    {
+      const auto& t = cut.Mesh.Triangles[i];
+      const Vector3d& p = cut.Mesh.Points[t[0]];
+      const Vector3d n = (cut.Mesh.Points[t[1]] - p).cross(cut.Mesh.Points[t[2]] - p);
+      if (n.norm() > 1e-12)
+      {
+        EXPECT_NEAR(n.normalized().dot(view), std::sin(a), 1e-9);
+        ++caps;
+      }
+    }
+  }
+  EXPECT_GT(caps, 0);
+}
+
+/// A closed hemispherical shell: outer radius 1, inner radius inner, z >= 0, rim at z = 0.
+cw::TriangleMesh HemisphericalShell(double inner, int rings, int segments)
+{
+  cw::TriangleMesh m;
+  auto id = [&](int sheet, int i, int j)
+  { return sheet * (rings * segments + 1) + (i == 0 ? 0 : 1 + (i - 1) * segments + j % segments); };
+  for (int sheet = 0; sheet < 2; ++sheet)
+  {
+    const double r = sheet == 0 ? 1.0 : inner;
+    m.Points.emplace_back(0, 0, r);
+    for (int i = 1; i <= rings; ++i)
+    {
+      const double p = 0.5 * M_PI * i / rings;
+      for (int j = 0; j < segments; ++j)
+      {
+        const double a = 2 * M_PI * j / segments;
+        m.Points.push_back(
+          r * Vector3d(std::sin(p) * std::cos(a), std::sin(p) * std::sin(a), std::cos(p)));
+      }
+    }
+  }
+  for (int sheet = 0; sheet < 2; ++sheet)
+  {
+    for (int j = 0; j < segments; ++j)
+    {
+      std::array<int, 3> t{ { id(sheet, 0, 0), id(sheet, 1, j), id(sheet, 1, j + 1) } };
+      if (sheet == 1)
+      {
+        std::swap(t[1], t[2]);
+      }
+      m.Triangles.push_back(t);
+      for (int i = 1; i < rings; ++i)
+      {
+        std::array<int, 3> a{ { id(sheet, i, j), id(sheet, i + 1, j), id(sheet, i + 1, j + 1) } };
+        std::array<int, 3> b{ { id(sheet, i, j), id(sheet, i + 1, j + 1), id(sheet, i, j + 1) } };
+        if (sheet == 1)
+        {
+          std::swap(a[1], a[2]);
+          std::swap(b[1], b[2]);
+        }
+        m.Triangles.push_back(a);
+        m.Triangles.push_back(b);
+      }
+    }
+  }
+  for (int j = 0; j < segments; ++j) // the rim
+  {
+    m.Triangles.push_back({ { id(0, rings, j), id(1, rings, j), id(1, rings, j + 1) } });
+    m.Triangles.push_back({ { id(0, rings, j), id(1, rings, j + 1), id(0, rings, j + 1) } });
+  }
+  OrientOutward(m);
+  return m;
+}
+
+TEST(FreeformWindow, OpensAndClosesMonotonicallyOnAHemisphericalShell)
+{
+  const cw::TriangleMesh shell = HemisphericalShell(0.92, 32, 96);
+  ASSERT_TRUE(cw::IsClosedAndOriented(shell));
+  // The bounding curve: the circle at 40 degrees from the pole, on the outer surface.
+  const double polar = 40.0 * M_PI / 180.0;
+  std::vector<Vector3d> curve;
+  for (int j = 0; j < 64; ++j)
+  {
+    const double a = 2 * M_PI * (j + 0.3) / 64;
+    curve.emplace_back(
+      std::sin(polar) * std::cos(a), std::sin(polar) * std::sin(a), std::cos(polar));
+  }
+  cw::FreeformWindowParameters parameters;
+  parameters.Offset = 0.1; // more than half the shell's thickness (0.08)
+  const cw::FreeformWindow window(shell, curve, parameters);
+  ASSERT_TRUE(window.IsValid());
+  EXPECT_EQ(window.PlanarArea(1.0), 0.0);
+  EXPECT_FALSE(window.Volume(1.0).IsValid());
+  EXPECT_NEAR(window.PlanarArea(0.0), M_PI * std::sin(polar) * std::sin(polar), 0.01);
+  double lastArea = HUGE_VAL, lastRemaining = 0.0;
+  const cw::InteractiveCutter cutter(shell);
+  for (double u : { 0.0, 0.3, 0.6, 0.85 })
+  {
+    SCOPED_TRACE(u);
+    const double area = window.PlanarArea(u);
+    EXPECT_LT(area, lastArea); // closes as u grows
+    lastArea = area;
+    for (const Vector3d& p : window.Boundary(u))
+    {
+      EXPECT_NEAR(p.norm(), 1.0, 2e-3); // on the outer surface
+    }
+    const cw::CuttingVolume volume = window.Volume(u);
+    ASSERT_TRUE(volume.IsValid());
+    EXPECT_TRUE(cw::IsClosedAndOriented(volume.Mesh));
+    const cw::CutResult exact = cw::CutPart(shell, volume.Mesh);
+    const cw::CutResult fast = cutter.Cut(volume);
+    ASSERT_TRUE(exact.Ok) << exact.Error;
+    ASSERT_TRUE(fast.Ok) << fast.Error;
+    EXPECT_TRUE(cw::IsClosedAndOriented(exact.Mesh));
+    // The shell's outer surface that remains: more as the window closes.
+    auto outer = [](const cw::CutResult& cut)
+    {
+      double a = 0.0;
+      for (size_t i = 0; i < cut.Mesh.Triangles.size(); ++i)
+      {
+        const auto& t = cut.Mesh.Triangles[i];
+        const Vector3d &p = cut.Mesh.Points[t[0]], &q = cut.Mesh.Points[t[1]],
+                       &r = cut.Mesh.Points[t[2]];
+        if (!cut.CutSurface[i] && ((p + q + r) / 3).norm() > 0.96)
+        {
+          a += 0.5 * (q - p).cross(r - p).norm();
+        }
+      }
+      return a;
+    };
+    const double remaining = outer(exact);
+    EXPECT_GT(remaining, lastRemaining);
+    lastRemaining = remaining;
+    EXPECT_NEAR(outer(fast), remaining, 0.01 * remaining);
+    EXPECT_GT(exact.NumberOfCapTriangles, 0); // the window's walls through the shell
+    EXPECT_NEAR(cw::SignedVolume(fast.Mesh), cw::SignedVolume(exact.Mesh),
+      0.01 * cw::SignedVolume(exact.Mesh));
+    if (u == 0.0)
+    {
+      // The whole window: the spherical cap above 40 degrees, 2 pi (1 - cos 40).
+      cw::CutResult whole;
+      whole.Mesh = shell;
+      whole.CutSurface.assign(shell.Triangles.size(), 0);
+      const double hemisphere = outer(whole);
+      EXPECT_NEAR(hemisphere - remaining, 2 * M_PI * (1 - std::cos(polar)),
+        0.03 * 2 * M_PI * (1 - std::cos(polar)));
+    }
+  }
 }
 
 vtkSmartPointer<vtkPolyData> ToPolyData(const cw::TriangleMesh& m)
@@ -345,7 +810,11 @@ struct ErrorCounter : public vtkCommand
   int Errors = 0;
 };
 
-TEST(vtkCwCutFilter, MarksCapsWithOutwardNormals)
+class vtkCwCutFilterMethods : public ::testing::TestWithParam<int>
+{
+};
+
+TEST_P(vtkCwCutFilterMethods, MarksCapsWithOutwardNormals)
 {
   const cw::TriangleMesh tube = Cylinder(1.0, 2.0, 64, false);
   cw::ParameterRange range;
@@ -353,10 +822,13 @@ TEST(vtkCwCutFilter, MarksCapsWithOutwardNormals)
   range.W1 = 0.6;
   const cw::CuttingVolume slab = cw::BoxCuttingVolume(Frame({ -3, -3, 0 }, { 3, 3, 2 }), range);
   vtkNew<vtkCwCutFilter> filter;
+  filter->SetMethod(GetParam());
   vtkNew<ErrorCounter> errors;
   filter->AddObserver(vtkCommand::ErrorEvent, errors);
   filter->SetInputData(ToPolyData(tube));
-  filter->SetCuttingVolumeData(ToPolyData(slab.Mesh));
+  // The exact path takes the bare mesh; the interactive one its convex cells too (and
+  // finds the one cell of a bare convex mesh: the second update below).
+  filter->SetCuttingVolumeData(cw::CuttingVolumeToPolyData(slab));
   filter->Update();
   EXPECT_EQ(errors->Errors, 0);
   vtkPolyData* out = filter->GetOutput();
@@ -378,9 +850,14 @@ TEST(vtkCwCutFilter, MarksCapsWithOutwardNormals)
     }
   }
   EXPECT_GT(caps, 0);
+  filter->SetCuttingVolumeData(ToPolyData(slab.Mesh));
+  filter->Update();
+  EXPECT_EQ(errors->Errors, 0);
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfCells(), out->GetNumberOfCells());
 
   // An empty part gives an empty output; a missing volume is an error.
   vtkNew<vtkCwCutFilter> empty;
+  empty->SetMethod(GetParam());
   vtkNew<ErrorCounter> emptyErrors;
   empty->AddObserver(vtkCommand::ErrorEvent, emptyErrors);
   empty->SetInputData(vtkNew<vtkPolyData>());
@@ -389,12 +866,83 @@ TEST(vtkCwCutFilter, MarksCapsWithOutwardNormals)
   EXPECT_EQ(emptyErrors->Errors, 0);
   EXPECT_EQ(empty->GetOutput()->GetNumberOfCells(), 0);
   vtkNew<vtkCwCutFilter> noVolume;
+  noVolume->SetMethod(GetParam());
   vtkNew<ErrorCounter> noVolumeErrors;
   noVolume->AddObserver(vtkCommand::ErrorEvent, noVolumeErrors);
   noVolume->SetInputData(ToPolyData(tube));
   noVolume->SetCuttingVolumeData(vtkNew<vtkPolyData>());
   noVolume->Update();
   EXPECT_EQ(noVolumeErrors->Errors, 1);
+}
+
+INSTANTIATE_TEST_SUITE_P(Paths, vtkCwCutFilterMethods,
+  ::testing::Values(vtkCwCutFilter::Exact, vtkCwCutFilter::Interactive));
+
+TEST(vtkCwCutFilter, InteractiveNeedsConvexCells)
+{
+  // A non-convex volume without cells (a wedge of more than half a turn, bare mesh).
+  cw::RigCylinderAxis c;
+  cw::ParameterRange range;
+  range.V1 = 0.7;
+  const cw::CuttingVolume wedge = cw::WedgeCuttingVolume(cw::TubeAxisOfCylinder(c), range);
+  vtkNew<vtkCwCutFilter> filter;
+  filter->SetMethodToInteractive();
+  vtkNew<ErrorCounter> errors;
+  filter->AddObserver(vtkCommand::ErrorEvent, errors);
+  filter->SetInputData(ToPolyData(Cylinder(1.0, 1.0, 32, true)));
+  filter->SetCuttingVolumeData(ToPolyData(wedge.Mesh));
+  filter->Update();
+  EXPECT_EQ(errors->Errors, 1);
+  filter->SetCuttingVolumeData(cw::CuttingVolumeToPolyData(wedge));
+  filter->Update();
+  EXPECT_EQ(errors->Errors, 1);
+  EXPECT_GT(filter->GetOutput()->GetNumberOfCells(), 0);
+}
+
+TEST(vtkCwWindowCutVolume, FeedsTheCutAndFollowsU)
+{
+  const cw::TriangleMesh shell = HemisphericalShell(0.92, 24, 64);
+  vtkNew<vtkPoints> points;
+  for (int j = 0; j < 48; ++j)
+  {
+    const double a = 2 * M_PI * j / 48, polar = 0.6;
+    points->InsertNextPoint(
+      std::sin(polar) * std::cos(a), std::sin(polar) * std::sin(a), std::cos(polar));
+  }
+  vtkNew<vtkPolyData> curve;
+  curve->SetPoints(points);
+  vtkNew<vtkCwWindowCutVolume> window;
+  vtkNew<ErrorCounter> errors;
+  window->AddObserver(vtkCommand::ErrorEvent, errors);
+  window->SetInputData(ToPolyData(shell));
+  window->SetBoundingCurveData(curve);
+  window->SetOffset(0.1);
+  vtkNew<vtkCwCutFilter> cut;
+  cut->SetMethodToInteractive();
+  cut->AddObserver(vtkCommand::ErrorEvent, errors);
+  cut->SetInputData(ToPolyData(shell));
+  cut->SetCuttingVolumeConnection(window->GetOutputPort());
+  std::vector<vtkIdType> volumePoints;
+  for (double u : { 0.0, 0.5 })
+  {
+    window->SetU(u);
+    cut->Update();
+    EXPECT_GT(window->GetOutput()->GetNumberOfPolys(), 0);
+    vtkDataArray* flags = cut->GetOutput()->GetCellData()->GetArray("cut_surface");
+    ASSERT_NE(flags, nullptr);
+    double caps = 0;
+    for (vtkIdType c = 0; c < flags->GetNumberOfTuples(); ++c)
+    {
+      caps += flags->GetTuple1(c);
+    }
+    EXPECT_GT(caps, 0);
+    volumePoints.push_back(window->GetOutput()->GetNumberOfPoints());
+  }
+  EXPECT_EQ(errors->Errors, 0);
+  window->SetU(1.0);
+  window->Update();
+  EXPECT_EQ(window->GetOutput()->GetNumberOfPolys(), 0); // closed
+  EXPECT_GT(volumePoints[0], volumePoints[1]);           // a smaller region at u = 0.5
 }
 
 } // namespace
