@@ -94,6 +94,18 @@ vtkSmartPointer<vtkPolyData> CleanPartMesh(
   vtkNew<vtkCellArray> triangles;
   triangles->AllocateEstimate(mesh->GetNumberOfPolys(), 3);
   vtkIdType degenerate = 0;
+  // Cell arrays (e.g. the cut-surface flags of an exported cut) follow their cells: each output
+  // triangle copies the values of the polygon or strip it came from. VTK numbers cells verts,
+  // lines, polys, strips.
+  vtkCellData* inCells = mesh->GetCellData();
+  const bool keepCellData =
+    inCells->GetNumberOfArrays() > 0 && inCells->GetNumberOfTuples() == mesh->GetNumberOfCells();
+  vtkNew<vtkCellData> outCells;
+  if (keepCellData)
+  {
+    outCells->CopyAllocate(inCells, mesh->GetNumberOfPolys());
+  }
+  vtkIdType sourceCell = mesh->GetNumberOfVerts() + mesh->GetNumberOfLines();
   auto addTriangle = [&](vtkIdType a, vtkIdType b, vtkIdType c)
   {
     double pa[3], pb[3], pc[3];
@@ -106,7 +118,11 @@ vtkSmartPointer<vtkPolyData> CleanPartMesh(
       return;
     }
     const vtkIdType tri[3] = { a, b, c };
-    triangles->InsertNextCell(3, tri);
+    const vtkIdType id = triangles->InsertNextCell(3, tri);
+    if (keepCellData)
+    {
+      outCells->CopyData(inCells, sourceCell, id);
+    }
   };
 
   vtkNew<vtkPolygon> polygon;
@@ -117,6 +133,7 @@ vtkSmartPointer<vtkPolyData> CleanPartMesh(
     vtkIdType n;
     const vtkIdType* ids;
     polys->GetCurrentCell(n, ids);
+    sourceCell = mesh->GetNumberOfVerts() + mesh->GetNumberOfLines() + polys->GetCurrentCellId();
     if (n < 3)
     {
       ++degenerate;
@@ -157,6 +174,8 @@ vtkSmartPointer<vtkPolyData> CleanPartMesh(
     vtkIdType n;
     const vtkIdType* ids;
     strips->GetCurrentCell(n, ids);
+    sourceCell = mesh->GetNumberOfVerts() + mesh->GetNumberOfLines() + mesh->GetNumberOfPolys() +
+      strips->GetCurrentCellId();
     for (vtkIdType k = 0; k + 2 < n; ++k)
     {
       if (k % 2 == 0)
@@ -185,6 +204,11 @@ vtkSmartPointer<vtkPolyData> CleanPartMesh(
   out->GetPointData()->ShallowCopy(mesh->GetPointData());
   out->GetFieldData()->ShallowCopy(mesh->GetFieldData());
   out->SetPolys(triangles);
+  if (keepCellData)
+  {
+    outCells->Squeeze();
+    out->GetCellData()->ShallowCopy(outCells);
+  }
   return out;
 }
 

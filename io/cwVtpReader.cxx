@@ -11,11 +11,13 @@
 // Reads what vtkXMLPolyDataWriter writes in all its modes: format ascii, binary (base64) and
 // appended (raw or base64), uncompressed or vtkZLibDataCompressor blocks, header_type UInt32
 // or UInt64, either byte order, any numeric type. Keeps Points, Verts/Lines/Strips/Polys and
-// the point normals (PointData's Normals attribute); other arrays are not decoded.
+// the point normals (PointData's Normals attribute) and, for a single piece, the cut-surface flags
+// (CellData's "cut_surface", written by `cutaway cut --export`); other arrays are not decoded.
 #include "cwFormatReaders.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
+#include <vtkCellData.h>
 #include <vtkDoubleArray.h>
 #include <vtkFloatArray.h>
 #include <vtkIdTypeArray.h>
@@ -23,6 +25,7 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkUnsignedCharArray.h>
 #include <vtk_expat.h>
 #include <zlib.h>
 
@@ -383,6 +386,7 @@ struct PieceData
   vtkSmartPointer<vtkDataArray> Points;
   vtkSmartPointer<vtkCellArray> Cells[4]; // verts, lines, strips, polys
   vtkSmartPointer<vtkDataArray> Normals;
+  vtkSmartPointer<vtkDataArray> CutSurface; // CellData "cut_surface", one value per cell
 };
 
 class VtpParser
@@ -992,6 +996,33 @@ PieceData VtpParser::ReadPiece(const XmlElement& piece, const std::string& where
     }
     data.Normals->SetName(normalsName->c_str());
   }
+  if (const XmlElement* cellData = piece.Child("CellData"))
+  {
+    uint64_t numCells = 0;
+    for (int k = 0; k < 4; ++k)
+    {
+      numCells += static_cast<uint64_t>(data.Cells[k]->GetNumberOfCells());
+    }
+    for (const auto& c : cellData->Children)
+    {
+      const std::string* name = c->Attribute("Name");
+      if (c->Name == "DataArray" && name && *name == "cut_surface" && numCells > 0)
+      {
+        const std::string aw = where + " CellData DataArray 'cut_surface'";
+        this->ArrayType(*c, 1, aw);
+        const std::vector<float> values = this->ReadValues<float>(*c, numCells, aw);
+        auto a = vtkSmartPointer<vtkUnsignedCharArray>::New();
+        a->SetName("cut_surface");
+        a->SetNumberOfTuples(static_cast<vtkIdType>(numCells));
+        for (size_t i = 0; i < values.size(); ++i)
+        {
+          a->SetValue(static_cast<vtkIdType>(i), values[i] > 0.5f ? 1 : 0);
+        }
+        data.CutSurface = a;
+        break;
+      }
+    }
+  }
   return data;
 }
 
@@ -1061,6 +1092,10 @@ std::vector<RawPart> VtpParser::Parse()
     if (p.Normals)
     {
       mesh->GetPointData()->SetNormals(p.Normals);
+    }
+    if (p.CutSurface)
+    {
+      mesh->GetCellData()->AddArray(p.CutSurface);
     }
   }
   else if (pieces.size() > 1)
