@@ -17,6 +17,7 @@ add_library(cwio
   cwObjReader.cxx
   cwObjWriter.cxx
   cwOffReader.cxx
+  cwPipeline.cxx
   cwPlyReader.cxx
   cwRig.cxx
   cwStlReader.cxx

@@ -11,8 +11,10 @@ add_executable(cutaway
   cwCommandSearch.cxx
   cwCommandEvalRetrieval.cxx
   cwMpi.cxx
+  cwCommandPipeline.cxx
   )
 # MPI only for the scale-out of `cutaway index` (cwMpi.h); Debian's VTK needs it anyway.
 find_package(MPI REQUIRED COMPONENTS C)
 target_link_libraries(cutaway PRIVATE cwio cwrender cwrigging cwscissors cwshapesearch nlohmann_json::nlohmann_json CLI11::CLI11 MPI::MPI_C)
 vtk_module_autoinit(TARGETS cutaway MODULES ${VTK_LIBRARIES})
+target_link_libraries(cutaway PRIVATE cwpipeline) # `cutaway pipeline` (issue 7)

@@ -58,6 +58,7 @@ Command RegisterScissor(CLI::App& app);
 Command RegisterIndex(CLI::App& app);
 Command RegisterSearch(CLI::App& app);
 Command RegisterEvalRetrieval(CLI::App& app);
+Command RegisterPipeline(CLI::App& app);
 
 } // namespace cwcli
 
