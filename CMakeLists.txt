@@ -29,6 +29,8 @@ if(CUTAWAY_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Before VTK: VTK::GUISupportQt's link interface names Qt5::OpenGL (the studio, issue 7).
+find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets OpenGL Test)
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
   FiltersCore FiltersGeneral FiltersSources

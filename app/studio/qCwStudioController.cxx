@@ -1,0 +1,726 @@
+#include "qCwStudioController.h"
+
+#include "cwAtomicFile.h"
+#include "cwFilterRegistry.h"
+#include "cwModelReader.h"
+#include "cwModelRenderer.h"
+#include "cwPartRigging.h"
+#include "cwPipelineView.h"
+#include "cwRigModel.h"
+
+#include <QFileInfo>
+#include <QUndoCommand>
+
+#include <vtkPolyData.h>
+
+#include <algorithm>
+
+/// One edit: the document before and after. The first redo (on push) is a no-op because the
+/// controller has already applied "after" to check it.
+class qCwStudioCommand : public QUndoCommand
+{
+public:
+  qCwStudioCommand(
+    qCwStudioController* c, const QString& text, qCwStudioDocument before, qCwStudioDocument after)
+    : QUndoCommand(text)
+    , Controller(c)
+    , Before(std::move(before))
+    , After(std::move(after))
+  {
+  }
+  void undo() override { this->Controller->applyDocument(this->Before); }
+  void redo() override
+  {
+    if (this->First)
+    {
+      this->First = false;
+      return;
+    }
+    this->Controller->applyDocument(this->After);
+  }
+
+private:
+  qCwStudioController* Controller;
+  qCwStudioDocument Before, After;
+  bool First = true;
+};
+
+namespace
+{
+
+/// Thrown from the rigging progress callback to stop between parts.
+struct RigCancelled
+{
+};
+
+QString Absolute(const QString& path)
+{
+  return path.isEmpty() ? path : QFileInfo(path).absoluteFilePath();
+}
+
+} // namespace
+
+qCwStudioController::qCwStudioController(QObject* parent)
+  : QObject(parent)
+{
+}
+
+qCwStudioController::~qCwStudioController()
+{
+  if (this->Worker)
+  {
+    this->Cancel->store(true);
+    this->Worker->join();
+  }
+}
+
+void qCwStudioController::fail(const QString& title, const QString& message)
+{
+  this->LastError = message;
+  emit this->errorOccurred(title, message);
+}
+
+bool qCwStudioController::openModel(const QString& path)
+{
+  if (this->isRigging())
+  {
+    this->fail(tr("Open model"), tr("Wait for the auto-rig to finish or cancel it first."));
+    return false;
+  }
+  vtkSmartPointer<vtkPartitionedDataSetCollection> model;
+  cw::Diagnostics diag;
+  try
+  {
+    model = cw::ReadModel(path.toStdString(), &diag);
+  }
+  catch (const std::exception& e)
+  {
+    this->fail(tr("Cannot open model"), QString::fromStdString(e.what()));
+    return false;
+  }
+  this->ModelPath = Absolute(path);
+  this->Source = model;
+  this->Doc = qCwStudioDocument();
+  this->Doc.Pipeline.Model = this->ModelPath.toStdString();
+  this->Undo.clear();
+  this->Camera = cw::DefaultCamera(model);
+  QString error;
+  this->runPipeline(this->Doc, &error);
+  emit this->modelChanged();
+  emit this->cameraChanged();
+  emit this->pipelineChanged();
+  emit this->rigChanged();
+  emit this->sceneChanged();
+  emit this->statusMessage(
+    tr("%1: %2 parts, %3 triangles%4")
+      .arg(QFileInfo(path).fileName())
+      .arg(cw::GetNumberOfParts(model))
+      .arg(cw::GetNumberOfTriangles(model))
+      .arg(diag.Warnings.empty() ? QString() : tr(", %1 warnings").arg(diag.Warnings.size())));
+  return true;
+}
+
+unsigned int qCwStudioController::partCount() const
+{
+  return this->Source ? cw::GetNumberOfParts(this->Source) : 0;
+}
+
+QString qCwStudioController::partName(unsigned int i) const
+{
+  return QString::fromStdString(cw::GetPartName(this->Source, i));
+}
+
+bool qCwStudioController::isPartVisible(unsigned int i) const
+{
+  const auto& hidden = this->Doc.Pipeline.View.Hidden;
+  return std::find(hidden.begin(), hidden.end(), cw::GetPartName(this->Source, i)) == hidden.end();
+}
+
+std::array<double, 3> qCwStudioController::partColor(unsigned int i) const
+{
+  const auto& colors = this->Doc.Pipeline.View.Colors;
+  const auto it = colors.find(cw::GetPartName(this->Source, i));
+  if (it != colors.end())
+  {
+    return it->second;
+  }
+  double rgb[3];
+  if (cw::GetPartColor(this->Source, i, rgb))
+  {
+    return { { rgb[0], rgb[1], rgb[2] } };
+  }
+  return cw::PaletteColor(i);
+}
+
+bool qCwStudioController::runPipeline(const qCwStudioDocument& doc, QString* error)
+{
+  if (!this->Source)
+  {
+    return true;
+  }
+  try
+  {
+    auto processed = cw::RunPipeline(
+      this->Source, doc.Pipeline, doc.Rig ? &*doc.Rig : nullptr, this->ModelPath.toStdString());
+    this->Processed = processed;
+    this->Shown = cw::ShownModel(processed, doc.Pipeline.View);
+    return true;
+  }
+  catch (const std::exception& e)
+  {
+    *error = QString::fromStdString(e.what());
+    return false;
+  }
+}
+
+void qCwStudioController::applyDocument(const qCwStudioDocument& doc)
+{
+  QString error;
+  if (!this->runPipeline(doc, &error))
+  {
+    // An undo/redo target always ran before; keep going but tell the user.
+    this->fail(tr("Pipeline"), error);
+  }
+  this->Doc = doc;
+  emit this->pipelineChanged();
+  emit this->rigChanged();
+  emit this->sceneChanged();
+}
+
+bool qCwStudioController::commit(const QString& text, const qCwStudioDocument& after)
+{
+  if (!this->Source)
+  {
+    this->fail(text, tr("Open a model first."));
+    return false;
+  }
+  QString error;
+  if (!this->runPipeline(after, &error))
+  {
+    this->fail(text, error);
+    return false;
+  }
+  qCwStudioDocument before = this->Doc;
+  this->Doc = after;
+  this->Undo.push(new qCwStudioCommand(this, text, std::move(before), after));
+  emit this->pipelineChanged();
+  emit this->rigChanged();
+  emit this->sceneChanged();
+  return true;
+}
+
+bool qCwStudioController::setPartVisible(unsigned int i, bool visible)
+{
+  if (i >= this->partCount() || this->isPartVisible(i) == visible)
+  {
+    return false;
+  }
+  qCwStudioDocument d = this->Doc;
+  const std::string name = cw::GetPartName(this->Source, i);
+  auto& hidden = d.Pipeline.View.Hidden;
+  if (visible)
+  {
+    hidden.erase(std::remove(hidden.begin(), hidden.end(), name), hidden.end());
+  }
+  else
+  {
+    hidden.push_back(name);
+  }
+  return this->commit(
+    (visible ? tr("Show %1") : tr("Hide %1")).arg(QString::fromStdString(name)), d);
+}
+
+bool qCwStudioController::setPartColor(unsigned int i, const std::array<double, 3>& rgb)
+{
+  if (i >= this->partCount())
+  {
+    return false;
+  }
+  qCwStudioDocument d = this->Doc;
+  const std::string name = cw::GetPartName(this->Source, i);
+  d.Pipeline.View.Colors[name] = rgb;
+  return this->commit(tr("Colour %1").arg(QString::fromStdString(name)), d);
+}
+
+bool qCwStudioController::setPartType(unsigned int i, const QString& type)
+{
+  if (i >= this->partCount())
+  {
+    return false;
+  }
+  if (!this->Doc.Rig)
+  {
+    this->fail(tr("Part type"), tr("Rig the model first (Rig > Auto-rig, or load a rig)."));
+    return false;
+  }
+  cw::PartType t = cw::PartType::Box;
+  const bool automatic = type == QLatin1String("auto");
+  if (!automatic && !cw::ParsePartType(type.toStdString(), t))
+  {
+    this->fail(tr("Part type"), tr("Unknown part type '%1'.").arg(type));
+    return false;
+  }
+  const std::string name = cw::GetPartName(this->Source, i);
+  qCwStudioDocument d = this->Doc;
+  auto it = std::find_if(
+    d.Rig->Parts.begin(), d.Rig->Parts.end(), [&](const cw::RigPart& p) { return p.Name == name; });
+  try
+  {
+    const cw::PartRigging r = cw::ComputePartRigging(
+      cw::ToTriangleMesh(cw::GetPartMesh(this->Source, i)), {}, automatic ? nullptr : &t);
+    if (it == d.Rig->Parts.end())
+    {
+      d.Rig->Parts.push_back(cw::ToRigPart(name, r));
+    }
+    else
+    {
+      *it = cw::ToRigPart(name, r);
+    }
+  }
+  catch (const std::exception& e)
+  {
+    this->fail(tr("Part type"), QString::fromStdString(name + ": " + e.what()));
+    return false;
+  }
+  return this->commit(tr("Type of %1: %2").arg(QString::fromStdString(name), type), d);
+}
+
+bool qCwStudioController::setIllustrative(bool on)
+{
+  qCwStudioDocument d = this->Doc;
+  d.Pipeline.View.Style = on ? "illustrative" : "plain";
+  if (d.Pipeline.View.Style == this->Doc.Pipeline.View.Style)
+  {
+    return false;
+  }
+  return this->commit(on ? tr("Illustrative style") : tr("Plain style"), d);
+}
+
+bool qCwStudioController::setLabels(bool on)
+{
+  if (this->Doc.Pipeline.View.Labels == on)
+  {
+    return false;
+  }
+  qCwStudioDocument d = this->Doc;
+  d.Pipeline.View.Labels = on;
+  return this->commit(on ? tr("Labels on") : tr("Labels off"), d);
+}
+
+bool qCwStudioController::saveView(const QString& name)
+{
+  if (!this->Doc.Rig)
+  {
+    this->fail(
+      tr("Save view"), tr("Views are saved in the rig: rig the model or load a rig first."));
+    return false;
+  }
+  if (name.trimmed().isEmpty())
+  {
+    this->fail(tr("Save view"), tr("Give the view a name."));
+    return false;
+  }
+  qCwStudioDocument d = this->Doc;
+  cw::RigView v;
+  v.Name = name.trimmed().toStdString();
+  v.Camera = this->Camera;
+  auto it = std::find_if(d.Rig->Views.begin(), d.Rig->Views.end(),
+    [&](const cw::RigView& w) { return w.Name == v.Name; });
+  if (it != d.Rig->Views.end())
+  {
+    *it = v;
+  }
+  else
+  {
+    d.Rig->Views.push_back(v);
+  }
+  return this->commit(tr("Save view %1").arg(name.trimmed()), d);
+}
+
+bool qCwStudioController::removeView(int index)
+{
+  if (!this->Doc.Rig || index < 0 || index >= int(this->Doc.Rig->Views.size()))
+  {
+    return false;
+  }
+  qCwStudioDocument d = this->Doc;
+  const QString name = QString::fromStdString(d.Rig->Views[index].Name);
+  d.Rig->Views.erase(d.Rig->Views.begin() + index);
+  return this->commit(tr("Remove view %1").arg(name), d);
+}
+
+bool qCwStudioController::showView(int index)
+{
+  if (!this->Doc.Rig || index < 0 || index >= int(this->Doc.Rig->Views.size()))
+  {
+    return false;
+  }
+  this->Camera = this->Doc.Rig->Views[index].Camera;
+  emit this->cameraChanged();
+  return true;
+}
+
+bool qCwStudioController::addStep(const QString& type, int index)
+{
+  const cw::FilterDescription* f = cw::FindFilter(type.toStdString());
+  if (!f)
+  {
+    this->fail(tr("Add filter"), tr("Unknown filter '%1'.").arg(type));
+    return false;
+  }
+  qCwStudioDocument d = this->Doc;
+  cw::PipelineStep step;
+  step.Type = f->Type;
+  auto& steps = d.Pipeline.Steps;
+  if (index < 0 || index > int(steps.size()))
+  {
+    index = int(steps.size());
+  }
+  steps.insert(steps.begin() + index, step);
+  return this->commit(tr("Add %1").arg(QString::fromStdString(f->Label)), d);
+}
+
+bool qCwStudioController::removeStep(int index)
+{
+  auto steps = this->Doc.Pipeline.Steps;
+  if (index < 0 || index >= int(steps.size()))
+  {
+    return false;
+  }
+  qCwStudioDocument d = this->Doc;
+  d.Pipeline.Steps.erase(d.Pipeline.Steps.begin() + index);
+  return this->commit(
+    tr("Remove %1").arg(QString::fromStdString(this->Doc.Pipeline.Steps[index].Type)), d);
+}
+
+bool qCwStudioController::moveStep(int from, int to)
+{
+  const int n = int(this->Doc.Pipeline.Steps.size());
+  if (from < 0 || from >= n || to < 0 || to >= n || from == to)
+  {
+    return false;
+  }
+  qCwStudioDocument d = this->Doc;
+  auto& steps = d.Pipeline.Steps;
+  cw::PipelineStep s = steps[from];
+  steps.erase(steps.begin() + from);
+  steps.insert(steps.begin() + to, s);
+  return this->commit(tr("Move %1").arg(QString::fromStdString(s.Type)), d);
+}
+
+bool qCwStudioController::setStepEnabled(int index, bool enabled)
+{
+  if (index < 0 || index >= int(this->Doc.Pipeline.Steps.size()) ||
+    this->Doc.Pipeline.Steps[index].Enabled == enabled)
+  {
+    return false;
+  }
+  qCwStudioDocument d = this->Doc;
+  d.Pipeline.Steps[index].Enabled = enabled;
+  return this->commit((enabled ? tr("Enable %1") : tr("Disable %1"))
+                        .arg(QString::fromStdString(d.Pipeline.Steps[index].Type)),
+    d);
+}
+
+bool qCwStudioController::setStepParameter(
+  int index, const QString& name, const cw::PipelineValue& value)
+{
+  if (index < 0 || index >= int(this->Doc.Pipeline.Steps.size()))
+  {
+    return false;
+  }
+  qCwStudioDocument d = this->Doc;
+  cw::PipelineStep& step = d.Pipeline.Steps[index];
+  const auto old = step.Parameters.find(name.toStdString());
+  if (old != step.Parameters.end() && old->second == value)
+  {
+    return false;
+  }
+  step.Parameters[name.toStdString()] = value;
+  return this->commit(tr("%1: %2").arg(QString::fromStdString(step.Type), name), d);
+}
+
+bool qCwStudioController::setStepParts(int index, const QStringList& parts)
+{
+  if (index < 0 || index >= int(this->Doc.Pipeline.Steps.size()))
+  {
+    return false;
+  }
+  qCwStudioDocument d = this->Doc;
+  d.Pipeline.Steps[index].Parts.clear();
+  for (const QString& p : parts)
+  {
+    d.Pipeline.Steps[index].Parts.push_back(p.toStdString());
+  }
+  return this->commit(
+    tr("Parts of %1").arg(QString::fromStdString(d.Pipeline.Steps[index].Type)), d);
+}
+
+bool qCwStudioController::loadRig(const QString& path)
+{
+  if (!this->Source)
+  {
+    this->fail(tr("Load rig"), tr("Open a model first."));
+    return false;
+  }
+  cw::Rig rig;
+  try
+  {
+    rig = cw::ReadRig(path.toStdString());
+  }
+  catch (const std::exception& e)
+  {
+    this->fail(tr("Cannot load rig"), QString::fromStdString(e.what()));
+    return false;
+  }
+  for (const cw::RigPart& p : rig.Parts)
+  {
+    if (cw::FindPart(this->Source, p.Name) < 0)
+    {
+      this->fail(tr("Cannot load rig"),
+        QString::fromStdString(cw::FormatProblem(path.toStdString(), p.Name,
+          "the model " + this->ModelPath.toStdString() + " has no part of this name")));
+      return false;
+    }
+  }
+  qCwStudioDocument d = this->Doc;
+  d.Rig = rig;
+  d.Pipeline.Rig = Absolute(path).toStdString();
+  return this->commit(tr("Load rig %1").arg(QFileInfo(path).fileName()), d);
+}
+
+bool qCwStudioController::saveRig(const QString& path)
+{
+  if (!this->Doc.Rig)
+  {
+    this->fail(tr("Save rig"), tr("There is no rig yet: Rig > Auto-rig first."));
+    return false;
+  }
+  try
+  {
+    cw::Rig rig = *this->Doc.Rig;
+    rig.Model = this->ModelPath.toStdString();
+    cw::WriteRig(rig, path.toStdString());
+  }
+  catch (const std::exception& e)
+  {
+    this->fail(tr("Cannot save rig"), QString::fromStdString(e.what()));
+    return false;
+  }
+  // Where the rig now lives is not an edit: pipelines saved later point to it.
+  this->Doc.Pipeline.Rig = Absolute(path).toStdString();
+  emit this->statusMessage(tr("Rig saved to %1").arg(path));
+  return true;
+}
+
+cw::Pipeline qCwStudioController::pipelineForSave(int width, int height) const
+{
+  cw::Pipeline p = this->Doc.Pipeline;
+  p.Model = this->ModelPath.toStdString();
+  p.View.Width = width;
+  p.View.Height = height;
+  p.View.Camera = this->Camera;
+  return p;
+}
+
+bool qCwStudioController::loadPipeline(const QString& path)
+{
+  cw::Pipeline p;
+  const std::string file = path.toStdString();
+  try
+  {
+    p = cw::ReadPipeline(file);
+    cw::ValidatePipeline(p, file);
+  }
+  catch (const std::exception& e)
+  {
+    this->fail(tr("Cannot load pipeline"), QString::fromStdString(e.what()));
+    return false;
+  }
+  const QString model = Absolute(QString::fromStdString(cw::ResolvePipelinePath(file, p.Model)));
+  if (model != this->ModelPath && !this->openModel(model))
+  {
+    return false;
+  }
+  qCwStudioDocument d = this->Doc;
+  d.Pipeline = p;
+  d.Pipeline.Model = model.toStdString();
+  if (!p.Rig.empty())
+  {
+    const std::string rigPath = cw::ResolvePipelinePath(file, p.Rig);
+    try
+    {
+      d.Rig = cw::ReadRig(rigPath);
+    }
+    catch (const std::exception& e)
+    {
+      this->fail(tr("Cannot load pipeline"), QString::fromStdString(e.what()));
+      return false;
+    }
+    d.Pipeline.Rig = Absolute(QString::fromStdString(rigPath)).toStdString();
+  }
+  if (!this->commit(tr("Load pipeline %1").arg(QFileInfo(path).fileName()), d))
+  {
+    return false;
+  }
+  if (p.View.Camera)
+  {
+    this->Camera = *p.View.Camera;
+    emit this->cameraChanged();
+  }
+  return true;
+}
+
+bool qCwStudioController::savePipeline(const QString& path, int width, int height)
+{
+  if (!this->Source)
+  {
+    this->fail(tr("Save pipeline"), tr("Open a model first."));
+    return false;
+  }
+  try
+  {
+    cw::WritePipeline(this->pipelineForSave(width, height), path.toStdString());
+  }
+  catch (const std::exception& e)
+  {
+    this->fail(tr("Cannot save pipeline"), QString::fromStdString(e.what()));
+    return false;
+  }
+  emit this->statusMessage(tr("Pipeline saved to %1").arg(path));
+  return true;
+}
+
+bool qCwStudioController::exportImage(const QString& path, int width, int height)
+{
+  if (!this->Shown)
+  {
+    this->fail(tr("Export image"), tr("Open a model first."));
+    return false;
+  }
+  try
+  {
+    const cw::Pipeline p = this->pipelineForSave(width, height);
+    cw::WritePng(cw::RenderPipelineView(p.View, this->Processed, this->Shown), path.toStdString());
+  }
+  catch (const std::exception& e)
+  {
+    this->fail(tr("Cannot export image"), QString::fromStdString(e.what()));
+    return false;
+  }
+  emit this->statusMessage(tr("Image exported to %1").arg(path));
+  return true;
+}
+
+void qCwStudioController::startAutoRig()
+{
+  if (!this->Source)
+  {
+    this->fail(tr("Auto-rig"), tr("Open a model first."));
+    return;
+  }
+  if (this->Worker)
+  {
+    return;
+  }
+  // The worker gets its own copy of the meshes: the GUI thread keeps rendering the model.
+  std::vector<cw::RawPart> parts;
+  for (unsigned int i = 0; i < cw::GetNumberOfParts(this->Source); ++i)
+  {
+    cw::RawPart p;
+    p.Name = cw::GetPartName(this->Source, i);
+    p.Mesh = vtkSmartPointer<vtkPolyData>::New();
+    p.Mesh->DeepCopy(cw::GetPartMesh(this->Source, i));
+    parts.push_back(p);
+  }
+  auto copy = cw::BuildModel(parts);
+  // User-chosen types survive a re-rig.
+  cw::RigModelOptions options;
+  if (this->Doc.Rig)
+  {
+    for (const cw::RigPart& p : this->Doc.Rig->Parts)
+    {
+      if (!p.Auto)
+      {
+        options.Types[p.Name] = p.Type;
+      }
+    }
+  }
+  this->Cancel = std::make_shared<std::atomic<bool>>(false);
+  auto cancel = this->Cancel;
+  const std::string modelName = this->ModelPath.toStdString();
+  emit this->rigProgress(0, int(parts.size()));
+  this->Worker = std::make_unique<std::thread>(
+    [this, copy, options, cancel, modelName]() mutable
+    {
+      options.Progress = [this, cancel](unsigned int done, unsigned int total)
+      {
+        if (cancel->load())
+        {
+          throw RigCancelled();
+        }
+        QMetaObject::invokeMethod(
+          this, [this, done, total]() { emit this->rigProgress(int(done), int(total)); },
+          Qt::QueuedConnection);
+      };
+      std::shared_ptr<cw::Rig> rig;
+      bool cancelled = false;
+      QString error;
+      try
+      {
+        rig = std::make_shared<cw::Rig>(cw::RigModel(copy, modelName, options));
+        cancelled = cancel->load();
+      }
+      catch (const RigCancelled&)
+      {
+        cancelled = true;
+      }
+      catch (const std::exception& e)
+      {
+        error = QString::fromStdString(e.what());
+      }
+      QMetaObject::invokeMethod(
+        this, [this, rig, cancelled, error]() { this->finishRig(rig, cancelled, error); },
+        Qt::QueuedConnection);
+    });
+}
+
+void qCwStudioController::cancelAutoRig()
+{
+  if (this->Cancel)
+  {
+    this->Cancel->store(true);
+  }
+}
+
+void qCwStudioController::finishRig(
+  std::shared_ptr<cw::Rig> rig, bool cancelled, const QString& error)
+{
+  if (this->Worker)
+  {
+    this->Worker->join();
+    this->Worker.reset();
+  }
+  if (cancelled || !rig)
+  {
+    if (!error.isEmpty())
+    {
+      this->fail(tr("Auto-rig failed"), error);
+    }
+    else
+    {
+      emit this->statusMessage(tr("Auto-rig cancelled; the rig is unchanged"));
+    }
+    emit this->rigFinished(false);
+    return;
+  }
+  qCwStudioDocument d = this->Doc;
+  if (d.Rig)
+  {
+    rig->Views = d.Rig->Views; // saved views survive a re-rig
+  }
+  d.Rig = *rig;
+  const bool ok = this->commit(tr("Auto-rig"), d);
+  emit this->statusMessage(tr("Auto-rig: %1 parts typed").arg(rig->Parts.size()));
+  emit this->rigFinished(ok);
+}

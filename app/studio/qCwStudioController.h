@@ -1,0 +1,155 @@
+// The studio's non-widget controller (Slicer's "Logic"; Li et al. 2007, sections 6 and 7): it
+// owns the document — the model, its rig, the pipeline (filter steps and the view: style,
+// labels, hidden parts, colours, camera) — runs the pipeline, rigs on a worker thread, and
+// records every edit on a QUndoStack as a before/after snapshot of the document. Widgets call
+// its slots and redraw on its signals; no geometry code lives in a widget.
+//
+// The document is exactly what a pipeline file holds plus the rig, so "Save pipeline" writes
+// what the view shows and `cutaway pipeline run` renders it headless.
+//
+// Plug-in points for the cut and expose work (issues 4 and 5): RunPipeline already applies
+// "cut" steps (exact, capped cuts from the rig's mappings), so a cut editor edits a step's
+// parameters through setStepParameter(), undoable; "expose" will set them from the inset
+// solver the same way.
+#ifndef qCwStudioController_h
+#define qCwStudioController_h
+
+#include "cwInputError.h"
+#include "cwPipeline.h"
+#include "cwRig.h"
+
+#include <QObject>
+#include <QString>
+#include <QUndoStack>
+
+#include <vtkPartitionedDataSetCollection.h>
+#include <vtkSmartPointer.h>
+
+#include <atomic>
+#include <memory>
+#include <optional>
+#include <thread>
+
+/// Everything an edit can change; undo restores a whole snapshot.
+struct qCwStudioDocument
+{
+  cw::Pipeline Pipeline;
+  std::optional<cw::Rig> Rig;
+};
+
+class qCwStudioController : public QObject
+{
+  Q_OBJECT
+public:
+  explicit qCwStudioController(QObject* parent = nullptr);
+  ~qCwStudioController() override;
+
+  // --- model ------------------------------------------------------------------------------
+  /// Reads a model (any format ReadModel knows); resets rig, pipeline and undo history.
+  /// false (and errorOccurred) when it cannot be read.
+  bool openModel(const QString& path);
+  bool hasModel() const { return this->Source != nullptr; }
+  QString modelPath() const { return this->ModelPath; }
+  /// The model as read.
+  vtkPartitionedDataSetCollection* sourceModel() const { return this->Source; }
+  /// After the enabled pipeline steps (all parts).
+  vtkPartitionedDataSetCollection* processedModel() const { return this->Processed; }
+  /// What the view draws: processedModel() without hidden parts, with colour overrides.
+  vtkPartitionedDataSetCollection* shownModel() const { return this->Shown; }
+  unsigned int partCount() const;
+  QString partName(unsigned int i) const;
+  bool isPartVisible(unsigned int i) const;
+  /// The part's colour as shown (override, file colour or palette).
+  std::array<double, 3> partColor(unsigned int i) const;
+
+  // --- document ---------------------------------------------------------------------------
+  const qCwStudioDocument& document() const { return this->Doc; }
+  const cw::Pipeline& pipeline() const { return this->Doc.Pipeline; }
+  const std::optional<cw::Rig>& rig() const { return this->Doc.Rig; }
+  QUndoStack* undoStack() { return &this->Undo; }
+  /// The camera the view shows (the view keeps it current); saved in views and pipelines.
+  const cw::CameraParameters& camera() const { return this->Camera; }
+  void setCamera(const cw::CameraParameters& camera) { this->Camera = camera; }
+  /// The message of the last error reported (for tests and the status bar).
+  QString lastError() const { return this->LastError; }
+
+  // --- rigging ----------------------------------------------------------------------------
+  bool isRigging() const { return this->Worker != nullptr; }
+
+  // --- pipeline file ----------------------------------------------------------------------
+  /// The pipeline with the current camera and the given view size, paths absolute.
+  cw::Pipeline pipelineForSave(int width, int height) const;
+
+public slots:
+  // Every edit below is one undoable command; false = rejected (errorOccurred says why).
+  bool setPartVisible(unsigned int i, bool visible);
+  bool setPartColor(unsigned int i, const std::array<double, 3>& rgb);
+  /// type: "box", "long_tube", "short_tube", "shell", or "auto" (the automatic type again).
+  /// Re-rigs that part (synchronously: one part) with the given type.
+  bool setPartType(unsigned int i, const QString& type);
+  bool setIllustrative(bool on);
+  bool setLabels(bool on);
+  /// Saves the current camera as a view of the rig (section 6, "good views").
+  bool saveView(const QString& name);
+  bool removeView(int index);
+  /// Moves the camera to a saved view of the rig (not an edit).
+  bool showView(int index);
+
+  bool addStep(const QString& type, int index = -1);
+  bool removeStep(int index);
+  bool moveStep(int from, int to);
+  bool setStepEnabled(int index, bool enabled);
+  bool setStepParameter(int index, const QString& name, const cw::PipelineValue& value);
+  bool setStepParts(int index, const QStringList& parts);
+
+  bool loadRig(const QString& path);
+  bool saveRig(const QString& path);
+  bool loadPipeline(const QString& path);
+  bool savePipeline(const QString& path, int width, int height);
+  /// Renders the view offscreen at width x height with the current camera, the same
+  /// renderer `cutaway pipeline run` uses, and writes a PNG.
+  bool exportImage(const QString& path, int width, int height);
+
+  /// Auto-rig on a worker thread (section 6); progress and the result come back as signals.
+  void startAutoRig();
+  /// Stops after the part being rigged; the rig is left as it was.
+  void cancelAutoRig();
+
+signals:
+  void modelChanged(); ///< a new model: rebuild the tree, reset the camera
+  void sceneChanged(); ///< what the view draws changed (parts, styles, pipeline)
+  void rigChanged();   ///< types, mappings or views changed
+  void pipelineChanged();
+  void cameraChanged(); ///< the controller moved the camera (new model, view, pipeline)
+  void rigProgress(int done, int total);
+  void rigFinished(bool ok); ///< false: cancelled or failed
+  void errorOccurred(const QString& title, const QString& message);
+  void statusMessage(const QString& message);
+
+private:
+  friend class qCwStudioCommand;
+  /// Applies a document (from an edit, undo or redo) and recomputes what depends on it.
+  void applyDocument(const qCwStudioDocument& doc);
+  /// Pushes an edit: before = the current document, after = the given one. The pipeline is
+  /// run first; an edit whose pipeline fails is rejected.
+  bool commit(const QString& text, const qCwStudioDocument& after);
+  /// Recomputes Processed and Shown; false (model untouched) on a pipeline error.
+  bool runPipeline(const qCwStudioDocument& doc, QString* error);
+  void fail(const QString& title, const QString& message);
+  void finishRig(std::shared_ptr<cw::Rig> rig, bool cancelled, const QString& error);
+
+  QString ModelPath;
+  vtkSmartPointer<vtkPartitionedDataSetCollection> Source;
+  vtkSmartPointer<vtkPartitionedDataSetCollection> Processed;
+  vtkSmartPointer<vtkPartitionedDataSetCollection> Shown;
+  qCwStudioDocument Doc;
+  cw::CameraParameters Camera;
+  QUndoStack Undo;
+  QString LastError;
+  bool Applying = false;
+
+  std::unique_ptr<std::thread> Worker;
+  std::shared_ptr<std::atomic<bool>> Cancel;
+};
+
+#endif

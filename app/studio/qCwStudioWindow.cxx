@@ -1,0 +1,940 @@
+#include "qCwStudioWindow.h"
+
+#include "cwFilterRegistry.h"
+#include "cwIllustrationRenderer.h"
+#include "cwModelRenderer.h"
+#include "cwPipelineView.h"
+#include "cwRigRenderer.h"
+#include "vtkCwIllustrationPass.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCheckBox>
+#include <QCloseEvent>
+#include <QColorDialog>
+#include <QComboBox>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QImage>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QMenu>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSettings>
+#include <QSpinBox>
+#include <QStatusBar>
+#include <QTreeWidget>
+#include <QUndoStack>
+#include <QVBoxLayout>
+
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkActor.h>
+#include <vtkActorCollection.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkRenderer.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <cstring>
+
+namespace
+{
+
+const int PartIndexRole = Qt::UserRole + 1;
+const int MaxRecent = 8;
+
+QIcon Swatch(const std::array<double, 3>& rgb)
+{
+  QPixmap pm(14, 14);
+  pm.fill(QColor::fromRgbF(rgb[0], rgb[1], rgb[2]));
+  return QIcon(pm);
+}
+
+void OnEndInteraction(vtkObject*, unsigned long, void* clientData, void*)
+{
+  static_cast<qCwStudioWindow*>(clientData)->interactionEnded();
+}
+
+QString ValueText(const cw::PipelineValue& v)
+{
+  switch (v.Type)
+  {
+    case cw::PipelineValue::Kind::Bool:
+      return v.Bool ? "true" : "false";
+    case cw::PipelineValue::Kind::String:
+      return QString::fromStdString(v.String);
+    case cw::PipelineValue::Kind::Vector:
+      return QString("%1 %2 %3").arg(v.Vector[0]).arg(v.Vector[1]).arg(v.Vector[2]);
+    default:
+      return QString::number(v.Number);
+  }
+}
+
+} // namespace
+
+qCwStudioWindow::qCwStudioWindow(QWidget* parent)
+  : QMainWindow(parent)
+{
+  this->setObjectName("CutawayStudio");
+  this->setWindowTitle(tr("Cutaway Studio"));
+  this->setAcceptDrops(true);
+  this->Controller = new qCwStudioController(this);
+
+  this->View = new QVTKOpenGLNativeWidget(this);
+  this->View->setObjectName("view");
+  this->RenderWindow = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
+  this->RenderWindow->SetMultiSamples(0); // the same pixels as the offscreen renders
+  this->View->setRenderWindow(this->RenderWindow);
+  this->Renderer = vtkSmartPointer<vtkRenderer>::New();
+  this->Renderer->SetBackground(1, 1, 1);
+  this->RenderWindow->AddRenderer(this->Renderer);
+  vtkNew<vtkInteractorStyleTrackballCamera> style;
+  this->RenderWindow->GetInteractor()->SetInteractorStyle(style);
+  vtkNew<vtkCallbackCommand> end;
+  end->SetCallback(OnEndInteraction);
+  end->SetClientData(this);
+  style->AddObserver(vtkCommand::EndInteractionEvent, end);
+  this->setCentralWidget(this->View);
+
+  this->buildActions();
+  this->buildDocks();
+
+  this->Progress = new QProgressBar(this);
+  this->Progress->setObjectName("rigProgress");
+  this->Progress->setMaximumWidth(200);
+  this->Progress->hide();
+  this->CancelButton = new QPushButton(tr("Cancel"), this);
+  this->CancelButton->setObjectName("cancelRig");
+  this->CancelButton->hide();
+  this->statusBar()->addPermanentWidget(this->Progress);
+  this->statusBar()->addPermanentWidget(this->CancelButton);
+  connect(this->CancelButton, &QPushButton::clicked, this->Controller,
+    &qCwStudioController::cancelAutoRig);
+
+  qCwStudioController* c = this->Controller;
+  connect(c, &qCwStudioController::modelChanged, this, &qCwStudioWindow::refreshTree);
+  connect(c, &qCwStudioController::sceneChanged, this, &qCwStudioWindow::rebuildScene);
+  connect(c, &qCwStudioController::rigChanged, this, &qCwStudioWindow::refreshTreeTypes);
+  connect(c, &qCwStudioController::rigChanged, this, &qCwStudioWindow::refreshViews);
+  connect(c, &qCwStudioController::pipelineChanged, this, &qCwStudioWindow::refreshSteps);
+  connect(c, &qCwStudioController::cameraChanged, this, &qCwStudioWindow::applyControllerCamera);
+  connect(c, &qCwStudioController::errorOccurred, this, &qCwStudioWindow::showError);
+  connect(c, &qCwStudioController::statusMessage, this,
+    [this](const QString& m) { this->statusBar()->showMessage(m, 8000); });
+  connect(c, &qCwStudioController::rigProgress, this, &qCwStudioWindow::onRigProgress);
+  connect(c, &qCwStudioController::rigFinished, this, &qCwStudioWindow::onRigFinished);
+
+  QSettings settings;
+  this->restoreGeometry(settings.value("window/geometry").toByteArray());
+  this->restoreState(settings.value("window/state").toByteArray());
+  if (settings.value("window/geometry").isNull())
+  {
+    this->resize(1280, 800);
+  }
+  this->refreshRecentMenu();
+}
+
+qCwStudioWindow::~qCwStudioWindow() = default;
+
+void qCwStudioWindow::buildActions()
+{
+  auto add = [this](QMenu* menu, const QString& name, const QString& text,
+               const QKeySequence& key = QKeySequence())
+  {
+    QAction* a = menu->addAction(text);
+    a->setObjectName(name);
+    if (!key.isEmpty())
+    {
+      a->setShortcut(key);
+    }
+    return a;
+  };
+  qCwStudioController* c = this->Controller;
+
+  QMenu* file = this->menuBar()->addMenu(tr("&File"));
+  connect(add(file, "actionOpen", tr("&Open model..."), QKeySequence::Open), &QAction::triggered,
+    this,
+    [this]()
+    {
+      const QString path = QFileDialog::getOpenFileName(this, tr("Open model"), QString(),
+        tr("Models (*.glb *.gltf *.obj *.ply *.stl *.off *.vtk *.vtp *.wrl *.mrml);;All (*)"));
+      if (!path.isEmpty())
+      {
+        this->openFile(path);
+      }
+    });
+  this->RecentMenu = file->addMenu(tr("Open &recent"));
+  this->RecentMenu->setObjectName("menuRecent");
+  file->addSeparator();
+  connect(add(file, "actionLoadRig", tr("&Load rig...")), &QAction::triggered, this,
+    [this, c]()
+    {
+      const QString path =
+        QFileDialog::getOpenFileName(this, tr("Load rig"), QString(), tr("Rig (*.json)"));
+      if (!path.isEmpty())
+      {
+        c->loadRig(path);
+      }
+    });
+  connect(add(file, "actionSaveRig", tr("&Save rig..."), QKeySequence::Save), &QAction::triggered,
+    this,
+    [this, c]()
+    {
+      const QString path =
+        QFileDialog::getSaveFileName(this, tr("Save rig"), QString(), tr("Rig (*.json)"));
+      if (!path.isEmpty())
+      {
+        c->saveRig(path);
+      }
+    });
+  connect(add(file, "actionLoadPipeline", tr("Load &pipeline...")), &QAction::triggered, this,
+    [this]()
+    {
+      const QString path =
+        QFileDialog::getOpenFileName(this, tr("Load pipeline"), QString(), tr("Pipeline (*.json)"));
+      if (!path.isEmpty())
+      {
+        this->openFile(path);
+      }
+    });
+  connect(add(file, "actionSavePipeline", tr("Save p&ipeline...")), &QAction::triggered, this,
+    [this, c]()
+    {
+      const QString path =
+        QFileDialog::getSaveFileName(this, tr("Save pipeline"), QString(), tr("Pipeline (*.json)"));
+      if (!path.isEmpty())
+      {
+        this->storeCamera();
+        c->savePipeline(path, this->View->width(), this->View->height());
+      }
+    });
+  connect(add(file, "actionExportImage", tr("&Export image...")), &QAction::triggered, this,
+    [this, c]()
+    {
+      const QString path =
+        QFileDialog::getSaveFileName(this, tr("Export image"), QString(), tr("PNG (*.png)"));
+      if (!path.isEmpty())
+      {
+        this->storeCamera();
+        c->exportImage(path, this->View->width(), this->View->height());
+      }
+    });
+  file->addSeparator();
+  connect(add(file, "actionQuit", tr("&Quit"), QKeySequence::Quit), &QAction::triggered, this,
+    &QWidget::close);
+
+  QMenu* edit = this->menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = c->undoStack()->createUndoAction(this, tr("&Undo"));
+  undo->setObjectName("actionUndo");
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = c->undoStack()->createRedoAction(this, tr("&Redo"));
+  redo->setObjectName("actionRedo");
+  redo->setShortcut(QKeySequence::Redo);
+  edit->addAction(undo);
+  edit->addAction(redo);
+
+  QMenu* view = this->menuBar()->addMenu(tr("&View"));
+  this->Illustrative = add(view, "actionIllustrative", tr("&Illustrative style"));
+  this->Illustrative->setCheckable(true);
+  connect(this->Illustrative, &QAction::toggled, c, &qCwStudioController::setIllustrative);
+  this->Labels = add(view, "actionLabels", tr("&Labels"));
+  this->Labels->setCheckable(true);
+  connect(this->Labels, &QAction::toggled, c, &qCwStudioController::setLabels);
+  this->ShowMappings = add(view, "actionShowMappings", tr("Show &mappings"));
+  this->ShowMappings->setCheckable(true);
+  connect(this->ShowMappings, &QAction::toggled, this, &qCwStudioWindow::rebuildScene);
+  connect(add(view, "actionResetCamera", tr("&Reset camera")), &QAction::triggered, this,
+    [this, c]()
+    {
+      if (c->hasModel())
+      {
+        c->setCamera(cw::DefaultCamera(c->sourceModel()));
+        this->applyControllerCamera();
+      }
+    });
+
+  QMenu* rig = this->menuBar()->addMenu(tr("&Rig"));
+  connect(add(rig, "actionAutoRig", tr("&Auto-rig")), &QAction::triggered, c,
+    &qCwStudioController::startAutoRig);
+  connect(add(rig, "actionCancelRig", tr("&Cancel auto-rig")), &QAction::triggered, c,
+    &qCwStudioController::cancelAutoRig);
+}
+
+void qCwStudioWindow::buildDocks()
+{
+  qCwStudioController* c = this->Controller;
+
+  // Parts: hierarchy, visibility, colour, type with confidence.
+  this->PartTree = new QTreeWidget(this);
+  this->PartTree->setObjectName("partTree");
+  this->PartTree->setHeaderLabels({ tr("Part"), tr("Type"), tr("Confidence") });
+  this->PartTree->setContextMenuPolicy(Qt::CustomContextMenu);
+  this->PartTree->header()->setStretchLastSection(false);
+  this->PartTree->header()->setSectionResizeMode(0, QHeaderView::Stretch);
+  this->PartTree->header()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
+  this->PartTree->header()->setSectionResizeMode(2, QHeaderView::ResizeToContents);
+  connect(this->PartTree, &QTreeWidget::itemChanged, this, &qCwStudioWindow::onPartItemChanged);
+  connect(this->PartTree, &QWidget::customContextMenuRequested, this,
+    &qCwStudioWindow::onPartContextMenu);
+  auto* parts = new QDockWidget(tr("Parts"), this);
+  parts->setObjectName("dockParts");
+  parts->setWidget(this->PartTree);
+  this->addDockWidget(Qt::LeftDockWidgetArea, parts);
+
+  // Pipeline browser: source, steps (checked = enabled), add/remove/reorder, properties.
+  auto* pipe = new QWidget(this);
+  auto* pl = new QVBoxLayout(pipe);
+  this->SourceLabel = new QLabel(tr("Source: (no model)"), pipe);
+  pl->addWidget(this->SourceLabel);
+  this->StepList = new QListWidget(pipe);
+  this->StepList->setObjectName("stepList");
+  pl->addWidget(this->StepList);
+  auto* row = new QHBoxLayout();
+  this->FilterChooser = new QComboBox(pipe);
+  this->FilterChooser->setObjectName("filterChooser");
+  for (const cw::FilterDescription& f : cw::FilterRegistry())
+  {
+    this->FilterChooser->addItem(QString::fromStdString(f.Label), QString::fromStdString(f.Type));
+    this->FilterChooser->setItemData(this->FilterChooser->count() - 1,
+      QString::fromStdString(f.VtkClass + ": " + f.Help), Qt::ToolTipRole);
+  }
+  this->AddStepButton = new QPushButton(tr("Add"), pipe);
+  this->AddStepButton->setObjectName("addStep");
+  auto* remove = new QPushButton(tr("Remove"), pipe);
+  remove->setObjectName("removeStep");
+  auto* up = new QPushButton(tr("Up"), pipe);
+  up->setObjectName("stepUp");
+  auto* down = new QPushButton(tr("Down"), pipe);
+  down->setObjectName("stepDown");
+  row->addWidget(this->FilterChooser, 1);
+  row->addWidget(this->AddStepButton);
+  pl->addLayout(row);
+  auto* row2 = new QHBoxLayout();
+  row2->addWidget(remove);
+  row2->addWidget(up);
+  row2->addWidget(down);
+  pl->addLayout(row2);
+  this->Properties = new QWidget(pipe);
+  this->Properties->setObjectName("properties");
+  this->PropertiesLayout = new QFormLayout(this->Properties);
+  pl->addWidget(this->Properties);
+  pl->addStretch(1);
+  connect(this->AddStepButton, &QPushButton::clicked, this,
+    [this, c]()
+    {
+      const int at = this->currentStep() < 0 ? -1 : this->currentStep() + 1;
+      if (c->addStep(this->FilterChooser->currentData().toString(), at))
+      {
+        this->StepList->setCurrentRow(at < 0 ? this->StepList->count() - 1 : at);
+      }
+    });
+  connect(remove, &QPushButton::clicked, this, [this, c]() { c->removeStep(this->currentStep()); });
+  connect(up, &QPushButton::clicked, this,
+    [this, c]()
+    {
+      const int i = this->currentStep();
+      if (c->moveStep(i, i - 1))
+      {
+        this->StepList->setCurrentRow(i - 1);
+      }
+    });
+  connect(down, &QPushButton::clicked, this,
+    [this, c]()
+    {
+      const int i = this->currentStep();
+      if (c->moveStep(i, i + 1))
+      {
+        this->StepList->setCurrentRow(i + 1);
+      }
+    });
+  connect(
+    this->StepList, &QListWidget::currentRowChanged, this, &qCwStudioWindow::refreshProperties);
+  connect(this->StepList, &QListWidget::itemChanged, this,
+    [this, c](QListWidgetItem* item)
+    {
+      if (!this->Refreshing)
+      {
+        c->setStepEnabled(this->StepList->row(item), item->checkState() == Qt::Checked);
+      }
+    });
+  auto* pipeDock = new QDockWidget(tr("Pipeline"), this);
+  pipeDock->setObjectName("dockPipeline");
+  pipeDock->setWidget(pipe);
+  this->addDockWidget(Qt::RightDockWidgetArea, pipeDock);
+
+  // Saved views of the rig.
+  auto* views = new QWidget(this);
+  auto* vl = new QVBoxLayout(views);
+  this->ViewList = new QListWidget(views);
+  this->ViewList->setObjectName("viewList");
+  vl->addWidget(this->ViewList);
+  auto* vrow = new QHBoxLayout();
+  this->ViewName = new QLineEdit(views);
+  this->ViewName->setObjectName("viewName");
+  this->ViewName->setPlaceholderText(tr("view name"));
+  this->SaveViewButton = new QPushButton(tr("Save view"), views);
+  this->SaveViewButton->setObjectName("saveView");
+  vrow->addWidget(this->ViewName, 1);
+  vrow->addWidget(this->SaveViewButton);
+  vl->addLayout(vrow);
+  connect(this->SaveViewButton, &QPushButton::clicked, this,
+    [this, c]()
+    {
+      this->storeCamera();
+      if (c->saveView(this->ViewName->text()))
+      {
+        this->ViewName->clear();
+      }
+    });
+  connect(this->ViewList, &QListWidget::itemDoubleClicked, this,
+    [this, c](QListWidgetItem* item) { c->showView(this->ViewList->row(item)); });
+  auto* viewDock = new QDockWidget(tr("Views"), this);
+  viewDock->setObjectName("dockViews");
+  viewDock->setWidget(views);
+  this->addDockWidget(Qt::LeftDockWidgetArea, viewDock);
+  this->resizeDocks({ parts, pipeDock }, { 380, 340 }, Qt::Horizontal);
+  this->resizeDocks({ parts, viewDock }, { 560, 200 }, Qt::Vertical);
+}
+
+QTreeWidgetItem* qCwStudioWindow::partItem(unsigned int i) const
+{
+  for (QTreeWidgetItemIterator it(this->PartTree); *it; ++it)
+  {
+    if ((*it)->data(0, PartIndexRole).isValid() && (*it)->data(0, PartIndexRole).toUInt() == i)
+    {
+      return *it;
+    }
+  }
+  return nullptr;
+}
+
+void qCwStudioWindow::refreshTree()
+{
+  this->Refreshing = true;
+  this->PartTree->clear();
+  qCwStudioController* c = this->Controller;
+  std::map<QString, QTreeWidgetItem*> groups;
+  for (unsigned int i = 0; i < c->partCount(); ++i)
+  {
+    QTreeWidgetItem* parent = nullptr;
+    QString key;
+    for (const std::string& g : cw::GetPartGroups(c->sourceModel(), i))
+    {
+      key += "/" + QString::fromStdString(g);
+      auto found = groups.find(key);
+      if (found == groups.end())
+      {
+        auto* item = parent ? new QTreeWidgetItem(parent) : new QTreeWidgetItem(this->PartTree);
+        item->setText(0, QString::fromStdString(g));
+        item->setExpanded(true);
+        found = groups.emplace(key, item).first;
+      }
+      parent = found->second;
+    }
+    auto* item = parent ? new QTreeWidgetItem(parent) : new QTreeWidgetItem(this->PartTree);
+    item->setText(0, c->partName(i));
+    item->setData(0, PartIndexRole, i);
+    item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
+    item->setCheckState(0, c->isPartVisible(i) ? Qt::Checked : Qt::Unchecked);
+    item->setIcon(0, Swatch(c->partColor(i)));
+  }
+  this->PartTree->expandAll();
+  this->SourceLabel->setText(tr("Source: %1").arg(QFileInfo(c->modelPath()).fileName()));
+  this->setWindowTitle(tr("Cutaway Studio - %1").arg(QFileInfo(c->modelPath()).fileName()));
+  this->Refreshing = false;
+  this->refreshTreeTypes();
+}
+
+void qCwStudioWindow::refreshTreeTypes()
+{
+  this->Refreshing = true;
+  qCwStudioController* c = this->Controller;
+  for (unsigned int i = 0; i < c->partCount(); ++i)
+  {
+    QTreeWidgetItem* item = this->partItem(i);
+    if (!item)
+    {
+      continue;
+    }
+    item->setCheckState(0, c->isPartVisible(i) ? Qt::Checked : Qt::Unchecked);
+    item->setIcon(0, Swatch(c->partColor(i)));
+    item->setText(1, QString());
+    item->setText(2, QString());
+    if (!c->rig())
+    {
+      continue;
+    }
+    for (const cw::RigPart& p : c->rig()->Parts)
+    {
+      if (QString::fromStdString(p.Name) == c->partName(i))
+      {
+        item->setText(1, QString(cw::PartTypeName(p.Type)) + (p.Auto ? "" : tr(" (user)")));
+        item->setText(2, QString::number(p.Confidence, 'f', 2));
+      }
+    }
+  }
+  if (this->Illustrative->isChecked() != (c->pipeline().View.Style == "illustrative"))
+  {
+    QSignalBlocker b(this->Illustrative);
+    this->Illustrative->setChecked(c->pipeline().View.Style == "illustrative");
+  }
+  if (this->Labels->isChecked() != c->pipeline().View.Labels)
+  {
+    QSignalBlocker b(this->Labels);
+    this->Labels->setChecked(c->pipeline().View.Labels);
+  }
+  this->Refreshing = false;
+}
+
+void qCwStudioWindow::onPartItemChanged(QTreeWidgetItem* item, int column)
+{
+  if (this->Refreshing || column != 0 || !item->data(0, PartIndexRole).isValid())
+  {
+    return;
+  }
+  const unsigned int i = item->data(0, PartIndexRole).toUInt();
+  const bool visible = item->checkState(0) == Qt::Checked;
+  if (visible != this->Controller->isPartVisible(i))
+  {
+    this->Controller->setPartVisible(i, visible);
+  }
+}
+
+void qCwStudioWindow::onPartContextMenu(const QPoint& pos)
+{
+  QTreeWidgetItem* item = this->PartTree->itemAt(pos);
+  if (!item || !item->data(0, PartIndexRole).isValid())
+  {
+    return;
+  }
+  const unsigned int i = item->data(0, PartIndexRole).toUInt();
+  qCwStudioController* c = this->Controller;
+  QMenu menu(this);
+  QAction* color = menu.addAction(tr("Colour..."));
+  QMenu* type = menu.addMenu(tr("Type"));
+  for (const char* t : { "box", "long_tube", "short_tube", "shell", "auto" })
+  {
+    QAction* a = type->addAction(QString::fromLatin1(t));
+    connect(
+      a, &QAction::triggered, this, [c, i, t]() { c->setPartType(i, QString::fromLatin1(t)); });
+  }
+  type->setEnabled(bool(c->rig()));
+  QAction* chosen = menu.exec(this->PartTree->viewport()->mapToGlobal(pos));
+  if (chosen == color)
+  {
+    const auto rgb = c->partColor(i);
+    const QColor q = QColorDialog::getColor(QColor::fromRgbF(rgb[0], rgb[1], rgb[2]), this);
+    if (q.isValid())
+    {
+      c->setPartColor(i, { { q.redF(), q.greenF(), q.blueF() } });
+    }
+  }
+}
+
+int qCwStudioWindow::currentStep() const
+{
+  return this->StepList->currentRow();
+}
+
+void qCwStudioWindow::refreshSteps()
+{
+  this->Refreshing = true;
+  const int current = this->StepList->currentRow();
+  this->StepList->clear();
+  for (const cw::PipelineStep& s : this->Controller->pipeline().Steps)
+  {
+    const cw::FilterDescription* f = cw::FindFilter(s.Type);
+    QString text = f ? QString::fromStdString(f->Label) : QString::fromStdString(s.Type);
+    if (!s.Parts.empty())
+    {
+      text += tr(" (%1 parts)").arg(s.Parts.size());
+    }
+    auto* item = new QListWidgetItem(text, this->StepList);
+    item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
+    item->setCheckState(s.Enabled ? Qt::Checked : Qt::Unchecked);
+  }
+  this->StepList->setCurrentRow(std::min(current, this->StepList->count() - 1));
+  this->Refreshing = false;
+  this->refreshProperties();
+}
+
+void qCwStudioWindow::refreshProperties()
+{
+  while (this->PropertiesLayout->rowCount() > 0)
+  {
+    this->PropertiesLayout->removeRow(0);
+  }
+  const int index = this->currentStep();
+  const auto& steps = this->Controller->pipeline().Steps;
+  if (index < 0 || index >= int(steps.size()))
+  {
+    return;
+  }
+  const cw::PipelineStep& step = steps[index];
+  const cw::FilterDescription* f = cw::FindFilter(step.Type);
+  if (!f)
+  {
+    return;
+  }
+  qCwStudioController* c = this->Controller;
+  auto* title =
+    new QLabel(QString("<b>%1</b> (%2)")
+                 .arg(QString::fromStdString(f->Label), QString::fromStdString(f->VtkClass)));
+  title->setToolTip(QString::fromStdString(f->Help));
+  this->PropertiesLayout->addRow(title);
+  for (const cw::ParameterDescription& p : f->Parameters)
+  {
+    const auto given = step.Parameters.find(p.Name);
+    const cw::PipelineValue v = given != step.Parameters.end() ? given->second : p.Default;
+    const QString name = QString::fromStdString(p.Name);
+    QWidget* editor = nullptr;
+    using K = cw::ParameterDescription::Kind;
+    switch (p.Type)
+    {
+      case K::Bool:
+      {
+        auto* box = new QCheckBox();
+        box->setChecked(v.Bool);
+        connect(box, &QCheckBox::toggled, this,
+          [c, index, name](bool on)
+          { c->setStepParameter(index, name, cw::PipelineValue::FromBool(on)); });
+        editor = box;
+        break;
+      }
+      case K::Int:
+      {
+        auto* spin = new QSpinBox();
+        spin->setRange(int(p.Min), int(p.Max));
+        spin->setValue(int(v.Number));
+        spin->setKeyboardTracking(false);
+        connect(spin, &QSpinBox::editingFinished, this,
+          [c, index, name, spin]()
+          { c->setStepParameter(index, name, cw::PipelineValue::FromNumber(spin->value())); });
+        editor = spin;
+        break;
+      }
+      case K::Double:
+      {
+        auto* spin = new QDoubleSpinBox();
+        spin->setDecimals(4);
+        spin->setRange(p.Min, p.Max);
+        spin->setSingleStep((p.Max - p.Min) / 100.0);
+        spin->setValue(v.Number);
+        spin->setKeyboardTracking(false);
+        connect(spin, &QDoubleSpinBox::editingFinished, this,
+          [c, index, name, spin]()
+          { c->setStepParameter(index, name, cw::PipelineValue::FromNumber(spin->value())); });
+        editor = spin;
+        break;
+      }
+      case K::Vector:
+      {
+        auto* w = new QWidget();
+        auto* h = new QHBoxLayout(w);
+        h->setContentsMargins(0, 0, 0, 0);
+        std::array<QDoubleSpinBox*, 3> spins{};
+        for (int k = 0; k < 3; ++k)
+        {
+          spins[k] = new QDoubleSpinBox(w);
+          spins[k]->setDecimals(3);
+          spins[k]->setRange(-1e6, 1e6);
+          spins[k]->setValue(v.Vector[k]);
+          spins[k]->setKeyboardTracking(false);
+          h->addWidget(spins[k]);
+        }
+        for (int k = 0; k < 3; ++k)
+        {
+          connect(spins[k], &QDoubleSpinBox::editingFinished, this,
+            [c, index, name, spins]()
+            {
+              c->setStepParameter(index, name,
+                cw::PipelineValue::FromVector(
+                  { { spins[0]->value(), spins[1]->value(), spins[2]->value() } }));
+            });
+        }
+        editor = w;
+        break;
+      }
+      case K::Choice:
+      {
+        auto* combo = new QComboBox();
+        for (const std::string& choice : p.Choices)
+        {
+          combo->addItem(QString::fromStdString(choice));
+        }
+        combo->setCurrentText(QString::fromStdString(v.String));
+        connect(combo, &QComboBox::textActivated, this,
+          [c, index, name](const QString& t)
+          { c->setStepParameter(index, name, cw::PipelineValue::FromString(t.toStdString())); });
+        editor = combo;
+        break;
+      }
+    }
+    editor->setObjectName(name);
+    editor->setToolTip(
+      QString::fromStdString(p.Help) + tr(" (default %1)").arg(ValueText(p.Default)));
+    this->PropertiesLayout->addRow(name, editor);
+  }
+  auto* partsEdit = new QLineEdit();
+  partsEdit->setObjectName("parts");
+  QStringList names;
+  for (const std::string& s : step.Parts)
+  {
+    names << QString::fromStdString(s);
+  }
+  partsEdit->setText(names.join(", "));
+  partsEdit->setPlaceholderText(tr("all parts"));
+  partsEdit->setToolTip(tr("Comma-separated part names the step applies to; empty = all"));
+  connect(partsEdit, &QLineEdit::editingFinished, this,
+    [c, index, partsEdit]()
+    {
+      QStringList list;
+      for (const QString& s : partsEdit->text().split(',', Qt::SkipEmptyParts))
+      {
+        list << s.trimmed();
+      }
+      c->setStepParts(index, list);
+    });
+  this->PropertiesLayout->addRow(tr("parts"), partsEdit);
+}
+
+void qCwStudioWindow::refreshViews()
+{
+  this->ViewList->clear();
+  if (!this->Controller->rig())
+  {
+    return;
+  }
+  for (const cw::RigView& v : this->Controller->rig()->Views)
+  {
+    this->ViewList->addItem(QString::fromStdString(v.Name));
+  }
+}
+
+void qCwStudioWindow::storeCamera()
+{
+  vtkCamera* cam = this->Renderer->GetActiveCamera();
+  cw::CameraParameters p;
+  cam->GetPosition(p.Position.data());
+  cam->GetFocalPoint(p.FocalPoint.data());
+  cam->GetViewUp(p.ViewUp.data());
+  p.ViewAngle = cam->GetViewAngle();
+  this->Controller->setCamera(p);
+}
+
+void qCwStudioWindow::interactionEnded()
+{
+  this->storeCamera();
+  if (this->Controller->pipeline().View.Labels)
+  {
+    this->rebuildScene(); // labels are laid out for a camera
+  }
+}
+
+void qCwStudioWindow::applyControllerCamera()
+{
+  cw::ApplyCamera(this->Renderer, this->Controller->camera(), 0, 0);
+  this->rebuildScene();
+}
+
+void qCwStudioWindow::rebuildScene()
+{
+  qCwStudioController* c = this->Controller;
+  this->Renderer->RemoveAllViewProps();
+  if (vtkRenderPass* pass = this->Renderer->GetPass())
+  {
+    pass->ReleaseGraphicsResources(this->RenderWindow);
+    this->Renderer->SetPass(nullptr);
+  }
+  this->PartActors = 0;
+  vtkPartitionedDataSetCollection* shown = c->shownModel();
+  if (!shown)
+  {
+    this->View->renderWindow()->Render();
+    return;
+  }
+  const cw::IllustrationStyle style = cw::PipelineStyle(c->pipeline().View);
+  // The same scene set-up as cw::RenderIllustration, so that the view and the headless render
+  // of the same pipeline draw the same pixels.
+  if (style.Illustrative)
+  {
+    cw::AddIllustrationActors(this->Renderer, shown, style);
+    cw::InstallIllustrationPass(this->Renderer, style);
+  }
+  else
+  {
+    cw::AddModelActors(this->Renderer, shown);
+  }
+  this->PartActors = this->Renderer->GetActors()->GetNumberOfItems();
+  if (this->ShowMappings->isChecked() && c->rig())
+  {
+    vtkActorCollection* actors = this->Renderer->GetActors();
+    actors->InitTraversal();
+    while (vtkActor* a = actors->GetNextActor())
+    {
+      a->GetProperty()->SetOpacity(cw::RigOverlayStyle().ModelOpacity);
+    }
+    cw::AddRigActors(this->Renderer, *c->rig());
+  }
+  this->storeCamera();
+  this->Renderer->ResetCameraClippingRange();
+  if (style.Labels.Enabled && this->View->width() > 0 && this->View->height() > 0)
+  {
+    cw::RenderOptions o;
+    o.Width = this->View->width() * this->View->devicePixelRatio();
+    o.Height = this->View->height() * this->View->devicePixelRatio();
+    o.Camera = c->camera();
+    const cw::PartIdImage ids = cw::RenderPartIds(shown, o);
+    cw::AddLabels(this->Renderer, shown, ids, style.Labels);
+  }
+  this->View->renderWindow()->Render();
+  this->View->update();
+}
+
+vtkSmartPointer<vtkImageData> qCwStudioWindow::grabView()
+{
+  const QImage img = this->View->grabFramebuffer().convertToFormat(QImage::Format_RGB888);
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(img.width(), img.height(), 1);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  auto* dst = static_cast<unsigned char*>(image->GetScalarPointer());
+  for (int y = 0; y < img.height(); ++y)
+  {
+    // VTK images start at the bottom row.
+    std::memcpy(dst + size_t(y) * img.width() * 3, img.constScanLine(img.height() - 1 - y),
+      size_t(img.width()) * 3);
+  }
+  return image;
+}
+
+bool qCwStudioWindow::openFile(const QString& path)
+{
+  bool ok = false;
+  if (QFileInfo(path).suffix().toLower() == "json")
+  {
+    QFile f(path);
+    const QByteArray text = f.open(QIODevice::ReadOnly) ? f.read(1 << 20) : QByteArray();
+    if (text.contains("\"steps\"") || text.contains("\"source\""))
+    {
+      ok = this->Controller->loadPipeline(path);
+    }
+    else
+    {
+      ok = this->Controller->loadRig(path);
+    }
+  }
+  else
+  {
+    ok = this->Controller->openModel(path);
+  }
+  if (ok)
+  {
+    this->addRecentFile(QFileInfo(path).absoluteFilePath());
+  }
+  return ok;
+}
+
+void qCwStudioWindow::showError(const QString& title, const QString& message)
+{
+  this->statusBar()->showMessage(title + ": " + message, 15000);
+  auto* box = new QMessageBox(QMessageBox::Warning, title, message, QMessageBox::Ok, this);
+  box->setObjectName("errorDialog");
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->open(); // not exec(): never blocks the event loop
+}
+
+void qCwStudioWindow::onRigProgress(int done, int total)
+{
+  this->Progress->setRange(0, total);
+  this->Progress->setValue(done);
+  this->Progress->show();
+  this->CancelButton->show();
+  this->statusBar()->showMessage(tr("Rigging part %1 of %2...").arg(done + 1).arg(total));
+}
+
+void qCwStudioWindow::onRigFinished(bool)
+{
+  this->Progress->hide();
+  this->CancelButton->hide();
+}
+
+QStringList qCwStudioWindow::recentFiles() const
+{
+  return QSettings().value("recentFiles").toStringList();
+}
+
+void qCwStudioWindow::addRecentFile(const QString& path)
+{
+  QStringList list = this->recentFiles();
+  list.removeAll(path);
+  list.prepend(path);
+  while (list.size() > MaxRecent)
+  {
+    list.removeLast();
+  }
+  QSettings().setValue("recentFiles", list);
+  this->refreshRecentMenu();
+}
+
+void qCwStudioWindow::refreshRecentMenu()
+{
+  this->RecentMenu->clear();
+  for (const QString& path : this->recentFiles())
+  {
+    QAction* a = this->RecentMenu->addAction(QFileInfo(path).fileName());
+    a->setToolTip(path);
+    connect(a, &QAction::triggered, this, [this, path]() { this->openFile(path); });
+  }
+  this->RecentMenu->setEnabled(!this->RecentMenu->isEmpty());
+}
+
+void qCwStudioWindow::dragEnterEvent(QDragEnterEvent* event)
+{
+  if (event->mimeData()->hasUrls())
+  {
+    event->acceptProposedAction();
+  }
+}
+
+void qCwStudioWindow::dropEvent(QDropEvent* event)
+{
+  for (const QUrl& url : event->mimeData()->urls())
+  {
+    if (url.isLocalFile())
+    {
+      this->openFile(url.toLocalFile());
+    }
+  }
+  event->acceptProposedAction();
+}
+
+void qCwStudioWindow::closeEvent(QCloseEvent* event)
+{
+  QSettings settings;
+  settings.setValue("window/geometry", this->saveGeometry());
+  settings.setValue("window/state", this->saveState());
+  if (this->Controller->isRigging())
+  {
+    this->Controller->cancelAutoRig();
+  }
+  QMainWindow::closeEvent(event);
+}

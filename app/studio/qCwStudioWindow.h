@@ -1,0 +1,118 @@
+// Cutaway Studio's main window (Li et al. 2007, sections 6 and 7: the authoring and viewing
+// workflow): the 3D view (QVTKOpenGLNativeWidget), the part tree (hierarchy, visibility,
+// colour, type with confidence, type override), the pipeline browser (steps between the model
+// and the view, a properties panel generated from each filter's parameter descriptions), the
+// saved views of the rig, auto-rig with progress and Cancel, undo/redo, export, drag and drop,
+// recent files and a remembered window state. Every edit goes through qCwStudioController.
+#ifndef qCwStudioWindow_h
+#define qCwStudioWindow_h
+
+#include "qCwStudioController.h"
+
+#include <QMainWindow>
+
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkImageData.h>
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+
+class QComboBox;
+class QFormLayout;
+class QLabel;
+class QLineEdit;
+class QListWidget;
+class QMenu;
+class QProgressBar;
+class QPushButton;
+class QTreeWidget;
+class QTreeWidgetItem;
+class QVTKOpenGLNativeWidget;
+
+class qCwStudioWindow : public QMainWindow
+{
+  Q_OBJECT
+public:
+  explicit qCwStudioWindow(QWidget* parent = nullptr);
+  ~qCwStudioWindow() override;
+
+  qCwStudioController* controller() { return this->Controller; }
+  QVTKOpenGLNativeWidget* view() { return this->View; }
+  vtkRenderer* renderer() { return this->Renderer; }
+  vtkGenericOpenGLRenderWindow* renderWindow() { return this->RenderWindow; }
+  QTreeWidget* partTree() { return this->PartTree; }
+  QListWidget* stepList() { return this->StepList; }
+  QWidget* propertiesPanel() { return this->Properties; }
+  QComboBox* filterChooser() { return this->FilterChooser; }
+  QPushButton* addStepButton() { return this->AddStepButton; }
+  QListWidget* viewList() { return this->ViewList; }
+  QLineEdit* viewNameEdit() { return this->ViewName; }
+  QPushButton* saveViewButton() { return this->SaveViewButton; }
+  QProgressBar* progressBar() { return this->Progress; }
+  QPushButton* cancelButton() { return this->CancelButton; }
+  /// The tree item of part i.
+  QTreeWidgetItem* partItem(unsigned int i) const;
+
+  /// Opens a model, a rig (.json with "parts") or a pipeline (.json with "steps").
+  bool openFile(const QString& path);
+  /// The view as drawn now (renders first), RGB, lower-left origin like VTK's images.
+  vtkSmartPointer<vtkImageData> grabView();
+  /// Number of part actors the view draws now.
+  int visiblePartActors() const { return this->PartActors; }
+  QStringList recentFiles() const;
+  /// Redraws from the controller's document now (what sceneChanged triggers).
+  void rebuildSceneNow() { this->rebuildScene(); }
+  /// The user stopped moving the camera: the controller gets it (labels are laid out again).
+  void interactionEnded();
+
+protected:
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
+  void closeEvent(QCloseEvent* event) override;
+
+private slots:
+  void rebuildScene();
+  void refreshTree();
+  void refreshTreeTypes();
+  void refreshSteps();
+  void refreshProperties();
+  void refreshViews();
+  void applyControllerCamera();
+  void showError(const QString& title, const QString& message);
+  void onPartItemChanged(QTreeWidgetItem* item, int column);
+  void onPartContextMenu(const QPoint& pos);
+  void onRigProgress(int done, int total);
+  void onRigFinished(bool ok);
+
+private:
+  void buildActions();
+  void buildDocks();
+  void addRecentFile(const QString& path);
+  void refreshRecentMenu();
+  int currentStep() const;
+  void storeCamera();
+
+  qCwStudioController* Controller = nullptr;
+  QVTKOpenGLNativeWidget* View = nullptr;
+  vtkSmartPointer<vtkGenericOpenGLRenderWindow> RenderWindow;
+  vtkSmartPointer<vtkRenderer> Renderer;
+  QTreeWidget* PartTree = nullptr;
+  QListWidget* StepList = nullptr;
+  QLabel* SourceLabel = nullptr;
+  QComboBox* FilterChooser = nullptr;
+  QPushButton* AddStepButton = nullptr;
+  QWidget* Properties = nullptr;
+  QFormLayout* PropertiesLayout = nullptr;
+  QListWidget* ViewList = nullptr;
+  QLineEdit* ViewName = nullptr;
+  QPushButton* SaveViewButton = nullptr;
+  QProgressBar* Progress = nullptr;
+  QPushButton* CancelButton = nullptr;
+  QMenu* RecentMenu = nullptr;
+  QAction* ShowMappings = nullptr;
+  QAction* Illustrative = nullptr;
+  QAction* Labels = nullptr;
+  bool Refreshing = false;
+  int PartActors = 0;
+};
+
+#endif
