@@ -223,8 +223,7 @@ void qCwStudioWindow::buildActions()
         QFileDialog::getSaveFileName(this, tr("Save pipeline"), QString(), tr("Pipeline (*.json)"));
       if (!path.isEmpty())
       {
-        this->storeCamera();
-        c->savePipeline(path, this->View->width(), this->View->height());
+        this->savePipelineTo(path);
       }
     });
   connect(add(file, "actionExportImage", tr("&Export image...")), &QAction::triggered, this,
@@ -234,8 +233,7 @@ void qCwStudioWindow::buildActions()
         QFileDialog::getSaveFileName(this, tr("Export image"), QString(), tr("PNG (*.png)"));
       if (!path.isEmpty())
       {
-        this->storeCamera();
-        c->exportImage(path, this->View->width(), this->View->height());
+        this->exportImageTo(path);
       }
     });
   file->addSeparator();
@@ -824,6 +822,22 @@ vtkSmartPointer<vtkImageData> qCwStudioWindow::grabView()
       size_t(img.width()) * 3);
   }
   return image;
+}
+
+bool qCwStudioWindow::savePipelineTo(const QString& path)
+{
+  this->storeCamera();
+  const qreal r = this->View->devicePixelRatioF();
+  return this->Controller->savePipeline(
+    path, int(this->View->width() * r), int(this->View->height() * r));
+}
+
+bool qCwStudioWindow::exportImageTo(const QString& path)
+{
+  this->storeCamera();
+  const qreal r = this->View->devicePixelRatioF();
+  return this->Controller->exportImage(
+    path, int(this->View->width() * r), int(this->View->height() * r));
 }
 
 bool qCwStudioWindow::openFile(const QString& path)

@@ -54,6 +54,10 @@ public:
 
   /// Opens a model, a rig (.json with "parts") or a pipeline (.json with "steps").
   bool openFile(const QString& path);
+  /// Saves the pipeline with the view's camera and size (File > Save pipeline).
+  bool savePipelineTo(const QString& path);
+  /// Exports the view at its size, rendered offscreen (File > Export image).
+  bool exportImageTo(const QString& path);
   /// The view as drawn now (renders first), RGB, lower-left origin like VTK's images.
   vtkSmartPointer<vtkImageData> grabView();
   /// Number of part actors the view draws now.

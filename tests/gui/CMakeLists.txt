@@ -1,0 +1,13 @@
+# GUI tests of Cutaway Studio (issue 7): QTest events on the real main window under the private
+# Xvfb; screenshots in build/test-output/gui/. Label gui (select with ctest -L gui).
+add_executable(test_studio test_studio.cxx)
+target_link_libraries(test_studio PRIVATE cwstudio cwrigging Qt5::Test GTest::gtest)
+target_include_directories(test_studio PRIVATE ${CUTAWAY_TESTS_DIR}/common)
+target_compile_definitions(test_studio PRIVATE
+  CUTAWAY_RESOURCES="${PROJECT_SOURCE_DIR}/resources"
+  CUTAWAY_BINARY_DIR="${CMAKE_BINARY_DIR}"
+  CUTAWAY_SHARED_DATA="${CUTAWAY_SHARED_DATA}"
+  CUTAWAY_EXE="$<TARGET_FILE:cutaway>")
+add_dependencies(test_studio cutaway)
+vtk_module_autoinit(TARGETS test_studio MODULES ${VTK_LIBRARIES})
+gtest_discover_tests(test_studio DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "gui;render" TIMEOUT 300)

@@ -1,0 +1,480 @@
+// GUI tests of Cutaway Studio (issue 7): the real main window under the private Xvfb, driven
+// with synthesized key and mouse events (QTest). No sleeps: events are processed until a
+// condition holds, with a timeout that fails the test. Screenshots of each state go to
+// build/test-output/gui/.
+#include "cwCliRun.h"
+#include "cwDisplay.h"
+#include "cwImageCompare.h"
+#include "cwModelReader.h"
+#include "cwModelRenderer.h"
+#include "cwPipeline.h"
+#include "cwRig.h"
+#include "cwRigModel.h"
+#include "cwTestUtil.h"
+#include "qCwStudioWindow.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QComboBox>
+#include <QDockWidget>
+#include <QElapsedTimer>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QMenu>
+#include <QMessageBox>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSettings>
+#include <QSpinBox>
+#include <QStatusBar>
+#include <QSurfaceFormat>
+#include <QTest>
+#include <QTreeWidget>
+
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkCamera.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkPolyData.h>
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+
+namespace
+{
+
+const std::string Knee = std::string(CUTAWAY_RESOURCES) + "/knee-sample/knee-sample.mrml";
+const std::string OutputDir = std::string(CUTAWAY_BINARY_DIR) + "/test-output/gui";
+
+/// Processes events until done() or timeoutMs; false on timeout.
+bool WaitFor(const std::function<bool()>& done, int timeoutMs = 30000)
+{
+  QElapsedTimer t;
+  t.start();
+  while (!done())
+  {
+    if (t.elapsed() > timeoutMs)
+    {
+      return false;
+    }
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+  }
+  return true;
+}
+
+void Screenshot(QWidget* w, const std::string& name)
+{
+  std::filesystem::create_directories(OutputDir);
+  EXPECT_TRUE(w->grab().save(QString::fromStdString(OutputDir + "/" + name + ".png")));
+}
+
+/// Pixels whose RGB differ by more than 30 in some channel.
+long DifferentPixels(vtkImageData* a, vtkImageData* b)
+{
+  int da[3], db[3];
+  a->GetDimensions(da);
+  b->GetDimensions(db);
+  if (da[0] != db[0] || da[1] != db[1])
+  {
+    return -1;
+  }
+  const auto* pa = static_cast<unsigned char*>(a->GetScalarPointer());
+  const auto* pb = static_cast<unsigned char*>(b->GetScalarPointer());
+  const int na = a->GetNumberOfScalarComponents(), nb = b->GetNumberOfScalarComponents();
+  long n = 0;
+  for (long i = 0; i < long(da[0]) * da[1]; ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      if (std::abs(int(pa[i * na + k]) - int(pb[i * nb + k])) > 30)
+      {
+        ++n;
+        break;
+      }
+    }
+  }
+  return n;
+}
+
+int LeafCount(QTreeWidget* tree)
+{
+  int n = 0;
+  for (QTreeWidgetItemIterator it(tree); *it; ++it)
+  {
+    n += (*it)->data(0, Qt::UserRole + 1).isValid() ? 1 : 0;
+  }
+  return n;
+}
+
+class Studio : public ::testing::Test
+{
+protected:
+  static void SetUpTestSuite()
+  {
+    // A rig made by the library the CLI uses, for the tests that start from a rigged model.
+    RigFile = OutputDir + "/knee-sample.rig.json";
+    std::filesystem::create_directories(OutputDir);
+    auto model = cw::ReadModel(Knee);
+    cw::WriteRig(cw::RigModel(model, Knee), RigFile);
+  }
+
+  void SetUp() override
+  {
+    this->Window = std::make_unique<qCwStudioWindow>();
+    this->Window->resize(1100, 700);
+    this->Window->show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(this->Window.get()));
+    // Xvfb has no window manager to activate it; window shortcuts (Ctrl+Z) need an active window.
+    QApplication::setActiveWindow(this->Window.get());
+  }
+
+  void TearDown() override
+  {
+    this->Window->close();
+    this->Window.reset();
+    QCoreApplication::processEvents();
+  }
+
+  void OpenKnee()
+  {
+    ASSERT_TRUE(this->Window->openFile(QString::fromStdString(Knee)))
+      << this->C()->lastError().toStdString();
+    QCoreApplication::processEvents();
+  }
+
+  qCwStudioController* C() { return this->Window->controller(); }
+
+  QAction* Action(const char* name)
+  {
+    auto* a = this->Window->findChild<QAction*>(name);
+    EXPECT_NE(a, nullptr) << name;
+    return a;
+  }
+
+  static std::string RigFile;
+  std::unique_ptr<qCwStudioWindow> Window;
+  cwtest::TempDir Tmp;
+};
+
+std::string Studio::RigFile;
+
+} // namespace
+
+TEST_F(Studio, OpensTheKneeSampleWithItsPartsInTheTree)
+{
+  this->OpenKnee();
+  QTreeWidget* tree = this->Window->partTree();
+  EXPECT_EQ(LeafCount(tree), 18);
+  EXPECT_EQ(this->C()->partCount(), 18u);
+  EXPECT_EQ(this->Window->visiblePartActors(), 18);
+  ASSERT_NE(this->Window->partItem(15), nullptr);
+  EXPECT_EQ(this->Window->partItem(15)->text(0).toStdString(), "Model_96_tibia");
+  // Groups of the MRML hierarchy are parent items.
+  EXPECT_NE(this->Window->partItem(15)->parent(), nullptr);
+  EXPECT_TRUE(this->Window->windowTitle().contains("knee-sample.mrml"));
+  Screenshot(this->Window.get(), "01-open-knee");
+}
+
+TEST_F(Studio, SpaceOnAPartHidesItAndUndoShowsItAgain)
+{
+  this->OpenKnee();
+  auto before = this->Window->grabView();
+  QTreeWidget* tree = this->Window->partTree();
+  QTreeWidgetItem* tibia = this->Window->partItem(15);
+  tree->setFocus();
+  tree->setCurrentItem(tibia);
+  QTest::keyClick(tree, Qt::Key_Space);
+  EXPECT_EQ(tibia->checkState(0), Qt::Unchecked);
+  EXPECT_FALSE(this->C()->isPartVisible(15));
+  EXPECT_EQ(this->Window->visiblePartActors(), 17);
+  auto hidden = this->Window->grabView();
+  EXPECT_GT(DifferentPixels(before, hidden), 2000) << "hiding the tibia must change the view";
+  Screenshot(this->Window.get(), "02-tibia-hidden");
+
+  QTest::keyClick(this->Window.get(), Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_TRUE(this->C()->isPartVisible(15));
+  EXPECT_EQ(tibia->checkState(0), Qt::Checked);
+  EXPECT_EQ(this->Window->visiblePartActors(), 18);
+  EXPECT_LT(DifferentPixels(before, this->Window->grabView()), 50);
+}
+
+TEST_F(Studio, AutoRigOnTheWorkerTypesEveryPart)
+{
+  this->OpenKnee();
+  Action("actionAutoRig")->trigger();
+  EXPECT_TRUE(this->C()->isRigging());
+  EXPECT_TRUE(this->Window->progressBar()->isVisible());
+  EXPECT_TRUE(this->Window->cancelButton()->isVisible());
+  ASSERT_TRUE(WaitFor([this]() { return !this->C()->isRigging(); }, 120000));
+  ASSERT_TRUE(this->C()->rig().has_value());
+  EXPECT_EQ(this->C()->rig()->Parts.size(), 18u);
+  for (unsigned int i = 0; i < 18; ++i)
+  {
+    EXPECT_FALSE(this->Window->partItem(i)->text(1).isEmpty()) << i;
+    EXPECT_FALSE(this->Window->partItem(i)->text(2).isEmpty()) << i;
+  }
+  EXPECT_FALSE(this->Window->progressBar()->isVisible());
+  // The same rig as the CLI's (rigging is deterministic).
+  EXPECT_EQ(cw::RigToJson(*this->C()->rig()).substr(cw::RigToJson(*this->C()->rig()).find("parts")),
+    cw::RigToJson(cw::ReadRig(RigFile)).substr(cw::RigToJson(cw::ReadRig(RigFile)).find("parts")));
+  Action("actionShowMappings")->setChecked(true);
+  Screenshot(this->Window.get(), "03-rigged-mappings");
+  // One undo takes the whole auto-rig back.
+  QTest::keyClick(this->Window.get(), Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_FALSE(this->C()->rig().has_value());
+  EXPECT_TRUE(this->Window->partItem(0)->text(1).isEmpty());
+}
+
+TEST_F(Studio, CancelledAutoRigLeavesNoRig)
+{
+  this->OpenKnee();
+  Action("actionAutoRig")->trigger();
+  ASSERT_TRUE(this->Window->cancelButton()->isVisible());
+  QTest::mouseClick(this->Window->cancelButton(), Qt::LeftButton);
+  ASSERT_TRUE(WaitFor([this]() { return !this->C()->isRigging(); }, 120000));
+  EXPECT_FALSE(this->C()->rig().has_value());
+  EXPECT_EQ(this->C()->undoStack()->count(), 0);
+  EXPECT_TRUE(this->Window->statusBar()->currentMessage().contains("cancelled"));
+}
+
+TEST_F(Studio, SaveViewThenUndoRemovesIt)
+{
+  this->OpenKnee();
+  ASSERT_TRUE(this->Window->openFile(QString::fromStdString(RigFile)));
+  // Turn the camera (a synthesized left-drag in the view), then save the view by name.
+  QWidget* view = this->Window->view();
+  QTest::mousePress(view, Qt::LeftButton, Qt::NoModifier, QPoint(200, 200));
+  QMouseEvent move(
+    QEvent::MouseMove, QPoint(260, 190), Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
+  QCoreApplication::sendEvent(view, &move);
+  QTest::mouseRelease(view, Qt::LeftButton, Qt::NoModifier, QPoint(260, 190));
+  QTest::keyClicks(this->Window->viewNameEdit(), "anterolateral");
+  QTest::mouseClick(this->Window->saveViewButton(), Qt::LeftButton);
+  ASSERT_TRUE(this->C()->rig().has_value());
+  ASSERT_EQ(this->C()->rig()->Views.size(), 1u);
+  const cw::RigView& v = this->C()->rig()->Views[0];
+  EXPECT_EQ(v.Name, "anterolateral");
+  double pos[3];
+  this->Window->renderer()->GetActiveCamera()->GetPosition(pos);
+  for (int k = 0; k < 3; ++k)
+  {
+    EXPECT_DOUBLE_EQ(v.Camera.Position[k], pos[k]);
+  }
+  const cw::CameraParameters front = cw::DefaultCamera(this->C()->sourceModel());
+  EXPECT_GT(std::abs(v.Camera.Position[0] - front.Position[0]), 1.0)
+    << "the drag turned the camera";
+  EXPECT_EQ(this->Window->viewList()->count(), 1);
+  Screenshot(this->Window.get(), "04-view-saved");
+
+  QTest::keyClick(this->Window.get(), Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_TRUE(this->C()->rig()->Views.empty());
+  EXPECT_EQ(this->Window->viewList()->count(), 0);
+  QTest::keyClick(this->Window.get(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+  EXPECT_EQ(this->C()->rig()->Views.size(), 1u);
+}
+
+TEST_F(Studio, SavedAndReloadedRigIsTheSameJson)
+{
+  this->OpenKnee();
+  ASSERT_TRUE(this->Window->openFile(QString::fromStdString(RigFile)));
+  // A user type override and a saved view are part of what must survive.
+  ASSERT_TRUE(this->C()->setPartType(15, "shell"));
+  EXPECT_TRUE(this->Window->partItem(15)->text(1).startsWith("shell"));
+  ASSERT_TRUE(this->C()->saveView("front"));
+  const std::string a = this->Tmp.File("a.rig.json"), b = this->Tmp.File("b.rig.json");
+  ASSERT_TRUE(this->C()->saveRig(QString::fromStdString(a)));
+
+  qCwStudioWindow other;
+  other.show();
+  ASSERT_TRUE(other.openFile(QString::fromStdString(Knee)));
+  ASSERT_TRUE(other.openFile(QString::fromStdString(a)));
+  ASSERT_TRUE(other.controller()->saveRig(QString::fromStdString(b)));
+  EXPECT_EQ(cwtest::ReadText(a), cwtest::ReadText(b));
+  const cw::Rig rig = cw::ReadRig(b);
+  EXPECT_EQ(rig.Parts[15].Type, cw::PartType::Shell);
+  EXPECT_FALSE(rig.Parts[15].Auto);
+  EXPECT_EQ(rig.Views.size(), 1u);
+}
+
+TEST_F(Studio, PipelineBuiltInTheBrowserRendersTheSameHeadless)
+{
+  this->OpenKnee();
+  QComboBox* chooser = this->Window->filterChooser();
+  chooser->setCurrentIndex(chooser->findData("smooth"));
+  QTest::mouseClick(this->Window->addStepButton(), Qt::LeftButton);
+  ASSERT_EQ(this->Window->stepList()->count(), 1);
+
+  // The properties panel is generated from the parameter descriptions.
+  this->Window->stepList()->setCurrentRow(0);
+  auto* iterations = this->Window->propertiesPanel()->findChild<QSpinBox*>("iterations");
+  ASSERT_NE(iterations, nullptr);
+  EXPECT_EQ(iterations->value(), 20);
+  EXPECT_EQ(iterations->maximum(), 200);
+  iterations->selectAll();
+  QTest::keyClicks(iterations, "60");
+  QTest::keyClick(iterations, Qt::Key_Return);
+  ASSERT_TRUE(this->C()->pipeline().Steps[0].Parameters.count("iterations"));
+  EXPECT_EQ(this->C()->pipeline().Steps[0].Parameters.at("iterations").Number, 60);
+  // Smoothing moved the points.
+  vtkPolyData* before = cw::GetPartMesh(this->C()->sourceModel(), 15);
+  vtkPolyData* after = cw::GetPartMesh(this->C()->processedModel(), 15);
+  ASSERT_EQ(before->GetNumberOfPoints(), after->GetNumberOfPoints());
+  double p0[3], p1[3], moved = 0;
+  for (vtkIdType i = 0; i < before->GetNumberOfPoints(); ++i)
+  {
+    before->GetPoint(i, p0);
+    after->GetPoint(i, p1);
+    moved =
+      std::max(moved, std::abs(p0[0] - p1[0]) + std::abs(p0[1] - p1[1]) + std::abs(p0[2] - p1[2]));
+  }
+  EXPECT_GT(moved, 0.01);
+
+  chooser->setCurrentIndex(chooser->findData("normals"));
+  QTest::mouseClick(this->Window->addStepButton(), Qt::LeftButton);
+  ASSERT_EQ(this->Window->stepList()->count(), 2);
+  ASSERT_EQ(this->C()->pipeline().Steps.size(), 2u);
+  EXPECT_EQ(this->C()->pipeline().Steps[0].Type, "smooth");
+  EXPECT_EQ(this->C()->pipeline().Steps[1].Type, "normals");
+  Screenshot(this->Window.get(), "05-pipeline");
+
+  // Hide a part and colour another: both belong to the pipeline's view.
+  ASSERT_TRUE(this->C()->setPartVisible(0, false));
+  ASSERT_TRUE(this->C()->setPartColor(15, { { 0.9, 0.2, 0.2 } }));
+
+  const std::string file = this->Tmp.File("knee.pipeline.json");
+  ASSERT_TRUE(this->Window->savePipelineTo(QString::fromStdString(file)));
+  const cw::Pipeline saved = cw::ReadPipeline(file);
+  EXPECT_EQ(saved.Steps.size(), 2u);
+  EXPECT_EQ(saved.View.Hidden.size(), 1u);
+  EXPECT_EQ(saved.View.Width, this->Window->view()->width());
+
+  const std::string png = this->Tmp.File("headless.png");
+  const cwtest::CliResult r = cwtest::RunCutaway("pipeline run " + file + " -o " + png);
+  ASSERT_EQ(r.Code, 0) << r.Err;
+  auto gui = this->Window->grabView();
+  const cw::ImageComparison cmp =
+    cw::CompareWithBaseline(gui, this->Tmp.Path.string(), "headless", OutputDir, 0.15);
+  EXPECT_TRUE(cmp.Passed) << cmp.Message;
+  // And the comparison can fail: the unsmoothed view is not the smoothed headless picture.
+  ASSERT_TRUE(this->C()->setStepEnabled(0, false));
+  const cw::ImageComparison off = cw::CompareWithBaseline(this->Window->grabView(),
+    this->Tmp.Path.string(), "headless", OutputDir + "/expected-diff", 0.15);
+  EXPECT_FALSE(off.Passed);
+}
+
+TEST_F(Studio, IllustrativeViewMatchesTheHeadlessRenderToo)
+{
+  this->OpenKnee();
+  Action("actionIllustrative")->trigger();
+  EXPECT_EQ(this->C()->pipeline().View.Style, "illustrative");
+  Screenshot(this->Window.get(), "06-illustrative");
+  const std::string file = this->Tmp.File("ill.pipeline.json");
+  ASSERT_TRUE(this->Window->savePipelineTo(QString::fromStdString(file)));
+  const std::string png = this->Tmp.File("headless.png");
+  const cwtest::CliResult r = cwtest::RunCutaway("pipeline run " + file + " -o " + png);
+  ASSERT_EQ(r.Code, 0) << r.Err;
+  const cw::ImageComparison cmp = cw::CompareWithBaseline(
+    this->Window->grabView(), this->Tmp.Path.string(), "headless", OutputDir, 0.15);
+  EXPECT_TRUE(cmp.Passed) << cmp.Message;
+  QTest::keyClick(this->Window.get(), Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_EQ(this->C()->pipeline().View.Style, "plain");
+  EXPECT_FALSE(Action("actionIllustrative")->isChecked());
+}
+
+TEST_F(Studio, ReorderAndDisableStepsAreUndoable)
+{
+  this->OpenKnee();
+  ASSERT_TRUE(this->C()->addStep("clean"));
+  ASSERT_TRUE(this->C()->addStep("decimate"));
+  this->Window->stepList()->setCurrentRow(1);
+  QTest::mouseClick(this->Window->findChild<QPushButton*>("stepUp"), Qt::LeftButton);
+  EXPECT_EQ(this->C()->pipeline().Steps[0].Type, "decimate");
+  const auto triangles = cw::GetNumberOfTriangles(this->C()->processedModel());
+  EXPECT_LT(triangles, 0.6 * cw::GetNumberOfTriangles(this->C()->sourceModel()));
+  QListWidgetItem* item = this->Window->stepList()->item(0);
+  item->setCheckState(Qt::Unchecked);
+  EXPECT_FALSE(this->C()->pipeline().Steps[0].Enabled);
+  EXPECT_EQ(cw::GetNumberOfTriangles(this->C()->processedModel()),
+    cw::GetNumberOfTriangles(this->C()->sourceModel()));
+  this->C()->undoStack()->undo();
+  EXPECT_TRUE(this->C()->pipeline().Steps[0].Enabled);
+  this->C()->undoStack()->undo();
+  EXPECT_EQ(this->C()->pipeline().Steps[0].Type, "clean");
+}
+
+TEST_F(Studio, ErrorsAreShownInTheWindow)
+{
+  const std::string bad = cwtest::WriteText(this->Tmp.File("broken.obj"), "v 0 0 0\nf 1 2 3\n");
+  EXPECT_FALSE(this->Window->openFile(QString::fromStdString(bad)));
+  EXPECT_TRUE(this->C()->lastError().contains("broken.obj"));
+  auto* box = this->Window->findChild<QMessageBox*>("errorDialog");
+  ASSERT_NE(box, nullptr);
+  EXPECT_TRUE(box->text().contains("broken.obj"));
+  EXPECT_TRUE(this->Window->statusBar()->currentMessage().contains("broken.obj"));
+  Screenshot(this->Window.get(), "07-error");
+  box->close();
+
+  this->OpenKnee();
+  const std::string pipe = cwtest::WriteText(this->Tmp.File("p.json"),
+    "{\"version\":1,\"source\":{\"model\":\"" + Knee + "\"},\"steps\":[{\"type\":\"blur\"}]}");
+  EXPECT_FALSE(this->Window->openFile(QString::fromStdString(pipe)));
+  EXPECT_TRUE(this->C()->lastError().contains("steps[0].type"))
+    << this->C()->lastError().toStdString();
+  // Saving a view without a rig is refused with a reason, not ignored.
+  EXPECT_FALSE(this->C()->saveView("x"));
+  EXPECT_TRUE(this->C()->lastError().contains("rig"));
+}
+
+TEST_F(Studio, RecentFilesAndWindowStateAreRemembered)
+{
+  this->OpenKnee();
+  auto* dock = this->Window->findChild<QDockWidget*>("dockViews");
+  ASSERT_NE(dock, nullptr);
+  dock->hide();
+  this->Window->close();
+  qCwStudioWindow next;
+  EXPECT_EQ(next.recentFiles().value(0).toStdString(),
+    std::filesystem::absolute(Knee).lexically_normal().string());
+  auto* menu = next.findChild<QMenu*>("menuRecent");
+  ASSERT_NE(menu, nullptr);
+  ASSERT_FALSE(menu->actions().isEmpty());
+  next.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&next));
+  EXPECT_FALSE(next.findChild<QDockWidget*>("dockViews")->isVisible());
+  menu->actions().front()->trigger();
+  EXPECT_EQ(next.controller()->partCount(), 18u);
+  next.findChild<QDockWidget*>("dockViews")->show();
+  next.close();
+}
+
+int main(int argc, char** argv)
+{
+  ::testing::InitGoogleTest(&argc, argv);
+  bool listing = false;
+  for (int i = 1; i < argc; ++i)
+  {
+    listing = listing || std::string(argv[i]).rfind("--gtest_list_tests", 0) == 0;
+  }
+  if (listing)
+  {
+    return RUN_ALL_TESTS();
+  }
+  const std::string why = cw::EnsureDisplay();
+  if (!why.empty())
+  {
+    std::cerr << "test_studio: " << why << "\n";
+    return 1;
+  }
+  cw::UseSoftwareRendering();
+  vtkOpenGLRenderWindow::SetGlobalMaximumNumberOfMultiSamples(0);
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  // Settings of the tests never touch the user's: their own names, in the build tree.
+  QSettings::setDefaultFormat(QSettings::IniFormat);
+  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope,
+    QString::fromStdString(std::string(CUTAWAY_BINARY_DIR) + "/test-tmp/gui-settings"));
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("CutawayTest");
+  QApplication::setApplicationName("StudioGuiTest");
+  QSettings().clear();
+  return RUN_ALL_TESTS();
+}
