@@ -10,6 +10,7 @@
 #ifndef cwFilterRegistry_h
 #define cwFilterRegistry_h
 
+#include "cwModel.h"
 #include "cwPipeline.h"
 #include "cwRig.h"
 #include "cwpipeline_export.h"

@@ -11,3 +11,6 @@ add_dependencies(test_cli_rig cutaway)
 cw_add_gtest(test_cli_index_mpi SOURCES test_cli_index_mpi.cxx LIBS cwshapesearch nlohmann_json::nlohmann_json LABELS cli)
 target_compile_definitions(test_cli_index_mpi PRIVATE CUTAWAY_EXE="$<TARGET_FILE:cutaway>")
 add_dependencies(test_cli_index_mpi cutaway)
+cw_add_gtest(test_cli_pipeline SOURCES test_cli_pipeline.cxx LIBS cwrender nlohmann_json::nlohmann_json LABELS cli) # issue 7
+target_compile_definitions(test_cli_pipeline PRIVATE CUTAWAY_EXE="$<TARGET_FILE:cutaway>")
+add_dependencies(test_cli_pipeline cutaway)
