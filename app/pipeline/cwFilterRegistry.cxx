@@ -2,6 +2,7 @@
 
 #include "cwCuttingVolume.h"
 #include "cwModelReader.h"
+#include "cwModelRenderer.h"
 #include "cwVtkErrorCapture.h"
 #include "vtkCwCutFilter.h"
 
@@ -653,16 +654,20 @@ vtkSmartPointer<vtkPartitionedDataSetCollection> ShownModel(
     vtkPolyData* mesh = GetPartMesh(model, i);
     RawPart p = PartOf(model, i, mesh);
     const auto color = view.Colors.find(name);
-    if (color != view.Colors.end() && mesh)
+    // A part keeps the colour it has in the whole model, so hiding one does not recolour the
+    // others: palette colours follow the index in the model, not among the shown parts.
+    const bool recolour = color != view.Colors.end() || !p.HasColor;
+    if (recolour && mesh)
     {
-      // BuildModel writes the colour into the mesh's field data: give it its own field data.
+      // BuildModel writes the colour into the mesh's field data: give it its own field data
+      // (points and cells stay shared).
       auto copy = vtkSmartPointer<vtkPolyData>::New();
       copy->ShallowCopy(mesh);
       auto fd = vtkSmartPointer<vtkFieldData>::New();
       copy->SetFieldData(fd);
       p.Mesh = copy;
       p.HasColor = true;
-      p.Color = color->second;
+      p.Color = color != view.Colors.end() ? color->second : PaletteColor(i);
     }
     parts.push_back(std::move(p));
   }

@@ -89,7 +89,9 @@ CWPIPELINE_EXPORT vtkSmartPointer<vtkPartitionedDataSetCollection> RunPipeline(
   const std::string& source);
 
 /// What the view shows of a model: the parts not in view.Hidden, with view.Colors over their
-/// own colours (names unknown to the model are ignored). Meshes are shared, not copied.
+/// own colours (names unknown to the model are ignored); parts without a colour get the palette
+/// colour of their index in model (cw::PaletteColor), so hiding a part recolours no other.
+/// Points and cells are shared, not copied.
 CWPIPELINE_EXPORT vtkSmartPointer<vtkPartitionedDataSetCollection> ShownModel(
   vtkPartitionedDataSetCollection* model, const PipelineView& view);
 

@@ -100,6 +100,8 @@ bool qCwStudioController::openModel(const QString& path)
   }
   this->ModelPath = Absolute(path);
   this->Source = model;
+  this->Processed = nullptr;
+  this->ProcessedSteps.reset();
   this->Doc = qCwStudioDocument();
   this->Doc.Pipeline.Model = this->ModelPath.toStdString();
   this->Undo.clear();
@@ -160,9 +162,27 @@ bool qCwStudioController::runPipeline(const qCwStudioDocument& doc, QString* err
   }
   try
   {
-    auto processed = cw::RunPipeline(
-      this->Source, doc.Pipeline, doc.Rig ? &*doc.Rig : nullptr, this->ModelPath.toStdString());
+    // Edits of the view only (visibility, colours, style) reuse the filtered parts.
+    bool same =
+      this->Processed && this->ProcessedSteps && *this->ProcessedSteps == doc.Pipeline.Steps;
+    if (same)
+    {
+      for (const cw::PipelineStep& s : doc.Pipeline.Steps)
+      {
+        const cw::FilterDescription* f = cw::FindFilter(s.Type);
+        if (s.Enabled && f && f->NeedsRig)
+        {
+          same = same && this->ProcessedRig == (doc.Rig ? cw::RigToJson(*doc.Rig) : "");
+          break;
+        }
+      }
+    }
+    auto processed = same ? this->Processed
+                          : cw::RunPipeline(this->Source, doc.Pipeline,
+                              doc.Rig ? &*doc.Rig : nullptr, this->ModelPath.toStdString());
     this->Processed = processed;
+    this->ProcessedSteps = doc.Pipeline.Steps;
+    this->ProcessedRig = doc.Rig ? cw::RigToJson(*doc.Rig) : "";
     this->Shown = cw::ShownModel(processed, doc.Pipeline.View);
     return true;
   }

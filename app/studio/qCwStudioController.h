@@ -142,6 +142,9 @@ private:
   vtkSmartPointer<vtkPartitionedDataSetCollection> Source;
   vtkSmartPointer<vtkPartitionedDataSetCollection> Processed;
   vtkSmartPointer<vtkPartitionedDataSetCollection> Shown;
+  /// What Processed was computed from (reused while only the view changes).
+  std::optional<std::vector<cw::PipelineStep>> ProcessedSteps;
+  std::string ProcessedRig;
   qCwStudioDocument Doc;
   cw::CameraParameters Camera;
   QUndoStack Undo;

@@ -780,7 +780,33 @@ void qCwStudioWindow::rebuildScene()
   }
   else
   {
-    cw::AddModelActors(this->Renderer, shown);
+    // cw::AddModelActors, with the actors (and their normals) kept between rebuilds for the
+    // meshes that did not change: hiding a part or recolouring one rebuilds nothing else.
+    std::map<MeshKey, CachedActor> kept;
+    for (unsigned int i = 0; i < cw::GetNumberOfParts(shown); ++i)
+    {
+      vtkPolyData* mesh = cw::GetPartMesh(shown, i);
+      if (!mesh)
+      {
+        continue;
+      }
+      const MeshKey key{ mesh->GetPoints(), mesh->GetPolys(), mesh->GetStrips() };
+      auto found = this->ActorCache.find(key);
+      CachedActor entry = found != this->ActorCache.end()
+        ? found->second
+        : CachedActor{ mesh, cw::MakePartActor(mesh) };
+      double rgb[3];
+      if (!cw::GetPartColor(shown, i, rgb))
+      {
+        const auto c = cw::PaletteColor(i);
+        std::copy(c.begin(), c.end(), rgb);
+      }
+      entry.Actor->GetProperty()->SetColor(rgb);
+      entry.Actor->GetProperty()->SetOpacity(1.0);
+      this->Renderer->AddActor(entry.Actor);
+      kept[key] = entry;
+    }
+    this->ActorCache = std::move(kept);
   }
   this->PartActors = this->Renderer->GetActors()->GetNumberOfItems();
   if (this->ShowMappings->isChecked() && c->rig())

@@ -11,8 +11,13 @@
 
 #include <QMainWindow>
 
+#include <map>
+#include <tuple>
+
+#include <vtkActor.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkImageData.h>
+#include <vtkPolyData.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 
@@ -115,6 +120,14 @@ private:
   QAction* ShowMappings = nullptr;
   QAction* Illustrative = nullptr;
   QAction* Labels = nullptr;
+  /// Plain-style part actors by the arrays of their mesh (shallow copies share them).
+  using MeshKey = std::tuple<void*, void*, void*>;
+  struct CachedActor
+  {
+    vtkSmartPointer<vtkPolyData> Mesh; ///< keeps the arrays (and so the key) alive
+    vtkSmartPointer<vtkActor> Actor;
+  };
+  std::map<MeshKey, CachedActor> ActorCache;
   bool Refreshing = false;
   int PartActors = 0;
 };

@@ -31,3 +31,13 @@ vtk_module_autoinit(TARGETS bench_shape_search MODULES ${VTK_LIBRARIES})
 # Re-cut of a 20k-triangle part per cut type, exact path (issue 4: interactive goal <= 30 ms).
 add_executable(bench_cutting bench_cutting.cxx)
 target_link_libraries(bench_cutting PRIVATE cwcutting benchmark::benchmark)
+# Studio: open-and-show, orbit frame, hide/undo on llvmpipe (issue 7: open <= 3 s). Own Xvfb.
+if(TARGET cwstudio)
+  add_executable(bench_studio bench_studio.cxx)
+  target_link_libraries(bench_studio PRIVATE cwstudio benchmark::benchmark)
+  target_compile_definitions(bench_studio PRIVATE
+    CUTAWAY_RESOURCES="${PROJECT_SOURCE_DIR}/resources"
+    CUTAWAY_ASSIMP_MODELS="${CUTAWAY_ASSIMP_MODELS}"
+    CUTAWAY_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  vtk_module_autoinit(TARGETS bench_studio MODULES ${VTK_LIBRARIES})
+endif()

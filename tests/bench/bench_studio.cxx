@@ -1,0 +1,127 @@
+// Cutaway Studio interactivity (issue 7), on llvmpipe under the private Xvfb:
+//  - OpenAndShow: open a model in the main window until its first frame is on screen (read
+//    back), for the knee sample and the 115-part engine (goal <= 3 s);
+//  - OrbitFrame: one frame of a camera drag (rotate 2 degrees, render) in the plain and the
+//    illustrative style, at the window's view size;
+//  - HideUndo: hide a part and undo it (two scene rebuilds through the controller).
+// Run: build/tests/bench/bench_studio
+#include "cwDisplay.h"
+#include "qCwStudioWindow.h"
+
+#include <QApplication>
+#include <QSettings>
+#include <QSurfaceFormat>
+
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkCamera.h>
+#include <vtkOpenGLRenderWindow.h>
+
+#include <benchmark/benchmark.h>
+
+#include <iostream>
+#include <memory>
+
+namespace
+{
+
+const std::string Knee = std::string(CUTAWAY_RESOURCES) + "/knee-sample/knee-sample.mrml";
+const std::string Engine =
+  std::string(CUTAWAY_ASSIMP_MODELS) + "/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb";
+
+qCwStudioWindow* Window()
+{
+  static std::unique_ptr<qCwStudioWindow> w;
+  if (!w)
+  {
+    w = std::make_unique<qCwStudioWindow>();
+    w->resize(1280, 800);
+    w->show();
+    QCoreApplication::processEvents();
+  }
+  return w.get();
+}
+
+void OpenAndShow(benchmark::State& state, const std::string& path)
+{
+  qCwStudioWindow* w = Window();
+  for (auto _ : state)
+  {
+    if (!w->openFile(QString::fromStdString(path)))
+    {
+      state.SkipWithError(w->controller()->lastError().toStdString().c_str());
+      return;
+    }
+    QCoreApplication::processEvents();
+    benchmark::DoNotOptimize(w->grabView());
+  }
+  state.counters["parts"] = w->controller()->partCount();
+}
+BENCHMARK_CAPTURE(OpenAndShow, Knee, Knee)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK_CAPTURE(OpenAndShow, Engine, Engine)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+void OrbitFrame(benchmark::State& state, const std::string& path, bool illustrative)
+{
+  qCwStudioWindow* w = Window();
+  if (!w->openFile(QString::fromStdString(path)))
+  {
+    state.SkipWithError("cannot open");
+    return;
+  }
+  w->controller()->setIllustrative(illustrative);
+  QCoreApplication::processEvents();
+  vtkCamera* camera = w->renderer()->GetActiveCamera();
+  for (auto _ : state)
+  {
+    camera->Azimuth(2.0);
+    w->renderer()->ResetCameraClippingRange();
+    w->renderWindow()->Render();
+    // Render() only draws into the widget's framebuffer; finish like a real frame does.
+    w->renderWindow()->WaitForCompletion();
+  }
+  state.counters["width"] = w->view()->width();
+  state.counters["height"] = w->view()->height();
+}
+BENCHMARK_CAPTURE(OrbitFrame, KneePlain, Knee, false)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK_CAPTURE(OrbitFrame, KneeIllustrative, Knee, true)
+  ->Unit(benchmark::kMillisecond)
+  ->MinTime(2.0);
+BENCHMARK_CAPTURE(OrbitFrame, EnginePlain, Engine, false)
+  ->Unit(benchmark::kMillisecond)
+  ->MinTime(2.0);
+
+void HideUndo(benchmark::State& state)
+{
+  qCwStudioWindow* w = Window();
+  w->openFile(QString::fromStdString(Knee));
+  for (auto _ : state)
+  {
+    w->controller()->setPartVisible(15, false);
+    w->controller()->undoStack()->undo();
+  }
+}
+BENCHMARK(HideUndo)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  benchmark::Initialize(&argc, argv);
+  const std::string why = cw::EnsureDisplay();
+  if (!why.empty())
+  {
+    std::cerr << "bench_studio: " << why << "\n";
+    return 1;
+  }
+  cw::UseSoftwareRendering();
+  vtkOpenGLRenderWindow::SetGlobalMaximumNumberOfMultiSamples(0);
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QSettings::setDefaultFormat(QSettings::IniFormat);
+  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope,
+    QString::fromStdString(std::string(CUTAWAY_BINARY_DIR) + "/test-tmp/bench-settings"));
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("CutawayBench");
+  QApplication::setApplicationName("StudioBench");
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
