@@ -308,12 +308,14 @@ std::vector<FilterDescription> MakeRegistry()
     f.Label = "Cut (exact, capped)";
     f.VtkClass = "vtkCwCutFilter";
     f.Help = "Li et al. 2007, 5.1: removes the part's cutting volume over a normalized "
-             "parameter range of its mapping and caps the cut (cells cut_surface = 1).";
+             "parameter range of its mapping and caps the cut (cells cut_surface = 1); an "
+             "empty range (u0 = u1, ...) is a closed cut.";
     f.NeedsRig = true;
     f.Parameters = { Choice("volume", { "auto", "box", "transverse", "wedge" },
                        "auto: box for box frames, transverse for tubes"),
       Number("u0", Kind::Double, 0.0, 0.0, 1.0, "Range start along the first parameter"),
-      Number("u1", Kind::Double, 1.0, 0.0, 1.0, "Range end along the first parameter"),
+      Number("u1", Kind::Double, 0.0, 0.0, 1.0,
+        "Range end along the first parameter; the default 0 is a closed cut, open it from here"),
       Number("v0", Kind::Double, 0.0, 0.0, 1.0, "Range start, second parameter"),
       Number("v1", Kind::Double, 1.0, 0.0, 1.0, "Range end, second parameter"),
       Number("w0", Kind::Double, 0.0, 0.0, 1.0, "Range start, third parameter"),
@@ -333,7 +335,11 @@ std::vector<FilterDescription> MakeRegistry()
       range.W1 = Num(v, "w1");
       if (range.U0 > range.U1 || range.V0 > range.V1 || range.W0 > range.W1)
       {
-        throw std::runtime_error("empty range: each lower bound must not exceed its upper one");
+        throw std::runtime_error("each lower bound (u0, v0, w0) must not exceed its upper one");
+      }
+      if (range.U0 == range.U1 || range.V0 == range.V1 || range.W0 == range.W1)
+      {
+        return vtkSmartPointer<vtkPolyData>(mesh); // a closed cut removes nothing
       }
       std::string volume = v.at("volume").String;
       const bool tube = mapping->Type == PartType::LongTube || mapping->Type == PartType::ShortTube;

@@ -380,7 +380,7 @@ bool qCwStudioController::showView(int index)
   return true;
 }
 
-bool qCwStudioController::addStep(const QString& type, int index)
+bool qCwStudioController::addStep(const QString& type, int index, const QStringList& parts)
 {
   const cw::FilterDescription* f = cw::FindFilter(type.toStdString());
   if (!f)
@@ -391,6 +391,10 @@ bool qCwStudioController::addStep(const QString& type, int index)
   qCwStudioDocument d = this->Doc;
   cw::PipelineStep step;
   step.Type = f->Type;
+  for (const QString& p : parts)
+  {
+    step.Parts.push_back(p.toStdString());
+  }
   auto& steps = d.Pipeline.Steps;
   if (index < 0 || index > int(steps.size()))
   {

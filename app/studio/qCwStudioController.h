@@ -95,7 +95,8 @@ public slots:
   /// Moves the camera to a saved view of the rig (not an edit).
   bool showView(int index);
 
-  bool addStep(const QString& type, int index = -1);
+  /// A new step with its default parameters, at index (-1: last), on parts (empty: all).
+  bool addStep(const QString& type, int index = -1, const QStringList& parts = {});
   bool removeStep(int index);
   bool moveStep(int from, int to);
   bool setStepEnabled(int index, bool enabled);

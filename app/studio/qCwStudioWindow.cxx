@@ -74,6 +74,14 @@ void OnEndInteraction(vtkObject*, unsigned long, void* clientData, void*)
   static_cast<qCwStudioWindow*>(clientData)->interactionEnded();
 }
 
+/// Remembers where the left button went down; interactionEnded() picks when it came up there.
+/// (The interactor style grabs the mouse on press, so the release reaches only the style.)
+void OnLeftButtonPress(vtkObject* caller, unsigned long, void* clientData, void*)
+{
+  const int* p = static_cast<vtkRenderWindowInteractor*>(caller)->GetEventPosition();
+  static_cast<qCwStudioWindow*>(clientData)->leftButtonPressed(p[0], p[1]);
+}
+
 QString ValueText(const cw::PipelineValue& v)
 {
   switch (v.Type)
@@ -113,6 +121,10 @@ qCwStudioWindow::qCwStudioWindow(QWidget* parent)
   end->SetCallback(OnEndInteraction);
   end->SetClientData(this);
   style->AddObserver(vtkCommand::EndInteractionEvent, end);
+  vtkNew<vtkCallbackCommand> click;
+  click->SetCallback(OnLeftButtonPress);
+  click->SetClientData(this);
+  this->RenderWindow->GetInteractor()->AddObserver(vtkCommand::LeftButtonPressEvent, click, 1.0);
   this->setCentralWidget(this->View);
 
   this->buildActions();
@@ -340,7 +352,16 @@ void qCwStudioWindow::buildDocks()
     [this, c]()
     {
       const int at = this->currentStep() < 0 ? -1 : this->currentStep() + 1;
-      if (c->addStep(this->FilterChooser->currentData().toString(), at))
+      // A filter that needs mappings (a cut) starts on the part selected in the tree.
+      const QString type = this->FilterChooser->currentData().toString();
+      const cw::FilterDescription* f = cw::FindFilter(type.toStdString());
+      QStringList parts;
+      QTreeWidgetItem* selected = this->PartTree->currentItem();
+      if (f && f->NeedsRig && selected && selected->data(0, PartIndexRole).isValid())
+      {
+        parts << selected->text(0);
+      }
+      if (c->addStep(type, at, parts))
       {
         this->StepList->setCurrentRow(at < 0 ? this->StepList->count() - 1 : at);
       }
@@ -577,9 +598,20 @@ void qCwStudioWindow::refreshSteps()
 
 void qCwStudioWindow::refreshProperties()
 {
+  // Deferred deletion: this runs from the editingFinished of one of these editors.
   while (this->PropertiesLayout->rowCount() > 0)
   {
-    this->PropertiesLayout->removeRow(0);
+    const QFormLayout::TakeRowResult row = this->PropertiesLayout->takeRow(0);
+    for (QLayoutItem* item : { row.labelItem, row.fieldItem })
+    {
+      if (item && item->widget())
+      {
+        item->widget()->hide();
+        item->widget()->setParent(nullptr); // out of findChild's reach at once
+        item->widget()->deleteLater();
+      }
+      delete item;
+    }
   }
   const int index = this->currentStep();
   const auto& steps = this->Controller->pipeline().Steps;
@@ -739,13 +771,61 @@ void qCwStudioWindow::storeCamera()
   this->Controller->setCamera(p);
 }
 
+void qCwStudioWindow::leftButtonPressed(int x, int y)
+{
+  this->PressedAt = { { x, y } };
+}
+
 void qCwStudioWindow::interactionEnded()
 {
+  const int* p = this->RenderWindow->GetInteractor()->GetEventPosition();
+  if (std::abs(p[0] - this->PressedAt[0]) + std::abs(p[1] - this->PressedAt[1]) <= 2)
+  {
+    this->PressedAt = { { -1000, -1000 } };
+    this->pickAt(p[0], p[1]); // a click, not a drag
+  }
   this->storeCamera();
   if (this->Controller->pipeline().View.Labels)
   {
     this->rebuildScene(); // labels are laid out for a camera
   }
+}
+
+int qCwStudioWindow::pickAt(int x, int y)
+{
+  qCwStudioController* c = this->Controller;
+  vtkPartitionedDataSetCollection* shown = c->shownModel();
+  if (!shown)
+  {
+    return -1;
+  }
+  // The ID render of the shown parts from the view's camera: the part that owns the pixel,
+  // exactly as the occlusion code sees it (no tolerance, no hidden parts).
+  this->storeCamera();
+  const int* size = this->RenderWindow->GetSize();
+  cw::RenderOptions o;
+  o.Width = size[0];
+  o.Height = size[1];
+  o.Camera = c->camera();
+  const cw::PartIdImage ids = cw::RenderPartIds(shown, o);
+  if (x < 0 || y < 0 || x >= ids.Width || y >= ids.Height)
+  {
+    return -1;
+  }
+  const int id = ids.Ids[size_t(y) * ids.Width + x];
+  if (id < 0)
+  {
+    return -1;
+  }
+  const int part = cw::FindPart(c->sourceModel(), cw::GetPartName(shown, id));
+  if (QTreeWidgetItem* item = this->partItem(part))
+  {
+    this->PartTree->setCurrentItem(item);
+    this->PartTree->scrollToItem(item);
+  }
+  this->statusBar()->showMessage(c->partName(part), 5000);
+  emit this->partPicked(part);
+  return part;
 }
 
 void qCwStudioWindow::applyControllerCamera()

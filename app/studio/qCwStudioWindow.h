@@ -70,8 +70,16 @@ public:
   QStringList recentFiles() const;
   /// Redraws from the controller's document now (what sceneChanged triggers).
   void rebuildSceneNow() { this->rebuildScene(); }
+  /// Picks the part drawn at the view pixel (x, y) (VTK's lower-left origin): selects it in the
+  /// tree and emits partPicked. Returns its index in the model, or -1 for the background.
+  int pickAt(int x, int y);
+  void leftButtonPressed(int x, int y);
   /// The user stopped moving the camera: the controller gets it (labels are laid out again).
   void interactionEnded();
+
+signals:
+  /// A click in the view picked part i (the hook for "click a part to open or close its cut").
+  void partPicked(int part);
 
 protected:
   void dragEnterEvent(QDragEnterEvent* event) override;
@@ -128,6 +136,7 @@ private:
     vtkSmartPointer<vtkActor> Actor;
   };
   std::map<MeshKey, CachedActor> ActorCache;
+  std::array<int, 2> PressedAt{ { -1000, -1000 } };
   bool Refreshing = false;
   int PartActors = 0;
 };

@@ -4,6 +4,7 @@
 // build/test-output/gui/.
 #include "cwCliRun.h"
 #include "cwDisplay.h"
+#include "cwIllustrationRenderer.h"
 #include "cwImageCompare.h"
 #include "cwModelReader.h"
 #include "cwModelRenderer.h"
@@ -17,6 +18,7 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QDockWidget>
+#include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QLineEdit>
 #include <QListWidget>
@@ -33,6 +35,8 @@
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkCamera.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
 #include <vtkOpenGLRenderWindow.h>
 #include <vtkPolyData.h>
 
@@ -65,6 +69,7 @@ bool WaitFor(const std::function<bool()>& done, int timeoutMs = 30000)
 void Screenshot(QWidget* w, const std::string& name)
 {
   std::filesystem::create_directories(OutputDir);
+  QCoreApplication::processEvents(); // widgets added to layouts are shown by queued calls
   EXPECT_TRUE(w->grab().save(QString::fromStdString(OutputDir + "/" + name + ".png")));
 }
 
@@ -400,6 +405,89 @@ TEST_F(Studio, ReorderAndDisableStepsAreUndoable)
   EXPECT_TRUE(this->C()->pipeline().Steps[0].Enabled);
   this->C()->undoStack()->undo();
   EXPECT_EQ(this->C()->pipeline().Steps[0].Type, "clean");
+}
+
+TEST_F(Studio, ClickingAPartInTheViewSelectsIt)
+{
+  this->OpenKnee();
+  // Where the tibia is drawn, from an ID render with the view's camera and size.
+  const int* size = this->Window->renderWindow()->GetSize();
+  cw::RenderOptions o;
+  o.Width = size[0];
+  o.Height = size[1];
+  o.Camera = this->C()->camera();
+  const cw::PartIdImage ids = cw::RenderPartIds(this->C()->shownModel(), o);
+  std::vector<std::pair<int, int>> tibia;
+  for (int y = 0; y < ids.Height; ++y)
+  {
+    for (int x = 0; x < ids.Width; ++x)
+    {
+      if (ids.At(x, y) == 15)
+      {
+        tibia.emplace_back(x, y);
+      }
+    }
+  }
+  ASSERT_GT(tibia.size(), 100u);
+  const auto [x, y] = tibia[tibia.size() / 2];
+  EXPECT_EQ(this->Window->pickAt(x, y), 15);
+  this->Window->partTree()->setCurrentItem(this->Window->partItem(0));
+  const qreal dpr = this->Window->view()->devicePixelRatioF();
+  QTest::mouseClick(this->Window->view(), Qt::LeftButton, Qt::NoModifier,
+    QPoint(int(x / dpr), int((ids.Height - 1 - y) / dpr)));
+  ASSERT_NE(this->Window->partTree()->currentItem(), nullptr);
+  EXPECT_EQ(this->Window->partTree()->currentItem()->text(0).toStdString(), "Model_96_tibia");
+  // The background picks nothing and keeps the selection.
+  EXPECT_EQ(this->Window->pickAt(0, 0), -1);
+}
+
+TEST_F(Studio, CutStepEditedInThePropertiesPanelCutsThePart)
+{
+  this->OpenKnee();
+  ASSERT_TRUE(this->Window->openFile(QString::fromStdString(RigFile)));
+  // Without a selected part a (closed) cut step is on every part; remove it again.
+  QComboBox* chooser = this->Window->filterChooser();
+  chooser->setCurrentIndex(chooser->findData("cut"));
+  QTest::mouseClick(this->Window->addStepButton(), Qt::LeftButton);
+  ASSERT_EQ(this->C()->pipeline().Steps.size(), 1u) << this->C()->lastError().toStdString();
+  EXPECT_TRUE(this->C()->pipeline().Steps[0].Parts.empty());
+  this->Window->stepList()->setCurrentRow(0);
+  QTest::mouseClick(this->Window->findChild<QPushButton*>("removeStep"), Qt::LeftButton);
+  ASSERT_TRUE(this->C()->pipeline().Steps.empty());
+  // With the tibia selected the new cut step is the tibia's.
+  this->Window->partTree()->setCurrentItem(this->Window->partItem(15));
+  QTest::mouseClick(this->Window->addStepButton(), Qt::LeftButton);
+  ASSERT_EQ(this->C()->pipeline().Steps.size(), 1u) << this->C()->lastError().toStdString();
+  ASSERT_EQ(this->C()->pipeline().Steps[0].Parts, std::vector<std::string>{ "Model_96_tibia" });
+  this->Window->stepList()->setCurrentRow(0);
+  auto* parts = this->Window->propertiesPanel()->findChild<QLineEdit*>("parts");
+  ASSERT_NE(parts, nullptr);
+  EXPECT_EQ(parts->text(), "Model_96_tibia");
+  auto before = this->Window->grabView();
+  // A new cut is closed; open it to half the tibia's length.
+  EXPECT_EQ(cw::GetPartMesh(this->C()->processedModel(), 15),
+    cw::GetPartMesh(this->C()->sourceModel(), 15));
+  auto* u1 = this->Window->propertiesPanel()->findChild<QDoubleSpinBox*>("u1");
+  ASSERT_NE(u1, nullptr);
+  u1->selectAll();
+  QTest::keyClicks(u1, "0.5");
+  QTest::keyClick(u1, Qt::Key_Return);
+  ASSERT_EQ(this->C()->pipeline().Steps[0].Parameters.at("u1").Number, 0.5)
+    << this->C()->lastError().toStdString();
+  vtkPolyData* cut = cw::GetPartMesh(this->C()->processedModel(), 15);
+  ASSERT_NE(cut->GetCellData()->GetArray("cut_surface"), nullptr);
+  double range[2];
+  cut->GetCellData()->GetArray("cut_surface")->GetRange(range);
+  EXPECT_EQ(range[1], 1.0) << "the cut is capped";
+  // Other parts are untouched.
+  EXPECT_EQ(cw::GetPartMesh(this->C()->processedModel(), 14),
+    cw::GetPartMesh(this->C()->sourceModel(), 14));
+  EXPECT_GT(DifferentPixels(before, this->Window->grabView()), 500);
+  Screenshot(this->Window.get(), "08-cut-step");
+  this->C()->undoStack()->undo();
+  EXPECT_EQ(
+    cw::GetPartMesh(this->C()->processedModel(), 15)->GetCellData()->GetArray("cut_surface"),
+    nullptr);
 }
 
 TEST_F(Studio, ErrorsAreShownInTheWindow)

@@ -359,8 +359,13 @@ TEST(FilterRegistry, CutRemovesTheBoxRangeOfTheMapping)
   part.Frame.ExtentMin = { { -1, -1, -1 } };
   part.Frame.ExtentMax = { { 1, 1, 1 } };
   rig.Parts.push_back(part);
-  cw::Pipeline p = OneStep("cut", { { "u0", cw::PipelineValue::FromNumber(0.5) } });
+  cw::Pipeline p = OneStep("cut");
   p.Rig = "cube.rig.json";
+  // A new cut step is closed: nothing removed, the very same mesh.
+  EXPECT_EQ(
+    cw::GetPartMesh(cw::RunPipeline(model, p, &rig, "p.json"), 0), cw::GetPartMesh(model, 0));
+  p.Steps[0].Parameters["u0"] = cw::PipelineValue::FromNumber(0.5);
+  p.Steps[0].Parameters["u1"] = cw::PipelineValue::FromNumber(1.0);
   auto out = cw::RunPipeline(model, p, &rig, "p.json");
   EXPECT_NEAR(Volume(cw::GetPartMesh(out, 0)), 4.0, 1e-6);
   EXPECT_NE(cw::GetPartMesh(out, 0)->GetCellData()->GetArray("cut_surface"), nullptr);
