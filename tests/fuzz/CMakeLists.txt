@@ -7,3 +7,7 @@ foreach(fmt ${CUTAWAY_FUZZ_FORMATS})
   target_link_libraries(fuzz_${fmt} PRIVATE cwio)
   target_link_options(fuzz_${fmt} PRIVATE -fsanitize=fuzzer)
 endforeach()
+# Pipeline files (issue 7): the parser on raw bytes, and write-then-read stability.
+add_executable(fuzz_pipeline fuzz_pipeline.cxx)
+target_link_libraries(fuzz_pipeline PRIVATE cwio)
+target_link_options(fuzz_pipeline PRIVATE -fsanitize=fuzzer)
