@@ -177,9 +177,15 @@ bool qCwStudioController::runPipeline(const qCwStudioDocument& doc, QString* err
         }
       }
     }
+    // The rig in memory is the pipeline's, saved to a file or not (savePipeline writes it).
+    cw::Pipeline pipeline = doc.Pipeline;
+    if (doc.Rig && pipeline.Rig.empty())
+    {
+      pipeline.Rig = "(the studio's rig)";
+    }
     auto processed = same ? this->Processed
-                          : cw::RunPipeline(this->Source, doc.Pipeline,
-                              doc.Rig ? &*doc.Rig : nullptr, this->ModelPath.toStdString());
+                          : cw::RunPipeline(this->Source, pipeline, doc.Rig ? &*doc.Rig : nullptr,
+                              this->ModelPath.toStdString());
     this->Processed = processed;
     this->ProcessedSteps = doc.Pipeline.Steps;
     this->ProcessedRig = doc.Rig ? cw::RigToJson(*doc.Rig) : "";
@@ -604,7 +610,18 @@ bool qCwStudioController::savePipeline(const QString& path, int width, int heigh
   }
   try
   {
-    cw::WritePipeline(this->pipelineForSave(width, height), path.toStdString());
+    cw::Pipeline p = this->pipelineForSave(width, height);
+    if (this->Doc.Rig)
+    {
+      // The mappings the steps used, as they are now (edited or not since loaded): beside the
+      // pipeline, so that `cutaway pipeline run` cuts exactly what the view shows.
+      const std::string rigPath = path.toStdString() + ".rig.json";
+      cw::Rig rig = *this->Doc.Rig;
+      rig.Model = this->ModelPath.toStdString();
+      cw::WriteRig(rig, rigPath);
+      p.Rig = Absolute(QString::fromStdString(rigPath)).toStdString();
+    }
+    cw::WritePipeline(p, path.toStdString());
   }
   catch (const std::exception& e)
   {

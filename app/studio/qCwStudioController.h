@@ -106,6 +106,8 @@ public slots:
   bool loadRig(const QString& path);
   bool saveRig(const QString& path);
   bool loadPipeline(const QString& path);
+  /// Writes the pipeline with the current camera and the view size; with a rig, the rig goes
+  /// beside it (PATH.rig.json) and the pipeline names it.
   bool savePipeline(const QString& path, int width, int height);
   /// Renders the view offscreen at width x height with the current camera, the same
   /// renderer `cutaway pipeline run` uses, and writes a PNG.

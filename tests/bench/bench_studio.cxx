@@ -3,7 +3,8 @@
 //    back), for the knee sample and the 115-part engine (goal <= 3 s);
 //  - OrbitFrame: one frame of a camera drag (rotate 2 degrees, render) in the plain and the
 //    illustrative style, at the window's view size;
-//  - HideUndo: hide a part and undo it (two scene rebuilds through the controller).
+//  - HideUndo: hide a part and undo it (two scene rebuilds through the controller);
+//  - CutEdit: the tibia's exact cut re-run at a new parameter, rebuilt and drawn.
 // Run: build/tests/bench/bench_studio
 #include "cwDisplay.h"
 #include "qCwStudioWindow.h"
@@ -100,6 +101,34 @@ void HideUndo(benchmark::State& state)
   }
 }
 BENCHMARK(HideUndo)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+/// One step of a cut being opened from the properties panel: the tibia's box cut (exact,
+/// capped, CGAL corefinement) re-run at a new u1, the scene rebuilt and drawn. The nearest thing
+/// to "a frame while dragging a cut" until the interactive cut path (issue 4) lands.
+void CutEdit(benchmark::State& state)
+{
+  qCwStudioWindow* w = Window();
+  qCwStudioController* c = w->controller();
+  w->openFile(QString::fromStdString(Knee));
+  c->startAutoRig();
+  while (c->isRigging())
+  {
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+  }
+  if (!c->rig() || !c->addStep("cut", -1, { "Model_96_tibia" }))
+  {
+    state.SkipWithError(c->lastError().toStdString().c_str());
+    return;
+  }
+  double u1 = 0.3;
+  for (auto _ : state)
+  {
+    u1 = u1 > 0.7 ? 0.3 : u1 + 0.01;
+    c->setStepParameter(0, "u1", cw::PipelineValue::FromNumber(u1));
+    w->renderWindow()->WaitForCompletion();
+  }
+}
+BENCHMARK(CutEdit)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 } // namespace
 

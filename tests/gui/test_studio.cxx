@@ -484,6 +484,16 @@ TEST_F(Studio, CutStepEditedInThePropertiesPanelCutsThePart)
     cw::GetPartMesh(this->C()->sourceModel(), 14));
   EXPECT_GT(DifferentPixels(before, this->Window->grabView()), 500);
   Screenshot(this->Window.get(), "08-cut-step");
+  // Headless, the saved pipeline (with its rig beside it) cuts the same.
+  const std::string file = this->Tmp.File("cut.pipeline.json");
+  ASSERT_TRUE(this->Window->savePipelineTo(QString::fromStdString(file)));
+  EXPECT_TRUE(std::filesystem::exists(file + ".rig.json"));
+  const std::string png = this->Tmp.File("headless.png");
+  const cwtest::CliResult r = cwtest::RunCutaway("pipeline run " + file + " -o " + png);
+  ASSERT_EQ(r.Code, 0) << r.Err;
+  const cw::ImageComparison cmp = cw::CompareWithBaseline(
+    this->Window->grabView(), this->Tmp.Path.string(), "headless", OutputDir, 0.15);
+  EXPECT_TRUE(cmp.Passed) << cmp.Message;
   this->C()->undoStack()->undo();
   EXPECT_EQ(
     cw::GetPartMesh(this->C()->processedModel(), 15)->GetCellData()->GetArray("cut_surface"),
