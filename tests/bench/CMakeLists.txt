@@ -38,6 +38,7 @@ if(TARGET cwstudio)
   target_compile_definitions(bench_studio PRIVATE
     CUTAWAY_RESOURCES="${PROJECT_SOURCE_DIR}/resources"
     CUTAWAY_ASSIMP_MODELS="${CUTAWAY_ASSIMP_MODELS}"
+    CUTAWAY_SHARED_DATA="${CUTAWAY_SHARED_DATA}"
     CUTAWAY_BINARY_DIR="${CMAKE_BINARY_DIR}")
   vtk_module_autoinit(TARGETS bench_studio MODULES ${VTK_LIBRARIES})
 endif()

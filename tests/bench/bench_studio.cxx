@@ -1,6 +1,7 @@
 // Cutaway Studio interactivity (issue 7), on llvmpipe under the private Xvfb:
 //  - OpenAndShow: open a model in the main window until its first frame is on screen (read
-//    back), for the knee sample and the 115-part engine (goal <= 3 s);
+//    back), for the knee sample, the real knee atlas (../shared/data) and the 115-part engine
+//    (goal <= 3 s);
 //  - OrbitFrame: one frame of a camera drag (rotate 2 degrees, render) in the plain and the
 //    illustrative style, at the window's view size;
 //  - HideUndo: hide a part and undo it (two scene rebuilds through the controller);
@@ -26,6 +27,8 @@ namespace
 {
 
 const std::string Knee = std::string(CUTAWAY_RESOURCES) + "/knee-sample/knee-sample.mrml";
+const std::string Atlas =
+  std::string(CUTAWAY_SHARED_DATA) + "/knee-atlas/KneeAtlas-2015Sept-Slicer4-4Version.mrml";
 const std::string Engine =
   std::string(CUTAWAY_ASSIMP_MODELS) + "/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb";
 
@@ -59,6 +62,8 @@ void OpenAndShow(benchmark::State& state, const std::string& path)
 }
 BENCHMARK_CAPTURE(OpenAndShow, Knee, Knee)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK_CAPTURE(OpenAndShow, Engine, Engine)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+// The real SPL knee atlas (47 parts, 2.1 M triangles; ../shared/data, skipped when absent).
+BENCHMARK_CAPTURE(OpenAndShow, KneeAtlas, Atlas)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 void OrbitFrame(benchmark::State& state, const std::string& path, bool illustrative)
 {
@@ -86,6 +91,9 @@ BENCHMARK_CAPTURE(OrbitFrame, KneePlain, Knee, false)->Unit(benchmark::kMillisec
 BENCHMARK_CAPTURE(OrbitFrame, KneeIllustrative, Knee, true)
   ->Unit(benchmark::kMillisecond)
   ->MinTime(2.0);
+BENCHMARK_CAPTURE(OrbitFrame, KneeAtlasPlain, Atlas, false)
+  ->Unit(benchmark::kMillisecond)
+  ->Iterations(20);
 BENCHMARK_CAPTURE(OrbitFrame, EnginePlain, Engine, false)
   ->Unit(benchmark::kMillisecond)
   ->MinTime(2.0);
