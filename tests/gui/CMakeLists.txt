@@ -10,4 +10,4 @@ target_compile_definitions(test_studio PRIVATE
   CUTAWAY_EXE="$<TARGET_FILE:cutaway>")
 add_dependencies(test_studio cutaway)
 vtk_module_autoinit(TARGETS test_studio MODULES ${VTK_LIBRARIES})
-gtest_discover_tests(test_studio DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "gui;render" TIMEOUT 300)
+gtest_discover_tests(test_studio DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui TIMEOUT 300)

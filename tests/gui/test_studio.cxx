@@ -43,6 +43,7 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <unistd.h>
 
 namespace
 {
@@ -566,13 +567,18 @@ int main(int argc, char** argv)
   cw::UseSoftwareRendering();
   vtkOpenGLRenderWindow::SetGlobalMaximumNumberOfMultiSamples(0);
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
-  // Settings of the tests never touch the user's: their own names, in the build tree.
+  // Settings of the tests never touch the user's: their own names, in the build tree, one
+  // folder per process (ctest -j runs the tests of this program in parallel processes).
+  const std::string settings =
+    std::string(CUTAWAY_BINARY_DIR) + "/test-tmp/gui-settings-" + std::to_string(::getpid());
   QSettings::setDefaultFormat(QSettings::IniFormat);
-  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope,
-    QString::fromStdString(std::string(CUTAWAY_BINARY_DIR) + "/test-tmp/gui-settings"));
+  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, QString::fromStdString(settings));
   QApplication app(argc, argv);
   QApplication::setOrganizationName("CutawayTest");
   QApplication::setApplicationName("StudioGuiTest");
   QSettings().clear();
-  return RUN_ALL_TESTS();
+  const int result = RUN_ALL_TESTS();
+  std::error_code ec;
+  std::filesystem::remove_all(settings, ec);
+  return result;
 }
