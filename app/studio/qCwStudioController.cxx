@@ -100,6 +100,11 @@ bool qCwStudioController::openModel(const QString& path)
   }
   this->ModelPath = Absolute(path);
   this->Source = model;
+  this->LoadWarnings.clear();
+  for (const std::string& w : diag.Warnings)
+  {
+    this->LoadWarnings << QString::fromStdString(w);
+  }
   this->Processed = nullptr;
   this->ProcessedSteps.reset();
   this->Doc = qCwStudioDocument();

@@ -72,6 +72,8 @@ public:
   void setCamera(const cw::CameraParameters& camera) { this->Camera = camera; }
   /// The message of the last error reported (for tests and the status bar).
   QString lastError() const { return this->LastError; }
+  /// What the last model read warned about (skipped files, removed degenerate triangles).
+  QStringList loadWarnings() const { return this->LoadWarnings; }
 
   // --- rigging ----------------------------------------------------------------------------
   bool isRigging() const { return this->Worker != nullptr; }
@@ -152,6 +154,7 @@ private:
   cw::CameraParameters Camera;
   QUndoStack Undo;
   QString LastError;
+  QStringList LoadWarnings;
   bool Applying = false;
 
   std::unique_ptr<std::thread> Worker;

@@ -282,6 +282,20 @@ void qCwStudioWindow::buildActions()
       }
     });
 
+  connect(add(view, "actionLoadWarnings", tr("Load &warnings...")), &QAction::triggered, this,
+    [this, c]()
+    {
+      const QStringList w = c->loadWarnings();
+      auto* box = new QMessageBox(QMessageBox::Information, tr("Load warnings"),
+        w.isEmpty() ? tr("The model loaded without warnings.")
+                    : tr("%1 warnings while reading %2.").arg(w.size()).arg(c->modelPath()),
+        QMessageBox::Ok, this);
+      box->setObjectName("warningsDialog");
+      box->setDetailedText(w.join("\n"));
+      box->setAttribute(Qt::WA_DeleteOnClose);
+      box->open();
+    });
+
   QMenu* rig = this->menuBar()->addMenu(tr("&Rig"));
   connect(add(rig, "actionAutoRig", tr("&Auto-rig")), &QAction::triggered, c,
     &qCwStudioController::startAutoRig);

@@ -24,6 +24,7 @@
 #include <QListWidget>
 #include <QMenu>
 #include <QMessageBox>
+#include <QMimeData>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSettings>
@@ -32,6 +33,7 @@
 #include <QSurfaceFormat>
 #include <QTest>
 #include <QTreeWidget>
+#include <QUrl>
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkCamera.h>
@@ -522,6 +524,42 @@ TEST_F(Studio, ErrorsAreShownInTheWindow)
   // Saving a view without a rig is refused with a reason, not ignored.
   EXPECT_FALSE(this->C()->saveView("x"));
   EXPECT_TRUE(this->C()->lastError().contains("rig"));
+}
+
+TEST_F(Studio, DroppedFilesOpenAndExportMatchesTheView)
+{
+  // Drag and drop: a model, then its rig.
+  auto drop = [this](const std::string& path)
+  {
+    QMimeData mime;
+    mime.setUrls({ QUrl::fromLocalFile(QString::fromStdString(path)) });
+    QDragEnterEvent enter(QPoint(300, 300), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(this->Window.get(), &enter);
+    EXPECT_TRUE(enter.isAccepted());
+    QDropEvent dropped(QPointF(300, 300), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(this->Window.get(), &dropped);
+  };
+  drop(Knee);
+  ASSERT_EQ(this->C()->partCount(), 18u);
+  drop(RigFile);
+  ASSERT_TRUE(this->C()->rig().has_value());
+  EXPECT_EQ(this->C()->rig()->Parts.size(), 18u);
+  // Export image is the offscreen renderer at the view's size: the picture on screen.
+  const std::string png = this->Tmp.File("export.png");
+  ASSERT_TRUE(this->Window->exportImageTo(QString::fromStdString(png)));
+  auto exported = cw::ReadPng(png);
+  ASSERT_NE(exported, nullptr);
+  const std::filesystem::path dir = this->Tmp.Path / "export";
+  std::filesystem::create_directories(dir);
+  std::filesystem::copy_file(png, dir / "export.png");
+  const cw::ImageComparison cmp =
+    cw::CompareWithBaseline(this->Window->grabView(), dir.string(), "export", OutputDir, 0.15);
+  EXPECT_TRUE(cmp.Passed) << cmp.Message;
+  // Load warnings are in the window, not only on stderr.
+  Action("actionLoadWarnings")->trigger();
+  auto* box = this->Window->findChild<QMessageBox*>("warningsDialog");
+  ASSERT_NE(box, nullptr);
+  box->close();
 }
 
 TEST_F(Studio, RecentFilesAndWindowStateAreRemembered)
