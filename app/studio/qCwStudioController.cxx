@@ -1,6 +1,7 @@
 #include "qCwStudioController.h"
 
 #include "cwAtomicFile.h"
+#include "cwCutExport.h"
 #include "cwFilterRegistry.h"
 #include "cwModelReader.h"
 #include "cwModelRenderer.h"
@@ -655,6 +656,42 @@ bool qCwStudioController::exportImage(const QString& path, int width, int height
     return false;
   }
   emit this->statusMessage(tr("Image exported to %1").arg(path));
+  return true;
+}
+
+bool qCwStudioController::exportCutGeometry(const QString& dir)
+{
+  if (!this->Processed)
+  {
+    this->fail(tr("Export cut geometry"), tr("Open a model first."));
+    return false;
+  }
+  cw::CutExport out;
+  for (unsigned int i = 0; i < cw::GetNumberOfParts(this->Processed); ++i)
+  {
+    vtkPolyData* mesh = cw::GetPartMesh(this->Processed, i);
+    const std::string name = cw::GetPartName(this->Processed, i);
+    if (!this->isPartVisible(i) || !mesh || mesh->GetNumberOfCells() == 0)
+    {
+      out.Removed.push_back(name);
+    }
+    else
+    {
+      out.Parts.emplace_back(name, mesh);
+    }
+  }
+  out.HasCamera = true;
+  out.Camera = this->Camera;
+  try
+  {
+    cw::WriteCutExport(out, dir.toStdString());
+  }
+  catch (const std::exception& e)
+  {
+    this->fail(tr("Cannot export cut geometry"), QString::fromStdString(e.what()));
+    return false;
+  }
+  emit this->statusMessage(tr("Cut geometry exported to %1").arg(dir));
   return true;
 }
 

@@ -115,6 +115,11 @@ public slots:
   /// renderer `cutaway pipeline run` uses, and writes a PNG.
   bool exportImage(const QString& path, int width, int height);
 
+  /// Writes the shown parts after the pipeline (cut surfaces marked "cut_surface") and the
+  /// camera into dir, as `cutaway cut --export` does (io/cwCutExport.h); hidden parts and parts
+  /// cut away entirely are listed as removed.
+  bool exportCutGeometry(const QString& dir);
+
   /// Auto-rig on a worker thread (section 6); progress and the result come back as signals.
   void startAutoRig();
   /// Stops after the part being rigged; the rig is left as it was.

@@ -248,6 +248,16 @@ void qCwStudioWindow::buildActions()
         this->exportImageTo(path);
       }
     });
+  connect(add(file, "actionExportCut", tr("Export &cut geometry...")), &QAction::triggered, this,
+    [this, c]()
+    {
+      const QString dir = QFileDialog::getExistingDirectory(this, tr("Export cut geometry"));
+      if (!dir.isEmpty())
+      {
+        this->storeCamera();
+        c->exportCutGeometry(dir);
+      }
+    });
   file->addSeparator();
   connect(add(file, "actionQuit", tr("&Quit"), QKeySequence::Quit), &QAction::triggered, this,
     &QWidget::close);

@@ -497,7 +497,16 @@ TEST_F(Studio, CutStepEditedInThePropertiesPanelCutsThePart)
   const cw::ImageComparison cmp = cw::CompareWithBaseline(
     this->Window->grabView(), this->Tmp.Path.string(), "headless", OutputDir, 0.15);
   EXPECT_TRUE(cmp.Passed) << cmp.Message;
-  this->C()->undoStack()->undo();
+  // Export cut geometry: the cut tibia with its caps, hidden parts listed as removed.
+  ASSERT_TRUE(this->C()->setPartVisible(0, false));
+  const std::string dir = this->Tmp.File("export");
+  ASSERT_TRUE(this->C()->exportCutGeometry(QString::fromStdString(dir)));
+  const std::string exported = cwtest::ReadText(dir + "/parts.json");
+  EXPECT_NE(exported.find("Model_96_tibia"), std::string::npos);
+  EXPECT_GT(exported.find("Model_9_infrapatellar_fat_body"), exported.find("removed")) << exported;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/camera.json"));
+  this->C()->undoStack()->undo(); // the hide
+  this->C()->undoStack()->undo(); // the opening of the cut
   EXPECT_EQ(
     cw::GetPartMesh(this->C()->processedModel(), 15)->GetCellData()->GetArray("cut_surface"),
     nullptr);
