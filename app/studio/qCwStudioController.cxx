@@ -14,7 +14,11 @@
 
 #include <vtkPolyData.h>
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 /// One edit: the document before and after. The first redo (on push) is a no-op because the
 /// controller has already applied "after" to check it.
@@ -315,6 +319,119 @@ bool qCwStudioController::setPartType(unsigned int i, const QString& type)
     return false;
   }
   return this->commit(tr("Type of %1: %2").arg(QString::fromStdString(name), type), d);
+}
+
+bool qCwStudioController::setTubeAxisFromView(unsigned int i, AxisAnchor anchor, double snapDegrees)
+{
+  if (i >= this->partCount())
+  {
+    return false;
+  }
+  if (!this->Doc.Rig)
+  {
+    this->fail(tr("Tube axis"), tr("Rig the model first (Rig > Auto-rig, or load a rig)."));
+    return false;
+  }
+  Eigen::Vector3d d(this->Camera.FocalPoint[0] - this->Camera.Position[0],
+    this->Camera.FocalPoint[1] - this->Camera.Position[1],
+    this->Camera.FocalPoint[2] - this->Camera.Position[2]);
+  d.normalize();
+  for (int k = 0; k < 3; ++k)
+  {
+    if (std::abs(d[k]) >= std::cos(snapDegrees * M_PI / 180.0))
+    {
+      const double sign = d[k] < 0 ? -1.0 : 1.0;
+      d = Eigen::Vector3d::Zero();
+      d[k] = sign;
+      break;
+    }
+  }
+  auto mean = [](vtkPolyData* mesh, Eigen::Vector3d& sum, long& n)
+  {
+    for (vtkIdType k = 0; mesh && k < mesh->GetNumberOfPoints(); ++k)
+    {
+      double p[3];
+      mesh->GetPoint(k, p);
+      sum += Eigen::Vector3d(p[0], p[1], p[2]);
+      ++n;
+    }
+  };
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  long n = 0;
+  if (anchor == AxisAnchor::PartCentroid)
+  {
+    mean(cw::GetPartMesh(this->Source, i), c, n);
+  }
+  else
+  {
+    for (unsigned int k = 0; k < this->partCount(); ++k)
+    {
+      mean(cw::GetPartMesh(this->Source, k), c, n);
+    }
+  }
+  vtkPolyData* mesh = cw::GetPartMesh(this->Source, i);
+  if (n == 0 || !mesh || mesh->GetNumberOfPoints() == 0)
+  {
+    this->fail(tr("Tube axis"), tr("The part has no points."));
+    return false;
+  }
+  c /= double(n);
+  double t0 = std::numeric_limits<double>::max(), t1 = -t0, radius = 0;
+  for (vtkIdType k = 0; k < mesh->GetNumberOfPoints(); ++k)
+  {
+    double p[3];
+    mesh->GetPoint(k, p);
+    const Eigen::Vector3d q = Eigen::Vector3d(p[0], p[1], p[2]) - c;
+    const double t = q.dot(d);
+    t0 = std::min(t0, t);
+    t1 = std::max(t1, t);
+    radius = std::max(radius, (q - t * d).norm());
+  }
+  if (!(t1 > t0) || !(radius > 0))
+  {
+    this->fail(tr("Tube axis"), tr("The part is flat across the view direction."));
+    return false;
+  }
+  const std::string name = cw::GetPartName(this->Source, i);
+  qCwStudioDocument doc = this->Doc;
+  auto it = std::find_if(doc.Rig->Parts.begin(), doc.Rig->Parts.end(),
+    [&](const cw::RigPart& p) { return p.Name == name; });
+  if (it == doc.Rig->Parts.end())
+  {
+    cw::RigPart p;
+    p.Name = name;
+    p.Type = cw::PartType::ShortTube;
+    doc.Rig->Parts.push_back(p);
+    it = doc.Rig->Parts.end() - 1;
+  }
+  const Eigen::Vector3d start = c + t0 * d;
+  auto V = [](const Eigen::Vector3d& v) { return cw::Vec3{ { v[0], v[1], v[2] } }; };
+  if (it->Type == cw::PartType::LongTube)
+  {
+    // Frames from the direction: any unit normal, binormal = tangent x normal.
+    Eigen::Vector3d normal = d.unitOrthogonal();
+    const Eigen::Vector3d binormal = d.cross(normal);
+    it->Tube = cw::RigTubeAxis();
+    for (const Eigen::Vector3d& p : { start, Eigen::Vector3d(c + t1 * d) })
+    {
+      it->Tube.Points.push_back(V(p));
+      it->Tube.Tangents.push_back(V(d));
+      it->Tube.Normals.push_back(V(normal));
+      it->Tube.Binormals.push_back(V(binormal));
+      it->Tube.Radii.push_back(radius);
+    }
+  }
+  else
+  {
+    it->Type = cw::PartType::ShortTube;
+    it->Cylinder.Origin = V(start);
+    it->Cylinder.Direction = V(d);
+    it->Cylinder.Radius = radius;
+    it->Cylinder.Length = t1 - t0;
+  }
+  it->Auto = false;
+  it->Confidence = 1.0;
+  return this->commit(tr("Tube axis of %1").arg(QString::fromStdString(name)), doc);
 }
 
 bool qCwStudioController::setIllustrative(bool on)

@@ -41,6 +41,13 @@ class qCwStudioController : public QObject
 {
   Q_OBJECT
 public:
+  /// Where setTubeAxisFromView puts the axis.
+  enum class AxisAnchor
+  {
+    PartCentroid, ///< through the mean of the part's points
+    ModelCentroid ///< through the mean of all the model's points
+  };
+
   explicit qCwStudioController(QObject* parent = nullptr);
   ~qCwStudioController() override;
 
@@ -70,6 +77,12 @@ public:
   /// The camera the view shows (the view keeps it current); saved in views and pipelines.
   const cw::CameraParameters& camera() const { return this->Camera; }
   void setCamera(const cw::CameraParameters& camera) { this->Camera = camera; }
+  /// Moves the view's camera (not an edit): sets it and emits cameraChanged.
+  void moveCamera(const cw::CameraParameters& camera)
+  {
+    this->Camera = camera;
+    emit this->cameraChanged();
+  }
   /// The message of the last error reported (for tests and the status bar).
   QString lastError() const { return this->LastError; }
   /// What the last model read warned about (skipped files, removed degenerate triangles).
@@ -91,6 +104,13 @@ public slots:
   bool setPartType(unsigned int i, const QString& type);
   bool setIllustrative(bool on);
   bool setLabels(bool on);
+  /// Section 6: the author orients the view along a tube's axis and sets it. The axis is the
+  /// view direction, snapped to the nearest of +-X, +-Y, +-Z when within snapDegrees, through
+  /// the anchor; radius and length enclose the part's points. A long tube gets this straight
+  /// two-point axis (frames from the direction), any other part becomes a short tube; the type
+  /// is then the user's (auto = false).
+  bool setTubeAxisFromView(
+    unsigned int part, AxisAnchor anchor = AxisAnchor::PartCentroid, double snapDegrees = 10.0);
   /// Saves the current camera as a view of the rig (section 6, "good views").
   bool saveView(const QString& name);
   bool removeView(int index);

@@ -311,6 +311,28 @@ void qCwStudioWindow::buildActions()
     &qCwStudioController::startAutoRig);
   connect(add(rig, "actionCancelRig", tr("&Cancel auto-rig")), &QAction::triggered, c,
     &qCwStudioController::cancelAutoRig);
+  rig->addSeparator();
+  // Section 6: orient the view along the tube, select (click) the part, set its axis.
+  auto tubeAxis = [this, c](qCwStudioController::AxisAnchor anchor)
+  {
+    QTreeWidgetItem* item = this->PartTree->currentItem();
+    if (!item || !item->data(0, PartIndexRole).isValid())
+    {
+      this->showError(
+        tr("Tube axis"), tr("Select a part first (click it in the view or the tree)."));
+      return;
+    }
+    this->storeCamera();
+    c->setTubeAxisFromView(item->data(0, PartIndexRole).toUInt(), anchor);
+  };
+  connect(
+    add(rig, "actionTubeAxisPart", tr("Tube axis along the view, through the &part's centroid")),
+    &QAction::triggered, this,
+    [tubeAxis]() { tubeAxis(qCwStudioController::AxisAnchor::PartCentroid); });
+  connect(
+    add(rig, "actionTubeAxisModel", tr("Tube axis along the view, through the &model's centroid")),
+    &QAction::triggered, this,
+    [tubeAxis]() { tubeAxis(qCwStudioController::AxisAnchor::ModelCentroid); });
 }
 
 void qCwStudioWindow::buildDocks()

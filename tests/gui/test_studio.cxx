@@ -8,6 +8,7 @@
 #include "cwImageCompare.h"
 #include "cwModelReader.h"
 #include "cwModelRenderer.h"
+#include "cwModelWriter.h"
 #include "cwPipeline.h"
 #include "cwRig.h"
 #include "cwRigModel.h"
@@ -38,9 +39,14 @@
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkCamera.h>
 #include <vtkCellData.h>
+#include <vtkCylinderSource.h>
 #include <vtkDataArray.h>
 #include <vtkOpenGLRenderWindow.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkTriangleFilter.h>
+
+#include <Eigen/Geometry>
 
 #include <filesystem>
 #include <functional>
@@ -510,6 +516,92 @@ TEST_F(Studio, CutStepEditedInThePropertiesPanelCutsThePart)
   EXPECT_EQ(
     cw::GetPartMesh(this->C()->processedModel(), 15)->GetCellData()->GetArray("cut_surface"),
     nullptr);
+}
+
+TEST_F(Studio, TubeAxisSetAlongTheViewFitsACylinder)
+{
+  // A cylinder of radius 2 and height 10 along +Y, centred at (1, 2, 3).
+  vtkNew<vtkCylinderSource> cyl;
+  cyl->SetRadius(2);
+  cyl->SetHeight(10);
+  cyl->SetResolution(64);
+  cyl->SetCenter(1, 2, 3);
+  vtkNew<vtkTriangleFilter> tri;
+  tri->SetInputConnection(cyl->GetOutputPort());
+  tri->Update();
+  cw::RawPart part;
+  part.Name = "cylinder";
+  part.Mesh = tri->GetOutput();
+  cw::RawPart other = part;
+  other.Name = "other";
+  auto moved = vtkSmartPointer<vtkPolyData>::New();
+  moved->DeepCopy(tri->GetOutput());
+  for (vtkIdType k = 0; k < moved->GetNumberOfPoints(); ++k)
+  {
+    double p[3];
+    moved->GetPoint(k, p);
+    moved->GetPoints()->SetPoint(k, p[0] + 20, p[1], p[2]);
+  }
+  other.Mesh = moved;
+  const std::string file = this->Tmp.File("cylinders.glb");
+  cw::WriteModel(cw::BuildModel({ part, other }), file);
+  ASSERT_TRUE(this->Window->openFile(QString::fromStdString(file)));
+  Action("actionAutoRig")->trigger();
+  ASSERT_TRUE(WaitFor([this]() { return !this->C()->isRigging(); }, 120000));
+  ASSERT_TRUE(this->C()->rig().has_value());
+
+  // Look along -Y, 5 degrees off: snapped to -Y.
+  cw::CameraParameters cam;
+  cam.FocalPoint = { { 1, 2, 3 } };
+  cam.Position = { { 1 + 50 * std::sin(5 * M_PI / 180), 2 + 50 * std::cos(5 * M_PI / 180), 3 } };
+  cam.ViewUp = { { 0, 0, 1 } };
+  this->C()->moveCamera(cam);
+  this->Window->partTree()->setCurrentItem(this->Window->partItem(0));
+  ASSERT_TRUE(this->C()->setPartType(0, "short_tube"));
+  ASSERT_TRUE(this->C()->setTubeAxisFromView(0));
+  cw::RigPart p = this->C()->rig()->Parts[0];
+  ASSERT_EQ(p.Type, cw::PartType::ShortTube);
+  EXPECT_FALSE(p.Auto);
+  EXPECT_NEAR(p.Cylinder.Direction[1], -1.0, 1e-12);
+  EXPECT_NEAR(p.Cylinder.Radius, 2.0, 1e-4);
+  EXPECT_NEAR(p.Cylinder.Length, 10.0, 1e-4);
+  EXPECT_NEAR(p.Cylinder.Origin[0], 1.0, 1e-4);
+  EXPECT_NEAR(p.Cylinder.Origin[1], 7.0, 1e-4); // the +Y end: the axis runs along -Y
+  EXPECT_NEAR(p.Cylinder.Origin[2], 3.0, 1e-4);
+  EXPECT_TRUE(this->Window->partItem(0)->text(1).startsWith("short_tube"));
+
+  // No snapping: the axis is the view direction itself, and the radius grows.
+  ASSERT_TRUE(this->C()->setTubeAxisFromView(0, qCwStudioController::AxisAnchor::PartCentroid, 0));
+  p = this->C()->rig()->Parts[0];
+  EXPECT_NEAR(p.Cylinder.Direction[0], -std::sin(5 * M_PI / 180), 1e-9);
+  EXPECT_GT(p.Cylinder.Radius, 2.0);
+  // Through the model's centroid (x = 11): the axis misses the part's own centre.
+  ASSERT_TRUE(this->C()->setTubeAxisFromView(0, qCwStudioController::AxisAnchor::ModelCentroid));
+  p = this->C()->rig()->Parts[0];
+  EXPECT_NEAR(p.Cylinder.Origin[0], 11.0, 1e-4);
+  EXPECT_NEAR(p.Cylinder.Radius, 12.0, 1e-3);
+  // Undo goes back one axis at a time.
+  this->C()->undoStack()->undo();
+  this->C()->undoStack()->undo();
+  EXPECT_NEAR(this->C()->rig()->Parts[0].Cylinder.Radius, 2.0, 1e-4);
+
+  // A long tube keeps its type and gets the straight two-point axis with frames.
+  ASSERT_TRUE(this->C()->setPartType(1, "long_tube"));
+  ASSERT_TRUE(this->C()->setTubeAxisFromView(1));
+  p = this->C()->rig()->Parts[1];
+  ASSERT_EQ(p.Type, cw::PartType::LongTube);
+  ASSERT_EQ(p.Tube.Points.size(), 2u);
+  EXPECT_NEAR(p.Tube.Points[0][0], 21.0, 1e-4);
+  EXPECT_NEAR(p.Tube.Points[1][1] - p.Tube.Points[0][1], -10.0, 1e-4);
+  EXPECT_NEAR(p.Tube.Radii[0], 2.0, 1e-4);
+  const Eigen::Vector3d t(p.Tube.Tangents[0].data()), n(p.Tube.Normals[0].data()),
+    b(p.Tube.Binormals[0].data());
+  EXPECT_NEAR(t.dot(n), 0.0, 1e-12);
+  EXPECT_NEAR(t.cross(n).dot(b), 1.0, 1e-12);
+  // The rig with these axes saves and reads back (validated).
+  const std::string rigFile = this->Tmp.File("axes.rig.json");
+  ASSERT_TRUE(this->C()->saveRig(QString::fromStdString(rigFile)));
+  EXPECT_NO_THROW(cw::ReadRig(rigFile));
 }
 
 TEST_F(Studio, ErrorsAreShownInTheWindow)
