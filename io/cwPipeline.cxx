@@ -279,8 +279,8 @@ Pipeline ParsePipeline(const std::string& text, const std::string& source)
     {
       Fail(source, "view", "must be an object");
     }
-    CheckKeys(
-      v, { "width", "height", "style", "labels", "hidden", "colors", "camera" }, "view", source);
+    CheckKeys(v, { "width", "height", "style", "labels", "hidden", "colors", "targets", "camera" },
+      "view", source);
     if (v.contains("width"))
     {
       p.View.Width = Size(v["width"], "view.width", source);
@@ -309,6 +309,10 @@ Pipeline ParsePipeline(const std::string& text, const std::string& source)
     if (v.contains("hidden"))
     {
       p.View.Hidden = StringList(v["hidden"], "view.hidden", source);
+    }
+    if (v.contains("targets"))
+    {
+      p.View.Targets = StringList(v["targets"], "view.targets", source);
     }
     if (v.contains("colors"))
     {
@@ -393,6 +397,7 @@ std::string PipelineToJson(const Pipeline& p)
   view["style"] = p.View.Style;
   view["labels"] = p.View.Labels;
   view["hidden"] = p.View.Hidden;
+  view["targets"] = p.View.Targets;
   view["colors"] = nlohmann::ordered_json::object();
   for (const auto& kv : p.View.Colors)
   {

@@ -11,8 +11,8 @@
 //              "parameters":{"iterations":20, "feature_edge_smoothing":false,
 //                            "normal":[0,0,1], "mode":"..."}}, ...],
 //    "view":{"width":800, "height":600, "style":"plain|illustrative", "labels":false,
-//            "hidden":["part name", ...], "colors":{"part name":[r,g,b], ...}, "camera":{<camera
-//            file fields, cwCamera.h>}}}
+//            "hidden":["part name", ...], "colors":{"part name":[r,g,b], ...}, "targets":["part
+//            name", ...], "camera":{<camera file fields, cwCamera.h>}}}
 // Only the structure is checked here (io knows no filters); the filter registry of
 // app/pipeline checks each step's type and parameters and names the bad one the same way
 // ("steps[2].parameters.iterations").
@@ -74,6 +74,8 @@ struct CWIO_EXPORT PipelineView
   std::vector<std::string> Hidden; ///< parts left out of the view
   /// Colours given in the view (RGB in [0, 1]) by part name, over the model's own.
   std::map<std::string, std::array<double, 3>> Colors;
+  /// Target parts (Li 2007, 7.2): the illustrative style desaturates the others.
+  std::vector<std::string> Targets;
   std::optional<CameraParameters> Camera; ///< unset: the model's default camera
 };
 

@@ -551,6 +551,15 @@ void ValidatePipeline(
   }
   if (model)
   {
+    for (size_t k = 0; k < pipeline.View.Targets.size(); ++k)
+    {
+      if (FindPart(model, pipeline.View.Targets[k]) < 0)
+      {
+        throw InputError(source, "",
+          "pipeline: view.targets[" + std::to_string(k) + "]: the model has no part \"" +
+            pipeline.View.Targets[k] + "\"");
+      }
+    }
     for (size_t k = 0; k < pipeline.View.Hidden.size(); ++k)
     {
       if (FindPart(model, pipeline.View.Hidden[k]) < 0)

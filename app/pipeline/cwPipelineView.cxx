@@ -5,11 +5,18 @@
 namespace cw
 {
 
-IllustrationStyle PipelineStyle(const PipelineView& view)
+IllustrationStyle PipelineStyle(const PipelineView& view, vtkPartitionedDataSetCollection* shown)
 {
   IllustrationStyle style = view.Style == "illustrative" ? IllustrativeStyle() : PlainStyle();
   style.Labels.Enabled = view.Labels;
   style.Labels.FitView = false;
+  for (const std::string& t : view.Targets)
+  {
+    if (!shown || FindPart(shown, t) >= 0)
+    {
+      style.Emphasis.Targets.push_back(t);
+    }
+  }
   return style;
 }
 
@@ -26,7 +33,7 @@ RenderOptions PipelineRenderOptions(
 vtkSmartPointer<vtkImageData> RenderPipelineView(const PipelineView& view,
   vtkPartitionedDataSetCollection* model, vtkPartitionedDataSetCollection* shown)
 {
-  return RenderIllustration(shown, PipelineRenderOptions(view, model), PipelineStyle(view));
+  return RenderIllustration(shown, PipelineRenderOptions(view, model), PipelineStyle(view, shown));
 }
 
 } // namespace cw

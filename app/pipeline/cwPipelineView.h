@@ -13,7 +13,10 @@ namespace cw
 
 /// view.style and view.labels as an IllustrationStyle. Labels never zoom the camera
 /// (FitView off): the studio's camera must not jump when labels are switched on.
-CWPIPELINE_EXPORT IllustrationStyle PipelineStyle(const PipelineView& view);
+/// view.targets become the emphasised targets; with shown, only those it holds (a hidden
+/// target is no target).
+CWPIPELINE_EXPORT IllustrationStyle PipelineStyle(
+  const PipelineView& view, vtkPartitionedDataSetCollection* shown = nullptr);
 
 /// Size and camera (view.camera, else the model's default camera) as RenderOptions.
 CWPIPELINE_EXPORT RenderOptions PipelineRenderOptions(

@@ -456,6 +456,27 @@ bool qCwStudioController::setLabels(bool on)
   return this->commit(on ? tr("Labels on") : tr("Labels off"), d);
 }
 
+bool qCwStudioController::setTargets(const QStringList& names)
+{
+  std::vector<std::string> targets;
+  for (const QString& n : names)
+  {
+    if (cw::FindPart(this->Source, n.toStdString()) < 0)
+    {
+      this->fail(tr("Targets"), tr("The model has no part '%1'.").arg(n));
+      return false;
+    }
+    targets.push_back(n.toStdString());
+  }
+  if (targets == this->Doc.Pipeline.View.Targets)
+  {
+    return false;
+  }
+  qCwStudioDocument d = this->Doc;
+  d.Pipeline.View.Targets = targets;
+  return this->commit(tr("Targets: %1").arg(names.join(", ")), d);
+}
+
 bool qCwStudioController::saveView(const QString& name)
 {
   if (!this->Doc.Rig)

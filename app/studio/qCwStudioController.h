@@ -104,6 +104,9 @@ public slots:
   bool setPartType(unsigned int i, const QString& type);
   bool setIllustrative(bool on);
   bool setLabels(bool on);
+  /// The target parts (section 7.2: the viewer picks what to expose; the illustrative style
+  /// emphasises them). Expose itself (the inset solver) comes with issue 5.
+  bool setTargets(const QStringList& names);
   /// Section 6: the author orients the view along a tube's axis and sets it. The axis is the
   /// view direction, snapped to the nearest of +-X, +-Y, +-Z when within snapDegrees, through
   /// the anchor; radius and length enclose the part's points. A long tube gets this straight

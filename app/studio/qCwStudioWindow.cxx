@@ -148,6 +148,13 @@ qCwStudioWindow::qCwStudioWindow(QWidget* parent)
   connect(c, &qCwStudioController::rigChanged, this, &qCwStudioWindow::refreshTreeTypes);
   connect(c, &qCwStudioController::rigChanged, this, &qCwStudioWindow::refreshViews);
   connect(c, &qCwStudioController::pipelineChanged, this, &qCwStudioWindow::refreshSteps);
+  connect(c, &qCwStudioController::pipelineChanged, this, &qCwStudioWindow::refreshTargets);
+  connect(c, &qCwStudioController::modelChanged, this,
+    [this]()
+    {
+      this->TargetList->clear();
+      this->refreshTargets();
+    });
   connect(c, &qCwStudioController::cameraChanged, this, &qCwStudioWindow::applyControllerCamera);
   connect(c, &qCwStudioController::errorOccurred, this, &qCwStudioWindow::showError);
   connect(c, &qCwStudioController::statusMessage, this,
@@ -476,6 +483,55 @@ void qCwStudioWindow::buildDocks()
   viewDock->setObjectName("dockViews");
   viewDock->setWidget(views);
   this->addDockWidget(Qt::LeftDockWidgetArea, viewDock);
+  // Targets (section 7.2): the parts to expose, found by a filter box; checked = target.
+  auto* targets = new QWidget(this);
+  auto* tl = new QVBoxLayout(targets);
+  this->TargetFilter = new QLineEdit(targets);
+  this->TargetFilter->setObjectName("targetFilter");
+  this->TargetFilter->setPlaceholderText(tr("filter parts"));
+  this->TargetFilter->setClearButtonEnabled(true);
+  tl->addWidget(this->TargetFilter);
+  this->TargetList = new QListWidget(targets);
+  this->TargetList->setObjectName("targetList");
+  tl->addWidget(this->TargetList);
+  auto* expose = new QPushButton(tr("Expose"), targets);
+  expose->setObjectName("expose");
+  expose->setEnabled(false);
+  expose->setToolTip(tr("The automatic cutaway (inset solver, issue 5) is not in this build"));
+  tl->addWidget(expose);
+  connect(this->TargetFilter, &QLineEdit::textChanged, this,
+    [this](const QString& text)
+    {
+      for (int k = 0; k < this->TargetList->count(); ++k)
+      {
+        QListWidgetItem* item = this->TargetList->item(k);
+        item->setHidden(!item->text().contains(text, Qt::CaseInsensitive));
+      }
+    });
+  connect(this->TargetList, &QListWidget::itemChanged, this,
+    [this, c](QListWidgetItem*)
+    {
+      if (this->Refreshing)
+      {
+        return;
+      }
+      QStringList names;
+      for (int k = 0; k < this->TargetList->count(); ++k)
+      {
+        if (this->TargetList->item(k)->checkState() == Qt::Checked)
+        {
+          names << this->TargetList->item(k)->text();
+        }
+      }
+      c->setTargets(names);
+    });
+  auto* targetDock = new QDockWidget(tr("Targets"), this);
+  targetDock->setObjectName("dockTargets");
+  targetDock->setWidget(targets);
+  this->addDockWidget(Qt::RightDockWidgetArea, targetDock);
+  this->tabifyDockWidget(pipeDock, targetDock);
+  pipeDock->raise();
+
   this->resizeDocks({ parts, pipeDock }, { 380, 340 }, Qt::Horizontal);
   this->resizeDocks({ parts, viewDock }, { 560, 200 }, Qt::Vertical);
 }
@@ -793,6 +849,32 @@ void qCwStudioWindow::refreshProperties()
   this->PropertiesLayout->addRow(tr("parts"), partsEdit);
 }
 
+void qCwStudioWindow::refreshTargets()
+{
+  this->Refreshing = true;
+  qCwStudioController* c = this->Controller;
+  if (this->TargetList->count() != int(c->partCount()))
+  {
+    this->TargetList->clear();
+    for (unsigned int i = 0; i < c->partCount(); ++i)
+    {
+      auto* item = new QListWidgetItem(c->partName(i), this->TargetList);
+      item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
+      item->setCheckState(Qt::Unchecked);
+      item->setHidden(!item->text().contains(this->TargetFilter->text(), Qt::CaseInsensitive));
+    }
+  }
+  const auto& targets = c->pipeline().View.Targets;
+  for (int k = 0; k < this->TargetList->count(); ++k)
+  {
+    QListWidgetItem* item = this->TargetList->item(k);
+    const bool on =
+      std::find(targets.begin(), targets.end(), item->text().toStdString()) != targets.end();
+    item->setCheckState(on ? Qt::Checked : Qt::Unchecked);
+  }
+  this->Refreshing = false;
+}
+
 void qCwStudioWindow::refreshViews()
 {
   this->ViewList->clear();
@@ -896,7 +978,7 @@ void qCwStudioWindow::rebuildScene()
     this->View->renderWindow()->Render();
     return;
   }
-  const cw::IllustrationStyle style = cw::PipelineStyle(c->pipeline().View);
+  const cw::IllustrationStyle style = cw::PipelineStyle(c->pipeline().View, shown);
   // The same scene set-up as cw::RenderIllustration, so that the view and the headless render
   // of the same pipeline draw the same pixels.
   if (style.Illustrative)

@@ -50,6 +50,8 @@ public:
   QComboBox* filterChooser() { return this->FilterChooser; }
   QPushButton* addStepButton() { return this->AddStepButton; }
   QListWidget* viewList() { return this->ViewList; }
+  QListWidget* targetList() { return this->TargetList; }
+  QLineEdit* targetFilter() { return this->TargetFilter; }
   QLineEdit* viewNameEdit() { return this->ViewName; }
   QPushButton* saveViewButton() { return this->SaveViewButton; }
   QProgressBar* progressBar() { return this->Progress; }
@@ -93,6 +95,7 @@ private slots:
   void refreshSteps();
   void refreshProperties();
   void refreshViews();
+  void refreshTargets();
   void applyControllerCamera();
   void showError(const QString& title, const QString& message);
   void onPartItemChanged(QTreeWidgetItem* item, int column);
@@ -120,6 +123,8 @@ private:
   QWidget* Properties = nullptr;
   QFormLayout* PropertiesLayout = nullptr;
   QListWidget* ViewList = nullptr;
+  QListWidget* TargetList = nullptr;
+  QLineEdit* TargetFilter = nullptr;
   QLineEdit* ViewName = nullptr;
   QPushButton* SaveViewButton = nullptr;
   QProgressBar* Progress = nullptr;

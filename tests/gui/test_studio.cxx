@@ -390,6 +390,33 @@ TEST_F(Studio, IllustrativeViewMatchesTheHeadlessRenderToo)
   const cw::ImageComparison cmp = cw::CompareWithBaseline(
     this->Window->grabView(), this->Tmp.Path.string(), "headless", OutputDir, 0.15);
   EXPECT_TRUE(cmp.Passed) << cmp.Message;
+  // A target, found with the filter box and checked: the others are desaturated, headless too.
+  this->Window->findChild<QDockWidget*>("dockTargets")->raise();
+  QTest::keyClicks(this->Window->targetFilter(), "TIBIA");
+  int shown = 0;
+  QListWidgetItem* tibia = nullptr;
+  for (int k = 0; k < this->Window->targetList()->count(); ++k)
+  {
+    QListWidgetItem* item = this->Window->targetList()->item(k);
+    shown += item->isHidden() ? 0 : 1;
+    tibia = item->text() == "Model_96_tibia" ? item : tibia;
+  }
+  EXPECT_EQ(shown, 4); // the tibia, the tibial collateral ligament and two cartilages
+  ASSERT_NE(tibia, nullptr);
+  auto plainTargets = this->Window->grabView();
+  tibia->setCheckState(Qt::Checked);
+  ASSERT_EQ(this->C()->pipeline().View.Targets, std::vector<std::string>{ "Model_96_tibia" });
+  EXPECT_GT(DifferentPixels(plainTargets, this->Window->grabView()), 1000);
+  Screenshot(this->Window.get(), "09-target");
+  ASSERT_TRUE(this->Window->savePipelineTo(QString::fromStdString(file)));
+  ASSERT_EQ(cwtest::RunCutaway("pipeline run " + file + " -o " + png).Code, 0);
+  const cw::ImageComparison target = cw::CompareWithBaseline(
+    this->Window->grabView(), this->Tmp.Path.string(), "headless", OutputDir, 0.15);
+  EXPECT_TRUE(target.Passed) << target.Message;
+  this->C()->undoStack()->undo();
+  EXPECT_TRUE(this->C()->pipeline().View.Targets.empty());
+  EXPECT_EQ(tibia->checkState(), Qt::Unchecked);
+
   QTest::keyClick(this->Window.get(), Qt::Key_Z, Qt::ControlModifier);
   EXPECT_EQ(this->C()->pipeline().View.Style, "plain");
   EXPECT_FALSE(Action("actionIllustrative")->isChecked());

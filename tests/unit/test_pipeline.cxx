@@ -119,6 +119,7 @@ TEST(PipelineFile, RoundTripsThroughJson)
   p.View.Labels = true;
   p.View.Hidden = { "skin" };
   p.View.Colors["tibia"] = { { 1, 0.5, 0 } };
+  p.View.Targets = { "tibia" };
   cw::CameraParameters cam;
   cam.Position = { 1, 2, 3 };
   p.View.Camera = cam;
@@ -136,6 +137,7 @@ TEST(PipelineFile, RoundTripsThroughJson)
   EXPECT_TRUE(q.View.Labels);
   EXPECT_EQ(q.View.Hidden, p.View.Hidden);
   EXPECT_EQ(q.View.Colors, p.View.Colors);
+  EXPECT_EQ(q.View.Targets, p.View.Targets);
   ASSERT_TRUE(q.View.Camera.has_value());
   EXPECT_EQ(q.View.Camera->Position, cam.Position);
   EXPECT_EQ(cw::PipelineToJson(q), text); // stable
