@@ -34,6 +34,20 @@ public:
   {
   }
   void undo() override { this->Controller->applyDocument(this->Before); }
+  /// Consecutive edits of the same thing (a spin box stepped, a slider dragged) are one undo.
+  int id() const override { return this->MergeKey.isEmpty() ? -1 : 1; }
+  bool mergeWith(const QUndoCommand* other) override
+  {
+    auto* o = static_cast<const qCwStudioCommand*>(other);
+    if (o->MergeKey != this->MergeKey)
+    {
+      return false;
+    }
+    this->After = o->After;
+    this->setText(o->text());
+    return true;
+  }
+  QString MergeKey;
   void redo() override
   {
     if (this->First)
@@ -223,7 +237,8 @@ void qCwStudioController::applyDocument(const qCwStudioDocument& doc)
   emit this->sceneChanged();
 }
 
-bool qCwStudioController::commit(const QString& text, const qCwStudioDocument& after)
+bool qCwStudioController::commit(
+  const QString& text, const qCwStudioDocument& after, const QString& mergeKey)
 {
   if (!this->Source)
   {
@@ -238,7 +253,9 @@ bool qCwStudioController::commit(const QString& text, const qCwStudioDocument& a
   }
   qCwStudioDocument before = this->Doc;
   this->Doc = after;
-  this->Undo.push(new qCwStudioCommand(this, text, std::move(before), after));
+  auto* command = new qCwStudioCommand(this, text, std::move(before), after);
+  command->MergeKey = mergeKey;
+  this->Undo.push(command);
   emit this->pipelineChanged();
   emit this->rigChanged();
   emit this->sceneChanged();
@@ -611,7 +628,8 @@ bool qCwStudioController::setStepParameter(
     return false;
   }
   step.Parameters[name.toStdString()] = value;
-  return this->commit(tr("%1: %2").arg(QString::fromStdString(step.Type), name), d);
+  return this->commit(tr("%1: %2").arg(QString::fromStdString(step.Type), name), d,
+    QString("step %1 %2").arg(index).arg(name));
 }
 
 bool qCwStudioController::setStepParts(int index, const QStringList& parts)

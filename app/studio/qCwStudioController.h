@@ -165,7 +165,9 @@ private:
   void applyDocument(const qCwStudioDocument& doc);
   /// Pushes an edit: before = the current document, after = the given one. The pipeline is
   /// run first; an edit whose pipeline fails is rejected.
-  bool commit(const QString& text, const qCwStudioDocument& after);
+  /// Edits with the same non-empty mergeKey in a row merge into one undo step.
+  bool commit(
+    const QString& text, const qCwStudioDocument& after, const QString& mergeKey = QString());
   /// Recomputes Processed and Shown; false (model untouched) on a pipeline error.
   bool runPipeline(const qCwStudioDocument& doc, QString* error);
   void fail(const QString& title, const QString& message);

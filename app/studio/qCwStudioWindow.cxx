@@ -31,6 +31,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QPointer>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSettings>
@@ -48,6 +49,8 @@
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkOutputWindow.h>
 #include <vtkPointData.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindowInteractor.h>
@@ -55,9 +58,64 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <cstring>
+#include <iostream>
 
 namespace
 {
+
+/// VTK's messages in the window, not only on stderr: errors as dialogs, warnings in the status
+/// bar. VTK may report from any thread, so the text travels by a queued call.
+class StudioOutputWindow : public vtkOutputWindow
+{
+public:
+  static StudioOutputWindow* New();
+  vtkTypeMacro(StudioOutputWindow, vtkOutputWindow);
+  QPointer<qCwStudioWindow> Window;
+
+  void DisplayText(const char* text) override
+  {
+    if (text)
+    {
+      std::cerr << text;
+    }
+  }
+  void DisplayErrorText(const char* text) override { this->Forward(text, true); }
+  void DisplayWarningText(const char* text) override { this->Forward(text, false); }
+  void DisplayGenericWarningText(const char* text) override { this->Forward(text, false); }
+
+private:
+  void Forward(const char* text, bool error)
+  {
+    const QString message = QString::fromUtf8(text ? text : "").trimmed();
+    std::cerr << message.toStdString() << "\n";
+    QPointer<qCwStudioWindow> w = this->Window;
+    if (w)
+    {
+      QMetaObject::invokeMethod(
+        w,
+        [w, message, error]()
+        {
+          if (!w)
+          {
+            return;
+          }
+          // VTK's text starts with "ERROR: In file, line N\nvtkClass (0x..): what".
+          const int cut = message.indexOf("): ");
+          const QString what = cut >= 0 ? message.mid(cut + 3) : message;
+          if (error)
+          {
+            w->showVtkError(what);
+          }
+          else
+          {
+            w->statusBar()->showMessage(QObject::tr("VTK warning: %1").arg(what), 10000);
+          }
+        },
+        Qt::QueuedConnection);
+    }
+  }
+};
+vtkStandardNewMacro(StudioOutputWindow);
 
 const int PartIndexRole = Qt::UserRole + 1;
 const int MaxRecent = 8;
@@ -106,6 +164,9 @@ qCwStudioWindow::qCwStudioWindow(QWidget* parent)
   this->setWindowTitle(tr("Cutaway Studio"));
   this->setAcceptDrops(true);
   this->Controller = new qCwStudioController(this);
+  vtkNew<StudioOutputWindow> output;
+  output->Window = this;
+  vtkOutputWindow::SetInstance(output);
 
   this->View = new QVTKOpenGLNativeWidget(this);
   this->View->setObjectName("view");
@@ -1108,6 +1169,11 @@ void qCwStudioWindow::showError(const QString& title, const QString& message)
   box->setObjectName("errorDialog");
   box->setAttribute(Qt::WA_DeleteOnClose);
   box->open(); // not exec(): never blocks the event loop
+}
+
+void qCwStudioWindow::showVtkError(const QString& message)
+{
+  this->showError(tr("VTK error"), message);
 }
 
 void qCwStudioWindow::onRigProgress(int done, int total)

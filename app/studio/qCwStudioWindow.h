@@ -76,6 +76,8 @@ public:
   /// tree and emits partPicked. Returns its index in the model, or -1 for the background.
   int pickAt(int x, int y);
   void leftButtonPressed(int x, int y);
+  /// A VTK error message (vtkOutputWindow) shown like every other error.
+  void showVtkError(const QString& message);
   /// The user stopped moving the camera: the controller gets it (labels are laid out again).
   void interactionEnded();
 

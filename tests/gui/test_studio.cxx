@@ -44,6 +44,7 @@
 #include <vtkOpenGLRenderWindow.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkPolyDataNormals.h>
 #include <vtkTriangleFilter.h>
 
 #include <Eigen/Geometry>
@@ -649,6 +650,13 @@ TEST_F(Studio, ErrorsAreShownInTheWindow)
   EXPECT_FALSE(this->Window->openFile(QString::fromStdString(pipe)));
   EXPECT_TRUE(this->C()->lastError().contains("steps[0].type"))
     << this->C()->lastError().toStdString();
+  // VTK's own error messages reach the window too.
+  vtkNew<vtkPolyDataNormals> normals;
+  normals->SetInputData(nullptr);
+  normals->Update(); // "Input port 0 of algorithm ... has 0 connections"
+  ASSERT_TRUE(WaitFor(
+    [this]() { return this->Window->statusBar()->currentMessage().startsWith("VTK error"); }, 5000))
+    << this->Window->statusBar()->currentMessage().toStdString();
   // Saving a view without a rig is refused with a reason, not ignored.
   EXPECT_FALSE(this->C()->saveView("x"));
   EXPECT_TRUE(this->C()->lastError().contains("rig"));
