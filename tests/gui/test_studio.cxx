@@ -281,6 +281,17 @@ TEST_F(Studio, SaveViewThenUndoRemovesIt)
   EXPECT_EQ(this->Window->viewList()->count(), 1);
   Screenshot(this->Window.get(), "04-view-saved");
 
+  // Double-clicking the saved view brings its camera back after the camera moved.
+  this->C()->moveCamera(front);
+  QListWidgetItem* saved = this->Window->viewList()->item(0);
+  const QPoint at = this->Window->viewList()->visualItemRect(saved).center();
+  // A double click is a press and release, then a double-click event (what Qt receives).
+  QTest::mousePress(this->Window->viewList()->viewport(), Qt::LeftButton, Qt::NoModifier, at);
+  QTest::mouseRelease(this->Window->viewList()->viewport(), Qt::LeftButton, Qt::NoModifier, at);
+  QTest::mouseDClick(this->Window->viewList()->viewport(), Qt::LeftButton, Qt::NoModifier, at);
+  this->Window->renderer()->GetActiveCamera()->GetPosition(pos);
+  EXPECT_NEAR(pos[0], v.Camera.Position[0], 1e-9);
+
   QTest::keyClick(this->Window.get(), Qt::Key_Z, Qt::ControlModifier);
   EXPECT_TRUE(this->C()->rig()->Views.empty());
   EXPECT_EQ(this->Window->viewList()->count(), 0);
@@ -438,6 +449,13 @@ TEST_F(Studio, ReorderAndDisableStepsAreUndoable)
   EXPECT_FALSE(this->C()->pipeline().Steps[0].Enabled);
   EXPECT_EQ(cw::GetNumberOfTriangles(this->C()->processedModel()),
     cw::GetNumberOfTriangles(this->C()->sourceModel()));
+  // Stepping one parameter twice in a row is one undo step.
+  const int before = this->C()->undoStack()->count();
+  ASSERT_TRUE(this->C()->setStepParameter(1, "tolerance", cw::PipelineValue::FromNumber(0.01)));
+  ASSERT_TRUE(this->C()->setStepParameter(1, "tolerance", cw::PipelineValue::FromNumber(0.02)));
+  EXPECT_EQ(this->C()->undoStack()->count(), before + 1);
+  this->C()->undoStack()->undo();
+  EXPECT_EQ(this->C()->pipeline().Steps[1].Parameters.count("tolerance"), 0u);
   this->C()->undoStack()->undo();
   EXPECT_TRUE(this->C()->pipeline().Steps[0].Enabled);
   this->C()->undoStack()->undo();
