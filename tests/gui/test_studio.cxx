@@ -49,6 +49,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -58,6 +59,18 @@ namespace
 {
 
 const std::string Knee = std::string(CUTAWAY_RESOURCES) + "/knee-sample/knee-sample.mrml";
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool Sanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool Sanitized = true;
+#else
+constexpr bool Sanitized = false;
+#endif
+#else
+constexpr bool Sanitized = false;
+#endif
 const std::string OutputDir = std::string(CUTAWAY_BINARY_DIR) + "/test-output/gui";
 
 /// Processes events until done() or timeoutMs; false on timeout.
@@ -126,11 +139,24 @@ class Studio : public ::testing::Test
 protected:
   static void SetUpTestSuite()
   {
-    // A rig made by the library the CLI uses, for the tests that start from a rigged model.
-    RigFile = OutputDir + "/knee-sample.rig.json";
+    // Three parts of the knee sample (a tube, two boxes) as their own model, and their rig
+    // made by the library the CLI uses: the tests that start from a rigged knee load it (a rig
+    // may cover some parts only), and sanitizer builds auto-rig this instead of all 18 parts
+    // (rigging unoptimized under ASan takes minutes).
     std::filesystem::create_directories(OutputDir);
-    auto model = cw::ReadModel(Knee);
-    cw::WriteRig(cw::RigModel(model, Knee), RigFile);
+    auto knee = cw::ReadModel(Knee);
+    std::vector<cw::RawPart> parts;
+    for (unsigned int i : { 2u, 15u, 17u })
+    {
+      cw::RawPart p;
+      p.Name = cw::GetPartName(knee, i);
+      p.Mesh = cw::GetPartMesh(knee, i);
+      parts.push_back(p);
+    }
+    Subset = OutputDir + "/knee-subset.glb";
+    cw::WriteModel(cw::BuildModel(parts), Subset);
+    RigFile = OutputDir + "/knee-subset.rig.json";
+    cw::WriteRig(cw::RigModel(cw::ReadModel(Subset), Subset), RigFile);
   }
 
   void SetUp() override
@@ -166,12 +192,12 @@ protected:
     return a;
   }
 
-  static std::string RigFile;
+  static std::string RigFile, Subset;
   std::unique_ptr<qCwStudioWindow> Window;
   cwtest::TempDir Tmp;
 };
 
-std::string Studio::RigFile;
+std::string Studio::RigFile, Studio::Subset;
 
 } // namespace
 
@@ -215,23 +241,27 @@ TEST_F(Studio, SpaceOnAPartHidesItAndUndoShowsItAgain)
 
 TEST_F(Studio, AutoRigOnTheWorkerTypesEveryPart)
 {
-  this->OpenKnee();
+  const std::string model = Sanitized ? Subset : Knee;
+  ASSERT_TRUE(this->Window->openFile(QString::fromStdString(model)));
+  const unsigned int n = this->C()->partCount();
   Action("actionAutoRig")->trigger();
   EXPECT_TRUE(this->C()->isRigging());
   EXPECT_TRUE(this->Window->progressBar()->isVisible());
   EXPECT_TRUE(this->Window->cancelButton()->isVisible());
   ASSERT_TRUE(WaitFor([this]() { return !this->C()->isRigging(); }, 120000));
   ASSERT_TRUE(this->C()->rig().has_value());
-  EXPECT_EQ(this->C()->rig()->Parts.size(), 18u);
-  for (unsigned int i = 0; i < 18; ++i)
+  EXPECT_EQ(this->C()->rig()->Parts.size(), n);
+  for (unsigned int i = 0; i < n; ++i)
   {
     EXPECT_FALSE(this->Window->partItem(i)->text(1).isEmpty()) << i;
     EXPECT_FALSE(this->Window->partItem(i)->text(2).isEmpty()) << i;
   }
   EXPECT_FALSE(this->Window->progressBar()->isVisible());
   // The same rig as the CLI's (rigging is deterministic).
-  EXPECT_EQ(cw::RigToJson(*this->C()->rig()).substr(cw::RigToJson(*this->C()->rig()).find("parts")),
-    cw::RigToJson(cw::ReadRig(RigFile)).substr(cw::RigToJson(cw::ReadRig(RigFile)).find("parts")));
+  const cw::Rig expected =
+    Sanitized ? cw::ReadRig(RigFile) : cw::RigModel(cw::ReadModel(model), model);
+  const std::string a = cw::RigToJson(*this->C()->rig()), b = cw::RigToJson(expected);
+  EXPECT_EQ(a.substr(a.find("parts")), b.substr(b.find("parts")));
   Action("actionShowMappings")->setChecked(true);
   Screenshot(this->Window.get(), "03-rigged-mappings");
   // One undo takes the whole auto-rig back.
@@ -317,8 +347,11 @@ TEST_F(Studio, SavedAndReloadedRigIsTheSameJson)
   ASSERT_TRUE(other.controller()->saveRig(QString::fromStdString(b)));
   EXPECT_EQ(cwtest::ReadText(a), cwtest::ReadText(b));
   const cw::Rig rig = cw::ReadRig(b);
-  EXPECT_EQ(rig.Parts[15].Type, cw::PartType::Shell);
-  EXPECT_FALSE(rig.Parts[15].Auto);
+  const auto tibia = std::find_if(rig.Parts.begin(), rig.Parts.end(),
+    [](const cw::RigPart& p) { return p.Name == "Model_96_tibia"; });
+  ASSERT_NE(tibia, rig.Parts.end());
+  EXPECT_EQ(tibia->Type, cw::PartType::Shell);
+  EXPECT_FALSE(tibia->Auto);
   EXPECT_EQ(rig.Views.size(), 1u);
 }
 
@@ -500,15 +533,14 @@ TEST_F(Studio, CutStepEditedInThePropertiesPanelCutsThePart)
 {
   this->OpenKnee();
   ASSERT_TRUE(this->Window->openFile(QString::fromStdString(RigFile)));
-  // Without a selected part a (closed) cut step is on every part; remove it again.
+  // Without a selected part the cut step would be on every part, and the rig maps three: the
+  // edit is refused, naming a part without a mapping.
   QComboBox* chooser = this->Window->filterChooser();
   chooser->setCurrentIndex(chooser->findData("cut"));
   QTest::mouseClick(this->Window->addStepButton(), Qt::LeftButton);
-  ASSERT_EQ(this->C()->pipeline().Steps.size(), 1u) << this->C()->lastError().toStdString();
-  EXPECT_TRUE(this->C()->pipeline().Steps[0].Parts.empty());
-  this->Window->stepList()->setCurrentRow(0);
-  QTest::mouseClick(this->Window->findChild<QPushButton*>("removeStep"), Qt::LeftButton);
-  ASSERT_TRUE(this->C()->pipeline().Steps.empty());
+  EXPECT_TRUE(this->C()->pipeline().Steps.empty());
+  EXPECT_TRUE(this->C()->lastError().contains("the rig has no mapping for this part"))
+    << this->C()->lastError().toStdString();
   // With the tibia selected the new cut step is the tibia's.
   this->Window->partTree()->setCurrentItem(this->Window->partItem(15));
   QTest::mouseClick(this->Window->addStepButton(), Qt::LeftButton);
@@ -697,7 +729,7 @@ TEST_F(Studio, DroppedFilesOpenAndExportMatchesTheView)
   ASSERT_EQ(this->C()->partCount(), 18u);
   drop(RigFile);
   ASSERT_TRUE(this->C()->rig().has_value());
-  EXPECT_EQ(this->C()->rig()->Parts.size(), 18u);
+  EXPECT_EQ(this->C()->rig()->Parts.size(), 3u);
   // Export image is the offscreen renderer at the view's size: the picture on screen.
   const std::string png = this->Tmp.File("export.png");
   ASSERT_TRUE(this->Window->exportImageTo(QString::fromStdString(png)));
