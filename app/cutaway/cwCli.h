@@ -62,6 +62,7 @@ Command RegisterAlign(CLI::App& app);
 Command RegisterEvalAlign(CLI::App& app);
 Command RegisterJoin(CLI::App& app);
 Command RegisterCut(CLI::App& app);
+Command RegisterPipeline(CLI::App& app);
 
 } // namespace cwcli
 

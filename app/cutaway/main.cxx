@@ -26,7 +26,7 @@ int main(int argc, char** argv)
   const std::vector<Command> commands = { RegisterInfo(app), RegisterRender(app),
     RegisterConvert(app), RegisterRig(app), RegisterScissor(app), RegisterIndex(app),
     RegisterSearch(app), RegisterEvalRetrieval(app), RegisterAlign(app), RegisterEvalAlign(app),
-    RegisterJoin(app), RegisterCut(app) };
+    RegisterJoin(app), RegisterCut(app), RegisterPipeline(app) };
 
   try
   {

@@ -44,3 +44,14 @@ target_compile_definitions(bench_alignment PRIVATE CUTAWAY_RESOURCES="${PROJECT_
 add_executable(bench_attach bench_attach.cxx)
 target_link_libraries(bench_attach PRIVATE cwattach benchmark::benchmark)
 target_include_directories(bench_attach PRIVATE ${CUTAWAY_TESTS_DIR}/common)
+# Studio: open-and-show, orbit frame, hide/undo on llvmpipe (issue 7: open <= 3 s). Own Xvfb.
+if(TARGET cwstudio)
+  add_executable(bench_studio bench_studio.cxx)
+  target_link_libraries(bench_studio PRIVATE cwstudio benchmark::benchmark)
+  target_compile_definitions(bench_studio PRIVATE
+    CUTAWAY_RESOURCES="${PROJECT_SOURCE_DIR}/resources"
+    CUTAWAY_ASSIMP_MODELS="${CUTAWAY_ASSIMP_MODELS}"
+    CUTAWAY_SHARED_DATA="${CUTAWAY_SHARED_DATA}"
+    CUTAWAY_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  vtk_module_autoinit(TARGETS bench_studio MODULES ${VTK_LIBRARIES})
+endif()

@@ -20,3 +20,6 @@ add_dependencies(test_cli_align cutaway)
 cw_add_gtest(test_cli_cut SOURCES test_cli_cut.cxx LIBS cwio VTK::IOXML nlohmann_json::nlohmann_json LABELS cli)
 target_compile_definitions(test_cli_cut PRIVATE CUTAWAY_EXE="$<TARGET_FILE:cutaway>")
 add_dependencies(test_cli_cut cutaway)
+cw_add_gtest(test_cli_pipeline SOURCES test_cli_pipeline.cxx LIBS cwrender nlohmann_json::nlohmann_json LABELS cli) # issue 7
+target_compile_definitions(test_cli_pipeline PRIVATE CUTAWAY_EXE="$<TARGET_FILE:cutaway>")
+add_dependencies(test_cli_pipeline cutaway)

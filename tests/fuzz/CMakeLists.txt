@@ -17,3 +17,7 @@ foreach(kind camera rig stroke shapedb)
   target_link_options(fuzz_${kind} PRIVATE -fsanitize=fuzzer)
 endforeach()
 target_link_libraries(fuzz_shapedb PRIVATE cwshapesearch VTK::FiltersSources VTK::FiltersCore VTK::IOXML)
+# Pipeline files (issue 7): the parser on raw bytes, and write-then-read stability.
+add_executable(fuzz_pipeline fuzz_pipeline.cxx)
+target_link_libraries(fuzz_pipeline PRIVATE cwio)
+target_link_options(fuzz_pipeline PRIVATE -fsanitize=fuzzer)

@@ -1,0 +1,39 @@
+#include "cwPipelineView.h"
+
+#include "cwIllustrationRenderer.h"
+
+namespace cw
+{
+
+IllustrationStyle PipelineStyle(const PipelineView& view, vtkPartitionedDataSetCollection* shown)
+{
+  IllustrationStyle style = view.Style == "illustrative" ? IllustrativeStyle() : PlainStyle();
+  style.Labels.Enabled = view.Labels;
+  style.Labels.FitView = false;
+  for (const std::string& t : view.Targets)
+  {
+    if (!shown || FindPart(shown, t) >= 0)
+    {
+      style.Emphasis.Targets.push_back(t);
+    }
+  }
+  return style;
+}
+
+RenderOptions PipelineRenderOptions(
+  const PipelineView& view, vtkPartitionedDataSetCollection* model)
+{
+  RenderOptions o;
+  o.Width = view.Width;
+  o.Height = view.Height;
+  o.Camera = view.Camera ? *view.Camera : DefaultCamera(model);
+  return o;
+}
+
+vtkSmartPointer<vtkImageData> RenderPipelineView(const PipelineView& view,
+  vtkPartitionedDataSetCollection* model, vtkPartitionedDataSetCollection* shown)
+{
+  return RenderIllustration(shown, PipelineRenderOptions(view, model), PipelineStyle(view, shown));
+}
+
+} // namespace cw

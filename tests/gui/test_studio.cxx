@@ -1,0 +1,808 @@
+// GUI tests of Cutaway Studio (issue 7): the real main window under the private Xvfb, driven
+// with synthesized key and mouse events (QTest). No sleeps: events are processed until a
+// condition holds, with a timeout that fails the test. Screenshots of each state go to
+// build/test-output/gui/.
+#include "cwCliRun.h"
+#include "cwDisplay.h"
+#include "cwIllustrationRenderer.h"
+#include "cwImageCompare.h"
+#include "cwModelReader.h"
+#include "cwModelRenderer.h"
+#include "cwModelWriter.h"
+#include "cwPipeline.h"
+#include "cwRig.h"
+#include "cwRigModel.h"
+#include "cwTestUtil.h"
+#include "qCwStudioWindow.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QComboBox>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QElapsedTimer>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QMenu>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSettings>
+#include <QSpinBox>
+#include <QStatusBar>
+#include <QSurfaceFormat>
+#include <QTest>
+#include <QTreeWidget>
+#include <QUrl>
+
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkCamera.h>
+#include <vtkCellData.h>
+#include <vtkCylinderSource.h>
+#include <vtkDataArray.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataNormals.h>
+#include <vtkTriangleFilter.h>
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <unistd.h>
+
+namespace
+{
+
+const std::string Knee = std::string(CUTAWAY_RESOURCES) + "/knee-sample/knee-sample.mrml";
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool Sanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool Sanitized = true;
+#else
+constexpr bool Sanitized = false;
+#endif
+#else
+constexpr bool Sanitized = false;
+#endif
+const std::string OutputDir = std::string(CUTAWAY_BINARY_DIR) + "/test-output/gui";
+
+/// Processes events until done() or timeoutMs; false on timeout.
+bool WaitFor(const std::function<bool()>& done, int timeoutMs = 30000)
+{
+  QElapsedTimer t;
+  t.start();
+  while (!done())
+  {
+    if (t.elapsed() > timeoutMs)
+    {
+      return false;
+    }
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+  }
+  return true;
+}
+
+void Screenshot(QWidget* w, const std::string& name)
+{
+  std::filesystem::create_directories(OutputDir);
+  QCoreApplication::processEvents(); // widgets added to layouts are shown by queued calls
+  EXPECT_TRUE(w->grab().save(QString::fromStdString(OutputDir + "/" + name + ".png")));
+}
+
+/// Pixels whose RGB differ by more than 30 in some channel.
+long DifferentPixels(vtkImageData* a, vtkImageData* b)
+{
+  int da[3], db[3];
+  a->GetDimensions(da);
+  b->GetDimensions(db);
+  if (da[0] != db[0] || da[1] != db[1])
+  {
+    return -1;
+  }
+  const auto* pa = static_cast<unsigned char*>(a->GetScalarPointer());
+  const auto* pb = static_cast<unsigned char*>(b->GetScalarPointer());
+  const int na = a->GetNumberOfScalarComponents(), nb = b->GetNumberOfScalarComponents();
+  long n = 0;
+  for (long i = 0; i < long(da[0]) * da[1]; ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      if (std::abs(int(pa[i * na + k]) - int(pb[i * nb + k])) > 30)
+      {
+        ++n;
+        break;
+      }
+    }
+  }
+  return n;
+}
+
+int LeafCount(QTreeWidget* tree)
+{
+  int n = 0;
+  for (QTreeWidgetItemIterator it(tree); *it; ++it)
+  {
+    n += (*it)->data(0, Qt::UserRole + 1).isValid() ? 1 : 0;
+  }
+  return n;
+}
+
+class Studio : public ::testing::Test
+{
+protected:
+  static void SetUpTestSuite()
+  {
+    // Three parts of the knee sample (a tube, two boxes) as their own model, and their rig
+    // made by the library the CLI uses: the tests that start from a rigged knee load it (a rig
+    // may cover some parts only), and sanitizer builds auto-rig this instead of all 18 parts
+    // (rigging unoptimized under ASan takes minutes).
+    std::filesystem::create_directories(OutputDir);
+    auto knee = cw::ReadModel(Knee);
+    std::vector<cw::RawPart> parts;
+    for (unsigned int i : { 2u, 15u, 17u })
+    {
+      cw::RawPart p;
+      p.Name = cw::GetPartName(knee, i);
+      p.Mesh = cw::GetPartMesh(knee, i);
+      parts.push_back(p);
+    }
+    Subset = OutputDir + "/knee-subset.glb";
+    cw::WriteModel(cw::BuildModel(parts), Subset);
+    RigFile = OutputDir + "/knee-subset.rig.json";
+    cw::WriteRig(cw::RigModel(cw::ReadModel(Subset), Subset), RigFile);
+  }
+
+  void SetUp() override
+  {
+    this->Window = std::make_unique<qCwStudioWindow>();
+    this->Window->resize(1100, 700);
+    this->Window->show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(this->Window.get()));
+    // Xvfb has no window manager to activate it; window shortcuts (Ctrl+Z) need an active window.
+    QApplication::setActiveWindow(this->Window.get());
+  }
+
+  void TearDown() override
+  {
+    this->Window->close();
+    this->Window.reset();
+    QCoreApplication::processEvents();
+  }
+
+  void OpenKnee()
+  {
+    ASSERT_TRUE(this->Window->openFile(QString::fromStdString(Knee)))
+      << this->C()->lastError().toStdString();
+    QCoreApplication::processEvents();
+  }
+
+  qCwStudioController* C() { return this->Window->controller(); }
+
+  QAction* Action(const char* name)
+  {
+    auto* a = this->Window->findChild<QAction*>(name);
+    EXPECT_NE(a, nullptr) << name;
+    return a;
+  }
+
+  static std::string RigFile, Subset;
+  std::unique_ptr<qCwStudioWindow> Window;
+  cwtest::TempDir Tmp;
+};
+
+std::string Studio::RigFile, Studio::Subset;
+
+} // namespace
+
+TEST_F(Studio, OpensTheKneeSampleWithItsPartsInTheTree)
+{
+  this->OpenKnee();
+  QTreeWidget* tree = this->Window->partTree();
+  EXPECT_EQ(LeafCount(tree), 18);
+  EXPECT_EQ(this->C()->partCount(), 18u);
+  EXPECT_EQ(this->Window->visiblePartActors(), 18);
+  ASSERT_NE(this->Window->partItem(15), nullptr);
+  EXPECT_EQ(this->Window->partItem(15)->text(0).toStdString(), "Model_96_tibia");
+  // Groups of the MRML hierarchy are parent items.
+  EXPECT_NE(this->Window->partItem(15)->parent(), nullptr);
+  EXPECT_TRUE(this->Window->windowTitle().contains("knee-sample.mrml"));
+  Screenshot(this->Window.get(), "01-open-knee");
+}
+
+TEST_F(Studio, SpaceOnAPartHidesItAndUndoShowsItAgain)
+{
+  this->OpenKnee();
+  auto before = this->Window->grabView();
+  QTreeWidget* tree = this->Window->partTree();
+  QTreeWidgetItem* tibia = this->Window->partItem(15);
+  tree->setFocus();
+  tree->setCurrentItem(tibia);
+  QTest::keyClick(tree, Qt::Key_Space);
+  EXPECT_EQ(tibia->checkState(0), Qt::Unchecked);
+  EXPECT_FALSE(this->C()->isPartVisible(15));
+  EXPECT_EQ(this->Window->visiblePartActors(), 17);
+  auto hidden = this->Window->grabView();
+  EXPECT_GT(DifferentPixels(before, hidden), 2000) << "hiding the tibia must change the view";
+  Screenshot(this->Window.get(), "02-tibia-hidden");
+
+  QTest::keyClick(this->Window.get(), Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_TRUE(this->C()->isPartVisible(15));
+  EXPECT_EQ(tibia->checkState(0), Qt::Checked);
+  EXPECT_EQ(this->Window->visiblePartActors(), 18);
+  EXPECT_LT(DifferentPixels(before, this->Window->grabView()), 50);
+}
+
+TEST_F(Studio, AutoRigOnTheWorkerTypesEveryPart)
+{
+  const std::string model = Sanitized ? Subset : Knee;
+  ASSERT_TRUE(this->Window->openFile(QString::fromStdString(model)));
+  const unsigned int n = this->C()->partCount();
+  Action("actionAutoRig")->trigger();
+  EXPECT_TRUE(this->C()->isRigging());
+  EXPECT_TRUE(this->Window->progressBar()->isVisible());
+  EXPECT_TRUE(this->Window->cancelButton()->isVisible());
+  ASSERT_TRUE(WaitFor([this]() { return !this->C()->isRigging(); }, 120000));
+  ASSERT_TRUE(this->C()->rig().has_value());
+  EXPECT_EQ(this->C()->rig()->Parts.size(), n);
+  for (unsigned int i = 0; i < n; ++i)
+  {
+    EXPECT_FALSE(this->Window->partItem(i)->text(1).isEmpty()) << i;
+    EXPECT_FALSE(this->Window->partItem(i)->text(2).isEmpty()) << i;
+  }
+  EXPECT_FALSE(this->Window->progressBar()->isVisible());
+  // The same rig as the CLI's (rigging is deterministic).
+  const cw::Rig expected =
+    Sanitized ? cw::ReadRig(RigFile) : cw::RigModel(cw::ReadModel(model), model);
+  const std::string a = cw::RigToJson(*this->C()->rig()), b = cw::RigToJson(expected);
+  EXPECT_EQ(a.substr(a.find("parts")), b.substr(b.find("parts")));
+  Action("actionShowMappings")->setChecked(true);
+  Screenshot(this->Window.get(), "03-rigged-mappings");
+  // One undo takes the whole auto-rig back.
+  QTest::keyClick(this->Window.get(), Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_FALSE(this->C()->rig().has_value());
+  EXPECT_TRUE(this->Window->partItem(0)->text(1).isEmpty());
+}
+
+TEST_F(Studio, CancelledAutoRigLeavesNoRig)
+{
+  this->OpenKnee();
+  Action("actionAutoRig")->trigger();
+  ASSERT_TRUE(this->Window->cancelButton()->isVisible());
+  QTest::mouseClick(this->Window->cancelButton(), Qt::LeftButton);
+  ASSERT_TRUE(WaitFor([this]() { return !this->C()->isRigging(); }, 120000));
+  EXPECT_FALSE(this->C()->rig().has_value());
+  EXPECT_EQ(this->C()->undoStack()->count(), 0);
+  EXPECT_TRUE(this->Window->statusBar()->currentMessage().contains("cancelled"));
+}
+
+TEST_F(Studio, SaveViewThenUndoRemovesIt)
+{
+  this->OpenKnee();
+  ASSERT_TRUE(this->Window->openFile(QString::fromStdString(RigFile)));
+  // Turn the camera (a synthesized left-drag in the view), then save the view by name.
+  QWidget* view = this->Window->view();
+  QTest::mousePress(view, Qt::LeftButton, Qt::NoModifier, QPoint(200, 200));
+  QMouseEvent move(
+    QEvent::MouseMove, QPoint(260, 190), Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
+  QCoreApplication::sendEvent(view, &move);
+  QTest::mouseRelease(view, Qt::LeftButton, Qt::NoModifier, QPoint(260, 190));
+  QTest::keyClicks(this->Window->viewNameEdit(), "anterolateral");
+  QTest::mouseClick(this->Window->saveViewButton(), Qt::LeftButton);
+  ASSERT_TRUE(this->C()->rig().has_value());
+  ASSERT_EQ(this->C()->rig()->Views.size(), 1u);
+  const cw::RigView& v = this->C()->rig()->Views[0];
+  EXPECT_EQ(v.Name, "anterolateral");
+  double pos[3];
+  this->Window->renderer()->GetActiveCamera()->GetPosition(pos);
+  for (int k = 0; k < 3; ++k)
+  {
+    EXPECT_DOUBLE_EQ(v.Camera.Position[k], pos[k]);
+  }
+  const cw::CameraParameters front = cw::DefaultCamera(this->C()->sourceModel());
+  EXPECT_GT(std::abs(v.Camera.Position[0] - front.Position[0]), 1.0)
+    << "the drag turned the camera";
+  EXPECT_EQ(this->Window->viewList()->count(), 1);
+  Screenshot(this->Window.get(), "04-view-saved");
+
+  // Double-clicking the saved view brings its camera back after the camera moved.
+  this->C()->moveCamera(front);
+  QListWidgetItem* saved = this->Window->viewList()->item(0);
+  const QPoint at = this->Window->viewList()->visualItemRect(saved).center();
+  // A double click is a press and release, then a double-click event (what Qt receives).
+  QTest::mousePress(this->Window->viewList()->viewport(), Qt::LeftButton, Qt::NoModifier, at);
+  QTest::mouseRelease(this->Window->viewList()->viewport(), Qt::LeftButton, Qt::NoModifier, at);
+  QTest::mouseDClick(this->Window->viewList()->viewport(), Qt::LeftButton, Qt::NoModifier, at);
+  this->Window->renderer()->GetActiveCamera()->GetPosition(pos);
+  EXPECT_NEAR(pos[0], v.Camera.Position[0], 1e-9);
+
+  QTest::keyClick(this->Window.get(), Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_TRUE(this->C()->rig()->Views.empty());
+  EXPECT_EQ(this->Window->viewList()->count(), 0);
+  QTest::keyClick(this->Window.get(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+  EXPECT_EQ(this->C()->rig()->Views.size(), 1u);
+}
+
+TEST_F(Studio, SavedAndReloadedRigIsTheSameJson)
+{
+  this->OpenKnee();
+  ASSERT_TRUE(this->Window->openFile(QString::fromStdString(RigFile)));
+  // A user type override and a saved view are part of what must survive.
+  ASSERT_TRUE(this->C()->setPartType(15, "shell"));
+  EXPECT_TRUE(this->Window->partItem(15)->text(1).startsWith("shell"));
+  ASSERT_TRUE(this->C()->saveView("front"));
+  const std::string a = this->Tmp.File("a.rig.json"), b = this->Tmp.File("b.rig.json");
+  ASSERT_TRUE(this->C()->saveRig(QString::fromStdString(a)));
+
+  qCwStudioWindow other;
+  other.show();
+  ASSERT_TRUE(other.openFile(QString::fromStdString(Knee)));
+  ASSERT_TRUE(other.openFile(QString::fromStdString(a)));
+  ASSERT_TRUE(other.controller()->saveRig(QString::fromStdString(b)));
+  EXPECT_EQ(cwtest::ReadText(a), cwtest::ReadText(b));
+  const cw::Rig rig = cw::ReadRig(b);
+  const auto tibia = std::find_if(rig.Parts.begin(), rig.Parts.end(),
+    [](const cw::RigPart& p) { return p.Name == "Model_96_tibia"; });
+  ASSERT_NE(tibia, rig.Parts.end());
+  EXPECT_EQ(tibia->Type, cw::PartType::Shell);
+  EXPECT_FALSE(tibia->Auto);
+  EXPECT_EQ(rig.Views.size(), 1u);
+}
+
+TEST_F(Studio, PipelineBuiltInTheBrowserRendersTheSameHeadless)
+{
+  this->OpenKnee();
+  QComboBox* chooser = this->Window->filterChooser();
+  chooser->setCurrentIndex(chooser->findData("smooth"));
+  QTest::mouseClick(this->Window->addStepButton(), Qt::LeftButton);
+  ASSERT_EQ(this->Window->stepList()->count(), 1);
+
+  // The properties panel is generated from the parameter descriptions.
+  this->Window->stepList()->setCurrentRow(0);
+  auto* iterations = this->Window->propertiesPanel()->findChild<QSpinBox*>("iterations");
+  ASSERT_NE(iterations, nullptr);
+  EXPECT_EQ(iterations->value(), 20);
+  EXPECT_EQ(iterations->maximum(), 200);
+  iterations->selectAll();
+  QTest::keyClicks(iterations, "60");
+  QTest::keyClick(iterations, Qt::Key_Return);
+  ASSERT_TRUE(this->C()->pipeline().Steps[0].Parameters.count("iterations"));
+  EXPECT_EQ(this->C()->pipeline().Steps[0].Parameters.at("iterations").Number, 60);
+  // Smoothing moved the points.
+  vtkPolyData* before = cw::GetPartMesh(this->C()->sourceModel(), 15);
+  vtkPolyData* after = cw::GetPartMesh(this->C()->processedModel(), 15);
+  ASSERT_EQ(before->GetNumberOfPoints(), after->GetNumberOfPoints());
+  double p0[3], p1[3], moved = 0;
+  for (vtkIdType i = 0; i < before->GetNumberOfPoints(); ++i)
+  {
+    before->GetPoint(i, p0);
+    after->GetPoint(i, p1);
+    moved =
+      std::max(moved, std::abs(p0[0] - p1[0]) + std::abs(p0[1] - p1[1]) + std::abs(p0[2] - p1[2]));
+  }
+  EXPECT_GT(moved, 0.01);
+
+  chooser->setCurrentIndex(chooser->findData("normals"));
+  QTest::mouseClick(this->Window->addStepButton(), Qt::LeftButton);
+  ASSERT_EQ(this->Window->stepList()->count(), 2);
+  ASSERT_EQ(this->C()->pipeline().Steps.size(), 2u);
+  EXPECT_EQ(this->C()->pipeline().Steps[0].Type, "smooth");
+  EXPECT_EQ(this->C()->pipeline().Steps[1].Type, "normals");
+  Screenshot(this->Window.get(), "05-pipeline");
+
+  // Hide a part and colour another: both belong to the pipeline's view.
+  ASSERT_TRUE(this->C()->setPartVisible(0, false));
+  ASSERT_TRUE(this->C()->setPartColor(15, { { 0.9, 0.2, 0.2 } }));
+
+  const std::string file = this->Tmp.File("knee.pipeline.json");
+  ASSERT_TRUE(this->Window->savePipelineTo(QString::fromStdString(file)));
+  const cw::Pipeline saved = cw::ReadPipeline(file);
+  EXPECT_EQ(saved.Steps.size(), 2u);
+  EXPECT_EQ(saved.View.Hidden.size(), 1u);
+  EXPECT_EQ(saved.View.Width, this->Window->view()->width());
+
+  const std::string png = this->Tmp.File("headless.png");
+  const cwtest::CliResult r = cwtest::RunCutaway("pipeline run " + file + " -o " + png);
+  ASSERT_EQ(r.Code, 0) << r.Err;
+  auto gui = this->Window->grabView();
+  const cw::ImageComparison cmp =
+    cw::CompareWithBaseline(gui, this->Tmp.Path.string(), "headless", OutputDir, 0.15);
+  EXPECT_TRUE(cmp.Passed) << cmp.Message;
+  // And the comparison can fail: the unsmoothed view is not the smoothed headless picture.
+  ASSERT_TRUE(this->C()->setStepEnabled(0, false));
+  const cw::ImageComparison off = cw::CompareWithBaseline(this->Window->grabView(),
+    this->Tmp.Path.string(), "headless", OutputDir + "/expected-diff", 0.15);
+  EXPECT_FALSE(off.Passed);
+}
+
+TEST_F(Studio, IllustrativeViewMatchesTheHeadlessRenderToo)
+{
+  this->OpenKnee();
+  Action("actionIllustrative")->trigger();
+  EXPECT_EQ(this->C()->pipeline().View.Style, "illustrative");
+  Screenshot(this->Window.get(), "06-illustrative");
+  const std::string file = this->Tmp.File("ill.pipeline.json");
+  ASSERT_TRUE(this->Window->savePipelineTo(QString::fromStdString(file)));
+  const std::string png = this->Tmp.File("headless.png");
+  const cwtest::CliResult r = cwtest::RunCutaway("pipeline run " + file + " -o " + png);
+  ASSERT_EQ(r.Code, 0) << r.Err;
+  const cw::ImageComparison cmp = cw::CompareWithBaseline(
+    this->Window->grabView(), this->Tmp.Path.string(), "headless", OutputDir, 0.15);
+  EXPECT_TRUE(cmp.Passed) << cmp.Message;
+  // A target, found with the filter box and checked: the others are desaturated, headless too.
+  this->Window->findChild<QDockWidget*>("dockTargets")->raise();
+  QTest::keyClicks(this->Window->targetFilter(), "TIBIA");
+  int shown = 0;
+  QListWidgetItem* tibia = nullptr;
+  for (int k = 0; k < this->Window->targetList()->count(); ++k)
+  {
+    QListWidgetItem* item = this->Window->targetList()->item(k);
+    shown += item->isHidden() ? 0 : 1;
+    tibia = item->text() == "Model_96_tibia" ? item : tibia;
+  }
+  EXPECT_EQ(shown, 4); // the tibia, the tibial collateral ligament and two cartilages
+  ASSERT_NE(tibia, nullptr);
+  auto plainTargets = this->Window->grabView();
+  tibia->setCheckState(Qt::Checked);
+  ASSERT_EQ(this->C()->pipeline().View.Targets, std::vector<std::string>{ "Model_96_tibia" });
+  EXPECT_GT(DifferentPixels(plainTargets, this->Window->grabView()), 1000);
+  Screenshot(this->Window.get(), "09-target");
+  ASSERT_TRUE(this->Window->savePipelineTo(QString::fromStdString(file)));
+  ASSERT_EQ(cwtest::RunCutaway("pipeline run " + file + " -o " + png).Code, 0);
+  const cw::ImageComparison target = cw::CompareWithBaseline(
+    this->Window->grabView(), this->Tmp.Path.string(), "headless", OutputDir, 0.15);
+  EXPECT_TRUE(target.Passed) << target.Message;
+  this->C()->undoStack()->undo();
+  EXPECT_TRUE(this->C()->pipeline().View.Targets.empty());
+  EXPECT_EQ(tibia->checkState(), Qt::Unchecked);
+
+  QTest::keyClick(this->Window.get(), Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_EQ(this->C()->pipeline().View.Style, "plain");
+  EXPECT_FALSE(Action("actionIllustrative")->isChecked());
+}
+
+TEST_F(Studio, ReorderAndDisableStepsAreUndoable)
+{
+  this->OpenKnee();
+  ASSERT_TRUE(this->C()->addStep("clean"));
+  ASSERT_TRUE(this->C()->addStep("decimate"));
+  this->Window->stepList()->setCurrentRow(1);
+  QTest::mouseClick(this->Window->findChild<QPushButton*>("stepUp"), Qt::LeftButton);
+  EXPECT_EQ(this->C()->pipeline().Steps[0].Type, "decimate");
+  const auto triangles = cw::GetNumberOfTriangles(this->C()->processedModel());
+  EXPECT_LT(triangles, 0.6 * cw::GetNumberOfTriangles(this->C()->sourceModel()));
+  QListWidgetItem* item = this->Window->stepList()->item(0);
+  item->setCheckState(Qt::Unchecked);
+  EXPECT_FALSE(this->C()->pipeline().Steps[0].Enabled);
+  EXPECT_EQ(cw::GetNumberOfTriangles(this->C()->processedModel()),
+    cw::GetNumberOfTriangles(this->C()->sourceModel()));
+  // Stepping one parameter twice in a row is one undo step.
+  const int before = this->C()->undoStack()->count();
+  ASSERT_TRUE(this->C()->setStepParameter(1, "tolerance", cw::PipelineValue::FromNumber(0.01)));
+  ASSERT_TRUE(this->C()->setStepParameter(1, "tolerance", cw::PipelineValue::FromNumber(0.02)));
+  EXPECT_EQ(this->C()->undoStack()->count(), before + 1);
+  this->C()->undoStack()->undo();
+  EXPECT_EQ(this->C()->pipeline().Steps[1].Parameters.count("tolerance"), 0u);
+  this->C()->undoStack()->undo();
+  EXPECT_TRUE(this->C()->pipeline().Steps[0].Enabled);
+  this->C()->undoStack()->undo();
+  EXPECT_EQ(this->C()->pipeline().Steps[0].Type, "clean");
+}
+
+TEST_F(Studio, ClickingAPartInTheViewSelectsIt)
+{
+  this->OpenKnee();
+  // Where the tibia is drawn, from an ID render with the view's camera and size.
+  const int* size = this->Window->renderWindow()->GetSize();
+  cw::RenderOptions o;
+  o.Width = size[0];
+  o.Height = size[1];
+  o.Camera = this->C()->camera();
+  const cw::PartIdImage ids = cw::RenderPartIds(this->C()->shownModel(), o);
+  std::vector<std::pair<int, int>> tibia;
+  for (int y = 0; y < ids.Height; ++y)
+  {
+    for (int x = 0; x < ids.Width; ++x)
+    {
+      if (ids.At(x, y) == 15)
+      {
+        tibia.emplace_back(x, y);
+      }
+    }
+  }
+  ASSERT_GT(tibia.size(), 100u);
+  const auto [x, y] = tibia[tibia.size() / 2];
+  EXPECT_EQ(this->Window->pickAt(x, y), 15);
+  this->Window->partTree()->setCurrentItem(this->Window->partItem(0));
+  const qreal dpr = this->Window->view()->devicePixelRatioF();
+  QTest::mouseClick(this->Window->view(), Qt::LeftButton, Qt::NoModifier,
+    QPoint(int(x / dpr), int((ids.Height - 1 - y) / dpr)));
+  ASSERT_NE(this->Window->partTree()->currentItem(), nullptr);
+  EXPECT_EQ(this->Window->partTree()->currentItem()->text(0).toStdString(), "Model_96_tibia");
+  // The background picks nothing and keeps the selection.
+  EXPECT_EQ(this->Window->pickAt(0, 0), -1);
+}
+
+TEST_F(Studio, CutStepEditedInThePropertiesPanelCutsThePart)
+{
+  this->OpenKnee();
+  ASSERT_TRUE(this->Window->openFile(QString::fromStdString(RigFile)));
+  // Without a selected part the cut step would be on every part, and the rig maps three: the
+  // edit is refused, naming a part without a mapping.
+  QComboBox* chooser = this->Window->filterChooser();
+  chooser->setCurrentIndex(chooser->findData("cut"));
+  QTest::mouseClick(this->Window->addStepButton(), Qt::LeftButton);
+  EXPECT_TRUE(this->C()->pipeline().Steps.empty());
+  EXPECT_TRUE(this->C()->lastError().contains("the rig has no mapping for this part"))
+    << this->C()->lastError().toStdString();
+  // With the tibia selected the new cut step is the tibia's.
+  this->Window->partTree()->setCurrentItem(this->Window->partItem(15));
+  QTest::mouseClick(this->Window->addStepButton(), Qt::LeftButton);
+  ASSERT_EQ(this->C()->pipeline().Steps.size(), 1u) << this->C()->lastError().toStdString();
+  ASSERT_EQ(this->C()->pipeline().Steps[0].Parts, std::vector<std::string>{ "Model_96_tibia" });
+  this->Window->stepList()->setCurrentRow(0);
+  auto* parts = this->Window->propertiesPanel()->findChild<QLineEdit*>("parts");
+  ASSERT_NE(parts, nullptr);
+  EXPECT_EQ(parts->text(), "Model_96_tibia");
+  auto before = this->Window->grabView();
+  // A new cut is closed; open it to half the tibia's length.
+  EXPECT_EQ(cw::GetPartMesh(this->C()->processedModel(), 15),
+    cw::GetPartMesh(this->C()->sourceModel(), 15));
+  auto* u1 = this->Window->propertiesPanel()->findChild<QDoubleSpinBox*>("u1");
+  ASSERT_NE(u1, nullptr);
+  u1->selectAll();
+  QTest::keyClicks(u1, "0.5");
+  QTest::keyClick(u1, Qt::Key_Return);
+  ASSERT_EQ(this->C()->pipeline().Steps[0].Parameters.at("u1").Number, 0.5)
+    << this->C()->lastError().toStdString();
+  vtkPolyData* cut = cw::GetPartMesh(this->C()->processedModel(), 15);
+  ASSERT_NE(cut->GetCellData()->GetArray("cut_surface"), nullptr);
+  double range[2];
+  cut->GetCellData()->GetArray("cut_surface")->GetRange(range);
+  EXPECT_EQ(range[1], 1.0) << "the cut is capped";
+  // Other parts are untouched.
+  EXPECT_EQ(cw::GetPartMesh(this->C()->processedModel(), 14),
+    cw::GetPartMesh(this->C()->sourceModel(), 14));
+  EXPECT_GT(DifferentPixels(before, this->Window->grabView()), 500);
+  Screenshot(this->Window.get(), "08-cut-step");
+  // Headless, the saved pipeline (with its rig beside it) cuts the same.
+  const std::string file = this->Tmp.File("cut.pipeline.json");
+  ASSERT_TRUE(this->Window->savePipelineTo(QString::fromStdString(file)));
+  EXPECT_TRUE(std::filesystem::exists(file + ".rig.json"));
+  const std::string png = this->Tmp.File("headless.png");
+  const cwtest::CliResult r = cwtest::RunCutaway("pipeline run " + file + " -o " + png);
+  ASSERT_EQ(r.Code, 0) << r.Err;
+  const cw::ImageComparison cmp = cw::CompareWithBaseline(
+    this->Window->grabView(), this->Tmp.Path.string(), "headless", OutputDir, 0.15);
+  EXPECT_TRUE(cmp.Passed) << cmp.Message;
+  // Export cut geometry: the cut tibia with its caps, hidden parts listed as removed.
+  ASSERT_TRUE(this->C()->setPartVisible(0, false));
+  const std::string dir = this->Tmp.File("export");
+  ASSERT_TRUE(this->C()->exportCutGeometry(QString::fromStdString(dir)));
+  const std::string exported = cwtest::ReadText(dir + "/parts.json");
+  EXPECT_NE(exported.find("Model_96_tibia"), std::string::npos);
+  EXPECT_GT(exported.find("Model_9_infrapatellar_fat_body"), exported.find("removed")) << exported;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/camera.json"));
+  this->C()->undoStack()->undo(); // the hide
+  this->C()->undoStack()->undo(); // the opening of the cut
+  EXPECT_EQ(
+    cw::GetPartMesh(this->C()->processedModel(), 15)->GetCellData()->GetArray("cut_surface"),
+    nullptr);
+}
+
+TEST_F(Studio, TubeAxisSetAlongTheViewFitsACylinder)
+{
+  // A cylinder of radius 2 and height 10 along +Y, centred at (1, 2, 3).
+  vtkNew<vtkCylinderSource> cyl;
+  cyl->SetRadius(2);
+  cyl->SetHeight(10);
+  cyl->SetResolution(64);
+  cyl->SetCenter(1, 2, 3);
+  vtkNew<vtkTriangleFilter> tri;
+  tri->SetInputConnection(cyl->GetOutputPort());
+  tri->Update();
+  cw::RawPart part;
+  part.Name = "cylinder";
+  part.Mesh = tri->GetOutput();
+  cw::RawPart other = part;
+  other.Name = "other";
+  auto moved = vtkSmartPointer<vtkPolyData>::New();
+  moved->DeepCopy(tri->GetOutput());
+  for (vtkIdType k = 0; k < moved->GetNumberOfPoints(); ++k)
+  {
+    double p[3];
+    moved->GetPoint(k, p);
+    moved->GetPoints()->SetPoint(k, p[0] + 20, p[1], p[2]);
+  }
+  other.Mesh = moved;
+  const std::string file = this->Tmp.File("cylinders.glb");
+  cw::WriteModel(cw::BuildModel({ part, other }), file);
+  ASSERT_TRUE(this->Window->openFile(QString::fromStdString(file)));
+  Action("actionAutoRig")->trigger();
+  ASSERT_TRUE(WaitFor([this]() { return !this->C()->isRigging(); }, 120000));
+  ASSERT_TRUE(this->C()->rig().has_value());
+
+  // Look along -Y, 5 degrees off: snapped to -Y.
+  cw::CameraParameters cam;
+  cam.FocalPoint = { { 1, 2, 3 } };
+  cam.Position = { { 1 + 50 * std::sin(5 * M_PI / 180), 2 + 50 * std::cos(5 * M_PI / 180), 3 } };
+  cam.ViewUp = { { 0, 0, 1 } };
+  this->C()->moveCamera(cam);
+  this->Window->partTree()->setCurrentItem(this->Window->partItem(0));
+  ASSERT_TRUE(this->C()->setPartType(0, "short_tube"));
+  ASSERT_TRUE(this->C()->setTubeAxisFromView(0));
+  cw::RigPart p = this->C()->rig()->Parts[0];
+  ASSERT_EQ(p.Type, cw::PartType::ShortTube);
+  EXPECT_FALSE(p.Auto);
+  EXPECT_NEAR(p.Cylinder.Direction[1], -1.0, 1e-12);
+  EXPECT_NEAR(p.Cylinder.Radius, 2.0, 1e-4);
+  EXPECT_NEAR(p.Cylinder.Length, 10.0, 1e-4);
+  EXPECT_NEAR(p.Cylinder.Origin[0], 1.0, 1e-4);
+  EXPECT_NEAR(p.Cylinder.Origin[1], 7.0, 1e-4); // the +Y end: the axis runs along -Y
+  EXPECT_NEAR(p.Cylinder.Origin[2], 3.0, 1e-4);
+  EXPECT_TRUE(this->Window->partItem(0)->text(1).startsWith("short_tube"));
+
+  // No snapping: the axis is the view direction itself, and the radius grows.
+  ASSERT_TRUE(this->C()->setTubeAxisFromView(0, qCwStudioController::AxisAnchor::PartCentroid, 0));
+  p = this->C()->rig()->Parts[0];
+  EXPECT_NEAR(p.Cylinder.Direction[0], -std::sin(5 * M_PI / 180), 1e-9);
+  EXPECT_GT(p.Cylinder.Radius, 2.0);
+  // Through the model's centroid (x = 11): the axis misses the part's own centre.
+  ASSERT_TRUE(this->C()->setTubeAxisFromView(0, qCwStudioController::AxisAnchor::ModelCentroid));
+  p = this->C()->rig()->Parts[0];
+  EXPECT_NEAR(p.Cylinder.Origin[0], 11.0, 1e-4);
+  EXPECT_NEAR(p.Cylinder.Radius, 12.0, 1e-3);
+  // Undo goes back one axis at a time.
+  this->C()->undoStack()->undo();
+  this->C()->undoStack()->undo();
+  EXPECT_NEAR(this->C()->rig()->Parts[0].Cylinder.Radius, 2.0, 1e-4);
+
+  // A long tube keeps its type and gets the straight two-point axis with frames.
+  ASSERT_TRUE(this->C()->setPartType(1, "long_tube"));
+  ASSERT_TRUE(this->C()->setTubeAxisFromView(1));
+  p = this->C()->rig()->Parts[1];
+  ASSERT_EQ(p.Type, cw::PartType::LongTube);
+  ASSERT_EQ(p.Tube.Points.size(), 2u);
+  EXPECT_NEAR(p.Tube.Points[0][0], 21.0, 1e-4);
+  EXPECT_NEAR(p.Tube.Points[1][1] - p.Tube.Points[0][1], -10.0, 1e-4);
+  EXPECT_NEAR(p.Tube.Radii[0], 2.0, 1e-4);
+  const Eigen::Vector3d t(p.Tube.Tangents[0].data()), n(p.Tube.Normals[0].data()),
+    b(p.Tube.Binormals[0].data());
+  EXPECT_NEAR(t.dot(n), 0.0, 1e-12);
+  EXPECT_NEAR(t.cross(n).dot(b), 1.0, 1e-12);
+  // The rig with these axes saves and reads back (validated).
+  const std::string rigFile = this->Tmp.File("axes.rig.json");
+  ASSERT_TRUE(this->C()->saveRig(QString::fromStdString(rigFile)));
+  EXPECT_NO_THROW(cw::ReadRig(rigFile));
+}
+
+TEST_F(Studio, ErrorsAreShownInTheWindow)
+{
+  const std::string bad = cwtest::WriteText(this->Tmp.File("broken.obj"), "v 0 0 0\nf 1 2 3\n");
+  EXPECT_FALSE(this->Window->openFile(QString::fromStdString(bad)));
+  EXPECT_TRUE(this->C()->lastError().contains("broken.obj"));
+  auto* box = this->Window->findChild<QMessageBox*>("errorDialog");
+  ASSERT_NE(box, nullptr);
+  EXPECT_TRUE(box->text().contains("broken.obj"));
+  EXPECT_TRUE(this->Window->statusBar()->currentMessage().contains("broken.obj"));
+  Screenshot(this->Window.get(), "07-error");
+  box->close();
+
+  this->OpenKnee();
+  const std::string pipe = cwtest::WriteText(this->Tmp.File("p.json"),
+    "{\"version\":1,\"source\":{\"model\":\"" + Knee + "\"},\"steps\":[{\"type\":\"blur\"}]}");
+  EXPECT_FALSE(this->Window->openFile(QString::fromStdString(pipe)));
+  EXPECT_TRUE(this->C()->lastError().contains("steps[0].type"))
+    << this->C()->lastError().toStdString();
+  // VTK's own error messages reach the window too.
+  vtkNew<vtkPolyDataNormals> normals;
+  normals->SetInputData(nullptr);
+  normals->Update(); // "Input port 0 of algorithm ... has 0 connections"
+  ASSERT_TRUE(WaitFor(
+    [this]() { return this->Window->statusBar()->currentMessage().startsWith("VTK error"); }, 5000))
+    << this->Window->statusBar()->currentMessage().toStdString();
+  // Saving a view without a rig is refused with a reason, not ignored.
+  EXPECT_FALSE(this->C()->saveView("x"));
+  EXPECT_TRUE(this->C()->lastError().contains("rig"));
+}
+
+TEST_F(Studio, DroppedFilesOpenAndExportMatchesTheView)
+{
+  // Drag and drop: a model, then its rig.
+  auto drop = [this](const std::string& path)
+  {
+    QMimeData mime;
+    mime.setUrls({ QUrl::fromLocalFile(QString::fromStdString(path)) });
+    QDragEnterEvent enter(QPoint(300, 300), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(this->Window.get(), &enter);
+    EXPECT_TRUE(enter.isAccepted());
+    QDropEvent dropped(QPointF(300, 300), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(this->Window.get(), &dropped);
+  };
+  drop(Knee);
+  ASSERT_EQ(this->C()->partCount(), 18u);
+  drop(RigFile);
+  ASSERT_TRUE(this->C()->rig().has_value());
+  EXPECT_EQ(this->C()->rig()->Parts.size(), 3u);
+  // Export image is the offscreen renderer at the view's size: the picture on screen.
+  const std::string png = this->Tmp.File("export.png");
+  ASSERT_TRUE(this->Window->exportImageTo(QString::fromStdString(png)));
+  auto exported = cw::ReadPng(png);
+  ASSERT_NE(exported, nullptr);
+  const std::filesystem::path dir = this->Tmp.Path / "export";
+  std::filesystem::create_directories(dir);
+  std::filesystem::copy_file(png, dir / "export.png");
+  const cw::ImageComparison cmp =
+    cw::CompareWithBaseline(this->Window->grabView(), dir.string(), "export", OutputDir, 0.15);
+  EXPECT_TRUE(cmp.Passed) << cmp.Message;
+  // Load warnings are in the window, not only on stderr.
+  Action("actionLoadWarnings")->trigger();
+  auto* box = this->Window->findChild<QMessageBox*>("warningsDialog");
+  ASSERT_NE(box, nullptr);
+  box->close();
+}
+
+TEST_F(Studio, RecentFilesAndWindowStateAreRemembered)
+{
+  this->OpenKnee();
+  auto* dock = this->Window->findChild<QDockWidget*>("dockViews");
+  ASSERT_NE(dock, nullptr);
+  dock->hide();
+  this->Window->close();
+  qCwStudioWindow next;
+  EXPECT_EQ(next.recentFiles().value(0).toStdString(),
+    std::filesystem::absolute(Knee).lexically_normal().string());
+  auto* menu = next.findChild<QMenu*>("menuRecent");
+  ASSERT_NE(menu, nullptr);
+  ASSERT_FALSE(menu->actions().isEmpty());
+  next.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&next));
+  EXPECT_FALSE(next.findChild<QDockWidget*>("dockViews")->isVisible());
+  menu->actions().front()->trigger();
+  EXPECT_EQ(next.controller()->partCount(), 18u);
+  next.findChild<QDockWidget*>("dockViews")->show();
+  next.close();
+}
+
+int main(int argc, char** argv)
+{
+  ::testing::InitGoogleTest(&argc, argv);
+  bool listing = false;
+  for (int i = 1; i < argc; ++i)
+  {
+    listing = listing || std::string(argv[i]).rfind("--gtest_list_tests", 0) == 0;
+  }
+  if (listing)
+  {
+    return RUN_ALL_TESTS();
+  }
+  const std::string why = cw::EnsureDisplay();
+  if (!why.empty())
+  {
+    std::cerr << "test_studio: " << why << "\n";
+    return 1;
+  }
+  cw::UseSoftwareRendering();
+  vtkOpenGLRenderWindow::SetGlobalMaximumNumberOfMultiSamples(0);
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  // Settings of the tests never touch the user's: their own names, in the build tree, one
+  // folder per process (ctest -j runs the tests of this program in parallel processes).
+  const std::string settings =
+    std::string(CUTAWAY_BINARY_DIR) + "/test-tmp/gui-settings-" + std::to_string(::getpid());
+  QSettings::setDefaultFormat(QSettings::IniFormat);
+  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, QString::fromStdString(settings));
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("CutawayTest");
+  QApplication::setApplicationName("StudioGuiTest");
+  QSettings().clear();
+  const int result = RUN_ALL_TESTS();
+  std::error_code ec;
+  std::filesystem::remove_all(settings, ec);
+  return result;
+}
