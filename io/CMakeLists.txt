@@ -18,6 +18,7 @@ add_library(cwio
   cwObjWriter.cxx
   cwOffReader.cxx
   cwPlyReader.cxx
+  cwResourceLimits.cxx
   cwRig.cxx
   cwStlReader.cxx
   cwStroke.cxx

@@ -29,8 +29,10 @@ CWIO_EXPORT std::vector<RawPart> ReadDirectoryParts(const std::string& path, Dia
 CWIO_EXPORT std::string PartNameFromPath(const std::string& path);
 
 /// Reads a whole file into memory, throwing InputError when it cannot be opened or read.
-/// maxBytes guards against reading devices or absurd files.
-CWIO_EXPORT std::string ReadFileBytes(const std::string& path, size_t maxBytes = size_t(4) << 30);
+/// maxBytes guards against reading devices or absurd files; 0 means the file size cap of
+/// Limits() (cwResourceLimits.h), checked by size before anything is allocated. Reads in
+/// chunks and stops with Cancelled when GlobalCancel() is set.
+CWIO_EXPORT std::string ReadFileBytes(const std::string& path, size_t maxBytes = 0);
 
 } // namespace cw
 

@@ -16,6 +16,7 @@
 // colour. Index values are checked against the primitive's vertex count here.
 #include "cwFormatReaders.h"
 #include "cwModelReader.h"
+#include "cwResourceLimits.h"
 
 #include <nlohmann/json.hpp>
 
@@ -1301,6 +1302,16 @@ private:
       }
       const AccessorView pos = this->Positions(position->get<uint64_t>());
       this->Budget(pos.Count, where);
+      {
+        // The triangle cap, from the accessor counts, before anything is allocated.
+        const json* idx = Find(prim, "indices");
+        const uint64_t n = idx
+          ? this->Item("accessors", idx->get<uint64_t>()).at("count").get<uint64_t>()
+          : pos.Count;
+        this->TriangleTotal += mode == ModeTriangles ? n / 3 : (n >= 2 ? n - 2 : 0);
+        CheckTriangles(this->Path, this->TriangleTotal, this->Part);
+        CheckCancelled("reading " + this->Path);
+      }
       // One part per primitive (each primitive is one material of the mesh), as assimp and
       // the CAD exporters that write these files mean them.
       RawPart part;
@@ -1426,6 +1437,7 @@ private:
   std::string_view Bin; ///< the GLB BIN chunk, inside Bytes
   json Doc;
   uint64_t Elements = 0;      ///< vertices and indices read so far, see Budget()
+  uint64_t TriangleTotal = 0; ///< triangles announced so far, see CheckTriangles()
   std::vector<size_t> Parent; ///< parent node of each node, size_t(-1) for none
 
   std::vector<std::string_view> Buffers; ///< each buffer's bytes, once loaded

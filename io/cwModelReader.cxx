@@ -2,6 +2,7 @@
 
 #include "cwFormatReaders.h"
 #include "cwMeshCheck.h"
+#include "cwResourceLimits.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -61,16 +62,27 @@ std::string ReadFileBytes(const std::string& path, size_t maxBytes)
   {
     throw InputError(path, "", "cannot determine the file size");
   }
-  if (static_cast<size_t>(size) > maxBytes)
+  if (maxBytes == 0)
+  {
+    CheckFileSize(path, static_cast<uint64_t>(size));
+  }
+  else if (static_cast<size_t>(size) > maxBytes)
   {
     throw InputError(path, "",
       "file is " + std::to_string(size) + " bytes, over the limit of " + std::to_string(maxBytes));
   }
   in.seekg(0, std::ios::beg);
   std::string bytes(static_cast<size_t>(size), '\0');
-  if (size > 0 && !in.read(&bytes[0], size))
+  // 64 MiB chunks: a large file's read can be cancelled between them.
+  const std::streamoff chunk = std::streamoff(64) << 20;
+  for (std::streamoff done = 0; done < size; done += chunk)
   {
-    throw InputError(path, "", "read error");
+    CheckCancelled("reading " + path);
+    const std::streamoff n = std::min(chunk, size - done);
+    if (!in.read(&bytes[static_cast<size_t>(done)], n))
+    {
+      throw InputError(path, "", "read error");
+    }
   }
   return bytes;
 }
@@ -206,11 +218,21 @@ vtkSmartPointer<vtkPartitionedDataSetCollection> ReadModel(
 {
   Diagnostics local;
   Diagnostics& diag = diagIn ? *diagIn : local;
+  CheckCancelled("reading " + path);
   std::vector<RawPart> raw = ReadRawParts(path, diag);
+  // The whole model against the triangle cap (the hand-written readers have checked their
+  // headers already; this covers VTK, VTP, VRML, scenes and folders of files).
+  uint64_t polys = 0;
+  for (const auto& p : raw)
+  {
+    polys += p.Mesh ? static_cast<uint64_t>(p.Mesh->GetNumberOfPolys()) : 0;
+  }
+  CheckTriangles(path, polys);
   std::vector<RawPart> parts;
   parts.reserve(raw.size());
   for (auto& p : raw)
   {
+    CheckCancelled("reading " + path);
     const std::string& file = p.File.empty() ? path : p.File;
     p.Mesh = CleanPartMesh(p.Mesh, file, p.Name, diag);
     if (p.Mesh)

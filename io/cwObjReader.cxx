@@ -10,6 +10,7 @@
 // lines), keeps polygons as polygons (CleanPartMesh triangulates them) and gives each part
 // only the vertices its faces use, in file order.
 #include "cwFormatReaders.h"
+#include "cwResourceLimits.h"
 
 #include <vtkCellArray.h>
 #include <vtkIdTypeArray.h>
@@ -214,6 +215,7 @@ public:
   ObjParser(const std::string& path, Diagnostics& diag)
     : Path(path)
     , Diag(diag)
+    , TriangleCap(Limits().MaxTriangles)
   {
   }
 
@@ -360,6 +362,15 @@ private:
 
   void Face(std::string_view rest, size_t lineNo)
   {
+    // The triangle cap, checked as the count grows (every face is at least one triangle).
+    if (++this->FaceTotal > this->TriangleCap)
+    {
+      CheckTriangles(this->Path, this->FaceTotal);
+    }
+    if ((this->FaceTotal & 0xffff) == 0)
+    {
+      CheckCancelled("reading " + this->Path);
+    }
     const auto numVertices = static_cast<long long>(this->Owner.size());
     size_t count = 0;
     for (std::string_view tok = NextToken(rest); !tok.empty(); tok = NextToken(rest))
@@ -545,6 +556,8 @@ private:
 
   const std::string Path;
   Diagnostics& Diag;
+  uint64_t TriangleCap;
+  uint64_t FaceTotal = 0;
   std::string Bytes;
   size_t Line = 0;
   std::vector<double> Vertices;      // x y z per vertex, global numbering

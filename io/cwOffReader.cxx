@@ -5,6 +5,7 @@
 // holds before anything is allocated from it, so a corrupt "2000000000 1 0" costs an error,
 // not gigabytes; every error names the line, and faces out of range name the face.
 #include "cwFormatReaders.h"
+#include "cwResourceLimits.h"
 
 #include <vtkCellArray.h>
 #include <vtkIdTypeArray.h>
@@ -239,6 +240,8 @@ public:
     {
       this->Fail(countsLine, "negative vertex or face count");
     }
+    // Every face is at least one triangle: the header's count is checked before allocating.
+    CheckTriangles(this->Path, static_cast<uint64_t>(nf));
 
     // Each vertex takes at least 6 bytes ("0 0 0\n") and each face 2 ("0\n"): reserve no more
     // than the file can hold, so a corrupt count fails as "truncated" without a huge allocation.
@@ -341,6 +344,10 @@ public:
     long long faceCount = 0;
     for (; faceCount < nf; ++faceCount)
     {
+      if ((faceCount & 0xfffff) == 0)
+      {
+        CheckCancelled("reading " + this->Path);
+      }
       std::string_view t = tok.Next();
       if (t.empty())
       {

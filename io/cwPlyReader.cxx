@@ -5,6 +5,7 @@
 // colours) and the "face" element's vertex_indices / vertex_index list; other elements and
 // properties are skipped by their declared types.
 #include "cwFormatReaders.h"
+#include "cwResourceLimits.h"
 
 #include <vtkCellArray.h>
 #include <vtkNew.h>
@@ -257,6 +258,10 @@ std::vector<RawPart> ReadPlyParts(const std::string& path, Diagnostics&)
         throw bad("bad element line '" + line + "'");
       }
       e.Count = static_cast<uint64_t>(count);
+      if (e.Name == "face")
+      {
+        CheckTriangles(path, e.Count); // every face is at least one triangle
+      }
       elements.push_back(e);
     }
     else if (word == "property")
@@ -349,6 +354,10 @@ std::vector<RawPart> ReadPlyParts(const std::string& path, Diagnostics&)
     double values[64];
     for (uint64_t i = 0; i < e.Count; ++i)
     {
+      if ((i & 0xffff) == 0)
+      {
+        CheckCancelled("reading " + path);
+      }
       ids.clear();
       for (size_t k = 0; k < e.Properties.size(); ++k)
       {

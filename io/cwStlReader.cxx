@@ -6,6 +6,7 @@
 // separately), and every "solid" of an ASCII file is a part, named after the solid (a file
 // with one solid takes the file's name).
 #include "cwFormatReaders.h"
+#include "cwResourceLimits.h"
 
 #include <vtkCellArray.h>
 #include <vtkNew.h>
@@ -184,6 +185,8 @@ std::vector<RawPart> ReadAscii(const std::string& bytes, const std::string& path
   Tokens in(bytes, path);
   std::vector<RawPart> parts;
   std::string t;
+  uint64_t triangles = 0;
+  const uint64_t cap = Limits().MaxTriangles;
   while (in.Next(t))
   {
     if (t != "solid")
@@ -223,6 +226,14 @@ std::vector<RawPart> ReadAscii(const std::string& bytes, const std::string& path
       }
       in.Expect("endloop");
       in.Expect("endfacet");
+      if (++triangles > cap)
+      {
+        CheckTriangles(path, triangles, name);
+      }
+      if ((triangles & 0xffff) == 0)
+      {
+        CheckCancelled("reading " + path);
+      }
       mesh.AddTriangle(v);
     }
     parts.push_back(mesh.Take(name));
@@ -249,9 +260,14 @@ std::vector<RawPart> ReadStlParts(const std::string& path, Diagnostics&)
     std::memcpy(&n, bytes.data() + 80, 4);
     if (bytes.size() == 84 + uint64_t(50) * n)
     {
+      CheckTriangles(path, n); // the header's count, before allocating for it
       MeshBuilder mesh(n);
       for (uint32_t t = 0; t < n; ++t)
       {
+        if ((t & 0xffff) == 0)
+        {
+          CheckCancelled("reading " + path);
+        }
         float v[12];
         std::memcpy(v, bytes.data() + 84 + size_t(50) * t, sizeof v); // normal, 3 corners
         mesh.AddTriangle(v + 3);

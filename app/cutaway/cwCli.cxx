@@ -1,5 +1,7 @@
 #include "cwCli.h"
 
+#include "cwResourceLimits.h"
+
 #include "cwDisplay.h"
 #include "cwModelReader.h"
 
@@ -32,6 +34,14 @@ std::pair<int, int> ParseSize(const std::string& text)
     throw UsageError("--size must be WIDTHxHEIGHT, e.g. 800x600, not '" + text + "'");
   }
   const int w = std::stoi(m[1]), h = std::stoi(m[2]);
+  try
+  {
+    cw::CheckImageSize(static_cast<uint64_t>(w), static_cast<uint64_t>(h));
+  }
+  catch (const std::invalid_argument& e)
+  {
+    throw UsageError(std::string("--size: ") + e.what());
+  }
   if (w < 1 || h < 1 || w > 8192 || h > 8192)
   {
     throw UsageError("--size must be between 1x1 and 8192x8192");

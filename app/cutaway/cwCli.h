@@ -23,7 +23,8 @@ enum ExitCode
   ExitUsage = 2,
   ExitBadInput = 3,
   ExitWriteFailed = 4,
-  ExitNoDisplay = 5
+  ExitNoDisplay = 5,
+  ExitCancelled = 130 ///< SIGINT (Ctrl-C) stopped the command; nothing was written
 };
 
 /// Bad arguments found after parsing (a malformed --size, ...): exit 2.

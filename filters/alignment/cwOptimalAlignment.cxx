@@ -1,5 +1,7 @@
 #include "cwOptimalAlignment.h"
 
+#include "cwResourceLimits.h"
+
 #include "cwSo3Correlation.h"
 #include "cwSurfaceIcp.h"
 
@@ -47,6 +49,7 @@ std::array<double, 9> ToArray(const Mat3& m)
 
 void CheckParameters(const AlignmentParameters& p)
 {
+  CheckGridSize("alignment grid size", static_cast<uint64_t>(std::max(0, p.GridSize)));
   if (p.GridSize < 16 || p.GridSize > 256 || p.GridSize % 2 != 0)
   {
     throw std::invalid_argument("alignment grid size must be even and in 16..256");

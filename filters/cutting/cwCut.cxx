@@ -1,5 +1,7 @@
 #include "cwCut.h"
 
+#include "cwResourceLimits.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
@@ -305,6 +307,7 @@ CutResult CutWith(const TriangleMesh& part, const TriangleMesh& volume,
 CutResult CutPart(
   const TriangleMesh& part, const TriangleMesh& volume, const CutParameters& parameters)
 {
+  CheckCancelled("cut"); // between parts: CGAL corefinement cannot be interrupted mid-call
   const double tolerance = 1e-10 * BoundingDiagonal(part.Points);
   CutResult result = CutWith(part, volume, parameters, true);
   Weld(result, tolerance);

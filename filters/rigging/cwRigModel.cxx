@@ -1,6 +1,7 @@
 #include "cwRigModel.h"
 
 #include "cwModel.h"
+#include "cwResourceLimits.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
@@ -86,8 +87,10 @@ Rig RigModel(vtkPartitionedDataSetCollection* model, const std::string& modelNam
   {
     details->clear();
   }
+  const CancelFlag& cancel = options.Cancel ? *options.Cancel : GlobalCancel();
   for (unsigned int i = 0; i < n; ++i)
   {
+    cancel.Check("rigging"); // between parts
     const std::string name = GetPartName(model, i);
     const auto user = options.Types.find(name);
     const PartRigging r = ComputePartRigging(ToTriangleMesh(GetPartMesh(model, i)), options.Parts,

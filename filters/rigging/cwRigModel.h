@@ -6,6 +6,7 @@
 #define cwRigModel_h
 
 #include "cwPartRigging.h"
+#include "cwResourceLimits.h"
 #include "cwRig.h"
 #include "cwrigging_export.h"
 
@@ -27,6 +28,8 @@ struct CWRIGGING_EXPORT RigModelOptions
   std::map<std::string, PartType> Types;
   /// Called after each part with (parts done, parts in all); optional.
   std::function<void(unsigned int, unsigned int)> Progress;
+  /// Polled before each part; when set, RigModel throws cw::Cancelled. Null: GlobalCancel().
+  const CancelFlag* Cancel = nullptr;
 };
 
 /// The triangles of a polydata (polygons fan-triangulated, strips split) as a TriangleMesh.

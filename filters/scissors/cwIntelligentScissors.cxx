@@ -1,5 +1,7 @@
 #include "cwIntelligentScissors.h"
 
+#include "cwResourceLimits.h"
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -380,6 +382,10 @@ void IntelligentScissors::Cut(const Stroke& stroke)
     Search inside(g.NumberOfPoints());
     for (size_t i = next++; i < sources.size(); i = next++)
     {
+      if (GlobalCancel().IsCancelled()) // checked between runs; thrown after the join
+      {
+        break;
+      }
       const int s = sources[i];
       SearchInsideStroke(g, c, s, targetIndex, targets.size(), inside, insideCosts[i]);
       double out = Inf;
@@ -413,6 +419,7 @@ void IntelligentScissors::Cut(const Stroke& stroke)
     }
   };
   runParallel(inner);
+  CheckCancelled("scissors");
 
   // Phase 2 (parallel): the return halves, most promising source first, so that the bound
   // prunes the rest early; a source whose lower bound exceeds the best total is skipped.
@@ -432,6 +439,10 @@ void IntelligentScissors::Cut(const Stroke& stroke)
     Candidate local;
     for (size_t j = next++; j < order.size(); j = next++)
     {
+      if (GlobalCancel().IsCancelled())
+      {
+        break;
+      }
       const size_t i = order[j];
       const int s = sources[i];
       const std::vector<double>& insideCost = insideCosts[i];
@@ -475,6 +486,7 @@ void IntelligentScissors::Cut(const Stroke& stroke)
     }
   };
   runParallel(worker);
+  CheckCancelled("scissors");
   if (best.Source < 0)
   {
     throw std::invalid_argument(

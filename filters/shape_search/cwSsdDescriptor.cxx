@@ -1,5 +1,7 @@
 #include "cwSsdDescriptor.h"
 
+#include "cwResourceLimits.h"
+
 #include "cwDistanceTransform.h"
 
 #include <Eigen/Dense>
@@ -27,6 +29,7 @@ std::array<double, 3> SsdNormalization::Apply(const std::array<double, 3>& p) co
 
 SsdNormalization ComputeSsdNormalization(const SurfaceMesh& mesh, const SsdParameters& parameters)
 {
+  CheckGridSize("SSD grid size", static_cast<uint64_t>(std::max(0, parameters.GridSize)));
   if (parameters.GridSize < 8 || parameters.GridSize > 256 || parameters.GridSize % 2 != 0)
   {
     throw std::invalid_argument("SSD grid size must be even and in 8..256");
