@@ -5,6 +5,7 @@
 // file atomically. Prints a table, or with --json a summary with the typing measures.
 // --render also draws the mappings over the semi-transparent model, to check them by eye.
 #include "cwCli.h"
+#include "cwResourceLimits.h"
 
 #include "cwCamera.h"
 #include "cwModelReader.h"
@@ -101,6 +102,7 @@ Command RegisterRig(CLI::App& app)
       }
       std::vector<cw::PartRigging> details;
       const cw::Rig rig = cw::RigModel(model, a->Model, options, &details);
+      cw::CheckCancelled("rig"); // Ctrl-C during the last part: write nothing
       cw::WriteRig(rig, a->Out);
       if (!a->Render.empty())
       {

@@ -3,6 +3,7 @@
 // along their crease from one sloppy stroke, over-draw locality, laser mode, the split of a
 // finger into two connected parts, stroke JSON errors, and the vtkCwScissorCut adaptor.
 #include "cwIntelligentScissors.h"
+#include "cwResourceLimits.h"
 #include "cwScissorShapes.h"
 #include "cwStroke.h"
 #include "cwTestUtil.h"
@@ -607,4 +608,18 @@ TEST(vtkCwScissorCut, EmptyInputGivesEmptyOutputAndMissingStrokeIsAnError)
   cut->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors.Command);
   cut->Update();
   EXPECT_GE(errors.Errors, 1);
+}
+
+TEST(IntelligentScissors, CancelFlagStopsTheSearchBetweenDijkstraRuns)
+{
+  // Issue 11: a set cw::GlobalCancel() stops Cut with cw::Cancelled (checked between the
+  // per-cap-vertex searches, in every worker thread), and the scissors work again once reset.
+  SphereScene scene(96, 240);
+  const cw::Stroke stroke = scene.CreaseStroke(0.5 * 15, 0.3 * 15);
+  cw::IntelligentScissors sc(scene.Mesh, {});
+  cw::GlobalCancel().Cancel();
+  EXPECT_THROW(sc.Cut(stroke), cw::Cancelled);
+  cw::GlobalCancel().Reset();
+  EXPECT_NO_THROW(sc.Cut(stroke));
+  EXPECT_FALSE(sc.GetContour().empty());
 }
