@@ -1,5 +1,6 @@
 // `cutaway info MODEL [--json]`: per part name, points, triangles, closed, bounds; totals.
 #include "cwCli.h"
+#include "cwResourceLimits.h"
 
 #include "cwMeshInfo.h"
 
@@ -42,6 +43,7 @@ Command RegisterInfo(CLI::App& app)
       int closed = 0;
       for (unsigned int i = 0; i < cw::GetNumberOfParts(model); ++i)
       {
+        cw::CheckCancelled("info"); // before each part's closedness test; nothing printed yet
         vtkPolyData* mesh = cw::GetPartMesh(model, i);
         double b[6];
         mesh->GetBounds(b);
