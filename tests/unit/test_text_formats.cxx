@@ -369,7 +369,8 @@ TEST(OffReader, TruncatedAndHugeCounts)
   EXPECT_NE(e.find("truncated: expected 2000000000 vertices, found 0"), std::string::npos) << e;
   e = ReadError(cwtest::WriteText(
     dir.File("hugef.off"), "OFF\n3 2000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"));
-  EXPECT_NE(e.find("expected 2000000000 faces, found 1"), std::string::npos) << e;
+  // Over the default triangle cap (cwResourceLimits.h): refused from the header count.
+  EXPECT_NE(e.find("2000000000 triangles or more, over the triangle cap"), std::string::npos) << e;
   e = ReadError(cwtest::WriteText(
     dir.File("hugen.off"), "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2000000000 0 1 2\n"));
   EXPECT_NE(e.find("face 0"), std::string::npos) << e;
