@@ -9,6 +9,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <thread>
 
@@ -94,7 +95,6 @@ TEST(CliLimits, EnvironmentCapAndMalformedCaps)
 {
   auto r = RunCutaway("info " + KneeSample());
   EXPECT_EQ(r.Code, 0) << r.Err; // the defaults let the bundled sample through
-  r = cwtest::CliResult{};
   const std::string env = "CUTAWAY_MAX_TRIANGLES=100 ";
   {
     // RunCutaway pastes the executable first; an env prefix needs the shell's `env`.
@@ -116,22 +116,31 @@ TEST(CliLimits, SigintStopsRigWithExit130AndNoOutput)
   const std::string model = dir.File("spheres.obj");
   WriteSpheres(model, 40, 100, 200); // 40 parts of 40k triangles: seconds of rigging
   const std::string out = dir.File("spheres.rig.json");
-  const pid_t pid = ::fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0)
-  {
-    std::freopen("/dev/null", "w", stdout);
-    std::freopen(dir.File("err.txt").c_str(), "w", stderr);
-    ::execl(CUTAWAY_EXE, CUTAWAY_EXE, "rig", model.c_str(), "-o", out.c_str(), (char*)nullptr);
-    ::_exit(127);
-  }
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
-  const auto sent = std::chrono::steady_clock::now();
-  ::kill(pid, SIGINT);
+  // The signal must land after main() installed its handler: a run that was still starting
+  // (killed by the signal itself, under a slow sanitizer build) is retried with a longer wait.
   int status = 0;
-  ::waitpid(pid, &status, 0);
-  const double ms =
-    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - sent).count();
+  double ms = 0;
+  for (int delay = 1500; delay <= 6000; delay *= 2)
+  {
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0)
+    {
+      std::freopen("/dev/null", "w", stdout);
+      std::freopen(dir.File("err.txt").c_str(), "w", stderr);
+      ::execl(CUTAWAY_EXE, CUTAWAY_EXE, "rig", model.c_str(), "-o", out.c_str(), (char*)nullptr);
+      ::_exit(127);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(delay));
+    const auto sent = std::chrono::steady_clock::now();
+    ::kill(pid, SIGINT);
+    ::waitpid(pid, &status, 0);
+    ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - sent).count();
+    if (!WIFSIGNALED(status))
+    {
+      break;
+    }
+  }
   RecordProperty("ms_from_sigint_to_exit", std::to_string(ms));
   ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
   EXPECT_EQ(WEXITSTATUS(status), 130) << cwtest::ReadText(dir.File("err.txt"));
