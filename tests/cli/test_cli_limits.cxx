@@ -147,3 +147,24 @@ TEST(CliLimits, SigintStopsRigWithExit130AndNoOutput)
   EXPECT_NE(cwtest::ReadText(dir.File("err.txt")).find("cancelled"), std::string::npos);
   EXPECT_FALSE(std::filesystem::exists(out));
 }
+
+TEST(CliLimits, ImageCapIsAUsageError)
+{
+  cwtest::TempDir dir;
+  const std::string png = dir.File("r.png");
+  const auto r =
+    RunCutaway("render " + KneeSample() + " --size 3000x2000 --max-image 1000 -o " + png);
+  EXPECT_EQ(r.Code, 2) << r.Err;
+  EXPECT_NE(r.Err.find("3000x2000 is over the image cap of 1000"), std::string::npos) << r.Err;
+  EXPECT_FALSE(std::filesystem::exists(png));
+}
+
+TEST(CliLimits, GridCapReachesTheAlignmentOptions)
+{
+  // The default alignment grid (64) over a cap of 32: refused with the cap named, exit 3.
+  const auto r = RunCutaway("align " + KneeSample() + " " + KneeSample() + " --max-grid 32");
+  EXPECT_EQ(r.Code, 3) << r.Err;
+  EXPECT_NE(
+    r.Err.find("alignment grid size 64 is over the voxel grid cap of 32"), std::string::npos)
+    << r.Err;
+}
