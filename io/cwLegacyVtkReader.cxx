@@ -13,6 +13,7 @@
 // POINT_DATA. Every other attribute, FIELD array and METADATA block is skipped by its declared
 // type and count, which in binary files must be exact.
 #include "cwFormatReaders.h"
+#include "cwResourceLimits.h"
 
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
@@ -624,6 +625,7 @@ private:
   size_t Pos = 0;
   bool Binary = false;
   int MajorVersion = 0;
+  uint64_t Triangles = 0; ///< polygon and strip cells announced so far (the triangle cap)
 
   vtkSmartPointer<vtkPoints> Points;
   vtkSmartPointer<vtkCellArray> Cells[4]; // verts, lines, polys, strips
@@ -634,6 +636,14 @@ vtkSmartPointer<vtkCellArray> LegacyParser::ReadCells(const std::string& keyword
 {
   const uint64_t a = this->Count(keyword, "the number of cells (or offsets)");
   const uint64_t b = this->Count(keyword, "the size of the connectivity");
+  if (keyword == "POLYGONS" || keyword == "TRIANGLE_STRIPS")
+  {
+    // The header's cell count (each at least one triangle), before allocating for it.
+    const uint64_t cells = this->MajorVersion >= 5 && a > 0 ? a - 1 : a;
+    this->Triangles += cells;
+    CheckTriangles(this->Path, this->Triangles);
+  }
+  CheckCancelled("reading " + this->Path);
   auto offsets = vtkSmartPointer<vtkIdTypeArray>::New();
   auto conn = vtkSmartPointer<vtkIdTypeArray>::New();
   static_assert(sizeof(vtkIdType) == sizeof(int64_t), "indices are read as 64-bit");

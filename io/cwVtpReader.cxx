@@ -13,6 +13,7 @@
 // or UInt64, either byte order, any numeric type. Keeps Points, Verts/Lines/Strips/Polys and
 // the point normals (PointData's Normals attribute); other arrays are not decoded.
 #include "cwFormatReaders.h"
+#include "cwResourceLimits.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
@@ -429,6 +430,7 @@ private:
   uint64_t CountAttribute(const XmlElement& e, const char* name, const std::string& where) const;
 
   const std::string& Bytes;
+  mutable uint64_t Triangles = 0; ///< polygon and strip cells announced so far (the triangle cap)
   const std::string& Path;
   XmlTree Tree;
   const char* AppendedBegin = nullptr;
@@ -950,6 +952,12 @@ PieceData VtpParser::ReadPiece(const XmlElement& piece, const std::string& where
   {
     const uint64_t n =
       this->CountAttribute(piece, (std::string("NumberOf") + kinds[k]).c_str(), where);
+    if (k >= 2) // strips and polygons: at least one triangle each, checked before reading
+    {
+      this->Triangles += n;
+      CheckTriangles(this->Path, this->Triangles);
+    }
+    CheckCancelled("reading " + this->Path);
     data.Cells[k] = this->ReadCells(piece.Child(kinds[k]), n, where + " " + kinds[k]);
   }
   const XmlElement* pointData = piece.Child("PointData");

@@ -73,11 +73,11 @@ void WriteSpheres(const std::string& path, int parts, int rings, int segments)
 
 TEST(CliLimits, TriangleCapIsOneLineAndExit3)
 {
-  const auto r = RunCutaway("info " + KneeSample() + " --max-triangles 1000");
+  const auto r = RunCutaway("info " + KneeSample() + " --max-triangles 50000");
   EXPECT_EQ(r.Code, 3) << r.Err;
   EXPECT_EQ(Lines(r.Err), 1u) << r.Err;
   EXPECT_NE(r.Err.find("knee-sample.mrml"), std::string::npos) << r.Err;
-  EXPECT_NE(r.Err.find("triangle cap of 1000"), std::string::npos) << r.Err;
+  EXPECT_NE(r.Err.find("triangle cap of 50000"), std::string::npos) << r.Err;
   EXPECT_NE(r.Err.find("71994"), std::string::npos) << r.Err;
   EXPECT_NE(r.Err.find("--max-triangles"), std::string::npos) << r.Err;
 }

@@ -175,13 +175,47 @@ TEST(ResourceLimits, GltfAccessorCountOverTheCap)
   ExpectTriangleCapError(path, "100000 triangles");
 }
 
-TEST(ResourceLimits, WholeModelCapCoversVtpScenes)
+TEST(ResourceLimits, LegacyVtkPolygonCountOverTheCap)
 {
   LimitsGuard guard;
   cw::Limits().MaxTriangles = 10;
-  const std::string m = ReadError(KneeSample());
-  EXPECT_NE(m.find("knee-sample.mrml"), std::string::npos) << m;
-  EXPECT_NE(m.find("71994 triangles"), std::string::npos) << m;
+  cwtest::TempDir dir;
+  const std::string path = cwtest::WriteText(dir.File("claims.vtk"),
+    "# vtk DataFile Version 3.0\nclaims\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n"
+    "0 0 0 1 0 0 0 1 0\nPOLYGONS 7000000 28000000\n3 0 1 2\n");
+  ExpectTriangleCapError(path, "7000000 triangles");
+}
+
+TEST(ResourceLimits, VtpNumberOfPolysOverTheCap)
+{
+  LimitsGuard guard;
+  cw::Limits().MaxTriangles = 10;
+  cwtest::TempDir dir;
+  const std::string path = cwtest::WriteText(dir.File("claims.vtp"),
+    R"(<?xml version="1.0"?>
+<VTKFile type="PolyData" version="0.1" byte_order="LittleEndian">
+<PolyData><Piece NumberOfPoints="3" NumberOfPolys="800000">
+<Points><DataArray type="Float32" NumberOfComponents="3" format="ascii">0 0 0 1 0 0 0 1 0</DataArray></Points>
+<Polys><DataArray type="Int64" Name="connectivity" format="ascii">0 1 2</DataArray>
+<DataArray type="Int64" Name="offsets" format="ascii">3</DataArray></Polys>
+</Piece></PolyData></VTKFile>
+)");
+  ExpectTriangleCapError(path, "800000 triangles");
+}
+
+TEST(ResourceLimits, WholeModelCapCoversScenes)
+{
+  LimitsGuard guard;
+  // Every VTP of the scene (about 4000 triangles each) is under 50000, the 18 together are
+  // not: the scene is refused as a whole, by name.
+  cw::Limits().MaxTriangles = 50000;
+  std::string m = ReadError(KneeSample());
+  EXPECT_NE(m.find("knee-sample.mrml: holds 71994 triangles"), std::string::npos) << m;
+  // Under 4000, the first part file is refused from its NumberOfPolys.
+  cw::Limits().MaxTriangles = 10;
+  m = ReadError(KneeSample());
+  EXPECT_NE(m.find(".vtp: holds"), std::string::npos) << m;
+  EXPECT_NE(m.find("triangle cap of 10;"), std::string::npos) << m;
 }
 
 TEST(ResourceLimits, FileSizeCapCheckedBeforeReading)
