@@ -19,6 +19,7 @@ add_library(cwio
   cwOffReader.cxx
   cwPipeline.cxx
   cwPlyReader.cxx
+  cwResourceLimits.cxx
   cwRig.cxx
   cwStlReader.cxx
   cwStroke.cxx

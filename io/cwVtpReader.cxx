@@ -14,6 +14,7 @@
 // the point normals (PointData's Normals attribute) and, for a single piece, the cut-surface flags
 // (CellData's "cut_surface", written by `cutaway cut --export`); other arrays are not decoded.
 #include "cwFormatReaders.h"
+#include "cwResourceLimits.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
@@ -433,6 +434,7 @@ private:
   uint64_t CountAttribute(const XmlElement& e, const char* name, const std::string& where) const;
 
   const std::string& Bytes;
+  mutable uint64_t Triangles = 0; ///< polygon and strip cells announced so far (the triangle cap)
   const std::string& Path;
   XmlTree Tree;
   const char* AppendedBegin = nullptr;
@@ -954,6 +956,12 @@ PieceData VtpParser::ReadPiece(const XmlElement& piece, const std::string& where
   {
     const uint64_t n =
       this->CountAttribute(piece, (std::string("NumberOf") + kinds[k]).c_str(), where);
+    if (k >= 2) // strips and polygons: at least one triangle each, checked before reading
+    {
+      this->Triangles += n;
+      CheckTriangles(this->Path, this->Triangles);
+    }
+    CheckCancelled("reading " + this->Path);
     data.Cells[k] = this->ReadCells(piece.Child(kinds[k]), n, where + " " + kinds[k]);
   }
   const XmlElement* pointData = piece.Child("PointData");

@@ -23,3 +23,6 @@ add_dependencies(test_cli_cut cutaway)
 cw_add_gtest(test_cli_pipeline SOURCES test_cli_pipeline.cxx LIBS cwrender nlohmann_json::nlohmann_json LABELS cli) # issue 7
 target_compile_definitions(test_cli_pipeline PRIVATE CUTAWAY_EXE="$<TARGET_FILE:cutaway>")
 add_dependencies(test_cli_pipeline cutaway)
+cw_add_gtest(test_cli_limits SOURCES test_cli_limits.cxx LIBS cwio LABELS cli)
+target_compile_definitions(test_cli_limits PRIVATE CUTAWAY_EXE="$<TARGET_FILE:cutaway>")
+add_dependencies(test_cli_limits cutaway)
