@@ -1,5 +1,7 @@
 #include "cwPipeline.h"
 
+#include "cwFormatReaders.h"
+
 #include "cwAtomicFile.h"
 
 #include <nlohmann/json.hpp>
@@ -355,14 +357,8 @@ Pipeline ParsePipeline(const std::string& text, const std::string& source)
 
 Pipeline ReadPipeline(const std::string& path)
 {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-  {
-    throw InputError(path, "", "pipeline: cannot open the file");
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParsePipeline(text.str(), path);
+  // As rig files: at most 64 MiB (a pipeline is a few kilobytes), errors name the file.
+  return ParsePipeline(ReadFileBytes(path, size_t(64) << 20), path);
 }
 
 std::string PipelineToJson(const Pipeline& p)
