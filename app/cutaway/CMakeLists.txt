@@ -12,6 +12,8 @@ add_executable(cutaway
   cwCommandEvalRetrieval.cxx
   cwMpi.cxx
   )
+target_sources(cutaway PRIVATE cwExpose.cxx cwCommandExpose.cxx cwCommandEvalExpose.cxx) # issue 5
+target_link_libraries(cutaway PRIVATE cwinset cwocclusion)
 # MPI only for the scale-out of `cutaway index` (cwMpi.h); Debian's VTK needs it anyway.
 find_package(MPI REQUIRED COMPONENTS C)
 target_link_libraries(cutaway PRIVATE cwio cwrender cwrigging cwscissors cwshapesearch nlohmann_json::nlohmann_json CLI11::CLI11 MPI::MPI_C)

@@ -58,6 +58,8 @@ Command RegisterScissor(CLI::App& app);
 Command RegisterIndex(CLI::App& app);
 Command RegisterSearch(CLI::App& app);
 Command RegisterEvalRetrieval(CLI::App& app);
+Command RegisterExpose(CLI::App& app);
+Command RegisterEvalExpose(CLI::App& app);
 
 } // namespace cwcli
 

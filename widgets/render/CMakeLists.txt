@@ -36,3 +36,6 @@ target_link_libraries(cwrender
 vtk_module_autoinit(TARGETS cwrender MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle
   VTK::RenderingFreeType)
 target_sources(cwrender PRIVATE cwRigRenderer.cxx) # rig overlays (issue 3)
+# ID renders for visibility layers and the occlusion graph (issue 5).
+target_sources(cwrender PRIVATE cwVisibilityRenderer.cxx)
+target_link_libraries(cwrender PUBLIC cwocclusion)

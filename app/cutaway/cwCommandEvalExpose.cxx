@@ -1,0 +1,125 @@
+// `cutaway eval-expose MODEL [--rig RIG.json] [--size WxH] [--json REPORT.json]
+//  [--first N] [--ray-stride N]`: the success rate of automatic cutaways (issue 5). Every part
+// in turn is the single target of `cutaway expose`; it succeeds when its visibility ratio in
+// the final image is >= 0.9 and it was not cut loose from its neighbours. Also the "context
+// kept" of each exposure (see cwExpose.h) and its median. Views, occlusion graphs and rays are
+// computed once for all targets. Without --rig the model is rigged first.
+#include "cwCli.h"
+
+#include "cwAtomicFile.h"
+#include "cwExpose.h"
+#include "cwModelReader.h"
+#include "cwRigModel.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+namespace cwcli
+{
+
+Command RegisterEvalExpose(CLI::App& app)
+{
+  struct Args
+  {
+    std::string Model, Rig, Json, Size = "512x512";
+    int First = 0, RayStride = 4;
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* sub = app.add_subcommand(
+    "eval-expose", "Expose every part as a single target; report success rate and context kept");
+  sub->add_option("MODEL", a->Model, "Model file or folder of part files")->required();
+  sub->add_option("--rig", a->Rig, "Rig file (default: rig the model first)");
+  sub->add_option("--size", a->Size, "Image size WxH")->capture_default_str();
+  sub->add_option("--json", a->Json, "Write the per-part report (JSON) here");
+  sub->add_option("--first", a->First, "Only the first N parts (0 = all)")->capture_default_str();
+  sub->add_option("--ray-stride", a->RayStride, "A view ray every N pixels")
+    ->capture_default_str()
+    ->check(CLI::Range(1, 64));
+
+  return { sub,
+    [a]()
+    {
+      ExposeOptions options;
+      std::tie(options.Width, options.Height) = ParseSize(a->Size);
+      options.RayStride = a->RayStride;
+      cw::Diagnostics diag;
+      auto model = LoadModel(a->Model, diag, true);
+      const std::string why = PrepareRendering();
+      if (!why.empty())
+      {
+        std::cerr << "cutaway: error: " << why << "\n";
+        return static_cast<int>(ExitNoDisplay);
+      }
+      const cw::Rig rig = a->Rig.empty() ? cw::RigModel(model, a->Model) : cw::ReadRig(a->Rig);
+      ExposeSession session(model, rig, options);
+      auto t0 = std::chrono::steady_clock::now();
+      session.Prepare();
+      const double prepare =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+      const int n = static_cast<int>(cw::GetNumberOfParts(model));
+      const int count = a->First > 0 ? std::min(a->First, n) : n;
+      nlohmann::ordered_json parts = nlohmann::ordered_json::array();
+      int ok = 0;
+      std::vector<double> context;
+      double solve = 0, cut = 0, verify = 0;
+      for (int i = 0; i < count; ++i)
+      {
+        const ExposeResult r = session.Expose({ i });
+        const double vis = r.Visibility.empty() ? 0.0 : r.Visibility[0];
+        const bool loose = !r.TargetCutLoose.empty() && r.TargetCutLoose[0];
+        const bool success = r.View >= 0 && vis >= options.VisibilityGoal && !loose;
+        ok += success;
+        context.push_back(r.ContextKept);
+        solve += r.SolveSeconds;
+        cut += r.CutSeconds;
+        verify += r.VerifySeconds;
+        int cutParts = 0, removed = 0;
+        for (int p = 0; p < n; ++p)
+        {
+          cutParts += r.Cut.Cut.empty() ? 0 : r.Cut.Cut[p];
+          removed += r.Cut.Removed.empty() ? 0 : r.Cut.Removed[p];
+        }
+        parts.push_back({ { "name", cw::GetPartName(model, i) },
+          { "view", r.View >= 0 ? session.Views()[r.View].Name : "" }, { "visibility", vis },
+          { "cut_loose", loose }, { "success", success }, { "context_kept", r.ContextKept },
+          { "parts_cut", cutParts }, { "parts_removed", removed },
+          { "repair_rounds", r.RepairRoundsUsed } });
+        std::printf("%-48s %-10s vis %.3f ctx %.3f %s%s\n", cw::GetPartName(model, i).c_str(),
+          r.View >= 0 ? session.Views()[r.View].Name.c_str() : "-", vis, r.ContextKept,
+          success ? "ok" : "FAIL", loose ? " (cut loose)" : "");
+        std::fflush(stdout);
+      }
+      std::vector<double> sorted = context;
+      std::sort(sorted.begin(), sorted.end());
+      const double median = sorted.empty() ? 0.0
+        : sorted.size() % 2                ? sorted[sorted.size() / 2]
+                            : 0.5 * (sorted[sorted.size() / 2 - 1] + sorted[sorted.size() / 2]);
+      std::printf("success %d / %d = %.1f%%, median context kept %.3f\n", ok, count,
+        count ? 100.0 * ok / count : 0.0, median);
+      if (!a->Json.empty())
+      {
+        nlohmann::ordered_json out;
+        out["model"] = a->Model;
+        out["size"] = a->Size;
+        out["views"] = static_cast<int>(session.Views().size());
+        out["views_from_rig"] = session.ViewsFromRig();
+        out["targets"] = count;
+        out["successes"] = ok;
+        out["success_rate"] = count ? static_cast<double>(ok) / count : 0.0;
+        out["median_context_kept"] = median;
+        out["timings"] = { { "prepare_s", prepare }, { "solve_s", solve }, { "cut_s", cut },
+          { "verify_s", verify } };
+        out["parts"] = parts;
+        cw::AtomicWriteBytes(a->Json, out.dump(2) + "\n");
+      }
+      return static_cast<int>(ExitOk);
+    } };
+}
+
+} // namespace cwcli

@@ -1,0 +1,289 @@
+// `cutaway expose MODEL [--rig RIG.json] --target NAME [--target NAME ...] [-o OUT.png]
+//  [--export DIR] [--json REPORT.json] [--size WxH] [--style plain|illustrative]
+//  [--labels [NAME ...]]`: the automatic cutaway of Li et al. 2007, section 7.2, exposing the
+// targets: view chosen by E_v among the rig's views (candidate views when it has none), cuts
+// solved with inset constraints, applied exactly, cut-loose components removed, non-targets
+// desaturated (illustrative style). Without --rig the model is rigged first. The report
+// (--json) gives the chosen view, E_v of every view, each part's cut, each target's
+// visibility ratio, the occlusion graph and timings.
+#include "cwCli.h"
+
+#include "cwAtomicFile.h"
+#include "cwCutExport.h"
+#include "cwExpose.h"
+#include "cwIllustrationRenderer.h"
+#include "cwModelReader.h"
+#include "cwRigModel.h"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <iostream>
+#include <memory>
+
+namespace cwcli
+{
+namespace
+{
+nlohmann::ordered_json CutJson(const cw::PartCut& c)
+{
+  nlohmann::ordered_json j;
+  j["open"] = c.Open && !c.Removed;
+  j["removed"] = c.Removed;
+  if (c.Open && !c.Removed)
+  {
+    j["u"] = { c.Range.U0, c.Range.U1 };
+    j["v"] = { c.Range.V0, c.Range.V1 };
+    j["w"] = { c.Range.W0, c.Range.W1 };
+    j["phase"] = c.Phase;
+  }
+  return j;
+}
+
+nlohmann::ordered_json CameraJson(const cw::CameraParameters& c)
+{
+  return nlohmann::ordered_json::parse(cw::CameraToJson(c));
+}
+} // namespace
+
+nlohmann::ordered_json GraphJson(
+  vtkPartitionedDataSetCollection* model, const cw::OcclusionGraph& g)
+{
+  nlohmann::ordered_json j;
+  j["layers"] = nlohmann::ordered_json::array();
+  for (const auto& layer : g.Layers)
+  {
+    nlohmann::ordered_json names = nlohmann::ordered_json::array();
+    for (int p : layer)
+    {
+      names.push_back(cw::GetPartName(model, p));
+    }
+    j["layers"].push_back(names);
+  }
+  j["edges"] = nlohmann::ordered_json::array();
+  for (const auto& e : g.Edges)
+  {
+    j["edges"].push_back({ { "occluder", cw::GetPartName(model, e.Occluder) },
+      { "occluded", cw::GetPartName(model, e.Occluded) }, { "pixels", e.Pixels } });
+  }
+  return j;
+}
+
+Command RegisterExpose(CLI::App& app)
+{
+  struct Args
+  {
+    std::string Model, Rig, Output, Export, Json, Size = "800x600", Style = "illustrative";
+    std::vector<std::string> Targets, Labels;
+    int RayStride = 4;
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* sub = app.add_subcommand(
+    "expose", "Automatic cutaway exposing target parts (view selection, inset cuts)");
+  sub->add_option("MODEL", a->Model, "Model file or folder of part files")->required();
+  sub->add_option("--rig", a->Rig, "Rig file (default: rig the model first)");
+  sub->add_option("--target", a->Targets, "Part to expose (by name); repeatable")->required();
+  sub->add_option("-o,--output", a->Output, "Output PNG");
+  sub->add_option("--export", a->Export, "Write the cut parts (VTP), parts.json, camera.json here");
+  sub->add_option("--json", a->Json, "Write the report (JSON) here");
+  sub->add_option("--size", a->Size, "Image size WxH (also of the occlusion renders)")
+    ->capture_default_str();
+  sub->add_option("--style", a->Style, "plain | illustrative (desaturated context)")
+    ->capture_default_str();
+  sub->add_option("--ray-stride", a->RayStride, "A view ray every N pixels for the solver")
+    ->capture_default_str()
+    ->check(CLI::Range(1, 64));
+  CLI::Option* labels =
+    sub->add_option("--labels", a->Labels, "Label these parts (none given = the targets)");
+  labels->expected(0, -1);
+
+  return { sub,
+    [a, labels]()
+    {
+      const auto start = std::chrono::steady_clock::now();
+      cw::IllustrationStyle style;
+      if (!cw::StyleFromName(a->Style, style))
+      {
+        throw UsageError("--style must be plain or illustrative, not '" + a->Style + "'");
+      }
+      ExposeOptions options;
+      std::tie(options.Width, options.Height) = ParseSize(a->Size);
+      options.RayStride = a->RayStride;
+      if (!a->Output.empty() && cw::LowerExtension(a->Output) != ".png")
+      {
+        throw UsageError("-o must name a .png file, not '" + a->Output + "'");
+      }
+      cw::Diagnostics diag;
+      auto model = LoadModel(a->Model, diag, false);
+      std::vector<int> targets;
+      for (const std::string& t : a->Targets)
+      {
+        const int k = cw::FindPart(model, t);
+        if (k < 0)
+        {
+          throw cw::InputError(a->Model, t,
+            "no part of that name to expose (`cutaway info " + a->Model + "` lists the parts)");
+        }
+        targets.push_back(k);
+      }
+      style.Emphasis.Targets = a->Targets;
+      style.Labels.Enabled = labels->count() > 0;
+      for (const std::string& name : a->Labels)
+      {
+        if (!name.empty())
+        {
+          if (cw::FindPart(model, name) < 0)
+          {
+            throw UsageError("--labels: no part named '" + name + "' in " + a->Model);
+          }
+          style.Labels.Parts.push_back(name);
+        }
+      }
+      if (style.Labels.Enabled && style.Labels.Parts.empty())
+      {
+        style.Labels.Parts = a->Targets;
+      }
+      const std::string why = PrepareRendering();
+      if (!why.empty())
+      {
+        std::cerr << "cutaway: error: " << why << "\n";
+        return static_cast<int>(ExitNoDisplay);
+      }
+      auto t0 = std::chrono::steady_clock::now();
+      cw::Rig rig;
+      if (!a->Rig.empty())
+      {
+        rig = cw::ReadRig(a->Rig);
+        for (const auto& p : rig.Parts)
+        {
+          if (cw::FindPart(model, p.Name) < 0)
+          {
+            throw cw::InputError(
+              a->Rig, p.Name, "the rig names a part the model " + a->Model + " does not have");
+          }
+        }
+      }
+      else
+      {
+        rig = cw::RigModel(model, a->Model);
+      }
+      const double rigSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+      ExposeSession session(model, rig, options);
+      t0 = std::chrono::steady_clock::now();
+      session.Prepare();
+      const double prepareSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const ExposeResult r = session.Expose(targets);
+      if (r.View < 0)
+      {
+        throw cw::InputError(a->Model, a->Targets.front(), "no view shows the targets");
+      }
+      const ExposeView& view = session.Views()[r.View];
+      for (const std::string& e : r.Cut.Errors)
+      {
+        std::cerr << "cutaway: warning: cut failed, part removed instead: " << e << "\n";
+      }
+
+      t0 = std::chrono::steady_clock::now();
+      if (!a->Output.empty())
+      {
+        cw::RenderOptions ro;
+        ro.Width = options.Width;
+        ro.Height = options.Height;
+        ro.Camera = view.Camera;
+        cw::WritePng(cw::RenderIllustration(r.Cut.Model, ro, style), a->Output);
+      }
+      if (!a->Export.empty())
+      {
+        cw::CutExport ex;
+        for (unsigned int i = 0; i < cw::GetNumberOfParts(r.Cut.Model); ++i)
+        {
+          if (r.Cut.Removed[i])
+          {
+            ex.Removed.push_back(cw::GetPartName(r.Cut.Model, i));
+          }
+          else
+          {
+            ex.Parts.push_back(
+              { cw::GetPartName(r.Cut.Model, i), cw::GetPartMesh(r.Cut.Model, i) });
+          }
+        }
+        ex.HasCamera = true;
+        ex.Camera = view.Camera;
+        cw::WriteCutExport(ex, a->Export);
+      }
+      const double outputSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+      nlohmann::ordered_json report;
+      report["model"] = a->Model;
+      report["rig"] = a->Rig.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(a->Rig);
+      report["targets"] = a->Targets;
+      report["view"] = { { "name", view.Name }, { "camera", CameraJson(view.Camera) },
+        { "from_rig", session.ViewsFromRig() } };
+      report["views"] = nlohmann::ordered_json::array();
+      for (size_t v = 0; v < session.Views().size(); ++v)
+      {
+        const auto& e = r.Energies[v];
+        report["views"].push_back({ { "name", session.Views()[v].Name },
+          { "energy",
+            std::isfinite(e.Energy) ? nlohmann::ordered_json(e.Energy) : nlohmann::ordered_json() },
+          { "mean_occluders", e.MeanOccluders }, { "target_pixels", e.TargetPixels },
+          { "window_pixels", e.WindowPixels }, { "chosen", static_cast<int>(v) == r.View } });
+      }
+      report["parts"] = nlohmann::ordered_json::array();
+      for (unsigned int i = 0; i < cw::GetNumberOfParts(model); ++i)
+      {
+        nlohmann::ordered_json p;
+        p["name"] = cw::GetPartName(model, i);
+        p["layer"] = view.Graph.Layer[i];
+        p["cut"] = CutJson(r.Solution.Final.Cuts[i]);
+        p["initial"] = CutJson(r.Solution.Initial.Cuts[i]);
+        p["removed"] = static_cast<bool>(r.Cut.Removed[i]);
+        p["cut_loose"] = static_cast<bool>(r.Cut.CutLoose[i]);
+        report["parts"].push_back(p);
+      }
+      report["target_visibility"] = nlohmann::ordered_json::array();
+      for (size_t k = 0; k < targets.size(); ++k)
+      {
+        report["target_visibility"].push_back({ { "name", a->Targets[k] },
+          { "visibility", r.Visibility[k] }, { "pixels", r.TargetPixels[k] },
+          { "cut_loose", static_cast<bool>(r.TargetCutLoose[k]) } });
+      }
+      report["context_kept"] = r.ContextKept;
+      report["repair_rounds"] = r.RepairRoundsUsed;
+      report["occlusion_graph"] = GraphJson(model, view.Graph);
+      double graphSeconds = 0, raySeconds = 0;
+      for (const auto& v : session.Views())
+      {
+        graphSeconds += v.GraphSeconds;
+        raySeconds += v.RaySeconds;
+      }
+      report["timings"] = { { "rig_s", rigSeconds }, { "occlusion_graphs_s", graphSeconds },
+        { "view_rays_s", raySeconds }, { "prepare_s", prepareSeconds },
+        { "view_selection_s", r.SelectSeconds }, { "solve_s", r.SolveSeconds },
+        { "cut_s", r.CutSeconds }, { "verify_s", r.VerifySeconds }, { "output_s", outputSeconds },
+        { "total_s",
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() } };
+      report["warnings"] = diag.Warnings;
+      if (!a->Json.empty())
+      {
+        cw::AtomicWriteBytes(a->Json, report.dump(2) + "\n");
+      }
+      std::cout << "view " << view.Name << "\n";
+      for (size_t k = 0; k < targets.size(); ++k)
+      {
+        std::cout << a->Targets[k] << ": visibility " << r.Visibility[k]
+                  << (r.TargetCutLoose[k] ? " (cut loose)" : "") << "\n";
+      }
+      if (!a->Output.empty())
+      {
+        std::cout << a->Output << "\n";
+      }
+      return static_cast<int>(ExitOk);
+    } };
+}
+
+} // namespace cwcli

@@ -1,0 +1,314 @@
+#include "cwExpose.h"
+
+#include "cwModel.h"
+#include "cwVisibilityRenderer.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <set>
+
+namespace cwcli
+{
+namespace
+{
+double Since(std::chrono::steady_clock::time_point t0)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::array<double, 6> Bounds(vtkPartitionedDataSetCollection* model)
+{
+  std::array<double, 6> b;
+  model->GetBounds(b.data());
+  return b;
+}
+} // namespace
+
+double ContextKept(const std::vector<int>& uncutIds, const std::vector<int>& finalIds,
+  const std::vector<int>& footprintIds, const std::vector<int>& targets)
+{
+  std::set<int> isTarget(targets.begin(), targets.end());
+  std::set<int> covering;
+  for (size_t k = 0; k < footprintIds.size() && k < uncutIds.size(); ++k)
+  {
+    if (footprintIds[k] >= 0 && uncutIds[k] >= 0 && !isTarget.count(uncutIds[k]))
+    {
+      covering.insert(uncutIds[k]);
+    }
+  }
+  long before = 0, kept = 0;
+  for (size_t k = 0; k < uncutIds.size() && k < finalIds.size(); ++k)
+  {
+    if (uncutIds[k] >= 0 && covering.count(uncutIds[k]))
+    {
+      ++before;
+      kept += finalIds[k] == uncutIds[k];
+    }
+  }
+  return before == 0 ? 1.0 : static_cast<double>(kept) / before;
+}
+
+ExposeSession::ExposeSession(
+  vtkPartitionedDataSetCollection* model, const cw::Rig& rig, const ExposeOptions& options)
+  : Model_(model)
+  , Options(options)
+{
+  std::map<std::string, const cw::RigPart*> byName;
+  for (const auto& p : rig.Parts)
+  {
+    byName[p.Name] = &p;
+  }
+  const unsigned int n = cw::GetNumberOfParts(model);
+  for (unsigned int i = 0; i < n; ++i)
+  {
+    auto it = byName.find(cw::GetPartName(model, i));
+    this->Mappings_.push_back(
+      it == byName.end() ? cw::PartMapping{} : cw::PartMapping(*it->second));
+  }
+  if (!rig.Views.empty())
+  {
+    this->FromRig = true;
+    for (const auto& v : rig.Views)
+    {
+      ExposeView view;
+      view.Name = v.Name;
+      view.Camera = v.Camera;
+      this->Views_.push_back(view);
+    }
+  }
+  else
+  {
+    for (const auto& c : cw::CandidateViews(Bounds(model)))
+    {
+      ExposeView view;
+      view.Name = c.Name;
+      view.Camera = c.Camera;
+      this->Views_.push_back(view);
+    }
+  }
+}
+
+ExposeSession::~ExposeSession() = default;
+
+const std::vector<ExposeView>& ExposeSession::Views()
+{
+  return this->Views_;
+}
+
+void ExposeSession::Prepare()
+{
+  if (this->Prepared)
+  {
+    return;
+  }
+  this->Caster = std::make_unique<cw::ModelRayCaster>(this->Model_);
+  const int w = this->Options.Width, h = this->Options.Height;
+  for (ExposeView& v : this->Views_)
+  {
+    auto t0 = std::chrono::steady_clock::now();
+    cw::VisibilityRenderer renderer(this->Model_, v.Camera, w, h);
+    v.Graph = cw::ComputeOcclusionGraph(renderer, this->Options.Graph);
+    v.Graph.Renders = renderer.GetRenders();
+    std::vector<int> all(cw::GetNumberOfParts(this->Model_));
+    for (size_t i = 0; i < all.size(); ++i)
+    {
+      all[i] = static_cast<int>(i);
+    }
+    v.UncutIds = renderer.Render(all).Ids;
+    v.GraphSeconds = Since(t0);
+    t0 = std::chrono::steady_clock::now();
+    v.Rays = this->Caster->CastGrid(v.Camera, w, h, this->Options.RayStride);
+    v.RaySeconds = Since(t0);
+  }
+  std::vector<vtkPolyData*> parts;
+  for (unsigned int i = 0; i < cw::GetNumberOfParts(this->Model_); ++i)
+  {
+    parts.push_back(cw::GetPartMesh(this->Model_, i));
+  }
+  std::array<double, 6> b = Bounds(this->Model_);
+  const double diagonal =
+    std::sqrt(std::pow(b[1] - b[0], 2) + std::pow(b[3] - b[2], 2) + std::pow(b[5] - b[4], 2));
+  this->UncutTouching = cw::TouchingParts(parts, this->Options.CutModel.TouchFraction * diagonal);
+  this->Prepared = true;
+}
+
+ExposeResult ExposeSession::Expose(const std::vector<int>& targets)
+{
+  this->Prepare();
+  ExposeResult result;
+  result.Targets = targets;
+  const int w = this->Options.Width, h = this->Options.Height;
+  const long window = static_cast<long>(w) * h;
+  const int n = static_cast<int>(cw::GetNumberOfParts(this->Model_));
+
+  // View selection (5.2.2): a_v from the targets drawn alone.
+  auto t0 = std::chrono::steady_clock::now();
+  std::vector<std::vector<int>> footprints;
+  for (ExposeView& v : this->Views_)
+  {
+    long area = 0;
+    for (int t : targets)
+    {
+      area += t >= 0 && t < n ? v.Graph.AlonePixels[t] : 0;
+    }
+    result.Energies.push_back(cw::ComputeViewEnergy(v.Graph, targets, area, window));
+  }
+  result.View = cw::SelectView(result.Energies);
+  result.SelectSeconds = Since(t0);
+  if (result.View < 0)
+  {
+    return result;
+  }
+  const ExposeView& view = this->Views_[result.View];
+
+  cw::InsetProblem problem;
+  problem.Mappings = this->Mappings_;
+  problem.Graph = view.Graph;
+  problem.Rays = view.Rays;
+  problem.Parameters = this->Options.Inset;
+
+  cw::VisibilityRenderer alone(this->Model_, view.Camera, w, h);
+  const std::vector<int> footprint = alone.Render(targets).Ids;
+  result.TargetPixels.assign(targets.size(), 0);
+  for (int id : footprint)
+  {
+    for (size_t k = 0; k < targets.size(); ++k)
+    {
+      result.TargetPixels[k] += id == targets[k];
+    }
+  }
+
+  for (int round = 0;; ++round)
+  {
+    t0 = std::chrono::steady_clock::now();
+    result.Solution = cw::SolveAutomaticCutaway(problem, targets);
+    result.SolveSeconds += Since(t0);
+    t0 = std::chrono::steady_clock::now();
+    result.Cut = cw::ApplyCutaway(this->Model_, this->Mappings_, result.Solution.Final, targets,
+      this->Options.CutModel, &this->UncutTouching);
+    result.CutSeconds += Since(t0);
+
+    // Verification (issue 5): the exact cut model rendered, each target's visibility ratio.
+    t0 = std::chrono::steady_clock::now();
+    cw::VisibilityRenderer verify(result.Cut.Model, view.Camera, w, h);
+    std::vector<int> all(n);
+    for (int i = 0; i < n; ++i)
+    {
+      all[i] = i;
+    }
+    result.FinalIds = verify.Render(all).Ids;
+    result.Visibility.assign(targets.size(), 0.0);
+    std::vector<std::pair<int, int>> covered;
+    for (size_t k = 0; k < footprint.size(); ++k)
+    {
+      const int t = footprint[k];
+      if (t < 0)
+      {
+        continue;
+      }
+      for (size_t j = 0; j < targets.size(); ++j)
+      {
+        if (targets[j] == t && result.FinalIds[k] == t)
+        {
+          result.Visibility[j] += 1.0;
+        }
+      }
+      if (result.FinalIds[k] != t &&
+        std::find(targets.begin(), targets.end(), result.FinalIds[k]) == targets.end())
+      {
+        covered.push_back({ static_cast<int>(k % w), static_cast<int>(k / w) });
+      }
+    }
+    bool allClear = true;
+    for (size_t j = 0; j < targets.size(); ++j)
+    {
+      result.Visibility[j] =
+        result.TargetPixels[j] > 0 ? result.Visibility[j] / result.TargetPixels[j] : 0.0;
+      allClear = allClear && result.Visibility[j] >= this->Options.VisibilityGoal;
+    }
+    result.VerifySeconds += Since(t0);
+    if (allClear || round >= this->Options.RepairRounds || covered.empty())
+    {
+      break;
+    }
+    // Repair: rays through the covered pixels themselves join the problem, and it is solved
+    // again (what covers a target there is then cut).
+    t0 = std::chrono::steady_clock::now();
+    std::vector<cw::ViewRay> extra = this->Caster->CastPixels(view.Camera, w, h, covered);
+    for (cw::ViewRay& r : extra)
+    {
+      r.SpreadPerDistance *= 1.0;
+      problem.Rays.push_back(std::move(r));
+    }
+    result.SolveSeconds += Since(t0);
+    ++result.RepairRoundsUsed;
+  }
+  result.TargetCutLoose.assign(targets.size(), 0);
+  for (size_t j = 0; j < targets.size(); ++j)
+  {
+    result.TargetCutLoose[j] = result.Cut.CutLoose[targets[j]];
+  }
+  result.ContextKept = ContextKept(view.UncutIds, result.FinalIds, footprint, targets);
+  return result;
+}
+
+std::vector<cw::RigView> ProposeViews(
+  vtkPartitionedDataSetCollection* model, int count, int width, int height)
+{
+  struct Scored
+  {
+    cw::CandidateView View;
+    double Score;
+  };
+  std::vector<Scored> scored;
+  const int n = static_cast<int>(cw::GetNumberOfParts(model));
+  std::vector<int> all(n);
+  for (int i = 0; i < n; ++i)
+  {
+    all[i] = i;
+  }
+  for (const auto& c : cw::CandidateViews(Bounds(model), 14))
+  {
+    cw::VisibilityRenderer renderer(model, c.Camera, width, height);
+    const cw::OcclusionGraph g = cw::ComputeOcclusionGraph(renderer);
+    long covered = 0;
+    for (int id : renderer.Render(all).Ids)
+    {
+      covered += id >= 0;
+    }
+    scored.push_back({ c, cw::GenericViewScore(g, covered, static_cast<long>(width) * height) });
+  }
+  std::stable_sort(scored.begin(), scored.end(),
+    [](const Scored& a, const Scored& b) { return a.Score < b.Score; });
+  std::vector<cw::RigView> out;
+  std::vector<Eigen::Vector3d> directions;
+  for (const Scored& s : scored)
+  {
+    if (static_cast<int>(out.size()) >= count)
+    {
+      break;
+    }
+    const auto& c = s.View.Camera;
+    const Eigen::Vector3d d = (Eigen::Vector3d(c.Position[0], c.Position[1], c.Position[2]) -
+      Eigen::Vector3d(c.FocalPoint[0], c.FocalPoint[1], c.FocalPoint[2]))
+                                .normalized();
+    bool apart = true;
+    for (const auto& e : directions)
+    {
+      apart = apart && d.dot(e) < std::cos(30.0 * M_PI / 180.0);
+    }
+    if (!apart)
+    {
+      continue;
+    }
+    directions.push_back(d);
+    out.push_back({ "auto-" + s.View.Name, s.View.Camera });
+  }
+  return out;
+}
+
+} // namespace cwcli

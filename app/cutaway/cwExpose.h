@@ -1,0 +1,106 @@
+// The controller of automatic cutaways (Li et al. 2007, section 7.2), shared by `cutaway
+// expose`, `cutaway eval-expose` and `cutaway rig --views auto`: per view the occlusion graph
+// (rendered, widgets/render) and the view rays (filters/inset), view selection by E_v, the
+// inset solver, the exact cut with cut-loose components removed, and a verification render
+// that measures each target's visibility ratio and repairs the cuts where a target is still
+// covered. Views, graphs, rays and the uncut model's contacts are computed once per session,
+// so exposing many targets (the evaluation) pays for them once.
+#ifndef cwExpose_h
+#define cwExpose_h
+
+#include "cwCamera.h"
+#include "cwCutawayModel.h"
+#include "cwInsetSolver.h"
+#include "cwOcclusionGraph.h"
+#include "cwRig.h"
+#include "cwViewRays.h"
+
+#include <vtkPartitionedDataSetCollection.h>
+#include <vtkSmartPointer.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace cwcli
+{
+
+struct ExposeOptions
+{
+  int Width = 512, Height = 512; ///< pixels of the graph renders, rays and verification
+  int RayStride = 4;             ///< a view ray every RayStride pixels
+  int RepairRounds = 2;          ///< verification renders that may add rays and re-solve
+  double VisibilityGoal = 0.9;   ///< a target counts as exposed at this visibility ratio
+  cw::OcclusionGraphParameters Graph;
+  cw::InsetParameters Inset;
+  cw::CutawayModelParameters CutModel;
+};
+
+struct ExposeView
+{
+  std::string Name;
+  cw::CameraParameters Camera;
+  cw::OcclusionGraph Graph;
+  std::vector<cw::ViewRay> Rays;
+  std::vector<int> UncutIds; ///< ID render of the whole uncut model
+  double GraphSeconds = 0.0, RaySeconds = 0.0;
+};
+
+struct ExposeResult
+{
+  std::vector<int> Targets;
+  std::vector<cw::ViewEnergy> Energies; ///< per view
+  int View = -1;                        ///< chosen
+  cw::AutomaticCutaway Solution;
+  cw::CutawayModel Cut;
+  std::vector<double> Visibility;   ///< per target, final visibility ratio
+  std::vector<long> TargetPixels;   ///< per target, pixels drawn alone
+  std::vector<char> TargetCutLoose; ///< per target
+  double ContextKept = 1.0;         ///< see ContextKept()
+  int RepairRoundsUsed = 0;
+  double SolveSeconds = 0.0, CutSeconds = 0.0, VerifySeconds = 0.0, SelectSeconds = 0.0;
+  std::vector<int> FinalIds; ///< ID render of the cut model from the chosen view
+};
+
+class ExposeSession
+{
+public:
+  /// views: the rig's saved views, or (when it has none) candidate views. EnsureDisplay() must
+  /// have succeeded.
+  ExposeSession(
+    vtkPartitionedDataSetCollection* model, const cw::Rig& rig, const ExposeOptions& options);
+  ~ExposeSession();
+
+  const std::vector<ExposeView>& Views();
+  /// Occlusion graphs and rays of every view (computed on first use).
+  void Prepare();
+  /// The cutaway exposing targets (part indices).
+  ExposeResult Expose(const std::vector<int>& targets);
+  const std::vector<cw::PartMapping>& Mappings() const { return this->Mappings_; }
+  vtkPartitionedDataSetCollection* Model() const { return this->Model_; }
+  bool ViewsFromRig() const { return this->FromRig; }
+
+private:
+  vtkSmartPointer<vtkPartitionedDataSetCollection> Model_;
+  ExposeOptions Options;
+  std::vector<cw::PartMapping> Mappings_;
+  std::vector<ExposeView> Views_;
+  bool Prepared = false, FromRig = false;
+  std::unique_ptr<cw::ModelRayCaster> Caster;
+  std::vector<std::pair<int, int>> UncutTouching;
+};
+
+/// "Context kept" of an exposure (issue 5): of the parts other than the targets that the
+/// uncut render shows on the targets' footprint, the share of their uncut pixels that the cut
+/// render still shows as the same part. 1 when nothing covers the targets.
+double ContextKept(const std::vector<int>& uncutIds, const std::vector<int>& finalIds,
+  const std::vector<int>& footprintIds, const std::vector<int>& targets);
+
+/// Candidate views kept for a rig (`cutaway rig --views auto`): the best count by the
+/// target-free score (cw::GenericViewScore), at least 30 degrees apart.
+std::vector<cw::RigView> ProposeViews(
+  vtkPartitionedDataSetCollection* model, int count, int width, int height);
+
+} // namespace cwcli
+
+#endif

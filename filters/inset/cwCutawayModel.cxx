@@ -1,0 +1,369 @@
+#include "cwCutawayModel.h"
+
+#include "cwCut.h"
+#include "cwModel.h"
+#include "cwRigModel.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkCellLocator.h>
+#include <vtkDataAssembly.h>
+#include <vtkGenericCell.h>
+#include <vtkNew.h>
+#include <vtkPartitionedDataSet.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+#include <numeric>
+#include <set>
+
+namespace cw
+{
+namespace
+{
+vtkSmartPointer<vtkPolyData> ToPolyData(const CutResult& r)
+{
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  for (const auto& p : r.Mesh.Points)
+  {
+    pts->InsertNextPoint(p.x(), p.y(), p.z());
+  }
+  vtkNew<vtkCellArray> polys;
+  for (const auto& t : r.Mesh.Triangles)
+  {
+    const vtkIdType ids[3] = { t[0], t[1], t[2] };
+    polys->InsertNextCell(3, ids);
+  }
+  out->SetPoints(pts);
+  out->SetPolys(polys);
+  vtkNew<vtkUnsignedCharArray> cut;
+  cut->SetName("cut_surface");
+  cut->SetNumberOfTuples(static_cast<vtkIdType>(r.CutSurface.size()));
+  for (size_t k = 0; k < r.CutSurface.size(); ++k)
+  {
+    cut->SetValue(static_cast<vtkIdType>(k), r.CutSurface[k]);
+  }
+  out->GetCellData()->AddArray(cut);
+  return out;
+}
+
+int Find(std::vector<int>& parent, int i)
+{
+  while (parent[i] != i)
+  {
+    parent[i] = parent[parent[i]];
+    i = parent[i];
+  }
+  return i;
+}
+
+std::vector<int> Components(
+  int n, const std::vector<char>& present, const std::vector<std::pair<int, int>>& edges)
+{
+  std::vector<int> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  for (const auto& e : edges)
+  {
+    if (present[e.first] && present[e.second])
+    {
+      parent[Find(parent, e.first)] = Find(parent, e.second);
+    }
+  }
+  std::vector<int> label(n, -1);
+  for (int i = 0; i < n; ++i)
+  {
+    if (present[i])
+    {
+      label[i] = Find(parent, i);
+    }
+  }
+  return label;
+}
+} // namespace
+
+std::vector<std::pair<int, int>> TouchingParts(const std::vector<vtkPolyData*>& parts,
+  double tolerance, const std::vector<std::pair<int, int>>* onlyPairsWith)
+{
+  const int n = static_cast<int>(parts.size());
+  std::vector<std::array<double, 6>> box(n);
+  std::vector<char> ok(n, 0);
+  for (int i = 0; i < n; ++i)
+  {
+    if (parts[i] && parts[i]->GetNumberOfCells() > 0 && parts[i]->GetNumberOfPoints() > 0)
+    {
+      parts[i]->GetBounds(box[i].data());
+      ok[i] = 1;
+    }
+  }
+  std::vector<std::pair<int, int>> candidates;
+  if (onlyPairsWith)
+  {
+    candidates = *onlyPairsWith;
+  }
+  else
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      for (int j = i + 1; j < n; ++j)
+      {
+        candidates.push_back({ i, j });
+      }
+    }
+  }
+  std::map<int, vtkSmartPointer<vtkCellLocator>> locators;
+  auto locator = [&](int i)
+  {
+    auto& l = locators[i];
+    if (!l)
+    {
+      l = vtkSmartPointer<vtkCellLocator>::New();
+      l->SetDataSet(parts[i]);
+      l->BuildLocator();
+    }
+    return l.Get();
+  };
+  std::vector<std::pair<int, int>> out;
+  vtkNew<vtkGenericCell> cell;
+  for (auto e : candidates)
+  {
+    int i = std::min(e.first, e.second), j = std::max(e.first, e.second);
+    if (i == j || !ok[i] || !ok[j])
+    {
+      continue;
+    }
+    bool overlap = true;
+    for (int k = 0; k < 3 && overlap; ++k)
+    {
+      overlap = box[i][2 * k] <= box[j][2 * k + 1] + tolerance &&
+        box[j][2 * k] <= box[i][2 * k + 1] + tolerance;
+    }
+    if (!overlap)
+    {
+      continue;
+    }
+    // Points of the smaller part against the surface of the larger.
+    int a = parts[i]->GetNumberOfPoints() <= parts[j]->GetNumberOfPoints() ? i : j;
+    int b = a == i ? j : i;
+    vtkCellLocator* loc = locator(b);
+    const vtkIdType np = parts[a]->GetNumberOfPoints();
+    const vtkIdType step = std::max<vtkIdType>(1, np / 400);
+    bool touch = false;
+    for (vtkIdType k = 0; k < np && !touch; k += step)
+    {
+      double x[3], closest[3], d2 = 0.0;
+      parts[a]->GetPoint(k, x);
+      bool inside = true;
+      for (int c = 0; c < 3 && inside; ++c)
+      {
+        inside = x[c] >= box[b][2 * c] - tolerance && x[c] <= box[b][2 * c + 1] + tolerance;
+      }
+      if (!inside)
+      {
+        continue;
+      }
+      vtkIdType cellId = -1;
+      int subId = 0;
+      touch =
+        loc->FindClosestPointWithinRadius(x, tolerance, closest, cell, cellId, subId, d2) != 0;
+    }
+    if (touch)
+    {
+      out.push_back({ i, j });
+    }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+CutawayModel ApplyCutaway(vtkPartitionedDataSetCollection* model,
+  const std::vector<PartMapping>& mappings, const CutawayState& state,
+  const std::vector<int>& protectedParts, const CutawayModelParameters& parameters,
+  const std::vector<std::pair<int, int>>* uncutTouching)
+{
+  const int n = static_cast<int>(GetNumberOfParts(model));
+  CutawayModel out;
+  out.Cut.assign(n, 0);
+  out.Removed.assign(n, 0);
+  out.CutLoose.assign(n, 0);
+  std::set<int> keep(protectedParts.begin(), protectedParts.end());
+
+  auto t0 = std::chrono::steady_clock::now();
+  std::vector<vtkSmartPointer<vtkPolyData>> meshes(n);
+  for (int i = 0; i < n; ++i)
+  {
+    vtkPolyData* mesh = GetPartMesh(model, i);
+    meshes[i] = mesh;
+    if (i >= static_cast<int>(state.Cuts.size()) || keep.count(i))
+    {
+      continue;
+    }
+    const PartCut& c = state.Cuts[i];
+    if (c.Removed)
+    {
+      meshes[i] = vtkSmartPointer<vtkPolyData>::New();
+      out.Removed[i] = 1;
+      continue;
+    }
+    if (!c.Open || !mesh)
+    {
+      continue;
+    }
+    const CuttingVolume volume = mappings[i].Volume(c);
+    if (!volume.IsValid())
+    {
+      // Left whole it would cover the targets: removed instead, and said so.
+      out.Errors.push_back(GetPartName(model, i) + ": no cutting volume for its range");
+      meshes[i] = vtkSmartPointer<vtkPolyData>::New();
+      out.Removed[i] = 1;
+      continue;
+    }
+    const CutResult r = CutPart(ToTriangleMesh(mesh), volume.Mesh);
+    if (!r.Ok)
+    {
+      out.Errors.push_back(GetPartName(model, i) + ": " + r.Error);
+      meshes[i] = vtkSmartPointer<vtkPolyData>::New();
+      out.Removed[i] = 1;
+      continue;
+    }
+    out.Cut[i] = 1;
+    meshes[i] = ToPolyData(r);
+    if (r.Mesh.Triangles.empty())
+    {
+      out.Removed[i] = 1;
+    }
+  }
+  auto t1 = std::chrono::steady_clock::now();
+  out.CutSeconds = std::chrono::duration<double>(t1 - t0).count();
+
+  // Components of touching parts, before and after the cuts.
+  double bounds[6];
+  model->GetBounds(bounds);
+  const double dx = bounds[1] - bounds[0], dy = bounds[3] - bounds[2], dz = bounds[5] - bounds[4];
+  const double diagonal = std::sqrt(dx * dx + dy * dy + dz * dz);
+  const double tol = parameters.TouchFraction * diagonal;
+  std::vector<vtkPolyData*> before(n), after(n);
+  std::vector<char> present(n, 1), presentAfter(n, 0);
+  for (int i = 0; i < n; ++i)
+  {
+    before[i] = GetPartMesh(model, i);
+    after[i] = meshes[i];
+    present[i] = before[i] && before[i]->GetNumberOfCells() > 0;
+    presentAfter[i] = present[i] && !out.Removed[i] && meshes[i]->GetNumberOfCells() > 0;
+  }
+  std::vector<std::pair<int, int>> touching0 =
+    uncutTouching ? *uncutTouching : TouchingParts(before, tol);
+  // Only pairs with a cut part can have changed.
+  std::vector<std::pair<int, int>> recheck, touching1;
+  for (const auto& e : touching0)
+  {
+    if (!presentAfter[e.first] || !presentAfter[e.second])
+    {
+      continue;
+    }
+    if (out.Cut[e.first] || out.Cut[e.second])
+    {
+      recheck.push_back(e);
+    }
+    else
+    {
+      touching1.push_back(e);
+    }
+  }
+  for (const auto& e : TouchingParts(after, tol, &recheck))
+  {
+    touching1.push_back(e);
+  }
+  const std::vector<int> comp0 = Components(n, present, touching0);
+  const std::vector<int> comp1 = Components(n, presentAfter, touching1);
+  std::map<int, std::vector<int>> members1;
+  for (int i = 0; i < n; ++i)
+  {
+    if (comp1[i] >= 0)
+    {
+      members1[comp1[i]].push_back(i);
+    }
+  }
+  std::map<int, int> size0;
+  for (int i = 0; i < n; ++i)
+  {
+    if (comp0[i] >= 0)
+    {
+      ++size0[comp0[i]];
+    }
+  }
+  const double modelVolume = std::max(1e-300, dx * dy * dz);
+  for (const auto& m : members1)
+  {
+    // Separated by the cuts: its uncut component had more (present) parts.
+    const int c0 = comp0[m.second.front()];
+    int stillThere = 0;
+    for (int i = 0; i < n; ++i)
+    {
+      stillThere += comp0[i] == c0 && presentAfter[i];
+    }
+    const bool separated = static_cast<int>(m.second.size()) < stillThere;
+    if (!separated)
+    {
+      continue;
+    }
+    double b[6] = { 1e300, -1e300, 1e300, -1e300, 1e300, -1e300 };
+    for (int i : m.second)
+    {
+      double pb[6];
+      meshes[i]->GetBounds(pb);
+      for (int k = 0; k < 3; ++k)
+      {
+        b[2 * k] = std::min(b[2 * k], pb[2 * k]);
+        b[2 * k + 1] = std::max(b[2 * k + 1], pb[2 * k + 1]);
+      }
+    }
+    const double volume = (b[1] - b[0]) * (b[3] - b[2]) * (b[5] - b[4]);
+    if (volume >= parameters.LooseVolumeFraction * modelVolume)
+    {
+      continue;
+    }
+    for (int i : m.second)
+    {
+      out.CutLoose[i] = 1;
+      if (!keep.count(i))
+      {
+        out.Removed[i] = 1;
+        meshes[i] = vtkSmartPointer<vtkPolyData>::New();
+      }
+    }
+  }
+  out.ComponentSeconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+
+  // The cut model: same parts, names and assembly; removed parts empty.
+  std::vector<RawPart> raw;
+  for (int i = 0; i < n; ++i)
+  {
+    RawPart p;
+    p.Name = GetPartName(model, i);
+    // A copy: BuildModel writes the colour into the mesh's field data.
+    p.Mesh = vtkSmartPointer<vtkPolyData>::New();
+    if (meshes[i])
+    {
+      p.Mesh->ShallowCopy(meshes[i]);
+    }
+    double color[3];
+    if (GetPartColor(model, i, color))
+    {
+      p.HasColor = true;
+      p.Color = { { color[0], color[1], color[2] } };
+    }
+    p.Groups = GetPartGroups(model, i);
+    raw.push_back(p);
+  }
+  out.Model = BuildModel(raw);
+  return out;
+}
+
+} // namespace cw

@@ -1,0 +1,121 @@
+// Inset constraints and the automatic cutaway (Li et al. 2007, sections 5.3, 7.1 and 7.2),
+// solved on rays instead of by re-rendering: for pixels of the chosen view, the hits of the
+// view ray with every part, in depth order (RayHits, from cw::CastRays or a test). VTK-free.
+//
+//  - "The tightest cutting parameter ranges enclosing a region" of a part P: the parameter
+//    bounding range of P's surface hits (and samples of P's interior between them) that lie
+//    in front of that region along the rays, plus a margin of one ray spacing.
+//  - Inset constraint on an edge Q -> P (Q occludes P): where P is cut, Q's cut contains Q's
+//    points in front of P's cut grown by P's inset amount, and grows by Q's own inset amount
+//    (up); conversely P's cut lies inside the part of P that Q's cut uncovers, shrunk by P's
+//    inset amount (down). Either direction implies the other up to the ray spacing, so the cuts
+//    form terraces: each inner cut smaller by at least the inset.
+//  - Automatic cutaway (7.2): parts above a target fully open and the targets with their
+//    descendants closed (the start of the animation); then, deepest first, each non-target part
+//    closed as far as possible without occluding any target and subject to the insets.
+//  - Propagation (7.1): after a manipulated cut, up through its ancestors (grow to keep the
+//    insets clear) and down through its descendants (shrink inside the openings).
+#ifndef cwInsetSolver_h
+#define cwInsetSolver_h
+
+#include "cwOcclusionGraph.h"
+#include "cwPartMapping.h"
+#include "cwinset_export.h"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace cw
+{
+
+struct CWINSET_EXPORT RayHit
+{
+  int Part = -1;
+  double T = 0.0; ///< distance from the ray's origin, model units
+  Eigen::Vector3d Point = Eigen::Vector3d::Zero();
+};
+
+/// One view ray through a pixel, with every surface crossing sorted by T.
+struct CWINSET_EXPORT ViewRay
+{
+  int X = 0, Y = 0; ///< pixel
+  Eigen::Vector3d Origin = Eigen::Vector3d::Zero();
+  Eigen::Vector3d Direction = Eigen::Vector3d::UnitZ(); ///< unit
+  /// Model-space distance between neighbouring rays per unit T (0 for parallel rays, whose
+  /// spacing is Spacing alone).
+  double SpreadPerDistance = 0.0;
+  double Spacing = 0.0; ///< model-space distance between neighbouring rays at T = 0
+  std::vector<RayHit> Hits;
+  double SpacingAt(double t) const { return this->Spacing + this->SpreadPerDistance * t; }
+};
+
+struct CWINSET_EXPORT InsetParameters
+{
+  /// Inset amount as a fraction of the largest dimension of a part's cutting-volume extents
+  /// (section 5.3). Dimensionless; default 0.05 (the paper's); range [0, 0.5].
+  double InsetFraction = 0.05;
+  /// Extra margin around collected points, in ray spacings. Default 1.5; range [0, 10].
+  double MarginRays = 1.5;
+  /// Samples of a part's interior between consecutive crossings of a ray (so that a wedge,
+  /// which is not convex, contains the whole chord). Default 3; range [0, 32].
+  int InteriorSamples = 3;
+};
+
+/// The cut of every part for one view.
+struct CWINSET_EXPORT CutawayState
+{
+  std::vector<PartCut> Cuts;
+};
+
+/// Everything the solver needs for one view.
+struct CWINSET_EXPORT InsetProblem
+{
+  std::vector<PartMapping> Mappings; ///< per part
+  OcclusionGraph Graph;
+  std::vector<ViewRay> Rays;
+  InsetParameters Parameters;
+};
+
+struct CWINSET_EXPORT AutomaticCutaway
+{
+  CutawayState Initial; ///< ancestors open fully, targets and descendants closed
+  CutawayState Final;   ///< after closing from the leaves up
+};
+
+/// Section 7.2. extraRequired (optional, per part): model points that part's cut must also
+/// contain (the repair step of a verification render).
+CWINSET_EXPORT AutomaticCutaway SolveAutomaticCutaway(const InsetProblem& problem,
+  const std::vector<int>& targets,
+  const std::vector<std::vector<Eigen::Vector3d>>* extraRequired = nullptr);
+
+/// Section 7.1: the cut of part is set to cut, then the insets are enforced up and down the
+/// graph from it. Returns the number of cuts changed besides part.
+CWINSET_EXPORT int PropagateInsets(
+  const InsetProblem& problem, CutawayState& state, int part, const PartCut& cut);
+
+/// Worst violation of the inset constraints (0 when all hold), in parameter units: for every
+/// edge Q -> P with P cut, how far Q's range falls short of the up constraint, and how far P's
+/// range exceeds the down constraint. tolerance: parameter slack ignored.
+struct CWINSET_EXPORT InsetViolation
+{
+  int Occluder = -1, Occluded = -1;
+  bool Up = true; ///< the up (occluder too small) or the down (occluded too big) constraint
+  double Amount = 0.0;
+};
+CWINSET_EXPORT std::vector<InsetViolation> CheckInsetConstraints(
+  const InsetProblem& problem, const CutawayState& state, double tolerance = 1e-9);
+
+/// Rays that hit a target and, before it, a part that is not removed and whose cut does not
+/// contain that hit: the target is occluded there. Empty when the targets are clear.
+CWINSET_EXPORT std::vector<int> OccludedTargetRays(
+  const InsetProblem& problem, const CutawayState& state, const std::vector<int>& targets);
+
+/// The tightest range of part enclosing points (with margins in parameter units); Open =
+/// false when points is empty.
+CWINSET_EXPORT PartCut EnclosingCut(const PartMapping& mapping,
+  const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& margin);
+
+} // namespace cw
+
+#endif

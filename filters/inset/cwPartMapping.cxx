@@ -1,0 +1,211 @@
+#include "cwPartMapping.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cw
+{
+namespace
+{
+Eigen::Vector3d V(const Vec3& a)
+{
+  return { a[0], a[1], a[2] };
+}
+double Wrap(double v)
+{
+  v -= std::floor(v);
+  return v >= 1.0 ? 0.0 : v;
+}
+} // namespace
+
+PartCut InterpolateCut(const PartCut& from, const PartCut& to, double t)
+{
+  t = std::clamp(t, 0.0, 1.0);
+  if (!from.Open && !to.Open)
+  {
+    return to;
+  }
+  PartCut a = from, b = to;
+  auto collapse = [](PartCut& closed, const PartCut& open)
+  {
+    closed = open;
+    const ParameterRange& r = open.Range;
+    closed.Range = { 0.5 * (r.U0 + r.U1), 0.5 * (r.U0 + r.U1), 0.5 * (r.V0 + r.V1),
+      0.5 * (r.V0 + r.V1), 0.5 * (r.W0 + r.W1), 0.5 * (r.W0 + r.W1) };
+  };
+  if (!a.Open)
+  {
+    collapse(a, b);
+  }
+  if (!b.Open)
+  {
+    collapse(b, a);
+  }
+  PartCut out = b;
+  auto lerp = [t](double x, double y) { return x + t * (y - x); };
+  out.Range.U0 = lerp(a.Range.U0, b.Range.U0);
+  out.Range.U1 = lerp(a.Range.U1, b.Range.U1);
+  out.Range.V0 = lerp(a.Range.V0, b.Range.V0);
+  out.Range.V1 = lerp(a.Range.V1, b.Range.V1);
+  out.Range.W0 = lerp(a.Range.W0, b.Range.W0);
+  out.Range.W1 = lerp(a.Range.W1, b.Range.W1);
+  out.Phase = a.Phase; // phases differ only for tubes cut both times; keep the start's
+  if (a.Open && b.Open && std::abs(a.Phase - b.Phase) > 1e-12)
+  {
+    out.Phase = t < 0.5 ? a.Phase : b.Phase;
+    out.Range = t < 0.5 ? a.Range : b.Range;
+  }
+  out.Open =
+    out.Range.U1 > out.Range.U0 && out.Range.V1 > out.Range.V0 && out.Range.W1 > out.Range.W0;
+  return out;
+}
+
+PartMapping::PartMapping(const RigPart& part)
+{
+  if (part.Type == PartType::LongTube || part.Type == PartType::ShortTube)
+  {
+    this->Axis = part.Type == PartType::LongTube ? part.Tube : TubeAxisOfCylinder(part.Cylinder);
+    const size_t n = this->Axis.Points.size();
+    if (n < 2 || this->Axis.Normals.size() != n || this->Axis.Binormals.size() != n)
+    {
+      return;
+    }
+    this->ArcLength.assign(n, 0.0);
+    for (size_t i = 1; i < n; ++i)
+    {
+      this->ArcLength[i] =
+        this->ArcLength[i - 1] + (V(this->Axis.Points[i]) - V(this->Axis.Points[i - 1])).norm();
+    }
+    for (double r : this->Axis.Radii)
+    {
+      this->Radius = std::max(this->Radius, r);
+    }
+    if (!(this->ArcLength.back() > 0.0) || !(this->Radius > 0.0))
+    {
+      return;
+    }
+    this->Tube = true;
+    this->Cuttable = true;
+    this->Lengths = { this->ArcLength.back(), 2.0 * M_PI * this->Radius, this->Radius };
+    return;
+  }
+  if (part.Type == PartType::Box || part.HasFrame)
+  {
+    this->Frame = part.Frame;
+    for (int k = 0; k < 3; ++k)
+    {
+      this->Lengths[k] = this->Frame.ExtentMax[k] - this->Frame.ExtentMin[k];
+    }
+    this->Cuttable = this->Lengths.minCoeff() > 0.0;
+  }
+}
+
+Eigen::Vector3d PartMapping::ToParameters(const Eigen::Vector3d& p, double phase) const
+{
+  if (!this->Tube)
+  {
+    Eigen::Vector3d t;
+    for (int k = 0; k < 3; ++k)
+    {
+      const double s = (p - V(this->Frame.Origin)).dot(V(this->Frame.Axes[k]).normalized());
+      t[k] = std::clamp((s - this->Frame.ExtentMin[k]) / this->Lengths[k], 0.0, 1.0);
+    }
+    return t;
+  }
+  // Nearest point of the axis polyline; the frame interpolated there.
+  double best = std::numeric_limits<double>::infinity(), bestS = 0.0;
+  size_t bestI = 0;
+  for (size_t i = 0; i + 1 < this->Axis.Points.size(); ++i)
+  {
+    const Eigen::Vector3d a = V(this->Axis.Points[i]), b = V(this->Axis.Points[i + 1]);
+    const Eigen::Vector3d ab = b - a;
+    const double len2 = ab.squaredNorm();
+    const double s = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    const double d = (a + s * ab - p).squaredNorm();
+    if (d < best)
+    {
+      best = d;
+      bestS = s;
+      bestI = i;
+    }
+  }
+  const Eigen::Vector3d a = V(this->Axis.Points[bestI]), b = V(this->Axis.Points[bestI + 1]);
+  const Eigen::Vector3d c = a + bestS * (b - a);
+  const Eigen::Vector3d n =
+    ((1 - bestS) * V(this->Axis.Normals[bestI]) + bestS * V(this->Axis.Normals[bestI + 1]))
+      .normalized();
+  const Eigen::Vector3d bn =
+    ((1 - bestS) * V(this->Axis.Binormals[bestI]) + bestS * V(this->Axis.Binormals[bestI + 1]))
+      .normalized();
+  const Eigen::Vector3d d = p - c;
+  const double arc = this->ArcLength[bestI] + bestS * (b - a).norm();
+  const double angle = std::atan2(d.dot(bn), d.dot(n)) / (2.0 * M_PI);
+  const double radial = std::sqrt(std::pow(d.dot(n), 2) + std::pow(d.dot(bn), 2));
+  return { std::clamp(arc / this->Lengths[0], 0.0, 1.0), Wrap(angle - phase),
+    std::clamp(radial / this->Radius, 0.0, 1.0) };
+}
+
+Eigen::Vector3d PartMapping::ToParameterDistance(double d) const
+{
+  return { d / this->Lengths[0], d / this->Lengths[1], d / this->Lengths[2] };
+}
+
+Eigen::Vector3d PartMapping::InsetAmount(double fraction) const
+{
+  // The cutting volume's maximum extents: the frame box, or the tube's length and diameter.
+  const double largest =
+    this->Tube ? std::max(this->Lengths[0], 2.0 * this->Radius) : this->Lengths.maxCoeff();
+  return this->ToParameterDistance(fraction * largest);
+}
+
+bool PartMapping::Contains(const PartCut& cut, const Eigen::Vector3d& p) const
+{
+  if (cut.Removed)
+  {
+    return true;
+  }
+  if (!cut.Open || !this->Cuttable)
+  {
+    return false;
+  }
+  const Eigen::Vector3d t = this->ToParameters(p, cut.Phase);
+  const ParameterRange& r = cut.Range;
+  const bool fullTurn = this->Tube && r.V1 - r.V0 >= 1.0 - 1e-12;
+  return t[0] >= r.U0 && t[0] <= r.U1 && (fullTurn || (t[1] >= r.V0 && t[1] <= r.V1)) &&
+    t[2] >= r.W0 && (t[2] <= r.W1 || r.W1 >= 1.0);
+}
+
+CuttingVolume PartMapping::Volume(const PartCut& cut) const
+{
+  if (!cut.Open || !this->Cuttable)
+  {
+    return {};
+  }
+  if (!this->Tube)
+  {
+    return BoxCuttingVolume(this->Frame, cut.Range);
+  }
+  // The phase turns the frame about the tangent, so the wedge starts where the range does.
+  RigTubeAxis axis = this->Axis;
+  const double a = 2.0 * M_PI * cut.Phase;
+  for (size_t i = 0; i < axis.Points.size(); ++i)
+  {
+    const Eigen::Vector3d n = V(axis.Normals[i]), b = V(axis.Binormals[i]);
+    const Eigen::Vector3d rn = std::cos(a) * n + std::sin(a) * b;
+    const Eigen::Vector3d rb = -std::sin(a) * n + std::cos(a) * b;
+    axis.Normals[i] = { { rn.x(), rn.y(), rn.z() } };
+    axis.Binormals[i] = { { rb.x(), rb.y(), rb.z() } };
+  }
+  TubeCutParameters parameters;
+  parameters.Radius = this->Radius;
+  ParameterRange r = cut.Range;
+  if (r.V1 - r.V0 >= 1.0 - 1e-12)
+  {
+    r.V0 = 0.0;
+    r.V1 = 1.0;
+    r.W0 = 0.0;
+  }
+  return WedgeCuttingVolume(axis, r, parameters);
+}
+
+} // namespace cw

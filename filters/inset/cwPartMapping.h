@@ -1,0 +1,69 @@
+// A part's mapping seen from the inset solver (Li et al. 2007, sections 5.1 and 5.3): model
+// points to normalized (u, v, w) parameters, the inset amount in parameter units, and the
+// cutting volume of a cut. Boxes and shells (their principal frame) cut with object-aligned
+// boxes; long and short tubes with wedges along their axis, v being periodic: a cut stores a
+// phase (the angle where its v range starts) so that a range across v = 0 is one wedge.
+// VTK-free.
+#ifndef cwPartMapping_h
+#define cwPartMapping_h
+
+#include "cwCuttingVolume.h"
+#include "cwRig.h"
+#include "cwinset_export.h"
+
+#include <Eigen/Core>
+
+namespace cw
+{
+
+/// The cut of one part: closed (no cut), or a range in its parameter space.
+struct CWINSET_EXPORT PartCut
+{
+  bool Open = false;    ///< false: the part is whole
+  ParameterRange Range; ///< when Open, in [0, 1]^3
+  double Phase = 0.0;   ///< tubes: v of the range's v = 0, in turns [0, 1)
+  bool Removed = false; ///< the part is dropped whole (cut loose, or it cannot be cut)
+};
+
+/// Linear interpolation of two cuts for animation (section 7.2); t in [0, 1]. A closed cut is
+/// the empty range at the other's centre, so opening grows from the middle.
+CWINSET_EXPORT PartCut InterpolateCut(const PartCut& from, const PartCut& to, double t);
+
+class CWINSET_EXPORT PartMapping
+{
+public:
+  PartMapping() = default;
+  explicit PartMapping(const RigPart& part);
+
+  /// False for a shell without a frame or a degenerate mapping: the part cannot be cut.
+  bool IsCuttable() const { return this->Cuttable; }
+  bool IsTube() const { return this->Tube; }
+  /// Normalized parameters of a model point; u, w clamped to [0, 1], v in [0, 1) measured
+  /// from phase.
+  Eigen::Vector3d ToParameters(const Eigen::Vector3d& p, double phase = 0.0) const;
+  /// Lengths in model units of the three parameter axes (box: extents; tube: arc length, a
+  /// full turn at the largest radius, the largest radius).
+  const Eigen::Vector3d& AxisLengths() const { return this->Lengths; }
+  /// The inset amount of section 5.3 in parameter units per axis: fraction of the largest
+  /// dimension of the maximum extents, divided by each axis' length.
+  Eigen::Vector3d InsetAmount(double fraction = 0.05) const;
+  /// model-unit distance d in parameter units per axis.
+  Eigen::Vector3d ToParameterDistance(double d) const;
+  /// Whether a model point lies in the cut (its parameters inside the range).
+  bool Contains(const PartCut& cut, const Eigen::Vector3d& p) const;
+  /// The model-space cutting volume of an open cut (section 5.1); invalid when closed.
+  CuttingVolume Volume(const PartCut& cut) const;
+
+private:
+  bool Cuttable = false;
+  bool Tube = false;
+  RigBoxFrame Frame;
+  RigTubeAxis Axis;
+  std::vector<double> ArcLength; ///< cumulative, per axis point
+  double Radius = 0.0;
+  Eigen::Vector3d Lengths = Eigen::Vector3d::Ones();
+};
+
+} // namespace cw
+
+#endif
