@@ -183,7 +183,7 @@ Command RegisterExpose(CLI::App& app)
       const ExposeView& view = session.Views()[r.View];
       for (const std::string& e : r.Cut.Errors)
       {
-        std::cerr << "cutaway: warning: cut failed, part removed instead: " << e << "\n";
+        std::cerr << "cutaway: warning: exact cut failed: " << e << "\n";
       }
 
       t0 = std::chrono::steady_clock::now();

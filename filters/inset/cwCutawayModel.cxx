@@ -53,6 +53,40 @@ vtkSmartPointer<vtkPolyData> ToPolyData(const CutResult& r)
   return out;
 }
 
+CutResult ClipWithoutCaps(const TriangleMesh& part, const PartMapping& mapping, const PartCut& cut)
+{
+  CutResult r;
+  r.Ok = true;
+  std::vector<char> inside(part.Points.size());
+  for (size_t k = 0; k < part.Points.size(); ++k)
+  {
+    inside[k] = mapping.Contains(cut, part.Points[k]);
+  }
+  std::vector<int> remap(part.Points.size(), -1);
+  for (const auto& t : part.Triangles)
+  {
+    const Eigen::Vector3d centroid =
+      (part.Points[t[0]] + part.Points[t[1]] + part.Points[t[2]]) / 3.0;
+    if (inside[t[0]] || inside[t[1]] || inside[t[2]] || mapping.Contains(cut, centroid))
+    {
+      continue;
+    }
+    std::array<int, 3> n;
+    for (int c = 0; c < 3; ++c)
+    {
+      if (remap[t[c]] < 0)
+      {
+        remap[t[c]] = static_cast<int>(r.Mesh.Points.size());
+        r.Mesh.Points.push_back(part.Points[t[c]]);
+      }
+      n[c] = remap[t[c]];
+    }
+    r.Mesh.Triangles.push_back(n);
+    r.CutSurface.push_back(0);
+  }
+  return r;
+}
+
 int Find(std::vector<int>& parent, int i)
 {
   while (parent[i] != i)
@@ -223,13 +257,15 @@ CutawayModel ApplyCutaway(vtkPartitionedDataSetCollection* model,
       out.Removed[i] = 1;
       continue;
     }
-    const CutResult r = CutPart(ToTriangleMesh(mesh), volume.Mesh);
+    const TriangleMesh part = ToTriangleMesh(mesh);
+    CutResult r = CutPart(part, volume.Mesh);
     if (!r.Ok)
     {
-      out.Errors.push_back(GetPartName(model, i) + ": " + r.Error);
-      meshes[i] = vtkSmartPointer<vtkPolyData>::New();
-      out.Removed[i] = 1;
-      continue;
+      // Corefinement refuses self-intersecting parts (common in CAD exports). Removing the
+      // part would throw away its context, so it is clipped instead: every triangle touching
+      // the cut goes, and the opening stays uncapped.
+      out.Errors.push_back(GetPartName(model, i) + ": " + r.Error + "; clipped without caps");
+      r = ClipWithoutCaps(part, mappings[i], c);
     }
     out.Cut[i] = 1;
     meshes[i] = ToPolyData(r);

@@ -41,8 +41,9 @@ struct CWINSET_EXPORT CutawayModel
   std::vector<char> Cut;      ///< per part: an open cut was applied
   std::vector<char> Removed;  ///< per part: cut away whole, removed by its cut, or cut loose
   std::vector<char> CutLoose; ///< per part: in a small component the cuts separated
-  /// Parts whose cut failed, with why; they are removed (left whole they would cover the
-  /// targets).
+  /// Parts whose exact cut failed, with why. A part corefinement refuses (self-intersecting)
+  /// is clipped instead: the triangles touching the cut removed, the opening left uncapped; a
+  /// part with no cutting volume is removed.
   std::vector<std::string> Errors;
   double CutSeconds = 0.0;
   double ComponentSeconds = 0.0;

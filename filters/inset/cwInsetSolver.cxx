@@ -246,8 +246,8 @@ PartCut Offset(const PartMapping& m, PartCut c, const Vector3d& amount, double s
   return c;
 }
 
-/// How far inside the cut a point lies, in parameter units (negative outside), ignoring sides
-/// at a maximum extent; +inf when every side is at an extent.
+/// How far inside the cut a point lies, in model units along the parameter axes (negative
+/// outside), ignoring sides at a maximum extent; +inf when every side is at an extent.
 double Clearance(const PartMapping& m, const PartCut& c, const Vector3d& p)
 {
   if (c.Removed)
@@ -259,31 +259,33 @@ double Clearance(const PartMapping& m, const PartCut& c, const Vector3d& p)
     return -Inf;
   }
   const Vector3d t = m.ToParameters(p, c.Phase);
+  const Vector3d& len = m.AxisLengths();
   const ParameterRange& r = c.Range;
   double clear = Inf;
-  auto side = [&](double x, double lo, double hi, bool upperFree)
+  auto side = [&](int k, double lo, double hi, bool upperFree)
   {
     if (lo > Edge)
     {
-      clear = std::min(clear, x - lo);
+      clear = std::min(clear, (t[k] - lo) * len[k]);
     }
     if (hi < 1.0 - Edge && !upperFree)
     {
-      clear = std::min(clear, hi - x);
+      clear = std::min(clear, (hi - t[k]) * len[k]);
     }
   };
-  side(t[0], r.U0, r.U1, false);
+  side(0, r.U0, r.U1, false);
   if (!m.IsTube())
   {
-    side(t[1], r.V0, r.V1, false);
-    side(t[2], r.W0, r.W1, false);
+    side(1, r.V0, r.V1, false);
+    side(2, r.W0, r.W1, false);
   }
   else if (!FullTurn(c))
   {
     // v from the phase, in [0, 1): inside [0, V1], or outside by the nearer end.
     const double v = t[1];
-    clear = std::min(clear, v <= r.V1 ? std::min(v, r.V1 - v) : -std::min(v - r.V1, 1.0 - v));
-    side(t[2], r.W0, r.W1, true);
+    clear =
+      std::min(clear, (v <= r.V1 ? std::min(v, r.V1 - v) : -std::min(v - r.V1, 1.0 - v)) * len[1]);
+    side(2, r.W0, r.W1, true);
   }
   return clear;
 }
@@ -337,8 +339,9 @@ struct Context
     return this->P.Mappings[part].ToParameterDistance(this->P.Parameters.MarginRays * spacing);
   }
 
-  /// Worst shortfall of the up (clearance >= inset) or down (clearance >= 0) constraint.
-  double Shortfall(const CutawayState& s, int q, int c, bool up) const
+  /// Worst shortfall of the constraint on edge q -> c: q's points in front of c's opening
+  /// grown by c's inset amount lie inside q's cut (model units; 0 when it holds).
+  double Shortfall(const CutawayState& s, int q, int c) const
   {
     if (!s.Cuts[c].Open || s.Cuts[c].Removed)
     {
@@ -349,12 +352,10 @@ struct Context
     this->PointsBeforeOpening(s, q, c, pts, spacing);
     const PartMapping& m = this->P.Mappings[q];
     double worst = 0.0;
-    // The clearance the up constraint asks for: the inset amount along the tightest axis.
-    const double need = up ? this->Inset[q].minCoeff() : 0.0;
     for (const Vector3d& p : pts)
     {
       const double clear = Clearance(m, s.Cuts[q], p);
-      worst = std::max(worst, std::isinf(clear) && clear < 0 ? Inf : need - clear);
+      worst = std::max(worst, std::isinf(clear) && clear < 0 ? Inf : -clear);
     }
     return worst;
   }
@@ -502,9 +503,9 @@ AutomaticCutaway SolveAutomaticCutaway(const InsetProblem& problem, const std::v
     PartCut cut = EnclosingCut(m, pts, ctx.Margin(p, sp));
     if (!insetPts.empty())
     {
-      // Clear of every cut child by the inset amount: the terrace of section 5.3.
-      const PartCut forChildren =
-        Offset(m, EnclosingCut(m, insetPts, ctx.Margin(p, sp)), ctx.Inset[p], +1.0);
+      // Clear of every cut child's opening grown by the child's inset amount: the terrace of
+      // section 5.3 (the child shows a rim of that width around its cut).
+      const PartCut forChildren = EnclosingCut(m, insetPts, ctx.Margin(p, sp));
       cut = cut.Open ? Union(m, cut, forChildren) : forChildren;
     }
     out.Final.Cuts[p] = cut;
@@ -531,7 +532,7 @@ int PropagateInsets(const InsetProblem& problem, CutawayState& state, int part, 
     }
     for (int q : g.Parents(c))
     {
-      if (q == part || state.Cuts[q].Removed || ctx.Shortfall(state, q, c, true) <= tol)
+      if (q == part || state.Cuts[q].Removed || ctx.Shortfall(state, q, c) <= tol)
       {
         continue;
       }
@@ -545,8 +546,7 @@ int PropagateInsets(const InsetProblem& problem, CutawayState& state, int part, 
       }
       else
       {
-        const PartCut need =
-          Offset(m, EnclosingCut(m, pts, ctx.Margin(q, spacing)), ctx.Inset[q], +1.0);
+        const PartCut need = EnclosingCut(m, pts, ctx.Margin(q, spacing));
         state.Cuts[q] = state.Cuts[q].Open ? Union(m, state.Cuts[q], need) : need;
       }
       changed.insert(q);
@@ -567,7 +567,7 @@ int PropagateInsets(const InsetProblem& problem, CutawayState& state, int part, 
       }
       bool shrunk = false;
       for (int iteration = 0; iteration < 20 && state.Cuts[c].Open && !state.Cuts[c].Removed &&
-           ctx.Shortfall(state, q, c, false) > tol;
+           ctx.Shortfall(state, q, c) > tol;
            ++iteration)
       {
         const PartMapping& m = problem.Mappings[c];
@@ -632,13 +632,10 @@ std::vector<InsetViolation> CheckInsetConstraints(
   std::vector<InsetViolation> out;
   for (const OcclusionEdge& e : problem.Graph.Edges)
   {
-    for (bool up : { true, false })
+    const double s = ctx.Shortfall(state, e.Occluder, e.Occluded);
+    if (s > tolerance)
     {
-      const double s = ctx.Shortfall(state, e.Occluder, e.Occluded, up);
-      if (s > tolerance)
-      {
-        out.push_back({ e.Occluder, e.Occluded, up, s });
-      }
+      out.push_back({ e.Occluder, e.Occluded, s });
     }
   }
   return out;

@@ -6,10 +6,10 @@
 //    bounding range of P's surface hits (and samples of P's interior between them) that lie
 //    in front of that region along the rays, plus a margin of one ray spacing.
 //  - Inset constraint on an edge Q -> P (Q occludes P): where P is cut, Q's cut contains Q's
-//    points in front of P's cut grown by P's inset amount, and grows by Q's own inset amount
-//    (up); conversely P's cut lies inside the part of P that Q's cut uncovers, shrunk by P's
-//    inset amount (down). Either direction implies the other up to the ray spacing, so the cuts
-//    form terraces: each inner cut smaller by at least the inset.
+//    points in front of P's cut grown by P's inset amount. Read downwards, P's cut lies inside
+//    the part of P that Q's cut uncovers, shifted inwards by P's inset amount (the paper's
+//    wording); read upwards, Q's cut is expanded enough to reveal a rim of P that wide. So the
+//    cuts form terraces: each inner cut smaller by at least its inset amount.
 //  - Automatic cutaway (7.2): parts above a target fully open and the targets with their
 //    descendants closed (the start of the animation); then, deepest first, each non-target part
 //    closed as far as possible without occluding any target and subject to the insets.
@@ -94,13 +94,14 @@ CWINSET_EXPORT AutomaticCutaway SolveAutomaticCutaway(const InsetProblem& proble
 CWINSET_EXPORT int PropagateInsets(
   const InsetProblem& problem, CutawayState& state, int part, const PartCut& cut);
 
-/// Worst violation of the inset constraints (0 when all hold), in parameter units: for every
-/// edge Q -> P with P cut, how far Q's range falls short of the up constraint, and how far P's
-/// range exceeds the down constraint. tolerance: parameter slack ignored.
+/// Violations of the inset constraints (none when all hold), in model units: for every edge
+/// Q -> P with P cut, the points of Q in front of P's cut grown by P's inset amount must lie
+/// inside Q's cut, so that P's cut sits inside Q's opening shifted inwards by P's inset amount
+/// (read downwards) and Q's opening clears P's cut by that much (read upwards). Amount: the
+/// worst shortfall. tolerance: model-unit slack ignored.
 struct CWINSET_EXPORT InsetViolation
 {
   int Occluder = -1, Occluded = -1;
-  bool Up = true; ///< the up (occluder too small) or the down (occluded too big) constraint
   double Amount = 0.0;
 };
 CWINSET_EXPORT std::vector<InsetViolation> CheckInsetConstraints(

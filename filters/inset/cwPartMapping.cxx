@@ -150,12 +150,17 @@ Eigen::Vector3d PartMapping::ToParameterDistance(double d) const
   return { d / this->Lengths[0], d / this->Lengths[1], d / this->Lengths[2] };
 }
 
-Eigen::Vector3d PartMapping::InsetAmount(double fraction) const
+double PartMapping::InsetDistance(double fraction) const
 {
   // The cutting volume's maximum extents: the frame box, or the tube's length and diameter.
   const double largest =
     this->Tube ? std::max(this->Lengths[0], 2.0 * this->Radius) : this->Lengths.maxCoeff();
-  return this->ToParameterDistance(fraction * largest);
+  return fraction * largest;
+}
+
+Eigen::Vector3d PartMapping::InsetAmount(double fraction) const
+{
+  return this->ToParameterDistance(this->InsetDistance(fraction));
 }
 
 bool PartMapping::Contains(const PartCut& cut, const Eigen::Vector3d& p) const

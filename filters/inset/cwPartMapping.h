@@ -47,6 +47,9 @@ public:
   /// The inset amount of section 5.3 in parameter units per axis: fraction of the largest
   /// dimension of the maximum extents, divided by each axis' length.
   Eigen::Vector3d InsetAmount(double fraction = 0.05) const;
+  /// The inset amount in model units: fraction of the largest dimension of the maximum
+  /// extents.
+  double InsetDistance(double fraction = 0.05) const;
   /// model-unit distance d in parameter units per axis.
   Eigen::Vector3d ToParameterDistance(double d) const;
   /// Whether a model point lies in the cut (its parameters inside the range).

@@ -12,3 +12,5 @@ cw_add_gtest(test_illustration_math SOURCES test_illustration_math.cxx LIBS cwil
 cw_add_gtest(test_shape_search_shared SOURCES test_shape_search_shared.cxx LIBS cwshapesearch LABELS shared)
 cw_add_gtest(test_cutting SOURCES test_cutting.cxx LIBS cwcutting cwrigging cwio LABELS unit)
 cw_add_gtest(test_cut_export SOURCES test_cut_export.cxx LIBS cwio VTK::FiltersSources nlohmann_json::nlohmann_json LABELS unit)
+cw_add_gtest(test_occlusion SOURCES test_occlusion.cxx LIBS cwocclusion LABELS unit)
+cw_add_gtest(test_inset SOURCES test_inset.cxx LIBS cwinset LABELS unit)

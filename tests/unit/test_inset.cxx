@@ -1,0 +1,291 @@
+// Inset constraints, the automatic cutaway and two-way propagation (Li et al. 2007, 5.3, 7.1,
+// 7.2) on constructed view rays: parallel rays along -z through a grid, crossing analytic
+// parts (axis-aligned boxes, a cylinder along x), so every crossing is exact.
+#include "cwInsetSolver.h"
+#include "cwPartMapping.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace
+{
+using Eigen::Vector3d;
+
+struct Box
+{
+  Vector3d Lo, Hi;
+};
+
+cw::RigPart BoxPart(const Box& b)
+{
+  cw::RigPart p;
+  p.Type = cw::PartType::Box;
+  p.HasFrame = true;
+  p.Frame.Origin = { { 0, 0, 0 } };
+  p.Frame.ExtentMin = { { b.Lo.x(), b.Lo.y(), b.Lo.z() } };
+  p.Frame.ExtentMax = { { b.Hi.x(), b.Hi.y(), b.Hi.z() } };
+  return p;
+}
+
+/// A cylinder of radius r around the x axis from x0 to x1, rigged as a long tube whose v = 0
+/// points at the viewer (+z), so the part in front of a target straddles v = 0.
+cw::RigPart TubePart(double x0, double x1, double r)
+{
+  cw::RigPart p;
+  p.Type = cw::PartType::LongTube;
+  for (double x : { x0, x1 })
+  {
+    p.Tube.Points.push_back({ { x, 0, 0 } });
+    p.Tube.Tangents.push_back({ { 1, 0, 0 } });
+    p.Tube.Normals.push_back({ { 0, 0, 1 } });
+    p.Tube.Binormals.push_back({ { 0, -1, 0 } });
+    p.Tube.Radii.push_back(r);
+  }
+  return p;
+}
+
+struct Scene
+{
+  std::vector<Box> Boxes;
+  struct Tube
+  {
+    int Part;
+    double X0, X1, R;
+  };
+  std::vector<Tube> Tubes;
+  cw::InsetProblem Problem;
+
+  /// Rays through a grid of spacing h over [-extent, extent]^2, from z = 10 down.
+  void CastRays(double extent, double h)
+  {
+    const int n = static_cast<int>(std::round(2 * extent / h));
+    for (int j = 0; j <= n; ++j)
+    {
+      for (int i = 0; i <= n; ++i)
+      {
+        cw::ViewRay ray;
+        ray.X = i;
+        ray.Y = j;
+        ray.Origin = Vector3d(-extent + i * h, -extent + j * h, 10.0);
+        ray.Direction = Vector3d(0, 0, -1);
+        ray.Spacing = h;
+        const double x = ray.Origin.x(), y = ray.Origin.y();
+        for (size_t b = 0; b < this->Boxes.size(); ++b)
+        {
+          const Box& bx = this->Boxes[b];
+          if (x >= bx.Lo.x() && x <= bx.Hi.x() && y >= bx.Lo.y() && y <= bx.Hi.y())
+          {
+            for (double z : { bx.Hi.z(), bx.Lo.z() })
+            {
+              ray.Hits.push_back({ static_cast<int>(b), 10.0 - z, Vector3d(x, y, z) });
+            }
+          }
+        }
+        for (const Tube& t : this->Tubes)
+        {
+          if (x >= t.X0 && x <= t.X1 && std::abs(y) < t.R)
+          {
+            const double z = std::sqrt(t.R * t.R - y * y);
+            for (double s : { z, -z })
+            {
+              ray.Hits.push_back({ t.Part, 10.0 - s, Vector3d(x, y, s) });
+            }
+          }
+        }
+        std::sort(ray.Hits.begin(), ray.Hits.end(),
+          [](const cw::RayHit& a, const cw::RayHit& b) { return a.T < b.T; });
+        if (!ray.Hits.empty())
+        {
+          this->Problem.Rays.push_back(ray);
+        }
+      }
+    }
+  }
+};
+
+/// Nested boxes, innermost last; the graph a chain outer -> ... -> inner.
+Scene NestedBoxes(const std::vector<double>& halfSizes)
+{
+  Scene s;
+  const int n = static_cast<int>(halfSizes.size());
+  for (double a : halfSizes)
+  {
+    s.Boxes.push_back({ Vector3d::Constant(-a), Vector3d::Constant(a) });
+    s.Problem.Mappings.emplace_back(BoxPart(s.Boxes.back()));
+  }
+  cw::OcclusionGraph& g = s.Problem.Graph;
+  g.Layer.resize(n);
+  g.AlonePixels.assign(n, 100);
+  g.VisiblePixels.assign(n, 100);
+  g.VisibilityRatio.assign(n, 1.0);
+  for (int i = 0; i < n; ++i)
+  {
+    g.Layers.push_back({ i });
+    g.Layer[i] = i;
+    if (i > 0)
+    {
+      g.Edges.push_back({ i - 1, i, 100 });
+    }
+  }
+  s.CastRays(halfSizes.front() + 0.5, 0.05);
+  return s;
+}
+
+/// The x interval a box cut opens, in model units.
+std::pair<double, double> OpeningX(const Box& b, const cw::PartCut& c)
+{
+  const double len = b.Hi.x() - b.Lo.x();
+  return { b.Lo.x() + c.Range.U0 * len, b.Lo.x() + c.Range.U1 * len };
+}
+std::pair<double, double> OpeningY(const Box& b, const cw::PartCut& c)
+{
+  const double len = b.Hi.y() - b.Lo.y();
+  return { b.Lo.y() + c.Range.V0 * len, b.Lo.y() + c.Range.V1 * len };
+}
+
+TEST(InsetSolver, NestedBoxesFormTerraces)
+{
+  Scene s = NestedBoxes({ 4.0, 3.0, 2.0, 1.0 });
+  const cw::AutomaticCutaway sol = cw::SolveAutomaticCutaway(s.Problem, { 3 });
+  // Start of the animation: everything above the target fully open, the target closed.
+  for (int p = 0; p < 3; ++p)
+  {
+    EXPECT_TRUE(sol.Initial.Cuts[p].Open);
+    EXPECT_DOUBLE_EQ(sol.Initial.Cuts[p].Range.U0, 0.0);
+    EXPECT_DOUBLE_EQ(sol.Initial.Cuts[p].Range.U1, 1.0);
+  }
+  EXPECT_FALSE(sol.Initial.Cuts[3].Open);
+  EXPECT_FALSE(sol.Final.Cuts[3].Open);
+  for (int p = 0; p < 3; ++p)
+  {
+    ASSERT_TRUE(sol.Final.Cuts[p].Open) << p;
+  }
+  // The innermost occluder opens over the target's footprint; each cut above is wider on
+  // every side by at least the inset amount of the part below (5% of its largest extent).
+  const auto x2 = OpeningX(s.Boxes[2], sol.Final.Cuts[2]);
+  EXPECT_LE(x2.first, -1.0);
+  EXPECT_GE(x2.second, 1.0);
+  for (int p = 1; p >= 0; --p)
+  {
+    const double inset = 0.05 * (s.Boxes[p + 1].Hi.x() - s.Boxes[p + 1].Lo.x());
+    const auto inner = OpeningX(s.Boxes[p + 1], sol.Final.Cuts[p + 1]);
+    const auto outer = OpeningX(s.Boxes[p], sol.Final.Cuts[p]);
+    EXPECT_LE(outer.first, inner.first - inset) << p;
+    EXPECT_GE(outer.second, inner.second + inset) << p;
+    const auto innerY = OpeningY(s.Boxes[p + 1], sol.Final.Cuts[p + 1]);
+    const auto outerY = OpeningY(s.Boxes[p], sol.Final.Cuts[p]);
+    EXPECT_LE(outerY.first, innerY.first - inset) << p;
+    EXPECT_GE(outerY.second, innerY.second + inset) << p;
+    // Closed as far as possible: no wider than the inset and two ray spacings of margin more.
+    EXPECT_GE(outer.first, inner.first - inset - 0.25) << p;
+  }
+  // The depth axis runs from the front face to the target, not through the back.
+  for (int p = 0; p < 3; ++p)
+  {
+    EXPECT_DOUBLE_EQ(sol.Final.Cuts[p].Range.W1, 1.0);
+    EXPECT_GT(sol.Final.Cuts[p].Range.W0, 0.5);
+  }
+  EXPECT_TRUE(cw::OccludedTargetRays(s.Problem, sol.Final, { 3 }).empty());
+  EXPECT_TRUE(cw::CheckInsetConstraints(s.Problem, sol.Final).empty());
+}
+
+TEST(InsetSolver, NeverLeavesATargetOccluded)
+{
+  // A target box inside a cylinder (v = 0 facing the viewer: the opening wraps around v = 0),
+  // behind a box that covers part of it and beside a box that does not.
+  Scene s;
+  s.Boxes = { { Vector3d(-1, -0.5, -0.5), Vector3d(1, 0.5, 0.5) },
+    { Vector3d(-3, -0.2, 2.0), Vector3d(0.3, 2.0, 2.5) },
+    { Vector3d(2.5, -2, -2), Vector3d(3, 2, 2) } };
+  for (const Box& b : s.Boxes)
+  {
+    s.Problem.Mappings.emplace_back(BoxPart(b));
+  }
+  s.Tubes.push_back({ 3, -2.0, 2.0, 1.5 });
+  s.Problem.Mappings.emplace_back(TubePart(-2.0, 2.0, 1.5));
+  // No graph: the solver must still clear every ray.
+  s.CastRays(3.5, 0.05);
+  const cw::AutomaticCutaway sol = cw::SolveAutomaticCutaway(s.Problem, { 0 });
+  EXPECT_TRUE(cw::OccludedTargetRays(s.Problem, sol.Final, { 0 }).empty());
+  EXPECT_FALSE(sol.Final.Cuts[0].Open);
+  EXPECT_TRUE(sol.Final.Cuts[1].Open);
+  EXPECT_FALSE(sol.Final.Cuts[2].Open); // never in front of the target
+  const cw::PartCut& tube = sol.Final.Cuts[3];
+  ASSERT_TRUE(tube.Open);
+  // A wedge over the front only, across v = 0, not the full turn; along u about the target's
+  // length (x in [-1, 1] of [-2, 2]).
+  EXPECT_LT(tube.Range.V1 - tube.Range.V0, 0.5);
+  EXPECT_GT(tube.Phase, 0.5); // starts just below a full turn: the range wraps
+  EXPECT_NEAR(tube.Range.U0, 0.25, 0.03);
+  EXPECT_NEAR(tube.Range.U1, 0.75, 0.03);
+  // Without the tube's cut, the target is occluded: the check can fail.
+  cw::CutawayState broken = sol.Final;
+  broken.Cuts[3] = cw::PartCut{};
+  EXPECT_FALSE(cw::OccludedTargetRays(s.Problem, broken, { 0 }).empty());
+}
+
+TEST(InsetSolver, TwoWayPropagationKeepsEveryConstraint)
+{
+  Scene s = NestedBoxes({ 5.0, 4.0, 3.0, 2.0, 1.0 });
+  const cw::AutomaticCutaway sol = cw::SolveAutomaticCutaway(s.Problem, { 4 });
+  ASSERT_TRUE(cw::CheckInsetConstraints(s.Problem, sol.Final).empty());
+
+  // Widen the middle cut: its occluders must widen too, to keep clearing it.
+  cw::CutawayState state = sol.Final;
+  cw::PartCut wide = state.Cuts[2];
+  wide.Range.U0 = std::max(0.0, wide.Range.U0 - 0.2);
+  wide.Range.U1 = std::min(1.0, wide.Range.U1 + 0.2);
+  EXPECT_FALSE(cw::CheckInsetConstraints(s.Problem,
+    [&]
+    {
+      cw::CutawayState t = state;
+      t.Cuts[2] = wide;
+      return t;
+    }())
+                 .empty());
+  EXPECT_GT(cw::PropagateInsets(s.Problem, state, 2, wide), 0);
+  EXPECT_TRUE(cw::CheckInsetConstraints(s.Problem, state).empty());
+  EXPECT_LT(state.Cuts[1].Range.U0, sol.Final.Cuts[1].Range.U0);
+  EXPECT_LT(state.Cuts[0].Range.U0, sol.Final.Cuts[0].Range.U0);
+
+  // Narrow it well below the target's footprint: the cut below must shrink into it.
+  cw::PartCut narrow = state.Cuts[2];
+  narrow.Range.U0 = 0.45;
+  narrow.Range.U1 = 0.55;
+  narrow.Range.V0 = 0.45;
+  narrow.Range.V1 = 0.55;
+  EXPECT_GT(cw::PropagateInsets(s.Problem, state, 2, narrow), 0);
+  for (const auto& v : cw::CheckInsetConstraints(s.Problem, state))
+  {
+    ADD_FAILURE() << v.Occluder << " -> " << v.Occluded << " short by " << v.Amount;
+  }
+  const auto x3 = OpeningX(s.Boxes[3], state.Cuts[3]);
+  const auto x2 = OpeningX(s.Boxes[2], state.Cuts[2]);
+  EXPECT_TRUE(!state.Cuts[3].Open || (x3.first >= x2.first && x3.second <= x2.second));
+  EXPECT_EQ(state.Cuts[2].Range.U0, 0.45); // the manipulated cut stays as set
+}
+
+TEST(PartMapping, ParametersOfBoxAndTube)
+{
+  const cw::PartMapping box(BoxPart({ Vector3d(0, 0, 0), Vector3d(2, 4, 8) }));
+  EXPECT_TRUE(box.Contains({ true, { 0.2, 0.6, 0, 1, 0, 1 }, 0, false }, Vector3d(1, 2, 3)));
+  EXPECT_FALSE(box.Contains({ true, { 0.6, 1.0, 0, 1, 0, 1 }, 0, false }, Vector3d(1, 2, 3)));
+  EXPECT_TRUE(box.ToParameters(Vector3d(1, 1, 2)).isApprox(Vector3d(0.5, 0.25, 0.25)));
+  EXPECT_NEAR(box.InsetDistance(0.05), 0.4, 1e-12);
+  const cw::PartMapping tube(TubePart(0, 10, 2));
+  const Vector3d t = tube.ToParameters(Vector3d(5, -1, 0)); // along the binormal (0,-1,0)
+  EXPECT_NEAR(t[0], 0.5, 1e-12);
+  EXPECT_NEAR(t[1], 0.25, 1e-12);
+  EXPECT_NEAR(t[2], 0.5, 1e-12);
+  EXPECT_NEAR(tube.ToParameters(Vector3d(5, -1, 0), 0.2)[1], 0.05, 1e-12);
+  // Interpolation for the animation: closed to open grows from the middle.
+  cw::PartCut open{ true, { 0.2, 0.6, 0, 1, 0.5, 1 }, 0, false };
+  const cw::PartCut half = cw::InterpolateCut(cw::PartCut{}, open, 0.5);
+  EXPECT_NEAR(half.Range.U0, 0.3, 1e-12);
+  EXPECT_NEAR(half.Range.U1, 0.5, 1e-12);
+  EXPECT_TRUE(cw::InterpolateCut(cw::PartCut{}, open, 1.0).Open);
+}
+
+} // namespace
