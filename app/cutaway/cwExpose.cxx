@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -156,6 +157,20 @@ ExposeResult ExposeSession::Expose(const std::vector<int>& targets)
       area += t >= 0 && t < n ? v.Graph.AlonePixels[t] : 0;
     }
     result.Energies.push_back(cw::ComputeViewEnergy(v.Graph, targets, area, window));
+  }
+  // Beyond the paper: a view that shows the targets much smaller than the best one does (a
+  // few pixels of a bolt seen end-on) cannot expose them legibly, whatever its occluders.
+  long best = 0;
+  for (const auto& e : result.Energies)
+  {
+    best = std::max(best, e.TargetPixels);
+  }
+  for (auto& e : result.Energies)
+  {
+    if (e.TargetPixels < this->Options.MinimumAreaFraction * best)
+    {
+      e.Energy = std::numeric_limits<double>::infinity();
+    }
   }
   result.View = cw::SelectView(result.Energies);
   result.SelectSeconds = Since(t0);

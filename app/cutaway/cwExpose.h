@@ -31,6 +31,9 @@ struct ExposeOptions
   int RayStride = 4;             ///< a view ray every RayStride pixels
   int RepairRounds = 2;          ///< verification renders that may add rays and re-solve
   double VisibilityGoal = 0.9;   ///< a target counts as exposed at this visibility ratio
+  /// Views where the targets cover less than this fraction of their pixels in the best view
+  /// are not chosen (beyond the paper: a few pixels cannot show a target).
+  double MinimumAreaFraction = 0.2;
   cw::OcclusionGraphParameters Graph;
   cw::InsetParameters Inset;
   cw::CutawayModelParameters CutModel;

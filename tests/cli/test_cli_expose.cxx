@@ -1,0 +1,211 @@
+// `cutaway expose` end to end on the bundled knee sample (issue 5): the report's fields (the
+// chosen view and E_v of every view, each part's cut, the target's visibility ratio, the
+// occlusion graph, timings), the export folder, an image regression test of the exposed
+// cutaway, and the exit codes on bad input (unknown target: exit 3 naming it, nothing written).
+#include "cwCliRun.h"
+#include "cwImageCompare.h"
+#include "cwModelRenderer.h"
+#include "cwTestUtil.h"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+namespace
+{
+
+const std::string KneeSample = std::string(CUTAWAY_RESOURCES) + "/knee-sample/knee-sample.mrml";
+const std::string Camera =
+  std::string(CUTAWAY_RESOURCES) + "/knee-sample/anterolateral.camera.json";
+const std::string Target = "Model_83_femoral_cartilage";
+
+using cwtest::RunCutaway;
+
+nlohmann::json ReadJson(const std::string& path)
+{
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+/// One rig with two saved views and one exposure, shared by the tests below.
+class ExposeKnee : public ::testing::Test
+{
+protected:
+  static void SetUpTestSuite()
+  {
+    Dir = new cwtest::TempDir();
+    const std::string rig = Dir->File("rig.json");
+    First = new cwtest::CliResult(RunCutaway("rig '" + KneeSample + "' -o '" + rig + "'"));
+    if (First->Code != 0)
+    {
+      return;
+    }
+    nlohmann::json j = ReadJson(rig);
+    nlohmann::json cam = ReadJson(Camera);
+    j["views"] = nlohmann::json::array();
+    j["views"].push_back({ { "name", "anterolateral" }, { "camera", cam } });
+    nlohmann::json back = cam;
+    back["position"] = { 180.0, -232.0, 68.0 };
+    j["views"].push_back({ { "name", "posteromedial" }, { "camera", back } });
+    std::ofstream(rig) << j.dump(2);
+    *First = RunCutaway("expose '" + KneeSample + "' --rig '" + rig + "' --target " + Target +
+      " -o '" + Dir->File("out.png") + "' --export '" + Dir->File("export") + "' --json '" +
+      Dir->File("report.json") + "' --size 320x320");
+  }
+  static void TearDownTestSuite()
+  {
+    delete First;
+    delete Dir;
+  }
+  static cwtest::TempDir* Dir;
+  static cwtest::CliResult* First;
+};
+cwtest::TempDir* ExposeKnee::Dir = nullptr;
+cwtest::CliResult* ExposeKnee::First = nullptr;
+
+TEST_F(ExposeKnee, ReportHasViewsCutsVisibilityGraphAndTimings)
+{
+  ASSERT_EQ(First->Code, 0) << First->Err;
+  const nlohmann::json r = ReadJson(Dir->File("report.json"));
+  ASSERT_EQ(r["views"].size(), 2u);
+  int chosen = 0;
+  double best = 1e300;
+  for (const auto& v : r["views"])
+  {
+    ASSERT_TRUE(v["energy"].is_number()) << v.dump();
+    best = std::min(best, v["energy"].get<double>());
+    // E_v = 2 o_v + (A_max - a_v) / A_max.
+    EXPECT_NEAR(v["energy"].get<double>(),
+      2.0 * v["mean_occluders"].get<double>() +
+        (v["window_pixels"].get<double>() - v["target_pixels"].get<double>()) /
+          v["window_pixels"].get<double>(),
+      1e-9);
+    chosen += v["chosen"].get<bool>();
+  }
+  EXPECT_EQ(chosen, 1);
+  for (const auto& v : r["views"])
+  {
+    if (v["chosen"].get<bool>())
+    {
+      EXPECT_EQ(v["energy"].get<double>(), best);
+      EXPECT_EQ(v["name"], r["view"]["name"]);
+    }
+  }
+  EXPECT_EQ(r["parts"].size(), 18u);
+  int open = 0;
+  std::map<std::string, int> layer;
+  for (const auto& p : r["parts"])
+  {
+    ASSERT_TRUE(p["cut"]["open"].is_boolean());
+    if (p["cut"]["open"].get<bool>())
+    {
+      ++open;
+      for (const char* axis : { "u", "v", "w" })
+      {
+        ASSERT_EQ(p["cut"][axis].size(), 2u);
+        EXPECT_LE(0.0, p["cut"][axis][0].get<double>());
+        EXPECT_LT(p["cut"][axis][0].get<double>(), p["cut"][axis][1].get<double>());
+        EXPECT_LE(p["cut"][axis][1].get<double>(), 1.0);
+      }
+    }
+    layer[p["name"]] = p["layer"];
+  }
+  EXPECT_GT(open, 0); // the femoral cartilage lies under other parts from both views
+  ASSERT_EQ(r["target_visibility"].size(), 1u);
+  EXPECT_EQ(r["target_visibility"][0]["name"], Target);
+  EXPECT_GE(r["target_visibility"][0]["visibility"].get<double>(), 0.9);
+  EXPECT_FALSE(r["target_visibility"][0]["cut_loose"].get<bool>());
+  // Layers partition the visible parts; edges go from shallower to deeper layers.
+  std::set<std::string> seen;
+  for (const auto& l : r["occlusion_graph"]["layers"])
+  {
+    for (const auto& name : l)
+    {
+      EXPECT_TRUE(seen.insert(name.get<std::string>()).second);
+    }
+  }
+  EXPECT_FALSE(r["occlusion_graph"]["edges"].empty());
+  for (const auto& e : r["occlusion_graph"]["edges"])
+  {
+    EXPECT_LT(layer[e["occluder"]], layer[e["occluded"]]) << e.dump();
+  }
+  for (const char* t : { "occlusion_graphs_s", "solve_s", "cut_s", "verify_s", "total_s" })
+  {
+    EXPECT_GE(r["timings"][t].get<double>(), 0.0) << t;
+  }
+  EXPECT_GE(r["context_kept"].get<double>(), 0.0);
+  EXPECT_LE(r["context_kept"].get<double>(), 1.0);
+}
+
+TEST_F(ExposeKnee, ExportHoldsEveryRemainingPartAndTheCamera)
+{
+  ASSERT_EQ(First->Code, 0) << First->Err;
+  const nlohmann::json parts = ReadJson(Dir->File("export/parts.json"));
+  const nlohmann::json r = ReadJson(Dir->File("report.json"));
+  size_t removed = 0;
+  for (const auto& p : r["parts"])
+  {
+    removed += p["removed"].get<bool>();
+  }
+  EXPECT_EQ(parts["parts"].size() + parts["removed"].size(), 18u);
+  EXPECT_EQ(parts["removed"].size(), removed);
+  for (const auto& item : parts["parts"].items())
+  {
+    EXPECT_TRUE(std::filesystem::exists(Dir->File("export/" + item.value().get<std::string>())))
+      << item.key();
+  }
+  const nlohmann::json cam = ReadJson(Dir->File("export/camera.json"));
+  EXPECT_EQ(cam["position"], r["view"]["camera"]["position"]);
+  EXPECT_EQ(cam["focal_point"], r["view"]["camera"]["focal_point"]);
+}
+
+TEST_F(ExposeKnee, ImageMatchesBaseline)
+{
+  ASSERT_EQ(First->Code, 0) << First->Err;
+  auto image = cw::ReadPng(Dir->File("out.png"));
+  ASSERT_TRUE(image);
+  int dims[3];
+  image->GetDimensions(dims);
+  EXPECT_EQ(dims[0], 320);
+  EXPECT_EQ(dims[1], 320);
+  const std::string out = std::string(CUTAWAY_BINARY_DIR) + "/test-output";
+  std::filesystem::create_directories(out);
+  const cw::ImageComparison c =
+    cw::CompareWithBaseline(image, CUTAWAY_BASELINES, "expose-knee-femoral-cartilage", out);
+  EXPECT_TRUE(c.Passed) << c.Message;
+}
+
+TEST(ExposeCli, UnknownTargetExits3NamingItAndWritesNothing)
+{
+  cwtest::TempDir dir;
+  const auto r =
+    RunCutaway("expose '" + KneeSample + "' --target Model_96_tibia --target nosuch -o '" +
+      dir.File("out.png") + "' --json '" + dir.File("r.json") + "'");
+  EXPECT_EQ(r.Code, 3) << r.Err;
+  EXPECT_NE(r.Err.find("nosuch"), std::string::npos) << r.Err;
+  EXPECT_FALSE(std::filesystem::exists(dir.File("out.png")));
+  EXPECT_FALSE(std::filesystem::exists(dir.File("r.json")));
+}
+
+TEST(ExposeCli, UsageErrorsExit2)
+{
+  EXPECT_EQ(RunCutaway("expose '" + KneeSample + "'").Code, 2); // no --target
+  EXPECT_EQ(RunCutaway("expose '" + KneeSample + "' --target Model_96_tibia --size 0x5").Code, 2);
+  EXPECT_EQ(RunCutaway("expose '" + KneeSample + "' --target Model_96_tibia -o out.jpg").Code, 2);
+  EXPECT_EQ(
+    RunCutaway("expose '" + KneeSample + "' --target Model_96_tibia --style comic").Code, 2);
+}
+
+TEST(ExposeCli, BadRigExits3)
+{
+  cwtest::TempDir dir;
+  std::ofstream(dir.File("rig.json")) << "{\"version\":1,\"parts\":[{\"name\":\"x\"}]}";
+  const auto r = RunCutaway(
+    "expose '" + KneeSample + "' --rig '" + dir.File("rig.json") + "' --target Model_96_tibia");
+  EXPECT_EQ(r.Code, 3) << r.Err;
+  EXPECT_NE(r.Err.find("rig.json"), std::string::npos) << r.Err;
+}
+
+} // namespace
