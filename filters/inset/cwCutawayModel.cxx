@@ -65,9 +65,21 @@ CutResult ClipWithoutCaps(const TriangleMesh& part, const PartMapping& mapping, 
   std::vector<int> remap(part.Points.size(), -1);
   for (const auto& t : part.Triangles)
   {
-    const Eigen::Vector3d centroid =
-      (part.Points[t[0]] + part.Points[t[1]] + part.Points[t[2]]) / 3.0;
-    if (inside[t[0]] || inside[t[1]] || inside[t[2]] || mapping.Contains(cut, centroid))
+    // CAD triangles can span the whole opening with every corner outside it: a barycentric
+    // grid of samples decides.
+    bool touches = inside[t[0]] || inside[t[1]] || inside[t[2]];
+    const int k = 6;
+    for (int a = 0; a <= k && !touches; ++a)
+    {
+      for (int b = 0; a + b <= k && !touches; ++b)
+      {
+        const Eigen::Vector3d q =
+          (a * part.Points[t[0]] + b * part.Points[t[1]] + (k - a - b) * part.Points[t[2]]) /
+          static_cast<double>(k);
+        touches = mapping.Contains(cut, q);
+      }
+    }
+    if (touches)
     {
       continue;
     }
@@ -181,30 +193,33 @@ std::vector<std::pair<int, int>> TouchingParts(const std::vector<vtkPolyData*>& 
     {
       continue;
     }
-    // Points of the smaller part against the surface of the larger.
-    int a = parts[i]->GetNumberOfPoints() <= parts[j]->GetNumberOfPoints() ? i : j;
-    int b = a == i ? j : i;
-    vtkCellLocator* loc = locator(b);
-    const vtkIdType np = parts[a]->GetNumberOfPoints();
-    const vtkIdType step = std::max<vtkIdType>(1, np / 400);
+    // Points of each part against the surface of the other (a cut may leave only the
+    // larger part's points near the contact).
     bool touch = false;
-    for (vtkIdType k = 0; k < np && !touch; k += step)
+    for (int pass = 0; pass < 2 && !touch; ++pass)
     {
-      double x[3], closest[3], d2 = 0.0;
-      parts[a]->GetPoint(k, x);
-      bool inside = true;
-      for (int c = 0; c < 3 && inside; ++c)
+      const int from = pass == 0 ? i : j, to = pass == 0 ? j : i;
+      vtkCellLocator* loc = locator(to);
+      const vtkIdType np = parts[from]->GetNumberOfPoints();
+      const vtkIdType step = std::max<vtkIdType>(1, np / 400);
+      for (vtkIdType k = 0; k < np && !touch; k += step)
       {
-        inside = x[c] >= box[b][2 * c] - tolerance && x[c] <= box[b][2 * c + 1] + tolerance;
+        double x[3], closest[3], d2 = 0.0;
+        parts[from]->GetPoint(k, x);
+        bool inside = true;
+        for (int c = 0; c < 3 && inside; ++c)
+        {
+          inside = x[c] >= box[to][2 * c] - tolerance && x[c] <= box[to][2 * c + 1] + tolerance;
+        }
+        if (!inside)
+        {
+          continue;
+        }
+        vtkIdType cellId = -1;
+        int subId = 0;
+        touch =
+          loc->FindClosestPointWithinRadius(x, tolerance, closest, cell, cellId, subId, d2) != 0;
       }
-      if (!inside)
-      {
-        continue;
-      }
-      vtkIdType cellId = -1;
-      int subId = 0;
-      touch =
-        loc->FindClosestPointWithinRadius(x, tolerance, closest, cell, cellId, subId, d2) != 0;
     }
     if (touch)
     {

@@ -131,7 +131,9 @@ PartCut EncloseParameters(
       }
     }
     const double arc = 1.0 - gap + 2.0 * margin[1];
-    if (arc >= 1.0)
+    // A wedge wider than half a turn is not convex: a view ray between two of its points can
+    // leave it and meet a cap. Such a cut becomes the round transverse cut (the full turn).
+    if (arc >= 0.5)
     {
       cut.Phase = 0.0;
       cut.Range.V0 = 0.0;
