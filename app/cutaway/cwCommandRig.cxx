@@ -6,6 +6,8 @@
 // --render also draws the mappings over the semi-transparent model, to check them by eye.
 #include "cwCli.h"
 
+#include "cwExpose.h"
+
 #include "cwCamera.h"
 #include "cwModelReader.h"
 #include "cwRig.h"
@@ -29,6 +31,7 @@ Command RegisterRig(CLI::App& app)
     std::string Model, Out, Render, Size = "800x600", Camera;
     std::vector<std::string> Types;
     bool Json = false;
+    std::string Views; // "auto": propose views (issue 5)
   };
   auto a = std::make_shared<Args>();
   CLI::App* sub =
@@ -43,6 +46,8 @@ Command RegisterRig(CLI::App& app)
     "--render", a->Render, "Also render the mappings over the semi-transparent model to this PNG");
   sub->add_option("--size", a->Size, "--render image size WxH")->capture_default_str();
   sub->add_option("--camera", a->Camera, "--render camera JSON file (default: anterior view)");
+  sub->add_option("--views", a->Views,
+    "auto: add proposed views (canonical and sphere views, the best 6 by occlusion)");
 
   return { sub,
     [a]()
@@ -89,8 +94,12 @@ Command RegisterRig(CLI::App& app)
             "' (`cutaway info " + a->Model + "` lists the parts)");
         }
       }
+      if (!a->Views.empty() && a->Views != "auto")
+      {
+        throw UsageError("--views must be auto, not '" + a->Views + "'");
+      }
       // Before rigging, so that no display means no outputs at all.
-      if (!a->Render.empty())
+      if (!a->Render.empty() || !a->Views.empty())
       {
         const std::string why = PrepareRendering();
         if (!why.empty())
@@ -100,7 +109,12 @@ Command RegisterRig(CLI::App& app)
         }
       }
       std::vector<cw::PartRigging> details;
-      const cw::Rig rig = cw::RigModel(model, a->Model, options, &details);
+      cw::Rig rig = cw::RigModel(model, a->Model, options, &details);
+      if (a->Views == "auto")
+      {
+        const auto proposed = ProposeViews(model, 6, 256, 256);
+        rig.Views.insert(rig.Views.end(), proposed.begin(), proposed.end());
+      }
       cw::WriteRig(rig, a->Out);
       if (!a->Render.empty())
       {

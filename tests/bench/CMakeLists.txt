@@ -31,3 +31,11 @@ vtk_module_autoinit(TARGETS bench_shape_search MODULES ${VTK_LIBRARIES})
 # Re-cut of a 20k-triangle part per cut type, exact path (issue 4: interactive goal <= 30 ms).
 add_executable(bench_cutting bench_cutting.cxx)
 target_link_libraries(bench_cutting PRIVATE cwcutting benchmark::benchmark)
+# Occlusion graph of one view and the solve after it, 512x512 on llvmpipe (issue 5: <= 2 s and
+# <= 1 s): build/tests/bench/bench_expose
+add_executable(bench_expose bench_expose.cxx)
+target_link_libraries(bench_expose PRIVATE cwinset cwrender cwrigging cwio benchmark::benchmark)
+target_compile_definitions(bench_expose PRIVATE
+  CUTAWAY_SHARED_DATA="${CUTAWAY_SHARED_DATA}"
+  CUTAWAY_ASSIMP_MODELS="${CUTAWAY_ASSIMP_MODELS}")
+vtk_module_autoinit(TARGETS bench_expose MODULES ${VTK_LIBRARIES})

@@ -9,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <array>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -208,4 +210,41 @@ TEST(ExposeCli, BadRigExits3)
   EXPECT_NE(r.Err.find("rig.json"), std::string::npos) << r.Err;
 }
 
+} // namespace
+
+namespace
+{
+TEST(RigViewsAuto, AddsUpToSixProposedViewsApart)
+{
+  cwtest::TempDir dir;
+  const auto r =
+    RunCutaway("rig '" + KneeSample + "' -o '" + dir.File("rig.json") + "' --views auto");
+  ASSERT_EQ(r.Code, 0) << r.Err;
+  const nlohmann::json j = ReadJson(dir.File("rig.json"));
+  ASSERT_GE(j["views"].size(), 2u);
+  ASSERT_LE(j["views"].size(), 6u);
+  std::vector<std::array<double, 3>> dirs;
+  for (const auto& v : j["views"])
+  {
+    EXPECT_EQ(v["name"].get<std::string>().rfind("auto-", 0), 0u);
+    std::array<double, 3> d;
+    double len = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+      d[k] = v["camera"]["position"][k].get<double>() - v["camera"]["focal_point"][k].get<double>();
+      len += d[k] * d[k];
+    }
+    for (double& x : d)
+    {
+      x /= std::sqrt(len);
+    }
+    for (const auto& e : dirs)
+    {
+      EXPECT_LT(d[0] * e[0] + d[1] * e[1] + d[2] * e[2], std::cos(30.0 * M_PI / 180.0) + 1e-9);
+    }
+    dirs.push_back(d);
+  }
+  EXPECT_EQ(
+    RunCutaway("rig '" + KneeSample + "' -o '" + dir.File("r2.json") + "' --views some").Code, 2);
+}
 } // namespace
