@@ -252,6 +252,18 @@ Command RegisterExpose(CLI::App& app)
           { "visibility", r.Visibility[k] }, { "pixels", r.TargetPixels[k] },
           { "cut_loose", static_cast<bool>(r.TargetCutLoose[k]) } });
       }
+      report["covered_by"] = nlohmann::ordered_json::array();
+      for (const auto& c : r.CoveredBy)
+      {
+        report["covered_by"].push_back(
+          { { "part", c.first >= 0 ? cw::GetPartName(model, c.first) : "" },
+            { "pixels", c.second } });
+      }
+      report["removed_whole"] = nlohmann::ordered_json::array();
+      for (int q : r.RemovedWhole)
+      {
+        report["removed_whole"].push_back(cw::GetPartName(model, q));
+      }
       report["context_kept"] = r.ContextKept;
       report["repair_rounds"] = r.RepairRoundsUsed;
       report["occlusion_graph"] = GraphJson(model, view.Graph);

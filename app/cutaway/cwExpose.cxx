@@ -197,10 +197,21 @@ ExposeResult ExposeSession::Expose(const std::vector<int>& targets)
     }
   }
 
+  // Parts whose mapping cannot clear the targets (a cut that leaves covering geometry after
+  // the repair rounds: a wide part on a thin tube axis, a clipped CAD part) are removed whole
+  // in a last round, and reported as removed.
+  std::set<int> forced;
   for (int round = 0;; ++round)
   {
     t0 = std::chrono::steady_clock::now();
-    result.Solution = cw::SolveAutomaticCutaway(problem, targets);
+    if (round <= this->Options.RepairRounds)
+    {
+      result.Solution = cw::SolveAutomaticCutaway(problem, targets);
+    }
+    for (int q : forced)
+    {
+      result.Solution.Final.Cuts[q].Removed = true;
+    }
     result.SolveSeconds += Since(t0);
     t0 = std::chrono::steady_clock::now();
     result.Cut = cw::ApplyCutaway(this->Model_, this->Mappings_, result.Solution.Final, targets,
@@ -238,6 +249,12 @@ ExposeResult ExposeSession::Expose(const std::vector<int>& targets)
         covered.push_back({ static_cast<int>(k % w), static_cast<int>(k / w) });
       }
     }
+    std::map<int, long> coveredBy;
+    for (const auto& px : covered)
+    {
+      ++coveredBy[result.FinalIds[static_cast<size_t>(px.second) * w + px.first]];
+    }
+    result.CoveredBy.assign(coveredBy.begin(), coveredBy.end());
     bool allClear = true;
     for (size_t j = 0; j < targets.size(); ++j)
     {
@@ -246,9 +263,21 @@ ExposeResult ExposeSession::Expose(const std::vector<int>& targets)
       allClear = allClear && result.Visibility[j] >= this->Options.VisibilityGoal;
     }
     result.VerifySeconds += Since(t0);
-    if (allClear || round >= this->Options.RepairRounds || covered.empty())
+    if (allClear || covered.empty() || round > this->Options.RepairRounds)
     {
       break;
+    }
+    if (round == this->Options.RepairRounds)
+    {
+      for (const auto& c : result.CoveredBy)
+      {
+        if (c.first >= 0)
+        {
+          forced.insert(c.first);
+        }
+      }
+      result.RemovedWhole.assign(forced.begin(), forced.end());
+      continue;
     }
     // Repair: rays through the covered pixels themselves join the problem, and it is solved
     // again (what covers a target there is then cut).

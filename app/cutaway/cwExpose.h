@@ -29,8 +29,10 @@ struct ExposeOptions
 {
   int Width = 512, Height = 512; ///< pixels of the graph renders, rays and verification
   int RayStride = 4;             ///< a view ray every RayStride pixels
-  int RepairRounds = 2;          ///< verification renders that may add rays and re-solve
-  double VisibilityGoal = 0.9;   ///< a target counts as exposed at this visibility ratio
+  /// Verification renders that may add rays and re-solve; then one more that removes the
+  /// parts still covering a target.
+  int RepairRounds = 2;
+  double VisibilityGoal = 0.9; ///< a target counts as exposed at this visibility ratio
   /// Views where the targets cover less than this fraction of their pixels in the best view
   /// are not chosen (beyond the paper: a few pixels cannot show a target).
   double MinimumAreaFraction = 0.2;
@@ -63,6 +65,10 @@ struct ExposeResult
   int RepairRoundsUsed = 0;
   double SolveSeconds = 0.0, CutSeconds = 0.0, VerifySeconds = 0.0, SelectSeconds = 0.0;
   std::vector<int> FinalIds; ///< ID render of the cut model from the chosen view
+  /// Parts still covering the targets' footprint in the final image: (part, pixels).
+  std::vector<std::pair<int, long>> CoveredBy;
+  /// Parts removed whole in the last round because their cuts could not clear the targets.
+  std::vector<int> RemovedWhole;
 };
 
 class ExposeSession
