@@ -14,3 +14,4 @@ cw_add_gtest(test_cutting SOURCES test_cutting.cxx LIBS cwcutting cwrigging cwio
 cw_add_gtest(test_cut_export SOURCES test_cut_export.cxx LIBS cwio VTK::FiltersSources nlohmann_json::nlohmann_json LABELS unit)
 cw_add_gtest(test_occlusion SOURCES test_occlusion.cxx LIBS cwocclusion LABELS unit)
 cw_add_gtest(test_inset SOURCES test_inset.cxx LIBS cwinset LABELS unit)
+cw_add_gtest(test_inset_filter SOURCES test_inset_filter.cxx LIBS cwinset cwio VTK::FiltersSources VTK::FiltersCore LABELS unit)
