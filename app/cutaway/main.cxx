@@ -25,8 +25,7 @@ int main(int argc, char** argv)
   app.set_version_flag("--version", "cutaway 0.1.0");
   const std::vector<Command> commands = { RegisterInfo(app), RegisterRender(app),
     RegisterConvert(app), RegisterRig(app), RegisterScissor(app), RegisterIndex(app),
-    RegisterSearch(app), RegisterEvalRetrieval(app),
-    RegisterExpose(app), RegisterEvalExpose(app) };
+    RegisterSearch(app), RegisterEvalRetrieval(app), RegisterExpose(app), RegisterEvalExpose(app) };
 
   try
   {

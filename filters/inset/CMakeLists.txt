@@ -16,4 +16,4 @@ target_link_libraries(cwinset
     cwocclusion cwcutting cwrigging cwio Eigen3::Eigen
     VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   PRIVATE
-    VTK::FiltersCore VTK::FiltersGeneral)
+    VTK::FiltersCore)
