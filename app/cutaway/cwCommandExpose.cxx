@@ -266,6 +266,7 @@ Command RegisterExpose(CLI::App& app)
       }
       report["context_kept"] = r.ContextKept;
       report["repair_rounds"] = r.RepairRoundsUsed;
+      report["views_tried"] = r.ViewsTried;
       report["occlusion_graph"] = GraphJson(model, view.Graph);
       double graphSeconds = 0, raySeconds = 0;
       for (const auto& v : session.Views())

@@ -172,13 +172,55 @@ ExposeResult ExposeSession::Expose(const std::vector<int>& targets)
       e.Energy = std::numeric_limits<double>::infinity();
     }
   }
-  result.View = cw::SelectView(result.Energies);
   result.SelectSeconds = Since(t0);
-  if (result.View < 0)
+  // The lowest-energy view first; when its cutaway leaves a target covered or cut loose from
+  // its neighbours, the next ones (beyond the paper), keeping the first that succeeds.
+  std::vector<int> order;
+  for (size_t v = 0; v < result.Energies.size(); ++v)
+  {
+    if (std::isfinite(result.Energies[v].Energy))
+    {
+      order.push_back(static_cast<int>(v));
+    }
+  }
+  std::stable_sort(order.begin(), order.end(),
+    [&](int a, int b) { return result.Energies[a].Energy < result.Energies[b].Energy; });
+  if (order.empty())
   {
     return result;
   }
-  const ExposeView& view = this->Views_[result.View];
+  ExposeResult first;
+  for (size_t k = 0; k < order.size() && static_cast<int>(k) < this->Options.ViewsToTry; ++k)
+  {
+    ExposeResult r = this->ExposeInView(targets, order[k], result);
+    r.ViewsTried = static_cast<int>(k) + 1;
+    bool ok = true;
+    for (size_t j = 0; j < targets.size(); ++j)
+    {
+      ok = ok && r.Visibility[j] >= this->Options.VisibilityGoal && !r.TargetCutLoose[j];
+    }
+    if (ok)
+    {
+      return r;
+    }
+    if (k == 0)
+    {
+      first = std::move(r);
+    }
+  }
+  first.ViewsTried = std::min<int>(static_cast<int>(order.size()), this->Options.ViewsToTry);
+  return first;
+}
+
+ExposeResult ExposeSession::ExposeInView(
+  const std::vector<int>& targets, int viewIndex, const ExposeResult& selection)
+{
+  ExposeResult result = selection;
+  result.View = viewIndex;
+  const int w = this->Options.Width, h = this->Options.Height;
+  const int n = static_cast<int>(cw::GetNumberOfParts(this->Model_));
+  auto t0 = std::chrono::steady_clock::now();
+  const ExposeView& view = this->Views_[viewIndex];
 
   cw::InsetProblem problem;
   problem.Mappings = this->Mappings_;

@@ -33,6 +33,8 @@ struct ExposeOptions
   /// parts still covering a target.
   int RepairRounds = 2;
   double VisibilityGoal = 0.9; ///< a target counts as exposed at this visibility ratio
+  /// Views tried in order of energy until one exposes every target without cutting it loose.
+  int ViewsToTry = 3;
   /// Views where the targets cover less than this fraction of their pixels in the best view
   /// are not chosen (beyond the paper: a few pixels cannot show a target).
   double MinimumAreaFraction = 0.2;
@@ -56,6 +58,7 @@ struct ExposeResult
   std::vector<int> Targets;
   std::vector<cw::ViewEnergy> Energies; ///< per view
   int View = -1;                        ///< chosen
+  int ViewsTried = 0; ///< in order of energy (the chosen one the last, unless none succeeded)
   cw::AutomaticCutaway Solution;
   cw::CutawayModel Cut;
   std::vector<double> Visibility;   ///< per target, final visibility ratio
@@ -90,6 +93,8 @@ public:
   bool ViewsFromRig() const { return this->FromRig; }
 
 private:
+  ExposeResult ExposeInView(
+    const std::vector<int>& targets, int viewIndex, const ExposeResult& selection);
   vtkSmartPointer<vtkPartitionedDataSetCollection> Model_;
   ExposeOptions Options;
   std::vector<cw::PartMapping> Mappings_;
