@@ -68,6 +68,7 @@ Command RegisterEvalExpose(CLI::App& app)
       int ok = 0;
       std::vector<double> context;
       double solve = 0, cut = 0, verify = 0;
+      int fallbacks = 0, removals = 0; // exposures needing another view / a part removed whole
       for (int i = 0; i < count; ++i)
       {
         const ExposeResult r = session.Expose({ i });
@@ -89,7 +90,10 @@ Command RegisterEvalExpose(CLI::App& app)
           { "view", r.View >= 0 ? session.Views()[r.View].Name : "" }, { "visibility", vis },
           { "cut_loose", loose }, { "success", success }, { "context_kept", r.ContextKept },
           { "parts_cut", cutParts }, { "parts_removed", removed },
-          { "repair_rounds", r.RepairRoundsUsed } });
+          { "repair_rounds", r.RepairRoundsUsed }, { "views_tried", r.ViewsTried },
+          { "removed_whole", static_cast<int>(r.RemovedWhole.size()) } });
+        fallbacks += r.ViewsTried > 1;
+        removals += !r.RemovedWhole.empty();
         std::printf("%-48s %-10s vis %.3f ctx %.3f %s%s\n", cw::GetPartName(model, i).c_str(),
           r.View >= 0 ? session.Views()[r.View].Name.c_str() : "-", vis, r.ContextKept,
           success ? "ok" : "FAIL", loose ? " (cut loose)" : "");
@@ -100,8 +104,9 @@ Command RegisterEvalExpose(CLI::App& app)
       const double median = sorted.empty() ? 0.0
         : sorted.size() % 2                ? sorted[sorted.size() / 2]
                             : 0.5 * (sorted[sorted.size() / 2 - 1] + sorted[sorted.size() / 2]);
-      std::printf("success %d / %d = %.1f%%, median context kept %.3f\n", ok, count,
-        count ? 100.0 * ok / count : 0.0, median);
+      std::printf("success %d / %d = %.1f%%, median context kept %.3f (%d needed another view, "
+                  "%d a part removed whole)\n",
+        ok, count, count ? 100.0 * ok / count : 0.0, median, fallbacks, removals);
       if (!a->Json.empty())
       {
         nlohmann::ordered_json out;
@@ -113,6 +118,8 @@ Command RegisterEvalExpose(CLI::App& app)
         out["successes"] = ok;
         out["success_rate"] = count ? static_cast<double>(ok) / count : 0.0;
         out["median_context_kept"] = median;
+        out["needed_another_view"] = fallbacks;
+        out["needed_a_part_removed_whole"] = removals;
         out["timings"] = { { "prepare_s", prepare }, { "solve_s", solve }, { "cut_s", cut },
           { "verify_s", verify } };
         out["parts"] = parts;
