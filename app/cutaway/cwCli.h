@@ -64,6 +64,8 @@ Command RegisterEvalAlign(CLI::App& app);
 Command RegisterJoin(CLI::App& app);
 Command RegisterCut(CLI::App& app);
 Command RegisterPipeline(CLI::App& app);
+Command RegisterExpose(CLI::App& app);
+Command RegisterEvalExpose(CLI::App& app);
 
 } // namespace cwcli
 

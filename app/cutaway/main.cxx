@@ -52,7 +52,8 @@ int main(int argc, char** argv)
   const std::vector<Command> commands = { RegisterInfo(app), RegisterRender(app),
     RegisterConvert(app), RegisterRig(app), RegisterScissor(app), RegisterIndex(app),
     RegisterSearch(app), RegisterEvalRetrieval(app), RegisterAlign(app), RegisterEvalAlign(app),
-    RegisterJoin(app), RegisterCut(app), RegisterPipeline(app) };
+    RegisterJoin(app), RegisterCut(app), RegisterPipeline(app), RegisterExpose(app),
+    RegisterEvalExpose(app) };
 
   try
   {

@@ -55,3 +55,11 @@ if(TARGET cwstudio)
     CUTAWAY_BINARY_DIR="${CMAKE_BINARY_DIR}")
   vtk_module_autoinit(TARGETS bench_studio MODULES ${VTK_LIBRARIES})
 endif()
+# Occlusion graph of one view and the solve after it, 512x512 on llvmpipe (issue 5: <= 2 s and
+# <= 1 s): build/tests/bench/bench_expose
+add_executable(bench_expose bench_expose.cxx)
+target_link_libraries(bench_expose PRIVATE cwinset cwrender cwrigging cwio benchmark::benchmark)
+target_compile_definitions(bench_expose PRIVATE
+  CUTAWAY_SHARED_DATA="${CUTAWAY_SHARED_DATA}"
+  CUTAWAY_ASSIMP_MODELS="${CUTAWAY_ASSIMP_MODELS}")
+vtk_module_autoinit(TARGETS bench_expose MODULES ${VTK_LIBRARIES})

@@ -17,3 +17,6 @@ cw_add_gtest(test_join SOURCES test_join.cxx LIBS cwattach CGAL::CGAL LABELS uni
 cw_add_gtest(test_alignment_shared SOURCES test_alignment_shared.cxx LIBS cwalignment cwio LABELS shared)
 cw_add_gtest(test_pipeline SOURCES test_pipeline.cxx LIBS cwpipeline cwio VTK::FiltersSources VTK::FiltersCore LABELS unit) # issue 7
 cw_add_gtest(test_limits SOURCES test_limits.cxx LIBS cwcutting cwrigging cwshapesearch cwio LABELS unit)
+cw_add_gtest(test_occlusion SOURCES test_occlusion.cxx LIBS cwocclusion LABELS unit)
+cw_add_gtest(test_inset SOURCES test_inset.cxx LIBS cwinset LABELS unit)
+cw_add_gtest(test_inset_filter SOURCES test_inset_filter.cxx LIBS cwinset cwio VTK::FiltersSources VTK::FiltersCore LABELS unit)
