@@ -72,12 +72,21 @@ bool Bevel(const ConvexCell& cell, size_t k, const Vector3d& v, double angle, co
 /// The closed mesh of a convex cell: the hull of its faces' corners.
 TriangleMesh CellMesh(const ConvexCell& cell, const Extent& extent)
 {
+  // Each corner is computed once per face that meets there, with rounding differences of a few
+  // ulps: merged, or the hull keeps near-duplicates as zero-area triangles (CGAL's debug
+  // preconditions then refuse the volume in the exact cut).
+  const double tolerance = 1e-9 * std::max(extent.Size, 1e-300);
   std::vector<Vector3d> corners;
   for (size_t k = 0; k < cell.Planes.size(); ++k)
   {
     for (const Vector3d& p : ConvexCellFace(cell, k, extent.Center, extent.Size))
     {
-      corners.push_back(p);
+      const bool known = std::any_of(corners.begin(), corners.end(),
+        [&](const Vector3d& q) { return (q - p).norm() <= tolerance; });
+      if (!known)
+      {
+        corners.push_back(p);
+      }
     }
   }
   return ConvexHull(corners);
