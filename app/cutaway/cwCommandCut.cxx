@@ -33,14 +33,14 @@ namespace
 {
 
 /// "PART:u0,u1[,v0,v1,w0,w1]"; throws UsageError.
-cw::PartCut ParseCut(const std::string& text)
+cw::CutRequest ParseCut(const std::string& text)
 {
   const size_t colon = text.rfind(':');
   if (colon == std::string::npos || colon == 0 || colon + 1 == text.size())
   {
     throw UsageError("--cut must be PART:u0,u1[,v0,v1,w0,w1], not '" + text + "'");
   }
-  cw::PartCut cut;
+  cw::CutRequest cut;
   cut.Part = text.substr(0, colon);
   std::vector<double> values;
   std::stringstream list(text.substr(colon + 1));
@@ -159,7 +159,7 @@ Command RegisterCut(CLI::App& app)
       {
         throw UsageError("--bevel must be between 0 and 60 degrees");
       }
-      std::vector<cw::PartCut> cuts;
+      std::vector<cw::CutRequest> cuts;
       for (const std::string& text : a->Cuts)
       {
         cuts.push_back(ParseCut(text));

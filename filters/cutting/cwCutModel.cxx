@@ -43,7 +43,7 @@ struct ErrorText : public vtkCommand
 } // namespace
 
 CuttingVolume PartCuttingVolume(
-  const RigPart& part, const PartCut& cut, const CutModelOptions& options)
+  const RigPart& part, const CutRequest& cut, const CutModelOptions& options)
 {
   CuttingVolume volume;
   std::string what;
@@ -94,11 +94,11 @@ CuttingVolume PartCuttingVolume(
 }
 
 CutModelResult CutModel(vtkPartitionedDataSetCollection* model, const Rig& rig,
-  const std::vector<PartCut>& cuts, const CutModelOptions& options)
+  const std::vector<CutRequest>& cuts, const CutModelOptions& options)
 {
   CutModelResult result;
-  std::map<int, std::vector<const PartCut*>> byPart;
-  for (const PartCut& cut : cuts)
+  std::map<int, std::vector<const CutRequest*>> byPart;
+  for (const CutRequest& cut : cuts)
   {
     const int index = FindPart(model, cut.Part);
     if (index < 0)
@@ -129,7 +129,7 @@ CutModelResult CutModel(vtkPartitionedDataSetCollection* model, const Rig& rig,
       throw CutModelError(name, "part '" + name + "' has no surface");
     }
     vtkSmartPointer<vtkPolyData> current = mesh;
-    for (const PartCut* cut : entry.second)
+    for (const CutRequest* cut : entry.second)
     {
       const CuttingVolume volume = PartCuttingVolume(*r->second, *cut, options);
       // The exact path refuses self-intersecting parts (CGAL corefinement) and gives up past

@@ -21,8 +21,10 @@
 namespace cw
 {
 
-/// One cut: a part and a range. Ranges keep their defaults (0, 1) on the axes not given.
-struct CWCUTTING_EXPORT PartCut
+/// One requested cut (a `--cut PART:RANGE`): a part and a range. Ranges keep their defaults
+/// (0, 1) on the axes not given. Not the inset solver's cw::PartCut (one name per type in a
+/// program: the two were an ODR violation).
+struct CWCUTTING_EXPORT CutRequest
 {
   std::string Part;
   ParameterRange Range;
@@ -71,13 +73,13 @@ struct CWCUTTING_EXPORT CutModelResult
 
 /// The cutting volume of a part's rig mapping for a range. Throws CutModelError.
 CWCUTTING_EXPORT CuttingVolume PartCuttingVolume(
-  const RigPart& part, const PartCut& cut, const CutModelOptions& options = {});
+  const RigPart& part, const CutRequest& cut, const CutModelOptions& options = {});
 
 /// Applies the cuts (several on one part apply in turn). Throws CutModelError for a part the
 /// model or the rig lacks, a range with no volume, or a cut that fails on both paths (naming
 /// the part).
 CWCUTTING_EXPORT CutModelResult CutModel(vtkPartitionedDataSetCollection* model, const Rig& rig,
-  const std::vector<PartCut>& cuts, const CutModelOptions& options = {});
+  const std::vector<CutRequest>& cuts, const CutModelOptions& options = {});
 
 } // namespace cw
 

@@ -221,7 +221,7 @@ struct RealPart
   std::string Label;
   cw::TriangleMesh Mesh;
   cw::RigPart Rig;
-  cw::PartCut Cut;
+  cw::CutRequest Cut;
 };
 
 void RealCut(benchmark::State& state, std::shared_ptr<RealPart> part, bool interactive)
@@ -235,7 +235,7 @@ void RealCut(benchmark::State& state, std::shared_ptr<RealPart> part, bool inter
   int caps = 0;
   for (auto _ : state)
   {
-    cw::PartCut cut = part->Cut; // a drag: the range moves a little every frame
+    cw::CutRequest cut = part->Cut; // a drag: the range moves a little every frame
     cut.Range.U0 += shift;
     cut.Range.U1 += shift;
     shift = shift > 0.05 ? 0.0 : shift + 0.0137;
@@ -271,7 +271,7 @@ void RegisterModel(const std::string& label, const std::string& path,
   {
     const char* Name;
     std::vector<cw::PartType> Types;
-    cw::PartCut Cut;
+    cw::CutRequest Cut;
   };
   std::vector<Kind> kinds(3);
   kinds[0] = { "box", { cw::PartType::Box }, {} };

@@ -100,9 +100,9 @@ cw::IllustrationStyle Illustrative()
   return style;
 }
 
-cw::PartCut Cut(const std::string& part, std::vector<double> r)
+cw::CutRequest Cut(const std::string& part, std::vector<double> r)
 {
-  cw::PartCut cut;
+  cw::CutRequest cut;
   cut.Part = part;
   cut.Range.U0 = r[0];
   cut.Range.U1 = r[1];
@@ -304,7 +304,7 @@ Shapes MakeShapes()
 TEST(CutRender, InteractiveAndExactPathsGiveTheSamePicture)
 {
   const Shapes shapes = MakeShapes();
-  const std::vector<cw::PartCut> cuts = { Cut("sphere", { 0.43, 1, 0.37, 1, 0.41, 1 }),
+  const std::vector<cw::CutRequest> cuts = { Cut("sphere", { 0.43, 1, 0.37, 1, 0.41, 1 }),
     Cut("cylinder", { 0.2, 0.8, 0.7, 0.95, 0, 1 }) };
   cw::CutModelOptions exact, interactive;
   interactive.Interactive = true;
