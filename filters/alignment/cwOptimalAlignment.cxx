@@ -98,24 +98,6 @@ PreparedSurface Prepare(const SurfaceMesh& mesh, const AlignmentParameters& p)
   return s;
 }
 
-double Trilinear(const std::vector<float>& g, int n, double px, double py, double pz)
-{
-  const double x = std::clamp(px - 0.5, 0.0, n - 1.0);
-  const double y = std::clamp(py - 0.5, 0.0, n - 1.0);
-  const double z = std::clamp(pz - 0.5, 0.0, n - 1.0);
-  const int i = std::min(static_cast<int>(x), n - 2);
-  const int j = std::min(static_cast<int>(y), n - 2);
-  const int k = std::min(static_cast<int>(z), n - 2);
-  const double fx = x - i, fy = y - j, fz = z - k;
-  const std::size_t n2 = static_cast<std::size_t>(n) * n;
-  const std::size_t o = i + n * static_cast<std::size_t>(j) + n2 * k;
-  const double c00 = g[o] * (1 - fx) + g[o + 1] * fx;
-  const double c10 = g[o + n] * (1 - fx) + g[o + n + 1] * fx;
-  const double c01 = g[o + n2] * (1 - fx) + g[o + n2 + 1] * fx;
-  const double c11 = g[o + n2 + n] * (1 - fx) + g[o + n2 + n + 1] * fx;
-  return (c00 * (1 - fy) + c10 * fy) * (1 - fz) + (c01 * (1 - fy) + c11 * fy) * fz;
-}
-
 // sum_i value_i E(M p_i + c), M row-major 3 x 3 (plain loops: this is the refinement's inner
 // loop, and Eigen's small products are slow in unoptimized builds).
 double SumOver(const PreparedSurface& s, const std::vector<float>& E, const double* M, double c)

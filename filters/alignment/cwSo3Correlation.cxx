@@ -74,8 +74,20 @@ std::vector<double> QuadratureWeights(int bandwidth)
   return w;
 }
 
-// Trilinear interpolation of a cubic grid at p (grid coordinates, voxel i centred at i + 0.5),
-// clamped to the outermost voxel centres.
+void FillNegativeOrders(ShellCoefficients& c, int bandwidth)
+{
+  // f real: f_l,-m = (-1)^m conj(f_lm).
+  for (int l = 0; l < bandwidth; ++l)
+  {
+    for (int m = 1; m <= l; ++m)
+    {
+      const std::complex<double> v = std::conj(c[HarmonicIndex(l, m)]);
+      c[HarmonicIndex(l, -m)] = (m & 1) ? -v : v;
+    }
+  }
+}
+} // namespace
+
 double Trilinear(const std::vector<float>& g, int n, double x, double y, double z)
 {
   x = std::clamp(x - 0.5, 0.0, n - 1.0);
@@ -93,20 +105,6 @@ double Trilinear(const std::vector<float>& g, int n, double x, double y, double 
   const double c11 = g[o + n2 + n] * (1 - fx) + g[o + n2 + n + 1] * fx;
   return (c00 * (1 - fy) + c10 * fy) * (1 - fz) + (c01 * (1 - fy) + c11 * fy) * fz;
 }
-
-void FillNegativeOrders(ShellCoefficients& c, int bandwidth)
-{
-  // f real: f_l,-m = (-1)^m conj(f_lm).
-  for (int l = 0; l < bandwidth; ++l)
-  {
-    for (int m = 1; m <= l; ++m)
-    {
-      const std::complex<double> v = std::conj(c[HarmonicIndex(l, m)]);
-      c[HarmonicIndex(l, -m)] = (m & 1) ? -v : v;
-    }
-  }
-}
-} // namespace
 
 double WignerSmallD(int j, int mp, int m, double beta)
 {

@@ -106,6 +106,12 @@ CWALIGNMENT_EXPORT std::array<double, 3> So3GridAngles(int a, int j, int c, int 
 /// Rz(alpha) Ry(beta) Rz(gamma), row-major.
 CWALIGNMENT_EXPORT std::array<double, 9> EulerZyzMatrix(double alpha, double beta, double gamma);
 
+/// Trilinear interpolation of a cubic grid of side n at (x, y, z) in grid coordinates (voxel i
+/// centred at i + 0.5), clamped to the outermost voxel centres. Shared by the shell sampling and
+/// the voxel refinement.
+CWALIGNMENT_EXPORT double Trilinear(
+  const std::vector<float>& g, int n, double x, double y, double z);
+
 } // namespace cw
 
 #endif
