@@ -18,20 +18,11 @@ namespace cw
 namespace
 {
 
+/// The part's file stem; "parts" and "camera" would collide with the export's own files.
 std::string SafeFileStem(const std::string& part)
 {
-  std::string s;
-  for (char c : part)
-  {
-    const bool unsafe = c == '/' || c == '\\' || c == ':' || c == '\0' || c == '*' || c == '?' ||
-      c == '"' || c == '<' || c == '>' || c == '|';
-    s += unsafe ? '_' : c;
-  }
-  if (s.empty() || s == "." || s == ".." || s == "parts" || s == "camera")
-  {
-    s = "_" + s;
-  }
-  return s;
+  const std::string s = PartFileStem(part);
+  return (s == "parts" || s == "camera") ? "_" + s : s;
 }
 
 } // namespace

@@ -26,8 +26,9 @@ bool RunWriter(Writer* writer, vtkPolyData* mesh, const std::string& tmp)
   return writer->Write() == 1;
 }
 
-/// A file name for a part: the name with characters that are unsafe in file names replaced.
-std::string FileNameFor(const std::string& part)
+} // namespace
+
+std::string PartFileStem(const std::string& part)
 {
   std::string s;
   for (char c : part)
@@ -43,8 +44,6 @@ std::string FileNameFor(const std::string& part)
   }
   return s;
 }
-
-} // namespace
 
 bool IsWritableExtension(const std::string& ext)
 {
@@ -108,7 +107,7 @@ void WriteModel(
     std::set<std::string> used;
     for (unsigned int i = 0; i < GetNumberOfParts(model); ++i)
     {
-      std::string base = FileNameFor(GetPartName(model, i));
+      std::string base = PartFileStem(GetPartName(model, i));
       std::string name = base;
       for (int k = 2; used.count(name); ++k)
       {

@@ -31,6 +31,10 @@ CWIO_EXPORT void WriteGlb(vtkPartitionedDataSetCollection* model, const std::str
 /// The whole model as Wavefront OBJ, one "o <part name>" per part. Throws WriteError.
 CWIO_EXPORT void WriteObj(vtkPartitionedDataSetCollection* model, const std::string& path);
 
+/// A file name stem for a part: the name with characters unsafe in file names replaced by '_'
+/// ("", "." and ".." get a leading '_').
+CWIO_EXPORT std::string PartFileStem(const std::string& part);
+
 /// True when the extension (".glb", ...) is one WriteModel can write.
 CWIO_EXPORT bool IsWritableExtension(const std::string& ext);
 
