@@ -1,16 +1,22 @@
 # app/studio: Cutaway Studio (issue 7). cwstudio holds the controller and the main window so
 # the GUI tests (tests/gui) drive the very same classes; cutaway-studio is its main().
 
-find_package(VTK 9.1 REQUIRED COMPONENTS GUISupportQt RenderingOpenGL2 InteractionStyle)
+find_package(VTK 9.1 REQUIRED COMPONENTS GUISupportQt RenderingOpenGL2 InteractionStyle
+  InteractionWidgets FiltersCore)
 add_library(cwstudio STATIC
   qCwStudioController.cxx
   qCwStudioWindow.cxx
+  qCwModelingController.cxx
+  qCwModelingPanel.cxx
   )
 set_target_properties(cwstudio PROPERTIES AUTOMOC ON)
 target_include_directories(cwstudio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cwstudio
   PUBLIC cwpipeline cwrender cwrigging cwio Qt5::Widgets VTK::GUISupportQt VTK::RenderingOpenGL2
   PRIVATE VTK::InteractionStyle VTK::RenderingCore)
+# Modeling by example (qCwModelingController, qCwModelingPanel).
+target_link_libraries(cwstudio PUBLIC cwshapesearch cwalignment cwattach cwscissors
+  PRIVATE VTK::InteractionWidgets VTK::FiltersCore)
 add_executable(cutaway-studio main.cxx)
 target_link_libraries(cutaway-studio PRIVATE cwstudio)
 vtk_module_autoinit(TARGETS cutaway-studio MODULES ${VTK_LIBRARIES})

@@ -4,6 +4,7 @@
 #include "cwCutExport.h"
 #include "cwFilterRegistry.h"
 #include "cwModelReader.h"
+#include "cwModelWriter.h"
 #include "cwModelRenderer.h"
 #include "cwPartRigging.h"
 #include "cwPipelineView.h"
@@ -128,6 +129,8 @@ bool qCwStudioController::openModel(const QString& path)
   this->ProcessedSteps.reset();
   this->Doc = qCwStudioDocument();
   this->Doc.Pipeline.Model = this->ModelPath.toStdString();
+  this->Doc.Model = model;
+  this->ReadModel = model;
   this->Undo.clear();
   this->Camera = cw::DefaultCamera(model);
   QString error;
@@ -184,11 +187,14 @@ bool qCwStudioController::runPipeline(const qCwStudioDocument& doc, QString* err
   {
     return true;
   }
+  // A model edit (or its undo) swaps the pipeline's input; Source follows the document.
+  vtkPartitionedDataSetCollection* source = doc.Model ? doc.Model.Get() : this->Source.Get();
+  const bool newSource = source != this->Source;
   try
   {
     // Edits of the view only (visibility, colours, style) reuse the filtered parts.
-    bool same =
-      this->Processed && this->ProcessedSteps && *this->ProcessedSteps == doc.Pipeline.Steps;
+    bool same = !newSource && this->Processed && this->ProcessedSteps &&
+      *this->ProcessedSteps == doc.Pipeline.Steps;
     if (same)
     {
       for (const cw::PipelineStep& s : doc.Pipeline.Steps)
@@ -208,8 +214,9 @@ bool qCwStudioController::runPipeline(const qCwStudioDocument& doc, QString* err
       pipeline.Rig = "(the studio's rig)";
     }
     auto processed = same ? this->Processed
-                          : cw::RunPipeline(this->Source, pipeline, doc.Rig ? &*doc.Rig : nullptr,
+                          : cw::RunPipeline(source, pipeline, doc.Rig ? &*doc.Rig : nullptr,
                               this->ModelPath.toStdString());
+    this->Source = source;
     this->Processed = processed;
     this->ProcessedSteps = doc.Pipeline.Steps;
     this->ProcessedRig = doc.Rig ? cw::RigToJson(*doc.Rig) : "";
@@ -231,7 +238,12 @@ void qCwStudioController::applyDocument(const qCwStudioDocument& doc)
     // An undo/redo target always ran before; keep going but tell the user.
     this->fail(tr("Pipeline"), error);
   }
+  const bool parts = doc.Model != this->Doc.Model;
   this->Doc = doc;
+  if (parts)
+  {
+    emit this->partsChanged();
+  }
   emit this->pipelineChanged();
   emit this->rigChanged();
   emit this->sceneChanged();
@@ -252,10 +264,15 @@ bool qCwStudioController::commit(
     return false;
   }
   qCwStudioDocument before = this->Doc;
+  const bool parts = before.Model != after.Model;
   this->Doc = after;
   auto* command = new qCwStudioCommand(this, text, std::move(before), after);
   command->MergeKey = mergeKey;
   this->Undo.push(command);
+  if (parts)
+  {
+    emit this->partsChanged();
+  }
   emit this->pipelineChanged();
   emit this->rigChanged();
   emit this->sceneChanged();
@@ -773,6 +790,13 @@ bool qCwStudioController::savePipeline(const QString& path, int width, int heigh
   try
   {
     cw::Pipeline p = this->pipelineForSave(width, height);
+    if (this->isModelEdited())
+    {
+      // A model edit is saved beside the pipeline as a multi-part .glb, the pipeline's model.
+      const std::string modelPath = path.toStdString() + ".model.glb";
+      cw::WriteGlb(this->Doc.Model, modelPath);
+      p.Model = Absolute(QString::fromStdString(modelPath)).toStdString();
+    }
     if (this->Doc.Rig)
     {
       // The mappings the steps used, as they are now (edited or not since loaded): beside the
@@ -849,6 +873,19 @@ bool qCwStudioController::exportCutGeometry(const QString& dir)
   }
   emit this->statusMessage(tr("Cut geometry exported to %1").arg(dir));
   return true;
+}
+
+// --- model edits ------------------------------------------------------------------------
+
+bool qCwStudioController::commitModel(const QString& text, vtkPartitionedDataSetCollection* model)
+{
+  if (!model)
+  {
+    return false;
+  }
+  qCwStudioDocument d = this->Doc;
+  d.Model = model;
+  return this->commit(text, d);
 }
 
 void qCwStudioController::startAutoRig()

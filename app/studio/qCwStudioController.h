@@ -35,6 +35,11 @@ struct qCwStudioDocument
 {
   cw::Pipeline Pipeline;
   std::optional<cw::Rig> Rig;
+  /// The model the pipeline runs on (modeling by example, Funkhouser et al. 2004, Fig. 2):
+  /// the model as read, or a model edit (parts pasted, aligned, cut, joined, removed). Models
+  /// are immutable once in a document: an edit builds a new collection that shares the
+  /// unchanged parts' meshes, so a snapshot costs a pointer and undo restores it exactly.
+  vtkSmartPointer<vtkPartitionedDataSetCollection> Model;
 };
 
 class qCwStudioController : public QObject
@@ -143,6 +148,13 @@ public slots:
   /// cut away entirely are listed as removed.
   bool exportCutGeometry(const QString& dir);
 
+  // --- model edits (modeling by example; qCwModelingController makes them) ---------------
+  /// One undoable edit replacing the document's model by `model` (parts are matched by name:
+  /// hidden parts, colours, targets and the rig keep applying to parts of the same name).
+  bool commitModel(const QString& text, vtkPartitionedDataSetCollection* model);
+  /// True when the document's model is not the file as read (an edit to save as .glb).
+  bool isModelEdited() const { return this->Doc.Model && this->Doc.Model != this->ReadModel; }
+
   /// Auto-rig on a worker thread (section 6); progress and the result come back as signals.
   void startAutoRig();
   /// Stops after the part being rigged; the rig is left as it was.
@@ -150,6 +162,7 @@ public slots:
 
 signals:
   void modelChanged(); ///< a new model: rebuild the tree, reset the camera
+  void partsChanged(); ///< a model edit or its undo: the parts changed, the camera stays
   void sceneChanged(); ///< what the view draws changed (parts, styles, pipeline)
   void rigChanged();   ///< types, mappings or views changed
   void pipelineChanged();
@@ -175,6 +188,8 @@ private:
 
   QString ModelPath;
   vtkSmartPointer<vtkPartitionedDataSetCollection> Source;
+  /// The model as read from ModelPath (Doc.Model differs after a model edit).
+  vtkSmartPointer<vtkPartitionedDataSetCollection> ReadModel;
   vtkSmartPointer<vtkPartitionedDataSetCollection> Processed;
   vtkSmartPointer<vtkPartitionedDataSetCollection> Shown;
   /// What Processed was computed from (reused while only the view changes).

@@ -1,5 +1,7 @@
 #include "qCwStudioWindow.h"
 
+#include "qCwModelingPanel.h"
+
 #include "cwFilterRegistry.h"
 #include "cwIllustrationRenderer.h"
 #include "cwModelRenderer.h"
@@ -222,6 +224,13 @@ qCwStudioWindow::qCwStudioWindow(QWidget* parent)
     [this](const QString& m) { this->statusBar()->showMessage(m, 8000); });
   connect(c, &qCwStudioController::rigProgress, this, &qCwStudioWindow::onRigProgress);
   connect(c, &qCwStudioController::rigFinished, this, &qCwStudioWindow::onRigFinished);
+
+  // Modeling by example (Funkhouser et al. 2004, Fig. 2): a model edit changes the parts but
+  // keeps the camera; the Modeling dock is made after the scene connections above, so its
+  // view overlays are added after each rebuild.
+  connect(c, &qCwStudioController::partsChanged, this, &qCwStudioWindow::refreshTree);
+  connect(c, &qCwStudioController::partsChanged, this, &qCwStudioWindow::refreshTargets);
+  this->addDockWidget(Qt::RightDockWidgetArea, new qCwModelingPanel(this));
 
   QSettings settings;
   this->restoreGeometry(settings.value("window/geometry").toByteArray());

@@ -1,0 +1,740 @@
+#include "qCwModelingController.h"
+
+#include "cwModel.h"
+#include "cwModelReader.h"
+#include "cwModelWriter.h"
+#include "cwShapeSearchModel.h"
+#include "cwSsdDescriptor.h"
+#include "cwVtkErrorCapture.h"
+#include "qCwStudioController.h"
+#include "vtkCwJoinParts.h"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QFileInfo>
+
+#include <vtkAppendPolyData.h>
+#include <vtkCellArray.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkIdList.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+
+#include <chrono>
+#include <cmath>
+
+namespace
+{
+
+double Since(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+/// The polygons of a mesh as indexed triangles (fans), for the scissors.
+cw::IndexedMesh ToIndexedMesh(vtkPolyData* mesh)
+{
+  cw::IndexedMesh m;
+  m.Points.resize(mesh->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    mesh->GetPoint(i, m.Points[i].data());
+  }
+  vtkNew<vtkIdList> ids;
+  vtkCellArray* polys = mesh->GetPolys();
+  for (vtkIdType c = 0; c < polys->GetNumberOfCells(); ++c)
+  {
+    polys->GetCellAtId(c, ids);
+    for (vtkIdType k = 2; k < ids->GetNumberOfIds(); ++k)
+    {
+      m.Triangles.push_back({ { static_cast<int>(ids->GetId(0)),
+        static_cast<int>(ids->GetId(k - 1)), static_cast<int>(ids->GetId(k)) } });
+    }
+  }
+  return m;
+}
+
+/// The triangles labelled `part`, with their points compacted; the source's colour kept.
+vtkSmartPointer<vtkPolyData> PieceMesh(
+  const cw::IndexedMesh& mesh, const std::vector<int>& labels, int part, vtkPolyData* source)
+{
+  std::vector<vtkIdType> map(mesh.Points.size(), -1);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> polys;
+  for (size_t t = 0; t < mesh.Triangles.size(); ++t)
+  {
+    if (labels[t] != part)
+    {
+      continue;
+    }
+    vtkIdType ids[3];
+    for (int c = 0; c < 3; ++c)
+    {
+      const int v = mesh.Triangles[t][c];
+      if (map[v] < 0)
+      {
+        map[v] = points->InsertNextPoint(mesh.Points[v].data());
+      }
+      ids[c] = map[v];
+    }
+    polys->InsertNextCell(3, ids);
+  }
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->SetPoints(points);
+  pd->SetPolys(polys);
+  if (vtkAbstractArray* color = source->GetFieldData()->GetAbstractArray("Color"))
+  {
+    pd->GetFieldData()->AddArray(color);
+  }
+  return pd;
+}
+
+vtkSmartPointer<vtkPolyData> ToPolyData(const cw::SurfaceMesh& s)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  for (const auto& p : s.Points)
+  {
+    points->InsertNextPoint(p.data());
+  }
+  vtkNew<vtkCellArray> polys;
+  for (const auto& t : s.Triangles)
+  {
+    const vtkIdType ids[3] = { t[0], t[1], t[2] };
+    polys->InsertNextCell(3, ids);
+  }
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->SetPoints(points);
+  pd->SetPolys(polys);
+  return pd;
+}
+
+} // namespace
+
+qCwModelingController::qCwModelingController(qCwStudioController* studio, QObject* parent)
+  : QObject(parent)
+  , Studio(studio)
+{
+  // A model edit, its undo or a new model invalidates a scissors session on the old mesh.
+  auto drop = [this]()
+  {
+    if (this->ScissorPart >= 0 &&
+      (!this->Studio->hasModel() ||
+        unsigned(this->ScissorPart) >= this->Studio->partCount() ||
+        cw::GetPartMesh(this->Studio->sourceModel(), this->ScissorPart) != this->ScissorSource))
+    {
+      this->cancelCut();
+    }
+  };
+  connect(studio, &qCwStudioController::partsChanged, this, drop);
+  connect(studio, &qCwStudioController::modelChanged, this, drop);
+}
+
+qCwModelingController::~qCwModelingController()
+{
+  if (this->Worker)
+  {
+    this->Worker->join();
+  }
+}
+
+void qCwModelingController::fail(const QString& title, const QString& message)
+{
+  emit this->errorOccurred(title, message);
+}
+
+bool qCwModelingController::validPart(unsigned int part, const QString& title)
+{
+  if (!this->Studio->hasModel())
+  {
+    this->fail(title, tr("Open a model first."));
+    return false;
+  }
+  if (part >= this->Studio->partCount())
+  {
+    this->fail(title, tr("Select a part first."));
+    return false;
+  }
+  vtkPolyData* mesh = cw::GetPartMesh(this->Studio->sourceModel(), part);
+  if (!mesh || mesh->GetNumberOfPolys() == 0)
+  {
+    this->fail(title, tr("Part '%1' has no triangles.").arg(this->Studio->partName(part)));
+    return false;
+  }
+  return true;
+}
+
+// --- shape database -----------------------------------------------------------------------
+
+bool qCwModelingController::openDatabase(const QString& dir)
+{
+  try
+  {
+    this->Index = std::make_unique<cw::ShapeIndex>(dir.toStdString());
+  }
+  catch (const std::exception& e)
+  {
+    this->fail(tr("Cannot open the shape database"), QString::fromStdString(e.what()));
+    return false;
+  }
+  this->Results.clear();
+  emit this->resultsChanged();
+  emit this->statusMessage(tr("Shape database %1: %2 models").arg(dir).arg(this->Index->Size()));
+  return true;
+}
+
+bool qCwModelingController::searchText(const QString& text, int top)
+{
+  if (!this->Index)
+  {
+    this->fail(tr("Search"), tr("Open a shape database first (cutaway index makes one)."));
+    return false;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  this->Results = this->Index->SearchText(text.toStdString(), top);
+  this->LastSeconds = Since(start);
+  emit this->resultsChanged();
+  emit this->statusMessage(tr("%1 models match '%2'").arg(this->Results.size()).arg(text));
+  return true;
+}
+
+bool qCwModelingController::searchSimilarToPart(unsigned int part, double weight, int top)
+{
+  const QString title = tr("Search for similar parts");
+  if (!this->Index)
+  {
+    this->fail(title, tr("Open a shape database first (cutaway index makes one)."));
+    return false;
+  }
+  if (!this->validPart(part, title))
+  {
+    return false;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  try
+  {
+    vtkPartitionedDataSetCollection* model = this->Studio->sourceModel();
+    const cw::SurfaceMesh mesh =
+      cw::SurfaceFromModel(model, { cw::GetPartName(model, part) }, {});
+    cw::SsdParameters p;
+    p.GridSize = this->Index->GridSize();
+    p.Weight = std::max(1.0, weight);
+    const cw::SsdNormalization n = cw::ComputeSsdNormalization(mesh, p);
+    const cw::SsdGrid grid = cw::ComputeSsdGrid(cw::RasterizeSurface(mesh, n, p), p.Weight);
+    this->Results = this->Index->SearchShape(grid, top);
+  }
+  catch (const std::exception& e)
+  {
+    this->fail(title, QString::fromStdString(e.what()));
+    return false;
+  }
+  this->LastSeconds = Since(start);
+  emit this->resultsChanged();
+  emit this->statusMessage(tr("Models with a part like %1 (weight %2): %3 s")
+                             .arg(this->Studio->partName(part))
+                             .arg(weight)
+                             .arg(this->LastSeconds, 0, 'f', 2));
+  return true;
+}
+
+QString qCwModelingController::resultModelPath(std::size_t r) const
+{
+  if (!this->Index || r >= this->Results.size())
+  {
+    return QString();
+  }
+  const cw::ShapeIndexEntry& e = this->Index->Entries()[this->Results[r].Index];
+  return QDir(QString::fromStdString(this->Index->Root()))
+    .absoluteFilePath(QString::fromStdString(e.Model));
+}
+
+QString qCwModelingController::resultThumbnail(std::size_t r) const
+{
+  if (!this->Index || r >= this->Results.size())
+  {
+    return QString();
+  }
+  return QString::fromStdString(this->Index->ThumbnailPath(this->Results[r].Index));
+}
+
+bool qCwModelingController::openResult(std::size_t r)
+{
+  const QString path = this->resultModelPath(r);
+  if (path.isEmpty())
+  {
+    this->fail(tr("Open result"), tr("No such search result."));
+    return false;
+  }
+  return this->Studio->openModel(path);
+}
+
+// --- clipboard ----------------------------------------------------------------------------
+
+bool qCwModelingController::copyPart(unsigned int part)
+{
+  if (!this->validPart(part, tr("Copy part")))
+  {
+    return false;
+  }
+  this->Clipboard = vtkSmartPointer<vtkPolyData>::New();
+  this->Clipboard->DeepCopy(cw::GetPartMesh(this->Studio->sourceModel(), part));
+  this->ClipboardName = this->Studio->partName(part);
+  emit this->clipboardChanged();
+  emit this->statusMessage(tr("Copied %1").arg(this->ClipboardName));
+  return true;
+}
+
+bool qCwModelingController::copyPartFromFile(const QString& path, const QString& partName)
+{
+  const QString title = tr("Copy part");
+  vtkSmartPointer<vtkPartitionedDataSetCollection> model;
+  try
+  {
+    model = cw::ReadModel(path.toStdString());
+  }
+  catch (const std::exception& e)
+  {
+    this->fail(title, QString::fromStdString(e.what()));
+    return false;
+  }
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  if (!partName.isEmpty())
+  {
+    const int i = cw::FindPart(model, partName.toStdString());
+    if (i < 0)
+    {
+      this->fail(title, tr("%1 has no part named '%2'.").arg(path, partName));
+      return false;
+    }
+    copy->DeepCopy(cw::GetPartMesh(model, i));
+    this->ClipboardName = partName;
+  }
+  else
+  {
+    vtkNew<vtkAppendPolyData> append;
+    for (unsigned int i = 0; i < cw::GetNumberOfParts(model); ++i)
+    {
+      append->AddInputData(cw::GetPartMesh(model, i));
+    }
+    append->Update();
+    copy->DeepCopy(append->GetOutput());
+    this->ClipboardName = QFileInfo(path).completeBaseName();
+  }
+  this->Clipboard = copy;
+  emit this->clipboardChanged();
+  emit this->statusMessage(tr("Copied %1").arg(this->ClipboardName));
+  return true;
+}
+
+int qCwModelingController::pastePart()
+{
+  if (!this->Clipboard)
+  {
+    this->fail(tr("Paste part"), tr("Copy a part first."));
+    return -1;
+  }
+  if (!this->Studio->hasModel())
+  {
+    this->fail(tr("Paste part"), tr("Open a model first."));
+    return -1;
+  }
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->DeepCopy(this->Clipboard);
+  auto model = this->EditedModel({}, { { this->ClipboardName.toStdString(), mesh } });
+  if (!this->Studio->commitModel(tr("Paste %1").arg(this->ClipboardName), model))
+  {
+    return -1;
+  }
+  return int(this->Studio->partCount()) - 1;
+}
+
+// --- model edits --------------------------------------------------------------------------
+
+vtkSmartPointer<vtkPartitionedDataSetCollection> qCwModelingController::EditedModel(
+  const std::vector<std::pair<unsigned int, vtkSmartPointer<vtkPolyData>>>& replace,
+  const std::vector<std::pair<std::string, vtkSmartPointer<vtkPolyData>>>& append) const
+{
+  vtkPartitionedDataSetCollection* model = this->Studio->sourceModel();
+  std::vector<cw::RawPart> parts;
+  for (unsigned int i = 0; i < cw::GetNumberOfParts(model); ++i)
+  {
+    cw::RawPart p;
+    p.Name = cw::GetPartName(model, i);
+    p.Groups = cw::GetPartGroups(model, i);
+    // Unchanged meshes are shared with the previous model (never modified: snapshots share
+    // them); HasColor stays false so BuildModel leaves their field data alone.
+    p.Mesh = cw::GetPartMesh(model, i);
+    bool removed = false;
+    for (const auto& r : replace)
+    {
+      if (r.first == i)
+      {
+        p.Mesh = r.second;
+        removed = !r.second;
+      }
+    }
+    if (!removed)
+    {
+      parts.push_back(p);
+    }
+  }
+  for (const auto& a : append)
+  {
+    cw::RawPart p;
+    p.Name = a.first;
+    p.Mesh = a.second;
+    parts.push_back(p);
+  }
+  return cw::BuildModel(parts);
+}
+
+int qCwModelingController::insertBox(
+  const std::array<double, 3>& centre, const std::array<double, 3>& size, const QString& name)
+{
+  if (!this->Studio->hasModel())
+  {
+    this->fail(tr("Insert box"), tr("Open a model first."));
+    return -1;
+  }
+  if (!(size[0] > 0 && size[1] > 0 && size[2] > 0))
+  {
+    this->fail(tr("Insert box"), tr("The box needs a positive size along each axis."));
+    return -1;
+  }
+  auto model =
+    this->EditedModel({}, { { name.toStdString(), ToPolyData(cw::BoxSurface(centre, size)) } });
+  if (!this->Studio->commitModel(tr("Insert %1").arg(name), model))
+  {
+    return -1;
+  }
+  return int(this->Studio->partCount()) - 1;
+}
+
+bool qCwModelingController::transformPart(
+  unsigned int part, const std::array<double, 16>& m, const QString& text)
+{
+  if (!this->validPart(part, tr("Transform part")))
+  {
+    return false;
+  }
+  vtkPolyData* source = cw::GetPartMesh(this->Studio->sourceModel(), part);
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->DeepCopy(source);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(source->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < source->GetNumberOfPoints(); ++i)
+  {
+    double p[3], q[3];
+    source->GetPoint(i, p);
+    for (int r = 0; r < 3; ++r)
+    {
+      q[r] = m[4 * r] * p[0] + m[4 * r + 1] * p[1] + m[4 * r + 2] * p[2] + m[4 * r + 3];
+    }
+    points->SetPoint(i, q);
+  }
+  mesh->SetPoints(points);
+  // Normals of the old pose are wrong now; the actor recomputes them.
+  mesh->GetPointData()->SetNormals(nullptr);
+  const double det = m[0] * (m[5] * m[10] - m[6] * m[9]) - m[1] * (m[4] * m[10] - m[6] * m[8]) +
+    m[2] * (m[4] * m[9] - m[5] * m[8]);
+  if (det < 0)
+  {
+    vtkNew<vtkCellArray> polys;
+    vtkNew<vtkIdList> ids;
+    for (vtkIdType c = 0; c < source->GetPolys()->GetNumberOfCells(); ++c)
+    {
+      source->GetPolys()->GetCellAtId(c, ids);
+      std::vector<vtkIdType> r(ids->GetNumberOfIds());
+      for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+      {
+        r[k] = ids->GetId(ids->GetNumberOfIds() - 1 - k);
+      }
+      polys->InsertNextCell(vtkIdType(r.size()), r.data());
+    }
+    mesh->SetPolys(polys);
+  }
+  return this->Studio->commitModel(
+    text.isEmpty() ? tr("Transform %1").arg(this->Studio->partName(part)) : text,
+    this->EditedModel({ { part, mesh } }, {}));
+}
+
+bool qCwModelingController::startAlign(unsigned int part, unsigned int target)
+{
+  const QString title = tr("Align");
+  if (this->Worker)
+  {
+    this->fail(title, tr("An alignment is running."));
+    return false;
+  }
+  if (!this->validPart(part, title) || !this->validPart(target, title))
+  {
+    return false;
+  }
+  if (part == target)
+  {
+    this->fail(title, tr("Select another part (or an inserted box) to align to."));
+    return false;
+  }
+  // Plain copies of the two surfaces: the worker touches no VTK object.
+  vtkPartitionedDataSetCollection* model = this->Studio->sourceModel();
+  auto source = std::make_shared<cw::SurfaceMesh>(
+    cw::SurfaceFromPolyData(cw::GetPartMesh(model, part)));
+  auto goal = std::make_shared<cw::SurfaceMesh>(
+    cw::SurfaceFromPolyData(cw::GetPartMesh(model, target)));
+  vtkSmartPointer<vtkPartitionedDataSetCollection> keep = model;
+  const auto start = std::chrono::steady_clock::now();
+  emit this->statusMessage(tr("Aligning %1 to %2...")
+                             .arg(this->Studio->partName(part), this->Studio->partName(target)));
+  this->Worker = std::make_unique<std::thread>(
+    [this, source, goal, part, keep, start]()
+    {
+      auto result = std::make_shared<cw::AlignmentResult>();
+      QString error;
+      try
+      {
+        *result = cw::AlignOptimal(*source, *goal);
+      }
+      catch (const std::exception& e)
+      {
+        error = QString::fromStdString(e.what());
+      }
+      const double seconds = Since(start);
+      QMetaObject::invokeMethod(
+        this,
+        [this, part, result, error, keep, seconds]()
+        {
+          this->LastSeconds = seconds;
+          this->finishAlign(part, result, error, keep);
+        },
+        Qt::QueuedConnection);
+    });
+  return true;
+}
+
+void qCwModelingController::finishAlign(unsigned int part,
+  std::shared_ptr<cw::AlignmentResult> result, const QString& error,
+  vtkPartitionedDataSetCollection* model)
+{
+  this->Worker->join();
+  this->Worker.reset();
+  bool ok = error.isEmpty();
+  if (!ok)
+  {
+    this->fail(tr("Align"), error);
+  }
+  else if (model != this->Studio->sourceModel())
+  {
+    this->fail(tr("Align"), tr("The model changed while aligning; align again."));
+    ok = false;
+  }
+  else
+  {
+    this->LastAlignment = *result;
+    ok = this->transformPart(part, result->Matrix,
+      tr("Align %1 (distance %2)").arg(this->Studio->partName(part)).arg(result->Distance));
+  }
+  emit this->alignmentFinished(ok);
+}
+
+bool qCwModelingController::alignPart(unsigned int part, unsigned int target)
+{
+  bool ok = false;
+  bool done = false;
+  auto c = connect(this, &qCwModelingController::alignmentFinished, this,
+    [&](bool success)
+    {
+      ok = success;
+      done = true;
+    });
+  if (this->startAlign(part, target))
+  {
+    while (!done)
+    {
+      QCoreApplication::processEvents(QEventLoop::AllEvents | QEventLoop::WaitForMoreEvents, 50);
+    }
+  }
+  disconnect(c);
+  return ok;
+}
+
+bool qCwModelingController::joinParts(unsigned int a, unsigned int b, double smoothingDistance)
+{
+  const QString title = tr("Join");
+  if (!this->validPart(a, title) || !this->validPart(b, title))
+  {
+    return false;
+  }
+  if (a == b)
+  {
+    this->fail(title, tr("Select two different parts."));
+    return false;
+  }
+  vtkPartitionedDataSetCollection* model = this->Studio->sourceModel();
+  const auto start = std::chrono::steady_clock::now();
+  vtkNew<vtkCwJoinParts> join;
+  vtkNew<cw::VtkErrorCapture> errors;
+  errors->Watch(join);
+  join->SetInputData(cw::GetPartMesh(model, a));
+  join->SetPartBData(cw::GetPartMesh(model, b));
+  join->SetSmoothingDistance(smoothingDistance);
+  join->Update();
+  if (errors->Errors > 0 || join->GetOutput()->GetNumberOfPolys() == 0)
+  {
+    this->fail(title,
+      tr("Cannot join %1 and %2: %3")
+        .arg(this->Studio->partName(a), this->Studio->partName(b),
+          QString::fromStdString(
+            errors->First.empty() ? std::string("no joined surface") : errors->First)));
+    return false;
+  }
+  auto joined = vtkSmartPointer<vtkPolyData>::New();
+  joined->DeepCopy(join->GetOutput());
+  if (vtkAbstractArray* color = cw::GetPartMesh(model, a)->GetFieldData()->GetAbstractArray("Color"))
+  {
+    joined->GetFieldData()->AddArray(color);
+  }
+  this->LastSeconds = Since(start);
+  return this->Studio->commitModel(
+    tr("Join %1 and %2").arg(this->Studio->partName(a), this->Studio->partName(b)),
+    this->EditedModel({ { a, joined }, { b, nullptr } }, {}));
+}
+
+bool qCwModelingController::removePart(unsigned int part)
+{
+  if (!this->validPart(part, tr("Remove part")))
+  {
+    return false;
+  }
+  if (this->Studio->partCount() == 1)
+  {
+    this->fail(tr("Remove part"), tr("A model keeps at least one part."));
+    return false;
+  }
+  return this->Studio->commitModel(tr("Remove %1").arg(this->Studio->partName(part)),
+    this->EditedModel({ { part, nullptr } }, {}));
+}
+
+bool qCwModelingController::saveGlb(const QString& path)
+{
+  if (!this->Studio->hasModel())
+  {
+    this->fail(tr("Save model"), tr("Open a model first."));
+    return false;
+  }
+  try
+  {
+    cw::WriteGlb(this->Studio->sourceModel(), path.toStdString());
+  }
+  catch (const std::exception& e)
+  {
+    this->fail(tr("Cannot save the model"), QString::fromStdString(e.what()));
+    return false;
+  }
+  emit this->statusMessage(tr("Model saved to %1").arg(path));
+  return true;
+}
+
+// --- scissors -----------------------------------------------------------------------------
+
+bool qCwModelingController::scissorStroke(unsigned int part, const cw::Stroke& stroke)
+{
+  const QString title = tr("Scissors");
+  if (!this->validPart(part, title))
+  {
+    return false;
+  }
+  vtkPolyData* mesh = cw::GetPartMesh(this->Studio->sourceModel(), part);
+  const auto start = std::chrono::steady_clock::now();
+  try
+  {
+    const bool overDraw = this->Scissors && this->ScissorPart == int(part) &&
+      this->ScissorSource == mesh && !this->Scissors->GetContour().empty();
+    if (!overDraw)
+    {
+      this->ScissorMesh = ToIndexedMesh(mesh);
+      this->Scissors =
+        std::make_unique<cw::IntelligentScissors>(this->ScissorMesh, cw::ScissorParameters{});
+      this->ScissorPart = int(part);
+      this->ScissorSource = mesh;
+      this->Scissors->Cut(stroke);
+    }
+    else
+    {
+      this->Scissors->OverDraw(stroke);
+    }
+  }
+  catch (const std::exception& e)
+  {
+    this->fail(title, QString::fromStdString(e.what()));
+    return false;
+  }
+  this->ProposedCut.clear();
+  const cw::ScissorGraph& g = this->Scissors->GetGraph();
+  for (int v : this->Scissors->GetContour())
+  {
+    this->ProposedCut.push_back(g.Points[v]);
+  }
+  this->LastSeconds = Since(start);
+  emit this->scissorsChanged();
+  emit this->statusMessage(tr("Proposed cut: %1 vertices (%2 s); Accept, or draw over it")
+                             .arg(this->ProposedCut.size())
+                             .arg(this->LastSeconds, 0, 'f', 2));
+  return true;
+}
+
+bool qCwModelingController::acceptCut()
+{
+  const QString title = tr("Accept cut");
+  if (!this->Scissors || this->ProposedCut.empty() || !this->validPart(this->ScissorPart, title))
+  {
+    this->fail(title, tr("Draw a stroke across a part first."));
+    return false;
+  }
+  const cw::ScissorResult r = this->Scissors->Split();
+  if (r.NumberOfParts < 2)
+  {
+    this->fail(title, tr("The cut does not split the part (a cut around a hole?)."));
+    return false;
+  }
+  const unsigned int part = unsigned(this->ScissorPart);
+  const std::string name = this->Studio->partName(part).toStdString();
+  std::vector<std::pair<std::string, vtkSmartPointer<vtkPolyData>>> pieces;
+  for (int k = 0; k < r.NumberOfParts; ++k)
+  {
+    pieces.emplace_back(name + "." + std::to_string(k + 1),
+      PieceMesh(this->ScissorMesh, r.TriangleParts, k, this->ScissorSource));
+  }
+  auto clip = vtkSmartPointer<vtkPolyData>::New();
+  clip->DeepCopy(pieces.front().second);
+  const QString clipName = QString::fromStdString(pieces.front().first);
+  auto model = this->EditedModel({ { part, nullptr } }, pieces);
+  if (!this->Studio->commitModel(
+        tr("Scissors: %1 into %2 parts").arg(QString::fromStdString(name)).arg(r.NumberOfParts),
+        model))
+  {
+    return false;
+  }
+  this->cancelCut();
+  this->Clipboard = clip;
+  this->ClipboardName = clipName;
+  emit this->clipboardChanged();
+  return true;
+}
+
+void qCwModelingController::cancelCut()
+{
+  const bool had = this->Scissors != nullptr;
+  this->Scissors.reset();
+  this->ScissorMesh = cw::IndexedMesh();
+  this->ScissorSource = nullptr;
+  this->ScissorPart = -1;
+  this->ProposedCut.clear();
+  if (had)
+  {
+    emit this->scissorsChanged();
+  }
+}

@@ -1,0 +1,144 @@
+// The modeling-by-example session of the studio (Funkhouser et al. 2004, Fig. 2 and sections
+// 3-6), as a non-widget controller beside qCwStudioController: search the shape database by
+// text or by a part of the current model (part-in-whole, 7.2), open a result, copy a part
+// (from the model, a search result or the scissors), paste it as a new part, insert a box,
+// align a part to a part or a box (6.1, vtkCwOptimalAligner's kernel on a worker thread),
+// transform it (the gizmo's matrix), join two parts along open boundaries (6.2), cut a part
+// with the intelligent scissors (section 4: stroke, over-draw, accept), save a multi-part
+// .glb. Every model edit is one undoable document edit (qCwStudioController::commitModel):
+// the document holds the model, so undo/redo of every step is the studio's snapshot undo.
+#ifndef qCwModelingController_h
+#define qCwModelingController_h
+
+#include "cwIntelligentScissors.h"
+#include "cwOptimalAlignment.h"
+#include "cwShapeIndex.h"
+#include "cwStroke.h"
+
+#include <QObject>
+#include <QString>
+#include <QStringList>
+
+#include <vtkPartitionedDataSetCollection.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+
+#include <array>
+#include <atomic>
+#include <memory>
+#include <thread>
+#include <vector>
+
+class qCwStudioController;
+
+class qCwModelingController : public QObject
+{
+  Q_OBJECT
+public:
+  explicit qCwModelingController(qCwStudioController* studio, QObject* parent = nullptr);
+  ~qCwModelingController() override;
+
+  qCwStudioController* studio() const { return this->Studio; }
+
+  // --- shape database (section 7) ---------------------------------------------------------
+  /// Opens a database made by `cutaway index`; false (errorOccurred) when it cannot be read.
+  bool openDatabase(const QString& dir);
+  const cw::ShapeIndex* database() const { return this->Index.get(); }
+  /// Text search over the models' keywords; the results replace results().
+  bool searchText(const QString& text, int top = 12);
+  /// Part-in-whole shape search: the whole current model as the query, the faces of `part`
+  /// weighted by `weight` (section 7.2; 1 = the whole model, unweighted).
+  bool searchSimilarToPart(unsigned int part, double weight = 10.0, int top = 12);
+  const std::vector<cw::ShapeSearchResult>& results() const { return this->Results; }
+  /// Full path of the model of result r (the database's root + its relative path).
+  QString resultModelPath(std::size_t r) const;
+  /// Full path of its thumbnail, or "".
+  QString resultThumbnail(std::size_t r) const;
+  /// Opens result r as the current model (resets the document, like File > Open).
+  bool openResult(std::size_t r);
+
+  // --- clipboard --------------------------------------------------------------------------
+  /// Copies part i of the current model.
+  bool copyPart(unsigned int part);
+  /// Copies a part of another model file (a search result): by name, or the whole model
+  /// merged into one part when partName is empty.
+  bool copyPartFromFile(const QString& model, const QString& partName);
+  bool hasClipboard() const { return this->Clipboard != nullptr; }
+  QString clipboardName() const { return this->ClipboardName; }
+  /// Pastes the clipboard as a new part (a deep copy, so it can be moved alone); returns its
+  /// index or -1.
+  int pastePart();
+
+  // --- model edits (each one undoable) ------------------------------------------------------
+  /// A box part (12 outward triangles, cw::BoxSurface): the placeholder of Fig. 2 (b), (e).
+  int insertBox(const std::array<double, 3>& centre, const std::array<double, 3>& size,
+    const QString& name = QStringLiteral("box"));
+  /// Maps the part's points by the row-major 4x4 matrix (triangles reversed when it mirrors).
+  bool transformPart(unsigned int part, const std::array<double, 16>& matrix,
+    const QString& text = QString());
+  /// Optimal alignment (section 6.1) of `part` onto `target` (a part or an inserted box), on a
+  /// worker thread; alignmentFinished reports; the move is one undoable edit.
+  bool startAlign(unsigned int part, unsigned int target);
+  bool isAligning() const { return this->Worker != nullptr; }
+  /// Runs startAlign and waits for it (the CLI-like path for tests and scripts).
+  bool alignPart(unsigned int part, unsigned int target);
+  const cw::AlignmentResult& lastAlignment() const { return this->LastAlignment; }
+  /// Joins part b onto part a along their closest open boundary loops (section 6.2): a
+  /// becomes the joined part, b is removed.
+  bool joinParts(unsigned int a, unsigned int b, double smoothingDistance = 0.0);
+  bool removePart(unsigned int part);
+  /// Writes the current model (after model edits, before pipeline steps) as a multi-part
+  /// .glb (atomic).
+  bool saveGlb(const QString& path);
+
+  // --- intelligent scissors (section 4) ----------------------------------------------------
+  /// The first stroke on a part proposes the least-cost closed cut (4.2); a further stroke
+  /// on the same part over-draws it (4.3). The proposal is proposedCut(); nothing is edited
+  /// until acceptCut().
+  bool scissorStroke(unsigned int part, const cw::Stroke& stroke);
+  bool hasProposedCut() const { return !this->ProposedCut.empty(); }
+  int scissorPart() const { return this->ScissorPart; }
+  /// The proposed contour, closed (first point not repeated).
+  const std::vector<std::array<double, 3>>& proposedCut() const { return this->ProposedCut; }
+  /// Splits the part along the proposed cut: its pieces become parts "<name>.<k>" (largest
+  /// first), one undoable edit. The first piece also goes to the clipboard (copy a cut part).
+  bool acceptCut();
+  void cancelCut();
+
+  /// Seconds of the last search, alignment, join or scissors step (for the session figures).
+  double lastSeconds() const { return this->LastSeconds; }
+
+signals:
+  void resultsChanged();
+  void clipboardChanged();
+  void scissorsChanged(); ///< the proposal changed (drawn on the mesh) or was cleared
+  void alignmentFinished(bool ok);
+  void errorOccurred(const QString& title, const QString& message);
+  void statusMessage(const QString& message);
+
+private:
+  /// The current model with part i's mesh replaced (nullptr: removed) and parts appended.
+  vtkSmartPointer<vtkPartitionedDataSetCollection> EditedModel(
+    const std::vector<std::pair<unsigned int, vtkSmartPointer<vtkPolyData>>>& replace,
+    const std::vector<std::pair<std::string, vtkSmartPointer<vtkPolyData>>>& append) const;
+  bool validPart(unsigned int part, const QString& title);
+  void fail(const QString& title, const QString& message);
+  void finishAlign(unsigned int part, std::shared_ptr<cw::AlignmentResult> result,
+    const QString& error, vtkPartitionedDataSetCollection* model);
+
+  qCwStudioController* Studio;
+  std::unique_ptr<cw::ShapeIndex> Index;
+  std::vector<cw::ShapeSearchResult> Results;
+  vtkSmartPointer<vtkPolyData> Clipboard;
+  QString ClipboardName;
+  std::unique_ptr<cw::IntelligentScissors> Scissors;
+  cw::IndexedMesh ScissorMesh;
+  vtkPolyData* ScissorSource = nullptr; ///< the mesh the scissors were built on
+  int ScissorPart = -1;
+  std::vector<std::array<double, 3>> ProposedCut;
+  cw::AlignmentResult LastAlignment;
+  double LastSeconds = 0.0;
+  std::unique_ptr<std::thread> Worker;
+};
+
+#endif

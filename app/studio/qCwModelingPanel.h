@@ -1,0 +1,91 @@
+// The studio's "Modeling" dock (Funkhouser et al. 2004, Fig. 2): the search panel (text query,
+// part-in-whole search with a weight, a thumbnail grid of the results, open or copy from a
+// result), the clipboard (copy, paste), insert box, align, the affine gizmo (vtkBoxWidget2 on
+// the selected part; the move is applied to the part's points on release), join, save .glb,
+// and the intelligent-scissors tool in the view (a visible brush, the stroke, the proposed cut
+// drawn on the mesh, Accept or over-draw). Every action calls qCwModelingController; the view
+// overlays are drawn here.
+#ifndef qCwModelingPanel_h
+#define qCwModelingPanel_h
+
+#include "qCwModelingController.h"
+
+#include <QDockWidget>
+
+#include <vtkActor.h>
+#include <vtkActor2D.h>
+#include <vtkBoxWidget2.h>
+#include <vtkCallbackCommand.h>
+#include <vtkSmartPointer.h>
+
+#include <array>
+#include <vector>
+
+class QComboBox;
+class QDoubleSpinBox;
+class QLineEdit;
+class QListWidget;
+class QPushButton;
+class QSpinBox;
+class qCwStudioWindow;
+class vtkObject;
+
+class qCwModelingPanel : public QDockWidget
+{
+  Q_OBJECT
+public:
+  explicit qCwModelingPanel(qCwStudioWindow* window);
+  ~qCwModelingPanel() override;
+
+  qCwModelingController* modeling() { return this->Modeling; }
+  QLineEdit* searchEdit() { return this->SearchEdit; }
+  QListWidget* resultGrid() { return this->Results; }
+  QPushButton* scissorsButton() { return this->ScissorsButton; }
+  QPushButton* acceptCutButton() { return this->AcceptButton; }
+  QSpinBox* brushRadius() { return this->BrushRadius; }
+  QPushButton* gizmoButton() { return this->GizmoButton; }
+  vtkBoxWidget2* gizmo() { return this->Gizmo; }
+  /// The part selected in the part tree, or -1.
+  int selectedPart() const;
+  /// The stroke drawn last (view camera, view size, centreline in pixels, brush radius).
+  const cw::Stroke& lastStroke() const { return this->Stroke; }
+  /// The view's current camera as a cw::CameraParameters.
+  cw::CameraParameters viewCamera() const;
+
+private:
+  void buildSearch(class QVBoxLayout* layout);
+  void buildTools(class QVBoxLayout* layout);
+  void refreshResults();
+  void refreshPartChoices();
+  void refreshOverlays(); ///< re-adds the overlays after the window rebuilt its scene
+  void placeGizmo();
+  void gizmoReleased();
+  static void OnViewEvent(vtkObject* caller, unsigned long event, void* self, void* data);
+  void viewEvent(unsigned long event);
+
+  qCwStudioWindow* Window;
+  qCwModelingController* Modeling;
+  QLineEdit* SearchEdit = nullptr;
+  QListWidget* Results = nullptr;
+  QComboBox* ResultParts = nullptr;
+  QDoubleSpinBox* Weight = nullptr;
+  QComboBox* OtherPart = nullptr;
+  QPushButton* ScissorsButton = nullptr;
+  QPushButton* AcceptButton = nullptr;
+  QPushButton* GizmoButton = nullptr;
+  QSpinBox* BrushRadius = nullptr;
+
+  vtkSmartPointer<vtkCallbackCommand> ViewObserver;
+  vtkSmartPointer<vtkActor2D> Brush;     ///< the brush circle under the mouse
+  vtkSmartPointer<vtkActor2D> StrokeLine; ///< the stroke being drawn
+  vtkSmartPointer<vtkActor> CutLine;     ///< the proposed cut on the mesh
+  vtkSmartPointer<vtkBoxWidget2> Gizmo;
+  vtkSmartPointer<vtkCallbackCommand> GizmoObserver;
+  int GizmoPart = -1;
+  bool Drawing = false;
+  std::vector<std::array<double, 2>> Points; ///< stroke, VTK display pixels (lower-left)
+  std::array<double, 2> Mouse{ { -1000, -1000 } };
+  cw::Stroke Stroke;
+};
+
+#endif
