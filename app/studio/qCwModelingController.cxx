@@ -122,8 +122,7 @@ qCwModelingController::qCwModelingController(qCwStudioController* studio, QObjec
   auto drop = [this]()
   {
     if (this->ScissorPart >= 0 &&
-      (!this->Studio->hasModel() ||
-        unsigned(this->ScissorPart) >= this->Studio->partCount() ||
+      (!this->Studio->hasModel() || unsigned(this->ScissorPart) >= this->Studio->partCount() ||
         cw::GetPartMesh(this->Studio->sourceModel(), this->ScissorPart) != this->ScissorSource))
     {
       this->cancelCut();
@@ -217,8 +216,7 @@ bool qCwModelingController::searchSimilarToPart(unsigned int part, double weight
   try
   {
     vtkPartitionedDataSetCollection* model = this->Studio->sourceModel();
-    const cw::SurfaceMesh mesh =
-      cw::SurfaceFromModel(model, { cw::GetPartName(model, part) }, {});
+    const cw::SurfaceMesh mesh = cw::SurfaceFromModel(model, { cw::GetPartName(model, part) }, {});
     cw::SsdParameters p;
     p.GridSize = this->Index->GridSize();
     p.Weight = std::max(1.0, weight);
@@ -481,14 +479,14 @@ bool qCwModelingController::startAlign(unsigned int part, unsigned int target)
   }
   // Plain copies of the two surfaces: the worker touches no VTK object.
   vtkPartitionedDataSetCollection* model = this->Studio->sourceModel();
-  auto source = std::make_shared<cw::SurfaceMesh>(
-    cw::SurfaceFromPolyData(cw::GetPartMesh(model, part)));
-  auto goal = std::make_shared<cw::SurfaceMesh>(
-    cw::SurfaceFromPolyData(cw::GetPartMesh(model, target)));
+  auto source =
+    std::make_shared<cw::SurfaceMesh>(cw::SurfaceFromPolyData(cw::GetPartMesh(model, part)));
+  auto goal =
+    std::make_shared<cw::SurfaceMesh>(cw::SurfaceFromPolyData(cw::GetPartMesh(model, target)));
   vtkSmartPointer<vtkPartitionedDataSetCollection> keep = model;
   const auto start = std::chrono::steady_clock::now();
-  emit this->statusMessage(tr("Aligning %1 to %2...")
-                             .arg(this->Studio->partName(part), this->Studio->partName(target)));
+  emit this->statusMessage(
+    tr("Aligning %1 to %2...").arg(this->Studio->partName(part), this->Studio->partName(target)));
   this->Worker = std::make_unique<std::thread>(
     [this, source, goal, part, keep, start]()
     {
@@ -536,6 +534,15 @@ void qCwModelingController::finishAlign(unsigned int part,
     this->LastAlignment = *result;
     ok = this->transformPart(part, result->Matrix,
       tr("Align %1 (distance %2)").arg(this->Studio->partName(part)).arg(result->Distance));
+    if (ok)
+    {
+      emit this->statusMessage(tr("Aligned %1: SSD distance %2, scale %3%4, %5 s")
+                                 .arg(this->Studio->partName(part))
+                                 .arg(result->Distance, 0, 'g', 3)
+                                 .arg(result->Scale, 0, 'g', 3)
+                                 .arg(result->Mirror ? tr(", mirrored") : QString())
+                                 .arg(this->LastSeconds, 0, 'f', 2));
+    }
   }
   emit this->alignmentFinished(ok);
 }
@@ -593,7 +600,8 @@ bool qCwModelingController::joinParts(unsigned int a, unsigned int b, double smo
   }
   auto joined = vtkSmartPointer<vtkPolyData>::New();
   joined->DeepCopy(join->GetOutput());
-  if (vtkAbstractArray* color = cw::GetPartMesh(model, a)->GetFieldData()->GetAbstractArray("Color"))
+  if (vtkAbstractArray* color =
+        cw::GetPartMesh(model, a)->GetFieldData()->GetAbstractArray("Color"))
   {
     joined->GetFieldData()->AddArray(color);
   }

@@ -74,8 +74,8 @@ public:
   int insertBox(const std::array<double, 3>& centre, const std::array<double, 3>& size,
     const QString& name = QStringLiteral("box"));
   /// Maps the part's points by the row-major 4x4 matrix (triangles reversed when it mirrors).
-  bool transformPart(unsigned int part, const std::array<double, 16>& matrix,
-    const QString& text = QString());
+  bool transformPart(
+    unsigned int part, const std::array<double, 16>& matrix, const QString& text = QString());
   /// Optimal alignment (section 6.1) of `part` onto `target` (a part or an inserted box), on a
   /// worker thread; alignmentFinished reports; the move is one undoable edit.
   bool startAlign(unsigned int part, unsigned int target);

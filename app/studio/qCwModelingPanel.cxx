@@ -103,14 +103,26 @@ qCwModelingPanel::qCwModelingPanel(qCwStudioWindow* window)
   this->setWidget(body);
 
   qCwStudioController* c = window->controller();
-  connect(this->Modeling, &qCwModelingController::errorOccurred, c,
-    &qCwStudioController::errorOccurred);
-  connect(this->Modeling, &qCwModelingController::statusMessage, c,
-    &qCwStudioController::statusMessage);
+  connect(
+    this->Modeling, &qCwModelingController::errorOccurred, c, &qCwStudioController::errorOccurred);
+  connect(
+    this->Modeling, &qCwModelingController::statusMessage, c, &qCwStudioController::statusMessage);
   connect(this->Modeling, &qCwModelingController::resultsChanged, this,
     &qCwModelingPanel::refreshResults);
   connect(c, &qCwStudioController::modelChanged, this, &qCwModelingPanel::refreshPartChoices);
   connect(c, &qCwStudioController::partsChanged, this, &qCwModelingPanel::refreshPartChoices);
+  connect(c, &qCwStudioController::partsChanged, this, &qCwModelingPanel::restoreSelection);
+  connect(c, &qCwStudioController::modelChanged, this,
+    [this]() { this->PartsBefore = this->Window->controller()->partCount(); });
+  connect(window->partTree(), &QTreeWidget::currentItemChanged, this,
+    [this]()
+    {
+      const int part = this->selectedPart();
+      if (part >= 0)
+      {
+        this->SelectedName = this->Window->controller()->partName(part);
+      }
+    });
   // Connected after the window's own slot: the window clears the renderer, then the overlays
   // are added again.
   connect(c, &qCwStudioController::sceneChanged, this, &qCwModelingPanel::refreshOverlays);
@@ -132,6 +144,7 @@ qCwModelingPanel::qCwModelingPanel(qCwStudioWindow* window)
   this->ViewObserver->SetCallback(&qCwModelingPanel::OnViewEvent);
   this->ViewObserver->SetClientData(this);
   vtkRenderWindowInteractor* iren = window->renderWindow()->GetInteractor();
+  this->Interactor = iren;
   // Above the window's click observer (1.0) and the camera style (0): while the scissors are
   // on, a drag paints instead of turning the camera.
   for (unsigned long e : { vtkCommand::LeftButtonPressEvent, vtkCommand::LeftButtonReleaseEvent,
@@ -145,22 +158,26 @@ qCwModelingPanel::qCwModelingPanel(qCwStudioWindow* window)
   this->Gizmo->SetPriority(3.0);
   vtkNew<vtkBoxRepresentation> rep;
   rep->SetPlaceFactor(1.0);
+  // VTK's white outline and handles vanish on the studio's white background.
+  rep->GetOutlineProperty()->SetColor(0.15, 0.15, 0.15);
+  rep->GetOutlineProperty()->SetLineWidth(1.5);
+  rep->GetHandleProperty()->SetColor(0.1, 0.4, 1.0);
+  rep->GetSelectedHandleProperty()->SetColor(1.0, 0.5, 0.0);
   this->Gizmo->SetRepresentation(rep);
   this->Gizmo->SetRotationEnabled(true);
   this->Gizmo->SetScalingEnabled(true);
   this->Gizmo->SetTranslationEnabled(true);
   this->GizmoObserver = vtkSmartPointer<vtkCallbackCommand>::New();
   this->GizmoObserver->SetClientData(this);
-  this->GizmoObserver->SetCallback(
-    [](vtkObject*, unsigned long, void* self, void*)
+  this->GizmoObserver->SetCallback([](vtkObject*, unsigned long, void* self, void*)
     { static_cast<qCwModelingPanel*>(self)->gizmoReleased(); });
   this->Gizmo->AddObserver(vtkCommand::EndInteractionEvent, this->GizmoObserver);
 }
 
 qCwModelingPanel::~qCwModelingPanel()
 {
-  this->Gizmo->Off();
-  this->Window->renderWindow()->GetInteractor()->RemoveObserver(this->ViewObserver);
+  this->Gizmo->EnabledOff();
+  this->Interactor->RemoveObserver(this->ViewObserver);
 }
 
 void qCwModelingPanel::buildSearch(QVBoxLayout* layout)
@@ -201,8 +218,9 @@ void qCwModelingPanel::buildSearch(QVBoxLayout* layout)
   this->Weight->setValue(10.0);
   this->Weight->setToolTip(tr("Weight of the selected part's faces (section 7.2)"));
   connect(like, &QPushButton::clicked, this,
-    [this]()
-    { this->Modeling->searchSimilarToPart(unsigned(this->selectedPart()), this->Weight->value()); });
+    [this]() {
+      this->Modeling->searchSimilarToPart(unsigned(this->selectedPart()), this->Weight->value());
+    });
   similar->addWidget(like, 1);
   similar->addWidget(new QLabel(tr("weight"), box));
   similar->addWidget(this->Weight);
@@ -230,9 +248,9 @@ void qCwModelingPanel::buildSearch(QVBoxLayout* layout)
       }
       try
       {
-        auto model = cw::ReadModel(
-          this->Modeling->resultModelPath(std::size_t(item->data(ResultRole).toInt()))
-            .toStdString());
+        auto model =
+          cw::ReadModel(this->Modeling->resultModelPath(std::size_t(item->data(ResultRole).toInt()))
+                          .toStdString());
         for (unsigned int i = 0; i < cw::GetNumberOfParts(model); ++i)
         {
           this->ResultParts->addItem(QString::fromStdString(cw::GetPartName(model, i)));
@@ -318,7 +336,8 @@ void qCwModelingPanel::buildTools(QVBoxLayout* layout)
         { { std::max(1e-6, (b[1] - b[0]) / 2), std::max(1e-6, (b[3] - b[2]) / 2),
           std::max(1e-6, (b[5] - b[4]) / 2) } });
     });
-  connect(remove, &QPushButton::clicked, this, [this, m]() { m->removePart(this->selectedPart()); });
+  connect(
+    remove, &QPushButton::clicked, this, [this, m]() { m->removePart(this->selectedPart()); });
   row1->addWidget(copy);
   row1->addWidget(paste);
   row1->addWidget(insert);
@@ -328,13 +347,15 @@ void qCwModelingPanel::buildTools(QVBoxLayout* layout)
   auto* row2 = new QHBoxLayout();
   this->OtherPart = new QComboBox(box);
   this->OtherPart->setObjectName("otherPart");
-  this->OtherPart->setToolTip(tr("The part (or box) to align the selected part to, or join it with"));
+  this->OtherPart->setToolTip(
+    tr("The part (or box) to align the selected part to, or join it with"));
   QPushButton* align = button("alignPart", tr("Align to"));
   QPushButton* join = button("joinParts", tr("Join with"));
   connect(align, &QPushButton::clicked, this,
     [this, m]() { m->startAlign(this->selectedPart(), this->OtherPart->currentIndex()); });
   connect(m, &qCwModelingController::alignmentFinished, align, &QPushButton::setEnabled);
-  connect(align, &QPushButton::clicked, align, [align, m]() { align->setEnabled(!m->isAligning()); });
+  connect(
+    align, &QPushButton::clicked, align, [align, m]() { align->setEnabled(!m->isAligning()); });
   connect(join, &QPushButton::clicked, this,
     [this, m]() { m->joinParts(this->selectedPart(), this->OtherPart->currentIndex()); });
   row2->addWidget(align);
@@ -469,6 +490,26 @@ void qCwModelingPanel::refreshPartChoices()
   }
 }
 
+void qCwModelingPanel::restoreSelection()
+{
+  qCwStudioController* c = this->Window->controller();
+  const unsigned int n = c->partCount();
+  int part = -1;
+  if (n > this->PartsBefore && n > 0)
+  {
+    part = int(n) - 1; // pasted, inserted or cut: the new part, ready to align or move
+  }
+  else if (!this->SelectedName.isEmpty())
+  {
+    part = cw::FindPart(c->sourceModel(), this->SelectedName.toStdString());
+  }
+  this->PartsBefore = n;
+  if (QTreeWidgetItem* item = part >= 0 ? this->Window->partItem(unsigned(part)) : nullptr)
+  {
+    this->Window->partTree()->setCurrentItem(item);
+  }
+}
+
 void qCwModelingPanel::refreshOverlays()
 {
   vtkRenderer* ren = this->Window->renderer();
@@ -492,9 +533,9 @@ void qCwModelingPanel::refreshOverlays()
     double b[6];
     cw::GetPartMesh(this->Window->controller()->sourceModel(), this->Modeling->scissorPart())
       ->GetBounds(b);
-    const double lift =
-      2e-3 * std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
-               (b[5] - b[4]) * (b[5] - b[4]));
+    const double lift = 2e-3 *
+      std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+        (b[5] - b[4]) * (b[5] - b[4]));
     for (auto& p : cut)
     {
       double d[3] = { eye[0] - p[0], eye[1] - p[1], eye[2] - p[2] };

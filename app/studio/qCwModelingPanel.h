@@ -16,6 +16,7 @@
 #include <vtkActor2D.h>
 #include <vtkBoxWidget2.h>
 #include <vtkCallbackCommand.h>
+#include <vtkRenderWindowInteractor.h>
 #include <vtkSmartPointer.h>
 
 #include <array>
@@ -57,6 +58,8 @@ private:
   void buildTools(class QVBoxLayout* layout);
   void refreshResults();
   void refreshPartChoices();
+  /// After a model edit: selects the part selected before (by name), or a part just added.
+  void restoreSelection();
   void refreshOverlays(); ///< re-adds the overlays after the window rebuilt its scene
   void placeGizmo();
   void gizmoReleased();
@@ -75,13 +78,17 @@ private:
   QPushButton* GizmoButton = nullptr;
   QSpinBox* BrushRadius = nullptr;
 
+  /// Kept: the window's members go before its child docks.
+  vtkSmartPointer<vtkRenderWindowInteractor> Interactor;
   vtkSmartPointer<vtkCallbackCommand> ViewObserver;
-  vtkSmartPointer<vtkActor2D> Brush;     ///< the brush circle under the mouse
+  vtkSmartPointer<vtkActor2D> Brush;      ///< the brush circle under the mouse
   vtkSmartPointer<vtkActor2D> StrokeLine; ///< the stroke being drawn
-  vtkSmartPointer<vtkActor> CutLine;     ///< the proposed cut on the mesh
+  vtkSmartPointer<vtkActor> CutLine;      ///< the proposed cut on the mesh
   vtkSmartPointer<vtkBoxWidget2> Gizmo;
   vtkSmartPointer<vtkCallbackCommand> GizmoObserver;
   int GizmoPart = -1;
+  QString SelectedName; ///< the part selected before a model edit rebuilt the tree
+  unsigned int PartsBefore = 0;
   bool Drawing = false;
   std::vector<std::array<double, 2>> Points; ///< stroke, VTK display pixels (lower-left)
   std::array<double, 2> Mouse{ { -1000, -1000 } };

@@ -11,3 +11,14 @@ target_compile_definitions(test_studio PRIVATE
 add_dependencies(test_studio cutaway)
 vtk_module_autoinit(TARGETS test_studio MODULES ${VTK_LIBRARIES})
 gtest_discover_tests(test_studio DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui TIMEOUT 300)
+
+# The modeling-by-example session (issues 8, 9, 10): paste, align to a box, join, undo, save
+# .glb; scissors; the search panel. Label gui.
+add_executable(test_modeling test_modeling.cxx)
+target_link_libraries(test_modeling PRIVATE cwstudio Qt5::Test GTest::gtest VTK::FiltersSources
+  VTK::FiltersCore VTK::FiltersGeneral)
+target_include_directories(test_modeling PRIVATE ${CUTAWAY_TESTS_DIR}/common)
+target_compile_definitions(test_modeling PRIVATE CUTAWAY_BINARY_DIR="${CMAKE_BINARY_DIR}"
+  CUTAWAY_SHARED_DATA="${CUTAWAY_SHARED_DATA}")
+vtk_module_autoinit(TARGETS test_modeling MODULES ${VTK_LIBRARIES})
+gtest_discover_tests(test_modeling DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui TIMEOUT 300)

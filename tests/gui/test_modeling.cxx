@@ -1,0 +1,557 @@
+// GUI tests of the modeling-by-example session in Cutaway Studio (Funkhouser et al. 2004,
+// Fig. 2; issues 8, 9, 10): the real main window under the private Xvfb, driven with
+// synthesized mouse and key events (QTest). No sleeps: events are processed until a
+// condition holds, with a timeout that fails the test. Screenshots go to
+// build/test-output/gui/; the time of each session step is printed (and recorded as a test
+// property) for the session figures.
+#include "cwDisplay.h"
+#include "cwModel.h"
+#include "cwModelReader.h"
+#include "cwModelRenderer.h"
+#include "cwModelWriter.h"
+#include "cwScissorShapes.h"
+#include "cwShapeIndex.h"
+#include "cwTestUtil.h"
+#include "qCwModelingPanel.h"
+#include "qCwStudioController.h"
+#include "qCwStudioWindow.h"
+
+#include <QApplication>
+#include <QComboBox>
+#include <QElapsedTimer>
+#include <QFileInfo>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QPushButton>
+#include <QSettings>
+#include <QSurfaceFormat>
+#include <QTest>
+#include <QTreeWidget>
+
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkBoxRepresentation.h>
+#include <vtkCellArray.h>
+#include <vtkConeSource.h>
+#include <vtkCubeSource.h>
+#include <vtkCylinderSource.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkRenderer.h>
+#include <vtkSphereSource.h>
+#include <vtkTransform.h>
+#include <vtkTransformPolyDataFilter.h>
+#include <vtkTriangleFilter.h>
+
+#include <Eigen/Dense>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <functional>
+#include <iostream>
+#include <unistd.h>
+
+namespace
+{
+
+const std::string OutputDir = std::string(CUTAWAY_BINARY_DIR) + "/test-output/gui";
+
+bool WaitFor(const std::function<bool()>& done, int timeoutMs = 60000)
+{
+  QElapsedTimer t;
+  t.start();
+  while (!done())
+  {
+    if (t.elapsed() > timeoutMs)
+    {
+      return false;
+    }
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+  }
+  return true;
+}
+
+void Screenshot(QWidget* w, const std::string& name)
+{
+  std::filesystem::create_directories(OutputDir);
+  QCoreApplication::processEvents();
+  EXPECT_TRUE(w->grab().save(QString::fromStdString(OutputDir + "/" + name + ".png")));
+}
+
+void Step(const char* name, double seconds)
+{
+  std::cout << "modeling step " << name << ": " << seconds << " s\n";
+  ::testing::Test::RecordProperty(std::string("seconds_") + name, std::to_string(seconds));
+}
+
+vtkSmartPointer<vtkPolyData> Triangles(vtkAlgorithm* source, vtkTransform* t = nullptr)
+{
+  vtkNew<vtkTriangleFilter> tri;
+  tri->SetInputConnection(source->GetOutputPort());
+  vtkNew<vtkTransformPolyDataFilter> move;
+  vtkNew<vtkTransform> identity;
+  move->SetTransform(t ? t : identity.Get());
+  move->SetInputConnection(tri->GetOutputPort());
+  move->Update();
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->DeepCopy(move->GetOutput());
+  return pd;
+}
+
+/// An open tube (no caps) along y: its two rims are the open boundaries a join needs.
+vtkSmartPointer<vtkPolyData> OpenTube(double radius, double height, vtkTransform* t = nullptr)
+{
+  vtkNew<vtkCylinderSource> c;
+  c->SetRadius(radius);
+  c->SetHeight(height);
+  c->SetResolution(32);
+  c->CappingOff();
+  return Triangles(c, t);
+}
+
+void WriteParts(const std::string& path,
+  const std::vector<std::pair<std::string, vtkSmartPointer<vtkPolyData>>>& parts)
+{
+  std::vector<cw::RawPart> raw;
+  for (const auto& p : parts)
+  {
+    cw::RawPart r;
+    r.Name = p.first;
+    r.Mesh = p.second;
+    raw.push_back(r);
+  }
+  cw::WriteModel(cw::BuildModel(raw), path);
+}
+
+Eigen::Vector3d Centroid(vtkPolyData* mesh)
+{
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    mesh->GetPoint(i, p);
+    c += Eigen::Vector3d(p[0], p[1], p[2]);
+  }
+  return c / double(mesh->GetNumberOfPoints());
+}
+
+/// The unit principal axis of the points (largest variance).
+Eigen::Vector3d PrincipalAxis(vtkPolyData* mesh)
+{
+  const Eigen::Vector3d c = Centroid(mesh);
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    mesh->GetPoint(i, p);
+    const Eigen::Vector3d d = Eigen::Vector3d(p[0], p[1], p[2]) - c;
+    cov += d * d.transpose();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  return eig.eigenvectors().col(2);
+}
+
+int LeafCount(QTreeWidget* tree)
+{
+  int n = 0;
+  for (QTreeWidgetItemIterator it(tree); *it; ++it)
+  {
+    n += (*it)->data(0, Qt::UserRole + 1).isValid() ? 1 : 0;
+  }
+  return n;
+}
+
+class Modeling : public ::testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    this->Window = std::make_unique<qCwStudioWindow>();
+    this->Window->resize(1200, 760);
+    this->Window->show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(this->Window.get()));
+    QApplication::setActiveWindow(this->Window.get());
+    this->Panel = this->Window->findChild<qCwModelingPanel*>();
+    ASSERT_NE(this->Panel, nullptr);
+  }
+  void TearDown() override
+  {
+    this->Window->close();
+    this->Window.reset();
+    QCoreApplication::processEvents();
+  }
+  qCwStudioController* C() { return this->Window->controller(); }
+  qCwModelingController* M() { return this->Panel->modeling(); }
+  QPushButton* Button(const char* name)
+  {
+    auto* b = this->Window->findChild<QPushButton*>(name);
+    EXPECT_NE(b, nullptr) << name;
+    return b;
+  }
+  void Select(unsigned int part)
+  {
+    QTreeWidgetItem* item = this->Window->partItem(part);
+    ASSERT_NE(item, nullptr);
+    this->Window->partTree()->setCurrentItem(item);
+  }
+  void Undo() { QTest::keyClick(this->Window.get(), Qt::Key_Z, Qt::ControlModifier); }
+  void Redo()
+  {
+    QTest::keyClick(this->Window.get(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+  }
+
+  std::unique_ptr<qCwStudioWindow> Window;
+  qCwModelingPanel* Panel = nullptr;
+  cwtest::TempDir Tmp;
+};
+
+} // namespace
+
+// Fig. 2 (b)-(f) on a small model: paste a part copied from another model, insert a box,
+// align the part to the box, join it to the body, undo, redo, save .glb, reload.
+TEST_F(Modeling, PasteAlignToBoxJoinUndoSaveReload)
+{
+  const std::string body = this->Tmp.File("body.glb");
+  WriteParts(body, { { "body", OpenTube(0.5, 2.0) } });
+  // The part to copy: a tube twice the size, turned and moved off in its own model.
+  vtkNew<vtkTransform> away;
+  away->Translate(5, -3, 2);
+  away->RotateWXYZ(50, 1, 0.3, 0.2);
+  const std::string donor = this->Tmp.File("donor.glb");
+  WriteParts(donor, { { "leg", OpenTube(1.0, 4.0, away) }, { "foot", OpenTube(0.2, 0.3) } });
+
+  ASSERT_TRUE(this->Window->openFile(QString::fromStdString(body)));
+  ASSERT_TRUE(this->M()->copyPartFromFile(QString::fromStdString(donor), "leg"));
+  QTest::mouseClick(this->Button("pastePart"), Qt::LeftButton);
+  ASSERT_EQ(this->C()->partCount(), 2u) << this->C()->lastError().toStdString();
+  EXPECT_EQ(this->C()->partName(1), "leg");
+  EXPECT_EQ(LeafCount(this->Window->partTree()), 2);
+  EXPECT_TRUE(this->C()->isModelEdited());
+  const Eigen::Vector3d pastedAt = Centroid(cw::GetPartMesh(this->C()->sourceModel(), 1));
+
+  // A box above the body: x 0.5..-0.5, y 1..3, z -0.5..0.5.
+  const std::array<double, 3> centre{ { 0, 2, 0 } }, size{ { 1, 2, 1 } };
+  ASSERT_EQ(this->M()->insertBox(centre, size), 2);
+  ASSERT_EQ(this->C()->partName(2), "box");
+
+  // Align (GUI): select the leg, choose the box, click; the worker reports.
+  this->Select(1);
+  this->Window->findChild<QComboBox*>("otherPart")->setCurrentIndex(2);
+  QTest::mouseClick(this->Button("alignPart"), Qt::LeftButton);
+  ASSERT_TRUE(WaitFor([this]() { return !this->M()->isAligning(); }));
+  Step("align_to_box", this->M()->lastSeconds());
+  vtkPolyData* leg = cw::GetPartMesh(this->C()->sourceModel(), 1);
+  ASSERT_EQ(this->C()->partName(1), "leg") << this->C()->lastError().toStdString();
+  const Eigen::Vector3d c = Centroid(leg);
+  EXPECT_LT((c - Eigen::Vector3d(centre[0], centre[1], centre[2])).norm(), 0.05) << c.transpose();
+  const Eigen::Vector3d axis = PrincipalAxis(leg);
+  EXPECT_GT(std::abs(axis.y()), std::cos(5.0 * M_PI / 180)) << axis.transpose();
+  double b[6];
+  leg->GetBounds(b);
+  // A tube scaled to the box's spread: its long extent matches the box's within 25%, its
+  // cross-section stays inside the box's, give or take the same.
+  EXPECT_NEAR(b[3] - b[2], size[1], 0.25 * size[1]);
+  EXPECT_NEAR(b[1] - b[0], size[0], 0.25 * size[0]);
+  EXPECT_NEAR(b[5] - b[4], size[2], 0.25 * size[2]);
+  this->C()->moveCamera(cw::DefaultCamera(this->C()->sourceModel()));
+  Screenshot(this->Window.get(), "10-modeling-aligned");
+
+  // Remove the box, then join the leg onto the body (GUI).
+  ASSERT_TRUE(this->M()->removePart(2));
+  const vtkIdType bodyTris = cw::GetPartMesh(this->C()->sourceModel(), 0)->GetNumberOfPolys();
+  const vtkIdType legTris = cw::GetPartMesh(this->C()->sourceModel(), 1)->GetNumberOfPolys();
+  this->Select(0);
+  this->Window->findChild<QComboBox*>("otherPart")->setCurrentIndex(1);
+  QTest::mouseClick(this->Button("joinParts"), Qt::LeftButton);
+  ASSERT_EQ(this->C()->partCount(), 1u) << this->C()->lastError().toStdString();
+  Step("join", this->M()->lastSeconds());
+  EXPECT_EQ(this->C()->partName(0), "body");
+  const vtkIdType joined = cw::GetPartMesh(this->C()->sourceModel(), 0)->GetNumberOfPolys();
+  EXPECT_GT(joined, bodyTris + legTris); // fillet triangles between the two rims
+  EXPECT_EQ(LeafCount(this->Window->partTree()), 1);
+  this->C()->moveCamera(cw::DefaultCamera(this->C()->sourceModel()));
+  Screenshot(this->Window.get(), "11-modeling-joined");
+
+  // Undo the join, the removal, the alignment: the leg is where it was pasted.
+  this->Undo();
+  EXPECT_EQ(this->C()->partCount(), 2u);
+  EXPECT_EQ(LeafCount(this->Window->partTree()), 2);
+  this->Undo();
+  EXPECT_EQ(this->C()->partCount(), 3u);
+  this->Undo();
+  EXPECT_LT((Centroid(cw::GetPartMesh(this->C()->sourceModel(), 1)) - pastedAt).norm(), 1e-9);
+  // Redo all three: joined again, the same triangles.
+  this->Redo();
+  this->Redo();
+  this->Redo();
+  ASSERT_EQ(this->C()->partCount(), 1u);
+  EXPECT_EQ(cw::GetPartMesh(this->C()->sourceModel(), 0)->GetNumberOfPolys(), joined);
+
+  // Save as a multi-part .glb with the pasted box too, reload, compare names and triangles.
+  ASSERT_GE(this->M()->insertBox({ { 3, 0, 0 } }, { { 1, 1, 1 } }, "crate"), 0);
+  const std::string saved = this->Tmp.File("result.glb");
+  ASSERT_TRUE(this->M()->saveGlb(QString::fromStdString(saved)));
+  auto back = cw::ReadModel(saved);
+  ASSERT_EQ(cw::GetNumberOfParts(back), this->C()->partCount());
+  for (unsigned int i = 0; i < this->C()->partCount(); ++i)
+  {
+    EXPECT_EQ(cw::GetPartName(back, i), this->C()->partName(i).toStdString());
+    EXPECT_EQ(cw::GetPartMesh(back, i)->GetNumberOfPolys(),
+      cw::GetPartMesh(this->C()->sourceModel(), i)->GetNumberOfPolys());
+  }
+  ASSERT_TRUE(this->Window->openFile(QString::fromStdString(saved)));
+  EXPECT_EQ(LeafCount(this->Window->partTree()), 2);
+  EXPECT_FALSE(this->C()->isModelEdited());
+}
+
+// The affine gizmo: a drag of the box widget's centre handle moves the selected part when the
+// mouse is released (one undoable edit); undo puts it back.
+TEST_F(Modeling, GizmoDragMovesThePartOnReleaseAndUndoPutsItBack)
+{
+  const std::string file = this->Tmp.File("two.glb");
+  vtkNew<vtkTransform> left;
+  left->Translate(-1.5, 0, 0);
+  WriteParts(file, { { "a", OpenTube(0.5, 1.0, left) }, { "b", OpenTube(0.5, 1.0) } });
+  ASSERT_TRUE(this->Window->openFile(QString::fromStdString(file)));
+  // An oblique view: seen along an axis, a face handle would cover the centre handle.
+  cw::CameraParameters cam;
+  cam.Position = { { 3, 2.5, 7 } };
+  this->C()->moveCamera(cam);
+  this->Select(1);
+  QTest::mouseClick(this->Panel->gizmoButton(), Qt::LeftButton);
+  ASSERT_TRUE(this->Panel->gizmo()->GetEnabled());
+  const Eigen::Vector3d before = Centroid(cw::GetPartMesh(this->C()->sourceModel(), 1));
+  // The centre handle sits at the centre of the part's bounds (0, 0, 0).
+  vtkRenderer* ren = this->Window->renderer();
+  const int h = this->Window->renderWindow()->GetSize()[1];
+  ren->SetWorldPoint(0, 0, 0, 1);
+  ren->WorldToDisplay();
+  double d[3];
+  ren->GetDisplayPoint(d);
+  const QPoint from(int(std::lround(d[0])), h - 1 - int(std::lround(d[1])));
+  // Where 60 px to the right at the handle's depth is in the world: the expected move.
+  ren->SetDisplayPoint(std::lround(d[0]) + 60, std::lround(d[1]), d[2]);
+  ren->DisplayToWorld();
+  double w[4];
+  ren->GetWorldPoint(w);
+  ren->SetDisplayPoint(std::lround(d[0]), std::lround(d[1]), d[2]);
+  ren->DisplayToWorld();
+  double w0[4];
+  ren->GetWorldPoint(w0);
+  const Eigen::Vector3d expected(
+    w[0] / w[3] - w0[0] / w0[3], w[1] / w[3] - w0[1] / w0[3], w[2] / w[3] - w0[2] / w0[3]);
+  const QPoint to = from + QPoint(60, 0);
+  QWidget* view = this->Window->view();
+  QTest::mousePress(view, Qt::LeftButton, Qt::NoModifier, from);
+  for (int k = 1; k <= 6; ++k)
+  {
+    QMouseEvent move(
+      QEvent::MouseMove, from + QPoint(10 * k, 0), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(view, &move);
+  }
+  QTest::mouseRelease(view, Qt::LeftButton, Qt::NoModifier, to);
+  const Eigen::Vector3d after = Centroid(cw::GetPartMesh(this->C()->sourceModel(), 1));
+  // Moved 60 px to the right in the view plane, at the part's depth.
+  EXPECT_LT((after - before - expected).norm(), 0.15 * expected.norm())
+    << (after - before).transpose() << " vs " << expected.transpose();
+  EXPECT_EQ(Centroid(cw::GetPartMesh(this->C()->sourceModel(), 0)),
+    Centroid(cw::GetPartMesh(cw::ReadModel(file), 0)));
+  EXPECT_TRUE(this->Panel->gizmo()->GetEnabled()); // on the moved part, still selected
+  EXPECT_EQ(this->Panel->selectedPart(), 1);
+  Screenshot(this->Window.get(), "15-gizmo-moved");
+  this->Undo();
+  EXPECT_LT((Centroid(cw::GetPartMesh(this->C()->sourceModel(), 1)) - before).norm(), 1e-9);
+}
+
+// Issue 8 item 5: a stroke painted across the crease of two overlapping spheres proposes a
+// cut there (drawn on the mesh); Accept splits the part into two in the tree; undo restores one.
+TEST_F(Modeling, ScissorsStrokeAcrossTwoSpheresSplitsThemUndoRestores)
+{
+  const cw::IndexedMesh spheres = cwtest::TwoSpheres(0.7, 16, 40);
+  vtkNew<vtkPoints> points;
+  for (const auto& p : spheres.Points)
+  {
+    points->InsertNextPoint(p.data());
+  }
+  vtkNew<vtkCellArray> polys;
+  for (const auto& t : spheres.Triangles)
+  {
+    const vtkIdType ids[3] = { t[0], t[1], t[2] };
+    polys->InsertNextCell(3, ids);
+  }
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->SetPoints(points);
+  mesh->SetPolys(polys);
+  const std::string file = this->Tmp.File("spheres.glb");
+  WriteParts(file, { { "spheres", mesh } });
+  ASSERT_TRUE(this->Window->openFile(QString::fromStdString(file)));
+  cw::CameraParameters cam;
+  cam.Position = { { 0, 0, 6 } };
+  this->C()->moveCamera(cam);
+  QCoreApplication::processEvents();
+
+  QTest::mouseClick(this->Panel->scissorsButton(), Qt::LeftButton);
+  ASSERT_TRUE(this->Panel->scissorsButton()->isChecked());
+  // A sloppy stroke 4 px off the front crease (x = 0), from its top to its bottom.
+  QWidget* view = this->Window->view();
+  vtkRenderer* ren = this->Window->renderer();
+  const int h = this->Window->renderWindow()->GetSize()[1];
+  auto toWidget = [&](double y, double z)
+  {
+    ren->SetWorldPoint(0, y, z, 1);
+    ren->WorldToDisplay();
+    const double* d = ren->GetDisplayPoint();
+    return QPoint(int(std::lround(d[0])) + 4, h - 1 - int(std::lround(d[1])));
+  };
+  const double r = std::sqrt(1 - 0.7 * 0.7);
+  std::vector<QPoint> stroke;
+  for (int i = 0; i <= 30; ++i)
+  {
+    const double y = 0.97 * r - 1.94 * r * i / 30.0;
+    const double z = std::sqrt(std::max(0.0, r * r - y * y));
+    stroke.push_back(toWidget(y, z));
+  }
+  QTest::mousePress(view, Qt::LeftButton, Qt::NoModifier, stroke.front());
+  for (const QPoint& p : stroke)
+  {
+    QMouseEvent move(QEvent::MouseMove, p, Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(view, &move);
+  }
+  QString error;
+  QObject::connect(this->M(), &qCwModelingController::errorOccurred,
+    [&](const QString&, const QString& m) { error = m; });
+  QTest::mouseRelease(view, Qt::LeftButton, Qt::NoModifier, stroke.back());
+  ASSERT_TRUE(this->M()->hasProposedCut())
+    << error.toStdString() << " (" << this->Panel->lastStroke().Points.size() << " points)";
+  Step("scissors_stroke", this->M()->lastSeconds());
+  EXPECT_EQ(this->Panel->lastStroke().Points.size(), stroke.size());
+  // The proposal runs on the crease (within about an edge length: 40 segments of radius r).
+  const double edge = 2 * M_PI * r / 40;
+  for (const auto& p : this->M()->proposedCut())
+  {
+    EXPECT_LT(std::abs(p[0]), edge);
+    EXPECT_NEAR(std::hypot(p[1], p[2]), r, edge);
+  }
+  Screenshot(this->Window.get(), "12-scissors-proposed");
+  QTest::mouseClick(this->Panel->acceptCutButton(), Qt::LeftButton);
+  ASSERT_EQ(this->C()->partCount(), 2u) << this->C()->lastError().toStdString();
+  EXPECT_EQ(LeafCount(this->Window->partTree()), 2);
+  EXPECT_EQ(this->C()->partName(0), "spheres.1");
+  EXPECT_EQ(this->C()->partName(1), "spheres.2");
+  EXPECT_EQ(cw::GetPartMesh(this->C()->sourceModel(), 0)->GetNumberOfPolys() +
+      cw::GetPartMesh(this->C()->sourceModel(), 1)->GetNumberOfPolys(),
+    mesh->GetNumberOfPolys());
+  EXPECT_FALSE(this->M()->hasProposedCut());
+  EXPECT_TRUE(this->M()->hasClipboard()); // a cut piece is ready to paste
+  Screenshot(this->Window.get(), "13-scissors-split");
+  this->Undo();
+  EXPECT_EQ(this->C()->partCount(), 1u);
+  EXPECT_EQ(LeafCount(this->Window->partTree()), 1);
+  EXPECT_EQ(this->C()->partName(0), "spheres");
+}
+
+// Issue 9 item 6: a small database built here with the library; a text query shows the
+// expected model's thumbnail first; double-clicking it opens it; a part-in-whole search from a
+// part of the open model ranks the model itself first.
+TEST_F(Modeling, SearchPanelTextQueryShowsThumbnailsAndOpensAResult)
+{
+  const std::filesystem::path root = this->Tmp.Path / "models";
+  std::filesystem::create_directories(root);
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(24);
+  sphere->SetPhiResolution(16);
+  vtkNew<vtkCubeSource> cube;
+  cube->SetXLength(2);
+  vtkNew<vtkConeSource> cone;
+  cone->SetResolution(24);
+  WriteParts((root / "RoundBall.glb").string(), { { "ball", Triangles(sphere) } });
+  WriteParts((root / "WoodenCrate.glb").string(), { { "crate", Triangles(cube) } });
+  WriteParts((root / "PartyHat.glb").string(), { { "hat", Triangles(cone) } });
+  WriteParts((root / "DeskLamp.glb").string(),
+    { { "shade", Triangles(cone) }, { "stem", OpenTube(0.1, 2.0) } });
+  cw::ShapeIndexOptions o;
+  o.Root = root.string();
+  o.Database = (this->Tmp.Path / "db").string();
+  o.Dimensions = 3;
+  o.Thumbnail = [](vtkPartitionedDataSetCollection* model, const std::string& path)
+  {
+    cw::RenderOptions r;
+    r.Width = 160;
+    r.Height = 120;
+    cw::WritePng(cw::RenderModel(model, r), path);
+  };
+  const cw::ShapeIndexReport report = cw::BuildShapeIndex(o);
+  ASSERT_EQ(report.Computed, 4u);
+  ASSERT_EQ(report.ThumbnailFailures, 0u);
+
+  ASSERT_TRUE(this->M()->openDatabase(QString::fromStdString(o.Database)));
+  QTest::keyClicks(this->Panel->searchEdit(), "lamp");
+  QTest::mouseClick(this->Button("searchButton"), Qt::LeftButton);
+  QListWidget* grid = this->Panel->resultGrid();
+  ASSERT_GE(grid->count(), 1);
+  EXPECT_EQ(grid->item(0)->text(), "DeskLamp");
+  EXPECT_FALSE(grid->item(0)->icon().isNull());
+  EXPECT_EQ(grid->item(0)->icon().pixmap(120, 90).width(), 120);
+  Screenshot(this->Window.get(), "14-search-lamp");
+
+  const QPoint at = grid->visualItemRect(grid->item(0)).center();
+  QTest::mouseClick(grid->viewport(), Qt::LeftButton, Qt::NoModifier, at);
+  QTest::mouseDClick(grid->viewport(), Qt::LeftButton, Qt::NoModifier, at);
+  ASSERT_TRUE(this->C()->hasModel());
+  EXPECT_EQ(QFileInfo(this->C()->modelPath()).fileName(), "DeskLamp.glb");
+  EXPECT_EQ(LeafCount(this->Window->partTree()), 2);
+
+  // Part-in-whole: the lamp's shade, weighted; the lamp itself is at distance 0, first.
+  this->Select(0);
+  QTest::mouseClick(this->Button("similarParts"), Qt::LeftButton);
+  ASSERT_GE(grid->count(), 1);
+  Step("part_in_whole_search", this->M()->lastSeconds());
+  EXPECT_EQ(grid->item(0)->text(), "DeskLamp");
+  EXPECT_NEAR(this->M()->results()[0].Distance, 0.0, 1e-6);
+  // Copy a part of a result and paste it into the open model.
+  grid->setCurrentRow(grid->count() - 1);
+  QComboBox* parts = this->Window->findChild<QComboBox*>("resultParts");
+  ASSERT_GE(parts->count(), 1);
+  QTest::mouseClick(this->Button("copyResultPart"), Qt::LeftButton);
+  ASSERT_TRUE(this->M()->hasClipboard());
+  QTest::mouseClick(this->Button("pastePart"), Qt::LeftButton);
+  EXPECT_EQ(this->C()->partCount(), 3u);
+  EXPECT_EQ(this->C()->partName(2), parts->currentText());
+}
+
+int main(int argc, char** argv)
+{
+  ::testing::InitGoogleTest(&argc, argv);
+  bool listing = false;
+  for (int i = 1; i < argc; ++i)
+  {
+    listing = listing || std::string(argv[i]).rfind("--gtest_list_tests", 0) == 0;
+  }
+  if (listing)
+  {
+    return RUN_ALL_TESTS();
+  }
+  const std::string why = cw::EnsureDisplay();
+  if (!why.empty())
+  {
+    std::cerr << "test_modeling: " << why << "\n";
+    return 1;
+  }
+  cw::UseSoftwareRendering();
+  vtkOpenGLRenderWindow::SetGlobalMaximumNumberOfMultiSamples(0);
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  const std::string settings =
+    std::string(CUTAWAY_BINARY_DIR) + "/test-tmp/gui-settings-" + std::to_string(::getpid());
+  QSettings::setDefaultFormat(QSettings::IniFormat);
+  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, QString::fromStdString(settings));
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("CutawayTest");
+  QApplication::setApplicationName("ModelingGuiTest");
+  QSettings().clear();
+  const int result = RUN_ALL_TESTS();
+  std::error_code ec;
+  std::filesystem::remove_all(settings, ec);
+  return result;
+}
