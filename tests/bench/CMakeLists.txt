@@ -63,3 +63,13 @@ target_compile_definitions(bench_expose PRIVATE
   CUTAWAY_SHARED_DATA="${CUTAWAY_SHARED_DATA}"
   CUTAWAY_ASSIMP_MODELS="${CUTAWAY_ASSIMP_MODELS}")
 vtk_module_autoinit(TARGETS bench_expose MODULES ${VTK_LIBRARIES})
+# Modeling by example in the studio: each session step on real models (issues 8, 9, 10).
+if(TARGET cwstudio)
+  add_executable(bench_modeling bench_modeling.cxx)
+  target_link_libraries(bench_modeling PRIVATE cwstudio benchmark::benchmark)
+  target_compile_definitions(bench_modeling PRIVATE
+    CUTAWAY_ASSIMP_MODELS="${CUTAWAY_ASSIMP_MODELS}"
+    CUTAWAY_SHARED_DATA="${CUTAWAY_SHARED_DATA}"
+    CUTAWAY_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  vtk_module_autoinit(TARGETS bench_modeling MODULES ${VTK_LIBRARIES})
+endif()
