@@ -668,12 +668,14 @@ bool qCwModelingController::scissorStroke(unsigned int part, const cw::Stroke& s
         std::make_unique<cw::IntelligentScissors>(this->ScissorMesh, cw::ScissorParameters{});
       this->ScissorPart = int(part);
       this->ScissorSource = mesh;
+      this->Strokes = 0;
       this->Scissors->Cut(stroke);
     }
     else
     {
       this->Scissors->OverDraw(stroke);
     }
+    ++this->Strokes;
   }
   catch (const std::exception& e)
   {
@@ -740,6 +742,7 @@ void qCwModelingController::cancelCut()
   this->ScissorMesh = cw::IndexedMesh();
   this->ScissorSource = nullptr;
   this->ScissorPart = -1;
+  this->Strokes = 0;
   this->ProposedCut.clear();
   if (had)
   {

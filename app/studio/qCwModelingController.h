@@ -98,6 +98,8 @@ public:
   bool scissorStroke(unsigned int part, const cw::Stroke& stroke);
   bool hasProposedCut() const { return !this->ProposedCut.empty(); }
   int scissorPart() const { return this->ScissorPart; }
+  /// Strokes of the current scissors session: 1 after the cut, +1 per over-draw.
+  int strokeCount() const { return this->Strokes; }
   /// The proposed contour, closed (first point not repeated).
   const std::vector<std::array<double, 3>>& proposedCut() const { return this->ProposedCut; }
   /// Splits the part along the proposed cut: its pieces become parts "<name>.<k>" (largest
@@ -135,6 +137,7 @@ private:
   cw::IndexedMesh ScissorMesh;
   vtkPolyData* ScissorSource = nullptr; ///< the mesh the scissors were built on
   int ScissorPart = -1;
+  int Strokes = 0;
   std::vector<std::array<double, 3>> ProposedCut;
   cw::AlignmentResult LastAlignment;
   double LastSeconds = 0.0;

@@ -301,6 +301,23 @@ TEST_F(Modeling, PasteAlignToBoxJoinUndoSaveReload)
     EXPECT_EQ(cw::GetPartMesh(back, i)->GetNumberOfPolys(),
       cw::GetPartMesh(this->C()->sourceModel(), i)->GetNumberOfPolys());
   }
+  // A pipeline saved now names the edited model, written beside it as .glb.
+  const std::string pipeline = this->Tmp.File("session.json");
+  ASSERT_TRUE(this->Window->savePipelineTo(QString::fromStdString(pipeline)));
+  ASSERT_TRUE(std::filesystem::exists(pipeline + ".model.glb"));
+  EXPECT_EQ(cw::GetNumberOfParts(cw::ReadModel(pipeline + ".model.glb")), 2u);
+
+  // A join the parts cannot make (closed boxes: no open boundary) is refused, nothing changes.
+  QString error;
+  QObject::connect(this->M(), &qCwModelingController::errorOccurred,
+    [&](const QString&, const QString& m) { error = m; });
+  ASSERT_GE(this->M()->insertBox({ { 6, 0, 0 } }, { { 1, 1, 1 } }, "lid"), 0);
+  const int undoSteps = this->C()->undoStack()->count();
+  EXPECT_FALSE(this->M()->joinParts(1, 2));
+  EXPECT_TRUE(error.contains("crate")) << error.toStdString();
+  EXPECT_EQ(this->C()->partCount(), 3u);
+  EXPECT_EQ(this->C()->undoStack()->count(), undoSteps);
+
   ASSERT_TRUE(this->Window->openFile(QString::fromStdString(saved)));
   EXPECT_EQ(LeafCount(this->Window->partTree()), 2);
   EXPECT_FALSE(this->C()->isModelEdited());
@@ -433,6 +450,39 @@ TEST_F(Modeling, ScissorsStrokeAcrossTwoSpheresSplitsThemUndoRestores)
   {
     EXPECT_LT(std::abs(p[0]), edge);
     EXPECT_NEAR(std::hypot(p[1], p[2]), r, edge);
+  }
+  EXPECT_EQ(this->M()->strokeCount(), 1);
+  // Over-draw (4.3): a second stroke over the lower half of the contour, on the crease this
+  // time; the contour is spliced, still closed and on the crease.
+  const std::vector<std::array<double, 3>> first = this->M()->proposedCut();
+  std::vector<QPoint> over;
+  for (int i = 0; i <= 12; ++i)
+  {
+    const double y = -0.2 * r - 0.7 * r * i / 12.0;
+    over.push_back(toWidget(y, std::sqrt(std::max(0.0, r * r - y * y))) - QPoint(4, 0));
+  }
+  QTest::mousePress(view, Qt::LeftButton, Qt::NoModifier, over.front());
+  for (const QPoint& p : over)
+  {
+    QMouseEvent move(QEvent::MouseMove, p, Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(view, &move);
+  }
+  QTest::mouseRelease(view, Qt::LeftButton, Qt::NoModifier, over.back());
+  ASSERT_EQ(this->M()->strokeCount(), 2) << error.toStdString();
+  ASSERT_GE(this->M()->proposedCut().size(), 3u);
+  for (const auto& p : this->M()->proposedCut())
+  {
+    EXPECT_LT(std::abs(p[0]), edge);
+    EXPECT_NEAR(std::hypot(p[1], p[2]), r, edge);
+  }
+  // The part of the contour above the over-draw (y > 0) is kept as it was.
+  for (const auto& p : first)
+  {
+    if (p[1] > 0.1 * r && p[2] > 0)
+    {
+      EXPECT_TRUE(std::any_of(this->M()->proposedCut().begin(), this->M()->proposedCut().end(),
+        [&](const std::array<double, 3>& q) { return q == p; }));
+    }
   }
   Screenshot(this->Window.get(), "12-scissors-proposed");
   QTest::mouseClick(this->Panel->acceptCutButton(), Qt::LeftButton);
