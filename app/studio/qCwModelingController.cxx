@@ -487,14 +487,15 @@ bool qCwModelingController::startAlign(unsigned int part, unsigned int target)
   const auto start = std::chrono::steady_clock::now();
   emit this->statusMessage(
     tr("Aligning %1 to %2...").arg(this->Studio->partName(part), this->Studio->partName(target)));
+  const cw::AlignmentParameters parameters = this->AlignParameters;
   this->Worker = std::make_unique<std::thread>(
-    [this, source, goal, part, keep, start]()
+    [this, source, goal, part, keep, start, parameters]()
     {
       auto result = std::make_shared<cw::AlignmentResult>();
       QString error;
       try
       {
-        *result = cw::AlignOptimal(*source, *goal);
+        *result = cw::AlignOptimal(*source, *goal, parameters);
       }
       catch (const std::exception& e)
       {

@@ -83,6 +83,8 @@ public:
   /// Runs startAlign and waits for it (the CLI-like path for tests and scripts).
   bool alignPart(unsigned int part, unsigned int target);
   const cw::AlignmentResult& lastAlignment() const { return this->LastAlignment; }
+  /// Parameters of the alignments that follow (default: cw::AlignmentParameters{}, 64^3, B 16).
+  void setAlignmentParameters(const cw::AlignmentParameters& p) { this->AlignParameters = p; }
   /// Joins part b onto part a along their closest open boundary loops (section 6.2): a
   /// becomes the joined part, b is removed.
   bool joinParts(unsigned int a, unsigned int b, double smoothingDistance = 0.0);
@@ -140,6 +142,7 @@ private:
   int Strokes = 0;
   std::vector<std::array<double, 3>> ProposedCut;
   cw::AlignmentResult LastAlignment;
+  cw::AlignmentParameters AlignParameters;
   double LastSeconds = 0.0;
   std::unique_ptr<std::thread> Worker;
 };

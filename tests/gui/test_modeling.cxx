@@ -56,6 +56,18 @@
 namespace
 {
 
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool Sanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool Sanitized = true;
+#else
+constexpr bool Sanitized = false;
+#endif
+#else
+constexpr bool Sanitized = false;
+#endif
+
 const std::string OutputDir = std::string(CUTAWAY_BINARY_DIR) + "/test-output/gui";
 
 bool WaitFor(const std::function<bool()>& done, int timeoutMs = 60000)
@@ -236,6 +248,16 @@ TEST_F(Modeling, PasteAlignToBoxJoinUndoSaveReload)
   ASSERT_EQ(this->M()->insertBox(centre, size), 2);
   ASSERT_EQ(this->C()->partName(2), "box");
 
+  if (Sanitized)
+  {
+    // Unoptimized, instrumented builds: a coarser correlation (the same kernel) keeps the test
+    // within the CI budget; the checks below hold at either setting.
+    cw::AlignmentParameters coarse;
+    coarse.GridSize = 32;
+    coarse.Bandwidth = 8;
+    coarse.IcpSamples = 1000;
+    this->M()->setAlignmentParameters(coarse);
+  }
   // Align (GUI): select the leg, choose the box, click; the worker reports.
   this->Select(1);
   this->Window->findChild<QComboBox*>("otherPart")->setCurrentIndex(2);
