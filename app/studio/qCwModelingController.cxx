@@ -733,6 +733,10 @@ bool qCwModelingController::acceptCut()
   this->Clipboard = clip;
   this->ClipboardName = clipName;
   emit this->clipboardChanged();
+  emit this->statusMessage(tr("%1 cut into %2 parts (%3 copied)")
+                             .arg(QString::fromStdString(name))
+                             .arg(r.NumberOfParts)
+                             .arg(clipName));
   return true;
 }
 
