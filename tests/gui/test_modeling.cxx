@@ -187,6 +187,16 @@ protected:
     QApplication::setActiveWindow(this->Window.get());
     this->Panel = this->Window->findChild<qCwModelingPanel*>();
     ASSERT_NE(this->Panel, nullptr);
+    if (Sanitized)
+    {
+      // Unoptimized, instrumented builds: a coarser correlation (the same kernel) keeps the test
+      // within the CI budget; the tests' checks hold at either setting.
+      cw::AlignmentParameters coarse;
+      coarse.GridSize = 32;
+      coarse.Bandwidth = 8;
+      coarse.IcpSamples = 1000;
+      this->M()->setAlignmentParameters(coarse);
+    }
   }
   void TearDown() override
   {
@@ -248,16 +258,6 @@ TEST_F(Modeling, PasteAlignToBoxJoinUndoSaveReload)
   ASSERT_EQ(this->M()->insertBox(centre, size), 2);
   ASSERT_EQ(this->C()->partName(2), "box");
 
-  if (Sanitized)
-  {
-    // Unoptimized, instrumented builds: a coarser correlation (the same kernel) keeps the test
-    // within the CI budget; the checks below hold at either setting.
-    cw::AlignmentParameters coarse;
-    coarse.GridSize = 32;
-    coarse.Bandwidth = 8;
-    coarse.IcpSamples = 1000;
-    this->M()->setAlignmentParameters(coarse);
-  }
   // Align (GUI): select the leg, choose the box, click; the worker reports.
   this->Select(1);
   this->Window->findChild<QComboBox*>("otherPart")->setCurrentIndex(2);
@@ -343,6 +343,56 @@ TEST_F(Modeling, PasteAlignToBoxJoinUndoSaveReload)
   ASSERT_TRUE(this->Window->openFile(QString::fromStdString(saved)));
   EXPECT_EQ(LeafCount(this->Window->partTree()), 2);
   EXPECT_FALSE(this->C()->isModelEdited());
+}
+
+// Fig. 2 (d): a copy of a part, pasted and moved away (turned, shifted, scaled), aligned back
+// onto the selected original: apex and centroid come back to the original's.
+TEST_F(Modeling, PastedCopyAlignedToASelectedPartRecoversItsPose)
+{
+  vtkNew<vtkConeSource> cone;
+  cone->SetResolution(32);
+  cone->SetHeight(2.0);
+  cone->SetRadius(0.6);
+  cone->SetCenter(0.3, -0.2, 0.1);
+  const std::string file = this->Tmp.File("cone.glb");
+  WriteParts(file, { { "cone", Triangles(cone) } });
+  ASSERT_TRUE(this->Window->openFile(QString::fromStdString(file)));
+  this->Select(0);
+  QTest::mouseClick(this->Button("copyPart"), Qt::LeftButton);
+  QTest::mouseClick(this->Button("pastePart"), Qt::LeftButton);
+  ASSERT_EQ(this->C()->partCount(), 2u);
+  EXPECT_EQ(this->Panel->selectedPart(), 1); // the pasted copy is selected
+  const Eigen::Matrix3d R =
+    Eigen::AngleAxisd(2.1, Eigen::Vector3d(0.2, 1.0, -0.4).normalized()).toRotationMatrix();
+  std::array<double, 16> m{};
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      m[4 * r + c] = 1.7 * R(r, c);
+    }
+  }
+  m[3] = 4;
+  m[7] = -2;
+  m[11] = 1;
+  m[15] = 1;
+  ASSERT_TRUE(this->M()->transformPart(1, m));
+  this->Window->findChild<QComboBox*>("otherPart")->setCurrentIndex(0);
+  this->Select(1);
+  QTest::mouseClick(this->Button("alignPart"), Qt::LeftButton);
+  ASSERT_TRUE(WaitFor([this]() { return !this->M()->isAligning(); }));
+  vtkPolyData* original = cw::GetPartMesh(this->C()->sourceModel(), 0);
+  vtkPolyData* aligned = cw::GetPartMesh(this->C()->sourceModel(), 1);
+  double a[3], b[3];
+  original->GetPoint(0, a); // vtkConeSource's point 0 is the apex
+  aligned->GetPoint(0, b);
+  EXPECT_LT((Eigen::Vector3d(a[0], a[1], a[2]) - Eigen::Vector3d(b[0], b[1], b[2])).norm(), 0.06);
+  EXPECT_LT((Centroid(original) - Centroid(aligned)).norm(), 0.03);
+  EXPECT_NEAR(this->M()->lastAlignment().Scale, 1 / 1.7, 0.02);
+  // (Mirror may be either: a cone is its own mirror image in any plane through its axis.)
+  this->Undo(); // the alignment
+  EXPECT_GT(
+    (Centroid(original) - Centroid(cw::GetPartMesh(this->C()->sourceModel(), 1))).norm(), 3);
 }
 
 // The affine gizmo: a drag of the box widget's centre handle moves the selected part when the
