@@ -328,6 +328,13 @@ TEST_F(Modeling, PasteAlignToBoxJoinUndoSaveReload)
   ASSERT_TRUE(this->Window->savePipelineTo(QString::fromStdString(pipeline)));
   ASSERT_TRUE(std::filesystem::exists(pipeline + ".model.glb"));
   EXPECT_EQ(cw::GetNumberOfParts(cw::ReadModel(pipeline + ".model.glb")), 2u);
+  {
+    qCwStudioWindow other;
+    ASSERT_TRUE(other.openFile(QString::fromStdString(pipeline)))
+      << other.controller()->lastError().toStdString();
+    EXPECT_EQ(other.controller()->partCount(), 2u);
+    EXPECT_EQ(other.controller()->partName(1), "crate");
+  }
 
   // A join the parts cannot make (closed boxes: no open boundary) is refused, nothing changes.
   QString error;
