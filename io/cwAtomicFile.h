@@ -25,8 +25,15 @@ public:
 CWIO_EXPORT void AtomicWrite(
   const std::string& path, const std::function<bool(const std::string& tmpPath)>& write);
 
-/// AtomicWrite of an in-memory buffer.
+/// AtomicWrite of an in-memory buffer: POSIX write(2) calls, fsync(2) before the rename, and
+/// the system's reason in the error ("path: cannot write: No space left on device").
 CWIO_EXPORT void AtomicWriteBytes(const std::string& path, const std::string& bytes);
+
+/// Test hook: simulate a failing device. While set, every atomic write whose target path
+/// contains pathPart fails as the kernel would with errno error (ENOSPC: disk full) — after
+/// half of the bytes reached the temporary file, which is then removed as on a real failure.
+/// error 0 clears the hook. Thread-safe; for tests only.
+CWIO_EXPORT void SetWriteFaultForTesting(int error, const std::string& pathPart = std::string());
 
 } // namespace cw
 

@@ -20,3 +20,4 @@ cw_add_gtest(test_limits SOURCES test_limits.cxx LIBS cwcutting cwrigging cwshap
 cw_add_gtest(test_occlusion SOURCES test_occlusion.cxx LIBS cwocclusion LABELS unit)
 cw_add_gtest(test_inset SOURCES test_inset.cxx LIBS cwinset LABELS unit)
 cw_add_gtest(test_inset_filter SOURCES test_inset_filter.cxx LIBS cwinset cwio VTK::FiltersSources VTK::FiltersCore LABELS unit)
+cw_add_gtest(test_atomic_file SOURCES test_atomic_file.cxx LIBS cwio LABELS unit) # issue 11
