@@ -3,6 +3,7 @@
 // MODEL, saves a picture of the whole window and exits (on a private Xvfb when DISPLAY is
 // unset), for documentation and checks on headless machines.
 #include "cwDisplay.h"
+#include "qCwAutosave.h"
 #include "qCwStudioWindow.h"
 
 #include <QApplication>
@@ -54,8 +55,24 @@ int main(int argc, char** argv)
 
   qCwStudioWindow window;
   window.show();
+  // Crash safety (issue 11): autosave this session; offer the work of a crashed one first
+  // (recovered work wins over the file on the command line, which is then not opened).
+  qCwAutosave autosave(window.controller());
+  bool recovered = false;
+  if (!parser.isSet(shot))
+  {
+    if (autosave.start())
+    {
+      recovered = autosave.offerRecovery(&window);
+    }
+    else
+    {
+      std::cerr << "cutaway-studio: warning: no autosave: " << autosave.lastError().toStdString()
+                << "\n";
+    }
+  }
   const QStringList args = parser.positionalArguments();
-  if (!args.isEmpty() && !window.openFile(args.front()) && parser.isSet(shot))
+  if (!recovered && !args.isEmpty() && !window.openFile(args.front()) && parser.isSet(shot))
   {
     std::cerr << "cutaway-studio: error: " << window.controller()->lastError().toStdString()
               << "\n";
@@ -71,5 +88,7 @@ int main(int argc, char** argv)
         app.exit(ok ? 0 : 4);
       });
   }
-  return app.exec();
+  const int rc = app.exec();
+  autosave.finish(); // a clean exit: no recovery offered next time
+  return rc;
 }

@@ -17,7 +17,10 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <limits>
 
 /// One edit: the document before and after. The first redo (on push) is a no-op because the
@@ -770,6 +773,9 @@ bool qCwStudioController::savePipeline(const QString& path, int width, int heigh
     this->fail(tr("Save pipeline"), tr("Open a model first."));
     return false;
   }
+  // The rig goes to a staged name first and replaces PATH.rig.json only once the pipeline is
+  // written: a failed save (disk full) leaves both old files as they were.
+  std::string staged, rigPath;
   try
   {
     cw::Pipeline p = this->pipelineForSave(width, height);
@@ -777,20 +783,67 @@ bool qCwStudioController::savePipeline(const QString& path, int width, int heigh
     {
       // The mappings the steps used, as they are now (edited or not since loaded): beside the
       // pipeline, so that `cutaway pipeline run` cuts exactly what the view shows.
-      const std::string rigPath = path.toStdString() + ".rig.json";
+      rigPath = path.toStdString() + ".rig.json";
+      staged = path.toStdString() + ".rig-staged.json";
       cw::Rig rig = *this->Doc.Rig;
       rig.Model = this->ModelPath.toStdString();
-      cw::WriteRig(rig, rigPath);
+      cw::WriteRig(rig, staged);
       p.Rig = Absolute(QString::fromStdString(rigPath)).toStdString();
     }
     cw::WritePipeline(p, path.toStdString());
+    if (!staged.empty() && std::rename(staged.c_str(), rigPath.c_str()) != 0)
+    {
+      throw cw::WriteError(rigPath + ": cannot write: " + std::strerror(errno));
+    }
   }
   catch (const std::exception& e)
   {
-    this->fail(tr("Cannot save pipeline"), QString::fromStdString(e.what()));
+    if (!staged.empty())
+    {
+      std::remove(staged.c_str());
+    }
+    this->fail(tr("Cannot save pipeline"),
+      tr("%1\n\nNothing was lost: the file on disk is as it was, and the document stays "
+         "unsaved.")
+        .arg(QString::fromStdString(e.what())));
     return false;
   }
+  this->Undo.setClean();
   emit this->statusMessage(tr("Pipeline saved to %1").arg(path));
+  return true;
+}
+
+bool qCwStudioController::restoreDocument(
+  const qCwStudioDocument& doc, const cw::CameraParameters& camera)
+{
+  const QString model = Absolute(QString::fromStdString(doc.Pipeline.Model));
+  if (model.isEmpty())
+  {
+    this->fail(tr("Recover"), tr("The autosaved document names no model."));
+    return false;
+  }
+  if ((model != this->ModelPath || !this->Source) && !this->openModel(model))
+  {
+    return false;
+  }
+  QString error;
+  if (!this->runPipeline(doc, &error))
+  {
+    this->fail(tr("Recover"), error);
+    return false;
+  }
+  this->Doc = doc;
+  this->Doc.Pipeline.Model = model.toStdString();
+  this->Camera = camera;
+  // A new history from the recovered document; unsaved until saved.
+  this->Undo.clear();
+  this->Undo.resetClean();
+  // The camera first: the view stores its camera when it rebuilds the scene.
+  emit this->cameraChanged();
+  emit this->pipelineChanged();
+  emit this->rigChanged();
+  emit this->sceneChanged();
+  emit this->statusMessage(tr("Recovered the autosaved document of %1").arg(model));
   return true;
 }
 

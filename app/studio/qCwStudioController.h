@@ -76,7 +76,11 @@ public:
   QUndoStack* undoStack() { return &this->Undo; }
   /// The camera the view shows (the view keeps it current); saved in views and pipelines.
   const cw::CameraParameters& camera() const { return this->Camera; }
-  void setCamera(const cw::CameraParameters& camera) { this->Camera = camera; }
+  void setCamera(const cw::CameraParameters& camera)
+  {
+    this->Camera = camera;
+    emit this->cameraStored();
+  }
   /// Moves the view's camera (not an edit): sets it and emits cameraChanged.
   void moveCamera(const cw::CameraParameters& camera)
   {
@@ -87,6 +91,16 @@ public:
   QString lastError() const { return this->LastError; }
   /// What the last model read warned about (skipped files, removed degenerate triangles).
   QStringList loadWarnings() const { return this->LoadWarnings; }
+
+  // --- crash recovery (qCwAutosave) ---------------------------------------------------------
+  /// Unsaved edits: the undo stack is not at its clean index (a saved pipeline, or a document
+  /// as opened).
+  bool isModified() const { return !this->Undo.isClean(); }
+  /// Makes doc (with camera) the document, as recovered from an autosave: opens doc's model
+  /// when it is not the one open, runs the pipeline, and starts a new undo history there; the
+  /// document counts as modified (it was never saved). false (and errorOccurred) when the
+  /// model cannot be read or the pipeline fails; the current document is then kept.
+  bool restoreDocument(const qCwStudioDocument& doc, const cw::CameraParameters& camera);
 
   // --- rigging ----------------------------------------------------------------------------
   bool isRigging() const { return this->Worker != nullptr; }
@@ -154,6 +168,7 @@ signals:
   void rigChanged();   ///< types, mappings or views changed
   void pipelineChanged();
   void cameraChanged(); ///< the controller moved the camera (new model, view, pipeline)
+  void cameraStored();  ///< the view stored its camera (setCamera): autosave takes it
   void rigProgress(int done, int total);
   void rigFinished(bool ok); ///< false: cancelled or failed
   void errorOccurred(const QString& title, const QString& message);

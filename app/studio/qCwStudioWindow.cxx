@@ -222,6 +222,9 @@ qCwStudioWindow::qCwStudioWindow(QWidget* parent)
     [this](const QString& m) { this->statusBar()->showMessage(m, 8000); });
   connect(c, &qCwStudioController::rigProgress, this, &qCwStudioWindow::onRigProgress);
   connect(c, &qCwStudioController::rigFinished, this, &qCwStudioWindow::onRigFinished);
+  // Unsaved edits show in the title ("[*]"); a failed save leaves the mark on.
+  connect(c->undoStack(), &QUndoStack::cleanChanged, this,
+    [this](bool clean) { this->setWindowModified(!clean); });
 
   QSettings settings;
   this->restoreGeometry(settings.value("window/geometry").toByteArray());
@@ -641,7 +644,8 @@ void qCwStudioWindow::refreshTree()
   }
   this->PartTree->expandAll();
   this->SourceLabel->setText(tr("Source: %1").arg(QFileInfo(c->modelPath()).fileName()));
-  this->setWindowTitle(tr("Cutaway Studio - %1").arg(QFileInfo(c->modelPath()).fileName()));
+  this->setWindowTitle(tr("Cutaway Studio - %1[*]").arg(QFileInfo(c->modelPath()).fileName()));
+  this->setWindowModified(c->isModified());
   this->Refreshing = false;
   this->refreshTreeTypes();
 }

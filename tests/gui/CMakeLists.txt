@@ -11,3 +11,15 @@ target_compile_definitions(test_studio PRIVATE
 add_dependencies(test_studio cutaway)
 vtk_module_autoinit(TARGETS test_studio MODULES ${VTK_LIBRARIES})
 gtest_discover_tests(test_studio DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui TIMEOUT 300)
+# Crash safety of the studio (issue 11): autosave, recovery of a killed cutaway-studio, failed saves.
+add_executable(test_studio_autosave test_studio_autosave.cxx)
+target_link_libraries(test_studio_autosave PRIVATE cwstudio cwrigging Qt5::Test GTest::gtest nlohmann_json::nlohmann_json)
+target_include_directories(test_studio_autosave PRIVATE ${CUTAWAY_TESTS_DIR}/common)
+target_compile_definitions(test_studio_autosave PRIVATE
+  CUTAWAY_RESOURCES="${PROJECT_SOURCE_DIR}/resources"
+  CUTAWAY_BINARY_DIR="${CMAKE_BINARY_DIR}"
+  CUTAWAY_SHARED_DATA="${CUTAWAY_SHARED_DATA}"
+  CUTAWAY_STUDIO_EXE="$<TARGET_FILE:cutaway-studio>")
+add_dependencies(test_studio_autosave cutaway-studio)
+vtk_module_autoinit(TARGETS test_studio_autosave MODULES ${VTK_LIBRARIES})
+gtest_discover_tests(test_studio_autosave DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui TIMEOUT 300)
