@@ -5,7 +5,9 @@
 // and renders one frame to completion (glFinish); shader compilation and uploads happen in a
 // warm-up frame outside the timing. The illustrative runs report ratio_vs_plain (wall time)
 // and cpu_ratio_vs_plain (process CPU time, rasteriser threads included: steadier on a shared
-// machine). Use --benchmark_repetitions=5 and read the medians.
+// machine). Use --benchmark_repetitions=5 and read the medians. FramePair/* interleave the
+// two styles frame by frame in one loop and report both times and their ratio: on a shared,
+// loaded machine those are the figures to quote.
 #include "cwDisplay.h"
 #include "cwIllustrationRenderer.h"
 #include "cwModelReader.h"
@@ -131,6 +133,94 @@ void Frame(benchmark::State& state, const std::string& path, int variant)
   window->Finalize();
 }
 
+/// One window set up in a style, the camera as in Frame.
+struct StyledWindow
+{
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkRenderWindow> Window;
+  StyledWindow(vtkPartitionedDataSetCollection* model, bool illustrative)
+  {
+    this->Renderer->SetBackground(1, 1, 1);
+    this->Window->SetOffScreenRendering(1);
+    this->Window->SetMultiSamples(0);
+    this->Window->SetSize(800, 600);
+    this->Window->AddRenderer(this->Renderer);
+    if (illustrative)
+    {
+      const cw::IllustrationStyle style = cw::IllustrativeStyle();
+      cw::AddIllustrationActors(this->Renderer, model, style);
+      cw::InstallIllustrationPass(this->Renderer, style);
+    }
+    else
+    {
+      cw::AddModelActors(this->Renderer, model);
+    }
+    cw::RenderOptions options;
+    options.Azimuth = 35;
+    options.Elevation = 25;
+    cw::ApplyRenderCamera(this->Renderer, model, options);
+    this->Window->Render(); // warm-up: shaders, buffers
+    this->Window->WaitForCompletion();
+  }
+  ~StyledWindow() { this->Window->Finalize(); }
+  /// One frame after a one-degree turn: {wall, process CPU} seconds.
+  std::pair<double, double> Frame()
+  {
+    const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = ProcessCpuSeconds();
+    this->Renderer->GetActiveCamera()->Azimuth(1.0);
+    this->Renderer->ResetCameraClippingRange();
+    this->Window->Render();
+    this->Window->WaitForCompletion();
+    return { std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+      ProcessCpuSeconds() - c0 };
+  }
+};
+
+/// Plain and illustrative frames interleaved in one loop (same camera path, same moment of a
+/// loaded machine's load): each iteration renders one plain and one illustrative frame, in
+/// alternating order. The ratio that issue 6 asks for, least sensitive to other work.
+void FramePair(benchmark::State& state, const std::string& path)
+{
+  if (!std::filesystem::exists(path))
+  {
+    state.SkipWithError((path + " is absent").c_str());
+    return;
+  }
+  auto& model = Models()[path];
+  if (!model)
+  {
+    model = cw::ReadModel(path);
+  }
+  StyledWindow plain(model, false);
+  StyledWindow illustrative(model, true);
+  double wall[2] = { 0, 0 }, cpu[2] = { 0, 0 };
+  long frames = 0;
+  for (auto _ : state)
+  {
+    const bool plainFirst = frames % 2 == 0;
+    for (int k = 0; k < 2; ++k)
+    {
+      const bool isPlain = (k == 0) == plainFirst;
+      const auto t = (isPlain ? plain : illustrative).Frame();
+      wall[isPlain ? 0 : 1] += t.first;
+      cpu[isPlain ? 0 : 1] += t.second;
+    }
+    ++frames;
+  }
+  if (frames == 0 || wall[0] <= 0 || cpu[0] <= 0)
+  {
+    return;
+  }
+  state.counters["plain_ms"] = 1e3 * wall[0] / frames;
+  state.counters["illustrative_ms"] = 1e3 * wall[1] / frames;
+  state.counters["plain_cpu_ms"] = 1e3 * cpu[0] / frames;
+  state.counters["illustrative_cpu_ms"] = 1e3 * cpu[1] / frames;
+  state.counters["ratio"] = wall[1] / wall[0];
+  state.counters["cpu_ratio"] = cpu[1] / cpu[0];
+  state.counters["triangles"] = static_cast<double>(cw::GetNumberOfTriangles(model));
+}
+
 const std::string Engine =
   std::string(CUTAWAY_ASSIMP_MODELS) + "/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb";
 const std::string Atlas = std::string(CUTAWAY_SHARED_DATA) + "/knee-atlas/Data";
@@ -151,6 +241,10 @@ BENCHMARK_CAPTURE(Frame, KneeAtlasPlain, Atlas, Plain)
 BENCHMARK_CAPTURE(Frame, KneeAtlasIllustrative, Atlas, Illustrative)
   ->Unit(benchmark::kMillisecond)
   ->UseRealTime();
+
+// Interleaved: the figures to quote (see FramePair).
+BENCHMARK_CAPTURE(FramePair, Engine, Engine)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(FramePair, KneeAtlas, Atlas)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 int main(int argc, char** argv)
 {

@@ -91,10 +91,14 @@ const char* FeatureImpl = R"GLSL(
   bool cutCrease = false;
   float slope = 0.0;
   ivec2 axes[2] = ivec2[2](ivec2(1, 0), ivec2(0, 1));
+  // The four neighbours' depths, read once (+x, -x, +y, -y) and reused by the crease test.
+  float zn[4];
   for (int a = 0; a < 2; ++a)
   {
     float zp = cwLinearDepth(p + axes[a]);
     float zm = cwLinearDepth(p - axes[a]);
+    zn[2 * a] = zp;
+    zn[2 * a + 1] = zm;
     float zpp = cwLinearDepth(p + 2 * axes[a]);
     float zmm = cwLinearDepth(p - 2 * axes[a]);
     float dp = zp - z;
@@ -117,7 +121,7 @@ const char* FeatureImpl = R"GLSL(
   for (int i = 0; i < 4; ++i)
   {
     ivec2 q = p + nbs[i];
-    float zq = cwLinearDepth(q);
+    float zq = zn[i];
     if (zq > 1e29)
     {
       cutCrease = cutCrease || cut;
@@ -295,28 +299,47 @@ const char* CompositeImpl = R"GLSL(
     float bestD2 = 1e8;
     float bestDepth = 0.0;
     float creaseD2 = 1e8;
-    for (int dy = -cwRadius; dy <= cwRadius; ++dy)
+    // Rows outwards from this one (0, -1, +1, -2, +2, ...): once k^2 exceeds the best squared
+    // distance found, no farther row can hold a nearer candidate, so the search stops early
+    // near edges. Ties go to the smaller dy, the candidate the -R..R scan would have kept: the
+    // result is that scan's, exactly.
+    int bestDy = 1000;
+    for (int k = 0; k <= cwRadius; ++k)
     {
-      ivec2 q = p + ivec2(0, dy);
-      if (!cwInside(q)) { continue; }
-      float fy2 = float(dy * dy);
-      if (cwShadows == 1)
+      float k2 = float(k * k);
+      if ((cwShadows == 0 || k2 > bestD2) && (!shade || k2 > creaseD2)) { break; }
+      for (int side = 0; side < 2; ++side)
       {
-        vec4 r = texelFetch(cwRows, q, 0);
-        if (r.x < 1e3)
+        if (k == 0 && side == 1) { break; }
+        int dy = side == 0 ? -k : k;
+        ivec2 q = p + ivec2(0, dy);
+        if (!cwInside(q)) { continue; }
+        if (cwShadows == 1)
         {
-          float d2 = r.x * r.x + fy2;
-          float dDepth = z - r.y;
-          if (d2 < bestD2 && dDepth > cwEps + 1.5 * slope * sqrt(d2)) { bestD2 = d2; bestDepth = dDepth; }
-          d2 = r.z * r.z + fy2;
-          dDepth = z - r.w;
-          if (d2 < bestD2 && dDepth > cwEps + 1.5 * slope * sqrt(d2)) { bestD2 = d2; bestDepth = dDepth; }
+          vec4 r = texelFetch(cwRows, q, 0);
+          if (r.x < 1e3)
+          {
+            float d2 = r.x * r.x + k2;
+            float dDepth = z - r.y;
+            if ((d2 < bestD2 || (d2 == bestD2 && dy < bestDy)) &&
+              dDepth > cwEps + 1.5 * slope * sqrt(d2))
+            {
+              bestD2 = d2; bestDepth = dDepth; bestDy = dy;
+            }
+            d2 = r.z * r.z + k2;
+            dDepth = z - r.w;
+            if ((d2 < bestD2 || (d2 == bestD2 && dy < bestDy)) &&
+              dDepth > cwEps + 1.5 * slope * sqrt(d2))
+            {
+              bestD2 = d2; bestDepth = dDepth; bestDy = dy;
+            }
+          }
         }
-      }
-      if (shade)
-      {
-        float c = texelFetch(cwRowCreases, q, 0).r;
-        if (c < 1e3) { creaseD2 = min(creaseD2, c * c + fy2); }
+        if (shade)
+        {
+          float c = texelFetch(cwRowCreases, q, 0).r;
+          if (c < 1e3) { creaseD2 = min(creaseD2, c * c + k2); }
+        }
       }
     }
     if (bestD2 < 1e7) { gamma = cwGamma(sqrt(bestD2), bestDepth); }
