@@ -17,6 +17,7 @@
 #include <QDoubleSpinBox>
 #include <QDragEnterEvent>
 #include <QDropEvent>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -52,6 +53,7 @@
 #include <vtkObjectFactory.h>
 #include <vtkOutputWindow.h>
 #include <vtkPointData.h>
+#include <vtkPropCollection.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
@@ -59,6 +61,7 @@
 
 #include <cstring>
 #include <iostream>
+#include <set>
 
 namespace
 {
@@ -132,6 +135,11 @@ void OnEndInteraction(vtkObject*, unsigned long, void* clientData, void*)
   static_cast<qCwStudioWindow*>(clientData)->interactionEnded();
 }
 
+void OnInteraction(vtkObject*, unsigned long, void* clientData, void*)
+{
+  static_cast<qCwStudioWindow*>(clientData)->cameraMovedDuringInteraction();
+}
+
 /// Remembers where the left button went down; interactionEnded() picks when it came up there.
 /// (The interactor style grabs the mouse on press, so the release reaches only the style.)
 void OnLeftButtonPress(vtkObject* caller, unsigned long, void* clientData, void*)
@@ -182,6 +190,10 @@ qCwStudioWindow::qCwStudioWindow(QWidget* parent)
   end->SetCallback(OnEndInteraction);
   end->SetClientData(this);
   style->AddObserver(vtkCommand::EndInteractionEvent, end);
+  vtkNew<vtkCallbackCommand> moved;
+  moved->SetCallback(OnInteraction);
+  moved->SetClientData(this);
+  style->AddObserver(vtkCommand::InteractionEvent, moved);
   vtkNew<vtkCallbackCommand> click;
   click->SetCallback(OnLeftButtonPress);
   click->SetClientData(this);
@@ -980,8 +992,72 @@ void qCwStudioWindow::interactionEnded()
   this->storeCamera();
   if (this->Controller->pipeline().View.Labels)
   {
-    this->rebuildScene(); // labels are laid out for a camera
+    this->relayoutLabels(); // labels are laid out for a camera
+    this->RenderWindow->Render();
   }
+}
+
+void qCwStudioWindow::cameraMovedDuringInteraction()
+{
+  if (!this->Controller->pipeline().View.Labels || !this->Controller->shownModel())
+  {
+    return;
+  }
+  // The style has rendered the moved scene with the old labels: lay them out for the new
+  // camera and draw again (live labels, issue 6).
+  this->storeCamera();
+  this->Renderer->ResetCameraClippingRange();
+  this->relayoutLabels();
+  this->RenderWindow->Render();
+}
+
+void qCwStudioWindow::relayoutLabels()
+{
+  for (const auto& prop : this->LabelProps)
+  {
+    this->Renderer->RemoveViewProp(prop);
+  }
+  this->LabelProps.clear();
+  this->LastLabels = cw::LabelReport();
+  qCwStudioController* c = this->Controller;
+  vtkPartitionedDataSetCollection* shown = c->shownModel();
+  const cw::IllustrationStyle style = cw::PipelineStyle(c->pipeline().View, shown);
+  if (!shown || !style.Labels.Enabled || this->View->width() <= 0 || this->View->height() <= 0)
+  {
+    return;
+  }
+  QElapsedTimer timer;
+  timer.start();
+  cw::RenderOptions o;
+  o.Width = this->View->width() * this->View->devicePixelRatio();
+  o.Height = this->View->height() * this->View->devicePixelRatio();
+  o.Camera = c->camera();
+  if (!this->LabelIds)
+  {
+    this->LabelIds = std::make_unique<cw::PartIdRenderer>();
+  }
+  const cw::PartIdImage ids = this->LabelIds->Render(shown, o);
+  this->LabelIdMs = timer.nsecsElapsed() * 1e-6;
+  timer.restart();
+  // The props AddLabels adds are the ones not there before.
+  std::set<vtkProp*> before;
+  vtkPropCollection* props = this->Renderer->GetViewProps();
+  props->InitTraversal();
+  while (vtkProp* p = props->GetNextProp())
+  {
+    before.insert(p);
+  }
+  this->LastLabels = cw::AddLabels(this->Renderer, shown, ids, style.Labels);
+  props->InitTraversal();
+  while (vtkProp* p = props->GetNextProp())
+  {
+    if (!before.count(p))
+    {
+      this->LabelProps.emplace_back(p);
+    }
+  }
+  this->LabelLayoutMs = timer.nsecsElapsed() * 1e-6;
+  ++this->LabelLayouts;
 }
 
 int qCwStudioWindow::pickAt(int x, int y)
@@ -1094,15 +1170,8 @@ void qCwStudioWindow::rebuildScene()
   }
   this->storeCamera();
   this->Renderer->ResetCameraClippingRange();
-  if (style.Labels.Enabled && this->View->width() > 0 && this->View->height() > 0)
-  {
-    cw::RenderOptions o;
-    o.Width = this->View->width() * this->View->devicePixelRatio();
-    o.Height = this->View->height() * this->View->devicePixelRatio();
-    o.Camera = c->camera();
-    const cw::PartIdImage ids = cw::RenderPartIds(shown, o);
-    cw::AddLabels(this->Renderer, shown, ids, style.Labels);
-  }
+  this->LabelProps.clear(); // removed with the other props above
+  this->relayoutLabels();
   this->View->renderWindow()->Render();
   this->View->update();
 }

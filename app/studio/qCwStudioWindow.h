@@ -7,12 +7,15 @@
 #ifndef qCwStudioWindow_h
 #define qCwStudioWindow_h
 
+#include "cwIllustrationRenderer.h"
 #include "qCwStudioController.h"
 
 #include <QMainWindow>
 
 #include <map>
+#include <memory>
 #include <tuple>
+#include <vector>
 
 #include <vtkActor.h>
 #include <vtkGenericOpenGLRenderWindow.h>
@@ -80,6 +83,16 @@ public:
   void showVtkError(const QString& message);
   /// The user stopped moving the camera: the controller gets it (labels are laid out again).
   void interactionEnded();
+  /// The camera moved during an interaction (a drag): labels are laid out again for it, live.
+  void cameraMovedDuringInteraction();
+  /// Lays the labels out again for the view's camera (an ID render of the shown parts, then
+  /// the two-column layout); removes them when labels are off. Does not render.
+  void relayoutLabels();
+  /// The last label layout: what was placed, and how long it took (ID render, layout), in ms.
+  const cw::LabelReport& labelReport() const { return this->LastLabels; }
+  double labelIdRenderMs() const { return this->LabelIdMs; }
+  double labelLayoutMs() const { return this->LabelLayoutMs; }
+  int labelLayouts() const { return this->LabelLayouts; }
 
 signals:
   /// A click in the view picked part i (the hook for "click a part to open or close its cut").
@@ -146,6 +159,12 @@ private:
   std::array<int, 2> PressedAt{ { -1000, -1000 } };
   bool Refreshing = false;
   int PartActors = 0;
+  /// The label props in the renderer (text actors, leader lines), for the live re-layout.
+  std::vector<vtkSmartPointer<vtkProp>> LabelProps;
+  cw::LabelReport LastLabels;
+  std::unique_ptr<cw::PartIdRenderer> LabelIds; ///< kept between layouts (live labels)
+  double LabelIdMs = 0, LabelLayoutMs = 0;
+  int LabelLayouts = 0;
 };
 
 #endif

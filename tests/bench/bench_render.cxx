@@ -221,6 +221,71 @@ void FramePair(benchmark::State& state, const std::string& path)
   state.counters["triangles"] = static_cast<double>(cw::GetNumberOfTriangles(model));
 }
 
+/// Live labels (issue 6): per camera move (one degree), the ID render of the parts
+/// (cw::PartIdRenderer, kept between moves as the studio keeps it) and the two-column layout
+/// (cw::AddLabels: anchors, text boxes, layout, props), at 800x600. Counters: id_ms,
+/// layout_ms, labels (placed).
+void LabelLayout(benchmark::State& state, const std::string& path)
+{
+  if (!std::filesystem::exists(path))
+  {
+    state.SkipWithError((path + " is absent").c_str());
+    return;
+  }
+  auto& model = Models()[path];
+  if (!model)
+  {
+    model = cw::ReadModel(path);
+  }
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetSize(800, 600);
+  window->AddRenderer(renderer);
+  cw::RenderOptions options;
+  options.Width = 800;
+  options.Height = 600;
+  options.Azimuth = 35;
+  options.Elevation = 25;
+  const cw::CameraParameters start = cw::ApplyRenderCamera(renderer, model, options);
+  options.Azimuth = options.Elevation = 0;
+  cw::PartIdRenderer ids;
+  cw::LabelStyle style;
+  style.Enabled = true;
+  double idSeconds = 0, layoutSeconds = 0;
+  long frames = 0, placed = 0;
+  cw::CameraParameters camera = start;
+  for (auto _ : state)
+  {
+    renderer->RemoveAllViewProps();
+    renderer->GetActiveCamera()->Azimuth(1.0);
+    camera.Position = { { renderer->GetActiveCamera()->GetPosition()[0],
+      renderer->GetActiveCamera()->GetPosition()[1],
+      renderer->GetActiveCamera()->GetPosition()[2] } };
+    options.Camera = camera;
+    const auto t0 = std::chrono::steady_clock::now();
+    const cw::PartIdImage image = ids.Render(model, options);
+    const auto t1 = std::chrono::steady_clock::now();
+    const cw::LabelReport report = cw::AddLabels(renderer, model, image, style);
+    const auto t2 = std::chrono::steady_clock::now();
+    idSeconds += std::chrono::duration<double>(t1 - t0).count();
+    layoutSeconds += std::chrono::duration<double>(t2 - t1).count();
+    placed = 0;
+    for (const auto& p : report.Placements)
+    {
+      placed += p.Placed ? 1 : 0;
+    }
+    ++frames;
+  }
+  if (frames > 0)
+  {
+    state.counters["id_ms"] = 1e3 * idSeconds / frames;
+    state.counters["layout_ms"] = 1e3 * layoutSeconds / frames;
+    state.counters["labels"] = static_cast<double>(placed);
+  }
+  window->Finalize();
+}
+
 const std::string Engine =
   std::string(CUTAWAY_ASSIMP_MODELS) + "/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb";
 const std::string Atlas = std::string(CUTAWAY_SHARED_DATA) + "/knee-atlas/Data";
@@ -245,6 +310,9 @@ BENCHMARK_CAPTURE(Frame, KneeAtlasIllustrative, Atlas, Illustrative)
 // Interleaved: the figures to quote (see FramePair).
 BENCHMARK_CAPTURE(FramePair, Engine, Engine)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(FramePair, KneeAtlas, Atlas)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+BENCHMARK_CAPTURE(LabelLayout, Engine, Engine)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(LabelLayout, KneeAtlas, Atlas)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 int main(int argc, char** argv)
 {

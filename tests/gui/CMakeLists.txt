@@ -23,3 +23,13 @@ target_compile_definitions(test_studio_autosave PRIVATE
 add_dependencies(test_studio_autosave cutaway-studio)
 vtk_module_autoinit(TARGETS test_studio_autosave MODULES ${VTK_LIBRARIES})
 gtest_discover_tests(test_studio_autosave DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui TIMEOUT 300)
+# Live labels in the studio (issue 6): laid out again at every camera move of a drag.
+add_executable(test_studio_labels test_studio_labels.cxx)
+target_link_libraries(test_studio_labels PRIVATE cwstudio Qt5::Test GTest::gtest VTK::FiltersSources)
+target_include_directories(test_studio_labels PRIVATE ${CUTAWAY_TESTS_DIR}/common)
+target_compile_definitions(test_studio_labels PRIVATE
+  CUTAWAY_ASSIMP_MODELS="${CUTAWAY_ASSIMP_MODELS}"
+  CUTAWAY_BINARY_DIR="${CMAKE_BINARY_DIR}"
+  CUTAWAY_SHARED_DATA="${CUTAWAY_SHARED_DATA}")
+vtk_module_autoinit(TARGETS test_studio_labels MODULES ${VTK_LIBRARIES})
+gtest_discover_tests(test_studio_labels DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui TIMEOUT 300)

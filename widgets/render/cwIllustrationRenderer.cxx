@@ -114,10 +114,12 @@ std::vector<int> PartIndices(
   return out;
 }
 
-vtkSmartPointer<vtkImageData> Grab(vtkRenderWindow* window)
+/// rerender = false: the window was just rendered, read it as it is (one frame, not two).
+vtkSmartPointer<vtkImageData> Grab(vtkRenderWindow* window, bool rerender = true)
 {
   vtkNew<vtkWindowToImageFilter> grab;
   grab->SetInput(window);
+  grab->SetShouldRerender(rerender);
   grab->SetInputBufferTypeToRGB();
   grab->ReadFrontBufferOff();
   grab->Update();
@@ -241,9 +243,32 @@ CameraParameters ApplyRenderCamera(
     options.Azimuth, options.Elevation);
 }
 
-PartIdImage RenderPartIds(vtkPartitionedDataSetCollection* model, const RenderOptions& options,
-  const std::vector<int>& parts)
+struct PartIdRenderer::Internals
 {
+  vtkSmartPointer<vtkRenderWindow> Window;
+  vtkSmartPointer<vtkRenderer> Renderer;
+  vtkPartitionedDataSetCollection* Model = nullptr;
+  vtkMTimeType ModelTime = 0;
+  std::vector<int> Drawn;
+};
+
+PartIdRenderer::PartIdRenderer()
+  : Impl(new Internals)
+{
+}
+
+PartIdRenderer::~PartIdRenderer()
+{
+  if (this->Impl->Window)
+  {
+    this->Impl->Window->Finalize();
+  }
+}
+
+PartIdImage PartIdRenderer::Render(vtkPartitionedDataSetCollection* model,
+  const RenderOptions& options, const std::vector<int>& parts)
+{
+  Internals& d = *this->Impl;
   const unsigned int n = GetNumberOfParts(model);
   std::vector<int> drawn = parts;
   if (drawn.empty())
@@ -251,40 +276,54 @@ PartIdImage RenderPartIds(vtkPartitionedDataSetCollection* model, const RenderOp
     drawn.resize(n);
     std::iota(drawn.begin(), drawn.end(), 0);
   }
-  vtkNew<vtkRenderer> renderer;
-  renderer->SetBackground(0, 0, 0); // index -1
-  for (int i : drawn)
+  if (!d.Window)
   {
-    vtkPolyData* mesh =
-      i >= 0 && static_cast<unsigned int>(i) < n ? GetPartMesh(model, i) : nullptr;
-    if (!mesh)
-    {
-      continue;
-    }
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputData(mesh);
-    mapper->ScalarVisibilityOff();
-    vtkNew<vtkActor> actor;
-    actor->SetMapper(mapper);
-    // Index + 1 in 24 bits; unlit, so the framebuffer holds the colour exactly.
-    const unsigned int code = static_cast<unsigned int>(i) + 1;
-    actor->GetProperty()->SetColor(
-      (code & 0xff) / 255.0, ((code >> 8) & 0xff) / 255.0, ((code >> 16) & 0xff) / 255.0);
-    actor->GetProperty()->LightingOff();
-    actor->GetProperty()->SetAmbient(0.0);
-    actor->GetProperty()->SetDiffuse(1.0);
-    actor->GetProperty()->SetSpecular(0.0);
-    actor->GetProperty()->BackfaceCullingOff();
-    renderer->AddActor(actor);
+    d.Window = vtkSmartPointer<vtkRenderWindow>::New();
+    d.Window->SetOffScreenRendering(1);
+    d.Window->SetMultiSamples(0);
   }
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  window->SetSize(options.Width, options.Height);
-  window->AddRenderer(renderer);
-  ApplyRenderCamera(renderer, model, options);
-  window->Render();
-  vtkSmartPointer<vtkImageData> image = Grab(window);
+  // The actors are made again only for another model (or one modified since) or other parts.
+  if (!d.Renderer || d.Model != model || d.ModelTime != model->GetMTime() || d.Drawn != drawn)
+  {
+    if (d.Renderer)
+    {
+      d.Window->RemoveRenderer(d.Renderer);
+    }
+    d.Renderer = vtkSmartPointer<vtkRenderer>::New();
+    d.Renderer->SetBackground(0, 0, 0); // index -1
+    for (int i : drawn)
+    {
+      vtkPolyData* mesh =
+        i >= 0 && static_cast<unsigned int>(i) < n ? GetPartMesh(model, i) : nullptr;
+      if (!mesh)
+      {
+        continue;
+      }
+      vtkNew<vtkPolyDataMapper> mapper;
+      mapper->SetInputData(mesh);
+      mapper->ScalarVisibilityOff();
+      vtkNew<vtkActor> actor;
+      actor->SetMapper(mapper);
+      // Index + 1 in 24 bits; unlit, so the framebuffer holds the colour exactly.
+      const unsigned int code = static_cast<unsigned int>(i) + 1;
+      actor->GetProperty()->SetColor(
+        (code & 0xff) / 255.0, ((code >> 8) & 0xff) / 255.0, ((code >> 16) & 0xff) / 255.0);
+      actor->GetProperty()->LightingOff();
+      actor->GetProperty()->SetAmbient(0.0);
+      actor->GetProperty()->SetDiffuse(1.0);
+      actor->GetProperty()->SetSpecular(0.0);
+      actor->GetProperty()->BackfaceCullingOff();
+      d.Renderer->AddActor(actor);
+    }
+    d.Window->AddRenderer(d.Renderer);
+    d.Model = model;
+    d.ModelTime = model->GetMTime();
+    d.Drawn = drawn;
+  }
+  d.Window->SetSize(options.Width, options.Height);
+  ApplyRenderCamera(d.Renderer, model, options);
+  d.Window->Render();
+  vtkSmartPointer<vtkImageData> image = Grab(d.Window, false);
 
   PartIdImage ids;
   int dims[3];
@@ -303,6 +342,13 @@ PartIdImage RenderPartIds(vtkPartitionedDataSetCollection* model, const RenderOp
     }
   }
   return ids;
+}
+
+PartIdImage RenderPartIds(vtkPartitionedDataSetCollection* model, const RenderOptions& options,
+  const std::vector<int>& parts)
+{
+  PartIdRenderer renderer;
+  return renderer.Render(model, options, parts);
 }
 
 LabelReport AddLabels(vtkRenderer* renderer, vtkPartitionedDataSetCollection* model,

@@ -12,6 +12,7 @@
 
 #include <vtkSmartPointer.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,24 @@ CWRENDER_EXPORT CameraParameters ApplyRenderCamera(
 /// EnsureDisplay() must have succeeded.
 CWRENDER_EXPORT PartIdImage RenderPartIds(vtkPartitionedDataSetCollection* model,
   const RenderOptions& options, const std::vector<int>& parts = {});
+
+/// RenderPartIds that keeps its offscreen window and actors between calls (made again only
+/// for another model, a modified one or other parts): no GL context or shader set-up per call,
+/// for labels laid out again at every camera move. EnsureDisplay() must have succeeded.
+class CWRENDER_EXPORT PartIdRenderer
+{
+public:
+  PartIdRenderer();
+  ~PartIdRenderer();
+  PartIdRenderer(const PartIdRenderer&) = delete;
+  PartIdRenderer& operator=(const PartIdRenderer&) = delete;
+  PartIdImage Render(vtkPartitionedDataSetCollection* model, const RenderOptions& options,
+    const std::vector<int>& parts = {});
+
+private:
+  struct Internals;
+  std::unique_ptr<Internals> Impl;
+};
 
 /// What AddLabels did.
 struct CWRENDER_EXPORT LabelReport

@@ -1,0 +1,183 @@
+// Live labels in Cutaway Studio (issue 6: "real-time on every camera change"): during a drag
+// (mouse events through the view's interactor, under the private Xvfb) the labels are laid out
+// again at every camera move, for the camera of that moment: anchors on visible pixels of
+// their parts, no overlapping labels, no crossing leaders, >= 20 labels (32 spheres, each a part).
+#include "cwDisplay.h"
+#include "cwIllustrationMath.h"
+#include "cwIllustrationRenderer.h"
+#include "cwModelWriter.h"
+#include "cwTestUtil.h"
+#include "qCwStudioWindow.h"
+
+#include <QApplication>
+#include <QSettings>
+#include <QSurfaceFormat>
+#include <QTest>
+
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkCommand.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkSphereSource.h>
+
+#include <filesystem>
+#include <iostream>
+
+#include <unistd.h>
+
+namespace
+{
+
+/// The label layout invariants for the camera the controller holds now.
+void ExpectValidLayout(qCwStudioWindow& w, size_t atLeast)
+{
+  const cw::LabelReport& r = w.labelReport();
+  qCwStudioController* c = w.controller();
+  cw::RenderOptions o;
+  o.Width = w.view()->width() * w.view()->devicePixelRatio();
+  o.Height = w.view()->height() * w.view()->devicePixelRatio();
+  o.Camera = c->camera();
+  const cw::PartIdImage ids = cw::RenderPartIds(c->shownModel(), o);
+  size_t placed = 0;
+  for (size_t i = 0; i < r.Placements.size(); ++i)
+  {
+    if (!r.Placements[i].Placed)
+    {
+      continue;
+    }
+    ++placed;
+    // The anchor is on a visible pixel of its part, seen from the camera of this moment.
+    const int x = static_cast<int>(r.Anchors[i].X), y = static_cast<int>(r.Anchors[i].Y);
+    ASSERT_TRUE(x >= 0 && y >= 0 && x < ids.Width && y < ids.Height);
+    EXPECT_EQ(ids.At(x, y), r.Parts[i]) << r.Texts[i];
+    for (size_t j = i + 1; j < r.Placements.size(); ++j)
+    {
+      const cw::LabelPlacement &a = r.Placements[i], &b = r.Placements[j];
+      if (!b.Placed)
+      {
+        continue;
+      }
+      EXPECT_FALSE(cw::LabelsOverlap(a, b)) << r.Texts[i] << " / " << r.Texts[j];
+      EXPECT_FALSE(cw::SegmentsCross(r.Anchors[i].X, r.Anchors[i].Y, a.LeaderX, a.LeaderY,
+        r.Anchors[j].X, r.Anchors[j].Y, b.LeaderX, b.LeaderY))
+        << r.Texts[i] << " / " << r.Texts[j];
+    }
+  }
+  EXPECT_GE(placed, atLeast);
+}
+
+/// 32 spheres in an 8 x 4 grid, each its own named part: 32 labels to place.
+std::string SphereGrid(const cwtest::TempDir& tmp)
+{
+  std::vector<cw::RawPart> parts;
+  for (int i = 0; i < 32; ++i)
+  {
+    vtkNew<vtkSphereSource> sphere;
+    sphere->SetCenter(3.0 * (i % 8), 3.0 * (i / 8), 0.3 * (i % 3));
+    sphere->SetRadius(1.0 + 0.05 * (i % 5));
+    sphere->SetThetaResolution(16);
+    sphere->SetPhiResolution(12);
+    sphere->Update();
+    cw::RawPart p;
+    p.Name = "Model_" + std::to_string(i) + "_sphere_number_" + std::to_string(i);
+    p.Mesh = sphere->GetOutput();
+    parts.push_back(p);
+  }
+  const std::string path = tmp.File("spheres.glb");
+  cw::WriteModel(cw::BuildModel(parts), path);
+  return path;
+}
+
+} // namespace
+
+TEST(StudioLiveLabels, LabelsFollowTheCameraDuringADrag)
+{
+  cwtest::TempDir tmp;
+  const std::string model = SphereGrid(tmp);
+  qCwStudioWindow w;
+  w.resize(1100, 700);
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  ASSERT_TRUE(w.openFile(QString::fromStdString(model)))
+    << w.controller()->lastError().toStdString();
+  ASSERT_TRUE(w.controller()->setLabels(true));
+  QCoreApplication::processEvents();
+  ExpectValidLayout(w, 20);
+  const cw::LabelReport first = w.labelReport();
+  const int layouts = w.labelLayouts();
+
+  // A drag: press, three moves, release, through the view's interactor.
+  vtkRenderWindowInteractor* iren = w.renderWindow()->GetInteractor();
+  const int cx = w.view()->width() / 2, cy = w.view()->height() / 2;
+  iren->SetEventInformation(cx, cy);
+  iren->InvokeEvent(vtkCommand::LeftButtonPressEvent);
+  double idMs = 0, layoutMs = 0;
+  for (int i = 1; i <= 3; ++i)
+  {
+    iren->SetEventInformation(cx + 40 * i, cy + 10 * i);
+    iren->InvokeEvent(vtkCommand::MouseMoveEvent);
+    // Laid out again at this move, for this camera, before the button is released.
+    EXPECT_EQ(w.labelLayouts(), layouts + i);
+    ExpectValidLayout(w, 20);
+    idMs += w.labelIdRenderMs();
+    layoutMs += w.labelLayoutMs();
+  }
+  // The camera turned, and the labels moved with it.
+  double moved = 0;
+  const cw::LabelReport& now = w.labelReport();
+  for (size_t i = 0; i < std::min(now.Anchors.size(), first.Anchors.size()); ++i)
+  {
+    moved = std::max(moved,
+      std::abs(now.Anchors[i].X - first.Anchors[i].X) +
+        std::abs(now.Anchors[i].Y - first.Anchors[i].Y));
+  }
+  EXPECT_GT(moved, 5.0);
+  iren->InvokeEvent(vtkCommand::LeftButtonReleaseEvent);
+  ExpectValidLayout(w, 20);
+  size_t placed = 0;
+  for (const auto& p : w.labelReport().Placements)
+  {
+    placed += p.Placed ? 1 : 0;
+  }
+  std::cout << "live labels: " << placed << " placed of " << w.labelReport().Parts.size() << " at "
+            << w.view()->width() << "x" << w.view()->height() << ": ID render " << idMs / 3
+            << " ms, layout " << layoutMs / 3 << " ms per camera move\n";
+  // Off: the labels go at the next move.
+  ASSERT_TRUE(w.controller()->setLabels(false));
+  QCoreApplication::processEvents();
+  EXPECT_TRUE(w.labelReport().Placements.empty());
+}
+
+int main(int argc, char** argv)
+{
+  ::testing::InitGoogleTest(&argc, argv);
+  bool listing = false;
+  for (int i = 1; i < argc; ++i)
+  {
+    listing = listing || std::string(argv[i]).rfind("--gtest_list_tests", 0) == 0;
+  }
+  if (listing)
+  {
+    return RUN_ALL_TESTS();
+  }
+  const std::string why = cw::EnsureDisplay();
+  if (!why.empty())
+  {
+    std::cerr << "test_studio_labels: " << why << "\n";
+    return 1;
+  }
+  cw::UseSoftwareRendering();
+  vtkOpenGLRenderWindow::SetGlobalMaximumNumberOfMultiSamples(0);
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  const std::string settings =
+    std::string(CUTAWAY_BINARY_DIR) + "/test-tmp/gui-labels-settings-" + std::to_string(::getpid());
+  QSettings::setDefaultFormat(QSettings::IniFormat);
+  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, QString::fromStdString(settings));
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("CutawayTest");
+  QApplication::setApplicationName("StudioLabelsTest");
+  const int result = RUN_ALL_TESTS();
+  std::error_code ec;
+  std::filesystem::remove_all(settings, ec);
+  return result;
+}
