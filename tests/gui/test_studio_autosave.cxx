@@ -224,12 +224,30 @@ TEST_F(StudioAutosave, AnEditIsAutosavedWhenTheDebounceTimerFires)
   qCwAutosaveFromJson(Bytes(a.autosavePath().toStdString()), "autosave", &camera);
   ExpectSameCamera(camera, turned);
 
-  // The longest wait holds even while edits keep coming.
-  a.setDelays(300, 300);
-  ASSERT_TRUE(this->C()->setPartVisible(6, false));
-  QTest::qWait(100);
-  ASSERT_TRUE(this->C()->setPartVisible(7, false));
-  EXPECT_LE(a.timer()->remainingTime(), 220);
+  // The longest wait holds even while edits keep coming: the second edit's timer is due at
+  // the first edit + 1100 ms, sooner than its own + 1000 ms. (Retried when a loaded machine
+  // let the timer fire between the two edits.)
+  a.setDelays(1000, 1100);
+  bool checked = false;
+  for (int attempt = 0; attempt < 5 && !checked; ++attempt)
+  {
+    ASSERT_TRUE(a.saveNow());
+    const int saves = a.saveCount();
+    ASSERT_TRUE(this->C()->setPartVisible(6, attempt % 2 == 1));
+    QElapsedTimer t; // started after the first edit was noted
+    t.start();
+    QTest::qWait(150);
+    ASSERT_TRUE(this->C()->setPartVisible(7, attempt % 2 == 1));
+    const qint64 elapsed = t.elapsed();
+    if (a.saveCount() != saves || elapsed >= 1050 || !a.timer()->isActive())
+    {
+      continue;
+    }
+    EXPECT_LE(a.timer()->remainingTime(), 1100 - elapsed + 5);
+    EXPECT_LT(a.timer()->remainingTime(), 1000);
+    checked = true;
+  }
+  EXPECT_TRUE(checked) << "the machine was too loaded to see two edits within 1 s";
 
   // A failed autosave keeps the previous one and says why, without a dialog.
   ASSERT_TRUE(a.saveNow());
