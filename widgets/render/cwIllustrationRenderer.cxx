@@ -517,7 +517,7 @@ vtkSmartPointer<vtkImageData> RenderIllustration(vtkPartitionedDataSetCollection
     }
   }
   window->Render();
-  vtkSmartPointer<vtkImageData> image = Grab(window);
+  vtkSmartPointer<vtkImageData> image = Grab(window, false);
   // Release the pass's textures while the context is current.
   window->Finalize();
   return image;

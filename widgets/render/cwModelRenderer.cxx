@@ -162,6 +162,7 @@ vtkSmartPointer<vtkImageData> RenderModel(vtkPartitionedDataSetCollection* model
   window->Render();
   vtkNew<vtkWindowToImageFilter> grab;
   grab->SetInput(window);
+  grab->ShouldRerenderOff(); // the frame just rendered: one render, not two
   grab->SetInputBufferTypeToRGB();
   grab->ReadFrontBufferOff();
   grab->Update();

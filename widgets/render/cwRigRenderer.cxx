@@ -291,6 +291,7 @@ vtkSmartPointer<vtkImageData> RenderRig(vtkPartitionedDataSetCollection* model, 
   window->Render();
   vtkNew<vtkWindowToImageFilter> grab;
   grab->SetInput(window);
+  grab->ShouldRerenderOff(); // the frame just rendered: one render, not two
   grab->SetInputBufferTypeToRGB();
   grab->ReadFrontBufferOff();
   grab->Update();
