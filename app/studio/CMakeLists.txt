@@ -8,12 +8,13 @@ add_library(cwstudio STATIC
   qCwStudioWindow.cxx
   qCwModelingController.cxx
   qCwModelingPanel.cxx
+  qCwAutosave.cxx
   )
 set_target_properties(cwstudio PROPERTIES AUTOMOC ON)
 target_include_directories(cwstudio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cwstudio
   PUBLIC cwpipeline cwrender cwrigging cwio Qt5::Widgets VTK::GUISupportQt VTK::RenderingOpenGL2
-  PRIVATE VTK::InteractionStyle VTK::RenderingCore)
+  PRIVATE VTK::InteractionStyle VTK::RenderingCore nlohmann_json::nlohmann_json)
 # Modeling by example (qCwModelingController, qCwModelingPanel).
 target_link_libraries(cwstudio PUBLIC cwshapesearch cwalignment cwattach cwscissors
   PRIVATE VTK::InteractionWidgets VTK::FiltersCore)

@@ -19,6 +19,7 @@
 #include <QDoubleSpinBox>
 #include <QDragEnterEvent>
 #include <QDropEvent>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -54,6 +55,7 @@
 #include <vtkObjectFactory.h>
 #include <vtkOutputWindow.h>
 #include <vtkPointData.h>
+#include <vtkPropCollection.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
@@ -61,6 +63,7 @@
 
 #include <cstring>
 #include <iostream>
+#include <set>
 
 namespace
 {
@@ -134,6 +137,11 @@ void OnEndInteraction(vtkObject*, unsigned long, void* clientData, void*)
   static_cast<qCwStudioWindow*>(clientData)->interactionEnded();
 }
 
+void OnInteraction(vtkObject*, unsigned long, void* clientData, void*)
+{
+  static_cast<qCwStudioWindow*>(clientData)->cameraMovedDuringInteraction();
+}
+
 /// Remembers where the left button went down; interactionEnded() picks when it came up there.
 /// (The interactor style grabs the mouse on press, so the release reaches only the style.)
 void OnLeftButtonPress(vtkObject* caller, unsigned long, void* clientData, void*)
@@ -184,6 +192,10 @@ qCwStudioWindow::qCwStudioWindow(QWidget* parent)
   end->SetCallback(OnEndInteraction);
   end->SetClientData(this);
   style->AddObserver(vtkCommand::EndInteractionEvent, end);
+  vtkNew<vtkCallbackCommand> moved;
+  moved->SetCallback(OnInteraction);
+  moved->SetClientData(this);
+  style->AddObserver(vtkCommand::InteractionEvent, moved);
   vtkNew<vtkCallbackCommand> click;
   click->SetCallback(OnLeftButtonPress);
   click->SetClientData(this);
@@ -224,6 +236,9 @@ qCwStudioWindow::qCwStudioWindow(QWidget* parent)
     [this](const QString& m) { this->statusBar()->showMessage(m, 8000); });
   connect(c, &qCwStudioController::rigProgress, this, &qCwStudioWindow::onRigProgress);
   connect(c, &qCwStudioController::rigFinished, this, &qCwStudioWindow::onRigFinished);
+  // Unsaved edits show in the title ("[*]"); a failed save leaves the mark on.
+  connect(c->undoStack(), &QUndoStack::cleanChanged, this,
+    [this](bool clean) { this->setWindowModified(!clean); });
 
   // Modeling by example (Funkhouser et al. 2004, Fig. 2): a model edit changes the parts but
   // keeps the camera; the Modeling dock is made after the scene connections above, so its
@@ -650,7 +665,8 @@ void qCwStudioWindow::refreshTree()
   }
   this->PartTree->expandAll();
   this->SourceLabel->setText(tr("Source: %1").arg(QFileInfo(c->modelPath()).fileName()));
-  this->setWindowTitle(tr("Cutaway Studio - %1").arg(QFileInfo(c->modelPath()).fileName()));
+  this->setWindowTitle(tr("Cutaway Studio - %1[*]").arg(QFileInfo(c->modelPath()).fileName()));
+  this->setWindowModified(c->isModified());
   this->Refreshing = false;
   this->refreshTreeTypes();
 }
@@ -985,8 +1001,72 @@ void qCwStudioWindow::interactionEnded()
   this->storeCamera();
   if (this->Controller->pipeline().View.Labels)
   {
-    this->rebuildScene(); // labels are laid out for a camera
+    this->relayoutLabels(); // labels are laid out for a camera
+    this->RenderWindow->Render();
   }
+}
+
+void qCwStudioWindow::cameraMovedDuringInteraction()
+{
+  if (!this->Controller->pipeline().View.Labels || !this->Controller->shownModel())
+  {
+    return;
+  }
+  // The style has rendered the moved scene with the old labels: lay them out for the new
+  // camera and draw again (live labels, issue 6).
+  this->storeCamera();
+  this->Renderer->ResetCameraClippingRange();
+  this->relayoutLabels();
+  this->RenderWindow->Render();
+}
+
+void qCwStudioWindow::relayoutLabels()
+{
+  for (const auto& prop : this->LabelProps)
+  {
+    this->Renderer->RemoveViewProp(prop);
+  }
+  this->LabelProps.clear();
+  this->LastLabels = cw::LabelReport();
+  qCwStudioController* c = this->Controller;
+  vtkPartitionedDataSetCollection* shown = c->shownModel();
+  const cw::IllustrationStyle style = cw::PipelineStyle(c->pipeline().View, shown);
+  if (!shown || !style.Labels.Enabled || this->View->width() <= 0 || this->View->height() <= 0)
+  {
+    return;
+  }
+  QElapsedTimer timer;
+  timer.start();
+  cw::RenderOptions o;
+  o.Width = this->View->width() * this->View->devicePixelRatio();
+  o.Height = this->View->height() * this->View->devicePixelRatio();
+  o.Camera = c->camera();
+  if (!this->LabelIds)
+  {
+    this->LabelIds = std::make_unique<cw::PartIdRenderer>();
+  }
+  const cw::PartIdImage ids = this->LabelIds->Render(shown, o);
+  this->LabelIdMs = timer.nsecsElapsed() * 1e-6;
+  timer.restart();
+  // The props AddLabels adds are the ones not there before.
+  std::set<vtkProp*> before;
+  vtkPropCollection* props = this->Renderer->GetViewProps();
+  props->InitTraversal();
+  while (vtkProp* p = props->GetNextProp())
+  {
+    before.insert(p);
+  }
+  this->LastLabels = cw::AddLabels(this->Renderer, shown, ids, style.Labels);
+  props->InitTraversal();
+  while (vtkProp* p = props->GetNextProp())
+  {
+    if (!before.count(p))
+    {
+      this->LabelProps.emplace_back(p);
+    }
+  }
+  this->LabelLayoutMs = timer.nsecsElapsed() * 1e-6;
+  ++this->LabelLayouts;
 }
 
 int qCwStudioWindow::pickAt(int x, int y)
@@ -1099,15 +1179,8 @@ void qCwStudioWindow::rebuildScene()
   }
   this->storeCamera();
   this->Renderer->ResetCameraClippingRange();
-  if (style.Labels.Enabled && this->View->width() > 0 && this->View->height() > 0)
-  {
-    cw::RenderOptions o;
-    o.Width = this->View->width() * this->View->devicePixelRatio();
-    o.Height = this->View->height() * this->View->devicePixelRatio();
-    o.Camera = c->camera();
-    const cw::PartIdImage ids = cw::RenderPartIds(shown, o);
-    cw::AddLabels(this->Renderer, shown, ids, style.Labels);
-  }
+  this->LabelProps.clear(); // removed with the other props above
+  this->relayoutLabels();
   this->View->renderWindow()->Render();
   this->View->update();
 }
