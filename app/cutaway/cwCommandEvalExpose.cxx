@@ -1,5 +1,6 @@
 // `cutaway eval-expose MODEL [--rig RIG.json] [--size WxH] [--json REPORT.json]
-//  [--first N] [--ray-stride N]`: the success rate of automatic cutaways (issue 5). Every part
+//  [--first N] [--ray-stride N] [--interactive-cuts]`: the success rate of automatic cutaways
+//  (issue 5). Every part
 // in turn is the single target of `cutaway expose`; it succeeds when its visibility ratio in
 // the final image is >= 0.9 and it was not cut loose from its neighbours. Also the "context
 // kept" of each exposure (see cwExpose.h) and its median. Views, occlusion graphs and rays are
@@ -28,6 +29,7 @@ Command RegisterEvalExpose(CLI::App& app)
   {
     std::string Model, Rig, Json, Size = "512x512";
     int First = 0, RayStride = 4;
+    bool InteractiveCuts = false;
   };
   auto a = std::make_shared<Args>();
   CLI::App* sub = app.add_subcommand(
@@ -40,6 +42,9 @@ Command RegisterEvalExpose(CLI::App& app)
   sub->add_option("--ray-stride", a->RayStride, "A view ray every N pixels")
     ->capture_default_str()
     ->check(CLI::Range(1, 64));
+  sub->add_flag("--interactive-cuts", a->InteractiveCuts,
+    "Cut on the interactive path (convex clipping, capped) instead of the exact CGAL one: "
+    "minutes faster on atlas-sized parts");
 
   return { sub,
     [a]()
@@ -47,6 +52,7 @@ Command RegisterEvalExpose(CLI::App& app)
       ExposeOptions options;
       std::tie(options.Width, options.Height) = ParseSize(a->Size);
       options.RayStride = a->RayStride;
+      options.CutModel.Interactive = a->InteractiveCuts;
       cw::Diagnostics diag;
       auto model = LoadModel(a->Model, diag, true);
       const std::string why = PrepareRendering();
@@ -112,6 +118,7 @@ Command RegisterEvalExpose(CLI::App& app)
         nlohmann::ordered_json out;
         out["model"] = a->Model;
         out["size"] = a->Size;
+        out["cuts"] = a->InteractiveCuts ? "interactive" : "exact";
         out["views"] = static_cast<int>(session.Views().size());
         out["views_from_rig"] = session.ViewsFromRig();
         out["targets"] = count;

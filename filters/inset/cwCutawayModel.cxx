@@ -1,6 +1,7 @@
 #include "cwCutawayModel.h"
 
 #include "cwCut.h"
+#include "cwInteractiveCut.h"
 #include "cwModel.h"
 #include "cwRigModel.h"
 
@@ -273,7 +274,8 @@ CutawayModel ApplyCutaway(vtkPartitionedDataSetCollection* model,
       continue;
     }
     const TriangleMesh part = ToTriangleMesh(mesh);
-    CutResult r = CutPart(part, volume.Mesh);
+    CutResult r =
+      parameters.Interactive ? CutPartInteractive(part, volume) : CutPart(part, volume.Mesh);
     if (!r.Ok)
     {
       // Corefinement refuses self-intersecting parts (common in CAD exports). Removing the

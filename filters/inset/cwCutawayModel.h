@@ -27,6 +27,11 @@ struct CWINSET_EXPORT CutawayModelParameters
   /// A component cut loose is removed below this fraction of the model's bounding-box
   /// volume. Default 0.1 (the paper's); range [0, 1].
   double LooseVolumeFraction = 0.1;
+  /// Cut on the interactive path (cw::CutPartInteractive: convex-cell clipping with capped
+  /// openings, the picture of the exact path up to tessellation) instead of the exact one
+  /// (CGAL corefinement). Default false (exports want the exact cut); the evaluation of
+  /// atlas-sized models uses it because exact cuts of 100k-triangle parts take minutes.
+  bool Interactive = false;
 };
 
 /// Touching parts of a model (pairs i < j), from part meshes (nullptr = absent).
