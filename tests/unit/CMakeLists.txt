@@ -18,5 +18,6 @@ cw_add_gtest(test_alignment_shared SOURCES test_alignment_shared.cxx LIBS cwalig
 cw_add_gtest(test_pipeline SOURCES test_pipeline.cxx LIBS cwpipeline cwio VTK::FiltersSources VTK::FiltersCore LABELS unit) # issue 7
 cw_add_gtest(test_limits SOURCES test_limits.cxx LIBS cwcutting cwrigging cwshapesearch cwio LABELS unit)
 cw_add_gtest(test_occlusion SOURCES test_occlusion.cxx LIBS cwocclusion LABELS unit)
+cw_add_gtest(test_fragment_buffer SOURCES test_fragment_buffer.cxx LIBS cwocclusion LABELS unit)
 cw_add_gtest(test_inset SOURCES test_inset.cxx LIBS cwinset LABELS unit)
 cw_add_gtest(test_inset_filter SOURCES test_inset_filter.cxx LIBS cwinset cwio VTK::FiltersSources VTK::FiltersCore LABELS unit)
