@@ -1,6 +1,6 @@
 // `cutaway eval-expose MODEL [--rig RIG.json] [--size WxH] [--json REPORT.json]
-//  [--first N] [--ray-stride N] [--interactive-cuts]`: the success rate of automatic cutaways
-//  (issue 5). Every part
+//  [--first N] [--ray-stride N] [--interactive-cuts] [--gpu-measurement]`: the success rate of
+//  automatic cutaways (issue 5). Every part
 // in turn is the single target of `cutaway expose`; it succeeds when its visibility ratio in
 // the final image is >= 0.9 and it was not cut loose from its neighbours. Also the "context
 // kept" of each exposure (see cwExpose.h) and its median. Views, occlusion graphs and rays are
@@ -29,7 +29,7 @@ Command RegisterEvalExpose(CLI::App& app)
   {
     std::string Model, Rig, Json, Size = "512x512";
     int First = 0, RayStride = 4;
-    bool InteractiveCuts = false;
+    bool InteractiveCuts = false, GpuMeasurement = false;
   };
   auto a = std::make_shared<Args>();
   CLI::App* sub = app.add_subcommand(
@@ -45,6 +45,9 @@ Command RegisterEvalExpose(CLI::App& app)
   sub->add_flag("--interactive-cuts", a->InteractiveCuts,
     "Cut on the interactive path (convex clipping, capped) instead of the exact CGAL one: "
     "minutes faster on atlas-sized parts");
+  sub->add_flag("--gpu-measurement", a->GpuMeasurement,
+    "Occlusion graphs and verification by ID renders on the GPU instead of by software "
+    "rasterization");
 
   return { sub,
     [a]()
@@ -53,9 +56,10 @@ Command RegisterEvalExpose(CLI::App& app)
       std::tie(options.Width, options.Height) = ParseSize(a->Size);
       options.RayStride = a->RayStride;
       options.CutModel.Interactive = a->InteractiveCuts;
+      options.RenderedMeasurement = a->GpuMeasurement;
       cw::Diagnostics diag;
       auto model = LoadModel(a->Model, diag, true);
-      const std::string why = PrepareRendering();
+      const std::string why = a->GpuMeasurement ? PrepareRendering() : std::string();
       if (!why.empty())
       {
         std::cerr << "cutaway: error: " << why << "\n";
@@ -119,6 +123,7 @@ Command RegisterEvalExpose(CLI::App& app)
         out["model"] = a->Model;
         out["size"] = a->Size;
         out["cuts"] = a->InteractiveCuts ? "interactive" : "exact";
+        out["measurement"] = a->GpuMeasurement ? "gpu" : "fragments";
         out["views"] = static_cast<int>(session.Views().size());
         out["views_from_rig"] = session.ViewsFromRig();
         out["targets"] = count;

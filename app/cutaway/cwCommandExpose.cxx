@@ -76,6 +76,7 @@ Command RegisterExpose(CLI::App& app)
     std::string Model, Rig, Output, Export, Json, Size = "800x600", Style = "illustrative";
     std::vector<std::string> Targets, Labels;
     int RayStride = 4;
+    bool InteractiveCuts = false, GpuMeasurement = false;
   };
   auto a = std::make_shared<Args>();
   CLI::App* sub = app.add_subcommand(
@@ -93,6 +94,11 @@ Command RegisterExpose(CLI::App& app)
   sub->add_option("--ray-stride", a->RayStride, "A view ray every N pixels for the solver")
     ->capture_default_str()
     ->check(CLI::Range(1, 64));
+  sub->add_flag("--interactive-cuts", a->InteractiveCuts,
+    "Cut on the interactive path (convex clipping, capped) instead of the exact CGAL one");
+  sub->add_flag("--gpu-measurement", a->GpuMeasurement,
+    "Occlusion graphs and verification by ID renders on the GPU instead of by software "
+    "rasterization");
   CLI::Option* labels =
     sub->add_option("--labels", a->Labels, "Label these parts (none given = the targets)");
   labels->expected(0, -1);
@@ -109,6 +115,8 @@ Command RegisterExpose(CLI::App& app)
       ExposeOptions options;
       std::tie(options.Width, options.Height) = ParseSize(a->Size);
       options.RayStride = a->RayStride;
+      options.CutModel.Interactive = a->InteractiveCuts;
+      options.RenderedMeasurement = a->GpuMeasurement;
       if (!a->Output.empty() && cw::LowerExtension(a->Output) != ".png")
       {
         throw UsageError("-o must name a .png file, not '" + a->Output + "'");

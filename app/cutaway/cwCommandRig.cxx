@@ -33,6 +33,7 @@ Command RegisterRig(CLI::App& app)
     std::vector<std::string> Types;
     bool Json = false;
     std::string Views; // "auto": propose views (issue 5)
+    bool GpuMeasurement = false;
   };
   auto a = std::make_shared<Args>();
   CLI::App* sub =
@@ -49,6 +50,9 @@ Command RegisterRig(CLI::App& app)
   sub->add_option("--camera", a->Camera, "--render camera JSON file (default: anterior view)");
   sub->add_option("--views", a->Views,
     "auto: add proposed views (canonical and sphere views, the best 6 by occlusion)");
+  sub->add_flag("--gpu-measurement", a->GpuMeasurement,
+    "--views auto: measure occlusion by ID renders on the GPU instead of by software "
+    "rasterization");
 
   return { sub,
     [a]()
@@ -100,7 +104,7 @@ Command RegisterRig(CLI::App& app)
         throw UsageError("--views must be auto, not '" + a->Views + "'");
       }
       // Before rigging, so that no display means no outputs at all.
-      if (!a->Render.empty() || !a->Views.empty())
+      if (!a->Render.empty() || (!a->Views.empty() && a->GpuMeasurement))
       {
         const std::string why = PrepareRendering();
         if (!why.empty())
@@ -113,7 +117,7 @@ Command RegisterRig(CLI::App& app)
       cw::Rig rig = cw::RigModel(model, a->Model, options, &details);
       if (a->Views == "auto")
       {
-        const auto proposed = ProposeViews(model, 6, 256, 256);
+        const auto proposed = ProposeViews(model, 6, 256, 256, a->GpuMeasurement);
         rig.Views.insert(rig.Views.end(), proposed.begin(), proposed.end());
       }
       cw::CheckCancelled("rig"); // Ctrl-C during the last part: write nothing

@@ -1,6 +1,7 @@
 #include "cwExpose.h"
 
 #include "cwModel.h"
+#include "cwModelFragments.h"
 #include "cwVisibilityRenderer.h"
 
 #include <Eigen/Geometry>
@@ -19,6 +20,40 @@ namespace
 double Since(std::chrono::steady_clock::time_point t0)
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// The measurement of one view: an A-buffer of meshes (the model's, when given) or ID renders.
+std::unique_ptr<cw::VisibilityMeasurement> Measure(vtkPartitionedDataSetCollection* model,
+  const cw::CameraParameters& camera, int width, int height, bool rendered,
+  const std::vector<cw::RasterMesh>* meshes = nullptr)
+{
+  if (rendered)
+  {
+    return std::make_unique<cw::VisibilityRenderer>(model, camera, width, height);
+  }
+  cw::FragmentBufferParameters raster;
+  raster.Width = width;
+  raster.Height = height;
+  return meshes
+    ? std::make_unique<cw::FragmentVisibility>(*meshes, camera, raster)
+    : std::make_unique<cw::FragmentVisibility>(cw::ModelRasterMeshes(model), camera, raster);
+}
+
+/// Renders made by a measurement: the GPU's count, or the graph's look-ups for fragments.
+int RendersOf(const cw::VisibilityMeasurement& m, const cw::OcclusionGraph& g)
+{
+  const auto* r = dynamic_cast<const cw::VisibilityRenderer*>(&m);
+  return r ? r->GetRenders() : g.Renders;
+}
+
+std::vector<int> AllParts(vtkPartitionedDataSetCollection* model)
+{
+  std::vector<int> all(cw::GetNumberOfParts(model));
+  for (size_t i = 0; i < all.size(); ++i)
+  {
+    all[i] = static_cast<int>(i);
+  }
+  return all;
 }
 
 std::array<double, 6> Bounds(vtkPartitionedDataSetCollection* model)
@@ -108,18 +143,18 @@ void ExposeSession::Prepare()
   }
   this->Caster = std::make_unique<cw::ModelRayCaster>(this->Model_);
   const int w = this->Options.Width, h = this->Options.Height;
+  if (!this->Options.RenderedMeasurement)
+  {
+    this->UncutMeshes = cw::ModelRasterMeshes(this->Model_);
+  }
   for (ExposeView& v : this->Views_)
   {
     auto t0 = std::chrono::steady_clock::now();
-    cw::VisibilityRenderer renderer(this->Model_, v.Camera, w, h);
-    v.Graph = cw::ComputeOcclusionGraph(renderer, this->Options.Graph);
-    v.Graph.Renders = renderer.GetRenders();
-    std::vector<int> all(cw::GetNumberOfParts(this->Model_));
-    for (size_t i = 0; i < all.size(); ++i)
-    {
-      all[i] = static_cast<int>(i);
-    }
-    v.UncutIds = renderer.Render(all).Ids;
+    auto m =
+      Measure(this->Model_, v.Camera, w, h, this->Options.RenderedMeasurement, &this->UncutMeshes);
+    v.Graph = cw::ComputeOcclusionGraph(*m, this->Options.Graph);
+    v.Graph.Renders = RendersOf(*m, v.Graph);
+    v.UncutIds = m->Render(AllParts(this->Model_)).Ids;
     v.GraphSeconds = Since(t0);
     t0 = std::chrono::steady_clock::now();
     v.Rays = this->Caster->CastGrid(v.Camera, w, h, this->Options.RayStride);
@@ -228,8 +263,10 @@ ExposeResult ExposeSession::ExposeInView(
   problem.Rays = view.Rays;
   problem.Parameters = this->Options.Inset;
 
-  cw::VisibilityRenderer alone(this->Model_, view.Camera, w, h);
-  const std::vector<int> footprint = alone.Render(targets).Ids;
+  const std::vector<int> footprint =
+    Measure(this->Model_, view.Camera, w, h, this->Options.RenderedMeasurement, &this->UncutMeshes)
+      ->Render(targets)
+      .Ids;
   result.TargetPixels.assign(targets.size(), 0);
   for (int id : footprint)
   {
@@ -262,13 +299,10 @@ ExposeResult ExposeSession::ExposeInView(
 
     // Verification (issue 5): the exact cut model rendered, each target's visibility ratio.
     t0 = std::chrono::steady_clock::now();
-    cw::VisibilityRenderer verify(result.Cut.Model, view.Camera, w, h);
-    std::vector<int> all(n);
-    for (int i = 0; i < n; ++i)
-    {
-      all[i] = i;
-    }
-    result.FinalIds = verify.Render(all).Ids;
+    result.FinalIds =
+      Measure(result.Cut.Model, view.Camera, w, h, this->Options.RenderedMeasurement)
+        ->Render(AllParts(result.Cut.Model))
+        .Ids;
     result.Visibility.assign(targets.size(), 0.0);
     std::vector<std::pair<int, int>> covered;
     for (size_t k = 0; k < footprint.size(); ++k)
@@ -343,7 +377,7 @@ ExposeResult ExposeSession::ExposeInView(
 }
 
 std::vector<cw::RigView> ProposeViews(
-  vtkPartitionedDataSetCollection* model, int count, int width, int height)
+  vtkPartitionedDataSetCollection* model, int count, int width, int height, bool rendered)
 {
   struct Scored
   {
@@ -351,18 +385,15 @@ std::vector<cw::RigView> ProposeViews(
     double Score;
   };
   std::vector<Scored> scored;
-  const int n = static_cast<int>(cw::GetNumberOfParts(model));
-  std::vector<int> all(n);
-  for (int i = 0; i < n; ++i)
-  {
-    all[i] = i;
-  }
+  const std::vector<int> all = AllParts(model);
+  const std::vector<cw::RasterMesh> meshes =
+    rendered ? std::vector<cw::RasterMesh>{} : cw::ModelRasterMeshes(model);
   for (const auto& c : cw::CandidateViews(Bounds(model), 14))
   {
-    cw::VisibilityRenderer renderer(model, c.Camera, width, height);
-    const cw::OcclusionGraph g = cw::ComputeOcclusionGraph(renderer);
+    auto m = Measure(model, c.Camera, width, height, rendered, &meshes);
+    const cw::OcclusionGraph g = cw::ComputeOcclusionGraph(*m);
     long covered = 0;
-    for (int id : renderer.Render(all).Ids)
+    for (int id : m->Render(all).Ids)
     {
       covered += id >= 0;
     }

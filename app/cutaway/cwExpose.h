@@ -10,6 +10,7 @@
 
 #include "cwCamera.h"
 #include "cwCutawayModel.h"
+#include "cwFragmentBuffer.h"
 #include "cwInsetSolver.h"
 #include "cwOcclusionGraph.h"
 #include "cwRig.h"
@@ -38,6 +39,12 @@ struct ExposeOptions
   /// Views where the targets cover less than this fraction of their pixels in the best view
   /// are not chosen (beyond the paper: a few pixels cannot show a target).
   double MinimumAreaFraction = 0.2;
+  /// How the occlusion graphs, footprints and verification images are measured: false (the
+  /// default) from one software rasterization per view into an A-buffer of per-part nearest
+  /// fragments (cwFragmentBuffer.h); true by ID renders on the GPU (cwVisibilityRenderer.h,
+  /// one render per visibility layer). Both give the same layers and edges up to a few
+  /// pixels of rasterization difference; the fragments are 8-13x faster on llvmpipe.
+  bool RenderedMeasurement = false;
   cw::OcclusionGraphParameters Graph;
   cw::InsetParameters Inset;
   cw::CutawayModelParameters CutModel;
@@ -102,6 +109,7 @@ private:
   bool Prepared = false, FromRig = false;
   std::unique_ptr<cw::ModelRayCaster> Caster;
   std::vector<std::pair<int, int>> UncutTouching;
+  std::vector<cw::RasterMesh> UncutMeshes; ///< the model's triangles, for the fragment measurement
 };
 
 /// "Context kept" of an exposure (issue 5): of the parts other than the targets that the
@@ -111,9 +119,10 @@ double ContextKept(const std::vector<int>& uncutIds, const std::vector<int>& fin
   const std::vector<int>& footprintIds, const std::vector<int>& targets);
 
 /// Candidate views kept for a rig (`cutaway rig --views auto`): the best count by the
-/// target-free score (cw::GenericViewScore), at least 30 degrees apart.
+/// target-free score (cw::GenericViewScore), at least 30 degrees apart. rendered: measure on the
+/// GPU instead of by fragments (see ExposeOptions::RenderedMeasurement).
 std::vector<cw::RigView> ProposeViews(
-  vtkPartitionedDataSetCollection* model, int count, int width, int height);
+  vtkPartitionedDataSetCollection* model, int count, int width, int height, bool rendered = false);
 
 } // namespace cwcli
 

@@ -1,13 +1,18 @@
-// Automatic cutaways (issue 5), at 512x512 on Mesa llvmpipe: the occlusion graph of one view
-// (visibility layers by ID renders, then edges; goal <= 2 s), and the solve after the graph
+// Automatic cutaways (issue 5), at 512x512: the occlusion graph of one view (goal <= 2 s) by
+// the two measurements: OcclusionGraph renders ID images on Mesa llvmpipe (one per layer, the
+// alone counts batched), OcclusionGraphFragments rasterizes once in software into an A-buffer
+// (cwFragmentBuffer.h, the model's triangles converted in the loop too), with the layer and
+// edge counts of each to compare; and the solve after the graph
 // (view rays of the model, then the inset solver for the part with the most occluders among
 // those covering at least 2000 pixels; goal
 // <= 1 s), on the 115-part engine and the whole knee atlas (2.1M triangles; skipped when
 // /work/shared/data is absent). The exact cut and the verification render are not part of the
 // solve; `cutaway expose --json` reports them. Camera: the default view at azimuth 35,
-// elevation 25. Run: build/tests/bench/bench_expose --benchmark_repetitions=3
+// elevation 25. CPU time is the whole process's (llvmpipe and the rasterizer both run
+// threads). Run: nice build/tests/bench/bench_expose --benchmark_repetitions=3
 #include "cwDisplay.h"
 #include "cwInsetSolver.h"
+#include "cwModelFragments.h"
 #include "cwModelReader.h"
 #include "cwModelRenderer.h"
 #include "cwRigModel.h"
@@ -93,6 +98,30 @@ void OcclusionGraph(benchmark::State& state, const std::string& path)
   state.counters["renders"] = g.Renders;
 }
 
+void OcclusionGraphFragments(benchmark::State& state, const std::string& path)
+{
+  if (!std::filesystem::exists(path))
+  {
+    state.SkipWithError((path + " is absent").c_str());
+    return;
+  }
+  Scene* s = Load(path, false);
+  cw::OcclusionGraph g;
+  size_t fragments = 0;
+  for (auto _ : state)
+  {
+    cw::FragmentBufferParameters raster;
+    raster.Width = raster.Height = Size;
+    cw::FragmentVisibility m(cw::ModelRasterMeshes(s->Model), s->Camera, raster);
+    g = cw::ComputeOcclusionGraph(m);
+    fragments = m.Buffer().NumberOfFragments();
+  }
+  state.counters["parts"] = g.NumberOfParts();
+  state.counters["layers"] = static_cast<double>(g.Layers.size());
+  state.counters["edges"] = static_cast<double>(g.Edges.size());
+  state.counters["fragments"] = static_cast<double>(fragments);
+}
+
 void SolveAfterGraph(benchmark::State& state, const std::string& path)
 {
   if (!std::filesystem::exists(path))
@@ -126,10 +155,30 @@ const std::string Engine =
   std::string(CUTAWAY_ASSIMP_MODELS) + "/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb";
 const std::string Atlas = std::string(CUTAWAY_SHARED_DATA) + "/knee-atlas/Data";
 
-BENCHMARK_CAPTURE(OcclusionGraph, Engine, Engine)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(SolveAfterGraph, Engine, Engine)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(OcclusionGraph, KneeAtlas, Atlas)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(SolveAfterGraph, KneeAtlas, Atlas)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(OcclusionGraph, Engine, Engine)
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime()
+  ->MeasureProcessCPUTime();
+BENCHMARK_CAPTURE(OcclusionGraphFragments, Engine, Engine)
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime()
+  ->MeasureProcessCPUTime();
+BENCHMARK_CAPTURE(SolveAfterGraph, Engine, Engine)
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime()
+  ->MeasureProcessCPUTime();
+BENCHMARK_CAPTURE(OcclusionGraph, KneeAtlas, Atlas)
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime()
+  ->MeasureProcessCPUTime();
+BENCHMARK_CAPTURE(OcclusionGraphFragments, KneeAtlas, Atlas)
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime()
+  ->MeasureProcessCPUTime();
+BENCHMARK_CAPTURE(SolveAfterGraph, KneeAtlas, Atlas)
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime()
+  ->MeasureProcessCPUTime();
 
 } // namespace
 

@@ -42,3 +42,10 @@ target_link_libraries(test_cut_render PRIVATE cwio cwrender cwrigging cwcutting 
 target_compile_definitions(test_cut_render PRIVATE CUTAWAY_RESOURCES="${PROJECT_SOURCE_DIR}/resources" CUTAWAY_ASSIMP_MODELS="${CUTAWAY_ASSIMP_MODELS}" CUTAWAY_BASELINES="${CUTAWAY_TESTS_DIR}/baselines" CUTAWAY_BINARY_DIR="${CMAKE_BINARY_DIR}")
 vtk_module_autoinit(TARGETS test_cut_render MODULES ${VTK_LIBRARIES})
 gtest_discover_tests(test_cut_render DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render)
+
+# The occlusion graph's fragment measurement against the GPU one (issue 5): same layers, edges.
+add_executable(test_fragment_agreement test_fragment_agreement.cxx)
+target_link_libraries(test_fragment_agreement PRIVATE cwio cwocclusion cwrender VTK::FiltersSources GTest::gtest)
+target_compile_definitions(test_fragment_agreement PRIVATE CUTAWAY_RESOURCES="${PROJECT_SOURCE_DIR}/resources" CUTAWAY_ASSIMP_MODELS="${CUTAWAY_ASSIMP_MODELS}")
+vtk_module_autoinit(TARGETS test_fragment_agreement MODULES ${VTK_LIBRARIES})
+gtest_discover_tests(test_fragment_agreement DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render)
