@@ -247,4 +247,36 @@ TEST(RigViewsAuto, AddsUpToSixProposedViewsApart)
   EXPECT_EQ(
     RunCutaway("rig '" + KneeSample + "' -o '" + dir.File("r2.json") + "' --views some").Code, 2);
 }
+
+TEST(EvalExposeCli, FragmentAndGpuMeasurementsGiveTheSameOutcomes)
+{
+  // The success-rate command on the first parts of the knee sample, interactive cuts, once
+  // with the default fragment measurement and once with ID renders: same views, same
+  // outcomes, every target exposed.
+  cwtest::TempDir dir;
+  const std::string common = "eval-expose '" + KneeSample + "' --first 4 --size 256x256 " +
+    "--interactive-cuts --json '" + dir.File("");
+  const auto a = RunCutaway(common + "fragments.json'");
+  ASSERT_EQ(a.Code, 0) << a.Err;
+  const auto b = RunCutaway(common + "gpu.json' --gpu-measurement");
+  ASSERT_EQ(b.Code, 0) << b.Err;
+  const nlohmann::json fa = ReadJson(dir.File("fragments.json"));
+  const nlohmann::json fb = ReadJson(dir.File("gpu.json"));
+  EXPECT_EQ(fa["measurement"], "fragments");
+  EXPECT_EQ(fb["measurement"], "gpu");
+  EXPECT_EQ(fa["cuts"], "interactive");
+  EXPECT_EQ(fa["targets"], 4);
+  EXPECT_EQ(fa["successes"], 4);
+  ASSERT_EQ(fa["parts"].size(), 4u);
+  ASSERT_EQ(fb["parts"].size(), 4u);
+  for (size_t i = 0; i < 4; ++i)
+  {
+    const auto& pa = fa["parts"][i];
+    const auto& pb = fb["parts"][i];
+    EXPECT_EQ(pa["view"], pb["view"]) << pa["name"];
+    EXPECT_EQ(pa["success"], pb["success"]) << pa["name"];
+    EXPECT_NEAR(pa["visibility"].get<double>(), pb["visibility"].get<double>(), 0.01);
+    EXPECT_NEAR(pa["context_kept"].get<double>(), pb["context_kept"].get<double>(), 0.02);
+  }
+}
 } // namespace
