@@ -21,7 +21,11 @@ double Wrap(double v)
 PartCut InterpolateCut(const PartCut& from, const PartCut& to, double t)
 {
   t = std::clamp(t, 0.0, 1.0);
-  if (!from.Open && !to.Open)
+  if (t == 0.0)
+  {
+    return from;
+  }
+  if ((!from.Open && !to.Open) || t == 1.0)
   {
     return to;
   }
@@ -49,11 +53,22 @@ PartCut InterpolateCut(const PartCut& from, const PartCut& to, double t)
   out.Range.V1 = lerp(a.Range.V1, b.Range.V1);
   out.Range.W0 = lerp(a.Range.W0, b.Range.W0);
   out.Range.W1 = lerp(a.Range.W1, b.Range.W1);
-  out.Phase = a.Phase; // phases differ only for tubes cut both times; keep the start's
+  out.Phase = a.Phase;
   if (a.Open && b.Open && std::abs(a.Phase - b.Phase) > 1e-12)
   {
-    out.Phase = t < 0.5 ? a.Phase : b.Phase;
-    out.Range = t < 0.5 ? a.Range : b.Range;
+    // Phases differ only for tubes cut both times: v is an angle in turns, absolute v =
+    // phase + V. The wedge turns the short way round: b's absolute interval is shifted by
+    // whole turns to the representative whose centre is nearest a's, both ends are lerped,
+    // and the result is put back as phase = its start (wrapped), V = [0, width].
+    const double a0 = a.Phase + a.Range.V0, a1 = a.Phase + a.Range.V1;
+    double b0 = b.Phase + b.Range.V0, b1 = b.Phase + b.Range.V1;
+    const double shift = std::round(0.5 * (a0 + a1) - 0.5 * (b0 + b1));
+    b0 += shift;
+    b1 += shift;
+    const double v0 = lerp(a0, b0), v1 = lerp(a1, b1);
+    out.Phase = Wrap(v0);
+    out.Range.V0 = 0.0;
+    out.Range.V1 = std::clamp(v1 - v0, 0.0, 1.0);
   }
   out.Open =
     out.Range.U1 > out.Range.U0 && out.Range.V1 > out.Range.V0 && out.Range.W1 > out.Range.W0;

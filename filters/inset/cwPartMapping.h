@@ -25,8 +25,11 @@ struct CWINSET_EXPORT PartCut
   bool Removed = false; ///< the part is dropped whole (cut loose, or it cannot be cut)
 };
 
-/// Linear interpolation of two cuts for animation (section 7.2); t in [0, 1]. A closed cut is
-/// the empty range at the other's centre, so opening grows from the middle.
+/// Linear interpolation of two cuts for animation (section 7.2); t in [0, 1], clamped; t = 0
+/// and 1 give the two cuts. A closed cut is the empty range at the other's centre, so opening
+/// grows from the middle. A tube's angular range (v, from its phase) wraps around: between
+/// two phases the wedge turns the short way round, each end moving continuously (the result
+/// is then phase = the start of the range, V = [0, width]).
 CWINSET_EXPORT PartCut InterpolateCut(const PartCut& from, const PartCut& to, double t);
 
 class CWINSET_EXPORT PartMapping

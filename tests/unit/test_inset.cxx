@@ -288,4 +288,43 @@ TEST(PartMapping, ParametersOfBoxAndTube)
   EXPECT_TRUE(cw::InterpolateCut(cw::PartCut{}, open, 1.0).Open);
 }
 
+TEST(PartMapping, InterpolationTurnsATubeWedgeTheShortWayRound)
+{
+  // From the wedge [0.90, 1.00] turns (phase 0.9) to [0.10, 0.25] (phase 0.1): the short way
+  // crosses v = 0, not v = 0.5. Absolute angle of a cut's ends: phase + V.
+  const cw::PartCut a{ true, { 0.2, 0.8, 0.0, 0.10, 0.3, 1 }, 0.9, false };
+  const cw::PartCut b{ true, { 0.4, 0.6, 0.0, 0.15, 0.3, 1 }, 0.1, false };
+  auto ends = [](const cw::PartCut& c)
+  { return std::make_pair(c.Phase + c.Range.V0, c.Phase + c.Range.V1); };
+  // Turns between two angles the short way, in (-0.5, 0.5].
+  auto turn = [](double x, double y)
+  {
+    double d = y - x;
+    d -= std::round(d);
+    return d;
+  };
+  const cw::PartCut mid = cw::InterpolateCut(a, b, 0.5);
+  EXPECT_TRUE(mid.Open);
+  EXPECT_NEAR(mid.Range.U0, 0.3, 1e-12);
+  EXPECT_NEAR(mid.Range.V1 - mid.Range.V0, 0.125, 1e-12); // width lerped
+  EXPECT_NEAR(turn(0.0, ends(mid).first), 0.0, 1e-12);    // start: halfway 0.9 -> 1.1
+  EXPECT_NEAR(turn(0.0, ends(mid).second), 0.125, 1e-12); // end: halfway 1.0 -> 1.25
+  // Continuity: each end moves by at most its share of the way per step, never jumping.
+  auto prev = ends(a);
+  for (int k = 1; k <= 100; ++k)
+  {
+    const cw::PartCut c = cw::InterpolateCut(a, b, k / 100.0);
+    const auto e = ends(c);
+    EXPECT_LE(std::abs(turn(prev.first, e.first)), 0.2 / 100 + 1e-9) << k;
+    EXPECT_LE(std::abs(turn(prev.second, e.second)), 0.25 / 100 + 1e-9) << k;
+    EXPECT_GE(c.Phase, 0.0);
+    EXPECT_LT(c.Phase, 1.0);
+    prev = e;
+  }
+  // The ends are the cuts themselves.
+  EXPECT_DOUBLE_EQ(cw::InterpolateCut(a, b, 0.0).Phase, 0.9);
+  EXPECT_DOUBLE_EQ(cw::InterpolateCut(a, b, 1.0).Phase, 0.1);
+  EXPECT_DOUBLE_EQ(cw::InterpolateCut(a, b, 1.0).Range.V1, 0.15);
+}
+
 } // namespace
