@@ -6,6 +6,8 @@
 
 #include <Eigen/Geometry>
 
+#include <vtkPolyData.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -104,6 +106,16 @@ ExposeSession::ExposeSession(
     auto it = byName.find(cw::GetPartName(model, i));
     this->Mappings_.push_back(
       it == byName.end() ? cw::PartMapping{} : cw::PartMapping(*it->second));
+    // The cutting volumes reach the whole part (cwPartMapping.h: poorly fitted tubes).
+    if (vtkPolyData* mesh = cw::GetPartMesh(model, i))
+    {
+      std::vector<Eigen::Vector3d> points(static_cast<size_t>(mesh->GetNumberOfPoints()));
+      for (vtkIdType k = 0; k < mesh->GetNumberOfPoints(); ++k)
+      {
+        mesh->GetPoint(k, points[k].data());
+      }
+      this->Mappings_.back().FitVolumeToPoints(points);
+    }
   }
   if (!rig.Views.empty())
   {

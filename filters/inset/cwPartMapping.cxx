@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace cw
 {
@@ -218,6 +219,8 @@ CuttingVolume PartMapping::Volume(const PartCut& cut) const
   }
   TubeCutParameters parameters;
   parameters.Radius = this->Radius;
+  parameters.EndMargin = this->EndMargin;
+  parameters.OuterRadiusScale = this->OuterRadiusScale;
   ParameterRange r = cut.Range;
   if (r.V1 - r.V0 >= 1.0 - 1e-12)
   {
@@ -226,6 +229,38 @@ CuttingVolume PartMapping::Volume(const PartCut& cut) const
     r.W0 = 0.0;
   }
   return WedgeCuttingVolume(axis, r, parameters);
+}
+
+void PartMapping::FitVolumeToPoints(const std::vector<Eigen::Vector3d>& points)
+{
+  if (!this->Tube)
+  {
+    return;
+  }
+  const size_t n = this->Axis.Points.size();
+  const Eigen::Vector3d first = V(this->Axis.Points[0]), last = V(this->Axis.Points[n - 1]);
+  const Eigen::Vector3d t0 = (V(this->Axis.Points[1]) - first).normalized();
+  const Eigen::Vector3d t1 = (last - V(this->Axis.Points[n - 2])).normalized();
+  double overshoot = 0.0, radial = 0.0;
+  for (const Eigen::Vector3d& p : points)
+  {
+    // Distance to the axis polyline (past an end: to the end point, an over-estimate of the
+    // distance from the extended end's tangent line).
+    double best = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i + 1 < n; ++i)
+    {
+      const Eigen::Vector3d a = V(this->Axis.Points[i]), b = V(this->Axis.Points[i + 1]);
+      const Eigen::Vector3d ab = b - a;
+      const double len2 = ab.squaredNorm();
+      const double s = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+      best = std::min(best, (a + s * ab - p).squaredNorm());
+    }
+    radial = std::max(radial, std::sqrt(best));
+    overshoot = std::max({ overshoot, (first - p).dot(t0), (p - last).dot(t1) });
+  }
+  const double length = this->ArcLength.back();
+  this->EndMargin = std::clamp(std::max(0.05, 1.05 * overshoot / length), 0.0, 1.0);
+  this->OuterRadiusScale = std::clamp(std::max(1.5, 1.05 * radial / this->Radius), 1.0, 100.0);
 }
 
 } // namespace cw

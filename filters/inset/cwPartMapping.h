@@ -13,6 +13,8 @@
 
 #include <Eigen/Core>
 
+#include <vector>
+
 namespace cw
 {
 
@@ -59,6 +61,17 @@ public:
   bool Contains(const PartCut& cut, const Eigen::Vector3d& p) const;
   /// The model-space cutting volume of an open cut (section 5.1); invalid when closed.
   CuttingVolume Volume(const PartCut& cut) const;
+  /// Beyond the paper: widens a tube's cutting volumes so that they reach every one of the
+  /// part's points. A part poorly fitted as a tube has points past the axis' ends or outside
+  /// 1.5 largest radii; ToParameters clamps them onto the range's ends (u = 0 or 1, w = 1), so
+  /// the solver counts them as cut, but the default volume (TubeCutParameters: EndMargin 0.05,
+  /// OuterRadiusScale 1.5) misses them, and they went on covering the targets. Each is raised
+  /// to what the farthest point needs, with a 5% margin. No effect on boxes.
+  void FitVolumeToPoints(const std::vector<Eigen::Vector3d>& points);
+  /// The volume's end extension (fraction of the axis length) and outer radius (multiple of
+  /// the largest radius) for tubes.
+  double GetEndMargin() const { return this->EndMargin; }
+  double GetOuterRadiusScale() const { return this->OuterRadiusScale; }
 
 private:
   bool Cuttable = false;
@@ -67,6 +80,7 @@ private:
   RigTubeAxis Axis;
   std::vector<double> ArcLength; ///< cumulative, per axis point
   double Radius = 0.0;
+  double EndMargin = 0.05, OuterRadiusScale = 1.5;
   Eigen::Vector3d Lengths = Eigen::Vector3d::Ones();
 };
 

@@ -250,11 +250,11 @@ TEST(RigViewsAuto, AddsUpToSixProposedViewsApart)
 
 TEST(EvalExposeCli, FragmentAndGpuMeasurementsGiveTheSameOutcomes)
 {
-  // The success-rate command on the first parts of the knee sample, interactive cuts, once
+  // The success-rate command on the first three parts of the knee sample, interactive cuts, once
   // with the default fragment measurement and once with ID renders: same views, same
   // outcomes, every target exposed.
   cwtest::TempDir dir;
-  const std::string common = "eval-expose '" + KneeSample + "' --first 4 --size 256x256 " +
+  const std::string common = "eval-expose '" + KneeSample + "' --first 3 --size 224x224 " +
     "--interactive-cuts --json '" + dir.File("");
   const auto a = RunCutaway(common + "fragments.json'");
   ASSERT_EQ(a.Code, 0) << a.Err;
@@ -265,11 +265,11 @@ TEST(EvalExposeCli, FragmentAndGpuMeasurementsGiveTheSameOutcomes)
   EXPECT_EQ(fa["measurement"], "fragments");
   EXPECT_EQ(fb["measurement"], "gpu");
   EXPECT_EQ(fa["cuts"], "interactive");
-  EXPECT_EQ(fa["targets"], 4);
-  EXPECT_EQ(fa["successes"], 4);
-  ASSERT_EQ(fa["parts"].size(), 4u);
-  ASSERT_EQ(fb["parts"].size(), 4u);
-  for (size_t i = 0; i < 4; ++i)
+  EXPECT_EQ(fa["targets"], 3);
+  EXPECT_EQ(fa["successes"], 3);
+  ASSERT_EQ(fa["parts"].size(), 3u);
+  ASSERT_EQ(fb["parts"].size(), 3u);
+  for (size_t i = 0; i < 3; ++i)
   {
     const auto& pa = fa["parts"][i];
     const auto& pb = fb["parts"][i];

@@ -327,4 +327,47 @@ TEST(PartMapping, InterpolationTurnsATubeWedgeTheShortWayRound)
   EXPECT_DOUBLE_EQ(cw::InterpolateCut(a, b, 1.0).Range.V1, 0.15);
 }
 
+TEST(PartMapping, FittedTubeVolumeReachesEveryPointTheParametersCount)
+{
+  // A tube of length 10, radius 1, whose part sticks out 2 past the end (20% of the length)
+  // and 3 radii out: the parameters clamp both points onto a full cut (u = 1, w = 1), so the
+  // solver counts them as cut; the default volume misses them, the fitted one contains them.
+  cw::PartMapping tube(TubePart(0, 10, 1));
+  const Vector3d past(12.0, 0.2, 0.1), out(5.0, 0.0, 3.0);
+  const cw::PartCut all{ true, { 0, 1, 0, 1, 0, 1 }, 0, false };
+  ASSERT_TRUE(tube.Contains(all, past));
+  ASSERT_TRUE(tube.Contains(all, out));
+  auto inVolume = [](const cw::CuttingVolume& v, const Vector3d& p)
+  {
+    for (const cw::ConvexCell& cell : v.Cells)
+    {
+      bool inside = true;
+      for (const auto& plane : cell.Planes)
+      {
+        inside = inside && plane.head<3>().dot(p) <= plane[3] + 1e-9;
+      }
+      if (inside)
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+  const cw::CuttingVolume before = tube.Volume(all);
+  ASSERT_TRUE(before.IsValid());
+  EXPECT_FALSE(inVolume(before, past));
+  EXPECT_FALSE(inVolume(before, out));
+  EXPECT_TRUE(inVolume(before, Vector3d(5, 0, 0.5)));
+  tube.FitVolumeToPoints({ Vector3d(0, 0, 1), past, out, Vector3d(7, 0.5, 0) });
+  EXPECT_GE(tube.GetEndMargin(), 0.2);
+  EXPECT_GE(tube.GetOuterRadiusScale(), 3.0);
+  const cw::CuttingVolume after = tube.Volume(all);
+  EXPECT_TRUE(inVolume(after, past));
+  EXPECT_TRUE(inVolume(after, out));
+  // A well fitted part keeps the defaults.
+  cw::PartMapping snug(TubePart(0, 10, 1));
+  snug.FitVolumeToPoints({ Vector3d(0, 0, 1), Vector3d(10, 1, 0), Vector3d(5, 0, -1) });
+  EXPECT_DOUBLE_EQ(snug.GetEndMargin(), 0.05);
+  EXPECT_DOUBLE_EQ(snug.GetOuterRadiusScale(), 1.5);
+}
 } // namespace
