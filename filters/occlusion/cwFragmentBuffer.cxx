@@ -62,6 +62,12 @@ struct ScreenVertex
   float X, Y, Q;
 };
 
+/// v as an int clamped to [-1, size].
+int Index(double v, int size)
+{
+  return static_cast<int>(std::clamp(v, -1.0, static_cast<double>(size)));
+}
+
 struct Fragment
 {
   int Pixel;
@@ -91,15 +97,16 @@ public:
     }
     const double ymin = std::min({ a.Y, b.Y, c.Y }), ymax = std::max({ a.Y, b.Y, c.Y });
     // Rows whose centre j + 0.5 lies in [ymin, ymax].
-    const int j0 = std::max(this->Row0, static_cast<int>(std::ceil(ymin - 0.5)));
-    const int j1 = std::min(this->Row1 - 1, static_cast<int>(std::floor(ymax - 0.5)));
+    // (Clamped in double first: a vertex far off screen must not overflow the int.)
+    const int j0 = std::max(this->Row0, Index(std::ceil(ymin - 0.5), this->Row1));
+    const int j1 = std::min(this->Row1 - 1, Index(std::floor(ymax - 0.5), this->Row1));
     if (j0 > j1)
     {
       return;
     }
     const double xmin = std::min({ a.X, b.X, c.X }), xmax = std::max({ a.X, b.X, c.X });
-    const int i0 = std::max(0, static_cast<int>(std::ceil(xmin - 0.5)));
-    const int i1 = std::min(this->W - 1, static_cast<int>(std::floor(xmax - 0.5)));
+    const int i0 = std::max(0, Index(std::ceil(xmin - 0.5), this->W));
+    const int i1 = std::min(this->W - 1, Index(std::floor(xmax - 0.5), this->W));
     if (i0 > i1)
     {
       return;

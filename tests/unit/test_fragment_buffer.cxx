@@ -268,4 +268,9 @@ TEST(FragmentBuffer, EmptyAndDegenerateInput)
   const cw::FragmentBuffer b({ bad, cw::RasterMesh{} }, LookDownZ(2.0), Size(10, 10));
   EXPECT_EQ(b.NumberOfFragments(), 0u);
   EXPECT_EQ(b.CoveredPixels(), (std::vector<long>{ 0, 0 }));
+  // A huge triangle (far beyond the window) covers the whole window; no overflow.
+  cw::RasterMesh huge;
+  huge.Points = { { { -1e15, -1e15, 0 } }, { { 1e15, -1e15, 0 } }, { { 0, 1e15, 0 } } };
+  huge.Triangles = { { { 0, 1, 2 } } };
+  EXPECT_EQ(cw::FragmentBuffer({ huge }, LookDownZ(2.0), Size(10, 10)).CoveredPixels()[0], 100);
 }
