@@ -1,10 +1,11 @@
 // `cutaway eval-expose MODEL [--rig RIG.json] [--size WxH] [--json REPORT.json]
 //  [--first N] [--ray-stride N] [--interactive-cuts] [--gpu-measurement]`: the success rate of
-//  automatic cutaways (issue 5). Every part
-// in turn is the single target of `cutaway expose`; it succeeds when its visibility ratio in
-// the final image is >= 0.9 and it was not cut loose from its neighbours. Also the "context
-// kept" of each exposure (see cwExpose.h) and its median. Views, occlusion graphs and rays are
-// computed once for all targets. Without --rig the model is rigged first.
+// automatic cutaways (issue 5). Every part in turn is the single target of `cutaway expose`;
+// it succeeds when its visibility ratio in the final image is >= 0.9 and it was not cut loose
+// from its neighbours. Also the "context kept" of each exposure (see cwExpose.h) and its
+// median. Views, occlusion graphs and rays are computed once for all targets. Without --rig
+// the model is rigged first. Occlusion is measured by fragments (no display needed) unless
+// --gpu-measurement; the cuts are exact unless --interactive-cuts.
 #include "cwCli.h"
 
 #include "cwAtomicFile.h"

@@ -1,7 +1,8 @@
 // The controller of automatic cutaways (Li et al. 2007, section 7.2), shared by `cutaway
 // expose`, `cutaway eval-expose` and `cutaway rig --views auto`: per view the occlusion graph
-// (rendered, widgets/render) and the view rays (filters/inset), view selection by E_v, the
-// inset solver, the exact cut with cut-loose components removed, and a verification render
+// (one software rasterization into an A-buffer, filters/occlusion; or ID renders,
+// widgets/render) and the view rays (filters/inset), view selection by E_v, the inset solver,
+// the cut (exact, or interactive) with cut-loose components removed, and a verification image
 // that measures each target's visibility ratio and repairs the cuts where a target is still
 // covered. Views, graphs, rays and the uncut model's contacts are computed once per session,
 // so exposing many targets (the evaluation) pays for them once.
@@ -43,7 +44,7 @@ struct ExposeOptions
   /// default) from one software rasterization per view into an A-buffer of per-part nearest
   /// fragments (cwFragmentBuffer.h); true by ID renders on the GPU (cwVisibilityRenderer.h,
   /// one render per visibility layer). Both give the same layers and edges up to a few
-  /// pixels of rasterization difference; the fragments are 8-13x faster on llvmpipe.
+  /// pixels of rasterization difference; the fragments are 7-17x faster than llvmpipe here.
   bool RenderedMeasurement = false;
   cw::OcclusionGraphParameters Graph;
   cw::InsetParameters Inset;
