@@ -265,7 +265,6 @@ ExposeResult ExposeSession::ExposeInView(
   ExposeResult result = selection;
   result.View = viewIndex;
   const int w = this->Options.Width, h = this->Options.Height;
-  const int n = static_cast<int>(cw::GetNumberOfParts(this->Model_));
   auto t0 = std::chrono::steady_clock::now();
   const ExposeView& view = this->Views_[viewIndex];
 
