@@ -49,3 +49,10 @@ target_link_libraries(test_fragment_agreement PRIVATE cwio cwocclusion cwrender 
 target_compile_definitions(test_fragment_agreement PRIVATE CUTAWAY_RESOURCES="${PROJECT_SOURCE_DIR}/resources" CUTAWAY_ASSIMP_MODELS="${CUTAWAY_ASSIMP_MODELS}")
 vtk_module_autoinit(TARGETS test_fragment_agreement MODULES ${VTK_LIBRARIES})
 gtest_discover_tests(test_fragment_agreement DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render)
+# The same on the real knee atlas (../shared/data; label shared; renders under its own Xvfb).
+add_executable(test_fragment_agreement_shared test_fragment_agreement_shared.cxx)
+target_link_libraries(test_fragment_agreement_shared PRIVATE cwio cwocclusion cwrender GTest::gtest)
+target_include_directories(test_fragment_agreement_shared PRIVATE ${CUTAWAY_TESTS_DIR}/common)
+target_compile_definitions(test_fragment_agreement_shared PRIVATE CUTAWAY_SHARED_DATA="${CUTAWAY_SHARED_DATA}" CUTAWAY_BINARY_DIR="${CMAKE_BINARY_DIR}")
+vtk_module_autoinit(TARGETS test_fragment_agreement_shared MODULES ${VTK_LIBRARIES})
+gtest_discover_tests(test_fragment_agreement_shared DISCOVERY_TIMEOUT 60 PROPERTIES LABELS shared)
