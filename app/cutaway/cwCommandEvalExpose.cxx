@@ -1,9 +1,11 @@
 // `cutaway eval-expose MODEL [--rig RIG.json] [--size WxH] [--json REPORT.json]
-//  [--first N] [--ray-stride N]`: the success rate of automatic cutaways (issue 5). Every part
-// in turn is the single target of `cutaway expose`; it succeeds when its visibility ratio in
-// the final image is >= 0.9 and it was not cut loose from its neighbours. Also the "context
-// kept" of each exposure (see cwExpose.h) and its median. Views, occlusion graphs and rays are
-// computed once for all targets. Without --rig the model is rigged first.
+//  [--first N] [--ray-stride N] [--interactive-cuts] [--gpu-measurement]`: the success rate of
+// automatic cutaways (issue 5). Every part in turn is the single target of `cutaway expose`;
+// it succeeds when its visibility ratio in the final image is >= 0.9 and it was not cut loose
+// from its neighbours. Also the "context kept" of each exposure (see cwExpose.h) and its
+// median. Views, occlusion graphs and rays are computed once for all targets. Without --rig
+// the model is rigged first. Occlusion is measured by fragments (no display needed) unless
+// --gpu-measurement; the cuts are exact unless --interactive-cuts.
 #include "cwCli.h"
 
 #include "cwAtomicFile.h"
@@ -28,6 +30,7 @@ Command RegisterEvalExpose(CLI::App& app)
   {
     std::string Model, Rig, Json, Size = "512x512";
     int First = 0, RayStride = 4;
+    bool InteractiveCuts = false, GpuMeasurement = false;
   };
   auto a = std::make_shared<Args>();
   CLI::App* sub = app.add_subcommand(
@@ -40,6 +43,12 @@ Command RegisterEvalExpose(CLI::App& app)
   sub->add_option("--ray-stride", a->RayStride, "A view ray every N pixels")
     ->capture_default_str()
     ->check(CLI::Range(1, 64));
+  sub->add_flag("--interactive-cuts", a->InteractiveCuts,
+    "Cut on the interactive path (convex clipping, capped) instead of the exact CGAL one: "
+    "minutes faster on atlas-sized parts");
+  sub->add_flag("--gpu-measurement", a->GpuMeasurement,
+    "Occlusion graphs and verification by ID renders on the GPU instead of by software "
+    "rasterization");
 
   return { sub,
     [a]()
@@ -47,9 +56,11 @@ Command RegisterEvalExpose(CLI::App& app)
       ExposeOptions options;
       std::tie(options.Width, options.Height) = ParseSize(a->Size);
       options.RayStride = a->RayStride;
+      options.CutModel.Interactive = a->InteractiveCuts;
+      options.RenderedMeasurement = a->GpuMeasurement;
       cw::Diagnostics diag;
       auto model = LoadModel(a->Model, diag, true);
-      const std::string why = PrepareRendering();
+      const std::string why = a->GpuMeasurement ? PrepareRendering() : std::string();
       if (!why.empty())
       {
         std::cerr << "cutaway: error: " << why << "\n";
@@ -112,6 +123,8 @@ Command RegisterEvalExpose(CLI::App& app)
         nlohmann::ordered_json out;
         out["model"] = a->Model;
         out["size"] = a->Size;
+        out["cuts"] = a->InteractiveCuts ? "interactive" : "exact";
+        out["measurement"] = a->GpuMeasurement ? "gpu" : "fragments";
         out["views"] = static_cast<int>(session.Views().size());
         out["views_from_rig"] = session.ViewsFromRig();
         out["targets"] = count;

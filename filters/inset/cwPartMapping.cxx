@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace cw
 {
@@ -21,7 +22,11 @@ double Wrap(double v)
 PartCut InterpolateCut(const PartCut& from, const PartCut& to, double t)
 {
   t = std::clamp(t, 0.0, 1.0);
-  if (!from.Open && !to.Open)
+  if (t == 0.0)
+  {
+    return from;
+  }
+  if ((!from.Open && !to.Open) || t == 1.0)
   {
     return to;
   }
@@ -49,11 +54,22 @@ PartCut InterpolateCut(const PartCut& from, const PartCut& to, double t)
   out.Range.V1 = lerp(a.Range.V1, b.Range.V1);
   out.Range.W0 = lerp(a.Range.W0, b.Range.W0);
   out.Range.W1 = lerp(a.Range.W1, b.Range.W1);
-  out.Phase = a.Phase; // phases differ only for tubes cut both times; keep the start's
+  out.Phase = a.Phase;
   if (a.Open && b.Open && std::abs(a.Phase - b.Phase) > 1e-12)
   {
-    out.Phase = t < 0.5 ? a.Phase : b.Phase;
-    out.Range = t < 0.5 ? a.Range : b.Range;
+    // Phases differ only for tubes cut both times: v is an angle in turns, absolute v =
+    // phase + V. The wedge turns the short way round: b's absolute interval is shifted by
+    // whole turns to the representative whose centre is nearest a's, both ends are lerped,
+    // and the result is put back as phase = its start (wrapped), V = [0, width].
+    const double a0 = a.Phase + a.Range.V0, a1 = a.Phase + a.Range.V1;
+    double b0 = b.Phase + b.Range.V0, b1 = b.Phase + b.Range.V1;
+    const double shift = std::round(0.5 * (a0 + a1) - 0.5 * (b0 + b1));
+    b0 += shift;
+    b1 += shift;
+    const double v0 = lerp(a0, b0), v1 = lerp(a1, b1);
+    out.Phase = Wrap(v0);
+    out.Range.V0 = 0.0;
+    out.Range.V1 = std::clamp(v1 - v0, 0.0, 1.0);
   }
   out.Open =
     out.Range.U1 > out.Range.U0 && out.Range.V1 > out.Range.V0 && out.Range.W1 > out.Range.W0;
@@ -203,6 +219,8 @@ CuttingVolume PartMapping::Volume(const PartCut& cut) const
   }
   TubeCutParameters parameters;
   parameters.Radius = this->Radius;
+  parameters.EndMargin = this->EndMargin;
+  parameters.OuterRadiusScale = this->OuterRadiusScale;
   ParameterRange r = cut.Range;
   if (r.V1 - r.V0 >= 1.0 - 1e-12)
   {
@@ -211,6 +229,38 @@ CuttingVolume PartMapping::Volume(const PartCut& cut) const
     r.W0 = 0.0;
   }
   return WedgeCuttingVolume(axis, r, parameters);
+}
+
+void PartMapping::FitVolumeToPoints(const std::vector<Eigen::Vector3d>& points)
+{
+  if (!this->Tube)
+  {
+    return;
+  }
+  const size_t n = this->Axis.Points.size();
+  const Eigen::Vector3d first = V(this->Axis.Points[0]), last = V(this->Axis.Points[n - 1]);
+  const Eigen::Vector3d t0 = (V(this->Axis.Points[1]) - first).normalized();
+  const Eigen::Vector3d t1 = (last - V(this->Axis.Points[n - 2])).normalized();
+  double overshoot = 0.0, radial = 0.0;
+  for (const Eigen::Vector3d& p : points)
+  {
+    // Distance to the axis polyline (past an end: to the end point, an over-estimate of the
+    // distance from the extended end's tangent line).
+    double best = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i + 1 < n; ++i)
+    {
+      const Eigen::Vector3d a = V(this->Axis.Points[i]), b = V(this->Axis.Points[i + 1]);
+      const Eigen::Vector3d ab = b - a;
+      const double len2 = ab.squaredNorm();
+      const double s = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+      best = std::min(best, (a + s * ab - p).squaredNorm());
+    }
+    radial = std::max(radial, std::sqrt(best));
+    overshoot = std::max({ overshoot, (first - p).dot(t0), (p - last).dot(t1) });
+  }
+  const double length = this->ArcLength.back();
+  this->EndMargin = std::clamp(std::max(0.05, 1.05 * overshoot / length), 0.0, 1.0);
+  this->OuterRadiusScale = std::clamp(std::max(1.5, 1.05 * radial / this->Radius), 1.0, 100.0);
 }
 
 } // namespace cw

@@ -13,6 +13,8 @@
 
 #include <Eigen/Core>
 
+#include <vector>
+
 namespace cw
 {
 
@@ -25,8 +27,11 @@ struct CWINSET_EXPORT PartCut
   bool Removed = false; ///< the part is dropped whole (cut loose, or it cannot be cut)
 };
 
-/// Linear interpolation of two cuts for animation (section 7.2); t in [0, 1]. A closed cut is
-/// the empty range at the other's centre, so opening grows from the middle.
+/// Linear interpolation of two cuts for animation (section 7.2); t in [0, 1], clamped; t = 0
+/// and 1 give the two cuts. A closed cut is the empty range at the other's centre, so opening
+/// grows from the middle. A tube's angular range (v, from its phase) wraps around: between
+/// two phases the wedge turns the short way round, each end moving continuously (the result
+/// is then phase = the start of the range, V = [0, width]).
 CWINSET_EXPORT PartCut InterpolateCut(const PartCut& from, const PartCut& to, double t);
 
 class CWINSET_EXPORT PartMapping
@@ -56,6 +61,17 @@ public:
   bool Contains(const PartCut& cut, const Eigen::Vector3d& p) const;
   /// The model-space cutting volume of an open cut (section 5.1); invalid when closed.
   CuttingVolume Volume(const PartCut& cut) const;
+  /// Beyond the paper: widens a tube's cutting volumes so that they reach every one of the
+  /// part's points. A part poorly fitted as a tube has points past the axis' ends or outside
+  /// 1.5 largest radii; ToParameters clamps them onto the range's ends (u = 0 or 1, w = 1), so
+  /// the solver counts them as cut, but the default volume (TubeCutParameters: EndMargin 0.05,
+  /// OuterRadiusScale 1.5) misses them, and they went on covering the targets. Each is raised
+  /// to what the farthest point needs, with a 5% margin. No effect on boxes.
+  void FitVolumeToPoints(const std::vector<Eigen::Vector3d>& points);
+  /// The volume's end extension (fraction of the axis length) and outer radius (multiple of
+  /// the largest radius) for tubes.
+  double GetEndMargin() const { return this->EndMargin; }
+  double GetOuterRadiusScale() const { return this->OuterRadiusScale; }
 
 private:
   bool Cuttable = false;
@@ -64,6 +80,7 @@ private:
   RigTubeAxis Axis;
   std::vector<double> ArcLength; ///< cumulative, per axis point
   double Radius = 0.0;
+  double EndMargin = 0.05, OuterRadiusScale = 1.5;
   Eigen::Vector3d Lengths = Eigen::Vector3d::Ones();
 };
 

@@ -288,4 +288,86 @@ TEST(PartMapping, ParametersOfBoxAndTube)
   EXPECT_TRUE(cw::InterpolateCut(cw::PartCut{}, open, 1.0).Open);
 }
 
+TEST(PartMapping, InterpolationTurnsATubeWedgeTheShortWayRound)
+{
+  // From the wedge [0.90, 1.00] turns (phase 0.9) to [0.10, 0.25] (phase 0.1): the short way
+  // crosses v = 0, not v = 0.5. Absolute angle of a cut's ends: phase + V.
+  const cw::PartCut a{ true, { 0.2, 0.8, 0.0, 0.10, 0.3, 1 }, 0.9, false };
+  const cw::PartCut b{ true, { 0.4, 0.6, 0.0, 0.15, 0.3, 1 }, 0.1, false };
+  auto ends = [](const cw::PartCut& c)
+  { return std::make_pair(c.Phase + c.Range.V0, c.Phase + c.Range.V1); };
+  // Turns between two angles the short way, in (-0.5, 0.5].
+  auto turn = [](double x, double y)
+  {
+    double d = y - x;
+    d -= std::round(d);
+    return d;
+  };
+  const cw::PartCut mid = cw::InterpolateCut(a, b, 0.5);
+  EXPECT_TRUE(mid.Open);
+  EXPECT_NEAR(mid.Range.U0, 0.3, 1e-12);
+  EXPECT_NEAR(mid.Range.V1 - mid.Range.V0, 0.125, 1e-12); // width lerped
+  EXPECT_NEAR(turn(0.0, ends(mid).first), 0.0, 1e-12);    // start: halfway 0.9 -> 1.1
+  EXPECT_NEAR(turn(0.0, ends(mid).second), 0.125, 1e-12); // end: halfway 1.0 -> 1.25
+  // Continuity: each end moves by at most its share of the way per step, never jumping.
+  auto prev = ends(a);
+  for (int k = 1; k <= 100; ++k)
+  {
+    const cw::PartCut c = cw::InterpolateCut(a, b, k / 100.0);
+    const auto e = ends(c);
+    EXPECT_LE(std::abs(turn(prev.first, e.first)), 0.2 / 100 + 1e-9) << k;
+    EXPECT_LE(std::abs(turn(prev.second, e.second)), 0.25 / 100 + 1e-9) << k;
+    EXPECT_GE(c.Phase, 0.0);
+    EXPECT_LT(c.Phase, 1.0);
+    prev = e;
+  }
+  // The ends are the cuts themselves.
+  EXPECT_DOUBLE_EQ(cw::InterpolateCut(a, b, 0.0).Phase, 0.9);
+  EXPECT_DOUBLE_EQ(cw::InterpolateCut(a, b, 1.0).Phase, 0.1);
+  EXPECT_DOUBLE_EQ(cw::InterpolateCut(a, b, 1.0).Range.V1, 0.15);
+}
+
+TEST(PartMapping, FittedTubeVolumeReachesEveryPointTheParametersCount)
+{
+  // A tube of length 10, radius 1, whose part sticks out 2 past the end (20% of the length)
+  // and 3 radii out: the parameters clamp both points onto a full cut (u = 1, w = 1), so the
+  // solver counts them as cut; the default volume misses them, the fitted one contains them.
+  cw::PartMapping tube(TubePart(0, 10, 1));
+  const Vector3d past(12.0, 0.2, 0.1), out(5.0, 0.0, 3.0);
+  const cw::PartCut all{ true, { 0, 1, 0, 1, 0, 1 }, 0, false };
+  ASSERT_TRUE(tube.Contains(all, past));
+  ASSERT_TRUE(tube.Contains(all, out));
+  auto inVolume = [](const cw::CuttingVolume& v, const Vector3d& p)
+  {
+    for (const cw::ConvexCell& cell : v.Cells)
+    {
+      bool inside = true;
+      for (const auto& plane : cell.Planes)
+      {
+        inside = inside && plane.head<3>().dot(p) <= plane[3] + 1e-9;
+      }
+      if (inside)
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+  const cw::CuttingVolume before = tube.Volume(all);
+  ASSERT_TRUE(before.IsValid());
+  EXPECT_FALSE(inVolume(before, past));
+  EXPECT_FALSE(inVolume(before, out));
+  EXPECT_TRUE(inVolume(before, Vector3d(5, 0, 0.5)));
+  tube.FitVolumeToPoints({ Vector3d(0, 0, 1), past, out, Vector3d(7, 0.5, 0) });
+  EXPECT_GE(tube.GetEndMargin(), 0.2);
+  EXPECT_GE(tube.GetOuterRadiusScale(), 3.0);
+  const cw::CuttingVolume after = tube.Volume(all);
+  EXPECT_TRUE(inVolume(after, past));
+  EXPECT_TRUE(inVolume(after, out));
+  // A well fitted part keeps the defaults.
+  cw::PartMapping snug(TubePart(0, 10, 1));
+  snug.FitVolumeToPoints({ Vector3d(0, 0, 1), Vector3d(10, 1, 0), Vector3d(5, 0, -1) });
+  EXPECT_DOUBLE_EQ(snug.GetEndMargin(), 0.05);
+  EXPECT_DOUBLE_EQ(snug.GetOuterRadiusScale(), 1.5);
+}
 } // namespace
