@@ -3,6 +3,8 @@
 #include "cwAtomicFile.h"
 #include "cwCamera.h"
 #include "cwInputError.h"
+#include "cwModelReader.h"
+#include "cwModelWriter.h"
 #include "cwPipeline.h"
 #include "cwRig.h"
 
@@ -72,7 +74,8 @@ std::string ReadAll(const QString& path)
 
 } // namespace
 
-std::string qCwAutosaveToJson(const qCwStudioDocument& doc, const cw::CameraParameters& camera)
+std::string qCwAutosaveToJson(
+  const qCwStudioDocument& doc, const cw::CameraParameters& camera, const std::string& editedModel)
 {
   ojson j;
   j["format"] = Format;
@@ -80,11 +83,12 @@ std::string qCwAutosaveToJson(const qCwStudioDocument& doc, const cw::CameraPara
   j["pipeline"] = ojson::parse(cw::PipelineToJson(doc.Pipeline));
   j["rig"] = doc.Rig ? ojson::parse(cw::RigToJson(*doc.Rig)) : ojson();
   j["camera"] = ojson::parse(cw::CameraToJson(camera));
+  j["edited_model"] = editedModel.empty() ? ojson() : ojson(editedModel);
   return j.dump(1) + "\n";
 }
 
-qCwStudioDocument qCwAutosaveFromJson(
-  const std::string& json, const std::string& source, cw::CameraParameters* camera)
+qCwStudioDocument qCwAutosaveFromJson(const std::string& json, const std::string& source,
+  cw::CameraParameters* camera, std::string* editedModel)
 {
   ojson j;
   try
@@ -122,6 +126,19 @@ qCwStudioDocument qCwAutosaveFromJson(
   if (camera)
   {
     *camera = c;
+  }
+  std::string edited;
+  if (j.contains("edited_model") && !j["edited_model"].is_null())
+  {
+    if (!j["edited_model"].is_string() || j["edited_model"].get<std::string>().empty())
+    {
+      throw cw::InputError(source, "", "\"edited_model\" is not a file name");
+    }
+    edited = j["edited_model"].get<std::string>();
+  }
+  if (editedModel)
+  {
+    *editedModel = edited;
   }
   return doc;
 }
@@ -202,8 +219,14 @@ void qCwAutosave::finish()
   }
   QFile::remove(this->File);
   QFile::remove(this->Lock);
+  if (!this->ModelFile.isEmpty())
+  {
+    QFile::remove(this->ModelFile);
+  }
   this->Lock.clear();
   this->File.clear();
+  this->ModelFile.clear();
+  this->WrittenModel = nullptr;
   this->PendingSince = -1;
 }
 
@@ -230,26 +253,57 @@ bool qCwAutosave::saveNow()
   {
     return true;
   }
+  const qCwStudioDocument& doc = this->Controller->document();
+  // An edited model goes to a new file before the autosave that names it; the old one is
+  // removed once that autosave is on disk (so the autosave on disk names a whole model).
+  QString modelFile, staleModel;
+  if (this->Controller->isModelEdited())
+  {
+    modelFile = this->ModelFile;
+    if (doc.Model != this->WrittenModel || modelFile.isEmpty())
+    {
+      modelFile = this->File.chopped(QString(".autosave.json").size()) +
+        QString(".model-%1.glb").arg(++this->ModelFiles);
+    }
+  }
+  if (modelFile != this->ModelFile)
+  {
+    staleModel = this->ModelFile;
+  }
   const std::string bytes =
-    qCwAutosaveToJson(this->Controller->document(), this->Controller->camera());
-  if (bytes == this->LastWritten)
+    qCwAutosaveToJson(doc, this->Controller->camera(), modelFile.toStdString());
+  if (bytes == this->LastWritten && staleModel.isEmpty())
   {
     this->PendingSince = -1;
     return true;
   }
   try
   {
+    if (!modelFile.isEmpty() && modelFile != this->ModelFile)
+    {
+      cw::WriteGlb(doc.Model, modelFile.toStdString());
+    }
     cw::AtomicWriteBytes(this->File.toStdString(), bytes);
   }
   catch (const std::exception& e)
   {
-    // The previous autosave stays; try again at the next edit.
+    // The previous autosave (and the model it names) stays; try again at the next edit.
+    if (!modelFile.isEmpty() && modelFile != this->ModelFile)
+    {
+      QFile::remove(modelFile);
+    }
     this->LastError = QString::fromStdString(e.what());
     emit this->Controller->statusMessage(tr("Autosave failed: %1").arg(this->LastError));
     emit this->autosaveFailed(this->LastError);
     return false;
   }
   this->LastWritten = bytes;
+  if (!staleModel.isEmpty())
+  {
+    QFile::remove(staleModel);
+  }
+  this->ModelFile = modelFile;
+  this->WrittenModel = modelFile.isEmpty() ? nullptr : doc.Model;
   this->PendingSince = -1;
   ++this->Saves;
   emit this->autosaved(this->File);
@@ -313,8 +367,11 @@ std::vector<qCwAutosave::Session> qCwAutosave::crashedSessions() const
     try
     {
       cw::CameraParameters camera;
+      std::string edited;
       s.Model = QString::fromStdString(
-        qCwAutosaveFromJson(ReadAll(s.Autosave), s.Autosave.toStdString(), &camera).Pipeline.Model);
+        qCwAutosaveFromJson(ReadAll(s.Autosave), s.Autosave.toStdString(), &camera, &edited)
+          .Pipeline.Model);
+      s.EditedModel = QString::fromStdString(edited);
     }
     catch (const std::exception&)
     {
@@ -338,7 +395,13 @@ bool qCwAutosave::recover(const Session& session)
     {
       throw std::runtime_error(session.Autosave.toStdString() + ": cannot read the autosave");
     }
-    doc = qCwAutosaveFromJson(text, session.Autosave.toStdString(), &camera);
+    std::string edited;
+    doc = qCwAutosaveFromJson(text, session.Autosave.toStdString(), &camera, &edited);
+    if (!edited.empty())
+    {
+      // The edited model (pasted, moved, joined parts) as autosaved.
+      doc.Model = cw::ReadModel(edited);
+    }
   }
   catch (const std::exception& e)
   {
@@ -364,6 +427,10 @@ void qCwAutosave::discard(const Session& session)
 {
   QFile::remove(session.Autosave);
   QFile::remove(session.Lock);
+  if (!session.EditedModel.isEmpty())
+  {
+    QFile::remove(session.EditedModel);
+  }
 }
 
 bool qCwAutosave::offerRecovery(QWidget* parent)

@@ -8,7 +8,12 @@
 //  - SESSION.autosave.json: the document (pipeline, rig, camera), written atomically
 //    (cwAtomicFile) after edits: debounced, DebounceMs after the last edit, and at most
 //    MaxDelayMs after the first edit not yet autosaved, so that a stream of edits still saves.
-// A clean exit (finish(), the destructor) removes both. On start, a marker whose process is
+//  - SESSION.model-N.glb: only while the model itself is edited (the Modeling dock: pasted,
+//    moved, joined, cut parts): the edited model as a multi-part .glb, named by the autosave
+//    that refers to it. A new model is written under a new N before the autosave that names it,
+//    and the previous one is removed only after that autosave is written, so the autosave on
+//    disk always names a complete model.
+// A clean exit (finish(), the destructor) removes them all. On start, a marker whose process is
 // gone (no such pid, or a pid of a later process) with an autosave beside it is a crashed
 // session: offerRecovery() asks the user (or $CUTAWAY_STUDIO_RECOVER=recover|discard answers),
 // and recover() restores the document exactly — the same pipeline JSON, rig JSON and camera —
@@ -28,11 +33,14 @@
 class QWidget;
 
 /// The document in the autosave format: {"format": "cutaway-studio-autosave", "version": 1,
-/// "pipeline": pipeline JSON, "rig": rig JSON or null, "camera": camera JSON}.
-std::string qCwAutosaveToJson(const qCwStudioDocument& doc, const cw::CameraParameters& camera);
-/// Reads it back; throws cw::InputError naming source and the problem.
-qCwStudioDocument qCwAutosaveFromJson(
-  const std::string& json, const std::string& source, cw::CameraParameters* camera);
+/// "pipeline": pipeline JSON, "rig": rig JSON or null, "camera": camera JSON, "edited_model":
+/// path of the edited model's .glb or null (the pipeline's model as read)}.
+std::string qCwAutosaveToJson(const qCwStudioDocument& doc, const cw::CameraParameters& camera,
+  const std::string& editedModel = std::string());
+/// Reads it back; throws cw::InputError naming source and the problem. The edited model's path
+/// (empty when none) goes to editedModel; reading that model is the caller's (recover()).
+qCwStudioDocument qCwAutosaveFromJson(const std::string& json, const std::string& source,
+  cw::CameraParameters* camera, std::string* editedModel = nullptr);
 
 class qCwAutosave : public QObject
 {
@@ -44,8 +52,9 @@ public:
     QString Lock;     ///< its marker
     QString Autosave; ///< its document
     qint64 Pid = 0;
-    QString Model;      ///< the model its document names
-    qint64 SavedAt = 0; ///< modification time of the autosave, ms since the epoch
+    QString Model;       ///< the model its document names
+    QString EditedModel; ///< its edited model (.glb), empty when the model was not edited
+    qint64 SavedAt = 0;  ///< modification time of the autosave, ms since the epoch
   };
 
   explicit qCwAutosave(qCwStudioController* controller, QObject* parent = nullptr);
@@ -112,6 +121,10 @@ private:
   int MaxDelayMs = 30000;
   qint64 PendingSince = -1; ///< ms since the epoch of the first edit not autosaved, -1 none
   std::string LastWritten;
+  /// The edited model last written and its file (empty: none written).
+  vtkSmartPointer<vtkPartitionedDataSetCollection> WrittenModel;
+  QString ModelFile;
+  int ModelFiles = 0;
   int Saves = 0;
   QString LastError;
 };

@@ -858,12 +858,20 @@ bool qCwStudioController::restoreDocument(
   }
   this->Doc = doc;
   this->Doc.Pipeline.Model = model.toStdString();
+  if (!this->Doc.Model)
+  {
+    this->Doc.Model = this->ReadModel; // not edited: the model as read
+  }
   this->Camera = camera;
   // A new history from the recovered document; unsaved until saved.
   this->Undo.clear();
   this->Undo.resetClean();
   // The camera first: the view stores its camera when it rebuilds the scene.
   emit this->cameraChanged();
+  if (this->Doc.Model != this->ReadModel)
+  {
+    emit this->partsChanged(); // an edited model: other parts than the file's
+  }
   emit this->pipelineChanged();
   emit this->rigChanged();
   emit this->sceneChanged();

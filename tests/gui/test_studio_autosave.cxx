@@ -14,6 +14,7 @@
 #include "cwRigModel.h"
 #include "cwTestUtil.h"
 #include "qCwAutosave.h"
+#include "qCwModelingController.h"
 #include "qCwStudioWindow.h"
 
 #include <QApplication>
@@ -28,6 +29,7 @@
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkOpenGLRenderWindow.h>
+#include <vtkPolyData.h>
 
 #include <nlohmann/json.hpp>
 
@@ -525,4 +527,76 @@ int main(int argc, char** argv)
   std::error_code ec;
   std::filesystem::remove_all(settings, ec);
   return result;
+}
+
+// An edited model (the Modeling dock: here an inserted box) is autosaved beside the document as
+// a .glb and recovered with it; a newer model replaces the older file only after the autosave
+// naming it is written; a clean exit removes it.
+TEST_F(StudioAutosave, AnEditedModelIsAutosavedAndRecovered)
+{
+  const QString dir = QString::fromStdString(this->Tmp.File("autosave"));
+  qCwStudioController author;
+  qCwModelingController modeling(&author);
+  ASSERT_TRUE(author.openModel(QString::fromStdString(Subset))) << author.lastError().toStdString();
+  const unsigned int before = author.partCount();
+  ASSERT_GE(modeling.insertBox({ { 0, 0, 0 } }, { { 10, 20, 30 } }, "pasted box"), 0);
+  ASSERT_EQ(author.partCount(), before + 1);
+  ASSERT_TRUE(author.isModelEdited());
+
+  qCwAutosave saver(&author);
+  saver.setDirectory(dir);
+  ASSERT_TRUE(saver.start());
+  ASSERT_TRUE(saver.saveNow()) << saver.lastError().toStdString();
+  const QString stem = saver.autosavePath().chopped(QString(".autosave.json").size());
+  const QString first = stem + ".model-1.glb";
+  ASSERT_TRUE(QFile::exists(first));
+  // Another edit: a new model file, the old one gone once the autosave names the new one.
+  ASSERT_GE(modeling.insertBox({ { 50, 0, 0 } }, { { 5, 5, 5 } }, "second box"), 0);
+  ASSERT_TRUE(saver.saveNow()) << saver.lastError().toStdString();
+  const QString second = stem + ".model-2.glb";
+  EXPECT_TRUE(QFile::exists(second));
+  EXPECT_FALSE(QFile::exists(first));
+  // Nothing changed: nothing rewritten.
+  const int saves = saver.saveCount();
+  ASSERT_TRUE(saver.saveNow());
+  EXPECT_EQ(saver.saveCount(), saves);
+
+  // The same files as a crashed session's (a dead pid's marker): recovered with both boxes.
+  const QString crashedStem = QDir(dir).filePath("session-crashed");
+  ASSERT_TRUE(QFile::copy(second, crashedStem + ".model-2.glb"));
+  std::string json = cwtest::ReadText(saver.autosavePath().toStdString());
+  const std::string from = second.toStdString(), to = (crashedStem + ".model-2.glb").toStdString();
+  json.replace(json.find(from), from.size(), to);
+  cwtest::WriteText((crashedStem + ".autosave.json").toStdString(), json);
+  char host[256] = { 0 };
+  ::gethostname(host, sizeof(host) - 1);
+  cwtest::WriteText((crashedStem + ".lock").toStdString(),
+    nlohmann::json{ { "pid", DeadPid() }, { "start_time", "1" }, { "host", host } }.dump());
+
+  qCwAutosave& a = *this->Autosave;
+  a.setDirectory(dir);
+  ASSERT_TRUE(a.start());
+  const auto crashed = a.crashedSessions();
+  ASSERT_EQ(crashed.size(), 1u);
+  EXPECT_EQ(crashed[0].EditedModel.toStdString(), to);
+  ASSERT_TRUE(a.recover(crashed[0])) << a.lastError().toStdString();
+  qCwStudioController* c = this->C();
+  ASSERT_EQ(c->partCount(), author.partCount());
+  for (unsigned int i = 0; i < c->partCount(); ++i)
+  {
+    EXPECT_EQ(c->partName(i), author.partName(i));
+    EXPECT_EQ(cw::GetPartMesh(c->document().Model, i)->GetNumberOfCells(),
+      cw::GetPartMesh(author.document().Model, i)->GetNumberOfCells())
+      << c->partName(i).toStdString();
+  }
+  EXPECT_TRUE(c->isModelEdited());
+  // The crashed session's files are gone; this session autosaved its own model.
+  EXPECT_FALSE(QFile::exists(crashedStem + ".model-2.glb"));
+  EXPECT_FALSE(QFile::exists(crashedStem + ".autosave.json"));
+  const QString mine = a.autosavePath().chopped(QString(".autosave.json").size()) + ".model-1.glb";
+  EXPECT_TRUE(QFile::exists(mine));
+  a.finish();
+  EXPECT_FALSE(QFile::exists(mine));
+  saver.finish();
+  EXPECT_FALSE(QFile::exists(second));
 }
