@@ -13,6 +13,7 @@ add_library(cwcutting
   cwCuttingVolume.cxx
   cwCuttingVolumeData.cxx
   cwFastWindingNumber.cxx
+  cwFourSidedWindow.cxx
   cwInteractiveCut.cxx
   cwWindowCut.cxx
   vtkCwCutFilter.cxx

@@ -42,18 +42,6 @@ using Cdt = CGAL::Constrained_Delaunay_triangulation_2<Kernel,
 
 using Polygon2 = std::vector<Vector2d>;
 
-double SignedArea(const Polygon2& p)
-{
-  double a = 0.0;
-  for (size_t i = 0; i < p.size(); ++i)
-  {
-    const Vector2d& u = p[i];
-    const Vector2d& v = p[(i + 1) % p.size()];
-    a += u.x() * v.y() - v.x() * u.y();
-  }
-  return 0.5 * a;
-}
-
 bool InsidePolygon(const Polygon2& p, const Vector2d& q)
 {
   bool inside = false;
@@ -107,15 +95,25 @@ Polygon2 Resample(const Polygon2& p, int n)
 
 } // namespace
 
-struct FreeformWindow::Internal
+double SignedArea(const std::vector<Vector2d>& p)
 {
-  FreeformWindowParameters Parameters;
+  double a = 0.0;
+  for (size_t i = 0; i < p.size(); ++i)
+  {
+    const Vector2d& u = p[i];
+    const Vector2d& v = p[(i + 1) % p.size()];
+    a += u.x() * v.y() - v.x() * u.y();
+  }
+  return 0.5 * a;
+}
+
+struct ShellWindowProjection::Internal
+{
   std::vector<Triangle3> Triangles;
   Tree Shell;
   double MeanEdge = 0.0;
   Vector3d Center, E1, E2, Normal;
   double Reach = 1.0; ///< ray start distance along Normal
-  std::vector<Polygon2> Levels;
   bool Valid = false;
 
   Vector3d Lift(const Vector2d& q) const
@@ -136,6 +134,14 @@ struct FreeformWindow::Internal
       this->Shell.closest_point(Kernel::Point_3(onPlane.x(), onPlane.y(), onPlane.z()));
     return Vector3d(c.x(), c.y(), c.z());
   }
+};
+
+struct FreeformWindow::Internal
+{
+  FreeformWindowParameters Parameters;
+  std::unique_ptr<ShellWindowProjection> Projection;
+  std::vector<Polygon2> Levels;
+  bool Valid = false;
 
   Polygon2 At(double u) const
   {
@@ -155,12 +161,11 @@ struct FreeformWindow::Internal
   }
 };
 
-FreeformWindow::FreeformWindow(const TriangleMesh& shell, const std::vector<Vector3d>& curve,
-  const FreeformWindowParameters& parameters)
+ShellWindowProjection::ShellWindowProjection(
+  const TriangleMesh& shell, const std::vector<Vector3d>& curve)
   : Impl(std::make_unique<Internal>())
 {
   Internal& d = *this->Impl;
-  d.Parameters = parameters;
   if (shell.Triangles.empty() || curve.size() < 3)
   {
     return;
@@ -212,15 +217,68 @@ FreeformWindow::FreeformWindow(const TriangleMesh& shell, const std::vector<Vect
     hi = hi.cwiseMax(p);
   }
   d.Reach = 2.0 * (hi - lo).norm() + 1.0;
-
   Polygon2 polygon;
   for (const Vector3d& p : curve)
   {
-    polygon.emplace_back((p - d.Center).dot(d.E1), (p - d.Center).dot(d.E2));
+    polygon.push_back(this->Project(p));
   }
-  if (std::abs(SignedArea(polygon)) <= 0.0)
+  d.Valid = std::abs(SignedArea(polygon)) > 0.0;
+}
+
+ShellWindowProjection::~ShellWindowProjection() = default;
+
+bool ShellWindowProjection::IsValid() const
+{
+  return this->Impl->Valid;
+}
+
+const Vector3d& ShellWindowProjection::Normal() const
+{
+  return this->Impl->Normal;
+}
+
+const Vector3d& ShellWindowProjection::Center() const
+{
+  return this->Impl->Center;
+}
+
+double ShellWindowProjection::MeanEdgeLength() const
+{
+  return this->Impl->MeanEdge;
+}
+
+Vector2d ShellWindowProjection::Project(const Vector3d& p) const
+{
+  const Internal& d = *this->Impl;
+  return Vector2d((p - d.Center).dot(d.E1), (p - d.Center).dot(d.E2));
+}
+
+Vector3d ShellWindowProjection::Lift(const Vector2d& q) const
+{
+  return this->Impl->Lift(q);
+}
+
+Vector3d ShellWindowProjection::ClosestPoint(const Vector3d& p) const
+{
+  const Kernel::Point_3 c = this->Impl->Shell.closest_point(Kernel::Point_3(p.x(), p.y(), p.z()));
+  return Vector3d(c.x(), c.y(), c.z());
+}
+
+FreeformWindow::FreeformWindow(const TriangleMesh& shell, const std::vector<Vector3d>& curve,
+  const FreeformWindowParameters& parameters)
+  : Impl(std::make_unique<Internal>())
+{
+  Internal& d = *this->Impl;
+  d.Parameters = parameters;
+  d.Projection = std::make_unique<ShellWindowProjection>(shell, curve);
+  if (!d.Projection->IsValid())
   {
     return;
+  }
+  Polygon2 polygon;
+  for (const Vector3d& p : curve)
+  {
+    polygon.push_back(d.Projection->Project(p));
   }
   polygon = Resample(polygon, std::clamp(parameters.CurvePoints, 8, 4096));
   if (SignedArea(polygon) < 0.0)
@@ -287,7 +345,7 @@ std::vector<Vector3d> FreeformWindow::Boundary(double u) const
   std::vector<Vector3d> out;
   for (const Vector2d& q : this->Impl->At(u))
   {
-    out.push_back(this->Impl->Lift(q));
+    out.push_back(this->Impl->Projection->Lift(q));
   }
   return out;
 }
@@ -301,9 +359,26 @@ double FreeformWindow::PlanarArea(double u) const
 CuttingVolume FreeformWindow::Volume(double u) const
 {
   const Internal& d = *this->Impl;
+  if (!d.Valid)
+  {
+    return {};
+  }
+  return d.Projection->Volume(d.At(u), d.Parameters.Offset);
+}
+
+CuttingVolume ShellWindowProjection::Volume(Polygon2 polygon, double offsetParameter) const
+{
+  const Internal& d = *this->Impl;
   CuttingVolume volume;
-  const Polygon2 polygon = d.At(u);
-  const double area = polygon.size() < 3 ? 0.0 : SignedArea(polygon);
+  if (!d.Valid || polygon.size() < 3)
+  {
+    return volume;
+  }
+  if (SignedArea(polygon) < 0.0)
+  {
+    std::reverse(polygon.begin(), polygon.end());
+  }
+  const double area = SignedArea(polygon);
   if (!(area > 0.0))
   {
     return volume;
@@ -407,7 +482,7 @@ CuttingVolume FreeformWindow::Volume(double u) const
       n = -n;
     }
   }
-  const double offset = d.Parameters.Offset > 0.0 ? d.Parameters.Offset : d.MeanEdge;
+  const double offset = offsetParameter > 0.0 ? offsetParameter : d.MeanEdge;
   const int np = static_cast<int>(points.size());
   TriangleMesh& mesh = volume.Mesh;
   for (int i = 0; i < np; ++i)

@@ -9,8 +9,9 @@
 // The erosion and the triangulation of R are done in the curve's best-fit plane (the shell
 // seen along the plane's normal), and lifted back onto the shell by casting rays along that
 // normal (first hit from the side the normal points to): windows on patches that are height
-// fields over that plane, as a window in a shell usually is. The four-sided window (geodesic
-// grids) and the automatic bounding curve from a view are not implemented. VTK-free.
+// fields over that plane, as a window in a shell usually is. ShellWindowProjection is that
+// plane and the region -> closed volume step, shared with the four-sided window
+// (cwFourSidedWindow.h). VTK-free.
 #ifndef cwWindowCut_h
 #define cwWindowCut_h
 
@@ -25,6 +26,44 @@
 
 namespace cw
 {
+
+/// A shell seen along the normal of a bounding curve's best-fit plane: plane points lifted onto
+/// the shell (first hit from the side the normal points to, which is the side the shell faces
+/// along the curve), and a window boundary in that plane turned into the closed cutting volume
+/// around the region R it encloses on the shell (R triangulated, lifted, offset to both sides
+/// by the offset, sewn). Both window kinds build their volume here.
+class CWCUTTING_EXPORT ShellWindowProjection
+{
+public:
+  /// curve: the closed bounding curve on (or near) the shell, >= 3 points; invalid when the
+  /// shell is empty or the curve encloses no area in its plane.
+  ShellWindowProjection(const TriangleMesh& shell, const std::vector<Eigen::Vector3d>& curve);
+  ~ShellWindowProjection();
+
+  bool IsValid() const;
+  /// The plane's normal (toward the side the shell faces) and in-plane axes, its origin (the
+  /// curve's centroid).
+  const Eigen::Vector3d& Normal() const;
+  const Eigen::Vector3d& Center() const;
+  /// The shell's mean edge length (the default offset).
+  double MeanEdgeLength() const;
+  /// Plane coordinates of a model point.
+  Eigen::Vector2d Project(const Eigen::Vector3d& point) const;
+  /// The shell point seen at plane coordinates q (the closest shell point when no ray hits).
+  Eigen::Vector3d Lift(const Eigen::Vector2d& q) const;
+  /// The closest point of the shell.
+  Eigen::Vector3d ClosestPoint(const Eigen::Vector3d& point) const;
+  /// The cutting volume around the region enclosed by polygon (either orientation) in the
+  /// plane; offset <= 0 takes the mean edge length. Invalid for a polygon of no area.
+  CuttingVolume Volume(std::vector<Eigen::Vector2d> polygon, double offset) const;
+
+private:
+  struct Internal;
+  std::unique_ptr<Internal> Impl;
+};
+
+/// Signed area of a closed polygon (positive counter-clockwise).
+CWCUTTING_EXPORT double SignedArea(const std::vector<Eigen::Vector2d>& polygon);
 
 struct CWCUTTING_EXPORT FreeformWindowParameters
 {

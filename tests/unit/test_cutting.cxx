@@ -5,6 +5,7 @@
 #include "cwCuttingVolume.h"
 #include "cwCuttingVolumeData.h"
 #include "cwFastWindingNumber.h"
+#include "cwFourSidedWindow.h"
 #include "cwInteractiveCut.h"
 #include "cwWindowCut.h"
 #include "vtkCwCutFilter.h"
@@ -24,6 +25,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <set>
 
 namespace
 {
@@ -782,6 +784,150 @@ TEST(FreeformWindow, OpensAndClosesMonotonicallyOnAHemisphericalShell)
         0.03 * 2 * M_PI * (1 - std::cos(polar)));
     }
   }
+}
+
+/// Area of the outer surface of the hemispherical shell (radius 1) left in a cut.
+double OuterArea(const cw::CutResult& cut)
+{
+  double a = 0.0;
+  for (size_t i = 0; i < cut.Mesh.Triangles.size(); ++i)
+  {
+    const auto& t = cut.Mesh.Triangles[i];
+    const Vector3d &p = cut.Mesh.Points[t[0]], &q = cut.Mesh.Points[t[1]],
+                   &r = cut.Mesh.Points[t[2]];
+    if (!cut.CutSurface[i] && ((p + q + r) / 3).norm() > 0.96)
+    {
+      a += 0.5 * (q - p).cross(r - p).norm();
+    }
+  }
+  return a;
+}
+
+/// The circle at the given polar angle on the unit sphere, points in order.
+std::vector<Vector3d> Circle(double polar, int points)
+{
+  std::vector<Vector3d> curve;
+  for (int j = 0; j < points; ++j)
+  {
+    const double a = 2 * M_PI * (j + 0.3) / points;
+    curve.emplace_back(
+      std::sin(polar) * std::cos(a), std::sin(polar) * std::sin(a), std::cos(polar));
+  }
+  return curve;
+}
+
+TEST(FourSidedWindow, GridGeodesicsOnASphereAreGreatCircles)
+{
+  const cw::TriangleMesh shell = HemisphericalShell(0.92, 24, 72);
+  cw::FourSidedWindowParameters parameters;
+  parameters.Paths = 5;
+  const cw::FourSidedWindow window(
+    shell, Circle(50.0 * M_PI / 180.0, 64), cw::AutomaticCorners, parameters);
+  ASSERT_TRUE(window.IsValid()) << window.Error();
+  // Corners from the best-fit rectangle: four distinct curve points, in order.
+  const std::array<int, 4> corners = window.Corners();
+  EXPECT_TRUE(std::is_sorted(corners.begin(), corners.end()));
+  EXPECT_EQ(std::set<int>(corners.begin(), corners.end()).size(), 4u);
+  ASSERT_EQ(window.NumberOfPaths(), 5);
+  for (int i = 1; i < 4; ++i)
+  {
+    for (const auto* path : { &window.UPath(i), &window.VPath(i) })
+    {
+      SCOPED_TRACE(i);
+      ASSERT_GE(path->size(), 2u);
+      double length = 0.0;
+      for (size_t k = 1; k < path->size(); ++k)
+      {
+        length += ((*path)[k] - (*path)[k - 1]).norm();
+        EXPECT_NEAR((*path)[k].norm(), 1.0, 2e-3); // on the outer surface
+      }
+      const double arc =
+        std::acos(std::clamp(path->front().normalized().dot(path->back().normalized()), -1.0, 1.0));
+      EXPECT_NEAR(length, arc, 0.01 * arc);
+    }
+  }
+  // The grid's points are where the paths cross: (u, v) at a grid node is on both.
+  const Vector3d p = window.Point(0.4, 0.6);
+  EXPECT_NEAR(p.norm(), 1.0, 5e-3);
+}
+
+TEST(FourSidedWindow, OpensAndClosesMonotonicallyWithUAndV)
+{
+  const cw::TriangleMesh shell = HemisphericalShell(0.92, 24, 64);
+  const double polar = 40.0 * M_PI / 180.0;
+  cw::FourSidedWindowParameters parameters;
+  parameters.Paths = 8;
+  parameters.Offset = 0.1; // more than half the shell's thickness (0.08)
+  const cw::FourSidedWindow window(shell, Circle(polar, 64), cw::AutomaticCorners, parameters);
+  ASSERT_TRUE(window.IsValid()) << window.Error();
+  // Closed: an empty rectangle.
+  cw::ParameterRange closed;
+  closed.U1 = 0.0;
+  EXPECT_FALSE(window.Volume(closed).IsValid());
+  EXPECT_EQ(window.PlanarArea(closed), 0.0);
+  cw::CutResult whole;
+  whole.Mesh = shell;
+  whole.CutSurface.assign(shell.Triangles.size(), 0);
+  const double hemisphere = OuterArea(whole);
+  const cw::InteractiveCutter cutter(shell);
+  auto removed = [&](const cw::ParameterRange& range)
+  {
+    const cw::CuttingVolume volume = window.Volume(range);
+    EXPECT_TRUE(volume.IsValid());
+    EXPECT_TRUE(cw::IsClosedAndOriented(volume.Mesh));
+    for (const Vector3d& p : window.Boundary(range))
+    {
+      EXPECT_NEAR(p.norm(), 1.0, 2e-3); // on the outer surface
+    }
+    const cw::CutResult cut = cutter.Cut(volume);
+    EXPECT_TRUE(cut.Ok) << cut.Error;
+    EXPECT_GT(cut.NumberOfCapTriangles, 0); // the window's walls through the shell
+    return hemisphere - OuterArea(cut);
+  };
+  // Opening in u: [0, u1] x [0, 1]; closing in v: [0, 1] x [v0, 1]; and a centred square.
+  double lastU = 0.0, lastV = HUGE_VAL, lastPlanarU = 0.0;
+  for (double f : { 0.25, 0.5, 0.75 })
+  {
+    SCOPED_TRACE(f);
+    cw::ParameterRange u, v;
+    u.U1 = f;
+    v.V0 = f;
+    const double au = removed(u), av = removed(v);
+    EXPECT_GT(au, lastU);
+    EXPECT_LT(av, lastV);
+    EXPECT_GT(window.PlanarArea(u), lastPlanarU);
+    lastU = au;
+    lastV = av;
+    lastPlanarU = window.PlanarArea(u);
+  }
+  // The whole window: the spherical cap above 40 degrees, 2 pi (1 - cos 40), on the exact path.
+  const cw::ParameterRange all;
+  EXPECT_GT(window.PlanarArea(all), lastPlanarU);
+  const cw::CuttingVolume volume = window.Volume(all);
+  ASSERT_TRUE(volume.IsValid());
+  const cw::CutResult exact = cw::CutPart(shell, volume.Mesh);
+  ASSERT_TRUE(exact.Ok) << exact.Error;
+  EXPECT_TRUE(cw::IsClosedAndOriented(exact.Mesh));
+  const double cap = 2 * M_PI * (1 - std::cos(polar));
+  EXPECT_NEAR(hemisphere - OuterArea(exact), cap, 0.03 * cap);
+  EXPECT_GT(hemisphere - OuterArea(exact), lastU);
+}
+
+TEST(FourSidedWindow, RefusesBadCorners)
+{
+  const cw::TriangleMesh shell = HemisphericalShell(0.92, 12, 32);
+  const std::vector<Vector3d> curve = Circle(0.7, 16);
+  const cw::FourSidedWindow repeated(shell, curve, { { 0, 4, 4, 12 } });
+  EXPECT_FALSE(repeated.IsValid());
+  EXPECT_NE(repeated.Error().find("different"), std::string::npos);
+  const cw::FourSidedWindow unordered(shell, curve, { { 0, 8, 4, 12 } });
+  EXPECT_FALSE(unordered.IsValid());
+  EXPECT_NE(unordered.Error().find("in order"), std::string::npos);
+  const cw::FourSidedWindow outside(shell, curve, { { 0, 4, 8, 16 } });
+  EXPECT_FALSE(outside.IsValid());
+  EXPECT_NE(outside.Error().find("not an index"), std::string::npos);
+  const cw::FourSidedWindow rotated(shell, curve, { { 12, 0, 4, 8 } }); // cyclic order
+  EXPECT_TRUE(rotated.IsValid()) << rotated.Error();
 }
 
 vtkSmartPointer<vtkPolyData> ToPolyData(const cw::TriangleMesh& m)

@@ -1,0 +1,620 @@
+#include "cwFourSidedWindow.h"
+
+#include "cwWindowCut.h"
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_shortest_path.h>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace cw
+{
+namespace
+{
+using Eigen::Vector2d;
+using Eigen::Vector3d;
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using PathTraits = CGAL::Surface_mesh_shortest_path_traits<Kernel, Mesh>;
+using ShortestPath = CGAL::Surface_mesh_shortest_path<PathTraits>;
+using AabbTraits = CGAL::AABB_traits<Kernel, CGAL::AABB_face_graph_triangle_primitive<Mesh>>;
+using AabbTree = CGAL::AABB_tree<AabbTraits>;
+
+/// A polyline parameterized by normalized arc length.
+struct Path
+{
+  std::vector<Vector3d> Points;
+  std::vector<double> S; ///< normalized arc length at each point
+
+  explicit Path(std::vector<Vector3d> points = {})
+    : Points(std::move(points))
+  {
+    this->S.assign(this->Points.size(), 0.0);
+    for (size_t i = 1; i < this->Points.size(); ++i)
+    {
+      this->S[i] = this->S[i - 1] + (this->Points[i] - this->Points[i - 1]).norm();
+    }
+    const double length = this->S.empty() ? 0.0 : this->S.back();
+    for (double& s : this->S)
+    {
+      s = length > 0 ? s / length : 0.0;
+    }
+  }
+
+  Vector3d At(double t) const
+  {
+    if (this->Points.size() < 2)
+    {
+      return this->Points.empty() ? Vector3d::Zero() : this->Points[0];
+    }
+    t = std::clamp(t, 0.0, 1.0);
+    const size_t k = std::min<size_t>(
+      std::upper_bound(this->S.begin(), this->S.end(), t) - this->S.begin(), this->S.size() - 1);
+    const size_t i = k == 0 ? 0 : k - 1;
+    const double span = this->S[i + 1] - this->S[i];
+    const double f = span > 0 ? (t - this->S[i]) / span : 0.0;
+    return (1 - f) * this->Points[i] + f * this->Points[i + 1];
+  }
+
+  /// Normalized arc length of the point at fraction f of segment k.
+  double Parameter(size_t k, double f) const { return (1 - f) * this->S[k] + f * this->S[k + 1]; }
+};
+
+/// Closest points of segments [p0, p1] and [q0, q1]: fractions (s, t) along them.
+std::pair<double, double> ClosestOnSegments(
+  const Vector3d& p0, const Vector3d& p1, const Vector3d& q0, const Vector3d& q1)
+{
+  const Vector3d d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
+  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
+  double s = 0.0, t = 0.0;
+  if (a <= 1e-300 && e <= 1e-300)
+  {
+    return { 0.0, 0.0 };
+  }
+  if (a <= 1e-300)
+  {
+    return { 0.0, std::clamp(f / e, 0.0, 1.0) };
+  }
+  const double c = d1.dot(r);
+  if (e <= 1e-300)
+  {
+    return { std::clamp(-c / a, 0.0, 1.0), 0.0 };
+  }
+  const double b = d1.dot(d2), denominator = a * e - b * b;
+  s = denominator > 0 ? std::clamp((b * f - c * e) / denominator, 0.0, 1.0) : 0.0;
+  t = (b * s + f) / e;
+  if (t < 0.0)
+  {
+    t = 0.0;
+    s = std::clamp(-c / a, 0.0, 1.0);
+  }
+  else if (t > 1.0)
+  {
+    t = 1.0;
+    s = std::clamp((b - c) / a, 0.0, 1.0);
+  }
+  return { s, t };
+}
+
+/// Where paths p and q meet (closest approach): their parameters.
+std::pair<double, double> Crossing(const Path& p, const Path& q)
+{
+  double best = HUGE_VAL;
+  std::pair<double, double> out{ 0.0, 0.0 };
+  for (size_t i = 0; i + 1 < p.Points.size(); ++i)
+  {
+    const Vector3d &p0 = p.Points[i], &p1 = p.Points[i + 1];
+    const Vector3d lo = p0.cwiseMin(p1), hi = p0.cwiseMax(p1);
+    for (size_t k = 0; k + 1 < q.Points.size(); ++k)
+    {
+      const Vector3d &q0 = q.Points[k], &q1 = q.Points[k + 1];
+      // Segments whose boxes are farther apart than the best distance cannot do better.
+      const Vector3d gap =
+        (q0.cwiseMin(q1) - hi).cwiseMax(lo - q0.cwiseMax(q1)).cwiseMax(Vector3d::Zero());
+      if (gap.squaredNorm() >= best)
+      {
+        continue;
+      }
+      const auto [s, t] = ClosestOnSegments(p0, p1, q0, q1);
+      const double distance = ((p0 + s * (p1 - p0)) - (q0 + t * (q1 - q0))).squaredNorm();
+      if (distance < best)
+      {
+        best = distance;
+        out = { p.Parameter(i, s), q.Parameter(k, t) };
+      }
+    }
+  }
+  return out;
+}
+
+double DistanceToPolygon(const std::vector<Vector2d>& p, const Vector2d& q)
+{
+  double best = HUGE_VAL;
+  for (size_t i = 0; i < p.size(); ++i)
+  {
+    const Vector2d a = p[i], d = p[(i + 1) % p.size()] - a;
+    const double t =
+      d.squaredNorm() > 0 ? std::clamp((q - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0;
+    best = std::min(best, (a + t * d - q).norm());
+  }
+  return best;
+}
+
+bool InsidePolygon(const std::vector<Vector2d>& p, const Vector2d& q)
+{
+  bool inside = false;
+  for (size_t i = 0, j = p.size() - 1; i < p.size(); j = i++)
+  {
+    if ((p[i].y() > q.y()) != (p[j].y() > q.y()) &&
+      q.x() < (p[j].x() - p[i].x()) * (q.y() - p[i].y()) / (p[j].y() - p[i].y()) + p[i].x())
+    {
+      inside = !inside;
+    }
+  }
+  return inside;
+}
+
+} // namespace
+
+struct FourSidedWindow::Internal
+{
+  FourSidedWindowParameters Parameters;
+  std::unique_ptr<ShellWindowProjection> Projection;
+  std::array<int, 4> Corners{ { -1, -1, -1, -1 } };
+  std::vector<Path> U, V; ///< grid paths: U[i] constant u (v 0 -> 1), V[j] constant v
+  /// T[i][j]: parameter along U[i] where it meets V[j]; S[i][j]: along V[j] where it meets
+  /// U[i]; X[i][j]: the meeting point.
+  std::vector<std::vector<double>> T, S;
+  std::vector<std::vector<Vector3d>> X;
+  std::string Error;
+  bool Valid = false;
+
+  Vector3d Point(double u, double v) const
+  {
+    const int n = static_cast<int>(this->U.size());
+    const double x = std::clamp(u, 0.0, 1.0) * (n - 1), y = std::clamp(v, 0.0, 1.0) * (n - 1);
+    const int i = std::min(static_cast<int>(x), n - 2), j = std::min(static_cast<int>(y), n - 2);
+    const double a = x - i, b = y - j;
+    auto lerp = [](double p, double q, double f) { return (1 - f) * p + f * q; };
+    // Coons patch of the cell: exact on its four sides (the grid paths between the crossings).
+    const Vector3d v0 = this->V[j].At(lerp(this->S[i][j], this->S[i + 1][j], a));
+    const Vector3d v1 = this->V[j + 1].At(lerp(this->S[i][j + 1], this->S[i + 1][j + 1], a));
+    const Vector3d u0 = this->U[i].At(lerp(this->T[i][j], this->T[i][j + 1], b));
+    const Vector3d u1 = this->U[i + 1].At(lerp(this->T[i + 1][j], this->T[i + 1][j + 1], b));
+    const Vector3d corners = (1 - a) * (1 - b) * this->X[i][j] + a * (1 - b) * this->X[i + 1][j] +
+      (1 - a) * b * this->X[i][j + 1] + a * b * this->X[i + 1][j + 1];
+    return (1 - b) * v0 + b * v1 + (1 - a) * u0 + a * u1 - corners;
+  }
+
+  /// The boundary of the rectangle in the plane, counter-clockwise in (u, v).
+  std::vector<Vector2d> Polygon(const ParameterRange& r) const
+  {
+    std::vector<Vector2d> out;
+    const double u0 = std::clamp(r.U0, 0.0, 1.0), u1 = std::clamp(r.U1, 0.0, 1.0);
+    const double v0 = std::clamp(r.V0, 0.0, 1.0), v1 = std::clamp(r.V1, 0.0, 1.0);
+    if (!this->Valid || !(u1 > u0) || !(v1 > v0))
+    {
+      return out;
+    }
+    const int k = std::clamp(this->Parameters.SamplesPerSide, 2, 4096);
+    for (int side = 0; side < 4; ++side)
+    {
+      for (int s = 0; s < k; ++s)
+      {
+        const double f = double(s) / k;
+        double u = 0, v = 0;
+        switch (side)
+        {
+          case 0:
+            u = u0 + f * (u1 - u0), v = v0;
+            break;
+          case 1:
+            u = u1, v = v0 + f * (v1 - v0);
+            break;
+          case 2:
+            u = u1 - f * (u1 - u0), v = v1;
+            break;
+          default:
+            u = u0, v = v1 - f * (v1 - v0);
+        }
+        out.push_back(this->Projection->Project(this->Point(u, v)));
+      }
+    }
+    return out;
+  }
+};
+
+FourSidedWindow::FourSidedWindow(const TriangleMesh& shell, const std::vector<Vector3d>& curve,
+  std::array<int, 4> corners, const FourSidedWindowParameters& parameters)
+  : Impl(std::make_unique<Internal>())
+{
+  Internal& d = *this->Impl;
+  d.Parameters = parameters;
+  const int n = static_cast<int>(curve.size());
+  if (shell.Triangles.empty())
+  {
+    d.Error = "the shell has no triangles";
+    return;
+  }
+  if (n < 4)
+  {
+    d.Error = "the bounding curve needs at least 4 points (it has " + std::to_string(n) + ")";
+    return;
+  }
+  d.Projection = std::make_unique<ShellWindowProjection>(shell, curve);
+  if (!d.Projection->IsValid())
+  {
+    d.Error = "the bounding curve encloses no area in its plane";
+    return;
+  }
+  std::vector<Vector2d> polygon;
+  for (const Vector3d& p : curve)
+  {
+    polygon.push_back(d.Projection->Project(p));
+  }
+
+  // Corners: given, or the curve points nearest the corners of its best-fit rectangle.
+  if (std::all_of(corners.begin(), corners.end(), [](int c) { return c < 0; }))
+  {
+    Vector2d mean = Vector2d::Zero();
+    for (const Vector2d& q : polygon)
+    {
+      mean += q / n;
+    }
+    Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();
+    for (const Vector2d& q : polygon)
+    {
+      covariance += (q - mean) * (q - mean).transpose();
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(covariance);
+    const Vector2d a1 = eigen.eigenvectors().col(1), a2 = eigen.eigenvectors().col(0);
+    Vector2d lo(HUGE_VAL, HUGE_VAL), hi = -lo;
+    for (const Vector2d& q : polygon)
+    {
+      const Vector2d c((q - mean).dot(a1), (q - mean).dot(a2));
+      lo = lo.cwiseMin(c);
+      hi = hi.cwiseMax(c);
+    }
+    const Vector2d rectangle[4] = { { lo.x(), lo.y() }, { hi.x(), lo.y() }, { hi.x(), hi.y() },
+      { lo.x(), hi.y() } };
+    for (int k = 0; k < 4; ++k)
+    {
+      const Vector2d target = mean + rectangle[k].x() * a1 + rectangle[k].y() * a2;
+      double best = HUGE_VAL;
+      for (int i = 0; i < n; ++i)
+      {
+        const double distance = (polygon[i] - target).squaredNorm();
+        if (distance < best)
+        {
+          best = distance;
+          corners[k] = i;
+        }
+      }
+    }
+    std::sort(corners.begin(), corners.end());
+  }
+  for (int k = 0; k < 4; ++k)
+  {
+    if (corners[k] < 0 || corners[k] >= n)
+    {
+      d.Error = "corner " + std::to_string(k) + " (" + std::to_string(corners[k]) +
+        ") is not an index of the bounding curve's " + std::to_string(n) + " points";
+      return;
+    }
+  }
+  // Cyclic order along the curve: each corner strictly after the previous, once around.
+  int turn = 0;
+  for (int k = 0; k < 4; ++k)
+  {
+    const int step = (corners[(k + 1) % 4] - corners[k] + n) % n;
+    if (step == 0)
+    {
+      d.Error = "the four corners must be different points of the curve";
+      return;
+    }
+    turn += step;
+  }
+  if (turn != n)
+  {
+    d.Error = "the four corners must be in order along the curve";
+    return;
+  }
+  d.Corners = corners;
+  auto segment = [&](int k)
+  {
+    std::vector<Vector3d> points;
+    for (int i = corners[k];; i = (i + 1) % n)
+    {
+      points.push_back(curve[i]);
+      if (i == corners[(k + 1) % 4])
+      {
+        break;
+      }
+    }
+    return points;
+  };
+  auto reversed = [](std::vector<Vector3d> p)
+  {
+    std::reverse(p.begin(), p.end());
+    return p;
+  };
+  const Path bottom(segment(0)), right(segment(1)), top(reversed(segment(2))),
+    left(reversed(segment(3)));
+
+  // The part of the shell around the window: faces within the margin of the curve in its
+  // plane, not facing away, connected to the faces nearest the curve.
+  const double margin =
+    std::clamp(parameters.Margin, 0.0, 10.0) * std::sqrt(std::abs(SignedArea(polygon)));
+  const Vector3d& normal = d.Projection->Normal();
+  std::vector<char> near(shell.Triangles.size(), 0);
+  std::vector<Vector3d> centroids(shell.Triangles.size());
+  for (size_t f = 0; f < shell.Triangles.size(); ++f)
+  {
+    const auto& t = shell.Triangles[f];
+    const Vector3d &a = shell.Points[t[0]], &b = shell.Points[t[1]], &c = shell.Points[t[2]];
+    centroids[f] = (a + b + c) / 3.0;
+    const Vector3d faceNormal = (b - a).cross(c - a);
+    const Vector2d q = d.Projection->Project(centroids[f]);
+    near[f] = faceNormal.dot(normal) > -0.5 * faceNormal.norm() &&
+      (InsidePolygon(polygon, q) || DistanceToPolygon(polygon, q) <= margin);
+  }
+  std::map<std::pair<int, int>, std::vector<int>> edgeFaces;
+  for (size_t f = 0; f < shell.Triangles.size(); ++f)
+  {
+    if (!near[f])
+    {
+      continue;
+    }
+    const auto& t = shell.Triangles[f];
+    for (int e = 0; e < 3; ++e)
+    {
+      edgeFaces[std::minmax(t[e], t[(e + 1) % 3])].push_back(static_cast<int>(f));
+    }
+  }
+  std::vector<char> keep(shell.Triangles.size(), 0);
+  std::vector<int> stack;
+  for (const Vector3d& p : curve)
+  {
+    double best = HUGE_VAL;
+    int seed = -1;
+    for (size_t f = 0; f < shell.Triangles.size(); ++f)
+    {
+      const double distance = near[f] ? (centroids[f] - p).squaredNorm() : HUGE_VAL;
+      if (distance < best)
+      {
+        best = distance;
+        seed = static_cast<int>(f);
+      }
+    }
+    if (seed >= 0 && !keep[seed])
+    {
+      keep[seed] = 1;
+      stack.push_back(seed);
+    }
+  }
+  while (!stack.empty())
+  {
+    const int f = stack.back();
+    stack.pop_back();
+    const auto& t = shell.Triangles[f];
+    for (int e = 0; e < 3; ++e)
+    {
+      for (int g : edgeFaces[std::minmax(t[e], t[(e + 1) % 3])])
+      {
+        if (!keep[g])
+        {
+          keep[g] = 1;
+          stack.push_back(g);
+        }
+      }
+    }
+  }
+  std::vector<Kernel::Point_3> points;
+  std::vector<std::vector<std::size_t>> faces;
+  std::map<int, std::size_t> pointIds;
+  for (size_t f = 0; f < shell.Triangles.size(); ++f)
+  {
+    if (!keep[f])
+    {
+      continue;
+    }
+    std::vector<std::size_t> face;
+    for (int v : shell.Triangles[f])
+    {
+      auto [it, added] = pointIds.emplace(v, points.size());
+      if (added)
+      {
+        const Vector3d& p = shell.Points[v];
+        points.emplace_back(p.x(), p.y(), p.z());
+      }
+      face.push_back(it->second);
+    }
+    if (face[0] != face[1] && face[1] != face[2] && face[0] != face[2])
+    {
+      faces.push_back(std::move(face));
+    }
+  }
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  PMP::orient_polygon_soup(points, faces);
+  Mesh patch;
+  PMP::polygon_soup_to_polygon_mesh(points, faces, patch);
+  if (patch.number_of_faces() == 0)
+  {
+    d.Error = "no part of the shell lies along the bounding curve";
+    return;
+  }
+  ShortestPath shortest(patch);
+  AabbTree tree;
+  shortest.build_aabb_tree(tree);
+  auto geodesic = [&](const Vector3d& a, const Vector3d& b, std::vector<Vector3d>& out)
+  {
+    const auto source = shortest.locate(Kernel::Point_3(a.x(), a.y(), a.z()), tree);
+    const auto target = shortest.locate(Kernel::Point_3(b.x(), b.y(), b.z()), tree);
+    shortest.remove_all_source_points();
+    shortest.add_source_point(source);
+    std::vector<Kernel::Point_3> path;
+    const auto result = shortest.shortest_path_points_to_source_points(
+      target.first, target.second, std::back_inserter(path));
+    if (result.first < 0 || path.size() < 2)
+    {
+      return false;
+    }
+    out.clear();
+    for (const auto& p : path)
+    {
+      out.emplace_back(p.x(), p.y(), p.z());
+    }
+    if ((out.front() - a).squaredNorm() > (out.back() - a).squaredNorm())
+    {
+      std::reverse(out.begin(), out.end());
+    }
+    return true;
+  };
+
+  const int paths = std::clamp(parameters.Paths, 2, 256);
+  d.U.resize(paths);
+  d.V.resize(paths);
+  d.U[0] = left;
+  d.U[paths - 1] = right;
+  d.V[0] = bottom;
+  d.V[paths - 1] = top;
+  for (int i = 1; i + 1 < paths; ++i)
+  {
+    const double f = double(i) / (paths - 1);
+    std::vector<Vector3d> path;
+    if (!geodesic(bottom.At(f), top.At(f), path))
+    {
+      d.Error = "no geodesic on the shell between the bounding curve's v = 0 and v = 1 "
+                "segments at u = " +
+        std::to_string(f) + " (the shell is not connected there)";
+      return;
+    }
+    d.U[i] = Path(path);
+    if (!geodesic(left.At(f), right.At(f), path))
+    {
+      d.Error = "no geodesic on the shell between the bounding curve's u = 0 and u = 1 "
+                "segments at v = " +
+        std::to_string(f) + " (the shell is not connected there)";
+      return;
+    }
+    d.V[i] = Path(path);
+  }
+
+  // Crossings; on the bounding segments they are known from the parameterization.
+  d.T.assign(paths, std::vector<double>(paths, 0.0));
+  d.S = d.T;
+  d.X.assign(paths, std::vector<Vector3d>(paths, Vector3d::Zero()));
+  for (int i = 0; i < paths; ++i)
+  {
+    for (int j = 0; j < paths; ++j)
+    {
+      const double u = double(i) / (paths - 1), v = double(j) / (paths - 1);
+      if (j == 0 || j == paths - 1 || i == 0 || i == paths - 1)
+      {
+        d.T[i][j] = v;
+        d.S[i][j] = u;
+        if (i == 0 || i == paths - 1)
+        {
+          d.X[i][j] = d.U[i].At(v);
+        }
+        else
+        {
+          d.X[i][j] = d.V[j].At(u);
+        }
+      }
+      else
+      {
+        const auto [t, s] = Crossing(d.U[i], d.V[j]);
+        d.T[i][j] = t;
+        d.S[i][j] = s;
+        d.X[i][j] = 0.5 * (d.U[i].At(t) + d.V[j].At(s));
+      }
+    }
+  }
+  // Parameters increase along each path (a path that meets its neighbour twice, where two
+  // geodesics graze, keeps the order of the grid).
+  for (int i = 0; i < paths; ++i)
+  {
+    for (int j = 1; j < paths; ++j)
+    {
+      d.T[i][j] = std::max(d.T[i][j], d.T[i][j - 1]);
+      d.S[j][i] = std::max(d.S[j][i], d.S[j - 1][i]);
+    }
+  }
+  d.Valid = true;
+}
+
+FourSidedWindow::~FourSidedWindow() = default;
+
+bool FourSidedWindow::IsValid() const
+{
+  return this->Impl->Valid;
+}
+
+const std::string& FourSidedWindow::Error() const
+{
+  return this->Impl->Error;
+}
+
+std::array<int, 4> FourSidedWindow::Corners() const
+{
+  return this->Impl->Corners;
+}
+
+int FourSidedWindow::NumberOfPaths() const
+{
+  return static_cast<int>(this->Impl->U.size());
+}
+
+const std::vector<Vector3d>& FourSidedWindow::UPath(int i) const
+{
+  return this->Impl->U.at(i).Points;
+}
+
+const std::vector<Vector3d>& FourSidedWindow::VPath(int j) const
+{
+  return this->Impl->V.at(j).Points;
+}
+
+Vector3d FourSidedWindow::Point(double u, double v) const
+{
+  return this->Impl->Valid ? this->Impl->Point(u, v) : Vector3d::Zero();
+}
+
+std::vector<Vector3d> FourSidedWindow::Boundary(const ParameterRange& range) const
+{
+  std::vector<Vector3d> out;
+  for (const Vector2d& q : this->Impl->Polygon(range))
+  {
+    out.push_back(this->Impl->Projection->Lift(q));
+  }
+  return out;
+}
+
+double FourSidedWindow::PlanarArea(const ParameterRange& range) const
+{
+  return std::abs(SignedArea(this->Impl->Polygon(range)));
+}
+
+CuttingVolume FourSidedWindow::Volume(const ParameterRange& range) const
+{
+  const Internal& d = *this->Impl;
+  if (!d.Valid)
+  {
+    return {};
+  }
+  return d.Projection->Volume(d.Polygon(range), d.Parameters.Offset);
+}
+
+} // namespace cw
