@@ -1,6 +1,7 @@
 #include "vtkCwWindowCutVolume.h"
 
 #include "cwCuttingVolumeData.h"
+#include "cwFourSidedWindow.h"
 #include "cwRigModel.h"
 #include "cwWindowCut.h"
 
@@ -11,6 +12,7 @@
 #include <vtkPolyData.h>
 
 #include <algorithm>
+#include <array>
 
 vtkStandardNewMacro(vtkCwWindowCutVolume);
 
@@ -30,9 +32,15 @@ int vtkCwWindowCutVolume::FillInputPortInformation(int, vtkInformation* info)
 void vtkCwWindowCutVolume::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "Mode: " << (this->Mode == FOUR_SIDED ? "FourSided" : "Freeform") << "\n";
   os << indent << "U: " << this->U << "\n";
   os << indent << "Offset: " << this->Offset << "\n";
   os << indent << "Levels: " << this->Levels << "\n";
+  os << indent << "U0, U1, V0, V1: " << this->U0 << ", " << this->U1 << ", " << this->V0 << ", "
+     << this->V1 << "\n";
+  os << indent << "Corners: " << this->Corners[0] << " " << this->Corners[1] << " "
+     << this->Corners[2] << " " << this->Corners[3] << "\n";
+  os << indent << "Paths: " << this->Paths << "\n";
 }
 
 int vtkCwWindowCutVolume::RequestData(
@@ -53,6 +61,10 @@ int vtkCwWindowCutVolume::RequestData(
     return 0;
   }
   const vtkMTimeType time = std::max(shell->GetMTime(), curve->GetMTime());
+  if (this->Mode == FOUR_SIDED)
+  {
+    return this->RequestFourSided(shell, curve, time, output);
+  }
   if (!this->Window || this->WindowTime != time || this->WindowOffset != this->Offset ||
     this->WindowLevels != this->Levels)
   {
@@ -88,6 +100,67 @@ int vtkCwWindowCutVolume::RequestData(
     return 0;
   }
   const cw::CuttingVolume volume = this->Window->Volume(this->U);
+  if (volume.IsValid())
+  {
+    output->ShallowCopy(cw::CuttingVolumeToPolyData(volume));
+  }
+  return 1;
+}
+
+namespace
+{
+std::vector<Eigen::Vector3d> CurvePoints(vtkPolyData* curve)
+{
+  std::vector<Eigen::Vector3d> points;
+  for (vtkIdType i = 0; i < curve->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    curve->GetPoint(i, p);
+    points.emplace_back(p[0], p[1], p[2]);
+  }
+  return points;
+}
+} // namespace
+
+int vtkCwWindowCutVolume::RequestFourSided(
+  vtkPolyData* shell, vtkPolyData* curve, vtkMTimeType time, vtkPolyData* output)
+{
+  if (!this->FourSided || this->FourSidedTime != time || this->FourSidedOffset != this->Offset ||
+    this->FourSidedPaths != this->Paths ||
+    !std::equal(this->Corners, this->Corners + 4, this->FourSidedCorners))
+  {
+    cw::FourSidedWindowParameters parameters;
+    parameters.Offset = this->Offset;
+    parameters.Paths = this->Paths;
+    const std::array<int, 4> corners{ { this->Corners[0], this->Corners[1], this->Corners[2],
+      this->Corners[3] } };
+    try
+    {
+      this->FourSided = std::make_unique<cw::FourSidedWindow>(
+        cw::ToTriangleMesh(shell), CurvePoints(curve), corners, parameters);
+    }
+    catch (const std::exception& e)
+    {
+      this->FourSided.reset();
+      vtkErrorMacro(<< "the four-sided window could not be made: " << e.what());
+      return 0;
+    }
+    this->FourSidedTime = time;
+    this->FourSidedOffset = this->Offset;
+    this->FourSidedPaths = this->Paths;
+    std::copy(this->Corners, this->Corners + 4, this->FourSidedCorners);
+  }
+  if (!this->FourSided->IsValid())
+  {
+    vtkErrorMacro(<< "four-sided window: " << this->FourSided->Error());
+    return 0;
+  }
+  cw::ParameterRange range;
+  range.U0 = this->U0;
+  range.U1 = this->U1;
+  range.V0 = this->V0;
+  range.V1 = this->V1;
+  const cw::CuttingVolume volume = this->FourSided->Volume(range);
   if (volume.IsValid())
   {
     output->ShallowCopy(cw::CuttingVolumeToPolyData(volume));

@@ -1091,4 +1091,52 @@ TEST(vtkCwWindowCutVolume, FeedsTheCutAndFollowsU)
   EXPECT_GT(volumePoints[0], volumePoints[1]);           // a smaller region at u = 0.5
 }
 
+TEST(vtkCwWindowCutVolume, FourSidedModeFollowsTheRectangle)
+{
+  const cw::TriangleMesh shell = HemisphericalShell(0.92, 16, 48);
+  vtkNew<vtkPoints> points;
+  for (const Vector3d& p : Circle(0.6, 32))
+  {
+    points->InsertNextPoint(p.data());
+  }
+  vtkNew<vtkPolyData> curve;
+  curve->SetPoints(points);
+  vtkNew<vtkCwWindowCutVolume> window;
+  vtkNew<ErrorCounter> errors;
+  window->AddObserver(vtkCommand::ErrorEvent, errors);
+  window->SetInputData(ToPolyData(shell));
+  window->SetBoundingCurveData(curve);
+  window->SetModeToFourSided();
+  window->SetPaths(4);
+  window->SetOffset(0.1);
+  vtkNew<vtkCwCutFilter> cut;
+  cut->SetMethodToInteractive();
+  cut->AddObserver(vtkCommand::ErrorEvent, errors);
+  cut->SetInputData(ToPolyData(shell));
+  cut->SetCuttingVolumeConnection(window->GetOutputPort());
+  for (double u1 : { 1.0, 0.5 })
+  {
+    window->SetU1(u1);
+    cut->Update();
+    ASSERT_GT(window->GetOutput()->GetNumberOfPolys(), 0);
+    vtkPolyData* out = cut->GetOutput();
+    vtkDataArray* flags = out->GetCellData()->GetArray("cut_surface");
+    ASSERT_NE(flags, nullptr);
+    double caps = 0;
+    for (vtkIdType c = 0; c < flags->GetNumberOfTuples(); ++c)
+    {
+      caps += flags->GetTuple1(c);
+    }
+    EXPECT_GT(caps, 0);
+  }
+  EXPECT_EQ(errors->Errors, 0);
+  window->SetU0(0.5); // [0.5, 0.5]: closed
+  window->Update();
+  EXPECT_EQ(window->GetOutput()->GetNumberOfPolys(), 0);
+  window->SetU0(0.0);
+  window->SetCorners(0, 8, 8, 24); // a repeated corner: refused
+  window->Update();
+  EXPECT_EQ(errors->Errors, 1);
+}
+
 } // namespace
