@@ -25,6 +25,7 @@ add_library(cwio
   cwStroke.cxx
   cwVrmlReader.cxx
   cwVtpReader.cxx
+  cwWindowCurve.cxx # issue 4: window cuts
   )
 generate_export_header(cwio BASE_NAME cwio EXPORT_FILE_NAME ${CMAKE_CURRENT_BINARY_DIR}/cwio_export.h)
 target_include_directories(cwio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})

@@ -12,6 +12,7 @@
 #include <vtkPartitionedDataSet.h>
 #include <vtkPolyData.h>
 
+#include <algorithm>
 #include <map>
 
 namespace cw
@@ -47,37 +48,50 @@ CuttingVolume PartCuttingVolume(
 {
   CuttingVolume volume;
   std::string what;
-  switch (part.Type)
+  if (cut.Volume)
   {
-    case PartType::Box:
-      volume = BoxCuttingVolume(part.Frame, cut.Range, options.Box);
-      what = "box";
-      break;
-    case PartType::Shell:
-      if (!part.HasFrame)
-      {
-        throw CutModelError(part.Name,
-          "part '" + part.Name +
-            "' is a shell without a frame in the rig: no box cut for it "
-            "(window cuts are not available yet)");
-      }
-      volume = BoxCuttingVolume(part.Frame, cut.Range, options.Box);
-      what = "box (shell frame)";
-      break;
-    case PartType::LongTube:
-    case PartType::ShortTube:
+    if (!cut.Volume->IsValid())
     {
-      const RigTubeAxis axis =
-        part.Type == PartType::LongTube ? part.Tube : TubeAxisOfCylinder(part.Cylinder);
-      TubeCutParameters tube = options.Tube;
-      if (part.Type == PartType::ShortTube)
+      throw CutModelError(part.Name,
+        "the window cutting volume of part '" + part.Name +
+          "' is empty (a closed window, or a window that misses the part)");
+    }
+    volume = *cut.Volume;
+  }
+  else
+  {
+    switch (part.Type)
+    {
+      case PartType::Box:
+        volume = BoxCuttingVolume(part.Frame, cut.Range, options.Box);
+        what = "box";
+        break;
+      case PartType::Shell:
+        if (!part.HasFrame)
+        {
+          throw CutModelError(part.Name,
+            "part '" + part.Name +
+              "' is a shell without a frame in the rig: no box cut for it "
+              "(window cuts are not available yet)");
+        }
+        volume = BoxCuttingVolume(part.Frame, cut.Range, options.Box);
+        what = "box (shell frame)";
+        break;
+      case PartType::LongTube:
+      case PartType::ShortTube:
       {
-        tube.Radius = part.Cylinder.Radius;
+        const RigTubeAxis axis =
+          part.Type == PartType::LongTube ? part.Tube : TubeAxisOfCylinder(part.Cylinder);
+        TubeCutParameters tube = options.Tube;
+        if (part.Type == PartType::ShortTube)
+        {
+          tube.Radius = part.Cylinder.Radius;
+        }
+        volume = cut.HasVW ? WedgeCuttingVolume(axis, cut.Range, tube)
+                           : TransverseTubeCuttingVolume(axis, cut.Range, tube);
+        what = cut.HasVW ? "wedge" : "transverse tube";
+        break;
       }
-      volume = cut.HasVW ? WedgeCuttingVolume(axis, cut.Range, tube)
-                         : TransverseTubeCuttingVolume(axis, cut.Range, tube);
-      what = cut.HasVW ? "wedge" : "transverse tube";
-      break;
     }
   }
   if (!volume.IsValid())
@@ -119,10 +133,16 @@ CutModelResult CutModel(vtkPartitionedDataSetCollection* model, const Rig& rig,
   {
     const std::string name = GetPartName(model, entry.first);
     auto r = rigged.find(name);
-    if (r == rigged.end())
+    RigPart unrigged; // parts cut only by windows need no rig entry
+    unrigged.Name = name;
+    unrigged.Type = PartType::Shell;
+    const bool windowsOnly = std::all_of(entry.second.begin(), entry.second.end(),
+      [](const CutRequest* c) { return c->Volume != nullptr; });
+    if (r == rigged.end() && !windowsOnly)
     {
       throw CutModelError(name, "the rig has no entry for part '" + name + "'");
     }
+    const RigPart& rigPart = r == rigged.end() ? unrigged : *r->second;
     vtkSmartPointer<vtkPolyData> mesh = GetPartMesh(model, entry.first);
     if (!mesh)
     {
@@ -131,7 +151,7 @@ CutModelResult CutModel(vtkPartitionedDataSetCollection* model, const Rig& rig,
     vtkSmartPointer<vtkPolyData> current = mesh;
     for (const CutRequest* cut : entry.second)
     {
-      const CuttingVolume volume = PartCuttingVolume(*r->second, *cut, options);
+      const CuttingVolume volume = PartCuttingVolume(rigPart, *cut, options);
       // The exact path refuses self-intersecting parts (CGAL corefinement) and gives up past
       // its time limit; the interactive path has neither, so it stands in, with a warning.
       std::string error;

@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -30,6 +31,9 @@ struct CWCUTTING_EXPORT CutRequest
   ParameterRange Range;
   /// The range gave v and w too (a tube's wedge instead of a transverse cut).
   bool HasVW = false;
+  /// A cutting volume made elsewhere (a window cut, cwWindowCut.h / cwFourSidedWindow.h):
+  /// used as is (bevelled like the others), Range ignored, no rig mapping needed.
+  std::shared_ptr<const CuttingVolume> Volume;
 };
 
 /// A part's cut could not be made: no such part, no rig entry, no mapping for the cut.

@@ -2,6 +2,7 @@
 # al. 2007, sections 5.3, 7.1, 7.2), solved on view rays; the exact cut model with cut-loose
 # components removed; vtkCwInsetSolver. Links no Qt and no rendering module.
 add_library(cwinset
+  cwAutomaticWindow.cxx
   cwCutawayModel.cxx
   cwInsetSolver.cxx
   cwPartMapping.cxx

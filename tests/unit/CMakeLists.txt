@@ -19,4 +19,5 @@ cw_add_gtest(test_pipeline SOURCES test_pipeline.cxx LIBS cwpipeline cwio VTK::F
 cw_add_gtest(test_limits SOURCES test_limits.cxx LIBS cwcutting cwrigging cwshapesearch cwio LABELS unit)
 cw_add_gtest(test_occlusion SOURCES test_occlusion.cxx LIBS cwocclusion LABELS unit)
 cw_add_gtest(test_inset SOURCES test_inset.cxx LIBS cwinset LABELS unit)
+cw_add_gtest(test_automatic_window SOURCES test_automatic_window.cxx LIBS cwinset cwio LABELS unit) # issue 4
 cw_add_gtest(test_inset_filter SOURCES test_inset_filter.cxx LIBS cwinset cwio VTK::FiltersSources VTK::FiltersCore LABELS unit)
