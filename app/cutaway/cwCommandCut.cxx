@@ -8,15 +8,28 @@
 // exports each remaining part as a VTP with parts.json (io/cwCutExport.h). --bevel turns the
 // cutting volumes' side faces toward the camera (section 7.1). Exact cuts by default (CGAL
 // corefinement); --interactive uses the fast path a drag uses.
-// Exit codes: 2 for a malformed --cut or range, 3 for a part the model or the rig lacks.
+// --window PART:auto[:u] | PART:CURVE.json[:u | :u0,u1,v0,v1] cuts a window in a shell part
+// (section 5.1, "Window cutting volumes"): freeform from a bounding curve found from the
+// command's view (cwAutomaticWindow.h) or read from a curve file (io/cwWindowCurve.h), eroded
+// by u (default 0, the whole window); four-sided when the file has "corners", the rectangle
+// [u0,u1] x [v0,v1] of its geodesic grid (default the whole window; one number u shrinks it to
+// [u/2, 1 - u/2]^2). --window-offset sets how far the window volume reaches to each side of the
+// surface (default the part's mean edge length; a solid part needs its thickness).
+// Exit codes: 2 for a malformed --cut, --window or range, 3 for a part the model or the rig
+// lacks, a curve file that cannot be read, or a window that cannot be made (naming the part).
 #include "cwCli.h"
 
+#include "cwAutomaticWindow.h"
 #include "cwCamera.h"
 #include "cwCutExport.h"
 #include "cwCutModel.h"
+#include "cwFourSidedWindow.h"
 #include "cwIllustrationRenderer.h"
 #include "cwModelReader.h"
 #include "cwRig.h"
+#include "cwRigModel.h"
+#include "cwWindowCurve.h"
+#include "cwWindowCut.h"
 
 #include <vtkCamera.h>
 #include <vtkNew.h>
@@ -89,6 +102,181 @@ cw::CutRequest ParseCut(const std::string& text)
   return cut;
 }
 
+/// "a,b,..." as numbers in [0, 1]; false when an item is not a number.
+bool ParseUnitNumbers(const std::string& text, std::vector<double>& values)
+{
+  values.clear();
+  std::stringstream list(text);
+  std::string item;
+  while (std::getline(list, item, ','))
+  {
+    size_t used = 0;
+    try
+    {
+      values.push_back(std::stod(item, &used));
+    }
+    catch (const std::exception&)
+    {
+      return false;
+    }
+    if (used != item.size() || !std::isfinite(values.back()))
+    {
+      return false;
+    }
+  }
+  return !values.empty();
+}
+
+/// One --window: the part, "auto" or a curve file, and its numbers (none: the whole window).
+struct WindowRequest
+{
+  std::string Part, Curve;
+  std::vector<double> Values;
+};
+
+/// "PART:auto[:u]" or "PART:CURVE.json[:NUMBERS]"; throws UsageError.
+WindowRequest ParseWindow(const std::string& text)
+{
+  const std::string form = "--window must be PART:auto[:u] or PART:CURVE.json[:u | :u0,u1,v0,v1]";
+  WindowRequest w;
+  std::string rest = text;
+  size_t colon = rest.rfind(':');
+  if (colon != std::string::npos && colon > 0 && ParseUnitNumbers(rest.substr(colon + 1), w.Values))
+  {
+    rest = rest.substr(0, colon);
+  }
+  else
+  {
+    w.Values.clear();
+  }
+  colon = rest.rfind(':');
+  if (colon == std::string::npos || colon == 0 || colon + 1 == rest.size())
+  {
+    throw UsageError(form + ", not '" + text + "'");
+  }
+  w.Part = rest.substr(0, colon);
+  w.Curve = rest.substr(colon + 1);
+  for (double v : w.Values)
+  {
+    if (!(v >= 0.0 && v <= 1.0))
+    {
+      throw UsageError("--window " + text + ": numbers must lie in [0, 1]");
+    }
+  }
+  if (w.Values.size() != 0 && w.Values.size() != 1 && w.Values.size() != 4)
+  {
+    throw UsageError(form + ": give one number (u) or four (u0,u1,v0,v1), not '" + text + "'");
+  }
+  if (w.Values.size() == 4 && !(w.Values[0] < w.Values[1] && w.Values[2] < w.Values[3]))
+  {
+    throw UsageError("--window " + text + ": the ranges must satisfy u0 < u1 and v0 < v1");
+  }
+  if (w.Values.size() == 1 && !(w.Values[0] < 1.0))
+  {
+    throw UsageError("--window " + text + ": u = 1 closes the window; give u < 1");
+  }
+  return w;
+}
+
+/// The window's cutting volume on the model's part; throws InputError naming the part and
+/// the curve file (or the model, for an automatic curve).
+cw::CutRequest WindowCut(vtkPartitionedDataSetCollection* model, const std::string& modelPath,
+  const WindowRequest& w, const cw::CameraParameters& camera, int width, int height, double offset)
+{
+  const int index = cw::FindPart(model, w.Part);
+  if (index < 0)
+  {
+    throw cw::InputError(
+      modelPath, w.Part, "--window: the model has no part named '" + w.Part + "'");
+  }
+  const cw::TriangleMesh shell = cw::ToTriangleMesh(cw::GetPartMesh(model, index));
+  std::vector<Eigen::Vector3d> curve;
+  cw::WindowCurve file;
+  const bool automatic = w.Curve == "auto";
+  const std::string source = automatic ? modelPath : w.Curve;
+  if (automatic)
+  {
+    cw::AutomaticWindowParameters parameters;
+    parameters.Width = width;
+    parameters.Height = height;
+    parameters.Stride = std::max(1, std::max(width, height) / 256);
+    const cw::AutomaticWindowResult found =
+      cw::AutomaticWindowCurve(model, index, camera, parameters);
+    if (!found.Ok)
+    {
+      throw cw::InputError(source, w.Part, "--window auto: " + found.Error);
+    }
+    curve = found.Curve;
+  }
+  else
+  {
+    file = cw::ReadWindowCurve(w.Curve);
+    for (const auto& p : file.Points)
+    {
+      curve.emplace_back(p[0], p[1], p[2]);
+    }
+  }
+  if (shell.Triangles.empty())
+  {
+    throw cw::InputError(source, w.Part, "--window: part '" + w.Part + "' has no triangles");
+  }
+  cw::CutRequest cut;
+  cut.Part = w.Part;
+  if (file.FourSided)
+  {
+    cw::FourSidedWindowParameters parameters;
+    parameters.Offset = offset;
+    const cw::FourSidedWindow window(shell, curve, file.Corners, parameters);
+    if (!window.IsValid())
+    {
+      throw cw::InputError(source, w.Part, "--window: four-sided window: " + window.Error());
+    }
+    cw::ParameterRange range;
+    if (w.Values.size() == 1)
+    {
+      range.U0 = range.V0 = 0.5 * w.Values[0];
+      range.U1 = range.V1 = 1.0 - 0.5 * w.Values[0];
+    }
+    else if (w.Values.size() == 4)
+    {
+      range.U0 = w.Values[0];
+      range.U1 = w.Values[1];
+      range.V0 = w.Values[2];
+      range.V1 = w.Values[3];
+    }
+    cut.Volume = std::make_shared<cw::CuttingVolume>(window.Volume(range));
+  }
+  else
+  {
+    if (w.Values.size() == 4)
+    {
+      throw UsageError("--window " + w.Part + ":" + w.Curve +
+        ": a freeform window takes one number (u); four are for a curve file with corners");
+    }
+    cw::FreeformWindowParameters parameters;
+    parameters.Offset = offset;
+    if (automatic) // lifted along the view it was found in
+    {
+      parameters.Direction = Eigen::Vector3d(camera.Position[0] - camera.FocalPoint[0],
+        camera.Position[1] - camera.FocalPoint[1], camera.Position[2] - camera.FocalPoint[2]);
+    }
+    const cw::FreeformWindow window(shell, curve, parameters);
+    if (!window.IsValid())
+    {
+      throw cw::InputError(
+        source, w.Part, "--window: the bounding curve encloses no area on part '" + w.Part + "'");
+    }
+    cut.Volume =
+      std::make_shared<cw::CuttingVolume>(window.Volume(w.Values.empty() ? 0.0 : w.Values[0]));
+  }
+  if (!cut.Volume->IsValid())
+  {
+    throw cw::InputError(source, w.Part,
+      "--window: the window misses part '" + w.Part + "' (its region lies off the surface)");
+  }
+  return cut;
+}
+
 /// The camera after azimuth and elevation, as cw::ApplyCamera sets it up.
 cw::CameraParameters TurnedCamera(const cw::CameraParameters& c, double azimuth, double elevation)
 {
@@ -114,8 +302,8 @@ Command RegisterCut(CLI::App& app)
   struct Args
   {
     std::string Model, Rig, Export, Output, Camera, Size = "800x600", Style = "illustrative";
-    std::vector<std::string> Cuts, Labels;
-    double Bevel = 0.0, Azimuth = 0.0, Elevation = 0.0;
+    std::vector<std::string> Cuts, Labels, Windows;
+    double Bevel = 0.0, Azimuth = 0.0, Elevation = 0.0, WindowOffset = 0.0;
     bool Exact = false, Interactive = false;
   };
   auto a = std::make_shared<Args>();
@@ -123,11 +311,17 @@ Command RegisterCut(CLI::App& app)
     "cut", "Cut parts by ranges of their rig mappings, with caps; render and/or export");
   sub->add_option("MODEL", a->Model, "Model file or folder of part files")->required();
   sub->add_option("--rig", a->Rig, "Rig file of the model (cutaway rig)")->required();
+  sub->add_option("--cut", a->Cuts,
+    "PART:u0,u1[,v0,v1,w0,w1]: a range of the part's mapping in [0,1] to cut away "
+    "(box: u,v,w box; tube: u range, or u, angle, radius wedge with six); repeatable");
+  sub->add_option("--window", a->Windows,
+    "PART:auto[:u] or PART:CURVE.json[:u | :u0,u1,v0,v1]: a window cut in a shell part, its "
+    "bounding curve found from the view (auto) or read from a file; repeatable");
   sub
-    ->add_option("--cut", a->Cuts,
-      "PART:u0,u1[,v0,v1,w0,w1]: a range of the part's mapping in [0,1] to cut away "
-      "(box: u,v,w box; tube: u range, or u, angle, radius wedge with six); repeatable")
-    ->required();
+    ->add_option("--window-offset", a->WindowOffset,
+      "How far window volumes reach to each side of the surface, model units (0: the part's "
+      "mean edge length)")
+    ->capture_default_str();
   sub
     ->add_option("--bevel", a->Bevel,
       "Bevel angle in degrees, 0..60 (faces turned toward "
@@ -154,6 +348,19 @@ Command RegisterCut(CLI::App& app)
       if (a->Output.empty() && a->Export.empty())
       {
         throw UsageError("nothing to write: give -o OUT.png and/or --export DIR");
+      }
+      if (a->Cuts.empty() && a->Windows.empty())
+      {
+        throw UsageError("nothing to cut: give --cut PART:RANGE and/or --window PART:CURVE");
+      }
+      if (!(a->WindowOffset >= 0.0 && std::isfinite(a->WindowOffset)))
+      {
+        throw UsageError("--window-offset must be a length >= 0");
+      }
+      std::vector<WindowRequest> windows;
+      for (const std::string& text : a->Windows)
+      {
+        windows.push_back(ParseWindow(text));
       }
       if (!(a->Bevel >= 0.0 && a->Bevel <= 60.0))
       {
@@ -214,6 +421,11 @@ Command RegisterCut(CLI::App& app)
           std::cerr << "cutaway: error: " << why << "\n";
           return static_cast<int>(ExitNoDisplay);
         }
+      }
+      for (const WindowRequest& w : windows)
+      {
+        cuts.push_back(
+          WindowCut(model, a->Model, w, turned, options.Width, options.Height, a->WindowOffset));
       }
       cw::CutModelResult result;
       try

@@ -162,7 +162,7 @@ struct FreeformWindow::Internal
 };
 
 ShellWindowProjection::ShellWindowProjection(
-  const TriangleMesh& shell, const std::vector<Vector3d>& curve)
+  const TriangleMesh& shell, const std::vector<Vector3d>& curve, const Vector3d& direction)
   : Impl(std::make_unique<Internal>())
 {
   Internal& d = *this->Impl;
@@ -209,6 +209,18 @@ ShellWindowProjection::ShellWindowProjection(
     d.Normal = -d.Normal;
   }
   d.E1 = eigen.eigenvectors().col(2).normalized();
+  if (direction.norm() > 0.0)
+  {
+    // Seen along a given direction (a view): the plane normal to it, E1 the curve's principal
+    // axis in that plane.
+    d.Normal = direction.normalized();
+    d.E1 = d.E1 - d.E1.dot(d.Normal) * d.Normal;
+    if (!(d.E1.norm() > 1e-9))
+    {
+      d.E1 = d.Normal.unitOrthogonal();
+    }
+    d.E1.normalize();
+  }
   d.E2 = d.Normal.cross(d.E1);
   Vector3d lo = shell.Points[0], hi = lo;
   for (const Vector3d& p : shell.Points)
@@ -270,7 +282,7 @@ FreeformWindow::FreeformWindow(const TriangleMesh& shell, const std::vector<Vect
 {
   Internal& d = *this->Impl;
   d.Parameters = parameters;
-  d.Projection = std::make_unique<ShellWindowProjection>(shell, curve);
+  d.Projection = std::make_unique<ShellWindowProjection>(shell, curve, parameters.Direction);
   if (!d.Projection->IsValid())
   {
     return;

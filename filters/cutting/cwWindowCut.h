@@ -36,8 +36,11 @@ class CWCUTTING_EXPORT ShellWindowProjection
 {
 public:
   /// curve: the closed bounding curve on (or near) the shell, >= 3 points; invalid when the
-  /// shell is empty or the curve encloses no area in its plane.
-  ShellWindowProjection(const TriangleMesh& shell, const std::vector<Eigen::Vector3d>& curve);
+  /// shell is empty or the curve encloses no area in its plane. direction: nonzero to see the
+  /// shell along it (toward the viewer, e.g. for a curve found from a view) instead of along
+  /// the normal of the curve's best-fit plane.
+  ShellWindowProjection(const TriangleMesh& shell, const std::vector<Eigen::Vector3d>& curve,
+    const Eigen::Vector3d& direction = Eigen::Vector3d::Zero());
   ~ShellWindowProjection();
 
   bool IsValid() const;
@@ -77,6 +80,10 @@ struct CWCUTTING_EXPORT FreeformWindowParameters
   /// Half thickness of the window volume on each side of the shell (model units); 0 (default)
   /// takes the shell's mean edge length. Must exceed half the shell's thickness to cut through.
   double Offset = 0.0;
+  /// The direction the window is lifted along, toward the side it is seen from (a view's
+  /// direction toward the camera, for a curve found from that view); zero (default) takes the
+  /// normal of the curve's best-fit plane. Model units, any length.
+  Eigen::Vector3d Direction = Eigen::Vector3d::Zero();
 };
 
 class CWCUTTING_EXPORT FreeformWindow
