@@ -5,6 +5,7 @@
 #include "cwCliRun.h"
 #include "cwTestUtil.h"
 
+#include <vtkCell.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkNew.h>
@@ -13,7 +14,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <filesystem>
+#include <fstream>
 
 namespace
 {
@@ -49,6 +52,36 @@ vtkIdType CapCells(const std::string& vtp)
     caps += flags->GetTuple1(c) == 1;
   }
   return caps;
+}
+
+/// Area of a VTP's polygons that are not cut surface (triangles; the caps excluded).
+double UncutArea(const std::string& vtp)
+{
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName(vtp.c_str());
+  reader->Update();
+  vtkPolyData* mesh = reader->GetOutput();
+  vtkDataArray* flags = mesh->GetCellData()->GetArray("cut_surface");
+  double area = 0.0;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    vtkCell* cell = mesh->GetCell(c);
+    if (cell->GetNumberOfPoints() != 3 || (flags && flags->GetTuple1(c) == 1))
+    {
+      continue;
+    }
+    double p[3][3];
+    for (int k = 0; k < 3; ++k)
+    {
+      mesh->GetPoint(cell->GetPointId(k), p[k]);
+    }
+    const double u[3] = { p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2] };
+    const double v[3] = { p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2] };
+    const double n[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+      u[0] * v[1] - u[1] * v[0] };
+    area += 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  }
+  return area;
 }
 
 TEST(CliCut, ExportsPartsWithCapsAndTheRemovedList)
@@ -111,6 +144,131 @@ TEST(CliCut, BadCutsAndRangesExit2)
   const auto none =
     RunCutaway("cut " + KneeSample + " --rig " + KneeRig() + " --cut Model_96_tibia:0,0.5");
   EXPECT_EQ(none.Code, 2); // nothing to write
+  EXPECT_FALSE(std::filesystem::exists(dir.File("x")));
+}
+
+/// A window curve file on the infrapatellar fat body: a circle of radius 12 mm, 20 mm off the
+/// part's centre in the plane of its two largest principal axes (as the knee window render
+/// test), from the rig's frame; corners as given (none: freeform).
+std::string FatBodyCurve(
+  const cwtest::TempDir& dir, const std::string& name, const std::string& corners)
+{
+  const nlohmann::json rig = nlohmann::json::parse(cwtest::ReadText(KneeRig()));
+  nlohmann::json frame;
+  for (const auto& part : rig.at("parts"))
+  {
+    if (part.at("name") == "Model_9_infrapatellar_fat_body")
+    {
+      frame = part.at("frame");
+    }
+  }
+  EXPECT_TRUE(frame.is_object());
+  double center[3], a0[3], a1[3];
+  for (int i = 0; i < 3; ++i)
+  {
+    center[i] = frame["origin"][i].get<double>();
+    a0[i] = frame["axes"][0][i].get<double>();
+    a1[i] = frame["axes"][1][i].get<double>();
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    const double mid =
+      0.5 * (frame["extent_min"][k].get<double>() + frame["extent_max"][k].get<double>());
+    for (int i = 0; i < 3; ++i)
+    {
+      center[i] += mid * frame["axes"][k][i].get<double>();
+    }
+  }
+  nlohmann::json curve;
+  curve["points"] = nlohmann::json::array();
+  for (int j = 0; j < 48; ++j)
+  {
+    const double t = 2 * M_PI * j / 48;
+    nlohmann::json p = nlohmann::json::array();
+    for (int i = 0; i < 3; ++i)
+    {
+      p.push_back(center[i] + 20.0 * a0[i] + 12.0 * (std::cos(t) * a0[i] + std::sin(t) * a1[i]));
+    }
+    curve["points"].push_back(p);
+  }
+  if (!corners.empty())
+  {
+    curve["corners"] = nlohmann::json::parse(corners);
+  }
+  const std::string path = dir.File(name);
+  std::ofstream(path) << curve.dump();
+  return path;
+}
+
+TEST(CliCut, WindowCutsFromTheViewAndFromCurveFiles)
+{
+  cwtest::TempDir dir;
+  const std::string base = "cut " + KneeSample + " --rig " + KneeRig() +
+    " --interactive --window-offset 30 --camera " + std::string(CUTAWAY_RESOURCES) +
+    "/knee-sample/anterolateral.camera.json --size 320x240 ";
+  const double whole = UncutArea(
+    std::string(CUTAWAY_RESOURCES) + "/knee-sample/Data/Model_9_infrapatellar_fat_body.vtp");
+  ASSERT_GT(whole, 0.0);
+  std::vector<double> left;
+  const std::string freeform = FatBodyCurve(dir, "freeform.json", "");
+  const std::string fourSided = FatBodyCurve(dir, "four.json", "\"auto\"");
+  for (const std::string& window : { std::string("Model_9_infrapatellar_fat_body:auto"),
+         std::string("Model_9_infrapatellar_fat_body:auto:0.3"),
+         "Model_9_infrapatellar_fat_body:" + freeform + ":0.2",
+         "Model_9_infrapatellar_fat_body:" + fourSided,
+         "Model_9_infrapatellar_fat_body:" + fourSided + ":0.1,0.9,0.2,0.8" })
+  {
+    SCOPED_TRACE(window);
+    const std::string out = dir.File("export");
+    std::filesystem::remove_all(out);
+    const auto r = RunCutaway(base + "--window " + window + " --export " + out);
+    ASSERT_EQ(r.Code, 0) << r.Err;
+    EXPECT_NE(r.Out.find("cut Model_9_infrapatellar_fat_body"), std::string::npos);
+    const nlohmann::json parts = nlohmann::json::parse(cwtest::ReadText(out + "/parts.json"));
+    const std::string fat =
+      out + "/" + parts["parts"].at("Model_9_infrapatellar_fat_body").get<std::string>();
+    left.push_back(UncutArea(fat) / whole);
+    EXPECT_LT(left.back(), 0.95); // a window's worth of surface gone
+    if (window.find(":auto") == std::string::npos || window.find(":0.3") != std::string::npos)
+    {
+      EXPECT_GT(CapCells(fat), 0); // the window's walls through the part
+    }
+  }
+  EXPECT_LT(left[0], left[1]); // the automatic window, eroded by 0.3, removes less
+  EXPECT_LT(left[3], left[4]); // and the four-sided window, shrunk
+}
+
+TEST(CliCut, BadWindowsExit2Or3NamingTheProblem)
+{
+  cwtest::TempDir dir;
+  const std::string base = "cut " + KneeSample + " --rig " + KneeRig() +
+    " --interactive --export " + dir.File("x") + " --window ";
+  for (const std::string& bad :
+    { "Model_9_infrapatellar_fat_body", "auto", "Model_9_infrapatellar_fat_body:auto:1.5",
+      "Model_9_infrapatellar_fat_body:auto:1", "Model_9_infrapatellar_fat_body:auto:0.1,0.2",
+      "Model_9_infrapatellar_fat_body:auto:0.1,0.9,0.2,0.8" })
+  {
+    SCOPED_TRACE(bad);
+    const auto r = RunCutaway(base + bad);
+    EXPECT_EQ(r.Code, 2) << r.Err;
+    EXPECT_FALSE(r.Err.empty());
+  }
+  const std::string badJson = dir.File("bad.json");
+  std::ofstream(badJson) << "{\"points\":[[0,0,0],[1,0,0]]}";
+  const std::string badCorners = FatBodyCurve(dir, "corners.json", "[0, 0, 20, 30]");
+  const std::pair<std::string, std::string> cases[] = {
+    { "no_such_part:auto", "no_such_part" },
+    { "Model_9_infrapatellar_fat_body:" + dir.File("missing.json"), "missing.json" },
+    { "Model_9_infrapatellar_fat_body:" + badJson, "at least 3 points" },
+    { "Model_9_infrapatellar_fat_body:" + badCorners, "different points" },
+  };
+  for (const auto& [window, message] : cases)
+  {
+    SCOPED_TRACE(window);
+    const auto r = RunCutaway(base + window);
+    EXPECT_EQ(r.Code, 3) << r.Err;
+    EXPECT_NE(r.Err.find(message), std::string::npos) << r.Err;
+  }
   EXPECT_FALSE(std::filesystem::exists(dir.File("x")));
 }
 
