@@ -113,7 +113,8 @@ struct ShellWindowProjection::Internal
   Tree Shell;
   double MeanEdge = 0.0;
   Vector3d Center, E1, E2, Normal;
-  double Reach = 1.0; ///< ray start distance along Normal
+  double Reach = 1.0;    ///< ray start distance along Normal
+  bool Directed = false; ///< seen along a given direction: offsets along it too
   bool Valid = false;
 
   Vector3d Lift(const Vector2d& q) const
@@ -129,6 +130,10 @@ struct ShellWindowProjection::Internal
       {
         return Vector3d(p->x(), p->y(), p->z());
       }
+    }
+    if (this->Directed)
+    {
+      return onPlane; // off the shell's outline: at the curve's mean depth, inside the prism
     }
     const Kernel::Point_3 c =
       this->Shell.closest_point(Kernel::Point_3(onPlane.x(), onPlane.y(), onPlane.z()));
@@ -214,6 +219,7 @@ ShellWindowProjection::ShellWindowProjection(
     // Seen along a given direction (a view): the plane normal to it, E1 the curve's principal
     // axis in that plane.
     d.Normal = direction.normalized();
+    d.Directed = true;
     d.E1 = d.E1 - d.E1.dot(d.Normal) * d.Normal;
     if (!(d.E1.norm() > 1e-9))
     {
@@ -488,7 +494,7 @@ CuttingVolume ShellWindowProjection::Volume(Polygon2 polygon, double offsetParam
   }
   for (Vector3d& n : normals)
   {
-    n = n.norm() > 0 ? Vector3d(n.normalized()) : d.Normal;
+    n = n.norm() > 0 && !d.Directed ? Vector3d(n.normalized()) : d.Normal;
     if (n.dot(d.Normal) < 0)
     {
       n = -n;
@@ -576,7 +582,10 @@ CuttingVolume ShellWindowProjection::Volume(Polygon2 polygon, double offsetParam
       }
       add(normal, centroid, cdt.is_constrained(std::make_pair(f, (e + 2) % 3)));
     }
-    volume.Cells.push_back(std::move(cell));
+    if (cell.Planes.size() >= 4) // degenerate prisms (zero-area sides) bound nothing
+    {
+      volume.Cells.push_back(std::move(cell));
+    }
   }
   return volume;
 }

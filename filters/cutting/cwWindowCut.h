@@ -38,7 +38,9 @@ public:
   /// curve: the closed bounding curve on (or near) the shell, >= 3 points; invalid when the
   /// shell is empty or the curve encloses no area in its plane. direction: nonzero to see the
   /// shell along it (toward the viewer, e.g. for a curve found from a view) instead of along
-  /// the normal of the curve's best-fit plane.
+  /// the normal of the curve's best-fit plane; the volume's sheets are then offset along it
+  /// too (a prism along the view, walls seen edge-on, through a solid part when the offset
+  /// exceeds its depth), not along the surface normals.
   ShellWindowProjection(const TriangleMesh& shell, const std::vector<Eigen::Vector3d>& curve,
     const Eigen::Vector3d& direction = Eigen::Vector3d::Zero());
   ~ShellWindowProjection();

@@ -3,6 +3,8 @@
 #include "cwModel.h"
 #include "cwViewRays.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -268,6 +270,7 @@ AutomaticWindowResult AutomaticWindowCurve(vtkPartitionedDataSetCollection* mode
 
   Mask occluding(gw, gh);
   std::vector<Eigen::Vector3d> shellPoint(static_cast<size_t>(gw) * gh);
+  std::vector<double> spread(shellPoint.size(), 0.0); ///< model distance between rays there
   std::vector<char> onShell(shellPoint.size(), 0);
   for (const ViewRay& ray : rays)
   {
@@ -285,6 +288,7 @@ AutomaticWindowResult AutomaticWindowCurve(vtkPartitionedDataSetCollection* mode
         if (!seenShell)
         {
           shellPoint[c] = h.Point;
+          spread[c] = ray.SpacingAt(h.T);
           onShell[c] = 1;
           ++result.ShellRays;
         }
@@ -297,13 +301,6 @@ AutomaticWindowResult AutomaticWindowCurve(vtkPartitionedDataSetCollection* mode
         break;
       }
     }
-  }
-  if (result.OccludingRays == 0)
-  {
-    result.Error = result.ShellRays == 0
-      ? "part '" + name + "' is not in view"
-      : "part '" + name + "' hides no other part in this view: no window to cut";
-    return result;
   }
   const int closing = std::clamp(parameters.ClosingRadius, 0, 64);
   Mask region = Dilate(Dilate(occluding, closing, false), closing, true);
@@ -321,15 +318,49 @@ AutomaticWindowResult AutomaticWindowCurve(vtkPartitionedDataSetCollection* mode
   }
   region = Dilate(region, std::clamp(parameters.DilationRadius, 0, 64), false);
 
-  // The boundary, lifted: each crack's inside cell at its first crossing of the shell (cells
-  // past the shell's silhouette have none and are skipped).
+  // The boundary, lifted: each crack's inside cell at its first crossing of the shell; a cell
+  // past the shell's outline (the region is closed and dilated) at the depth of the nearest
+  // cell that has one, moved across the view to its own place.
+  std::vector<int> nearest(shellPoint.size(), -1);
+  std::vector<int> queue;
+  for (size_t c = 0; c < onShell.size(); ++c)
+  {
+    if (onShell[c])
+    {
+      nearest[c] = static_cast<int>(c);
+      queue.push_back(static_cast<int>(c));
+    }
+  }
+  for (size_t head = 0; head < queue.size(); ++head)
+  {
+    const int c = queue[head], x = c % gw, y = c / gw;
+    const int next[4][2] = { { x - 1, y }, { x + 1, y }, { x, y - 1 }, { x, y + 1 } };
+    for (const auto& q : next)
+    {
+      if (q[0] >= 0 && q[1] >= 0 && q[0] < gw && q[1] < gh && nearest[q[1] * gw + q[0]] < 0)
+      {
+        nearest[q[1] * gw + q[0]] = nearest[c];
+        queue.push_back(q[1] * gw + q[0]);
+      }
+    }
+  }
+  const Eigen::Vector3d position(camera.Position[0], camera.Position[1], camera.Position[2]);
+  const Eigen::Vector3d forward =
+    (Eigen::Vector3d(camera.FocalPoint[0], camera.FocalPoint[1], camera.FocalPoint[2]) - position)
+      .normalized();
+  const Eigen::Vector3d right =
+    forward.cross(Eigen::Vector3d(camera.ViewUp[0], camera.ViewUp[1], camera.ViewUp[2]))
+      .normalized();
+  const Eigen::Vector3d up = right.cross(forward);
   std::vector<Eigen::Vector3d> curve;
   int last = -1;
   for (int c : TraceBoundary(region))
   {
-    if (c != last && onShell[c])
+    if (c != last && nearest[c] >= 0)
     {
-      curve.push_back(shellPoint[c]);
+      const int n = nearest[c];
+      curve.push_back(
+        shellPoint[n] + spread[n] * ((c % gw - n % gw) * right + (c / gw - n / gw) * up));
     }
     last = c;
   }

@@ -41,4 +41,5 @@ add_executable(test_cut_render test_cut_render.cxx)
 target_link_libraries(test_cut_render PRIVATE cwio cwrender cwrigging cwcutting VTK::FiltersSources VTK::FiltersGeneral GTest::gtest)
 target_compile_definitions(test_cut_render PRIVATE CUTAWAY_RESOURCES="${PROJECT_SOURCE_DIR}/resources" CUTAWAY_ASSIMP_MODELS="${CUTAWAY_ASSIMP_MODELS}" CUTAWAY_BASELINES="${CUTAWAY_TESTS_DIR}/baselines" CUTAWAY_BINARY_DIR="${CMAKE_BINARY_DIR}")
 vtk_module_autoinit(TARGETS test_cut_render MODULES ${VTK_LIBRARIES})
+target_link_libraries(test_cut_render PRIVATE cwinset) # issue 4: automatic window curve
 gtest_discover_tests(test_cut_render DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render)

@@ -4,6 +4,8 @@
 // body, cut surfaces coloured (illustrative style); and
 // the interactive and exact paths giving the same picture of a sphere cut by a box and a
 // cylinder cut by a wedge. Fixed cameras, 400x300, no multisampling.
+#include "cwAutomaticWindow.h"
+#include "cwCamera.h"
 #include "cwCutModel.h"
 #include "cwDisplay.h"
 #include "cwIllustrationRenderer.h"
@@ -245,6 +247,42 @@ TEST(CutRender, KneeWindowCutThroughTheInfrapatellarFatBody)
   auto uncut = cw::RenderIllustration(knee, Options(cam, 25, 10), Illustrative());
   EXPECT_GT(ChangedFraction(image, uncut, 12), 0.005);
   ExpectMatchesBaseline(image, "cut-knee-window");
+}
+
+TEST(CutRender, KneeAutomaticWindowThroughTheInfrapatellarFatBody)
+{
+  // As `cutaway cut --window Model_9_infrapatellar_fat_body:auto:0.3 --window-offset 30
+  // --interactive --camera anterolateral.camera.json`: the bounding curve from the view, eroded
+  // by 0.3, lifted along the view, through the whole fat pad.
+  auto knee = cw::ReadModel(std::string(CUTAWAY_RESOURCES) + "/knee-sample/knee-sample.mrml");
+  const cw::CameraParameters cam =
+    cw::ReadCamera(std::string(CUTAWAY_RESOURCES) + "/knee-sample/anterolateral.camera.json");
+  const std::string name = "Model_9_infrapatellar_fat_body";
+  const int index = cw::FindPart(knee, name);
+  ASSERT_GE(index, 0);
+  cw::AutomaticWindowParameters found;
+  found.Width = 400;
+  found.Height = 300;
+  const cw::AutomaticWindowResult curve = cw::AutomaticWindowCurve(knee, index, cam, found);
+  ASSERT_TRUE(curve.Ok) << curve.Error;
+  cw::FreeformWindowParameters parameters;
+  parameters.Offset = 30.0;
+  parameters.Direction = Eigen::Vector3d(cam.Position[0] - cam.FocalPoint[0],
+    cam.Position[1] - cam.FocalPoint[1], cam.Position[2] - cam.FocalPoint[2]);
+  const cw::FreeformWindow window(
+    cw::ToTriangleMesh(cw::GetPartMesh(knee, index)), curve.Curve, parameters);
+  ASSERT_TRUE(window.IsValid());
+  cw::CutRequest request;
+  request.Part = name;
+  request.Volume = std::make_shared<cw::CuttingVolume>(window.Volume(0.3));
+  ASSERT_TRUE(request.Volume->IsValid());
+  cw::CutModelOptions options;
+  options.Interactive = true;
+  const cw::CutModelResult cut = cw::CutModel(knee, cw::Rig{}, { request }, options);
+  auto image = cw::RenderIllustration(cut.Model, Options(cam, 0, 0), Illustrative());
+  auto uncut = cw::RenderIllustration(knee, Options(cam, 0, 0), Illustrative());
+  EXPECT_GT(ChangedFraction(image, uncut, 12), 0.01);
+  ExpectMatchesBaseline(image, "cut-knee-auto-window");
 }
 
 /// A closed sphere (box part) and a capped cylinder (short tube) with their mappings.
