@@ -35,6 +35,9 @@ target_link_libraries(bench_cutting PRIVATE cwcutting benchmark::benchmark)
 target_compile_definitions(bench_cutting PRIVATE
   CUTAWAY_SHARED_DATA="${CUTAWAY_SHARED_DATA}"
   CUTAWAY_ASSIMP_MODELS="${CUTAWAY_ASSIMP_MODELS}")
+# Window cuts (issue 4): four-sided grid precompute and re-cut, the automatic curve.
+target_link_libraries(bench_cutting PRIVATE cwinset)
+target_compile_definitions(bench_cutting PRIVATE CUTAWAY_RESOURCES="${PROJECT_SOURCE_DIR}/resources")
 # Optimal alignment per pair at 64^3 (issue 10: goal <= 0.5 s), the PCA baseline, 100 trials.
 add_executable(bench_alignment bench_alignment.cxx)
 target_link_libraries(bench_alignment PRIVATE cwalignment cwio benchmark::benchmark)

@@ -4,14 +4,19 @@
 // wedge. Goal (issue 4): <= 30 ms for box and tube cuts on the interactive path; this measures
 // the exact path (cw::CutPart, CGAL corefinement + winding-number caps). Run e.g.
 //   build/tests/bench/bench_cutting --benchmark_min_time=2
+#include "cwAutomaticWindow.h"
 #include "cwCut.h"
 #include "cwCutModel.h"
 #include "cwCuttingVolume.h"
+#include "cwFourSidedWindow.h"
 #include "cwInteractiveCut.h"
 #include "cwModelReader.h"
 #include "cwRigModel.h"
+#include "cwWindowCut.h"
 
 #include <benchmark/benchmark.h>
+
+#include <Eigen/Eigenvalues>
 
 #include <cmath>
 #include <cstdio>
@@ -214,6 +219,227 @@ void BM_InteractivePrepare(benchmark::State& state)
 }
 BENCHMARK(BM_InteractivePrepare)->Unit(benchmark::kMillisecond);
 
+// Window cuts (section 5.1): the four-sided window's geodesic grid (precomputed once per
+// bounding curve) and a re-cut per change of its rectangle (the grid interpolated, the region
+// thickened, the part cut on the interactive path); the automatic curve from a view.
+
+/// A closed hemispherical shell (outer radius 1, inner 0.92), rings x segments per sheet.
+cw::TriangleMesh HemisphericalShell(int rings, int segments)
+{
+  cw::TriangleMesh m;
+  auto id = [&](int sheet, int i, int j)
+  { return sheet * (rings * segments + 1) + (i == 0 ? 0 : 1 + (i - 1) * segments + j % segments); };
+  for (int sheet = 0; sheet < 2; ++sheet)
+  {
+    const double r = sheet == 0 ? 1.0 : 0.92;
+    m.Points.emplace_back(0, 0, r);
+    for (int i = 1; i <= rings; ++i)
+    {
+      const double p = 0.5 * M_PI * i / rings;
+      for (int j = 0; j < segments; ++j)
+      {
+        const double a = 2 * M_PI * j / segments;
+        m.Points.push_back(
+          r * Vector3d(std::sin(p) * std::cos(a), std::sin(p) * std::sin(a), std::cos(p)));
+      }
+    }
+  }
+  for (int sheet = 0; sheet < 2; ++sheet)
+  {
+    for (int j = 0; j < segments; ++j)
+    {
+      std::array<int, 3> cap{ { id(sheet, 0, 0), id(sheet, 1, j), id(sheet, 1, j + 1) } };
+      if (sheet == 1)
+      {
+        std::swap(cap[1], cap[2]);
+      }
+      m.Triangles.push_back(cap);
+      for (int i = 1; i < rings; ++i)
+      {
+        std::array<int, 3> a{ { id(sheet, i, j), id(sheet, i + 1, j), id(sheet, i + 1, j + 1) } };
+        std::array<int, 3> b{ { id(sheet, i, j), id(sheet, i + 1, j + 1), id(sheet, i, j + 1) } };
+        if (sheet == 1)
+        {
+          std::swap(a[1], a[2]);
+          std::swap(b[1], b[2]);
+        }
+        m.Triangles.push_back(a);
+        m.Triangles.push_back(b);
+      }
+    }
+  }
+  for (int j = 0; j < segments; ++j)
+  {
+    m.Triangles.push_back({ { id(0, rings, j), id(1, rings, j), id(1, rings, j + 1) } });
+    m.Triangles.push_back({ { id(0, rings, j), id(1, rings, j + 1), id(0, rings, j + 1) } });
+  }
+  if (cw::SignedVolume(m) < 0)
+  {
+    for (auto& t : m.Triangles)
+    {
+      std::swap(t[1], t[2]);
+    }
+  }
+  return m;
+}
+
+struct WindowCase
+{
+  cw::TriangleMesh Shell;
+  std::vector<Vector3d> Curve;
+  cw::FourSidedWindowParameters Parameters;
+};
+
+std::shared_ptr<WindowCase> HemisphereWindow()
+{
+  auto w = std::make_shared<WindowCase>();
+  w->Shell = HemisphericalShell(32, 96); // 12,480 triangles
+  for (int j = 0; j < 64; ++j)
+  {
+    const double a = 2 * M_PI * (j + 0.3) / 64, polar = 40.0 * M_PI / 180.0;
+    w->Curve.emplace_back(
+      std::sin(polar) * std::cos(a), std::sin(polar) * std::sin(a), std::cos(polar));
+  }
+  w->Parameters.Offset = 0.1;
+  return w;
+}
+
+/// A real part: a circle of a third of the part's second principal extent around its centre, in
+/// the plane of its two largest principal axes, lifted onto the surface facing along the third.
+std::shared_ptr<WindowCase> RealWindow(const cw::TriangleMesh& mesh)
+{
+  auto w = std::make_shared<WindowCase>();
+  w->Shell = mesh;
+  Vector3d mean = Vector3d::Zero();
+  for (const Vector3d& p : mesh.Points)
+  {
+    mean += p / static_cast<double>(mesh.Points.size());
+  }
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (const Vector3d& p : mesh.Points)
+  {
+    covariance += (p - mean) * (p - mean).transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
+  const Vector3d a0 = eigen.eigenvectors().col(2), a1 = eigen.eigenvectors().col(1);
+  double lo = HUGE_VAL, hi = -HUGE_VAL;
+  for (const Vector3d& p : mesh.Points)
+  {
+    lo = std::min(lo, (p - mean).dot(a1));
+    hi = std::max(hi, (p - mean).dot(a1));
+  }
+  std::vector<Vector3d> circle;
+  for (int j = 0; j < 64; ++j)
+  {
+    const double t = 2 * M_PI * j / 64;
+    circle.push_back(mean + (hi - lo) / 6.0 * (std::cos(t) * a0 + std::sin(t) * a1));
+  }
+  const cw::ShellWindowProjection projection(mesh, circle);
+  for (const Vector3d& p : circle)
+  {
+    w->Curve.push_back(projection.Lift(projection.Project(p)));
+  }
+  w->Parameters.Offset = 0.0;
+  return w;
+}
+
+void FourSidedPrecompute(benchmark::State& state, std::shared_ptr<WindowCase> w)
+{
+  for (auto _ : state)
+  {
+    const cw::FourSidedWindow window(w->Shell, w->Curve, cw::AutomaticCorners, w->Parameters);
+    if (!window.IsValid())
+    {
+      state.SkipWithError(window.Error().c_str());
+      return;
+    }
+    benchmark::DoNotOptimize(window.NumberOfPaths());
+  }
+  state.counters["triangles"] = static_cast<double>(w->Shell.Triangles.size());
+  state.counters["paths"] = w->Parameters.Paths;
+}
+
+void FourSidedRecut(benchmark::State& state, std::shared_ptr<WindowCase> w)
+{
+  const cw::FourSidedWindow window(w->Shell, w->Curve, cw::AutomaticCorners, w->Parameters);
+  if (!window.IsValid())
+  {
+    state.SkipWithError(window.Error().c_str());
+    return;
+  }
+  const cw::InteractiveCutter cutter(w->Shell);
+  double u = 0.5;
+  int caps = 0;
+  for (auto _ : state)
+  {
+    cw::ParameterRange range;
+    range.U1 = u;
+    u = u > 0.9 ? 0.5 : u + 0.0137; // a drag: a new rectangle every frame
+    const cw::CuttingVolume volume = window.Volume(range);
+    const cw::CutResult r = cutter.Cut(volume);
+    if (!r.Ok)
+    {
+      state.SkipWithError(r.Error.c_str());
+      return;
+    }
+    caps = r.NumberOfCapTriangles;
+    benchmark::DoNotOptimize(r.Mesh.Triangles.data());
+  }
+  state.counters["triangles"] = static_cast<double>(w->Shell.Triangles.size());
+  state.counters["caps"] = caps;
+}
+
+void AutomaticCurve(benchmark::State& state)
+{
+  static auto knee =
+    cw::ReadModel(std::string(CUTAWAY_RESOURCES) + "/knee-sample/knee-sample.mrml");
+  const cw::CameraParameters camera =
+    cw::ReadCamera(std::string(CUTAWAY_RESOURCES) + "/knee-sample/anterolateral.camera.json");
+  const int index = cw::FindPart(knee, "Model_9_infrapatellar_fat_body");
+  cw::AutomaticWindowParameters parameters; // 400 x 300, a ray every 2 pixels
+  size_t points = 0;
+  for (auto _ : state)
+  {
+    const cw::AutomaticWindowResult r = cw::AutomaticWindowCurve(knee, index, camera, parameters);
+    if (!r.Ok)
+    {
+      state.SkipWithError(r.Error.c_str());
+      return;
+    }
+    points = r.Curve.size();
+  }
+  state.counters["curve_points"] = static_cast<double>(points);
+}
+BENCHMARK(AutomaticCurve)
+  ->Name("AutomaticWindowCurve/knee-sample/fat-body")
+  ->Unit(benchmark::kMillisecond);
+
+void RegisterWindows()
+{
+  auto hemisphere = HemisphereWindow();
+  benchmark::RegisterBenchmark(
+    "FourSidedWindow/hemisphere/precompute", FourSidedPrecompute, hemisphere)
+    ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("FourSidedWindow/hemisphere/recut", FourSidedRecut, hemisphere)
+    ->Unit(benchmark::kMillisecond);
+  const std::string atlas = std::string(CUTAWAY_SHARED_DATA) +
+    "/knee-atlas/Data/Model_20_medial_head_gastrocnemius_muscle.vtk";
+  if (!std::filesystem::exists(atlas))
+  {
+    std::fprintf(
+      stderr, "bench_cutting: %s is absent; its window benchmarks are skipped\n", atlas.c_str());
+    return;
+  }
+  auto model = cw::ReadModel(atlas);
+  auto muscle = RealWindow(cw::ToTriangleMesh(cw::GetPartMesh(model, 0)));
+  benchmark::RegisterBenchmark(
+    "FourSidedWindow/knee-atlas/gastrocnemius/precompute", FourSidedPrecompute, muscle)
+    ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark(
+    "FourSidedWindow/knee-atlas/gastrocnemius/recut", FourSidedRecut, muscle)
+    ->Unit(benchmark::kMillisecond);
+}
+
 // Real parts: per model, the largest part of each mapping type, re-cut on both paths (the
 // exact path refuses self-intersecting CAD and atlas parts; that is reported as an error row).
 struct RealPart
@@ -340,6 +566,7 @@ int main(int argc, char** argv)
     std::string(CUTAWAY_ASSIMP_MODELS) + "/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb",
     { { "body_2", cw::PartType::ShortTube }, { "body_1", cw::PartType::Box } });
   RegisterModel("knee-atlas", std::string(CUTAWAY_SHARED_DATA) + "/knee-atlas/Data", {});
+  RegisterWindows();
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;
