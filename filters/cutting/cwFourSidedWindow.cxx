@@ -11,6 +11,8 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_shortest_path.h>
 
+#include <vtkSMPTools.h>
+
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
@@ -454,35 +456,64 @@ FourSidedWindow::FourSidedWindow(const TriangleMesh& shell, const std::vector<Ve
     d.Error = "no part of the shell lies along the bounding curve";
     return;
   }
-  ShortestPath shortest(patch);
+  // The geodesics, each from its own sequence tree: independent, so in parallel (the point
+  // locations first, serially: the AABB tree builds its distance index on first use).
+  ShortestPath locator(patch);
   AabbTree tree;
-  shortest.build_aabb_tree(tree);
-  auto geodesic = [&](const Vector3d& a, const Vector3d& b, std::vector<Vector3d>& out)
-  {
-    const auto source = shortest.locate(Kernel::Point_3(a.x(), a.y(), a.z()), tree);
-    const auto target = shortest.locate(Kernel::Point_3(b.x(), b.y(), b.z()), tree);
-    shortest.remove_all_source_points();
-    shortest.add_source_point(source);
-    std::vector<Kernel::Point_3> path;
-    const auto result = shortest.shortest_path_points_to_source_points(
-      target.first, target.second, std::back_inserter(path));
-    if (result.first < 0 || path.size() < 2)
-    {
-      return false;
-    }
-    out.clear();
-    for (const auto& p : path)
-    {
-      out.emplace_back(p.x(), p.y(), p.z());
-    }
-    if ((out.front() - a).squaredNorm() > (out.back() - a).squaredNorm())
-    {
-      std::reverse(out.begin(), out.end());
-    }
-    return true;
-  };
-
+  locator.build_aabb_tree(tree);
   const int paths = std::clamp(parameters.Paths, 2, 256);
+  struct Job
+  {
+    Vector3d A, B;
+    ShortestPath::Face_location Source, Target;
+    std::vector<Vector3d> Path;
+    bool Ok = false;
+  };
+  std::vector<Job> jobs(2 * std::max(0, paths - 2));
+  for (int i = 1; i + 1 < paths; ++i)
+  {
+    const double f = double(i) / (paths - 1);
+    jobs[2 * (i - 1)].A = bottom.At(f);
+    jobs[2 * (i - 1)].B = top.At(f);
+    jobs[2 * (i - 1) + 1].A = left.At(f);
+    jobs[2 * (i - 1) + 1].B = right.At(f);
+  }
+  for (Job& job : jobs)
+  {
+    job.Source = locator.locate(Kernel::Point_3(job.A.x(), job.A.y(), job.A.z()), tree);
+    job.Target = locator.locate(Kernel::Point_3(job.B.x(), job.B.y(), job.B.z()), tree);
+  }
+  vtkSMPTools::For(0, static_cast<vtkIdType>(jobs.size()),
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType k = begin; k < end; ++k)
+      {
+        Job& job = jobs[k];
+        try
+        {
+          ShortestPath shortest(patch);
+          shortest.add_source_point(job.Source);
+          std::vector<Kernel::Point_3> path;
+          const auto result = shortest.shortest_path_points_to_source_points(
+            job.Target.first, job.Target.second, std::back_inserter(path));
+          job.Ok = result.first >= 0 && path.size() >= 2;
+          for (const auto& p : path)
+          {
+            job.Path.emplace_back(p.x(), p.y(), p.z());
+          }
+          if (job.Ok &&
+            (job.Path.front() - job.A).squaredNorm() > (job.Path.back() - job.A).squaredNorm())
+          {
+            std::reverse(job.Path.begin(), job.Path.end());
+          }
+        }
+        catch (const std::exception&)
+        {
+          job.Ok = false; // reported below; exceptions do not leave the worker
+        }
+      }
+    });
+
   d.U.resize(paths);
   d.V.resize(paths);
   d.U[0] = left;
@@ -492,23 +523,19 @@ FourSidedWindow::FourSidedWindow(const TriangleMesh& shell, const std::vector<Ve
   for (int i = 1; i + 1 < paths; ++i)
   {
     const double f = double(i) / (paths - 1);
-    std::vector<Vector3d> path;
-    if (!geodesic(bottom.At(f), top.At(f), path))
+    for (int direction = 0; direction < 2; ++direction)
     {
-      d.Error = "no geodesic on the shell between the bounding curve's v = 0 and v = 1 "
-                "segments at u = " +
-        std::to_string(f) + " (the shell is not connected there)";
-      return;
+      const Job& job = jobs[2 * (i - 1) + direction];
+      if (!job.Ok)
+      {
+        d.Error = std::string("no geodesic on the shell between the bounding curve's ") +
+          (direction == 0 ? "v = 0 and v = 1 segments at u = "
+                          : "u = 0 and u = 1 segments at v = ") +
+          std::to_string(f) + " (the shell is not connected there)";
+        return;
+      }
+      (direction == 0 ? d.U : d.V)[i] = Path(job.Path);
     }
-    d.U[i] = Path(path);
-    if (!geodesic(left.At(f), right.At(f), path))
-    {
-      d.Error = "no geodesic on the shell between the bounding curve's u = 0 and u = 1 "
-                "segments at v = " +
-        std::to_string(f) + " (the shell is not connected there)";
-      return;
-    }
-    d.V[i] = Path(path);
   }
 
   // Crossings; on the bounding segments they are known from the parameterization.
