@@ -6,6 +6,7 @@
 #include "cwInteractiveCut.h"
 #include "cwModel.h"
 #include "cwViewRays.h"
+#include "cwWindowCurve.h"
 #include "cwWindowCut.h"
 
 #include <vtkCellArray.h>
@@ -191,6 +192,48 @@ TEST(AutomaticWindow, CurveFromAViewExposesTheBoxUnderADome)
   const cw::AutomaticWindowResult none = cw::AutomaticWindowCurve(model, 2, camera, parameters);
   EXPECT_FALSE(none.Ok);
   EXPECT_NE(none.Error.find("no such part"), std::string::npos) << none.Error;
+}
+
+TEST(WindowCurveFile, RoundTripsAndNamesBadFields)
+{
+  cw::WindowCurve curve;
+  curve.Points = { { { 0, 0, 1 } }, { { 1, 0, 1 } }, { { 1, 1, 1 } }, { { 0, 1, 1 } } };
+  curve.FourSided = true;
+  curve.Corners = { { 0, 1, 2, 3 } };
+  const cw::WindowCurve back = cw::ParseWindowCurve(cw::WindowCurveToJson(curve), "c.json");
+  EXPECT_EQ(back.Points, curve.Points);
+  EXPECT_TRUE(back.FourSided);
+  EXPECT_EQ(back.Corners, curve.Corners);
+  const cw::WindowCurve automatic = cw::ParseWindowCurve(
+    "{\"points\":[[0,0,0],[1,0,0],[1,1,0],[0,1,0]],\"corners\":\"auto\"}", "c.json");
+  EXPECT_TRUE(automatic.FourSided);
+  EXPECT_EQ(automatic.Corners[0], -1);
+  const cw::WindowCurve freeform =
+    cw::ParseWindowCurve("{\"points\":[[0,0,0],[1,0,0],[1,1,0]]}", "c.json");
+  EXPECT_FALSE(freeform.FourSided);
+  const std::pair<const char*, const char*> bad[] = {
+    { "[1,2]", "JSON object" },
+    { "{}", "\"points\"" },
+    { "{\"points\":[[0,0],[1,0,0],[1,1,0]]}", "points[0]" },
+    { "{\"points\":[[0,0,0],[1,0,0]]}", "at least 3" },
+    { "{\"points\":[[0,0,0],[1,0,0],[1,1,0],[0,1,0]],\"corners\":[0,1,2,9]}", "corners[3]" },
+    { "{\"points\":[[0,0,0],[1,0,0],[1,1,0]],\"corners\":\"auto\"}", "at least 4" },
+    { "not json", "not valid JSON" },
+  };
+  for (const auto& [text, field] : bad)
+  {
+    SCOPED_TRACE(text);
+    try
+    {
+      cw::ParseWindowCurve(text, "c.json");
+      ADD_FAILURE() << "accepted";
+    }
+    catch (const cw::InputError& e)
+    {
+      EXPECT_NE(std::string(e.what()).find("c.json"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    }
+  }
 }
 
 } // namespace
