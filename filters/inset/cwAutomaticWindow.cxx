@@ -302,6 +302,13 @@ AutomaticWindowResult AutomaticWindowCurve(vtkPartitionedDataSetCollection* mode
       }
     }
   }
+  if (result.OccludingRays == 0)
+  {
+    result.Error = result.ShellRays == 0
+      ? "part '" + name + "' is not in view"
+      : "part '" + name + "' hides no other part in this view: no window to cut";
+    return result;
+  }
   const int closing = std::clamp(parameters.ClosingRadius, 0, 64);
   Mask region = Dilate(Dilate(occluding, closing, false), closing, true);
   // Closing keeps every occluding ray in the region (erosion cannot remove what the dilation

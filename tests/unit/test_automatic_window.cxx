@@ -188,6 +188,12 @@ TEST(AutomaticWindow, CurveFromAViewExposesTheBoxUnderADome)
   auto opened = Model(cut.Mesh, box);
   EXPECT_GT(BoxExposed(opened, camera), 0.98);
 
+  // Looking away from the model: nothing in view, no window.
+  cw::CameraParameters away = camera;
+  away.FocalPoint = { { 0.3, 0.2, 12.0 } };
+  const cw::AutomaticWindowResult unseen = cw::AutomaticWindowCurve(model, 0, away, parameters);
+  EXPECT_FALSE(unseen.Ok);
+  EXPECT_NE(unseen.Error.find("not in view"), std::string::npos) << unseen.Error;
   // No such part.
   const cw::AutomaticWindowResult none = cw::AutomaticWindowCurve(model, 2, camera, parameters);
   EXPECT_FALSE(none.Ok);
