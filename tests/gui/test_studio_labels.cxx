@@ -10,6 +10,7 @@
 #include "qCwStudioWindow.h"
 
 #include <QApplication>
+#include <QDockWidget>
 #include <QSettings>
 #include <QSurfaceFormat>
 #include <QTest>
@@ -96,6 +97,11 @@ TEST(StudioLiveLabels, LabelsFollowTheCameraDuringADrag)
   const std::string model = SphereGrid(tmp);
   qCwStudioWindow w;
   w.resize(1100, 700);
+  // The docks closed: the view gets the whole window, whatever docks other work adds.
+  for (QDockWidget* dock : w.findChildren<QDockWidget*>())
+  {
+    dock->hide();
+  }
   w.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
   ASSERT_TRUE(w.openFile(QString::fromStdString(model)))
