@@ -17,8 +17,12 @@ add_executable(cutaway
   cwMpi.cxx
   cwCommandPipeline.cxx
   )
-target_sources(cutaway PRIVATE cwExpose.cxx cwCommandExpose.cxx cwCommandEvalExpose.cxx) # issue 5
-target_link_libraries(cutaway PRIVATE cwinset cwocclusion)
+# The expose controller (cwExpose.h) is a library: `cutaway` and `cutaway-studio` share it.
+add_library(cwexpose STATIC cwExpose.cxx)
+target_include_directories(cwexpose PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cwexpose PUBLIC cwinset cwocclusion cwrender cwio)
+target_sources(cutaway PRIVATE cwCommandExpose.cxx cwCommandEvalExpose.cxx) # issue 5
+target_link_libraries(cutaway PRIVATE cwexpose cwinset cwocclusion)
 # MPI only for the scale-out of `cutaway index` (cwMpi.h); Debian's VTK needs it anyway.
 find_package(MPI REQUIRED COMPONENTS C)
 target_link_libraries(cutaway PRIVATE cwio cwrender cwrigging cwscissors cwshapesearch cwalignment cwattach cwcutting nlohmann_json::nlohmann_json CLI11::CLI11 MPI::MPI_C)

@@ -5,5 +5,5 @@ generate_export_header(cwpipeline BASE_NAME cwpipeline
   EXPORT_FILE_NAME ${CMAKE_CURRENT_BINARY_DIR}/cwpipeline_export.h)
 target_include_directories(cwpipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(cwpipeline
-  PUBLIC cwio cwrender VTK::CommonCore VTK::CommonDataModel
-  PRIVATE cwcutting VTK::FiltersCore VTK::FiltersGeneral VTK::CommonExecutionModel)
+  PUBLIC cwio cwrender cwcutting VTK::CommonCore VTK::CommonDataModel
+  PRIVATE cwinset VTK::FiltersCore VTK::FiltersGeneral VTK::CommonExecutionModel)

@@ -1,8 +1,10 @@
 #include "cwFilterRegistry.h"
 
 #include "cwCuttingVolume.h"
+#include "cwCuttingVolumeData.h"
 #include "cwModelReader.h"
 #include "cwModelRenderer.h"
+#include "cwPartMapping.h"
 #include "cwVtkErrorCapture.h"
 #include "vtkCwCutFilter.h"
 
@@ -309,74 +311,53 @@ std::vector<FilterDescription> MakeRegistry()
     f.VtkClass = "vtkCwCutFilter";
     f.Help = "Li et al. 2007, 5.1: removes the part's cutting volume over a normalized "
              "parameter range of its mapping and caps the cut (cells cut_surface = 1); an "
-             "empty range (u0 = u1, ...) is a closed cut.";
+             "empty range (u0 = u1, ...) is a closed cut. A self-intersecting part, which "
+             "corefinement refuses, is cut on the interactive path (same caps).";
     f.NeedsRig = true;
-    f.Parameters = { Choice("volume", { "auto", "box", "transverse", "wedge" },
-                       "auto: box for box frames, transverse for tubes"),
+    f.Parameters = { Choice("volume", { "auto", "box", "transverse", "wedge", "mapping" },
+                       "auto: box for box frames, transverse for tubes; mapping: the inset "
+                       "solver's volumes (boxes, wedges about a tube's axis turned by phase)"),
       Number("u0", Kind::Double, 0.0, 0.0, 1.0, "Range start along the first parameter"),
       Number("u1", Kind::Double, 0.0, 0.0, 1.0,
         "Range end along the first parameter; the default 0 is a closed cut, open it from here"),
       Number("v0", Kind::Double, 0.0, 0.0, 1.0, "Range start, second parameter"),
       Number("v1", Kind::Double, 1.0, 0.0, 1.0, "Range end, second parameter"),
       Number("w0", Kind::Double, 0.0, 0.0, 1.0, "Range start, third parameter"),
-      Number("w1", Kind::Double, 1.0, 0.0, 1.0, "Range end, third parameter") };
+      Number("w1", Kind::Double, 1.0, 0.0, 1.0, "Range end, third parameter"),
+      Number("phase", Kind::Double, 0.0, 0.0, 1.0,
+        "volume mapping, tubes: the angle where the v range starts, in turns") };
     f.Run = [](vtkPolyData* mesh, const ParameterValues& v, const RigPart* mapping)
     {
       if (!mapping)
       {
         throw std::runtime_error("the rig has no mapping for this part");
       }
-      ParameterRange range;
-      range.U0 = Num(v, "u0");
-      range.U1 = Num(v, "u1");
-      range.V0 = Num(v, "v0");
-      range.V1 = Num(v, "v1");
-      range.W0 = Num(v, "w0");
-      range.W1 = Num(v, "w1");
-      if (range.U0 > range.U1 || range.V0 > range.V1 || range.W0 > range.W1)
-      {
-        throw std::runtime_error("each lower bound (u0, v0, w0) must not exceed its upper one");
-      }
-      if (range.U0 == range.U1 || range.V0 == range.V1 || range.W0 == range.W1)
+      bool closed = false;
+      const CuttingVolume cv = CutStepVolume(v, *mapping, &closed);
+      if (closed)
       {
         return vtkSmartPointer<vtkPolyData>(mesh); // a closed cut removes nothing
       }
-      std::string volume = v.at("volume").String;
-      const bool tube = mapping->Type == PartType::LongTube || mapping->Type == PartType::ShortTube;
-      if (volume == "auto")
-      {
-        volume = tube ? "transverse" : "box";
-      }
-      CuttingVolume cv;
-      if (volume == "box")
-      {
-        if (!mapping->HasFrame)
-        {
-          throw std::runtime_error(std::string("a box cut needs a box frame; the part is a ") +
-            PartTypeName(mapping->Type));
-        }
-        cv = BoxCuttingVolume(mapping->Frame, range);
-      }
-      else
-      {
-        if (!tube)
-        {
-          throw std::runtime_error(std::string("a ") + volume +
-            " cut needs a tube mapping; the part is a " + PartTypeName(mapping->Type));
-        }
-        const RigTubeAxis axis = mapping->Type == PartType::LongTube
-          ? mapping->Tube
-          : TubeAxisOfCylinder(mapping->Cylinder);
-        cv = volume == "wedge" ? WedgeCuttingVolume(axis, range)
-                               : TransverseTubeCuttingVolume(axis, range);
-      }
-      if (!cv.IsValid())
-      {
-        throw std::runtime_error("no cutting volume for this range and mapping");
-      }
       vtkNew<vtkCwCutFilter> cut;
       cut->SetCuttingVolumeData(ToPolyData(cv.Mesh));
-      return Execute(cut, mesh);
+      try
+      {
+        return Execute(cut, mesh);
+      }
+      catch (const std::runtime_error& exact)
+      {
+        // Corefinement refuses self-intersecting parts (common in atlases and CAD exports);
+        // the interactive path clips triangles against the volume's convex cells and caps by
+        // winding numbers, which needs no manifold input: the same picture up to tessellation.
+        if (std::string(exact.what()).find("self-intersect") == std::string::npos)
+        {
+          throw;
+        }
+        vtkNew<vtkCwCutFilter> interactive;
+        interactive->SetMethodToInteractive();
+        interactive->SetCuttingVolumeData(CuttingVolumeToPolyData(cv));
+        return Execute(interactive, mesh);
+      }
     };
     r.push_back(f);
   }
@@ -593,7 +574,7 @@ RawPart PartOf(vtkPartitionedDataSetCollection* model, unsigned int i, vtkPolyDa
 } // namespace
 
 vtkSmartPointer<vtkPartitionedDataSetCollection> RunPipeline(vtkPartitionedDataSetCollection* model,
-  const Pipeline& pipeline, const Rig* rig, const std::string& source)
+  const Pipeline& pipeline, const Rig* rig, const std::string& source, const StepRunner& runner)
 {
   ValidatePipeline(pipeline, source, model);
   const unsigned int n = GetNumberOfParts(model);
@@ -638,7 +619,12 @@ vtkSmartPointer<vtkPartitionedDataSetCollection> RunPipeline(vtkPartitionedDataS
       }
       try
       {
-        meshes[i] = f->Run(meshes[i], values, mapping);
+        vtkSmartPointer<vtkPolyData> out;
+        if (runner)
+        {
+          out = runner(*f, values, name, meshes[i], mapping);
+        }
+        meshes[i] = out ? out : f->Run(meshes[i], values, mapping);
       }
       catch (const std::exception& e)
       {
@@ -703,6 +689,93 @@ PipelineResult EvaluatePipeline(const Pipeline& pipeline, const std::string& fil
   r.Model = RunPipeline(model, pipeline, hasRig ? &rig : nullptr, file);
   r.Shown = ShownModel(r.Model, pipeline.View);
   return r;
+}
+
+CuttingVolume CutStepVolume(const ParameterValues& v, const RigPart& mapping, bool* closed)
+{
+  auto num = [&v](const char* name)
+  {
+    const auto it = v.find(name);
+    if (it != v.end())
+    {
+      return it->second.Number;
+    }
+    const ParameterDescription* p = FindFilter("cut")->FindParameter(name);
+    return p ? p->Default.Number : 0.0;
+  };
+  ParameterRange range;
+  range.U0 = num("u0");
+  range.U1 = num("u1");
+  range.V0 = num("v0");
+  range.V1 = num("v1");
+  range.W0 = num("w0");
+  range.W1 = num("w1");
+  if (range.U0 > range.U1 || range.V0 > range.V1 || range.W0 > range.W1)
+  {
+    throw std::runtime_error("each lower bound (u0, v0, w0) must not exceed its upper one");
+  }
+  if (closed)
+  {
+    *closed = false;
+  }
+  if (range.U0 == range.U1 || range.V0 == range.V1 || range.W0 == range.W1)
+  {
+    if (closed)
+    {
+      *closed = true;
+    }
+    return {}; // a closed cut removes nothing
+  }
+  const auto found = v.find("volume");
+  std::string volume = found != v.end() ? found->second.String : "auto";
+  const bool tube = mapping.Type == PartType::LongTube || mapping.Type == PartType::ShortTube;
+  if (volume == "auto")
+  {
+    volume = tube ? "transverse" : "box";
+  }
+  CuttingVolume cv;
+  if (volume == "mapping")
+  {
+    // The inset solver's cutting volumes (cwPartMapping.h), so an automatic cutaway saved as
+    // cut steps cuts exactly what the solver planned.
+    const PartMapping m(mapping);
+    if (!m.IsCuttable())
+    {
+      throw std::runtime_error(std::string("the part's mapping cannot be cut (a ") +
+        PartTypeName(mapping.Type) + " without a frame or a degenerate axis)");
+    }
+    PartCut cut;
+    cut.Open = true;
+    cut.Range = range;
+    cut.Phase = num("phase");
+    cv = m.Volume(cut);
+  }
+  else if (volume == "box")
+  {
+    if (!mapping.HasFrame)
+    {
+      throw std::runtime_error(
+        std::string("a box cut needs a box frame; the part is a ") + PartTypeName(mapping.Type));
+    }
+    cv = BoxCuttingVolume(mapping.Frame, range);
+  }
+  else
+  {
+    if (!tube)
+    {
+      throw std::runtime_error(std::string("a ") + volume +
+        " cut needs a tube mapping; the part is a " + PartTypeName(mapping.Type));
+    }
+    const RigTubeAxis axis =
+      mapping.Type == PartType::LongTube ? mapping.Tube : TubeAxisOfCylinder(mapping.Cylinder);
+    cv = volume == "wedge" ? WedgeCuttingVolume(axis, range)
+                           : TransverseTubeCuttingVolume(axis, range);
+  }
+  if (!cv.IsValid())
+  {
+    throw std::runtime_error("no cutting volume for this range and mapping");
+  }
+  return cv;
 }
 
 } // namespace cw

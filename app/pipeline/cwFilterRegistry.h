@@ -10,6 +10,7 @@
 #ifndef cwFilterRegistry_h
 #define cwFilterRegistry_h
 
+#include "cwCuttingVolume.h"
 #include "cwModel.h"
 #include "cwPipeline.h"
 #include "cwRig.h"
@@ -84,9 +85,21 @@ CWPIPELINE_EXPORT void ValidatePipeline(const Pipeline& pipeline, const std::str
 /// A new Model: the enabled steps applied in order to the parts they name (the others are
 /// shared unchanged); names, colours and groups kept. rig: the mappings, needed by steps with
 /// NeedsRig. Throws InputError naming the step and the part when a filter fails.
+/// runner (optional): asked first for each part a step runs on; a non-null mesh replaces the
+/// filter's run (the studio serves cut steps from a cache of its cuts this way).
+using StepRunner = std::function<vtkSmartPointer<vtkPolyData>(const FilterDescription& filter,
+  const ParameterValues& values, const std::string& part, vtkPolyData* mesh,
+  const RigPart* mapping)>;
 CWPIPELINE_EXPORT vtkSmartPointer<vtkPartitionedDataSetCollection> RunPipeline(
   vtkPartitionedDataSetCollection* model, const Pipeline& pipeline, const Rig* rig,
-  const std::string& source);
+  const std::string& source, const StepRunner& runner = {});
+
+/// The cutting volume of a "cut" step's parameters (volume, u0..w1, phase; missing ones take
+/// their defaults) for a part's mapping. closed (optional) is set when the range is empty:
+/// then the volume is invalid and the step leaves the part whole. Throws std::runtime_error
+/// with a sentence for a reversed range or a volume the mapping cannot make.
+CWPIPELINE_EXPORT CuttingVolume CutStepVolume(
+  const ParameterValues& values, const RigPart& mapping, bool* closed = nullptr);
 
 /// What the view shows of a model: the parts not in view.Hidden, with view.Colors over their
 /// own colours (names unknown to the model are ignored); parts without a colour get the palette

@@ -5,12 +5,15 @@ find_package(VTK 9.1 REQUIRED COMPONENTS GUISupportQt RenderingOpenGL2 Interacti
 add_library(cwstudio STATIC
   qCwStudioController.cxx
   qCwStudioWindow.cxx
+  qCwStudioCutEditor.cxx
+  qCwStudioExposer.cxx
+  vtkCwStudioInteractorStyle.cxx
   )
 set_target_properties(cwstudio PROPERTIES AUTOMOC ON)
 target_include_directories(cwstudio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cwstudio
-  PUBLIC cwpipeline cwrender cwrigging cwio Qt5::Widgets VTK::GUISupportQt VTK::RenderingOpenGL2
-  PRIVATE VTK::InteractionStyle VTK::RenderingCore)
+  PUBLIC cwpipeline cwexpose cwinset cwrender cwrigging cwio Qt5::Widgets VTK::GUISupportQt VTK::RenderingOpenGL2
+  PRIVATE VTK::InteractionStyle VTK::RenderingCore VTK::FiltersCore VTK::CommonDataModel)
 add_executable(cutaway-studio main.cxx)
 target_link_libraries(cutaway-studio PRIVATE cwstudio)
 vtk_module_autoinit(TARGETS cutaway-studio MODULES ${VTK_LIBRARIES})

@@ -1,4 +1,5 @@
 #include "qCwStudioController.h"
+#include "qCwStudioCutEditor.h"
 
 #include "cwAtomicFile.h"
 #include "cwCutExport.h"
@@ -81,7 +82,11 @@ QString Absolute(const QString& path)
 
 qCwStudioController::qCwStudioController(QObject* parent)
   : QObject(parent)
+  , CutCache(std::make_unique<qCwStudioCutCache>())
 {
+  // Every command holds two whole documents (the rig's mappings included, ~100 kB on the knee
+  // sample): a bounded history keeps an hours-long session's memory flat (the soak, issue 11).
+  this->Undo.setUndoLimit(200);
 }
 
 qCwStudioController::~qCwStudioController()
@@ -209,11 +214,12 @@ bool qCwStudioController::runPipeline(const qCwStudioDocument& doc, QString* err
     }
     auto processed = same ? this->Processed
                           : cw::RunPipeline(this->Source, pipeline, doc.Rig ? &*doc.Rig : nullptr,
-                              this->ModelPath.toStdString());
+                              this->ModelPath.toStdString(), this->CutCache->Runner());
     this->Processed = processed;
     this->ProcessedSteps = doc.Pipeline.Steps;
     this->ProcessedRig = doc.Rig ? cw::RigToJson(*doc.Rig) : "";
     this->Shown = cw::ShownModel(processed, doc.Pipeline.View);
+    this->Previewing = false;
     return true;
   }
   catch (const std::exception& e)
@@ -221,6 +227,28 @@ bool qCwStudioController::runPipeline(const qCwStudioDocument& doc, QString* err
     *error = QString::fromStdString(e.what());
     return false;
   }
+}
+
+void qCwStudioController::showPreview(vtkPartitionedDataSetCollection* processed)
+{
+  if (!processed)
+  {
+    return;
+  }
+  this->Shown = cw::ShownModel(processed, this->Doc.Pipeline.View);
+  this->Previewing = true;
+  emit this->sceneChanged();
+}
+
+void qCwStudioController::endPreview()
+{
+  if (!this->Previewing || !this->Processed)
+  {
+    return;
+  }
+  this->Shown = cw::ShownModel(this->Processed, this->Doc.Pipeline.View);
+  this->Previewing = false;
+  emit this->sceneChanged();
 }
 
 void qCwStudioController::applyDocument(const qCwStudioDocument& doc)

@@ -37,6 +37,8 @@ struct qCwStudioDocument
   std::optional<cw::Rig> Rig;
 };
 
+class qCwStudioCutCache;
+
 class qCwStudioController : public QObject
 {
   Q_OBJECT
@@ -90,6 +92,22 @@ public:
 
   // --- rigging ----------------------------------------------------------------------------
   bool isRigging() const { return this->Worker != nullptr; }
+
+  // --- cuts: previews and edits made elsewhere (qCwStudioCutEditor, qCwStudioExposer) -----
+  /// Draws processed (the pipeline's result with some parts re-cut on the interactive path)
+  /// instead of processedModel() until endPreview() or the next edit; not an edit.
+  void showPreview(vtkPartitionedDataSetCollection* processed);
+  void endPreview();
+  bool isPreviewing() const { return this->Previewing; }
+  /// Pushes a document changed elsewhere (a drag, an expose) as one undoable edit.
+  bool commitDocument(const QString& text, const qCwStudioDocument& after)
+  {
+    return this->commit(text, after);
+  }
+  /// Reports an error of an edit made elsewhere (dialog, status bar, lastError()).
+  void reportError(const QString& title, const QString& message) { this->fail(title, message); }
+  /// Exact cuts kept between pipeline runs (undo and redo re-cut nothing).
+  const qCwStudioCutCache& cutCache() const { return *this->CutCache; }
 
   // --- pipeline file ----------------------------------------------------------------------
   /// The pipeline with the current camera and the given view size, paths absolute.
@@ -189,6 +207,9 @@ private:
 
   std::unique_ptr<std::thread> Worker;
   std::shared_ptr<std::atomic<bool>> Cancel;
+
+  std::unique_ptr<qCwStudioCutCache> CutCache;
+  bool Previewing = false;
 };
 
 #endif

@@ -5,7 +5,10 @@
 #include "cwModelRenderer.h"
 #include "cwPipelineView.h"
 #include "cwRigRenderer.h"
+#include "qCwStudioCutEditor.h"
+#include "qCwStudioExposer.h"
 #include "vtkCwIllustrationPass.h"
+#include "vtkCwStudioInteractorStyle.h"
 
 #include <QAction>
 #include <QApplication>
@@ -37,6 +40,7 @@
 #include <QSettings>
 #include <QSpinBox>
 #include <QStatusBar>
+#include <QToolBar>
 #include <QTreeWidget>
 #include <QUndoStack>
 #include <QVBoxLayout>
@@ -176,8 +180,14 @@ qCwStudioWindow::qCwStudioWindow(QWidget* parent)
   this->Renderer = vtkSmartPointer<vtkRenderer>::New();
   this->Renderer->SetBackground(1, 1, 1);
   this->RenderWindow->AddRenderer(this->Renderer);
-  vtkNew<vtkInteractorStyleTrackballCamera> style;
+  vtkNew<vtkCwStudioInteractorStyle> style; // trackball camera + the Cut tool's gestures
+  this->Style = style;
+  style->Press = [this](int x, int y, int b, bool ctrl) { return this->cutPress(x, y, b, ctrl); };
+  style->Move = [this](int x, int y) { this->cutMove(x, y); };
+  style->Release = [this](int x, int y, bool click) { this->cutRelease(x, y, click); };
   this->RenderWindow->GetInteractor()->SetInteractorStyle(style);
+  this->CutEditor = new qCwStudioCutEditor(this->Controller, this);
+  this->Exposer = new qCwStudioExposer(this->Controller, this->CutEditor, this);
   vtkNew<vtkCallbackCommand> end;
   end->SetCallback(OnEndInteraction);
   end->SetClientData(this);
@@ -222,6 +232,16 @@ qCwStudioWindow::qCwStudioWindow(QWidget* parent)
     [this](const QString& m) { this->statusBar()->showMessage(m, 8000); });
   connect(c, &qCwStudioController::rigProgress, this, &qCwStudioWindow::onRigProgress);
   connect(c, &qCwStudioController::rigFinished, this, &qCwStudioWindow::onRigFinished);
+  connect(this->CancelButton, &QPushButton::clicked, this->Exposer, &qCwStudioExposer::cancel);
+  connect(this->Exposer, &qCwStudioExposer::progress, this,
+    [this](const QString& m) { this->statusBar()->showMessage(m, 8000); });
+  connect(this->Exposer, &qCwStudioExposer::finished, this,
+    [this](bool)
+    {
+      this->ExposeButton->setEnabled(true);
+      this->Progress->hide();
+      this->CancelButton->hide();
+    });
 
   QSettings settings;
   this->restoreGeometry(settings.value("window/geometry").toByteArray());
@@ -401,6 +421,25 @@ void qCwStudioWindow::buildActions()
     add(rig, "actionTubeAxisModel", tr("Tube axis along the view, through the &model's centroid")),
     &QAction::triggered, this,
     [tubeAxis]() { tubeAxis(qCwStudioController::AxisAnchor::ModelCentroid); });
+
+  // The Cut tool (section 7.1): drags on parts edit their cuts instead of moving the camera.
+  QToolBar* tools = this->addToolBar(tr("Tools"));
+  tools->setObjectName("toolBarTools");
+  this->CutTool = add(view, "actionCutTool", tr("&Cut tool"), QKeySequence(Qt::Key_C));
+  this->CutTool->setCheckable(true);
+  this->CutTool->setToolTip(tr("Left-drag a part: its nearest cutting face follows the surface "
+                               "under the mouse; middle-drag: slide the cut; Ctrl: one "
+                               "parameter only; click: open or close the cut"));
+  tools->addAction(this->CutTool);
+  connect(this->CutTool, &QAction::toggled, this,
+    [this](bool on)
+    {
+      this->Style->CutTool = on;
+      if (!on)
+      {
+        this->CutEditor->cancel();
+      }
+    });
 }
 
 void qCwStudioWindow::buildDocks()
@@ -557,9 +596,11 @@ void qCwStudioWindow::buildDocks()
   tl->addWidget(this->TargetList);
   auto* expose = new QPushButton(tr("Expose"), targets);
   expose->setObjectName("expose");
-  expose->setEnabled(false);
-  expose->setToolTip(tr("The automatic cutaway (inset solver, issue 5) is not in this build"));
+  expose->setToolTip(tr("Cut away what hides the checked targets, seen from this view (section "
+                        "7.2); undo returns to the cuts before"));
   tl->addWidget(expose);
+  this->ExposeButton = expose;
+  connect(expose, &QPushButton::clicked, this, &qCwStudioWindow::exposeTargets);
   connect(this->TargetFilter, &QLineEdit::textChanged, this,
     [this](const QString& text)
     {
@@ -1015,6 +1056,132 @@ int qCwStudioWindow::pickAt(int x, int y)
   this->statusBar()->showMessage(c->partName(part), 5000);
   emit this->partPicked(part);
   return part;
+}
+
+void qCwStudioWindow::viewRay(int x, int y, double origin[3], double direction[3])
+{
+  double near[4], far[4];
+  this->Renderer->SetDisplayPoint(x, y, 0.0);
+  this->Renderer->DisplayToWorld();
+  this->Renderer->GetWorldPoint(near);
+  this->Renderer->SetDisplayPoint(x, y, 1.0);
+  this->Renderer->DisplayToWorld();
+  this->Renderer->GetWorldPoint(far);
+  double len = 0;
+  for (int k = 0; k < 3; ++k)
+  {
+    near[k] /= near[3];
+    far[k] /= far[3];
+    origin[k] = near[k];
+    direction[k] = far[k] - near[k];
+    len += direction[k] * direction[k];
+  }
+  len = std::sqrt(len);
+  for (int k = 0; k < 3 && len > 0; ++k)
+  {
+    direction[k] /= len;
+  }
+}
+
+bool qCwStudioWindow::cutPress(int x, int y, int button, bool ctrl)
+{
+  this->CutPart = -1;
+  const int part = this->pickAt(x, y);
+  if (part < 0)
+  {
+    return false; // the background: the camera moves
+  }
+  this->CutPart = part;
+  double o[3], d[3];
+  this->viewRay(x, y, o, d);
+  QString why;
+  if (!this->CutEditor->begin(unsigned(part), Eigen::Vector3d(o[0], o[1], o[2]),
+        Eigen::Vector3d(d[0], d[1], d[2]),
+        button == 1 ? qCwStudioCutEditor::Gesture::Slide : qCwStudioCutEditor::Gesture::Resize,
+        ctrl, &why))
+  {
+    this->statusBar()->showMessage(why, 8000);
+  }
+  return true; // a gesture on a part never moves the camera
+}
+
+void qCwStudioWindow::cutMove(int x, int y)
+{
+  if (!this->CutEditor->isDragging())
+  {
+    return;
+  }
+  double o[3], d[3];
+  this->viewRay(x, y, o, d);
+  this->CutEditor->move(Eigen::Vector3d(o[0], o[1], o[2]), Eigen::Vector3d(d[0], d[1], d[2]));
+}
+
+void qCwStudioWindow::cutRelease(int, int, bool click)
+{
+  const int part = this->CutPart;
+  this->CutPart = -1;
+  if (click)
+  {
+    this->CutEditor->cancel();
+    if (part >= 0)
+    {
+      this->toggleCut(unsigned(part));
+    }
+    return;
+  }
+  if (this->CutEditor->isDragging())
+  {
+    const cw::PartCut cut = this->CutEditor->currentCut();
+    if (this->CutEditor->end() && cut.Open)
+    {
+      this->LastOpenCut[unsigned(part)] = cut;
+    }
+  }
+}
+
+bool qCwStudioWindow::toggleCut(unsigned int part)
+{
+  const int step = this->CutEditor->stepOf(part);
+  if (step < 0)
+  {
+    this->statusBar()->showMessage(
+      tr("%1 has no cut step: add one (Pipeline dock) or Expose a target")
+        .arg(this->Controller->partName(part)),
+      8000);
+    return false;
+  }
+  cw::PartCut cut = this->CutEditor->cutOf(part);
+  if (cut.Open)
+  {
+    this->LastOpenCut[part] = cut;
+    cut.Open = false;
+  }
+  else
+  {
+    const auto last = this->LastOpenCut.find(part);
+    cut = last != this->LastOpenCut.end() ? last->second : cw::PartCut{ true, {}, 0.0, false };
+    cut.Open = true;
+  }
+  qCwStudioDocument doc = this->Controller->document();
+  qCwStudioCutEditor::writeCut(doc.Pipeline.Steps[size_t(step)], cut, false);
+  return this->Controller->commitDocument(
+    (cut.Open ? tr("Open cut of %1") : tr("Close cut of %1")).arg(this->Controller->partName(part)),
+    doc);
+}
+
+bool qCwStudioWindow::exposeTargets()
+{
+  this->storeCamera();
+  const int* size = this->RenderWindow->GetSize();
+  if (!this->Exposer->start(this->Controller->camera(), size[0], size[1]))
+  {
+    return false;
+  }
+  this->ExposeButton->setEnabled(false);
+  this->Progress->setRange(0, 0); // the solver reports no fractions: busy
+  this->Progress->show();
+  this->CancelButton->show();
+  return true;
 }
 
 void qCwStudioWindow::applyControllerCamera()

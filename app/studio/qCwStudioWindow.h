@@ -7,6 +7,7 @@
 #ifndef qCwStudioWindow_h
 #define qCwStudioWindow_h
 
+#include "cwPartMapping.h"
 #include "qCwStudioController.h"
 
 #include <QMainWindow>
@@ -32,6 +33,9 @@ class QPushButton;
 class QTreeWidget;
 class QTreeWidgetItem;
 class QVTKOpenGLNativeWidget;
+class qCwStudioCutEditor;
+class qCwStudioExposer;
+class vtkCwStudioInteractorStyle;
 
 class qCwStudioWindow : public QMainWindow
 {
@@ -80,6 +84,23 @@ public:
   void showVtkError(const QString& message);
   /// The user stopped moving the camera: the controller gets it (labels are laid out again).
   void interactionEnded();
+
+  // --- direct manipulation and Expose (section 7; qCwStudioCutEditor, qCwStudioExposer) ---
+  qCwStudioCutEditor* cutEditor() { return this->CutEditor; }
+  qCwStudioExposer* exposer() { return this->Exposer; }
+  QAction* cutToolAction() { return this->CutTool; }
+  QPushButton* exposeButton() { return this->ExposeButton; }
+  /// The view ray through the view pixel (x, y) (VTK's lower-left origin), model coordinates.
+  void viewRay(int x, int y, double origin[3], double direction[3]);
+  /// The Cut tool's gestures (vtkCwStudioInteractorStyle calls them; tests may too).
+  bool cutPress(int x, int y, int button, bool ctrl);
+  void cutMove(int x, int y);
+  void cutRelease(int x, int y, bool click);
+  /// Click on a part with the Cut tool: an open cut closes, a closed one opens (to the range
+  /// it had last in this session, else the whole range).
+  bool toggleCut(unsigned int part);
+  /// Exposes the checked targets from the current view (the Expose button).
+  bool exposeTargets();
 
 signals:
   /// A click in the view picked part i (the hook for "click a part to open or close its cut").
@@ -144,6 +165,13 @@ private:
   };
   std::map<MeshKey, CachedActor> ActorCache;
   std::array<int, 2> PressedAt{ { -1000, -1000 } };
+  qCwStudioCutEditor* CutEditor = nullptr;
+  qCwStudioExposer* Exposer = nullptr;
+  QAction* CutTool = nullptr;
+  QPushButton* ExposeButton = nullptr;
+  vtkCwStudioInteractorStyle* Style = nullptr;
+  int CutPart = -1; ///< the part under the Cut tool's press
+  std::map<unsigned int, cw::PartCut> LastOpenCut;
   bool Refreshing = false;
   int PartActors = 0;
 };

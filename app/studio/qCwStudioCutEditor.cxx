@@ -1,0 +1,610 @@
+#include "qCwStudioCutEditor.h"
+
+#include "cwCuttingVolumeData.h"
+#include "cwModel.h"
+#include "qCwStudioController.h"
+#include "vtkCwCutFilter.h"
+
+#include <vtkCellLocator.h>
+#include <vtkFieldData.h>
+#include <vtkGenericCell.h>
+#include <vtkNew.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+namespace
+{
+
+std::string ValuesKey(const cw::ParameterValues& values)
+{
+  std::ostringstream s;
+  s.precision(17);
+  for (const auto& [name, v] : values)
+  {
+    s << name << '=' << v.Number << ',' << v.Bool << ',' << v.String << ';';
+  }
+  return s.str();
+}
+
+double Wrap(double x)
+{
+  x -= std::floor(x);
+  return x;
+}
+
+} // namespace
+
+cw::StepRunner qCwStudioCutCache::Runner()
+{
+  return [this](const cw::FilterDescription& f, const cw::ParameterValues& values,
+           const std::string& part, vtkPolyData* mesh,
+           const cw::RigPart* mapping) -> vtkSmartPointer<vtkPolyData>
+  {
+    if (f.Type != "cut" || !mapping || !mesh)
+    {
+      return nullptr;
+    }
+    cw::Rig one;
+    one.Parts.push_back(*mapping);
+    std::ostringstream key;
+    key << part << '|' << static_cast<const void*>(mesh) << '|' << mesh->GetMTime() << '|'
+        << ValuesKey(values) << '|' << cw::RigToJson(one);
+    const std::string k = key.str();
+    for (auto it = this->Entries.begin(); it != this->Entries.end(); ++it)
+    {
+      if (it->first == k)
+      {
+        this->Entries.splice(this->Entries.begin(), this->Entries, it);
+        return it->second;
+      }
+    }
+    vtkSmartPointer<vtkPolyData> out = f.Run(mesh, values, mapping);
+    this->Entries.emplace_front(k, out);
+    while (this->Entries.size() > this->Capacity)
+    {
+      this->Entries.pop_back();
+    }
+    return out;
+  };
+}
+
+qCwStudioCutEditor::qCwStudioCutEditor(qCwStudioController* controller, QObject* parent)
+  : QObject(parent)
+  , Controller(controller)
+{
+}
+
+qCwStudioCutEditor::~qCwStudioCutEditor() = default;
+
+int qCwStudioCutEditor::stepOf(unsigned int part) const
+{
+  if (part >= this->Controller->partCount())
+  {
+    return -1;
+  }
+  const std::string name = this->Controller->partName(part).toStdString();
+  const auto& steps = this->Controller->pipeline().Steps;
+  for (int s = int(steps.size()) - 1; s >= 0; --s)
+  {
+    if (steps[s].Enabled && steps[s].Type == "cut" && steps[s].Parts.size() == 1 &&
+      steps[s].Parts[0] == name)
+    {
+      return s;
+    }
+  }
+  return -1;
+}
+
+namespace
+{
+
+double Param(const cw::PipelineStep& step, const char* name)
+{
+  const auto it = step.Parameters.find(name);
+  if (it != step.Parameters.end())
+  {
+    return it->second.Number;
+  }
+  const cw::ParameterDescription* p = cw::FindFilter("cut")->FindParameter(name);
+  return p ? p->Default.Number : 0.0;
+}
+
+} // namespace
+
+cw::PartCut qCwStudioCutEditor::cutOf(unsigned int part) const
+{
+  cw::PartCut cut;
+  const int s = this->stepOf(part);
+  if (s < 0)
+  {
+    return cut;
+  }
+  const cw::PipelineStep& step = this->Controller->pipeline().Steps[s];
+  cut.Range.U0 = Param(step, "u0");
+  cut.Range.U1 = Param(step, "u1");
+  cut.Range.V0 = Param(step, "v0");
+  cut.Range.V1 = Param(step, "v1");
+  cut.Range.W0 = Param(step, "w0");
+  cut.Range.W1 = Param(step, "w1");
+  cut.Phase = Param(step, "phase");
+  const cw::ParameterRange& r = cut.Range;
+  cut.Open = r.U0 < r.U1 && r.V0 < r.V1 && r.W0 < r.W1;
+  return cut;
+}
+
+std::string qCwStudioCutEditor::volumeOf(unsigned int part) const
+{
+  const int s = this->stepOf(part);
+  const cw::RigPart* m = this->rigPart(part);
+  std::string volume = "auto";
+  if (s >= 0)
+  {
+    const auto it = this->Controller->pipeline().Steps[s].Parameters.find("volume");
+    if (it != this->Controller->pipeline().Steps[s].Parameters.end())
+    {
+      volume = it->second.String;
+    }
+  }
+  if (volume == "auto" && m)
+  {
+    const bool tube = m->Type == cw::PartType::LongTube || m->Type == cw::PartType::ShortTube;
+    volume = tube ? "transverse" : "box";
+  }
+  return volume;
+}
+
+const cw::RigPart* qCwStudioCutEditor::rigPart(unsigned int part) const
+{
+  const auto& rig = this->Controller->rig();
+  if (!rig)
+  {
+    return nullptr;
+  }
+  const std::string name = this->Controller->partName(part).toStdString();
+  for (const cw::RigPart& p : rig->Parts)
+  {
+    if (p.Name == name)
+    {
+      return &p;
+    }
+  }
+  return nullptr;
+}
+
+void qCwStudioCutEditor::writeCut(cw::PipelineStep& step, const cw::PartCut& cut, bool mapping)
+{
+  cw::ParameterRange r = cut.Range;
+  if (!cut.Open)
+  {
+    // Closed: the empty u range at the middle of the range (opening grows from there).
+    r.U0 = r.U1 = 0.5 * (r.U0 + r.U1);
+  }
+  auto set = [&step](const char* name, double x)
+  { step.Parameters[name] = cw::PipelineValue::FromNumber(std::clamp(x, 0.0, 1.0)); };
+  set("u0", r.U0);
+  set("u1", r.U1);
+  set("v0", r.V0);
+  set("v1", r.V1);
+  set("w0", r.W0);
+  set("w1", r.W1);
+  if (mapping)
+  {
+    step.Parameters["volume"] = cw::PipelineValue::FromString("mapping");
+    set("phase", cut.Phase);
+  }
+}
+
+vtkSmartPointer<vtkPolyData> qCwStudioCutEditor::stepInput(unsigned int part, int step) const
+{
+  vtkPartitionedDataSetCollection* source = this->Controller->sourceModel();
+  vtkPolyData* mesh = cw::GetPartMesh(source, part);
+  const std::string name = cw::GetPartName(source, part);
+  cw::Pipeline before;
+  for (int s = 0; s < step; ++s)
+  {
+    const cw::PipelineStep& st = this->Controller->pipeline().Steps[size_t(s)];
+    if (st.Enabled &&
+      (st.Parts.empty() || std::find(st.Parts.begin(), st.Parts.end(), name) != st.Parts.end()))
+    {
+      cw::PipelineStep copy = st;
+      copy.Parts.clear(); // the one-part model below
+      before.Steps.push_back(copy);
+    }
+  }
+  if (before.Steps.empty())
+  {
+    return mesh;
+  }
+  cw::RawPart p;
+  p.Name = name;
+  p.Mesh = mesh;
+  const auto one = cw::BuildModel({ p });
+  const auto& rig = this->Controller->rig();
+  const auto out = cw::RunPipeline(one, before, rig ? &*rig : nullptr, "(the studio's pipeline)");
+  return cw::GetPartMesh(out, 0);
+}
+
+bool qCwStudioCutEditor::hit(
+  const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, Eigen::Vector3d& point)
+{
+  if (!this->Locator)
+  {
+    return false;
+  }
+  const double length = 1e3 * std::max(1.0, this->Input->GetLength());
+  Eigen::Vector3d end = origin + length * direction.normalized();
+  double t = 0, x[3], pc[3];
+  int sub = 0;
+  vtkIdType cell = -1;
+  vtkNew<vtkGenericCell> gc;
+  if (this->Locator->IntersectWithLine(
+        origin.data(), end.data(), 0.0, t, x, pc, sub, cell, gc.GetPointer()) == 0)
+  {
+    return false;
+  }
+  point = Eigen::Vector3d(x[0], x[1], x[2]);
+  return true;
+}
+
+bool qCwStudioCutEditor::begin(unsigned int part, const Eigen::Vector3d& origin,
+  const Eigen::Vector3d& direction, Gesture gesture, bool constrained, QString* error)
+{
+  this->cancel();
+  auto fail = [error](const QString& why)
+  {
+    if (error)
+    {
+      *error = why;
+    }
+    return false;
+  };
+  const int step = this->stepOf(part);
+  const cw::RigPart* m = this->rigPart(part);
+  if (step < 0 || !m)
+  {
+    return fail(tr("%1 has no cut: add a cut step for it (Pipeline dock) or Expose a target")
+                  .arg(this->Controller->partName(part)));
+  }
+  cw::PartMapping mapping(*m);
+  if (!mapping.IsCuttable())
+  {
+    return fail(
+      tr("%1 cannot be cut (its mapping is degenerate)").arg(this->Controller->partName(part)));
+  }
+  try
+  {
+    this->Input = this->stepInput(part, step);
+  }
+  catch (const std::exception& e)
+  {
+    return fail(QString::fromStdString(e.what()));
+  }
+  if (!this->Input || this->Input->GetNumberOfCells() == 0)
+  {
+    return fail(tr("%1 is empty before its cut").arg(this->Controller->partName(part)));
+  }
+  this->Locator = vtkSmartPointer<vtkCellLocator>::New();
+  this->Locator->SetDataSet(this->Input);
+  this->Locator->BuildLocator();
+  Eigen::Vector3d p;
+  if (!this->hit(origin, direction, p))
+  {
+    this->Locator = nullptr;
+    return fail(tr("No surface of %1 under the mouse").arg(this->Controller->partName(part)));
+  }
+  this->Part = int(part);
+  this->Step = step;
+  this->Mode = gesture;
+  this->Constrained = constrained;
+  this->Mapping = mapping;
+  const std::string volume = this->volumeOf(part);
+  this->Transverse = volume == "transverse";
+  this->Start = this->Current = this->cutOf(part);
+  this->PressedPoint = p;
+  this->Pressed = mapping.ToParameters(p, this->Start.Phase);
+  // The depth parameter: the one that changes most (in model units) along the view ray.
+  const double eps = 1e-3 * std::max(1e-9, this->Input->GetLength());
+  const Eigen::Vector3d q =
+    mapping.ToParameters(p + eps * direction.normalized(), this->Start.Phase);
+  Eigen::Vector3d along = (q - this->Pressed).cwiseAbs().cwiseProduct(mapping.AxisLengths());
+  if (mapping.IsTube() && std::abs(q[1] - this->Pressed[1]) > 0.5)
+  {
+    along[1] = (1.0 - std::abs(q[1] - this->Pressed[1])) * mapping.AxisLengths()[1];
+  }
+  along.maxCoeff(&this->DepthAxis);
+  // A closed cut opens from the pressed point.
+  if (!this->Start.Open)
+  {
+    cw::ParameterRange r;
+    for (int k = 0; k < 3; ++k)
+    {
+      double* lo = k == 0 ? &r.U0 : k == 1 ? &r.V0 : &r.W0;
+      lo[0] = lo[1] = this->Pressed[k];
+    }
+    r.W0 = this->DepthAxis == 2 ? 0.0 : r.W0;
+    r.W1 = this->DepthAxis == 2 ? 1.0 : r.W1;
+    if (this->DepthAxis != 2)
+    {
+      double* lo = this->DepthAxis == 0 ? &r.U0 : &r.V0;
+      lo[0] = 0.0;
+      lo[1] = 1.0;
+    }
+    this->Current.Range = r;
+  }
+  // The snapping face: the bound nearest to the pressed point, in model units, among the
+  // screen parameters (u only for a transverse cut).
+  double best = std::numeric_limits<double>::max();
+  for (int k = 0; k < 3; ++k)
+  {
+    if (k == this->DepthAxis || (this->Transverse && k != 0))
+    {
+      continue;
+    }
+    const double* b = k == 0 ? &this->Current.Range.U0
+      : k == 1               ? &this->Current.Range.V0
+                             : &this->Current.Range.W0;
+    for (int side = 0; side < 2; ++side)
+    {
+      const double d = std::abs(this->Pressed[k] - b[side]) * mapping.AxisLengths()[k];
+      if (d < best)
+      {
+        best = d;
+        this->FaceAxis = k;
+        this->FaceSide = side;
+      }
+    }
+  }
+  if (this->Transverse && this->DepthAxis == 0)
+  {
+    this->FaceAxis = 0; // looking down the tube: u is still the only parameter
+    this->FaceSide = std::abs(this->Pressed[0] - this->Current.Range.U0) <
+        std::abs(this->Pressed[0] - this->Current.Range.U1)
+      ? 0
+      : 1;
+  }
+  return true;
+}
+
+bool qCwStudioCutEditor::move(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction)
+{
+  if (this->Part < 0)
+  {
+    return false;
+  }
+  Eigen::Vector3d p;
+  if (!this->hit(origin, direction, p))
+  {
+    // Off the part: the point of the ray at the pressed point's depth.
+    const Eigen::Vector3d d = direction.normalized();
+    p = origin + d * (this->PressedPoint - origin).dot(d);
+  }
+  const Eigen::Vector3d q = this->Mapping.ToParameters(p, this->Start.Phase);
+  cw::PartCut cut = this->Start.Open ? this->Start : this->Current;
+  if (!this->Start.Open)
+  {
+    cut.Open = true;
+  }
+  double* bounds[3] = { &cut.Range.U0, &cut.Range.V0, &cut.Range.W0 };
+  auto delta = [this, &q](int k)
+  {
+    double d = q[k] - this->Pressed[k];
+    if (k == 1 && this->Mapping.IsTube())
+    {
+      d -= std::round(d); // v is periodic
+    }
+    return d;
+  };
+  if (this->Mode == Gesture::Resize)
+  {
+    const int k = this->FaceAxis;
+    double* b = bounds[k];
+    const double x = std::clamp(this->Pressed[k] + delta(k), 0.0, 1.0);
+    if (this->FaceSide == 0)
+    {
+      b[0] = std::min(x, b[1]);
+    }
+    else
+    {
+      b[1] = std::max(x, b[0]);
+    }
+    if (!this->Constrained && !this->Transverse)
+    {
+      // The other screen parameter grows to hold the point.
+      for (int j = 0; j < 3; ++j)
+      {
+        if (j != k && j != this->DepthAxis)
+        {
+          const double y = std::clamp(this->Pressed[j] + delta(j), 0.0, 1.0);
+          bounds[j][0] = std::min(bounds[j][0], y);
+          bounds[j][1] = std::max(bounds[j][1], y);
+        }
+      }
+    }
+  }
+  else
+  {
+    int only = -1;
+    if (this->Constrained || this->Transverse)
+    {
+      double most = -1;
+      for (int j = 0; j < 3; ++j)
+      {
+        const double m = std::abs(delta(j)) * this->Mapping.AxisLengths()[j];
+        if (j != this->DepthAxis && (!this->Transverse || j == 0) && m > most)
+        {
+          most = m;
+          only = j;
+        }
+      }
+    }
+    for (int j = 0; j < 3; ++j)
+    {
+      if (j == this->DepthAxis || (only >= 0 && j != only))
+      {
+        continue;
+      }
+      double* b = bounds[j];
+      const double width = b[1] - b[0];
+      const double shift = std::clamp(delta(j), -b[0], 1.0 - b[1]);
+      b[0] += shift;
+      b[1] = b[0] + width;
+    }
+  }
+  const cw::ParameterRange& r = cut.Range;
+  cut.Open = r.U0 < r.U1 && r.V0 < r.V1 && r.W0 < r.W1;
+  this->Current = cut;
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto preview = this->previewModel({ { unsigned(this->Part), cut } }, true);
+  this->RecutSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!preview)
+  {
+    return false;
+  }
+  this->Controller->showPreview(preview);
+  return true;
+}
+
+bool qCwStudioCutEditor::end()
+{
+  if (this->Part < 0)
+  {
+    return false;
+  }
+  const unsigned int part = unsigned(this->Part);
+  const int step = this->Step;
+  const cw::PartCut cut = this->Current;
+  const bool mode = this->Mode == Gesture::Slide;
+  this->Part = -1;
+  this->Locator = nullptr;
+  this->Input = nullptr;
+  qCwStudioDocument doc = this->Controller->document();
+  cw::PipelineStep& s = doc.Pipeline.Steps[size_t(step)];
+  const cw::PipelineStep before = s;
+  writeCut(s, cut, false);
+  if (s == before)
+  {
+    this->Controller->endPreview();
+    return false;
+  }
+  return this->Controller->commitDocument(
+    (mode ? tr("Slide cut of %1") : tr("Resize cut of %1")).arg(this->Controller->partName(part)),
+    doc);
+}
+
+void qCwStudioCutEditor::cancel()
+{
+  if (this->Part >= 0)
+  {
+    this->Part = -1;
+    this->Controller->endPreview();
+  }
+  this->Locator = nullptr;
+  this->Input = nullptr;
+}
+
+vtkPolyData* qCwStudioCutEditor::recut(unsigned int part, const cw::PartCut& cut, bool stepVolume)
+{
+  const cw::RigPart* m = this->rigPart(part);
+  if (!m)
+  {
+    return nullptr;
+  }
+  const int step = this->stepOf(part);
+  auto& entry = this->Cutters[part];
+  vtkSmartPointer<vtkPolyData> input = this->Part == int(part) && this->Input
+    ? this->Input
+    : this->stepInput(part, step < 0 ? int(this->Controller->pipeline().Steps.size()) : step);
+  if (!entry.second || entry.first != input)
+  {
+    entry.first = input;
+    entry.second = vtkSmartPointer<vtkCwCutFilter>::New();
+    entry.second->SetMethodToInteractive();
+    entry.second->SetInputData(input);
+  }
+  if (!cut.Open)
+  {
+    return input;
+  }
+  cw::CuttingVolume volume;
+  if (stepVolume && step >= 0)
+  {
+    cw::PipelineStep s = this->Controller->pipeline().Steps[size_t(step)];
+    writeCut(s, cut, false);
+    cw::ParameterValues values(s.Parameters.begin(), s.Parameters.end());
+    bool closed = false;
+    volume = cw::CutStepVolume(values, *m, &closed);
+    if (closed)
+    {
+      return input;
+    }
+  }
+  else
+  {
+    volume = cw::PartMapping(*m).Volume(cut);
+  }
+  if (!volume.IsValid())
+  {
+    return input;
+  }
+  entry.second->SetCuttingVolumeData(cw::CuttingVolumeToPolyData(volume));
+  entry.second->Update();
+  return entry.second->GetOutput();
+}
+
+vtkSmartPointer<vtkPartitionedDataSetCollection> qCwStudioCutEditor::previewModel(
+  const std::vector<std::pair<unsigned int, cw::PartCut>>& cuts, bool useStepVolume)
+{
+  vtkPartitionedDataSetCollection* processed = this->Controller->processedModel();
+  if (!processed)
+  {
+    return nullptr;
+  }
+  std::vector<cw::RawPart> parts;
+  const unsigned int n = cw::GetNumberOfParts(processed);
+  std::vector<vtkSmartPointer<vtkPolyData>> meshes(n);
+  for (unsigned int i = 0; i < n; ++i)
+  {
+    meshes[i] = cw::GetPartMesh(processed, i);
+  }
+  try
+  {
+    for (const auto& [part, cut] : cuts)
+    {
+      if (part < n)
+      {
+        vtkPolyData* out = this->recut(part, cut, useStepVolume);
+        if (out)
+        {
+          // A copy of the output's structure: the filter reuses its output object next time.
+          auto copy = vtkSmartPointer<vtkPolyData>::New();
+          copy->ShallowCopy(out);
+          copy->SetFieldData(vtkSmartPointer<vtkFieldData>::New());
+          meshes[part] = copy;
+        }
+      }
+    }
+  }
+  catch (const std::exception&)
+  {
+    return nullptr;
+  }
+  for (unsigned int i = 0; i < n; ++i)
+  {
+    cw::RawPart p;
+    p.Name = cw::GetPartName(processed, i);
+    p.Groups = cw::GetPartGroups(processed, i);
+    p.Mesh = meshes[i];
+    double rgb[3];
+    if (cw::GetPartColor(processed, i, rgb))
+    {
+      p.HasColor = true;
+      p.Color = { { rgb[0], rgb[1], rgb[2] } };
+    }
+    parts.push_back(p);
+  }
+  return cw::BuildModel(parts);
+}

@@ -1,0 +1,129 @@
+// Direct manipulation of cuts in the studio (Li et al. 2007, section 7.1). A part's cut is the
+// "cut" pipeline step that names it alone; its range lives in the step's parameters (u0..w1,
+// phase), so a drag, an undo and a saved pipeline all speak of the same numbers.
+//
+//  - Resize (left-drag): at the press, the surface point under the mouse (a ray cast on the
+//    part's uncut mesh) is mapped to the part's parameters (cw::PartMapping); of the parameters
+//    that vary across the screen (the one most aligned with the view direction is the depth and
+//    left alone) the range bound nearest to it, in model units, is the face that snaps to the
+//    point under the mouse as it moves. Free, the range also grows along the other screen
+//    parameter to contain the point; constrained (Ctrl at the press), only the face moves.
+//  - Slide (middle-drag): the range keeps its widths and moves by the parameter offset of the
+//    point under the mouse from the point pressed (one parameter when constrained).
+//  - While dragging only the dragged part is re-cut, on the interactive path (vtkCwCutFilter,
+//    Interactive: the part's winding-number hierarchy is built once per drag), and only its
+//    actor changes; the release commits one undoable edit, which runs the exact path.
+//  - Transverse tube cuts have a u range only: drags move u.
+//
+// qCwStudioCutCache keeps the exact cuts the pipeline computed (by part, input mesh, mapping
+// and parameters), so undo, redo and edits of other parts re-cut nothing.
+#ifndef qCwStudioCutEditor_h
+#define qCwStudioCutEditor_h
+
+#include "cwFilterRegistry.h"
+#include "cwPartMapping.h"
+
+#include <QObject>
+
+#include <Eigen/Core>
+
+#include <list>
+#include <memory>
+#include <string>
+
+#include <vtkPartitionedDataSetCollection.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+
+class qCwStudioController;
+class vtkCellLocator;
+class vtkCwCutFilter;
+
+/// The exact cuts of the pipeline's cut steps, least recently used dropped past Capacity.
+class qCwStudioCutCache
+{
+public:
+  /// For cw::RunPipeline: cut steps served from the cache (computed and kept on a miss).
+  cw::StepRunner Runner();
+  size_t Size() const { return this->Entries.size(); }
+  size_t Capacity = 64;
+
+private:
+  std::list<std::pair<std::string, vtkSmartPointer<vtkPolyData>>> Entries;
+};
+
+class qCwStudioCutEditor : public QObject
+{
+  Q_OBJECT
+public:
+  enum class Gesture
+  {
+    Resize, ///< left-drag: the nearest face snaps to the surface point under the mouse
+    Slide   ///< middle-drag: the whole range moves
+  };
+
+  explicit qCwStudioCutEditor(qCwStudioController* controller, QObject* parent = nullptr);
+  ~qCwStudioCutEditor() override;
+
+  /// The enabled "cut" step naming part alone (the last one), or -1.
+  int stepOf(unsigned int part) const;
+  /// The cut of part as its step says (Open = false without a step or for an empty range).
+  cw::PartCut cutOf(unsigned int part) const;
+  /// The volume kind the part's step cuts with ("box", "transverse", "wedge", "mapping").
+  std::string volumeOf(unsigned int part) const;
+
+  /// Starts a drag on part at the ray origin + t direction (model coordinates: the view ray
+  /// under the mouse). False (and why in error) when the part has no cut step, no mapping, or
+  /// the ray misses it.
+  bool begin(unsigned int part, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+    Gesture gesture, bool constrained, QString* error = nullptr);
+  /// The mouse is over the ray now: the cut follows and the part is re-cut (interactive path).
+  bool move(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction);
+  /// Commits the drag as one undoable edit (nothing when the cut did not change).
+  bool end();
+  /// Drops the drag; the view shows the document again.
+  void cancel();
+  bool isDragging() const { return this->Part >= 0; }
+  int draggedPart() const { return this->Part; }
+  /// The cut as the drag has it now.
+  const cw::PartCut& currentCut() const { return this->Current; }
+
+  /// The parts re-cut on the interactive path with the given cuts (others as processed), for
+  /// previews (drags, the Expose animation). Cuts are in the inset solver's terms (volume
+  /// "mapping").
+  vtkSmartPointer<vtkPartitionedDataSetCollection> previewModel(
+    const std::vector<std::pair<unsigned int, cw::PartCut>>& cuts, bool useStepVolume);
+
+  /// Seconds spent in the last move() re-cutting and rebuilding the preview model.
+  double lastRecutSeconds() const { return this->RecutSeconds; }
+
+  /// A step's parameters for a cut (volume kept unless forced to "mapping").
+  static void writeCut(cw::PipelineStep& step, const cw::PartCut& cut, bool mappingVolume);
+
+private:
+  /// The part's mesh as the cut step sees it: the source after the steps before it.
+  vtkSmartPointer<vtkPolyData> stepInput(unsigned int part, int step) const;
+  const cw::RigPart* rigPart(unsigned int part) const;
+  vtkPolyData* recut(unsigned int part, const cw::PartCut& cut, bool useStepVolume);
+  bool hit(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, Eigen::Vector3d& p);
+
+  qCwStudioController* Controller;
+  int Part = -1, Step = -1;
+  Gesture Mode = Gesture::Resize;
+  bool Constrained = false;
+  cw::PartMapping Mapping;
+  bool Transverse = false;
+  cw::PartCut Start, Current;
+  Eigen::Vector3d Pressed = Eigen::Vector3d::Zero(); ///< parameters of the pressed point
+  Eigen::Vector3d PressedPoint = Eigen::Vector3d::Zero();
+  int FaceAxis = 0, FaceSide = 0; ///< Resize: the snapping face (side 0 = lower bound)
+  int DepthAxis = 2;
+  vtkSmartPointer<vtkCellLocator> Locator;
+  vtkSmartPointer<vtkPolyData> Input;
+  /// One interactive cutter per part (keeps its hierarchy while the part's input is the same).
+  std::map<unsigned int, std::pair<vtkSmartPointer<vtkPolyData>, vtkSmartPointer<vtkCwCutFilter>>>
+    Cutters;
+  double RecutSeconds = 0.0;
+};
+
+#endif

@@ -1,0 +1,274 @@
+#include "qCwStudioExposer.h"
+
+#include "cwExpose.h"
+#include "cwModel.h"
+#include "qCwStudioController.h"
+#include "qCwStudioCutEditor.h"
+
+#include <QVariantAnimation>
+
+#include <vtkPolyData.h>
+
+#include <algorithm>
+#include <cmath>
+
+struct qCwStudioExposer::Solution
+{
+  QStringList Targets;
+  std::vector<cw::PartCut> Cuts; ///< per part of the model
+  std::vector<char> Removed;     ///< per part
+  std::vector<double> Visibility;
+};
+
+qCwStudioExposer::qCwStudioExposer(
+  qCwStudioController* controller, qCwStudioCutEditor* editor, QObject* parent)
+  : QObject(parent)
+  , Controller(controller)
+  , Editor(editor)
+{
+}
+
+qCwStudioExposer::~qCwStudioExposer()
+{
+  if (this->Worker)
+  {
+    this->Cancelled->store(true);
+    this->Worker->join();
+  }
+}
+
+bool qCwStudioExposer::start(
+  const cw::CameraParameters& camera, int width, int height, const QStringList& names)
+{
+  qCwStudioController* c = this->Controller;
+  if (this->isRunning())
+  {
+    return false;
+  }
+  if (!c->hasModel() || !c->rig())
+  {
+    c->reportError(tr("Expose"), tr("Rig the model first (Rig > Auto-rig, or load a rig)."));
+    return false;
+  }
+  QStringList targets = names;
+  if (targets.isEmpty())
+  {
+    for (const std::string& t : c->pipeline().View.Targets)
+    {
+      targets << QString::fromStdString(t);
+    }
+  }
+  if (targets.isEmpty())
+  {
+    c->reportError(tr("Expose"), tr("Check the parts to expose in the Targets list first."));
+    return false;
+  }
+  std::vector<int> ids;
+  for (const QString& t : targets)
+  {
+    const int k = cw::FindPart(c->sourceModel(), t.toStdString());
+    if (k < 0)
+    {
+      c->reportError(tr("Expose"), tr("The model has no part '%1'.").arg(t));
+      return false;
+    }
+    ids.push_back(k);
+  }
+  // The worker gets its own copy of the meshes and of the rig, seen from the current view.
+  std::vector<cw::RawPart> parts;
+  for (unsigned int i = 0; i < c->partCount(); ++i)
+  {
+    cw::RawPart p;
+    p.Name = cw::GetPartName(c->sourceModel(), i);
+    p.Mesh = vtkSmartPointer<vtkPolyData>::New();
+    p.Mesh->DeepCopy(cw::GetPartMesh(c->sourceModel(), i));
+    parts.push_back(p);
+  }
+  auto copy = cw::BuildModel(parts);
+  cw::Rig rig = *c->rig();
+  rig.Views.clear();
+  cw::RigView view;
+  view.Name = "studio view";
+  view.Camera = camera;
+  rig.Views.push_back(view);
+  cwcli::ExposeOptions options;
+  const double scale = double(this->MaxRenderSize) / std::max(1, std::max(width, height));
+  options.Width = std::max(16, int(std::lround(width * std::min(1.0, scale))));
+  options.Height = std::max(16, int(std::lround(height * std::min(1.0, scale))));
+  this->Cancelled = std::make_shared<std::atomic<bool>>(false);
+  auto cancelled = this->Cancelled;
+  emit this->progress(
+    tr("Exposing %1: occlusion graph, view rays, inset solve, cut...").arg(targets.join(", ")));
+  this->Worker = std::make_unique<std::thread>(
+    [this, copy, rig, options, ids, targets, cancelled]()
+    {
+      auto solution = std::make_shared<Solution>();
+      QString error;
+      try
+      {
+        cwcli::ExposeSession session(copy, rig, options);
+        const cwcli::ExposeResult r = session.Expose(ids);
+        if (r.View < 0)
+        {
+          error = tr("No view exposes the targets.");
+        }
+        else
+        {
+          solution->Targets = targets;
+          solution->Cuts = r.Solution.Final.Cuts;
+          solution->Removed = r.Cut.Removed;
+          solution->Visibility = r.Visibility;
+        }
+      }
+      catch (const std::exception& e)
+      {
+        error = QString::fromStdString(e.what());
+      }
+      QMetaObject::invokeMethod(
+        this, [this, solution, error]() { this->solved(solution, error); }, Qt::QueuedConnection);
+    });
+  return true;
+}
+
+void qCwStudioExposer::cancel()
+{
+  if (this->Cancelled)
+  {
+    this->Cancelled->store(true);
+  }
+  if (this->Animating && this->Animation)
+  {
+    this->Animation->stop();
+    this->Animating = false;
+    this->Controller->endPreview();
+    emit this->finished(false);
+  }
+}
+
+void qCwStudioExposer::solved(std::shared_ptr<Solution> solution, const QString& error)
+{
+  if (this->Worker)
+  {
+    this->Worker->join();
+    this->Worker.reset();
+  }
+  if (this->Cancelled->load())
+  {
+    emit this->progress(tr("Expose cancelled; the cuts are unchanged"));
+    emit this->finished(false);
+    return;
+  }
+  const unsigned int n = this->Controller->partCount();
+  if (!error.isEmpty() || solution->Cuts.size() != n || solution->Removed.size() != n)
+  {
+    this->Controller->reportError(
+      tr("Expose failed"), error.isEmpty() ? tr("The solver returned no cuts.") : error);
+    emit this->finished(false);
+    return;
+  }
+  this->Result = solution;
+  this->Visibility = solution->Visibility;
+  this->From.assign(n, cw::PartCut());
+  for (unsigned int i = 0; i < n; ++i)
+  {
+    this->From[i] = this->Editor->cutOf(i);
+  }
+  if (this->AnimationMs <= 0)
+  {
+    this->apply();
+    return;
+  }
+  if (!this->Animation)
+  {
+    this->Animation = new QVariantAnimation(this);
+    this->Animation->setStartValue(0.0);
+    this->Animation->setEndValue(1.0);
+    this->Animation->setEasingCurve(QEasingCurve::InOutQuad);
+    connect(this->Animation, &QVariantAnimation::valueChanged, this,
+      [this](const QVariant& v)
+      {
+        if (this->Animating)
+        {
+          this->frame(v.toDouble());
+        }
+      });
+    connect(this->Animation, &QVariantAnimation::finished, this,
+      [this]()
+      {
+        if (this->Animating)
+        {
+          this->Animating = false;
+          this->apply();
+        }
+      });
+  }
+  this->Animation->setDuration(this->AnimationMs);
+  this->Animating = true;
+  emit this->progress(tr("Opening the cuts..."));
+  this->Animation->start();
+}
+
+void qCwStudioExposer::frame(double t)
+{
+  std::vector<std::pair<unsigned int, cw::PartCut>> cuts;
+  for (unsigned int i = 0; i < this->From.size(); ++i)
+  {
+    const cw::PartCut& to = this->Result->Cuts[i];
+    if ((this->From[i].Open || to.Open) && !to.Removed)
+    {
+      cuts.emplace_back(i, cw::InterpolateCut(this->From[i], to, t));
+    }
+  }
+  if (auto preview = this->Editor->previewModel(cuts, false))
+  {
+    this->Controller->showPreview(preview);
+  }
+}
+
+void qCwStudioExposer::apply()
+{
+  qCwStudioController* c = this->Controller;
+  qCwStudioDocument doc = c->document();
+  auto& steps = doc.Pipeline.Steps;
+  auto& hidden = doc.Pipeline.View.Hidden;
+  for (unsigned int i = 0; i < this->Result->Cuts.size(); ++i)
+  {
+    const std::string name = c->partName(i).toStdString();
+    const cw::PartCut& cut = this->Result->Cuts[i];
+    const int step = this->Editor->stepOf(i);
+    if (this->Result->Removed[i] || cut.Removed)
+    {
+      if (std::find(hidden.begin(), hidden.end(), name) == hidden.end())
+      {
+        hidden.push_back(name);
+      }
+      continue;
+    }
+    if (step >= 0)
+    {
+      qCwStudioCutEditor::writeCut(steps[size_t(step)], cut, true);
+    }
+    else if (cut.Open)
+    {
+      cw::PipelineStep s;
+      s.Type = "cut";
+      s.Parts = { name };
+      qCwStudioCutEditor::writeCut(s, cut, true);
+      steps.push_back(s);
+    }
+  }
+  doc.Pipeline.View.Targets.clear();
+  for (const QString& t : this->Result->Targets)
+  {
+    doc.Pipeline.View.Targets.push_back(t.toStdString());
+  }
+  doc.Pipeline.View.Style = "illustrative";
+  const bool ok = c->commitDocument(tr("Expose %1").arg(this->Result->Targets.join(", ")), doc);
+  if (!ok)
+  {
+    c->endPreview();
+  }
+  emit this->progress(ok ? tr("Exposed %1").arg(this->Result->Targets.join(", "))
+                         : tr("Expose: the cuts could not be applied"));
+  emit this->finished(ok);
+}

@@ -1,0 +1,73 @@
+// Expose in the studio (Li et al. 2007, section 7.2): the automatic cutaway of the checked
+// targets, from the view the user looks through. The CLI's controller (app/cutaway/cwExpose.h:
+// occlusion graph and view rays of the view, inset solve, exact cut with cut-loose parts
+// removed, verification and repair) runs on a worker thread over a deep copy of the model;
+// progress (its stages) and the result come back as queued calls, Cancel drops the result.
+// Then the cut parameters are animated from their current values to the solved ones
+// (cw::InterpolateCut, ~0.6 s, every frame re-cut on the interactive path) and committed as one
+// undoable edit: a "cut" step (volume "mapping") per cut part, removed parts hidden, the
+// targets set and drawn in the illustrative style (non-targets desaturated).
+#ifndef qCwStudioExposer_h
+#define qCwStudioExposer_h
+
+#include "cwCamera.h"
+#include "cwPartMapping.h"
+
+#include <QObject>
+#include <QStringList>
+
+#include <atomic>
+#include <memory>
+#include <thread>
+#include <vector>
+
+class QVariantAnimation;
+class qCwStudioController;
+class qCwStudioCutEditor;
+
+class qCwStudioExposer : public QObject
+{
+  Q_OBJECT
+public:
+  qCwStudioExposer(
+    qCwStudioController* controller, qCwStudioCutEditor* editor, QObject* parent = nullptr);
+  ~qCwStudioExposer() override;
+
+  bool isRunning() const { return this->Worker != nullptr || this->Animating; }
+  /// Animation length in milliseconds (0: no animation, the result at once). Default 600.
+  int AnimationMs = 600;
+  /// Renders of the solver are at most this many pixels on a side (the view's aspect).
+  int MaxRenderSize = 512;
+  /// The last solve: per target, the visibility ratio the verification render measured.
+  const std::vector<double>& lastVisibility() const { return this->Visibility; }
+
+public slots:
+  /// Exposes targets (part names; empty: the pipeline's view.targets) seen with camera at
+  /// width x height pixels. False (errorOccurred on the controller) when it cannot start.
+  bool start(
+    const cw::CameraParameters& camera, int width, int height, const QStringList& targets = {});
+  void cancel();
+
+signals:
+  void progress(const QString& stage);
+  /// ok: the cutaway was applied (one undo step); false: cancelled or failed.
+  void finished(bool ok);
+
+private:
+  struct Solution;
+  void solved(std::shared_ptr<Solution> solution, const QString& error);
+  void frame(double t);
+  void apply();
+
+  qCwStudioController* Controller;
+  qCwStudioCutEditor* Editor;
+  std::unique_ptr<std::thread> Worker;
+  std::shared_ptr<std::atomic<bool>> Cancelled;
+  std::shared_ptr<Solution> Result;
+  std::vector<cw::PartCut> From;
+  QVariantAnimation* Animation = nullptr;
+  bool Animating = false;
+  std::vector<double> Visibility;
+};
+
+#endif

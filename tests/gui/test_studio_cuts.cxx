@@ -1,0 +1,510 @@
+// GUI tests of direct manipulation and Expose in Cutaway Studio (issue 7; Li et al. 2007,
+// sections 7.1 and 7.2): the real main window under the private Xvfb, the Cut tool driven with
+// synthesized mouse events on the VTK widget, no sleeps. The expected cut ranges come from
+// the part's mapping (cw::PartMapping) at the surface points under the pressed and released
+// pixels, found by casting the view rays on the uncut part here. Screenshots go to
+// build/test-output/gui/. The short soak (60 random drags with undo/redo and an expose)
+// checks that memory does not grow after warm-up; tests/bench/soak_studio runs 1,000.
+#include "cwCamera.h"
+#include "cwDisplay.h"
+#include "cwIllustrationRenderer.h"
+#include "cwModelReader.h"
+#include "cwModelRenderer.h"
+#include "cwPartMapping.h"
+#include "cwRig.h"
+#include "cwRigModel.h"
+#include "cwTestUtil.h"
+#include "qCwStudioCutEditor.h"
+#include "qCwStudioExposer.h"
+#include "qCwStudioWindow.h"
+#include "studio_script.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QListWidget>
+#include <QPushButton>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QSurfaceFormat>
+#include <QTest>
+
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkCellLocator.h>
+#include <vtkGenericCell.h>
+#include <vtkOpenGLRenderWindow.h>
+
+#include <filesystem>
+#include <unistd.h>
+
+namespace
+{
+
+const std::string Knee = std::string(CUTAWAY_RESOURCES) + "/knee-sample/knee-sample.mrml";
+const std::string OutputDir = std::string(CUTAWAY_BINARY_DIR) + "/test-output/gui";
+const unsigned int Tibia = 15;
+const char* Acl = "Model_31_anterior_cruciate_ligament";
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool Sanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool Sanitized = true;
+#else
+constexpr bool Sanitized = false;
+#endif
+#else
+constexpr bool Sanitized = false;
+#endif
+
+void Screenshot(QWidget* w, const std::string& name)
+{
+  std::filesystem::create_directories(OutputDir);
+  QCoreApplication::processEvents();
+  EXPECT_TRUE(w->grab().save(QString::fromStdString(OutputDir + "/" + name + ".png")));
+}
+
+long DifferentPixels(vtkImageData* a, vtkImageData* b)
+{
+  int da[3], db[3];
+  a->GetDimensions(da);
+  b->GetDimensions(db);
+  if (da[0] != db[0] || da[1] != db[1])
+  {
+    return -1;
+  }
+  const auto* pa = static_cast<unsigned char*>(a->GetScalarPointer());
+  const auto* pb = static_cast<unsigned char*>(b->GetScalarPointer());
+  long n = 0;
+  for (long i = 0; i < long(da[0]) * da[1] * 3; i += 3)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      if (std::abs(int(pa[i + k]) - int(pb[i + k])) > 30)
+      {
+        ++n;
+        break;
+      }
+    }
+  }
+  return n;
+}
+
+/// A pixel of the view and the mapping parameters of the uncut part's surface under it.
+struct Sample
+{
+  int X = 0, Y = 0;
+  Eigen::Vector3d Parameters;
+  bool Shown = false; ///< the view draws the part there (a press there picks it)
+};
+
+class StudioCuts : public ::testing::Test
+{
+protected:
+  static void SetUpTestSuite()
+  {
+    std::filesystem::create_directories(OutputDir);
+    RigFile = OutputDir + "/knee-sample-cuts.rig.json";
+    cw::WriteRig(cw::RigModel(cw::ReadModel(Knee), Knee), RigFile);
+  }
+
+  void SetUp() override
+  {
+    this->Window = std::make_unique<qCwStudioWindow>();
+    this->Window->resize(1000, 700);
+    this->Window->show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(this->Window.get()));
+    QApplication::setActiveWindow(this->Window.get());
+    ASSERT_TRUE(this->Window->openFile(QString::fromStdString(Knee)));
+    ASSERT_TRUE(this->Window->openFile(QString::fromStdString(RigFile)));
+    QCoreApplication::processEvents();
+  }
+
+  void TearDown() override
+  {
+    this->Window->close();
+    this->Window.reset();
+    QCoreApplication::processEvents();
+  }
+
+  qCwStudioController* C() { return this->Window->controller(); }
+
+  /// Looks at the tibia along its frame's third axis (w is the depth, u runs up the screen).
+  void LookAlongTibiaW()
+  {
+    const cw::RigPart* p = nullptr;
+    for (const cw::RigPart& q : this->C()->rig()->Parts)
+    {
+      if (q.Name == "Model_96_tibia")
+      {
+        p = &q;
+      }
+    }
+    ASSERT_NE(p, nullptr);
+    ASSERT_TRUE(p->HasFrame);
+    Eigen::Vector3d o(p->Frame.Origin[0], p->Frame.Origin[1], p->Frame.Origin[2]);
+    Eigen::Vector3d c = o;
+    Eigen::Vector3d a[3];
+    double size = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+      a[k] =
+        Eigen::Vector3d(p->Frame.Axes[k][0], p->Frame.Axes[k][1], p->Frame.Axes[k][2]).normalized();
+      c += 0.5 * (p->Frame.ExtentMin[k] + p->Frame.ExtentMax[k]) * a[k];
+      size = std::max(size, p->Frame.ExtentMax[k] - p->Frame.ExtentMin[k]);
+    }
+    cw::CameraParameters cam;
+    const Eigen::Vector3d eye = c + 2.5 * size * a[2];
+    cam.Position = { { eye[0], eye[1], eye[2] } };
+    cam.FocalPoint = { { c[0], c[1], c[2] } };
+    cam.ViewUp = { { a[0][0], a[0][1], a[0][2] } };
+    cam.ViewAngle = 30;
+    this->C()->moveCamera(cam);
+    // The tibia alone (the other parts would hide it from here).
+    for (unsigned int i = 0; i < this->C()->partCount(); ++i)
+    {
+      if (i != Tibia)
+      {
+        this->C()->setPartVisible(i, false);
+      }
+    }
+    QCoreApplication::processEvents();
+    this->Mapping = cw::PartMapping(*p);
+  }
+
+  /// A cut step on the tibia with the given range (volume auto: the tibia is a box).
+  void CutTibia(double u0, double u1, double v0, double v1)
+  {
+    ASSERT_TRUE(this->C()->addStep("cut", -1, { "Model_96_tibia" }))
+      << this->C()->lastError().toStdString();
+    const int s = int(this->C()->pipeline().Steps.size()) - 1;
+    for (const auto& [name, x] : std::vector<std::pair<const char*, double>>{
+           { "u1", u1 }, { "u0", u0 }, { "v0", v0 }, { "v1", v1 } })
+    {
+      this->C()->setStepParameter(s, name, cw::PipelineValue::FromNumber(x));
+    }
+    QCoreApplication::processEvents();
+  }
+
+  /// Samples of the view over the uncut tibia (every 3rd pixel).
+  std::vector<Sample> TibiaSamples()
+  {
+    const int* size = this->Window->renderWindow()->GetSize();
+    cw::RenderOptions o;
+    o.Width = size[0];
+    o.Height = size[1];
+    this->Window->renderWindow()->Render();
+    cw::CameraParameters cam = this->C()->camera();
+    o.Camera = cam;
+    const cw::PartIdImage shown = cw::RenderPartIds(this->C()->shownModel(), o);
+    cw::RawPart raw;
+    raw.Name = "tibia";
+    raw.Mesh = cw::GetPartMesh(this->C()->sourceModel(), Tibia);
+    const cw::PartIdImage alone = cw::RenderPartIds(cw::BuildModel({ raw }), o);
+    vtkNew<vtkCellLocator> locator;
+    locator->SetDataSet(raw.Mesh);
+    locator->BuildLocator();
+    std::vector<Sample> out;
+    const int shownTibia = cw::FindPart(this->C()->shownModel(), "Model_96_tibia");
+    for (int y = 0; y < alone.Height; y += 3)
+    {
+      for (int x = 0; x < alone.Width; x += 3)
+      {
+        if (alone.At(x, y) != 0)
+        {
+          continue;
+        }
+        double origin[3], dir[3];
+        this->Window->viewRay(x, y, origin, dir);
+        double end[3], t, hit[3], pc[3];
+        for (int k = 0; k < 3; ++k)
+        {
+          end[k] = origin[k] + 1e5 * dir[k];
+        }
+        int sub;
+        vtkIdType cell;
+        vtkNew<vtkGenericCell> gc;
+        if (!locator->IntersectWithLine(origin, end, 0.0, t, hit, pc, sub, cell, gc))
+        {
+          continue;
+        }
+        Sample s;
+        s.X = x;
+        s.Y = y;
+        s.Parameters = this->Mapping.ToParameters(Eigen::Vector3d(hit[0], hit[1], hit[2]));
+        s.Shown = shown.At(x, y) == shownTibia;
+        out.push_back(s);
+      }
+    }
+    return out;
+  }
+
+  /// The sample nearest to (u, v) (shown only: a press must land on the drawn tibia).
+  static Sample Nearest(const std::vector<Sample>& samples, double u, double v, bool shown)
+  {
+    Sample best;
+    double d = 1e9;
+    for (const Sample& s : samples)
+    {
+      const double e = std::hypot(s.Parameters[0] - u, s.Parameters[1] - v);
+      if ((!shown || s.Shown) && e < d)
+      {
+        d = e;
+        best = s;
+      }
+    }
+    EXPECT_LT(d, 0.03) << "no tibia pixel near (" << u << ", " << v << ")";
+    return best;
+  }
+
+  QPoint ToQt(const Sample& s)
+  {
+    const qreal dpr = this->Window->view()->devicePixelRatioF();
+    const int h = this->Window->renderWindow()->GetSize()[1];
+    return QPoint(int(s.X / dpr), int((h - 1 - s.Y) / dpr));
+  }
+
+  /// Press, move in a few steps, release: the Cut tool's gesture with synthesized events.
+  void Drag(const Sample& from, const Sample& to, Qt::MouseButton button,
+    Qt::KeyboardModifiers mods = Qt::NoModifier)
+  {
+    QWidget* view = this->Window->view();
+    const QPoint a = this->ToQt(from), b = this->ToQt(to);
+    QTest::mousePress(view, button, mods, a);
+    for (int k = 1; k <= 4; ++k)
+    {
+      QTest::mouseMove(view, a + (b - a) * k / 4);
+    }
+    QTest::mouseRelease(view, button, mods, b);
+    QCoreApplication::processEvents();
+  }
+
+  /// Pixels of part (source index) in the ID render of what the view shows.
+  long PartPixels(const std::string& name)
+  {
+    const int* size = this->Window->renderWindow()->GetSize();
+    cw::RenderOptions o;
+    o.Width = size[0];
+    o.Height = size[1];
+    o.Camera = this->C()->camera();
+    const cw::PartIdImage ids = cw::RenderPartIds(this->C()->shownModel(), o);
+    const int id = cw::FindPart(this->C()->shownModel(), name);
+    return long(std::count(ids.Ids.begin(), ids.Ids.end(), id));
+  }
+
+  cw::PartCut Cut() { return this->Window->cutEditor()->cutOf(Tibia); }
+
+  static std::string RigFile;
+  std::unique_ptr<qCwStudioWindow> Window;
+  cw::PartMapping Mapping;
+};
+
+std::string StudioCuts::RigFile;
+
+} // namespace
+
+TEST_F(StudioCuts, LeftDragSnapsTheNearestFaceToTheSurfaceUnderTheMouse)
+{
+  this->LookAlongTibiaW();
+  this->CutTibia(0.0, 0.5, 0.2, 0.8);
+  this->Window->cutToolAction()->setChecked(true);
+  const auto samples = this->TibiaSamples();
+  ASSERT_GT(samples.size(), 200u);
+  // Pressed just above the cut's upper u face (u1 = 0.5), dragged up to u = 0.8: u1 follows.
+  const Sample a = Nearest(samples, 0.56, 0.5, true);
+  const Sample b = Nearest(samples, 0.8, 0.5, false);
+  const long before = this->PartPixels("Model_96_tibia");
+  const auto image = this->Window->grabView();
+  const int undoBefore = this->C()->undoStack()->count();
+  this->Drag(a, b, Qt::LeftButton, Qt::ControlModifier);
+  const cw::PartCut cut = this->Cut();
+  EXPECT_NEAR(cut.Range.U1, b.Parameters[0], 0.02);
+  EXPECT_DOUBLE_EQ(cut.Range.U0, 0.0);
+  EXPECT_DOUBLE_EQ(cut.Range.V0, 0.2) << "Ctrl: one parameter only";
+  EXPECT_DOUBLE_EQ(cut.Range.V1, 0.8) << "Ctrl: one parameter only";
+  EXPECT_EQ(this->C()->undoStack()->count(), undoBefore + 1) << "one undo step per drag";
+  const long after = this->PartPixels("Model_96_tibia");
+  EXPECT_LT(after, before - 500) << "the tibia lost pixels: " << before << " -> " << after;
+  Screenshot(this->Window.get(), "20-cut-dragged");
+  // Undo: the exact parameters and the same picture.
+  const cw::PipelineStep step = this->C()->pipeline().Steps.back();
+  this->C()->undoStack()->undo();
+  QCoreApplication::processEvents();
+  const cw::PartCut undone = this->Cut();
+  EXPECT_EQ(undone.Range.U1, 0.5);
+  EXPECT_EQ(undone.Range.V0, 0.2);
+  EXPECT_EQ(undone.Range.V1, 0.8);
+  EXPECT_EQ(DifferentPixels(image, this->Window->grabView()), 0);
+  this->C()->undoStack()->redo();
+  EXPECT_TRUE(this->C()->pipeline().Steps.back() == step);
+}
+
+TEST_F(StudioCuts, FreeLeftDragAlsoGrowsTheOtherScreenParameter)
+{
+  this->LookAlongTibiaW();
+  this->CutTibia(0.0, 0.5, 0.2, 0.6);
+  this->Window->cutToolAction()->setChecked(true);
+  const auto samples = this->TibiaSamples();
+  const Sample a = Nearest(samples, 0.56, 0.4, true);
+  // The surface point of largest v a little higher up (the tibia tapers; v1 is 0.6 now).
+  Sample b;
+  b.Parameters.setZero();
+  for (const Sample& s : samples)
+  {
+    if (s.Parameters[0] > 0.7 && s.Parameters[0] < 0.8 && s.Parameters[1] > b.Parameters[1])
+    {
+      b = s;
+    }
+  }
+  ASSERT_GT(b.Parameters[1], 0.7);
+  this->Drag(a, b, Qt::LeftButton);
+  const cw::PartCut cut = this->Cut();
+  EXPECT_NEAR(cut.Range.U1, b.Parameters[0], 0.02);
+  EXPECT_NEAR(cut.Range.V1, b.Parameters[1], 0.02) << "v grew to hold the point";
+  EXPECT_DOUBLE_EQ(cut.Range.V0, 0.2);
+  EXPECT_DOUBLE_EQ(cut.Range.W0, 0.0);
+  EXPECT_DOUBLE_EQ(cut.Range.W1, 1.0) << "the depth parameter is left alone";
+}
+
+TEST_F(StudioCuts, MiddleDragSlidesTheRangeKeepingItsWidths)
+{
+  this->LookAlongTibiaW();
+  this->CutTibia(0.1, 0.5, 0.2, 0.6);
+  this->Window->cutToolAction()->setChecked(true);
+  const auto samples = this->TibiaSamples();
+  const Sample a = Nearest(samples, 0.6, 0.4, true);
+  const Sample b = Nearest(samples, 0.75, 0.5, false);
+  const auto image = this->Window->grabView();
+  this->Drag(a, b, Qt::MiddleButton);
+  const cw::PartCut cut = this->Cut();
+  EXPECT_NEAR(cut.Range.U1 - cut.Range.U0, 0.4, 1e-9);
+  EXPECT_NEAR(cut.Range.V1 - cut.Range.V0, 0.4, 1e-9);
+  EXPECT_NEAR(cut.Range.U0, 0.1 + (b.Parameters[0] - a.Parameters[0]), 0.02);
+  EXPECT_NEAR(cut.Range.V0, 0.2 + (b.Parameters[1] - a.Parameters[1]), 0.02);
+  EXPECT_GT(DifferentPixels(image, this->Window->grabView()), 300);
+  // A click (no drag) closes the cut; another opens it to the same range again.
+  this->Window->cutToolAction()->setChecked(true);
+  const auto samples2 = this->TibiaSamples();
+  const Sample c = Nearest(samples2, 0.8, 0.5, true);
+  QTest::mouseClick(this->Window->view(), Qt::LeftButton, Qt::NoModifier, this->ToQt(c));
+  EXPECT_FALSE(this->Cut().Open);
+  QTest::mouseClick(this->Window->view(), Qt::LeftButton, Qt::NoModifier, this->ToQt(c));
+  EXPECT_TRUE(this->Cut().Open);
+  EXPECT_NEAR(this->Cut().Range.U0, cut.Range.U0, 1e-9);
+}
+
+TEST_F(StudioCuts, WithoutTheCutToolADragMovesTheCamera)
+{
+  this->LookAlongTibiaW();
+  this->CutTibia(0.0, 0.5, 0.2, 0.8);
+  const auto samples = this->TibiaSamples();
+  const Sample a = Nearest(samples, 0.6, 0.5, true);
+  const Sample b = Nearest(samples, 0.8, 0.5, false);
+  const auto position = this->C()->camera().Position;
+  this->Drag(a, b, Qt::LeftButton);
+  EXPECT_EQ(this->Cut().Range.U1, 0.5);
+  this->Window->interactionEnded();
+  EXPECT_NE(this->C()->camera().Position, position);
+}
+
+TEST_F(StudioCuts, ExposeRevealsTheTargetAndUndoReturnsToTheUncutModel)
+{
+  if (Sanitized)
+  {
+    GTEST_SKIP() << "exact cuts and the solver unoptimized take minutes under ASan";
+  }
+  this->C()->moveCamera(
+    cw::ReadCamera(std::string(CUTAWAY_RESOURCES) + "/knee-sample/anterolateral.camera.json"));
+  ASSERT_TRUE(this->C()->setTargets({ Acl }));
+  QCoreApplication::processEvents();
+  const auto uncut = this->Window->grabView();
+  const int undoBefore = this->C()->undoStack()->count();
+  QSignalSpy done(this->Window->exposer(), &qCwStudioExposer::finished);
+  QTest::mouseClick(this->Window->exposeButton(), Qt::LeftButton);
+  EXPECT_FALSE(this->Window->exposeButton()->isEnabled()) << "busy while it runs";
+  ASSERT_TRUE(done.wait(120000));
+  ASSERT_TRUE(done.takeFirst().at(0).toBool()) << this->C()->lastError().toStdString();
+  EXPECT_EQ(this->C()->undoStack()->count(), undoBefore + 1) << "one undo step";
+  EXPECT_FALSE(this->C()->pipeline().Steps.empty());
+  EXPECT_EQ(this->C()->pipeline().View.Style, "illustrative");
+  // The target's visibility in the view's own render: its pixels among all parts over its
+  // pixels drawn alone.
+  const int* size = this->Window->renderWindow()->GetSize();
+  cw::RenderOptions o;
+  o.Width = size[0];
+  o.Height = size[1];
+  o.Camera = this->C()->camera();
+  const long shown = this->PartPixels(Acl);
+  cw::RawPart raw;
+  raw.Name = Acl;
+  raw.Mesh =
+    cw::GetPartMesh(this->C()->processedModel(), cw::FindPart(this->C()->processedModel(), Acl));
+  const cw::PartIdImage alone = cw::RenderPartIds(cw::BuildModel({ raw }), o);
+  const long all = long(std::count(alone.Ids.begin(), alone.Ids.end(), 0));
+  ASSERT_GT(all, 100);
+  EXPECT_GE(double(shown) / double(all), 0.9) << shown << " of " << all << " pixels";
+  Screenshot(this->Window.get(), "21-exposed");
+  this->C()->undoStack()->undo();
+  QCoreApplication::processEvents();
+  EXPECT_TRUE(this->C()->pipeline().Steps.empty());
+  EXPECT_TRUE(this->C()->pipeline().View.Hidden.empty());
+  EXPECT_EQ(this->C()->pipeline().View.Style, "plain");
+  EXPECT_LT(DifferentPixels(uncut, this->Window->grabView()), 50);
+}
+
+TEST_F(StudioCuts, ShortSoakKeepsMemoryFlat)
+{
+  if (Sanitized)
+  {
+    GTEST_SKIP() << "memory figures mean nothing under ASan";
+  }
+  this->C()->moveCamera(
+    cw::ReadCamera(std::string(CUTAWAY_RESOURCES) + "/knee-sample/anterolateral.camera.json"));
+  cwstudio::SoakOptions options;
+  options.Drags = 60;
+  options.ExposeEvery = 1000; // the expose test covers it; drags, undo and redo here
+  options.SampleEvery = 10;
+  options.WarmUp = 20;
+  const cwstudio::SoakReport r = cwstudio::RunSoak(this->Window.get(), options);
+  ASSERT_TRUE(r.Error.empty()) << r.Error;
+  EXPECT_GE(r.Drags, 50) << "drags that changed a cut";
+  EXPECT_LE(r.PeakAfterWarmUp, 1.10 * r.AfterWarmUp)
+    << "RSS after warm-up " << r.AfterWarmUp << " kB, peak " << r.PeakAfterWarmUp << " kB";
+  std::cout << "soak: start " << r.Start << " kB, after warm-up " << r.AfterWarmUp << " kB, peak "
+            << r.PeakAfterWarmUp << " kB, end " << r.End << " kB\n";
+}
+
+int main(int argc, char** argv)
+{
+  ::testing::InitGoogleTest(&argc, argv);
+  bool listing = false;
+  for (int i = 1; i < argc; ++i)
+  {
+    listing = listing || std::string(argv[i]).rfind("--gtest_list_tests", 0) == 0;
+  }
+  if (listing)
+  {
+    return RUN_ALL_TESTS();
+  }
+  const std::string why = cw::EnsureDisplay();
+  if (!why.empty())
+  {
+    std::cerr << "test_studio_cuts: " << why << "\n";
+    return 1;
+  }
+  cw::UseSoftwareRendering();
+  vtkOpenGLRenderWindow::SetGlobalMaximumNumberOfMultiSamples(0);
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  const std::string settings =
+    std::string(CUTAWAY_BINARY_DIR) + "/test-tmp/gui-cuts-settings-" + std::to_string(::getpid());
+  QSettings::setDefaultFormat(QSettings::IniFormat);
+  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, QString::fromStdString(settings));
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("CutawayTest");
+  QApplication::setApplicationName("StudioCutsGuiTest");
+  QSettings().clear();
+  const int result = RUN_ALL_TESTS();
+  std::error_code ec;
+  std::filesystem::remove_all(settings, ec);
+  return result;
+}
