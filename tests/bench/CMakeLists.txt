@@ -54,6 +54,14 @@ if(TARGET cwstudio)
     CUTAWAY_SHARED_DATA="${CUTAWAY_SHARED_DATA}"
     CUTAWAY_BINARY_DIR="${CMAKE_BINARY_DIR}")
   vtk_module_autoinit(TARGETS bench_studio MODULES ${VTK_LIBRARIES})
+  # The GUI soak (issue 11): 1,000 random cut drags, undo/redo, exposes; RSS curve. Not in ctest.
+  add_executable(soak_studio soak_studio.cxx)
+  target_link_libraries(soak_studio PRIVATE cwstudio cwrigging Qt5::Test)
+  target_include_directories(soak_studio PRIVATE ${CUTAWAY_TESTS_DIR}/gui)
+  target_compile_definitions(soak_studio PRIVATE
+    CUTAWAY_RESOURCES="${PROJECT_SOURCE_DIR}/resources"
+    CUTAWAY_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  vtk_module_autoinit(TARGETS soak_studio MODULES ${VTK_LIBRARIES})
 endif()
 # Occlusion graph of one view and the solve after it, 512x512 on llvmpipe (issue 5: <= 2 s and
 # <= 1 s): build/tests/bench/bench_expose

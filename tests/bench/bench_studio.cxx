@@ -5,9 +5,14 @@
 //  - OrbitFrame: one frame of a camera drag (rotate 2 degrees, render) in the plain and the
 //    illustrative style, at the window's view size;
 //  - HideUndo: hide a part and undo it (two scene rebuilds through the controller);
-//  - CutEdit: the tibia's exact cut re-run at a new parameter, rebuilt and drawn.
+//  - CutEdit: the tibia's exact cut re-run at a new parameter, rebuilt and drawn;
+//  - DragFrame: one frame of a Cut-tool drag of the tibia's cut (issue 7 goal <= 50 ms on the
+//    knee atlas): the interactive re-cut of the dragged part and the preview model
+//    (counter recut_ms), then the scene rebuilt from the actor cache and drawn (render_ms).
 // Run: build/tests/bench/bench_studio
 #include "cwDisplay.h"
+#include "cwIllustrationRenderer.h"
+#include "qCwStudioCutEditor.h"
 #include "qCwStudioWindow.h"
 
 #include <QApplication>
@@ -20,6 +25,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <array>
+#include <chrono>
 #include <iostream>
 #include <memory>
 
@@ -137,6 +144,86 @@ void CutEdit(benchmark::State& state)
   }
 }
 BENCHMARK(CutEdit)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+/// A frame of dragging the tibia's cut face with the Cut tool: the editor's move() (re-cut on
+/// the interactive path, preview model) and the redraw, timed apart.
+void DragFrame(benchmark::State& state, const std::string& path)
+{
+  qCwStudioWindow* w = Window();
+  qCwStudioController* c = w->controller();
+  if (!w->openFile(QString::fromStdString(path)))
+  {
+    state.SkipWithError("cannot open (../shared/data absent?)");
+    return;
+  }
+  c->startAutoRig();
+  while (c->isRigging())
+  {
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+  }
+  const int tibia = cw::FindPart(c->sourceModel(), "Model_96_tibia");
+  if (!c->rig() || tibia < 0 || !c->addStep("cut", -1, { "Model_96_tibia" }) ||
+    !c->setStepParameter(0, "u1", cw::PipelineValue::FromNumber(0.4)))
+  {
+    state.SkipWithError(c->lastError().toStdString().c_str());
+    return;
+  }
+  QCoreApplication::processEvents();
+  // Tibia pixels of the view, from its ID render: press on one, drag over the others.
+  const int* size = w->renderWindow()->GetSize();
+  cw::RenderOptions o;
+  o.Width = size[0];
+  o.Height = size[1];
+  o.Camera = c->camera();
+  const cw::PartIdImage ids = cw::RenderPartIds(c->shownModel(), o);
+  const int shown = cw::FindPart(c->shownModel(), "Model_96_tibia");
+  std::vector<std::array<double, 6>> rays;
+  for (int y = 0; y < ids.Height; y += 4)
+  {
+    for (int x = 0; x < ids.Width; x += 4)
+    {
+      if (ids.At(x, y) == shown)
+      {
+        std::array<double, 6> r;
+        w->viewRay(x, y, r.data(), r.data() + 3);
+        rays.push_back(r);
+      }
+    }
+  }
+  qCwStudioCutEditor* e = w->cutEditor();
+  auto ray = [&rays](size_t k, int j)
+  {
+    const auto& r = rays[k % rays.size()];
+    return Eigen::Vector3d(r[j], r[j + 1], r[j + 2]);
+  };
+  if (rays.empty() ||
+    !e->begin(unsigned(tibia), ray(rays.size() / 2, 0), ray(rays.size() / 2, 3),
+      qCwStudioCutEditor::Gesture::Resize, false))
+  {
+    state.SkipWithError("no tibia under the mouse");
+    return;
+  }
+  double recut = 0, render = 0;
+  size_t k = 0;
+  for (auto _ : state)
+  {
+    k += 7;
+    const auto t0 = std::chrono::steady_clock::now();
+    // Re-cut and preview model, then (sceneChanged) the scene rebuilt and drawn.
+    e->move(ray(k, 0), ray(k, 3));
+    w->renderWindow()->WaitForCompletion();
+    const double all = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    recut += e->lastRecutSeconds();
+    render += all - e->lastRecutSeconds();
+  }
+  e->cancel();
+  state.counters["recut_ms"] = 1e3 * recut / double(state.iterations());
+  state.counters["render_ms"] = 1e3 * render / double(state.iterations());
+  state.counters["tibia_triangles"] =
+    double(cw::GetPartMesh(c->sourceModel(), unsigned(tibia))->GetNumberOfCells());
+}
+BENCHMARK_CAPTURE(DragFrame, Knee, Knee)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK_CAPTURE(DragFrame, KneeAtlas, Atlas)->Unit(benchmark::kMillisecond)->Iterations(20);
 
 } // namespace
 

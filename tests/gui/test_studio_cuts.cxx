@@ -5,6 +5,7 @@
 // pixels, found by casting the view rays on the uncut part here. Screenshots go to
 // build/test-output/gui/. The short soak (60 random drags with undo/redo and an expose)
 // checks that memory does not grow after warm-up; tests/bench/soak_studio runs 1,000.
+// (The short soak: 20 drags.)
 #include "cwCamera.h"
 #include "cwDisplay.h"
 #include "cwIllustrationRenderer.h"
@@ -461,13 +462,13 @@ TEST_F(StudioCuts, ShortSoakKeepsMemoryFlat)
   this->C()->moveCamera(
     cw::ReadCamera(std::string(CUTAWAY_RESOURCES) + "/knee-sample/anterolateral.camera.json"));
   cwstudio::SoakOptions options;
-  options.Drags = 60;
-  options.ExposeEvery = 1000; // the expose test covers it; drags, undo and redo here
-  options.SampleEvery = 10;
-  options.WarmUp = 20;
+  options.Drags = 20;      // ~10 s; tests/bench/soak_studio runs 1,000 with exposes
+  options.ExposeEvery = 0; // the expose test covers it; drags, undo and redo here
+  options.SampleEvery = 2;
+  options.WarmUp = 6;
   const cwstudio::SoakReport r = cwstudio::RunSoak(this->Window.get(), options);
   ASSERT_TRUE(r.Error.empty()) << r.Error;
-  EXPECT_GE(r.Drags, 50) << "drags that changed a cut";
+  EXPECT_GE(r.Drags, 15) << "drags that changed a cut";
   EXPECT_LE(r.PeakAfterWarmUp, 1.10 * r.AfterWarmUp)
     << "RSS after warm-up " << r.AfterWarmUp << " kB, peak " << r.PeakAfterWarmUp << " kB";
   std::cout << "soak: start " << r.Start << " kB, after warm-up " << r.AfterWarmUp << " kB, peak "
