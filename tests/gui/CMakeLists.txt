@@ -21,4 +21,9 @@ target_compile_definitions(test_studio_cuts PRIVATE
   CUTAWAY_BINARY_DIR="${CMAKE_BINARY_DIR}"
   CUTAWAY_SHARED_DATA="${CUTAWAY_SHARED_DATA}")
 vtk_module_autoinit(TARGETS test_studio_cuts MODULES ${VTK_LIBRARIES})
-gtest_discover_tests(test_studio_cuts DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui TIMEOUT 300)
+# The atlas test (StudioCutsAtlas.*) is labelled shared (skipped without ../shared data, and
+# under the sanitizers).
+gtest_discover_tests(test_studio_cuts DISCOVERY_TIMEOUT 60 TEST_FILTER "StudioCuts.*"
+  PROPERTIES LABELS gui TIMEOUT 300)
+gtest_discover_tests(test_studio_cuts DISCOVERY_TIMEOUT 60 TEST_FILTER "StudioCutsAtlas.*"
+  TEST_SUFFIX .shared PROPERTIES LABELS shared TIMEOUT 1500)

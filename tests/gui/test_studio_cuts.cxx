@@ -36,6 +36,7 @@
 #include <vtkOpenGLRenderWindow.h>
 
 #include <filesystem>
+#include <map>
 #include <unistd.h>
 
 namespace
@@ -473,6 +474,90 @@ TEST_F(StudioCuts, ShortSoakKeepsMemoryFlat)
     << "RSS after warm-up " << r.AfterWarmUp << " kB, peak " << r.PeakAfterWarmUp << " kB";
   std::cout << "soak: start " << r.Start << " kB, after warm-up " << r.AfterWarmUp << " kB, peak "
             << r.PeakAfterWarmUp << " kB, end " << r.End << " kB\n";
+}
+
+// Issue 7's done-when list on the real SPL knee atlas (47 parts, 2.1 M triangles; ../shared
+// data, label shared): open, auto-rig, expose the ACL, drag a cut the expose made, undo.
+TEST(StudioCutsAtlas, OpenRigExposeDragUndo)
+{
+  CW_REQUIRE_SHARED(atlas, "knee-atlas/KneeAtlas-2015Sept-Slicer4-4Version.mrml");
+  auto w = std::make_unique<qCwStudioWindow>();
+  w->resize(1000, 700);
+  w->show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(w.get()));
+  qCwStudioController* c = w->controller();
+  ASSERT_TRUE(w->openFile(QString::fromStdString(atlas))) << c->lastError().toStdString();
+  c->moveCamera(
+    cw::ReadCamera(std::string(CUTAWAY_RESOURCES) + "/knee-sample/anterolateral.camera.json"));
+  Screenshot(w.get(), "30-atlas-open");
+  c->startAutoRig();
+  QElapsedTimer t;
+  t.start();
+  while (c->isRigging() && t.elapsed() < 600000)
+  {
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
+  }
+  ASSERT_TRUE(c->rig().has_value()) << c->lastError().toStdString();
+  Screenshot(w.get(), "31-atlas-rigged");
+  ASSERT_TRUE(c->setTargets({ Acl }));
+  QSignalSpy done(w->exposer(), &qCwStudioExposer::finished);
+  ASSERT_TRUE(w->exposeTargets());
+  ASSERT_TRUE(done.wait(600000));
+  ASSERT_TRUE(done.takeFirst().at(0).toBool()) << c->lastError().toStdString();
+  Screenshot(w.get(), "32-atlas-exposed");
+  ASSERT_FALSE(w->exposer()->lastVisibility().empty());
+  EXPECT_GE(w->exposer()->lastVisibility()[0], 0.9);
+  // Drag the cut of a part the expose cut, where the view draws it.
+  const int* size = w->renderWindow()->GetSize();
+  cw::RenderOptions o;
+  o.Width = size[0];
+  o.Height = size[1];
+  o.Camera = c->camera();
+  const cw::PartIdImage ids = cw::RenderPartIds(c->shownModel(), o);
+  std::map<int, std::vector<std::pair<int, int>>> pixels;
+  for (int y = 0; y < ids.Height; y += 2)
+  {
+    for (int x = 0; x < ids.Width; x += 2)
+    {
+      const int id = ids.At(x, y);
+      const int part =
+        id < 0 ? -1 : cw::FindPart(c->sourceModel(), cw::GetPartName(c->shownModel(), id));
+      if (part >= 0 && w->cutEditor()->stepOf(unsigned(part)) >= 0 && c->partName(part) != Acl)
+      {
+        pixels[part].emplace_back(x, y);
+      }
+    }
+  }
+  ASSERT_FALSE(pixels.empty());
+  const auto largest = std::max_element(pixels.begin(), pixels.end(),
+    [](const auto& a, const auto& b) { return a.second.size() < b.second.size(); });
+  const unsigned int part = unsigned(largest->first);
+  const auto [x, y] = largest->second[largest->second.size() / 2];
+  const cw::PipelineStep before = c->pipeline().Steps[size_t(w->cutEditor()->stepOf(part))];
+  const auto image = w->grabView();
+  const int undo = c->undoStack()->count();
+  w->cutToolAction()->setChecked(true);
+  const qreal dpr = w->view()->devicePixelRatioF();
+  const QPoint a(int(x / dpr), int((ids.Height - 1 - y) / dpr));
+  QTest::mousePress(w->view(), Qt::LeftButton, Qt::NoModifier, a);
+  for (int k = 1; k <= 5; ++k)
+  {
+    QTest::mouseMove(w->view(), a + QPoint(12 * k, 8 * k));
+  }
+  QTest::mouseRelease(w->view(), Qt::LeftButton, Qt::NoModifier, a + QPoint(60, 40));
+  QCoreApplication::processEvents();
+  EXPECT_EQ(c->undoStack()->count(), undo + 1) << c->partName(part).toStdString();
+  EXPECT_FALSE(c->pipeline().Steps[size_t(w->cutEditor()->stepOf(part))] == before);
+  Screenshot(w.get(), "33-atlas-dragged");
+  c->undoStack()->undo();
+  QCoreApplication::processEvents();
+  EXPECT_TRUE(c->pipeline().Steps[size_t(w->cutEditor()->stepOf(part))] == before);
+  EXPECT_EQ(DifferentPixels(image, w->grabView()), 0);
+  c->undoStack()->undo(); // the expose
+  QCoreApplication::processEvents();
+  EXPECT_TRUE(c->pipeline().Steps.empty());
+  Screenshot(w.get(), "34-atlas-undone");
+  w->close();
 }
 
 int main(int argc, char** argv)

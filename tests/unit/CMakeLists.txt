@@ -15,7 +15,7 @@ cw_add_gtest(test_cut_export SOURCES test_cut_export.cxx LIBS cwio VTK::FiltersS
 cw_add_gtest(test_alignment SOURCES test_alignment.cxx LIBS cwalignment LABELS unit)
 cw_add_gtest(test_join SOURCES test_join.cxx LIBS cwattach CGAL::CGAL LABELS unit)
 cw_add_gtest(test_alignment_shared SOURCES test_alignment_shared.cxx LIBS cwalignment cwio LABELS shared)
-cw_add_gtest(test_pipeline SOURCES test_pipeline.cxx LIBS cwpipeline cwio VTK::FiltersSources VTK::FiltersCore LABELS unit) # issue 7
+cw_add_gtest(test_pipeline SOURCES test_pipeline.cxx LIBS cwpipeline cwinset cwio VTK::FiltersSources VTK::FiltersCore LABELS unit) # issue 7
 cw_add_gtest(test_limits SOURCES test_limits.cxx LIBS cwcutting cwrigging cwshapesearch cwio LABELS unit)
 cw_add_gtest(test_occlusion SOURCES test_occlusion.cxx LIBS cwocclusion LABELS unit)
 cw_add_gtest(test_inset SOURCES test_inset.cxx LIBS cwinset LABELS unit)

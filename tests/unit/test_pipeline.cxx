@@ -3,6 +3,7 @@
 // on shapes with known answers (a sphere, a cube).
 #include "cwFilterRegistry.h"
 #include "cwModel.h"
+#include "cwPartMapping.h"
 #include "cwPipeline.h"
 #include "cwTestUtil.h"
 
@@ -395,4 +396,54 @@ TEST(FilterRegistry, ShownModelHidesAndRecolours)
   // The source model keeps its colour.
   ASSERT_TRUE(cw::GetPartColor(model, 2, rgb));
   EXPECT_EQ(rgb[0], 0.2);
+}
+
+// The cut step's "mapping" volume is the inset solver's (cw::PartMapping), so an automatic
+// cutaway saved as cut steps (the studio's Expose) cuts what the solver planned.
+TEST(PipelineCut, MappingVolumeIsThePartMappingsVolume)
+{
+  cw::RigPart box;
+  box.Name = "box";
+  box.Type = cw::PartType::Box;
+  box.HasFrame = true;
+  box.Frame.Origin = { { 1, 2, 3 } };
+  box.Frame.Axes = { { { { 1, 0, 0 } }, { { 0, 1, 0 } }, { { 0, 0, 1 } } } };
+  box.Frame.ExtentMin = { { -1, -2, -3 } };
+  box.Frame.ExtentMax = { { 1, 2, 3 } };
+  cw::ParameterValues v;
+  v["volume"] = cw::PipelineValue::FromString("mapping");
+  v["u0"] = cw::PipelineValue::FromNumber(0.25);
+  v["u1"] = cw::PipelineValue::FromNumber(0.75);
+  v["v0"] = cw::PipelineValue::FromNumber(0.0);
+  v["v1"] = cw::PipelineValue::FromNumber(0.5);
+  bool closed = true;
+  const cw::CuttingVolume a = cw::CutStepVolume(v, box, &closed);
+  EXPECT_FALSE(closed);
+  cw::PartCut cut;
+  cut.Open = true;
+  cut.Range.U0 = 0.25;
+  cut.Range.U1 = 0.75;
+  cut.Range.V1 = 0.5;
+  const cw::CuttingVolume b = cw::PartMapping(box).Volume(cut);
+  ASSERT_TRUE(a.IsValid());
+  ASSERT_EQ(a.Mesh.Points.size(), b.Mesh.Points.size());
+  for (size_t k = 0; k < a.Mesh.Points.size(); ++k)
+  {
+    EXPECT_LT((a.Mesh.Points[k] - b.Mesh.Points[k]).norm(), 1e-12);
+  }
+  // x in [0, 1] along u (extent -1..1 about x = 1: u 0.25..0.75 is x 0.5..1.5).
+  double lo = 1e9, hi = -1e9;
+  for (const auto& p : a.Mesh.Points)
+  {
+    lo = std::min(lo, p.x());
+    hi = std::max(hi, p.x());
+  }
+  EXPECT_NEAR(lo, 0.5, 1e-9);
+  EXPECT_NEAR(hi, 1.5, 1e-9);
+  // An empty range is a closed cut; a reversed one is refused with the reason.
+  v["u1"] = cw::PipelineValue::FromNumber(0.25);
+  EXPECT_FALSE(cw::CutStepVolume(v, box, &closed).IsValid());
+  EXPECT_TRUE(closed);
+  v["u1"] = cw::PipelineValue::FromNumber(0.1);
+  EXPECT_THROW(cw::CutStepVolume(v, box), std::runtime_error);
 }
