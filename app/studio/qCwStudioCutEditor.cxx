@@ -458,7 +458,34 @@ bool qCwStudioCutEditor::move(const Eigen::Vector3d& origin, const Eigen::Vector
   cut.Open = r.U0 < r.U1 && r.V0 < r.V1 && r.W0 < r.W1;
   this->Current = cut;
   const auto t0 = std::chrono::steady_clock::now();
-  const auto preview = this->previewModel({ { unsigned(this->Part), cut } }, true);
+  std::vector<std::pair<unsigned int, cw::PartCut>> cuts{ { unsigned(this->Part), cut } };
+  this->Propagated.clear();
+  const unsigned int n = this->Controller->partCount();
+  if (this->Problem && this->Problem->Mappings.size() == n)
+  {
+    cw::CutawayState state;
+    for (unsigned int i = 0; i < n; ++i)
+    {
+      state.Cuts.push_back(this->cutOf(i));
+    }
+    const cw::CutawayState before = state;
+    cw::PropagateInsets(*this->Problem, state, this->Part, cut);
+    for (unsigned int i = 0; i < n; ++i)
+    {
+      const cw::PartCut &a = before.Cuts[i], &b = state.Cuts[i];
+      const bool same = a.Open == b.Open && a.Removed == b.Removed &&
+        (!a.Open ||
+          (a.Range.U0 == b.Range.U0 && a.Range.U1 == b.Range.U1 && a.Range.V0 == b.Range.V0 &&
+            a.Range.V1 == b.Range.V1 && a.Range.W0 == b.Range.W0 && a.Range.W1 == b.Range.W1 &&
+            a.Phase == b.Phase));
+      if (int(i) != this->Part && !same && !b.Removed && this->rigPart(i))
+      {
+        this->Propagated[i] = b;
+        cuts.emplace_back(i, b);
+      }
+    }
+  }
+  const auto preview = this->previewModel(cuts, true);
   this->RecutSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!preview)
   {
@@ -485,7 +512,25 @@ bool qCwStudioCutEditor::end()
   cw::PipelineStep& s = doc.Pipeline.Steps[size_t(step)];
   const cw::PipelineStep before = s;
   writeCut(s, cut, false);
-  if (s == before)
+  const bool moved = !(s == before);
+  for (const auto& [i, c] : this->Propagated)
+  {
+    const int k = this->stepOf(i);
+    if (k >= 0)
+    {
+      writeCut(doc.Pipeline.Steps[size_t(k)], c, true);
+    }
+    else if (c.Open)
+    {
+      cw::PipelineStep added;
+      added.Type = "cut";
+      added.Parts = { this->Controller->partName(i).toStdString() };
+      writeCut(added, c, true);
+      doc.Pipeline.Steps.push_back(added);
+    }
+  }
+  this->Propagated.clear();
+  if (!moved)
   {
     this->Controller->endPreview();
     return false;
@@ -497,6 +542,7 @@ bool qCwStudioCutEditor::end()
 
 void qCwStudioCutEditor::cancel()
 {
+  this->Propagated.clear();
   if (this->Part >= 0)
   {
     this->Part = -1;
@@ -530,7 +576,7 @@ vtkPolyData* qCwStudioCutEditor::recut(unsigned int part, const cw::PartCut& cut
     return input;
   }
   cw::CuttingVolume volume;
-  if (stepVolume && step >= 0)
+  if (stepVolume && step >= 0 && !this->Propagated.count(part))
   {
     cw::PipelineStep s = this->Controller->pipeline().Steps[size_t(step)];
     writeCut(s, cut, false);

@@ -21,6 +21,7 @@
 #define qCwStudioCutEditor_h
 
 #include "cwFilterRegistry.h"
+#include "cwInsetSolver.h"
 #include "cwPartMapping.h"
 
 #include <QObject>
@@ -28,6 +29,7 @@
 #include <Eigen/Core>
 
 #include <list>
+#include <map>
 #include <memory>
 #include <string>
 
@@ -94,6 +96,17 @@ public:
   vtkSmartPointer<vtkPartitionedDataSetCollection> previewModel(
     const std::vector<std::pair<unsigned int, cw::PartCut>>& cuts, bool useStepVolume);
 
+  /// Inset constraints (section 7.1) applied while dragging: the dragged cut is propagated
+  /// up and down the occlusion graph (cw::PropagateInsets) and the parts it changes are
+  /// re-cut with it and committed in the same undo step. Null: off.
+  void setConstraints(std::shared_ptr<const cw::InsetProblem> problem)
+  {
+    this->Problem = std::move(problem);
+  }
+  bool hasConstraints() const { return this->Problem != nullptr; }
+  /// Parts the last move() changed by propagation, with their cuts.
+  const std::map<unsigned int, cw::PartCut>& propagated() const { return this->Propagated; }
+
   /// Seconds spent in the last move() re-cutting and rebuilding the preview model.
   double lastRecutSeconds() const { return this->RecutSeconds; }
 
@@ -124,6 +137,8 @@ private:
   std::map<unsigned int, std::pair<vtkSmartPointer<vtkPolyData>, vtkSmartPointer<vtkCwCutFilter>>>
     Cutters;
   double RecutSeconds = 0.0;
+  std::shared_ptr<const cw::InsetProblem> Problem;
+  std::map<unsigned int, cw::PartCut> Propagated;
 };
 
 #endif

@@ -130,6 +130,83 @@ bool qCwStudioExposer::start(
   return true;
 }
 
+bool qCwStudioExposer::prepareConstraints(const cw::CameraParameters& camera, int width, int height)
+{
+  qCwStudioController* c = this->Controller;
+  if (this->isRunning() || !c->hasModel() || !c->rig())
+  {
+    return false;
+  }
+  std::vector<cw::RawPart> parts;
+  for (unsigned int i = 0; i < c->partCount(); ++i)
+  {
+    cw::RawPart p;
+    p.Name = cw::GetPartName(c->sourceModel(), i);
+    p.Mesh = vtkSmartPointer<vtkPolyData>::New();
+    p.Mesh->DeepCopy(cw::GetPartMesh(c->sourceModel(), i));
+    parts.push_back(p);
+  }
+  auto copy = cw::BuildModel(parts);
+  cw::Rig rig = *c->rig();
+  rig.Views.clear();
+  cw::RigView view;
+  view.Name = "studio view";
+  view.Camera = camera;
+  rig.Views.push_back(view);
+  cwcli::ExposeOptions options;
+  const double scale = double(this->MaxRenderSize) / std::max(1, std::max(width, height));
+  options.Width = std::max(16, int(std::lround(width * std::min(1.0, scale))));
+  options.Height = std::max(16, int(std::lround(height * std::min(1.0, scale))));
+  this->Cancelled = std::make_shared<std::atomic<bool>>(false);
+  emit this->progress(tr("Inset constraints: occlusion graph and view rays of this view..."));
+  this->Worker = std::make_unique<std::thread>(
+    [this, copy, rig, options, camera]()
+    {
+      std::shared_ptr<cw::InsetProblem> problem;
+      QString error;
+      try
+      {
+        cwcli::ExposeSession session(copy, rig, options);
+        session.Prepare();
+        problem = std::make_shared<cw::InsetProblem>();
+        problem->Mappings = session.Mappings();
+        problem->Graph = session.Views().at(0).Graph;
+        problem->Rays = session.Views().at(0).Rays;
+        problem->Parameters = options.Inset;
+      }
+      catch (const std::exception& e)
+      {
+        error = QString::fromStdString(e.what());
+      }
+      QMetaObject::invokeMethod(
+        this,
+        [this, problem, error, camera]()
+        {
+          if (this->Worker)
+          {
+            this->Worker->join();
+            this->Worker.reset();
+          }
+          if (!problem || this->Cancelled->load())
+          {
+            if (!error.isEmpty())
+            {
+              this->Controller->reportError(tr("Inset constraints"), error);
+            }
+            emit this->constraintsReady(false);
+            return;
+          }
+          this->Problem = problem;
+          this->ProblemCamera = camera;
+          emit this->progress(tr("Inset constraints ready for this view (%1 occlusion edges)")
+                                .arg(problem->Graph.Edges.size()));
+          emit this->constraintsReady(true);
+        },
+        Qt::QueuedConnection);
+    });
+  return true;
+}
+
 void qCwStudioExposer::cancel()
 {
   if (this->Cancelled)

@@ -11,6 +11,7 @@
 #define qCwStudioExposer_h
 
 #include "cwCamera.h"
+#include "cwInsetSolver.h"
 #include "cwPartMapping.h"
 
 #include <QObject>
@@ -47,8 +48,17 @@ public slots:
   bool start(
     const cw::CameraParameters& camera, int width, int height, const QStringList& targets = {});
   void cancel();
+  /// Section 7.1's inset constraints for the view camera (width x height): the occlusion graph
+  /// and view rays of that view, computed on the worker; constraintsReady when done.
+  bool prepareConstraints(const cw::CameraParameters& camera, int width, int height);
+
+public:
+  /// The constraints of the last prepared view (null before), and that view's camera.
+  std::shared_ptr<const cw::InsetProblem> constraints() const { return this->Problem; }
+  const cw::CameraParameters& constraintsCamera() const { return this->ProblemCamera; }
 
 signals:
+  void constraintsReady(bool ok);
   void progress(const QString& stage);
   /// ok: the cutaway was applied (one undo step); false: cancelled or failed.
   void finished(bool ok);
@@ -68,6 +78,8 @@ private:
   QVariantAnimation* Animation = nullptr;
   bool Animating = false;
   std::vector<double> Visibility;
+  std::shared_ptr<const cw::InsetProblem> Problem;
+  cw::CameraParameters ProblemCamera;
 };
 
 #endif

@@ -235,6 +235,34 @@ qCwStudioWindow::qCwStudioWindow(QWidget* parent)
   connect(this->CancelButton, &QPushButton::clicked, this->Exposer, &qCwStudioExposer::cancel);
   connect(this->Exposer, &qCwStudioExposer::progress, this,
     [this](const QString& m) { this->statusBar()->showMessage(m, 8000); });
+  connect(this->InsetConstraints, &QAction::toggled, this,
+    [this](bool on)
+    {
+      this->CutEditor->setConstraints(nullptr);
+      if (on)
+      {
+        this->storeCamera();
+        const int* size = this->RenderWindow->GetSize();
+        if (!this->Exposer->prepareConstraints(this->Controller->camera(), size[0], size[1]))
+        {
+          QSignalBlocker b(this->InsetConstraints);
+          this->InsetConstraints->setChecked(false);
+        }
+      }
+    });
+  connect(this->Exposer, &qCwStudioExposer::constraintsReady, this,
+    [this](bool ok)
+    {
+      if (ok && this->InsetConstraints->isChecked())
+      {
+        this->CutEditor->setConstraints(this->Exposer->constraints());
+      }
+      else
+      {
+        QSignalBlocker b(this->InsetConstraints);
+        this->InsetConstraints->setChecked(false);
+      }
+    });
   connect(this->Exposer, &qCwStudioExposer::finished, this,
     [this](bool)
     {
@@ -431,6 +459,12 @@ void qCwStudioWindow::buildActions()
                                "under the mouse; middle-drag: slide the cut; Ctrl: one "
                                "parameter only; click: open or close the cut"));
   tools->addAction(this->CutTool);
+  this->InsetConstraints = add(view, "actionInsetConstraints", tr("&Inset constraints"));
+  this->InsetConstraints->setCheckable(true);
+  this->InsetConstraints->setToolTip(
+    tr("While dragging a cut, keep the cuts of the parts above and below it terraced (section "
+       "7.1); computed for the current view"));
+  tools->addAction(this->InsetConstraints);
   connect(this->CutTool, &QAction::toggled, this,
     [this](bool on)
     {
@@ -1092,6 +1126,22 @@ bool qCwStudioWindow::cutPress(int x, int y, int button, bool ctrl)
     return false; // the background: the camera moves
   }
   this->CutPart = part;
+  if (this->CutEditor->hasConstraints())
+  {
+    // Constraints hold for the view they were computed for.
+    this->storeCamera();
+    const cw::CameraParameters &now = this->Controller->camera(),
+                               &then = this->Exposer->constraintsCamera();
+    if (now.Position != then.Position || now.FocalPoint != then.FocalPoint ||
+      now.ViewUp != then.ViewUp)
+    {
+      this->CutEditor->setConstraints(nullptr);
+      const int* size = this->RenderWindow->GetSize();
+      this->Exposer->prepareConstraints(now, size[0], size[1]);
+      this->statusBar()->showMessage(
+        tr("The view moved: inset constraints are being computed for it again"), 8000);
+    }
+  }
   double o[3], d[3];
   this->viewRay(x, y, o, d);
   QString why;

@@ -89,6 +89,8 @@ public:
   qCwStudioCutEditor* cutEditor() { return this->CutEditor; }
   qCwStudioExposer* exposer() { return this->Exposer; }
   QAction* cutToolAction() { return this->CutTool; }
+  /// Inset constraints while dragging (computed for the current view when switched on).
+  QAction* insetConstraintsAction() { return this->InsetConstraints; }
   QPushButton* exposeButton() { return this->ExposeButton; }
   /// The view ray through the view pixel (x, y) (VTK's lower-left origin), model coordinates.
   void viewRay(int x, int y, double origin[3], double direction[3]);
@@ -168,6 +170,7 @@ private:
   qCwStudioCutEditor* CutEditor = nullptr;
   qCwStudioExposer* Exposer = nullptr;
   QAction* CutTool = nullptr;
+  QAction* InsetConstraints = nullptr;
   QPushButton* ExposeButton = nullptr;
   vtkCwStudioInteractorStyle* Style = nullptr;
   int CutPart = -1; ///< the part under the Cut tool's press

@@ -454,6 +454,95 @@ TEST_F(StudioCuts, ExposeRevealsTheTargetAndUndoReturnsToTheUncutModel)
   EXPECT_LT(DifferentPixels(uncut, this->Window->grabView()), 50);
 }
 
+TEST_F(StudioCuts, InsetConstraintsKeepTheTerracesWhileDragging)
+{
+  if (Sanitized)
+  {
+    GTEST_SKIP() << "exact cuts and the solver unoptimized take minutes under ASan";
+  }
+  this->C()->moveCamera(
+    cw::ReadCamera(std::string(CUTAWAY_RESOURCES) + "/knee-sample/anterolateral.camera.json"));
+  ASSERT_TRUE(this->C()->setTargets({ Acl }));
+  this->Window->exposer()->AnimationMs = 0;
+  QSignalSpy exposed(this->Window->exposer(), &qCwStudioExposer::finished);
+  ASSERT_TRUE(this->Window->exposeTargets());
+  ASSERT_TRUE(exposed.wait(120000));
+  ASSERT_TRUE(exposed.takeFirst().at(0).toBool()) << this->C()->lastError().toStdString();
+  QSignalSpy ready(this->Window->exposer(), &qCwStudioExposer::constraintsReady);
+  this->Window->insetConstraintsAction()->setChecked(true);
+  ASSERT_TRUE(ready.wait(120000));
+  ASSERT_TRUE(ready.takeFirst().at(0).toBool()) << this->C()->lastError().toStdString();
+  ASSERT_TRUE(this->Window->cutEditor()->hasConstraints());
+  const auto problem = this->Window->exposer()->constraints();
+  auto worst = [this, &problem]()
+  {
+    cw::CutawayState state;
+    for (unsigned int i = 0; i < this->C()->partCount(); ++i)
+    {
+      state.Cuts.push_back(this->Window->cutEditor()->cutOf(i));
+      state.Cuts.back().Removed = !this->C()->isPartVisible(i);
+    }
+    double amount = 0;
+    for (const cw::InsetViolation& v : cw::CheckInsetConstraints(*problem, state, 1e-6))
+    {
+      amount = std::max(amount, v.Amount);
+    }
+    return amount;
+  };
+  const double before = worst();
+  // The drawn cut part with the most pixels (not the target): its cut is dragged 80 pixels.
+  const int* size = this->Window->renderWindow()->GetSize();
+  cw::RenderOptions o;
+  o.Width = size[0];
+  o.Height = size[1];
+  o.Camera = this->C()->camera();
+  const cw::PartIdImage ids = cw::RenderPartIds(this->C()->shownModel(), o);
+  std::map<int, std::vector<std::pair<int, int>>> pixels;
+  for (int y = 0; y < ids.Height; y += 2)
+  {
+    for (int x = 0; x < ids.Width; x += 2)
+    {
+      const int id = ids.At(x, y);
+      const int part = id < 0
+        ? -1
+        : cw::FindPart(this->C()->sourceModel(), cw::GetPartName(this->C()->shownModel(), id));
+      if (part >= 0 && this->Window->cutEditor()->stepOf(unsigned(part)) >= 0 &&
+        this->C()->partName(part) != Acl)
+      {
+        pixels[part].emplace_back(x, y);
+      }
+    }
+  }
+  ASSERT_FALSE(pixels.empty());
+  const auto largest = std::max_element(pixels.begin(), pixels.end(),
+    [](const auto& a, const auto& b) { return a.second.size() < b.second.size(); });
+  const auto [x, y] = largest->second[largest->second.size() / 2];
+  Sample a, b;
+  a.X = x;
+  a.Y = y;
+  b.X = x + 80;
+  b.Y = y - 60;
+  this->Window->cutToolAction()->setChecked(true);
+  // Unconstrained first, to see what the drag alone does to the insets.
+  this->Window->cutEditor()->setConstraints(nullptr);
+  const int undo = this->C()->undoStack()->count();
+  this->Drag(a, b, Qt::LeftButton);
+  ASSERT_EQ(this->C()->undoStack()->count(), undo + 1);
+  const double free = worst();
+  this->C()->undoStack()->undo();
+  EXPECT_NEAR(worst(), before, 1e-12);
+  // Constrained: the same drag, the other cuts follow, all in one undo step.
+  this->Window->cutEditor()->setConstraints(problem);
+  this->Drag(a, b, Qt::LeftButton);
+  EXPECT_EQ(this->C()->undoStack()->count(), undo + 1);
+  const double constrained = worst();
+  std::cout << "inset violation: before " << before << ", free drag " << free
+            << ", constrained drag " << constrained << " (model units)\n";
+  EXPECT_LE(constrained, free + 1e-9);
+  EXPECT_LE(constrained, before + 1e-6);
+  Screenshot(this->Window.get(), "22-constrained-drag");
+}
+
 TEST_F(StudioCuts, ShortSoakKeepsMemoryFlat)
 {
   if (Sanitized)
