@@ -1,5 +1,6 @@
 #include "cwFilterRegistry.h"
 
+#include "cwBevel.h"
 #include "cwCuttingVolume.h"
 #include "cwCuttingVolumeData.h"
 #include "cwModelReader.h"
@@ -325,7 +326,12 @@ std::vector<FilterDescription> MakeRegistry()
       Number("w0", Kind::Double, 0.0, 0.0, 1.0, "Range start, third parameter"),
       Number("w1", Kind::Double, 1.0, 0.0, 1.0, "Range end, third parameter"),
       Number("phase", Kind::Double, 0.0, 0.0, 1.0,
-        "volume mapping, tubes: the angle where the v range starts, in turns") };
+        "volume mapping, tubes: the angle where the v range starts, in turns"),
+      Number("bevel", Kind::Double, 0.0, 0.0, 60.0,
+        "Li 2007 5.1 bevelled cuts: faces seen nearly edge-on turn toward the viewer by this "
+        "angle, in degrees (0: none)"),
+      Vector("bevel_view", { { 0.0, 0.0, 1.0 } },
+        "the direction from the model toward the camera that the bevel faces (model axes)") };
     f.Run = [](vtkPolyData* mesh, const ParameterValues& v, const RigPart* mapping)
     {
       if (!mapping)
@@ -774,6 +780,17 @@ CuttingVolume CutStepVolume(const ParameterValues& v, const RigPart& mapping, bo
   if (!cv.IsValid())
   {
     throw std::runtime_error("no cutting volume for this range and mapping");
+  }
+  const auto bevel = v.find("bevel");
+  if (bevel != v.end() && bevel->second.Number > 0.0)
+  {
+    const auto view = v.find("bevel_view");
+    const Vec3 d = view != v.end() ? view->second.Vector : Vec3{ { 0.0, 0.0, 1.0 } };
+    cv = BevelCuttingVolume(cv, Eigen::Vector3d(d[0], d[1], d[2]), bevel->second.Number);
+    if (!cv.IsValid())
+    {
+      throw std::runtime_error("the bevelled cutting volume could not be built; lower the bevel");
+    }
   }
   return cv;
 }

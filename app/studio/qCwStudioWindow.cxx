@@ -38,6 +38,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSettings>
+#include <QSlider>
 #include <QSpinBox>
 #include <QStatusBar>
 #include <QToolBar>
@@ -235,6 +236,20 @@ qCwStudioWindow::qCwStudioWindow(QWidget* parent)
   connect(this->CancelButton, &QPushButton::clicked, this->Exposer, &qCwStudioExposer::cancel);
   connect(this->Exposer, &qCwStudioExposer::progress, this,
     [this](const QString& m) { this->statusBar()->showMessage(m, 8000); });
+  connect(c, &qCwStudioController::pipelineChanged, this,
+    [this, c]()
+    {
+      for (const cw::PipelineStep& s : c->pipeline().Steps)
+      {
+        if (s.Type == "cut")
+        {
+          const auto b = s.Parameters.find("bevel");
+          QSignalBlocker block(this->BevelSlider);
+          this->BevelSlider->setValue(b != s.Parameters.end() ? int(b->second.Number) : 0);
+          break;
+        }
+      }
+    });
   connect(this->InsetConstraints, &QAction::toggled, this,
     [this](bool on)
     {
@@ -465,6 +480,23 @@ void qCwStudioWindow::buildActions()
     tr("While dragging a cut, keep the cuts of the parts above and below it terraced (section "
        "7.1); computed for the current view"));
   tools->addAction(this->InsetConstraints);
+  tools->addWidget(new QLabel(tr(" Bevel "), tools));
+  this->BevelSlider = new QSlider(Qt::Horizontal, tools);
+  this->BevelSlider->setObjectName("bevel");
+  this->BevelSlider->setRange(0, 60);
+  this->BevelSlider->setMaximumWidth(140);
+  this->BevelSlider->setToolTip(tr("Bevel the cuts toward the viewer (degrees, section 5.1)"));
+  tools->addWidget(this->BevelSlider);
+  connect(this->BevelSlider, &QSlider::sliderReleased, this,
+    [this]() { this->setBevel(this->BevelSlider->value()); });
+  connect(this->BevelSlider, &QSlider::valueChanged, this,
+    [this](int v)
+    {
+      if (!this->BevelSlider->isSliderDown() && !this->Refreshing)
+      {
+        this->setBevel(v); // keys and clicks on the groove
+      }
+    });
   connect(this->CutTool, &QAction::toggled, this,
     [this](bool on)
     {
@@ -1217,6 +1249,35 @@ bool qCwStudioWindow::toggleCut(unsigned int part)
   return this->Controller->commitDocument(
     (cut.Open ? tr("Open cut of %1") : tr("Close cut of %1")).arg(this->Controller->partName(part)),
     doc);
+}
+
+bool qCwStudioWindow::setBevel(int degrees)
+{
+  this->storeCamera();
+  const cw::CameraParameters& cam = this->Controller->camera();
+  std::array<double, 3> view{ { cam.Position[0] - cam.FocalPoint[0],
+    cam.Position[1] - cam.FocalPoint[1], cam.Position[2] - cam.FocalPoint[2] } };
+  const double len = std::sqrt(view[0] * view[0] + view[1] * view[1] + view[2] * view[2]);
+  for (double& x : view)
+  {
+    x /= len > 0 ? len : 1.0;
+  }
+  qCwStudioDocument doc = this->Controller->document();
+  int n = 0;
+  for (cw::PipelineStep& s : doc.Pipeline.Steps)
+  {
+    if (s.Type == "cut")
+    {
+      s.Parameters["bevel"] = cw::PipelineValue::FromNumber(degrees);
+      s.Parameters["bevel_view"] = cw::PipelineValue::FromVector(view);
+      ++n;
+    }
+  }
+  if (n == 0 || doc.Pipeline.Steps == this->Controller->pipeline().Steps)
+  {
+    return false;
+  }
+  return this->Controller->commitDocument(tr("Bevel %1 degrees").arg(degrees), doc);
 }
 
 bool qCwStudioWindow::exposeTargets()

@@ -29,6 +29,7 @@ class QLineEdit;
 class QListWidget;
 class QMenu;
 class QProgressBar;
+class QSlider;
 class QPushButton;
 class QTreeWidget;
 class QTreeWidgetItem;
@@ -91,6 +92,10 @@ public:
   QAction* cutToolAction() { return this->CutTool; }
   /// Inset constraints while dragging (computed for the current view when switched on).
   QAction* insetConstraintsAction() { return this->InsetConstraints; }
+  /// Bevel of every cut, degrees (section 5.1), toward the current view; released = one edit.
+  QSlider* bevelSlider() { return this->BevelSlider; }
+  /// Sets the bevel of every cut step toward the current view (one undo step).
+  bool setBevel(int degrees);
   QPushButton* exposeButton() { return this->ExposeButton; }
   /// The view ray through the view pixel (x, y) (VTK's lower-left origin), model coordinates.
   void viewRay(int x, int y, double origin[3], double direction[3]);
@@ -171,6 +176,7 @@ private:
   qCwStudioExposer* Exposer = nullptr;
   QAction* CutTool = nullptr;
   QAction* InsetConstraints = nullptr;
+  QSlider* BevelSlider = nullptr;
   QPushButton* ExposeButton = nullptr;
   vtkCwStudioInteractorStyle* Style = nullptr;
   int CutPart = -1; ///< the part under the Cut tool's press

@@ -27,6 +27,7 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QSlider>
 #include <QSurfaceFormat>
 #include <QTest>
 
@@ -541,6 +542,35 @@ TEST_F(StudioCuts, InsetConstraintsKeepTheTerracesWhileDragging)
   EXPECT_LE(constrained, free + 1e-9);
   EXPECT_LE(constrained, before + 1e-6);
   Screenshot(this->Window.get(), "22-constrained-drag");
+}
+
+TEST_F(StudioCuts, BevelSliderBevelsEveryCutTowardTheViewInOneUndoStep)
+{
+  this->LookAlongTibiaW();
+  // Seen along w, the u faces are edge-on: they turn toward the viewer.
+  this->CutTibia(0.3, 0.6, 0.0, 1.0);
+  const auto image = this->Window->grabView();
+  const cw::PipelineStep before = this->C()->pipeline().Steps.back();
+  const long cells = cw::GetPartMesh(this->C()->processedModel(), Tibia)->GetNumberOfCells();
+  const int undo = this->C()->undoStack()->count();
+  this->Window->bevelSlider()->setValue(30);
+  EXPECT_EQ(this->C()->undoStack()->count(), undo + 1);
+  const cw::PipelineStep& step = this->C()->pipeline().Steps.back();
+  ASSERT_EQ(step.Parameters.count("bevel"), 1u);
+  EXPECT_EQ(step.Parameters.at("bevel").Number, 30.0);
+  const auto view = step.Parameters.at("bevel_view").Vector;
+  const auto& cam = this->C()->camera();
+  Eigen::Vector3d toCamera(cam.Position[0] - cam.FocalPoint[0], cam.Position[1] - cam.FocalPoint[1],
+    cam.Position[2] - cam.FocalPoint[2]);
+  EXPECT_GT(Eigen::Vector3d(view[0], view[1], view[2]).dot(toCamera.normalized()), 0.999);
+  EXPECT_NE(cw::GetPartMesh(this->C()->processedModel(), Tibia)->GetNumberOfCells(), cells);
+  EXPECT_GT(DifferentPixels(image, this->Window->grabView()), 200);
+  Screenshot(this->Window.get(), "23-bevel-30");
+  this->C()->undoStack()->undo();
+  QCoreApplication::processEvents();
+  EXPECT_TRUE(this->C()->pipeline().Steps.back() == before);
+  EXPECT_EQ(this->Window->bevelSlider()->value(), 0);
+  EXPECT_EQ(DifferentPixels(image, this->Window->grabView()), 0);
 }
 
 TEST_F(StudioCuts, ShortSoakKeepsMemoryFlat)
