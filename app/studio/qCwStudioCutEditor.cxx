@@ -654,3 +654,110 @@ vtkSmartPointer<vtkPartitionedDataSetCollection> qCwStudioCutEditor::previewMode
   }
   return cw::BuildModel(parts);
 }
+
+bool qCwStudioCutEditor::toggleLayersAbove(unsigned int part)
+{
+  const unsigned int n = this->Controller->partCount();
+  if (!this->Problem || this->Problem->Mappings.size() != n || part >= n)
+  {
+    return false;
+  }
+  const cw::InsetProblem& problem = *this->Problem;
+  // The surface of every part in front of part, along the rays that reach part.
+  std::map<int, std::vector<Eigen::Vector3d>> front;
+  for (const cw::ViewRay& ray : problem.Rays)
+  {
+    double depth = -1;
+    for (const cw::RayHit& h : ray.Hits)
+    {
+      if (h.Part == int(part))
+      {
+        depth = h.T;
+        break;
+      }
+    }
+    for (const cw::RayHit& h : ray.Hits)
+    {
+      if (depth >= 0 && h.T < depth && h.Part != int(part) &&
+        this->Controller->isPartVisible(unsigned(h.Part)))
+      {
+        front[h.Part].push_back(h.Point);
+      }
+    }
+  }
+  std::vector<int> above;
+  for (int q : problem.Graph.Ancestors(int(part)))
+  {
+    if (front.count(q) && problem.Mappings[size_t(q)].IsCuttable() && this->rigPart(unsigned(q)))
+    {
+      above.push_back(q);
+    }
+  }
+  if (above.empty())
+  {
+    return false;
+  }
+  bool clear = true;
+  for (int q : above)
+  {
+    const cw::PartCut cut = this->cutOf(unsigned(q));
+    for (const Eigen::Vector3d& p : front[q])
+    {
+      clear = clear && problem.Mappings[size_t(q)].Contains(cut, p);
+    }
+  }
+  qCwStudioDocument doc = this->Controller->document();
+  for (int q : above)
+  {
+    const cw::PartMapping& m = problem.Mappings[size_t(q)];
+    cw::PartCut cut = this->cutOf(unsigned(q));
+    if (clear)
+    {
+      cut.Open = false;
+    }
+    else
+    {
+      const cw::PartCut need =
+        cw::EnclosingCut(m, front[q], m.InsetAmount(problem.Parameters.InsetFraction));
+      if (!cut.Open)
+      {
+        cut = need;
+      }
+      else if (need.Open)
+      {
+        cw::ParameterRange& r = cut.Range;
+        r.U0 = std::min(r.U0, need.Range.U0);
+        r.U1 = std::max(r.U1, need.Range.U1);
+        r.V0 = std::min(r.V0, need.Range.V0);
+        r.V1 = std::max(r.V1, need.Range.V1);
+        r.W0 = std::min(r.W0, need.Range.W0);
+        r.W1 = std::max(r.W1, need.Range.W1);
+        if (m.IsTube() && std::abs(need.Phase - cut.Phase) > 1e-12)
+        {
+          cut = need; // ranges from different phases do not combine; the new one holds
+        }
+      }
+    }
+    const int k = this->stepOf(unsigned(q));
+    if (k >= 0)
+    {
+      writeCut(doc.Pipeline.Steps[size_t(k)], cut, true);
+    }
+    else if (cut.Open)
+    {
+      cw::PipelineStep added;
+      added.Type = "cut";
+      added.Parts = { this->Controller->partName(unsigned(q)).toStdString() };
+      writeCut(added, cut, true);
+      doc.Pipeline.Steps.push_back(added);
+    }
+  }
+  if (doc.Pipeline.Steps == this->Controller->pipeline().Steps)
+  {
+    return false;
+  }
+  return this->Controller->commitDocument(
+    (clear ? tr("Close the layers above %1") : tr("Open the layers above %1"))
+      .arg(this->Controller->partName(part)),
+    doc);
+}

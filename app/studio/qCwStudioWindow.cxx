@@ -480,6 +480,11 @@ void qCwStudioWindow::buildActions()
     tr("While dragging a cut, keep the cuts of the parts above and below it terraced (section "
        "7.1); computed for the current view"));
   tools->addAction(this->InsetConstraints);
+  this->LayerMode = add(view, "actionLayerMode", tr("La&yer mode"));
+  this->LayerMode->setCheckable(true);
+  this->LayerMode->setToolTip(tr("With the Cut tool and the inset constraints: a click on a part "
+                                 "opens the layers above it, a second click closes them"));
+  tools->addAction(this->LayerMode);
   tools->addWidget(new QLabel(tr(" Bevel "), tools));
   this->BevelSlider = new QSlider(Qt::Horizontal, tools);
   this->BevelSlider->setObjectName("bevel");
@@ -1223,6 +1228,16 @@ void qCwStudioWindow::cutRelease(int, int, bool click)
 
 bool qCwStudioWindow::toggleCut(unsigned int part)
 {
+  if (this->LayerMode->isChecked())
+  {
+    if (!this->CutEditor->hasConstraints())
+    {
+      this->statusBar()->showMessage(
+        tr("Layer mode needs the inset constraints of this view (View > Inset constraints)"), 8000);
+      return false;
+    }
+    return this->CutEditor->toggleLayersAbove(part);
+  }
   const int step = this->CutEditor->stepOf(part);
   if (step < 0)
   {

@@ -94,6 +94,8 @@ public:
   QAction* insetConstraintsAction() { return this->InsetConstraints; }
   /// Bevel of every cut, degrees (section 5.1), toward the current view; released = one edit.
   QSlider* bevelSlider() { return this->BevelSlider; }
+  /// Layer mode: a Cut-tool click opens (or closes) the layers above the clicked part.
+  QAction* layerModeAction() { return this->LayerMode; }
   /// Sets the bevel of every cut step toward the current view (one undo step).
   bool setBevel(int degrees);
   QPushButton* exposeButton() { return this->ExposeButton; }
@@ -177,6 +179,7 @@ private:
   QAction* CutTool = nullptr;
   QAction* InsetConstraints = nullptr;
   QSlider* BevelSlider = nullptr;
+  QAction* LayerMode = nullptr;
   QPushButton* ExposeButton = nullptr;
   vtkCwStudioInteractorStyle* Style = nullptr;
   int CutPart = -1; ///< the part under the Cut tool's press

@@ -573,6 +573,80 @@ TEST_F(StudioCuts, BevelSliderBevelsEveryCutTowardTheViewInOneUndoStep)
   EXPECT_EQ(DifferentPixels(image, this->Window->grabView()), 0);
 }
 
+TEST_F(StudioCuts, LayerModeOpensAndClosesTheLayersAboveTheClickedPart)
+{
+  if (Sanitized)
+  {
+    GTEST_SKIP() << "the occlusion graph and rays unoptimized take minutes under ASan";
+  }
+  this->C()->moveCamera(
+    cw::ReadCamera(std::string(CUTAWAY_RESOURCES) + "/knee-sample/anterolateral.camera.json"));
+  QSignalSpy ready(this->Window->exposer(), &qCwStudioExposer::constraintsReady);
+  this->Window->insetConstraintsAction()->setChecked(true);
+  ASSERT_TRUE(ready.wait(120000));
+  ASSERT_TRUE(ready.takeFirst().at(0).toBool()) << this->C()->lastError().toStdString();
+  const auto problem = this->Window->exposer()->constraints();
+  // The drawn part with the most parts above it.
+  const int* size = this->Window->renderWindow()->GetSize();
+  cw::RenderOptions o;
+  o.Width = size[0];
+  o.Height = size[1];
+  o.Camera = this->C()->camera();
+  const cw::PartIdImage ids = cw::RenderPartIds(this->C()->shownModel(), o);
+  std::map<int, std::vector<std::pair<int, int>>> pixels;
+  for (int y = 0; y < ids.Height; y += 2)
+  {
+    for (int x = 0; x < ids.Width; x += 2)
+    {
+      if (ids.At(x, y) >= 0)
+      {
+        pixels[ids.At(x, y)].emplace_back(x, y); // shown = source indices: nothing hidden
+      }
+    }
+  }
+  int part = -1;
+  size_t most = 0;
+  for (const auto& [p, px] : pixels)
+  {
+    const size_t above = problem->Graph.Ancestors(p).size();
+    if (px.size() > 200 && above > most)
+    {
+      most = above;
+      part = p;
+    }
+  }
+  ASSERT_GE(part, 0);
+  const std::string name = this->C()->partName(unsigned(part)).toStdString();
+  const auto [x, y] = pixels[part][pixels[part].size() / 2];
+  Sample at;
+  at.X = x;
+  at.Y = y;
+  const long before = this->PartPixels(name);
+  const auto image = this->Window->grabView();
+  const int undo = this->C()->undoStack()->count();
+  this->Window->cutToolAction()->setChecked(true);
+  this->Window->layerModeAction()->setChecked(true);
+  QTest::mouseClick(this->Window->view(), Qt::LeftButton, Qt::NoModifier, this->ToQt(at));
+  EXPECT_EQ(this->C()->undoStack()->count(), undo + 1) << name << ": " << most << " above";
+  const long opened = this->PartPixels(name);
+  EXPECT_GT(opened, before + 100) << name << " revealed: " << before << " -> " << opened;
+  int cut = 0;
+  for (int q : problem->Graph.Ancestors(part))
+  {
+    cut += this->Window->cutEditor()->cutOf(unsigned(q)).Open ? 1 : 0;
+  }
+  EXPECT_GT(cut, 0);
+  Screenshot(this->Window.get(), "24-layers-opened");
+  // The second click closes them: the picture of the uncut model again.
+  QTest::mouseClick(this->Window->view(), Qt::LeftButton, Qt::NoModifier, this->ToQt(at));
+  EXPECT_EQ(this->C()->undoStack()->count(), undo + 2);
+  for (int q : problem->Graph.Ancestors(part))
+  {
+    EXPECT_FALSE(this->Window->cutEditor()->cutOf(unsigned(q)).Open) << q;
+  }
+  EXPECT_EQ(DifferentPixels(image, this->Window->grabView()), 0);
+}
+
 TEST_F(StudioCuts, ShortSoakKeepsMemoryFlat)
 {
   if (Sanitized)
