@@ -91,7 +91,14 @@ vtkSmartPointer<vtkPartitionedDataSetCollection> BuildModel(const std::vector<Ra
     pds->SetPartition(0, p.Mesh);
     model->SetPartitionedDataSet(idx, pds);
     model->GetMetaData(idx)->Set(vtkCompositeDataSet::NAME(), names[i].c_str());
-    if (p.HasColor && p.Mesh)
+    // The same colour already there is left alone: rewriting it would touch the mesh's MTime,
+    // and every mapper drawing the mesh would upload it again (the studio rebuilds models of
+    // shared meshes on every edit and every drag frame).
+    vtkDataArray* had = p.HasColor && p.Mesh ? p.Mesh->GetFieldData()->GetArray("Color") : nullptr;
+    const bool same = had && had->GetNumberOfComponents() == 3 && had->GetNumberOfTuples() == 1 &&
+      had->GetComponent(0, 0) == p.Color[0] && had->GetComponent(0, 1) == p.Color[1] &&
+      had->GetComponent(0, 2) == p.Color[2];
+    if (p.HasColor && p.Mesh && !same)
     {
       vtkNew<vtkDoubleArray> color;
       color->SetName("Color");

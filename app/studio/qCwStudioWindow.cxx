@@ -57,6 +57,7 @@
 #include <vtkObjectFactory.h>
 #include <vtkOutputWindow.h>
 #include <vtkPointData.h>
+#include <vtkPropCollection.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
@@ -64,6 +65,7 @@
 
 #include <cstring>
 #include <iostream>
+#include <set>
 
 namespace
 {
@@ -1319,7 +1321,39 @@ void qCwStudioWindow::applyControllerCamera()
 void qCwStudioWindow::rebuildScene()
 {
   qCwStudioController* c = this->Controller;
-  this->Renderer->RemoveAllViewProps();
+  {
+    // Off the renderer, but the cached part actors that the new scene draws again keep their
+    // graphics resources (RemoveAllViewProps would release them: every rebuild, a drag frame
+    // included, re-uploaded every mesh). Everything else releases them now.
+    std::set<vtkProp*> reused;
+    vtkPartitionedDataSetCollection* next = c->shownModel();
+    const bool plain = next && !cw::PipelineStyle(c->pipeline().View, next).Illustrative;
+    for (unsigned int i = 0; plain && i < cw::GetNumberOfParts(next); ++i)
+    {
+      if (vtkPolyData* mesh = cw::GetPartMesh(next, i))
+      {
+        const auto found =
+          this->ActorCache.find(MeshKey{ mesh->GetPoints(), mesh->GetPolys(), mesh->GetStrips() });
+        if (found != this->ActorCache.end())
+        {
+          reused.insert(found->second.Actor);
+        }
+      }
+    }
+    vtkPropCollection* props = this->Renderer->GetViewProps();
+    vtkCollectionSimpleIterator it;
+    props->InitTraversal(it);
+    while (vtkProp* prop = props->GetNextProp(it))
+    {
+      if (!reused.count(prop))
+      {
+        prop->ReleaseGraphicsResources(this->RenderWindow);
+      }
+      prop->RemoveConsumer(this->Renderer);
+    }
+    props->RemoveAllItems();
+    this->Renderer->Modified();
+  }
   if (vtkRenderPass* pass = this->Renderer->GetPass())
   {
     pass->ReleaseGraphicsResources(this->RenderWindow);

@@ -39,9 +39,11 @@ const std::string Atlas =
 const std::string Engine =
   std::string(CUTAWAY_ASSIMP_MODELS) + "/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb";
 
+/// Destroyed in main() before the QApplication (a window outliving it crashed at exit).
+std::unique_ptr<qCwStudioWindow> w;
+
 qCwStudioWindow* Window()
 {
-  static std::unique_ptr<qCwStudioWindow> w;
   if (!w)
   {
     w = std::make_unique<qCwStudioWindow>();
@@ -247,5 +249,6 @@ int main(int argc, char** argv)
   QApplication::setApplicationName("StudioBench");
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
+  w.reset();
   return 0;
 }
