@@ -84,9 +84,10 @@ qCwStudioController::qCwStudioController(QObject* parent)
   : QObject(parent)
   , CutCache(std::make_unique<qCwStudioCutCache>())
 {
-  // Every command holds two whole documents (the rig's mappings included, ~100 kB on the knee
-  // sample): a bounded history keeps an hours-long session's memory flat (the soak, issue 11).
-  this->Undo.setUndoLimit(200);
+  // Every command holds two whole documents (the rig's mappings included, a few hundred kB on
+  // the knee sample): a bounded history keeps an hours-long session's memory flat (the soak,
+  // issue 11).
+  this->Undo.setUndoLimit(100);
 }
 
 qCwStudioController::~qCwStudioController()

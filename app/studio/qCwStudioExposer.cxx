@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <malloc.h>
 
 struct qCwStudioExposer::Solution
 {
@@ -229,6 +230,9 @@ void qCwStudioExposer::solved(std::shared_ptr<Solution> solution, const QString&
     this->Worker->join();
     this->Worker.reset();
   }
+  // The solve freed hundreds of MB in its thread's malloc arena (renders, rays, exact cuts);
+  // glibc keeps them mapped unless asked, and each worker may get another arena.
+  malloc_trim(0);
   if (this->Cancelled->load())
   {
     emit this->progress(tr("Expose cancelled; the cuts are unchanged"));

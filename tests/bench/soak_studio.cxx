@@ -1,10 +1,10 @@
 // The GUI soak of issue 11 (item 5): a scripted Cutaway Studio session on the knee sample,
 // 1,000 random cut drags with the Cut tool (synthesized mouse events), random undo and redo,
 // an Expose of the anterior cruciate ligament every 100 drags; RSS sampled every 50 drags.
-// Passes (exit 0) when the peak after the warm-up (200 drags) stays within 10% of the RSS at
-// the end of the warm-up. Prints the memory curve. Not part of ctest (minutes); the short
-// version is the GUI test StudioCuts.ShortSoakKeepsMemoryFlat.
-// Run: build/tests/bench/soak_studio [DRAGS]
+// Passes (exit 0) when the peak after the warm-up (300 drags, when the 100-step undo history is
+// full) stays within 10% of the RSS at the end of the warm-up. Prints the memory curve. Not part of
+// ctest (minutes); the short version is the GUI test StudioCuts.ShortSoakKeepsMemoryFlat. Run:
+// build/tests/bench/soak_studio [DRAGS]
 #include "cwDisplay.h"
 #include "cwModelReader.h"
 #include "cwRig.h"

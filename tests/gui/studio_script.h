@@ -34,7 +34,8 @@ struct SoakOptions
   int Drags = 1000;
   int ExposeEvery = 100;
   int SampleEvery = 50;
-  int WarmUp = 200; ///< drags before the reference sample
+  /// Drags before the reference sample: the undo history (100 steps) fills by then.
+  int WarmUp = 300;
   unsigned Seed = 7;
   std::vector<std::string> CutParts = { "Model_96_tibia", "Model_97_fibula", "Model_98_patella",
     "Model_22_popliteus_muscle" };

@@ -108,7 +108,17 @@ protected:
   {
     std::filesystem::create_directories(OutputDir);
     RigFile = OutputDir + "/knee-sample-cuts.rig.json";
-    cw::WriteRig(cw::RigModel(cw::ReadModel(Knee), Knee), RigFile);
+    auto knee = cw::ReadModel(Knee);
+    if (Sanitized)
+    {
+      // Rigging all 18 parts unoptimized takes minutes: the drag tests need the tibia only (a
+      // rig may cover some parts), the tests that need more are skipped under ASan.
+      cw::RawPart tibia;
+      tibia.Name = cw::GetPartName(knee, Tibia);
+      tibia.Mesh = cw::GetPartMesh(knee, Tibia);
+      knee = cw::BuildModel({ tibia });
+    }
+    cw::WriteRig(cw::RigModel(knee, Knee), RigFile);
   }
 
   void SetUp() override
