@@ -9,12 +9,17 @@ add_library(cwstudio STATIC
   qCwModelingController.cxx
   qCwModelingPanel.cxx
   qCwAutosave.cxx
+  qCwStudioCutEditor.cxx
+  qCwStudioExposer.cxx
+  vtkCwStudioInteractorStyle.cxx
   )
 set_target_properties(cwstudio PROPERTIES AUTOMOC ON)
 target_include_directories(cwstudio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cwstudio
-  PUBLIC cwpipeline cwrender cwrigging cwio Qt5::Widgets VTK::GUISupportQt VTK::RenderingOpenGL2
-  PRIVATE VTK::InteractionStyle VTK::RenderingCore nlohmann_json::nlohmann_json)
+  PUBLIC cwpipeline cwexpose cwinset cwrender cwrigging cwio Qt5::Widgets VTK::GUISupportQt
+    VTK::RenderingOpenGL2
+  PRIVATE VTK::InteractionStyle VTK::RenderingCore VTK::FiltersCore VTK::CommonDataModel
+    nlohmann_json::nlohmann_json)
 # Modeling by example (qCwModelingController, qCwModelingPanel).
 target_link_libraries(cwstudio PUBLIC cwshapesearch cwalignment cwattach cwscissors
   PRIVATE VTK::InteractionWidgets VTK::FiltersCore)

@@ -7,7 +7,10 @@
 #include "cwModelRenderer.h"
 #include "cwPipelineView.h"
 #include "cwRigRenderer.h"
+#include "qCwStudioCutEditor.h"
+#include "qCwStudioExposer.h"
 #include "vtkCwIllustrationPass.h"
+#include "vtkCwStudioInteractorStyle.h"
 
 #include <QAction>
 #include <QApplication>
@@ -38,8 +41,10 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSettings>
+#include <QSlider>
 #include <QSpinBox>
 #include <QStatusBar>
+#include <QToolBar>
 #include <QTreeWidget>
 #include <QUndoStack>
 #include <QVBoxLayout>
@@ -186,8 +191,14 @@ qCwStudioWindow::qCwStudioWindow(QWidget* parent)
   this->Renderer = vtkSmartPointer<vtkRenderer>::New();
   this->Renderer->SetBackground(1, 1, 1);
   this->RenderWindow->AddRenderer(this->Renderer);
-  vtkNew<vtkInteractorStyleTrackballCamera> style;
+  vtkNew<vtkCwStudioInteractorStyle> style; // trackball camera + the Cut tool's gestures
+  this->Style = style;
+  style->Press = [this](int x, int y, int b, bool ctrl) { return this->cutPress(x, y, b, ctrl); };
+  style->Move = [this](int x, int y) { this->cutMove(x, y); };
+  style->Release = [this](int x, int y, bool click) { this->cutRelease(x, y, click); };
   this->RenderWindow->GetInteractor()->SetInteractorStyle(style);
+  this->CutEditor = new qCwStudioCutEditor(this->Controller, this);
+  this->Exposer = new qCwStudioExposer(this->Controller, this->CutEditor, this);
   vtkNew<vtkCallbackCommand> end;
   end->SetCallback(OnEndInteraction);
   end->SetClientData(this);
@@ -236,6 +247,59 @@ qCwStudioWindow::qCwStudioWindow(QWidget* parent)
     [this](const QString& m) { this->statusBar()->showMessage(m, 8000); });
   connect(c, &qCwStudioController::rigProgress, this, &qCwStudioWindow::onRigProgress);
   connect(c, &qCwStudioController::rigFinished, this, &qCwStudioWindow::onRigFinished);
+  connect(this->CancelButton, &QPushButton::clicked, this->Exposer, &qCwStudioExposer::cancel);
+  connect(this->Exposer, &qCwStudioExposer::progress, this,
+    [this](const QString& m) { this->statusBar()->showMessage(m, 8000); });
+  connect(c, &qCwStudioController::pipelineChanged, this,
+    [this, c]()
+    {
+      for (const cw::PipelineStep& s : c->pipeline().Steps)
+      {
+        if (s.Type == "cut")
+        {
+          const auto b = s.Parameters.find("bevel");
+          QSignalBlocker block(this->BevelSlider);
+          this->BevelSlider->setValue(b != s.Parameters.end() ? int(b->second.Number) : 0);
+          break;
+        }
+      }
+    });
+  connect(this->InsetConstraints, &QAction::toggled, this,
+    [this](bool on)
+    {
+      this->CutEditor->setConstraints(nullptr);
+      if (on)
+      {
+        this->storeCamera();
+        const int* size = this->RenderWindow->GetSize();
+        if (!this->Exposer->prepareConstraints(this->Controller->camera(), size[0], size[1]))
+        {
+          QSignalBlocker b(this->InsetConstraints);
+          this->InsetConstraints->setChecked(false);
+        }
+      }
+    });
+  connect(this->Exposer, &qCwStudioExposer::constraintsReady, this,
+    [this](bool ok)
+    {
+      if (ok && this->InsetConstraints->isChecked())
+      {
+        this->CutEditor->setConstraints(this->Exposer->constraints());
+      }
+      else
+      {
+        QSignalBlocker b(this->InsetConstraints);
+        this->InsetConstraints->setChecked(false);
+      }
+    });
+  connect(this->Exposer, &qCwStudioExposer::finished, this,
+    [this](bool)
+    {
+      this->ExposeButton->setEnabled(true);
+      this->Progress->hide();
+      this->CancelButton->hide();
+    });
+
   // Unsaved edits show in the title ("[*]"); a failed save leaves the mark on.
   connect(c->undoStack(), &QUndoStack::cleanChanged, this,
     [this](bool clean) { this->setWindowModified(!clean); });
@@ -425,6 +489,53 @@ void qCwStudioWindow::buildActions()
     add(rig, "actionTubeAxisModel", tr("Tube axis along the view, through the &model's centroid")),
     &QAction::triggered, this,
     [tubeAxis]() { tubeAxis(qCwStudioController::AxisAnchor::ModelCentroid); });
+
+  // The Cut tool (section 7.1): drags on parts edit their cuts instead of moving the camera.
+  QToolBar* tools = this->addToolBar(tr("Tools"));
+  tools->setObjectName("toolBarTools");
+  this->CutTool = add(view, "actionCutTool", tr("&Cut tool"), QKeySequence(Qt::Key_C));
+  this->CutTool->setCheckable(true);
+  this->CutTool->setToolTip(tr("Left-drag a part: its nearest cutting face follows the surface "
+                               "under the mouse; middle-drag: slide the cut; Ctrl: one "
+                               "parameter only; click: open or close the cut"));
+  tools->addAction(this->CutTool);
+  this->InsetConstraints = add(view, "actionInsetConstraints", tr("&Inset constraints"));
+  this->InsetConstraints->setCheckable(true);
+  this->InsetConstraints->setToolTip(
+    tr("While dragging a cut, keep the cuts of the parts above and below it terraced (section "
+       "7.1); computed for the current view"));
+  tools->addAction(this->InsetConstraints);
+  this->LayerMode = add(view, "actionLayerMode", tr("La&yer mode"));
+  this->LayerMode->setCheckable(true);
+  this->LayerMode->setToolTip(tr("With the Cut tool and the inset constraints: a click on a part "
+                                 "opens the layers above it, a second click closes them"));
+  tools->addAction(this->LayerMode);
+  tools->addWidget(new QLabel(tr(" Bevel "), tools));
+  this->BevelSlider = new QSlider(Qt::Horizontal, tools);
+  this->BevelSlider->setObjectName("bevel");
+  this->BevelSlider->setRange(0, 60);
+  this->BevelSlider->setMaximumWidth(140);
+  this->BevelSlider->setToolTip(tr("Bevel the cuts toward the viewer (degrees, section 5.1)"));
+  tools->addWidget(this->BevelSlider);
+  connect(this->BevelSlider, &QSlider::sliderReleased, this,
+    [this]() { this->setBevel(this->BevelSlider->value()); });
+  connect(this->BevelSlider, &QSlider::valueChanged, this,
+    [this](int v)
+    {
+      if (!this->BevelSlider->isSliderDown() && !this->Refreshing)
+      {
+        this->setBevel(v); // keys and clicks on the groove
+      }
+    });
+  connect(this->CutTool, &QAction::toggled, this,
+    [this](bool on)
+    {
+      this->Style->CutTool = on;
+      if (!on)
+      {
+        this->CutEditor->cancel();
+      }
+    });
 }
 
 void qCwStudioWindow::buildDocks()
@@ -581,9 +692,11 @@ void qCwStudioWindow::buildDocks()
   tl->addWidget(this->TargetList);
   auto* expose = new QPushButton(tr("Expose"), targets);
   expose->setObjectName("expose");
-  expose->setEnabled(false);
-  expose->setToolTip(tr("The automatic cutaway (inset solver, issue 5) is not in this build"));
+  expose->setToolTip(tr("Cut away what hides the checked targets, seen from this view (section "
+                        "7.2); undo returns to the cuts before"));
   tl->addWidget(expose);
+  this->ExposeButton = expose;
+  connect(expose, &QPushButton::clicked, this, &qCwStudioWindow::exposeTargets);
   connect(this->TargetFilter, &QLineEdit::textChanged, this,
     [this](const QString& text)
     {
@@ -1106,6 +1219,187 @@ int qCwStudioWindow::pickAt(int x, int y)
   return part;
 }
 
+void qCwStudioWindow::viewRay(int x, int y, double origin[3], double direction[3])
+{
+  double near[4], far[4];
+  this->Renderer->SetDisplayPoint(x, y, 0.0);
+  this->Renderer->DisplayToWorld();
+  this->Renderer->GetWorldPoint(near);
+  this->Renderer->SetDisplayPoint(x, y, 1.0);
+  this->Renderer->DisplayToWorld();
+  this->Renderer->GetWorldPoint(far);
+  double len = 0;
+  for (int k = 0; k < 3; ++k)
+  {
+    near[k] /= near[3];
+    far[k] /= far[3];
+    origin[k] = near[k];
+    direction[k] = far[k] - near[k];
+    len += direction[k] * direction[k];
+  }
+  len = std::sqrt(len);
+  for (int k = 0; k < 3 && len > 0; ++k)
+  {
+    direction[k] /= len;
+  }
+}
+
+bool qCwStudioWindow::cutPress(int x, int y, int button, bool ctrl)
+{
+  this->CutPart = -1;
+  const int part = this->pickAt(x, y);
+  if (part < 0)
+  {
+    return false; // the background: the camera moves
+  }
+  this->CutPart = part;
+  if (this->CutEditor->hasConstraints())
+  {
+    // Constraints hold for the view they were computed for.
+    this->storeCamera();
+    const cw::CameraParameters &now = this->Controller->camera(),
+                               &then = this->Exposer->constraintsCamera();
+    if (now.Position != then.Position || now.FocalPoint != then.FocalPoint ||
+      now.ViewUp != then.ViewUp)
+    {
+      this->CutEditor->setConstraints(nullptr);
+      const int* size = this->RenderWindow->GetSize();
+      this->Exposer->prepareConstraints(now, size[0], size[1]);
+      this->statusBar()->showMessage(
+        tr("The view moved: inset constraints are being computed for it again"), 8000);
+    }
+  }
+  double o[3], d[3];
+  this->viewRay(x, y, o, d);
+  QString why;
+  if (!this->CutEditor->begin(unsigned(part), Eigen::Vector3d(o[0], o[1], o[2]),
+        Eigen::Vector3d(d[0], d[1], d[2]),
+        button == 1 ? qCwStudioCutEditor::Gesture::Slide : qCwStudioCutEditor::Gesture::Resize,
+        ctrl, &why))
+  {
+    this->statusBar()->showMessage(why, 8000);
+  }
+  return true; // a gesture on a part never moves the camera
+}
+
+void qCwStudioWindow::cutMove(int x, int y)
+{
+  if (!this->CutEditor->isDragging())
+  {
+    return;
+  }
+  double o[3], d[3];
+  this->viewRay(x, y, o, d);
+  this->CutEditor->move(Eigen::Vector3d(o[0], o[1], o[2]), Eigen::Vector3d(d[0], d[1], d[2]));
+}
+
+void qCwStudioWindow::cutRelease(int, int, bool click)
+{
+  const int part = this->CutPart;
+  this->CutPart = -1;
+  if (click)
+  {
+    this->CutEditor->cancel();
+    if (part >= 0)
+    {
+      this->toggleCut(unsigned(part));
+    }
+    return;
+  }
+  if (this->CutEditor->isDragging())
+  {
+    const cw::PartCut cut = this->CutEditor->currentCut();
+    if (this->CutEditor->end() && cut.Open)
+    {
+      this->LastOpenCut[unsigned(part)] = cut;
+    }
+  }
+}
+
+bool qCwStudioWindow::toggleCut(unsigned int part)
+{
+  if (this->LayerMode->isChecked())
+  {
+    if (!this->CutEditor->hasConstraints())
+    {
+      this->statusBar()->showMessage(
+        tr("Layer mode needs the inset constraints of this view (View > Inset constraints)"), 8000);
+      return false;
+    }
+    return this->CutEditor->toggleLayersAbove(part);
+  }
+  const int step = this->CutEditor->stepOf(part);
+  if (step < 0)
+  {
+    this->statusBar()->showMessage(
+      tr("%1 has no cut step: add one (Pipeline dock) or Expose a target")
+        .arg(this->Controller->partName(part)),
+      8000);
+    return false;
+  }
+  cw::PartCut cut = this->CutEditor->cutOf(part);
+  if (cut.Open)
+  {
+    this->LastOpenCut[part] = cut;
+    cut.Open = false;
+  }
+  else
+  {
+    const auto last = this->LastOpenCut.find(part);
+    cut = last != this->LastOpenCut.end() ? last->second : cw::PartCut{ true, {}, 0.0, false };
+    cut.Open = true;
+  }
+  qCwStudioDocument doc = this->Controller->document();
+  qCwStudioCutEditor::writeCut(doc.Pipeline.Steps[size_t(step)], cut, false);
+  return this->Controller->commitDocument(
+    (cut.Open ? tr("Open cut of %1") : tr("Close cut of %1")).arg(this->Controller->partName(part)),
+    doc);
+}
+
+bool qCwStudioWindow::setBevel(int degrees)
+{
+  this->storeCamera();
+  const cw::CameraParameters& cam = this->Controller->camera();
+  std::array<double, 3> view{ { cam.Position[0] - cam.FocalPoint[0],
+    cam.Position[1] - cam.FocalPoint[1], cam.Position[2] - cam.FocalPoint[2] } };
+  const double len = std::sqrt(view[0] * view[0] + view[1] * view[1] + view[2] * view[2]);
+  for (double& x : view)
+  {
+    x /= len > 0 ? len : 1.0;
+  }
+  qCwStudioDocument doc = this->Controller->document();
+  int n = 0;
+  for (cw::PipelineStep& s : doc.Pipeline.Steps)
+  {
+    if (s.Type == "cut")
+    {
+      s.Parameters["bevel"] = cw::PipelineValue::FromNumber(degrees);
+      s.Parameters["bevel_view"] = cw::PipelineValue::FromVector(view);
+      ++n;
+    }
+  }
+  if (n == 0 || doc.Pipeline.Steps == this->Controller->pipeline().Steps)
+  {
+    return false;
+  }
+  return this->Controller->commitDocument(tr("Bevel %1 degrees").arg(degrees), doc);
+}
+
+bool qCwStudioWindow::exposeTargets()
+{
+  this->storeCamera();
+  const int* size = this->RenderWindow->GetSize();
+  if (!this->Exposer->start(this->Controller->camera(), size[0], size[1]))
+  {
+    return false;
+  }
+  this->ExposeButton->setEnabled(false);
+  this->Progress->setRange(0, 0); // the solver reports no fractions: busy
+  this->Progress->show();
+  this->CancelButton->show();
+  return true;
+}
+
 void qCwStudioWindow::applyControllerCamera()
 {
   cw::ApplyCamera(this->Renderer, this->Controller->camera(), 0, 0);
@@ -1115,7 +1409,39 @@ void qCwStudioWindow::applyControllerCamera()
 void qCwStudioWindow::rebuildScene()
 {
   qCwStudioController* c = this->Controller;
-  this->Renderer->RemoveAllViewProps();
+  {
+    // Off the renderer, but the cached part actors that the new scene draws again keep their
+    // graphics resources (RemoveAllViewProps would release them: every rebuild, a drag frame
+    // included, re-uploaded every mesh). Everything else releases them now.
+    std::set<vtkProp*> reused;
+    vtkPartitionedDataSetCollection* next = c->shownModel();
+    const bool plain = next && !cw::PipelineStyle(c->pipeline().View, next).Illustrative;
+    for (unsigned int i = 0; plain && i < cw::GetNumberOfParts(next); ++i)
+    {
+      if (vtkPolyData* mesh = cw::GetPartMesh(next, i))
+      {
+        const auto found =
+          this->ActorCache.find(MeshKey{ mesh->GetPoints(), mesh->GetPolys(), mesh->GetStrips() });
+        if (found != this->ActorCache.end())
+        {
+          reused.insert(found->second.Actor);
+        }
+      }
+    }
+    vtkPropCollection* props = this->Renderer->GetViewProps();
+    vtkCollectionSimpleIterator it;
+    props->InitTraversal(it);
+    while (vtkProp* prop = props->GetNextProp(it))
+    {
+      if (!reused.count(prop))
+      {
+        prop->ReleaseGraphicsResources(this->RenderWindow);
+      }
+      prop->RemoveConsumer(this->Renderer);
+    }
+    props->RemoveAllItems();
+    this->Renderer->Modified();
+  }
   if (vtkRenderPass* pass = this->Renderer->GetPass())
   {
     pass->ReleaseGraphicsResources(this->RenderWindow);

@@ -8,6 +8,7 @@
 #define qCwStudioWindow_h
 
 #include "cwIllustrationRenderer.h"
+#include "cwPartMapping.h"
 #include "qCwStudioController.h"
 
 #include <QMainWindow>
@@ -31,10 +32,14 @@ class QLineEdit;
 class QListWidget;
 class QMenu;
 class QProgressBar;
+class QSlider;
 class QPushButton;
 class QTreeWidget;
 class QTreeWidgetItem;
 class QVTKOpenGLNativeWidget;
+class qCwStudioCutEditor;
+class qCwStudioExposer;
+class vtkCwStudioInteractorStyle;
 
 class qCwStudioWindow : public QMainWindow
 {
@@ -93,6 +98,31 @@ public:
   double labelIdRenderMs() const { return this->LabelIdMs; }
   double labelLayoutMs() const { return this->LabelLayoutMs; }
   int labelLayouts() const { return this->LabelLayouts; }
+
+  // --- direct manipulation and Expose (section 7; qCwStudioCutEditor, qCwStudioExposer) ---
+  qCwStudioCutEditor* cutEditor() { return this->CutEditor; }
+  qCwStudioExposer* exposer() { return this->Exposer; }
+  QAction* cutToolAction() { return this->CutTool; }
+  /// Inset constraints while dragging (computed for the current view when switched on).
+  QAction* insetConstraintsAction() { return this->InsetConstraints; }
+  /// Bevel of every cut, degrees (section 5.1), toward the current view; released = one edit.
+  QSlider* bevelSlider() { return this->BevelSlider; }
+  /// Layer mode: a Cut-tool click opens (or closes) the layers above the clicked part.
+  QAction* layerModeAction() { return this->LayerMode; }
+  /// Sets the bevel of every cut step toward the current view (one undo step).
+  bool setBevel(int degrees);
+  QPushButton* exposeButton() { return this->ExposeButton; }
+  /// The view ray through the view pixel (x, y) (VTK's lower-left origin), model coordinates.
+  void viewRay(int x, int y, double origin[3], double direction[3]);
+  /// The Cut tool's gestures (vtkCwStudioInteractorStyle calls them; tests may too).
+  bool cutPress(int x, int y, int button, bool ctrl);
+  void cutMove(int x, int y);
+  void cutRelease(int x, int y, bool click);
+  /// Click on a part with the Cut tool: an open cut closes, a closed one opens (to the range
+  /// it had last in this session, else the whole range).
+  bool toggleCut(unsigned int part);
+  /// Exposes the checked targets from the current view (the Expose button).
+  bool exposeTargets();
 
 signals:
   /// A click in the view picked part i (the hook for "click a part to open or close its cut").
@@ -157,6 +187,16 @@ private:
   };
   std::map<MeshKey, CachedActor> ActorCache;
   std::array<int, 2> PressedAt{ { -1000, -1000 } };
+  qCwStudioCutEditor* CutEditor = nullptr;
+  qCwStudioExposer* Exposer = nullptr;
+  QAction* CutTool = nullptr;
+  QAction* InsetConstraints = nullptr;
+  QSlider* BevelSlider = nullptr;
+  QAction* LayerMode = nullptr;
+  QPushButton* ExposeButton = nullptr;
+  vtkCwStudioInteractorStyle* Style = nullptr;
+  int CutPart = -1; ///< the part under the Cut tool's press
+  std::map<unsigned int, cw::PartCut> LastOpenCut;
   bool Refreshing = false;
   int PartActors = 0;
   /// The label props in the renderer (text actors, leader lines), for the live re-layout.
