@@ -309,7 +309,14 @@ qCwStudioWindow::qCwStudioWindow(QWidget* parent)
   // view overlays are added after each rebuild.
   connect(c, &qCwStudioController::partsChanged, this, &qCwStudioWindow::refreshTree);
   connect(c, &qCwStudioController::partsChanged, this, &qCwStudioWindow::refreshTargets);
-  this->addDockWidget(Qt::RightDockWidgetArea, new qCwModelingPanel(this));
+  auto* modelingDock = new qCwModelingPanel(this);
+  this->addDockWidget(Qt::RightDockWidgetArea, modelingDock);
+  // A tab beside Pipeline and Targets: the view keeps its width.
+  if (auto* pipeDock = this->findChild<QDockWidget*>("dockPipeline"))
+  {
+    this->tabifyDockWidget(pipeDock, modelingDock);
+    pipeDock->raise();
+  }
 
   QSettings settings;
   this->restoreGeometry(settings.value("window/geometry").toByteArray());
