@@ -2,7 +2,7 @@
 
 #include "cwInteractiveCut.h"
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 namespace cw
 {
@@ -19,7 +20,7 @@ namespace
 {
 using Eigen::Vector3d;
 using Eigen::Vector4d;
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Kernel = CGAL::Exact_predicates_exact_constructions_kernel;
 using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
 namespace PMP = CGAL::Polygon_mesh_processing;
 
@@ -120,7 +121,7 @@ TriangleMesh FromMesh(const Mesh& mesh)
   {
     id[v] = static_cast<int>(out.Points.size());
     const auto& p = mesh.point(v);
-    out.Points.emplace_back(p.x(), p.y(), p.z());
+    out.Points.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
   }
   for (auto f : mesh.faces())
   {
@@ -166,64 +167,278 @@ CuttingVolume BevelCuttingVolume(
     return out;
   }
 
-  // Several cells: bevel cells on the end section planes (planes 0 and 1 of a section cell:
-  // the bottom of the first cells, the top of the last ones; see cwCuttingVolume.cxx).
+  // Several cells (tube and wedge cuts).
   out = volume;
   std::vector<ConvexCell> bevels;
-  for (const ConvexCell& cell : volume.Cells)
+  std::vector<TriangleMesh> pieces;                     // the meshes to unite with the volume
+  std::map<std::pair<size_t, size_t>, Vector4d> turned; // (cell, plane): its turned plane
+
+  // Radial faces of wedges (Boundary 2), one per slab and side, seen nearly edge-on. The faces
+  // of one plane (all slabs of a side on a straight axis; both sides of a half-turn wedge) are
+  // one face of the volume: they turn about the same line, the one of their union farthest
+  // from the viewer, so the bevel is one plane and not a saw-tooth when the view has a
+  // component along the axis. A bent axis gives each slab its own plane and line.
+  struct Radial
   {
-    for (size_t k = 0; k < 2 && k < cell.Planes.size(); ++k)
+    size_t Cell, Plane;
+    Vector3d N, T;
+    double D;
+    std::vector<Vector3d> Face;
+  };
+  std::vector<Radial> radial;
+  for (size_t c = 0; c < volume.Cells.size(); ++c)
+  {
+    const ConvexCell& cell = volume.Cells[c];
+    for (size_t k = 2; k < cell.Planes.size(); ++k)
     {
-      Vector4d rotated;
-      if (!cell.Boundary[k] || !Bevel(cell, k, v, angle, extent, rotated))
+      const Vector3d n = cell.Planes[k].head<3>();
+      const double along = n.dot(v);
+      if (cell.Boundary[k] != 2 || std::abs(along) >= std::cos(M_PI / 6))
       {
         continue;
       }
-      ConvexCell bevel;
-      bevel.Planes.push_back(-cell.Planes[k]); // outside the original face...
-      bevel.Boundary.push_back(0);
-      bevel.Planes.push_back(rotated); // ... inside the rotated one
-      bevel.Boundary.push_back(1);
-      for (size_t j = 2; j < cell.Planes.size(); ++j) // within the cell's sides
+      std::vector<Vector3d> face = ConvexCellFace(cell, k, extent.Center, extent.Size);
+      if (face.size() >= 3)
       {
-        bevel.Planes.push_back(cell.Planes[j]);
-        bevel.Boundary.push_back(cell.Boundary[j]);
+        radial.push_back(
+          { c, k, n, (v - along * n).normalized(), cell.Planes[k].w(), std::move(face) });
       }
-      bevels.push_back(std::move(bevel));
     }
   }
+  const double tolerance = 1e-9 * extent.Size;
+  std::vector<int> group(radial.size(), -1);
+  for (size_t i = 0; i < radial.size(); ++i)
+  {
+    if (group[i] >= 0)
+    {
+      continue;
+    }
+    group[i] = static_cast<int>(i);
+    double lowest = radial[i].T.dot(radial[i].Face[0]);
+    std::vector<size_t> members;
+    for (size_t j = i; j < radial.size(); ++j)
+    {
+      if (j == i ||
+        (group[j] < 0 && (radial[j].N - radial[i].N).norm() < 1e-9 &&
+          std::abs(radial[j].D - radial[i].D) <= tolerance))
+      {
+        group[j] = static_cast<int>(i);
+        members.push_back(j);
+        for (const Vector3d& p : radial[j].Face)
+        {
+          lowest = std::min(lowest, radial[i].T.dot(p));
+        }
+      }
+    }
+    double cellsVolume = 0.0;
+    std::vector<TriangleMesh> cellMeshes;
+    for (size_t j : members)
+    {
+      const Radial& r = radial[j];
+      const ConvexCell& cell = volume.Cells[r.Cell];
+      // The plane through the line {n . x = d, t . x = lowest} turned by the angle.
+      const Vector3d m = std::cos(angle) * r.N - std::sin(angle) * r.T;
+      ConvexCell bevel;
+      bevel.Planes.push_back(-cell.Planes[r.Plane]); // outside the radial face...
+      bevel.Boundary.push_back(0);
+      bevel.Planes.emplace_back(m.x(), m.y(), m.z(), m.dot(r.D * r.N + lowest * r.T));
+      bevel.Boundary.push_back(1); // ... inside the turned one
+      turned[{ r.Cell, r.Plane }] = bevel.Planes.back();
+      for (size_t k = 0; k < 2; ++k) // between the slab's section planes
+      {
+        bevel.Planes.push_back(cell.Planes[k]);
+        bevel.Boundary.push_back(1); // where a neighbouring bevel cell covers it, no cap forms
+      }
+      // Over the face: bounded across its other edges (outer radius, inner radius or axis) by
+      // the planes through them perpendicular to the face.
+      Vector3d centroid = Vector3d::Zero();
+      for (const Vector3d& p : r.Face)
+      {
+        centroid += p / double(r.Face.size());
+      }
+      for (size_t e = 0; e < r.Face.size(); ++e)
+      {
+        const Vector3d& a = r.Face[e];
+        const Vector3d& b = r.Face[(e + 1) % r.Face.size()];
+        bool section = false;
+        for (size_t k = 0; k < 2; ++k)
+        {
+          const Vector4d& s = cell.Planes[k];
+          section = section ||
+            (std::abs(s.head<3>().dot(a) - s.w()) <= tolerance &&
+              std::abs(s.head<3>().dot(b) - s.w()) <= tolerance);
+        }
+        if (section || (b - a).norm() <= tolerance)
+        {
+          continue;
+        }
+        Vector3d q = (b - a).cross(r.N).normalized();
+        if (q.dot(centroid - a) > 0.0)
+        {
+          q = -q;
+        }
+        bevel.Planes.emplace_back(q.x(), q.y(), q.z(), q.dot(a));
+        bevel.Boundary.push_back(1);
+      }
+      cellMeshes.push_back(CellMesh(bevel, extent));
+      cellsVolume += SignedVolume(cellMeshes.back());
+      bevels.push_back(std::move(bevel));
+    }
+    // The cells of one planar face make one convex prism on a straight axis: its planes are
+    // the cells' planes less those two neighbours share (opposite planes), without repeats; one
+    // mesh and one union instead of one per slab (the hull of all their corners would keep
+    // nearly collinear points as slivers). Where the prism is not their union (a bent axis:
+    // the volumes differ), each cell is united on its own.
+    const size_t first = bevels.size() - members.size();
+    auto same = [&](const Vector4d& p, const Vector4d& q)
+    { return (p.head<3>() - q.head<3>()).norm() < 1e-9 && std::abs(p.w() - q.w()) <= tolerance; };
+    ConvexCell prism;
+    for (size_t j = first; j < bevels.size(); ++j)
+    {
+      for (const Vector4d& p : bevels[j].Planes)
+      {
+        bool drop = std::any_of(
+          prism.Planes.begin(), prism.Planes.end(), [&](const Vector4d& q) { return same(p, q); });
+        for (size_t i = first; i < bevels.size() && !drop; ++i)
+        {
+          drop = std::any_of(bevels[i].Planes.begin(), bevels[i].Planes.end(),
+            [&](const Vector4d& q) { return same(p, -q); });
+        }
+        if (!drop)
+        {
+          prism.Planes.push_back(p);
+          prism.Boundary.push_back(1);
+        }
+      }
+    }
+    const TriangleMesh merged = CellMesh(prism, extent);
+    if (!merged.Triangles.empty() &&
+      std::abs(SignedVolume(merged) - cellsVolume) <= 1e-6 * std::max(cellsVolume, 1e-300))
+    {
+      pieces.push_back(merged);
+    }
+    else
+    {
+      pieces.insert(pieces.end(), cellMeshes.begin(), cellMeshes.end());
+    }
+  }
+
+  // Bevel cells on the end section planes (planes 0 and 1 of a section cell: the bottom of the
+  // first cells, the top of the last ones; see cwCuttingVolume.cxx), within the cell's sides.
+  // With widen, a turned radial side takes its plane's place where it only widens the end bevel
+  // (the corner between the two bevels filled); where it would cut into it (a view along the
+  // axis turns it about a corner at this end), the plane stays.
+  auto endBevels = [&](
+                     bool widen, std::vector<ConvexCell>& cells, std::vector<TriangleMesh>& meshes)
+  {
+    for (size_t c = 0; c < volume.Cells.size(); ++c)
+    {
+      const ConvexCell& cell = volume.Cells[c];
+      for (size_t k = 0; k < 2 && k < cell.Planes.size(); ++k)
+      {
+        Vector4d rotated;
+        if (!cell.Boundary[k] || !Bevel(cell, k, v, angle, extent, rotated))
+        {
+          continue;
+        }
+        ConvexCell bevel;
+        bevel.Planes.push_back(-cell.Planes[k]); // outside the original face...
+        bevel.Boundary.push_back(0);
+        bevel.Planes.push_back(rotated); // ... inside the rotated one
+        bevel.Boundary.push_back(1);
+        for (size_t j = 2; j < cell.Planes.size(); ++j) // within the cell's sides
+        {
+          bevel.Planes.push_back(cell.Planes[j]);
+          bevel.Boundary.push_back(cell.Boundary[j] ? 1 : 0);
+        }
+        for (size_t j = 2; j < cell.Planes.size() && widen; ++j)
+        {
+          const auto side = turned.find({ c, j });
+          if (side == turned.end())
+          {
+            continue;
+          }
+          bool widens = true;
+          for (size_t f = 0; f < bevel.Planes.size() && widens; ++f)
+          {
+            for (const Vector3d& p : ConvexCellFace(bevel, f, extent.Center, extent.Size))
+            {
+              widens = widens && side->second.head<3>().dot(p) - side->second.w() <= tolerance;
+            }
+          }
+          if (widens)
+          {
+            bevel.Planes[j] = side->second;
+          }
+        }
+        meshes.push_back(CellMesh(bevel, extent));
+        cells.push_back(std::move(bevel));
+      }
+    }
+  };
+
+  // The union of the volume and the pieces (CGAL corefinement, exact constructions); false
+  // where CGAL cannot make it a closed manifold.
+  auto unite = [&](const std::vector<TriangleMesh>& list, TriangleMesh& mesh)
+  {
+    try
+    {
+      Mesh united;
+      if (!ToMesh(volume.Mesh, united))
+      {
+        return false;
+      }
+      for (const TriangleMesh& wedge : list)
+      {
+        Mesh piece;
+        if (wedge.Triangles.empty() || !ToMesh(wedge, piece))
+        {
+          continue; // a sliver: nothing to add
+        }
+        Mesh result;
+        if (!PMP::corefine_and_compute_union(united, piece, result))
+        {
+          return false;
+        }
+        united = std::move(result);
+      }
+      PMP::triangulate_faces(united);
+      mesh = FromMesh(united);
+      return true;
+    }
+    catch (const std::exception&)
+    {
+      return false;
+    }
+  };
+
+  std::vector<ConvexCell> ends;
+  endBevels(true, ends, pieces);
+  bevels.insert(bevels.end(), ends.begin(), ends.end());
   if (bevels.empty())
   {
     return volume;
   }
-  try
+  if (!unite(pieces, out.Mesh))
   {
-    Mesh united;
-    if (!ToMesh(volume.Mesh, united))
+    if (turned.empty())
     {
       return CuttingVolume();
     }
-    for (const ConvexCell& bevel : bevels)
+    // Radial and end bevels meeting along the zero-thickness edges of their turned planes (a
+    // view with a component along the axis) can leave CGAL's union non-manifold: then the end
+    // faces only, as without radial bevels.
+    bevels.clear();
+    pieces.clear();
+    endBevels(false, bevels, pieces);
+    if (bevels.empty())
     {
-      const TriangleMesh wedge = CellMesh(bevel, extent);
-      Mesh piece;
-      if (wedge.Triangles.empty() || !ToMesh(wedge, piece))
-      {
-        continue; // a sliver: nothing to add
-      }
-      Mesh result;
-      if (!PMP::corefine_and_compute_union(united, piece, result))
-      {
-        return CuttingVolume();
-      }
-      united = std::move(result);
+      return volume;
     }
-    PMP::triangulate_faces(united);
-    out.Mesh = FromMesh(united);
-  }
-  catch (const std::exception&)
-  {
-    return CuttingVolume();
+    if (!unite(pieces, out.Mesh))
+    {
+      return CuttingVolume();
+    }
   }
   out.Cells.insert(out.Cells.end(), bevels.begin(), bevels.end());
   return out;

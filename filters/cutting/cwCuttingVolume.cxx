@@ -100,9 +100,11 @@ bool SampleAxis(const RigTubeAxis& axis, double u0, double u1, int count, double
 /// Extrudes a polygon given counter-clockwise in each section's (normal, binormal) plane;
 /// capTriangles triangulate the polygon (counter-clockwise). pieces split the polygon into
 /// convex polygons (counter-clockwise vertex indices); each piece between two consecutive
-/// sections becomes a convex cell of the volume.
+/// sections becomes a convex cell of the volume. radial lists the polygon edges (by their first
+/// vertex) that are a wedge's radial sides: their cell faces get Boundary 2 (cwBevel.h).
 CuttingVolume Extrude(const std::vector<Section>& sections, const std::vector<Vector2d>& polygon,
-  const std::vector<std::array<int, 3>>& capTriangles, const std::vector<std::vector<int>>& pieces)
+  const std::vector<std::array<int, 3>>& capTriangles, const std::vector<std::vector<int>>& pieces,
+  const std::vector<int>& radial = {})
 {
   CuttingVolume volume;
   TriangleMesh& mesh = volume.Mesh;
@@ -177,7 +179,9 @@ CuttingVolume Extrude(const std::vector<Section>& sections, const std::vector<Ve
           plane = -plane;
         }
         cell.Planes.push_back(plane);
-        cell.Boundary.push_back(b == (a + 1) % m); // an edge of the polygon itself
+        const bool outline = b == (a + 1) % m; // an edge of the polygon itself
+        const bool side = outline && std::find(radial.begin(), radial.end(), a) != radial.end();
+        cell.Boundary.push_back(side ? 2 : outline ? 1 : 0);
       }
       volume.Cells.push_back(std::move(cell));
     }
@@ -302,6 +306,7 @@ CuttingVolume WedgeCuttingVolume(
   std::vector<Vector2d> polygon;
   std::vector<std::array<int, 3>> caps;
   std::vector<std::vector<int>> pieces;
+  std::vector<int> radial;
   if (full)
   {
     pieces.emplace_back();
@@ -339,6 +344,7 @@ CuttingVolume WedgeCuttingVolume(
       }
       pieces.push_back(piece);
     }
+    radial = { 0, k + 1 }; // centre to the first arc point, the last arc point to the centre
   }
   else
   {
@@ -357,8 +363,9 @@ CuttingVolume WedgeCuttingVolume(
       caps.push_back({ { j, m - 2 - j, m - 1 - j } });
       pieces.push_back({ j, j + 1, m - 2 - j, m - 1 - j });
     }
+    radial = { k, m - 1 }; // outer to inner at a1, inner to outer at a0
   }
-  volume = Extrude(sections, polygon, caps, pieces);
+  volume = Extrude(sections, polygon, caps, pieces, radial);
   return volume;
 }
 

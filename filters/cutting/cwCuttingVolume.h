@@ -36,7 +36,9 @@ struct CWCUTTING_EXPORT ParameterRange
 /// A convex piece of a cutting volume: the intersection of half-spaces n . x <= d, each plane
 /// stored as (n, d) with n a unit vector pointing out of the piece. Boundary[k] is 1 where
 /// plane k's face lies on the volume's boundary (a cap can form there) and 0 where it is
-/// shared with a neighbouring piece (a tube's inner section planes).
+/// shared with a neighbouring piece (a tube's inner section planes); 2 on a wedge's radial
+/// sides (the planes at angles v0 and v1, one face per slab), which the bevel turns too
+/// (cwBevel.h). Any non-zero value is a boundary face.
 struct CWCUTTING_EXPORT ConvexCell
 {
   std::vector<Eigen::Vector4d> Planes;

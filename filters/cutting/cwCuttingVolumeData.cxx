@@ -88,7 +88,7 @@ CuttingVolume CuttingVolumeFromPolyData(vtkPolyData* data)
       double t[5];
       planes->GetTuple(next, t);
       cell.Planes.emplace_back(t[0], t[1], t[2], t[3]);
-      cell.Boundary.push_back(t[4] != 0.0);
+      cell.Boundary.push_back(t[4] == 2.0 ? 2 : t[4] != 0.0 ? 1 : 0);
     }
     volume.Cells.push_back(std::move(cell));
   }

@@ -5,6 +5,7 @@
 // the exact path (cw::CutPart, CGAL corefinement + winding-number caps). Run e.g.
 //   build/tests/bench/bench_cutting --benchmark_min_time=2
 #include "cwAutomaticWindow.h"
+#include "cwBevel.h"
 #include "cwCut.h"
 #include "cwCutModel.h"
 #include "cwCuttingVolume.h"
@@ -18,6 +19,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -206,6 +208,40 @@ void BM_InteractiveWedgeCutTube(benchmark::State& state)
   }
 }
 BENCHMARK(BM_InteractiveWedgeCutTube)->Unit(benchmark::kMillisecond);
+
+// The interactive re-cut of a wedge with its radial face bevelled (20 degrees, seen from the
+// binormal: the face at v0 = 0.25, which contains it, is edge-on; so are the end faces): the cells
+// cut as the slider moves. The bevelled volume (its exact mesh a CGAL union) is built once, outside
+// the loop, as the interactive path needs only its cells; bevel_ms is that build.
+void BM_InteractiveBevelledWedgeCutTube(benchmark::State& state)
+{
+  static const cw::TriangleMesh tube = Tube(207, 48);
+  const cw::InteractiveCutter cutter(tube);
+  cw::ParameterRange range;
+  range.V0 = 0.25;
+  range.V1 = 0.5;
+  const cw::RigTubeAxis axis = Axis();
+  const Eigen::Vector3d binormal(axis.Binormals[0][0], axis.Binormals[0][1], axis.Binormals[0][2]);
+  const cw::CuttingVolume wedge = cw::WedgeCuttingVolume(axis, range);
+  const auto start = std::chrono::steady_clock::now();
+  const cw::CuttingVolume bevelled = cw::BevelCuttingVolume(wedge, binormal, 20.0);
+  const double bevelMs =
+    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  if (!bevelled.IsValid() || bevelled.Cells.size() <= wedge.Cells.size())
+  {
+    state.SkipWithError("the wedge's radial face was not bevelled");
+    return;
+  }
+  for (auto _ : state)
+  {
+    const cw::CutResult cut = cutter.Cut(bevelled);
+    benchmark::DoNotOptimize(cut.Mesh.Triangles.data());
+  }
+  state.counters["triangles"] = static_cast<double>(tube.Triangles.size());
+  state.counters["cells"] = static_cast<double>(bevelled.Cells.size());
+  state.counters["bevel_ms"] = bevelMs;
+}
+BENCHMARK(BM_InteractiveBevelledWedgeCutTube)->Unit(benchmark::kMillisecond);
 
 /// Preparing a part (once per part, when a drag starts).
 void BM_InteractivePrepare(benchmark::State& state)

@@ -25,6 +25,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <optional>
 #include <set>
 
 namespace
@@ -654,6 +655,115 @@ TEST(Bevel, TransverseTubeCutEndsTurnTowardTheViewer)
     }
   }
   EXPECT_GT(caps, 0);
+}
+
+TEST(Bevel, WedgeRadialFaceTurnsTowardTheViewer)
+{
+  // A quarter-turn wedge (angles 0 to 90 degrees about z) through a straight cylinder, seen
+  // from +x: its radial face at angle 0 (the half-plane y = 0, x > 0) is edge-on, the one at
+  // 90 degrees (x = 0) faces the viewer. Also seen obliquely (a component along the axis),
+  // where the radial and end bevels meet along zero-thickness edges and CGAL's union is not
+  // manifold: then only the end faces are bevelled (cwBevel.h), and the volume stays valid.
+  const double r = 1.0, h = 2.0, degrees = 20.0, a = degrees * M_PI / 180.0;
+  const cw::TriangleMesh cylinder = Cylinder(r, h, 256, true);
+  cw::RigCylinderAxis c;
+  c.Radius = r;
+  c.Length = h;
+  cw::ParameterRange range;
+  range.V0 = 0.0;
+  range.V1 = 0.25;
+  cw::TubeCutParameters parameters;
+  parameters.Sections = 16;
+  const cw::CuttingVolume volume =
+    cw::WedgeCuttingVolume(cw::TubeAxisOfCylinder(c), range, parameters);
+  ASSERT_TRUE(volume.IsValid());
+  ASSERT_EQ(volume.Cells.size(), 15u); // one piece per slab
+  for (const Vector3d& view : { Vector3d(1, 0, 0), Vector3d(1, 0, 0.4).normalized() })
+  {
+    SCOPED_TRACE(view.transpose());
+    const cw::CuttingVolume bevelled = cw::BevelCuttingVolume(volume, view, degrees);
+    ASSERT_TRUE(bevelled.IsValid());
+    const bool oblique = view.z() != 0.0;
+    // One bevel cell per slab on the face at angle 0 (not seen obliquely: the fallback), and
+    // one on each end section plane.
+    EXPECT_EQ(bevelled.Cells.size(), volume.Cells.size() + (oblique ? 0 : 15) + 2);
+    EXPECT_TRUE(cw::IsClosedAndOriented(bevelled.Mesh));
+    // It only grows: every point of the unbevelled volume (its cells' corners, moved a little
+    // toward their cell's centre) lies inside the bevelled mesh.
+    for (const cw::ConvexCell& cell : volume.Cells)
+    {
+      const cw::TriangleMesh corners = cw::ConvexHull(
+        [&]
+        {
+          std::vector<Vector3d> points;
+          for (size_t k = 0; k < cell.Planes.size(); ++k)
+          {
+            for (const Vector3d& p : cw::ConvexCellFace(cell, k, Vector3d(0, 0, 1), 100.0))
+            {
+              points.push_back(p);
+            }
+          }
+          return points;
+        }());
+      Vector3d centre = Vector3d::Zero();
+      for (const Vector3d& p : corners.Points)
+      {
+        centre += p / double(corners.Points.size());
+      }
+      for (const Vector3d& p : corners.Points)
+      {
+        EXPECT_NEAR(cw::GeneralizedWindingNumber(bevelled.Mesh, p + 1e-6 * (centre - p)), 1.0, 1e-6)
+          << p.transpose();
+      }
+    }
+    // The two paths agree (removed volume and cap area, 1e-3 relative).
+    const cw::CutResult cut = ExpectPathsAgree(cylinder, bevelled);
+    if (oblique)
+    {
+      continue;
+    }
+    // Caps on the bevelled face: turned from +y toward the viewer by the angle; those on the
+    // face at 90 degrees unchanged (+x).
+    double bevelledArea = 0.0, planeSpread = 0.0;
+    std::optional<Eigen::Vector4d> turned;
+    for (size_t i = 0; i < cut.Mesh.Triangles.size(); ++i)
+    {
+      if (!cut.CutSurface[i])
+      {
+        continue;
+      }
+      const auto& t = cut.Mesh.Triangles[i];
+      const Vector3d& p = cut.Mesh.Points[t[0]];
+      const Vector3d n = (cut.Mesh.Points[t[1]] - p).cross(cut.Mesh.Points[t[2]] - p);
+      if (n.norm() < 1e-12)
+      {
+        continue;
+      }
+      const Vector3d u = n.normalized();
+      if (u.x() > 1.0 - 1e-9)
+      {
+        continue; // the face at 90 degrees
+      }
+      EXPECT_NEAR(std::acos(std::clamp(u.y(), -1.0, 1.0)), a, M_PI / 180.0);
+      EXPECT_NEAR(std::asin(std::clamp(u.dot(view), -1.0, 1.0)), a, M_PI / 180.0);
+      bevelledArea += 0.5 * n.norm();
+      if (!turned)
+      {
+        turned = Eigen::Vector4d(u.x(), u.y(), u.z(), u.dot(p));
+      }
+      for (int j = 0; j < 3; ++j)
+      {
+        const Vector3d& q = cut.Mesh.Points[t[j]];
+        planeSpread = std::max(planeSpread, std::abs(turned->head<3>().dot(q) - turned->w()));
+      }
+    }
+    // Seen from +x the face turns about the axis: the wedge spans -a to 90 degrees, its cap on
+    // the turned face the rectangle r x h, one plane for all slabs.
+    const double expected = (0.75 - a / (2.0 * M_PI)) * cw::SignedVolume(cylinder);
+    EXPECT_NEAR(cw::SignedVolume(cut.Mesh), expected, 2e-3 * expected);
+    EXPECT_NEAR(bevelledArea, r * h, 0.01 * r * h);
+    EXPECT_LT(planeSpread, 1e-9);
+  }
 }
 
 /// A closed hemispherical shell: outer radius 1, inner radius inner, z >= 0, rim at z = 0.
