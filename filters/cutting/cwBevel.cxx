@@ -3,8 +3,10 @@
 #include "cwInteractiveCut.h"
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Surface_mesh.h>
 
@@ -272,12 +274,30 @@ CuttingVolume BevelCuttingVolume(
         {
           continue;
         }
-        Vector3d q = (b - a).cross(r.N).normalized();
-        if (q.dot(centroid - a) > 0.0)
+        // An outer or inner radius face of the cell (Boundary 1) on that edge bounds it, its
+        // plane shared with the volume's face (no sliver between two nearly equal planes);
+        // across the axis or a piece's inner side, the plane perpendicular to the face.
+        bool arc = false;
+        for (size_t k = 2; k < cell.Planes.size() && !arc; ++k)
         {
-          q = -q;
+          const Vector4d& s = cell.Planes[k];
+          if (k != r.Plane && cell.Boundary[k] == 1 &&
+            std::abs(s.head<3>().dot(a) - s.w()) <= tolerance &&
+            std::abs(s.head<3>().dot(b) - s.w()) <= tolerance)
+          {
+            bevel.Planes.push_back(s);
+            arc = true;
+          }
         }
-        bevel.Planes.emplace_back(q.x(), q.y(), q.z(), q.dot(a));
+        if (!arc)
+        {
+          Vector3d q = (b - a).cross(r.N).normalized();
+          if (q.dot(centroid - a) > 0.0)
+          {
+            q = -q;
+          }
+          bevel.Planes.emplace_back(q.x(), q.y(), q.z(), q.dot(a));
+        }
         bevel.Boundary.push_back(1);
       }
       cellMeshes.push_back(CellMesh(bevel, extent));
@@ -404,7 +424,27 @@ CuttingVolume BevelCuttingVolume(
       }
       PMP::triangulate_faces(united);
       mesh = FromMesh(united);
-      return true;
+      // Rounded to doubles, exact points very close together can merge and triangles
+      // collapse: the exact cut (cwCut.cxx) repairs the soup and needs it closed still.
+      using Point = CGAL::Exact_predicates_inexact_constructions_kernel::Point_3;
+      std::vector<Point> points;
+      for (const Vector3d& p : mesh.Points)
+      {
+        points.emplace_back(p.x(), p.y(), p.z());
+      }
+      std::vector<std::vector<std::size_t>> polygons;
+      for (const auto& t : mesh.Triangles)
+      {
+        polygons.push_back({ std::size_t(t[0]), std::size_t(t[1]), std::size_t(t[2]) });
+      }
+      PMP::repair_polygon_soup(points, polygons);
+      if (polygons.empty() || !PMP::is_polygon_soup_a_polygon_mesh(polygons))
+      {
+        return false;
+      }
+      CGAL::Surface_mesh<Point> repaired;
+      PMP::polygon_soup_to_polygon_mesh(points, polygons, repaired);
+      return CGAL::is_closed(repaired);
     }
     catch (const std::exception&)
     {

@@ -15,16 +15,17 @@
 //    u0 and u1 section planes) gets a convex bevel cell between the face's plane and the
 //    rotated one, within the cell's sides; so does each radial face of a wedge (the planes at
 //    angles v0 and v1, one per slab and side, Boundary 2 in cwCuttingVolume.h), its bevel cell
-//    bounded by the slab's own section planes and, across the face's other edges (outer radius,
-//    inner radius or axis), by the planes through them perpendicular to the face. The slabs'
-//    faces of one plane (a straight axis) turn about the same line, the one of their union
-//    farthest from the viewer (one bevel plane, no saw-tooth when the view has a component
-//    along the axis), and are united as one prism; a bent axis turns each slab's face about
-//    its own line. An end bevel cell next to a turned radial face is bounded by the turned
-//    plane where that only widens it (the corner filled). Each cell is convex on its own; the
-//    mesh is the union (CGAL corefinement, exact constructions). Where that union is not
-//    manifold (seen with a component along the axis, radial and end bevels meet along the
-//    zero-thickness edges of their turned planes) only the end faces are bevelled, as before.
+//    bounded by the slab's own section planes and, across the face's other edges, by the
+//    cell's outer (inner) radius plane there, or across the axis by the plane through it
+//    perpendicular to the face. The slabs' faces of one plane (a straight axis) turn about the
+//    same line, the one of their union farthest from the viewer (one bevel plane, no saw-tooth
+//    when the view has a component along the axis), and are united as one prism; a bent axis
+//    turns each slab's face about its own line. An end bevel cell next to a turned radial face
+//    is bounded by the turned plane where that only widens it (the corner filled). Each cell
+//    is convex on its own; the mesh is the union (CGAL corefinement, exact constructions),
+//    checked to stay closed once rounded to doubles and repaired as the exact cut does. Where
+//    it does not, only the end faces are bevelled; where that fails too (seen so for annular
+//    wedges, w0 > 0), the volume is invalid.
 // VTK-free.
 #ifndef cwBevel_h
 #define cwBevel_h

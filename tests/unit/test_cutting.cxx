@@ -661,9 +661,8 @@ TEST(Bevel, WedgeRadialFaceTurnsTowardTheViewer)
 {
   // A quarter-turn wedge (angles 0 to 90 degrees about z) through a straight cylinder, seen
   // from +x: its radial face at angle 0 (the half-plane y = 0, x > 0) is edge-on, the one at
-  // 90 degrees (x = 0) faces the viewer. Also seen obliquely (a component along the axis),
-  // where the radial and end bevels meet along zero-thickness edges and CGAL's union is not
-  // manifold: then only the end faces are bevelled (cwBevel.h), and the volume stays valid.
+  // 90 degrees (x = 0) faces the viewer. Also seen obliquely (a component along the axis): the
+  // face turns about one line through its corner farthest from the viewer.
   const double r = 1.0, h = 2.0, degrees = 20.0, a = degrees * M_PI / 180.0;
   const cw::TriangleMesh cylinder = Cylinder(r, h, 256, true);
   cw::RigCylinderAxis c;
@@ -684,9 +683,8 @@ TEST(Bevel, WedgeRadialFaceTurnsTowardTheViewer)
     const cw::CuttingVolume bevelled = cw::BevelCuttingVolume(volume, view, degrees);
     ASSERT_TRUE(bevelled.IsValid());
     const bool oblique = view.z() != 0.0;
-    // One bevel cell per slab on the face at angle 0 (not seen obliquely: the fallback), and
-    // one on each end section plane.
-    EXPECT_EQ(bevelled.Cells.size(), volume.Cells.size() + (oblique ? 0 : 15) + 2);
+    // One bevel cell per slab on the face at angle 0, and one on each end section plane.
+    EXPECT_EQ(bevelled.Cells.size(), volume.Cells.size() + 15 + 2);
     EXPECT_TRUE(cw::IsClosedAndOriented(bevelled.Mesh));
     // It only grows: every point of the unbevelled volume (its cells' corners, moved a little
     // toward their cell's centre) lies inside the bevelled mesh.
@@ -718,10 +716,6 @@ TEST(Bevel, WedgeRadialFaceTurnsTowardTheViewer)
     }
     // The two paths agree (removed volume and cap area, 1e-3 relative).
     const cw::CutResult cut = ExpectPathsAgree(cylinder, bevelled);
-    if (oblique)
-    {
-      continue;
-    }
     // Caps on the bevelled face: turned from +y toward the viewer by the angle; those on the
     // face at 90 degrees unchanged (+x).
     double bevelledArea = 0.0, planeSpread = 0.0;
@@ -757,8 +751,13 @@ TEST(Bevel, WedgeRadialFaceTurnsTowardTheViewer)
         planeSpread = std::max(planeSpread, std::abs(turned->head<3>().dot(q) - turned->w()));
       }
     }
+    EXPECT_LT(planeSpread, 1e-9); // one turned plane for all slabs, no saw-tooth
+    if (oblique)
+    {
+      continue;
+    }
     // Seen from +x the face turns about the axis: the wedge spans -a to 90 degrees, its cap on
-    // the turned face the rectangle r x h, one plane for all slabs.
+    // the turned face the rectangle r x h.
     const double expected = (0.75 - a / (2.0 * M_PI)) * cw::SignedVolume(cylinder);
     EXPECT_NEAR(cw::SignedVolume(cut.Mesh), expected, 2e-3 * expected);
     EXPECT_NEAR(bevelledArea, r * h, 0.01 * r * h);
