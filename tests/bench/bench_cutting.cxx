@@ -210,7 +210,7 @@ void BM_InteractiveWedgeCutTube(benchmark::State& state)
 BENCHMARK(BM_InteractiveWedgeCutTube)->Unit(benchmark::kMillisecond);
 
 // The interactive re-cut of a wedge with its radial face bevelled (20 degrees, seen from the
-// binormal: the face at v0 = 0.25, which contains it, is edge-on; so are the end faces): the cells
+// binormal: the face at v1 = 0.25, which contains it, is edge-on; so are the end faces): the cells
 // cut as the slider moves. The bevelled volume (its exact mesh a CGAL union) is built once, outside
 // the loop, as the interactive path needs only its cells; bevel_ms is that build.
 void BM_InteractiveBevelledWedgeCutTube(benchmark::State& state)
@@ -218,8 +218,8 @@ void BM_InteractiveBevelledWedgeCutTube(benchmark::State& state)
   static const cw::TriangleMesh tube = Tube(207, 48);
   const cw::InteractiveCutter cutter(tube);
   cw::ParameterRange range;
-  range.V0 = 0.25;
-  range.V1 = 0.5;
+  range.V0 = 0.0;
+  range.V1 = 0.25;
   const cw::RigTubeAxis axis = Axis();
   const Eigen::Vector3d binormal(axis.Binormals[0][0], axis.Binormals[0][1], axis.Binormals[0][2]);
   const cw::CuttingVolume wedge = cw::WedgeCuttingVolume(axis, range);
@@ -227,7 +227,7 @@ void BM_InteractiveBevelledWedgeCutTube(benchmark::State& state)
   const cw::CuttingVolume bevelled = cw::BevelCuttingVolume(wedge, binormal, 20.0);
   const double bevelMs =
     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  if (!bevelled.IsValid() || bevelled.Cells.size() <= wedge.Cells.size())
+  if (!bevelled.IsValid() || bevelled.Cells.size() < 2 * wedge.Cells.size())
   {
     state.SkipWithError("the wedge's radial face was not bevelled");
     return;
