@@ -9,11 +9,7 @@
 #include "cwIntelligentScissors.h"
 #include "cwModelWriter.h"
 #include "cwStroke.h"
-
-#include <vtkCellArray.h>
-#include <vtkIdList.h>
-#include <vtkNew.h>
-#include <vtkPoints.h>
+#include "vtkCwScissorCut.h"
 
 #include <nlohmann/json.hpp>
 
@@ -24,65 +20,6 @@
 
 namespace cwcli
 {
-namespace
-{
-
-cw::IndexedMesh ToTriangleMesh(vtkPolyData* mesh)
-{
-  cw::IndexedMesh m;
-  m.Points.resize(mesh->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
-  {
-    mesh->GetPoint(i, m.Points[i].data());
-  }
-  vtkNew<vtkIdList> ids;
-  vtkCellArray* polys = mesh->GetPolys();
-  for (vtkIdType c = 0; c < polys->GetNumberOfCells(); ++c)
-  {
-    polys->GetCellAtId(c, ids);
-    for (vtkIdType k = 2; k < ids->GetNumberOfIds(); ++k)
-    {
-      m.Triangles.push_back({ { static_cast<int>(ids->GetId(0)),
-        static_cast<int>(ids->GetId(k - 1)), static_cast<int>(ids->GetId(k)) } });
-    }
-  }
-  return m;
-}
-
-/// The triangles of one part with their points, compacted.
-vtkSmartPointer<vtkPolyData> PartMesh(
-  const cw::IndexedMesh& mesh, const std::vector<int>& labels, int part)
-{
-  std::vector<vtkIdType> map(mesh.Points.size(), -1);
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  vtkNew<vtkCellArray> polys;
-  for (size_t t = 0; t < mesh.Triangles.size(); ++t)
-  {
-    if (labels[t] != part)
-    {
-      continue;
-    }
-    vtkIdType ids[3];
-    for (int c = 0; c < 3; ++c)
-    {
-      const int v = mesh.Triangles[t][c];
-      if (map[v] < 0)
-      {
-        map[v] = points->InsertNextPoint(mesh.Points[v].data());
-      }
-      ids[c] = map[v];
-    }
-    polys->InsertNextCell(3, ids);
-  }
-  auto pd = vtkSmartPointer<vtkPolyData>::New();
-  pd->SetPoints(points);
-  pd->SetPolys(polys);
-  return pd;
-}
-
-} // namespace
-
 Command RegisterScissor(CLI::App& app)
 {
   struct Args
@@ -131,7 +68,7 @@ Command RegisterScissor(CLI::App& app)
         throw UsageError(a->Mesh + " has " + std::to_string(cw::GetNumberOfParts(model)) +
           " parts; name the one to cut with --part");
       }
-      const cw::IndexedMesh mesh = ToTriangleMesh(cw::GetPartMesh(model, part));
+      const cw::IndexedMesh mesh = vtkCwScissorCut::ToIndexedMesh(cw::GetPartMesh(model, part));
 
       const auto start = std::chrono::steady_clock::now();
       std::unique_ptr<cw::IntelligentScissors> scissors;
@@ -177,7 +114,7 @@ Command RegisterScissor(CLI::App& app)
       }
       for (int i = 0; i < result.NumberOfParts; ++i)
       {
-        cw::WritePartMesh(PartMesh(mesh, result.TriangleParts, i),
+        cw::WritePartMesh(vtkCwScissorCut::PartMesh(mesh, result.TriangleParts, i),
           (std::filesystem::path(a->Out) / ("part-" + std::to_string(i) + ".vtp")).string());
       }
 

@@ -8,6 +8,7 @@
 #include "cwVtkErrorCapture.h"
 #include "qCwStudioController.h"
 #include "vtkCwJoinParts.h"
+#include "vtkCwScissorCut.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -33,58 +34,11 @@ double Since(std::chrono::steady_clock::time_point start)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-/// The polygons of a mesh as indexed triangles (fans), for the scissors.
-cw::IndexedMesh ToIndexedMesh(vtkPolyData* mesh)
-{
-  cw::IndexedMesh m;
-  m.Points.resize(mesh->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
-  {
-    mesh->GetPoint(i, m.Points[i].data());
-  }
-  vtkNew<vtkIdList> ids;
-  vtkCellArray* polys = mesh->GetPolys();
-  for (vtkIdType c = 0; c < polys->GetNumberOfCells(); ++c)
-  {
-    polys->GetCellAtId(c, ids);
-    for (vtkIdType k = 2; k < ids->GetNumberOfIds(); ++k)
-    {
-      m.Triangles.push_back({ { static_cast<int>(ids->GetId(0)),
-        static_cast<int>(ids->GetId(k - 1)), static_cast<int>(ids->GetId(k)) } });
-    }
-  }
-  return m;
-}
-
 /// The triangles labelled `part`, with their points compacted; the source's colour kept.
 vtkSmartPointer<vtkPolyData> PieceMesh(
   const cw::IndexedMesh& mesh, const std::vector<int>& labels, int part, vtkPolyData* source)
 {
-  std::vector<vtkIdType> map(mesh.Points.size(), -1);
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  vtkNew<vtkCellArray> polys;
-  for (size_t t = 0; t < mesh.Triangles.size(); ++t)
-  {
-    if (labels[t] != part)
-    {
-      continue;
-    }
-    vtkIdType ids[3];
-    for (int c = 0; c < 3; ++c)
-    {
-      const int v = mesh.Triangles[t][c];
-      if (map[v] < 0)
-      {
-        map[v] = points->InsertNextPoint(mesh.Points[v].data());
-      }
-      ids[c] = map[v];
-    }
-    polys->InsertNextCell(3, ids);
-  }
-  auto pd = vtkSmartPointer<vtkPolyData>::New();
-  pd->SetPoints(points);
-  pd->SetPolys(polys);
+  vtkSmartPointer<vtkPolyData> pd = vtkCwScissorCut::PartMesh(mesh, labels, part);
   if (vtkAbstractArray* color = source->GetFieldData()->GetAbstractArray("Color"))
   {
     pd->GetFieldData()->AddArray(color);
@@ -664,7 +618,7 @@ bool qCwModelingController::scissorStroke(unsigned int part, const cw::Stroke& s
       this->ScissorSource == mesh && !this->Scissors->GetContour().empty();
     if (!overDraw)
     {
-      this->ScissorMesh = ToIndexedMesh(mesh);
+      this->ScissorMesh = vtkCwScissorCut::ToIndexedMesh(mesh);
       this->Scissors =
         std::make_unique<cw::IntelligentScissors>(this->ScissorMesh, cw::ScissorParameters{});
       this->ScissorPart = int(part);

@@ -13,6 +13,46 @@
 #include <cmath>
 #include <malloc.h>
 
+namespace
+{
+
+/// What a worker runs an ExposeSession on: its own copy of the meshes and of the rig, seen
+/// from the given view only, measured at most maxSize pixels on a side.
+struct WorkerInput
+{
+  vtkSmartPointer<vtkPartitionedDataSetCollection> Model;
+  cw::Rig Rig;
+  cwcli::ExposeOptions Options;
+};
+
+WorkerInput CopyForWorker(
+  qCwStudioController* c, const cw::CameraParameters& camera, int width, int height, int maxSize)
+{
+  std::vector<cw::RawPart> parts;
+  for (unsigned int i = 0; i < c->partCount(); ++i)
+  {
+    cw::RawPart p;
+    p.Name = cw::GetPartName(c->sourceModel(), i);
+    p.Mesh = vtkSmartPointer<vtkPolyData>::New();
+    p.Mesh->DeepCopy(cw::GetPartMesh(c->sourceModel(), i));
+    parts.push_back(p);
+  }
+  WorkerInput in;
+  in.Model = cw::BuildModel(parts);
+  in.Rig = *c->rig();
+  in.Rig.Views.clear();
+  cw::RigView view;
+  view.Name = "studio view";
+  view.Camera = camera;
+  in.Rig.Views.push_back(view);
+  const double scale = double(maxSize) / std::max(1, std::max(width, height));
+  in.Options.Width = std::max(16, int(std::lround(width * std::min(1.0, scale))));
+  in.Options.Height = std::max(16, int(std::lround(height * std::min(1.0, scale))));
+  return in;
+}
+
+} // namespace
+
 struct qCwStudioExposer::Solution
 {
   QStringList Targets;
@@ -75,39 +115,19 @@ bool qCwStudioExposer::start(
     }
     ids.push_back(k);
   }
-  // The worker gets its own copy of the meshes and of the rig, seen from the current view.
-  std::vector<cw::RawPart> parts;
-  for (unsigned int i = 0; i < c->partCount(); ++i)
-  {
-    cw::RawPart p;
-    p.Name = cw::GetPartName(c->sourceModel(), i);
-    p.Mesh = vtkSmartPointer<vtkPolyData>::New();
-    p.Mesh->DeepCopy(cw::GetPartMesh(c->sourceModel(), i));
-    parts.push_back(p);
-  }
-  auto copy = cw::BuildModel(parts);
-  cw::Rig rig = *c->rig();
-  rig.Views.clear();
-  cw::RigView view;
-  view.Name = "studio view";
-  view.Camera = camera;
-  rig.Views.push_back(view);
-  cwcli::ExposeOptions options;
-  const double scale = double(this->MaxRenderSize) / std::max(1, std::max(width, height));
-  options.Width = std::max(16, int(std::lround(width * std::min(1.0, scale))));
-  options.Height = std::max(16, int(std::lround(height * std::min(1.0, scale))));
+  const WorkerInput in = CopyForWorker(c, camera, width, height, this->MaxRenderSize);
   this->Cancelled = std::make_shared<std::atomic<bool>>(false);
   auto cancelled = this->Cancelled;
   emit this->progress(
     tr("Exposing %1: occlusion graph, view rays, inset solve, cut...").arg(targets.join(", ")));
   this->Worker = std::make_unique<std::thread>(
-    [this, copy, rig, options, ids, targets, cancelled]()
+    [this, in, ids, targets, cancelled]()
     {
       auto solution = std::make_shared<Solution>();
       QString error;
       try
       {
-        cwcli::ExposeSession session(copy, rig, options);
+        cwcli::ExposeSession session(in.Model, in.Rig, in.Options);
         const cwcli::ExposeResult r = session.Expose(ids);
         if (r.View < 0)
         {
@@ -138,42 +158,23 @@ bool qCwStudioExposer::prepareConstraints(const cw::CameraParameters& camera, in
   {
     return false;
   }
-  std::vector<cw::RawPart> parts;
-  for (unsigned int i = 0; i < c->partCount(); ++i)
-  {
-    cw::RawPart p;
-    p.Name = cw::GetPartName(c->sourceModel(), i);
-    p.Mesh = vtkSmartPointer<vtkPolyData>::New();
-    p.Mesh->DeepCopy(cw::GetPartMesh(c->sourceModel(), i));
-    parts.push_back(p);
-  }
-  auto copy = cw::BuildModel(parts);
-  cw::Rig rig = *c->rig();
-  rig.Views.clear();
-  cw::RigView view;
-  view.Name = "studio view";
-  view.Camera = camera;
-  rig.Views.push_back(view);
-  cwcli::ExposeOptions options;
-  const double scale = double(this->MaxRenderSize) / std::max(1, std::max(width, height));
-  options.Width = std::max(16, int(std::lround(width * std::min(1.0, scale))));
-  options.Height = std::max(16, int(std::lround(height * std::min(1.0, scale))));
+  const WorkerInput in = CopyForWorker(c, camera, width, height, this->MaxRenderSize);
   this->Cancelled = std::make_shared<std::atomic<bool>>(false);
   emit this->progress(tr("Inset constraints: occlusion graph and view rays of this view..."));
   this->Worker = std::make_unique<std::thread>(
-    [this, copy, rig, options, camera]()
+    [this, in, camera]()
     {
       std::shared_ptr<cw::InsetProblem> problem;
       QString error;
       try
       {
-        cwcli::ExposeSession session(copy, rig, options);
+        cwcli::ExposeSession session(in.Model, in.Rig, in.Options);
         session.Prepare();
         problem = std::make_shared<cw::InsetProblem>();
         problem->Mappings = session.Mappings();
         problem->Graph = session.Views().at(0).Graph;
         problem->Rays = session.Views().at(0).Rays;
-        problem->Parameters = options.Inset;
+        problem->Parameters = in.Options.Inset;
       }
       catch (const std::exception& e)
       {

@@ -13,6 +13,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
+#include <array>
 #include <exception>
 
 vtkStandardNewMacro(vtkCwScissorCut);
@@ -193,6 +194,67 @@ int vtkCwScissorCut::RequestData(
     vtkWarningMacro(<< w);
   }
   return 1;
+}
+
+cw::IndexedMesh vtkCwScissorCut::ToIndexedMesh(vtkPolyData* mesh)
+{
+  cw::IndexedMesh m;
+  m.Points.resize(mesh->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    mesh->GetPoint(i, m.Points[i].data());
+  }
+  vtkNew<vtkIdList> ids;
+  for (vtkCellArray* cells : { mesh->GetPolys(), mesh->GetStrips() })
+  {
+    const bool strips = cells == mesh->GetStrips();
+    for (vtkIdType c = 0; c < cells->GetNumberOfCells(); ++c)
+    {
+      cells->GetCellAtId(c, ids);
+      for (vtkIdType k = 2; k < ids->GetNumberOfIds(); ++k)
+      {
+        std::array<int, 3> t = { { static_cast<int>(ids->GetId(strips ? k - 2 : 0)),
+          static_cast<int>(ids->GetId(k - 1)), static_cast<int>(ids->GetId(k)) } };
+        if (strips && k % 2 == 1)
+        {
+          std::swap(t[0], t[1]);
+        }
+        m.Triangles.push_back(t);
+      }
+    }
+  }
+  return m;
+}
+
+vtkSmartPointer<vtkPolyData> vtkCwScissorCut::PartMesh(
+  const cw::IndexedMesh& mesh, const std::vector<int>& labels, int part)
+{
+  std::vector<vtkIdType> map(mesh.Points.size(), -1);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> polys;
+  for (size_t t = 0; t < mesh.Triangles.size(); ++t)
+  {
+    if (labels[t] != part)
+    {
+      continue;
+    }
+    vtkIdType ids[3];
+    for (int c = 0; c < 3; ++c)
+    {
+      const int v = mesh.Triangles[t][c];
+      if (map[v] < 0)
+      {
+        map[v] = points->InsertNextPoint(mesh.Points[v].data());
+      }
+      ids[c] = map[v];
+    }
+    polys->InsertNextCell(3, ids);
+  }
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->SetPoints(points);
+  pd->SetPolys(polys);
+  return pd;
 }
 
 void vtkCwScissorCut::PrintSelf(ostream& os, vtkIndent indent)

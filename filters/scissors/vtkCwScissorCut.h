@@ -21,10 +21,12 @@
 #ifndef vtkCwScissorCut_h
 #define vtkCwScissorCut_h
 
+#include "cwScissorGraph.h"
 #include "cwStroke.h"
 #include "cwscissors_export.h"
 
 #include <vtkPolyDataAlgorithm.h>
+#include <vtkSmartPointer.h>
 
 #include <string>
 #include <vector>
@@ -136,6 +138,13 @@ public:
   const std::vector<std::string>& GetWarnings() const { return this->Warnings; }
 
   vtkPolyData* GetContourOutput();
+
+  /** The polygons and triangle strips of a surface as the kernel's indexed triangles (fans;
+   * strips unrolled with alternating orientation), points kept as they are. */
+  static cw::IndexedMesh ToIndexedMesh(vtkPolyData* mesh);
+  /** The triangles labelled `part` (a ScissorResult's TriangleParts), points compacted. */
+  static vtkSmartPointer<vtkPolyData> PartMesh(
+    const cw::IndexedMesh& mesh, const std::vector<int>& labels, int part);
 
 protected:
   vtkCwScissorCut();
