@@ -39,7 +39,9 @@ struct CWIO_EXPORT RawPart
 
 /// Builds a Model from validated parts. Names are made unique deterministically: empty names
 /// become "part_<n>" (n = 1-based position), the k-th repeat of a name gets "_<k>" appended
-/// (skipping suffixes already taken), in file order.
+/// (skipping suffixes already taken), in file order. The model shares the parts' meshes (no
+/// copy): a part's colour is stored on its mesh as the field array "Color", so the caller's mesh
+/// gets it too (an equal colour already there is left alone, keeping the mesh's MTime).
 CWIO_EXPORT vtkSmartPointer<vtkPartitionedDataSetCollection> BuildModel(
   const std::vector<RawPart>& parts);
 

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <set>
@@ -370,11 +371,8 @@ ExposeResult ExposeSession::ExposeInView(
     // again (what covers a target there is then cut).
     t0 = std::chrono::steady_clock::now();
     std::vector<cw::ViewRay> extra = this->Caster->CastPixels(view.Camera, w, h, covered);
-    for (cw::ViewRay& r : extra)
-    {
-      r.SpreadPerDistance *= 1.0;
-      problem.Rays.push_back(std::move(r));
-    }
+    problem.Rays.insert(problem.Rays.end(), std::make_move_iterator(extra.begin()),
+      std::make_move_iterator(extra.end()));
     result.SolveSeconds += Since(t0);
     ++result.RepairRoundsUsed;
   }
