@@ -221,6 +221,68 @@ RigCylinderAxis ParseCylinderAxis(const Checker& c, const json& a, const std::st
   return axis;
 }
 
+RigWindow ParseWindow(const Checker& c, const json& w, const std::string& path)
+{
+  if (!w.is_object())
+  {
+    c.Fail(path, "must be an object");
+  }
+  RigWindow window;
+  for (const Vec3& p : c.VectorList(c.Get(w, path, "points"), path + ".points", false))
+  {
+    window.Curve.Points.push_back(p);
+  }
+  const size_t n = window.Curve.Points.size();
+  if (w.contains("corners"))
+  {
+    window.Curve.FourSided = true;
+    const json& k = w["corners"];
+    if (k.is_string() && k.get<std::string>() == "auto")
+    {
+      // picked from the curve's best-fit rectangle
+    }
+    else if (k.is_array() && k.size() == 4)
+    {
+      for (size_t i = 0; i < 4; ++i)
+      {
+        if (!k[i].is_number_integer() || k[i].get<long long>() < 0 ||
+          k[i].get<long long>() >= static_cast<long long>(n))
+        {
+          c.Fail(path + ".corners[" + std::to_string(i) + "]",
+            "must be an index of points (0.." + std::to_string(static_cast<long long>(n) - 1) +
+              ")");
+        }
+        window.Curve.Corners[i] = static_cast<int>(k[i].get<long long>());
+      }
+    }
+    else
+    {
+      c.Fail(path + ".corners", "must be four indices into points or \"auto\"");
+    }
+  }
+  const size_t needed = window.Curve.FourSided ? 4 : 3;
+  if (n < needed)
+  {
+    c.Fail(path + ".points",
+      "must hold at least " + std::to_string(needed) + " points for a " +
+        (window.Curve.FourSided ? "four-sided" : "freeform") + " window (it has " +
+        std::to_string(n) + ")");
+  }
+  if (w.contains("direction"))
+  {
+    window.Direction = c.Vector(w["direction"], path + ".direction");
+  }
+  if (w.contains("offset"))
+  {
+    window.Offset = c.Number(w["offset"], path + ".offset");
+    if (window.Offset < 0)
+    {
+      c.Fail(path + ".offset", "must not be negative");
+    }
+  }
+  return window;
+}
+
 ordered_json VecJson(const Vec3& v)
 {
   return ordered_json::array({ v[0], v[1], v[2] });
@@ -298,10 +360,10 @@ Rig ParseRig(const std::string& text, const std::string& source)
   {
     c.Fail("version", "must be an integer");
   }
-  if (version.get<long long>() != Rig::CurrentVersion)
+  if (version.get<long long>() < 1 || version.get<long long>() > Rig::CurrentVersion)
   {
     c.Fail("version",
-      "is " + version.dump() + "; this program reads version " +
+      "is " + version.dump() + "; this program reads versions 1 to " +
         std::to_string(Rig::CurrentVersion));
   }
   Rig rig;
@@ -367,6 +429,15 @@ Rig ParseRig(const std::string& text, const std::string& source)
           part.Frame = ParseFrame(c, p["frame"], path + ".frame");
           part.HasFrame = true;
         }
+        if (p.contains("window"))
+        {
+          if (version.get<long long>() < 2)
+          {
+            c.Fail(path + ".window", "needs a version 2 rig (version 1 has no windows)");
+          }
+          part.Window = ParseWindow(c, p["window"], path + ".window");
+          part.HasWindow = true;
+        }
         break;
       case PartType::LongTube:
         part.Tube = ParseTubeAxis(c, c.Get(p, path, "axis"), path + ".axis");
@@ -374,6 +445,11 @@ Rig ParseRig(const std::string& text, const std::string& source)
       case PartType::ShortTube:
         part.Cylinder = ParseCylinderAxis(c, c.Get(p, path, "axis"), path + ".axis");
         break;
+    }
+    if (part.Type != PartType::Shell && p.contains("window"))
+    {
+      c.Fail(path + ".window",
+        "is a shell's mapping; the part is a " + std::string(PartTypeName(part.Type)));
     }
     rig.Parts.push_back(std::move(part));
   }
@@ -440,6 +516,26 @@ std::string RigToJson(const Rig& rig)
         if (p.HasFrame)
         {
           part["frame"] = FrameJson(p.Frame);
+        }
+        if (p.HasWindow)
+        {
+          ordered_json window;
+          window["points"] = VecListJson(p.Window.Curve.Points);
+          if (p.Window.Curve.FourSided)
+          {
+            const auto& k = p.Window.Curve.Corners;
+            window["corners"] =
+              k[0] < 0 ? ordered_json("auto") : ordered_json::array({ k[0], k[1], k[2], k[3] });
+          }
+          if (p.Window.Direction != Vec3{ { 0, 0, 0 } })
+          {
+            window["direction"] = VecJson(p.Window.Direction);
+          }
+          if (p.Window.Offset > 0)
+          {
+            window["offset"] = p.Window.Offset;
+          }
+          part["window"] = window;
         }
         break;
       case PartType::LongTube:

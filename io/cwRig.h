@@ -3,8 +3,9 @@
 // instrumented with a mapping, then good views are saved). Cutting, occlusion and the studio
 // read rigs; `cutaway rig` writes them.
 //
-// Version 1, all coordinates in model coordinates:
-//   {"version":1, "model":"<model path>",
+// Version 2 (version 1 files, which have no windows, still read), all coordinates in model
+// coordinates:
+//   {"version":2, "model":"<model path>",
 //    "parts":[{"name":"..", "type":"box|long_tube|short_tube|shell", "confidence":0..1,
 //              "auto":true|false, <mapping>}, ...],
 //    "views":[{"name":"..", "camera":{<camera file fields, see cwCamera.h>}}, ...]}
@@ -18,14 +19,24 @@
 //                      "radii":[r,...] (optional: cross-section enclosing radius per point)}
 //   short_tube "axis":{"origin":[3] (centre of the base), "direction":[3] (unit),
 //                      "radius":r > 0, "length":h > 0}; the part spans origin + [0,h]*direction.
-//   shell      no mapping yet (window mappings come with the cutting volumes); an optional
-//              "frame" as for box (the principal frame) may be present.
+//   shell      an optional "frame" as for box (the principal frame, cut by boxes), and an optional
+//              window mapping (section 5.1, "Window cutting volumes"; version 2):
+//              "window":{"points":[[3],...] (the closed bounding curve on the surface, in order,
+//                        >= 3 points; >= 4 with corners), "corners":[i0,i1,i2,i3] | "auto"
+//                        (optional: a four-sided window, indices into points of the corners
+//                        (u,v) = (0,0), (1,0), (1,1), (0,1) in order along the curve; absent:
+//                        freeform), "direction":[3] (optional, nonzero: the window is lifted
+//                        onto the shell along it, toward the side it is seen from, as for a
+//                        curve found from a view), "offset":d >= 0 (optional: half thickness of
+//                        the window volume, model units; 0 or absent: the mean edge length)}.
+//              A window part's cuts open the window (filters/cutting/cwRigWindow.h).
 // Loading validates every field; an error names the field ("parts[3].axis.normals[2]").
 #ifndef cwRig_h
 #define cwRig_h
 
 #include "cwCamera.h"
 #include "cwInputError.h"
+#include "cwWindowCurve.h"
 #include "cwio_export.h"
 
 #include <array>
@@ -80,6 +91,15 @@ struct CWIO_EXPORT RigCylinderAxis
   double Length = 1.0;
 };
 
+/// A shell's window mapping (section 5.1, "Window cutting volumes"): its bounding curve
+/// (freeform, or four-sided with corners), the direction it is lifted along, the volume's offset.
+struct CWIO_EXPORT RigWindow
+{
+  WindowCurve Curve;
+  Vec3 Direction{ { 0, 0, 0 } }; ///< zero: the normal of the curve's best-fit plane
+  double Offset = 0.0;           ///< 0: the shell's mean edge length
+};
+
 struct CWIO_EXPORT RigPart
 {
   std::string Name;
@@ -90,6 +110,8 @@ struct CWIO_EXPORT RigPart
   RigBoxFrame Frame;
   RigTubeAxis Tube;         ///< long_tube
   RigCylinderAxis Cylinder; ///< short_tube
+  bool HasWindow = false;   ///< Window is set (shell only)
+  RigWindow Window;
 };
 
 struct CWIO_EXPORT RigView
@@ -100,7 +122,7 @@ struct CWIO_EXPORT RigView
 
 struct CWIO_EXPORT Rig
 {
-  static constexpr int CurrentVersion = 1;
+  static constexpr int CurrentVersion = 2; ///< written; 1 and 2 read
   std::string Model;
   std::vector<RigPart> Parts;
   std::vector<RigView> Views;
@@ -110,7 +132,7 @@ struct CWIO_EXPORT Rig
 CWIO_EXPORT Rig ParseRig(const std::string& json, const std::string& source);
 /// Reads and validates a rig file; throws InputError.
 CWIO_EXPORT Rig ReadRig(const std::string& path);
-/// The JSON text (version 1); does not validate.
+/// The JSON text (the current version); does not validate.
 CWIO_EXPORT std::string RigToJson(const Rig& rig);
 /// Atomic write (cw::AtomicWriteBytes); throws WriteError.
 CWIO_EXPORT void WriteRig(const Rig& rig, const std::string& path);

@@ -3,7 +3,9 @@
 //  [--camera CAM.json] [--azimuth A] [--elevation E] [--size WxH] [--exact|--interactive]`:
 // cuts parts by ranges of their rig mappings (Li et al. 2007, section 5.1: box parts by a
 // (u, v, w) box; long and short tubes transversely by a u range, or by a (u, angle, radius)
-// wedge when six numbers are given; shells with a frame by a box), caps the cuts, and renders
+// wedge when four or six numbers are given; shells with a window mapping by their window:
+// freeform eroded by u0 + 1 - u1, four-sided the (u, v) rectangle; other shells with a frame
+// by a box), caps the cuts, and renders
 // the result (cut surfaces in their own colour in the illustrative style, the default) and/or
 // exports each remaining part as a VTP with parts.json (io/cwCutExport.h). --bevel turns the
 // cutting volumes' side faces toward the camera (section 7.1). Exact cuts by default (CGAL
@@ -51,7 +53,7 @@ cw::CutRequest ParseCut(const std::string& text)
   const size_t colon = text.rfind(':');
   if (colon == std::string::npos || colon == 0 || colon + 1 == text.size())
   {
-    throw UsageError("--cut must be PART:u0,u1[,v0,v1,w0,w1], not '" + text + "'");
+    throw UsageError("--cut must be PART:u0,u1[,v0,v1[,w0,w1]], not '" + text + "'");
   }
   cw::CutRequest cut;
   cut.Part = text.substr(0, colon);
@@ -76,9 +78,10 @@ cw::CutRequest ParseCut(const std::string& text)
     }
     values.push_back(value);
   }
-  if (values.size() != 2 && values.size() != 6)
+  if (values.size() != 2 && values.size() != 4 && values.size() != 6)
   {
-    throw UsageError("--cut " + text + ": give 2 numbers (u0,u1) or 6 (u0,u1,v0,v1,w0,w1)");
+    throw UsageError(
+      "--cut " + text + ": give 2 numbers (u0,u1), 4 (u0,u1,v0,v1) or 6 (u0,u1,v0,v1,w0,w1)");
   }
   for (size_t k = 0; k < values.size(); k += 2)
   {
@@ -91,11 +94,14 @@ cw::CutRequest ParseCut(const std::string& text)
   }
   cut.Range.U0 = values[0];
   cut.Range.U1 = values[1];
-  if (values.size() == 6)
+  if (values.size() >= 4)
   {
     cut.HasVW = true;
     cut.Range.V0 = values[2];
     cut.Range.V1 = values[3];
+  }
+  if (values.size() == 6)
+  {
     cut.Range.W0 = values[4];
     cut.Range.W1 = values[5];
   }
@@ -312,8 +318,9 @@ Command RegisterCut(CLI::App& app)
   sub->add_option("MODEL", a->Model, "Model file or folder of part files")->required();
   sub->add_option("--rig", a->Rig, "Rig file of the model (cutaway rig)")->required();
   sub->add_option("--cut", a->Cuts,
-    "PART:u0,u1[,v0,v1,w0,w1]: a range of the part's mapping in [0,1] to cut away "
-    "(box: u,v,w box; tube: u range, or u, angle, radius wedge with six); repeatable");
+    "PART:u0,u1[,v0,v1[,w0,w1]]: a range of the part's mapping in [0,1] to cut away "
+    "(box: u,v,w box; tube: u range, or u, angle, radius wedge; shell with a rig window: "
+    "freeform eroded by u0+1-u1, four-sided the u,v rectangle); repeatable");
   sub->add_option("--window", a->Windows,
     "PART:auto[:u] or PART:CURVE.json[:u | :u0,u1,v0,v1]: a window cut in a shell part, its "
     "bounding curve found from the view (auto) or read from a file; repeatable");

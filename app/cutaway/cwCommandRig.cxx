@@ -4,16 +4,24 @@
 // of that type (box frame, long-tube axis with frames, short-tube cylinder); writes the rig
 // file atomically. Prints a table, or with --json a summary with the typing measures.
 // --render also draws the mappings over the semi-transparent model, to check them by eye.
+// --window PART:auto | PART:CURVE.json attaches a window mapping to a part (typed a shell;
+// Li et al. 2007, section 5.1, "Window cutting volumes"): its bounding curve found from the
+// view (--camera, default the anterior view; cwAutomaticWindow.h), lifted along that view, or
+// read from a curve file (io/cwWindowCurve.h; four-sided when it has "corners"). The rig then
+// cuts it like any mapping (`cutaway cut --cut PART:u0,u1[,v0,v1]`, pipeline cut steps).
+// Exit code 3 for a window whose curve cannot be found or read (naming the part).
 #include "cwCli.h"
 #include "cwResourceLimits.h"
 
 #include "cwExpose.h"
 
+#include "cwAutomaticWindow.h"
 #include "cwCamera.h"
 #include "cwModelReader.h"
 #include "cwRig.h"
 #include "cwRigModel.h"
 #include "cwRigRenderer.h"
+#include "cwWindowCurve.h"
 
 #include <nlohmann/json.hpp>
 
@@ -30,7 +38,8 @@ Command RegisterRig(CLI::App& app)
   struct Args
   {
     std::string Model, Out, Render, Size = "800x600", Camera;
-    std::vector<std::string> Types;
+    std::vector<std::string> Types, Windows;
+    double WindowOffset = 0.0;
     bool Json = false;
     std::string Views; // "auto": propose views (issue 5)
     bool GpuMeasurement = false;
@@ -43,11 +52,20 @@ Command RegisterRig(CLI::App& app)
   sub->add_option("--type", a->Types,
     "PART=TYPE: give a part's type (box, long_tube, short_tube, shell) instead of the "
     "automatic one; repeatable");
+  sub->add_option("--window", a->Windows,
+    "PART:auto or PART:CURVE.json: give a part a window mapping (it becomes a shell), its "
+    "bounding curve found from the view (--camera, default anterior) or read from a file; "
+    "repeatable");
+  sub
+    ->add_option("--window-offset", a->WindowOffset,
+      "Half thickness of the window volumes, model units (0: the part's mean edge length)")
+    ->capture_default_str();
   sub->add_flag("--json", a->Json, "Print a JSON summary instead of a table");
   sub->add_option(
     "--render", a->Render, "Also render the mappings over the semi-transparent model to this PNG");
   sub->add_option("--size", a->Size, "--render image size WxH")->capture_default_str();
-  sub->add_option("--camera", a->Camera, "--render camera JSON file (default: anterior view)");
+  sub->add_option(
+    "--camera", a->Camera, "--render and --window auto camera JSON file (default: anterior view)");
   sub->add_option("--views", a->Views,
     "auto: add proposed views (canonical and sphere views, the best 6 by occlusion)");
   sub->add_flag("--gpu-measurement", a->GpuMeasurement,
@@ -85,9 +103,30 @@ Command RegisterRig(CLI::App& app)
           render.Camera = cw::ReadCamera(a->Camera);
         }
       }
-      else if (!a->Camera.empty())
+      else if (!a->Camera.empty() && a->Windows.empty())
       {
-        throw UsageError("--camera needs --render");
+        throw UsageError("--camera needs --render or --window");
+      }
+      if (!(a->WindowOffset >= 0.0 && std::isfinite(a->WindowOffset)))
+      {
+        throw UsageError("--window-offset must be a length >= 0");
+      }
+      std::vector<std::pair<std::string, std::string>> windows; // part, "auto" or curve file
+      for (const std::string& w : a->Windows)
+      {
+        const size_t colon = w.rfind(':');
+        if (colon == std::string::npos || colon == 0 || colon + 1 == w.size())
+        {
+          throw UsageError("--window must be PART:auto or PART:CURVE.json, not '" + w + "'");
+        }
+        windows.emplace_back(w.substr(0, colon), w.substr(colon + 1));
+        const auto given = options.Types.find(windows.back().first);
+        if (given != options.Types.end() && given->second != cw::PartType::Shell)
+        {
+          throw UsageError("--window " + w + ": a window is a shell's mapping, but --type makes '" +
+            given->first + "' a " + cw::PartTypeName(given->second));
+        }
+        options.Types[windows.back().first] = cw::PartType::Shell;
       }
       cw::Diagnostics diag;
       auto model = LoadModel(a->Model, diag, a->Json);
@@ -96,6 +135,14 @@ Command RegisterRig(CLI::App& app)
         if (cw::FindPart(model, entry.first) < 0)
         {
           throw UsageError("--type: the model has no part named '" + entry.first +
+            "' (`cutaway info " + a->Model + "` lists the parts)");
+        }
+      }
+      for (const auto& w : windows)
+      {
+        if (cw::FindPart(model, w.first) < 0)
+        {
+          throw UsageError("--window: the model has no part named '" + w.first +
             "' (`cutaway info " + a->Model + "` lists the parts)");
         }
       }
@@ -115,6 +162,45 @@ Command RegisterRig(CLI::App& app)
       }
       std::vector<cw::PartRigging> details;
       cw::Rig rig = cw::RigModel(model, a->Model, options, &details);
+      if (!windows.empty())
+      {
+        const cw::CameraParameters camera =
+          a->Camera.empty() ? cw::DefaultCamera(model) : cw::ReadCamera(a->Camera);
+        for (const auto& [name, curve] : windows)
+        {
+          auto part = std::find_if(rig.Parts.begin(), rig.Parts.end(),
+            [&name = name](const cw::RigPart& p) { return p.Name == name; });
+          if (part == rig.Parts.end())
+          {
+            throw cw::InputError(a->Model, name, "--window: part '" + name + "' was not rigged");
+          }
+          part->HasWindow = true;
+          part->Window = cw::RigWindow{};
+          part->Window.Offset = a->WindowOffset;
+          if (curve == "auto")
+          {
+            const cw::AutomaticWindowResult found =
+              cw::AutomaticWindowCurve(model, cw::FindPart(model, name), camera);
+            if (!found.Ok)
+            {
+              throw cw::InputError(a->Model, name, "--window auto: " + found.Error);
+            }
+            for (const Eigen::Vector3d& p : found.Curve)
+            {
+              part->Window.Curve.Points.push_back({ { p[0], p[1], p[2] } });
+            }
+            // Lifted along the view it was found in, as `cutaway cut --window PART:auto` does.
+            for (int k = 0; k < 3; ++k)
+            {
+              part->Window.Direction[k] = camera.Position[k] - camera.FocalPoint[k];
+            }
+          }
+          else
+          {
+            part->Window.Curve = cw::ReadWindowCurve(curve);
+          }
+        }
+      }
       if (a->Views == "auto")
       {
         const auto proposed = ProposeViews(model, 6, 256, 256, a->GpuMeasurement);
@@ -146,6 +232,10 @@ Command RegisterRig(CLI::App& app)
           p["type"] = cw::PartTypeName(rig.Parts[i].Type);
           p["confidence"] = rig.Parts[i].Confidence;
           p["auto"] = rig.Parts[i].Auto;
+          if (rig.Parts[i].HasWindow)
+          {
+            p["window"] = rig.Parts[i].Window.Curve.FourSided ? "four_sided" : "freeform";
+          }
           p["automatic_type"] = cw::PartTypeName(d.Typing.Type);
           nlohmann::ordered_json prob;
           for (int k = 0; k < 4; ++k)
@@ -177,7 +267,11 @@ Command RegisterRig(CLI::App& app)
           std::snprintf(conf, sizeof conf, "%.2f", p.Confidence);
           std::cout << std::left << std::setw(44) << p.Name << std::setw(12)
                     << cw::PartTypeName(p.Type) << std::right << std::setw(11) << conf << "  "
-                    << (p.Auto ? "auto" : "user") << "\n";
+                    << (p.Auto ? "auto" : "user")
+                    << (p.HasWindow
+                           ? (p.Window.Curve.FourSided ? ", four-sided window" : ", window")
+                           : "")
+                    << "\n";
         }
         std::cout << rig.Parts.size() << " parts rigged, written to " << a->Out << "\n";
         if (!a->Render.empty())

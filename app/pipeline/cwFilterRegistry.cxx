@@ -6,6 +6,7 @@
 #include "cwModelReader.h"
 #include "cwModelRenderer.h"
 #include "cwPartMapping.h"
+#include "cwRigWindow.h"
 #include "cwVtkErrorCapture.h"
 #include "vtkCwCutFilter.h"
 
@@ -315,9 +316,11 @@ std::vector<FilterDescription> MakeRegistry()
              "empty range (u0 = u1, ...) is a closed cut. A self-intersecting part, which "
              "corefinement refuses, is cut on the interactive path (same caps).";
     f.NeedsRig = true;
-    f.Parameters = { Choice("volume", { "auto", "box", "transverse", "wedge", "mapping" },
-                       "auto: box for box frames, transverse for tubes; mapping: the inset "
-                       "solver's volumes (boxes, wedges about a tube's axis turned by phase)"),
+    f.Parameters = { Choice("volume", { "auto", "box", "transverse", "wedge", "mapping", "window" },
+                       "auto: the window for shells with a window mapping, box for box frames, "
+                       "transverse for tubes; mapping: the inset solver's volumes (boxes, "
+                       "wedges about a tube's axis turned by phase); window: the shell's window "
+                       "(freeform: eroded by u0 + 1 - u1; four-sided: the (u, v) rectangle)"),
       Number("u0", Kind::Double, 0.0, 0.0, 1.0, "Range start along the first parameter"),
       Number("u1", Kind::Double, 0.0, 0.0, 1.0,
         "Range end along the first parameter; the default 0 is a closed cut, open it from here"),
@@ -339,7 +342,7 @@ std::vector<FilterDescription> MakeRegistry()
         throw std::runtime_error("the rig has no mapping for this part");
       }
       bool closed = false;
-      const CuttingVolume cv = CutStepVolume(v, *mapping, &closed);
+      const CuttingVolume cv = CutStepVolume(v, *mapping, &closed, mesh);
       if (closed)
       {
         return vtkSmartPointer<vtkPolyData>(mesh); // a closed cut removes nothing
@@ -697,7 +700,8 @@ PipelineResult EvaluatePipeline(const Pipeline& pipeline, const std::string& fil
   return r;
 }
 
-CuttingVolume CutStepVolume(const ParameterValues& v, const RigPart& mapping, bool* closed)
+CuttingVolume CutStepVolume(
+  const ParameterValues& v, const RigPart& mapping, bool* closed, vtkPolyData* mesh)
 {
   auto num = [&v](const char* name)
   {
@@ -737,10 +741,38 @@ CuttingVolume CutStepVolume(const ParameterValues& v, const RigPart& mapping, bo
   const bool tube = mapping.Type == PartType::LongTube || mapping.Type == PartType::ShortTube;
   if (volume == "auto")
   {
-    volume = tube ? "transverse" : "box";
+    volume = tube ? "transverse" : (mapping.HasWindow ? "window" : "box");
   }
   CuttingVolume cv;
-  if (volume == "mapping")
+  if (volume == "window")
+  {
+    if (!mapping.HasWindow)
+    {
+      throw std::runtime_error(std::string("a window cut needs a window mapping; the part is a ") +
+        PartTypeName(mapping.Type) + " without one (`cutaway rig --window` attaches one)");
+    }
+    if (!mesh)
+    {
+      throw std::runtime_error("a window cut needs the part's surface");
+    }
+    const auto window = CachedRigWindow(mapping, mesh);
+    if (!window->IsValid())
+    {
+      throw std::runtime_error(window->Error());
+    }
+    cv = window->Volume(range);
+    if (!cv.IsValid())
+    {
+      if (closed && RigWindowCut::Erosion(range) >= 1.0)
+      {
+        *closed = true;
+        return {};
+      }
+      throw std::runtime_error(
+        "the window's region misses the part's surface for this range (or it is closed)");
+    }
+  }
+  else if (volume == "mapping")
   {
     // The inset solver's cutting volumes (cwPartMapping.h), so an automatic cutaway saved as
     // cut steps cuts exactly what the solver planned.

@@ -96,10 +96,12 @@ CWPIPELINE_EXPORT vtkSmartPointer<vtkPartitionedDataSetCollection> RunPipeline(
 
 /// The cutting volume of a "cut" step's parameters (volume, u0..w1, phase; missing ones take
 /// their defaults) for a part's mapping. closed (optional) is set when the range is empty:
-/// then the volume is invalid and the step leaves the part whole. Throws std::runtime_error
-/// with a sentence for a reversed range or a volume the mapping cannot make.
-CWPIPELINE_EXPORT CuttingVolume CutStepVolume(
-  const ParameterValues& values, const RigPart& mapping, bool* closed = nullptr);
+/// then the volume is invalid and the step leaves the part whole. mesh: the part's surface,
+/// needed for a window (a shell's window mapping, built on it and cached:
+/// filters/cutting/cwRigWindow.h). Throws std::runtime_error with a sentence for a reversed
+/// range or a volume the mapping cannot make.
+CWPIPELINE_EXPORT CuttingVolume CutStepVolume(const ParameterValues& values, const RigPart& mapping,
+  bool* closed = nullptr, vtkPolyData* mesh = nullptr);
 
 /// What the view shows of a model: the parts not in view.Hidden, with view.Colors over their
 /// own colours (names unknown to the model are ignored); parts without a colour get the palette

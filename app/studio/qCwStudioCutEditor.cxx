@@ -582,7 +582,7 @@ vtkPolyData* qCwStudioCutEditor::recut(unsigned int part, const cw::PartCut& cut
     writeCut(s, cut, false);
     cw::ParameterValues values(s.Parameters.begin(), s.Parameters.end());
     bool closed = false;
-    volume = cw::CutStepVolume(values, *m, &closed);
+    volume = cw::CutStepVolume(values, *m, &closed, input);
     if (closed)
     {
       return input;

@@ -15,6 +15,7 @@ add_library(cwcutting
   cwFastWindingNumber.cxx
   cwFourSidedWindow.cxx
   cwInteractiveCut.cxx
+  cwRigWindow.cxx
   cwWindowCut.cxx
   vtkCwCutFilter.cxx
   vtkCwWindowCutVolume.cxx

@@ -3,6 +3,7 @@
 #include "cwBevel.h"
 #include "cwCuttingVolumeData.h"
 #include "cwModel.h"
+#include "cwRigWindow.h"
 #include "vtkCwCutFilter.h"
 
 #include <vtkCommand.h>
@@ -44,7 +45,7 @@ struct ErrorText : public vtkCommand
 } // namespace
 
 CuttingVolume PartCuttingVolume(
-  const RigPart& part, const CutRequest& cut, const CutModelOptions& options)
+  const RigPart& part, const CutRequest& cut, const CutModelOptions& options, vtkPolyData* mesh)
 {
   CuttingVolume volume;
   std::string what;
@@ -67,12 +68,28 @@ CuttingVolume PartCuttingVolume(
         what = "box";
         break;
       case PartType::Shell:
+        if (part.HasWindow)
+        {
+          if (!mesh)
+          {
+            throw CutModelError(
+              part.Name, "part '" + part.Name + "': a window cut needs the part's surface");
+          }
+          const auto window = CachedRigWindow(part, mesh);
+          if (!window->IsValid())
+          {
+            throw CutModelError(part.Name, window->Error());
+          }
+          volume = window->Volume(cut.Range);
+          what = window->IsFourSided() ? "four-sided window" : "freeform window";
+          break;
+        }
         if (!part.HasFrame)
         {
           throw CutModelError(part.Name,
             "part '" + part.Name +
-              "' is a shell without a frame in the rig: no box cut for it "
-              "(window cuts are not available yet)");
+              "' is a shell with neither a window nor a frame in the rig: no cut for it "
+              "(`cutaway rig --window` attaches a window)");
         }
         volume = BoxCuttingVolume(part.Frame, cut.Range, options.Box);
         what = "box (shell frame)";
@@ -98,7 +115,8 @@ CuttingVolume PartCuttingVolume(
   {
     throw CutModelError(part.Name,
       "no " + what + " cutting volume for part '" + part.Name +
-        "' with that range (empty range, a full-turn ring, or a degenerate mapping)");
+        "' with that range (empty range, a full-turn ring, a closed window, a window that "
+        "misses the part, or a degenerate mapping)");
   }
   if (options.BevelDegrees > 0.0)
   {
@@ -151,7 +169,7 @@ CutModelResult CutModel(vtkPartitionedDataSetCollection* model, const Rig& rig,
     vtkSmartPointer<vtkPolyData> current = mesh;
     for (const CutRequest* cut : entry.second)
     {
-      const CuttingVolume volume = PartCuttingVolume(rigPart, *cut, options);
+      const CuttingVolume volume = PartCuttingVolume(rigPart, *cut, options, mesh);
       // The exact path refuses self-intersecting parts (CGAL corefinement) and gives up past
       // its time limit; the interactive path has neither, so it stands in, with a warning.
       std::string error;

@@ -1,7 +1,8 @@
 // Cuts applied to a whole model (Li et al. 2007, section 5.1): each cut names a part and a
 // range in its rig mapping; the part's cutting volume (box for box parts and framed shells,
-// transverse or wedge for long and short tubes) is made and subtracted with caps. Used by
-// `cutaway cut` and, later, the studio's controller; the rendering stays in widgets/render.
+// the window for shells with a window mapping, transverse or wedge for long and short tubes) is
+// made and subtracted with caps. Used by `cutaway cut` and, later, the studio's controller; the
+// rendering stays in widgets/render.
 #ifndef cwCutModel_h
 #define cwCutModel_h
 
@@ -10,6 +11,7 @@
 #include "cwcutting_export.h"
 
 #include <vtkPartitionedDataSetCollection.h>
+#include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 
 #include <Eigen/Core>
@@ -75,9 +77,11 @@ struct CWCUTTING_EXPORT CutModelResult
   std::vector<std::string> Warnings;
 };
 
-/// The cutting volume of a part's rig mapping for a range. Throws CutModelError.
-CWCUTTING_EXPORT CuttingVolume PartCuttingVolume(
-  const RigPart& part, const CutRequest& cut, const CutModelOptions& options = {});
+/// The cutting volume of a part's rig mapping for a range. A shell with a window mapping opens
+/// its window (cwRigWindow.h: freeform eroded by U0 + 1 - U1, four-sided the (U, V)
+/// rectangle), built on mesh (the part's surface; needed then). Throws CutModelError.
+CWCUTTING_EXPORT CuttingVolume PartCuttingVolume(const RigPart& part, const CutRequest& cut,
+  const CutModelOptions& options = {}, vtkPolyData* mesh = nullptr);
 
 /// Applies the cuts (several on one part apply in turn). Throws CutModelError for a part the
 /// model or the rig lacks, a range with no volume, or a cut that fails on both paths (naming

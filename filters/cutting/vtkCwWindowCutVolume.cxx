@@ -36,6 +36,8 @@ void vtkCwWindowCutVolume::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "U: " << this->U << "\n";
   os << indent << "Offset: " << this->Offset << "\n";
   os << indent << "Levels: " << this->Levels << "\n";
+  os << indent << "Direction: " << this->Direction[0] << " " << this->Direction[1] << " "
+     << this->Direction[2] << "\n";
   os << indent << "U0, U1, V0, V1: " << this->U0 << ", " << this->U1 << ", " << this->V0 << ", "
      << this->V1 << "\n";
   os << indent << "Corners: " << this->Corners[0] << " " << this->Corners[1] << " "
@@ -66,7 +68,8 @@ int vtkCwWindowCutVolume::RequestData(
     return this->RequestFourSided(shell, curve, time, output);
   }
   if (!this->Window || this->WindowTime != time || this->WindowOffset != this->Offset ||
-    this->WindowLevels != this->Levels)
+    this->WindowLevels != this->Levels ||
+    !std::equal(this->Direction, this->Direction + 3, this->WindowDirection))
   {
     std::vector<Eigen::Vector3d> points;
     for (vtkIdType i = 0; i < curve->GetNumberOfPoints(); ++i)
@@ -78,6 +81,8 @@ int vtkCwWindowCutVolume::RequestData(
     cw::FreeformWindowParameters parameters;
     parameters.Offset = this->Offset;
     parameters.Levels = this->Levels;
+    parameters.Direction =
+      Eigen::Vector3d(this->Direction[0], this->Direction[1], this->Direction[2]);
     try
     {
       this->Window =
@@ -92,6 +97,7 @@ int vtkCwWindowCutVolume::RequestData(
     this->WindowTime = time;
     this->WindowOffset = this->Offset;
     this->WindowLevels = this->Levels;
+    std::copy(this->Direction, this->Direction + 3, this->WindowDirection);
   }
   if (!this->Window->IsValid())
   {

@@ -12,8 +12,8 @@
  * cutting volume as vtkCwCutFilter's port 1 wants it (closed triangles, convex cells in field
  * data: cw::CuttingVolumeToPolyData); empty when the window is closed (U = 1, or an empty
  * rectangle). The erosion levels and the geodesic grid are kept while the shell, the curve and
- * the parameters they depend on (Offset, Levels; Offset, Paths, Corners) are unchanged, so
- * dragging U or the rectangle is cheap.
+ * the parameters they depend on (Offset, Levels, Direction; Offset, Paths, Corners) are unchanged,
+ * so dragging U or the rectangle is cheap.
  */
 #ifndef vtkCwWindowCutVolume_h
 #define vtkCwWindowCutVolume_h
@@ -72,6 +72,16 @@ public:
   vtkGetMacro(Offset, double);
   ///@}
   ///@{
+  /**
+   * Freeform window: the direction the window is lifted onto the shell along, toward the side
+   * it is seen from (for a curve found from a view, the view's direction toward the camera);
+   * the volume's sheets are offset along it too. (0, 0, 0) (default) takes the normal of the
+   * curve's best-fit plane. Model axes, any length.
+   */
+  vtkSetVector3Macro(Direction, double);
+  vtkGetVector3Macro(Direction, double);
+  ///@}
+  ///@{
   /** Precomputed erosion levels (freeform). Default 16; range [2, 256]. */
   vtkSetClampMacro(Levels, int, 2, 256);
   vtkGetMacro(Levels, int);
@@ -117,6 +127,7 @@ protected:
   double U = 0.0;
   double Offset = 0.0;
   int Levels = 16;
+  double Direction[3] = { 0.0, 0.0, 0.0 };
   double U0 = 0.0, U1 = 1.0, V0 = 0.0, V1 = 1.0;
   int Corners[4] = { -1, -1, -1, -1 };
   int Paths = 16;
@@ -126,6 +137,7 @@ private:
   vtkMTimeType WindowTime = 0; ///< max of the inputs' MTimes when Window was built
   double WindowOffset = -1.0;
   int WindowLevels = 0;
+  double WindowDirection[3] = { 0.0, 0.0, 0.0 };
   std::unique_ptr<cw::FourSidedWindow> FourSided;
   vtkMTimeType FourSidedTime = 0;
   double FourSidedOffset = -1.0;

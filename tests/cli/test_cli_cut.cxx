@@ -272,4 +272,75 @@ TEST(CliCut, BadWindowsExit2Or3NamingTheProblem)
   EXPECT_FALSE(std::filesystem::exists(dir.File("x")));
 }
 
+TEST(CliCut, RigWindowsCutLikeWindowFlags)
+{
+  // `cutaway rig --window` stores the window in the rig; `--cut PART:RANGE` then cuts exactly
+  // what `--window PART:CURVE:RANGE` cuts (freeform: eroded by u0 + 1 - u1; four-sided: the
+  // (u, v) rectangle).
+  cwtest::TempDir dir;
+  const std::string part = "Model_9_infrapatellar_fat_body";
+  const std::string freeform = FatBodyCurve(dir, "freeform.json", "");
+  const std::string fourSided = FatBodyCurve(dir, "four.json", "\"auto\"");
+  const std::string camera =
+    " --camera " + std::string(CUTAWAY_RESOURCES) + "/knee-sample/anterolateral.camera.json";
+  const std::string base = "cut " + KneeSample + camera + " --interactive --size 320x240 ";
+  auto area = [&](const std::string& args)
+  {
+    const std::string out = dir.File("export");
+    std::filesystem::remove_all(out);
+    const auto r = RunCutaway(base + args + " --export " + out);
+    EXPECT_EQ(r.Code, 0) << args << "\n" << r.Err;
+    if (r.Code != 0)
+    {
+      return -1.0;
+    }
+    const nlohmann::json parts = nlohmann::json::parse(cwtest::ReadText(out + "/parts.json"));
+    return UncutArea(out + "/" + parts["parts"].at(part).get<std::string>());
+  };
+  const std::pair<std::string, std::string> cases[] = { { freeform, "0,0.8" },
+    { fourSided, "0.1,0.9,0.2,0.8" } };
+  for (const auto& [curve, range] : cases)
+  {
+    SCOPED_TRACE(curve);
+    const std::string rig = dir.File("window-rig.json");
+    const auto r = RunCutaway("rig " + KneeSample + " -o " + rig + " --window " + part + ":" +
+      curve + " --window-offset 30");
+    ASSERT_EQ(r.Code, 0) << r.Err;
+    EXPECT_NE(r.Out.find("window"), std::string::npos) << r.Out;
+    const nlohmann::json written = nlohmann::json::parse(cwtest::ReadText(rig));
+    EXPECT_EQ(written.at("version"), 2);
+    for (const auto& p : written.at("parts"))
+    {
+      if (p.at("name") == part)
+      {
+        EXPECT_EQ(p.at("type"), "shell");
+        EXPECT_EQ(p.at("window").at("points").size(), 48u);
+        EXPECT_EQ(p.at("window").at("offset"), 30.0);
+      }
+    }
+    const std::string flagRange = curve == freeform ? "0.2" : range;
+    const double byRig = area("--rig " + rig + " --cut " + part + ":" + range);
+    const double byFlag = area("--rig " + KneeRig() + " --window-offset 30 --window " + part + ":" +
+      curve + ":" + flagRange);
+    EXPECT_GT(byRig, 0.0);
+    EXPECT_NEAR(byRig, byFlag, 1e-6 * byFlag);
+  }
+  // The automatic curve from the view, stored lifted along it.
+  const std::string rig = dir.File("auto-rig.json");
+  const auto r = RunCutaway(
+    "rig " + KneeSample + " -o " + rig + camera + " --window " + part + ":auto --window-offset 30");
+  ASSERT_EQ(r.Code, 0) << r.Err;
+  const double whole = UncutArea(
+    std::string(CUTAWAY_RESOURCES) + "/knee-sample/Data/Model_9_infrapatellar_fat_body.vtp");
+  const double left = area("--rig " + rig + " --cut " + part + ":0,1");
+  EXPECT_GT(left, 0.0);
+  EXPECT_LT(left, 0.95 * whole);
+  // Bad windows: an unknown part exits 2, a missing curve file 3 naming it.
+  EXPECT_EQ(RunCutaway("rig " + KneeSample + " -o " + rig + " --window nope:auto").Code, 2);
+  const auto missing = RunCutaway(
+    "rig " + KneeSample + " -o " + rig + " --window " + part + ":" + dir.File("no.json"));
+  EXPECT_EQ(missing.Code, 3);
+  EXPECT_NE(missing.Err.find("no.json"), std::string::npos) << missing.Err;
+}
+
 } // namespace

@@ -817,7 +817,7 @@ TEST(RigFile, RoundTrip)
   // The text round-trips exactly, and holds the required fields.
   EXPECT_EQ(cw::RigToJson(back), cwtest::ReadText(path));
   const auto j = nlohmann::json::parse(cwtest::ReadText(path));
-  EXPECT_EQ(j["version"], 1);
+  EXPECT_EQ(j["version"], cw::Rig::CurrentVersion); // 2: shells may hold windows
   EXPECT_EQ(j["parts"][0]["frame"]["axes"].size(), 3u);
   EXPECT_EQ(j["parts"][1]["axis"]["points"].size(), 3u);
   EXPECT_EQ(j["parts"][2]["axis"]["length"], 7.0);
@@ -835,7 +835,7 @@ TEST(RigFile, EveryValidationErrorNamesTheField)
   };
   const std::vector<Case> cases = {
     { [](J& j) { j.erase("version"); }, "\"version\" is missing", "" },
-    { [](J& j) { j["version"] = 2; }, "\"version\" is 2", "" },
+    { [](J& j) { j["version"] = 3; }, "\"version\" is 3", "" },
     { [](J& j) { j["version"] = "1"; }, "\"version\" must be an integer", "" },
     { [](J& j) { j["model"] = 3; }, "\"model\" must be a string", "" },
     { [](J& j) { j.erase("parts"); }, "\"parts\" is missing", "" },

@@ -1,0 +1,385 @@
+// Window mappings in the rig (issue 4): a shell's window stored in the rig JSON (version 2,
+// version 1 still read, bad input named), and cut like any mapping by cw::CutModel and by
+// pipeline cut steps: freeform eroded by u0 + 1 - u1, four-sided the (u, v) rectangle.
+#include "cwCutModel.h"
+#include "cwFilterRegistry.h"
+#include "cwModel.h"
+#include "cwRig.h"
+#include "cwRigWindow.h"
+#include "vtkCwWindowCutVolume.h"
+
+#include <gtest/gtest.h>
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+
+namespace
+{
+using Eigen::Vector3d;
+
+/// A closed hemispherical shell, outer radius 1, inner radius inner, z >= 0 (pole at +z).
+vtkSmartPointer<vtkPolyData> HemisphericalShell(double inner, int rings, int segments)
+{
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> polys;
+  auto id = [&](int sheet, int i, int j) -> vtkIdType
+  { return sheet * (rings * segments + 1) + (i == 0 ? 0 : 1 + (i - 1) * segments + j % segments); };
+  for (int sheet = 0; sheet < 2; ++sheet)
+  {
+    const double r = sheet == 0 ? 1.0 : inner;
+    points->InsertNextPoint(0, 0, r);
+    for (int i = 1; i <= rings; ++i)
+    {
+      const double p = 0.5 * M_PI * i / rings;
+      for (int j = 0; j < segments; ++j)
+      {
+        const double a = 2 * M_PI * j / segments;
+        points->InsertNextPoint(
+          r * std::sin(p) * std::cos(a), r * std::sin(p) * std::sin(a), r * std::cos(p));
+      }
+    }
+  }
+  auto tri = [&](vtkIdType a, vtkIdType b, vtkIdType c, bool flip)
+  {
+    const vtkIdType t[3] = { a, flip ? c : b, flip ? b : c };
+    polys->InsertNextCell(3, t);
+  };
+  for (int sheet = 0; sheet < 2; ++sheet)
+  {
+    for (int j = 0; j < segments; ++j)
+    {
+      tri(id(sheet, 0, 0), id(sheet, 1, j), id(sheet, 1, j + 1), sheet == 1);
+      for (int i = 1; i < rings; ++i)
+      {
+        tri(id(sheet, i, j), id(sheet, i + 1, j), id(sheet, i + 1, j + 1), sheet == 1);
+        tri(id(sheet, i, j), id(sheet, i + 1, j + 1), id(sheet, i, j + 1), sheet == 1);
+      }
+    }
+  }
+  for (int j = 0; j < segments; ++j) // the rim
+  {
+    tri(id(0, rings, j), id(1, rings, j + 1), id(1, rings, j), false);
+    tri(id(0, rings, j), id(0, rings, j + 1), id(1, rings, j + 1), false);
+  }
+  vtkNew<vtkPolyData> mesh;
+  mesh->SetPoints(points);
+  mesh->SetPolys(polys);
+  return mesh;
+}
+
+/// Area of the outer sheet (radius 1) left, cap faces excluded.
+double OuterArea(vtkPolyData* mesh)
+{
+  vtkDataArray* cut = mesh->GetCellData()->GetArray("cut_surface");
+  double area = 0.0;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    vtkIdType n = 0;
+    const vtkIdType* ids = nullptr;
+    mesh->GetCellPoints(c, n, ids);
+    if (n != 3 || (cut && cut->GetTuple1(c) != 0))
+    {
+      continue;
+    }
+    Vector3d p[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      mesh->GetPoint(ids[k], p[k].data());
+    }
+    if (((p[0] + p[1] + p[2]) / 3).norm() > 0.96)
+    {
+      area += 0.5 * (p[1] - p[0]).cross(p[2] - p[0]).norm();
+    }
+  }
+  return area;
+}
+
+/// The circle at polar angle 40 degrees on the unit sphere.
+std::vector<cw::Vec3> Circle(int points)
+{
+  const double polar = 40.0 * M_PI / 180.0;
+  std::vector<cw::Vec3> curve;
+  for (int j = 0; j < points; ++j)
+  {
+    const double a = 2 * M_PI * (j + 0.3) / points;
+    curve.push_back(
+      { { std::sin(polar) * std::cos(a), std::sin(polar) * std::sin(a), std::cos(polar) } });
+  }
+  return curve;
+}
+
+cw::Rig WindowRig(bool fourSided)
+{
+  cw::Rig rig;
+  rig.Model = "shell.vtp";
+  cw::RigPart part;
+  part.Name = "shell";
+  part.Type = cw::PartType::Shell;
+  part.HasWindow = true;
+  part.Window.Curve.Points = Circle(48);
+  part.Window.Offset = 0.1; // more than half the shell's thickness (0.08)
+  if (fourSided)
+  {
+    part.Window.Curve.FourSided = true;
+    part.Window.Curve.Corners = { { 0, 12, 24, 36 } };
+  }
+  rig.Parts.push_back(part);
+  return rig;
+}
+
+vtkSmartPointer<vtkPartitionedDataSetCollection> ShellModel()
+{
+  cw::RawPart part;
+  part.Name = "shell";
+  part.Mesh = HemisphericalShell(0.92, 24, 64);
+  return cw::BuildModel({ part });
+}
+
+std::string Replace(std::string text, const std::string& from, const std::string& to)
+{
+  const size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return at == std::string::npos ? text : text.replace(at, from.size(), to);
+}
+
+} // namespace
+
+TEST(RigWindow, RoundTripsThroughTheRigFile)
+{
+  for (const bool fourSided : { false, true })
+  {
+    cw::Rig rig = WindowRig(fourSided);
+    rig.Parts[0].Window.Direction = { { 0.0, 0.5, 1.0 } };
+    const std::string json = cw::RigToJson(rig);
+    EXPECT_NE(json.find("\"version\": 2"), std::string::npos);
+    const cw::Rig back = cw::ParseRig(json, "rig.json");
+    ASSERT_EQ(back.Parts.size(), 1u);
+    const cw::RigPart& p = back.Parts[0];
+    ASSERT_TRUE(p.HasWindow);
+    EXPECT_EQ(p.Window.Curve.FourSided, fourSided);
+    EXPECT_EQ(p.Window.Curve.Points, rig.Parts[0].Window.Curve.Points);
+    EXPECT_EQ(p.Window.Curve.Corners, rig.Parts[0].Window.Curve.Corners);
+    EXPECT_EQ(p.Window.Direction, rig.Parts[0].Window.Direction);
+    EXPECT_EQ(p.Window.Offset, 0.1);
+    EXPECT_EQ(cw::RigToJson(back), json);
+  }
+  // Automatic corners.
+  cw::Rig rig = WindowRig(true);
+  rig.Parts[0].Window.Curve.Corners = { { -1, -1, -1, -1 } };
+  const cw::Rig back = cw::ParseRig(cw::RigToJson(rig), "rig.json");
+  EXPECT_TRUE(back.Parts[0].Window.Curve.FourSided);
+  EXPECT_EQ(back.Parts[0].Window.Curve.Corners[0], -1);
+}
+
+TEST(RigWindow, VersionOneRigsStillReadAndBadWindowsAreNamed)
+{
+  const std::string v1 = "{\"version\":1,\"model\":\"m\",\"parts\":[{\"name\":\"s\",\"type\":"
+                         "\"shell\",\"confidence\":1,\"auto\":false}],\"views\":[]}";
+  const cw::Rig old = cw::ParseRig(v1, "old.json");
+  ASSERT_EQ(old.Parts.size(), 1u);
+  EXPECT_FALSE(old.Parts[0].HasWindow);
+  auto problem = [](const std::string& json, const std::string& part = "s")
+  {
+    try
+    {
+      cw::ParseRig(json, "bad.json");
+    }
+    catch (const cw::InputError& e)
+    {
+      EXPECT_EQ(e.Part(), part);
+      return std::string(e.what());
+    }
+    ADD_FAILURE() << "no error for " << json;
+    return std::string();
+  };
+  const std::string window = ",\"window\":{\"points\":[[0,0,0],[1,0,0],[1,1,0],[0,1,0]]}";
+  const std::string v2 = Replace(v1, "\"version\":1", "\"version\":2");
+  EXPECT_TRUE(cw::ParseRig(Replace(v2, "\"auto\":false", "\"auto\":false" + window), "ok.json")
+                .Parts[0]
+                .HasWindow);
+  EXPECT_NE(problem(Replace(v1, "\"auto\":false", "\"auto\":false" + window)).find("version 2"),
+    std::string::npos);
+  EXPECT_NE(problem(Replace(v2, "\"version\":2", "\"version\":3"), "").find("versions 1 to 2"),
+    std::string::npos);
+  const std::string e1 = problem(Replace(v2, "\"auto\":false",
+    "\"auto\":false,\"window\":{\"points\":[[0,0,0],[1,0,0],[1,1,0],[0,1,0]],"
+    "\"corners\":[0,1,2,9]}"));
+  EXPECT_NE(e1.find("parts[0].window.corners[3]"), std::string::npos) << e1;
+  EXPECT_NE(e1.find("bad.json"), std::string::npos) << e1;
+  const std::string e2 = problem(Replace(
+    v2, "\"auto\":false", "\"auto\":false,\"window\":{\"points\":[[0,0,0],[1,0,\"x\"],[1,1,0]]}"));
+  EXPECT_NE(e2.find("parts[0].window.points[1][2]"), std::string::npos) << e2;
+  const std::string e3 = problem(
+    Replace(v2, "\"auto\":false", "\"auto\":false,\"window\":{\"points\":[[0,0,0],[1,0,0]]}"));
+  EXPECT_NE(e3.find("at least 3"), std::string::npos) << e3;
+  const std::string e4 = problem(
+    Replace(v2, "\"auto\":false", "\"auto\":false" + Replace(window, "]]}", "]],\"offset\":-1}")));
+  EXPECT_NE(e4.find("parts[0].window.offset"), std::string::npos) << e4;
+  const std::string box = Replace(Replace(v2, "\"shell\"", "\"box\""), "\"auto\":false",
+    "\"auto\":false,\"frame\":{\"origin\":[0,0,0],\"axes\":[[1,0,0],[0,1,0],[0,0,1]],"
+    "\"extent_min\":[0,0,0],\"extent_max\":[1,1,1]}" +
+      window);
+  EXPECT_NE(problem(box).find("shell's mapping"), std::string::npos);
+}
+
+TEST(RigWindow, CutModelOpensAFreeformWindowByItsErosion)
+{
+  auto model = ShellModel();
+  const cw::Rig rig = WindowRig(false);
+  const double whole = OuterArea(cw::GetPartMesh(model, 0));
+  cw::CutModelOptions options;
+  options.Interactive = true;
+  auto removed = [&](double u0, double u1)
+  {
+    cw::CutRequest cut;
+    cut.Part = "shell";
+    cut.Range.U0 = u0;
+    cut.Range.U1 = u1;
+    const cw::CutModelResult r = cw::CutModel(model, rig, { cut }, options);
+    EXPECT_EQ(r.CutParts, std::vector<std::string>{ "shell" });
+    return whole - OuterArea(cw::GetPartMesh(r.Model, 0));
+  };
+  // The whole window: the cap of the unit sphere above 40 degrees, 2 pi (1 - cos 40).
+  const double cap = 2 * M_PI * (1 - std::cos(40.0 * M_PI / 180.0));
+  const double full = removed(0.0, 1.0);
+  EXPECT_NEAR(full, cap, 0.06 * cap);
+  // Eroded by 0.5, from either end of the range; then by 0.75: smaller each time.
+  const double half = removed(0.5, 1.0);
+  EXPECT_NEAR(removed(0.0, 0.5), half, 1e-9);
+  EXPECT_NEAR(removed(0.25, 0.75), half, 1e-9);
+  EXPECT_LT(half, 0.8 * full);
+  EXPECT_GT(half, 0.0);
+  const double more = removed(0.75, 1.0);
+  EXPECT_LT(more, 0.8 * half);
+  EXPECT_GT(more, 0.0);
+  // A closed window is no volume: an error naming the part.
+  cw::CutRequest closed;
+  closed.Part = "shell";
+  closed.Range.U1 = 0.0;
+  try
+  {
+    cw::CutModel(model, rig, { closed }, options);
+    ADD_FAILURE() << "a closed window cut";
+  }
+  catch (const cw::CutModelError& e)
+  {
+    EXPECT_EQ(e.Part, "shell");
+  }
+  // A shell without window or frame names what attaches one.
+  cw::Rig bare = rig;
+  bare.Parts[0].HasWindow = false;
+  cw::CutRequest open;
+  open.Part = "shell";
+  try
+  {
+    cw::CutModel(model, bare, { open }, options);
+    ADD_FAILURE() << "a shell without a mapping cut";
+  }
+  catch (const cw::CutModelError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("--window"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RigWindow, PipelineCutStepsOpenTheFourSidedRectangle)
+{
+  auto model = ShellModel();
+  vtkPolyData* mesh = cw::GetPartMesh(model, 0);
+  const cw::Rig rig = WindowRig(true);
+  const double whole = OuterArea(mesh);
+  const cw::FilterDescription* cut = cw::FindFilter("cut");
+  ASSERT_NE(cut, nullptr);
+  auto removed = [&](double u0, double u1, double v0, double v1)
+  {
+    cw::ParameterValues v;
+    v["u0"].Number = u0;
+    v["u1"].Number = u1;
+    v["v0"].Number = v0;
+    v["v1"].Number = v1;
+    v["volume"].String = "auto";
+    return whole - OuterArea(cut->Run(mesh, v, &rig.Parts[0]));
+  };
+  const double full = removed(0, 1, 0, 1);
+  const double cap = 2 * M_PI * (1 - std::cos(40.0 * M_PI / 180.0));
+  EXPECT_NEAR(full, cap, 0.06 * cap);
+  const double halfU = removed(0, 0.5, 0, 1), halfV = removed(0, 1, 0.5, 1);
+  // Halves of a cap symmetric about its centre: each about half the window.
+  EXPECT_NEAR(halfU, 0.5 * full, 0.1 * full);
+  EXPECT_NEAR(halfV, 0.5 * full, 0.1 * full);
+  const double centre = removed(0.25, 0.75, 0.25, 0.75);
+  EXPECT_GT(centre, 0.0);
+  EXPECT_LT(centre, 0.6 * halfU);
+  // A closed rectangle leaves the part whole; the window is built once (cached).
+  bool closed = false;
+  cw::ParameterValues empty;
+  empty["u1"].Number = 0.0;
+  EXPECT_FALSE(cw::CutStepVolume(empty, rig.Parts[0], &closed, mesh).IsValid());
+  EXPECT_TRUE(closed);
+  EXPECT_EQ(
+    cw::CachedRigWindow(rig.Parts[0], mesh).get(), cw::CachedRigWindow(rig.Parts[0], mesh).get());
+  // Without the surface, a window step says what it needs.
+  cw::ParameterValues open;
+  open["u1"].Number = 1.0;
+  EXPECT_THROW(cw::CutStepVolume(open, rig.Parts[0]), std::runtime_error);
+}
+
+TEST(RigWindow, WindowCutVolumeLiftsAlongItsDirection)
+{
+  auto shell = HemisphericalShell(0.92, 24, 64);
+  vtkNew<vtkPoints> points;
+  for (const cw::Vec3& p : Circle(48))
+  {
+    points->InsertNextPoint(p.data());
+  }
+  vtkNew<vtkPolyData> curve;
+  curve->SetPoints(points);
+  vtkNew<vtkCwWindowCutVolume> window;
+  window->SetInputData(shell);
+  window->SetBoundingCurveData(curve);
+  window->SetOffset(0.1);
+  // The share of the volume's points with a partner 2 * offset away along d: the two sheets
+  // offset along d (a prism along the view) pair every point; offset along the surface
+  // normals (the default) only those on the normal through the pole.
+  auto paired = [&](const Vector3d& d)
+  {
+    vtkPolyData* v = window->GetOutput();
+    const vtkIdType n = v->GetNumberOfPoints();
+    EXPECT_GT(n, 0);
+    std::vector<Vector3d> p(static_cast<size_t>(n));
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      v->GetPoint(i, p[size_t(i)].data());
+    }
+    const Vector3d step = 0.2 * d.normalized();
+    int count = 0;
+    for (const Vector3d& a : p)
+    {
+      for (const Vector3d& b : p)
+      {
+        if ((a - b - step).norm() < 1e-6 || (b - a - step).norm() < 1e-6)
+        {
+          ++count;
+          break;
+        }
+      }
+    }
+    return n > 0 ? double(count) / double(n) : 0.0;
+  };
+  const Vector3d d(0.3, 0.0, 1.0);
+  window->Update();
+  EXPECT_LT(paired(d), 0.2);
+  window->SetDirection(d.data());
+  double got[3];
+  window->GetDirection(got);
+  EXPECT_EQ(Vector3d(got[0], got[1], got[2]), d);
+  window->Update();
+  EXPECT_GT(paired(d), 0.99);
+}
