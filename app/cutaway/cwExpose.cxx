@@ -104,8 +104,10 @@ ExposeSession::ExposeSession(
   for (unsigned int i = 0; i < n; ++i)
   {
     auto it = byName.find(cw::GetPartName(model, i));
-    this->Mappings_.push_back(
-      it == byName.end() ? cw::PartMapping{} : cw::PartMapping(*it->second));
+    this->Mappings_.push_back(it == byName.end() ? cw::PartMapping{}
+        : it->second->HasWindow // a window on the part's surface (cwPartMapping.h)
+        ? cw::PartMapping(*it->second, cw::CachedRigWindow(*it->second, cw::GetPartMesh(model, i)))
+        : cw::PartMapping(*it->second));
     // The cutting volumes reach the whole part (cwPartMapping.h: poorly fitted tubes).
     if (vtkPolyData* mesh = cw::GetPartMesh(model, i))
     {

@@ -739,8 +739,10 @@ CuttingVolume CutStepVolume(
   const auto found = v.find("volume");
   std::string volume = found != v.end() ? found->second.String : "auto";
   const bool tube = mapping.Type == PartType::LongTube || mapping.Type == PartType::ShortTube;
-  if (volume == "auto")
+  if (volume == "auto" ||
+    (volume == "mapping" && mapping.HasWindow && !mapping.Window.Curve.FourSided))
   {
+    // "mapping" on a freeform window: the solver's window (cwPartMapping.h), [0, u1].
     volume = tube ? "transverse" : (mapping.HasWindow ? "window" : "box");
   }
   CuttingVolume cv;

@@ -104,6 +104,13 @@ PartCut EncloseParameters(
   auto clamp01 = [](double x) { return std::clamp(x, 0.0, 1.0); };
   cut.Range.U0 = clamp01(lo[0] - margin[0]);
   cut.Range.U1 = clamp01(hi[0] + margin[0]);
+  if (m.IsWindow())
+  {
+    // A window opens from its centre: [0, U1] is the window eroded by 1 - U1 (cwPartMapping.h).
+    cut.Range.U0 = 0.0;
+    cut.Range.U1 = std::max(cut.Range.U1, 1e-6);
+    return cut;
+  }
   if (!m.IsTube())
   {
     cut.Range.V0 = clamp01(lo[1] - margin[1]);
@@ -263,6 +270,10 @@ double Clearance(const PartMapping& m, const PartCut& c, const Vector3d& p)
   const Vector3d t = m.ToParameters(p, c.Phase);
   const Vector3d& len = m.AxisLengths();
   const ParameterRange& r = c.Range;
+  if (m.IsWindow())
+  {
+    return (r.U1 - t[0]) * len[0]; // the bounding curve (u = 1) is a side too
+  }
   double clear = Inf;
   auto side = [&](int k, double lo, double hi, bool upperFree)
   {

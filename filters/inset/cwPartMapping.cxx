@@ -1,5 +1,9 @@
 #include "cwPartMapping.h"
 
+#include "cwWindowCut.h"
+
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -12,6 +16,36 @@ Eigen::Vector3d V(const Vec3& a)
 {
   return { a[0], a[1], a[2] };
 }
+/// Whether q lies inside the closed polygon (even-odd).
+bool Inside(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& q)
+{
+  bool in = false;
+  for (size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
+  {
+    const Eigen::Vector2d &a = poly[i], &b = poly[j];
+    if ((a.y() > q.y()) != (b.y() > q.y()) &&
+      q.x() < (b.x() - a.x()) * (q.y() - a.y()) / (b.y() - a.y()) + a.x())
+    {
+      in = !in;
+    }
+  }
+  return in;
+}
+
+/// Distance from q to the closed polygon's edges.
+double EdgeDistance(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& q)
+{
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
+  {
+    const Eigen::Vector2d ab = poly[i] - poly[j];
+    const double len2 = ab.squaredNorm();
+    const double s = len2 > 0.0 ? std::clamp((q - poly[j]).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    best = std::min(best, (poly[j] + s * ab - q).norm());
+  }
+  return best;
+}
+
 double Wrap(double v)
 {
   v -= std::floor(v);
@@ -116,8 +150,108 @@ PartMapping::PartMapping(const RigPart& part)
   }
 }
 
+PartMapping::PartMapping(const RigPart& part, std::shared_ptr<const RigWindowCut> window)
+  : PartMapping(part)
+{
+  if (!window || !window->IsValid() || !window->Freeform())
+  {
+    return;
+  }
+  // The plane the window is seen in: along its direction, or the curve's best-fit plane.
+  const auto& curve = part.Window.Curve.Points;
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  for (const auto& q : curve)
+  {
+    center += V(q);
+  }
+  center /= static_cast<double>(curve.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const auto& q : curve)
+  {
+    cov += (V(q) - center) * (V(q) - center).transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  Eigen::Vector3d normal = V(part.Window.Direction);
+  normal = normal.norm() > 0.0 ? Eigen::Vector3d(normal.normalized()) : eig.eigenvectors().col(0);
+  Eigen::Vector3d e1 = eig.eigenvectors().col(2);
+  e1 -= e1.dot(normal) * normal;
+  if (!(e1.norm() > 1e-9))
+  {
+    e1 = normal.unitOrthogonal();
+  }
+  this->PlaneOrigin = center;
+  this->PlaneE1 = e1.normalized();
+  this->PlaneE2 = normal.cross(this->PlaneE1);
+  constexpr int Count = 33;
+  ParameterRange r;
+  for (int k = 0; k < Count; ++k)
+  {
+    r.U0 = static_cast<double>(k) / (Count - 1); // erosion k / (Count - 1)
+    std::vector<Eigen::Vector2d> poly;
+    if (k + 1 < Count)
+    {
+      for (const Eigen::Vector3d& q : window->Boundary(r))
+      {
+        poly.emplace_back((q - center).dot(this->PlaneE1), (q - center).dot(this->PlaneE2));
+      }
+    }
+    this->Levels.push_back(poly.size() >= 3 ? poly : std::vector<Eigen::Vector2d>{});
+  }
+  if (this->Levels.empty() || this->Levels[0].empty())
+  {
+    this->Levels.clear();
+    return;
+  }
+  double area = 0.0;
+  const auto& whole = this->Levels[0];
+  for (size_t i = 0, j = whole.size() - 1; i < whole.size(); j = i++)
+  {
+    area += whole[j].x() * whole[i].y() - whole[i].x() * whole[j].y();
+  }
+  this->WindowRadius = std::sqrt(std::abs(0.5 * area) / M_PI);
+  if (!(this->WindowRadius > 0.0))
+  {
+    this->Levels.clear();
+    return;
+  }
+  this->Window = std::move(window);
+  this->Tube = false;
+  this->Cuttable = true;
+  this->Lengths = Eigen::Vector3d::Constant(this->WindowRadius);
+}
+
+double PartMapping::WindowParameter(const Eigen::Vector3d& p) const
+{
+  const Eigen::Vector2d q(
+    (p - this->PlaneOrigin).dot(this->PlaneE1), (p - this->PlaneOrigin).dot(this->PlaneE2));
+  const int n = static_cast<int>(this->Levels.size());
+  if (!Inside(this->Levels[0], q))
+  {
+    return 1.0 + EdgeDistance(this->Levels[0], q) / this->WindowRadius;
+  }
+  // The last level (from the rim) that still holds q, and the next, which does not.
+  int k = 0;
+  while (k + 1 < n && !this->Levels[k + 1].empty() && Inside(this->Levels[k + 1], q))
+  {
+    ++k;
+  }
+  const double step = 1.0 / (n - 1);
+  double erosion = k * step;
+  if (k + 1 < n)
+  {
+    const double in = EdgeDistance(this->Levels[k], q);
+    const double out = this->Levels[k + 1].empty() ? in : EdgeDistance(this->Levels[k + 1], q);
+    erosion += in + out > 0.0 ? step * in / (in + out) : 0.0;
+  }
+  return std::clamp(1.0 - erosion, 0.0, 1.0);
+}
+
 Eigen::Vector3d PartMapping::ToParameters(const Eigen::Vector3d& p, double phase) const
 {
+  if (this->Window)
+  {
+    return { this->WindowParameter(p), 0.5, 0.5 };
+  }
   if (!this->Tube)
   {
     Eigen::Vector3d t;
@@ -168,6 +302,10 @@ Eigen::Vector3d PartMapping::ToParameterDistance(double d) const
 
 double PartMapping::InsetDistance(double fraction) const
 {
+  if (this->Window)
+  {
+    return fraction * 2.0 * this->WindowRadius; // the window's diameter
+  }
   // The cutting volume's maximum extents: the frame box, or the tube's length and diameter.
   const double largest =
     this->Tube ? std::max(this->Lengths[0], 2.0 * this->Radius) : this->Lengths.maxCoeff();
@@ -191,6 +329,10 @@ bool PartMapping::Contains(const PartCut& cut, const Eigen::Vector3d& p) const
   }
   const Eigen::Vector3d t = this->ToParameters(p, cut.Phase);
   const ParameterRange& r = cut.Range;
+  if (this->Window)
+  {
+    return t[0] <= r.U1 && r.U1 > r.U0;
+  }
   const bool fullTurn = this->Tube && r.V1 - r.V0 >= 1.0 - 1e-12;
   return t[0] >= r.U0 && t[0] <= r.U1 && (fullTurn || (t[1] >= r.V0 && t[1] <= r.V1)) &&
     t[2] >= r.W0 && (t[2] <= r.W1 || r.W1 >= 1.0);
@@ -201,6 +343,12 @@ CuttingVolume PartMapping::Volume(const PartCut& cut) const
   if (!cut.Open || !this->Cuttable)
   {
     return {};
+  }
+  if (this->Window)
+  {
+    ParameterRange r = cut.Range;
+    r.U0 = 0.0; // the window eroded by 1 - U1
+    return this->Window->Volume(r);
   }
   if (!this->Tube)
   {

@@ -3,16 +3,22 @@
 // cutting volume of a cut. Boxes and shells (their principal frame) cut with object-aligned
 // boxes; long and short tubes with wedges along their axis, v being periodic: a cut stores a
 // phase (the angle where its v range starts) so that a range across v = 0 is one wedge.
-// VTK-free.
+// Shells with a freeform window mapping (io/cwRig.h "window", cwRigWindow.h) cut with their
+// window: u is the window's radial parameter, 0 at the point the erosion closes on and 1 on
+// the bounding curve (1 + distance beyond it, outside: never in a cut), so the cut [0, U1] is
+// the window eroded by 1 - U1 (cwRigWindow.h's U0 + 1 - U1); v and w are constant (1/2). The
+// solver keeps U0 = 0 for windows (EnclosingCut), so its ranges are windows. VTK-free.
 #ifndef cwPartMapping_h
 #define cwPartMapping_h
 
 #include "cwCuttingVolume.h"
 #include "cwRig.h"
+#include "cwRigWindow.h"
 #include "cwinset_export.h"
 
 #include <Eigen/Core>
 
+#include <memory>
 #include <vector>
 
 namespace cw
@@ -39,10 +45,16 @@ class CWINSET_EXPORT PartMapping
 public:
   PartMapping() = default;
   explicit PartMapping(const RigPart& part);
+  /// A shell's window mapping on its surface (CachedRigWindow(part, mesh)): a freeform window
+  /// cuts as described above; a four-sided one (not yet a solver parameter) or an invalid
+  /// window falls back to PartMapping(part) (the shell's frame, when it has one).
+  PartMapping(const RigPart& part, std::shared_ptr<const RigWindowCut> window);
 
   /// False for a shell without a frame or a degenerate mapping: the part cannot be cut.
   bool IsCuttable() const { return this->Cuttable; }
   bool IsTube() const { return this->Tube; }
+  /// A freeform window: u radial (0 at its centre, 1 on the bounding curve), cuts [0, U1].
+  bool IsWindow() const { return this->Window != nullptr; }
   /// Normalized parameters of a model point; u, w clamped to [0, 1], v in [0, 1) measured
   /// from phase.
   Eigen::Vector3d ToParameters(const Eigen::Vector3d& p, double phase = 0.0) const;
@@ -76,6 +88,14 @@ public:
 private:
   bool Cuttable = false;
   bool Tube = false;
+  /// The window's boundaries at uniformly spaced erosions (level k: erosion k / (levels - 1),
+  /// the last ones empty once closed), in its plane; the plane's origin, axes.
+  std::shared_ptr<const RigWindowCut> Window;
+  std::vector<std::vector<Eigen::Vector2d>> Levels;
+  Eigen::Vector3d PlaneOrigin = Eigen::Vector3d::Zero(), PlaneE1 = Eigen::Vector3d::UnitX(),
+                  PlaneE2 = Eigen::Vector3d::UnitY();
+  double WindowRadius = 1.0; ///< sqrt(area / pi) of the whole window in its plane
+  double WindowParameter(const Eigen::Vector3d& p) const;
   RigBoxFrame Frame;
   RigTubeAxis Axis;
   std::vector<double> ArcLength; ///< cumulative, per axis point

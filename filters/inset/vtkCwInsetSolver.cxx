@@ -98,8 +98,10 @@ int vtkCwInsetSolver::RequestData(
     for (unsigned int i = 0; i < n; ++i)
     {
       auto it = byName.find(cw::GetPartName(input, i));
-      problem.Mappings.push_back(
-        it == byName.end() ? cw::PartMapping{} : cw::PartMapping(*it->second));
+      problem.Mappings.push_back(it == byName.end() ? cw::PartMapping{}
+          : it->second->HasWindow                   ? cw::PartMapping(*it->second,
+                                                        cw::CachedRigWindow(*it->second, cw::GetPartMesh(input, i)))
+                                                    : cw::PartMapping(*it->second));
     }
     std::vector<int> targets;
     for (const auto& t : this->Targets)

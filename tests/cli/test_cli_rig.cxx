@@ -69,7 +69,7 @@ size_t Lines(const std::string& text)
 /// Every field issue 3 lists as required, for every part.
 void ExpectRequiredFields(const nlohmann::json& rig, size_t parts)
 {
-  EXPECT_EQ(rig.at("version"), 1);
+  EXPECT_EQ(rig.at("version"), 2);
   EXPECT_TRUE(rig.at("model").is_string());
   EXPECT_TRUE(rig.at("views").is_array());
   ASSERT_TRUE(rig.at("parts").is_array());

@@ -6,6 +6,8 @@
 #include "cwModel.h"
 #include "cwRig.h"
 #include "cwRigWindow.h"
+#include "cwViewRays.h"
+#include "vtkCwInsetSolver.h"
 #include "vtkCwWindowCutVolume.h"
 
 #include <gtest/gtest.h>
@@ -16,10 +18,12 @@
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkSphereSource.h>
 
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <cstdio>
 
 namespace
 {
@@ -382,4 +386,87 @@ TEST(RigWindow, WindowCutVolumeLiftsAlongItsDirection)
   EXPECT_EQ(Vector3d(got[0], got[1], got[2]), d);
   window->Update();
   EXPECT_GT(paired(d), 0.99);
+}
+
+TEST(RigWindow, AutomaticCutawayOpensTheShellsWindowOverTheTarget)
+{
+  // Section 7.2 with a window as the shell's cut: a dome (the hemispherical shell) over a small
+  // sphere, seen from above; the solver's parameter for the window is its erosion, 1 - U1.
+  std::vector<cw::RawPart> parts(2);
+  parts[0].Name = "shell";
+  parts[0].Mesh = HemisphericalShell(0.92, 24, 64);
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetCenter(0, 0, 0.4);
+  sphere->SetRadius(0.2);
+  sphere->SetThetaResolution(24);
+  sphere->SetPhiResolution(12);
+  sphere->Update();
+  parts[1].Name = "target";
+  parts[1].Mesh = sphere->GetOutput();
+  auto model = cw::BuildModel(parts);
+  cw::Rig rig = WindowRig(false);
+  cw::RigPart target;
+  target.Name = "target";
+  target.Type = cw::PartType::Box;
+  target.HasFrame = true;
+  target.Frame.Origin = { { 0, 0, 0.4 } };
+  target.Frame.ExtentMin = { { -0.2, -0.2, -0.2 } };
+  target.Frame.ExtentMax = { { 0.2, 0.2, 0.2 } };
+  rig.Parts.push_back(target);
+  cw::CameraParameters camera;
+  camera.Position = { { 0, 0, 10 } };
+  camera.FocalPoint = { { 0, 0, 0 } };
+  camera.ViewUp = { { 0, 1, 0 } };
+  camera.ViewAngle = 15.0;
+
+  vtkNew<vtkCwInsetSolver> solver;
+  solver->SetInputDataObject(model);
+  solver->SetRig(rig);
+  solver->SetCamera(camera);
+  solver->SetTargets({ "target" });
+  solver->SetWidth(200);
+  solver->SetHeight(200);
+  solver->SetRayStride(2);
+  solver->Update();
+  const cw::PartCut& cut = solver->GetSolution().Final.Cuts[0];
+  ASSERT_TRUE(cut.Open);
+  EXPECT_FALSE(cut.Removed);
+  EXPECT_EQ(cut.Range.U0, 0.0);
+  // Not the whole window (its radius 0.64 against the target's 0.2), but more than the
+  // target's footprint.
+  EXPECT_LT(cut.Range.U1, 0.75);
+  EXPECT_GT(cut.Range.U1, 0.2);
+  // The hole encloses the target's footprint: its boundary, seen from the camera, keeps out of
+  // the disc the target covers (radius 0.2 at the target's distance, 0.19 at the dome's).
+  const auto window = cw::CachedRigWindow(rig.Parts[0], cw::GetPartMesh(model, 0));
+  const std::vector<Vector3d> boundary = window->Boundary(cut.Range);
+  ASSERT_FALSE(boundary.empty());
+  for (const Vector3d& p : boundary)
+  {
+    EXPECT_GT(std::hypot(p.x(), p.y()) * 10.0 / (10.0 - p.z()), 0.2 * 10.0 / 9.6 - 1e-9);
+  }
+  // Target visibility: of the rays that meet the target, the share that meet it first.
+  cw::ModelRayCaster caster(solver->GetOutput());
+  int meets = 0, first = 0;
+  for (const cw::ViewRay& ray : caster.CastGrid(camera, 200, 200, 1))
+  {
+    const auto hit = std::find_if(
+      ray.Hits.begin(), ray.Hits.end(), [](const cw::RayHit& h) { return h.Part == 1; });
+    if (hit != ray.Hits.end())
+    {
+      ++meets;
+      first += hit == ray.Hits.begin();
+    }
+  }
+  ASSERT_GT(meets, 100);
+  EXPECT_GE(double(first) / meets, 0.9);
+  std::printf("window [0, %.3f] (erosion %.3f), target visibility %.3f of %d rays\n",
+    cut.Range.U1, 1.0 - cut.Range.U1, double(first) / meets, meets);
+  // The shell was cut by its window (caps through its thickness), not removed.
+  vtkPolyData* shell = cw::GetPartMesh(solver->GetOutput(), 0);
+  vtkDataArray* caps = shell->GetCellData()->GetArray("cut_surface");
+  ASSERT_NE(caps, nullptr);
+  EXPECT_GT(caps->GetRange()[1], 0.5);
+  EXPECT_GT(
+    OuterArea(shell), OuterArea(cw::GetPartMesh(model, 0)) - 2 * M_PI * (1 - std::cos(0.7)));
 }
