@@ -19,6 +19,8 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
+#include <queue>
 
 namespace cw
 {
@@ -483,6 +485,70 @@ FourSidedWindow::FourSidedWindow(const TriangleMesh& shell, const std::vector<Ve
     job.Source = locator.locate(Kernel::Point_3(job.A.x(), job.A.y(), job.A.z()), tree);
     job.Target = locator.locate(Kernel::Point_3(job.B.x(), job.B.y(), job.B.z()), tree);
   }
+  // Each geodesic runs on the corridor of the patch that can hold it: a path from A to B no
+  // longer than L stays inside the ellipsoid |PA| + |PB| <= L, and an upper bound of the
+  // geodesic's length is the length of a surface path: A to a vertex of its face, shortest
+  // edge path (Dijkstra), a vertex of B's face to B. The faces that reach into that ellipsoid
+  // (tested conservatively: |PA| + |PB| is 2-Lipschitz, so a face whose vertices all exceed the
+  // bound by twice its longest edge has no point inside) hold the geodesic, which is then the
+  // same as on the whole patch; the exact geodesic's sequence tree spans only the corridor.
+  // Falls back to the whole patch where the corridor is not a valid mesh.
+  const size_t nv = points.size();
+  std::vector<std::vector<std::pair<std::size_t, double>>> adjacency(nv);
+  std::vector<double> faceSize(faces.size(), 0.0);
+  auto P = [&points](std::size_t i)
+  { return Vector3d(points[i].x(), points[i].y(), points[i].z()); };
+  for (size_t f = 0; f < faces.size(); ++f)
+  {
+    for (int e = 0; e < 3; ++e)
+    {
+      const std::size_t a = faces[f][e], b = faces[f][(e + 1) % 3];
+      const double l = (P(a) - P(b)).norm();
+      faceSize[f] = std::max(faceSize[f], l);
+      adjacency[a].emplace_back(b, l);
+      adjacency[b].emplace_back(a, l);
+    }
+  }
+  std::map<Mesh::Vertex_index, std::size_t> soupIndex; // patch vertex -> points index
+  {
+    // polygon_soup_to_polygon_mesh adds the points in order.
+    std::size_t i = 0;
+    for (Mesh::Vertex_index v : patch.vertices())
+    {
+      soupIndex[v] = i++;
+    }
+  }
+  bool corridors = parameters.Corridors && patch.number_of_vertices() == nv;
+  for (const auto& [v, i] : soupIndex)
+  {
+    corridors = corridors && i < nv && patch.point(v) == points[i];
+  }
+  for (Job& job : jobs)
+  {
+    const auto a = locator.point(job.Source.first, job.Source.second);
+    const auto b = locator.point(job.Target.first, job.Target.second);
+    job.A = Vector3d(a.x(), a.y(), a.z());
+    job.B = Vector3d(b.x(), b.y(), b.z());
+  }
+  auto faceVertices = [&](Mesh::Face_index f)
+  {
+    std::vector<std::size_t> out;
+    if (!corridors)
+    {
+      return out;
+    }
+    for (Mesh::Vertex_index v : CGAL::vertices_around_face(patch.halfedge(f), patch))
+    {
+      out.push_back(soupIndex[v]);
+    }
+    return out;
+  };
+  std::vector<std::vector<std::size_t>> sourceVertices(jobs.size()), targetVertices(jobs.size());
+  for (size_t k = 0; k < jobs.size(); ++k)
+  {
+    sourceVertices[k] = faceVertices(jobs[k].Source.first);
+    targetVertices[k] = faceVertices(jobs[k].Target.first);
+  }
   vtkSMPTools::For(0, static_cast<vtkIdType>(jobs.size()),
     [&](vtkIdType begin, vtkIdType end)
     {
@@ -491,11 +557,92 @@ FourSidedWindow::FourSidedWindow(const TriangleMesh& shell, const std::vector<Ve
         Job& job = jobs[k];
         try
         {
-          ShortestPath shortest(patch);
-          shortest.add_source_point(job.Source);
+          // The bound: Dijkstra from A's face's vertices (seeded with their distances to A).
+          std::vector<double> dist(nv, HUGE_VAL);
+          using Item = std::pair<double, std::size_t>;
+          std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+          for (std::size_t v : sourceVertices[k])
+          {
+            dist[v] = (P(v) - job.A).norm();
+            queue.emplace(dist[v], v);
+          }
+          double bound = HUGE_VAL;
+          std::vector<char> isTarget(nv, 0);
+          for (std::size_t v : targetVertices[k])
+          {
+            isTarget[v] = 1;
+          }
+          int targetsLeft = static_cast<int>(targetVertices[k].size());
+          while (!queue.empty() && targetsLeft > 0)
+          {
+            const auto [dv, v] = queue.top();
+            queue.pop();
+            if (dv > dist[v])
+            {
+              continue;
+            }
+            if (isTarget[v])
+            {
+              bound = std::min(bound, dv + (P(v) - job.B).norm());
+              isTarget[v] = 0;
+              --targetsLeft;
+            }
+            for (const auto& [w, l] : adjacency[v])
+            {
+              if (dv + l < dist[w])
+              {
+                dist[w] = dv + l;
+                queue.emplace(dist[w], w);
+              }
+            }
+          }
+          std::unique_ptr<Mesh> corridor;
+          if (corridors && std::isfinite(bound))
+          {
+            corridor = std::make_unique<Mesh>();
+            std::vector<Mesh::Vertex_index> mapped(nv, Mesh::null_vertex());
+            const double slack = 1e-9 * bound;
+            for (size_t f = 0; f < faces.size() && corridor; ++f)
+            {
+              double least = HUGE_VAL;
+              for (std::size_t v : faces[f])
+              {
+                least = std::min(least, (P(v) - job.A).norm() + (P(v) - job.B).norm());
+              }
+              if (least - 2.0 * faceSize[f] > bound + slack)
+              {
+                continue;
+              }
+              std::array<Mesh::Vertex_index, 3> vs;
+              for (int e = 0; e < 3; ++e)
+              {
+                const std::size_t v = faces[f][e];
+                if (mapped[v] == Mesh::null_vertex())
+                {
+                  mapped[v] = corridor->add_vertex(points[v]);
+                }
+                vs[e] = mapped[v];
+              }
+              if (corridor->add_face(vs[0], vs[1], vs[2]) == Mesh::null_face())
+              {
+                corridor.reset(); // not a valid mesh (a non-manifold vertex): the whole patch
+              }
+            }
+          }
+          const Mesh& domain = corridor ? *corridor : patch;
+          ShortestPath shortest(domain);
+          ShortestPath::Face_location source = job.Source, target = job.Target;
+          if (corridor)
+          {
+            AabbTree local;
+            shortest.build_aabb_tree(local);
+            source = shortest.locate(Kernel::Point_3(job.A.x(), job.A.y(), job.A.z()), local);
+            target = shortest.locate(Kernel::Point_3(job.B.x(), job.B.y(), job.B.z()), local);
+          }
+          shortest.add_source_point(source);
           std::vector<Kernel::Point_3> path;
           const auto result = shortest.shortest_path_points_to_source_points(
-            job.Target.first, job.Target.second, std::back_inserter(path));
+            target.first, target.second, std::back_inserter(path));
           job.Ok = result.first >= 0 && path.size() >= 2;
           for (const auto& p : path)
           {

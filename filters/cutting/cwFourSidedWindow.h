@@ -44,6 +44,10 @@ struct CWCUTTING_EXPORT FourSidedWindowParameters
   /// fraction of the square root of the area the curve encloses in its plane. Default 0.25;
   /// range [0, 10].
   double Margin = 0.25;
+  /// Each geodesic computed on its corridor of that part only (the faces within the ellipsoid
+  /// around its ends that an edge path between them bounds, which holds the geodesic, so the
+  /// paths are the same); false computes each on the whole part. Default true.
+  bool Corridors = true;
 };
 
 /// Corners picked from the curve's best-fit rectangle (see FourSidedWindow).

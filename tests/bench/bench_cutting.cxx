@@ -455,7 +455,14 @@ void RegisterWindows()
   auto hemisphere = HemisphereWindow();
   benchmark::RegisterBenchmark(
     "FourSidedWindow/hemisphere/precompute", FourSidedPrecompute, hemisphere)
-    ->Unit(benchmark::kMillisecond);
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+  auto wholeHemisphere = std::make_shared<WindowCase>(*hemisphere);
+  wholeHemisphere->Parameters.Corridors = false;
+  benchmark::RegisterBenchmark(
+    "FourSidedWindow/hemisphere/precompute-whole-patch", FourSidedPrecompute, wholeHemisphere)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
   benchmark::RegisterBenchmark("FourSidedWindow/hemisphere/recut", FourSidedRecut, hemisphere)
     ->Unit(benchmark::kMillisecond);
   const std::string atlas = std::string(CUTAWAY_SHARED_DATA) +
@@ -470,7 +477,14 @@ void RegisterWindows()
   auto muscle = RealWindow(cw::ToTriangleMesh(cw::GetPartMesh(model, 0)));
   benchmark::RegisterBenchmark(
     "FourSidedWindow/knee-atlas/gastrocnemius/precompute", FourSidedPrecompute, muscle)
-    ->Unit(benchmark::kMillisecond);
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+  auto whole = std::make_shared<WindowCase>(*muscle);
+  whole->Parameters.Corridors = false; // each geodesic on the whole patch, as before
+  benchmark::RegisterBenchmark(
+    "FourSidedWindow/knee-atlas/gastrocnemius/precompute-whole-patch", FourSidedPrecompute, whole)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
   benchmark::RegisterBenchmark(
     "FourSidedWindow/knee-atlas/gastrocnemius/recut", FourSidedRecut, muscle)
     ->Unit(benchmark::kMillisecond);

@@ -3,8 +3,10 @@
 // pipeline cut steps: freeform eroded by u0 + 1 - u1, four-sided the (u, v) rectangle.
 #include "cwCutModel.h"
 #include "cwFilterRegistry.h"
+#include "cwFourSidedWindow.h"
 #include "cwModel.h"
 #include "cwRig.h"
+#include "cwRigModel.h"
 #include "cwRigWindow.h"
 #include "cwViewRays.h"
 #include "vtkCwInsetSolver.h"
@@ -460,8 +462,8 @@ TEST(RigWindow, AutomaticCutawayOpensTheShellsWindowOverTheTarget)
   }
   ASSERT_GT(meets, 100);
   EXPECT_GE(double(first) / meets, 0.9);
-  std::printf("window [0, %.3f] (erosion %.3f), target visibility %.3f of %d rays\n",
-    cut.Range.U1, 1.0 - cut.Range.U1, double(first) / meets, meets);
+  std::printf("window [0, %.3f] (erosion %.3f), target visibility %.3f of %d rays\n", cut.Range.U1,
+    1.0 - cut.Range.U1, double(first) / meets, meets);
   // The shell was cut by its window (caps through its thickness), not removed.
   vtkPolyData* shell = cw::GetPartMesh(solver->GetOutput(), 0);
   vtkDataArray* caps = shell->GetCellData()->GetArray("cut_surface");
@@ -469,4 +471,36 @@ TEST(RigWindow, AutomaticCutawayOpensTheShellsWindowOverTheTarget)
   EXPECT_GT(caps->GetRange()[1], 0.5);
   EXPECT_GT(
     OuterArea(shell), OuterArea(cw::GetPartMesh(model, 0)) - 2 * M_PI * (1 - std::cos(0.7)));
+}
+
+TEST(RigWindow, FourSidedGeodesicsOnTheirCorridorsAreThoseOnTheWholePatch)
+{
+  // Each grid geodesic computed on the faces its edge-path bound allows is the geodesic on the
+  // whole patch (the corridor holds every path no longer than the bound).
+  const cw::TriangleMesh shell = cw::ToTriangleMesh(HemisphericalShell(0.92, 24, 64));
+  std::vector<Vector3d> curve;
+  for (const cw::Vec3& p : Circle(48))
+  {
+    curve.emplace_back(p[0], p[1], p[2]);
+  }
+  cw::FourSidedWindowParameters parameters;
+  parameters.Paths = 6;
+  const cw::FourSidedWindow corridors(shell, curve, { { 0, 12, 24, 36 } }, parameters);
+  parameters.Corridors = false;
+  const cw::FourSidedWindow whole(shell, curve, { { 0, 12, 24, 36 } }, parameters);
+  ASSERT_TRUE(corridors.IsValid()) << corridors.Error();
+  ASSERT_TRUE(whole.IsValid()) << whole.Error();
+  for (int i = 1; i + 1 < parameters.Paths; ++i)
+  {
+    for (const bool u : { true, false })
+    {
+      const auto& a = u ? corridors.UPath(i) : corridors.VPath(i);
+      const auto& b = u ? whole.UPath(i) : whole.VPath(i);
+      ASSERT_EQ(a.size(), b.size()) << i;
+      for (size_t k = 0; k < a.size(); ++k)
+      {
+        EXPECT_LT((a[k] - b[k]).norm(), 1e-9) << i << " " << k;
+      }
+    }
+  }
 }
