@@ -4,9 +4,12 @@
 // of that type (box frame, long-tube axis with frames, short-tube cylinder); writes the rig
 // file atomically. Prints a table, or with --json a summary with the typing measures.
 // --render also draws the mappings over the semi-transparent model, to check them by eye.
-// --window PART:auto | PART:CURVE.json attaches a window mapping to a part (typed a shell;
+// --window PART:auto | PART:auto-four-sided | PART:CURVE.json attaches a window mapping to a
+// part (typed a shell;
 // Li et al. 2007, section 5.1, "Window cutting volumes"): its bounding curve found from the
-// view (--camera, default the anterior view; cwAutomaticWindow.h), lifted along that view, or
+// view (--camera, default the anterior view; cwAutomaticWindow.h), lifted along that view
+// (auto-four-sided: split into four arcs at the points nearest its best-fit rectangle's
+// corners, which the four-sided window's geodesic grid is checked on and the rig keeps), or
 // read from a curve file (io/cwWindowCurve.h; four-sided when it has "corners"). The rig then
 // cuts it like any mapping (`cutaway cut --cut PART:u0,u1[,v0,v1]`, pipeline cut steps).
 // Exit code 3 for a window whose curve cannot be found or read (naming the part).
@@ -17,6 +20,7 @@
 
 #include "cwAutomaticWindow.h"
 #include "cwCamera.h"
+#include "cwFourSidedWindow.h"
 #include "cwModelReader.h"
 #include "cwRig.h"
 #include "cwRigModel.h"
@@ -53,9 +57,9 @@ Command RegisterRig(CLI::App& app)
     "PART=TYPE: give a part's type (box, long_tube, short_tube, shell) instead of the "
     "automatic one; repeatable");
   sub->add_option("--window", a->Windows,
-    "PART:auto or PART:CURVE.json: give a part a window mapping (it becomes a shell), its "
-    "bounding curve found from the view (--camera, default anterior) or read from a file; "
-    "repeatable");
+    "PART:auto, PART:auto-four-sided or PART:CURVE.json: give a part a window mapping (it "
+    "becomes a shell), its bounding curve found from the view (--camera, default anterior; "
+    "auto-four-sided: split at four corners) or read from a file; repeatable");
   sub
     ->add_option("--window-offset", a->WindowOffset,
       "Half thickness of the window volumes, model units (0: the part's mean edge length)")
@@ -117,7 +121,8 @@ Command RegisterRig(CLI::App& app)
         const size_t colon = w.rfind(':');
         if (colon == std::string::npos || colon == 0 || colon + 1 == w.size())
         {
-          throw UsageError("--window must be PART:auto or PART:CURVE.json, not '" + w + "'");
+          throw UsageError(
+            "--window must be PART:auto, PART:auto-four-sided or PART:CURVE.json, not '" + w + "'");
         }
         windows.emplace_back(w.substr(0, colon), w.substr(colon + 1));
         const auto given = options.Types.find(windows.back().first);
@@ -177,7 +182,7 @@ Command RegisterRig(CLI::App& app)
           part->HasWindow = true;
           part->Window = cw::RigWindow{};
           part->Window.Offset = a->WindowOffset;
-          if (curve == "auto")
+          if (curve == "auto" || curve == "auto-four-sided")
           {
             const cw::AutomaticWindowResult found =
               cw::AutomaticWindowCurve(model, cw::FindPart(model, name), camera);
@@ -189,10 +194,31 @@ Command RegisterRig(CLI::App& app)
             {
               part->Window.Curve.Points.push_back({ { p[0], p[1], p[2] } });
             }
-            // Lifted along the view it was found in, as `cutaway cut --window PART:auto` does.
-            for (int k = 0; k < 3; ++k)
+            if (curve == "auto-four-sided")
             {
-              part->Window.Direction[k] = camera.Position[k] - camera.FocalPoint[k];
+              // Split into four arcs at the curve points nearest the corners of its best-fit
+              // rectangle (cwFourSidedWindow.h's automatic corners), fixed here.
+              part->Window.Curve.FourSided = true;
+              cw::FourSidedWindowParameters parameters;
+              parameters.Offset = a->WindowOffset;
+              const cw::FourSidedWindow window(
+                cw::ToTriangleMesh(
+                  cw::GetPartMesh(model, static_cast<unsigned int>(cw::FindPart(model, name)))),
+                found.Curve, cw::AutomaticCorners, parameters);
+              if (!window.IsValid())
+              {
+                throw cw::InputError(
+                  a->Model, name, "--window auto-four-sided: four-sided window: " + window.Error());
+              }
+              part->Window.Curve.Corners = window.Corners();
+            }
+            else
+            {
+              // Lifted along the view it was found in, as `cutaway cut --window PART:auto` does.
+              for (int k = 0; k < 3; ++k)
+              {
+                part->Window.Direction[k] = camera.Position[k] - camera.FocalPoint[k];
+              }
             }
           }
           else

@@ -325,6 +325,28 @@ TEST(CliCut, RigWindowsCutLikeWindowFlags)
     EXPECT_GT(byRig, 0.0);
     EXPECT_NEAR(byRig, byFlag, 1e-6 * byFlag);
   }
+}
+
+TEST(CliCut, RigAutomaticWindowsFromTheView)
+{
+  cwtest::TempDir dir;
+  const std::string part = "Model_9_infrapatellar_fat_body";
+  const std::string camera =
+    " --camera " + std::string(CUTAWAY_RESOURCES) + "/knee-sample/anterolateral.camera.json";
+  auto area = [&](const std::string& args)
+  {
+    const std::string out = dir.File("export");
+    std::filesystem::remove_all(out);
+    const auto r = RunCutaway(
+      "cut " + KneeSample + camera + " --interactive --size 320x240 " + args + " --export " + out);
+    EXPECT_EQ(r.Code, 0) << args << "\n" << r.Err;
+    if (r.Code != 0)
+    {
+      return -1.0;
+    }
+    const nlohmann::json parts = nlohmann::json::parse(cwtest::ReadText(out + "/parts.json"));
+    return UncutArea(out + "/" + parts["parts"].at(part).get<std::string>());
+  };
   // The automatic curve from the view, stored lifted along it.
   const std::string rig = dir.File("auto-rig.json");
   const auto r = RunCutaway(
@@ -335,6 +357,23 @@ TEST(CliCut, RigWindowsCutLikeWindowFlags)
   const double left = area("--rig " + rig + " --cut " + part + ":0,1");
   EXPECT_GT(left, 0.0);
   EXPECT_LT(left, 0.95 * whole);
+  // The automatic curve split at four corners: a four-sided window, its corners kept.
+  const auto four = RunCutaway("rig " + KneeSample + " -o " + rig + camera + " --window " + part +
+    ":auto-four-sided --window-offset 30");
+  ASSERT_EQ(four.Code, 0) << four.Err;
+  EXPECT_NE(four.Out.find("four-sided window"), std::string::npos) << four.Out;
+  const nlohmann::json fourRig = nlohmann::json::parse(cwtest::ReadText(rig));
+  for (const auto& p : fourRig.at("parts"))
+  {
+    if (p.at("name") == part)
+    {
+      ASSERT_EQ(p.at("window").at("corners").size(), 4u);
+      EXPECT_GE(p.at("window").at("corners")[0].get<int>(), 0);
+    }
+  }
+  const double fourInner = area("--rig " + rig + " --cut " + part + ":0.2,0.8,0.2,0.8");
+  EXPECT_GT(fourInner, left); // its inner rectangle removes less than the whole window
+  EXPECT_LT(fourInner, 0.99 * whole);
   // Bad windows: an unknown part exits 2, a missing curve file 3 naming it.
   EXPECT_EQ(RunCutaway("rig " + KneeSample + " -o " + rig + " --window nope:auto").Code, 2);
   const auto missing = RunCutaway(
