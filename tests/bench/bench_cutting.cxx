@@ -425,6 +425,30 @@ void FourSidedRecut(benchmark::State& state, std::shared_ptr<WindowCase> w)
   state.counters["caps"] = caps;
 }
 
+/// The volume alone of a re-cut (grid interpolated, R triangulated, lifted, thickened), to
+/// split FourSidedRecut's time between the volume and the interactive cut.
+void FourSidedVolume(benchmark::State& state, std::shared_ptr<WindowCase> w)
+{
+  const cw::FourSidedWindow window(w->Shell, w->Curve, cw::AutomaticCorners, w->Parameters);
+  if (!window.IsValid())
+  {
+    state.SkipWithError(window.Error().c_str());
+    return;
+  }
+  double u = 0.5;
+  size_t cells = 0;
+  for (auto _ : state)
+  {
+    cw::ParameterRange range;
+    range.U1 = u;
+    u = u > 0.9 ? 0.5 : u + 0.0137;
+    const cw::CuttingVolume volume = window.Volume(range);
+    cells = volume.Cells.size();
+    benchmark::DoNotOptimize(volume.Mesh.Triangles.data());
+  }
+  state.counters["cells"] = static_cast<double>(cells);
+}
+
 void AutomaticCurve(benchmark::State& state)
 {
   static auto knee =
@@ -465,6 +489,9 @@ void RegisterWindows()
     ->UseRealTime();
   benchmark::RegisterBenchmark("FourSidedWindow/hemisphere/recut", FourSidedRecut, hemisphere)
     ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark(
+    "FourSidedWindow/hemisphere/recut-volume-only", FourSidedVolume, hemisphere)
+    ->Unit(benchmark::kMillisecond);
   const std::string atlas = std::string(CUTAWAY_SHARED_DATA) +
     "/knee-atlas/Data/Model_20_medial_head_gastrocnemius_muscle.vtk";
   if (!std::filesystem::exists(atlas))
@@ -487,6 +514,9 @@ void RegisterWindows()
     ->UseRealTime();
   benchmark::RegisterBenchmark(
     "FourSidedWindow/knee-atlas/gastrocnemius/recut", FourSidedRecut, muscle)
+    ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark(
+    "FourSidedWindow/knee-atlas/gastrocnemius/recut-volume-only", FourSidedVolume, muscle)
     ->Unit(benchmark::kMillisecond);
 }
 
