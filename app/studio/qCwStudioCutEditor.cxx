@@ -269,12 +269,6 @@ bool qCwStudioCutEditor::begin(unsigned int part, const Eigen::Vector3d& origin,
     return fail(tr("%1 has no cut: add a cut step for it (Pipeline dock) or Expose a target")
                   .arg(this->Controller->partName(part)));
   }
-  cw::PartMapping mapping(*m);
-  if (!mapping.IsCuttable())
-  {
-    return fail(
-      tr("%1 cannot be cut (its mapping is degenerate)").arg(this->Controller->partName(part)));
-  }
   try
   {
     this->Input = this->stepInput(part, step);
@@ -286,6 +280,15 @@ bool qCwStudioCutEditor::begin(unsigned int part, const Eigen::Vector3d& origin,
   if (!this->Input || this->Input->GetNumberOfCells() == 0)
   {
     return fail(tr("%1 is empty before its cut").arg(this->Controller->partName(part)));
+  }
+  // A shell's window on the surface its step cuts (u radial: the drag opens or erodes it).
+  const cw::PartMapping mapping =
+    m->HasWindow ? cw::PartMapping(*m, cw::CachedRigWindow(*m, this->Input)) : cw::PartMapping(*m);
+  if (!mapping.IsCuttable())
+  {
+    this->Input = nullptr;
+    return fail(
+      tr("%1 cannot be cut (its mapping is degenerate)").arg(this->Controller->partName(part)));
   }
   this->Locator = vtkSmartPointer<vtkCellLocator>::New();
   this->Locator->SetDataSet(this->Input);
@@ -590,7 +593,9 @@ vtkPolyData* qCwStudioCutEditor::recut(unsigned int part, const cw::PartCut& cut
   }
   else
   {
-    volume = cw::PartMapping(*m).Volume(cut);
+    volume =
+      (m->HasWindow ? cw::PartMapping(*m, cw::CachedRigWindow(*m, input)) : cw::PartMapping(*m))
+        .Volume(cut);
   }
   if (!volume.IsValid())
   {
