@@ -4,6 +4,7 @@
 #include <vtkInformation.h>
 #include <vtkInformationIntegerKey.h>
 #include <vtkMath.h>
+#include <vtkMatrix4x4.h>
 #include <vtkObjectFactory.h>
 #include <vtkOpenGLError.h>
 #include <vtkOpenGLFramebufferObject.h>
@@ -513,6 +514,49 @@ void vtkCwIllustrationPass::InitializeGraphicsResources(vtkOpenGLRenderWindow* r
   this->DepthTexture->Resize(w, h);
 }
 
+void vtkCwIllustrationPass::ComputeScreenRect(vtkRenderer* r, const double b[6], int w, int h)
+{
+  // The whole image unless every corner of the bounds lies in front of the camera.
+  this->Rect[0] = this->Rect[1] = 0;
+  this->Rect[2] = w;
+  this->Rect[3] = h;
+  if (!(b[0] <= b[1] && b[2] <= b[3] && b[4] <= b[5]))
+  {
+    return;
+  }
+  vtkMatrix4x4* m =
+    r->GetActiveCamera()->GetCompositeProjectionTransformMatrix(r->GetTiledAspectRatio(), -1, 1);
+  double x0 = VTK_DOUBLE_MAX, y0 = VTK_DOUBLE_MAX, x1 = -VTK_DOUBLE_MAX, y1 = -VTK_DOUBLE_MAX;
+  for (int i = 0; i < 8; ++i)
+  {
+    const double c[4] = { b[i & 1], b[2 + ((i >> 1) & 1)], b[4 + ((i >> 2) & 1)], 1.0 };
+    double q[4];
+    m->MultiplyPoint(c, q);
+    if (!(q[3] > 1e-12))
+    {
+      return;
+    }
+    const double px = 0.5 * (q[0] / q[3] + 1.0) * w, py = 0.5 * (q[1] / q[3] + 1.0) * h;
+    x0 = std::min(x0, px);
+    x1 = std::max(x1, px);
+    y0 = std::min(y0, py);
+    y1 = std::max(y1, py);
+  }
+  // Widened by the search radius (the row search reads that far beside the geometry) and a
+  // few pixels for rounding.
+  const double margin = 20.0;
+  auto clampTo = [](double v, int hi)
+  { return static_cast<int>(std::min(std::max(v, 0.0), double(hi))); };
+  this->Rect[0] = clampTo(std::floor(x0 - margin), w);
+  this->Rect[1] = clampTo(std::floor(y0 - margin), h);
+  this->Rect[2] = clampTo(std::ceil(x1 + margin), w);
+  this->Rect[3] = clampTo(std::ceil(y1 + margin), h);
+  if (this->Rect[2] <= this->Rect[0] || this->Rect[3] <= this->Rect[1])
+  {
+    this->Rect[0] = this->Rect[1] = this->Rect[2] = this->Rect[3] = 0;
+  }
+}
+
 void vtkCwIllustrationPass::RenderGBuffer(const vtkRenderState* s, int w, int h)
 {
   // The overlay (labels) must not go through the effects: hold it back from the delegate and
@@ -751,6 +795,7 @@ void vtkCwIllustrationPass::Render(const vtkRenderState* s)
   {
     this->FrameModelSize = this->ModelSize;
   }
+  this->ComputeScreenRect(r, b, w, h);
 
   ostate->vtkglViewport(x, y, w, h);
   ostate->vtkglScissor(x, y, w, h);
@@ -758,28 +803,45 @@ void vtkCwIllustrationPass::Render(const vtkRenderState* s)
 
   ostate->vtkglDisable(GL_BLEND);
   ostate->vtkglDisable(GL_DEPTH_TEST);
-  // The intermediate images start at (0, 0) whatever the renderer's origin.
-  ostate->vtkglScissor(0, 0, w, h);
+  // The intermediate images start at (0, 0) whatever the renderer's origin. Each is cleared
+  // whole to "nothing here" (a clear is a memset on llvmpipe) and its shader runs only inside
+  // the screen rectangle of the visible props, widened by the search radius: outside it there
+  // is no geometry, hence no feature, and nothing the composite would change.
+  vtkOpenGLState::ScopedglEnableDisable ssaver(ostate, GL_SCISSOR_TEST);
+  ostate->vtkglEnable(GL_SCISSOR_TEST);
+  const int* rc = this->Rect;
   const bool needRows = this->Style.EdgeShadows.Enabled || this->Style.EdgeShading.Enabled;
   this->PostBuffer->SaveCurrentBindingsAndBuffers();
   this->PostBuffer->Bind();
   this->PostBuffer->AddColorAttachment(0, this->FeatureTexture);
   this->PostBuffer->ActivateDrawBuffers(1);
   this->PostBuffer->StartNonOrtho(w, h);
+  const float noFeature[4] = { 0.0f, 1e30f, 0.0f, 0.0f };
+  ostate->vtkglScissor(0, 0, w, h);
+  glClearBufferfv(GL_COLOR, 0, noFeature);
+  ostate->vtkglScissor(rc[0], rc[1], rc[2] - rc[0], rc[3] - rc[1]);
   bool ok = this->RenderQuad(renWin, this->FeatureQuad, FeatureQuadKind);
   this->PostBuffer->UnBind();
   this->PostBuffer->RestorePreviousBindingsAndBuffers();
   if (ok && needRows)
   {
     const int tw = (w + 15) / 16, th = (h + 15) / 16;
+    const int t0 = rc[0] / 16, t1 = rc[1] / 16, t2 = (rc[2] + 15) / 16, t3 = (rc[3] + 15) / 16;
+    const float zero[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
     this->TileBuffer->SaveCurrentBindingsAndBuffers();
     this->TileBuffer->Bind();
     this->TileBuffer->AddColorAttachment(0, this->TileTexture);
     this->TileBuffer->ActivateDrawBuffers(1);
     this->TileBuffer->StartNonOrtho(tw, th);
+    ostate->vtkglScissor(0, 0, tw, th);
+    glClearBufferfv(GL_COLOR, 0, zero);
+    ostate->vtkglScissor(t0, t1, t2 - t0, t3 - t1);
     ok = this->RenderQuad(renWin, this->TileQuad, TileQuadKind);
     this->TileBuffer->AddColorAttachment(0, this->DilatedTileTexture);
     this->TileBuffer->ActivateDrawBuffers(1);
+    ostate->vtkglScissor(0, 0, tw, th);
+    glClearBufferfv(GL_COLOR, 0, zero);
+    ostate->vtkglScissor(t0, t1, t2 - t0, t3 - t1);
     ok = ok && this->RenderQuad(renWin, this->DilateQuad, DilateQuadKind);
     this->TileBuffer->UnBind();
     this->TileBuffer->RestorePreviousBindingsAndBuffers();
@@ -790,6 +852,12 @@ void vtkCwIllustrationPass::Render(const vtkRenderState* s)
     this->PostBuffer->AddColorAttachment(1, this->CreaseRowTexture);
     this->PostBuffer->ActivateDrawBuffers(2);
     this->PostBuffer->StartNonOrtho(w, h);
+    const float noRow[4] = { 1e4f, 0.0f, 1e4f, 1e30f };
+    const float noCrease[4] = { 1e4f, 0.0f, 0.0f, 0.0f };
+    ostate->vtkglScissor(0, 0, w, h);
+    glClearBufferfv(GL_COLOR, 0, noRow);
+    glClearBufferfv(GL_COLOR, 1, noCrease);
+    ostate->vtkglScissor(rc[0], rc[1], rc[2] - rc[0], rc[3] - rc[1]);
     ok = ok && this->RenderQuad(renWin, this->RowQuad, RowQuadKind);
     this->PostBuffer->UnBind();
     this->PostBuffer->RestorePreviousBindingsAndBuffers();
@@ -808,16 +876,19 @@ void vtkCwIllustrationPass::Render(const vtkRenderState* s)
   ostate->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   // A plain background is a clear (cheap on every driver); the composite then skips it. The
   // scissor keeps the clear inside this renderer's viewport.
-  vtkOpenGLState::ScopedglEnableDisable ssaver(ostate, GL_SCISSOR_TEST);
-  ostate->vtkglEnable(GL_SCISSOR_TEST);
   this->CopyBackground = r->GetGradientBackground() || r->GetTexturedBackground() ? 1 : 0;
   ostate->vtkglClearColor(static_cast<float>(this->Background[0]),
     static_cast<float>(this->Background[1]), static_cast<float>(this->Background[2]),
     static_cast<float>(r->GetBackgroundAlpha()));
   ostate->vtkglClearDepth(1.0);
   ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  if (this->CopyBackground == 0)
+  {
+    ostate->vtkglScissor(x + rc[0], y + rc[1], rc[2] - rc[0], rc[3] - rc[1]);
+  }
   this->RenderQuad(renWin, this->CompositeQuad, CompositeQuadKind);
   ostate->vtkglDepthFunc(GL_LEQUAL);
+  ostate->vtkglScissor(x, y, w, h); // the overlay draws anywhere in the viewport
 
   vtkRenderStepsPass* steps = vtkRenderStepsPass::SafeDownCast(this->DelegatePass);
   if (steps && steps->GetOverlayPass())

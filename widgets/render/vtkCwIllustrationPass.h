@@ -38,6 +38,7 @@ class vtkInformationIntegerKey;
 class vtkOpenGLFramebufferObject;
 class vtkOpenGLQuadHelper;
 class vtkOpenGLRenderWindow;
+class vtkRenderer;
 class vtkTextureObject;
 
 class CWRENDER_EXPORT vtkCwIllustrationPass : public vtkImageProcessingPass
@@ -86,6 +87,9 @@ protected:
 
   void InitializeGraphicsResources(vtkOpenGLRenderWindow* renWin, int w, int h);
   void RenderGBuffer(const vtkRenderState* s, int w, int h);
+  /// Rect: the screen rectangle of the bounds b (visible props), widened by the search
+  /// radius, clamped to the w x h image; the whole image when a corner is behind the camera.
+  void ComputeScreenRect(vtkRenderer* r, const double b[6], int w, int h);
   bool RenderQuad(vtkOpenGLRenderWindow* renWin, vtkOpenGLQuadHelper*& helper, int kind);
 
   cw::IllustrationStyle Style;
@@ -111,6 +115,7 @@ protected:
   // Per-frame values handed to the quads.
   double Near = 0, Far = 1, DepthMin = 0, DepthMax = 1, FrameModelSize = 1;
   int Parallel = 0;
+  int Rect[4] = { 0, 0, 0, 0 }; // x0, y0, x1, y1 (exclusive) in the intermediate images
   int CopyBackground = 0;
   double Background[3] = { 1, 1, 1 };
 
