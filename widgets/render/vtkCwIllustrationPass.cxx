@@ -69,8 +69,10 @@ float cwLinearDepth(ivec2 q)
 }
 )GLSL";
 
-// Pass 1. r: flags (1 near side of a depth discontinuity, 2 crease line, 4 crease of a cut
-// surface, 8 cut surface), g: linear depth, b: local depth slope per pixel.
+// Pass 1. Output 0, r: flags (1 near side of a depth discontinuity, 2 crease line, 4 crease of
+// a cut surface, 8 cut surface), g: linear depth, b: local depth slope per pixel. Output 1, r:
+// what the searches need, in one channel (a quarter of the bytes they read): the linear depth
+// of a discontinuity pixel, else 1e30; negated on a cut-surface crease.
 const char* FeatureDecl = R"GLSL(
 uniform sampler2D cwNormal;
 uniform float cwCosCrease;
@@ -82,6 +84,7 @@ const char* FeatureImpl = R"GLSL(
   if (z > 1e29)
   {
     gl_FragData[0] = vec4(0.0, 1e30, 0.0, 0.0);
+    gl_FragData[1] = vec4(1e30, 0.0, 0.0, 0.0);
     return;
   }
   vec4 nf = texelFetch(cwNormal, p, 0);
@@ -143,25 +146,26 @@ const char* FeatureImpl = R"GLSL(
   float flags = (disc ? 1.0 : 0.0) + (crease ? 2.0 : 0.0) + (cutCrease ? 4.0 : 0.0) +
     (cut ? 8.0 : 0.0);
   gl_FragData[0] = vec4(flags, z, slope, 0.0);
+  gl_FragData[1] = vec4((disc ? z : 1e30) * (cutCrease ? -1.0 : 1.0), 0.0, 0.0, 0.0);
 )GLSL";
 
 // Between 1 and 2: which 16x16 tiles hold discontinuity or cut-crease pixels, then the same
 // dilated by a tile, so that the searches (radius <= 16) skip the empty parts of the image.
 // On llvmpipe the searches are most of the cost, and most of an image is far from any edge.
 const char* TileDecl = R"GLSL(
-uniform sampler2D cwFeatures;
+uniform sampler2D cwSearch;
 )GLSL";
 const char* TileImpl = R"GLSL(
   // gl_FragCoord addresses the tile; texCoord is read only to keep its input alive.
   ivec2 t = ivec2(gl_FragCoord.xy) + ivec2(min(texCoord, vec2(0.0)));
-  ivec2 s = textureSize(cwFeatures, 0);
+  ivec2 s = textureSize(cwSearch, 0);
   float found = 0.0;
   for (int j = 0; j < 16; ++j)
   {
     for (int i = 0; i < 16; ++i)
     {
       ivec2 q = t * 16 + ivec2(i, j);
-      if (q.x < s.x && q.y < s.y && (int(texelFetch(cwFeatures, q, 0).r + 0.5) & 5) != 0)
+      if (q.x < s.x && q.y < s.y && texelFetch(cwSearch, q, 0).r < 1e29)
       {
         found = 1.0;
       }
@@ -190,42 +194,41 @@ const char* DilateImpl = R"GLSL(
   gl_FragData[0] = vec4(found, 0.0, 0.0, 0.0);
 )GLSL";
 
-// Pass 2. Per pixel, along its row within cwRadius, two candidates for the column search
-// (output 0): r, g: |dx| (1e4 = none) and depth of the nearest discontinuity pixel; b, a: the
-// same for the discontinuity pixel nearest the viewer (the likeliest occluder of the pixels
-// around, when the nearest is the far surface's own edge). Output 1, r: |dx| to the nearest
-// cut-surface crease.
+// Pass 2. Per pixel, along its row within cwRadius, two candidates for the column search: r:
+// |dx| of the nearest discontinuity pixel (63 = none) + 64 |dx| of the nearest cut-surface
+// crease (63 = none), g: the former's depth; b, a: |dx| (1e4 = none) and depth of the
+// discontinuity pixel nearest the viewer (the likeliest occluder of the pixels around, when the
+// nearest is the far surface's own edge). One target, so the column search reads one texel a
+// row. cwRadius <= 16 keeps the packed distances exact.
 const char* RowDecl = R"GLSL(
-uniform sampler2D cwFeatures;
+uniform sampler2D cwSearch;
 uniform sampler2D cwTiles;
 uniform int cwRadius;
 )GLSL";
 const char* RowImpl = R"GLSL(
   ivec2 p = ivec2(texCoord * vec2(cwSize()));
-  vec4 best = vec4(1e4, 0.0, 1e4, 1e30);
-  float crease = 1e4;
+  vec4 best = vec4(63.0, 0.0, 1e4, 1e30);
+  float crease = 63.0;
   if (texelFetch(cwTiles, p / 16, 0).r < 0.5)
   {
-    gl_FragData[0] = best;
-    gl_FragData[1] = vec4(crease, 0.0, 0.0, 0.0);
+    gl_FragData[0] = vec4(63.0 + 64.0 * 63.0, 0.0, 1e4, 1e30);
     return;
   }
   for (int dx = -cwRadius; dx <= cwRadius; ++dx)
   {
     ivec2 q = p + ivec2(dx, 0);
     if (!cwInside(q)) { continue; }
-    vec4 f = texelFetch(cwFeatures, q, 0);
-    int flags = int(f.r + 0.5);
+    float v = texelFetch(cwSearch, q, 0).r;
+    float zd = abs(v);
     float ad = abs(float(dx));
-    if ((flags & 1) != 0)
+    if (zd < 1e29)
     {
-      if (ad < best.x) { best.xy = vec2(ad, f.g); }
-      if (f.g < best.w || (f.g == best.w && ad < best.z)) { best.zw = vec2(ad, f.g); }
+      if (ad < best.x) { best.xy = vec2(ad, zd); }
+      if (zd < best.w || (zd == best.w && ad < best.z)) { best.zw = vec2(ad, zd); }
     }
-    if ((flags & 4) != 0 && ad < crease) { crease = ad; }
+    if (v < 0.0 && ad < crease) { crease = ad; }
   }
-  gl_FragData[0] = best;
-  gl_FragData[1] = vec4(crease, 0.0, 0.0, 0.0);
+  gl_FragData[0] = vec4(best.x + 64.0 * crease, best.yzw);
 )GLSL";
 
 // Pass 3: the column search, then the effects.
@@ -234,7 +237,6 @@ uniform sampler2D cwColor;
 uniform sampler2D cwNormal;
 uniform sampler2D cwFeatures;
 uniform sampler2D cwRows;
-uniform sampler2D cwRowCreases;
 uniform sampler2D cwTiles;
 uniform int cwRadius;
 uniform int cwShadows;
@@ -315,12 +317,14 @@ const char* CompositeImpl = R"GLSL(
         int dy = side == 0 ? -k : k;
         ivec2 q = p + ivec2(0, dy);
         if (!cwInside(q)) { continue; }
+        vec4 r = texelFetch(cwRows, q, 0);
+        float c = floor(r.x / 64.0);
+        float n = r.x - 64.0 * c;
         if (cwShadows == 1)
         {
-          vec4 r = texelFetch(cwRows, q, 0);
-          if (r.x < 1e3)
+          if (n < 63.0)
           {
-            float d2 = r.x * r.x + k2;
+            float d2 = n * n + k2;
             float dDepth = z - r.y;
             if ((d2 < bestD2 || (d2 == bestD2 && dy < bestDy)) &&
               dDepth > cwEps + 1.5 * slope * sqrt(d2))
@@ -338,8 +342,7 @@ const char* CompositeImpl = R"GLSL(
         }
         if (shade)
         {
-          float c = texelFetch(cwRowCreases, q, 0).r;
-          if (c < 1e3) { creaseD2 = min(creaseD2, c * c + k2); }
+          if (c < 63.0) { creaseD2 = min(creaseD2, c * c + k2); }
         }
       }
     }
@@ -484,7 +487,7 @@ void vtkCwIllustrationPass::InitializeGraphicsResources(vtkOpenGLRenderWindow* r
     // Linear depth must keep well below D_depth (0.5 % of the model): 32-bit floats.
     this->FeatureTexture = NewTexture(renWin, GL_RGBA32F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT, w, h);
     this->RowTexture = NewTexture(renWin, GL_RGBA32F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT, w, h);
-    this->CreaseRowTexture = NewTexture(renWin, GL_R32F, GL_RED, GL_FLOAT, 1, VTK_FLOAT, w, h);
+    this->SearchTexture = NewTexture(renWin, GL_R32F, GL_RED, GL_FLOAT, 1, VTK_FLOAT, w, h);
     this->TileTexture =
       NewTexture(renWin, GL_R32F, GL_RED, GL_FLOAT, 1, VTK_FLOAT, (w + 15) / 16, (h + 15) / 16);
     this->DilatedTileTexture =
@@ -508,7 +511,7 @@ void vtkCwIllustrationPass::InitializeGraphicsResources(vtkOpenGLRenderWindow* r
   this->NormalTexture->Resize(w, h);
   this->FeatureTexture->Resize(w, h);
   this->RowTexture->Resize(w, h);
-  this->CreaseRowTexture->Resize(w, h);
+  this->SearchTexture->Resize(w, h);
   this->TileTexture->Resize((w + 15) / 16, (h + 15) / 16);
   this->DilatedTileTexture->Resize((w + 15) / 16, (h + 15) / 16);
   this->DepthTexture->Resize(w, h);
@@ -577,7 +580,14 @@ void vtkCwIllustrationPass::RenderGBuffer(const vtkRenderState* s, int w, int h)
   this->GBuffer->AddDepthAttachment(this->DepthTexture);
   this->GBuffer->StartNonOrtho(w, h);
 
+  // The normal buffer is written, never blended (its alpha is 1 anyway): one blend less per
+  // fragment.
+  glDisablei(GL_BLEND, 1);
   this->DelegatePass->Render(s);
+  if (glIsEnabledi(GL_BLEND, 0))
+  {
+    glEnablei(GL_BLEND, 1); // as the state cache believes it is
+  }
   this->NumberOfRenderedProps += this->DelegatePass->GetNumberOfRenderedProps();
 
   this->GBuffer->UnBind();
@@ -666,16 +676,16 @@ bool vtkCwIllustrationPass::RenderQuad(
   }
   else if (kind == RowQuadKind)
   {
-    this->FeatureTexture->Activate();
+    this->SearchTexture->Activate();
     this->DilatedTileTexture->Activate();
-    SetI(prog, "cwFeatures", this->FeatureTexture->GetTextureUnit());
+    SetI(prog, "cwSearch", this->SearchTexture->GetTextureUnit());
     SetI(prog, "cwTiles", this->DilatedTileTexture->GetTextureUnit());
     SetI(prog, "cwRadius", radius);
   }
   else if (kind == TileQuadKind)
   {
-    this->FeatureTexture->Activate();
-    SetI(prog, "cwFeatures", this->FeatureTexture->GetTextureUnit());
+    this->SearchTexture->Activate();
+    SetI(prog, "cwSearch", this->SearchTexture->GetTextureUnit());
   }
   else if (kind == DilateQuadKind)
   {
@@ -688,12 +698,10 @@ bool vtkCwIllustrationPass::RenderQuad(
     this->NormalTexture->Activate();
     this->FeatureTexture->Activate();
     this->RowTexture->Activate();
-    this->CreaseRowTexture->Activate();
     SetI(prog, "cwColor", this->ColorTexture->GetTextureUnit());
     SetI(prog, "cwNormal", this->NormalTexture->GetTextureUnit());
     SetI(prog, "cwFeatures", this->FeatureTexture->GetTextureUnit());
     SetI(prog, "cwRows", this->RowTexture->GetTextureUnit());
-    SetI(prog, "cwRowCreases", this->CreaseRowTexture->GetTextureUnit());
     this->DilatedTileTexture->Activate();
     SetI(prog, "cwTiles", this->DilatedTileTexture->GetTextureUnit());
     SetI(prog, "cwRadius", radius);
@@ -734,7 +742,7 @@ bool vtkCwIllustrationPass::RenderQuad(
   this->FeatureTexture->Deactivate();
   this->ColorTexture->Deactivate();
   this->RowTexture->Deactivate();
-  this->CreaseRowTexture->Deactivate();
+  this->SearchTexture->Deactivate();
   this->TileTexture->Deactivate();
   this->DilatedTileTexture->Deactivate();
   return true;
@@ -814,11 +822,14 @@ void vtkCwIllustrationPass::Render(const vtkRenderState* s)
   this->PostBuffer->SaveCurrentBindingsAndBuffers();
   this->PostBuffer->Bind();
   this->PostBuffer->AddColorAttachment(0, this->FeatureTexture);
-  this->PostBuffer->ActivateDrawBuffers(1);
+  this->PostBuffer->AddColorAttachment(1, this->SearchTexture);
+  this->PostBuffer->ActivateDrawBuffers(2);
   this->PostBuffer->StartNonOrtho(w, h);
   const float noFeature[4] = { 0.0f, 1e30f, 0.0f, 0.0f };
+  const float noSearch[4] = { 1e30f, 0.0f, 0.0f, 0.0f };
   ostate->vtkglScissor(0, 0, w, h);
   glClearBufferfv(GL_COLOR, 0, noFeature);
+  glClearBufferfv(GL_COLOR, 1, noSearch);
   ostate->vtkglScissor(rc[0], rc[1], rc[2] - rc[0], rc[3] - rc[1]);
   bool ok = this->RenderQuad(renWin, this->FeatureQuad, FeatureQuadKind);
   this->PostBuffer->UnBind();
@@ -849,14 +860,12 @@ void vtkCwIllustrationPass::Render(const vtkRenderState* s)
     this->PostBuffer->SaveCurrentBindingsAndBuffers();
     this->PostBuffer->Bind();
     this->PostBuffer->AddColorAttachment(0, this->RowTexture);
-    this->PostBuffer->AddColorAttachment(1, this->CreaseRowTexture);
-    this->PostBuffer->ActivateDrawBuffers(2);
+    this->PostBuffer->RemoveColorAttachment(1);
+    this->PostBuffer->ActivateDrawBuffers(1);
     this->PostBuffer->StartNonOrtho(w, h);
-    const float noRow[4] = { 1e4f, 0.0f, 1e4f, 1e30f };
-    const float noCrease[4] = { 1e4f, 0.0f, 0.0f, 0.0f };
+    const float noRow[4] = { 63.0f + 64.0f * 63.0f, 0.0f, 1e4f, 1e30f };
     ostate->vtkglScissor(0, 0, w, h);
     glClearBufferfv(GL_COLOR, 0, noRow);
-    glClearBufferfv(GL_COLOR, 1, noCrease);
     ostate->vtkglScissor(rc[0], rc[1], rc[2] - rc[0], rc[3] - rc[1]);
     ok = ok && this->RenderQuad(renWin, this->RowQuad, RowQuadKind);
     this->PostBuffer->UnBind();
@@ -972,5 +981,5 @@ void vtkCwIllustrationPass::ReleaseGraphicsResources(vtkWindow* w)
   Release(this->DepthTexture);
   Release(this->FeatureTexture);
   Release(this->RowTexture);
-  Release(this->CreaseRowTexture);
+  Release(this->SearchTexture);
 }

@@ -103,7 +103,7 @@ protected:
   vtkTextureObject* DepthTexture = nullptr;
   vtkTextureObject* FeatureTexture = nullptr;
   vtkTextureObject* RowTexture = nullptr;
-  vtkTextureObject* CreaseRowTexture = nullptr;
+  vtkTextureObject* SearchTexture = nullptr;
   vtkTextureObject* TileTexture = nullptr;
   vtkTextureObject* DilatedTileTexture = nullptr;
   vtkOpenGLQuadHelper* FeatureQuad = nullptr;
