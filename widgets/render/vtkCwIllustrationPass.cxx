@@ -15,6 +15,7 @@
 #include <vtkOpenGLShaderCache.h>
 #include <vtkOpenGLState.h>
 #include <vtkProp.h>
+#include <vtkPropCollection.h>
 #include <vtkRenderState.h>
 #include <vtkRenderStepsPass.h>
 #include <vtkRenderer.h>
@@ -39,6 +40,12 @@ enum QuadKind
   TileQuadKind = 3,
   DilateQuadKind = 4
 };
+
+// The tiles that the searches skip when empty: TileSize pixels square, dilated by TileDilation
+// tiles, which must cover the largest search radius (16 pixels).
+constexpr int TileSize = 8;
+constexpr int TileDilation = 2;
+static_assert(TileSize * TileDilation >= 16, "the dilated tiles must cover the search radius");
 
 // Shared by the three full-screen passes: exact texel addressing and linear eye depth
 // (distance along the view axis; 1e30 for the background).
@@ -149,8 +156,9 @@ const char* FeatureImpl = R"GLSL(
   gl_FragData[1] = vec4((disc ? z : 1e30) * (cutCrease ? -1.0 : 1.0), 0.0, 0.0, 0.0);
 )GLSL";
 
-// Between 1 and 2: which 16x16 tiles hold discontinuity or cut-crease pixels, then the same
-// dilated by a tile, so that the searches (radius <= 16) skip the empty parts of the image.
+// Between 1 and 2: which tiles (TileSize square) hold discontinuity or cut-crease pixels, then
+// the same dilated by TileDilation tiles, so that the searches (radius <= 16) skip the empty
+// parts of the image.
 // On llvmpipe the searches are most of the cost, and most of an image is far from any edge.
 const char* TileDecl = R"GLSL(
 uniform sampler2D cwSearch;
@@ -160,11 +168,11 @@ const char* TileImpl = R"GLSL(
   ivec2 t = ivec2(gl_FragCoord.xy) + ivec2(min(texCoord, vec2(0.0)));
   ivec2 s = textureSize(cwSearch, 0);
   float found = 0.0;
-  for (int j = 0; j < 16; ++j)
+  for (int j = 0; j < CW_TILE; ++j)
   {
-    for (int i = 0; i < 16; ++i)
+    for (int i = 0; i < CW_TILE; ++i)
     {
-      ivec2 q = t * 16 + ivec2(i, j);
+      ivec2 q = t * CW_TILE + ivec2(i, j);
       if (q.x < s.x && q.y < s.y && texelFetch(cwSearch, q, 0).r < 1e29)
       {
         found = 1.0;
@@ -180,9 +188,9 @@ const char* DilateImpl = R"GLSL(
   ivec2 t = ivec2(gl_FragCoord.xy) + ivec2(min(texCoord, vec2(0.0)));
   ivec2 s = textureSize(cwTiles, 0);
   float found = 0.0;
-  for (int j = -1; j <= 1; ++j)
+  for (int j = -CW_TILE_DILATION; j <= CW_TILE_DILATION; ++j)
   {
-    for (int i = -1; i <= 1; ++i)
+    for (int i = -CW_TILE_DILATION; i <= CW_TILE_DILATION; ++i)
     {
       ivec2 q = t + ivec2(i, j);
       if (q.x >= 0 && q.y >= 0 && q.x < s.x && q.y < s.y)
@@ -209,7 +217,7 @@ const char* RowImpl = R"GLSL(
   ivec2 p = ivec2(texCoord * vec2(cwSize()));
   vec4 best = vec4(63.0, 0.0, 1e4, 1e30);
   float crease = 63.0;
-  if (texelFetch(cwTiles, p / 16, 0).r < 0.5)
+  if (texelFetch(cwTiles, p / CW_TILE, 0).r < 0.5)
   {
     gl_FragData[0] = vec4(63.0 + 64.0 * 63.0, 0.0, 1e4, 1e30);
     return;
@@ -296,7 +304,7 @@ const char* CompositeImpl = R"GLSL(
   // with the distance by its own slope.
   float slope = f.b;
   bool shade = cwShading == 1 && cut;
-  if ((cwShadows == 1 || shade) && texelFetch(cwTiles, p / 16, 0).r > 0.5)
+  if ((cwShadows == 1 || shade) && texelFetch(cwTiles, p / CW_TILE, 0).r > 0.5)
   {
     // The nearest occluding discontinuity pixel decides (squared distances; one pow a pixel).
     float bestD2 = 1e8;
@@ -488,10 +496,10 @@ void vtkCwIllustrationPass::InitializeGraphicsResources(vtkOpenGLRenderWindow* r
     this->FeatureTexture = NewTexture(renWin, GL_RGBA32F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT, w, h);
     this->RowTexture = NewTexture(renWin, GL_RGBA32F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT, w, h);
     this->SearchTexture = NewTexture(renWin, GL_R32F, GL_RED, GL_FLOAT, 1, VTK_FLOAT, w, h);
-    this->TileTexture =
-      NewTexture(renWin, GL_R32F, GL_RED, GL_FLOAT, 1, VTK_FLOAT, (w + 15) / 16, (h + 15) / 16);
-    this->DilatedTileTexture =
-      NewTexture(renWin, GL_R32F, GL_RED, GL_FLOAT, 1, VTK_FLOAT, (w + 15) / 16, (h + 15) / 16);
+    this->TileTexture = NewTexture(renWin, GL_R32F, GL_RED, GL_FLOAT, 1, VTK_FLOAT,
+      (w + TileSize - 1) / TileSize, (h + TileSize - 1) / TileSize);
+    this->DilatedTileTexture = NewTexture(renWin, GL_R32F, GL_RED, GL_FLOAT, 1, VTK_FLOAT,
+      (w + TileSize - 1) / TileSize, (h + TileSize - 1) / TileSize);
     this->DepthTexture = vtkTextureObject::New();
     this->DepthTexture->SetContext(renWin);
     this->DepthTexture->SetMinificationFilter(vtkTextureObject::Nearest);
@@ -512,41 +520,55 @@ void vtkCwIllustrationPass::InitializeGraphicsResources(vtkOpenGLRenderWindow* r
   this->FeatureTexture->Resize(w, h);
   this->RowTexture->Resize(w, h);
   this->SearchTexture->Resize(w, h);
-  this->TileTexture->Resize((w + 15) / 16, (h + 15) / 16);
-  this->DilatedTileTexture->Resize((w + 15) / 16, (h + 15) / 16);
+  this->TileTexture->Resize((w + TileSize - 1) / TileSize, (h + TileSize - 1) / TileSize);
+  this->DilatedTileTexture->Resize((w + TileSize - 1) / TileSize, (h + TileSize - 1) / TileSize);
   this->DepthTexture->Resize(w, h);
 }
 
-void vtkCwIllustrationPass::ComputeScreenRect(vtkRenderer* r, const double b[6], int w, int h)
+void vtkCwIllustrationPass::ComputeScreenRect(vtkRenderer* r, int w, int h)
 {
-  // The whole image unless every corner of the bounds lies in front of the camera.
+  // The union of the visible props' screen rectangles (each its bounding box's projection:
+  // much tighter than the whole scene's box seen obliquely); the whole image when a corner
+  // lies behind the camera.
   this->Rect[0] = this->Rect[1] = 0;
   this->Rect[2] = w;
   this->Rect[3] = h;
-  if (!(b[0] <= b[1] && b[2] <= b[3] && b[4] <= b[5]))
-  {
-    return;
-  }
   vtkMatrix4x4* m =
     r->GetActiveCamera()->GetCompositeProjectionTransformMatrix(r->GetTiledAspectRatio(), -1, 1);
   double x0 = VTK_DOUBLE_MAX, y0 = VTK_DOUBLE_MAX, x1 = -VTK_DOUBLE_MAX, y1 = -VTK_DOUBLE_MAX;
-  for (int i = 0; i < 8; ++i)
+  vtkPropCollection* props = r->GetViewProps();
+  vtkCollectionSimpleIterator it;
+  props->InitTraversal(it);
+  while (vtkProp* prop = props->GetNextProp(it))
   {
-    const double c[4] = { b[i & 1], b[2 + ((i >> 1) & 1)], b[4 + ((i >> 2) & 1)], 1.0 };
-    double q[4];
-    m->MultiplyPoint(c, q);
-    if (!(q[3] > 1e-12))
+    const double* b = prop->GetVisibility() ? prop->GetBounds() : nullptr;
+    if (!b || !(b[0] <= b[1] && b[2] <= b[3] && b[4] <= b[5]))
     {
-      return;
+      continue; // hidden, empty or 2D (drawn over the effects)
     }
-    const double px = 0.5 * (q[0] / q[3] + 1.0) * w, py = 0.5 * (q[1] / q[3] + 1.0) * h;
-    x0 = std::min(x0, px);
-    x1 = std::max(x1, px);
-    y0 = std::min(y0, py);
-    y1 = std::max(y1, py);
+    for (int i = 0; i < 8; ++i)
+    {
+      const double c[4] = { b[i & 1], b[2 + ((i >> 1) & 1)], b[4 + ((i >> 2) & 1)], 1.0 };
+      double q[4];
+      m->MultiplyPoint(c, q);
+      if (!(q[3] > 1e-12))
+      {
+        return;
+      }
+      const double px = 0.5 * (q[0] / q[3] + 1.0) * w, py = 0.5 * (q[1] / q[3] + 1.0) * h;
+      x0 = std::min(x0, px);
+      x1 = std::max(x1, px);
+      y0 = std::min(y0, py);
+      y1 = std::max(y1, py);
+    }
   }
-  // Widened by the search radius (the row search reads that far beside the geometry) and a
-  // few pixels for rounding.
+  if (x0 > x1)
+  {
+    this->Rect[0] = this->Rect[1] = this->Rect[2] = this->Rect[3] = 0;
+    return;
+  }
+  // Widened by the largest search radius (16: the row search reads that far beside the
+  // geometry) and a few pixels for rounding.
   const double margin = 20.0;
   auto clampTo = [](double v, int hi)
   { return static_cast<int>(std::min(std::max(v, 0.0), double(hi))); };
@@ -606,7 +628,8 @@ bool vtkCwIllustrationPass::RenderQuad(
   if (!helper)
   {
     std::string fs = vtkOpenGLRenderUtilities::GetFullScreenQuadFragmentShaderTemplate();
-    std::string decl = CommonDecl;
+    std::string decl = "#define CW_TILE " + std::to_string(TileSize) +
+      "\n#define CW_TILE_DILATION " + std::to_string(TileDilation) + "\n" + CommonDecl;
     std::string impl;
     switch (kind)
     {
@@ -803,7 +826,7 @@ void vtkCwIllustrationPass::Render(const vtkRenderState* s)
   {
     this->FrameModelSize = this->ModelSize;
   }
-  this->ComputeScreenRect(r, b, w, h);
+  this->ComputeScreenRect(r, w, h);
 
   ostate->vtkglViewport(x, y, w, h);
   ostate->vtkglScissor(x, y, w, h);
@@ -836,8 +859,9 @@ void vtkCwIllustrationPass::Render(const vtkRenderState* s)
   this->PostBuffer->RestorePreviousBindingsAndBuffers();
   if (ok && needRows)
   {
-    const int tw = (w + 15) / 16, th = (h + 15) / 16;
-    const int t0 = rc[0] / 16, t1 = rc[1] / 16, t2 = (rc[2] + 15) / 16, t3 = (rc[3] + 15) / 16;
+    const int tw = (w + TileSize - 1) / TileSize, th = (h + TileSize - 1) / TileSize;
+    const int t0 = rc[0] / TileSize, t1 = rc[1] / TileSize;
+    const int t2 = (rc[2] + TileSize - 1) / TileSize, t3 = (rc[3] + TileSize - 1) / TileSize;
     const float zero[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
     this->TileBuffer->SaveCurrentBindingsAndBuffers();
     this->TileBuffer->Bind();

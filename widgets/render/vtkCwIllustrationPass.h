@@ -10,7 +10,7 @@
  * texture. Three full-screen passes follow:
  *  1. features: near-side depth-discontinuity pixels (with their depth and the local depth
  *     slope), crease pixels of the normal buffer, crease pixels of cut surfaces;
- *  (tiles: which 16x16 tiles hold edges, so that the searches skip the rest;)
+ *  (tiles: which 8x8 tiles hold edges, so that the searches skip the rest;)
  *  2. rows: per pixel, along its row within the shadow / shading radius, the nearest
  *     discontinuity, the discontinuity nearest the viewer and the nearest cut-surface crease;
  *  3. composite: the same along the column, which gives the nearest feature in the disc
@@ -87,17 +87,19 @@ protected:
 
   void InitializeGraphicsResources(vtkOpenGLRenderWindow* renWin, int w, int h);
   void RenderGBuffer(const vtkRenderState* s, int w, int h);
-  /// Rect: the screen rectangle of the bounds b (visible props), widened by the search
-  /// radius, clamped to the w x h image; the whole image when a corner is behind the camera.
-  void ComputeScreenRect(vtkRenderer* r, const double b[6], int w, int h);
+  /// Rect: the union of the visible props' screen rectangles, widened by the search radius,
+  /// clamped to the w x h image; the whole image when a corner is behind the camera.
+  void ComputeScreenRect(vtkRenderer* r, int w, int h);
   bool RenderQuad(vtkOpenGLRenderWindow* renWin, vtkOpenGLQuadHelper*& helper, int kind);
+  /// The search radius in pixels: the larger enabled image radius, rounded up (<= 16).
+  int SearchRadius() const;
 
   cw::IllustrationStyle Style;
   double ModelSize = 0.0;
 
   vtkOpenGLFramebufferObject* GBuffer = nullptr;    // scene: colour, normals, depth
   vtkOpenGLFramebufferObject* PostBuffer = nullptr; // features and rows
-  vtkOpenGLFramebufferObject* TileBuffer = nullptr; // 16x16 tiles holding edges
+  vtkOpenGLFramebufferObject* TileBuffer = nullptr; // 8x8 tiles holding edges
   vtkTextureObject* ColorTexture = nullptr;
   vtkTextureObject* NormalTexture = nullptr;
   vtkTextureObject* DepthTexture = nullptr;
@@ -108,6 +110,7 @@ protected:
   vtkTextureObject* DilatedTileTexture = nullptr;
   vtkOpenGLQuadHelper* FeatureQuad = nullptr;
   vtkOpenGLQuadHelper* RowQuad = nullptr;
+  int RowQuadRadius = -1; // the radius RowQuad's shader was unrolled for
   vtkOpenGLQuadHelper* TileQuad = nullptr;
   vtkOpenGLQuadHelper* DilateQuad = nullptr;
   vtkOpenGLQuadHelper* CompositeQuad = nullptr;
