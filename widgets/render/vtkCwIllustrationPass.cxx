@@ -38,7 +38,8 @@ enum QuadKind
   RowQuadKind = 1,
   CompositeQuadKind = 2,
   TileQuadKind = 3,
-  DilateQuadKind = 4
+  DilateQuadKind = 4,
+  PackQuadKind = 5
 };
 
 // The tiles that the searches skip when empty: TileSize pixels square, dilated by TileDilation
@@ -76,10 +77,8 @@ float cwLinearDepth(ivec2 q)
 }
 )GLSL";
 
-// Pass 1. Output 0, r: flags (1 near side of a depth discontinuity, 2 crease line, 4 crease of
-// a cut surface, 8 cut surface), g: linear depth, b: local depth slope per pixel. Output 1, r:
-// what the searches need, in one channel (a quarter of the bytes they read): the linear depth
-// of a discontinuity pixel, else 1e30; negated on a cut-surface crease.
+// Pass 1. r: flags (1 near side of a depth discontinuity, 2 crease line, 4 crease of a cut
+// surface, 8 cut surface), g: linear depth, b: local depth slope per pixel.
 const char* FeatureDecl = R"GLSL(
 uniform sampler2D cwNormal;
 uniform float cwCosCrease;
@@ -91,7 +90,6 @@ const char* FeatureImpl = R"GLSL(
   if (z > 1e29)
   {
     gl_FragData[0] = vec4(0.0, 1e30, 0.0, 0.0);
-    gl_FragData[1] = vec4(1e30, 0.0, 0.0, 0.0);
     return;
   }
   vec4 nf = texelFetch(cwNormal, p, 0);
@@ -153,29 +151,50 @@ const char* FeatureImpl = R"GLSL(
   float flags = (disc ? 1.0 : 0.0) + (crease ? 2.0 : 0.0) + (cutCrease ? 4.0 : 0.0) +
     (cut ? 8.0 : 0.0);
   gl_FragData[0] = vec4(flags, z, slope, 0.0);
-  gl_FragData[1] = vec4((disc ? z : 1e30) * (cutCrease ? -1.0 : 1.0), 0.0, 0.0, 0.0);
 )GLSL";
 
-// Between 1 and 2: which tiles (TileSize square) hold discontinuity or cut-crease pixels, then
-// the same dilated by TileDilation tiles, so that the searches (radius <= 16) skip the empty
-// parts of the image.
-// On llvmpipe the searches are most of the cost, and most of an image is far from any edge.
+// After 1: what the searches need of four pixels of a row in one texel (a quarter of the
+// texture reads): per pixel, the linear depth of a discontinuity pixel, else 1e30; negated on a
+// cut-surface crease; 1e30 past the image's right border. The image is (w + 3) / 4 wide.
+const char* PackDecl = R"GLSL(
+uniform sampler2D cwFeatures;
+float cwSearchValue(ivec2 q, ivec2 s)
+{
+  vec4 f = texelFetch(cwFeatures, min(q, s - 1), 0);
+  int flags = int(f.r + 0.5);
+  float v = (flags & 1) != 0 ? f.g : 1e30;
+  v = (flags & 4) != 0 ? -v : v;
+  return q.x < s.x ? v : 1e30;
+}
+)GLSL";
+const char* PackImpl = R"GLSL(
+  // gl_FragCoord addresses the texel; texCoord is read only to keep its input alive.
+  ivec2 t = ivec2(gl_FragCoord.xy) + ivec2(min(texCoord, vec2(0.0)));
+  ivec2 s = textureSize(cwFeatures, 0);
+  ivec2 q = ivec2(4 * t.x, t.y);
+  gl_FragData[0] = vec4(cwSearchValue(q, s), cwSearchValue(q + ivec2(1, 0), s),
+    cwSearchValue(q + ivec2(2, 0), s), cwSearchValue(q + ivec2(3, 0), s));
+)GLSL";
+
+// Then: which tiles (TileSize square) hold discontinuity or cut-crease pixels, then the same
+// dilated by TileDilation tiles, so that the searches (radius <= 16) skip the empty parts of
+// the image.
 const char* TileDecl = R"GLSL(
-uniform sampler2D cwSearch;
+uniform sampler2D cwPacked;
 )GLSL";
 const char* TileImpl = R"GLSL(
-  // gl_FragCoord addresses the tile; texCoord is read only to keep its input alive.
   ivec2 t = ivec2(gl_FragCoord.xy) + ivec2(min(texCoord, vec2(0.0)));
-  ivec2 s = textureSize(cwSearch, 0);
+  ivec2 s = textureSize(cwPacked, 0);
   float found = 0.0;
   for (int j = 0; j < CW_TILE; ++j)
   {
-    for (int i = 0; i < CW_TILE; ++i)
+    for (int i = 0; i < CW_TILE / 4; ++i)
     {
-      ivec2 q = t * CW_TILE + ivec2(i, j);
-      if (q.x < s.x && q.y < s.y && texelFetch(cwSearch, q, 0).r < 1e29)
+      ivec2 q = ivec2(t.x * (CW_TILE / 4) + i, t.y * CW_TILE + j);
+      if (q.x < s.x && q.y < s.y)
       {
-        found = 1.0;
+        vec4 v = texelFetch(cwPacked, q, 0);
+        if (min(min(v.x, v.y), min(v.z, v.w)) < 1e29) { found = 1.0; }
       }
     }
   }
@@ -209,9 +228,21 @@ const char* DilateImpl = R"GLSL(
 // nearest is the far surface's own edge). One target, so the column search reads one texel a
 // row. cwRadius <= 16 keeps the packed distances exact.
 const char* RowDecl = R"GLSL(
-uniform sampler2D cwSearch;
+uniform sampler2D cwPacked;
 uniform sampler2D cwTiles;
 uniform int cwRadius;
+void cwTake(float v, int dx, inout vec4 best, inout float crease)
+{
+  if (abs(dx) > cwRadius) { return; }
+  float zd = abs(v);
+  float ad = abs(float(dx));
+  if (zd < 1e29)
+  {
+    if (ad < best.x) { best.xy = vec2(ad, zd); }
+    if (zd < best.w || (zd == best.w && ad < best.z)) { best.zw = vec2(ad, zd); }
+  }
+  if (v < 0.0 && ad < crease) { crease = ad; }
+}
 )GLSL";
 const char* RowImpl = R"GLSL(
   ivec2 p = ivec2(texCoord * vec2(cwSize()));
@@ -222,19 +253,17 @@ const char* RowImpl = R"GLSL(
     gl_FragData[0] = vec4(63.0 + 64.0 * 63.0, 0.0, 1e4, 1e30);
     return;
   }
-  for (int dx = -cwRadius; dx <= cwRadius; ++dx)
+  // Left to right, as a scan of dx = -R..R would go (the same ties).
+  int j0 = max(p.x - cwRadius, 0) / 4;
+  int j1 = min(p.x + cwRadius, cwSize().x - 1) / 4;
+  for (int j = j0; j <= j1; ++j)
   {
-    ivec2 q = p + ivec2(dx, 0);
-    if (!cwInside(q)) { continue; }
-    float v = texelFetch(cwSearch, q, 0).r;
-    float zd = abs(v);
-    float ad = abs(float(dx));
-    if (zd < 1e29)
-    {
-      if (ad < best.x) { best.xy = vec2(ad, zd); }
-      if (zd < best.w || (zd == best.w && ad < best.z)) { best.zw = vec2(ad, zd); }
-    }
-    if (v < 0.0 && ad < crease) { crease = ad; }
+    vec4 t = texelFetch(cwPacked, ivec2(j, p.y), 0);
+    int dx = 4 * j - p.x;
+    cwTake(t.x, dx, best, crease);
+    cwTake(t.y, dx + 1, best, crease);
+    cwTake(t.z, dx + 2, best, crease);
+    cwTake(t.w, dx + 3, best, crease);
   }
   gl_FragData[0] = vec4(best.x + 64.0 * crease, best.yzw);
 )GLSL";
@@ -495,7 +524,8 @@ void vtkCwIllustrationPass::InitializeGraphicsResources(vtkOpenGLRenderWindow* r
     // Linear depth must keep well below D_depth (0.5 % of the model): 32-bit floats.
     this->FeatureTexture = NewTexture(renWin, GL_RGBA32F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT, w, h);
     this->RowTexture = NewTexture(renWin, GL_RGBA32F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT, w, h);
-    this->SearchTexture = NewTexture(renWin, GL_R32F, GL_RED, GL_FLOAT, 1, VTK_FLOAT, w, h);
+    this->PackedTexture =
+      NewTexture(renWin, GL_RGBA32F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT, (w + 3) / 4, h);
     this->TileTexture = NewTexture(renWin, GL_R32F, GL_RED, GL_FLOAT, 1, VTK_FLOAT,
       (w + TileSize - 1) / TileSize, (h + TileSize - 1) / TileSize);
     this->DilatedTileTexture = NewTexture(renWin, GL_R32F, GL_RED, GL_FLOAT, 1, VTK_FLOAT,
@@ -519,7 +549,7 @@ void vtkCwIllustrationPass::InitializeGraphicsResources(vtkOpenGLRenderWindow* r
   this->NormalTexture->Resize(w, h);
   this->FeatureTexture->Resize(w, h);
   this->RowTexture->Resize(w, h);
-  this->SearchTexture->Resize(w, h);
+  this->PackedTexture->Resize((w + 3) / 4, h);
   this->TileTexture->Resize((w + TileSize - 1) / TileSize, (h + TileSize - 1) / TileSize);
   this->DilatedTileTexture->Resize((w + TileSize - 1) / TileSize, (h + TileSize - 1) / TileSize);
   this->DepthTexture->Resize(w, h);
@@ -649,6 +679,10 @@ bool vtkCwIllustrationPass::RenderQuad(
         decl += DilateDecl;
         impl = DilateImpl;
         break;
+      case PackQuadKind:
+        decl += PackDecl;
+        impl = PackImpl;
+        break;
       default:
         decl += CompositeDecl;
         impl = CompositeImpl;
@@ -699,16 +733,21 @@ bool vtkCwIllustrationPass::RenderQuad(
   }
   else if (kind == RowQuadKind)
   {
-    this->SearchTexture->Activate();
+    this->PackedTexture->Activate();
     this->DilatedTileTexture->Activate();
-    SetI(prog, "cwSearch", this->SearchTexture->GetTextureUnit());
+    SetI(prog, "cwPacked", this->PackedTexture->GetTextureUnit());
     SetI(prog, "cwTiles", this->DilatedTileTexture->GetTextureUnit());
     SetI(prog, "cwRadius", radius);
   }
   else if (kind == TileQuadKind)
   {
-    this->SearchTexture->Activate();
-    SetI(prog, "cwSearch", this->SearchTexture->GetTextureUnit());
+    this->PackedTexture->Activate();
+    SetI(prog, "cwPacked", this->PackedTexture->GetTextureUnit());
+  }
+  else if (kind == PackQuadKind)
+  {
+    this->FeatureTexture->Activate();
+    SetI(prog, "cwFeatures", this->FeatureTexture->GetTextureUnit());
   }
   else if (kind == DilateQuadKind)
   {
@@ -765,7 +804,7 @@ bool vtkCwIllustrationPass::RenderQuad(
   this->FeatureTexture->Deactivate();
   this->ColorTexture->Deactivate();
   this->RowTexture->Deactivate();
-  this->SearchTexture->Deactivate();
+  this->PackedTexture->Deactivate();
   this->TileTexture->Deactivate();
   this->DilatedTileTexture->Deactivate();
   return true;
@@ -845,16 +884,25 @@ void vtkCwIllustrationPass::Render(const vtkRenderState* s)
   this->PostBuffer->SaveCurrentBindingsAndBuffers();
   this->PostBuffer->Bind();
   this->PostBuffer->AddColorAttachment(0, this->FeatureTexture);
-  this->PostBuffer->AddColorAttachment(1, this->SearchTexture);
-  this->PostBuffer->ActivateDrawBuffers(2);
+  this->PostBuffer->ActivateDrawBuffers(1);
   this->PostBuffer->StartNonOrtho(w, h);
   const float noFeature[4] = { 0.0f, 1e30f, 0.0f, 0.0f };
-  const float noSearch[4] = { 1e30f, 0.0f, 0.0f, 0.0f };
   ostate->vtkglScissor(0, 0, w, h);
   glClearBufferfv(GL_COLOR, 0, noFeature);
-  glClearBufferfv(GL_COLOR, 1, noSearch);
   ostate->vtkglScissor(rc[0], rc[1], rc[2] - rc[0], rc[3] - rc[1]);
   bool ok = this->RenderQuad(renWin, this->FeatureQuad, FeatureQuadKind);
+  if (ok && needRows)
+  {
+    const int pw = (w + 3) / 4;
+    this->PostBuffer->AddColorAttachment(0, this->PackedTexture);
+    this->PostBuffer->ActivateDrawBuffers(1);
+    this->PostBuffer->StartNonOrtho(pw, h);
+    const float noSearch[4] = { 1e30f, 1e30f, 1e30f, 1e30f };
+    ostate->vtkglScissor(0, 0, pw, h);
+    glClearBufferfv(GL_COLOR, 0, noSearch);
+    ostate->vtkglScissor(rc[0] / 4, rc[1], (rc[2] + 3) / 4 - rc[0] / 4, rc[3] - rc[1]);
+    ok = this->RenderQuad(renWin, this->PackQuad, PackQuadKind);
+  }
   this->PostBuffer->UnBind();
   this->PostBuffer->RestorePreviousBindingsAndBuffers();
   if (ok && needRows)
@@ -987,6 +1035,8 @@ void vtkCwIllustrationPass::ReleaseGraphicsResources(vtkWindow* w)
   this->Superclass::ReleaseGraphicsResources(w);
   delete this->FeatureQuad;
   this->FeatureQuad = nullptr;
+  delete this->PackQuad;
+  this->PackQuad = nullptr;
   delete this->RowQuad;
   this->RowQuad = nullptr;
   delete this->TileQuad;
@@ -1005,5 +1055,5 @@ void vtkCwIllustrationPass::ReleaseGraphicsResources(vtkWindow* w)
   Release(this->DepthTexture);
   Release(this->FeatureTexture);
   Release(this->RowTexture);
-  Release(this->SearchTexture);
+  Release(this->PackedTexture);
 }

@@ -105,10 +105,11 @@ protected:
   vtkTextureObject* DepthTexture = nullptr;
   vtkTextureObject* FeatureTexture = nullptr;
   vtkTextureObject* RowTexture = nullptr;
-  vtkTextureObject* SearchTexture = nullptr;
+  vtkTextureObject* PackedTexture = nullptr; // four pixels a texel, for the searches
   vtkTextureObject* TileTexture = nullptr;
   vtkTextureObject* DilatedTileTexture = nullptr;
   vtkOpenGLQuadHelper* FeatureQuad = nullptr;
+  vtkOpenGLQuadHelper* PackQuad = nullptr;
   vtkOpenGLQuadHelper* RowQuad = nullptr;
   int RowQuadRadius = -1; // the radius RowQuad's shader was unrolled for
   vtkOpenGLQuadHelper* TileQuad = nullptr;
