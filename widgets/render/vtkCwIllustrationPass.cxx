@@ -176,16 +176,19 @@ const char* PackImpl = R"GLSL(
     cwSearchValue(q + ivec2(2, 0), s), cwSearchValue(q + ivec2(3, 0), s));
 )GLSL";
 
-// Then: which tiles (TileSize square) hold discontinuity or cut-crease pixels, then the same
-// dilated by TileDilation tiles, so that the searches (radius <= 16) skip the empty parts of
-// the image.
+// Then, per tile (TileSize square), r: the least depth of its discontinuity pixels (1e30 =
+// none), g: 1 when it holds a cut-surface crease; then the same over TileDilation tiles around
+// (min, max), which covers the search radius (<= 16): the searches skip the tiles without
+// edges, and the shadow search the pixels that no discontinuity around can occlude (none is
+// nearer the viewer by more than the threshold).
 const char* TileDecl = R"GLSL(
 uniform sampler2D cwPacked;
 )GLSL";
 const char* TileImpl = R"GLSL(
   ivec2 t = ivec2(gl_FragCoord.xy) + ivec2(min(texCoord, vec2(0.0)));
   ivec2 s = textureSize(cwPacked, 0);
-  float found = 0.0;
+  float zmin = 1e30;
+  float crease = 0.0;
   for (int j = 0; j < CW_TILE; ++j)
   {
     for (int i = 0; i < CW_TILE / 4; ++i)
@@ -194,11 +197,13 @@ const char* TileImpl = R"GLSL(
       if (q.x < s.x && q.y < s.y)
       {
         vec4 v = texelFetch(cwPacked, q, 0);
-        if (min(min(v.x, v.y), min(v.z, v.w)) < 1e29) { found = 1.0; }
+        vec4 a = abs(v);
+        zmin = min(zmin, min(min(a.x, a.y), min(a.z, a.w)));
+        if (min(min(v.x, v.y), min(v.z, v.w)) < 0.0) { crease = 1.0; }
       }
     }
   }
-  gl_FragData[0] = vec4(found, 0.0, 0.0, 0.0);
+  gl_FragData[0] = vec4(zmin, crease, 0.0, 0.0);
 )GLSL";
 const char* DilateDecl = R"GLSL(
 uniform sampler2D cwTiles;
@@ -206,7 +211,7 @@ uniform sampler2D cwTiles;
 const char* DilateImpl = R"GLSL(
   ivec2 t = ivec2(gl_FragCoord.xy) + ivec2(min(texCoord, vec2(0.0)));
   ivec2 s = textureSize(cwTiles, 0);
-  float found = 0.0;
+  vec2 found = vec2(1e30, 0.0);
   for (int j = -CW_TILE_DILATION; j <= CW_TILE_DILATION; ++j)
   {
     for (int i = -CW_TILE_DILATION; i <= CW_TILE_DILATION; ++i)
@@ -214,11 +219,12 @@ const char* DilateImpl = R"GLSL(
       ivec2 q = t + ivec2(i, j);
       if (q.x >= 0 && q.y >= 0 && q.x < s.x && q.y < s.y)
       {
-        found = max(found, texelFetch(cwTiles, q, 0).r);
+        vec2 f = texelFetch(cwTiles, q, 0).rg;
+        found = vec2(min(found.x, f.x), max(found.y, f.y));
       }
     }
   }
-  gl_FragData[0] = vec4(found, 0.0, 0.0, 0.0);
+  gl_FragData[0] = vec4(found, 0.0, 0.0);
 )GLSL";
 
 // Pass 2. Per pixel, along its row within cwRadius, two candidates for the column search: r:
@@ -248,7 +254,8 @@ const char* RowImpl = R"GLSL(
   ivec2 p = ivec2(texCoord * vec2(cwSize()));
   vec4 best = vec4(63.0, 0.0, 1e4, 1e30);
   float crease = 63.0;
-  if (texelFetch(cwTiles, p / CW_TILE, 0).r < 0.5)
+  vec2 tile = texelFetch(cwTiles, p / CW_TILE, 0).rg;
+  if (tile.x > 1e29 && tile.y < 0.5)
   {
     gl_FragData[0] = vec4(63.0 + 64.0 * 63.0, 0.0, 1e4, 1e30);
     return;
@@ -332,8 +339,12 @@ const char* CompositeImpl = R"GLSL(
   // A far-side pixel on the near surface itself (a slanted one) is no shadow: its depth grows
   // with the distance by its own slope.
   float slope = f.b;
-  bool shade = cwShading == 1 && cut;
-  if ((cwShadows == 1 || shade) && texelFetch(cwTiles, p / CW_TILE, 0).r > 0.5)
+  vec2 tile = texelFetch(cwTiles, p / CW_TILE, 0).rg;
+  // Exact skips: a shadow needs a discontinuity pixel nearer the viewer by more than cwEps,
+  // edge shading a crease, within the radius, hence within the dilated tile.
+  bool doShadow = cwShadows == 1 && tile.x < z - cwEps;
+  bool shade = cwShading == 1 && cut && tile.y > 0.5;
+  if (doShadow || shade)
   {
     // The nearest occluding discontinuity pixel decides (squared distances; one pow a pixel).
     float bestD2 = 1e8;
@@ -347,7 +358,7 @@ const char* CompositeImpl = R"GLSL(
     for (int k = 0; k <= cwRadius; ++k)
     {
       float k2 = float(k * k);
-      if ((cwShadows == 0 || k2 > bestD2) && (!shade || k2 > creaseD2)) { break; }
+      if ((!doShadow || k2 > bestD2) && (!shade || k2 > creaseD2)) { break; }
       for (int side = 0; side < 2; ++side)
       {
         if (k == 0 && side == 1) { break; }
@@ -357,7 +368,7 @@ const char* CompositeImpl = R"GLSL(
         vec4 r = texelFetch(cwRows, q, 0);
         float c = floor(r.x / 64.0);
         float n = r.x - 64.0 * c;
-        if (cwShadows == 1)
+        if (doShadow)
         {
           if (n < 63.0)
           {
@@ -526,9 +537,9 @@ void vtkCwIllustrationPass::InitializeGraphicsResources(vtkOpenGLRenderWindow* r
     this->RowTexture = NewTexture(renWin, GL_RGBA32F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT, w, h);
     this->PackedTexture =
       NewTexture(renWin, GL_RGBA32F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT, (w + 3) / 4, h);
-    this->TileTexture = NewTexture(renWin, GL_R32F, GL_RED, GL_FLOAT, 1, VTK_FLOAT,
+    this->TileTexture = NewTexture(renWin, GL_RG32F, GL_RG, GL_FLOAT, 2, VTK_FLOAT,
       (w + TileSize - 1) / TileSize, (h + TileSize - 1) / TileSize);
-    this->DilatedTileTexture = NewTexture(renWin, GL_R32F, GL_RED, GL_FLOAT, 1, VTK_FLOAT,
+    this->DilatedTileTexture = NewTexture(renWin, GL_RG32F, GL_RG, GL_FLOAT, 2, VTK_FLOAT,
       (w + TileSize - 1) / TileSize, (h + TileSize - 1) / TileSize);
     this->DepthTexture = vtkTextureObject::New();
     this->DepthTexture->SetContext(renWin);
@@ -910,20 +921,20 @@ void vtkCwIllustrationPass::Render(const vtkRenderState* s)
     const int tw = (w + TileSize - 1) / TileSize, th = (h + TileSize - 1) / TileSize;
     const int t0 = rc[0] / TileSize, t1 = rc[1] / TileSize;
     const int t2 = (rc[2] + TileSize - 1) / TileSize, t3 = (rc[3] + TileSize - 1) / TileSize;
-    const float zero[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
+    const float noTile[4] = { 1e30f, 0.0f, 0.0f, 0.0f };
     this->TileBuffer->SaveCurrentBindingsAndBuffers();
     this->TileBuffer->Bind();
     this->TileBuffer->AddColorAttachment(0, this->TileTexture);
     this->TileBuffer->ActivateDrawBuffers(1);
     this->TileBuffer->StartNonOrtho(tw, th);
     ostate->vtkglScissor(0, 0, tw, th);
-    glClearBufferfv(GL_COLOR, 0, zero);
+    glClearBufferfv(GL_COLOR, 0, noTile);
     ostate->vtkglScissor(t0, t1, t2 - t0, t3 - t1);
     ok = this->RenderQuad(renWin, this->TileQuad, TileQuadKind);
     this->TileBuffer->AddColorAttachment(0, this->DilatedTileTexture);
     this->TileBuffer->ActivateDrawBuffers(1);
     ostate->vtkglScissor(0, 0, tw, th);
-    glClearBufferfv(GL_COLOR, 0, zero);
+    glClearBufferfv(GL_COLOR, 0, noTile);
     ostate->vtkglScissor(t0, t1, t2 - t0, t3 - t1);
     ok = ok && this->RenderQuad(renWin, this->DilateQuad, DilateQuadKind);
     this->TileBuffer->UnBind();
