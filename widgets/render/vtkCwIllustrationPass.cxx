@@ -127,7 +127,9 @@ const char* FeatureImpl = R"GLSL(
     slope = max(slope, s > 1e29 ? 0.0 : s);
   }
   ivec2 nbs[4] = ivec2[4](ivec2(1, 0), ivec2(-1, 0), ivec2(0, 1), ivec2(0, -1));
-  for (int i = 0; i < 4; ++i)
+  // Without cut surfaces in the scene (CW_CUTS 0) only the crease lines need normals, of the
+  // +x and +y neighbours: two texture reads fewer.
+  for (int i = 0; i < 4; i += 2 - CW_CUTS)
   {
     ivec2 q = p + nbs[i];
     float zq = zn[i];
@@ -388,16 +390,19 @@ const char* CompositeImpl = R"GLSL(
             }
           }
         }
+#if CW_CUTS
         if (shade)
         {
           if (c < 63.0) { creaseD2 = min(creaseD2, c * c + k2); }
         }
+#endif
       }
     }
     if (bestD2 < 1e7) { gamma = cwGamma(sqrt(bestD2), bestDepth); }
     if (creaseD2 < 1e7) { creaseDist = sqrt(creaseD2); }
   }
   rgb *= 1.0 - gamma;
+#if CW_CUTS
   if (cwShading == 1 && cut && creaseDist < cwShadingRadius)
   {
     vec3 n = cwNormalOf(texelFetch(cwNormal, p, 0));
@@ -405,6 +410,7 @@ const char* CompositeImpl = R"GLSL(
     float w = cwShadingStrength * (1.0 - creaseDist / cwShadingRadius);
     rgb = mix(rgb, rgb * diffuse, w);
   }
+#endif
   if (cwLines == 1 && (flags & 3) != 0) { rgb *= 1.0 - cwLineDarkness; }
   if (cwFade == 1)
   {
@@ -670,7 +676,8 @@ bool vtkCwIllustrationPass::RenderQuad(
   {
     std::string fs = vtkOpenGLRenderUtilities::GetFullScreenQuadFragmentShaderTemplate();
     std::string decl = "#define CW_TILE " + std::to_string(TileSize) +
-      "\n#define CW_TILE_DILATION " + std::to_string(TileDilation) + "\n" + CommonDecl;
+      "\n#define CW_TILE_DILATION " + std::to_string(TileDilation) + "\n#define CW_CUTS " +
+      std::to_string(this->QuadCuts) + "\n" + CommonDecl;
     std::string impl;
     switch (kind)
     {
@@ -877,6 +884,25 @@ void vtkCwIllustrationPass::Render(const vtkRenderState* s)
     this->FrameModelSize = this->ModelSize;
   }
   this->ComputeScreenRect(r, w, h);
+
+  // Shaders without the cut-surface work when no visible actor draws cut surfaces.
+  int cuts = 0;
+  vtkPropCollection* props = r->GetViewProps();
+  vtkCollectionSimpleIterator pit;
+  props->InitTraversal(pit);
+  while (vtkProp* prop = props->GetNextProp(pit))
+  {
+    vtkInformation* keys = prop->GetVisibility() ? prop->GetPropertyKeys() : nullptr;
+    cuts = cuts || (keys && keys->Has(CUT_SURFACE()) && keys->Get(CUT_SURFACE()));
+  }
+  if (cuts != this->QuadCuts)
+  {
+    delete this->FeatureQuad;
+    this->FeatureQuad = nullptr;
+    delete this->CompositeQuad;
+    this->CompositeQuad = nullptr;
+    this->QuadCuts = cuts;
+  }
 
   ostate->vtkglViewport(x, y, w, h);
   ostate->vtkglScissor(x, y, w, h);

@@ -115,6 +115,7 @@ protected:
   vtkOpenGLQuadHelper* TileQuad = nullptr;
   vtkOpenGLQuadHelper* DilateQuad = nullptr;
   vtkOpenGLQuadHelper* CompositeQuad = nullptr;
+  int QuadCuts = -1; // 1: the feature and composite shaders handle cut surfaces
 
   // Per-frame values handed to the quads.
   double Near = 0, Far = 1, DepthMin = 0, DepthMax = 1, FrameModelSize = 1;
