@@ -552,6 +552,9 @@ void vtkCwIllustrationPass::InitializeGraphicsResources(vtkOpenGLRenderWindow* r
     this->DepthTexture->SetMinificationFilter(vtkTextureObject::Nearest);
     this->DepthTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
     this->DepthTexture->AllocateDepth(w, h, vtkTextureObject::Float32);
+    this->DepthCopy = vtkTextureObject::New();
+    this->DepthCopy->SetContext(renWin);
+    this->DepthCopy->AllocateDepth(w, h, vtkTextureObject::Float32);
   }
   if (!this->GBuffer)
   {
@@ -570,6 +573,7 @@ void vtkCwIllustrationPass::InitializeGraphicsResources(vtkOpenGLRenderWindow* r
   this->TileTexture->Resize((w + TileSize - 1) / TileSize, (h + TileSize - 1) / TileSize);
   this->DilatedTileTexture->Resize((w + TileSize - 1) / TileSize, (h + TileSize - 1) / TileSize);
   this->DepthTexture->Resize(w, h);
+  this->DepthCopy->Resize(w, h);
 }
 
 void vtkCwIllustrationPass::ComputeScreenRect(vtkRenderer* r, int w, int h)
@@ -927,7 +931,23 @@ void vtkCwIllustrationPass::Render(const vtkRenderState* s)
   ostate->vtkglScissor(0, 0, w, h);
   glClearBufferfv(GL_COLOR, 0, noFeature);
   ostate->vtkglScissor(rc[0], rc[1], rc[2] - rc[0], rc[3] - rc[1]);
+  // Only where the scene drew: the scene's depth, copied (the pass reads the original), is the
+  // depth buffer, and the quad lies at depth 1 and passes where the scene is nearer. llvmpipe
+  // then skips the background blocks before running the shader.
+  this->PostBuffer->AddDepthAttachment(this->DepthCopy);
+  ostate->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, this->GBuffer->GetFBOIndex());
+  ostate->vtkglBlitFramebuffer(
+    rc[0], rc[1], rc[2], rc[3], rc[0], rc[1], rc[2], rc[3], GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+  ostate->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, this->PostBuffer->GetFBOIndex());
+  ostate->vtkglEnable(GL_DEPTH_TEST);
+  ostate->vtkglDepthFunc(GL_GREATER);
+  ostate->vtkglDepthMask(GL_FALSE);
+  glDepthRange(1.0, 1.0);
   bool ok = this->RenderQuad(renWin, this->FeatureQuad, FeatureQuadKind);
+  glDepthRange(0.0, 1.0);
+  ostate->vtkglDisable(GL_DEPTH_TEST);
+  ostate->vtkglDepthMask(GL_TRUE);
+  this->PostBuffer->RemoveDepthAttachment();
   if (ok && needRows)
   {
     const int pw = (w + 3) / 4;
@@ -1090,6 +1110,7 @@ void vtkCwIllustrationPass::ReleaseGraphicsResources(vtkWindow* w)
   Release(this->ColorTexture);
   Release(this->NormalTexture);
   Release(this->DepthTexture);
+  Release(this->DepthCopy);
   Release(this->FeatureTexture);
   Release(this->RowTexture);
   Release(this->PackedTexture);

@@ -103,6 +103,7 @@ protected:
   vtkTextureObject* ColorTexture = nullptr;
   vtkTextureObject* NormalTexture = nullptr;
   vtkTextureObject* DepthTexture = nullptr;
+  vtkTextureObject* DepthCopy = nullptr; // the depth test of the feature pass
   vtkTextureObject* FeatureTexture = nullptr;
   vtkTextureObject* RowTexture = nullptr;
   vtkTextureObject* PackedTexture = nullptr; // four pixels a texel, for the searches
