@@ -7,16 +7,25 @@
  * The delegate (usually a vtkRenderStepsPass) draws the scene into a G-buffer in one geometry
  * pass: colour, a per-pixel normal buffer with a cut-surface flag (written by the polydata
  * mappers through this pass's shader replacements, as vtkSSAOPass does in 9.1) and a depth
- * texture. Three full-screen passes follow:
- *  1. features: near-side depth-discontinuity pixels (with their depth and the local depth
- *     slope), crease pixels of the normal buffer, crease pixels of cut surfaces;
- *  (tiles: which 8x8 tiles hold edges, so that the searches skip the rest;)
+ * texture. Image-space passes follow, each only inside the union of the visible props' screen
+ * rectangles (widened by the search radius; the intermediate images are cleared to "nothing
+ * here" first):
+ *  1. features, only where the scene drew (early depth test): near-side depth-discontinuity
+ *     pixels (with their depth and the local depth slope), crease pixels of the normal buffer,
+ *     crease pixels of cut surfaces;
+ *  (pack: what the searches need of four pixels of a row in one texel; tiles: per 8x8 tile,
+ *  the least depth of its discontinuity pixels and whether it holds a cut crease, dilated by
+ *  two tiles, so that the searches skip the tiles without edges and the pixels that nothing
+ *  around can occlude;)
  *  2. rows: per pixel, along its row within the shadow / shading radius, the nearest
- *     discontinuity, the discontinuity nearest the viewer and the nearest cut-surface crease;
+ *     discontinuity, the discontinuity nearest the viewer and the nearest cut-surface crease
+ *     (one packed texel);
  *  3. composite: the same along the column, which gives the nearest feature in the disc
- *     (a separable search: 2 (2R + 1) reads instead of (2R + 1)^2); then edge shadows
- *     (gamma = s ((D_img - d_img) / D_img)^t, cw::EdgeShadowGamma), edge shading, lines and
- *     fading, written to the renderer's framebuffer with the scene's depth.
+ *     (a separable search: 2 (2R + 1) reads instead of (2R + 1)^2, a quarter of them in the
+ *     rows); then edge shadows (gamma = s ((D_img - d_img) / D_img)^t, cw::EdgeShadowGamma),
+ *     edge shading, lines and fading, written to the renderer's framebuffer with the scene's
+ *     depth.
+ * Every skip is exact: the pictures are those of the full-image passes.
  * Overlay props (labels) are drawn afterwards, untouched by the effects.
  *
  * Target emphasis and the flat colouring of cut surfaces are properties of the actors (see
