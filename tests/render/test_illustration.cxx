@@ -16,7 +16,10 @@
 #include <vtkImageData.h>
 #include <vtkIntArray.h>
 #include <vtkPoints.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
 #include <vtkSphereSource.h>
+#include <vtkWindowToImageFilter.h>
 
 #include <gtest/gtest.h>
 
@@ -406,6 +409,61 @@ TEST(Illustration, EdgeShadingOfCutSurfaces)
   auto kneeFlat = cw::RenderIllustration(knee, KneeOptions(), cw::NoEffectsStyle());
   auto kneeShaded = cw::RenderIllustration(knee, KneeOptions(), StyleFor(Shading, {}));
   EXPECT_LT(ChangedFraction(kneeShaded, kneeFlat, 2), 0.0005);
+}
+
+TEST(Illustration, PassInAnOffsetViewportDrawsThePictureOfItsOwnWindow)
+{
+  // The pass clips its image-space work to the props' screen rectangle: in a renderer that
+  // fills the right half of a window (origin 400, 0) the picture must be the one of a window
+  // of that half's size, and the left half must stay the window's background.
+  auto model = Knee();
+  const cw::RenderOptions o = KneeOptions();
+  const cw::IllustrationStyle style = StyleFor(Combined, { "Model_98_patella" });
+  auto alone = cw::RenderIllustration(model, o, style);
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(o.Background.data());
+  renderer->SetViewport(0.5, 0.0, 1.0, 1.0);
+  vtkNew<vtkRenderer> left;
+  left->SetBackground(0.0, 0.0, 1.0);
+  left->SetViewport(0.0, 0.0, 0.5, 1.0);
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(2 * o.Width, o.Height);
+  window->AddRenderer(left);
+  window->AddRenderer(renderer);
+  cw::AddIllustrationActors(renderer, model, style);
+  cw::InstallIllustrationPass(renderer, style);
+  cw::ApplyRenderCamera(renderer, model, o);
+  window->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  vtkImageData* both = grab->GetOutput();
+  const unsigned char* pw = Pixels(both);
+  const unsigned char* pa = Pixels(alone);
+  long differing = 0, notBlue = 0;
+  for (int y = 0; y < o.Height; ++y)
+  {
+    for (int x = 0; x < o.Width; ++x)
+    {
+      const long i = 3 * (long(y) * 2 * o.Width + o.Width + x);
+      const long j = 3 * (long(y) * o.Width + x);
+      differing += (std::abs(pw[i] - pa[j]) > 2 || std::abs(pw[i + 1] - pa[j + 1]) > 2 ||
+                     std::abs(pw[i + 2] - pa[j + 2]) > 2)
+        ? 1
+        : 0;
+      const long k = 3 * (long(y) * 2 * o.Width + x);
+      notBlue += (pw[k] != 0 || pw[k + 1] != 0 || pw[k + 2] != 255) ? 1 : 0;
+    }
+  }
+  EXPECT_LT(double(differing) / (o.Width * o.Height), 0.0005);
+  EXPECT_EQ(notBlue, 0);
+  cw::WritePng(both, OutputDir + "/offset-viewport.png");
+  cw::WritePng(alone, OutputDir + "/offset-viewport-alone.png");
+  window->Finalize();
 }
 
 TEST(Illustration, EmphasisDesaturatesNonTargets)

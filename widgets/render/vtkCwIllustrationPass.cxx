@@ -656,7 +656,12 @@ void vtkCwIllustrationPass::RenderGBuffer(const vtkRenderState* s, int w, int h)
   // The normal buffer is written, never blended (its alpha is 1 anyway): one blend less per
   // fragment.
   glDisablei(GL_BLEND, 1);
-  this->DelegatePass->Render(s);
+  // The G-buffer starts at (0, 0): a render state that names it makes the camera pass set
+  // its viewport there, whatever this renderer's origin in the window.
+  vtkRenderState gs(s->GetRenderer());
+  gs.SetPropArrayAndCount(s->GetPropArray(), s->GetPropArrayCount());
+  gs.SetFrameBuffer(this->GBuffer);
+  this->DelegatePass->Render(&gs);
   if (glIsEnabledi(GL_BLEND, 0))
   {
     glEnablei(GL_BLEND, 1); // as the state cache believes it is
@@ -908,8 +913,9 @@ void vtkCwIllustrationPass::Render(const vtkRenderState* s)
     this->QuadCuts = cuts;
   }
 
-  ostate->vtkglViewport(x, y, w, h);
-  ostate->vtkglScissor(x, y, w, h);
+  // The G-buffer starts at (0, 0), whatever this renderer's origin in the window.
+  ostate->vtkglViewport(0, 0, w, h);
+  ostate->vtkglScissor(0, 0, w, h);
   this->RenderGBuffer(s, w, h);
 
   ostate->vtkglDisable(GL_BLEND);
