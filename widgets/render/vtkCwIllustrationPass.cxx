@@ -4,6 +4,7 @@
 #include <vtkInformation.h>
 #include <vtkInformationIntegerKey.h>
 #include <vtkMath.h>
+#include <vtkMatrix4x4.h>
 #include <vtkObjectFactory.h>
 #include <vtkOpenGLError.h>
 #include <vtkOpenGLFramebufferObject.h>
@@ -14,6 +15,7 @@
 #include <vtkOpenGLShaderCache.h>
 #include <vtkOpenGLState.h>
 #include <vtkProp.h>
+#include <vtkPropCollection.h>
 #include <vtkRenderState.h>
 #include <vtkRenderStepsPass.h>
 #include <vtkRenderer.h>
@@ -36,8 +38,15 @@ enum QuadKind
   RowQuadKind = 1,
   CompositeQuadKind = 2,
   TileQuadKind = 3,
-  DilateQuadKind = 4
+  DilateQuadKind = 4,
+  PackQuadKind = 5
 };
+
+// The tiles that the searches skip when empty: TileSize pixels square, dilated by TileDilation
+// tiles, which must cover the largest search radius (16 pixels).
+constexpr int TileSize = 8;
+constexpr int TileDilation = 2;
+static_assert(TileSize * TileDilation >= 16, "the dilated tiles must cover the search radius");
 
 // Shared by the three full-screen passes: exact texel addressing and linear eye depth
 // (distance along the view axis; 1e30 for the background).
@@ -118,7 +127,9 @@ const char* FeatureImpl = R"GLSL(
     slope = max(slope, s > 1e29 ? 0.0 : s);
   }
   ivec2 nbs[4] = ivec2[4](ivec2(1, 0), ivec2(-1, 0), ivec2(0, 1), ivec2(0, -1));
-  for (int i = 0; i < 4; ++i)
+  // Without cut surfaces in the scene (CW_CUTS 0) only the crease lines need normals, of the
+  // +x and +y neighbours: two texture reads fewer.
+  for (int i = 0; i < 4; i += 2 - CW_CUTS)
   {
     ivec2 q = p + nbs[i];
     float zq = zn[i];
@@ -144,29 +155,57 @@ const char* FeatureImpl = R"GLSL(
   gl_FragData[0] = vec4(flags, z, slope, 0.0);
 )GLSL";
 
-// Between 1 and 2: which 16x16 tiles hold discontinuity or cut-crease pixels, then the same
-// dilated by a tile, so that the searches (radius <= 16) skip the empty parts of the image.
-// On llvmpipe the searches are most of the cost, and most of an image is far from any edge.
-const char* TileDecl = R"GLSL(
+// After 1: what the searches need of four pixels of a row in one texel (a quarter of the
+// texture reads): per pixel, the linear depth of a discontinuity pixel, else 1e30; negated on a
+// cut-surface crease; 1e30 past the image's right border. The image is (w + 3) / 4 wide.
+const char* PackDecl = R"GLSL(
 uniform sampler2D cwFeatures;
+float cwSearchValue(ivec2 q, ivec2 s)
+{
+  vec4 f = texelFetch(cwFeatures, min(q, s - 1), 0);
+  int flags = int(f.r + 0.5);
+  float v = (flags & 1) != 0 ? f.g : 1e30;
+  v = (flags & 4) != 0 ? -v : v;
+  return q.x < s.x ? v : 1e30;
+}
 )GLSL";
-const char* TileImpl = R"GLSL(
-  // gl_FragCoord addresses the tile; texCoord is read only to keep its input alive.
+const char* PackImpl = R"GLSL(
+  // gl_FragCoord addresses the texel; texCoord is read only to keep its input alive.
   ivec2 t = ivec2(gl_FragCoord.xy) + ivec2(min(texCoord, vec2(0.0)));
   ivec2 s = textureSize(cwFeatures, 0);
-  float found = 0.0;
-  for (int j = 0; j < 16; ++j)
+  ivec2 q = ivec2(4 * t.x, t.y);
+  gl_FragData[0] = vec4(cwSearchValue(q, s), cwSearchValue(q + ivec2(1, 0), s),
+    cwSearchValue(q + ivec2(2, 0), s), cwSearchValue(q + ivec2(3, 0), s));
+)GLSL";
+
+// Then, per tile (TileSize square), r: the least depth of its discontinuity pixels (1e30 =
+// none), g: 1 when it holds a cut-surface crease; then the same over TileDilation tiles around
+// (min, max), which covers the search radius (<= 16): the searches skip the tiles without
+// edges, and the shadow search the pixels that no discontinuity around can occlude (none is
+// nearer the viewer by more than the threshold).
+const char* TileDecl = R"GLSL(
+uniform sampler2D cwPacked;
+)GLSL";
+const char* TileImpl = R"GLSL(
+  ivec2 t = ivec2(gl_FragCoord.xy) + ivec2(min(texCoord, vec2(0.0)));
+  ivec2 s = textureSize(cwPacked, 0);
+  float zmin = 1e30;
+  float crease = 0.0;
+  for (int j = 0; j < CW_TILE; ++j)
   {
-    for (int i = 0; i < 16; ++i)
+    for (int i = 0; i < CW_TILE / 4; ++i)
     {
-      ivec2 q = t * 16 + ivec2(i, j);
-      if (q.x < s.x && q.y < s.y && (int(texelFetch(cwFeatures, q, 0).r + 0.5) & 5) != 0)
+      ivec2 q = ivec2(t.x * (CW_TILE / 4) + i, t.y * CW_TILE + j);
+      if (q.x < s.x && q.y < s.y)
       {
-        found = 1.0;
+        vec4 v = texelFetch(cwPacked, q, 0);
+        vec4 a = abs(v);
+        zmin = min(zmin, min(min(a.x, a.y), min(a.z, a.w)));
+        if (min(min(v.x, v.y), min(v.z, v.w)) < 0.0) { crease = 1.0; }
       }
     }
   }
-  gl_FragData[0] = vec4(found, 0.0, 0.0, 0.0);
+  gl_FragData[0] = vec4(zmin, crease, 0.0, 0.0);
 )GLSL";
 const char* DilateDecl = R"GLSL(
 uniform sampler2D cwTiles;
@@ -174,57 +213,68 @@ uniform sampler2D cwTiles;
 const char* DilateImpl = R"GLSL(
   ivec2 t = ivec2(gl_FragCoord.xy) + ivec2(min(texCoord, vec2(0.0)));
   ivec2 s = textureSize(cwTiles, 0);
-  float found = 0.0;
-  for (int j = -1; j <= 1; ++j)
+  vec2 found = vec2(1e30, 0.0);
+  for (int j = -CW_TILE_DILATION; j <= CW_TILE_DILATION; ++j)
   {
-    for (int i = -1; i <= 1; ++i)
+    for (int i = -CW_TILE_DILATION; i <= CW_TILE_DILATION; ++i)
     {
       ivec2 q = t + ivec2(i, j);
       if (q.x >= 0 && q.y >= 0 && q.x < s.x && q.y < s.y)
       {
-        found = max(found, texelFetch(cwTiles, q, 0).r);
+        vec2 f = texelFetch(cwTiles, q, 0).rg;
+        found = vec2(min(found.x, f.x), max(found.y, f.y));
       }
     }
   }
-  gl_FragData[0] = vec4(found, 0.0, 0.0, 0.0);
+  gl_FragData[0] = vec4(found, 0.0, 0.0);
 )GLSL";
 
-// Pass 2. Per pixel, along its row within cwRadius, two candidates for the column search
-// (output 0): r, g: |dx| (1e4 = none) and depth of the nearest discontinuity pixel; b, a: the
-// same for the discontinuity pixel nearest the viewer (the likeliest occluder of the pixels
-// around, when the nearest is the far surface's own edge). Output 1, r: |dx| to the nearest
-// cut-surface crease.
+// Pass 2. Per pixel, along its row within cwRadius, two candidates for the column search: r:
+// |dx| of the nearest discontinuity pixel (63 = none) + 64 |dx| of the nearest cut-surface
+// crease (63 = none), g: the former's depth; b, a: |dx| (1e4 = none) and depth of the
+// discontinuity pixel nearest the viewer (the likeliest occluder of the pixels around, when the
+// nearest is the far surface's own edge). One target, so the column search reads one texel a
+// row. cwRadius <= 16 keeps the packed distances exact.
 const char* RowDecl = R"GLSL(
-uniform sampler2D cwFeatures;
+uniform sampler2D cwPacked;
 uniform sampler2D cwTiles;
 uniform int cwRadius;
+void cwTake(float v, int dx, inout vec4 best, inout float crease)
+{
+  if (abs(dx) > cwRadius) { return; }
+  float zd = abs(v);
+  float ad = abs(float(dx));
+  if (zd < 1e29)
+  {
+    if (ad < best.x) { best.xy = vec2(ad, zd); }
+    if (zd < best.w || (zd == best.w && ad < best.z)) { best.zw = vec2(ad, zd); }
+  }
+  if (v < 0.0 && ad < crease) { crease = ad; }
+}
 )GLSL";
 const char* RowImpl = R"GLSL(
   ivec2 p = ivec2(texCoord * vec2(cwSize()));
-  vec4 best = vec4(1e4, 0.0, 1e4, 1e30);
-  float crease = 1e4;
-  if (texelFetch(cwTiles, p / 16, 0).r < 0.5)
+  vec4 best = vec4(63.0, 0.0, 1e4, 1e30);
+  float crease = 63.0;
+  vec2 tile = texelFetch(cwTiles, p / CW_TILE, 0).rg;
+  if (tile.x > 1e29 && tile.y < 0.5)
   {
-    gl_FragData[0] = best;
-    gl_FragData[1] = vec4(crease, 0.0, 0.0, 0.0);
+    gl_FragData[0] = vec4(63.0 + 64.0 * 63.0, 0.0, 1e4, 1e30);
     return;
   }
-  for (int dx = -cwRadius; dx <= cwRadius; ++dx)
+  // Left to right, as a scan of dx = -R..R would go (the same ties).
+  int j0 = max(p.x - cwRadius, 0) / 4;
+  int j1 = min(p.x + cwRadius, cwSize().x - 1) / 4;
+  for (int j = j0; j <= j1; ++j)
   {
-    ivec2 q = p + ivec2(dx, 0);
-    if (!cwInside(q)) { continue; }
-    vec4 f = texelFetch(cwFeatures, q, 0);
-    int flags = int(f.r + 0.5);
-    float ad = abs(float(dx));
-    if ((flags & 1) != 0)
-    {
-      if (ad < best.x) { best.xy = vec2(ad, f.g); }
-      if (f.g < best.w || (f.g == best.w && ad < best.z)) { best.zw = vec2(ad, f.g); }
-    }
-    if ((flags & 4) != 0 && ad < crease) { crease = ad; }
+    vec4 t = texelFetch(cwPacked, ivec2(j, p.y), 0);
+    int dx = 4 * j - p.x;
+    cwTake(t.x, dx, best, crease);
+    cwTake(t.y, dx + 1, best, crease);
+    cwTake(t.z, dx + 2, best, crease);
+    cwTake(t.w, dx + 3, best, crease);
   }
-  gl_FragData[0] = best;
-  gl_FragData[1] = vec4(crease, 0.0, 0.0, 0.0);
+  gl_FragData[0] = vec4(best.x + 64.0 * crease, best.yzw);
 )GLSL";
 
 // Pass 3: the column search, then the effects.
@@ -233,7 +283,6 @@ uniform sampler2D cwColor;
 uniform sampler2D cwNormal;
 uniform sampler2D cwFeatures;
 uniform sampler2D cwRows;
-uniform sampler2D cwRowCreases;
 uniform sampler2D cwTiles;
 uniform int cwRadius;
 uniform int cwShadows;
@@ -292,8 +341,12 @@ const char* CompositeImpl = R"GLSL(
   // A far-side pixel on the near surface itself (a slanted one) is no shadow: its depth grows
   // with the distance by its own slope.
   float slope = f.b;
-  bool shade = cwShading == 1 && cut;
-  if ((cwShadows == 1 || shade) && texelFetch(cwTiles, p / 16, 0).r > 0.5)
+  vec2 tile = texelFetch(cwTiles, p / CW_TILE, 0).rg;
+  // Exact skips: a shadow needs a discontinuity pixel nearer the viewer by more than cwEps,
+  // edge shading a crease, within the radius, hence within the dilated tile.
+  bool doShadow = cwShadows == 1 && tile.x < z - cwEps;
+  bool shade = cwShading == 1 && cut && tile.y > 0.5;
+  if (doShadow || shade)
   {
     // The nearest occluding discontinuity pixel decides (squared distances; one pow a pixel).
     float bestD2 = 1e8;
@@ -307,19 +360,21 @@ const char* CompositeImpl = R"GLSL(
     for (int k = 0; k <= cwRadius; ++k)
     {
       float k2 = float(k * k);
-      if ((cwShadows == 0 || k2 > bestD2) && (!shade || k2 > creaseD2)) { break; }
+      if ((!doShadow || k2 > bestD2) && (!shade || k2 > creaseD2)) { break; }
       for (int side = 0; side < 2; ++side)
       {
         if (k == 0 && side == 1) { break; }
         int dy = side == 0 ? -k : k;
         ivec2 q = p + ivec2(0, dy);
         if (!cwInside(q)) { continue; }
-        if (cwShadows == 1)
+        vec4 r = texelFetch(cwRows, q, 0);
+        float c = floor(r.x / 64.0);
+        float n = r.x - 64.0 * c;
+        if (doShadow)
         {
-          vec4 r = texelFetch(cwRows, q, 0);
-          if (r.x < 1e3)
+          if (n < 63.0)
           {
-            float d2 = r.x * r.x + k2;
+            float d2 = n * n + k2;
             float dDepth = z - r.y;
             if ((d2 < bestD2 || (d2 == bestD2 && dy < bestDy)) &&
               dDepth > cwEps + 1.5 * slope * sqrt(d2))
@@ -335,17 +390,19 @@ const char* CompositeImpl = R"GLSL(
             }
           }
         }
+#if CW_CUTS
         if (shade)
         {
-          float c = texelFetch(cwRowCreases, q, 0).r;
-          if (c < 1e3) { creaseD2 = min(creaseD2, c * c + k2); }
+          if (c < 63.0) { creaseD2 = min(creaseD2, c * c + k2); }
         }
+#endif
       }
     }
     if (bestD2 < 1e7) { gamma = cwGamma(sqrt(bestD2), bestDepth); }
     if (creaseD2 < 1e7) { creaseDist = sqrt(creaseD2); }
   }
   rgb *= 1.0 - gamma;
+#if CW_CUTS
   if (cwShading == 1 && cut && creaseDist < cwShadingRadius)
   {
     vec3 n = cwNormalOf(texelFetch(cwNormal, p, 0));
@@ -353,6 +410,7 @@ const char* CompositeImpl = R"GLSL(
     float w = cwShadingStrength * (1.0 - creaseDist / cwShadingRadius);
     rgb = mix(rgb, rgb * diffuse, w);
   }
+#endif
   if (cwLines == 1 && (flags & 3) != 0) { rgb *= 1.0 - cwLineDarkness; }
   if (cwFade == 1)
   {
@@ -483,16 +541,20 @@ void vtkCwIllustrationPass::InitializeGraphicsResources(vtkOpenGLRenderWindow* r
     // Linear depth must keep well below D_depth (0.5 % of the model): 32-bit floats.
     this->FeatureTexture = NewTexture(renWin, GL_RGBA32F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT, w, h);
     this->RowTexture = NewTexture(renWin, GL_RGBA32F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT, w, h);
-    this->CreaseRowTexture = NewTexture(renWin, GL_R32F, GL_RED, GL_FLOAT, 1, VTK_FLOAT, w, h);
-    this->TileTexture =
-      NewTexture(renWin, GL_R32F, GL_RED, GL_FLOAT, 1, VTK_FLOAT, (w + 15) / 16, (h + 15) / 16);
-    this->DilatedTileTexture =
-      NewTexture(renWin, GL_R32F, GL_RED, GL_FLOAT, 1, VTK_FLOAT, (w + 15) / 16, (h + 15) / 16);
+    this->PackedTexture =
+      NewTexture(renWin, GL_RGBA32F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT, (w + 3) / 4, h);
+    this->TileTexture = NewTexture(renWin, GL_RG32F, GL_RG, GL_FLOAT, 2, VTK_FLOAT,
+      (w + TileSize - 1) / TileSize, (h + TileSize - 1) / TileSize);
+    this->DilatedTileTexture = NewTexture(renWin, GL_RG32F, GL_RG, GL_FLOAT, 2, VTK_FLOAT,
+      (w + TileSize - 1) / TileSize, (h + TileSize - 1) / TileSize);
     this->DepthTexture = vtkTextureObject::New();
     this->DepthTexture->SetContext(renWin);
     this->DepthTexture->SetMinificationFilter(vtkTextureObject::Nearest);
     this->DepthTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
     this->DepthTexture->AllocateDepth(w, h, vtkTextureObject::Float32);
+    this->DepthCopy = vtkTextureObject::New();
+    this->DepthCopy->SetContext(renWin);
+    this->DepthCopy->AllocateDepth(w, h, vtkTextureObject::Float32);
   }
   if (!this->GBuffer)
   {
@@ -507,10 +569,68 @@ void vtkCwIllustrationPass::InitializeGraphicsResources(vtkOpenGLRenderWindow* r
   this->NormalTexture->Resize(w, h);
   this->FeatureTexture->Resize(w, h);
   this->RowTexture->Resize(w, h);
-  this->CreaseRowTexture->Resize(w, h);
-  this->TileTexture->Resize((w + 15) / 16, (h + 15) / 16);
-  this->DilatedTileTexture->Resize((w + 15) / 16, (h + 15) / 16);
+  this->PackedTexture->Resize((w + 3) / 4, h);
+  this->TileTexture->Resize((w + TileSize - 1) / TileSize, (h + TileSize - 1) / TileSize);
+  this->DilatedTileTexture->Resize((w + TileSize - 1) / TileSize, (h + TileSize - 1) / TileSize);
   this->DepthTexture->Resize(w, h);
+  this->DepthCopy->Resize(w, h);
+}
+
+void vtkCwIllustrationPass::ComputeScreenRect(vtkRenderer* r, int w, int h)
+{
+  // The union of the visible props' screen rectangles (each its bounding box's projection:
+  // much tighter than the whole scene's box seen obliquely); the whole image when a corner
+  // lies behind the camera.
+  this->Rect[0] = this->Rect[1] = 0;
+  this->Rect[2] = w;
+  this->Rect[3] = h;
+  vtkMatrix4x4* m =
+    r->GetActiveCamera()->GetCompositeProjectionTransformMatrix(r->GetTiledAspectRatio(), -1, 1);
+  double x0 = VTK_DOUBLE_MAX, y0 = VTK_DOUBLE_MAX, x1 = -VTK_DOUBLE_MAX, y1 = -VTK_DOUBLE_MAX;
+  vtkPropCollection* props = r->GetViewProps();
+  vtkCollectionSimpleIterator it;
+  props->InitTraversal(it);
+  while (vtkProp* prop = props->GetNextProp(it))
+  {
+    const double* b = prop->GetVisibility() ? prop->GetBounds() : nullptr;
+    if (!b || !(b[0] <= b[1] && b[2] <= b[3] && b[4] <= b[5]))
+    {
+      continue; // hidden, empty or 2D (drawn over the effects)
+    }
+    for (int i = 0; i < 8; ++i)
+    {
+      const double c[4] = { b[i & 1], b[2 + ((i >> 1) & 1)], b[4 + ((i >> 2) & 1)], 1.0 };
+      double q[4];
+      m->MultiplyPoint(c, q);
+      if (!(q[3] > 1e-12))
+      {
+        return;
+      }
+      const double px = 0.5 * (q[0] / q[3] + 1.0) * w, py = 0.5 * (q[1] / q[3] + 1.0) * h;
+      x0 = std::min(x0, px);
+      x1 = std::max(x1, px);
+      y0 = std::min(y0, py);
+      y1 = std::max(y1, py);
+    }
+  }
+  if (x0 > x1)
+  {
+    this->Rect[0] = this->Rect[1] = this->Rect[2] = this->Rect[3] = 0;
+    return;
+  }
+  // Widened by the largest search radius (16: the row search reads that far beside the
+  // geometry) and a few pixels for rounding.
+  const double margin = 20.0;
+  auto clampTo = [](double v, int hi)
+  { return static_cast<int>(std::min(std::max(v, 0.0), double(hi))); };
+  this->Rect[0] = clampTo(std::floor(x0 - margin), w);
+  this->Rect[1] = clampTo(std::floor(y0 - margin), h);
+  this->Rect[2] = clampTo(std::ceil(x1 + margin), w);
+  this->Rect[3] = clampTo(std::ceil(y1 + margin), h);
+  if (this->Rect[2] <= this->Rect[0] || this->Rect[3] <= this->Rect[1])
+  {
+    this->Rect[0] = this->Rect[1] = this->Rect[2] = this->Rect[3] = 0;
+  }
 }
 
 void vtkCwIllustrationPass::RenderGBuffer(const vtkRenderState* s, int w, int h)
@@ -533,7 +653,19 @@ void vtkCwIllustrationPass::RenderGBuffer(const vtkRenderState* s, int w, int h)
   this->GBuffer->AddDepthAttachment(this->DepthTexture);
   this->GBuffer->StartNonOrtho(w, h);
 
-  this->DelegatePass->Render(s);
+  // The normal buffer is written, never blended (its alpha is 1 anyway): one blend less per
+  // fragment.
+  glDisablei(GL_BLEND, 1);
+  // The G-buffer starts at (0, 0): a render state that names it makes the camera pass set
+  // its viewport there, whatever this renderer's origin in the window.
+  vtkRenderState gs(s->GetRenderer());
+  gs.SetPropArrayAndCount(s->GetPropArray(), s->GetPropArrayCount());
+  gs.SetFrameBuffer(this->GBuffer);
+  this->DelegatePass->Render(&gs);
+  if (glIsEnabledi(GL_BLEND, 0))
+  {
+    glEnablei(GL_BLEND, 1); // as the state cache believes it is
+  }
   this->NumberOfRenderedProps += this->DelegatePass->GetNumberOfRenderedProps();
 
   this->GBuffer->UnBind();
@@ -552,7 +684,9 @@ bool vtkCwIllustrationPass::RenderQuad(
   if (!helper)
   {
     std::string fs = vtkOpenGLRenderUtilities::GetFullScreenQuadFragmentShaderTemplate();
-    std::string decl = CommonDecl;
+    std::string decl = "#define CW_TILE " + std::to_string(TileSize) +
+      "\n#define CW_TILE_DILATION " + std::to_string(TileDilation) + "\n#define CW_CUTS " +
+      std::to_string(this->QuadCuts) + "\n" + CommonDecl;
     std::string impl;
     switch (kind)
     {
@@ -571,6 +705,10 @@ bool vtkCwIllustrationPass::RenderQuad(
       case DilateQuadKind:
         decl += DilateDecl;
         impl = DilateImpl;
+        break;
+      case PackQuadKind:
+        decl += PackDecl;
+        impl = PackImpl;
         break;
       default:
         decl += CompositeDecl;
@@ -622,13 +760,18 @@ bool vtkCwIllustrationPass::RenderQuad(
   }
   else if (kind == RowQuadKind)
   {
-    this->FeatureTexture->Activate();
+    this->PackedTexture->Activate();
     this->DilatedTileTexture->Activate();
-    SetI(prog, "cwFeatures", this->FeatureTexture->GetTextureUnit());
+    SetI(prog, "cwPacked", this->PackedTexture->GetTextureUnit());
     SetI(prog, "cwTiles", this->DilatedTileTexture->GetTextureUnit());
     SetI(prog, "cwRadius", radius);
   }
   else if (kind == TileQuadKind)
+  {
+    this->PackedTexture->Activate();
+    SetI(prog, "cwPacked", this->PackedTexture->GetTextureUnit());
+  }
+  else if (kind == PackQuadKind)
   {
     this->FeatureTexture->Activate();
     SetI(prog, "cwFeatures", this->FeatureTexture->GetTextureUnit());
@@ -644,12 +787,10 @@ bool vtkCwIllustrationPass::RenderQuad(
     this->NormalTexture->Activate();
     this->FeatureTexture->Activate();
     this->RowTexture->Activate();
-    this->CreaseRowTexture->Activate();
     SetI(prog, "cwColor", this->ColorTexture->GetTextureUnit());
     SetI(prog, "cwNormal", this->NormalTexture->GetTextureUnit());
     SetI(prog, "cwFeatures", this->FeatureTexture->GetTextureUnit());
     SetI(prog, "cwRows", this->RowTexture->GetTextureUnit());
-    SetI(prog, "cwRowCreases", this->CreaseRowTexture->GetTextureUnit());
     this->DilatedTileTexture->Activate();
     SetI(prog, "cwTiles", this->DilatedTileTexture->GetTextureUnit());
     SetI(prog, "cwRadius", radius);
@@ -690,7 +831,7 @@ bool vtkCwIllustrationPass::RenderQuad(
   this->FeatureTexture->Deactivate();
   this->ColorTexture->Deactivate();
   this->RowTexture->Deactivate();
-  this->CreaseRowTexture->Deactivate();
+  this->PackedTexture->Deactivate();
   this->TileTexture->Deactivate();
   this->DilatedTileTexture->Deactivate();
   return true;
@@ -751,35 +892,102 @@ void vtkCwIllustrationPass::Render(const vtkRenderState* s)
   {
     this->FrameModelSize = this->ModelSize;
   }
+  this->ComputeScreenRect(r, w, h);
 
-  ostate->vtkglViewport(x, y, w, h);
-  ostate->vtkglScissor(x, y, w, h);
+  // Shaders without the cut-surface work when no visible actor draws cut surfaces.
+  int cuts = 0;
+  vtkPropCollection* props = r->GetViewProps();
+  vtkCollectionSimpleIterator pit;
+  props->InitTraversal(pit);
+  while (vtkProp* prop = props->GetNextProp(pit))
+  {
+    vtkInformation* keys = prop->GetVisibility() ? prop->GetPropertyKeys() : nullptr;
+    cuts = cuts || (keys && keys->Has(CUT_SURFACE()) && keys->Get(CUT_SURFACE()));
+  }
+  if (cuts != this->QuadCuts)
+  {
+    delete this->FeatureQuad;
+    this->FeatureQuad = nullptr;
+    delete this->CompositeQuad;
+    this->CompositeQuad = nullptr;
+    this->QuadCuts = cuts;
+  }
+
+  // The G-buffer starts at (0, 0), whatever this renderer's origin in the window.
+  ostate->vtkglViewport(0, 0, w, h);
+  ostate->vtkglScissor(0, 0, w, h);
   this->RenderGBuffer(s, w, h);
 
   ostate->vtkglDisable(GL_BLEND);
   ostate->vtkglDisable(GL_DEPTH_TEST);
-  // The intermediate images start at (0, 0) whatever the renderer's origin.
-  ostate->vtkglScissor(0, 0, w, h);
+  // The intermediate images start at (0, 0) whatever the renderer's origin. Each is cleared
+  // whole to "nothing here" (a clear is a memset on llvmpipe) and its shader runs only inside
+  // the screen rectangle of the visible props, widened by the search radius: outside it there
+  // is no geometry, hence no feature, and nothing the composite would change.
+  vtkOpenGLState::ScopedglEnableDisable ssaver(ostate, GL_SCISSOR_TEST);
+  ostate->vtkglEnable(GL_SCISSOR_TEST);
+  const int* rc = this->Rect;
   const bool needRows = this->Style.EdgeShadows.Enabled || this->Style.EdgeShading.Enabled;
   this->PostBuffer->SaveCurrentBindingsAndBuffers();
   this->PostBuffer->Bind();
   this->PostBuffer->AddColorAttachment(0, this->FeatureTexture);
   this->PostBuffer->ActivateDrawBuffers(1);
   this->PostBuffer->StartNonOrtho(w, h);
+  const float noFeature[4] = { 0.0f, 1e30f, 0.0f, 0.0f };
+  ostate->vtkglScissor(0, 0, w, h);
+  glClearBufferfv(GL_COLOR, 0, noFeature);
+  ostate->vtkglScissor(rc[0], rc[1], rc[2] - rc[0], rc[3] - rc[1]);
+  // Only where the scene drew: the scene's depth, copied (the pass reads the original), is the
+  // depth buffer, and the quad lies at depth 1 and passes where the scene is nearer. llvmpipe
+  // then skips the background blocks before running the shader.
+  this->PostBuffer->AddDepthAttachment(this->DepthCopy);
+  ostate->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, this->GBuffer->GetFBOIndex());
+  ostate->vtkglBlitFramebuffer(
+    rc[0], rc[1], rc[2], rc[3], rc[0], rc[1], rc[2], rc[3], GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+  ostate->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, this->PostBuffer->GetFBOIndex());
+  ostate->vtkglEnable(GL_DEPTH_TEST);
+  ostate->vtkglDepthFunc(GL_GREATER);
+  ostate->vtkglDepthMask(GL_FALSE);
+  glDepthRange(1.0, 1.0);
   bool ok = this->RenderQuad(renWin, this->FeatureQuad, FeatureQuadKind);
+  glDepthRange(0.0, 1.0);
+  ostate->vtkglDisable(GL_DEPTH_TEST);
+  ostate->vtkglDepthMask(GL_TRUE);
+  this->PostBuffer->RemoveDepthAttachment();
+  if (ok && needRows)
+  {
+    const int pw = (w + 3) / 4;
+    this->PostBuffer->AddColorAttachment(0, this->PackedTexture);
+    this->PostBuffer->ActivateDrawBuffers(1);
+    this->PostBuffer->StartNonOrtho(pw, h);
+    const float noSearch[4] = { 1e30f, 1e30f, 1e30f, 1e30f };
+    ostate->vtkglScissor(0, 0, pw, h);
+    glClearBufferfv(GL_COLOR, 0, noSearch);
+    ostate->vtkglScissor(rc[0] / 4, rc[1], (rc[2] + 3) / 4 - rc[0] / 4, rc[3] - rc[1]);
+    ok = this->RenderQuad(renWin, this->PackQuad, PackQuadKind);
+  }
   this->PostBuffer->UnBind();
   this->PostBuffer->RestorePreviousBindingsAndBuffers();
   if (ok && needRows)
   {
-    const int tw = (w + 15) / 16, th = (h + 15) / 16;
+    const int tw = (w + TileSize - 1) / TileSize, th = (h + TileSize - 1) / TileSize;
+    const int t0 = rc[0] / TileSize, t1 = rc[1] / TileSize;
+    const int t2 = (rc[2] + TileSize - 1) / TileSize, t3 = (rc[3] + TileSize - 1) / TileSize;
+    const float noTile[4] = { 1e30f, 0.0f, 0.0f, 0.0f };
     this->TileBuffer->SaveCurrentBindingsAndBuffers();
     this->TileBuffer->Bind();
     this->TileBuffer->AddColorAttachment(0, this->TileTexture);
     this->TileBuffer->ActivateDrawBuffers(1);
     this->TileBuffer->StartNonOrtho(tw, th);
+    ostate->vtkglScissor(0, 0, tw, th);
+    glClearBufferfv(GL_COLOR, 0, noTile);
+    ostate->vtkglScissor(t0, t1, t2 - t0, t3 - t1);
     ok = this->RenderQuad(renWin, this->TileQuad, TileQuadKind);
     this->TileBuffer->AddColorAttachment(0, this->DilatedTileTexture);
     this->TileBuffer->ActivateDrawBuffers(1);
+    ostate->vtkglScissor(0, 0, tw, th);
+    glClearBufferfv(GL_COLOR, 0, noTile);
+    ostate->vtkglScissor(t0, t1, t2 - t0, t3 - t1);
     ok = ok && this->RenderQuad(renWin, this->DilateQuad, DilateQuadKind);
     this->TileBuffer->UnBind();
     this->TileBuffer->RestorePreviousBindingsAndBuffers();
@@ -787,9 +995,13 @@ void vtkCwIllustrationPass::Render(const vtkRenderState* s)
     this->PostBuffer->SaveCurrentBindingsAndBuffers();
     this->PostBuffer->Bind();
     this->PostBuffer->AddColorAttachment(0, this->RowTexture);
-    this->PostBuffer->AddColorAttachment(1, this->CreaseRowTexture);
-    this->PostBuffer->ActivateDrawBuffers(2);
+    this->PostBuffer->RemoveColorAttachment(1);
+    this->PostBuffer->ActivateDrawBuffers(1);
     this->PostBuffer->StartNonOrtho(w, h);
+    const float noRow[4] = { 63.0f + 64.0f * 63.0f, 0.0f, 1e4f, 1e30f };
+    ostate->vtkglScissor(0, 0, w, h);
+    glClearBufferfv(GL_COLOR, 0, noRow);
+    ostate->vtkglScissor(rc[0], rc[1], rc[2] - rc[0], rc[3] - rc[1]);
     ok = ok && this->RenderQuad(renWin, this->RowQuad, RowQuadKind);
     this->PostBuffer->UnBind();
     this->PostBuffer->RestorePreviousBindingsAndBuffers();
@@ -808,16 +1020,19 @@ void vtkCwIllustrationPass::Render(const vtkRenderState* s)
   ostate->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   // A plain background is a clear (cheap on every driver); the composite then skips it. The
   // scissor keeps the clear inside this renderer's viewport.
-  vtkOpenGLState::ScopedglEnableDisable ssaver(ostate, GL_SCISSOR_TEST);
-  ostate->vtkglEnable(GL_SCISSOR_TEST);
   this->CopyBackground = r->GetGradientBackground() || r->GetTexturedBackground() ? 1 : 0;
   ostate->vtkglClearColor(static_cast<float>(this->Background[0]),
     static_cast<float>(this->Background[1]), static_cast<float>(this->Background[2]),
     static_cast<float>(r->GetBackgroundAlpha()));
   ostate->vtkglClearDepth(1.0);
   ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  if (this->CopyBackground == 0)
+  {
+    ostate->vtkglScissor(x + rc[0], y + rc[1], rc[2] - rc[0], rc[3] - rc[1]);
+  }
   this->RenderQuad(renWin, this->CompositeQuad, CompositeQuadKind);
   ostate->vtkglDepthFunc(GL_LEQUAL);
+  ostate->vtkglScissor(x, y, w, h); // the overlay draws anywhere in the viewport
 
   vtkRenderStepsPass* steps = vtkRenderStepsPass::SafeDownCast(this->DelegatePass);
   if (steps && steps->GetOverlayPass())
@@ -883,6 +1098,8 @@ void vtkCwIllustrationPass::ReleaseGraphicsResources(vtkWindow* w)
   this->Superclass::ReleaseGraphicsResources(w);
   delete this->FeatureQuad;
   this->FeatureQuad = nullptr;
+  delete this->PackQuad;
+  this->PackQuad = nullptr;
   delete this->RowQuad;
   this->RowQuad = nullptr;
   delete this->TileQuad;
@@ -899,7 +1116,8 @@ void vtkCwIllustrationPass::ReleaseGraphicsResources(vtkWindow* w)
   Release(this->ColorTexture);
   Release(this->NormalTexture);
   Release(this->DepthTexture);
+  Release(this->DepthCopy);
   Release(this->FeatureTexture);
   Release(this->RowTexture);
-  Release(this->CreaseRowTexture);
+  Release(this->PackedTexture);
 }

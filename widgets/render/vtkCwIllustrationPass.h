@@ -7,16 +7,25 @@
  * The delegate (usually a vtkRenderStepsPass) draws the scene into a G-buffer in one geometry
  * pass: colour, a per-pixel normal buffer with a cut-surface flag (written by the polydata
  * mappers through this pass's shader replacements, as vtkSSAOPass does in 9.1) and a depth
- * texture. Three full-screen passes follow:
- *  1. features: near-side depth-discontinuity pixels (with their depth and the local depth
- *     slope), crease pixels of the normal buffer, crease pixels of cut surfaces;
- *  (tiles: which 16x16 tiles hold edges, so that the searches skip the rest;)
+ * texture. Image-space passes follow, each only inside the union of the visible props' screen
+ * rectangles (widened by the search radius; the intermediate images are cleared to "nothing
+ * here" first):
+ *  1. features, only where the scene drew (early depth test): near-side depth-discontinuity
+ *     pixels (with their depth and the local depth slope), crease pixels of the normal buffer,
+ *     crease pixels of cut surfaces;
+ *  (pack: what the searches need of four pixels of a row in one texel; tiles: per 8x8 tile,
+ *  the least depth of its discontinuity pixels and whether it holds a cut crease, dilated by
+ *  two tiles, so that the searches skip the tiles without edges and the pixels that nothing
+ *  around can occlude;)
  *  2. rows: per pixel, along its row within the shadow / shading radius, the nearest
- *     discontinuity, the discontinuity nearest the viewer and the nearest cut-surface crease;
+ *     discontinuity, the discontinuity nearest the viewer and the nearest cut-surface crease
+ *     (one packed texel);
  *  3. composite: the same along the column, which gives the nearest feature in the disc
- *     (a separable search: 2 (2R + 1) reads instead of (2R + 1)^2); then edge shadows
- *     (gamma = s ((D_img - d_img) / D_img)^t, cw::EdgeShadowGamma), edge shading, lines and
- *     fading, written to the renderer's framebuffer with the scene's depth.
+ *     (a separable search: 2 (2R + 1) reads instead of (2R + 1)^2, a quarter of them in the
+ *     rows); then edge shadows (gamma = s ((D_img - d_img) / D_img)^t, cw::EdgeShadowGamma),
+ *     edge shading, lines and fading, written to the renderer's framebuffer with the scene's
+ *     depth.
+ * Every skip is exact: the pictures are those of the full-image passes.
  * Overlay props (labels) are drawn afterwards, untouched by the effects.
  *
  * Target emphasis and the flat colouring of cut surfaces are properties of the actors (see
@@ -38,6 +47,7 @@ class vtkInformationIntegerKey;
 class vtkOpenGLFramebufferObject;
 class vtkOpenGLQuadHelper;
 class vtkOpenGLRenderWindow;
+class vtkRenderer;
 class vtkTextureObject;
 
 class CWRENDER_EXPORT vtkCwIllustrationPass : public vtkImageProcessingPass
@@ -86,31 +96,41 @@ protected:
 
   void InitializeGraphicsResources(vtkOpenGLRenderWindow* renWin, int w, int h);
   void RenderGBuffer(const vtkRenderState* s, int w, int h);
+  /// Rect: the union of the visible props' screen rectangles, widened by the search radius,
+  /// clamped to the w x h image; the whole image when a corner is behind the camera.
+  void ComputeScreenRect(vtkRenderer* r, int w, int h);
   bool RenderQuad(vtkOpenGLRenderWindow* renWin, vtkOpenGLQuadHelper*& helper, int kind);
+  /// The search radius in pixels: the larger enabled image radius, rounded up (<= 16).
+  int SearchRadius() const;
 
   cw::IllustrationStyle Style;
   double ModelSize = 0.0;
 
   vtkOpenGLFramebufferObject* GBuffer = nullptr;    // scene: colour, normals, depth
   vtkOpenGLFramebufferObject* PostBuffer = nullptr; // features and rows
-  vtkOpenGLFramebufferObject* TileBuffer = nullptr; // 16x16 tiles holding edges
+  vtkOpenGLFramebufferObject* TileBuffer = nullptr; // 8x8 tiles holding edges
   vtkTextureObject* ColorTexture = nullptr;
   vtkTextureObject* NormalTexture = nullptr;
   vtkTextureObject* DepthTexture = nullptr;
+  vtkTextureObject* DepthCopy = nullptr; // the depth test of the feature pass
   vtkTextureObject* FeatureTexture = nullptr;
   vtkTextureObject* RowTexture = nullptr;
-  vtkTextureObject* CreaseRowTexture = nullptr;
+  vtkTextureObject* PackedTexture = nullptr; // four pixels a texel, for the searches
   vtkTextureObject* TileTexture = nullptr;
   vtkTextureObject* DilatedTileTexture = nullptr;
   vtkOpenGLQuadHelper* FeatureQuad = nullptr;
+  vtkOpenGLQuadHelper* PackQuad = nullptr;
   vtkOpenGLQuadHelper* RowQuad = nullptr;
+  int RowQuadRadius = -1; // the radius RowQuad's shader was unrolled for
   vtkOpenGLQuadHelper* TileQuad = nullptr;
   vtkOpenGLQuadHelper* DilateQuad = nullptr;
   vtkOpenGLQuadHelper* CompositeQuad = nullptr;
+  int QuadCuts = -1; // 1: the feature and composite shaders handle cut surfaces
 
   // Per-frame values handed to the quads.
   double Near = 0, Far = 1, DepthMin = 0, DepthMax = 1, FrameModelSize = 1;
   int Parallel = 0;
+  int Rect[4] = { 0, 0, 0, 0 }; // x0, y0, x1, y1 (exclusive) in the intermediate images
   int CopyBackground = 0;
   double Background[3] = { 1, 1, 1 };
 
