@@ -786,11 +786,14 @@ CuttingVolume CutStepVolume(const ParameterValues& v, const RigPart& mapping, bo
   {
     const auto view = v.find("bevel_view");
     const Vec3 d = view != v.end() ? view->second.Vector : Vec3{ { 0.0, 0.0, 1.0 } };
-    cv = BevelCuttingVolume(cv, Eigen::Vector3d(d[0], d[1], d[2]), bevel->second.Number);
-    if (!cv.IsValid())
+    BevelResult bevelled =
+      BevelCuttingVolumeWithStatus(cv, Eigen::Vector3d(d[0], d[1], d[2]), bevel->second.Number);
+    if (!bevelled.Complete)
     {
-      throw std::runtime_error("the bevelled cutting volume could not be built; lower the bevel");
+      throw std::runtime_error(
+        "the bevelled cutting volume could not be built: " + bevelled.Problem);
     }
+    cv = std::move(bevelled.Volume);
   }
   return cv;
 }

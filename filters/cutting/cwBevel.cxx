@@ -1,5 +1,6 @@
 #include "cwBevel.h"
 
+#include "cwCut.h"
 #include "cwInteractiveCut.h"
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
@@ -7,14 +8,18 @@
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <Eigen/Geometry>
+#include <Eigen/QR>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
+#include <string>
 
 namespace cw
 {
@@ -140,20 +145,11 @@ TriangleMesh FromMesh(const Mesh& mesh)
   return out;
 }
 
-} // namespace
-
-CuttingVolume BevelCuttingVolume(
-  const CuttingVolume& volume, const Eigen::Vector3d& view, double degrees)
+/// A convex volume (one cell, box cuts): its bevelled planes intersected.
+CuttingVolume BevelConvex(
+  const CuttingVolume& volume, const Vector3d& v, double angle, const Extent& extent)
 {
-  const double angle = std::clamp(degrees, 0.0, 60.0) * M_PI / 180.0;
-  if (!(angle > 0.0) || !(view.norm() > 0.0) || volume.Cells.empty() || !volume.IsValid())
-  {
-    return volume;
-  }
-  const Vector3d v = view.normalized();
-  const Extent extent = VolumeExtent(volume.Mesh);
   CuttingVolume out;
-  if (volume.Cells.size() == 1)
   {
     ConvexCell cell = volume.Cells[0];
     for (size_t k = 0; k < cell.Planes.size(); ++k)
@@ -168,9 +164,15 @@ CuttingVolume BevelCuttingVolume(
     out.Cells.push_back(std::move(cell));
     return out;
   }
+}
 
-  // Several cells (tube and wedge cuts).
-  out = volume;
+/// Several cells without a profile (window volumes): bevel cells united with the volume.
+/// Invalid where the union fails; endsOnly where only the end faces could be bevelled.
+CuttingVolume BevelByUnion(const CuttingVolume& volume, const Vector3d& v, double angle,
+  const Extent& extent, bool& endsOnly)
+{
+  endsOnly = false;
+  CuttingVolume out = volume;
   std::vector<ConvexCell> bevels;
   std::vector<TriangleMesh> pieces;                     // the meshes to unite with the volume
   std::map<std::pair<size_t, size_t>, Vector4d> turned; // (cell, plane): its turned plane
@@ -467,7 +469,8 @@ CuttingVolume BevelCuttingVolume(
     }
     // Radial and end bevels meeting along the zero-thickness edges of their turned planes (a
     // view with a component along the axis) can leave CGAL's union non-manifold: then the end
-    // faces only, as without radial bevels.
+    // faces only, as without radial bevels (the caller is told).
+    endsOnly = true;
     bevels.clear();
     pieces.clear();
     endBevels(false, bevels, pieces);
@@ -482,6 +485,365 @@ CuttingVolume BevelCuttingVolume(
   }
   out.Cells.insert(out.Cells.end(), bevels.begin(), bevels.end());
   return out;
+}
+
+/// The point nearest p on all the planes (n, d): the least move; planes that depend on the
+/// others (the two radial sides of a half-turn wedge, one plane) count once.
+Vector3d OnPlanes(const Vector3d& p, const std::vector<Vector4d>& planes)
+{
+  Eigen::MatrixXd a(planes.size(), 3);
+  Eigen::VectorXd r(planes.size());
+  for (size_t i = 0; i < planes.size(); ++i)
+  {
+    a.row(i) = planes[i].head<3>().transpose();
+    r(i) = planes[i].w() - planes[i].head<3>().dot(p);
+  }
+  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> solver;
+  solver.setThreshold(1e-10);
+  solver.compute(a);
+  return p + solver.solve(r);
+}
+
+/// Face k of a convex outward plane (n, d) turned toward v by angle about its line farthest
+/// from the viewer among points (the line {n . x = d, t . x = min t . p}); false where the face
+/// is not seen nearly edge-on (|n . v| >= cos 30°).
+bool TurnPlane(const Vector4d& plane, const std::vector<Vector3d>& points, const Vector3d& v,
+  double angle, Vector4d& turned)
+{
+  const Vector3d n = plane.head<3>();
+  const double along = n.dot(v);
+  if (std::abs(along) >= std::cos(M_PI / 6) || points.empty())
+  {
+    return false;
+  }
+  const Vector3d t = (v - along * n).normalized();
+  double lowest = t.dot(points[0]);
+  for (const Vector3d& p : points)
+  {
+    lowest = std::min(lowest, t.dot(p));
+  }
+  const Vector3d m = std::cos(angle) * n - std::sin(angle) * t;
+  turned = Vector4d(m.x(), m.y(), m.z(), m.dot(plane.w() * n + lowest * t));
+  return true;
+}
+
+/// Why a bevelled volume is not a closed, outward, self-intersection-free solid containing
+/// the unbevelled one; empty where it is.
+std::string Unsound(const CuttingVolume& volume, const CuttingVolume& out)
+{
+  if (!out.IsValid() || !IsClosedAndOriented(out.Mesh))
+  {
+    return "is not closed";
+  }
+  if (SignedVolume(out.Mesh) < SignedVolume(volume.Mesh) * (1.0 - 1e-9))
+  {
+    return "is smaller than the unbevelled one (turned faces crossed)";
+  }
+  using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
+  std::vector<Epick::Point_3> soupPoints;
+  for (const Vector3d& p : out.Mesh.Points)
+  {
+    soupPoints.emplace_back(p.x(), p.y(), p.z());
+  }
+  std::vector<std::vector<std::size_t>> soup;
+  for (const auto& t : out.Mesh.Triangles)
+  {
+    soup.push_back({ std::size_t(t[0]), std::size_t(t[1]), std::size_t(t[2]) });
+  }
+  CGAL::Surface_mesh<Epick::Point_3> check;
+  PMP::polygon_soup_to_polygon_mesh(soupPoints, soup, check);
+  if (PMP::does_self_intersect(check))
+  {
+    return "intersects itself (turned faces crossed)";
+  }
+  return {};
+}
+
+/// Tube and wedge cuts (volumes with a profile): the bevelled volume built directly, the same
+/// polygon extruded through the same sections with its vertices moved onto the turned faces:
+///  - the end faces (section planes u0, u1), each one plane turned about the line of the whole
+///    end face farthest from the viewer;
+///  - a wedge's radial faces (v0, v1): per section the plane through the radial edge and the
+///    axis' tangent (one plane for a straight axis), turned about the line of the face
+///    farthest from the viewer over the whole axis;
+///  - an annular wedge's inner radius face (and the outer one where w1 < 1), a curved face: its
+///    facets turned as below, fully where seen edge-on, not where seen face-on (nothing
+///    jumps from facet to facet); an inner vertex stops at a tenth of its radius.
+// A vertex is the point nearest its place on its faces' planes and its section plane (or the
+// turned end plane). The mesh keeps
+// the unbevelled volume's connectivity, closed by construction; the cells are its slabs'
+// convex pieces as before (ExtrudeProfile). False where the result is not a closed, outward,
+// self-intersection-free solid containing the unbevelled one.
+bool BevelProfile(const CuttingVolume& volume, const Vector3d& v, double angle, CuttingVolume& out,
+  std::string& problem)
+{
+  using Kind = ExtrusionProfile::EdgeKind;
+  const ExtrusionProfile& profile = volume.Profile;
+  const int m = static_cast<int>(profile.Polygon.size());
+  const int count = static_cast<int>(profile.Sections.size());
+  const std::vector<Vector3d> original = ProfilePoints(profile);
+  auto at = [&](int i, int j) -> const Vector3d& { return original[size_t(i) * m + (j % m)]; };
+  double area = 0.0; // the polygon's orientation (counter-clockwise: outward is d x T)
+  for (int j = 0; j < m; ++j)
+  {
+    const Eigen::Vector2d& a = profile.Polygon[j];
+    const Eigen::Vector2d& b = profile.Polygon[(j + 1) % m];
+    area += a.x() * b.y() - a.y() * b.x();
+  }
+  const double orientation = area >= 0.0 ? 1.0 : -1.0;
+  // Outward plane of edge e at section i: through the edge, containing the tangent.
+  auto edgePlane = [&](int i, int e)
+  {
+    const Vector3d& q0 = at(i, e);
+    const Vector3d n =
+      (orientation * (at(i, e + 1) - q0).cross(profile.Sections[i].Tangent)).normalized();
+    return Vector4d(n.x(), n.y(), n.z(), n.dot(q0));
+  };
+  const auto kind = [&](int e) { return profile.Edges[(e + m) % m]; };
+
+  // Radial faces: per section and edge the turned plane, or none.
+  std::map<std::pair<int, int>, Vector4d> turned;
+  for (int e = 0; e < m; ++e)
+  {
+    if (kind(e) != Kind::Radial)
+    {
+      continue;
+    }
+    for (int i = 0; i < count; ++i)
+    {
+      const Vector4d plane = edgePlane(i, e);
+      // The face's points over the axis, with those of a radial side in the same plane (a
+      // half-turn wedge's two sides are one face).
+      std::vector<Vector3d> face;
+      for (int f = 0; f < m; ++f)
+      {
+        const Vector4d other = edgePlane(i, f);
+        if (kind(f) != Kind::Radial ||
+          !((other - plane).head<3>().norm() < 1e-9 &&
+            std::abs(other.w() - plane.w()) <= 1e-9 * (1.0 + std::abs(plane.w()))))
+        {
+          continue;
+        }
+        for (int s = 0; s < count; ++s)
+        {
+          face.push_back(at(s, f));
+          face.push_back(at(s, f + 1));
+        }
+      }
+      Vector4d rotated;
+      if (TurnPlane(plane, face, v, angle, rotated))
+      {
+        turned[{ i, e }] = rotated;
+      }
+    }
+  }
+
+  // Curved faces (a wedge's inner radius face, its outer one where w1 < 1): each facet's plane
+  // n . x = d becomes n . x - d = g tan(angle) (v . x - c), c the lowest v . x of the face and
+  // g = 1 where the facet is within 10 degrees of edge-on, 0 where it is within 30 degrees of
+  // facing the viewer or away (as the planar faces), smoothly between: edge-on facets turn by
+  // the angle about the face's farthest line, neighbouring facets' planes differ little, so
+  // their intersections (the vertices) stay near the turned smooth face.
+  const double slope = std::tan(angle);
+  const double full = std::sin(M_PI / 18), none = std::cos(M_PI / 6);
+  for (const Kind arc : { Kind::InnerArc, Kind::OuterArc })
+  {
+    double lowest = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < count; ++i)
+    {
+      for (int e = 0; e < m; ++e)
+      {
+        if (kind(e) == arc)
+        {
+          lowest = std::min({ lowest, v.dot(at(i, e)), v.dot(at(i, e + 1)) });
+        }
+      }
+    }
+    for (int i = 0; i < count; ++i)
+    {
+      for (int e = 0; e < m; ++e)
+      {
+        if (kind(e) != arc)
+        {
+          continue;
+        }
+        const Vector4d plane = edgePlane(i, e);
+        const double x = std::abs(plane.head<3>().dot(v));
+        const double f = std::clamp((none - x) / (none - full), 0.0, 1.0);
+        const double g = f * f * (3.0 - 2.0 * f);
+        if (g > 0.0)
+        {
+          Vector4d rotated = plane - g * slope * Vector4d(v.x(), v.y(), v.z(), lowest);
+          turned[{ i, e }] = rotated / rotated.head<3>().norm();
+        }
+      }
+    }
+  }
+
+  // The vertices on their faces, at their section planes or the given end planes.
+  auto place = [&](int i, int j, const Vector4d& sectionPlane)
+  {
+    const Vector3d& p = at(i, j);
+    std::vector<Vector4d> planes = { sectionPlane };
+    const int e0 = (j - 1 + m) % m, e1 = j;
+    Vector4d faces[2];
+    for (int f = 0; f < 2; ++f)
+    {
+      const auto r = turned.find({ i, f == 0 ? e0 : e1 });
+      faces[f] = r != turned.end() ? r->second : edgePlane(i, f == 0 ? e0 : e1);
+    }
+    if (kind(e0) == kind(e1) && (kind(e0) == Kind::InnerArc || kind(e0) == Kind::OuterArc))
+    {
+      // Between two facets of a curved face, nearly parallel: their planes' mean, the vertex
+      // kept on its ray from the axis (the facets' planes differ by more than their offsets
+      // where g varies; their intersection would slide along the face).
+      const Vector4d mean = (faces[0] + faces[1]) / (faces[0] + faces[1]).head<3>().norm();
+      const Vector3d n = (edgePlane(i, e0) + edgePlane(i, e1)).head<3>().normalized();
+      const Vector3d w = n.cross(profile.Sections[i].Tangent).normalized();
+      planes.push_back(mean);
+      planes.emplace_back(w.x(), w.y(), w.z(), w.dot(p));
+    }
+    else
+    {
+      planes.push_back(faces[0]);
+      planes.push_back(faces[1]);
+    }
+    Vector3d q = OnPlanes(p, planes);
+    if (kind(e0) == Kind::InnerArc || kind(e1) == Kind::InnerArc)
+    {
+      // Where the turned inner face would reach the axis (steep bevels, far from the pivot),
+      // the vertex stops at a tenth of its radius: the section stays a simple polygon.
+      const ExtrusionProfile::Frame& c = profile.Sections[i];
+      auto radial = [&](const Vector3d& y)
+      {
+        const Vector3d r = y - c.Point;
+        return Vector3d(r - r.dot(c.Tangent) * c.Tangent);
+      };
+      const Vector3d r0 = radial(p), r1 = radial(q);
+      if (r1.dot(r0) < 0.1 * r0.squaredNorm())
+      {
+        q = c.Point + 0.1 * r0;
+        const Vector3d n = sectionPlane.head<3>();
+        q += c.Tangent * ((sectionPlane.w() - n.dot(q)) / n.dot(c.Tangent));
+      }
+    }
+    return q;
+  };
+  auto sectionPlane = [&](int i)
+  {
+    const ExtrusionProfile::Frame& c = profile.Sections[i];
+    return Vector4d(c.Tangent.x(), c.Tangent.y(), c.Tangent.z(), c.Tangent.dot(c.Point));
+  };
+  std::vector<Vector3d> points(original.size());
+  for (int i = 0; i < count; ++i)
+  {
+    for (int j = 0; j < m; ++j)
+    {
+      points[size_t(i) * m + j] = place(i, j, sectionPlane(i));
+    }
+  }
+  // The end faces, turned about the farthest line of the end polygon as its sides left it.
+  // Each end vertex goes along its side faces onto the turned end plane; where that folds the
+  // volume (side lines that converge past the end: steep bevels seen along the axis), along
+  // the axis' tangent instead (the end polygon then the section's, projected: simple).
+  Vector4d ends[2];
+  bool endTurned[2] = { false, false };
+  for (int end = 0; end < 2; ++end)
+  {
+    const int i = end == 0 ? 0 : count - 1;
+    const Vector4d plane = end == 0 ? Vector4d(-sectionPlane(0)) : sectionPlane(i);
+    const std::vector<Vector3d> face(
+      points.begin() + size_t(i) * m, points.begin() + size_t(i + 1) * m);
+    endTurned[end] = TurnPlane(plane, face, v, angle, ends[end]);
+  }
+  const std::vector<Vector3d> sides = points;
+  for (const bool alongAxis : { false, true })
+  {
+    if (alongAxis && !endTurned[0] && !endTurned[1])
+    {
+      break;
+    }
+    points = sides;
+    for (int end = 0; end < 2; ++end)
+    {
+      const int i = end == 0 ? 0 : count - 1;
+      const Vector3d& tangent = profile.Sections[i].Tangent;
+      const Vector3d n = ends[end].head<3>();
+      for (int j = 0; j < m && endTurned[end]; ++j)
+      {
+        Vector3d& q = points[size_t(i) * m + j];
+        q = alongAxis ? Vector3d(q + tangent * ((ends[end].w() - n.dot(q)) / n.dot(tangent)))
+                      : place(i, j, ends[end]);
+      }
+    }
+    out = ExtrudeProfile(
+      profile, points, endTurned[0] ? &ends[0] : nullptr, endTurned[1] ? &ends[1] : nullptr);
+    problem = Unsound(volume, out);
+    if (problem.empty())
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+} // namespace
+
+BevelResult BevelCuttingVolumeWithStatus(
+  const CuttingVolume& volume, const Eigen::Vector3d& view, double degrees)
+{
+  BevelResult result;
+  result.Volume = volume;
+  const double angle = std::clamp(degrees, 0.0, 60.0) * M_PI / 180.0;
+  if (!(angle > 0.0) || !(view.norm() > 0.0) || volume.Cells.empty() || !volume.IsValid())
+  {
+    return result;
+  }
+  const Vector3d v = view.normalized();
+  const Extent extent = VolumeExtent(volume.Mesh);
+  if (!volume.Profile.Empty())
+  {
+    CuttingVolume out;
+    std::string problem;
+    if (BevelProfile(volume, v, angle, out, problem))
+    {
+      result.Volume = std::move(out);
+    }
+    else
+    {
+      result.Complete = false;
+      result.Problem = "the volume bevelled by " + std::to_string(int(std::lround(degrees))) +
+        " degrees " + problem + "; cut without bevel (lower the bevel)";
+    }
+    return result;
+  }
+  if (volume.Cells.size() == 1)
+  {
+    result.Volume = BevelConvex(volume, v, angle, extent);
+    return result;
+  }
+  bool endsOnly = false;
+  CuttingVolume out = BevelByUnion(volume, v, angle, extent, endsOnly);
+  if (!out.IsValid())
+  {
+    result.Complete = false;
+    result.Problem = "the bevel cells' union is not a closed manifold; cut without bevel";
+    return result;
+  }
+  if (endsOnly)
+  {
+    result.Complete = false;
+    result.Problem = "only the end faces could be bevelled (the union with the side bevels "
+                     "is not a closed manifold)";
+  }
+  result.Volume = std::move(out);
+  return result;
+}
+
+CuttingVolume BevelCuttingVolume(
+  const CuttingVolume& volume, const Eigen::Vector3d& view, double degrees)
+{
+  return BevelCuttingVolumeWithStatus(volume, view, degrees).Volume;
 }
 
 } // namespace cw

@@ -11,21 +11,17 @@
 // cap left on it has its normal turned toward the viewer by the angle.
 //  - a volume of one convex cell (box cuts): its bevelled planes are the new cell, its mesh
 //    their convex hull;
-//  - a volume of several cells (tube and wedge cuts): a bevelled face of the end cells (the
-//    u0 and u1 section planes) gets a convex bevel cell between the face's plane and the
-//    rotated one, within the cell's sides; so does each radial face of a wedge (the planes at
-//    angles v0 and v1, one per slab and side, Boundary 2 in cwCuttingVolume.h), its bevel cell
-//    bounded by the slab's own section planes and, across the face's other edges, by the
-//    cell's outer (inner) radius plane there, or across the axis by the plane through it
-//    perpendicular to the face. The slabs' faces of one plane (a straight axis) turn about the
-//    same line, the one of their union farthest from the viewer (one bevel plane, no saw-tooth
-//    when the view has a component along the axis), and are united as one prism; a bent axis
-//    turns each slab's face about its own line. An end bevel cell next to a turned radial face
-//    is bounded by the turned plane where that only widens it (the corner filled). Each cell
-//    is convex on its own; the mesh is the union (CGAL corefinement, exact constructions),
-//    checked to stay closed once rounded to doubles and repaired as the exact cut does. Where
-//    it does not, only the end faces are bevelled; where that fails too (seen so for annular
-//    wedges, w0 > 0), the volume is invalid.
+//  - tube and wedge cuts (volumes with an ExtrusionProfile): built directly, the same polygon
+//    through the same sections with its vertices moved onto the turned faces (cwBevel.cxx,
+//    BevelProfile): the end faces, a wedge's radial faces (one plane for a straight axis) and
+//    an annular wedge's inner radius face (the outer one too where w1 < 1; a curved face turns
+//    vertex by vertex, by the full angle where it is seen edge-on). Closed by construction;
+//    checked free of self-intersections;
+//  - other volumes of several cells (windows): a convex bevel cell per turned face united with
+//    the volume (CGAL corefinement, exact constructions), checked closed once rounded.
+// Where a bevel cannot be built (the turned faces fold the volume over itself, a union that
+// is not manifold) the status says so and the volume comes back unbevelled (or, for a union,
+// with its end faces only bevelled): never silently.
 // VTK-free.
 #ifndef cwBevel_h
 #define cwBevel_h
@@ -35,11 +31,28 @@
 
 #include <Eigen/Core>
 
+#include <string>
+
 namespace cw
 {
 
+struct CWCUTTING_EXPORT BevelResult
+{
+  /// The bevelled volume; where the bevel could not be built, the volume unbevelled (or with
+  /// its end faces only bevelled). Valid whenever the input is.
+  CuttingVolume Volume;
+  /// False where the bevel is not the one asked for; Problem says what (one line).
+  bool Complete = true;
+  std::string Problem;
+};
+
 /// The bevelled volume; degrees in [0, 60] (clamped), view the direction toward the camera
-/// (need not be unit; zero gives the volume unchanged). Invalid when the union fails.
+/// (need not be unit; zero gives the volume unchanged).
+CWCUTTING_EXPORT BevelResult BevelCuttingVolumeWithStatus(
+  const CuttingVolume& volume, const Eigen::Vector3d& view, double degrees);
+
+/// BevelCuttingVolumeWithStatus(...).Volume: callers that must tell the user when the bevel
+/// is incomplete use the status form.
 CWCUTTING_EXPORT CuttingVolume BevelCuttingVolume(
   const CuttingVolume& volume, const Eigen::Vector3d& view, double degrees);
 

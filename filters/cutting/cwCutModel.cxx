@@ -43,8 +43,8 @@ struct ErrorText : public vtkCommand
 };
 } // namespace
 
-CuttingVolume PartCuttingVolume(
-  const RigPart& part, const CutRequest& cut, const CutModelOptions& options)
+CuttingVolume PartCuttingVolume(const RigPart& part, const CutRequest& cut,
+  const CutModelOptions& options, std::vector<std::string>* warnings)
 {
   CuttingVolume volume;
   std::string what;
@@ -102,7 +102,13 @@ CuttingVolume PartCuttingVolume(
   }
   if (options.BevelDegrees > 0.0)
   {
-    volume = BevelCuttingVolume(volume, options.ViewDirection, options.BevelDegrees);
+    BevelResult bevel =
+      BevelCuttingVolumeWithStatus(volume, options.ViewDirection, options.BevelDegrees);
+    if (!bevel.Complete && warnings)
+    {
+      warnings->push_back("part '" + part.Name + "': " + what + " bevel: " + bevel.Problem);
+    }
+    volume = std::move(bevel.Volume);
   }
   return volume;
 }
@@ -151,7 +157,7 @@ CutModelResult CutModel(vtkPartitionedDataSetCollection* model, const Rig& rig,
     vtkSmartPointer<vtkPolyData> current = mesh;
     for (const CutRequest* cut : entry.second)
     {
-      const CuttingVolume volume = PartCuttingVolume(rigPart, *cut, options);
+      const CuttingVolume volume = PartCuttingVolume(rigPart, *cut, options, &result.Warnings);
       // The exact path refuses self-intersecting parts (CGAL corefinement) and gives up past
       // its time limit; the interactive path has neither, so it stands in, with a warning.
       std::string error;

@@ -71,13 +71,15 @@ struct CWCUTTING_EXPORT CutModelResult
   std::vector<std::string> CutParts; ///< parts that were cut, model order
   std::vector<std::string> Removed;  ///< parts with nothing left, model order
   /// Exact cuts that could not be made (self-intersecting part, time limit) and were made
-  /// on the interactive path instead, one line each.
+  /// on the interactive path instead, and bevels that could not be built as asked, one line
+  /// each.
   std::vector<std::string> Warnings;
 };
 
-/// The cutting volume of a part's rig mapping for a range. Throws CutModelError.
-CWCUTTING_EXPORT CuttingVolume PartCuttingVolume(
-  const RigPart& part, const CutRequest& cut, const CutModelOptions& options = {});
+/// The cutting volume of a part's rig mapping for a range. Throws CutModelError. A bevel that
+/// could not be built as asked (cwBevel.h) adds a line naming the part to warnings.
+CWCUTTING_EXPORT CuttingVolume PartCuttingVolume(const RigPart& part, const CutRequest& cut,
+  const CutModelOptions& options = {}, std::vector<std::string>* warnings = nullptr);
 
 /// Applies the cuts (several on one part apply in turn). Throws CutModelError for a part the
 /// model or the rig lacks, a range with no volume, or a cut that fails on both paths (naming

@@ -100,93 +100,23 @@ bool SampleAxis(const RigTubeAxis& axis, double u0, double u1, int count, double
 /// Extrudes a polygon given counter-clockwise in each section's (normal, binormal) plane;
 /// capTriangles triangulate the polygon (counter-clockwise). pieces split the polygon into
 /// convex polygons (counter-clockwise vertex indices); each piece between two consecutive
-/// sections becomes a convex cell of the volume. radial lists the polygon edges (by their first
-/// vertex) that are a wedge's radial sides: their cell faces get Boundary 2 (cwBevel.h).
+/// sections becomes a convex cell of the volume. edges gives each polygon edge's kind
+/// (ExtrusionProfile::EdgeKind; a wedge's radial sides get Boundary 2, cwBevel.h).
 CuttingVolume Extrude(const std::vector<Section>& sections, const std::vector<Vector2d>& polygon,
   const std::vector<std::array<int, 3>>& capTriangles, const std::vector<std::vector<int>>& pieces,
-  const std::vector<int>& radial = {})
+  std::vector<unsigned char> edges = {})
 {
-  CuttingVolume volume;
-  TriangleMesh& mesh = volume.Mesh;
-  const int m = static_cast<int>(polygon.size());
+  ExtrusionProfile profile;
   for (const Section& c : sections)
   {
-    for (const Vector2d& p : polygon)
-    {
-      mesh.Points.push_back(c.Point + p.x() * c.Normal + p.y() * c.Binormal);
-    }
+    profile.Sections.push_back({ c.Point, c.Tangent, c.Normal, c.Binormal });
   }
-  const int last = static_cast<int>(sections.size()) - 1;
-  for (int i = 0; i < last; ++i)
-  {
-    for (int j = 0; j < m; ++j)
-    {
-      const int a = i * m + j, b = i * m + (j + 1) % m;
-      const int c = a + m, d = b + m;
-      mesh.Triangles.push_back({ { a, b, d } });
-      mesh.Triangles.push_back({ { a, d, c } });
-    }
-  }
-  for (const auto& t : capTriangles)
-  {
-    mesh.Triangles.push_back({ { t[0], t[2], t[1] } });
-    mesh.Triangles.push_back({ { last * m + t[0], last * m + t[1], last * m + t[2] } });
-  }
-  FlipIfInside(mesh);
-
-  // Cells. A side plane is computed from its edge's endpoints in a canonical order, so two
-  // pieces sharing it get exactly opposite planes (no slit between them).
-  auto at = [&](int section, int j) -> const Vector3d& { return mesh.Points[section * m + j]; };
-  for (int i = 0; i < last; ++i)
-  {
-    const Section& s0 = sections[i];
-    const Section& s1 = sections[i + 1];
-    for (const std::vector<int>& piece : pieces)
-    {
-      ConvexCell cell;
-      Vector3d center = Vector3d::Zero();
-      for (int j : piece)
-      {
-        center += at(i, j) + at(i + 1, j);
-      }
-      center /= 2.0 * piece.size();
-      cell.Planes.emplace_back(
-        -s0.Tangent.x(), -s0.Tangent.y(), -s0.Tangent.z(), -s0.Tangent.dot(s0.Point));
-      cell.Boundary.push_back(i == 0);
-      cell.Planes.emplace_back(
-        s1.Tangent.x(), s1.Tangent.y(), s1.Tangent.z(), s1.Tangent.dot(s1.Point));
-      cell.Boundary.push_back(i + 1 == last);
-      const int n = static_cast<int>(piece.size());
-      for (int e = 0; e < n; ++e)
-      {
-        const int a = piece[e], b = piece[(e + 1) % n];
-        const int lo = std::min(a, b), hi = std::max(a, b);
-        const Vector3d q[4] = { at(i, lo), at(i, hi), at(i + 1, hi), at(i + 1, lo) };
-        Vector3d normal = Vector3d::Zero(), centroid = Vector3d::Zero();
-        for (int k = 0; k < 4; ++k)
-        {
-          normal += q[k].cross(q[(k + 1) % 4]);
-          centroid += 0.25 * q[k];
-        }
-        if (normal.norm() < 1e-300)
-        {
-          continue;
-        }
-        normal.normalize();
-        Eigen::Vector4d plane(normal.x(), normal.y(), normal.z(), normal.dot(centroid));
-        if (normal.dot(center) - plane.w() > 0.0)
-        {
-          plane = -plane;
-        }
-        cell.Planes.push_back(plane);
-        const bool outline = b == (a + 1) % m; // an edge of the polygon itself
-        const bool side = outline && std::find(radial.begin(), radial.end(), a) != radial.end();
-        cell.Boundary.push_back(side ? 2 : outline ? 1 : 0);
-      }
-      volume.Cells.push_back(std::move(cell));
-    }
-  }
-  return volume;
+  profile.Polygon = polygon;
+  profile.CapTriangles = capTriangles;
+  profile.Pieces = pieces;
+  edges.resize(polygon.size(), ExtrusionProfile::Side);
+  profile.Edges = std::move(edges);
+  return ExtrudeProfile(profile, ProfilePoints(profile));
 }
 
 double LargestRadius(const RigTubeAxis& axis, const TubeCutParameters& parameters)
@@ -213,6 +143,119 @@ double SignedVolume(const TriangleMesh& mesh)
     v += mesh.Points[t[0]].dot(mesh.Points[t[1]].cross(mesh.Points[t[2]]));
   }
   return v / 6.0;
+}
+
+std::vector<Vector3d> ProfilePoints(const ExtrusionProfile& profile)
+{
+  std::vector<Vector3d> points;
+  for (const ExtrusionProfile::Frame& c : profile.Sections)
+  {
+    for (const Vector2d& p : profile.Polygon)
+    {
+      points.push_back(c.Point + p.x() * c.Normal + p.y() * c.Binormal);
+    }
+  }
+  return points;
+}
+
+CuttingVolume ExtrudeProfile(const ExtrusionProfile& profile, const std::vector<Vector3d>& points,
+  const Eigen::Vector4d* firstEnd, const Eigen::Vector4d* lastEnd)
+{
+  CuttingVolume volume;
+  const int m = static_cast<int>(profile.Polygon.size());
+  const int count = static_cast<int>(profile.Sections.size());
+  if (profile.Empty() || points.size() != size_t(m) * size_t(count))
+  {
+    return volume;
+  }
+  volume.Profile = profile;
+  TriangleMesh& mesh = volume.Mesh;
+  mesh.Points = points;
+  const int last = count - 1;
+  for (int i = 0; i < last; ++i)
+  {
+    for (int j = 0; j < m; ++j)
+    {
+      const int a = i * m + j, b = i * m + (j + 1) % m;
+      const int c = a + m, d = b + m;
+      mesh.Triangles.push_back({ { a, b, d } });
+      mesh.Triangles.push_back({ { a, d, c } });
+    }
+  }
+  for (const auto& t : profile.CapTriangles)
+  {
+    mesh.Triangles.push_back({ { t[0], t[2], t[1] } });
+    mesh.Triangles.push_back({ { last * m + t[0], last * m + t[1], last * m + t[2] } });
+  }
+  FlipIfInside(mesh);
+
+  // Cells. A side plane is computed from its edge's endpoints in a canonical order, so two
+  // pieces sharing it get exactly opposite planes (no slit between them).
+  auto at = [&](int section, int j) -> const Vector3d& { return mesh.Points[section * m + j]; };
+  for (int i = 0; i < last; ++i)
+  {
+    const ExtrusionProfile::Frame& s0 = profile.Sections[i];
+    const ExtrusionProfile::Frame& s1 = profile.Sections[i + 1];
+    for (const std::vector<int>& piece : profile.Pieces)
+    {
+      ConvexCell cell;
+      Vector3d center = Vector3d::Zero();
+      for (int j : piece)
+      {
+        center += at(i, j) + at(i + 1, j);
+      }
+      center /= 2.0 * piece.size();
+      if (i == 0 && firstEnd)
+      {
+        cell.Planes.push_back(*firstEnd);
+      }
+      else
+      {
+        cell.Planes.emplace_back(
+          -s0.Tangent.x(), -s0.Tangent.y(), -s0.Tangent.z(), -s0.Tangent.dot(s0.Point));
+      }
+      cell.Boundary.push_back(i == 0);
+      if (i + 1 == last && lastEnd)
+      {
+        cell.Planes.push_back(*lastEnd);
+      }
+      else
+      {
+        cell.Planes.emplace_back(
+          s1.Tangent.x(), s1.Tangent.y(), s1.Tangent.z(), s1.Tangent.dot(s1.Point));
+      }
+      cell.Boundary.push_back(i + 1 == last);
+      const int n = static_cast<int>(piece.size());
+      for (int e = 0; e < n; ++e)
+      {
+        const int a = piece[e], b = piece[(e + 1) % n];
+        const int lo = std::min(a, b), hi = std::max(a, b);
+        const Vector3d q[4] = { at(i, lo), at(i, hi), at(i + 1, hi), at(i + 1, lo) };
+        Vector3d normal = Vector3d::Zero(), centroid = Vector3d::Zero();
+        for (int k = 0; k < 4; ++k)
+        {
+          normal += q[k].cross(q[(k + 1) % 4]);
+          centroid += 0.25 * q[k];
+        }
+        if (normal.norm() < 1e-300)
+        {
+          continue;
+        }
+        normal.normalize();
+        Eigen::Vector4d plane(normal.x(), normal.y(), normal.z(), normal.dot(centroid));
+        if (normal.dot(center) - plane.w() > 0.0)
+        {
+          plane = -plane;
+        }
+        cell.Planes.push_back(plane);
+        const bool outline = b == (a + 1) % m; // an edge of the polygon itself
+        const bool side = outline && profile.Edges[a] == ExtrusionProfile::Radial;
+        cell.Boundary.push_back(side ? 2 : outline ? 1 : 0);
+      }
+      volume.Cells.push_back(std::move(cell));
+    }
+  }
+  return volume;
 }
 
 CuttingVolume BoxCuttingVolume(
@@ -306,7 +349,7 @@ CuttingVolume WedgeCuttingVolume(
   std::vector<Vector2d> polygon;
   std::vector<std::array<int, 3>> caps;
   std::vector<std::vector<int>> pieces;
-  std::vector<int> radial;
+  std::vector<unsigned char> edges; // EdgeKind per polygon edge, Side by default
   if (full)
   {
     pieces.emplace_back();
@@ -319,6 +362,8 @@ CuttingVolume WedgeCuttingVolume(
     {
       caps.push_back({ { 0, j, j + 1 } });
     }
+    edges.assign(
+      polygon.size(), range.W1 < 1.0 ? ExtrusionProfile::OuterArc : ExtrusionProfile::Side);
   }
   else if (inner <= 0.0)
   {
@@ -344,7 +389,12 @@ CuttingVolume WedgeCuttingVolume(
       }
       pieces.push_back(piece);
     }
-    radial = { 0, k + 1 }; // centre to the first arc point, the last arc point to the centre
+    edges.assign(polygon.size(), ExtrusionProfile::Side);
+    edges[0] = edges[k + 1] = ExtrusionProfile::Radial; // centre to the arc and back
+    for (int j = 1; j <= k && range.W1 < 1.0; ++j)
+    {
+      edges[j] = ExtrusionProfile::OuterArc;
+    }
   }
   else
   {
@@ -363,9 +413,15 @@ CuttingVolume WedgeCuttingVolume(
       caps.push_back({ { j, m - 2 - j, m - 1 - j } });
       pieces.push_back({ j, j + 1, m - 2 - j, m - 1 - j });
     }
-    radial = { k, m - 1 }; // outer to inner at a1, inner to outer at a0
+    edges.assign(polygon.size(), ExtrusionProfile::Side);
+    edges[k] = edges[m - 1] = ExtrusionProfile::Radial; // outer to inner at a1, back at a0
+    for (int j = 0; j < k; ++j)
+    {
+      edges[k + 1 + j] = ExtrusionProfile::InnerArc;
+      edges[j] = range.W1 < 1.0 ? ExtrusionProfile::OuterArc : ExtrusionProfile::Side;
+    }
   }
-  volume = Extrude(sections, polygon, caps, pieces, radial);
+  volume = Extrude(sections, polygon, caps, pieces, edges);
   return volume;
 }
 

@@ -21,6 +21,9 @@
 #include "cwRiggingMesh.h"
 #include "cwcutting_export.h"
 
+#include <array>
+#include <vector>
+
 namespace cw
 {
 
@@ -45,6 +48,31 @@ struct CWCUTTING_EXPORT ConvexCell
   std::vector<unsigned char> Boundary;
 };
 
+/// How a tube cut's volume was extruded, kept so that the bevel (cwBevel.h) can build the
+/// bevelled volume directly: the same polygon through the same sections, some faces turned.
+/// Empty for volumes that are not extrusions (boxes, windows).
+struct CWCUTTING_EXPORT ExtrusionProfile
+{
+  struct Frame
+  {
+    Eigen::Vector3d Point, Tangent, Normal, Binormal; ///< Tangent = Normal x Binormal
+  };
+  /// Polygon edge kinds (the edge from vertex e to vertex e + 1).
+  enum EdgeKind : unsigned char
+  {
+    Side = 1,     ///< a side left as it is by the bevel (a transverse rectangle, outer arc)
+    Radial = 2,   ///< a wedge's radial side (angle v0 or v1): planar, turned
+    InnerArc = 3, ///< an annular wedge's inner radius face (w0 > 0): turned
+    OuterArc = 4  ///< a wedge's outer radius face inside the part (w1 < 1): turned
+  };
+  std::vector<Frame> Sections;
+  std::vector<Eigen::Vector2d> Polygon; ///< counter-clockwise in (Normal, Binormal)
+  std::vector<std::array<int, 3>> CapTriangles;
+  std::vector<std::vector<int>> Pieces; ///< convex pieces, counter-clockwise vertex indices
+  std::vector<unsigned char> Edges;     ///< EdgeKind per polygon edge
+  bool Empty() const { return this->Sections.size() < 2 || this->Polygon.size() < 3; }
+};
+
 /// A closed, outward-oriented triangle mesh in model space (section 5.1: "polyhedral solids"),
 /// and the same solid as a union of convex cells, which the interactive cut clips against
 /// (cwInteractiveCut.h). The cells' faces coincide with the mesh's where those are planar
@@ -56,8 +84,22 @@ struct CWCUTTING_EXPORT CuttingVolume
 {
   TriangleMesh Mesh;
   std::vector<ConvexCell> Cells;
+  /// Transverse and wedge cuts: the extrusion (Mesh and Cells are ExtrudeProfile of it).
+  ExtrusionProfile Profile;
   bool IsValid() const { return !this->Mesh.Triangles.empty(); }
 };
+
+/// The volume of a profile with its polygon's vertices at points (section-major: section i,
+/// vertex j at i * polygon size + j; each section's points on a plane, the section plane or
+/// the end planes given) instead of in the sections' frames. endPlanes (outward (n, d), or
+/// null for the section planes) bound the first and last cells. Cells' side faces are the
+/// planes through their quads' corners (Newell normal), as for a bent axis; Profile is kept.
+CWCUTTING_EXPORT CuttingVolume ExtrudeProfile(const ExtrusionProfile& profile,
+  const std::vector<Eigen::Vector3d>& points, const Eigen::Vector4d* firstEnd = nullptr,
+  const Eigen::Vector4d* lastEnd = nullptr);
+
+/// The polygon's vertices in the sections' frames (section-major, as ExtrudeProfile takes).
+CWCUTTING_EXPORT std::vector<Eigen::Vector3d> ProfilePoints(const ExtrusionProfile& profile);
 
 /// The convex cell of a closed mesh that is convex (its faces' planes, all on the boundary);
 /// empty (no planes) when the mesh is not convex within tolerance (fraction of its diagonal).

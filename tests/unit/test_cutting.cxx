@@ -567,6 +567,13 @@ TEST(Bevel, BoxSideFacesMakeTheRequestedAngle)
     EXPECT_NEAR(n1.dot(view), -std::sin(a), 1e-9); // the opening widens toward the viewer
   }
   EXPECT_EQ(sides, 4);
+  // The bevelled box itself: a frustum over its height 2.04 (the 1% end margins), side 1 at
+  // the back (the pivots) and 1 + 2 H tan(a) at the front.
+  {
+    const double height = 2.04, back = 1.0, front = 1.0 + 2.0 * height * std::tan(a);
+    EXPECT_NEAR(cw::SignedVolume(bevelled.Mesh),
+      height / 3.0 * (back * back + back * front + front * front), 1e-9);
+  }
   // It only grows: the unbevelled box lies inside.
   for (const Vector3d& p : box.Mesh.Points)
   {
@@ -629,7 +636,7 @@ TEST(Bevel, TransverseTubeCutEndsTurnTowardTheViewer)
   const double degrees = 15.0, a = degrees * M_PI / 180.0;
   const cw::CuttingVolume bevelled = cw::BevelCuttingVolume(volume, view, degrees);
   ASSERT_TRUE(bevelled.IsValid());
-  EXPECT_EQ(bevelled.Cells.size(), volume.Cells.size() + 2);
+  EXPECT_EQ(bevelled.Cells.size(), volume.Cells.size()); // the same slabs, their ends turned
   EXPECT_TRUE(cw::IsClosedAndOriented(bevelled.Mesh));
   const cw::CutResult cut = ExpectPathsAgree(cylinder, bevelled);
   // Each end plane turns about the line of its rectangle farthest from the viewer (x = -1.5,
@@ -683,8 +690,8 @@ TEST(Bevel, WedgeRadialFaceTurnsTowardTheViewer)
     const cw::CuttingVolume bevelled = cw::BevelCuttingVolume(volume, view, degrees);
     ASSERT_TRUE(bevelled.IsValid());
     const bool oblique = view.z() != 0.0;
-    // One bevel cell per slab on the face at angle 0, and one on each end section plane.
-    EXPECT_EQ(bevelled.Cells.size(), volume.Cells.size() + 15 + 2);
+    // Built directly: the same slabs, their faces turned.
+    EXPECT_EQ(bevelled.Cells.size(), volume.Cells.size());
     EXPECT_TRUE(cw::IsClosedAndOriented(bevelled.Mesh));
     // It only grows: every point of the unbevelled volume (its cells' corners, moved a little
     // toward their cell's centre) lies inside the bevelled mesh.
@@ -763,6 +770,190 @@ TEST(Bevel, WedgeRadialFaceTurnsTowardTheViewer)
     EXPECT_NEAR(bevelledArea, r * h, 0.01 * r * h);
     EXPECT_LT(planeSpread, 1e-9);
   }
+}
+
+/// The corners of a volume's cells, each moved a little toward its cell's centre: points inside.
+std::vector<Vector3d> InsidePoints(const cw::CuttingVolume& volume)
+{
+  std::vector<Vector3d> inside;
+  for (const cw::ConvexCell& cell : volume.Cells)
+  {
+    std::vector<Vector3d> corners;
+    for (size_t k = 0; k < cell.Planes.size(); ++k)
+    {
+      for (const Vector3d& p : cw::ConvexCellFace(cell, k, Vector3d(0, 0, 1), 100.0))
+      {
+        corners.push_back(p);
+      }
+    }
+    Vector3d centre = Vector3d::Zero();
+    for (const Vector3d& p : corners)
+    {
+      centre += p / double(corners.size());
+    }
+    for (const Vector3d& p : corners)
+    {
+      inside.push_back(p + 1e-6 * (centre - p));
+    }
+  }
+  return inside;
+}
+
+TEST(Bevel, AnnularWedgeIsBuiltDirectly)
+{
+  // A quarter-turn annular wedge (angles 0 to 90 degrees about z, radii 0.4 to 1.5) through a
+  // straight cylinder, seen from +x: its radial face at angle 0 (outward -y) and its end faces
+  // (outward -z, +z) are edge-on and turn by the angle; the face at 90 degrees (outward -x)
+  // faces away and stays; the inner radius face turns where it is seen edge-on (near 90
+  // degrees, outward -y there too). Also seen obliquely.
+  const double r = 1.0, h = 2.0, degrees = 20.0, a = degrees * M_PI / 180.0;
+  const cw::TriangleMesh cylinder = Cylinder(r, h, 128, true);
+  cw::RigCylinderAxis c;
+  c.Radius = r;
+  c.Length = h;
+  cw::ParameterRange range;
+  range.V0 = 0.0;
+  range.V1 = 0.25;
+  range.W0 = 0.4;
+  cw::TubeCutParameters parameters;
+  parameters.Sections = 8;
+  const cw::CuttingVolume volume =
+    cw::WedgeCuttingVolume(cw::TubeAxisOfCylinder(c), range, parameters);
+  ASSERT_TRUE(volume.IsValid());
+  for (const Vector3d& view : { Vector3d(1, 0, 0), Vector3d(1, 0, 0.4).normalized() })
+  {
+    SCOPED_TRACE(view.transpose());
+    const cw::BevelResult result = cw::BevelCuttingVolumeWithStatus(volume, view, degrees);
+    EXPECT_TRUE(result.Complete) << result.Problem;
+    const cw::CuttingVolume& bevelled = result.Volume;
+    ASSERT_TRUE(bevelled.IsValid());
+    ASSERT_EQ(bevelled.Cells.size(), volume.Cells.size());
+    EXPECT_TRUE(cw::IsClosedAndOriented(bevelled.Mesh));
+    EXPECT_GE(cw::SignedVolume(bevelled.Mesh), cw::SignedVolume(volume.Mesh));
+    for (const Vector3d& p : InsidePoints(volume))
+    {
+      EXPECT_NEAR(cw::GeneralizedWindingNumber(bevelled.Mesh, p), 1.0, 1e-6) << p.transpose();
+    }
+    // Every turned face: its normal at the angle from the original, tilted away from the view
+    // (the cut's opening widens toward the viewer; its caps face the viewer).
+    int radial = 0, ends = 0, inner = 0;
+    for (size_t ci = 0; ci < volume.Cells.size(); ++ci)
+    {
+      const cw::ConvexCell& before = volume.Cells[ci];
+      const cw::ConvexCell& after = bevelled.Cells[ci];
+      ASSERT_EQ(before.Planes.size(), after.Planes.size());
+      for (size_t k = 0; k < before.Planes.size(); ++k)
+      {
+        const Vector3d n0 = before.Planes[k].head<3>(), n1 = after.Planes[k].head<3>();
+        const double turn = std::acos(std::clamp(n0.dot(n1), -1.0, 1.0));
+        const double along = n0.dot(view);
+        const Vector3d t = (view - along * n0).normalized();
+        const double expectedDot = std::cos(a) * along - std::sin(a) * t.dot(view);
+        if (before.Boundary[k] == 2)
+        {
+          if (std::abs(along) < 0.5) // the face at angle 0
+          {
+            EXPECT_NEAR(turn, a, 1e-9);
+            EXPECT_NEAR(n1.dot(view), expectedDot, 1e-9);
+            ++radial;
+          }
+          else
+          {
+            EXPECT_NEAR(turn, 0.0, 1e-9); // the face at 90 degrees faces away
+          }
+        }
+        else if (k < 2 && before.Boundary[k])
+        {
+          EXPECT_NEAR(turn, a, 1e-9);
+          EXPECT_NEAR(n1.dot(view), expectedDot, 1e-9);
+          ++ends;
+        }
+        else if (before.Boundary[k] == 1 && std::abs(n0.z()) < 1e-9 &&
+          std::abs(before.Planes[k].w()) < 0.5 && std::abs(along) < std::sin(M_PI / 64))
+        {
+          // The inner face's facets seen edge-on: turned by the angle (their planes meet their
+          // neighbours' at the vertices: to a fraction of a degree).
+          EXPECT_NEAR(turn, a, 0.25 * M_PI / 180.0);
+          EXPECT_LT(n1.dot(view), 0.0);
+          ++inner;
+        }
+      }
+    }
+    EXPECT_EQ(radial, 7); // one per slab
+    EXPECT_EQ(ends, 2 * int(volume.Cells.size() / 7)); // each piece of the end slabs
+    EXPECT_GT(inner, 0);
+    // The two paths agree on the bevelled annular wedge.
+    const cw::CutResult cut = ExpectPathsAgree(cylinder, bevelled);
+    EXPECT_TRUE(cut.Ok);
+    if (view.z() == 0.0)
+    {
+      // Seen from +x, the radial face turns about the axis and the ends about x = 0: the cut
+      // removes more than the unbevelled annular wedge, whose removed volume is analytic.
+      const cw::CutResult plain = cw::CutPartInteractive(cylinder, volume);
+      const double ring = 0.25 * M_PI * (r * r - 0.16) * h;
+      EXPECT_NEAR(cw::SignedVolume(cylinder) - cw::SignedVolume(plain.Mesh), ring, 0.01 * ring);
+      EXPECT_LT(cw::SignedVolume(cut.Mesh), cw::SignedVolume(plain.Mesh) - 0.05 * ring);
+    }
+  }
+}
+
+TEST(Bevel, WedgesBevelFromEveryView)
+{
+  // Views that the union-based bevel could not unite (oblique views, components along the
+  // axis; annular wedges from every view): all bevelled in full up to 40 degrees now, closed,
+  // free of self-intersections, containing the unbevelled volume. At 60 degrees some views fold
+  // the volume (turned faces crossing): then the status says so and the volume comes back
+  // unbevelled, never silently.
+  cw::RigCylinderAxis c;
+  c.Radius = 1.0;
+  c.Length = 2.0;
+  cw::TubeCutParameters parameters;
+  parameters.Sections = 8;
+  parameters.SegmentsPerTurn = 64;
+  int complete = 0, told = 0;
+  for (const double w0 : { 0.0, 0.5 })
+  {
+    for (const double turn : { 0.25, 0.5 })
+    {
+      cw::ParameterRange range;
+      range.U0 = 0.2;
+      range.U1 = 0.8;
+      range.V0 = 0.1;
+      range.V1 = 0.1 + turn;
+      range.W0 = w0;
+      const cw::CuttingVolume volume =
+        cw::WedgeCuttingVolume(cw::TubeAxisOfCylinder(c), range, parameters);
+      ASSERT_TRUE(volume.IsValid());
+      for (const Vector3d& view : { Vector3d(1, 0, 0), Vector3d(0, 1, 0.3), Vector3d(-1, 1, 0.8),
+             Vector3d(1, -2, -0.5), Vector3d(0.3, 0.2, 1.0) })
+      {
+        for (const double degrees : { 15.0, 40.0, 60.0 })
+        {
+          SCOPED_TRACE(::testing::Message() << "w0 " << w0 << " turn " << turn << " view "
+                                            << view.transpose() << " " << degrees << " deg");
+          const cw::BevelResult result = cw::BevelCuttingVolumeWithStatus(volume, view, degrees);
+          ASSERT_TRUE(result.Volume.IsValid());
+          EXPECT_TRUE(cw::IsClosedAndOriented(result.Volume.Mesh));
+          if (result.Complete)
+          {
+            EXPECT_TRUE(result.Problem.empty());
+            EXPECT_GE(cw::SignedVolume(result.Volume.Mesh), cw::SignedVolume(volume.Mesh));
+            ++complete;
+          }
+          else
+          {
+            EXPECT_EQ(degrees, 60.0) << result.Problem;
+            EXPECT_FALSE(result.Problem.empty());
+            EXPECT_EQ(result.Volume.Mesh.Points, volume.Mesh.Points); // unbevelled
+            ++told;
+          }
+        }
+      }
+    }
+  }
+  std::printf("bevelled in full: %d of 60; told: %d\n", complete, told);
+  EXPECT_EQ(complete + told, 60);
+  EXPECT_GE(complete, 50);
 }
 
 /// A closed hemispherical shell: outer radius 1, inner radius inner, z >= 0, rim at z = 0.
