@@ -211,8 +211,8 @@ BENCHMARK(BM_InteractiveWedgeCutTube)->Unit(benchmark::kMillisecond);
 
 // The interactive re-cut of a wedge with its radial face bevelled (20 degrees, seen from the
 // binormal: the face at v1 = 0.25, which contains it, is edge-on; so are the end faces): the cells
-// cut as the slider moves. The bevelled volume (its exact mesh a CGAL union) is built once, outside
-// the loop, as the interactive path needs only its cells; bevel_ms is that build.
+// cut as the slider moves. The bevelled volume is built once, outside the loop; bevel_ms is that
+// build (built directly since #4's second round, no CGAL union).
 void BM_InteractiveBevelledWedgeCutTube(benchmark::State& state)
 {
   static const cw::TriangleMesh tube = Tube(207, 48);
@@ -224,12 +224,13 @@ void BM_InteractiveBevelledWedgeCutTube(benchmark::State& state)
   const Eigen::Vector3d binormal(axis.Binormals[0][0], axis.Binormals[0][1], axis.Binormals[0][2]);
   const cw::CuttingVolume wedge = cw::WedgeCuttingVolume(axis, range);
   const auto start = std::chrono::steady_clock::now();
-  const cw::CuttingVolume bevelled = cw::BevelCuttingVolume(wedge, binormal, 20.0);
+  const cw::BevelResult result = cw::BevelCuttingVolumeWithStatus(wedge, binormal, 20.0);
+  const cw::CuttingVolume& bevelled = result.Volume;
   const double bevelMs =
     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  if (!bevelled.IsValid() || bevelled.Cells.size() < 2 * wedge.Cells.size())
+  if (!result.Complete)
   {
-    state.SkipWithError("the wedge's radial face was not bevelled");
+    state.SkipWithError(("the wedge was not bevelled: " + result.Problem).c_str());
     return;
   }
   for (auto _ : state)
@@ -242,6 +243,72 @@ void BM_InteractiveBevelledWedgeCutTube(benchmark::State& state)
   state.counters["bevel_ms"] = bevelMs;
 }
 BENCHMARK(BM_InteractiveBevelledWedgeCutTube)->Unit(benchmark::kMillisecond);
+
+// Bevelled annular wedges (v 0..0.25, w 0.5..1: the tube's inner half kept), seen from the
+// binormal, the bevel slider moving (10 to 30 degrees): each iteration builds the bevelled
+// volume directly (end, radial and inner radius faces turned; cwBevel.h) and re-cuts, on the
+// interactive path and on the exact one (CGAL corefinement of the bevelled mesh).
+cw::CuttingVolume AnnularWedge()
+{
+  cw::ParameterRange range;
+  range.V0 = 0.0;
+  range.V1 = 0.25;
+  range.W0 = 0.5;
+  return cw::WedgeCuttingVolume(Axis(), range);
+}
+
+Eigen::Vector3d AxisBinormal()
+{
+  const cw::RigTubeAxis axis = Axis();
+  return { axis.Binormals[0][0], axis.Binormals[0][1], axis.Binormals[0][2] };
+}
+
+void BM_InteractiveBevelledAnnularWedgeCutTube(benchmark::State& state)
+{
+  static const cw::TriangleMesh tube = Tube(207, 48);
+  const cw::InteractiveCutter cutter(tube);
+  const cw::CuttingVolume wedge = AnnularWedge();
+  const Eigen::Vector3d view = AxisBinormal();
+  double degrees = 10.0, bevelMs = 0.0;
+  int64_t incomplete = 0;
+  for (auto _ : state)
+  {
+    degrees = degrees >= 30.0 ? 10.0 : degrees + 1.37;
+    const auto start = std::chrono::steady_clock::now();
+    const cw::BevelResult bevelled = cw::BevelCuttingVolumeWithStatus(wedge, view, degrees);
+    bevelMs +=
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    incomplete += bevelled.Complete ? 0 : 1;
+    const cw::CutResult cut = cutter.Cut(bevelled.Volume);
+    benchmark::DoNotOptimize(cut.Mesh.Triangles.data());
+  }
+  state.counters["triangles"] = static_cast<double>(tube.Triangles.size());
+  state.counters["bevel_ms"] = bevelMs / std::max<double>(1.0, double(state.iterations()));
+  state.counters["incomplete"] = static_cast<double>(incomplete);
+}
+BENCHMARK(BM_InteractiveBevelledAnnularWedgeCutTube)->Unit(benchmark::kMillisecond);
+
+void BM_BevelledAnnularWedgeCutTube(benchmark::State& state)
+{
+  static const cw::TriangleMesh tube = Tube(207, 48);
+  const cw::CuttingVolume wedge = AnnularWedge();
+  const Eigen::Vector3d view = AxisBinormal();
+  double degrees = 10.0;
+  int64_t incomplete = 0, failed = 0;
+  for (auto _ : state)
+  {
+    degrees = degrees >= 30.0 ? 10.0 : degrees + 1.37;
+    const cw::BevelResult bevelled = cw::BevelCuttingVolumeWithStatus(wedge, view, degrees);
+    incomplete += bevelled.Complete ? 0 : 1;
+    const cw::CutResult cut = cw::CutPart(tube, bevelled.Volume.Mesh);
+    failed += cut.Ok ? 0 : 1;
+    benchmark::DoNotOptimize(cut.Mesh.Triangles.data());
+  }
+  state.counters["triangles"] = static_cast<double>(tube.Triangles.size());
+  state.counters["incomplete"] = static_cast<double>(incomplete);
+  state.counters["failed"] = static_cast<double>(failed);
+}
+BENCHMARK(BM_BevelledAnnularWedgeCutTube)->Unit(benchmark::kMillisecond);
 
 /// Preparing a part (once per part, when a drag starts).
 void BM_InteractivePrepare(benchmark::State& state)
