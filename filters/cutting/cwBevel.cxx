@@ -491,14 +491,17 @@ CuttingVolume BevelByUnion(const CuttingVolume& volume, const Vector3d& v, doubl
 /// others (the two radial sides of a half-turn wedge, one plane) count once.
 Vector3d OnPlanes(const Vector3d& p, const std::vector<Vector4d>& planes)
 {
-  Eigen::MatrixXd a(planes.size(), 3);
-  Eigen::VectorXd r(planes.size());
+  // At most 3 planes (a section's and two faces'): fixed-size storage, no allocation.
+  using Matrix = Eigen::Matrix<double, Eigen::Dynamic, 3, 0, 3, 3>;
+  using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3, 1>;
+  Matrix a(planes.size(), 3);
+  Vector r(planes.size());
   for (size_t i = 0; i < planes.size(); ++i)
   {
     a.row(i) = planes[i].head<3>().transpose();
     r(i) = planes[i].w() - planes[i].head<3>().dot(p);
   }
-  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> solver;
+  Eigen::CompleteOrthogonalDecomposition<Matrix> solver;
   solver.setThreshold(1e-10);
   solver.compute(a);
   return p + solver.solve(r);
