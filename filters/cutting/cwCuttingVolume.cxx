@@ -148,11 +148,9 @@ double SignedVolume(const TriangleMesh& mesh)
 std::vector<Vector3d> ProfilePoints(const ExtrusionProfile& profile)
 {
   std::vector<Vector3d> points;
-  const bool each = profile.SectionPolygons.size() == profile.Sections.size();
-  for (size_t i = 0; i < profile.Sections.size(); ++i)
+  for (const ExtrusionProfile::Frame& c : profile.Sections)
   {
-    const ExtrusionProfile::Frame& c = profile.Sections[i];
-    for (const Vector2d& p : each ? profile.SectionPolygons[i] : profile.Polygon)
+    for (const Vector2d& p : profile.Polygon)
     {
       points.push_back(c.Point + p.x() * c.Normal + p.y() * c.Binormal);
     }
@@ -322,69 +320,6 @@ CuttingVolume TransverseTubeCuttingVolume(
   const double h = parameters.RectangleScale * radius;
   const std::vector<Vector2d> rectangle = { { -h, -h }, { h, -h }, { h, h }, { -h, h } };
   volume = Extrude(sections, rectangle, { { { 0, 1, 2 } }, { { 0, 2, 3 } } }, { { 0, 1, 2, 3 } });
-  // Where the axis bends more tightly than h, neighbouring section planes cross inside the
-  // rectangles: the slabs between them fold, leaving a gap toward the bend that no cell
-  // covers. The sides toward the bend are shrunk (in steps, per section) until every corner of
-  // a rectangle lies behind the next section plane and before the previous one by 2% of the
-  // sections' spacing; a straight axis keeps its rectangles.
-  const int count = static_cast<int>(sections.size());
-  std::vector<std::array<double, 4>> sides(count, { { h, h, h, h } }); // -N, +N, -B, +B
-  bool shrunk = false;
-  for (int pass = 0; pass < 200; ++pass)
-  {
-    bool changed = false;
-    for (int i = 0; i + 1 < count; ++i)
-    {
-      for (int forward = 0; forward < 2; ++forward)
-      {
-        // Corners of section c against the plane of section o.
-        const int c = forward ? i : i + 1, o = forward ? i + 1 : i;
-        const Section& sc = sections[c];
-        const Section& so = sections[o];
-        const double sign = forward ? 1.0 : -1.0; // behind o (forward), before it (backward)
-        const double gap = sign * so.Tangent.dot(so.Point - sc.Point);
-        if (!(gap > 0.0))
-        {
-          continue;
-        }
-        const double along[2] = { sign * so.Tangent.dot(sc.Normal),
-          sign * so.Tangent.dot(sc.Binormal) };
-        for (int corner = 0; corner < 4; ++corner)
-        {
-          const int an = corner & 1, bn = (corner >> 1) & 1;
-          const double a = an ? sides[c][1] : -sides[c][0];
-          const double b = bn ? sides[c][3] : -sides[c][2];
-          if (a * along[0] + b * along[1] < 0.98 * gap)
-          {
-            continue;
-          }
-          if (a * along[0] > 0.0)
-          {
-            sides[c][an] *= 0.97;
-          }
-          if (b * along[1] > 0.0)
-          {
-            sides[c][2 + bn] *= 0.97;
-          }
-          changed = shrunk = true;
-        }
-      }
-    }
-    if (!changed)
-    {
-      break;
-    }
-  }
-  if (shrunk)
-  {
-    ExtrusionProfile profile = volume.Profile;
-    for (const auto& s : sides)
-    {
-      profile.SectionPolygons.push_back(
-        { { -s[0], -s[2] }, { s[1], -s[2] }, { s[1], s[3] }, { -s[0], s[3] } });
-    }
-    volume = ExtrudeProfile(profile, ProfilePoints(profile));
-  }
   return volume;
 }
 

@@ -67,9 +67,6 @@ struct CWCUTTING_EXPORT ExtrusionProfile
   };
   std::vector<Frame> Sections;
   std::vector<Eigen::Vector2d> Polygon; ///< counter-clockwise in (Normal, Binormal)
-  /// Where the polygon differs from section to section (a transverse cut's rectangles shrunk
-  /// where the axis bends tightly), one per section with Polygon's vertex count; else empty.
-  std::vector<std::vector<Eigen::Vector2d>> SectionPolygons;
   std::vector<std::array<int, 3>> CapTriangles;
   std::vector<std::vector<int>> Pieces; ///< convex pieces, counter-clockwise vertex indices
   std::vector<unsigned char> Edges;     ///< EdgeKind per polygon edge
@@ -124,10 +121,7 @@ struct CWCUTTING_EXPORT TubeCutParameters
   /// largest of the axis' Radii. Range [0, inf).
   double Radius = 0.0;
   /// Transverse cuts: half the side of the rectangle, as a multiple of the largest radius,
-  /// so that it encloses the cross-section. Default 1.5; range [1, 100]. Where the axis bends
-  /// more tightly than that, a rectangle's sides toward the bend are shrunk so that
-  /// neighbouring section planes do not cross inside it (they would leave a gap between the
-  /// slabs, and uncut pieces of the part in it).
+  /// so that it encloses the cross-section. Default 1.5; range [1, 100].
   double RectangleScale = 1.5;
   /// Wedges: the outer radius when w1 = 1, as a multiple of the largest radius, so that the
   /// wedge cuts clean through the surface. Default 1.5; range [1, 100].

@@ -183,57 +183,6 @@ TEST(SphereMinusBox, VolumeIsAnalyticAndResultClosed)
   }
 }
 
-TEST(TransverseTubeCut, FullCutOfATightlyBentTubeRemovesEverything)
-{
-  // A half torus bent more tightly (centreline radius 1.2) than the cut's rectangles are wide
-  // (half-side 3 x 0.5 = 1.5): neighbouring section planes would cross inside the rectangles,
-  // leaving a gap toward the bend between the slabs (the knee sample's fibular collateral
-  // ligament kept a piece so). A full transverse cut removes every point, on both paths.
-  const double R = 1.2, r = 0.5, half = M_PI;
-  auto center = [&](double s) -> Vector3d
-  { return R * Vector3d(std::cos(half * s), std::sin(half * s), 0); };
-  auto normal = [&](double s) { return Vector3d(-std::cos(half * s), -std::sin(half * s), 0); };
-  auto tangent = [&](double s) { return Vector3d(-std::sin(half * s), std::cos(half * s), 0); };
-  auto binormal = [&](double s) -> Vector3d { return tangent(s).cross(normal(s)); };
-  const cw::TriangleMesh tube = Tube(center, normal, binormal, r, 96, 32, true);
-  cw::RigTubeAxis axis;
-  const int n = 48;
-  for (int i = 0; i <= n; ++i)
-  {
-    const double s = double(i) / n;
-    auto v = [](const Vector3d& p) { return cw::Vec3{ { p.x(), p.y(), p.z() } }; };
-    axis.Points.push_back(v(center(s)));
-    axis.Tangents.push_back(v(tangent(s)));
-    axis.Normals.push_back(v(normal(s)));
-    axis.Binormals.push_back(v(binormal(s)));
-    axis.Radii.push_back(r);
-  }
-  cw::TubeCutParameters parameters;
-  parameters.RectangleScale = 3.0;
-  const cw::CuttingVolume volume = cw::TransverseTubeCuttingVolume(axis, {}, parameters);
-  ASSERT_TRUE(volume.IsValid());
-  EXPECT_TRUE(cw::IsClosedAndOriented(volume.Mesh));
-  // The rectangles' sides toward the bend (+normal: the normal points to the torus' centre)
-  // are shrunk below the bend radius (but the end sections, pushed out along the end tangents
-  // by the end margin: farther from their neighbours); the others keep their half-side.
-  const auto& polygons = volume.Profile.SectionPolygons;
-  ASSERT_EQ(polygons.size(), volume.Profile.Sections.size());
-  for (size_t i = 1; i + 1 < polygons.size(); ++i)
-  {
-    const auto& rectangle = polygons[i];
-    EXPECT_LT(rectangle[1].x(), R); // +normal: toward the centre of the bend
-    EXPECT_GT(rectangle[1].x(), r); // still around the tube
-    EXPECT_NEAR(-rectangle[0].x(), 1.5, 1e-12);
-    EXPECT_NEAR(rectangle[2].y(), 1.5, 1e-12);
-  }
-  const cw::CutResult fast = cw::CutPartInteractive(tube, volume);
-  ASSERT_TRUE(fast.Ok) << fast.Error;
-  EXPECT_EQ(fast.Mesh.Triangles.size(), 0u);
-  const cw::CutResult exact = cw::CutPart(tube, volume.Mesh);
-  ASSERT_TRUE(exact.Ok) << exact.Error;
-  EXPECT_EQ(exact.Mesh.Triangles.size(), 0u);
-}
-
 TEST(TransverseTubeCut, RemovesExactlyTheRequestedRangeOfABentTube)
 {
   // A quarter torus: centreline of radius 5 in the xy plane, tube radius 0.5; u = angle / 90°.
