@@ -627,6 +627,241 @@ int PropagateInsets(const InsetProblem& problem, CutawayState& state, int part, 
   return static_cast<int>(changed.size());
 }
 
+PartCut WidestCut(const InsetProblem& problem, const CutawayState& state, int part)
+{
+  const int n = static_cast<int>(problem.Mappings.size());
+  if (part < 0 || part >= n || !problem.Mappings[part].IsCuttable() ||
+    static_cast<int>(state.Cuts.size()) != n)
+  {
+    return PartCut{};
+  }
+  Context ctx(problem);
+  const PartMapping& m = problem.Mappings[part];
+  // Part's first crossings: seen through every opening in front (or with nothing in front),
+  // or blocked (a part in front has points outside its cut there).
+  std::vector<int> seen;
+  std::vector<Vector3d> blocked;
+  Vector3d direction = Vector3d::Zero();
+  for (const auto& rh : ctx.PartRays[part])
+  {
+    const ViewRay& ray = problem.Rays[rh.first];
+    bool clear = true;
+    for (int q = 0; q < n && clear; ++q)
+    {
+      if (q == part || state.Cuts[q].Removed)
+      {
+        continue;
+      }
+      std::vector<Vector3d> front;
+      double sp = 0.0;
+      FrontPoints(ray, q, rh.second->T, problem.Parameters.InteriorSamples, front, sp);
+      for (const Vector3d& f : front)
+      {
+        clear = clear && problem.Mappings[q].Contains(state.Cuts[q], f);
+      }
+    }
+    if (clear)
+    {
+      seen.push_back(rh.first);
+      direction += ray.Direction;
+    }
+    else
+    {
+      blocked.push_back(rh.second->Point);
+    }
+  }
+  if (seen.empty())
+  {
+    return PartCut{};
+  }
+  PartCut full;
+  full.Open = true;
+  if (blocked.empty())
+  {
+    return full; // nothing in front covers it: it may open all the way
+  }
+  std::vector<Vector3d> region;
+  double spacing = 0.0;
+  std::vector<Vector3d> seenFirst;
+  for (int r : seen)
+  {
+    FrontPoints(problem.Rays[r], part, Inf, problem.Parameters.InteriorSamples, region, spacing);
+    seenFirst.push_back(FirstHit(problem.Rays[r], part)->Point);
+  }
+  const PartCut enclosing = EnclosingCut(m, region, Vector3d::Zero());
+  const Vector3d inset = ctx.Inset[part];
+  auto holds = [&](const PartCut& c)
+  {
+    const PartCut grown = Offset(m, c, inset, +1.0);
+    for (const Vector3d& b : blocked)
+    {
+      if (m.Contains(grown, b))
+      {
+        return false;
+      }
+    }
+    return true;
+  };
+  if (m.IsTube())
+  {
+    // The wedge shrinks evenly (more at each try) until it clears what covers the part.
+    for (int iteration = 0; iteration < 20; ++iteration)
+    {
+      const PartCut cut = Offset(m, enclosing, inset * (1.0 + iteration), -1.0);
+      if (!cut.Open)
+      {
+        break;
+      }
+      if (holds(cut))
+      {
+        return cut;
+      }
+    }
+    return PartCut{};
+  }
+  // A box: the depth parameter (the frame axis most aligned with the rays) runs through the
+  // whole part. Across the screen (the other two parameters a, b) the cut is the rectangle
+  // holding the most seen crossings among those clear of every covered crossing's box of
+  // half-width the inset (so its grown copy holds none): on a G x G grid over the seen range,
+  // cells touching such a box are forbidden, and every row band's runs of allowed columns are
+  // tried (O(G^3), exact on the grid, conservative off it).
+  Vector3d centre = Vector3d::Zero();
+  for (const Vector3d& x : region)
+  {
+    centre += x;
+  }
+  centre /= static_cast<double>(region.size());
+  int depth = 2;
+  if (direction.norm() > 0)
+  {
+    const Vector3d d = direction.normalized();
+    const double eps = 1e-3 * m.AxisLengths().maxCoeff();
+    const Vector3d along = (m.ToParameters(centre + eps * d) - m.ToParameters(centre - eps * d))
+                             .cwiseAbs()
+                             .cwiseProduct(m.AxisLengths());
+    along.maxCoeff(&depth);
+  }
+  const int a = depth == 0 ? 1 : 0, b = depth == 2 ? 1 : 2;
+  auto bound = [](const PartCut& c, int k, int side)
+  {
+    const ParameterRange& r = c.Range;
+    return k == 0 ? (side ? r.U1 : r.U0) : k == 1 ? (side ? r.V1 : r.V0) : (side ? r.W1 : r.W0);
+  };
+  const double a0 = bound(enclosing, a, 0), a1 = bound(enclosing, a, 1);
+  const double b0 = bound(enclosing, b, 0), b1 = bound(enclosing, b, 1);
+  if (!(a1 > a0 && b1 > b0))
+  {
+    return PartCut{};
+  }
+  constexpr int G = 64;
+  const double da = (a1 - a0) / G, db = (b1 - b0) / G;
+  std::vector<int> forbidden(G * G, 0), weight(G * G, 0);
+  auto cellOf = [](double x, double x0, double dx)
+  { return static_cast<int>(std::floor((x - x0) / dx)); };
+  for (const Vector3d& x : seenFirst)
+  {
+    const Vector3d t = m.ToParameters(x);
+    const int i = std::clamp(cellOf(t[a], a0, da), 0, G - 1);
+    const int j = std::clamp(cellOf(t[b], b0, db), 0, G - 1);
+    ++weight[j * G + i];
+  }
+  for (const Vector3d& x : blocked)
+  {
+    const Vector3d t = m.ToParameters(x);
+    const int i0 = std::max(0, cellOf(t[a] - inset[a], a0, da));
+    const int i1 = std::min(G - 1, cellOf(t[a] + inset[a], a0, da));
+    const int j0 = std::max(0, cellOf(t[b] - inset[b], b0, db));
+    const int j1 = std::min(G - 1, cellOf(t[b] + inset[b], b0, db));
+    for (int j = j0; j <= j1; ++j)
+    {
+      for (int i = i0; i <= i1; ++i)
+      {
+        forbidden[j * G + i] = 1;
+      }
+    }
+  }
+  long bestWeight = 0;
+  int best[4] = { 0, 0, 0, 0 }; // i0, i1, j0, j1 (inclusive)
+  std::vector<int> colForbidden(G), colWeight(G);
+  for (int j0 = 0; j0 < G; ++j0)
+  {
+    std::fill(colForbidden.begin(), colForbidden.end(), 0);
+    std::fill(colWeight.begin(), colWeight.end(), 0);
+    for (int j1 = j0; j1 < G; ++j1)
+    {
+      for (int i = 0; i < G; ++i)
+      {
+        colForbidden[i] += forbidden[j1 * G + i];
+        colWeight[i] += weight[j1 * G + i];
+      }
+      long run = 0;
+      int start = 0;
+      for (int i = 0; i <= G; ++i)
+      {
+        if (i == G || colForbidden[i])
+        {
+          if (run > bestWeight)
+          {
+            bestWeight = run;
+            best[0] = start;
+            best[1] = i - 1;
+            best[2] = j0;
+            best[3] = j1;
+          }
+          run = 0;
+          start = i + 1;
+        }
+        else
+        {
+          run += colWeight[i];
+        }
+      }
+    }
+  }
+  if (bestWeight == 0)
+  {
+    return PartCut{};
+  }
+  PartCut cut = enclosing;
+  double* bounds[3] = { &cut.Range.U0, &cut.Range.V0, &cut.Range.W0 };
+  bounds[depth][0] = 0.0;
+  bounds[depth][1] = 1.0;
+  // Cell edges; a side on the seen range's edge keeps it (a box edge is not a cover).
+  const double tiny = 1e-9;
+  bounds[a][0] = best[0] == 0 ? a0 : a0 + best[0] * da + tiny;
+  bounds[a][1] = best[1] == G - 1 ? a1 : a0 + (best[1] + 1) * da - tiny;
+  bounds[b][0] = best[2] == 0 ? b0 : b0 + best[2] * db + tiny;
+  bounds[b][1] = best[3] == G - 1 ? b1 : b0 + (best[3] + 1) * db - tiny;
+  cut.Open =
+    cut.Range.U0 < cut.Range.U1 && cut.Range.V0 < cut.Range.V1 && cut.Range.W0 < cut.Range.W1;
+  return cut.Open && holds(cut) ? cut : PartCut{};
+}
+
+PartCut NarrowestCut(const InsetProblem& problem, const CutawayState& state, int part)
+{
+  const int n = static_cast<int>(problem.Mappings.size());
+  if (part < 0 || part >= n || static_cast<int>(state.Cuts.size()) != n ||
+    problem.Graph.NumberOfParts() != n || !problem.Mappings[part].IsCuttable())
+  {
+    return PartCut{};
+  }
+  Context ctx(problem);
+  std::vector<Vector3d> pts;
+  double spacing = 0.0;
+  for (int c : problem.Graph.Children(part))
+  {
+    if (state.Cuts[c].Open && !state.Cuts[c].Removed)
+    {
+      ctx.PointsBeforeOpening(state, part, c, pts, spacing);
+    }
+  }
+  if (pts.empty())
+  {
+    return PartCut{};
+  }
+  return EnclosingCut(problem.Mappings[part], pts, ctx.Margin(part, spacing));
+}
+
 std::vector<InsetViolation> CheckInsetConstraints(
   const InsetProblem& problem, const CutawayState& state, double tolerance)
 {

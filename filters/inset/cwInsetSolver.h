@@ -94,6 +94,25 @@ CWINSET_EXPORT AutomaticCutaway SolveAutomaticCutaway(const InsetProblem& proble
 CWINSET_EXPORT int PropagateInsets(
   const InsetProblem& problem, CutawayState& state, int part, const PartCut& cut);
 
+/// Section 7.1, "opens ... the cutting volume of the clicked structure as much as possible with
+/// respect to the inset constraints": the widest cut of part whose copy grown by part's inset
+/// amount holds none of part's crossings covered by a part in front of it (a part with points
+/// outside its cut there), so every edge into part keeps its inset. Nothing covering it: the
+/// whole range. A box cut runs through the whole part along the depth (the frame axis most
+/// aligned with the rays); across the screen it starts from the range enclosing part's region
+/// seen through the openings and, while a covered crossing is inside the grown copy, moves the
+/// side whose smallest move excludes one and keeps the most seen crossings (greedy: wide, not
+/// proven widest). A tube's wedge shrinks evenly by multiples of the inset instead. Closed when
+/// nothing of part is seen or its mapping cannot cut.
+CWINSET_EXPORT PartCut WidestCut(const InsetProblem& problem, const CutawayState& state, int part);
+
+/// Section 7.1, closing "as much as possible": the narrowest cut of part its cut children
+/// allow (the tightest range holding part's points in front of each child's opening grown by
+/// the child's inset amount, as the automatic cutaway closes a part); closed when no child is
+/// cut.
+CWINSET_EXPORT PartCut NarrowestCut(
+  const InsetProblem& problem, const CutawayState& state, int part);
+
 /// Violations of the inset constraints (none when all hold), in model units: for every edge
 /// Q -> P with P cut, the points of Q in front of P's cut grown by P's inset amount must lie
 /// inside Q's cut, so that P's cut sits inside Q's opening shifted inwards by P's inset amount

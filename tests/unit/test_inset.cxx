@@ -371,3 +371,69 @@ TEST(PartMapping, FittedTubeVolumeReachesEveryPointTheParametersCount)
   EXPECT_DOUBLE_EQ(snug.GetOuterRadiusScale(), 1.5);
 }
 } // namespace
+
+// Section 7.1, a click "opens or closes the cutting volume of the clicked structure as much as
+// possible with respect to the inset constraints".
+TEST(InsetSolver, WidestCutOpensToTheOpeningAboveLessTheInset)
+{
+  Scene s = NestedBoxes({ 4.0, 3.0, 2.0, 1.0 });
+  cw::CutawayState state;
+  state.Cuts.assign(4, cw::PartCut{});
+  // Nothing in front of the outer box: it may open all the way.
+  const cw::PartCut outer = cw::WidestCut(s.Problem, state, 0);
+  ASSERT_TRUE(outer.Open);
+  EXPECT_EQ(outer.Range.U0, 0.0);
+  EXPECT_EQ(outer.Range.U1, 1.0);
+  EXPECT_EQ(outer.Range.W0, 0.0);
+  // The outer box closed: the box inside it cannot open at all.
+  EXPECT_FALSE(cw::WidestCut(s.Problem, state, 1).Open);
+  // The outer box open over x, y in [-2, 2], through its depth.
+  cw::PartCut& o = state.Cuts[0];
+  o.Open = true;
+  o.Range.U0 = o.Range.V0 = 0.25;
+  o.Range.U1 = o.Range.V1 = 0.75;
+  const cw::PartCut c = cw::WidestCut(s.Problem, state, 1);
+  ASSERT_TRUE(c.Open);
+  const double inset = 0.05 * 6.0; // 5% of the inner box's largest extent
+  const auto x = OpeningX(s.Boxes[1], c);
+  const auto y = OpeningY(s.Boxes[1], c);
+  // Inside the opening above by the inset (up to the ray spacing, 0.05: the first covered ray
+  // is one spacing outside it), and no more than a grid cell (8/64) short of that.
+  const double h = 0.05, cell = 8.0 / 64.0;
+  EXPECT_GE(x.first, -2.0 + inset - h - 1e-9);
+  EXPECT_LE(x.second, 2.0 - inset + h + 1e-9);
+  EXPECT_LE(x.first, -2.0 + inset + cell);
+  EXPECT_GE(x.second, 2.0 - inset - cell);
+  EXPECT_GE(y.first, -2.0 + inset - h - 1e-9);
+  EXPECT_LE(y.first, -2.0 + inset + cell);
+  // Through the whole part along the view (w is the depth).
+  EXPECT_EQ(c.Range.W0, 0.0);
+  EXPECT_EQ(c.Range.W1, 1.0);
+  state.Cuts[1] = c;
+  EXPECT_TRUE(cw::CheckInsetConstraints(s.Problem, state).empty());
+}
+
+TEST(InsetSolver, NarrowestCutClosesToWhatTheCutChildrenNeed)
+{
+  Scene s = NestedBoxes({ 4.0, 3.0, 2.0, 1.0 });
+  cw::CutawayState state;
+  state.Cuts.assign(4, cw::PartCut{});
+  state.Cuts[0].Open = true; // the outer box fully open
+  // No cut child: it closes completely.
+  EXPECT_FALSE(cw::NarrowestCut(s.Problem, state, 0).Open);
+  // The box below open over x, y in [-1, 1]: the outer one must clear it by its inset.
+  cw::PartCut& b = state.Cuts[1];
+  b.Open = true;
+  b.Range.U0 = b.Range.V0 = 2.0 / 6.0;
+  b.Range.U1 = b.Range.V1 = 4.0 / 6.0;
+  const cw::PartCut c = cw::NarrowestCut(s.Problem, state, 0);
+  ASSERT_TRUE(c.Open);
+  const double inset = 0.05 * 6.0;
+  const auto x = OpeningX(s.Boxes[0], c);
+  EXPECT_LE(x.first, -1.0 - inset);
+  EXPECT_GE(x.second, 1.0 + inset);
+  EXPECT_GE(x.first, -1.0 - inset - 0.2); // margin 1.5 rays and a ray
+  EXPECT_LE(x.second, 1.0 + inset + 0.2);
+  state.Cuts[0] = c;
+  EXPECT_TRUE(cw::CheckInsetConstraints(s.Problem, state).empty());
+}
