@@ -12,6 +12,8 @@ add_library(cwstudio STATIC
   qCwStudioCutEditor.cxx
   qCwStudioExposer.cxx
   vtkCwStudioInteractorStyle.cxx
+  qCwStudioClickCuts.cxx
+  qCwStudioMappingEditor.cxx
   )
 set_target_properties(cwstudio PROPERTIES AUTOMOC ON)
 target_include_directories(cwstudio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

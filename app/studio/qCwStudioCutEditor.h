@@ -104,6 +104,7 @@ public:
     this->Problem = std::move(problem);
   }
   bool hasConstraints() const { return this->Problem != nullptr; }
+  const std::shared_ptr<const cw::InsetProblem>& constraints() const { return this->Problem; }
   /// Layer mode (section 7.1), needs the constraints: the layers above part (its ancestors in
   /// the occlusion graph) open — each cut grown to the tightest range holding its surface in
   /// front of part along the view rays, plus its inset amount — or, when they already clear

@@ -7,8 +7,10 @@
 #include "cwModelRenderer.h"
 #include "cwPipelineView.h"
 #include "cwRigRenderer.h"
+#include "qCwStudioClickCuts.h"
 #include "qCwStudioCutEditor.h"
 #include "qCwStudioExposer.h"
+#include "qCwStudioMappingEditor.h"
 #include "vtkCwIllustrationPass.h"
 #include "vtkCwStudioInteractorStyle.h"
 
@@ -199,6 +201,22 @@ qCwStudioWindow::qCwStudioWindow(QWidget* parent)
   this->RenderWindow->GetInteractor()->SetInteractorStyle(style);
   this->CutEditor = new qCwStudioCutEditor(this->Controller, this);
   this->Exposer = new qCwStudioExposer(this->Controller, this->CutEditor, this);
+  this->ClickCuts = new qCwStudioClickCuts(this->Controller, this->CutEditor, this);
+  connect(this->ClickCuts, &qCwStudioClickCuts::message, this,
+    [this](const QString& text) { this->statusBar()->showMessage(text, 8000); });
+  this->MappingEditor = new qCwStudioMappingEditor(
+    this->Controller, this->RenderWindow->GetInteractor(), this->Renderer, this);
+  connect(this->MappingEditor, &qCwStudioMappingEditor::message, this,
+    [this](const QString& text) { this->statusBar()->showMessage(text, 8000); });
+  connect(this, &qCwStudioWindow::partPicked, this->MappingEditor,
+    [this](int part)
+    {
+      QString why;
+      if (this->MappingEditor->isActive() && !this->MappingEditor->setPart(part, &why))
+      {
+        this->statusBar()->showMessage(why, 8000);
+      }
+    });
   vtkNew<vtkCallbackCommand> end;
   end->SetCallback(OnEndInteraction);
   end->SetClientData(this);
@@ -445,6 +463,19 @@ void qCwStudioWindow::buildActions()
   this->ShowMappings = add(view, "actionShowMappings", tr("Show &mappings"));
   this->ShowMappings->setCheckable(true);
   connect(this->ShowMappings, &QAction::toggled, this, &qCwStudioWindow::rebuildScene);
+  this->EditMapping = add(view, "actionEditMapping", tr("&Edit mapping"));
+  this->EditMapping->setCheckable(true);
+  this->EditMapping->setToolTip(tr("The selected part's box frame as a box widget: move, rotate "
+                                   "or scale it; the release edits the rig (one undo step)"));
+  connect(this->EditMapping, &QAction::toggled, this->MappingEditor,
+    [this](bool on)
+    {
+      if (QTreeWidgetItem* item = this->PartTree->currentItem(); item && on)
+      {
+        this->MappingEditor->setPart(item->data(0, PartIndexRole).toInt());
+      }
+      this->MappingEditor->setActive(on);
+    });
   connect(add(view, "actionResetCamera", tr("&Reset camera")), &QAction::triggered, this,
     [this, c]()
     {
@@ -515,7 +546,8 @@ void qCwStudioWindow::buildActions()
   this->LayerMode = add(view, "actionLayerMode", tr("La&yer mode"));
   this->LayerMode->setCheckable(true);
   this->LayerMode->setToolTip(tr("With the Cut tool and the inset constraints: a click on a part "
-                                 "opens the layers above it, a second click closes them"));
+                                 "opens the layers above it, a second click closes them; "
+                                 "Shift-click: the layers below it"));
   tools->addAction(this->LayerMode);
   tools->addWidget(new QLabel(tr(" Bevel "), tools));
   this->BevelSlider = new QSlider(Qt::Horizontal, tools);
@@ -1309,7 +1341,7 @@ void qCwStudioWindow::cutRelease(int, int, bool click)
     this->CutEditor->cancel();
     if (part >= 0)
     {
-      this->toggleCut(unsigned(part));
+      this->toggleCut(unsigned(part), this->RenderWindow->GetInteractor()->GetShiftKey() != 0);
     }
     return;
   }
@@ -1323,7 +1355,7 @@ void qCwStudioWindow::cutRelease(int, int, bool click)
   }
 }
 
-bool qCwStudioWindow::toggleCut(unsigned int part)
+bool qCwStudioWindow::toggleCut(unsigned int part, bool below)
 {
   if (this->LayerMode->isChecked())
   {
@@ -1333,7 +1365,12 @@ bool qCwStudioWindow::toggleCut(unsigned int part)
         tr("Layer mode needs the inset constraints of this view (View > Inset constraints)"), 8000);
       return false;
     }
-    return this->CutEditor->toggleLayersAbove(part);
+    return below ? this->ClickCuts->toggleLayersBelow(part)
+                 : this->CutEditor->toggleLayersAbove(part);
+  }
+  if (this->CutEditor->hasConstraints())
+  {
+    return this->ClickCuts->openOrClose(part); // as far as the inset constraints allow
   }
   const int step = this->CutEditor->stepOf(part);
   if (step < 0)

@@ -37,7 +37,9 @@ class QPushButton;
 class QTreeWidget;
 class QTreeWidgetItem;
 class QVTKOpenGLNativeWidget;
+class qCwStudioClickCuts;
 class qCwStudioCutEditor;
+class qCwStudioMappingEditor;
 class qCwStudioExposer;
 class vtkCwStudioInteractorStyle;
 
@@ -119,8 +121,14 @@ public:
   void cutMove(int x, int y);
   void cutRelease(int x, int y, bool click);
   /// Click on a part with the Cut tool: an open cut closes, a closed one opens (to the range
-  /// it had last in this session, else the whole range).
-  bool toggleCut(unsigned int part);
+  /// it had last in this session, else the whole range). With the inset constraints on: as far
+  /// as they allow (qCwStudioClickCuts). Layer mode: the layers above part, or below it
+  /// (below: Shift-click).
+  bool toggleCut(unsigned int part, bool below = false);
+  qCwStudioClickCuts* clickCuts() { return this->ClickCuts; }
+  /// View > Edit mapping: the selected part's box frame in a box widget (qCwStudioMappingEditor).
+  QAction* editMappingAction() { return this->EditMapping; }
+  qCwStudioMappingEditor* mappingEditor() { return this->MappingEditor; }
   /// Exposes the checked targets from the current view (the Expose button).
   bool exposeTargets();
 
@@ -189,6 +197,9 @@ private:
   std::array<int, 2> PressedAt{ { -1000, -1000 } };
   qCwStudioCutEditor* CutEditor = nullptr;
   qCwStudioExposer* Exposer = nullptr;
+  qCwStudioClickCuts* ClickCuts = nullptr;
+  qCwStudioMappingEditor* MappingEditor = nullptr;
+  QAction* EditMapping = nullptr;
   QAction* CutTool = nullptr;
   QAction* InsetConstraints = nullptr;
   QSlider* BevelSlider = nullptr;

@@ -59,3 +59,14 @@ gtest_discover_tests(test_studio_cuts DISCOVERY_TIMEOUT 60 TEST_FILTER "StudioCu
   PROPERTIES LABELS gui TIMEOUT 300)
 gtest_discover_tests(test_studio_cuts DISCOVERY_TIMEOUT 60 TEST_FILTER "StudioCutsAtlas.*"
   TEST_SUFFIX .shared PROPERTIES LABELS shared TIMEOUT 1500)
+# Clicks as far as the inset constraints allow, layer mode below, mappings edited by hand
+# (issue 7, sections 6 and 7.1). Label gui.
+add_executable(test_studio_author test_studio_author.cxx)
+target_link_libraries(test_studio_author PRIVATE cwstudio cwrigging Qt5::Test GTest::gtest)
+target_include_directories(test_studio_author PRIVATE ${CUTAWAY_TESTS_DIR}/common)
+target_compile_definitions(test_studio_author PRIVATE
+  CUTAWAY_RESOURCES="${PROJECT_SOURCE_DIR}/resources"
+  CUTAWAY_BINARY_DIR="${CMAKE_BINARY_DIR}"
+  CUTAWAY_SHARED_DATA="${CUTAWAY_SHARED_DATA}")
+vtk_module_autoinit(TARGETS test_studio_author MODULES ${VTK_LIBRARIES})
+gtest_discover_tests(test_studio_author DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui TIMEOUT 300)

@@ -1,0 +1,299 @@
+#include "qCwStudioClickCuts.h"
+
+#include "qCwStudioController.h"
+#include "qCwStudioCutEditor.h"
+
+#include <QVariantAnimation>
+
+#include <algorithm>
+
+namespace
+{
+
+bool SameCut(const cw::PartCut& a, const cw::PartCut& b)
+{
+  if (a.Open != b.Open || a.Removed != b.Removed)
+  {
+    return false;
+  }
+  const cw::ParameterRange &r = a.Range, &s = b.Range;
+  return !a.Open ||
+    (r.U0 == s.U0 && r.U1 == s.U1 && r.V0 == s.V0 && r.V1 == s.V1 && r.W0 == s.W0 && r.W1 == s.W1 &&
+      a.Phase == b.Phase);
+}
+
+} // namespace
+
+qCwStudioClickCuts::qCwStudioClickCuts(
+  qCwStudioController* controller, qCwStudioCutEditor* editor, QObject* parent)
+  : QObject(parent)
+  , Controller(controller)
+  , Editor(editor)
+{
+}
+
+cw::CutawayState qCwStudioClickCuts::state() const
+{
+  cw::CutawayState s;
+  for (unsigned int i = 0; i < this->Controller->partCount(); ++i)
+  {
+    s.Cuts.push_back(this->Editor->cutOf(i));
+    s.Cuts.back().Removed = !this->Controller->isPartVisible(i);
+  }
+  return s;
+}
+
+std::map<unsigned int, cw::PartCut> qCwStudioClickCuts::openOrCloseCuts(
+  unsigned int part, QString* why) const
+{
+  std::map<unsigned int, cw::PartCut> out;
+  auto fail = [&out, why](const QString& text)
+  {
+    if (why)
+    {
+      *why = text;
+    }
+    return out;
+  };
+  const unsigned int n = this->Controller->partCount();
+  const auto problemPtr = this->Editor->constraints();
+  if (!problemPtr || problemPtr->Mappings.size() != n || part >= n)
+  {
+    return fail(tr("Opening a cut as far as the constraints allow needs the inset constraints "
+                   "of this view (View > Inset constraints)"));
+  }
+  const QString name = this->Controller->partName(part);
+  if (!problemPtr->Mappings[part].IsCuttable())
+  {
+    return fail(tr("%1 cannot be cut (no mapping, or a degenerate one)").arg(name));
+  }
+  const cw::CutawayState before = this->state();
+  const cw::PartCut& now = before.Cuts[part];
+  const cw::PartCut target = now.Open ? cw::NarrowestCut(*problemPtr, before, int(part))
+                                      : cw::WidestCut(*problemPtr, before, int(part));
+  if (!now.Open && !target.Open)
+  {
+    return fail(tr("%1: nothing of it is seen through the parts in front of it; open them "
+                   "first (or use layer mode)")
+                  .arg(name));
+  }
+  if (SameCut(now, target))
+  {
+    return fail(tr("%1 is kept open by the cuts below it").arg(name));
+  }
+  cw::CutawayState after = before;
+  cw::PropagateInsets(*problemPtr, after, int(part), target);
+  for (unsigned int i = 0; i < n; ++i)
+  {
+    if (!after.Cuts[i].Removed && !before.Cuts[i].Removed && problemPtr->Mappings[i].IsCuttable() &&
+      !SameCut(before.Cuts[i], after.Cuts[i]))
+    {
+      out[i] = after.Cuts[i];
+    }
+  }
+  return out;
+}
+
+std::map<unsigned int, cw::PartCut> qCwStudioClickCuts::layersBelowCuts(
+  unsigned int part, QString* why) const
+{
+  std::map<unsigned int, cw::PartCut> out;
+  auto fail = [&out, why](const QString& text)
+  {
+    if (why)
+    {
+      *why = text;
+    }
+    return out;
+  };
+  const unsigned int n = this->Controller->partCount();
+  const auto problemPtr = this->Editor->constraints();
+  if (!problemPtr || problemPtr->Mappings.size() != n || part >= n ||
+    problemPtr->Graph.NumberOfParts() != int(n))
+  {
+    return fail(tr("Layer mode needs the inset constraints of this view (View > Inset "
+                   "constraints)"));
+  }
+  const cw::InsetProblem& problem = *problemPtr;
+  cw::CutawayState s = this->state();
+  std::vector<int> below;
+  for (int d : problem.Graph.Descendants(int(part)))
+  {
+    if (!s.Cuts[size_t(d)].Removed && problem.Mappings[size_t(d)].IsCuttable())
+    {
+      below.push_back(d);
+    }
+  }
+  const QString name = this->Controller->partName(part);
+  if (below.empty())
+  {
+    return fail(tr("Nothing lies below %1 in the occlusion graph of this view").arg(name));
+  }
+  const bool anyOpen =
+    std::any_of(below.begin(), below.end(), [&s](int d) { return s.Cuts[size_t(d)].Open; });
+  if (anyOpen)
+  {
+    for (int d : below)
+    {
+      if (s.Cuts[size_t(d)].Open)
+      {
+        out[unsigned(d)] = cw::PartCut{};
+      }
+    }
+    return out;
+  }
+  // Top down (by occlusion layer, then index): each opens inside the openings above it.
+  std::stable_sort(below.begin(), below.end(),
+    [&problem](int a, int b)
+    { return problem.Graph.Layer[size_t(a)] < problem.Graph.Layer[size_t(b)]; });
+  for (int d : below)
+  {
+    const cw::PartCut cut = cw::WidestCut(problem, s, d);
+    if (cut.Open)
+    {
+      s.Cuts[size_t(d)] = cut;
+      out[unsigned(d)] = cut;
+    }
+  }
+  if (out.empty())
+  {
+    return fail(
+      tr("Nothing below %1 is seen through the cuts in front of it; open %1 first").arg(name));
+  }
+  return out;
+}
+
+bool qCwStudioClickCuts::openOrClose(unsigned int part)
+{
+  QString why;
+  const bool opening = !this->Editor->cutOf(part).Open;
+  const auto cuts = this->openOrCloseCuts(part, &why);
+  if (cuts.empty())
+  {
+    emit this->message(why);
+    return false;
+  }
+  const QString name = this->Controller->partName(part);
+  return this->start(opening ? tr("Open cut of %1 as far as the constraints allow").arg(name)
+                             : tr("Close cut of %1 as far as the constraints allow").arg(name),
+    cuts);
+}
+
+bool qCwStudioClickCuts::toggleLayersBelow(unsigned int part)
+{
+  QString why;
+  const auto cuts = this->layersBelowCuts(part, &why);
+  if (cuts.empty())
+  {
+    emit this->message(why);
+    return false;
+  }
+  const bool opening =
+    std::any_of(cuts.begin(), cuts.end(), [](const auto& c) { return c.second.Open; });
+  const QString name = this->Controller->partName(part);
+  return this->start(
+    opening ? tr("Open the layers below %1").arg(name) : tr("Close the layers below %1").arg(name),
+    cuts);
+}
+
+bool qCwStudioClickCuts::start(const QString& text, const std::map<unsigned int, cw::PartCut>& cuts)
+{
+  if (this->Animating)
+  {
+    // A click during the previous animation: that one lands first.
+    this->Animation->stop();
+    this->Animating = false;
+    this->apply();
+  }
+  this->Text = text;
+  this->To = cuts;
+  this->From.clear();
+  for (const auto& [i, cut] : cuts)
+  {
+    this->From[i] = this->Editor->cutOf(i);
+  }
+  if (this->AnimationMs <= 0)
+  {
+    return this->apply();
+  }
+  if (!this->Animation)
+  {
+    this->Animation = new QVariantAnimation(this);
+    this->Animation->setStartValue(0.0);
+    this->Animation->setEndValue(1.0);
+    this->Animation->setEasingCurve(QEasingCurve::InOutQuad);
+    connect(this->Animation, &QVariantAnimation::valueChanged, this,
+      [this](const QVariant& v)
+      {
+        if (this->Animating)
+        {
+          this->frame(v.toDouble());
+        }
+      });
+    connect(this->Animation, &QVariantAnimation::finished, this,
+      [this]()
+      {
+        if (this->Animating)
+        {
+          this->Animating = false;
+          this->apply();
+        }
+      });
+  }
+  this->Animation->setDuration(this->AnimationMs);
+  this->Animating = true;
+  this->Animation->start();
+  return true;
+}
+
+void qCwStudioClickCuts::frame(double t)
+{
+  std::vector<std::pair<unsigned int, cw::PartCut>> cuts;
+  for (const auto& [i, to] : this->To)
+  {
+    cuts.emplace_back(i, cw::InterpolateCut(this->From[i], to, t));
+  }
+  if (auto preview = this->Editor->previewModel(cuts, false))
+  {
+    this->Controller->showPreview(preview);
+  }
+}
+
+bool qCwStudioClickCuts::apply()
+{
+  qCwStudioDocument doc = this->Controller->document();
+  for (const auto& [i, cut] : this->To)
+  {
+    const int step = this->Editor->stepOf(i);
+    if (step >= 0)
+    {
+      qCwStudioCutEditor::writeCut(doc.Pipeline.Steps[size_t(step)], cut, true);
+    }
+    else if (cut.Open)
+    {
+      cw::PipelineStep added;
+      added.Type = "cut";
+      added.Parts = { this->Controller->partName(i).toStdString() };
+      qCwStudioCutEditor::writeCut(added, cut, true);
+      doc.Pipeline.Steps.push_back(added);
+    }
+  }
+  this->To.clear();
+  this->From.clear();
+  bool ok = false;
+  if (doc.Pipeline.Steps == this->Controller->pipeline().Steps)
+  {
+    this->Controller->endPreview();
+  }
+  else
+  {
+    ok = this->Controller->commitDocument(this->Text, doc);
+    if (!ok)
+    {
+      this->Controller->endPreview();
+    }
+  }
+  emit this->message(ok ? this->Text : tr("%1: nothing changed").arg(this->Text));
+  emit this->finished(ok);
+  return ok;
+}

@@ -1,0 +1,699 @@
+// GUI tests of the studio's remaining authoring and manipulation features (issue 7; Li et al.
+// 2007, sections 6 and 7.1): a Cut-tool click opening or closing a cut as far as the inset
+// constraints allow, layer mode below the clicked part (Shift-click), and editing mappings by
+// hand (qCwStudioMappingEditor). The real main window under the private Xvfb, synthesized
+// mouse events on the VTK widget, no sleeps; the expected cuts are the inset solver's answer
+// (cw::WidestCut, cw::NarrowestCut, cw::PropagateInsets) on the same view's problem.
+// Screenshots go to build/test-output/gui/.
+#include "cwCamera.h"
+#include "cwDisplay.h"
+#include "cwIllustrationRenderer.h"
+#include "cwInsetSolver.h"
+#include "cwModelReader.h"
+#include "cwModelRenderer.h"
+#include "cwRig.h"
+#include "cwRigModel.h"
+#include "cwTestUtil.h"
+#include "qCwStudioClickCuts.h"
+#include "qCwStudioCutEditor.h"
+#include "qCwStudioExposer.h"
+#include "qCwStudioMappingEditor.h"
+#include "qCwStudioWindow.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QSurfaceFormat>
+#include <QTest>
+#include <QTreeWidget>
+#include <QUndoStack>
+
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkBoxRepresentation.h>
+#include <vtkBoxWidget2.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkTransform.h>
+#include <vtkTriangle.h>
+
+#include <filesystem>
+#include <map>
+#include <unistd.h>
+
+namespace
+{
+
+const std::string Knee = std::string(CUTAWAY_RESOURCES) + "/knee-sample/knee-sample.mrml";
+const std::string OutputDir = std::string(CUTAWAY_BINARY_DIR) + "/test-output/gui";
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool Sanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool Sanitized = true;
+#else
+constexpr bool Sanitized = false;
+#endif
+#else
+constexpr bool Sanitized = false;
+#endif
+
+void Screenshot(QWidget* w, const std::string& name)
+{
+  std::filesystem::create_directories(OutputDir);
+  QCoreApplication::processEvents();
+  EXPECT_TRUE(w->grab().save(QString::fromStdString(OutputDir + "/" + name + ".png")));
+}
+
+long DifferentPixels(vtkImageData* a, vtkImageData* b)
+{
+  int da[3], db[3];
+  a->GetDimensions(da);
+  b->GetDimensions(db);
+  if (da[0] != db[0] || da[1] != db[1])
+  {
+    return -1;
+  }
+  const auto* pa = static_cast<unsigned char*>(a->GetScalarPointer());
+  const auto* pb = static_cast<unsigned char*>(b->GetScalarPointer());
+  long n = 0;
+  for (long i = 0; i < long(da[0]) * da[1] * 3; i += 3)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      if (std::abs(int(pa[i + k]) - int(pb[i + k])) > 30)
+      {
+        ++n;
+        break;
+      }
+    }
+  }
+  return n;
+}
+
+bool SameCut(const cw::PartCut& a, const cw::PartCut& b, double tol = 1e-12)
+{
+  if (a.Open != b.Open)
+  {
+    return false;
+  }
+  if (!a.Open)
+  {
+    return true;
+  }
+  const cw::ParameterRange &r = a.Range, &s = b.Range;
+  return std::abs(r.U0 - s.U0) <= tol && std::abs(r.U1 - s.U1) <= tol &&
+    std::abs(r.V0 - s.V0) <= tol && std::abs(r.V1 - s.V1) <= tol && std::abs(r.W0 - s.W0) <= tol &&
+    std::abs(r.W1 - s.W1) <= tol && std::abs(a.Phase - b.Phase) <= tol;
+}
+
+class StudioAuthor : public ::testing::Test
+{
+protected:
+  static void SetUpTestSuite()
+  {
+    std::filesystem::create_directories(OutputDir);
+    RigFile = OutputDir + "/knee-sample-author.rig.json";
+    cw::WriteRig(cw::RigModel(cw::ReadModel(Knee), Knee), RigFile);
+  }
+
+  void SetUp() override
+  {
+    this->Window = std::make_unique<qCwStudioWindow>();
+    this->Window->resize(1000, 700);
+    this->Window->show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(this->Window.get()));
+    QApplication::setActiveWindow(this->Window.get());
+    ASSERT_TRUE(this->Window->openFile(QString::fromStdString(Knee)));
+    ASSERT_TRUE(this->Window->openFile(QString::fromStdString(RigFile)));
+    this->Window->clickCuts()->AnimationMs = 0;
+    QCoreApplication::processEvents();
+  }
+
+  void TearDown() override
+  {
+    this->Window->close();
+    this->Window.reset();
+    QCoreApplication::processEvents();
+  }
+
+  qCwStudioController* C() { return this->Window->controller(); }
+
+  /// The anterolateral view with the inset constraints computed for it.
+  std::shared_ptr<const cw::InsetProblem> Constraints()
+  {
+    this->C()->moveCamera(
+      cw::ReadCamera(std::string(CUTAWAY_RESOURCES) + "/knee-sample/anterolateral.camera.json"));
+    QSignalSpy ready(this->Window->exposer(), &qCwStudioExposer::constraintsReady);
+    this->Window->insetConstraintsAction()->setChecked(true);
+    EXPECT_TRUE(ready.wait(120000));
+    EXPECT_TRUE(!ready.empty() && ready.takeFirst().at(0).toBool())
+      << this->C()->lastError().toStdString();
+    this->Window->cutToolAction()->setChecked(true);
+    return this->Window->exposer()->constraints();
+  }
+
+  /// Pixels of every drawn part (source indices) in an ID render of the view, every 2nd pixel.
+  std::map<int, std::vector<std::pair<int, int>>> DrawnPixels()
+  {
+    const int* size = this->Window->renderWindow()->GetSize();
+    cw::RenderOptions o;
+    o.Width = size[0];
+    o.Height = size[1];
+    o.Camera = this->C()->camera();
+    const cw::PartIdImage ids = cw::RenderPartIds(this->C()->shownModel(), o);
+    std::map<int, std::vector<std::pair<int, int>>> pixels;
+    for (int y = 0; y < ids.Height; y += 2)
+    {
+      for (int x = 0; x < ids.Width; x += 2)
+      {
+        const int id = ids.At(x, y);
+        if (id >= 0)
+        {
+          const int part =
+            cw::FindPart(this->C()->sourceModel(), cw::GetPartName(this->C()->shownModel(), id));
+          pixels[part].emplace_back(x, y);
+        }
+      }
+    }
+    return pixels;
+  }
+
+  cw::CutawayState State()
+  {
+    cw::CutawayState s;
+    for (unsigned int i = 0; i < this->C()->partCount(); ++i)
+    {
+      s.Cuts.push_back(this->Window->cutEditor()->cutOf(i));
+      s.Cuts.back().Removed = !this->C()->isPartVisible(i);
+    }
+    return s;
+  }
+
+  double WorstViolation(const cw::InsetProblem& problem)
+  {
+    double worst = 0;
+    for (const cw::InsetViolation& v : cw::CheckInsetConstraints(problem, this->State(), 1e-6))
+    {
+      worst = std::max(worst, v.Amount);
+    }
+    return worst;
+  }
+
+  /// A click (press and release, no move) at the VTK pixel (x, y).
+  void Click(int x, int y, Qt::KeyboardModifiers mods = Qt::NoModifier)
+  {
+    const qreal dpr = this->Window->view()->devicePixelRatioF();
+    const int h = this->Window->renderWindow()->GetSize()[1];
+    QTest::mouseClick(
+      this->Window->view(), Qt::LeftButton, mods, QPoint(int(x / dpr), int((h - 1 - y) / dpr)));
+    QCoreApplication::processEvents();
+  }
+
+  static std::string RigFile;
+  std::unique_ptr<qCwStudioWindow> Window;
+};
+
+std::string StudioAuthor::RigFile;
+
+} // namespace
+
+TEST_F(StudioAuthor, ClickOpensAndClosesACutAsFarAsTheInsetConstraintsAllow)
+{
+  if (Sanitized)
+  {
+    GTEST_SKIP() << "the occlusion graph and rays unoptimized take minutes under ASan";
+  }
+  const auto problem = this->Constraints();
+  ASSERT_TRUE(problem);
+  // The drawn part with a mapping and a part in front of it that has the most pixels.
+  auto pixels = this->DrawnPixels();
+  int part = -1;
+  for (const auto& [p, px] : pixels)
+  {
+    if (!problem->Graph.Parents(p).empty() && problem->Mappings[size_t(p)].IsCuttable() &&
+      (part < 0 || px.size() > pixels[part].size()))
+    {
+      part = p;
+    }
+  }
+  ASSERT_GE(part, 0);
+  const auto [x, y] = pixels[part][pixels[part].size() / 2];
+  const cw::Pipeline original = this->C()->pipeline();
+  const auto image = this->Window->grabView();
+  const double violationBefore = this->WorstViolation(*problem);
+
+  // Open: the solver's widest cut for this state, then propagated up and down.
+  const cw::CutawayState before = this->State();
+  ASSERT_FALSE(before.Cuts[size_t(part)].Open);
+  const cw::PartCut widest = cw::WidestCut(*problem, before, part);
+  ASSERT_TRUE(widest.Open);
+  cw::CutawayState expected = before;
+  cw::PropagateInsets(*problem, expected, part, widest);
+  const int undo = this->C()->undoStack()->count();
+  this->Click(x, y);
+  ASSERT_EQ(this->C()->undoStack()->count(), undo + 1) << this->C()->partName(part).toStdString();
+  const cw::CutawayState opened = this->State();
+  for (unsigned int i = 0; i < this->C()->partCount(); ++i)
+  {
+    EXPECT_TRUE(SameCut(opened.Cuts[i], expected.Cuts[i])) << this->C()->partName(i).toStdString();
+  }
+  // Inside the openings in front of it: no inset broken, and the picture changed.
+  EXPECT_LE(this->WorstViolation(*problem), violationBefore + 1e-6);
+  EXPECT_GT(DifferentPixels(image, this->Window->grabView()), 200);
+  Screenshot(this->Window.get(), "40-click-open-as-far-as-constraints-allow");
+
+  // Close (a click where it is still drawn): nothing below it is cut, so it closes
+  // completely: the first picture again.
+  EXPECT_FALSE(cw::NarrowestCut(*problem, opened, part).Open);
+  pixels = this->DrawnPixels();
+  ASSERT_FALSE(pixels[part].empty());
+  const auto [x2, y2] = pixels[part][pixels[part].size() / 2];
+  this->Click(x2, y2);
+  ASSERT_EQ(this->C()->undoStack()->count(), undo + 2);
+  EXPECT_FALSE(this->Window->cutEditor()->cutOf(unsigned(part)).Open);
+  EXPECT_EQ(DifferentPixels(image, this->Window->grabView()), 0);
+
+  // Undo twice: the document as it was.
+  this->C()->undoStack()->undo();
+  EXPECT_TRUE(SameCut(this->Window->cutEditor()->cutOf(unsigned(part)), widest));
+  this->C()->undoStack()->undo();
+  EXPECT_TRUE(this->C()->pipeline().Steps == original.Steps);
+}
+
+TEST_F(StudioAuthor, ClickClosesACutOnlyAsFarAsTheCutsBelowItAllow)
+{
+  if (Sanitized)
+  {
+    GTEST_SKIP() << "the occlusion graph and rays unoptimized take minutes under ASan";
+  }
+  const auto problem = this->Constraints();
+  ASSERT_TRUE(problem);
+  // A part P with a child C that is seen once P opens as far as it can.
+  const unsigned int n = this->C()->partCount();
+  auto pixels = this->DrawnPixels();
+  int part = -1, child = -1;
+  cw::CutawayState state = this->State();
+  for (const auto& [p, px] : pixels)
+  {
+    if (px.size() < 200 || !problem->Mappings[size_t(p)].IsCuttable())
+    {
+      continue;
+    }
+    cw::CutawayState s = state;
+    const cw::PartCut w = cw::WidestCut(*problem, s, p);
+    if (!w.Open)
+    {
+      continue;
+    }
+    cw::PropagateInsets(*problem, s, p, w);
+    for (int c : problem->Graph.Children(p))
+    {
+      if (cw::WidestCut(*problem, s, c).Open && problem->Mappings[size_t(c)].IsCuttable())
+      {
+        part = p;
+        child = c;
+        break;
+      }
+    }
+    if (part >= 0)
+    {
+      break;
+    }
+  }
+  ASSERT_GE(child, 0);
+  // Open P and C by hand (the solver's cuts), as two edits.
+  qCwStudioClickCuts* clicks = this->Window->clickCuts();
+  ASSERT_TRUE(clicks->openOrClose(unsigned(part)));
+  ASSERT_TRUE(clicks->openOrClose(unsigned(child)));
+  const cw::CutawayState open = this->State();
+  ASSERT_TRUE(open.Cuts[size_t(child)].Open);
+  // Clicking P (where it is drawn) closes it to the narrowest cut that still clears C's opening.
+  const cw::PartCut narrowest = cw::NarrowestCut(*problem, open, part);
+  ASSERT_TRUE(narrowest.Open);
+  cw::CutawayState expected = open;
+  cw::PropagateInsets(*problem, expected, part, narrowest);
+  pixels = this->DrawnPixels();
+  ASSERT_FALSE(pixels[part].empty());
+  const auto [x, y] = pixels[part][pixels[part].size() / 2];
+  const int undo = this->C()->undoStack()->count();
+  this->Click(x, y);
+  ASSERT_EQ(this->C()->undoStack()->count(), undo + 1);
+  const cw::CutawayState closed = this->State();
+  for (unsigned int i = 0; i < n; ++i)
+  {
+    EXPECT_TRUE(SameCut(closed.Cuts[i], expected.Cuts[i])) << this->C()->partName(i).toStdString();
+  }
+  EXPECT_TRUE(closed.Cuts[size_t(part)].Open) << "kept open by its cut child";
+  EXPECT_TRUE(closed.Cuts[size_t(child)].Open);
+  EXPECT_TRUE(cw::CheckInsetConstraints(*problem, closed, 1e-6).empty());
+  // A second click changes nothing: it is as closed as C allows.
+  this->Click(x, y);
+  EXPECT_EQ(this->C()->undoStack()->count(), undo + 1);
+  Screenshot(this->Window.get(), "41-click-close-kept-open-by-child");
+}
+
+TEST_F(StudioAuthor, ShiftClickInLayerModeOpensAndClosesTheLayersBelow)
+{
+  if (Sanitized)
+  {
+    GTEST_SKIP() << "the occlusion graph and rays unoptimized take minutes under ASan";
+  }
+  const auto problem = this->Constraints();
+  ASSERT_TRUE(problem);
+  const unsigned int n = this->C()->partCount();
+  // The part with the most parts below it that open once it is open itself.
+  auto pixels = this->DrawnPixels();
+  qCwStudioClickCuts* clicks = this->Window->clickCuts();
+  int part = -1;
+  std::map<unsigned int, cw::PartCut> expectedBelow;
+  for (const auto& [p, px] : pixels)
+  {
+    if (px.size() < 200 || !problem->Mappings[size_t(p)].IsCuttable() ||
+      problem->Graph.Parents(p).empty())
+    {
+      continue;
+    }
+    cw::CutawayState s = this->State();
+    const cw::PartCut w = cw::WidestCut(*problem, s, p);
+    if (!w.Open)
+    {
+      continue;
+    }
+    cw::PropagateInsets(*problem, s, p, w);
+    // The solver's answer for the layers below: top down, each as wide as it can.
+    std::vector<int> below = problem->Graph.Descendants(p);
+    std::stable_sort(below.begin(), below.end(),
+      [&](int a, int b)
+      { return problem->Graph.Layer[size_t(a)] < problem->Graph.Layer[size_t(b)]; });
+    std::map<unsigned int, cw::PartCut> opened;
+    for (int d : below)
+    {
+      if (!s.Cuts[size_t(d)].Removed && problem->Mappings[size_t(d)].IsCuttable())
+      {
+        const cw::PartCut c = cw::WidestCut(*problem, s, d);
+        if (c.Open)
+        {
+          s.Cuts[size_t(d)] = c;
+          opened[unsigned(d)] = c;
+        }
+      }
+    }
+    if (opened.size() > expectedBelow.size())
+    {
+      part = p;
+      expectedBelow = opened;
+    }
+  }
+  ASSERT_GE(part, 0);
+  ASSERT_FALSE(expectedBelow.empty());
+  ASSERT_TRUE(clicks->openOrClose(unsigned(part)));
+  const cw::CutawayState before = this->State();
+  const cw::Pipeline pipeline = this->C()->pipeline();
+  const auto image = this->Window->grabView();
+  pixels = this->DrawnPixels();
+  ASSERT_FALSE(pixels[part].empty());
+  const auto [x, y] = pixels[part][pixels[part].size() / 2];
+  this->Window->layerModeAction()->setChecked(true);
+  const int undo = this->C()->undoStack()->count();
+  this->Click(x, y, Qt::ShiftModifier);
+  ASSERT_EQ(this->C()->undoStack()->count(), undo + 1);
+  const cw::CutawayState after = this->State();
+  const std::vector<int> desc = problem->Graph.Descendants(part);
+  for (unsigned int i = 0; i < n; ++i)
+  {
+    const auto e = expectedBelow.find(i);
+    if (e != expectedBelow.end())
+    {
+      EXPECT_TRUE(SameCut(after.Cuts[i], e->second)) << this->C()->partName(i).toStdString();
+    }
+    else
+    {
+      // Only the parts below changed: the clicked part and the rest are as they were.
+      EXPECT_TRUE(SameCut(after.Cuts[i], before.Cuts[i])) << this->C()->partName(i).toStdString();
+    }
+  }
+  EXPECT_GT(DifferentPixels(image, this->Window->grabView()), 0);
+  Screenshot(this->Window.get(), "42-layers-below-opened");
+  // Undo: exactly the pipeline before; redo and Shift-click again: they all close.
+  this->C()->undoStack()->undo();
+  EXPECT_TRUE(this->C()->pipeline().Steps == pipeline.Steps);
+  EXPECT_EQ(DifferentPixels(image, this->Window->grabView()), 0);
+  this->C()->undoStack()->redo();
+  this->Click(x, y, Qt::ShiftModifier);
+  ASSERT_EQ(this->C()->undoStack()->count(), undo + 2);
+  for (int d : desc)
+  {
+    EXPECT_FALSE(this->Window->cutEditor()->cutOf(unsigned(d)).Open) << d;
+  }
+  EXPECT_TRUE(this->Window->cutEditor()->cutOf(unsigned(part)).Open);
+  EXPECT_EQ(DifferentPixels(image, this->Window->grabView()), 0);
+  this->C()->undoStack()->undo();
+  this->C()->undoStack()->undo();
+  EXPECT_TRUE(this->C()->pipeline().Steps == pipeline.Steps);
+}
+
+TEST_F(StudioAuthor, TheClickAnimatesThenCommitsOneStep)
+{
+  if (Sanitized)
+  {
+    GTEST_SKIP() << "the occlusion graph and rays unoptimized take minutes under ASan";
+  }
+  const auto problem = this->Constraints();
+  ASSERT_TRUE(problem);
+  auto pixels = this->DrawnPixels();
+  int part = -1;
+  for (const auto& [p, px] : pixels)
+  {
+    if (!problem->Graph.Parents(p).empty() && problem->Mappings[size_t(p)].IsCuttable() &&
+      (part < 0 || px.size() > pixels[part].size()))
+    {
+      part = p;
+    }
+  }
+  ASSERT_GE(part, 0);
+  qCwStudioClickCuts* clicks = this->Window->clickCuts();
+  clicks->AnimationMs = 150;
+  QSignalSpy done(clicks, &qCwStudioClickCuts::finished);
+  const int undo = this->C()->undoStack()->count();
+  const auto [x, y] = pixels[part][pixels[part].size() / 2];
+  this->Click(x, y);
+  EXPECT_TRUE(clicks->isAnimating());
+  EXPECT_EQ(this->C()->undoStack()->count(), undo); // not yet: the animation first
+  ASSERT_TRUE(done.wait(10000));
+  EXPECT_TRUE(done.takeFirst().at(0).toBool());
+  EXPECT_EQ(this->C()->undoStack()->count(), undo + 1);
+  EXPECT_TRUE(this->Window->cutEditor()->cutOf(unsigned(part)).Open);
+  EXPECT_FALSE(this->C()->isPreviewing());
+}
+
+// Section 6: the author edits a mapping by hand. A drag of the box widget's centre handle moves
+// the tibia's frame by the mouse's move at the handle's depth (one undo step, re-cut); undo gives
+// the rig JSON back exactly; a saved and reloaded rig keeps the edit.
+TEST_F(StudioAuthor, DraggingTheFrameWidgetMovesTheBoxMappingUndoAndSaveKeepIt)
+{
+  const unsigned int tibia = 15;
+  const std::string name = this->C()->partName(tibia).toStdString();
+  ASSERT_EQ(name, "Model_96_tibia");
+  auto frameOf = [this, &name]()
+  {
+    for (const cw::RigPart& p : this->C()->rig()->Parts)
+    {
+      if (p.Name == name)
+      {
+        return p.Frame;
+      }
+    }
+    ADD_FAILURE() << "no " << name;
+    return cw::RigBoxFrame{};
+  };
+  // The tibia alone, an oblique view (along an axis a face handle would hide the centre one).
+  for (unsigned int i = 0; i < this->C()->partCount(); ++i)
+  {
+    if (i != tibia)
+    {
+      this->C()->setPartVisible(i, false);
+    }
+  }
+  {
+    // One edit (one exact cut): the tibia cut over u 0.3..0.7, v 0..0.5, through w.
+    qCwStudioDocument doc = this->C()->document();
+    cw::PipelineStep step;
+    step.Type = "cut";
+    step.Parts = { name };
+    cw::PartCut cut;
+    cut.Open = true;
+    cut.Range.U0 = 0.3;
+    cut.Range.U1 = 0.7;
+    cut.Range.V1 = 0.5;
+    qCwStudioCutEditor::writeCut(step, cut, false);
+    doc.Pipeline.Steps.push_back(step);
+    ASSERT_TRUE(this->C()->commitDocument("cut the tibia", doc));
+  }
+  const cw::RigBoxFrame before = frameOf();
+  Eigen::Vector3d centre(before.Origin[0], before.Origin[1], before.Origin[2]);
+  double size = 0;
+  for (int k = 0; k < 3; ++k)
+  {
+    const Eigen::Vector3d a(before.Axes[k][0], before.Axes[k][1], before.Axes[k][2]);
+    centre += 0.5 * (before.ExtentMin[k] + before.ExtentMax[k]) * a;
+    size = std::max(size, before.ExtentMax[k] - before.ExtentMin[k]);
+  }
+  cw::CameraParameters cam;
+  const Eigen::Vector3d eye = centre + 2.2 * size * Eigen::Vector3d(0.45, 0.35, 0.82).normalized();
+  cam.Position = { { eye[0], eye[1], eye[2] } };
+  cam.FocalPoint = { { centre[0], centre[1], centre[2] } };
+  cam.ViewUp = { { 0, 0, 1 } };
+  this->C()->moveCamera(cam);
+  QCoreApplication::processEvents();
+  const std::string rigBefore = cw::RigToJson(*this->C()->rig());
+  auto cutSurface = [this, tibia]()
+  {
+    // The cut faces' area: it moves with the mapping.
+    vtkPolyData* mesh = cw::GetPartMesh(this->C()->processedModel(), tibia);
+    vtkDataArray* marks = mesh->GetCellData()->GetArray("cut_surface");
+    double area = 0;
+    for (vtkIdType c = 0; marks && c < mesh->GetNumberOfCells(); ++c)
+    {
+      if (marks->GetTuple1(c) != 0)
+      {
+        vtkCell* cell = mesh->GetCell(c);
+        double p[3][3];
+        for (int k = 0; k < 3; ++k)
+        {
+          mesh->GetPoint(cell->GetPointId(k), p[k]);
+        }
+        area += vtkTriangle::TriangleArea(p[0], p[1], p[2]);
+      }
+    }
+    return area;
+  };
+  const double cutBefore = cutSurface();
+  ASSERT_GT(cutBefore, 0.0);
+
+  this->Window->partItem(tibia)->setSelected(true);
+  this->Window->partTree()->setCurrentItem(this->Window->partItem(tibia));
+  this->Window->editMappingAction()->setChecked(true);
+  qCwStudioMappingEditor* editor = this->Window->mappingEditor();
+  ASSERT_EQ(editor->part(), int(tibia));
+  ASSERT_TRUE(editor->boxWidget()->GetEnabled());
+  Screenshot(this->Window.get(), "43-frame-widget");
+
+  // The centre handle's pixel, and where 50 px right and 30 px up is at its depth.
+  vtkRenderer* ren = this->Window->renderer();
+  const int h = this->Window->renderWindow()->GetSize()[1];
+  ren->SetWorldPoint(centre[0], centre[1], centre[2], 1);
+  ren->WorldToDisplay();
+  double d[3];
+  ren->GetDisplayPoint(d);
+  auto world = [ren](double x, double y, double z)
+  {
+    ren->SetDisplayPoint(x, y, z);
+    ren->DisplayToWorld();
+    double w[4];
+    ren->GetWorldPoint(w);
+    return Eigen::Vector3d(w[0] / w[3], w[1] / w[3], w[2] / w[3]);
+  };
+  const double x0 = std::lround(d[0]), y0 = std::lround(d[1]);
+  const Eigen::Vector3d expected = world(x0 + 50, y0 + 30, d[2]) - world(x0, y0, d[2]);
+  const qreal dpr = this->Window->view()->devicePixelRatioF();
+  const QPoint from(int(x0 / dpr), int((h - 1 - y0) / dpr));
+  const QPoint to = from + QPoint(int(50 / dpr), -int(30 / dpr));
+  QWidget* view = this->Window->view();
+  const int undo = this->C()->undoStack()->count();
+  QTest::mousePress(view, Qt::LeftButton, Qt::NoModifier, from);
+  for (int k = 1; k <= 5; ++k)
+  {
+    QMouseEvent move(
+      QEvent::MouseMove, from + (to - from) * k / 5, Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(view, &move);
+  }
+  QTest::mouseRelease(view, Qt::LeftButton, Qt::NoModifier, to);
+  QCoreApplication::processEvents();
+  ASSERT_EQ(this->C()->undoStack()->count(), undo + 1) << this->C()->lastError().toStdString();
+  EXPECT_TRUE(editor->boxWidget()->GetEnabled());
+  EXPECT_TRUE(this->Window->renderer()->HasViewProp(editor->boxWidget()->GetRepresentation()));
+  const cw::RigBoxFrame after = frameOf();
+  // The frame now has its origin at the box centre: moved by the mouse's move, same axes and
+  // sizes.
+  const Eigen::Vector3d moved(after.Origin[0], after.Origin[1], after.Origin[2]);
+  EXPECT_LT((moved - centre - expected).norm(), 0.05 * expected.norm())
+    << (moved - centre).transpose() << " vs " << expected.transpose();
+  for (int k = 0; k < 3; ++k)
+  {
+    EXPECT_NEAR(after.ExtentMax[k] - after.ExtentMin[k], before.ExtentMax[k] - before.ExtentMin[k],
+      1e-6 * size);
+    const Eigen::Vector3d a(after.Axes[k][0], after.Axes[k][1], after.Axes[k][2]);
+    const Eigen::Vector3d b(before.Axes[k][0], before.Axes[k][1], before.Axes[k][2]);
+    EXPECT_GT(a.dot(b), 1.0 - 1e-9) << k;
+  }
+  // Re-cut with the moved mapping.
+  EXPECT_GT(std::abs(cutSurface() - cutBefore), 1e-3 * cutBefore);
+  Screenshot(this->Window.get(), "44-frame-moved");
+
+  // Undo: the rig JSON exactly; redo; saved and reloaded, the edit stays.
+  this->C()->undoStack()->undo();
+  EXPECT_EQ(cw::RigToJson(*this->C()->rig()), rigBefore);
+  EXPECT_EQ(cutSurface(), cutBefore);
+  this->C()->undoStack()->redo();
+  const std::string edited = cw::RigToJson(*this->C()->rig());
+  EXPECT_NE(edited, rigBefore);
+  const std::string saved = OutputDir + "/knee-sample-author-edited.rig.json";
+  ASSERT_TRUE(this->C()->saveRig(QString::fromStdString(saved)));
+  ASSERT_TRUE(this->C()->loadRig(QString::fromStdString(RigFile)));
+  EXPECT_EQ(cw::RigToJson(*this->C()->rig()), rigBefore);
+  ASSERT_TRUE(this->C()->loadRig(QString::fromStdString(saved)));
+  const cw::RigBoxFrame reloaded = frameOf();
+  for (int k = 0; k < 3; ++k)
+  {
+    EXPECT_NEAR(reloaded.Origin[k], after.Origin[k], 1e-9 * size);
+    EXPECT_NEAR(reloaded.ExtentMax[k], after.ExtentMax[k], 1e-9 * size);
+  }
+  // The widget follows the rig: placed on the reloaded frame.
+  QCoreApplication::processEvents();
+  vtkNew<vtkTransform> t;
+  static_cast<vtkBoxRepresentation*>(editor->boxWidget()->GetRepresentation())->GetTransform(t);
+  const cw::RigBoxFrame shown = qCwStudioMappingEditor::FrameFromTransform(t);
+  for (int k = 0; k < 3; ++k)
+  {
+    EXPECT_NEAR(shown.Origin[k], after.Origin[k], 1e-6 * size);
+  }
+}
+
+int main(int argc, char** argv)
+{
+  ::testing::InitGoogleTest(&argc, argv);
+  bool listing = false;
+  for (int i = 1; i < argc; ++i)
+  {
+    listing = listing || std::string(argv[i]).rfind("--gtest_list_tests", 0) == 0;
+  }
+  if (listing)
+  {
+    return RUN_ALL_TESTS();
+  }
+  const std::string why = cw::EnsureDisplay();
+  if (!why.empty())
+  {
+    std::cerr << "test_studio_author: " << why << "\n";
+    return 1;
+  }
+  cw::UseSoftwareRendering();
+  vtkOpenGLRenderWindow::SetGlobalMaximumNumberOfMultiSamples(0);
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  const std::string settings =
+    std::string(CUTAWAY_BINARY_DIR) + "/test-tmp/gui-author-settings-" + std::to_string(::getpid());
+  QSettings::setDefaultFormat(QSettings::IniFormat);
+  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, QString::fromStdString(settings));
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("CutawayTest");
+  QApplication::setApplicationName("StudioAuthorGuiTest");
+  QSettings().clear();
+  const int result = RUN_ALL_TESTS();
+  std::error_code ec;
+  std::filesystem::remove_all(settings, ec);
+  return result;
+}
