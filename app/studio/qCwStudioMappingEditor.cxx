@@ -1,5 +1,7 @@
 #include "qCwStudioMappingEditor.h"
 
+#include "cwModel.h"
+#include "cwSkeletalCurve.h"
 #include "qCwStudioController.h"
 
 #include <Eigen/Dense>
@@ -18,10 +20,14 @@
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkSplineRepresentation.h>
+#include <vtkSplineWidget2.h>
 #include <vtkTransform.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 qCwStudioMappingEditor::qCwStudioMappingEditor(qCwStudioController* controller,
   vtkRenderWindowInteractor* interactor, vtkRenderer* renderer, QObject* parent)
@@ -47,6 +53,20 @@ qCwStudioMappingEditor::qCwStudioMappingEditor(qCwStudioController* controller,
   this->Released->SetCallback([](vtkObject*, unsigned long, void* self, void*)
     { static_cast<qCwStudioMappingEditor*>(self)->commitBox(); });
   this->Widget->AddObserver(vtkCommand::EndInteractionEvent, this->Released);
+  this->Spline = vtkSmartPointer<vtkSplineWidget2>::New();
+  this->Spline->SetInteractor(interactor);
+  this->Spline->SetPriority(3.0);
+  vtkNew<vtkSplineRepresentation> spline;
+  spline->SetProjectToPlane(false);
+  spline->GetLineProperty()->SetColor(0.15, 0.15, 0.15);
+  spline->GetHandleProperty()->SetColor(0.1, 0.4, 1.0);
+  spline->GetSelectedHandleProperty()->SetColor(1.0, 0.5, 0.0);
+  this->Spline->SetRepresentation(spline);
+  this->AxisReleased = vtkSmartPointer<vtkCallbackCommand>::New();
+  this->AxisReleased->SetClientData(this);
+  this->AxisReleased->SetCallback([](vtkObject*, unsigned long, void* self, void*)
+    { static_cast<qCwStudioMappingEditor*>(self)->commitAxis(); });
+  this->Spline->AddObserver(vtkCommand::EndInteractionEvent, this->AxisReleased);
   // Undo, redo, a loaded rig: the widget shows the frame the rig has now. Queued: the window
   // rebuilds its scene on the same signals (taking every prop off the renderer) first.
   connect(
@@ -60,6 +80,17 @@ qCwStudioMappingEditor::qCwStudioMappingEditor(qCwStudioController* controller,
 qCwStudioMappingEditor::~qCwStudioMappingEditor()
 {
   this->Widget->EnabledOff();
+  this->Spline->EnabledOff();
+}
+
+vtkBoxWidget2* qCwStudioMappingEditor::boxWidget()
+{
+  return this->Widget;
+}
+
+vtkSplineWidget2* qCwStudioMappingEditor::axisWidget()
+{
+  return this->Spline;
 }
 
 void qCwStudioMappingEditor::setActive(bool on)
@@ -91,12 +122,14 @@ bool qCwStudioMappingEditor::setPart(int part, QString* why)
   this->Part = part;
   this->place();
   const cw::RigPart* p = this->rigPart();
-  const bool ok =
-    p && p->HasFrame && (p->Type == cw::PartType::Box || p->Type == cw::PartType::Shell);
+  const bool ok = p &&
+    ((p->HasFrame && (p->Type == cw::PartType::Box || p->Type == cw::PartType::Shell)) ||
+      (p->Type == cw::PartType::LongTube && p->Tube.Points.size() >= 2));
   if (!ok && why)
   {
     *why = !p ? tr("The part has no mapping: rig the model first (Rig > Auto-rig)")
-              : tr("%1 is a tube: editing its axis by hand is not here yet")
+              : tr("%1 has no frame or tube axis to edit here (short tubes: Rig > Tube axis "
+                   "along the view)")
                   .arg(QString::fromStdString(p->Name));
   }
   return ok;
@@ -162,62 +195,327 @@ cw::RigBoxFrame qCwStudioMappingEditor::FrameFromTransform(vtkTransform* box)
   return f;
 }
 
+namespace
+{
+
+std::vector<double> ArcLengths(const std::vector<cw::Vec3>& pts)
+{
+  std::vector<double> s(pts.size(), 0.0);
+  for (size_t i = 1; i < pts.size(); ++i)
+  {
+    s[i] = s[i - 1] +
+      std::sqrt(std::pow(pts[i][0] - pts[i - 1][0], 2) + std::pow(pts[i][1] - pts[i - 1][1], 2) +
+        std::pow(pts[i][2] - pts[i - 1][2], 2));
+  }
+  return s;
+}
+
+/// Coloured line segments as an actor (one RGB colour per segment).
+vtkSmartPointer<vtkActor> LinesActor(
+  vtkPoints* pts, vtkCellArray* lines, vtkUnsignedCharArray* colors, double width)
+{
+  vtkNew<vtkPolyData> poly;
+  poly->SetPoints(pts);
+  poly->SetLines(lines);
+  poly->GetCellData()->SetScalars(colors);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(poly);
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetLineWidth(width);
+  actor->PickableOff();
+  return actor;
+}
+
+} // namespace
+
+std::vector<int> qCwStudioMappingEditor::HandlePoints(const cw::RigTubeAxis& axis, int max)
+{
+  const int n = int(axis.Points.size());
+  std::vector<int> out;
+  if (n < 2)
+  {
+    return out;
+  }
+  const std::vector<double> s = ArcLengths(axis.Points);
+  const int count = std::clamp(max, 2, n);
+  for (int h = 0; h < count; ++h)
+  {
+    const double target = s.back() * h / (count - 1.0);
+    int best = 0;
+    for (int i = 1; i < n; ++i)
+    {
+      if (std::abs(s[size_t(i)] - target) < std::abs(s[size_t(best)] - target))
+      {
+        best = i;
+      }
+    }
+    if (out.empty() || best > out.back())
+    {
+      out.push_back(best);
+    }
+  }
+  if (out.back() != n - 1)
+  {
+    out.push_back(n - 1);
+  }
+  return out;
+}
+
+cw::RigTubeAxis qCwStudioMappingEditor::MovedAxis(const cw::RigTubeAxis& axis,
+  const std::vector<int>& handles, const std::vector<std::array<double, 3>>& moved,
+  vtkPolyData* mesh)
+{
+  cw::RigTubeAxis out = axis;
+  const int n = int(axis.Points.size());
+  if (handles.size() != moved.size() || handles.size() < 2 || n < 2)
+  {
+    return out;
+  }
+  const std::vector<double> s = ArcLengths(axis.Points);
+  std::vector<Eigen::Vector3d> delta(handles.size());
+  for (size_t h = 0; h < handles.size(); ++h)
+  {
+    const cw::Vec3& p = axis.Points[size_t(handles[h])];
+    delta[h] = Eigen::Vector3d(moved[h][0] - p[0], moved[h][1] - p[1], moved[h][2] - p[2]);
+  }
+  cw::SkeletalCurve curve;
+  for (int i = 0; i < n; ++i)
+  {
+    // Between handles a and a + 1, the move blended by arc length.
+    size_t a = 0;
+    while (a + 2 < handles.size() && handles[a + 1] <= i)
+    {
+      ++a;
+    }
+    const double s0 = s[size_t(handles[a])], s1 = s[size_t(handles[a + 1])];
+    const double t = s1 > s0 ? std::clamp((s[size_t(i)] - s0) / (s1 - s0), 0.0, 1.0) : 0.0;
+    const Eigen::Vector3d d = (1.0 - t) * delta[a] + t * delta[a + 1];
+    const cw::Vec3& p = axis.Points[size_t(i)];
+    curve.Points.emplace_back(p[0] + d[0], p[1] + d[1], p[2] + d[2]);
+  }
+  const cw::SkeletalCurveParameters defaults;
+  cw::ComputeCurveFrames(curve, defaults.Frames, defaults.CurvatureThreshold);
+  out.Tangents.resize(size_t(n));
+  out.Normals.resize(size_t(n));
+  out.Binormals.resize(size_t(n));
+  for (int i = 0; i < n; ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      out.Points[size_t(i)][k] = curve.Points[size_t(i)][k];
+      out.Tangents[size_t(i)][k] = curve.Tangents[size_t(i)][k];
+      out.Normals[size_t(i)][k] = curve.Normals[size_t(i)][k];
+      out.Binormals[size_t(i)][k] = curve.Binormals[size_t(i)][k];
+    }
+  }
+  if (mesh && mesh->GetNumberOfPoints() > 0)
+  {
+    // Each vertex counts for its nearest axis point: its distance from the axis there.
+    std::vector<double> radii(size_t(n), -1.0);
+    for (vtkIdType v = 0; v < mesh->GetNumberOfPoints(); ++v)
+    {
+      double x[3];
+      mesh->GetPoint(v, x);
+      const Eigen::Vector3d q(x[0], x[1], x[2]);
+      int best = 0;
+      double bestD = std::numeric_limits<double>::max();
+      for (int i = 0; i < n; ++i)
+      {
+        const double d = (q - curve.Points[size_t(i)]).squaredNorm();
+        if (d < bestD)
+        {
+          bestD = d;
+          best = i;
+        }
+      }
+      const Eigen::Vector3d r = q - curve.Points[size_t(best)];
+      const Eigen::Vector3d& t = curve.Tangents[size_t(best)];
+      radii[size_t(best)] = std::max(radii[size_t(best)], (r - r.dot(t) * t).norm());
+    }
+    if (out.Radii.size() != size_t(n))
+    {
+      out.Radii.assign(size_t(n), 0.0);
+    }
+    for (int i = 0; i < n; ++i)
+    {
+      if (radii[size_t(i)] > 0)
+      {
+        out.Radii[size_t(i)] = radii[size_t(i)];
+      }
+    }
+    // An axis point no vertex is nearest to: its neighbours' largest.
+    for (int i = 0; i < n; ++i)
+    {
+      if (out.Radii[size_t(i)] <= 0)
+      {
+        const double l = i > 0 ? out.Radii[size_t(i - 1)] : 0.0;
+        const double r = i + 1 < n ? out.Radii[size_t(i + 1)] : 0.0;
+        out.Radii[size_t(i)] = std::max({ l, r, 1e-9 });
+      }
+    }
+  }
+  return out;
+}
+
 void qCwStudioMappingEditor::place()
 {
   if (this->Axes)
   {
     this->Renderer->RemoveActor(this->Axes);
   }
-  const cw::RigPart* p = this->Active ? this->rigPart() : nullptr;
   this->Widget->Off(); // On() below adds its props to the renderer again
-  if (!p || !p->HasFrame || !(p->Type == cw::PartType::Box || p->Type == cw::PartType::Shell))
-  {
-    if (this->Renderer->GetRenderWindow())
-    {
-      this->Renderer->GetRenderWindow()->Render();
-    }
-    return;
-  }
-  this->Placed = p->Frame;
-  auto* rep = static_cast<vtkBoxRepresentation*>(this->Widget->GetRepresentation());
-  double unit[6] = { -0.5, 0.5, -0.5, 0.5, -0.5, 0.5 };
-  rep->PlaceWidget(unit);
-  rep->SetTransform(FrameTransform(this->Placed));
-  // The frame's axes from the box centre, half the box's size each, red/green/blue.
-  const vtkSmartPointer<vtkTransform> t = FrameTransform(this->Placed);
-  double c[3];
-  t->TransformPoint(std::array<double, 3>{ { 0, 0, 0 } }.data(), c);
+  this->Spline->Off();
+  this->Handles.clear();
+  const cw::RigPart* p = this->Active ? this->rigPart() : nullptr;
+  const bool box =
+    p && p->HasFrame && (p->Type == cw::PartType::Box || p->Type == cw::PartType::Shell);
+  const bool tube = p && p->Type == cw::PartType::LongTube && p->Tube.Points.size() >= 2;
   vtkNew<vtkPoints> pts;
   vtkNew<vtkCellArray> lines;
   vtkNew<vtkUnsignedCharArray> colors;
   colors->SetNumberOfComponents(3);
-  for (int k = 0; k < 3; ++k)
+  const unsigned char rgb[3][3] = { { 220, 30, 30 }, { 30, 170, 30 }, { 30, 60, 220 } };
+  auto segment = [&](const double* a, const double* b, int colour)
   {
-    const double half = 0.5 * (this->Placed.ExtentMax[k] - this->Placed.ExtentMin[k]);
-    const vtkIdType a = pts->InsertNextPoint(c);
-    const vtkIdType b = pts->InsertNextPoint(c[0] + half * this->Placed.Axes[k][0],
-      c[1] + half * this->Placed.Axes[k][1], c[2] + half * this->Placed.Axes[k][2]);
-    const vtkIdType ids[2] = { a, b };
+    const vtkIdType ids[2] = { pts->InsertNextPoint(a), pts->InsertNextPoint(b) };
     lines->InsertNextCell(2, ids);
-    const unsigned char rgb[3][3] = { { 220, 30, 30 }, { 30, 170, 30 }, { 30, 60, 220 } };
-    colors->InsertNextTypedTuple(rgb[k]);
+    colors->InsertNextTypedTuple(rgb[colour]);
+  };
+  if (box)
+  {
+    this->Placed = p->Frame;
+    auto* rep = static_cast<vtkBoxRepresentation*>(this->Widget->GetRepresentation());
+    double unit[6] = { -0.5, 0.5, -0.5, 0.5, -0.5, 0.5 };
+    rep->PlaceWidget(unit);
+    rep->SetTransform(FrameTransform(this->Placed));
+    // The frame's axes from the box centre, half the box's size each, red/green/blue.
+    double c[3];
+    const double zero[3] = { 0, 0, 0 };
+    FrameTransform(this->Placed)->TransformPoint(zero, c);
+    for (int k = 0; k < 3; ++k)
+    {
+      const double half = 0.5 * (this->Placed.ExtentMax[k] - this->Placed.ExtentMin[k]);
+      const double e[3] = { c[0] + half * this->Placed.Axes[k][0],
+        c[1] + half * this->Placed.Axes[k][1], c[2] + half * this->Placed.Axes[k][2] };
+      segment(c, e, k);
+    }
+    this->Widget->On();
   }
-  vtkNew<vtkPolyData> axes;
-  axes->SetPoints(pts);
-  axes->SetLines(lines);
-  axes->GetCellData()->SetScalars(colors);
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputData(axes);
-  this->Axes = vtkSmartPointer<vtkActor>::New();
-  this->Axes->SetMapper(mapper);
-  this->Axes->GetProperty()->SetLineWidth(3.0);
-  this->Axes->PickableOff();
-  this->Renderer->AddActor(this->Axes);
-  this->Widget->On();
+  else if (tube)
+  {
+    this->PlacedAxis = p->Tube;
+    const cw::RigTubeAxis& axis = this->PlacedAxis;
+    this->Handles = HandlePoints(axis);
+    vtkNew<vtkPoints> handles;
+    double bounds[6] = { 1e300, -1e300, 1e300, -1e300, 1e300, -1e300 };
+    for (int i : this->Handles)
+    {
+      handles->InsertNextPoint(axis.Points[size_t(i)].data());
+    }
+    for (const cw::Vec3& x : axis.Points)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        bounds[2 * k] = std::min(bounds[2 * k], x[k]);
+        bounds[2 * k + 1] = std::max(bounds[2 * k + 1], x[k]);
+      }
+    }
+    auto* rep = static_cast<vtkSplineRepresentation*>(this->Spline->GetRepresentation());
+    rep->SetPlaceFactor(1.0);
+    rep->PlaceWidget(bounds);
+    rep->InitializeHandles(handles);
+    // The axis polyline (red) and each point's normal (green) and binormal (blue).
+    const double tick = 0.04 * ArcLengths(axis.Points).back();
+    for (size_t i = 0; i < axis.Points.size(); ++i)
+    {
+      const double* a = axis.Points[i].data();
+      if (i + 1 < axis.Points.size())
+      {
+        segment(a, axis.Points[i + 1].data(), 0);
+      }
+      if (i < axis.Normals.size() && i < axis.Binormals.size())
+      {
+        const double nrm[3] = { a[0] + tick * axis.Normals[i][0], a[1] + tick * axis.Normals[i][1],
+          a[2] + tick * axis.Normals[i][2] };
+        const double bin[3] = { a[0] + tick * axis.Binormals[i][0],
+          a[1] + tick * axis.Binormals[i][1], a[2] + tick * axis.Binormals[i][2] };
+        segment(a, nrm, 1);
+        segment(a, bin, 2);
+      }
+    }
+    this->Spline->On();
+  }
+  if (box || tube)
+  {
+    this->Axes = LinesActor(pts, lines, colors, 3.0);
+    this->Renderer->AddActor(this->Axes);
+  }
   if (this->Renderer->GetRenderWindow())
   {
     this->Renderer->GetRenderWindow()->Render();
   }
+}
+
+bool qCwStudioMappingEditor::commitAxis()
+{
+  const cw::RigPart* p = this->rigPart();
+  if (!this->Active || !p || p->Type != cw::PartType::LongTube || this->Handles.empty())
+  {
+    return false;
+  }
+  auto* rep = static_cast<vtkSplineRepresentation*>(this->Spline->GetRepresentation());
+  if (rep->GetNumberOfHandles() != int(this->Handles.size()))
+  {
+    return false;
+  }
+  std::vector<std::array<double, 3>> moved(this->Handles.size());
+  bool same = true;
+  const double len = ArcLengths(this->PlacedAxis.Points).back();
+  for (size_t h = 0; h < this->Handles.size(); ++h)
+  {
+    rep->GetHandlePosition(int(h), moved[h].data());
+    // The widget keeps its handles in single precision: a handle within that of where it was
+    // placed did not move (and keeps its point exactly).
+    const cw::Vec3& was = this->PlacedAxis.Points[size_t(this->Handles[h])];
+    const double tol = 1e-6 * (len + std::abs(was[0]) + std::abs(was[1]) + std::abs(was[2]));
+    bool still = true;
+    for (int k = 0; k < 3; ++k)
+    {
+      still = still && std::abs(moved[h][k] - was[k]) <= tol;
+    }
+    if (still)
+    {
+      moved[h] = was;
+    }
+    same = same && still;
+  }
+  if (same)
+  {
+    return false; // a click on the widget, no move
+  }
+  vtkPolyData* mesh = nullptr;
+  if (vtkPartitionedDataSetCollection* source = this->Controller->sourceModel())
+  {
+    mesh = cw::GetPartMesh(source, unsigned(this->Part));
+  }
+  qCwStudioDocument doc = this->Controller->document();
+  for (cw::RigPart& q : doc.Rig->Parts)
+  {
+    if (q.Name == p->Name)
+    {
+      q.Tube = MovedAxis(this->PlacedAxis, this->Handles, moved, mesh);
+    }
+  }
+  const QString name = QString::fromStdString(p->Name);
+  const bool ok = this->Controller->commitDocument(tr("Edit the tube axis of %1").arg(name), doc);
+  if (!ok)
+  {
+    this->place();
+  }
+  emit this->message(
+    ok ? tr("Tube axis of %1 edited").arg(name) : tr("The tube axis edit was refused"));
+  return ok;
 }
 
 bool qCwStudioMappingEditor::commitBox()

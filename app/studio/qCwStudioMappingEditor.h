@@ -5,10 +5,16 @@
 // axes[0..2]); moving, rotating or scaling the box and releasing writes the new frame (origin
 // at the box centre, axes its orthonormal directions, extents +-half its sizes) into the rig as
 // one undoable edit, after which the pipeline runs again (cuts re-cut with the new mapping).
-// Undo, redo and loading a rig re-place the widget on the frame the rig has then.
+// A long tube's axis is shown as its polyline with each point's frame (normal green, binormal
+// blue) and a vtkSplineWidget2 whose handles sit on up to 7 of its points, evenly spaced by
+// arc length (both ends included); dragging a handle and releasing moves the axis points
+// between it and its neighbouring handles by the handle's move, blended linearly in arc length,
+// then rebuilds the tube mapping from the new axis: frames by cw::ComputeCurveFrames (the
+// auto-rig's defaults), radii from the part's vertices (each the largest distance from the
+// axis of the vertices nearest that axis point; the old radius where none is). One undo step.
+// Undo, redo and loading a rig re-place the widgets on the mapping the rig has then.
 //
-// Not here yet: editing a curved tube's axis (its control points) and the overlay of a tube's
-// frames; box parts and shells with a frame only.
+// Not here: short tubes (cylinder axes) and adding or removing axis points.
 #ifndef qCwStudioMappingEditor_h
 #define qCwStudioMappingEditor_h
 
@@ -17,11 +23,16 @@
 #include <QObject>
 #include <QString>
 
+#include <array>
+#include <vector>
+
 #include <vtkSmartPointer.h>
 
 class qCwStudioController;
 class vtkActor;
 class vtkBoxWidget2;
+class vtkPolyData;
+class vtkSplineWidget2;
 class vtkCallbackCommand;
 class vtkRenderer;
 class vtkRenderWindowInteractor;
@@ -38,10 +49,13 @@ public:
   /// On: the widget follows setPart(); off: hidden.
   void setActive(bool on);
   bool isActive() const { return this->Active; }
-  /// Shows part's frame (false, and why, when its mapping has none: tubes, shells without one).
+  /// Shows part's frame or tube axis (false, and why, when its mapping has neither).
   bool setPart(int part, QString* why = nullptr);
   int part() const { return this->Part; }
-  vtkBoxWidget2* boxWidget() { return this->Widget; }
+  vtkBoxWidget2* boxWidget();
+  vtkSplineWidget2* axisWidget();
+  /// Axis points under the axis widget's handles (handle i sits on point AxisHandles()[i]).
+  const std::vector<int>& axisHandles() const { return this->Handles; }
 
   /// The frame of the box a transform makes of the unit cube [-0.5, 0.5]^3 (origin at its
   /// centre, extents +-half its sizes).
@@ -51,6 +65,16 @@ public:
 
   /// Writes the widget's box into the rig (one undo step); false when unchanged or refused.
   bool commitBox();
+  /// Writes the axis widget's handles into the rig (one undo step); false when unchanged.
+  bool commitAxis();
+
+  /// The handles' points: up to max of the axis' points, evenly spaced by arc length, ends
+  /// included.
+  static std::vector<int> HandlePoints(const cw::RigTubeAxis& axis, int max = 7);
+  /// The axis with the handle points moved to `moved` (one per handle) and the points between
+  /// blended in arc length; frames recomputed; radii from mesh (null: kept).
+  static cw::RigTubeAxis MovedAxis(const cw::RigTubeAxis& axis, const std::vector<int>& handles,
+    const std::vector<std::array<double, 3>>& moved, vtkPolyData* mesh);
 
 signals:
   void message(const QString& text);
@@ -62,7 +86,10 @@ private:
   qCwStudioController* Controller;
   vtkRenderer* Renderer;
   vtkSmartPointer<vtkBoxWidget2> Widget;
-  vtkSmartPointer<vtkCallbackCommand> Released;
+  vtkSmartPointer<vtkSplineWidget2> Spline;
+  vtkSmartPointer<vtkCallbackCommand> Released, AxisReleased;
+  std::vector<int> Handles;
+  cw::RigTubeAxis PlacedAxis;
   vtkSmartPointer<vtkActor> Axes;
   bool Active = false;
   int Part = -1;

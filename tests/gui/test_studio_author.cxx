@@ -20,6 +20,8 @@
 #include "qCwStudioMappingEditor.h"
 #include "qCwStudioWindow.h"
 
+#include <Eigen/Geometry>
+
 #include <QAction>
 #include <QApplication>
 #include <QSettings>
@@ -36,6 +38,8 @@
 #include <vtkDataArray.h>
 #include <vtkOpenGLRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkSplineRepresentation.h>
+#include <vtkSplineWidget2.h>
 #include <vtkTransform.h>
 #include <vtkTriangle.h>
 
@@ -661,6 +665,151 @@ TEST_F(StudioAuthor, DraggingTheFrameWidgetMovesTheBoxMappingUndoAndSaveKeepIt)
   {
     EXPECT_NEAR(shown.Origin[k], after.Origin[k], 1e-6 * size);
   }
+}
+
+// Section 6, a curved tube's axis edited by hand: a drag of the axis widget's middle handle
+// moves that axis point by the mouse's move at its depth, the points between its neighbouring
+// handles follow (blended), the ends stay, frames and radii are rebuilt (one undo step); undo
+// gives the rig JSON back exactly; a saved and reloaded rig keeps the edit.
+TEST_F(StudioAuthor, DraggingAnAxisHandleBendsTheTubeMappingUndoAndSaveKeepIt)
+{
+  const std::string name = "Model_71_popliteal_artery";
+  const int part = cw::FindPart(this->C()->sourceModel(), name);
+  ASSERT_GE(part, 0);
+  auto axisOf = [this, &name]()
+  {
+    for (const cw::RigPart& p : this->C()->rig()->Parts)
+    {
+      if (p.Name == name)
+      {
+        EXPECT_EQ(p.Type, cw::PartType::LongTube);
+        return p.Tube;
+      }
+    }
+    ADD_FAILURE() << "no " << name;
+    return cw::RigTubeAxis{};
+  };
+  const cw::RigTubeAxis before = axisOf();
+  ASSERT_GE(before.Points.size(), 3u);
+  for (unsigned int i = 0; i < this->C()->partCount(); ++i)
+  {
+    if (int(i) != part)
+    {
+      this->C()->setPartVisible(i, false);
+    }
+  }
+  // Looking across the tube: its chord runs up the screen.
+  const Eigen::Vector3d a(before.Points.front().data()), b(before.Points.back().data());
+  const Eigen::Vector3d chord = (b - a).normalized(), centre = 0.5 * (a + b);
+  Eigen::Vector3d across = chord.cross(Eigen::Vector3d::UnitX());
+  if (across.norm() < 0.3)
+  {
+    across = chord.cross(Eigen::Vector3d::UnitY());
+  }
+  across.normalize();
+  cw::CameraParameters cam;
+  const Eigen::Vector3d eye = centre + 2.5 * (b - a).norm() * across;
+  cam.Position = { { eye[0], eye[1], eye[2] } };
+  cam.FocalPoint = { { centre[0], centre[1], centre[2] } };
+  cam.ViewUp = { { chord[0], chord[1], chord[2] } };
+  this->C()->moveCamera(cam);
+  QCoreApplication::processEvents();
+  const std::string rigBefore = cw::RigToJson(*this->C()->rig());
+
+  this->Window->partTree()->setCurrentItem(this->Window->partItem(unsigned(part)));
+  this->Window->editMappingAction()->setChecked(true);
+  qCwStudioMappingEditor* editor = this->Window->mappingEditor();
+  ASSERT_EQ(editor->part(), part);
+  ASSERT_TRUE(editor->axisWidget()->GetEnabled());
+  ASSERT_FALSE(editor->boxWidget()->GetEnabled());
+  const std::vector<int> handles = editor->axisHandles();
+  ASSERT_GE(handles.size(), 3u);
+  EXPECT_EQ(handles.front(), 0);
+  EXPECT_EQ(handles.back(), int(before.Points.size()) - 1);
+  Screenshot(this->Window.get(), "45-axis-widget");
+
+  // The middle handle's pixel; 40 px across the screen at its depth is the expected move.
+  const int h = int(handles.size() / 2), moving = handles[size_t(h)];
+  const Eigen::Vector3d p(before.Points[size_t(moving)].data());
+  vtkRenderer* ren = this->Window->renderer();
+  const int height = this->Window->renderWindow()->GetSize()[1];
+  ren->SetWorldPoint(p[0], p[1], p[2], 1);
+  ren->WorldToDisplay();
+  double d[3];
+  ren->GetDisplayPoint(d);
+  auto world = [ren](double x, double y, double z)
+  {
+    ren->SetDisplayPoint(x, y, z);
+    ren->DisplayToWorld();
+    double w[4];
+    ren->GetWorldPoint(w);
+    return Eigen::Vector3d(w[0] / w[3], w[1] / w[3], w[2] / w[3]);
+  };
+  const double x0 = std::lround(d[0]), y0 = std::lround(d[1]);
+  const Eigen::Vector3d expected = world(x0 + 40, y0, d[2]) - world(x0, y0, d[2]);
+  const qreal dpr = this->Window->view()->devicePixelRatioF();
+  const QPoint from(int(x0 / dpr), int((height - 1 - y0) / dpr));
+  const QPoint to = from + QPoint(int(40 / dpr), 0);
+  QWidget* view = this->Window->view();
+  const int undo = this->C()->undoStack()->count();
+  QTest::mousePress(view, Qt::LeftButton, Qt::NoModifier, from);
+  for (int k = 1; k <= 4; ++k)
+  {
+    QMouseEvent move(
+      QEvent::MouseMove, from + (to - from) * k / 4, Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(view, &move);
+  }
+  QTest::mouseRelease(view, Qt::LeftButton, Qt::NoModifier, to);
+  QCoreApplication::processEvents();
+  ASSERT_EQ(this->C()->undoStack()->count(), undo + 1) << this->C()->lastError().toStdString();
+  const cw::RigTubeAxis after = axisOf();
+  ASSERT_EQ(after.Points.size(), before.Points.size());
+  const Eigen::Vector3d q(after.Points[size_t(moving)].data());
+  EXPECT_LT((q - p - expected).norm(), 0.05 * expected.norm())
+    << (q - p).transpose() << " vs " << expected.transpose();
+  // The ends stay (exactly: the handles that did not move keep their points).
+  EXPECT_LT((Eigen::Vector3d(after.Points.front().data()) - a).norm(), 1e-9);
+  EXPECT_LT((Eigen::Vector3d(after.Points.back().data()) - b).norm(), 1e-9);
+  // Frames rebuilt: orthonormal, the tangent along the new polyline.
+  for (size_t i = 0; i < after.Points.size(); ++i)
+  {
+    const Eigen::Vector3d t(after.Tangents[i].data()), n(after.Normals[i].data()),
+      bn(after.Binormals[i].data());
+    EXPECT_NEAR(t.norm(), 1.0, 1e-9);
+    EXPECT_NEAR(n.dot(t), 0.0, 1e-9);
+    EXPECT_NEAR(bn.dot(t), 0.0, 1e-9);
+    const size_t i0 = i > 0 ? i - 1 : i, i1 = i + 1 < after.Points.size() ? i + 1 : i;
+    const Eigen::Vector3d along =
+      (Eigen::Vector3d(after.Points[i1].data()) - Eigen::Vector3d(after.Points[i0].data()))
+        .normalized();
+    EXPECT_GT(t.dot(along), 0.7) << i;
+  }
+  ASSERT_EQ(after.Radii.size(), after.Points.size());
+  Screenshot(this->Window.get(), "46-axis-moved");
+
+  this->C()->undoStack()->undo();
+  EXPECT_EQ(cw::RigToJson(*this->C()->rig()), rigBefore);
+  this->C()->undoStack()->redo();
+  const std::string saved = OutputDir + "/knee-sample-author-axis.rig.json";
+  ASSERT_TRUE(this->C()->saveRig(QString::fromStdString(saved)));
+  ASSERT_TRUE(this->C()->loadRig(QString::fromStdString(saved)));
+  const cw::RigTubeAxis reloaded = axisOf();
+  ASSERT_EQ(reloaded.Points.size(), after.Points.size());
+  for (size_t i = 0; i < after.Points.size(); ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      EXPECT_NEAR(reloaded.Points[i][k], after.Points[i][k], 1e-9);
+      EXPECT_NEAR(reloaded.Normals[i][k], after.Normals[i][k], 1e-9);
+    }
+    EXPECT_NEAR(reloaded.Radii[i], after.Radii[i], 1e-9);
+  }
+  // The widget follows: its middle handle on the moved point.
+  QCoreApplication::processEvents();
+  double shown[3];
+  static_cast<vtkSplineRepresentation*>(editor->axisWidget()->GetRepresentation())
+    ->GetHandlePosition(h, shown);
+  EXPECT_LT((Eigen::Vector3d(shown[0], shown[1], shown[2]) - q).norm(), 1e-5 * (b - a).norm());
 }
 
 int main(int argc, char** argv)
