@@ -240,6 +240,19 @@ bool qCwStudioController::runPipeline(const qCwStudioDocument& doc, QString* err
   }
 }
 
+bool qCwStudioController::refreshPipeline()
+{
+  this->ProcessedSteps.reset(); // run again even though the steps are the same
+  QString error;
+  if (!this->runPipeline(this->Doc, &error))
+  {
+    this->fail(tr("Pipeline"), error);
+    return false;
+  }
+  emit this->sceneChanged();
+  return true;
+}
+
 void qCwStudioController::showPreview(vtkPartitionedDataSetCollection* processed)
 {
   if (!processed)
@@ -910,6 +923,10 @@ bool qCwStudioController::restoreDocument(
 
 bool qCwStudioController::exportImage(const QString& path, int width, int height)
 {
+  if (this->BeforeExport)
+  {
+    this->BeforeExport(); // exact cuts still on the worker land first
+  }
   if (!this->Shown)
   {
     this->fail(tr("Export image"), tr("Open a model first."));
@@ -931,6 +948,10 @@ bool qCwStudioController::exportImage(const QString& path, int width, int height
 
 bool qCwStudioController::exportCutGeometry(const QString& dir)
 {
+  if (this->BeforeExport)
+  {
+    this->BeforeExport(); // exact cuts still on the worker land first
+  }
   if (!this->Processed)
   {
     this->fail(tr("Export cut geometry"), tr("Open a model first."));

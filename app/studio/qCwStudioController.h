@@ -26,6 +26,7 @@
 #include <vtkSmartPointer.h>
 
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <thread>
@@ -127,6 +128,13 @@ public:
   void reportError(const QString& title, const QString& message) { this->fail(title, message); }
   /// Exact cuts kept between pipeline runs (undo and redo re-cut nothing).
   const qCwStudioCutCache& cutCache() const { return *this->CutCache; }
+  qCwStudioCutCache& cutCache() { return *this->CutCache; }
+  /// Runs the document's pipeline again (not an edit; the cut cache serves what it holds) and
+  /// redraws: the exact cuts computed on idle landed (qCwStudioCutEditor).
+  bool refreshPipeline();
+  /// Called before an export or save reads the processed model (the cut editor waits there
+  /// for exact cuts still being computed). Null: nothing to wait for.
+  std::function<void()> BeforeExport;
 
   // --- pipeline file ----------------------------------------------------------------------
   /// The pipeline with the current camera and the given view size, paths absolute.

@@ -5,6 +5,8 @@
 #include "qCwStudioController.h"
 #include "vtkCwCutFilter.h"
 
+#include <QPointer>
+
 #include <vtkCellLocator.h>
 #include <vtkFieldData.h>
 #include <vtkGenericCell.h>
@@ -62,6 +64,15 @@ cw::StepRunner qCwStudioCutCache::Runner()
         return it->second;
       }
     }
+    if (this->Fallback)
+    {
+      // Exact cut on idle: the interactive cut now, the exact one on a worker.
+      if (vtkSmartPointer<vtkPolyData> quick = this->Fallback(part, mesh, values, *mapping))
+      {
+        this->Misses.push_back({ k, &f, mesh, values, *mapping });
+        return quick;
+      }
+    }
     vtkSmartPointer<vtkPolyData> out = f.Run(mesh, values, mapping);
     this->Entries.emplace_front(k, out);
     while (this->Entries.size() > this->Capacity)
@@ -72,13 +83,192 @@ cw::StepRunner qCwStudioCutCache::Runner()
   };
 }
 
+void qCwStudioCutCache::Insert(const std::string& key, vtkSmartPointer<vtkPolyData> cut)
+{
+  if (this->Contains(key))
+  {
+    return;
+  }
+  this->Entries.emplace_front(key, std::move(cut));
+  while (this->Entries.size() > this->Capacity)
+  {
+    this->Entries.pop_back();
+  }
+}
+
+bool qCwStudioCutCache::Contains(const std::string& key) const
+{
+  return std::any_of(
+    this->Entries.begin(), this->Entries.end(), [&key](const auto& e) { return e.first == key; });
+}
+
 qCwStudioCutEditor::qCwStudioCutEditor(qCwStudioController* controller, QObject* parent)
   : QObject(parent)
   , Controller(controller)
 {
+  // Exports read the processed model: exact cuts still on the worker land first.
+  controller->BeforeExport = [self = QPointer<qCwStudioCutEditor>(this)]()
+  {
+    if (self)
+    {
+      self->finishExact();
+    }
+  };
 }
 
-qCwStudioCutEditor::~qCwStudioCutEditor() = default;
+qCwStudioCutEditor::~qCwStudioCutEditor()
+{
+  if (this->Job)
+  {
+    this->Job->Cancelled = true;
+  }
+  if (this->Worker.joinable())
+  {
+    this->Worker.join();
+  }
+  for (auto& [job, thread] : this->Retired)
+  {
+    if (thread.joinable())
+    {
+      thread.join();
+    }
+  }
+}
+
+vtkSmartPointer<vtkPolyData> qCwStudioCutEditor::interactiveCut(const std::string& part,
+  vtkPolyData* mesh, const cw::ParameterValues& values, const cw::RigPart& mapping)
+{
+  const int index = cw::FindPart(this->Controller->sourceModel(), part);
+  if (index < 0 || !mesh)
+  {
+    return nullptr;
+  }
+  bool closed = false;
+  const cw::CuttingVolume volume = cw::CutStepVolume(values, mapping, &closed);
+  if (closed || !volume.IsValid())
+  {
+    return nullptr; // nothing to cut: the exact path returns the mesh at once
+  }
+  // The drag's cutter when its input is this mesh (the winding-number hierarchy is kept).
+  auto& entry = this->Cutters[unsigned(index)];
+  if (!entry.second || entry.first != mesh)
+  {
+    entry.first = mesh;
+    entry.second = vtkSmartPointer<vtkCwCutFilter>::New();
+    entry.second->SetMethodToInteractive();
+    entry.second->SetInputData(mesh);
+  }
+  entry.second->SetCuttingVolumeData(cw::CuttingVolumeToPolyData(volume));
+  entry.second->Update();
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  copy->ShallowCopy(entry.second->GetOutput()); // the filter reuses its output object
+  return copy;
+}
+
+void qCwStudioCutEditor::startExact(std::vector<qCwStudioCutCache::Miss> misses)
+{
+  auto job = std::make_shared<ExactJob>();
+  for (qCwStudioCutCache::Miss& m : misses)
+  {
+    auto copy = vtkSmartPointer<vtkPolyData>::New();
+    copy->DeepCopy(m.Mesh); // the worker's own: the GUI thread keeps rendering the original
+    m.Mesh = copy;
+    job->Misses.push_back(std::move(m));
+  }
+  job->Results.resize(job->Misses.size());
+  this->Job = job;
+  this->Worker = std::thread(
+    [this, job]()
+    {
+      for (size_t i = 0; i < job->Misses.size() && !job->Cancelled; ++i)
+      {
+        try
+        {
+          const qCwStudioCutCache::Miss& m = job->Misses[i];
+          job->Results[i] = m.Filter->Run(m.Mesh, m.Values, &m.Mapping);
+        }
+        catch (const std::exception& e)
+        {
+          job->Error = e.what();
+          break;
+        }
+      }
+      job->Done = true;
+      QMetaObject::invokeMethod(
+        this, [this, job]() { this->landExact(job); }, Qt::QueuedConnection);
+    });
+}
+
+void qCwStudioCutEditor::landExact(const std::shared_ptr<ExactJob>& job)
+{
+  for (auto it = this->Retired.begin(); it != this->Retired.end();)
+  {
+    if (it->first->Done)
+    {
+      it->second.join();
+      it = this->Retired.erase(it);
+    }
+    else
+    {
+      ++it;
+    }
+  }
+  if (job != this->Job)
+  {
+    return; // dropped (or already landed by finishExact)
+  }
+  if (this->Worker.joinable())
+  {
+    this->Worker.join();
+  }
+  this->Job = nullptr;
+  if (!job->Error.empty())
+  {
+    this->Controller->reportError(tr("Exact cut"), QString::fromStdString(job->Error));
+    emit this->exactLanded(false);
+    return;
+  }
+  for (size_t i = 0; i < job->Misses.size(); ++i)
+  {
+    if (job->Results[i])
+    {
+      this->Controller->cutCache().Insert(job->Misses[i].Key, job->Results[i]);
+    }
+  }
+  if (this->isDragging())
+  {
+    this->RefreshAfterDrag = true; // not under the drag's preview; after it
+  }
+  else
+  {
+    this->Controller->refreshPipeline();
+  }
+  emit this->exactLanded(true);
+}
+
+void qCwStudioCutEditor::dropExact()
+{
+  if (!this->Job)
+  {
+    return;
+  }
+  this->Job->Cancelled = true;
+  this->Retired.emplace_back(this->Job, std::move(this->Worker));
+  this->Worker = std::thread();
+  this->Job = nullptr;
+  ++this->Dropped;
+  emit this->exactLanded(false);
+}
+
+void qCwStudioCutEditor::finishExact()
+{
+  if (this->Job && this->Worker.joinable())
+  {
+    this->Worker.join();
+    const auto job = this->Job;
+    this->landExact(job);
+  }
+}
 
 int qCwStudioCutEditor::stepOf(unsigned int part) const
 {
@@ -533,11 +723,34 @@ bool qCwStudioCutEditor::end()
   if (!moved)
   {
     this->Controller->endPreview();
+    if (this->RefreshAfterDrag)
+    {
+      this->RefreshAfterDrag = false;
+      this->Controller->refreshPipeline(); // exact cuts landed during the gesture
+    }
     return false;
   }
-  return this->Controller->commitDocument(
+  qCwStudioCutCache& cache = this->Controller->cutCache();
+  if (this->ExactOnIdle)
+  {
+    // This release supersedes the exact cuts in flight: what it still needs is listed again.
+    this->dropExact();
+    cache.Fallback = [this](const std::string& name, vtkPolyData* mesh,
+                       const cw::ParameterValues& values, const cw::RigPart& mapping)
+    { return this->interactiveCut(name, mesh, values, mapping); };
+  }
+  this->RefreshAfterDrag = false;
+  const bool ok = this->Controller->commitDocument(
     (mode ? tr("Slide cut of %1") : tr("Resize cut of %1")).arg(this->Controller->partName(part)),
     doc);
+  cache.Fallback = nullptr;
+  std::vector<qCwStudioCutCache::Miss> misses = std::move(cache.Misses);
+  cache.Misses.clear();
+  if (ok && !misses.empty())
+  {
+    this->startExact(std::move(misses));
+  }
+  return ok;
 }
 
 void qCwStudioCutEditor::cancel()
@@ -547,6 +760,11 @@ void qCwStudioCutEditor::cancel()
   {
     this->Part = -1;
     this->Controller->endPreview();
+    if (this->RefreshAfterDrag)
+    {
+      this->RefreshAfterDrag = false;
+      this->Controller->refreshPipeline(); // exact cuts landed during the gesture
+    }
   }
   this->Locator = nullptr;
   this->Input = nullptr;

@@ -28,10 +28,14 @@
 
 #include <Eigen/Core>
 
+#include <atomic>
+#include <functional>
 #include <list>
 #include <map>
 #include <memory>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include <vtkPartitionedDataSetCollection.h>
 #include <vtkPolyData.h>
@@ -49,6 +53,24 @@ public:
   cw::StepRunner Runner();
   size_t Size() const { return this->Entries.size(); }
   size_t Capacity = 64;
+
+  /// Exact cut on idle: while Fallback is set, a cut step missing from the cache gets
+  /// Fallback's cut (the interactive path) and is listed in Misses (not cached), for a worker
+  /// to compute exactly and Insert.
+  std::function<vtkSmartPointer<vtkPolyData>(const std::string& part, vtkPolyData* mesh,
+    const cw::ParameterValues& values, const cw::RigPart& mapping)>
+    Fallback;
+  struct Miss
+  {
+    std::string Key;
+    const cw::FilterDescription* Filter = nullptr;
+    vtkSmartPointer<vtkPolyData> Mesh;
+    cw::ParameterValues Values;
+    cw::RigPart Mapping;
+  };
+  std::vector<Miss> Misses;
+  void Insert(const std::string& key, vtkSmartPointer<vtkPolyData> cut);
+  bool Contains(const std::string& key) const;
 
 private:
   std::list<std::pair<std::string, vtkSmartPointer<vtkPolyData>>> Entries;
@@ -120,6 +142,24 @@ public:
   /// A step's parameters for a cut (volume kept unless forced to "mapping").
   static void writeCut(cw::PipelineStep& step, const cw::PartCut& cut, bool mappingVolume);
 
+  /// Exact cut on idle (default on): the release commits the edit at once with the parts it
+  /// changed cut on the interactive path (what the drag showed), and their exact cuts run on
+  /// a worker std::thread over deep copies; when they land they go into the cut cache and the
+  /// pipeline runs again (cache hits: no cut on the GUI thread). A new press drops the cuts in
+  /// flight (a newer release will ask for its own); exports wait for them. Off: the release
+  /// runs the exact cuts in the commit, synchronously.
+  bool ExactOnIdle = true;
+  bool exactPending() const { return this->Job != nullptr; }
+  /// Waits for the exact cuts in flight and shows them.
+  void finishExact();
+  /// Exact cuts of releases dropped by a newer press (for tests and the status).
+  int droppedExactJobs() const { return this->Dropped; }
+
+signals:
+  /// The exact cuts of a release landed and are shown (true), or were dropped (false).
+  void exactLanded(bool shown);
+
+public:
 private:
   /// The part's mesh as the cut step sees it: the source after the steps before it.
   vtkSmartPointer<vtkPolyData> stepInput(unsigned int part, int step) const;
@@ -146,6 +186,25 @@ private:
   double RecutSeconds = 0.0;
   std::shared_ptr<const cw::InsetProblem> Problem;
   std::map<unsigned int, cw::PartCut> Propagated;
+
+  struct ExactJob
+  {
+    std::vector<qCwStudioCutCache::Miss> Misses; ///< deep copies of the inputs
+    std::vector<vtkSmartPointer<vtkPolyData>> Results;
+    std::string Error;
+    std::atomic<bool> Cancelled{ false }, Done{ false };
+  };
+  void startExact(std::vector<qCwStudioCutCache::Miss> misses);
+  void landExact(const std::shared_ptr<ExactJob>& job);
+  void dropExact();
+  std::shared_ptr<ExactJob> Job;
+  std::thread Worker;
+  /// Dropped jobs and their threads, joined once they finish.
+  std::vector<std::pair<std::shared_ptr<ExactJob>, std::thread>> Retired;
+  int Dropped = 0;
+  bool RefreshAfterDrag = false; ///< exact cuts landed during a drag: run the pipeline after
+  vtkSmartPointer<vtkPolyData> interactiveCut(const std::string& part, vtkPolyData* mesh,
+    const cw::ParameterValues& values, const cw::RigPart& mapping);
 };
 
 #endif

@@ -7,6 +7,7 @@
 // Screenshots go to build/test-output/gui/.
 #include "cwCamera.h"
 #include "cwDisplay.h"
+#include "cwFilterRegistry.h"
 #include "cwIllustrationRenderer.h"
 #include "cwInsetSolver.h"
 #include "cwModelReader.h"
@@ -810,6 +811,109 @@ TEST_F(StudioAuthor, DraggingAnAxisHandleBendsTheTubeMappingUndoAndSaveKeepIt)
   static_cast<vtkSplineRepresentation*>(editor->axisWidget()->GetRepresentation())
     ->GetHandlePosition(h, shown);
   EXPECT_LT((Eigen::Vector3d(shown[0], shown[1], shown[2]) - q).norm(), 1e-5 * (b - a).norm());
+}
+
+// Exact cut on idle: the release commits at once with the interactive cut (the drag's
+// picture), the exact cut runs on a worker and lands in the cut cache, then the view shows it;
+// a second drag released before it lands drops it and asks for its own.
+TEST_F(StudioAuthor, AfterADragTheExactCutRunsOnAWorkerAndANewDragDropsIt)
+{
+  const unsigned int tibia = 15;
+  const std::string name = this->C()->partName(tibia).toStdString();
+  for (unsigned int i = 0; i < this->C()->partCount(); ++i)
+  {
+    if (i != tibia)
+    {
+      this->C()->setPartVisible(i, false);
+    }
+  }
+  {
+    qCwStudioDocument doc = this->C()->document();
+    cw::PipelineStep step;
+    step.Type = "cut";
+    step.Parts = { name };
+    cw::PartCut cut;
+    cut.Open = true;
+    cut.Range.U0 = 0.3;
+    cut.Range.U1 = 0.6;
+    qCwStudioCutEditor::writeCut(step, cut, false);
+    doc.Pipeline.Steps.push_back(step);
+    ASSERT_TRUE(this->C()->commitDocument("cut the tibia", doc));
+  }
+  this->C()->moveCamera(
+    cw::ReadCamera(std::string(CUTAWAY_RESOURCES) + "/knee-sample/anterolateral.camera.json"));
+  QCoreApplication::processEvents();
+  this->Window->cutToolAction()->setChecked(true);
+  qCwStudioCutEditor* editor = this->Window->cutEditor();
+  ASSERT_TRUE(editor->ExactOnIdle);
+  auto pixels = this->DrawnPixels();
+  ASSERT_GT(pixels[int(tibia)].size(), 100u);
+  const auto [x, y] = pixels[int(tibia)][pixels[int(tibia)].size() / 2];
+  const qreal dpr = this->Window->view()->devicePixelRatioF();
+  const int h = this->Window->renderWindow()->GetSize()[1];
+  const QPoint from(int(x / dpr), int((h - 1 - y) / dpr));
+  QWidget* view = this->Window->view();
+  // A drag by events sent directly: nothing queued (the worker's landing) runs in between.
+  auto drag = [view](QPoint from, QPoint by)
+  {
+    QMouseEvent press(
+      QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(view, &press);
+    for (int k = 1; k <= 3; ++k)
+    {
+      QMouseEvent move(
+        QEvent::MouseMove, from + by * k / 3, Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+      QCoreApplication::sendEvent(view, &move);
+    }
+    QMouseEvent release(
+      QEvent::MouseButtonRelease, from + by, Qt::LeftButton, Qt::NoButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(view, &release);
+  };
+  auto exact = [this, tibia, &name]()
+  {
+    // The exact cut of the tibia's step as it is now, computed here.
+    const cw::PipelineStep& s = this->C()->pipeline().Steps.back();
+    const cw::ParameterValues values(s.Parameters.begin(), s.Parameters.end());
+    const cw::RigPart* m = nullptr;
+    for (const cw::RigPart& p : this->C()->rig()->Parts)
+    {
+      m = p.Name == name ? &p : m;
+    }
+    return cw::FindFilter("cut")->Run(cw::GetPartMesh(this->C()->sourceModel(), tibia), values, m);
+  };
+  QSignalSpy landed(editor, &qCwStudioCutEditor::exactLanded);
+  const int undo = this->C()->undoStack()->count();
+  drag(from, QPoint(40, 0));
+  EXPECT_EQ(this->C()->undoStack()->count(), undo + 1); // committed at the release
+  EXPECT_TRUE(editor->exactPending());
+  // A second drag (where the tibia is still drawn) before the first exact cut lands: it is
+  // dropped, the second one runs. (The ID render here processes no Qt events.)
+  pixels = this->DrawnPixels();
+  ASSERT_GT(pixels[int(tibia)].size(), 100u);
+  const auto [x2, y2] = pixels[int(tibia)][pixels[int(tibia)].size() / 3];
+  drag(QPoint(int(x2 / dpr), int((h - 1 - y2) / dpr)), QPoint(0, 30));
+  EXPECT_EQ(this->C()->undoStack()->count(), undo + 2);
+  EXPECT_EQ(editor->droppedExactJobs(), 1);
+  ASSERT_TRUE(editor->exactPending());
+  while (editor->exactPending())
+  {
+    ASSERT_TRUE(landed.wait(60000));
+  }
+  ASSERT_FALSE(landed.isEmpty());
+  EXPECT_FALSE(landed.takeFirst().at(0).toBool()); // the dropped one
+  EXPECT_TRUE(landed.takeLast().at(0).toBool());
+  // The view now holds the exact cut of the last drag's range.
+  const auto want = exact();
+  vtkPolyData* shown = cw::GetPartMesh(this->C()->processedModel(), tibia);
+  EXPECT_EQ(shown->GetNumberOfCells(), want->GetNumberOfCells());
+  EXPECT_EQ(shown->GetNumberOfPoints(), want->GetNumberOfPoints());
+  Screenshot(this->Window.get(), "47-exact-on-idle-landed");
+  // Undo, redo: served from the cache, nothing pending.
+  this->C()->undoStack()->undo();
+  this->C()->undoStack()->redo();
+  EXPECT_FALSE(editor->exactPending());
+  EXPECT_EQ(cw::GetPartMesh(this->C()->processedModel(), tibia)->GetNumberOfCells(),
+    want->GetNumberOfCells());
 }
 
 int main(int argc, char** argv)
