@@ -360,9 +360,14 @@ cw::RigTubeAxis qCwStudioMappingEditor::MovedAxis(const cw::RigTubeAxis& axis,
 
 void qCwStudioMappingEditor::place()
 {
+  if (!this->Active && !this->Axes)
+  {
+    return; // nothing shown, nothing to show: no render (drag frames come through here)
+  }
   if (this->Axes)
   {
     this->Renderer->RemoveActor(this->Axes);
+    this->Axes = nullptr;
   }
   this->Widget->Off(); // On() below adds its props to the renderer again
   this->Spline->Off();

@@ -25,6 +25,7 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QElapsedTimer>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSurfaceFormat>
@@ -45,6 +46,7 @@
 #include <vtkTriangle.h>
 
 #include <filesystem>
+#include <iostream>
 #include <map>
 #include <unistd.h>
 
@@ -122,7 +124,22 @@ protected:
   {
     std::filesystem::create_directories(OutputDir);
     RigFile = OutputDir + "/knee-sample-author.rig.json";
-    cw::WriteRig(cw::RigModel(cw::ReadModel(Knee), Knee), RigFile);
+    auto knee = cw::ReadModel(Knee);
+    if (Sanitized)
+    {
+      // Rigging all 18 parts unoptimized takes minutes: the tests that run under ASan need the
+      // tibia and the popliteal artery only (a rig may cover some parts).
+      std::vector<cw::RawPart> parts;
+      for (const char* name : { "Model_96_tibia", "Model_71_popliteal_artery" })
+      {
+        cw::RawPart p;
+        p.Name = name;
+        p.Mesh = cw::GetPartMesh(knee, unsigned(cw::FindPart(knee, name)));
+        parts.push_back(p);
+      }
+      knee = cw::BuildModel(parts);
+    }
+    cw::WriteRig(cw::RigModel(knee, Knee), RigFile);
   }
 
   void SetUp() override
@@ -914,6 +931,25 @@ TEST_F(StudioAuthor, AfterADragTheExactCutRunsOnAWorkerAndANewDragDropsIt)
   EXPECT_FALSE(editor->exactPending());
   EXPECT_EQ(cw::GetPartMesh(this->C()->processedModel(), tibia)->GetNumberOfCells(),
     want->GetNumberOfCells());
+  // How long the GUI thread is held by a release (the figure in the README), idle vs not.
+  pixels = this->DrawnPixels();
+  ASSERT_GT(pixels[int(tibia)].size(), 100u);
+  const auto [x3, y3] = pixels[int(tibia)][pixels[int(tibia)].size() / 2];
+  const QPoint at(int(x3 / dpr), int((h - 1 - y3) / dpr));
+  QElapsedTimer timer;
+  timer.start();
+  drag(at, QPoint(-25, 0));
+  const qint64 idle = timer.elapsed();
+  editor->finishExact();
+  this->C()->undoStack()->undo();
+  editor->ExactOnIdle = false;
+  timer.start();
+  drag(at, QPoint(-25, 12)); // another range: not in the cut cache
+  // (the timings include the interactive re-cut and render of every move)
+  const qint64 sync = timer.elapsed();
+  EXPECT_FALSE(editor->exactPending());
+  std::cout << "drag of 3 moves + release on the tibia: " << idle << " ms with the exact cut on "
+            << "idle, " << sync << " ms with it in the release\n";
 }
 
 int main(int argc, char** argv)
