@@ -952,6 +952,63 @@ TEST_F(StudioAuthor, AfterADragTheExactCutRunsOnAWorkerAndANewDragDropsIt)
             << "idle, " << sync << " ms with it in the release\n";
 }
 
+// The box widget's transform and the rig frame: a frame survives the round trip (origin moved
+// to the box centre, extents +-half), and a scale along the box's own first axis and a turn
+// about its third axis come out as such.
+TEST(StudioMappingEditor, FrameFromTransformReadsMovesTurnsAndScales)
+{
+  cw::RigBoxFrame f;
+  const Eigen::Matrix3d r =
+    Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  for (int k = 0; k < 3; ++k)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      f.Axes[k][i] = r(i, k);
+    }
+  }
+  f.Origin = { { 1, -2, 3 } };
+  f.ExtentMin = { { -1, 0, 2 } };
+  f.ExtentMax = { { 3, 1, 2.5 } };
+  Eigen::Vector3d centre(1, -2, 3);
+  for (int k = 0; k < 3; ++k)
+  {
+    centre += 0.5 * (f.ExtentMin[k] + f.ExtentMax[k]) * r.col(k);
+  }
+  const auto t = qCwStudioMappingEditor::FrameTransform(f);
+  const cw::RigBoxFrame same = qCwStudioMappingEditor::FrameFromTransform(t);
+  for (int k = 0; k < 3; ++k)
+  {
+    EXPECT_NEAR(same.Origin[k], centre[k], 1e-12);
+    EXPECT_NEAR(same.ExtentMax[k] - same.ExtentMin[k], f.ExtentMax[k] - f.ExtentMin[k], 1e-12);
+    EXPECT_NEAR(same.ExtentMin[k], -same.ExtentMax[k], 1e-12);
+    for (int i = 0; i < 3; ++i)
+    {
+      EXPECT_NEAR(same.Axes[k][i], f.Axes[k][i], 1e-12);
+    }
+  }
+  // In the box's own coordinates (applied first): twice as long along axis 0, then a quarter
+  // turn about axis 2, so the new axis 0 is the old axis 1, twice its length (2 x 1), and the
+  // new axis 1 is minus the old axis 0 (length 4).
+  vtkNew<vtkTransform> edited;
+  edited->SetMatrix(t->GetMatrix());
+  edited->RotateZ(90);
+  edited->Scale(2, 1, 1);
+  const cw::RigBoxFrame g = qCwStudioMappingEditor::FrameFromTransform(edited);
+  EXPECT_NEAR(g.ExtentMax[0] - g.ExtentMin[0], 2.0, 1e-12);
+  EXPECT_NEAR(g.ExtentMax[1] - g.ExtentMin[1], 4.0, 1e-12);
+  EXPECT_NEAR(g.ExtentMax[2] - g.ExtentMin[2], 0.5, 1e-12);
+  const Eigen::Vector3d a0(g.Axes[0].data()), a1(g.Axes[1].data()), a2(g.Axes[2].data());
+  EXPECT_NEAR(a0.dot(r.col(1)), 1.0, 1e-12); // axis 0 turned onto the old axis 1
+  EXPECT_NEAR(a1.dot(r.col(0)), -1.0, 1e-12);
+  EXPECT_NEAR(a2.dot(r.col(2)), 1.0, 1e-12);
+  EXPECT_NEAR(a0.cross(a1).dot(a2), 1.0, 1e-12); // right-handed
+  for (int k = 0; k < 3; ++k)
+  {
+    EXPECT_NEAR(g.Origin[k], centre[k], 1e-12); // turned and scaled about the centre
+  }
+}
+
 int main(int argc, char** argv)
 {
   ::testing::InitGoogleTest(&argc, argv);
