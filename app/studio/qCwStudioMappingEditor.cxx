@@ -1,0 +1,572 @@
+#include "qCwStudioMappingEditor.h"
+
+#include "cwModel.h"
+#include "cwSkeletalCurve.h"
+#include "qCwStudioController.h"
+
+#include <Eigen/Dense>
+
+#include <vtkActor.h>
+#include <vtkBoxRepresentation.h>
+#include <vtkBoxWidget2.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkMatrix4x4.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkSplineRepresentation.h>
+#include <vtkSplineWidget2.h>
+#include <vtkTransform.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+qCwStudioMappingEditor::qCwStudioMappingEditor(qCwStudioController* controller,
+  vtkRenderWindowInteractor* interactor, vtkRenderer* renderer, QObject* parent)
+  : QObject(parent)
+  , Controller(controller)
+  , Renderer(renderer)
+{
+  this->Widget = vtkSmartPointer<vtkBoxWidget2>::New();
+  this->Widget->SetInteractor(interactor);
+  this->Widget->SetPriority(3.0); // before the Cut tool's style and the click observer
+  vtkNew<vtkBoxRepresentation> rep;
+  rep->SetPlaceFactor(1.0);
+  rep->GetOutlineProperty()->SetColor(0.15, 0.15, 0.15);
+  rep->GetOutlineProperty()->SetLineWidth(1.5);
+  rep->GetHandleProperty()->SetColor(0.1, 0.4, 1.0);
+  rep->GetSelectedHandleProperty()->SetColor(1.0, 0.5, 0.0);
+  this->Widget->SetRepresentation(rep);
+  this->Widget->SetRotationEnabled(true);
+  this->Widget->SetScalingEnabled(true);
+  this->Widget->SetTranslationEnabled(true);
+  this->Released = vtkSmartPointer<vtkCallbackCommand>::New();
+  this->Released->SetClientData(this);
+  this->Released->SetCallback([](vtkObject*, unsigned long, void* self, void*)
+    { static_cast<qCwStudioMappingEditor*>(self)->commitBox(); });
+  this->Widget->AddObserver(vtkCommand::EndInteractionEvent, this->Released);
+  this->Spline = vtkSmartPointer<vtkSplineWidget2>::New();
+  this->Spline->SetInteractor(interactor);
+  this->Spline->SetPriority(3.0);
+  vtkNew<vtkSplineRepresentation> spline;
+  spline->SetProjectToPlane(false);
+  spline->GetLineProperty()->SetColor(0.15, 0.15, 0.15);
+  spline->GetHandleProperty()->SetColor(0.1, 0.4, 1.0);
+  spline->GetSelectedHandleProperty()->SetColor(1.0, 0.5, 0.0);
+  this->Spline->SetRepresentation(spline);
+  this->AxisReleased = vtkSmartPointer<vtkCallbackCommand>::New();
+  this->AxisReleased->SetClientData(this);
+  this->AxisReleased->SetCallback([](vtkObject*, unsigned long, void* self, void*)
+    { static_cast<qCwStudioMappingEditor*>(self)->commitAxis(); });
+  this->Spline->AddObserver(vtkCommand::EndInteractionEvent, this->AxisReleased);
+  // Undo, redo, a loaded rig: the widget shows the frame the rig has now. Queued: the window
+  // rebuilds its scene on the same signals (taking every prop off the renderer) first.
+  connect(
+    controller, &qCwStudioController::rigChanged, this, [this]() { this->place(); },
+    Qt::QueuedConnection);
+  connect(
+    controller, &qCwStudioController::sceneChanged, this, [this]() { this->place(); },
+    Qt::QueuedConnection);
+}
+
+qCwStudioMappingEditor::~qCwStudioMappingEditor()
+{
+  this->Widget->EnabledOff();
+  this->Spline->EnabledOff();
+}
+
+vtkBoxWidget2* qCwStudioMappingEditor::boxWidget()
+{
+  return this->Widget;
+}
+
+vtkSplineWidget2* qCwStudioMappingEditor::axisWidget()
+{
+  return this->Spline;
+}
+
+void qCwStudioMappingEditor::setActive(bool on)
+{
+  this->Active = on;
+  this->place();
+}
+
+const cw::RigPart* qCwStudioMappingEditor::rigPart() const
+{
+  const auto& rig = this->Controller->rig();
+  if (!rig || this->Part < 0 || unsigned(this->Part) >= this->Controller->partCount())
+  {
+    return nullptr;
+  }
+  const std::string name = this->Controller->partName(unsigned(this->Part)).toStdString();
+  for (const cw::RigPart& p : rig->Parts)
+  {
+    if (p.Name == name)
+    {
+      return &p;
+    }
+  }
+  return nullptr;
+}
+
+bool qCwStudioMappingEditor::setPart(int part, QString* why)
+{
+  this->Part = part;
+  this->place();
+  const cw::RigPart* p = this->rigPart();
+  const bool ok = p &&
+    ((p->HasFrame && (p->Type == cw::PartType::Box || p->Type == cw::PartType::Shell)) ||
+      (p->Type == cw::PartType::LongTube && p->Tube.Points.size() >= 2));
+  if (!ok && why)
+  {
+    *why = !p ? tr("The part has no mapping: rig the model first (Rig > Auto-rig)")
+              : tr("%1 has no frame or tube axis to edit here (short tubes: Rig > Tube axis "
+                   "along the view)")
+                  .arg(QString::fromStdString(p->Name));
+  }
+  return ok;
+}
+
+vtkSmartPointer<vtkTransform> qCwStudioMappingEditor::FrameTransform(const cw::RigBoxFrame& f)
+{
+  vtkNew<vtkMatrix4x4> m;
+  for (int k = 0; k < 3; ++k)
+  {
+    const double size = f.ExtentMax[k] - f.ExtentMin[k];
+    for (int r = 0; r < 3; ++r)
+    {
+      m->SetElement(r, k, f.Axes[k][r] * size);
+    }
+  }
+  for (int r = 0; r < 3; ++r)
+  {
+    double c = f.Origin[r];
+    for (int k = 0; k < 3; ++k)
+    {
+      c += 0.5 * (f.ExtentMin[k] + f.ExtentMax[k]) * f.Axes[k][r];
+    }
+    m->SetElement(r, 3, c);
+  }
+  auto t = vtkSmartPointer<vtkTransform>::New();
+  t->SetMatrix(m);
+  return t;
+}
+
+cw::RigBoxFrame qCwStudioMappingEditor::FrameFromTransform(vtkTransform* box)
+{
+  vtkMatrix4x4* m = box->GetMatrix();
+  Eigen::Matrix3d cols;
+  Eigen::Vector3d centre;
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      cols(r, k) = m->GetElement(r, k);
+    }
+    centre[r] = m->GetElement(r, 3);
+  }
+  // Rotations and scalings along the box's own axes keep the columns orthogonal; Gram-Schmidt
+  // (axes[0] first: the largest-variance axis stays first) removes what rounding left, and the
+  // third axis is the cross product (the widget does not mirror: right-handed).
+  const Eigen::Vector3d sizes = cols.colwise().norm();
+  Eigen::Matrix3d axes;
+  axes.col(0) = cols.col(0).normalized();
+  axes.col(1) = (cols.col(1) - axes.col(0).dot(cols.col(1)) * axes.col(0)).normalized();
+  axes.col(2) = axes.col(0).cross(axes.col(1));
+  cw::RigBoxFrame f;
+  for (int k = 0; k < 3; ++k)
+  {
+    f.Origin[k] = centre[k];
+    f.ExtentMin[k] = -0.5 * sizes[k];
+    f.ExtentMax[k] = 0.5 * sizes[k];
+    for (int r = 0; r < 3; ++r)
+    {
+      f.Axes[k][r] = axes(r, k);
+    }
+  }
+  return f;
+}
+
+namespace
+{
+
+std::vector<double> ArcLengths(const std::vector<cw::Vec3>& pts)
+{
+  std::vector<double> s(pts.size(), 0.0);
+  for (size_t i = 1; i < pts.size(); ++i)
+  {
+    s[i] = s[i - 1] +
+      std::sqrt(std::pow(pts[i][0] - pts[i - 1][0], 2) + std::pow(pts[i][1] - pts[i - 1][1], 2) +
+        std::pow(pts[i][2] - pts[i - 1][2], 2));
+  }
+  return s;
+}
+
+/// Coloured line segments as an actor (one RGB colour per segment).
+vtkSmartPointer<vtkActor> LinesActor(
+  vtkPoints* pts, vtkCellArray* lines, vtkUnsignedCharArray* colors, double width)
+{
+  vtkNew<vtkPolyData> poly;
+  poly->SetPoints(pts);
+  poly->SetLines(lines);
+  poly->GetCellData()->SetScalars(colors);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(poly);
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetLineWidth(width);
+  actor->PickableOff();
+  return actor;
+}
+
+} // namespace
+
+std::vector<int> qCwStudioMappingEditor::HandlePoints(const cw::RigTubeAxis& axis, int max)
+{
+  const int n = int(axis.Points.size());
+  std::vector<int> out;
+  if (n < 2)
+  {
+    return out;
+  }
+  const std::vector<double> s = ArcLengths(axis.Points);
+  const int count = std::clamp(max, 2, n);
+  for (int h = 0; h < count; ++h)
+  {
+    const double target = s.back() * h / (count - 1.0);
+    int best = 0;
+    for (int i = 1; i < n; ++i)
+    {
+      if (std::abs(s[size_t(i)] - target) < std::abs(s[size_t(best)] - target))
+      {
+        best = i;
+      }
+    }
+    if (out.empty() || best > out.back())
+    {
+      out.push_back(best);
+    }
+  }
+  if (out.back() != n - 1)
+  {
+    out.push_back(n - 1);
+  }
+  return out;
+}
+
+cw::RigTubeAxis qCwStudioMappingEditor::MovedAxis(const cw::RigTubeAxis& axis,
+  const std::vector<int>& handles, const std::vector<std::array<double, 3>>& moved,
+  vtkPolyData* mesh)
+{
+  cw::RigTubeAxis out = axis;
+  const int n = int(axis.Points.size());
+  if (handles.size() != moved.size() || handles.size() < 2 || n < 2)
+  {
+    return out;
+  }
+  const std::vector<double> s = ArcLengths(axis.Points);
+  std::vector<Eigen::Vector3d> delta(handles.size());
+  for (size_t h = 0; h < handles.size(); ++h)
+  {
+    const cw::Vec3& p = axis.Points[size_t(handles[h])];
+    delta[h] = Eigen::Vector3d(moved[h][0] - p[0], moved[h][1] - p[1], moved[h][2] - p[2]);
+  }
+  cw::SkeletalCurve curve;
+  for (int i = 0; i < n; ++i)
+  {
+    // Between handles a and a + 1, the move blended by arc length.
+    size_t a = 0;
+    while (a + 2 < handles.size() && handles[a + 1] <= i)
+    {
+      ++a;
+    }
+    const double s0 = s[size_t(handles[a])], s1 = s[size_t(handles[a + 1])];
+    const double t = s1 > s0 ? std::clamp((s[size_t(i)] - s0) / (s1 - s0), 0.0, 1.0) : 0.0;
+    const Eigen::Vector3d d = (1.0 - t) * delta[a] + t * delta[a + 1];
+    const cw::Vec3& p = axis.Points[size_t(i)];
+    curve.Points.emplace_back(p[0] + d[0], p[1] + d[1], p[2] + d[2]);
+  }
+  const cw::SkeletalCurveParameters defaults;
+  cw::ComputeCurveFrames(curve, defaults.Frames, defaults.CurvatureThreshold);
+  out.Tangents.resize(size_t(n));
+  out.Normals.resize(size_t(n));
+  out.Binormals.resize(size_t(n));
+  for (int i = 0; i < n; ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      out.Points[size_t(i)][k] = curve.Points[size_t(i)][k];
+      out.Tangents[size_t(i)][k] = curve.Tangents[size_t(i)][k];
+      out.Normals[size_t(i)][k] = curve.Normals[size_t(i)][k];
+      out.Binormals[size_t(i)][k] = curve.Binormals[size_t(i)][k];
+    }
+  }
+  if (mesh && mesh->GetNumberOfPoints() > 0)
+  {
+    // Each vertex counts for its nearest axis point: its distance from the axis there.
+    std::vector<double> radii(size_t(n), -1.0);
+    for (vtkIdType v = 0; v < mesh->GetNumberOfPoints(); ++v)
+    {
+      double x[3];
+      mesh->GetPoint(v, x);
+      const Eigen::Vector3d q(x[0], x[1], x[2]);
+      int best = 0;
+      double bestD = std::numeric_limits<double>::max();
+      for (int i = 0; i < n; ++i)
+      {
+        const double d = (q - curve.Points[size_t(i)]).squaredNorm();
+        if (d < bestD)
+        {
+          bestD = d;
+          best = i;
+        }
+      }
+      const Eigen::Vector3d r = q - curve.Points[size_t(best)];
+      const Eigen::Vector3d& t = curve.Tangents[size_t(best)];
+      radii[size_t(best)] = std::max(radii[size_t(best)], (r - r.dot(t) * t).norm());
+    }
+    if (out.Radii.size() != size_t(n))
+    {
+      out.Radii.assign(size_t(n), 0.0);
+    }
+    for (int i = 0; i < n; ++i)
+    {
+      if (radii[size_t(i)] > 0)
+      {
+        out.Radii[size_t(i)] = radii[size_t(i)];
+      }
+    }
+    // An axis point no vertex is nearest to: its neighbours' largest.
+    for (int i = 0; i < n; ++i)
+    {
+      if (out.Radii[size_t(i)] <= 0)
+      {
+        const double l = i > 0 ? out.Radii[size_t(i - 1)] : 0.0;
+        const double r = i + 1 < n ? out.Radii[size_t(i + 1)] : 0.0;
+        out.Radii[size_t(i)] = std::max({ l, r, 1e-9 });
+      }
+    }
+  }
+  return out;
+}
+
+void qCwStudioMappingEditor::place()
+{
+  if (!this->Active && !this->Axes)
+  {
+    return; // nothing shown, nothing to show: no render (drag frames come through here)
+  }
+  if (this->Axes)
+  {
+    this->Renderer->RemoveActor(this->Axes);
+    this->Axes = nullptr;
+  }
+  this->Widget->Off(); // On() below adds its props to the renderer again
+  this->Spline->Off();
+  this->Handles.clear();
+  const cw::RigPart* p = this->Active ? this->rigPart() : nullptr;
+  const bool box =
+    p && p->HasFrame && (p->Type == cw::PartType::Box || p->Type == cw::PartType::Shell);
+  const bool tube = p && p->Type == cw::PartType::LongTube && p->Tube.Points.size() >= 2;
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkUnsignedCharArray> colors;
+  colors->SetNumberOfComponents(3);
+  const unsigned char rgb[3][3] = { { 220, 30, 30 }, { 30, 170, 30 }, { 30, 60, 220 } };
+  auto segment = [&](const double* a, const double* b, int colour)
+  {
+    const vtkIdType ids[2] = { pts->InsertNextPoint(a), pts->InsertNextPoint(b) };
+    lines->InsertNextCell(2, ids);
+    colors->InsertNextTypedTuple(rgb[colour]);
+  };
+  if (box)
+  {
+    this->Placed = p->Frame;
+    auto* rep = static_cast<vtkBoxRepresentation*>(this->Widget->GetRepresentation());
+    double unit[6] = { -0.5, 0.5, -0.5, 0.5, -0.5, 0.5 };
+    rep->PlaceWidget(unit);
+    rep->SetTransform(FrameTransform(this->Placed));
+    // The frame's axes from the box centre, half the box's size each, red/green/blue.
+    double c[3];
+    const double zero[3] = { 0, 0, 0 };
+    FrameTransform(this->Placed)->TransformPoint(zero, c);
+    for (int k = 0; k < 3; ++k)
+    {
+      const double half = 0.5 * (this->Placed.ExtentMax[k] - this->Placed.ExtentMin[k]);
+      const double e[3] = { c[0] + half * this->Placed.Axes[k][0],
+        c[1] + half * this->Placed.Axes[k][1], c[2] + half * this->Placed.Axes[k][2] };
+      segment(c, e, k);
+    }
+    this->Widget->On();
+  }
+  else if (tube)
+  {
+    this->PlacedAxis = p->Tube;
+    const cw::RigTubeAxis& axis = this->PlacedAxis;
+    this->Handles = HandlePoints(axis);
+    vtkNew<vtkPoints> handles;
+    double bounds[6] = { 1e300, -1e300, 1e300, -1e300, 1e300, -1e300 };
+    for (int i : this->Handles)
+    {
+      handles->InsertNextPoint(axis.Points[size_t(i)].data());
+    }
+    for (const cw::Vec3& x : axis.Points)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        bounds[2 * k] = std::min(bounds[2 * k], x[k]);
+        bounds[2 * k + 1] = std::max(bounds[2 * k + 1], x[k]);
+      }
+    }
+    auto* rep = static_cast<vtkSplineRepresentation*>(this->Spline->GetRepresentation());
+    rep->SetPlaceFactor(1.0);
+    rep->PlaceWidget(bounds);
+    rep->InitializeHandles(handles);
+    // The axis polyline (red) and each point's normal (green) and binormal (blue).
+    const double tick = 0.04 * ArcLengths(axis.Points).back();
+    for (size_t i = 0; i < axis.Points.size(); ++i)
+    {
+      const double* a = axis.Points[i].data();
+      if (i + 1 < axis.Points.size())
+      {
+        segment(a, axis.Points[i + 1].data(), 0);
+      }
+      if (i < axis.Normals.size() && i < axis.Binormals.size())
+      {
+        const double nrm[3] = { a[0] + tick * axis.Normals[i][0], a[1] + tick * axis.Normals[i][1],
+          a[2] + tick * axis.Normals[i][2] };
+        const double bin[3] = { a[0] + tick * axis.Binormals[i][0],
+          a[1] + tick * axis.Binormals[i][1], a[2] + tick * axis.Binormals[i][2] };
+        segment(a, nrm, 1);
+        segment(a, bin, 2);
+      }
+    }
+    this->Spline->On();
+  }
+  if (box || tube)
+  {
+    this->Axes = LinesActor(pts, lines, colors, 3.0);
+    this->Renderer->AddActor(this->Axes);
+  }
+  if (this->Renderer->GetRenderWindow())
+  {
+    this->Renderer->GetRenderWindow()->Render();
+  }
+}
+
+bool qCwStudioMappingEditor::commitAxis()
+{
+  const cw::RigPart* p = this->rigPart();
+  if (!this->Active || !p || p->Type != cw::PartType::LongTube || this->Handles.empty())
+  {
+    return false;
+  }
+  auto* rep = static_cast<vtkSplineRepresentation*>(this->Spline->GetRepresentation());
+  if (rep->GetNumberOfHandles() != int(this->Handles.size()))
+  {
+    return false;
+  }
+  std::vector<std::array<double, 3>> moved(this->Handles.size());
+  bool same = true;
+  const double len = ArcLengths(this->PlacedAxis.Points).back();
+  for (size_t h = 0; h < this->Handles.size(); ++h)
+  {
+    rep->GetHandlePosition(int(h), moved[h].data());
+    // The widget keeps its handles in single precision: a handle within that of where it was
+    // placed did not move (and keeps its point exactly).
+    const cw::Vec3& was = this->PlacedAxis.Points[size_t(this->Handles[h])];
+    const double tol = 1e-6 * (len + std::abs(was[0]) + std::abs(was[1]) + std::abs(was[2]));
+    bool still = true;
+    for (int k = 0; k < 3; ++k)
+    {
+      still = still && std::abs(moved[h][k] - was[k]) <= tol;
+    }
+    if (still)
+    {
+      moved[h] = was;
+    }
+    same = same && still;
+  }
+  if (same)
+  {
+    return false; // a click on the widget, no move
+  }
+  vtkPolyData* mesh = nullptr;
+  if (vtkPartitionedDataSetCollection* source = this->Controller->sourceModel())
+  {
+    mesh = cw::GetPartMesh(source, unsigned(this->Part));
+  }
+  qCwStudioDocument doc = this->Controller->document();
+  for (cw::RigPart& q : doc.Rig->Parts)
+  {
+    if (q.Name == p->Name)
+    {
+      q.Tube = MovedAxis(this->PlacedAxis, this->Handles, moved, mesh);
+    }
+  }
+  const QString name = QString::fromStdString(p->Name);
+  const bool ok = this->Controller->commitDocument(tr("Edit the tube axis of %1").arg(name), doc);
+  if (!ok)
+  {
+    this->place();
+  }
+  emit this->message(
+    ok ? tr("Tube axis of %1 edited").arg(name) : tr("The tube axis edit was refused"));
+  return ok;
+}
+
+bool qCwStudioMappingEditor::commitBox()
+{
+  const cw::RigPart* p = this->rigPart();
+  if (!this->Active || !p || !p->HasFrame)
+  {
+    return false;
+  }
+  // The box as the widget has it: its transform of the unit cube it was placed on.
+  vtkNew<vtkTransform> t;
+  static_cast<vtkBoxRepresentation*>(this->Widget->GetRepresentation())->GetTransform(t);
+  vtkMatrix4x4* placed = FrameTransform(this->Placed)->GetMatrix();
+  double scale = 0;
+  for (int k = 0; k < 3; ++k)
+  {
+    scale = std::max(scale, this->Placed.ExtentMax[k] - this->Placed.ExtentMin[k]);
+  }
+  bool same = true;
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      same = same &&
+        std::abs(t->GetMatrix()->GetElement(r, c) - placed->GetElement(r, c)) <= 1e-9 * scale;
+    }
+  }
+  if (same)
+  {
+    return false; // a click on the widget, no move
+  }
+  qCwStudioDocument doc = this->Controller->document();
+  for (cw::RigPart& q : doc.Rig->Parts)
+  {
+    if (q.Name == p->Name)
+    {
+      q.Frame = FrameFromTransform(t);
+    }
+  }
+  const bool ok = this->Controller->commitDocument(
+    tr("Edit the frame of %1").arg(QString::fromStdString(p->Name)), doc);
+  if (!ok)
+  {
+    this->place(); // refused: back on the rig's frame
+  }
+  emit this->message(ok ? tr("Frame of %1 edited").arg(QString::fromStdString(p->Name))
+                        : tr("The frame edit was refused"));
+  return ok;
+}
