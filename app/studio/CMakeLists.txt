@@ -10,6 +10,7 @@ add_library(cwstudio STATIC
   qCwModelingPanel.cxx
   qCwAutosave.cxx
   qCwStudioCutEditor.cxx
+  qCwStudioLod.cxx
   qCwStudioExposer.cxx
   vtkCwStudioInteractorStyle.cxx
   )

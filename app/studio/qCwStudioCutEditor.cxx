@@ -564,6 +564,13 @@ vtkPolyData* qCwStudioCutEditor::recut(unsigned int part, const cw::PartCut& cut
   vtkSmartPointer<vtkPolyData> input = this->Part == int(part) && this->Input
     ? this->Input
     : this->stepInput(part, step < 0 ? int(this->Controller->pipeline().Steps.size()) : step);
+  if (this->Lod)
+  {
+    if (vtkSmartPointer<vtkPolyData> lod = this->Lod(input))
+    {
+      input = lod; // a gesture on a big scene: the decimated copy
+    }
+  }
   if (!entry.second || entry.first != input)
   {
     entry.first = input;

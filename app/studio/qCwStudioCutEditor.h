@@ -28,6 +28,7 @@
 
 #include <Eigen/Core>
 
+#include <functional>
 #include <list>
 #include <map>
 #include <memory>
@@ -113,6 +114,11 @@ public:
   /// Parts the last move() changed by propagation, with their cuts.
   const std::map<unsigned int, cw::PartCut>& propagated() const { return this->Propagated; }
 
+  /// Level of detail while dragging (qCwStudioLod): given a part's full input, the mesh to
+  /// re-cut on the interactive path instead (null: the full one). The release cuts the full one.
+  using LodProvider = std::function<vtkSmartPointer<vtkPolyData>(vtkPolyData* full)>;
+  void setLodProvider(LodProvider provider) { this->Lod = std::move(provider); }
+
   /// Seconds spent in the last move() re-cutting and rebuilding the preview model.
   double lastRecutSeconds() const { return this->RecutSeconds; }
 
@@ -145,6 +151,7 @@ private:
   double RecutSeconds = 0.0;
   std::shared_ptr<const cw::InsetProblem> Problem;
   std::map<unsigned int, cw::PartCut> Propagated;
+  LodProvider Lod;
 };
 
 #endif

@@ -9,6 +9,7 @@
 #include "cwRigRenderer.h"
 #include "qCwStudioCutEditor.h"
 #include "qCwStudioExposer.h"
+#include "qCwStudioLod.h"
 #include "vtkCwIllustrationPass.h"
 #include "vtkCwStudioInteractorStyle.h"
 
@@ -30,6 +31,7 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QImage>
+#include <QInputDialog>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
@@ -60,6 +62,7 @@
 #include <vtkObjectFactory.h>
 #include <vtkOutputWindow.h>
 #include <vtkPointData.h>
+#include <vtkPolyDataMapper.h>
 #include <vtkPropCollection.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindowInteractor.h>
@@ -142,6 +145,16 @@ void OnEndInteraction(vtkObject*, unsigned long, void* clientData, void*)
   static_cast<qCwStudioWindow*>(clientData)->interactionEnded();
 }
 
+void OnStartInteraction(vtkObject* caller, unsigned long, void* clientData, void*)
+{
+  // A wheel step's Start/End pair draws one frame: in full.
+  auto* style = vtkCwStudioInteractorStyle::SafeDownCast(caller);
+  if (!style || !style->IsWheeling())
+  {
+    static_cast<qCwStudioWindow*>(clientData)->setInteracting(true);
+  }
+}
+
 void OnInteraction(vtkObject*, unsigned long, void* clientData, void*)
 {
   static_cast<qCwStudioWindow*>(clientData)->cameraMovedDuringInteraction();
@@ -207,6 +220,27 @@ qCwStudioWindow::qCwStudioWindow(QWidget* parent)
   moved->SetCallback(OnInteraction);
   moved->SetClientData(this);
   style->AddObserver(vtkCommand::InteractionEvent, moved);
+  vtkNew<vtkCallbackCommand> started;
+  started->SetCallback(OnStartInteraction);
+  started->SetClientData(this);
+  style->AddObserver(vtkCommand::StartInteractionEvent, started);
+  // Level of detail while interacting: copies made on a worker, drawn during gestures.
+  this->Lod = new qCwStudioLod(this);
+  {
+    QSettings settings;
+    this->LodThreshold = std::max(1, settings.value("view/lodThreshold", 50000).toInt());
+  }
+  connect(this->Lod, &qCwStudioLod::ready, this, [this]() { this->updateLod(false); });
+  this->CutEditor->setLodProvider(
+    [this](vtkPolyData* full) -> vtkSmartPointer<vtkPolyData>
+    {
+      if (!this->Interacting || !this->lodActive())
+      {
+        return nullptr;
+      }
+      const vtkIdType target = this->lodTarget(full);
+      return target > 0 ? this->Lod->copyOf(full, target, true) : nullptr;
+    });
   vtkNew<vtkCallbackCommand> click;
   click->SetCallback(OnLeftButtonPress);
   click->SetClientData(this);
@@ -445,6 +479,30 @@ void qCwStudioWindow::buildActions()
   this->ShowMappings = add(view, "actionShowMappings", tr("Show &mappings"));
   this->ShowMappings->setCheckable(true);
   connect(this->ShowMappings, &QAction::toggled, this, &qCwStudioWindow::rebuildScene);
+  this->LodAction = add(view, "actionLod", tr("Level of &detail while interacting"));
+  this->LodAction->setCheckable(true);
+  this->LodAction->setChecked(QSettings().value("view/lod", true).toBool());
+  this->LodAction->setToolTip(tr("Above the threshold, camera and cut drags draw decimated "
+                                 "copies of the parts; the full meshes on release"));
+  connect(this->LodAction, &QAction::toggled, this,
+    [this](bool on)
+    {
+      QSettings().setValue("view/lod", on);
+      this->updateLod(true);
+    });
+  connect(add(view, "actionLodThreshold", tr("Level of detail &threshold...")), &QAction::triggered,
+    this,
+    [this]()
+    {
+      bool ok = false;
+      const int t = QInputDialog::getInt(this, tr("Level of detail"),
+        tr("Draw decimated copies while interacting above this many triangles:"),
+        this->LodThreshold, 1000, 100000000, 10000, &ok);
+      if (ok)
+      {
+        this->setLodThreshold(t);
+      }
+    });
   connect(add(view, "actionResetCamera", tr("&Reset camera")), &QAction::triggered, this,
     [this, c]()
     {
@@ -1112,6 +1170,14 @@ void qCwStudioWindow::leftButtonPressed(int x, int y)
 
 void qCwStudioWindow::interactionEnded()
 {
+  // The gesture's last frames drew the level of detail: the still picture is the full one.
+  const bool full = this->Interacting && this->lodActive();
+  this->setInteracting(false);
+  if (full && !this->Controller->pipeline().View.Labels)
+  {
+    this->Renderer->ResetCameraClippingRange();
+    this->RenderWindow->Render();
+  }
   const int* p = this->RenderWindow->GetInteractor()->GetEventPosition();
   if (std::abs(p[0] - this->PressedAt[0]) + std::abs(p[1] - this->PressedAt[1]) <= 2)
   {
@@ -1260,6 +1326,7 @@ bool qCwStudioWindow::cutPress(int x, int y, int button, bool ctrl)
     return false; // the background: the camera moves
   }
   this->CutPart = part;
+  this->setInteracting(true); // the level of detail until the release
   if (this->CutEditor->hasConstraints())
   {
     // Constraints hold for the view they were computed for.
@@ -1304,6 +1371,10 @@ void qCwStudioWindow::cutRelease(int, int, bool click)
 {
   const int part = this->CutPart;
   this->CutPart = -1;
+  // Full resolution again; the edit (or the cancelled preview) redraws the scene.
+  const bool full = this->Interacting && this->lodActive();
+  this->setInteracting(false);
+  const int rebuilds = this->Rebuilds;
   if (click)
   {
     this->CutEditor->cancel();
@@ -1311,15 +1382,18 @@ void qCwStudioWindow::cutRelease(int, int, bool click)
     {
       this->toggleCut(unsigned(part));
     }
-    return;
   }
-  if (this->CutEditor->isDragging())
+  else if (this->CutEditor->isDragging())
   {
     const cw::PartCut cut = this->CutEditor->currentCut();
     if (this->CutEditor->end() && cut.Open)
     {
       this->LastOpenCut[unsigned(part)] = cut;
     }
+  }
+  if (full && this->Rebuilds == rebuilds)
+  {
+    this->rebuildScene(); // nothing redrew it: the full meshes again
   }
 }
 
@@ -1415,6 +1489,7 @@ void qCwStudioWindow::applyControllerCamera()
 
 void qCwStudioWindow::rebuildScene()
 {
+  ++this->Rebuilds;
   qCwStudioController* c = this->Controller;
   {
     // Off the renderer, but the cached part actors that the new scene draws again keep their
@@ -1486,6 +1561,10 @@ void qCwStudioWindow::rebuildScene()
       CachedActor entry = found != this->ActorCache.end()
         ? found->second
         : CachedActor{ mesh, cw::MakePartActor(mesh) };
+      if (!entry.Full)
+      {
+        entry.Full = entry.Actor->GetMapper();
+      }
       double rgb[3];
       if (!cw::GetPartColor(shown, i, rgb))
       {
@@ -1497,7 +1576,47 @@ void qCwStudioWindow::rebuildScene()
       this->Renderer->AddActor(entry.Actor);
       kept[key] = entry;
     }
+    for (auto& [key, old] : this->ActorCache)
+    {
+      if (!kept.count(key))
+      {
+        for (vtkMapper* m : { old.Full.Get(), old.LodMapper.Get() })
+        {
+          if (m)
+          {
+            m->ReleaseGraphicsResources(this->RenderWindow);
+          }
+        }
+      }
+    }
     this->ActorCache = std::move(kept);
+    this->ShownTriangles = 0;
+    for (unsigned int i = 0; i < cw::GetNumberOfParts(shown); ++i)
+    {
+      vtkPolyData* mesh = cw::GetPartMesh(shown, i);
+      this->ShownTriangles += mesh ? mesh->GetNumberOfCells() : 0;
+    }
+    if (!this->Interacting)
+    {
+      this->SourceTriangles = 0;
+      vtkPartitionedDataSetCollection* source = c->sourceModel();
+      for (unsigned int i = 0; source && i < cw::GetNumberOfParts(source); ++i)
+      {
+        vtkPolyData* mesh = cw::GetPartMesh(source, i);
+        this->SourceTriangles += mesh ? mesh->GetNumberOfCells() : 0;
+      }
+      // The uncut parts too: a Cut-tool drag re-cuts the dragged part's copy.
+      for (unsigned int i = 0; this->lodActive() && source && i < cw::GetNumberOfParts(source); ++i)
+      {
+        vtkPolyData* mesh = cw::GetPartMesh(source, i);
+        const vtkIdType target = mesh ? this->lodTarget(mesh) : 0;
+        if (target > 0)
+        {
+          this->Lod->request(mesh, target);
+        }
+      }
+    }
+    this->updateLod(!this->Interacting);
   }
   this->PartActors = this->Renderer->GetActors()->GetNumberOfItems();
   if (this->ShowMappings->isChecked() && c->rig())
@@ -1666,4 +1785,95 @@ void qCwStudioWindow::closeEvent(QCloseEvent* event)
     this->Controller->cancelAutoRig();
   }
   QMainWindow::closeEvent(event);
+}
+
+void qCwStudioWindow::setLodThreshold(int triangles)
+{
+  this->LodThreshold = std::max(1, triangles);
+  QSettings().setValue("view/lodThreshold", this->LodThreshold);
+  this->rebuildScene(); // the copies for the new targets are requested
+}
+
+bool qCwStudioWindow::lodActive() const
+{
+  return this->LodAction && this->LodAction->isChecked() &&
+    this->ShownTriangles > this->LodThreshold;
+}
+
+vtkIdType qCwStudioWindow::lodTarget(vtkPolyData* mesh) const
+{
+  // The copies hold about half the threshold in all, each part its share of the model.
+  const vtkIdType n = mesh ? mesh->GetNumberOfCells() : 0;
+  const double share =
+    0.5 * double(this->LodThreshold) / double(std::max<vtkIdType>(this->SourceTriangles, 1));
+  const vtkIdType target = std::max<vtkIdType>(100, vtkIdType(double(n) * share));
+  return n > 2 * target ? target : 0;
+}
+
+void qCwStudioWindow::updateLod(bool request)
+{
+  const bool active = this->lodActive();
+  bool changed = false;
+  for (auto& [key, e] : this->ActorCache)
+  {
+    const vtkIdType target = active ? this->lodTarget(e.Mesh) : 0;
+    vtkPolyData* lod = target > 0 ? this->Lod->copyOf(e.Mesh, target, request) : nullptr;
+    if (lod != e.LodMesh)
+    {
+      if (e.LodMapper)
+      {
+        e.LodMapper->ReleaseGraphicsResources(this->RenderWindow);
+      }
+      e.LodMapper = nullptr;
+      e.LodMesh = lod;
+      if (lod)
+      {
+        vtkNew<vtkPolyDataMapper> mapper;
+        mapper->SetInputData(lod);
+        mapper->ScalarVisibilityOff();
+        e.LodMapper = mapper;
+      }
+    }
+    vtkMapper* want = this->Interacting && e.LodMapper ? e.LodMapper.Get() : e.Full.Get();
+    if (want && e.Actor->GetMapper() != want)
+    {
+      e.Actor->SetMapper(want);
+      changed = true;
+    }
+  }
+  if (changed)
+  {
+    this->Renderer->Modified();
+  }
+}
+
+void qCwStudioWindow::setInteracting(bool on)
+{
+  if (this->Interacting == on)
+  {
+    return;
+  }
+  this->Interacting = on;
+  this->updateLod(false);
+}
+
+long long qCwStudioWindow::drawnTriangles() const
+{
+  long long n = 0;
+  vtkActorCollection* actors = this->Renderer->GetActors();
+  vtkCollectionSimpleIterator it;
+  actors->InitTraversal(it);
+  while (vtkActor* a = actors->GetNextActor(it))
+  {
+    vtkMapper* m = a->GetMapper();
+    if (m && a->GetVisibility())
+    {
+      m->Update();
+      if (vtkDataSet* d = m->GetInputAsDataSet())
+      {
+        n += d->GetNumberOfCells();
+      }
+    }
+  }
+  return n;
 }

@@ -39,6 +39,8 @@ class QTreeWidgetItem;
 class QVTKOpenGLNativeWidget;
 class qCwStudioCutEditor;
 class qCwStudioExposer;
+class qCwStudioLod;
+class vtkMapper;
 class vtkCwStudioInteractorStyle;
 
 class qCwStudioWindow : public QMainWindow
@@ -124,6 +126,23 @@ public:
   /// Exposes the checked targets from the current view (the Expose button).
   bool exposeTargets();
 
+  // --- level of detail while interacting (qCwStudioLod; View menu, remembered) ---
+  /// View > Level of detail while interacting (checkable).
+  QAction* lodAction() { return this->LodAction; }
+  qCwStudioLod* lod() { return this->Lod; }
+  /// Above this many shown triangles, gestures draw decimated copies (about half as many
+  /// triangles in all); default 50,000.
+  int lodThreshold() const { return this->LodThreshold; }
+  void setLodThreshold(int triangles);
+  /// A gesture runs (camera orbit, Cut-tool drag): the level of detail is drawn when it is on
+  /// and the scene is above the threshold; false draws the full meshes again (no render).
+  void setInteracting(bool on);
+  bool isInteracting() const { return this->Interacting; }
+  /// The level of detail is in use for the next gesture (on, and the scene above threshold).
+  bool lodActive() const;
+  /// Triangles the part actors draw now (their mappers' inputs).
+  long long drawnTriangles() const;
+
 signals:
   /// A click in the view picked part i (the hook for "click a part to open or close its cut").
   void partPicked(int part);
@@ -184,7 +203,15 @@ private:
   {
     vtkSmartPointer<vtkPolyData> Mesh; ///< keeps the arrays (and so the key) alive
     vtkSmartPointer<vtkActor> Actor;
+    vtkSmartPointer<vtkMapper> Full;      ///< the full-resolution mapper (the still picture)
+    vtkSmartPointer<vtkMapper> LodMapper; ///< the decimated copy's, once it is ready
+    vtkPolyData* LodMesh = nullptr;
   };
+  /// The decimated copy target of a mesh (0: drawn in full while interacting too).
+  vtkIdType lodTarget(vtkPolyData* mesh) const;
+  /// Gives cached actors their LOD mappers (requesting the copies when asked), then puts the
+  /// LOD or the full mapper on each as the interaction state says.
+  void updateLod(bool request);
   std::map<MeshKey, CachedActor> ActorCache;
   std::array<int, 2> PressedAt{ { -1000, -1000 } };
   qCwStudioCutEditor* CutEditor = nullptr;
@@ -205,6 +232,13 @@ private:
   std::unique_ptr<cw::PartIdRenderer> LabelIds; ///< kept between layouts (live labels)
   double LabelIdMs = 0, LabelLayoutMs = 0;
   int LabelLayouts = 0;
+  qCwStudioLod* Lod = nullptr;
+  QAction* LodAction = nullptr;
+  int LodThreshold = 50000;
+  bool Interacting = false;
+  int Rebuilds = 0;
+  vtkIdType ShownTriangles = 0;  ///< of the still scene
+  vtkIdType SourceTriangles = 0; ///< of the model as opened (the copies' targets)
 };
 
 #endif

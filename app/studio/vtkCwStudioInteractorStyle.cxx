@@ -93,3 +93,17 @@ void vtkCwStudioInteractorStyle::OnMouseMove()
     this->Move(p[0], p[1]);
   }
 }
+
+void vtkCwStudioInteractorStyle::OnMouseWheelForward()
+{
+  this->Wheeling = true;
+  this->Superclass::OnMouseWheelForward();
+  this->Wheeling = false;
+}
+
+void vtkCwStudioInteractorStyle::OnMouseWheelBackward()
+{
+  this->Wheeling = true;
+  this->Superclass::OnMouseWheelBackward();
+  this->Wheeling = false;
+}

@@ -31,6 +31,12 @@ public:
   void OnMiddleButtonDown() override;
   void OnMiddleButtonUp() override;
   void OnMouseMove() override;
+  void OnMouseWheelForward() override;
+  void OnMouseWheelBackward() override;
+
+  /// True while a wheel step zooms (its Start/EndInteraction pair draws one frame: the view
+  /// draws it in full, with no level of detail).
+  bool IsWheeling() const { return this->Wheeling; }
 
   bool IsCutGesture() const { return this->Gesture >= 0; }
 
@@ -44,6 +50,7 @@ private:
   int Gesture = -1;
   int PressedAt[2] = { 0, 0 };
   bool Moved = false;
+  bool Wheeling = false;
 
   vtkCwStudioInteractorStyle(const vtkCwStudioInteractorStyle&) = delete;
   void operator=(const vtkCwStudioInteractorStyle&) = delete;

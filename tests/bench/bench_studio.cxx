@@ -9,12 +9,17 @@
 //  - DragFrame: one frame of a Cut-tool drag of the tibia's cut (issue 7 goal <= 50 ms on the
 //    knee atlas): the interactive re-cut of the dragged part and the preview model
 //    (counter recut_ms), then the scene rebuilt from the actor cache and drawn (render_ms).
+//  - ...Lod variants: the same gestures with the level of detail while interacting (the
+//    window's default: above 50,000 shown triangles, decimated copies of about half as many;
+//    the dragged part re-cut from its copy); drawn_triangles counts what a frame draws.
 // Run: build/tests/bench/bench_studio
 #include "cwDisplay.h"
 #include "cwIllustrationRenderer.h"
 #include "qCwStudioCutEditor.h"
+#include "qCwStudioLod.h"
 #include "qCwStudioWindow.h"
 
+#include <QAction>
 #include <QApplication>
 #include <QSettings>
 #include <QSurfaceFormat>
@@ -74,7 +79,20 @@ BENCHMARK_CAPTURE(OpenAndShow, Engine, Engine)->Unit(benchmark::kMillisecond)->M
 // The real SPL knee atlas (47 parts, 2.1 M triangles; ../shared/data, skipped when absent).
 BENCHMARK_CAPTURE(OpenAndShow, KneeAtlas, Atlas)->Unit(benchmark::kMillisecond)->Iterations(3);
 
-void OrbitFrame(benchmark::State& state, const std::string& path, bool illustrative)
+/// The level of detail on (threshold 50,000) or off, its copies made before timing.
+void SetLod(qCwStudioWindow* w, bool lod)
+{
+  w->lodAction()->setChecked(lod);
+  if (w->lodThreshold() != 50000)
+  {
+    w->setLodThreshold(50000);
+  }
+  w->lod()->waitForIdle();
+  QCoreApplication::processEvents();
+}
+
+void OrbitFrame(
+  benchmark::State& state, const std::string& path, bool illustrative, bool lod = false)
 {
   qCwStudioWindow* w = Window();
   if (!w->openFile(QString::fromStdString(path)))
@@ -83,7 +101,10 @@ void OrbitFrame(benchmark::State& state, const std::string& path, bool illustrat
     return;
   }
   w->controller()->setIllustrative(illustrative);
+  SetLod(w, lod);
   QCoreApplication::processEvents();
+  w->setInteracting(true); // what the style's StartInteractionEvent does
+  state.counters["drawn_triangles"] = double(w->drawnTriangles());
   vtkCamera* camera = w->renderer()->GetActiveCamera();
   for (auto _ : state)
   {
@@ -93,6 +114,7 @@ void OrbitFrame(benchmark::State& state, const std::string& path, bool illustrat
     // Render() only draws into the widget's framebuffer; finish like a real frame does.
     w->renderWindow()->WaitForCompletion();
   }
+  w->setInteracting(false);
   state.counters["width"] = w->view()->width();
   state.counters["height"] = w->view()->height();
 }
@@ -103,6 +125,12 @@ BENCHMARK_CAPTURE(OrbitFrame, KneeIllustrative, Knee, true)
 BENCHMARK_CAPTURE(OrbitFrame, KneeAtlasPlain, Atlas, false)
   ->Unit(benchmark::kMillisecond)
   ->Iterations(20);
+BENCHMARK_CAPTURE(OrbitFrame, KneeAtlasPlainLod, Atlas, false, true)
+  ->Unit(benchmark::kMillisecond)
+  ->Iterations(20);
+BENCHMARK_CAPTURE(OrbitFrame, KneePlainLod, Knee, false, true)
+  ->Unit(benchmark::kMillisecond)
+  ->MinTime(2.0);
 BENCHMARK_CAPTURE(OrbitFrame, EnginePlain, Engine, false)
   ->Unit(benchmark::kMillisecond)
   ->MinTime(2.0);
@@ -149,7 +177,7 @@ BENCHMARK(CutEdit)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 /// A frame of dragging the tibia's cut face with the Cut tool: the editor's move() (re-cut on
 /// the interactive path, preview model) and the redraw, timed apart.
-void DragFrame(benchmark::State& state, const std::string& path)
+void DragFrame(benchmark::State& state, const std::string& path, bool lod = false)
 {
   qCwStudioWindow* w = Window();
   qCwStudioController* c = w->controller();
@@ -170,7 +198,7 @@ void DragFrame(benchmark::State& state, const std::string& path)
     state.SkipWithError(c->lastError().toStdString().c_str());
     return;
   }
-  QCoreApplication::processEvents();
+  SetLod(w, lod);
   // Tibia pixels of the view, from its ID render: press on one, drag over the others.
   const int* size = w->renderWindow()->GetSize();
   cw::RenderOptions o;
@@ -198,6 +226,7 @@ void DragFrame(benchmark::State& state, const std::string& path)
     const auto& r = rays[k % rays.size()];
     return Eigen::Vector3d(r[j], r[j + 1], r[j + 2]);
   };
+  w->setInteracting(true); // what the Cut tool's press does
   if (rays.empty() ||
     !e->begin(unsigned(tibia), ray(rays.size() / 2, 0), ray(rays.size() / 2, 3),
       qCwStudioCutEditor::Gesture::Resize, false))
@@ -218,7 +247,9 @@ void DragFrame(benchmark::State& state, const std::string& path)
     recut += e->lastRecutSeconds();
     render += all - e->lastRecutSeconds();
   }
+  state.counters["drawn_triangles"] = double(w->drawnTriangles());
   e->cancel();
+  w->setInteracting(false);
   state.counters["recut_ms"] = 1e3 * recut / double(state.iterations());
   state.counters["render_ms"] = 1e3 * render / double(state.iterations());
   state.counters["tibia_triangles"] =
@@ -226,6 +257,10 @@ void DragFrame(benchmark::State& state, const std::string& path)
 }
 BENCHMARK_CAPTURE(DragFrame, Knee, Knee)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK_CAPTURE(DragFrame, KneeAtlas, Atlas)->Unit(benchmark::kMillisecond)->Iterations(20);
+BENCHMARK_CAPTURE(DragFrame, KneeLod, Knee, true)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK_CAPTURE(DragFrame, KneeAtlasLod, Atlas, true)
+  ->Unit(benchmark::kMillisecond)
+  ->Iterations(20);
 
 } // namespace
 
