@@ -140,6 +140,8 @@ public:
   bool isInteracting() const { return this->Interacting; }
   /// The level of detail is in use for the next gesture (on, and the scene above threshold).
   bool lodActive() const;
+  /// The decimated copy target of a mesh (0: drawn in full while interacting too).
+  vtkIdType lodTarget(vtkPolyData* mesh) const;
   /// Triangles the part actors draw now (their mappers' inputs).
   long long drawnTriangles() const;
 
@@ -207,8 +209,6 @@ private:
     vtkSmartPointer<vtkMapper> LodMapper; ///< the decimated copy's, once it is ready
     vtkPolyData* LodMesh = nullptr;
   };
-  /// The decimated copy target of a mesh (0: drawn in full while interacting too).
-  vtkIdType lodTarget(vtkPolyData* mesh) const;
   /// Gives cached actors their LOD mappers (requesting the copies when asked), then puts the
   /// LOD or the full mapper on each as the interaction state says.
   void updateLod(bool request);

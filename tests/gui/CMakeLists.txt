@@ -59,3 +59,13 @@ gtest_discover_tests(test_studio_cuts DISCOVERY_TIMEOUT 60 TEST_FILTER "StudioCu
   PROPERTIES LABELS gui TIMEOUT 300)
 gtest_discover_tests(test_studio_cuts DISCOVERY_TIMEOUT 60 TEST_FILTER "StudioCutsAtlas.*"
   TEST_SUFFIX .shared PROPERTIES LABELS shared TIMEOUT 1500)
+# Level of detail while interacting (issue 7): drags and orbits end in the full picture.
+add_executable(test_studio_lod test_studio_lod.cxx)
+target_link_libraries(test_studio_lod PRIVATE cwstudio cwrigging Qt5::Test GTest::gtest)
+target_include_directories(test_studio_lod PRIVATE ${CUTAWAY_TESTS_DIR}/common)
+target_compile_definitions(test_studio_lod PRIVATE
+  CUTAWAY_RESOURCES="${PROJECT_SOURCE_DIR}/resources"
+  CUTAWAY_BINARY_DIR="${CMAKE_BINARY_DIR}"
+  CUTAWAY_SHARED_DATA="${CUTAWAY_SHARED_DATA}")
+vtk_module_autoinit(TARGETS test_studio_lod MODULES ${VTK_LIBRARIES})
+gtest_discover_tests(test_studio_lod DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui TIMEOUT 300)

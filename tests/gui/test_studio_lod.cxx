@@ -1,0 +1,325 @@
+// GUI tests of the level of detail while interacting (issue 7; qCwStudioLod): the real main
+// window under the private Xvfb, the knee sample (72k triangles) with the threshold set below
+// it. A Cut-tool drag and a camera orbit with the level of detail draw the decimated copies
+// (fewer triangles than the threshold) while the mouse moves, and end in exactly the picture and
+// the document the same gestures give without it; the setting is remembered.
+#include "cwDisplay.h"
+#include "cwIllustrationRenderer.h"
+#include "cwModelReader.h"
+#include "cwRig.h"
+#include "cwRigModel.h"
+#include "cwTestUtil.h"
+#include "qCwStudioCutEditor.h"
+#include "qCwStudioLod.h"
+#include "qCwStudioWindow.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QSettings>
+#include <QSurfaceFormat>
+#include <QTest>
+#include <QUndoStack>
+#include <QWheelEvent>
+
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkImageData.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkPointData.h>
+
+#include <filesystem>
+#include <unistd.h>
+
+namespace
+{
+
+const std::string Knee = std::string(CUTAWAY_RESOURCES) + "/knee-sample/knee-sample.mrml";
+const std::string OutputDir = std::string(CUTAWAY_BINARY_DIR) + "/test-output/gui";
+const char* TibiaName = "Model_96_tibia";
+constexpr int Threshold = 20000;
+
+/// Pixels (RGB) that differ at all.
+long DifferentPixels(vtkImageData* a, vtkImageData* b)
+{
+  int da[3], db[3];
+  a->GetDimensions(da);
+  b->GetDimensions(db);
+  if (da[0] != db[0] || da[1] != db[1])
+  {
+    return -1;
+  }
+  const auto* pa = static_cast<unsigned char*>(a->GetScalarPointer());
+  const auto* pb = static_cast<unsigned char*>(b->GetScalarPointer());
+  long n = 0;
+  for (long i = 0; i < long(da[0]) * da[1] * 3; i += 3)
+  {
+    n += pa[i] != pb[i] || pa[i + 1] != pb[i + 1] || pa[i + 2] != pb[i + 2];
+  }
+  return n;
+}
+
+class StudioLod : public ::testing::Test
+{
+protected:
+  static void SetUpTestSuite()
+  {
+    // A rig of the tibia alone (a rig may cover some parts): fast, and all the drag needs.
+    std::filesystem::create_directories(OutputDir);
+    RigFile = OutputDir + "/knee-sample-lod.rig.json";
+    auto knee = cw::ReadModel(Knee);
+    const int tibia = cw::FindPart(knee, TibiaName);
+    cw::RawPart p;
+    p.Name = TibiaName;
+    p.Mesh = cw::GetPartMesh(knee, unsigned(tibia));
+    cw::WriteRig(cw::RigModel(cw::BuildModel({ p }), Knee), RigFile);
+  }
+
+  void SetUp() override { this->Open(); }
+
+  void Open()
+  {
+    this->Window = std::make_unique<qCwStudioWindow>();
+    this->Window->resize(900, 650);
+    this->Window->show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(this->Window.get()));
+    ASSERT_TRUE(this->Window->openFile(QString::fromStdString(Knee)));
+    ASSERT_TRUE(this->Window->openFile(QString::fromStdString(RigFile)));
+    QCoreApplication::processEvents();
+  }
+
+  void TearDown() override
+  {
+    if (this->Window)
+    {
+      this->Window->close();
+      this->Window.reset();
+    }
+    QCoreApplication::processEvents();
+  }
+
+  void SetLod(bool on)
+  {
+    this->Window->lodAction()->setChecked(on);
+    this->Window->setLodThreshold(Threshold);
+    this->Window->lod()->waitForIdle();
+    QCoreApplication::processEvents();
+  }
+
+  /// A pixel of the drawn tibia near the middle of its drawn pixels (Qt coordinates).
+  QPoint TibiaPixel()
+  {
+    qCwStudioController* c = this->Window->controller();
+    const int* size = this->Window->renderWindow()->GetSize();
+    cw::RenderOptions o;
+    o.Width = size[0];
+    o.Height = size[1];
+    o.Camera = c->camera();
+    const cw::PartIdImage ids = cw::RenderPartIds(c->shownModel(), o);
+    const int tibia = cw::FindPart(c->shownModel(), TibiaName);
+    std::vector<std::pair<int, int>> pixels;
+    for (int y = 0; y < ids.Height; y += 2)
+    {
+      for (int x = 0; x < ids.Width; x += 2)
+      {
+        if (ids.At(x, y) == tibia)
+        {
+          pixels.emplace_back(x, y);
+        }
+      }
+    }
+    EXPECT_GT(pixels.size(), 50u);
+    if (pixels.empty())
+    {
+      return QPoint();
+    }
+    const auto [x, y] = pixels[pixels.size() / 2];
+    const qreal dpr = this->Window->view()->devicePixelRatioF();
+    return QPoint(int(x / dpr), int((ids.Height - 1 - y) / dpr));
+  }
+
+  /// Press at a, four moves to a + delta, release; triangles drawn at the last move.
+  long long Drag(QPoint a, QPoint delta, Qt::MouseButton button = Qt::LeftButton)
+  {
+    QWidget* view = this->Window->view();
+    QTest::mousePress(view, button, Qt::NoModifier, a);
+    long long drawn = -1;
+    for (int k = 1; k <= 4; ++k)
+    {
+      QTest::mouseMove(view, a + delta * k / 4);
+      EXPECT_TRUE(this->Window->isInteracting());
+      drawn = this->Window->drawnTriangles();
+    }
+    QTest::mouseRelease(view, button, Qt::NoModifier, a + delta);
+    QCoreApplication::processEvents();
+    EXPECT_FALSE(this->Window->isInteracting());
+    return drawn;
+  }
+
+  /// The tibia's cut step, closed at u1 = 0.5 of the whole range.
+  void CutTibia()
+  {
+    qCwStudioController* c = this->Window->controller();
+    ASSERT_TRUE(c->addStep("cut", -1, { TibiaName })) << c->lastError().toStdString();
+    ASSERT_TRUE(c->setStepParameter(0, "u1", cw::PipelineValue::FromNumber(0.5)));
+    QCoreApplication::processEvents();
+  }
+
+  static std::string RigFile;
+  std::unique_ptr<qCwStudioWindow> Window;
+};
+
+std::string StudioLod::RigFile;
+
+} // namespace
+
+TEST_F(StudioLod, CutDragWithLodEndsInThePictureOfTheDragWithout)
+{
+  qCwStudioController* c = this->Window->controller();
+  this->CutTibia();
+  this->SetLod(true);
+  ASSERT_TRUE(this->Window->lodActive());
+  const long long full = this->Window->drawnTriangles();
+  ASSERT_GT(full, Threshold);
+  this->Window->cutToolAction()->setChecked(true);
+  const QPoint a = this->TibiaPixel();
+  const QPoint delta(40, 30);
+  const int undo = c->undoStack()->count();
+
+  // With the level of detail: the copies (and the tibia re-cut from its copy) while moving.
+  const long long drawn = this->Drag(a, delta);
+  EXPECT_GT(drawn, 0);
+  EXPECT_LT(drawn, Threshold);
+  ASSERT_EQ(c->undoStack()->count(), undo + 1) << "the drag changed no cut";
+  const auto withLod = this->Window->grabView();
+  const auto stepsWithLod = c->pipeline().Steps;
+  EXPECT_GT(this->Window->drawnTriangles(), Threshold); // the still scene: full resolution
+
+  // The same gesture without it.
+  c->undoStack()->undo();
+  QCoreApplication::processEvents();
+  this->SetLod(false);
+  EXPECT_FALSE(this->Window->lodActive());
+  const long long drawnFull = this->Drag(a, delta);
+  EXPECT_GT(drawnFull, Threshold);
+  ASSERT_EQ(c->undoStack()->count(), undo + 1);
+  EXPECT_TRUE(c->pipeline().Steps == stepsWithLod);
+  const auto without = this->Window->grabView();
+  EXPECT_EQ(DifferentPixels(withLod, without), 0);
+  std::filesystem::create_directories(OutputDir);
+  EXPECT_TRUE(this->Window->grab().save(QString::fromStdString(OutputDir + "/40-lod-drag.png")));
+}
+
+TEST_F(StudioLod, CopiesHaveFewerTrianglesThanTheThreshold)
+{
+  this->SetLod(true);
+  qCwStudioController* c = this->Window->controller();
+  vtkPartitionedDataSetCollection* shown = c->shownModel();
+  long long all = 0, copies = 0;
+  int decimated = 0;
+  for (unsigned int i = 0; i < cw::GetNumberOfParts(shown); ++i)
+  {
+    vtkPolyData* mesh = cw::GetPartMesh(shown, i);
+    all += mesh->GetNumberOfCells();
+    // The copy the view made for this part (the target the window chose), if any.
+    const vtkIdType target = this->Window->lodTarget(mesh);
+    vtkPolyData* copy = target > 0 ? this->Window->lod()->copyOf(mesh, target, false) : nullptr;
+    copies += copy ? copy->GetNumberOfCells() : mesh->GetNumberOfCells();
+    if (copy)
+    {
+      ++decimated;
+      EXPECT_LT(copy->GetNumberOfCells(), mesh->GetNumberOfCells()) << cw::GetPartName(shown, i);
+      EXPECT_GT(copy->GetNumberOfCells(), 0) << cw::GetPartName(shown, i);
+      EXPECT_TRUE(copy->GetPointData()->GetNormals()) << "the view's normals";
+    }
+  }
+  EXPECT_GT(all, Threshold);
+  EXPECT_EQ(decimated, int(cw::GetNumberOfParts(shown)));
+  EXPECT_LT(copies, Threshold);
+  this->Window->setInteracting(true);
+  EXPECT_EQ(this->Window->drawnTriangles(), copies);
+  this->Window->setInteracting(false);
+  EXPECT_EQ(this->Window->drawnTriangles(), all);
+
+  // The worker's function on its own: about the target, never more than the mesh.
+  vtkPolyData* tibia = cw::GetPartMesh(c->sourceModel(), unsigned(cw::FindPart(shown, TibiaName)));
+  const auto small = cw::DecimateForLod(tibia, 1000);
+  EXPECT_LE(small->GetNumberOfCells(), 1250);
+  EXPECT_GE(small->GetNumberOfCells(), 300);
+  EXPECT_EQ(cw::DecimateForLod(tibia, 1000000)->GetNumberOfCells(), tibia->GetNumberOfCells());
+}
+
+TEST_F(StudioLod, OrbitWithLodEndsInTheFullPicture)
+{
+  this->SetLod(true);
+  QWidget* view = this->Window->view();
+  const QPoint centre(view->width() / 2, view->height() / 2);
+  const auto start = this->Window->controller()->camera();
+  EXPECT_LT(this->Drag(centre, QPoint(60, 20)), Threshold);
+  const auto moved = this->Window->controller()->camera();
+  EXPECT_NE(moved.Position, start.Position) << "the orbit moved the camera";
+  const auto withLod = this->Window->grabView();
+  // The same camera drawn with the level of detail off: the very same picture.
+  this->SetLod(false);
+  this->Window->rebuildSceneNow();
+  EXPECT_EQ(this->Window->controller()->camera().Position, moved.Position);
+  EXPECT_EQ(DifferentPixels(withLod, this->Window->grabView()), 0);
+  // A wheel step draws one frame, in full.
+  this->SetLod(true);
+  QTest::mouseMove(view, centre);
+  QWheelEvent wheel(QPointF(centre), QPointF(view->mapToGlobal(centre)), QPoint(), QPoint(0, 120),
+    Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+  QApplication::sendEvent(view, &wheel);
+  EXPECT_FALSE(this->Window->isInteracting());
+  EXPECT_GT(this->Window->drawnTriangles(), Threshold);
+}
+
+TEST_F(StudioLod, SettingIsRemembered)
+{
+  this->Window->lodAction()->setChecked(false);
+  this->Window->setLodThreshold(123456);
+  this->Window->close();
+  this->Window.reset();
+  this->Open();
+  EXPECT_FALSE(this->Window->lodAction()->isChecked());
+  EXPECT_EQ(this->Window->lodThreshold(), 123456);
+  this->Window->lodAction()->setChecked(true);
+  this->Window->close();
+  this->Window.reset();
+  this->Open();
+  EXPECT_TRUE(this->Window->lodAction()->isChecked());
+  EXPECT_FALSE(this->Window->lodActive()); // 72k triangles, under 123,456
+}
+
+int main(int argc, char** argv)
+{
+  ::testing::InitGoogleTest(&argc, argv);
+  bool listing = false;
+  for (int i = 1; i < argc; ++i)
+  {
+    listing = listing || std::string(argv[i]).rfind("--gtest_list_tests", 0) == 0;
+  }
+  if (listing)
+  {
+    return RUN_ALL_TESTS();
+  }
+  const std::string why = cw::EnsureDisplay();
+  if (!why.empty())
+  {
+    std::cerr << "test_studio_lod: " << why << "\n";
+    return 1;
+  }
+  cw::UseSoftwareRendering();
+  vtkOpenGLRenderWindow::SetGlobalMaximumNumberOfMultiSamples(0);
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  const std::string settings =
+    std::string(CUTAWAY_BINARY_DIR) + "/test-tmp/gui-lod-settings-" + std::to_string(::getpid());
+  QSettings::setDefaultFormat(QSettings::IniFormat);
+  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, QString::fromStdString(settings));
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("CutawayTest");
+  QApplication::setApplicationName("StudioLodGuiTest");
+  QSettings().clear();
+  const int result = RUN_ALL_TESTS();
+  std::error_code ec;
+  std::filesystem::remove_all(settings, ec);
+  return result;
+}
