@@ -14,6 +14,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
 
 namespace cw
 {
@@ -211,6 +214,8 @@ void qCwStudioLod::waitForIdle()
 
 void qCwStudioLod::run()
 {
+  // Below the GUI thread: copies are made in the background of a session.
+  ::setpriority(PRIO_PROCESS, pid_t(::syscall(SYS_gettid)), 10);
   for (;;)
   {
     Job job;

@@ -46,6 +46,7 @@
 #include <QSlider>
 #include <QSpinBox>
 #include <QStatusBar>
+#include <QTimer>
 #include <QToolBar>
 #include <QTreeWidget>
 #include <QUndoStack>
@@ -488,7 +489,7 @@ void qCwStudioWindow::buildActions()
     [this](bool on)
     {
       QSettings().setValue("view/lod", on);
-      this->updateLod(true);
+      this->rebuildScene(); // the copies are requested (the uncut parts' too)
     });
   connect(add(view, "actionLodThreshold", tr("Level of detail &threshold...")), &QAction::triggered,
     this,
@@ -1196,10 +1197,14 @@ void qCwStudioWindow::cameraMovedDuringInteraction()
 {
   if (!this->Controller->pipeline().View.Labels || !this->Controller->shownModel())
   {
+    if (this->Style->DeferCameraRender)
+    {
+      this->RenderWindow->Render(); // the frame the style did not draw
+    }
     return;
   }
-  // The style has rendered the moved scene with the old labels: lay them out for the new
-  // camera and draw again (live labels, issue 6).
+  // The style moved the camera without drawing (DeferCameraRender): lay the labels out for
+  // the new camera, then draw the frame once (live labels, issue 6).
   this->storeCamera();
   this->Renderer->ResetCameraClippingRange();
   this->relayoutLabels();
@@ -1515,7 +1520,8 @@ void qCwStudioWindow::rebuildScene()
     props->InitTraversal(it);
     while (vtkProp* prop = props->GetNextProp(it))
     {
-      if (!reused.count(prop))
+      // Illustrative actors the next scene may draw again: the cache's Sweep releases the rest.
+      if (!reused.count(prop) && (plain || !this->IllustrationActors.Holds(prop)))
       {
         prop->ReleaseGraphicsResources(this->RenderWindow);
       }
@@ -1524,28 +1530,60 @@ void qCwStudioWindow::rebuildScene()
     props->RemoveAllItems();
     this->Renderer->Modified();
   }
+  // The illustrative pass stays while the style does (its buffers and shaders: a drag frame
+  // made them all again); otherwise it goes with its resources.
+  vtkSmartPointer<vtkCwIllustrationPass> keptPass;
   if (vtkRenderPass* pass = this->Renderer->GetPass())
   {
-    pass->ReleaseGraphicsResources(this->RenderWindow);
-    this->Renderer->SetPass(nullptr);
+    vtkPartitionedDataSetCollection* next = c->shownModel();
+    if (next && cw::PipelineStyle(c->pipeline().View, next).Illustrative)
+    {
+      keptPass = vtkCwIllustrationPass::SafeDownCast(pass);
+    }
+    if (!keptPass)
+    {
+      pass->ReleaseGraphicsResources(this->RenderWindow);
+      this->Renderer->SetPass(nullptr);
+    }
   }
   this->PartActors = 0;
   vtkPartitionedDataSetCollection* shown = c->shownModel();
   if (!shown)
   {
+    this->Style->DeferCameraRender = false;
     this->View->renderWindow()->Render();
     return;
   }
   const cw::IllustrationStyle style = cw::PipelineStyle(c->pipeline().View, shown);
+  std::vector<std::pair<vtkActor*, vtkPolyData*>> drawn; // what the level of detail may swap
   // The same scene set-up as cw::RenderIllustration, so that the view and the headless render
   // of the same pipeline draw the same pixels.
   if (style.Illustrative)
   {
-    cw::AddIllustrationActors(this->Renderer, shown, style);
-    cw::InstallIllustrationPass(this->Renderer, style);
+    // Actors kept by mesh: a drag frame splits and shades the dragged part's only.
+    cw::AddIllustrationActors(this->Renderer, shown, style, &this->IllustrationActors);
+    this->IllustrationActors.Sweep(this->RenderWindow);
+    // Parts with cut faces are drawn in full while interacting (a copy's caps would fight
+    // with the cut actor's); the dragged part is small already (re-cut from its copy).
+    for (const auto& [key, e] : this->IllustrationActors.Entries)
+    {
+      if (!e.Cut)
+      {
+        drawn.emplace_back(e.Outer, e.Mesh);
+      }
+    }
+    if (keptPass)
+    {
+      keptPass->SetStyle(style);
+    }
+    else
+    {
+      cw::InstallIllustrationPass(this->Renderer, style);
+    }
   }
   else
   {
+    this->IllustrationActors.Sweep(this->RenderWindow); // none drawn now
     // cw::AddModelActors, with the actors (and their normals) kept between rebuilds for the
     // meshes that did not change: hiding a part or recolouring one rebuilds nothing else.
     std::map<MeshKey, CachedActor> kept;
@@ -1561,10 +1599,6 @@ void qCwStudioWindow::rebuildScene()
       CachedActor entry = found != this->ActorCache.end()
         ? found->second
         : CachedActor{ mesh, cw::MakePartActor(mesh) };
-      if (!entry.Full)
-      {
-        entry.Full = entry.Actor->GetMapper();
-      }
       double rgb[3];
       if (!cw::GetPartColor(shown, i, rgb))
       {
@@ -1575,21 +1609,11 @@ void qCwStudioWindow::rebuildScene()
       entry.Actor->GetProperty()->SetOpacity(1.0);
       this->Renderer->AddActor(entry.Actor);
       kept[key] = entry;
-    }
-    for (auto& [key, old] : this->ActorCache)
-    {
-      if (!kept.count(key))
-      {
-        for (vtkMapper* m : { old.Full.Get(), old.LodMapper.Get() })
-        {
-          if (m)
-          {
-            m->ReleaseGraphicsResources(this->RenderWindow);
-          }
-        }
-      }
+      drawn.emplace_back(entry.Actor, mesh);
     }
     this->ActorCache = std::move(kept);
+  }
+  {
     this->ShownTriangles = 0;
     for (unsigned int i = 0; i < cw::GetNumberOfParts(shown); ++i)
     {
@@ -1605,18 +1629,15 @@ void qCwStudioWindow::rebuildScene()
         vtkPolyData* mesh = cw::GetPartMesh(source, i);
         this->SourceTriangles += mesh ? mesh->GetNumberOfCells() : 0;
       }
-      // The uncut parts too: a Cut-tool drag re-cuts the dragged part's copy.
-      for (unsigned int i = 0; this->lodActive() && source && i < cw::GetNumberOfParts(source); ++i)
+      if (!this->LodRequestQueued)
       {
-        vtkPolyData* mesh = cw::GetPartMesh(source, i);
-        const vtkIdType target = mesh ? this->lodTarget(mesh) : 0;
-        if (target > 0)
-        {
-          this->Lod->request(mesh, target);
-        }
+        // After the frame is drawn: the first frame of an open does not wait for the copies.
+        this->LodRequestQueued = true;
+        QTimer::singleShot(0, this, [this]() { this->requestLods(); });
       }
     }
-    this->updateLod(!this->Interacting);
+    this->setLodActors(drawn);
+    this->updateLod(false);
   }
   this->PartActors = this->Renderer->GetActors()->GetNumberOfItems();
   if (this->ShowMappings->isChecked() && c->rig())
@@ -1632,6 +1653,7 @@ void qCwStudioWindow::rebuildScene()
   this->storeCamera();
   this->Renderer->ResetCameraClippingRange();
   this->LabelProps.clear(); // removed with the other props above
+  this->Style->DeferCameraRender = c->pipeline().View.Labels;
   this->relayoutLabels();
   this->View->renderWindow()->Render();
   this->View->update();
@@ -1810,11 +1832,55 @@ vtkIdType qCwStudioWindow::lodTarget(vtkPolyData* mesh) const
   return n > 2 * target ? target : 0;
 }
 
+void qCwStudioWindow::setLodActors(const std::vector<std::pair<vtkActor*, vtkPolyData*>>& drawn)
+{
+  std::map<vtkActor*, LodSlot> next;
+  for (const auto& [actor, mesh] : drawn)
+  {
+    auto found = this->LodSlots.find(actor);
+    if (found != this->LodSlots.end() && found->second.Mesh == mesh)
+    {
+      next[actor] = found->second;
+      this->LodSlots.erase(found);
+      continue;
+    }
+    LodSlot slot;
+    slot.Actor = actor;
+    slot.Mesh = mesh;
+    slot.Full = found != this->LodSlots.end() ? found->second.Full.Get() : actor->GetMapper();
+    if (found != this->LodSlots.end())
+    {
+      if (found->second.LodMapper)
+      {
+        found->second.LodMapper->ReleaseGraphicsResources(this->RenderWindow);
+      }
+      this->LodSlots.erase(found);
+    }
+    next[actor] = slot;
+  }
+  // Actors no longer drawn: their full mapper back, both mappers' resources released.
+  for (auto& [actor, slot] : this->LodSlots)
+  {
+    if (slot.Full && actor->GetMapper() != slot.Full)
+    {
+      actor->SetMapper(slot.Full);
+    }
+    for (vtkMapper* m : { slot.Full.Get(), slot.LodMapper.Get() })
+    {
+      if (m)
+      {
+        m->ReleaseGraphicsResources(this->RenderWindow);
+      }
+    }
+  }
+  this->LodSlots = std::move(next);
+}
+
 void qCwStudioWindow::updateLod(bool request)
 {
   const bool active = this->lodActive();
   bool changed = false;
-  for (auto& [key, e] : this->ActorCache)
+  for (auto& [actor, e] : this->LodSlots)
   {
     const vtkIdType target = active ? this->lodTarget(e.Mesh) : 0;
     vtkPolyData* lod = target > 0 ? this->Lod->copyOf(e.Mesh, target, request) : nullptr;
@@ -1835,15 +1901,42 @@ void qCwStudioWindow::updateLod(bool request)
       }
     }
     vtkMapper* want = this->Interacting && e.LodMapper ? e.LodMapper.Get() : e.Full.Get();
-    if (want && e.Actor->GetMapper() != want)
+    if (want && actor->GetMapper() != want)
     {
-      e.Actor->SetMapper(want);
+      actor->SetMapper(want);
       changed = true;
     }
   }
   if (changed)
   {
     this->Renderer->Modified();
+  }
+}
+
+void qCwStudioWindow::finishLodCopies()
+{
+  this->requestLods();
+  this->Lod->waitForIdle();
+}
+
+void qCwStudioWindow::requestLods()
+{
+  this->LodRequestQueued = false;
+  if (this->Interacting || !this->lodActive())
+  {
+    return;
+  }
+  this->updateLod(true);
+  // The uncut parts too: a Cut-tool drag re-cuts the dragged part's copy.
+  vtkPartitionedDataSetCollection* source = this->Controller->sourceModel();
+  for (unsigned int i = 0; source && i < cw::GetNumberOfParts(source); ++i)
+  {
+    vtkPolyData* mesh = cw::GetPartMesh(source, i);
+    const vtkIdType target = mesh ? this->lodTarget(mesh) : 0;
+    if (target > 0)
+    {
+      this->Lod->request(mesh, target);
+    }
   }
 }
 

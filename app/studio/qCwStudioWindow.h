@@ -142,6 +142,8 @@ public:
   bool lodActive() const;
   /// The decimated copy target of a mesh (0: drawn in full while interacting too).
   vtkIdType lodTarget(vtkPolyData* mesh) const;
+  /// Requests the copies now (not after the frame) and waits for them (tests, benchmarks).
+  void finishLodCopies();
   /// Triangles the part actors draw now (their mappers' inputs).
   long long drawnTriangles() const;
 
@@ -205,14 +207,26 @@ private:
   {
     vtkSmartPointer<vtkPolyData> Mesh; ///< keeps the arrays (and so the key) alive
     vtkSmartPointer<vtkActor> Actor;
+  };
+  /// A part actor the level of detail may draw: its full mapper and its copy's.
+  struct LodSlot
+  {
+    vtkSmartPointer<vtkActor> Actor;
+    vtkSmartPointer<vtkPolyData> Mesh;
     vtkSmartPointer<vtkMapper> Full;      ///< the full-resolution mapper (the still picture)
     vtkSmartPointer<vtkMapper> LodMapper; ///< the decimated copy's, once it is ready
     vtkPolyData* LodMesh = nullptr;
   };
-  /// Gives cached actors their LOD mappers (requesting the copies when asked), then puts the
+  std::map<vtkActor*, LodSlot> LodSlots;
+  /// The actors of the new scene (with their meshes) become the slots; dropped ones get
+  /// their full mapper back and release both.
+  void setLodActors(const std::vector<std::pair<vtkActor*, vtkPolyData*>>& drawn);
+  /// Gives the slots' actors their LOD mappers (requesting the copies when asked), then puts the
   /// LOD or the full mapper on each as the interaction state says.
   void updateLod(bool request);
   std::map<MeshKey, CachedActor> ActorCache;
+  /// The illustrative style's actors, by mesh (cw::AddIllustrationActors).
+  cw::IllustrationActorCache IllustrationActors;
   std::array<int, 2> PressedAt{ { -1000, -1000 } };
   qCwStudioCutEditor* CutEditor = nullptr;
   qCwStudioExposer* Exposer = nullptr;
@@ -236,6 +250,9 @@ private:
   QAction* LodAction = nullptr;
   int LodThreshold = 50000;
   bool Interacting = false;
+  bool LodRequestQueued = false;
+  /// Requests the copies of the shown and the source meshes (queued after a rebuild's frame).
+  void requestLods();
   int Rebuilds = 0;
   vtkIdType ShownTriangles = 0;  ///< of the still scene
   vtkIdType SourceTriangles = 0; ///< of the model as opened (the copies' targets)

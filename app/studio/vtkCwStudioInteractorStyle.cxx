@@ -80,7 +80,18 @@ void vtkCwStudioInteractorStyle::OnMouseMove()
 {
   if (this->Gesture < 0)
   {
+    vtkRenderWindowInteractor* rwi = this->Interactor;
+    const bool defer =
+      this->DeferCameraRender && this->State != VTKIS_NONE && rwi && rwi->GetEnableRender();
+    if (defer)
+    {
+      rwi->EnableRenderOff();
+    }
     this->Superclass::OnMouseMove();
+    if (defer)
+    {
+      rwi->EnableRenderOn();
+    }
     return;
   }
   const int* p = this->Interactor->GetEventPosition();

@@ -37,6 +37,9 @@ public:
   /// True while a wheel step zooms (its Start/EndInteraction pair draws one frame: the view
   /// draws it in full, with no level of detail).
   bool IsWheeling() const { return this->Wheeling; }
+  /// A camera drag's move does not render: its InteractionEvent observer draws the frame
+  /// (the studio's live labels are laid out for the moved camera first, one render a move).
+  bool DeferCameraRender = false;
 
   bool IsCutGesture() const { return this->Gesture >= 0; }
 

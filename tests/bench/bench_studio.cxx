@@ -87,7 +87,7 @@ void SetLod(qCwStudioWindow* w, bool lod)
   {
     w->setLodThreshold(50000);
   }
-  w->lod()->waitForIdle();
+  w->finishLodCopies();
   QCoreApplication::processEvents();
 }
 
@@ -177,7 +177,8 @@ BENCHMARK(CutEdit)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 /// A frame of dragging the tibia's cut face with the Cut tool: the editor's move() (re-cut on
 /// the interactive path, preview model) and the redraw, timed apart.
-void DragFrame(benchmark::State& state, const std::string& path, bool lod = false)
+void DragFrame(
+  benchmark::State& state, const std::string& path, bool lod = false, bool illustrative = false)
 {
   qCwStudioWindow* w = Window();
   qCwStudioController* c = w->controller();
@@ -198,6 +199,7 @@ void DragFrame(benchmark::State& state, const std::string& path, bool lod = fals
     state.SkipWithError(c->lastError().toStdString().c_str());
     return;
   }
+  c->setIllustrative(illustrative);
   SetLod(w, lod);
   // Tibia pixels of the view, from its ID render: press on one, drag over the others.
   const int* size = w->renderWindow()->GetSize();
@@ -259,6 +261,12 @@ BENCHMARK_CAPTURE(DragFrame, Knee, Knee)->Unit(benchmark::kMillisecond)->MinTime
 BENCHMARK_CAPTURE(DragFrame, KneeAtlas, Atlas)->Unit(benchmark::kMillisecond)->Iterations(20);
 BENCHMARK_CAPTURE(DragFrame, KneeLod, Knee, true)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK_CAPTURE(DragFrame, KneeAtlasLod, Atlas, true)
+  ->Unit(benchmark::kMillisecond)
+  ->Iterations(20);
+BENCHMARK_CAPTURE(DragFrame, KneeAtlasIllustrative, Atlas, false, true)
+  ->Unit(benchmark::kMillisecond)
+  ->Iterations(10);
+BENCHMARK_CAPTURE(DragFrame, KneeAtlasIllustrativeLod, Atlas, true, true)
   ->Unit(benchmark::kMillisecond)
   ->Iterations(20);
 

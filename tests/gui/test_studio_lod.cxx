@@ -22,11 +22,16 @@
 #include <QWheelEvent>
 
 #include <QVTKOpenGLNativeWidget.h>
+#include <vtkActorCollection.h>
+#include <vtkCallbackCommand.h>
 #include <vtkImageData.h>
 #include <vtkOpenGLRenderWindow.h>
 #include <vtkPointData.h>
+#include <vtkRenderer.h>
 
 #include <filesystem>
+#include <iostream>
+#include <set>
 #include <unistd.h>
 
 namespace
@@ -100,7 +105,7 @@ protected:
   {
     this->Window->lodAction()->setChecked(on);
     this->Window->setLodThreshold(Threshold);
-    this->Window->lod()->waitForIdle();
+    this->Window->finishLodCopies();
     QCoreApplication::processEvents();
   }
 
@@ -270,6 +275,80 @@ TEST_F(StudioLod, OrbitWithLodEndsInTheFullPicture)
   QApplication::sendEvent(view, &wheel);
   EXPECT_FALSE(this->Window->isInteracting());
   EXPECT_GT(this->Window->drawnTriangles(), Threshold);
+}
+
+TEST_F(StudioLod, IllustrativeDragRebuildsOnlyTheDraggedPartsActors)
+{
+  qCwStudioController* c = this->Window->controller();
+  this->CutTibia();
+  ASSERT_TRUE(c->setIllustrative(true));
+  this->SetLod(false);
+  QCoreApplication::processEvents();
+  auto actors = [this]()
+  {
+    std::set<vtkActor*> out;
+    vtkActorCollection* all = this->Window->renderer()->GetActors();
+    vtkCollectionSimpleIterator it;
+    all->InitTraversal(it);
+    while (vtkActor* a = all->GetNextActor(it))
+    {
+      out.insert(a);
+    }
+    return out;
+  };
+  const std::set<vtkActor*> still = actors();
+  this->Window->cutToolAction()->setChecked(true);
+  QWidget* view = this->Window->view();
+  const QPoint a = this->TibiaPixel();
+  QTest::mousePress(view, Qt::LeftButton, Qt::NoModifier, a);
+  int changed = 0;
+  for (int k = 1; k <= 3; ++k)
+  {
+    QTest::mouseMove(view, a + QPoint(12 * k, 9 * k));
+    const std::set<vtkActor*> now = actors();
+    EXPECT_EQ(now.size(), still.size());
+    // The tibia's outer and cut actors only.
+    long fresh = 0;
+    for (vtkActor* x : now)
+    {
+      fresh += still.count(x) == 0;
+    }
+    EXPECT_LE(fresh, 2) << "move " << k;
+    changed += fresh > 0;
+  }
+  EXPECT_GT(changed, 0) << "no move re-cut the tibia";
+  QTest::mouseRelease(view, Qt::LeftButton, Qt::NoModifier, a + QPoint(36, 27));
+  QCoreApplication::processEvents();
+}
+
+TEST_F(StudioLod, LabelledOrbitRendersOncePerMove)
+{
+  qCwStudioController* c = this->Window->controller();
+  ASSERT_TRUE(c->setLabels(true));
+  QCoreApplication::processEvents();
+  int renders = 0;
+  vtkNew<vtkCallbackCommand> count;
+  count->SetClientData(&renders);
+  count->SetCallback([](vtkObject*, unsigned long, void* n, void*) { ++*static_cast<int*>(n); });
+  this->Window->renderWindow()->AddObserver(vtkCommand::EndEvent, count);
+  QWidget* view = this->Window->view();
+  const QPoint centre(view->width() / 2, view->height() / 2);
+  QTest::mousePress(view, Qt::LeftButton, Qt::NoModifier, centre);
+  QCoreApplication::processEvents();
+  const int renders0 = renders, layouts0 = this->Window->labelLayouts();
+  for (int k = 1; k <= 4; ++k)
+  {
+    QTest::mouseMove(view, centre + QPoint(15 * k, 5 * k));
+    QCoreApplication::processEvents(); // a render outside paintGL may only ask for a repaint
+  }
+  // Each move the view handled: one label layout and one frame (it was two frames: the
+  // style's, then the one with the new labels).
+  const int layouts = this->Window->labelLayouts() - layouts0;
+  EXPECT_GT(layouts, 0);
+  EXPECT_EQ(renders - renders0, layouts);
+  QTest::mouseRelease(view, Qt::LeftButton, Qt::NoModifier, centre + QPoint(45, 15));
+  QCoreApplication::processEvents();
+  this->Window->renderWindow()->RemoveObserver(count);
 }
 
 TEST_F(StudioLod, SettingIsRemembered)

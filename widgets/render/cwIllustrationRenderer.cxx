@@ -176,8 +176,41 @@ const char* CutSurfaceArrayName()
   return "cut_surface";
 }
 
-void AddIllustrationActors(
-  vtkRenderer* renderer, vtkPartitionedDataSetCollection* model, const IllustrationStyle& style)
+void IllustrationActorCache::Sweep(vtkWindow* window)
+{
+  for (auto it = this->Entries.begin(); it != this->Entries.end();)
+  {
+    if (it->second.Used)
+    {
+      it->second.Used = false;
+      ++it;
+      continue;
+    }
+    for (vtkActor* a : { it->second.Outer.Get(), it->second.Cut.Get() })
+    {
+      if (a && window)
+      {
+        a->ReleaseGraphicsResources(window);
+      }
+    }
+    it = this->Entries.erase(it);
+  }
+}
+
+bool IllustrationActorCache::Holds(vtkProp* prop) const
+{
+  for (const auto& [key, e] : this->Entries)
+  {
+    if (prop == e.Outer.Get() || prop == e.Cut.Get())
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+void AddIllustrationActors(vtkRenderer* renderer, vtkPartitionedDataSetCollection* model,
+  const IllustrationStyle& style, IllustrationActorCache* cache)
 {
   const EmphasisStyle& em = style.Emphasis;
   std::vector<bool> target(GetNumberOfParts(model), false);
@@ -198,18 +231,48 @@ void AddIllustrationActors(
     {
       color = Deemphasise(color, em.Desaturation, em.Lighten);
     }
-    auto split = SplitCutSurface(mesh);
-    vtkSmartPointer<vtkActor> outer = MakeActor(split.first);
+    IllustrationActorCache::Entry made;
+    IllustrationActorCache::Entry* entry = &made;
+    if (cache)
+    {
+      vtkDataArray* flags = mesh->GetCellData()->GetArray(CutSurfaceArrayName());
+      vtkMTimeType t = flags ? flags->GetMTime() : 0;
+      for (vtkObject* o :
+        { static_cast<vtkObject*>(mesh->GetPoints()), static_cast<vtkObject*>(mesh->GetPolys()),
+          static_cast<vtkObject*>(mesh->GetStrips()) })
+      {
+        t = std::max(t, o ? o->GetMTime() : 0);
+      }
+      entry = &cache->Entries[IllustrationActorCache::Key{
+        mesh->GetPoints(), mesh->GetPolys(), mesh->GetStrips(), flags, t }];
+    }
+    if (!entry->Outer)
+    {
+      auto split = SplitCutSurface(mesh);
+      entry->Mesh = mesh;
+      entry->Outer = MakeActor(split.first);
+      if (split.second)
+      {
+        entry->Cut = MakeActor(split.second);
+        vtkNew<vtkInformation> keys;
+        keys->Set(vtkCwIllustrationPass::CUT_SURFACE(), 1);
+        entry->Cut->SetPropertyKeys(keys);
+      }
+    }
+    entry->Used = true;
+    vtkActor* outer = entry->Outer;
     outer->GetProperty()->SetColor(color.data());
+    outer->GetProperty()->SetOpacity(1.0);
     renderer->AddActor(outer);
-    if (!split.second)
+    vtkActor* cut = entry->Cut;
+    if (!cut)
     {
       continue;
     }
-    vtkSmartPointer<vtkActor> cut = MakeActor(split.second);
     // Cut faces show the configured colour as it is, on targets and others alike.
     std::array<double, 3> cutColor = em.Enabled && em.ColorCutSurfaces ? em.CutSurfaceColor : color;
     cut->GetProperty()->SetColor(cutColor.data());
+    cut->GetProperty()->SetOpacity(1.0);
     if (style.EdgeShading.Enabled)
     {
       // Fully lit; the pass darkens only the band along the creases.
@@ -217,9 +280,13 @@ void AddIllustrationActors(
       cut->GetProperty()->SetDiffuse(0.0);
       cut->GetProperty()->SetSpecular(0.0);
     }
-    vtkNew<vtkInformation> keys;
-    keys->Set(vtkCwIllustrationPass::CUT_SURFACE(), 1);
-    cut->SetPropertyKeys(keys);
+    else
+    {
+      // MakePartActor's lighting.
+      cut->GetProperty()->SetAmbient(0.15);
+      cut->GetProperty()->SetDiffuse(0.8);
+      cut->GetProperty()->SetSpecular(0.15);
+    }
     renderer->AddActor(cut);
   }
 }

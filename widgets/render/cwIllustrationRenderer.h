@@ -10,14 +10,20 @@
 #include "cwModelRenderer.h"
 #include "cwrender_export.h"
 
+#include <vtkActor.h>
+#include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 
+#include <map>
 #include <memory>
 #include <string>
+#include <tuple>
 #include <vector>
 
 class vtkCwIllustrationPass;
+class vtkProp;
 class vtkRenderer;
+class vtkWindow;
 
 namespace cw
 {
@@ -31,8 +37,33 @@ CWRENDER_EXPORT const char* CutSurfaceArrayName();
 /// Emphasis.CutSurfaceColor, and are drawn flat (fully lit) when EdgeShading is on, so that
 /// the pass shades them only near their creases. Throws std::invalid_argument for an unknown
 /// target name.
-CWRENDER_EXPORT void AddIllustrationActors(
-  vtkRenderer* renderer, vtkPartitionedDataSetCollection* model, const IllustrationStyle& style);
+/// Actors AddIllustrationActors made, kept between its calls by their part's mesh (its arrays
+/// and their modification times), so a caller that rebuilds its scene often (the studio, at
+/// every frame of a cut drag) splits and shades again only the meshes that changed; colours and
+/// lighting are set again at every call.
+class CWRENDER_EXPORT IllustrationActorCache
+{
+public:
+  /// Drops (and releases the graphics resources in window of) the actors no call used since
+  /// the last Sweep.
+  void Sweep(vtkWindow* window);
+  /// Whether prop is one of the cached actors.
+  bool Holds(vtkProp* prop) const;
+  size_t Size() const { return this->Entries.size(); }
+
+  struct Entry
+  {
+    vtkSmartPointer<vtkPolyData> Mesh; ///< keeps the arrays (and so the key) alive
+    vtkSmartPointer<vtkActor> Outer, Cut;
+    bool Used = false;
+  };
+  using Key = std::tuple<void*, void*, void*, void*, vtkMTimeType>;
+  std::map<Key, Entry> Entries;
+};
+
+CWRENDER_EXPORT void AddIllustrationActors(vtkRenderer* renderer,
+  vtkPartitionedDataSetCollection* model, const IllustrationStyle& style,
+  IllustrationActorCache* cache = nullptr);
 
 /// Makes the renderer draw through a vtkCwIllustrationPass over the standard render steps
 /// (camera, lights, opaque, translucent, volumes, overlay). Returns the pass.
