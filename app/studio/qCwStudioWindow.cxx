@@ -1174,10 +1174,13 @@ void qCwStudioWindow::interactionEnded()
   // The gesture's last frames drew the level of detail: the still picture is the full one.
   const bool full = this->Interacting && this->lodActive();
   this->setInteracting(false);
-  if (full && !this->Controller->pipeline().View.Labels)
+  if (full)
   {
-    this->Renderer->ResetCameraClippingRange();
-    this->RenderWindow->Render();
+    this->Renderer->ResetCameraClippingRange(); // for the full meshes' bounds
+    if (!this->Controller->pipeline().View.Labels)
+    {
+      this->RenderWindow->Render(); // (with labels, the relayout below draws)
+    }
   }
   const int* p = this->RenderWindow->GetInteractor()->GetEventPosition();
   if (std::abs(p[0] - this->PressedAt[0]) + std::abs(p[1] - this->PressedAt[1]) <= 2)
@@ -1377,7 +1380,9 @@ void qCwStudioWindow::cutRelease(int, int, bool click)
   const int part = this->CutPart;
   this->CutPart = -1;
   // Full resolution again; the edit (or the cancelled preview) redraws the scene.
-  const bool full = this->Interacting && this->lodActive();
+  // Only a drag drew frames (a click or a refused press drew none).
+  const bool full =
+    this->Interacting && this->lodActive() && !click && this->CutEditor->isDragging();
   this->setInteracting(false);
   const int rebuilds = this->Rebuilds;
   if (click)
