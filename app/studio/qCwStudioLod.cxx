@@ -198,6 +198,19 @@ void qCwStudioLod::request(vtkPolyData* mesh, vtkIdType target)
   this->Wake.notify_one();
 }
 
+void qCwStudioLod::cancelPending()
+{
+  std::deque<Job> dropped;
+  {
+    std::lock_guard<std::mutex> lock(this->Mutex);
+    dropped.swap(this->Jobs);
+  }
+  for (const Job& j : dropped)
+  {
+    this->Queued.erase(j.K);
+  }
+}
+
 int qCwStudioLod::pending() const
 {
   return int(this->Queued.size());

@@ -44,6 +44,8 @@ public:
   vtkPolyData* copyOf(vtkPolyData* mesh, vtkIdType target, bool request = true);
   /// Queues the copy (nothing when it is ready or queued).
   void request(vtkPolyData* mesh, vtkIdType target);
+  /// Drops the queued copies (not the one being made): another model was opened.
+  void cancelPending();
   /// Copies queued or being made.
   int pending() const;
   /// Blocks until the worker is idle, then delivers its results (tests, benchmarks).

@@ -232,6 +232,9 @@ qCwStudioWindow::qCwStudioWindow(QWidget* parent)
     this->LodThreshold = std::max(1, settings.value("view/lodThreshold", 50000).toInt());
   }
   connect(this->Lod, &qCwStudioLod::ready, this, [this]() { this->updateLod(false); });
+  // The copies of the previous model's meshes are of no use any more.
+  connect(
+    this->Controller, &qCwStudioController::modelChanged, this->Lod, &qCwStudioLod::cancelPending);
   this->CutEditor->setLodProvider(
     [this](vtkPolyData* full) -> vtkSmartPointer<vtkPolyData>
     {
