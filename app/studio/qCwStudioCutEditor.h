@@ -136,6 +136,11 @@ public:
   /// Parts the last move() changed by propagation, with their cuts.
   const std::map<unsigned int, cw::PartCut>& propagated() const { return this->Propagated; }
 
+  /// Level of detail while dragging (qCwStudioLod): given a part's full input, the mesh to
+  /// re-cut on the interactive path instead (null: the full one). The release cuts the full one.
+  using LodProvider = std::function<vtkSmartPointer<vtkPolyData>(vtkPolyData* full)>;
+  void setLodProvider(LodProvider provider) { this->Lod = std::move(provider); }
+
   /// Seconds spent in the last move() re-cutting and rebuilding the preview model.
   double lastRecutSeconds() const { return this->RecutSeconds; }
 
@@ -205,6 +210,7 @@ private:
   bool RefreshAfterDrag = false; ///< exact cuts landed during a drag: run the pipeline after
   vtkSmartPointer<vtkPolyData> interactiveCut(const std::string& part, vtkPolyData* mesh,
     const cw::ParameterValues& values, const cw::RigPart& mapping);
+  LodProvider Lod;
 };
 
 #endif

@@ -10,6 +10,7 @@
 #include "qCwStudioClickCuts.h"
 #include "qCwStudioCutEditor.h"
 #include "qCwStudioExposer.h"
+#include "qCwStudioLod.h"
 #include "qCwStudioMappingEditor.h"
 #include "vtkCwIllustrationPass.h"
 #include "vtkCwStudioInteractorStyle.h"
@@ -32,6 +33,7 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QImage>
+#include <QInputDialog>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
@@ -46,6 +48,7 @@
 #include <QSlider>
 #include <QSpinBox>
 #include <QStatusBar>
+#include <QTimer>
 #include <QToolBar>
 #include <QTreeWidget>
 #include <QUndoStack>
@@ -62,6 +65,7 @@
 #include <vtkObjectFactory.h>
 #include <vtkOutputWindow.h>
 #include <vtkPointData.h>
+#include <vtkPolyDataMapper.h>
 #include <vtkPropCollection.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindowInteractor.h>
@@ -142,6 +146,16 @@ QIcon Swatch(const std::array<double, 3>& rgb)
 void OnEndInteraction(vtkObject*, unsigned long, void* clientData, void*)
 {
   static_cast<qCwStudioWindow*>(clientData)->interactionEnded();
+}
+
+void OnStartInteraction(vtkObject* caller, unsigned long, void* clientData, void*)
+{
+  // A wheel step's Start/End pair draws one frame: in full.
+  auto* style = vtkCwStudioInteractorStyle::SafeDownCast(caller);
+  if (!style || !style->IsWheeling())
+  {
+    static_cast<qCwStudioWindow*>(clientData)->setInteracting(true);
+  }
 }
 
 void OnInteraction(vtkObject*, unsigned long, void* clientData, void*)
@@ -225,6 +239,30 @@ qCwStudioWindow::qCwStudioWindow(QWidget* parent)
   moved->SetCallback(OnInteraction);
   moved->SetClientData(this);
   style->AddObserver(vtkCommand::InteractionEvent, moved);
+  vtkNew<vtkCallbackCommand> started;
+  started->SetCallback(OnStartInteraction);
+  started->SetClientData(this);
+  style->AddObserver(vtkCommand::StartInteractionEvent, started);
+  // Level of detail while interacting: copies made on a worker, drawn during gestures.
+  this->Lod = new qCwStudioLod(this);
+  {
+    QSettings settings;
+    this->LodThreshold = std::max(1, settings.value("view/lodThreshold", 50000).toInt());
+  }
+  connect(this->Lod, &qCwStudioLod::ready, this, [this]() { this->updateLod(false); });
+  // The copies of the previous model's meshes are of no use any more.
+  connect(
+    this->Controller, &qCwStudioController::modelChanged, this->Lod, &qCwStudioLod::cancelPending);
+  this->CutEditor->setLodProvider(
+    [this](vtkPolyData* full) -> vtkSmartPointer<vtkPolyData>
+    {
+      if (!this->Interacting || !this->lodActive())
+      {
+        return nullptr;
+      }
+      const vtkIdType target = this->lodTarget(full);
+      return target > 0 ? this->Lod->copyOf(full, target, true) : nullptr;
+    });
   vtkNew<vtkCallbackCommand> click;
   click->SetCallback(OnLeftButtonPress);
   click->SetClientData(this);
@@ -475,6 +513,30 @@ void qCwStudioWindow::buildActions()
         this->MappingEditor->setPart(item->data(0, PartIndexRole).toInt());
       }
       this->MappingEditor->setActive(on);
+    });
+  this->LodAction = add(view, "actionLod", tr("Level of &detail while interacting"));
+  this->LodAction->setCheckable(true);
+  this->LodAction->setChecked(QSettings().value("view/lod", true).toBool());
+  this->LodAction->setToolTip(tr("Above the threshold, camera and cut drags draw decimated "
+                                 "copies of the parts; the full meshes on release"));
+  connect(this->LodAction, &QAction::toggled, this,
+    [this](bool on)
+    {
+      QSettings().setValue("view/lod", on);
+      this->rebuildScene(); // the copies are requested (the uncut parts' too)
+    });
+  connect(add(view, "actionLodThreshold", tr("Level of detail &threshold...")), &QAction::triggered,
+    this,
+    [this]()
+    {
+      bool ok = false;
+      const int t = QInputDialog::getInt(this, tr("Level of detail"),
+        tr("Draw decimated copies while interacting above this many triangles:"),
+        this->LodThreshold, 1000, 100000000, 10000, &ok);
+      if (ok)
+      {
+        this->setLodThreshold(t);
+      }
     });
   connect(add(view, "actionResetCamera", tr("&Reset camera")), &QAction::triggered, this,
     [this, c]()
@@ -1144,6 +1206,17 @@ void qCwStudioWindow::leftButtonPressed(int x, int y)
 
 void qCwStudioWindow::interactionEnded()
 {
+  // The gesture's last frames drew the level of detail: the still picture is the full one.
+  const bool full = this->Interacting && this->lodActive();
+  this->setInteracting(false);
+  if (full)
+  {
+    this->Renderer->ResetCameraClippingRange(); // for the full meshes' bounds
+    if (!this->Controller->pipeline().View.Labels)
+    {
+      this->RenderWindow->Render(); // (with labels, the relayout below draws)
+    }
+  }
   const int* p = this->RenderWindow->GetInteractor()->GetEventPosition();
   if (std::abs(p[0] - this->PressedAt[0]) + std::abs(p[1] - this->PressedAt[1]) <= 2)
   {
@@ -1162,10 +1235,14 @@ void qCwStudioWindow::cameraMovedDuringInteraction()
 {
   if (!this->Controller->pipeline().View.Labels || !this->Controller->shownModel())
   {
+    if (this->Style->DeferCameraRender)
+    {
+      this->RenderWindow->Render(); // the frame the style did not draw
+    }
     return;
   }
-  // The style has rendered the moved scene with the old labels: lay them out for the new
-  // camera and draw again (live labels, issue 6).
+  // The style moved the camera without drawing (DeferCameraRender): lay the labels out for
+  // the new camera, then draw the frame once (live labels, issue 6).
   this->storeCamera();
   this->Renderer->ResetCameraClippingRange();
   this->relayoutLabels();
@@ -1292,6 +1369,7 @@ bool qCwStudioWindow::cutPress(int x, int y, int button, bool ctrl)
     return false; // the background: the camera moves
   }
   this->CutPart = part;
+  this->setInteracting(true); // the level of detail until the release
   if (this->CutEditor->hasConstraints())
   {
     // Constraints hold for the view they were computed for.
@@ -1336,6 +1414,12 @@ void qCwStudioWindow::cutRelease(int, int, bool click)
 {
   const int part = this->CutPart;
   this->CutPart = -1;
+  // Full resolution again; the edit (or the cancelled preview) redraws the scene.
+  // Only a drag drew frames (a click or a refused press drew none).
+  const bool full =
+    this->Interacting && this->lodActive() && !click && this->CutEditor->isDragging();
+  this->setInteracting(false);
+  const int rebuilds = this->Rebuilds;
   if (click)
   {
     this->CutEditor->cancel();
@@ -1343,15 +1427,18 @@ void qCwStudioWindow::cutRelease(int, int, bool click)
     {
       this->toggleCut(unsigned(part), this->RenderWindow->GetInteractor()->GetShiftKey() != 0);
     }
-    return;
   }
-  if (this->CutEditor->isDragging())
+  else if (this->CutEditor->isDragging())
   {
     const cw::PartCut cut = this->CutEditor->currentCut();
     if (this->CutEditor->end() && cut.Open)
     {
       this->LastOpenCut[unsigned(part)] = cut;
     }
+  }
+  if (full && this->Rebuilds == rebuilds)
+  {
+    this->rebuildScene(); // nothing redrew it: the full meshes again
   }
 }
 
@@ -1452,6 +1539,7 @@ void qCwStudioWindow::applyControllerCamera()
 
 void qCwStudioWindow::rebuildScene()
 {
+  ++this->Rebuilds;
   qCwStudioController* c = this->Controller;
   {
     // Off the renderer, but the cached part actors that the new scene draws again keep their
@@ -1477,7 +1565,8 @@ void qCwStudioWindow::rebuildScene()
     props->InitTraversal(it);
     while (vtkProp* prop = props->GetNextProp(it))
     {
-      if (!reused.count(prop))
+      // Illustrative actors the next scene may draw again: the cache's Sweep releases the rest.
+      if (!reused.count(prop) && (plain || !this->IllustrationActors.Holds(prop)))
       {
         prop->ReleaseGraphicsResources(this->RenderWindow);
       }
@@ -1486,28 +1575,60 @@ void qCwStudioWindow::rebuildScene()
     props->RemoveAllItems();
     this->Renderer->Modified();
   }
+  // The illustrative pass stays while the style does (its buffers and shaders: a drag frame
+  // made them all again); otherwise it goes with its resources.
+  vtkSmartPointer<vtkCwIllustrationPass> keptPass;
   if (vtkRenderPass* pass = this->Renderer->GetPass())
   {
-    pass->ReleaseGraphicsResources(this->RenderWindow);
-    this->Renderer->SetPass(nullptr);
+    vtkPartitionedDataSetCollection* next = c->shownModel();
+    if (next && cw::PipelineStyle(c->pipeline().View, next).Illustrative)
+    {
+      keptPass = vtkCwIllustrationPass::SafeDownCast(pass);
+    }
+    if (!keptPass)
+    {
+      pass->ReleaseGraphicsResources(this->RenderWindow);
+      this->Renderer->SetPass(nullptr);
+    }
   }
   this->PartActors = 0;
   vtkPartitionedDataSetCollection* shown = c->shownModel();
   if (!shown)
   {
+    this->Style->DeferCameraRender = false;
     this->View->renderWindow()->Render();
     return;
   }
   const cw::IllustrationStyle style = cw::PipelineStyle(c->pipeline().View, shown);
+  std::vector<std::pair<vtkActor*, vtkPolyData*>> drawn; // what the level of detail may swap
   // The same scene set-up as cw::RenderIllustration, so that the view and the headless render
   // of the same pipeline draw the same pixels.
   if (style.Illustrative)
   {
-    cw::AddIllustrationActors(this->Renderer, shown, style);
-    cw::InstallIllustrationPass(this->Renderer, style);
+    // Actors kept by mesh: a drag frame splits and shades the dragged part's only.
+    cw::AddIllustrationActors(this->Renderer, shown, style, &this->IllustrationActors);
+    this->IllustrationActors.Sweep(this->RenderWindow);
+    // Parts with cut faces are drawn in full while interacting (a copy's caps would fight
+    // with the cut actor's); the dragged part is small already (re-cut from its copy).
+    for (const auto& [key, e] : this->IllustrationActors.Entries)
+    {
+      if (!e.Cut)
+      {
+        drawn.emplace_back(e.Outer, e.Mesh);
+      }
+    }
+    if (keptPass)
+    {
+      keptPass->SetStyle(style);
+    }
+    else
+    {
+      cw::InstallIllustrationPass(this->Renderer, style);
+    }
   }
   else
   {
+    this->IllustrationActors.Sweep(this->RenderWindow); // none drawn now
     // cw::AddModelActors, with the actors (and their normals) kept between rebuilds for the
     // meshes that did not change: hiding a part or recolouring one rebuilds nothing else.
     std::map<MeshKey, CachedActor> kept;
@@ -1533,8 +1654,35 @@ void qCwStudioWindow::rebuildScene()
       entry.Actor->GetProperty()->SetOpacity(1.0);
       this->Renderer->AddActor(entry.Actor);
       kept[key] = entry;
+      drawn.emplace_back(entry.Actor, mesh);
     }
     this->ActorCache = std::move(kept);
+  }
+  {
+    this->ShownTriangles = 0;
+    for (unsigned int i = 0; i < cw::GetNumberOfParts(shown); ++i)
+    {
+      vtkPolyData* mesh = cw::GetPartMesh(shown, i);
+      this->ShownTriangles += mesh ? mesh->GetNumberOfCells() : 0;
+    }
+    if (!this->Interacting)
+    {
+      this->SourceTriangles = 0;
+      vtkPartitionedDataSetCollection* source = c->sourceModel();
+      for (unsigned int i = 0; source && i < cw::GetNumberOfParts(source); ++i)
+      {
+        vtkPolyData* mesh = cw::GetPartMesh(source, i);
+        this->SourceTriangles += mesh ? mesh->GetNumberOfCells() : 0;
+      }
+      if (!this->LodRequestQueued)
+      {
+        // After the frame is drawn: the first frame of an open does not wait for the copies.
+        this->LodRequestQueued = true;
+        QTimer::singleShot(0, this, [this]() { this->requestLods(); });
+      }
+    }
+    this->setLodActors(drawn);
+    this->updateLod(false);
   }
   this->PartActors = this->Renderer->GetActors()->GetNumberOfItems();
   if (this->ShowMappings->isChecked() && c->rig())
@@ -1550,6 +1698,7 @@ void qCwStudioWindow::rebuildScene()
   this->storeCamera();
   this->Renderer->ResetCameraClippingRange();
   this->LabelProps.clear(); // removed with the other props above
+  this->Style->DeferCameraRender = c->pipeline().View.Labels;
   this->relayoutLabels();
   this->View->renderWindow()->Render();
   this->View->update();
@@ -1703,4 +1852,166 @@ void qCwStudioWindow::closeEvent(QCloseEvent* event)
     this->Controller->cancelAutoRig();
   }
   QMainWindow::closeEvent(event);
+}
+
+void qCwStudioWindow::setLodThreshold(int triangles)
+{
+  this->LodThreshold = std::max(1, triangles);
+  QSettings().setValue("view/lodThreshold", this->LodThreshold);
+  this->rebuildScene(); // the copies for the new targets are requested
+}
+
+bool qCwStudioWindow::lodActive() const
+{
+  return this->LodAction && this->LodAction->isChecked() &&
+    this->ShownTriangles > this->LodThreshold;
+}
+
+vtkIdType qCwStudioWindow::lodTarget(vtkPolyData* mesh) const
+{
+  // The copies hold about half the threshold in all, each part its share of the model.
+  const vtkIdType n = mesh ? mesh->GetNumberOfCells() : 0;
+  const double share =
+    0.5 * double(this->LodThreshold) / double(std::max<vtkIdType>(this->SourceTriangles, 1));
+  const vtkIdType target = std::max<vtkIdType>(100, vtkIdType(double(n) * share));
+  return n > 2 * target ? target : 0;
+}
+
+void qCwStudioWindow::setLodActors(const std::vector<std::pair<vtkActor*, vtkPolyData*>>& drawn)
+{
+  std::map<vtkActor*, LodSlot> next;
+  for (const auto& [actor, mesh] : drawn)
+  {
+    auto found = this->LodSlots.find(actor);
+    if (found != this->LodSlots.end() && found->second.Mesh == mesh)
+    {
+      next[actor] = found->second;
+      this->LodSlots.erase(found);
+      continue;
+    }
+    LodSlot slot;
+    slot.Actor = actor;
+    slot.Mesh = mesh;
+    slot.Full = found != this->LodSlots.end() ? found->second.Full.Get() : actor->GetMapper();
+    if (found != this->LodSlots.end())
+    {
+      if (found->second.LodMapper)
+      {
+        found->second.LodMapper->ReleaseGraphicsResources(this->RenderWindow);
+      }
+      this->LodSlots.erase(found);
+    }
+    next[actor] = slot;
+  }
+  // Actors no longer drawn: their full mapper back, both mappers' resources released.
+  for (auto& [actor, slot] : this->LodSlots)
+  {
+    if (slot.Full && actor->GetMapper() != slot.Full)
+    {
+      actor->SetMapper(slot.Full);
+    }
+    for (vtkMapper* m : { slot.Full.Get(), slot.LodMapper.Get() })
+    {
+      if (m)
+      {
+        m->ReleaseGraphicsResources(this->RenderWindow);
+      }
+    }
+  }
+  this->LodSlots = std::move(next);
+}
+
+void qCwStudioWindow::updateLod(bool request)
+{
+  const bool active = this->lodActive();
+  bool changed = false;
+  for (auto& [actor, e] : this->LodSlots)
+  {
+    const vtkIdType target = active ? this->lodTarget(e.Mesh) : 0;
+    vtkPolyData* lod = target > 0 ? this->Lod->copyOf(e.Mesh, target, request) : nullptr;
+    if (lod != e.LodMesh)
+    {
+      if (e.LodMapper)
+      {
+        e.LodMapper->ReleaseGraphicsResources(this->RenderWindow);
+      }
+      e.LodMapper = nullptr;
+      e.LodMesh = lod;
+      if (lod)
+      {
+        vtkNew<vtkPolyDataMapper> mapper;
+        mapper->SetInputData(lod);
+        mapper->ScalarVisibilityOff();
+        e.LodMapper = mapper;
+      }
+    }
+    vtkMapper* want = this->Interacting && e.LodMapper ? e.LodMapper.Get() : e.Full.Get();
+    if (want && actor->GetMapper() != want)
+    {
+      actor->SetMapper(want);
+      changed = true;
+    }
+  }
+  if (changed)
+  {
+    this->Renderer->Modified();
+  }
+}
+
+void qCwStudioWindow::finishLodCopies()
+{
+  this->requestLods();
+  this->Lod->waitForIdle();
+}
+
+void qCwStudioWindow::requestLods()
+{
+  this->LodRequestQueued = false;
+  if (this->Interacting || !this->lodActive())
+  {
+    return;
+  }
+  this->updateLod(true);
+  // The uncut parts too: a Cut-tool drag re-cuts the dragged part's copy.
+  vtkPartitionedDataSetCollection* source = this->Controller->sourceModel();
+  for (unsigned int i = 0; source && i < cw::GetNumberOfParts(source); ++i)
+  {
+    vtkPolyData* mesh = cw::GetPartMesh(source, i);
+    const vtkIdType target = mesh ? this->lodTarget(mesh) : 0;
+    if (target > 0)
+    {
+      this->Lod->request(mesh, target);
+    }
+  }
+}
+
+void qCwStudioWindow::setInteracting(bool on)
+{
+  if (this->Interacting == on)
+  {
+    return;
+  }
+  this->Interacting = on;
+  this->updateLod(false);
+}
+
+long long qCwStudioWindow::drawnTriangles() const
+{
+  long long n = 0;
+  vtkActorCollection* actors = this->Renderer->GetActors();
+  vtkCollectionSimpleIterator it;
+  actors->InitTraversal(it);
+  while (vtkActor* a = actors->GetNextActor(it))
+  {
+    vtkMapper* m = a->GetMapper();
+    if (m && a->GetVisibility())
+    {
+      m->Update();
+      if (vtkDataSet* d = m->GetInputAsDataSet())
+      {
+        n += d->GetNumberOfCells();
+      }
+    }
+  }
+  return n;
 }

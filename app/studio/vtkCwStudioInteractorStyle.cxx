@@ -80,7 +80,18 @@ void vtkCwStudioInteractorStyle::OnMouseMove()
 {
   if (this->Gesture < 0)
   {
+    vtkRenderWindowInteractor* rwi = this->Interactor;
+    const bool defer =
+      this->DeferCameraRender && this->State != VTKIS_NONE && rwi && rwi->GetEnableRender();
+    if (defer)
+    {
+      rwi->EnableRenderOff();
+    }
     this->Superclass::OnMouseMove();
+    if (defer)
+    {
+      rwi->EnableRenderOn();
+    }
     return;
   }
   const int* p = this->Interactor->GetEventPosition();
@@ -92,4 +103,18 @@ void vtkCwStudioInteractorStyle::OnMouseMove()
   {
     this->Move(p[0], p[1]);
   }
+}
+
+void vtkCwStudioInteractorStyle::OnMouseWheelForward()
+{
+  this->Wheeling = true;
+  this->Superclass::OnMouseWheelForward();
+  this->Wheeling = false;
+}
+
+void vtkCwStudioInteractorStyle::OnMouseWheelBackward()
+{
+  this->Wheeling = true;
+  this->Superclass::OnMouseWheelBackward();
+  this->Wheeling = false;
 }
