@@ -6,6 +6,7 @@
 #include "cwModelReader.h"
 #include "cwModelRenderer.h"
 #include "cwPartMapping.h"
+#include "cwResourceLimits.h"
 #include "cwVtkErrorCapture.h"
 #include "vtkCwCutFilter.h"
 
@@ -352,6 +353,10 @@ std::vector<FilterDescription> MakeRegistry()
       }
       catch (const std::runtime_error& exact)
       {
+        if (cut->GetCancelled())
+        {
+          CancelFlag::Throw("cut"); // mid-cut cancel: cw::Cancelled (the CLI's exit 130)
+        }
         // Corefinement refuses self-intersecting parts (common in atlases and CAD exports);
         // the interactive path clips triangles against the volume's convex cells and caps by
         // winding numbers, which needs no manifold input: the same picture up to tessellation.

@@ -73,7 +73,7 @@ qCwStudioExposer::~qCwStudioExposer()
 {
   if (this->Worker)
   {
-    this->Cancelled->store(true);
+    this->Cancelled->Cancel();
     this->Worker->join();
   }
 }
@@ -115,9 +115,12 @@ bool qCwStudioExposer::start(
     }
     ids.push_back(k);
   }
-  const WorkerInput in = CopyForWorker(c, camera, width, height, this->MaxRenderSize);
-  this->Cancelled = std::make_shared<std::atomic<bool>>(false);
+  WorkerInput in = CopyForWorker(c, camera, width, height, this->MaxRenderSize);
+  this->Cancelled = std::make_shared<cw::CancelFlag>();
   auto cancelled = this->Cancelled;
+  // Cancel interrupts the exact cuts mid-corefinement (the flag outlives the worker: the
+  // lambda holds it).
+  in.Options.CutModel.Cancel = cancelled.get();
   emit this->progress(
     tr("Exposing %1: occlusion graph, view rays, inset solve, cut...").arg(targets.join(", ")));
   this->Worker = std::make_unique<std::thread>(
@@ -159,7 +162,7 @@ bool qCwStudioExposer::prepareConstraints(const cw::CameraParameters& camera, in
     return false;
   }
   const WorkerInput in = CopyForWorker(c, camera, width, height, this->MaxRenderSize);
-  this->Cancelled = std::make_shared<std::atomic<bool>>(false);
+  this->Cancelled = std::make_shared<cw::CancelFlag>();
   emit this->progress(tr("Inset constraints: occlusion graph and view rays of this view..."));
   this->Worker = std::make_unique<std::thread>(
     [this, in, camera]()
@@ -189,7 +192,7 @@ bool qCwStudioExposer::prepareConstraints(const cw::CameraParameters& camera, in
             this->Worker->join();
             this->Worker.reset();
           }
-          if (!problem || this->Cancelled->load())
+          if (!problem || this->Cancelled->IsCancelled())
           {
             if (!error.isEmpty())
             {
@@ -213,7 +216,7 @@ void qCwStudioExposer::cancel()
 {
   if (this->Cancelled)
   {
-    this->Cancelled->store(true);
+    this->Cancelled->Cancel();
   }
   if (this->Animating && this->Animation)
   {
@@ -234,7 +237,7 @@ void qCwStudioExposer::solved(std::shared_ptr<Solution> solution, const QString&
   // The solve freed hundreds of MB in its thread's malloc arena (renders, rays, exact cuts);
   // glibc keeps them mapped unless asked, and each worker may get another arena.
   malloc_trim(0);
-  if (this->Cancelled->load())
+  if (this->Cancelled->IsCancelled())
   {
     emit this->progress(tr("Expose cancelled; the cuts are unchanged"));
     emit this->finished(false);

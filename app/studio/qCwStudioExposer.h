@@ -13,6 +13,7 @@
 #include "cwCamera.h"
 #include "cwInsetSolver.h"
 #include "cwPartMapping.h"
+#include "cwResourceLimits.h"
 
 #include <QObject>
 #include <QStringList>
@@ -72,7 +73,7 @@ private:
   qCwStudioController* Controller;
   qCwStudioCutEditor* Editor;
   std::unique_ptr<std::thread> Worker;
-  std::shared_ptr<std::atomic<bool>> Cancelled;
+  std::shared_ptr<cw::CancelFlag> Cancelled;
   std::shared_ptr<Solution> Result;
   std::vector<cw::PartCut> From;
   QVariantAnimation* Animation = nullptr;

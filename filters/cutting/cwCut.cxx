@@ -212,10 +212,13 @@ struct Abandoned
 struct Watchdog : PMP::Corefinement::Default_visitor<Mesh>
 {
   const CutParameters* Parameters = nullptr;
+  const CancelFlag* Cancel = nullptr;
   std::chrono::steady_clock::time_point Start = std::chrono::steady_clock::now();
 
   void Check() const
   {
+    // Cancelled is not caught by CutWith: it leaves CutPart as it is thrown.
+    this->Cancel->Check("cut");
     if (this->Parameters->Abort && this->Parameters->Abort())
     {
       throw Abandoned{ "aborted" };
@@ -232,6 +235,7 @@ struct Watchdog : PMP::Corefinement::Default_visitor<Mesh>
   void triangulating_faces_step() const { this->Check(); }
   void edge_face_intersections_step() const { this->Check(); }
   void intersection_of_coplanar_faces_step() const { this->Check(); }
+  void build_output_step() const { this->Check(); }
 };
 
 /// The cut; capsPerRegion classifies volume faces once per region when the part is closed.
@@ -264,6 +268,7 @@ CutResult CutWith(const TriangleMesh& part, const TriangleMesh& volume,
     auto volumeCut = tmVolume.add_property_map<Mesh::Edge_index, bool>("e:cw_cut", false).first;
     Watchdog watchdog;
     watchdog.Parameters = &parameters;
+    watchdog.Cancel = parameters.Cancel ? parameters.Cancel : &GlobalCancel();
     PMP::corefine(tmPart, tmVolume,
       CGAL::parameters::throw_on_self_intersection(true).edge_is_constrained_map(partCut).visitor(
         watchdog),
@@ -304,6 +309,7 @@ CutResult CutWith(const TriangleMesh& part, const TriangleMesh& volume,
     // the way the part does: reversed volume faces for an outward part (w > 0), the volume's
     // own orientation for an inside-out one.
     std::vector<signed char> volumeKeep(volumeRegions, 2);
+    std::size_t classified = 0;
     Append(
       tmVolume,
       [&](Mesh::Face_index f)
@@ -312,6 +318,10 @@ CutResult CutWith(const TriangleMesh& part, const TriangleMesh& volume,
         if (keep && *keep != 2)
         {
           return static_cast<int>(*keep);
+        }
+        if (++classified % 256 == 0)
+        {
+          watchdog.Cancel->Check("cut");
         }
         const Point c = Centroid(tmVolume, f);
         const double w = GeneralizedWindingNumber(part, Eigen::Vector3d(c.x(), c.y(), c.z()));
@@ -324,6 +334,10 @@ CutResult CutWith(const TriangleMesh& part, const TriangleMesh& volume,
       },
       1, index, result);
     result.Ok = true;
+  }
+  catch (const Cancelled&)
+  {
+    throw;
   }
   catch (const Abandoned& a)
   {
@@ -348,7 +362,8 @@ CutResult CutWith(const TriangleMesh& part, const TriangleMesh& volume,
 CutResult CutPart(
   const TriangleMesh& part, const TriangleMesh& volume, const CutParameters& parameters)
 {
-  CheckCancelled("cut"); // between parts: CGAL corefinement cannot be interrupted mid-call
+  const CancelFlag& cancel = parameters.Cancel ? *parameters.Cancel : GlobalCancel();
+  cancel.Check("cut"); // and from the corefinement visitor, mid-cut
   const double tolerance = 1e-10 * BoundingDiagonal(part.Points);
   CutResult result = CutWith(part, volume, parameters, true);
   Weld(result, tolerance);

@@ -26,6 +26,7 @@
 #ifndef cwCut_h
 #define cwCut_h
 
+#include "cwResourceLimits.h"
 #include "cwRiggingMesh.h"
 #include "cwcutting_export.h"
 
@@ -46,6 +47,12 @@ struct CWCUTTING_EXPORT CutParameters
   double TimeLimit = 0.0;
   /// Asked while corefining; true abandons the cut (an error, "aborted"). Optional.
   std::function<bool()> Abort;
+  /// Polled before, during (from CGAL's corefinement visitor: filtering intersections,
+  /// edge-face and coplanar intersections, triangulating faces, building the output) and after
+  /// corefinement (while classifying faces); when set, CutPart throws cw::Cancelled("cut
+  /// cancelled") within one visitor step. The input meshes are const and never touched. Null
+  /// (default): cw::GlobalCancel() (the CLI's Ctrl-C).
+  const CancelFlag* Cancel = nullptr;
 };
 
 struct CWCUTTING_EXPORT CutResult
@@ -60,6 +67,7 @@ struct CWCUTTING_EXPORT CutResult
 
 /// part minus volume. volume must be closed and outward-oriented (a CuttingVolume); part may
 /// be open. An empty part gives an empty, Ok result; a volume missing the part gives the part.
+/// Throws cw::Cancelled when parameters.Cancel (or GlobalCancel()) is set, mid-cut included.
 CWCUTTING_EXPORT CutResult CutPart(
   const TriangleMesh& part, const TriangleMesh& volume, const CutParameters& parameters = {});
 

@@ -1,4 +1,5 @@
 #include "cwCutModel.h"
+#include "cwResourceLimits.h"
 
 #include "cwBevel.h"
 #include "cwCuttingVolumeData.h"
@@ -167,6 +168,10 @@ CutModelResult CutModel(vtkPartitionedDataSetCollection* model, const Rig& rig,
         filter->SetInputData(current);
         filter->SetCuttingVolumeData(CuttingVolumeToPolyData(volume));
         filter->Update();
+        if (filter->GetCancelled())
+        {
+          CancelFlag::Throw("cut"); // Ctrl-C mid-cut: no interactive stand-in, no output
+        }
         if (errors->Text.empty())
         {
           cutMesh = filter->GetOutput();

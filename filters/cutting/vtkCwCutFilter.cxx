@@ -68,6 +68,8 @@ int vtkCwCutFilter::RequestData(
   parameters.WindingThreshold = this->WindingThreshold;
   parameters.TimeLimit = this->TimeLimit;
   parameters.Abort = [this]() { return this->GetAbortExecute() != 0; };
+  parameters.Cancel = this->CancelFlag;
+  this->Cancelled = false;
   cw::CutResult cut;
   try
   {
@@ -93,6 +95,13 @@ int vtkCwCutFilter::RequestData(
     {
       cut = cw::CutPart(cw::ToTriangleMesh(part), cw::ToTriangleMesh(volume), parameters);
     }
+  }
+  catch (const cw::Cancelled& e)
+  {
+    // Not thrown through the VTK executive; the caller sees GetCancelled().
+    this->Cancelled = true;
+    vtkErrorMacro(<< e.what());
+    return 0;
   }
   catch (const std::exception& e)
   {

@@ -33,6 +33,7 @@
 namespace cw
 {
 class InteractiveCutter;
+class CancelFlag;
 }
 
 class CWCUTTING_EXPORT vtkCwCutFilter : public vtkPolyDataAlgorithm
@@ -67,6 +68,16 @@ public:
   vtkGetMacro(TimeLimit, double);
   ///@}
 
+  ///@{
+  /**
+   * Exact path: the cancel flag polled during the cut (null, the default: cw::GlobalCancel()).
+   * When it is set mid-cut the filter stops with an error and GetCancelled() is true; the
+   * caller throws cw::Cancelled (cw::CutModel and the pipeline's cut step do).
+   */
+  void SetCancelFlag(const cw::CancelFlag* flag) { this->CancelFlag = flag; }
+  bool GetCancelled() const { return this->Cancelled; }
+  ///@}
+
   enum Methods
   {
     Exact = 0,
@@ -92,6 +103,8 @@ protected:
   double WindingThreshold = 0.5;
   int Method = Exact;
   double TimeLimit = 0.0;
+  const cw::CancelFlag* CancelFlag = nullptr;
+  bool Cancelled = false;
 
 private:
   std::unique_ptr<cw::InteractiveCutter> Cutter; ///< for CutterPart at CutterTime

@@ -274,8 +274,10 @@ CutawayModel ApplyCutaway(vtkPartitionedDataSetCollection* model,
       continue;
     }
     const TriangleMesh part = ToTriangleMesh(mesh);
+    CutParameters exact;
+    exact.Cancel = parameters.Cancel;
     CutResult r =
-      parameters.Interactive ? CutPartInteractive(part, volume) : CutPart(part, volume.Mesh);
+      parameters.Interactive ? CutPartInteractive(part, volume) : CutPart(part, volume.Mesh, exact);
     if (!r.Ok)
     {
       // Corefinement refuses self-intersecting parts (common in CAD exports). Removing the

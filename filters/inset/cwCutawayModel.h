@@ -7,6 +7,7 @@
 #define cwCutawayModel_h
 
 #include "cwInsetSolver.h"
+#include "cwResourceLimits.h"
 #include "cwinset_export.h"
 
 #include <vtkPartitionedDataSetCollection.h>
@@ -32,6 +33,9 @@ struct CWINSET_EXPORT CutawayModelParameters
   /// (CGAL corefinement). Default false (exports want the exact cut); the evaluation of
   /// atlas-sized models uses it because exact cuts of 100k-triangle parts take minutes.
   bool Interactive = false;
+  /// Polled by the exact cuts, mid-cut (cw::CutParameters::Cancel): when set, ApplyCutaway
+  /// throws cw::Cancelled. Null (default): cw::GlobalCancel().
+  const CancelFlag* Cancel = nullptr;
 };
 
 /// Touching parts of a model (pairs i < j), from part meshes (nullptr = absent).

@@ -4,7 +4,7 @@
 // Passes (exit 0) when the peak after the warm-up (300 drags, when the 100-step undo history is
 // full) stays within 10% of the RSS at the end of the warm-up. Prints the memory curve. Not part of
 // ctest (minutes); the short version is the GUI test StudioCuts.ShortSoakKeepsMemoryFlat. Run:
-// build/tests/bench/soak_studio [DRAGS]
+// build/tests/bench/soak_studio [DRAGS [SAMPLE_EVERY]]
 #include "cwDisplay.h"
 #include "cwModelReader.h"
 #include "cwRig.h"
@@ -42,6 +42,10 @@ int main(int argc, char** argv)
   {
     options.Drags = std::max(1, std::atoi(argv[1]));
     options.WarmUp = std::min(options.WarmUp, options.Drags / 5);
+  }
+  if (argc > 2)
+  {
+    options.SampleEvery = std::max(1, std::atoi(argv[2]));
   }
   const std::string knee = std::string(CUTAWAY_RESOURCES) + "/knee-sample/knee-sample.mrml";
   const std::string rig = std::string(CUTAWAY_BINARY_DIR) + "/test-tmp/soak-knee.rig.json";

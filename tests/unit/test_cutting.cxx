@@ -15,6 +15,7 @@
 #include <vtkCellData.h>
 #include <vtkCommand.h>
 #include <vtkDataArray.h>
+#include <vtkExecutive.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -24,9 +25,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <condition_variable>
 #include <functional>
+#include <mutex>
 #include <optional>
 #include <set>
+#include <thread>
 
 namespace
 {
@@ -340,6 +344,74 @@ TEST(CutPart, AbortAndTimeLimitStopTheCorefinement)
   cw::CutParameters generous;
   generous.TimeLimit = 600;
   EXPECT_TRUE(cw::CutPart(sphere, box.Mesh, generous).Ok);
+}
+
+TEST(CutPart, CancelFromAnotherThreadStopsMidCorefinement)
+{
+  // Issue 11: one part's exact cut is cancellable mid-corefinement. The cut pauses in its
+  // third visitor step until another thread has set the flag; the next step throws
+  // cw::Cancelled, so nothing more of the corefinement runs, and the inputs are untouched.
+  const cw::TriangleMesh sphere = Sphere(1.0, 48, 96);
+  cw::ParameterRange range;
+  range.U0 = 0.65;
+  const cw::CuttingVolume box = cw::BoxCuttingVolume(Frame({ -1, -1, -1 }, { 1, 1, 1 }), range);
+  const cw::TriangleMesh partBefore = sphere, volumeBefore = box.Mesh;
+  cw::CancelFlag flag;
+  std::mutex m;
+  std::condition_variable cv;
+  bool reached = false, cancelled = false;
+  int steps = 0;
+  cw::CutParameters p;
+  p.Cancel = &flag;
+  p.Abort = [&]()
+  {
+    if (++steps == 3)
+    {
+      std::unique_lock<std::mutex> lock(m);
+      reached = true;
+      cv.notify_all();
+      cv.wait(lock, [&] { return cancelled; });
+    }
+    return false;
+  };
+  std::thread canceller(
+    [&]()
+    {
+      std::unique_lock<std::mutex> lock(m);
+      cv.wait(lock, [&] { return reached; });
+      flag.Cancel();
+      cancelled = true;
+      cv.notify_all();
+    });
+  bool threw = false;
+  try
+  {
+    cw::CutPart(sphere, box.Mesh, p);
+  }
+  catch (const cw::Cancelled& e)
+  {
+    threw = true;
+    EXPECT_STREQ(e.what(), "cut cancelled");
+  }
+  canceller.join();
+  EXPECT_TRUE(threw);
+  EXPECT_EQ(steps, 3); // stopped at the first visitor step after the cancel
+  EXPECT_EQ(sphere.Points, partBefore.Points);
+  EXPECT_EQ(sphere.Triangles, partBefore.Triangles);
+  EXPECT_EQ(box.Mesh.Points, volumeBefore.Points);
+  EXPECT_EQ(box.Mesh.Triangles, volumeBefore.Triangles);
+  // The same cut, not cancelled, completes (the visitor was mid-work at step 3).
+  cw::CancelFlag fresh;
+  cw::CutParameters q;
+  q.Cancel = &fresh;
+  int all = 0;
+  q.Abort = [&all]()
+  {
+    ++all;
+    return false;
+  };
+  EXPECT_TRUE(cw::CutPart(sphere, box.Mesh, q).Ok);
+  EXPECT_GT(all, 3);
 }
 
 TEST(CutPart, EmptyPartAndMissedVolume)
@@ -1152,6 +1224,35 @@ TEST(vtkCwCutFilter, InteractiveNeedsConvexCells)
   filter->Update();
   EXPECT_EQ(errors->Errors, 1);
   EXPECT_GT(filter->GetOutput()->GetNumberOfCells(), 0);
+}
+
+TEST(vtkCwCutFilter, CancelFlagStopsTheExactCut)
+{
+  // A set flag stops the exact path with an error and GetCancelled() (cw::CutModel and the
+  // pipeline's cut step turn it into cw::Cancelled); reset, the same filter cuts.
+  const cw::TriangleMesh sphere = Sphere(1.0, 16, 32);
+  cw::ParameterRange range;
+  range.U0 = 0.65;
+  const cw::CuttingVolume box = cw::BoxCuttingVolume(Frame({ -1, -1, -1 }, { 1, 1, 1 }), range);
+  cw::CancelFlag flag;
+  flag.Cancel();
+  vtkNew<vtkCwCutFilter> cut;
+  cut->SetCancelFlag(&flag);
+  vtkNew<ErrorCounter> errors, executive;
+  cut->AddObserver(vtkCommand::ErrorEvent, errors);
+  cut->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, executive);
+  cut->SetInputData(ToPolyData(sphere));
+  cut->SetCuttingVolumeData(cw::CuttingVolumeToPolyData(box));
+  cut->Update();
+  EXPECT_TRUE(cut->GetCancelled());
+  EXPECT_EQ(errors->Errors, 1);
+  EXPECT_EQ(cut->GetOutput()->GetNumberOfCells(), 0);
+  flag.Reset();
+  cut->Modified();
+  cut->Update();
+  EXPECT_FALSE(cut->GetCancelled());
+  EXPECT_EQ(errors->Errors, 1);
+  EXPECT_GT(cut->GetOutput()->GetNumberOfCells(), 0);
 }
 
 TEST(vtkCwWindowCutVolume, FeedsTheCutAndFollowsU)
