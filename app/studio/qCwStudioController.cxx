@@ -24,6 +24,7 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <malloc.h>
 
 /// One edit: the document before and after. The first redo (on push) is a no-op because the
 /// controller has already applied "after" to check it.
@@ -88,10 +89,26 @@ qCwStudioController::qCwStudioController(QObject* parent)
   : QObject(parent)
   , CutCache(std::make_unique<qCwStudioCutCache>())
 {
-  // Every command holds two whole documents (the rig's mappings included, a few hundred kB on
-  // the knee sample): a bounded history keeps an hours-long session's memory flat (the soak,
-  // issue 11).
+  // Every command holds two whole documents (the rig's mappings included; on the knee sample
+  // all the history's rig copies together peak at ~4 MB, heaptrack of the soak): a bounded
+  // history keeps an hours-long session's memory flat (the soak, issue 11).
   this->Undo.setUndoLimit(100);
+  // Large blocks (the view's textures and framebuffers in llvmpipe, the illustrative pass's
+  // G-buffer, fragment buffers, big mesh arrays) are mapped and unmapped on their own instead
+  // of going through glibc's dynamic mmap threshold, which rises to the largest block freed
+  // (up to 32 MB) and then keeps such blocks in the heap after they are freed; two arenas for
+  // all threads (llvmpipe's, the workers'), not one per thread that each keep their free
+  // pages. The soak's RSS after an Expose (issue 11): -30 MB on 200 drags.
+  static const bool tuned =
+    mallopt(M_MMAP_THRESHOLD, 256 << 10) != 0 && mallopt(M_ARENA_MAX, 2) != 0;
+  (void)tuned;
+}
+
+void qCwStudioController::releaseFreedMemory()
+{
+  // An edit frees the previous pipeline result, cut meshes and the scene's actors and
+  // buffers; return the free pages to the system so that RSS follows what is alive.
+  malloc_trim(0);
 }
 
 qCwStudioController::~qCwStudioController()
@@ -279,6 +296,7 @@ void qCwStudioController::applyDocument(const qCwStudioDocument& doc)
   emit this->pipelineChanged();
   emit this->rigChanged();
   emit this->sceneChanged();
+  this->releaseFreedMemory();
 }
 
 bool qCwStudioController::commit(
@@ -308,6 +326,7 @@ bool qCwStudioController::commit(
   emit this->pipelineChanged();
   emit this->rigChanged();
   emit this->sceneChanged();
+  this->releaseFreedMemory();
   return true;
 }
 

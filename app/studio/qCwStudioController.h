@@ -217,6 +217,8 @@ private:
   /// Recomputes Processed and Shown; false (model untouched) on a pipeline error.
   bool runPipeline(const qCwStudioDocument& doc, QString* error);
   void fail(const QString& title, const QString& message);
+  /// malloc_trim after an edit, undo or redo (issue 11: the soak's RSS stays flat).
+  void releaseFreedMemory();
   void finishRig(std::shared_ptr<cw::Rig> rig, bool cancelled, const QString& error);
 
   QString ModelPath;

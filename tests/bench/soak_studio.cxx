@@ -4,7 +4,8 @@
 // Passes (exit 0) when the peak after the warm-up (300 drags, when the 100-step undo history is
 // full) stays within 10% of the RSS at the end of the warm-up. Prints the memory curve. Not part of
 // ctest (minutes); the short version is the GUI test StudioCuts.ShortSoakKeepsMemoryFlat. Run:
-// build/tests/bench/soak_studio [DRAGS [SAMPLE_EVERY]]
+// build/tests/bench/soak_studio [DRAGS [SAMPLE_EVERY [EXPOSE_EVERY [WIDTHxHEIGHT]]]]
+// (`./dev leakcheck` runs 20 drags with an Expose at the 10th under valgrind memcheck.)
 #include "cwDisplay.h"
 #include "cwModelReader.h"
 #include "cwRig.h"
@@ -18,6 +19,7 @@
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkOpenGLRenderWindow.h>
 
+#include <cstdio>
 #include <iostream>
 
 int main(int argc, char** argv)
@@ -47,11 +49,21 @@ int main(int argc, char** argv)
   {
     options.SampleEvery = std::max(1, std::atoi(argv[2]));
   }
+  if (argc > 3)
+  {
+    options.ExposeEvery = std::max(0, std::atoi(argv[3]));
+  }
   const std::string knee = std::string(CUTAWAY_RESOURCES) + "/knee-sample/knee-sample.mrml";
   const std::string rig = std::string(CUTAWAY_BINARY_DIR) + "/test-tmp/soak-knee.rig.json";
   cw::WriteRig(cw::RigModel(cw::ReadModel(knee), knee), rig);
+  int width = 1280, height = 800;
+  if (argc > 4 && std::sscanf(argv[4], "%dx%d", &width, &height) != 2)
+  {
+    std::cerr << "soak_studio: the window size is WIDTHxHEIGHT, not " << argv[4] << "\n";
+    return 2;
+  }
   qCwStudioWindow w;
-  w.resize(1280, 800);
+  w.resize(width, height);
   w.show();
   QCoreApplication::processEvents();
   if (!w.openFile(QString::fromStdString(knee)) || !w.openFile(QString::fromStdString(rig)))
@@ -61,12 +73,9 @@ int main(int argc, char** argv)
   }
   w.controller()->moveCamera(
     cw::ReadCamera(std::string(CUTAWAY_RESOURCES) + "/knee-sample/anterolateral.camera.json"));
+  std::cout << "drag,rss_kb" << std::endl;
+  options.OnSample = [](int drag, long kb) { std::cout << drag << "," << kb << std::endl; };
   const cwstudio::SoakReport r = cwstudio::RunSoak(&w, options);
-  std::cout << "drag,rss_kb\n";
-  for (const auto& [drag, kb] : r.Samples)
-  {
-    std::cout << drag << "," << kb << "\n";
-  }
   std::cout << "drags " << options.Drags << " (" << r.Drags << " changed a cut), exposes "
             << r.Exposes << ", undos " << r.Undos << ", redos " << r.Redos << ", " << r.Seconds
             << " s\n"

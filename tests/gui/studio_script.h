@@ -21,6 +21,7 @@
 #include <QVTKOpenGLNativeWidget.h>
 
 #include <fstream>
+#include <functional>
 #include <random>
 #include <string>
 #include <unistd.h>
@@ -40,6 +41,8 @@ struct SoakOptions
   std::vector<std::string> CutParts = { "Model_96_tibia", "Model_97_fibula", "Model_98_patella",
     "Model_22_popliteus_muscle" };
   std::string Target = "Model_31_anterior_cruciate_ligament";
+  /// Called with each sample (drag, kB) as it is taken (the long soak streams its curve).
+  std::function<void(int, long)> OnSample;
 };
 
 struct SoakReport
@@ -91,6 +94,10 @@ inline SoakReport RunSoak(qCwStudioWindow* w, const SoakOptions& options)
   {
     const long kb = ResidentKb();
     r.Samples.emplace_back(drag, kb);
+    if (options.OnSample)
+    {
+      options.OnSample(drag, kb);
+    }
     r.Peak = std::max(r.Peak, kb);
     if (drag == options.WarmUp)
     {
