@@ -328,7 +328,16 @@ qCwStudioWindow::qCwStudioWindow(QWidget* parent)
   this->refreshRecentMenu();
 }
 
-qCwStudioWindow::~qCwStudioWindow() = default;
+qCwStudioWindow::~qCwStudioWindow()
+{
+  // VTK holds the output window installed above until its own static clean-up; one that
+  // forwards to this window goes with it (./dev leakcheck reported it held at exit).
+  auto* output = StudioOutputWindow::SafeDownCast(vtkOutputWindow::GetInstance());
+  if (output && output->Window == this)
+  {
+    vtkOutputWindow::SetInstance(nullptr);
+  }
+}
 
 void qCwStudioWindow::buildActions()
 {
