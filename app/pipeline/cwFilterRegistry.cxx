@@ -6,7 +6,6 @@
 #include "cwModelReader.h"
 #include "cwModelRenderer.h"
 #include "cwPartMapping.h"
-#include "cwResourceLimits.h"
 #include "cwVtkErrorCapture.h"
 #include "vtkCwCutFilter.h"
 

@@ -24,6 +24,7 @@
 #ifndef vtkCwCutFilter_h
 #define vtkCwCutFilter_h
 
+#include "cwResourceLimits.h" // cw::CancelFlag, cw::Cancelled
 #include "cwcutting_export.h"
 
 #include <vtkPolyDataAlgorithm.h>
@@ -33,7 +34,6 @@
 namespace cw
 {
 class InteractiveCutter;
-class CancelFlag;
 }
 
 class CWCUTTING_EXPORT vtkCwCutFilter : public vtkPolyDataAlgorithm
