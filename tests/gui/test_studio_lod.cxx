@@ -16,6 +16,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QSettings>
+#include <QSignalSpy>
 #include <QSurfaceFormat>
 #include <QTest>
 #include <QUndoStack>
@@ -153,9 +154,21 @@ protected:
       EXPECT_TRUE(this->Window->isInteracting());
       drawn = this->Window->drawnTriangles();
     }
+    qCwStudioCutEditor* editor = this->Window->cutEditor();
+    QSignalSpy landed(editor, &qCwStudioCutEditor::exactLanded);
     QTest::mouseRelease(view, button, Qt::NoModifier, a + delta);
     QCoreApplication::processEvents();
     EXPECT_FALSE(this->Window->isInteracting());
+    // The exact cut runs on a worker after the release: the still picture is the one it lands.
+    while (editor->exactPending())
+    {
+      if (!landed.wait(60000))
+      {
+        ADD_FAILURE() << "the exact cut did not land";
+        break;
+      }
+    }
+    QCoreApplication::processEvents();
     return drawn;
   }
 
