@@ -743,10 +743,10 @@ CuttingVolume CutStepVolume(
   const auto found = v.find("volume");
   std::string volume = found != v.end() ? found->second.String : "auto";
   const bool tube = mapping.Type == PartType::LongTube || mapping.Type == PartType::ShortTube;
-  if (volume == "auto" ||
-    (volume == "mapping" && mapping.HasWindow && !mapping.Window.Curve.FourSided))
+  if (volume == "auto" || (volume == "mapping" && mapping.HasWindow))
   {
-    // "mapping" on a freeform window: the solver's window (cwPartMapping.h), [0, u1].
+    // "mapping" on a window: the solver's window (cwPartMapping.h), [0, u1] when freeform, the
+    // rectangle of the window's (u, v) when four-sided.
     volume = tube ? "transverse" : (mapping.HasWindow ? "window" : "box");
   }
   CuttingVolume cv;

@@ -791,4 +791,19 @@ CuttingVolume FourSidedWindow::Volume(const ParameterRange& range) const
   return d.Projection->Volume(d.Polygon(range), d.Parameters.Offset);
 }
 
+const ShellWindowProjection* FourSidedWindow::Projection() const
+{
+  return this->Impl->Valid ? this->Impl->Projection.get() : nullptr;
+}
+
+double FourSidedWindow::Offset() const
+{
+  const Internal& d = *this->Impl;
+  if (!d.Valid)
+  {
+    return 0.0;
+  }
+  return d.Parameters.Offset > 0.0 ? d.Parameters.Offset : d.Projection->MeanEdgeLength();
+}
+
 } // namespace cw

@@ -30,6 +30,8 @@
 namespace cw
 {
 
+class ShellWindowProjection;
+
 struct CWCUTTING_EXPORT FourSidedWindowParameters
 {
   /// Geodesic paths of the grid in each direction, the two boundary segments included
@@ -88,6 +90,11 @@ public:
   double PlanarArea(const ParameterRange& range) const;
   /// The cutting volume of the rectangle (invalid when it is empty or misses the shell).
   CuttingVolume Volume(const ParameterRange& range) const;
+  /// The plane the window is seen in and its region lifted along (null when invalid).
+  const ShellWindowProjection* Projection() const;
+  /// The volume's half thickness on each side of the shell (the offset, or the shell's mean
+  /// edge length when it is 0); 0 when invalid.
+  double Offset() const;
 
 private:
   struct Internal;

@@ -117,6 +117,12 @@ PartCut EncloseParameters(
     cut.Range.V1 = clamp01(hi[1] + margin[1]);
     cut.Range.W0 = clamp01(lo[2] - margin[2]);
     cut.Range.W1 = clamp01(hi[2] + margin[2]);
+    if (m.IsFourSidedWindow())
+    {
+      // The window's rectangle in (u, v) runs through the shell's thickness.
+      cut.Range.W0 = 0.0;
+      cut.Range.W1 = 1.0;
+    }
   }
   else
   {
@@ -291,6 +297,16 @@ double Clearance(const PartMapping& m, const PartCut& c, const Vector3d& p)
   {
     side(1, r.V0, r.V1, false);
     side(2, r.W0, r.W1, false);
+  }
+  if (m.IsFourSidedWindow())
+  {
+    // Past the window's edge (u or v outside [0, 1]) nothing is cut: its sides at an extent
+    // are sides too for points beyond them.
+    for (int k = 0; k < 2; ++k)
+    {
+      clear = std::min(
+        clear, std::min(t[k], 1.0 - t[k]) < 0.0 ? std::min(t[k], 1.0 - t[k]) * len[k] : Inf);
+    }
   }
   else if (!FullTurn(c))
   {
@@ -742,8 +758,8 @@ PartCut WidestCut(const InsetProblem& problem, const CutawayState& state, int pa
     centre += x;
   }
   centre /= static_cast<double>(region.size());
-  int depth = 2;
-  if (direction.norm() > 0)
+  int depth = 2; // a four-sided window's depth is w, through the shell
+  if (direction.norm() > 0 && !m.IsFourSidedWindow())
   {
     const Vector3d d = direction.normalized();
     const double eps = 1e-3 * m.AxisLengths().maxCoeff();

@@ -1,5 +1,6 @@
 #include "cwPartMapping.h"
 
+#include "cwFourSidedWindow.h"
 #include "cwWindowCut.h"
 
 #include <Eigen/Eigenvalues>
@@ -150,10 +151,156 @@ PartMapping::PartMapping(const RigPart& part)
   }
 }
 
+/// A four-sided window's grid of (u, v) samples (Point(u, v)), in its plane and on the shell,
+/// with buckets of the cells over the plane for the inverse.
+struct PartMapping::FourSidedGrid
+{
+  static constexpr int N = 33; ///< samples per side: 32 x 32 cells
+  static constexpr int B = 48; ///< buckets per side
+  const ShellWindowProjection* Projection = nullptr;
+  std::vector<Eigen::Vector2d> Plane; ///< index j * N + i: u = i / (N - 1), v = j / (N - 1)
+  std::vector<Eigen::Vector3d> Points;
+  Eigen::Vector2d Min, Max;
+  std::vector<std::vector<int>> Buckets; ///< cell index j * (N - 1) + i
+  std::vector<int> Rim;                  ///< grid indices around the window, in order
+
+  int Bucket(const Eigen::Vector2d& q, int axis) const
+  {
+    const double x = (q[axis] - this->Min[axis]) / (this->Max[axis] - this->Min[axis]);
+    return std::clamp(static_cast<int>(std::floor(x * B)), 0, B - 1);
+  }
+
+  /// (s, t) of q in cell (i, j), bilinearly (Newton); false when it does not converge inside.
+  bool Invert(int i, int j, const Eigen::Vector2d& q, double& s, double& t) const
+  {
+    const Eigen::Vector2d &a = this->Plane[j * N + i], &b = this->Plane[j * N + i + 1],
+                          &c = this->Plane[(j + 1) * N + i + 1], &d = this->Plane[(j + 1) * N + i];
+    s = t = 0.5;
+    for (int k = 0; k < 12; ++k)
+    {
+      const Eigen::Vector2d f =
+        (1 - s) * (1 - t) * a + s * (1 - t) * b + s * t * c + (1 - s) * t * d - q;
+      const Eigen::Vector2d fs = (1 - t) * (b - a) + t * (c - d);
+      const Eigen::Vector2d ft = (1 - s) * (d - a) + s * (c - b);
+      const double det = fs.x() * ft.y() - fs.y() * ft.x();
+      if (!(std::abs(det) > 1e-300))
+      {
+        return false;
+      }
+      const double ds = (f.x() * ft.y() - f.y() * ft.x()) / det;
+      const double dt = (fs.x() * f.y() - fs.y() * f.x()) / det;
+      s -= ds;
+      t -= dt;
+      if (std::abs(ds) + std::abs(dt) < 1e-12)
+      {
+        break;
+      }
+    }
+    constexpr double Slack = 1e-9;
+    return s >= -Slack && s <= 1 + Slack && t >= -Slack && t <= 1 + Slack;
+  }
+
+  Eigen::Vector3d Lerp3(int i, int j, double s, double t) const
+  {
+    return (1 - s) * (1 - t) * this->Points[j * N + i] + s * (1 - t) * this->Points[j * N + i + 1] +
+      s * t * this->Points[(j + 1) * N + i + 1] + (1 - s) * t * this->Points[(j + 1) * N + i];
+  }
+};
+
 PartMapping::PartMapping(const RigPart& part, std::shared_ptr<const RigWindowCut> window)
   : PartMapping(part)
 {
-  if (!window || !window->IsValid() || !window->Freeform())
+  if (!window || !window->IsValid())
+  {
+    return;
+  }
+  if (const FourSidedWindow* four = window->FourSided())
+  {
+    if (!four->Projection())
+    {
+      return;
+    }
+    constexpr int N = FourSidedGrid::N, B = FourSidedGrid::B;
+    auto grid = std::make_shared<FourSidedGrid>();
+    grid->Projection = four->Projection();
+    grid->Min = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+    grid->Max = -grid->Min;
+    for (int j = 0; j < N; ++j)
+    {
+      for (int i = 0; i < N; ++i)
+      {
+        const Eigen::Vector3d x = four->Point(i / (N - 1.0), j / (N - 1.0));
+        grid->Points.push_back(x);
+        grid->Plane.push_back(grid->Projection->Project(x));
+        grid->Min = grid->Min.cwiseMin(grid->Plane.back());
+        grid->Max = grid->Max.cwiseMax(grid->Plane.back());
+      }
+    }
+    if (!((grid->Max - grid->Min).minCoeff() > 0.0))
+    {
+      return;
+    }
+    grid->Buckets.resize(B * B);
+    for (int j = 0; j + 1 < N; ++j)
+    {
+      for (int i = 0; i + 1 < N; ++i)
+      {
+        Eigen::Vector2d lo = grid->Plane[j * N + i], hi = lo;
+        for (int c : { j * N + i + 1, (j + 1) * N + i, (j + 1) * N + i + 1 })
+        {
+          lo = lo.cwiseMin(grid->Plane[c]);
+          hi = hi.cwiseMax(grid->Plane[c]);
+        }
+        for (int by = grid->Bucket(lo, 1); by <= grid->Bucket(hi, 1); ++by)
+        {
+          for (int bx = grid->Bucket(lo, 0); bx <= grid->Bucket(hi, 0); ++bx)
+          {
+            grid->Buckets[by * B + bx].push_back(j * (N - 1) + i);
+          }
+        }
+      }
+    }
+    for (int i = 0; i + 1 < N; ++i)
+    {
+      grid->Rim.push_back(i); // v = 0
+    }
+    for (int j = 0; j + 1 < N; ++j)
+    {
+      grid->Rim.push_back(j * N + N - 1); // u = 1
+    }
+    for (int i = N - 1; i > 0; --i)
+    {
+      grid->Rim.push_back((N - 1) * N + i); // v = 1
+    }
+    for (int j = N - 1; j > 0; --j)
+    {
+      grid->Rim.push_back(j * N); // u = 0
+    }
+    // Axis lengths: the mean length of the grid lines along u and along v; w the thickness.
+    double lu = 0.0, lv = 0.0;
+    for (int k = 0; k < N; ++k)
+    {
+      for (int m = 0; m + 1 < N; ++m)
+      {
+        lu += (grid->Points[k * N + m + 1] - grid->Points[k * N + m]).norm();
+        lv += (grid->Points[(m + 1) * N + k] - grid->Points[m * N + k]).norm();
+      }
+    }
+    lu /= N;
+    lv /= N;
+    const double thickness = 2.0 * four->Offset();
+    if (!(lu > 0.0 && lv > 0.0 && thickness > 0.0))
+    {
+      return;
+    }
+    this->Grid = std::move(grid);
+    this->FourSided = std::move(window);
+    this->Tube = false;
+    this->Cuttable = true;
+    this->Lengths = { lu, lv, thickness };
+    return;
+  }
+  if (!window->Freeform())
   {
     return;
   }
@@ -246,8 +393,74 @@ double PartMapping::WindowParameter(const Eigen::Vector3d& p) const
   return std::clamp(1.0 - erosion, 0.0, 1.0);
 }
 
+Eigen::Vector3d PartMapping::FourSidedParameters(const Eigen::Vector3d& p) const
+{
+  const FourSidedGrid& g = *this->Grid;
+  constexpr int N = FourSidedGrid::N, B = FourSidedGrid::B;
+  const Eigen::Vector2d q = g.Projection->Project(p);
+  const Eigen::Vector3d& normal = g.Projection->Normal();
+  auto depth = [&](const Eigen::Vector3d& on)
+  { return std::clamp(0.5 + (p - on).dot(normal) / this->Lengths[2], 0.0, 1.0); };
+  if ((q.array() >= g.Min.array()).all() && (q.array() <= g.Max.array()).all())
+  {
+    for (int cell : g.Buckets[g.Bucket(q, 1) * B + g.Bucket(q, 0)])
+    {
+      const int i = cell % (N - 1), j = cell / (N - 1);
+      double s = 0.0, t = 0.0;
+      if (g.Invert(i, j, q, s, t))
+      {
+        s = std::clamp(s, 0.0, 1.0);
+        t = std::clamp(t, 0.0, 1.0);
+        return { (i + s) / (N - 1), (j + t) / (N - 1), depth(g.Lerp3(i, j, s, t)) };
+      }
+    }
+  }
+  // Outside: the nearest point of the window's edge, pushed past it by the distance.
+  double best = std::numeric_limits<double>::infinity();
+  Eigen::Vector3d out = Eigen::Vector3d::Zero();
+  const size_t n = g.Rim.size();
+  for (size_t k = 0; k < n; ++k)
+  {
+    const int ia = g.Rim[k], ib = g.Rim[(k + 1) % n];
+    const Eigen::Vector2d &a = g.Plane[ia], &b = g.Plane[ib];
+    const Eigen::Vector2d ab = b - a;
+    const double len2 = ab.squaredNorm();
+    const double f = len2 > 0.0 ? std::clamp((q - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    const double d = (a + f * ab - q).norm();
+    if (d < best)
+    {
+      best = d;
+      const Eigen::Vector2d uva((ia % N) / (N - 1.0), (ia / N) / (N - 1.0));
+      const Eigen::Vector2d uvb((ib % N) / (N - 1.0), (ib / N) / (N - 1.0));
+      const Eigen::Vector2d uv = uva + f * (uvb - uva);
+      out = { uv.x(), uv.y(), depth(g.Points[ia] + f * (g.Points[ib] - g.Points[ia])) };
+    }
+  }
+  for (int k = 0; k < 2; ++k)
+  {
+    constexpr double Tiny = 1e-9;
+    if (out[k] <= Tiny)
+    {
+      out[k] -= best / this->Lengths[k];
+    }
+    else if (out[k] >= 1.0 - Tiny)
+    {
+      out[k] += best / this->Lengths[k];
+    }
+  }
+  if (!(out[0] < 0.0 || out[0] > 1.0 || out[1] < 0.0 || out[1] > 1.0))
+  {
+    out[0] = -best / this->Lengths[0] - 1e-9; // a gap between cells: never in a cut
+  }
+  return out;
+}
+
 Eigen::Vector3d PartMapping::ToParameters(const Eigen::Vector3d& p, double phase) const
 {
+  if (this->Grid)
+  {
+    return this->FourSidedParameters(p);
+  }
   if (this->Window)
   {
     return { this->WindowParameter(p), 0.5, 0.5 };
@@ -343,6 +556,10 @@ CuttingVolume PartMapping::Volume(const PartCut& cut) const
   if (!cut.Open || !this->Cuttable)
   {
     return {};
+  }
+  if (this->Grid)
+  {
+    return this->FourSided->Volume(cut.Range); // the rectangle of the window's (u, v)
   }
   if (this->Window)
   {

@@ -7,7 +7,13 @@
 // window: u is the window's radial parameter, 0 at the point the erosion closes on and 1 on
 // the bounding curve (1 + distance beyond it, outside: never in a cut), so the cut [0, U1] is
 // the window eroded by 1 - U1 (cwRigWindow.h's U0 + 1 - U1); v and w are constant (1/2). The
-// solver keeps U0 = 0 for windows (EnclosingCut), so its ranges are windows. VTK-free.
+// solver keeps U0 = 0 for windows (EnclosingCut), so its ranges are windows. Shells with a
+// four-sided window (cwFourSidedWindow.h) cut with the window's own (u, v): a point seen in the
+// window's plane gets the (u, v) of the grid cell it falls in (the grid inverted, bilinearly in
+// each of its 32 x 32 cells), outside the window (u, v) past [0, 1] by its distance to the
+// window's edge (never in a cut); w is the height above the shell across the volume's
+// thickness (1/2 on the shell). A cut is the rectangle [U0, U1] x [V0, V1], box-like, through
+// the whole depth (W = [0, 1]). VTK-free.
 #ifndef cwPartMapping_h
 #define cwPartMapping_h
 
@@ -45,9 +51,9 @@ class CWINSET_EXPORT PartMapping
 public:
   PartMapping() = default;
   explicit PartMapping(const RigPart& part);
-  /// A shell's window mapping on its surface (CachedRigWindow(part, mesh)): a freeform window
-  /// cuts as described above; a four-sided one (not yet a solver parameter) or an invalid
-  /// window falls back to PartMapping(part) (the shell's frame, when it has one).
+  /// A shell's window mapping on its surface (CachedRigWindow(part, mesh)): a freeform or a
+  /// four-sided window cuts as described above; an invalid window falls back to
+  /// PartMapping(part) (the shell's frame, when it has one).
   PartMapping(const RigPart& part, std::shared_ptr<const RigWindowCut> window);
 
   /// False for a shell without a frame or a degenerate mapping: the part cannot be cut.
@@ -55,6 +61,8 @@ public:
   bool IsTube() const { return this->Tube; }
   /// A freeform window: u radial (0 at its centre, 1 on the bounding curve), cuts [0, U1].
   bool IsWindow() const { return this->Window != nullptr; }
+  /// A four-sided window: (u, v) the window's, box-like, w through the shell's thickness.
+  bool IsFourSidedWindow() const { return this->Grid != nullptr; }
   /// Normalized parameters of a model point; u, w clamped to [0, 1], v in [0, 1) measured
   /// from phase.
   Eigen::Vector3d ToParameters(const Eigen::Vector3d& p, double phase = 0.0) const;
@@ -96,6 +104,11 @@ private:
                   PlaneE2 = Eigen::Vector3d::UnitY();
   double WindowRadius = 1.0; ///< sqrt(area / pi) of the whole window in its plane
   double WindowParameter(const Eigen::Vector3d& p) const;
+  /// A four-sided window's grid in its plane (cwPartMapping.cxx), and its (u, v, w).
+  struct FourSidedGrid;
+  std::shared_ptr<const FourSidedGrid> Grid;
+  std::shared_ptr<const RigWindowCut> FourSided;
+  Eigen::Vector3d FourSidedParameters(const Eigen::Vector3d& p) const;
   RigBoxFrame Frame;
   RigTubeAxis Axis;
   std::vector<double> ArcLength; ///< cumulative, per axis point

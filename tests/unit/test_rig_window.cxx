@@ -5,6 +5,7 @@
 #include "cwFilterRegistry.h"
 #include "cwFourSidedWindow.h"
 #include "cwModel.h"
+#include "cwPartMapping.h"
 #include "cwRig.h"
 #include "cwRigModel.h"
 #include "cwRigWindow.h"
@@ -471,6 +472,125 @@ TEST(RigWindow, AutomaticCutawayOpensTheShellsWindowOverTheTarget)
   EXPECT_GT(caps->GetRange()[1], 0.5);
   EXPECT_GT(
     OuterArea(shell), OuterArea(cw::GetPartMesh(model, 0)) - 2 * M_PI * (1 - std::cos(0.7)));
+}
+
+TEST(RigWindow, FourSidedMappingInvertsTheWindowsGrid)
+{
+  // The solver's (u, v) of a four-sided window are the window's own: a grid point maps back to
+  // its (u, v) (within 2e-3: between its 32 x 32 cells the grid is bilinear, the window a Coons
+  // patch); a point past the window's edge lies outside [0, 1]^2 and in no cut.
+  auto model = ShellModel();
+  const cw::Rig rig = WindowRig(true);
+  const auto window = cw::CachedRigWindow(rig.Parts[0], cw::GetPartMesh(model, 0));
+  ASSERT_TRUE(window->IsValid());
+  const cw::PartMapping m(rig.Parts[0], window);
+  ASSERT_TRUE(m.IsCuttable());
+  ASSERT_TRUE(m.IsFourSidedWindow());
+  EXPECT_FALSE(m.IsWindow());
+  for (double u : { 0.05, 0.3, 0.5, 0.77, 0.95 })
+  {
+    for (double v : { 0.1, 0.42, 0.5, 0.9 })
+    {
+      const Vector3d t = m.ToParameters(window->FourSided()->Point(u, v));
+      EXPECT_NEAR(t[0], u, 2e-3) << u << ", " << v;
+      EXPECT_NEAR(t[1], v, 2e-3) << u << ", " << v;
+      EXPECT_NEAR(t[2], 0.5, 0.05); // on the shell: the middle of its thickness
+    }
+  }
+  cw::PartCut whole;
+  whole.Open = true;
+  const Vector3d pole(0, 0, 1), rim(std::sin(1.2), 0, std::cos(1.2)); // 69 degrees: outside
+  EXPECT_TRUE(m.Contains(whole, pole));
+  EXPECT_FALSE(m.Contains(whole, rim));
+  const Vector3d t = m.ToParameters(rim);
+  EXPECT_TRUE(t[0] < 0 || t[0] > 1 || t[1] < 0 || t[1] > 1) << t.transpose();
+  // The axis lengths are the window's sides (a 40-degree cap: sides of about 0.9 and more).
+  EXPECT_GT(m.AxisLengths()[0], 0.6);
+  EXPECT_LT(m.AxisLengths()[0], 1.6);
+  EXPECT_NEAR(m.AxisLengths()[2], 0.2, 1e-12); // twice the window's offset
+}
+
+TEST(RigWindow, AutomaticCutawayOpensTheFourSidedRectangleOverTheTarget)
+{
+  // Section 7.2 with a four-sided window as the shell's cut: the dome over a small sphere,
+  // seen from above; the solver's cut is a rectangle of the window's (u, v), centred over the
+  // target, smaller than the window, through the shell's thickness.
+  std::vector<cw::RawPart> parts(2);
+  parts[0].Name = "shell";
+  parts[0].Mesh = HemisphericalShell(0.92, 24, 64);
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetCenter(0, 0, 0.4);
+  sphere->SetRadius(0.2);
+  sphere->SetThetaResolution(24);
+  sphere->SetPhiResolution(12);
+  sphere->Update();
+  parts[1].Name = "target";
+  parts[1].Mesh = sphere->GetOutput();
+  auto model = cw::BuildModel(parts);
+  cw::Rig rig = WindowRig(true);
+  cw::RigPart target;
+  target.Name = "target";
+  target.Type = cw::PartType::Box;
+  target.HasFrame = true;
+  target.Frame.Origin = { { 0, 0, 0.4 } };
+  target.Frame.ExtentMin = { { -0.2, -0.2, -0.2 } };
+  target.Frame.ExtentMax = { { 0.2, 0.2, 0.2 } };
+  rig.Parts.push_back(target);
+  cw::CameraParameters camera;
+  camera.Position = { { 0, 0, 10 } };
+  camera.FocalPoint = { { 0, 0, 0 } };
+  camera.ViewUp = { { 0, 1, 0 } };
+  camera.ViewAngle = 15.0;
+
+  vtkNew<vtkCwInsetSolver> solver;
+  solver->SetInputDataObject(model);
+  solver->SetRig(rig);
+  solver->SetCamera(camera);
+  solver->SetTargets({ "target" });
+  solver->SetWidth(200);
+  solver->SetHeight(200);
+  solver->SetRayStride(2);
+  solver->Update();
+  const cw::PartCut& cut = solver->GetSolution().Final.Cuts[0];
+  ASSERT_TRUE(cut.Open);
+  EXPECT_FALSE(cut.Removed);
+  const cw::ParameterRange& r = cut.Range;
+  std::printf(
+    "rectangle [%.3f, %.3f] x [%.3f, %.3f], w [%.3f, %.3f]\n", r.U0, r.U1, r.V0, r.V1, r.W0, r.W1);
+  EXPECT_EQ(r.W0, 0.0);
+  EXPECT_EQ(r.W1, 1.0);
+  // Smaller than the whole window on every side, about its centre (the target is under it).
+  EXPECT_GT(r.U0, 0.05);
+  EXPECT_LT(r.U1, 0.95);
+  EXPECT_GT(r.V0, 0.05);
+  EXPECT_LT(r.V1, 0.95);
+  EXPECT_LT((r.U1 - r.U0) * (r.V1 - r.V0), 0.6);
+  EXPECT_NEAR(0.5 * (r.U0 + r.U1), 0.5, 0.1);
+  EXPECT_NEAR(0.5 * (r.V0 + r.V1), 0.5, 0.1);
+  // The whole target is seen: every ray that meets it meets it first.
+  cw::ModelRayCaster caster(solver->GetOutput());
+  int meets = 0, first = 0;
+  for (const cw::ViewRay& ray : caster.CastGrid(camera, 200, 200, 1))
+  {
+    const auto hit = std::find_if(
+      ray.Hits.begin(), ray.Hits.end(), [](const cw::RayHit& h) { return h.Part == 1; });
+    if (hit != ray.Hits.end())
+    {
+      ++meets;
+      first += hit == ray.Hits.begin();
+    }
+  }
+  ASSERT_GT(meets, 100);
+  std::printf("target visibility %.3f of %d rays\n", double(first) / meets, meets);
+  EXPECT_GE(double(first) / meets, 0.99);
+  // The shell was cut by the rectangle (caps through its thickness), less than the window.
+  vtkPolyData* shell = cw::GetPartMesh(solver->GetOutput(), 0);
+  vtkDataArray* caps = shell->GetCellData()->GetArray("cut_surface");
+  ASSERT_NE(caps, nullptr);
+  EXPECT_GT(caps->GetRange()[1], 0.5);
+  const double removed = OuterArea(cw::GetPartMesh(model, 0)) - OuterArea(shell);
+  EXPECT_GT(removed, 0.0);
+  EXPECT_LT(removed, 0.8 * 2 * M_PI * (1 - std::cos(40.0 * M_PI / 180.0)));
 }
 
 TEST(RigWindow, FourSidedGeodesicsOnTheirCorridorsAreThoseOnTheWholePatch)
