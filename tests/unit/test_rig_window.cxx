@@ -591,6 +591,18 @@ TEST(RigWindow, AutomaticCutawayOpensTheFourSidedRectangleOverTheTarget)
   const double removed = OuterArea(cw::GetPartMesh(model, 0)) - OuterArea(shell);
   EXPECT_GT(removed, 0.0);
   EXPECT_LT(removed, 0.8 * 2 * M_PI * (1 - std::cos(40.0 * M_PI / 180.0)));
+  // Saved as a pipeline cut step with the solver's volume ("mapping"), the range cuts the same.
+  const cw::FilterDescription* step = cw::FindFilter("cut");
+  ASSERT_NE(step, nullptr);
+  cw::ParameterValues v;
+  v["u0"].Number = r.U0;
+  v["u1"].Number = r.U1;
+  v["v0"].Number = r.V0;
+  v["v1"].Number = r.V1;
+  v["volume"].String = "mapping";
+  vtkPolyData* before = cw::GetPartMesh(model, 0);
+  const double viaStep = OuterArea(before) - OuterArea(step->Run(before, v, &rig.Parts[0]));
+  EXPECT_NEAR(viaStep, removed, 0.02 * removed);
 }
 
 TEST(RigWindow, FourSidedGeodesicsOnTheirCorridorsAreThoseOnTheWholePatch)
