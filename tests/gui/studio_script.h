@@ -83,8 +83,13 @@ inline SoakReport RunSoak(qCwStudioWindow* w, const SoakOptions& options)
     }
     const int s = int(c->pipeline().Steps.size()) - 1;
     const double a = 0.2 + 0.3 * uniform(rng);
-    c->setStepParameter(s, "u0", cw::PipelineValue::FromNumber(a));
-    c->setStepParameter(s, "u1", cw::PipelineValue::FromNumber(a + 0.3));
+    // u1 first: a new cut step is closed (u0 = u1), so raising u0 first would be refused.
+    if (!c->setStepParameter(s, "u1", cw::PipelineValue::FromNumber(a + 0.3)) ||
+      !c->setStepParameter(s, "u0", cw::PipelineValue::FromNumber(a)))
+    {
+      r.Error = "cannot open the cut on " + name + ": " + c->lastError().toStdString();
+      return r;
+    }
   }
   w->cutToolAction()->setChecked(true);
   r.Start = ResidentKb();
