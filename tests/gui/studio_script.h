@@ -6,6 +6,7 @@
 #ifndef studio_script_h
 #define studio_script_h
 
+#include "cwGuiTestEvents.h"
 #include "cwIllustrationRenderer.h"
 #include "cwModelRenderer.h"
 #include "qCwStudioCutEditor.h"
@@ -154,7 +155,7 @@ inline SoakReport RunSoak(qCwStudioWindow* w, const SoakOptions& options)
     QTest::mousePress(view, button, mods, a);
     for (int k = 1; k <= 4; ++k)
     {
-      QTest::mouseMove(view, a + (b - a) * k / 4);
+      cwtest::MoveMouse(view, a + (b - a) * k / 4, button, mods);
     }
     QTest::mouseRelease(view, button, mods, b);
     QCoreApplication::processEvents();

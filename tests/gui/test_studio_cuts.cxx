@@ -8,6 +8,7 @@
 // (The short soak: 20 drags.)
 #include "cwCamera.h"
 #include "cwDisplay.h"
+#include "cwGuiTestEvents.h"
 #include "cwIllustrationRenderer.h"
 #include "cwModelReader.h"
 #include "cwModelRenderer.h"
@@ -286,7 +287,7 @@ protected:
     QTest::mousePress(view, button, mods, a);
     for (int k = 1; k <= 4; ++k)
     {
-      QTest::mouseMove(view, a + (b - a) * k / 4);
+      cwtest::MoveMouse(view, a + (b - a) * k / 4, button, mods);
     }
     QTest::mouseRelease(view, button, mods, b);
     QCoreApplication::processEvents();
@@ -745,7 +746,7 @@ TEST(StudioCutsAtlas, OpenRigExposeDragUndo)
   QTest::mousePress(w->view(), Qt::LeftButton, Qt::NoModifier, a);
   for (int k = 1; k <= 5; ++k)
   {
-    QTest::mouseMove(w->view(), a + QPoint(12 * k, 8 * k));
+    cwtest::MoveMouse(w->view(), a + QPoint(12 * k, 8 * k), Qt::LeftButton);
   }
   QTest::mouseRelease(w->view(), Qt::LeftButton, Qt::NoModifier, a + QPoint(60, 40));
   QCoreApplication::processEvents();

@@ -4,6 +4,7 @@
 // (fewer triangles than the threshold) while the mouse moves, and end in exactly the picture and
 // the document the same gestures give without it; the setting is remembered.
 #include "cwDisplay.h"
+#include "cwGuiTestEvents.h"
 #include "cwIllustrationRenderer.h"
 #include "cwModelReader.h"
 #include "cwRig.h"
@@ -150,7 +151,7 @@ protected:
     long long drawn = -1;
     for (int k = 1; k <= 4; ++k)
     {
-      QTest::mouseMove(view, a + delta * k / 4);
+      cwtest::MoveMouse(view, a + delta * k / 4, button);
       EXPECT_TRUE(this->Window->isInteracting());
       drawn = this->Window->drawnTriangles();
     }
@@ -282,7 +283,7 @@ TEST_F(StudioLod, OrbitWithLodEndsInTheFullPicture)
   EXPECT_EQ(DifferentPixels(withLod, this->Window->grabView()), 0);
   // A wheel step draws one frame, in full.
   this->SetLod(true);
-  QTest::mouseMove(view, centre);
+  cwtest::MoveMouse(view, centre, Qt::NoButton);
   QWheelEvent wheel(QPointF(centre), QPointF(view->mapToGlobal(centre)), QPoint(), QPoint(0, 120),
     Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
   QApplication::sendEvent(view, &wheel);
@@ -317,7 +318,7 @@ TEST_F(StudioLod, IllustrativeDragRebuildsOnlyTheDraggedPartsActors)
   int changed = 0;
   for (int k = 1; k <= 3; ++k)
   {
-    QTest::mouseMove(view, a + QPoint(12 * k, 9 * k));
+    cwtest::MoveMouse(view, a + QPoint(12 * k, 9 * k), Qt::LeftButton);
     const std::set<vtkActor*> now = actors();
     EXPECT_EQ(now.size(), still.size());
     // The tibia's outer and cut actors only.
@@ -351,7 +352,7 @@ TEST_F(StudioLod, LabelledOrbitRendersOncePerMove)
   const int renders0 = renders, layouts0 = this->Window->labelLayouts();
   for (int k = 1; k <= 4; ++k)
   {
-    QTest::mouseMove(view, centre + QPoint(15 * k, 5 * k));
+    cwtest::MoveMouse(view, centre + QPoint(15 * k, 5 * k), Qt::LeftButton);
     QCoreApplication::processEvents(); // a render outside paintGL may only ask for a repaint
   }
   // Each move the view handled: one label layout and one frame (it was two frames: the
