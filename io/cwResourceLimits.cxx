@@ -1,7 +1,9 @@
 #include "cwResourceLimits.h"
+#include "cwCancelPoll.h"
 
 #include "cwInputError.h"
 
+#include <atomic>
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
@@ -159,6 +161,27 @@ CancelFlag& GlobalCancel()
 {
   static CancelFlag flag;
   return flag;
+}
+
+namespace
+{
+std::atomic<const CancelPollHook*> PollHook{ nullptr };
+}
+
+void SetCancelPollHook(CancelPollHook hook)
+{
+  const CancelPollHook* next = hook ? new CancelPollHook(std::move(hook)) : nullptr;
+  delete PollHook.exchange(next); // no poll runs while the hook is set (see the header)
+}
+
+bool CancelRequested(const CancelFlag* flag, const char* what)
+{
+  const CancelFlag& f = CancelOf(flag);
+  if (const CancelPollHook* hook = PollHook.load(std::memory_order_acquire))
+  {
+    (*hook)(what, f);
+  }
+  return f.IsCancelled();
 }
 
 } // namespace cw

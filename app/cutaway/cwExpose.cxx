@@ -1,5 +1,6 @@
 #include "cwExpose.h"
 
+#include "cwCancelPoll.h"
 #include "cwModel.h"
 #include "cwModelFragments.h"
 #include "cwVisibilityRenderer.h"
@@ -28,7 +29,7 @@ double Since(std::chrono::steady_clock::time_point t0)
 /// The measurement of one view: an A-buffer of meshes (the model's, when given) or ID renders.
 std::unique_ptr<cw::VisibilityMeasurement> Measure(vtkPartitionedDataSetCollection* model,
   const cw::CameraParameters& camera, int width, int height, bool rendered,
-  const std::vector<cw::RasterMesh>* meshes = nullptr)
+  const std::vector<cw::RasterMesh>* meshes = nullptr, const cw::CancelFlag* cancel = nullptr)
 {
   if (rendered)
   {
@@ -37,6 +38,7 @@ std::unique_ptr<cw::VisibilityMeasurement> Measure(vtkPartitionedDataSetCollecti
   cw::FragmentBufferParameters raster;
   raster.Width = width;
   raster.Height = height;
+  raster.Cancel = cancel;
   return meshes
     ? std::make_unique<cw::FragmentVisibility>(*meshes, camera, raster)
     : std::make_unique<cw::FragmentVisibility>(cw::ModelRasterMeshes(model), camera, raster);
@@ -96,6 +98,13 @@ ExposeSession::ExposeSession(
   : Model_(model)
   , Options(options)
 {
+  // One flag for every phase (the parts' own flags, when set, win).
+  const cw::CancelFlag* cancel = this->Options.Cancel;
+  for (const cw::CancelFlag** f :
+    { &this->Options.Graph.Cancel, &this->Options.Inset.Cancel, &this->Options.CutModel.Cancel })
+  {
+    *f = *f ? *f : cancel;
+  }
   std::map<std::string, const cw::RigPart*> byName;
   for (const auto& p : rig.Parts)
   {
@@ -104,6 +113,7 @@ ExposeSession::ExposeSession(
   const unsigned int n = cw::GetNumberOfParts(model);
   for (unsigned int i = 0; i < n; ++i)
   {
+    cw::PollCancel(cancel, "expose"); // a window's rig curve, the volume fitted to the points
     auto it = byName.find(cw::GetPartName(model, i));
     this->Mappings_.push_back(it == byName.end() ? cw::PartMapping{}
         : it->second->HasWindow // a window on the part's surface (cwPartMapping.h)
@@ -162,19 +172,22 @@ void ExposeSession::Prepare()
   {
     this->UncutMeshes = cw::ModelRasterMeshes(this->Model_);
   }
+  const cw::CancelFlag* cancel = this->Options.Cancel;
   for (ExposeView& v : this->Views_)
   {
+    cw::PollCancel(cancel, "expose");
     auto t0 = std::chrono::steady_clock::now();
-    auto m =
-      Measure(this->Model_, v.Camera, w, h, this->Options.RenderedMeasurement, &this->UncutMeshes);
+    auto m = Measure(
+      this->Model_, v.Camera, w, h, this->Options.RenderedMeasurement, &this->UncutMeshes, cancel);
     v.Graph = cw::ComputeOcclusionGraph(*m, this->Options.Graph);
     v.Graph.Renders = RendersOf(*m, v.Graph);
     v.UncutIds = m->Render(AllParts(this->Model_)).Ids;
     v.GraphSeconds = Since(t0);
     t0 = std::chrono::steady_clock::now();
-    v.Rays = this->Caster->CastGrid(v.Camera, w, h, this->Options.RayStride);
+    v.Rays = this->Caster->CastGrid(v.Camera, w, h, this->Options.RayStride, cancel);
     v.RaySeconds = Since(t0);
   }
+  cw::PollCancel(cancel, "expose");
   std::vector<vtkPolyData*> parts;
   for (unsigned int i = 0; i < cw::GetNumberOfParts(this->Model_); ++i)
   {
@@ -183,7 +196,8 @@ void ExposeSession::Prepare()
   std::array<double, 6> b = Bounds(this->Model_);
   const double diagonal =
     std::sqrt(std::pow(b[1] - b[0], 2) + std::pow(b[3] - b[2], 2) + std::pow(b[5] - b[4], 2));
-  this->UncutTouching = cw::TouchingParts(parts, this->Options.CutModel.TouchFraction * diagonal);
+  this->UncutTouching =
+    cw::TouchingParts(parts, this->Options.CutModel.TouchFraction * diagonal, nullptr, cancel);
   this->Prepared = true;
 }
 
@@ -242,6 +256,7 @@ ExposeResult ExposeSession::Expose(const std::vector<int>& targets)
   ExposeResult first;
   for (size_t k = 0; k < order.size() && static_cast<int>(k) < this->Options.ViewsToTry; ++k)
   {
+    cw::PollCancel(this->Options.Cancel, "expose");
     ExposeResult r = this->ExposeInView(targets, order[k], result);
     r.ViewsTried = static_cast<int>(k) + 1;
     bool ok = true;
@@ -277,10 +292,11 @@ ExposeResult ExposeSession::ExposeInView(
   problem.Rays = view.Rays;
   problem.Parameters = this->Options.Inset;
 
-  const std::vector<int> footprint =
-    Measure(this->Model_, view.Camera, w, h, this->Options.RenderedMeasurement, &this->UncutMeshes)
-      ->Render(targets)
-      .Ids;
+  const cw::CancelFlag* cancel = this->Options.Cancel;
+  const std::vector<int> footprint = Measure(
+    this->Model_, view.Camera, w, h, this->Options.RenderedMeasurement, &this->UncutMeshes, cancel)
+                                       ->Render(targets)
+                                       .Ids;
   result.TargetPixels.assign(targets.size(), 0);
   for (int id : footprint)
   {
@@ -296,6 +312,7 @@ ExposeResult ExposeSession::ExposeInView(
   std::set<int> forced;
   for (int round = 0;; ++round)
   {
+    cw::PollCancel(cancel, "expose");
     t0 = std::chrono::steady_clock::now();
     if (round <= this->Options.RepairRounds)
     {
@@ -313,10 +330,11 @@ ExposeResult ExposeSession::ExposeInView(
 
     // Verification (issue 5): the exact cut model rendered, each target's visibility ratio.
     t0 = std::chrono::steady_clock::now();
-    result.FinalIds =
-      Measure(result.Cut.Model, view.Camera, w, h, this->Options.RenderedMeasurement)
-        ->Render(AllParts(result.Cut.Model))
-        .Ids;
+    cw::PollCancel(cancel, "expose");
+    result.FinalIds = Measure(
+      result.Cut.Model, view.Camera, w, h, this->Options.RenderedMeasurement, nullptr, cancel)
+                        ->Render(AllParts(result.Cut.Model))
+                        .Ids;
     result.Visibility.assign(targets.size(), 0.0);
     std::vector<std::pair<int, int>> covered;
     for (size_t k = 0; k < footprint.size(); ++k)
@@ -372,7 +390,7 @@ ExposeResult ExposeSession::ExposeInView(
     // Repair: rays through the covered pixels themselves join the problem, and it is solved
     // again (what covers a target there is then cut).
     t0 = std::chrono::steady_clock::now();
-    std::vector<cw::ViewRay> extra = this->Caster->CastPixels(view.Camera, w, h, covered);
+    std::vector<cw::ViewRay> extra = this->Caster->CastPixels(view.Camera, w, h, covered, cancel);
     problem.Rays.insert(problem.Rays.end(), std::make_move_iterator(extra.begin()),
       std::make_move_iterator(extra.end()));
     result.SolveSeconds += Since(t0);
@@ -401,6 +419,7 @@ std::vector<cw::RigView> ProposeViews(
     rendered ? std::vector<cw::RasterMesh>{} : cw::ModelRasterMeshes(model);
   for (const auto& c : cw::CandidateViews(Bounds(model), 14))
   {
+    cw::PollCancel(nullptr, "views"); // the CLI's Ctrl-C; the measurement polls it too
     auto m = Measure(model, c.Camera, width, height, rendered, &meshes);
     const cw::OcclusionGraph g = cw::ComputeOcclusionGraph(*m);
     long covered = 0;

@@ -46,6 +46,12 @@ struct ExposeOptions
   /// one render per visibility layer). Both give the same layers and edges up to a few
   /// pixels of rasterization difference; the fragments are 7-17x faster than llvmpipe here.
   bool RenderedMeasurement = false;
+  /// Polled in every phase (issue 11): per part of the setup, per view and per repair round
+  /// here, and inside the fragment rasterization, the occlusion graph, the view rays, the
+  /// inset solve and the exact cuts (each at ~10 ms of work); when set, the session throws
+  /// cw::Cancelled and the model is unchanged. Null (default): cw::GlobalCancel() (the CLI's
+  /// Ctrl-C). The session also hands it to Graph, Inset and CutModel where theirs is null.
+  const cw::CancelFlag* Cancel = nullptr;
   cw::OcclusionGraphParameters Graph;
   cw::InsetParameters Inset;
   cw::CutawayModelParameters CutModel;
@@ -92,9 +98,11 @@ public:
   ~ExposeSession();
 
   const std::vector<ExposeView>& Views();
-  /// Occlusion graphs and rays of every view (computed on first use).
+  /// Occlusion graphs and rays of every view (computed on first use). Cancelled (throws
+  /// cw::Cancelled): the session stays unprepared, and the next call starts again.
   void Prepare();
-  /// The cutaway exposing targets (part indices).
+  /// The cutaway exposing targets (part indices). Throws cw::Cancelled (see
+  /// ExposeOptions::Cancel).
   ExposeResult Expose(const std::vector<int>& targets);
   const std::vector<cw::PartMapping>& Mappings() const { return this->Mappings_; }
   vtkPartitionedDataSetCollection* Model() const { return this->Model_; }

@@ -118,9 +118,9 @@ bool qCwStudioExposer::start(
   WorkerInput in = CopyForWorker(c, camera, width, height, this->MaxRenderSize);
   this->Cancelled = std::make_shared<cw::CancelFlag>();
   auto cancelled = this->Cancelled;
-  // Cancel interrupts the exact cuts mid-corefinement (the flag outlives the worker: the
-  // lambda holds it).
-  in.Options.CutModel.Cancel = cancelled.get();
+  // Cancel interrupts every phase: the occlusion graphs, view rays, inset solve, exact cuts
+  // (mid-corefinement) and verification (the flag outlives the worker: the lambda holds it).
+  in.Options.Cancel = cancelled.get();
   emit this->progress(
     tr("Exposing %1: occlusion graph, view rays, inset solve, cut...").arg(targets.join(", ")));
   this->Worker = std::make_unique<std::thread>(
@@ -161,11 +161,13 @@ bool qCwStudioExposer::prepareConstraints(const cw::CameraParameters& camera, in
   {
     return false;
   }
-  const WorkerInput in = CopyForWorker(c, camera, width, height, this->MaxRenderSize);
+  WorkerInput in = CopyForWorker(c, camera, width, height, this->MaxRenderSize);
   this->Cancelled = std::make_shared<cw::CancelFlag>();
+  auto cancelled = this->Cancelled;
+  in.Options.Cancel = cancelled.get(); // Cancel stops the graph and the rays
   emit this->progress(tr("Inset constraints: occlusion graph and view rays of this view..."));
   this->Worker = std::make_unique<std::thread>(
-    [this, in, camera]()
+    [this, in, camera, cancelled]()
     {
       std::shared_ptr<cw::InsetProblem> problem;
       QString error;
@@ -194,7 +196,7 @@ bool qCwStudioExposer::prepareConstraints(const cw::CameraParameters& camera, in
           }
           if (!problem || this->Cancelled->IsCancelled())
           {
-            if (!error.isEmpty())
+            if (!error.isEmpty() && !this->Cancelled->IsCancelled())
             {
               this->Controller->reportError(tr("Inset constraints"), error);
             }

@@ -1,5 +1,6 @@
 #include "cwCutawayModel.h"
 
+#include "cwCancelPoll.h"
 #include "cwCut.h"
 #include "cwInteractiveCut.h"
 #include "cwModel.h"
@@ -135,7 +136,7 @@ std::vector<int> Components(
 } // namespace
 
 std::vector<std::pair<int, int>> TouchingParts(const std::vector<vtkPolyData*>& parts,
-  double tolerance, const std::vector<std::pair<int, int>>* onlyPairsWith)
+  double tolerance, const std::vector<std::pair<int, int>>* onlyPairsWith, const CancelFlag* cancel)
 {
   const int n = static_cast<int>(parts.size());
   std::vector<std::array<double, 6>> box(n);
@@ -194,6 +195,7 @@ std::vector<std::pair<int, int>> TouchingParts(const std::vector<vtkPolyData*>& 
     {
       continue;
     }
+    PollCancel(cancel, "contacts"); // a locator and a point query per point of the pair
     // Points of each part against the surface of the other (a cut may leave only the
     // larger part's points near the contact).
     bool touch = false;
@@ -247,6 +249,7 @@ CutawayModel ApplyCutaway(vtkPartitionedDataSetCollection* model,
   std::vector<vtkSmartPointer<vtkPolyData>> meshes(n);
   for (int i = 0; i < n; ++i)
   {
+    PollCancel(parameters.Cancel, "cut"); // the exact cut polls inside too
     vtkPolyData* mesh = GetPartMesh(model, i);
     meshes[i] = mesh;
     if (i >= static_cast<int>(state.Cuts.size()) || keep.count(i))
@@ -312,7 +315,7 @@ CutawayModel ApplyCutaway(vtkPartitionedDataSetCollection* model,
     presentAfter[i] = present[i] && !out.Removed[i] && meshes[i]->GetNumberOfCells() > 0;
   }
   std::vector<std::pair<int, int>> touching0 =
-    uncutTouching ? *uncutTouching : TouchingParts(before, tol);
+    uncutTouching ? *uncutTouching : TouchingParts(before, tol, nullptr, parameters.Cancel);
   // Only pairs with a cut part can have changed.
   std::vector<std::pair<int, int>> recheck, touching1;
   for (const auto& e : touching0)
@@ -330,7 +333,7 @@ CutawayModel ApplyCutaway(vtkPartitionedDataSetCollection* model,
       touching1.push_back(e);
     }
   }
-  for (const auto& e : TouchingParts(after, tol, &recheck))
+  for (const auto& e : TouchingParts(after, tol, &recheck, parameters.Cancel))
   {
     touching1.push_back(e);
   }

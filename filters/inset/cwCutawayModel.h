@@ -38,10 +38,12 @@ struct CWINSET_EXPORT CutawayModelParameters
   const CancelFlag* Cancel = nullptr;
 };
 
-/// Touching parts of a model (pairs i < j), from part meshes (nullptr = absent).
+/// Touching parts of a model (pairs i < j), from part meshes (nullptr = absent). cancel:
+/// polled per pair whose boxes overlap (throws cw::Cancelled); null: cw::GlobalCancel().
 CWINSET_EXPORT std::vector<std::pair<int, int>> TouchingParts(
   const std::vector<vtkPolyData*>& parts, double tolerance,
-  const std::vector<std::pair<int, int>>* onlyPairsWith = nullptr);
+  const std::vector<std::pair<int, int>>* onlyPairsWith = nullptr,
+  const CancelFlag* cancel = nullptr);
 
 struct CWINSET_EXPORT CutawayModel
 {

@@ -1,5 +1,7 @@
 #include "cwInsetSolver.h"
 
+#include "cwCancelPoll.h"
+
 #include <algorithm>
 #include <cmath>
 #include <deque>
@@ -434,8 +436,14 @@ AutomaticCutaway SolveAutomaticCutaway(const InsetProblem& problem, const std::v
   // What must be cut so that no target is occluded: every crossing in front of a target.
   std::vector<std::vector<Vector3d>> required(n);
   std::vector<double> spacing(n, 0.0);
-  for (const ViewRay& ray : problem.Rays)
+  const CancelFlag* cancel = problem.Parameters.Cancel;
+  for (size_t r = 0; r < problem.Rays.size(); ++r)
   {
+    if (r % 256 == 0)
+    {
+      PollCancel(cancel, "inset solve");
+    }
+    const ViewRay& ray = problem.Rays[r];
     double tTarget = Inf;
     for (const RayHit& h : ray.Hits)
     {
@@ -486,6 +494,7 @@ AutomaticCutaway SolveAutomaticCutaway(const InsetProblem& problem, const std::v
   }
   for (int p : order)
   {
+    PollCancel(cancel, "inset solve");
     if (isTarget[p])
     {
       continue;

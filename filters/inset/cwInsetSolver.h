@@ -60,6 +60,9 @@ struct CWINSET_EXPORT InsetParameters
   /// Samples of a part's interior between consecutive crossings of a ray (so that a wedge,
   /// which is not convex, contains the whole chord). Default 3; range [0, 32].
   int InteriorSamples = 3;
+  /// Polled every 256 rays and per part of SolveAutomaticCutaway; when set, it throws
+  /// cw::Cancelled("inset solve cancelled"). Null (default): cw::GlobalCancel().
+  const CancelFlag* Cancel = nullptr;
 };
 
 /// The cut of every part for one view.

@@ -1,5 +1,6 @@
 #include "cwViewRays.h"
 
+#include "cwCancelPoll.h"
 #include "cwModel.h"
 
 #include <vtkCellArray.h>
@@ -27,7 +28,7 @@ struct ModelRayCaster::Internals
   /// Casts the rays whose pixel index image is rayAt (-1 = no ray), testing only pixels
   /// x = x0 + k * step, y = y0 + k * step.
   void Cast(const CameraParameters& camera, int width, int height, const std::vector<int>& rayAt,
-    int x0, int y0, int step, std::vector<ViewRay>& rays) const;
+    int x0, int y0, int step, std::vector<ViewRay>& rays, const CancelFlag* cancel) const;
 };
 
 ModelRayCaster::ModelRayCaster(vtkPartitionedDataSetCollection* model)
@@ -101,7 +102,8 @@ Frame MakeFrame(const CameraParameters& c)
 } // namespace
 
 void ModelRayCaster::Internals::Cast(const CameraParameters& camera, int width, int height,
-  const std::vector<int>& rayAt, int x0, int y0, int step, std::vector<ViewRay>& rays) const
+  const std::vector<int>& rayAt, int x0, int y0, int step, std::vector<ViewRay>& rays,
+  const CancelFlag* cancel) const
 {
   // Every triangle projected onto the image; the rays of the pixels inside its projected box
   // tested exactly (Moller-Trumbore). The cost is the triangles plus the crossings, with no
@@ -122,6 +124,10 @@ void ModelRayCaster::Internals::Cast(const CameraParameters& camera, int width, 
   };
   for (size_t t = 0; t < this->Triangles.size(); ++t)
   {
+    if (t % 4096 == 0)
+    {
+      PollCancel(cancel, "view rays");
+    }
     const auto& tri = this->Triangles[t];
     const Eigen::Vector3d& a = this->Points[tri[0]];
     const Eigen::Vector3d& b = this->Points[tri[1]];
@@ -220,7 +226,7 @@ std::vector<ViewRay> MakeRays(const CameraParameters& camera, int width, int hei
 } // namespace
 
 std::vector<ViewRay> ModelRayCaster::CastPixels(const CameraParameters& camera, int width,
-  int height, const std::vector<std::pair<int, int>>& pixels) const
+  int height, const std::vector<std::pair<int, int>>& pixels, const CancelFlag* cancel) const
 {
   if (width <= 0 || height <= 0)
   {
@@ -228,12 +234,12 @@ std::vector<ViewRay> ModelRayCaster::CastPixels(const CameraParameters& camera, 
   }
   std::vector<int> rayAt;
   std::vector<ViewRay> rays = MakeRays(camera, width, height, pixels, rayAt);
-  this->I->Cast(camera, width, height, rayAt, 0, 0, 1, rays);
+  this->I->Cast(camera, width, height, rayAt, 0, 0, 1, rays, cancel);
   return rays;
 }
 
 std::vector<ViewRay> ModelRayCaster::CastGrid(
-  const CameraParameters& camera, int width, int height, int stride) const
+  const CameraParameters& camera, int width, int height, int stride, const CancelFlag* cancel) const
 {
   stride = std::max(1, stride);
   if (width <= 0 || height <= 0)
@@ -250,7 +256,7 @@ std::vector<ViewRay> ModelRayCaster::CastGrid(
   }
   std::vector<int> rayAt;
   std::vector<ViewRay> rays = MakeRays(camera, width, height, pixels, rayAt);
-  this->I->Cast(camera, width, height, rayAt, stride / 2, stride / 2, stride, rays);
+  this->I->Cast(camera, width, height, rayAt, stride / 2, stride / 2, stride, rays, cancel);
   for (ViewRay& r : rays)
   {
     r.SpreadPerDistance *= stride;

@@ -19,6 +19,7 @@
 
 namespace cw
 {
+class CancelFlag; // cwResourceLimits.h
 
 class CWINSET_EXPORT ModelRayCaster
 {
@@ -29,12 +30,13 @@ public:
   ModelRayCaster& operator=(const ModelRayCaster&) = delete;
 
   /// Rays through every stride-th pixel (x, y multiples of stride, offset stride / 2) of a
-  /// width x height image; stride >= 1.
-  std::vector<ViewRay> CastGrid(
-    const CameraParameters& camera, int width, int height, int stride) const;
+  /// width x height image; stride >= 1. cancel: polled every 4096 triangles; when set, throws
+  /// cw::Cancelled("view rays cancelled"); null: cw::GlobalCancel().
+  std::vector<ViewRay> CastGrid(const CameraParameters& camera, int width, int height, int stride,
+    const CancelFlag* cancel = nullptr) const;
   /// Rays through the given pixels (x, y); spacing as for a grid of stride 1.
   std::vector<ViewRay> CastPixels(const CameraParameters& camera, int width, int height,
-    const std::vector<std::pair<int, int>>& pixels) const;
+    const std::vector<std::pair<int, int>>& pixels, const CancelFlag* cancel = nullptr) const;
 
 private:
   struct Internals;

@@ -1,5 +1,7 @@
 #include "cwFragmentBuffer.h"
 
+#include "cwCancelPoll.h"
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -257,12 +259,39 @@ FragmentBuffer::FragmentBuffer(const std::vector<RasterMesh>& parts, const Camer
     }
   };
 
+  // Cancellation: the workers poll and stop; the calling thread throws after the join.
+  std::atomic<bool> stop(false);
+  auto stopped = [&]()
+  {
+    if (stop.load(std::memory_order_relaxed))
+    {
+      return true;
+    }
+    if (CancelRequested(parameters.Cancel, "fragments"))
+    {
+      stop.store(true, std::memory_order_relaxed);
+      return true;
+    }
+    return false;
+  };
+  auto throwIfStopped = [&]()
+  {
+    if (stop.load())
+    {
+      CancelFlag::Throw("fragments");
+    }
+  };
+
   // Vertices to view and window coordinates, per part; the far extent for the near plane.
   std::vector<ProjectedPart> projected(parts.size());
   std::vector<double> farthest(parts.size(), 0.0);
   parallel(parts.size(),
     [&](size_t p)
     {
+      if (stopped())
+      {
+        return;
+      }
       ProjectedPart& out = projected[p];
       out.View.resize(parts[p].Points.size());
       for (size_t k = 0; k < parts[p].Points.size(); ++k)
@@ -278,9 +307,14 @@ FragmentBuffer::FragmentBuffer(const std::vector<RasterMesh>& parts, const Camer
   }
   const double near = 0.001 * far;
   const float nan = std::numeric_limits<float>::quiet_NaN();
+  throwIfStopped();
   parallel(parts.size(),
     [&](size_t p)
     {
+      if (stopped())
+      {
+        return;
+      }
       ProjectedPart& out = projected[p];
       out.Vertices.resize(out.View.size());
       for (size_t k = 0; k < out.View.size(); ++k)
@@ -324,6 +358,7 @@ FragmentBuffer::FragmentBuffer(const std::vector<RasterMesh>& parts, const Camer
       }
     });
 
+  throwIfStopped();
   // Bands of rows, a few per thread so that uneven bands balance.
   const int bands = std::min(this->H, static_cast<int>(4 * threads));
   std::vector<std::vector<Fragment>> fragments(bands);
@@ -336,10 +371,18 @@ FragmentBuffer::FragmentBuffer(const std::vector<RasterMesh>& parts, const Camer
       const float lo = row0 - 0.5f, hi = row1 + 0.5f;
       for (size_t p = 0; p < parts.size(); ++p)
       {
+        if (stopped())
+        {
+          return;
+        }
         const ProjectedPart& pp = projected[p];
         const auto& tris = parts[p].Triangles;
         for (size_t t = 0; t < tris.size(); ++t)
         {
+          if (t % 8192 == 8191 && stopped())
+          {
+            return;
+          }
           const float ylo = pp.RowRange[2 * t], yhi = pp.RowRange[2 * t + 1];
           if (!(yhi >= lo && ylo <= hi))
           {
@@ -384,6 +427,7 @@ FragmentBuffer::FragmentBuffer(const std::vector<RasterMesh>& parts, const Camer
       }
     });
 
+  throwIfStopped();
   // Compressed rows: per pixel its fragments, nearest first (ties to the lower part index,
   // as the first-drawn actor wins a depth tie in OpenGL's GL_LESS).
   const size_t pixels = static_cast<size_t>(this->W) * this->H;

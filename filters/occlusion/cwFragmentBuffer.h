@@ -43,6 +43,10 @@ struct CWOCCLUSION_EXPORT FragmentBufferParameters
   int Height = 512; ///< pixels; range >= 1
   /// Worker threads; 0 = std::thread::hardware_concurrency(). Range >= 0.
   int Threads = 0;
+  /// Polled per part projected and per part (and every 8192 triangles) rasterized in each band;
+  /// when set, the constructor throws cw::Cancelled("fragments cancelled") after the workers
+  /// stop. Null (default): cw::GlobalCancel() (the CLI's Ctrl-C).
+  const CancelFlag* Cancel = nullptr;
 };
 
 /// The A-buffer of one view: per pixel (row-major from the bottom-left) the parts covering it,

@@ -68,6 +68,7 @@ OcclusionGraph ComputeFragmentGraph(vtkPartitionedDataSetCollection* model,
   FragmentBufferParameters raster;
   raster.Width = width;
   raster.Height = height;
+  raster.Cancel = parameters.Cancel;
   FragmentVisibility measurement(ModelRasterMeshes(model), camera, raster);
   return ComputeOcclusionGraph(measurement, parameters);
 }

@@ -1,5 +1,7 @@
 #include "cwOcclusionGraph.h"
 
+#include "cwCancelPoll.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -139,6 +141,7 @@ OcclusionGraph ComputeOcclusionGraph(
   std::vector<PartIndexImage> renders;
   while (!remaining.empty())
   {
+    PollCancel(parameters.Cancel, "occlusion graph"); // per layer: one render or A-buffer pass
     PartIndexImage image = measurement.Render(remaining);
     ++g.Renders;
     const std::vector<long> visible = image.CountPixels(n);
@@ -181,6 +184,10 @@ OcclusionGraph ComputeOcclusionGraph(
   // P's direct occluder at that pixel (the parts of the layers between cover nothing there).
   for (int p = 0; p < n; ++p)
   {
+    if (p % 8 == 0)
+    {
+      PollCancel(parameters.Cancel, "occlusion graph"); // a pass over the image per part
+    }
     const int l = g.Layer[p];
     if (l <= 0 || g.VisiblePixels[p] == 0)
     {

@@ -17,6 +17,7 @@
 
 namespace cw
 {
+class CancelFlag; // cwResourceLimits.h
 
 /// Part index per pixel (-1 = background), row-major from the bottom-left (VTK's order).
 struct CWOCCLUSION_EXPORT PartIndexImage
@@ -51,6 +52,10 @@ struct CWOCCLUSION_EXPORT OcclusionGraphParameters
   /// An occluder of P covers more than this fraction of P's visible pixels. Dimensionless;
   /// default 0.2 (the paper's); range [0, 1).
   double OccluderFraction = 0.2;
+  /// Polled before each layer's render and every few parts of the edge pass; when set,
+  /// ComputeOcclusionGraph throws cw::Cancelled("occlusion graph cancelled"). Null (default):
+  /// cw::GlobalCancel() (the CLI's Ctrl-C).
+  const CancelFlag* Cancel = nullptr;
 };
 
 /// Directed edge: Occluder lies in a shallower layer and directly occludes Occluded.
