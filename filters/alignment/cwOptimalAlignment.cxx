@@ -1,5 +1,6 @@
 #include "cwOptimalAlignment.h"
 
+#include "cwCancelPoll.h"
 #include "cwResourceLimits.h"
 
 #include "cwSo3Correlation.h"
@@ -139,7 +140,7 @@ Mat3 AxisRotation(int axis, double radians)
 // Pattern search over small rotations G <- Rot(axis, +-step) G, halving the step when no
 // move improves, down to the tolerance (degrees).
 double Refine(const PreparedSurface& a, const PreparedSurface& b, Mat3& G, double stepDegrees,
-  double toleranceDegrees, int maxEvaluations)
+  double toleranceDegrees, int maxEvaluations, const CancelFlag* cancel)
 {
   double best = VoxelDistance(a, b, G);
   int evaluations = 1;
@@ -147,6 +148,7 @@ double Refine(const PreparedSurface& a, const PreparedSurface& b, Mat3& G, doubl
   const double tolerance = toleranceDegrees * Pi / 180.0;
   while (step >= tolerance && evaluations < maxEvaluations)
   {
+    PollCancel(cancel, "align"); // per batch of 6 rotations
     double bestMove = best;
     Mat3 bestG = G;
     for (int axis = 0; axis < 3; ++axis)
@@ -354,14 +356,21 @@ AlignmentResult AlignOptimal(
   const SurfaceMesh& source, const SurfaceMesh& target, const AlignmentParameters& parameters)
 {
   CheckParameters(parameters);
+  const CancelFlag* cancel = parameters.Cancel;
+  PollCancel(cancel, "align");
   const PreparedSurface a = Prepare(source, parameters);
+  PollCancel(cancel, "align");
   const PreparedSurface b = Prepare(target, parameters);
   const int n = parameters.GridSize;
   const int B = parameters.Bandwidth;
 
+  PollCancel(cancel, "align");
   const ShellHarmonics ra = SparseShellHarmonics(a.Grid.Voxels, a.Grid.Values, n, B);
+  PollCancel(cancel, "align");
   const ShellHarmonics ea = DenseShellHarmonics(a.Grid.E, n, B);
+  PollCancel(cancel, "align");
   const ShellHarmonics rb = SparseShellHarmonics(b.Grid.Voxels, b.Grid.Values, n, B);
+  PollCancel(cancel, "align");
   const ShellHarmonics eb = DenseShellHarmonics(b.Grid.E, n, B);
 
   std::vector<Candidate> candidates;
@@ -372,6 +381,7 @@ AlignmentResult AlignOptimal(
       continue;
     }
     // C(g) = <R_A o g^-1, E_B> + <E_A o g^-1, R_B>, the reflected source's with mirror.
+    PollCancel(cancel, "align");
     std::vector<std::complex<double>> terms;
     AccumulateCorrelationTerms(mirror ? ReflectX(ra) : ra, eb, terms);
     AccumulateCorrelationTerms(mirror ? ReflectX(ea) : ea, rb, terms);
@@ -392,7 +402,8 @@ AlignmentResult AlignOptimal(
   for (const Candidate& c : candidates)
   {
     Mat3 G = c.G;
-    const double d = Refine(a, b, G, 0.5 * spacing, std::max(1.0, parameters.RefineTolerance), 200);
+    const double d =
+      Refine(a, b, G, 0.5 * spacing, std::max(1.0, parameters.RefineTolerance), 200, cancel);
     refined.emplace_back(d, G);
   }
   std::sort(
@@ -402,7 +413,7 @@ AlignmentResult AlignOptimal(
   for (std::size_t i = 0; i < refined.size() && i < 2; ++i)
   {
     Mat3 G = refined[i].second;
-    const double d = Refine(a, b, G, 1.0, parameters.RefineTolerance, 400);
+    const double d = Refine(a, b, G, 1.0, parameters.RefineTolerance, 400, cancel);
     if (d < bestDistance)
     {
       bestDistance = d;
@@ -416,6 +427,7 @@ AlignmentResult AlignOptimal(
     // ICP from the voxel optimum; kept when the SSD distance agrees it is better.
     IcpParameters icpParameters;
     icpParameters.Samples = parameters.IcpSamples;
+    icpParameters.Cancel = cancel;
     const std::array<double, 16> icp = RefineByIcp(source, target, r.Matrix, icpParameters);
     const double d = SsdDistanceAt(source, b, icp, parameters);
     if (d <= r.Distance)

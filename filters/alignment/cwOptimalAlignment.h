@@ -31,6 +31,7 @@
 
 namespace cw
 {
+class CancelFlag; // cwResourceLimits.h
 
 struct CWALIGNMENT_EXPORT AlignmentParameters
 {
@@ -52,6 +53,11 @@ struct CWALIGNMENT_EXPORT AlignmentParameters
   bool Icp = true;
   /// Surface samples per side for ICP. Default 4000; >= 100.
   int IcpSamples = 4000;
+  /// Polled between the stages (grids, each harmonic expansion, each correlation), per step
+  /// of the voxel refinement (a batch of 6 rotations) and per ICP iteration: ~1 ms apart at
+  /// the defaults. When set, AlignOptimal throws cw::Cancelled("align cancelled"). Null
+  /// (default): cw::GlobalCancel() (the CLI's Ctrl-C).
+  const CancelFlag* Cancel = nullptr;
 };
 
 /// p_target = Scale * Rotation * p_source + Translation; Matrix is the same as a row-major

@@ -1,5 +1,7 @@
 #include "cwSurfaceIcp.h"
 
+#include "cwCancelPoll.h"
+
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Search_traits_3.h>
 #include <CGAL/Search_traits_adapter.h>
@@ -137,6 +139,7 @@ std::array<double, 16> RefineByIcp(const SurfaceMesh& source, const SurfaceMesh&
   std::vector<Pair> pairs;
   for (int iteration = 0; iteration < parameters.Iterations; ++iteration)
   {
+    PollCancel(parameters.Cancel, "align");
     pairs.clear();
     std::vector<Eigen::Vector3d> moved(a.Points.size()), movedNormals(a.Points.size());
     for (std::size_t i = 0; i < a.Points.size(); ++i)

@@ -14,6 +14,7 @@
 
 namespace cw
 {
+class CancelFlag; // cwResourceLimits.h
 
 struct CWALIGNMENT_EXPORT IcpParameters
 {
@@ -25,6 +26,9 @@ struct CWALIGNMENT_EXPORT IcpParameters
   /// of one surface missing from the other). Default 2.5.
   double Trim = 2.5;
   /// Scale stays fixed (Horn's mean-variance scale); rotation and translation move.
+  /// Polled per iteration; when set, RefineByIcp throws cw::Cancelled("align cancelled").
+  /// Null (default): cw::GlobalCancel() (the CLI's Ctrl-C).
+  const CancelFlag* Cancel = nullptr;
 };
 
 /// Refines the row-major 4 x 4 source-to-target similarity m (its scale and handedness kept).
