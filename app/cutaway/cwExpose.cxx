@@ -166,13 +166,15 @@ void ExposeSession::Prepare()
   {
     return;
   }
+  const cw::CancelFlag* cancel = this->Options.Cancel;
+  cw::PollCancel(cancel, "expose");
   this->Caster = std::make_unique<cw::ModelRayCaster>(this->Model_);
   const int w = this->Options.Width, h = this->Options.Height;
+  cw::PollCancel(cancel, "expose");
   if (!this->Options.RenderedMeasurement)
   {
     this->UncutMeshes = cw::ModelRasterMeshes(this->Model_);
   }
-  const cw::CancelFlag* cancel = this->Options.Cancel;
   for (ExposeView& v : this->Views_)
   {
     cw::PollCancel(cancel, "expose");

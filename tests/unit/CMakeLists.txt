@@ -22,6 +22,7 @@ cw_add_gtest(test_occlusion SOURCES test_occlusion.cxx LIBS cwocclusion LABELS u
 cw_add_gtest(test_fragment_buffer SOURCES test_fragment_buffer.cxx LIBS cwocclusion LABELS unit)
 cw_add_gtest(test_inset SOURCES test_inset.cxx LIBS cwinset LABELS unit)
 cw_add_gtest(test_expose_cancel SOURCES test_expose_cancel.cxx LIBS cwexpose cwrigging cwio LABELS unit) # issue 11: Expose cancellable in every phase
+cw_add_gtest(test_expose_cancel_shared SOURCES test_expose_cancel_shared.cxx LIBS cwexpose cwrigging cwio LABELS shared) # issue 11: cancel granularity on the engine
 cw_add_gtest(test_automatic_window SOURCES test_automatic_window.cxx LIBS cwinset cwio LABELS unit) # issue 4
 cw_add_gtest(test_inset_filter SOURCES test_inset_filter.cxx LIBS cwinset cwio VTK::FiltersSources VTK::FiltersCore LABELS unit)
 cw_add_gtest(test_atomic_file SOURCES test_atomic_file.cxx LIBS cwio LABELS unit) # issue 11
