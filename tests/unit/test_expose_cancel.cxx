@@ -29,6 +29,16 @@
 namespace
 {
 
+// The unoptimized ASan + UBSan stage cancels at the middle poll of each phase only, on smaller
+// images: the same checks in a few seconds there.
+#ifdef NDEBUG
+constexpr bool Full = true;
+constexpr int Pixels = 160;
+#else
+constexpr bool Full = false;
+constexpr int Pixels = 96;
+#endif
+
 const std::string Knee = std::string(CUTAWAY_RESOURCES) + "/knee-sample/knee-sample.mrml";
 const std::string Camera =
   std::string(CUTAWAY_RESOURCES) + "/knee-sample/anterolateral.camera.json";
@@ -78,7 +88,7 @@ protected:
   static cwcli::ExposeOptions Options(const cw::CancelFlag* flag)
   {
     cwcli::ExposeOptions o;
-    o.Width = o.Height = 160;      // small: the phases, not the quality, are under test
+    o.Width = o.Height = Pixels;   // small: the phases, not the quality, are under test
     o.CutModel.Interactive = true; // the exact cut's own cancel is tested in test_cutting
     o.Cancel = flag;
     return o;
@@ -169,7 +179,13 @@ TEST_F(ExposeCancel, EveryPhasePollsAndCancelsAtTheKthPoll)
 
   for (const auto& [phase, count] : polls)
   {
-    for (int k : { (count + 1) / 2, count }) // the middle and the last poll (~ the verification)
+    // The middle and (Release) the last poll, the verification's for the fragments.
+    std::vector<int> ks = { (count + 1) / 2 };
+    if (Full && count > ks[0])
+    {
+      ks.push_back(count);
+    }
+    for (int k : ks)
     {
       SCOPED_TRACE(phase + " poll " + std::to_string(k) + " of " + std::to_string(count));
       cw::CancelFlag flag;
