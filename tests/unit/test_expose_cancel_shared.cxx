@@ -40,6 +40,8 @@ TEST(ExposeCancelEngine, EveryPhasePollsOftenAndACancelMidCutReturns)
   std::mutex m;
   std::map<std::string, double> longest; // ms of work before a poll, per phase
   std::map<std::string, int> polls;
+  std::map<std::string, std::string> longestAfter; // the poll before the longest stretch
+  std::string previous = "start";
   Clock::time_point last = Clock::now();
   cw::SetCancelPollHook(
     [&](const char* what, const cw::CancelFlag&)
@@ -47,9 +49,15 @@ TEST(ExposeCancelEngine, EveryPhasePollsOftenAndACancelMidCutReturns)
       std::lock_guard<std::mutex> lock(m);
       const Clock::time_point now = Clock::now();
       double& l = longest[what];
-      l = std::max(l, std::chrono::duration<double, std::milli>(now - last).count());
+      const double ms = std::chrono::duration<double, std::milli>(now - last).count();
+      if (ms > l)
+      {
+        l = ms;
+        longestAfter[what] = previous;
+      }
       ++polls[what];
       last = now;
+      previous = what;
     });
   cw::CancelFlag flag;
   cwcli::ExposeOptions options;
@@ -78,8 +86,8 @@ TEST(ExposeCancelEngine, EveryPhasePollsOftenAndACancelMidCutReturns)
   ASSERT_GE(reference.View, 0);
   for (const auto& [phase, ms] : longest)
   {
-    std::printf(
-      "%-16s %6d polls, longest work before a poll %8.2f ms\n", phase.c_str(), polls[phase], ms);
+    std::printf("%-16s %6d polls, longest work before a poll %8.2f ms (after a %s poll)\n",
+      phase.c_str(), polls[phase], ms, longestAfter[phase].c_str());
     ::testing::Test::RecordProperty("longest_ms_" + phase, std::to_string(ms));
   }
   for (const char* phase :
