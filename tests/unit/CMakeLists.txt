@@ -13,6 +13,7 @@ cw_add_gtest(test_shape_search_shared SOURCES test_shape_search_shared.cxx LIBS 
 cw_add_gtest(test_cutting SOURCES test_cutting.cxx LIBS cwcutting cwrigging cwio LABELS unit)
 cw_add_gtest(test_cut_export SOURCES test_cut_export.cxx LIBS cwio VTK::FiltersSources nlohmann_json::nlohmann_json LABELS unit)
 cw_add_gtest(test_alignment SOURCES test_alignment.cxx LIBS cwalignment LABELS unit)
+cw_add_gtest(test_align_cancel SOURCES test_align_cancel.cxx LIBS cwalignment LABELS unit) # issue 11: the aligner polls the cancel flag
 cw_add_gtest(test_join SOURCES test_join.cxx LIBS cwattach CGAL::CGAL LABELS unit)
 cw_add_gtest(test_alignment_shared SOURCES test_alignment_shared.cxx LIBS cwalignment cwio LABELS shared)
 cw_add_gtest(test_pipeline SOURCES test_pipeline.cxx LIBS cwpipeline cwinset cwio VTK::FiltersSources VTK::FiltersCore LABELS unit) # issue 7
@@ -20,6 +21,8 @@ cw_add_gtest(test_limits SOURCES test_limits.cxx LIBS cwcutting cwrigging cwshap
 cw_add_gtest(test_occlusion SOURCES test_occlusion.cxx LIBS cwocclusion LABELS unit)
 cw_add_gtest(test_fragment_buffer SOURCES test_fragment_buffer.cxx LIBS cwocclusion LABELS unit)
 cw_add_gtest(test_inset SOURCES test_inset.cxx LIBS cwinset LABELS unit)
+cw_add_gtest(test_expose_cancel SOURCES test_expose_cancel.cxx LIBS cwexpose cwrigging cwio LABELS unit) # issue 11: Expose cancellable in every phase
+cw_add_gtest(test_expose_cancel_shared SOURCES test_expose_cancel_shared.cxx LIBS cwexpose cwrigging cwio LABELS shared) # issue 11: cancel granularity on the engine
 cw_add_gtest(test_automatic_window SOURCES test_automatic_window.cxx LIBS cwinset cwio LABELS unit) # issue 4
 cw_add_gtest(test_inset_filter SOURCES test_inset_filter.cxx LIBS cwinset cwio VTK::FiltersSources VTK::FiltersCore LABELS unit)
 cw_add_gtest(test_atomic_file SOURCES test_atomic_file.cxx LIBS cwio LABELS unit) # issue 11
