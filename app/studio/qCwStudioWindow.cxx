@@ -66,6 +66,7 @@
 #include <vtkOutputWindow.h>
 #include <vtkPointData.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkPolyDataNormals.h>
 #include <vtkPropCollection.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindowInteractor.h>
@@ -1546,10 +1547,73 @@ void qCwStudioWindow::applyControllerCamera()
   this->rebuildScene();
 }
 
+std::vector<qCwStudioWindow::CachedActor> qCwStudioWindow::planActors(
+  vtkPartitionedDataSetCollection* shown)
+{
+  const unsigned int n = cw::GetNumberOfParts(shown);
+  std::vector<MeshKey> keys(n);
+  std::set<MeshKey> next;
+  for (unsigned int i = 0; i < n; ++i)
+  {
+    if (vtkPolyData* mesh = cw::GetPartMesh(shown, i))
+    {
+      keys[i] = MeshKey{ mesh->GetPoints(), mesh->GetPolys(), mesh->GetStrips() };
+      next.insert(keys[i]);
+    }
+  }
+  // The cached actors whose mesh leaves the scene, by part.
+  std::map<std::string, CachedActor> spare;
+  for (const auto& [key, entry] : this->ActorCache)
+  {
+    if (!next.count(key) && !entry.Part.empty())
+    {
+      spare.emplace(entry.Part, entry);
+    }
+  }
+  std::vector<CachedActor> plan(n);
+  for (unsigned int i = 0; i < n; ++i)
+  {
+    vtkPolyData* mesh = cw::GetPartMesh(shown, i);
+    if (!mesh)
+    {
+      continue;
+    }
+    const std::string name = cw::GetPartName(shown, i);
+    const auto found = this->ActorCache.find(keys[i]);
+    if (found != this->ActorCache.end())
+    {
+      plan[i] = found->second;
+      plan[i].Part = name;
+      continue;
+    }
+    const auto old = spare.find(name);
+    if (old != spare.end())
+    {
+      // Its full-resolution mapper (the actor may draw its LOD copy's now) and the normals
+      // filter MakePartActor put before it: only the filter's input changes.
+      vtkActor* actor = old->second.Actor;
+      const auto slot = this->LodSlots.find(actor);
+      vtkMapper* full = slot != this->LodSlots.end() && slot->second.Full ? slot->second.Full.Get()
+                                                                          : actor->GetMapper();
+      auto* normals = vtkPolyDataNormals::SafeDownCast(full ? full->GetInputAlgorithm() : nullptr);
+      if (normals)
+      {
+        normals->SetInputData(mesh);
+        plan[i] = CachedActor{ mesh, actor, name };
+        spare.erase(old);
+        continue;
+      }
+    }
+    plan[i] = CachedActor{ mesh, cw::MakePartActor(mesh), name };
+  }
+  return plan;
+}
+
 void qCwStudioWindow::rebuildScene()
 {
   ++this->Rebuilds;
   qCwStudioController* c = this->Controller;
+  std::vector<CachedActor> plan; // the plain style's actors, by part
   {
     // Off the renderer, but the cached part actors that the new scene draws again keep their
     // graphics resources (RemoveAllViewProps would release them: every rebuild, a drag frame
@@ -1557,16 +1621,12 @@ void qCwStudioWindow::rebuildScene()
     std::set<vtkProp*> reused;
     vtkPartitionedDataSetCollection* next = c->shownModel();
     const bool plain = next && !cw::PipelineStyle(c->pipeline().View, next).Illustrative;
-    for (unsigned int i = 0; plain && i < cw::GetNumberOfParts(next); ++i)
+    if (plain)
     {
-      if (vtkPolyData* mesh = cw::GetPartMesh(next, i))
+      plan = this->planActors(next);
+      for (const CachedActor& a : plan)
       {
-        const auto found =
-          this->ActorCache.find(MeshKey{ mesh->GetPoints(), mesh->GetPolys(), mesh->GetStrips() });
-        if (found != this->ActorCache.end())
-        {
-          reused.insert(found->second.Actor);
-        }
+        reused.insert(a.Actor);
       }
     }
     vtkPropCollection* props = this->Renderer->GetViewProps();
@@ -1641,18 +1701,15 @@ void qCwStudioWindow::rebuildScene()
     // cw::AddModelActors, with the actors (and their normals) kept between rebuilds for the
     // meshes that did not change: hiding a part or recolouring one rebuilds nothing else.
     std::map<MeshKey, CachedActor> kept;
-    for (unsigned int i = 0; i < cw::GetNumberOfParts(shown); ++i)
+    for (unsigned int i = 0; i < cw::GetNumberOfParts(shown) && i < plan.size(); ++i)
     {
       vtkPolyData* mesh = cw::GetPartMesh(shown, i);
-      if (!mesh)
+      const CachedActor& entry = plan[i];
+      if (!mesh || !entry.Actor)
       {
         continue;
       }
       const MeshKey key{ mesh->GetPoints(), mesh->GetPolys(), mesh->GetStrips() };
-      auto found = this->ActorCache.find(key);
-      CachedActor entry = found != this->ActorCache.end()
-        ? found->second
-        : CachedActor{ mesh, cw::MakePartActor(mesh) };
       double rgb[3];
       if (!cw::GetPartColor(shown, i, rgb))
       {

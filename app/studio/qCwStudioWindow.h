@@ -215,7 +215,12 @@ private:
   {
     vtkSmartPointer<vtkPolyData> Mesh; ///< keeps the arrays (and so the key) alive
     vtkSmartPointer<vtkActor> Actor;
+    std::string Part; ///< the part's name: a new mesh of the same part takes the actor over
   };
+  /// The plain style's actor of each part of shown (null where it has no mesh): the cached
+  /// one of its mesh, else the actor of the same part whose mesh left the scene with its mesh
+  /// swapped (a drag frame's re-cut part keeps its mapper, shaders and buffers), else a new one.
+  std::vector<CachedActor> planActors(vtkPartitionedDataSetCollection* shown);
   /// A part actor the level of detail may draw: its full mapper and its copy's.
   struct LodSlot
   {

@@ -30,6 +30,20 @@
 
 #include <benchmark/benchmark.h>
 
+// Frames profiled under callgrind (--instr-atstart=no): the timed loops only, dumped by name.
+#if __has_include(<valgrind/callgrind.h>)
+#include <valgrind/callgrind.h>
+#define CW_PROFILE_BEGIN()                                                                         \
+  CALLGRIND_START_INSTRUMENTATION;                                                                 \
+  CALLGRIND_ZERO_STATS
+#define CW_PROFILE_END(name)                                                                       \
+  CALLGRIND_DUMP_STATS_AT(name);                                                                   \
+  CALLGRIND_STOP_INSTRUMENTATION
+#else
+#define CW_PROFILE_BEGIN()
+#define CW_PROFILE_END(name)
+#endif
+
 #include <array>
 #include <chrono>
 #include <iostream>
@@ -106,6 +120,7 @@ void OrbitFrame(
   w->setInteracting(true); // what the style's StartInteractionEvent does
   state.counters["drawn_triangles"] = double(w->drawnTriangles());
   vtkCamera* camera = w->renderer()->GetActiveCamera();
+  CW_PROFILE_BEGIN();
   for (auto _ : state)
   {
     camera->Azimuth(2.0);
@@ -114,6 +129,7 @@ void OrbitFrame(
     // Render() only draws into the widget's framebuffer; finish like a real frame does.
     w->renderWindow()->WaitForCompletion();
   }
+  CW_PROFILE_END("OrbitFrame");
   w->setInteracting(false);
   state.counters["width"] = w->view()->width();
   state.counters["height"] = w->view()->height();
@@ -238,6 +254,7 @@ void DragFrame(
   }
   double recut = 0, render = 0;
   size_t k = 0;
+  CW_PROFILE_BEGIN();
   for (auto _ : state)
   {
     k += 7;
@@ -249,6 +266,7 @@ void DragFrame(
     recut += e->lastRecutSeconds();
     render += all - e->lastRecutSeconds();
   }
+  CW_PROFILE_END("DragFrame");
   state.counters["drawn_triangles"] = double(w->drawnTriangles());
   e->cancel();
   w->setInteracting(false);

@@ -23,15 +23,19 @@
 #include <QWheelEvent>
 
 #include <QVTKOpenGLNativeWidget.h>
+#include <vtkActor.h>
 #include <vtkActorCollection.h>
+#include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>
 #include <vtkImageData.h>
+#include <vtkMapper.h>
 #include <vtkOpenGLRenderWindow.h>
 #include <vtkPointData.h>
 #include <vtkRenderer.h>
 
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <set>
 #include <unistd.h>
 
@@ -330,6 +334,53 @@ TEST_F(StudioLod, IllustrativeDragRebuildsOnlyTheDraggedPartsActors)
     changed += fresh > 0;
   }
   EXPECT_GT(changed, 0) << "no move re-cut the tibia";
+  QTest::mouseRelease(view, Qt::LeftButton, Qt::NoModifier, a + QPoint(36, 27));
+  QCoreApplication::processEvents();
+}
+
+TEST_F(StudioLod, PlainDragKeepsEveryActorAndSwapsTheDraggedPartsMesh)
+{
+  // A plain-style drag frame re-cuts the tibia: its actor (mapper, shaders, buffers) stays and
+  // only its normals filter's input changes; no other actor is made again.
+  this->CutTibia();
+  this->SetLod(true);
+  QCoreApplication::processEvents();
+  auto actors = [this]()
+  {
+    std::map<vtkActor*, vtkDataObject*> out; // actor, its full mapper's input mesh
+    vtkActorCollection* all = this->Window->renderer()->GetActors();
+    vtkCollectionSimpleIterator it;
+    all->InitTraversal(it);
+    while (vtkActor* a = all->GetNextActor(it))
+    {
+      vtkAlgorithm* normals = a->GetMapper()->GetInputAlgorithm();
+      out[a] = normals && normals->GetNumberOfInputPorts() > 0 ? normals->GetInputDataObject(0, 0)
+                                                               : nullptr;
+    }
+    return out;
+  };
+  this->Window->cutToolAction()->setChecked(true);
+  QWidget* view = this->Window->view();
+  const QPoint a = this->TibiaPixel();
+  QTest::mousePress(view, Qt::LeftButton, Qt::NoModifier, a);
+  QCoreApplication::processEvents();
+  const auto still = actors();
+  int swapped = 0;
+  for (int k = 1; k <= 3; ++k)
+  {
+    QTest::mouseMove(view, a + QPoint(12 * k, 9 * k));
+    const auto now = actors();
+    ASSERT_EQ(now.size(), still.size());
+    int inputs = 0;
+    for (const auto& [actor, input] : now)
+    {
+      ASSERT_TRUE(still.count(actor)) << "a new actor on move " << k;
+      inputs += still.at(actor) != input;
+    }
+    EXPECT_LE(inputs, 1) << "move " << k << ": only the tibia's mesh changes";
+    swapped += inputs;
+  }
+  EXPECT_GT(swapped, 0) << "no move re-cut the tibia";
   QTest::mouseRelease(view, Qt::LeftButton, Qt::NoModifier, a + QPoint(36, 27));
   QCoreApplication::processEvents();
 }
