@@ -514,15 +514,23 @@ void qCwModelingPanel::refreshOverlays()
 {
   vtkRenderer* ren = this->Window->renderer();
   const bool on = this->ScissorsButton->isChecked();
+  // Drawn again only when an overlay comes or goes: after a scene rebuild (every drag frame
+  // comes through here) with none shown, the window's frame is the picture already.
+  bool changed = false;
   for (vtkProp* p : { static_cast<vtkProp*>(this->Brush), static_cast<vtkProp*>(this->StrokeLine),
          static_cast<vtkProp*>(this->CutLine) })
   {
-    ren->RemoveViewProp(p);
+    if (ren->HasViewProp(p))
+    {
+      ren->RemoveViewProp(p);
+      changed = true;
+    }
   }
   if (on)
   {
     ren->AddViewProp(this->Brush);
     ren->AddViewProp(this->StrokeLine);
+    changed = true;
   }
   // The proposed cut, lifted a little towards the eye so the mesh does not hide it.
   std::vector<std::array<double, 3>> cut = this->Modeling->proposedCut();
@@ -547,12 +555,17 @@ void qCwModelingPanel::refreshOverlays()
     }
     static_cast<vtkPolyDataMapper*>(this->CutLine->GetMapper())->SetInputData(Polyline(cut, true));
     ren->AddViewProp(this->CutLine);
+    changed = true;
   }
   if (this->GizmoButton->isChecked())
   {
     this->placeGizmo();
+    changed = true;
   }
-  this->Window->renderWindow()->Render();
+  if (changed)
+  {
+    this->Window->renderWindow()->Render();
+  }
 }
 
 void qCwModelingPanel::placeGizmo()
