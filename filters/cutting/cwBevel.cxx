@@ -19,6 +19,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <set>
 #include <string>
 
 namespace cw
@@ -790,6 +791,153 @@ bool BevelProfile(const CuttingVolume& volume, const Vector3d& v, double angle, 
   return false;
 }
 
+/// Window cuts (volumes with WindowSheets): the bevelled volume built directly. The rim's
+/// side faces (the quads sewn between the two sheets) turn toward the viewer: each rim column
+/// (a point of R's boundary offset to either side, near copy N toward the viewer, far copy F)
+/// turns by the angle about F in the plane of the column and the rim's outward direction o
+/// (the mean outward normal of the column's two quads, perpendicular to the column; along the
+/// surface): N moves along o by tan(angle) (t . (N - F)), t the view's part perpendicular to o,
+/// as a planar face turned about its farthest line. The amount is scaled by how edge-on the
+/// rim is there: fully where |o . v| <= cos 40°, smoothly to nothing at cos 30° (the planar
+/// faces' limit), so nothing jumps along the rim. The mesh keeps its connectivity, closed by
+/// construction; the cells are the prisms per triangle of R rebuilt on the moved points (as
+/// cwWindowCut.cxx builds them). False where the mesh is not the sheets' layout or the result
+/// is not a closed, outward, self-intersection-free solid containing the unbevelled one.
+bool BevelWindow(const CuttingVolume& volume, const Vector3d& v, double angle, CuttingVolume& out,
+  std::string& problem)
+{
+  const WindowSheets& sheets = volume.Sheets;
+  const int np = sheets.Points;
+  const std::vector<Vector3d>& points = volume.Mesh.Points;
+  if (points.size() != size_t(2) * size_t(np))
+  {
+    problem = "does not have the window's two sheets";
+    return false;
+  }
+  // Outward normals of the rim quads, from the outward mesh: the triangles joining the sheets,
+  // keyed by their two columns.
+  auto column = [np](int id) { return id < np ? id : id - np; };
+  auto key = [](int a, int b) { return std::make_pair(std::min(a, b), std::max(a, b)); };
+  std::map<std::pair<int, int>, Vector3d> quads;
+  for (const auto& t : volume.Mesh.Triangles)
+  {
+    const int tops = (t[0] < np) + (t[1] < np) + (t[2] < np);
+    if (tops == 0 || tops == 3)
+    {
+      continue; // a sheet's triangle
+    }
+    int c[3] = { column(t[0]), column(t[1]), column(t[2]) };
+    std::sort(c, c + 3);
+    const int other = c[0] == c[1] ? c[2] : c[0];
+    const Vector3d n = (points[t[1]] - points[t[0]]).cross(points[t[2]] - points[t[0]]);
+    quads.emplace(key(c[1], other), Vector3d::Zero()).first->second += n;
+  }
+  const std::vector<int>& rim = sheets.Rim;
+  const int r = static_cast<int>(rim.size());
+  std::vector<Vector3d> normal(r);
+  for (int k = 0; k < r; ++k)
+  {
+    const auto q = quads.find(key(rim[k], rim[(k + 1) % r]));
+    if (rim[k] < 0 || rim[k] >= np || q == quads.end())
+    {
+      problem = "does not have the window's rim";
+      return false;
+    }
+    normal[k] = q->second.norm() > 0 ? Vector3d(q->second.normalized()) : Vector3d::Zero();
+  }
+  const double slope = std::tan(angle);
+  const double full = std::cos(40.0 * M_PI / 180.0), none = std::cos(M_PI / 6);
+  out = volume;
+  std::vector<Vector3d>& moved = out.Mesh.Points;
+  for (int k = 0; k < r; ++k)
+  {
+    const int top = rim[k], bottom = np + rim[k];
+    const bool topNear = v.dot(points[top]) >= v.dot(points[bottom]);
+    const Vector3d& near = points[topNear ? top : bottom];
+    const Vector3d& far = points[topNear ? bottom : top];
+    const Vector3d e = near - far;
+    if (!(e.norm() > 0))
+    {
+      continue;
+    }
+    const Vector3d u = e.normalized();
+    Vector3d o = normal[(k - 1 + r) % r] + normal[k];
+    o -= o.dot(u) * u;
+    if (!(o.norm() > 1e-12))
+    {
+      continue;
+    }
+    o.normalize();
+    const double x = std::abs(o.dot(v));
+    const double f = std::clamp((none - x) / (none - full), 0.0, 1.0);
+    const double g = f * f * (3.0 - 2.0 * f);
+    const Vector3d across = v - o.dot(v) * o; // |across| >= sin 30° where g > 0
+    if (g > 0.0 && across.norm() > 0)
+    {
+      moved[topNear ? top : bottom] += g * slope * (across.dot(e) / across.norm()) * o;
+    }
+  }
+  // The cells: a prism per triangle of R (top sheet), side planes through their quads' corners
+  // (Newell normal) in a canonical order, so neighbours share them exactly; rim sides on the
+  // boundary.
+  std::set<std::pair<int, int>> rimEdges;
+  for (int k = 0; k < r; ++k)
+  {
+    rimEdges.insert(key(rim[k], rim[(k + 1) % r]));
+  }
+  out.Cells.clear();
+  for (const auto& t : out.Mesh.Triangles)
+  {
+    if (!(t[0] < np && t[1] < np && t[2] < np))
+    {
+      continue;
+    }
+    Vector3d center = Vector3d::Zero();
+    for (int id : t)
+    {
+      center += (moved[id] + moved[np + id]) / 6.0;
+    }
+    ConvexCell cell;
+    auto add = [&](Vector3d n, const Vector3d& through, bool boundary)
+    {
+      if (!(n.norm() > 0))
+      {
+        return;
+      }
+      n.normalize();
+      Vector4d plane(n.x(), n.y(), n.z(), n.dot(through));
+      if (n.dot(center) - plane.w() > 0.0)
+      {
+        plane = -plane;
+      }
+      cell.Planes.push_back(plane);
+      cell.Boundary.push_back(boundary);
+    };
+    add((moved[t[1]] - moved[t[0]]).cross(moved[t[2]] - moved[t[0]]), moved[t[0]], true);
+    add((moved[np + t[1]] - moved[np + t[0]]).cross(moved[np + t[2]] - moved[np + t[0]]),
+      moved[np + t[0]], true);
+    for (int j = 0; j < 3; ++j)
+    {
+      const auto edge = key(t[j], t[(j + 1) % 3]);
+      const Vector3d q[4] = { moved[edge.first], moved[edge.second], moved[np + edge.second],
+        moved[np + edge.first] };
+      Vector3d n = Vector3d::Zero(), centroid = Vector3d::Zero();
+      for (int i = 0; i < 4; ++i)
+      {
+        n += q[i].cross(q[(i + 1) % 4]);
+        centroid += 0.25 * q[i];
+      }
+      add(n, centroid, rimEdges.count(edge) > 0);
+    }
+    if (cell.Planes.size() >= 4)
+    {
+      out.Cells.push_back(std::move(cell));
+    }
+  }
+  problem = Unsound(volume, out);
+  return problem.empty();
+}
+
 } // namespace
 
 BevelResult BevelCuttingVolumeWithStatus(
@@ -817,6 +965,23 @@ BevelResult BevelCuttingVolumeWithStatus(
       result.Complete = false;
       result.Problem = "the volume bevelled by " + std::to_string(int(std::lround(degrees))) +
         " degrees " + problem + "; cut without bevel (lower the bevel)";
+    }
+    return result;
+  }
+  if (!volume.Sheets.Empty())
+  {
+    CuttingVolume out;
+    std::string problem;
+    if (BevelWindow(volume, v, angle, out, problem))
+    {
+      result.Volume = std::move(out);
+    }
+    else
+    {
+      result.Complete = false;
+      result.Problem = "the window volume bevelled by " +
+        std::to_string(int(std::lround(degrees))) + " degrees " + problem +
+        "; cut without bevel (lower the bevel)";
     }
     return result;
   }

@@ -17,8 +17,15 @@
 //    an annular wedge's inner radius face (the outer one too where w1 < 1; a curved face turns
 //    vertex by vertex, by the full angle where it is seen edge-on). Closed by construction;
 //    checked free of self-intersections;
-//  - other volumes of several cells (windows): a convex bevel cell per turned face united with
-//    the volume (CGAL corefinement, exact constructions), checked closed once rounded.
+//  - window cuts (volumes with WindowSheets, cwWindowCut.h: freeform and four-sided): built
+//    directly, the rim's side faces (the quads sewn between the two offset copies of R) turned
+//    toward the viewer: each rim column turns by the angle about its far copy, its near copy
+//    moved outward along the surface in the column's plane (fully where the rim is seen
+//    within 50 degrees of edge-on, smoothly to nothing at 60), so the opening facing the
+//    viewer is wider than the far one by depth·tan(angle). Closed by construction (same
+//    connectivity), cells rebuilt on the moved points, checked free of self-intersections;
+//  - other volumes of several cells: a convex bevel cell per turned face united with the
+//    volume (CGAL corefinement, exact constructions), checked closed once rounded.
 // Where a bevel cannot be built (the turned faces fold the volume over itself, a union that
 // is not manifold) the status says so and the volume comes back unbevelled (or, for a union,
 // with its end faces only bevelled): never silently.

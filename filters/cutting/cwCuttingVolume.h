@@ -73,6 +73,18 @@ struct CWCUTTING_EXPORT ExtrusionProfile
   bool Empty() const { return this->Sections.size() < 2 || this->Polygon.size() < 3; }
 };
 
+/// How a window cut's volume was sewn (cwWindowCut.h), kept so that the bevel (cwBevel.h) can
+/// build the bevelled volume directly: Mesh.Points[i] and Mesh.Points[Points + i] (i < Points)
+/// are one point of the region R offset to either side of the shell; Rim lists R's boundary
+/// points (indices < Points) in order around it, its quads the volume's side faces. Empty for
+/// volumes that are not windows.
+struct CWCUTTING_EXPORT WindowSheets
+{
+  int Points = 0;
+  std::vector<int> Rim;
+  bool Empty() const { return this->Points <= 0 || this->Rim.size() < 3; }
+};
+
 /// A closed, outward-oriented triangle mesh in model space (section 5.1: "polyhedral solids"),
 /// and the same solid as a union of convex cells, which the interactive cut clips against
 /// (cwInteractiveCut.h). The cells' faces coincide with the mesh's where those are planar
@@ -86,6 +98,8 @@ struct CWCUTTING_EXPORT CuttingVolume
   std::vector<ConvexCell> Cells;
   /// Transverse and wedge cuts: the extrusion (Mesh and Cells are ExtrudeProfile of it).
   ExtrusionProfile Profile;
+  /// Window cuts: the two sheets and the rim between them.
+  WindowSheets Sheets;
   bool IsValid() const { return !this->Mesh.Triangles.empty(); }
 };
 

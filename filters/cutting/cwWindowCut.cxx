@@ -533,6 +533,14 @@ CuttingVolume ShellWindowProjection::Volume(Polygon2 polygon, double offsetParam
       std::swap(t[1], t[2]);
     }
   }
+  volume.Sheets.Points = np; // for the bevel (cwBevel.h): top i, bottom np + i, the rim
+  for (size_t i = 0; i < rim.size(); ++i)
+  {
+    if (rim[i] != rim[(i + 1) % rim.size()])
+    {
+      volume.Sheets.Rim.push_back(rim[i]->info().Id);
+    }
+  }
   // Cells: a prism per triangle of R; side planes from their edge's corners in a canonical
   // order, so neighbours share them exactly; rim sides on the volume's boundary.
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)

@@ -1302,6 +1302,128 @@ TEST(FourSidedWindow, RefusesBadCorners)
   EXPECT_TRUE(rotated.IsValid()) << rotated.Error();
 }
 
+/// Mean arc radius (radius times polar angle) of the hole a cut leaves on the sphere of the
+/// given radius: the cut surface's vertices on it.
+double HoleRadius(const cw::CutResult& cut, double radius)
+{
+  std::set<int> rim;
+  for (size_t i = 0; i < cut.Mesh.Triangles.size(); ++i)
+  {
+    for (int id : cut.Mesh.Triangles[i])
+    {
+      if (cut.CutSurface[i] && std::abs(cut.Mesh.Points[id].norm() - radius) < 0.01)
+      {
+        rim.insert(id);
+      }
+    }
+  }
+  double sum = 0.0;
+  for (int id : rim)
+  {
+    const Vector3d& p = cut.Mesh.Points[id];
+    sum += radius * std::acos(std::clamp(p.z() / p.norm(), -1.0, 1.0));
+  }
+  return rim.empty() ? 0.0 : sum / double(rim.size());
+}
+
+TEST(Bevel, WindowOpeningIsWiderTowardTheViewer)
+{
+  // The hemispherical shell (thickness 0.08) seen from above, windows at 40 degrees from the
+  // pole: the bevel turns the window's walls about their far (inner) edge, so the hole on the
+  // outer surface widens by offset tan(angle) and the one on the inner surface by
+  // (offset - thickness) tan(angle): wider outside than inside by thickness tan(angle).
+  const double thickness = 0.08, offset = 0.1, degrees = 30.0;
+  const cw::TriangleMesh shell = HemisphericalShell(1.0 - thickness, 24, 64);
+  const Vector3d view(0, 0, 1);
+  const double slope = std::tan(degrees * M_PI / 180.0);
+  cw::FreeformWindowParameters freeformParameters;
+  freeformParameters.Offset = offset;
+  const cw::FreeformWindow freeform(shell, Circle(40.0 * M_PI / 180.0, 64), freeformParameters);
+  cw::FourSidedWindowParameters fourSidedParameters;
+  fourSidedParameters.Paths = 8;
+  fourSidedParameters.Offset = offset;
+  const cw::FourSidedWindow fourSided(
+    shell, Circle(40.0 * M_PI / 180.0, 64), cw::AutomaticCorners, fourSidedParameters);
+  ASSERT_TRUE(freeform.IsValid());
+  ASSERT_TRUE(fourSided.IsValid()) << fourSided.Error();
+  const cw::InteractiveCutter cutter(shell);
+  cw::CutResult whole;
+  whole.Mesh = shell;
+  whole.CutSurface.assign(shell.Triangles.size(), 0);
+  const double hemisphere = OuterArea(whole);
+  const cw::CuttingVolume volumes[2] = { freeform.Volume(0.0), fourSided.Volume({}) };
+  for (int kind = 0; kind < 2; ++kind)
+  {
+    SCOPED_TRACE(kind == 0 ? "freeform" : "four-sided");
+    const cw::CuttingVolume& volume = volumes[kind];
+    ASSERT_TRUE(volume.IsValid());
+    ASSERT_FALSE(volume.Sheets.Empty());
+    const cw::BevelResult result = cw::BevelCuttingVolumeWithStatus(volume, view, degrees);
+    ASSERT_TRUE(result.Complete) << result.Problem;
+    const cw::CuttingVolume& bevelled = result.Volume;
+    EXPECT_TRUE(cw::IsClosedAndOriented(bevelled.Mesh));
+    EXPECT_EQ(bevelled.Mesh.Triangles.size(), volume.Mesh.Triangles.size()); // built directly
+    EXPECT_GT(cw::SignedVolume(bevelled.Mesh), cw::SignedVolume(volume.Mesh));
+    const cw::CutResult plain = cw::CutPart(shell, volume.Mesh);
+    const cw::CutResult exact = cw::CutPart(shell, bevelled.Mesh);
+    const cw::CutResult fast = cutter.Cut(bevelled);
+    ASSERT_TRUE(plain.Ok) << plain.Error;
+    ASSERT_TRUE(exact.Ok) << exact.Error;
+    ASSERT_TRUE(fast.Ok) << fast.Error;
+    EXPECT_TRUE(cw::IsClosedAndOriented(exact.Mesh));
+    if (kind == 0) // a round hole: its radii
+    {
+      const double outer = HoleRadius(exact, 1.0), inner = HoleRadius(exact, 1.0 - thickness);
+      const double outer0 = HoleRadius(plain, 1.0), inner0 = HoleRadius(plain, 1.0 - thickness);
+      std::printf(
+        "hole radius outer %.4f -> %.4f, inner %.4f -> %.4f\n", outer0, outer, inner0, inner);
+      EXPECT_NEAR(outer - outer0, offset * slope, 0.15 * offset * slope);
+      EXPECT_NEAR(inner - inner0, (offset - thickness) * slope, 0.3 * thickness * slope);
+      EXPECT_NEAR((outer - outer0) - (inner - inner0), thickness * slope, 0.2 * thickness * slope);
+    }
+    const double removed0 = hemisphere - OuterArea(plain), removed = hemisphere - OuterArea(exact);
+    std::printf("outer area removed %.4f -> %.4f (interactive %.4f)\n", removed0, removed,
+      hemisphere - OuterArea(fast));
+    EXPECT_GT(removed, removed0);
+    EXPECT_NEAR(hemisphere - OuterArea(fast), removed, 0.01 * removed);
+    EXPECT_NEAR(cw::SignedVolume(fast.Mesh), cw::SignedVolume(exact.Mesh),
+      0.01 * cw::SignedVolume(exact.Mesh));
+  }
+}
+
+TEST(Bevel, WindowsBevelFromObliqueViews)
+{
+  // Seen from 0 to 60 degrees off the window's axis the walls turn where they are seen nearly
+  // edge-on: the volume stays closed, free of self-intersections (the status would say) and
+  // no smaller, and the two cut paths agree.
+  const cw::TriangleMesh shell = HemisphericalShell(0.92, 16, 48);
+  cw::FreeformWindowParameters parameters;
+  parameters.Offset = 0.1;
+  const cw::FreeformWindow window(shell, Circle(35.0 * M_PI / 180.0, 48), parameters);
+  ASSERT_TRUE(window.IsValid());
+  const cw::CuttingVolume volume = window.Volume(0.2);
+  ASSERT_TRUE(volume.IsValid());
+  const cw::InteractiveCutter cutter(shell);
+  for (double tilt : { 0.0, 30.0, 60.0 })
+  {
+    for (double degrees : { 15.0, 45.0 })
+    {
+      SCOPED_TRACE(std::to_string(tilt) + " " + std::to_string(degrees));
+      const double t = tilt * M_PI / 180.0;
+      const Vector3d view(std::sin(t), 0.3 * std::sin(t), std::cos(t));
+      const cw::BevelResult result = cw::BevelCuttingVolumeWithStatus(volume, view, degrees);
+      EXPECT_TRUE(result.Complete) << result.Problem;
+      EXPECT_TRUE(cw::IsClosedAndOriented(result.Volume.Mesh));
+      EXPECT_GE(cw::SignedVolume(result.Volume.Mesh), cw::SignedVolume(volume.Mesh));
+      const cw::CutResult exact = cw::CutPart(shell, result.Volume.Mesh);
+      const cw::CutResult fast = cutter.Cut(result.Volume);
+      ASSERT_TRUE(exact.Ok) << exact.Error;
+      ASSERT_TRUE(fast.Ok) << fast.Error;
+      EXPECT_NEAR(OuterArea(fast), OuterArea(exact), 0.01 * OuterArea(exact));
+    }
+  }
+}
+
 vtkSmartPointer<vtkPolyData> ToPolyData(const cw::TriangleMesh& m)
 {
   vtkNew<vtkPoints> points;
