@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <set>
@@ -531,6 +532,28 @@ bool TurnPlane(const Vector4d& plane, const std::vector<Vector3d>& points, const
   return true;
 }
 
+/// Pairs of the mesh's triangles that cross each other.
+size_t SelfIntersections(const TriangleMesh& mesh)
+{
+  using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
+  std::vector<Epick::Point_3> soupPoints;
+  for (const Vector3d& p : mesh.Points)
+  {
+    soupPoints.emplace_back(p.x(), p.y(), p.z());
+  }
+  std::vector<std::vector<std::size_t>> soup;
+  for (const auto& t : mesh.Triangles)
+  {
+    soup.push_back({ std::size_t(t[0]), std::size_t(t[1]), std::size_t(t[2]) });
+  }
+  using Surface = CGAL::Surface_mesh<Epick::Point_3>;
+  Surface check;
+  PMP::polygon_soup_to_polygon_mesh(soupPoints, soup, check);
+  std::vector<std::pair<Surface::Face_index, Surface::Face_index>> pairs;
+  PMP::self_intersections(check, std::back_inserter(pairs));
+  return pairs.size();
+}
+
 /// Why a bevelled volume is not a closed, outward, self-intersection-free solid containing
 /// the unbevelled one; empty where it is.
 std::string Unsound(const CuttingVolume& volume, const CuttingVolume& out)
@@ -543,20 +566,11 @@ std::string Unsound(const CuttingVolume& volume, const CuttingVolume& out)
   {
     return "is smaller than the unbevelled one (turned faces crossed)";
   }
-  using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
-  std::vector<Epick::Point_3> soupPoints;
-  for (const Vector3d& p : out.Mesh.Points)
-  {
-    soupPoints.emplace_back(p.x(), p.y(), p.z());
-  }
-  std::vector<std::vector<std::size_t>> soup;
-  for (const auto& t : out.Mesh.Triangles)
-  {
-    soup.push_back({ std::size_t(t[0]), std::size_t(t[1]), std::size_t(t[2]) });
-  }
-  CGAL::Surface_mesh<Epick::Point_3> check;
-  PMP::polygon_soup_to_polygon_mesh(soupPoints, soup, check);
-  if (PMP::does_self_intersect(check))
+  // Crossings the bevel made: where the unbevelled volume crosses itself already (a window's
+  // sheets offset farther than the surface's radius of curvature fold; the exact cut's winding
+  // numbers take it as before), the bevelled one may cross itself no more.
+  const size_t crossings = SelfIntersections(out.Mesh);
+  if (crossings > 0 && crossings > SelfIntersections(volume.Mesh))
   {
     return "intersects itself (turned faces crossed)";
   }
@@ -847,12 +861,27 @@ bool BevelWindow(const CuttingVolume& volume, const Vector3d& v, double angle, C
   }
   const double slope = std::tan(angle);
   const double full = std::cos(40.0 * M_PI / 180.0), none = std::cos(M_PI / 6);
+  // The walls' outward directions smoothed along the rim (a few [1 2 1] passes), so that a
+  // noisy rim's moved copy does not cross itself where neighbouring normals disagree.
+  for (int pass = 0; pass < 3; ++pass)
+  {
+    std::vector<Vector3d> smoothed(r);
+    for (int k = 0; k < r; ++k)
+    {
+      smoothed[k] = normal[(k - 1 + r) % r] + 2.0 * normal[k] + normal[(k + 1) % r];
+    }
+    normal.swap(smoothed);
+  }
   out = volume;
   std::vector<Vector3d>& moved = out.Mesh.Points;
+  auto nearId = [&](int i) { return v.dot(points[i]) >= v.dot(points[np + i]) ? i : np + i; };
+  std::vector<Vector3d> shift(r, Vector3d::Zero());
+  std::vector<char> onRim(np, 0);
   for (int k = 0; k < r; ++k)
   {
     const int top = rim[k], bottom = np + rim[k];
-    const bool topNear = v.dot(points[top]) >= v.dot(points[bottom]);
+    onRim[top] = 1;
+    const bool topNear = nearId(top) == top;
     const Vector3d& near = points[topNear ? top : bottom];
     const Vector3d& far = points[topNear ? bottom : top];
     const Vector3d e = near - far;
@@ -874,8 +903,36 @@ bool BevelWindow(const CuttingVolume& volume, const Vector3d& v, double angle, C
     const Vector3d across = v - o.dot(v) * o; // |across| >= sin 30° where g > 0
     if (g > 0.0 && across.norm() > 0)
     {
-      moved[topNear ? top : bottom] += g * slope * (across.dot(e) / across.norm()) * o;
+      shift[k] = g * slope * (across.dot(e) / across.norm()) * o;
+      moved[topNear ? top : bottom] += shift[k];
     }
+  }
+  // The near sheet's inner points follow (inverse squared distance to the rim's points), so
+  // that its triangles along the rim stretch evenly instead of folding where the rim moves
+  // farther than they are wide.
+  for (int i = 0; i < np; ++i)
+  {
+    if (onRim[i])
+    {
+      continue;
+    }
+    double weights = 0.0;
+    Vector3d sum = Vector3d::Zero();
+    for (int k = 0; k < r; ++k)
+    {
+      const double w = 1.0 / std::max((points[i] - points[rim[k]]).squaredNorm(), 1e-300);
+      weights += w;
+      sum += w * shift[k];
+    }
+    // Along the surface only: the component along the point's own column dropped (the rim's
+    // shifts do not cancel along the columns on a curved shell, and would pull the sheet in).
+    Vector3d shifted = sum / weights;
+    const Vector3d column = points[i] - points[np + i];
+    if (column.norm() > 0)
+    {
+      shifted -= shifted.dot(column.normalized()) * column.normalized();
+    }
+    moved[nearId(i)] += shifted;
   }
   // The cells: a prism per triangle of R (top sheet), side planes through their quads' corners
   // (Newell normal) in a canonical order, so neighbours share them exactly; rim sides on the

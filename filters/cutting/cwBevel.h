@@ -22,8 +22,11 @@
 //    toward the viewer: each rim column turns by the angle about its far copy, its near copy
 //    moved outward along the surface in the column's plane (fully where the rim is seen
 //    within 50 degrees of edge-on, smoothly to nothing at 60), so the opening facing the
-//    viewer is wider than the far one by depth·tan(angle). Closed by construction (same
-//    connectivity), cells rebuilt on the moved points, checked free of self-intersections;
+//    viewer is wider than the far one by depth·tan(angle); the near sheet's inner points
+//    follow (inverse squared distance to the rim, along the surface) so it stretches evenly.
+//    Closed by construction (same connectivity), cells rebuilt on the moved points, checked
+//    to cross itself no more than the unbevelled volume (sheets offset past the surface's
+//    radius of curvature fold already; the exact cut's winding numbers take that);
 //  - other volumes of several cells: a convex bevel cell per turned face united with the
 //    volume (CGAL corefinement, exact constructions), checked closed once rounded.
 // Where a bevel cannot be built (the turned faces fold the volume over itself, a union that

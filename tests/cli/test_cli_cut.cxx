@@ -238,6 +238,36 @@ TEST(CliCut, WindowCutsFromTheViewAndFromCurveFiles)
   EXPECT_LT(left[3], left[4]); // and the four-sided window, shrunk
 }
 
+TEST(CliCut, BevelledWindowsRemoveMore)
+{
+  // --bevel with --window: the windows' walls turn toward the camera (cwBevel.h), so the
+  // opening on the side facing it is wider and more of the surface goes.
+  cwtest::TempDir dir;
+  const std::string base = "cut " + KneeSample + " --rig " + KneeRig() +
+    " --interactive --window-offset 30 --camera " + std::string(CUTAWAY_RESOURCES) +
+    "/knee-sample/anterolateral.camera.json --size 320x240 ";
+  for (const std::string& corners : { std::string(), std::string("\"auto\"") })
+  {
+    SCOPED_TRACE(corners.empty() ? "freeform" : "four-sided");
+    const std::string curve = FatBodyCurve(dir, corners.empty() ? "f.json" : "s.json", corners);
+    double left[2];
+    for (int bevel = 0; bevel < 2; ++bevel)
+    {
+      const std::string out = dir.File("export");
+      std::filesystem::remove_all(out);
+      const auto r = RunCutaway(base + "--window Model_9_infrapatellar_fat_body:" + curve +
+        (bevel ? " --bevel 30" : "") + " --export " + out);
+      ASSERT_EQ(r.Code, 0) << r.Err;
+      EXPECT_EQ(r.Err.find("bevel"), std::string::npos) << r.Err; // bevelled in full
+      const nlohmann::json parts = nlohmann::json::parse(cwtest::ReadText(out + "/parts.json"));
+      left[bevel] = UncutArea(
+        out + "/" + parts["parts"].at("Model_9_infrapatellar_fat_body").get<std::string>());
+    }
+    std::printf("uncut area %.1f -> %.1f with --bevel 30\n", left[0], left[1]);
+    EXPECT_LT(left[1], left[0]);
+  }
+}
+
 TEST(CliCut, BadWindowsExit2Or3NamingTheProblem)
 {
   cwtest::TempDir dir;
