@@ -14,6 +14,7 @@ add_library(cwstudio STATIC
   qCwStudioExposer.cxx
   vtkCwStudioInteractorStyle.cxx
   qCwStudioClickCuts.cxx
+  qCwStudioCutAnimation.cxx
   qCwStudioMappingEditor.cxx
   )
 set_target_properties(cwstudio PROPERTIES AUTOMOC ON)

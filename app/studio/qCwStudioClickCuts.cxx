@@ -1,9 +1,8 @@
 #include "qCwStudioClickCuts.h"
 
 #include "qCwStudioController.h"
+#include "qCwStudioCutAnimation.h"
 #include "qCwStudioCutEditor.h"
-
-#include <QVariantAnimation>
 
 #include <algorithm>
 
@@ -29,6 +28,7 @@ qCwStudioClickCuts::qCwStudioClickCuts(
   : QObject(parent)
   , Controller(controller)
   , Editor(editor)
+  , Animation(new qCwStudioCutAnimation(controller, editor, this))
 {
 }
 
@@ -196,67 +196,30 @@ bool qCwStudioClickCuts::toggleLayersBelow(unsigned int part)
     cuts);
 }
 
+bool qCwStudioClickCuts::isAnimating() const
+{
+  return this->Animation->isRunning();
+}
+
 bool qCwStudioClickCuts::start(const QString& text, const std::map<unsigned int, cw::PartCut>& cuts)
 {
-  if (this->Animating)
+  if (this->Animation->isRunning())
   {
-    // A click during the previous animation: that one lands first.
-    this->Animation->stop();
-    this->Animating = false;
-    this->apply();
+    this->Animation->finishNow(); // a click during the previous animation: that one lands first
   }
   this->Text = text;
   this->To = cuts;
-  this->From.clear();
-  for (const auto& [i, cut] : cuts)
-  {
-    this->From[i] = this->Editor->cutOf(i);
-  }
   if (this->AnimationMs <= 0)
   {
     return this->apply();
   }
-  if (!this->Animation)
+  std::map<unsigned int, cw::PartCut> from;
+  for (const auto& [i, cut] : cuts)
   {
-    this->Animation = new QVariantAnimation(this);
-    this->Animation->setStartValue(0.0);
-    this->Animation->setEndValue(1.0);
-    this->Animation->setEasingCurve(QEasingCurve::InOutQuad);
-    connect(this->Animation, &QVariantAnimation::valueChanged, this,
-      [this](const QVariant& v)
-      {
-        if (this->Animating)
-        {
-          this->frame(v.toDouble());
-        }
-      });
-    connect(this->Animation, &QVariantAnimation::finished, this,
-      [this]()
-      {
-        if (this->Animating)
-        {
-          this->Animating = false;
-          this->apply();
-        }
-      });
+    from[i] = this->Editor->cutOf(i);
   }
-  this->Animation->setDuration(this->AnimationMs);
-  this->Animating = true;
-  this->Animation->start();
+  this->Animation->start(from, cuts, this->AnimationMs, [this]() { this->apply(); });
   return true;
-}
-
-void qCwStudioClickCuts::frame(double t)
-{
-  std::vector<std::pair<unsigned int, cw::PartCut>> cuts;
-  for (const auto& [i, to] : this->To)
-  {
-    cuts.emplace_back(i, cw::InterpolateCut(this->From[i], to, t));
-  }
-  if (auto preview = this->Editor->previewModel(cuts, false))
-  {
-    this->Controller->showPreview(preview);
-  }
 }
 
 bool qCwStudioClickCuts::apply()
@@ -264,22 +227,9 @@ bool qCwStudioClickCuts::apply()
   qCwStudioDocument doc = this->Controller->document();
   for (const auto& [i, cut] : this->To)
   {
-    const int step = this->Editor->stepOf(i);
-    if (step >= 0)
-    {
-      qCwStudioCutEditor::writeCut(doc.Pipeline.Steps[size_t(step)], cut, true);
-    }
-    else if (cut.Open)
-    {
-      cw::PipelineStep added;
-      added.Type = "cut";
-      added.Parts = { this->Controller->partName(i).toStdString() };
-      qCwStudioCutEditor::writeCut(added, cut, true);
-      doc.Pipeline.Steps.push_back(added);
-    }
+    this->Editor->setCut(doc.Pipeline.Steps, i, cut);
   }
   this->To.clear();
-  this->From.clear();
   bool ok = false;
   if (doc.Pipeline.Steps == this->Controller->pipeline().Steps)
   {

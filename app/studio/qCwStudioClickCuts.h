@@ -28,8 +28,8 @@
 #include <map>
 #include <memory>
 
-class QVariantAnimation;
 class qCwStudioController;
+class qCwStudioCutAnimation;
 class qCwStudioCutEditor;
 
 class qCwStudioClickCuts : public QObject
@@ -50,7 +50,7 @@ public:
   /// message) when nothing changes.
   bool openOrClose(unsigned int part);
   bool toggleLayersBelow(unsigned int part);
-  bool isAnimating() const { return this->Animating; }
+  bool isAnimating() const;
 
   /// Animation length in milliseconds (0: the result at once). Default 250.
   int AnimationMs = 250;
@@ -63,15 +63,13 @@ signals:
 
 private:
   bool start(const QString& text, const std::map<unsigned int, cw::PartCut>& cuts);
-  void frame(double t);
   bool apply();
 
   qCwStudioController* Controller;
   qCwStudioCutEditor* Editor;
-  QVariantAnimation* Animation = nullptr;
-  bool Animating = false;
+  qCwStudioCutAnimation* Animation;
   QString Text;
-  std::map<unsigned int, cw::PartCut> From, To;
+  std::map<unsigned int, cw::PartCut> To;
 };
 
 #endif

@@ -365,6 +365,24 @@ const cw::RigPart* qCwStudioCutEditor::rigPart(unsigned int part) const
   return nullptr;
 }
 
+void qCwStudioCutEditor::setCut(
+  std::vector<cw::PipelineStep>& steps, unsigned int part, const cw::PartCut& cut) const
+{
+  const int step = this->stepOf(part);
+  if (step >= 0)
+  {
+    writeCut(steps[size_t(step)], cut, true);
+  }
+  else if (cut.Open)
+  {
+    cw::PipelineStep added;
+    added.Type = "cut";
+    added.Parts = { this->Controller->partName(part).toStdString() };
+    writeCut(added, cut, true);
+    steps.push_back(added);
+  }
+}
+
 void qCwStudioCutEditor::writeCut(cw::PipelineStep& step, const cw::PartCut& cut, bool mapping)
 {
   cw::ParameterRange r = cut.Range;
@@ -708,19 +726,7 @@ bool qCwStudioCutEditor::end()
   const bool moved = !(s == before);
   for (const auto& [i, c] : this->Propagated)
   {
-    const int k = this->stepOf(i);
-    if (k >= 0)
-    {
-      writeCut(doc.Pipeline.Steps[size_t(k)], c, true);
-    }
-    else if (c.Open)
-    {
-      cw::PipelineStep added;
-      added.Type = "cut";
-      added.Parts = { this->Controller->partName(i).toStdString() };
-      writeCut(added, c, true);
-      doc.Pipeline.Steps.push_back(added);
-    }
+    this->setCut(doc.Pipeline.Steps, i, c);
   }
   this->Propagated.clear();
   if (!moved)

@@ -146,6 +146,10 @@ public:
 
   /// A step's parameters for a cut (volume kept unless forced to "mapping").
   static void writeCut(cw::PipelineStep& step, const cw::PartCut& cut, bool mappingVolume);
+  /// Sets part's cut in steps (a copy of the pipeline's): its cut step (stepOf) gets the cut
+  /// with volume "mapping"; a part without one gets a new cut step appended when the cut is open.
+  void setCut(
+    std::vector<cw::PipelineStep>& steps, unsigned int part, const cw::PartCut& cut) const;
 
   /// Exact cut on idle (default on): the release commits the edit at once with the parts it
   /// changed cut on the interactive path (what the drag showed), and their exact cuts run on

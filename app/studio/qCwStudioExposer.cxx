@@ -3,15 +3,15 @@
 #include "cwExpose.h"
 #include "cwModel.h"
 #include "qCwStudioController.h"
+#include "qCwStudioCutAnimation.h"
 #include "qCwStudioCutEditor.h"
-
-#include <QVariantAnimation>
 
 #include <vtkPolyData.h>
 
 #include <algorithm>
 #include <cmath>
 #include <malloc.h>
+#include <map>
 
 namespace
 {
@@ -66,7 +66,13 @@ qCwStudioExposer::qCwStudioExposer(
   : QObject(parent)
   , Controller(controller)
   , Editor(editor)
+  , Animation(new qCwStudioCutAnimation(controller, editor, this))
 {
+}
+
+bool qCwStudioExposer::isRunning() const
+{
+  return this->Worker != nullptr || this->Animation->isRunning();
 }
 
 qCwStudioExposer::~qCwStudioExposer()
@@ -220,10 +226,9 @@ void qCwStudioExposer::cancel()
   {
     this->Cancelled->Cancel();
   }
-  if (this->Animating && this->Animation)
+  if (this->Animation->isRunning())
   {
     this->Animation->stop();
-    this->Animating = false;
     this->Controller->endPreview();
     emit this->finished(false);
   }
@@ -255,61 +260,23 @@ void qCwStudioExposer::solved(std::shared_ptr<Solution> solution, const QString&
   }
   this->Result = solution;
   this->Visibility = solution->Visibility;
-  this->From.assign(n, cw::PartCut());
+  // The parts whose cut changes (removed parts are hidden at the end, not animated).
+  std::map<unsigned int, cw::PartCut> from, to;
   for (unsigned int i = 0; i < n; ++i)
   {
-    this->From[i] = this->Editor->cutOf(i);
-  }
-  if (this->AnimationMs <= 0)
-  {
-    this->apply();
-    return;
-  }
-  if (!this->Animation)
-  {
-    this->Animation = new QVariantAnimation(this);
-    this->Animation->setStartValue(0.0);
-    this->Animation->setEndValue(1.0);
-    this->Animation->setEasingCurve(QEasingCurve::InOutQuad);
-    connect(this->Animation, &QVariantAnimation::valueChanged, this,
-      [this](const QVariant& v)
-      {
-        if (this->Animating)
-        {
-          this->frame(v.toDouble());
-        }
-      });
-    connect(this->Animation, &QVariantAnimation::finished, this,
-      [this]()
-      {
-        if (this->Animating)
-        {
-          this->Animating = false;
-          this->apply();
-        }
-      });
-  }
-  this->Animation->setDuration(this->AnimationMs);
-  this->Animating = true;
-  emit this->progress(tr("Opening the cuts..."));
-  this->Animation->start();
-}
-
-void qCwStudioExposer::frame(double t)
-{
-  std::vector<std::pair<unsigned int, cw::PartCut>> cuts;
-  for (unsigned int i = 0; i < this->From.size(); ++i)
-  {
-    const cw::PartCut& to = this->Result->Cuts[i];
-    if ((this->From[i].Open || to.Open) && !to.Removed)
+    const cw::PartCut now = this->Editor->cutOf(i);
+    const cw::PartCut& solved = solution->Cuts[i];
+    if ((now.Open || solved.Open) && !solved.Removed)
     {
-      cuts.emplace_back(i, cw::InterpolateCut(this->From[i], to, t));
+      from[i] = now;
+      to[i] = solved;
     }
   }
-  if (auto preview = this->Editor->previewModel(cuts, false))
+  if (this->AnimationMs > 0)
   {
-    this->Controller->showPreview(preview);
+    emit this->progress(tr("Opening the cuts..."));
   }
+  this->Animation->start(from, to, this->AnimationMs, [this]() { this->apply(); });
 }
 
 void qCwStudioExposer::apply()
@@ -322,7 +289,6 @@ void qCwStudioExposer::apply()
   {
     const std::string name = c->partName(i).toStdString();
     const cw::PartCut& cut = this->Result->Cuts[i];
-    const int step = this->Editor->stepOf(i);
     if (this->Result->Removed[i] || cut.Removed)
     {
       if (std::find(hidden.begin(), hidden.end(), name) == hidden.end())
@@ -331,18 +297,7 @@ void qCwStudioExposer::apply()
       }
       continue;
     }
-    if (step >= 0)
-    {
-      qCwStudioCutEditor::writeCut(steps[size_t(step)], cut, true);
-    }
-    else if (cut.Open)
-    {
-      cw::PipelineStep s;
-      s.Type = "cut";
-      s.Parts = { name };
-      qCwStudioCutEditor::writeCut(s, cut, true);
-      steps.push_back(s);
-    }
+    this->Editor->setCut(steps, i, cut);
   }
   doc.Pipeline.View.Targets.clear();
   for (const QString& t : this->Result->Targets)

@@ -23,8 +23,8 @@
 #include <thread>
 #include <vector>
 
-class QVariantAnimation;
 class qCwStudioController;
+class qCwStudioCutAnimation;
 class qCwStudioCutEditor;
 
 class qCwStudioExposer : public QObject
@@ -35,7 +35,7 @@ public:
     qCwStudioController* controller, qCwStudioCutEditor* editor, QObject* parent = nullptr);
   ~qCwStudioExposer() override;
 
-  bool isRunning() const { return this->Worker != nullptr || this->Animating; }
+  bool isRunning() const;
   /// Animation length in milliseconds (0: no animation, the result at once). Default 600.
   int AnimationMs = 600;
   /// Renders of the solver are at most this many pixels on a side (the view's aspect).
@@ -67,7 +67,6 @@ signals:
 private:
   struct Solution;
   void solved(std::shared_ptr<Solution> solution, const QString& error);
-  void frame(double t);
   void apply();
 
   qCwStudioController* Controller;
@@ -75,9 +74,7 @@ private:
   std::unique_ptr<std::thread> Worker;
   std::shared_ptr<cw::CancelFlag> Cancelled;
   std::shared_ptr<Solution> Result;
-  std::vector<cw::PartCut> From;
-  QVariantAnimation* Animation = nullptr;
-  bool Animating = false;
+  qCwStudioCutAnimation* Animation;
   std::vector<double> Visibility;
   std::shared_ptr<const cw::InsetProblem> Problem;
   cw::CameraParameters ProblemCamera;
