@@ -533,7 +533,8 @@ bool qCwStudioMappingEditor::commitBox()
   // The box as the widget has it: its transform of the unit cube it was placed on.
   vtkNew<vtkTransform> t;
   static_cast<vtkBoxRepresentation*>(this->Widget->GetRepresentation())->GetTransform(t);
-  vtkMatrix4x4* placed = FrameTransform(this->Placed)->GetMatrix();
+  const vtkSmartPointer<vtkTransform> placedBox = FrameTransform(this->Placed); // kept alive
+  vtkMatrix4x4* placed = placedBox->GetMatrix();
   double scale = 0;
   for (int k = 0; k < 3; ++k)
   {
