@@ -90,6 +90,7 @@ qCwModelingController::~qCwModelingController()
 {
   if (this->Worker)
   {
+    this->AlignCancel->Cancel(); // nobody waits for the result
     this->Worker->join();
   }
 }
@@ -441,15 +442,22 @@ bool qCwModelingController::startAlign(unsigned int part, unsigned int target)
   const auto start = std::chrono::steady_clock::now();
   emit this->statusMessage(
     tr("Aligning %1 to %2...").arg(this->Studio->partName(part), this->Studio->partName(target)));
-  const cw::AlignmentParameters parameters = this->AlignParameters;
+  auto cancel = std::make_shared<cw::CancelFlag>();
+  this->AlignCancel = cancel;
+  cw::AlignmentParameters parameters = this->AlignParameters;
+  parameters.Cancel = cancel.get(); // the worker owns a reference: the flag outlives it
   this->Worker = std::make_unique<std::thread>(
-    [this, source, goal, part, keep, start, parameters]()
+    [this, source, goal, part, keep, start, parameters, cancel]()
     {
       auto result = std::make_shared<cw::AlignmentResult>();
       QString error;
       try
       {
         *result = cw::AlignOptimal(*source, *goal, parameters);
+      }
+      catch (const cw::Cancelled&)
+      {
+        error = tr("Alignment cancelled."); // finishAlign sees the flag and drops it quietly
       }
       catch (const std::exception& e)
       {
@@ -474,8 +482,18 @@ void qCwModelingController::finishAlign(unsigned int part,
 {
   this->Worker->join();
   this->Worker.reset();
+  const bool cancelled = this->AlignCancel->IsCancelled();
+  this->AlignCancel.reset();
   bool ok = error.isEmpty();
-  if (!ok)
+  if (cancelled)
+  {
+    // Cancelled: whatever the worker finished with (stopped at a poll, or done just before the
+    // click) is dropped; the model is the one before the alignment.
+    ok = false;
+    emit this->statusMessage(tr("Alignment of %1 cancelled").arg(this->Studio->partName(part)));
+    emit this->alignmentCancelled();
+  }
+  else if (!ok)
   {
     this->fail(tr("Align"), error);
   }
@@ -500,6 +518,15 @@ void qCwModelingController::finishAlign(unsigned int part,
     }
   }
   emit this->alignmentFinished(ok);
+}
+
+void qCwModelingController::cancelAlign()
+{
+  if (this->Worker && this->AlignCancel)
+  {
+    this->AlignCancel->Cancel();
+    emit this->statusMessage(tr("Cancelling the alignment..."));
+  }
 }
 
 bool qCwModelingController::alignPart(unsigned int part, unsigned int target)

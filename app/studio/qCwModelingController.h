@@ -12,6 +12,7 @@
 
 #include "cwIntelligentScissors.h"
 #include "cwOptimalAlignment.h"
+#include "cwResourceLimits.h"
 #include "cwShapeIndex.h"
 #include "cwStroke.h"
 
@@ -80,6 +81,10 @@ public:
   /// worker thread; alignmentFinished reports; the move is one undoable edit.
   bool startAlign(unsigned int part, unsigned int target);
   bool isAligning() const { return this->Worker != nullptr; }
+  /// Cancels the running alignment: the aligner stops at its next poll (cw::CancelFlag), the
+  /// model is left unchanged and no result is applied, even one that was already on its way;
+  /// alignmentFinished(false) and alignmentCancelled() report once the worker has stopped.
+  void cancelAlign();
   /// Runs startAlign and waits for it (the CLI-like path for tests and scripts).
   bool alignPart(unsigned int part, unsigned int target);
   const cw::AlignmentResult& lastAlignment() const { return this->LastAlignment; }
@@ -117,6 +122,7 @@ signals:
   void clipboardChanged();
   void scissorsChanged(); ///< the proposal changed (drawn on the mesh) or was cleared
   void alignmentFinished(bool ok);
+  void alignmentCancelled(); ///< before alignmentFinished(false), after cancelAlign()
   void errorOccurred(const QString& title, const QString& message);
   void statusMessage(const QString& message);
 
@@ -145,6 +151,7 @@ private:
   cw::AlignmentParameters AlignParameters;
   double LastSeconds = 0.0;
   std::unique_ptr<std::thread> Worker;
+  std::shared_ptr<cw::CancelFlag> AlignCancel; ///< the running alignment's flag
 };
 
 #endif

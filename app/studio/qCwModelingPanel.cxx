@@ -353,12 +353,30 @@ void qCwModelingPanel::buildTools(QVBoxLayout* layout)
   QPushButton* join = button("joinParts", tr("Join with"));
   connect(align, &QPushButton::clicked, this,
     [this, m]() { m->startAlign(this->selectedPart(), this->OtherPart->currentIndex()); });
-  connect(m, &qCwModelingController::alignmentFinished, align, &QPushButton::setEnabled);
-  connect(
-    align, &QPushButton::clicked, align, [align, m]() { align->setEnabled(!m->isAligning()); });
+  // Cancel: enabled while the worker aligns; the aligner stops at its next poll and no
+  // result is applied.
+  QPushButton* cancelAlign = button("cancelAlign", tr("Cancel align"));
+  cancelAlign->setToolTip(tr("Stop the alignment; the part stays where it is"));
+  cancelAlign->setEnabled(false);
+  connect(cancelAlign, &QPushButton::clicked, m, &qCwModelingController::cancelAlign);
+  connect(cancelAlign, &QPushButton::clicked, cancelAlign,
+    [cancelAlign]() { cancelAlign->setEnabled(false); });
+  connect(m, &qCwModelingController::alignmentFinished, align,
+    [align, cancelAlign]()
+    {
+      align->setEnabled(true);
+      cancelAlign->setEnabled(false);
+    });
+  connect(align, &QPushButton::clicked, align,
+    [align, cancelAlign, m]()
+    {
+      align->setEnabled(!m->isAligning());
+      cancelAlign->setEnabled(m->isAligning());
+    });
   connect(join, &QPushButton::clicked, this,
     [this, m]() { m->joinParts(this->selectedPart(), this->OtherPart->currentIndex()); });
   row2->addWidget(align);
+  row2->addWidget(cancelAlign);
   row2->addWidget(join);
   row2->addWidget(this->OtherPart, 1);
   grid->addLayout(row2);

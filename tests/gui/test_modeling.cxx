@@ -4,11 +4,13 @@
 // condition holds, with a timeout that fails the test. Screenshots go to
 // build/test-output/gui/; the time of each session step is printed (and recorded as a test
 // property) for the session figures.
+#include "cwCancelPoll.h"
 #include "cwDisplay.h"
 #include "cwModel.h"
 #include "cwModelReader.h"
 #include "cwModelRenderer.h"
 #include "cwModelWriter.h"
+#include "cwResourceLimits.h"
 #include "cwScissorShapes.h"
 #include "cwShapeIndex.h"
 #include "cwTestUtil.h"
@@ -18,6 +20,7 @@
 
 #include <QApplication>
 #include <QComboBox>
+#include <QDockWidget>
 #include <QElapsedTimer>
 #include <QFileInfo>
 #include <QLineEdit>
@@ -48,9 +51,12 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <functional>
 #include <iostream>
+#include <thread>
 #include <unistd.h>
 
 namespace
@@ -648,6 +654,107 @@ TEST_F(Modeling, SearchPanelTextQueryShowsThumbnailsAndOpensAResult)
   QTest::mouseClick(this->Button("pastePart"), Qt::LeftButton);
   EXPECT_EQ(this->C()->partCount(), 3u);
   EXPECT_EQ(this->C()->partName(2), parts->currentText());
+}
+
+// Align's Cancel (issue 7): the worker is held at the aligner's first cancellation poll until the
+// Cancel button is clicked; it stops there, the buttons come back, the part's points are
+// byte-identical, nothing was committed, and no result arrives after the worker is gone.
+TEST_F(Modeling, AlignCancelLeavesThePartAndAppliesNoLateResult)
+{
+  vtkNew<vtkTransform> turned;
+  turned->Translate(2, 0.5, -1);
+  turned->RotateWXYZ(35, 0.2, 1, 0.4);
+  const std::string file = this->Tmp.File("two.glb");
+  WriteParts(file, { { "body", OpenTube(0.5, 2.0) }, { "leg", OpenTube(0.3, 1.5, turned) } });
+  ASSERT_TRUE(this->Window->openFile(QString::fromStdString(file)));
+  vtkPartitionedDataSetCollection* before = this->C()->sourceModel();
+  vtkPolyData* leg = cw::GetPartMesh(before, 1);
+  vtkDataArray* pts = leg->GetPoints()->GetData();
+  const std::string bytes(static_cast<const char*>(pts->GetVoidPointer(0)),
+    std::size_t(pts->GetNumberOfValues()) * std::size_t(pts->GetDataTypeSize()));
+  const int undoSteps = this->C()->undoStack()->count();
+
+  // The hook runs on the worker at every poll: the first "align" poll waits for the click.
+  std::atomic<int> polls{ 0 };
+  std::atomic<bool> polledAfterCancel{ false };
+  cw::SetCancelPollHook(
+    [&](const char* what, const cw::CancelFlag& flag)
+    {
+      if (std::string(what) != "align")
+      {
+        return;
+      }
+      if (polls++ == 0)
+      {
+        for (int i = 0; i < 3000 && !flag.IsCancelled(); ++i)
+        {
+          std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        }
+      }
+      else
+      {
+        polledAfterCancel = true; // the aligner went on past a poll that saw the flag
+      }
+    });
+  int cancelled = 0, finished = 0;
+  bool finishedOk = true;
+  QObject::connect(this->M(), &qCwModelingController::alignmentCancelled, [&]() { ++cancelled; });
+  QObject::connect(this->M(), &qCwModelingController::alignmentFinished,
+    [&](bool ok)
+    {
+      ++finished;
+      finishedOk = ok;
+    });
+
+  this->Select(1);
+  this->Window->findChild<QComboBox*>("otherPart")->setCurrentIndex(0);
+  QPushButton* align = this->Button("alignPart");
+  QPushButton* cancel = this->Button("cancelAlign");
+  EXPECT_FALSE(cancel->isEnabled());
+  QTest::mouseClick(align, Qt::LeftButton);
+  ASSERT_TRUE(this->M()->isAligning());
+  ASSERT_TRUE(WaitFor([&]() { return polls.load() > 0; }));
+  EXPECT_FALSE(align->isEnabled());
+  EXPECT_TRUE(cancel->isEnabled());
+  for (QWidget* w = this->Panel; w; w = w->parentWidget())
+  {
+    if (auto* dock = qobject_cast<QDockWidget*>(w))
+    {
+      dock->raise(); // the Modeling tab in front for the pictures
+    }
+  }
+  this->C()->moveCamera(cw::DefaultCamera(this->C()->sourceModel()));
+  Screenshot(this->Window.get(), "12-modeling-aligning-cancel");
+  QTest::mouseClick(cancel, Qt::LeftButton);
+  EXPECT_FALSE(cancel->isEnabled());
+  ASSERT_TRUE(WaitFor([this]() { return !this->M()->isAligning(); }));
+  // The worker is joined; give any queued call time to arrive.
+  QElapsedTimer t;
+  t.start();
+  while (t.elapsed() < 300)
+  {
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+  }
+  cw::SetCancelPollHook(nullptr);
+  EXPECT_FALSE(polledAfterCancel.load());
+  EXPECT_EQ(cancelled, 1);
+  EXPECT_EQ(finished, 1);
+  EXPECT_FALSE(finishedOk);
+  EXPECT_TRUE(align->isEnabled());
+  EXPECT_FALSE(cancel->isEnabled());
+  EXPECT_EQ(this->C()->undoStack()->count(), undoSteps);
+  EXPECT_EQ(this->C()->sourceModel(), before);
+  vtkPolyData* now = cw::GetPartMesh(this->C()->sourceModel(), 1);
+  vtkDataArray* nowPts = now->GetPoints()->GetData();
+  ASSERT_EQ(nowPts->GetNumberOfValues(), pts->GetNumberOfValues());
+  EXPECT_EQ(std::string(static_cast<const char*>(nowPts->GetVoidPointer(0)), bytes.size()), bytes);
+  Screenshot(this->Window.get(), "13-modeling-align-cancelled");
+
+  // Aligning again afterwards runs to the end and is applied (the flag is per alignment).
+  QTest::mouseClick(align, Qt::LeftButton);
+  ASSERT_TRUE(WaitFor([this]() { return !this->M()->isAligning(); }));
+  EXPECT_TRUE(finishedOk);
+  EXPECT_EQ(this->C()->undoStack()->count(), undoSteps + 1);
 }
 
 int main(int argc, char** argv)
