@@ -10,10 +10,15 @@
 #include <vtkBoxRepresentation.h>
 #include <vtkBoxWidget2.h>
 #include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkHandleWidget.h>
+#include <vtkLineRepresentation.h>
+#include <vtkLineWidget2.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
+#include <vtkPointHandleRepresentation3D.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
@@ -67,6 +72,32 @@ qCwStudioMappingEditor::qCwStudioMappingEditor(qCwStudioController* controller,
   this->AxisReleased->SetCallback([](vtkObject*, unsigned long, void* self, void*)
     { static_cast<qCwStudioMappingEditor*>(self)->commitAxis(); });
   this->Spline->AddObserver(vtkCommand::EndInteractionEvent, this->AxisReleased);
+  // A short tube: the cylinder's axis segment and a radius handle.
+  this->CylinderReleased = vtkSmartPointer<vtkCallbackCommand>::New();
+  this->CylinderReleased->SetClientData(this);
+  this->CylinderReleased->SetCallback([](vtkObject*, unsigned long, void* self, void*)
+    { static_cast<qCwStudioMappingEditor*>(self)->commitCylinder(); });
+  this->Segment = vtkSmartPointer<vtkLineWidget2>::New();
+  this->Segment->SetInteractor(interactor);
+  this->Segment->SetPriority(3.0);
+  vtkNew<vtkLineRepresentation> line;
+  line->GetLineProperty()->SetColor(0.15, 0.15, 0.15);
+  line->GetLineProperty()->SetLineWidth(2.0);
+  line->GetEndPointProperty()->SetColor(0.1, 0.4, 1.0);
+  line->GetEndPoint2Property()->SetColor(0.1, 0.4, 1.0);
+  line->GetSelectedEndPointProperty()->SetColor(1.0, 0.5, 0.0);
+  line->GetSelectedEndPoint2Property()->SetColor(1.0, 0.5, 0.0);
+  this->Segment->SetRepresentation(line);
+  this->Segment->AddObserver(vtkCommand::EndInteractionEvent, this->CylinderReleased);
+  this->RadiusHandle = vtkSmartPointer<vtkHandleWidget>::New();
+  this->RadiusHandle->SetInteractor(interactor);
+  this->RadiusHandle->SetPriority(3.1); // before the segment: it sits on the cylinder's side
+  vtkNew<vtkPointHandleRepresentation3D> handle;
+  handle->GetProperty()->SetColor(0.85, 0.35, 0.05);
+  handle->GetSelectedProperty()->SetColor(1.0, 0.5, 0.0);
+  handle->SetHandleSize(14);
+  this->RadiusHandle->SetRepresentation(handle);
+  this->RadiusHandle->AddObserver(vtkCommand::EndInteractionEvent, this->CylinderReleased);
   // Undo, redo, a loaded rig: the widget shows the frame the rig has now. Queued: the window
   // rebuilds its scene on the same signals (taking every prop off the renderer) first.
   connect(
@@ -81,6 +112,18 @@ qCwStudioMappingEditor::~qCwStudioMappingEditor()
 {
   this->Widget->EnabledOff();
   this->Spline->EnabledOff();
+  this->Segment->EnabledOff();
+  this->RadiusHandle->EnabledOff();
+}
+
+vtkLineWidget2* qCwStudioMappingEditor::cylinderWidget()
+{
+  return this->Segment;
+}
+
+vtkHandleWidget* qCwStudioMappingEditor::radiusWidget()
+{
+  return this->RadiusHandle;
 }
 
 vtkBoxWidget2* qCwStudioMappingEditor::boxWidget()
@@ -124,13 +167,13 @@ bool qCwStudioMappingEditor::setPart(int part, QString* why)
   const cw::RigPart* p = this->rigPart();
   const bool ok = p &&
     ((p->HasFrame && (p->Type == cw::PartType::Box || p->Type == cw::PartType::Shell)) ||
-      (p->Type == cw::PartType::LongTube && p->Tube.Points.size() >= 2));
+      (p->Type == cw::PartType::LongTube && p->Tube.Points.size() >= 2) ||
+      (p->Type == cw::PartType::ShortTube && p->Cylinder.Length > 0));
   if (!ok && why)
   {
-    *why = !p ? tr("The part has no mapping: rig the model first (Rig > Auto-rig)")
-              : tr("%1 has no frame or tube axis to edit here (short tubes: Rig > Tube axis "
-                   "along the view)")
-                  .arg(QString::fromStdString(p->Name));
+    *why = !p
+      ? tr("The part has no mapping: rig the model first (Rig > Auto-rig)")
+      : tr("%1 has no frame or tube axis to edit here").arg(QString::fromStdString(p->Name));
   }
   return ok;
 }
@@ -371,16 +414,20 @@ void qCwStudioMappingEditor::place()
   }
   this->Widget->Off(); // On() below adds its props to the renderer again
   this->Spline->Off();
+  this->Segment->Off();
+  this->RadiusHandle->Off();
   this->Handles.clear();
   const cw::RigPart* p = this->Active ? this->rigPart() : nullptr;
   const bool box =
     p && p->HasFrame && (p->Type == cw::PartType::Box || p->Type == cw::PartType::Shell);
   const bool tube = p && p->Type == cw::PartType::LongTube && p->Tube.Points.size() >= 2;
+  const bool cylinder = p && p->Type == cw::PartType::ShortTube && p->Cylinder.Length > 0;
   vtkNew<vtkPoints> pts;
   vtkNew<vtkCellArray> lines;
   vtkNew<vtkUnsignedCharArray> colors;
   colors->SetNumberOfComponents(3);
-  const unsigned char rgb[3][3] = { { 220, 30, 30 }, { 30, 170, 30 }, { 30, 60, 220 } };
+  const unsigned char rgb[4][3] = { { 220, 30, 30 }, { 30, 170, 30 }, { 30, 60, 220 },
+    { 215, 90, 15 } };
   auto segment = [&](const double* a, const double* b, int colour)
   {
     const vtkIdType ids[2] = { pts->InsertNextPoint(a), pts->InsertNextPoint(b) };
@@ -451,7 +498,64 @@ void qCwStudioMappingEditor::place()
     }
     this->Spline->On();
   }
-  if (box || tube)
+  else if (cylinder)
+  {
+    this->PlacedCylinder = p->Cylinder;
+    const cw::RigCylinderAxis& c = this->PlacedCylinder;
+    const Eigen::Vector3d o(c.Origin.data());
+    const Eigen::Vector3d d = Eigen::Vector3d(c.Direction.data()).normalized();
+    const Eigen::Vector3d e = o + c.Length * d;
+    // The radius handle on the side facing across the screen (d x view direction), else any
+    // direction perpendicular to the axis.
+    Eigen::Vector3d n = Eigen::Vector3d::Zero();
+    if (vtkCamera* cam = this->Renderer->GetActiveCamera())
+    {
+      double v[3];
+      cam->GetDirectionOfProjection(v);
+      n = d.cross(Eigen::Vector3d(v[0], v[1], v[2]));
+    }
+    if (n.norm() < 1e-3)
+    {
+      n = d.cross(std::abs(d.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY());
+    }
+    n.normalize();
+    const Eigen::Vector3d h = o + 0.5 * c.Length * d + c.Radius * n;
+    this->PlacedRadiusHandle = { { h[0], h[1], h[2] } };
+    auto* rep = static_cast<vtkLineRepresentation*>(this->Segment->GetRepresentation());
+    double bounds[6];
+    for (int k = 0; k < 3; ++k)
+    {
+      bounds[2 * k] = std::min(o[k], e[k]) - c.Radius;
+      bounds[2 * k + 1] = std::max(o[k], e[k]) + c.Radius;
+    }
+    rep->PlaceWidget(bounds);
+    double p1[3] = { o[0], o[1], o[2] }, p2[3] = { e[0], e[1], e[2] };
+    rep->SetPoint1WorldPosition(p1);
+    rep->SetPoint2WorldPosition(p2);
+    auto* hrep =
+      static_cast<vtkPointHandleRepresentation3D*>(this->RadiusHandle->GetRepresentation());
+    hrep->PlaceWidget(bounds);
+    hrep->SetWorldPosition(this->PlacedRadiusHandle.data());
+    // The axis (red) and the cylinder's end rings (orange), and the radius (orange).
+    segment(p1, p2, 0);
+    const Eigen::Vector3d m = d.cross(n);
+    for (const Eigen::Vector3d& centre : { o, e })
+    {
+      const int k = 48;
+      for (int i = 0; i < k; ++i)
+      {
+        const double a0 = 2 * M_PI * i / k, a1 = 2 * M_PI * (i + 1) / k;
+        const Eigen::Vector3d q0 = centre + c.Radius * (std::cos(a0) * n + std::sin(a0) * m);
+        const Eigen::Vector3d q1 = centre + c.Radius * (std::cos(a1) * n + std::sin(a1) * m);
+        segment(q0.data(), q1.data(), 3);
+      }
+    }
+    const Eigen::Vector3d mid = o + 0.5 * c.Length * d;
+    segment(mid.data(), h.data(), 3);
+    this->Segment->On();
+    this->RadiusHandle->On();
+  }
+  if (box || tube || cylinder)
   {
     this->Axes = LinesActor(pts, lines, colors, 3.0);
     this->Renderer->AddActor(this->Axes);
@@ -520,6 +624,99 @@ bool qCwStudioMappingEditor::commitAxis()
   }
   emit this->message(
     ok ? tr("Tube axis of %1 edited").arg(name) : tr("The tube axis edit was refused"));
+  return ok;
+}
+
+cw::RigCylinderAxis qCwStudioMappingEditor::CylinderBetween(
+  const std::array<double, 3>& base, const std::array<double, 3>& end, double radius)
+{
+  cw::RigCylinderAxis c;
+  const Eigen::Vector3d o(base.data()), e(end.data());
+  c.Origin = base;
+  c.Length = (e - o).norm();
+  const Eigen::Vector3d d =
+    c.Length > 0 ? Eigen::Vector3d((e - o) / c.Length) : Eigen::Vector3d::UnitZ();
+  c.Direction = { { d[0], d[1], d[2] } };
+  c.Radius = radius;
+  return c;
+}
+
+bool qCwStudioMappingEditor::commitCylinder()
+{
+  const cw::RigPart* p = this->rigPart();
+  if (!this->Active || !p || p->Type != cw::PartType::ShortTube)
+  {
+    return false;
+  }
+  const cw::RigCylinderAxis& was = this->PlacedCylinder;
+  const Eigen::Vector3d o(was.Origin.data());
+  const Eigen::Vector3d e = o + was.Length * Eigen::Vector3d(was.Direction.data()).normalized();
+  const double scale = was.Length + was.Radius + o.cwiseAbs().sum();
+  // A handle within rounding of where it was placed did not move: its value is kept exactly.
+  auto read = [scale](const double* now, const Eigen::Vector3d& placed, bool& moved)
+  {
+    moved = (Eigen::Vector3d(now[0], now[1], now[2]) - placed).norm() > 1e-9 * scale;
+    return moved ? Eigen::Vector3d(now[0], now[1], now[2]) : placed;
+  };
+  auto* rep = static_cast<vtkLineRepresentation*>(this->Segment->GetRepresentation());
+  double p1[3], p2[3], h[3];
+  rep->GetPoint1WorldPosition(p1);
+  rep->GetPoint2WorldPosition(p2);
+  static_cast<vtkPointHandleRepresentation3D*>(this->RadiusHandle->GetRepresentation())
+    ->GetWorldPosition(h);
+  bool moved1 = false, moved2 = false, movedR = false;
+  const Eigen::Vector3d a = read(p1, o, moved1), b = read(p2, e, moved2);
+  const Eigen::Vector3d r = read(h, Eigen::Vector3d(this->PlacedRadiusHandle.data()), movedR);
+  if (!moved1 && !moved2 && !movedR)
+  {
+    return false; // a click on a handle, no move
+  }
+  const QString name = QString::fromStdString(p->Name);
+  if ((b - a).norm() <= 1e-9 * scale)
+  {
+    this->place();
+    emit this->message(tr("The axis of %1 needs two distinct ends").arg(name));
+    return false;
+  }
+  double radius = was.Radius;
+  if (movedR)
+  {
+    // The radius handle's distance from the (new) axis line.
+    const Eigen::Vector3d d = (b - a).normalized();
+    const Eigen::Vector3d off = r - a;
+    radius = (off - off.dot(d) * d).norm();
+    if (radius <= 1e-9 * scale)
+    {
+      this->place();
+      emit this->message(tr("The radius of %1 must be positive").arg(name));
+      return false;
+    }
+  }
+  cw::RigCylinderAxis next =
+    CylinderBetween({ { a[0], a[1], a[2] } }, { { b[0], b[1], b[2] } }, radius);
+  if (!moved1 && !moved2)
+  {
+    next.Origin = was.Origin; // only the radius: the axis as it was, to the bit
+    next.Direction = was.Direction;
+    next.Length = was.Length;
+  }
+  qCwStudioDocument doc = this->Controller->document();
+  for (cw::RigPart& q : doc.Rig->Parts)
+  {
+    if (q.Name == p->Name)
+    {
+      q.Cylinder = next;
+    }
+  }
+  const QString text = moved1 || moved2 ? tr("Edit the cylinder axis of %1").arg(name)
+                                        : tr("Edit the cylinder radius of %1").arg(name);
+  const bool ok = this->Controller->commitDocument(text, doc);
+  if (!ok)
+  {
+    this->place();
+  }
+  emit this->message(
+    ok ? tr("Cylinder of %1 edited").arg(name) : tr("The cylinder edit was refused"));
   return ok;
 }
 

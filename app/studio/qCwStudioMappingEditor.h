@@ -13,8 +13,13 @@
 // auto-rig's defaults), radii from the part's vertices (each the largest distance from the
 // axis of the vertices nearest that axis point; the old radius where none is). One undo step.
 // Undo, redo and loading a rig re-place the widgets on the mapping the rig has then.
-//
-// Not here: short tubes (cylinder axes) and adding or removing axis points.
+// A short tube's axis (its fitted cylinder) is a vtkLineWidget2 from the cylinder's base
+// (Origin) to its other end (Origin + Length * Direction) with a radius handle (vtkHandleWidget)
+// on the cylinder's side half way along; the cylinder's two end rings are drawn. Releasing an
+// end handle (or the segment, which moves both) writes the new axis (origin, direction,
+// length) into the rig; releasing the radius handle writes its distance from the axis as the
+// radius. One undo step each, the pipeline re-cut; a handle that did not move keeps its value
+// exactly.
 #ifndef qCwStudioMappingEditor_h
 #define qCwStudioMappingEditor_h
 
@@ -34,6 +39,8 @@ class vtkBoxWidget2;
 class vtkPolyData;
 class vtkSplineWidget2;
 class vtkCallbackCommand;
+class vtkHandleWidget;
+class vtkLineWidget2;
 class vtkRenderer;
 class vtkRenderWindowInteractor;
 class vtkTransform;
@@ -54,6 +61,9 @@ public:
   int part() const { return this->Part; }
   vtkBoxWidget2* boxWidget();
   vtkSplineWidget2* axisWidget();
+  /// A short tube's axis segment (end handles) and its radius handle.
+  vtkLineWidget2* cylinderWidget();
+  vtkHandleWidget* radiusWidget();
   /// Axis points under the axis widget's handles (handle i sits on point AxisHandles()[i]).
   const std::vector<int>& axisHandles() const { return this->Handles; }
 
@@ -67,6 +77,13 @@ public:
   bool commitBox();
   /// Writes the axis widget's handles into the rig (one undo step); false when unchanged.
   bool commitAxis();
+  /// Writes the cylinder widgets' axis and radius into the rig (one undo step); false when
+  /// unchanged, degenerate (both ends at one point) or refused.
+  bool commitCylinder();
+
+  /// The cylinder from `base` to `end` (direction and length from them) with radius `radius`.
+  static cw::RigCylinderAxis CylinderBetween(
+    const std::array<double, 3>& base, const std::array<double, 3>& end, double radius);
 
   /// The handles' points: up to max of the axis' points, evenly spaced by arc length, ends
   /// included.
@@ -90,6 +107,11 @@ private:
   vtkSmartPointer<vtkCallbackCommand> Released, AxisReleased;
   std::vector<int> Handles;
   cw::RigTubeAxis PlacedAxis;
+  vtkSmartPointer<vtkLineWidget2> Segment;
+  vtkSmartPointer<vtkHandleWidget> RadiusHandle;
+  vtkSmartPointer<vtkCallbackCommand> CylinderReleased;
+  cw::RigCylinderAxis PlacedCylinder;
+  std::array<double, 3> PlacedRadiusHandle{ { 0, 0, 0 } };
   vtkSmartPointer<vtkActor> Axes;
   bool Active = false;
   int Part = -1;

@@ -38,6 +38,10 @@
 #include <vtkBoxWidget2.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkHandleRepresentation.h>
+#include <vtkHandleWidget.h>
+#include <vtkLineRepresentation.h>
+#include <vtkLineWidget2.h>
 #include <vtkOpenGLRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSplineRepresentation.h>
@@ -828,6 +832,169 @@ TEST_F(StudioAuthor, DraggingAnAxisHandleBendsTheTubeMappingUndoAndSaveKeepIt)
   static_cast<vtkSplineRepresentation*>(editor->axisWidget()->GetRepresentation())
     ->GetHandlePosition(h, shown);
   EXPECT_LT((Eigen::Vector3d(shown[0], shown[1], shown[2]) - q).norm(), 1e-5 * (b - a).norm());
+}
+
+// A short tube's cylinder edited by hand: the axis segment's far end dragged 40 px across the
+// screen moves that end by the 40 px (within 5%) and keeps the base exactly; the radius handle
+// dragged outward sets the radius to its distance from the axis; one undo step each, and undo
+// restores the rig JSON byte for byte.
+TEST_F(StudioAuthor, DraggingTheCylinderHandlesMovesTheShortTubeAxisAndRadius)
+{
+  const std::string name = "Model_81_lateral_meniscus";
+  const int part = cw::FindPart(this->C()->sourceModel(), name);
+  ASSERT_GE(part, 0);
+  auto cylinderOf = [this, &name]()
+  {
+    for (const cw::RigPart& p : this->C()->rig()->Parts)
+    {
+      if (p.Name == name)
+      {
+        EXPECT_EQ(p.Type, cw::PartType::ShortTube);
+        return p.Cylinder;
+      }
+    }
+    return cw::RigCylinderAxis{};
+  };
+  bool rigged = false;
+  for (const cw::RigPart& p : this->C()->rig()->Parts)
+  {
+    rigged = rigged || (p.Name == name && p.Type == cw::PartType::ShortTube);
+  }
+  if (!rigged)
+  {
+    GTEST_SKIP() << name << " is not a short tube in this rig (sanitized builds rig two parts)";
+  }
+  const cw::RigCylinderAxis before = cylinderOf();
+  this->Window->resize(1600, 800); // a view wide enough for the radius handle
+  QCoreApplication::processEvents();
+  for (unsigned int i = 0; i < this->C()->partCount(); ++i)
+  {
+    if (int(i) != part)
+    {
+      this->C()->setPartVisible(i, false);
+    }
+  }
+  const Eigen::Vector3d o(before.Origin.data());
+  const Eigen::Vector3d dir = Eigen::Vector3d(before.Direction.data()).normalized();
+  const Eigen::Vector3d e = o + before.Length * dir, centre = 0.5 * (o + e);
+  Eigen::Vector3d across = dir.cross(Eigen::Vector3d::UnitX());
+  if (across.norm() < 0.3)
+  {
+    across = dir.cross(Eigen::Vector3d::UnitY());
+  }
+  across.normalize();
+  cw::CameraParameters cam;
+  const Eigen::Vector3d eye = centre + 2.5 * (2 * before.Radius + before.Length) * across;
+  cam.Position = { { eye[0], eye[1], eye[2] } };
+  cam.FocalPoint = { { centre[0], centre[1], centre[2] } };
+  cam.ViewUp = { { dir[0], dir[1], dir[2] } };
+  this->C()->moveCamera(cam);
+  QCoreApplication::processEvents();
+  const std::string rigBefore = cw::RigToJson(*this->C()->rig());
+
+  this->Window->partTree()->setCurrentItem(this->Window->partItem(unsigned(part)));
+  this->Window->editMappingAction()->setChecked(true);
+  qCwStudioMappingEditor* editor = this->Window->mappingEditor();
+  ASSERT_EQ(editor->part(), part);
+  ASSERT_TRUE(editor->cylinderWidget()->GetEnabled());
+  ASSERT_TRUE(editor->radiusWidget()->GetEnabled());
+  ASSERT_FALSE(editor->axisWidget()->GetEnabled());
+  ASSERT_FALSE(editor->boxWidget()->GetEnabled());
+  Screenshot(this->Window.get(), "47-cylinder-widget");
+
+  vtkRenderer* ren = this->Window->renderer();
+  const int height = this->Window->renderWindow()->GetSize()[1];
+  const qreal dpr = this->Window->view()->devicePixelRatioF();
+  QWidget* view = this->Window->view();
+  auto display = [ren](const Eigen::Vector3d& p)
+  {
+    ren->SetWorldPoint(p[0], p[1], p[2], 1);
+    ren->WorldToDisplay();
+    double d[3];
+    ren->GetDisplayPoint(d);
+    return Eigen::Vector3d(d[0], d[1], d[2]);
+  };
+  auto world = [ren](double x, double y, double z)
+  {
+    ren->SetDisplayPoint(x, y, z);
+    ren->DisplayToWorld();
+    double w[4];
+    ren->GetWorldPoint(w);
+    return Eigen::Vector3d(w[0] / w[3], w[1] / w[3], w[2] / w[3]);
+  };
+  // Drags from the world point `at` by (dx, dy) VTK pixels; returns the world move the drag
+  // means at that depth.
+  auto drag = [&](const Eigen::Vector3d& at, int dx, int dy)
+  {
+    const Eigen::Vector3d d = display(at);
+    const double x0 = std::lround(d[0]), y0 = std::lround(d[1]);
+    const Eigen::Vector3d expected = world(x0 + dx, y0 + dy, d[2]) - world(x0, y0, d[2]);
+    const QPoint from(int(x0 / dpr), int((height - 1 - y0) / dpr));
+    const QPoint to = from + QPoint(int(dx / dpr), -int(dy / dpr));
+    // The mouse comes over the handle first (vtkLineWidget2 selects what the hover found).
+    QMouseEvent hover(QEvent::MouseMove, from, Qt::NoButton, Qt::NoButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(view, &hover);
+    QTest::mousePress(view, Qt::LeftButton, Qt::NoModifier, from);
+    for (int k = 1; k <= 4; ++k)
+    {
+      QMouseEvent move(QEvent::MouseMove, from + (to - from) * k / 4, Qt::NoButton, Qt::LeftButton,
+        Qt::NoModifier);
+      QCoreApplication::sendEvent(view, &move);
+    }
+    QTest::mouseRelease(view, Qt::LeftButton, Qt::NoModifier, to);
+    QCoreApplication::processEvents();
+    return expected;
+  };
+
+  // 1. The far end, 40 px across the screen.
+  const int undo = this->C()->undoStack()->count();
+  const Eigen::Vector3d endMove = drag(e, 40, 0);
+  ASSERT_EQ(this->C()->undoStack()->count(), undo + 1) << this->C()->lastError().toStdString();
+  const cw::RigCylinderAxis moved = cylinderOf();
+  const Eigen::Vector3d e2 =
+    Eigen::Vector3d(moved.Origin.data()) + moved.Length * Eigen::Vector3d(moved.Direction.data());
+  EXPECT_LT((e2 - e - endMove).norm(), 0.05 * endMove.norm())
+    << (e2 - e).transpose() << " vs " << endMove.transpose();
+  EXPECT_EQ(moved.Origin, before.Origin); // the base, exactly
+  EXPECT_EQ(moved.Radius, before.Radius);
+  EXPECT_NEAR(Eigen::Vector3d(moved.Direction.data()).norm(), 1.0, 1e-12);
+  QCoreApplication::processEvents(); // the widgets re-placed on the new axis (queued)
+
+  // 2. The radius handle, 30 px further out across the screen.
+  double h[3];
+  static_cast<vtkHandleRepresentation*>(editor->radiusWidget()->GetRepresentation())
+    ->GetWorldPosition(h);
+  const Eigen::Vector3d handle(h[0], h[1], h[2]);
+  const Eigen::Vector3d d2 = Eigen::Vector3d(moved.Direction.data());
+  const Eigen::Vector3d mid = Eigen::Vector3d(moved.Origin.data()) + 0.5 * moved.Length * d2;
+  EXPECT_NEAR((handle - mid).norm(), moved.Radius, 1e-6 * moved.Radius); // on the side
+  const Eigen::Vector3d out = display(handle) - display(mid);
+  const int dx = int(std::lround(30 * out[0] / out.head<2>().norm()));
+  const int dy = int(std::lround(30 * out[1] / out.head<2>().norm()));
+  const Eigen::Vector3d radiusMove = drag(handle, dx, dy);
+  ASSERT_EQ(this->C()->undoStack()->count(), undo + 2) << this->C()->lastError().toStdString();
+  const cw::RigCylinderAxis wider = cylinderOf();
+  const Eigen::Vector3d off = handle + radiusMove - Eigen::Vector3d(moved.Origin.data());
+  const double expectedRadius = (off - off.dot(d2) * d2).norm();
+  EXPECT_GT(wider.Radius, moved.Radius);
+  EXPECT_LT(std::abs(wider.Radius - expectedRadius), 0.05 * (expectedRadius - moved.Radius))
+    << wider.Radius << " vs " << expectedRadius;
+  EXPECT_EQ(wider.Origin, moved.Origin); // a radius edit leaves the axis to the bit
+  EXPECT_EQ(wider.Direction, moved.Direction);
+  EXPECT_EQ(wider.Length, moved.Length);
+  QCoreApplication::processEvents();
+  Screenshot(this->Window.get(), "48-cylinder-edited");
+
+  // Undo both: the rig as it was, byte for byte; redo: the widget follows the axis.
+  this->C()->undoStack()->undo();
+  this->C()->undoStack()->undo();
+  EXPECT_EQ(cw::RigToJson(*this->C()->rig()), rigBefore);
+  this->C()->undoStack()->redo();
+  QCoreApplication::processEvents();
+  double p2[3];
+  static_cast<vtkLineRepresentation*>(editor->cylinderWidget()->GetRepresentation())
+    ->GetPoint2WorldPosition(p2);
+  EXPECT_LT((Eigen::Vector3d(p2[0], p2[1], p2[2]) - e2).norm(), 1e-9 * (1 + e2.norm()));
 }
 
 // Exact cut on idle: the release commits at once with the interactive cut (the drag's
