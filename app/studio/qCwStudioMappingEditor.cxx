@@ -24,6 +24,7 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
+#include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 #include <vtkSplineRepresentation.h>
 #include <vtkSplineWidget2.h>
@@ -39,6 +40,7 @@ qCwStudioMappingEditor::qCwStudioMappingEditor(qCwStudioController* controller,
   : QObject(parent)
   , Controller(controller)
   , Renderer(renderer)
+  , Interactor(interactor)
 {
   this->Widget = vtkSmartPointer<vtkBoxWidget2>::New();
   this->Widget->SetInteractor(interactor);
@@ -72,6 +74,24 @@ qCwStudioMappingEditor::qCwStudioMappingEditor(qCwStudioController* controller,
   this->AxisReleased->SetCallback([](vtkObject*, unsigned long, void* self, void*)
     { static_cast<qCwStudioMappingEditor*>(self)->commitAxis(); });
   this->Spline->AddObserver(vtkCommand::EndInteractionEvent, this->AxisReleased);
+  // Ctrl-click on the axis line or a handle: before the spline widget (priority 3).
+  this->CtrlPress = vtkSmartPointer<vtkCallbackCommand>::New();
+  this->CtrlPress->SetClientData(this);
+  this->CtrlPress->SetCallback(
+    [](vtkObject* caller, unsigned long, void* self, void*)
+    {
+      auto* rwi = static_cast<vtkRenderWindowInteractor*>(caller);
+      auto* editor = static_cast<qCwStudioMappingEditor*>(self);
+      if (rwi->GetControlKey() && !rwi->GetShiftKey() && editor->Spline->GetEnabled())
+      {
+        const int* xy = rwi->GetEventPosition();
+        if (editor->ctrlClick(xy[0], xy[1]))
+        {
+          editor->CtrlPress->SetAbortFlag(1);
+        }
+      }
+    });
+  interactor->AddObserver(vtkCommand::LeftButtonPressEvent, this->CtrlPress, 3.5);
   // A short tube: the cylinder's axis segment and a radius handle.
   this->CylinderReleased = vtkSmartPointer<vtkCallbackCommand>::New();
   this->CylinderReleased->SetClientData(this);
@@ -110,6 +130,7 @@ qCwStudioMappingEditor::qCwStudioMappingEditor(qCwStudioController* controller,
 
 qCwStudioMappingEditor::~qCwStudioMappingEditor()
 {
+  this->Interactor->RemoveObserver(this->CtrlPress);
   this->Widget->EnabledOff();
   this->Spline->EnabledOff();
   this->Segment->EnabledOff();
@@ -459,6 +480,16 @@ void qCwStudioMappingEditor::place()
     this->PlacedAxis = p->Tube;
     const cw::RigTubeAxis& axis = this->PlacedAxis;
     this->Handles = HandlePoints(axis);
+    for (size_t i = 0; i < axis.Points.size(); ++i)
+    {
+      if (this->pinned(axis.Points[i]))
+      {
+        this->Handles.push_back(int(i));
+      }
+    }
+    std::sort(this->Handles.begin(), this->Handles.end());
+    this->Handles.erase(
+      std::unique(this->Handles.begin(), this->Handles.end()), this->Handles.end());
     vtkNew<vtkPoints> handles;
     double bounds[6] = { 1e300, -1e300, 1e300, -1e300, 1e300, -1e300 };
     for (int i : this->Handles)
@@ -609,11 +640,20 @@ bool qCwStudioMappingEditor::commitAxis()
     mesh = cw::GetPartMesh(source, unsigned(this->Part));
   }
   qCwStudioDocument doc = this->Controller->document();
+  const cw::RigTubeAxis next = MovedAxis(this->PlacedAxis, this->Handles, moved, mesh);
+  for (size_t h = 0; h < this->Handles.size(); ++h)
+  {
+    // A pinned handle stays one where it was moved to.
+    if (this->pinned(this->PlacedAxis.Points[size_t(this->Handles[h])]))
+    {
+      this->Pinned[p->Name].push_back(next.Points[size_t(this->Handles[h])]);
+    }
+  }
   for (cw::RigPart& q : doc.Rig->Parts)
   {
     if (q.Name == p->Name)
     {
-      q.Tube = MovedAxis(this->PlacedAxis, this->Handles, moved, mesh);
+      q.Tube = next;
     }
   }
   const QString name = QString::fromStdString(p->Name);
@@ -625,6 +665,207 @@ bool qCwStudioMappingEditor::commitAxis()
   emit this->message(
     ok ? tr("Tube axis of %1 edited").arg(name) : tr("The tube axis edit was refused"));
   return ok;
+}
+
+namespace
+{
+
+/// Tangents, normals and binormals of the axis from its points (the auto-rig's defaults).
+void RebuildFrames(cw::RigTubeAxis& axis)
+{
+  cw::SkeletalCurve curve;
+  for (const cw::Vec3& p : axis.Points)
+  {
+    curve.Points.emplace_back(p[0], p[1], p[2]);
+  }
+  const cw::SkeletalCurveParameters defaults;
+  cw::ComputeCurveFrames(curve, defaults.Frames, defaults.CurvatureThreshold);
+  const size_t n = axis.Points.size();
+  axis.Tangents.resize(n);
+  axis.Normals.resize(n);
+  axis.Binormals.resize(n);
+  for (size_t i = 0; i < n; ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      axis.Tangents[i][k] = curve.Tangents[i][k];
+      axis.Normals[i][k] = curve.Normals[i][k];
+      axis.Binormals[i][k] = curve.Binormals[i][k];
+    }
+  }
+}
+
+} // namespace
+
+cw::RigTubeAxis qCwStudioMappingEditor::InsertedAxisPoint(
+  const cw::RigTubeAxis& axis, int segment, double t)
+{
+  cw::RigTubeAxis out = axis;
+  if (segment < 0 || size_t(segment) + 1 >= axis.Points.size() || !(t > 0.0 && t < 1.0))
+  {
+    return out;
+  }
+  const cw::Vec3 &a = axis.Points[size_t(segment)], &b = axis.Points[size_t(segment) + 1];
+  const cw::Vec3 p{ { a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]),
+    a[2] + t * (b[2] - a[2]) } };
+  out.Points.insert(out.Points.begin() + segment + 1, p);
+  if (axis.Radii.size() == axis.Points.size())
+  {
+    const double r = (1 - t) * axis.Radii[size_t(segment)] + t * axis.Radii[size_t(segment) + 1];
+    out.Radii.insert(out.Radii.begin() + segment + 1, r);
+  }
+  RebuildFrames(out);
+  return out;
+}
+
+cw::RigTubeAxis qCwStudioMappingEditor::RemovedAxisPoint(const cw::RigTubeAxis& axis, int point)
+{
+  cw::RigTubeAxis out = axis;
+  if (point < 0 || size_t(point) >= axis.Points.size() || axis.Points.size() <= 2)
+  {
+    return out;
+  }
+  out.Points.erase(out.Points.begin() + point);
+  if (axis.Radii.size() == axis.Points.size())
+  {
+    out.Radii.erase(out.Radii.begin() + point);
+  }
+  RebuildFrames(out);
+  return out;
+}
+
+bool qCwStudioMappingEditor::pinned(const cw::Vec3& point) const
+{
+  const cw::RigPart* p = this->rigPart();
+  if (!p)
+  {
+    return false;
+  }
+  const auto it = this->Pinned.find(p->Name);
+  return it != this->Pinned.end() &&
+    std::find(it->second.begin(), it->second.end(), point) != it->second.end();
+}
+
+bool qCwStudioMappingEditor::commitTube(const cw::RigTubeAxis& axis, const QString& text)
+{
+  const cw::RigPart* p = this->rigPart();
+  qCwStudioDocument doc = this->Controller->document();
+  for (cw::RigPart& q : doc.Rig->Parts)
+  {
+    if (q.Name == p->Name)
+    {
+      q.Tube = axis;
+    }
+  }
+  const bool ok = this->Controller->commitDocument(text, doc);
+  if (!ok)
+  {
+    this->place();
+  }
+  emit this->message(ok ? text : tr("The tube axis edit was refused"));
+  return ok;
+}
+
+bool qCwStudioMappingEditor::insertAxisPoint(int segment, double t)
+{
+  const cw::RigPart* p = this->rigPart();
+  if (!this->Active || !p || p->Type != cw::PartType::LongTube || segment < 0 ||
+    size_t(segment) + 1 >= p->Tube.Points.size() || !(t > 0.0 && t < 1.0))
+  {
+    return false;
+  }
+  const cw::RigTubeAxis next = InsertedAxisPoint(p->Tube, segment, t);
+  this->Pinned[p->Name].push_back(next.Points[size_t(segment) + 1]);
+  return this->commitTube(next,
+    tr("Add a point to the tube axis of %1 (%2 points)")
+      .arg(QString::fromStdString(p->Name))
+      .arg(next.Points.size()));
+}
+
+bool qCwStudioMappingEditor::removeAxisPoint(int point)
+{
+  const cw::RigPart* p = this->rigPart();
+  if (!this->Active || !p || p->Type != cw::PartType::LongTube || point < 0 ||
+    size_t(point) >= p->Tube.Points.size())
+  {
+    return false;
+  }
+  if (p->Tube.Points.size() <= 2)
+  {
+    emit this->message(tr("A tube axis keeps two points"));
+    return false;
+  }
+  const cw::RigTubeAxis next = RemovedAxisPoint(p->Tube, point);
+  return this->commitTube(next,
+    tr("Remove a point of the tube axis of %1 (%2 points)")
+      .arg(QString::fromStdString(p->Name))
+      .arg(next.Points.size()));
+}
+
+bool qCwStudioMappingEditor::ctrlClick(int x, int y)
+{
+  const cw::RigPart* p = this->rigPart();
+  if (!this->Active || !p || p->Type != cw::PartType::LongTube || this->Handles.empty())
+  {
+    return false;
+  }
+  const cw::RigTubeAxis& axis = this->PlacedAxis;
+  auto display = [this](const cw::Vec3& w)
+  {
+    this->Renderer->SetWorldPoint(w[0], w[1], w[2], 1.0);
+    this->Renderer->WorldToDisplay();
+    double d[3];
+    this->Renderer->GetDisplayPoint(d);
+    return Eigen::Vector2d(d[0], d[1]);
+  };
+  const Eigen::Vector2d c(x, y);
+  const double tolerance = 8.0; // pixels
+  // On a handle: remove its point.
+  int nearest = -1;
+  double best = tolerance;
+  for (int i : this->Handles)
+  {
+    const double d = (display(axis.Points[size_t(i)]) - c).norm();
+    if (d <= best)
+    {
+      best = d;
+      nearest = i;
+    }
+  }
+  if (nearest >= 0)
+  {
+    this->removeAxisPoint(nearest);
+    return true;
+  }
+  // On the axis line: insert a point where it was clicked (the fraction along the segment on
+  // the screen).
+  int segment = -1;
+  double fraction = 0.0;
+  best = tolerance;
+  for (size_t i = 0; i + 1 < axis.Points.size(); ++i)
+  {
+    const Eigen::Vector2d a = display(axis.Points[i]), b = display(axis.Points[i + 1]);
+    const double len2 = (b - a).squaredNorm();
+    const double t = len2 > 0 ? std::clamp((c - a).dot(b - a) / len2, 0.0, 1.0) : 0.0;
+    const double d = (a + t * (b - a) - c).norm();
+    if (d <= best)
+    {
+      best = d;
+      segment = int(i);
+      fraction = t;
+    }
+  }
+  if (segment < 0)
+  {
+    return false;
+  }
+  if (fraction < 0.02 || fraction > 0.98)
+  {
+    emit this->message(tr("An axis point is there already"));
+    return true;
+  }
+  this->insertAxisPoint(segment, fraction);
+  return true;
 }
 
 cw::RigCylinderAxis qCwStudioMappingEditor::CylinderBetween(

@@ -13,6 +13,10 @@
 // auto-rig's defaults), radii from the part's vertices (each the largest distance from the
 // axis of the vertices nearest that axis point; the old radius where none is). One undo step.
 // Undo, redo and loading a rig re-place the widgets on the mapping the rig has then.
+// Axis points are added and removed in the long-tube editor: Ctrl-click on the axis line
+// inserts a point there (on the segment, its radius interpolated) that becomes a handle;
+// Ctrl-click on a handle removes its axis point (an axis keeps two). Frames rebuilt by
+// cw::ComputeCurveFrames, one undo step each.
 // A short tube's axis (its fitted cylinder) is a vtkLineWidget2 from the cylinder's base
 // (Origin) to its other end (Origin + Length * Direction) with a radius handle (vtkHandleWidget)
 // on the cylinder's side half way along; the cylinder's two end rings are drawn. Releasing an
@@ -29,6 +33,8 @@
 #include <QString>
 
 #include <array>
+#include <map>
+#include <string>
 #include <vector>
 
 #include <vtkSmartPointer.h>
@@ -61,7 +67,11 @@ public:
   int part() const { return this->Part; }
   vtkBoxWidget2* boxWidget();
   vtkSplineWidget2* axisWidget();
-  /// A short tube's axis segment (end handles) and its radius handle.
+  /// Axis points are added and removed in the long-tube editor: Ctrl-click on the axis line
+  // inserts a point there (on the segment, its radius interpolated) that becomes a handle;
+  // Ctrl-click on a handle removes its axis point (an axis keeps two). Frames rebuilt by
+  // cw::ComputeCurveFrames, one undo step each.
+  // A short tube's axis segment (end handles) and its radius handle.
   vtkLineWidget2* cylinderWidget();
   vtkHandleWidget* radiusWidget();
   /// Axis points under the axis widget's handles (handle i sits on point AxisHandles()[i]).
@@ -85,6 +95,21 @@ public:
   static cw::RigCylinderAxis CylinderBetween(
     const std::array<double, 3>& base, const std::array<double, 3>& end, double radius);
 
+  /// Inserts an axis point on segment `segment` (between points segment and segment + 1) at
+  /// fraction t in (0, 1), a handle from then on; one undo step. False when not a long tube,
+  /// out of range, or refused.
+  bool insertAxisPoint(int segment, double t);
+  /// Removes axis point `point` (the axis keeps at least two); one undo step.
+  bool removeAxisPoint(int point);
+  /// A Ctrl-click at VTK display pixel (x, y): on a handle removes its point, on the axis line
+  /// inserts one; true when it did either (the press is then the editor's).
+  bool ctrlClick(int x, int y);
+
+  /// The axis with a point inserted on a segment / removed, frames rebuilt (radii interpolated
+  /// / dropped; the other points and radii unchanged).
+  static cw::RigTubeAxis InsertedAxisPoint(const cw::RigTubeAxis& axis, int segment, double t);
+  static cw::RigTubeAxis RemovedAxisPoint(const cw::RigTubeAxis& axis, int point);
+
   /// The handles' points: up to max of the axis' points, evenly spaced by arc length, ends
   /// included.
   static std::vector<int> HandlePoints(const cw::RigTubeAxis& axis, int max = 7);
@@ -99,12 +124,18 @@ signals:
 private:
   void place();
   const cw::RigPart* rigPart() const;
+  bool commitTube(const cw::RigTubeAxis& axis, const QString& text);
+  bool pinned(const cw::Vec3& point) const;
 
   qCwStudioController* Controller;
   vtkRenderer* Renderer;
   vtkSmartPointer<vtkBoxWidget2> Widget;
   vtkSmartPointer<vtkSplineWidget2> Spline;
-  vtkSmartPointer<vtkCallbackCommand> Released, AxisReleased;
+  vtkSmartPointer<vtkCallbackCommand> Released, AxisReleased, CtrlPress;
+  vtkRenderWindowInteractor* Interactor = nullptr;
+  /// Per part: positions of axis points the user inserted (and where their handles were
+  /// moved), which stay handles while an axis point is there (through undo and redo too).
+  std::map<std::string, std::vector<cw::Vec3>> Pinned;
   std::vector<int> Handles;
   cw::RigTubeAxis PlacedAxis;
   vtkSmartPointer<vtkLineWidget2> Segment;

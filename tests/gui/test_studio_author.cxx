@@ -997,6 +997,156 @@ TEST_F(StudioAuthor, DraggingTheCylinderHandlesMovesTheShortTubeAxisAndRadius)
   EXPECT_LT((Eigen::Vector3d(p2[0], p2[1], p2[2]) - e2).norm(), 1e-9 * (1 + e2.norm()));
 }
 
+// Adding and removing tube axis points: Ctrl-click on the axis line between two handles inserts
+// a point on that segment (a handle from then on, the other points kept exactly); Ctrl-click
+// on a handle removes its point; frames rebuilt; one undo step each, undo back byte for byte.
+TEST_F(StudioAuthor, CtrlClickAddsAndRemovesTubeAxisPoints)
+{
+  const std::string name = "Model_71_popliteal_artery";
+  const int part = cw::FindPart(this->C()->sourceModel(), name);
+  ASSERT_GE(part, 0);
+  auto axisOf = [this, &name]()
+  {
+    for (const cw::RigPart& p : this->C()->rig()->Parts)
+    {
+      if (p.Name == name)
+      {
+        return p.Tube;
+      }
+    }
+    ADD_FAILURE() << "no " << name;
+    return cw::RigTubeAxis{};
+  };
+  const cw::RigTubeAxis before = axisOf();
+  const size_t n = before.Points.size();
+  ASSERT_GE(n, 4u);
+  for (unsigned int i = 0; i < this->C()->partCount(); ++i)
+  {
+    if (int(i) != part)
+    {
+      this->C()->setPartVisible(i, false);
+    }
+  }
+  const Eigen::Vector3d a(before.Points.front().data()), b(before.Points.back().data());
+  const Eigen::Vector3d chord = (b - a).normalized(), centre = 0.5 * (a + b);
+  Eigen::Vector3d across = chord.cross(Eigen::Vector3d::UnitX());
+  if (across.norm() < 0.3)
+  {
+    across = chord.cross(Eigen::Vector3d::UnitY());
+  }
+  across.normalize();
+  cw::CameraParameters cam;
+  const Eigen::Vector3d eye = centre + 2.5 * (b - a).norm() * across;
+  cam.Position = { { eye[0], eye[1], eye[2] } };
+  cam.FocalPoint = { { centre[0], centre[1], centre[2] } };
+  cam.ViewUp = { { chord[0], chord[1], chord[2] } };
+  this->C()->moveCamera(cam);
+  QCoreApplication::processEvents();
+  const std::string rigBefore = cw::RigToJson(*this->C()->rig());
+  this->Window->partTree()->setCurrentItem(this->Window->partItem(unsigned(part)));
+  this->Window->editMappingAction()->setChecked(true);
+  qCwStudioMappingEditor* editor = this->Window->mappingEditor();
+  ASSERT_TRUE(editor->axisWidget()->GetEnabled());
+  const std::vector<int> handles = editor->axisHandles();
+  ASSERT_GE(handles.size(), 2u);
+  auto* spline = static_cast<vtkSplineRepresentation*>(editor->axisWidget()->GetRepresentation());
+  EXPECT_EQ(spline->GetNumberOfHandles(), int(handles.size()));
+
+  vtkRenderer* ren = this->Window->renderer();
+  auto display = [ren](const cw::Vec3& p)
+  {
+    ren->SetWorldPoint(p[0], p[1], p[2], 1);
+    ren->WorldToDisplay();
+    double d[3];
+    ren->GetDisplayPoint(d);
+    return Eigen::Vector2d(d[0], d[1]);
+  };
+  // A segment with no handle at either end, the longest on the screen: its middle.
+  int segment = -1;
+  double longest = 0;
+  for (size_t i = 0; i + 1 < n; ++i)
+  {
+    const bool handled = std::count(handles.begin(), handles.end(), int(i)) ||
+      std::count(handles.begin(), handles.end(), int(i + 1));
+    const double len = (display(before.Points[i + 1]) - display(before.Points[i])).norm();
+    if (!handled && len > longest)
+    {
+      longest = len;
+      segment = int(i);
+    }
+  }
+  ASSERT_GE(segment, 0);
+  ASSERT_GT(longest, 10.0) << "the segment is too short on the screen to click";
+  const Eigen::Vector2d mid =
+    0.5 * (display(before.Points[size_t(segment)]) + display(before.Points[size_t(segment) + 1]));
+  const int undo = this->C()->undoStack()->count();
+  this->Click(int(std::lround(mid[0])), int(std::lround(mid[1])), Qt::ControlModifier);
+  ASSERT_EQ(this->C()->undoStack()->count(), undo + 1) << this->C()->lastError().toStdString();
+  const cw::RigTubeAxis inserted = axisOf();
+  ASSERT_EQ(inserted.Points.size(), n + 1);
+  ASSERT_EQ(inserted.Radii.size(), n + 1);
+  for (size_t i = 0; i < n; ++i)
+  {
+    EXPECT_EQ(inserted.Points[i < size_t(segment) + 1 ? i : i + 1], before.Points[i]) << i;
+  }
+  // The new point is on the old segment, near its middle, its radius between its neighbours'.
+  const Eigen::Vector3d s0(before.Points[size_t(segment)].data()),
+    s1(before.Points[size_t(segment) + 1].data()), q(inserted.Points[size_t(segment) + 1].data());
+  const double t = (q - s0).dot(s1 - s0) / (s1 - s0).squaredNorm();
+  EXPECT_LT((s0 + t * (s1 - s0) - q).norm(), 1e-9 * (1 + q.norm()));
+  EXPECT_GT(t, 0.3);
+  EXPECT_LT(t, 0.7);
+  const double r0 = before.Radii[size_t(segment)], r1 = before.Radii[size_t(segment) + 1];
+  EXPECT_NEAR(inserted.Radii[size_t(segment) + 1], (1 - t) * r0 + t * r1, 1e-9 * (r0 + r1));
+  for (size_t i = 0; i < inserted.Points.size(); ++i)
+  {
+    const Eigen::Vector3d tt(inserted.Tangents[i].data()), nn(inserted.Normals[i].data());
+    EXPECT_NEAR(tt.norm(), 1.0, 1e-9);
+    EXPECT_NEAR(nn.dot(tt), 0.0, 1e-9);
+  }
+  // It is a handle now (the widgets are re-placed on the queued rigChanged).
+  QCoreApplication::processEvents();
+  const std::vector<int> now = editor->axisHandles();
+  EXPECT_EQ(std::count(now.begin(), now.end(), segment + 1), 1);
+  EXPECT_EQ(spline->GetNumberOfHandles(), int(handles.size()) + 1);
+  Screenshot(this->Window.get(), "49-axis-point-added");
+
+  // Ctrl-click on the new handle: it goes; the axis has the points it had.
+  const Eigen::Vector2d at = display(inserted.Points[size_t(segment) + 1]);
+  this->Click(int(std::lround(at[0])), int(std::lround(at[1])), Qt::ControlModifier);
+  ASSERT_EQ(this->C()->undoStack()->count(), undo + 2) << this->C()->lastError().toStdString();
+  const cw::RigTubeAxis removed = axisOf();
+  ASSERT_EQ(removed.Points.size(), n);
+  EXPECT_EQ(removed.Points, before.Points);
+  EXPECT_EQ(removed.Radii, before.Radii);
+  QCoreApplication::processEvents();
+
+  // Ctrl-click on an interior handle of the rig's axis: that point goes.
+  const int interior = handles[handles.size() / 2];
+  ASSERT_GT(interior, 0);
+  ASSERT_LT(interior, int(n) - 1);
+  const Eigen::Vector2d hp = display(before.Points[size_t(interior)]);
+  this->Click(int(std::lround(hp[0])), int(std::lround(hp[1])), Qt::ControlModifier);
+  ASSERT_EQ(this->C()->undoStack()->count(), undo + 3) << this->C()->lastError().toStdString();
+  const cw::RigTubeAxis fewer = axisOf();
+  ASSERT_EQ(fewer.Points.size(), n - 1);
+  EXPECT_EQ(
+    std::count(fewer.Points.begin(), fewer.Points.end(), before.Points[size_t(interior)]), 0);
+  QCoreApplication::processEvents();
+  Screenshot(this->Window.get(), "50-axis-point-removed");
+
+  // One undo step each: back to the rig as it was, byte for byte.
+  this->C()->undoStack()->undo();
+  this->C()->undoStack()->undo();
+  this->C()->undoStack()->undo();
+  EXPECT_EQ(cw::RigToJson(*this->C()->rig()), rigBefore);
+  // Redo the insertion: the inserted point is a handle again.
+  this->C()->undoStack()->redo();
+  QCoreApplication::processEvents();
+  const std::vector<int> again = editor->axisHandles();
+  EXPECT_EQ(std::count(again.begin(), again.end(), segment + 1), 1);
+}
+
 // Exact cut on idle: the release commits at once with the interactive cut (the drag's
 // picture), the exact cut runs on a worker and lands in the cut cache, then the view shows it;
 // a second drag released before it lands drops it and asks for its own.
