@@ -237,7 +237,7 @@ bool qCwStudioClickCuts::apply()
   }
   else
   {
-    ok = this->Controller->commitDocument(this->Text, doc);
+    ok = this->Editor->commitCuts(this->Text, doc); // exact cuts on the worker
     if (!ok)
     {
       this->Controller->endPreview();

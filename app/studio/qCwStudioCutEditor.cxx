@@ -739,19 +739,24 @@ bool qCwStudioCutEditor::end()
     }
     return false;
   }
+  return this->commitCuts(
+    (mode ? tr("Slide cut of %1") : tr("Resize cut of %1")).arg(this->Controller->partName(part)),
+    doc);
+}
+
+bool qCwStudioCutEditor::commitCuts(const QString& text, const qCwStudioDocument& doc)
+{
   qCwStudioCutCache& cache = this->Controller->cutCache();
   if (this->ExactOnIdle)
   {
-    // This release supersedes the exact cuts in flight: what it still needs is listed again.
+    // This commit supersedes the exact cuts in flight: what it still needs is listed again.
     this->dropExact();
     cache.Fallback = [this](const std::string& name, vtkPolyData* mesh,
                        const cw::ParameterValues& values, const cw::RigPart& mapping)
     { return this->interactiveCut(name, mesh, values, mapping); };
   }
   this->RefreshAfterDrag = false;
-  const bool ok = this->Controller->commitDocument(
-    (mode ? tr("Slide cut of %1") : tr("Resize cut of %1")).arg(this->Controller->partName(part)),
-    doc);
+  const bool ok = this->Controller->commitDocument(text, doc);
   cache.Fallback = nullptr;
   std::vector<qCwStudioCutCache::Miss> misses = std::move(cache.Misses);
   cache.Misses.clear();
@@ -992,8 +997,7 @@ bool qCwStudioCutEditor::toggleLayersAbove(unsigned int part)
   {
     return false;
   }
-  return this->Controller->commitDocument(
-    (clear ? tr("Close the layers above %1") : tr("Open the layers above %1"))
-      .arg(this->Controller->partName(part)),
+  return this->commitCuts((clear ? tr("Close the layers above %1") : tr("Open the layers above %1"))
+                            .arg(this->Controller->partName(part)),
     doc);
 }

@@ -42,6 +42,7 @@
 #include <vtkSmartPointer.h>
 
 class qCwStudioController;
+struct qCwStudioDocument;
 class vtkCellLocator;
 class vtkCwCutFilter;
 
@@ -159,6 +160,11 @@ public:
   /// runs the exact cuts in the commit, synchronously.
   bool ExactOnIdle = true;
   bool exactPending() const { return this->Job != nullptr; }
+  /// Commits doc (its cut steps changed) as one undoable edit the way a release does: with
+  /// ExactOnIdle the cuts it misses are cut on the interactive path now and exactly on the
+  /// worker (they land in the cut cache, the pipeline runs again); off, synchronously. The
+  /// drag's release, the Cut tool's clicks, layer mode and Expose commit through it.
+  bool commitCuts(const QString& text, const qCwStudioDocument& doc);
   /// Waits for the exact cuts in flight and shows them.
   void finishExact();
   /// Exact cuts of releases dropped by a newer press (for tests and the status).

@@ -305,7 +305,8 @@ void qCwStudioExposer::apply()
     doc.Pipeline.View.Targets.push_back(t.toStdString());
   }
   doc.Pipeline.View.Style = "illustrative";
-  const bool ok = c->commitDocument(tr("Expose %1").arg(this->Result->Targets.join(", ")), doc);
+  const bool ok = this->Editor->commitCuts(
+    tr("Expose %1").arg(this->Result->Targets.join(", ")), doc); // exact cuts on the worker
   if (!ok)
   {
     c->endPreview();

@@ -49,6 +49,7 @@
 #include <vtkTransform.h>
 #include <vtkTriangle.h>
 
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -1267,6 +1268,149 @@ TEST_F(StudioAuthor, AfterADragTheExactCutRunsOnAWorkerAndANewDragDropsIt)
   EXPECT_FALSE(editor->exactPending());
   std::cout << "drag of 3 moves + release on the tibia: " << idle << " ms with the exact cut on "
             << "idle, " << sync << " ms with it in the release\n";
+}
+
+// Clicks and layer mode commit like a drag's release (exact cut on idle): the click's undo step
+// is there at once with the interactive cuts shown and their exact cuts pending on the worker;
+// when they land the view holds exactly the exact cut of every cut step; an export right after
+// a click waits for them.
+TEST_F(StudioAuthor, ClicksAndLayerModeCommitAtOnceAndTheExactCutsLandFromTheWorker)
+{
+  if (Sanitized)
+  {
+    GTEST_SKIP() << "the occlusion graph and rays unoptimized take minutes under ASan";
+  }
+  const auto problem = this->Constraints();
+  ASSERT_TRUE(problem);
+  auto pixels = this->DrawnPixels();
+  int part = -1;
+  for (const auto& [p, px] : pixels)
+  {
+    if (!problem->Graph.Parents(p).empty() && problem->Mappings[size_t(p)].IsCuttable() &&
+      (part < 0 || px.size() > pixels[part].size()))
+    {
+      part = p;
+    }
+  }
+  ASSERT_GE(part, 0);
+  qCwStudioCutEditor* editor = this->Window->cutEditor();
+  ASSERT_TRUE(editor->ExactOnIdle);
+  // Every cut step's exact cut, computed here, against what the view holds.
+  auto expectExact = [this, editor](const char* when) -> int
+  {
+    int steps = 0;
+    for (unsigned int i = 0; i < this->C()->partCount(); ++i)
+    {
+      const int k = editor->stepOf(i);
+      if (k < 0)
+      {
+        continue;
+      }
+      ++steps;
+      const cw::PipelineStep& s = this->C()->pipeline().Steps[size_t(k)];
+      const cw::ParameterValues values(s.Parameters.begin(), s.Parameters.end());
+      const cw::RigPart* m = nullptr;
+      for (const cw::RigPart& p : this->C()->rig()->Parts)
+      {
+        m = p.Name == s.Parts.front() ? &p : m;
+      }
+      const auto want =
+        cw::FindFilter("cut")->Run(cw::GetPartMesh(this->C()->sourceModel(), i), values, m);
+      vtkPolyData* shown = cw::GetPartMesh(this->C()->processedModel(), i);
+      EXPECT_EQ(shown->GetNumberOfCells(), want->GetNumberOfCells()) << when << " " << s.Parts[0];
+      EXPECT_EQ(shown->GetNumberOfPoints(), want->GetNumberOfPoints()) << when;
+      if (shown->GetNumberOfPoints() != want->GetNumberOfPoints())
+      {
+        continue;
+      }
+      if (want->GetNumberOfPoints() > 0)
+      {
+        vtkDataArray* a = shown->GetPoints()->GetData();
+        vtkDataArray* b = want->GetPoints()->GetData();
+        EXPECT_EQ(a->GetDataType(), b->GetDataType());
+        EXPECT_EQ(std::memcmp(a->GetVoidPointer(0), b->GetVoidPointer(0),
+                    size_t(a->GetNumberOfValues()) * size_t(a->GetDataTypeSize())),
+          0)
+          << when << " " << s.Parts[0];
+      }
+    }
+    return steps;
+  };
+
+  QSignalSpy landed(editor, &qCwStudioCutEditor::exactLanded);
+  const int undo = this->C()->undoStack()->count();
+  const auto [x, y] = pixels[part][pixels[part].size() / 2];
+  this->Click(x, y);
+  ASSERT_EQ(this->C()->undoStack()->count(), undo + 1); // the step, at once
+  EXPECT_TRUE(editor->cutOf(unsigned(part)).Open);
+  EXPECT_TRUE(editor->exactPending()); // its exact cut (and the propagated ones) on the worker
+  Screenshot(this->Window.get(), "51-click-committed-exact-pending");
+  while (editor->exactPending())
+  {
+    ASSERT_TRUE(landed.wait(60000));
+  }
+  ASSERT_FALSE(landed.isEmpty());
+  EXPECT_TRUE(landed.takeLast().at(0).toBool());
+  EXPECT_GE(expectExact("after the click"), 1);
+  Screenshot(this->Window.get(), "52-click-exact-landed");
+
+  // Layer mode: the layers above another part open, committed at once, exact cuts pending;
+  // an export right away waits for them.
+  this->Window->findChild<QAction*>("actionLayerMode")->setChecked(true);
+  pixels = this->DrawnPixels();
+  int below = -1;
+  for (const auto& [p, px] : pixels)
+  {
+    if (!problem->Graph.Parents(p).empty() && p != part &&
+      (below < 0 || px.size() > pixels[below].size()))
+    {
+      below = p;
+    }
+  }
+  ASSERT_GE(below, 0);
+  const auto [bx, by] = pixels[below][pixels[below].size() / 2];
+  this->Click(bx, by);
+  if (this->C()->undoStack()->count() == undo + 2 && editor->exactPending())
+  {
+    const std::string dir = OutputDir + "/exact-on-idle-export";
+    std::filesystem::remove_all(dir);
+    ASSERT_TRUE(this->C()->exportCutGeometry(QString::fromStdString(dir)))
+      << this->C()->lastError().toStdString();
+    EXPECT_FALSE(editor->exactPending()); // the export waited for them
+    EXPECT_GE(expectExact("after layer mode and an export"), 1);
+  }
+  else
+  {
+    ADD_FAILURE() << "layer mode changed nothing above " << this->C()->partName(below).toStdString()
+                  << " (undo steps " << this->C()->undoStack()->count() - undo << ")";
+  }
+
+  // How long the click holds the GUI thread (the figure in the README): the same click from the
+  // same state with an empty cut cache, exact cuts on idle, then in the commit.
+  this->Window->findChild<QAction*>("actionLayerMode")->setChecked(false);
+  while (this->C()->undoStack()->index() > undo)
+  {
+    this->C()->undoStack()->undo();
+  }
+  editor->finishExact();
+  QElapsedTimer timer;
+  this->C()->cutCache() = qCwStudioCutCache();
+  timer.start();
+  this->Click(x, y);
+  const qint64 idle = timer.elapsed();
+  EXPECT_TRUE(editor->exactPending());
+  editor->finishExact();
+  this->C()->undoStack()->undo();
+  this->C()->cutCache() = qCwStudioCutCache();
+  editor->ExactOnIdle = false;
+  timer.start();
+  this->Click(x, y);
+  const qint64 sync = timer.elapsed();
+  EXPECT_FALSE(editor->exactPending());
+  EXPECT_EQ(this->C()->undoStack()->count(), undo + 1);
+  editor->ExactOnIdle = true;
+  std::cout << "click opening " << this->C()->partName(unsigned(part)).toStdString() << ": " << idle
+            << " ms with the exact cuts on idle, " << sync << " ms with them in the commit\n";
 }
 
 // The box widget's transform and the rig frame: a frame survives the round trip (origin moved

@@ -441,6 +441,14 @@ TEST_F(StudioCuts, ExposeRevealsTheTargetAndUndoReturnsToTheUncutModel)
   EXPECT_EQ(this->C()->undoStack()->count(), undoBefore + 1) << "one undo step";
   EXPECT_FALSE(this->C()->pipeline().Steps.empty());
   EXPECT_EQ(this->C()->pipeline().View.Style, "illustrative");
+  // Committed with the interactive cuts; the exact ones land from the worker (exact cut on idle).
+  qCwStudioCutEditor* editor = this->Window->cutEditor();
+  EXPECT_TRUE(editor->exactPending());
+  QSignalSpy landed(editor, &qCwStudioCutEditor::exactLanded);
+  while (editor->exactPending())
+  {
+    ASSERT_TRUE(landed.wait(60000));
+  }
   // The target's visibility in the view's own render: its pixels among all parts over its
   // pixels drawn alone.
   const int* size = this->Window->renderWindow()->GetSize();
