@@ -677,6 +677,10 @@ TEST_F(Modeling, AlignCancelLeavesThePartAndAppliesNoLateResult)
   // The hook runs on the worker at every poll: the first "align" poll waits for the click.
   std::atomic<int> polls{ 0 };
   std::atomic<bool> polledAfterCancel{ false };
+  struct Unhook
+  {
+    ~Unhook() { cw::SetCancelPollHook(nullptr); } // also when an assertion returns early
+  } unhook;
   cw::SetCancelPollHook(
     [&](const char* what, const cw::CancelFlag& flag)
     {
