@@ -890,6 +890,32 @@ TEST_F(StudioAuthor, DraggingTheCylinderHandlesMovesTheShortTubeAxisAndRadius)
   cam.FocalPoint = { { centre[0], centre[1], centre[2] } };
   cam.ViewUp = { { dir[0], dir[1], dir[2] } };
   this->C()->moveCamera(cam);
+  // A wedge cut of the meniscus with its mapping: the axis edit re-cuts it.
+  {
+    qCwStudioDocument doc = this->C()->document();
+    cw::PipelineStep step;
+    step.Type = "cut";
+    step.Parts = { name };
+    cw::PartCut cut;
+    cut.Open = true;
+    cut.Range.V0 = 0.0;
+    cut.Range.V1 = 0.3;
+    qCwStudioCutEditor::writeCut(step, cut, true);
+    doc.Pipeline.Steps.push_back(step);
+    ASSERT_TRUE(this->C()->commitDocument("cut the meniscus", doc))
+      << this->C()->lastError().toStdString();
+  }
+  auto shownPoints = [this, part]()
+  {
+    vtkPolyData* m = cw::GetPartMesh(this->C()->processedModel(), unsigned(part));
+    vtkDataArray* a = m->GetPoints()->GetData();
+    return std::string(static_cast<const char*>(a->GetVoidPointer(0)),
+      size_t(a->GetNumberOfValues()) * size_t(a->GetDataTypeSize()));
+  };
+  const std::string cutBefore = shownPoints();
+  ASSERT_NE(cw::GetPartMesh(this->C()->processedModel(), unsigned(part))->GetNumberOfPoints(),
+    cw::GetPartMesh(this->C()->sourceModel(), unsigned(part))->GetNumberOfPoints())
+    << "the wedge cuts the meniscus";
   QCoreApplication::processEvents();
   const std::string rigBefore = cw::RigToJson(*this->C()->rig());
 
@@ -959,7 +985,8 @@ TEST_F(StudioAuthor, DraggingTheCylinderHandlesMovesTheShortTubeAxisAndRadius)
   EXPECT_EQ(moved.Origin, before.Origin); // the base, exactly
   EXPECT_EQ(moved.Radius, before.Radius);
   EXPECT_NEAR(Eigen::Vector3d(moved.Direction.data()).norm(), 1.0, 1e-12);
-  QCoreApplication::processEvents(); // the widgets re-placed on the new axis (queued)
+  EXPECT_NE(shownPoints(), cutBefore); // re-cut with the new axis
+  QCoreApplication::processEvents();   // the widgets re-placed on the new axis (queued)
 
   // 2. The radius handle, 30 px further out across the screen.
   double h[3];
