@@ -1440,6 +1440,52 @@ TEST_F(StudioAuthor, ClicksAndLayerModeCommitAtOnceAndTheExactCutsLandFromTheWor
             << " ms with the exact cuts on idle, " << sync << " ms with them in the commit\n";
 }
 
+// The axis-point helpers on an analytic axis: a bent three-point polyline.
+TEST(StudioMappingEditor, InsertedAndRemovedAxisPointsKeepTheOthersAndRebuildFrames)
+{
+  cw::RigTubeAxis axis;
+  axis.Points = { { { 0, 0, 0 } }, { { 2, 0, 0 } }, { { 2, 3, 0 } } };
+  axis.Radii = { 1.0, 2.0, 4.0 };
+  const cw::RigTubeAxis in = qCwStudioMappingEditor::InsertedAxisPoint(axis, 1, 0.25);
+  ASSERT_EQ(in.Points.size(), 4u);
+  EXPECT_EQ(in.Points[0], axis.Points[0]);
+  EXPECT_EQ(in.Points[1], axis.Points[1]);
+  EXPECT_EQ(in.Points[3], axis.Points[2]);
+  EXPECT_NEAR(in.Points[2][0], 2.0, 1e-15);
+  EXPECT_NEAR(in.Points[2][1], 0.75, 1e-15);
+  ASSERT_EQ(in.Radii.size(), 4u);
+  EXPECT_NEAR(in.Radii[2], 2.5, 1e-15);
+  EXPECT_EQ(in.Radii[3], 4.0);
+  ASSERT_EQ(in.Tangents.size(), 4u);
+  ASSERT_EQ(in.Normals.size(), 4u);
+  for (size_t i = 0; i < 4; ++i)
+  {
+    const Eigen::Vector3d t(in.Tangents[i].data()), n(in.Normals[i].data()),
+      b(in.Binormals[i].data());
+    EXPECT_NEAR(t.norm(), 1.0, 1e-12);
+    EXPECT_NEAR(t.dot(n), 0.0, 1e-12);
+    EXPECT_NEAR(t.cross(n).dot(b), 1.0, 1e-9);
+  }
+  EXPECT_NEAR(in.Tangents.back()[1], 1.0, 1e-9); // the last segment runs along +y
+  const cw::RigTubeAxis out = qCwStudioMappingEditor::RemovedAxisPoint(in, 2);
+  EXPECT_EQ(out.Points, axis.Points);
+  EXPECT_EQ(out.Radii, axis.Radii);
+  // Out of range, or an axis of two: unchanged.
+  EXPECT_EQ(qCwStudioMappingEditor::InsertedAxisPoint(axis, 2, 0.5).Points, axis.Points);
+  EXPECT_EQ(qCwStudioMappingEditor::InsertedAxisPoint(axis, 0, 1.0).Points, axis.Points);
+  cw::RigTubeAxis two = axis;
+  two.Points.pop_back();
+  two.Radii.pop_back();
+  EXPECT_EQ(qCwStudioMappingEditor::RemovedAxisPoint(two, 0).Points, two.Points);
+  // A cylinder between two ends.
+  const cw::RigCylinderAxis c =
+    qCwStudioMappingEditor::CylinderBetween({ { 1, 2, 3 } }, { { 1, 2, 7 } }, 0.5);
+  EXPECT_EQ(c.Origin, (cw::Vec3{ { 1, 2, 3 } }));
+  EXPECT_EQ(c.Length, 4.0);
+  EXPECT_EQ(c.Direction, (cw::Vec3{ { 0, 0, 1 } }));
+  EXPECT_EQ(c.Radius, 0.5);
+}
+
 // The box widget's transform and the rig frame: a frame survives the round trip (origin moved
 // to the box centre, extents +-half), and a scale along the box's own first axis and a turn
 // about its third axis come out as such.
