@@ -196,6 +196,49 @@ std::vector<std::string> GetPartGroups(vtkPartitionedDataSetCollection* model, u
   return groups;
 }
 
+std::vector<std::vector<std::string>> GetAllPartGroups(vtkPartitionedDataSetCollection* model)
+{
+  const unsigned int n = GetNumberOfParts(model);
+  std::vector<std::vector<std::string>> groups(n);
+  vtkDataAssembly* assembly = model ? model->GetDataAssembly() : nullptr;
+  if (!assembly)
+  {
+    return groups;
+  }
+  // As GetPartGroups: a part's groups come from the first node (depth first) that lists it.
+  std::vector<bool> seen(n, false);
+  std::map<int, std::vector<std::string>> paths; // node -> its groups, outermost first
+  for (int node : assembly->GetChildNodes(vtkDataAssembly::GetRootNode(), true))
+  {
+    const std::vector<unsigned int> ids = assembly->GetDataSetIndices(node, false);
+    if (ids.empty())
+    {
+      continue;
+    }
+    const int parent = assembly->GetParent(node);
+    auto path = paths.find(parent);
+    if (path == paths.end())
+    {
+      std::vector<std::string> above;
+      for (int p = parent; p > vtkDataAssembly::GetRootNode(); p = assembly->GetParent(p))
+      {
+        above.insert(
+          above.begin(), assembly->GetAttributeOrDefault(p, "label", assembly->GetNodeName(p)));
+      }
+      path = paths.emplace(parent, std::move(above)).first;
+    }
+    for (unsigned int i : ids)
+    {
+      if (i < n && !seen[i])
+      {
+        seen[i] = true;
+        groups[i] = path->second;
+      }
+    }
+  }
+  return groups;
+}
+
 int FindPart(vtkPartitionedDataSetCollection* model, const std::string& name)
 {
   for (unsigned int i = 0; i < GetNumberOfParts(model); ++i)

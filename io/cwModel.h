@@ -54,6 +54,10 @@ CWIO_EXPORT bool GetPartColor(
 /// The groups above part i, outermost first (empty for a part at the root).
 CWIO_EXPORT std::vector<std::string> GetPartGroups(
   vtkPartitionedDataSetCollection* model, unsigned int i);
+/// GetPartGroups of every part, in one walk of the hierarchy (GetPartGroups walks all of it
+/// for each part: a model rebuilt per drag frame paid parts x nodes).
+CWIO_EXPORT std::vector<std::vector<std::string>> GetAllPartGroups(
+  vtkPartitionedDataSetCollection* model);
 /// Index of the part with this name, or -1.
 CWIO_EXPORT int FindPart(vtkPartitionedDataSetCollection* model, const std::string& name);
 /// Total triangles over all parts.

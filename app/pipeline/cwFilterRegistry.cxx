@@ -569,11 +569,13 @@ void ValidatePipeline(
 namespace
 {
 
-RawPart PartOf(vtkPartitionedDataSetCollection* model, unsigned int i, vtkPolyData* mesh)
+/// groups: GetAllPartGroups(model), walked once per model.
+RawPart PartOf(vtkPartitionedDataSetCollection* model, unsigned int i, vtkPolyData* mesh,
+  const std::vector<std::vector<std::string>>& groups)
 {
   RawPart p;
   p.Name = GetPartName(model, i);
-  p.Groups = GetPartGroups(model, i);
+  p.Groups = i < groups.size() ? groups[i] : std::vector<std::string>();
   p.Mesh = mesh;
   double rgb[3];
   if (GetPartColor(model, i, rgb))
@@ -646,9 +648,10 @@ vtkSmartPointer<vtkPartitionedDataSetCollection> RunPipeline(vtkPartitionedDataS
     }
   }
   std::vector<RawPart> parts;
+  const std::vector<std::vector<std::string>> groups = GetAllPartGroups(model);
   for (unsigned int i = 0; i < n; ++i)
   {
-    parts.push_back(PartOf(model, i, meshes[i]));
+    parts.push_back(PartOf(model, i, meshes[i], groups));
   }
   return BuildModel(parts);
 }
@@ -658,6 +661,7 @@ vtkSmartPointer<vtkPartitionedDataSetCollection> ShownModel(
 {
   const std::set<std::string> skip(view.Hidden.begin(), view.Hidden.end());
   std::vector<RawPart> parts;
+  const std::vector<std::vector<std::string>> groups = GetAllPartGroups(model);
   for (unsigned int i = 0; i < GetNumberOfParts(model); ++i)
   {
     const std::string name = GetPartName(model, i);
@@ -666,7 +670,7 @@ vtkSmartPointer<vtkPartitionedDataSetCollection> ShownModel(
       continue;
     }
     vtkPolyData* mesh = GetPartMesh(model, i);
-    RawPart p = PartOf(model, i, mesh);
+    RawPart p = PartOf(model, i, mesh, groups);
     const auto color = view.Colors.find(name);
     // A part keeps the colour it has in the whole model, so hiding one does not recolour the
     // others: palette colours follow the index in the model, not among the shown parts.

@@ -874,11 +874,12 @@ vtkSmartPointer<vtkPartitionedDataSetCollection> qCwStudioCutEditor::previewMode
   {
     return nullptr;
   }
+  const std::vector<std::vector<std::string>> groups = cw::GetAllPartGroups(processed);
   for (unsigned int i = 0; i < n; ++i)
   {
     cw::RawPart p;
     p.Name = cw::GetPartName(processed, i);
-    p.Groups = cw::GetPartGroups(processed, i);
+    p.Groups = groups[i];
     p.Mesh = meshes[i];
     double rgb[3];
     if (cw::GetPartColor(processed, i, rgb))

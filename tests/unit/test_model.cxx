@@ -90,6 +90,14 @@ TEST(Model, BuildKeepsNamesColoursAndGroups)
   EXPECT_EQ(cw::GetPartGroups(model, 0), (std::vector<std::string>{ "Bones" }));
   EXPECT_EQ(cw::GetPartGroups(model, 2), (std::vector<std::string>{ "Vascular", "Arteries" }));
   EXPECT_TRUE(cw::GetPartGroups(model, 3).empty());
+  // All parts' groups in one walk: the same as part by part.
+  const auto all = cw::GetAllPartGroups(model);
+  ASSERT_EQ(all.size(), 4u);
+  for (unsigned int i = 0; i < 4; ++i)
+  {
+    EXPECT_EQ(all[i], cw::GetPartGroups(model, i)) << i;
+  }
+  EXPECT_TRUE(cw::GetAllPartGroups(nullptr).empty());
   EXPECT_EQ(cw::FindPart(model, "artery"), 2);
   EXPECT_EQ(cw::FindPart(model, "femur"), -1);
   EXPECT_EQ(cw::GetNumberOfTriangles(model), 4 * 12);
