@@ -1762,12 +1762,51 @@ void qCwStudioWindow::rebuildScene()
     cw::AddRigActors(this->Renderer, *c->rig());
   }
   this->storeCamera();
-  this->Renderer->ResetCameraClippingRange();
+  this->resetClippingRange(shown);
   this->LabelProps.clear(); // removed with the other props above
   this->Style->DeferCameraRender = c->pipeline().View.Labels;
   this->relayoutLabels();
   this->View->renderWindow()->Render();
   this->View->update();
+}
+
+void qCwStudioWindow::resetClippingRange(vtkPartitionedDataSetCollection* shown)
+{
+  if (!this->Interacting || this->ShowMappings->isChecked())
+  {
+    this->Renderer->ResetCameraClippingRange();
+    return;
+  }
+  // A gesture (a Cut-tool drag re-cuts a part every frame): the camera stands still, so the
+  // range only has to hold the scene, and the meshes' own bounds (cached by VTK until a mesh
+  // changes) say where it is, without asking every actor's mapper pipeline for its bounds
+  // (ComputeVisiblePropBounds: 6 M instructions a frame on the knee atlas). The uncut parts
+  // count too: a part whose cut closes during the drag grows back to its whole mesh.
+  double all[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
+    VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  for (vtkPartitionedDataSetCollection* model : { shown, this->Controller->sourceModel() })
+  {
+    for (unsigned int i = 0; model && i < cw::GetNumberOfParts(model); ++i)
+    {
+      vtkPolyData* mesh = cw::GetPartMesh(model, i);
+      if (!mesh || mesh->GetNumberOfPoints() == 0)
+      {
+        continue;
+      }
+      const double* b = mesh->GetBounds();
+      for (int k = 0; k < 3; ++k)
+      {
+        all[2 * k] = std::min(all[2 * k], b[2 * k]);
+        all[2 * k + 1] = std::max(all[2 * k + 1], b[2 * k + 1]);
+      }
+    }
+  }
+  if (all[0] > all[1])
+  {
+    this->Renderer->ResetCameraClippingRange();
+    return;
+  }
+  this->Renderer->ResetCameraClippingRange(all);
 }
 
 vtkSmartPointer<vtkImageData> qCwStudioWindow::grabView()

@@ -221,6 +221,8 @@ private:
   /// one of its mesh, else the actor of the same part whose mesh left the scene with its mesh
   /// swapped (a drag frame's re-cut part keeps its mapper, shaders and buffers), else a new one.
   std::vector<CachedActor> planActors(vtkPartitionedDataSetCollection* shown);
+  /// The camera's clipping range for shown (during a gesture from the meshes' bounds).
+  void resetClippingRange(vtkPartitionedDataSetCollection* shown);
   /// A part actor the level of detail may draw: its full mapper and its copy's.
   struct LodSlot
   {
