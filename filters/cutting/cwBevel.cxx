@@ -175,6 +175,7 @@ CuttingVolume BevelByUnion(const CuttingVolume& volume, const Vector3d& v, doubl
 {
   endsOnly = false;
   CuttingVolume out = volume;
+  out.TriangleFaces.clear(); // the united mesh has other triangles
   std::vector<ConvexCell> bevels;
   std::vector<TriangleMesh> pieces;                     // the meshes to unite with the volume
   std::map<std::pair<size_t, size_t>, Vector4d> turned; // (cell, plane): its turned plane
@@ -873,6 +874,7 @@ bool BevelWindow(const CuttingVolume& volume, const Vector3d& v, double angle, C
     normal.swap(smoothed);
   }
   out = volume;
+  out.TriangleFaces.clear(); // the cells are made again below
   std::vector<Vector3d>& moved = out.Mesh.Points;
   auto nearId = [&](int i) { return v.dot(points[i]) >= v.dot(points[np + i]) ? i : np + i; };
   std::vector<Vector3d> shift(r, Vector3d::Zero());

@@ -100,6 +100,12 @@ struct CWCUTTING_EXPORT CuttingVolume
   ExtrusionProfile Profile;
   /// Window cuts: the two sheets and the rim between them.
   WindowSheets Sheets;
+  /// Per triangle of Mesh, the face it lies on: (cell, plane) into Cells, or (-1, -1); empty
+  /// when not known. With it the interactive cut sees the volume as one closed solid: cell
+  /// faces that the part does not cross and that meet along Mesh's edges are one region of
+  /// the solid's surface, classified once (window volumes: a prism per triangle of R, whose
+  /// two sheets were otherwise classified face by face).
+  std::vector<std::array<int, 2>> TriangleFaces;
   bool IsValid() const { return !this->Mesh.Triangles.empty(); }
 };
 

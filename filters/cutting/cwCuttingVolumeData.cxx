@@ -3,6 +3,7 @@
 #include "cwRigModel.h"
 
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIntArray.h>
@@ -47,6 +48,18 @@ vtkSmartPointer<vtkPolyData> CuttingVolumeToPolyData(const CuttingVolume& volume
   }
   data->GetFieldData()->AddArray(planes);
   data->GetFieldData()->AddArray(sizes);
+  if (!volume.TriangleFaces.empty() && volume.TriangleFaces.size() == volume.Mesh.Triangles.size())
+  {
+    vtkNew<vtkIntArray> faces;
+    faces->SetName("ConvexCellFace");
+    faces->SetNumberOfComponents(2);
+    for (const auto& f : volume.TriangleFaces)
+    {
+      const int tuple[2] = { f[0], f[1] };
+      faces->InsertNextTypedTuple(tuple);
+    }
+    data->GetCellData()->AddArray(faces);
+  }
   return data;
 }
 
@@ -91,6 +104,18 @@ CuttingVolume CuttingVolumeFromPolyData(vtkPolyData* data)
       cell.Boundary.push_back(t[4] == 2.0 ? 2 : t[4] != 0.0 ? 1 : 0);
     }
     volume.Cells.push_back(std::move(cell));
+  }
+  vtkDataArray* faces = data->GetCellData()->GetArray("ConvexCellFace");
+  if (faces && faces->GetNumberOfComponents() == 2 &&
+    faces->GetNumberOfTuples() == static_cast<vtkIdType>(volume.Mesh.Triangles.size()) &&
+    data->GetNumberOfPolys() == faces->GetNumberOfTuples() && data->GetNumberOfStrips() == 0)
+  {
+    volume.TriangleFaces.resize(volume.Mesh.Triangles.size());
+    for (vtkIdType t = 0; t < faces->GetNumberOfTuples(); ++t)
+    {
+      volume.TriangleFaces[size_t(t)] = { { static_cast<int>(faces->GetComponent(t, 0)),
+        static_cast<int>(faces->GetComponent(t, 1)) } };
+    }
   }
   return volume;
 }

@@ -9,8 +9,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <map>
+#include <numeric>
 #include <unordered_map>
 
 namespace cw
@@ -148,6 +150,13 @@ struct PointHash
       std::memcpy(&bits, &v, sizeof bits);
       h = (h ^ bits) * 1099511628211ull;
     }
+    // Mixed (MurmurHash3's finalizer): the table below takes the low bits, and coordinates on
+    // a grid (0.25, 0.5) differ only in their high ones.
+    h ^= h >> 33;
+    h *= 0xff51afd7ed558ccdull;
+    h ^= h >> 33;
+    h *= 0xc4ceb9fe1a85ec53ull;
+    h ^= h >> 33;
     return h;
   }
 };
@@ -159,21 +168,65 @@ struct PointEqual
   }
 };
 
-/// The output under construction: points merged by identical coordinates.
+/// The output under construction: points merged by identical coordinates, in an open-
+/// addressing table of indices into the output's points (a node-based map allocated and freed
+/// a node per point of the part at every re-cut: most of a window re-cut's time on a
+/// 137k-triangle atlas part went to the allocator).
 struct Output
 {
   CutResult Result;
-  std::unordered_map<Vector3d, int, PointHash, PointEqual> Index;
-  double MinArea2 = 0.0; ///< twice the area below which a triangle is dropped, squared
+  std::vector<int> Slots; ///< -1 or an index into Result.Mesh.Points; size a power of two
+  double MinArea2 = 0.0;  ///< twice the area below which a triangle is dropped, squared
 
+  void Reserve(size_t points)
+  {
+    this->Result.Mesh.Points.reserve(points);
+    size_t size = 16;
+    while (size < 2 * points)
+    {
+      size *= 2;
+    }
+    if (size > this->Slots.size())
+    {
+      this->Rehash(size);
+    }
+  }
+  void Rehash(size_t size)
+  {
+    this->Slots.assign(size, -1);
+    const auto& points = this->Result.Mesh.Points;
+    for (size_t i = 0; i < points.size(); ++i)
+    {
+      size_t h = PointHash()(points[i]) & (size - 1);
+      while (this->Slots[h] >= 0)
+      {
+        h = (h + 1) & (size - 1);
+      }
+      this->Slots[h] = static_cast<int>(i);
+    }
+  }
   int Point(const Vector3d& p)
   {
-    auto it = this->Index.emplace(p, static_cast<int>(this->Result.Mesh.Points.size()));
-    if (it.second)
+    auto& points = this->Result.Mesh.Points;
+    if (2 * (points.size() + 1) > this->Slots.size())
     {
-      this->Result.Mesh.Points.push_back(p);
+      this->Rehash(std::max<size_t>(16, 2 * this->Slots.size()));
     }
-    return it.first->second;
+    const size_t mask = this->Slots.size() - 1;
+    for (size_t h = PointHash()(p) & mask;; h = (h + 1) & mask)
+    {
+      const int s = this->Slots[h];
+      if (s < 0)
+      {
+        this->Slots[h] = static_cast<int>(points.size());
+        points.push_back(p);
+        return this->Slots[h];
+      }
+      if (PointEqual()(points[size_t(s)], p))
+      {
+        return s;
+      }
+    }
   }
   void Triangle(int a, int b, int c, unsigned char flag)
   {
@@ -273,9 +326,111 @@ bool InsideOtherCell(const std::vector<PreparedCell>& cells, size_t skip, const 
   return false;
 }
 
+/// Winding numbers of the n items (faces, triangles) of one region that the part's surface does
+/// not cross, for an open part: the winding number is continuous there and changes along a
+/// path of length d by at most gradient * d (InteractiveCutter::WindingGradientBound), so an
+/// item reached from a queried one before its margin to the threshold is used up is classified
+/// as that one; the others are queried (and classify their own neighbours). order: the items
+/// to start from, largest first; neighbours(i, visit) calls visit(j, length of the path from
+/// i's sample point to j's inside the region) for each neighbour j of i.
+template <class Query, class Neighbours>
+void Propagate(size_t n, const std::vector<size_t>& order, double gradient, double threshold,
+  Query query, Neighbours neighbours, std::vector<double>& w)
+{
+  std::vector<char> seen(n, 0);
+  std::vector<double> along(n, 0.0), margin(n, 0.0);
+  std::vector<size_t> queue;
+  auto sample = [&](size_t i)
+  {
+    w[i] = query(i);
+    along[i] = 0.0;
+    margin[i] = std::abs(std::abs(w[i]) - threshold);
+  };
+  for (size_t start : order)
+  {
+    if (seen[start])
+    {
+      continue;
+    }
+    seen[start] = 1;
+    sample(start);
+    queue.assign(1, start);
+    for (size_t next = 0; next < queue.size(); ++next)
+    {
+      const size_t i = queue[next];
+      neighbours(i,
+        [&](size_t j, double length)
+        {
+          if (seen[j])
+          {
+            return;
+          }
+          seen[j] = 1;
+          const double d = along[i] + length;
+          if (gradient * d < margin[i])
+          {
+            w[j] = w[i];
+            along[j] = d;
+            margin[j] = margin[i];
+          }
+          else
+          {
+            sample(j);
+          }
+          queue.push_back(j);
+        });
+    }
+  }
+}
+
+/// The centre of a face's outline (where a face without cross-section is classified).
+Vector3d FaceCenter(const Polygon& face)
+{
+  Vector3d center = Vector3d::Zero();
+  for (const Vector3d& p : face)
+  {
+    center += p / static_cast<double>(face.size());
+  }
+  return center;
+}
+
+/// A face of a cell that the part's surface does not cross, lying wholly inside the part or
+/// wholly outside: w (the part's winding number there) says which; inside, it is a cap.
+void FreeFaceCaps(const std::vector<PreparedCell>& cells, size_t cellIndex, size_t k, double w,
+  const CutParameters& parameters, double tolerance, Output& output)
+{
+  const Polygon& face = cells[cellIndex].Faces[k];
+  const Vector3d n = cells[cellIndex].Cell->Planes[k].head<3>();
+  if (face.size() < 3 || !(std::abs(w) > parameters.WindingThreshold))
+  {
+    return;
+  }
+  const int first = output.Point(face[0]);
+  for (size_t j = 1; j + 1 < face.size(); ++j)
+  {
+    const Vector3d centroid = (face[0] + face[j] + face[j + 1]) / 3.0;
+    if (cells.size() > 1 && InsideOtherCell(cells, cellIndex, centroid + 1e6 * tolerance * n))
+    {
+      continue;
+    }
+    const int b = output.Point(face[j]), c = output.Point(face[j + 1]);
+    if (w > 0)
+    {
+      output.Triangle(first, c, b, 1);
+    }
+    else
+    {
+      output.Triangle(first, b, c, 1);
+    }
+  }
+}
+
+/// freeFaces: where given, a face without cross-section is listed there (cell, plane) instead of
+/// classified, for ClassifyFreeFaces to classify by region.
 void Caps(const std::vector<PreparedCell>& cells, size_t cellIndex, size_t k,
   const std::vector<int>& candidates, const InteractiveCutter& cutter,
-  const CutParameters& parameters, double tolerance, Output& output)
+  const CutParameters& parameters, double tolerance, Output& output,
+  std::vector<std::pair<size_t, size_t>>* freeFaces)
 {
   const PreparedCell& prepared = cells[cellIndex];
   const ConvexCell& cell = *prepared.Cell;
@@ -368,34 +523,13 @@ void Caps(const std::vector<PreparedCell>& cells, size_t cellIndex, size_t k,
   // winding number says which, and no triangulation is needed.
   if (segments.empty())
   {
-    Vector3d center = Vector3d::Zero();
-    for (const Vector3d& p : face)
+    if (freeFaces)
     {
-      center += p / static_cast<double>(face.size());
-    }
-    const double w = cutter.Winding()(center);
-    if (!(std::abs(w) > parameters.WindingThreshold))
-    {
+      freeFaces->emplace_back(cellIndex, k);
       return;
     }
-    const int first = output.Point(face[0]);
-    for (size_t j = 1; j + 1 < face.size(); ++j)
-    {
-      const Vector3d centroid = (face[0] + face[j] + face[j + 1]) / 3.0;
-      if (cells.size() > 1 && InsideOtherCell(cells, cellIndex, centroid + 1e6 * tolerance * n))
-      {
-        continue;
-      }
-      const int b = output.Point(face[j]), c = output.Point(face[j + 1]);
-      if (w > 0)
-      {
-        output.Triangle(first, c, b, 1);
-      }
-      else
-      {
-        output.Triangle(first, b, c, 1);
-      }
-    }
+    FreeFaceCaps(
+      cells, cellIndex, k, cutter.Winding()(FaceCenter(face)), parameters, tolerance, output);
     return;
   }
   // The outline, through the segment ends clipped onto it: an end a rounding error off the
@@ -510,7 +644,54 @@ void Caps(const std::vector<PreparedCell>& cells, size_t cellIndex, size_t k,
   {
     std::sort(faces.begin(), faces.end(),
       [&](Cdt::Face_handle x, Cdt::Face_handle y) { return areaOf(x) > areaOf(y); });
-    const size_t samples = closedSection ? std::min<size_t>(3, faces.size()) : faces.size();
+    if (!closedSection)
+    {
+      // Open: each triangle alone, unless the part's boundary is far enough from the region
+      // that its winding number cannot reach the threshold between neighbouring triangles.
+      std::map<Cdt::Face_handle, size_t> index;
+      Vector3d lo = Vector3d::Constant(HUGE_VAL), hi = -lo;
+      for (size_t i = 0; i < faces.size(); ++i)
+      {
+        index[faces[i]] = i;
+        for (int v = 0; v < 3; ++v)
+        {
+          const Vector3d p = lift(faces[i]->vertex(v)->point());
+          lo = lo.cwiseMin(p);
+          hi = hi.cwiseMax(p);
+        }
+      }
+      std::vector<size_t> order(faces.size());
+      std::iota(order.begin(), order.end(), size_t(0));
+      std::vector<double> w(faces.size(), 0.0);
+      // (A few triangles are queried: cheaper than the bound, a pass over the boundary.)
+      Propagate(
+        faces.size(), order, faces.size() > 4 ? cutter.WindingGradientBound(lo, hi) : HUGE_VAL,
+        threshold, [&](size_t i) { return cutter.Winding()(centroidOf(faces[i])); },
+        [&](size_t i, auto&& visit)
+        {
+          const Cdt::Face_handle g = faces[i];
+          const Vector3d c = centroidOf(g);
+          for (int e = 0; e < 3; ++e)
+          {
+            const Cdt::Face_handle h = g->neighbor(e);
+            const auto found = index.find(h);
+            if (found == index.end() || cdt.is_constrained(std::make_pair(g, e)))
+            {
+              continue;
+            }
+            const Vector3d m =
+              0.5 * (lift(g->vertex((e + 1) % 3)->point()) + lift(g->vertex((e + 2) % 3)->point()));
+            visit(found->second, (m - c).norm() + (centroidOf(h) - m).norm());
+          }
+        },
+        w);
+      for (size_t i = 0; i < faces.size(); ++i)
+      {
+        faces[i]->info().Winding = w[i];
+      }
+      continue;
+    }
+    const size_t samples = std::min<size_t>(3, faces.size());
     double w0 = 0.0;
     bool agree = true;
     for (size_t i = 0; i < samples; ++i)
@@ -563,6 +744,162 @@ void Caps(const std::vector<PreparedCell>& cells, size_t cellIndex, size_t k,
   }
 }
 
+/// The faces listed by Caps (no cross-section on them), classified and capped. The part is
+/// closed, so its winding number is constant on each region of the volume's surface that the
+/// part does not cross: faces meeting along an edge of the volume's mesh (TriangleFaces says
+/// which face each triangle lies on) are one region, classified by its three largest faces
+/// (each face alone where they disagree, as for regions of a face's triangulation). A window
+/// volume's two sheets, a prism face per triangle of R, are then a few queries, not thousands.
+void ClassifyFreeFaces(const std::vector<PreparedCell>& cells, const CuttingVolume& volume,
+  const std::vector<std::pair<size_t, size_t>>& freeFaces, const InteractiveCutter& cutter,
+  const CutParameters& parameters, double tolerance, Output& output)
+{
+  std::vector<size_t> offset(cells.size() + 1, 0);
+  for (size_t c = 0; c < cells.size(); ++c)
+  {
+    offset[c + 1] = offset[c] + cells[c].Faces.size();
+  }
+  std::vector<int> slot(offset.back(), -1);
+  for (size_t i = 0; i < freeFaces.size(); ++i)
+  {
+    slot[offset[freeFaces[i].first] + freeFaces[i].second] = static_cast<int>(i);
+  }
+  std::vector<int> parent(freeFaces.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  auto root = [&parent](int x)
+  {
+    while (parent[x] != x)
+    {
+      x = parent[x] = parent[parent[x]];
+    }
+    return x;
+  };
+  std::unordered_map<std::uint64_t, int> edges; // an edge of the volume's mesh -> a face on it
+  // The faces meeting each face, with the midpoint of an edge they share.
+  std::vector<std::vector<std::pair<int, Vector3d>>> neighbours(freeFaces.size());
+  for (size_t t = 0; t < volume.Mesh.Triangles.size(); ++t)
+  {
+    const auto& f = volume.TriangleFaces[t];
+    const int face = f[0] >= 0 && size_t(f[0]) < cells.size() && f[1] >= 0 &&
+        size_t(f[1]) < cells[size_t(f[0])].Faces.size()
+      ? slot[offset[size_t(f[0])] + size_t(f[1])]
+      : -1;
+    if (face < 0)
+    {
+      continue;
+    }
+    const auto& tri = volume.Mesh.Triangles[t];
+    for (int e = 0; e < 3; ++e)
+    {
+      const std::uint64_t a = std::uint32_t(std::min(tri[e], tri[(e + 1) % 3]));
+      const std::uint64_t b = std::uint32_t(std::max(tri[e], tri[(e + 1) % 3]));
+      const auto it = edges.emplace((a << 32) | b, face);
+      if (!it.second && it.first->second != face)
+      {
+        parent[root(it.first->second)] = root(face);
+        const Vector3d m = 0.5 * (volume.Mesh.Points[a] + volume.Mesh.Points[b]);
+        neighbours[size_t(face)].emplace_back(it.first->second, m);
+        neighbours[size_t(it.first->second)].emplace_back(face, m);
+      }
+    }
+  }
+  std::unordered_map<int, std::vector<int>> regions;
+  for (size_t i = 0; i < freeFaces.size(); ++i)
+  {
+    regions[root(static_cast<int>(i))].push_back(static_cast<int>(i));
+  }
+  auto faceOf = [&](int i) -> const Polygon&
+  { return cells[freeFaces[i].first].Faces[freeFaces[i].second]; };
+  auto area = [&](int i)
+  {
+    const Polygon& p = faceOf(i);
+    Vector3d normal = Vector3d::Zero();
+    for (size_t j = 0; j < p.size(); ++j)
+    {
+      normal += p[j].cross(p[(j + 1) % p.size()]);
+    }
+    return normal.norm();
+  };
+  const double threshold = parameters.WindingThreshold;
+  std::vector<double> winding(freeFaces.size(), 0.0);
+  for (auto& [key, faces] : regions)
+  {
+    std::vector<std::pair<double, int>> bySize;
+    for (int i : faces)
+    {
+      bySize.emplace_back(-area(i), i);
+    }
+    std::sort(bySize.begin(), bySize.end());
+    if (!cutter.IsClosed())
+    {
+      // An open part: its winding number is continuous on the region but not constant; a
+      // face is classified as a queried neighbour while the part's boundary (its holes and
+      // cracks) is too far for the number to reach the threshold in between.
+      Vector3d lo = Vector3d::Constant(HUGE_VAL), hi = -lo;
+      std::map<int, size_t> index;
+      std::vector<size_t> order;
+      for (const auto& [size, i] : bySize)
+      {
+        index[i] = order.size();
+        order.push_back(order.size());
+        for (const Vector3d& p : faceOf(i))
+        {
+          lo = lo.cwiseMin(p);
+          hi = hi.cwiseMax(p);
+        }
+      }
+      std::vector<double> w(bySize.size(), 0.0);
+      Propagate(
+        bySize.size(), order, bySize.size() > 4 ? cutter.WindingGradientBound(lo, hi) : HUGE_VAL,
+        threshold, [&](size_t k) { return cutter.Winding()(FaceCenter(faceOf(bySize[k].second))); },
+        [&](size_t k, auto&& visit)
+        {
+          const int i = bySize[k].second;
+          const Vector3d c = FaceCenter(faceOf(i));
+          for (const auto& [j, m] : neighbours[size_t(i)])
+          {
+            const auto found = index.find(j);
+            if (found != index.end())
+            {
+              visit(found->second, (m - c).norm() + (FaceCenter(faceOf(j)) - m).norm());
+            }
+          }
+        },
+        w);
+      for (size_t k = 0; k < bySize.size(); ++k)
+      {
+        winding[size_t(bySize[k].second)] = w[k];
+      }
+      continue;
+    }
+    const size_t samples = std::min<size_t>(3, bySize.size());
+    double w0 = 0.0;
+    bool agree = true;
+    for (size_t j = 0; j < samples; ++j)
+    {
+      const int i = bySize[j].second;
+      const double w = cutter.Winding()(FaceCenter(faceOf(i)));
+      winding[size_t(i)] = w;
+      if (j == 0)
+      {
+        w0 = w;
+      }
+      agree = agree && (std::abs(w) > threshold) == (std::abs(w0) > threshold) &&
+        (std::abs(w) <= threshold || (w > 0) == (w0 > 0));
+    }
+    for (size_t j = samples; j < bySize.size(); ++j)
+    {
+      const int i = bySize[j].second;
+      winding[size_t(i)] = agree ? w0 : cutter.Winding()(FaceCenter(faceOf(i)));
+    }
+  }
+  for (size_t i = 0; i < freeFaces.size(); ++i)
+  {
+    FreeFaceCaps(
+      cells, freeFaces[i].first, freeFaces[i].second, winding[i], parameters, tolerance, output);
+  }
+}
+
 } // namespace
 
 std::vector<Eigen::Vector3d> ConvexCellFace(
@@ -576,6 +913,53 @@ InteractiveCutter::InteractiveCutter(const TriangleMesh& part)
 {
   const double diagonal = BoundingDiagonal(part.Points);
   this->Tolerance = 1e-12 * diagonal;
+  // The part's boundary as a chain: each edge with its uses in one direction minus those in
+  // the other (zero for every edge of a closed, oriented surface).
+  std::unordered_map<std::uint64_t, int> balance;
+  balance.reserve(part.Triangles.size() * 3 / 2 + 1);
+  for (const auto& t : part.Triangles)
+  {
+    for (int e = 0; e < 3; ++e)
+    {
+      const int a = t[e], b = t[(e + 1) % 3];
+      if (a != b)
+      {
+        const std::uint64_t lo = std::uint32_t(std::min(a, b)), hi = std::uint32_t(std::max(a, b));
+        balance[(lo << 32) | hi] += a < b ? 1 : -1;
+      }
+    }
+  }
+  for (const auto& [key, uses] : balance)
+  {
+    if (uses != 0)
+    {
+      const Vector3d& a = part.Points[size_t(key >> 32)];
+      const Vector3d& b = part.Points[size_t(key & 0xffffffffu)];
+      this->Boundary.push_back({ a, b, std::abs(uses) * (b - a).norm() });
+    }
+  }
+  this->Closed = this->Boundary.empty() && !part.Triangles.empty();
+}
+
+double InteractiveCutter::WindingGradientBound(
+  const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) const
+{
+  // grad w(p) = 1/(4 pi) * integral over the boundary of dl x (p - l) / |p - l|^3, so
+  // |grad w| <= 1/(4 pi) * sum over boundary edges of uses * length / distance^2, the
+  // distance at least that between the edge's box and [lo, hi].
+  double sum = 0.0;
+  for (const BoundaryEdge& e : this->Boundary)
+  {
+    const Vector3d gap =
+      (e.A.cwiseMin(e.B) - hi).cwiseMax(lo - e.A.cwiseMax(e.B)).cwiseMax(Vector3d::Zero());
+    const double d2 = gap.squaredNorm();
+    if (!(d2 > 0.0))
+    {
+      return HUGE_VAL;
+    }
+    sum += e.Weight / d2;
+  }
+  return sum / (4.0 * M_PI);
 }
 
 CutResult InteractiveCutter::Cut(const CuttingVolume& volume, const CutParameters& parameters) const
@@ -661,8 +1045,7 @@ CutResult InteractiveCutter::Cut(const CuttingVolume& volume, const CutParameter
   std::sort(pairs.begin(), pairs.end());
 
   // 1. The part's triangles minus the cells.
-  output.Result.Mesh.Points.reserve(part.Points.size() + 2 * pairs.size());
-  output.Index.reserve(part.Points.size() + 2 * pairs.size());
+  output.Reserve(part.Points.size() + 2 * pairs.size());
   std::vector<int> original(part.Points.size(), -1);
   auto point = [&](int i)
   {
@@ -704,7 +1087,11 @@ CutResult InteractiveCutter::Cut(const CuttingVolume& volume, const CutParameter
     }
   }
 
-  // 2. Caps on the cells' boundary faces.
+  // 2. Caps on the cells' boundary faces; those without cross-section by region where the
+  // part is closed and the volume knows which of its triangles lie on which face.
+  const bool byRegion =
+    !volume.TriangleFaces.empty() && volume.TriangleFaces.size() == volume.Mesh.Triangles.size();
+  std::vector<std::pair<size_t, size_t>> freeFaces;
   try
   {
     for (size_t c = 0; c < cells.size(); ++c)
@@ -717,9 +1104,14 @@ CutResult InteractiveCutter::Cut(const CuttingVolume& volume, const CutParameter
       {
         if (cells[c].Cell->Boundary[k])
         {
-          Caps(cells, c, k, candidates[c], *this, parameters, this->Tolerance, output);
+          Caps(cells, c, k, candidates[c], *this, parameters, this->Tolerance, output,
+            byRegion ? &freeFaces : nullptr);
         }
       }
+    }
+    if (!freeFaces.empty())
+    {
+      ClassifyFreeFaces(cells, volume, freeFaces, *this, parameters, this->Tolerance, output);
     }
   }
   catch (const std::exception& e)

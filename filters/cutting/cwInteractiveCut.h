@@ -44,9 +44,25 @@ public:
   CutResult Cut(const CuttingVolume& volume, const CutParameters& parameters = {}) const;
 
   const FastWindingNumber& Winding() const { return this->Hierarchy; }
+  /// The part has no boundary (every edge used as often in one direction as in the other):
+  /// its winding number is constant between crossings of its surface, so a region of the
+  /// volume's surface that the part does not cross is classified by three samples.
+  bool IsClosed() const { return this->Closed; }
+  /// A bound on the gradient of the part's winding number over the box [lo, hi] (from its
+  /// boundary edges' lengths and distances to the box; infinite when one touches it, zero for
+  /// a closed part): on an open part, where a region is far from the part's holes and cracks,
+  /// neighbouring faces or triangles are classified together.
+  double WindingGradientBound(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) const;
 
 private:
+  struct BoundaryEdge
+  {
+    Eigen::Vector3d A, B;
+    double Weight = 0.0; ///< |uses| * length
+  };
   FastWindingNumber Hierarchy;
+  std::vector<BoundaryEdge> Boundary;
+  bool Closed = false;
   double Tolerance = 0.0;
 };
 

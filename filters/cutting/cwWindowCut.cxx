@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <list>
+#include <map>
 
 namespace cw
 {
@@ -471,10 +472,12 @@ CuttingVolume ShellWindowProjection::Volume(Polygon2 polygon, double offsetParam
     points.push_back(d.Lift(Vector2d(v->point().x(), v->point().y())));
   }
   std::vector<std::array<int, 3>> patch;
+  std::map<Cdt::Face_handle, int> patchOf; // R's triangles by CDT face
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
   {
     if (f->info().Inside == 1)
     {
+      patchOf[f] = static_cast<int>(patch.size());
       patch.push_back(
         { { f->vertex(0)->info().Id, f->vertex(1)->info().Id, f->vertex(2)->info().Id } });
     }
@@ -516,6 +519,7 @@ CuttingVolume ShellWindowProjection::Volume(Polygon2 polygon, double offsetParam
     mesh.Triangles.push_back(t);
     mesh.Triangles.push_back({ { np + t[0], np + t[2], np + t[1] } });
   }
+  std::map<std::pair<int, int>, int> rimTriangles; // rim edge (a, b) -> its first triangle
   for (size_t i = 0; i < rim.size(); ++i)
   {
     const int a = rim[i]->info().Id, b = rim[(i + 1) % rim.size()]->info().Id;
@@ -523,6 +527,7 @@ CuttingVolume ShellWindowProjection::Volume(Polygon2 polygon, double offsetParam
     {
       continue;
     }
+    rimTriangles[{ std::min(a, b), std::max(a, b) }] = static_cast<int>(mesh.Triangles.size());
     mesh.Triangles.push_back({ { np + a, np + b, b } });
     mesh.Triangles.push_back({ { np + a, b, a } });
   }
@@ -543,6 +548,10 @@ CuttingVolume ShellWindowProjection::Volume(Polygon2 polygon, double offsetParam
   }
   // Cells: a prism per triangle of R; side planes from their edge's corners in a canonical
   // order, so neighbours share them exactly; rim sides on the volume's boundary.
+  // Each face of a cell on the boundary is known by the triangles of Mesh on it (top 2k and
+  // bottom 2k + 1 for R's triangle k, the rim's quads), so that the interactive cut classifies
+  // the faces the part does not cross once per region of the solid's surface.
+  std::vector<std::array<int, 2>> triangleFaces(mesh.Triangles.size(), { { -1, -1 } });
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
   {
     if (f->info().Inside != 1)
@@ -557,12 +566,14 @@ CuttingVolume ShellWindowProjection::Volume(Polygon2 polygon, double offsetParam
       center += points[id] / 3.0;
     }
     ConvexCell cell;
-    auto add = [&](Vector3d n, const Vector3d& through, bool boundary)
+    std::vector<std::pair<int, int>> faces; // (first triangle of Mesh on it, count), by plane
+    auto add = [&](Vector3d n, const Vector3d& through, bool boundary, int triangle, int count)
     {
       if (!(n.norm() > 0))
       {
         return;
       }
+      faces.emplace_back(triangle, count);
       n.normalize();
       Eigen::Vector4d plane(n.x(), n.y(), n.z(), n.dot(through));
       if (n.dot(center) - plane.w() > 0.0)
@@ -575,8 +586,9 @@ CuttingVolume ShellWindowProjection::Volume(Polygon2 polygon, double offsetParam
     const Vector3d* top[3] = { &mesh.Points[ids[0]], &mesh.Points[ids[1]], &mesh.Points[ids[2]] };
     const Vector3d* bottom[3] = { &mesh.Points[np + ids[0]], &mesh.Points[np + ids[1]],
       &mesh.Points[np + ids[2]] };
-    add((*top[1] - *top[0]).cross(*top[2] - *top[0]), *top[0], true);
-    add((*bottom[1] - *bottom[0]).cross(*bottom[2] - *bottom[0]), *bottom[0], true);
+    const int k = patchOf[f];
+    add((*top[1] - *top[0]).cross(*top[2] - *top[0]), *top[0], true, 2 * k, 1);
+    add((*bottom[1] - *bottom[0]).cross(*bottom[2] - *bottom[0]), *bottom[0], true, 2 * k + 1, 1);
     for (int e = 0; e < 3; ++e)
     {
       const int a = std::min(ids[e], ids[(e + 1) % 3]), b = std::max(ids[e], ids[(e + 1) % 3]);
@@ -588,13 +600,24 @@ CuttingVolume ShellWindowProjection::Volume(Polygon2 polygon, double offsetParam
         normal += q[k].cross(q[(k + 1) % 4]);
         centroid += 0.25 * q[k];
       }
-      add(normal, centroid, cdt.is_constrained(std::make_pair(f, (e + 2) % 3)));
+      const bool onRim = cdt.is_constrained(std::make_pair(f, (e + 2) % 3));
+      const auto quad = onRim ? rimTriangles.find({ a, b }) : rimTriangles.end();
+      add(normal, centroid, onRim, quad != rimTriangles.end() ? quad->second : -1, 2);
     }
     if (cell.Planes.size() >= 4) // degenerate prisms (zero-area sides) bound nothing
     {
+      const int c = static_cast<int>(volume.Cells.size());
+      for (size_t j = 0; j < faces.size(); ++j)
+      {
+        for (int t = faces[j].first; t >= 0 && t < faces[j].first + faces[j].second; ++t)
+        {
+          triangleFaces[size_t(t)] = { { c, static_cast<int>(j) } };
+        }
+      }
       volume.Cells.push_back(std::move(cell));
     }
   }
+  volume.TriangleFaces = std::move(triangleFaces);
   return volume;
 }
 

@@ -490,6 +490,7 @@ void FourSidedRecut(benchmark::State& state, std::shared_ptr<WindowCase> w)
   }
   state.counters["triangles"] = static_cast<double>(w->Shell.Triangles.size());
   state.counters["caps"] = caps;
+  state.counters["closed"] = cutter.IsClosed(); // the sheets classified by region
 }
 
 /// The volume alone of a re-cut (grid interpolated, R triangulated, lifted, thickened), to

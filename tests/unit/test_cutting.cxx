@@ -1188,6 +1188,150 @@ std::vector<Vector3d> Circle(double polar, int points)
   return curve;
 }
 
+TEST(FreeformWindow, InteractiveCutClassifiesTheSheetsByRegionAsFaceByFace)
+{
+  // A window volume knows which of its mesh's triangles lie on which prism face; the
+  // interactive cut of a closed part then classifies the faces the part does not cross once
+  // per region of the volume's surface. The cut is the one classified face by face.
+  const cw::TriangleMesh shell = HemisphericalShell(0.92, 24, 64);
+  const cw::InteractiveCutter cutter(shell);
+  ASSERT_TRUE(cutter.IsClosed());
+  const double polar = 35.0 * M_PI / 180.0;
+  std::vector<Vector3d> curve;
+  for (int j = 0; j < 48; ++j)
+  {
+    const double a = 2 * M_PI * (j + 0.3) / 48;
+    curve.emplace_back(
+      std::sin(polar) * std::cos(a), std::sin(polar) * std::sin(a), std::cos(polar));
+  }
+  // Thinner than the shell (the inner sheet inside it: caps) and through it (no sheet caps).
+  for (double offset : { 0.02, 0.1 })
+  {
+    SCOPED_TRACE(offset);
+    cw::FreeformWindowParameters parameters;
+    parameters.Offset = offset;
+    const cw::FreeformWindow window(shell, curve, parameters);
+    ASSERT_TRUE(window.IsValid());
+    const cw::CuttingVolume volume = window.Volume(0.2);
+    ASSERT_TRUE(volume.IsValid());
+    ASSERT_EQ(volume.TriangleFaces.size(), volume.Mesh.Triangles.size());
+    for (const auto& f : volume.TriangleFaces)
+    {
+      ASSERT_GE(f[0], 0); // every triangle of a window volume lies on a prism's face
+      ASSERT_LT(size_t(f[0]), volume.Cells.size());
+      ASSERT_LT(size_t(f[1]), volume.Cells[size_t(f[0])].Planes.size());
+      EXPECT_TRUE(volume.Cells[size_t(f[0])].Boundary[size_t(f[1])]);
+    }
+    // Through VTK (what the studio's drag feeds vtkCwCutFilter) it is kept.
+    const cw::CuttingVolume data =
+      cw::CuttingVolumeFromPolyData(cw::CuttingVolumeToPolyData(volume));
+    EXPECT_EQ(data.TriangleFaces, volume.TriangleFaces);
+    cw::CuttingVolume faceByFace = volume;
+    faceByFace.TriangleFaces.clear();
+    const cw::CutResult byRegion = cutter.Cut(volume), byFace = cutter.Cut(faceByFace);
+    ASSERT_TRUE(byRegion.Ok) << byRegion.Error;
+    ASSERT_TRUE(byFace.Ok) << byFace.Error;
+    EXPECT_EQ(byRegion.NumberOfCapTriangles, byFace.NumberOfCapTriangles);
+    EXPECT_EQ(byRegion.Mesh.Triangles.size(), byFace.Mesh.Triangles.size());
+    auto capArea = [](const cw::CutResult& cut)
+    {
+      double a = 0.0;
+      for (size_t i = 0; i < cut.Mesh.Triangles.size(); ++i)
+      {
+        const auto& t = cut.Mesh.Triangles[i];
+        const Vector3d& p = cut.Mesh.Points[t[0]];
+        a += cut.CutSurface[i]
+          ? 0.5 * (cut.Mesh.Points[t[1]] - p).cross(cut.Mesh.Points[t[2]] - p).norm()
+          : 0.0;
+      }
+      return a;
+    };
+    EXPECT_NEAR(capArea(byRegion), capArea(byFace), 1e-12);
+    if (offset < 0.04)
+    {
+      // The inner sheet lies in the shell's thickness: a cap about the window's size.
+      EXPECT_GT(capArea(byRegion), 0.5 * window.PlanarArea(0.2));
+    }
+  }
+}
+
+TEST(FreeformWindow, InteractiveCutOfAnOpenShellClassifiesByRegionAsFaceByFace)
+{
+  // The shell with a hole away from the window (its rim strip cut open): the winding number
+  // is no longer constant off the surface, and faces are classified together only where the
+  // bound on its gradient allows. The cut is still the one classified face by face.
+  cw::TriangleMesh shell = HemisphericalShell(0.92, 24, 64);
+  shell.Triangles.resize(shell.Triangles.size() - 16); // the last rim quads
+  const cw::InteractiveCutter cutter(shell);
+  ASSERT_FALSE(cutter.IsClosed());
+  const double polar = 35.0 * M_PI / 180.0;
+  std::vector<Vector3d> curve;
+  for (int j = 0; j < 48; ++j)
+  {
+    const double a = 2 * M_PI * (j + 0.3) / 48;
+    curve.emplace_back(
+      std::sin(polar) * std::cos(a), std::sin(polar) * std::sin(a), std::cos(polar));
+  }
+  cw::FreeformWindowParameters parameters;
+  parameters.Offset = 0.02;
+  const cw::FreeformWindow window(shell, curve, parameters);
+  ASSERT_TRUE(window.IsValid());
+  const cw::CuttingVolume volume = window.Volume(0.2);
+  ASSERT_TRUE(volume.IsValid());
+  cw::CuttingVolume faceByFace = volume;
+  faceByFace.TriangleFaces.clear();
+  const cw::CutResult byRegion = cutter.Cut(volume), byFace = cutter.Cut(faceByFace);
+  ASSERT_TRUE(byRegion.Ok) << byRegion.Error;
+  ASSERT_TRUE(byFace.Ok) << byFace.Error;
+  EXPECT_GT(byRegion.NumberOfCapTriangles, 0);
+  EXPECT_EQ(byRegion.NumberOfCapTriangles, byFace.NumberOfCapTriangles);
+  EXPECT_EQ(byRegion.Mesh.Triangles.size(), byFace.Mesh.Triangles.size());
+}
+
+TEST(InteractiveCut, WindingGradientBoundHoldsOffAnOpenDisk)
+{
+  // A unit disk in z = 0 (open: its rim is the boundary): the bound is at least the winding
+  // number's gradient (central differences of the exact number) at points off the disk, and
+  // zero for a closed part.
+  cw::TriangleMesh disk;
+  disk.Points.emplace_back(0, 0, 0);
+  for (int j = 0; j < 32; ++j)
+  {
+    const double a = 2 * M_PI * j / 32;
+    disk.Points.emplace_back(std::cos(a), std::sin(a), 0.0);
+  }
+  for (int j = 0; j < 32; ++j)
+  {
+    disk.Triangles.push_back({ { 0, 1 + j, 1 + (j + 1) % 32 } });
+  }
+  const cw::InteractiveCutter cutter(disk);
+  ASSERT_FALSE(cutter.IsClosed());
+  for (const Vector3d& p :
+    { Vector3d(0, 0, 0.5), Vector3d(0.3, 0.2, -0.4), Vector3d(2, 0, 0.1), Vector3d(0.9, 0, 0.3) })
+  {
+    SCOPED_TRACE(p.transpose());
+    const double h = 1e-5;
+    Vector3d g;
+    for (int k = 0; k < 3; ++k)
+    {
+      const Vector3d d = h * Vector3d::Unit(k);
+      g[k] =
+        (cw::GeneralizedWindingNumber(disk, p + d) - cw::GeneralizedWindingNumber(disk, p - d)) /
+        (2 * h);
+    }
+    const Vector3d pad = Vector3d::Constant(1e-3);
+    const double bound = cutter.WindingGradientBound(p - pad, p + pad);
+    EXPECT_GE(bound, g.norm());
+    EXPECT_LT(bound, 1e3);
+  }
+  // Touching the rim: no bound.
+  EXPECT_EQ(
+    cutter.WindingGradientBound(Vector3d(0.9, -0.1, -0.1), Vector3d(1.1, 0.1, 0.1)), HUGE_VAL);
+  const cw::InteractiveCutter closed(HemisphericalShell(0.92, 8, 16));
+  ASSERT_TRUE(closed.IsClosed());
+  EXPECT_EQ(closed.WindingGradientBound(Vector3d::Constant(5), Vector3d::Constant(6)), 0.0);
+}
+
 TEST(FourSidedWindow, GridGeodesicsOnASphereAreGreatCircles)
 {
   const cw::TriangleMesh shell = HemisphericalShell(0.92, 24, 72);
