@@ -17,6 +17,7 @@ add_library(cwcutting
   cwInteractiveCut.cxx
   cwRigWindow.cxx
   cwWindowCut.cxx
+  cwWindowSketch.cxx
   vtkCwCutFilter.cxx
   vtkCwWindowCutVolume.cxx
   )
@@ -28,4 +29,4 @@ target_link_libraries(cwcutting
     cwrigging cwio Eigen3::Eigen
     VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   PRIVATE
-    CGAL::CGAL)
+    cwscissors CGAL::CGAL)

@@ -98,6 +98,19 @@ ProjectedPoint StrokeView::Project(const std::array<double, 3>& p) const
   return out;
 }
 
+void StrokeView::Ray(
+  double x, double y, std::array<double, 3>& origin, std::array<double, 3>& direction) const
+{
+  // Project's display -> NDC step inverted; the direction at unit depth along -Back.
+  const double ndcX = 2.0 * x / this->S.Width - 1.0;
+  const double ndcY = 1.0 - 2.0 * y / this->S.Height;
+  const double sx = ndcX * this->TanHalf * this->Aspect, sy = ndcY * this->TanHalf;
+  origin = this->Eye;
+  direction = Normalized({ { -this->Back[0] + sx * this->Right[0] + sy * this->Up[0],
+    -this->Back[1] + sx * this->Right[1] + sy * this->Up[1],
+    -this->Back[2] + sx * this->Right[2] + sy * this->Up[2] } });
+}
+
 std::array<double, 3> StrokeView::ToEye(const std::array<double, 3>& p) const
 {
   return Normalized(Sub(this->Eye, p));

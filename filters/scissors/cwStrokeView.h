@@ -38,6 +38,11 @@ public:
   explicit StrokeView(const Stroke& stroke);
 
   ProjectedPoint Project(const std::array<double, 3>& p) const;
+  /// The view ray through pixel (x, y) (same pixel convention as Project, its inverse): the eye
+  /// and the unit direction away from it. Window sketching (filters/cutting/cwWindowSketch.h)
+  /// casts these onto a part.
+  void Ray(
+    double x, double y, std::array<double, 3>& origin, std::array<double, 3>& direction) const;
   /// Unit vector from p towards the eye (the paper's V for c_dot).
   std::array<double, 3> ToEye(const std::array<double, 3>& p) const;
   /// Distance in pixels from (x, y) to the centreline polyline.
