@@ -12,7 +12,10 @@
 // corners, which the four-sided window's geodesic grid is checked on and the rig keeps), or
 // read from a curve file (io/cwWindowCurve.h; four-sided when it has "corners"). The rig then
 // cuts it like any mapping (`cutaway cut --cut PART:u0,u1[,v0,v1]`, pipeline cut steps).
-// Exit code 3 for a window whose curve cannot be found or read (naming the part).
+// PART:sketch=STROKE.json draws the bounding curve on the surface (one closed stroke,
+// io/cwStroke.h, projected from its own camera; cwWindowSketch.h), PART:sketch4=A.json,B.json a
+// four-sided window from two strokes joined by geodesics or silhouette paths (Figure 11). Exit code
+// 3 for a window whose curve cannot be found or read (naming the part).
 #include "cwCli.h"
 #include "cwResourceLimits.h"
 
@@ -25,7 +28,10 @@
 #include "cwRig.h"
 #include "cwRigModel.h"
 #include "cwRigRenderer.h"
+#include "cwRigWindow.h"
+#include "cwStroke.h"
 #include "cwWindowCurve.h"
+#include "cwWindowSketch.h"
 
 #include <nlohmann/json.hpp>
 
@@ -59,7 +65,9 @@ Command RegisterRig(CLI::App& app)
   sub->add_option("--window", a->Windows,
     "PART:auto, PART:auto-four-sided or PART:CURVE.json: give a part a window mapping (it "
     "becomes a shell), its bounding curve found from the view (--camera, default anterior; "
-    "auto-four-sided: split at four corners) or read from a file; repeatable");
+    "auto-four-sided: split at four corners), sketched (PART:sketch=STROKE.json: a closed "
+    "stroke; PART:sketch4=A.json,B.json: two strokes, four-sided) or read from a file; "
+    "repeatable");
   sub
     ->add_option("--window-offset", a->WindowOffset,
       "Half thickness of the window volumes, model units (0: the part's mean edge length)")
@@ -122,7 +130,9 @@ Command RegisterRig(CLI::App& app)
         if (colon == std::string::npos || colon == 0 || colon + 1 == w.size())
         {
           throw UsageError(
-            "--window must be PART:auto, PART:auto-four-sided or PART:CURVE.json, not '" + w + "'");
+            "--window must be PART:auto, PART:auto-four-sided, PART:sketch=STROKE.json, "
+            "PART:sketch4=A.json,B.json or PART:CURVE.json, not '" +
+            w + "'");
         }
         windows.emplace_back(w.substr(0, colon), w.substr(colon + 1));
         const auto given = options.Types.find(windows.back().first);
@@ -219,6 +229,62 @@ Command RegisterRig(CLI::App& app)
               {
                 part->Window.Direction[k] = camera.Position[k] - camera.FocalPoint[k];
               }
+            }
+          }
+          else if (curve.rfind("sketch=", 0) == 0 || curve.rfind("sketch4=", 0) == 0)
+          {
+            // Sketched on the surface (cwWindowSketch.h): one closed stroke, or two strokes
+            // whose ends are joined (four-sided), each drawn in its own camera and viewport.
+            const bool four = curve.rfind("sketch4=", 0) == 0;
+            const std::string list = curve.substr(four ? 8 : 7);
+            std::vector<std::string> files;
+            for (size_t begin = 0;;)
+            {
+              const size_t comma = list.find(',', begin);
+              files.push_back(list.substr(begin, comma - begin));
+              if (comma == std::string::npos)
+              {
+                break;
+              }
+              begin = comma + 1;
+            }
+            if (files.size() != (four ? 2u : 1u) ||
+              std::any_of(
+                files.begin(), files.end(), [](const std::string& f) { return f.empty(); }))
+            {
+              throw UsageError("--window " + name + ":" + curve +
+                ": sketch= takes one stroke file, sketch4= two (A.json,B.json)");
+            }
+            std::vector<cw::Stroke> strokes;
+            for (const std::string& f : files)
+            {
+              try
+              {
+                strokes.push_back(cw::ReadStroke(f));
+              }
+              catch (const cw::InputError& e)
+              {
+                throw cw::InputError(e.File(), name, "--window sketch: " + e.Problem());
+              }
+            }
+            const cw::TriangleMesh mesh = cw::ToTriangleMesh(
+              cw::GetPartMesh(model, static_cast<unsigned int>(cw::FindPart(model, name))));
+            cw::WindowSketchParameters parameters;
+            parameters.Offset = a->WindowOffset;
+            const cw::WindowSketchResult sketched = four
+              ? cw::SketchFourSidedWindow(mesh, strokes[0], strokes[1], parameters)
+              : cw::SketchFreeformWindow(mesh, strokes[0], parameters);
+            if (!sketched.Ok)
+            {
+              throw cw::InputError(list, name, "--window sketch: " + sketched.Error);
+            }
+            part->Window = sketched.Window;
+            // The window must build on the part (four-sided: its geodesic grid), as for
+            // auto-four-sided.
+            const cw::RigWindowCut check(*part, mesh);
+            if (!check.IsValid())
+            {
+              throw cw::InputError(list, name, "--window sketch: " + check.Error());
             }
           }
           else

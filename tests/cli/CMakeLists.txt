@@ -29,3 +29,6 @@ add_dependencies(test_cli_limits cutaway)
 cw_add_gtest(test_cli_expose SOURCES test_cli_expose.cxx LIBS cwio cwrender nlohmann_json::nlohmann_json LABELS cli)
 target_compile_definitions(test_cli_expose PRIVATE CUTAWAY_EXE="$<TARGET_FILE:cutaway>")
 add_dependencies(test_cli_expose cutaway)
+cw_add_gtest(test_cli_window_sketch SOURCES test_cli_window_sketch.cxx LIBS cwio LABELS cli) # issue 7: sketched windows
+target_compile_definitions(test_cli_window_sketch PRIVATE CUTAWAY_EXE="$<TARGET_FILE:cutaway>")
+add_dependencies(test_cli_window_sketch cutaway)
