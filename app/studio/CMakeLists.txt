@@ -16,6 +16,7 @@ add_library(cwstudio STATIC
   qCwStudioClickCuts.cxx
   qCwStudioCutAnimation.cxx
   qCwStudioMappingEditor.cxx
+  qCwStudioWindowSketcher.cxx
   )
 set_target_properties(cwstudio PROPERTIES AUTOMOC ON)
 target_include_directories(cwstudio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -10,6 +10,7 @@
 #include "cwPartRigging.h"
 #include "cwPipelineView.h"
 #include "cwRigModel.h"
+#include "cwWindowSketch.h"
 
 #include <QFileInfo>
 #include <QUndoCommand>
@@ -417,6 +418,63 @@ bool qCwStudioController::setPartType(unsigned int i, const QString& type)
     return false;
   }
   return this->commit(tr("Type of %1: %2").arg(QString::fromStdString(name), type), d);
+}
+
+bool qCwStudioController::sketchWindow(unsigned int i, const std::vector<cw::Stroke>& strokes)
+{
+  const QString title = tr("Sketch window");
+  if (!this->Source || i >= this->partCount() || strokes.empty() || strokes.size() > 2)
+  {
+    this->fail(title, tr("Select the part to draw the window on."));
+    return false;
+  }
+  vtkPolyData* mesh = cw::GetPartMesh(this->Source, i);
+  if (!mesh || mesh->GetNumberOfPolys() == 0)
+  {
+    this->fail(title, tr("The part has no surface to draw on."));
+    return false;
+  }
+  const std::string name = this->partName(i).toStdString();
+  const cw::TriangleMesh surface = cw::ToTriangleMesh(mesh);
+  const cw::WindowSketchResult sketched = strokes.size() == 1
+    ? cw::SketchFreeformWindow(surface, strokes[0])
+    : cw::SketchFourSidedWindow(surface, strokes[0], strokes[1]);
+  if (!sketched.Ok)
+  {
+    this->fail(title,
+      tr("No window on %1: %2")
+        .arg(QString::fromStdString(name), QString::fromStdString(sketched.Error)));
+    return false;
+  }
+  qCwStudioDocument doc = this->Doc;
+  if (!doc.Rig)
+  {
+    doc.Rig = cw::Rig();
+    doc.Rig->Model = doc.Pipeline.Model;
+  }
+  auto it = std::find_if(doc.Rig->Parts.begin(), doc.Rig->Parts.end(),
+    [&](const cw::RigPart& p) { return p.Name == name; });
+  if (it == doc.Rig->Parts.end())
+  {
+    cw::RigPart p;
+    p.Name = name;
+    doc.Rig->Parts.push_back(p);
+    it = doc.Rig->Parts.end() - 1;
+  }
+  it->Type = cw::PartType::Shell;
+  it->Auto = false;
+  it->Confidence = 1.0;
+  it->HasWindow = true;
+  it->Window = sketched.Window;
+  const QString kind = sketched.Window.Curve.FourSided ? tr("four-sided window") : tr("window");
+  if (!this->commit(tr("Sketch the %1 of %2").arg(kind, QString::fromStdString(name)), doc))
+  {
+    return false;
+  }
+  emit this->statusMessage(tr("Sketched the %1 of %2 (%3 points on its surface)")
+                             .arg(kind, QString::fromStdString(name))
+                             .arg(sketched.Window.Curve.Points.size()));
+  return true;
 }
 
 bool qCwStudioController::setTubeAxisFromView(unsigned int i, AxisAnchor anchor, double snapDegrees)

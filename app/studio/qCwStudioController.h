@@ -17,6 +17,7 @@
 #include "cwInputError.h"
 #include "cwPipeline.h"
 #include "cwRig.h"
+#include "cwStroke.h"
 
 #include <QObject>
 #include <QString>
@@ -159,6 +160,13 @@ public slots:
   /// is then the user's (auto = false).
   bool setTubeAxisFromView(
     unsigned int part, AxisAnchor anchor = AxisAnchor::PartCentroid, double snapDegrees = 10.0);
+  /// Section 5.1, last paragraph (Figure 11): the part's window drawn on its surface. One
+  /// stroke: a freeform window bounded by it (cw::SketchFreeformWindow); two: a four-sided
+  /// window joining their ends by geodesics or silhouette paths (cw::SketchFourSidedWindow).
+  /// The part becomes a shell with that window mapping (added to the rig, or a new rig of it
+  /// alone), one undo step; a stroke that misses the part or encloses nothing is refused with
+  /// the reason (errorOccurred).
+  bool sketchWindow(unsigned int part, const std::vector<cw::Stroke>& strokes);
   /// Saves the current camera as a view of the rig (section 6, "good views").
   bool saveView(const QString& name);
   bool removeView(int index);

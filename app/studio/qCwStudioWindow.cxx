@@ -12,6 +12,7 @@
 #include "qCwStudioExposer.h"
 #include "qCwStudioLod.h"
 #include "qCwStudioMappingEditor.h"
+#include "qCwStudioWindowSketcher.h"
 #include "vtkCwIllustrationPass.h"
 #include "vtkCwStudioInteractorStyle.h"
 
@@ -290,6 +291,7 @@ qCwStudioWindow::qCwStudioWindow(QWidget* parent)
   connect(c, &qCwStudioController::sceneChanged, this, &qCwStudioWindow::rebuildScene);
   connect(c, &qCwStudioController::rigChanged, this, &qCwStudioWindow::refreshTreeTypes);
   connect(c, &qCwStudioController::rigChanged, this, &qCwStudioWindow::refreshViews);
+  this->WindowSketcher->attach(); // its overlays after the scene rebuilds
   connect(c, &qCwStudioController::pipelineChanged, this, &qCwStudioWindow::refreshSteps);
   connect(c, &qCwStudioController::pipelineChanged, this, &qCwStudioWindow::refreshTargets);
   connect(c, &qCwStudioController::modelChanged, this,
@@ -599,6 +601,12 @@ void qCwStudioWindow::buildActions()
     add(rig, "actionTubeAxisModel", tr("Tube axis along the view, through the &model's centroid")),
     &QAction::triggered, this,
     [tubeAxis]() { tubeAxis(qCwStudioController::AxisAnchor::ModelCentroid); });
+  // Section 5.1, last paragraph: window boundaries drawn on the surface.
+  rig->addSeparator();
+  this->WindowSketcher = new qCwStudioWindowSketcher(this);
+  this->WindowSketcher->addActions(rig);
+  connect(this->WindowSketcher, &qCwStudioWindowSketcher::message, this,
+    [this](const QString& text) { this->statusBar()->showMessage(text, 8000); });
 
   // The Cut tool (section 7.1): drags on parts edit their cuts instead of moving the camera.
   QToolBar* tools = this->addToolBar(tr("Tools"));

@@ -40,6 +40,7 @@ class QVTKOpenGLNativeWidget;
 class qCwStudioClickCuts;
 class qCwStudioCutEditor;
 class qCwStudioMappingEditor;
+class qCwStudioWindowSketcher;
 class qCwStudioExposer;
 class qCwStudioLod;
 class vtkMapper;
@@ -131,6 +132,8 @@ public:
   /// View > Edit mapping: the selected part's box frame in a box widget (qCwStudioMappingEditor).
   QAction* editMappingAction() { return this->EditMapping; }
   qCwStudioMappingEditor* mappingEditor() { return this->MappingEditor; }
+  /// Rig > Sketch window / Sketch four-sided window (qCwStudioWindowSketcher).
+  qCwStudioWindowSketcher* windowSketcher() { return this->WindowSketcher; }
   /// Exposes the checked targets from the current view (the Expose button).
   bool exposeTargets();
 
@@ -245,6 +248,7 @@ private:
   qCwStudioExposer* Exposer = nullptr;
   qCwStudioClickCuts* ClickCuts = nullptr;
   qCwStudioMappingEditor* MappingEditor = nullptr;
+  qCwStudioWindowSketcher* WindowSketcher = nullptr;
   QAction* EditMapping = nullptr;
   QAction* CutTool = nullptr;
   QAction* InsetConstraints = nullptr;

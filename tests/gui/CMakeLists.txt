@@ -80,3 +80,12 @@ target_compile_definitions(test_studio_lod PRIVATE
   CUTAWAY_SHARED_DATA="${CUTAWAY_SHARED_DATA}")
 vtk_module_autoinit(TARGETS test_studio_lod MODULES ${VTK_LIBRARIES})
 gtest_discover_tests(test_studio_lod DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui TIMEOUT 300)
+# Sketched window boundaries (issue 7, section 5.1, Figure 11). Label gui.
+add_executable(test_studio_window_sketch test_studio_window_sketch.cxx)
+target_link_libraries(test_studio_window_sketch PRIVATE cwstudio cwrigging Qt5::Test GTest::gtest)
+target_include_directories(test_studio_window_sketch PRIVATE ${CUTAWAY_TESTS_DIR}/common)
+target_compile_definitions(test_studio_window_sketch PRIVATE
+  CUTAWAY_BINARY_DIR="${CMAKE_BINARY_DIR}"
+  CUTAWAY_SHARED_DATA="${CUTAWAY_SHARED_DATA}")
+vtk_module_autoinit(TARGETS test_studio_window_sketch MODULES ${VTK_LIBRARIES})
+gtest_discover_tests(test_studio_window_sketch DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui TIMEOUT 300)

@@ -1,0 +1,384 @@
+#include "qCwStudioWindowSketcher.h"
+
+#include "qCwStudioController.h"
+#include "qCwStudioWindow.h"
+
+#include "cwModel.h"
+
+#include <QAction>
+#include <QKeySequence>
+#include <QMenu>
+#include <QShortcut>
+#include <QTreeWidget>
+
+#include <vtkActor.h>
+#include <vtkActor2D.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkPolyDataMapper2D.h>
+#include <vtkProperty.h>
+#include <vtkProperty2D.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkRenderer.h>
+
+#include <cmath>
+
+namespace
+{
+const int PartIndexRole = Qt::UserRole + 1; // as qCwStudioWindow's part tree
+
+vtkSmartPointer<vtkPolyData> Polyline(const std::vector<std::array<double, 3>>& points, bool closed)
+{
+  vtkNew<vtkPoints> p;
+  for (const auto& q : points)
+  {
+    p->InsertNextPoint(q.data());
+  }
+  vtkNew<vtkCellArray> lines;
+  if (points.size() >= 2)
+  {
+    const vtkIdType n = vtkIdType(points.size());
+    lines->InsertNextCell(closed ? n + 1 : n);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      lines->InsertCellPoint(i);
+    }
+    if (closed)
+    {
+      lines->InsertCellPoint(0);
+    }
+  }
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->SetPoints(p);
+  pd->SetLines(lines);
+  return pd;
+}
+
+std::vector<std::array<double, 3>> Flat(const std::vector<std::array<double, 2>>& points)
+{
+  std::vector<std::array<double, 3>> out;
+  for (const auto& p : points)
+  {
+    out.push_back({ { p[0], p[1], 0 } });
+  }
+  return out;
+}
+
+vtkSmartPointer<vtkActor2D> Overlay2D(double r, double g, double b, double width)
+{
+  vtkNew<vtkPolyDataMapper2D> mapper;
+  mapper->SetInputData(Polyline({}, false));
+  auto actor = vtkSmartPointer<vtkActor2D>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(r, g, b);
+  actor->GetProperty()->SetLineWidth(width);
+  return actor;
+}
+
+void SetLine(vtkActor2D* actor, const std::vector<std::array<double, 2>>& points)
+{
+  static_cast<vtkPolyDataMapper2D*>(actor->GetMapper())
+    ->SetInputData(Polyline(Flat(points), false));
+}
+
+} // namespace
+
+qCwStudioWindowSketcher::qCwStudioWindowSketcher(qCwStudioWindow* window)
+  : QObject(window)
+  , Window(window)
+{
+  this->Brush = Overlay2D(0.1, 0.4, 1.0, 1.5);
+  this->StrokeLine = Overlay2D(0.1, 0.4, 1.0, 3.0);
+  this->FirstLine = Overlay2D(0.1, 0.4, 1.0, 3.0);
+  vtkNew<vtkPolyDataMapper> curveMapper;
+  curveMapper->SetInputData(Polyline({}, true));
+  this->CurveLine = vtkSmartPointer<vtkActor>::New();
+  this->CurveLine->SetMapper(curveMapper);
+  this->CurveLine->GetProperty()->SetColor(0.95, 0.55, 0.0);
+  this->CurveLine->GetProperty()->SetLineWidth(4);
+  this->CurveLine->GetProperty()->LightingOff();
+  this->CurveLine->PickableOff();
+
+  this->Observer = vtkSmartPointer<vtkCallbackCommand>::New();
+  this->Observer->SetCallback(&qCwStudioWindowSketcher::OnViewEvent);
+  this->Observer->SetClientData(this);
+  // Above the Modeling dock's scissors (2.0), the window's click observer (1.0) and the camera
+  // style (0): while a sketch mode is on, a left drag paints instead of turning the camera.
+  vtkRenderWindowInteractor* iren = window->renderWindow()->GetInteractor();
+  this->Interactor = iren; // outlives the window's render window, which goes first
+  for (unsigned long e : { vtkCommand::LeftButtonPressEvent, vtkCommand::LeftButtonReleaseEvent,
+         vtkCommand::MouseMoveEvent })
+  {
+    iren->AddObserver(e, this->Observer, 2.5);
+  }
+  auto* escape = new QShortcut(QKeySequence(Qt::Key_Escape), window);
+  escape->setObjectName("shortcutCancelSketch");
+  connect(escape, &QShortcut::activated, this, &qCwStudioWindowSketcher::cancel);
+}
+
+void qCwStudioWindowSketcher::attach()
+{
+  // After the window's own slots (which rebuild the renderer's props), the overlays again.
+  qCwStudioController* c = this->Window->controller();
+  connect(c, &qCwStudioController::sceneChanged, this, &qCwStudioWindowSketcher::refreshOverlays);
+  connect(c, &qCwStudioController::rigChanged, this, &qCwStudioWindowSketcher::refreshOverlays);
+  connect(this->Window->partTree(), &QTreeWidget::currentItemChanged, this,
+    &qCwStudioWindowSketcher::refreshOverlays);
+}
+
+qCwStudioWindowSketcher::~qCwStudioWindowSketcher()
+{
+  this->Interactor->RemoveObserver(this->Observer);
+}
+
+void qCwStudioWindowSketcher::addActions(QMenu* menu)
+{
+  this->FreeformAction = menu->addAction(tr("&Sketch window"));
+  this->FreeformAction->setObjectName("actionSketchWindow");
+  this->FreeformAction->setCheckable(true);
+  this->FreeformAction->setToolTip(tr("Draw a closed loop on the selected shell part: its window "
+                                      "(one undo step); Esc leaves"));
+  this->FourSidedAction = menu->addAction(tr("Sketch &four-sided window"));
+  this->FourSidedAction->setObjectName("actionSketchFourSidedWindow");
+  this->FourSidedAction->setCheckable(true);
+  this->FourSidedAction->setToolTip(tr("Draw two strokes across the selected shell part: the "
+                                       "four-sided window between them; Esc leaves"));
+  connect(this->FreeformAction, &QAction::toggled, this,
+    [this](bool on)
+    {
+      if (on)
+      {
+        this->setMode(Mode::Freeform);
+      }
+      else if (this->Current == Mode::Freeform)
+      {
+        this->setMode(Mode::Off);
+      }
+    });
+  connect(this->FourSidedAction, &QAction::toggled, this,
+    [this](bool on)
+    {
+      if (on)
+      {
+        this->setMode(Mode::FourSided);
+      }
+      else if (this->Current == Mode::FourSided)
+      {
+        this->setMode(Mode::Off);
+      }
+    });
+}
+
+void qCwStudioWindowSketcher::setMode(Mode mode)
+{
+  this->Current = mode;
+  this->Drawing = false;
+  this->Points.clear();
+  this->First.reset();
+  this->FirstPoints.clear();
+  SetLine(this->StrokeLine, {});
+  SetLine(this->FirstLine, {});
+  SetLine(this->Brush, {});
+  for (auto [action, m] : { std::pair(this->FreeformAction, Mode::Freeform),
+         std::pair(this->FourSidedAction, Mode::FourSided) })
+  {
+    if (action && action->isChecked() != (mode == m))
+    {
+      action->setChecked(mode == m);
+    }
+  }
+  if (mode == Mode::Freeform)
+  {
+    emit this->message(tr("Sketch window: draw a closed loop on the part"));
+  }
+  else if (mode == Mode::FourSided)
+  {
+    emit this->message(tr("Sketch four-sided window: draw the first of two strokes"));
+  }
+  this->refreshOverlays();
+}
+
+void qCwStudioWindowSketcher::cancel()
+{
+  if (this->Current != Mode::Off)
+  {
+    this->setMode(Mode::Off);
+    emit this->message(tr("Sketch cancelled"));
+  }
+}
+
+int qCwStudioWindowSketcher::targetPart(int x, int y) const
+{
+  if (QTreeWidgetItem* item = this->Window->partTree()->currentItem())
+  {
+    if (item->data(0, PartIndexRole).isValid())
+    {
+      return item->data(0, PartIndexRole).toInt();
+    }
+  }
+  if (this->Window->controller()->partCount() == 1)
+  {
+    return 0;
+  }
+  return this->Window->pickAt(x, y);
+}
+
+void qCwStudioWindowSketcher::refreshOverlays()
+{
+  vtkRenderer* ren = this->Window->renderer();
+  for (vtkProp* p : { static_cast<vtkProp*>(this->Brush), static_cast<vtkProp*>(this->StrokeLine),
+         static_cast<vtkProp*>(this->FirstLine), static_cast<vtkProp*>(this->CurveLine) })
+  {
+    if (ren->HasViewProp(p))
+    {
+      ren->RemoveViewProp(p);
+    }
+  }
+  if (this->Current == Mode::Off)
+  {
+    this->Window->renderWindow()->Render();
+    return;
+  }
+  ren->AddViewProp(this->Brush);
+  ren->AddViewProp(this->StrokeLine);
+  ren->AddViewProp(this->FirstLine);
+  // The selected part's window curve, lifted a little toward the eye so the surface does not
+  // hide it.
+  qCwStudioController* c = this->Window->controller();
+  const int part = [this]()
+  {
+    QTreeWidgetItem* item = this->Window->partTree()->currentItem();
+    return item && item->data(0, PartIndexRole).isValid() ? item->data(0, PartIndexRole).toInt()
+                                                          : (this->Part >= 0 ? this->Part : -1);
+  }();
+  if (part >= 0 && unsigned(part) < c->partCount() && c->rig() && c->sourceModel())
+  {
+    const std::string name = c->partName(unsigned(part)).toStdString();
+    for (const cw::RigPart& p : c->rig()->Parts)
+    {
+      if (p.Name != name || !p.HasWindow)
+      {
+        continue;
+      }
+      double eye[3], b[6];
+      ren->GetActiveCamera()->GetPosition(eye);
+      cw::GetPartMesh(c->sourceModel(), unsigned(part))->GetBounds(b);
+      const double lift = 2e-3 *
+        std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+          (b[5] - b[4]) * (b[5] - b[4]));
+      std::vector<std::array<double, 3>> curve = p.Window.Curve.Points;
+      for (auto& q : curve)
+      {
+        const double d[3] = { eye[0] - q[0], eye[1] - q[1], eye[2] - q[2] };
+        const double n = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+        for (int k = 0; k < 3 && n > 0; ++k)
+        {
+          q[k] += lift * d[k] / n;
+        }
+      }
+      static_cast<vtkPolyDataMapper*>(this->CurveLine->GetMapper())
+        ->SetInputData(Polyline(curve, true));
+      ren->AddViewProp(this->CurveLine);
+    }
+  }
+  this->Window->renderWindow()->Render();
+}
+
+void qCwStudioWindowSketcher::OnViewEvent(vtkObject*, unsigned long event, void* self, void*)
+{
+  static_cast<qCwStudioWindowSketcher*>(self)->viewEvent(event);
+}
+
+void qCwStudioWindowSketcher::viewEvent(unsigned long event)
+{
+  if (this->Current == Mode::Off)
+  {
+    return;
+  }
+  vtkRenderWindowInteractor* iren = this->Window->renderWindow()->GetInteractor();
+  const int* pos = iren->GetEventPosition();
+  const std::array<double, 2> mouse{ { double(pos[0]), double(pos[1]) } };
+  const int* size = this->Window->renderWindow()->GetSize();
+  if (event == vtkCommand::LeftButtonPressEvent)
+  {
+    this->Part = this->targetPart(pos[0], size[1] - 1 - pos[1]);
+    if (this->Part < 0)
+    {
+      emit this->message(tr("Sketch window: select the part to draw on, or start over it"));
+      this->Observer->SetAbortFlag(1);
+      return;
+    }
+    this->Drawing = true;
+    this->Points = { mouse };
+  }
+  else if (event == vtkCommand::MouseMoveEvent && this->Drawing)
+  {
+    const auto& last = this->Points.back();
+    if (std::hypot(mouse[0] - last[0], mouse[1] - last[1]) >= 1.0)
+    {
+      this->Points.push_back(mouse);
+    }
+  }
+  // The brush under the mouse and the stroke so far, as the scissors draw them.
+  std::vector<std::array<double, 2>> circle;
+  for (int k = 0; k <= 32; ++k)
+  {
+    const double a = 2 * M_PI * k / 32;
+    circle.push_back({ { mouse[0] + 6 * std::cos(a), mouse[1] + 6 * std::sin(a) } });
+  }
+  SetLine(this->Brush, circle);
+  SetLine(this->StrokeLine, this->Points);
+
+  if (event == vtkCommand::LeftButtonReleaseEvent && this->Drawing)
+  {
+    this->Drawing = false;
+    cw::Stroke s;
+    vtkCamera* cam = this->Window->renderer()->GetActiveCamera();
+    cam->GetPosition(s.Camera.Position.data());
+    cam->GetFocalPoint(s.Camera.FocalPoint.data());
+    cam->GetViewUp(s.Camera.ViewUp.data());
+    s.Camera.ViewAngle = cam->GetViewAngle();
+    s.Width = size[0];
+    s.Height = size[1];
+    s.Radius = 6;
+    for (const auto& p : this->Points)
+    {
+      s.Points.push_back({ { p[0], double(size[1] - 1) - p[1] } }); // top-left origin, y down
+    }
+    this->Last = s;
+    qCwStudioController* c = this->Window->controller();
+    if (this->Current == Mode::FourSided && !this->First)
+    {
+      this->First = s;
+      this->FirstPoints = this->Points;
+      SetLine(this->FirstLine, this->FirstPoints);
+      emit this->message(tr("Sketch four-sided window: draw the second stroke"));
+    }
+    else
+    {
+      std::vector<cw::Stroke> strokes;
+      if (this->First)
+      {
+        strokes.push_back(*this->First);
+      }
+      strokes.push_back(s);
+      this->First.reset();
+      this->FirstPoints.clear();
+      SetLine(this->FirstLine, {});
+      if (this->Part >= 0)
+      {
+        c->sketchWindow(unsigned(this->Part), strokes); // errors: the controller's signal
+      }
+    }
+    this->Points.clear();
+    SetLine(this->StrokeLine, {});
+    this->refreshOverlays();
+  }
+  this->Observer->SetAbortFlag(1);
+  this->Window->renderWindow()->Render();
+}

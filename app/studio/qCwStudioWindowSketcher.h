@@ -1,0 +1,85 @@
+// Rig > Sketch window / Sketch four-sided window (Li et al. 2007, section 5.1, last paragraph,
+// Figure 11): while a mode is on, a left drag over the selected part (or the part under the
+// press) paints a stroke (the scissors' brush and line overlay); the release hands it, with
+// the view's camera and size, to qCwStudioController::sketchWindow (freeform: one stroke; four-
+// sided: the second stroke completes the first), one undo step. The selected part's window
+// curve is drawn on its surface while a mode is on. Esc cancels a pending first stroke and
+// leaves the mode. No geometry here: the controller calls cw::SketchFreeformWindow /
+// cw::SketchFourSidedWindow.
+#ifndef qCwStudioWindowSketcher_h
+#define qCwStudioWindowSketcher_h
+
+#include "cwStroke.h"
+
+#include <QObject>
+
+#include <vtkSmartPointer.h>
+
+#include <array>
+#include <optional>
+#include <vector>
+
+class QAction;
+class QMenu;
+class qCwStudioWindow;
+class vtkActor;
+class vtkActor2D;
+class vtkCallbackCommand;
+class vtkObject;
+class vtkRenderWindowInteractor;
+
+class qCwStudioWindowSketcher : public QObject
+{
+  Q_OBJECT
+public:
+  enum class Mode
+  {
+    Off,
+    Freeform,
+    FourSided
+  };
+
+  explicit qCwStudioWindowSketcher(qCwStudioWindow* window);
+  ~qCwStudioWindowSketcher() override;
+
+  /// Connects to the controller's scene and rig signals and the part tree; called once the
+  /// window has connected its own (which rebuild the renderer's props first).
+  void attach();
+  /// Adds the two checkable actions (actionSketchWindow, actionSketchFourSidedWindow).
+  void addActions(QMenu* menu);
+  Mode mode() const { return this->Current; }
+  void setMode(Mode mode);
+  /// Esc: drops a pending first stroke and leaves the mode.
+  void cancel();
+  /// The four-sided mode's first stroke, waiting for the second.
+  bool hasPendingStroke() const { return this->First.has_value(); }
+  const cw::Stroke& lastStroke() const { return this->Last; }
+  QAction* freeformAction() const { return this->FreeformAction; }
+  QAction* fourSidedAction() const { return this->FourSidedAction; }
+
+signals:
+  void message(const QString& text);
+
+private:
+  static void OnViewEvent(vtkObject*, unsigned long event, void* self, void*);
+  void viewEvent(unsigned long event);
+  void refreshOverlays();
+  int targetPart(int x, int y) const;
+
+  qCwStudioWindow* Window;
+  Mode Current = Mode::Off;
+  QAction* FreeformAction = nullptr;
+  QAction* FourSidedAction = nullptr;
+  vtkSmartPointer<vtkRenderWindowInteractor> Interactor;
+  vtkSmartPointer<vtkCallbackCommand> Observer;
+  vtkSmartPointer<vtkActor2D> Brush, StrokeLine, FirstLine;
+  vtkSmartPointer<vtkActor> CurveLine;
+  bool Drawing = false;
+  int Part = -1;
+  std::vector<std::array<double, 2>> Points; // display coordinates, y up
+  std::optional<cw::Stroke> First;
+  std::vector<std::array<double, 2>> FirstPoints;
+  cw::Stroke Last;
+};
+
+#endif

@@ -1,0 +1,293 @@
+// GUI test of Rig > Sketch window / Sketch four-sided window (issue 7; Li et al. 2007, section
+// 5.1, last paragraph, Figure 11): the real main window under the private Xvfb, synthesized
+// mouse events on the VTK widget (QMouseEvents sent directly, tests/gui/cwGuiTestEvents.h), a
+// generated dome shell part. A closed loop drawn over the dome gives the part a freeform window
+// whose points lie on the dome and are seen inside the loop, as one undo step; undo removes it;
+// Esc drops a pending first stroke; two strokes give a four-sided window with four corners; a
+// stroke beside the part is refused with the reason in the status bar. The screenshot goes to
+// build/test-output/gui/.
+#include "cwDisplay.h"
+#include "cwGuiTestEvents.h"
+#include "cwModelRenderer.h"
+#include "cwTestUtil.h"
+#include "qCwStudioController.h"
+#include "qCwStudioWindow.h"
+#include "qCwStudioWindowSketcher.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QSettings>
+#include <QStatusBar>
+#include <QSurfaceFormat>
+#include <QTest>
+#include <QUndoStack>
+
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkRenderer.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <unistd.h>
+
+namespace
+{
+
+const std::string OutputDir = std::string(CUTAWAY_BINARY_DIR) + "/test-output/gui";
+
+/// A dome: the half z >= 0 of the unit sphere, an open shell, as an OBJ part "dome".
+void WriteDome(const std::string& path, int rings, int segments)
+{
+  std::ofstream f(path);
+  f << "o dome\nv 0 0 1\n";
+  for (int i = 1; i <= rings; ++i)
+  {
+    const double p = 0.5 * M_PI * i / rings;
+    for (int j = 0; j < segments; ++j)
+    {
+      const double a = 2 * M_PI * j / segments;
+      f << "v " << std::sin(p) * std::cos(a) << " " << std::sin(p) * std::sin(a) << " "
+        << std::cos(p) << "\n";
+    }
+  }
+  auto id = [&](int i, int j) { return i == 0 ? 1 : 2 + (i - 1) * segments + (j % segments); };
+  for (int j = 0; j < segments; ++j)
+  {
+    f << "f 1 " << id(1, j) << " " << id(1, j + 1) << "\n";
+    for (int i = 1; i < rings; ++i)
+    {
+      f << "f " << id(i, j) << " " << id(i + 1, j) << " " << id(i + 1, j + 1) << "\n";
+      f << "f " << id(i, j) << " " << id(i + 1, j + 1) << " " << id(i, j + 1) << "\n";
+    }
+  }
+}
+
+class StudioWindowSketch : public ::testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    this->Window = std::make_unique<qCwStudioWindow>();
+    this->Window->resize(1000, 700);
+    this->Window->show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(this->Window.get()));
+    QApplication::setActiveWindow(this->Window.get());
+    const std::string file = this->Tmp.File("dome.obj");
+    WriteDome(file, 24, 64);
+    ASSERT_TRUE(this->Window->openFile(QString::fromStdString(file)));
+    cw::CameraParameters cam;
+    cam.Position = { { 0, 0, 6 } };
+    this->Window->controller()->moveCamera(cam);
+    QCoreApplication::processEvents();
+  }
+  void TearDown() override
+  {
+    this->Window->close();
+    this->Window.reset();
+    QCoreApplication::processEvents();
+  }
+
+  /// Widget coordinates of a model point.
+  QPoint ToWidget(double x, double y, double z)
+  {
+    vtkRenderer* ren = this->Window->renderer();
+    ren->SetWorldPoint(x, y, z, 1);
+    ren->WorldToDisplay();
+    const double* d = ren->GetDisplayPoint();
+    const int h = this->Window->renderWindow()->GetSize()[1];
+    return QPoint(int(std::lround(d[0])), h - 1 - int(std::lround(d[1])));
+  }
+  QPointF ToWidgetF(const std::array<double, 3>& p)
+  {
+    vtkRenderer* ren = this->Window->renderer();
+    ren->SetWorldPoint(p[0], p[1], p[2], 1);
+    ren->WorldToDisplay();
+    const double* d = ren->GetDisplayPoint();
+    const int h = this->Window->renderWindow()->GetSize()[1];
+    return QPointF(d[0], h - 1 - d[1]);
+  }
+
+  void Drag(const std::vector<QPoint>& stroke)
+  {
+    QWidget* view = this->Window->view();
+    QTest::mousePress(view, Qt::LeftButton, Qt::NoModifier, stroke.front());
+    for (const QPoint& p : stroke)
+    {
+      cwtest::MoveMouse(view, p, Qt::LeftButton);
+    }
+    QTest::mouseRelease(view, Qt::LeftButton, Qt::NoModifier, stroke.back());
+    QCoreApplication::processEvents();
+  }
+
+  const cw::RigPart* Dome()
+  {
+    const auto& rig = this->Window->controller()->rig();
+    if (!rig)
+    {
+      return nullptr;
+    }
+    for (const cw::RigPart& p : rig->Parts)
+    {
+      if (p.Name == "dome")
+      {
+        return &p;
+      }
+    }
+    return nullptr;
+  }
+
+  cwtest::TempDir Tmp;
+  std::unique_ptr<qCwStudioWindow> Window;
+};
+
+TEST_F(StudioWindowSketch, LoopOverDomeGivesItsWindowUndoRemovesIt)
+{
+  qCwStudioWindowSketcher* sketcher = this->Window->windowSketcher();
+  ASSERT_NE(sketcher, nullptr);
+  sketcher->freeformAction()->trigger();
+  ASSERT_EQ(sketcher->mode(), qCwStudioWindowSketcher::Mode::Freeform);
+
+  const QPoint centre = this->ToWidget(0, 0, 1);
+  const double radius = 50;
+  std::vector<QPoint> loop;
+  for (int k = 0; k <= 90; ++k)
+  {
+    const double a = 2 * M_PI * k / 90;
+    loop.push_back(centre +
+      QPoint(int(std::lround(radius * std::cos(a))), int(std::lround(radius * std::sin(a)))));
+  }
+  QUndoStack* undo = this->Window->controller()->undoStack();
+  const int before = undo->count();
+  this->Drag(loop);
+  EXPECT_GE(sketcher->lastStroke().Points.size(), 80u);
+  const cw::RigPart* dome = this->Dome();
+  ASSERT_NE(dome, nullptr) << this->Window->statusBar()->currentMessage().toStdString();
+  ASSERT_TRUE(dome->HasWindow);
+  EXPECT_FALSE(dome->Window.Curve.FourSided);
+  EXPECT_EQ(dome->Type, cw::PartType::Shell);
+  EXPECT_EQ(undo->count(), before + 1); // one undo step
+  ASSERT_GE(dome->Window.Curve.Points.size(), 50u);
+  for (const auto& p : dome->Window.Curve.Points)
+  {
+    // On the dome (to its chord error) and seen inside the drawn loop (to a pixel).
+    EXPECT_NEAR(std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]), 1.0, 5e-3);
+    const QPointF s = this->ToWidgetF(p);
+    EXPECT_LT(std::hypot(s.x() - centre.x(), s.y() - centre.y()), radius + 1.5);
+    EXPECT_GT(std::hypot(s.x() - centre.x(), s.y() - centre.y()), radius - 2.5);
+  }
+  std::filesystem::create_directories(OutputDir);
+  EXPECT_TRUE(this->Window->grab().save(QString::fromStdString(OutputDir + "/window_sketch.png")));
+
+  undo->undo();
+  QCoreApplication::processEvents();
+  dome = this->Dome();
+  EXPECT_TRUE(dome == nullptr || !dome->HasWindow);
+  undo->redo();
+  ASSERT_NE(this->Dome(), nullptr);
+  EXPECT_TRUE(this->Dome()->HasWindow);
+
+  // A loop beside the dome: refused, the reason in the status bar, the window unchanged.
+  const size_t points = this->Dome()->Window.Curve.Points.size();
+  std::vector<QPoint> off;
+  for (int k = 0; k <= 40; ++k)
+  {
+    const double a = 2 * M_PI * k / 40;
+    off.push_back(QPoint(40, 40) +
+      QPoint(int(std::lround(20 * std::cos(a))), int(std::lround(20 * std::sin(a)))));
+  }
+  this->Drag(off);
+  EXPECT_NE(this->Window->statusBar()->currentMessage().indexOf("misses the part"), -1)
+    << this->Window->statusBar()->currentMessage().toStdString();
+  EXPECT_EQ(this->Dome()->Window.Curve.Points.size(), points);
+  EXPECT_EQ(undo->count(), before + 1);
+}
+
+TEST_F(StudioWindowSketch, TwoStrokesGiveAFourSidedWindowEscCancels)
+{
+  qCwStudioWindowSketcher* sketcher = this->Window->windowSketcher();
+  sketcher->fourSidedAction()->trigger();
+  ASSERT_EQ(sketcher->mode(), qCwStudioWindowSketcher::Mode::FourSided);
+  const QPoint centre = this->ToWidget(0, 0, 1);
+  auto across = [&](int dy)
+  {
+    std::vector<QPoint> s;
+    for (int dx = -50; dx <= 50; dx += 2)
+    {
+      s.push_back(centre + QPoint(dx, dy));
+    }
+    return s;
+  };
+  // Esc drops the first stroke and leaves the mode.
+  this->Drag(across(-30));
+  EXPECT_TRUE(sketcher->hasPendingStroke());
+  QTest::keyClick(this->Window.get(), Qt::Key_Escape);
+  EXPECT_EQ(sketcher->mode(), qCwStudioWindowSketcher::Mode::Off);
+  EXPECT_FALSE(sketcher->hasPendingStroke());
+  EXPECT_FALSE(sketcher->fourSidedAction()->isChecked());
+  EXPECT_EQ(this->Dome(), nullptr);
+
+  sketcher->fourSidedAction()->trigger();
+  this->Drag(across(-30));
+  EXPECT_EQ(this->Dome(), nullptr); // waiting for the second stroke
+  this->Drag(across(30));
+  const cw::RigPart* dome = this->Dome();
+  ASSERT_NE(dome, nullptr) << this->Window->statusBar()->currentMessage().toStdString();
+  ASSERT_TRUE(dome->HasWindow);
+  ASSERT_TRUE(dome->Window.Curve.FourSided);
+  const auto& c = dome->Window.Curve.Corners;
+  EXPECT_TRUE(c[0] >= 0 && c[0] < c[1] && c[1] < c[2] && c[2] < c[3]);
+  ASSERT_LT(c[3], static_cast<int>(dome->Window.Curve.Points.size()));
+  // The corners are the strokes' ends: seen at the drawn ends (to a pixel or two).
+  const QPoint ends[4] = { centre + QPoint(-50, -30), centre + QPoint(50, -30),
+    centre + QPoint(50, 30), centre + QPoint(-50, 30) };
+  for (int k = 0; k < 4; ++k)
+  {
+    const QPointF s = this->ToWidgetF(dome->Window.Curve.Points[c[k]]);
+    EXPECT_LT(std::hypot(s.x() - ends[k].x(), s.y() - ends[k].y()), 2.5) << k;
+  }
+  std::filesystem::create_directories(OutputDir);
+  EXPECT_TRUE(
+    this->Window->grab().save(QString::fromStdString(OutputDir + "/window_sketch_four.png")));
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  ::testing::InitGoogleTest(&argc, argv);
+  bool listing = false;
+  for (int i = 1; i < argc; ++i)
+  {
+    listing = listing || std::string(argv[i]).rfind("--gtest_list_tests", 0) == 0;
+  }
+  if (listing)
+  {
+    return RUN_ALL_TESTS();
+  }
+  const std::string why = cw::EnsureDisplay();
+  if (!why.empty())
+  {
+    std::cerr << "test_studio_window_sketch: " << why << "\n";
+    return 1;
+  }
+  cw::UseSoftwareRendering();
+  vtkOpenGLRenderWindow::SetGlobalMaximumNumberOfMultiSamples(0);
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  const std::string settings =
+    std::string(CUTAWAY_BINARY_DIR) + "/test-tmp/gui-settings-" + std::to_string(::getpid());
+  QSettings::setDefaultFormat(QSettings::IniFormat);
+  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, QString::fromStdString(settings));
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("CutawayTest");
+  QApplication::setApplicationName("WindowSketchGuiTest");
+  QSettings().clear();
+  const int result = RUN_ALL_TESTS();
+  std::error_code ec;
+  std::filesystem::remove_all(settings, ec);
+  return result;
+}
