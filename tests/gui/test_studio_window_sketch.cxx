@@ -8,9 +8,11 @@
 // build/test-output/gui/.
 #include "cwDisplay.h"
 #include "cwGuiTestEvents.h"
+#include "cwModel.h"
 #include "cwModelRenderer.h"
 #include "cwTestUtil.h"
 #include "qCwStudioController.h"
+#include "qCwStudioCutEditor.h"
 #include "qCwStudioWindow.h"
 #include "qCwStudioWindowSketcher.h"
 
@@ -23,9 +25,14 @@
 #include <QUndoStack>
 
 #include <QVTKOpenGLNativeWidget.h>
+#include <vtkCell.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkOpenGLRenderWindow.h>
+#include <vtkPolyData.h>
 #include <vtkRenderer.h>
+#include <vtkTriangle.h>
 
 #include <gtest/gtest.h>
 
@@ -65,6 +72,28 @@ void WriteDome(const std::string& path, int rings, int segments)
       f << "f " << id(i, j) << " " << id(i + 1, j + 1) << " " << id(i, j + 1) << "\n";
     }
   }
+}
+
+/// Area of the shown dome's own surface (not its cut faces).
+double ShownArea(qCwStudioController* c)
+{
+  vtkPolyData* mesh = cw::GetPartMesh(c->shownModel(), 0);
+  vtkDataArray* cut = mesh ? mesh->GetCellData()->GetArray("cut_surface") : nullptr;
+  double area = 0;
+  for (vtkIdType i = 0; mesh && i < mesh->GetNumberOfCells(); ++i)
+  {
+    vtkCell* cell = mesh->GetCell(i);
+    if (cell->GetNumberOfPoints() != 3 || (cut && cut->GetTuple1(i) == 1))
+    {
+      continue;
+    }
+    double a[3], b[3], p[3];
+    mesh->GetPoint(cell->GetPointId(0), a);
+    mesh->GetPoint(cell->GetPointId(1), b);
+    mesh->GetPoint(cell->GetPointId(2), p);
+    area += vtkTriangle::TriangleArea(a, b, p);
+  }
+  return area;
 }
 
 class StudioWindowSketch : public ::testing::Test
@@ -205,6 +234,39 @@ TEST_F(StudioWindowSketch, LoopOverDomeGivesItsWindowUndoRemovesIt)
     << this->Window->statusBar()->currentMessage().toStdString();
   EXPECT_EQ(this->Dome()->Window.Curve.Points.size(), points);
   EXPECT_EQ(undo->count(), before + 1);
+
+  // The Cut tool opens the part through its sketched window: a cut step on the dome, a click
+  // opens it to the whole range, which removes the cap inside the curve (area 2 pi (1 - z) for
+  // the curve's mean height z on the unit dome).
+  sketcher->cancel();
+  EXPECT_EQ(sketcher->mode(), qCwStudioWindowSketcher::Mode::Off);
+  qCwStudioController* c = this->Window->controller();
+  const double whole = ShownArea(c);
+  ASSERT_TRUE(c->addStep("cut", -1, { "dome" }));
+  this->Window->cutToolAction()->setChecked(true);
+  // Off the pole, where 64 triangles meet (the Cut editor's vtkCellLocator ray test, tolerance
+  // 0, can miss a hit exactly on that vertex).
+  QTest::mouseClick(this->Window->view(), Qt::LeftButton, Qt::NoModifier, centre + QPoint(7, 5));
+  EXPECT_EQ(this->Window->statusBar()->currentMessage().indexOf("No surface"), -1)
+    << this->Window->statusBar()->currentMessage().toStdString();
+  for (int k = 0; k < 100 && !this->Window->cutEditor()->cutOf(0).Open; ++k)
+  {
+    QTest::qWait(50);
+  }
+  ASSERT_TRUE(this->Window->cutEditor()->cutOf(0).Open);
+  for (int k = 0; k < 100 && ShownArea(c) > 0.999 * whole; ++k)
+  {
+    QTest::qWait(50);
+  }
+  double z = 0;
+  for (const auto& p : this->Dome()->Window.Curve.Points)
+  {
+    z += p[2] / double(this->Dome()->Window.Curve.Points.size());
+  }
+  const double cap = 2 * M_PI * (1 - z);
+  EXPECT_NEAR(whole - ShownArea(c), cap, 0.15 * cap);
+  EXPECT_TRUE(
+    this->Window->grab().save(QString::fromStdString(OutputDir + "/window_sketch_cut.png")));
 }
 
 TEST_F(StudioWindowSketch, TwoStrokesGiveAFourSidedWindowEscCancels)
