@@ -116,9 +116,11 @@ qCwStudioWindowSketcher::qCwStudioWindowSketcher(qCwStudioWindow* window)
   {
     iren->AddObserver(e, this->Observer, 2.5);
   }
-  auto* escape = new QShortcut(QKeySequence(Qt::Key_Escape), window);
-  escape->setObjectName("shortcutCancelSketch");
-  connect(escape, &QShortcut::activated, this, &qCwStudioWindowSketcher::cancel);
+  // Esc only while a mode is on, so that it reaches the rest of the window otherwise.
+  this->Escape = new QShortcut(QKeySequence(Qt::Key_Escape), window);
+  this->Escape->setObjectName("shortcutCancelSketch");
+  this->Escape->setEnabled(false);
+  connect(this->Escape, &QShortcut::activated, this, &qCwStudioWindowSketcher::cancel);
 }
 
 void qCwStudioWindowSketcher::attach()
@@ -177,6 +179,7 @@ void qCwStudioWindowSketcher::addActions(QMenu* menu)
 void qCwStudioWindowSketcher::setMode(Mode mode)
 {
   this->Current = mode;
+  this->Escape->setEnabled(mode != Mode::Off);
   this->Drawing = false;
   this->Points.clear();
   this->First.reset();

@@ -21,6 +21,7 @@
 
 class QAction;
 class QMenu;
+class QShortcut;
 class qCwStudioWindow;
 class vtkActor;
 class vtkActor2D;
@@ -70,6 +71,7 @@ private:
   Mode Current = Mode::Off;
   QAction* FreeformAction = nullptr;
   QAction* FourSidedAction = nullptr;
+  QShortcut* Escape = nullptr;
   vtkSmartPointer<vtkRenderWindowInteractor> Interactor;
   vtkSmartPointer<vtkCallbackCommand> Observer;
   vtkSmartPointer<vtkActor2D> Brush, StrokeLine, FirstLine;
