@@ -154,10 +154,14 @@ public:
 
   Vector3d VertexPoint(Mesh::Vertex_index v) const { return ToEigen(this->M.point(v)); }
 
-  /// Points strictly between a and b on the surface (a, b excluded): none on one face, the
-  /// shared edge's crossing or shared vertex of neighbouring faces, else the exact geodesic's
-  /// interior. False when no surface path joins them (different components).
-  bool Join(const SurfacePoint& a, const SurfacePoint& b, std::vector<Vector3d>& between) const
+  /// Points strictly between consecutive hits a and b on the surface (a, b excluded): none on
+  /// one face, the shared edge's crossing of neighbouring faces, none (the chord) for faces
+  /// meeting at a vertex or hits at most chord apart (on a fine mesh a pixel's step crosses
+  /// several triangles, and an exact geodesic over the whole part per sample costs seconds).
+  /// False when they are further apart: a jump (a fold, another layer) that the caller joins
+  /// as separate pieces, by one geodesic.
+  bool Join(const SurfacePoint& a, const SurfacePoint& b, double chord,
+    std::vector<Vector3d>& between) const
   {
     between.clear();
     if (a.Where.first == b.Where.first)
@@ -205,13 +209,7 @@ public:
       between.push_back(e0 + 0.5 * (lo + hi) * (e1 - e0));
       return true;
     }
-    std::vector<Vector3d> path;
-    if (!this->Geodesic(a.Where, b.Where, path) || path.size() < 2)
-    {
-      return false;
-    }
-    between.assign(path.begin() + 1, path.end() - 1);
-    return true;
+    return (a.Point - b.Point).norm() <= chord;
   }
 
   /// The exact geodesic from a to b, both ends included; false when none joins them.
@@ -395,6 +393,10 @@ private:
   double Diagonal = 0;
 };
 
+/// Consecutive hits further apart than this many samples' width (at their depth, seen face-on)
+/// are a jump; 8 allows surfaces seen up to ~83 degrees from face-on.
+constexpr double JoinSteps = 8.0;
+
 /// Appends p unless it repeats the last point.
 void Append(std::vector<Vector3d>& out, const Vector3d& p, double tolerance)
 {
@@ -431,6 +433,9 @@ std::vector<Piece> Project(const SketchSurface& surface, const Stroke& stroke,
   const double tolerance = 1e-12 * std::max(surface.GetDiagonal(), 1e-300);
   samples = static_cast<int>(pixels.size());
   hits = 0;
+  // Model units per pixel at unit depth (the vertical view angle over the viewport's height).
+  const double footprint =
+    2.0 * std::tan(0.5 * stroke.Camera.ViewAngle * M_PI / 180.0) / std::max(1, stroke.Height);
   std::vector<Piece> pieces;
   bool inPiece = false;
   SurfacePoint last;
@@ -446,8 +451,11 @@ std::vector<Piece> Project(const SketchSurface& surface, const Stroke& stroke,
       continue;
     }
     ++hits;
-    // A jump to another component (no surface path) starts a new piece, as a miss does.
-    if (inPiece && !surface.Join(last, hit, between))
+    // A jump (further than JoinSteps samples' width on the surface seen face-on) starts a new
+    // piece, as a miss does; the pieces are joined by geodesics.
+    const ProjectedPoint seen = view.Project({ { hit.Point.x(), hit.Point.y(), hit.Point.z() } });
+    const double chord = JoinSteps * spacing * seen.Depth * footprint;
+    if (inPiece && !surface.Join(last, hit, chord, between))
     {
       inPiece = false;
     }

@@ -13,9 +13,10 @@
 // ray (cw::StrokeView::Ray, the inverse of the scissors' projection) against the part's
 // triangles (CGAL AABB tree, first hit). Samples that miss split the stroke into pieces;
 // consecutive hits are joined on the surface: over the shared edge of neighbouring faces (the
-// shortest crossing), straight where faces meet at a vertex, otherwise by the exact geodesic
-// (CGAL Surface_mesh_shortest_path on the whole part; a hit on another component starts a new
-// piece). The result is a
+// shortest crossing), otherwise by the chord while they are at most 8 samples' width apart (on
+// a fine mesh a pixel's step crosses several triangles); a larger jump (a fold, another layer)
+// starts a new piece, and pieces are joined by the exact geodesic (CGAL
+// Surface_mesh_shortest_path on the whole part). The result is a
 // rig window mapping (io/cwRig.h RigWindow) that cwRigWindow.h cuts. VTK-free.
 #ifndef cwWindowSketch_h
 #define cwWindowSketch_h
