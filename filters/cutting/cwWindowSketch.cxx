@@ -90,6 +90,15 @@ public:
     PMP::orient_polygon_soup(points, faces);
     PMP::polygon_soup_to_polygon_mesh(points, faces, this->M);
     this->Diagonal = BoundingDiagonal(merged.Points);
+    double edges = 0;
+    for (const auto& t : merged.Triangles)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        edges += (merged.Points[t[k]] - merged.Points[t[(k + 1) % 3]]).norm();
+      }
+    }
+    this->MeanEdge = merged.Triangles.empty() ? 0.0 : edges / (3.0 * merged.Triangles.size());
     if (this->M.number_of_faces() > 0)
     {
       this->Locator = std::make_unique<ShortestPath>(this->M);
@@ -215,8 +224,66 @@ public:
   /// The exact geodesic from a to b, both ends included; false when none joins them.
   bool Geodesic(const Location& a, const Location& b, std::vector<Vector3d>& path) const
   {
+    // On a corridor first: every surface path no longer than L stays in the ellipsoid
+    // |PA| + |PB| <= L, so a path found on the faces reaching into it that is no longer than L
+    // is the geodesic on the whole part; otherwise L doubles (the whole part at the end).
+    const Vector3d pa = ToEigen(this->Locator->point(a.first, a.second));
+    const Vector3d pb = ToEigen(this->Locator->point(b.first, b.second));
+    double bound = 2.0 * (pa - pb).norm() + 4.0 * this->MeanEdge;
+    for (int round = 0; round < 6 && bound < 2.0 * this->Diagonal; ++round, bound *= 2.0)
+    {
+      Mesh corridor;
+      std::map<Mesh::Vertex_index, Mesh::Vertex_index> mapped;
+      bool ok = true;
+      for (Mesh::Face_index f : this->M.faces())
+      {
+        const auto vs = this->FaceVertices(f);
+        double least = HUGE_VAL, size = 0;
+        for (size_t k = 0; k < vs.size(); ++k)
+        {
+          const Vector3d p = this->VertexPoint(vs[k]);
+          least = std::min(least, (p - pa).norm() + (p - pb).norm());
+          size = std::max(size, (p - this->VertexPoint(vs[(k + 1) % vs.size()])).norm());
+        }
+        if (least - 2.0 * size > bound)
+        {
+          continue;
+        }
+        std::vector<Mesh::Vertex_index> face;
+        for (Mesh::Vertex_index v : vs)
+        {
+          auto it = mapped.find(v);
+          if (it == mapped.end())
+          {
+            it = mapped.emplace(v, corridor.add_vertex(this->M.point(v))).first;
+          }
+          face.push_back(it->second);
+        }
+        ok = ok && corridor.add_face(face) != Mesh::null_face();
+      }
+      if (!ok || corridor.number_of_faces() == 0)
+      {
+        break; // not a valid mesh: the whole part
+      }
+      ShortestPath local(corridor);
+      AabbTree tree;
+      local.build_aabb_tree(tree);
+      const Location la = local.locate(Kernel::Point_3(pa.x(), pa.y(), pa.z()), tree);
+      const Location lb = local.locate(Kernel::Point_3(pb.x(), pb.y(), pb.z()), tree);
+      if (this->ShortestOn(corridor, la, lb, path) && Length(path) <= bound)
+      {
+        return true;
+      }
+    }
+    return this->ShortestOn(this->M, a, b, path);
+  }
+
+  /// The exact geodesic on mesh from a to b, both ends included; false when none joins them.
+  static bool ShortestOn(
+    const Mesh& mesh, const Location& a, const Location& b, std::vector<Vector3d>& path)
+  {
     path.clear();
-    ShortestPath sp(this->M);
+    ShortestPath sp(mesh);
     sp.add_source_point(a);
     sp.build_sequence_tree();
     const auto distance = sp.shortest_distance_to_source_points(b.first, b.second);
@@ -230,11 +297,7 @@ public:
     {
       path.push_back(ToEigen(*it));
     }
-    if (path.empty())
-    {
-      return false;
-    }
-    return true;
+    return !path.empty();
   }
 
   /// The path from a to b hugging the silhouette of the surface seen from eye: a to the nearest
@@ -391,6 +454,7 @@ private:
   AabbTree Tree;
   std::unique_ptr<ShortestPath> Locator;
   double Diagonal = 0;
+  double MeanEdge = 0;
 };
 
 /// Consecutive hits further apart than this many samples' width (at their depth, seen face-on)
