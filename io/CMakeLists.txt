@@ -32,9 +32,10 @@ target_include_directories(cwio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRE
 # zlib decompresses VTP data (vtkZLibDataCompressor); expat (VTK's, the system one) parses
 # the XML structure of VTP files.
 find_package(ZLIB REQUIRED)
+find_package(Threads REQUIRED) # cwParallelJobs.h (inline, used by the libraries above io too)
 target_link_libraries(cwio
   PUBLIC
-    VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
+    VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel Threads::Threads
   PRIVATE
     VTK::IOCore VTK::IOLegacy VTK::IOXML VTK::IOXMLParser VTK::IOGeometry VTK::IOPLY
     VTK::expat ZLIB::ZLIB nlohmann_json::nlohmann_json)

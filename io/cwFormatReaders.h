@@ -6,6 +6,7 @@
 
 #include "cwInputError.h"
 #include "cwModel.h"
+#include "cwModelReader.h"
 #include "cwio_export.h"
 
 #include <string>
@@ -24,6 +25,11 @@ CWIO_EXPORT std::vector<RawPart> ReadLegacyVtkParts(const std::string& path, Dia
 CWIO_EXPORT std::vector<RawPart> ReadVtpParts(const std::string& path, Diagnostics& diag);
 CWIO_EXPORT std::vector<RawPart> ReadMrmlParts(const std::string& path, Diagnostics& diag);
 CWIO_EXPORT std::vector<RawPart> ReadDirectoryParts(const std::string& path, Diagnostics& diag);
+/// The scene's model files and the folder's files read on options.Threads threads (in order).
+CWIO_EXPORT std::vector<RawPart> ReadMrmlParts(
+  const std::string& path, Diagnostics& diag, const ReadOptions& options);
+CWIO_EXPORT std::vector<RawPart> ReadDirectoryParts(
+  const std::string& path, Diagnostics& diag, const ReadOptions& options);
 
 /// The file's name without folder and extension ("Data/Model_9_fat.vtk" -> "Model_9_fat").
 CWIO_EXPORT std::string PartNameFromPath(const std::string& path);

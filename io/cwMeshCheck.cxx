@@ -91,6 +91,41 @@ vtkSmartPointer<vtkPolyData> CleanPartMesh(
         " vertex/line cells ignored (only surfaces are parts)");
   }
 
+  // The common case, a clean triangle mesh (every polygon a triangle with three points and an
+  // area, no strips, no cell data): the output is the input's cell array as it is. Rebuilding
+  // it cell by cell was 6% of opening the knee atlas (issue 7). Anything else goes the long
+  // way below, which gives the same triangles for such a mesh.
+  if (mesh->GetNumberOfStrips() == 0 && mesh->GetCellData()->GetNumberOfArrays() == 0)
+  {
+    bool clean = true;
+    auto it = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+    for (it->GoToFirstCell(); clean && !it->IsDoneWithTraversal(); it->GoToNextCell())
+    {
+      vtkIdType n;
+      const vtkIdType* ids;
+      it->GetCurrentCell(n, ids);
+      if (n != 3 || ids[0] == ids[1] || ids[1] == ids[2] || ids[0] == ids[2])
+      {
+        clean = false;
+        break;
+      }
+      double pa[3], pb[3], pc[3];
+      points->GetPoint(ids[0], pa);
+      points->GetPoint(ids[1], pb);
+      points->GetPoint(ids[2], pc);
+      clean = TriangleArea2(pa, pb, pc) != 0.0;
+    }
+    if (clean && mesh->GetNumberOfPolys() > 0)
+    {
+      auto out = vtkSmartPointer<vtkPolyData>::New();
+      out->SetPoints(points);
+      out->GetPointData()->ShallowCopy(mesh->GetPointData());
+      out->GetFieldData()->ShallowCopy(mesh->GetFieldData());
+      out->SetPolys(mesh->GetPolys());
+      return out;
+    }
+  }
+
   vtkNew<vtkCellArray> triangles;
   triangles->AllocateEstimate(mesh->GetNumberOfPolys(), 3);
   vtkIdType degenerate = 0;

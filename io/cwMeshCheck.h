@@ -24,7 +24,8 @@ namespace cw
 ///  - removes degenerate triangles (a repeated vertex, or zero area) with a warning that
 ///    gives their count;
 /// Returns nullptr, after a warning, when no triangle is left (an empty part).
-/// Point data (normals, colours) is kept.
+/// Point data (normals, colours) is kept. A mesh that is clean already (triangles only, none
+/// degenerate, no strips, no cell data) keeps its points and cell array (shared, not copied).
 CWIO_EXPORT vtkSmartPointer<vtkPolyData> CleanPartMesh(
   vtkPolyData* mesh, const std::string& file, const std::string& part, Diagnostics& diag);
 

@@ -2,6 +2,7 @@
 
 #include "cwFormatReaders.h"
 #include "cwMeshCheck.h"
+#include "cwParallelJobs.h"
 #include "cwResourceLimits.h"
 
 #include <algorithm>
@@ -89,12 +90,19 @@ std::string ReadFileBytes(const std::string& path, size_t maxBytes)
 
 namespace
 {
-std::vector<RawPart> ReadRawPartsOf(const std::string& path, Diagnostics& diag);
+std::vector<RawPart> ReadRawPartsOf(
+  const std::string& path, Diagnostics& diag, const ReadOptions& options);
 }
 
 std::vector<RawPart> ReadRawParts(const std::string& path, Diagnostics& diag)
 {
-  std::vector<RawPart> parts = ReadRawPartsOf(path, diag);
+  return ReadRawParts(path, diag, ReadOptions());
+}
+
+std::vector<RawPart> ReadRawParts(
+  const std::string& path, Diagnostics& diag, const ReadOptions& options)
+{
+  std::vector<RawPart> parts = ReadRawPartsOf(path, diag, options);
   for (auto& p : parts)
   {
     if (p.File.empty())
@@ -107,7 +115,8 @@ std::vector<RawPart> ReadRawParts(const std::string& path, Diagnostics& diag)
 
 namespace
 {
-std::vector<RawPart> ReadRawPartsOf(const std::string& path, Diagnostics& diag)
+std::vector<RawPart> ReadRawPartsOf(
+  const std::string& path, Diagnostics& diag, const ReadOptions& options)
 {
   std::error_code ec;
   if (!fs::exists(path, ec))
@@ -116,7 +125,7 @@ std::vector<RawPart> ReadRawPartsOf(const std::string& path, Diagnostics& diag)
   }
   if (fs::is_directory(path, ec))
   {
-    return ReadDirectoryParts(path, diag);
+    return ReadDirectoryParts(path, diag, options);
   }
   const std::string ext = LowerExtension(path);
   if (ext == ".glb" || ext == ".gltf")
@@ -153,7 +162,7 @@ std::vector<RawPart> ReadRawPartsOf(const std::string& path, Diagnostics& diag)
   }
   if (ext == ".mrml")
   {
-    return ReadMrmlParts(path, diag);
+    return ReadMrmlParts(path, diag, options);
   }
   std::string known;
   for (const auto& e : MeshExtensions())
@@ -166,6 +175,12 @@ std::vector<RawPart> ReadRawPartsOf(const std::string& path, Diagnostics& diag)
 } // namespace
 
 std::vector<RawPart> ReadDirectoryParts(const std::string& path, Diagnostics& diag)
+{
+  return ReadDirectoryParts(path, diag, ReadOptions());
+}
+
+std::vector<RawPart> ReadDirectoryParts(
+  const std::string& path, Diagnostics& diag, const ReadOptions& options)
 {
   std::vector<std::string> files;
   std::error_code ec;
@@ -182,17 +197,29 @@ std::vector<RawPart> ReadDirectoryParts(const std::string& path, Diagnostics& di
   }
   // Sorted, so part order (and so the renaming of duplicate names) is the same everywhere.
   std::sort(files.begin(), files.end());
-  std::vector<RawPart> parts;
-  for (const auto& file : files)
-  {
-    const std::string ext = LowerExtension(file);
-    if (!IsMeshExtension(ext) || ext == ".mrml")
+  // The files on the pool, each its own reader, results and warnings in file order.
+  std::vector<std::vector<RawPart>> read(files.size());
+  std::vector<Diagnostics> warnings(files.size());
+  ReadOptions inner = options;
+  inner.Threads = 1;
+  RunJobs(files.size(), options.Threads, options.Cancel, "reading",
+    [&](std::size_t i)
     {
-      diag.Warn(file, "", "not a mesh file, skipped");
-      continue;
-    }
-    std::vector<RawPart> fileParts = ReadRawParts(file, diag);
-    const std::string stem = PartNameFromPath(file);
+      const std::string ext = LowerExtension(files[i]);
+      if (!IsMeshExtension(ext) || ext == ".mrml")
+      {
+        warnings[i].Warn(files[i], "", "not a mesh file, skipped");
+        return;
+      }
+      read[i] = ReadRawParts(files[i], warnings[i], inner);
+    });
+  std::vector<RawPart> parts;
+  for (std::size_t f = 0; f < files.size(); ++f)
+  {
+    diag.Warnings.insert(
+      diag.Warnings.end(), warnings[f].Warnings.begin(), warnings[f].Warnings.end());
+    std::vector<RawPart>& fileParts = read[f];
+    const std::string stem = PartNameFromPath(files[f]);
     for (size_t k = 0; k < fileParts.size(); ++k)
     {
       RawPart& p = fileParts[k];
@@ -216,10 +243,16 @@ std::vector<RawPart> ReadDirectoryParts(const std::string& path, Diagnostics& di
 vtkSmartPointer<vtkPartitionedDataSetCollection> ReadModel(
   const std::string& path, Diagnostics* diagIn)
 {
+  return ReadModel(path, diagIn, ReadOptions());
+}
+
+vtkSmartPointer<vtkPartitionedDataSetCollection> ReadModel(
+  const std::string& path, Diagnostics* diagIn, const ReadOptions& options)
+{
   Diagnostics local;
   Diagnostics& diag = diagIn ? *diagIn : local;
-  CheckCancelled("reading " + path);
-  std::vector<RawPart> raw = ReadRawParts(path, diag);
+  PollCancel(options.Cancel, "reading");
+  std::vector<RawPart> raw = ReadRawParts(path, diag, options);
   // The whole model against the triangle cap (the hand-written readers have checked their
   // headers already; this covers VTK, VTP, VRML, scenes and folders of files).
   uint64_t polys = 0;
@@ -228,16 +261,24 @@ vtkSmartPointer<vtkPartitionedDataSetCollection> ReadModel(
     polys += p.Mesh ? static_cast<uint64_t>(p.Mesh->GetNumberOfPolys()) : 0;
   }
   CheckTriangles(path, polys);
+  // Validation is per part and independent: on the pool too, warnings kept in part order.
+  std::vector<Diagnostics> warnings(raw.size());
+  RunJobs(raw.size(), options.Threads, options.Cancel, "reading",
+    [&](std::size_t i)
+    {
+      RawPart& p = raw[i];
+      const std::string& file = p.File.empty() ? path : p.File;
+      p.Mesh = CleanPartMesh(p.Mesh, file, p.Name, warnings[i]);
+    });
   std::vector<RawPart> parts;
   parts.reserve(raw.size());
-  for (auto& p : raw)
+  for (std::size_t i = 0; i < raw.size(); ++i)
   {
-    CheckCancelled("reading " + path);
-    const std::string& file = p.File.empty() ? path : p.File;
-    p.Mesh = CleanPartMesh(p.Mesh, file, p.Name, diag);
-    if (p.Mesh)
+    diag.Warnings.insert(
+      diag.Warnings.end(), warnings[i].Warnings.begin(), warnings[i].Warnings.end());
+    if (raw[i].Mesh)
     {
-      parts.push_back(std::move(p));
+      parts.push_back(std::move(raw[i]));
     }
   }
   if (parts.empty())

@@ -5,12 +5,14 @@
 // as Slicer itself does; non-model data (volumes, colour tables, snapshots) is skipped.
 #include "cwFormatReaders.h"
 #include "cwModelReader.h"
+#include "cwParallelJobs.h"
 
 #include <vtkCommand.h>
 #include <vtkNew.h>
 #include <vtkXMLDataElement.h>
 #include <vtkXMLDataParser.h>
 
+#include <array>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -123,6 +125,12 @@ bool ParseColor(const std::string& text, std::array<double, 3>& rgb)
 
 std::vector<RawPart> ReadMrmlParts(const std::string& path, Diagnostics& diag)
 {
+  return ReadMrmlParts(path, diag, ReadOptions());
+}
+
+std::vector<RawPart> ReadMrmlParts(
+  const std::string& path, Diagnostics& diag, const ReadOptions& options)
+{
   (void)ReadFileBytes(path, size_t(256) << 20); // exists, is a file, sane size
   vtkNew<vtkXMLDataParser> parser;
   vtkNew<ParserErrors> errors;
@@ -189,8 +197,16 @@ std::vector<RawPart> ReadMrmlParts(const std::string& path, Diagnostics& diag)
     return groups;
   };
 
+  // The model nodes in scene order: a file to read, or the warning that it is skipped.
+  struct ModelFile
+  {
+    std::string Name, File, Skipped;
+    std::vector<std::string> Groups;
+    bool HasColor = false;
+    std::array<double, 3> Color{};
+  };
   std::set<std::string> modelStorage;
-  std::vector<RawPart> parts;
+  std::vector<ModelFile> models;
   for (const auto& id : order)
   {
     const Node& n = byId[id];
@@ -198,36 +214,68 @@ std::vector<RawPart> ReadMrmlParts(const std::string& path, Diagnostics& diag)
     {
       continue;
     }
-    const std::string name = n.Get("name");
+    ModelFile m;
+    m.Name = n.Get("name");
     const std::string storageId = FirstRef(n.Get("storageNodeRef"));
     modelStorage.insert(storageId);
     auto storage = byId.find(storageId);
     if (storage == byId.end() || storage->second.Get("fileName").empty())
     {
-      diag.Warn(path, name, "model node has no storage node with a file name, skipped");
+      m.Skipped = "model node has no storage node with a file name, skipped";
+      models.push_back(std::move(m));
       continue;
     }
     const std::string fileName = storage->second.Get("fileName");
-    const std::string file = ResolveFile(sceneDir, fileName);
-    if (file.empty())
+    m.File = ResolveFile(sceneDir, fileName);
+    if (m.File.empty())
     {
-      diag.Warn(path, name, "model file '" + fileName + "' is not there, skipped");
+      m.Skipped = "model file '" + fileName + "' is not there, skipped";
+      models.push_back(std::move(m));
       continue;
     }
-    std::vector<RawPart> fileParts = ReadRawParts(file, diag);
-    const std::vector<std::string> groups = groupPath(id);
-    std::array<double, 3> color{};
+    m.Groups = groupPath(id);
     auto display = byId.find(FirstRef(n.Get("displayNodeRef")));
-    const bool hasColor = display != byId.end() && ParseColor(display->second.Get("color"), color);
+    m.HasColor = display != byId.end() && ParseColor(display->second.Get("color"), m.Color);
+    models.push_back(std::move(m));
+  }
+
+  // The files on the pool (issue 7: the knee atlas's 47 .vtk files), each read by its own
+  // reader into its own slot; parts and warnings are gathered in scene order below, so the
+  // model is the serial read's and an error is the one of the first broken file in the scene.
+  std::vector<std::vector<RawPart>> read(models.size());
+  std::vector<Diagnostics> warnings(models.size());
+  ReadOptions inner = options;
+  inner.Threads = 1; // a scene naming a scene or a folder: no pool inside the pool
+  RunJobs(models.size(), options.Threads, options.Cancel, "reading",
+    [&](std::size_t i)
+    {
+      if (models[i].Skipped.empty())
+      {
+        read[i] = ReadRawParts(models[i].File, warnings[i], inner);
+      }
+    });
+
+  std::vector<RawPart> parts;
+  for (std::size_t i = 0; i < models.size(); ++i)
+  {
+    const ModelFile& m = models[i];
+    if (!m.Skipped.empty())
+    {
+      diag.Warn(path, m.Name, m.Skipped);
+      continue;
+    }
+    diag.Warnings.insert(
+      diag.Warnings.end(), warnings[i].Warnings.begin(), warnings[i].Warnings.end());
+    std::vector<RawPart>& fileParts = read[i];
     for (size_t k = 0; k < fileParts.size(); ++k)
     {
       RawPart& p = fileParts[k];
-      p.Name = fileParts.size() == 1 ? name : name + "_" + std::to_string(k + 1);
-      p.Groups = groups;
-      if (hasColor)
+      p.Name = fileParts.size() == 1 ? m.Name : m.Name + "_" + std::to_string(k + 1);
+      p.Groups = m.Groups;
+      if (m.HasColor)
       {
         p.HasColor = true;
-        p.Color = color;
+        p.Color = m.Color;
       }
       parts.push_back(std::move(p));
     }
