@@ -1544,6 +1544,12 @@ bool qCwStudioWindow::exposeTargets()
 void qCwStudioWindow::applyControllerCamera()
 {
   cw::ApplyCamera(this->Renderer, this->Controller->camera(), 0, 0);
+  if (this->Opening)
+  {
+    // A new document: its sceneChanged follows and rebuilds (openFile makes sure one does).
+    this->CameraRebuildPending = true;
+    return;
+  }
   this->rebuildScene();
 }
 
@@ -1612,6 +1618,7 @@ std::vector<qCwStudioWindow::CachedActor> qCwStudioWindow::planActors(
 void qCwStudioWindow::rebuildScene()
 {
   ++this->Rebuilds;
+  this->CameraRebuildPending = false;
   qCwStudioController* c = this->Controller;
   std::vector<CachedActor> plan; // the plain style's actors, by part
   {
@@ -1761,6 +1768,9 @@ void qCwStudioWindow::rebuildScene()
     }
     cw::AddRigActors(this->Renderer, *c->rig());
   }
+  // New parts' normals on both cores (issue 7: half of opening the knee atlas), before the
+  // bounds below and the render would compute them one after the other on this thread.
+  cw::UpdatePartNormals(this->Renderer);
   this->storeCamera();
   this->Renderer->ResetCameraClippingRange();
   this->LabelProps.clear(); // removed with the other props above
@@ -1804,6 +1814,12 @@ bool qCwStudioWindow::exportImageTo(const QString& path)
 
 bool qCwStudioWindow::openFile(const QString& path)
 {
+  // The controller announces a new document with cameraChanged, then sceneChanged: the
+  // camera is applied at once and the scene rebuilt (and drawn) once, by sceneChanged — the
+  // knee atlas's first frame was drawn twice (issue 7). A camera left without its rebuild
+  // (an open that stopped between the two) gets it below.
+  this->Opening = true;
+  this->CameraRebuildPending = false;
   bool ok = false;
   if (QFileInfo(path).suffix().toLower() == "json")
   {
@@ -1821,6 +1837,11 @@ bool qCwStudioWindow::openFile(const QString& path)
   else
   {
     ok = this->Controller->openModel(path);
+  }
+  this->Opening = false;
+  if (this->CameraRebuildPending)
+  {
+    this->rebuildScene();
   }
   if (ok)
   {

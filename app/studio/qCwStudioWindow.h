@@ -270,6 +270,10 @@ private:
   /// Requests the copies of the shown and the source meshes (queued after a rebuild's frame).
   void requestLods();
   int Rebuilds = 0;
+  /// While openFile runs: a new camera waits for the rebuild that the new scene's sceneChanged
+  /// makes (one rebuild and one frame per open, not two).
+  bool Opening = false;
+  bool CameraRebuildPending = false;
   vtkIdType ShownTriangles = 0;  ///< of the still scene
   vtkIdType SourceTriangles = 0; ///< of the model as opened (the copies' targets)
 };

@@ -76,6 +76,7 @@ qCwStudioWindow* Window()
 void OpenAndShow(benchmark::State& state, const std::string& path)
 {
   qCwStudioWindow* w = Window();
+  CW_PROFILE_BEGIN();
   for (auto _ : state)
   {
     if (!w->openFile(QString::fromStdString(path)))
@@ -86,6 +87,7 @@ void OpenAndShow(benchmark::State& state, const std::string& path)
     QCoreApplication::processEvents();
     benchmark::DoNotOptimize(w->grabView());
   }
+  CW_PROFILE_END("OpenAndShow");
   state.counters["parts"] = w->controller()->partCount();
 }
 BENCHMARK_CAPTURE(OpenAndShow, Knee, Knee)->Unit(benchmark::kMillisecond)->MinTime(2.0);

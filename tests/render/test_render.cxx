@@ -6,7 +6,16 @@
 #include "cwModelRenderer.h"
 #include "cwTestUtil.h"
 
+#include <vtkActor.h>
+#include <vtkActorCollection.h>
+#include <vtkAlgorithm.h>
+#include <vtkDataArray.h>
 #include <vtkImageData.h>
+#include <vtkMapper.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkRenderer.h>
 
 #include <filesystem>
 
@@ -113,6 +122,45 @@ TEST(Render, DifferentCameraDoesNotMatch)
     image, CUTAWAY_BASELINES, "knee-sample-anterior", OutputDir + "/negative", 0.15);
   EXPECT_FALSE(r.Passed) << "a posterior view matched the anterior baseline (error " << r.Error
                          << ")";
+}
+
+// Issue 7: the part actors' normals brought up to date on a thread pool before the first
+// render are the ones each actor computes alone, and only stale filters run.
+TEST(Render, PartNormalsOnThreadPoolMatchSerial)
+{
+  auto model = cw::ReadModel(std::string(CUTAWAY_RESOURCES) + "/knee-sample/knee-sample.mrml");
+  vtkNew<vtkRenderer> pooled, serial;
+  cw::AddModelActors(pooled, model);
+  cw::AddModelActors(serial, model);
+  EXPECT_EQ(cw::UpdatePartNormals(pooled, 4), 18);
+  EXPECT_EQ(cw::UpdatePartNormals(pooled, 4), 0) << "all up to date";
+  vtkActorCollection* a = pooled->GetActors();
+  vtkActorCollection* b = serial->GetActors();
+  ASSERT_EQ(a->GetNumberOfItems(), b->GetNumberOfItems());
+  for (int i = 0; i < a->GetNumberOfItems(); ++i)
+  {
+    vtkAlgorithm* pa =
+      vtkActor::SafeDownCast(a->GetItemAsObject(i))->GetMapper()->GetInputAlgorithm();
+    vtkAlgorithm* sa =
+      vtkActor::SafeDownCast(b->GetItemAsObject(i))->GetMapper()->GetInputAlgorithm();
+    sa->Update();
+    auto* po = vtkPolyData::SafeDownCast(pa->GetOutputDataObject(0));
+    auto* so = vtkPolyData::SafeDownCast(sa->GetOutputDataObject(0));
+    ASSERT_TRUE(po && so);
+    ASSERT_EQ(po->GetNumberOfPoints(), so->GetNumberOfPoints()) << i;
+    ASSERT_EQ(po->GetNumberOfPolys(), so->GetNumberOfPolys()) << i;
+    vtkDataArray* pn = po->GetPointData()->GetNormals();
+    vtkDataArray* sn = so->GetPointData()->GetNormals();
+    ASSERT_TRUE(pn && sn);
+    for (vtkIdType k = 0; k < pn->GetNumberOfValues(); ++k)
+    {
+      ASSERT_EQ(pn->GetComponent(k / 3, int(k % 3)), sn->GetComponent(k / 3, int(k % 3)))
+        << "part " << i << " value " << k;
+    }
+  }
+  // A changed mesh makes its filter stale again, and only it.
+  cw::GetPartMesh(model, 3)->Modified();
+  EXPECT_EQ(cw::UpdatePartNormals(pooled, 4), 1);
 }
 
 int main(int argc, char** argv)

@@ -522,6 +522,7 @@ vtkSmartPointer<vtkImageData> RenderIllustration(vtkPartitionedDataSetCollection
   {
     AddModelActors(renderer, model);
   }
+  UpdatePartNormals(renderer);
   const CameraParameters cam = ApplyRenderCamera(renderer, model, options);
   if (usedCamera)
   {

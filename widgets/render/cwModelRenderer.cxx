@@ -1,22 +1,30 @@
 #include "cwModelRenderer.h"
 
 #include "cwAtomicFile.h"
+#include "cwParallelJobs.h"
 #include "cwVtkErrorCapture.h"
 
 #include <vtkActor.h>
+#include <vtkActorCollection.h>
 #include <vtkBoundingBox.h>
 #include <vtkCamera.h>
 #include <vtkNew.h>
 #include <vtkPNGReader.h>
 #include <vtkPNGWriter.h>
+#include <vtkPointSet.h>
+#include <vtkPoints.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkPolyDataNormals.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkTrivialProducer.h>
 #include <vtkWindowToImageFilter.h>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <vector>
 
 namespace cw
 {
@@ -92,6 +100,68 @@ void AddModelActors(vtkRenderer* renderer, vtkPartitionedDataSetCollection* mode
   }
 }
 
+int UpdatePartNormals(vtkRenderer* renderer, unsigned threads)
+{
+  // The stale normals filters that read a mesh given as data (SetInputData: a trivial
+  // producer), grouped by the mesh's points: two pipelines updating at once write the same data
+  // object's information when they share their input, and meshes sharing points (the
+  // illustrative style's outer and cut pieces of a part) share cached bounds, so those run on
+  // one thread, one after the other.
+  std::map<vtkObject*, std::vector<vtkPolyDataNormals*>> byInput;
+  std::vector<vtkObject*> order; // first-seen order, so the jobs are the same every time
+  vtkActorCollection* actors = renderer->GetActors();
+  vtkCollectionSimpleIterator it;
+  actors->InitTraversal(it);
+  while (vtkActor* actor = actors->GetNextActor(it))
+  {
+    vtkMapper* mapper = actor->GetMapper();
+    auto* normals =
+      vtkPolyDataNormals::SafeDownCast(mapper ? mapper->GetInputAlgorithm() : nullptr);
+    if (!normals || normals->GetNumberOfInputConnections(0) != 1 ||
+      !vtkTrivialProducer::SafeDownCast(normals->GetInputAlgorithm()))
+    {
+      continue;
+    }
+    vtkDataObject* input = normals->GetInputDataObject(0, 0);
+    vtkDataObject* output = normals->GetOutputDataObject(0);
+    if (!input || !output ||
+      output->GetUpdateTime() > std::max(normals->GetMTime(), input->GetMTime()))
+    {
+      continue; // up to date (or nothing to do): the render's Update returns at once
+    }
+    auto* mesh = vtkPointSet::SafeDownCast(input);
+    vtkObject* key = mesh && mesh->GetPoints() ? static_cast<vtkObject*>(mesh->GetPoints())
+                                               : static_cast<vtkObject*>(input);
+    std::vector<vtkPolyDataNormals*>& group = byInput[key];
+    if (std::find(group.begin(), group.end(), normals) == group.end())
+    {
+      if (group.empty())
+      {
+        order.push_back(key);
+      }
+      group.push_back(normals);
+    }
+  }
+  int count = 0;
+  for (const auto& [input, group] : byInput)
+  {
+    count += int(group.size());
+  }
+  // Each job its own filters and mesh; nothing else runs VTK on them meanwhile (the caller
+  // works in the pool until all are done). An error stays with the filter (VTK reports it), as
+  // in the render. Never cancelled: a render is not a kernel the user stops.
+  static const CancelFlag never;
+  RunJobs(order.size(), threads, &never, "normals",
+    [&](std::size_t i)
+    {
+      for (vtkPolyDataNormals* normals : byInput.find(order[i])->second)
+      {
+        normals->Update();
+      }
+    });
+  return count;
+}
+
 CameraParameters DefaultCamera(vtkPartitionedDataSetCollection* model, double viewAngle)
 {
   vtkBoundingBox box;
@@ -145,6 +215,7 @@ vtkSmartPointer<vtkImageData> RenderModel(vtkPartitionedDataSetCollection* model
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(options.Background.data());
   AddModelActors(renderer, model);
+  UpdatePartNormals(renderer);
 
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);

@@ -42,6 +42,14 @@ CWRENDER_EXPORT vtkSmartPointer<vtkActor> MakePartActor(vtkPolyData* mesh);
 /// Adds one actor per part to the renderer.
 CWRENDER_EXPORT void AddModelActors(vtkRenderer* renderer, vtkPartitionedDataSetCollection* model);
 
+/// Brings the normals of the renderer's part actors (MakePartActor's vtkPolyDataNormals on a
+/// mesh of its own) up to date on a pool of threads (cw::RunJobs: the calling thread and up to
+/// threads - 1 more; 0 = the machine's cores), before the render that would compute them one
+/// after the other on the calling thread: half of the first frame of a big model (issue 7).
+/// Filters on the same mesh run on the same thread, one after the other; filters already up to
+/// date, and actors drawing anything else, are left to the render. Returns how many ran.
+CWRENDER_EXPORT int UpdatePartNormals(vtkRenderer* renderer, unsigned threads = 0);
+
 /// The default camera for a model (see RenderOptions::Camera), framing all of it.
 CWRENDER_EXPORT CameraParameters DefaultCamera(
   vtkPartitionedDataSetCollection* model, double viewAngle = 30.0);
