@@ -29,3 +29,8 @@ add_dependencies(test_cli_limits cutaway)
 cw_add_gtest(test_cli_expose SOURCES test_cli_expose.cxx LIBS cwio cwrender nlohmann_json::nlohmann_json LABELS cli)
 target_compile_definitions(test_cli_expose PRIVATE CUTAWAY_EXE="$<TARGET_FILE:cutaway>")
 add_dependencies(test_cli_expose cutaway)
+if(TARGET cutaway-studio) # issue 7: the studio's command line without a display
+  cw_add_gtest(test_cli_studio SOURCES test_cli_studio.cxx LABELS cli)
+  target_compile_definitions(test_cli_studio PRIVATE CUTAWAY_STUDIO_EXE="$<TARGET_FILE:cutaway-studio>")
+  add_dependencies(test_cli_studio cutaway-studio)
+endif()

@@ -20,12 +20,12 @@ struct CliResult
   std::string Out, Err;
 };
 
-/// Runs `cutaway ARGS` through the shell (args are pasted as written).
-inline CliResult RunCutaway(const std::string& args)
+/// Runs `COMMAND` through the shell (pasted as written: "env -u DISPLAY prog --help").
+inline CliResult RunCommand(const std::string& command)
 {
   TempDir dir;
   const std::string errFile = dir.File("stderr.txt");
-  const std::string cmd = std::string(CUTAWAY_EXE) + " " + args + " 2>" + errFile;
+  const std::string cmd = command + " 2>" + errFile;
   CliResult r;
   FILE* p = ::popen(cmd.c_str(), "r");
   if (!p)
@@ -43,6 +43,14 @@ inline CliResult RunCutaway(const std::string& args)
   r.Err = ReadText(errFile);
   return r;
 }
+
+#ifdef CUTAWAY_EXE
+/// Runs `cutaway ARGS` through the shell (args are pasted as written).
+inline CliResult RunCutaway(const std::string& args)
+{
+  return RunCommand(std::string(CUTAWAY_EXE) + " " + args);
+}
+#endif
 
 } // namespace cwtest
 

@@ -67,9 +67,17 @@ void UseSoftwareRendering()
 }
 
 /// True when an X server answers at DISPLAY (a stale DISPLAY would abort VTK's first render).
-bool DisplayAnswers()
+bool DisplayAnswers(const char* name)
 {
-  Display* d = XOpenDisplay(nullptr);
+  if (!name)
+  {
+    const char* display = std::getenv("DISPLAY");
+    if (!display || !*display)
+    {
+      return false;
+    }
+  }
+  Display* d = XOpenDisplay(name);
   if (!d)
   {
     return false;

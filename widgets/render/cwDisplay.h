@@ -18,6 +18,11 @@ namespace cw
 /// call more than once.
 CWRENDER_EXPORT std::string EnsureDisplay();
 
+/// True when an X server answers at `name` (null: $DISPLAY; false when that is unset). Cheap: one
+/// connection, closed at once. For programs that need a display they cannot make themselves
+/// (the studio's window) and must say so instead of letting Qt abort.
+CWRENDER_EXPORT bool DisplayAnswers(const char* name = nullptr);
+
 /// Forces software rendering through Mesa's llvmpipe, so every machine draws the same image
 /// (set before the first render window is created). Respects a user's LIBGL_ALWAYS_SOFTWARE.
 CWRENDER_EXPORT void UseSoftwareRendering();
