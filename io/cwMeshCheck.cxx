@@ -3,7 +3,9 @@
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
 #include <vtkCellData.h>
+#include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
+#include <vtkFloatArray.h>
 #include <vtkIdList.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -67,10 +69,35 @@ vtkSmartPointer<vtkPolyData> CleanPartMesh(
 
   vtkPoints* points = mesh->GetPoints();
   const vtkIdType numPoints = points->GetNumberOfPoints();
+  // Coordinates read straight from float or double storage, the values GetPoint gives (its
+  // virtual call per vertex was most of these checks on the knee atlas, issue 7).
+  auto* floats = vtkFloatArray::FastDownCast(points->GetData());
+  auto* doubles = vtkDoubleArray::FastDownCast(points->GetData());
+  auto corner = [&](vtkIdType id, double p[3])
+  {
+    if (floats)
+    {
+      const float* v = floats->GetPointer(3 * id);
+      p[0] = v[0];
+      p[1] = v[1];
+      p[2] = v[2];
+    }
+    else if (doubles)
+    {
+      const double* v = doubles->GetPointer(3 * id);
+      p[0] = v[0];
+      p[1] = v[1];
+      p[2] = v[2];
+    }
+    else
+    {
+      points->GetPoint(id, p);
+    }
+  };
   for (vtkIdType i = 0; i < numPoints; ++i)
   {
     double p[3];
-    points->GetPoint(i, p);
+    corner(i, p);
     if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
     {
       std::ostringstream msg;
@@ -110,9 +137,9 @@ vtkSmartPointer<vtkPolyData> CleanPartMesh(
         break;
       }
       double pa[3], pb[3], pc[3];
-      points->GetPoint(ids[0], pa);
-      points->GetPoint(ids[1], pb);
-      points->GetPoint(ids[2], pc);
+      corner(ids[0], pa);
+      corner(ids[1], pb);
+      corner(ids[2], pc);
       clean = TriangleArea2(pa, pb, pc) != 0.0;
     }
     if (clean && mesh->GetNumberOfPolys() > 0)
