@@ -3,7 +3,9 @@
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
 #include <vtkCellData.h>
+#include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
+#include <vtkFloatArray.h>
 #include <vtkIdList.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -67,10 +69,35 @@ vtkSmartPointer<vtkPolyData> CleanPartMesh(
 
   vtkPoints* points = mesh->GetPoints();
   const vtkIdType numPoints = points->GetNumberOfPoints();
+  // Coordinates read straight from float or double storage, the values GetPoint gives (its
+  // virtual call per vertex was most of these checks on the knee atlas, issue 7).
+  auto* floats = vtkFloatArray::FastDownCast(points->GetData());
+  auto* doubles = vtkDoubleArray::FastDownCast(points->GetData());
+  auto corner = [&](vtkIdType id, double p[3])
+  {
+    if (floats)
+    {
+      const float* v = floats->GetPointer(3 * id);
+      p[0] = v[0];
+      p[1] = v[1];
+      p[2] = v[2];
+    }
+    else if (doubles)
+    {
+      const double* v = doubles->GetPointer(3 * id);
+      p[0] = v[0];
+      p[1] = v[1];
+      p[2] = v[2];
+    }
+    else
+    {
+      points->GetPoint(id, p);
+    }
+  };
   for (vtkIdType i = 0; i < numPoints; ++i)
   {
     double p[3];
-    points->GetPoint(i, p);
+    corner(i, p);
     if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
     {
       std::ostringstream msg;
@@ -89,6 +116,41 @@ vtkSmartPointer<vtkPolyData> CleanPartMesh(
     diag.Warn(file, part,
       std::to_string(mesh->GetNumberOfVerts() + mesh->GetNumberOfLines()) +
         " vertex/line cells ignored (only surfaces are parts)");
+  }
+
+  // The common case, a clean triangle mesh (every polygon a triangle with three points and an
+  // area, no strips, no cell data): the output is the input's cell array as it is. Rebuilding
+  // it cell by cell was 6% of opening the knee atlas (issue 7). Anything else goes the long
+  // way below, which gives the same triangles for such a mesh.
+  if (mesh->GetNumberOfStrips() == 0 && mesh->GetCellData()->GetNumberOfArrays() == 0)
+  {
+    bool clean = true;
+    auto it = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+    for (it->GoToFirstCell(); clean && !it->IsDoneWithTraversal(); it->GoToNextCell())
+    {
+      vtkIdType n;
+      const vtkIdType* ids;
+      it->GetCurrentCell(n, ids);
+      if (n != 3 || ids[0] == ids[1] || ids[1] == ids[2] || ids[0] == ids[2])
+      {
+        clean = false;
+        break;
+      }
+      double pa[3], pb[3], pc[3];
+      corner(ids[0], pa);
+      corner(ids[1], pb);
+      corner(ids[2], pc);
+      clean = TriangleArea2(pa, pb, pc) != 0.0;
+    }
+    if (clean && mesh->GetNumberOfPolys() > 0)
+    {
+      auto out = vtkSmartPointer<vtkPolyData>::New();
+      out->SetPoints(points);
+      out->GetPointData()->ShallowCopy(mesh->GetPointData());
+      out->GetFieldData()->ShallowCopy(mesh->GetFieldData());
+      out->SetPolys(mesh->GetPolys());
+      return out;
+    }
   }
 
   vtkNew<vtkCellArray> triangles;

@@ -32,3 +32,8 @@ add_dependencies(test_cli_expose cutaway)
 cw_add_gtest(test_cli_window_sketch SOURCES test_cli_window_sketch.cxx LIBS cwio LABELS cli) # issue 7: sketched windows
 target_compile_definitions(test_cli_window_sketch PRIVATE CUTAWAY_EXE="$<TARGET_FILE:cutaway>")
 add_dependencies(test_cli_window_sketch cutaway)
+if(TARGET cutaway-studio) # issue 7: the studio's command line without a display
+  cw_add_gtest(test_cli_studio SOURCES test_cli_studio.cxx LABELS cli)
+  target_compile_definitions(test_cli_studio PRIVATE CUTAWAY_STUDIO_EXE="$<TARGET_FILE:cutaway-studio>")
+  add_dependencies(test_cli_studio cutaway-studio)
+endif()
