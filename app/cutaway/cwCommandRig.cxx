@@ -222,13 +222,11 @@ Command RegisterRig(CLI::App& app)
               }
               part->Window.Curve.Corners = window.Corners();
             }
-            else
+            // Lifted along the view it was found in, as `cutaway cut --window PART:auto` does
+            // (stored for auto-four-sided too: the view it was found in).
+            for (int k = 0; k < 3; ++k)
             {
-              // Lifted along the view it was found in, as `cutaway cut --window PART:auto` does.
-              for (int k = 0; k < 3; ++k)
-              {
-                part->Window.Direction[k] = camera.Position[k] - camera.FocalPoint[k];
-              }
+              part->Window.Direction[k] = camera.Position[k] - camera.FocalPoint[k];
             }
           }
           else if (curve.rfind("sketch=", 0) == 0 || curve.rfind("sketch4=", 0) == 0)

@@ -382,6 +382,22 @@ TEST(CliCut, RigAutomaticWindowsFromTheView)
   const auto r = RunCutaway(
     "rig " + KneeSample + " -o " + rig + camera + " --window " + part + ":auto --window-offset 30");
   ASSERT_EQ(r.Code, 0) << r.Err;
+  // Both automatic windows store the view they were found in as their direction: the camera's
+  // position minus its focal point (anterolateral.camera.json).
+  auto direction = [&]()
+  {
+    const nlohmann::json written = nlohmann::json::parse(cwtest::ReadText(rig));
+    for (const auto& p : written.at("parts"))
+    {
+      if (p.at("name") == part)
+      {
+        return p.at("window").value("direction", std::vector<double>{});
+      }
+    }
+    return std::vector<double>{};
+  };
+  const std::vector<double> view{ -190.0 + 5.0, 222.0 + 5.0, 68.0 };
+  EXPECT_EQ(direction(), view);
   const double whole = UncutArea(
     std::string(CUTAWAY_RESOURCES) + "/knee-sample/Data/Model_9_infrapatellar_fat_body.vtp");
   const double left = area("--rig " + rig + " --cut " + part + ":0,1");
@@ -392,6 +408,7 @@ TEST(CliCut, RigAutomaticWindowsFromTheView)
     ":auto-four-sided --window-offset 30");
   ASSERT_EQ(four.Code, 0) << four.Err;
   EXPECT_NE(four.Out.find("four-sided window"), std::string::npos) << four.Out;
+  EXPECT_EQ(direction(), view);
   const nlohmann::json fourRig = nlohmann::json::parse(cwtest::ReadText(rig));
   for (const auto& p : fourRig.at("parts"))
   {
