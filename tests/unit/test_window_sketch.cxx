@@ -367,4 +367,78 @@ TEST(WindowSketch, FourSidedOverDomeConnectsByGeodesics)
   EXPECT_TRUE(cw::RigWindowCut(part, dome).IsValid());
 }
 
+/// A flat plate in the plane y = 0, x in [-1, 1], z in [-1, 1], whose right edge is a zigzag:
+/// every other row of vertices reaches out to x = 1 + tooth, the others end at x = 1.
+cw::TriangleMesh ZigzagPlate(double tooth, int rows, int columns)
+{
+  cw::TriangleMesh m;
+  for (int i = 0; i <= rows; ++i)
+  {
+    const double z = -1.0 + 2.0 * i / rows;
+    for (int j = 0; j <= columns; ++j)
+    {
+      const double x = j < columns ? -1.0 + 2.0 * j / columns : 1.0 + (i % 2 ? tooth : 0.0);
+      m.Points.push_back(Vector3d(x, 0, z));
+    }
+  }
+  auto id = [&](int i, int j) { return i * (columns + 1) + j; };
+  for (int i = 0; i < rows; ++i)
+  {
+    for (int j = 0; j < columns; ++j)
+    {
+      m.Triangles.push_back({ { id(i, j), id(i, j + 1), id(i + 1, j + 1) } });
+      m.Triangles.push_back({ { id(i, j), id(i + 1, j + 1), id(i + 1, j) } });
+    }
+  }
+  return m;
+}
+
+// The strokes run off both sides of a plate seen face-on, so all four ends lie on its border (its
+// silhouette). On the straight left edge the border path is the geodesic and is taken; on the
+// zigzag right edge the border path in and out of the teeth is ~6 times the geodesic (past
+// SilhouettePathLengthRatio), so the geodesic past the teeth's roots is taken instead.
+TEST(WindowSketch, FourSidedLongSilhouetteDetourFallsBackToTheGeodesic)
+{
+  const cw::TriangleMesh plate = ZigzagPlate(0.3, 40, 20);
+  const auto [first, second] = TwoStrokes(Camera({ 0, -8, 0 }, { 0, 0, 1 }));
+  const cw::WindowSketchResult r = cw::SketchFourSidedWindow(plate, first, second);
+  ASSERT_TRUE(r.Ok) << r.Error;
+  auto length = [](const std::vector<Vector3d>& path)
+  {
+    double l = 0;
+    for (size_t i = 1; i < path.size(); ++i)
+    {
+      l += (path[i] - path[i - 1]).norm();
+    }
+    return l;
+  };
+  // Connection 0 joins the right ends (the first stroke is drawn left to right), 1 the left.
+  ASSERT_GE(r.ConnectionPaths[0].size(), 2u);
+  ASSERT_GE(r.ConnectionPaths[1].size(), 2u);
+  const auto& right = r.ConnectionPaths[0];
+  const auto& left = r.ConnectionPaths[1];
+  const double rightSpan = std::abs(right.front().z() - right.back().z());
+  const double leftSpan = std::abs(left.front().z() - left.back().z());
+  // The strokes at rows 140 and 260 of 400 pixels from distance 8 with a 30 degree view: z =
+  // +-60 / 200 * 8 tan(15 degrees) = +-0.643.
+  EXPECT_NEAR(rightSpan, 2 * 0.643, 0.02);
+  EXPECT_NEAR(leftSpan, 2 * 0.643, 0.02);
+  EXPECT_EQ(r.Connections[0], cw::SketchConnection::Geodesic);
+  // The geodesic: nearly straight down past the roots of the teeth (x = 1), at most the ends'
+  // offsets along the teeth longer than the span; the border would be ~26 teeth edges of 0.30.
+  EXPECT_LT(length(right), rightSpan + 2 * 0.3 + 1e-6);
+  EXPECT_GT(length(right), rightSpan - 1e-6);
+  for (size_t i = 1; i + 1 < right.size(); ++i)
+  {
+    EXPECT_NEAR(right[i].x(), 1.0, 1e-9) << i; // inner points at the teeth's roots
+  }
+  EXPECT_EQ(r.Connections[1], cw::SketchConnection::Silhouette);
+  // Along the left edge; its ends are the strokes' last hits, within a pixel (0.0107) of it.
+  for (size_t i = 0; i < left.size(); ++i)
+  {
+    EXPECT_NEAR(left[i].x(), -1.0, i == 0 || i + 1 == left.size() ? 0.0107 : 1e-9) << i;
+  }
+  EXPECT_NEAR(length(left), leftSpan, 2 * 0.0107);
+}
+
 } // namespace
