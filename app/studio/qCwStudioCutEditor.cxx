@@ -449,8 +449,11 @@ bool qCwStudioCutEditor::hit(
   int sub = 0;
   vtkIdType cell = -1;
   vtkNew<vtkGenericCell> gc;
+  // A small tolerance relative to the part's size: with none the locator misses rays running
+  // exactly along a mesh edge (a dome's meridians seen from above), both triangles rejecting it.
+  const double tolerance = 1e-6 * std::max(this->Input->GetLength(), 1e-300);
   if (this->Locator->IntersectWithLine(
-        origin.data(), end.data(), 0.0, t, x, pc, sub, cell, gc.GetPointer()) == 0)
+        origin.data(), end.data(), tolerance, t, x, pc, sub, cell, gc.GetPointer()) == 0)
   {
     return false;
   }

@@ -18,6 +18,7 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QElapsedTimer>
 #include <QSettings>
 #include <QStatusBar>
 #include <QSurfaceFormat>
@@ -173,6 +174,47 @@ protected:
   cwtest::TempDir Tmp;
   std::unique_ptr<qCwStudioWindow> Window;
 };
+
+// The Cut tool's press exactly at the dome's pole (the vertex where all 64 triangles of its top
+// ring meet) and exactly on its edges: the rays straight down through (x, 0) run along the
+// meridian edges at azimuth 0, between two triangles. A zero-tolerance cell locator missed
+// those at x = +-1e-3, 1e-2, 3e-2 and 0.2 (each triangle rejecting the ray at its edge); with a
+// tolerance relative to the part's size every one hits, as do the rays through the pole from
+// slanted views.
+TEST_F(StudioWindowSketch, CutPressExactlyAtThePoleAndOnEdgesHitsTheDome)
+{
+  qCwStudioController* c = this->Window->controller();
+  c->startAutoRig();
+  QElapsedTimer t;
+  t.start();
+  while (c->isRigging() && t.elapsed() < 60000)
+  {
+    QTest::qWait(20);
+  }
+  ASSERT_TRUE(c->rig().has_value());
+  ASSERT_TRUE(c->addStep("cut", -1, { "dome" })) << c->lastError().toStdString();
+  QCoreApplication::processEvents();
+  qCwStudioCutEditor* editor = this->Window->cutEditor();
+  ASSERT_NE(editor, nullptr);
+  auto press = [&](const Eigen::Vector3d& through, const Eigen::Vector3d& direction)
+  {
+    QString error;
+    EXPECT_TRUE(editor->begin(
+      0, through - 5 * direction, direction, qCwStudioCutEditor::Gesture::Resize, false, &error))
+      << through.transpose() << " along " << direction.transpose() << ": " << error.toStdString();
+    editor->cancel();
+  };
+  for (const double x : { 0.0, 1e-6, 1e-3, -1e-3, 1e-2, 3e-2, 0.2 })
+  {
+    press(Eigen::Vector3d(x, 0, 1), Eigen::Vector3d(0, 0, -1));
+  }
+  const Eigen::Vector3d pole(0, 0, 1);
+  for (const Eigen::Vector3d& d :
+    { Eigen::Vector3d(0.1, 0.05, -1), Eigen::Vector3d(-0.3, 0, -1), Eigen::Vector3d(0, 0.5, -1) })
+  {
+    press(pole, d.normalized());
+  }
+}
 
 TEST_F(StudioWindowSketch, LoopOverDomeGivesItsWindowUndoRemovesIt)
 {
