@@ -196,7 +196,9 @@ inline SoakReport RunSoak(qCwStudioWindow* w, const SoakOptions& options)
         ++r.Undos;
       }
     }
-    if (step % options.SampleEvery == 0)
+    // The warm-up point is sampled whatever the sampling period (`soak_studio 60 20 30` warms
+    // up for 12 drags: its reference RSS was never taken, and the soak read 0 kB and failed).
+    if (step % options.SampleEvery == 0 || step == options.WarmUp)
     {
       sample(step);
     }

@@ -37,6 +37,7 @@
 #include <vtkGenericCell.h>
 #include <vtkOpenGLRenderWindow.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <unistd.h>
@@ -678,9 +679,13 @@ TEST_F(StudioCuts, ShortSoakKeepsMemoryFlat)
   options.Drags = 20;      // ~10 s; tests/bench/soak_studio runs 1,000 with exposes
   options.ExposeEvery = 0; // the expose test covers it; drags, undo and redo here
   options.SampleEvery = 2;
-  options.WarmUp = 6;
+  options.WarmUp = 7; // not a multiple of SampleEvery: the warm-up point is sampled anyway
   const cwstudio::SoakReport r = cwstudio::RunSoak(this->Window.get(), options);
   ASSERT_TRUE(r.Error.empty()) << r.Error;
+  EXPECT_GT(r.AfterWarmUp, 0) << "the warm-up point was not sampled";
+  EXPECT_TRUE(std::any_of(r.Samples.begin(), r.Samples.end(),
+    [&options](const std::pair<int, long>& s)
+    { return s.first == options.WarmUp && s.second > 0; }));
   EXPECT_GE(r.Drags, 15) << "drags that changed a cut";
   EXPECT_LE(r.PeakAfterWarmUp, 1.10 * r.AfterWarmUp)
     << "RSS after warm-up " << r.AfterWarmUp << " kB, peak " << r.PeakAfterWarmUp << " kB";
