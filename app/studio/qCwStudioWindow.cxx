@@ -231,6 +231,7 @@ qCwStudioWindow::qCwStudioWindow(QWidget* parent)
       {
         this->statusBar()->showMessage(why, 8000);
       }
+      this->updateSeeThrough();
     });
   vtkNew<vtkCallbackCommand> end;
   end->SetCallback(OnEndInteraction);
@@ -523,6 +524,7 @@ void qCwStudioWindow::buildActions()
         this->MappingEditor->setPart(item->data(0, PartIndexRole).toInt());
       }
       this->MappingEditor->setActive(on);
+      this->updateSeeThrough();
     });
   this->LodAction = add(view, "actionLod", tr("Level of &detail while interacting"));
   this->LodAction->setCheckable(true);
@@ -1761,6 +1763,8 @@ void qCwStudioWindow::rebuildScene()
     }
     cw::AddRigActors(this->Renderer, *c->rig());
   }
+  this->SeeThrough = nullptr; // every actor's opacity was set above
+  this->updateSeeThrough(false);
   this->storeCamera();
   this->Renderer->ResetCameraClippingRange();
   this->LabelProps.clear(); // removed with the other props above
@@ -1768,6 +1772,44 @@ void qCwStudioWindow::rebuildScene()
   this->relayoutLabels();
   this->View->renderWindow()->Render();
   this->View->update();
+}
+
+void qCwStudioWindow::updateSeeThrough(bool render)
+{
+  vtkActor* edited = nullptr;
+  const int part = this->MappingEditor->part();
+  if (this->MappingEditor->isActive() && part >= 0 &&
+    unsigned(part) < this->Controller->partCount())
+  {
+    // The plain style's actor of the part (the illustrative style draws its own passes).
+    const std::string name = this->Controller->partName(unsigned(part)).toStdString();
+    for (const auto& [key, entry] : this->ActorCache)
+    {
+      if (entry.Part == name && this->Renderer->HasViewProp(entry.Actor))
+      {
+        edited = entry.Actor;
+      }
+    }
+  }
+  if (edited == this->SeeThrough)
+  {
+    return;
+  }
+  if (this->SeeThrough)
+  {
+    this->SeeThrough->GetProperty()->SetOpacity(this->SeeThroughWas);
+  }
+  this->SeeThrough = edited;
+  if (edited)
+  {
+    this->SeeThroughWas = edited->GetProperty()->GetOpacity();
+    edited->GetProperty()->SetOpacity(EditedPartOpacity);
+  }
+  if (render)
+  {
+    this->View->renderWindow()->Render();
+    this->View->update();
+  }
 }
 
 vtkSmartPointer<vtkImageData> qCwStudioWindow::grabView()

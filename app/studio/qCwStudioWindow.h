@@ -131,6 +131,11 @@ public:
   /// View > Edit mapping: the selected part's box frame in a box widget (qCwStudioMappingEditor).
   QAction* editMappingAction() { return this->EditMapping; }
   qCwStudioMappingEditor* mappingEditor() { return this->MappingEditor; }
+  /// While Edit mapping is on, the edited part is drawn at this opacity so its axis and handles
+  /// inside it show (as Slicer draws markups inside models); its own opacity comes back exactly
+  /// when editing ends or another part is edited. The actor drawn see-through now (or null).
+  static constexpr double EditedPartOpacity = 0.35;
+  vtkActor* seeThroughActor() const { return this->SeeThrough; }
   /// Exposes the checked targets from the current view (the Expose button).
   bool exposeTargets();
 
@@ -245,6 +250,10 @@ private:
   qCwStudioExposer* Exposer = nullptr;
   qCwStudioClickCuts* ClickCuts = nullptr;
   qCwStudioMappingEditor* MappingEditor = nullptr;
+  /// The edited part's actor drawn see-through and the opacity it had before.
+  vtkSmartPointer<vtkActor> SeeThrough;
+  double SeeThroughWas = 1.0;
+  void updateSeeThrough(bool render = true);
   QAction* EditMapping = nullptr;
   QAction* CutTool = nullptr;
   QAction* InsetConstraints = nullptr;

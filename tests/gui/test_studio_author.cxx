@@ -34,6 +34,8 @@
 #include <QUndoStack>
 
 #include <QVTKOpenGLNativeWidget.h>
+#include <vtkActor.h>
+#include <vtkActorCollection.h>
 #include <vtkBoxRepresentation.h>
 #include <vtkBoxWidget2.h>
 #include <vtkCellData.h>
@@ -43,6 +45,7 @@
 #include <vtkLineRepresentation.h>
 #include <vtkLineWidget2.h>
 #include <vtkOpenGLRenderWindow.h>
+#include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkSplineRepresentation.h>
 #include <vtkSplineWidget2.h>
@@ -1173,6 +1176,85 @@ TEST_F(StudioAuthor, CtrlClickAddsAndRemovesTubeAxisPoints)
   QCoreApplication::processEvents();
   const std::vector<int> again = editor->axisHandles();
   EXPECT_EQ(std::count(again.begin(), again.end(), segment + 1), 1);
+}
+
+// While Edit mapping is on, the edited part is drawn see-through (its axis and handles inside
+// it show); its opacity comes back exactly when another part is edited and when editing ends,
+// and a pipeline rebuild while editing keeps it see-through.
+TEST_F(StudioAuthor, TheEditedPartIsSeeThroughWhileEditingItsMapping)
+{
+  const int artery = cw::FindPart(this->C()->sourceModel(), "Model_71_popliteal_artery");
+  const int tibia = cw::FindPart(this->C()->sourceModel(), "Model_96_tibia");
+  ASSERT_GE(artery, 0);
+  ASSERT_GE(tibia, 0);
+  QCoreApplication::processEvents();
+  auto opacities = [this]()
+  {
+    std::map<vtkActor*, double> o;
+    vtkActorCollection* actors = this->Window->renderer()->GetActors();
+    actors->InitTraversal();
+    while (vtkActor* a = actors->GetNextActor())
+    {
+      o[a] = a->GetProperty()->GetOpacity();
+    }
+    return o;
+  };
+  // The actors whose opacity differs from `before` (those of the model: widgets come and go).
+  auto changed = [&opacities](const std::map<vtkActor*, double>& before)
+  {
+    std::vector<vtkActor*> out;
+    for (const auto& [a, o] : opacities())
+    {
+      const auto it = before.find(a);
+      if (it != before.end() && it->second != o)
+      {
+        out.push_back(a);
+      }
+    }
+    return out;
+  };
+  const std::map<vtkActor*, double> before = opacities();
+  ASSERT_GT(before.size(), 10u);
+  EXPECT_EQ(this->Window->seeThroughActor(), nullptr);
+
+  this->Window->partTree()->setCurrentItem(this->Window->partItem(unsigned(artery)));
+  this->Window->editMappingAction()->setChecked(true);
+  ASSERT_EQ(this->Window->mappingEditor()->part(), artery);
+  vtkActor* arteryActor = this->Window->seeThroughActor();
+  ASSERT_NE(arteryActor, nullptr);
+  EXPECT_EQ(arteryActor->GetProperty()->GetOpacity(), qCwStudioWindow::EditedPartOpacity);
+  EXPECT_EQ(changed(before), std::vector<vtkActor*>{ arteryActor }) << "only the edited part";
+  Screenshot(this->Window.get(), "50-edit-mapping-see-through");
+
+  // A rebuild while editing (another part hidden and shown) keeps the edited part see-through.
+  this->C()->setPartVisible(unsigned(tibia), false);
+  this->C()->setPartVisible(unsigned(tibia), true);
+  QCoreApplication::processEvents();
+  ASSERT_NE(this->Window->seeThroughActor(), nullptr);
+  EXPECT_EQ(this->Window->seeThroughActor()->GetProperty()->GetOpacity(),
+    qCwStudioWindow::EditedPartOpacity);
+  arteryActor = this->Window->seeThroughActor();
+
+  // Another part edited: the artery is opaque again, the tibia see-through.
+  emit this->Window->partPicked(tibia);
+  ASSERT_EQ(this->Window->mappingEditor()->part(), tibia);
+  vtkActor* tibiaActor = this->Window->seeThroughActor();
+  ASSERT_NE(tibiaActor, nullptr);
+  EXPECT_NE(tibiaActor, arteryActor);
+  EXPECT_EQ(arteryActor->GetProperty()->GetOpacity(), 1.0);
+  EXPECT_EQ(tibiaActor->GetProperty()->GetOpacity(), qCwStudioWindow::EditedPartOpacity);
+
+  // Editing ends: every actor has its opacity of before.
+  this->Window->editMappingAction()->setChecked(false);
+  EXPECT_EQ(this->Window->seeThroughActor(), nullptr);
+  for (const auto& [a, o] : opacities())
+  {
+    if (before.count(a))
+    {
+      EXPECT_EQ(o, before.at(a));
+    }
+  }
+  EXPECT_EQ(tibiaActor->GetProperty()->GetOpacity(), 1.0);
 }
 
 // Exact cut on idle: the release commits at once with the interactive cut (the drag's
