@@ -32,6 +32,22 @@ std::string ValuesKey(const cw::ParameterValues& values)
   return s.str();
 }
 
+/// values are expected's, but for a zero "bevel" and a "bevel_view" (unused without a bevel).
+bool SameCutValues(const cw::ParameterValues& values, const cw::ParameterValues& expected)
+{
+  for (const auto& [name, v] : values)
+  {
+    const auto it = expected.find(name);
+    if (it != expected.end() ? it->second != v
+                             : !(name == "bevel" ? v.Number == 0.0 : name == "bevel_view"))
+    {
+      return false;
+    }
+  }
+  return std::all_of(expected.begin(), expected.end(),
+    [&values](const auto& e) { return values.count(e.first) > 0; });
+}
+
 double Wrap(double x)
 {
   x -= std::floor(x);
@@ -52,9 +68,10 @@ cw::StepRunner qCwStudioCutCache::Runner()
     }
     cw::Rig one;
     one.Parts.push_back(*mapping);
+    const std::string mappingJson = cw::RigToJson(one);
     std::ostringstream key;
     key << part << '|' << static_cast<const void*>(mesh) << '|' << mesh->GetMTime() << '|'
-        << ValuesKey(values) << '|' << cw::RigToJson(one);
+        << ValuesKey(values) << '|' << mappingJson;
     const std::string k = key.str();
     for (auto it = this->Entries.begin(); it != this->Entries.end(); ++it)
     {
@@ -64,6 +81,27 @@ cw::StepRunner qCwStudioCutCache::Runner()
         return it->second;
       }
     }
+    const auto given = this->Given.find(part);
+    if (given != this->Given.end() && given->second.Cut && given->second.Mesh == mesh &&
+      given->second.MTime == mesh->GetMTime() && given->second.Mapping == mappingJson &&
+      SameCutValues(values, given->second.Values))
+    {
+      auto out = vtkSmartPointer<vtkPolyData>::New();
+      out->ShallowCopy(given->second.Cut);
+      // As the pipeline's step returns its filter's output (cwFilterRegistry.cxx Execute).
+      if (mesh->GetFieldData()->GetArray("Color") && !out->GetFieldData()->GetArray("Color"))
+      {
+        out->GetFieldData()->AddArray(mesh->GetFieldData()->GetArray("Color"));
+      }
+      ++this->GivenHits;
+      this->Entries.emplace_front(k, out);
+      while (this->Entries.size() > this->Capacity)
+      {
+        this->Entries.pop_back();
+      }
+      return out;
+    }
+    ++this->MissCount;
     if (this->Fallback)
     {
       // Exact cut on idle: the interactive cut now, the exact one on a worker.

@@ -70,6 +70,22 @@ public:
     cw::RigPart Mapping;
   };
   std::vector<Miss> Misses;
+  /// Exact cuts computed elsewhere (Expose's worker cuts the parts it solved for its
+  /// verification), by part name: a cut step missing from the cache whose input is this mesh
+  /// (the same object, unmodified since), whose parameters are these (a "bevel" of 0 and any
+  /// "bevel_view" aside) and whose mapping is this one (cw::RigToJson of a rig of the part
+  /// alone) is served from it and kept, not cut again. The caller clears it after its run.
+  struct Precomputed
+  {
+    const vtkPolyData* Mesh = nullptr;
+    vtkMTimeType MTime = 0;
+    cw::ParameterValues Values;
+    std::string Mapping;
+    vtkSmartPointer<vtkPolyData> Cut; ///< as the cut step returns it (vtkCwCutFilter's output)
+  };
+  std::map<std::string, Precomputed> Given;
+  size_t GivenHits = 0; ///< cut steps served from Given
+  size_t MissCount = 0; ///< cut steps cut (here or, listed in Misses, on a worker)
   void Insert(const std::string& key, vtkSmartPointer<vtkPolyData> cut);
   bool Contains(const std::string& key) const;
 

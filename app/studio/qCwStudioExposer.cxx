@@ -2,13 +2,24 @@
 
 #include "cwExpose.h"
 #include "cwModel.h"
+#include "cwRig.h"
 #include "qCwStudioController.h"
 #include "qCwStudioCutAnimation.h"
 #include "qCwStudioCutEditor.h"
 
+#include <vtkCellArray.h>
+#include <vtkCellArrayIterator.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <malloc.h>
 #include <map>
@@ -51,6 +62,73 @@ WorkerInput CopyForWorker(
   return in;
 }
 
+/// Expose's exact cut of a part (cw::ApplyCutaway's mesh: double points, triangles,
+/// "cut_surface") as the pipeline's exact cut step returns the same cut: vtkCwCutFilter's
+/// output, which adds each triangle's unit normal (vtkCwCutFilter::RequestData). Null when the
+/// mesh is not of that form.
+vtkSmartPointer<vtkPolyData> AsCutStepOutput(vtkPolyData* cut)
+{
+  vtkDataArray* surface = cut ? cut->GetCellData()->GetArray("cut_surface") : nullptr;
+  if (!surface || !cut->GetPoints() || cut->GetNumberOfStrips() > 0 ||
+    cut->GetNumberOfVerts() > 0 || cut->GetNumberOfLines() > 0 ||
+    surface->GetNumberOfTuples() != cut->GetNumberOfPolys())
+  {
+    return nullptr;
+  }
+  const vtkIdType n = cut->GetNumberOfPoints();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  std::vector<Eigen::Vector3d> p(static_cast<size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    cut->GetPoint(i, p[size_t(i)].data());
+    points->SetPoint(i, p[size_t(i)].data());
+  }
+  vtkNew<vtkCellArray> polys;
+  vtkNew<vtkUnsignedCharArray> flags;
+  flags->SetName("cut_surface");
+  vtkNew<vtkDoubleArray> normals;
+  normals->SetName("Normals");
+  normals->SetNumberOfComponents(3);
+  auto it = vtk::TakeSmartPointer(cut->GetPolys()->NewIterator());
+  vtkIdType cell = 0;
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++cell)
+  {
+    vtkIdType size;
+    const vtkIdType* ids;
+    it->GetCurrentCell(size, ids);
+    if (size != 3)
+    {
+      return nullptr;
+    }
+    polys->InsertNextCell(3, ids);
+    flags->InsertNextValue(static_cast<unsigned char>(surface->GetTuple1(cell)));
+    const Eigen::Vector3d& a = p[size_t(ids[0])];
+    Eigen::Vector3d normal = (p[size_t(ids[1])] - a).cross(p[size_t(ids[2])] - a);
+    if (normal.norm() > 0)
+    {
+      normal.normalize();
+    }
+    normals->InsertNextTuple(normal.data());
+  }
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->SetPoints(points);
+  out->SetPolys(polys);
+  out->GetCellData()->AddArray(flags);
+  out->GetCellData()->SetNormals(normals);
+  return out;
+}
+
+/// The GUI's part as Expose's worker saw it: which cut step input and mapping its exact cut is
+/// the cut of (window mappings cut another volume in the pipeline: not handed over).
+struct PartSeen
+{
+  const vtkPolyData* Mesh = nullptr;
+  vtkMTimeType MTime = 0;
+  std::string Mapping; ///< cw::RigToJson of a rig of the part alone; empty: none to hand over
+};
+
 } // namespace
 
 struct qCwStudioExposer::Solution
@@ -59,6 +137,10 @@ struct qCwStudioExposer::Solution
   std::vector<cw::PartCut> Cuts; ///< per part of the model
   std::vector<char> Removed;     ///< per part
   std::vector<double> Visibility;
+  /// Per part: the exact cut the worker made of it (as the cut step returns it), or null.
+  std::vector<vtkSmartPointer<vtkPolyData>> Exact;
+  std::vector<PartSeen> Seen;
+  QStringList Recut; ///< open cuts not handed over
 };
 
 qCwStudioExposer::qCwStudioExposer(
@@ -122,6 +204,22 @@ bool qCwStudioExposer::start(
     ids.push_back(k);
   }
   WorkerInput in = CopyForWorker(c, camera, width, height, this->MaxRenderSize);
+  std::vector<PartSeen> seen(c->partCount());
+  for (unsigned int i = 0; i < c->partCount(); ++i)
+  {
+    vtkPolyData* mesh = cw::GetPartMesh(c->sourceModel(), i);
+    seen[i].Mesh = mesh;
+    seen[i].MTime = mesh ? mesh->GetMTime() : 0;
+    for (const cw::RigPart& p : in.Rig.Parts)
+    {
+      if (p.Name == c->partName(i).toStdString() && !p.HasWindow)
+      {
+        cw::Rig one;
+        one.Parts.push_back(p);
+        seen[i].Mapping = cw::RigToJson(one);
+      }
+    }
+  }
   this->Cancelled = std::make_shared<cw::CancelFlag>();
   auto cancelled = this->Cancelled;
   // Cancel interrupts every phase: the occlusion graphs, view rays, inset solve, exact cuts
@@ -130,9 +228,10 @@ bool qCwStudioExposer::start(
   emit this->progress(
     tr("Exposing %1: occlusion graph, view rays, inset solve, cut...").arg(targets.join(", ")));
   this->Worker = std::make_unique<std::thread>(
-    [this, in, ids, targets, cancelled]()
+    [this, in, ids, targets, cancelled, seen]()
     {
       auto solution = std::make_shared<Solution>();
+      solution->Seen = seen;
       QString error;
       try
       {
@@ -148,6 +247,32 @@ bool qCwStudioExposer::start(
           solution->Cuts = r.Solution.Final.Cuts;
           solution->Removed = r.Cut.Removed;
           solution->Visibility = r.Visibility;
+          // The exact cuts of the verification are the commit's (no second exact cut): the
+          // parts cut without error, their ranges in [0, 1] as the cut steps store them.
+          const unsigned int n = cw::GetNumberOfParts(r.Cut.Model);
+          solution->Exact.resize(n);
+          for (unsigned int i = 0; i < n && i < solution->Cuts.size() && i < seen.size(); ++i)
+          {
+            const cw::PartCut& cut = solution->Cuts[i];
+            const cw::ParameterRange& g = cut.Range;
+            const std::string prefix = cw::GetPartName(r.Cut.Model, i) + ":";
+            const bool failed = std::any_of(r.Cut.Errors.begin(), r.Cut.Errors.end(),
+              [&prefix](const std::string& e) { return e.rfind(prefix, 0) == 0; });
+            const std::array<double, 7> stored{ { g.U0, g.U1, g.V0, g.V1, g.W0, g.W1, cut.Phase } };
+            const bool inRange = std::all_of(
+              stored.begin(), stored.end(), [](double x) { return x >= 0.0 && x <= 1.0; });
+            if (r.Cut.Cut[i] && !r.Cut.Removed[i] && !cut.Removed && cut.Open && !failed &&
+              inRange && !seen[i].Mapping.empty())
+            {
+              solution->Exact[i] = AsCutStepOutput(cw::GetPartMesh(r.Cut.Model, i));
+            }
+            if (cut.Open && !cut.Removed && !r.Cut.Removed[i] && !solution->Exact[i])
+            {
+              // Clipped without caps (corefinement refused it), a window or a range the step
+              // cannot store: the cut step cuts it its own way.
+              solution->Recut << QString::fromStdString(cw::GetPartName(r.Cut.Model, i));
+            }
+          }
         }
       }
       catch (const std::exception& e)
@@ -305,8 +430,24 @@ void qCwStudioExposer::apply()
     doc.Pipeline.View.Targets.push_back(t.toStdString());
   }
   doc.Pipeline.View.Style = "illustrative";
+  // The worker's exact cuts serve the cut steps whose input is the mesh it cut (no earlier
+  // step changed it) with the parameters and mapping it cut with; others are cut as usual.
+  qCwStudioCutCache& cache = c->cutCache();
+  for (unsigned int i = 0; i < this->Result->Exact.size() && i < this->Result->Seen.size(); ++i)
+  {
+    if (this->Result->Exact[i])
+    {
+      cw::PipelineStep written;
+      qCwStudioCutEditor::writeCut(written, this->Result->Cuts[i], true);
+      const PartSeen& seen = this->Result->Seen[i];
+      cache.Given[c->partName(i).toStdString()] = { seen.Mesh, seen.MTime, written.Parameters,
+        seen.Mapping, this->Result->Exact[i] };
+    }
+  }
+  this->Recut = this->Result->Recut;
   const bool ok = this->Editor->commitCuts(
     tr("Expose %1").arg(this->Result->Targets.join(", ")), doc); // exact cuts on the worker
+  cache.Given.clear();
   if (!ok)
   {
     c->endPreview();

@@ -42,6 +42,11 @@ public:
   int MaxRenderSize = 512;
   /// The last solve: per target, the visibility ratio the verification render measured.
   const std::vector<double>& lastVisibility() const { return this->Visibility; }
+  /// The last Expose's open cuts its exact cuts did not serve (the commit cut them again): the
+  /// parts its verification clipped without caps (corefinement refused them, the cut step cuts
+  /// them on the interactive path), window mappings and ranges a cut step cannot store. The
+  /// others' cut steps take the worker's exact cuts (qCwStudioCutCache::Given).
+  const QStringList& recutParts() const { return this->Recut; }
 
 public slots:
   /// Exposes targets (part names; empty: the pipeline's view.targets) seen with camera at
@@ -76,6 +81,7 @@ private:
   std::shared_ptr<Solution> Result;
   qCwStudioCutAnimation* Animation;
   std::vector<double> Visibility;
+  QStringList Recut;
   std::shared_ptr<const cw::InsetProblem> Problem;
   cw::CameraParameters ProblemCamera;
 };

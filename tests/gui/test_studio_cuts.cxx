@@ -16,6 +16,7 @@
 #include "cwRig.h"
 #include "cwRigModel.h"
 #include "cwTestUtil.h"
+#include "qCwStudioController.h"
 #include "qCwStudioCutEditor.h"
 #include "qCwStudioExposer.h"
 #include "qCwStudioWindow.h"
@@ -33,11 +34,15 @@
 #include <QTest>
 
 #include <QVTKOpenGLNativeWidget.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
 #include <vtkCellLocator.h>
 #include <vtkGenericCell.h>
 #include <vtkOpenGLRenderWindow.h>
 
 #include <algorithm>
+#include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <map>
 #include <unistd.h>
@@ -434,6 +439,8 @@ TEST_F(StudioCuts, ExposeRevealsTheTargetAndUndoReturnsToTheUncutModel)
   QCoreApplication::processEvents();
   const auto uncut = this->Window->grabView();
   const int undoBefore = this->C()->undoStack()->count();
+  const qCwStudioCutCache& cache = this->C()->cutCache();
+  const size_t missesBefore = cache.MissCount, givenBefore = cache.GivenHits;
   QSignalSpy done(this->Window->exposer(), &qCwStudioExposer::finished);
   QTest::mouseClick(this->Window->exposeButton(), Qt::LeftButton);
   EXPECT_FALSE(this->Window->exposeButton()->isEnabled()) << "busy while it runs";
@@ -442,14 +449,76 @@ TEST_F(StudioCuts, ExposeRevealsTheTargetAndUndoReturnsToTheUncutModel)
   EXPECT_EQ(this->C()->undoStack()->count(), undoBefore + 1) << "one undo step";
   EXPECT_FALSE(this->C()->pipeline().Steps.empty());
   EXPECT_EQ(this->C()->pipeline().View.Style, "illustrative");
-  // Committed with the interactive cuts; the exact ones land from the worker (exact cut on idle).
+  // Committed with Expose's own exact cuts: only the parts its verification could not cut
+  // exactly (clipped without caps: the step cuts them on the interactive path) missed the cache
+  // and were cut again, on the worker; each cut part is byte for byte the exact cut of its step.
   qCwStudioCutEditor* editor = this->Window->cutEditor();
-  EXPECT_TRUE(editor->exactPending());
+  const QStringList recut = this->Window->exposer()->recutParts();
+  EXPECT_EQ(cache.MissCount - missesBefore, size_t(recut.size()))
+    << "a second exact cut of a part Expose cut: " << recut.join(", ").toStdString();
+  EXPECT_EQ(editor->exactPending(), !recut.isEmpty());
   QSignalSpy landed(editor, &qCwStudioCutEditor::exactLanded);
   while (editor->exactPending())
   {
     ASSERT_TRUE(landed.wait(60000));
   }
+  int cutSteps = 0;
+  double checkCpuMs = 0.0; // the served steps cut again: what the commit's worker used to do
+  for (unsigned int i = 0; i < this->C()->partCount(); ++i)
+  {
+    const int k = editor->stepOf(i);
+    if (k < 0 || !this->C()->isPartVisible(i))
+    {
+      continue;
+    }
+    const cw::PipelineStep& s = this->C()->pipeline().Steps[size_t(k)];
+    const cw::ParameterValues values(s.Parameters.begin(), s.Parameters.end());
+    const cw::RigPart* m = nullptr;
+    for (const cw::RigPart& p : this->C()->rig()->Parts)
+    {
+      m = p.Name == s.Parts.front() ? &p : m;
+    }
+    vtkPolyData* source = cw::GetPartMesh(this->C()->sourceModel(), i);
+    timespec t0, t1;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t0);
+    const auto want = cw::FindFilter("cut")->Run(source, values, m);
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t1);
+    if (!recut.contains(QString::fromStdString(s.Parts[0])))
+    {
+      checkCpuMs += (t1.tv_sec - t0.tv_sec) * 1e3 + (t1.tv_nsec - t0.tv_nsec) * 1e-6;
+    }
+    if (want.Get() == source)
+    {
+      continue; // closed: the mesh itself
+    }
+    ++cutSteps;
+    vtkPolyData* shown = cw::GetPartMesh(this->C()->processedModel(), i);
+    ASSERT_EQ(shown->GetNumberOfPoints(), want->GetNumberOfPoints()) << s.Parts[0];
+    ASSERT_EQ(shown->GetNumberOfCells(), want->GetNumberOfCells()) << s.Parts[0];
+    auto same = [](vtkDataArray* a, vtkDataArray* b)
+    {
+      return a && b && a->GetDataType() == b->GetDataType() &&
+        a->GetNumberOfValues() == b->GetNumberOfValues() &&
+        std::memcmp(a->GetVoidPointer(0), b->GetVoidPointer(0),
+          size_t(a->GetNumberOfValues()) * size_t(a->GetDataTypeSize())) == 0;
+    };
+    EXPECT_TRUE(same(shown->GetPoints()->GetData(), want->GetPoints()->GetData())) << s.Parts[0];
+    EXPECT_TRUE(
+      same(shown->GetPolys()->GetConnectivityArray(), want->GetPolys()->GetConnectivityArray()))
+      << s.Parts[0];
+    EXPECT_TRUE(same(
+      shown->GetCellData()->GetArray("cut_surface"), want->GetCellData()->GetArray("cut_surface")))
+      << s.Parts[0];
+    EXPECT_TRUE(same(shown->GetCellData()->GetNormals(), want->GetCellData()->GetNormals()))
+      << s.Parts[0];
+  }
+  EXPECT_GT(cutSteps, recut.size());
+  std::cout << "expose: " << cutSteps - recut.size() << " of " << cutSteps
+            << " cut steps served by Expose's exact cuts (cut again: "
+            << recut.join(", ").toStdString() << "); cutting the served ones again here took "
+            << checkCpuMs << " ms CPU (the commit's worker no longer does)\n";
+  EXPECT_EQ(cache.GivenHits - givenBefore, size_t(cutSteps - recut.size()))
+    << "Expose's cuts served the other steps";
   // The target's visibility in the view's own render: its pixels among all parts over its
   // pixels drawn alone.
   const int* size = this->Window->renderWindow()->GetSize();
