@@ -91,5 +91,13 @@ int main(int argc, char** argv)
   std::cout << (flat ? "PASS" : "FAIL") << ": peak after warm-up "
             << 100.0 * (double(r.PeakAfterWarmUp) / double(r.AfterWarmUp) - 1.0)
             << "% over the warm-up RSS (limit 10%)\n";
+  if (options.WarmUp < cwstudio::SoakOptions().WarmUp)
+  {
+    // Short runs warm up for a fifth of their drags: the undo history is not full by then, so
+    // memory still grows with it and the verdict says little.
+    std::cout << "note: the warm-up (" << options.WarmUp << " drags) is shorter than the "
+              << cwstudio::SoakOptions().WarmUp
+              << " drags that fill the 100-step undo history; growth after it is expected\n";
+  }
   return flat ? 0 : 1;
 }
