@@ -12,6 +12,7 @@
 #include "qCwStudioExposer.h"
 #include "qCwStudioLod.h"
 #include "qCwStudioMappingEditor.h"
+#include "qCwStudioWindowSketcher.h"
 #include "vtkCwIllustrationPass.h"
 #include "vtkCwStudioInteractorStyle.h"
 
@@ -291,6 +292,7 @@ qCwStudioWindow::qCwStudioWindow(QWidget* parent)
   connect(c, &qCwStudioController::sceneChanged, this, &qCwStudioWindow::rebuildScene);
   connect(c, &qCwStudioController::rigChanged, this, &qCwStudioWindow::refreshTreeTypes);
   connect(c, &qCwStudioController::rigChanged, this, &qCwStudioWindow::refreshViews);
+  this->WindowSketcher->attach(); // its overlays after the scene rebuilds
   connect(c, &qCwStudioController::pipelineChanged, this, &qCwStudioWindow::refreshSteps);
   connect(c, &qCwStudioController::pipelineChanged, this, &qCwStudioWindow::refreshTargets);
   connect(c, &qCwStudioController::modelChanged, this,
@@ -601,6 +603,12 @@ void qCwStudioWindow::buildActions()
     add(rig, "actionTubeAxisModel", tr("Tube axis along the view, through the &model's centroid")),
     &QAction::triggered, this,
     [tubeAxis]() { tubeAxis(qCwStudioController::AxisAnchor::ModelCentroid); });
+  // Section 5.1, last paragraph: window boundaries drawn on the surface.
+  rig->addSeparator();
+  this->WindowSketcher = new qCwStudioWindowSketcher(this);
+  this->WindowSketcher->addActions(rig);
+  connect(this->WindowSketcher, &qCwStudioWindowSketcher::message, this,
+    [this](const QString& text) { this->statusBar()->showMessage(text, 8000); });
 
   // The Cut tool (section 7.1): drags on parts edit their cuts instead of moving the camera.
   QToolBar* tools = this->addToolBar(tr("Tools"));
@@ -1546,6 +1554,12 @@ bool qCwStudioWindow::exposeTargets()
 void qCwStudioWindow::applyControllerCamera()
 {
   cw::ApplyCamera(this->Renderer, this->Controller->camera(), 0, 0);
+  if (this->Opening)
+  {
+    // A new document: its sceneChanged follows and rebuilds (openFile makes sure one does).
+    this->CameraRebuildPending = true;
+    return;
+  }
   this->rebuildScene();
 }
 
@@ -1614,6 +1628,7 @@ std::vector<qCwStudioWindow::CachedActor> qCwStudioWindow::planActors(
 void qCwStudioWindow::rebuildScene()
 {
   ++this->Rebuilds;
+  this->CameraRebuildPending = false;
   qCwStudioController* c = this->Controller;
   std::vector<CachedActor> plan; // the plain style's actors, by part
   {
@@ -1763,10 +1778,13 @@ void qCwStudioWindow::rebuildScene()
     }
     cw::AddRigActors(this->Renderer, *c->rig());
   }
+  // New parts' normals on both cores (issue 7: half of opening the knee atlas), before the
+  // bounds below and the render would compute them one after the other on this thread.
+  cw::UpdatePartNormals(this->Renderer);
   this->SeeThrough = nullptr; // every actor's opacity was set above
   this->updateSeeThrough(false);
   this->storeCamera();
-  this->Renderer->ResetCameraClippingRange();
+  this->resetClippingRange(shown);
   this->LabelProps.clear(); // removed with the other props above
   this->Style->DeferCameraRender = c->pipeline().View.Labels;
   this->relayoutLabels();
@@ -1812,6 +1830,45 @@ void qCwStudioWindow::updateSeeThrough(bool render)
   }
 }
 
+void qCwStudioWindow::resetClippingRange(vtkPartitionedDataSetCollection* shown)
+{
+  if (!this->Interacting || this->ShowMappings->isChecked())
+  {
+    this->Renderer->ResetCameraClippingRange();
+    return;
+  }
+  // A gesture (a Cut-tool drag re-cuts a part every frame): the camera stands still, so the
+  // range only has to hold the scene, and the meshes' own bounds (cached by VTK until a mesh
+  // changes) say where it is, without asking every actor's mapper pipeline for its bounds
+  // (ComputeVisiblePropBounds: 6 M instructions a frame on the knee atlas). The uncut parts
+  // count too: a part whose cut closes during the drag grows back to its whole mesh.
+  double all[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
+    VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  for (vtkPartitionedDataSetCollection* model : { shown, this->Controller->sourceModel() })
+  {
+    for (unsigned int i = 0; model && i < cw::GetNumberOfParts(model); ++i)
+    {
+      vtkPolyData* mesh = cw::GetPartMesh(model, i);
+      if (!mesh || mesh->GetNumberOfPoints() == 0)
+      {
+        continue;
+      }
+      const double* b = mesh->GetBounds();
+      for (int k = 0; k < 3; ++k)
+      {
+        all[2 * k] = std::min(all[2 * k], b[2 * k]);
+        all[2 * k + 1] = std::max(all[2 * k + 1], b[2 * k + 1]);
+      }
+    }
+  }
+  if (all[0] > all[1])
+  {
+    this->Renderer->ResetCameraClippingRange();
+    return;
+  }
+  this->Renderer->ResetCameraClippingRange(all);
+}
+
 vtkSmartPointer<vtkImageData> qCwStudioWindow::grabView()
 {
   const QImage img = this->View->grabFramebuffer().convertToFormat(QImage::Format_RGB888);
@@ -1846,6 +1903,12 @@ bool qCwStudioWindow::exportImageTo(const QString& path)
 
 bool qCwStudioWindow::openFile(const QString& path)
 {
+  // The controller announces a new document with cameraChanged, then sceneChanged: the
+  // camera is applied at once and the scene rebuilt (and drawn) once, by sceneChanged — the
+  // knee atlas's first frame was drawn twice (issue 7). A camera left without its rebuild
+  // (an open that stopped between the two) gets it below.
+  this->Opening = true;
+  this->CameraRebuildPending = false;
   bool ok = false;
   if (QFileInfo(path).suffix().toLower() == "json")
   {
@@ -1863,6 +1926,11 @@ bool qCwStudioWindow::openFile(const QString& path)
   else
   {
     ok = this->Controller->openModel(path);
+  }
+  this->Opening = false;
+  if (this->CameraRebuildPending)
+  {
+    this->rebuildScene();
   }
   if (ok)
   {

@@ -40,6 +40,7 @@ class QVTKOpenGLNativeWidget;
 class qCwStudioClickCuts;
 class qCwStudioCutEditor;
 class qCwStudioMappingEditor;
+class qCwStudioWindowSketcher;
 class qCwStudioExposer;
 class qCwStudioLod;
 class vtkMapper;
@@ -136,6 +137,8 @@ public:
   /// when editing ends or another part is edited. The actor drawn see-through now (or null).
   static constexpr double EditedPartOpacity = 0.35;
   vtkActor* seeThroughActor() const { return this->SeeThrough; }
+  /// Rig > Sketch window / Sketch four-sided window (qCwStudioWindowSketcher).
+  qCwStudioWindowSketcher* windowSketcher() { return this->WindowSketcher; }
   /// Exposes the checked targets from the current view (the Expose button).
   bool exposeTargets();
 
@@ -226,6 +229,8 @@ private:
   /// one of its mesh, else the actor of the same part whose mesh left the scene with its mesh
   /// swapped (a drag frame's re-cut part keeps its mapper, shaders and buffers), else a new one.
   std::vector<CachedActor> planActors(vtkPartitionedDataSetCollection* shown);
+  /// The camera's clipping range for shown (during a gesture from the meshes' bounds).
+  void resetClippingRange(vtkPartitionedDataSetCollection* shown);
   /// A part actor the level of detail may draw: its full mapper and its copy's.
   struct LodSlot
   {
@@ -254,6 +259,7 @@ private:
   vtkSmartPointer<vtkActor> SeeThrough;
   double SeeThroughWas = 1.0;
   void updateSeeThrough(bool render = true);
+  qCwStudioWindowSketcher* WindowSketcher = nullptr;
   QAction* EditMapping = nullptr;
   QAction* CutTool = nullptr;
   QAction* InsetConstraints = nullptr;
@@ -279,6 +285,10 @@ private:
   /// Requests the copies of the shown and the source meshes (queued after a rebuild's frame).
   void requestLods();
   int Rebuilds = 0;
+  /// While openFile runs: a new camera waits for the rebuild that the new scene's sceneChanged
+  /// makes (one rebuild and one frame per open, not two).
+  bool Opening = false;
+  bool CameraRebuildPending = false;
   vtkIdType ShownTriangles = 0;  ///< of the still scene
   vtkIdType SourceTriangles = 0; ///< of the model as opened (the copies' targets)
 };
