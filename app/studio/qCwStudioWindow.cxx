@@ -232,6 +232,7 @@ qCwStudioWindow::qCwStudioWindow(QWidget* parent)
       {
         this->statusBar()->showMessage(why, 8000);
       }
+      this->updateSeeThrough();
     });
   vtkNew<vtkCallbackCommand> end;
   end->SetCallback(OnEndInteraction);
@@ -525,6 +526,7 @@ void qCwStudioWindow::buildActions()
         this->MappingEditor->setPart(item->data(0, PartIndexRole).toInt());
       }
       this->MappingEditor->setActive(on);
+      this->updateSeeThrough();
     });
   this->LodAction = add(view, "actionLod", tr("Level of &detail while interacting"));
   this->LodAction->setCheckable(true);
@@ -1779,6 +1781,8 @@ void qCwStudioWindow::rebuildScene()
   // New parts' normals on both cores (issue 7: half of opening the knee atlas), before the
   // bounds below and the render would compute them one after the other on this thread.
   cw::UpdatePartNormals(this->Renderer);
+  this->SeeThrough = nullptr; // every actor's opacity was set above
+  this->updateSeeThrough(false);
   this->storeCamera();
   this->resetClippingRange(shown);
   this->LabelProps.clear(); // removed with the other props above
@@ -1786,6 +1790,44 @@ void qCwStudioWindow::rebuildScene()
   this->relayoutLabels();
   this->View->renderWindow()->Render();
   this->View->update();
+}
+
+void qCwStudioWindow::updateSeeThrough(bool render)
+{
+  vtkActor* edited = nullptr;
+  const int part = this->MappingEditor->part();
+  if (this->MappingEditor->isActive() && part >= 0 &&
+    unsigned(part) < this->Controller->partCount())
+  {
+    // The plain style's actor of the part (the illustrative style draws its own passes).
+    const std::string name = this->Controller->partName(unsigned(part)).toStdString();
+    for (const auto& [key, entry] : this->ActorCache)
+    {
+      if (entry.Part == name && this->Renderer->HasViewProp(entry.Actor))
+      {
+        edited = entry.Actor;
+      }
+    }
+  }
+  if (edited == this->SeeThrough)
+  {
+    return;
+  }
+  if (this->SeeThrough)
+  {
+    this->SeeThrough->GetProperty()->SetOpacity(this->SeeThroughWas);
+  }
+  this->SeeThrough = edited;
+  if (edited)
+  {
+    this->SeeThroughWas = edited->GetProperty()->GetOpacity();
+    edited->GetProperty()->SetOpacity(EditedPartOpacity);
+  }
+  if (render)
+  {
+    this->View->renderWindow()->Render();
+    this->View->update();
+  }
 }
 
 void qCwStudioWindow::resetClippingRange(vtkPartitionedDataSetCollection* shown)
