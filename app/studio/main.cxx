@@ -194,10 +194,11 @@ int main(int argc, char** argv)
   }
   if (parser.isSet(shot))
   {
+    // The open rebuilt the scene already; the grab draws it (the view's paint), once — a
+    // rebuild here drew the whole model a second time (issue 7).
     QTimer::singleShot(0, &window,
       [&]()
       {
-        window.rebuildSceneNow();
         const bool ok = window.grab().save(parser.value(shot));
         app.exit(ok ? 0 : 4);
       });
