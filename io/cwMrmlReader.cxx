@@ -12,7 +12,9 @@
 #include <vtkXMLDataElement.h>
 #include <vtkXMLDataParser.h>
 
+#include <algorithm>
 #include <array>
+#include <cctype>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -121,6 +123,120 @@ bool ParseColor(const std::string& text, std::array<double, 3>& rgb)
   return true;
 }
 
+// The scene text without its <SceneView> elements (snapshots of the scene that repeat its
+// nodes, most of the SPL knee atlas's 0.9 MB): the reader ignores them, so they are cut out
+// before the XML parser builds its tree. Each is replaced by the line breaks it held (the
+// parser's error lines stay the file's). Comments, CDATA, processing instructions and quoted
+// attribute values are stepped over; text this scan cannot follow (an unterminated tag,
+// unbalanced SceneView tags) is returned whole, for the parser to report.
+std::string WithoutSceneViews(const std::string& s)
+{
+  static const std::string Tag = "SceneView";
+  std::string out;
+  size_t copyFrom = 0; // s[copyFrom, ..) not yet copied to out
+  size_t start = 0;    // where the outermost open SceneView began
+  int depth = 0;
+  const auto cut = [&](size_t from, size_t to)
+  {
+    out.append(s, copyFrom, from - copyFrom);
+    out.append(size_t(std::count(s.begin() + long(from), s.begin() + long(to), '\n')), '\n');
+    copyFrom = to;
+  };
+  const auto skipTo = [&](size_t from, const char* end) -> size_t
+  {
+    const size_t e = s.find(end, from);
+    return e == std::string::npos ? e : e + std::char_traits<char>::length(end);
+  };
+  size_t i = 0;
+  while ((i = s.find('<', i)) != std::string::npos)
+  {
+    size_t next = std::string::npos;
+    if (s.compare(i, 4, "<!--") == 0)
+    {
+      next = skipTo(i + 4, "-->");
+    }
+    else if (s.compare(i, 9, "<![CDATA[") == 0)
+    {
+      next = skipTo(i + 9, "]]>");
+    }
+    else if (s.compare(i, 2, "<?") == 0)
+    {
+      next = skipTo(i + 2, "?>");
+    }
+    else if (s.compare(i, 2, "<!") == 0)
+    {
+      next = skipTo(i + 2, ">");
+    }
+    else
+    {
+      const bool closing = i + 1 < s.size() && s[i + 1] == '/';
+      const size_t nameAt = i + 1 + (closing ? 1 : 0);
+      size_t j = nameAt;
+      while (j < s.size() && !std::isspace(static_cast<unsigned char>(s[j])) && s[j] != '>' &&
+        s[j] != '/')
+      {
+        ++j;
+      }
+      const bool isSceneView = s.compare(nameAt, j - nameAt, Tag) == 0;
+      char quote = 0;
+      for (; j < s.size(); ++j)
+      {
+        if (quote)
+        {
+          quote = s[j] == quote ? 0 : quote;
+        }
+        else if (s[j] == '"' || s[j] == '\'')
+        {
+          quote = s[j];
+        }
+        else if (s[j] == '>')
+        {
+          break;
+        }
+      }
+      if (j >= s.size())
+      {
+        return s;
+      }
+      next = j + 1;
+      if (isSceneView)
+      {
+        const bool empty = !closing && s[j - 1] == '/';
+        if (closing)
+        {
+          if (depth == 0)
+          {
+            return s;
+          }
+          if (--depth == 0)
+          {
+            cut(start, next);
+          }
+        }
+        else if (depth == 0 && empty)
+        {
+          cut(i, next);
+        }
+        else if (!empty && depth++ == 0)
+        {
+          start = i;
+        }
+      }
+    }
+    if (next == std::string::npos)
+    {
+      return s;
+    }
+    i = next;
+  }
+  if (depth != 0)
+  {
+    return s;
+  }
+  out.append(s, copyFrom, std::string::npos);
+  return out;
+}
+
 } // namespace
 
 std::vector<RawPart> ReadMrmlParts(const std::string& path, Diagnostics& diag)
@@ -131,12 +247,13 @@ std::vector<RawPart> ReadMrmlParts(const std::string& path, Diagnostics& diag)
 std::vector<RawPart> ReadMrmlParts(
   const std::string& path, Diagnostics& diag, const ReadOptions& options)
 {
-  (void)ReadFileBytes(path, size_t(256) << 20); // exists, is a file, sane size
+  // Exists, is a file, sane size; parsed without its snapshots.
+  std::istringstream text(WithoutSceneViews(ReadFileBytes(path, size_t(256) << 20)));
   vtkNew<vtkXMLDataParser> parser;
   vtkNew<ParserErrors> errors;
   parser->AddObserver(vtkCommand::ErrorEvent, errors);
   parser->AddObserver(vtkCommand::WarningEvent, errors);
-  parser->SetFileName(path.c_str());
+  parser->SetStream(&text);
   if (!parser->Parse() || !parser->GetRootElement())
   {
     throw InputError(path, "",
@@ -148,8 +265,8 @@ std::vector<RawPart> ReadMrmlParts(
     throw InputError(path, "", "not a MRML scene: the root element is not <MRML>");
   }
 
-  // Only the scene's own nodes (children of <MRML>): <SceneView> elements hold snapshots
-  // that repeat them.
+  // Only the scene's own nodes (children of <MRML>; the <SceneView> snapshots that repeat
+  // them were cut out above).
   std::map<std::string, Node> byId;
   std::vector<std::string> order;
   for (int i = 0; i < root->GetNumberOfNestedElements(); ++i)

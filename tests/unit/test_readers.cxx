@@ -6,6 +6,7 @@
 #include "cwModelWriter.h"
 #include "cwTestUtil.h"
 
+#include <algorithm>
 #include <vtkNew.h>
 #include <vtkPLYWriter.h>
 #include <vtkPolyDataWriter.h>
@@ -14,6 +15,7 @@
 #include <vtkTriangleFilter.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -301,6 +303,62 @@ TEST(Readers, MrmlSceneNamesColoursGroupsAndMissingFiles)
     std::string::npos);
   EXPECT_NE(
     ExpectInputError(cwtest::WriteText(dir.File("html.mrml"), "<html></html>")).find("<MRML>"),
+    std::string::npos);
+}
+
+TEST(Readers, MrmlSceneViewsAreSkippedUnparsed)
+{
+  // Snapshots (<SceneView>, as in the SPL knee atlas) are cut out before parsing: nested
+  // copies of the nodes with other names and files, an empty one, one with '>' in a quoted
+  // attribute and one in a comment change nothing; the model and warnings are those of the
+  // scene without them, and an XML error after them still names its own line.
+  cwtest::TempDir dir;
+  std::filesystem::create_directories(dir.Path / "Data");
+  Write(Sphere(), dir.File("Data/bone.vtp"));
+  const std::string nodes = R"(
+ <Model id="m1" name="tibia" storageNodeRef="s1" displayNodeRef="d1"></Model>
+ <ModelStorage id="s1" fileName="Data/bone.vtp"></ModelStorage>
+ <ModelDisplay id="d1" color="0.5 0.25 1"></ModelDisplay>
+)";
+  const std::string views = R"(
+ <SceneView id="sv1" name="View 1" screenshotType="0">
+  <Model id="m1" name="snapshot copy" storageNodeRef="s9"></Model>
+  <ModelStorage id="s9" fileName="Data/missing.vtk"></ModelStorage>
+  <SceneView id="nested"><Model id="m7" name="deep" storageNodeRef="s9"/></SceneView>
+ </SceneView>
+ <SceneView id="sv2" name="empty"/>
+ <!-- <SceneView id="in-comment"> -->
+ <SceneView id="sv3" expression="a > b" name='it&apos;s'><Model id="m8" name="x"
+   storageNodeRef="s9"></Model></SceneView>
+)";
+  const std::string plain = cwtest::WriteText(
+    dir.File("plain.mrml"), "<MRML version=\"Slicer4.4.0\">" + nodes + "</MRML>\n");
+  const std::string withViews = cwtest::WriteText(
+    dir.File("views.mrml"), "<MRML version=\"Slicer4.4.0\">" + views + nodes + views + "</MRML>\n");
+  cw::Diagnostics a, b;
+  auto expected = cw::ReadModel(plain, &a);
+  auto model = cw::ReadModel(withViews, &b);
+  ASSERT_EQ(cw::GetNumberOfParts(model), 1u);
+  EXPECT_EQ(cw::GetPartName(model, 0), "tibia");
+  double rgb[3];
+  ASSERT_TRUE(cw::GetPartColor(model, 0, rgb));
+  EXPECT_DOUBLE_EQ(rgb[0], 0.5);
+  EXPECT_EQ(cw::GetPartMesh(model, 0)->GetNumberOfCells(),
+    cw::GetPartMesh(expected, 0)->GetNumberOfCells());
+  EXPECT_EQ(a.Warnings, b.Warnings);
+  EXPECT_TRUE(b.Warnings.empty()) << b.Warnings.front();
+
+  // Broken XML after the snapshots: still an XML error, on the file's own line.
+  const std::string broken = cwtest::WriteText(
+    dir.File("broken.mrml"), "<MRML>" + views + "\n<Model id=\"m1\" <oops/>\n</MRML>\n");
+  const std::string message = ExpectInputError(broken);
+  EXPECT_NE(message.find("XML"), std::string::npos) << message;
+  const std::string line = std::to_string(std::count(views.begin(), views.end(), '\n') + 2);
+  EXPECT_NE(message.find(line), std::string::npos) << message << " (line " << line << ")";
+  // An unterminated snapshot: the parser's own error, not a silently empty scene.
+  EXPECT_NE(ExpectInputError(cwtest::WriteText(dir.File("open.mrml"),
+                               "<MRML>" + nodes + "<SceneView id=\"sv\"><Model id=\"m2\"/></MRML>"))
+              .find("XML"),
     std::string::npos);
 }
 
