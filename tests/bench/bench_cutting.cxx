@@ -118,6 +118,18 @@ void BM_BoxCutSphere(benchmark::State& state)
 }
 BENCHMARK(BM_BoxCutSphere)->Unit(benchmark::kMillisecond);
 
+/// The closed-and-oriented check CutPart runs on the part and on its result.
+void BM_IsClosedAndOriented(benchmark::State& state)
+{
+  static const cw::TriangleMesh sphere = Sphere(250, 251); // 124,998 triangles
+  for (auto _ : state)
+  {
+    benchmark::DoNotOptimize(cw::IsClosedAndOriented(sphere));
+  }
+  state.counters["triangles"] = static_cast<double>(sphere.Triangles.size());
+}
+BENCHMARK(BM_IsClosedAndOriented)->Unit(benchmark::kMillisecond);
+
 void BM_TransverseCutTube(benchmark::State& state)
 {
   static const cw::TriangleMesh tube = Tube(207, 48); // 19,968 + 96 triangles

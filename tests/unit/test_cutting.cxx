@@ -253,6 +253,38 @@ TEST(TransverseTubeCut, RemovesExactlyTheRequestedRangeOfABentTube)
   }
 }
 
+TEST(IsClosedAndOriented, ClosedOpenMisorientedAndDuplicated)
+{
+  // A tetrahedron, outward: every directed edge once, its reverse once.
+  cw::TriangleMesh tet;
+  tet.Points = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
+  tet.Triangles = { { { 0, 2, 1 } }, { { 0, 1, 3 } }, { { 0, 3, 2 } }, { { 1, 2, 3 } } };
+  EXPECT_TRUE(cw::IsClosedAndOriented(tet));
+  cw::TriangleMesh reversed = tet; // all flipped: still closed and consistently oriented
+  for (auto& t : reversed.Triangles)
+  {
+    std::swap(t[1], t[2]);
+  }
+  EXPECT_TRUE(cw::IsClosedAndOriented(reversed));
+  cw::TriangleMesh open = tet; // one face missing: three edges without a reverse
+  open.Triangles.pop_back();
+  EXPECT_FALSE(cw::IsClosedAndOriented(open));
+  cw::TriangleMesh misoriented = tet; // one face flipped: its edges run the same way twice
+  std::swap(misoriented.Triangles[3][1], misoriented.Triangles[3][2]);
+  EXPECT_FALSE(cw::IsClosedAndOriented(misoriented));
+  cw::TriangleMesh duplicated = tet; // a face twice: an edge shared by three triangles
+  duplicated.Triangles.push_back(tet.Triangles[0]);
+  EXPECT_FALSE(cw::IsClosedAndOriented(duplicated));
+  cw::TriangleMesh two = tet; // two disjoint closed tetrahedra, indices above 2^16
+  two.Points.resize(70000, Vector3d::Zero());
+  for (const auto& t : tet.Triangles)
+  {
+    two.Triangles.push_back({ { t[0] + 69996, t[1] + 69996, t[2] + 69996 } });
+  }
+  EXPECT_TRUE(cw::IsClosedAndOriented(two));
+  EXPECT_FALSE(cw::IsClosedAndOriented(cw::TriangleMesh{}));
+}
+
 TEST(OpenPartCut, CapsOnlyInsideThePart)
 {
   // An uncapped tube (radius 1, z in [0, 2]) cut by a slab z in [0.8, 1.2] that reaches far
