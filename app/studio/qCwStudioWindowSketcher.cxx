@@ -233,18 +233,26 @@ int qCwStudioWindowSketcher::targetPart(int x, int y) const
 
 void qCwStudioWindowSketcher::refreshOverlays()
 {
+  // Connected to sceneChanged, which every drag move emits after the window has drawn the
+  // frame: with no sketch mode and no overlay shown there is nothing to draw again (an
+  // unconditional Render here drew every drag frame twice).
   vtkRenderer* ren = this->Window->renderer();
+  bool removed = false;
   for (vtkProp* p : { static_cast<vtkProp*>(this->Brush), static_cast<vtkProp*>(this->StrokeLine),
          static_cast<vtkProp*>(this->FirstLine), static_cast<vtkProp*>(this->CurveLine) })
   {
     if (ren->HasViewProp(p))
     {
       ren->RemoveViewProp(p);
+      removed = true;
     }
   }
   if (this->Current == Mode::Off)
   {
-    this->Window->renderWindow()->Render();
+    if (removed)
+    {
+      this->Window->renderWindow()->Render();
+    }
     return;
   }
   ren->AddViewProp(this->Brush);

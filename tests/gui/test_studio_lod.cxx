@@ -386,6 +386,38 @@ TEST_F(StudioLod, PlainDragKeepsEveryActorAndSwapsTheDraggedPartsMesh)
   QCoreApplication::processEvents();
 }
 
+TEST_F(StudioLod, CutDragRendersOncePerMove)
+{
+  // Every drag move emits sceneChanged after the window drew the frame; a slot that renders
+  // again unconditionally (the Modeling dock's overlays in session 4, the window sketcher's in
+  // session 5) doubles the frame time. At most one frame a move, and the drag draws.
+  this->CutTibia();
+  this->SetLod(true);
+  QCoreApplication::processEvents();
+  int renders = 0;
+  vtkNew<vtkCallbackCommand> count;
+  count->SetClientData(&renders);
+  count->SetCallback([](vtkObject*, unsigned long, void* n, void*) { ++*static_cast<int*>(n); });
+  this->Window->cutToolAction()->setChecked(true);
+  QWidget* view = this->Window->view();
+  const QPoint a = this->TibiaPixel();
+  QTest::mousePress(view, Qt::LeftButton, Qt::NoModifier, a);
+  QCoreApplication::processEvents();
+  this->Window->renderWindow()->AddObserver(vtkCommand::EndEvent, count);
+  int total = 0;
+  for (int k = 1; k <= 4; ++k)
+  {
+    const int before = renders;
+    cwtest::MoveMouse(view, a + QPoint(12 * k, 9 * k), Qt::LeftButton);
+    EXPECT_LE(renders - before, 1) << "move " << k;
+    total += renders - before;
+  }
+  EXPECT_GT(total, 0) << "no move drew";
+  this->Window->renderWindow()->RemoveObserver(count);
+  QTest::mouseRelease(view, Qt::LeftButton, Qt::NoModifier, a + QPoint(48, 36));
+  QCoreApplication::processEvents();
+}
+
 TEST_F(StudioLod, LabelledOrbitRendersOncePerMove)
 {
   qCwStudioController* c = this->Window->controller();
