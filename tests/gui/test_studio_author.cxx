@@ -1481,8 +1481,8 @@ TEST_F(StudioAuthor, ClicksAndLayerModeCommitAtOnceAndTheExactCutsLandFromTheWor
   this->Click(bx, by);
   if (this->C()->undoStack()->count() == undo + 2 && editor->exactPending())
   {
-    const std::string dir = OutputDir + "/exact-on-idle-export";
-    std::filesystem::remove_all(dir);
+    cwtest::TempDir tmp; // its own folder: two runs of this test at once must not share one
+    const std::string dir = (tmp.Path / "export").string();
     ASSERT_TRUE(this->C()->exportCutGeometry(QString::fromStdString(dir)))
       << this->C()->lastError().toStdString();
     EXPECT_FALSE(editor->exactPending()); // the export waited for them
