@@ -17,6 +17,7 @@ add_library(cwstudio STATIC
   qCwStudioCutAnimation.cxx
   qCwStudioMappingEditor.cxx
   qCwStudioWindowSketcher.cxx
+  cwStudioOverlays.cxx
   )
 set_target_properties(cwstudio PROPERTIES AUTOMOC ON)
 target_include_directories(cwstudio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

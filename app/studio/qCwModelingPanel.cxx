@@ -2,6 +2,7 @@
 
 #include "cwModel.h"
 #include "cwModelReader.h"
+#include "cwStudioOverlays.h"
 #include "qCwStudioController.h"
 #include "qCwStudioWindow.h"
 
@@ -49,44 +50,6 @@ namespace
 const int PartIndexRole = Qt::UserRole + 1; // as qCwStudioWindow's part tree
 const int ResultRole = Qt::UserRole + 7;
 
-vtkSmartPointer<vtkPolyData> Polyline(const std::vector<std::array<double, 3>>& points, bool closed)
-{
-  vtkNew<vtkPoints> p;
-  for (const auto& q : points)
-  {
-    p->InsertNextPoint(q.data());
-  }
-  vtkNew<vtkCellArray> lines;
-  if (points.size() >= 2)
-  {
-    const vtkIdType n = vtkIdType(points.size());
-    lines->InsertNextCell(closed ? n + 1 : n);
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      lines->InsertCellPoint(i);
-    }
-    if (closed)
-    {
-      lines->InsertCellPoint(0);
-    }
-  }
-  auto pd = vtkSmartPointer<vtkPolyData>::New();
-  pd->SetPoints(p);
-  pd->SetLines(lines);
-  return pd;
-}
-
-vtkSmartPointer<vtkActor2D> Overlay2D(double r, double g, double b, double width)
-{
-  vtkNew<vtkPolyDataMapper2D> mapper;
-  mapper->SetInputData(Polyline({}, false));
-  auto actor = vtkSmartPointer<vtkActor2D>::New();
-  actor->SetMapper(mapper);
-  actor->GetProperty()->SetColor(r, g, b);
-  actor->GetProperty()->SetLineWidth(width);
-  return actor;
-}
-
 } // namespace
 
 qCwModelingPanel::qCwModelingPanel(qCwStudioWindow* window)
@@ -129,10 +92,10 @@ qCwModelingPanel::qCwModelingPanel(qCwStudioWindow* window)
   connect(this->Modeling, &qCwModelingController::scissorsChanged, this,
     &qCwModelingPanel::refreshOverlays);
 
-  this->Brush = Overlay2D(0.1, 0.4, 1.0, 1.5);
-  this->StrokeLine = Overlay2D(0.1, 0.4, 1.0, 3.0);
+  this->Brush = cw::MakeOverlay2D(0.1, 0.4, 1.0, 1.5);
+  this->StrokeLine = cw::MakeOverlay2D(0.1, 0.4, 1.0, 3.0);
   vtkNew<vtkPolyDataMapper> cutMapper;
-  cutMapper->SetInputData(Polyline({}, true));
+  cutMapper->SetInputData(cw::OverlayPolyline({}, true));
   this->CutLine = vtkSmartPointer<vtkActor>::New();
   this->CutLine->SetMapper(cutMapper);
   this->CutLine->GetProperty()->SetColor(0.9, 0.1, 0.1);
@@ -571,7 +534,8 @@ void qCwModelingPanel::refreshOverlays()
         p[k] += lift * d[k] / n;
       }
     }
-    static_cast<vtkPolyDataMapper*>(this->CutLine->GetMapper())->SetInputData(Polyline(cut, true));
+    static_cast<vtkPolyDataMapper*>(this->CutLine->GetMapper())
+      ->SetInputData(cw::OverlayPolyline(cut, true));
     ren->AddViewProp(this->CutLine);
     changed = true;
   }
@@ -657,21 +621,9 @@ void qCwModelingPanel::viewEvent(unsigned long event)
     }
   }
   // The brush: a circle of the stroke's radius r under the mouse (the cut's uncertainty).
-  std::vector<std::array<double, 3>> circle;
   const double r = this->BrushRadius->value();
-  for (int k = 0; k < 48; ++k)
-  {
-    const double a = 2 * M_PI * k / 48;
-    circle.push_back({ { this->Mouse[0] + r * std::cos(a), this->Mouse[1] + r * std::sin(a), 0 } });
-  }
-  static_cast<vtkPolyDataMapper2D*>(this->Brush->GetMapper())->SetInputData(Polyline(circle, true));
-  std::vector<std::array<double, 3>> line;
-  for (const auto& p : this->Points)
-  {
-    line.push_back({ { p[0], p[1], 0 } });
-  }
-  static_cast<vtkPolyDataMapper2D*>(this->StrokeLine->GetMapper())
-    ->SetInputData(Polyline(line, false));
+  cw::SetOverlay2DLine(this->Brush, cw::ScreenCircle(this->Mouse, r), true);
+  cw::SetOverlay2DLine(this->StrokeLine, this->Points);
 
   if (event == vtkCommand::LeftButtonReleaseEvent && this->Drawing)
   {
@@ -707,8 +659,7 @@ void qCwModelingPanel::viewEvent(unsigned long event)
       emit this->Modeling->errorOccurred(
         tr("Scissors"), tr("Select the part to cut, or start the stroke over it."));
     }
-    static_cast<vtkPolyDataMapper2D*>(this->StrokeLine->GetMapper())
-      ->SetInputData(Polyline({}, false));
+    cw::SetOverlay2DLine(this->StrokeLine, {});
   }
   this->ViewObserver->SetAbortFlag(1);
   this->Window->renderWindow()->Render();

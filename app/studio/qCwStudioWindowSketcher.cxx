@@ -4,6 +4,7 @@
 #include "qCwStudioWindow.h"
 
 #include "cwModel.h"
+#include "cwStudioOverlays.h"
 
 #include <QAction>
 #include <QKeySequence>
@@ -32,71 +33,17 @@ namespace
 {
 const int PartIndexRole = Qt::UserRole + 1; // as qCwStudioWindow's part tree
 
-vtkSmartPointer<vtkPolyData> Polyline(const std::vector<std::array<double, 3>>& points, bool closed)
-{
-  vtkNew<vtkPoints> p;
-  for (const auto& q : points)
-  {
-    p->InsertNextPoint(q.data());
-  }
-  vtkNew<vtkCellArray> lines;
-  if (points.size() >= 2)
-  {
-    const vtkIdType n = vtkIdType(points.size());
-    lines->InsertNextCell(closed ? n + 1 : n);
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      lines->InsertCellPoint(i);
-    }
-    if (closed)
-    {
-      lines->InsertCellPoint(0);
-    }
-  }
-  auto pd = vtkSmartPointer<vtkPolyData>::New();
-  pd->SetPoints(p);
-  pd->SetLines(lines);
-  return pd;
-}
-
-std::vector<std::array<double, 3>> Flat(const std::vector<std::array<double, 2>>& points)
-{
-  std::vector<std::array<double, 3>> out;
-  for (const auto& p : points)
-  {
-    out.push_back({ { p[0], p[1], 0 } });
-  }
-  return out;
-}
-
-vtkSmartPointer<vtkActor2D> Overlay2D(double r, double g, double b, double width)
-{
-  vtkNew<vtkPolyDataMapper2D> mapper;
-  mapper->SetInputData(Polyline({}, false));
-  auto actor = vtkSmartPointer<vtkActor2D>::New();
-  actor->SetMapper(mapper);
-  actor->GetProperty()->SetColor(r, g, b);
-  actor->GetProperty()->SetLineWidth(width);
-  return actor;
-}
-
-void SetLine(vtkActor2D* actor, const std::vector<std::array<double, 2>>& points)
-{
-  static_cast<vtkPolyDataMapper2D*>(actor->GetMapper())
-    ->SetInputData(Polyline(Flat(points), false));
-}
-
 } // namespace
 
 qCwStudioWindowSketcher::qCwStudioWindowSketcher(qCwStudioWindow* window)
   : QObject(window)
   , Window(window)
 {
-  this->Brush = Overlay2D(0.1, 0.4, 1.0, 1.5);
-  this->StrokeLine = Overlay2D(0.1, 0.4, 1.0, 3.0);
-  this->FirstLine = Overlay2D(0.1, 0.4, 1.0, 3.0);
+  this->Brush = cw::MakeOverlay2D(0.1, 0.4, 1.0, 1.5);
+  this->StrokeLine = cw::MakeOverlay2D(0.1, 0.4, 1.0, 3.0);
+  this->FirstLine = cw::MakeOverlay2D(0.1, 0.4, 1.0, 3.0);
   vtkNew<vtkPolyDataMapper> curveMapper;
-  curveMapper->SetInputData(Polyline({}, true));
+  curveMapper->SetInputData(cw::OverlayPolyline({}, true));
   this->CurveLine = vtkSmartPointer<vtkActor>::New();
   this->CurveLine->SetMapper(curveMapper);
   this->CurveLine->GetProperty()->SetColor(0.95, 0.55, 0.0);
@@ -184,9 +131,9 @@ void qCwStudioWindowSketcher::setMode(Mode mode)
   this->Points.clear();
   this->First.reset();
   this->FirstPoints.clear();
-  SetLine(this->StrokeLine, {});
-  SetLine(this->FirstLine, {});
-  SetLine(this->Brush, {});
+  cw::SetOverlay2DLine(this->StrokeLine, {});
+  cw::SetOverlay2DLine(this->FirstLine, {});
+  cw::SetOverlay2DLine(this->Brush, {});
   for (auto [action, m] : { std::pair(this->FreeformAction, Mode::Freeform),
          std::pair(this->FourSidedAction, Mode::FourSided) })
   {
@@ -293,7 +240,7 @@ void qCwStudioWindowSketcher::refreshOverlays()
         }
       }
       static_cast<vtkPolyDataMapper*>(this->CurveLine->GetMapper())
-        ->SetInputData(Polyline(curve, true));
+        ->SetInputData(cw::OverlayPolyline(curve, true));
       ren->AddViewProp(this->CurveLine);
     }
   }
@@ -336,14 +283,8 @@ void qCwStudioWindowSketcher::viewEvent(unsigned long event)
     }
   }
   // The brush under the mouse and the stroke so far, as the scissors draw them.
-  std::vector<std::array<double, 2>> circle;
-  for (int k = 0; k <= 32; ++k)
-  {
-    const double a = 2 * M_PI * k / 32;
-    circle.push_back({ { mouse[0] + 6 * std::cos(a), mouse[1] + 6 * std::sin(a) } });
-  }
-  SetLine(this->Brush, circle);
-  SetLine(this->StrokeLine, this->Points);
+  cw::SetOverlay2DLine(this->Brush, cw::ScreenCircle(mouse, 6, 32), true);
+  cw::SetOverlay2DLine(this->StrokeLine, this->Points);
 
   if (event == vtkCommand::LeftButtonReleaseEvent && this->Drawing)
   {
@@ -367,7 +308,7 @@ void qCwStudioWindowSketcher::viewEvent(unsigned long event)
     {
       this->First = s;
       this->FirstPoints = this->Points;
-      SetLine(this->FirstLine, this->FirstPoints);
+      cw::SetOverlay2DLine(this->FirstLine, this->FirstPoints);
       emit this->message(tr("Sketch four-sided window: draw the second stroke"));
     }
     else
@@ -380,14 +321,14 @@ void qCwStudioWindowSketcher::viewEvent(unsigned long event)
       strokes.push_back(s);
       this->First.reset();
       this->FirstPoints.clear();
-      SetLine(this->FirstLine, {});
+      cw::SetOverlay2DLine(this->FirstLine, {});
       if (this->Part >= 0)
       {
         c->sketchWindow(unsigned(this->Part), strokes); // errors: the controller's signal
       }
     }
     this->Points.clear();
-    SetLine(this->StrokeLine, {});
+    cw::SetOverlay2DLine(this->StrokeLine, {});
     this->refreshOverlays();
   }
   this->Observer->SetAbortFlag(1);
