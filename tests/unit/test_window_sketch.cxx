@@ -2,6 +2,7 @@
 // strokes projected onto generated shapes against analytic answers (a screen circle over a
 // sphere is a spherical cap), the four-sided sketch's silhouette and geodesic connections, and
 // the rig windows the sketches make cut about the region drawn.
+#include "cwCuttingTestShapes.h"
 #include "cwInteractiveCut.h"
 #include "cwRigWindow.h"
 #include "cwStrokeView.h"
@@ -18,35 +19,9 @@ using Eigen::Vector3d;
 
 constexpr int Size = 400;
 
-/// A UV sphere of radius r around c, outward.
 cw::TriangleMesh Sphere(double r, int rings, int segments)
 {
-  cw::TriangleMesh m;
-  m.Points.push_back(Vector3d(0, 0, r));
-  for (int i = 1; i < rings; ++i)
-  {
-    const double p = M_PI * i / rings;
-    for (int j = 0; j < segments; ++j)
-    {
-      const double a = 2 * M_PI * j / segments;
-      m.Points.push_back(
-        r * Vector3d(std::sin(p) * std::cos(a), std::sin(p) * std::sin(a), std::cos(p)));
-    }
-  }
-  m.Points.push_back(Vector3d(0, 0, -r));
-  const int bottom = static_cast<int>(m.Points.size()) - 1;
-  auto id = [&](int i, int j) { return 1 + (i - 1) * segments + (j % segments); };
-  for (int j = 0; j < segments; ++j)
-  {
-    m.Triangles.push_back({ { 0, id(1, j), id(1, j + 1) } });
-    m.Triangles.push_back({ { bottom, id(rings - 1, j + 1), id(rings - 1, j) } });
-    for (int i = 1; i + 1 < rings; ++i)
-    {
-      m.Triangles.push_back({ { id(i, j), id(i + 1, j), id(i + 1, j + 1) } });
-      m.Triangles.push_back({ { id(i, j), id(i + 1, j + 1), id(i, j + 1) } });
-    }
-  }
-  return m;
+  return cwtest::UvSphere(r, rings, segments);
 }
 
 /// An open tube of radius r along z, z in [-h/2, h/2].
