@@ -2,6 +2,7 @@
 add_executable(cutaway
   main.cxx
   cwCli.cxx
+  cwPictureOptions.cxx
   cwCommandConvert.cxx
   cwCommandInfo.cxx
   cwCommandRender.cxx

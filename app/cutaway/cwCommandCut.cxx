@@ -20,6 +20,7 @@
 // Exit codes: 2 for a malformed --cut, --window or range, 3 for a part the model or the rig
 // lacks, a curve file that cannot be read, or a window that cannot be made (naming the part).
 #include "cwCli.h"
+#include "cwPictureOptions.h"
 
 #include "cwAutomaticWindow.h"
 #include "cwCamera.h"
@@ -307,8 +308,9 @@ Command RegisterCut(CLI::App& app)
 {
   struct Args
   {
-    std::string Model, Rig, Export, Output, Camera, Size = "800x600", Style = "illustrative";
-    std::vector<std::string> Cuts, Labels, Windows;
+    std::string Model, Rig, Export, Output, Camera, Size = "800x600";
+    std::vector<std::string> Cuts, Windows, Targets;
+    PictureArgs Picture;
     double Bevel = 0.0, Azimuth = 0.0, Elevation = 0.0, WindowOffset = 0.0;
     bool Exact = false, Interactive = false;
   };
@@ -336,11 +338,9 @@ Command RegisterCut(CLI::App& app)
     ->capture_default_str();
   sub->add_option("--export", a->Export, "Write each remaining part as a VTP and parts.json here");
   sub->add_option("-o,--output", a->Output, "Render the cut model to this PNG");
-  sub->add_option("--style", a->Style, "plain | illustrative (cut surfaces coloured)")
-    ->capture_default_str();
-  CLI::Option* labels = sub->add_option(
-    "--labels", a->Labels, "Label these parts (by name; none given = every visible part)");
-  labels->expected(0, -1);
+  AddPictureOptions(sub, a->Picture);
+  sub->add_option("--targets", a->Targets,
+    "Emphasize these parts in the picture (illustrative style): the others desaturated");
   sub->add_option("--camera", a->Camera, "Camera JSON file (default: anterior view)");
   sub->add_option("--azimuth", a->Azimuth, "Degrees about the view-up axis")->capture_default_str();
   sub->add_option("--elevation", a->Elevation, "Degrees up")->capture_default_str();
@@ -350,7 +350,7 @@ Command RegisterCut(CLI::App& app)
     ->excludes(exact);
 
   return { sub,
-    [a, labels]()
+    [a]()
     {
       if (a->Output.empty() && a->Export.empty())
       {
@@ -378,18 +378,9 @@ Command RegisterCut(CLI::App& app)
       {
         cuts.push_back(ParseCut(text));
       }
-      cw::IllustrationStyle style;
-      if (!cw::StyleFromName(a->Style, style))
+      if (!a->Targets.empty() && a->Picture.Style != "illustrative")
       {
-        throw UsageError("--style must be plain or illustrative, not '" + a->Style + "'");
-      }
-      style.Labels.Enabled = labels->count() > 0;
-      for (const std::string& name : a->Labels)
-      {
-        if (!name.empty())
-        {
-          style.Labels.Parts.push_back(name);
-        }
+        throw UsageError("--targets needs --style illustrative");
       }
       cw::RenderOptions options;
       std::tie(options.Width, options.Height) = ParseSize(a->Size);
@@ -403,13 +394,14 @@ Command RegisterCut(CLI::App& app)
       cw::Diagnostics diag;
       auto model = LoadModel(a->Model, diag);
       const cw::Rig rig = cw::ReadRig(a->Rig);
-      for (const std::string& name : style.Labels.Parts)
+      for (const std::string& name : a->Targets)
       {
         if (cw::FindPart(model, name) < 0)
         {
-          throw UsageError("--labels: no part named '" + name + "' in " + a->Model);
+          throw UsageError("--targets: no part named '" + name + "' in " + a->Model);
         }
       }
+      const cw::IllustrationStyle style = MakePictureStyle(a->Picture, model, a->Model, a->Targets);
       const cw::CameraParameters camera =
         a->Camera.empty() ? cw::DefaultCamera(model) : cw::ReadCamera(a->Camera);
       options.Camera = camera;

@@ -10,14 +10,18 @@
 
 #include "cwAtomicFile.h"
 #include "cwExpose.h"
+#include "cwIllustrationRenderer.h"
 #include "cwModelReader.h"
+#include "cwPictureOptions.h"
 #include "cwRigModel.h"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -28,9 +32,10 @@ Command RegisterEvalExpose(CLI::App& app)
 {
   struct Args
   {
-    std::string Model, Rig, Json, Size = "512x512";
+    std::string Model, Rig, Json, Size = "512x512", Pictures;
     int First = 0, RayStride = 4;
-    bool InteractiveCuts = false, GpuMeasurement = false;
+    bool InteractiveCuts = false, GpuMeasurement = false, NoLegibility = false;
+    PictureArgs Picture;
   };
   auto a = std::make_shared<Args>();
   CLI::App* sub = app.add_subcommand(
@@ -49,6 +54,13 @@ Command RegisterEvalExpose(CLI::App& app)
   sub->add_flag("--gpu-measurement", a->GpuMeasurement,
     "Occlusion graphs and verification by ID renders on the GPU instead of by software "
     "rasterization");
+  sub->add_option("--pictures", a->Pictures, "Write each exposure's picture here (NAME.png)");
+  sub->add_flag("--no-legibility", a->NoLegibility,
+    "Do not render the final pictures (no contrast or extent measured; no display needed)");
+  a->Picture.Framing = "targets";
+  a->Picture.LabelsByDefault = true;
+  a->Picture.CalloutsByDefault = true;
+  AddPictureOptions(sub, a->Picture);
 
   return { sub,
     [a]()
@@ -60,7 +72,12 @@ Command RegisterEvalExpose(CLI::App& app)
       options.RenderedMeasurement = a->GpuMeasurement;
       cw::Diagnostics diag;
       auto model = LoadModel(a->Model, diag, true);
-      const std::string why = a->GpuMeasurement ? PrepareRendering() : std::string();
+      const bool pictures = !a->NoLegibility;
+      if (!pictures && !a->Pictures.empty())
+      {
+        throw UsageError("--pictures needs the pictures: drop --no-legibility");
+      }
+      const std::string why = a->GpuMeasurement || pictures ? PrepareRendering() : std::string();
       if (!why.empty())
       {
         std::cerr << "cutaway: error: " << why << "\n";
@@ -80,6 +97,9 @@ Command RegisterEvalExpose(CLI::App& app)
       std::vector<double> context;
       double solve = 0, cut = 0, verify = 0;
       int fallbacks = 0, removals = 0; // exposures needing another view / a part removed whole
+      std::vector<double> contrasts, extents;
+      int readable = 0, large = 0, calloutCount = 0;
+      double renderSeconds = 0;
       for (int i = 0; i < count; ++i)
       {
         const ExposeResult r = session.Expose({ i });
@@ -97,17 +117,70 @@ Command RegisterEvalExpose(CLI::App& app)
           cutParts += r.Cut.Cut.empty() ? 0 : r.Cut.Cut[p];
           removed += r.Cut.Removed.empty() ? 0 : r.Cut.Removed[p];
         }
+        // The final picture, as `cutaway expose` draws it, and what a viewer sees in it.
+        nlohmann::ordered_json seen;
+        if (pictures && r.View >= 0)
+        {
+          const auto r0 = std::chrono::steady_clock::now();
+          const std::string name = cw::GetPartName(model, i);
+          const cw::IllustrationStyle style =
+            MakePictureStyle(a->Picture, model, a->Model, { name });
+          cw::RenderOptions ro;
+          ro.Width = options.Width;
+          ro.Height = options.Height;
+          ro.Camera = session.Views()[r.View].Camera;
+          cw::IllustrationReport pic;
+          auto image = cw::RenderIllustration(r.Cut.Model, ro, style, pic);
+          if (!a->Pictures.empty())
+          {
+            std::string file = name;
+            for (char& ch : file)
+            {
+              const bool plain =
+                std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_' || ch == '.';
+              ch = plain ? ch : '_';
+            }
+            std::error_code ec;
+            std::filesystem::create_directories(a->Pictures, ec);
+            cw::WritePng(image, a->Pictures + "/" + file + ".png");
+          }
+          renderSeconds +=
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();
+          const cw::TargetLegibility m =
+            pic.Targets.empty() ? cw::TargetLegibility() : pic.Targets[0];
+          const bool callout = !pic.CalloutTargets.empty();
+          contrasts.push_back(m.Contrast);
+          extents.push_back(m.Extent);
+          readable += m.Contrast >= 30.0;
+          large += m.Extent >= 0.2 || callout;
+          calloutCount += callout;
+          seen = { { "contrast", m.Contrast }, { "extent", m.Extent }, { "callout", callout },
+            { "framing_zoom", pic.FramingZoom } };
+        }
         parts.push_back({ { "name", cw::GetPartName(model, i) },
           { "view", r.View >= 0 ? session.Views()[r.View].Name : "" }, { "visibility", vis },
           { "cut_loose", loose }, { "success", success }, { "context_kept", r.ContextKept },
           { "parts_cut", cutParts }, { "parts_removed", removed },
           { "repair_rounds", r.RepairRoundsUsed }, { "views_tried", r.ViewsTried },
           { "removed_whole", static_cast<int>(r.RemovedWhole.size()) } });
+        if (!seen.is_null())
+        {
+          for (auto it = seen.begin(); it != seen.end(); ++it)
+          {
+            parts.back()[it.key()] = it.value();
+          }
+        }
         fallbacks += r.ViewsTried > 1;
         removals += !r.RemovedWhole.empty();
-        std::printf("%-48s %-10s vis %.3f ctx %.3f %s%s\n", cw::GetPartName(model, i).c_str(),
+        std::printf("%-48s %-10s vis %.3f ctx %.3f %s%s", cw::GetPartName(model, i).c_str(),
           r.View >= 0 ? session.Views()[r.View].Name.c_str() : "-", vis, r.ContextKept,
           success ? "ok" : "FAIL", loose ? " (cut loose)" : "");
+        if (!seen.is_null())
+        {
+          std::printf("  contrast %.1f extent %.3f%s", seen["contrast"].get<double>(),
+            seen["extent"].get<double>(), seen["callout"].get<bool>() ? " callout" : "");
+        }
+        std::printf("\n");
         std::fflush(stdout);
       }
       std::vector<double> sorted = context;
@@ -118,6 +191,22 @@ Command RegisterEvalExpose(CLI::App& app)
       std::printf("success %d / %d = %.1f%%, median context kept %.3f (%d needed another view, "
                   "%d a part removed whole)\n",
         ok, count, count ? 100.0 * ok / count : 0.0, median, fallbacks, removals);
+      auto medianOf = [](std::vector<double> v)
+      {
+        std::sort(v.begin(), v.end());
+        return v.empty() ? 0.0
+          : v.size() % 2 ? v[v.size() / 2]
+                         : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+      };
+      const int measured = static_cast<int>(contrasts.size());
+      if (measured > 0)
+      {
+        std::printf("legibility: contrast >= 30 for %d / %d (%.1f%%), median contrast %.1f; "
+                    "extent >= 0.2 or a callout for %d / %d (%.1f%%), median extent %.3f, %d "
+                    "callouts\n",
+          readable, measured, 100.0 * readable / measured, medianOf(contrasts), large, measured,
+          100.0 * large / measured, medianOf(extents), calloutCount);
+      }
       if (!a->Json.empty())
       {
         nlohmann::ordered_json out;
@@ -133,8 +222,16 @@ Command RegisterEvalExpose(CLI::App& app)
         out["median_context_kept"] = median;
         out["needed_another_view"] = fallbacks;
         out["needed_a_part_removed_whole"] = removals;
+        if (measured > 0)
+        {
+          out["legibility"] = { { "measured", measured }, { "contrast_at_least_30", readable },
+            { "contrast_share", static_cast<double>(readable) / measured },
+            { "median_contrast", medianOf(contrasts) }, { "extent_ok", large },
+            { "extent_share", static_cast<double>(large) / measured },
+            { "median_extent", medianOf(extents) }, { "callouts", calloutCount } };
+        }
         out["timings"] = { { "prepare_s", prepare }, { "solve_s", solve }, { "cut_s", cut },
-          { "verify_s", verify } };
+          { "verify_s", verify }, { "pictures_s", renderSeconds } };
         out["parts"] = parts;
         cw::AtomicWriteBytes(a->Json, out.dump(2) + "\n");
       }

@@ -13,10 +13,12 @@
 #include "cwExpose.h"
 #include "cwIllustrationRenderer.h"
 #include "cwModelReader.h"
+#include "cwPictureOptions.h"
 #include "cwRigModel.h"
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <memory>
@@ -73,8 +75,9 @@ Command RegisterExpose(CLI::App& app)
 {
   struct Args
   {
-    std::string Model, Rig, Output, Export, Json, Size = "800x600", Style = "illustrative";
-    std::vector<std::string> Targets, Labels;
+    std::string Model, Rig, Output, Export, Json, Size = "800x600";
+    std::vector<std::string> Targets;
+    PictureArgs Picture;
     int RayStride = 4;
     bool InteractiveCuts = false, GpuMeasurement = false;
   };
@@ -89,8 +92,6 @@ Command RegisterExpose(CLI::App& app)
   sub->add_option("--json", a->Json, "Write the report (JSON) here");
   sub->add_option("--size", a->Size, "Image size WxH (also of the occlusion renders)")
     ->capture_default_str();
-  sub->add_option("--style", a->Style, "plain | illustrative (desaturated context)")
-    ->capture_default_str();
   sub->add_option("--ray-stride", a->RayStride, "A view ray every N pixels for the solver")
     ->capture_default_str()
     ->check(CLI::Range(1, 64));
@@ -99,19 +100,15 @@ Command RegisterExpose(CLI::App& app)
   sub->add_flag("--gpu-measurement", a->GpuMeasurement,
     "Occlusion graphs and verification by ID renders on the GPU instead of by software "
     "rasterization");
-  CLI::Option* labels =
-    sub->add_option("--labels", a->Labels, "Label these parts (none given = the targets)");
-  labels->expected(0, -1);
+  a->Picture.Framing = "targets";
+  a->Picture.LabelsByDefault = true;
+  a->Picture.CalloutsByDefault = true;
+  AddPictureOptions(sub, a->Picture);
 
   return { sub,
-    [a, labels]()
+    [a]()
     {
       const auto start = std::chrono::steady_clock::now();
-      cw::IllustrationStyle style;
-      if (!cw::StyleFromName(a->Style, style))
-      {
-        throw UsageError("--style must be plain or illustrative, not '" + a->Style + "'");
-      }
       ExposeOptions options;
       std::tie(options.Width, options.Height) = ParseSize(a->Size);
       options.RayStride = a->RayStride;
@@ -134,23 +131,7 @@ Command RegisterExpose(CLI::App& app)
         }
         targets.push_back(k);
       }
-      style.Emphasis.Targets = a->Targets;
-      style.Labels.Enabled = labels->count() > 0;
-      for (const std::string& name : a->Labels)
-      {
-        if (!name.empty())
-        {
-          if (cw::FindPart(model, name) < 0)
-          {
-            throw UsageError("--labels: no part named '" + name + "' in " + a->Model);
-          }
-          style.Labels.Parts.push_back(name);
-        }
-      }
-      if (style.Labels.Enabled && style.Labels.Parts.empty())
-      {
-        style.Labels.Parts = a->Targets;
-      }
+      const cw::IllustrationStyle style = MakePictureStyle(a->Picture, model, a->Model, a->Targets);
       const std::string why = PrepareRendering();
       if (!why.empty())
       {
@@ -195,13 +176,17 @@ Command RegisterExpose(CLI::App& app)
       }
 
       t0 = std::chrono::steady_clock::now();
+      // The picture's camera: the chosen view's, framed on the targets (style.Framing).
+      cw::CameraParameters pictureCamera = view.Camera;
+      cw::IllustrationReport picture;
       if (!a->Output.empty())
       {
         cw::RenderOptions ro;
         ro.Width = options.Width;
         ro.Height = options.Height;
         ro.Camera = view.Camera;
-        cw::WritePng(cw::RenderIllustration(r.Cut.Model, ro, style), a->Output);
+        cw::WritePng(
+          cw::RenderIllustration(r.Cut.Model, ro, style, picture, &pictureCamera), a->Output);
       }
       if (!a->Export.empty())
       {
@@ -219,7 +204,7 @@ Command RegisterExpose(CLI::App& app)
           }
         }
         ex.HasCamera = true;
-        ex.Camera = view.Camera;
+        ex.Camera = pictureCamera;
         cw::WriteCutExport(ex, a->Export);
       }
       const double outputSeconds =
@@ -256,9 +241,28 @@ Command RegisterExpose(CLI::App& app)
       report["target_visibility"] = nlohmann::ordered_json::array();
       for (size_t k = 0; k < targets.size(); ++k)
       {
-        report["target_visibility"].push_back({ { "name", a->Targets[k] },
-          { "visibility", r.Visibility[k] }, { "pixels", r.TargetPixels[k] },
-          { "cut_loose", static_cast<bool>(r.TargetCutLoose[k]) } });
+        nlohmann::ordered_json t = { { "name", a->Targets[k] }, { "visibility", r.Visibility[k] },
+          { "pixels", r.TargetPixels[k] },
+          { "cut_loose", static_cast<bool>(r.TargetCutLoose[k]) } };
+        if (k < picture.Targets.size())
+        {
+          // What a viewer sees in the picture written (issue 18).
+          t["contrast"] = picture.Targets[k].Contrast;
+          t["extent"] = picture.Targets[k].Extent;
+          t["callout"] = std::find(picture.CalloutTargets.begin(), picture.CalloutTargets.end(),
+                           targets[k]) != picture.CalloutTargets.end();
+        }
+        report["target_visibility"].push_back(t);
+      }
+      if (!a->Output.empty())
+      {
+        report["picture"] = { { "camera", CameraJson(pictureCamera) },
+          { "framing_zoom", picture.FramingZoom },
+          { "labels",
+            static_cast<int>(
+              std::count_if(picture.Labels.Placements.begin(), picture.Labels.Placements.end(),
+                [](const cw::LabelPlacement& p) { return p.Placed; })) },
+          { "callouts", static_cast<int>(picture.Callouts.size()) } };
       }
       report["covered_by"] = nlohmann::ordered_json::array();
       for (const auto& c : r.CoveredBy)

@@ -8,6 +8,7 @@
 #include "cwIllustrationRenderer.h"
 #include "cwModelReader.h"
 #include "cwModelRenderer.h"
+#include "cwPictureOptions.h"
 
 #include <iostream>
 #include <memory>
@@ -19,9 +20,10 @@ Command RegisterRender(CLI::App& app)
 {
   struct Args
   {
-    std::string Model, Camera, SaveCamera, Output, Size = "800x600", Style = "plain";
+    std::string Model, Camera, SaveCamera, Output, Size = "800x600";
     double Azimuth = 0, Elevation = 0;
-    std::vector<std::string> Labels, Targets;
+    std::vector<std::string> Targets;
+    PictureArgs Picture;
   };
   auto a = std::make_shared<Args>();
   CLI::App* sub = app.add_subcommand("render", "Render a model offscreen to a PNG");
@@ -32,33 +34,16 @@ Command RegisterRender(CLI::App& app)
   sub->add_option("--elevation", a->Elevation, "Degrees up")->capture_default_str();
   sub->add_option("--size", a->Size, "Image size WxH")->capture_default_str();
   sub->add_option("--save-camera", a->SaveCamera, "Write the camera used as JSON");
-  sub->add_option("--style", a->Style, "plain | illustrative (edge shadows, depth cueing)")
-    ->capture_default_str();
-  CLI::Option* labels = sub->add_option(
-    "--labels", a->Labels, "Label these parts (by name; none given = every visible part)");
-  labels->expected(0, -1);
+  a->Picture.Style = "plain";
+  AddPictureOptions(sub, a->Picture);
   sub->add_option("--targets", a->Targets,
-    "Emphasize these parts (illustrative style): every other part is desaturated");
+    "Emphasize these parts (illustrative style): every other part is desaturated, the targets "
+    "highlighted (--emphasis)");
 
   return { sub,
-    [a, labels]()
+    [a]()
     {
-      cw::IllustrationStyle style;
-      if (!cw::StyleFromName(a->Style, style))
-      {
-        throw UsageError("--style must be plain or illustrative, not '" + a->Style + "'");
-      }
-      style.Labels.Enabled = labels->count() > 0;
-      // A bare --labels (label every part) reaches here as one empty name.
-      for (const std::string& name : a->Labels)
-      {
-        if (!name.empty())
-        {
-          style.Labels.Parts.push_back(name);
-        }
-      }
-      style.Emphasis.Targets = a->Targets;
-      if (!a->Targets.empty() && !style.Illustrative)
+      if (!a->Targets.empty() && a->Picture.Style != "illustrative")
       {
         throw UsageError("--targets needs --style illustrative");
       }
@@ -76,13 +61,6 @@ Command RegisterRender(CLI::App& app)
       options.Elevation = a->Elevation;
       cw::Diagnostics diag;
       auto model = LoadModel(a->Model, diag);
-      for (const std::string& name : style.Labels.Parts)
-      {
-        if (cw::FindPart(model, name) < 0)
-        {
-          throw UsageError("--labels: no part named '" + name + "' in " + a->Model);
-        }
-      }
       for (const std::string& name : a->Targets)
       {
         if (cw::FindPart(model, name) < 0)
@@ -90,6 +68,7 @@ Command RegisterRender(CLI::App& app)
           throw UsageError("--targets: no part named '" + name + "' in " + a->Model);
         }
       }
+      const cw::IllustrationStyle style = MakePictureStyle(a->Picture, model, a->Model, a->Targets);
       const std::string why = PrepareRendering();
       if (!why.empty())
       {

@@ -57,3 +57,9 @@ target_include_directories(test_fragment_agreement_shared PRIVATE ${CUTAWAY_TEST
 target_compile_definitions(test_fragment_agreement_shared PRIVATE CUTAWAY_SHARED_DATA="${CUTAWAY_SHARED_DATA}" CUTAWAY_BINARY_DIR="${CMAKE_BINARY_DIR}")
 vtk_module_autoinit(TARGETS test_fragment_agreement_shared MODULES ${VTK_LIBRARIES})
 gtest_discover_tests(test_fragment_agreement_shared DISCOVERY_TIMEOUT 60 PROPERTIES LABELS shared)
+
+# Legible cutaways (issue 18): emphasis contrast, framing, callouts, labels off the target.
+add_executable(test_legibility_render test_legibility_render.cxx)
+target_link_libraries(test_legibility_render PRIVATE cwio cwrender VTK::FiltersSources VTK::FiltersCore GTest::gtest)
+vtk_module_autoinit(TARGETS test_legibility_render MODULES ${VTK_LIBRARIES})
+gtest_discover_tests(test_legibility_render DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render)

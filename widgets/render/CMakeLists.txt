@@ -6,6 +6,7 @@
 add_library(cwillustration
   cwIllustrationMath.cxx
   cwIllustrationStyle.cxx
+  cwLegibility.cxx
   )
 generate_export_header(cwillustration BASE_NAME cwillustration
   EXPORT_FILE_NAME ${CMAKE_CURRENT_BINARY_DIR}/cwillustration_export.h)

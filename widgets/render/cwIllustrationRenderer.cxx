@@ -1,6 +1,9 @@
 #include "cwIllustrationRenderer.h"
 
+#include "cwLegibility.h"
 #include "vtkCwIllustrationPass.h"
+
+#include <vtkMatrix4x4.h>
 
 #include <vtkActor.h>
 #include <vtkActor2D.h>
@@ -85,19 +88,6 @@ vtkSmartPointer<vtkActor> MakeActor(vtkPolyData* mesh)
   return MakePartActor(mesh); // the plain style's actor, so both styles shade alike
 }
 
-std::array<double, 3> Deemphasise(
-  const std::array<double, 3>& c, double desaturation, double lighten)
-{
-  const double grey = 0.299 * c[0] + 0.587 * c[1] + 0.114 * c[2];
-  std::array<double, 3> out;
-  for (int k = 0; k < 3; ++k)
-  {
-    const double v = c[k] + desaturation * (grey - c[k]);
-    out[k] = v + lighten * (1.0 - v);
-  }
-  return out;
-}
-
 std::vector<int> PartIndices(
   vtkPartitionedDataSetCollection* model, const std::vector<std::string>& names)
 {
@@ -128,31 +118,75 @@ vtkSmartPointer<vtkImageData> Grab(vtkRenderWindow* window, bool rerender = true
   return image;
 }
 
-/// The parts to label: those named, else every visible part, largest first.
+/// The text of part i's label.
+std::string LabelText(vtkPartitionedDataSetCollection* model, int i)
+{
+  return ReadablePartName(GetPartName(model, i));
+}
+
+/// The parts to label, in priority order: the emphasized ones (the targets) first, then those
+/// named, else every visible part, largest first (at most MaximumContextLabels of them).
 std::vector<int> LabelledParts(
   vtkPartitionedDataSetCollection* model, const PartIdImage& ids, const LabelStyle& style)
 {
+  std::vector<int> parts = PartIndices(model, style.Emphasized);
+  auto add = [&parts](int i)
+  {
+    if (std::find(parts.begin(), parts.end(), i) == parts.end())
+    {
+      parts.push_back(i);
+    }
+  };
   if (!style.Parts.empty())
   {
-    return PartIndices(model, style.Parts);
+    for (int i : PartIndices(model, style.Parts))
+    {
+      add(i);
+    }
+    return parts;
   }
   const int n = static_cast<int>(GetNumberOfParts(model));
   const std::vector<long> counts = ids.CountPixels(n);
-  std::vector<int> parts;
+  std::vector<int> visible;
   for (int i = 0; i < n; ++i)
   {
     if (counts[i] > 0)
     {
-      parts.push_back(i);
+      visible.push_back(i);
     }
   }
-  std::stable_sort(parts.begin(), parts.end(), [&](int a, int b) { return counts[a] > counts[b]; });
+  std::stable_sort(
+    visible.begin(), visible.end(), [&](int a, int b) { return counts[a] > counts[b]; });
+  const size_t emphasized = parts.size();
+  for (int i : visible)
+  {
+    if (style.MaximumContextLabels > 0 &&
+      parts.size() >= emphasized + static_cast<size_t>(style.MaximumContextLabels))
+    {
+      break;
+    }
+    add(i);
+  }
   return parts;
 }
 
-void SetUpLabelText(vtkTextProperty* text, const LabelStyle& style)
+bool IsEmphasized(vtkPartitionedDataSetCollection* model, const LabelStyle& style, int part)
 {
-  text->SetFontSize(std::min(std::max(style.FontSize, 6), 72));
+  for (const std::string& name : style.Emphasized)
+  {
+    if (FindPart(model, name) == part)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+void SetUpLabelText(vtkTextProperty* text, const LabelStyle& style, bool emphasized = false)
+{
+  text->SetFontSize(
+    std::min(std::max(emphasized ? style.EmphasizedFontSize : style.FontSize, 6), 72));
+  text->SetBold(emphasized);
   text->SetFontFamilyToArial();
   text->SetColor(style.TextColor.data());
   text->SetJustificationToLeft();
@@ -209,6 +243,69 @@ bool IllustrationActorCache::Holds(vtkProp* prop) const
   return false;
 }
 
+std::vector<std::array<double, 3>> EmphasisColors(
+  vtkPartitionedDataSetCollection* model, const EmphasisStyle& em)
+{
+  const unsigned int n = GetNumberOfParts(model);
+  std::vector<bool> target(n, false);
+  const std::vector<int> targets = PartIndices(model, em.Targets);
+  for (int i : targets)
+  {
+    target[i] = true;
+  }
+  std::vector<std::array<double, 3>> colors(n);
+  for (unsigned int i = 0; i < n; ++i)
+  {
+    colors[i] = PartColor(model, i);
+  }
+  if (!em.Enabled || targets.empty())
+  {
+    return colors;
+  }
+  std::vector<Rgb> context, own;
+  for (unsigned int i = 0; i < n; ++i)
+  {
+    if (!target[i])
+    {
+      colors[i] = DeemphasiseColor(colors[i], em.Desaturation, em.Lighten, em.Paper);
+      context.push_back(colors[i]);
+    }
+  }
+  // The cut surfaces are context too (drawn next to the targets).
+  if (em.ColorCutSurfaces)
+  {
+    if (em.CutSurfaces == EmphasisStyle::CutSurfaceMode::Fixed)
+    {
+      context.push_back(em.CutSurfaceColor);
+    }
+    else
+    {
+      for (const Rgb& c : std::vector<Rgb>(context))
+      {
+        context.push_back(DarkenColor(c, em.CutSurfaceDarken));
+      }
+    }
+  }
+  for (int i : targets)
+  {
+    own.push_back(colors[i]);
+  }
+  std::vector<Rgb> chosen = own;
+  if (em.Highlight == EmphasisStyle::HighlightMode::Auto)
+  {
+    chosen = ChooseTargetColors(own, context);
+  }
+  else if (em.Highlight == EmphasisStyle::HighlightMode::Fixed)
+  {
+    std::fill(chosen.begin(), chosen.end(), em.HighlightColor);
+  }
+  for (size_t k = 0; k < targets.size(); ++k)
+  {
+    colors[targets[k]] = chosen[k];
+  }
+  return colors;
+}
+
 void AddIllustrationActors(vtkRenderer* renderer, vtkPartitionedDataSetCollection* model,
   const IllustrationStyle& style, IllustrationActorCache* cache)
 {
@@ -218,7 +315,7 @@ void AddIllustrationActors(vtkRenderer* renderer, vtkPartitionedDataSetCollectio
   {
     target[i] = true;
   }
-  const bool emphasise = em.Enabled && !em.Targets.empty();
+  const std::vector<std::array<double, 3>> colors = EmphasisColors(model, em);
   for (unsigned int i = 0; i < GetNumberOfParts(model); ++i)
   {
     vtkPolyData* mesh = GetPartMesh(model, i);
@@ -226,11 +323,7 @@ void AddIllustrationActors(vtkRenderer* renderer, vtkPartitionedDataSetCollectio
     {
       continue;
     }
-    std::array<double, 3> color = PartColor(model, i);
-    if (emphasise && !target[i])
-    {
-      color = Deemphasise(color, em.Desaturation, em.Lighten);
-    }
+    std::array<double, 3> color = colors[i];
     IllustrationActorCache::Entry made;
     IllustrationActorCache::Entry* entry = &made;
     if (cache)
@@ -254,12 +347,37 @@ void AddIllustrationActors(vtkRenderer* renderer, vtkPartitionedDataSetCollectio
       if (split.second)
       {
         entry->Cut = MakeActor(split.second);
-        vtkNew<vtkInformation> keys;
-        keys->Set(vtkCwIllustrationPass::CUT_SURFACE(), 1);
-        entry->Cut->SetPropertyKeys(keys);
       }
     }
     entry->Used = true;
+    // The pass's flags, set at every call (a cached actor may have become a target).
+    for (vtkActor* a : { entry->Outer.Get(), entry->Cut.Get() })
+    {
+      if (!a)
+      {
+        continue;
+      }
+      // The keys the passes keep there (vtkOpenGLRenderPass::RenderPasses()) stay.
+      vtkInformation* keys = a->GetPropertyKeys();
+      if (!keys)
+      {
+        vtkNew<vtkInformation> made;
+        a->SetPropertyKeys(made);
+        keys = made;
+      }
+      const int cut = a == entry->Cut.Get() ? 1 : 0;
+      if (!keys->Has(vtkCwIllustrationPass::CUT_SURFACE()) ||
+        keys->Get(vtkCwIllustrationPass::CUT_SURFACE()) != cut)
+      {
+        keys->Set(vtkCwIllustrationPass::CUT_SURFACE(), cut);
+      }
+      const int t = target[i] ? 1 : 0;
+      if (!keys->Has(vtkCwIllustrationPass::TARGET()) ||
+        keys->Get(vtkCwIllustrationPass::TARGET()) != t)
+      {
+        keys->Set(vtkCwIllustrationPass::TARGET(), t);
+      }
+    }
     vtkActor* outer = entry->Outer;
     outer->GetProperty()->SetColor(color.data());
     outer->GetProperty()->SetOpacity(1.0);
@@ -269,8 +387,14 @@ void AddIllustrationActors(vtkRenderer* renderer, vtkPartitionedDataSetCollectio
     {
       continue;
     }
-    // Cut faces show the configured colour as it is, on targets and others alike.
-    std::array<double, 3> cutColor = em.Enabled && em.ColorCutSurfaces ? em.CutSurfaceColor : color;
+    // Cut faces: a darker tone of the part's drawn colour, or the one configured colour.
+    std::array<double, 3> cutColor = color;
+    if (em.ColorCutSurfaces)
+    {
+      cutColor = em.CutSurfaces == EmphasisStyle::CutSurfaceMode::Fixed
+        ? em.CutSurfaceColor
+        : DarkenColor(color, em.CutSurfaceDarken);
+    }
     cut->GetProperty()->SetColor(cutColor.data());
     cut->GetProperty()->SetOpacity(1.0);
     if (style.EdgeShading.Enabled)
@@ -425,16 +549,30 @@ LabelReport AddLabels(vtkRenderer* renderer, vtkPartitionedDataSetCollection* mo
   report.Parts = LabelledParts(model, ids, style);
   report.Anchors = ChooseLabelAnchors(ids, report.Parts);
 
-  vtkNew<vtkTextProperty> text;
-  SetUpLabelText(text, style);
   const int dpi = renderer->GetRenderWindow() ? renderer->GetRenderWindow()->GetDPI() : 72;
-
+  std::vector<vtkSmartPointer<vtkTextProperty>> texts;
   std::vector<LabelRequest> requests;
   std::vector<size_t> requestOf; // label index per request
   std::vector<std::array<int, 4>> boxes(report.Parts.size());
+  // The box behind a label: its text box grown by this many pixels each side.
+  const int pad = style.BackgroundOpacity > 0 ? 2 : 0;
+  std::vector<int> emphasized;
   for (size_t k = 0; k < report.Parts.size(); ++k)
   {
-    report.Texts.push_back(ReadablePartName(GetPartName(model, report.Parts[k])));
+    auto text = vtkSmartPointer<vtkTextProperty>::New();
+    const bool strong = IsEmphasized(model, style, report.Parts[k]);
+    if (strong)
+    {
+      emphasized.push_back(report.Parts[k]);
+    }
+    SetUpLabelText(text, style, strong);
+    if (style.BackgroundOpacity > 0)
+    {
+      text->SetBackgroundColor(0.97, 0.95, 0.91);
+      text->SetBackgroundOpacity(std::min(style.BackgroundOpacity, 1.0));
+    }
+    texts.push_back(text);
+    report.Texts.push_back(LabelText(model, report.Parts[k]));
     boxes[k] = TextBox(text, report.Texts[k], dpi);
     const std::array<int, 4>& bbox = boxes[k];
     if (report.Anchors[k].VisiblePixels == 0)
@@ -444,21 +582,69 @@ LabelReport AddLabels(vtkRenderer* renderer, vtkPartitionedDataSetCollection* mo
     LabelRequest r;
     r.AnchorX = report.Anchors[k].X;
     r.AnchorY = report.Anchors[k].Y;
-    r.Width = bbox[1] - bbox[0] + 1;
-    r.Height = bbox[3] - bbox[2] + 1;
+    r.Width = bbox[1] - bbox[0] + 1 + 2 * pad;
+    r.Height = bbox[3] - bbox[2] + 1 + 2 * pad;
     requests.push_back(r);
     requestOf.push_back(k);
   }
-  const SilhouetteProfile profile = ComputeSilhouetteProfile(ids);
   LabelLayoutParameters par;
   par.ImageWidth = ids.Width;
   par.ImageHeight = ids.Height;
   par.Margin = style.Margin;
   par.Gap = style.Gap;
   par.Spacing = style.Spacing;
-  const std::vector<LabelPlacement> placed = LayoutLabels(requests, &profile, par);
+  // A label never covers a target: laid out beside the whole silhouette, and where that puts a
+  // label over a target (a framed picture leaves no room beside the model), beside the
+  // targets' silhouette alone; a label still over a target is dropped.
+  const std::vector<int> targets = PartIndices(model, style.Emphasized);
+  auto coversTarget = [&](const LabelPlacement& q)
+  {
+    if (targets.empty())
+    {
+      return false;
+    }
+    const int x0 = std::max(0, int(std::floor(q.X))), x1 = std::min(ids.Width, int(q.X + q.Width));
+    const int y0 = std::max(0, int(std::floor(q.Y))),
+              y1 = std::min(ids.Height, int(q.Y + q.Height));
+    for (int y = y0; y < y1; ++y)
+    {
+      for (int x = x0; x < x1; ++x)
+      {
+        const int id = ids.At(x, y);
+        if (id >= 0 && std::find(targets.begin(), targets.end(), id) != targets.end())
+        {
+          return true;
+        }
+      }
+    }
+    return false;
+  };
+  const SilhouetteProfile profile = ComputeSilhouetteProfile(ids);
+  std::vector<LabelPlacement> placed = LayoutLabels(requests, &profile, par);
+  if (std::any_of(placed.begin(), placed.end(),
+        [&](const LabelPlacement& q) { return q.Placed && coversTarget(q); }))
+  {
+    PartIdImage only = ids;
+    for (int& id : only.Ids)
+    {
+      if (id >= 0 && std::find(targets.begin(), targets.end(), id) == targets.end())
+      {
+        id = -1;
+      }
+    }
+    const SilhouetteProfile targetProfile = ComputeSilhouetteProfile(only);
+    placed = LayoutLabels(requests, &targetProfile, par);
+  }
+  for (LabelPlacement& q : placed)
+  {
+    if (q.Placed && coversTarget(q))
+    {
+      q.Placed = false;
+    }
+  }
 
   report.Placements.assign(report.Parts.size(), LabelPlacement());
+  std::vector<vtkSmartPointer<vtkTextActor>> labelActors;
   vtkNew<vtkPoints> points;
   vtkNew<vtkCellArray> lines, dots;
   for (size_t q = 0; q < placed.size(); ++q)
@@ -471,11 +657,36 @@ LabelReport AddLabels(vtkRenderer* renderer, vtkPartitionedDataSetCollection* mo
     }
     vtkNew<vtkTextActor> label;
     label->SetInput(report.Texts[k].c_str());
-    label->GetTextProperty()->ShallowCopy(text);
-    label->SetPosition(placed[q].X - boxes[k][0], placed[q].Y - boxes[k][2]);
-    renderer->AddActor2D(label);
-    const vtkIdType a = points->InsertNextPoint(requests[q].AnchorX, requests[q].AnchorY, 0);
-    const vtkIdType b = points->InsertNextPoint(placed[q].LeaderX, placed[q].LeaderY, 0);
+    label->GetTextProperty()->ShallowCopy(texts[k]);
+    label->SetPosition(placed[q].X + pad - boxes[k][0], placed[q].Y + pad - boxes[k][2]);
+    labelActors.push_back(label);
+    // The leader meets the label's edge nearest its anchor (a label over the model, in a
+    // framed picture, may have its anchor beside or below it rather than inwards).
+    const LabelPlacement& lp = placed[q];
+    double lx = lp.LeaderX, ly = lp.LeaderY;
+    const double ax = requests[q].AnchorX, ay = requests[q].AnchorY;
+    if (ax < lp.X)
+    {
+      lx = lp.X;
+    }
+    else if (ax > lp.X + lp.Width)
+    {
+      lx = lp.X + lp.Width;
+    }
+    else
+    {
+      lx = ax;
+      ly = ay < lp.Y ? lp.Y : lp.Y + lp.Height;
+    }
+    if (ax >= lp.X && ax <= lp.X + lp.Width && ay >= lp.Y && ay <= lp.Y + lp.Height)
+    {
+      lx = lp.LeaderX; // the anchor under the label: the layout's leader
+      ly = lp.LeaderY;
+    }
+    report.Placements[k].LeaderX = lx;
+    report.Placements[k].LeaderY = ly;
+    const vtkIdType a = points->InsertNextPoint(ax, ay, 0);
+    const vtkIdType b = points->InsertNextPoint(lx, ly, 0);
     const vtkIdType seg[2] = { a, b };
     lines->InsertNextCell(2, seg);
     dots->InsertNextCell(1, &a);
@@ -495,14 +706,166 @@ LabelReport AddLabels(vtkRenderer* renderer, vtkPartitionedDataSetCollection* mo
     actor->GetProperty()->SetPointSize(4.0);
     renderer->AddActor2D(actor);
   }
+  // After the leaders: a label's box hides a leader that passes under it.
+  for (vtkTextActor* label : labelActors)
+  {
+    renderer->AddActor2D(label);
+  }
   return report;
 }
+
+namespace
+{
+
+/// The screen rectangle of the cut faces (cells flagged "cut_surface") of every part, through
+/// the renderer's camera at width x height; empty when nothing is cut or a point lies behind
+/// the camera.
+ScreenRect CutRegionRect(
+  vtkRenderer* renderer, vtkPartitionedDataSetCollection* model, int width, int height)
+{
+  vtkMatrix4x4* m = renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
+    double(width) / std::max(height, 1), -1, 1);
+  double x0 = VTK_DOUBLE_MAX, y0 = VTK_DOUBLE_MAX, x1 = -VTK_DOUBLE_MAX, y1 = -VTK_DOUBLE_MAX;
+  vtkNew<vtkIdList> ids;
+  for (unsigned int i = 0; i < GetNumberOfParts(model); ++i)
+  {
+    vtkPolyData* mesh = GetPartMesh(model, i);
+    vtkDataArray* flags = mesh ? mesh->GetCellData()->GetArray(CutSurfaceArrayName()) : nullptr;
+    if (!flags || flags->GetNumberOfTuples() != mesh->GetNumberOfCells())
+    {
+      continue;
+    }
+    std::vector<char> seen(mesh->GetNumberOfPoints(), 0);
+    for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+    {
+      if (flags->GetTuple1(c) < 0.5)
+      {
+        continue;
+      }
+      mesh->GetCellPoints(c, ids);
+      for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+      {
+        const vtkIdType pt = ids->GetId(k);
+        if (seen[pt])
+        {
+          continue;
+        }
+        seen[pt] = 1;
+        double p[4] = { 0, 0, 0, 1 };
+        mesh->GetPoint(pt, p);
+        double q[4];
+        m->MultiplyPoint(p, q);
+        if (!(q[3] > 1e-12))
+        {
+          return {};
+        }
+        const double px = 0.5 * (q[0] / q[3] + 1.0) * width;
+        const double py = 0.5 * (q[1] / q[3] + 1.0) * height;
+        x0 = std::min(x0, px);
+        x1 = std::max(x1, px);
+        y0 = std::min(y0, py);
+        y1 = std::max(y1, py);
+      }
+    }
+  }
+  if (x0 > x1)
+  {
+    return {};
+  }
+  return { std::max(x0, 0.0), std::max(y0, 0.0), std::min(x1, double(width)),
+    std::min(y1, double(height)) };
+}
+
+/// Pans the renderer's camera parallel to the picture so that picture point (cx, cy) comes to
+/// the centre, then zooms by zoom (the view angle, or the parallel scale, shrinks).
+void PanAndZoom(vtkRenderer* renderer, double cx, double cy, double zoom, int width, int height)
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  double pos[3], focal[3], up[3], dop[3];
+  camera->GetPosition(pos);
+  camera->GetFocalPoint(focal);
+  camera->GetViewUp(up);
+  camera->GetDirectionOfProjection(dop);
+  double right[3];
+  vtkMath::Cross(dop, up, right);
+  vtkMath::Normalize(right);
+  vtkMath::Cross(right, dop, up);
+  vtkMath::Normalize(up);
+  // World units per pixel on the focal plane.
+  const double worldHeight = camera->GetParallelProjection() ? 2.0 * camera->GetParallelScale()
+                                                             : 2.0 * camera->GetDistance() *
+      std::tan(0.5 * vtkMath::RadiansFromDegrees(camera->GetViewAngle()));
+  const double perPixel = worldHeight / std::max(height, 1);
+  const double dx = (cx - 0.5 * width) * perPixel, dy = (cy - 0.5 * height) * perPixel;
+  for (int k = 0; k < 3; ++k)
+  {
+    const double d = dx * right[k] + dy * up[k];
+    pos[k] += d;
+    focal[k] += d;
+  }
+  camera->SetPosition(pos);
+  camera->SetFocalPoint(focal);
+  camera->Zoom(zoom);
+  renderer->ResetCameraClippingRange();
+}
+
+CameraParameters CurrentCamera(vtkRenderer* renderer)
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  CameraParameters c;
+  camera->GetPosition(c.Position.data());
+  camera->GetFocalPoint(c.FocalPoint.data());
+  camera->GetViewUp(c.ViewUp.data());
+  c.ViewAngle = camera->GetViewAngle();
+  return c;
+}
+
+/// The widest label the style would draw for these parts, pixels.
+double WidestLabel(
+  vtkPartitionedDataSetCollection* model, const PartIdImage& ids, const LabelStyle& style, int dpi)
+{
+  double widest = 0;
+  const std::vector<long> counts = ids.CountPixels(int(GetNumberOfParts(model)));
+  for (int i : LabelledParts(model, ids, style))
+  {
+    if (counts[i] == 0)
+    {
+      continue; // hidden: no label
+    }
+    vtkNew<vtkTextProperty> text;
+    SetUpLabelText(text, style, IsEmphasized(model, style, i));
+    const std::array<int, 4> box = TextBox(text, LabelText(model, i), dpi);
+    widest = std::max(widest, double(box[1] - box[0] + 1));
+  }
+  return widest;
+}
+
+} // namespace
 
 vtkSmartPointer<vtkImageData> RenderIllustration(vtkPartitionedDataSetCollection* model,
   const RenderOptions& options, const IllustrationStyle& style, CameraParameters* usedCamera,
   LabelReport* labels)
 {
-  if (!style.Illustrative && !style.Labels.Enabled)
+  IllustrationReport report;
+  vtkSmartPointer<vtkImageData> image =
+    RenderIllustration(model, options, style, report, usedCamera);
+  if (labels)
+  {
+    *labels = std::move(report.Labels);
+  }
+  return image;
+}
+
+vtkSmartPointer<vtkImageData> RenderIllustration(vtkPartitionedDataSetCollection* model,
+  const RenderOptions& options, const IllustrationStyle& style, IllustrationReport& report,
+  CameraParameters* usedCamera)
+{
+  const std::vector<int> targets = PartIndices(model, style.Emphasis.Targets);
+  const bool frame = style.Framing.Mode == FramingStyle::FramingMode::Targets && !targets.empty();
+  const bool outline = style.Emphasis.Enabled && style.Emphasis.Outline && !targets.empty();
+  const bool callouts = style.Callouts.Enabled && !targets.empty();
+  // The targets are measured in every picture (report.Targets): one ID render more.
+  if (!style.Illustrative && !style.Labels.Enabled && targets.empty())
   {
     return RenderModel(model, options, usedCamera);
   }
@@ -523,35 +886,61 @@ vtkSmartPointer<vtkImageData> RenderIllustration(vtkPartitionedDataSetCollection
     AddModelActors(renderer, model);
   }
   UpdatePartNormals(renderer);
-  const CameraParameters cam = ApplyRenderCamera(renderer, model, options);
-  if (usedCamera)
+  CameraParameters cam = ApplyRenderCamera(renderer, model, options);
+  RenderOptions idOptions = options;
+  idOptions.Azimuth = 0;
+  idOptions.Elevation = 0;
+  idOptions.Camera = cam;
+  PartIdRenderer idRenderer;
+  PartIdImage ids;
+  bool haveIds = false;
+  const int dpi = window->GetDPI();
+
+  if (frame)
   {
-    *usedCamera = cam;
+    ids = idRenderer.Render(model, idOptions);
+    const ScreenRect targetRect = PartsScreenRect(ids, targets);
+    const ScreenRect cutRect = CutRegionRect(renderer, model, options.Width, options.Height);
+    // Room for the label columns beside the framed content, when that leaves it half the
+    // picture; else the labels go over the context (never over a target).
+    ScreenRect available;
+    if (style.Labels.Enabled)
+    {
+      const double side =
+        WidestLabel(model, ids, style.Labels, dpi) + style.Labels.Gap + style.Labels.Margin;
+      if (options.Width - 2 * side >= 0.5 * options.Width)
+      {
+        available = { side, 0.06 * options.Height, options.Width - side, 0.94 * options.Height };
+      }
+    }
+    FramingParameters fp;
+    fp.MinimumTargetExtent = style.Framing.MinimumTargetExtent;
+    fp.MaximumTargetExtent = style.Framing.MaximumTargetExtent;
+    const Framing f =
+      FrameTargets(targetRect, cutRect, options.Width, options.Height, available, fp);
+    report.FramingZoom = f.Zoom;
+    if (f.Changed())
+    {
+      PanAndZoom(renderer, f.CenterX, f.CenterY, f.Zoom, options.Width, options.Height);
+      cam = CurrentCamera(renderer);
+      idOptions.Camera = cam;
+    }
+    else
+    {
+      haveIds = true;
+    }
   }
-  if (style.Labels.Enabled)
+  if (style.Labels.Enabled || !targets.empty())
   {
-    RenderOptions idOptions = options;
-    idOptions.Camera = cam;
-    idOptions.Azimuth = 0;
-    idOptions.Elevation = 0;
-    PartIdImage ids = RenderPartIds(model, idOptions);
-    if (style.Labels.FitView)
+    if (!haveIds)
+    {
+      ids = idRenderer.Render(model, idOptions);
+      haveIds = true;
+    }
+    if (style.Labels.Enabled && style.Labels.FitView && !frame)
     {
       // Room for the widest label, its gap and the margin on each side of the silhouette.
-      vtkNew<vtkTextProperty> text;
-      SetUpLabelText(text, style.Labels);
-      double widest = 0;
-      const std::vector<long> counts = ids.CountPixels(int(GetNumberOfParts(model)));
-      for (int i : LabelledParts(model, ids, style.Labels))
-      {
-        if (counts[i] == 0)
-        {
-          continue; // hidden: no label
-        }
-        const std::array<int, 4> box =
-          TextBox(text, ReadablePartName(GetPartName(model, i)), window->GetDPI());
-        widest = std::max(widest, double(box[1] - box[0] + 1));
-      }
+      const double widest = WidestLabel(model, ids, style.Labels, dpi);
       const SilhouetteProfile profile = ComputeSilhouetteProfile(ids);
       int x0 = ids.Width, x1 = -1;
       for (size_t y = 0; y < profile.MinX.size(); ++y)
@@ -570,24 +959,96 @@ vtkSmartPointer<vtkImageData> RenderIllustration(vtkPartitionedDataSetCollection
         const double zoom = std::max(0.4, room / (2 * half));
         renderer->GetActiveCamera()->Zoom(zoom);
         renderer->ResetCameraClippingRange();
-        idOptions.Camera->ViewAngle = renderer->GetActiveCamera()->GetViewAngle();
-        if (usedCamera)
-        {
-          usedCamera->ViewAngle = idOptions.Camera->ViewAngle;
-        }
-        ids = RenderPartIds(model, idOptions);
+        cam.ViewAngle = renderer->GetActiveCamera()->GetViewAngle();
+        idOptions.Camera = cam;
+        ids = idRenderer.Render(model, idOptions);
       }
     }
-    LabelReport report = AddLabels(renderer, model, ids, style.Labels);
-    if (labels)
-    {
-      *labels = std::move(report);
-    }
+  }
+  if (usedCamera)
+  {
+    *usedCamera = cam;
+  }
+  if (style.Labels.Enabled)
+  {
+    report.Labels = AddLabels(renderer, model, ids, style.Labels);
   }
   window->Render();
   vtkSmartPointer<vtkImageData> image = Grab(window, false);
   // Release the pass's textures while the context is current.
   window->Finalize();
+
+  auto* px = static_cast<unsigned char*>(image->GetScalarPointer());
+  const int nc = image->GetNumberOfScalarComponents();
+  const std::vector<std::array<double, 3>> colors = EmphasisColors(model, style.Emphasis);
+  if (outline)
+  {
+    for (int t : targets)
+    {
+      // A dark tone of the target's own drawn colour.
+      report.OutlinePixels += DrawOutline(px, nc, ids, { t }, DarkenColor(colors[t], 0.55),
+        std::min(std::max(style.Emphasis.OutlineWidth, 0.5), 8.0));
+    }
+  }
+  if (haveIds && !targets.empty())
+  {
+    report.Targets = MeasureTargetLegibility(px, nc, ids, targets);
+  }
+  if (callouts)
+  {
+    for (size_t k = 0; k < targets.size(); ++k)
+    {
+      const TargetLegibility& m = report.Targets[k];
+      if (m.Pixels == 0 || m.Extent >= style.Callouts.MaximumExtent)
+      {
+        continue;
+      }
+      const ScreenRect rect{ m.X0, m.Y0, m.X1, m.Y1 };
+      CalloutPlacement place = PlaceCallout(ids, rect, style.Callouts.RadiusFraction);
+      if (!place.Placed)
+      {
+        continue;
+      }
+      // The inset: the same camera panned to the target and zoomed so that it spans
+      // InsetTargetExtent of the inset's diameter; no labels, framing or callouts of its own.
+      const int side = std::max(8, static_cast<int>(std::lround(2 * place.Radius)));
+      vtkNew<vtkRenderer> insetCam;
+      vtkCamera* c = insetCam->GetActiveCamera();
+      c->SetPosition(cam.Position.data());
+      c->SetFocalPoint(cam.FocalPoint.data());
+      c->SetViewUp(cam.ViewUp.data());
+      c->SetViewAngle(cam.ViewAngle);
+      const double magnify = std::min(
+        style.Callouts.InsetTargetExtent * side / std::max(m.X1 - m.X0, m.Y1 - m.Y0), 40.0);
+      // Zoom relative to the main picture's scale: the inset is side pixels high.
+      PanAndZoom(insetCam, 0.5 * (m.X0 + m.X1), 0.5 * (m.Y0 + m.Y1),
+        magnify * options.Height / double(side), options.Width, options.Height);
+      RenderOptions insetOptions;
+      insetOptions.Width = insetOptions.Height = side;
+      insetOptions.Background = options.Background;
+      insetOptions.Camera = CurrentCamera(insetCam);
+      IllustrationStyle insetStyle = style;
+      insetStyle.Framing.Mode = FramingStyle::FramingMode::Model;
+      insetStyle.Callouts.Enabled = false;
+      insetStyle.Labels.Enabled = false;
+      IllustrationReport insetReport;
+      vtkSmartPointer<vtkImageData> inset =
+        RenderIllustration(model, insetOptions, insetStyle, insetReport);
+      DrawCallout(px, options.Width, options.Height, nc,
+        static_cast<unsigned char*>(inset->GetScalarPointer()), side,
+        inset->GetNumberOfScalarComponents(), place, { 0.15, 0.15, 0.15 });
+      report.Callouts.push_back(place);
+      report.CalloutTargets.push_back(targets[k]);
+    }
+    if (!report.Callouts.empty())
+    {
+      image->Modified();
+    }
+  }
+  if (outline)
+  {
+    image->Modified();
+  }
   return image;
 }
 

@@ -7,6 +7,7 @@
 
 #include "cwIllustrationMath.h"
 #include "cwIllustrationStyle.h"
+#include "cwLegibility.h"
 #include "cwModelRenderer.h"
 #include "cwrender_export.h"
 
@@ -60,6 +61,13 @@ public:
   using Key = std::tuple<void*, void*, void*, void*, vtkMTimeType>;
   std::map<Key, Entry> Entries;
 };
+
+/// The colour each part is drawn in under an emphasis style: the context de-emphasised
+/// (desaturated, towards the paper tone), each target its own colour or a highlight colour
+/// (cw::ChooseTargetColors), as EmphasisStyle says. Throws std::invalid_argument for an
+/// unknown target name.
+CWRENDER_EXPORT std::vector<std::array<double, 3>> EmphasisColors(
+  vtkPartitionedDataSetCollection* model, const EmphasisStyle& emphasis);
 
 CWRENDER_EXPORT void AddIllustrationActors(vtkRenderer* renderer,
   vtkPartitionedDataSetCollection* model, const IllustrationStyle& style,
@@ -115,6 +123,19 @@ struct CWRENDER_EXPORT LabelReport
 CWRENDER_EXPORT LabelReport AddLabels(vtkRenderer* renderer, vtkPartitionedDataSetCollection* model,
   const PartIdImage& ids, const LabelStyle& style);
 
+/// What RenderIllustration did beyond the picture (issue 18).
+struct CWRENDER_EXPORT IllustrationReport
+{
+  LabelReport Labels;
+  /// Per target (style.Emphasis.Targets, in order): what a viewer sees of it in the final
+  /// picture, measured against the ID render of the same camera (before any callout is drawn).
+  std::vector<TargetLegibility> Targets;
+  double FramingZoom = 1.0; ///< the framing's zoom (1 = the camera as given)
+  long OutlinePixels = 0;
+  std::vector<CalloutPlacement> Callouts; ///< the callouts drawn
+  std::vector<int> CalloutTargets;        ///< the target of each callout
+};
+
 /// Renders the model offscreen in a style: style.Illustrative = false with labels off is
 /// exactly RenderModel. Labels (style.Labels.Enabled) are laid out on an ID render from the
 /// same camera; with Labels.FitView the camera zooms out first when the label columns would
@@ -124,6 +145,17 @@ CWRENDER_EXPORT vtkSmartPointer<vtkImageData> RenderIllustration(
   vtkPartitionedDataSetCollection* model, const RenderOptions& options,
   const IllustrationStyle& style, CameraParameters* usedCamera = nullptr,
   LabelReport* labels = nullptr);
+
+/// The same, with everything it did in report. In order: with style.Framing.Mode Targets
+/// (and targets), the camera re-centred and zoomed on the targets and the cut region around
+/// them (cw::FrameTargets; label columns kept free when that leaves half the picture); labels
+/// (the emphasized ones first, never over a target); the outline around the targets
+/// (Emphasis.Outline); the targets measured (contrast, extent); a magnified callout for each
+/// target smaller than Callouts.MaximumExtent.
+CWRENDER_EXPORT vtkSmartPointer<vtkImageData> RenderIllustration(
+  vtkPartitionedDataSetCollection* model, const RenderOptions& options,
+  const IllustrationStyle& style, IllustrationReport& report,
+  CameraParameters* usedCamera = nullptr);
 
 } // namespace cw
 

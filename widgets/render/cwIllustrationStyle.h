@@ -59,15 +59,70 @@ struct CWILLUSTRATION_EXPORT DepthCueStyle
   double Desaturation = 0.6; ///< fraction of saturation removed at the far end, [0, 1]
 };
 
-/// Target emphasis (7.2): non-target parts desaturated; cut surfaces in one colour.
+/// Target emphasis (7.2, Figures 15-16; issue 18): the context desaturated and lightened
+/// towards a paper tone; each target in its own colour when that is saturated and clearly apart
+/// from the context's, else in a highlight colour (cw::HighlightPalette, chosen per picture to
+/// be far from the context's colours; cwLegibility.h); optionally an outline around the
+/// targets. Cut surfaces in a darker tone of their own part, or one colour.
 struct CWILLUSTRATION_EXPORT EmphasisStyle
 {
   bool Enabled = true;
   std::vector<std::string> Targets; ///< part names; none = no part is desaturated
-  double Desaturation = 0.75;       ///< of non-targets, [0, 1], default 0.75
-  double Lighten = 0.25;            ///< non-targets blended towards white, [0, 1]
+  double Desaturation = 0.85;       ///< of non-targets, [0, 1], default 0.85
+  double Lighten = 0.45;            ///< non-targets blended towards Paper, [0, 1], default 0.45
+  std::array<double, 3> Paper{ { 0.97, 0.95, 0.91 } }; ///< the paper tone, RGB in [0, 1]
+  /// Highlight: Auto picks own colour or a palette colour per target; Own keeps the targets'
+  /// colours as they are; Fixed draws every target in HighlightColor.
+  enum class HighlightMode
+  {
+    Auto,
+    Own,
+    Fixed
+  };
+  HighlightMode Highlight = HighlightMode::Auto;
+  std::array<double, 3> HighlightColor{ { 0.85, 0.20, 0.10 } }; ///< for Fixed
+  /// An outline OutlineWidth pixels wide just outside the targets' visible pixels, in a dark
+  /// tone of each target's colour (an illustrators' convention). Drawn on the final picture.
+  bool Outline = false;
+  double OutlineWidth = 2.0; ///< pixels, [0.5, 8]
+  /// Targets are exempt from depth cueing's fade (they sit deep, where the fade is strongest).
+  bool TargetsFade = false;
   bool ColorCutSurfaces = true;
+  /// Cut surfaces: OwnTone draws them in their part's (drawn) colour darkened by
+  /// CutSurfaceDarken; Fixed in CutSurfaceColor (Li's red of Fig. 15c-d: --cut-colour).
+  enum class CutSurfaceMode
+  {
+    OwnTone,
+    Fixed
+  };
+  CutSurfaceMode CutSurfaces = CutSurfaceMode::OwnTone;
+  double CutSurfaceDarken = 0.22;                                ///< [0, 1], default 0.22
   std::array<double, 3> CutSurfaceColor{ { 0.93, 0.80, 0.72 } }; ///< RGB in [0, 1]
+};
+
+/// Framing (issue 18): the chosen view's camera re-centred and zoomed so that the targets span
+/// at least MinimumTargetExtent of the picture's side with the cut region around them
+/// (cw::FrameTargets), unless Mode is Model (the whole model, the camera as given).
+struct CWILLUSTRATION_EXPORT FramingStyle
+{
+  enum class FramingMode
+  {
+    Targets,
+    Model
+  };
+  FramingMode Mode = FramingMode::Model;
+  double MinimumTargetExtent = 0.25; ///< (0, 1]
+  double MaximumTargetExtent = 0.4;  ///< (0, 1]; the context keeps the rest
+};
+
+/// A magnified detail callout (a circular inset with a leader to the spot) for each target
+/// whose extent in the final picture stays below MaximumExtent.
+struct CWILLUSTRATION_EXPORT CalloutStyle
+{
+  bool Enabled = false;
+  double MaximumExtent = 0.05;    ///< targets smaller than this get a callout, (0, 1)
+  double RadiusFraction = 0.2;    ///< inset radius over the picture's smaller side, (0, 0.5)
+  double InsetTargetExtent = 0.5; ///< the target's share of the inset's diameter, (0, 1]
 };
 
 /// Labels (5.4, after Ali et al. 2005): two columns left and right, leaders that never cross.
@@ -75,10 +130,19 @@ struct CWILLUSTRATION_EXPORT LabelStyle
 {
   bool Enabled = false;
   std::vector<std::string> Parts; ///< names to label; empty = every visible part
-  int FontSize = 12;              ///< points, [6, 72]
-  double Margin = 6.0;            ///< pixels from the image border
-  double Gap = 12.0;              ///< pixels between a label and the silhouette
-  double Spacing = 2.0;           ///< pixels between stacked labels
+  /// Names drawn first and emphasized (bold, EmphasizedFontSize): the targets.
+  std::vector<std::string> Emphasized;
+  int EmphasizedFontSize = 15; ///< points, [6, 72]
+  /// With Parts empty: at most this many labels besides the emphasized ones (largest visible
+  /// parts first), 0 = no limit.
+  int MaximumContextLabels = 0;
+  /// A paper-coloured box behind each label (opacity in [0, 1], 0 = none): labels stay legible
+  /// over the model when the framing leaves no room beside it.
+  double BackgroundOpacity = 0.0;
+  int FontSize = 12;    ///< points, [6, 72]
+  double Margin = 6.0;  ///< pixels from the image border
+  double Gap = 12.0;    ///< pixels between a label and the silhouette
+  double Spacing = 2.0; ///< pixels between stacked labels
   /// Zoom the camera out (at most to 0.4x) when the columns would not fit beside the
   /// silhouette; the saved camera is the zoomed one.
   bool FitView = true;
@@ -94,6 +158,8 @@ struct CWILLUSTRATION_EXPORT IllustrationStyle
   EdgeShadingStyle EdgeShading;
   DepthCueStyle DepthCue;
   EmphasisStyle Emphasis;
+  FramingStyle Framing;
+  CalloutStyle Callouts;
   LabelStyle Labels;
 };
 

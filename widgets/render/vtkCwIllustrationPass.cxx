@@ -28,6 +28,7 @@
 
 vtkStandardNewMacro(vtkCwIllustrationPass);
 vtkInformationKeyMacro(vtkCwIllustrationPass, CUT_SURFACE, Integer);
+vtkInformationKeyMacro(vtkCwIllustrationPass, TARGET, Integer);
 
 namespace
 {
@@ -300,6 +301,7 @@ uniform vec3 cwLight;
 uniform int cwLines;
 uniform float cwLineDarkness;
 uniform int cwFade;
+uniform int cwFadeTargets;
 uniform float cwDimming;
 uniform float cwDesaturation;
 uniform float cwDepthMin;
@@ -412,7 +414,10 @@ const char* CompositeImpl = R"GLSL(
   }
 #endif
   if (cwLines == 1 && (flags & 3) != 0) { rgb *= 1.0 - cwLineDarkness; }
-  if (cwFade == 1)
+  // A target (0.25 or 1 in the normal buffer's third channel) keeps its colour.
+  float tz = cwFadeTargets == 1 ? 0.0 : texelFetch(cwNormal, p, 0).z;
+  bool target = (tz > 0.125 && tz < 0.5) || tz > 0.875;
+  if (cwFade == 1 && !target)
   {
     float t = clamp((z - cwDepthMin) / max(cwDepthMax - cwDepthMin, 1e-12), 0.0, 1.0);
     float grey = dot(rgb, vec3(0.299, 0.587, 0.114));
@@ -816,6 +821,7 @@ bool vtkCwIllustrationPass::RenderQuad(
     SetI(prog, "cwLines", st.DepthCue.Lines ? 1 : 0);
     SetF(prog, "cwLineDarkness", static_cast<float>(st.DepthCue.LineDarkness));
     SetI(prog, "cwFade", st.DepthCue.Fade ? 1 : 0);
+    SetI(prog, "cwFadeTargets", st.Emphasis.TargetsFade || !st.Emphasis.Enabled ? 1 : 0);
     SetF(prog, "cwDimming", static_cast<float>(st.DepthCue.Dimming));
     SetF(prog, "cwDesaturation", static_cast<float>(st.DepthCue.Desaturation));
     SetF(prog, "cwDepthMin", static_cast<float>(this->DepthMin));
@@ -1083,7 +1089,8 @@ bool vtkCwIllustrationPass::SetShaderParameters(
     {
       vtkInformation* keys = prop ? prop->GetPropertyKeys() : nullptr;
       const int cut = keys && keys->Has(CUT_SURFACE()) ? keys->Get(CUT_SURFACE()) : 0;
-      program->SetUniformf("cwCutSurface", cut ? 1.0f : 0.0f);
+      const int target = keys && keys->Has(TARGET()) ? keys->Get(TARGET()) : 0;
+      program->SetUniformf("cwCutSurface", (cut ? 0.75f : 0.0f) + (target ? 0.25f : 0.0f));
     }
   }
   else

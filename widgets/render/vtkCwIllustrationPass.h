@@ -30,7 +30,7 @@
  *
  * Target emphasis and the flat colouring of cut surfaces are properties of the actors (see
  * cw::AddIllustrationActors); an actor drawing cut surfaces carries CUT_SURFACE() = 1 in its
- * property keys.
+ * property keys, an actor drawing a target TARGET() = 1.
  *
  * The model size (for D_depth) and the depth range used for fading are taken from the
  * renderer's visible prop bounds every frame, so the pass needs no set-up beyond its style.
@@ -79,6 +79,14 @@ public:
    * Integer key of an actor's property keys: 1 when the actor draws cut surfaces.
    */
   static vtkInformationIntegerKey* CUT_SURFACE();
+
+  /**
+   * Integer key of an actor's property keys: 1 when the actor draws a target (issue 18):
+   * depth cueing's fade leaves it alone unless the style's Emphasis.TargetsFade. Written with
+   * the cut-surface flag into the normal buffer's third channel: 0 plain, 0.25 target, 0.75
+   * cut surface, 1 cut surface of a target (a cut surface is > 0.5, as before).
+   */
+  static vtkInformationIntegerKey* TARGET();
 
   void Render(const vtkRenderState* s) override;
   void ReleaseGraphicsResources(vtkWindow* w) override;
