@@ -776,8 +776,10 @@ ScreenRect CutRegionRect(
     std::min(y1, double(height)) };
 }
 
-/// Pans the renderer's camera parallel to the picture so that picture point (cx, cy) comes to
-/// the centre, then zooms by zoom (the view angle, or the parallel scale, shrinks).
+/// Turns the renderer's camera so that picture point (cx, cy) comes to the centre, then zooms
+/// by zoom (the view angle, or the parallel scale, shrinks). A perspective camera turns about
+/// its position (a rotation maps every depth alike: panning it would move a near target more
+/// than the focal plane, and the zoom would magnify the miss); a parallel one pans.
 void PanAndZoom(vtkRenderer* renderer, double cx, double cy, double zoom, int width, int height)
 {
   vtkCamera* camera = renderer->GetActiveCamera();
@@ -791,20 +793,44 @@ void PanAndZoom(vtkRenderer* renderer, double cx, double cy, double zoom, int wi
   vtkMath::Normalize(right);
   vtkMath::Cross(right, dop, up);
   vtkMath::Normalize(up);
-  // World units per pixel on the focal plane.
-  const double worldHeight = camera->GetParallelProjection() ? 2.0 * camera->GetParallelScale()
-                                                             : 2.0 * camera->GetDistance() *
-      std::tan(0.5 * vtkMath::RadiansFromDegrees(camera->GetViewAngle()));
-  const double perPixel = worldHeight / std::max(height, 1);
-  const double dx = (cx - 0.5 * width) * perPixel, dy = (cy - 0.5 * height) * perPixel;
-  for (int k = 0; k < 3; ++k)
+  const double distance = camera->GetDistance();
+  const double dx = cx - 0.5 * width, dy = cy - 0.5 * height;
+  if (camera->GetParallelProjection())
   {
-    const double d = dx * right[k] + dy * up[k];
-    pos[k] += d;
-    focal[k] += d;
+    const double perPixel = 2.0 * camera->GetParallelScale() / std::max(height, 1);
+    for (int k = 0; k < 3; ++k)
+    {
+      const double d = (dx * right[k] + dy * up[k]) * perPixel;
+      pos[k] += d;
+      focal[k] += d;
+    }
+    camera->SetPosition(pos);
+    camera->SetFocalPoint(focal);
   }
-  camera->SetPosition(pos);
-  camera->SetFocalPoint(focal);
+  else
+  {
+    // The ray through (cx, cy): on the image plane at unit distance, a pixel is
+    // 2 tan(angle / 2) / height.
+    const double perPixel = 2.0 *
+      std::tan(0.5 * vtkMath::RadiansFromDegrees(camera->GetViewAngle())) / std::max(height, 1);
+    double ray[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      ray[k] = dop[k] + perPixel * (dx * right[k] + dy * up[k]);
+    }
+    vtkMath::Normalize(ray);
+    for (int k = 0; k < 3; ++k)
+    {
+      focal[k] = pos[k] + distance * ray[k];
+    }
+    // The picture's up stays up: the new up is the old one made orthogonal to the ray.
+    double newRight[3], newUp[3];
+    vtkMath::Cross(ray, up, newRight);
+    vtkMath::Normalize(newRight);
+    vtkMath::Cross(newRight, ray, newUp);
+    camera->SetFocalPoint(focal);
+    camera->SetViewUp(newUp);
+  }
   camera->Zoom(zoom);
   renderer->ResetCameraClippingRange();
 }
@@ -999,7 +1025,12 @@ vtkSmartPointer<vtkImageData> RenderIllustration(vtkPartitionedDataSetCollection
     for (size_t k = 0; k < targets.size(); ++k)
     {
       const TargetLegibility& m = report.Targets[k];
-      if (m.Pixels == 0 || m.Extent >= style.Callouts.MaximumExtent)
+      // Framed on the targets, a target the framing could not bring to its minimum size (the
+      // zoom is bounded) gets a callout too.
+      const double small = frame
+        ? std::max(style.Callouts.MaximumExtent, 0.8 * style.Framing.MinimumTargetExtent)
+        : style.Callouts.MaximumExtent;
+      if (m.Pixels == 0 || m.Extent >= small)
       {
         continue;
       }

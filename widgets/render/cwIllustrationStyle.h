@@ -116,7 +116,8 @@ struct CWILLUSTRATION_EXPORT FramingStyle
 };
 
 /// A magnified detail callout (a circular inset with a leader to the spot) for each target
-/// whose extent in the final picture stays below MaximumExtent.
+/// whose extent in the final picture stays below MaximumExtent (framed on the targets: below
+/// 0.8 of the framing's minimum, which the bounded zoom could not reach).
 struct CWILLUSTRATION_EXPORT CalloutStyle
 {
   bool Enabled = false;

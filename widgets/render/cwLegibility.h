@@ -115,7 +115,7 @@ struct CWILLUSTRATION_EXPORT FramingParameters
   /// default 0.4: the context around them stays in the picture.
   double MaximumTargetExtent = 0.4;
   double Margin = 0.06; ///< kept free at each border, fraction of the side, [0, 0.4)
-  double MaximumZoom = 12.0;
+  double MaximumZoom = 16.0;
 };
 
 /// How to move the camera: pan so that picture point (CenterX, CenterY) comes to the centre,
