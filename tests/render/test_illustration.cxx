@@ -472,7 +472,29 @@ TEST(Illustration, EmphasisDesaturatesNonTargets)
   auto plain = cw::RenderModel(model, KneeOptions());
   auto emph =
     cw::RenderIllustration(model, KneeOptions(), StyleFor(Emphasis, { "Model_96_tibia" }));
-  EXPECT_LT(MeanSaturation(emph), 0.7 * MeanSaturation(plain));
+  // The context (every pixel but the target's) loses its colour; the target, white in the
+  // file, gets a highlight colour (issue 18).
+  const cw::PartIdImage ids = cw::RenderPartIds(model, KneeOptions());
+  const int tibia = cw::FindPart(model, "Model_96_tibia");
+  auto saturation = [&](vtkImageData* image, bool target)
+  {
+    const unsigned char* px = Pixels(image);
+    const int nc = image->GetNumberOfScalarComponents();
+    double sum = 0;
+    long n = 0;
+    for (size_t i = 0; i < ids.Ids.size(); ++i)
+    {
+      if (ids.Ids[i] >= 0 && (ids.Ids[i] == tibia) == target)
+      {
+        const unsigned char* p = px + i * nc;
+        sum += std::max({ p[0], p[1], p[2] }) - std::min({ p[0], p[1], p[2] });
+        ++n;
+      }
+    }
+    return n ? sum / n : 0.0;
+  };
+  EXPECT_LT(saturation(emph, false), 0.5 * saturation(plain, false));
+  EXPECT_GT(saturation(emph, true), saturation(plain, true) + 60);
   cw::IllustrationStyle bad = StyleFor(Emphasis, { "no_such_part" });
   EXPECT_THROW(cw::RenderIllustration(model, KneeOptions(), bad), std::invalid_argument);
 }
