@@ -251,6 +251,13 @@ Command RegisterExpose(CLI::App& app)
           t["extent"] = picture.Targets[k].Extent;
           t["callout"] = std::find(picture.CalloutTargets.begin(), picture.CalloutTargets.end(),
                            targets[k]) != picture.CalloutTargets.end();
+          bool labelled = false;
+          for (size_t l = 0; l < picture.Labels.Parts.size(); ++l)
+          {
+            labelled = labelled ||
+              (picture.Labels.Parts[l] == targets[k] && picture.Labels.Placements[l].Placed);
+          }
+          t["labelled"] = labelled;
         }
         report["target_visibility"].push_back(t);
       }

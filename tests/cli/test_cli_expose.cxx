@@ -158,9 +158,28 @@ TEST_F(ExposeKnee, ExportHoldsEveryRemainingPartAndTheCamera)
     EXPECT_TRUE(std::filesystem::exists(Dir->File("export/" + item.value().get<std::string>())))
       << item.key();
   }
+  // The camera of the picture: the chosen view's, framed on the target (issue 18).
   const nlohmann::json cam = ReadJson(Dir->File("export/camera.json"));
-  EXPECT_EQ(cam["position"], r["view"]["camera"]["position"]);
-  EXPECT_EQ(cam["focal_point"], r["view"]["camera"]["focal_point"]);
+  EXPECT_EQ(cam["position"], r["picture"]["camera"]["position"]);
+  EXPECT_EQ(cam["focal_point"], r["picture"]["camera"]["focal_point"]);
+  EXPECT_EQ(cam["view_angle"], r["picture"]["camera"]["view_angle"]);
+  EXPECT_EQ(cam["position"], r["view"]["camera"]["position"]); // framing turns and zooms
+}
+
+TEST_F(ExposeKnee, PictureIsLabelledFramedAndTheTargetReads)
+{
+  // Issue 18: labels by default, the target's first; the target framed to at least a fifth of
+  // the picture (or given a callout); its colour apart from the model around it (CIE76 >= 30).
+  ASSERT_EQ(First->Code, 0) << First->Err;
+  const nlohmann::json r = ReadJson(Dir->File("report.json"));
+  ASSERT_TRUE(r.contains("picture"));
+  EXPECT_GE(r["picture"]["labels"].get<int>(), 2);
+  // The target's own label is among them, drawn.
+  const nlohmann::json& t = r["target_visibility"][0];
+  EXPECT_TRUE(t["labelled"].get<bool>());
+  EXPECT_GE(t["contrast"].get<double>(), 30.0);
+  EXPECT_TRUE(t["extent"].get<double>() >= 0.2 || t["callout"].get<bool>()) << t.dump();
+  EXPECT_GE(r["picture"]["framing_zoom"].get<double>(), 1.0); // large already: not zoomed
 }
 
 TEST_F(ExposeKnee, ImageMatchesBaseline)
@@ -198,6 +217,42 @@ TEST(ExposeCli, UsageErrorsExit2)
   EXPECT_EQ(RunCutaway("expose '" + KneeSample + "' --target Model_96_tibia -o out.jpg").Code, 2);
   EXPECT_EQ(
     RunCutaway("expose '" + KneeSample + "' --target Model_96_tibia --style comic").Code, 2);
+}
+
+TEST(ExposeCli, TheAnteriorCruciateLigamentReads)
+{
+  // The README's demo: the ACL is white among light greys in the file; the default emphasis
+  // gives it a colour a student finds at a glance, and its label.
+  cwtest::TempDir dir;
+  const auto r = RunCutaway("expose '" + KneeSample +
+    "' --target Model_31_anterior_cruciate_ligament --size 400x300 -o '" + dir.File("acl.png") +
+    "' --json '" + dir.File("r.json") + "'");
+  ASSERT_EQ(r.Code, 0) << r.Err;
+  const nlohmann::json j = ReadJson(dir.File("r.json"));
+  const nlohmann::json& t = j["target_visibility"][0];
+  EXPECT_GE(t["contrast"].get<double>(), 30.0) << t.dump();
+  EXPECT_GE(t["extent"].get<double>(), 0.2) << t.dump();
+  EXPECT_GE(j["picture"]["labels"].get<int>(), 1);
+  EXPECT_TRUE(t["labelled"].get<bool>());
+  // --no-labels drops them; the target still reads.
+  const auto n = RunCutaway("expose '" + KneeSample +
+    "' --target Model_31_anterior_cruciate_ligament --size 400x300 --no-labels -o '" +
+    dir.File("acl2.png") + "' --json '" + dir.File("r2.json") + "'");
+  ASSERT_EQ(n.Code, 0) << n.Err;
+  EXPECT_EQ(ReadJson(dir.File("r2.json"))["picture"]["labels"].get<int>(), 0);
+}
+
+TEST(ExposeCli, PictureOptionUsageErrorsExit2)
+{
+  const std::string base = "expose '" + KneeSample + "' --target Model_96_tibia -o x.png ";
+  for (const std::string& bad : { "--emphasis loud", "--highlight notacolour",
+         "--cut-colour 300,0,0", "--framing whole", "--labels --no-labels" })
+  {
+    const auto r = RunCutaway(base + bad);
+    EXPECT_EQ(r.Code, 2) << bad << ": " << r.Err;
+    EXPECT_FALSE(r.Err.empty()) << bad;
+  }
+  EXPECT_FALSE(std::filesystem::exists("x.png"));
 }
 
 TEST(ExposeCli, BadRigExits3)

@@ -642,6 +642,41 @@ LabelReport AddLabels(vtkRenderer* renderer, vtkPartitionedDataSetCollection* mo
       q.Placed = false;
     }
   }
+  // An emphasized label the columns could not take (a target filling the picture's width)
+  // goes above or below the picture's content instead, at its anchor's x, where it covers no
+  // target and no other label.
+  for (size_t q = 0; q < placed.size(); ++q)
+  {
+    if (placed[q].Placed || !IsEmphasized(model, style, report.Parts[requestOf[q]]))
+    {
+      continue;
+    }
+    const LabelRequest& r = requests[q];
+    const double x = std::min(
+      std::max(r.AnchorX - 0.5 * r.Width, style.Margin), ids.Width - style.Margin - r.Width);
+    for (double y : { ids.Height - style.Margin - r.Height, style.Margin })
+    {
+      LabelPlacement p;
+      p.Placed = true;
+      p.Left = r.AnchorX < 0.5 * ids.Width;
+      p.X = x;
+      p.Y = y;
+      p.Width = r.Width;
+      p.Height = r.Height;
+      p.LeaderX = r.AnchorX;
+      p.LeaderY = y > r.AnchorY ? y : y + r.Height;
+      bool free = x >= 0 && !coversTarget(p);
+      for (size_t o = 0; free && o < placed.size(); ++o)
+      {
+        free = !(o != q && placed[o].Placed && LabelsOverlap(placed[o], p));
+      }
+      if (free)
+      {
+        placed[q] = p;
+        break;
+      }
+    }
+  }
 
   report.Placements.assign(report.Parts.size(), LabelPlacement());
   std::vector<vtkSmartPointer<vtkTextActor>> labelActors;
