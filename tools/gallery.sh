@@ -15,6 +15,7 @@ mkdir -p "$OUT"
 # The demo: the bundled knee sample's anterior cruciate ligament (README).
 "$B" expose resources/knee-sample/knee-sample.mrml --target Model_31_anterior_cruciate_ligament \
   --size 1000x700 -o resources/knee-sample/expose-acl.png --json "$OUT/knee-sample-acl.json"
+cp resources/knee-sample/expose-acl.png "$OUT/knee-sample-acl.png"
 
 ATLAS=../shared/data/knee-atlas/KneeAtlas-2015Sept-Slicer4-4Version.mrml
 if [ -f "$ATLAS" ]; then
@@ -30,8 +31,12 @@ fi
 
 ENGINE=/usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb
 if [ -f "$ENGINE" ]; then
-  # Two inner parts of the 115-part engine (grey CAD parts among grey CAD parts).
-  for t in "$@"; do :; done
-  "$B" expose "$ENGINE" --target Piston --size 800x600 -o "$OUT/engine-piston.png" \
-    --json "$OUT/engine-piston.json" || true
+  # Two inner parts of the 115-part engine: grey CAD parts among grey CAD parts.
+  "$B" expose "$ENGINE" --target Piston_123-844_0_Parts_1 --size 800x600 \
+    -o "$OUT/engine-piston.png" --json "$OUT/engine-piston.json"
+  "$B" expose "$ENGINE" --target rod_123-699_0_Parts_1 --size 800x600 \
+    -o "$OUT/engine-rod.png" --json "$OUT/engine-rod.json"
+else
+  echo "gallery: $ENGINE not found (apt-get install assimp-testmodels); engine skipped" >&2
 fi
+echo "gallery: look at every picture in $OUT before committing it"
