@@ -80,7 +80,10 @@ TEST(CliRender, IllustrativeLabelsAndTargetsChangeThePicture)
   auto plain = Render(dir, "plain", "");
   auto illustrative = Render(dir, "ill", "--style illustrative");
   auto labelled = Render(dir, "lab", "--style illustrative --labels Model_96_tibia");
-  auto targeted = Render(dir, "tgt", "--style illustrative --targets Model_96_tibia");
+  // --emphasis outline: the target keeps its own (white) colour, so the mean saturation
+  // measures the context alone (the default would highlight the white tibia in a colour).
+  auto targeted =
+    Render(dir, "tgt", "--style illustrative --targets Model_96_tibia --emphasis outline");
   ASSERT_TRUE(plain && illustrative && labelled && targeted);
 
   const Stats ip = Compare(illustrative, plain);
