@@ -1,6 +1,8 @@
 # io: the Model (vtkPartitionedDataSetCollection + vtkDataAssembly), its readers and writers,
 # and the JSON file formats (camera, ...). Links no Qt and no rendering module.
 add_library(cwio
+  cwAtlasReader.cxx # issue 21: Open Anatomy atlases, Slicer colour tables
+  cwAtlasWriter.cxx
   cwAtomicFile.cxx
   cwCamera.cxx
   cwCutExport.cxx
@@ -17,6 +19,7 @@ add_library(cwio
   cwObjReader.cxx
   cwObjWriter.cxx
   cwOffReader.cxx
+  cwPartNames.cxx # issue 21: display names, name and group lookup
   cwPipeline.cxx
   cwPlyReader.cxx
   cwResourceLimits.cxx

@@ -7,6 +7,7 @@
 #include <vtkInformation.h>
 #include <vtkNew.h>
 #include <vtkPartitionedDataSet.h>
+#include <vtkStringArray.h>
 
 #include <algorithm>
 #include <map>
@@ -106,6 +107,20 @@ vtkSmartPointer<vtkPartitionedDataSetCollection> BuildModel(const std::vector<Ra
       color->InsertNextTuple(p.Color.data());
       p.Mesh->GetFieldData()->RemoveArray("Color");
       p.Mesh->GetFieldData()->AddArray(color);
+    }
+    if (!p.DisplayName.empty() && p.Mesh)
+    {
+      // As the colour: the same name already there is left alone.
+      auto* hadName =
+        vtkStringArray::SafeDownCast(p.Mesh->GetFieldData()->GetAbstractArray("DisplayName"));
+      if (!hadName || hadName->GetNumberOfValues() != 1 || hadName->GetValue(0) != p.DisplayName)
+      {
+        vtkNew<vtkStringArray> displayName;
+        displayName->SetName("DisplayName");
+        displayName->InsertNextValue(p.DisplayName);
+        p.Mesh->GetFieldData()->RemoveArray("DisplayName");
+        p.Mesh->GetFieldData()->AddArray(displayName);
+      }
     }
 
     std::vector<std::string> path;

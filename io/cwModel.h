@@ -7,6 +7,8 @@
 //    stable, it is the identifier rigs, targets and the CLI use;
 //  - its colour, when the file had one, is the field-data array "Color" (3 doubles in [0,1])
 //    of the polydata, so it survives filters that pass field data;
+//  - its display name, when the file had one (an atlas's annotation), is the field-data
+//    string array "DisplayName"; cwPartNames.h reads it (PartDisplayName) and looks parts up;
 //  - the hierarchy (groups) is the collection's vtkDataAssembly: one node per group and one
 //    leaf per part (attribute "label" holds the readable name, since node names must be XML
 //    names), the leaf referencing the part's dataset index.
@@ -35,6 +37,9 @@ struct CWIO_EXPORT RawPart
   vtkSmartPointer<vtkPolyData> Mesh; ///< any polygons; validated by CleanPartMesh
   bool HasColor = false;
   std::array<double, 3> Color{ { 0.8, 0.8, 0.8 } };
+  /// What labels and reports show (an atlas's annotation, a colour table's name); empty = the
+  /// name made readable (cwPartNames.h). Stored as the field array "DisplayName".
+  std::string DisplayName;
 };
 
 /// Builds a Model from validated parts. Names are made unique deterministically: empty names

@@ -3,6 +3,7 @@
 #include "cwFormatReaders.h"
 #include "cwMeshCheck.h"
 #include "cwParallelJobs.h"
+#include "cwPartNames.h"
 #include "cwResourceLimits.h"
 
 #include <algorithm>
@@ -10,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 
 namespace fs = std::filesystem;
@@ -164,13 +166,20 @@ std::vector<RawPart> ReadRawPartsOf(
   {
     return ReadMrmlParts(path, diag, options);
   }
+  if (ext == ".json")
+  {
+    // Open Anatomy's atlasStructure.json (whatever the file is called); other JSON is refused
+    // by the atlas reader with a message saying what it expected.
+    return ReadAtlasParts(path, diag, options);
+  }
   std::string known;
   for (const auto& e : MeshExtensions())
   {
     known += (known.empty() ? "" : " ") + e;
   }
   throw InputError(path, "",
-    "unknown file type '" + ext + "' (readable: " + known + ", or a folder of part files)");
+    "unknown file type '" + ext + "' (readable: " + known +
+      ", an Open Anatomy atlasStructure.json, or a folder of part files)");
 }
 } // namespace
 
@@ -182,6 +191,12 @@ std::vector<RawPart> ReadDirectoryParts(const std::string& path, Diagnostics& di
 std::vector<RawPart> ReadDirectoryParts(
   const std::string& path, Diagnostics& diag, const ReadOptions& options)
 {
+  // An Open Anatomy atlas folder: its atlasStructure.json says what the parts are.
+  const std::string atlas = FindAtlasStructure(path);
+  if (!atlas.empty())
+  {
+    return ReadAtlasParts(atlas, diag, options);
+  }
   std::vector<std::string> files;
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(path, ec))
@@ -197,6 +212,24 @@ std::vector<RawPart> ReadDirectoryParts(
   }
   // Sorted, so part order (and so the renaming of duplicate names) is the same everywhere.
   std::sort(files.begin(), files.end());
+  // 3D Slicer colour tables name and colour the folder's Model_<label>_<name> files.
+  std::map<int, ColorTableEntry> colors;
+  std::vector<std::string> meshFiles;
+  for (const std::string& f : files)
+  {
+    if (LowerExtension(f) == ".ctbl")
+    {
+      for (auto& kv : ReadColorTable(f))
+      {
+        colors.emplace(kv.first, kv.second); // the first table (by file name) wins
+      }
+    }
+    else
+    {
+      meshFiles.push_back(f);
+    }
+  }
+  files = meshFiles;
   // The files on the pool, each its own reader, results and warnings in file order.
   std::vector<std::vector<RawPart>> read(files.size());
   std::vector<Diagnostics> warnings(files.size());
@@ -229,6 +262,16 @@ std::vector<RawPart> ReadDirectoryParts(
       {
         p.Name = stem;
         p.Groups.clear();
+        auto entry = colors.find(SlicerModelLabel(stem));
+        if (entry != colors.end())
+        {
+          p.DisplayName = ReadablePartName(entry->second.Name);
+          if (!p.HasColor)
+          {
+            p.HasColor = true;
+            p.Color = entry->second.Color;
+          }
+        }
       }
       else
       {

@@ -105,6 +105,7 @@ void WriteModel(
       throw WriteError(path + ": cannot create the folder: " + ec.message());
     }
     std::set<std::string> used;
+    std::vector<std::string> files;
     for (unsigned int i = 0; i < GetNumberOfParts(model); ++i)
     {
       std::string base = PartFileStem(GetPartName(model, i));
@@ -115,7 +116,9 @@ void WriteModel(
       }
       used.insert(name);
       WritePartMesh(GetPartMesh(model, i), (fs::path(path) / (name + partFormat)).string());
+      files.push_back(name + partFormat);
     }
+    WriteAtlasStructure(model, (fs::path(path) / "atlasStructure.json").string(), files);
     return;
   }
   const std::string ext = LowerExtension(path);

@@ -8,6 +8,7 @@
 #include "cwio_export.h"
 
 #include <string>
+#include <vector>
 
 namespace cw
 {
@@ -16,10 +17,18 @@ namespace cw
 ///  .glb — whole model; .obj — whole model, one group per part;
 ///  .vtp/.ply/.stl — a model of exactly one part (WriteError otherwise);
 ///  a directory (a path ending in '/' or an existing folder) — one file per part, named
-///  after the part, in partFormat (".vtp" by default); the folder reads back as a model.
+///  after the part, in partFormat (".vtp" by default), and an Open Anatomy
+///  atlasStructure.json holding the display names, colours and groups; the folder reads back
+///  as the same model (identifiers, display names, colours, groups, part order).
 /// Throws WriteError.
 CWIO_EXPORT void WriteModel(vtkPartitionedDataSetCollection* model, const std::string& path,
   const std::string& partFormat = ".vtp");
+
+/// An Open Anatomy atlasStructure.json at path for the model, whose part i is in the file
+/// partFiles[i] (relative to the JSON's folder): display names, colours, groups (issue 21).
+/// Throws WriteError.
+CWIO_EXPORT void WriteAtlasStructure(vtkPartitionedDataSetCollection* model,
+  const std::string& path, const std::vector<std::string>& partFiles);
 
 /// One part's mesh as .vtp, .ply, .stl or .obj (from the extension), atomically.
 CWIO_EXPORT void WritePartMesh(vtkPolyData* mesh, const std::string& path);

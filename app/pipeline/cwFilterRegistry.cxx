@@ -6,6 +6,7 @@
 #include "cwModelReader.h"
 #include "cwModelRenderer.h"
 #include "cwPartMapping.h"
+#include "cwPartNames.h"
 #include "cwRigWindow.h"
 #include "cwVtkErrorCapture.h"
 #include "vtkCwCutFilter.h"
@@ -577,6 +578,7 @@ RawPart PartOf(vtkPartitionedDataSetCollection* model, unsigned int i, vtkPolyDa
   p.Name = GetPartName(model, i);
   p.Groups = i < groups.size() ? groups[i] : std::vector<std::string>();
   p.Mesh = mesh;
+  p.DisplayName = GetStoredDisplayName(model, i);
   double rgb[3];
   if (GetPartColor(model, i, rgb))
   {

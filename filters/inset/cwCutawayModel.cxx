@@ -4,6 +4,7 @@
 #include "cwCut.h"
 #include "cwInteractiveCut.h"
 #include "cwModel.h"
+#include "cwPartNames.h"
 #include "cwRigModel.h"
 
 #include <vtkCellArray.h>
@@ -418,6 +419,7 @@ CutawayModel ApplyCutaway(vtkPartitionedDataSetCollection* model,
       p.Color = { { color[0], color[1], color[2] } };
     }
     p.Groups = GetPartGroups(model, i);
+    p.DisplayName = GetStoredDisplayName(model, i);
     raw.push_back(p);
   }
   out.Model = BuildModel(raw);

@@ -72,20 +72,6 @@ TEST(EdgeShadow, StyleOverloadUsesTheModelSize)
     cw::EdgeShadowGamma(0, 0.5, 10, 1, 0.6, 0.9, 1, 3));
 }
 
-TEST(PartNames, Readable)
-{
-  EXPECT_EQ(
-    cw::ReadablePartName("Model_31_anterior_cruciate_ligament"), "anterior cruciate ligament");
-  EXPECT_EQ(cw::ReadablePartName("Model_9_infrapatellar_fat_body.vtk"), "infrapatellar fat body");
-  EXPECT_EQ(cw::ReadablePartName("12_tibia"), "tibia");
-  EXPECT_EQ(cw::ReadablePartName("crankShaft"), "crank shaft");
-  EXPECT_EQ(cw::ReadablePartName("ACL_graft"), "ACL graft");
-  EXPECT_EQ(cw::ReadablePartName("__femur__"), "femur");
-  EXPECT_EQ(cw::ReadablePartName("Model_"), "Model");
-  EXPECT_EQ(cw::ReadablePartName("___"), "___"); // nothing left: unchanged
-  EXPECT_EQ(cw::ReadablePartName("part_3"), "part 3");
-}
-
 TEST(Anchors, DeepestVisiblePixelOfEachPart)
 {
   // A 20x10 image: part 0 fills columns 0..9, part 1 a 3x3 square at (14..16, 4..6).

@@ -1,5 +1,5 @@
 // The VTK-free arithmetic of illustrative rendering (Li et al. 2007, section 5.4): the edge
-// shadow falloff, readable part names, label anchors on an ID render, and the two-column label
+// shadow falloff, label anchors on an ID render, and the two-column label
 // layout of Ali et al. 2005 (labels left and right of the illustration, stacked so that leader
 // lines do not cross, pulled towards the silhouette). Unit-tested without a display; the GLSL
 // in vtkCwIllustrationPass implements the same falloff.
@@ -30,11 +30,6 @@ CWILLUSTRATION_EXPORT double EdgeShadowGamma(double dImg, double dDepth, double 
 /// The same with the parameters of a style; depthRange = style.DepthFraction * modelSize.
 CWILLUSTRATION_EXPORT double EdgeShadowGamma(
   double dImg, double dDepth, const EdgeShadowStyle& style, double modelSize);
-
-/// "Model_31_anterior_cruciate_ligament" -> "anterior cruciate ligament": drops a file
-/// extension, the Slicer atlas prefix "Model_<n>_" and a bare numeric prefix, turns '_' into
-/// spaces, splits camelCase, collapses blanks. Returns the name unchanged when nothing is left.
-CWILLUSTRATION_EXPORT std::string ReadablePartName(const std::string& name);
 
 /// A per-pixel part index image: Ids[y * Width + x], -1 for background, row 0 at the bottom.
 struct CWILLUSTRATION_EXPORT PartIdImage

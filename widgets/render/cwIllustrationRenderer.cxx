@@ -1,5 +1,6 @@
 #include "cwIllustrationRenderer.h"
 
+#include "cwPartNames.h"
 #include "vtkCwIllustrationPass.h"
 
 #include <vtkActor.h>
@@ -434,7 +435,7 @@ LabelReport AddLabels(vtkRenderer* renderer, vtkPartitionedDataSetCollection* mo
   std::vector<std::array<int, 4>> boxes(report.Parts.size());
   for (size_t k = 0; k < report.Parts.size(); ++k)
   {
-    report.Texts.push_back(ReadablePartName(GetPartName(model, report.Parts[k])));
+    report.Texts.push_back(PartDisplayName(model, report.Parts[k]));
     boxes[k] = TextBox(text, report.Texts[k], dpi);
     const std::array<int, 4>& bbox = boxes[k];
     if (report.Anchors[k].VisiblePixels == 0)
@@ -548,8 +549,7 @@ vtkSmartPointer<vtkImageData> RenderIllustration(vtkPartitionedDataSetCollection
         {
           continue; // hidden: no label
         }
-        const std::array<int, 4> box =
-          TextBox(text, ReadablePartName(GetPartName(model, i)), window->GetDPI());
+        const std::array<int, 4> box = TextBox(text, PartDisplayName(model, i), window->GetDPI());
         widest = std::max(widest, double(box[1] - box[0] + 1));
       }
       const SilhouetteProfile profile = ComputeSilhouetteProfile(ids);
