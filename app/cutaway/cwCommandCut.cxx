@@ -403,6 +403,18 @@ Command RegisterCut(CLI::App& app)
       cw::Diagnostics diag;
       auto model = LoadModel(a->Model, diag);
       const cw::Rig rig = cw::ReadRig(a->Rig);
+      for (std::string& name : style.Labels.Parts)
+      {
+        name = PartIdentifier(model, name, "--labels");
+      }
+      for (cw::CutRequest& cut : cuts)
+      {
+        cut.Part = PartIdentifier(model, cut.Part, "--cut");
+      }
+      for (WindowRequest& w : windows)
+      {
+        w.Part = PartIdentifier(model, w.Part, "--window");
+      }
       for (const std::string& name : style.Labels.Parts)
       {
         if (cw::FindPart(model, name) < 0)

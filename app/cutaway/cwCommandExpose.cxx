@@ -1,4 +1,4 @@
-// `cutaway expose MODEL [--rig RIG.json] --target NAME [--target NAME ...] [-o OUT.png]
+// `cutaway expose MODEL [--rig RIG.json] (--target NAME | --target-group NAME) ... [-o OUT.png]
 //  [--export DIR] [--json REPORT.json] [--size WxH] [--style plain|illustrative]
 //  [--labels [NAME ...]]`: the automatic cutaway of Li et al. 2007, section 7.2, exposing the
 // targets: view chosen by E_v among the rig's views (candidate views when it has none), cuts
@@ -74,7 +74,7 @@ Command RegisterExpose(CLI::App& app)
   struct Args
   {
     std::string Model, Rig, Output, Export, Json, Size = "800x600", Style = "illustrative";
-    std::vector<std::string> Targets, Labels;
+    std::vector<std::string> Targets, Labels, TargetGroups;
     int RayStride = 4;
     bool InteractiveCuts = false, GpuMeasurement = false;
   };
@@ -83,7 +83,10 @@ Command RegisterExpose(CLI::App& app)
     "expose", "Automatic cutaway exposing target parts (view selection, inset cuts)");
   sub->add_option("MODEL", a->Model, "Model file or folder of part files")->required();
   sub->add_option("--rig", a->Rig, "Rig file (default: rig the model first)");
-  sub->add_option("--target", a->Targets, "Part to expose (by name); repeatable")->required();
+  sub->add_option(
+    "--target", a->Targets, "Part to expose (identifier or display name, any case); repeatable");
+  sub->add_option("--target-group", a->TargetGroups,
+    "Expose every part of this group (nested groups included); repeatable");
   sub->add_option("-o,--output", a->Output, "Output PNG");
   sub->add_option("--export", a->Export, "Write the cut parts (VTP), parts.json, camera.json here");
   sub->add_option("--json", a->Json, "Write the report (JSON) here");
@@ -121,8 +124,17 @@ Command RegisterExpose(CLI::App& app)
       {
         throw UsageError("-o must name a .png file, not '" + a->Output + "'");
       }
+      if (a->Targets.empty() && a->TargetGroups.empty())
+      {
+        throw UsageError("give a part to expose: --target NAME or --target-group NAME");
+      }
       cw::Diagnostics diag;
       auto model = LoadModel(a->Model, diag, false);
+      for (std::string& t : a->Targets)
+      {
+        t = PartIdentifier(model, t, "--target");
+      }
+      AddGroupParts(model, a->Model, a->TargetGroups, a->Targets);
       std::vector<int> targets;
       for (const std::string& t : a->Targets)
       {
@@ -136,10 +148,11 @@ Command RegisterExpose(CLI::App& app)
       }
       style.Emphasis.Targets = a->Targets;
       style.Labels.Enabled = labels->count() > 0;
-      for (const std::string& name : a->Labels)
+      for (std::string& name : a->Labels)
       {
         if (!name.empty())
         {
+          name = PartIdentifier(model, name, "--labels");
           if (cw::FindPart(model, name) < 0)
           {
             throw UsageError("--labels: no part named '" + name + "' in " + a->Model);

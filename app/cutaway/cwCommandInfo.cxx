@@ -3,6 +3,7 @@
 #include "cwResourceLimits.h"
 
 #include "cwMeshInfo.h"
+#include "cwPartNames.h"
 
 #include <nlohmann/json.hpp>
 
@@ -50,6 +51,7 @@ Command RegisterInfo(CLI::App& app)
         const bool isClosed = cw::IsClosedSurface(mesh);
         nlohmann::json part;
         part["name"] = cw::GetPartName(model, i);
+        part["display_name"] = cw::PartDisplayName(model, i);
         part["points"] = mesh->GetNumberOfPoints();
         part["triangles"] = mesh->GetNumberOfPolys();
         part["closed"] = isClosed;

@@ -76,6 +76,15 @@ Command RegisterRender(CLI::App& app)
       options.Elevation = a->Elevation;
       cw::Diagnostics diag;
       auto model = LoadModel(a->Model, diag);
+      for (std::string& name : style.Labels.Parts)
+      {
+        name = PartIdentifier(model, name, "--labels");
+      }
+      for (std::string& name : a->Targets)
+      {
+        name = PartIdentifier(model, name, "--targets");
+      }
+      style.Emphasis.Targets = a->Targets;
       for (const std::string& name : style.Labels.Parts)
       {
         if (cw::FindPart(model, name) < 0)

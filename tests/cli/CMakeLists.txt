@@ -32,6 +32,12 @@ add_dependencies(test_cli_expose cutaway)
 cw_add_gtest(test_cli_window_sketch SOURCES test_cli_window_sketch.cxx LIBS cwio LABELS cli) # issue 7: sketched windows
 target_compile_definitions(test_cli_window_sketch PRIVATE CUTAWAY_EXE="$<TARGET_FILE:cutaway>")
 add_dependencies(test_cli_window_sketch cutaway)
+cw_add_gtest(test_cli_atlas SOURCES test_cli_atlas.cxx LIBS nlohmann_json::nlohmann_json LABELS cli) # issue 21: atlases, names, groups
+target_compile_definitions(test_cli_atlas PRIVATE CUTAWAY_EXE="$<TARGET_FILE:cutaway>")
+add_dependencies(test_cli_atlas cutaway)
+cw_add_gtest(test_cli_atlas_shared SOURCES test_cli_atlas_shared.cxx LIBS nlohmann_json::nlohmann_json LABELS shared) # issue 21: the knee atlas's ligaments
+target_compile_definitions(test_cli_atlas_shared PRIVATE CUTAWAY_EXE="$<TARGET_FILE:cutaway>")
+add_dependencies(test_cli_atlas_shared cutaway)
 if(TARGET cutaway-studio) # issue 7: the studio's command line without a display
   cw_add_gtest(test_cli_studio SOURCES test_cli_studio.cxx LABELS cli)
   target_compile_definitions(test_cli_studio PRIVATE CUTAWAY_STUDIO_EXE="$<TARGET_FILE:cutaway-studio>")
