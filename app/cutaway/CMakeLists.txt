@@ -22,6 +22,7 @@ add_library(cwexpose STATIC cwExpose.cxx)
 target_include_directories(cwexpose PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cwexpose PUBLIC cwinset cwocclusion cwrender cwio)
 target_sources(cutaway PRIVATE cwCommandExpose.cxx cwCommandEvalExpose.cxx) # issue 5
+target_sources(cutaway PRIVATE cwCommandGuide.cxx) # issue 21: study guides
 target_link_libraries(cutaway PRIVATE cwexpose cwinset cwocclusion)
 # MPI only for the scale-out of `cutaway index` (cwMpi.h); Debian's VTK needs it anyway.
 find_package(MPI REQUIRED COMPONENTS C)

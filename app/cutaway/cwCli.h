@@ -79,6 +79,7 @@ Command RegisterCut(CLI::App& app);
 Command RegisterPipeline(CLI::App& app);
 Command RegisterExpose(CLI::App& app);
 Command RegisterEvalExpose(CLI::App& app);
+Command RegisterGuide(CLI::App& app);
 
 } // namespace cwcli
 

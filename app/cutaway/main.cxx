@@ -53,7 +53,7 @@ int main(int argc, char** argv)
     RegisterConvert(app), RegisterRig(app), RegisterScissor(app), RegisterIndex(app),
     RegisterSearch(app), RegisterEvalRetrieval(app), RegisterAlign(app), RegisterEvalAlign(app),
     RegisterJoin(app), RegisterCut(app), RegisterPipeline(app), RegisterExpose(app),
-    RegisterEvalExpose(app) };
+    RegisterEvalExpose(app), RegisterGuide(app) };
 
   try
   {

@@ -146,3 +146,66 @@ TEST(AtlasCli, ConvertToAFolderWritesTheAtlasBack)
   EXPECT_EQ(j["parts"][0]["groups"], (nlohmann::json{ "Body", "Legs", "Left" }));
   EXPECT_TRUE(j["warnings"].empty()) << j["warnings"];
 }
+
+// `cutaway guide` (issue 21 item 4): one labelled cutaway and one page per entry, an index of
+// them, a re-run that redoes only what changed, the same bytes from the same inputs.
+TEST(AtlasCli, GuideWritesPagesIndexAndRedoesOnlyWhatChanged)
+{
+  cwtest::TempDir dir;
+  const std::string out = dir.File("guide");
+  const std::string args = "guide '" + Nested + "' --all --group legs --size 200x150 -o '";
+  const auto r = RunCutaway(args + out + "'");
+  ASSERT_EQ(r.Code, 0) << r.Err;
+  EXPECT_NE(r.Out.find("6 entries (6 made, 0 unchanged)"), std::string::npos) << r.Out;
+  const std::vector<std::string> slugs = { "Model_1_left_femur", "Model_2_left_tibia",
+    "Model_3_right_femur", "Model_4_right_tibia", "Model_5_skin", "group-Legs" };
+  const std::string index = cwtest::ReadText(out + "/index.html");
+  for (const std::string& s : slugs)
+  {
+    EXPECT_TRUE(fs::exists(out + "/" + s + ".png")) << s;
+    EXPECT_TRUE(fs::exists(out + "/" + s + ".html")) << s;
+    EXPECT_NE(index.find("<img src=\"" + s + ".png\""), std::string::npos) << s;
+    EXPECT_NE(index.find("<a href=\"" + s + ".html\">"), std::string::npos) << s;
+  }
+  // The page says what it shows: name, groups, visibility, the view, what was cut.
+  const std::string page = cwtest::ReadText(out + "/Model_3_right_femur.html");
+  EXPECT_NE(page.find("<h1>Right femur</h1>"), std::string::npos) << page;
+  EXPECT_NE(page.find("Group: Body/Legs/Right"), std::string::npos) << page;
+  EXPECT_NE(page.find("<h2>View</h2>"), std::string::npos) << page;
+  EXPECT_NE(page.find("<td>Skin</td>"), std::string::npos) << page; // the skin box is cut
+  const auto guide = ReadJson(out + "/guide.json");
+  ASSERT_EQ(guide["entries"].size(), 6u);
+  EXPECT_EQ(guide["entries"][0]["title"], "Legs"); // --target, --group, then --all
+  EXPECT_EQ(guide["entries"][0]["targets"].size(), 4u);
+  for (const auto& e : guide["entries"])
+  {
+    for (const auto& t : e["targets"])
+    {
+      EXPECT_GE(t["visibility"].get<double>(), 0.9) << e["slug"];
+    }
+  }
+  // A re-run changes nothing (a --target that --all has is not a second entry); a new entry
+  // is the only one made.
+  const auto png = fs::last_write_time(out + "/Model_1_left_femur.png");
+  const auto same = RunCutaway(args + out + "' --target 'right tibia'");
+  ASSERT_EQ(same.Code, 0) << same.Err;
+  EXPECT_NE(same.Out.find("6 entries (0 made, 6 unchanged)"), std::string::npos) << same.Out;
+  const auto again = RunCutaway(args + out + "' --group Right");
+  ASSERT_EQ(again.Code, 0) << again.Err;
+  EXPECT_NE(again.Out.find("7 entries (1 made, 6 unchanged)"), std::string::npos) << again.Out;
+  EXPECT_EQ(fs::last_write_time(out + "/Model_1_left_femur.png"), png);
+  EXPECT_TRUE(fs::exists(out + "/group-Right.png"));
+  // The same inputs give the same files.
+  const std::string other = dir.File("other");
+  ASSERT_EQ(RunCutaway(args + other + "'").Code, 0);
+  for (const std::string& s : slugs)
+  {
+    EXPECT_EQ(cwtest::ReadText(other + "/" + s + ".png"), cwtest::ReadText(out + "/" + s + ".png"))
+      << s;
+    EXPECT_EQ(
+      cwtest::ReadText(other + "/" + s + ".html"), cwtest::ReadText(out + "/" + s + ".html"))
+      << s;
+  }
+  EXPECT_EQ(RunCutaway("guide '" + Nested + "' -o '" + other + "'").Code, 2); // nothing asked
+  EXPECT_EQ(RunCutaway("guide '" + Nested + "' --group Arms -o '" + other + "'").Code, 3);
+}
