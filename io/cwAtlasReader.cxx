@@ -438,6 +438,11 @@ std::vector<RawPart> ReadAtlasParts(
     {
       state[id] = 1;
       stack.push_back(id);
+      if (stack.size() > 256)
+      {
+        // Real atlases nest a few levels; a hostile chain would overflow the stack.
+        throw InputError(path, "", Describe(*lookup(id)) + ": groups nested more than 256 deep");
+      }
       for (const std::string& c : children[id])
       {
         if (lookup(c)->Type != Kind::Group)
@@ -477,8 +482,29 @@ std::vector<RawPart> ReadAtlasParts(
   std::map<std::string, std::vector<std::string>> pathOf;
   {
     std::vector<std::string> groupPath;
+    std::map<std::string, std::vector<std::string>> walked; // group id -> the path it is under
+    auto joined = [](const std::vector<std::string>& p)
+    {
+      std::string s;
+      for (const auto& x : p)
+      {
+        s += (s.empty() ? "" : "/") + x;
+      }
+      return s;
+    };
     std::function<void(const Entry&)> walk = [&](const Entry& g)
     {
+      // A group held by several groups is walked once, under the first (a diamond of groups
+      // would otherwise be walked once per path, exponentially many).
+      auto seen = walked.find(g.Id);
+      if (seen != walked.end())
+      {
+        diag.Warn(path, "",
+          Describe(g) + " is also in group '" + joined(groupPath) +
+            "'; the model keeps it under '" + joined(seen->second) + "' only");
+        return;
+      }
+      walked.emplace(g.Id, groupPath);
       groupPath.push_back(g.Name.empty() ? g.Id : g.Name);
       for (const std::string& c : children[g.Id])
       {
@@ -495,19 +521,9 @@ std::vector<RawPart> ReadAtlasParts(
         }
         else if (it->second != groupPath)
         {
-          std::string where;
-          for (const auto& p : it->second)
-          {
-            where += (where.empty() ? "" : "/") + p;
-          }
-          std::string also;
-          for (const auto& p : groupPath)
-          {
-            also += (also.empty() ? "" : "/") + p;
-          }
           diag.Warn(path, "",
-            Describe(*m) + " is also in group '" + also + "'; the model keeps it under '" + where +
-              "' only");
+            Describe(*m) + " is also in group '" + joined(groupPath) +
+              "'; the model keeps it under '" + joined(it->second) + "' only");
         }
       }
       groupPath.pop_back();

@@ -234,6 +234,53 @@ TEST(Atlas, OtherBrokenEntriesNameThemselves)
   EXPECT_NE(bad.find("not valid JSON"), std::string::npos) << bad;
 }
 
+TEST(Atlas, SharedMembersAndHostileHierarchies)
+{
+  // A structure in two groups, a group in two groups: kept under the first, with a warning.
+  {
+    cwtest::TempDir dir;
+    const std::string path = SmallAtlas(dir,
+      R"(,{"@id":"a","@type":"group","annotation":{"name":"A"},"members":["s","c"]},
+         {"@id":"b","@type":"group","annotation":{"name":"B"},"members":["s","c"]},
+         {"@id":"c","@type":"group","annotation":{"name":"C"},"members":[]})");
+    cw::Diagnostics diag;
+    auto model = cw::ReadModel(path, &diag);
+    EXPECT_EQ(cw::GetPartGroups(model, 0), Groups{ "A" });
+    const std::string all = Joined(diag);
+    EXPECT_NE(all.find("structure 'A box' (@id s) is also in group 'B'; the model keeps it under "
+                       "'A' only"),
+      std::string::npos)
+      << all;
+    EXPECT_NE(all.find("group 'C' (@id c) is also in group 'B'; the model keeps it under 'A'"),
+      std::string::npos)
+      << all;
+  }
+  // A diamond ladder of 40 levels (2^40 paths) reads at once; a 300-deep chain is refused.
+  {
+    cwtest::TempDir dir;
+    std::string extra;
+    for (int k = 0; k < 40; ++k)
+    {
+      const std::string next = k + 1 < 40 ? "\"l" + std::to_string(k + 1) + "\"" : "\"s\"";
+      extra += ",{\"@id\":\"l" + std::to_string(k) + "\",\"@type\":\"group\",\"members\":[" + next +
+        "," + next + "]}";
+    }
+    cw::Diagnostics diag;
+    EXPECT_EQ(cw::GetNumberOfParts(cw::ReadModel(SmallAtlas(dir, extra), &diag)), 1u);
+  }
+  {
+    cwtest::TempDir dir;
+    std::string extra;
+    for (int k = 0; k < 300; ++k)
+    {
+      extra += ",{\"@id\":\"g" + std::to_string(k) + "\",\"@type\":\"group\",\"members\":[\"" +
+        (k + 1 < 300 ? "g" + std::to_string(k + 1) : std::string("s")) + "\"]}";
+    }
+    const std::string e = ReadError(SmallAtlas(dir, extra));
+    EXPECT_NE(e.find("groups nested more than 256 deep"), std::string::npos) << e;
+  }
+}
+
 TEST(Atlas, AGroupCanBeWrittenEitherWay)
 {
   // "members" of objects with "@id", "root": true, "#"-references into un-prefixed ids.
