@@ -108,6 +108,23 @@ TEST(Atlas, NestedGroupsAndTheOtherSpellings)
   EXPECT_NE(all.find("meshes/Model_4_right_tibia.off"), std::string::npos) << all;
 }
 
+TEST(Atlas, ThreadsGiveTheSerialModelAndWarnings)
+{
+  cw::Diagnostics serial, pooled;
+  cw::ReadOptions one, four;
+  one.Threads = 1;
+  four.Threads = 4;
+  auto a = cw::ReadModel(Nested, &serial, one);
+  auto b = cw::ReadModel(Nested, &pooled, four);
+  ASSERT_EQ(cw::GetNumberOfParts(a), cw::GetNumberOfParts(b));
+  for (unsigned i = 0; i < cw::GetNumberOfParts(a); ++i)
+  {
+    EXPECT_EQ(cw::GetPartName(a, i), cw::GetPartName(b, i));
+    EXPECT_EQ(cw::PartDisplayName(a, i), cw::PartDisplayName(b, i));
+  }
+  EXPECT_EQ(serial.Warnings, pooled.Warnings);
+}
+
 TEST(Atlas, FolderWithAnAtlasReadsTheAtlas)
 {
   cw::Diagnostics diag;
