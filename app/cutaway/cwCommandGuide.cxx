@@ -275,7 +275,8 @@ Command RegisterGuide(CLI::App& app)
     "Study guide: one labelled automatic cutaway per structure or group, index.html, a page each");
   sub->add_option("MODEL", a->Model, "Model file or folder (an atlas)")->required();
   sub->add_option("--target", a->Targets, "A structure (identifier or display name); repeatable");
-  sub->add_option("--group", a->Groups, "A group: one cutaway exposing all of it; repeatable");
+  sub->add_option("--group,--target-group", a->Groups,
+    "A group: one cutaway exposing all of it (nested groups included); repeatable");
   sub->add_flag("--all", a->All, "One cutaway per part of the model");
   sub->add_option("-o,--output", a->Output, "Folder to write the guide to")->required();
   sub->add_option("--rig", a->Rig, "Rig file (default: rig the model first)");
