@@ -518,9 +518,9 @@ Command RegisterGuide(CLI::App& app)
       writeIndex();
       const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      std::cout << (dir / "index.html").string() << ": " << entries.size() << " entries (" << made
-                << " made, " << kept << " unchanged) in " << std::fixed << std::setprecision(1)
-                << seconds << " s\n";
+      std::cout << (dir / "index.html").string() << ": " << entries.size()
+                << (entries.size() == 1 ? " entry (" : " entries (") << made << " made, " << kept
+                << " unchanged) in " << std::fixed << std::setprecision(1) << seconds << " s\n";
       return static_cast<int>(ExitOk);
     } };
 }
