@@ -38,6 +38,10 @@ BENCHMARK_CAPTURE(Load, KneeAtlasFolder, std::string(CUTAWAY_SHARED_DATA) + "/kn
 BENCHMARK_CAPTURE(Load, KneeAtlasScene,
   std::string(CUTAWAY_SHARED_DATA) + "/knee-atlas/KneeAtlas-2015Sept-Slicer4-4Version.mrml")
   ->Unit(benchmark::kMillisecond);
+// Issue 21: the same 47 files through the atlas's atlasStructure.json (names, colours, groups).
+BENCHMARK_CAPTURE(
+  Load, KneeAtlasStructure, std::string(CUTAWAY_SHARED_DATA) + "/knee-atlas/atlasStructure.json")
+  ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(Load, Engine,
   std::string(CUTAWAY_ASSIMP_MODELS) + "/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb")
   ->Unit(benchmark::kMillisecond);
