@@ -394,6 +394,18 @@ Command RegisterCut(CLI::App& app)
       cw::Diagnostics diag;
       auto model = LoadModel(a->Model, diag);
       const cw::Rig rig = cw::ReadRig(a->Rig);
+      for (cw::CutRequest& cut : cuts)
+      {
+        cut.Part = PartIdentifier(model, cut.Part, "--cut");
+      }
+      for (WindowRequest& w : windows)
+      {
+        w.Part = PartIdentifier(model, w.Part, "--window");
+      }
+      for (std::string& name : a->Targets)
+      {
+        name = PartIdentifier(model, name, "--targets");
+      }
       for (const std::string& name : a->Targets)
       {
         if (cw::FindPart(model, name) < 0)

@@ -61,6 +61,10 @@ Command RegisterRender(CLI::App& app)
       options.Elevation = a->Elevation;
       cw::Diagnostics diag;
       auto model = LoadModel(a->Model, diag);
+      for (std::string& name : a->Targets)
+      {
+        name = PartIdentifier(model, name, "--targets");
+      }
       for (const std::string& name : a->Targets)
       {
         if (cw::FindPart(model, name) < 0)

@@ -107,11 +107,12 @@ cw::IllustrationStyle MakePictureStyle(const PictureArgs& a, vtkPartitionedDataS
     {
       continue; // a bare --labels
     }
-    if (cw::FindPart(model, name) < 0)
+    const std::string id = PartIdentifier(model, name, "--labels");
+    if (cw::FindPart(model, id) < 0)
     {
       throw UsageError("--labels: no part named '" + name + "' in " + modelPath);
     }
-    style.Labels.Parts.push_back(name);
+    style.Labels.Parts.push_back(id);
   }
   style.Labels.Emphasized = targets;
   if (style.Labels.Enabled && a.LabelsByDefault && style.Labels.Parts.empty())

@@ -1,6 +1,7 @@
 #include "cwIllustrationRenderer.h"
 
 #include "cwLegibility.h"
+#include "cwPartNames.h"
 #include "vtkCwIllustrationPass.h"
 
 #include <vtkMatrix4x4.h>
@@ -121,7 +122,7 @@ vtkSmartPointer<vtkImageData> Grab(vtkRenderWindow* window, bool rerender = true
 /// The text of part i's label.
 std::string LabelText(vtkPartitionedDataSetCollection* model, int i)
 {
-  return ReadablePartName(GetPartName(model, i));
+  return PartDisplayName(model, i);
 }
 
 /// The parts to label, in priority order: the emphasized ones (the targets) first, then those
