@@ -281,7 +281,9 @@ Pipeline ParsePipeline(const std::string& text, const std::string& source)
     {
       Fail(source, "view", "must be an object");
     }
-    CheckKeys(v, { "width", "height", "style", "labels", "hidden", "colors", "targets", "camera" },
+    CheckKeys(v,
+      { "width", "height", "style", "labels", "hidden", "colors", "targets", "emphasis",
+        "highlight", "cut_color", "camera" },
       "view", source);
     if (v.contains("width"))
     {
@@ -315,6 +317,32 @@ Pipeline ParsePipeline(const std::string& text, const std::string& source)
     if (v.contains("targets"))
     {
       p.View.Targets = StringList(v["targets"], "view.targets", source);
+    }
+    if (v.contains("emphasis"))
+    {
+      p.View.Emphasis = String(v["emphasis"], "view.emphasis", source);
+      if (p.View.Emphasis != "auto" && p.View.Emphasis != "colour" &&
+        p.View.Emphasis != "outline" && p.View.Emphasis != "none")
+      {
+        Fail(source, "view.emphasis",
+          "must be \"auto\", \"colour\", \"outline\" or \"none\", not \"" + p.View.Emphasis + "\"");
+      }
+    }
+    for (const char* key : { "highlight", "cut_color" })
+    {
+      if (!v.contains(key) || v[key].is_null())
+      {
+        continue;
+      }
+      const std::string field = std::string("view.") + key;
+      const PipelineValue c = Value(v[key], field, source);
+      if (c.Type != PipelineValue::Kind::Vector || c.Vector.size() != 3 ||
+        !std::all_of(c.Vector.begin(), c.Vector.end(), [](double x) { return x >= 0 && x <= 1; }))
+      {
+        Fail(source, field, "must be [r, g, b] with each in [0, 1]");
+      }
+      (std::string(key) == "highlight" ? p.View.Highlight : p.View.CutColor) =
+        std::array<double, 3>{ c.Vector[0], c.Vector[1], c.Vector[2] };
     }
     if (v.contains("colors"))
     {
@@ -394,6 +422,15 @@ std::string PipelineToJson(const Pipeline& p)
   view["labels"] = p.View.Labels;
   view["hidden"] = p.View.Hidden;
   view["targets"] = p.View.Targets;
+  view["emphasis"] = p.View.Emphasis;
+  if (p.View.Highlight)
+  {
+    view["highlight"] = { (*p.View.Highlight)[0], (*p.View.Highlight)[1], (*p.View.Highlight)[2] };
+  }
+  if (p.View.CutColor)
+  {
+    view["cut_color"] = { (*p.View.CutColor)[0], (*p.View.CutColor)[1], (*p.View.CutColor)[2] };
+  }
   view["colors"] = nlohmann::ordered_json::object();
   for (const auto& kv : p.View.Colors)
   {

@@ -76,6 +76,12 @@ struct CWIO_EXPORT PipelineView
   std::map<std::string, std::array<double, 3>> Colors;
   /// Target parts (Li 2007, 7.2): the illustrative style desaturates the others.
   std::vector<std::string> Targets;
+  /// How the targets stand out (issue 18): "auto", "colour", "outline" or "none" (see
+  /// cw::SetEmphasisFromName); a highlight colour for every target and one colour for the cut
+  /// surfaces, RGB in [0, 1], when set.
+  std::string Emphasis = "auto";
+  std::optional<std::array<double, 3>> Highlight;
+  std::optional<std::array<double, 3>> CutColor;
   std::optional<CameraParameters> Camera; ///< unset: the model's default camera
 };
 

@@ -51,25 +51,7 @@ cw::IllustrationStyle MakePictureStyle(const PictureArgs& a, vtkPartitionedDataS
   }
   style.Emphasis.Targets = targets;
   style.Callouts.Enabled = a.CalloutsByDefault && !targets.empty();
-  if (a.Emphasis == "auto")
-  {
-    style.Emphasis.Outline = true;
-  }
-  else if (a.Emphasis == "colour" || a.Emphasis == "color")
-  {
-    style.Emphasis.Outline = false;
-  }
-  else if (a.Emphasis == "outline")
-  {
-    style.Emphasis.Outline = true;
-    style.Emphasis.Highlight = cw::EmphasisStyle::HighlightMode::Own;
-  }
-  else if (a.Emphasis == "none")
-  {
-    style.Emphasis.Enabled = false;
-    style.Emphasis.Outline = false;
-  }
-  else
+  if (!cw::SetEmphasisFromName(a.Emphasis, style.Emphasis))
   {
     throw UsageError("--emphasis must be auto, colour, outline or none, not '" + a.Emphasis + "'");
   }

@@ -17,6 +17,17 @@ IllustrationStyle PipelineStyle(const PipelineView& view, vtkPartitionedDataSetC
       style.Emphasis.Targets.push_back(t);
     }
   }
+  SetEmphasisFromName(view.Emphasis, style.Emphasis); // checked when the file was read
+  if (view.Highlight)
+  {
+    style.Emphasis.Highlight = EmphasisStyle::HighlightMode::Fixed;
+    style.Emphasis.HighlightColor = *view.Highlight;
+  }
+  if (view.CutColor)
+  {
+    style.Emphasis.CutSurfaces = EmphasisStyle::CutSurfaceMode::Fixed;
+    style.Emphasis.CutSurfaceColor = *view.CutColor;
+  }
   return style;
 }
 

@@ -633,6 +633,35 @@ bool qCwStudioController::setTargets(const QStringList& names)
   return this->commit(tr("Targets: %1").arg(names.join(", ")), d);
 }
 
+bool qCwStudioController::setEmphasis(const QString& mode)
+{
+  cw::EmphasisStyle check;
+  if (!cw::SetEmphasisFromName(mode.toStdString(), check))
+  {
+    this->fail(tr("Emphasis"), tr("Unknown emphasis '%1'.").arg(mode));
+    return false;
+  }
+  if (this->Doc.Pipeline.View.Emphasis == mode.toStdString())
+  {
+    return false;
+  }
+  qCwStudioDocument d = this->Doc;
+  d.Pipeline.View.Emphasis = mode.toStdString();
+  return this->commit(tr("Emphasis: %1").arg(mode), d);
+}
+
+bool qCwStudioController::setHighlight(const std::optional<std::array<double, 3>>& color)
+{
+  if (this->Doc.Pipeline.View.Highlight == color)
+  {
+    return false;
+  }
+  qCwStudioDocument d = this->Doc;
+  d.Pipeline.View.Highlight = color;
+  return this->commit(
+    color ? tr("Highlight colour") : tr("Highlight colour chosen per picture"), d);
+}
+
 bool qCwStudioController::saveView(const QString& name)
 {
   if (!this->Doc.Rig)

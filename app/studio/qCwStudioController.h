@@ -153,6 +153,11 @@ public slots:
   /// The target parts (section 7.2: the viewer picks what to expose; the illustrative style
   /// emphasises them). Expose itself (the inset solver) comes with issue 5.
   bool setTargets(const QStringList& names);
+  /// How the targets stand out (issue 18): "auto", "colour", "outline" or "none"; one undo
+  /// step. False (and an error) for another name, false when unchanged.
+  bool setEmphasis(const QString& mode);
+  /// Every target in one colour (nullopt: chosen per picture); one undo step.
+  bool setHighlight(const std::optional<std::array<double, 3>>& color);
   /// Section 6: the author orients the view along a tube's axis and sets it. The axis is the
   /// view direction, snapped to the nearest of +-X, +-Y, +-Z when within snapDegrees, through
   /// the anchor; radius and length enclose the part's points. A long tube gets this straight

@@ -17,6 +17,7 @@
 #include "vtkCwStudioInteractorStyle.h"
 
 #include <QAction>
+#include <QActionGroup>
 #include <QApplication>
 #include <QCheckBox>
 #include <QCloseEvent>
@@ -511,6 +512,42 @@ void qCwStudioWindow::buildActions()
   this->Labels = add(view, "actionLabels", tr("&Labels"));
   this->Labels->setCheckable(true);
   connect(this->Labels, &QAction::toggled, c, &qCwStudioController::setLabels);
+  // How the targets stand out (issue 18), as `cutaway expose --emphasis` and --highlight.
+  QMenu* emphasis = view->addMenu(tr("Target &emphasis"));
+  emphasis->setObjectName("menuEmphasis");
+  auto* modes = new QActionGroup(emphasis);
+  const std::pair<const char*, QString> names[] = {
+    { "auto", tr("&Automatic (colour and outline)") }, { "colour", tr("&Colour") },
+    { "outline", tr("&Outline, own colours") }, { "none", tr("&None") }
+  };
+  for (const auto& [mode, text] : names)
+  {
+    QAction* a = emphasis->addAction(text);
+    a->setObjectName(QString("actionEmphasis_") + mode);
+    a->setCheckable(true);
+    a->setData(QString(mode));
+    modes->addAction(a);
+    this->EmphasisModes.push_back(a);
+    connect(a, &QAction::triggered, c, [c, a]() { c->setEmphasis(a->data().toString()); });
+  }
+  emphasis->addSeparator();
+  QAction* highlight = emphasis->addAction(tr("&Highlight colour..."));
+  highlight->setObjectName("actionHighlightColour");
+  connect(highlight, &QAction::triggered, this,
+    [this, c]()
+    {
+      const auto& now = c->pipeline().View.Highlight;
+      const QColor start = now ? QColor::fromRgbF((*now)[0], (*now)[1], (*now)[2])
+                               : QColor::fromRgbF(0.85, 0.20, 0.10);
+      const QColor picked = QColorDialog::getColor(start, this, tr("Highlight colour"));
+      if (picked.isValid())
+      {
+        c->setHighlight(std::array<double, 3>{ picked.redF(), picked.greenF(), picked.blueF() });
+      }
+    });
+  QAction* perPicture = emphasis->addAction(tr("Highlight colour chosen &per picture"));
+  perPicture->setObjectName("actionHighlightPerPicture");
+  connect(perPicture, &QAction::triggered, c, [c]() { c->setHighlight(std::nullopt); });
   this->ShowMappings = add(view, "actionShowMappings", tr("Show &mappings"));
   this->ShowMappings->setCheckable(true);
   connect(this->ShowMappings, &QAction::toggled, this, &qCwStudioWindow::rebuildScene);
@@ -942,6 +979,15 @@ void qCwStudioWindow::refreshTreeTypes()
   {
     QSignalBlocker b(this->Labels);
     this->Labels->setChecked(c->pipeline().View.Labels);
+  }
+  for (QAction* a : this->EmphasisModes)
+  {
+    const bool on = a->data().toString().toStdString() == c->pipeline().View.Emphasis;
+    if (a->isChecked() != on)
+    {
+      QSignalBlocker b(a);
+      a->setChecked(on);
+    }
   }
   this->Refreshing = false;
 }

@@ -217,6 +217,7 @@ private:
   QAction* ShowMappings = nullptr;
   QAction* Illustrative = nullptr;
   QAction* Labels = nullptr;
+  QList<QAction*> EmphasisModes; ///< View > Target emphasis: auto, colour, outline, none
   /// Plain-style part actors by the arrays of their mesh (shallow copies share them).
   using MeshKey = std::tuple<void*, void*, void*>;
   struct CachedActor

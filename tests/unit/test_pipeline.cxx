@@ -181,6 +181,37 @@ TEST(PipelineFile, StructuralErrorsNameTheFileAndTheField)
     std::string::npos);
 }
 
+TEST(PipelineFile, ViewEmphasisRoundTripsAndBadValuesNameTheField)
+{
+  // Issue 18: the view's target emphasis, highlight and cut colours, as the studio saves them.
+  cw::Pipeline p;
+  p.Model = "m.vtp";
+  p.View.Targets = { "a" };
+  p.View.Emphasis = "outline";
+  p.View.Highlight = std::array<double, 3>{ 0.1, 0.35, 0.85 };
+  p.View.CutColor = std::array<double, 3>{ 0.9, 0.1, 0.1 };
+  const cw::Pipeline q = cw::ParsePipeline(cw::PipelineToJson(p), "p.json");
+  EXPECT_EQ(q.View.Emphasis, "outline");
+  ASSERT_TRUE(q.View.Highlight && q.View.CutColor);
+  EXPECT_EQ(*q.View.Highlight, *p.View.Highlight);
+  EXPECT_EQ(*q.View.CutColor, *p.View.CutColor);
+  // The defaults: automatic emphasis, colours chosen per picture.
+  const cw::Pipeline d = cw::ParsePipeline(R"({"version":1,"source":{"model":"m"}})", "d.json");
+  EXPECT_EQ(d.View.Emphasis, "auto");
+  EXPECT_FALSE(d.View.Highlight || d.View.CutColor);
+  auto parse = [](const std::string& text)
+  { return Message([&]() { cw::ParsePipeline(text, "bad.json"); }); };
+  EXPECT_NE(parse(R"({"version":1,"source":{"model":"m"},"view":{"emphasis":"loud"}})")
+              .find("view.emphasis"),
+    std::string::npos);
+  EXPECT_NE(parse(R"({"version":1,"source":{"model":"m"},"view":{"highlight":[2,0,0]}})")
+              .find("view.highlight: must be [r, g, b]"),
+    std::string::npos);
+  EXPECT_NE(parse(R"({"version":1,"source":{"model":"m"},"view":{"cut_color":"red"}})")
+              .find("view.cut_color"),
+    std::string::npos);
+}
+
 TEST(PipelineFile, ParserNeverCrashesOnTruncatedText)
 {
   cw::Pipeline p = OneStep("smooth", { { "iterations", cw::PipelineValue::FromNumber(3) } });

@@ -27,6 +27,38 @@ IllustrationStyle NoEffectsStyle()
   return s;
 }
 
+bool SetEmphasisFromName(const std::string& name, EmphasisStyle& e)
+{
+  if (name == "auto")
+  {
+    e.Enabled = true;
+    e.Outline = true;
+    e.Highlight = EmphasisStyle::HighlightMode::Auto;
+  }
+  else if (name == "colour" || name == "color")
+  {
+    e.Enabled = true;
+    e.Outline = false;
+    e.Highlight = EmphasisStyle::HighlightMode::Auto;
+  }
+  else if (name == "outline")
+  {
+    e.Enabled = true;
+    e.Outline = true;
+    e.Highlight = EmphasisStyle::HighlightMode::Own;
+  }
+  else if (name == "none")
+  {
+    e.Enabled = false;
+    e.Outline = false;
+  }
+  else
+  {
+    return false;
+  }
+  return true;
+}
+
 bool StyleFromName(const std::string& name, IllustrationStyle& style)
 {
   if (name == "plain")

@@ -171,6 +171,12 @@ CWILLUSTRATION_EXPORT IllustrationStyle IllustrativeStyle();
 /// Illustrative, every effect off: the pass runs but must leave the picture as plain draws it.
 CWILLUSTRATION_EXPORT IllustrationStyle NoEffectsStyle();
 
+/// The emphasis modes by name, as the CLI's --emphasis and a pipeline view's "emphasis" spell
+/// them: "auto" (own colour when it reads, else a highlight colour; an outline), "colour" (the
+/// colour, no outline), "outline" (own colours and the outline), "none" (no emphasis). False
+/// for any other name (emphasis unchanged).
+CWILLUSTRATION_EXPORT bool SetEmphasisFromName(const std::string& name, EmphasisStyle& emphasis);
+
 /// "plain" | "illustrative" -> the style; false for any other name.
 CWILLUSTRATION_EXPORT bool StyleFromName(const std::string& name, IllustrationStyle& style);
 
