@@ -88,7 +88,7 @@ void Frame(benchmark::State& state, const std::string& path, int variant)
   if (illustrative)
   {
     cw::AddIllustrationActors(renderer, model, style);
-    cw::InstallIllustrationPass(renderer, style);
+    cw::InstallIllustrationPass(renderer, style, model);
   }
   else
   {
@@ -149,7 +149,7 @@ struct StyledWindow
     {
       const cw::IllustrationStyle style = cw::IllustrativeStyle();
       cw::AddIllustrationActors(this->Renderer, model, style);
-      cw::InstallIllustrationPass(this->Renderer, style);
+      cw::InstallIllustrationPass(this->Renderer, style, model);
     }
     else
     {

@@ -57,3 +57,17 @@ target_include_directories(test_fragment_agreement_shared PRIVATE ${CUTAWAY_TEST
 target_compile_definitions(test_fragment_agreement_shared PRIVATE CUTAWAY_SHARED_DATA="${CUTAWAY_SHARED_DATA}" CUTAWAY_BINARY_DIR="${CMAKE_BINARY_DIR}")
 vtk_module_autoinit(TARGETS test_fragment_agreement_shared MODULES ${VTK_LIBRARIES})
 gtest_discover_tests(test_fragment_agreement_shared DISCOVERY_TIMEOUT 60 PROPERTIES LABELS shared)
+
+# Clean lines on scanned data (issue 18): a marching-cubes ball draws no stair-step strokes;
+# FXAA. The knee atlas's figures in test_clean_lines_shared (label shared).
+add_executable(test_clean_lines test_clean_lines.cxx)
+target_link_libraries(test_clean_lines PRIVATE cwio cwrender VTK::FiltersCore VTK::ImagingCore GTest::gtest)
+target_compile_definitions(test_clean_lines PRIVATE CUTAWAY_BINARY_DIR="${CMAKE_BINARY_DIR}")
+vtk_module_autoinit(TARGETS test_clean_lines MODULES ${VTK_LIBRARIES})
+gtest_discover_tests(test_clean_lines DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render)
+add_executable(test_clean_lines_shared test_clean_lines_shared.cxx)
+target_link_libraries(test_clean_lines_shared PRIVATE cwio cwrender GTest::gtest)
+target_include_directories(test_clean_lines_shared PRIVATE ${CUTAWAY_TESTS_DIR}/common)
+target_compile_definitions(test_clean_lines_shared PRIVATE CUTAWAY_SHARED_DATA="${CUTAWAY_SHARED_DATA}" CUTAWAY_BINARY_DIR="${CMAKE_BINARY_DIR}")
+vtk_module_autoinit(TARGETS test_clean_lines_shared MODULES ${VTK_LIBRARIES})
+gtest_discover_tests(test_clean_lines_shared DISCOVERY_TIMEOUT 60 PROPERTIES LABELS shared)

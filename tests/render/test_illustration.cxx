@@ -433,7 +433,7 @@ TEST(Illustration, PassInAnOffsetViewportDrawsThePictureOfItsOwnWindow)
   window->AddRenderer(left);
   window->AddRenderer(renderer);
   cw::AddIllustrationActors(renderer, model, style);
-  cw::InstallIllustrationPass(renderer, style);
+  cw::InstallIllustrationPass(renderer, style, model);
   cw::ApplyRenderCamera(renderer, model, o);
   window->Render();
   vtkNew<vtkWindowToImageFilter> grab;

@@ -3,11 +3,64 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <numeric>
 
 namespace cw
 {
+
+namespace
+{
+/// The q-quantile (0..1) of v, reordering it; v not empty.
+double Quantile(std::vector<float>& v, double q)
+{
+  const size_t k = static_cast<size_t>(q * static_cast<double>(v.size() - 1));
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
+}
+} // namespace
+
+double FeatureScale(const std::vector<std::array<float, 3>>& edges, double modelSize)
+{
+  std::vector<float> c;
+  c.reserve(edges.size());
+  for (const std::array<float, 3>& e : edges)
+  {
+    const double l = std::sqrt(double(e[0]) * e[0] + double(e[1]) * e[1] + double(e[2]) * e[2]);
+    if (std::isfinite(l))
+    {
+      c.push_back(static_cast<float>(l));
+    }
+  }
+  if (c.empty())
+  {
+    return 0.0;
+  }
+  const double median = Quantile(c, 0.5);
+  if (!(Quantile(c, 0.95) <= MaxEdgeSpread * median))
+  {
+    return 0.0;
+  }
+  double scale = 0.0;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    c.clear();
+    for (const std::array<float, 3>& e : edges)
+    {
+      if (std::isfinite(e[axis]))
+      {
+        c.push_back(std::abs(e[axis]));
+      }
+    }
+    if (c.empty())
+    {
+      continue;
+    }
+    scale = std::max(scale, Quantile(c, 0.95));
+  }
+  return modelSize > 0 ? std::min(scale, MaxScaleFraction * modelSize) : scale;
+}
 
 double EdgeShadowGamma(double dImg, double dDepth, double imageRadius, double depthRange,
   double sMin, double sMax, double tMin, double tMax)

@@ -12,6 +12,7 @@
 #include "cwIllustrationStyle.h"
 #include "cwillustration_export.h"
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,25 @@ CWILLUSTRATION_EXPORT double EdgeShadowGamma(double dImg, double dDepth, double 
 /// The same with the parameters of a style; depthRange = style.DepthFraction * modelSize.
 CWILLUSTRATION_EXPORT double EdgeShadowGamma(
   double dImg, double dDepth, const EdgeShadowStyle& style, double modelSize);
+
+/// The feature scale of a surface (issue 18, clean lines on scanned data), model units, from
+/// its edges (edge vectors b - a, in any order and sign): per axis the 95th percentile of the
+/// edges' |component| along it, and the largest of the three. A marching-cubes surface of a
+/// label map with voxel spacing (sx, sy, sz) has every edge inside one voxel, its components
+/// up to the spacing, so the scale is about max(s): the stair-step height of the coarsest axis
+/// (the slice spacing of a slice-wise segmentation); smoothing or decimating the surface keeps
+/// its triangles about that size. The percentile keeps a few long edges (a cap, a seam) from
+/// deciding. Only such uniformly triangulated surfaces have stair steps to hide: when the
+/// edge lengths' 95th percentile exceeds MaxEdgeSpread x their median (a CAD tessellation:
+/// long slivers across flat faces beside fine strips on fillets), the scale is 0 and every
+/// discontinuity keeps its line. A decimated surface's triangles outgrow its voxels, and so
+/// would the scale: with modelSize > 0 (the model's mean bounding-box dimension) it is at most
+/// MaxScaleFraction x modelSize, so that a same-part discontinuity of a few percent of the
+/// model always draws. 0 for no edges; non-finite components are skipped.
+constexpr double MaxEdgeSpread = 4.0;
+constexpr double MaxScaleFraction = 0.01;
+CWILLUSTRATION_EXPORT double FeatureScale(
+  const std::vector<std::array<float, 3>>& edges, double modelSize = 0.0);
 
 /// "Model_31_anterior_cruciate_ligament" -> "anterior cruciate ligament": drops a file
 /// extension, the Slicer atlas prefix "Model_<n>_" and a bare numeric prefix, turns '_' into

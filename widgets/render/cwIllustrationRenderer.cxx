@@ -291,13 +291,97 @@ void AddIllustrationActors(vtkRenderer* renderer, vtkPartitionedDataSetCollectio
   }
 }
 
+double ModelFeatureScale(vtkPartitionedDataSetCollection* model)
+{
+  const unsigned int n = model ? GetNumberOfParts(model) : 0;
+  vtkIdType cells = 0;
+  for (unsigned int i = 0; i < n; ++i)
+  {
+    if (vtkPolyData* mesh = GetPartMesh(model, i))
+    {
+      cells += mesh->GetNumberOfPolys() + mesh->GetNumberOfStrips();
+    }
+  }
+  const vtkIdType stride = std::max<vtkIdType>(1, cells / 250000);
+  std::vector<std::array<float, 3>> edges;
+  edges.reserve(static_cast<size_t>(3 * (cells / stride + n)));
+  vtkIdType counter = 0;
+  double bounds[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
+    VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  for (unsigned int i = 0; i < n; ++i)
+  {
+    vtkPolyData* mesh = GetPartMesh(model, i);
+    if (!mesh || !mesh->GetPoints() || mesh->GetNumberOfPoints() == 0)
+    {
+      continue;
+    }
+    double b[6];
+    mesh->GetBounds(b);
+    for (int k = 0; k < 3; ++k)
+    {
+      bounds[2 * k] = std::min(bounds[2 * k], b[2 * k]);
+      bounds[2 * k + 1] = std::max(bounds[2 * k + 1], b[2 * k + 1]);
+    }
+    vtkPoints* points = mesh->GetPoints();
+    vtkDataArray* cut = mesh->GetCellData()->GetArray(CutSurfaceArrayName());
+    if (cut && cut->GetNumberOfTuples() != mesh->GetNumberOfCells())
+    {
+      cut = nullptr;
+    }
+    auto edge = [&](vtkIdType a, vtkIdType b)
+    {
+      double pa[3], pb[3];
+      points->GetPoint(a, pa);
+      points->GetPoint(b, pb);
+      edges.push_back({ { static_cast<float>(pb[0] - pa[0]), static_cast<float>(pb[1] - pa[1]),
+        static_cast<float>(pb[2] - pa[2]) } });
+    };
+    // Cell ids run over verts, lines, polys, then strips (the cut_surface array's order).
+    vtkIdType cellId = mesh->GetNumberOfVerts() + mesh->GetNumberOfLines();
+    vtkIdType npts;
+    const vtkIdType* pts;
+    for (int strips = 0; strips < 2; ++strips)
+    {
+      vtkCellArray* ca = strips ? mesh->GetStrips() : mesh->GetPolys();
+      if (!ca)
+      {
+        continue;
+      }
+      for (ca->InitTraversal(); ca->GetNextCell(npts, pts); ++cellId)
+      {
+        if (counter++ % stride != 0 || (cut && cut->GetTuple1(cellId) > 0.5) || npts < 2)
+        {
+          continue;
+        }
+        for (vtkIdType k = 0; k + 1 < npts; ++k)
+        {
+          edge(pts[k], pts[k + 1]);
+          if (strips && k + 2 < npts)
+          {
+            edge(pts[k], pts[k + 2]);
+          }
+        }
+        if (!strips && npts > 2)
+        {
+          edge(pts[npts - 1], pts[0]);
+        }
+      }
+    }
+  }
+  const double size = bounds[0] <= bounds[1]
+    ? ((bounds[1] - bounds[0]) + (bounds[3] - bounds[2]) + (bounds[5] - bounds[4])) / 3.0
+    : 0.0;
+  return FeatureScale(edges, size);
+}
+
 vtkSmartPointer<vtkCwIllustrationPass> InstallIllustrationPass(
-  vtkRenderer* renderer, const IllustrationStyle& style)
+  vtkRenderer* renderer, const IllustrationStyle& style, vtkPartitionedDataSetCollection* model)
 {
   vtkNew<vtkRenderStepsPass> steps;
   auto pass = vtkSmartPointer<vtkCwIllustrationPass>::New();
   pass->SetDelegatePass(steps);
   pass->SetStyle(style);
+  pass->SetFeatureScale(model ? ModelFeatureScale(model) : 0.0);
   renderer->SetPass(pass);
   return pass;
 }
@@ -504,7 +588,9 @@ vtkSmartPointer<vtkImageData> RenderIllustration(vtkPartitionedDataSetCollection
 {
   if (!style.Illustrative && !style.Labels.Enabled)
   {
-    return RenderModel(model, options, usedCamera);
+    RenderOptions plain = options;
+    plain.Antialias = options.Antialias || style.Antialias;
+    return RenderModel(model, plain, usedCamera);
   }
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(options.Background.data());
@@ -516,11 +602,14 @@ vtkSmartPointer<vtkImageData> RenderIllustration(vtkPartitionedDataSetCollection
   if (style.Illustrative)
   {
     AddIllustrationActors(renderer, model, style);
-    InstallIllustrationPass(renderer, style);
+    IllustrationStyle passStyle = style;
+    passStyle.Antialias = options.Antialias || style.Antialias;
+    InstallIllustrationPass(renderer, passStyle, model);
   }
   else
   {
     AddModelActors(renderer, model);
+    renderer->SetUseFXAA(options.Antialias || style.Antialias);
   }
   UpdatePartNormals(renderer);
   const CameraParameters cam = ApplyRenderCamera(renderer, model, options);

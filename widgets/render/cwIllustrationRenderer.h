@@ -65,10 +65,20 @@ CWRENDER_EXPORT void AddIllustrationActors(vtkRenderer* renderer,
   vtkPartitionedDataSetCollection* model, const IllustrationStyle& style,
   IllustrationActorCache* cache = nullptr);
 
+/// cw::FeatureScale of the model's surfaces (cut faces left out: they are the cut's, not the
+/// segmentation's), from at most about 250 000 of its cells (every k-th, so the same answer
+/// every time): the length below which vtkCwIllustrationPass ignores discontinuities within a
+/// part (IllustrationStyle::FeatureScale). Model units; 0 for a model without polygons. A few
+/// milliseconds on a 2-million-triangle atlas.
+CWRENDER_EXPORT double ModelFeatureScale(vtkPartitionedDataSetCollection* model);
+
 /// Makes the renderer draw through a vtkCwIllustrationPass over the standard render steps
-/// (camera, lights, opaque, translucent, volumes, overlay). Returns the pass.
+/// (camera, lights, opaque, translucent, volumes, overlay). Returns the pass. With a model, the
+/// pass's feature scale is ModelFeatureScale(model) (measure it once per model and call
+/// vtkCwIllustrationPass::SetFeatureScale where the scene changes often); without, 0.
 CWRENDER_EXPORT vtkSmartPointer<vtkCwIllustrationPass> InstallIllustrationPass(
-  vtkRenderer* renderer, const IllustrationStyle& style);
+  vtkRenderer* renderer, const IllustrationStyle& style,
+  vtkPartitionedDataSetCollection* model = nullptr);
 
 /// Applies the camera of options (or the model's default camera), then azimuth and elevation.
 CWRENDER_EXPORT CameraParameters ApplyRenderCamera(

@@ -59,6 +59,25 @@ struct CWILLUSTRATION_EXPORT DepthCueStyle
   double Desaturation = 0.6; ///< fraction of saturation removed at the far end, [0, 1]
 };
 
+/// Clean lines on scanned data (issue 18): the stair-step ridges that slice-wise segmentation
+/// leaves on a marching-cubes surface are depth jumps and creases at the scale of the voxels,
+/// not features. Within one part (one actor), a depth jump counts as a discontinuity (for lines
+/// and edge shadows) only when it is larger than DepthFactor x the model's feature scale, and a
+/// crease line is drawn only where the surface also bends by at least CreaseAngleFraction x
+/// DepthCue.CreaseAngle over CreaseFactor x the feature scale on each side (in image space,
+/// from the depth buffer). Silhouettes against the background and the boundaries between parts
+/// keep the tests without scale. The feature scale is a length in model units measured on the
+/// model's meshes (cw::FeatureScale, cw::ModelFeatureScale: about the voxel size of a
+/// segmentation-derived surface, about the triangle size of any other); 0 (no model given to the
+/// pass) = the tests without scale everywhere.
+struct CWILLUSTRATION_EXPORT FeatureScaleStyle
+{
+  bool Enabled = true;
+  double DepthFactor = 2.5;         ///< x feature scale, [0, 100], default 2.5
+  double CreaseFactor = 3.0;        ///< x feature scale, [0, 100], default 3 (at most 12 pixels)
+  double CreaseAngleFraction = 0.5; ///< of DepthCue.CreaseAngle, [0, 1], default 0.5
+};
+
 /// Target emphasis (7.2): non-target parts desaturated; cut surfaces in one colour.
 struct CWILLUSTRATION_EXPORT EmphasisStyle
 {
@@ -95,6 +114,10 @@ struct CWILLUSTRATION_EXPORT IllustrationStyle
   DepthCueStyle DepthCue;
   EmphasisStyle Emphasis;
   LabelStyle Labels;
+  FeatureScaleStyle FeatureScale;
+  /// FXAA (vtkOpenGLFXAAFilter) on the final picture, before labels are drawn; off by default
+  /// (the image baselines are aliased pictures). Deterministic: the same picture every time.
+  bool Antialias = false;
 };
 
 /// The plain style: no pass, no effect.

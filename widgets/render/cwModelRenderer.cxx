@@ -214,6 +214,7 @@ vtkSmartPointer<vtkImageData> RenderModel(vtkPartitionedDataSetCollection* model
 {
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(options.Background.data());
+  renderer->SetUseFXAA(options.Antialias);
   AddModelActors(renderer, model);
   UpdatePartNormals(renderer);
 

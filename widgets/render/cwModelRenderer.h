@@ -30,6 +30,9 @@ struct CWRENDER_EXPORT RenderOptions
   double Azimuth = 0.0;   ///< degrees about view-up, applied after the camera
   double Elevation = 0.0; ///< degrees, applied after the azimuth
   std::array<double, 3> Background{ { 1.0, 1.0, 1.0 } };
+  /// FXAA on the final picture (the plain style: the renderer's UseFXAA; the illustrative
+  /// style: IllustrationStyle::Antialias, either one switches it on). Off by default.
+  bool Antialias = false;
 };
 
 /// Colour for part i when the file gave none: a fixed, well-spread palette.

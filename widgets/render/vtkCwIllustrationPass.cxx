@@ -7,11 +7,13 @@
 #include <vtkMatrix4x4.h>
 #include <vtkObjectFactory.h>
 #include <vtkOpenGLError.h>
+#include <vtkOpenGLFXAAFilter.h>
 #include <vtkOpenGLFramebufferObject.h>
 #include <vtkOpenGLPolyDataMapper.h>
 #include <vtkOpenGLQuadHelper.h>
 #include <vtkOpenGLRenderUtilities.h>
 #include <vtkOpenGLRenderWindow.h>
+#include <vtkOpenGLRenderer.h>
 #include <vtkOpenGLShaderCache.h>
 #include <vtkOpenGLState.h>
 #include <vtkProp.h>
@@ -48,6 +50,10 @@ constexpr int TileSize = 8;
 constexpr int TileDilation = 2;
 static_assert(TileSize * TileDilation >= 16, "the dilated tiles must cover the search radius");
 
+// The coarsest mipmap level of the normal buffer, whose blocks (2^level pixels) the feature
+// pass compares for the bend of a surface (FeatureScaleStyle): 16 pixels.
+constexpr int MaxScaleLevel = 4;
+
 // Shared by the three full-screen passes: exact texel addressing and linear eye depth
 // (distance along the view axis; 1e30 for the background).
 const char* CommonDecl = R"GLSL(
@@ -58,8 +64,8 @@ uniform int cwParallel;
 uniform float cwEps;
 ivec2 cwSize() { return textureSize(cwDepth, 0); }
 // The normal buffer holds the view-space normal's x and y (z >= 0: the mappers light both
-// sides, so visible normals face the viewer) and the cut-surface flag; its alpha stays 1 so
-// that blending, on for the scene, writes it unchanged.
+// sides, so visible normals face the viewer) and the cut-surface flag; its alpha the part tag
+// (vtkCwIllustrationPass::PartTags; the buffer is written, never blended).
 vec3 cwNormalOf(vec4 nf)
 {
   vec2 xy = nf.xy * 2.0 - 1.0;
@@ -79,10 +85,29 @@ float cwLinearDepth(ivec2 q)
 
 // Pass 1. r: flags (1 near side of a depth discontinuity, 2 crease line, 4 crease of a cut
 // surface, 8 cut surface), g: linear depth, b: local depth slope per pixel.
+//
+// Clean lines on scanned data (issue 18): within one part (the same tag in the normal buffer's
+// alpha) a depth jump is a discontinuity only above cwScaleDepth, and a crease line also needs
+// the surface to bend: the mean normals over blocks of about cwScaleWorld / 2 on either side
+// (a level of the normal buffer's mipmaps, both blocks on this part alone) must differ by more
+// than the scale angle. The stair steps average out in those means, where the normals of two
+// neighbouring facets do not. Across a change of tag (a part boundary) and against the
+// background the tests without scale hold.
 const char* FeatureDecl = R"GLSL(
 uniform sampler2D cwNormal;
 uniform float cwCosCrease;
 uniform float cwCosCutCrease;
+uniform float cwScaleDepth;
+uniform float cwScaleWorld;
+uniform float cwScaleAngle;
+uniform vec2 cwPixelWorld;
+bool cwSamePart(vec4 a, vec4 b) { return abs(a.w - b.w) < 0.5 / 255.0; }
+// The mean normal of a mipmap texel: its mean x and y, z from them.
+vec3 cwMeanNormal(vec4 m)
+{
+  vec2 xy = m.xy * 2.0 - 1.0;
+  return normalize(vec3(xy, sqrt(max(0.0, 1.0 - dot(xy, xy)))));
+}
 )GLSL";
 const char* FeatureImpl = R"GLSL(
   ivec2 p = ivec2(texCoord * vec2(cwSize()));
@@ -100,6 +125,17 @@ const char* FeatureImpl = R"GLSL(
   bool cutCrease = false;
   float slope = 0.0;
   ivec2 axes[2] = ivec2[2](ivec2(1, 0), ivec2(0, 1));
+  ivec2 nbs[4] = ivec2[4](ivec2(1, 0), ivec2(-1, 0), ivec2(0, 1), ivec2(0, -1));
+  // The four neighbours' normal texels (+x, -x, +y, -y): their tags say which lie on this part.
+  vec4 nq[4];
+  for (int i = 0; i < 4; ++i) { nq[i] = texelFetch(cwNormal, clamp(p + nbs[i], ivec2(0), cwSize() - 1), 0); }
+  // The crease scale in pixels at this depth, as a mipmap level (blocks of 2^lod pixels);
+  // below 2 pixels no bend test.
+  float rs = cwScaleWorld / max(cwPixelWorld.x + cwPixelWorld.y * z, 1e-30);
+  int lod = rs < 2.0 ? 0 : clamp(int(floor(log2(0.5 * rs) + 0.5)), 1, CW_MAX_LOD);
+  float block = float(1 << lod);
+  vec2 texel = 1.0 / vec2(cwSize());
+  bool bends[2] = bool[2](true, true);
   // The four neighbours' depths, read once (+x, -x, +y, -y) and reused by the crease test.
   float zn[4];
   for (int a = 0; a < 2; ++a)
@@ -112,26 +148,52 @@ const char* FeatureImpl = R"GLSL(
     float zmm = cwLinearDepth(p - 2 * axes[a]);
     float dp = zp - z;
     float dm = zm - z;
+    // Within this part, a jump below the feature scale is a stair step. Measured along the far
+    // side's normal, not along the view ray: seen at a grazing angle a step of height h is a
+    // depth jump of h / cos(angle) (at most 4 h here: angles past 75 degrees count as 75).
+    float ep = zp < 1e29 && cwSamePart(nf, nq[2 * a])
+      ? max(cwEps, cwScaleDepth / max(cwNormalOf(nq[2 * a]).z, 0.25)) : cwEps;
+    float em = zm < 1e29 && cwSamePart(nf, nq[2 * a + 1])
+      ? max(cwEps, cwScaleDepth / max(cwNormalOf(nq[2 * a + 1]).z, 0.25)) : cwEps;
     // The local slopes on this side (towards -e) and beyond the step (from +e to +2e); a
     // background pixel gives none. A step is a discontinuity when it is much larger than both:
     // creases and facets of a smooth surface change the slope, they do not jump.
     float sNear = zm > 1e29 ? 0.0 : abs(dm);
     float sFar = (zp > 1e29 || zpp > 1e29) ? 0.0 : abs(zpp - zp);
-    if (dp > cwEps + 2.0 * max(sNear, sFar)) { disc = true; }
+    if (dp > ep + 2.0 * max(sNear, sFar)) { disc = true; }
     sNear = zp > 1e29 ? 0.0 : abs(dp);
     sFar = (zm > 1e29 || zmm > 1e29) ? 0.0 : abs(zmm - zm);
-    if (dm > cwEps + 2.0 * max(sNear, sFar)) { disc = true; }
+    if (dm > em + 2.0 * max(sNear, sFar)) { disc = true; }
     float sp = zp > 1e29 ? 1e30 : abs(dp);
     float sm = zm > 1e29 ? 1e30 : abs(dm);
     float s = min(sp, sm);
     slope = max(slope, s > 1e29 ? 0.0 : s);
+    // The surface's bend at the feature scale across this axis: none where a block leaves
+    // this part (the silhouette or the part boundary draws its own line there).
+    // The bend across this pixel (between the blocks beside it) less the larger bend beside
+    // it (between those blocks and the next ones out): a crease concentrates its bend, a
+    // curved surface spreads it, a stair step's bend is small at the block scale.
+    if (lod > 0)
+    {
+      vec2 c = vec2(p) + 0.5;
+      vec2 e = block * vec2(axes[a]);
+      vec4 m0 = textureLod(cwNormal, (c - 3.0 * e) * texel, float(lod));
+      vec4 m1 = textureLod(cwNormal, (c - e) * texel, float(lod));
+      vec4 m2 = textureLod(cwNormal, (c + e) * texel, float(lod));
+      vec4 m3 = textureLod(cwNormal, (c + 3.0 * e) * texel, float(lod));
+      bool pure = cwSamePart(m0, nf) && cwSamePart(m1, nf) && cwSamePart(m2, nf) &&
+        cwSamePart(m3, nf);
+      vec3 n0 = cwMeanNormal(m0), n1 = cwMeanNormal(m1), n2 = cwMeanNormal(m2),
+        n3 = cwMeanNormal(m3);
+      float across = acos(clamp(dot(n1, n2), -1.0, 1.0));
+      float beside = acos(clamp(min(dot(n0, n1), dot(n2, n3)), -1.0, 1.0));
+      bends[a] = pure && across - beside > cwScaleAngle;
+    }
   }
-  ivec2 nbs[4] = ivec2[4](ivec2(1, 0), ivec2(-1, 0), ivec2(0, 1), ivec2(0, -1));
   // Without cut surfaces in the scene (CW_CUTS 0) only the crease lines need normals, of the
-  // +x and +y neighbours: two texture reads fewer.
+  // +x and +y neighbours.
   for (int i = 0; i < 4; i += 2 - CW_CUTS)
   {
-    ivec2 q = p + nbs[i];
     float zq = zn[i];
     if (zq > 1e29)
     {
@@ -144,10 +206,13 @@ const char* FeatureImpl = R"GLSL(
       if (zq > z) { cutCrease = cutCrease || cut; }
       continue;
     }
-    vec4 qf = texelFetch(cwNormal, q, 0);
+    vec4 qf = nq[i];
     vec3 qn = cwNormalOf(qf);
     float c = dot(n, qn);
-    if (i == 0 || i == 2) { crease = crease || c < cwCosCrease; }
+    if (i == 0 || i == 2)
+    {
+      crease = crease || (c < cwCosCrease && (bends[i / 2] || !cwSamePart(nf, qf)));
+    }
     if (cut && (qf.z < 0.5 || c < cwCosCutCrease)) { cutCrease = true; }
   }
   float flags = (disc ? 1.0 : 0.0) + (crease ? 2.0 : 0.0) + (cutCrease ? 4.0 : 0.0) +
@@ -484,6 +549,10 @@ vtkCwIllustrationPass::~vtkCwIllustrationPass()
     vtkErrorMacro(<< "ReleaseGraphicsResources() was not called before destruction; "
                   << "the render window must release its passes first");
   }
+  if (this->FXAA)
+  {
+    this->FXAA->Delete();
+  }
 }
 
 void vtkCwIllustrationPass::PrintSelf(ostream& os, vtkIndent indent)
@@ -505,6 +574,11 @@ void vtkCwIllustrationPass::PrintSelf(ostream& os, vtkIndent indent)
      << " LineDarkness=" << s.DepthCue.LineDarkness << " CreaseAngle=" << s.DepthCue.CreaseAngle
      << "; fade " << (s.DepthCue.Fade ? "on" : "off") << " Dimming=" << s.DepthCue.Dimming
      << " Desaturation=" << s.DepthCue.Desaturation << "\n";
+  os << indent << "FeatureScale: " << this->FeatureScale << " ("
+     << (s.FeatureScale.Enabled ? "on" : "off") << " DepthFactor=" << s.FeatureScale.DepthFactor
+     << " CreaseFactor=" << s.FeatureScale.CreaseFactor
+     << " CreaseAngleFraction=" << s.FeatureScale.CreaseAngleFraction << ")\n";
+  os << indent << "Antialias: " << (s.Antialias ? "on (FXAA)" : "off") << "\n";
 }
 
 void vtkCwIllustrationPass::SetStyle(const cw::IllustrationStyle& style)
@@ -526,6 +600,9 @@ void vtkCwIllustrationPass::SetStyle(const cw::IllustrationStyle& style)
   s.DepthCue.CreaseAngle = clamp(s.DepthCue.CreaseAngle, 0.1, 179.9);
   s.DepthCue.Dimming = clamp(s.DepthCue.Dimming, 0.0, 1.0);
   s.DepthCue.Desaturation = clamp(s.DepthCue.Desaturation, 0.0, 1.0);
+  s.FeatureScale.DepthFactor = clamp(s.FeatureScale.DepthFactor, 0.0, 100.0);
+  s.FeatureScale.CreaseFactor = clamp(s.FeatureScale.CreaseFactor, 0.0, 100.0);
+  s.FeatureScale.CreaseAngleFraction = clamp(s.FeatureScale.CreaseAngleFraction, 0.0, 1.0);
   this->Style = s;
   this->Modified();
 }
@@ -538,6 +615,10 @@ void vtkCwIllustrationPass::InitializeGraphicsResources(vtkOpenGLRenderWindow* r
       NewTexture(renWin, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, 4, VTK_UNSIGNED_CHAR, w, h);
     this->NormalTexture =
       NewTexture(renWin, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, 4, VTK_UNSIGNED_CHAR, w, h);
+    // Mipmaps (made after each G-buffer) for the feature scale's block means; texelFetch reads
+    // level 0 as before.
+    this->NormalTexture->SetMinificationFilter(vtkTextureObject::LinearMipmapNearest);
+    this->NormalTexture->SetMaxLevel(MaxScaleLevel);
     // Linear depth must keep well below D_depth (0.5 % of the model): 32-bit floats.
     this->FeatureTexture = NewTexture(renWin, GL_RGBA32F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT, w, h);
     this->RowTexture = NewTexture(renWin, GL_RGBA32F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT, w, h);
@@ -671,6 +752,11 @@ void vtkCwIllustrationPass::RenderGBuffer(const vtkRenderState* s, int w, int h)
   this->GBuffer->UnBind();
   this->GBuffer->RestorePreviousBindingsAndBuffers();
   this->PostRender(s);
+  // The normal buffer's block means for the feature scale (and a complete texture: its
+  // minification filter reads mipmaps).
+  this->NormalTexture->Activate();
+  glGenerateMipmap(GL_TEXTURE_2D);
+  this->NormalTexture->Deactivate();
 
   if (overlay)
   {
@@ -684,9 +770,10 @@ bool vtkCwIllustrationPass::RenderQuad(
   if (!helper)
   {
     std::string fs = vtkOpenGLRenderUtilities::GetFullScreenQuadFragmentShaderTemplate();
-    std::string decl = "#define CW_TILE " + std::to_string(TileSize) +
-      "\n#define CW_TILE_DILATION " + std::to_string(TileDilation) + "\n#define CW_CUTS " +
-      std::to_string(this->QuadCuts) + "\n" + CommonDecl;
+    std::string decl = "#define CW_MAX_LOD " + std::to_string(MaxScaleLevel) +
+      "\n#define CW_TILE " + std::to_string(TileSize) + "\n#define CW_TILE_DILATION " +
+      std::to_string(TileDilation) + "\n#define CW_CUTS " + std::to_string(this->QuadCuts) + "\n" +
+      CommonDecl;
     std::string impl;
     switch (kind)
     {
@@ -757,6 +844,20 @@ bool vtkCwIllustrationPass::RenderQuad(
       static_cast<float>(std::cos(vtkMath::RadiansFromDegrees(st.DepthCue.CreaseAngle))));
     SetF(prog, "cwCosCutCrease",
       static_cast<float>(std::cos(vtkMath::RadiansFromDegrees(st.EdgeShading.CreaseAngle))));
+    const bool scaled = st.FeatureScale.Enabled && this->FeatureScale > 0;
+    SetF(prog, "cwScaleDepth",
+      scaled ? static_cast<float>(st.FeatureScale.DepthFactor * this->FeatureScale) : 0.0f);
+    SetF(prog, "cwScaleWorld",
+      scaled ? static_cast<float>(st.FeatureScale.CreaseFactor * this->FeatureScale) : 0.0f);
+    SetF(prog, "cwScaleAngle",
+      static_cast<float>(st.FeatureScale.CreaseAngleFraction *
+        vtkMath::RadiansFromDegrees(st.DepthCue.CreaseAngle)));
+    const float pw[2] = { static_cast<float>(this->PixelWorld[0]),
+      static_cast<float>(this->PixelWorld[1]) };
+    if (prog->IsUniformUsed("cwPixelWorld"))
+    {
+      prog->SetUniform2f("cwPixelWorld", pw);
+    }
   }
   else if (kind == RowQuadKind)
   {
@@ -893,16 +994,31 @@ void vtkCwIllustrationPass::Render(const vtkRenderState* s)
     this->FrameModelSize = this->ModelSize;
   }
   this->ComputeScreenRect(r, w, h);
+  // A pixel's size in model units at linear depth z, for the feature scale in pixels.
+  if (cam->GetParallelProjection())
+  {
+    this->PixelWorld[0] = 2.0 * cam->GetParallelScale() / std::max(h, 1);
+    this->PixelWorld[1] = 0.0;
+  }
+  else
+  {
+    const double t = 2.0 * std::tan(0.5 * vtkMath::RadiansFromDegrees(cam->GetViewAngle()));
+    this->PixelWorld[0] = 0.0;
+    this->PixelWorld[1] = t / std::max(cam->GetUseHorizontalViewAngle() ? w : h, 1);
+  }
 
   // Shaders without the cut-surface work when no visible actor draws cut surfaces.
   int cuts = 0;
   vtkPropCollection* props = r->GetViewProps();
   vtkCollectionSimpleIterator pit;
   props->InitTraversal(pit);
+  // Part tags 1..255 in the order of the props (the same every frame for the same scene).
+  this->PartTags.clear();
   while (vtkProp* prop = props->GetNextProp(pit))
   {
     vtkInformation* keys = prop->GetVisibility() ? prop->GetPropertyKeys() : nullptr;
     cuts = cuts || (keys && keys->Has(CUT_SURFACE()) && keys->Get(CUT_SURFACE()));
+    this->PartTags[prop] = 1 + static_cast<int>(this->PartTags.size() % 255);
   }
   if (cuts != this->QuadCuts)
   {
@@ -1033,6 +1149,16 @@ void vtkCwIllustrationPass::Render(const vtkRenderState* s)
   this->RenderQuad(renWin, this->CompositeQuad, CompositeQuadKind);
   ostate->vtkglDepthFunc(GL_LEQUAL);
   ostate->vtkglScissor(x, y, w, h); // the overlay draws anywhere in the viewport
+  if (this->Style.Antialias)
+  {
+    // The renderer's UseFXAA is not applied when a pass is installed: the picture, before
+    // the overlay (labels stay crisp). Reads this viewport of the framebuffer, writes it back.
+    if (!this->FXAA)
+    {
+      this->FXAA = vtkOpenGLFXAAFilter::New();
+    }
+    this->FXAA->Execute(static_cast<vtkOpenGLRenderer*>(r));
+  }
 
   vtkRenderStepsPass* steps = vtkRenderStepsPass::SafeDownCast(this->DelegatePass);
   if (steps && steps->GetOverlayPass())
@@ -1050,7 +1176,7 @@ bool vtkCwIllustrationPass::PreReplaceShaderValues(
   if (vtkOpenGLPolyDataMapper::SafeDownCast(mapper))
   {
     vtkShaderProgram::Substitute(fragmentShader, "//VTK::Light::Dec",
-      "//VTK::Light::Dec\nuniform float cwCutSurface;\n", false);
+      "//VTK::Light::Dec\nuniform float cwCutSurface;\nuniform float cwPartTag;\n", false);
     vtkShaderProgram::Substitute(fragmentShader, "//VTK::Light::Impl",
       "//VTK::Light::Impl\n  //VTK::CwIllustration::Impl\n", false);
   }
@@ -1066,8 +1192,8 @@ bool vtkCwIllustrationPass::PostReplaceShaderValues(
     const bool hasNormal = fragmentShader.find("normalVCVSOutput") != std::string::npos;
     vtkShaderProgram::Substitute(fragmentShader, "  //VTK::CwIllustration::Impl",
       hasNormal ? "  gl_FragData[1] = vec4(normalize(normalVCVSOutput).xy * 0.5 + 0.5, "
-                  "cwCutSurface, 1.0);\n"
-                : "  gl_FragData[1] = vec4(0.5, 0.5, cwCutSurface, 1.0);\n",
+                  "cwCutSurface, cwPartTag);\n"
+                : "  gl_FragData[1] = vec4(0.5, 0.5, cwCutSurface, cwPartTag);\n",
       false);
   }
   return true;
@@ -1084,6 +1210,11 @@ bool vtkCwIllustrationPass::SetShaderParameters(
       vtkInformation* keys = prop ? prop->GetPropertyKeys() : nullptr;
       const int cut = keys && keys->Has(CUT_SURFACE()) ? keys->Get(CUT_SURFACE()) : 0;
       program->SetUniformf("cwCutSurface", cut ? 1.0f : 0.0f);
+    }
+    if (program && program->IsUniformUsed("cwPartTag"))
+    {
+      auto tag = this->PartTags.find(prop);
+      program->SetUniformf("cwPartTag", tag == this->PartTags.end() ? 0.0f : tag->second / 255.0f);
     }
   }
   else
@@ -1120,4 +1251,9 @@ void vtkCwIllustrationPass::ReleaseGraphicsResources(vtkWindow* w)
   Release(this->FeatureTexture);
   Release(this->RowTexture);
   Release(this->PackedTexture);
+  if (this->FXAA)
+  {
+    this->FXAA->ReleaseGraphicsResources();
+    Release(this->FXAA);
+  }
 }

@@ -43,7 +43,10 @@
 
 #include <vtkImageProcessingPass.h>
 
+#include <map>
+
 class vtkInformationIntegerKey;
+class vtkOpenGLFXAAFilter;
 class vtkOpenGLFramebufferObject;
 class vtkOpenGLQuadHelper;
 class vtkOpenGLRenderWindow;
@@ -73,6 +76,17 @@ public:
    */
   vtkSetClampMacro(ModelSize, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(ModelSize, double);
+  ///@}
+
+  ///@{
+  /**
+   * The model's feature scale (cw::ModelFeatureScale): within one part, depth jumps and
+   * creases below Style.FeatureScale's multiples of it draw no lines and no edge shadows (the
+   * stair steps of segmentation-derived surfaces). Model units, >= 0; 0 (the default) = every
+   * discontinuity counts, as before issue 18.
+   */
+  vtkSetClampMacro(FeatureScale, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(FeatureScale, double);
   ///@}
 
   /**
@@ -105,6 +119,7 @@ protected:
 
   cw::IllustrationStyle Style;
   double ModelSize = 0.0;
+  double FeatureScale = 0.0;
 
   vtkOpenGLFramebufferObject* GBuffer = nullptr;    // scene: colour, normals, depth
   vtkOpenGLFramebufferObject* PostBuffer = nullptr; // features and rows
@@ -133,6 +148,11 @@ protected:
   int Rect[4] = { 0, 0, 0, 0 }; // x0, y0, x1, y1 (exclusive) in the intermediate images
   int CopyBackground = 0;
   double Background[3] = { 1, 1, 1 };
+  double PixelWorld[2] = { 0, 0 }; // a pixel's size at linear depth z: [0] + [1] z, model units
+  // Per visible prop, the part tag written to the normal buffer's alpha (1..255, / 255): the
+  // feature pass keeps the tests without scale across a change of tag (a part boundary).
+  std::map<vtkProp*, int> PartTags;
+  vtkOpenGLFXAAFilter* FXAA = nullptr; // Style.Antialias
 
 private:
   vtkCwIllustrationPass(const vtkCwIllustrationPass&) = delete;
