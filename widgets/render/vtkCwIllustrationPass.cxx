@@ -126,16 +126,23 @@ const char* FeatureImpl = R"GLSL(
   float slope = 0.0;
   ivec2 axes[2] = ivec2[2](ivec2(1, 0), ivec2(0, 1));
   ivec2 nbs[4] = ivec2[4](ivec2(1, 0), ivec2(-1, 0), ivec2(0, 1), ivec2(0, -1));
-  // The four neighbours' normal texels (+x, -x, +y, -y): their tags say which lie on this part.
+  // The neighbours' normal texels (+x, -x, +y, -y): their tags say which lie on this part.
+  // Without a feature scale (CW_SCALE 0) and without cut surfaces in the scene (CW_CUTS 0)
+  // only the crease lines need normals, of the +x and +y neighbours: two reads fewer.
   vec4 nq[4];
-  for (int i = 0; i < 4; ++i) { nq[i] = texelFetch(cwNormal, clamp(p + nbs[i], ivec2(0), cwSize() - 1), 0); }
+  for (int i = 0; i < 4; i += 2 - max(CW_CUTS, CW_SCALE))
+  {
+    nq[i] = texelFetch(cwNormal, clamp(p + nbs[i], ivec2(0), cwSize() - 1), 0);
+  }
+  bool bends[2] = bool[2](true, true);
+#if CW_SCALE
   // The crease scale in pixels at this depth, as a mipmap level (blocks of 2^lod pixels);
   // below 2 pixels no bend test.
   float rs = cwScaleWorld / max(cwPixelWorld.x + cwPixelWorld.y * z, 1e-30);
   int lod = rs < 2.0 ? 0 : clamp(int(floor(log2(0.5 * rs) + 0.5)), 1, CW_MAX_LOD);
   float block = float(1 << lod);
   vec2 texel = 1.0 / vec2(cwSize());
-  bool bends[2] = bool[2](true, true);
+#endif
   // The four neighbours' depths, read once (+x, -x, +y, -y) and reused by the crease test.
   float zn[4];
   for (int a = 0; a < 2; ++a)
@@ -148,6 +155,7 @@ const char* FeatureImpl = R"GLSL(
     float zmm = cwLinearDepth(p - 2 * axes[a]);
     float dp = zp - z;
     float dm = zm - z;
+#if CW_SCALE
     // Within this part, a jump below the feature scale is a stair step. Measured along the far
     // side's normal, not along the view ray: seen at a grazing angle a step of height h is a
     // depth jump of h / cos(angle) (at most 4 h here: angles past 75 degrees count as 75).
@@ -155,6 +163,10 @@ const char* FeatureImpl = R"GLSL(
       ? max(cwEps, cwScaleDepth / max(cwNormalOf(nq[2 * a]).z, 0.25)) : cwEps;
     float em = zm < 1e29 && cwSamePart(nf, nq[2 * a + 1])
       ? max(cwEps, cwScaleDepth / max(cwNormalOf(nq[2 * a + 1]).z, 0.25)) : cwEps;
+#else
+    float ep = cwEps;
+    float em = cwEps;
+#endif
     // The local slopes on this side (towards -e) and beyond the step (from +e to +2e); a
     // background pixel gives none. A step is a discontinuity when it is much larger than both:
     // creases and facets of a smooth surface change the slope, they do not jump.
@@ -168,11 +180,12 @@ const char* FeatureImpl = R"GLSL(
     float sm = zm > 1e29 ? 1e30 : abs(dm);
     float s = min(sp, sm);
     slope = max(slope, s > 1e29 ? 0.0 : s);
-    // The surface's bend at the feature scale across this axis: none where a block leaves
-    // this part (the silhouette or the part boundary draws its own line there).
-    // The bend across this pixel (between the blocks beside it) less the larger bend beside
-    // it (between those blocks and the next ones out): a crease concentrates its bend, a
-    // curved surface spreads it, a stair step's bend is small at the block scale.
+#if CW_SCALE
+    // The surface's bend at the feature scale across this axis: the bend across this pixel
+    // (between the blocks beside it) less the larger bend beside it (between those blocks and
+    // the next ones out): a crease concentrates its bend, a curved surface spreads it, a stair
+    // step's bend is small at the block scale. None where a block leaves this part (the
+    // silhouette or the part boundary draws its own line there).
     if (lod > 0)
     {
       vec2 c = vec2(p) + 0.5;
@@ -189,9 +202,8 @@ const char* FeatureImpl = R"GLSL(
       float beside = acos(clamp(min(dot(n0, n1), dot(n2, n3)), -1.0, 1.0));
       bends[a] = pure && across - beside > cwScaleAngle;
     }
+#endif
   }
-  // Without cut surfaces in the scene (CW_CUTS 0) only the crease lines need normals, of the
-  // +x and +y neighbours.
   for (int i = 0; i < 4; i += 2 - CW_CUTS)
   {
     float zq = zn[i];
@@ -615,9 +627,8 @@ void vtkCwIllustrationPass::InitializeGraphicsResources(vtkOpenGLRenderWindow* r
       NewTexture(renWin, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, 4, VTK_UNSIGNED_CHAR, w, h);
     this->NormalTexture =
       NewTexture(renWin, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, 4, VTK_UNSIGNED_CHAR, w, h);
-    // Mipmaps (made after each G-buffer) for the feature scale's block means; texelFetch reads
-    // level 0 as before.
-    this->NormalTexture->SetMinificationFilter(vtkTextureObject::LinearMipmapNearest);
+    // Mipmaps (made after each G-buffer when there is a feature scale, the minification filter
+    // set in Render) for the feature scale's block means; texelFetch reads level 0.
     this->NormalTexture->SetMaxLevel(MaxScaleLevel);
     // Linear depth must keep well below D_depth (0.5 % of the model): 32-bit floats.
     this->FeatureTexture = NewTexture(renWin, GL_RGBA32F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT, w, h);
@@ -752,11 +763,14 @@ void vtkCwIllustrationPass::RenderGBuffer(const vtkRenderState* s, int w, int h)
   this->GBuffer->UnBind();
   this->GBuffer->RestorePreviousBindingsAndBuffers();
   this->PostRender(s);
-  // The normal buffer's block means for the feature scale (and a complete texture: its
-  // minification filter reads mipmaps).
-  this->NormalTexture->Activate();
-  glGenerateMipmap(GL_TEXTURE_2D);
-  this->NormalTexture->Deactivate();
+  if (this->QuadScaled == 1)
+  {
+    // The normal buffer's block means for the feature scale (and a complete texture: its
+    // minification filter then reads mipmaps).
+    this->NormalTexture->Activate();
+    glGenerateMipmap(GL_TEXTURE_2D);
+    this->NormalTexture->Deactivate();
+  }
 
   if (overlay)
   {
@@ -772,8 +786,8 @@ bool vtkCwIllustrationPass::RenderQuad(
     std::string fs = vtkOpenGLRenderUtilities::GetFullScreenQuadFragmentShaderTemplate();
     std::string decl = "#define CW_MAX_LOD " + std::to_string(MaxScaleLevel) +
       "\n#define CW_TILE " + std::to_string(TileSize) + "\n#define CW_TILE_DILATION " +
-      std::to_string(TileDilation) + "\n#define CW_CUTS " + std::to_string(this->QuadCuts) + "\n" +
-      CommonDecl;
+      std::to_string(TileDilation) + "\n#define CW_CUTS " + std::to_string(this->QuadCuts) +
+      "\n#define CW_SCALE " + std::to_string(this->QuadScaled) + "\n" + CommonDecl;
     std::string impl;
     switch (kind)
     {
@@ -1020,6 +1034,17 @@ void vtkCwIllustrationPass::Render(const vtkRenderState* s)
     cuts = cuts || (keys && keys->Has(CUT_SURFACE()) && keys->Get(CUT_SURFACE()));
     this->PartTags[prop] = 1 + static_cast<int>(this->PartTags.size() % 255);
   }
+  // The feature shader without the feature scale's work when there is none; the normal
+  // buffer's mipmaps only then.
+  const int scaled = this->Style.FeatureScale.Enabled && this->FeatureScale > 0 ? 1 : 0;
+  if (scaled != this->QuadScaled)
+  {
+    delete this->FeatureQuad;
+    this->FeatureQuad = nullptr;
+    this->QuadScaled = scaled;
+    this->NormalTexture->SetMinificationFilter(
+      scaled ? vtkTextureObject::LinearMipmapNearest : vtkTextureObject::Nearest);
+  }
   if (cuts != this->QuadCuts)
   {
     delete this->FeatureQuad;
@@ -1229,6 +1254,7 @@ void vtkCwIllustrationPass::ReleaseGraphicsResources(vtkWindow* w)
   this->Superclass::ReleaseGraphicsResources(w);
   delete this->FeatureQuad;
   this->FeatureQuad = nullptr;
+  this->QuadScaled = -1; // the normal texture's filter is set again with it
   delete this->PackQuad;
   this->PackQuad = nullptr;
   delete this->RowQuad;

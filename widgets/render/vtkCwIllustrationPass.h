@@ -140,7 +140,8 @@ protected:
   vtkOpenGLQuadHelper* TileQuad = nullptr;
   vtkOpenGLQuadHelper* DilateQuad = nullptr;
   vtkOpenGLQuadHelper* CompositeQuad = nullptr;
-  int QuadCuts = -1; // 1: the feature and composite shaders handle cut surfaces
+  int QuadCuts = -1;   // 1: the feature and composite shaders handle cut surfaces
+  int QuadScaled = -1; // 1: the feature shader applies the feature scale
 
   // Per-frame values handed to the quads.
   double Near = 0, Far = 1, DepthMin = 0, DepthMax = 1, FrameModelSize = 1;
