@@ -4,6 +4,7 @@
 
 #include "cwDisplay.h"
 #include "cwModelReader.h"
+#include "cwSmoothModel.h"
 
 #include <iostream>
 #include <regex>
@@ -22,7 +23,22 @@ vtkSmartPointer<vtkPartitionedDataSetCollection> LoadModel(
       std::cerr << "cutaway: warning: " << w << "\n";
     }
   }
+  if (SmoothOnLoad())
+  {
+    const cw::SmoothReport r = cw::SmoothModel(model);
+    if (!quiet && r.Smoothed == 0)
+    {
+      std::cerr << "cutaway: warning: --smooth: no part of " << path
+                << " is uniformly triangulated (a segmentation's surface); nothing smoothed\n";
+    }
+  }
   return model;
+}
+
+bool& SmoothOnLoad()
+{
+  static bool smooth = false;
+  return smooth;
 }
 
 std::pair<int, int> ParseSize(const std::string& text)

@@ -40,9 +40,14 @@ struct Command
   std::function<int()> Run;
 };
 
-/// Reads a model; prints its warnings to stderr unless quiet. Throws cw::InputError.
+/// Reads a model; prints its warnings to stderr unless quiet. With the global --smooth
+/// (SmoothOnLoad()), smooths its segmentation-derived parts (cw::SmoothModel) before any command
+/// uses it, so cuts are made from the smoothed surfaces. Throws cw::InputError.
 vtkSmartPointer<vtkPartitionedDataSetCollection> LoadModel(
   const std::string& path, cw::Diagnostics& diag, bool quiet = false);
+
+/// The global --smooth flag (main.cxx), read by LoadModel.
+bool& SmoothOnLoad();
 
 /// "800x600" -> {800, 600}; throws UsageError.
 std::pair<int, int> ParseSize(const std::string& text);

@@ -9,6 +9,7 @@
 //
 // Resource caps (io/cwResourceLimits.h): --max-file-size SIZE, --max-triangles N, --max-grid N,
 // --max-image N, or the CUTAWAY_MAX_* environment variables; an input over a cap is exit 3.
+// --smooth: segmentation-derived parts smoothed on load (cw::SmoothModel), before any cut.
 #include "cwAtomicFile.h"
 #include "cwCli.h"
 #include "cwResourceLimits.h"
@@ -48,6 +49,9 @@ int main(int argc, char** argv)
     "Cap on voxels per side of SSD/alignment grids (default 256; env CUTAWAY_MAX_GRID)");
   app.add_option("--max-image", maxImage,
     "Cap on pixels per side of rendered images (default 8192; env CUTAWAY_MAX_IMAGE)");
+  app.add_flag("--smooth", SmoothOnLoad(),
+    "Smooth segmentation-derived parts on load (windowed sinc, as 3D Slicer's model maker), "
+    "before any cut");
   app.set_version_flag("--version", "cutaway 0.1.0");
   const std::vector<Command> commands = { RegisterInfo(app), RegisterRender(app),
     RegisterConvert(app), RegisterRig(app), RegisterScissor(app), RegisterIndex(app),

@@ -37,3 +37,6 @@ if(TARGET cutaway-studio) # issue 7: the studio's command line without a display
   target_compile_definitions(test_cli_studio PRIVATE CUTAWAY_STUDIO_EXE="$<TARGET_FILE:cutaway-studio>")
   add_dependencies(test_cli_studio cutaway-studio)
 endif()
+cw_add_gtest(test_cli_smooth SOURCES test_cli_smooth.cxx LIBS cwio LABELS cli) # issue 18: --smooth
+target_compile_definitions(test_cli_smooth PRIVATE CUTAWAY_EXE="$<TARGET_FILE:cutaway>")
+add_dependencies(test_cli_smooth cutaway)

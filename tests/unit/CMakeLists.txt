@@ -10,6 +10,7 @@ cw_add_gtest(test_scissors_shared SOURCES test_scissors_shared.cxx LIBS cwscisso
 cw_add_gtest(test_shape_search SOURCES test_shape_search.cxx LIBS cwshapesearch nlohmann_json::nlohmann_json LABELS unit)
 cw_add_gtest(test_illustration_math SOURCES test_illustration_math.cxx LIBS cwillustration LABELS unit)
 cw_add_gtest(test_feature_scale SOURCES test_feature_scale.cxx LIBS cwillustration LABELS unit) # issue 18: clean lines
+cw_add_gtest(test_smoothing SOURCES test_smoothing.cxx LIBS cwsmoothing cwio VTK::FiltersCore VTK::FiltersSources VTK::ImagingCore LABELS unit) # issue 18
 cw_add_gtest(test_shape_search_shared SOURCES test_shape_search_shared.cxx LIBS cwshapesearch LABELS shared)
 cw_add_gtest(test_cutting SOURCES test_cutting.cxx LIBS cwcutting cwrigging cwio LABELS unit)
 cw_add_gtest(test_cut_export SOURCES test_cut_export.cxx LIBS cwio VTK::FiltersSources nlohmann_json::nlohmann_json LABELS unit)
