@@ -1706,10 +1706,11 @@ void qCwStudioWindow::rebuildScene()
     if (keptPass)
     {
       keptPass->SetStyle(style);
+      keptPass->SetFeatureScale(cw::ModelFeatureScale(shown)); // as the headless render
     }
     else
     {
-      cw::InstallIllustrationPass(this->Renderer, style);
+      cw::InstallIllustrationPass(this->Renderer, style, shown);
     }
   }
   else

@@ -28,6 +28,7 @@
 #include <vtkWindowToImageFilter.h>
 
 #include <algorithm>
+#include <mutex>
 #include <numeric>
 #include <stdexcept>
 
@@ -293,6 +294,17 @@ void AddIllustrationActors(vtkRenderer* renderer, vtkPartitionedDataSetCollectio
 
 double ModelFeatureScale(vtkPartitionedDataSetCollection* model)
 {
+  // The last model's answer, for a scene rebuilt often from the same model (the studio).
+  static std::mutex mutex;
+  static std::pair<vtkPartitionedDataSetCollection*, vtkMTimeType> lastKey{ nullptr, 0 };
+  static double lastScale = 0.0;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (model && lastKey.first == model && lastKey.second == model->GetMTime())
+    {
+      return lastScale;
+    }
+  }
   const unsigned int n = model ? GetNumberOfParts(model) : 0;
   vtkIdType cells = 0;
   for (unsigned int i = 0; i < n; ++i)
@@ -371,7 +383,14 @@ double ModelFeatureScale(vtkPartitionedDataSetCollection* model)
   const double size = bounds[0] <= bounds[1]
     ? ((bounds[1] - bounds[0]) + (bounds[3] - bounds[2]) + (bounds[5] - bounds[4])) / 3.0
     : 0.0;
-  return FeatureScale(edges, size);
+  const double scale = FeatureScale(edges, size);
+  if (model)
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    lastKey = { model, model->GetMTime() };
+    lastScale = scale;
+  }
+  return scale;
 }
 
 vtkSmartPointer<vtkCwIllustrationPass> InstallIllustrationPass(

@@ -158,11 +158,11 @@ const char* FeatureImpl = R"GLSL(
 #if CW_SCALE
     // Within this part, a jump below the feature scale is a stair step. Measured along the far
     // side's normal, not along the view ray: seen at a grazing angle a step of height h is a
-    // depth jump of h / cos(angle) (at most 4 h here: angles past 75 degrees count as 75).
+    // depth jump of h / cos(angle) (at most 2 h here: angles past 60 degrees count as 60).
     float ep = zp < 1e29 && cwSamePart(nf, nq[2 * a])
-      ? max(cwEps, cwScaleDepth / max(cwNormalOf(nq[2 * a]).z, 0.25)) : cwEps;
+      ? max(cwEps, cwScaleDepth / max(cwNormalOf(nq[2 * a]).z, 0.5)) : cwEps;
     float em = zm < 1e29 && cwSamePart(nf, nq[2 * a + 1])
-      ? max(cwEps, cwScaleDepth / max(cwNormalOf(nq[2 * a + 1]).z, 0.25)) : cwEps;
+      ? max(cwEps, cwScaleDepth / max(cwNormalOf(nq[2 * a + 1]).z, 0.5)) : cwEps;
 #else
     float ep = cwEps;
     float em = cwEps;
