@@ -61,7 +61,7 @@ gtest_discover_tests(test_fragment_agreement_shared DISCOVERY_TIMEOUT 60 PROPERT
 # Clean lines on scanned data (issue 18): a marching-cubes ball draws no stair-step strokes;
 # FXAA. The knee atlas's figures in test_clean_lines_shared (label shared).
 add_executable(test_clean_lines test_clean_lines.cxx)
-target_link_libraries(test_clean_lines PRIVATE cwio cwrender VTK::FiltersCore VTK::ImagingCore GTest::gtest)
+target_link_libraries(test_clean_lines PRIVATE cwio cwrender cwsmoothing VTK::FiltersCore VTK::ImagingCore GTest::gtest)
 target_compile_definitions(test_clean_lines PRIVATE CUTAWAY_BINARY_DIR="${CMAKE_BINARY_DIR}")
 vtk_module_autoinit(TARGETS test_clean_lines MODULES ${VTK_LIBRARIES})
 gtest_discover_tests(test_clean_lines DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render)

@@ -9,6 +9,7 @@
 #include "cwIllustrationMath.h"
 #include "cwIllustrationRenderer.h"
 #include "cwModelRenderer.h"
+#include "cwSmoothModel.h"
 
 #include <vtkImageData.h>
 #include <vtkMarchingCubes.h>
@@ -129,6 +130,34 @@ TEST(CleanLines, MarchingCubesBallDrawsNoStairStepStrokes)
     EXPECT_LE(m.InteriorShare(), 0.001) << tag << ": stair-step ridges draw strokes";
     EXPECT_GE(m.SilhouetteDrawn(), 0.9) << tag << ": the silhouette is not drawn";
   }
+}
+
+TEST(CleanLines, SmoothedBallShadesWithoutBands)
+{
+  // The raw staircase's narrow facets shade as dark bands in any style (the effects draw no
+  // strokes, but the picture still has them); --smooth (cw::SmoothModel) removes them.
+  auto model = BallModel(50);
+  const cw::RenderOptions o = BallOptions(model);
+  const cw::PartIdImage ids = cw::RenderPartIds(model, o);
+  auto raw = cw::RenderIllustration(model, o, cw::IllustrativeStyle());
+  const double before = cwtest::MeasureDarkLines(raw, ids).InteriorShare();
+  const cw::SmoothReport report = cw::SmoothModel(model);
+  ASSERT_EQ(report.Smoothed, 1);
+  auto smooth = cw::RenderIllustration(model, o, cw::IllustrativeStyle());
+  const cw::PartIdImage smoothIds = cw::RenderPartIds(model, o); // its outline moved a little
+  const cwtest::DarkLineMeasure after = cwtest::MeasureDarkLines(smooth, smoothIds);
+  cw::WritePng(smooth, OutputDir + "/ball-smoothed.png");
+  std::printf("thin dark pixels (shading included) > 2 px from the silhouette: %.3f %% raw, "
+              "%.3f %% smoothed\n",
+    100 * before, 100 * after.InteriorShare());
+  EXPECT_GT(before, 0.01);
+  EXPECT_LE(after.InteriorShare(), 0.001);
+  cw::IllustrationStyle unlined = cw::IllustrativeStyle();
+  unlined.DepthCue.Lines = false;
+  unlined.EdgeShadows.Enabled = false;
+  const cwtest::DarkLineMeasure lines =
+    cwtest::MeasureDarkLines(smooth, smoothIds, cw::RenderIllustration(model, o, unlined));
+  EXPECT_GE(lines.SilhouetteDrawn(), 0.9) << "the silhouette is not drawn";
 }
 
 namespace
