@@ -9,6 +9,7 @@
 #include "cwModelRenderer.h"
 #include "cwTestUtil.h"
 
+#include <chrono>
 #include <filesystem>
 
 TEST(CleanLinesShared, KneeAtlasDrawsNoDashes)
@@ -21,7 +22,13 @@ TEST(CleanLinesShared, KneeAtlasDrawsNoDashes)
   o.Width = 512;
   o.Height = 512;
   const cw::PartIdImage ids = cw::RenderPartIds(model, o);
-  std::printf("knee atlas: feature scale %.3f model units\n", cw::ModelFeatureScale(model));
+  const auto t0 = std::chrono::steady_clock::now();
+  const double scale = cw::ModelFeatureScale(model);
+  const double ms =
+    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("knee atlas: feature scale %.3f model units (%.0f ms)\n", scale, ms);
+  EXPECT_GT(scale, 0.5) << "the atlas's slices are about 0.8 apart";
+  EXPECT_LT(scale, 1.2);
   auto plain = cw::RenderModel(model, o);
   const cwtest::DarkLineMeasure p = cwtest::MeasureDarkLines(plain, ids);
   cw::IllustrationStyle before = cw::IllustrativeStyle();

@@ -314,7 +314,7 @@ double ModelFeatureScale(vtkPartitionedDataSetCollection* model)
       cells += mesh->GetNumberOfPolys() + mesh->GetNumberOfStrips();
     }
   }
-  const vtkIdType stride = std::max<vtkIdType>(1, cells / 250000);
+  const vtkIdType stride = std::max<vtkIdType>(1, cells / 100000);
   std::vector<std::array<float, 3>> edges;
   edges.reserve(static_cast<size_t>(3 * (cells / stride + n)));
   vtkIdType counter = 0;
@@ -349,35 +349,37 @@ double ModelFeatureScale(vtkPartitionedDataSetCollection* model)
         static_cast<float>(pb[2] - pa[2]) } });
     };
     // Cell ids run over verts, lines, polys, then strips (the cut_surface array's order).
-    vtkIdType cellId = mesh->GetNumberOfVerts() + mesh->GetNumberOfLines();
-    vtkIdType npts;
-    const vtkIdType* pts;
+    // Only the sampled cells are visited (random access): a traversal of all 2 million cells
+    // of an atlas cost more than the rest.
+    vtkIdType first = mesh->GetNumberOfVerts() + mesh->GetNumberOfLines();
+    vtkNew<vtkIdList> ids;
     for (int strips = 0; strips < 2; ++strips)
     {
       vtkCellArray* ca = strips ? mesh->GetStrips() : mesh->GetPolys();
-      if (!ca)
+      const vtkIdType count = ca ? ca->GetNumberOfCells() : 0;
+      for (vtkIdType c = (stride - counter % stride) % stride; c < count; c += stride)
       {
-        continue;
-      }
-      for (ca->InitTraversal(); ca->GetNextCell(npts, pts); ++cellId)
-      {
-        if (counter++ % stride != 0 || (cut && cut->GetTuple1(cellId) > 0.5) || npts < 2)
+        ca->GetCellAtId(c, ids);
+        const vtkIdType npts = ids->GetNumberOfIds();
+        if ((cut && cut->GetTuple1(first + c) > 0.5) || npts < 2)
         {
           continue;
         }
         for (vtkIdType k = 0; k + 1 < npts; ++k)
         {
-          edge(pts[k], pts[k + 1]);
+          edge(ids->GetId(k), ids->GetId(k + 1));
           if (strips && k + 2 < npts)
           {
-            edge(pts[k], pts[k + 2]);
+            edge(ids->GetId(k), ids->GetId(k + 2));
           }
         }
         if (!strips && npts > 2)
         {
-          edge(pts[npts - 1], pts[0]);
+          edge(ids->GetId(npts - 1), ids->GetId(0));
         }
       }
+      counter += count;
+      first += count;
     }
   }
   const double size = bounds[0] <= bounds[1]

@@ -66,11 +66,11 @@ CWRENDER_EXPORT void AddIllustrationActors(vtkRenderer* renderer,
   IllustrationActorCache* cache = nullptr);
 
 /// cw::FeatureScale of the model's surfaces (cut faces left out: they are the cut's, not the
-/// segmentation's), from at most about 250 000 of its cells (every k-th, so the same answer
+/// segmentation's), from at most about 100 000 of its cells (every k-th, so the same answer
 /// every time): the length below which vtkCwIllustrationPass ignores discontinuities within a
 /// part (IllustrationStyle::FeatureScale). Model units; 0 for a model without polygons. About
-/// 15 ms on a 2-million-triangle atlas; the last model's answer is kept (keyed by the model and
-/// its MTime: call Modified() on the model after changing its meshes in place).
+/// 50 ms on a 2-million-triangle atlas (a loaded machine); the last model's answer is kept (keyed
+/// by the model and its MTime: call Modified() on the model after changing its meshes in place).
 CWRENDER_EXPORT double ModelFeatureScale(vtkPartitionedDataSetCollection* model);
 
 /// Makes the renderer draw through a vtkCwIllustrationPass over the standard render steps
