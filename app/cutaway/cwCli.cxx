@@ -5,6 +5,7 @@
 #include "cwDisplay.h"
 #include "cwModelReader.h"
 #include "cwPartNames.h"
+#include "cwSmoothModel.h"
 
 #include <algorithm>
 
@@ -23,6 +24,15 @@ vtkSmartPointer<vtkPartitionedDataSetCollection> LoadModel(
     for (const auto& w : diag.Warnings)
     {
       std::cerr << "cutaway: warning: " << w << "\n";
+    }
+  }
+  if (SmoothOnLoad())
+  {
+    const cw::SmoothReport r = cw::SmoothModel(model);
+    if (!quiet && r.Smoothed == 0)
+    {
+      std::cerr << "cutaway: warning: --smooth: no part of " << path
+                << " is uniformly triangulated (a segmentation's surface); nothing smoothed\n";
     }
   }
   return model;
@@ -90,6 +100,10 @@ void AddGroupParts(vtkPartitionedDataSetCollection* model, const std::string& mo
       }
     }
   }
+bool& SmoothOnLoad()
+{
+  static bool smooth = false;
+  return smooth;
 }
 
 std::pair<int, int> ParseSize(const std::string& text)

@@ -16,6 +16,7 @@ void AddPictureOptions(CLI::App* sub, PictureArgs& a)
       : "Label these parts (by name; none given = every visible part)");
   a.LabelsOption->expected(0, -1);
   sub->add_flag("--no-labels", a.NoLabels, "No labels");
+  sub->add_flag("--no-antialias", a.NoAntialias, "No anti-aliasing (FXAA) of the picture");
   sub
     ->add_option("--emphasis", a.Emphasis,
       "How targets stand out: auto (own colour when it reads, else a highlight colour, and an "
@@ -50,6 +51,7 @@ cw::IllustrationStyle MakePictureStyle(const PictureArgs& a, vtkPartitionedDataS
     throw UsageError("--framing must be targets or model, not '" + a.Framing + "'");
   }
   style.Emphasis.Targets = targets;
+  style.Antialias = !a.NoAntialias;
   style.Callouts.Enabled = a.CalloutsByDefault && !targets.empty();
   if (!cw::SetEmphasisFromName(a.Emphasis, style.Emphasis))
   {

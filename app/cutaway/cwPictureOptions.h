@@ -20,6 +20,7 @@ struct PictureArgs
   std::string Style = "illustrative";
   std::vector<std::string> Labels; ///< --labels NAME ...; one empty name for a bare --labels
   bool NoLabels = false;
+  bool NoAntialias = false;
   std::string Emphasis = "auto";
   std::string Highlight, CutColour;
   std::string Framing = "model";
@@ -30,7 +31,8 @@ struct PictureArgs
 };
 
 /// Adds --style, --labels [NAME ...], --no-labels, --emphasis auto|colour|outline|none,
-/// --highlight COLOR, --cut-colour COLOR and --framing targets|model to sub, with the defaults
+/// --highlight COLOR, --cut-colour COLOR, --framing targets|model and --no-antialias (final
+/// pictures are anti-aliased with FXAA by default) to sub, with the defaults
 /// already in args (Style, Framing, LabelsByDefault).
 void AddPictureOptions(CLI::App* sub, PictureArgs& args);
 

@@ -32,6 +32,7 @@
 #include <vtkWindowToImageFilter.h>
 
 #include <algorithm>
+#include <mutex>
 #include <numeric>
 #include <stdexcept>
 
@@ -416,13 +417,117 @@ void AddIllustrationActors(vtkRenderer* renderer, vtkPartitionedDataSetCollectio
   }
 }
 
+double ModelFeatureScale(vtkPartitionedDataSetCollection* model)
+{
+  // The last model's answer, for a scene rebuilt often from the same model (the studio).
+  static std::mutex mutex;
+  static std::pair<vtkPartitionedDataSetCollection*, vtkMTimeType> lastKey{ nullptr, 0 };
+  static double lastScale = 0.0;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (model && lastKey.first == model && lastKey.second == model->GetMTime())
+    {
+      return lastScale;
+    }
+  }
+  const unsigned int n = model ? GetNumberOfParts(model) : 0;
+  vtkIdType cells = 0;
+  for (unsigned int i = 0; i < n; ++i)
+  {
+    if (vtkPolyData* mesh = GetPartMesh(model, i))
+    {
+      cells += mesh->GetNumberOfPolys() + mesh->GetNumberOfStrips();
+    }
+  }
+  const vtkIdType stride = std::max<vtkIdType>(1, cells / 100000);
+  std::vector<std::array<float, 3>> edges;
+  edges.reserve(static_cast<size_t>(3 * (cells / stride + n)));
+  vtkIdType counter = 0;
+  double bounds[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
+    VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  for (unsigned int i = 0; i < n; ++i)
+  {
+    vtkPolyData* mesh = GetPartMesh(model, i);
+    if (!mesh || !mesh->GetPoints() || mesh->GetNumberOfPoints() == 0)
+    {
+      continue;
+    }
+    double b[6];
+    mesh->GetBounds(b);
+    for (int k = 0; k < 3; ++k)
+    {
+      bounds[2 * k] = std::min(bounds[2 * k], b[2 * k]);
+      bounds[2 * k + 1] = std::max(bounds[2 * k + 1], b[2 * k + 1]);
+    }
+    vtkPoints* points = mesh->GetPoints();
+    vtkDataArray* cut = mesh->GetCellData()->GetArray(CutSurfaceArrayName());
+    if (cut && cut->GetNumberOfTuples() != mesh->GetNumberOfCells())
+    {
+      cut = nullptr;
+    }
+    auto edge = [&](vtkIdType a, vtkIdType b)
+    {
+      double pa[3], pb[3];
+      points->GetPoint(a, pa);
+      points->GetPoint(b, pb);
+      edges.push_back({ { static_cast<float>(pb[0] - pa[0]), static_cast<float>(pb[1] - pa[1]),
+        static_cast<float>(pb[2] - pa[2]) } });
+    };
+    // Cell ids run over verts, lines, polys, then strips (the cut_surface array's order).
+    // Only the sampled cells are visited (random access): a traversal of all 2 million cells
+    // of an atlas cost more than the rest.
+    vtkIdType first = mesh->GetNumberOfVerts() + mesh->GetNumberOfLines();
+    vtkNew<vtkIdList> ids;
+    for (int strips = 0; strips < 2; ++strips)
+    {
+      vtkCellArray* ca = strips ? mesh->GetStrips() : mesh->GetPolys();
+      const vtkIdType count = ca ? ca->GetNumberOfCells() : 0;
+      for (vtkIdType c = (stride - counter % stride) % stride; c < count; c += stride)
+      {
+        ca->GetCellAtId(c, ids);
+        const vtkIdType npts = ids->GetNumberOfIds();
+        if ((cut && cut->GetTuple1(first + c) > 0.5) || npts < 2)
+        {
+          continue;
+        }
+        for (vtkIdType k = 0; k + 1 < npts; ++k)
+        {
+          edge(ids->GetId(k), ids->GetId(k + 1));
+          if (strips && k + 2 < npts)
+          {
+            edge(ids->GetId(k), ids->GetId(k + 2));
+          }
+        }
+        if (!strips && npts > 2)
+        {
+          edge(ids->GetId(npts - 1), ids->GetId(0));
+        }
+      }
+      counter += count;
+      first += count;
+    }
+  }
+  const double size = bounds[0] <= bounds[1]
+    ? ((bounds[1] - bounds[0]) + (bounds[3] - bounds[2]) + (bounds[5] - bounds[4])) / 3.0
+    : 0.0;
+  const double scale = FeatureScale(edges, size);
+  if (model)
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    lastKey = { model, model->GetMTime() };
+    lastScale = scale;
+  }
+  return scale;
+}
+
 vtkSmartPointer<vtkCwIllustrationPass> InstallIllustrationPass(
-  vtkRenderer* renderer, const IllustrationStyle& style)
+  vtkRenderer* renderer, const IllustrationStyle& style, vtkPartitionedDataSetCollection* model)
 {
   vtkNew<vtkRenderStepsPass> steps;
   auto pass = vtkSmartPointer<vtkCwIllustrationPass>::New();
   pass->SetDelegatePass(steps);
   pass->SetStyle(style);
+  pass->SetFeatureScale(model ? ModelFeatureScale(model) : 0.0);
   renderer->SetPass(pass);
   return pass;
 }
@@ -929,7 +1034,9 @@ vtkSmartPointer<vtkImageData> RenderIllustration(vtkPartitionedDataSetCollection
   // The targets are measured in every picture (report.Targets): one ID render more.
   if (!style.Illustrative && !style.Labels.Enabled && targets.empty())
   {
-    return RenderModel(model, options, usedCamera);
+    RenderOptions plain = options;
+    plain.Antialias = options.Antialias || style.Antialias;
+    return RenderModel(model, plain, usedCamera);
   }
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(options.Background.data());
@@ -941,11 +1048,14 @@ vtkSmartPointer<vtkImageData> RenderIllustration(vtkPartitionedDataSetCollection
   if (style.Illustrative)
   {
     AddIllustrationActors(renderer, model, style);
-    InstallIllustrationPass(renderer, style);
+    IllustrationStyle passStyle = style;
+    passStyle.Antialias = options.Antialias || style.Antialias;
+    InstallIllustrationPass(renderer, passStyle, model);
   }
   else
   {
     AddModelActors(renderer, model);
+    renderer->SetUseFXAA(options.Antialias || style.Antialias);
   }
   UpdatePartNormals(renderer);
   CameraParameters cam = ApplyRenderCamera(renderer, model, options);
