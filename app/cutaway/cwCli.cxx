@@ -100,6 +100,8 @@ void AddGroupParts(vtkPartitionedDataSetCollection* model, const std::string& mo
       }
     }
   }
+}
+
 bool& SmoothOnLoad()
 {
   static bool smooth = false;
