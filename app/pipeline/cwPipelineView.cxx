@@ -18,6 +18,10 @@ IllustrationStyle PipelineStyle(const PipelineView& view, vtkPartitionedDataSetC
     }
   }
   SetEmphasisFromName(view.Emphasis, style.Emphasis); // checked when the file was read
+  // A pipeline's picture is the studio's view, whose live renderer draws no outline (the outline
+  // is drawn on a picture read back, cw::RenderIllustration): "auto" and "outline" colour as
+  // they do in `cutaway expose`, without it.
+  style.Emphasis.Outline = false;
   if (view.Highlight)
   {
     style.Emphasis.Highlight = EmphasisStyle::HighlightMode::Fixed;

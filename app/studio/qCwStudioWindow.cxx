@@ -516,10 +516,10 @@ void qCwStudioWindow::buildActions()
   QMenu* emphasis = view->addMenu(tr("Target &emphasis"));
   emphasis->setObjectName("menuEmphasis");
   auto* modes = new QActionGroup(emphasis);
-  const std::pair<const char*, QString> names[] = {
-    { "auto", tr("&Automatic (colour and outline)") }, { "colour", tr("&Colour") },
-    { "outline", tr("&Outline, own colours") }, { "none", tr("&None") }
-  };
+  // The live view draws no outline: "outline" here is the targets' own colours.
+  const std::pair<const char*, QString> names[] = { { "auto",
+                                                      tr("&Automatic (own colour or highlight)") },
+    { "colour", tr("&Colour") }, { "outline", tr("&Own colours") }, { "none", tr("&None") } };
   for (const auto& [mode, text] : names)
   {
     QAction* a = emphasis->addAction(text);

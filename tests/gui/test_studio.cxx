@@ -467,6 +467,39 @@ TEST_F(Studio, IllustrativeViewMatchesTheHeadlessRenderToo)
   EXPECT_FALSE(Action("actionIllustrative")->isChecked());
 }
 
+TEST_F(Studio, TargetEmphasisMenuIsUndoableAndRunsHeadless)
+{
+  // Issue 18: View > Target emphasis, as `cutaway expose --emphasis` / --highlight.
+  this->OpenKnee();
+  Action("actionIllustrative")->trigger();
+  ASSERT_TRUE(this->C()->setTargets({ "Model_96_tibia" }));
+  EXPECT_EQ(this->C()->pipeline().View.Emphasis, "auto");
+  EXPECT_TRUE(Action("actionEmphasis_auto")->isChecked());
+  auto highlighted = this->Window->grabView();
+  Action("actionEmphasis_none")->trigger();
+  EXPECT_EQ(this->C()->pipeline().View.Emphasis, "none");
+  EXPECT_TRUE(Action("actionEmphasis_none")->isChecked());
+  auto none = this->Window->grabView();
+  // The white tibia was drawn in a highlight colour, the context paper-toned: both change.
+  EXPECT_GT(DifferentPixels(highlighted, none), 1000);
+  // Saved and run headless: the same picture.
+  const std::string file = this->Tmp.File("none.pipeline.json");
+  ASSERT_TRUE(this->Window->savePipelineTo(QString::fromStdString(file)));
+  const std::string png = this->Tmp.File("headless.png");
+  ASSERT_EQ(cwtest::RunCutaway("pipeline run " + file + " -o " + png).Code, 0);
+  const cw::ImageComparison cmp =
+    cw::CompareWithBaseline(none, this->Tmp.Path.string(), "headless", OutputDir, 0.15);
+  EXPECT_TRUE(cmp.Passed) << cmp.Message;
+  // One colour for every target, then undone step by step.
+  ASSERT_TRUE(this->C()->setHighlight(std::array<double, 3>{ 0.1, 0.6, 0.2 }));
+  EXPECT_TRUE(this->C()->pipeline().View.Highlight.has_value());
+  this->C()->undoStack()->undo();
+  EXPECT_FALSE(this->C()->pipeline().View.Highlight.has_value());
+  this->C()->undoStack()->undo();
+  EXPECT_EQ(this->C()->pipeline().View.Emphasis, "auto");
+  EXPECT_TRUE(Action("actionEmphasis_auto")->isChecked());
+}
+
 TEST_F(Studio, ReorderAndDisableStepsAreUndoable)
 {
   this->OpenKnee();
