@@ -1,4 +1,4 @@
-// `cutaway rig MODEL -o RIG.json [--type PART=TYPE ...] [--json]
+// `cutaway rig MODEL -o RIG.json [--type PART=TYPE ...] [--frames frenet] [--json]
 //  [--render AXES.png [--size WxH] [--camera CAM.json]]`: rigs every part (Li et al.
 // 2007, section 6): automatic type with a confidence, unless --type gives it, and the mapping
 // of that type (box frame, long-tube axis with frames, short-tube cylinder); writes the rig
@@ -53,6 +53,7 @@ Command RegisterRig(CLI::App& app)
     bool Json = false;
     std::string Views; // "auto": propose views (issue 5)
     bool GpuMeasurement = false;
+    std::string Frames = "rotation-minimizing";
   };
   auto a = std::make_shared<Args>();
   CLI::App* sub =
@@ -72,6 +73,12 @@ Command RegisterRig(CLI::App& app)
     ->add_option("--window-offset", a->WindowOffset,
       "Half thickness of the window volumes, model units (0: the part's mean edge length)")
     ->capture_default_str();
+  sub
+    ->add_option("--frames", a->Frames,
+      "Long tubes' axis frames: rotation-minimizing (parallel transport, no flip at an "
+      "inflection) or frenet (normal towards the centre of curvature where the axis bends)")
+    ->check(CLI::IsMember({ "rotation-minimizing", "frenet" }))
+    ->capture_default_str();
   sub->add_flag("--json", a->Json, "Print a JSON summary instead of a table");
   sub->add_option(
     "--render", a->Render, "Also render the mappings over the semi-transparent model to this PNG");
@@ -88,6 +95,8 @@ Command RegisterRig(CLI::App& app)
     [a]()
     {
       cw::RigModelOptions options;
+      options.Parts.Curve.Frames =
+        a->Frames == "frenet" ? cw::FrameMode::Frenet : cw::FrameMode::RotationMinimizing;
       for (const std::string& t : a->Types)
       {
         const size_t eq = t.rfind('=');

@@ -71,18 +71,12 @@ bool SampleAxis(const RigTubeAxis& axis, double u0, double u1, int count, double
     }
     const double span = s[segment + 1] - s[segment];
     const double f = span > 0.0 ? std::clamp((target - s[segment]) / span, 0.0, 1.0) : 0.0;
-    Section c;
-    c.Point = (1 - f) * V(axis.Points[segment]) + f * V(axis.Points[segment + 1]);
-    c.Tangent =
-      ((1 - f) * V(axis.Tangents[segment]) + f * V(axis.Tangents[segment + 1])).normalized();
-    Vector3d normal = (1 - f) * V(axis.Normals[segment]) + f * V(axis.Normals[segment + 1]);
-    normal -= normal.dot(c.Tangent) * c.Tangent;
-    if (normal.norm() < 1e-12 || !c.Tangent.allFinite())
+    const ExtrusionProfile::Frame frame = InterpolateAxisFrame(axis, segment, f);
+    if (!frame.Tangent.allFinite() || !frame.Normal.allFinite())
     {
       return false;
     }
-    c.Normal = normal.normalized();
-    c.Binormal = c.Tangent.cross(c.Normal);
+    Section c{ frame.Point, frame.Tangent, frame.Normal, frame.Binormal };
     sections.push_back(c);
   }
   const double margin = marginFraction * length;
@@ -321,6 +315,35 @@ CuttingVolume TransverseTubeCuttingVolume(
   const std::vector<Vector2d> rectangle = { { -h, -h }, { h, -h }, { h, h }, { -h, h } };
   volume = Extrude(sections, rectangle, { { { 0, 1, 2 } }, { { 0, 2, 3 } } }, { { 0, 1, 2, 3 } });
   return volume;
+}
+
+ExtrusionProfile::Frame InterpolateAxisFrame(const RigTubeAxis& axis, size_t segment, double f)
+{
+  const Vector3d p0 = V(axis.Points[segment]), p1 = V(axis.Points[segment + 1]);
+  const Vector3d t0 = V(axis.Tangents[segment]).normalized(),
+                 t1 = V(axis.Tangents[segment + 1]).normalized();
+  ExtrusionProfile::Frame out;
+  out.Point = (1 - f) * p0 + f * p1;
+  out.Tangent = (1 - f) * t0 + f * t1;
+  if (out.Tangent.norm() < 1e-9) // opposite tangents: the chord instead
+  {
+    out.Tangent = p1 - p0;
+  }
+  out.Tangent.normalize();
+  const Vector3d& t = out.Tangent;
+  // Each end's normal carried onto t by the smallest rotation taking its tangent to t.
+  auto carried = [&t](const Vector3d& from, const Vec3& normal)
+  {
+    Vector3d n = Eigen::Quaterniond::FromTwoVectors(from, t) * V(normal);
+    n -= n.dot(t) * t;
+    return n.normalized();
+  };
+  const Vector3d n0 = carried(t0, axis.Normals[segment]);
+  const Vector3d n1 = carried(t1, axis.Normals[segment + 1]);
+  const double angle = std::atan2(t.dot(n0.cross(n1)), n0.dot(n1));
+  out.Normal = std::cos(f * angle) * n0 + std::sin(f * angle) * t.cross(n0);
+  out.Binormal = t.cross(out.Normal);
+  return out;
 }
 
 CuttingVolume WedgeCuttingVolume(

@@ -169,6 +169,18 @@ CWCUTTING_EXPORT CuttingVolume TransverseTubeCuttingVolume(
 CWCUTTING_EXPORT CuttingVolume WedgeCuttingVolume(
   const RigTubeAxis& axis, const ParameterRange& range, const TubeCutParameters& parameters = {});
 
+/// The frame of a tube axis at fraction f in [0, 1] of its segment (points segment and
+/// segment + 1): the point and tangent interpolated linearly (the tangent normalized), the
+/// normal rotated about that tangent from the first point's normal toward the second's by f
+/// times the signed angle between them, each first carried onto the tangent by the smallest
+/// rotation (parallel transport). Linear interpolation of the normals themselves passes near
+/// zero between nearly opposite normals (a Frenet frame flipping at an inflection) and swings
+/// the frame by up to 90 degrees within a tiny f; this turns it at a constant rate and never
+/// through zero. Binormal = Tangent x Normal. Tangents, Normals and Points must have at least
+/// segment + 2 entries.
+CWCUTTING_EXPORT ExtrusionProfile::Frame InterpolateAxisFrame(
+  const RigTubeAxis& axis, size_t segment, double f);
+
 /// A short tube's axis as a two-point tube axis (frames from the direction; Radii = radius),
 /// so its cuts are the long-tube cuts.
 CWCUTTING_EXPORT RigTubeAxis TubeAxisOfCylinder(const RigCylinderAxis& cylinder);

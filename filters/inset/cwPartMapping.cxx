@@ -117,7 +117,8 @@ PartMapping::PartMapping(const RigPart& part)
   {
     this->Axis = part.Type == PartType::LongTube ? part.Tube : TubeAxisOfCylinder(part.Cylinder);
     const size_t n = this->Axis.Points.size();
-    if (n < 2 || this->Axis.Normals.size() != n || this->Axis.Binormals.size() != n)
+    if (n < 2 || this->Axis.Tangents.size() != n || this->Axis.Normals.size() != n ||
+      this->Axis.Binormals.size() != n)
     {
       return;
     }
@@ -493,13 +494,9 @@ Eigen::Vector3d PartMapping::ToParameters(const Eigen::Vector3d& p, double phase
     }
   }
   const Eigen::Vector3d a = V(this->Axis.Points[bestI]), b = V(this->Axis.Points[bestI + 1]);
-  const Eigen::Vector3d c = a + bestS * (b - a);
-  const Eigen::Vector3d n =
-    ((1 - bestS) * V(this->Axis.Normals[bestI]) + bestS * V(this->Axis.Normals[bestI + 1]))
-      .normalized();
-  const Eigen::Vector3d bn =
-    ((1 - bestS) * V(this->Axis.Binormals[bestI]) + bestS * V(this->Axis.Binormals[bestI + 1]))
-      .normalized();
+  // Rotated between the ends' normals, never through zero (cwCuttingVolume.h).
+  const ExtrusionProfile::Frame frame = InterpolateAxisFrame(this->Axis, bestI, bestS);
+  const Eigen::Vector3d &c = frame.Point, &n = frame.Normal, &bn = frame.Binormal;
   const Eigen::Vector3d d = p - c;
   const double arc = this->ArcLength[bestI] + bestS * (b - a).norm();
   const double angle = std::atan2(d.dot(bn), d.dot(n)) / (2.0 * M_PI);

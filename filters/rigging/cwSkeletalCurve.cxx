@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <functional>
 #include <limits>
 #include <numeric>
@@ -364,6 +365,7 @@ void ComputeCurveFrames(SkeletalCurve& curve, FrameMode mode, double curvatureTh
   const int w = std::max(1, n / 16);
   std::vector<Eigen::Vector3d> frenet(n, Eigen::Vector3d::Zero());
   std::vector<char> bent(n, 0);
+  std::vector<double> curvature(n, 0.0);
   for (int i = 0; i < n; ++i)
   {
     const int a = std::max(0, i - w), b = std::min(n - 1, i + w);
@@ -379,6 +381,7 @@ void ComputeCurveFrames(SkeletalCurve& curve, FrameMode mode, double curvatureTh
     {
       bent[i] = 1;
       frenet[i] = k / kappa;
+      curvature[i] = kappa;
     }
   }
   int first = -1;
@@ -409,6 +412,38 @@ void ComputeCurveFrames(SkeletalCurve& curve, FrameMode mode, double curvatureTh
     for (int i = 1; i < n; ++i)
     {
       N[i] = Transport(p[i - 1], T[i - 1], N[i - 1], p[i], T[i]);
+    }
+    // Turned about the tangent by the one angle that best aligns it with the Frenet normals
+    // where the curve bends (their axial mean, weighted by curvature, then the side most of
+    // them are on): transported from one vertex alone, centroid noise out of a planar curve's
+    // plane turned an arc's frame by 13 degrees by its far end.
+    std::complex<double> axial = 0.0;
+    std::vector<double> angles(n, 0.0), weights(n, 0.0);
+    for (int i = 0; i < n; ++i)
+    {
+      if (bent[i])
+      {
+        const Eigen::Vector3d b = T[i].cross(N[i]);
+        angles[i] = std::atan2(frenet[i].dot(b), frenet[i].dot(N[i]));
+        weights[i] = curvature[i];
+        axial += weights[i] * std::polar(1.0, 2.0 * angles[i]);
+      }
+    }
+    if (std::abs(axial) > 0.0)
+    {
+      double phi = 0.5 * std::arg(axial), side = 0.0;
+      for (int i = 0; i < n; ++i)
+      {
+        side += weights[i] * std::cos(angles[i] - phi);
+      }
+      if (side < 0.0)
+      {
+        phi += M_PI;
+      }
+      for (int i = 0; i < n; ++i)
+      {
+        N[i] = std::cos(phi) * N[i] + std::sin(phi) * T[i].cross(N[i]);
+      }
     }
   }
   else

@@ -20,10 +20,11 @@
 //    the part's extremes;
 //  - the polyline of centroids is smoothed (Laplacian, end points fixed), extended,
 //    resampled to one point per interval uniformly by arc length, and smoothed again;
-//  - frames from discrete derivatives (ComputeCurveFrames): Frenet frames where the curve
-//    bends, parallel transport (rotation-minimizing, double reflection of Wang et al. 2008)
-//    where the curvature vanishes, so straight stretches and straight tubes keep continuous
-//    frames instead of the undefined, jumping Frenet normal.
+//  - frames (ComputeCurveFrames): rotation-minimizing by default (parallel transport, double
+//    reflection of Wang et al. 2008, along the whole curve, turned by one angle to agree best
+//    with the Frenet normals where it bends), so an S-shaped tube's frame does not flip at the inflection and its wedges
+//    do not twist; Frenet frames (where the curve bends; transported where it is straight) on
+//    request (FrameMode::Frenet, `cutaway rig --frames frenet`).
 // VTK-free; vtkCwTubeAxisFilter is its VTK adaptor.
 #ifndef cwSkeletalCurve_h
 #define cwSkeletalCurve_h
@@ -46,8 +47,10 @@ enum class FrameMode
   /// continuous on straight stretches). The normal can turn quickly where a straight stretch
   /// meets a bend, and flips side at an inflection, as Frenet frames do.
   Frenet,
-  /// Rotation-minimizing frames along the whole curve, starting from the Frenet normal of
-  /// the first bent vertex: always continuous, never twisting about the tangent.
+  /// Rotation-minimizing frames along the whole curve (the default), turned about the
+  /// tangent by the one angle that best aligns them with the Frenet normals where the curve
+  /// bends (so a planar arc's normal points to its centre): always continuous, never
+  /// twisting about the tangent, no flip at an inflection.
   RotationMinimizing
 };
 
@@ -65,7 +68,8 @@ struct CWRIGGING_EXPORT SkeletalCurveParameters
   /// Fraction of the way each vertex moves to its neighbours' mean per pass. Default 0.5;
   /// range (0, 1].
   double SmoothingFactor = 0.5;
-  FrameMode Frames = FrameMode::Frenet;
+  /// Default RotationMinimizing (issue 24: Frenet normals flip at inflections).
+  FrameMode Frames = FrameMode::RotationMinimizing;
   /// Curvature times curve length below which a vertex counts as straight and its frame is
   /// transported instead of Frenet (dimensionless: 0.5 = bending at a rate that would turn
   /// the tangent by 0.5 rad over the whole curve). Curvature is measured over a window of

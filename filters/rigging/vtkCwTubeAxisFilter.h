@@ -59,7 +59,7 @@ public:
   ///@}
 
   ///@{
-  /** How frames are chosen. Default FRENET. */
+  /** How frames are chosen. Default ROTATION_MINIMIZING (Frenet normals flip at inflections). */
   vtkSetClampMacro(FrameMode, int, FRENET, ROTATION_MINIMIZING);
   vtkGetMacro(FrameMode, int);
   void SetFrameModeToFrenet() { this->SetFrameMode(FRENET); }
@@ -84,7 +84,7 @@ protected:
   int NumberOfIntervals = 0;
   int SmoothingIterations = 3;
   double CurvatureThreshold = 0.5;
-  int FrameMode = FRENET;
+  int FrameMode = ROTATION_MINIMIZING;
   double MergeTolerance = 1e-7;
 
 private:

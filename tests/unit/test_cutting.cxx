@@ -8,6 +8,7 @@
 #include "cwFastWindingNumber.h"
 #include "cwFourSidedWindow.h"
 #include "cwInteractiveCut.h"
+#include "cwSkeletalCurve.h"
 #include "cwWindowCut.h"
 #include "vtkCwCutFilter.h"
 #include "vtkCwWindowCutVolume.h"
@@ -329,6 +330,137 @@ TEST(CuttingVolume, InvalidRangesGiveNoVolume)
   ring.W0 = 0.5;
   cw::RigCylinderAxis c;
   EXPECT_FALSE(cw::WedgeCuttingVolume(cw::TubeAxisOfCylinder(c), ring).IsValid());
+}
+
+// --- frames without flips (issue 24, item 2) ---------------------------------------------
+
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+
+/// An S: two quarter circles of radius 50 bending opposite ways (inflection at the middle),
+/// 81 points, with the frames of mode, radius 5.
+cw::RigTubeAxis SAxis(cw::FrameMode mode)
+{
+  cw::SkeletalCurve c;
+  for (int i = 0; i <= 80; ++i)
+  {
+    const double a = (i <= 40 ? i : 80 - i) * (Pi / 2) / 40;
+    c.Points.push_back(i <= 40 ? Vector3d(50 * std::sin(a), 50 - 50 * std::cos(a), 0)
+                               : Vector3d(100 - 50 * std::sin(a), 50 + 50 * std::cos(a), 0));
+  }
+  cw::ComputeCurveFrames(c, mode, cw::SkeletalCurveParameters{}.CurvatureThreshold);
+  cw::RigTubeAxis axis;
+  auto vec = [](const Vector3d& v) { return cw::Vec3{ { v.x(), v.y(), v.z() } }; };
+  for (size_t i = 0; i < c.Points.size(); ++i)
+  {
+    axis.Points.push_back(vec(c.Points[i]));
+    axis.Tangents.push_back(vec(c.Tangents[i]));
+    axis.Normals.push_back(vec(c.Normals[i]));
+    axis.Binormals.push_back(vec(c.Binormals[i]));
+    axis.Radii.push_back(5.0);
+  }
+  return axis;
+}
+
+double LargestSectionTurn(const cw::CuttingVolume& v)
+{
+  double worst = 0;
+  const auto& s = v.Profile.Sections;
+  for (size_t i = 1; i < s.size(); ++i)
+  {
+    worst = std::max(worst, std::acos(std::clamp(s[i].Normal.dot(s[i - 1].Normal), -1.0, 1.0)));
+  }
+  return worst * 180 / Pi;
+}
+} // namespace
+
+TEST(WedgeCuttingVolume, SShapedTubeWedgeDoesNotTwistAndHasTheAnalyticVolume)
+{
+  // The default frames (rotation-minimizing) keep the normal in the S's plane on both arcs, so
+  // the wedge stays on one side: its volume is area x length, the centroid's first moment
+  // against the curvature cancelling between the two arcs (Pappus, opposite bends).
+  const cw::RigTubeAxis axis = SAxis(cw::SkeletalCurveParameters{}.Frames);
+  cw::TubeCutParameters parameters;
+  parameters.Sections = 160;
+  cw::ParameterRange range;
+  range.V0 = 0.1;
+  range.V1 = 0.35;
+  const cw::CuttingVolume wedge = cw::WedgeCuttingVolume(axis, range, parameters);
+  ASSERT_TRUE(wedge.IsValid());
+  EXPECT_TRUE(cw::IsClosedAndOriented(wedge.Mesh));
+  const double turn = LargestSectionTurn(wedge);
+  std::cout << "[ figures  ] S-tube wedge, largest normal turn between neighbouring sections "
+            << turn << " degrees\n";
+  EXPECT_LT(turn, 10.0);
+  double length = 0;
+  for (size_t i = 1; i < axis.Points.size(); ++i)
+  {
+    length += (Vector3d(axis.Points[i].data()) - Vector3d(axis.Points[i - 1].data())).norm();
+  }
+  const double r = 5.0 * parameters.OuterRadiusScale, theta = 2 * Pi * (range.V1 - range.V0);
+  const int k = static_cast<int>(std::ceil(parameters.SegmentsPerTurn * (range.V1 - range.V0)));
+  const double area = 0.5 * k * r * r * std::sin(theta / k); // the polygon of the sector
+  const double expected = area * length * (1 + 2 * parameters.EndMargin);
+  const double volume = cw::SignedVolume(wedge.Mesh);
+  std::cout << "[ figures  ] S-tube wedge volume " << volume << ", analytic " << expected << "\n";
+  EXPECT_NEAR(volume, expected, 0.02 * expected);
+  // Every u: a short wedge anywhere along the S turns no faster and keeps the area x length.
+  for (double u = 0; u < 0.95; u += 0.05)
+  {
+    cw::ParameterRange piece = range;
+    piece.U0 = u;
+    piece.U1 = u + 0.05;
+    parameters.Sections = 8;
+    const cw::CuttingVolume w = cw::WedgeCuttingVolume(axis, piece, parameters);
+    ASSERT_TRUE(w.IsValid()) << "u " << u;
+    EXPECT_LT(LargestSectionTurn(w), 10.0) << "u " << u;
+  }
+
+  // The test can fail: Frenet frames flip at the inflection (and the wedge jumps sides).
+  parameters.Sections = 160;
+  const cw::CuttingVolume frenet =
+    cw::WedgeCuttingVolume(SAxis(cw::FrameMode::Frenet), range, parameters);
+  ASSERT_TRUE(frenet.IsValid());
+  EXPECT_GT(LargestSectionTurn(frenet), 45.0);
+}
+
+TEST(InterpolateAxisFrame, TurnsAtAConstantRateBetweenNearlyOppositeNormals)
+{
+  // A straight axis whose end normals are 170 degrees apart: linear interpolation of the
+  // normals swings through almost 90 degrees near the middle; the frame turns uniformly.
+  cw::RigTubeAxis axis;
+  const double end = 170 * Pi / 180;
+  axis.Points = { { { 0, 0, 0 } }, { { 0, 0, 10 } } };
+  axis.Tangents = { { { 0, 0, 1 } }, { { 0, 0, 1 } } };
+  axis.Normals = { { { 1, 0, 0 } }, { { std::cos(end), std::sin(end), 0 } } };
+  axis.Binormals = { { { 0, 1, 0 } }, { { -std::sin(end), std::cos(end), 0 } } };
+  axis.Radii = { 1.0, 1.0 };
+  for (int i = 0; i <= 20; ++i)
+  {
+    const double f = i / 20.0;
+    const cw::ExtrusionProfile::Frame frame = cw::InterpolateAxisFrame(axis, 0, f);
+    EXPECT_NEAR(frame.Point.z(), 10 * f, 1e-12);
+    EXPECT_NEAR(std::atan2(frame.Normal.y(), frame.Normal.x()), f * end, 1e-9) << "f " << f;
+    EXPECT_NEAR(frame.Tangent.cross(frame.Normal).dot(frame.Binormal), 1.0, 1e-12);
+  }
+  // The volumes' sections too (SampleAxis).
+  cw::TubeCutParameters parameters;
+  parameters.Sections = 18;
+  const cw::CuttingVolume v = cw::TransverseTubeCuttingVolume(axis, {}, parameters);
+  ASSERT_TRUE(v.IsValid());
+  EXPECT_NEAR(LargestSectionTurn(v), 10.0, 1e-6);
+  // A bent segment: the normal stays perpendicular to the interpolated tangent.
+  axis.Tangents[1] = { { 0, 1, 0 } };
+  axis.Normals[1] = { { 1, 0, 0 } };
+  axis.Binormals[1] = { { 0, 0, -1 } };
+  for (double f : { 0.25, 0.5, 0.75 })
+  {
+    const cw::ExtrusionProfile::Frame frame = cw::InterpolateAxisFrame(axis, 0, f);
+    EXPECT_NEAR(frame.Normal.dot(frame.Tangent), 0.0, 1e-12);
+    EXPECT_NEAR(frame.Normal.norm(), 1.0, 1e-12);
+    EXPECT_NEAR(frame.Normal.x(), 1.0, 1e-9); // both ends' normals are x: no turn
+  }
 }
 
 TEST(CutPart, AbortAndTimeLimitStopTheCorefinement)

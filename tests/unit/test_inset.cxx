@@ -288,6 +288,26 @@ TEST(PartMapping, ParametersOfBoxAndTube)
   EXPECT_TRUE(cw::InterpolateCut(cw::PartCut{}, open, 1.0).Open);
 }
 
+TEST(PartMapping, TubeAngleFollowsAFrameTurningBetweenNearlyOppositeNormals)
+{
+  // Issue 24: the axis' end normals 170 degrees apart (a Frenet flip, nearly). v of a point at
+  // a fixed direction from the axis then changes linearly along it, the frame turning at a
+  // constant rate; interpolating the normals linearly swung it through ~90 degrees mid-way.
+  cw::RigPart p = TubePart(0, 10, 1);
+  const double end = 170 * M_PI / 180;
+  p.Tube.Normals[1] = { { 0, std::sin(end), std::cos(end) } };
+  p.Tube.Binormals[1] = { { 0, -std::cos(end), std::sin(end) } };
+  const cw::PartMapping m(p);
+  ASSERT_TRUE(m.IsCuttable());
+  for (int i = 1; i < 10; ++i)
+  {
+    const double x = i;
+    const double v = m.ToParameters(Vector3d(x, 0, 0.5))[1]; // along the first normal
+    const double expected = (x / 10) * end / (2 * M_PI);
+    EXPECT_NEAR(v, expected, 1e-9) << "x " << x;
+  }
+}
+
 TEST(PartMapping, InterpolationTurnsATubeWedgeTheShortWayRound)
 {
   // From the wedge [0.90, 1.00] turns (phase 0.9) to [0.10, 0.25] (phase 0.1): the short way

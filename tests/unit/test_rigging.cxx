@@ -432,6 +432,30 @@ TEST(SkeletalCurve, FramesOfAnSCurveStayContinuousWithRotationMinimizingFrames)
   EXPECT_LT(c.Normals.front().dot(c.Normals.back()), -0.9); // flipped: Frenet, as documented
 }
 
+TEST(SkeletalCurve, SShapedTubeMeshGetsFramesWithoutAFlipByDefault)
+{
+  // Issue 24: the rigged axis of an S-shaped tube (two quarter circles of radius 50, opposite
+  // bends, tube radius 5) keeps its normal turning slowly through the inflection with the
+  // default frames; Frenet frames (on request) flip there.
+  const Curve s = [](double t)
+  {
+    const double a = (t <= 0.5 ? t : 1 - t) * Pi;
+    return t <= 0.5 ? Vector3d(50 * std::sin(a), 50 - 50 * std::cos(a), 0)
+                    : Vector3d(100 - 50 * std::sin(a), 50 + 50 * std::cos(a), 0);
+  };
+  const auto mesh = Tube(s, 5, 240, 24);
+  const cw::SkeletalCurve curve = cw::ExtractSkeletalCurve(mesh);
+  ExpectCurveNear(curve, s, "S-shaped tube");
+  ExpectFramesOrthonormal(curve);
+  const double turn = MaxNormalTurn(curve);
+  std::cout << "[ figures  ] S-shaped tube, largest normal turn between neighbours " << turn
+            << " degrees (" << curve.Points.size() << " points)\n";
+  EXPECT_LT(turn, 10.0);
+  cw::SkeletalCurveParameters frenet;
+  frenet.Frames = cw::FrameMode::Frenet;
+  EXPECT_GT(MaxNormalTurn(cw::ExtractSkeletalCurve(mesh, frenet)), 45.0);
+}
+
 TEST(SkeletalCurve, PartOfTwoDisconnectedPiecesGetsOneCurve)
 {
   // A tube broken in two (as atlas vessels are): one curve through both pieces.
