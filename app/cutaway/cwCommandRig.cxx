@@ -349,7 +349,7 @@ Command RegisterRig(CLI::App& app)
             { "cylinder_side_fraction", m.CylinderSideFraction },
             { "cylinder_coverage", m.CylinderCoverage }, { "solidity", m.Solidity },
             { "cylinder_aspect", m.CylinderAspect }, { "elongation", m.Elongation },
-            { "flatness", m.Flatness } };
+            { "flatness", m.Flatness }, { "box_faces", m.BoxFaces } };
           out["parts"].push_back(p);
         }
         out["warnings"] = diag.Warnings;

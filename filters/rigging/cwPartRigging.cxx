@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <limits>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/QR>
 
 namespace cw
@@ -93,6 +95,77 @@ bool RingAxis(
 
 } // namespace
 
+double BoxFaceFraction(
+  const TriangleMesh& mesh, const Eigen::Matrix3d& candidateAxes, double toleranceDegrees)
+{
+  std::vector<Eigen::Vector3d> normals;
+  std::vector<double> areas;
+  normals.reserve(mesh.Triangles.size());
+  areas.reserve(mesh.Triangles.size());
+  double total = 0.0;
+  Eigen::Matrix3d tensor = Eigen::Matrix3d::Zero();
+  for (const auto& t : mesh.Triangles)
+  {
+    const Eigen::Vector3d c =
+      (mesh.Points[t[1]] - mesh.Points[t[0]]).cross(mesh.Points[t[2]] - mesh.Points[t[0]]);
+    const double twice = c.norm();
+    if (!(twice > 0) || !std::isfinite(twice))
+    {
+      continue;
+    }
+    normals.push_back(c / twice);
+    areas.push_back(0.5 * twice);
+    total += 0.5 * twice;
+    tensor += 0.5 * twice * normals.back() * normals.back().transpose();
+  }
+  if (!(total > 0))
+  {
+    return 0.0;
+  }
+  const double cosTolerance = std::cos(std::clamp(toleranceDegrees, 0.0, 45.0) * M_PI / 180);
+  auto fraction = [&](const Eigen::Matrix3d& frame)
+  {
+    double aligned = 0.0;
+    for (size_t i = 0; i < normals.size(); ++i)
+    {
+      if ((frame.transpose() * normals[i]).cwiseAbs().maxCoeff() >= cosTolerance)
+      {
+        aligned += areas[i];
+      }
+    }
+    return aligned / total;
+  };
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(tensor);
+  Eigen::Matrix<double, 3, 6> candidates;
+  candidates << candidateAxes, eigen.eigenvectors();
+  double best = 0.0;
+  for (int k = 0; k < 6; ++k)
+  {
+    const Eigen::Vector3d a = candidates.col(k).normalized();
+    if (!a.allFinite())
+    {
+      continue;
+    }
+    const Eigen::Vector3d e1 = a.unitOrthogonal(), e2 = a.cross(e1);
+    // Side normals' directions round a, weighted so that normals near a count little; at
+    // right angles their fourth harmonic adds up, its angle / 4 is the sides' direction.
+    std::complex<double> harmonic = 0.0;
+    for (size_t i = 0; i < normals.size(); ++i)
+    {
+      const double x = normals[i].dot(e1), y = normals[i].dot(e2);
+      const double r2 = x * x + y * y;
+      harmonic += areas[i] * r2 * r2 * std::polar(1.0, 4.0 * std::atan2(y, x));
+    }
+    const double phase = std::abs(harmonic) > 0 ? std::arg(harmonic) / 4.0 : 0.0;
+    Eigen::Matrix3d frame;
+    frame.col(0) = a;
+    frame.col(1) = std::cos(phase) * e1 + std::sin(phase) * e2;
+    frame.col(2) = a.cross(frame.col(1));
+    best = std::max(best, fraction(frame));
+  }
+  return best;
+}
+
 PartRigging ComputePartRigging(
   const TriangleMesh& input, const PartRiggingParameters& par, const PartType* userType)
 {
@@ -166,6 +239,7 @@ PartRigging ComputePartRigging(
   const Eigen::Vector3d& var = out.Box.Variances;
   m.Elongation = var(1) > 0 ? std::sqrt(var(0) / var(1)) : 1e6;
   m.Flatness = var(2) > 0 ? std::sqrt(var(1) / var(2)) : 1e6;
+  m.BoxFaces = BoxFaceFraction(mesh, out.Box.Axes);
 
   out.Typing = ClassifyPart(m, par.Typing);
   out.Type = userType ? *userType : out.Typing.Type;

@@ -55,6 +55,19 @@ struct CWRIGGING_EXPORT PartRigging
 CWRIGGING_EXPORT PartRigging ComputePartRigging(const TriangleMesh& mesh,
   const PartRiggingParameters& parameters = {}, const PartType* userType = nullptr);
 
+/// Box faces (issue 24, "box vs tube by cross-section"): the fraction of a mesh's surface area
+/// whose normal lies within toleranceDegrees of one of the six directions of an orthogonal
+/// frame, for the frame that maximizes it among those built from each candidate axis (the
+/// columns of candidateAxes and the eigenvectors of the area-weighted normal tensor), each
+/// completed by the two perpendicular directions the side normals cluster round (the angle of
+/// their fourth harmonic). 1 for a cuboid of any aspect ratio (flat faces at right angles:
+/// every section along any axis a rectangle), about 0.3 for a cylinder of length 4
+/// diameters (caps and slivers of the side), 0.05 for a sphere; a curved sheet or tube is low.
+/// Triangle orientation does not matter. 0 for a mesh without area.
+CWRIGGING_EXPORT double BoxFaceFraction(const TriangleMesh& mesh,
+  const Eigen::Matrix3d& candidateAxes = Eigen::Matrix3d::Identity(),
+  double toleranceDegrees = 10.0);
+
 /// The rig-file record of a rigged part.
 CWRIGGING_EXPORT RigPart ToRigPart(const std::string& name, const PartRigging& rigging);
 

@@ -36,17 +36,19 @@ PartTyping ClassifyPart(const ShapeMeasures& m, const PartTypingParameters& p)
     Step(-m.CurvePlanarity, -0.25, 0.04) *
     Step(-SafeLog(m.Slenderness), -SafeLog(p.RingSlenderness), 0.15);
   const double slender = Step(SafeLog(m.Slenderness), SafeLog(p.LongSlenderness), 0.15);
+  const double rectangular = Step(m.BoxFaces, p.BoxFaces, 0.02);
 
   PartTyping t;
   auto& prob = t.Probabilities;
   const double notRevolution = 1 - revolution;
-  const double notShell = notRevolution * (1 - thin);
+  const double notRectangular = notRevolution * (1 - rectangular);
+  const double notShell = notRectangular * (1 - thin);
   const double notRing = notShell * (1 - ring);
   prob[static_cast<int>(PartType::LongTube)] =
-    revolution * longCylinder + notRevolution * thin * band + notRing * slender;
+    revolution * longCylinder + notRectangular * thin * band + notRing * slender;
   prob[static_cast<int>(PartType::ShortTube)] = revolution * (1 - longCylinder) + notShell * ring;
-  prob[static_cast<int>(PartType::Shell)] = notRevolution * thin * (1 - band);
-  prob[static_cast<int>(PartType::Box)] = notRing * (1 - slender);
+  prob[static_cast<int>(PartType::Shell)] = notRectangular * thin * (1 - band);
+  prob[static_cast<int>(PartType::Box)] = notRevolution * rectangular + notRing * (1 - slender);
   int best = 0;
   for (int k = 1; k < 4; ++k)
   {
@@ -66,11 +68,10 @@ std::string DescribeMeasures(const ShapeMeasures& m)
   std::snprintf(text, sizeof text,
     "thickness %.3g, cross-section aspect %.3g, slenderness %.3g, closure %.3g, planarity "
     "%.3g, cylinder residual %.3g (side %.2f, coverage %.2f, aspect %.3g), solidity %.3g, "
-    "elongation %.3g, "
-    "flatness %.3g",
+    "elongation %.3g, flatness %.3g, box faces %.3g",
     m.Thickness, m.CrossSectionAspect, m.Slenderness, m.CurveClosure, m.CurvePlanarity,
     m.CylinderResidual, m.CylinderSideFraction, m.CylinderCoverage, m.CylinderAspect, m.Solidity,
-    m.Elongation, m.Flatness);
+    m.Elongation, m.Flatness, m.BoxFaces);
   return text;
 }
 

@@ -8,13 +8,16 @@
 //   1. solid of revolution = good cylinder fit of the hull (residual < ~6%, side samples all
 //      round the axis) and the part fills its hull (solidity > ~0.6): long_tube if its
 //      length / diameter > ~2.5 (rods, bolts), else short_tube (pistons, disks, washers);
-//   2. thin = mean cross-section radius / thickness > ~2.5: a band (long_tube: hull
+//   2. rectangular = most of the surface (BoxFaces > ~0.85) faces one of six orthogonal
+//      directions: flat faces at right angles, every section along the long axis a rectangle
+//      (bars, plates, blocks of CAD models): box, whatever its aspect ratio (issue 24);
+//   3. thin = mean cross-section radius / thickness > ~2.5: a band (long_tube: hull
 //      elongation > ~1.7 or slenderness > ~6; flat tendons and ligaments) or else a shell
 //      (cartilage, sheets);
-//   3. ring = skeletal curve closure > ~0.3, planar, and a stubby tube (slenderness < ~15):
+//   4. ring = skeletal curve closure > ~0.3, planar, and a stubby tube (slenderness < ~15):
 //      a thick C or O (menisci, gaskets), radially symmetric about its centre: short_tube;
 //      a thin wire bent round (a vessel wrapping a bone) stays a long tube;
-//   4. long_tube when slender (geodesic extent / cross-section diameter > ~2.4), else box.
+//   5. long_tube when slender (geodesic extent / cross-section diameter > ~2.4), else box.
 // confidence = the probability of the chosen type, in [0.25, 1].
 // The thresholds were set on the synthetic shapes of tests/unit/test_rigging.cxx and the SPL
 // knee atlas (tests/unit/test_rigging_shared.cxx), so the knee agreement is a training
@@ -52,6 +55,9 @@ struct CWRIGGING_EXPORT ShapeMeasures
   double Solidity = 0.0;             ///< volume / convex-hull volume
   double Elongation = 1.0;           ///< sqrt(largest / middle hull-sample variance)
   double Flatness = 1.0;             ///< sqrt(middle / smallest hull-sample variance)
+  /// Fraction of the surface facing one of six orthogonal directions (BoxFaceFraction in
+  /// cwPartRigging.h): 1 for a cuboid, low for round or curved parts.
+  double BoxFaces = 0.0;
 };
 
 struct CWRIGGING_EXPORT PartTypingParameters
@@ -80,6 +86,9 @@ struct CWRIGGING_EXPORT PartTypingParameters
   /// Solidity above which a well-fitting cylinder counts as a solid of revolution. Default
   /// 0.6; range (0, 1).
   double CylinderSolidity = 0.6;
+  /// BoxFaces above which a part (not a solid of revolution) is a box whatever its aspect
+  /// ratio: its sections are rectangles. Default 0.85; range (0, 1].
+  double BoxFaces = 0.85;
 };
 
 struct CWRIGGING_EXPORT PartTyping

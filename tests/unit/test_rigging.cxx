@@ -11,6 +11,7 @@
 #include "cwSkeletalCurve.h"
 #include "vtkCwTubeAxisFilter.h"
 
+#include "cwCuttingTestShapes.h"
 #include "cwTestUtil.h"
 
 #include <Eigen/Geometry>
@@ -721,6 +722,11 @@ TEST(PartTyping, SyntheticShapes)
   cases.push_back({ "rotated box",
     Transformed(Box(Vector3d(24, 18, 12), 10), rot, Vector3d::Zero()), cw::PartType::Box });
   cases.push_back({ "cube", Box(Vector3d(20, 20, 20), 10), cw::PartType::Box });
+  // Issue 24: rectangular sections make a box whatever the aspect ratio (bars and plates).
+  cases.push_back({ "10 x 20 x 40 cuboid", Box(Vector3d(10, 20, 40), 8), cw::PartType::Box });
+  cases.push_back({ "rotated 6 x 6 x 60 square bar",
+    Transformed(Box(Vector3d(6, 6, 60), 10), rot, Vector3d(5, 0, 0)), cw::PartType::Box });
+  cases.push_back({ "4 x 60 x 60 plate", Box(Vector3d(4, 60, 60), 10), cw::PartType::Box });
   cases.push_back(
     { "bent sheet (cartilage-like)", BentSheet(30, 120, 40, 2, 40), cw::PartType::Shell });
   for (const Case& c : cases)
@@ -739,6 +745,26 @@ TEST(PartTyping, SyntheticShapes)
     }
     EXPECT_NEAR(sum, 1.0, 1e-9);
   }
+}
+
+TEST(PartTyping, BoxFaceFractionOfACuboidACylinderAndASphere)
+{
+  // Analytic: a cuboid's faces all face the frame's axes (whatever the frame the candidates
+  // start from); a cylinder of radius r, length L: its caps (r / (r + L) of the area) and the
+  // side within 10 degrees of the two axes across it (4 x 20 / 360 of the side); a sphere the
+  // six 10-degree caps round the axes (3 (1 - cos 10)).
+  const Eigen::Matrix3d rot = SomeRotation();
+  EXPECT_NEAR(cw::BoxFaceFraction(Transformed(Box(Vector3d(10, 20, 40), 8), rot, Vector3d::Zero())),
+    1.0, 1e-9);
+  const double r = 5, length = 40;
+  const double cylinder = r / (r + length) + (length / (r + length)) * 80.0 / 360.0;
+  const double c = cw::BoxFaceFraction(Cylinder(r, length, 360, 8));
+  std::cout << "[ figures  ] box faces: cylinder " << c << " (analytic " << cylinder << ")\n";
+  EXPECT_NEAR(c, cylinder, 0.02);
+  const double s = cw::BoxFaceFraction(cwtest::UvSphere(20, 90, 180));
+  std::cout << "[ figures  ] box faces: sphere " << s << "\n";
+  EXPECT_NEAR(s, 3 * (1 - std::cos(10 * Pi / 180)), 0.01);
+  EXPECT_EQ(cw::BoxFaceFraction(cw::TriangleMesh{}), 0.0);
 }
 
 TEST(PartTyping, UserTypeOverrides)

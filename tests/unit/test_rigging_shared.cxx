@@ -207,7 +207,7 @@ std::vector<double> RiggingNumbers(const cw::RigPart& p, const cw::PartRigging& 
   v.insert(v.end(),
     { m.Area, m.Volume, m.Thickness, m.CrossSectionAspect, m.Slenderness, m.CurveClosure,
       m.CurvePlanarity, m.CylinderResidual, m.CylinderSideFraction, m.CylinderAspect,
-      m.CylinderCoverage, m.Solidity, m.Elongation, m.Flatness });
+      m.CylinderCoverage, m.Solidity, m.Elongation, m.Flatness, m.BoxFaces });
   return v;
 }
 
