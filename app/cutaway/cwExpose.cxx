@@ -179,11 +179,15 @@ void ExposeSession::Prepare()
   {
     cw::PollCancel(cancel, "expose");
     auto t0 = std::chrono::steady_clock::now();
-    auto m = Measure(
+    std::shared_ptr<cw::VisibilityMeasurement> m = Measure(
       this->Model_, v.Camera, w, h, this->Options.RenderedMeasurement, &this->UncutMeshes, cancel);
     v.Graph = cw::ComputeOcclusionGraph(*m, this->Options.Graph);
     v.Graph.Renders = RendersOf(*m, v.Graph);
     v.UncutIds = m->Render(AllParts(this->Model_)).Ids;
+    if (!this->Options.RenderedMeasurement)
+    {
+      v.Measurement = m; // a look-up: kept for a_v of any targets
+    }
     v.GraphSeconds = Since(t0);
     t0 = std::chrono::steady_clock::now();
     v.Rays = this->Caster->CastGrid(v.Camera, w, h, this->Options.RayStride, cancel);
@@ -212,16 +216,17 @@ ExposeResult ExposeSession::Expose(const std::vector<int>& targets)
   const long window = static_cast<long>(w) * h;
   const int n = static_cast<int>(cw::GetNumberOfParts(this->Model_));
 
-  // View selection (5.2.2): a_v from the targets drawn alone.
+  // View selection (5.2.2): a_v the union of the targets' footprints drawn alone.
   auto t0 = std::chrono::steady_clock::now();
   std::vector<std::vector<int>> footprints;
   for (ExposeView& v : this->Views_)
   {
-    long area = 0;
-    for (int t : targets)
+    std::shared_ptr<cw::VisibilityMeasurement> m = v.Measurement;
+    if (!m)
     {
-      area += t >= 0 && t < n ? v.Graph.AlonePixels[t] : 0;
+      m = Measure(this->Model_, v.Camera, w, h, true); // ID renders: not kept between calls
     }
+    const long area = cw::TargetPixels(*m, targets);
     result.Energies.push_back(cw::ComputeViewEnergy(v.Graph, targets, area, window));
   }
   // Beyond the paper: a view that shows the targets much smaller than the best one does (a

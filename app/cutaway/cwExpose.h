@@ -64,6 +64,8 @@ struct ExposeView
   cw::OcclusionGraph Graph;
   std::vector<cw::ViewRay> Rays;
   std::vector<int> UncutIds; ///< ID render of the whole uncut model
+  /// The fragment buffer of the uncut model (software measurement only): a_v of any targets.
+  std::shared_ptr<cw::VisibilityMeasurement> Measurement;
   double GraphSeconds = 0.0, RaySeconds = 0.0;
 };
 

@@ -1,6 +1,7 @@
 # filters/inset: inset constraints, their two-way propagation and the automatic cutaway (Li et
 # al. 2007, sections 5.3, 7.1, 7.2), solved on view rays; the exact cut model with cut-loose
 # components removed; vtkCwInsetSolver. Links no Qt and no rendering module.
+find_package(CGAL REQUIRED)
 add_library(cwinset
   cwAutomaticWindow.cxx
   cwCutawayModel.cxx
@@ -17,4 +18,4 @@ target_link_libraries(cwinset
     cwocclusion cwcutting cwrigging cwio Eigen3::Eigen
     VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   PRIVATE
-    VTK::FiltersCore)
+    VTK::FiltersCore CGAL::CGAL)

@@ -8,18 +8,22 @@
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
-#include <vtkCellLocator.h>
 #include <vtkDataAssembly.h>
-#include <vtkGenericCell.h>
 #include <vtkNew.h>
 #include <vtkPartitionedDataSet.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/Simple_cartesian.h>
+
 #include <algorithm>
 #include <chrono>
 #include <map>
+#include <memory>
 #include <numeric>
 #include <set>
 
@@ -27,6 +31,84 @@ namespace cw
 {
 namespace
 {
+/// A part's triangles in a CGAL AABB tree, for contacts between whole parts (issue 24: the
+/// vertex sample it replaces, ~400 points a part, missed contacts between them).
+struct ContactTree
+{
+  using K = CGAL::Simple_cartesian<double>;
+  using Triangles = std::vector<K::Triangle_3>;
+  using Primitive = CGAL::AABB_triangle_primitive<K, Triangles::const_iterator>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
+
+  explicit ContactTree(const TriangleMesh& mesh)
+  {
+    for (const auto& p : mesh.Points)
+    {
+      this->Points.emplace_back(p.x(), p.y(), p.z());
+    }
+    for (const auto& t : mesh.Triangles)
+    {
+      const K::Triangle_3 tri(this->Points[t[0]], this->Points[t[1]], this->Points[t[2]]);
+      if (!tri.is_degenerate()) // CGAL's triangle predicates assume non-degenerate triangles
+      {
+        this->T.push_back(tri);
+      }
+    }
+    this->AabbTree.insert(this->T.begin(), this->T.end());
+    this->AabbTree.build();
+  }
+
+  /// Whether a point of this part inside region lies within tol of other's triangles.
+  bool PointNear(const ContactTree& other, const CGAL::Bbox_3& region, double tol) const
+  {
+    if (other.T.empty())
+    {
+      return false;
+    }
+    std::vector<Tree::Primitive_id> near;
+    for (const K::Point_3& p : this->Points)
+    {
+      if (!CGAL::do_overlap(p.bbox(), region))
+      {
+        continue;
+      }
+      const CGAL::Bbox_3 around(
+        p.x() - tol, p.y() - tol, p.z() - tol, p.x() + tol, p.y() + tol, p.z() + tol);
+      near.clear();
+      other.AabbTree.all_intersected_primitives(around, std::back_inserter(near));
+      for (const auto& id : near)
+      {
+        if (CGAL::squared_distance(p, *id) <= tol * tol)
+        {
+          return true;
+        }
+      }
+    }
+    return false;
+  }
+
+  /// Whether a triangle of this part inside region intersects other's triangles.
+  bool Crosses(const ContactTree& other, const CGAL::Bbox_3& region) const
+  {
+    if (other.T.empty())
+    {
+      return false;
+    }
+    for (const K::Triangle_3& t : this->T)
+    {
+      if (CGAL::do_overlap(t.bbox(), region) && other.AabbTree.do_intersect(t))
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+
+  std::vector<K::Point_3> Points;
+  Triangles T;
+  Tree AabbTree;
+};
+
 vtkSmartPointer<vtkPolyData> ToPolyData(const CutResult& r)
 {
   auto out = vtkSmartPointer<vtkPolyData>::New();
@@ -164,20 +246,18 @@ std::vector<std::pair<int, int>> TouchingParts(const std::vector<vtkPolyData*>& 
       }
     }
   }
-  std::map<int, vtkSmartPointer<vtkCellLocator>> locators;
-  auto locator = [&](int i)
+  const double tol = std::max(0.0, tolerance);
+  std::map<int, std::unique_ptr<ContactTree>> trees;
+  auto tree = [&](int i) -> const ContactTree&
   {
-    auto& l = locators[i];
-    if (!l)
+    auto& t = trees[i];
+    if (!t)
     {
-      l = vtkSmartPointer<vtkCellLocator>::New();
-      l->SetDataSet(parts[i]);
-      l->BuildLocator();
+      t = std::make_unique<ContactTree>(ToTriangleMesh(parts[i]));
     }
-    return l.Get();
+    return *t;
   };
   std::vector<std::pair<int, int>> out;
-  vtkNew<vtkGenericCell> cell;
   for (auto e : candidates)
   {
     int i = std::min(e.first, e.second), j = std::max(e.first, e.second);
@@ -185,46 +265,28 @@ std::vector<std::pair<int, int>> TouchingParts(const std::vector<vtkPolyData*>& 
     {
       continue;
     }
+    // Where both boxes (grown by the tolerance) overlap: contacts can only be there.
+    CGAL::Bbox_3 region;
     bool overlap = true;
+    double lo[3], hi[3];
     for (int k = 0; k < 3 && overlap; ++k)
     {
-      overlap = box[i][2 * k] <= box[j][2 * k + 1] + tolerance &&
-        box[j][2 * k] <= box[i][2 * k + 1] + tolerance;
+      lo[k] = std::max(box[i][2 * k], box[j][2 * k]) - tol;
+      hi[k] = std::min(box[i][2 * k + 1], box[j][2 * k + 1]) + tol;
+      overlap = lo[k] <= hi[k];
     }
     if (!overlap)
     {
       continue;
     }
-    PollCancel(cancel, "contacts"); // a locator and a point query per point of the pair
-    // Points of each part against the surface of the other (a cut may leave only the
-    // larger part's points near the contact).
-    bool touch = false;
-    for (int pass = 0; pass < 2 && !touch; ++pass)
-    {
-      const int from = pass == 0 ? i : j, to = pass == 0 ? j : i;
-      vtkCellLocator* loc = locator(to);
-      const vtkIdType np = parts[from]->GetNumberOfPoints();
-      const vtkIdType step = std::max<vtkIdType>(1, np / 400);
-      for (vtkIdType k = 0; k < np && !touch; k += step)
-      {
-        double x[3], closest[3], d2 = 0.0;
-        parts[from]->GetPoint(k, x);
-        bool inside = true;
-        for (int c = 0; c < 3 && inside; ++c)
-        {
-          inside = x[c] >= box[to][2 * c] - tolerance && x[c] <= box[to][2 * c + 1] + tolerance;
-        }
-        if (!inside)
-        {
-          continue;
-        }
-        vtkIdType cellId = -1;
-        int subId = 0;
-        touch =
-          loc->FindClosestPointWithinRadius(x, tolerance, closest, cell, cellId, subId, d2) != 0;
-      }
-    }
-    if (touch)
+    region = CGAL::Bbox_3(lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]);
+    PollCancel(cancel, "contacts"); // two AABB trees' queries per pair
+    // Every point of each part against the other's triangles, and the triangles of the first
+    // against the second's (surfaces crossing with no point near the other). Still missed:
+    // two edges passing within the tolerance with no point of either near the other surface.
+    const ContactTree& a = tree(i);
+    const ContactTree& b = tree(j);
+    if (a.PointNear(b, region, tol) || b.PointNear(a, region, tol) || a.Crosses(b, region))
     {
       out.push_back({ i, j });
     }

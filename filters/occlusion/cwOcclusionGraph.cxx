@@ -225,6 +225,26 @@ OcclusionGraph ComputeOcclusionGraph(
   return g;
 }
 
+long TargetPixels(VisibilityMeasurement& measurement, const std::vector<int>& targets)
+{
+  std::vector<int> valid;
+  for (int t : targets)
+  {
+    if (t >= 0 && t < measurement.NumberOfParts() &&
+      std::find(valid.begin(), valid.end(), t) == valid.end())
+    {
+      valid.push_back(t);
+    }
+  }
+  if (valid.empty())
+  {
+    return 0;
+  }
+  const PartIndexImage image = measurement.Render(valid);
+  return static_cast<long>(
+    std::count_if(image.Ids.begin(), image.Ids.end(), [](int id) { return id >= 0; }));
+}
+
 ViewEnergy ComputeViewEnergy(const OcclusionGraph& graph, const std::vector<int>& targets,
   long targetPixels, long windowPixels)
 {

@@ -110,6 +110,12 @@ struct CWOCCLUSION_EXPORT ViewEnergy
   double Energy = 0.0;        ///< E_v
 };
 
+/// a_v of section 5.2.2: the pixels the targets cover drawn together alone (the area of the
+/// union of their screen footprints, not the sum of their alone areas, which counts pixels
+/// where targets overlap twice). Targets outside [0, NumberOfParts()) are ignored; none: 0.
+CWOCCLUSION_EXPORT long TargetPixels(
+  VisibilityMeasurement& measurement, const std::vector<int>& targets);
+
 /// targetPixels: a_v (from measurement.Render(targets)); windowPixels: A_max (> 0).
 CWOCCLUSION_EXPORT ViewEnergy ComputeViewEnergy(const OcclusionGraph& graph,
   const std::vector<int>& targets, long targetPixels, long windowPixels);

@@ -151,6 +151,30 @@ TEST(ViewSelection, EnergyCountsOccludersTwiceAndAreaOnce)
   EXPECT_EQ(cw::SelectView({}), -1);
 }
 
+TEST(ViewSelection, TargetAreaIsTheUnionOfTheFootprints)
+{
+  // Issue 24: two overlapping targets (discs of radius 10 whose centres are 10 apart) and one
+  // in front of both: a_v is the area of the union of the two drawn alone, whatever is in
+  // front, so the lens where they overlap counts once.
+  DepthFake fake(64, 64, 3);
+  fake.Disc(0, 27, 32, 10, 2.0f);
+  fake.Disc(1, 37, 32, 10, 3.0f);
+  fake.Disc(2, 32, 32, 30, 1.0f); // occluder: not drawn for a_v
+  const cw::OcclusionGraph g = cw::ComputeOcclusionGraph(fake);
+  long unionPixels = 0, lens = 0;
+  for (size_t k = 0; k < fake.Depth[0].size(); ++k)
+  {
+    const bool a = fake.Depth[0][k] < Far, b = fake.Depth[1][k] < Far;
+    unionPixels += a || b;
+    lens += a && b;
+  }
+  ASSERT_GT(lens, 50); // the test needs an overlap
+  EXPECT_EQ(cw::TargetPixels(fake, { 0, 1 }), unionPixels);
+  EXPECT_EQ(cw::TargetPixels(fake, { 0, 1 }), g.AlonePixels[0] + g.AlonePixels[1] - lens);
+  EXPECT_EQ(cw::TargetPixels(fake, { 1, 1, 7, -1 }), g.AlonePixels[1]); // repeats, bad ids
+  EXPECT_EQ(cw::TargetPixels(fake, {}), 0);
+}
+
 TEST(CandidateViews, CanonicalAndSphereViewsFrameTheBounds)
 {
   const std::array<double, 6> b = { { -1, 1, -2, 2, 0, 4 } };
