@@ -16,6 +16,7 @@ add_library(cwcutting
   cwFourSidedWindow.cxx
   cwInteractiveCut.cxx
   cwRigWindow.cxx
+  cwSurfaceWindow.cxx
   cwWindowCut.cxx
   cwWindowSketch.cxx
   vtkCwCutFilter.cxx

@@ -1,5 +1,7 @@
 #include "cwWindowCut.h"
 
+#include "cwSurfaceWindow.h"
+
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
@@ -145,6 +147,7 @@ struct ShellWindowProjection::Internal
 struct FreeformWindow::Internal
 {
   FreeformWindowParameters Parameters;
+  std::unique_ptr<SurfaceWindow> Surface; ///< Erosion::Surface
   std::unique_ptr<ShellWindowProjection> Projection;
   std::vector<Polygon2> Levels;
   bool Valid = false;
@@ -289,6 +292,16 @@ FreeformWindow::FreeformWindow(const TriangleMesh& shell, const std::vector<Vect
 {
   Internal& d = *this->Impl;
   d.Parameters = parameters;
+  if (parameters.Erosion == FreeformWindowParameters::Surface)
+  {
+    SurfaceWindowParameters surface;
+    surface.Offset = parameters.Offset;
+    surface.SmoothingIterations = parameters.SmoothingIterations;
+    surface.Direction = parameters.Direction;
+    d.Surface = std::make_unique<SurfaceWindow>(shell, curve, surface);
+    d.Valid = d.Surface->IsValid();
+    return;
+  }
   d.Projection = std::make_unique<ShellWindowProjection>(shell, curve, parameters.Direction);
   if (!d.Projection->IsValid())
   {
@@ -361,6 +374,10 @@ bool FreeformWindow::IsValid() const
 
 std::vector<Vector3d> FreeformWindow::Boundary(double u) const
 {
+  if (this->Impl->Surface)
+  {
+    return this->Impl->Surface->Boundary(u);
+  }
   std::vector<Vector3d> out;
   for (const Vector2d& q : this->Impl->At(u))
   {
@@ -369,8 +386,29 @@ std::vector<Vector3d> FreeformWindow::Boundary(double u) const
   return out;
 }
 
+double FreeformWindow::Area(double u) const
+{
+  return this->Impl->Surface ? this->Impl->Surface->Area(u) : this->PlanarArea(u);
+}
+
+const SurfaceWindow* FreeformWindow::Surface() const
+{
+  return this->Impl->Surface.get();
+}
+
 double FreeformWindow::PlanarArea(double u) const
 {
+  if (this->Impl->Surface)
+  {
+    // The region's area seen along its own mean normal (what the plane saw, near enough).
+    const SurfaceRegion r = this->Impl->Surface->Region(u);
+    Vector3d n = Vector3d::Zero();
+    for (const auto& t : r.Triangles)
+    {
+      n += (r.Points[t[1]] - r.Points[t[0]]).cross(r.Points[t[2]] - r.Points[t[0]]);
+    }
+    return 0.5 * n.norm();
+  }
   const Polygon2 p = this->Impl->At(u);
   return p.size() < 3 ? 0.0 : std::max(0.0, SignedArea(p));
 }
@@ -381,6 +419,10 @@ CuttingVolume FreeformWindow::Volume(double u) const
   if (!d.Valid)
   {
     return {};
+  }
+  if (d.Surface)
+  {
+    return d.Surface->Volume(u);
   }
   return d.Projection->Volume(d.At(u), d.Parameters.Offset);
 }
@@ -472,12 +514,10 @@ CuttingVolume ShellWindowProjection::Volume(Polygon2 polygon, double offsetParam
     points.push_back(d.Lift(Vector2d(v->point().x(), v->point().y())));
   }
   std::vector<std::array<int, 3>> patch;
-  std::map<Cdt::Face_handle, int> patchOf; // R's triangles by CDT face
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
   {
     if (f->info().Inside == 1)
     {
-      patchOf[f] = static_cast<int>(patch.size());
       patch.push_back(
         { { f->vertex(0)->info().Id, f->vertex(1)->info().Id, f->vertex(2)->info().Id } });
     }
@@ -504,121 +544,12 @@ CuttingVolume ShellWindowProjection::Volume(Polygon2 polygon, double offsetParam
     }
   }
   const double offset = offsetParameter > 0.0 ? offsetParameter : d.MeanEdge;
-  const int np = static_cast<int>(points.size());
-  TriangleMesh& mesh = volume.Mesh;
-  for (int i = 0; i < np; ++i)
+  std::vector<int> rimIds;
+  for (const auto& v : rim)
   {
-    mesh.Points.push_back(points[i] + offset * normals[i]); // top: i
+    rimIds.push_back(v->info().Id);
   }
-  for (int i = 0; i < np; ++i)
-  {
-    mesh.Points.push_back(points[i] - offset * normals[i]); // bottom: np + i
-  }
-  for (const auto& t : patch)
-  {
-    mesh.Triangles.push_back(t);
-    mesh.Triangles.push_back({ { np + t[0], np + t[2], np + t[1] } });
-  }
-  std::map<std::pair<int, int>, int> rimTriangles; // rim edge (a, b) -> its first triangle
-  for (size_t i = 0; i < rim.size(); ++i)
-  {
-    const int a = rim[i]->info().Id, b = rim[(i + 1) % rim.size()]->info().Id;
-    if (a == b)
-    {
-      continue;
-    }
-    rimTriangles[{ std::min(a, b), std::max(a, b) }] = static_cast<int>(mesh.Triangles.size());
-    mesh.Triangles.push_back({ { np + a, np + b, b } });
-    mesh.Triangles.push_back({ { np + a, b, a } });
-  }
-  if (SignedVolume(mesh) < 0.0)
-  {
-    for (auto& t : mesh.Triangles)
-    {
-      std::swap(t[1], t[2]);
-    }
-  }
-  volume.Sheets.Points = np; // for the bevel (cwBevel.h): top i, bottom np + i, the rim
-  for (size_t i = 0; i < rim.size(); ++i)
-  {
-    if (rim[i] != rim[(i + 1) % rim.size()])
-    {
-      volume.Sheets.Rim.push_back(rim[i]->info().Id);
-    }
-  }
-  // Cells: a prism per triangle of R; side planes from their edge's corners in a canonical
-  // order, so neighbours share them exactly; rim sides on the volume's boundary.
-  // Each face of a cell on the boundary is known by the triangles of Mesh on it (top 2k and
-  // bottom 2k + 1 for R's triangle k, the rim's quads), so that the interactive cut classifies
-  // the faces the part does not cross once per region of the solid's surface.
-  std::vector<std::array<int, 2>> triangleFaces(mesh.Triangles.size(), { { -1, -1 } });
-  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
-  {
-    if (f->info().Inside != 1)
-    {
-      continue;
-    }
-    const int ids[3] = { f->vertex(0)->info().Id, f->vertex(1)->info().Id,
-      f->vertex(2)->info().Id };
-    Vector3d center = Vector3d::Zero();
-    for (int id : ids)
-    {
-      center += points[id] / 3.0;
-    }
-    ConvexCell cell;
-    std::vector<std::pair<int, int>> faces; // (first triangle of Mesh on it, count), by plane
-    auto add = [&](Vector3d n, const Vector3d& through, bool boundary, int triangle, int count)
-    {
-      if (!(n.norm() > 0))
-      {
-        return;
-      }
-      faces.emplace_back(triangle, count);
-      n.normalize();
-      Eigen::Vector4d plane(n.x(), n.y(), n.z(), n.dot(through));
-      if (n.dot(center) - plane.w() > 0.0)
-      {
-        plane = -plane;
-      }
-      cell.Planes.push_back(plane);
-      cell.Boundary.push_back(boundary);
-    };
-    const Vector3d* top[3] = { &mesh.Points[ids[0]], &mesh.Points[ids[1]], &mesh.Points[ids[2]] };
-    const Vector3d* bottom[3] = { &mesh.Points[np + ids[0]], &mesh.Points[np + ids[1]],
-      &mesh.Points[np + ids[2]] };
-    const int k = patchOf[f];
-    add((*top[1] - *top[0]).cross(*top[2] - *top[0]), *top[0], true, 2 * k, 1);
-    add((*bottom[1] - *bottom[0]).cross(*bottom[2] - *bottom[0]), *bottom[0], true, 2 * k + 1, 1);
-    for (int e = 0; e < 3; ++e)
-    {
-      const int a = std::min(ids[e], ids[(e + 1) % 3]), b = std::max(ids[e], ids[(e + 1) % 3]);
-      const Vector3d q[4] = { mesh.Points[a], mesh.Points[b], mesh.Points[np + b],
-        mesh.Points[np + a] };
-      Vector3d normal = Vector3d::Zero(), centroid = Vector3d::Zero();
-      for (int k = 0; k < 4; ++k)
-      {
-        normal += q[k].cross(q[(k + 1) % 4]);
-        centroid += 0.25 * q[k];
-      }
-      const bool onRim = cdt.is_constrained(std::make_pair(f, (e + 2) % 3));
-      const auto quad = onRim ? rimTriangles.find({ a, b }) : rimTriangles.end();
-      add(normal, centroid, onRim, quad != rimTriangles.end() ? quad->second : -1, 2);
-    }
-    if (cell.Planes.size() >= 4) // degenerate prisms (zero-area sides) bound nothing
-    {
-      const int c = static_cast<int>(volume.Cells.size());
-      for (size_t j = 0; j < faces.size(); ++j)
-      {
-        for (int t = faces[j].first; t >= 0 && t < faces[j].first + faces[j].second; ++t)
-        {
-          triangleFaces[size_t(t)] = { { c, static_cast<int>(j) } };
-        }
-      }
-      volume.Cells.push_back(std::move(cell));
-    }
-  }
-  volume.TriangleFaces = std::move(triangleFaces);
-  return volume;
+  return SewWindowVolume(points, normals, patch, { rimIds }, offset);
 }
 
 } // namespace cw

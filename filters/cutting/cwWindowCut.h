@@ -26,6 +26,7 @@
 
 namespace cw
 {
+class SurfaceWindow; // cwSurfaceWindow.h
 
 /// A shell seen along the normal of a bounding curve's best-fit plane: plane points lifted onto
 /// the shell (first hit from the side the normal points to, which is the side the shell faces
@@ -72,6 +73,17 @@ CWCUTTING_EXPORT double SignedArea(const std::vector<Eigen::Vector2d>& polygon);
 
 struct CWCUTTING_EXPORT FreeformWindowParameters
 {
+  /// How the bounding curve is eroded and R triangulated: Surface, along the surface (the
+  /// paper's; geodesic offsets, R on the shell's own triangles, sheets along the surface
+  /// normals; cwSurfaceWindow.h), or Planar, in the curve's best-fit plane lifted by rays (a
+  /// height field over that plane only; a Direction makes the volume a prism along it).
+  enum ErosionMode
+  {
+    Surface,
+    Planar
+  };
+  /// Default Planar (see filters/cutting/README.md: what the surface mode still lacks).
+  ErosionMode Erosion = Planar;
   /// Precomputed erosion levels, uniformly spaced in u. Default 16; range [2, 256].
   int Levels = 16;
   /// Points the bounding curve is resampled to (uniformly by arc length). Default 128;
@@ -99,8 +111,13 @@ public:
   bool IsValid() const;
   /// The window's boundary on the shell at u in [0, 1] (empty when closed).
   std::vector<Eigen::Vector3d> Boundary(double u) const;
-  /// Area enclosed by the boundary in the curve's plane at u (0 when closed).
+  /// Area enclosed by the boundary in the curve's plane at u (0 when closed); surface mode:
+  /// R's area projected along its mean normal.
   double PlanarArea(double u) const;
+  /// R's area on the surface at u (planar mode: PlanarArea).
+  double Area(double u) const;
+  /// The surface erosion (Erosion == Surface), else null.
+  const SurfaceWindow* Surface() const;
   /// The cutting volume at u (invalid when the window is closed or R misses the shell).
   CuttingVolume Volume(double u) const;
 

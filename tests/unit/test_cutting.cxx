@@ -9,6 +9,7 @@
 #include "cwFourSidedWindow.h"
 #include "cwInteractiveCut.h"
 #include "cwSkeletalCurve.h"
+#include "cwSurfaceWindow.h"
 #include "cwWindowCut.h"
 #include "vtkCwCutFilter.h"
 #include "vtkCwWindowCutVolume.h"
@@ -1427,6 +1428,292 @@ TEST(FreeformWindow, InteractiveCutOfAnOpenShellClassifiesByRegionAsFaceByFace)
   EXPECT_GT(byRegion.NumberOfCapTriangles, 0);
   EXPECT_EQ(byRegion.NumberOfCapTriangles, byFace.NumberOfCapTriangles);
   EXPECT_EQ(byRegion.Mesh.Triangles.size(), byFace.Mesh.Triangles.size());
+}
+
+// --- surface windows (issue 24, item 1) ---------------------------------------------------
+
+namespace
+{
+/// A closed curve through (a(t), b(t)), t in [0, 1), of a surface point(a, b), n samples.
+std::vector<Vector3d> SurfaceCurve(const std::function<Vector3d(double, double)>& point,
+  const std::function<std::pair<double, double>(double)>& ab, int n)
+{
+  std::vector<Vector3d> c;
+  for (int k = 0; k < n; ++k)
+  {
+    const auto [a, b] = ab(double(k) / n);
+    c.push_back(point(a, b));
+  }
+  return c;
+}
+
+/// The boundary of the rectangle [a0, a1] x [b0, b1], counter-clockwise, by t in [0, 1).
+std::function<std::pair<double, double>(double)> Rectangle(
+  double a0, double a1, double b0, double b1)
+{
+  return [=](double t)
+  {
+    const double wa = a1 - a0, wb = b1 - b0, p = 2 * (wa + wb);
+    double x = t * p;
+    if (x < wa)
+    {
+      return std::make_pair(a0 + x, b0);
+    }
+    x -= wa;
+    if (x < wb)
+    {
+      return std::make_pair(a1, b0 + x);
+    }
+    x -= wb;
+    if (x < wa)
+    {
+      return std::make_pair(a1 - x, b1);
+    }
+    x -= wa;
+    return std::make_pair(a0, b1 - x);
+  };
+}
+
+double Area(const cw::TriangleMesh& m, const std::vector<unsigned char>* only = nullptr)
+{
+  double a = 0;
+  for (size_t k = 0; k < m.Triangles.size(); ++k)
+  {
+    if (!only || !(*only)[k])
+    {
+      const auto& t = m.Triangles[k];
+      a += 0.5 * (m.Points[t[1]] - m.Points[t[0]]).cross(m.Points[t[2]] - m.Points[t[0]]).norm();
+    }
+  }
+  return a;
+}
+
+/// The volume is closed, oriented, has a cell per triangle of R, and every point of it lies
+/// within the offset of the surface (distance(p) from an analytic surface distance).
+void ExpectSoundWindowVolume(const cw::CuttingVolume& v, double offset,
+  const std::function<double(const Vector3d&)>& distance, double slack, const char* what)
+{
+  ASSERT_TRUE(v.IsValid()) << what;
+  EXPECT_TRUE(cw::IsClosedAndOriented(v.Mesh)) << what;
+  EXPECT_GT(cw::SignedVolume(v.Mesh), 0.0) << what;
+  EXPECT_FALSE(v.Cells.empty()) << what;
+  EXPECT_EQ(v.TriangleFaces.size(), v.Mesh.Triangles.size()) << what;
+  double worst = 0;
+  for (const Vector3d& p : v.Mesh.Points)
+  {
+    worst = std::max(worst, distance(p));
+  }
+  EXPECT_LE(worst, offset + slack) << what;
+}
+} // namespace
+
+TEST(SurfaceWindow, CylinderWindowWrapping200DegreesErodesAlongTheSurface)
+{
+  // An open cylinder (radius 20, z in [-40, 40]) and a window 200 degrees round it, z in
+  // [-15, 15]: width W = 20 x 200 degrees = 69.8, height H = 30. The surface is developable,
+  // so the geodesic offset of the boundary by e is the rectangle (W - 2e) x (H - 2e), closing
+  // at e = H / 2. No plane sees this window: the planar erosion cannot follow it.
+  const double R = 20, a = 100 * M_PI / 180;
+  const cw::TriangleMesh shell = Tube([](double s) { return Vector3d(0, 0, -40 + 80 * s); },
+    [](double) { return Vector3d::UnitX(); }, [](double) { return Vector3d::UnitY(); }, R, 60, 120,
+    false);
+  auto point = [R](double phi, double z)
+  { return Vector3d(R * std::cos(phi), R * std::sin(phi), z); };
+  const auto curve = SurfaceCurve(point, Rectangle(-a, a, -15, 15), 400);
+  const double W = R * 2 * a, H = 30;
+  const cw::SurfaceWindow window(shell, curve);
+  ASSERT_TRUE(window.IsValid());
+  std::cout << "[ figures  ] cylinder window: maximum erosion " << window.MaximumErosion()
+            << " (analytic 15), mean edge " << window.MeanEdgeLength() << "\n";
+  EXPECT_NEAR(window.MaximumErosion(), H / 2, 0.03 * H / 2);
+  double previous = HUGE_VAL;
+  for (double u : { 0.0, 0.2, 0.4, 0.6, 0.8 })
+  {
+    const double e = u * window.MaximumErosion();
+    const double analytic = (W - 2 * e) * (H - 2 * e);
+    const double area = window.Area(u);
+    std::cout << "[ figures  ] cylinder window u " << u << ": area " << area << ", analytic "
+              << analytic << "\n";
+    EXPECT_NEAR(area, analytic, 0.03 * analytic) << "u " << u;
+    EXPECT_LT(area, previous);
+    previous = area;
+  }
+  EXPECT_EQ(window.Area(1.0), 0.0);
+  EXPECT_TRUE(window.Boundary(1.0).empty());
+  // The boundary at u lies e from the curve, round the cylinder (not cut off by a plane).
+  const auto boundary = window.Boundary(0.4);
+  ASSERT_GT(boundary.size(), 20u);
+  double lowest = HUGE_VAL, highest = -HUGE_VAL;
+  for (const Vector3d& p : boundary)
+  {
+    const double phi = std::atan2(p.y(), p.x());
+    lowest = std::min(lowest, phi);
+    highest = std::max(highest, phi);
+  }
+  const double expected = a - 0.4 * window.MaximumErosion() / R;
+  EXPECT_NEAR(highest, expected, 0.03);
+  EXPECT_NEAR(lowest, -expected, 0.03);
+
+  // The volume: closed, within the offset of the surface; its exact cut removes the strip.
+  const double offset = window.MeanEdgeLength();
+  auto fromCylinder = [R](const Vector3d& p) { return std::abs(std::hypot(p.x(), p.y()) - R); };
+  for (double u : { 0.0, 0.5 })
+  {
+    const cw::CuttingVolume v = window.Volume(u);
+    ExpectSoundWindowVolume(v, offset, fromCylinder, 0.02, "cylinder window");
+    const cw::CutResult cut = cw::CutPart(shell, v.Mesh);
+    ASSERT_TRUE(cut.Ok) << cut.Error;
+    const double removed = Area(shell) - Area(cut.Mesh, &cut.CutSurface);
+    const double e = u * window.MaximumErosion();
+    const double analytic = (W - 2 * e) * (H - 2 * e);
+    std::cout << "[ figures  ] cylinder window u " << u << ": the cut removes " << removed
+              << ", analytic " << analytic << "\n";
+    EXPECT_NEAR(removed, analytic, 0.03 * analytic) << "u " << u;
+  }
+
+  // The planar erosion (the old default) on the same curve cannot: it can see at most the
+  // half of the cylinder facing its plane's normal.
+  cw::FreeformWindowParameters planar;
+  planar.Erosion = cw::FreeformWindowParameters::Planar;
+  const cw::FreeformWindow flat(shell, curve, planar);
+  if (flat.IsValid())
+  {
+    const cw::CutResult cut = cw::CutPart(shell, flat.Volume(0.0).Mesh);
+    if (cut.Ok)
+    {
+      const double removed = Area(shell) - Area(cut.Mesh, &cut.CutSurface);
+      std::cout << "[ figures  ] cylinder window, planar erosion: the cut removes " << removed
+                << " of " << W * H << "\n";
+      EXPECT_GT(std::abs(removed - W * H), 0.1 * W * H);
+    }
+  }
+  // FreeformWindow's surface mode is this window.
+  cw::FreeformWindowParameters surface;
+  surface.Erosion = cw::FreeformWindowParameters::Surface;
+  const cw::FreeformWindow freeform(shell, curve, surface);
+  ASSERT_TRUE(freeform.IsValid());
+  ASSERT_NE(freeform.Surface(), nullptr);
+  EXPECT_DOUBLE_EQ(freeform.Area(0.3), window.Area(0.3));
+  EXPECT_EQ(freeform.Volume(0.3).Mesh.Triangles.size(), window.Volume(0.3).Mesh.Triangles.size());
+}
+
+TEST(SurfaceWindow, SaddleWindowFollowsTheSurface)
+{
+  // z = (x^2 - y^2) / 80 over [-20, 20]^2; the curve above the circle of radius 12. Its
+  // region's area is the graph's over the disk, 2 pi (1600 / 3) ((1 + r^2 / 1600)^1.5 - 1) at
+  // r = 12; eroded by e it is close to the same at r = 12 - e (the saddle bends little).
+  const int n = 60;
+  cw::TriangleMesh shell;
+  auto z = [](double x, double y) { return (x * x - y * y) / 80; };
+  for (int j = 0; j <= n; ++j)
+  {
+    for (int i = 0; i <= n; ++i)
+    {
+      const double x = -20 + 40.0 * i / n, y = -20 + 40.0 * j / n;
+      shell.Points.push_back(Vector3d(x, y, z(x, y)));
+    }
+  }
+  for (int j = 0; j < n; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const int a = j * (n + 1) + i;
+      shell.Triangles.push_back({ { a, a + 1, a + n + 2 } });
+      shell.Triangles.push_back({ { a, a + n + 2, a + n + 1 } });
+    }
+  }
+  auto point = [&](double r, double t)
+  { return Vector3d(r * std::cos(t), r * std::sin(t), z(r * std::cos(t), r * std::sin(t))); };
+  const auto curve = SurfaceCurve(
+    point, [](double t) { return std::make_pair(12.0, 2 * M_PI * t); }, 300);
+  const cw::SurfaceWindow window(shell, curve);
+  ASSERT_TRUE(window.IsValid());
+  auto graphArea = [](double r)
+  { return 2 * M_PI * (1600.0 / 3) * (std::pow(1 + r * r / 1600, 1.5) - 1); };
+  EXPECT_NEAR(window.MaximumErosion(), 12.0, 0.03 * 12);
+  for (double u : { 0.0, 0.25, 0.5 })
+  {
+    const double r = 12 - u * window.MaximumErosion();
+    const double area = window.Area(u);
+    std::cout << "[ figures  ] saddle window u " << u << ": area " << area << ", analytic "
+              << graphArea(r) << "\n";
+    EXPECT_NEAR(area, graphArea(r), 0.03 * graphArea(r)) << "u " << u;
+  }
+  // Distance from the graph: along z over the slope's secant (first order; the saddle bends
+  // little over an offset).
+  auto fromSaddle = [&](const Vector3d& p)
+  {
+    return std::abs(p.z() - z(p.x(), p.y())) /
+      std::sqrt(1 + std::pow(p.x() / 40, 2) + std::pow(p.y() / 40, 2));
+  };
+  ExpectSoundWindowVolume(
+    window.Volume(0.0), window.MeanEdgeLength() * 1.01, fromSaddle, 0.02, "saddle window");
+  ExpectSoundWindowVolume(
+    window.Volume(0.5), window.MeanEdgeLength() * 1.01, fromSaddle, 0.02, "saddle window");
+}
+
+TEST(SurfaceWindow, TorusWindowWrappingRoundTheTube)
+{
+  // A torus (R = 30, r = 10) and a window over minor angles [-100, 100] degrees (round the
+  // tube's outer side) and major angles [0, 60] degrees: area r dphi (R dtheta + r (sin 100 -
+  // sin -100)). Neither a height field nor developable.
+  const double R = 30, r = 10;
+  cw::TriangleMesh shell;
+  const int nu = 180, nv = 60;
+  auto point = [&](double phi, double theta)
+  {
+    return Vector3d((R + r * std::cos(theta)) * std::cos(phi),
+      (R + r * std::cos(theta)) * std::sin(phi), r * std::sin(theta));
+  };
+  for (int i = 0; i < nu; ++i)
+  {
+    for (int j = 0; j < nv; ++j)
+    {
+      shell.Points.push_back(point(2 * M_PI * i / nu, 2 * M_PI * j / nv));
+    }
+  }
+  auto id = [&](int i, int j) { return (i % nu) * nv + (j % nv); };
+  for (int i = 0; i < nu; ++i)
+  {
+    for (int j = 0; j < nv; ++j)
+    {
+      shell.Triangles.push_back({ { id(i, j), id(i + 1, j), id(i + 1, j + 1) } });
+      shell.Triangles.push_back({ { id(i, j), id(i + 1, j + 1), id(i, j + 1) } });
+    }
+  }
+  const double t = 100 * M_PI / 180, p1 = M_PI / 3;
+  const auto curve = SurfaceCurve(point, Rectangle(0, p1, -t, t), 400);
+  const cw::SurfaceWindow window(shell, curve);
+  ASSERT_TRUE(window.IsValid());
+  const double analytic = r * p1 * (R * 2 * t + r * 2 * std::sin(t));
+  const double area = window.Area(0.0);
+  std::cout << "[ figures  ] torus window: area " << area << ", analytic " << analytic
+            << "; maximum erosion " << window.MaximumErosion() << "\n";
+  EXPECT_NEAR(area, analytic, 0.03 * analytic);
+  double previous = area;
+  for (double u : { 0.2, 0.4, 0.6, 0.8 })
+  {
+    const double a = window.Area(u);
+    EXPECT_LT(a, previous) << "u " << u;
+    previous = a;
+  }
+  auto fromTorus = [&](const Vector3d& q)
+  { return std::abs(std::hypot(std::hypot(q.x(), q.y()) - R, q.z()) - r); };
+  ExpectSoundWindowVolume(
+    window.Volume(0.0), window.MeanEdgeLength(), fromTorus, 0.05, "torus window");
+  ExpectSoundWindowVolume(
+    window.Volume(0.5), window.MeanEdgeLength(), fromTorus, 0.05, "torus window");
+}
+
+TEST(SurfaceWindow, RefusesACurveThatSeparatesNothing)
+{
+  // A curve far from the shell labels no side; a curve round an open tube's end separates
+  // nothing on one side... of zero area: both invalid, no crash.
+  const cw::TriangleMesh shell = Cylinder(10, 20, 48, false);
+  const std::vector<Vector3d> far = { { 100, 0, 0 }, { 101, 0, 0 }, { 100, 1, 0 } };
+  EXPECT_FALSE(cw::SurfaceWindow(shell, far).IsValid());
+  EXPECT_FALSE(cw::SurfaceWindow(cw::TriangleMesh{}, far).IsValid());
+  EXPECT_FALSE(cw::SurfaceWindow(shell, { { 0, 0, 0 }, { 1, 0, 0 } }).IsValid());
 }
 
 TEST(InteractiveCut, WindingGradientBoundHoldsOffAnOpenDisk)
