@@ -272,6 +272,15 @@ RigWindow ParseWindow(const Checker& c, const json& w, const std::string& path)
   {
     window.Direction = c.Vector(w["direction"], path + ".direction");
   }
+  if (w.contains("erosion"))
+  {
+    const json& e = w["erosion"];
+    if (!e.is_string() || (e != "surface" && e != "planar"))
+    {
+      c.Fail(path + ".erosion", "must be \"surface\" or \"planar\"");
+    }
+    window.Surface = e == "surface";
+  }
   if (w.contains("offset"))
   {
     window.Offset = c.Number(w["offset"], path + ".offset");
@@ -534,6 +543,10 @@ std::string RigToJson(const Rig& rig)
           if (p.Window.Offset > 0)
           {
             window["offset"] = p.Window.Offset;
+          }
+          if (p.Window.Surface)
+          {
+            window["erosion"] = "surface";
           }
           part["window"] = window;
         }

@@ -28,7 +28,9 @@
 //                        freeform), "direction":[3] (optional, nonzero: the window is lifted
 //                        onto the shell along it, toward the side it is seen from, as for a
 //                        curve found from a view), "offset":d >= 0 (optional: half thickness of
-//                        the window volume, model units; 0 or absent: the mean edge length)}.
+//                        the window volume, model units; 0 or absent: the mean edge length),
+//                        "erosion":"planar" | "surface" (optional, freeform: eroded in the
+//                        curve's best-fit plane, the default, or along the surface)}.
 //              A window part's cuts open the window (filters/cutting/cwRigWindow.h).
 // Loading validates every field; an error names the field ("parts[3].axis.normals[2]").
 #ifndef cwRig_h
@@ -98,6 +100,10 @@ struct CWIO_EXPORT RigWindow
   WindowCurve Curve;
   Vec3 Direction{ { 0, 0, 0 } }; ///< zero: the normal of the curve's best-fit plane
   double Offset = 0.0;           ///< 0: the shell's mean edge length
+  /// Freeform windows: eroded along the surface (the paper's; filters/cutting/
+  /// cwSurfaceWindow.h) instead of in the curve's best-fit plane, lifted along Direction (the
+  /// default).
+  bool Surface = false;
 };
 
 struct CWIO_EXPORT RigPart

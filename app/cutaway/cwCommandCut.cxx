@@ -187,7 +187,8 @@ WindowRequest ParseWindow(const std::string& text)
 /// The window's cutting volume on the model's part; throws InputError naming the part and
 /// the curve file (or the model, for an automatic curve).
 cw::CutRequest WindowCut(vtkPartitionedDataSetCollection* model, const std::string& modelPath,
-  const WindowRequest& w, const cw::CameraParameters& camera, int width, int height, double offset)
+  const WindowRequest& w, const cw::CameraParameters& camera, int width, int height, double offset,
+  bool planar)
 {
   const int index = cw::FindPart(model, w.Part);
   if (index < 0)
@@ -261,6 +262,8 @@ cw::CutRequest WindowCut(vtkPartitionedDataSetCollection* model, const std::stri
     }
     cw::FreeformWindowParameters parameters;
     parameters.Offset = offset;
+    parameters.Erosion =
+      planar ? cw::FreeformWindowParameters::Planar : cw::FreeformWindowParameters::Surface;
     if (automatic) // lifted along the view it was found in
     {
       parameters.Direction = Eigen::Vector3d(camera.Position[0] - camera.FocalPoint[0],
@@ -310,6 +313,7 @@ Command RegisterCut(CLI::App& app)
     std::string Model, Rig, Export, Output, Camera, Size = "800x600", Style = "illustrative";
     std::vector<std::string> Cuts, Labels, Windows;
     double Bevel = 0.0, Azimuth = 0.0, Elevation = 0.0, WindowOffset = 0.0;
+    std::string WindowErosion = "planar";
     bool Exact = false, Interactive = false;
   };
   auto a = std::make_shared<Args>();
@@ -328,6 +332,12 @@ Command RegisterCut(CLI::App& app)
     ->add_option("--window-offset", a->WindowOffset,
       "How far window volumes reach to each side of the surface, model units (0: the part's "
       "mean edge length)")
+    ->capture_default_str();
+  sub
+    ->add_option("--window-erosion", a->WindowErosion,
+      "--window freeform windows: planar (eroded in the curve's best-fit plane, lifted along "
+      "the view) or surface (the paper's: eroded along the surface, sheets along its normals)")
+    ->check(CLI::IsMember({ "surface", "planar" }))
     ->capture_default_str();
   sub
     ->add_option("--bevel", a->Bevel,
@@ -431,8 +441,8 @@ Command RegisterCut(CLI::App& app)
       }
       for (const WindowRequest& w : windows)
       {
-        cuts.push_back(
-          WindowCut(model, a->Model, w, turned, options.Width, options.Height, a->WindowOffset));
+        cuts.push_back(WindowCut(model, a->Model, w, turned, options.Width, options.Height,
+          a->WindowOffset, a->WindowErosion != "surface"));
       }
       cw::CutModelResult result;
       try

@@ -50,6 +50,7 @@ Command RegisterRig(CLI::App& app)
     std::string Model, Out, Render, Size = "800x600", Camera;
     std::vector<std::string> Types, Windows;
     double WindowOffset = 0.0;
+    std::string WindowErosion = "planar";
     bool Json = false;
     std::string Views; // "auto": propose views (issue 5)
     bool GpuMeasurement = false;
@@ -72,6 +73,13 @@ Command RegisterRig(CLI::App& app)
   sub
     ->add_option("--window-offset", a->WindowOffset,
       "Half thickness of the window volumes, model units (0: the part's mean edge length)")
+    ->capture_default_str();
+  sub
+    ->add_option("--window-erosion", a->WindowErosion,
+      "Freeform windows: planar (eroded in the curve's best-fit plane, lifted along the view: a "
+      "height field over that plane; a prism along the view through solid parts) or surface "
+      "(the paper's: eroded along the surface, sheets along its normals; windows round limbs)")
+    ->check(CLI::IsMember({ "surface", "planar" }))
     ->capture_default_str();
   sub
     ->add_option("--frames", a->Frames,
@@ -201,6 +209,7 @@ Command RegisterRig(CLI::App& app)
           part->HasWindow = true;
           part->Window = cw::RigWindow{};
           part->Window.Offset = a->WindowOffset;
+          part->Window.Surface = a->WindowErosion == "surface";
           if (curve == "auto" || curve == "auto-four-sided")
           {
             const cw::AutomaticWindowResult found =
@@ -286,6 +295,7 @@ Command RegisterRig(CLI::App& app)
               throw cw::InputError(list, name, "--window sketch: " + sketched.Error);
             }
             part->Window = sketched.Window;
+            part->Window.Surface = a->WindowErosion == "surface";
             // The window must build on the part (four-sided: its geodesic grid), as for
             // auto-four-sided.
             const cw::RigWindowCut check(*part, mesh);

@@ -75,6 +75,7 @@ std::uint64_t WindowHash(const RigWindow& w)
   h.Add(w.Curve.Corners.data(), 4 * sizeof(int));
   h.Add(w.Direction.data(), 3 * sizeof(double));
   h.Add(w.Offset);
+  h.Add(static_cast<double>(w.Surface));
   return h.Value;
 }
 
@@ -109,6 +110,8 @@ RigWindowCut::RigWindowCut(const RigPart& part, const TriangleMesh& shell)
   }
   FreeformWindowParameters parameters;
   parameters.Offset = w.Offset;
+  parameters.Erosion =
+    w.Surface ? FreeformWindowParameters::Surface : FreeformWindowParameters::Planar;
   parameters.Direction = Eigen::Vector3d(w.Direction[0], w.Direction[1], w.Direction[2]);
   this->FreeformImpl = std::make_unique<FreeformWindow>(shell, curve, parameters);
   if (!this->FreeformImpl->IsValid())

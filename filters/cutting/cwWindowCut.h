@@ -82,7 +82,9 @@ struct CWCUTTING_EXPORT FreeformWindowParameters
     Surface,
     Planar
   };
-  /// Default Planar (see filters/cutting/README.md: what the surface mode still lacks).
+  /// Default Planar: the windows of solid parts (the knee sample's infrapatellar fat body,
+  /// offset 30) are prisms along the view through the part's depth, which sheets along the
+  /// surface normals cannot be (filters/cutting/README.md, issue 24).
   ErosionMode Erosion = Planar;
   /// Precomputed erosion levels, uniformly spaced in u. Default 16; range [2, 256].
   int Levels = 16;

@@ -178,6 +178,24 @@ TEST(RigWindow, RoundTripsThroughTheRigFile)
     EXPECT_EQ(p.Window.Offset, 0.1);
     EXPECT_EQ(cw::RigToJson(back), json);
   }
+  // The erosion: planar unless "surface" (issue 24); a bad value is named.
+  {
+    cw::Rig rig = WindowRig(false);
+    rig.Parts[0].Window.Surface = true;
+    const std::string json = cw::RigToJson(rig);
+    EXPECT_NE(json.find("\"erosion\": \"surface\""), std::string::npos) << json;
+    EXPECT_TRUE(cw::ParseRig(json, "rig.json").Parts[0].Window.Surface);
+    EXPECT_FALSE(cw::ParseRig(cw::RigToJson(WindowRig(false)), "rig.json").Parts[0].Window.Surface);
+    try
+    {
+      cw::ParseRig(Replace(json, "\"surface\"", "\"curved\""), "bad.json");
+      ADD_FAILURE() << "erosion \"curved\" read";
+    }
+    catch (const cw::InputError& e)
+    {
+      EXPECT_NE(std::string(e.what()).find("parts[0].window.erosion"), std::string::npos);
+    }
+  }
   // Automatic corners.
   cw::Rig rig = WindowRig(true);
   rig.Parts[0].Window.Curve.Corners = { { -1, -1, -1, -1 } };
@@ -294,6 +312,36 @@ TEST(RigWindow, CutModelOpensAFreeformWindowByItsErosion)
   {
     EXPECT_NE(std::string(e.what()).find("--window"), std::string::npos) << e.what();
   }
+}
+
+TEST(RigWindow, SurfaceErosionOpensTheCapAlongTheSphere)
+{
+  // The same window eroded along the surface (the rig's "erosion": "surface"): the whole
+  // window is the cap above 40 degrees, and eroded by e along the sphere the cap above
+  // 40 - e radians (geodesic offset of a circle of latitude).
+  auto model = ShellModel();
+  cw::Rig rig = WindowRig(false);
+  rig.Parts[0].Window.Surface = true;
+  const double whole = OuterArea(cw::GetPartMesh(model, 0));
+  cw::CutModelOptions options;
+  options.Interactive = true;
+  auto removed = [&](double u1)
+  {
+    cw::CutRequest cut;
+    cut.Part = "shell";
+    cut.Range.U1 = u1;
+    const cw::CutModelResult r = cw::CutModel(model, rig, { cut }, options);
+    EXPECT_EQ(r.CutParts, std::vector<std::string>{ "shell" });
+    return whole - OuterArea(cw::GetPartMesh(r.Model, 0));
+  };
+  auto cap = [](double polar) { return 2 * M_PI * (1 - std::cos(polar)); };
+  const double polar = 40.0 * M_PI / 180.0;
+  EXPECT_NEAR(removed(1.0), cap(polar), 0.06 * cap(polar));
+  // u1 = 0.5: eroded by half the inradius, the curve's geodesic distance to the pole.
+  const double half = removed(0.5);
+  std::cout << "[ figures  ] surface erosion on the hemisphere: whole " << removed(1.0) << " (cap "
+            << cap(polar) << "), half " << half << " (cap " << cap(polar / 2) << ")\n";
+  EXPECT_NEAR(half, cap(polar / 2), 0.08 * cap(polar / 2));
 }
 
 TEST(RigWindow, PipelineCutStepsOpenTheFourSidedRectangle)
