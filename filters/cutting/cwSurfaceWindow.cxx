@@ -5,14 +5,17 @@
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Search_traits_3.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_shortest_path.h>
 
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <queue>
@@ -369,6 +372,39 @@ SurfaceWindow::SurfaceWindow(const TriangleMesh& shell, const std::vector<Vector
       }
     }
   }
+  // Pieces of the surface the flood did not reach (a part broken into components, as atlas
+  // meshes are): the side of the nearest labelled point.
+  std::vector<int> unlabelled;
+  for (int v = 0; v < np; ++v)
+  {
+    if (side[v] == 0 && !neighbours[v].empty())
+    {
+      unlabelled.push_back(v);
+    }
+  }
+  if (!unlabelled.empty())
+  {
+    std::vector<Point> labelled;
+    std::map<std::array<double, 3>, signed char> sideAt;
+    for (int v = 0; v < np; ++v)
+    {
+      if (side[v] != 0)
+      {
+        labelled.push_back(P(d.Points[v]));
+        sideAt[{ { d.Points[v].x(), d.Points[v].y(), d.Points[v].z() } }] = side[v];
+      }
+    }
+    using SearchTraits = CGAL::Search_traits_3<Kernel>;
+    using Search = CGAL::Orthogonal_k_neighbor_search<SearchTraits>;
+    const Search::Tree tree(labelled.begin(), labelled.end());
+    for (int v : unlabelled)
+    {
+      const Search search(tree, P(d.Points[v]), 1);
+      const Point q = search.begin()->first; // a copy: the iterator's pair is a temporary
+      const auto found = sideAt.find({ { q.x(), q.y(), q.z() } });
+      side[v] = found != sideAt.end() ? found->second : 1;
+    }
+  }
   // The window's side: facing Direction, or the smaller.
   double area[2] = { 0, 0 }, facing[2] = { 0, 0 };
   const Vector3d dir =
@@ -460,7 +496,11 @@ SurfaceWindow::SurfaceWindow(const TriangleMesh& shell, const std::vector<Vector
       {
         continue;
       }
-      const double geodesic = geodesics.shortest_distance_to_source_points(v).first;
+      double geodesic = geodesics.shortest_distance_to_source_points(v).first;
+      if (!(geodesic >= 0.0) || !std::isfinite(geodesic))
+      {
+        geodesic = euclid[g]; // a piece apart from the curve's: no surface path reaches it
+      }
       // Near the curve the polyline's own distance (between its samples) is the better one.
       d.S[g] = euclid[g] < band ? std::min(geodesic, euclid[g]) : geodesic;
     }
@@ -497,7 +537,6 @@ SurfaceWindow::SurfaceWindow(const TriangleMesh& shell, const std::vector<Vector
   d.Faces = std::move(domain);
   d.Valid = d.Max > 0.0;
   d.Valid = d.Valid && !d.Region(0.0).Empty();
-
 }
 
 SurfaceWindow::~SurfaceWindow() = default;

@@ -1705,6 +1705,52 @@ TEST(SurfaceWindow, TorusWindowWrappingRoundTheTube)
     window.Volume(0.5), window.MeanEdgeLength(), fromTorus, 0.05, "torus window");
 }
 
+TEST(SurfaceWindow, PiecesApartFromTheCurveJoinTheirSide)
+{
+  // A part broken into pieces (as atlas meshes are): a small square patch of a cylinder,
+  // not connected to the rest, inside the window, and another outside. The flood from the
+  // curve cannot reach them; the nearest labelled point's side does.
+  const double R = 20, a = 60 * M_PI / 180;
+  cw::TriangleMesh shell = Tube([](double s) { return Vector3d(0, 0, -40 + 80 * s); },
+    [](double) { return Vector3d::UnitX(); }, [](double) { return Vector3d::UnitY(); }, R, 40, 90,
+    false);
+  auto point = [](double r, double phi, double z)
+  { return Vector3d(r * std::cos(phi), r * std::sin(phi), z); };
+  auto addPatch = [&](double phi, double z)
+  {
+    // 2 x 2 (arc x height) just outside the cylinder, 4 triangles
+    const int base = static_cast<int>(shell.Points.size());
+    for (int j = 0; j < 3; ++j)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        shell.Points.push_back(point(R + 0.05, phi + (i - 1) / R, z + j - 1));
+      }
+    }
+    for (int j = 0; j < 2; ++j)
+    {
+      for (int i = 0; i < 2; ++i)
+      {
+        const int c = base + j * 3 + i;
+        shell.Triangles.push_back({ { c, c + 1, c + 4 } });
+        shell.Triangles.push_back({ { c, c + 4, c + 3 } });
+      }
+    }
+  };
+  const cw::SurfaceWindow plain(shell,
+    SurfaceCurve(
+      [&](double phi, double z) { return point(R, phi, z); }, Rectangle(-a, a, -10, 10), 300));
+  ASSERT_TRUE(plain.IsValid());
+  addPatch(0.0, 0.0);  // in the window's middle
+  addPatch(M_PI, 0.0); // opposite, outside
+  const cw::SurfaceWindow window(shell,
+    SurfaceCurve(
+      [&](double phi, double z) { return point(R, phi, z); }, Rectangle(-a, a, -10, 10), 300));
+  ASSERT_TRUE(window.IsValid());
+  const double patch = 4.0 * (R + 0.05) / R; // 2 x 2, at radius R + 0.05
+  EXPECT_NEAR(window.Area(0.0) - plain.Area(0.0), patch, 0.05 * patch);
+}
+
 TEST(SurfaceWindow, RefusesACurveThatSeparatesNothing)
 {
   // A curve far from the shell labels no side; a curve round an open tube's end separates
