@@ -4,6 +4,7 @@
 #include <CGAL/AABB_segment_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
@@ -224,7 +225,8 @@ SurfaceWindow::SurfaceWindow(const TriangleMesh& shell, const std::vector<Vector
 {
   Internal& d = *this->Impl;
   d.Parameters = parameters;
-  if (shell.Triangles.empty() || curveIn.size() < 3)
+  if (shell.Triangles.empty() || curveIn.size() < 3 ||
+    !std::all_of(curveIn.begin(), curveIn.end(), [](const Vector3d& p) { return p.allFinite(); }))
   {
     return;
   }
@@ -298,8 +300,10 @@ SurfaceWindow::SurfaceWindow(const TriangleMesh& shell, const std::vector<Vector
   SegmentTree curveTree(segments.begin(), segments.end());
   curveTree.accelerate_distance_queries();
 
-  // Sides near the curve: every vertex of a face the curve passes near (so that no edge
-  // crossing the curve has an unlabelled end) and every vertex within two mean edges.
+  // Sides near the curve: the vertices of the faces the curve's samples lie on (each
+  // sample's closest face) and of the faces round those, so that no edge crossing the curve
+  // has an unlabelled end. Not by distance alone: a shell's other sheet, a thickness away,
+  // would be labelled from this sheet's curve with its own (opposite) normals.
   std::vector<std::vector<int>> neighbours(np);
   std::vector<std::vector<int>> facesOf(np);
   for (size_t f = 0; f < faces.size(); ++f)
@@ -314,30 +318,40 @@ SurfaceWindow::SurfaceWindow(const TriangleMesh& shell, const std::vector<Vector
   std::vector<double> euclid(np, HUGE_VAL);
   std::vector<signed char> side(np, 0);
   const double band = 2.0 * d.MeanEdge;
-  std::vector<char> nearCurve(np, 0);
   for (int v = 0; v < np; ++v)
   {
     const auto hit = curveTree.closest_point_and_primitive(P(d.Points[v]));
     euclid[v] = std::sqrt(CGAL::squared_distance(hit.first, P(d.Points[v])));
-    if (euclid[v] < band)
-    {
-      nearCurve[v] = 1;
-    }
   }
-  for (size_t f = 0; f < faces.size(); ++f)
+  std::vector<char> nearCurve(np, 0);
   {
-    // A face the curve passes through or near: within half its longest edge of its vertices.
-    double longest = 0.0, nearest = HUGE_VAL;
-    for (int k = 0; k < 3; ++k)
+    std::vector<Kernel::Triangle_3> triangles;
+    for (const auto& f : faces)
     {
-      longest = std::max(longest, (d.Points[faces[f][k]] - d.Points[faces[f][(k + 1) % 3]]).norm());
-      nearest = std::min(nearest, euclid[faces[f][k]]);
+      triangles.emplace_back(P(d.Points[f[0]]), P(d.Points[f[1]]), P(d.Points[f[2]]));
     }
-    if (nearest < longest)
+    using TrianglePrimitive =
+      CGAL::AABB_triangle_primitive<Kernel, std::vector<Kernel::Triangle_3>::const_iterator>;
+    CGAL::AABB_tree<CGAL::AABB_traits<Kernel, TrianglePrimitive>> shellTree(
+      triangles.begin(), triangles.end());
+    shellTree.accelerate_distance_queries();
+    for (const Vector3d& c : curve)
     {
-      for (int k = 0; k < 3; ++k)
+      const auto hit = shellTree.closest_point_and_primitive(P(c));
+      if (CGAL::squared_distance(hit.first, P(c)) > band * band)
       {
-        nearCurve[faces[f][k]] = 1;
+        continue; // this stretch of the curve is not on the surface
+      }
+      const auto& f = faces[std::size_t(hit.second - triangles.begin())];
+      for (int v : f)
+      {
+        for (int g : facesOf[v])
+        {
+          for (int w : faces[g])
+          {
+            nearCurve[w] = 1;
+          }
+        }
       }
     }
   }

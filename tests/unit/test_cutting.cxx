@@ -30,6 +30,7 @@
 #include <cmath>
 #include <condition_variable>
 #include <functional>
+#include <limits>
 #include <mutex>
 #include <optional>
 #include <set>
@@ -1753,13 +1754,16 @@ TEST(SurfaceWindow, PiecesApartFromTheCurveJoinTheirSide)
 
 TEST(SurfaceWindow, RefusesACurveThatSeparatesNothing)
 {
-  // A curve far from the shell labels no side; a curve round an open tube's end separates
-  // nothing on one side... of zero area: both invalid, no crash.
+  // A curve far from the shell labels no side, an empty shell, two points, a NaN: invalid,
+  // no crash.
   const cw::TriangleMesh shell = Cylinder(10, 20, 48, false);
   const std::vector<Vector3d> far = { { 100, 0, 0 }, { 101, 0, 0 }, { 100, 1, 0 } };
   EXPECT_FALSE(cw::SurfaceWindow(shell, far).IsValid());
   EXPECT_FALSE(cw::SurfaceWindow(cw::TriangleMesh{}, far).IsValid());
   EXPECT_FALSE(cw::SurfaceWindow(shell, { { 0, 0, 0 }, { 1, 0, 0 } }).IsValid());
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(cw::SurfaceWindow(shell, { { 10, 0, 5 }, { 0, 10, 5 }, { nan, 0, 10 } }).IsValid());
+  EXPECT_TRUE(cw::SurfaceWindow(shell, {}).Region(0.0).Empty());
 }
 
 TEST(InteractiveCut, WindingGradientBoundHoldsOffAnOpenDisk)
