@@ -1562,7 +1562,8 @@ TEST(SurfaceWindow, CylinderWindowWrapping200DegreesErodesAlongTheSurface)
   {
     const cw::CuttingVolume v = window.Volume(u);
     ExpectSoundWindowVolume(v, offset, fromCylinder, 0.02, "cylinder window");
-    const cw::CutResult cut = cw::CutPart(shell, v.Mesh);
+    // The exact cut once (seconds), the interactive one (what a drag runs) otherwise.
+    const cw::CutResult cut = u > 0 ? cw::CutPart(shell, v.Mesh) : cw::CutPartInteractive(shell, v);
     ASSERT_TRUE(cut.Ok) << cut.Error;
     const double removed = Area(shell) - Area(cut.Mesh, &cut.CutSurface);
     const double e = u * window.MaximumErosion();
@@ -1579,7 +1580,7 @@ TEST(SurfaceWindow, CylinderWindowWrapping200DegreesErodesAlongTheSurface)
   const cw::FreeformWindow flat(shell, curve, planar);
   if (flat.IsValid())
   {
-    const cw::CutResult cut = cw::CutPart(shell, flat.Volume(0.0).Mesh);
+    const cw::CutResult cut = cw::CutPartInteractive(shell, flat.Volume(0.0));
     if (cut.Ok)
     {
       const double removed = Area(shell) - Area(cut.Mesh, &cut.CutSurface);
