@@ -22,9 +22,10 @@
 //    resampled to one point per interval uniformly by arc length, and smoothed again;
 //  - frames (ComputeCurveFrames): rotation-minimizing by default (parallel transport, double
 //    reflection of Wang et al. 2008, along the whole curve, turned by one angle to agree best
-//    with the Frenet normals where it bends), so an S-shaped tube's frame does not flip at the inflection and its wedges
-//    do not twist; Frenet frames (where the curve bends; transported where it is straight) on
-//    request (FrameMode::Frenet, `cutaway rig --frames frenet`).
+//    with the Frenet normals where it bends), so an S-shaped tube's frame does not flip at
+//    the inflection and its wedges do not twist; Frenet frames (where the curve bends;
+//    transported where it is straight) on request (FrameMode::Frenet, `cutaway rig --frames
+//    frenet`).
 // VTK-free; vtkCwTubeAxisFilter is its VTK adaptor.
 #ifndef cwSkeletalCurve_h
 #define cwSkeletalCurve_h
