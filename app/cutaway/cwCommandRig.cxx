@@ -1,4 +1,4 @@
-// `cutaway rig MODEL -o RIG.json [--type PART=TYPE ...] [--json]
+// `cutaway rig MODEL -o RIG.json [--type PART=TYPE ...] [--frames frenet] [--json]
 //  [--render AXES.png [--size WxH] [--camera CAM.json]]`: rigs every part (Li et al.
 // 2007, section 6): automatic type with a confidence, unless --type gives it, and the mapping
 // of that type (box frame, long-tube axis with frames, short-tube cylinder); writes the rig
@@ -50,9 +50,11 @@ Command RegisterRig(CLI::App& app)
     std::string Model, Out, Render, Size = "800x600", Camera;
     std::vector<std::string> Types, Windows;
     double WindowOffset = 0.0;
+    std::string WindowErosion = "planar";
     bool Json = false;
     std::string Views; // "auto": propose views (issue 5)
     bool GpuMeasurement = false;
+    std::string Frames = "rotation-minimizing";
   };
   auto a = std::make_shared<Args>();
   CLI::App* sub =
@@ -72,6 +74,19 @@ Command RegisterRig(CLI::App& app)
     ->add_option("--window-offset", a->WindowOffset,
       "Half thickness of the window volumes, model units (0: the part's mean edge length)")
     ->capture_default_str();
+  sub
+    ->add_option("--window-erosion", a->WindowErosion,
+      "Freeform windows: planar (eroded in the curve's best-fit plane, lifted along the view: a "
+      "height field over that plane; a prism along the view through solid parts) or surface "
+      "(the paper's: eroded along the surface, sheets along its normals; windows round limbs)")
+    ->check(CLI::IsMember({ "surface", "planar" }))
+    ->capture_default_str();
+  sub
+    ->add_option("--frames", a->Frames,
+      "Long tubes' axis frames: rotation-minimizing (parallel transport, no flip at an "
+      "inflection) or frenet (normal towards the centre of curvature where the axis bends)")
+    ->check(CLI::IsMember({ "rotation-minimizing", "frenet" }))
+    ->capture_default_str();
   sub->add_flag("--json", a->Json, "Print a JSON summary instead of a table");
   sub->add_option(
     "--render", a->Render, "Also render the mappings over the semi-transparent model to this PNG");
@@ -88,6 +103,8 @@ Command RegisterRig(CLI::App& app)
     [a]()
     {
       cw::RigModelOptions options;
+      options.Parts.Curve.Frames =
+        a->Frames == "frenet" ? cw::FrameMode::Frenet : cw::FrameMode::RotationMinimizing;
       for (const std::string& t : a->Types)
       {
         const size_t eq = t.rfind('=');
@@ -192,6 +209,7 @@ Command RegisterRig(CLI::App& app)
           part->HasWindow = true;
           part->Window = cw::RigWindow{};
           part->Window.Offset = a->WindowOffset;
+          part->Window.Surface = a->WindowErosion == "surface";
           if (curve == "auto" || curve == "auto-four-sided")
           {
             const cw::AutomaticWindowResult found =
@@ -277,6 +295,7 @@ Command RegisterRig(CLI::App& app)
               throw cw::InputError(list, name, "--window sketch: " + sketched.Error);
             }
             part->Window = sketched.Window;
+            part->Window.Surface = a->WindowErosion == "surface";
             // The window must build on the part (four-sided: its geodesic grid), as for
             // auto-four-sided.
             const cw::RigWindowCut check(*part, mesh);
@@ -340,7 +359,7 @@ Command RegisterRig(CLI::App& app)
             { "cylinder_side_fraction", m.CylinderSideFraction },
             { "cylinder_coverage", m.CylinderCoverage }, { "solidity", m.Solidity },
             { "cylinder_aspect", m.CylinderAspect }, { "elongation", m.Elongation },
-            { "flatness", m.Flatness } };
+            { "flatness", m.Flatness }, { "box_faces", m.BoxFaces } };
           out["parts"].push_back(p);
         }
         out["warnings"] = diag.Warnings;

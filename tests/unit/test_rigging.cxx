@@ -11,6 +11,7 @@
 #include "cwSkeletalCurve.h"
 #include "vtkCwTubeAxisFilter.h"
 
+#include "cwCuttingTestShapes.h"
 #include "cwTestUtil.h"
 
 #include <Eigen/Geometry>
@@ -432,6 +433,30 @@ TEST(SkeletalCurve, FramesOfAnSCurveStayContinuousWithRotationMinimizingFrames)
   EXPECT_LT(c.Normals.front().dot(c.Normals.back()), -0.9); // flipped: Frenet, as documented
 }
 
+TEST(SkeletalCurve, SShapedTubeMeshGetsFramesWithoutAFlipByDefault)
+{
+  // Issue 24: the rigged axis of an S-shaped tube (two quarter circles of radius 50, opposite
+  // bends, tube radius 5) keeps its normal turning slowly through the inflection with the
+  // default frames; Frenet frames (on request) flip there.
+  const Curve s = [](double t)
+  {
+    const double a = (t <= 0.5 ? t : 1 - t) * Pi;
+    return t <= 0.5 ? Vector3d(50 * std::sin(a), 50 - 50 * std::cos(a), 0)
+                    : Vector3d(100 - 50 * std::sin(a), 50 + 50 * std::cos(a), 0);
+  };
+  const auto mesh = Tube(s, 5, 240, 24);
+  const cw::SkeletalCurve curve = cw::ExtractSkeletalCurve(mesh);
+  ExpectCurveNear(curve, s, "S-shaped tube");
+  ExpectFramesOrthonormal(curve);
+  const double turn = MaxNormalTurn(curve);
+  std::cout << "[ figures  ] S-shaped tube, largest normal turn between neighbours " << turn
+            << " degrees (" << curve.Points.size() << " points)\n";
+  EXPECT_LT(turn, 10.0);
+  cw::SkeletalCurveParameters frenet;
+  frenet.Frames = cw::FrameMode::Frenet;
+  EXPECT_GT(MaxNormalTurn(cw::ExtractSkeletalCurve(mesh, frenet)), 45.0);
+}
+
 TEST(SkeletalCurve, PartOfTwoDisconnectedPiecesGetsOneCurve)
 {
   // A tube broken in two (as atlas vessels are): one curve through both pieces.
@@ -697,6 +722,11 @@ TEST(PartTyping, SyntheticShapes)
   cases.push_back({ "rotated box",
     Transformed(Box(Vector3d(24, 18, 12), 10), rot, Vector3d::Zero()), cw::PartType::Box });
   cases.push_back({ "cube", Box(Vector3d(20, 20, 20), 10), cw::PartType::Box });
+  // Issue 24: rectangular sections make a box whatever the aspect ratio (bars and plates).
+  cases.push_back({ "10 x 20 x 40 cuboid", Box(Vector3d(10, 20, 40), 8), cw::PartType::Box });
+  cases.push_back({ "rotated 6 x 6 x 60 square bar",
+    Transformed(Box(Vector3d(6, 6, 60), 10), rot, Vector3d(5, 0, 0)), cw::PartType::Box });
+  cases.push_back({ "4 x 60 x 60 plate", Box(Vector3d(4, 60, 60), 10), cw::PartType::Box });
   cases.push_back(
     { "bent sheet (cartilage-like)", BentSheet(30, 120, 40, 2, 40), cw::PartType::Shell });
   for (const Case& c : cases)
@@ -715,6 +745,26 @@ TEST(PartTyping, SyntheticShapes)
     }
     EXPECT_NEAR(sum, 1.0, 1e-9);
   }
+}
+
+TEST(PartTyping, BoxFaceFractionOfACuboidACylinderAndASphere)
+{
+  // Analytic: a cuboid's faces all face the frame's axes (whatever the frame the candidates
+  // start from); a cylinder of radius r, length L: its caps (r / (r + L) of the area) and the
+  // side within 10 degrees of the two axes across it (4 x 20 / 360 of the side); a sphere the
+  // six 10-degree caps round the axes (3 (1 - cos 10)).
+  const Eigen::Matrix3d rot = SomeRotation();
+  EXPECT_NEAR(cw::BoxFaceFraction(Transformed(Box(Vector3d(10, 20, 40), 8), rot, Vector3d::Zero())),
+    1.0, 1e-9);
+  const double r = 5, length = 40;
+  const double cylinder = r / (r + length) + (length / (r + length)) * 80.0 / 360.0;
+  const double c = cw::BoxFaceFraction(Cylinder(r, length, 360, 8));
+  std::cout << "[ figures  ] box faces: cylinder " << c << " (analytic " << cylinder << ")\n";
+  EXPECT_NEAR(c, cylinder, 0.02);
+  const double s = cw::BoxFaceFraction(cwtest::UvSphere(20, 90, 180));
+  std::cout << "[ figures  ] box faces: sphere " << s << "\n";
+  EXPECT_NEAR(s, 3 * (1 - std::cos(10 * Pi / 180)), 0.01);
+  EXPECT_EQ(cw::BoxFaceFraction(cw::TriangleMesh{}), 0.0);
 }
 
 TEST(PartTyping, UserTypeOverrides)
