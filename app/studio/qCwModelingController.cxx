@@ -687,9 +687,10 @@ bool qCwModelingController::acceptCut()
     return false;
   }
   const cw::ScissorResult r = this->Scissors->Split();
-  if (r.NumberOfParts < 2)
+  const std::string refusal = cw::SplitRefusal(r);
+  if (!refusal.empty())
   {
-    this->fail(title, tr("The cut does not split the part (a cut around a hole?)."));
+    this->fail(title, tr("Not cut: %1.").arg(QString::fromStdString(refusal)));
     return false;
   }
   const unsigned int part = unsigned(this->ScissorPart);

@@ -276,7 +276,7 @@ StrokeCosts ComputeStrokeCosts(
     {
       continue;
     }
-    c.Visible[v] = depth.Visible(q, tolerance);
+    c.Visible[v] = depth.Visible(q, tolerance, v, g.Triangles);
     if (q.X >= box[0] && q.X <= box[1] && q.Y >= box[2] && q.Y <= box[3])
     {
       c.Distance[v] = view.DistanceToCentreline(q.X, q.Y);
@@ -509,7 +509,20 @@ void IntelligentScissors::Cut(const Stroke& stroke)
     loop.push_back(back[i]);
   }
   this->Contour = CleanLoop(loop);
-  this->ContourCost = best.Total;
+  this->ContourEdgeCost = c.EdgeCost;
+  this->SumContourCost();
+}
+
+void IntelligentScissors::SumContourCost()
+{
+  const int n = static_cast<int>(this->Contour.size());
+  double total = 0;
+  for (int i = 0; i < n; ++i)
+  {
+    const int e = this->Graph.FindEdge(this->Contour[i], this->Contour[(i + 1) % n]);
+    total += e >= 0 ? this->ContourEdgeCost[e] : 0.0;
+  }
+  this->ContourCost = total;
 }
 
 void IntelligentScissors::OverDraw(const Stroke& stroke)
@@ -679,7 +692,16 @@ void IntelligentScissors::OverDraw(const Stroke& stroke)
     loop.insert(loop.end(), path.rbegin() + 1, path.rend() - 1);
   }
   this->Contour = CleanLoop(loop);
-  this->ContourCost = d;
+  // The spliced path's edges cost what the over-draw stroke says; the kept arc keeps its own.
+  for (size_t i = 0; i + 1 < path.size(); ++i)
+  {
+    const int e = g.FindEdge(path[i], path[i + 1]);
+    if (e >= 0)
+    {
+      this->ContourEdgeCost[e] = c.EdgeCost[e];
+    }
+  }
+  this->SumContourCost();
 }
 
 void IntelligentScissors::Laser(const Stroke& stroke)
@@ -729,6 +751,18 @@ void IntelligentScissors::Laser(const Stroke& stroke)
   }
 }
 
+std::string SplitRefusal(const ScissorResult& r)
+{
+  if (!r.Separated)
+  {
+    return r.NumberOfParts < 2
+      ? "the cut does not split the part (a cut around a hole?)"
+      : "the cut does not separate anything (the part's " + std::to_string(r.NumberOfParts) +
+        " pieces were apart before it); over-draw it so that it closes";
+  }
+  return {};
+}
+
 ScissorResult IntelligentScissors::Split() const
 {
   const ScissorGraph& g = this->Graph;
@@ -745,7 +779,8 @@ ScissorResult IntelligentScissors::Split() const
   }
   std::vector<int> labels, uncut;
   r.NumberOfParts = LabelParts(g, cut, labels);
-  if (LabelParts(g, {}, uncut) == r.NumberOfParts)
+  r.Separated = LabelParts(g, {}, uncut) < r.NumberOfParts;
+  if (!r.Separated)
   {
     r.Warnings.push_back("the cut does not separate the mesh (it is open or folds back on "
                          "itself): over-draw it, or raise Gamma or Delta");

@@ -109,8 +109,15 @@ struct CWSCISSORS_EXPORT ScissorResult
   std::vector<std::vector<std::array<double, 3>>> Contours;
   std::vector<bool> ContourClosed;
   double Cost = 0; ///< total edge cost of the scissors contour
+  /// The cut adds parts: more than the mesh's connected components before it. A part of
+  /// several components can have NumberOfParts >= 2 from a cut that separates nothing.
+  bool Separated = false;
   std::vector<std::string> Warnings;
 };
+
+/// Why a Split() result must not be applied to the part it was computed on; empty when it may
+/// be (the studio's Accept and the CLI ask this one question).
+CWSCISSORS_EXPORT std::string SplitRefusal(const ScissorResult& result);
 
 /// A scissors session on one mesh: a first stroke proposes a cut, over-draw strokes refine it,
 /// Split() applies it. The studio keeps one per tool use; the CLI and the filter run one.
@@ -133,6 +140,7 @@ public:
   const ScissorGraph& GetGraph() const { return this->Graph; }
   /// The closed contour as merged vertex ids (first not repeated); empty before Cut.
   const std::vector<int>& GetContour() const { return this->Contour; }
+  /// Total edge cost of the contour: each edge at its cost under the stroke that placed it.
   double GetContourCost() const { return this->ContourCost; }
 
   /// Parts along the contour and the laser cuts.
@@ -143,6 +151,10 @@ private:
   ScissorGraph Graph;
   std::vector<int> Contour;
   double ContourCost = 0;
+  /// Per edge: its cost under the stroke that put it on the contour (the first stroke, or the
+  /// over-draw that spliced it in), so that ContourCost is the whole loop's after an over-draw.
+  std::vector<double> ContourEdgeCost;
+  void SumContourCost();
   std::vector<unsigned char> LaserCut; // per edge
 };
 

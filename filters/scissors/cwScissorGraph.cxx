@@ -206,28 +206,8 @@ ScissorGraph BuildScissorGraph(const IndexedMesh& mesh, double mergeTolerance)
     g.TriangleOrigin.push_back(static_cast<int>(t));
   }
 
-  // Outward orientation: flip when the enclosed signed volume is negative.
-  double volume = 0;
-  for (const auto& t : g.Triangles)
-  {
-    volume += Dot(g.Points[t[0]], Cross(g.Points[t[1]], g.Points[t[2]]));
-  }
-  if (volume < 0)
-  {
-    for (auto& t : g.Triangles)
-    {
-      std::swap(t[1], t[2]);
-    }
-  }
   const int nt = static_cast<int>(g.Triangles.size());
   const int nv = g.NumberOfPoints();
-  g.FaceNormal.resize(nt);
-  for (int t = 0; t < nt; ++t)
-  {
-    const auto& tri = g.Triangles[t];
-    g.FaceNormal[t] = Normalized(
-      Cross(Sub(g.Points[tri[1]], g.Points[tri[0]]), Sub(g.Points[tri[2]], g.Points[tri[0]])));
-  }
 
   // Edges: bucket the half-edges by their lower vertex (counting sort), then find each upper
   // vertex in its small bucket. Linear time, no hashing.
@@ -297,6 +277,87 @@ ScissorGraph BuildScissorGraph(const IndexedMesh& mesh, double mergeTolerance)
       const int e = g.TriangleEdges[t][c];
       g.EdgeFaces[efill[e]++] = t;
     }
+  }
+
+  // Orientation, per connected component (across manifold edges): faces turned to agree with
+  // their neighbours (web models mix windings), then the component flipped when it encloses a
+  // negative volume, so that "concave" means a valley of that solid. One orientation for the
+  // whole mesh from its total volume left inside-out components and stray faces with valleys
+  // and ridges swapped.
+  {
+    auto forward = [&](int f, int a, int b)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        if (g.Triangles[f][c] == a && g.Triangles[f][(c + 1) % 3] == b)
+        {
+          return true;
+        }
+      }
+      return false;
+    };
+    std::vector<signed char> flip(nt, -1); // -1: not reached yet
+    std::vector<int> queue, component;
+    for (int seed = 0; seed < nt; ++seed)
+    {
+      if (flip[seed] >= 0)
+      {
+        continue;
+      }
+      flip[seed] = 0;
+      queue.assign(1, seed);
+      component.clear();
+      while (!queue.empty())
+      {
+        const int t = queue.back();
+        queue.pop_back();
+        component.push_back(t);
+        for (int c = 0; c < 3; ++c)
+        {
+          const int e = g.TriangleEdges[t][c];
+          if (g.EdgeFaceStart[e + 1] - g.EdgeFaceStart[e] != 2)
+          {
+            continue;
+          }
+          const int f = g.EdgeFaces[g.EdgeFaceStart[e]] == t ? g.EdgeFaces[g.EdgeFaceStart[e] + 1]
+                                                             : g.EdgeFaces[g.EdgeFaceStart[e]];
+          if (f == t || flip[f] >= 0)
+          {
+            continue; // reached; a conflict (a non-orientable surface) stays as it is
+          }
+          const int a = g.Edges[e][0], b = g.Edges[e][1];
+          const bool same = forward(t, a, b) == forward(f, a, b);
+          flip[f] = static_cast<signed char>(flip[t] ^ (same ? 1 : 0));
+          queue.push_back(f);
+        }
+      }
+      // Signed volume about the component's first vertex (translation-invariant when closed).
+      const V3 o = g.Points[g.Triangles[component.front()][0]];
+      double volume = 0;
+      for (int t : component)
+      {
+        const auto& tri = g.Triangles[t];
+        const double v =
+          Dot(Sub(g.Points[tri[0]], o), Cross(Sub(g.Points[tri[1]], o), Sub(g.Points[tri[2]], o)));
+        volume += flip[t] ? -v : v;
+      }
+      for (int t : component)
+      {
+        if ((flip[t] != 0) != (volume < 0))
+        {
+          std::swap(g.Triangles[t][1], g.Triangles[t][2]);
+          // (v0 v1), (v1 v2), (v2 v0) become (v0 v2), (v2 v1), (v1 v0).
+          std::swap(g.TriangleEdges[t][0], g.TriangleEdges[t][2]);
+        }
+      }
+    }
+  }
+  g.FaceNormal.resize(nt);
+  for (int t = 0; t < nt; ++t)
+  {
+    const auto& tri = g.Triangles[t];
+    g.FaceNormal[t] = Normalized(
+      Cross(Sub(g.Points[tri[1]], g.Points[tri[0]]), Sub(g.Points[tri[2]], g.Points[tri[0]])));
   }
 
   // Per-edge geometry.

@@ -52,8 +52,9 @@ struct CWSCISSORS_EXPORT ScissorGraph
 };
 
 /// Builds the graph. Points closer than mergeTolerance x (bounding-box diagonal) are merged
-/// (0: only exact duplicates). When the merged mesh encloses a negative volume its triangles
-/// are flipped, so that "concave" means a valley of the solid. Throws std::invalid_argument
+/// (0: only exact duplicates). Each connected component is oriented consistently (faces turned
+/// to agree with their neighbours across manifold edges) and flipped when it encloses a
+/// negative volume, so that "concave" means a valley of that solid. Throws std::invalid_argument
 /// for out-of-range indices or non-finite points.
 CWSCISSORS_EXPORT ScissorGraph BuildScissorGraph(const IndexedMesh& mesh, double mergeTolerance);
 

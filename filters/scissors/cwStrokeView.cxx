@@ -161,14 +161,16 @@ DepthBuffer::DepthBuffer(int width, int height)
   : W(width)
   , H(height)
   , InverseDepth(static_cast<size_t>(width) * height, 0.0f)
+  , Item(static_cast<size_t>(width) * height, -1)
 {
 }
 
 void DepthBuffer::Rasterize(const std::vector<ProjectedPoint>& points,
   const std::vector<std::array<int, 3>>& triangles, bool cullBackFaces)
 {
-  for (const auto& t : triangles)
+  for (size_t ti = 0; ti < triangles.size(); ++ti)
   {
+    const auto& t = triangles[ti];
     const ProjectedPoint& a = points[t[0]];
     const ProjectedPoint& b = points[t[1]];
     const ProjectedPoint& c = points[t[2]];
@@ -210,8 +212,12 @@ void DepthBuffer::Rasterize(const std::vector<ProjectedPoint>& points,
         }
         // 1/depth is affine in screen space under perspective.
         const float z = static_cast<float>(wa * za + wb * zb + wc * zc);
-        float& cell = this->InverseDepth[static_cast<size_t>(j) * this->W + i];
-        cell = std::max(cell, z);
+        const size_t cell = static_cast<size_t>(j) * this->W + i;
+        if (z > this->InverseDepth[cell])
+        {
+          this->InverseDepth[cell] = z;
+          this->Item[cell] = static_cast<int>(ti);
+        }
       }
     }
   }
@@ -229,20 +235,39 @@ double DepthBuffer::At(int i, int j) const
 
 bool DepthBuffer::Visible(const ProjectedPoint& p, double tolerance) const
 {
+  return this->Visible(p, tolerance, -1, {});
+}
+
+bool DepthBuffer::Visible(const ProjectedPoint& p, double tolerance, int vertex,
+  const std::vector<std::array<int, 3>>& triangles) const
+{
   if (!p.Valid || p.X < 0 || p.Y < 0 || p.X >= this->W || p.Y >= this->H)
   {
     return false;
   }
+  // The farthest surface drawn around p; empty pixels say nothing about what lies in front of
+  // p (counting them as +inf made everything within a pixel of a silhouette visible).
   const int ci = static_cast<int>(p.X), cj = static_cast<int>(p.Y);
-  double farthest = 0;
-  for (int j = cj - 1; j <= cj + 1; ++j)
+  double farthest = -1;
+  for (int j = std::max(cj - 1, 0); j <= std::min(cj + 1, this->H - 1); ++j)
   {
-    for (int i = ci - 1; i <= ci + 1; ++i)
+    for (int i = std::max(ci - 1, 0); i <= std::min(ci + 1, this->W - 1); ++i)
     {
-      farthest = std::max(farthest, this->At(i, j));
+      const size_t cell = static_cast<size_t>(j) * this->W + i;
+      const int t = this->Item[cell];
+      if (t < 0)
+      {
+        continue;
+      }
+      if (vertex >= 0 && static_cast<size_t>(t) < triangles.size() &&
+        (triangles[t][0] == vertex || triangles[t][1] == vertex || triangles[t][2] == vertex))
+      {
+        return true; // its own surface shows beside it
+      }
+      farthest = std::max(farthest, 1.0 / this->InverseDepth[cell]);
     }
   }
-  return p.Depth <= farthest + tolerance;
+  return farthest < 0 || p.Depth <= farthest + tolerance;
 }
 
 } // namespace cw

@@ -76,12 +76,20 @@ public:
   /// Nearest depth at pixel (i, j); +inf where nothing was drawn or outside the viewport.
   double At(int i, int j) const;
   /// True when p is in the viewport and no surface lies more than tolerance (world units) in
-  /// front of it; lenient over the 3x3 pixels around p, since a vertex sits on pixel borders.
+  /// front of it: p is no farther than the farthest surface drawn in the 3x3 pixels around it
+  /// (lenient, since a vertex sits on pixel borders). Empty pixels do not count, so a point
+  /// just behind a silhouette is hidden.
   bool Visible(const ProjectedPoint& p, double tolerance) const;
+  /// As above for mesh vertex `vertex` of `triangles` (the list given to Rasterize), and also
+  /// true when one of the 3x3 pixels shows one of its own triangles: a vertex on its own
+  /// silhouette, where the surface beside it lies well in front of it.
+  bool Visible(const ProjectedPoint& p, double tolerance, int vertex,
+    const std::vector<std::array<int, 3>>& triangles) const;
 
 private:
   int W, H;
   std::vector<float> InverseDepth; // 0 = empty; larger = nearer
+  std::vector<int> Item;           // the nearest triangle per pixel; -1 = empty
 };
 
 } // namespace cw

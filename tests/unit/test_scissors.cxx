@@ -87,6 +87,24 @@ struct SphereScene
   }
 };
 
+/// An over-draw that leaves the crease near its top, bows 40 px onto one sphere and comes
+/// back to the crease at the middle.
+cw::Stroke BowedOverDraw(const SphereScene& scene)
+{
+  const cw::Stroke crease = scene.CreaseStroke(0, 0);
+  const size_t n = crease.Points.size();
+  const auto p1 = crease.Points[n / 5], p2 = crease.Points[n / 2];
+  cw::Stroke over = scene.View;
+  over.Radius = 15;
+  for (int i = 0; i <= 20; ++i)
+  {
+    const double t = i / 20.0;
+    const double bow = 40 * std::sin(cwtest::Pi * t);
+    over.Points.push_back({ { p1[0] + t * (p2[0] - p1[0]) - bow, p1[1] + t * (p2[1] - p1[1]) } });
+  }
+  return over;
+}
+
 double MaxDistanceToCrease(const SphereScene& scene, const cw::IntelligentScissors& sc)
 {
   double worst = 0;
@@ -197,6 +215,69 @@ TEST(DepthBuffer, NearSurfaceHidesFarPoints)
   EXPECT_TRUE(std::isinf(back.At(32, 32)));
 }
 
+TEST(DepthBuffer, PointBehindASilhouetteIsHiddenAndTheSilhouettesOwnVerticesAreNot)
+{
+  cw::Stroke s = cwtest::FrontView(64, 64, 5, 5);
+  s.Points = { { { 0, 0 } } };
+  const cw::StrokeView v(s);
+  std::vector<cw::ProjectedPoint> pts;
+  for (const V3& p :
+    { V3{ { -1, -1, 0 } }, V3{ { 1, -1, 0 } }, V3{ { 1, 1, 0 } }, V3{ { -1, 1, 0 } } })
+  {
+    pts.push_back(v.Project(p));
+  }
+  const std::vector<std::array<int, 3>> square = { { { 0, 1, 2 } }, { { 0, 2, 3 } } };
+  cw::DepthBuffer z(64, 64);
+  z.Rasterize(pts, square);
+  // A point 1 behind the square whose projection lies less than a pixel inside the square's
+  // right edge, on a drawn pixel: the square hides it, though a pixel beside it is empty.
+  const double edge = pts[1].X;
+  bool tried = false;
+  for (double x = 1.0; x < 1.3; x += 1e-3)
+  {
+    const cw::ProjectedPoint q = v.Project({ { x, 0.1, -1.0 } });
+    const int i = static_cast<int>(q.X), j = static_cast<int>(q.Y);
+    if (q.X > edge - 1 && q.X < edge - 0.3 && std::isfinite(z.At(i, j)) &&
+      std::isinf(z.At(i + 1, j)))
+    {
+      tried = true;
+      EXPECT_FALSE(z.Visible(q, 0.01)) << "x " << x << " pixel " << q.X << " edge " << edge;
+    }
+  }
+  EXPECT_TRUE(tried);
+  // A sphere's own vertices on its front side next to the silhouette stay visible, though
+  // the pixels inside the silhouette show its surface well in front of them (grazing): one of
+  // the pixels around each shows one of its triangles.
+  std::vector<std::pair<double, double>> profile;
+  for (int i = 0; i <= 40; ++i)
+  {
+    profile.emplace_back(std::cos(cwtest::Pi * i / 40), std::sin(cwtest::Pi * i / 40));
+  }
+  const cw::IndexedMesh sphere = cwtest::Revolve(profile, 96);
+  cw::Stroke big = cwtest::FrontView(256, 256, 5, 5);
+  big.Points = { { { 0, 0 } } };
+  const cw::StrokeView bv(big);
+  std::vector<cw::ProjectedPoint> q;
+  for (const V3& p : sphere.Points)
+  {
+    q.push_back(bv.Project(p));
+  }
+  cw::DepthBuffer zs(256, 256);
+  zs.Rasterize(q, sphere.Triangles, true);
+  int rim = 0;
+  for (size_t k = 0; k < sphere.Points.size(); ++k)
+  {
+    const V3& p = sphere.Points[k];
+    // In front of the silhouette (seen from z = 5 it lies at z = 1/5), within about 2 px.
+    if (p[2] > 0.2 && p[2] < 0.3)
+    {
+      ++rim;
+      EXPECT_TRUE(zs.Visible(q[k], 0.03, static_cast<int>(k), sphere.Triangles)) << "vertex " << k;
+    }
+  }
+  EXPECT_GT(rim, 20);
+}
+
 TEST(ScissorGraph, MergesSoupAndMeasuresCrease)
 {
   const cw::IndexedMesh indexed = cwtest::TwoSpheres(0.7, 10, 24);
@@ -238,10 +319,57 @@ TEST(ScissorGraph, MergesSoupAndMeasuresCrease)
     std::swap(t[1], t[2]);
   }
   const cw::ScissorGraph c = cw::BuildScissorGraph(inverted, 1e-7);
-  for (int e = 0; e < c.NumberOfEdges(); ++e)
+  for (int e = 0; e < a.NumberOfEdges(); ++e)
   {
-    ASSERT_NEAR(c.Dihedral[e], a.Dihedral[e], 1e-9);
+    const int f = c.FindEdge(a.Edges[e][0], a.Edges[e][1]);
+    ASSERT_GE(f, 0);
+    ASSERT_NEAR(c.Dihedral[f], a.Dihedral[e], 1e-9);
   }
+}
+
+TEST(ScissorGraph, OrientsEachComponentConsistentlyAndOutward)
+{
+  // A web model's winding: every third face of the two-sphere mesh turned over, and a second
+  // component, a small sphere, inside out (the total volume stays positive). Valleys and
+  // ridges must come out as for the consistently outward mesh.
+  const cw::IndexedMesh indexed = cwtest::TwoSpheres(0.7, 10, 24);
+  const cw::ScissorGraph a = cw::BuildScissorGraph(indexed, 1e-7);
+  cw::IndexedMesh mixed = indexed;
+  for (size_t t = 0; t < mixed.Triangles.size(); t += 3)
+  {
+    std::swap(mixed.Triangles[t][1], mixed.Triangles[t][2]);
+  }
+  std::vector<std::pair<double, double>> profile;
+  for (int i = 0; i <= 10; ++i)
+  {
+    profile.emplace_back(
+      10 + 0.5 * std::cos(cwtest::Pi * i / 10), 0.5 * std::sin(cwtest::Pi * i / 10));
+  }
+  const cw::IndexedMesh small = cwtest::Revolve(profile, 24);
+  const int offset = static_cast<int>(mixed.Points.size());
+  mixed.Points.insert(mixed.Points.end(), small.Points.begin(), small.Points.end());
+  for (const auto& t : small.Triangles)
+  {
+    mixed.Triangles.push_back({ { t[0] + offset, t[2] + offset, t[1] + offset } });
+  }
+  const cw::ScissorGraph b = cw::BuildScissorGraph(mixed, 1e-7);
+  EXPECT_TRUE(b.Closed);
+  for (int e = 0; e < a.NumberOfEdges(); ++e)
+  {
+    const int f = b.FindEdge(a.Edges[e][0], a.Edges[e][1]);
+    ASSERT_GE(f, 0);
+    ASSERT_NEAR(b.Dihedral[f], a.Dihedral[e], 1e-9) << "edge " << e;
+  }
+  int convex = 0;
+  for (int e = 0; e < b.NumberOfEdges(); ++e)
+  {
+    if (b.Edges[e][0] >= offset)
+    {
+      EXPECT_GT(b.Dihedral[e], cwtest::Pi - 1e-9);
+      ++convex;
+    }
+  }
+  EXPECT_GT(convex, 0);
 }
 
 TEST(IntelligentScissors, SloppyStrokeCutsAlongTheCreaseAroundTheBack)
@@ -326,19 +454,7 @@ TEST(IntelligentScissors, OverDrawChangesTheContourOnlyNearTheOverDrawStroke)
   const std::vector<int> before = sc.GetContour();
   ASSERT_LE(MaxDistanceToCrease(scene, sc), sc.GetGraph().MeanEdgeLength);
 
-  // An over-draw that leaves the crease near its top, bows 40 px onto one sphere and comes
-  // back to the crease at the middle.
-  const cw::Stroke crease = scene.CreaseStroke(0, 0);
-  const size_t n = crease.Points.size();
-  const auto p1 = crease.Points[n / 5], p2 = crease.Points[n / 2];
-  cw::Stroke over = scene.View;
-  over.Radius = 15;
-  for (int i = 0; i <= 20; ++i)
-  {
-    const double t = i / 20.0;
-    const double bow = 40 * std::sin(cwtest::Pi * t);
-    over.Points.push_back({ { p1[0] + t * (p2[0] - p1[0]) - bow, p1[1] + t * (p2[1] - p1[1]) } });
-  }
+  const cw::Stroke over = BowedOverDraw(scene);
   sc.OverDraw(over);
   const std::vector<int> after = sc.GetContour();
   EXPECT_NE(after, before);
@@ -384,6 +500,52 @@ TEST(IntelligentScissors, OverDrawChangesTheContourOnlyNearTheOverDrawStroke)
   }
   EXPECT_GT(far, before.size() / 2);
   EXPECT_EQ(sc.Split().NumberOfParts, 2);
+}
+
+TEST(IntelligentScissors, CostAfterOverDrawIsTheWholeContours)
+{
+  // ScissorResult::Cost is the whole loop's edge cost: after an over-draw, the spliced path's
+  // edges at their cost under the over-draw stroke, the kept arc's under the first stroke.
+  SphereScene scene;
+  cw::IntelligentScissors sc(scene.Mesh, {});
+  const cw::Stroke first = scene.CreaseStroke(0, 0);
+  sc.Cut(first);
+  const cw::ScissorGraph& g = sc.GetGraph();
+  const cw::StrokeCosts c1 = cw::ComputeStrokeCosts(g, cw::StrokeView(first), {});
+  auto edges = [&](const std::vector<int>& loop)
+  {
+    std::set<int> out;
+    for (size_t i = 0; i < loop.size(); ++i)
+    {
+      out.insert(g.FindEdge(loop[i], loop[(i + 1) % loop.size()]));
+    }
+    return out;
+  };
+  const std::set<int> before = edges(sc.GetContour());
+  double cut = 0;
+  for (int e : before)
+  {
+    ASSERT_GE(e, 0);
+    cut += c1.EdgeCost[e];
+  }
+  EXPECT_NEAR(sc.GetContourCost(), cut, 1e-9 * cut);
+
+  const cw::Stroke over = BowedOverDraw(scene);
+  sc.OverDraw(over);
+  const cw::StrokeCosts c2 = cw::ComputeStrokeCosts(g, cw::StrokeView(over), {});
+  double lo = 0, hi = 0; // edges on both contours may cost either stroke's
+  for (int e : edges(sc.GetContour()))
+  {
+    ASSERT_GE(e, 0);
+    const bool old = before.count(e) > 0;
+    lo += old ? std::min(c1.EdgeCost[e], c2.EdgeCost[e]) : c2.EdgeCost[e];
+    hi += old ? std::max(c1.EdgeCost[e], c2.EdgeCost[e]) : c2.EdgeCost[e];
+  }
+  std::printf("over-drawn contour cost %.4f, bounds [%.4f, %.4f], first cut %.4f\n",
+    sc.GetContourCost(), lo, hi, cut);
+  EXPECT_GE(sc.GetContourCost(), lo * (1 - 1e-9));
+  EXPECT_LE(sc.GetContourCost(), hi * (1 + 1e-9));
+  EXPECT_EQ(sc.Split().Cost, sc.GetContourCost());
 }
 
 TEST(IntelligentScissors, FingerSplitsIntoTwoConnectedPartsAtTheKnuckle)
@@ -448,6 +610,38 @@ TEST(IntelligentScissors, LaserCutsThroughEverythingUnderTheStroke)
   cw::Stroke miss = s;
   miss.Points = { { { 10, 10 } }, { { 30, 10 } } };
   EXPECT_THROW(cw::ScissorCut(finger, { miss }, {}, true), std::invalid_argument);
+}
+
+TEST(IntelligentScissors, CutThatDoesNotSeparateIsRefusedOnAPartOfSeveralComponents)
+{
+  // One part of two fingers (two components). A laser stroke across the top half of the first
+  // finger only cuts an open slit: it separates nothing, yet Split() reports two parts (the
+  // fingers). Accepting it must be refused; a stroke across the whole finger is accepted.
+  cw::IndexedMesh two = cwtest::Finger(8, 3, 0.0, 8, 60, 40);
+  const size_t np = two.Points.size();
+  const size_t nt = two.Triangles.size();
+  for (size_t i = 0; i < np; ++i)
+  {
+    two.Points.push_back({ { two.Points[i][0], two.Points[i][1] - 10, two.Points[i][2] } });
+  }
+  for (size_t t = 0; t < nt; ++t)
+  {
+    const auto& tri = two.Triangles[t];
+    two.Triangles.push_back({ { tri[0] + int(np), tri[1] + int(np), tri[2] + int(np) } });
+  }
+  cw::Stroke s = cwtest::FrontView(800, 600, 16, 12);
+  s.Camera.Position = { { 4, 0, 16 } };
+  s.Camera.FocalPoint = { { 4, 0, 0 } };
+  s.Points = cwtest::Project(s, { { { 5.5, 1.5, 0 } }, { { 5.5, 0.0, 0 } } }, 0, 0);
+  const cw::ScissorResult slit = cw::ScissorCut(two, { s }, {}, true);
+  ASSERT_EQ(slit.NumberOfParts, 2); // the two components, uncut
+  EXPECT_FALSE(slit.Warnings.empty());
+  EXPECT_FALSE(cw::SplitRefusal(slit).empty());
+
+  s.Points = cwtest::Project(s, { { { 5.5, 1.5, 0 } }, { { 5.5, -1.5, 0 } } }, 0, 0);
+  const cw::ScissorResult through = cw::ScissorCut(two, { s }, {}, true);
+  EXPECT_EQ(through.NumberOfParts, 3);
+  EXPECT_TRUE(cw::SplitRefusal(through).empty()) << cw::SplitRefusal(through);
 }
 
 TEST(IntelligentScissors, StrokeOffTheMeshIsAnErrorNamingTheCap)
