@@ -20,6 +20,31 @@ double Distance2(const std::array<double, 3>& p, const std::array<double, 3>& q)
   return x * x + y * y + z * z;
 }
 
+double Dot(const std::array<double, 3>& p, const std::array<double, 3>& q)
+{
+  return p[0] * q[0] + p[1] * q[1] + p[2] * q[2];
+}
+
+// Half the sum of p_i x p_i+1 around the loop: the normal of a planar loop times its area,
+// pointing the way the loop turns (right-hand rule).
+std::array<double, 3> VectorArea(const IndexedMesh& m, const std::vector<int>& loop)
+{
+  std::array<double, 3> s{ { 0, 0, 0 } };
+  const std::size_t n = loop.size();
+  const auto& o = m.Points[loop[0]];
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const auto& p = m.Points[loop[i]];
+    const auto& q = m.Points[loop[(i + 1) % n]];
+    const double px = p[0] - o[0], py = p[1] - o[1], pz = p[2] - o[2];
+    const double qx = q[0] - o[0], qy = q[1] - o[1], qz = q[2] - o[2];
+    s[0] += 0.5 * (py * qz - pz * qy);
+    s[1] += 0.5 * (pz * qx - px * qz);
+    s[2] += 0.5 * (px * qy - py * qx);
+  }
+  return s;
+}
+
 // The vertex 10% of the contour's length around it from position start.
 int TenPercentAround(const IndexedMesh& m, const std::vector<int>& loop, std::size_t start)
 {
@@ -158,18 +183,34 @@ JoinResult JoinParts(const IndexedMesh& a, const IndexedMesh& b, const JoinParam
   {
     s2.push_back(c2Reversed[(i2r + k) % c2.size()]);
   }
-  const auto& v1 = a.Points[s1[0]];
-  const auto& v1p = a.Points[TenPercentAround(a, s1, 0)];
-  const auto& v2 = b.Points[s2[0]];
-  const auto& v2p = b.Points[TenPercentAround(b, s2, 0)];
-  const double dot = (v1p[0] - v1[0]) * (v2p[0] - v2[0]) + (v1p[1] - v1[1]) * (v2p[1] - v2[1]) +
-    (v1p[2] - v1[2]) * (v2p[2] - v2[2]);
+  // Which way C2 runs against C1. The loops' vector areas (in their faces' order) decide:
+  // parts facing each other consistently have loops that run opposite ways round. The paper's
+  // local test (the chords from V1 and V2 to the vertices 10% around) decides only where the
+  // loops are nearly perpendicular or degenerate: a contour that doubles back near V2 (a
+  // wiggly scissors cut) fooled it into turning a consistent B inside out.
+  const std::array<double, 3> area1 = VectorArea(a, c1), area2 = VectorArea(b, c2);
+  const double norm1 = std::sqrt(Dot(area1, area1)), norm2 = std::sqrt(Dot(area2, area2));
+  const double cosine = norm1 > 0 && norm2 > 0 ? Dot(area1, area2) / (norm1 * norm2) : 0.0;
+  bool opposite; // C2 in its faces' order runs C1's way: B faces the other way
+  if (std::abs(cosine) >= 0.3)
+  {
+    opposite = cosine > 0;
+  }
+  else
+  {
+    const auto& v1 = a.Points[s1[0]];
+    const auto& v1p = a.Points[TenPercentAround(a, s1, 0)];
+    const auto& v2 = b.Points[s2[0]];
+    const auto& v2p = b.Points[TenPercentAround(b, s2, 0)];
+    const double dot = (v1p[0] - v1[0]) * (v2p[0] - v2[0]) + (v1p[1] - v1[1]) * (v2p[1] - v2[1]) +
+      (v1p[2] - v1[2]) * (v2p[2] - v2[2]);
+    opposite = dot < 0;
+  }
   JoinResult r;
-  r.FlippedB = dot < 0;
+  r.FlippedB = opposite;
   if (r.FlippedB)
   {
-    // C2 in its faces' order runs C1's way: B faces the other way; reverse its faces, which
-    // reverses its contour too.
+    // Walk C2 in its faces' order; for a consistent result B's faces are reversed with it.
     s2.clear();
     for (std::size_t k = 0; k < c2.size(); ++k)
     {
@@ -196,15 +237,41 @@ JoinResult JoinParts(const IndexedMesh& a, const IndexedMesh& b, const JoinParam
   r.V1 = s1[0];
   r.V2 = s2[0];
 
-  // Greedy correspondence around both loops (indices past the end wrap to the start).
+  // Greedy correspondence around both loops (indices past the end wrap to the start), kept
+  // within a band of the fraction of each loop's length walked: the nearest-vertex rule alone
+  // stalls on one vertex while it walks the whole other loop when the loops are offset or one
+  // has a long edge, and the fillet then folds onto itself (every seam edge twice).
   const std::size_t n1 = s1.size(), n2 = s2.size();
   const auto& P = r.Mesh.Points;
+  auto fractions = [&](const std::vector<int>& loop)
+  {
+    std::vector<double> f(loop.size() + 1, 0.0);
+    for (std::size_t k = 0; k < loop.size(); ++k)
+    {
+      f[k + 1] = f[k] + std::sqrt(Distance2(P[loop[k]], P[loop[(k + 1) % loop.size()]]));
+    }
+    for (double& x : f)
+    {
+      x = f.back() > 0 ? x / f.back() : 0.0;
+    }
+    return f;
+  };
+  const std::vector<double> f1 = fractions(s1), f2 = fractions(s2);
+  constexpr double Band = 0.2;
   std::size_t i = 0, j = 0;
   while (i < n1 || j < n2)
   {
     const int a0 = s1[i % n1], a1 = s1[(i + 1) % n1];
     const int b0 = s2[j % n2], b1 = s2[(j + 1) % n2];
-    const bool advanceA = j >= n2 || (i < n1 && Distance2(P[a1], P[b0]) <= Distance2(P[a0], P[b1]));
+    bool advanceA = j >= n2 || (i < n1 && Distance2(P[a1], P[b0]) <= Distance2(P[a0], P[b1]));
+    if (i < n1 && j < n2)
+    {
+      const bool aTooFar = f1[i + 1] > f2[j] + Band, bTooFar = f2[j + 1] > f1[i] + Band;
+      if (aTooFar != bTooFar)
+      {
+        advanceA = bTooFar;
+      }
+    }
     if (advanceA)
     {
       // A's boundary edge a0 -> a1 is used reversed by the fillet.

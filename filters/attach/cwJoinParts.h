@@ -6,15 +6,20 @@
 //     scissors, or the open end of a part). Unless given, the contours C1 of A and C2 of B
 //     are the pair of loops with the closest vertices.
 //  2. The closest pair of vertices V1 on C1, V2 on C2 starts the seam.
-//  3. Orientation: the vectors from V1 to V1' (the vertex 10% of the length of C1 around it)
-//     and from V2 to V2' (likewise on C2); when their dot product is negative, C1 runs the
-//     other way. Here the contours run in their faces' order, so a negative dot product means
-//     the parts face opposite ways: B's faces are reversed so that the result is
-//     consistently oriented.
+//  3. Orientation: the paper compares the vectors from V1 to V1' (the vertex 10% of the length
+//     of C1 around it) and from V2 to V2' (likewise on C2); when their dot product is
+//     negative, C2 runs the other way. That local test is fooled by a contour that doubles
+//     back near V2, so here the loops' vector areas (1/2 sum p_i x p_i+1, in their faces'
+//     order) decide, and the 10% test only where the loops are nearly perpendicular (|cos| <
+//     0.3) or degenerate. Parts facing each other consistently have loops running opposite
+//     ways; when they run the same way, C2 is walked in its faces' order and B's faces are
+//     reversed with it, the one way the result is consistently oriented.
 //  4. Greedy correspondence: from (V1, V2), advance the current vertex on C1 or on C2,
 //     whichever leaves the two current vertices closer (Euclidean), until both contours are
 //     used up; each step is one fillet triangle (the quadrilaterals between corresponding
-//     vertex pairs, split).
+//     vertex pairs, split). Added: a step that would put one contour more than 20% of its
+//     length ahead of the other is not taken (the nearest rule alone can walk all of one
+//     loop while the other waits at V2, and the fillet folds onto itself).
 //  5. Optional blending: vertices within a distance of the seam are moved towards the
 //     average of their neighbours, p <- (1 - w) p + w mean(neighbours), for some iterations.
 //

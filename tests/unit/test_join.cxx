@@ -174,6 +174,33 @@ TEST(JoinParts, APartFacingTheOtherWayIsFlipped)
   EXPECT_GT(SignedVolume(r.Mesh), 0.0);
 }
 
+TEST(JoinParts, ConsistentPartsAreNotFlippedWhereThe10PercentTestIsFooled)
+{
+  // B faces A consistently (both outward), but where the seam starts the contours run opposite
+  // ways: B's rim is offset (a thin tube standing on the wide one's rim), or it has a long
+  // spike just after V2, so the vertex 10% of its length around lies on the spike. The
+  // paper's local 10% test then says "flip"; B must not be turned inside out for it (the loops
+  // as a whole run the same way round), and the fillet must not fold onto itself.
+  const cw::IndexedMesh a = cwtest::Cylinder(1.0, 0.0, 1.0, 24, 4, true);
+  cw::IndexedMesh offset = cwtest::Cylinder(0.4, 1.3, 2.5, 16, 4, false, Pi);
+  for (auto& p : offset.Points)
+  {
+    p[0] += 1.5;
+  }
+  cw::IndexedMesh spiked = cwtest::Cylinder(1.0, 1.3, 2.5, 24, 4, false);
+  spiked.Points[0][2] = 1.2;     // V2: at angle 0, the closest to A's rim
+  const double spike = -Pi / 24; // between the rim vertices at 0 and -15 degrees
+  spiked.Points[23] = { { 10 * std::cos(spike), 10 * std::sin(spike), 1.3 } };
+  for (const cw::IndexedMesh* b : { &offset, &spiked })
+  {
+    const cw::JoinResult r = cw::JoinParts(a, *b);
+    EXPECT_FALSE(r.FlippedB);
+    ExpectClosedOrientedManifold(r.Mesh);
+    // Outward: more than A's volume (pi); B's (0.19 pi offset, 1.2 pi spiked) and the gap add.
+    EXPECT_GT(SignedVolume(r.Mesh), Pi);
+  }
+}
+
 TEST(JoinParts, BlendingNearTheSeamKeepsItWatertight)
 {
   const cw::IndexedMesh a = cwtest::Cylinder(1.0, 0.0, 1.0, 24, 8, true);
