@@ -12,7 +12,7 @@ cw_add_gtest(test_illustration_math SOURCES test_illustration_math.cxx LIBS cwil
 cw_add_gtest(test_shape_search_shared SOURCES test_shape_search_shared.cxx LIBS cwshapesearch LABELS shared)
 cw_add_gtest(test_cutting SOURCES test_cutting.cxx LIBS cwcutting cwrigging cwio LABELS unit)
 cw_add_gtest(test_cut_export SOURCES test_cut_export.cxx LIBS cwio VTK::FiltersSources nlohmann_json::nlohmann_json LABELS unit)
-cw_add_gtest(test_alignment SOURCES test_alignment.cxx LIBS cwalignment LABELS unit)
+cw_add_gtest(test_alignment SOURCES test_alignment.cxx LIBS cwalignment Eigen3::Eigen LABELS unit)
 cw_add_gtest(test_align_cancel SOURCES test_align_cancel.cxx LIBS cwalignment LABELS unit) # issue 11: the aligner polls the cancel flag
 cw_add_gtest(test_join SOURCES test_join.cxx LIBS cwattach CGAL::CGAL LABELS unit)
 cw_add_gtest(test_alignment_shared SOURCES test_alignment_shared.cxx LIBS cwalignment cwio LABELS shared)
