@@ -422,17 +422,54 @@ AlignmentResult AlignOptimal(
   }
   AlignmentResult r = Compose(a, b, bestG, bestDistance);
   r.Distance = SsdDistanceAt(source, b, r.Matrix, parameters);
-  if (parameters.Icp)
+  IcpParameters icpParameters;
+  icpParameters.Samples = parameters.IcpSamples;
+  icpParameters.Cancel = cancel;
+  if (parameters.Icp && !parameters.Anisotropic)
   {
     // ICP from the voxel optimum; kept when the SSD distance agrees it is better.
-    IcpParameters icpParameters;
-    icpParameters.Samples = parameters.IcpSamples;
-    icpParameters.Cancel = cancel;
     const std::array<double, 16> icp = RefineByIcp(source, target, r.Matrix, icpParameters);
     const double d = SsdDistanceAt(source, b, icp, parameters);
     if (d <= r.Distance)
     {
       r = FromMatrix(icp, d);
+    }
+  }
+  r.AffineMatrix = r.Matrix;
+  if (parameters.Icp && parameters.Anisotropic)
+  {
+    // An affine fit from there; its rotation (polar decomposition) with Horn's scale, the
+    // source's centre of mass put where the affine map puts it.
+    icpParameters.Affine = true;
+    const std::array<double, 16> affine = RefineByIcp(source, target, r.Matrix, icpParameters);
+    if (SsdDistanceAt(source, b, affine, parameters) <= r.Distance)
+    {
+      Mat3 L;
+      Eigen::Vector3d t;
+      for (int i = 0; i < 3; ++i)
+      {
+        for (int j = 0; j < 3; ++j)
+        {
+          L(i, j) = affine[4 * i + j];
+        }
+        t[i] = affine[4 * i + 3];
+      }
+      Eigen::JacobiSVD<Mat3> svd(L, Eigen::ComputeFullU | Eigen::ComputeFullV);
+      const Mat3 Q = svd.matrixU() * svd.matrixV().transpose();
+      const Eigen::Vector3d cs(
+        a.Normalization.Center[0], a.Normalization.Center[1], a.Normalization.Center[2]);
+      const Eigen::Vector3d moved = L * cs + t;
+      std::array<double, 16> similarity = affine;
+      for (int i = 0; i < 3; ++i)
+      {
+        for (int j = 0; j < 3; ++j)
+        {
+          similarity[4 * i + j] = r.Scale * Q(i, j);
+        }
+        similarity[4 * i + 3] = moved[i] - r.Scale * (Q.row(i).dot(cs));
+      }
+      r = FromMatrix(similarity, SsdDistanceAt(source, b, similarity, parameters));
+      r.AffineMatrix = affine;
     }
   }
   r.CorrelationDistance = correlationMinimum;

@@ -53,6 +53,11 @@ struct CWALIGNMENT_EXPORT AlignmentParameters
   bool Icp = true;
   /// Surface samples per side for ICP. Default 4000; >= 100.
   int IcpSamples = 4000;
+  /// Then fit an affine map by ICP (stretch within IcpParameters::MaxAnisotropy) and take the
+  /// rotation of its polar decomposition, with Horn's scale: the source may be a stretched
+  /// member of the target's class, whose best rigid fit is turned to make up for the stretch.
+  /// Kept when the affine fit's SSD distance is at most the rigid one's. Default true.
+  bool Anisotropic = true;
   /// Polled between the stages (grids, each harmonic expansion, each correlation), per step
   /// of the voxel refinement (a batch of 6 rotations) and per ICP iteration: ~1 ms apart at
   /// the defaults. When set, AlignOptimal throws cw::Cancelled("align cancelled"). Null
@@ -74,6 +79,8 @@ struct CWALIGNMENT_EXPORT AlignmentResult
   double Distance = 0.0;
   /// The correlation minimum before refinement (band-limited estimate of the same distance).
   double CorrelationDistance = 0.0;
+  /// The affine fit whose rotation was taken (row-major 4 x 4); Matrix when none was.
+  std::array<double, 16> AffineMatrix{ { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 } };
 };
 
 /// The optimal alignment of section 6.1. Throws std::invalid_argument for a surface without

@@ -124,7 +124,8 @@ std::array<double, 16> RefineByIcp(const SurfaceMesh& source, const SurfaceMesh&
     boost::counting_iterator<std::size_t>(bp.size()), Tree::Splitter(), Traits(bMap));
   const Search::Distance bDistance(bMap);
 
-  // Accumulated rigid motion (R, d) applied to the mapped source: x -> R x + d.
+  // Accumulated motion (R, d) applied to the mapped source: x -> R x + d (R a rotation, or
+  // with Affine a general map).
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
   Eigen::Vector3d d = Eigen::Vector3d::Zero();
   std::vector<Point> ap;
@@ -142,10 +143,11 @@ std::array<double, 16> RefineByIcp(const SurfaceMesh& source, const SurfaceMesh&
     PollCancel(parameters.Cancel, "align");
     pairs.clear();
     std::vector<Eigen::Vector3d> moved(a.Points.size()), movedNormals(a.Points.size());
+    const Eigen::Matrix3d normalMap = R.inverse().transpose(); // R itself when rigid
     for (std::size_t i = 0; i < a.Points.size(); ++i)
     {
       moved[i] = R * a.Points[i] + d;
-      movedNormals[i] = R * a.Normals[i];
+      movedNormals[i] = (normalMap * a.Normals[i]).normalized();
     }
     // Source -> target (target's normal) ...
     for (std::size_t i = 0; i < moved.size(); ++i)
@@ -157,7 +159,7 @@ std::array<double, 16> RefineByIcp(const SurfaceMesh& source, const SurfaceMesh&
     }
     // ... and target -> source (the source's normal), so neither side's extra parts pull:
     // the fixed tree of the unmoved source samples, queried at R^T (q - d).
-    const Eigen::Matrix3d Rt = R.transpose();
+    const Eigen::Matrix3d Rt = R.inverse(); // the transpose when rigid
     for (std::size_t j = 0; j < b.Points.size(); ++j)
     {
       const Eigen::Vector3d back = Rt * (b.Points[j] - d);
@@ -192,6 +194,93 @@ std::array<double, 16> RefineByIcp(const SurfaceMesh& source, const SurfaceMesh&
       break;
     }
     centre /= used;
+    if (parameters.Affine)
+    {
+      // x -> R x + d with R general: r = n.(R (x - centre) + d' - q), d' = d + R centre,
+      // exactly linear in (R, d'); damped towards the current R (lambda) so that one
+      // iteration's pairs cannot collapse the map.
+      Eigen::Matrix<double, 12, 12> H = Eigen::Matrix<double, 12, 12>::Zero();
+      Eigen::Matrix<double, 12, 1> g = Eigen::Matrix<double, 12, 1>::Zero();
+      double spread = 0.0;
+      for (const auto& p : pairs)
+      {
+        if (p.Distance > cutoff)
+        {
+          continue;
+        }
+        // The unmoved (mapped-source) point: p.P = R x + d.
+        const Eigen::Vector3d x = Rt * (p.P - d) - Rt * (centre - d);
+        Eigen::Matrix<double, 12, 1> J;
+        for (int r = 0; r < 3; ++r)
+        {
+          for (int c = 0; c < 3; ++c)
+          {
+            J[3 * r + c] = p.N[r] * x[c];
+          }
+          J[9 + r] = p.N[r];
+        }
+        H.selfadjointView<Eigen::Upper>().rankUpdate(J);
+        g += J * p.N.dot(p.Q);
+        spread += x.squaredNorm();
+      }
+      H = H.selfadjointView<Eigen::Upper>();
+      const double lambda = 0.05 * spread / 3.0;
+      Eigen::Matrix<double, 12, 1> current;
+      const Eigen::Vector3d dc = R * (Rt * (centre - d)) + d; // d' of the current map
+      for (int r = 0; r < 3; ++r)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          current[3 * r + c] = R(r, c);
+        }
+        current[9 + r] = dc[r];
+      }
+      for (int k = 0; k < 9; ++k)
+      {
+        H(k, k) += lambda;
+        g[k] += lambda * current[k];
+      }
+      const Eigen::Matrix<double, 12, 1> theta = H.ldlt().solve(g);
+      if (!theta.allFinite())
+      {
+        break;
+      }
+      Eigen::Matrix3d A;
+      for (int r = 0; r < 3; ++r)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          A(r, c) = theta[3 * r + c];
+        }
+      }
+      // Keep the stretch bounded: A = U S V^T, S clamped about its geometric mean.
+      Eigen::JacobiSVD<Eigen::Matrix3d> svd(A, Eigen::ComputeFullU | Eigen::ComputeFullV);
+      Eigen::Vector3d sv = svd.singularValues();
+      if (!(sv.minCoeff() > 0))
+      {
+        break;
+      }
+      const double mean = std::cbrt(sv.prod());
+      const double x = std::max(1.0, parameters.MaxAnisotropy);
+      for (int k = 0; k < 3; ++k)
+      {
+        sv[k] = std::clamp(sv[k], mean / x, mean * x);
+      }
+      A = svd.matrixU() * sv.asDiagonal() * svd.matrixV().transpose();
+      const Eigen::Vector3d dNew = theta.tail<3>();
+      // The anchor: R (y - centre') + d' with centre' = Rt (centre - d) the unmoved centroid.
+      const Eigen::Vector3d anchor = Rt * (centre - d);
+      const Eigen::Matrix3d previous = R;
+      const Eigen::Vector3d previousD = d;
+      R = A;
+      d = dNew - A * anchor;
+      const double change = (R - previous).norm();
+      if (change < 1e-5 && (d - previousD).norm() < 1e-3 * std::max(median, 1e-12))
+      {
+        break;
+      }
+      continue;
+    }
     // Normal equations accumulated in plain arrays (Eigen's 6 x 6 outer products dominate
     // unoptimized builds).
     double h[6][6] = {}, gv[6] = {};

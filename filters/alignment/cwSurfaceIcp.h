@@ -25,14 +25,23 @@ struct CWALIGNMENT_EXPORT IcpParameters
   /// Pairs farther apart than this many times the median pair distance are dropped (parts
   /// of one surface missing from the other). Default 2.5.
   double Trim = 2.5;
-  /// Scale stays fixed (Horn's mean-variance scale); rotation and translation move.
+  /// false (default): scale stays fixed (Horn's mean-variance scale), rotation and translation
+  /// move. true: a general affine map moves (the point-to-plane residual is then exactly
+  /// linear: 12 unknowns, damped), its stretch kept within MaxAnisotropy; for a source that is
+  /// a stretched version of the target (members of one class differ so), whose best rigid
+  /// fit is turned to make up for the stretch.
+  bool Affine = false;
+  /// Affine only: each principal stretch of the map stays within [s / x, s x] of their
+  /// geometric mean s. Default 1.6; >= 1.
+  double MaxAnisotropy = 1.6;
   /// Polled per iteration; when set, RefineByIcp throws cw::Cancelled("align cancelled").
   /// Null (default): cw::GlobalCancel() (the CLI's Ctrl-C).
   const CancelFlag* Cancel = nullptr;
 };
 
-/// Refines the row-major 4 x 4 source-to-target similarity m (its scale and handedness kept).
-/// Returns the refined matrix; m unchanged when a surface has no area.
+/// Refines the row-major 4 x 4 source-to-target similarity m (its scale and handedness kept;
+/// with Affine, a general affine map of m's handedness). Returns the refined matrix; m
+/// unchanged when a surface has no area.
 CWALIGNMENT_EXPORT std::array<double, 16> RefineByIcp(const SurfaceMesh& source,
   const SurfaceMesh& target, const std::array<double, 16>& m, const IcpParameters& parameters = {});
 

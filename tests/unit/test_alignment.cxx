@@ -15,6 +15,8 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
+#include <Eigen/Dense>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -363,6 +365,155 @@ TEST(AlignmentEvaluation, SubdivisionKeepsTheSurfaceAndRandomSimilaritiesAreRota
     EXPECT_NEAR(cw::RotationErrorDegrees(q, turned), 30.0, 1e-9);
     EXPECT_GE(t.Scale, 0.5);
     EXPECT_LE(t.Scale, 2.0);
+  }
+}
+
+double Area(const cw::SurfaceMesh& m)
+{
+  double a = 0.0;
+  for (const auto& t : m.Triangles)
+  {
+    const Eigen::Vector3d p(m.Points[t[0]].data()), q(m.Points[t[1]].data()),
+      r(m.Points[t[2]].data());
+    a += 0.5 * (q - p).cross(r - p).norm();
+  }
+  return a;
+}
+
+TEST(AlignmentEvaluation, ClassMemberDeformationStretchesBendsAndCutsAsAsked)
+{
+  const cw::SurfaceMesh m = cwtest::BumpyIcosphere(3);
+  std::mt19937 rng(23);
+  // Nothing asked: the same surface.
+  cw::ClassMemberDeformation none;
+  none.Anisotropy = none.Bend = none.CutAway = 0.0;
+  const cw::SurfaceMesh same = cw::DeformLikeClassMember(m, rng, none);
+  ASSERT_EQ(same.Points.size(), m.Points.size());
+  ASSERT_EQ(same.Triangles.size(), m.Triangles.size());
+  for (std::size_t i = 0; i < m.Points.size(); ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      ASSERT_NEAR(same.Points[i][c], m.Points[i][c], 1e-12);
+    }
+  }
+  // The cut alone: 8% of the area gone (to within one triangle), the rest untouched.
+  cw::ClassMemberDeformation cut = none;
+  cut.CutAway = 0.08;
+  const cw::SurfaceMesh cutAway = cw::DeformLikeClassMember(m, rng, cut);
+  const double kept = Area(cutAway) / Area(m);
+  EXPECT_LE(kept, 0.92);
+  EXPECT_GE(kept, 0.92 - 2.0 * Area(m) / m.Triangles.size());
+  // The stretch alone: p' - c = L (p - c), L symmetric with eigenvalues in [0.67, 1.33].
+  cw::ClassMemberDeformation stretch = none;
+  stretch.Anisotropy = 0.33;
+  const cw::SurfaceMesh stretched = cw::DeformLikeClassMember(m, rng, stretch);
+  const auto c = cw::ComputeSsdNormalization(m).Center;
+  Eigen::MatrixXd X(m.Points.size(), 4), Y(m.Points.size(), 3);
+  for (std::size_t i = 0; i < m.Points.size(); ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      X(i, k) = m.Points[i][k] - c[k];
+      Y(i, k) = stretched.Points[i][k] - c[k];
+    }
+    X(i, 3) = 1.0;
+  }
+  const Eigen::MatrixXd fit = X.colPivHouseholderQr().solve(Y); // rows 0-2: L^T, row 3: 0
+  const Eigen::Matrix3d L = fit.topRows(3).transpose();
+  EXPECT_LT((X * fit - Y).norm(), 1e-9);
+  EXPECT_LT((L - L.transpose()).norm(), 1e-9);
+  const Eigen::Vector3d e = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(L).eigenvalues();
+  EXPECT_GE(e.minCoeff(), 0.67 - 1e-9);
+  EXPECT_LE(e.maxCoeff(), 1.33 + 1e-9);
+  EXPECT_GT(e.maxCoeff() - e.minCoeff(), 0.01);
+  // The bend alone moves points by k t^2 rho along one direction: not an affine map.
+  cw::ClassMemberDeformation bend = none;
+  bend.Bend = 0.15;
+  const cw::SurfaceMesh bent = cw::DeformLikeClassMember(m, rng, bend);
+  for (std::size_t i = 0; i < m.Points.size(); ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      Y(i, k) = bent.Points[i][k] - c[k];
+    }
+  }
+  const Eigen::MatrixXd bentFit = X.colPivHouseholderQr().solve(Y);
+  EXPECT_GT((X * bentFit - Y).norm() / std::sqrt(static_cast<double>(m.Points.size())), 1e-3);
+  cw::ClassMemberDeformation bad = none;
+  bad.CutAway = 0.7;
+  EXPECT_THROW(cw::DeformLikeClassMember(m, rng, bad), std::invalid_argument);
+}
+
+TEST(AlignmentEvaluation, PlacementErrorIsZeroForASymmetryAndGrowsWithTheAngle)
+{
+  // A 3 x 2 x 1 box turned half a turn about its long axis is the same surface; the bumpy
+  // surface (no symmetry) turned by 5, 10, 20 degrees moves further each time.
+  const cw::SurfaceMesh box =
+    cw::SubdivideMidpoints(cw::BoxSurface({ { 1, 2, 3 } }, { { 3, 2, 1 } }));
+  const cw::Similarity identity;
+  cw::Similarity half;
+  half.Rotation = { { 1, 0, 0, 0, -1, 0, 0, 0, -1 } };
+  half.Translation = { { 0, 4, 6 } }; // about the box's centre (1, 2, 3)
+  EXPECT_LT(cw::PlacementError(box, half.Matrix(), identity.Matrix()), 1e-9);
+  cw::Similarity quarter;
+  quarter.Rotation = { { 1, 0, 0, 0, 0, -1, 0, 1, 0 } }; // a quarter turn is no symmetry
+  quarter.Translation = { { 0, 5, 1 } };
+  EXPECT_GT(cw::PlacementError(box, quarter.Matrix(), identity.Matrix()), 0.05);
+
+  const cw::SurfaceMesh bumpy = cwtest::BumpyIcosphere(3);
+  double previous = 0.0;
+  for (const double degrees : { 5.0, 10.0, 20.0 })
+  {
+    cw::Similarity turned;
+    turned.Rotation = cw::EulerZyzMatrix(degrees * Pi / 180, 0, 0);
+    turned.Scale = 2.0; // relative to the truly placed radius: the same figure
+    cw::Similarity truth;
+    truth.Scale = 2.0;
+    const double e = cw::PlacementError(bumpy, turned.Matrix(), truth.Matrix());
+    std::printf("bumpy surface turned %.0f degrees: placement error %.4f radii\n", degrees, e);
+    EXPECT_GT(e, previous * 1.5);
+    previous = e;
+  }
+}
+
+TEST(OptimalAlignment, AStretchedCopyAlignsByItsAffineFit)
+{
+  // A class member stretched by 1.3 and squeezed by 0.75 along turned axes, then turned: the
+  // best rigid fit turns to make up for the stretch, the rotation of the affine fit does not.
+  const cw::SurfaceMesh source = cwtest::BumpyIcosphere(3);
+  const cw::Similarity axes = { cw::EulerZyzMatrix(0.4, 0.9, 0.2), 1.0, { 0, 0, 0 }, false };
+  const Eigen::Matrix3d U =
+    Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(axes.Rotation.data());
+  const Eigen::Matrix3d L = U * Eigen::Vector3d(1.3, 1.0, 0.75).asDiagonal() * U.transpose();
+  cw::SurfaceMesh stretched = source;
+  for (auto& p : stretched.Points)
+  {
+    const Eigen::Vector3d q = L * Eigen::Vector3d(p[0], p[1], p[2]);
+    p = { { q[0], q[1], q[2] } };
+  }
+  const cw::Similarity truth = { cw::EulerZyzMatrix(-1.2, 2.0, 0.6), 1.5, { 1, 2, 3 }, false };
+  const cw::SurfaceMesh target = cwtest::Transformed(stretched, truth);
+  cw::AlignmentParameters p = UnitParameters();
+  // The bumps are small beside the stretch, which is mirror-symmetric: a reflected placement
+  // fits about as well, so only rotations are searched here.
+  p.AllowMirror = false;
+  const cw::AlignmentResult affine = cw::AlignOptimal(source, target, p);
+  p.Anisotropic = false;
+  const cw::AlignmentResult rigid = cw::AlignOptimal(source, target, p);
+  const double ea = cw::RotationErrorDegrees(affine.Rotation, truth.Orthonormal());
+  const double er = cw::RotationErrorDegrees(rigid.Rotation, truth.Orthonormal());
+  std::printf("stretched copy: affine fit %.2f degrees, rigid fit %.2f degrees\n", ea, er);
+  EXPECT_LT(ea, 2.0);
+  EXPECT_GT(er, ea);
+  EXPECT_FALSE(affine.Mirror);
+  // Matrix stays a similarity: scale times the rotation.
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      EXPECT_NEAR(affine.Matrix[4 * r + c], affine.Scale * affine.Rotation[3 * r + c], 1e-9);
+    }
   }
 }
 
