@@ -1,5 +1,6 @@
 // `cutaway align SOURCE (TARGET | --box CX,CY,CZ,SX,SY,SZ[,AXES...] ...) [--json] [-o ALIGNED]
-//  [--method ssd|pca] [--bandwidth B] [--no-mirror]`: places SOURCE onto TARGET (or into
+//  [--method ssd|pca] [--bandwidth B] [--no-mirror] [--rigid] [--alternatives K]`: places
+// SOURCE onto TARGET (or into
 // inserted boxes: centre, edge lengths, optionally 9 numbers of axes as rows; Fig. 2e) (Funkhouser
 // et al. 2004, section 6.1): the similarity minimizing the sum of squared distances between the
 // surfaces, rotation and mirror found globally by SO(3) correlation (ssd, the default), or by
@@ -8,7 +9,10 @@
 // "mirror":bool,"distance":d,"seconds":t} with matrix = [scale * rotation | translation],
 // rotation orthonormal (determinant -1 when mirror), distance the SSD distance at the result.
 // -o writes the moved source: .vtp/.ply/.stl as one merged surface, .glb/.obj or a folder
-// with its parts.
+// with its parts. --alternatives K (ssd): the K best distinct placements (cw::AlignAlternatives;
+// a symmetric target has several equally good ones), best first, as "alternatives" (each with
+// the fields above but seconds); the top-level fields and -o are the first. --rigid: the
+// rotation of the best rigid fit, not of the affine fit (AlignmentParameters::Anisotropic).
 #include "cwCli.h"
 
 #include "cwModelReader.h"
@@ -128,8 +132,8 @@ Command RegisterAlign(CLI::App& app)
   {
     std::string Source, Target, Out, Method = "ssd";
     std::vector<std::string> Boxes;
-    int Bandwidth = 16;
-    bool Json = false, NoMirror = false;
+    int Bandwidth = 16, Alternatives = 0;
+    bool Json = false, NoMirror = false, Rigid = false;
   };
   auto a = std::make_shared<Args>();
   CLI::App* sub = app.add_subcommand(
@@ -146,6 +150,11 @@ Command RegisterAlign(CLI::App& app)
     ->capture_default_str()
     ->check(CLI::Range(4, 32));
   sub->add_flag("--no-mirror", a->NoMirror, "Do not consider mirrored placements (ssd)");
+  sub->add_flag("--rigid", a->Rigid, "Rotation of the rigid fit, not of the affine fit (ssd)");
+  sub
+    ->add_option("--alternatives", a->Alternatives,
+      "The K best distinct placements, best first (ssd; symmetric targets have several)")
+    ->check(CLI::Range(1, 16));
   sub->add_flag("--json", a->Json, "Print JSON");
 
   return { sub,
@@ -172,14 +181,28 @@ Command RegisterAlign(CLI::App& app)
       {
         t = AppendSurface(t, ParseBox(text));
       }
+      if (a->Alternatives > 0 && a->Method == "pca")
+      {
+        throw UsageError("--alternatives needs --method ssd (PCA has one answer)");
+      }
       cw::AlignmentParameters p;
       p.Bandwidth = a->Bandwidth;
       p.AllowMirror = !a->NoMirror;
+      p.Anisotropic = !a->Rigid;
       const auto start = std::chrono::steady_clock::now();
       cw::AlignmentResult r;
+      std::vector<cw::AlignmentResult> alternatives;
       try
       {
-        r = a->Method == "pca" ? cw::AlignPca(s, t, p) : cw::AlignOptimal(s, t, p);
+        if (a->Alternatives > 0)
+        {
+          alternatives = cw::AlignAlternatives(s, t, a->Alternatives, p);
+          r = alternatives.front();
+        }
+        else
+        {
+          r = a->Method == "pca" ? cw::AlignPca(s, t, p) : cw::AlignOptimal(s, t, p);
+        }
       }
       catch (const std::invalid_argument& e)
       {
@@ -200,6 +223,16 @@ Command RegisterAlign(CLI::App& app)
       out["mirror"] = r.Mirror;
       out["distance"] = r.Distance;
       out["seconds"] = seconds;
+      if (a->Alternatives > 0)
+      {
+        out["alternatives"] = nlohmann::ordered_json::array();
+        for (const cw::AlignmentResult& x : alternatives)
+        {
+          out["alternatives"].push_back(
+            { { "matrix", x.Matrix }, { "rotation", x.Rotation }, { "translation", x.Translation },
+              { "scale", x.Scale }, { "mirror", x.Mirror }, { "distance", x.Distance } });
+        }
+      }
       if (a->Json)
       {
         std::cout << out.dump() << "\n";
@@ -215,6 +248,17 @@ Command RegisterAlign(CLI::App& app)
         }
         std::printf("scale %.6g, mirror %s, SSD distance %.6g\n", r.Scale, r.Mirror ? "yes" : "no",
           r.Distance);
+        for (std::size_t k = 1; k < alternatives.size(); ++k)
+        {
+          const cw::AlignmentResult& x = alternatives[k];
+          std::printf("alternative %zu: SSD distance %.6g, mirror %s, matrix", k + 1, x.Distance,
+            x.Mirror ? "yes" : "no");
+          for (const double v : x.Matrix)
+          {
+            std::printf(" %.6g", v);
+          }
+          std::printf("\n");
+        }
       }
       return static_cast<int>(ExitOk);
     } };

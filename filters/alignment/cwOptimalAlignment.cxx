@@ -1,5 +1,7 @@
 #include "cwOptimalAlignment.h"
 
+#include "cwAlignmentEvaluation.h"
+
 #include "cwCancelPoll.h"
 #include "cwResourceLimits.h"
 
@@ -352,28 +354,38 @@ Mat3 PcaFrame(const SurfaceMesh& mesh, const SsdNormalization& n)
 }
 } // namespace
 
-AlignmentResult AlignOptimal(
-  const SurfaceMesh& source, const SurfaceMesh& target, const AlignmentParameters& parameters)
+namespace
 {
-  CheckParameters(parameters);
+// Both surfaces on their grids, and the lowest local minima of the correlation (both
+// handednesses), at most keep of them, lowest first.
+struct Correlated
+{
+  PreparedSurface A, B;
+  std::vector<Candidate> Candidates;
+  double Minimum = 0.0;
+};
+
+Correlated Correlate(const SurfaceMesh& source, const SurfaceMesh& target,
+  const AlignmentParameters& parameters, int keep)
+{
   const CancelFlag* cancel = parameters.Cancel;
+  Correlated c;
   PollCancel(cancel, "align");
-  const PreparedSurface a = Prepare(source, parameters);
+  c.A = Prepare(source, parameters);
   PollCancel(cancel, "align");
-  const PreparedSurface b = Prepare(target, parameters);
+  c.B = Prepare(target, parameters);
   const int n = parameters.GridSize;
   const int B = parameters.Bandwidth;
 
   PollCancel(cancel, "align");
-  const ShellHarmonics ra = SparseShellHarmonics(a.Grid.Voxels, a.Grid.Values, n, B);
+  const ShellHarmonics ra = SparseShellHarmonics(c.A.Grid.Voxels, c.A.Grid.Values, n, B);
   PollCancel(cancel, "align");
-  const ShellHarmonics ea = DenseShellHarmonics(a.Grid.E, n, B);
+  const ShellHarmonics ea = DenseShellHarmonics(c.A.Grid.E, n, B);
   PollCancel(cancel, "align");
-  const ShellHarmonics rb = SparseShellHarmonics(b.Grid.Voxels, b.Grid.Values, n, B);
+  const ShellHarmonics rb = SparseShellHarmonics(c.B.Grid.Voxels, c.B.Grid.Values, n, B);
   PollCancel(cancel, "align");
-  const ShellHarmonics eb = DenseShellHarmonics(b.Grid.E, n, B);
+  const ShellHarmonics eb = DenseShellHarmonics(c.B.Grid.E, n, B);
 
-  std::vector<Candidate> candidates;
   for (const bool mirror : { false, true })
   {
     if (mirror && !parameters.AllowMirror)
@@ -385,46 +397,48 @@ AlignmentResult AlignOptimal(
     std::vector<std::complex<double>> terms;
     AccumulateCorrelationTerms(mirror ? ReflectX(ra) : ra, eb, terms);
     AccumulateCorrelationTerms(mirror ? ReflectX(ea) : ea, rb, terms);
-    CollectMinima(InverseSo3Transform(terms, B), B, mirror, candidates);
+    CollectMinima(InverseSo3Transform(terms, B), B, mirror, c.Candidates);
   }
-  std::sort(candidates.begin(), candidates.end(),
+  std::sort(c.Candidates.begin(), c.Candidates.end(),
     [](const Candidate& x, const Candidate& y) { return x.Value < y.Value; });
-  if (candidates.size() > static_cast<std::size_t>(parameters.Candidates))
+  if (c.Candidates.size() > static_cast<std::size_t>(keep))
   {
-    candidates.resize(parameters.Candidates);
+    c.Candidates.resize(keep);
   }
-  const double correlationMinimum = candidates.empty() ? 0.0 : candidates.front().Value;
+  c.Minimum = c.Candidates.empty() ? 0.0 : c.Candidates.front().Value;
+  return c;
+}
 
-  // Coarse refinement of every candidate (grid spacing down to 1 degree), then the best two
-  // to the tolerance.
-  const double spacing = 360.0 / (2 * B);
+// Coarse refinement of every candidate (grid spacing down to 1 degree), lowest first.
+std::vector<std::pair<double, Mat3>> CoarseRefine(
+  const Correlated& c, const AlignmentParameters& parameters)
+{
+  const double spacing = 360.0 / (2 * parameters.Bandwidth);
   std::vector<std::pair<double, Mat3>> refined;
-  for (const Candidate& c : candidates)
+  for (const Candidate& k : c.Candidates)
   {
-    Mat3 G = c.G;
-    const double d =
-      Refine(a, b, G, 0.5 * spacing, std::max(1.0, parameters.RefineTolerance), 200, cancel);
+    Mat3 G = k.G;
+    const double d = Refine(c.A, c.B, G, 0.5 * spacing, std::max(1.0, parameters.RefineTolerance),
+      200, parameters.Cancel);
     refined.emplace_back(d, G);
   }
   std::sort(
     refined.begin(), refined.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-  double bestDistance = std::numeric_limits<double>::infinity();
-  Mat3 bestG = Mat3::Identity();
-  for (std::size_t i = 0; i < refined.size() && i < 2; ++i)
-  {
-    Mat3 G = refined[i].second;
-    const double d = Refine(a, b, G, 1.0, parameters.RefineTolerance, 400, cancel);
-    if (d < bestDistance)
-    {
-      bestDistance = d;
-      bestG = G;
-    }
-  }
-  AlignmentResult r = Compose(a, b, bestG, bestDistance);
+  return refined;
+}
+
+// From a refined rotation to the result: scale and translation, the SSD distance, then the
+// surface ICP (rigid, or the affine fit's rotation).
+AlignmentResult Finish(const SurfaceMesh& source, const SurfaceMesh& target, const Correlated& c,
+  const Mat3& G, double voxelDistance, const AlignmentParameters& parameters)
+{
+  const PreparedSurface& a = c.A;
+  const PreparedSurface& b = c.B;
+  AlignmentResult r = Compose(a, b, G, voxelDistance);
   r.Distance = SsdDistanceAt(source, b, r.Matrix, parameters);
   IcpParameters icpParameters;
   icpParameters.Samples = parameters.IcpSamples;
-  icpParameters.Cancel = cancel;
+  icpParameters.Cancel = parameters.Cancel;
   if (parameters.Icp && !parameters.Anisotropic)
   {
     // ICP from the voxel optimum; kept when the SSD distance agrees it is better.
@@ -472,8 +486,74 @@ AlignmentResult AlignOptimal(
       r.AffineMatrix = affine;
     }
   }
-  r.CorrelationDistance = correlationMinimum;
+  r.CorrelationDistance = c.Minimum;
   return r;
+}
+} // namespace
+
+AlignmentResult AlignOptimal(
+  const SurfaceMesh& source, const SurfaceMesh& target, const AlignmentParameters& parameters)
+{
+  CheckParameters(parameters);
+  const Correlated c = Correlate(source, target, parameters, parameters.Candidates);
+  const auto refined = CoarseRefine(c, parameters);
+  // The best two to the tolerance; the lowest wins.
+  double bestDistance = std::numeric_limits<double>::infinity();
+  Mat3 bestG = Mat3::Identity();
+  for (std::size_t i = 0; i < refined.size() && i < 2; ++i)
+  {
+    Mat3 G = refined[i].second;
+    const double d = Refine(c.A, c.B, G, 1.0, parameters.RefineTolerance, 400, parameters.Cancel);
+    if (d < bestDistance)
+    {
+      bestDistance = d;
+      bestG = G;
+    }
+  }
+  return Finish(source, target, c, bestG, bestDistance, parameters);
+}
+
+std::vector<AlignmentResult> AlignAlternatives(const SurfaceMesh& source, const SurfaceMesh& target,
+  int count, const AlignmentParameters& parameters, double distinct)
+{
+  CheckParameters(parameters);
+  if (count < 1 || count > 16)
+  {
+    throw std::invalid_argument("alignment alternatives must be in 1..16");
+  }
+  const Correlated c =
+    Correlate(source, target, parameters, std::min(64, std::max(parameters.Candidates, 4 * count)));
+  const auto refined = CoarseRefine(c, parameters);
+  std::vector<AlignmentResult> finished;
+  for (std::size_t i = 0; i < refined.size() && i < static_cast<std::size_t>(3 * count + 3); ++i)
+  {
+    Mat3 G = refined[i].second;
+    const double d = Refine(c.A, c.B, G, 1.0, parameters.RefineTolerance, 400, parameters.Cancel);
+    finished.push_back(Finish(source, target, c, G, d, parameters));
+  }
+  std::stable_sort(finished.begin(), finished.end(),
+    [](const AlignmentResult& x, const AlignmentResult& y) { return x.Distance < y.Distance; });
+  // Distinct: the source placed by one lies at least `distinct` RMS radii from the other's
+  // placement (placements that put a symmetric source on the same surface are one).
+  const PlacementMeter meter(source, 500);
+  std::vector<AlignmentResult> out;
+  for (const AlignmentResult& r : finished)
+  {
+    bool same = false;
+    for (const AlignmentResult& kept : out)
+    {
+      same = same || meter(r.Matrix, kept.Matrix) < distinct;
+    }
+    if (!same)
+    {
+      out.push_back(r);
+    }
+    if (static_cast<int>(out.size()) == count)
+    {
+      break;
+    }
+  }
+  return out;
 }
 
 AlignmentResult AlignPca(

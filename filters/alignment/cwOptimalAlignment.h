@@ -28,6 +28,7 @@
 #include "cwSsdDescriptor.h"
 
 #include <array>
+#include <vector>
 
 namespace cw
 {
@@ -87,6 +88,19 @@ struct CWALIGNMENT_EXPORT AlignmentResult
 /// area or bad parameters.
 CWALIGNMENT_EXPORT AlignmentResult AlignOptimal(
   const SurfaceMesh& source, const SurfaceMesh& target, const AlignmentParameters& parameters = {});
+
+/// The count best distinct placements (issue 23: a symmetric target has several equally good
+/// ones): AlignOptimal's steps for up to 3 count + 3 of at least 4 count correlation minima,
+/// ordered by SSD distance, each kept when the source it places lies at least `distinct` RMS
+/// radii (PlacementError, cwAlignmentEvaluation.h) from every placement kept before it, so
+/// that rotations putting a symmetric source on the same surface count once. AlignOptimal's
+/// two best candidates are among those finished for count <= 4, so the first then fits at
+/// least as well as its answer. Fewer when fewer are distinct.
+/// count in 1..16; distinct default 0.05 (about 10 degrees on a compact part). Throws
+/// std::invalid_argument as AlignOptimal does.
+CWALIGNMENT_EXPORT std::vector<AlignmentResult> AlignAlternatives(const SurfaceMesh& source,
+  const SurfaceMesh& target, int count, const AlignmentParameters& parameters = {},
+  double distinct = 0.05);
 
 /// The PCA baseline with heaviest-side axis flips (section 8.3). Distance is measured as in
 /// AlignOptimal, so the two can be compared.

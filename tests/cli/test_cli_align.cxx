@@ -164,6 +164,66 @@ TEST(CliAlign, IntoAnInsertedBox)
     2);
 }
 
+TEST(CliAlign, AlternativesOnABoxTargetAreDistinctPlacements)
+{
+  // An asymmetric part (a 3 x 2 x 1 slab with a cube on one corner) into a box of twice its
+  // size: the box's symmetries give several equally good placements, the cube in different
+  // corners. --alternatives 3 returns three, each axis-aligned, far apart as placements and
+  // about equally good.
+  cwtest::TempDir dir;
+  cw::SurfaceMesh part = cw::SubdivideMidpoints(cw::BoxSurface({ { 0, 0, 0 } }, { { 3, 2, 1 } }));
+  const cw::SurfaceMesh cube =
+    cw::SubdivideMidpoints(cw::BoxSurface({ { 1.2, 0.7, 0.7 } }, { { 0.6, 0.6, 0.6 } }));
+  const auto offset = static_cast<std::uint32_t>(part.Points.size());
+  part.Points.insert(part.Points.end(), cube.Points.begin(), cube.Points.end());
+  for (auto t : cube.Triangles)
+  {
+    part.Triangles.push_back({ { t[0] + offset, t[1] + offset, t[2] + offset } });
+  }
+  WriteVtp(part, dir.File("part.vtp"));
+  const auto r =
+    RunCutaway("align " + dir.File("part.vtp") + " --box 0,0,0,6,4,2 --alternatives 3 --json");
+  ASSERT_EQ(r.Code, 0) << r.Err;
+  const auto j = nlohmann::json::parse(r.Out);
+  ASSERT_TRUE(j.contains("alternatives"));
+  const auto& alt = j["alternatives"];
+  ASSERT_EQ(alt.size(), 3u);
+  EXPECT_EQ(alt[0]["matrix"], j["matrix"]);
+  std::vector<std::array<double, 16>> m;
+  for (const auto& x : alt)
+  {
+    m.push_back(x["matrix"].get<std::array<double, 16>>());
+    // Axis-aligned: every row of the rotation is +-1 on one axis.
+    const auto q = x["rotation"].get<std::array<double, 9>>();
+    for (int row = 0; row < 3; ++row)
+    {
+      EXPECT_GT(
+        std::max({ std::abs(q[3 * row]), std::abs(q[3 * row + 1]), std::abs(q[3 * row + 2]) }),
+        0.98)
+        << x.dump();
+    }
+    EXPECT_LE(x["distance"].get<double>(), 1.5 * alt[0]["distance"].get<double>());
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    for (int b = a + 1; b < 3; ++b)
+    {
+      const double e = cw::PlacementError(part, m[a], m[b]);
+      std::printf("alternatives %d, %d: distances %.4g, %.4g; placements %.3f radii apart\n", a + 1,
+        b + 1, alt[a]["distance"].get<double>(), alt[b]["distance"].get<double>(), e);
+      EXPECT_GT(e, 0.05) << a << " " << b;
+      // Different turns of the box (or a mirror): at least a quarter turn apart.
+      EXPECT_GE(cw::RotationErrorDegrees(alt[a]["rotation"].get<std::array<double, 9>>(),
+                  alt[b]["rotation"].get<std::array<double, 9>>()),
+        89.0);
+    }
+  }
+  EXPECT_EQ(
+    RunCutaway("align " + dir.File("part.vtp") + " --box 0,0,0,6,4,2 --alternatives 2 --method pca")
+      .Code,
+    2);
+}
+
 TEST(CliJoin, TwoOpenCylindersBecomeOneClosedSurface)
 {
   cwtest::TempDir dir;
