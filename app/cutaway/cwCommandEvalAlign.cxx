@@ -1,6 +1,7 @@
 // `cutaway eval-align DIR [--labels labels.csv] [--trials N] [--seed S] [--bandwidth B]
-//  [--limit N] [--every K] [--deform] [--plot CURVE.png] [--json]`: the random-copy alignment trial
-// (cwAlignmentEvaluation.h) for every model under DIR (or every row of the labels file): the
+//  [--limit N] [--every K] [--deform] [--rigid] [--finish N] [--max-anisotropy X]
+//  [--plot CURVE.png] [--json]`: the random-copy alignment trial (cwAlignmentEvaluation.h) for
+// every model under DIR (or every row of the labels file): the
 // model against a randomly turned, scaled, moved, re-tessellated and noised copy of itself,
 // mirrored in every other trial, aligned by the optimal SSD method (section 6.1) and by the PCA
 // baseline (section 8.3). With --deform the copy is first deformed like a member of the
@@ -47,8 +48,9 @@ Command RegisterEvalAlign(CLI::App& app)
     std::string Directory, Labels, Plot;
     int Trials = 1, Bandwidth = 16, Limit = 0, Candidates = 6, Every = 1;
     unsigned Seed = 2004;
-    bool Json = false, Deform = false;
+    bool Json = false, Deform = false, Rigid = false;
     cw::ClassMemberDeformation Deformation;
+    cw::AlignmentParameters Aligner;
   };
   auto a = std::make_shared<Args>();
   CLI::App* sub = app.add_subcommand(
@@ -88,6 +90,13 @@ Command RegisterEvalAlign(CLI::App& app)
   sub->add_option("--cut-away", a->Deformation.CutAway, "--deform: fraction of the area cut away")
     ->capture_default_str()
     ->check(CLI::Range(0.0, 0.5));
+  sub->add_option("--finish", a->Aligner.Finish, "Candidates taken through the surface ICP")
+    ->capture_default_str()
+    ->check(CLI::Range(1, 8));
+  sub->add_option("--max-anisotropy", a->Aligner.MaxAnisotropy, "Stretch bound of the affine fit")
+    ->capture_default_str()
+    ->check(CLI::Range(1.0, 4.0));
+  sub->add_flag("--rigid", a->Rigid, "Rotation of the rigid fit, not of the affine fit");
   sub->add_option("--plot", a->Plot, "Write the cumulative rotation-error curves as a PNG");
   sub->add_flag("--json", a->Json, "Print JSON (with one row per trial)");
 
@@ -149,7 +158,8 @@ Command RegisterEvalAlign(CLI::App& app)
       {
         throw cw::InputError(a->Directory, "", "no model files to evaluate");
       }
-      cw::AlignmentParameters p;
+      cw::AlignmentParameters p = a->Aligner;
+      p.Anisotropic = !a->Rigid;
       p.Bandwidth = a->Bandwidth;
       p.Candidates = a->Candidates;
       std::mt19937 rng(a->Seed);

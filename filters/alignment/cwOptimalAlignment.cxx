@@ -65,6 +65,14 @@ void CheckParameters(const AlignmentParameters& p)
   {
     throw std::invalid_argument("alignment candidates must be in 1..64");
   }
+  if (p.Finish < 1 || p.Finish > 8)
+  {
+    throw std::invalid_argument("alignment finish count must be in 1..8");
+  }
+  if (!(p.MaxAnisotropy >= 1.0) || p.MaxAnisotropy > 4.0)
+  {
+    throw std::invalid_argument("alignment maximum anisotropy must be in [1, 4]");
+  }
   if (!(p.RefineTolerance > 0.0) || p.RefineTolerance > 10.0)
   {
     throw std::invalid_argument("alignment refinement tolerance must be in (0, 10] degrees");
@@ -439,6 +447,7 @@ AlignmentResult Finish(const SurfaceMesh& source, const SurfaceMesh& target, con
   IcpParameters icpParameters;
   icpParameters.Samples = parameters.IcpSamples;
   icpParameters.Cancel = parameters.Cancel;
+  icpParameters.MaxAnisotropy = parameters.MaxAnisotropy;
   if (parameters.Icp && !parameters.Anisotropic)
   {
     // ICP from the voxel optimum; kept when the SSD distance agrees it is better.
@@ -497,20 +506,34 @@ AlignmentResult AlignOptimal(
   CheckParameters(parameters);
   const Correlated c = Correlate(source, target, parameters, parameters.Candidates);
   const auto refined = CoarseRefine(c, parameters);
-  // The best two to the tolerance; the lowest wins.
-  double bestDistance = std::numeric_limits<double>::infinity();
-  Mat3 bestG = Mat3::Identity();
-  for (std::size_t i = 0; i < refined.size() && i < 2; ++i)
+  // The best two (or Finish) to the tolerance, lowest first.
+  std::vector<std::pair<double, Mat3>> fine;
+  for (std::size_t i = 0; i < refined.size() && i < std::max<std::size_t>(2, parameters.Finish);
+       ++i)
   {
     Mat3 G = refined[i].second;
     const double d = Refine(c.A, c.B, G, 1.0, parameters.RefineTolerance, 400, parameters.Cancel);
-    if (d < bestDistance)
+    fine.emplace_back(d, G);
+  }
+  std::stable_sort(
+    fine.begin(), fine.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  // The first Finish of them through the surface ICP; the lowest SSD distance wins.
+  AlignmentResult best;
+  best.Distance = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < fine.size() && i < static_cast<std::size_t>(parameters.Finish); ++i)
+  {
+    AlignmentResult r = Finish(source, target, c, fine[i].second, fine[i].first, parameters);
+    if (i == 0 || r.Distance < best.Distance)
     {
-      bestDistance = d;
-      bestG = G;
+      best = r;
     }
   }
-  return Finish(source, target, c, bestG, bestDistance, parameters);
+  if (fine.empty())
+  {
+    best = Finish(
+      source, target, c, Mat3::Identity(), std::numeric_limits<double>::infinity(), parameters);
+  }
+  return best;
 }
 
 std::vector<AlignmentResult> AlignAlternatives(const SurfaceMesh& source, const SurfaceMesh& target,

@@ -59,6 +59,12 @@ struct CWALIGNMENT_EXPORT AlignmentParameters
   /// member of the target's class, whose best rigid fit is turned to make up for the stretch.
   /// Kept when the affine fit's SSD distance is at most the rigid one's. Default true.
   bool Anisotropic = true;
+  /// Anisotropic: each principal stretch of the affine fit within [s / x, s x] of their mean.
+  /// Default 1.6; [1, 4].
+  double MaxAnisotropy = 1.6;
+  /// Candidates taken through the surface ICP after the fine voxel refinement (the lowest SSD
+  /// distance after ICP wins). Default 1 (the lowest voxel distance); 1..8.
+  int Finish = 1;
   /// Polled between the stages (grids, each harmonic expansion, each correlation), per step
   /// of the voxel refinement (a batch of 6 rotations) and per ICP iteration: ~1 ms apart at
   /// the defaults. When set, AlignOptimal throws cw::Cancelled("align cancelled"). Null

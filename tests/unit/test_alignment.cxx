@@ -311,6 +311,16 @@ TEST(OptimalAlignment, BadInputThrows)
   p.GridSize = 33;
   EXPECT_THROW(cw::AlignOptimal(cwtest::BumpyIcosphere(1), cwtest::BumpyIcosphere(1), p),
     std::invalid_argument);
+  cw::AlignmentParameters finish;
+  finish.Finish = 0;
+  EXPECT_THROW(cw::AlignOptimal(cwtest::BumpyIcosphere(1), cwtest::BumpyIcosphere(1), finish),
+    std::invalid_argument);
+  cw::AlignmentParameters stretch;
+  stretch.MaxAnisotropy = 0.5;
+  EXPECT_THROW(cw::AlignOptimal(cwtest::BumpyIcosphere(1), cwtest::BumpyIcosphere(1), stretch),
+    std::invalid_argument);
+  EXPECT_THROW(cw::AlignAlternatives(cwtest::BumpyIcosphere(1), cwtest::BumpyIcosphere(1), 0),
+    std::invalid_argument);
 }
 
 TEST(OptimalAlignment, TransformSurfaceAppliesTheMatrixAndKeepsOrientation)
