@@ -35,6 +35,7 @@ void vtkCwOptimalAligner::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GridSize: " << this->GridSize << "\n";
   os << indent << "Bandwidth: " << this->Bandwidth << "\n";
   os << indent << "AllowMirror: " << this->AllowMirror << "\n";
+  os << indent << "Anisotropic: " << this->Anisotropic << "\n";
 }
 
 int vtkCwOptimalAligner::FillInputPortInformation(int, vtkInformation* info)
@@ -114,6 +115,7 @@ int vtkCwOptimalAligner::RequestData(
   p.GridSize = this->GridSize;
   p.Bandwidth = this->Bandwidth;
   p.AllowMirror = this->AllowMirror;
+  p.Anisotropic = this->Anisotropic;
   try
   {
     const cw::SurfaceMesh a = cw::SurfaceFromPolyData(source);

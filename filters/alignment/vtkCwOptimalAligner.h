@@ -62,6 +62,14 @@ public:
   vtkBooleanMacro(AllowMirror, bool);
   ///@}
 
+  ///@{
+  /// SSD: take the rotation of an affine ICP fit (a stretched class member), not of the best
+  /// rigid fit (cw::AlignmentParameters::Anisotropic). Default on.
+  vtkSetMacro(Anisotropic, bool);
+  vtkGetMacro(Anisotropic, bool);
+  vtkBooleanMacro(Anisotropic, bool);
+  ///@}
+
   /// The target surface (input port 1).
   void SetTargetConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
   void SetTargetData(vtkDataObject* target) { this->SetInputData(1, target); }
@@ -88,6 +96,7 @@ protected:
   int GridSize = 64;
   int Bandwidth = 16;
   bool AllowMirror = true;
+  bool Anisotropic = true;
   cw::AlignmentResult Result;
 
 private:
