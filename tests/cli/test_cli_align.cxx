@@ -1,7 +1,7 @@
 // `cutaway align` and `cutaway join` end to end: the JSON schema of the issue, the matrix
 // placing a turned, mirrored, scaled, moved copy onto its original, -o writing the moved
 // source, the PCA method, and the documented exit codes for bad input and usage; join writes
-// a closed surface.
+// a closed surface; --alternatives on a box target; eval-align --deform with its plot.
 #include "cwAlignmentEvaluation.h"
 #include "cwAlignmentTestShapes.h"
 #include "cwCliRun.h"
@@ -222,6 +222,50 @@ TEST(CliAlign, AlternativesOnABoxTargetAreDistinctPlacements)
     RunCutaway("align " + dir.File("part.vtp") + " --box 0,0,0,6,4,2 --alternatives 2 --method pca")
       .Code,
     2);
+}
+
+TEST(CliEvalAlign, DeformedCopiesAndTheCumulativeCurvePlot)
+{
+  // Two models, two deformed-copy trials each: the Fig. 14 curves in the JSON (share within
+  // 0..180 degrees, rising to 1), the up-to-symmetry share at least the raw one, and the plot.
+  cwtest::TempDir dir;
+  std::filesystem::create_directories(dir.File("models"));
+  WriteVtp(cwtest::BumpyIcosphere(2), dir.File("models/a.vtp"));
+  WriteVtp(cwtest::BumpyUvSphere(20, 40), dir.File("models/b.vtp"));
+  const auto r = RunCutaway("eval-align " + dir.File("models") +
+    " --deform --anisotropy 0.1 --bend 0.05 --cut-away 0.04 --trials 2 --bandwidth 8 --plot " +
+    dir.File("fig14.png") + " --json");
+  ASSERT_EQ(r.Code, 0) << r.Err;
+  const auto j = nlohmann::json::parse(r.Out);
+  EXPECT_TRUE(j["deform"].get<bool>());
+  EXPECT_EQ(j["trials"].get<int>(), 4);
+  for (const char* method : { "ssd", "pca" })
+  {
+    const auto curve = j[method]["cumulative"].get<std::vector<double>>();
+    const auto sym = j[method]["cumulative_up_to_symmetry"].get<std::vector<double>>();
+    ASSERT_EQ(curve.size(), 181u);
+    ASSERT_EQ(sym.size(), 181u);
+    for (std::size_t k = 1; k < curve.size(); ++k)
+    {
+      EXPECT_GE(curve[k], curve[k - 1]);
+      EXPECT_GE(sym[k] + 1e-12, curve[k]); // up to symmetry is never worse
+    }
+    EXPECT_DOUBLE_EQ(curve.back(), 1.0);
+    EXPECT_DOUBLE_EQ(curve[10], j[method]["within_10"].get<double>());
+    EXPECT_GE(
+      j[method]["within_10_up_to_symmetry"].get<double>(), j[method]["within_10"].get<double>());
+  }
+  // The bumpy surface has no symmetry, but its bumps are small: stretched by up to 33% it is an
+  // ellipsoid to the aligner (a quarter found in a first try); mildly deformed, it is found.
+  EXPECT_GE(j["ssd"]["within_10"].get<double>(), 0.75) << r.Out;
+  for (const auto& row : j["trial_rows"])
+  {
+    EXPECT_GE(row["ssd_placement"].get<double>(), 0.0);
+    EXPECT_GT(row["placement_10"].get<double>(), 0.0);
+  }
+  EXPECT_GT(std::filesystem::file_size(dir.File("fig14.png")), 1000u);
+  EXPECT_EQ(
+    RunCutaway("eval-align " + dir.File("models") + " --plot " + dir.File("x.jpg")).Code, 2);
 }
 
 TEST(CliJoin, TwoOpenCylindersBecomeOneClosedSurface)
