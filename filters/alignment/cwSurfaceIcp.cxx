@@ -275,7 +275,7 @@ std::array<double, 16> RefineByIcp(const SurfaceMesh& source, const SurfaceMesh&
       R = A;
       d = dNew - A * anchor;
       const double change = (R - previous).norm();
-      if (change < 1e-5 && (d - previousD).norm() < 1e-3 * std::max(median, 1e-12))
+      if (change < 1e-4 && (d - previousD).norm() < 1e-3 * std::max(median, 1e-12))
       {
         break;
       }
