@@ -28,6 +28,7 @@
 #include "cwSsdDescriptor.h"
 
 #include <array>
+#include <vector>
 
 namespace cw
 {
@@ -53,6 +54,17 @@ struct CWALIGNMENT_EXPORT AlignmentParameters
   bool Icp = true;
   /// Surface samples per side for ICP. Default 4000; >= 100.
   int IcpSamples = 4000;
+  /// Then fit an affine map by ICP (stretch within IcpParameters::MaxAnisotropy) and take the
+  /// rotation of its polar decomposition, with Horn's scale: the source may be a stretched
+  /// member of the target's class, whose best rigid fit is turned to make up for the stretch.
+  /// Kept when the affine fit's SSD distance is at most the rigid one's. Default true.
+  bool Anisotropic = true;
+  /// Anisotropic: each principal stretch of the affine fit within [s / x, s x] of their mean.
+  /// Default 1.6; [1, 4].
+  double MaxAnisotropy = 1.6;
+  /// Candidates taken through the surface ICP after the fine voxel refinement (the lowest SSD
+  /// distance after ICP wins). Default 1 (the lowest voxel distance); 1..8.
+  int Finish = 1;
   /// Polled between the stages (grids, each harmonic expansion, each correlation), per step
   /// of the voxel refinement (a batch of 6 rotations) and per ICP iteration: ~1 ms apart at
   /// the defaults. When set, AlignOptimal throws cw::Cancelled("align cancelled"). Null
@@ -74,12 +86,27 @@ struct CWALIGNMENT_EXPORT AlignmentResult
   double Distance = 0.0;
   /// The correlation minimum before refinement (band-limited estimate of the same distance).
   double CorrelationDistance = 0.0;
+  /// The affine fit whose rotation was taken (row-major 4 x 4); Matrix when none was.
+  std::array<double, 16> AffineMatrix{ { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 } };
 };
 
 /// The optimal alignment of section 6.1. Throws std::invalid_argument for a surface without
 /// area or bad parameters.
 CWALIGNMENT_EXPORT AlignmentResult AlignOptimal(
   const SurfaceMesh& source, const SurfaceMesh& target, const AlignmentParameters& parameters = {});
+
+/// The count best distinct placements (issue 23: a symmetric target has several equally good
+/// ones): AlignOptimal's steps for up to 3 count + 3 of at least 4 count correlation minima,
+/// ordered by SSD distance, each kept when the source it places lies at least `distinct` RMS
+/// radii (PlacementError, cwAlignmentEvaluation.h) from every placement kept before it, so
+/// that rotations putting a symmetric source on the same surface count once. AlignOptimal's
+/// two best candidates are among those finished for count <= 4, so the first then fits at
+/// least as well as its answer. Fewer when fewer are distinct.
+/// count in 1..16; distinct default 0.05 (about 10 degrees on a compact part). Throws
+/// std::invalid_argument as AlignOptimal does.
+CWALIGNMENT_EXPORT std::vector<AlignmentResult> AlignAlternatives(const SurfaceMesh& source,
+  const SurfaceMesh& target, int count, const AlignmentParameters& parameters = {},
+  double distinct = 0.05);
 
 /// The PCA baseline with heaviest-side axis flips (section 8.3). Distance is measured as in
 /// AlignOptimal, so the two can be compared.
