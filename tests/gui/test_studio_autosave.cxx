@@ -245,7 +245,9 @@ TEST_F(StudioAutosave, AnEditIsAutosavedWhenTheDebounceTimerFires)
     {
       continue;
     }
-    EXPECT_LE(a.timer()->remainingTime(), 1100 - elapsed + 5);
+    // Slack for Qt's timer accounting under load (seen 9 ms over at load 6); the next check
+    // still tells the first edit's deadline from the second's.
+    EXPECT_LE(a.timer()->remainingTime(), 1100 - elapsed + 40);
     EXPECT_LT(a.timer()->remainingTime(), 1000);
     checked = true;
   }
