@@ -858,11 +858,11 @@ LabelReport AddLabels(vtkRenderer* renderer, vtkPartitionedDataSetCollection* mo
 namespace
 {
 
-/// The screen rectangle of the cut faces (cells flagged "cut_surface") of every part, through
-/// the renderer's camera at width x height; empty when nothing is cut or a point lies behind
-/// the camera.
-ScreenRect CutRegionRect(
-  vtkRenderer* renderer, vtkPartitionedDataSetCollection* model, int width, int height)
+/// The screen rectangle, through the renderer's camera at width x height, of the points of the
+/// given parts' cells (every part when parts is empty) -- only of their cut faces (cells flagged
+/// "cut_surface") when cutFacesOnly; empty when there are none or a point lies behind the camera.
+ScreenRect ProjectedRect(vtkRenderer* renderer, vtkPartitionedDataSetCollection* model, int width,
+  int height, const std::vector<int>& parts, bool cutFacesOnly)
 {
   vtkMatrix4x4* m = renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
     double(width) / std::max(height, 1), -1, 1);
@@ -870,16 +870,21 @@ ScreenRect CutRegionRect(
   vtkNew<vtkIdList> ids;
   for (unsigned int i = 0; i < GetNumberOfParts(model); ++i)
   {
+    if (!parts.empty() && std::find(parts.begin(), parts.end(), int(i)) == parts.end())
+    {
+      continue;
+    }
     vtkPolyData* mesh = GetPartMesh(model, i);
     vtkDataArray* flags = mesh ? mesh->GetCellData()->GetArray(CutSurfaceArrayName()) : nullptr;
-    if (!flags || flags->GetNumberOfTuples() != mesh->GetNumberOfCells())
+    if (!mesh ||
+      (cutFacesOnly && (!flags || flags->GetNumberOfTuples() != mesh->GetNumberOfCells())))
     {
       continue;
     }
     std::vector<char> seen(mesh->GetNumberOfPoints(), 0);
     for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
     {
-      if (flags->GetTuple1(c) < 0.5)
+      if (cutFacesOnly && flags->GetTuple1(c) < 0.5)
       {
         continue;
       }
@@ -987,15 +992,18 @@ CameraParameters CurrentCamera(vtkRenderer* renderer)
   return c;
 }
 
-/// The widest label the style would draw for these parts, pixels.
+/// The widest label the style would draw for these parts, pixels; with no ID render yet
+/// (ids empty), of the emphasized labels (the targets') alone.
 double WidestLabel(
   vtkPartitionedDataSetCollection* model, const PartIdImage& ids, const LabelStyle& style, int dpi)
 {
   double widest = 0;
   const std::vector<long> counts = ids.CountPixels(int(GetNumberOfParts(model)));
-  for (int i : LabelledParts(model, ids, style))
+  const std::vector<int> parts =
+    ids.Ids.empty() ? PartIndices(model, style.Emphasized) : LabelledParts(model, ids, style);
+  for (int i : parts)
   {
-    if (counts[i] == 0)
+    if (!ids.Ids.empty() && counts[i] == 0)
     {
       continue; // hidden: no label
     }
@@ -1070,9 +1078,12 @@ vtkSmartPointer<vtkImageData> RenderIllustration(vtkPartitionedDataSetCollection
 
   if (frame)
   {
-    ids = idRenderer.Render(model, idOptions);
-    const ScreenRect targetRect = PartsScreenRect(ids, targets);
-    const ScreenRect cutRect = CutRegionRect(renderer, model, options.Width, options.Height);
+    // The targets' whole projection (cut already: what is left of them shows), not an ID
+    // render: one render less per picture.
+    const ScreenRect targetRect =
+      ProjectedRect(renderer, model, options.Width, options.Height, targets, false);
+    const ScreenRect cutRect =
+      ProjectedRect(renderer, model, options.Width, options.Height, {}, true);
     // Room for the label columns beside the framed content, when that leaves it half the
     // picture; else the labels go over the context (never over a target).
     ScreenRect available;
@@ -1096,10 +1107,6 @@ vtkSmartPointer<vtkImageData> RenderIllustration(vtkPartitionedDataSetCollection
       PanAndZoom(renderer, f.CenterX, f.CenterY, f.Zoom, options.Width, options.Height);
       cam = CurrentCamera(renderer);
       idOptions.Camera = cam;
-    }
-    else
-    {
-      haveIds = true;
     }
   }
   if (style.Labels.Enabled || !targets.empty())
