@@ -51,7 +51,6 @@ constexpr double MaxScaleFraction = 0.01;
 CWILLUSTRATION_EXPORT double FeatureScale(
   const std::vector<std::array<float, 3>>& edges, double modelSize = 0.0);
 
-
 /// A per-pixel part index image: Ids[y * Width + x], -1 for background, row 0 at the bottom.
 struct CWILLUSTRATION_EXPORT PartIdImage
 {
