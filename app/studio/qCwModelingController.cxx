@@ -3,6 +3,7 @@
 #include "cwModel.h"
 #include "cwModelReader.h"
 #include "cwModelWriter.h"
+#include "cwPartNames.h"
 #include "cwShapeSearchModel.h"
 #include "cwSsdDescriptor.h"
 #include "cwVtkErrorCapture.h"
@@ -316,6 +317,7 @@ vtkSmartPointer<vtkPartitionedDataSetCollection> qCwModelingController::EditedMo
   {
     cw::RawPart p;
     p.Name = cw::GetPartName(model, i);
+    p.DisplayName = cw::GetStoredDisplayName(model, i);
     p.Groups = cw::GetPartGroups(model, i);
     // Unchanged meshes are shared with the previous model (never modified: snapshots share
     // them); HasColor stays false so BuildModel leaves their field data alone.

@@ -1,4 +1,5 @@
 #include "qCwStudioController.h"
+#include "cwPartNames.h"
 #include "qCwStudioCutEditor.h"
 
 #include "cwAtomicFile.h"
@@ -1122,6 +1123,7 @@ void qCwStudioController::startAutoRig()
   {
     cw::RawPart p;
     p.Name = cw::GetPartName(this->Source, i);
+    p.DisplayName = cw::GetStoredDisplayName(this->Source, i);
     p.Mesh = vtkSmartPointer<vtkPolyData>::New();
     p.Mesh->DeepCopy(cw::GetPartMesh(this->Source, i));
     parts.push_back(p);

@@ -2,6 +2,7 @@
 
 #include "cwCuttingVolumeData.h"
 #include "cwModel.h"
+#include "cwPartNames.h"
 #include "qCwStudioController.h"
 #include "vtkCwCutFilter.h"
 
@@ -925,6 +926,7 @@ vtkSmartPointer<vtkPartitionedDataSetCollection> qCwStudioCutEditor::previewMode
   {
     cw::RawPart p;
     p.Name = cw::GetPartName(processed, i);
+    p.DisplayName = cw::GetStoredDisplayName(processed, i);
     p.Groups = groups[i];
     p.Mesh = meshes[i];
     double rgb[3];

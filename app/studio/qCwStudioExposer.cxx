@@ -2,6 +2,7 @@
 
 #include "cwExpose.h"
 #include "cwModel.h"
+#include "cwPartNames.h"
 #include "cwRig.h"
 #include "qCwStudioController.h"
 #include "qCwStudioCutAnimation.h"
@@ -44,6 +45,7 @@ WorkerInput CopyForWorker(
   {
     cw::RawPart p;
     p.Name = cw::GetPartName(c->sourceModel(), i);
+    p.DisplayName = cw::GetStoredDisplayName(c->sourceModel(), i);
     p.Mesh = vtkSmartPointer<vtkPolyData>::New();
     p.Mesh->DeepCopy(cw::GetPartMesh(c->sourceModel(), i));
     parts.push_back(p);
