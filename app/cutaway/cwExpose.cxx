@@ -3,6 +3,7 @@
 #include "cwCancelPoll.h"
 #include "cwModel.h"
 #include "cwModelFragments.h"
+#include "cwParallelJobs.h"
 #include "cwVisibilityRenderer.h"
 
 #include <Eigen/Geometry>
@@ -189,10 +190,17 @@ void ExposeSession::Prepare()
       v.Measurement = m; // a look-up: kept for a_v of any targets
     }
     v.GraphSeconds = Since(t0);
-    t0 = std::chrono::steady_clock::now();
-    v.Rays = this->Caster->CastGrid(v.Camera, w, h, this->Options.RayStride, cancel);
-    v.RaySeconds = Since(t0);
   }
+  // The view rays of every view on both cores: each view's cast reads the caster's triangles and
+  // writes only its own rays (the measurements above run on their own thread pool).
+  cw::RunJobs(this->Views_.size(), 0, cancel, "view rays",
+    [&](std::size_t k)
+    {
+      ExposeView& v = this->Views_[k];
+      const auto t0 = std::chrono::steady_clock::now();
+      v.Rays = this->Caster->CastGrid(v.Camera, w, h, this->Options.RayStride, cancel);
+      v.RaySeconds = Since(t0);
+    });
   cw::PollCancel(cancel, "expose");
   std::vector<vtkPolyData*> parts;
   for (unsigned int i = 0; i < cw::GetNumberOfParts(this->Model_); ++i)
