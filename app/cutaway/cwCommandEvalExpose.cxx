@@ -57,10 +57,7 @@ Command RegisterEvalExpose(CLI::App& app)
   sub->add_option("--pictures", a->Pictures, "Write each exposure's picture here (NAME.png)");
   sub->add_flag("--no-legibility", a->NoLegibility,
     "Do not render the final pictures (no contrast or extent measured; no display needed)");
-  a->Picture.Framing = "targets";
-  a->Picture.LabelsByDefault = true;
-  a->Picture.CalloutsByDefault = true;
-  AddPictureOptions(sub, a->Picture);
+  AddExposePictureOptions(sub, a->Picture); // framed, labelled, callouts (issue 18)
 
   return { sub,
     [a]()

@@ -103,10 +103,7 @@ Command RegisterExpose(CLI::App& app)
   sub->add_flag("--gpu-measurement", a->GpuMeasurement,
     "Occlusion graphs and verification by ID renders on the GPU instead of by software "
     "rasterization");
-  a->Picture.Framing = "targets";
-  a->Picture.LabelsByDefault = true;
-  a->Picture.CalloutsByDefault = true;
-  AddPictureOptions(sub, a->Picture);
+  AddExposePictureOptions(sub, a->Picture); // framed, labelled, callouts (issue 18)
 
   return { sub,
     [a]()

@@ -285,11 +285,7 @@ Command RegisterGuide(CLI::App& app)
   sub->add_option("--size", a->Size, "Image size WxH")->capture_default_str();
   sub->add_flag("--interactive-cuts", a->InteractiveCuts,
     "Cut on the interactive path (convex clipping) instead of the exact CGAL one");
-  // The pictures are expose's (issue 18): framed, highlighted, labelled.
-  a->Picture.Framing = "targets";
-  a->Picture.LabelsByDefault = true;
-  a->Picture.CalloutsByDefault = true;
-  AddPictureOptions(sub, a->Picture);
+  AddExposePictureOptions(sub, a->Picture); // framed, labelled, callouts (issue 18)
 
   return { sub,
     [a]()

@@ -34,6 +34,14 @@ void AddPictureOptions(CLI::App* sub, PictureArgs& a)
     ->capture_default_str();
 }
 
+void AddExposePictureOptions(CLI::App* sub, PictureArgs& a)
+{
+  a.Framing = "targets";
+  a.LabelsByDefault = true;
+  a.CalloutsByDefault = true;
+  AddPictureOptions(sub, a);
+}
+
 cw::IllustrationStyle MakePictureStyle(const PictureArgs& a, vtkPartitionedDataSetCollection* model,
   const std::string& modelPath, const std::vector<std::string>& targets)
 {
@@ -57,27 +65,25 @@ cw::IllustrationStyle MakePictureStyle(const PictureArgs& a, vtkPartitionedDataS
   {
     throw UsageError("--emphasis must be auto, colour, outline or none, not '" + a.Emphasis + "'");
   }
-  if (!a.Highlight.empty())
+  auto colour = [](const char* option, const std::string& text)
   {
     cw::Rgb c;
-    if (!cw::ParseColor(a.Highlight, c))
+    if (!cw::ParseColor(text, c))
     {
-      throw UsageError("--highlight: cannot read the colour '" + a.Highlight +
+      throw UsageError(std::string(option) + ": cannot read the colour '" + text +
         "' (#rrggbb, r,g,b or a colour name)");
     }
+    return c;
+  };
+  if (!a.Highlight.empty())
+  {
     style.Emphasis.Highlight = cw::EmphasisStyle::HighlightMode::Fixed;
-    style.Emphasis.HighlightColor = c;
+    style.Emphasis.HighlightColor = colour("--highlight", a.Highlight);
   }
   if (!a.CutColour.empty())
   {
-    cw::Rgb c;
-    if (!cw::ParseColor(a.CutColour, c))
-    {
-      throw UsageError("--cut-colour: cannot read the colour '" + a.CutColour +
-        "' (#rrggbb, r,g,b or a colour name)");
-    }
     style.Emphasis.CutSurfaces = cw::EmphasisStyle::CutSurfaceMode::Fixed;
-    style.Emphasis.CutSurfaceColor = c;
+    style.Emphasis.CutSurfaceColor = colour("--cut-colour", a.CutColour);
   }
   const bool asked = a.LabelsOption && a.LabelsOption->count() > 0;
   if (asked && a.NoLabels)

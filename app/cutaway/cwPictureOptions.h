@@ -36,6 +36,10 @@ struct PictureArgs
 /// already in args (Style, Framing, LabelsByDefault).
 void AddPictureOptions(CLI::App* sub, PictureArgs& args);
 
+/// AddPictureOptions with the defaults of an automatic cutaway's picture (`expose`,
+/// `eval-expose`, `guide`): framed on the targets, labelled, callouts for tiny targets.
+void AddExposePictureOptions(CLI::App* sub, PictureArgs& args);
+
 /// The style the options ask for, for these targets (names in the model; may be empty).
 /// Throws UsageError for a malformed value or an unknown --labels name (naming modelPath).
 cw::IllustrationStyle MakePictureStyle(const PictureArgs& args,
