@@ -43,13 +43,6 @@ namespace cw
 namespace
 {
 
-std::string Lower(std::string s)
-{
-  std::transform(s.begin(), s.end(), s.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
-
 std::string Trim(const std::string& s)
 {
   size_t b = 0, e = s.size();
@@ -146,7 +139,7 @@ std::string Reference(const json& v)
 
 bool ParseAtlasColor(const std::string& textIn, std::array<double, 3>& rgb)
 {
-  const std::string text = Lower(Trim(textIn));
+  const std::string text = LowerCase(Trim(textIn));
   if (!text.empty() && text[0] == '#')
   {
     std::string hex = text.substr(1);
@@ -219,7 +212,7 @@ bool ParseAtlasColor(const std::string& textIn, std::array<double, 3>& rgb)
 
 bool IsAtlasStructureFile(const std::string& path)
 {
-  return Lower(fs::path(path).filename().string()) == "atlasstructure.json";
+  return LowerCase(fs::path(path).filename().string()) == "atlasstructure.json";
 }
 
 std::string FindAtlasStructure(const std::string& folder)
@@ -346,7 +339,7 @@ std::vector<RawPart> ReadAtlasParts(
     {
       typeName = type->get<std::string>();
     }
-    typeName = Lower(typeName);
+    typeName = LowerCase(typeName);
     e.Type = typeName == "structure" ? Kind::Structure
       : typeName == "group"          ? Kind::Group
       : (typeName == "datasource" || typeName == "data source" || typeName == "data_source")

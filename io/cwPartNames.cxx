@@ -16,13 +16,6 @@ namespace cw
 namespace
 {
 
-std::string Lower(std::string s)
-{
-  std::transform(s.begin(), s.end(), s.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
-
 std::string NodeLabel(vtkDataAssembly* assembly, int node)
 {
   return assembly->GetAttributeOrDefault(node, "label", assembly->GetNodeName(node));
@@ -36,6 +29,13 @@ bool IsGroup(vtkDataAssembly* assembly, int node)
 }
 
 } // namespace
+
+std::string LowerCase(std::string s)
+{
+  std::transform(s.begin(), s.end(), s.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
 
 std::string ReadablePartName(const std::string& name)
 {
@@ -146,10 +146,10 @@ std::vector<int> FindParts(vtkPartitionedDataSetCollection* model, const std::st
     return { exact };
   }
   std::vector<int> found;
-  const std::string wanted = Lower(query);
+  const std::string wanted = LowerCase(query);
   for (unsigned int i = 0; i < GetNumberOfParts(model); ++i)
   {
-    if (Lower(PartDisplayName(model, i)) == wanted)
+    if (LowerCase(PartDisplayName(model, i)) == wanted)
     {
       found.push_back(static_cast<int>(i));
     }
@@ -165,7 +165,7 @@ std::vector<int> FindGroups(vtkPartitionedDataSetCollection* model, const std::s
     return {};
   }
   std::vector<int> exact, loose;
-  const std::string wanted = Lower(name);
+  const std::string wanted = LowerCase(name);
   for (int node : assembly->GetChildNodes(vtkDataAssembly::GetRootNode(), true))
   {
     if (!IsGroup(assembly, node))
@@ -177,7 +177,7 @@ std::vector<int> FindGroups(vtkPartitionedDataSetCollection* model, const std::s
     {
       exact.push_back(node);
     }
-    else if (Lower(label) == wanted)
+    else if (LowerCase(label) == wanted)
     {
       loose.push_back(node);
     }

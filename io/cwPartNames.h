@@ -29,6 +29,9 @@ CWIO_EXPORT std::string ReadablePartName(const std::string& name);
 /// ReadablePartName(GetPartName(model, i)). "" for an index out of range.
 CWIO_EXPORT std::string PartDisplayName(vtkPartitionedDataSetCollection* model, unsigned int i);
 
+/// s in lower case (ASCII), for the case-insensitive name look-ups of atlases and the CLI.
+CWIO_EXPORT std::string LowerCase(std::string s);
+
 /// The "DisplayName" field array BuildModel stores (exposed for writers that copy parts).
 CWIO_EXPORT std::string GetStoredDisplayName(
   vtkPartitionedDataSetCollection* model, unsigned int i);

@@ -662,15 +662,10 @@ LabelReport AddLabels(vtkRenderer* renderer, vtkPartitionedDataSetCollection* mo
   std::vector<std::array<int, 4>> boxes(report.Parts.size());
   // The box behind a label: its text box grown by this many pixels each side.
   const int pad = style.BackgroundOpacity > 0 ? 2 : 0;
-  std::vector<int> emphasized;
   for (size_t k = 0; k < report.Parts.size(); ++k)
   {
     auto text = vtkSmartPointer<vtkTextProperty>::New();
     const bool strong = IsEmphasized(model, style, report.Parts[k]);
-    if (strong)
-    {
-      emphasized.push_back(report.Parts[k]);
-    }
     SetUpLabelText(text, style, strong);
     if (style.BackgroundOpacity > 0)
     {
@@ -1159,9 +1154,9 @@ vtkSmartPointer<vtkImageData> RenderIllustration(vtkPartitionedDataSetCollection
 
   auto* px = static_cast<unsigned char*>(image->GetScalarPointer());
   const int nc = image->GetNumberOfScalarComponents();
-  const std::vector<std::array<double, 3>> colors = EmphasisColors(model, style.Emphasis);
   if (outline)
   {
+    const std::vector<std::array<double, 3>> colors = EmphasisColors(model, style.Emphasis);
     for (int t : targets)
     {
       // A dark tone of the target's own drawn colour.

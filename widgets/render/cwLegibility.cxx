@@ -465,7 +465,6 @@ Framing FrameTargets(const ScreenRect& targets, const ScreenRect& cutRegion, int
   {
     zoom = std::min(p.MinimumTargetExtent / extent1, fitTargets);
     // Towards the cut region's centre as far as keeps the targets in the available rectangle.
-    const double tcx = 0.5 * (targets.X0 + targets.X1), tcy = 0.5 * (targets.Y0 + targets.Y1);
     const double wcx = 0.5 * (whole.X0 + whole.X1), wcy = 0.5 * (whole.Y0 + whole.Y1);
     // After the zoom about the new centre c, a picture point q lands at
     // acx + zoom * (q - c) (x; likewise y): keep the targets within [X0, X1] of available.
@@ -478,8 +477,6 @@ Framing FrameTargets(const ScreenRect& targets, const ScreenRect& cutRegion, int
     };
     cx = clampCentre(wcx, targets.X0, targets.X1, available.X0, available.X1, acx);
     cy = clampCentre(wcy, targets.Y0, targets.Y1, available.Y0, available.Y1, acy);
-    (void)tcx;
-    (void)tcy;
   }
   zoom = std::min(zoom, p.MaximumZoom);
   if (!(zoom > 1.0 + 1e-9))

@@ -492,7 +492,7 @@ const char* CompositeImpl = R"GLSL(
 #endif
   if (cwLines == 1 && (flags & 3) != 0) { rgb *= 1.0 - cwLineDarkness; }
   // A target (0.25 or 1 in the normal buffer's third channel) keeps its colour.
-  float tz = cwFadeTargets == 1 ? 0.0 : texelFetch(cwNormal, p, 0).z;
+  float tz = cwFade == 1 && cwFadeTargets == 0 ? texelFetch(cwNormal, p, 0).z : 0.0;
   bool target = (tz > 0.125 && tz < 0.5) || tz > 0.875;
   if (cwFade == 1 && !target)
   {
