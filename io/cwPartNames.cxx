@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstring>
 
 namespace cw
 {
@@ -71,6 +72,29 @@ std::string ReadablePartName(const std::string& name)
     {
       s.erase(0, i + 1);
     }
+  }
+  // BodyParts3D files: "FJ806_BP62274_FMA9710_Vomer" -- their concept, part and FMA ids
+  // (letters then digits) before the name.
+  {
+    size_t i = 0;
+    for (const char* id : { "FJ", "BP", "FMA" })
+    {
+      const size_t n = std::strlen(id);
+      size_t j = i + n;
+      if (s.compare(i, n, id) != 0 || j >= s.size() || !isDigit(s[j]))
+      {
+        continue;
+      }
+      while (j < s.size() && isDigit(s[j]))
+      {
+        ++j;
+      }
+      if (j + 1 < s.size() && (s[j] == '_' || s[j] == ' '))
+      {
+        i = j + 1;
+      }
+    }
+    s.erase(0, i);
   }
   // A bare numeric prefix "12_rest".
   {

@@ -21,7 +21,8 @@ namespace cw
 {
 
 /// "Model_31_anterior_cruciate_ligament" -> "anterior cruciate ligament": drops a file
-/// extension, the Slicer atlas prefix "Model_<n>_" and a bare numeric prefix, turns '_' into
+/// extension, the Slicer atlas prefix "Model_<n>_", BodyParts3D's "FJ<n>_BP<n>_FMA<n>_" ids
+/// ("FJ806_BP62274_FMA9710_Vomer" -> "Vomer") and a bare numeric prefix, turns '_' into
 /// spaces, splits camelCase, collapses blanks. Returns the name unchanged when nothing is left.
 CWIO_EXPORT std::string ReadablePartName(const std::string& name);
 

@@ -365,6 +365,10 @@ TEST(PartNames, Readable)
   EXPECT_EQ(cw::ReadablePartName("Model_"), "Model");
   EXPECT_EQ(cw::ReadablePartName("___"), "___"); // nothing left: unchanged
   EXPECT_EQ(cw::ReadablePartName("part_3"), "part 3");
+  // BodyParts3D: the FJ, BP and FMA ids before the name go.
+  EXPECT_EQ(cw::ReadablePartName("FJ806_BP62274_FMA9710_Vomer.obj"), "Vomer");
+  EXPECT_EQ(cw::ReadablePartName("FJ120_BP62458_FMA53647_Right nasal bone"), "Right nasal bone");
+  EXPECT_EQ(cw::ReadablePartName("FMA_notes"), "FMA notes"); // no id: kept
 }
 
 TEST(PartNames, LookupExactReadableAmbiguous)
