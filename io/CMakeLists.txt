@@ -19,6 +19,7 @@ add_library(cwio
   cwObjReader.cxx
   cwObjWriter.cxx
   cwOffReader.cxx
+  cwParallelJobs.cxx # VTK's global state made before worker threads use it
   cwPartNames.cxx # issue 21: display names, name and group lookup
   cwPipeline.cxx
   cwPlyReader.cxx

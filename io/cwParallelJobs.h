@@ -15,6 +15,7 @@
 #define cwParallelJobs_h
 
 #include "cwCancelPoll.h"
+#include "cwio_export.h"
 
 #include <algorithm>
 #include <atomic>
@@ -28,6 +29,14 @@
 
 namespace cw
 {
+
+/// Makes VTK's lazily built global state (the object-factory registry) before worker threads
+/// create VTK objects. VTK 9.1 builds the registry on the first vtkObject::New without a lock:
+/// two threads making their first VTK objects at once each build one and one is lost (80
+/// bytes, LeakSanitizer's report in CI's sanitizer stage; a data race besides). Code that
+/// starts threads which make VTK objects calls this first, on the starting thread. Cheap after
+/// the first call.
+CWIO_EXPORT void PrepareVtkForThreads();
 
 /// The threads used for `jobs` jobs when asked for `requested` (0: the machine's cores, at most
 /// 4: reading is memory- and parse-bound, more threads only add peak memory).
@@ -49,6 +58,10 @@ inline void RunJobs(std::size_t n, unsigned threads, const CancelFlag* cancel, c
     return;
   }
   threads = JobThreads(threads, n);
+  if (threads > 1)
+  {
+    PrepareVtkForThreads();
+  }
   std::atomic<std::size_t> next{ 0 };
   std::atomic<bool> stop{ false };
   std::mutex m;

@@ -2,6 +2,7 @@
 
 #include "cwAtomicFile.h"
 #include "cwModelReader.h"
+#include "cwParallelJobs.h"
 #include "cwShapeSearchModel.h"
 
 #include <nlohmann/json.hpp>
@@ -370,6 +371,10 @@ void ParallelFor(std::size_t count, int threads, F&& f)
     }
   };
   const int n = static_cast<int>(std::max<std::size_t>(1, std::min<std::size_t>(threads, count)));
+  if (n > 1)
+  {
+    PrepareVtkForThreads();
+  }
   std::vector<std::thread> pool;
   for (int t = 1; t < n; ++t)
   {
@@ -615,6 +620,7 @@ ShapeIndexReport BuildShapeIndex(const ShapeIndexOptions& o)
   const int jobs = std::max(1, o.Jobs);
   const std::size_t capacity = static_cast<std::size_t>(2 * jobs);
   std::vector<std::thread> workers;
+  PrepareVtkForThreads(); // the workers read models into VTK objects
   for (int t = 0; t < jobs && t < static_cast<int>(todo.size()); ++t)
   {
     workers.emplace_back(
