@@ -3,11 +3,16 @@
 
 #include "cwInputError.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 namespace cw
 {
@@ -182,6 +187,18 @@ bool CancelRequested(const CancelFlag* flag, const char* what)
     (*hook)(what, f);
   }
   return f.IsCancelled();
+}
+
+void KeepFreedMemoryForReuse(std::size_t keepBytes)
+{
+#if defined(__GLIBC__)
+  // M_MMAP_THRESHOLD's largest value on 64-bit glibc is 32 MB; setting it (or the trim
+  // threshold) also turns off glibc's own adjustment of both.
+  mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
+  mallopt(M_TRIM_THRESHOLD, static_cast<int>(std::min<std::size_t>(keepBytes, 1u << 30)));
+#else
+  (void)keepBytes;
+#endif
 }
 
 } // namespace cw

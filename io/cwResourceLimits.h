@@ -19,6 +19,7 @@
 #include "cwio_export.h"
 
 #include <atomic>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <stdexcept>
@@ -94,6 +95,16 @@ private:
 /// The process-wide flag that the CLI's SIGINT handler sets and that the readers, rigging,
 /// shape indexing, scissors and the cut poll.
 CWIO_EXPORT CancelFlag& GlobalCancel();
+
+/// Process-wide allocator policy for programs that make and drop picture-sized buffers in
+/// loops (the occlusion graphs' ID images: 2.8 MB each at 1000x700, one per layer per view).
+/// glibc gives memory at the heap's top back to the kernel once a little over twice the last
+/// large block is free there, and maps large blocks by themselves, so each new image faults its
+/// pages in again: 15% of an expose's CPU on the knee sample (perf), 0.2 s of its 0.65 s of
+/// occlusion graphs. This keeps up to `keepBytes` of freed memory for reuse and takes blocks
+/// under 32 MB from the heap. Call once at the start of main (the CLI: 1 GiB, it is short-lived;
+/// the studio: less, it runs for hours). Does nothing where the C library has no mallopt.
+CWIO_EXPORT void KeepFreedMemoryForReuse(std::size_t keepBytes);
 /// GlobalCancel().Check(what).
 inline void CheckCancelled(const char* what)
 {

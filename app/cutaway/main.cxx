@@ -34,6 +34,8 @@ int main(int argc, char** argv)
   // Readers capture VTK's messages and report them as one line naming the file; VTK's own
   // logger would print them a second time.
   vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+  // Picture-sized buffers made and dropped in loops reuse memory instead of faulting it in.
+  cw::KeepFreedMemoryForReuse(std::size_t(1) << 30);
 
   CLI::App app{ "Cutaway: interactive cutaway illustrations of multi-part models.\n"
                 "Exit codes: 0 ok, 2 bad usage, 3 bad input, 4 write failed, 5 no display,\n"

@@ -17,11 +17,10 @@ IllustrationStyle PipelineStyle(const PipelineView& view, vtkPartitionedDataSetC
       style.Emphasis.Targets.push_back(t);
     }
   }
-  SetEmphasisFromName(view.Emphasis, style.Emphasis); // checked when the file was read
-  // A pipeline's picture is the studio's view, whose live renderer draws no outline (the outline
-  // is drawn on a picture read back, cw::RenderIllustration): "auto" and "outline" colour as
-  // they do in `cutaway expose`, without it.
-  style.Emphasis.Outline = false;
+  // Checked when the file was read. "auto" and "outline" outline the targets as `cutaway
+  // expose` does: the picture by cw::RenderIllustration, the studio's live view by the same
+  // pixels as an overlay (cw::AddOutlineOverlay).
+  SetEmphasisFromName(view.Emphasis, style.Emphasis);
   if (view.Highlight)
   {
     style.Emphasis.Highlight = EmphasisStyle::HighlightMode::Fixed;

@@ -8,6 +8,7 @@
 // starts, so --help, --version and usage errors work without a display, and a missing display
 // is an error message and exit 5, not Qt's abort ("could not connect to display").
 #include "cwDisplay.h"
+#include "cwResourceLimits.h"
 #include "qCwAutosave.h"
 #include "qCwStudioWindow.h"
 
@@ -96,6 +97,9 @@ std::string NoDisplayReason(const QCommandLineParser& parser, const StudioOption
 
 int main(int argc, char** argv)
 {
+  // Picture-sized buffers made and dropped in loops (an Expose's occlusion graphs) reuse
+  // memory instead of faulting it in; at most 256 MB freed is kept (the studio runs for hours).
+  cw::KeepFreedMemoryForReuse(std::size_t(256) << 20);
   QCoreApplication::setOrganizationName("Cutaway");
   QCoreApplication::setApplicationName("Cutaway Studio");
   QCoreApplication::setApplicationVersion("0.1.0");

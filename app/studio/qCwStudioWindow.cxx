@@ -516,10 +516,11 @@ void qCwStudioWindow::buildActions()
   QMenu* emphasis = view->addMenu(tr("Target &emphasis"));
   emphasis->setObjectName("menuEmphasis");
   auto* modes = new QActionGroup(emphasis);
-  // The live view draws no outline: "outline" here is the targets' own colours.
-  const std::pair<const char*, QString> names[] = { { "auto",
-                                                      tr("&Automatic (own colour or highlight)") },
-    { "colour", tr("&Colour") }, { "outline", tr("&Own colours") }, { "none", tr("&None") } };
+  const std::pair<const char*, QString> names[] = {
+    { "auto", tr("&Automatic (own colour or highlight, outlined)") },
+    { "colour", tr("&Colour (own colour or highlight)") },
+    { "outline", tr("&Outline (own colours, outlined)") }, { "none", tr("&None") }
+  };
   for (const auto& [mode, text] : names)
   {
     QAction* a = emphasis->addAction(text);
@@ -1278,9 +1279,9 @@ void qCwStudioWindow::interactionEnded()
   if (full)
   {
     this->Renderer->ResetCameraClippingRange(); // for the full meshes' bounds
-    if (!this->Controller->pipeline().View.Labels)
+    if (!this->overlaysFollowCamera())
     {
-      this->RenderWindow->Render(); // (with labels, the relayout below draws)
+      this->RenderWindow->Render(); // (with labels or an outline, the relayout below draws)
     }
   }
   const int* p = this->RenderWindow->GetInteractor()->GetEventPosition();
@@ -1290,16 +1291,28 @@ void qCwStudioWindow::interactionEnded()
     this->pickAt(p[0], p[1]); // a click, not a drag
   }
   this->storeCamera();
-  if (this->Controller->pipeline().View.Labels)
+  if (this->overlaysFollowCamera())
   {
-    this->relayoutLabels(); // labels are laid out for a camera
+    this->relayoutLabels(); // labels and the outline are laid out for a camera
     this->RenderWindow->Render();
   }
 }
 
+bool qCwStudioWindow::overlaysFollowCamera() const
+{
+  const cw::PipelineView& view = this->Controller->pipeline().View;
+  if (view.Labels)
+  {
+    return true;
+  }
+  cw::EmphasisStyle e;
+  return !view.Targets.empty() && cw::SetEmphasisFromName(view.Emphasis, e) && e.Enabled &&
+    e.Outline;
+}
+
 void qCwStudioWindow::cameraMovedDuringInteraction()
 {
-  if (!this->Controller->pipeline().View.Labels || !this->Controller->shownModel())
+  if (!this->overlaysFollowCamera() || !this->Controller->shownModel())
   {
     if (this->Style->DeferCameraRender)
     {
@@ -1307,8 +1320,9 @@ void qCwStudioWindow::cameraMovedDuringInteraction()
     }
     return;
   }
-  // The style moved the camera without drawing (DeferCameraRender): lay the labels out for
-  // the new camera, then draw the frame once (live labels, issue 6).
+  // The style moved the camera without drawing (DeferCameraRender): lay the labels and the
+  // targets' outline out for the new camera, then draw the frame once (live labels, issue 6;
+  // the outline, issue 18).
   this->storeCamera();
   this->Renderer->ResetCameraClippingRange();
   this->relayoutLabels();
@@ -1323,10 +1337,14 @@ void qCwStudioWindow::relayoutLabels()
   }
   this->LabelProps.clear();
   this->LastLabels = cw::LabelReport();
+  this->OutlinePixels = 0;
   qCwStudioController* c = this->Controller;
   vtkPartitionedDataSetCollection* shown = c->shownModel();
   const cw::IllustrationStyle style = cw::PipelineStyle(c->pipeline().View, shown);
-  if (!shown || !style.Labels.Enabled || this->View->width() <= 0 || this->View->height() <= 0)
+  const bool outline =
+    style.Emphasis.Enabled && style.Emphasis.Outline && !style.Emphasis.Targets.empty();
+  if (!shown || (!style.Labels.Enabled && !outline) || this->View->width() <= 0 ||
+    this->View->height() <= 0)
   {
     return;
   }
@@ -1351,7 +1369,15 @@ void qCwStudioWindow::relayoutLabels()
   {
     before.insert(p);
   }
-  this->LastLabels = cw::AddLabels(this->Renderer, shown, ids, style.Labels);
+  if (style.Labels.Enabled)
+  {
+    this->LastLabels = cw::AddLabels(this->Renderer, shown, ids, style.Labels);
+  }
+  if (outline)
+  {
+    // Under the labels' props in the list, so a label stays readable over the ring.
+    cw::AddOutlineOverlay(this->Renderer, shown, ids, style.Emphasis, &this->OutlinePixels);
+  }
   props->InitTraversal();
   while (vtkProp* p = props->GetNextProp())
   {
@@ -1833,7 +1859,7 @@ void qCwStudioWindow::rebuildScene()
   this->storeCamera();
   this->resetClippingRange(shown);
   this->LabelProps.clear(); // removed with the other props above
-  this->Style->DeferCameraRender = c->pipeline().View.Labels;
+  this->Style->DeferCameraRender = this->overlaysFollowCamera();
   this->relayoutLabels();
   this->View->renderWindow()->Render();
   this->View->update();

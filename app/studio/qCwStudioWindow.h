@@ -97,12 +97,16 @@ public:
   void cameraMovedDuringInteraction();
   /// Lays the labels out again for the view's camera (an ID render of the shown parts, then
   /// the two-column layout); removes them when labels are off. Does not render.
-  void relayoutLabels();
+  void relayoutLabels(); ///< the labels and the targets' outline, for the current camera
+  /// Whether labels or the targets' outline are laid out again at each camera move.
+  bool overlaysFollowCamera() const;
   /// The last label layout: what was placed, and how long it took (ID render, layout), in ms.
   const cw::LabelReport& labelReport() const { return this->LastLabels; }
   double labelIdRenderMs() const { return this->LabelIdMs; }
   double labelLayoutMs() const { return this->LabelLayoutMs; }
   int labelLayouts() const { return this->LabelLayouts; }
+  /// Pixels of the targets' live outline (0: none drawn), from the last layout.
+  long outlinePixels() const { return this->OutlinePixels; }
 
   // --- direct manipulation and Expose (section 7; qCwStudioCutEditor, qCwStudioExposer) ---
   qCwStudioCutEditor* cutEditor() { return this->CutEditor; }
@@ -278,6 +282,7 @@ private:
   std::unique_ptr<cw::PartIdRenderer> LabelIds; ///< kept between layouts (live labels)
   double LabelIdMs = 0, LabelLayoutMs = 0;
   int LabelLayouts = 0;
+  long OutlinePixels = 0; ///< pixels of the live outline overlay (0: none drawn)
   qCwStudioLod* Lod = nullptr;
   QAction* LodAction = nullptr;
   int LodThreshold = 50000;

@@ -2,10 +2,14 @@
 // (mouse events through the view's interactor, under the private Xvfb) the labels are laid out
 // again at every camera move, for the camera of that moment: anchors on visible pixels of
 // their parts, no overlapping labels, no crossing leaders, >= 20 labels (32 spheres, each a part).
+// The targets' outline (issue 18) follows the camera the same way.
 #include "cwDisplay.h"
 #include "cwIllustrationMath.h"
 #include "cwIllustrationRenderer.h"
+#include "cwLegibility.h"
+#include "cwModel.h"
 #include "cwModelWriter.h"
+#include "cwPipelineView.h"
 #include "cwTestUtil.h"
 #include "qCwStudioWindow.h"
 
@@ -17,6 +21,7 @@
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkCommand.h>
+#include <vtkImageData.h>
 #include <vtkOpenGLRenderWindow.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkSphereSource.h>
@@ -152,6 +157,101 @@ TEST(StudioLiveLabels, LabelsFollowTheCameraDuringADrag)
   ASSERT_TRUE(w.controller()->setLabels(false));
   QCoreApplication::processEvents();
   EXPECT_TRUE(w.labelReport().Placements.empty());
+}
+
+TEST(StudioLiveLabels, TargetOutlineIsLiveAndDrawsThePicturesPixels)
+{
+  // Issue 18: "auto" and "outline" emphasis outline the targets in the studio's live view as
+  // `cutaway expose` does on its pictures: the same pixels (cw::OutlineCoverage of an ID
+  // render of the view's camera) in the same ink, laid out again at every camera move.
+  cwtest::TempDir tmp;
+  const std::string model = SphereGrid(tmp);
+  qCwStudioWindow w;
+  w.resize(900, 600);
+  for (QDockWidget* dock : w.findChildren<QDockWidget*>())
+  {
+    dock->hide();
+  }
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  ASSERT_TRUE(w.openFile(QString::fromStdString(model)))
+    << w.controller()->lastError().toStdString();
+  qCwStudioController* c = w.controller();
+  const std::string target = "Model_13_sphere_number_13";
+  ASSERT_TRUE(c->setTargets({ QString::fromStdString(target) }));
+  ASSERT_TRUE(c->setEmphasis("colour"));
+  QCoreApplication::processEvents();
+  EXPECT_EQ(w.outlinePixels(), 0);
+  const vtkSmartPointer<vtkImageData> plain = w.grabView();
+  ASSERT_TRUE(c->setEmphasis("auto"));
+  QCoreApplication::processEvents();
+  EXPECT_GT(w.outlinePixels(), 100);
+  const vtkSmartPointer<vtkImageData> outlined = w.grabView();
+
+  vtkPartitionedDataSetCollection* shown = c->shownModel();
+  cw::RenderOptions o;
+  o.Width = w.view()->width() * w.view()->devicePixelRatio();
+  o.Height = w.view()->height() * w.view()->devicePixelRatio();
+  o.Camera = c->camera();
+  const cw::PartIdImage ids = cw::RenderPartIds(shown, o);
+  int dims[3];
+  outlined->GetDimensions(dims);
+  ASSERT_EQ(dims[0], ids.Width);
+  ASSERT_EQ(dims[1], ids.Height);
+  const int t = cw::FindPart(shown, target);
+  ASSERT_GE(t, 0);
+  const cw::EmphasisStyle emphasis = cw::PipelineStyle(c->pipeline().View, shown).Emphasis;
+  const cw::Rgb ink = cw::DarkenColor(cw::EmphasisColors(shown, emphasis)[t], 0.55);
+  const std::vector<float> ring = cw::OutlineCoverage(ids, { t }, emphasis.OutlineWidth);
+  ASSERT_EQ(ring.size(), ids.Ids.size());
+  const auto* a = static_cast<const unsigned char*>(outlined->GetScalarPointer());
+  const auto* b = static_cast<const unsigned char*>(plain->GetScalarPointer());
+  const int nc = outlined->GetNumberOfScalarComponents();
+  long full = 0, inked = 0, away = 0, same = 0;
+  for (size_t k = 0; k < ring.size(); ++k)
+  {
+    if (ring[k] >= 1.0f)
+    {
+      ++full;
+      bool near = true;
+      for (int ch = 0; ch < 3; ++ch)
+      {
+        near = near && std::abs(a[k * nc + ch] - 255.0 * ink[ch]) <= 24;
+      }
+      inked += near ? 1 : 0;
+    }
+    else if (ring[k] <= 0.0f)
+    {
+      ++away;
+      bool equal = true;
+      for (int ch = 0; ch < 3; ++ch)
+      {
+        equal = equal && std::abs(int(a[k * nc + ch]) - int(b[k * nc + ch])) <= 2;
+      }
+      same += equal ? 1 : 0;
+    }
+  }
+  // Where the ring is full, the view shows its ink; elsewhere the picture is the one without.
+  ASSERT_GT(full, 100);
+  EXPECT_GE(inked, 0.95 * full) << inked << " of " << full << " ring pixels in the ink";
+  EXPECT_GE(same, 0.995 * away) << same << " of " << away << " other pixels unchanged";
+
+  // A drag: the outline is laid out again at every move, labels off.
+  ASSERT_FALSE(c->pipeline().View.Labels);
+  const int layouts = w.labelLayouts();
+  vtkRenderWindowInteractor* iren = w.renderWindow()->GetInteractor();
+  const int cx = w.view()->width() / 2, cy = w.view()->height() / 2;
+  iren->SetEventInformation(cx, cy);
+  iren->InvokeEvent(vtkCommand::LeftButtonPressEvent);
+  iren->SetEventInformation(cx + 60, cy + 20);
+  iren->InvokeEvent(vtkCommand::MouseMoveEvent);
+  EXPECT_EQ(w.labelLayouts(), layouts + 1);
+  EXPECT_GT(w.outlinePixels(), 100);
+  iren->InvokeEvent(vtkCommand::LeftButtonReleaseEvent);
+  // None: no outline.
+  ASSERT_TRUE(c->setEmphasis("none"));
+  QCoreApplication::processEvents();
+  EXPECT_EQ(w.outlinePixels(), 0);
 }
 
 int main(int argc, char** argv)

@@ -13,10 +13,14 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkFloatArray.h>
 #include <vtkIdList.h>
+#include <vtkImageData.h>
 #include <vtkInformation.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
+#include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkPolyDataMapper2D.h>
 #include <vtkPolyDataNormals.h>
@@ -25,9 +29,12 @@
 #include <vtkRenderStepsPass.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkRendererCollection.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 #include <vtkTextRenderer.h>
+#include <vtkTexture.h>
+#include <vtkTexturedActor2D.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
 
@@ -547,6 +554,7 @@ struct PartIdRenderer::Internals
   vtkPartitionedDataSetCollection* Model = nullptr;
   vtkMTimeType ModelTime = 0;
   std::vector<int> Drawn;
+  bool Hosted = false; ///< Window is the caller's: shared, never finalized here
 };
 
 PartIdRenderer::PartIdRenderer()
@@ -554,11 +562,26 @@ PartIdRenderer::PartIdRenderer()
 {
 }
 
+PartIdRenderer::PartIdRenderer(vtkRenderWindow* host)
+  : Impl(new Internals)
+{
+  this->Impl->Window = host;
+  this->Impl->Hosted = host != nullptr;
+}
+
 PartIdRenderer::~PartIdRenderer()
 {
-  if (this->Impl->Window)
+  Internals& d = *this->Impl;
+  if (d.Hosted)
   {
-    this->Impl->Window->Finalize();
+    if (d.Renderer)
+    {
+      d.Window->RemoveRenderer(d.Renderer); // releases its GL resources in the host's context
+    }
+  }
+  else if (d.Window)
+  {
+    d.Window->Finalize();
   }
 }
 
@@ -619,8 +642,32 @@ PartIdImage PartIdRenderer::Render(vtkPartitionedDataSetCollection* model,
   }
   d.Window->SetSize(options.Width, options.Height);
   ApplyRenderCamera(d.Renderer, model, options);
+  // In a host window only this renderer draws; the host's own are put back as they were.
+  std::vector<std::pair<vtkRenderer*, vtkTypeBool>> others;
+  if (d.Hosted)
+  {
+    vtkRendererCollection* all = d.Window->GetRenderers();
+    all->InitTraversal();
+    while (vtkRenderer* r = all->GetNextItem())
+    {
+      if (r != d.Renderer)
+      {
+        others.emplace_back(r, r->GetDraw());
+        r->DrawOff();
+      }
+    }
+    d.Renderer->DrawOn();
+  }
   d.Window->Render();
   vtkSmartPointer<vtkImageData> image = Grab(d.Window, false);
+  if (d.Hosted)
+  {
+    d.Renderer->DrawOff();
+    for (const auto& [r, draw] : others)
+    {
+      r->SetDraw(draw);
+    }
+  }
 
   PartIdImage ids;
   int dims[3];
@@ -646,6 +693,115 @@ PartIdImage RenderPartIds(vtkPartitionedDataSetCollection* model, const RenderOp
 {
   PartIdRenderer renderer;
   return renderer.Render(model, options, parts);
+}
+
+namespace
+{
+/// The outline's width as drawn (EmphasisStyle::OutlineWidth within its documented range).
+double OutlineWidthOf(const EmphasisStyle& emphasis)
+{
+  return std::min(std::max(emphasis.OutlineWidth, 0.5), 8.0);
+}
+/// The outline's ink for a target: a dark tone of its own drawn colour.
+std::array<double, 3> OutlineInk(const std::array<double, 3>& drawn)
+{
+  return DarkenColor(drawn, 0.55);
+}
+} // namespace
+
+vtkSmartPointer<vtkProp> AddOutlineOverlay(vtkRenderer* renderer,
+  vtkPartitionedDataSetCollection* model, const PartIdImage& ids, const EmphasisStyle& emphasis,
+  long* pixels)
+{
+  if (pixels)
+  {
+    *pixels = 0;
+  }
+  const std::vector<int> targets = PartIndices(model, emphasis.Targets);
+  if (!renderer || !emphasis.Enabled || !emphasis.Outline || targets.empty() || ids.Width <= 0 ||
+    ids.Height <= 0)
+  {
+    return nullptr;
+  }
+  const std::vector<std::array<double, 3>> colors = EmphasisColors(model, emphasis);
+  const int w = ids.Width, h = ids.Height;
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(w, h, 1);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 4);
+  auto* px = static_cast<unsigned char*>(image->GetScalarPointer());
+  std::fill(px, px + size_t(4) * w * h, static_cast<unsigned char>(0));
+  // Each target's ring composited "over" the ones before, as DrawOutline blends them one after
+  // the other onto a picture: the overlay over the view gives the picture's pixels.
+  std::vector<float> rgba(size_t(4) * w * h, 0.0f);
+  bool any = false;
+  for (int t : targets)
+  {
+    const std::vector<float> coverage = OutlineCoverage(ids, { t }, OutlineWidthOf(emphasis));
+    const std::array<double, 3> ink = OutlineInk(colors[t]);
+    for (size_t k = 0; k < coverage.size(); ++k)
+    {
+      const float a = coverage[k];
+      if (a <= 0)
+      {
+        continue;
+      }
+      any = true;
+      float* o = &rgba[4 * k];
+      const float alpha = a + o[3] * (1 - a);
+      for (int c = 0; c < 3; ++c)
+      {
+        o[c] = (float(ink[c]) * a + o[c] * o[3] * (1 - a)) / alpha;
+      }
+      o[3] = alpha;
+    }
+  }
+  if (!any)
+  {
+    return nullptr;
+  }
+  if (pixels)
+  {
+    for (size_t k = 0; k < rgba.size(); k += 4)
+    {
+      *pixels += rgba[k + 3] > 0 ? 1 : 0;
+    }
+  }
+  for (size_t k = 0; k < rgba.size(); ++k)
+  {
+    px[k] = static_cast<unsigned char>(std::lround(std::min(1.0f, std::max(0.0f, rgba[k])) * 255));
+  }
+  // A quad over the whole viewport, one texel per pixel (nearest: the ring's own edge).
+  vtkNew<vtkPoints> corners;
+  corners->InsertNextPoint(0, 0, 0);
+  corners->InsertNextPoint(w, 0, 0);
+  corners->InsertNextPoint(w, h, 0);
+  corners->InsertNextPoint(0, h, 0);
+  vtkNew<vtkCellArray> quad;
+  const vtkIdType cell[4] = { 0, 1, 2, 3 };
+  quad->InsertNextCell(4, cell);
+  vtkNew<vtkFloatArray> tcoords;
+  tcoords->SetNumberOfComponents(2);
+  const float uv[8] = { 0, 0, 1, 0, 1, 1, 0, 1 };
+  for (int k = 0; k < 4; ++k)
+  {
+    tcoords->InsertNextTuple(uv + 2 * k);
+  }
+  vtkNew<vtkPolyData> poly;
+  poly->SetPoints(corners);
+  poly->SetPolys(quad);
+  poly->GetPointData()->SetTCoords(tcoords);
+  vtkNew<vtkPolyDataMapper2D> mapper;
+  mapper->SetInputData(poly);
+  vtkNew<vtkTexture> texture;
+  texture->SetInputData(image);
+  texture->InterpolateOff();
+  texture->SetColorModeToDirectScalars();
+  vtkNew<vtkTexturedActor2D> actor;
+  actor->SetMapper(mapper);
+  actor->SetTexture(texture);
+  actor->PickableOff();
+  renderer->AddActor2D(actor);
+  return vtkSmartPointer<vtkProp>(actor.GetPointer());
 }
 
 LabelReport AddLabels(vtkRenderer* renderer, vtkPartitionedDataSetCollection* model,
@@ -1066,7 +1222,8 @@ vtkSmartPointer<vtkImageData> RenderIllustration(vtkPartitionedDataSetCollection
   idOptions.Azimuth = 0;
   idOptions.Elevation = 0;
   idOptions.Camera = cam;
-  PartIdRenderer idRenderer;
+  // In the picture's own window and GL context; gone before that context is.
+  auto idRenderer = std::make_unique<PartIdRenderer>(window.GetPointer());
   PartIdImage ids;
   bool haveIds = false;
   const int dpi = window->GetDPI();
@@ -1108,7 +1265,7 @@ vtkSmartPointer<vtkImageData> RenderIllustration(vtkPartitionedDataSetCollection
   {
     if (!haveIds)
     {
-      ids = idRenderer.Render(model, idOptions);
+      ids = idRenderer->Render(model, idOptions);
       haveIds = true;
     }
     if (style.Labels.Enabled && style.Labels.FitView && !frame)
@@ -1135,7 +1292,7 @@ vtkSmartPointer<vtkImageData> RenderIllustration(vtkPartitionedDataSetCollection
         renderer->ResetCameraClippingRange();
         cam.ViewAngle = renderer->GetActiveCamera()->GetViewAngle();
         idOptions.Camera = cam;
-        ids = idRenderer.Render(model, idOptions);
+        ids = idRenderer->Render(model, idOptions);
       }
     }
   }
@@ -1149,6 +1306,7 @@ vtkSmartPointer<vtkImageData> RenderIllustration(vtkPartitionedDataSetCollection
   }
   window->Render();
   vtkSmartPointer<vtkImageData> image = Grab(window, false);
+  idRenderer.reset();
   // Release the pass's textures while the context is current.
   window->Finalize();
 
@@ -1160,8 +1318,8 @@ vtkSmartPointer<vtkImageData> RenderIllustration(vtkPartitionedDataSetCollection
     for (int t : targets)
     {
       // A dark tone of the target's own drawn colour.
-      report.OutlinePixels += DrawOutline(px, nc, ids, { t }, DarkenColor(colors[t], 0.55),
-        std::min(std::max(style.Emphasis.OutlineWidth, 0.5), 8.0));
+      report.OutlinePixels +=
+        DrawOutline(px, nc, ids, { t }, OutlineInk(colors[t]), OutlineWidthOf(style.Emphasis));
     }
   }
   if (haveIds && !targets.empty())

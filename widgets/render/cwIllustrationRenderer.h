@@ -23,6 +23,7 @@
 
 class vtkCwIllustrationPass;
 class vtkProp;
+class vtkRenderWindow;
 class vtkRenderer;
 class vtkWindow;
 
@@ -103,10 +104,17 @@ CWRENDER_EXPORT PartIdImage RenderPartIds(vtkPartitionedDataSetCollection* model
 /// RenderPartIds that keeps its offscreen window and actors between calls (made again only
 /// for another model, a modified one or other parts): no GL context or shader set-up per call,
 /// for labels laid out again at every camera move. EnsureDisplay() must have succeeded.
+///
+/// Given a host window, it renders there instead of in a window of its own: its renderer joins
+/// the host's and is the only one drawn during an ID render (the others' Draw flags are put
+/// back after it). For a picture that needs an ID render of its own camera: one GL context
+/// and X window less per picture (issue 18: ~0.1 s of an expose's output). The host must
+/// outlive this object's renders; its Finalize releases this renderer's GL resources too.
 class CWRENDER_EXPORT PartIdRenderer
 {
 public:
   PartIdRenderer();
+  explicit PartIdRenderer(vtkRenderWindow* host);
   ~PartIdRenderer();
   PartIdRenderer(const PartIdRenderer&) = delete;
   PartIdRenderer& operator=(const PartIdRenderer&) = delete;
@@ -133,6 +141,16 @@ struct CWRENDER_EXPORT LabelReport
 /// window (for the text's size). Throws std::invalid_argument for an unknown name.
 CWRENDER_EXPORT LabelReport AddLabels(vtkRenderer* renderer, vtkPartitionedDataSetCollection* model,
   const PartIdImage& ids, const LabelStyle& style);
+
+/// The targets' outline (style.Emphasis.Outline) over a live view, as RenderIllustration
+/// draws it on a picture: the same pixels (OutlineCoverage of the ID render `ids`) in the same
+/// ink (a dark tone of each target's drawn colour), as an RGBA texture on a 2D quad the size of
+/// `ids`, added to the renderer as an overlay. Null (nothing added) when the emphasis draws no
+/// outline or no target is visible. Made again for each camera, as labels are. pixels, when
+/// given, receives the number of pixels the ring covers (DrawOutline's count).
+CWRENDER_EXPORT vtkSmartPointer<vtkProp> AddOutlineOverlay(vtkRenderer* renderer,
+  vtkPartitionedDataSetCollection* model, const PartIdImage& ids, const EmphasisStyle& emphasis,
+  long* pixels = nullptr);
 
 /// What RenderIllustration did beyond the picture (issue 18).
 struct CWRENDER_EXPORT IllustrationReport

@@ -588,10 +588,11 @@ void DrawCallout(unsigned char* picture, int width, int height, int components,
   }
 }
 
-long DrawOutline(unsigned char* picture, int components, const PartIdImage& ids,
-  const std::vector<int>& parts, const Rgb& ink, double width)
+std::vector<float> OutlineCoverage(
+  const PartIdImage& ids, const std::vector<int>& parts, double width)
 {
   const int w = ids.Width, h = ids.Height;
+  std::vector<float> coverage;
   std::vector<char> set(ids.Ids.size(), 0);
   bool any = false;
   for (size_t k = 0; k < set.size(); ++k)
@@ -602,10 +603,10 @@ long DrawOutline(unsigned char* picture, int components, const PartIdImage& ids,
   }
   if (!any)
   {
-    return 0;
+    return coverage;
   }
+  coverage.assign(set.size(), 0.0f);
   const std::vector<double> d2 = SquaredDistanceTo(set, w, h);
-  long drawn = 0;
   for (size_t k = 0; k < d2.size(); ++k)
   {
     if (set[k] || d2[k] > (width + 1.0) * (width + 1.0))
@@ -615,10 +616,21 @@ long DrawOutline(unsigned char* picture, int components, const PartIdImage& ids,
     // Pixel centres at distance d from the nearest target pixel centre: full ink up to
     // `width`, fading over the next pixel.
     const double d = std::sqrt(d2[k]);
-    const double alpha = std::min(1.0, std::max(0.0, width + 1.0 - d));
-    if (alpha > 0)
+    coverage[k] = static_cast<float>(std::min(1.0, std::max(0.0, width + 1.0 - d)));
+  }
+  return coverage;
+}
+
+long DrawOutline(unsigned char* picture, int components, const PartIdImage& ids,
+  const std::vector<int>& parts, const Rgb& ink, double width)
+{
+  const std::vector<float> coverage = OutlineCoverage(ids, parts, width);
+  long drawn = 0;
+  for (size_t k = 0; k < coverage.size(); ++k)
+  {
+    if (coverage[k] > 0)
     {
-      Blend(picture + k * components, ink, alpha);
+      Blend(picture + k * components, ink, coverage[k]);
       ++drawn;
     }
   }

@@ -165,6 +165,12 @@ CWILLUSTRATION_EXPORT void DrawCallout(unsigned char* picture, int width, int he
 CWILLUSTRATION_EXPORT long DrawOutline(unsigned char* picture, int components,
   const PartIdImage& ids, const std::vector<int>& parts, const Rgb& ink, double width = 2.0);
 
+/// DrawOutline's ink coverage per pixel (0..1, row-major as ids), without a picture: for an
+/// overlay drawn over a live view (the studio's outline, RGBA with this as alpha). Empty when
+/// none of the parts has a visible pixel.
+CWILLUSTRATION_EXPORT std::vector<float> OutlineCoverage(
+  const PartIdImage& ids, const std::vector<int>& parts, double width = 2.0);
+
 } // namespace cw
 
 #endif
