@@ -272,14 +272,17 @@ RigWindow ParseWindow(const Checker& c, const json& w, const std::string& path)
   {
     window.Direction = c.Vector(w["direction"], path + ".direction");
   }
+  window.Erosion = RigWindow::Planar; // written before "auto": planar
   if (w.contains("erosion"))
   {
     const json& e = w["erosion"];
-    if (!e.is_string() || (e != "surface" && e != "planar"))
+    if (!e.is_string() || (e != "auto" && e != "surface" && e != "planar"))
     {
-      c.Fail(path + ".erosion", "must be \"surface\" or \"planar\"");
+      c.Fail(path + ".erosion", "must be \"auto\", \"surface\" or \"planar\"");
     }
-    window.Surface = e == "surface";
+    window.Erosion = e == "auto" ? RigWindow::Auto
+      : e == "surface"           ? RigWindow::Surface
+                                 : RigWindow::Planar;
   }
   if (w.contains("offset"))
   {
@@ -544,10 +547,9 @@ std::string RigToJson(const Rig& rig)
           {
             window["offset"] = p.Window.Offset;
           }
-          if (p.Window.Surface)
-          {
-            window["erosion"] = "surface";
-          }
+          window["erosion"] = p.Window.Erosion == RigWindow::Auto ? "auto"
+            : p.Window.Erosion == RigWindow::Surface              ? "surface"
+                                                                  : "planar";
           part["window"] = window;
         }
         break;

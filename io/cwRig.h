@@ -29,8 +29,11 @@
 //                        onto the shell along it, toward the side it is seen from, as for a
 //                        curve found from a view), "offset":d >= 0 (optional: half thickness of
 //                        the window volume, model units; 0 or absent: the mean edge length),
-//                        "erosion":"planar" | "surface" (optional, freeform: eroded in the
-//                        curve's best-fit plane, the default, or along the surface)}.
+//                        "erosion":"auto" | "planar" | "surface" (optional: the region on the
+//                        surface, freeform eroded along it and four-sided the grid's cells on
+//                        it, unless its sheets fold over; in the curve's best-fit plane; on
+//                        the surface; absent: planar, as rig files written before "auto"
+//                        meant; written always)}.
 //              A window part's cuts open the window (filters/cutting/cwRigWindow.h).
 // Loading validates every field; an error names the field ("parts[3].axis.normals[2]").
 #ifndef cwRig_h
@@ -100,10 +103,18 @@ struct CWIO_EXPORT RigWindow
   WindowCurve Curve;
   Vec3 Direction{ { 0, 0, 0 } }; ///< zero: the normal of the curve's best-fit plane
   double Offset = 0.0;           ///< 0: the shell's mean edge length
-  /// Freeform windows: eroded along the surface (the paper's; filters/cutting/
-  /// cwSurfaceWindow.h) instead of in the curve's best-fit plane, lifted along Direction (the
-  /// default).
-  bool Surface = false;
+  /// The window's region: on the surface (Surface, the paper's: freeform eroded along it,
+  /// filters/cutting/cwSurfaceWindow.h; four-sided the grid's cells on it), in the curve's
+  /// best-fit plane lifted along Direction (Planar), or on the surface unless its sheets fold
+  /// over there (Auto, the default of new windows; filters/cutting/cwWindowCut.h). A rig file
+  /// without "erosion" reads as Planar.
+  enum ErosionMode
+  {
+    Auto,
+    Planar,
+    Surface
+  };
+  ErosionMode Erosion = Auto;
 };
 
 struct CWIO_EXPORT RigPart

@@ -189,7 +189,7 @@ WindowRequest ParseWindow(const std::string& text)
 /// the curve file (or the model, for an automatic curve).
 cw::CutRequest WindowCut(vtkPartitionedDataSetCollection* model, const std::string& modelPath,
   const WindowRequest& w, const cw::CameraParameters& camera, int width, int height, double offset,
-  bool planar)
+  cw::FreeformWindowParameters::ErosionMode erosion)
 {
   const int index = cw::FindPart(model, w.Part);
   if (index < 0)
@@ -234,6 +234,10 @@ cw::CutRequest WindowCut(vtkPartitionedDataSetCollection* model, const std::stri
   {
     cw::FourSidedWindowParameters parameters;
     parameters.Offset = offset;
+    parameters.Region = erosion == cw::FreeformWindowParameters::Surface
+      ? cw::FourSidedWindowParameters::Surface
+      : erosion == cw::FreeformWindowParameters::Planar ? cw::FourSidedWindowParameters::Planar
+                                                        : cw::FourSidedWindowParameters::Auto;
     const cw::FourSidedWindow window(shell, curve, file.Corners, parameters);
     if (!window.IsValid())
     {
@@ -263,8 +267,7 @@ cw::CutRequest WindowCut(vtkPartitionedDataSetCollection* model, const std::stri
     }
     cw::FreeformWindowParameters parameters;
     parameters.Offset = offset;
-    parameters.Erosion =
-      planar ? cw::FreeformWindowParameters::Planar : cw::FreeformWindowParameters::Surface;
+    parameters.Erosion = erosion;
     if (automatic) // lifted along the view it was found in
     {
       parameters.Direction = Eigen::Vector3d(camera.Position[0] - camera.FocalPoint[0],
@@ -315,7 +318,7 @@ Command RegisterCut(CLI::App& app)
     std::vector<std::string> Cuts, Windows, Targets;
     PictureArgs Picture;
     double Bevel = 0.0, Azimuth = 0.0, Elevation = 0.0, WindowOffset = 0.0;
-    std::string WindowErosion = "planar";
+    std::string WindowErosion = "auto";
     bool Exact = false, Interactive = false;
   };
   auto a = std::make_shared<Args>();
@@ -337,9 +340,10 @@ Command RegisterCut(CLI::App& app)
     ->capture_default_str();
   sub
     ->add_option("--window-erosion", a->WindowErosion,
-      "--window freeform windows: planar (eroded in the curve's best-fit plane, lifted along "
-      "the view) or surface (the paper's: eroded along the surface, sheets along its normals)")
-    ->check(CLI::IsMember({ "surface", "planar" }))
+      "--window freeform windows: surface (the paper's: eroded along the surface, sheets along "
+      "its normals), planar (eroded in the curve's best-fit plane, lifted along the view) or "
+      "auto (surface unless its sheets fold over at the offset, then planar)")
+    ->check(CLI::IsMember({ "auto", "surface", "planar" }))
     ->capture_default_str();
   sub
     ->add_option("--bevel", a->Bevel,
@@ -445,8 +449,11 @@ Command RegisterCut(CLI::App& app)
       }
       for (const WindowRequest& w : windows)
       {
-        cuts.push_back(WindowCut(model, a->Model, w, turned, options.Width, options.Height,
-          a->WindowOffset, a->WindowErosion != "surface"));
+        cuts.push_back(
+          WindowCut(model, a->Model, w, turned, options.Width, options.Height, a->WindowOffset,
+            a->WindowErosion == "surface"    ? cw::FreeformWindowParameters::Surface
+              : a->WindowErosion == "planar" ? cw::FreeformWindowParameters::Planar
+                                             : cw::FreeformWindowParameters::Auto));
       }
       cw::CutModelResult result;
       try

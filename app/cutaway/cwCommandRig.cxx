@@ -42,6 +42,15 @@
 
 namespace cwcli
 {
+namespace
+{
+cw::RigWindow::ErosionMode Erosion(const std::string& name)
+{
+  return name == "surface" ? cw::RigWindow::Surface
+    : name == "planar"     ? cw::RigWindow::Planar
+                           : cw::RigWindow::Auto;
+}
+} // namespace
 
 Command RegisterRig(CLI::App& app)
 {
@@ -50,7 +59,7 @@ Command RegisterRig(CLI::App& app)
     std::string Model, Out, Render, Size = "800x600", Camera;
     std::vector<std::string> Types, Windows;
     double WindowOffset = 0.0;
-    std::string WindowErosion = "planar";
+    std::string WindowErosion = "auto";
     bool Json = false;
     std::string Views; // "auto": propose views (issue 5)
     bool GpuMeasurement = false;
@@ -76,10 +85,12 @@ Command RegisterRig(CLI::App& app)
     ->capture_default_str();
   sub
     ->add_option("--window-erosion", a->WindowErosion,
-      "Freeform windows: planar (eroded in the curve's best-fit plane, lifted along the view: a "
-      "height field over that plane; a prism along the view through solid parts) or surface "
-      "(the paper's: eroded along the surface, sheets along its normals; windows round limbs)")
-    ->check(CLI::IsMember({ "surface", "planar" }))
+      "Freeform windows: surface (the paper's: eroded along the surface, sheets along its "
+      "normals; windows round limbs), planar (eroded in the curve's best-fit plane, lifted along "
+      "the view: a height field over that plane; a prism along the view through solid parts) or "
+      "auto (surface unless its sheets fold over at the offset, then planar; written to the rig "
+      "as such and decided when the window is cut)")
+    ->check(CLI::IsMember({ "auto", "surface", "planar" }))
     ->capture_default_str();
   sub
     ->add_option("--frames", a->Frames,
@@ -209,7 +220,7 @@ Command RegisterRig(CLI::App& app)
           part->HasWindow = true;
           part->Window = cw::RigWindow{};
           part->Window.Offset = a->WindowOffset;
-          part->Window.Surface = a->WindowErosion == "surface";
+          part->Window.Erosion = Erosion(a->WindowErosion);
           if (curve == "auto" || curve == "auto-four-sided")
           {
             const cw::AutomaticWindowResult found =
@@ -295,7 +306,7 @@ Command RegisterRig(CLI::App& app)
               throw cw::InputError(list, name, "--window sketch: " + sketched.Error);
             }
             part->Window = sketched.Window;
-            part->Window.Surface = a->WindowErosion == "surface";
+            part->Window.Erosion = Erosion(a->WindowErosion);
             // The window must build on the part (four-sided: its geodesic grid), as for
             // auto-four-sided.
             const cw::RigWindowCut check(*part, mesh);

@@ -5,6 +5,7 @@
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
@@ -34,6 +35,9 @@ using PathTraits = CGAL::Surface_mesh_shortest_path_traits<Kernel, Mesh>;
 using ShortestPath = CGAL::Surface_mesh_shortest_path<PathTraits>;
 using AabbTraits = CGAL::AABB_traits<Kernel, CGAL::AABB_face_graph_triangle_primitive<Mesh>>;
 using AabbTree = CGAL::AABB_tree<AabbTraits>;
+using Triangles = std::vector<Kernel::Triangle_3>;
+using TriangleTree = CGAL::AABB_tree<
+  CGAL::AABB_traits<Kernel, CGAL::AABB_triangle_primitive<Kernel, Triangles::const_iterator>>>;
 
 /// A polyline parameterized by normalized arc length.
 struct Path
@@ -74,6 +78,41 @@ struct Path
   /// Normalized arc length of the point at fraction f of segment k.
   double Parameter(size_t k, double f) const { return (1 - f) * this->S[k] + f * this->S[k + 1]; }
 };
+
+/// The polyline without its spikes: a point where the path turns back (by more than 150
+/// degrees), and repeated points. CGAL's geodesic along a run of mesh edges (a cylinder's
+/// ruling through its vertices) can hold a stray point off the path that it then returns from
+/// (seen: (20, 0, 8.1) between (20, 0, 1.3) and (20, 0, 2.7)); a geodesic on a surface the
+/// window's part of the shell holds (no faces turned away) never turns back so.
+std::vector<Vector3d> WithoutSpikes(std::vector<Vector3d> path)
+{
+  bool changed = true;
+  while (changed && path.size() > 2)
+  {
+    changed = false;
+    std::vector<Vector3d> out = { path.front() };
+    for (size_t k = 1; k < path.size(); ++k)
+    {
+      if ((path[k] - out.back()).squaredNorm() == 0.0)
+      {
+        changed = true;
+        continue;
+      }
+      if (k + 1 < path.size())
+      {
+        const Vector3d a = path[k] - out.back(), b = path[k + 1] - path[k];
+        if (a.dot(b) < -0.866 * a.norm() * b.norm())
+        {
+          changed = true;
+          continue;
+        }
+      }
+      out.push_back(path[k]);
+    }
+    path.swap(out);
+  }
+  return path;
+}
 
 /// Closest points of segments [p0, p1] and [q0, q1]: fractions (s, t) along them.
 std::pair<double, double> ClosestOnSegments(
@@ -181,8 +220,119 @@ struct FourSidedWindow::Internal
   /// U[i]; X[i][j]: the meeting point.
   std::vector<std::vector<double>> T, S;
   std::vector<std::vector<Vector3d>> X;
+  /// The shell round the window (the geodesics' patch, consistently oriented): triangles in a
+  /// tree for closest points, their corners' normals (area-weighted vertex normals).
+  Triangles Faces;
+  std::vector<std::array<Vector3d, 3>> CornerNormals;
+  std::unique_ptr<TriangleTree> Tree;
+  double MeanEdge = 0.0;
+  FourSidedWindowParameters::RegionMode Mode = FourSidedWindowParameters::Planar;
+  double Fold = -1.0;
   std::string Error;
   bool Valid = false;
+
+  /// The closest shell point to p and the shell's normal there (interpolated).
+  std::pair<Vector3d, Vector3d> OnShell(const Vector3d& p) const
+  {
+    const auto hit = this->Tree->closest_point_and_primitive(Kernel::Point_3(p.x(), p.y(), p.z()));
+    const Vector3d q(hit.first.x(), hit.first.y(), hit.first.z());
+    const std::size_t f = std::size_t(hit.second - this->Faces.begin());
+    const Kernel::Triangle_3& t = this->Faces[f];
+    Vector3d c[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      c[k] = Vector3d(t[k].x(), t[k].y(), t[k].z());
+    }
+    // Barycentric coordinates of q in the triangle.
+    const Vector3d e0 = c[1] - c[0], e1 = c[2] - c[0], r = q - c[0];
+    const double d00 = e0.dot(e0), d01 = e0.dot(e1), d11 = e1.dot(e1);
+    const double d20 = r.dot(e0), d21 = r.dot(e1), den = d00 * d11 - d01 * d01;
+    double b1 = den > 0 ? (d11 * d20 - d01 * d21) / den : 0.0;
+    double b2 = den > 0 ? (d00 * d21 - d01 * d20) / den : 0.0;
+    b1 = std::clamp(b1, 0.0, 1.0);
+    b2 = std::clamp(b2, 0.0, 1.0 - b1);
+    const auto& n = this->CornerNormals[f];
+    Vector3d normal = (1 - b1 - b2) * n[0] + b1 * n[1] + b2 * n[2];
+    if (!(normal.norm() > 0))
+    {
+      normal = e0.cross(e1);
+    }
+    return { q, normal.norm() > 0 ? Vector3d(normal.normalized()) : Vector3d::UnitZ() };
+  }
+
+  SurfaceRegion Region(const ParameterRange& r) const
+  {
+    SurfaceRegion out;
+    const double u0 = std::clamp(r.U0, 0.0, 1.0), u1 = std::clamp(r.U1, 0.0, 1.0);
+    const double v0 = std::clamp(r.V0, 0.0, 1.0), v1 = std::clamp(r.V1, 0.0, 1.0);
+    if (!this->Valid || !(u1 > u0) || !(v1 > v0))
+    {
+      return out;
+    }
+    const int m = std::clamp(this->Parameters.SamplesPerSide, 2, 128);
+    auto id = [m](int a, int b) { return a * (m + 1) + b; };
+    for (int a = 0; a <= m; ++a)
+    {
+      for (int b = 0; b <= m; ++b)
+      {
+        const auto [q, n] =
+          this->OnShell(this->Point(u0 + (u1 - u0) * a / m, v0 + (v1 - v0) * b / m));
+        out.Points.push_back(q);
+        out.Normals.push_back(n);
+      }
+    }
+    double agree = 0.0;
+    for (int a = 0; a < m; ++a)
+    {
+      for (int b = 0; b < m; ++b)
+      {
+        const int p00 = id(a, b), p10 = id(a + 1, b), p11 = id(a + 1, b + 1), p01 = id(a, b + 1);
+        for (const std::array<int, 3>& t :
+          { std::array<int, 3>{ { p00, p10, p11 } }, std::array<int, 3>{ { p00, p11, p01 } } })
+        {
+          const Vector3d c =
+            (out.Points[t[1]] - out.Points[t[0]]).cross(out.Points[t[2]] - out.Points[t[0]]);
+          if (c.squaredNorm() > 0) // two grid points on one shell point: no cell there
+          {
+            out.Triangles.push_back(t);
+            agree += c.dot(out.Normals[t[0]] + out.Normals[t[1]] + out.Normals[t[2]]);
+          }
+        }
+      }
+    }
+    if (agree < 0) // the patch's orientation is opposite the grid's: the normals follow it
+    {
+      for (Vector3d& n : out.Normals)
+      {
+        n = -n;
+      }
+    }
+    // The rim, along the triangles' boundary edges: v = v0 (u up), u = u1, v = v1, u = u0.
+    std::vector<int> rim;
+    for (int a = 0; a < m; ++a)
+    {
+      rim.push_back(id(a, 0));
+    }
+    for (int b = 0; b < m; ++b)
+    {
+      rim.push_back(id(m, b));
+    }
+    for (int a = m; a > 0; --a)
+    {
+      rim.push_back(id(a, m));
+    }
+    for (int b = m; b > 0; --b)
+    {
+      rim.push_back(id(0, b));
+    }
+    out.Rims.push_back(std::move(rim));
+    return out;
+  }
+
+  double Offset() const
+  {
+    return this->Parameters.Offset > 0.0 ? this->Parameters.Offset : this->MeanEdge;
+  }
 
   Vector3d Point(double u, double v) const
   {
@@ -458,6 +608,31 @@ FourSidedWindow::FourSidedWindow(const TriangleMesh& shell, const std::vector<Ve
     d.Error = "no part of the shell lies along the bounding curve";
     return;
   }
+  {
+    // The oriented patch for the cells on the surface: triangles, area-weighted vertex normals.
+    std::vector<Vector3d> vertexNormals(points.size(), Vector3d::Zero());
+    double edges = 0.0;
+    for (const auto& f : faces)
+    {
+      const Kernel::Point_3 &a = points[f[0]], &b = points[f[1]], &c = points[f[2]];
+      const auto n = CGAL::cross_product(b - a, c - a);
+      for (std::size_t v : f)
+      {
+        vertexNormals[v] += Vector3d(n.x(), n.y(), n.z());
+      }
+      d.Faces.emplace_back(a, b, c);
+      edges += std::sqrt(CGAL::squared_distance(a, b)) + std::sqrt(CGAL::squared_distance(b, c)) +
+        std::sqrt(CGAL::squared_distance(c, a));
+    }
+    d.MeanEdge = edges / (3.0 * faces.size());
+    for (const auto& f : faces)
+    {
+      d.CornerNormals.push_back({ { vertexNormals[f[0]].normalized(),
+        vertexNormals[f[1]].normalized(), vertexNormals[f[2]].normalized() } });
+    }
+    d.Tree = std::make_unique<TriangleTree>(d.Faces.begin(), d.Faces.end());
+    d.Tree->accelerate_distance_queries();
+  }
   // The geodesics, each from its own sequence tree: independent, so in parallel (the point
   // locations first, serially: the AABB tree builds its distance index on first use).
   ShortestPath locator(patch);
@@ -648,6 +823,8 @@ FourSidedWindow::FourSidedWindow(const TriangleMesh& shell, const std::vector<Ve
           {
             job.Path.emplace_back(p.x(), p.y(), p.z());
           }
+          job.Path = WithoutSpikes(std::move(job.Path));
+          job.Ok = job.Ok && job.Path.size() >= 2;
           if (job.Ok &&
             (job.Path.front() - job.A).squaredNorm() > (job.Path.back() - job.A).squaredNorm())
           {
@@ -727,6 +904,12 @@ FourSidedWindow::FourSidedWindow(const TriangleMesh& shell, const std::vector<Ve
     }
   }
   d.Valid = true;
+  // The mode: the cells on the surface unless their sheets fold over (Auto).
+  d.Fold = SurfaceSheetFold(d.Region(ParameterRange{}), d.Offset());
+  d.Mode = parameters.Region == FourSidedWindowParameters::Auto
+    ? (d.Fold <= std::clamp(parameters.FoldLimit, 0.0, 1.0) ? FourSidedWindowParameters::Surface
+                                                            : FourSidedWindowParameters::Planar)
+    : parameters.Region;
 }
 
 FourSidedWindow::~FourSidedWindow() = default;
@@ -769,6 +952,15 @@ Vector3d FourSidedWindow::Point(double u, double v) const
 std::vector<Vector3d> FourSidedWindow::Boundary(const ParameterRange& range) const
 {
   std::vector<Vector3d> out;
+  if (this->Impl->Valid && this->Impl->Mode == FourSidedWindowParameters::Surface)
+  {
+    const SurfaceRegion r = this->Impl->Region(range);
+    for (const int i : r.Rims.empty() ? std::vector<int>{} : r.Rims[0])
+    {
+      out.push_back(r.Points[i]);
+    }
+    return out;
+  }
   for (const Vector2d& q : this->Impl->Polygon(range))
   {
     out.push_back(this->Impl->Projection->Lift(q));
@@ -788,7 +980,28 @@ CuttingVolume FourSidedWindow::Volume(const ParameterRange& range) const
   {
     return {};
   }
+  if (d.Mode == FourSidedWindowParameters::Surface)
+  {
+    const SurfaceRegion r = d.Region(range);
+    return r.Empty() ? CuttingVolume{}
+                     : SewWindowVolume(r.Points, r.Normals, r.Triangles, r.Rims, d.Offset());
+  }
   return d.Projection->Volume(d.Polygon(range), d.Parameters.Offset);
+}
+
+SurfaceRegion FourSidedWindow::Region(const ParameterRange& range) const
+{
+  return this->Impl->Region(range);
+}
+
+FourSidedWindowParameters::RegionMode FourSidedWindow::Mode() const
+{
+  return this->Impl->Mode;
+}
+
+double FourSidedWindow::SurfaceFold() const
+{
+  return this->Impl->Valid ? this->Impl->Fold : -1.0;
 }
 
 const ShellWindowProjection* FourSidedWindow::Projection() const

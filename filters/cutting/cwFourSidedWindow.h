@@ -5,8 +5,14 @@
 // opposing segments at uniformly spaced u and v; the point (u, v) is where the u path meets
 // the v path, and in between the grid is interpolated (a Coons patch over each grid cell,
 // which follows the paths exactly along the grid lines), so a (u0, u1, v0, v1) rectangle maps
-// to a window boundary without a geodesic at run time. The region inside that boundary becomes
-// a closed volume as the freeform window's does (ShellWindowProjection, cwWindowCut.h).
+// to a window boundary without a geodesic at run time. The region of a rectangle is the grid's
+// cells on the surface (Region: the rectangle sampled in (u, v), each point moved to the closest
+// point of the shell, with the shell's interpolated normal; cells follow the surface round a
+// limb), offset along the surface normals and sewn as the freeform surface window is
+// (SewWindowVolume, cwSurfaceWindow.h); or, as an option and where those sheets would fold
+// over (an offset through a solid part's depth), the planar region the freeform window's
+// planar mode makes, lifted along the curve's plane normal (ShellWindowProjection,
+// cwWindowCut.h).
 //
 // The geodesics run on the part of the shell around the window (the faces connected to the
 // curve whose centroids, seen along the curve's plane normal, lie within a margin of the curve
@@ -18,6 +24,7 @@
 
 #include "cwCuttingVolume.h"
 #include "cwRiggingMesh.h"
+#include "cwSurfaceWindow.h"
 #include "cwcutting_export.h"
 
 #include <Eigen/Core>
@@ -50,6 +57,19 @@ struct CWCUTTING_EXPORT FourSidedWindowParameters
   /// around its ends that an edge path between them bounds, which holds the geodesic, so the
   /// paths are the same); false computes each on the whole part. Default true.
   bool Corridors = true;
+  /// The region and volume of a rectangle: Surface, the grid's cells on the shell with sheets
+  /// along its normals; Planar, the boundary's region in the curve's plane lifted along its
+  /// normal (a height field over that plane only); Auto (default), Surface unless the sheets of
+  /// the whole window fold over (SurfaceSheetFold above FoldLimit), then Planar.
+  enum RegionMode
+  {
+    Surface,
+    Planar,
+    Auto
+  };
+  RegionMode Region = Auto;
+  /// Auto: see FreeformWindowParameters::FoldLimit. Default 0.02; range [0, 1].
+  double FoldLimit = 0.02;
 };
 
 /// Corners picked from the curve's best-fit rectangle (see FourSidedWindow).
@@ -88,6 +108,14 @@ public:
   std::vector<Eigen::Vector3d> Boundary(const ParameterRange& range) const;
   /// Area enclosed by the boundary in the curve's plane (0 when closed).
   double PlanarArea(const ParameterRange& range) const;
+  /// The rectangle's cells on the shell (see the top of this file): a grid of
+  /// SamplesPerSide (at most 128) cells a side, points on the shell, normals the shell's;
+  /// empty when the rectangle is empty. Made in either mode.
+  SurfaceRegion Region(const ParameterRange& range) const;
+  /// The mode in use (Surface or Planar; Auto resolved), and the measured fold of the whole
+  /// window's sheets (-1 when invalid).
+  FourSidedWindowParameters::RegionMode Mode() const;
+  double SurfaceFold() const;
   /// The cutting volume of the rectangle (invalid when it is empty or misses the shell).
   CuttingVolume Volume(const ParameterRange& range) const;
   /// The plane the window is seen in and its region lifted along (null when invalid).

@@ -75,7 +75,7 @@ std::uint64_t WindowHash(const RigWindow& w)
   h.Add(w.Curve.Corners.data(), 4 * sizeof(int));
   h.Add(w.Direction.data(), 3 * sizeof(double));
   h.Add(w.Offset);
-  h.Add(static_cast<double>(w.Surface));
+  h.Add(static_cast<double>(w.Erosion));
   return h.Value;
 }
 
@@ -99,6 +99,9 @@ RigWindowCut::RigWindowCut(const RigPart& part, const TriangleMesh& shell)
   {
     FourSidedWindowParameters parameters;
     parameters.Offset = w.Offset;
+    parameters.Region = w.Erosion == RigWindow::Surface ? FourSidedWindowParameters::Surface
+      : w.Erosion == RigWindow::Planar                  ? FourSidedWindowParameters::Planar
+                                                        : FourSidedWindowParameters::Auto;
     this->FourSidedImpl =
       std::make_unique<FourSidedWindow>(shell, curve, w.Curve.Corners, parameters);
     if (!this->FourSidedImpl->IsValid())
@@ -110,8 +113,9 @@ RigWindowCut::RigWindowCut(const RigPart& part, const TriangleMesh& shell)
   }
   FreeformWindowParameters parameters;
   parameters.Offset = w.Offset;
-  parameters.Erosion =
-    w.Surface ? FreeformWindowParameters::Surface : FreeformWindowParameters::Planar;
+  parameters.Erosion = w.Erosion == RigWindow::Surface ? FreeformWindowParameters::Surface
+    : w.Erosion == RigWindow::Planar                   ? FreeformWindowParameters::Planar
+                                                       : FreeformWindowParameters::Auto;
   parameters.Direction = Eigen::Vector3d(w.Direction[0], w.Direction[1], w.Direction[2]);
   this->FreeformImpl = std::make_unique<FreeformWindow>(shell, curve, parameters);
   if (!this->FreeformImpl->IsValid())

@@ -96,13 +96,15 @@ struct SurfaceWindow::Internal
       return r;
     }
     const double e = std::max(0.0, u) * this->Max;
-    // Values within delta of the level move just inside, so no contour point falls on (or a
-    // hair from) a vertex and no triangle of R degenerates.
-    const double delta = 0.02 * this->MeanEdge;
+    // Values within delta of the level move to delta from it, on their own side (the region
+    // neither grows nor shrinks on average), so that no contour point falls near a vertex: R
+    // has no slivers along its rim, which a bevel's moved rim would fold (Bevel.
+    // WindowsBevelFromObliqueViews: at 0.02 mean edges it crossed itself from 30 degrees).
+    const double delta = 0.15 * this->MeanEdge;
     auto value = [&](int v)
     {
       const double s = this->S[v];
-      return std::abs(s - e) < delta ? e + delta : s;
+      return std::abs(s - e) < delta ? (s < e ? e - delta : e + delta) : s;
     };
     std::unordered_map<int, int> pointOf;
     std::map<std::pair<int, int>, int> edgePoint;
@@ -570,6 +572,12 @@ double SurfaceWindow::MeanEdgeLength() const
   return this->Impl->MeanEdge;
 }
 
+double SurfaceWindow::Offset() const
+{
+  const Internal& d = *this->Impl;
+  return d.Parameters.Offset > 0.0 ? d.Parameters.Offset : d.MeanEdge;
+}
+
 SurfaceRegion SurfaceWindow::Region(double u) const
 {
   return this->Impl->Region(u);
@@ -610,8 +618,78 @@ CuttingVolume SurfaceWindow::Volume(double u) const
   {
     return {};
   }
-  const double offset = d.Parameters.Offset > 0.0 ? d.Parameters.Offset : d.MeanEdge;
-  return SewWindowVolume(r.Points, r.Normals, r.Triangles, r.Rims, offset);
+  return SewWindowVolume(r.Points, r.Normals, r.Triangles, r.Rims, this->Offset());
+}
+
+double ThroughFraction(
+  const TriangleMesh& shell, const SurfaceRegion& r, const Vector3d& direction, double depth)
+{
+  if (r.Triangles.empty() || !(direction.norm() > 0) || shell.Triangles.empty())
+  {
+    return 0.0;
+  }
+  std::vector<Kernel::Triangle_3> triangles;
+  double edges = 0.0;
+  for (const auto& t : shell.Triangles)
+  {
+    triangles.emplace_back(P(shell.Points[t[0]]), P(shell.Points[t[1]]), P(shell.Points[t[2]]));
+    edges += (shell.Points[t[1]] - shell.Points[t[0]]).norm();
+  }
+  using TrianglePrimitive =
+    CGAL::AABB_triangle_primitive<Kernel, std::vector<Kernel::Triangle_3>::const_iterator>;
+  const CGAL::AABB_tree<CGAL::AABB_traits<Kernel, TrianglePrimitive>> tree(
+    triangles.begin(), triangles.end());
+  const Vector3d d = direction.normalized();
+  const double start = 1e-3 * edges / shell.Triangles.size(); // off the region's own triangle
+  const size_t stride = std::max<size_t>(1, r.Triangles.size() / 1024);
+  double total = 0.0, through = 0.0;
+  for (size_t k = 0; k < r.Triangles.size(); k += stride)
+  {
+    const auto& t = r.Triangles[k];
+    const Vector3d &a = r.Points[t[0]], &b = r.Points[t[1]], &c = r.Points[t[2]];
+    const double area = 0.5 * (b - a).cross(c - a).norm();
+    const Vector3d origin = (a + b + c) / 3.0 - start * d;
+    const Kernel::Ray_3 ray(P(origin), Kernel::Direction_3(-d.x(), -d.y(), -d.z()));
+    const auto hit = tree.first_intersection(ray);
+    double t0 = HUGE_VAL;
+    if (hit)
+    {
+      if (const Point* p = boost::get<Point>(&hit->first))
+      {
+        t0 = (V(*p) - origin).norm();
+      }
+      else
+      {
+        t0 = 0.0; // along a triangle: the part is no deeper there
+      }
+    }
+    total += area;
+    through += !hit || t0 + start <= depth ? area : 0.0;
+  }
+  return total > 0.0 ? through / total : 0.0;
+}
+
+double SurfaceSheetFold(const SurfaceRegion& r, double offset)
+{
+  double total = 0.0, folded = 0.0;
+  for (const auto& t : r.Triangles)
+  {
+    const Vector3d &a = r.Points[t[0]], &b = r.Points[t[1]], &c = r.Points[t[2]];
+    const Vector3d n = (b - a).cross(c - a);
+    const double area = 0.5 * n.norm();
+    total += area;
+    for (const double s : { offset, -offset })
+    {
+      const Vector3d a1 = a + s * r.Normals[t[0]], b1 = b + s * r.Normals[t[1]],
+                     c1 = c + s * r.Normals[t[2]];
+      if (!((b1 - a1).cross(c1 - a1).dot(n) > 0.0))
+      {
+        folded += area;
+        break;
+      }
+    }
+  }
+  return total > 0.0 ? folded / total : 0.0;
 }
 
 CuttingVolume SewWindowVolume(const std::vector<Vector3d>& points,

@@ -77,6 +77,8 @@ public:
   /// smoothed field's ridge is a little lower, so the window closes slightly before u = 1.
   double MaximumErosion() const;
   double MeanEdgeLength() const;
+  /// The volume's half thickness: the Offset parameter, or the mean edge length when it is 0.
+  double Offset() const;
   /// R at erosion u * MaximumErosion(), u in [0, 1]: u = 0 the whole window, 1 closed (empty).
   SurfaceRegion Region(double u) const;
   /// R's area at u.
@@ -90,6 +92,22 @@ private:
   struct Internal;
   std::unique_ptr<Internal> Impl;
 };
+
+/// The share of the region's area whose triangles, moved by +offset or -offset along their
+/// points' normals (the window volume's sheets), face the other way or collapse: where the
+/// offset exceeds the surface's curvature radius, so the sheets fold over and the prism cells
+/// turn inside out (an offset through a solid part's depth under a convex patch). 0 for an
+/// empty region.
+CWCUTTING_EXPORT double SurfaceSheetFold(const SurfaceRegion& region, double offset);
+
+/// The share of the region's area under which the part, seen along direction (toward the
+/// viewer), is no deeper than depth: a ray from the region's triangle centroids into the part
+/// (along -direction) leaves it, or meets nothing, within depth (the shell's triangles). 1 for
+/// a thin shell cut through by a prism of half thickness depth along the view; near 0 for a
+/// solid part deeper than that. Samples at most 1024 triangles of the region; 0 for an empty
+/// region or a zero direction.
+CWCUTTING_EXPORT double ThroughFraction(const TriangleMesh& shell, const SurfaceRegion& region,
+  const Eigen::Vector3d& direction, double depth);
 
 /// The closed volume around a region of a surface (the window volumes' last step, section
 /// 5.1): points offset by +-offset along normals, the region's triangles as the two sheets,

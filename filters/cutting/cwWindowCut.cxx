@@ -147,7 +147,9 @@ struct ShellWindowProjection::Internal
 struct FreeformWindow::Internal
 {
   FreeformWindowParameters Parameters;
-  std::unique_ptr<SurfaceWindow> Surface; ///< Erosion::Surface
+  std::unique_ptr<SurfaceWindow> Surface; ///< Erosion::Surface, or Auto that chose it
+  double Fold = -1.0;                     ///< SurfaceFold()
+  double Through = -1.0;                  ///< Through()
   std::unique_ptr<ShellWindowProjection> Projection;
   std::vector<Polygon2> Levels;
   bool Valid = false;
@@ -292,15 +294,32 @@ FreeformWindow::FreeformWindow(const TriangleMesh& shell, const std::vector<Vect
 {
   Internal& d = *this->Impl;
   d.Parameters = parameters;
-  if (parameters.Erosion == FreeformWindowParameters::Surface)
+  if (parameters.Erosion != FreeformWindowParameters::Planar)
   {
     SurfaceWindowParameters surface;
     surface.Offset = parameters.Offset;
     surface.SmoothingIterations = parameters.SmoothingIterations;
     surface.Direction = parameters.Direction;
-    d.Surface = std::make_unique<SurfaceWindow>(shell, curve, surface);
-    d.Valid = d.Surface->IsValid();
-    return;
+    auto window = std::make_unique<SurfaceWindow>(shell, curve, surface);
+    bool thin = false;
+    if (window->IsValid())
+    {
+      const SurfaceRegion region = window->Region(0.0);
+      d.Fold = SurfaceSheetFold(region, window->Offset());
+      if (parameters.Erosion == FreeformWindowParameters::Auto && parameters.Direction.norm() > 0)
+      {
+        d.Through = ThroughFraction(shell, region, parameters.Direction, window->Offset());
+        thin = d.Through >= parameters.ThroughLimit;
+      }
+    }
+    const bool take = parameters.Erosion == FreeformWindowParameters::Surface ||
+      (window->IsValid() && d.Fold <= std::clamp(parameters.FoldLimit, 0.0, 1.0) && !thin);
+    if (take)
+    {
+      d.Surface = std::move(window);
+      d.Valid = d.Surface->IsValid();
+      return;
+    }
   }
   d.Projection = std::make_unique<ShellWindowProjection>(shell, curve, parameters.Direction);
   if (!d.Projection->IsValid())
@@ -394,6 +413,21 @@ double FreeformWindow::Area(double u) const
 const SurfaceWindow* FreeformWindow::Surface() const
 {
   return this->Impl->Surface.get();
+}
+
+FreeformWindowParameters::ErosionMode FreeformWindow::Mode() const
+{
+  return this->Impl->Surface ? FreeformWindowParameters::Surface : FreeformWindowParameters::Planar;
+}
+
+double FreeformWindow::SurfaceFold() const
+{
+  return this->Impl->Fold;
+}
+
+double FreeformWindow::Through() const
+{
+  return this->Impl->Through;
 }
 
 double FreeformWindow::PlanarArea(double u) const

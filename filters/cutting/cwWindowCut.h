@@ -75,17 +75,33 @@ struct CWCUTTING_EXPORT FreeformWindowParameters
 {
   /// How the bounding curve is eroded and R triangulated: Surface, along the surface (the
   /// paper's; geodesic offsets, R on the shell's own triangles, sheets along the surface
-  /// normals; cwSurfaceWindow.h), or Planar, in the curve's best-fit plane lifted by rays (a
-  /// height field over that plane only; a Direction makes the volume a prism along it).
+  /// normals; cwSurfaceWindow.h), Planar, in the curve's best-fit plane lifted by rays (a
+  /// height field over that plane only; a Direction makes the volume a prism along it), or
+  /// Auto, per window: Planar where the surface window's sheets fold over (SurfaceSheetFold
+  /// above FoldLimit: the offset exceeds the part's curvature radius under the window, as an
+  /// offset through a solid part's depth does), or where the window is seen along a Direction
+  /// and the part under it is no deeper than the offset along it (ThroughFraction at least
+  /// ThroughLimit: a thin shell, which the prism along the view cuts through with walls along
+  /// the view, opening what the curve outlines); Planar too where the curve makes no surface
+  /// window (it does not separate the surface); else Surface (windows round a limb, a solid's
+  /// skin at an even depth round its side).
   enum ErosionMode
   {
     Surface,
-    Planar
+    Planar,
+    Auto
   };
-  /// Default Planar: the windows of solid parts (the knee sample's infrapatellar fat body,
-  /// offset 30) are prisms along the view through the part's depth, which sheets along the
-  /// surface normals cannot be (filters/cutting/README.md, issue 24).
-  ErosionMode Erosion = Planar;
+  /// Default Auto. The windows of solid parts cut through their depth (the knee sample's
+  /// infrapatellar fat body, offset 30) are prisms along the view, which sheets along the
+  /// surface normals cannot be: they fold over (filters/cutting/README.md, issue 24).
+  ErosionMode Erosion = Auto;
+  /// Auto: the largest share of the surface window's area whose sheets may fold over before
+  /// the planar erosion is taken instead. Default 0.02; range [0, 1].
+  double FoldLimit = 0.02;
+  /// Auto with a Direction: the share of the window's area under which the part is no deeper
+  /// than the offset along it from which the planar prism is taken. Default 0.9; range [0, 1]
+  /// (above 1: never).
+  double ThroughLimit = 0.9;
   /// Precomputed erosion levels, uniformly spaced in u. Default 16; range [2, 256].
   int Levels = 16;
   /// Points the bounding curve is resampled to (uniformly by arc length). Default 128;
@@ -118,8 +134,16 @@ public:
   double PlanarArea(double u) const;
   /// R's area on the surface at u (planar mode: PlanarArea).
   double Area(double u) const;
-  /// The surface erosion (Erosion == Surface), else null.
+  /// The surface erosion (Erosion == Surface, or Auto that chose it), else null.
   const SurfaceWindow* Surface() const;
+  /// The erosion this window uses (Surface or Planar; Auto resolved).
+  FreeformWindowParameters::ErosionMode Mode() const;
+  /// Auto and Surface: the share of the surface window's area (u = 0) whose sheets fold over
+  /// at the offset (cwSurfaceWindow.h SurfaceSheetFold); -1 when no surface window was made.
+  double SurfaceFold() const;
+  /// Auto with a Direction: the share of the surface window's area where the part is no
+  /// deeper than the offset along it (ThroughFraction); -1 when not measured.
+  double Through() const;
   /// The cutting volume at u (invalid when the window is closed or R misses the shell).
   CuttingVolume Volume(double u) const;
 

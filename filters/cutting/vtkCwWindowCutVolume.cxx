@@ -43,6 +43,11 @@ void vtkCwWindowCutVolume::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Corners: " << this->Corners[0] << " " << this->Corners[1] << " "
      << this->Corners[2] << " " << this->Corners[3] << "\n";
   os << indent << "Paths: " << this->Paths << "\n";
+  os << indent << "Region: "
+     << (this->Region == SURFACE     ? "Surface"
+            : this->Region == PLANAR ? "Planar"
+                                     : "Auto")
+     << "\n";
 }
 
 int vtkCwWindowCutVolume::RequestData(
@@ -68,7 +73,7 @@ int vtkCwWindowCutVolume::RequestData(
     return this->RequestFourSided(shell, curve, time, output);
   }
   if (!this->Window || this->WindowTime != time || this->WindowOffset != this->Offset ||
-    this->WindowLevels != this->Levels ||
+    this->WindowLevels != this->Levels || this->WindowRegion != this->Region ||
     !std::equal(this->Direction, this->Direction + 3, this->WindowDirection))
   {
     std::vector<Eigen::Vector3d> points;
@@ -81,6 +86,9 @@ int vtkCwWindowCutVolume::RequestData(
     cw::FreeformWindowParameters parameters;
     parameters.Offset = this->Offset;
     parameters.Levels = this->Levels;
+    parameters.Erosion = this->Region == SURFACE ? cw::FreeformWindowParameters::Surface
+      : this->Region == PLANAR                   ? cw::FreeformWindowParameters::Planar
+                                                 : cw::FreeformWindowParameters::Auto;
     parameters.Direction =
       Eigen::Vector3d(this->Direction[0], this->Direction[1], this->Direction[2]);
     try
@@ -97,6 +105,7 @@ int vtkCwWindowCutVolume::RequestData(
     this->WindowTime = time;
     this->WindowOffset = this->Offset;
     this->WindowLevels = this->Levels;
+    this->WindowRegion = this->Region;
     std::copy(this->Direction, this->Direction + 3, this->WindowDirection);
   }
   if (!this->Window->IsValid())
@@ -132,12 +141,15 @@ int vtkCwWindowCutVolume::RequestFourSided(
   vtkPolyData* shell, vtkPolyData* curve, vtkMTimeType time, vtkPolyData* output)
 {
   if (!this->FourSided || this->FourSidedTime != time || this->FourSidedOffset != this->Offset ||
-    this->FourSidedPaths != this->Paths ||
+    this->FourSidedPaths != this->Paths || this->FourSidedRegion != this->Region ||
     !std::equal(this->Corners, this->Corners + 4, this->FourSidedCorners))
   {
     cw::FourSidedWindowParameters parameters;
     parameters.Offset = this->Offset;
     parameters.Paths = this->Paths;
+    parameters.Region = this->Region == SURFACE ? cw::FourSidedWindowParameters::Surface
+      : this->Region == PLANAR                  ? cw::FourSidedWindowParameters::Planar
+                                                : cw::FourSidedWindowParameters::Auto;
     const std::array<int, 4> corners{ { this->Corners[0], this->Corners[1], this->Corners[2],
       this->Corners[3] } };
     try
@@ -154,6 +166,7 @@ int vtkCwWindowCutVolume::RequestFourSided(
     this->FourSidedTime = time;
     this->FourSidedOffset = this->Offset;
     this->FourSidedPaths = this->Paths;
+    this->FourSidedRegion = this->Region;
     std::copy(this->Corners, this->Corners + 4, this->FourSidedCorners);
   }
   if (!this->FourSided->IsValid())

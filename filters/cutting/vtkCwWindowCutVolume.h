@@ -12,8 +12,8 @@
  * cutting volume as vtkCwCutFilter's port 1 wants it (closed triangles, convex cells in field
  * data: cw::CuttingVolumeToPolyData); empty when the window is closed (U = 1, or an empty
  * rectangle). The erosion levels and the geodesic grid are kept while the shell, the curve and
- * the parameters they depend on (Offset, Levels, Direction; Offset, Paths, Corners) are unchanged,
- * so dragging U or the rectangle is cheap.
+ * the parameters they depend on (Offset, Levels, Direction, Region; Offset, Paths, Corners,
+ * Region) are unchanged, so dragging U or the rectangle is cheap.
  */
 #ifndef vtkCwWindowCutVolume_h
 #define vtkCwWindowCutVolume_h
@@ -81,6 +81,26 @@ public:
   vtkSetVector3Macro(Direction, double);
   vtkGetVector3Macro(Direction, double);
   ///@}
+  enum Regions
+  {
+    AUTO = 0,
+    SURFACE = 1,
+    PLANAR = 2
+  };
+  ///@{
+  /**
+   * Where the window's region is made: SURFACE, on the shell (freeform eroded along it,
+   * four-sided the grid's cells on it; sheets along the surface normals, the paper's); PLANAR,
+   * in the curve's best-fit plane lifted along Direction (sheets along Direction when it is
+   * set: a prism along the view); AUTO (default), SURFACE unless its sheets fold over at the
+   * offset (cwWindowCut.h), then PLANAR.
+   */
+  vtkSetClampMacro(Region, int, AUTO, PLANAR);
+  vtkGetMacro(Region, int);
+  void SetRegionToAuto() { this->SetRegion(AUTO); }
+  void SetRegionToSurface() { this->SetRegion(SURFACE); }
+  void SetRegionToPlanar() { this->SetRegion(PLANAR); }
+  ///@}
   ///@{
   /** Precomputed erosion levels (freeform). Default 16; range [2, 256]. */
   vtkSetClampMacro(Levels, int, 2, 256);
@@ -131,6 +151,7 @@ protected:
   double U0 = 0.0, U1 = 1.0, V0 = 0.0, V1 = 1.0;
   int Corners[4] = { -1, -1, -1, -1 };
   int Paths = 16;
+  int Region = AUTO;
 
 private:
   std::unique_ptr<cw::FreeformWindow> Window;
@@ -138,11 +159,13 @@ private:
   double WindowOffset = -1.0;
   int WindowLevels = 0;
   double WindowDirection[3] = { 0.0, 0.0, 0.0 };
+  int WindowRegion = -1;
   std::unique_ptr<cw::FourSidedWindow> FourSided;
   vtkMTimeType FourSidedTime = 0;
   double FourSidedOffset = -1.0;
   int FourSidedPaths = 0;
   int FourSidedCorners[4] = { 0, 0, 0, 0 };
+  int FourSidedRegion = -1;
 
   vtkCwWindowCutVolume(const vtkCwWindowCutVolume&) = delete;
   void operator=(const vtkCwWindowCutVolume&) = delete;

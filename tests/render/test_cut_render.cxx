@@ -207,6 +207,11 @@ TEST(CutRender, KneeWindowCutThroughTheInfrapatellarFatBody)
   parameters.Offset = f.ExtentMax[2] - f.ExtentMin[2]; // through the whole fat pad
   const cw::FreeformWindow window(part, curve, parameters);
   ASSERT_TRUE(window.IsValid());
+  // The default (auto) erosion: sheets along the normals through the whole pad fold over, so
+  // the planar erosion (issue 24).
+  std::cout << "[ figures  ] fat body window: surface sheets fold " << window.SurfaceFold() << "\n";
+  EXPECT_EQ(window.Mode(), cw::FreeformWindowParameters::Planar);
+  EXPECT_GT(window.SurfaceFold(), parameters.FoldLimit);
   const cw::CuttingVolume volume = window.Volume(0.2);
   ASSERT_TRUE(volume.IsValid());
   // The part self-intersects (the exact path refuses it): the interactive path.
@@ -272,6 +277,11 @@ TEST(CutRender, KneeAutomaticWindowThroughTheInfrapatellarFatBody)
   const cw::FreeformWindow window(
     cw::ToTriangleMesh(cw::GetPartMesh(knee, index)), curve.Curve, parameters);
   ASSERT_TRUE(window.IsValid());
+  // The default (auto) erosion takes the prism along the view through the pad (issue 24).
+  std::cout << "[ figures  ] fat body automatic window: surface sheets fold "
+            << window.SurfaceFold() << ", no deeper than the offset under " << window.Through()
+            << "\n";
+  EXPECT_EQ(window.Mode(), cw::FreeformWindowParameters::Planar);
   cw::CutRequest request;
   request.Part = name;
   request.Volume = std::make_shared<cw::CuttingVolume>(window.Volume(0.3));

@@ -30,7 +30,7 @@ cw_add_gtest(test_expose_cancel_shared SOURCES test_expose_cancel_shared.cxx LIB
 cw_add_gtest(test_automatic_window SOURCES test_automatic_window.cxx LIBS cwinset cwio LABELS unit) # issue 4
 cw_add_gtest(test_inset_filter SOURCES test_inset_filter.cxx LIBS cwinset cwio VTK::FiltersSources VTK::FiltersCore LABELS unit)
 cw_add_gtest(test_atomic_file SOURCES test_atomic_file.cxx LIBS cwio LABELS unit) # issue 11
-cw_add_gtest(test_rig_window SOURCES test_rig_window.cxx LIBS cwpipeline cwinset cwcutting cwrigging cwio VTK::FiltersSources LABELS unit) # issue 4: windows in the rig
+cw_add_gtest(test_rig_window SOURCES test_rig_window.cxx LIBS cwpipeline cwinset cwcutting cwrigging cwio VTK::FiltersSources nlohmann_json::nlohmann_json LABELS unit) # issue 4: windows in the rig
 cw_add_gtest(test_window_sketch SOURCES test_window_sketch.cxx LIBS cwcutting cwscissors cwrigging cwio LABELS unit) # issue 7: sketched window boundaries
 cw_add_gtest(test_parallel_read SOURCES test_parallel_read.cxx LIBS cwio LABELS unit) # issue 7: scenes and folders read on a thread pool
 cw_add_gtest(test_atlas SOURCES test_atlas.cxx LIBS cwio LABELS unit) # issue 21: Open Anatomy atlases, colour tables, display names and lookup

@@ -180,8 +180,21 @@ TEST(AutomaticWindow, CurveFromAViewExposesTheBoxUnderADome)
   }
 
   cw::FreeformWindowParameters window;
-  window.Offset = 0.1; // more than half the shell's thickness
+  // Deeper than the shell's thickness (0.1): the volume reaches the offset from the outer
+  // surface, where the curve is (at 0.1 its far side lay on the inner surface, which the cut
+  // need not get through). Seen along the view, as `cutaway cut --window PART:auto` makes it:
+  // the dome is thin under the window, so the automatic erosion takes the prism along the view,
+  // whose walls are along the view rays and hide none of the box (the surface window's walls,
+  // along the dome's normals, hid 9% of it from this oblique view).
+  window.Offset = 0.15;
+  window.Direction = Vector3d(camera.Position[0] - camera.FocalPoint[0],
+    camera.Position[1] - camera.FocalPoint[1], camera.Position[2] - camera.FocalPoint[2]);
   const cw::FreeformWindow freeform(dome, found.Curve, window);
+  std::cout << "[ figures  ] dome window: fold " << freeform.SurfaceFold() << ", through "
+            << freeform.Through() << "\n";
+  EXPECT_EQ(freeform.Mode(), cw::FreeformWindowParameters::Planar);
+  EXPECT_GT(freeform.Through(), 0.9);
+  EXPECT_EQ(freeform.SurfaceFold(), 0.0);
   ASSERT_TRUE(freeform.IsValid());
   const cw::CutResult cut = cw::InteractiveCutter(dome).Cut(freeform.Volume(0.0));
   ASSERT_TRUE(cut.Ok) << cut.Error;

@@ -1599,6 +1599,123 @@ TEST(SurfaceWindow, CylinderWindowWrapping200DegreesErodesAlongTheSurface)
   EXPECT_EQ(freeform.Volume(0.3).Mesh.Triangles.size(), window.Volume(0.3).Mesh.Triangles.size());
 }
 
+TEST(FourSidedWindow, GridOnACylinderFollowsTheSurface)
+{
+  // The four-sided grid on a cylinder (issue 24): an open cylinder (radius 20, z in [-40, 40]),
+  // a window 200 degrees round it, z in [-15, 15], its corners the rectangle's. The grid's U
+  // paths are the rulings between the two arcs, its V paths the arcs round the front between
+  // the two rulings (geodesics on the part of the shell facing the window), both uniform in
+  // arc length: (u, v) is (phi, z) = (-a + 2a u, -15 + 30 v), and the rectangle
+  // [u0, u1] x [v0, v1] the strip of area R 2a (u1 - u0) 30 (v1 - v0). Its cells must follow
+  // the surface round the side (no plane sees the whole window), and the volume lie within the
+  // offset of the cylinder: area 2 offset x the strip's.
+  const double R = 20, a = 100 * M_PI / 180, H = 30, W = R * 2 * a;
+  const cw::TriangleMesh shell = Tube([](double s) { return Vector3d(0, 0, -40 + 80 * s); },
+    [](double) { return Vector3d::UnitX(); }, [](double) { return Vector3d::UnitY(); }, R, 60, 120,
+    false);
+  auto point = [R](double phi, double z)
+  { return Vector3d(R * std::cos(phi), R * std::sin(phi), z); };
+  std::vector<Vector3d> curve;
+  const int along = 140, up = 60; // about one point per 0.5 mm
+  for (int k = 0; k < along; ++k)
+  {
+    curve.push_back(point(-a + 2 * a * k / along, -15));
+  }
+  for (int k = 0; k < up; ++k)
+  {
+    curve.push_back(point(a, -15 + H * k / up));
+  }
+  for (int k = 0; k < along; ++k)
+  {
+    curve.push_back(point(a - 2 * a * k / along, 15));
+  }
+  for (int k = 0; k < up; ++k)
+  {
+    curve.push_back(point(-a, 15 - H * k / up));
+  }
+  cw::FourSidedWindowParameters parameters;
+  parameters.Paths = 5;
+  parameters.Offset = 1.0;
+  const cw::FourSidedWindow window(
+    shell, curve, { { 0, along, along + up, 2 * along + up } }, parameters);
+  ASSERT_TRUE(window.IsValid()) << window.Error();
+  EXPECT_EQ(window.Mode(), cw::FourSidedWindowParameters::Surface); // the default, Auto, chose it
+  EXPECT_EQ(window.SurfaceFold(), 0.0);
+  // The grid is (phi, z) (CGAL's geodesics along the rulings, which run through the mesh's
+  // vertices, came with a stray point; they must not bend the grid).
+  for (double u : { 0.1, 0.45, 0.5, 0.9 })
+  {
+    for (double v : { 0.2, 0.5, 0.55, 0.7 })
+    {
+      const Vector3d p = window.Point(u, v);
+      EXPECT_NEAR(std::atan2(p.y(), p.x()), -a + 2 * a * u, 0.01) << u << " " << v;
+      EXPECT_NEAR(p.z(), -15 + H * v, 0.05) << u << " " << v;
+    }
+  }
+  auto fromCylinder = [R](const Vector3d& p) { return std::abs(std::hypot(p.x(), p.y()) - R); };
+  const std::array<std::array<double, 4>, 4> ranges = { { { { 0, 1, 0, 1 } },
+    { { 0.1, 0.9, 0.2, 0.7 } }, { { 0.6, 1, 0, 0.5 } }, { { 0, 0.25, 0.5, 1 } } } };
+  for (const auto& [u0, u1, v0, v1] : ranges)
+  {
+    SCOPED_TRACE(std::to_string(u0) + " " + std::to_string(u1) + " " + std::to_string(v0) + " " +
+      std::to_string(v1));
+    cw::ParameterRange range;
+    range.U0 = u0, range.U1 = u1, range.V0 = v0, range.V1 = v1;
+    const cw::SurfaceRegion region = window.Region(range);
+    ASSERT_FALSE(region.Empty());
+    const double analytic = W * (u1 - u0) * H * (v1 - v0);
+    std::cout << "[ figures  ] four-sided cylinder window [" << u0 << ", " << u1 << "] x [" << v0
+              << ", " << v1 << "]: area " << region.Area() << ", analytic " << analytic << "\n";
+    EXPECT_NEAR(region.Area(), analytic, 0.03 * analytic);
+    // The cells' points on the cylinder, where (u, v) puts them.
+    double worst = 0, phiLow = HUGE_VAL, phiHigh = -HUGE_VAL, zLow = HUGE_VAL, zHigh = -HUGE_VAL;
+    for (const Vector3d& p : region.Points)
+    {
+      worst = std::max(worst, fromCylinder(p));
+      phiLow = std::min(phiLow, std::atan2(p.y(), p.x()));
+      phiHigh = std::max(phiHigh, std::atan2(p.y(), p.x()));
+      zLow = std::min(zLow, p.z());
+      zHigh = std::max(zHigh, p.z());
+    }
+    EXPECT_LT(worst, 0.02);
+    EXPECT_NEAR(phiLow, -a + 2 * a * u0, 0.02);
+    EXPECT_NEAR(phiHigh, -a + 2 * a * u1, 0.02);
+    EXPECT_NEAR(zLow, -15 + H * v0, 0.2);
+    EXPECT_NEAR(zHigh, -15 + H * v1, 0.2);
+    // The cells offset along the surface normals: within the offset, 2 offset x the area.
+    const cw::CuttingVolume v = window.Volume(range);
+    ExpectSoundWindowVolume(v, 1.0, fromCylinder, 0.02, "four-sided cylinder window");
+    EXPECT_NEAR(cw::SignedVolume(v.Mesh), 2.0 * analytic, 0.03 * 2.0 * analytic);
+    const auto boundary = window.Boundary(range);
+    ASSERT_FALSE(boundary.empty());
+    for (const Vector3d& p : boundary)
+    {
+      EXPECT_LT(fromCylinder(p), 0.02);
+    }
+  }
+  // The whole window cut from the cylinder (the interactive path, as a drag runs it) removes
+  // the strip.
+  const cw::CutResult cut = cw::CutPartInteractive(shell, window.Volume(cw::ParameterRange{}));
+  ASSERT_TRUE(cut.Ok) << cut.Error;
+  const double removed = Area(shell) - Area(cut.Mesh, &cut.CutSurface);
+  std::cout << "[ figures  ] four-sided cylinder window: the cut removes " << removed
+            << ", analytic " << W * H << "\n";
+  EXPECT_NEAR(removed, W * H, 0.03 * W * H);
+  // The planar lift of the same grid cannot follow it round the side.
+  parameters.Region = cw::FourSidedWindowParameters::Planar;
+  const cw::FourSidedWindow planar(
+    shell, curve, { { 0, along, along + up, 2 * along + up } }, parameters);
+  ASSERT_TRUE(planar.IsValid()) << planar.Error();
+  const cw::CutResult flat = cw::CutPartInteractive(shell, planar.Volume(cw::ParameterRange{}));
+  if (flat.Ok)
+  {
+    const double removedFlat = Area(shell) - Area(flat.Mesh, &flat.CutSurface);
+    std::cout << "[ figures  ] four-sided cylinder window, planar lift: the cut removes "
+              << removedFlat << " of " << W * H << "\n";
+    EXPECT_GT(std::abs(removedFlat - W * H), 0.1 * W * H);
+  }
+}
+
 TEST(SurfaceWindow, SaddleWindowFollowsTheSurface)
 {
   // z = (x^2 - y^2) / 80 over [-20, 20]^2; the curve above the circle of radius 12. Its

@@ -14,6 +14,7 @@
 #include "vtkCwWindowCutVolume.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -178,14 +179,24 @@ TEST(RigWindow, RoundTripsThroughTheRigFile)
     EXPECT_EQ(p.Window.Offset, 0.1);
     EXPECT_EQ(cw::RigToJson(back), json);
   }
-  // The erosion: planar unless "surface" (issue 24); a bad value is named.
+  // The erosion: auto for new windows, each mode written and read back; a rig file written
+  // without it (before "auto") reads as planar; a bad value is named (issue 24).
   {
     cw::Rig rig = WindowRig(false);
-    rig.Parts[0].Window.Surface = true;
-    const std::string json = cw::RigToJson(rig);
-    EXPECT_NE(json.find("\"erosion\": \"surface\""), std::string::npos) << json;
-    EXPECT_TRUE(cw::ParseRig(json, "rig.json").Parts[0].Window.Surface);
-    EXPECT_FALSE(cw::ParseRig(cw::RigToJson(WindowRig(false)), "rig.json").Parts[0].Window.Surface);
+    EXPECT_EQ(rig.Parts[0].Window.Erosion, cw::RigWindow::Auto);
+    std::string json;
+    for (const auto& [mode, name] : std::vector<std::pair<cw::RigWindow::ErosionMode, std::string>>{
+           { cw::RigWindow::Auto, "auto" }, { cw::RigWindow::Planar, "planar" },
+           { cw::RigWindow::Surface, "surface" } })
+    {
+      rig.Parts[0].Window.Erosion = mode;
+      json = cw::RigToJson(rig);
+      EXPECT_NE(json.find("\"erosion\": \"" + name + "\""), std::string::npos) << json;
+      EXPECT_EQ(cw::ParseRig(json, "rig.json").Parts[0].Window.Erosion, mode) << name;
+    }
+    nlohmann::json old = nlohmann::json::parse(json);
+    ASSERT_EQ(old["parts"][0]["window"].erase("erosion"), 1u);
+    EXPECT_EQ(cw::ParseRig(old.dump(), "old.json").Parts[0].Window.Erosion, cw::RigWindow::Planar);
     try
     {
       cw::ParseRig(Replace(json, "\"surface\"", "\"curved\""), "bad.json");
@@ -321,7 +332,7 @@ TEST(RigWindow, SurfaceErosionOpensTheCapAlongTheSphere)
   // 40 - e radians (geodesic offset of a circle of latitude).
   auto model = ShellModel();
   cw::Rig rig = WindowRig(false);
-  rig.Parts[0].Window.Surface = true;
+  rig.Parts[0].Window.Erosion = cw::RigWindow::Surface;
   const double whole = OuterArea(cw::GetPartMesh(model, 0));
   cw::CutModelOptions options;
   options.Interactive = true;
@@ -400,9 +411,10 @@ TEST(RigWindow, WindowCutVolumeLiftsAlongItsDirection)
   window->SetInputData(shell);
   window->SetBoundingCurveData(curve);
   window->SetOffset(0.1);
+  window->SetRegionToPlanar(); // the planar lift is what is tested (issue 24)
   // The share of the volume's points with a partner 2 * offset away along d: the two sheets
   // offset along d (a prism along the view) pair every point; offset along the surface
-  // normals (the default) only those on the normal through the pole.
+  // normals (no direction) only those on the normal through the pole.
   auto paired = [&](const Vector3d& d)
   {
     vtkPolyData* v = window->GetOutput();
@@ -437,6 +449,11 @@ TEST(RigWindow, WindowCutVolumeLiftsAlongItsDirection)
   EXPECT_EQ(Vector3d(got[0], got[1], got[2]), d);
   window->Update();
   EXPECT_GT(paired(d), 0.99);
+  // The default (auto) takes the surface window on this thin shell: sheets along the sphere's
+  // normals whatever the direction.
+  window->SetRegionToAuto();
+  window->Update();
+  EXPECT_LT(paired(d), 0.2);
 }
 
 TEST(RigWindow, AutomaticCutawayOpensTheShellsWindowOverTheTarget)
