@@ -529,6 +529,79 @@ void FourSidedVolume(benchmark::State& state, std::shared_ptr<WindowCase> w)
   state.counters["cells"] = static_cast<double>(cells);
 }
 
+/// A freeform window's re-cut on a drag (issue 24: the studio's 30 ms goal): a new erosion u
+/// every frame, its volume (surface mode: R's contour of the geodesic field and the sewing;
+/// planar: the eroded polygon triangulated and lifted) and the interactive cut. volumeOnly:
+/// the volume alone.
+void FreeformRecut(benchmark::State& state, std::shared_ptr<WindowCase> w,
+  cw::FreeformWindowParameters::ErosionMode mode, bool volumeOnly)
+{
+  cw::FreeformWindowParameters parameters;
+  parameters.Erosion = mode;
+  parameters.Offset = w->Parameters.Offset;
+  const cw::FreeformWindow window(w->Shell, w->Curve, parameters);
+  if (!window.IsValid())
+  {
+    state.SkipWithError("the window is invalid");
+    return;
+  }
+  const cw::InteractiveCutter cutter(w->Shell);
+  double u = 0.0;
+  size_t cells = 0;
+  for (auto _ : state)
+  {
+    u = u > 0.8 ? 0.0 : u + 0.0137; // a drag: a new erosion every frame
+    const cw::CuttingVolume volume = window.Volume(u);
+    cells = volume.Cells.size();
+    if (!volumeOnly)
+    {
+      const cw::CutResult r = cutter.Cut(volume);
+      if (!r.Ok)
+      {
+        state.SkipWithError(r.Error.c_str());
+        return;
+      }
+      benchmark::DoNotOptimize(r.Mesh.Triangles.data());
+    }
+    benchmark::DoNotOptimize(volume.Mesh.Triangles.data());
+  }
+  state.counters["triangles"] = static_cast<double>(w->Shell.Triangles.size());
+  state.counters["cells"] = static_cast<double>(cells);
+}
+
+/// Making the freeform surface window (geodesic field from the curve; what a new curve costs).
+void FreeformPrecompute(benchmark::State& state, std::shared_ptr<WindowCase> w)
+{
+  cw::FreeformWindowParameters parameters;
+  parameters.Erosion = cw::FreeformWindowParameters::Surface;
+  parameters.Offset = w->Parameters.Offset;
+  for (auto _ : state)
+  {
+    const cw::FreeformWindow window(w->Shell, w->Curve, parameters);
+    benchmark::DoNotOptimize(window.IsValid());
+  }
+}
+
+void RegisterFreeform(const std::string& label, std::shared_ptr<WindowCase> w)
+{
+  using E = cw::FreeformWindowParameters;
+  benchmark::RegisterBenchmark(
+    ("FreeformWindow/" + label + "/surface/precompute").c_str(), FreeformPrecompute, w)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+  for (const auto& [mode, name] :
+    { std::make_pair(E::Surface, "surface"), std::make_pair(E::Planar, "planar") })
+  {
+    benchmark::RegisterBenchmark(
+      ("FreeformWindow/" + label + "/" + name + "/recut").c_str(), FreeformRecut, w, mode, false)
+      ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(
+      ("FreeformWindow/" + label + "/" + name + "/recut-volume-only").c_str(), FreeformRecut, w,
+      mode, true)
+      ->Unit(benchmark::kMillisecond);
+  }
+}
+
 void AutomaticCurve(benchmark::State& state)
 {
   static auto knee =
@@ -572,6 +645,7 @@ void RegisterWindows()
   benchmark::RegisterBenchmark(
     "FourSidedWindow/hemisphere/recut-volume-only", FourSidedVolume, hemisphere)
     ->Unit(benchmark::kMillisecond);
+  RegisterFreeform("hemisphere", hemisphere);
   const std::string atlas = std::string(CUTAWAY_SHARED_DATA) +
     "/knee-atlas/Data/Model_20_medial_head_gastrocnemius_muscle.vtk";
   if (!std::filesystem::exists(atlas))
@@ -598,6 +672,7 @@ void RegisterWindows()
   benchmark::RegisterBenchmark(
     "FourSidedWindow/knee-atlas/gastrocnemius/recut-volume-only", FourSidedVolume, muscle)
     ->Unit(benchmark::kMillisecond);
+  RegisterFreeform("knee-atlas/gastrocnemius", muscle);
 }
 
 // Real parts: per model, the largest part of each mapping type, re-cut on both paths (the

@@ -5,6 +5,7 @@ cw_add_gtest(test_text_formats SOURCES test_text_formats.cxx LIBS cwio LABELS un
 cw_add_gtest(test_shared_data SOURCES test_shared_data.cxx LIBS cwio LABELS shared)
 cw_add_gtest(test_rigging SOURCES test_rigging.cxx LIBS cwrigging cwio nlohmann_json::nlohmann_json LABELS unit)
 cw_add_gtest(test_rigging_shared SOURCES test_rigging_shared.cxx LIBS cwrigging cwio LABELS shared)
+cw_add_gtest(test_window_shared SOURCES test_window_shared.cxx LIBS cwinset cwcutting cwrigging cwio LABELS shared) # issue 24: a surface window on the knee atlas's gastrocnemius
 cw_add_gtest(test_scissors SOURCES test_scissors.cxx LIBS cwscissors cwio VTK::RenderingCore LABELS unit)
 cw_add_gtest(test_scissors_shared SOURCES test_scissors_shared.cxx LIBS cwscissors cwio Eigen3::Eigen LABELS shared)
 cw_add_gtest(test_shape_search SOURCES test_shape_search.cxx LIBS cwshapesearch nlohmann_json::nlohmann_json LABELS unit)
