@@ -5,6 +5,7 @@ cw_add_gtest(test_text_formats SOURCES test_text_formats.cxx LIBS cwio LABELS un
 cw_add_gtest(test_shared_data SOURCES test_shared_data.cxx LIBS cwio LABELS shared)
 cw_add_gtest(test_rigging SOURCES test_rigging.cxx LIBS cwrigging cwio nlohmann_json::nlohmann_json LABELS unit)
 cw_add_gtest(test_rigging_shared SOURCES test_rigging_shared.cxx LIBS cwrigging cwio LABELS shared)
+cw_add_gtest(test_window_shared SOURCES test_window_shared.cxx LIBS cwinset cwcutting cwrigging cwio LABELS shared) # issue 24: a surface window on the knee atlas's gastrocnemius
 cw_add_gtest(test_scissors SOURCES test_scissors.cxx LIBS cwscissors cwio VTK::RenderingCore LABELS unit)
 cw_add_gtest(test_scissors_shared SOURCES test_scissors_shared.cxx LIBS cwscissors cwio Eigen3::Eigen LABELS shared)
 cw_add_gtest(test_shape_search SOURCES test_shape_search.cxx LIBS cwshapesearch nlohmann_json::nlohmann_json LABELS unit)
@@ -30,7 +31,7 @@ cw_add_gtest(test_expose_cancel_shared SOURCES test_expose_cancel_shared.cxx LIB
 cw_add_gtest(test_automatic_window SOURCES test_automatic_window.cxx LIBS cwinset cwio LABELS unit) # issue 4
 cw_add_gtest(test_inset_filter SOURCES test_inset_filter.cxx LIBS cwinset cwio VTK::FiltersSources VTK::FiltersCore LABELS unit)
 cw_add_gtest(test_atomic_file SOURCES test_atomic_file.cxx LIBS cwio LABELS unit) # issue 11
-cw_add_gtest(test_rig_window SOURCES test_rig_window.cxx LIBS cwpipeline cwinset cwcutting cwrigging cwio VTK::FiltersSources LABELS unit) # issue 4: windows in the rig
+cw_add_gtest(test_rig_window SOURCES test_rig_window.cxx LIBS cwpipeline cwinset cwcutting cwrigging cwio VTK::FiltersSources nlohmann_json::nlohmann_json LABELS unit) # issue 4: windows in the rig
 cw_add_gtest(test_window_sketch SOURCES test_window_sketch.cxx LIBS cwcutting cwscissors cwrigging cwio LABELS unit) # issue 7: sketched window boundaries
 cw_add_gtest(test_parallel_read SOURCES test_parallel_read.cxx LIBS cwio LABELS unit) # issue 7: scenes and folders read on a thread pool
 cw_add_gtest(test_atlas SOURCES test_atlas.cxx LIBS cwio LABELS unit) # issue 21: Open Anatomy atlases, colour tables, display names and lookup
