@@ -3,6 +3,11 @@
 
 find_package(VTK 9.1 REQUIRED COMPONENTS GUISupportQt RenderingOpenGL2 InteractionStyle
   InteractionWidgets FiltersCore)
+# The studio's logic that needs no Qt (the Cut tool's drag arithmetic): unit-tested in
+# tests/unit without a display.
+add_library(cwstudiologic STATIC cwCutDrag.cxx)
+target_include_directories(cwstudiologic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cwstudiologic PUBLIC cwinset Eigen3::Eigen)
 add_library(cwstudio STATIC
   qCwStudioController.cxx
   qCwStudioWindow.cxx
@@ -22,7 +27,7 @@ add_library(cwstudio STATIC
 set_target_properties(cwstudio PROPERTIES AUTOMOC ON)
 target_include_directories(cwstudio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cwstudio
-  PUBLIC cwpipeline cwexpose cwinset cwrender cwrigging cwio Qt5::Widgets VTK::GUISupportQt
+  PUBLIC cwstudiologic cwpipeline cwexpose cwinset cwrender cwrigging cwio Qt5::Widgets VTK::GUISupportQt
     VTK::RenderingOpenGL2
   PRIVATE VTK::InteractionStyle VTK::RenderingCore VTK::FiltersCore VTK::CommonDataModel
     nlohmann_json::nlohmann_json)

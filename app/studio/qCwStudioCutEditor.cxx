@@ -1,5 +1,6 @@
 #include "qCwStudioCutEditor.h"
 
+#include "cwCutDrag.h"
 #include "cwCuttingVolumeData.h"
 #include "cwModel.h"
 #include "cwPartNames.h"
@@ -569,56 +570,9 @@ bool qCwStudioCutEditor::begin(unsigned int part, const Eigen::Vector3d& origin,
     along[1] = (1.0 - std::abs(q[1] - this->Pressed[1])) * mapping.AxisLengths()[1];
   }
   along.maxCoeff(&this->DepthAxis);
-  // A closed cut opens from the pressed point.
-  if (!this->Start.Open)
-  {
-    cw::ParameterRange r;
-    for (int k = 0; k < 3; ++k)
-    {
-      double* lo = k == 0 ? &r.U0 : k == 1 ? &r.V0 : &r.W0;
-      lo[0] = lo[1] = this->Pressed[k];
-    }
-    r.W0 = this->DepthAxis == 2 ? 0.0 : r.W0;
-    r.W1 = this->DepthAxis == 2 ? 1.0 : r.W1;
-    if (this->DepthAxis != 2)
-    {
-      double* lo = this->DepthAxis == 0 ? &r.U0 : &r.V0;
-      lo[0] = 0.0;
-      lo[1] = 1.0;
-    }
-    this->Current.Range = r;
-  }
-  // The snapping face: the bound nearest to the pressed point, in model units, among the
-  // screen parameters (u only for a transverse cut).
-  double best = std::numeric_limits<double>::max();
-  for (int k = 0; k < 3; ++k)
-  {
-    if (k == this->DepthAxis || (this->Transverse && k != 0))
-    {
-      continue;
-    }
-    const double* b = k == 0 ? &this->Current.Range.U0
-      : k == 1               ? &this->Current.Range.V0
-                             : &this->Current.Range.W0;
-    for (int side = 0; side < 2; ++side)
-    {
-      const double d = std::abs(this->Pressed[k] - b[side]) * mapping.AxisLengths()[k];
-      if (d < best)
-      {
-        best = d;
-        this->FaceAxis = k;
-        this->FaceSide = side;
-      }
-    }
-  }
-  if (this->Transverse && this->DepthAxis == 0)
-  {
-    this->FaceAxis = 0; // looking down the tube: u is still the only parameter
-    this->FaceSide = std::abs(this->Pressed[0] - this->Current.Range.U0) <
-        std::abs(this->Pressed[0] - this->Current.Range.U1)
-      ? 0
-      : 1;
-  }
+  this->Drag = cw::BeginCutDrag(this->Start, this->Pressed, this->DepthAxis, mapping.AxisLengths(),
+    gesture == Gesture::Slide ? cw::CutGesture::Slide : cw::CutGesture::Resize, constrained,
+    this->Transverse, mapping.IsTube());
   return true;
 }
 
@@ -635,80 +589,7 @@ bool qCwStudioCutEditor::move(const Eigen::Vector3d& origin, const Eigen::Vector
     const Eigen::Vector3d d = direction.normalized();
     p = origin + d * (this->PressedPoint - origin).dot(d);
   }
-  const Eigen::Vector3d q = this->Mapping.ToParameters(p, this->Start.Phase);
-  cw::PartCut cut = this->Start.Open ? this->Start : this->Current;
-  if (!this->Start.Open)
-  {
-    cut.Open = true;
-  }
-  double* bounds[3] = { &cut.Range.U0, &cut.Range.V0, &cut.Range.W0 };
-  auto delta = [this, &q](int k)
-  {
-    double d = q[k] - this->Pressed[k];
-    if (k == 1 && this->Mapping.IsTube())
-    {
-      d -= std::round(d); // v is periodic
-    }
-    return d;
-  };
-  if (this->Mode == Gesture::Resize)
-  {
-    const int k = this->FaceAxis;
-    double* b = bounds[k];
-    const double x = std::clamp(this->Pressed[k] + delta(k), 0.0, 1.0);
-    if (this->FaceSide == 0)
-    {
-      b[0] = std::min(x, b[1]);
-    }
-    else
-    {
-      b[1] = std::max(x, b[0]);
-    }
-    if (!this->Constrained && !this->Transverse)
-    {
-      // The other screen parameter grows to hold the point.
-      for (int j = 0; j < 3; ++j)
-      {
-        if (j != k && j != this->DepthAxis)
-        {
-          const double y = std::clamp(this->Pressed[j] + delta(j), 0.0, 1.0);
-          bounds[j][0] = std::min(bounds[j][0], y);
-          bounds[j][1] = std::max(bounds[j][1], y);
-        }
-      }
-    }
-  }
-  else
-  {
-    int only = -1;
-    if (this->Constrained || this->Transverse)
-    {
-      double most = -1;
-      for (int j = 0; j < 3; ++j)
-      {
-        const double m = std::abs(delta(j)) * this->Mapping.AxisLengths()[j];
-        if (j != this->DepthAxis && (!this->Transverse || j == 0) && m > most)
-        {
-          most = m;
-          only = j;
-        }
-      }
-    }
-    for (int j = 0; j < 3; ++j)
-    {
-      if (j == this->DepthAxis || (only >= 0 && j != only))
-      {
-        continue;
-      }
-      double* b = bounds[j];
-      const double width = b[1] - b[0];
-      const double shift = std::clamp(delta(j), -b[0], 1.0 - b[1]);
-      b[0] += shift;
-      b[1] = b[0] + width;
-    }
-  }
-  const cw::ParameterRange& r = cut.Range;
-  cut.Open = r.U0 < r.U1 && r.V0 < r.V1 && r.W0 < r.W1;
+  const cw::PartCut cut = cw::DragCut(this->Drag, this->Mapping.ToParameters(p, this->Start.Phase));
   this->Current = cut;
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<std::pair<unsigned int, cw::PartCut>> cuts{ { unsigned(this->Part), cut } };

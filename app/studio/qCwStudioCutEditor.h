@@ -7,7 +7,9 @@
 //    that vary across the screen (the one most aligned with the view direction is the depth and
 //    left alone) the range bound nearest to it, in model units, is the face that snaps to the
 //    point under the mouse as it moves. Free, the range also grows along the other screen
-//    parameter to contain the point; constrained (Ctrl at the press), only the face moves.
+//    parameter to contain the point; constrained (Ctrl at the press), only the face moves. A
+//    closed cut opens from the pressed point (Ctrl or not, a transverse tube cut too).
+//    The arithmetic is cw::BeginCutDrag / cw::DragCut (cwCutDrag.h, Qt-free).
 //  - Slide (middle-drag): the range keeps its widths and moves by the parameter offset of the
 //    point under the mouse from the point pressed (one parameter when constrained).
 //  - While dragging only the dragged part is re-cut, on the interactive path (vtkCwCutFilter,
@@ -20,6 +22,7 @@
 #ifndef qCwStudioCutEditor_h
 #define qCwStudioCutEditor_h
 
+#include "cwCutDrag.h"
 #include "cwFilterRegistry.h"
 #include "cwInsetSolver.h"
 #include "cwPartMapping.h"
@@ -207,8 +210,8 @@ private:
   cw::PartCut Start, Current;
   Eigen::Vector3d Pressed = Eigen::Vector3d::Zero(); ///< parameters of the pressed point
   Eigen::Vector3d PressedPoint = Eigen::Vector3d::Zero();
-  int FaceAxis = 0, FaceSide = 0; ///< Resize: the snapping face (side 0 = lower bound)
   int DepthAxis = 2;
+  cw::CutDrag Drag; ///< the drag's arithmetic (cwCutDrag.h)
   vtkSmartPointer<vtkCellLocator> Locator;
   vtkSmartPointer<vtkPolyData> Input;
   /// One interactive cutter per part (keeps its hierarchy while the part's input is the same).

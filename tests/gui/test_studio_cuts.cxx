@@ -33,7 +33,9 @@
 #include <QSurfaceFormat>
 #include <QTest>
 
+#include <Eigen/Geometry>
 #include <QVTKOpenGLNativeWidget.h>
+
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkCellLocator.h>
@@ -207,7 +209,10 @@ protected:
   }
 
   /// Samples of the view over the uncut tibia (every 3rd pixel).
-  std::vector<Sample> TibiaSamples()
+  std::vector<Sample> TibiaSamples() { return this->PartSamples(Tibia, this->Mapping); }
+
+  /// Samples of the view over the uncut part (every 3rd pixel), with mapping's parameters.
+  std::vector<Sample> PartSamples(unsigned int part, const cw::PartMapping& mapping)
   {
     const int* size = this->Window->renderWindow()->GetSize();
     cw::RenderOptions o;
@@ -218,14 +223,15 @@ protected:
     o.Camera = cam;
     const cw::PartIdImage shown = cw::RenderPartIds(this->C()->shownModel(), o);
     cw::RawPart raw;
-    raw.Name = "tibia";
-    raw.Mesh = cw::GetPartMesh(this->C()->sourceModel(), Tibia);
+    raw.Name = "alone";
+    raw.Mesh = cw::GetPartMesh(this->C()->sourceModel(), part);
     const cw::PartIdImage alone = cw::RenderPartIds(cw::BuildModel({ raw }), o);
     vtkNew<vtkCellLocator> locator;
     locator->SetDataSet(raw.Mesh);
     locator->BuildLocator();
     std::vector<Sample> out;
-    const int shownTibia = cw::FindPart(this->C()->shownModel(), "Model_96_tibia");
+    const int shownPart =
+      cw::FindPart(this->C()->shownModel(), this->C()->partName(part).toStdString());
     for (int y = 0; y < alone.Height; y += 3)
     {
       for (int x = 0; x < alone.Width; x += 3)
@@ -251,8 +257,8 @@ protected:
         Sample s;
         s.X = x;
         s.Y = y;
-        s.Parameters = this->Mapping.ToParameters(Eigen::Vector3d(hit[0], hit[1], hit[2]));
-        s.Shown = shown.At(x, y) == shownTibia;
+        s.Parameters = mapping.ToParameters(Eigen::Vector3d(hit[0], hit[1], hit[2]));
+        s.Shown = shown.At(x, y) == shownPart;
         out.push_back(s);
       }
     }
@@ -273,7 +279,7 @@ protected:
         best = s;
       }
     }
-    EXPECT_LT(d, 0.03) << "no tibia pixel near (" << u << ", " << v << ")";
+    EXPECT_LT(d, 0.03) << "no part pixel near (" << u << ", " << v << ")";
     return best;
   }
 
@@ -411,6 +417,128 @@ TEST_F(StudioCuts, MiddleDragSlidesTheRangeKeepingItsWidths)
   QTest::mouseClick(this->Window->view(), Qt::LeftButton, Qt::NoModifier, this->ToQt(c));
   EXPECT_TRUE(this->Cut().Open);
   EXPECT_NEAR(this->Cut().Range.U0, cut.Range.U0, 1e-9);
+}
+
+// Issue 24: a drag from a closed cut opens it, Ctrl or not (it never did with Ctrl: the other
+// screen parameter stayed empty; free, only a drag toward lower u with some sideways motion).
+TEST_F(StudioCuts, CtrlAndFreeDragsFromAClosedCutOpenIt)
+{
+  this->LookAlongTibiaW();
+  this->CutTibia(0.5, 0.5, 0.2, 0.8); // closed: an empty u range
+  ASSERT_FALSE(this->Cut().Open);
+  this->Window->cutToolAction()->setChecked(true);
+  const auto samples = this->TibiaSamples();
+  ASSERT_GT(samples.size(), 200u);
+  const long before = this->PartPixels("Model_96_tibia");
+  const int undo = this->C()->undoStack()->count();
+  // Ctrl, straight up u: a slab from the pressed point to the mouse across all of v.
+  const Sample a = Nearest(samples, 0.5, 0.5, true);
+  const Sample b = Nearest(samples, 0.8, 0.5, false);
+  this->Drag(a, b, Qt::LeftButton, Qt::ControlModifier);
+  cw::PartCut cut = this->Cut();
+  ASSERT_TRUE(cut.Open) << "a Ctrl-drag from a closed cut opens it";
+  EXPECT_EQ(this->C()->undoStack()->count(), undo + 1);
+  EXPECT_NEAR(cut.Range.U0, a.Parameters[0], 0.02);
+  EXPECT_NEAR(cut.Range.U1, b.Parameters[0], 0.02);
+  EXPECT_DOUBLE_EQ(cut.Range.V0, 0.0) << "Ctrl: one parameter; the other whole";
+  EXPECT_DOUBLE_EQ(cut.Range.V1, 1.0);
+  EXPECT_DOUBLE_EQ(cut.Range.W0, 0.0);
+  EXPECT_DOUBLE_EQ(cut.Range.W1, 1.0) << "through the depth";
+  const long slab = this->PartPixels("Model_96_tibia");
+  EXPECT_LT(slab, before - 500) << "the tibia lost pixels: " << before << " -> " << slab;
+  this->C()->undoStack()->undo();
+  QCoreApplication::processEvents();
+  ASSERT_FALSE(this->Cut().Open);
+  // Free, straight down u: the rectangle between the points, widened to a square (model
+  // units) about the pressed point.
+  const Sample c = Nearest(samples, 0.4, 0.5, false);
+  this->Drag(a, c, Qt::LeftButton);
+  cut = this->Cut();
+  ASSERT_TRUE(cut.Open) << "a free straight drag from a closed cut opens it";
+  EXPECT_NEAR(cut.Range.U0, c.Parameters[0], 0.02);
+  EXPECT_NEAR(cut.Range.U1, a.Parameters[0], 0.02);
+  const Eigen::Vector3d lengths = this->Mapping.AxisLengths();
+  EXPECT_NEAR((cut.Range.V1 - cut.Range.V0) * lengths[1],
+    (cut.Range.U1 - cut.Range.U0) * lengths[0],
+    0.05 * (cut.Range.U1 - cut.Range.U0) * lengths[0] + 1e-9);
+  EXPECT_LE(cut.Range.V0, a.Parameters[1]);
+  EXPECT_GE(cut.Range.V1, a.Parameters[1]);
+  EXPECT_LT(this->PartPixels("Model_96_tibia"), before - 200);
+  Screenshot(this->Window.get(), "25-closed-cut-dragged-open");
+}
+
+TEST_F(StudioCuts, DragFromAClosedTransverseTubeCutOpensIt)
+{
+  const char* name = "Model_71_popliteal_artery";
+  const int part = cw::FindPart(this->C()->sourceModel(), name);
+  ASSERT_GE(part, 0);
+  const cw::RigPart* p = nullptr;
+  for (const cw::RigPart& q : this->C()->rig()->Parts)
+  {
+    p = q.Name == name ? &q : p;
+  }
+  if (Sanitized && !p)
+  {
+    GTEST_SKIP() << "the rig under ASan holds the tibia only";
+  }
+  ASSERT_NE(p, nullptr);
+  ASSERT_EQ(p->Type, cw::PartType::LongTube);
+  ASSERT_GE(p->Tube.Points.size(), 2u);
+  // Looking across the tube at its middle, u (along the tube) up the screen.
+  auto V = [](const cw::Vec3& x) { return Eigen::Vector3d(x[0], x[1], x[2]); };
+  const Eigen::Vector3d first = V(p->Tube.Points.front()), last = V(p->Tube.Points.back());
+  const Eigen::Vector3d mid = 0.5 * (first + last), up = (last - first).normalized();
+  const Eigen::Vector3d side = up.unitOrthogonal();
+  const Eigen::Vector3d eye = mid + 1.5 * (last - first).norm() * side;
+  cw::CameraParameters cam;
+  cam.Position = { { eye[0], eye[1], eye[2] } };
+  cam.FocalPoint = { { mid[0], mid[1], mid[2] } };
+  cam.ViewUp = { { up[0], up[1], up[2] } };
+  cam.ViewAngle = 30;
+  this->C()->moveCamera(cam);
+  for (unsigned int i = 0; i < this->C()->partCount(); ++i)
+  {
+    if (int(i) != part)
+    {
+      this->C()->setPartVisible(i, false);
+    }
+  }
+  ASSERT_TRUE(this->C()->addStep("cut", -1, { name })) << this->C()->lastError().toStdString();
+  const int s = int(this->C()->pipeline().Steps.size()) - 1;
+  for (const char* k : { "u1", "u0" }) // u1 first: u0 <= u1 at every step
+  {
+    this->C()->setStepParameter(s, k, cw::PipelineValue::FromNumber(0.5));
+  }
+  QCoreApplication::processEvents();
+  ASSERT_EQ(this->Window->cutEditor()->volumeOf(unsigned(part)), "transverse");
+  ASSERT_FALSE(this->Window->cutEditor()->cutOf(unsigned(part)).Open);
+  this->Window->cutToolAction()->setChecked(true);
+  const cw::PartMapping mapping(*p);
+  const auto samples = this->PartSamples(unsigned(part), mapping);
+  ASSERT_GT(samples.size(), 50u);
+  Sample a;
+  double best = 1e9;
+  for (const Sample& x : samples)
+  {
+    if (x.Shown && std::abs(x.Parameters[0] - 0.45) < best)
+    {
+      best = std::abs(x.Parameters[0] - 0.45);
+      a = x;
+    }
+  }
+  ASSERT_LT(best, 0.03);
+  const Sample b = Nearest(samples, 0.7, a.Parameters[1], false);
+  const long before = this->PartPixels(name);
+  this->Drag(a, b, Qt::LeftButton);
+  const cw::PartCut cut = this->Window->cutEditor()->cutOf(unsigned(part));
+  ASSERT_TRUE(cut.Open) << "a drag from a closed transverse cut opens it";
+  EXPECT_NEAR(cut.Range.U0, a.Parameters[0], 0.03);
+  EXPECT_NEAR(cut.Range.U1, b.Parameters[0], 0.03);
+  EXPECT_DOUBLE_EQ(cut.Range.V0, 0.0);
+  EXPECT_DOUBLE_EQ(cut.Range.V1, 1.0);
+  const long after = this->PartPixels(name);
+  EXPECT_LT(after, before - 100) << "the artery lost pixels: " << before << " -> " << after;
+  Screenshot(this->Window.get(), "26-closed-tube-cut-dragged-open");
 }
 
 TEST_F(StudioCuts, WithoutTheCutToolADragMovesTheCamera)
