@@ -7,6 +7,7 @@
 #include "cwModelRenderer.h"
 #include "cwPipelineView.h"
 #include "cwRigRenderer.h"
+#include "cwStudioEdits.h"
 #include "qCwStudioClickCuts.h"
 #include "qCwStudioCutEditor.h"
 #include "qCwStudioExposer.h"
@@ -311,20 +312,8 @@ qCwStudioWindow::qCwStudioWindow(QWidget* parent)
   connect(this->CancelButton, &QPushButton::clicked, this->Exposer, &qCwStudioExposer::cancel);
   connect(this->Exposer, &qCwStudioExposer::progress, this,
     [this](const QString& m) { this->statusBar()->showMessage(m, 8000); });
-  connect(c, &qCwStudioController::pipelineChanged, this,
-    [this, c]()
-    {
-      for (const cw::PipelineStep& s : c->pipeline().Steps)
-      {
-        if (s.Type == "cut")
-        {
-          const auto b = s.Parameters.find("bevel");
-          QSignalBlocker block(this->BevelSlider);
-          this->BevelSlider->setValue(b != s.Parameters.end() ? int(b->second.Number) : 0);
-          break;
-        }
-      }
-    });
+  connect(c, &qCwStudioController::pipelineChanged, this, &qCwStudioWindow::refreshBevel);
+  connect(this->PartTree, &QTreeWidget::itemSelectionChanged, this, &qCwStudioWindow::refreshBevel);
   connect(this->InsetConstraints, &QAction::toggled, this,
     [this](bool on)
     {
@@ -673,8 +662,12 @@ void qCwStudioWindow::buildActions()
   this->BevelSlider->setObjectName("bevel");
   this->BevelSlider->setRange(0, 60);
   this->BevelSlider->setMaximumWidth(140);
-  this->BevelSlider->setToolTip(tr("Bevel the cuts toward the viewer (degrees, section 5.1)"));
+  this->BevelSlider->setToolTip(tr("Bevel the selected parts' cuts (all cuts when no part is "
+                                   "selected) toward the viewer (degrees, section 5.1)"));
   tools->addWidget(this->BevelSlider);
+  this->BevelScope = new QLabel(tr(" all cuts"), tools);
+  this->BevelScope->setObjectName("bevelScope");
+  tools->addWidget(this->BevelScope);
   connect(this->BevelSlider, &QSlider::sliderReleased, this,
     [this]() { this->setBevel(this->BevelSlider->value()); });
   connect(this->BevelSlider, &QSlider::valueChanged, this,
@@ -705,6 +698,8 @@ void qCwStudioWindow::buildDocks()
   this->PartTree->setObjectName("partTree");
   this->PartTree->setHeaderLabels({ tr("Part"), tr("Type"), tr("Confidence") });
   this->PartTree->setContextMenuPolicy(Qt::CustomContextMenu);
+  // Several parts may be selected (Ctrl/Shift-click): the bevel slider sets their cuts.
+  this->PartTree->setSelectionMode(QAbstractItemView::ExtendedSelection);
   this->PartTree->header()->setStretchLastSection(false);
   this->PartTree->header()->setSectionResizeMode(0, QHeaderView::Stretch);
   this->PartTree->header()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
@@ -1565,21 +1560,61 @@ bool qCwStudioWindow::setBevel(int degrees)
     x /= len > 0 ? len : 1.0;
   }
   qCwStudioDocument doc = this->Controller->document();
-  int n = 0;
-  for (cw::PipelineStep& s : doc.Pipeline.Steps)
-  {
-    if (s.Type == "cut")
-    {
-      s.Parameters["bevel"] = cw::PipelineValue::FromNumber(degrees);
-      s.Parameters["bevel_view"] = cw::PipelineValue::FromVector(view);
-      ++n;
-    }
-  }
-  if (n == 0 || doc.Pipeline.Steps == this->Controller->pipeline().Steps)
+  const std::vector<std::string> selected = this->selectedPartNames();
+  const std::vector<int> steps = cw::BevelSteps(doc.Pipeline.Steps, selected);
+  if (cw::SetBevel(doc.Pipeline.Steps, steps, degrees, view) == 0)
   {
     return false;
   }
-  return this->Controller->commitDocument(tr("Bevel %1 degrees").arg(degrees), doc);
+  return this->Controller->commitDocument(selected.empty()
+      ? tr("Bevel %1 degrees").arg(degrees)
+      : tr("Bevel %1 degrees (%n selected cut(s))", nullptr, int(steps.size())).arg(degrees),
+    doc);
+}
+
+std::vector<std::string> qCwStudioWindow::selectedPartNames() const
+{
+  std::vector<std::string> out;
+  for (QTreeWidgetItem* item : this->PartTree->selectedItems())
+  {
+    const QVariant i = item->data(0, PartIndexRole);
+    if (i.isValid() && i.toUInt() < this->Controller->partCount())
+    {
+      out.push_back(this->Controller->partName(i.toUInt()).toStdString());
+    }
+  }
+  return out;
+}
+
+void qCwStudioWindow::refreshBevel()
+{
+  if (!this->BevelSlider || !this->BevelScope)
+  {
+    return;
+  }
+  const std::vector<std::string> selected = this->selectedPartNames();
+  const auto& steps = this->Controller->pipeline().Steps;
+  const std::vector<int> which = cw::BevelSteps(steps, selected);
+  if (selected.empty())
+  {
+    this->BevelScope->setText(tr(" all cuts"));
+  }
+  else if (which.empty())
+  {
+    this->BevelScope->setText(tr(" no cut of the selected part(s)"));
+  }
+  else
+  {
+    this->BevelScope->setText(tr(" %n selected cut(s)", nullptr, int(which.size())));
+  }
+  this->BevelSlider->setEnabled(!which.empty() || selected.empty());
+  if (!which.empty())
+  {
+    const cw::PipelineStep& s = steps[size_t(which.front())];
+    const auto b = s.Parameters.find("bevel");
+    QSignalBlocker block(this->BevelSlider);
+    this->BevelSlider->setValue(b != s.Parameters.end() ? int(b->second.Number) : 0);
+  }
 }
 
 bool qCwStudioWindow::exposeTargets()

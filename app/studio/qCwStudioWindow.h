@@ -110,11 +110,17 @@ public:
   QAction* cutToolAction() { return this->CutTool; }
   /// Inset constraints while dragging (computed for the current view when switched on).
   QAction* insetConstraintsAction() { return this->InsetConstraints; }
-  /// Bevel of every cut, degrees (section 5.1), toward the current view; released = one edit.
+  /// Bevel of the selected parts' cuts (every cut when no part is selected in the Parts tree),
+  /// degrees (section 5.1), toward the current view; released = one edit. The label beside it
+  /// (bevelScopeLabel) says which cuts it sets.
   QSlider* bevelSlider() { return this->BevelSlider; }
+  QLabel* bevelScopeLabel() { return this->BevelScope; }
+  /// The names of the parts selected in the Parts tree.
+  std::vector<std::string> selectedPartNames() const;
   /// Layer mode: a Cut-tool click opens (or closes) the layers above the clicked part.
   QAction* layerModeAction() { return this->LayerMode; }
-  /// Sets the bevel of every cut step toward the current view (one undo step).
+  /// Sets the bevel of the selected parts' cut steps (all when none is selected;
+  /// cw::BevelSteps) toward the current view (one undo step).
   bool setBevel(int degrees);
   QPushButton* exposeButton() { return this->ExposeButton; }
   /// The view ray through the view pixel (x, y) (VTK's lower-left origin), model coordinates.
@@ -265,6 +271,9 @@ private:
   QAction* CutTool = nullptr;
   QAction* InsetConstraints = nullptr;
   QSlider* BevelSlider = nullptr;
+  QLabel* BevelScope = nullptr;
+  /// The bevel scope label and the slider's value, from the selection and the pipeline.
+  void refreshBevel();
   QAction* LayerMode = nullptr;
   QPushButton* ExposeButton = nullptr;
   vtkCwStudioInteractorStyle* Style = nullptr;

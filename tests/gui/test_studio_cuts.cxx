@@ -25,6 +25,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QLabel>
 #include <QListWidget>
 #include <QPushButton>
 #include <QSettings>
@@ -32,6 +33,7 @@
 #include <QSlider>
 #include <QSurfaceFormat>
 #include <QTest>
+#include <QTreeWidget>
 
 #include <Eigen/Geometry>
 #include <QVTKOpenGLNativeWidget.h>
@@ -788,6 +790,56 @@ TEST_F(StudioCuts, BevelSliderBevelsEveryCutTowardTheViewInOneUndoStep)
   EXPECT_TRUE(this->C()->pipeline().Steps.back() == before);
   EXPECT_EQ(this->Window->bevelSlider()->value(), 0);
   EXPECT_EQ(DifferentPixels(image, this->Window->grabView()), 0);
+}
+
+// Issue 24: the bevel slider sets the selected parts' cuts only; with none selected, all (it
+// set every cut whatever was selected). The label beside it says which.
+TEST_F(StudioCuts, BevelSliderBevelsTheSelectedCutsOnlyAndAllWhenNoneIsSelected)
+{
+  if (Sanitized)
+  {
+    GTEST_SKIP() << "the rig under ASan holds the tibia only";
+  }
+  this->LookAlongTibiaW();
+  this->CutTibia(0.3, 0.6, 0.0, 1.0);
+  const char* fibula = "Model_97_fibula";
+  ASSERT_TRUE(this->C()->addStep("cut", -1, { fibula })) << this->C()->lastError().toStdString();
+  QCoreApplication::processEvents();
+  const int tibiaStep = int(this->C()->pipeline().Steps.size()) - 2;
+  const int fibulaStep = tibiaStep + 1;
+  auto bevel = [this](int step)
+  {
+    const auto& p = this->C()->pipeline().Steps[size_t(step)].Parameters;
+    const auto it = p.find("bevel");
+    return it == p.end() ? 0.0 : it->second.Number;
+  };
+  QTreeWidget* tree = this->Window->partTree();
+  tree->clearSelection();
+  EXPECT_EQ(this->Window->bevelScopeLabel()->text().trimmed(), "all cuts");
+  tree->setCurrentItem(this->Window->partItem(Tibia));
+  ASSERT_EQ(this->Window->selectedPartNames(), std::vector<std::string>{ "Model_96_tibia" });
+  EXPECT_EQ(this->Window->bevelScopeLabel()->text().trimmed(), "1 selected cut(s)");
+  const long cells = cw::GetPartMesh(this->C()->processedModel(), Tibia)->GetNumberOfCells();
+  const int undo = this->C()->undoStack()->count();
+  this->Window->bevelSlider()->setValue(30);
+  EXPECT_EQ(this->C()->undoStack()->count(), undo + 1);
+  EXPECT_EQ(bevel(tibiaStep), 30.0);
+  EXPECT_EQ(bevel(fibulaStep), 0.0) << "the fibula was not selected";
+  EXPECT_NE(cw::GetPartMesh(this->C()->processedModel(), Tibia)->GetNumberOfCells(), cells);
+  // The fibula selected: the slider shows its bevel (0) and sets it alone.
+  tree->setCurrentItem(
+    this->Window->partItem(unsigned(cw::FindPart(this->C()->sourceModel(), fibula))));
+  EXPECT_EQ(this->Window->bevelSlider()->value(), 0);
+  this->Window->bevelSlider()->setValue(10);
+  EXPECT_EQ(bevel(tibiaStep), 30.0);
+  EXPECT_EQ(bevel(fibulaStep), 10.0);
+  // None selected: every cut.
+  tree->clearSelection();
+  EXPECT_EQ(this->Window->bevelScopeLabel()->text().trimmed(), "all cuts");
+  this->Window->bevelSlider()->setValue(20);
+  EXPECT_EQ(bevel(tibiaStep), 20.0);
+  EXPECT_EQ(bevel(fibulaStep), 20.0);
+  EXPECT_EQ(this->C()->undoStack()->count(), undo + 3);
 }
 
 TEST_F(StudioCuts, LayerModeOpensAndClosesTheLayersAboveTheClickedPart)
