@@ -3,8 +3,8 @@
 
 find_package(VTK 9.1 REQUIRED COMPONENTS GUISupportQt RenderingOpenGL2 InteractionStyle
   InteractionWidgets FiltersCore)
-# The studio's logic that needs no Qt (the Cut tool's drag arithmetic, the bevel's scope):
-# unit-tested in tests/unit without a display.
+# The studio's logic that needs no Qt (the Cut tool's drag arithmetic, the bevel's scope,
+# re-typing): unit-tested in tests/unit without a display.
 add_library(cwstudiologic STATIC cwCutDrag.cxx cwStudioEdits.cxx)
 target_include_directories(cwstudiologic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cwstudiologic PUBLIC cwinset cwio Eigen3::Eigen)

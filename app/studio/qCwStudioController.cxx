@@ -11,6 +11,7 @@
 #include "cwPartRigging.h"
 #include "cwPipelineView.h"
 #include "cwRigModel.h"
+#include "cwStudioEdits.h"
 #include "cwWindowSketch.h"
 
 #include <QFileInfo>
@@ -400,17 +401,21 @@ bool qCwStudioController::setPartType(unsigned int i, const QString& type)
   qCwStudioDocument d = this->Doc;
   auto it = std::find_if(
     d.Rig->Parts.begin(), d.Rig->Parts.end(), [&](const cw::RigPart& p) { return p.Name == name; });
+  cw::RetypedPart retyped;
   try
   {
     const cw::PartRigging r = cw::ComputePartRigging(
       cw::ToTriangleMesh(cw::GetPartMesh(this->Source, i)), {}, automatic ? nullptr : &t);
     if (it == d.Rig->Parts.end())
     {
-      d.Rig->Parts.push_back(cw::ToRigPart(name, r));
+      retyped.Part = cw::ToRigPart(name, r);
+      d.Rig->Parts.push_back(retyped.Part);
     }
     else
     {
-      *it = cw::ToRigPart(name, r);
+      // The user's mappings that still apply to the new type stay (issue 24).
+      retyped = cw::RetypePart(*it, cw::ToRigPart(name, r));
+      *it = retyped.Part;
     }
   }
   catch (const std::exception& e)
@@ -418,7 +423,32 @@ bool qCwStudioController::setPartType(unsigned int i, const QString& type)
     this->fail(tr("Part type"), QString::fromStdString(name + ": " + e.what()));
     return false;
   }
-  return this->commit(tr("Type of %1: %2").arg(QString::fromStdString(name), type), d);
+  if (!this->commit(tr("Type of %1: %2").arg(QString::fromStdString(name), type), d))
+  {
+    return false;
+  }
+  auto join = [](const std::vector<std::string>& items)
+  {
+    QStringList l;
+    for (const std::string& s : items)
+    {
+      l << QString::fromStdString(s);
+    }
+    return l.join(tr(", "));
+  };
+  QString text =
+    tr("%1 is a %2 now")
+      .arg(QString::fromStdString(name), QString::fromLatin1(cw::PartTypeName(retyped.Part.Type)));
+  if (!retyped.Kept.empty())
+  {
+    text += tr("; kept %1").arg(join(retyped.Kept));
+  }
+  if (!retyped.Dropped.empty())
+  {
+    text += tr("; dropped %1").arg(join(retyped.Dropped));
+  }
+  emit this->statusMessage(text);
+  return true;
 }
 
 bool qCwStudioController::sketchWindow(unsigned int i, const std::vector<cw::Stroke>& strokes)

@@ -146,7 +146,9 @@ public slots:
   bool setPartVisible(unsigned int i, bool visible);
   bool setPartColor(unsigned int i, const std::array<double, 3>& rgb);
   /// type: "box", "long_tube", "short_tube", "shell", or "auto" (the automatic type again).
-  /// Re-rigs that part (synchronously: one part) with the given type.
+  /// Re-rigs that part (synchronously: one part) with the given type, keeping the mappings of
+  /// its record that still apply to the new type (cw::RetypePart: a sketched window, a
+  /// hand-edited axis or frame); the status bar says what was kept and what dropped.
   bool setPartType(unsigned int i, const QString& type);
   bool setIllustrative(bool on);
   bool setLabels(bool on);

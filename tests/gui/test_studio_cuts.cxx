@@ -31,6 +31,7 @@
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSlider>
+#include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QTest>
 #include <QTreeWidget>
@@ -914,6 +915,54 @@ TEST_F(StudioCuts, LayerModeOpensAndClosesTheLayersAboveTheClickedPart)
     EXPECT_FALSE(this->Window->cutEditor()->cutOf(unsigned(q)).Open) << q;
   }
   EXPECT_EQ(DifferentPixels(image, this->Window->grabView()), 0);
+}
+
+// Issue 24: re-typing keeps the user's mappings that still apply and says what it dropped (it
+// re-rigged from scratch). A hand-set tube axis (the axis from the view) survives re-typing
+// the part as a long tube; as a short tube it is dropped, and the status bar says so.
+TEST_F(StudioCuts, RetypingKeepsAHandSetAxisWhereItAppliesAndSaysWhatItDropped)
+{
+  const int part = cw::FindPart(this->C()->sourceModel(), Acl);
+  ASSERT_GE(part, 0);
+  auto acl = [this]() -> const cw::RigPart*
+  {
+    for (const cw::RigPart& q : this->C()->rig()->Parts)
+    {
+      if (q.Name == Acl)
+      {
+        return &q;
+      }
+    }
+    return nullptr;
+  };
+  if (Sanitized && !acl())
+  {
+    GTEST_SKIP() << "the rig under ASan holds the tibia only";
+  }
+  ASSERT_NE(acl(), nullptr);
+  ASSERT_EQ(acl()->Type, cw::PartType::LongTube);
+  ASSERT_GT(acl()->Tube.Points.size(), 2u) << "the automatic axis";
+  this->C()->moveCamera(
+    cw::ReadCamera(std::string(CUTAWAY_RESOURCES) + "/knee-sample/anterolateral.camera.json"));
+  ASSERT_TRUE(this->C()->setTubeAxisFromView(unsigned(part)));
+  const cw::RigTubeAxis set = acl()->Tube;
+  ASSERT_EQ(set.Points.size(), 2u);
+  const int undo = this->C()->undoStack()->count();
+  ASSERT_TRUE(this->C()->setPartType(unsigned(part), "long_tube"))
+    << this->C()->lastError().toStdString();
+  EXPECT_EQ(this->C()->undoStack()->count(), undo + 1);
+  EXPECT_EQ(acl()->Tube.Points, set.Points) << "the hand-set axis kept";
+  EXPECT_EQ(acl()->Tube.Radii, set.Radii);
+  const QString kept = this->Window->statusBar()->currentMessage();
+  EXPECT_TRUE(kept.contains("kept its tube axis")) << kept.toStdString();
+  ASSERT_TRUE(this->C()->setPartType(unsigned(part), "short_tube"));
+  EXPECT_EQ(acl()->Type, cw::PartType::ShortTube);
+  const QString dropped = this->Window->statusBar()->currentMessage();
+  EXPECT_TRUE(dropped.contains("dropped its tube axis")) << dropped.toStdString();
+  this->C()->undoStack()->undo();
+  QCoreApplication::processEvents();
+  EXPECT_EQ(acl()->Type, cw::PartType::LongTube);
+  EXPECT_EQ(acl()->Tube.Points, set.Points);
 }
 
 TEST_F(StudioCuts, ShortSoakKeepsMemoryFlat)

@@ -311,6 +311,46 @@ TEST_F(StudioWindowSketch, LoopOverDomeGivesItsWindowUndoRemovesIt)
     this->Window->grab().save(QString::fromStdString(OutputDir + "/window_sketch_cut.png")));
 }
 
+// Issue 24: re-typing keeps a sketched window where it applies (it re-rigged from scratch and
+// dropped it): re-typed a shell, the dome keeps the very window; re-typed a box, the window is
+// dropped and the status bar says so; undo brings it back.
+TEST_F(StudioWindowSketch, RetypingKeepsTheSketchedWindowOfAShellAndSaysWhenItDropsIt)
+{
+  qCwStudioWindowSketcher* sketcher = this->Window->windowSketcher();
+  sketcher->freeformAction()->trigger();
+  const QPoint centre = this->ToWidget(0, 0, 1);
+  std::vector<QPoint> loop;
+  for (int k = 0; k <= 90; ++k)
+  {
+    const double a = 2 * M_PI * k / 90;
+    loop.push_back(
+      centre + QPoint(int(std::lround(50 * std::cos(a))), int(std::lround(50 * std::sin(a)))));
+  }
+  this->Drag(loop);
+  sketcher->freeformAction()->trigger(); // the mode off again
+  ASSERT_NE(this->Dome(), nullptr) << this->Window->statusBar()->currentMessage().toStdString();
+  ASSERT_TRUE(this->Dome()->HasWindow);
+  const cw::WindowCurve sketched = this->Dome()->Window.Curve;
+  qCwStudioController* c = this->Window->controller();
+  QUndoStack* undo = c->undoStack();
+  const int before = undo->count();
+  ASSERT_TRUE(c->setPartType(0, "shell")) << c->lastError().toStdString();
+  EXPECT_EQ(undo->count(), before + 1);
+  ASSERT_TRUE(this->Dome()->HasWindow) << "a shell keeps its sketched window";
+  EXPECT_EQ(this->Dome()->Window.Curve.Points, sketched.Points);
+  QString status = this->Window->statusBar()->currentMessage();
+  EXPECT_TRUE(status.contains("kept its window")) << status.toStdString();
+  ASSERT_TRUE(c->setPartType(0, "box"));
+  EXPECT_EQ(this->Dome()->Type, cw::PartType::Box);
+  EXPECT_FALSE(this->Dome()->HasWindow);
+  status = this->Window->statusBar()->currentMessage();
+  EXPECT_TRUE(status.contains("dropped its window")) << status.toStdString();
+  undo->undo();
+  QCoreApplication::processEvents();
+  ASSERT_TRUE(this->Dome()->HasWindow);
+  EXPECT_EQ(this->Dome()->Window.Curve.Points, sketched.Points);
+}
+
 TEST_F(StudioWindowSketch, TwoStrokesGiveAFourSidedWindowEscCancels)
 {
   qCwStudioWindowSketcher* sketcher = this->Window->windowSketcher();
