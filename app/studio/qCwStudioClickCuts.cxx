@@ -5,6 +5,7 @@
 #include "qCwStudioCutEditor.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace
 {
@@ -161,6 +162,145 @@ std::map<unsigned int, cw::PartCut> qCwStudioClickCuts::layersBelowCuts(
       tr("Nothing below %1 is seen through the cuts in front of it; open %1 first").arg(name));
   }
   return out;
+}
+
+std::map<unsigned int, cw::PartCut> qCwStudioClickCuts::layersAboveCuts(
+  unsigned int part, QString* why) const
+{
+  std::map<unsigned int, cw::PartCut> out;
+  auto fail = [&out, why](const QString& text)
+  {
+    if (why)
+    {
+      *why = text;
+    }
+    return out;
+  };
+  const unsigned int n = this->Controller->partCount();
+  const auto problemPtr = this->Editor->constraints();
+  if (!problemPtr || problemPtr->Mappings.size() != n || part >= n ||
+    problemPtr->Graph.NumberOfParts() != int(n))
+  {
+    return fail(tr("Layer mode needs the inset constraints of this view (View > Inset "
+                   "constraints)"));
+  }
+  const cw::InsetProblem& problem = *problemPtr;
+  // The surface of every shown part in front of part, along the rays that reach part.
+  std::map<int, std::vector<Eigen::Vector3d>> front;
+  for (const cw::ViewRay& ray : problem.Rays)
+  {
+    double depth = -1;
+    for (const cw::RayHit& h : ray.Hits)
+    {
+      if (h.Part == int(part))
+      {
+        depth = h.T;
+        break;
+      }
+    }
+    for (const cw::RayHit& h : ray.Hits)
+    {
+      if (depth >= 0 && h.T < depth && h.Part != int(part) &&
+        this->Controller->isPartVisible(unsigned(h.Part)))
+      {
+        front[h.Part].push_back(h.Point);
+      }
+    }
+  }
+  const cw::CutawayState before = this->state();
+  std::vector<int> above;
+  for (int q : problem.Graph.Ancestors(int(part)))
+  {
+    if (front.count(q) && problem.Mappings[size_t(q)].IsCuttable() &&
+      !before.Cuts[size_t(q)].Removed)
+    {
+      above.push_back(q);
+    }
+  }
+  const QString name = this->Controller->partName(part);
+  if (above.empty())
+  {
+    return fail(tr("Nothing above %1 covers it in this view").arg(name));
+  }
+  bool clear = true;
+  for (int q : above)
+  {
+    for (const Eigen::Vector3d& p : front[q])
+    {
+      clear = clear && problem.Mappings[size_t(q)].Contains(before.Cuts[size_t(q)], p);
+    }
+  }
+  // From the top layer down. Opening: each layer's up-propagation grows the layers above it
+  // until they clear its opening by its inset (terraces); bottom up, the down-propagation of
+  // each upper layer's smaller opening would shrink the ones below it closed again. Closing:
+  // each layer's down-propagation closes what it held open below it.
+  std::stable_sort(above.begin(), above.end(),
+    [&problem](int a, int b)
+    { return problem.Graph.Layer[size_t(a)] < problem.Graph.Layer[size_t(b)]; });
+  cw::CutawayState s = before;
+  for (int q : above)
+  {
+    const cw::PartMapping& m = problem.Mappings[size_t(q)];
+    cw::PartCut cut = s.Cuts[size_t(q)];
+    if (clear)
+    {
+      cut = cw::PartCut{};
+    }
+    else
+    {
+      const cw::PartCut need =
+        cw::EnclosingCut(m, front[q], m.InsetAmount(problem.Parameters.InsetFraction));
+      if (!cut.Open)
+      {
+        cut = need;
+      }
+      else if (need.Open)
+      {
+        cw::ParameterRange& r = cut.Range;
+        r.U0 = std::min(r.U0, need.Range.U0);
+        r.U1 = std::max(r.U1, need.Range.U1);
+        r.V0 = std::min(r.V0, need.Range.V0);
+        r.V1 = std::max(r.V1, need.Range.V1);
+        r.W0 = std::min(r.W0, need.Range.W0);
+        r.W1 = std::max(r.W1, need.Range.W1);
+        if (m.IsTube() && std::abs(need.Phase - cut.Phase) > 1e-12)
+        {
+          cut = need; // ranges from different phases do not combine; the new one holds
+        }
+      }
+    }
+    cw::PropagateInsets(problem, s, q, cut);
+  }
+  for (unsigned int i = 0; i < n; ++i)
+  {
+    if (!before.Cuts[i].Removed && !s.Cuts[i].Removed && problem.Mappings[i].IsCuttable() &&
+      !SameCut(before.Cuts[i], s.Cuts[i]))
+    {
+      out[i] = s.Cuts[i];
+    }
+  }
+  if (out.empty())
+  {
+    return fail(tr("The layers above %1: nothing changes").arg(name));
+  }
+  return out;
+}
+
+bool qCwStudioClickCuts::toggleLayersAbove(unsigned int part)
+{
+  QString why;
+  const auto cuts = this->layersAboveCuts(part, &why);
+  if (cuts.empty())
+  {
+    emit this->message(why);
+    return false;
+  }
+  const bool opening =
+    std::any_of(cuts.begin(), cuts.end(), [](const auto& c) { return c.second.Open; });
+  const QString name = this->Controller->partName(part);
+  return this->start(
+    opening ? tr("Open the layers above %1").arg(name) : tr("Close the layers above %1").arg(name),
+    cuts);
 }
 
 bool qCwStudioClickCuts::openOrClose(unsigned int part)

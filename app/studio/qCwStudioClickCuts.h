@@ -9,6 +9,13 @@
 //    the narrowest cut its cut children allow (cw::NarrowestCut: clear of their openings by
 //    their inset amounts; closed when none is cut). The change is then propagated up and down
 //    the occlusion graph (cw::PropagateInsets), so every inset still holds.
+//  - toggleLayersAbove (layer mode, click): the layers above the clicked part (its ancestors
+//    in the occlusion graph with surface in front of it along the view rays) open, each to the
+//    tightest range holding that surface plus its inset amount (cw::EnclosingCut), grown from
+//    its current cut, from the top layer down; when they clear it already, they close, from
+//    the top down. Each change is propagated (cw::PropagateInsets), so the layers above an
+//    opening grow to clear it by its inset (terraces) and a part below a closing layer closes
+//    with it.
 //  - toggleLayersBelow (layer mode, Shift-click): the parts below the clicked one in the
 //    occlusion graph (its descendants) open, each as wide as the openings in front of it allow,
 //    from the top down (so each terrace sits inside the one above); when one of them is open
@@ -45,11 +52,13 @@ public:
   /// committing; empty when nothing would change. why: the reason when empty.
   std::map<unsigned int, cw::PartCut> openOrCloseCuts(unsigned int part, QString* why) const;
   std::map<unsigned int, cw::PartCut> layersBelowCuts(unsigned int part, QString* why) const;
+  std::map<unsigned int, cw::PartCut> layersAboveCuts(unsigned int part, QString* why) const;
 
   /// Starts the click's animation (or commits at once); false (and why in the status via
   /// message) when nothing changes.
   bool openOrClose(unsigned int part);
   bool toggleLayersBelow(unsigned int part);
+  bool toggleLayersAbove(unsigned int part);
   bool isAnimating() const;
 
   /// Animation length in milliseconds (0: the result at once). Default 250.

@@ -147,11 +147,6 @@ public:
   }
   bool hasConstraints() const { return this->Problem != nullptr; }
   const std::shared_ptr<const cw::InsetProblem>& constraints() const { return this->Problem; }
-  /// Layer mode (section 7.1), needs the constraints: the layers above part (its ancestors in
-  /// the occlusion graph) open — each cut grown to the tightest range holding its surface in
-  /// front of part along the view rays, plus its inset amount — or, when they already clear
-  /// part, close. One undo step. False when nothing changes or without constraints.
-  bool toggleLayersAbove(unsigned int part);
 
   /// Parts the last move() changed by propagation, with their cuts.
   const std::map<unsigned int, cw::PartCut>& propagated() const { return this->Propagated; }

@@ -1514,7 +1514,7 @@ bool qCwStudioWindow::toggleCut(unsigned int part, bool below)
       return false;
     }
     return below ? this->ClickCuts->toggleLayersBelow(part)
-                 : this->CutEditor->toggleLayersAbove(part);
+                 : this->ClickCuts->toggleLayersAbove(part);
   }
   if (this->CutEditor->hasConstraints())
   {

@@ -520,6 +520,87 @@ TEST_F(StudioAuthor, TheClickAnimatesThenCommitsOneStep)
   EXPECT_FALSE(this->C()->isPreviewing());
 }
 
+// Issue 24: layer mode above as below: the layers above the clicked part open animated (one
+// undo step at the end) and the change is propagated, so every inset holds (it committed at
+// once, unanimated, each ancestor just enclosing its own surface in front of the part, and a
+// layer between could stand outside the one above it); the second click closes them, animated.
+TEST_F(StudioAuthor, LayerModeAboveAnimatesAndKeepsEveryInset)
+{
+  if (Sanitized)
+  {
+    GTEST_SKIP() << "the occlusion graph and rays unoptimized take minutes under ASan";
+  }
+  const auto problem = this->Constraints();
+  ASSERT_TRUE(problem);
+  const unsigned int n = this->C()->partCount();
+  auto pixels = this->DrawnPixels();
+  // The drawn part with the most layers above it that cover it.
+  int part = -1;
+  size_t most = 0;
+  for (const auto& [p, px] : pixels)
+  {
+    const size_t above = problem->Graph.Ancestors(p).size();
+    if (px.size() > 200 && above > most)
+    {
+      most = above;
+      part = p;
+    }
+  }
+  ASSERT_GE(part, 0);
+  ASSERT_GE(most, 2u) << "a part with layers above layers";
+  qCwStudioClickCuts* clicks = this->Window->clickCuts();
+  QString why;
+  const std::map<unsigned int, cw::PartCut> expected =
+    clicks->layersAboveCuts(unsigned(part), &why);
+  ASSERT_FALSE(expected.empty()) << why.toStdString();
+  const cw::CutawayState before = this->State();
+  const auto image = this->Window->grabView();
+  clicks->AnimationMs = 150;
+  QSignalSpy done(clicks, &qCwStudioClickCuts::finished);
+  this->Window->layerModeAction()->setChecked(true);
+  const int undo = this->C()->undoStack()->count();
+  const auto [x, y] = pixels[part][pixels[part].size() / 2];
+  this->Click(x, y);
+  EXPECT_TRUE(clicks->isAnimating()) << "the layers above open animated";
+  EXPECT_EQ(this->C()->undoStack()->count(), undo) << "not yet: the animation first";
+  ASSERT_TRUE(done.wait(10000));
+  EXPECT_TRUE(done.takeFirst().at(0).toBool());
+  EXPECT_EQ(this->C()->undoStack()->count(), undo + 1);
+  EXPECT_FALSE(this->C()->isPreviewing());
+  const cw::CutawayState after = this->State();
+  int opened = 0;
+  for (unsigned int i = 0; i < n; ++i)
+  {
+    const auto e = expected.find(i);
+    if (e != expected.end())
+    {
+      EXPECT_TRUE(SameCut(after.Cuts[i], e->second, 1e-9)) << this->C()->partName(i).toStdString();
+      opened += after.Cuts[i].Open ? 1 : 0;
+    }
+    else
+    {
+      EXPECT_TRUE(SameCut(after.Cuts[i], before.Cuts[i])) << i << " untouched";
+    }
+  }
+  EXPECT_GE(opened, 2);
+  const double worst = this->WorstViolation(*problem);
+  EXPECT_LT(worst, 1e-6) << "an inset broken by " << worst << " model units";
+  EXPECT_GT(this->DrawnPixels()[part].size(), pixels[part].size() + 50) << "the part revealed";
+  // The second click closes them, animated too: the uncut picture again.
+  this->Click(x, y);
+  EXPECT_TRUE(clicks->isAnimating());
+  ASSERT_TRUE(done.wait(10000));
+  EXPECT_TRUE(done.takeFirst().at(0).toBool());
+  EXPECT_EQ(this->C()->undoStack()->count(), undo + 2);
+  for (unsigned int i = 0; i < n; ++i)
+  {
+    EXPECT_FALSE(this->Window->cutEditor()->cutOf(i).Open) << i;
+  }
+  this->Window->cutEditor()->finishExact();
+  QCoreApplication::processEvents();
+  EXPECT_EQ(DifferentPixels(image, this->Window->grabView()), 0);
+}
+
 // Section 6: the author edits a mapping by hand. A drag of the box widget's centre handle moves
 // the tibia's frame by the mouse's move at the handle's depth (one undo step, re-cut); undo gives
 // the rig JSON back exactly; a saved and reloaded rig keeps the edit.

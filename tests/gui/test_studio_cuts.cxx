@@ -16,6 +16,7 @@
 #include "cwRig.h"
 #include "cwRigModel.h"
 #include "cwTestUtil.h"
+#include "qCwStudioClickCuts.h"
 #include "qCwStudioController.h"
 #include "qCwStudioCutEditor.h"
 #include "qCwStudioExposer.h"
@@ -896,6 +897,7 @@ TEST_F(StudioCuts, LayerModeOpensAndClosesTheLayersAboveTheClickedPart)
   const int undo = this->C()->undoStack()->count();
   this->Window->cutToolAction()->setChecked(true);
   this->Window->layerModeAction()->setChecked(true);
+  this->Window->clickCuts()->AnimationMs = 0; // animated: tests/gui/test_studio_author.cxx
   QTest::mouseClick(this->Window->view(), Qt::LeftButton, Qt::NoModifier, this->ToQt(at));
   EXPECT_EQ(this->C()->undoStack()->count(), undo + 1) << name << ": " << most << " above";
   const long opened = this->PartPixels(name);
