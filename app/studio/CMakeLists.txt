@@ -2,7 +2,7 @@
 # the GUI tests (tests/gui) drive the very same classes; cutaway-studio is its main().
 
 find_package(VTK 9.1 REQUIRED COMPONENTS GUISupportQt RenderingOpenGL2 InteractionStyle
-  InteractionWidgets FiltersCore)
+  InteractionWidgets FiltersCore FiltersGeneral)
 # The studio's logic that needs no Qt (the Cut tool's drag arithmetic, the bevel's scope,
 # re-typing): unit-tested in tests/unit without a display.
 add_library(cwstudiologic STATIC cwCutDrag.cxx cwStudioEdits.cxx)
@@ -29,7 +29,8 @@ target_include_directories(cwstudio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cwstudio
   PUBLIC cwstudiologic cwpipeline cwexpose cwinset cwrender cwrigging cwio Qt5::Widgets VTK::GUISupportQt
     VTK::RenderingOpenGL2
-  PRIVATE VTK::InteractionStyle VTK::RenderingCore VTK::FiltersCore VTK::CommonDataModel
+  PRIVATE VTK::InteractionStyle VTK::RenderingCore VTK::FiltersCore VTK::FiltersGeneral
+    VTK::CommonDataModel
     nlohmann_json::nlohmann_json)
 # Modeling by example (qCwModelingController, qCwModelingPanel).
 target_link_libraries(cwstudio PUBLIC cwshapesearch cwalignment cwattach cwscissors

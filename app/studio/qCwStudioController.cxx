@@ -17,6 +17,9 @@
 #include <QFileInfo>
 #include <QUndoCommand>
 
+#include <vtkNew.h>
+#include <vtkOBBTree.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 
 #include <Eigen/Geometry>
@@ -508,20 +511,12 @@ bool qCwStudioController::sketchWindow(unsigned int i, const std::vector<cw::Str
   return true;
 }
 
-bool qCwStudioController::setTubeAxisFromView(unsigned int i, AxisAnchor anchor, double snapDegrees)
+namespace
 {
-  if (i >= this->partCount())
-  {
-    return false;
-  }
-  if (!this->Doc.Rig)
-  {
-    this->fail(tr("Tube axis"), tr("Rig the model first (Rig > Auto-rig, or load a rig)."));
-    return false;
-  }
-  Eigen::Vector3d d(this->Camera.FocalPoint[0] - this->Camera.Position[0],
-    this->Camera.FocalPoint[1] - this->Camera.Position[1],
-    this->Camera.FocalPoint[2] - this->Camera.Position[2]);
+
+/// d, snapped to the nearest of +-X, +-Y, +-Z when within snapDegrees of it.
+Eigen::Vector3d SnapToAxes(Eigen::Vector3d d, double snapDegrees)
+{
   d.normalize();
   for (int k = 0; k < 3; ++k)
   {
@@ -533,6 +528,27 @@ bool qCwStudioController::setTubeAxisFromView(unsigned int i, AxisAnchor anchor,
       break;
     }
   }
+  return d;
+}
+
+} // namespace
+
+bool qCwStudioController::setTubeAxisFromView(unsigned int i, AxisAnchor anchor, double snapDegrees)
+{
+  if (i >= this->partCount())
+  {
+    return false;
+  }
+  if (!this->Doc.Rig)
+  {
+    this->fail(tr("Tube axis"), tr("Rig the model first (Rig > Auto-rig, or load a rig)."));
+    return false;
+  }
+  const Eigen::Vector3d d =
+    SnapToAxes(Eigen::Vector3d(this->Camera.FocalPoint[0] - this->Camera.Position[0],
+                 this->Camera.FocalPoint[1] - this->Camera.Position[1],
+                 this->Camera.FocalPoint[2] - this->Camera.Position[2]),
+      snapDegrees);
   auto mean = [](vtkPolyData* mesh, Eigen::Vector3d& sum, long& n)
   {
     for (vtkIdType k = 0; mesh && k < mesh->GetNumberOfPoints(); ++k)
@@ -556,13 +572,70 @@ bool qCwStudioController::setTubeAxisFromView(unsigned int i, AxisAnchor anchor,
       mean(cw::GetPartMesh(this->Source, k), c, n);
     }
   }
-  vtkPolyData* mesh = cw::GetPartMesh(this->Source, i);
-  if (n == 0 || !mesh || mesh->GetNumberOfPoints() == 0)
+  if (n == 0)
   {
     this->fail(tr("Tube axis"), tr("The part has no points."));
     return false;
   }
-  c /= double(n);
+  return this->setTubeAxis(i, d, c / double(n));
+}
+
+bool qCwStudioController::setTubeAxisAt(unsigned int i, const Eigen::Vector3d& origin,
+  const Eigen::Vector3d& direction, double snapDegrees)
+{
+  if (i >= this->partCount())
+  {
+    return false;
+  }
+  if (!this->Doc.Rig)
+  {
+    this->fail(tr("Tube axis"), tr("Rig the model first (Rig > Auto-rig, or load a rig)."));
+    return false;
+  }
+  vtkPolyData* mesh = cw::GetPartMesh(this->Source, i);
+  if (!mesh || mesh->GetNumberOfCells() == 0 || direction.norm() == 0)
+  {
+    this->fail(tr("Tube axis"), tr("The part has no surface to place an axis in."));
+    return false;
+  }
+  // Where the ray under the click enters and leaves the part: the axis runs through the middle.
+  vtkNew<vtkOBBTree> tree;
+  tree->SetDataSet(mesh);
+  tree->BuildLocator();
+  const Eigen::Vector3d ray = direction.normalized();
+  const Eigen::Vector3d end = origin + 1e3 * std::max(1.0, mesh->GetLength()) * ray;
+  vtkNew<vtkPoints> hits;
+  Eigen::Vector3d from = origin, to = end;
+  tree->IntersectWithLine(from.data(), to.data(), hits, nullptr);
+  if (hits->GetNumberOfPoints() == 0)
+  {
+    this->fail(tr("Tube axis"),
+      tr("No surface of %1 under the click: click on the part.").arg(this->partName(i)));
+    return false;
+  }
+  // The nearest two crossings along the ray (entry and exit; one: a grazing ray).
+  std::vector<double> ts;
+  for (vtkIdType k = 0; k < hits->GetNumberOfPoints(); ++k)
+  {
+    double x[3];
+    hits->GetPoint(k, x);
+    ts.push_back((Eigen::Vector3d(x[0], x[1], x[2]) - origin).dot(ray));
+  }
+  std::sort(ts.begin(), ts.end());
+  const Eigen::Vector3d anchor =
+    origin + 0.5 * (ts[0] + ts[std::min<size_t>(1, ts.size() - 1)]) * ray;
+  return this->setTubeAxis(i, SnapToAxes(ray, snapDegrees), anchor);
+}
+
+bool qCwStudioController::setTubeAxis(
+  unsigned int i, const Eigen::Vector3d& d, const Eigen::Vector3d& c)
+{
+  vtkPolyData* mesh = cw::GetPartMesh(this->Source, i);
+  if (!mesh || mesh->GetNumberOfPoints() == 0)
+  {
+    this->fail(tr("Tube axis"), tr("The part has no points."));
+    return false;
+  }
   double t0 = std::numeric_limits<double>::max(), t1 = -t0, radius = 0;
   for (vtkIdType k = 0; k < mesh->GetNumberOfPoints(); ++k)
   {

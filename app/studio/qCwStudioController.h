@@ -23,6 +23,8 @@
 #include <QString>
 #include <QUndoStack>
 
+#include <Eigen/Core>
+
 #include <vtkPartitionedDataSetCollection.h>
 #include <vtkSmartPointer.h>
 
@@ -167,6 +169,11 @@ public slots:
   /// is then the user's (auto = false).
   bool setTubeAxisFromView(
     unsigned int part, AxisAnchor anchor = AxisAnchor::PartCentroid, double snapDegrees = 10.0);
+  /// The same, placed by a click: the axis is the view ray under the click (origin, direction,
+  /// model coordinates; snapped as above) through the middle of where it enters and leaves the
+  /// part. Refused (with the reason) when the ray misses the part.
+  bool setTubeAxisAt(unsigned int part, const Eigen::Vector3d& origin,
+    const Eigen::Vector3d& direction, double snapDegrees = 10.0);
   /// Section 5.1, last paragraph (Figure 11): the part's window drawn on its surface. One
   /// stroke: a freeform window bounded by it (cw::SketchFreeformWindow); two: a four-sided
   /// window joining their ends by geodesics or silhouette paths (cw::SketchFourSidedWindow).
@@ -243,6 +250,8 @@ private:
   /// malloc_trim after an edit, undo or redo (issue 11: the soak's RSS stays flat).
   void releaseFreedMemory();
   void finishRig(std::shared_ptr<cw::Rig> rig, bool cancelled, const QString& error);
+  /// The tube axis of part i along unit d through c (setTubeAxisFromView, setTubeAxisAt).
+  bool setTubeAxis(unsigned int i, const Eigen::Vector3d& d, const Eigen::Vector3d& c);
 
   QString ModelPath;
   vtkSmartPointer<vtkPartitionedDataSetCollection> Source;

@@ -629,6 +629,26 @@ void qCwStudioWindow::buildActions()
     add(rig, "actionTubeAxisModel", tr("Tube axis along the view, through the &model's centroid")),
     &QAction::triggered, this,
     [tubeAxis]() { tubeAxis(qCwStudioController::AxisAnchor::ModelCentroid); });
+  // Placed by a click: the axis runs along the view ray under the click, through the middle of
+  // the part there (one click, then the tool is off again).
+  this->TubeAxisClick =
+    add(rig, "actionTubeAxisClick", tr("Tube axis along the view, placed by a c&lick"));
+  this->TubeAxisClick->setCheckable(true);
+  this->TubeAxisClick->setToolTip(tr("Orient the view along the tube, then click on the part: "
+                                     "its axis runs along the view through the clicked point"));
+  connect(this->TubeAxisClick, &QAction::toggled, this,
+    [this](bool on)
+    {
+      if (on)
+      {
+        if (this->CutTool)
+        {
+          this->CutTool->setChecked(false); // the click is the axis tool's
+        }
+        this->statusBar()->showMessage(
+          tr("Click on the part where its axis runs along the view"), 8000);
+      }
+    });
   // Section 5.1, last paragraph: window boundaries drawn on the surface.
   rig->addSeparator();
   this->WindowSketcher = new qCwStudioWindowSketcher(this);
@@ -685,6 +705,10 @@ void qCwStudioWindow::buildActions()
       if (!on)
       {
         this->CutEditor->cancel();
+      }
+      else
+      {
+        this->TubeAxisClick->setChecked(false); // clicks cut again
       }
     });
 }
@@ -1282,7 +1306,20 @@ void qCwStudioWindow::interactionEnded()
   if (std::abs(p[0] - this->PressedAt[0]) + std::abs(p[1] - this->PressedAt[1]) <= 2)
   {
     this->PressedAt = { { -1000, -1000 } };
-    this->pickAt(p[0], p[1]); // a click, not a drag
+    const int part = this->pickAt(p[0], p[1]); // a click, not a drag
+    if (part >= 0 && this->TubeAxisClick->isChecked())
+    {
+      this->storeCamera();
+      double o[3], d[3];
+      this->viewRay(p[0], p[1], o, d);
+      if (this->Controller->setTubeAxisAt(
+            unsigned(part), Eigen::Vector3d(o[0], o[1], o[2]), Eigen::Vector3d(d[0], d[1], d[2])))
+      {
+        this->TubeAxisClick->setChecked(false);
+        this->statusBar()->showMessage(
+          tr("Tube axis of %1 placed along the view").arg(this->Controller->partName(part)), 8000);
+      }
+    }
   }
   this->storeCamera();
   if (this->Controller->pipeline().View.Labels)

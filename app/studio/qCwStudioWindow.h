@@ -119,6 +119,9 @@ public:
   std::vector<std::string> selectedPartNames() const;
   /// Layer mode: a Cut-tool click opens (or closes) the layers above the clicked part.
   QAction* layerModeAction() { return this->LayerMode; }
+  /// Rig > Tube axis along the view, placed by a click (section 6): the next click on a part
+  /// sets its axis along the view ray under the click (qCwStudioController::setTubeAxisAt).
+  QAction* tubeAxisClickAction() { return this->TubeAxisClick; }
   /// Sets the bevel of the selected parts' cut steps (all when none is selected;
   /// cw::BevelSteps) toward the current view (one undo step).
   bool setBevel(int degrees);
@@ -272,6 +275,7 @@ private:
   QAction* InsetConstraints = nullptr;
   QSlider* BevelSlider = nullptr;
   QLabel* BevelScope = nullptr;
+  QAction* TubeAxisClick = nullptr;
   /// The bevel scope label and the slider's value, from the selection and the pipeline.
   void refreshBevel();
   QAction* LayerMode = nullptr;

@@ -919,6 +919,142 @@ TEST_F(StudioCuts, LayerModeOpensAndClosesTheLayersAboveTheClickedPart)
   EXPECT_EQ(DifferentPixels(image, this->Window->grabView()), 0);
 }
 
+// Issue 24 (section 6): the axis-from-view tool placed by a click. Looking along the ACL, a
+// click on it off its middle gives it a straight axis on the view ray under the click (not
+// through its centroid), one undo step; the tool is off again after.
+TEST_F(StudioCuts, TubeAxisFromTheViewIsPlacedByAClick)
+{
+  const int part = cw::FindPart(this->C()->sourceModel(), Acl);
+  ASSERT_GE(part, 0);
+  const cw::RigPart* p = nullptr;
+  for (const cw::RigPart& q : this->C()->rig()->Parts)
+  {
+    p = q.Name == Acl ? &q : p;
+  }
+  if (Sanitized && !p)
+  {
+    GTEST_SKIP() << "the rig under ASan holds the tibia only";
+  }
+  ASSERT_NE(p, nullptr);
+  ASSERT_EQ(p->Type, cw::PartType::LongTube);
+  auto V = [](const cw::Vec3& x) { return Eigen::Vector3d(x[0], x[1], x[2]); };
+  const Eigen::Vector3d first = V(p->Tube.Points.front()), last = V(p->Tube.Points.back());
+  const Eigen::Vector3d along = (last - first).normalized();
+  ASSERT_LT(along.cwiseAbs().maxCoeff(), std::cos(15 * M_PI / 180)) << "oblique: no snapping";
+  const Eigen::Vector3d mid = 0.5 * (first + last);
+  const Eigen::Vector3d eye = mid - 2.0 * (last - first).norm() * along;
+  cw::CameraParameters cam;
+  cam.Position = { { eye[0], eye[1], eye[2] } };
+  cam.FocalPoint = { { mid[0], mid[1], mid[2] } };
+  const Eigen::Vector3d up = along.unitOrthogonal();
+  cam.ViewUp = { { up[0], up[1], up[2] } };
+  cam.ViewAngle = 30;
+  this->C()->moveCamera(cam);
+  for (unsigned int i = 0; i < this->C()->partCount(); ++i)
+  {
+    if (int(i) != part)
+    {
+      this->C()->setPartVisible(i, false);
+    }
+  }
+  QCoreApplication::processEvents();
+  this->Window->renderWindow()->Render();
+  // The ACL's pixels; the click half way from their centre to the farthest one.
+  const int* size = this->Window->renderWindow()->GetSize();
+  cw::RenderOptions o;
+  o.Width = size[0];
+  o.Height = size[1];
+  o.Camera = this->C()->camera();
+  const cw::PartIdImage ids = cw::RenderPartIds(this->C()->shownModel(), o);
+  const int shown = cw::FindPart(this->C()->shownModel(), Acl);
+  std::vector<Eigen::Vector2d> px;
+  for (int y = 0; y < ids.Height; ++y)
+  {
+    for (int x = 0; x < ids.Width; ++x)
+    {
+      if (ids.At(x, y) == shown)
+      {
+        px.emplace_back(x, y);
+      }
+    }
+  }
+  ASSERT_GT(px.size(), 100u);
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  for (const auto& q : px)
+  {
+    centre += q / double(px.size());
+  }
+  Eigen::Vector2d far = centre;
+  for (const auto& q : px)
+  {
+    far = (q - centre).norm() > (far - centre).norm() ? q : far;
+  }
+  const Eigen::Vector2d want = centre + 0.5 * (far - centre);
+  Sample at;
+  double best = 1e9;
+  for (const auto& q : px)
+  {
+    if ((q - want).norm() < best)
+    {
+      best = (q - want).norm();
+      at.X = int(q[0]);
+      at.Y = int(q[1]);
+    }
+  }
+  double origin[3], dir[3];
+  this->Window->viewRay(at.X, at.Y, origin, dir);
+  const Eigen::Vector3d ro(origin[0], origin[1], origin[2]);
+  const Eigen::Vector3d rd = Eigen::Vector3d(dir[0], dir[1], dir[2]).normalized();
+  const int undo = this->C()->undoStack()->count();
+  this->Window->tubeAxisClickAction()->setChecked(true);
+  EXPECT_FALSE(this->Window->cutToolAction()->isChecked());
+  QTest::mouseClick(this->Window->view(), Qt::LeftButton, Qt::NoModifier, this->ToQt(at));
+  QCoreApplication::processEvents();
+  EXPECT_EQ(this->C()->undoStack()->count(), undo + 1) << this->C()->lastError().toStdString();
+  EXPECT_FALSE(this->Window->tubeAxisClickAction()->isChecked()) << "one click, then off";
+  const cw::RigPart* edited = nullptr;
+  for (const cw::RigPart& q : this->C()->rig()->Parts)
+  {
+    edited = q.Name == Acl ? &q : edited;
+  }
+  ASSERT_NE(edited, nullptr);
+  ASSERT_EQ(edited->Tube.Points.size(), 2u);
+  EXPECT_FALSE(edited->Auto);
+  const Eigen::Vector3d a0 = V(edited->Tube.Points[0]), a1 = V(edited->Tube.Points[1]);
+  const Eigen::Vector3d axis = (a1 - a0).normalized();
+  EXPECT_GT(axis.dot(rd), 1.0 - 1e-9) << "along the ray under the click";
+  // On that ray: both axis ends lie on it.
+  for (const Eigen::Vector3d& e : { a0, a1 })
+  {
+    const Eigen::Vector3d off = (e - ro) - (e - ro).dot(rd) * rd;
+    EXPECT_LT(off.norm(), 1e-6 * (last - first).norm());
+  }
+  // Not the centroid's line: the click was off the middle.
+  vtkPolyData* mesh = cw::GetPartMesh(this->C()->sourceModel(), unsigned(part));
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (vtkIdType k = 0; k < mesh->GetNumberOfPoints(); ++k)
+  {
+    double x[3];
+    mesh->GetPoint(k, x);
+    centroid += Eigen::Vector3d(x[0], x[1], x[2]) / double(mesh->GetNumberOfPoints());
+  }
+  const Eigen::Vector3d fromCentroid = (centroid - a0) - (centroid - a0).dot(axis) * axis;
+  EXPECT_GT(fromCentroid.norm(), 0.2 * edited->Tube.Radii[0] / 2)
+    << "the axis runs through the clicked point, not the centroid";
+  // Every point of the part within the axis' length and radius.
+  for (vtkIdType k = 0; k < mesh->GetNumberOfPoints(); k += 7)
+  {
+    double x[3];
+    mesh->GetPoint(k, x);
+    const Eigen::Vector3d q = Eigen::Vector3d(x[0], x[1], x[2]) - a0;
+    const double t = q.dot(axis);
+    EXPECT_GE(t, -1e-9);
+    EXPECT_LE(t, (a1 - a0).norm() + 1e-9);
+    EXPECT_LE((q - t * axis).norm(), edited->Tube.Radii[0] + 1e-9);
+  }
+  Screenshot(this->Window.get(), "27-tube-axis-clicked");
+}
+
 // Issue 24: re-typing keeps the user's mappings that still apply and says what it dropped (it
 // re-rigged from scratch). A hand-set tube axis (the axis from the view) survives re-typing
 // the part as a long tube; as a short tube it is dropped, and the status bar says so.
