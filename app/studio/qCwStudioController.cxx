@@ -11,11 +11,15 @@
 #include "cwPartRigging.h"
 #include "cwPipelineView.h"
 #include "cwRigModel.h"
+#include "cwStudioEdits.h"
 #include "cwWindowSketch.h"
 
 #include <QFileInfo>
 #include <QUndoCommand>
 
+#include <vtkNew.h>
+#include <vtkOBBTree.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 
 #include <Eigen/Geometry>
@@ -400,17 +404,21 @@ bool qCwStudioController::setPartType(unsigned int i, const QString& type)
   qCwStudioDocument d = this->Doc;
   auto it = std::find_if(
     d.Rig->Parts.begin(), d.Rig->Parts.end(), [&](const cw::RigPart& p) { return p.Name == name; });
+  cw::RetypedPart retyped;
   try
   {
     const cw::PartRigging r = cw::ComputePartRigging(
       cw::ToTriangleMesh(cw::GetPartMesh(this->Source, i)), {}, automatic ? nullptr : &t);
     if (it == d.Rig->Parts.end())
     {
-      d.Rig->Parts.push_back(cw::ToRigPart(name, r));
+      retyped.Part = cw::ToRigPart(name, r);
+      d.Rig->Parts.push_back(retyped.Part);
     }
     else
     {
-      *it = cw::ToRigPart(name, r);
+      // The user's mappings that still apply to the new type stay (issue 24).
+      retyped = cw::RetypePart(*it, cw::ToRigPart(name, r));
+      *it = retyped.Part;
     }
   }
   catch (const std::exception& e)
@@ -418,7 +426,32 @@ bool qCwStudioController::setPartType(unsigned int i, const QString& type)
     this->fail(tr("Part type"), QString::fromStdString(name + ": " + e.what()));
     return false;
   }
-  return this->commit(tr("Type of %1: %2").arg(QString::fromStdString(name), type), d);
+  if (!this->commit(tr("Type of %1: %2").arg(QString::fromStdString(name), type), d))
+  {
+    return false;
+  }
+  auto join = [](const std::vector<std::string>& items)
+  {
+    QStringList l;
+    for (const std::string& s : items)
+    {
+      l << QString::fromStdString(s);
+    }
+    return l.join(tr(", "));
+  };
+  QString text =
+    tr("%1 is a %2 now")
+      .arg(QString::fromStdString(name), QString::fromLatin1(cw::PartTypeName(retyped.Part.Type)));
+  if (!retyped.Kept.empty())
+  {
+    text += tr("; kept %1").arg(join(retyped.Kept));
+  }
+  if (!retyped.Dropped.empty())
+  {
+    text += tr("; dropped %1").arg(join(retyped.Dropped));
+  }
+  emit this->statusMessage(text);
+  return true;
 }
 
 bool qCwStudioController::sketchWindow(unsigned int i, const std::vector<cw::Stroke>& strokes)
@@ -478,20 +511,12 @@ bool qCwStudioController::sketchWindow(unsigned int i, const std::vector<cw::Str
   return true;
 }
 
-bool qCwStudioController::setTubeAxisFromView(unsigned int i, AxisAnchor anchor, double snapDegrees)
+namespace
 {
-  if (i >= this->partCount())
-  {
-    return false;
-  }
-  if (!this->Doc.Rig)
-  {
-    this->fail(tr("Tube axis"), tr("Rig the model first (Rig > Auto-rig, or load a rig)."));
-    return false;
-  }
-  Eigen::Vector3d d(this->Camera.FocalPoint[0] - this->Camera.Position[0],
-    this->Camera.FocalPoint[1] - this->Camera.Position[1],
-    this->Camera.FocalPoint[2] - this->Camera.Position[2]);
+
+/// d, snapped to the nearest of +-X, +-Y, +-Z when within snapDegrees of it.
+Eigen::Vector3d SnapToAxes(Eigen::Vector3d d, double snapDegrees)
+{
   d.normalize();
   for (int k = 0; k < 3; ++k)
   {
@@ -503,6 +528,27 @@ bool qCwStudioController::setTubeAxisFromView(unsigned int i, AxisAnchor anchor,
       break;
     }
   }
+  return d;
+}
+
+} // namespace
+
+bool qCwStudioController::setTubeAxisFromView(unsigned int i, AxisAnchor anchor, double snapDegrees)
+{
+  if (i >= this->partCount())
+  {
+    return false;
+  }
+  if (!this->Doc.Rig)
+  {
+    this->fail(tr("Tube axis"), tr("Rig the model first (Rig > Auto-rig, or load a rig)."));
+    return false;
+  }
+  const Eigen::Vector3d d =
+    SnapToAxes(Eigen::Vector3d(this->Camera.FocalPoint[0] - this->Camera.Position[0],
+                 this->Camera.FocalPoint[1] - this->Camera.Position[1],
+                 this->Camera.FocalPoint[2] - this->Camera.Position[2]),
+      snapDegrees);
   auto mean = [](vtkPolyData* mesh, Eigen::Vector3d& sum, long& n)
   {
     for (vtkIdType k = 0; mesh && k < mesh->GetNumberOfPoints(); ++k)
@@ -526,13 +572,70 @@ bool qCwStudioController::setTubeAxisFromView(unsigned int i, AxisAnchor anchor,
       mean(cw::GetPartMesh(this->Source, k), c, n);
     }
   }
-  vtkPolyData* mesh = cw::GetPartMesh(this->Source, i);
-  if (n == 0 || !mesh || mesh->GetNumberOfPoints() == 0)
+  if (n == 0)
   {
     this->fail(tr("Tube axis"), tr("The part has no points."));
     return false;
   }
-  c /= double(n);
+  return this->setTubeAxis(i, d, c / double(n));
+}
+
+bool qCwStudioController::setTubeAxisAt(unsigned int i, const Eigen::Vector3d& origin,
+  const Eigen::Vector3d& direction, double snapDegrees)
+{
+  if (i >= this->partCount())
+  {
+    return false;
+  }
+  if (!this->Doc.Rig)
+  {
+    this->fail(tr("Tube axis"), tr("Rig the model first (Rig > Auto-rig, or load a rig)."));
+    return false;
+  }
+  vtkPolyData* mesh = cw::GetPartMesh(this->Source, i);
+  if (!mesh || mesh->GetNumberOfCells() == 0 || direction.norm() == 0)
+  {
+    this->fail(tr("Tube axis"), tr("The part has no surface to place an axis in."));
+    return false;
+  }
+  // Where the ray under the click enters and leaves the part: the axis runs through the middle.
+  vtkNew<vtkOBBTree> tree;
+  tree->SetDataSet(mesh);
+  tree->BuildLocator();
+  const Eigen::Vector3d ray = direction.normalized();
+  const Eigen::Vector3d end = origin + 1e3 * std::max(1.0, mesh->GetLength()) * ray;
+  vtkNew<vtkPoints> hits;
+  Eigen::Vector3d from = origin, to = end;
+  tree->IntersectWithLine(from.data(), to.data(), hits, nullptr);
+  if (hits->GetNumberOfPoints() == 0)
+  {
+    this->fail(tr("Tube axis"),
+      tr("No surface of %1 under the click: click on the part.").arg(this->partName(i)));
+    return false;
+  }
+  // The nearest two crossings along the ray (entry and exit; one: a grazing ray).
+  std::vector<double> ts;
+  for (vtkIdType k = 0; k < hits->GetNumberOfPoints(); ++k)
+  {
+    double x[3];
+    hits->GetPoint(k, x);
+    ts.push_back((Eigen::Vector3d(x[0], x[1], x[2]) - origin).dot(ray));
+  }
+  std::sort(ts.begin(), ts.end());
+  const Eigen::Vector3d anchor =
+    origin + 0.5 * (ts[0] + ts[std::min<size_t>(1, ts.size() - 1)]) * ray;
+  return this->setTubeAxis(i, SnapToAxes(ray, snapDegrees), anchor);
+}
+
+bool qCwStudioController::setTubeAxis(
+  unsigned int i, const Eigen::Vector3d& d, const Eigen::Vector3d& c)
+{
+  vtkPolyData* mesh = cw::GetPartMesh(this->Source, i);
+  if (!mesh || mesh->GetNumberOfPoints() == 0)
+  {
+    this->fail(tr("Tube axis"), tr("The part has no points."));
+    return false;
+  }
   double t0 = std::numeric_limits<double>::max(), t1 = -t0, radius = 0;
   for (vtkIdType k = 0; k < mesh->GetNumberOfPoints(); ++k)
   {

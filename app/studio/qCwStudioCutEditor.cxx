@@ -1,5 +1,6 @@
 #include "qCwStudioCutEditor.h"
 
+#include "cwCutDrag.h"
 #include "cwCuttingVolumeData.h"
 #include "cwModel.h"
 #include "cwPartNames.h"
@@ -569,56 +570,9 @@ bool qCwStudioCutEditor::begin(unsigned int part, const Eigen::Vector3d& origin,
     along[1] = (1.0 - std::abs(q[1] - this->Pressed[1])) * mapping.AxisLengths()[1];
   }
   along.maxCoeff(&this->DepthAxis);
-  // A closed cut opens from the pressed point.
-  if (!this->Start.Open)
-  {
-    cw::ParameterRange r;
-    for (int k = 0; k < 3; ++k)
-    {
-      double* lo = k == 0 ? &r.U0 : k == 1 ? &r.V0 : &r.W0;
-      lo[0] = lo[1] = this->Pressed[k];
-    }
-    r.W0 = this->DepthAxis == 2 ? 0.0 : r.W0;
-    r.W1 = this->DepthAxis == 2 ? 1.0 : r.W1;
-    if (this->DepthAxis != 2)
-    {
-      double* lo = this->DepthAxis == 0 ? &r.U0 : &r.V0;
-      lo[0] = 0.0;
-      lo[1] = 1.0;
-    }
-    this->Current.Range = r;
-  }
-  // The snapping face: the bound nearest to the pressed point, in model units, among the
-  // screen parameters (u only for a transverse cut).
-  double best = std::numeric_limits<double>::max();
-  for (int k = 0; k < 3; ++k)
-  {
-    if (k == this->DepthAxis || (this->Transverse && k != 0))
-    {
-      continue;
-    }
-    const double* b = k == 0 ? &this->Current.Range.U0
-      : k == 1               ? &this->Current.Range.V0
-                             : &this->Current.Range.W0;
-    for (int side = 0; side < 2; ++side)
-    {
-      const double d = std::abs(this->Pressed[k] - b[side]) * mapping.AxisLengths()[k];
-      if (d < best)
-      {
-        best = d;
-        this->FaceAxis = k;
-        this->FaceSide = side;
-      }
-    }
-  }
-  if (this->Transverse && this->DepthAxis == 0)
-  {
-    this->FaceAxis = 0; // looking down the tube: u is still the only parameter
-    this->FaceSide = std::abs(this->Pressed[0] - this->Current.Range.U0) <
-        std::abs(this->Pressed[0] - this->Current.Range.U1)
-      ? 0
-      : 1;
-  }
+  this->Drag = cw::BeginCutDrag(this->Start, this->Pressed, this->DepthAxis, mapping.AxisLengths(),
+    gesture == Gesture::Slide ? cw::CutGesture::Slide : cw::CutGesture::Resize, constrained,
+    this->Transverse, mapping.IsTube());
   return true;
 }
 
@@ -635,80 +589,7 @@ bool qCwStudioCutEditor::move(const Eigen::Vector3d& origin, const Eigen::Vector
     const Eigen::Vector3d d = direction.normalized();
     p = origin + d * (this->PressedPoint - origin).dot(d);
   }
-  const Eigen::Vector3d q = this->Mapping.ToParameters(p, this->Start.Phase);
-  cw::PartCut cut = this->Start.Open ? this->Start : this->Current;
-  if (!this->Start.Open)
-  {
-    cut.Open = true;
-  }
-  double* bounds[3] = { &cut.Range.U0, &cut.Range.V0, &cut.Range.W0 };
-  auto delta = [this, &q](int k)
-  {
-    double d = q[k] - this->Pressed[k];
-    if (k == 1 && this->Mapping.IsTube())
-    {
-      d -= std::round(d); // v is periodic
-    }
-    return d;
-  };
-  if (this->Mode == Gesture::Resize)
-  {
-    const int k = this->FaceAxis;
-    double* b = bounds[k];
-    const double x = std::clamp(this->Pressed[k] + delta(k), 0.0, 1.0);
-    if (this->FaceSide == 0)
-    {
-      b[0] = std::min(x, b[1]);
-    }
-    else
-    {
-      b[1] = std::max(x, b[0]);
-    }
-    if (!this->Constrained && !this->Transverse)
-    {
-      // The other screen parameter grows to hold the point.
-      for (int j = 0; j < 3; ++j)
-      {
-        if (j != k && j != this->DepthAxis)
-        {
-          const double y = std::clamp(this->Pressed[j] + delta(j), 0.0, 1.0);
-          bounds[j][0] = std::min(bounds[j][0], y);
-          bounds[j][1] = std::max(bounds[j][1], y);
-        }
-      }
-    }
-  }
-  else
-  {
-    int only = -1;
-    if (this->Constrained || this->Transverse)
-    {
-      double most = -1;
-      for (int j = 0; j < 3; ++j)
-      {
-        const double m = std::abs(delta(j)) * this->Mapping.AxisLengths()[j];
-        if (j != this->DepthAxis && (!this->Transverse || j == 0) && m > most)
-        {
-          most = m;
-          only = j;
-        }
-      }
-    }
-    for (int j = 0; j < 3; ++j)
-    {
-      if (j == this->DepthAxis || (only >= 0 && j != only))
-      {
-        continue;
-      }
-      double* b = bounds[j];
-      const double width = b[1] - b[0];
-      const double shift = std::clamp(delta(j), -b[0], 1.0 - b[1]);
-      b[0] += shift;
-      b[1] = b[0] + width;
-    }
-  }
-  const cw::ParameterRange& r = cut.Range;
-  cut.Open = r.U0 < r.U1 && r.V0 < r.V1 && r.W0 < r.W1;
+  const cw::PartCut cut = cw::DragCut(this->Drag, this->Mapping.ToParameters(p, this->Start.Phase));
   this->Current = cut;
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<std::pair<unsigned int, cw::PartCut>> cuts{ { unsigned(this->Part), cut } };
@@ -938,110 +819,4 @@ vtkSmartPointer<vtkPartitionedDataSetCollection> qCwStudioCutEditor::previewMode
     parts.push_back(p);
   }
   return cw::BuildModel(parts);
-}
-
-bool qCwStudioCutEditor::toggleLayersAbove(unsigned int part)
-{
-  const unsigned int n = this->Controller->partCount();
-  if (!this->Problem || this->Problem->Mappings.size() != n || part >= n)
-  {
-    return false;
-  }
-  const cw::InsetProblem& problem = *this->Problem;
-  // The surface of every part in front of part, along the rays that reach part.
-  std::map<int, std::vector<Eigen::Vector3d>> front;
-  for (const cw::ViewRay& ray : problem.Rays)
-  {
-    double depth = -1;
-    for (const cw::RayHit& h : ray.Hits)
-    {
-      if (h.Part == int(part))
-      {
-        depth = h.T;
-        break;
-      }
-    }
-    for (const cw::RayHit& h : ray.Hits)
-    {
-      if (depth >= 0 && h.T < depth && h.Part != int(part) &&
-        this->Controller->isPartVisible(unsigned(h.Part)))
-      {
-        front[h.Part].push_back(h.Point);
-      }
-    }
-  }
-  std::vector<int> above;
-  for (int q : problem.Graph.Ancestors(int(part)))
-  {
-    if (front.count(q) && problem.Mappings[size_t(q)].IsCuttable() && this->rigPart(unsigned(q)))
-    {
-      above.push_back(q);
-    }
-  }
-  if (above.empty())
-  {
-    return false;
-  }
-  bool clear = true;
-  for (int q : above)
-  {
-    const cw::PartCut cut = this->cutOf(unsigned(q));
-    for (const Eigen::Vector3d& p : front[q])
-    {
-      clear = clear && problem.Mappings[size_t(q)].Contains(cut, p);
-    }
-  }
-  qCwStudioDocument doc = this->Controller->document();
-  for (int q : above)
-  {
-    const cw::PartMapping& m = problem.Mappings[size_t(q)];
-    cw::PartCut cut = this->cutOf(unsigned(q));
-    if (clear)
-    {
-      cut.Open = false;
-    }
-    else
-    {
-      const cw::PartCut need =
-        cw::EnclosingCut(m, front[q], m.InsetAmount(problem.Parameters.InsetFraction));
-      if (!cut.Open)
-      {
-        cut = need;
-      }
-      else if (need.Open)
-      {
-        cw::ParameterRange& r = cut.Range;
-        r.U0 = std::min(r.U0, need.Range.U0);
-        r.U1 = std::max(r.U1, need.Range.U1);
-        r.V0 = std::min(r.V0, need.Range.V0);
-        r.V1 = std::max(r.V1, need.Range.V1);
-        r.W0 = std::min(r.W0, need.Range.W0);
-        r.W1 = std::max(r.W1, need.Range.W1);
-        if (m.IsTube() && std::abs(need.Phase - cut.Phase) > 1e-12)
-        {
-          cut = need; // ranges from different phases do not combine; the new one holds
-        }
-      }
-    }
-    const int k = this->stepOf(unsigned(q));
-    if (k >= 0)
-    {
-      writeCut(doc.Pipeline.Steps[size_t(k)], cut, true);
-    }
-    else if (cut.Open)
-    {
-      cw::PipelineStep added;
-      added.Type = "cut";
-      added.Parts = { this->Controller->partName(unsigned(q)).toStdString() };
-      writeCut(added, cut, true);
-      doc.Pipeline.Steps.push_back(added);
-    }
-  }
-  if (doc.Pipeline.Steps == this->Controller->pipeline().Steps)
-  {
-    return false;
-  }
-  return this->commitCuts((clear ? tr("Close the layers above %1") : tr("Open the layers above %1"))
-                            .arg(this->Controller->partName(part)),
-    doc);
 }

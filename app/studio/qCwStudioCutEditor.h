@@ -7,7 +7,9 @@
 //    that vary across the screen (the one most aligned with the view direction is the depth and
 //    left alone) the range bound nearest to it, in model units, is the face that snaps to the
 //    point under the mouse as it moves. Free, the range also grows along the other screen
-//    parameter to contain the point; constrained (Ctrl at the press), only the face moves.
+//    parameter to contain the point; constrained (Ctrl at the press), only the face moves. A
+//    closed cut opens from the pressed point (Ctrl or not, a transverse tube cut too).
+//    The arithmetic is cw::BeginCutDrag / cw::DragCut (cwCutDrag.h, Qt-free).
 //  - Slide (middle-drag): the range keeps its widths and moves by the parameter offset of the
 //    point under the mouse from the point pressed (one parameter when constrained).
 //  - While dragging only the dragged part is re-cut, on the interactive path (vtkCwCutFilter,
@@ -20,6 +22,7 @@
 #ifndef qCwStudioCutEditor_h
 #define qCwStudioCutEditor_h
 
+#include "cwCutDrag.h"
 #include "cwFilterRegistry.h"
 #include "cwInsetSolver.h"
 #include "cwPartMapping.h"
@@ -144,11 +147,6 @@ public:
   }
   bool hasConstraints() const { return this->Problem != nullptr; }
   const std::shared_ptr<const cw::InsetProblem>& constraints() const { return this->Problem; }
-  /// Layer mode (section 7.1), needs the constraints: the layers above part (its ancestors in
-  /// the occlusion graph) open — each cut grown to the tightest range holding its surface in
-  /// front of part along the view rays, plus its inset amount — or, when they already clear
-  /// part, close. One undo step. False when nothing changes or without constraints.
-  bool toggleLayersAbove(unsigned int part);
 
   /// Parts the last move() changed by propagation, with their cuts.
   const std::map<unsigned int, cw::PartCut>& propagated() const { return this->Propagated; }
@@ -207,8 +205,8 @@ private:
   cw::PartCut Start, Current;
   Eigen::Vector3d Pressed = Eigen::Vector3d::Zero(); ///< parameters of the pressed point
   Eigen::Vector3d PressedPoint = Eigen::Vector3d::Zero();
-  int FaceAxis = 0, FaceSide = 0; ///< Resize: the snapping face (side 0 = lower bound)
   int DepthAxis = 2;
+  cw::CutDrag Drag; ///< the drag's arithmetic (cwCutDrag.h)
   vtkSmartPointer<vtkCellLocator> Locator;
   vtkSmartPointer<vtkPolyData> Input;
   /// One interactive cutter per part (keeps its hierarchy while the part's input is the same).

@@ -16,6 +16,7 @@
 #include "cwRig.h"
 #include "cwRigModel.h"
 #include "cwTestUtil.h"
+#include "qCwStudioClickCuts.h"
 #include "qCwStudioController.h"
 #include "qCwStudioCutEditor.h"
 #include "qCwStudioExposer.h"
@@ -25,15 +26,20 @@
 #include <QAction>
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QLabel>
 #include <QListWidget>
 #include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSlider>
+#include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QTest>
+#include <QTreeWidget>
 
+#include <Eigen/Geometry>
 #include <QVTKOpenGLNativeWidget.h>
+
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkCellLocator.h>
@@ -207,7 +213,10 @@ protected:
   }
 
   /// Samples of the view over the uncut tibia (every 3rd pixel).
-  std::vector<Sample> TibiaSamples()
+  std::vector<Sample> TibiaSamples() { return this->PartSamples(Tibia, this->Mapping); }
+
+  /// Samples of the view over the uncut part (every 3rd pixel), with mapping's parameters.
+  std::vector<Sample> PartSamples(unsigned int part, const cw::PartMapping& mapping)
   {
     const int* size = this->Window->renderWindow()->GetSize();
     cw::RenderOptions o;
@@ -218,14 +227,15 @@ protected:
     o.Camera = cam;
     const cw::PartIdImage shown = cw::RenderPartIds(this->C()->shownModel(), o);
     cw::RawPart raw;
-    raw.Name = "tibia";
-    raw.Mesh = cw::GetPartMesh(this->C()->sourceModel(), Tibia);
+    raw.Name = "alone";
+    raw.Mesh = cw::GetPartMesh(this->C()->sourceModel(), part);
     const cw::PartIdImage alone = cw::RenderPartIds(cw::BuildModel({ raw }), o);
     vtkNew<vtkCellLocator> locator;
     locator->SetDataSet(raw.Mesh);
     locator->BuildLocator();
     std::vector<Sample> out;
-    const int shownTibia = cw::FindPart(this->C()->shownModel(), "Model_96_tibia");
+    const int shownPart =
+      cw::FindPart(this->C()->shownModel(), this->C()->partName(part).toStdString());
     for (int y = 0; y < alone.Height; y += 3)
     {
       for (int x = 0; x < alone.Width; x += 3)
@@ -251,8 +261,8 @@ protected:
         Sample s;
         s.X = x;
         s.Y = y;
-        s.Parameters = this->Mapping.ToParameters(Eigen::Vector3d(hit[0], hit[1], hit[2]));
-        s.Shown = shown.At(x, y) == shownTibia;
+        s.Parameters = mapping.ToParameters(Eigen::Vector3d(hit[0], hit[1], hit[2]));
+        s.Shown = shown.At(x, y) == shownPart;
         out.push_back(s);
       }
     }
@@ -273,7 +283,7 @@ protected:
         best = s;
       }
     }
-    EXPECT_LT(d, 0.03) << "no tibia pixel near (" << u << ", " << v << ")";
+    EXPECT_LT(d, 0.03) << "no part pixel near (" << u << ", " << v << ")";
     return best;
   }
 
@@ -411,6 +421,128 @@ TEST_F(StudioCuts, MiddleDragSlidesTheRangeKeepingItsWidths)
   QTest::mouseClick(this->Window->view(), Qt::LeftButton, Qt::NoModifier, this->ToQt(c));
   EXPECT_TRUE(this->Cut().Open);
   EXPECT_NEAR(this->Cut().Range.U0, cut.Range.U0, 1e-9);
+}
+
+// Issue 24: a drag from a closed cut opens it, Ctrl or not (it never did with Ctrl: the other
+// screen parameter stayed empty; free, only a drag toward lower u with some sideways motion).
+TEST_F(StudioCuts, CtrlAndFreeDragsFromAClosedCutOpenIt)
+{
+  this->LookAlongTibiaW();
+  this->CutTibia(0.5, 0.5, 0.2, 0.8); // closed: an empty u range
+  ASSERT_FALSE(this->Cut().Open);
+  this->Window->cutToolAction()->setChecked(true);
+  const auto samples = this->TibiaSamples();
+  ASSERT_GT(samples.size(), 200u);
+  const long before = this->PartPixels("Model_96_tibia");
+  const int undo = this->C()->undoStack()->count();
+  // Ctrl, straight up u: a slab from the pressed point to the mouse across all of v.
+  const Sample a = Nearest(samples, 0.5, 0.5, true);
+  const Sample b = Nearest(samples, 0.8, 0.5, false);
+  this->Drag(a, b, Qt::LeftButton, Qt::ControlModifier);
+  cw::PartCut cut = this->Cut();
+  ASSERT_TRUE(cut.Open) << "a Ctrl-drag from a closed cut opens it";
+  EXPECT_EQ(this->C()->undoStack()->count(), undo + 1);
+  EXPECT_NEAR(cut.Range.U0, a.Parameters[0], 0.02);
+  EXPECT_NEAR(cut.Range.U1, b.Parameters[0], 0.02);
+  EXPECT_DOUBLE_EQ(cut.Range.V0, 0.0) << "Ctrl: one parameter; the other whole";
+  EXPECT_DOUBLE_EQ(cut.Range.V1, 1.0);
+  EXPECT_DOUBLE_EQ(cut.Range.W0, 0.0);
+  EXPECT_DOUBLE_EQ(cut.Range.W1, 1.0) << "through the depth";
+  const long slab = this->PartPixels("Model_96_tibia");
+  EXPECT_LT(slab, before - 500) << "the tibia lost pixels: " << before << " -> " << slab;
+  this->C()->undoStack()->undo();
+  QCoreApplication::processEvents();
+  ASSERT_FALSE(this->Cut().Open);
+  // Free, straight down u: the rectangle between the points, widened to a square (model
+  // units) about the pressed point.
+  const Sample c = Nearest(samples, 0.4, 0.5, false);
+  this->Drag(a, c, Qt::LeftButton);
+  cut = this->Cut();
+  ASSERT_TRUE(cut.Open) << "a free straight drag from a closed cut opens it";
+  EXPECT_NEAR(cut.Range.U0, c.Parameters[0], 0.02);
+  EXPECT_NEAR(cut.Range.U1, a.Parameters[0], 0.02);
+  const Eigen::Vector3d lengths = this->Mapping.AxisLengths();
+  EXPECT_NEAR((cut.Range.V1 - cut.Range.V0) * lengths[1],
+    (cut.Range.U1 - cut.Range.U0) * lengths[0],
+    0.05 * (cut.Range.U1 - cut.Range.U0) * lengths[0] + 1e-9);
+  EXPECT_LE(cut.Range.V0, a.Parameters[1]);
+  EXPECT_GE(cut.Range.V1, a.Parameters[1]);
+  EXPECT_LT(this->PartPixels("Model_96_tibia"), before - 200);
+  Screenshot(this->Window.get(), "25-closed-cut-dragged-open");
+}
+
+TEST_F(StudioCuts, DragFromAClosedTransverseTubeCutOpensIt)
+{
+  const char* name = "Model_71_popliteal_artery";
+  const int part = cw::FindPart(this->C()->sourceModel(), name);
+  ASSERT_GE(part, 0);
+  const cw::RigPart* p = nullptr;
+  for (const cw::RigPart& q : this->C()->rig()->Parts)
+  {
+    p = q.Name == name ? &q : p;
+  }
+  if (Sanitized && !p)
+  {
+    GTEST_SKIP() << "the rig under ASan holds the tibia only";
+  }
+  ASSERT_NE(p, nullptr);
+  ASSERT_EQ(p->Type, cw::PartType::LongTube);
+  ASSERT_GE(p->Tube.Points.size(), 2u);
+  // Looking across the tube at its middle, u (along the tube) up the screen.
+  auto V = [](const cw::Vec3& x) { return Eigen::Vector3d(x[0], x[1], x[2]); };
+  const Eigen::Vector3d first = V(p->Tube.Points.front()), last = V(p->Tube.Points.back());
+  const Eigen::Vector3d mid = 0.5 * (first + last), up = (last - first).normalized();
+  const Eigen::Vector3d side = up.unitOrthogonal();
+  const Eigen::Vector3d eye = mid + 1.5 * (last - first).norm() * side;
+  cw::CameraParameters cam;
+  cam.Position = { { eye[0], eye[1], eye[2] } };
+  cam.FocalPoint = { { mid[0], mid[1], mid[2] } };
+  cam.ViewUp = { { up[0], up[1], up[2] } };
+  cam.ViewAngle = 30;
+  this->C()->moveCamera(cam);
+  for (unsigned int i = 0; i < this->C()->partCount(); ++i)
+  {
+    if (int(i) != part)
+    {
+      this->C()->setPartVisible(i, false);
+    }
+  }
+  ASSERT_TRUE(this->C()->addStep("cut", -1, { name })) << this->C()->lastError().toStdString();
+  const int s = int(this->C()->pipeline().Steps.size()) - 1;
+  for (const char* k : { "u1", "u0" }) // u1 first: u0 <= u1 at every step
+  {
+    this->C()->setStepParameter(s, k, cw::PipelineValue::FromNumber(0.5));
+  }
+  QCoreApplication::processEvents();
+  ASSERT_EQ(this->Window->cutEditor()->volumeOf(unsigned(part)), "transverse");
+  ASSERT_FALSE(this->Window->cutEditor()->cutOf(unsigned(part)).Open);
+  this->Window->cutToolAction()->setChecked(true);
+  const cw::PartMapping mapping(*p);
+  const auto samples = this->PartSamples(unsigned(part), mapping);
+  ASSERT_GT(samples.size(), 50u);
+  Sample a;
+  double best = 1e9;
+  for (const Sample& x : samples)
+  {
+    if (x.Shown && std::abs(x.Parameters[0] - 0.45) < best)
+    {
+      best = std::abs(x.Parameters[0] - 0.45);
+      a = x;
+    }
+  }
+  ASSERT_LT(best, 0.03);
+  const Sample b = Nearest(samples, 0.7, a.Parameters[1], false);
+  const long before = this->PartPixels(name);
+  this->Drag(a, b, Qt::LeftButton);
+  const cw::PartCut cut = this->Window->cutEditor()->cutOf(unsigned(part));
+  ASSERT_TRUE(cut.Open) << "a drag from a closed transverse cut opens it";
+  EXPECT_NEAR(cut.Range.U0, a.Parameters[0], 0.03);
+  EXPECT_NEAR(cut.Range.U1, b.Parameters[0], 0.03);
+  EXPECT_DOUBLE_EQ(cut.Range.V0, 0.0);
+  EXPECT_DOUBLE_EQ(cut.Range.V1, 1.0);
+  const long after = this->PartPixels(name);
+  EXPECT_LT(after, before - 100) << "the artery lost pixels: " << before << " -> " << after;
+  Screenshot(this->Window.get(), "26-closed-tube-cut-dragged-open");
 }
 
 TEST_F(StudioCuts, WithoutTheCutToolADragMovesTheCamera)
@@ -662,6 +794,56 @@ TEST_F(StudioCuts, BevelSliderBevelsEveryCutTowardTheViewInOneUndoStep)
   EXPECT_EQ(DifferentPixels(image, this->Window->grabView()), 0);
 }
 
+// Issue 24: the bevel slider sets the selected parts' cuts only; with none selected, all (it
+// set every cut whatever was selected). The label beside it says which.
+TEST_F(StudioCuts, BevelSliderBevelsTheSelectedCutsOnlyAndAllWhenNoneIsSelected)
+{
+  if (Sanitized)
+  {
+    GTEST_SKIP() << "the rig under ASan holds the tibia only";
+  }
+  this->LookAlongTibiaW();
+  this->CutTibia(0.3, 0.6, 0.0, 1.0);
+  const char* fibula = "Model_97_fibula";
+  ASSERT_TRUE(this->C()->addStep("cut", -1, { fibula })) << this->C()->lastError().toStdString();
+  QCoreApplication::processEvents();
+  const int tibiaStep = int(this->C()->pipeline().Steps.size()) - 2;
+  const int fibulaStep = tibiaStep + 1;
+  auto bevel = [this](int step)
+  {
+    const auto& p = this->C()->pipeline().Steps[size_t(step)].Parameters;
+    const auto it = p.find("bevel");
+    return it == p.end() ? 0.0 : it->second.Number;
+  };
+  QTreeWidget* tree = this->Window->partTree();
+  tree->clearSelection();
+  EXPECT_EQ(this->Window->bevelScopeLabel()->text().trimmed(), "all cuts");
+  tree->setCurrentItem(this->Window->partItem(Tibia));
+  ASSERT_EQ(this->Window->selectedPartNames(), std::vector<std::string>{ "Model_96_tibia" });
+  EXPECT_EQ(this->Window->bevelScopeLabel()->text().trimmed(), "1 selected cut(s)");
+  const long cells = cw::GetPartMesh(this->C()->processedModel(), Tibia)->GetNumberOfCells();
+  const int undo = this->C()->undoStack()->count();
+  this->Window->bevelSlider()->setValue(30);
+  EXPECT_EQ(this->C()->undoStack()->count(), undo + 1);
+  EXPECT_EQ(bevel(tibiaStep), 30.0);
+  EXPECT_EQ(bevel(fibulaStep), 0.0) << "the fibula was not selected";
+  EXPECT_NE(cw::GetPartMesh(this->C()->processedModel(), Tibia)->GetNumberOfCells(), cells);
+  // The fibula selected: the slider shows its bevel (0) and sets it alone.
+  tree->setCurrentItem(
+    this->Window->partItem(unsigned(cw::FindPart(this->C()->sourceModel(), fibula))));
+  EXPECT_EQ(this->Window->bevelSlider()->value(), 0);
+  this->Window->bevelSlider()->setValue(10);
+  EXPECT_EQ(bevel(tibiaStep), 30.0);
+  EXPECT_EQ(bevel(fibulaStep), 10.0);
+  // None selected: every cut.
+  tree->clearSelection();
+  EXPECT_EQ(this->Window->bevelScopeLabel()->text().trimmed(), "all cuts");
+  this->Window->bevelSlider()->setValue(20);
+  EXPECT_EQ(bevel(tibiaStep), 20.0);
+  EXPECT_EQ(bevel(fibulaStep), 20.0);
+  EXPECT_EQ(this->C()->undoStack()->count(), undo + 3);
+}
+
 TEST_F(StudioCuts, LayerModeOpensAndClosesTheLayersAboveTheClickedPart)
 {
   if (Sanitized)
@@ -715,6 +897,7 @@ TEST_F(StudioCuts, LayerModeOpensAndClosesTheLayersAboveTheClickedPart)
   const int undo = this->C()->undoStack()->count();
   this->Window->cutToolAction()->setChecked(true);
   this->Window->layerModeAction()->setChecked(true);
+  this->Window->clickCuts()->AnimationMs = 0; // animated: tests/gui/test_studio_author.cxx
   QTest::mouseClick(this->Window->view(), Qt::LeftButton, Qt::NoModifier, this->ToQt(at));
   EXPECT_EQ(this->C()->undoStack()->count(), undo + 1) << name << ": " << most << " above";
   const long opened = this->PartPixels(name);
@@ -734,6 +917,190 @@ TEST_F(StudioCuts, LayerModeOpensAndClosesTheLayersAboveTheClickedPart)
     EXPECT_FALSE(this->Window->cutEditor()->cutOf(unsigned(q)).Open) << q;
   }
   EXPECT_EQ(DifferentPixels(image, this->Window->grabView()), 0);
+}
+
+// Issue 24 (section 6): the axis-from-view tool placed by a click. Looking along the ACL, a
+// click on it off its middle gives it a straight axis on the view ray under the click (not
+// through its centroid), one undo step; the tool is off again after.
+TEST_F(StudioCuts, TubeAxisFromTheViewIsPlacedByAClick)
+{
+  const int part = cw::FindPart(this->C()->sourceModel(), Acl);
+  ASSERT_GE(part, 0);
+  const cw::RigPart* p = nullptr;
+  for (const cw::RigPart& q : this->C()->rig()->Parts)
+  {
+    p = q.Name == Acl ? &q : p;
+  }
+  if (Sanitized && !p)
+  {
+    GTEST_SKIP() << "the rig under ASan holds the tibia only";
+  }
+  ASSERT_NE(p, nullptr);
+  ASSERT_EQ(p->Type, cw::PartType::LongTube);
+  auto V = [](const cw::Vec3& x) { return Eigen::Vector3d(x[0], x[1], x[2]); };
+  const Eigen::Vector3d first = V(p->Tube.Points.front()), last = V(p->Tube.Points.back());
+  const Eigen::Vector3d along = (last - first).normalized();
+  ASSERT_LT(along.cwiseAbs().maxCoeff(), std::cos(15 * M_PI / 180)) << "oblique: no snapping";
+  const Eigen::Vector3d mid = 0.5 * (first + last);
+  const Eigen::Vector3d eye = mid - 2.0 * (last - first).norm() * along;
+  cw::CameraParameters cam;
+  cam.Position = { { eye[0], eye[1], eye[2] } };
+  cam.FocalPoint = { { mid[0], mid[1], mid[2] } };
+  const Eigen::Vector3d up = along.unitOrthogonal();
+  cam.ViewUp = { { up[0], up[1], up[2] } };
+  cam.ViewAngle = 30;
+  this->C()->moveCamera(cam);
+  for (unsigned int i = 0; i < this->C()->partCount(); ++i)
+  {
+    if (int(i) != part)
+    {
+      this->C()->setPartVisible(i, false);
+    }
+  }
+  QCoreApplication::processEvents();
+  this->Window->renderWindow()->Render();
+  // The ACL's pixels; the click half way from their centre to the farthest one.
+  const int* size = this->Window->renderWindow()->GetSize();
+  cw::RenderOptions o;
+  o.Width = size[0];
+  o.Height = size[1];
+  o.Camera = this->C()->camera();
+  const cw::PartIdImage ids = cw::RenderPartIds(this->C()->shownModel(), o);
+  const int shown = cw::FindPart(this->C()->shownModel(), Acl);
+  std::vector<Eigen::Vector2d> px;
+  for (int y = 0; y < ids.Height; ++y)
+  {
+    for (int x = 0; x < ids.Width; ++x)
+    {
+      if (ids.At(x, y) == shown)
+      {
+        px.emplace_back(x, y);
+      }
+    }
+  }
+  ASSERT_GT(px.size(), 100u);
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  for (const auto& q : px)
+  {
+    centre += q / double(px.size());
+  }
+  Eigen::Vector2d far = centre;
+  for (const auto& q : px)
+  {
+    far = (q - centre).norm() > (far - centre).norm() ? q : far;
+  }
+  const Eigen::Vector2d want = centre + 0.5 * (far - centre);
+  Sample at;
+  double best = 1e9;
+  for (const auto& q : px)
+  {
+    if ((q - want).norm() < best)
+    {
+      best = (q - want).norm();
+      at.X = int(q[0]);
+      at.Y = int(q[1]);
+    }
+  }
+  double origin[3], dir[3];
+  this->Window->viewRay(at.X, at.Y, origin, dir);
+  const Eigen::Vector3d ro(origin[0], origin[1], origin[2]);
+  const Eigen::Vector3d rd = Eigen::Vector3d(dir[0], dir[1], dir[2]).normalized();
+  const int undo = this->C()->undoStack()->count();
+  this->Window->tubeAxisClickAction()->setChecked(true);
+  EXPECT_FALSE(this->Window->cutToolAction()->isChecked());
+  QTest::mouseClick(this->Window->view(), Qt::LeftButton, Qt::NoModifier, this->ToQt(at));
+  QCoreApplication::processEvents();
+  EXPECT_EQ(this->C()->undoStack()->count(), undo + 1) << this->C()->lastError().toStdString();
+  EXPECT_FALSE(this->Window->tubeAxisClickAction()->isChecked()) << "one click, then off";
+  const cw::RigPart* edited = nullptr;
+  for (const cw::RigPart& q : this->C()->rig()->Parts)
+  {
+    edited = q.Name == Acl ? &q : edited;
+  }
+  ASSERT_NE(edited, nullptr);
+  ASSERT_EQ(edited->Tube.Points.size(), 2u);
+  EXPECT_FALSE(edited->Auto);
+  const Eigen::Vector3d a0 = V(edited->Tube.Points[0]), a1 = V(edited->Tube.Points[1]);
+  const Eigen::Vector3d axis = (a1 - a0).normalized();
+  EXPECT_GT(axis.dot(rd), 1.0 - 1e-9) << "along the ray under the click";
+  // On that ray: both axis ends lie on it.
+  for (const Eigen::Vector3d& e : { a0, a1 })
+  {
+    const Eigen::Vector3d off = (e - ro) - (e - ro).dot(rd) * rd;
+    EXPECT_LT(off.norm(), 1e-6 * (last - first).norm());
+  }
+  // Not the centroid's line: the click was off the middle.
+  vtkPolyData* mesh = cw::GetPartMesh(this->C()->sourceModel(), unsigned(part));
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (vtkIdType k = 0; k < mesh->GetNumberOfPoints(); ++k)
+  {
+    double x[3];
+    mesh->GetPoint(k, x);
+    centroid += Eigen::Vector3d(x[0], x[1], x[2]) / double(mesh->GetNumberOfPoints());
+  }
+  const Eigen::Vector3d fromCentroid = (centroid - a0) - (centroid - a0).dot(axis) * axis;
+  EXPECT_GT(fromCentroid.norm(), 0.2 * edited->Tube.Radii[0] / 2)
+    << "the axis runs through the clicked point, not the centroid";
+  // Every point of the part within the axis' length and radius.
+  for (vtkIdType k = 0; k < mesh->GetNumberOfPoints(); k += 7)
+  {
+    double x[3];
+    mesh->GetPoint(k, x);
+    const Eigen::Vector3d q = Eigen::Vector3d(x[0], x[1], x[2]) - a0;
+    const double t = q.dot(axis);
+    EXPECT_GE(t, -1e-9);
+    EXPECT_LE(t, (a1 - a0).norm() + 1e-9);
+    EXPECT_LE((q - t * axis).norm(), edited->Tube.Radii[0] + 1e-9);
+  }
+  Screenshot(this->Window.get(), "27-tube-axis-clicked");
+}
+
+// Issue 24: re-typing keeps the user's mappings that still apply and says what it dropped (it
+// re-rigged from scratch). A hand-set tube axis (the axis from the view) survives re-typing
+// the part as a long tube; as a short tube it is dropped, and the status bar says so.
+TEST_F(StudioCuts, RetypingKeepsAHandSetAxisWhereItAppliesAndSaysWhatItDropped)
+{
+  const int part = cw::FindPart(this->C()->sourceModel(), Acl);
+  ASSERT_GE(part, 0);
+  auto acl = [this]() -> const cw::RigPart*
+  {
+    for (const cw::RigPart& q : this->C()->rig()->Parts)
+    {
+      if (q.Name == Acl)
+      {
+        return &q;
+      }
+    }
+    return nullptr;
+  };
+  if (Sanitized && !acl())
+  {
+    GTEST_SKIP() << "the rig under ASan holds the tibia only";
+  }
+  ASSERT_NE(acl(), nullptr);
+  ASSERT_EQ(acl()->Type, cw::PartType::LongTube);
+  ASSERT_GT(acl()->Tube.Points.size(), 2u) << "the automatic axis";
+  this->C()->moveCamera(
+    cw::ReadCamera(std::string(CUTAWAY_RESOURCES) + "/knee-sample/anterolateral.camera.json"));
+  ASSERT_TRUE(this->C()->setTubeAxisFromView(unsigned(part)));
+  const cw::RigTubeAxis set = acl()->Tube;
+  ASSERT_EQ(set.Points.size(), 2u);
+  const int undo = this->C()->undoStack()->count();
+  ASSERT_TRUE(this->C()->setPartType(unsigned(part), "long_tube"))
+    << this->C()->lastError().toStdString();
+  EXPECT_EQ(this->C()->undoStack()->count(), undo + 1);
+  EXPECT_EQ(acl()->Tube.Points, set.Points) << "the hand-set axis kept";
+  EXPECT_EQ(acl()->Tube.Radii, set.Radii);
+  const QString kept = this->Window->statusBar()->currentMessage();
+  EXPECT_TRUE(kept.contains("kept its tube axis")) << kept.toStdString();
+  ASSERT_TRUE(this->C()->setPartType(unsigned(part), "short_tube"));
+  EXPECT_EQ(acl()->Type, cw::PartType::ShortTube);
+  const QString dropped = this->Window->statusBar()->currentMessage();
+  EXPECT_TRUE(dropped.contains("dropped its tube axis")) << dropped.toStdString();
+  this->C()->undoStack()->undo();
+  QCoreApplication::processEvents();
+  EXPECT_EQ(acl()->Type, cw::PartType::LongTube);
+  EXPECT_EQ(acl()->Tube.Points, set.Points);
 }
 
 TEST_F(StudioCuts, ShortSoakKeepsMemoryFlat)
