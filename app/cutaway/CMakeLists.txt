@@ -2,7 +2,6 @@
 add_executable(cutaway
   main.cxx
   cwCli.cxx
-  cwPictureOptions.cxx
   cwCommandConvert.cxx
   cwCommandInfo.cxx
   cwCommandRender.cxx
@@ -23,8 +22,15 @@ add_library(cwexpose STATIC cwExpose.cxx)
 target_include_directories(cwexpose PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cwexpose PUBLIC cwinset cwocclusion cwrender cwio)
 target_sources(cutaway PRIVATE cwCommandExpose.cxx cwCommandEvalExpose.cxx) # issue 5
+# The study-guide engine (cwGuide.h, issue 21): `cutaway guide` and the studio's File > Study guide.
+# With it the picture options (cwPictureOptions.h) and the part look-up they use, so both draw
+# the same pictures.
+add_library(cwguide STATIC cwGuide.cxx cwPictureOptions.cxx cwPartIdentifier.cxx)
+target_include_directories(cwguide PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cwguide PUBLIC cwexpose cwrender cwio CLI11::CLI11
+  PRIVATE cwrigging VTK::ImagingCore nlohmann_json::nlohmann_json)
 target_sources(cutaway PRIVATE cwCommandGuide.cxx) # issue 21: study guides
-target_link_libraries(cutaway PRIVATE cwexpose cwinset cwocclusion)
+target_link_libraries(cutaway PRIVATE cwguide cwexpose cwinset cwocclusion)
 # MPI only for the scale-out of `cutaway index` (cwMpi.h); Debian's VTK needs it anyway.
 find_package(MPI REQUIRED COMPONENTS C)
 target_link_libraries(cutaway PRIVATE cwio cwrender cwrigging cwscissors cwshapesearch cwalignment cwattach cwcutting nlohmann_json::nlohmann_json CLI11::CLI11 MPI::MPI_C)

@@ -38,28 +38,6 @@ vtkSmartPointer<vtkPartitionedDataSetCollection> LoadModel(
   return model;
 }
 
-std::string PartIdentifier(
-  vtkPartitionedDataSetCollection* model, const std::string& query, const std::string& option)
-{
-  const std::vector<int> found = cw::FindParts(model, query);
-  if (found.size() == 1)
-  {
-    return cw::GetPartName(model, found[0]);
-  }
-  if (found.empty())
-  {
-    return query;
-  }
-  std::string list;
-  for (int i : found)
-  {
-    list += (list.empty() ? "" : ", ") + cw::GetPartName(model, i) + " ('" +
-      cw::PartDisplayName(model, i) + "')";
-  }
-  throw UsageError(option + " '" + query + "' is ambiguous: " + std::to_string(found.size()) +
-    " parts have that name: " + list + "; give one of their identifiers");
-}
-
 void AddGroupParts(vtkPartitionedDataSetCollection* model, const std::string& modelPath,
   const std::vector<std::string>& groups, std::vector<std::string>& parts)
 {

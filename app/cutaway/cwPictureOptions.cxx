@@ -34,12 +34,23 @@ void AddPictureOptions(CLI::App* sub, PictureArgs& a)
     ->capture_default_str();
 }
 
-void AddExposePictureOptions(CLI::App* sub, PictureArgs& a)
+void SetExposePictureDefaults(PictureArgs& a)
 {
   a.Framing = "targets";
   a.LabelsByDefault = true;
   a.CalloutsByDefault = true;
+}
+
+void AddExposePictureOptions(CLI::App* sub, PictureArgs& a)
+{
+  SetExposePictureDefaults(a);
   AddPictureOptions(sub, a);
+}
+
+std::string PictureKey(const PictureArgs& a)
+{
+  return a.Style + " " + a.Emphasis + " " + a.Highlight + " " + a.CutColour + " " + a.Framing +
+    (a.NoLabels ? " no-labels" : "");
 }
 
 cw::IllustrationStyle MakePictureStyle(const PictureArgs& a, vtkPartitionedDataSetCollection* model,

@@ -40,6 +40,13 @@ void AddPictureOptions(CLI::App* sub, PictureArgs& args);
 /// `eval-expose`, `guide`): framed on the targets, labelled, callouts for tiny targets.
 void AddExposePictureOptions(CLI::App* sub, PictureArgs& args);
 
+/// The defaults AddExposePictureOptions gives (framed on the targets, labelled, callouts): the
+/// picture of `cutaway guide` without options, which the studio's study guide draws too.
+void SetExposePictureDefaults(PictureArgs& args);
+
+/// The options as text for a study guide's entry keys (cwGuide.h, GuideOptions::PictureKey).
+std::string PictureKey(const PictureArgs& args);
+
 /// The style the options ask for, for these targets (names in the model; may be empty).
 /// Throws UsageError for a malformed value or an unknown --labels name (naming modelPath).
 cw::IllustrationStyle MakePictureStyle(const PictureArgs& args,

@@ -38,6 +38,10 @@ add_dependencies(test_cli_atlas cutaway)
 cw_add_gtest(test_cli_atlas_shared SOURCES test_cli_atlas_shared.cxx LIBS nlohmann_json::nlohmann_json LABELS shared) # issue 21: the knee atlas's ligaments
 target_compile_definitions(test_cli_atlas_shared PRIVATE CUTAWAY_EXE="$<TARGET_FILE:cutaway>")
 add_dependencies(test_cli_atlas_shared cutaway)
+# issue 21: the knee sample's guide in headless chromium; Ctrl-C mid-guide
+cw_add_gtest(test_cli_guide SOURCES test_cli_guide.cxx LIBS cwrender nlohmann_json::nlohmann_json LABELS cli)
+target_compile_definitions(test_cli_guide PRIVATE CUTAWAY_EXE="$<TARGET_FILE:cutaway>")
+add_dependencies(test_cli_guide cutaway)
 if(TARGET cutaway-studio) # issue 7: the studio's command line without a display
   cw_add_gtest(test_cli_studio SOURCES test_cli_studio.cxx LABELS cli)
   target_compile_definitions(test_cli_studio PRIVATE CUTAWAY_STUDIO_EXE="$<TARGET_FILE:cutaway-studio>")

@@ -164,7 +164,8 @@ TEST(AtlasCli, GuideWritesPagesIndexAndRedoesOnlyWhatChanged)
   {
     EXPECT_TRUE(fs::exists(out + "/" + s + ".png")) << s;
     EXPECT_TRUE(fs::exists(out + "/" + s + ".html")) << s;
-    EXPECT_NE(index.find("<img src=\"" + s + ".png\""), std::string::npos) << s;
+    EXPECT_TRUE(fs::exists(out + "/thumbs/" + s + ".png")) << s;
+    EXPECT_NE(index.find("<img src=\"thumbs/" + s + ".png\""), std::string::npos) << s;
     EXPECT_NE(index.find("<a href=\"" + s + ".html\">"), std::string::npos) << s;
   }
   // The page says what it shows: name, groups, visibility, the view, what was cut.
@@ -204,6 +205,9 @@ TEST(AtlasCli, GuideWritesPagesIndexAndRedoesOnlyWhatChanged)
       << s;
     EXPECT_EQ(
       cwtest::ReadText(other + "/" + s + ".html"), cwtest::ReadText(out + "/" + s + ".html"))
+      << s;
+    EXPECT_EQ(cwtest::ReadText(other + "/thumbs/" + s + ".png"),
+      cwtest::ReadText(out + "/thumbs/" + s + ".png"))
       << s;
   }
   EXPECT_EQ(RunCutaway("guide '" + Nested + "' -o '" + other + "'").Code, 2); // nothing asked
