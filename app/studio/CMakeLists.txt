@@ -22,7 +22,7 @@ add_library(cwstudio STATIC
 set_target_properties(cwstudio PROPERTIES AUTOMOC ON)
 target_include_directories(cwstudio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cwstudio
-  PUBLIC cwpipeline cwexpose cwinset cwrender cwrigging cwio Qt5::Widgets VTK::GUISupportQt
+  PUBLIC cwpipeline cwexpose cwguide cwinset cwrender cwrigging cwio Qt5::Widgets VTK::GUISupportQt
     VTK::RenderingOpenGL2
   PRIVATE VTK::InteractionStyle VTK::RenderingCore VTK::FiltersCore VTK::CommonDataModel
     nlohmann_json::nlohmann_json)

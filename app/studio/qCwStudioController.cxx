@@ -9,6 +9,7 @@
 #include "cwModelRenderer.h"
 #include "cwModelWriter.h"
 #include "cwPartRigging.h"
+#include "cwPictureOptions.h"
 #include "cwPipelineView.h"
 #include "cwRigModel.h"
 #include "cwWindowSketch.h"
@@ -1051,6 +1052,84 @@ bool qCwStudioController::exportImage(const QString& path, int width, int height
   }
   emit this->statusMessage(tr("Image exported to %1").arg(path));
   return true;
+}
+
+bool qCwStudioController::writeStudyGuide(const QString& dir, const std::vector<int>& parts,
+  const std::vector<int>& groups, int width, int height, const cw::CancelFlag* cancel,
+  const std::function<void(int, int, const QString&)>& progress, cwcli::GuideSummary* summary)
+{
+  if (!this->Source)
+  {
+    this->fail(tr("Study guide"), tr("Open a model first."));
+    return false;
+  }
+  if (parts.empty() && groups.empty())
+  {
+    this->fail(tr("Study guide"),
+      tr("Check the structures in the Targets list, or select a group in the Parts tree, first."));
+    return false;
+  }
+  // Not the CLI's Ctrl-C flag (cw::GlobalCancel): a flag no one sets when none is given.
+  cw::CancelFlag never;
+  try
+  {
+    const std::string path = this->ModelPath.toStdString();
+    vtkSmartPointer<vtkPartitionedDataSetCollection> model = this->Source;
+    const std::vector<cwcli::GuideEntry> entries =
+      cwcli::MakeGuideEntries(model, path, parts, groups, false);
+    cwcli::PictureArgs picture; // `cutaway guide`'s picture without options
+    cwcli::SetExposePictureDefaults(picture);
+    cwcli::GuideOptions o;
+    o.Expose.Width = width;
+    o.Expose.Height = height;
+    o.Expose.Cancel = cancel ? cancel : &never;
+    o.ModelPath = path;
+    if (this->isModelEdited())
+    {
+      // Parts pasted, moved or cut here: not the file's, so not its entries.
+      o.ModelKey = cwcli::GuideStamp(path) + " edited in the studio";
+    }
+    o.PictureKey = cwcli::PictureKey(picture);
+    o.Style = [picture, model, path](const std::vector<std::string>& targets)
+    { return cwcli::MakePictureStyle(picture, model, path, targets); };
+    if (this->Doc.Rig)
+    {
+      const cw::Rig rig = *this->Doc.Rig;
+      const std::string json = cw::RigToJson(rig);
+      o.Rig = [rig]() { return rig; };
+      o.RigKey = "studio " + std::to_string(json.size()) + ":" +
+        std::to_string(std::hash<std::string>()(json));
+    }
+    o.Progress = [&progress](
+                   size_t done, size_t count, const cwcli::GuideEntry& e, const std::string& what)
+    {
+      if (progress)
+      {
+        progress(int(done), int(count), QString::fromStdString(e.Title + ": " + what));
+      }
+    };
+    const cwcli::GuideSummary s = cwcli::WriteGuide(model, entries, dir.toStdString(), o);
+    if (summary)
+    {
+      *summary = s;
+    }
+    emit this->statusMessage(tr("Study guide written: %1 (%2 made, %3 unchanged)")
+                               .arg(QString::fromStdString(s.Index))
+                               .arg(s.Made)
+                               .arg(s.Kept));
+    return true;
+  }
+  catch (const cw::Cancelled&)
+  {
+    this->LastError = tr("Study guide cancelled; the entries done are in %1").arg(dir);
+    emit this->statusMessage(this->LastError);
+    return false;
+  }
+  catch (const std::exception& e)
+  {
+    this->fail(tr("Cannot write the study guide"), QString::fromStdString(e.what()));
+    return false;
+  }
 }
 
 bool qCwStudioController::exportCutGeometry(const QString& dir)

@@ -14,6 +14,7 @@
 #ifndef qCwStudioController_h
 #define qCwStudioController_h
 
+#include "cwGuide.h"
 #include "cwInputError.h"
 #include "cwPipeline.h"
 #include "cwRig.h"
@@ -140,6 +141,21 @@ public:
   // --- pipeline file ----------------------------------------------------------------------
   /// The pipeline with the current camera and the given view size, paths absolute.
   cw::Pipeline pipelineForSave(int width, int height) const;
+
+  // --- study guide (issue 21) ---------------------------------------------------------------
+  /// File > Study guide: the guide of the model for parts (one entry each) and groups
+  /// (assembly nodes, one entry exposing each whole) written into dir by the engine of
+  /// `cutaway guide` (app/cutaway/cwGuide.h) with its default picture, so the same targets give
+  /// the same files as `cutaway guide MODEL --target ... --group ...`; with the document's rig
+  /// when it has one, else the model is rigged as the CLI does. A second guide into the same
+  /// folder keeps what did not change. progress: after each entry (done, count, what
+  /// happened). cancel (null: none) is polled by the Expose; a cancelled guide keeps the
+  /// entries done. false on a cancel (status message) or an error (errorOccurred).
+  bool writeStudyGuide(const QString& dir, const std::vector<int>& parts,
+    const std::vector<int>& groups, int width = 800, int height = 600,
+    const cw::CancelFlag* cancel = nullptr,
+    const std::function<void(int done, int count, const QString& what)>& progress = {},
+    cwcli::GuideSummary* summary = nullptr);
 
 public slots:
   // Every edit below is one undoable command; false = rejected (errorOccurred says why).

@@ -5,6 +5,7 @@
 #include "cwFilterRegistry.h"
 #include "cwIllustrationRenderer.h"
 #include "cwModelRenderer.h"
+#include "cwPartNames.h"
 #include "cwPipelineView.h"
 #include "cwRigRenderer.h"
 #include "qCwStudioClickCuts.h"
@@ -45,6 +46,7 @@
 #include <QMimeData>
 #include <QPointer>
 #include <QProgressBar>
+#include <QProgressDialog>
 #include <QPushButton>
 #include <QSettings>
 #include <QSlider>
@@ -137,7 +139,16 @@ private:
 vtkStandardNewMacro(StudioOutputWindow);
 
 const int PartIndexRole = Qt::UserRole + 1;
+const int PartNameRole = Qt::UserRole + 2;  ///< a part item's identifier (its text: display name)
+const int GroupPathRole = Qt::UserRole + 3; ///< a group item's path, "Body/Legs/Left"
 const int MaxRecent = 8;
+
+/// The Targets filter box matches a part's display name or its identifier.
+bool TargetMatches(const QListWidgetItem* item, const QString& text)
+{
+  return item->text().contains(text, Qt::CaseInsensitive) ||
+    item->data(Qt::UserRole).toString().contains(text, Qt::CaseInsensitive);
+}
 
 QIcon Swatch(const std::array<double, 3>& rgb)
 {
@@ -421,7 +432,8 @@ void qCwStudioWindow::buildActions()
     [this]()
     {
       const QString path = QFileDialog::getOpenFileName(this, tr("Open model"), QString(),
-        tr("Models (*.glb *.gltf *.obj *.ply *.stl *.off *.vtk *.vtp *.wrl *.mrml);;All (*)"));
+        tr("Models (*.glb *.gltf *.obj *.ply *.stl *.off *.vtk *.vtp *.wrl *.mrml "
+           "atlasStructure.json);;All (*)"));
       if (!path.isEmpty())
       {
         this->openFile(path);
@@ -489,6 +501,15 @@ void qCwStudioWindow::buildActions()
       {
         this->storeCamera();
         c->exportCutGeometry(dir);
+      }
+    });
+  connect(add(file, "actionStudyGuide", tr("Study &guide...")), &QAction::triggered, this,
+    [this]()
+    {
+      const QString dir = QFileDialog::getExistingDirectory(this, tr("Study guide: folder"));
+      if (!dir.isEmpty())
+      {
+        this->writeStudyGuideTo(dir);
       }
     });
   file->addSeparator();
@@ -766,7 +787,7 @@ void qCwStudioWindow::buildDocks()
       QTreeWidgetItem* selected = this->PartTree->currentItem();
       if (f && f->NeedsRig && selected && selected->data(0, PartIndexRole).isValid())
       {
-        parts << selected->text(0);
+        parts << selected->data(0, PartNameRole).toString();
       }
       if (c->addStep(type, at, parts))
       {
@@ -861,7 +882,7 @@ void qCwStudioWindow::buildDocks()
       for (int k = 0; k < this->TargetList->count(); ++k)
       {
         QListWidgetItem* item = this->TargetList->item(k);
-        item->setHidden(!item->text().contains(text, Qt::CaseInsensitive));
+        item->setHidden(!TargetMatches(item, text));
       }
     });
   connect(this->TargetList, &QListWidget::itemChanged, this,
@@ -876,7 +897,7 @@ void qCwStudioWindow::buildDocks()
       {
         if (this->TargetList->item(k)->checkState() == Qt::Checked)
         {
-          names << this->TargetList->item(k)->text();
+          names << this->TargetList->item(k)->data(Qt::UserRole).toString();
         }
       }
       c->setTargets(names);
@@ -922,14 +943,20 @@ void qCwStudioWindow::refreshTree()
       {
         auto* item = parent ? new QTreeWidgetItem(parent) : new QTreeWidgetItem(this->PartTree);
         item->setText(0, QString::fromStdString(g));
+        item->setData(0, GroupPathRole, key.mid(1));
+        item->setToolTip(0, tr("Group %1 (right-click: Expose group)").arg(key.mid(1)));
         item->setExpanded(true);
         found = groups.emplace(key, item).first;
       }
       parent = found->second;
     }
     auto* item = parent ? new QTreeWidgetItem(parent) : new QTreeWidgetItem(this->PartTree);
-    item->setText(0, c->partName(i));
+    // The display name (the atlas's annotation, else the readable file name); the identifier
+    // stays in the data and the tooltip.
+    item->setText(0, QString::fromStdString(cw::PartDisplayName(c->sourceModel(), i)));
+    item->setToolTip(0, c->partName(i));
     item->setData(0, PartIndexRole, i);
+    item->setData(0, PartNameRole, c->partName(i));
     item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
     item->setCheckState(0, c->isPartVisible(i) ? Qt::Checked : Qt::Unchecked);
     item->setIcon(0, Swatch(c->partColor(i)));
@@ -1009,6 +1036,18 @@ void qCwStudioWindow::onPartItemChanged(QTreeWidgetItem* item, int column)
 void qCwStudioWindow::onPartContextMenu(const QPoint& pos)
 {
   QTreeWidgetItem* item = this->PartTree->itemAt(pos);
+  if (item && item->data(0, GroupPathRole).isValid())
+  {
+    this->PartTree->setCurrentItem(item);
+    QMenu menu(this);
+    QAction* expose = menu.addAction(tr("Expose group"));
+    expose->setObjectName("actionExposeGroup");
+    if (menu.exec(this->PartTree->viewport()->mapToGlobal(pos)) == expose)
+    {
+      this->exposeSelectedGroup();
+    }
+    return;
+  }
   if (!item || !item->data(0, PartIndexRole).isValid())
   {
     return;
@@ -1224,18 +1263,21 @@ void qCwStudioWindow::refreshTargets()
     this->TargetList->clear();
     for (unsigned int i = 0; i < c->partCount(); ++i)
     {
-      auto* item = new QListWidgetItem(c->partName(i), this->TargetList);
+      auto* item = new QListWidgetItem(
+        QString::fromStdString(cw::PartDisplayName(c->sourceModel(), i)), this->TargetList);
+      item->setData(Qt::UserRole, c->partName(i)); // the identifier the pipeline names
+      item->setToolTip(c->partName(i));
       item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
       item->setCheckState(Qt::Unchecked);
-      item->setHidden(!item->text().contains(this->TargetFilter->text(), Qt::CaseInsensitive));
+      item->setHidden(!TargetMatches(item, this->TargetFilter->text()));
     }
   }
   const auto& targets = c->pipeline().View.Targets;
   for (int k = 0; k < this->TargetList->count(); ++k)
   {
     QListWidgetItem* item = this->TargetList->item(k);
-    const bool on =
-      std::find(targets.begin(), targets.end(), item->text().toStdString()) != targets.end();
+    const bool on = std::find(targets.begin(), targets.end(),
+                      item->data(Qt::UserRole).toString().toStdString()) != targets.end();
     item->setCheckState(on ? Qt::Checked : Qt::Unchecked);
   }
   this->Refreshing = false;
@@ -1595,6 +1637,104 @@ bool qCwStudioWindow::exposeTargets()
   this->Progress->show();
   this->CancelButton->show();
   return true;
+}
+
+int qCwStudioWindow::selectedGroup() const
+{
+  const QTreeWidgetItem* item = this->PartTree->currentItem();
+  vtkPartitionedDataSetCollection* model = this->Controller->sourceModel();
+  if (!item || !model || !item->data(0, GroupPathRole).isValid())
+  {
+    return -1;
+  }
+  const std::string path = item->data(0, GroupPathRole).toString().toStdString();
+  for (int node : cw::FindGroups(model, item->text(0).toStdString()))
+  {
+    if (cw::GroupPath(model, node) == path)
+    {
+      return node;
+    }
+  }
+  return -1;
+}
+
+bool qCwStudioWindow::exposeSelectedGroup()
+{
+  qCwStudioController* c = this->Controller;
+  const int node = this->selectedGroup();
+  if (node < 0)
+  {
+    c->reportError(tr("Expose group"), tr("Select a group in the Parts tree first."));
+    return false;
+  }
+  QStringList names;
+  for (int i : cw::GroupParts(c->sourceModel(), node))
+  {
+    names << c->partName(static_cast<unsigned int>(i));
+  }
+  std::vector<std::string> now;
+  for (const QString& n : names)
+  {
+    now.push_back(n.toStdString());
+  }
+  if (c->pipeline().View.Targets != now && !c->setTargets(names))
+  {
+    return false;
+  }
+  return this->exposeTargets();
+}
+
+bool qCwStudioWindow::writeStudyGuideTo(const QString& dir, int width, int height)
+{
+  qCwStudioController* c = this->Controller;
+  std::vector<int> parts, groups;
+  if (c->sourceModel())
+  {
+    for (const std::string& t : c->pipeline().View.Targets)
+    {
+      const int i = cw::FindPart(c->sourceModel(), t);
+      if (i >= 0)
+      {
+        parts.push_back(i);
+      }
+    }
+  }
+  if (this->selectedGroup() >= 0)
+  {
+    groups.push_back(this->selectedGroup());
+  }
+  // On the GUI thread (its pictures are rendered offscreen as Export image's are), behind a
+  // window-modal progress dialog; Cancel is seen between entries and stops the next Expose.
+  QProgressDialog dialog(tr("Writing the study guide..."), tr("Cancel"), 0, 1, this);
+  dialog.setObjectName("studyGuideProgress");
+  dialog.setWindowModality(Qt::WindowModal);
+  dialog.setMinimumDuration(0);
+  dialog.setValue(0);
+  cw::CancelFlag cancel;
+  connect(&dialog, &QProgressDialog::canceled, this, [&cancel]() { cancel.Cancel(); });
+  QCoreApplication::processEvents();
+  cwcli::GuideSummary summary;
+  const bool ok = c->writeStudyGuide(
+    dir, parts, groups, width, height, &cancel,
+    [&dialog](int done, int count, const QString& what)
+    {
+      dialog.setMaximum(count);
+      dialog.setValue(done);
+      dialog.setLabelText(what);
+      QCoreApplication::processEvents();
+    },
+    &summary);
+  dialog.reset();
+  if (ok)
+  {
+    this->statusBar()->showMessage(tr("Study guide: %1 entries (%2 made, %3 unchanged) in %4")
+                                     .arg(summary.Entries)
+                                     .arg(summary.Made)
+                                     .arg(summary.Kept)
+                                     .arg(QString::fromStdString(summary.Index)),
+      10000);
+  }
+  return ok;
 }
 
 void qCwStudioWindow::applyControllerCamera()
@@ -1961,7 +2101,11 @@ bool qCwStudioWindow::openFile(const QString& path)
   {
     QFile f(path);
     const QByteArray text = f.open(QIODevice::ReadOnly) ? f.read(1 << 20) : QByteArray();
-    if (text.contains("\"steps\"") || text.contains("\"source\""))
+    if (text.contains("\"@id\"") || text.contains("\"@type\""))
+    {
+      ok = this->Controller->openModel(path); // an Open Anatomy atlas (JSON-LD), issue 21
+    }
+    else if (text.contains("\"steps\"") || text.contains("\"source\""))
     {
       ok = this->Controller->loadPipeline(path);
     }

@@ -141,6 +141,17 @@ public:
   qCwStudioWindowSketcher* windowSketcher() { return this->WindowSketcher; }
   /// Exposes the checked targets from the current view (the Expose button).
   bool exposeTargets();
+  /// The assembly node of the group item selected in the Parts tree (the atlas's hierarchy),
+  /// or -1 when the selection is no group.
+  int selectedGroup() const;
+  /// The group's context menu, Expose group: every part of the selected group (nested groups
+  /// included) becomes a target (one undo step), then Expose from the current view.
+  bool exposeSelectedGroup();
+  /// File > Study guide... after its folder dialog (issue 21): the guide of the checked targets
+  /// (one entry each) and of the group selected in the Parts tree (one entry) written into
+  /// dir by the engine of `cutaway guide` (qCwStudioController::writeStudyGuide), with a
+  /// progress dialog whose Cancel stops before the next entry.
+  bool writeStudyGuideTo(const QString& dir, int width = 800, int height = 600);
 
   // --- level of detail while interacting (qCwStudioLod; View menu, remembered) ---
   /// View > Level of detail while interacting (checkable).

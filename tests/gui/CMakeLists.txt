@@ -1,10 +1,11 @@
 # GUI tests of Cutaway Studio (issue 7): QTest events on the real main window under the private
 # Xvfb; screenshots in build/test-output/gui/. Label gui (select with ctest -L gui).
 add_executable(test_studio test_studio.cxx)
-target_link_libraries(test_studio PRIVATE cwstudio cwrigging Qt5::Test GTest::gtest VTK::FiltersSources VTK::FiltersCore)
+target_link_libraries(test_studio PRIVATE cwstudio cwrigging Qt5::Test GTest::gtest VTK::FiltersSources VTK::FiltersCore nlohmann_json::nlohmann_json)
 target_include_directories(test_studio PRIVATE ${CUTAWAY_TESTS_DIR}/common)
 target_compile_definitions(test_studio PRIVATE
   CUTAWAY_RESOURCES="${PROJECT_SOURCE_DIR}/resources"
+  CUTAWAY_TEST_DATA="${CUTAWAY_TEST_DATA}"
   CUTAWAY_BINARY_DIR="${CMAKE_BINARY_DIR}"
   CUTAWAY_SHARED_DATA="${CUTAWAY_SHARED_DATA}"
   CUTAWAY_EXE="$<TARGET_FILE:cutaway>")

@@ -9,10 +9,12 @@
 #include "cwModelReader.h"
 #include "cwModelRenderer.h"
 #include "cwModelWriter.h"
+#include "cwPartNames.h"
 #include "cwPipeline.h"
 #include "cwRig.h"
 #include "cwRigModel.h"
 #include "cwTestUtil.h"
+#include "qCwStudioExposer.h"
 #include "qCwStudioWindow.h"
 
 #include <QAction>
@@ -29,6 +31,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSettings>
+#include <QSignalSpy>
 #include <QSpinBox>
 #include <QStatusBar>
 #include <QSurfaceFormat>
@@ -48,9 +51,11 @@
 #include <vtkTriangleFilter.h>
 
 #include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <memory>
 #include <unistd.h>
@@ -209,7 +214,11 @@ TEST_F(Studio, OpensTheKneeSampleWithItsPartsInTheTree)
   EXPECT_EQ(this->C()->partCount(), 18u);
   EXPECT_EQ(this->Window->visiblePartActors(), 18);
   ASSERT_NE(this->Window->partItem(15), nullptr);
-  EXPECT_EQ(this->Window->partItem(15)->text(0).toStdString(), "Model_96_tibia");
+  // The display name shows; the identifier stays in the item's data and tooltip (issue 21).
+  EXPECT_EQ(this->Window->partItem(15)->text(0).toStdString(), "tibia");
+  EXPECT_EQ(this->Window->partItem(15)->data(0, Qt::UserRole + 2).toString().toStdString(),
+    "Model_96_tibia");
+  EXPECT_EQ(this->Window->partItem(15)->toolTip(0).toStdString(), "Model_96_tibia");
   // Groups of the MRML hierarchy are parent items.
   EXPECT_NE(this->Window->partItem(15)->parent(), nullptr);
   EXPECT_TRUE(this->Window->windowTitle().contains("knee-sample.mrml"));
@@ -444,7 +453,7 @@ TEST_F(Studio, IllustrativeViewMatchesTheHeadlessRenderToo)
   {
     QListWidgetItem* item = this->Window->targetList()->item(k);
     shown += item->isHidden() ? 0 : 1;
-    tibia = item->text() == "Model_96_tibia" ? item : tibia;
+    tibia = item->data(Qt::UserRole).toString() == "Model_96_tibia" ? item : tibia;
   }
   EXPECT_EQ(shown, 4); // the tibia, the tibial collateral ligament and two cartilages
   ASSERT_NE(tibia, nullptr);
@@ -557,7 +566,7 @@ TEST_F(Studio, ClickingAPartInTheViewSelectsIt)
   QTest::mouseClick(this->Window->view(), Qt::LeftButton, Qt::NoModifier,
     QPoint(int(x / dpr), int((ids.Height - 1 - y) / dpr)));
   ASSERT_NE(this->Window->partTree()->currentItem(), nullptr);
-  EXPECT_EQ(this->Window->partTree()->currentItem()->text(0).toStdString(), "Model_96_tibia");
+  EXPECT_EQ(this->Window->partTree()->currentItem()->toolTip(0).toStdString(), "Model_96_tibia");
   // The background picks nothing and keeps the selection.
   EXPECT_EQ(this->Window->pickAt(0, 0), -1);
 }
@@ -801,6 +810,165 @@ TEST_F(Studio, RecentFilesAndWindowStateAreRemembered)
   EXPECT_EQ(next.controller()->partCount(), 18u);
   next.findChild<QDockWidget*>("dockViews")->show();
   next.close();
+}
+
+// Atlases in the studio (issue 21): the part tree shows the atlas's display names under its
+// group hierarchy, each structure in its atlas colour; the Targets list shows the names too.
+const std::string Nested = std::string(CUTAWAY_TEST_DATA) + "/atlas-nested";
+
+QTreeWidgetItem* FindItem(QTreeWidget* tree, const QString& text)
+{
+  for (QTreeWidgetItemIterator it(tree); *it; ++it)
+  {
+    if ((*it)->text(0) == text)
+    {
+      return *it;
+    }
+  }
+  return nullptr;
+}
+
+TEST_F(Studio, AtlasTreeShowsDisplayNamesGroupsAndColours)
+{
+  ASSERT_TRUE(this->Window->openFile(QString::fromStdString(Nested)))
+    << this->C()->lastError().toStdString();
+  QCoreApplication::processEvents();
+  QTreeWidget* tree = this->Window->partTree();
+  EXPECT_EQ(LeafCount(tree), 5);
+  QTreeWidgetItem* femur = FindItem(tree, "Left femur");
+  ASSERT_NE(femur, nullptr);
+  EXPECT_EQ(femur->data(0, Qt::UserRole + 2).toString().toStdString(), "Model_1_left_femur");
+  // Body > Legs > Left > Left femur; the skin sits at the root, outside every group.
+  ASSERT_NE(femur->parent(), nullptr);
+  EXPECT_EQ(femur->parent()->text(0).toStdString(), "Left");
+  ASSERT_NE(femur->parent()->parent(), nullptr);
+  EXPECT_EQ(femur->parent()->parent()->text(0).toStdString(), "Legs");
+  ASSERT_NE(femur->parent()->parent()->parent(), nullptr);
+  EXPECT_EQ(femur->parent()->parent()->parent()->text(0).toStdString(), "Body");
+  EXPECT_EQ(femur->parent()->parent()->parent()->parent(), nullptr);
+  QTreeWidgetItem* skin = FindItem(tree, "Skin");
+  ASSERT_NE(skin, nullptr);
+  EXPECT_EQ(skin->parent(), nullptr);
+  // Each structure's swatch is its atlas colour (#c4bcb1, rgb(230,124,124) for the right tibia).
+  auto swatch = [](QTreeWidgetItem* item)
+  { return item->icon(0).pixmap(14, 14).toImage().pixelColor(7, 7); };
+  EXPECT_EQ(swatch(femur), QColor(0xc4, 0xbc, 0xb1));
+  QTreeWidgetItem* tibia = FindItem(tree, "Right tibia");
+  ASSERT_NE(tibia, nullptr);
+  EXPECT_EQ(swatch(tibia), QColor(230, 124, 124));
+  // A group item says which group it is: the selection resolves to that assembly node.
+  tree->setCurrentItem(femur->parent()->parent());
+  const int legs = this->Window->selectedGroup();
+  ASSERT_GE(legs, 0);
+  EXPECT_EQ(cw::GroupPath(this->C()->sourceModel(), legs), "Body/Legs");
+  tree->setCurrentItem(femur);
+  EXPECT_EQ(this->Window->selectedGroup(), -1);
+  // The Targets list: display names, filtered by name or identifier, checked = the identifier.
+  QListWidget* list = this->Window->targetList();
+  QTest::keyClicks(this->Window->targetFilter(), "femur");
+  QListWidgetItem* rightFemur = nullptr;
+  int shown = 0;
+  for (int k = 0; k < list->count(); ++k)
+  {
+    shown += list->item(k)->isHidden() ? 0 : 1;
+    rightFemur = list->item(k)->text() == "Right femur" ? list->item(k) : rightFemur;
+  }
+  EXPECT_EQ(shown, 2);
+  ASSERT_NE(rightFemur, nullptr);
+  rightFemur->setCheckState(Qt::Checked);
+  EXPECT_EQ(this->C()->pipeline().View.Targets, std::vector<std::string>{ "Model_3_right_femur" });
+  this->Window->targetFilter()->clear();
+  QTest::keyClicks(this->Window->targetFilter(), "Model_5");
+  EXPECT_FALSE(FindItem(tree, "Skin") == nullptr);
+  shown = 0;
+  for (int k = 0; k < list->count(); ++k)
+  {
+    shown += list->item(k)->isHidden() ? 0 : 1;
+  }
+  EXPECT_EQ(shown, 1); // the skin, by its identifier
+  Screenshot(this->Window.get(), "30-atlas-tree");
+}
+
+// Expose group (the group's context menu): the group's parts, nested groups included, become
+// the targets, and the Expose from this view shows them.
+TEST_F(Studio, ExposeSelectedGroupTargetsEveryPartOfIt)
+{
+  ASSERT_TRUE(this->Window->openFile(QString::fromStdString(Nested)));
+  const std::string rig = this->Tmp.File("nested.rig.json");
+  cw::WriteRig(cw::RigModel(this->C()->sourceModel(), Nested), rig);
+  ASSERT_TRUE(this->C()->loadRig(QString::fromStdString(rig)))
+    << this->C()->lastError().toStdString();
+  QCoreApplication::processEvents();
+  QTreeWidgetItem* right = FindItem(this->Window->partTree(), "Right");
+  ASSERT_NE(right, nullptr);
+  this->Window->partTree()->setCurrentItem(right);
+  QSignalSpy done(this->Window->exposer(), &qCwStudioExposer::finished);
+  ASSERT_TRUE(this->Window->exposeSelectedGroup()) << this->C()->lastError().toStdString();
+  ASSERT_TRUE(done.wait(120000));
+  ASSERT_TRUE(done.takeFirst().at(0).toBool()) << this->C()->lastError().toStdString();
+  EXPECT_EQ(this->C()->pipeline().View.Targets,
+    (std::vector<std::string>{ "Model_3_right_femur", "Model_4_right_tibia" }));
+  const std::vector<double>& seen = this->Window->exposer()->lastVisibility();
+  ASSERT_EQ(seen.size(), 2u);
+  for (double v : seen)
+  {
+    EXPECT_GE(v, 0.9);
+  }
+  EXPECT_FALSE(this->C()->pipeline().Steps.empty()) << "the skin box in front is cut";
+  Screenshot(this->Window.get(), "31-expose-group");
+  // Nothing selected that is a group: refused with the reason.
+  this->Window->partTree()->setCurrentItem(FindItem(this->Window->partTree(), "Skin"));
+  EXPECT_FALSE(this->Window->exposeSelectedGroup());
+  EXPECT_NE(this->C()->lastError().indexOf("Select a group"), -1);
+}
+
+// File > Study guide: the checked targets and the selected group, written by the engine of
+// `cutaway guide`: the same pictures and pages, byte for byte, as the CLI makes for the same
+// targets, and the CLI's guide of them is "unchanged" for the studio (the same keys).
+TEST_F(Studio, StudyGuideIsTheGuideTheCliMakes)
+{
+  ASSERT_NE(this->Window->findChild<QAction*>("actionStudyGuide"), nullptr);
+  ASSERT_TRUE(this->Window->openFile(QString::fromStdString(Nested)));
+  QCoreApplication::processEvents();
+  const std::string studio = this->Tmp.File("studio-guide");
+  // Nothing checked, no group selected: refused, with what to do.
+  EXPECT_FALSE(this->Window->writeStudyGuideTo(QString::fromStdString(studio), 200, 150));
+  EXPECT_NE(this->C()->lastError().indexOf("Targets"), -1);
+  ASSERT_TRUE(this->C()->setTargets({ "Model_2_left_tibia" }));
+  this->Window->partTree()->setCurrentItem(FindItem(this->Window->partTree(), "Right"));
+  ASSERT_TRUE(this->Window->writeStudyGuideTo(QString::fromStdString(studio), 200, 150))
+    << this->C()->lastError().toStdString();
+  std::ifstream in(studio + "/guide.json");
+  const auto guide = nlohmann::json::parse(in);
+  ASSERT_EQ(guide["entries"].size(), 2u);
+  EXPECT_EQ(guide["entries"][0]["title"], "Left tibia");
+  EXPECT_EQ(guide["entries"][1]["title"], "Right");
+  EXPECT_NE(this->Window->statusBar()->currentMessage().indexOf("2 made"), -1)
+    << this->Window->statusBar()->currentMessage().toStdString();
+
+  const std::string cli = this->Tmp.File("cli-guide");
+  const auto r = cwtest::RunCutaway(
+    "guide '" + Nested + "' --target 'left tibia' --group Right --size 200x150 -o '" + cli + "'");
+  ASSERT_EQ(r.Code, 0) << r.Err;
+  for (const std::string f : { "Model_2_left_tibia.png", "group-Right.png",
+         "thumbs/Model_2_left_tibia.png", "Model_2_left_tibia.html", "group-Right.html" })
+  {
+    EXPECT_TRUE(std::filesystem::exists(studio + "/" + f)) << f;
+    EXPECT_EQ(cwtest::ReadText(studio + "/" + f), cwtest::ReadText(cli + "/" + f)) << f;
+  }
+  cwcli::GuideSummary summary;
+  ASSERT_TRUE(this->C()->writeStudyGuide(QString::fromStdString(cli), { 1 },
+    { this->Window->selectedGroup() }, 200, 150, nullptr, {}, &summary));
+  EXPECT_EQ(summary.Made, 0u);
+  EXPECT_EQ(summary.Kept, 2u);
+  // A cancel before the first entry: nothing made, the folder's guide still whole.
+  cw::CancelFlag cancel;
+  cancel.Cancel();
+  const std::string cancelled = this->Tmp.File("cancelled-guide");
+  EXPECT_FALSE(
+    this->C()->writeStudyGuide(QString::fromStdString(cancelled), { 0 }, {}, 200, 150, &cancel));
+  EXPECT_NE(this->C()->lastError().indexOf("cancelled"), -1);
+  EXPECT_FALSE(std::filesystem::exists(cancelled + "/Model_1_left_femur.png"));
 }
 
 int main(int argc, char** argv)
