@@ -178,7 +178,7 @@ std::string Screenshot(const std::string& chromium, const std::string& page, int
   // Xvfb in headless mode. A budget of virtual time lets every image decode before the shot.
   const std::string cmd = "timeout 120 '" + chromium +
     "' --headless --no-sandbox --disable-gpu --hide-scrollbars --force-device-scale-factor=1 "
-    "--no-first-run --user-data-dir='" +
+    "--no-first-run --disable-dev-shm-usage --user-data-dir='" +
     dir.File(name + "-profile") + "' --window-size=" + std::to_string(w) + "," + std::to_string(h) +
     " --virtual-time-budget=5000 --screenshot='" + shot + "' 'file://" + page + "' >'" +
     dir.File(name + ".log") + "' 2>&1";
@@ -200,21 +200,19 @@ struct ThumbnailCheck
   bool Shown() const { return MeanDifference < 2.0 && FarShare < 0.01 && BlockDifference < 12; }
 };
 
-/// Each thumbnail of the index in the screenshot, compared with its PNG and with the full
-/// picture it was made from.
+/// Each entry's thumbnail in the screenshot (entry k in cell k), compared with its PNG and with
+/// the full picture it was made from; slugs: the entries of guide.json, in order.
 std::vector<ThumbnailCheck> CheckThumbnails(vtkImageData* shot, const Layout& g,
-  const std::vector<std::string>& sources, const std::string& guide)
+  const std::vector<std::string>& slugs, const std::string& guide)
 {
   std::vector<ThumbnailCheck> out;
-  for (size_t k = 0; k < sources.size(); ++k)
+  for (size_t k = 0; k < slugs.size(); ++k)
   {
     ThumbnailCheck c;
-    c.Source = sources[k];
+    const std::string& slug = slugs[k];
+    c.Source = "thumbs/" + slug + ".png";
     const int left = g.Left + int(k % g.Columns) * g.CellWidth;
     const int top = g.Top + int(k / g.Columns) * g.CellHeight;
-    // The thumbnail the page should show (the first source is the real one: a broken src in
-    // a tampered page still names which thumbnail belongs there).
-    const std::string slug = fs::path(sources[k]).stem().string();
     auto thumb = cw::ReadPng(guide + "/thumbs/" + slug + ".png");
     auto full = cw::ReadPng(guide + "/" + slug + ".png");
     if (!thumb || !full)
@@ -264,8 +262,20 @@ TEST(GuideCli, KneeSampleGuideShowsEveryThumbnailInChromium)
   ASSERT_GT(g.Columns, 0) << "index.html states no grid";
   EXPECT_EQ(g.ThumbWidth, 320);
   EXPECT_EQ(g.ThumbHeight, 240);
+  // The entries in guide.json's order, each with its thumbnail in the page, in that order.
+  std::vector<std::string> slugs;
+  const nlohmann::json guide = ReadJson(out + "/guide.json");
+  for (const auto& e : guide["entries"])
+  {
+    slugs.push_back(e["slug"]);
+  }
+  ASSERT_EQ(slugs.size(), 18u);
   const std::vector<std::string> sources = ImageSources(html);
   ASSERT_EQ(sources.size(), 18u);
+  for (size_t k = 0; k < slugs.size(); ++k)
+  {
+    EXPECT_EQ(sources[k], "thumbs/" + slugs[k] + ".png");
+  }
 
   const std::string chromium = Chromium();
   if (chromium.empty())
@@ -285,7 +295,7 @@ TEST(GuideCli, KneeSampleGuideShowsEveryThumbnailInChromium)
   ASSERT_EQ(dims[0], w);
   ASSERT_EQ(dims[1], h);
   double worstMean = 0, worstBlock = 0;
-  for (const ThumbnailCheck& c : CheckThumbnails(image, g, sources, out))
+  for (const ThumbnailCheck& c : CheckThumbnails(image, g, slugs, out))
   {
     worstMean = std::max(worstMean, c.MeanDifference);
     worstBlock = std::max(worstBlock, c.BlockDifference);
@@ -307,7 +317,7 @@ TEST(GuideCli, KneeSampleGuideShowsEveryThumbnailInChromium)
   ASSERT_FALSE(bad.empty()) << why;
   auto badImage = cw::ReadPng(bad);
   ASSERT_TRUE(badImage);
-  const auto checks = CheckThumbnails(badImage, g, sources, out);
+  const auto checks = CheckThumbnails(badImage, g, slugs, out);
   for (size_t k = 0; k < checks.size(); ++k)
   {
     EXPECT_EQ(checks[k].Shown(), k != 5) << checks[k].Source << ": " << checks[k].MeanDifference;
