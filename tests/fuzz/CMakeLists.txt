@@ -21,3 +21,12 @@ target_link_libraries(fuzz_shapedb PRIVATE cwshapesearch VTK::FiltersSources VTK
 add_executable(fuzz_pipeline fuzz_pipeline.cxx)
 target_link_libraries(fuzz_pipeline PRIVATE cwio)
 target_link_options(fuzz_pipeline PRIVATE -fsanitize=fuzzer)
+# The files that name and group a folder's meshes (issue 21): atlasStructure.json and .ctbl,
+# each the input of a folder read with cw::ReadModel.
+foreach(kind atlas ctbl)
+  add_executable(fuzz_${kind} fuzz_atlas.cxx)
+  target_link_libraries(fuzz_${kind} PRIVATE cwio)
+  target_link_options(fuzz_${kind} PRIVATE -fsanitize=fuzzer)
+endforeach()
+target_compile_definitions(fuzz_atlas PRIVATE CW_FUZZ_FOLDER_FILE="atlasStructure.json")
+target_compile_definitions(fuzz_ctbl PRIVATE CW_FUZZ_FOLDER_FILE="colors.ctbl")
