@@ -31,3 +31,11 @@ target_link_libraries(cwcutting
     VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   PRIVATE
     cwscissors CGAL::CGAL)
+# The exact geodesics (CGAL::Surface_mesh_shortest_path, surface and four-sided windows, window
+# sketching) without CGAL's debug assertions in every build type: on an inexact kernel (Epick)
+# its cone-expansion checks (t within [0, 1] +- 1e-5, function_objects.h) trip on rounding and
+# throw in Debug, where CGAL's own code goes on past them (the failing intersection is handled
+# just below each check). Release builds never had them (NDEBUG); the sanitizer build now
+# computes what users get.
+set_source_files_properties(cwSurfaceWindow.cxx cwFourSidedWindow.cxx cwWindowSketch.cxx
+  PROPERTIES COMPILE_DEFINITIONS CGAL_NDEBUG)
