@@ -242,6 +242,12 @@ std::vector<ThumbnailCheck> CheckThumbnails(vtkImageData* shot, const Layout& g,
 // page with one broken img src must find that thumbnail missing (the test can fail).
 TEST(GuideCli, KneeSampleGuideShowsEveryThumbnailInChromium)
 {
+#if defined(__SANITIZE_ADDRESS__)
+  // The sanitizer stage would spend minutes making 18 exact cutaways unoptimized to re-check a
+  // browser's layout; the Release stage runs it, and the guide's code is sanitized by the
+  // other guide tests.
+  GTEST_SKIP() << "SKIPPED: the browser check runs in the Release build, not under the sanitizers";
+#endif
   cwtest::TempDir dir;
   const std::string out = fs::absolute(dir.File("guide")).string();
   const auto start = std::chrono::steady_clock::now();
