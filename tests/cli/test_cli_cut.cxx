@@ -304,6 +304,7 @@ TEST(CliCut, BadWindowsExit2Or3NamingTheProblem)
 
 TEST(CliCut, RigWindowsCutLikeWindowFlags)
 {
+  CW_SKIP_UNDER_SANITIZERS("CliCut.RigAutomaticWindowsFromTheView cuts the rig windows");
   // `cutaway rig --window` stores the window in the rig; `--cut PART:RANGE` then cuts exactly
   // what `--window PART:CURVE:RANGE` cuts (freeform: eroded by u0 + 1 - u1; four-sided: the
   // (u, v) rectangle).

@@ -38,6 +38,18 @@ protected:
   static void SetUpTestSuite()
   {
     Dir = new cwtest::TempDir();
+#if defined(__SANITIZE_ADDRESS__)
+    // Under the sanitizers only ReportHasViewsCutsVisibilityGraphAndTimings uses the expose
+    // (the others skip, CW_SKIP_UNDER_SANITIZERS): ctest runs each test in its own process, so
+    // do not make the expose for those.
+    const std::string filter = ::testing::GTEST_FLAG(filter);
+    if (filter.find("ExposeKnee.") != std::string::npos &&
+      filter.find("ReportHasViews") == std::string::npos)
+    {
+      First = new cwtest::CliResult();
+      return;
+    }
+#endif
     const std::string rig = Dir->File("rig.json");
     First = new cwtest::CliResult(RunCutaway("rig '" + KneeSample + "' -o '" + rig + "'"));
     if (First->Code != 0)
@@ -143,6 +155,8 @@ TEST_F(ExposeKnee, ReportHasViewsCutsVisibilityGraphAndTimings)
 
 TEST_F(ExposeKnee, ExportHoldsEveryRemainingPartAndTheCamera)
 {
+  CW_SKIP_UNDER_SANITIZERS(
+    "ExposeKnee.ReportHasViewsCutsVisibilityGraphAndTimings runs the same expose");
   ASSERT_EQ(First->Code, 0) << First->Err;
   const nlohmann::json parts = ReadJson(Dir->File("export/parts.json"));
   const nlohmann::json r = ReadJson(Dir->File("report.json"));
@@ -168,6 +182,8 @@ TEST_F(ExposeKnee, ExportHoldsEveryRemainingPartAndTheCamera)
 
 TEST_F(ExposeKnee, PictureIsLabelledFramedAndTheTargetReads)
 {
+  CW_SKIP_UNDER_SANITIZERS(
+    "ExposeKnee.ReportHasViewsCutsVisibilityGraphAndTimings runs the same expose");
   // Issue 18: labels by default, the target's first; the target framed to at least a fifth of
   // the picture (or given a callout); its colour apart from the model around it (CIE76 >= 30).
   ASSERT_EQ(First->Code, 0) << First->Err;
@@ -184,6 +200,8 @@ TEST_F(ExposeKnee, PictureIsLabelledFramedAndTheTargetReads)
 
 TEST_F(ExposeKnee, ImageMatchesBaseline)
 {
+  CW_SKIP_UNDER_SANITIZERS(
+    "ExposeKnee.ReportHasViewsCutsVisibilityGraphAndTimings runs the same expose");
   ASSERT_EQ(First->Code, 0) << First->Err;
   auto image = cw::ReadPng(Dir->File("out.png"));
   ASSERT_TRUE(image);
@@ -221,6 +239,8 @@ TEST(ExposeCli, UsageErrorsExit2)
 
 TEST(ExposeCli, TheAnteriorCruciateLigamentReads)
 {
+  CW_SKIP_UNDER_SANITIZERS(
+    "ExposeKnee.ReportHasViewsCutsVisibilityGraphAndTimings runs the same expose");
   // The README's demo: the ACL is white among light greys in the file; the default emphasis
   // gives it a colour a student finds at a glance, and its label.
   cwtest::TempDir dir;
@@ -305,6 +325,7 @@ TEST(RigViewsAuto, AddsUpToSixProposedViewsApart)
 
 TEST(EvalExposeCli, FragmentAndGpuMeasurementsGiveTheSameOutcomes)
 {
+  CW_SKIP_UNDER_SANITIZERS("the ID renders are sanitized by tests/render (FragmentAgreement)");
   // The success-rate command on the first three parts of the knee sample, interactive cuts, once
   // with the default fragment measurement and once with ID renders: same views, same
   // outcomes, every target exposed.

@@ -58,6 +58,17 @@ inline std::string SharedData(const std::string& rel)
 
 } // namespace cwtest
 
+/// Skips the current test, loudly, in the sanitizer build (CI's `./dev asan` stage): for an
+/// end-to-end test that re-checks a picture or a figure of a path another test already runs
+/// under the sanitizers, at minutes per run unoptimized (CI's time budget). The Release stage
+/// runs it. Say in `why` which test sanitizes the same path.
+#if defined(__SANITIZE_ADDRESS__)
+#define CW_SKIP_UNDER_SANITIZERS(why)                                                              \
+  GTEST_SKIP() << "SKIPPED under the sanitizers (the Release stage runs it): " << (why)
+#else
+#define CW_SKIP_UNDER_SANITIZERS(why) static_cast<void>(0)
+#endif
+
 /// Skips the current test, loudly, when a file of ../shared/data is absent.
 #define CW_REQUIRE_SHARED(var, rel)                                                                \
   const std::string var = cwtest::SharedData(rel);                                                 \
