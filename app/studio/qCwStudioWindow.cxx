@@ -1372,16 +1372,20 @@ void qCwStudioWindow::interactionEnded()
   }
 }
 
+namespace
+{
+/// Whether the style draws the targets' outline (laid out for a camera, as labels are).
+bool DrawsOutline(const cw::IllustrationStyle& style)
+{
+  return style.Emphasis.Enabled && style.Emphasis.Outline && !style.Emphasis.Targets.empty();
+}
+} // namespace
+
 bool qCwStudioWindow::overlaysFollowCamera() const
 {
-  const cw::PipelineView& view = this->Controller->pipeline().View;
-  if (view.Labels)
-  {
-    return true;
-  }
-  cw::EmphasisStyle e;
-  return !view.Targets.empty() && cw::SetEmphasisFromName(view.Emphasis, e) && e.Enabled &&
-    e.Outline;
+  const cw::IllustrationStyle style =
+    cw::PipelineStyle(this->Controller->pipeline().View, this->Controller->shownModel());
+  return style.Labels.Enabled || DrawsOutline(style);
 }
 
 void qCwStudioWindow::cameraMovedDuringInteraction()
@@ -1415,8 +1419,7 @@ void qCwStudioWindow::relayoutLabels()
   qCwStudioController* c = this->Controller;
   vtkPartitionedDataSetCollection* shown = c->shownModel();
   const cw::IllustrationStyle style = cw::PipelineStyle(c->pipeline().View, shown);
-  const bool outline =
-    style.Emphasis.Enabled && style.Emphasis.Outline && !style.Emphasis.Targets.empty();
+  const bool outline = DrawsOutline(style);
   if (!shown || (!style.Labels.Enabled && !outline) || this->View->width() <= 0 ||
     this->View->height() <= 0)
   {

@@ -94,15 +94,11 @@ std::string SphereGrid(const cwtest::TempDir& tmp)
   return path;
 }
 
-} // namespace
-
-TEST(StudioLiveLabels, LabelsFollowTheCameraDuringADrag)
+/// Shows the studio at width x height with its docks closed (the view gets the whole window,
+/// whatever docks other work adds) and opens the model.
+void ShowWithModel(qCwStudioWindow& w, int width, int height, const std::string& model)
 {
-  cwtest::TempDir tmp;
-  const std::string model = SphereGrid(tmp);
-  qCwStudioWindow w;
-  w.resize(1100, 700);
-  // The docks closed: the view gets the whole window, whatever docks other work adds.
+  w.resize(width, height);
   for (QDockWidget* dock : w.findChildren<QDockWidget*>())
   {
     dock->hide();
@@ -111,6 +107,16 @@ TEST(StudioLiveLabels, LabelsFollowTheCameraDuringADrag)
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
   ASSERT_TRUE(w.openFile(QString::fromStdString(model)))
     << w.controller()->lastError().toStdString();
+}
+
+} // namespace
+
+TEST(StudioLiveLabels, LabelsFollowTheCameraDuringADrag)
+{
+  cwtest::TempDir tmp;
+  const std::string model = SphereGrid(tmp);
+  qCwStudioWindow w;
+  ASSERT_NO_FATAL_FAILURE(ShowWithModel(w, 1100, 700, model));
   ASSERT_TRUE(w.controller()->setLabels(true));
   QCoreApplication::processEvents();
   ExpectValidLayout(w, 20);
@@ -167,15 +173,7 @@ TEST(StudioLiveLabels, TargetOutlineIsLiveAndDrawsThePicturesPixels)
   cwtest::TempDir tmp;
   const std::string model = SphereGrid(tmp);
   qCwStudioWindow w;
-  w.resize(900, 600);
-  for (QDockWidget* dock : w.findChildren<QDockWidget*>())
-  {
-    dock->hide();
-  }
-  w.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
-  ASSERT_TRUE(w.openFile(QString::fromStdString(model)))
-    << w.controller()->lastError().toStdString();
+  ASSERT_NO_FATAL_FAILURE(ShowWithModel(w, 900, 600, model));
   qCwStudioController* c = w.controller();
   const std::string target = "Model_13_sphere_number_13";
   ASSERT_TRUE(c->setTargets({ QString::fromStdString(target) }));

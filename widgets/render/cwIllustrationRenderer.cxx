@@ -728,8 +728,7 @@ vtkSmartPointer<vtkProp> AddOutlineOverlay(vtkRenderer* renderer,
   vtkNew<vtkImageData> image;
   image->SetDimensions(w, h, 1);
   image->AllocateScalars(VTK_UNSIGNED_CHAR, 4);
-  auto* px = static_cast<unsigned char*>(image->GetScalarPointer());
-  std::fill(px, px + size_t(4) * w * h, static_cast<unsigned char>(0));
+  auto* px = static_cast<unsigned char*>(image->GetScalarPointer()); // every byte set below
   // Each target's ring composited "over" the ones before, as DrawOutline blends them one after
   // the other onto a picture: the overlay over the view gives the picture's pixels.
   std::vector<float> rgba(size_t(4) * w * h, 0.0f);
