@@ -58,8 +58,9 @@ if(TARGET cwstudio)
     CUTAWAY_BINARY_DIR="${CMAKE_BINARY_DIR}")
   vtk_module_autoinit(TARGETS bench_studio MODULES ${VTK_LIBRARIES})
   # The GUI soak (issue 11): 1,000 random cut drags, undo/redo, exposes; RSS curve. Not in ctest.
-  add_executable(soak_studio soak_studio.cxx)
-  target_link_libraries(soak_studio PRIVATE cwstudio cwrigging Qt5::Test)
+  # cwReallocByCopy.cxx: the leak check's race-free realloc (CUTAWAY_REALLOC_BY_COPY=1; why in it).
+  add_executable(soak_studio soak_studio.cxx cwReallocByCopy.cxx)
+  target_link_libraries(soak_studio PRIVATE cwstudio cwrigging Qt5::Test ${CMAKE_DL_LIBS})
   target_include_directories(soak_studio PRIVATE ${CUTAWAY_TESTS_DIR}/gui)
   target_compile_definitions(soak_studio PRIVATE
     CUTAWAY_RESOURCES="${PROJECT_SOURCE_DIR}/resources"

@@ -5,7 +5,7 @@
 // full) stays within 10% of the RSS at the end of the warm-up. Prints the memory curve. Not part of
 // ctest (minutes); the short version is the GUI test StudioCuts.ShortSoakKeepsMemoryFlat. Run:
 // build/tests/bench/soak_studio [DRAGS [SAMPLE_EVERY [EXPOSE_EVERY [WIDTHxHEIGHT]]]]
-// (`./dev leakcheck` runs 20 drags with an Expose at the 10th under valgrind memcheck.)
+// (`./dev leakcheck` runs 20 drags with an Expose at the 10th under heaptrack.)
 #include "cwDisplay.h"
 #include "cwModelReader.h"
 #include "cwRig.h"
