@@ -17,18 +17,7 @@ add_executable(cutaway
   cwMpi.cxx
   cwCommandPipeline.cxx
   )
-# The expose controller (cwExpose.h) is a library: `cutaway` and `cutaway-studio` share it.
-add_library(cwexpose STATIC cwExpose.cxx)
-target_include_directories(cwexpose PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cwexpose PUBLIC cwinset cwocclusion cwrender cwio)
 target_sources(cutaway PRIVATE cwCommandExpose.cxx cwCommandEvalExpose.cxx) # issue 5
-# The study-guide engine (cwGuide.h, issue 21): `cutaway guide` and the studio's File > Study guide.
-# With it the picture options (cwPictureOptions.h) and the part look-up they use, so both draw
-# the same pictures.
-add_library(cwguide STATIC cwGuide.cxx cwPictureOptions.cxx cwPartIdentifier.cxx)
-target_include_directories(cwguide PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cwguide PUBLIC cwexpose cwrender cwio CLI11::CLI11
-  PRIVATE cwrigging VTK::ImagingCore nlohmann_json::nlohmann_json)
 target_sources(cutaway PRIVATE cwCommandGuide.cxx) # issue 21: study guides
 target_link_libraries(cutaway PRIVATE cwguide cwexpose cwinset cwocclusion)
 # MPI only for the scale-out of `cutaway index` (cwMpi.h); Debian's VTK needs it anyway.
