@@ -16,6 +16,7 @@ add_executable(cutaway
   cwCommandCut.cxx
   cwMpi.cxx
   cwCommandPipeline.cxx
+  cwPictureFlags.cxx # the picture options' flags (the options are the engine's)
   )
 target_sources(cutaway PRIVATE cwCommandExpose.cxx cwCommandEvalExpose.cxx) # issue 5
 target_sources(cutaway PRIVATE cwCommandGuide.cxx) # issue 21: study guides

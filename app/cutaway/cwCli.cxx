@@ -4,10 +4,7 @@
 
 #include "cwDisplay.h"
 #include "cwModelReader.h"
-#include "cwPartNames.h"
 #include "cwSmoothModel.h"
-
-#include <algorithm>
 
 #include <iostream>
 #include <regex>
@@ -36,48 +33,6 @@ vtkSmartPointer<vtkPartitionedDataSetCollection> LoadModel(
     }
   }
   return model;
-}
-
-void AddGroupParts(vtkPartitionedDataSetCollection* model, const std::string& modelPath,
-  const std::vector<std::string>& groups, std::vector<std::string>& parts)
-{
-  for (const std::string& group : groups)
-  {
-    const std::vector<int> nodes = cw::FindGroups(model, group);
-    if (nodes.empty())
-    {
-      std::string known;
-      for (const std::string& g : cw::GroupLabels(model))
-      {
-        known += (known.empty() ? "" : ", ") + g;
-      }
-      throw cw::InputError(modelPath, "",
-        "no group named '" + group + "' (" +
-          (known.empty() ? std::string("the model has no groups") : "groups: " + known) + ")");
-    }
-    if (nodes.size() > 1)
-    {
-      std::string list;
-      for (int node : nodes)
-      {
-        list += (list.empty() ? "" : ", ") + cw::GroupPath(model, node);
-      }
-      throw UsageError("--target-group '" + group + "' is ambiguous: " + list);
-    }
-    const std::vector<int> members = cw::GroupParts(model, nodes[0]);
-    if (members.empty())
-    {
-      throw cw::InputError(modelPath, "", "group '" + group + "' holds no part");
-    }
-    for (int i : members)
-    {
-      const std::string name = cw::GetPartName(model, i);
-      if (std::find(parts.begin(), parts.end(), name) == parts.end())
-      {
-        parts.push_back(name);
-      }
-    }
-  }
 }
 
 bool& SmoothOnLoad()

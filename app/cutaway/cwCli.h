@@ -5,6 +5,7 @@
 
 #include "cwInputError.h"
 #include "cwModel.h"
+#include "cwRequest.h" // UsageError, PartIdentifier, AddGroupParts (the engine's)
 
 #include <CLI/CLI.hpp>
 
@@ -27,12 +28,6 @@ enum ExitCode
   ExitCancelled = 130 ///< SIGINT (Ctrl-C) stopped the command; nothing was written
 };
 
-/// Bad arguments found after parsing (a malformed --size, ...): exit 2.
-struct UsageError : std::runtime_error
-{
-  using std::runtime_error::runtime_error;
-};
-
 /// A registered subcommand: its CLI11 app and what runs when it was chosen.
 struct Command
 {
@@ -46,18 +41,6 @@ struct Command
 vtkSmartPointer<vtkPartitionedDataSetCollection> LoadModel(
   const std::string& path, cw::Diagnostics& diag, bool quiet = false);
 
-/// What a user typed for a part, as the part's identifier (cw::FindParts, issue 21): the
-/// query itself when it is an identifier or names nothing (the caller reports an unknown part
-/// as it always has), else the one part whose display name it is, ignoring case. A display name
-/// several parts share is a UsageError (exit 2) listing them, naming the option.
-std::string PartIdentifier(
-  vtkPartitionedDataSetCollection* model, const std::string& query, const std::string& option);
-
-/// The identifiers of every part of the named groups (nested groups included; cw::FindGroups),
-/// appended to parts when not there yet. An unknown group is a cw::InputError listing the
-/// model's groups (exit 3); a name several groups share, a UsageError listing their paths.
-void AddGroupParts(vtkPartitionedDataSetCollection* model, const std::string& modelPath,
-  const std::vector<std::string>& groups, std::vector<std::string>& parts);
 /// The global --smooth flag (main.cxx), read by LoadModel.
 bool& SmoothOnLoad();
 

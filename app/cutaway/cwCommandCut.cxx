@@ -20,7 +20,7 @@
 // Exit codes: 2 for a malformed --cut, --window or range, 3 for a part the model or the rig
 // lacks, a curve file that cannot be read, or a window that cannot be made (naming the part).
 #include "cwCli.h"
-#include "cwPictureOptions.h"
+#include "cwPictureFlags.h"
 
 #include "cwAutomaticWindow.h"
 #include "cwCamera.h"

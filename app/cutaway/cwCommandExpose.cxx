@@ -13,7 +13,7 @@
 #include "cwExpose.h"
 #include "cwIllustrationRenderer.h"
 #include "cwModelReader.h"
-#include "cwPictureOptions.h"
+#include "cwPictureFlags.h"
 #include "cwRigModel.h"
 
 #include <nlohmann/json.hpp>

@@ -5,7 +5,7 @@
 // far stay (index and guide.json are rewritten after each), then exit 130; a re-run redoes
 // only what changed or is missing.
 #include "cwCli.h"
-#include "cwPictureOptions.h"
+#include "cwPictureFlags.h"
 
 #include "cwGuide.h"
 #include "cwModelReader.h"

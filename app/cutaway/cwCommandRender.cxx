@@ -8,7 +8,7 @@
 #include "cwIllustrationRenderer.h"
 #include "cwModelReader.h"
 #include "cwModelRenderer.h"
-#include "cwPictureOptions.h"
+#include "cwPictureFlags.h"
 
 #include <iostream>
 #include <memory>

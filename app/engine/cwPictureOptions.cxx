@@ -1,50 +1,16 @@
 #include "cwPictureOptions.h"
 
-#include "cwCli.h"
 #include "cwLegibility.h"
+#include "cwRequest.h"
 
 namespace cwcli
 {
-
-void AddPictureOptions(CLI::App* sub, PictureArgs& a)
-{
-  sub->add_option("--style", a.Style, "plain | illustrative (edge shadows, depth cueing)")
-    ->capture_default_str();
-  a.LabelsOption = sub->add_option("--labels", a.Labels,
-    a.LabelsByDefault
-      ? "Label these parts (by name); default: the targets first, then the largest parts"
-      : "Label these parts (by name; none given = every visible part)");
-  a.LabelsOption->expected(0, -1);
-  sub->add_flag("--no-labels", a.NoLabels, "No labels");
-  sub->add_flag("--no-antialias", a.NoAntialias, "No anti-aliasing (FXAA) of the picture");
-  sub
-    ->add_option("--emphasis", a.Emphasis,
-      "How targets stand out: auto (own colour when it reads, else a highlight colour, and an "
-      "outline) | colour | outline | none")
-    ->capture_default_str();
-  sub->add_option("--highlight", a.Highlight,
-    "Draw every target in this colour (#rrggbb, r,g,b or a name: red, blue, green, magenta, "
-    "orange, teal, violet, crimson, yellow)");
-  sub->add_option("--cut-colour", a.CutColour,
-    "Cut surfaces in this one colour (default: a darker tone of their own part)");
-  sub
-    ->add_option("--framing", a.Framing,
-      "targets (zoom and re-centre on the targets and the cut around them) | model (the "
-      "whole model)")
-    ->capture_default_str();
-}
 
 void SetExposePictureDefaults(PictureArgs& a)
 {
   a.Framing = "targets";
   a.LabelsByDefault = true;
   a.CalloutsByDefault = true;
-}
-
-void AddExposePictureOptions(CLI::App* sub, PictureArgs& a)
-{
-  SetExposePictureDefaults(a);
-  AddPictureOptions(sub, a);
 }
 
 std::string PictureKey(const PictureArgs& a)
@@ -96,7 +62,7 @@ cw::IllustrationStyle MakePictureStyle(const PictureArgs& a, vtkPartitionedDataS
     style.Emphasis.CutSurfaces = cw::EmphasisStyle::CutSurfaceMode::Fixed;
     style.Emphasis.CutSurfaceColor = colour("--cut-colour", a.CutColour);
   }
-  const bool asked = a.LabelsOption && a.LabelsOption->count() > 0;
+  const bool asked = a.LabelsAsked;
   if (asked && a.NoLabels)
   {
     throw UsageError("--labels and --no-labels cannot go together");

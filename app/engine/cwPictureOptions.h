@@ -1,13 +1,12 @@
-// The options every `cutaway` command that draws a final picture shares (issue 18): the style,
+// The picture options every front end that draws a final picture shares (issue 18): the style,
 // labels, target emphasis, highlight and cut colours, framing. One place, so `render`, `cut`,
-// `expose` and `eval-expose` spell and check them alike; each command says only its defaults.
+// `expose`, `eval-expose`, `guide` and the studio's study guide read and check them alike. The
+// CLI's flags for them are app/cutaway/cwPictureFlags.h.
 #ifndef cwPictureOptions_h
 #define cwPictureOptions_h
 
 #include "cwIllustrationStyle.h"
 #include "cwModel.h"
-
-#include <CLI/CLI.hpp>
 
 #include <string>
 #include <vector>
@@ -24,23 +23,13 @@ struct PictureArgs
   std::string Emphasis = "auto";
   std::string Highlight, CutColour;
   std::string Framing = "model";
-  // Set by AddPictureOptions.
-  CLI::Option* LabelsOption = nullptr;
+  bool LabelsAsked = false;     ///< --labels was given (bare or with names)
   bool LabelsByDefault = false; ///< expose: the targets and the largest context parts
   bool CalloutsByDefault = false;
 };
 
-/// Adds --style, --labels [NAME ...], --no-labels, --emphasis auto|colour|outline|none,
-/// --highlight COLOR, --cut-colour COLOR, --framing targets|model and --no-antialias (final
-/// pictures are anti-aliased with FXAA by default) to sub, with the defaults
-/// already in args (Style, Framing, LabelsByDefault).
-void AddPictureOptions(CLI::App* sub, PictureArgs& args);
-
-/// AddPictureOptions with the defaults of an automatic cutaway's picture (`expose`,
-/// `eval-expose`, `guide`): framed on the targets, labelled, callouts for tiny targets.
-void AddExposePictureOptions(CLI::App* sub, PictureArgs& args);
-
-/// The defaults AddExposePictureOptions gives (framed on the targets, labelled, callouts): the
+/// The defaults of an automatic cutaway's picture (`expose`, `eval-expose`, `guide`; the CLI's
+/// AddExposePictureOptions) (framed on the targets, labelled, callouts): the
 /// picture of `cutaway guide` without options, which the studio's study guide draws too.
 void SetExposePictureDefaults(PictureArgs& args);
 
