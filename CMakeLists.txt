@@ -37,7 +37,8 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   FiltersCore FiltersGeneral FiltersSources
   IOCore IOLegacy IOXML IOXMLParser IOGeometry IOPLY IOImage
   RenderingCore RenderingOpenGL2 RenderingFreeType InteractionStyle
-  ImagingCore)
+  ImagingCore
+  ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2) # the evaluation plots
 # NO_MODULE: VTK ships its own FindEigen3 that would otherwise shadow Eigen's config.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)

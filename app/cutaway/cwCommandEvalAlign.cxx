@@ -16,6 +16,7 @@
 // scale, puts the surface (RMS distance both ways) no farther from its true placement than the
 // truth turned by 10 degrees does; the curves' "up to symmetry" angle is min(angle, 10 x that
 // distance / the 10-degree one) (placement error grows about linearly with small angles).
+#include "cwChartPlot.h"
 #include "cwCli.h"
 
 #include "cwAlignmentEvaluation.h"
@@ -107,6 +108,16 @@ Command RegisterEvalAlign(CLI::App& app)
       if (!a->Plot.empty() && cw::LowerExtension(a->Plot) != ".png")
       {
         throw UsageError("--plot must name a .png file, not '" + a->Plot + "'");
+      }
+      if (!a->Plot
+             .empty()) // the plot is drawn with vtkChartXY (OpenGL): a display, before the work
+      {
+        const std::string why = PrepareRendering();
+        if (!why.empty())
+        {
+          std::cerr << "cutaway: cannot draw --plot " << a->Plot << ": " << why << "\n";
+          return static_cast<int>(ExitNoDisplay);
+        }
       }
       std::vector<std::string> files;
       if (!a->Labels.empty())
@@ -274,20 +285,15 @@ Command RegisterEvalAlign(CLI::App& app)
         }
         const std::vector<cw::PlotCurve> curves = { { "SSD", { { 220, 30, 30 } }, x, ssdCurve },
           { "PCA", { { 30, 60, 220 } }, x, pcaCurve },
-          { "SSD UP TO SYM.", { { 245, 160, 160 } }, x, ssdSymCurve },
-          { "PCA UP TO SYM.", { { 150, 170, 245 } }, x, pcaSymCurve } };
+          { "SSD up to symmetry", { { 245, 160, 160 } }, x, ssdSymCurve },
+          { "PCA up to symmetry", { { 150, 170, 245 } }, x, pcaSymCurve } };
         cw::PlotAxes axes;
-        axes.XTitle = "ROTATION ERROR (DEGREES)";
-        axes.YTitle = "ALIGNED";
+        axes.XTitle = "Rotation error (degrees)";
+        axes.YTitle = "Aligned";
         axes.XTicks = { { "0", "90", "180" } };
         axes.YTicks = { { "0", "50%", "100%" } };
         axes.LegendAtBottom = true;
-        const int w = 640, h = 480;
-        const auto rgb = cw::DrawCurvePlot(curves, axes, w, h);
-        vtkNew<vtkImageData> image;
-        image->SetDimensions(w, h, 1);
-        image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
-        std::copy(rgb.begin(), rgb.end(), static_cast<unsigned char*>(image->GetScalarPointer()));
+        const auto image = cw::RenderCurvePlot(curves, axes, 640, 480);
         cw::WritePng(image, a->Plot);
       }
       nlohmann::ordered_json out;

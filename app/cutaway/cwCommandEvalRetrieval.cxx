@@ -3,6 +3,7 @@
 // second tier and DCG (Princeton Shape Benchmark definitions) for the SSD descriptor
 // (Funkhouser et al. 2004, section 5; compressed as in 7.2, or --exact for the full grids)
 // and for the D2 shape distribution, and draws their precision-recall curves.
+#include "cwChartPlot.h"
 #include "cwCli.h"
 
 #include "cwModelReader.h"
@@ -64,6 +65,16 @@ Command RegisterEvalRetrieval(CLI::App& app)
       if (!a->Plot.empty() && cw::LowerExtension(a->Plot) != ".png")
       {
         throw UsageError("--plot must name a .png file, not '" + a->Plot + "'");
+      }
+      if (!a->Plot
+             .empty()) // the plot is drawn with vtkChartXY (OpenGL): a display, before the work
+      {
+        const std::string why = PrepareRendering();
+        if (!why.empty())
+        {
+          std::cerr << "cutaway: cannot draw --plot " << a->Plot << ": " << why << "\n";
+          return static_cast<int>(ExitNoDisplay);
+        }
       }
       std::unique_ptr<cw::ShapeIndex> index;
       std::vector<std::pair<std::string, std::string>> rows;
@@ -158,12 +169,7 @@ Command RegisterEvalRetrieval(CLI::App& app)
         {
           curves.push_back({ r.Name, r.Color, r.Scores.Recall, r.Scores.Precision });
         }
-        const int w = 640, h = 480;
-        const auto rgb = cw::DrawPrecisionRecallPlot(curves, w, h);
-        vtkNew<vtkImageData> image;
-        image->SetDimensions(w, h, 1);
-        image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
-        std::copy(rgb.begin(), rgb.end(), static_cast<unsigned char*>(image->GetScalarPointer()));
+        const auto image = cw::RenderCurvePlot(curves, cw::PlotAxes{}, 640, 480);
         cw::WritePng(image, a->Plot);
       }
       if (a->Json)

@@ -32,31 +32,6 @@ struct CWSHAPESEARCH_EXPORT RetrievalScores
 CWSHAPESEARCH_EXPORT RetrievalScores EvaluateRetrieval(
   const std::vector<double>& distances, const std::vector<int>& classes);
 
-struct CWSHAPESEARCH_EXPORT PlotCurve
-{
-  std::string Name;
-  std::array<unsigned char, 3> Color{ { 0, 0, 0 } };
-  std::vector<double> X, Y; ///< in [0, 1]
-};
-
-/// Titles and the tick labels at 0, 0.5 and 1 of a plot of curves in [0, 1]^2.
-struct CWSHAPESEARCH_EXPORT PlotAxes
-{
-  std::string XTitle = "RECALL", YTitle = "PRECISION";
-  std::array<std::string, 3> XTicks{ { "0", "0.5", "1" } }, YTicks{ { "0", "0.5", "1" } };
-  bool LegendAtBottom = false; ///< bottom right (rising curves) instead of top right
-};
-
-/// A plot drawn by hand (axes, grid at 0.1, curves, a legend in a built-in 5x7 pixel font:
-/// A-Z, 0-9 and . - ( ) % = , < / +): RGB bytes, width * height * 3, row 0 at the bottom
-/// (as vtkImageData).
-CWSHAPESEARCH_EXPORT std::vector<unsigned char> DrawCurvePlot(
-  const std::vector<PlotCurve>& curves, const PlotAxes& axes, int width = 640, int height = 480);
-
-/// DrawCurvePlot with recall and precision axes.
-CWSHAPESEARCH_EXPORT std::vector<unsigned char> DrawPrecisionRecallPlot(
-  const std::vector<PlotCurve>& curves, int width = 640, int height = 480);
-
 } // namespace cw
 
 #endif

@@ -76,3 +76,9 @@ target_include_directories(test_clean_lines_shared PRIVATE ${CUTAWAY_TESTS_DIR}/
 target_compile_definitions(test_clean_lines_shared PRIVATE CUTAWAY_SHARED_DATA="${CUTAWAY_SHARED_DATA}" CUTAWAY_BINARY_DIR="${CMAKE_BINARY_DIR}")
 vtk_module_autoinit(TARGETS test_clean_lines_shared MODULES ${VTK_LIBRARIES})
 gtest_discover_tests(test_clean_lines_shared DISCOVERY_TIMEOUT 60 PROPERTIES LABELS shared)
+
+# The evaluation plots (eval-retrieval, eval-align's Fig. 14) drawn with vtkChartXY.
+add_executable(test_chart_plot test_chart_plot.cxx)
+target_link_libraries(test_chart_plot PRIVATE cwrender GTest::gtest)
+vtk_module_autoinit(TARGETS test_chart_plot MODULES ${VTK_LIBRARIES})
+gtest_discover_tests(test_chart_plot DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render)

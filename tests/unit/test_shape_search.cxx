@@ -583,10 +583,6 @@ TEST(RetrievalEvaluation, PrincetonDefinitionsOnAHandMadeRanking)
   // DCG of query 0: hits at ranks 2 and 4: (1/log2 2 + 1/log2 4) / (1 + 1/log2 2) = 0.75.
   EXPECT_NEAR(s.Dcg, (0.75 + 4.0) / 5.0, 1e-12);
   EXPECT_NEAR(s.Precision.back(), (0.5 + 4.0) / 5.0, 1e-12); // query 0: 2 hits in 4
-  const auto plot =
-    cw::DrawPrecisionRecallPlot({ { "SSD", { { 200, 0, 0 } }, s.Recall, s.Precision } }, 320, 240);
-  EXPECT_EQ(plot.size(), 320u * 240u * 3u);
-  EXPECT_NE(std::count(plot.begin(), plot.end(), 200), 0); // the curve is drawn
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -40,3 +40,8 @@ target_sources(cwrender PRIVATE cwRigRenderer.cxx) # rig overlays (issue 3)
 # ID renders for visibility layers and the occlusion graph (issue 5).
 target_sources(cwrender PRIVATE cwVisibilityRenderer.cxx)
 target_link_libraries(cwrender PUBLIC cwocclusion)
+# The evaluation plots (eval-retrieval's precision-recall, eval-align's Fig. 14 curves): vtkChartXY.
+target_sources(cwrender PRIVATE cwChartPlot.cxx)
+target_link_libraries(cwrender PRIVATE VTK::ChartsCore VTK::ViewsContext2D VTK::RenderingContext2D
+  VTK::RenderingContextOpenGL2)
+vtk_module_autoinit(TARGETS cwrender MODULES VTK::RenderingContextOpenGL2)
