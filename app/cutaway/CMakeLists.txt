@@ -17,6 +17,7 @@ add_executable(cutaway
   cwMpi.cxx
   cwCommandPipeline.cxx
   cwPictureFlags.cxx # the picture options' flags (the options are the engine's)
+  cwProgressLine.cxx # progress on stderr when it is a terminal
   )
 target_sources(cutaway PRIVATE cwCommandExpose.cxx cwCommandEvalExpose.cxx) # issue 5
 target_sources(cutaway PRIVATE cwCommandGuide.cxx) # issue 21: study guides

@@ -6,6 +6,11 @@
 #include "cwModelReader.h"
 #include "cwSmoothModel.h"
 
+#include <vtkAlgorithm.h>
+#include <vtkCallbackCommand.h>
+#include <vtkExecutive.h>
+#include <vtkNew.h>
+
 #include <iostream>
 #include <regex>
 
@@ -63,6 +68,16 @@ std::pair<int, int> ParseSize(const std::string& text)
     throw UsageError("--size must be between 1x1 and 8192x8192");
   }
   return { w, h };
+}
+
+void SilenceVtkMessages(vtkAlgorithm* algorithm)
+{
+  vtkNew<vtkCallbackCommand> swallow; // no callback: the message is dropped
+  for (unsigned long event : { vtkCommand::ErrorEvent, vtkCommand::WarningEvent })
+  {
+    algorithm->AddObserver(event, swallow);
+    algorithm->GetExecutive()->AddObserver(event, swallow);
+  }
 }
 
 std::string PrepareRendering()

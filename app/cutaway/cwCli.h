@@ -9,6 +9,8 @@
 
 #include <CLI/CLI.hpp>
 
+class vtkAlgorithm;
+
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -46,6 +48,11 @@ bool& SmoothOnLoad();
 
 /// "800x600" -> {800, 600}; throws UsageError.
 std::pair<int, int> ParseSize(const std::string& text);
+
+/// Keeps VTK's error and warning messages of algorithm (and of its executive's echo) off
+/// stderr: for a filter whose errors the command reads back (vtkCwRigFilter::GetLastError) and
+/// reports as one line of its own.
+void SilenceVtkMessages(vtkAlgorithm* algorithm);
 
 /// Starts Xvfb when needed and selects llvmpipe; "" or the reason nothing can be rendered.
 std::string PrepareRendering();

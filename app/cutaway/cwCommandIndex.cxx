@@ -11,6 +11,7 @@
 // failure on any rank fails the run (each failed rank says so; rank 0 names them all) and
 // leaves the catalog as it was. Without mpirun no MPI call is made.
 #include "cwCli.h"
+#include "cwProgressLine.h"
 
 #include "cwAtomicFile.h"
 #include "cwModelRenderer.h"
@@ -117,23 +118,21 @@ Command RegisterIndex(CLI::App& app)
           std::cerr << "cutaway: warning: no thumbnails: " << why << "\n";
         }
       }
+      // On a terminal the progress line (cwProgressLine.h); into a pipe or a file, a line per
+      // tenth, for logs.
       const bool tty = ::isatty(2) != 0;
+      ProgressLine line("index");
       int lastPercent = -1;
       std::string lastStage;
       o.Progress = [&](const cw::ShapeIndexProgress& p)
       {
-        if (!a->Quiet && p.Total > 0)
+        if (!a->Quiet && !Quiet() && p.Total > 0)
         {
           const int percent = static_cast<int>(100 * p.Done / p.Total);
           if (tty)
           {
-            const int bar = percent / 4;
-            std::fprintf(stderr, "\r%-8s [%.*s%*s] %3d%% %zu/%zu", p.Stage.c_str(), bar,
-              "#########################", 25 - bar, "", percent, p.Done, p.Total);
-            if (p.Done == p.Total)
-            {
-              std::fputc('\n', stderr);
-            }
+            line.Report(p.Stage + " " + std::to_string(p.Done) + "/" + std::to_string(p.Total),
+              static_cast<double>(p.Done) / p.Total);
           }
           else if (percent / 10 != lastPercent / 10 || p.Stage != lastStage)
           {
@@ -171,6 +170,7 @@ Command RegisterIndex(CLI::App& app)
         failure = std::current_exception();
       }
       std::signal(SIGINT, previous);
+      line.Finish(); // before any message
       if (failure && !sharded)
       {
         RethrowAsCliError(failure, a->Database);

@@ -25,6 +25,7 @@
 #include "cwCamera.h"
 #include "cwFourSidedWindow.h"
 #include "cwModelReader.h"
+#include "cwProgressLine.h"
 #include "cwRig.h"
 #include "cwRigModel.h"
 #include "cwRigRenderer.h"
@@ -32,8 +33,11 @@
 #include "cwStroke.h"
 #include "cwWindowCurve.h"
 #include "cwWindowSketch.h"
+#include "vtkCwRigFilter.h"
 
 #include <nlohmann/json.hpp>
+
+#include <vtkNew.h>
 
 #include <cstdio>
 #include <iomanip>
@@ -203,8 +207,32 @@ Command RegisterRig(CLI::App& app)
           return static_cast<int>(ExitNoDisplay);
         }
       }
-      std::vector<cw::PartRigging> details;
-      cw::Rig rig = cw::RigModel(model, a->Model, options, &details);
+      // The rigging filter (vtkCwRigFilter), observed by the progress line.
+      vtkNew<vtkCwRigFilter> rigging;
+      rigging->SetInputDataObject(model);
+      SilenceVtkMessages(rigging); // its error comes back as one line below
+      rigging->SetModelName(a->Model.c_str());
+      rigging->SetFrameMode(
+        a->Frames == "frenet" ? vtkCwRigFilter::FRENET : vtkCwRigFilter::ROTATION_MINIMIZING);
+      for (const auto& [part, type] : options.Types)
+      {
+        rigging->SetPartType(part.c_str(), cw::PartTypeName(type));
+      }
+      {
+        ProgressLine progress("rig");
+        progress.Observe(rigging);
+        rigging->Update();
+      }
+      if (rigging->GetCancelled())
+      {
+        cw::CancelFlag::Throw("rigging");
+      }
+      if (*rigging->GetLastError())
+      {
+        throw cw::InputError(a->Model, "", rigging->GetLastError());
+      }
+      cw::Rig rig = rigging->GetRig();
+      const std::vector<cw::PartRigging>& details = rigging->GetPartRigging();
       if (!windows.empty())
       {
         const cw::CameraParameters camera =

@@ -10,8 +10,10 @@
 // Resource caps (io/cwResourceLimits.h): --max-file-size SIZE, --max-triangles N, --max-grid N,
 // --max-image N, or the CUTAWAY_MAX_* environment variables; an input over a cap is exit 3.
 // --smooth: segmentation-derived parts smoothed on load (cw::SmoothModel), before any cut.
+// -q / --quiet: no progress line (cwProgressLine.h; only ever on a terminal).
 #include "cwAtomicFile.h"
 #include "cwCli.h"
+#include "cwProgressLine.h"
 #include "cwResourceLimits.h"
 
 #include <vtkLogger.h>
@@ -54,6 +56,8 @@ int main(int argc, char** argv)
   app.add_flag("--smooth", SmoothOnLoad(),
     "Smooth segmentation-derived parts on load (windowed sinc, as 3D Slicer's model maker), "
     "before any cut");
+  app.add_flag("-q,--quiet", Quiet(),
+    "No progress line on stderr (shown only on a terminal, for work over about a second)");
   app.set_version_flag("--version", "cutaway 0.1.0");
   const std::vector<Command> commands = { RegisterInfo(app), RegisterRender(app),
     RegisterConvert(app), RegisterRig(app), RegisterScissor(app), RegisterIndex(app),

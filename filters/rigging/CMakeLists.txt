@@ -1,6 +1,7 @@
 # filters/rigging: per-part mappings (Li et al. 2007, sections 5.1 and 6): box frames (hull
 # PCA), skeletal curves of long tubes (Verroust-Lazarus) with frames, cylinder fits of short
-# tubes, automatic part typing; the VTK adaptors vtkCwTubeAxisFilter and cw::RigModel.
+# tubes, automatic part typing; the VTK adaptors vtkCwTubeAxisFilter, vtkCwRigFilter (model -> rig)
+# and cw::RigModel.
 # Links no Qt and no rendering module.
 find_package(CGAL REQUIRED)
 
@@ -13,6 +14,7 @@ add_library(cwrigging
   cwRigModel.cxx
   cwSkeletalCurve.cxx
   vtkCwTubeAxisFilter.cxx
+  vtkCwRigFilter.cxx
   )
 generate_export_header(cwrigging BASE_NAME cwrigging
   EXPORT_FILE_NAME ${CMAKE_CURRENT_BINARY_DIR}/cwrigging_export.h)

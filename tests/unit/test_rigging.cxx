@@ -9,6 +9,7 @@
 #include "cwRig.h"
 #include "cwRigModel.h"
 #include "cwSkeletalCurve.h"
+#include "vtkCwRigFilter.h"
 #include "vtkCwTubeAxisFilter.h"
 
 #include "cwCuttingTestShapes.h"
@@ -20,10 +21,15 @@
 #include <vtkCommand.h>
 #include <vtkDataArray.h>
 #include <vtkExecutive.h>
+#include <vtkFieldData.h>
 #include <vtkNew.h>
+#include <vtkPartitionedDataSetCollection.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkStringArray.h>
+#include <vtkTable.h>
+#include <vtkVariant.h>
 
 #include <nlohmann/json.hpp>
 
@@ -1108,4 +1114,112 @@ TEST(RigModel, RigsEveryPartAndAppliesUserTypes)
   EXPECT_EQ(details[1].Typing.Type, cw::PartType::Box);
   options.Types["nope"] = cw::PartType::Box;
   EXPECT_THROW(cw::RigModel(model, "m.glb", options), std::invalid_argument);
+}
+
+namespace
+{
+vtkSmartPointer<vtkPartitionedDataSetCollection> ArcAndBlock()
+{
+  std::vector<cw::RawPart> parts(2);
+  parts[0].Name = "arc";
+  parts[0].Mesh = ToPolyData(Tube(Arc(50, 120), 5, 80, 16));
+  parts[1].Name = "block";
+  parts[1].Mesh = ToPolyData(Box(Vector3d(24, 18, 12), 6));
+  return cw::BuildModel(parts);
+}
+
+struct ProgressLog : public vtkCommand
+{
+  static ProgressLog* New() { return new ProgressLog; }
+  void Execute(vtkObject* caller, unsigned long, void*) override
+  {
+    auto* algorithm = static_cast<vtkAlgorithm*>(caller);
+    this->Fractions.push_back(algorithm->GetProgress());
+    this->Texts.emplace_back(algorithm->GetProgressText() ? algorithm->GetProgressText() : "");
+    if (this->AbortAt >= 0 && static_cast<int>(this->Fractions.size()) > this->AbortAt)
+    {
+      algorithm->SetAbortExecute(1);
+    }
+  }
+  std::vector<double> Fractions;
+  std::vector<std::string> Texts;
+  int AbortAt = -1;
+};
+} // namespace
+
+TEST(RigFilter, GivesTheKernelsRigAsFieldDataAndATableAndReportsProgress)
+{
+  auto model = ArcAndBlock();
+  cw::RigModelOptions options;
+  options.Types["block"] = cw::PartType::Shell;
+  const cw::Rig expected = cw::RigModel(model, "m.glb", options);
+
+  vtkNew<vtkCwRigFilter> filter;
+  filter->SetInputDataObject(model);
+  filter->SetModelName("m.glb");
+  filter->SetPartType("block", "shell");
+  vtkNew<ProgressLog> log;
+  filter->AddObserver(vtkCommand::ProgressEvent, log);
+  filter->Update();
+  ASSERT_STREQ(filter->GetLastError(), "");
+  EXPECT_EQ(cw::RigToJson(filter->GetRig()), cw::RigToJson(expected));
+  // Output 0: the model with the rig's JSON, which parses back to the same rig.
+  auto* out = vtkPartitionedDataSetCollection::SafeDownCast(filter->GetOutputDataObject(0));
+  ASSERT_NE(out, nullptr);
+  EXPECT_EQ(cw::GetNumberOfParts(out), 2u);
+  auto* json = vtkStringArray::SafeDownCast(out->GetFieldData()->GetAbstractArray("CutawayRig"));
+  ASSERT_NE(json, nullptr);
+  EXPECT_EQ(cw::RigToJson(cw::ParseRig(json->GetValue(0), "field data")), cw::RigToJson(expected));
+  // Output 1: one row per part.
+  auto* table = vtkTable::SafeDownCast(filter->GetOutputDataObject(1));
+  ASSERT_NE(table, nullptr);
+  ASSERT_EQ(table->GetNumberOfRows(), 2);
+  EXPECT_EQ(table->GetValueByName(0, "name").ToString(), "arc");
+  EXPECT_EQ(table->GetValueByName(0, "type").ToString(), "long_tube");
+  EXPECT_EQ(table->GetValueByName(1, "type").ToString(), "shell");
+  EXPECT_EQ(table->GetValueByName(1, "auto").ToInt(), 0);
+  EXPECT_EQ(table->GetValueByName(1, "automatic_type").ToString(), "box");
+  double sum = 0.0;
+  for (const char* p : { "p_box", "p_long_tube", "p_short_tube", "p_shell" })
+  {
+    sum += table->GetValueByName(0, p).ToDouble();
+  }
+  EXPECT_NEAR(sum, 1.0, 1e-9);
+  // Progress: rising to 1, naming the part being rigged.
+  ASSERT_GE(log->Fractions.size(), 3u);
+  EXPECT_TRUE(std::is_sorted(log->Fractions.begin(), log->Fractions.end()));
+  EXPECT_DOUBLE_EQ(log->Fractions.back(), 1.0);
+  EXPECT_NE(std::find(log->Texts.begin(), log->Texts.end(), "rigging arc"), log->Texts.end());
+  EXPECT_NE(std::find(log->Texts.begin(), log->Texts.end(), "rigging block"), log->Texts.end());
+}
+
+TEST(RigFilter, AbortBetweenPartsAndBadTypesEndWithANamedError)
+{
+  auto model = ArcAndBlock();
+  vtkNew<vtkCwRigFilter> filter;
+  filter->SetInputDataObject(model);
+  vtkNew<ErrorCounter> errors;
+  filter->AddObserver(vtkCommand::ErrorEvent, errors);
+  filter->AddObserver(vtkCommand::WarningEvent, errors);
+  filter->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
+  vtkNew<ProgressLog> log;
+  log->AbortAt = 1; // after the first part
+  filter->AddObserver(vtkCommand::ProgressEvent, log);
+  filter->Update();
+  EXPECT_TRUE(filter->GetCancelled());
+  EXPECT_NE(std::string(filter->GetLastError()).find("cancelled"), std::string::npos);
+  EXPECT_TRUE(filter->GetRig().Parts.empty());
+
+  filter->RemoveAllObservers();
+  filter->AddObserver(vtkCommand::ErrorEvent, errors);
+  filter->SetAbortExecute(0);
+  filter->SetPartType("block", "cone");
+  filter->Update();
+  EXPECT_FALSE(filter->GetCancelled());
+  EXPECT_NE(std::string(filter->GetLastError()).find("block"), std::string::npos);
+  EXPECT_NE(std::string(filter->GetLastError()).find("cone"), std::string::npos);
+  filter->RemoveAllPartTypes();
+  filter->SetPartType("nope", "box");
+  filter->Update();
+  EXPECT_NE(std::string(filter->GetLastError()).find("nope"), std::string::npos);
 }

@@ -1,0 +1,119 @@
+// The CLI's progress line (issue 19, item 5; app/cutaway/cwProgressLine.h) as a user sees it:
+// on a terminal (a pseudo-terminal here) `cutaway rig` shows one line rewritten in place that
+// names the part being rigged with a percentage, and erases it at the end; -q silences it; a
+// pipe never gets it, so scripts read stderr as before.
+#include "cwCliRun.h"
+#include "cwTestUtil.h"
+
+#include <gtest/gtest.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <string>
+
+#include <fcntl.h>
+#include <pty.h>
+#include <sys/wait.h>
+#include <termios.h>
+#include <unistd.h>
+
+namespace
+{
+
+const std::string KneeSample = std::string(CUTAWAY_RESOURCES) + "/knee-sample/knee-sample.mrml";
+
+struct TerminalRun
+{
+  int Code = -1;
+  std::string Terminal; ///< what the command wrote to its terminal (stderr)
+};
+
+// Runs cutaway with stderr on a raw pseudo-terminal (no newline translation) and stdout into
+// outFile, the progress delay at 0 s.
+TerminalRun RunOnTerminal(const std::vector<std::string>& args, const std::string& outFile)
+{
+  TerminalRun run;
+  struct termios raw;
+  cfmakeraw(&raw);
+  int master = -1;
+  const pid_t pid = forkpty(&master, nullptr, &raw, nullptr);
+  if (pid < 0)
+  {
+    return run;
+  }
+  if (pid == 0)
+  {
+    const int out = ::open(outFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(out, STDOUT_FILENO);
+    ::setenv("CUTAWAY_PROGRESS_AFTER", "0", 1);
+    std::vector<char*> argv;
+    argv.push_back(const_cast<char*>(CUTAWAY_EXE));
+    for (const std::string& a : args)
+    {
+      argv.push_back(const_cast<char*>(a.c_str()));
+    }
+    argv.push_back(nullptr);
+    ::execv(CUTAWAY_EXE, argv.data());
+    ::_exit(127);
+  }
+  char buffer[4096];
+  for (;;)
+  {
+    const ssize_t n = ::read(master, buffer, sizeof(buffer));
+    if (n > 0)
+    {
+      run.Terminal.append(buffer, static_cast<size_t>(n));
+    }
+    else if (n < 0 && errno == EINTR)
+    {
+      continue;
+    }
+    else
+    {
+      break; // EIO: the child closed the terminal
+    }
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ::close(master);
+  run.Code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return run;
+}
+
+} // namespace
+
+TEST(CliProgress, RigShowsOneLineNamingThePartAndErasesIt)
+{
+  cwtest::TempDir dir;
+  const TerminalRun run =
+    RunOnTerminal({ "rig", KneeSample, "-o", dir.File("rig.json") }, dir.File("out.txt"));
+  ASSERT_EQ(run.Code, 0) << run.Terminal;
+  const std::string& t = run.Terminal;
+  EXPECT_NE(t.find("\rcutaway rig: rigging "), std::string::npos) << t;
+  EXPECT_NE(t.find("100%"), std::string::npos) << t;
+  EXPECT_EQ(t.find('\n'), std::string::npos) << "the line is rewritten in place: " << t;
+  // It ends erased: the last segment between carriage returns is blank.
+  ASSERT_GE(t.size(), 2u);
+  ASSERT_EQ(t.back(), '\r');
+  const size_t previous = t.rfind('\r', t.size() - 2);
+  ASSERT_NE(previous, std::string::npos);
+  const std::string last = t.substr(previous + 1, t.size() - previous - 2);
+  EXPECT_FALSE(last.empty());
+  EXPECT_EQ(last.find_first_not_of(' '), std::string::npos) << "'" << last << "'";
+  // The table still went to stdout.
+  EXPECT_NE(cwtest::ReadText(dir.File("out.txt")).find("parts rigged"), std::string::npos);
+}
+
+TEST(CliProgress, QuietOrAPipeGetsNoProgressLine)
+{
+  cwtest::TempDir dir;
+  const TerminalRun quiet =
+    RunOnTerminal({ "-q", "rig", KneeSample, "-o", dir.File("rig.json") }, dir.File("out.txt"));
+  ASSERT_EQ(quiet.Code, 0) << quiet.Terminal;
+  EXPECT_EQ(quiet.Terminal.find("cutaway rig:"), std::string::npos) << quiet.Terminal;
+  const auto piped = cwtest::RunCommand("env CUTAWAY_PROGRESS_AFTER=0 " + std::string(CUTAWAY_EXE) +
+    " rig " + KneeSample + " -o " + dir.File("rig2.json"));
+  ASSERT_EQ(piped.Code, 0) << piped.Err;
+  EXPECT_EQ(piped.Err.find('\r'), std::string::npos) << piped.Err;
+  EXPECT_EQ(cwtest::ReadText(dir.File("rig.json")), cwtest::ReadText(dir.File("rig2.json")));
+}
