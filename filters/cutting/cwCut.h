@@ -53,6 +53,11 @@ struct CWCUTTING_EXPORT CutParameters
   /// cancelled") within one visitor step. The input meshes are const and never touched. Null
   /// (default): cw::GlobalCancel() (the CLI's Ctrl-C).
   const CancelFlag* Cancel = nullptr;
+  /// The interactive cut (cwInteractiveCut.h) classifies the volume faces its part does not
+  /// cross together, by region of the volume's surface, where the volume says which of its
+  /// triangles lie on which face (CuttingVolume::TriangleFaces). false: each face alone, the
+  /// same caps at a higher cost (tests compare the two). Default true.
+  bool ClassifyByRegion = true;
 };
 
 struct CWCUTTING_EXPORT CutResult

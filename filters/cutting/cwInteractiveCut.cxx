@@ -394,15 +394,114 @@ Vector3d FaceCenter(const Polygon& face)
   return center;
 }
 
+/// The cutting volume's own triangles on each cell face (CuttingVolume::TriangleFaces), for the
+/// caps to use the mesh's shared vertices: each cell's face polygon has corners of its own
+/// (intersections of its planes, which the prisms of a curved sheet meet only approximately),
+/// so caps made of many faces would crack between them (dark dots under edge shadows).
+struct FaceMesh
+{
+  const TriangleMesh* Mesh = nullptr;
+  std::vector<size_t> Offset;              ///< first slot of each cell
+  std::vector<std::vector<int>> Triangles; ///< per slot (cell, face)
+
+  FaceMesh(const std::vector<PreparedCell>& cells, const CuttingVolume& volume)
+  {
+    this->Offset.assign(cells.size() + 1, 0);
+    for (size_t c = 0; c < cells.size(); ++c)
+    {
+      this->Offset[c + 1] = this->Offset[c] + cells[c].Faces.size();
+    }
+    if (volume.TriangleFaces.size() != volume.Mesh.Triangles.size())
+    {
+      return;
+    }
+    this->Mesh = &volume.Mesh;
+    this->Triangles.resize(this->Offset.back());
+    for (size_t t = 0; t < volume.TriangleFaces.size(); ++t)
+    {
+      const auto& f = volume.TriangleFaces[t];
+      if (f[0] >= 0 && size_t(f[0]) < cells.size() && f[1] >= 0 &&
+        size_t(f[1]) < cells[size_t(f[0])].Faces.size())
+      {
+        this->Triangles[this->Offset[size_t(f[0])] + size_t(f[1])].push_back(static_cast<int>(t));
+      }
+    }
+  }
+  /// The volume's triangles on face k of cell c (none when the volume does not say).
+  const std::vector<int>* On(size_t c, size_t k) const
+  {
+    if (!this->Mesh)
+    {
+      return nullptr;
+    }
+    const std::vector<int>& t = this->Triangles[this->Offset[c] + k];
+    return t.empty() ? nullptr : &t;
+  }
+  /// The vertex of those triangles nearest p when nearer than limit, else p.
+  Vector3d Snap(size_t c, size_t k, const Vector3d& p, double limit) const
+  {
+    const std::vector<int>* on = this->On(c, k);
+    if (!on)
+    {
+      return p;
+    }
+    Vector3d best = p;
+    double nearest = limit * limit;
+    for (int t : *on)
+    {
+      for (int v : this->Mesh->Triangles[size_t(t)])
+      {
+        const Vector3d& q = this->Mesh->Points[size_t(v)];
+        const double d = (q - p).squaredNorm();
+        if (d < nearest)
+        {
+          nearest = d;
+          best = q;
+        }
+      }
+    }
+    return best;
+  }
+};
+
 /// A face of a cell that the part's surface does not cross, lying wholly inside the part or
 /// wholly outside: w (the part's winding number there) says which; inside, it is a cap.
+/// Where the volume says which of its triangles lie on the face (faceMesh), they are the cap
+/// instead of the face's polygon.
 void FreeFaceCaps(const std::vector<PreparedCell>& cells, size_t cellIndex, size_t k, double w,
-  const CutParameters& parameters, double tolerance, Output& output)
+  const CutParameters& parameters, double tolerance, const FaceMesh& faceMesh, Output& output)
 {
   const Polygon& face = cells[cellIndex].Faces[k];
   const Vector3d n = cells[cellIndex].Cell->Planes[k].head<3>();
   if (face.size() < 3 || !(std::abs(w) > parameters.WindingThreshold))
   {
+    return;
+  }
+  if (const std::vector<int>* meshTriangles = faceMesh.On(cellIndex, k))
+  {
+    const TriangleMesh* mesh = faceMesh.Mesh;
+    for (int t : *meshTriangles)
+    {
+      const auto& tri = mesh->Triangles[size_t(t)];
+      const Vector3d &a = mesh->Points[size_t(tri[0])], &b = mesh->Points[size_t(tri[1])],
+                     &c = mesh->Points[size_t(tri[2])];
+      const Vector3d centroid = (a + b + c) / 3.0;
+      if (cells.size() > 1 && InsideOtherCell(cells, cellIndex, centroid + 1e6 * tolerance * n))
+      {
+        continue;
+      }
+      // Caps face into the cut (against the cell's outward normal) for w > 0.
+      const bool outward = (b - a).cross(c - a).dot(n) > 0.0;
+      const int ia = output.Point(a), ib = output.Point(b), ic = output.Point(c);
+      if (outward == (w > 0))
+      {
+        output.Triangle(ia, ic, ib, 1);
+      }
+      else
+      {
+        output.Triangle(ia, ib, ic, 1);
+      }
+    }
     return;
   }
   const int first = output.Point(face[0]);
@@ -429,7 +528,7 @@ void FreeFaceCaps(const std::vector<PreparedCell>& cells, size_t cellIndex, size
 /// classified, for ClassifyFreeFaces to classify by region.
 void Caps(const std::vector<PreparedCell>& cells, size_t cellIndex, size_t k,
   const std::vector<int>& candidates, const InteractiveCutter& cutter,
-  const CutParameters& parameters, double tolerance, Output& output,
+  const CutParameters& parameters, double tolerance, const FaceMesh& faceMesh, Output& output,
   std::vector<std::pair<size_t, size_t>>* freeFaces)
 {
   const PreparedCell& prepared = cells[cellIndex];
@@ -454,7 +553,8 @@ void Caps(const std::vector<PreparedCell>& cells, size_t cellIndex, size_t k,
   // of a region (the flood below would leak through it).
   const double snap = 1000.0 * tolerance;
   std::map<std::array<long long, 3>, Vector3d> snapped;
-  auto vertex = [&](const Vector3d& p0)
+  // at: the point written for the vertex (a face corner: the volume mesh's vertex there).
+  auto vertexAt = [&](const Vector3d& p0, const Vector3d& at)
   {
     const std::array<long long, 3> key{ { std::llround(p0.x() / snap), std::llround(p0.y() / snap),
       std::llround(p0.z() / snap) } };
@@ -462,10 +562,11 @@ void Caps(const std::vector<PreparedCell>& cells, size_t cellIndex, size_t k,
     Cdt::Vertex_handle v = cdt.insert(flat(p));
     if (v->info().Id == 0)
     {
-      v->info().Id = 1 + output.Point(p);
+      v->info().Id = 1 + output.Point(p == p0 ? at : p);
     }
     return v;
   };
+  auto vertex = [&](const Vector3d& p0) { return vertexAt(p0, p0); };
   // The part's cross-section in this plane, clipped to the face.
   const TriangleMesh& part = cutter.Winding().Mesh();
   std::vector<std::pair<Cdt::Vertex_handle, Cdt::Vertex_handle>> segments;
@@ -528,8 +629,8 @@ void Caps(const std::vector<PreparedCell>& cells, size_t cellIndex, size_t k,
       freeFaces->emplace_back(cellIndex, k);
       return;
     }
-    FreeFaceCaps(
-      cells, cellIndex, k, cutter.Winding()(FaceCenter(face)), parameters, tolerance, output);
+    FreeFaceCaps(cells, cellIndex, k, cutter.Winding()(FaceCenter(face)), parameters, tolerance,
+      faceMesh, output);
     return;
   }
   // The outline, through the segment ends clipped onto it: an end a rounding error off the
@@ -550,10 +651,17 @@ void Caps(const std::vector<PreparedCell>& cells, size_t cellIndex, size_t k,
       }
     }
   }
+  // The corners are written as the volume mesh's vertices where it has one there (within a
+  // tenth of the face's shortest side), so the cap welds to its neighbours' (FaceMesh).
+  double shortest = HUGE_VAL;
+  for (size_t j = 0; j < m; ++j)
+  {
+    shortest = std::min(shortest, (face[(j + 1) % m] - face[j]).norm());
+  }
   std::vector<Cdt::Vertex_handle> outline;
   for (size_t j = 0; j < m; ++j)
   {
-    outline.push_back(vertex(face[j]));
+    outline.push_back(vertexAt(face[j], faceMesh.Snap(cellIndex, k, face[j], 0.1 * shortest)));
     std::sort(onEdge[j].begin(), onEdge[j].end(),
       [](const auto& x, const auto& y) { return x.first < y.first; });
     for (const auto& e : onEdge[j])
@@ -752,7 +860,7 @@ void Caps(const std::vector<PreparedCell>& cells, size_t cellIndex, size_t k,
 /// volume's two sheets, a prism face per triangle of R, are then a few queries, not thousands.
 void ClassifyFreeFaces(const std::vector<PreparedCell>& cells, const CuttingVolume& volume,
   const std::vector<std::pair<size_t, size_t>>& freeFaces, const InteractiveCutter& cutter,
-  const CutParameters& parameters, double tolerance, Output& output)
+  const CutParameters& parameters, double tolerance, const FaceMesh& faceMesh, Output& output)
 {
   std::vector<size_t> offset(cells.size() + 1, 0);
   for (size_t c = 0; c < cells.size(); ++c)
@@ -895,8 +1003,8 @@ void ClassifyFreeFaces(const std::vector<PreparedCell>& cells, const CuttingVolu
   }
   for (size_t i = 0; i < freeFaces.size(); ++i)
   {
-    FreeFaceCaps(
-      cells, freeFaces[i].first, freeFaces[i].second, winding[i], parameters, tolerance, output);
+    FreeFaceCaps(cells, freeFaces[i].first, freeFaces[i].second, winding[i], parameters, tolerance,
+      faceMesh, output);
   }
 }
 
@@ -1089,9 +1197,10 @@ CutResult InteractiveCutter::Cut(const CuttingVolume& volume, const CutParameter
 
   // 2. Caps on the cells' boundary faces; those without cross-section by region where the
   // part is closed and the volume knows which of its triangles lie on which face.
-  const bool byRegion =
-    !volume.TriangleFaces.empty() && volume.TriangleFaces.size() == volume.Mesh.Triangles.size();
+  const bool byRegion = parameters.ClassifyByRegion && !volume.TriangleFaces.empty() &&
+    volume.TriangleFaces.size() == volume.Mesh.Triangles.size();
   std::vector<std::pair<size_t, size_t>> freeFaces;
+  const FaceMesh faceMesh(cells, volume);
   try
   {
     for (size_t c = 0; c < cells.size(); ++c)
@@ -1104,14 +1213,15 @@ CutResult InteractiveCutter::Cut(const CuttingVolume& volume, const CutParameter
       {
         if (cells[c].Cell->Boundary[k])
         {
-          Caps(cells, c, k, candidates[c], *this, parameters, this->Tolerance, output,
+          Caps(cells, c, k, candidates[c], *this, parameters, this->Tolerance, faceMesh, output,
             byRegion ? &freeFaces : nullptr);
         }
       }
     }
     if (!freeFaces.empty())
     {
-      ClassifyFreeFaces(cells, volume, freeFaces, *this, parameters, this->Tolerance, output);
+      ClassifyFreeFaces(
+        cells, volume, freeFaces, *this, parameters, this->Tolerance, faceMesh, output);
     }
   }
   catch (const std::exception& e)

@@ -31,8 +31,10 @@
 #include <condition_variable>
 #include <functional>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <optional>
+#include <random>
 #include <set>
 #include <thread>
 
@@ -1369,9 +1371,9 @@ TEST(FreeformWindow, InteractiveCutClassifiesTheSheetsByRegionAsFaceByFace)
     const cw::CuttingVolume data =
       cw::CuttingVolumeFromPolyData(cw::CuttingVolumeToPolyData(volume));
     EXPECT_EQ(data.TriangleFaces, volume.TriangleFaces);
-    cw::CuttingVolume faceByFace = volume;
-    faceByFace.TriangleFaces.clear();
-    const cw::CutResult byRegion = cutter.Cut(volume), byFace = cutter.Cut(faceByFace);
+    cw::CutParameters faceByFace;
+    faceByFace.ClassifyByRegion = false;
+    const cw::CutResult byRegion = cutter.Cut(volume), byFace = cutter.Cut(volume, faceByFace);
     ASSERT_TRUE(byRegion.Ok) << byRegion.Error;
     ASSERT_TRUE(byFace.Ok) << byFace.Error;
     EXPECT_EQ(byRegion.NumberOfCapTriangles, byFace.NumberOfCapTriangles);
@@ -1421,9 +1423,9 @@ TEST(FreeformWindow, InteractiveCutOfAnOpenShellClassifiesByRegionAsFaceByFace)
   ASSERT_TRUE(window.IsValid());
   const cw::CuttingVolume volume = window.Volume(0.2);
   ASSERT_TRUE(volume.IsValid());
-  cw::CuttingVolume faceByFace = volume;
-  faceByFace.TriangleFaces.clear();
-  const cw::CutResult byRegion = cutter.Cut(volume), byFace = cutter.Cut(faceByFace);
+  cw::CutParameters faceByFace;
+  faceByFace.ClassifyByRegion = false;
+  const cw::CutResult byRegion = cutter.Cut(volume), byFace = cutter.Cut(volume, faceByFace);
   ASSERT_TRUE(byRegion.Ok) << byRegion.Error;
   ASSERT_TRUE(byFace.Ok) << byFace.Error;
   EXPECT_GT(byRegion.NumberOfCapTriangles, 0);
@@ -2403,3 +2405,124 @@ TEST(vtkCwWindowCutVolume, FourSidedModeFollowsTheRectangle)
 }
 
 } // namespace
+
+namespace
+{
+/// Cracks of a mesh: edges used by one triangle only (points welded at equal coordinates)
+/// whose midpoint lies on no other such edge (within tol). An edge split on one side only (a
+/// T-junction) is covered by the pieces on the other side and is no crack; a gap is.
+size_t Cracks(const cw::TriangleMesh& m, double tol)
+{
+  std::map<std::array<double, 3>, int> ids;
+  std::vector<Vector3d> points;
+  auto id = [&](int i)
+  {
+    const Vector3d& p = m.Points[size_t(i)];
+    const auto found =
+      ids.emplace(std::array<double, 3>{ { p.x(), p.y(), p.z() } }, int(ids.size()));
+    if (found.second)
+    {
+      points.push_back(p);
+    }
+    return found.first->second;
+  };
+  std::map<std::pair<int, int>, int> uses;
+  for (const auto& t : m.Triangles)
+  {
+    for (int e = 0; e < 3; ++e)
+    {
+      const int a = id(t[e]), b = id(t[(e + 1) % 3]);
+      ++uses[{ std::min(a, b), std::max(a, b) }];
+    }
+  }
+  std::vector<std::pair<Vector3d, Vector3d>> open;
+  for (const auto& [edge, n] : uses)
+  {
+    if (n == 1)
+    {
+      open.emplace_back(points[size_t(edge.first)], points[size_t(edge.second)]);
+    }
+  }
+  size_t cracks = 0;
+  for (size_t i = 0; i < open.size(); ++i)
+  {
+    const Vector3d mid = 0.5 * (open[i].first + open[i].second);
+    bool covered = false;
+    for (size_t j = 0; j < open.size() && !covered; ++j)
+    {
+      if (j == i)
+      {
+        continue;
+      }
+      const Vector3d a = open[j].first, ab = open[j].second - a;
+      const double s = std::clamp((mid - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+      covered = (a + s * ab - mid).norm() < tol;
+    }
+    cracks += covered ? 0 : 1;
+  }
+  return cracks;
+}
+} // namespace
+
+TEST(FreeformWindow, InteractiveCapsOfABumpyShellWeldAcrossTheWindowsFaces)
+{
+  // The window's inner sheet lies in the shell's thickness, so it is the cap; its faces, a
+  // prism face per triangle of R, must weld into one watertight cap (cracks between them show
+  // as dark dots under the illustrative style's edge shadows). The part is closed, so every
+  // crack of the cut (an open edge that is no T-junction) is a fault. The shell is bumpy (vertices
+  // moved along their radius), so that the sheets' vertex normals leave the planes of R's edges, as
+  // on a real part: on a smooth sphere every prism's side is planar and no crack can open.
+  cw::TriangleMesh shell = HemisphericalShell(0.92, 24, 64);
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> bump(-0.01, 0.01);
+  for (Vector3d& p : shell.Points)
+  {
+    p *= 1.0 + bump(random);
+  }
+  const double polar = 35.0 * M_PI / 180.0;
+  std::vector<Vector3d> curve;
+  for (int j = 0; j < 48; ++j)
+  {
+    const double a = 2 * M_PI * (j + 0.3) / 48;
+    curve.emplace_back(
+      std::sin(polar) * std::cos(a), std::sin(polar) * std::sin(a), std::cos(polar));
+  }
+  for (auto mode : { cw::FreeformWindowParameters::Surface, cw::FreeformWindowParameters::Planar })
+  {
+    SCOPED_TRACE(int(mode));
+    cw::FreeformWindowParameters parameters;
+    parameters.Offset = 0.02;
+    parameters.Erosion = mode;
+    const cw::FreeformWindow window(shell, curve, parameters);
+    ASSERT_TRUE(window.IsValid());
+    const cw::CuttingVolume volume = window.Volume(0.2);
+    const cw::InteractiveCutter cutter(shell);
+    const cw::CutResult cut = cutter.Cut(volume);
+    ASSERT_TRUE(cut.Ok) << cut.Error;
+    ASSERT_GT(cut.NumberOfCapTriangles, 0);
+    // The same cut with caps from each cell's own face polygons (what the cut did before it
+    // used the volume's mesh): the same caps, cracked between the faces.
+    cw::CuttingVolume polygons = volume;
+    polygons.TriangleFaces.clear();
+    const cw::CutResult cracked = cutter.Cut(polygons);
+    ASSERT_TRUE(cracked.Ok) << cracked.Error;
+    const size_t welded = Cracks(cut.Mesh, 1e-9), before = Cracks(cracked.Mesh, 1e-9);
+    std::printf(
+      "cracks: %zu with the volume's mesh, %zu with the cells' polygons\n", welded, before);
+    EXPECT_LT(welded, before / 4);
+    auto capArea = [](const cw::CutResult& r)
+    {
+      double area = 0.0;
+      for (size_t i = 0; i < r.Mesh.Triangles.size(); ++i)
+      {
+        const auto& t = r.Mesh.Triangles[i];
+        const Vector3d& p = r.Mesh.Points[t[0]];
+        area += r.CutSurface[i]
+          ? 0.5 * (r.Mesh.Points[t[1]] - p).cross(r.Mesh.Points[t[2]] - p).norm()
+          : 0.0;
+      }
+      return area;
+    };
+    EXPECT_NEAR(capArea(cut), capArea(cracked), 0.01 * capArea(cracked));
+  }
+}
