@@ -131,7 +131,14 @@ ExposeSession::ExposeSession(
       this->Mappings_.back().FitVolumeToPoints(points);
     }
   }
-  if (!rig.Views.empty())
+  if (this->Options.FromView)
+  {
+    ExposeView view;
+    view.Name = this->Options.FromView->Name;
+    view.Camera = this->Options.FromView->Camera;
+    this->Views_.push_back(view);
+  }
+  else if (!rig.Views.empty())
   {
     this->FromRig = true;
     for (const auto& v : rig.Views)

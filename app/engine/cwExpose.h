@@ -21,6 +21,7 @@
 #include <vtkSmartPointer.h>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,10 @@ struct ExposeOptions
   /// cw::Cancelled and the model is unchanged. Null (default): cw::GlobalCancel() (the CLI's
   /// Ctrl-C). The session also hands it to Graph, Inset and CutModel where theirs is null.
   const cw::CancelFlag* Cancel = nullptr;
+  /// The view to expose from, when given (the studio's "Expose from this view"): the session
+  /// then has this one view and considers neither the rig's views nor candidate views. Unset
+  /// (default): view selection (section 5.3) among the rig's saved views, else candidate views.
+  std::optional<cw::RigView> FromView;
   cw::OcclusionGraphParameters Graph;
   cw::InsetParameters Inset;
   cw::CutawayModelParameters CutModel;
@@ -93,8 +98,8 @@ struct ExposeResult
 class ExposeSession
 {
 public:
-  /// views: the rig's saved views, or (when it has none) candidate views. EnsureDisplay() must
-  /// have succeeded.
+  /// views: options.FromView alone when set, else the rig's saved views, or (when it has none)
+  /// candidate views. EnsureDisplay() must have succeeded.
   ExposeSession(
     vtkPartitionedDataSetCollection* model, const cw::Rig& rig, const ExposeOptions& options);
   ~ExposeSession();
