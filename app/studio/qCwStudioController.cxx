@@ -288,6 +288,17 @@ void qCwStudioController::showPreview(vtkPartitionedDataSetCollection* processed
   emit this->sceneChanged();
 }
 
+void qCwStudioController::showPreview(
+  vtkPartitionedDataSetCollection* processed, const cw::CameraParameters& camera)
+{
+  if (processed)
+  {
+    this->Shown = cw::ShownModel(processed, this->Doc.Pipeline.View);
+    this->Previewing = true;
+  }
+  this->moveCamera(camera); // the window applies it and rebuilds the scene
+}
+
 void qCwStudioController::endPreview()
 {
   if (!this->Previewing || !this->Processed)

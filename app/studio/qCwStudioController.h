@@ -121,6 +121,9 @@ public:
   /// Draws processed (the pipeline's result with some parts re-cut on the interactive path)
   /// instead of processedModel() until endPreview() or the next edit; not an edit.
   void showPreview(vtkPartitionedDataSetCollection* processed);
+  /// The same, seen with camera (a frame of Expose's camera animation): the view applies the
+  /// camera and rebuilds the scene once (cameraChanged), not once per change.
+  void showPreview(vtkPartitionedDataSetCollection* processed, const cw::CameraParameters& camera);
   void endPreview();
   bool isPreviewing() const { return this->Previewing; }
   /// Pushes a document changed elsewhere (a drag, an expose) as one undoable edit.

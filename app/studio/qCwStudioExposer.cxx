@@ -29,7 +29,8 @@ namespace
 {
 
 /// What a worker runs an ExposeSession on: its own copy of the meshes and of the rig, seen
-/// from the given view only, measured at most maxSize pixels on a side.
+/// from the given view only (camera) or from the views the CLI would choose among (null),
+/// measured at most maxSize pixels on a side.
 struct WorkerInput
 {
   vtkSmartPointer<vtkPartitionedDataSetCollection> Model;
@@ -38,7 +39,7 @@ struct WorkerInput
 };
 
 WorkerInput CopyForWorker(
-  qCwStudioController* c, const cw::CameraParameters& camera, int width, int height, int maxSize)
+  qCwStudioController* c, const cw::CameraParameters* camera, int width, int height, int maxSize)
 {
   std::vector<cw::RawPart> parts;
   for (unsigned int i = 0; i < c->partCount(); ++i)
@@ -53,11 +54,10 @@ WorkerInput CopyForWorker(
   WorkerInput in;
   in.Model = cw::BuildModel(parts);
   in.Rig = *c->rig();
-  in.Rig.Views.clear();
-  cw::RigView view;
-  view.Name = "studio view";
-  view.Camera = camera;
-  in.Rig.Views.push_back(view);
+  if (camera)
+  {
+    in.Options.FromView = cw::RigView{ "this view", *camera };
+  }
   const double scale = double(maxSize) / std::max(1, std::max(width, height));
   in.Options.Width = std::max(16, int(std::lround(width * std::min(1.0, scale))));
   in.Options.Height = std::max(16, int(std::lround(height * std::min(1.0, scale))));
@@ -143,6 +143,7 @@ struct qCwStudioExposer::Solution
   std::vector<vtkSmartPointer<vtkPolyData>> Exact;
   std::vector<PartSeen> Seen;
   QStringList Recut; ///< open cuts not handed over
+  ChosenView View;
 };
 
 qCwStudioExposer::qCwStudioExposer(
@@ -205,7 +206,8 @@ bool qCwStudioExposer::start(
     }
     ids.push_back(k);
   }
-  WorkerInput in = CopyForWorker(c, camera, width, height, this->MaxRenderSize);
+  WorkerInput in = CopyForWorker(
+    c, this->Views == ViewMode::ThisView ? &camera : nullptr, width, height, this->MaxRenderSize);
   std::vector<PartSeen> seen(c->partCount());
   for (unsigned int i = 0; i < c->partCount(); ++i)
   {
@@ -222,13 +224,19 @@ bool qCwStudioExposer::start(
       }
     }
   }
+  this->Timer.start();
   this->Cancelled = std::make_shared<cw::CancelFlag>();
   auto cancelled = this->Cancelled;
   // Cancel interrupts every phase: the occlusion graphs, view rays, inset solve, exact cuts
   // (mid-corefinement) and verification (the flag outlives the worker: the lambda holds it).
   in.Options.Cancel = cancelled.get();
-  emit this->progress(
-    tr("Exposing %1: occlusion graph, view rays, inset solve, cut...").arg(targets.join(", ")));
+  emit this->progress(this->Views == ViewMode::ThisView
+      ? tr("Exposing %1 from this view: occlusion graph, view rays, inset solve, cut...")
+          .arg(targets.join(", "))
+      : tr("Exposing %1: occlusion graphs and view rays of %2 views, view selection, inset "
+           "solve, cut...")
+          .arg(targets.join(", "))
+          .arg(c->rig()->Views.empty() ? tr("the candidate") : tr("the rig's")));
   this->Worker = std::make_unique<std::thread>(
     [this, in, ids, targets, cancelled, seen]()
     {
@@ -246,6 +254,14 @@ bool qCwStudioExposer::start(
         else
         {
           solution->Targets = targets;
+          const cwcli::ExposeView& view = session.Views()[size_t(r.View)];
+          solution->View.Name = QString::fromStdString(view.Name);
+          solution->View.Camera = view.Camera;
+          solution->View.Given = in.Options.FromView.has_value();
+          solution->View.FromRig = session.ViewsFromRig();
+          solution->View.Considered = int(session.Views().size());
+          solution->View.Width = in.Options.Width;
+          solution->View.Height = in.Options.Height;
           solution->Cuts = r.Solution.Final.Cuts;
           solution->Removed = r.Cut.Removed;
           solution->Visibility = r.Visibility;
@@ -294,7 +310,7 @@ bool qCwStudioExposer::prepareConstraints(const cw::CameraParameters& camera, in
   {
     return false;
   }
-  WorkerInput in = CopyForWorker(c, camera, width, height, this->MaxRenderSize);
+  WorkerInput in = CopyForWorker(c, &camera, width, height, this->MaxRenderSize);
   this->Cancelled = std::make_shared<cw::CancelFlag>();
   auto cancelled = this->Cancelled;
   in.Options.Cancel = cancelled.get(); // Cancel stops the graph and the rays
@@ -387,6 +403,8 @@ void qCwStudioExposer::solved(std::shared_ptr<Solution> solution, const QString&
   }
   this->Result = solution;
   this->Visibility = solution->Visibility;
+  this->Chosen = solution->View;
+  this->Chosen.Seconds = this->Timer.elapsed() / 1000.0;
   // The parts whose cut changes (removed parts are hidden at the end, not animated).
   std::map<unsigned int, cw::PartCut> from, to;
   for (unsigned int i = 0; i < n; ++i)
@@ -401,9 +419,14 @@ void qCwStudioExposer::solved(std::shared_ptr<Solution> solution, const QString&
   }
   if (this->AnimationMs > 0)
   {
-    emit this->progress(tr("Opening the cuts..."));
+    emit this->progress(solution->View.Given
+        ? tr("Opening the cuts...")
+        : tr("Opening the cuts, seen from view %1...").arg(solution->View.Name));
   }
-  this->Animation->start(from, to, this->AnimationMs, [this]() { this->apply(); });
+  // The camera goes to the chosen view with the cuts (from this view: back to the camera
+  // exposed from, if it moved meanwhile).
+  this->Animation->start(
+    from, to, this->AnimationMs, [this]() { this->apply(); }, solution->View.Camera);
 }
 
 void qCwStudioExposer::apply()
@@ -454,7 +477,11 @@ void qCwStudioExposer::apply()
   {
     c->endPreview();
   }
-  emit this->progress(ok ? tr("Exposed %1").arg(this->Result->Targets.join(", "))
+  emit this->progress(ok ? this->Result->View.Given
+        ? tr("Exposed %1 from this view").arg(this->Result->Targets.join(", "))
+        : tr("Exposed %1 from view %2 (best of %3 by E_v)")
+            .arg(this->Result->Targets.join(", "), this->Result->View.Name)
+            .arg(this->Result->View.Considered)
                          : tr("Expose: the cuts could not be applied"));
   emit this->finished(ok);
 }

@@ -1,12 +1,16 @@
 // Expose in the studio (Li et al. 2007, section 7.2): the automatic cutaway of the checked
-// targets, from the view the user looks through. The CLI's controller (app/cutaway/cwExpose.h:
-// occlusion graph and view rays of the view, inset solve, exact cut with cut-loose parts
-// removed, verification and repair) runs on a worker thread over a deep copy of the model;
-// progress (its stages) and the result come back as queued calls, Cancel drops the result.
-// Then the cut parameters are animated from their current values to the solved ones
-// (cw::InterpolateCut, ~0.6 s, every frame re-cut on the interactive path) and committed as one
-// undoable edit: a "cut" step (volume "mapping") per cut part, removed parts hidden, the
-// targets set and drawn in the illustrative style (non-targets desaturated).
+// targets. The engine `cutaway expose` runs (app/engine/cwExpose.h, cwcli::ExposeSession:
+// occlusion graphs and view rays, view selection by E_v (section 5.3), inset solve, exact cut
+// with cut-loose parts removed, verification and repair) works on a worker thread over a deep
+// copy of the model and rig; progress (its stages) and the result come back as queued calls,
+// Cancel drops the result. Views (ViewMode): the best view, chosen as the CLI chooses it among
+// the rig's saved views, else candidate views; or the view the user looks through
+// (ExposeOptions::FromView). Then the cut parameters are animated from their current values to
+// the solved ones (cw::InterpolateCut, ~0.6 s, every frame re-cut on the interactive path)
+// while the camera goes to the chosen view, and the cuts are committed as one undoable edit: a
+// "cut" step (volume "mapping") per cut part, removed parts hidden, the targets set and drawn
+// in the illustrative style (non-targets desaturated). Undo returns the cuts; the camera stays
+// where Expose took it (a camera move is never an edit in the studio).
 #ifndef qCwStudioExposer_h
 #define qCwStudioExposer_h
 
@@ -15,6 +19,7 @@
 #include "cwPartMapping.h"
 #include "cwResourceLimits.h"
 
+#include <QElapsedTimer>
 #include <QObject>
 #include <QStringList>
 
@@ -35,6 +40,26 @@ public:
     qCwStudioController* controller, qCwStudioCutEditor* editor, QObject* parent = nullptr);
   ~qCwStudioExposer() override;
 
+  /// Which views Expose considers.
+  enum class ViewMode
+  {
+    BestView, ///< as `cutaway expose`: the rig's saved views, else candidate views (default)
+    ThisView  ///< the camera given to start() alone
+  };
+  ViewMode Views = ViewMode::BestView;
+  /// The view the last Expose chose, and how it was measured.
+  struct ChosenView
+  {
+    QString Name; ///< the rig view's or candidate view's name; "this view" for ThisView
+    cw::CameraParameters Camera;
+    bool Given = false;        ///< ViewMode::ThisView: the camera given to start()
+    bool FromRig = false;      ///< one of the rig's saved views
+    int Considered = 0;        ///< views whose E_v was compared
+    int Width = 0, Height = 0; ///< pixels of the graph renders (as `cutaway expose --size`)
+    double Seconds = 0.0;      ///< the worker's wall time: graphs, rays, selection, solve, cuts
+  };
+  const ChosenView& lastView() const { return this->Chosen; }
+
   bool isRunning() const;
   /// Animation length in milliseconds (0: no animation, the result at once). Default 600.
   int AnimationMs = 600;
@@ -49,8 +74,9 @@ public:
   const QStringList& recutParts() const { return this->Recut; }
 
 public slots:
-  /// Exposes targets (part names; empty: the pipeline's view.targets) seen with camera at
-  /// width x height pixels. False (errorOccurred on the controller) when it cannot start.
+  /// Exposes targets (part names; empty: the pipeline's view.targets) in a view of width x
+  /// height pixels: the best view (Views) or camera's. False (errorOccurred on the controller)
+  /// when it cannot start.
   bool start(
     const cw::CameraParameters& camera, int width, int height, const QStringList& targets = {});
   void cancel();
@@ -82,6 +108,8 @@ private:
   qCwStudioCutAnimation* Animation;
   std::vector<double> Visibility;
   QStringList Recut;
+  ChosenView Chosen;
+  QElapsedTimer Timer; ///< since start()
   std::shared_ptr<const cw::InsetProblem> Problem;
   cw::CameraParameters ProblemCamera;
 };

@@ -699,6 +699,38 @@ void qCwStudioWindow::buildActions()
                                  "opens the layers above it, a second click closes them; "
                                  "Shift-click: the layers below it"));
   tools->addAction(this->LayerMode);
+  // Which views Expose considers (section 5.3), remembered: the best view, as `cutaway
+  // expose` chooses it (the rig's saved views, else candidate views; the camera goes there),
+  // or the view the user looks through.
+  QMenu* exposeFrom = view->addMenu(tr("E&xpose from"));
+  exposeFrom->setObjectName("menuExposeFrom");
+  auto* exposeModes = new QActionGroup(exposeFrom);
+  this->ExposeBestView = add(exposeFrom, "actionExposeBestView", tr("Expose: &best view"));
+  this->ExposeBestView->setToolTip(
+    tr("Expose chooses the view as cutaway expose does (the rig's saved views, else candidate "
+       "views; least occluded, targets largest) and the camera goes there with the cuts"));
+  this->ExposeThisView = add(exposeFrom, "actionExposeThisView", tr("Expose from &this view"));
+  this->ExposeThisView->setToolTip(tr("Expose cuts for the view you look through"));
+  this->ExposeBestView->setIconText(tr("Best view")); // the toolbar's shorter words
+  this->ExposeThisView->setIconText(tr("This view"));
+  tools->addSeparator();
+  for (QAction* a : { this->ExposeBestView, this->ExposeThisView })
+  {
+    a->setCheckable(true);
+    exposeModes->addAction(a);
+    tools->addAction(a);
+  }
+  const bool thisView = QSettings().value("expose/fromThisView", false).toBool();
+  (thisView ? this->ExposeThisView : this->ExposeBestView)->setChecked(true);
+  this->Exposer->Views =
+    thisView ? qCwStudioExposer::ViewMode::ThisView : qCwStudioExposer::ViewMode::BestView;
+  connect(this->ExposeThisView, &QAction::toggled, this,
+    [this](bool on)
+    {
+      QSettings().setValue("expose/fromThisView", on);
+      this->Exposer->Views =
+        on ? qCwStudioExposer::ViewMode::ThisView : qCwStudioExposer::ViewMode::BestView;
+    });
   tools->addWidget(new QLabel(tr(" Bevel "), tools));
   this->BevelSlider = new QSlider(Qt::Horizontal, tools);
   this->BevelSlider->setObjectName("bevel");
@@ -891,8 +923,9 @@ void qCwStudioWindow::buildDocks()
   tl->addWidget(this->TargetList);
   auto* expose = new QPushButton(tr("Expose"), targets);
   expose->setObjectName("expose");
-  expose->setToolTip(tr("Cut away what hides the checked targets, seen from this view (section "
-                        "7.2); undo returns to the cuts before"));
+  expose->setToolTip(tr("Cut away what hides the checked targets (section 7.2), from the best "
+                        "view or this view (View > Expose from); undo returns to the cuts "
+                        "before"));
   tl->addWidget(expose);
   this->ExposeButton = expose;
   connect(expose, &QPushButton::clicked, this, &qCwStudioWindow::exposeTargets);

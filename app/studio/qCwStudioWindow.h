@@ -114,6 +114,10 @@ public:
   QAction* cutToolAction() { return this->CutTool; }
   /// Inset constraints while dragging (computed for the current view when switched on).
   QAction* insetConstraintsAction() { return this->InsetConstraints; }
+  /// View > Expose from: the best view (as `cutaway expose`) or this view; one is checked,
+  /// remembered in QSettings ("expose/fromThisView").
+  QAction* exposeBestViewAction() { return this->ExposeBestView; }
+  QAction* exposeThisViewAction() { return this->ExposeThisView; }
   /// Bevel of the selected parts' cuts (every cut when no part is selected in the Parts tree),
   /// degrees (section 5.1), toward the current view; released = one edit. The label beside it
   /// (bevelScopeLabel) says which cuts it sets.
@@ -152,13 +156,14 @@ public:
   vtkActor* seeThroughActor() const { return this->SeeThrough; }
   /// Rig > Sketch window / Sketch four-sided window (qCwStudioWindowSketcher).
   qCwStudioWindowSketcher* windowSketcher() { return this->WindowSketcher; }
-  /// Exposes the checked targets from the current view (the Expose button).
+  /// Exposes the checked targets from the best view or the current one (View > Expose from;
+  /// the Expose button).
   bool exposeTargets();
   /// The assembly node of the group item selected in the Parts tree (the atlas's hierarchy),
   /// or -1 when the selection is no group.
   int selectedGroup() const;
   /// The group's context menu, Expose group: every part of the selected group (nested groups
-  /// included) becomes a target (one undo step), then Expose from the current view.
+  /// included) becomes a target (one undo step), then Expose (View > Expose from).
   bool exposeSelectedGroup();
   /// File > Study guide... after its folder dialog (issue 21): the guide of the checked targets
   /// (one entry each) and of the group selected in the Parts tree (one entry) written into
@@ -288,6 +293,8 @@ private:
   QAction* EditMapping = nullptr;
   QAction* CutTool = nullptr;
   QAction* InsetConstraints = nullptr;
+  QAction* ExposeBestView = nullptr;
+  QAction* ExposeThisView = nullptr;
   QSlider* BevelSlider = nullptr;
   QLabel* BevelScope = nullptr;
   QAction* TubeAxisClick = nullptr;

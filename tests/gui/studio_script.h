@@ -173,6 +173,10 @@ inline SoakReport RunSoak(qCwStudioWindow* w, const SoakOptions& options)
     if (options.ExposeEvery > 0 && step % options.ExposeEvery == 0)
     {
       qCwStudioExposer* e = w->exposer();
+      // From the view the drags are made in (the best view would move the camera, and the
+      // next drags would pick other parts: the soak's figures stay comparable).
+      const qCwStudioExposer::ViewMode views = e->Views;
+      e->Views = qCwStudioExposer::ViewMode::ThisView;
       bool finished = false, ok = false;
       auto connection = QObject::connect(e, &qCwStudioExposer::finished,
         [&finished, &ok](bool success)
@@ -188,6 +192,7 @@ inline SoakReport RunSoak(qCwStudioWindow* w, const SoakOptions& options)
         }
       }
       QObject::disconnect(connection);
+      e->Views = views;
       r.Exposes += ok ? 1 : 0;
       // Half the time the expose is taken back: the next drags cut the first parts again.
       if (ok && uniform(rng) < 0.5)

@@ -890,7 +890,7 @@ TEST_F(Studio, AtlasTreeShowsDisplayNamesGroupsAndColours)
 }
 
 // Expose group (the group's context menu): the group's parts, nested groups included, become
-// the targets, and the Expose from this view shows them.
+// the targets, and Expose (the best view, the default) shows them.
 TEST_F(Studio, ExposeSelectedGroupTargetsEveryPartOfIt)
 {
   ASSERT_TRUE(this->Window->openFile(QString::fromStdString(Nested)));

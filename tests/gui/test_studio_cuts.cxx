@@ -7,6 +7,7 @@
 // checks that memory does not grow after warm-up; tests/bench/soak_studio runs 1,000.
 // (The short soak: 20 drags.)
 #include "cwCamera.h"
+#include "cwCliRun.h"
 #include "cwDisplay.h"
 #include "cwGuiTestEvents.h"
 #include "cwIllustrationRenderer.h"
@@ -39,17 +40,21 @@
 
 #include <Eigen/Geometry>
 #include <QVTKOpenGLNativeWidget.h>
+#include <nlohmann/json.hpp>
 
+#include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkCellLocator.h>
 #include <vtkGenericCell.h>
 #include <vtkOpenGLRenderWindow.h>
+#include <vtkRenderer.h>
 
 #include <algorithm>
 #include <cstring>
 #include <ctime>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <unistd.h>
 
@@ -104,6 +109,37 @@ long DifferentPixels(vtkImageData* a, vtkImageData* b)
     }
   }
   return n;
+}
+
+/// The largest difference of two cameras' numbers (withoutUp: the view up left out).
+double CameraDifference(
+  const cw::CameraParameters& a, const cw::CameraParameters& b, bool withoutUp = false)
+{
+  double d = std::abs(a.ViewAngle - b.ViewAngle);
+  for (int k = 0; k < 3; ++k)
+  {
+    d = std::max(
+      { d, std::abs(a.Position[k] - b.Position[k]), std::abs(a.FocalPoint[k] - b.FocalPoint[k]),
+        withoutUp ? 0.0 : std::abs(a.ViewUp[k] - b.ViewUp[k]) });
+  }
+  return d;
+}
+
+double Distance(const cw::CameraParameters& c)
+{
+  return (Eigen::Vector3d(c.Position.data()) - Eigen::Vector3d(c.FocalPoint.data())).norm();
+}
+
+/// `cutaway expose` of the ACL with rig, its graphs measured at width x height: the report.
+nlohmann::json CliExposeAcl(const std::string& rig, int width, int height)
+{
+  cwtest::TempDir dir;
+  const cwtest::CliResult r = cwtest::RunCutaway("expose '" + Knee + "' --rig '" + rig +
+    "' --target " + Acl + " --size " + std::to_string(width) + "x" + std::to_string(height) +
+    " --json '" + dir.File("report.json") + "'");
+  EXPECT_EQ(r.Code, 0) << r.Err;
+  std::ifstream in(dir.File("report.json"));
+  return r.Code == 0 ? nlohmann::json::parse(in) : nlohmann::json();
 }
 
 /// A pixel of the view and the mapping parameters of the uncut part's surface under it.
@@ -565,6 +601,9 @@ TEST_F(StudioCuts, ExposeRevealsTheTargetAndUndoReturnsToTheUncutModel)
   {
     GTEST_SKIP() << "exact cuts and the solver unoptimized take minutes under ASan";
   }
+  // From this view: the undone picture is compared with the uncut one from the same camera
+  // (the best view moves the camera; ExposeFromTheBestView... below).
+  this->Window->exposeThisViewAction()->trigger();
   this->C()->moveCamera(
     cw::ReadCamera(std::string(CUTAWAY_RESOURCES) + "/knee-sample/anterolateral.camera.json"));
   ASSERT_TRUE(this->C()->setTargets({ Acl }));
@@ -676,6 +715,181 @@ TEST_F(StudioCuts, ExposeRevealsTheTargetAndUndoReturnsToTheUncutModel)
   EXPECT_LT(DifferentPixels(uncut, this->Window->grabView()), 50);
 }
 
+// View selection in the studio (issue 19, item 4; section 5.3): Expose from the best view
+// chooses the view `cutaway expose` chooses for the same model, rig and target (the rig's
+// saved views, else candidate views), measured at the same size; the camera goes there over
+// the cut animation's frames and ends exactly on it; undo returns the cuts, the camera stays.
+class StudioExposeViews : public StudioCuts
+{
+protected:
+  void ExposeFromTheBestView(const std::string& rig, bool fromRig)
+  {
+    ASSERT_TRUE(this->Window->openFile(QString::fromStdString(rig)));
+    ASSERT_EQ(this->C()->rig()->Views.empty(), !fromRig);
+    this->Window->exposeBestViewAction()->trigger();
+    EXPECT_FALSE(QSettings().value("expose/fromThisView").toBool());
+    const cw::CameraParameters start =
+      cw::ReadCamera(std::string(CUTAWAY_RESOURCES) + "/knee-sample/anterolateral.camera.json");
+    this->C()->moveCamera(start);
+    ASSERT_TRUE(this->C()->setTargets({ Acl }));
+    QCoreApplication::processEvents();
+    const int undoBefore = this->C()->undoStack()->count();
+    std::vector<cw::CameraParameters> frames;
+    auto moved = QObject::connect(this->C(), &qCwStudioController::cameraChanged,
+      [this, &frames]() { frames.push_back(this->C()->camera()); });
+    // Long enough for frames between the two views on a loaded machine (a frame re-cuts).
+    this->Window->exposer()->AnimationMs = 1500;
+    QSignalSpy done(this->Window->exposer(), &qCwStudioExposer::finished);
+    QElapsedTimer timer;
+    timer.start();
+    ASSERT_TRUE(this->Window->exposeTargets());
+    ASSERT_TRUE(done.wait(180000));
+    const double seconds = timer.elapsed() / 1000.0;
+    QObject::disconnect(moved);
+    ASSERT_TRUE(done.takeFirst().at(0).toBool()) << this->C()->lastError().toStdString();
+    EXPECT_EQ(this->C()->undoStack()->count(), undoBefore + 1) << "one undo step";
+    const qCwStudioExposer::ChosenView& chosen = this->Window->exposer()->lastView();
+    EXPECT_FALSE(chosen.Given);
+    EXPECT_EQ(chosen.FromRig, fromRig);
+    EXPECT_EQ(chosen.Considered, fromRig ? int(this->C()->rig()->Views.size()) : 14);
+    ASSERT_FALSE(this->Window->exposer()->lastVisibility().empty());
+    EXPECT_GE(this->Window->exposer()->lastVisibility()[0], 0.9);
+
+    // The same view as `cutaway expose`, and the same cutaway seen from it.
+    const nlohmann::json report = CliExposeAcl(rig, chosen.Width, chosen.Height);
+    ASSERT_TRUE(report.is_object());
+    EXPECT_EQ(report["view"]["name"].get<std::string>(), chosen.Name.toStdString());
+    EXPECT_EQ(report["view"]["from_rig"].get<bool>(), fromRig);
+    const cw::CameraParameters cli =
+      cw::ParseCamera(report["view"]["camera"].dump(), "the CLI's report");
+    EXPECT_LT(CameraDifference(cli, chosen.Camera), 1e-9);
+    EXPECT_NEAR(report["target_visibility"][0]["visibility"].get<double>(),
+      this->Window->exposer()->lastVisibility()[0], 1e-9);
+    if (!fromRig)
+    {
+      EXPECT_NE(chosen.Name, "anterolateral") << "a candidate view's name";
+    }
+
+    // The camera after the animation is the chosen view's, in the controller and the view, as
+    // every render sets a camera up (cw::ApplyCamera: the view up made orthogonal to the
+    // direction of projection, as the CLI's picture has it).
+    vtkNew<vtkRenderer> scratch;
+    const cw::CameraParameters expected = cw::ApplyCamera(scratch, chosen.Camera, 0, 0);
+    EXPECT_LT(CameraDifference(expected, chosen.Camera, true), 1e-9) << "position, focal, angle";
+    EXPECT_LT(CameraDifference(this->C()->camera(), expected), 1e-12);
+    vtkCamera* shown = this->Window->renderer()->GetActiveCamera();
+    for (int k = 0; k < 3; ++k)
+    {
+      EXPECT_NEAR(shown->GetPosition()[k], chosen.Camera.Position[k], 1e-6);
+      EXPECT_NEAR(shown->GetFocalPoint()[k], chosen.Camera.FocalPoint[k], 1e-6);
+    }
+    EXPECT_DOUBLE_EQ(shown->GetViewAngle(), chosen.Camera.ViewAngle);
+    // It got there over the frames of the cut animation: cameras between the two, none
+    // nearer the focal point than half the nearer end (it orbits, it does not cut through).
+    const double apart = CameraDifference(start, chosen.Camera);
+    if (apart > 1.0)
+    {
+      ASSERT_FALSE(frames.empty());
+      EXPECT_LT(CameraDifference(frames.back(), expected), 1e-12);
+      int between = 0;
+      for (const cw::CameraParameters& f : frames)
+      {
+        between += CameraDifference(f, start) > 0.05 * apart &&
+          CameraDifference(f, chosen.Camera) > 0.05 * apart;
+        EXPECT_GE(Distance(f), 0.5 * std::min(Distance(start), Distance(chosen.Camera)));
+      }
+      EXPECT_GE(between, 1) << frames.size() << " camera frames";
+    }
+    Screenshot(this->Window.get(), fromRig ? "22-exposed-best-rig-view" : "22-exposed-best-view");
+    std::cout << "studio expose, best of " << chosen.Considered << (fromRig ? " rig" : " candidate")
+              << " views at " << chosen.Width << "x" << chosen.Height << ": "
+              << chosen.Name.toStdString() << ", solved in " << chosen.Seconds << " s, " << seconds
+              << " s to the commit (animation " << this->Window->exposer()->AnimationMs << " ms, "
+              << frames.size() << " camera frames)\n";
+
+    // Undo returns the cuts; the camera stays where Expose took it.
+    this->C()->undoStack()->undo();
+    QCoreApplication::processEvents();
+    EXPECT_TRUE(this->C()->pipeline().Steps.empty());
+    EXPECT_TRUE(this->C()->pipeline().View.Hidden.empty());
+    EXPECT_LT(CameraDifference(this->C()->camera(), expected), 1e-12);
+  }
+};
+
+TEST_F(StudioExposeViews, FromTheBestCandidateViewAsCutawayExpose)
+{
+  if (Sanitized)
+  {
+    GTEST_SKIP() << "exact cuts and the solver unoptimized take minutes under ASan";
+  }
+  this->ExposeFromTheBestView(RigFile, false);
+}
+
+TEST_F(StudioExposeViews, FromTheBestRigViewAsCutawayExpose)
+{
+  if (Sanitized)
+  {
+    GTEST_SKIP() << "exact cuts and the solver unoptimized take minutes under ASan";
+  }
+  // The rig with two saved views, as tests/cli/test_cli_expose.cxx saves them.
+  cwtest::TempDir dir;
+  nlohmann::json rig = nlohmann::json::parse(cwtest::ReadText(RigFile));
+  const nlohmann::json front = nlohmann::json::parse(
+    cwtest::ReadText(std::string(CUTAWAY_RESOURCES) + "/knee-sample/anterolateral.camera.json"));
+  nlohmann::json back = front;
+  back["position"] = { 180.0, -232.0, 68.0 };
+  rig["views"] = { { { "name", "anterolateral" }, { "camera", front } },
+    { { "name", "posteromedial" }, { "camera", back } } };
+  const std::string file = dir.File("two-views.rig.json");
+  cwtest::WriteText(file, rig.dump(2));
+  this->ExposeFromTheBestView(file, true);
+}
+
+TEST_F(StudioExposeViews, FromThisViewKeepsTheCameraAndIsRemembered)
+{
+  if (Sanitized)
+  {
+    GTEST_SKIP() << "exact cuts and the solver unoptimized take minutes under ASan";
+  }
+  this->Window->exposeThisViewAction()->trigger();
+  EXPECT_TRUE(this->Window->exposeThisViewAction()->isChecked());
+  EXPECT_FALSE(this->Window->exposeBestViewAction()->isChecked());
+  EXPECT_TRUE(QSettings().value("expose/fromThisView").toBool());
+  {
+    qCwStudioWindow next; // a new window reads the choice back
+    EXPECT_TRUE(next.exposeThisViewAction()->isChecked());
+  }
+  this->C()->moveCamera(
+    cw::ReadCamera(std::string(CUTAWAY_RESOURCES) + "/knee-sample/anterolateral.camera.json"));
+  ASSERT_TRUE(this->C()->setTargets({ Acl }));
+  QCoreApplication::processEvents();
+  int moves = 0;
+  auto moved =
+    QObject::connect(this->C(), &qCwStudioController::cameraChanged, [&moves]() { ++moves; });
+  QSignalSpy done(this->Window->exposer(), &qCwStudioExposer::finished);
+  QElapsedTimer timer;
+  timer.start();
+  ASSERT_TRUE(this->Window->exposeTargets());
+  const cw::CameraParameters exposedFrom = this->C()->camera(); // as the view has it
+  ASSERT_TRUE(done.wait(120000));
+  const double seconds = timer.elapsed() / 1000.0;
+  QObject::disconnect(moved);
+  ASSERT_TRUE(done.takeFirst().at(0).toBool()) << this->C()->lastError().toStdString();
+  const qCwStudioExposer::ChosenView& chosen = this->Window->exposer()->lastView();
+  EXPECT_TRUE(chosen.Given);
+  EXPECT_EQ(chosen.Considered, 1);
+  EXPECT_EQ(chosen.Name, "this view");
+  EXPECT_EQ(CameraDifference(chosen.Camera, exposedFrom), 0.0);
+  EXPECT_EQ(CameraDifference(this->C()->camera(), exposedFrom), 0.0);
+  EXPECT_EQ(moves, 0) << "the camera did not move";
+  EXPECT_GE(this->Window->exposer()->lastVisibility().at(0), 0.9);
+  std::cout << "studio expose from this view at " << chosen.Width << "x" << chosen.Height
+            << ": solved in " << chosen.Seconds << " s, " << seconds
+            << " s to the commit (animation " << this->Window->exposer()->AnimationMs << " ms)\n";
+  this->Window->exposeBestViewAction()->trigger();
+  EXPECT_FALSE(QSettings().value("expose/fromThisView").toBool());
+}
+
 TEST_F(StudioCuts, InsetConstraintsKeepTheTerracesWhileDragging)
 {
   if (Sanitized)
@@ -685,6 +899,7 @@ TEST_F(StudioCuts, InsetConstraintsKeepTheTerracesWhileDragging)
   this->C()->moveCamera(
     cw::ReadCamera(std::string(CUTAWAY_RESOURCES) + "/knee-sample/anterolateral.camera.json"));
   ASSERT_TRUE(this->C()->setTargets({ Acl }));
+  this->Window->exposeThisViewAction()->trigger(); // the constraints of the view exposed from
   this->Window->exposer()->AnimationMs = 0;
   QSignalSpy exposed(this->Window->exposer(), &qCwStudioExposer::finished);
   ASSERT_TRUE(this->Window->exposeTargets());
@@ -1153,6 +1368,7 @@ TEST(StudioCutsAtlas, OpenRigExposeDragUndo)
   ASSERT_TRUE(c->rig().has_value()) << c->lastError().toStdString();
   Screenshot(w.get(), "31-atlas-rigged");
   ASSERT_TRUE(c->setTargets({ Acl }));
+  w->exposeThisViewAction()->trigger(); // issue 7's list: from the view the user looks through
   QSignalSpy done(w->exposer(), &qCwStudioExposer::finished);
   ASSERT_TRUE(w->exposeTargets());
   ASSERT_TRUE(done.wait(600000));
