@@ -13,7 +13,9 @@
 #include "cwExpose.h"
 #include "cwIllustrationRenderer.h"
 #include "cwModelReader.h"
+#include "cwPartNames.h"
 #include "cwPictureFlags.h"
+#include "cwProgressLine.h"
 #include "cwRigModel.h"
 
 #include <nlohmann/json.hpp>
@@ -147,6 +149,7 @@ Command RegisterExpose(CLI::App& app)
         std::cerr << "cutaway: error: " << why << "\n";
         return static_cast<int>(ExitNoDisplay);
       }
+      ProgressLine progress("expose"); // on a terminal only (cwProgressLine.h)
       auto t0 = std::chrono::steady_clock::now();
       cw::Rig rig;
       if (!a->Rig.empty())
@@ -163,11 +166,20 @@ Command RegisterExpose(CLI::App& app)
       }
       else
       {
-        rig = cw::RigModel(model, a->Model);
+        cw::RigModelOptions rigging;
+        rigging.Progress = [&](unsigned int done, unsigned int count)
+        {
+          progress.Report(done < count ? "rigging " + cw::PartDisplayName(model, done) : "rigged",
+            0.1 * done / std::max(1u, count));
+        };
+        rig = cw::RigModel(model, a->Model, rigging);
       }
       const double rigSeconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
+      const double rigShare = a->Rig.empty() ? 0.1 : 0.0; // of the progress line
+      options.Progress = [&](const std::string& step, double fraction)
+      { progress.Report(step, fraction < 0.0 ? -1.0 : rigShare + (1.0 - rigShare) * fraction); };
       ExposeSession session(model, rig, options);
       t0 = std::chrono::steady_clock::now();
       session.Prepare();
@@ -179,11 +191,13 @@ Command RegisterExpose(CLI::App& app)
         throw cw::InputError(a->Model, a->Targets.front(), "no view shows the targets");
       }
       const ExposeView& view = session.Views()[r.View];
+      progress.Finish(); // before the warnings
       for (const std::string& e : r.Cut.Errors)
       {
         std::cerr << "cutaway: warning: exact cut failed: " << e << "\n";
       }
 
+      progress.Report("drawing the picture");
       t0 = std::chrono::steady_clock::now();
       // The picture's camera: the chosen view's, framed on the targets (style.Framing).
       cw::CameraParameters pictureCamera = view.Camera;
@@ -313,6 +327,7 @@ Command RegisterExpose(CLI::App& app)
       {
         cw::AtomicWriteBytes(a->Json, report.dump(2) + "\n");
       }
+      progress.Finish();
       std::cout << "view " << view.Name << "\n";
       for (size_t k = 0; k < targets.size(); ++k)
       {

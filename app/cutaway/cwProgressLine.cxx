@@ -33,6 +33,7 @@ ProgressLine::ProgressLine(std::string command)
     if (end != after && std::isfinite(seconds) && seconds >= 0.0)
     {
       this->After = seconds;
+      this->Throttle = false; // a developer's knob: every report is drawn (the tests read them)
     }
   }
 }
@@ -82,7 +83,7 @@ void ProgressLine::Report(const std::string& text, double fraction)
     return;
   }
   // At most ten redraws a second, but always the last step.
-  if (this->Shown && fraction < 1.0 &&
+  if (this->Throttle && this->Shown && fraction < 1.0 &&
     std::chrono::duration<double>(now - this->Last).count() < 0.1)
   {
     return;

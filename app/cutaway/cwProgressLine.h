@@ -6,7 +6,8 @@
 //
 // It observes what the engine reports: a VTK algorithm's ProgressEvent (GetProgress and
 // GetProgressText, as ParaView's progress bar reads them) or a kernel's progress callback.
-// CUTAWAY_PROGRESS_AFTER=SECONDS changes the one-second delay (tests set it to 0).
+// CUTAWAY_PROGRESS_AFTER=SECONDS changes the one-second delay and draws every report instead
+// of at most ten a second (tests set it to 0 and read every step).
 #ifndef cwProgressLine_h
 #define cwProgressLine_h
 
@@ -45,6 +46,7 @@ private:
   bool Shown = false;
   size_t Width = 0;
   double After = 1.0;
+  bool Throttle = true;
   std::chrono::steady_clock::time_point Start, Last;
   unsigned long Observer = 0;
   vtkAlgorithm* Observed = nullptr;

@@ -4,6 +4,7 @@
 #include "cwModel.h"
 #include "cwModelFragments.h"
 #include "cwParallelJobs.h"
+#include "cwPartNames.h"
 #include "cwVisibilityRenderer.h"
 
 #include <Eigen/Geometry>
@@ -115,6 +116,7 @@ ExposeSession::ExposeSession(
   for (unsigned int i = 0; i < n; ++i)
   {
     cw::PollCancel(cancel, "expose"); // a window's rig curve, the volume fitted to the points
+    this->Report("mapping " + cw::PartDisplayName(model, i), 0.05 * i / std::max(1u, n));
     auto it = byName.find(cw::GetPartName(model, i));
     this->Mappings_.push_back(it == byName.end() ? cw::PartMapping{}
         : it->second->HasWindow // a window on the part's surface (cwPartMapping.h)
@@ -163,6 +165,14 @@ ExposeSession::ExposeSession(
 
 ExposeSession::~ExposeSession() = default;
 
+void ExposeSession::Report(const std::string& step, double fraction) const
+{
+  if (this->Options.Progress)
+  {
+    this->Options.Progress(step, fraction);
+  }
+}
+
 const std::vector<ExposeView>& ExposeSession::Views()
 {
   return this->Views_;
@@ -183,9 +193,13 @@ void ExposeSession::Prepare()
   {
     this->UncutMeshes = cw::ModelRasterMeshes(this->Model_);
   }
-  for (ExposeView& v : this->Views_)
+  for (size_t k = 0; k < this->Views_.size(); ++k)
   {
+    ExposeView& v = this->Views_[k];
     cw::PollCancel(cancel, "expose");
+    this->Report("occlusion graph of view " + v.Name + " (" + std::to_string(k + 1) + "/" +
+        std::to_string(this->Views_.size()) + ")",
+      0.05 + 0.4 * k / this->Views_.size());
     auto t0 = std::chrono::steady_clock::now();
     std::shared_ptr<cw::VisibilityMeasurement> m = Measure(
       this->Model_, v.Camera, w, h, this->Options.RenderedMeasurement, &this->UncutMeshes, cancel);
@@ -198,6 +212,7 @@ void ExposeSession::Prepare()
     }
     v.GraphSeconds = Since(t0);
   }
+  this->Report("view rays", 0.45);
   // The view rays of every view on both cores: each view's cast reads the caster's triangles and
   // writes only its own rays (the measurements above run on their own thread pool).
   cw::RunJobs(this->Views_.size(), 0, cancel, "view rays",
@@ -279,6 +294,10 @@ ExposeResult ExposeSession::Expose(const std::vector<int>& targets)
   for (size_t k = 0; k < order.size() && static_cast<int>(k) < this->Options.ViewsToTry; ++k)
   {
     cw::PollCancel(this->Options.Cancel, "expose");
+    // Each view tried takes what is left after the preparation in equal shares of the views
+    // that may be tried (most exposures succeed in the first).
+    this->TryShare = { 0.5 + 0.5 * k / std::min<size_t>(order.size(), this->Options.ViewsToTry),
+      0.5 / std::min<size_t>(order.size(), this->Options.ViewsToTry) };
     ExposeResult r = this->ExposeInView(targets, order[k], result);
     r.ViewsTried = static_cast<int>(k) + 1;
     bool ok = true;
@@ -335,6 +354,12 @@ ExposeResult ExposeSession::ExposeInView(
   for (int round = 0;; ++round)
   {
     cw::PollCancel(cancel, "expose");
+    // Rounds share the view's part of the work: the first half to the first round's cut.
+    const double roundStart =
+      this->TryShare.first + this->TryShare.second * (round == 0 ? 0.0 : 1.0 - 0.5 / round);
+    const std::string in = " in view " + view.Name +
+      (round == 0 ? std::string() : " (repair round " + std::to_string(round) + ")");
+    this->Report("solving the cuts" + in, roundStart);
     t0 = std::chrono::steady_clock::now();
     if (round <= this->Options.RepairRounds)
     {
@@ -345,12 +370,14 @@ ExposeResult ExposeSession::ExposeInView(
       result.Solution.Final.Cuts[q].Removed = true;
     }
     result.SolveSeconds += Since(t0);
+    this->Report("cutting" + in, -1.0);
     t0 = std::chrono::steady_clock::now();
     result.Cut = cw::ApplyCutaway(this->Model_, this->Mappings_, result.Solution.Final, targets,
       this->Options.CutModel, &this->UncutTouching);
     result.CutSeconds += Since(t0);
 
     // Verification (issue 5): the exact cut model rendered, each target's visibility ratio.
+    this->Report("checking what shows" + in, -1.0);
     t0 = std::chrono::steady_clock::now();
     cw::PollCancel(cancel, "expose");
     result.FinalIds = Measure(

@@ -20,6 +20,7 @@
 #include <vtkPartitionedDataSetCollection.h>
 #include <vtkSmartPointer.h>
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -57,6 +58,11 @@ struct ExposeOptions
   /// then has this one view and considers neither the rig's views nor candidate views. Unset
   /// (default): view selection (section 5.3) among the rig's saved views, else candidate views.
   std::optional<cw::RigView> FromView;
+  /// Told what the session is doing (issue 19, item 5): the step ("occlusion graph of view
+  /// sphere-02 (3/14)", "cutting in view anterior: Model_95_femur") and the fraction of the
+  /// session's work done, or -1 where the step's share is not known. Called on the calling
+  /// thread, between steps; optional. The CLI's progress line shows it.
+  std::function<void(const std::string& step, double fraction)> Progress;
   cw::OcclusionGraphParameters Graph;
   cw::InsetParameters Inset;
   cw::CutawayModelParameters CutModel;
@@ -118,6 +124,9 @@ public:
 private:
   ExposeResult ExposeInView(
     const std::vector<int>& targets, int viewIndex, const ExposeResult& selection);
+  void Report(const std::string& step, double fraction) const;
+  /// The share of the work of the view being tried: (start, length) as fractions of the whole.
+  std::pair<double, double> TryShare{ 0.5, 0.5 };
   vtkSmartPointer<vtkPartitionedDataSetCollection> Model_;
   ExposeOptions Options;
   std::vector<cw::PartMapping> Mappings_;

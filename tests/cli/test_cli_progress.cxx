@@ -117,3 +117,20 @@ TEST(CliProgress, QuietOrAPipeGetsNoProgressLine)
   EXPECT_EQ(piped.Err.find('\r'), std::string::npos) << piped.Err;
   EXPECT_EQ(cwtest::ReadText(dir.File("rig.json")), cwtest::ReadText(dir.File("rig2.json")));
 }
+
+TEST(CliProgress, ExposeNamesItsStepsTheViewsAndThenClears)
+{
+  cwtest::TempDir dir;
+  const TerminalRun run =
+    RunOnTerminal({ "expose", KneeSample, "--target", "Model_31_anterior_cruciate_ligament",
+                    "--size", "256x256", "-o", dir.File("e.png") },
+      dir.File("out.txt"));
+  ASSERT_EQ(run.Code, 0) << run.Terminal;
+  const std::string& t = run.Terminal;
+  EXPECT_NE(t.find("cutaway expose: rigging "), std::string::npos) << t;
+  EXPECT_NE(t.find("cutaway expose: occlusion graph of view "), std::string::npos) << t;
+  EXPECT_NE(t.find("/14)"), std::string::npos) << "14 candidate views, counted: " << t;
+  ASSERT_EQ(t.back(), '\r') << "erased before the summary";
+  const std::string out = cwtest::ReadText(dir.File("out.txt"));
+  EXPECT_EQ(out.rfind("view ", 0), 0u) << out;
+}
