@@ -6,6 +6,8 @@
 #include "cwPartNames.h"
 #include "cwShapeSearchModel.h"
 #include "cwSsdDescriptor.h"
+#include "cwStrokeFaces.h"
+#include "cwStrokeView.h"
 #include "cwVtkErrorCapture.h"
 #include "qCwStudioController.h"
 #include "vtkCwJoinParts.h"
@@ -24,8 +26,10 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 namespace
 {
@@ -67,6 +71,34 @@ vtkSmartPointer<vtkPolyData> ToPolyData(const cw::SurfaceMesh& s)
   return pd;
 }
 
+/// Triangles of the mesh's polygons fanned in cell order (as cw::SurfaceFromModel counts a
+/// part's faces; vtkCwScissorCut::ToIndexedMesh lists them first, strips after).
+std::size_t PolyTriangleCount(vtkPolyData* mesh)
+{
+  std::size_t n = 0;
+  vtkCellArray* polys = mesh ? mesh->GetPolys() : nullptr;
+  if (!polys)
+  {
+    return 0;
+  }
+  vtkIdType npts = 0;
+  const vtkIdType* pts = nullptr;
+  for (polys->InitTraversal(); polys->GetNextCell(npts, pts);)
+  {
+    n += npts >= 3 ? std::size_t(npts - 2) : 0;
+  }
+  return n;
+}
+
+/// Pixel distance from (x, y) to the segment a-b.
+double SegmentDistance(const cw::ProjectedPoint& a, const cw::ProjectedPoint& b, double x, double y)
+{
+  const double dx = b.X - a.X, dy = b.Y - a.Y;
+  const double l2 = dx * dx + dy * dy;
+  const double t = l2 > 0 ? std::clamp(((x - a.X) * dx + (y - a.Y) * dy) / l2, 0.0, 1.0) : 0.0;
+  return std::hypot(a.X + t * dx - x, a.Y + t * dy - y);
+}
+
 } // namespace
 
 qCwModelingController::qCwModelingController(qCwStudioController* studio, QObject* parent)
@@ -81,6 +113,30 @@ qCwModelingController::qCwModelingController(qCwStudioController* studio, QObjec
         cw::GetPartMesh(this->Studio->sourceModel(), this->ScissorPart) != this->ScissorSource))
     {
       this->cancelCut();
+    }
+    if (this->JoinPreview && this->JoinModel != this->Studio->sourceModel())
+    {
+      this->cancelJoin();
+    }
+    // Brushed faces stay with the meshes they were painted on.
+    bool facesDropped = false;
+    for (auto it = this->Faces.begin(); it != this->Faces.end();)
+    {
+      const int i =
+        this->Studio->hasModel() ? cw::FindPart(this->Studio->sourceModel(), it->first) : -1;
+      if (i < 0 || cw::GetPartMesh(this->Studio->sourceModel(), unsigned(i)) != it->second.first)
+      {
+        it = this->Faces.erase(it);
+        facesDropped = true;
+      }
+      else
+      {
+        ++it;
+      }
+    }
+    if (facesDropped)
+    {
+      emit this->faceSelectionChanged();
     }
   };
   connect(studio, &qCwStudioController::partsChanged, this, drop);
@@ -158,21 +214,69 @@ bool qCwModelingController::searchText(const QString& text, int top)
 
 bool qCwModelingController::searchSimilarToPart(unsigned int part, double weight, int top)
 {
+  if (!this->validPart(part, tr("Search for similar parts")))
+  {
+    return false;
+  }
+  return this->searchSimilarToSelection({ part }, weight, top);
+}
+
+bool qCwModelingController::searchSimilarToSelection(
+  const std::vector<unsigned int>& parts, double weight, int top)
+{
   const QString title = tr("Search for similar parts");
   if (!this->Index)
   {
     this->fail(title, tr("Open a shape database first (cutaway index makes one)."));
     return false;
   }
-  if (!this->validPart(part, title))
+  if (!this->Studio->hasModel())
   {
+    this->fail(title, tr("Open a model first."));
     return false;
+  }
+  for (unsigned int part : parts)
+  {
+    if (!this->validPart(part, title))
+    {
+      return false;
+    }
+  }
+  vtkPartitionedDataSetCollection* model = this->Studio->sourceModel();
+  // Brushed faces as indices over all parts' triangles (cw::SurfaceFromModel's numbering).
+  std::vector<std::int64_t> faces;
+  std::int64_t offset = 0;
+  for (unsigned int i = 0; i < cw::GetNumberOfParts(model); ++i)
+  {
+    const std::vector<std::uint8_t> flags = this->selectedFaces(i);
+    const std::size_t n = PolyTriangleCount(cw::GetPartMesh(model, i));
+    for (std::size_t t = 0; t < std::min(n, flags.size()); ++t)
+    {
+      if (flags[t])
+      {
+        faces.push_back(offset + std::int64_t(t));
+      }
+    }
+    offset += std::int64_t(n);
+  }
+  if (parts.empty() && faces.empty())
+  {
+    this->fail(title,
+      tr("Select the parts (Ctrl-click in the view or the Parts tree) or paint the faces "
+         "(Select faces) the models should have."));
+    return false;
+  }
+  std::vector<std::string> names;
+  QStringList shown;
+  for (unsigned int part : parts)
+  {
+    names.push_back(cw::GetPartName(model, part));
+    shown << this->Studio->partName(part);
   }
   const auto start = std::chrono::steady_clock::now();
   try
   {
-    vtkPartitionedDataSetCollection* model = this->Studio->sourceModel();
-    const cw::SurfaceMesh mesh = cw::SurfaceFromModel(model, { cw::GetPartName(model, part) }, {});
+    const cw::SurfaceMesh mesh = cw::SurfaceFromModel(model, names, faces);
     cw::SsdParameters p;
     p.GridSize = this->Index->GridSize();
     p.Weight = std::max(1.0, weight);
@@ -187,11 +291,117 @@ bool qCwModelingController::searchSimilarToPart(unsigned int part, double weight
   }
   this->LastSeconds = Since(start);
   emit this->resultsChanged();
-  emit this->statusMessage(tr("Models with a part like %1 (weight %2): %3 s")
-                             .arg(this->Studio->partName(part))
+  if (!faces.empty())
+  {
+    shown << tr("%1 painted faces").arg(faces.size());
+  }
+  emit this->statusMessage(tr("Models with parts like %1 (weight %2): %3 s")
+                             .arg(shown.join(", "))
                              .arg(weight)
                              .arg(this->LastSeconds, 0, 'f', 2));
   return true;
+}
+
+// --- face selection -----------------------------------------------------------------------
+
+int qCwModelingController::brushFaces(const cw::Stroke& stroke, bool erase)
+{
+  const QString title = tr("Select faces");
+  if (!this->Studio->hasModel())
+  {
+    this->fail(title, tr("Open a model first."));
+    return -1;
+  }
+  vtkPartitionedDataSetCollection* model = this->Studio->sourceModel();
+  const unsigned int n = cw::GetNumberOfParts(model);
+  std::vector<cw::IndexedMesh> meshes(n);
+  std::vector<unsigned char> hidden(n, 0);
+  for (unsigned int i = 0; i < n; ++i)
+  {
+    if (!this->Studio->isPartVisible(i))
+    {
+      hidden[i] = 1; // neither painted nor hiding what is behind it
+      continue;
+    }
+    meshes[i] = vtkCwScissorCut::ToIndexedMesh(cw::GetPartMesh(model, i));
+  }
+  std::vector<std::vector<std::uint8_t>> under;
+  try
+  {
+    under = cw::FacesUnderStroke(meshes, stroke);
+  }
+  catch (const std::exception& e)
+  {
+    this->fail(title, QString::fromStdString(e.what()));
+    return -1;
+  }
+  int changed = 0;
+  for (unsigned int i = 0; i < n; ++i)
+  {
+    vtkPolyData* mesh = cw::GetPartMesh(model, i);
+    const std::size_t tris = PolyTriangleCount(mesh);
+    const std::string name = cw::GetPartName(model, i);
+    auto it = this->Faces.find(name);
+    if (it == this->Faces.end() || it->second.first != mesh)
+    {
+      if (erase || hidden[i])
+      {
+        continue;
+      }
+      it =
+        this->Faces.insert_or_assign(name, std::make_pair(mesh, std::vector<std::uint8_t>(tris, 0)))
+          .first;
+    }
+    std::vector<std::uint8_t>& flags = it->second.second;
+    for (std::size_t t = 0; t < std::min(tris, under[i].size()); ++t)
+    {
+      if (under[i][t] && flags[t] != (erase ? 0 : 1))
+      {
+        flags[t] = erase ? 0 : 1;
+        ++changed;
+      }
+    }
+  }
+  emit this->faceSelectionChanged();
+  emit this->statusMessage(tr("%1 faces selected (%2 %3)")
+                             .arg(this->selectedFaceCount())
+                             .arg(changed)
+                             .arg(erase ? tr("cleared") : tr("added")));
+  return changed;
+}
+
+void qCwModelingController::clearFaceSelection()
+{
+  if (!this->Faces.empty())
+  {
+    this->Faces.clear();
+    emit this->faceSelectionChanged();
+  }
+}
+
+std::size_t qCwModelingController::selectedFaceCount() const
+{
+  std::size_t n = 0;
+  for (const auto& f : this->Faces)
+  {
+    n += std::size_t(std::count(f.second.second.begin(), f.second.second.end(), 1));
+  }
+  return n;
+}
+
+std::vector<std::uint8_t> qCwModelingController::selectedFaces(unsigned int part) const
+{
+  if (!this->Studio->hasModel() || part >= this->Studio->partCount())
+  {
+    return {};
+  }
+  vtkPartitionedDataSetCollection* model = this->Studio->sourceModel();
+  auto it = this->Faces.find(cw::GetPartName(model, part));
+  if (it == this->Faces.end() || it->second.first != cw::GetPartMesh(model, part))
+  {
+    return {};
+  }
+  return it->second.second;
 }
 
 QString qCwModelingController::resultModelPath(std::size_t r) const
@@ -554,7 +764,22 @@ bool qCwModelingController::alignPart(unsigned int part, unsigned int target)
 
 bool qCwModelingController::joinParts(unsigned int a, unsigned int b, double smoothingDistance)
 {
+  cw::JoinParameters p;
+  p.SmoothingDistance = smoothingDistance;
+  return this->joinParts(a, b, p);
+}
+
+bool qCwModelingController::joinParts(
+  unsigned int a, unsigned int b, const cw::JoinParameters& parameters)
+{
+  return this->previewJoin(a, b, parameters) && this->acceptJoin();
+}
+
+bool qCwModelingController::previewJoin(
+  unsigned int a, unsigned int b, const cw::JoinParameters& parameters)
+{
   const QString title = tr("Join");
+  this->cancelJoin();
   if (!this->validPart(a, title) || !this->validPart(b, title))
   {
     return false;
@@ -571,7 +796,11 @@ bool qCwModelingController::joinParts(unsigned int a, unsigned int b, double smo
   errors->Watch(join);
   join->SetInputData(cw::GetPartMesh(model, a));
   join->SetPartBData(cw::GetPartMesh(model, b));
-  join->SetSmoothingDistance(smoothingDistance);
+  join->SetLoopA(parameters.LoopA);
+  join->SetLoopB(parameters.LoopB);
+  join->SetSmoothingDistance(parameters.SmoothingDistance);
+  join->SetSmoothingWeight(parameters.SmoothingWeight);
+  join->SetSmoothingIterations(parameters.SmoothingIterations);
   join->Update();
   if (errors->Errors > 0 || join->GetOutput()->GetNumberOfPolys() == 0)
   {
@@ -590,9 +819,121 @@ bool qCwModelingController::joinParts(unsigned int a, unsigned int b, double smo
     joined->GetFieldData()->AddArray(color);
   }
   this->LastSeconds = Since(start);
-  return this->Studio->commitModel(
-    tr("Join %1 and %2").arg(this->Studio->partName(a), this->Studio->partName(b)),
-    this->EditedModel({ { a, joined }, { b, nullptr } }, {}));
+  this->JoinPreview = joined;
+  this->JoinPreviewResult = join->GetResult();
+  this->JoinModel = model;
+  this->JoinA = a;
+  this->JoinB = b;
+  emit this->joinPreviewChanged();
+  emit this->statusMessage(
+    tr("Join of %1 and %2: %3 fillet triangles, %4 vertices blended; Accept or Cancel")
+      .arg(this->Studio->partName(a), this->Studio->partName(b))
+      .arg(this->JoinPreviewResult.FilletTriangles)
+      .arg(this->JoinPreviewResult.SmoothedVertices));
+  return true;
+}
+
+bool qCwModelingController::acceptJoin()
+{
+  const QString title = tr("Join");
+  if (!this->JoinPreview || this->JoinModel != this->Studio->sourceModel())
+  {
+    this->cancelJoin();
+    this->fail(title, tr("Preview a join first (Join with)."));
+    return false;
+  }
+  const unsigned int a = this->JoinA, b = this->JoinB;
+  vtkSmartPointer<vtkPolyData> joined = this->JoinPreview;
+  const QString text =
+    tr("Join %1 and %2").arg(this->Studio->partName(a), this->Studio->partName(b));
+  auto model = this->EditedModel({ { a, joined }, { b, nullptr } }, {});
+  this->JoinPreview = nullptr; // before the commit's partsChanged
+  this->JoinModel = nullptr;
+  emit this->joinPreviewChanged();
+  return this->Studio->commitModel(text, model);
+}
+
+void qCwModelingController::cancelJoin()
+{
+  if (this->JoinPreview)
+  {
+    this->JoinPreview = nullptr;
+    this->JoinModel = nullptr;
+    emit this->joinPreviewChanged();
+  }
+}
+
+std::vector<std::vector<std::array<double, 3>>> qCwModelingController::boundaryLoops(
+  unsigned int part) const
+{
+  std::vector<std::vector<std::array<double, 3>>> out;
+  if (!this->Studio->hasModel() || part >= this->Studio->partCount())
+  {
+    return out;
+  }
+  try
+  {
+    const cw::IndexedMesh m =
+      vtkCwJoinParts::ToTriangleMesh(cw::GetPartMesh(this->Studio->sourceModel(), part));
+    for (const cw::BoundaryLoop& loop : cw::BoundaryLoops(m))
+    {
+      out.emplace_back();
+      for (int v : loop)
+      {
+        out.back().push_back(m.Points[std::size_t(v)]);
+      }
+    }
+  }
+  catch (const std::exception&)
+  {
+    out.clear(); // not simple loops: the join says why
+  }
+  return out;
+}
+
+int qCwModelingController::nearestLoop(unsigned int part, const cw::CameraParameters& camera, int w,
+  int h, double x, double y, double maxPixels, double* pixels) const
+{
+  cw::Stroke s;
+  s.Camera = camera;
+  s.Width = w;
+  s.Height = h;
+  s.Points = { { { x, y } } };
+  s.Radius = 1.0;
+  int best = -1;
+  double bestDistance = std::numeric_limits<double>::infinity();
+  try
+  {
+    const cw::StrokeView view(s);
+    const auto loops = this->boundaryLoops(part);
+    for (std::size_t l = 0; l < loops.size(); ++l)
+    {
+      for (std::size_t k = 0; k < loops[l].size(); ++k)
+      {
+        const cw::ProjectedPoint a = view.Project(loops[l][k]);
+        const cw::ProjectedPoint b = view.Project(loops[l][(k + 1) % loops[l].size()]);
+        if (!a.Valid || !b.Valid)
+        {
+          continue;
+        }
+        const double d = SegmentDistance(a, b, x, y);
+        if (d < bestDistance)
+        {
+          bestDistance = d;
+          best = int(l);
+        }
+      }
+    }
+  }
+  catch (const std::exception&)
+  {
+    return -1; // an empty view
+  }
+  if (pixels)
+  {
+    *pixels = bestDistance;
+  }
+  return bestDistance <= maxPixels ? best : -1;
 }
 
 bool qCwModelingController::removePart(unsigned int part)
@@ -643,16 +984,24 @@ bool qCwModelingController::scissorStroke(unsigned int part, const cw::Stroke& s
   const auto start = std::chrono::steady_clock::now();
   try
   {
-    const bool overDraw = this->Scissors && this->ScissorPart == int(part) &&
-      this->ScissorSource == mesh && !this->Scissors->GetContour().empty();
-    if (!overDraw)
+    const bool same =
+      this->Scissors && this->ScissorPart == int(part) && this->ScissorSource == mesh;
+    if (!same)
     {
       this->ScissorMesh = vtkCwScissorCut::ToIndexedMesh(mesh);
       this->Scissors =
-        std::make_unique<cw::IntelligentScissors>(this->ScissorMesh, cw::ScissorParameters{});
+        std::make_unique<cw::IntelligentScissors>(this->ScissorMesh, this->ScissorSettings);
       this->ScissorPart = int(part);
       this->ScissorSource = mesh;
       this->Strokes = 0;
+      this->LaserLines.clear();
+    }
+    if (this->Laser)
+    {
+      this->Scissors->Laser(stroke);
+    }
+    else if (this->Scissors->GetContour().empty())
+    {
       this->Scissors->Cut(stroke);
     }
     else
@@ -660,6 +1009,20 @@ bool qCwModelingController::scissorStroke(unsigned int part, const cw::Stroke& s
       this->Scissors->OverDraw(stroke);
     }
     ++this->Strokes;
+    if (this->Laser)
+    {
+      // The laser cuts as the split traces them (the scissors loop, if any, comes first).
+      const cw::ScissorResult r = this->Scissors->Split();
+      this->LaserLines.clear();
+      for (std::size_t c = this->Scissors->GetContour().empty() ? 0 : 1; c < r.Contours.size(); ++c)
+      {
+        this->LaserLines.push_back(r.Contours[c]);
+        if (r.ContourClosed[c] && !r.Contours[c].empty())
+        {
+          this->LaserLines.back().push_back(r.Contours[c].front()); // drawn closed
+        }
+      }
+    }
   }
   catch (const std::exception& e)
   {
@@ -683,7 +1046,7 @@ bool qCwModelingController::scissorStroke(unsigned int part, const cw::Stroke& s
 bool qCwModelingController::acceptCut()
 {
   const QString title = tr("Accept cut");
-  if (!this->Scissors || this->ProposedCut.empty() || !this->validPart(this->ScissorPart, title))
+  if (!this->Scissors || !this->hasProposedCut() || !this->validPart(this->ScissorPart, title))
   {
     this->fail(title, tr("Draw a stroke across a part first."));
     return false;
@@ -733,6 +1096,7 @@ void qCwModelingController::cancelCut()
   this->ScissorPart = -1;
   this->Strokes = 0;
   this->ProposedCut.clear();
+  this->LaserLines.clear();
   if (had)
   {
     emit this->scissorsChanged();

@@ -11,6 +11,7 @@
 #define qCwModelingController_h
 
 #include "cwIntelligentScissors.h"
+#include "cwJoinParts.h"
 #include "cwOptimalAlignment.h"
 #include "cwResourceLimits.h"
 #include "cwShapeIndex.h"
@@ -26,6 +27,8 @@
 
 #include <array>
 #include <atomic>
+#include <cstdint>
+#include <map>
 #include <memory>
 #include <thread>
 #include <vector>
@@ -50,6 +53,22 @@ public:
   /// Part-in-whole shape search: the whole current model as the query, the faces of `part`
   /// weighted by `weight` (section 7.2; 1 = the whole model, unweighted).
   bool searchSimilarToPart(unsigned int part, double weight = 10.0, int top = 12);
+  /// Part-in-whole search from a selection (Fig. 2 (b): two boxes): the whole current model as
+  /// the query, the faces of `parts` and the faces painted with brushFaces() weighted by
+  /// `weight`. Nothing selected: refused with the reason.
+  bool searchSimilarToSelection(
+    const std::vector<unsigned int>& parts, double weight = 10.0, int top = 12);
+
+  // --- face selection (the face brush) -------------------------------------------------------
+  /// Selects (erase: deselects) the faces under a paint stroke over every part of the current
+  /// model (cw::FacesUnderStroke: in the stroke's corridor, not hidden); returns how many
+  /// faces changed, -1 on error. Not a model edit (no undo step); cleared with the model.
+  int brushFaces(const cw::Stroke& stroke, bool erase = false);
+  void clearFaceSelection();
+  /// Selected faces over all parts.
+  std::size_t selectedFaceCount() const;
+  /// Per part index: one flag per triangle of its polygons (fanned, in cell order), or empty.
+  std::vector<std::uint8_t> selectedFaces(unsigned int part) const;
   const std::vector<cw::ShapeSearchResult>& results() const { return this->Results; }
   /// Full path of the model of result r (the database's root + its relative path).
   QString resultModelPath(std::size_t r) const;
@@ -90,9 +109,33 @@ public:
   const cw::AlignmentResult& lastAlignment() const { return this->LastAlignment; }
   /// Parameters of the alignments that follow (default: cw::AlignmentParameters{}, 64^3, B 16).
   void setAlignmentParameters(const cw::AlignmentParameters& p) { this->AlignParameters = p; }
+  const cw::AlignmentParameters& alignmentParameters() const { return this->AlignParameters; }
+  /// Whether the alignment also tries the mirrored part (section 6.1; default on).
+  void setAllowMirror(bool on) { this->AlignParameters.AllowMirror = on; }
+  bool allowMirror() const { return this->AlignParameters.AllowMirror; }
+
   /// Joins part b onto part a along their closest open boundary loops (section 6.2): a
-  /// becomes the joined part, b is removed.
+  /// becomes the joined part, b is removed. previewJoin + acceptJoin.
   bool joinParts(unsigned int a, unsigned int b, double smoothingDistance = 0.0);
+  /// The same with every parameter: the loops (-1: the closest pair), the blending distance
+  /// (model units), weight and iterations (cw::JoinParameters).
+  bool joinParts(unsigned int a, unsigned int b, const cw::JoinParameters& parameters);
+  /// Computes the join of b onto a without editing the model: joinPreview() is the joined
+  /// surface, drawn by the panel until acceptJoin() commits it (one undoable edit) or
+  /// cancelJoin() drops it. A model edit, undo or a new model drops it too.
+  bool previewJoin(unsigned int a, unsigned int b, const cw::JoinParameters& parameters = {});
+  bool hasJoinPreview() const { return this->JoinPreview != nullptr; }
+  vtkPolyData* joinPreview() const { return this->JoinPreview; }
+  const cw::JoinResult& joinPreviewResult() const { return this->JoinPreviewResult; }
+  bool acceptJoin();
+  void cancelJoin();
+  /// The open boundary loops of a part, numbered as cw::JoinParameters::LoopA/LoopB number
+  /// them (vtkCwJoinParts's mesh); empty when it has none or its boundary is not simple loops.
+  std::vector<std::vector<std::array<double, 3>>> boundaryLoops(unsigned int part) const;
+  /// The loop of `part` nearest the view pixel (x, y) (origin top-left, y down) of a w x h view
+  /// seen through `camera`, when within maxPixels of it; else -1. pixels: its distance.
+  int nearestLoop(unsigned int part, const cw::CameraParameters& camera, int w, int h, double x,
+    double y, double maxPixels, double* pixels = nullptr) const;
   bool removePart(unsigned int part);
   /// Writes the current model (after model edits, before pipeline steps) as a multi-part
   /// .glb (atomic).
@@ -102,8 +145,20 @@ public:
   /// The first stroke on a part proposes the least-cost closed cut (4.2); a further stroke
   /// on the same part over-draws it (4.3). The proposal is proposedCut(); nothing is edited
   /// until acceptCut().
+  /// In laser mode a stroke adds a laser cut instead (Fig. 3: through everything under it).
   bool scissorStroke(unsigned int part, const cw::Stroke& stroke);
-  bool hasProposedCut() const { return !this->ProposedCut.empty(); }
+  bool hasProposedCut() const { return !this->ProposedCut.empty() || !this->LaserLines.empty(); }
+  void setLaserMode(bool on) { this->Laser = on; }
+  bool laserMode() const { return this->Laser; }
+  /// The cost weights (exponents alpha, beta, gamma, delta of section 4.1) and the rest of
+  /// cw::ScissorParameters; they apply from the next scissors session (the next first stroke).
+  void setScissorParameters(const cw::ScissorParameters& p) { this->ScissorSettings = p; }
+  const cw::ScissorParameters& scissorParameters() const { return this->ScissorSettings; }
+  /// The laser cuts of the current session, as polylines (a closed one ends at its first point).
+  const std::vector<std::vector<std::array<double, 3>>>& proposedLaser() const
+  {
+    return this->LaserLines;
+  }
   int scissorPart() const { return this->ScissorPart; }
   /// Strokes of the current scissors session: 1 after the cut, +1 per over-draw.
   int strokeCount() const { return this->Strokes; }
@@ -120,7 +175,9 @@ public:
 signals:
   void resultsChanged();
   void clipboardChanged();
-  void scissorsChanged(); ///< the proposal changed (drawn on the mesh) or was cleared
+  void scissorsChanged();      ///< the proposal changed (drawn on the mesh) or was cleared
+  void joinPreviewChanged();   ///< a join preview came or went
+  void faceSelectionChanged(); ///< brushed faces changed
   void alignmentFinished(bool ok);
   void alignmentCancelled(); ///< before alignmentFinished(false), after cancelAlign()
   void errorOccurred(const QString& title, const QString& message);
@@ -147,6 +204,15 @@ private:
   int ScissorPart = -1;
   int Strokes = 0;
   std::vector<std::array<double, 3>> ProposedCut;
+  std::vector<std::vector<std::array<double, 3>>> LaserLines;
+  bool Laser = false;
+  cw::ScissorParameters ScissorSettings;
+  vtkSmartPointer<vtkPolyData> JoinPreview;
+  cw::JoinResult JoinPreviewResult;
+  vtkPartitionedDataSetCollection* JoinModel = nullptr; ///< the model the preview was made on
+  unsigned int JoinA = 0, JoinB = 0;
+  /// Brushed faces by part name, with the mesh they were painted on (dropped when it changes).
+  std::map<std::string, std::pair<vtkPolyData*, std::vector<std::uint8_t>>> Faces;
   cw::AlignmentResult LastAlignment;
   cw::AlignmentParameters AlignParameters;
   double LastSeconds = 0.0;

@@ -6,6 +6,7 @@
 #include "qCwStudioController.h"
 #include "qCwStudioWindow.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
@@ -24,6 +25,7 @@
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkActor.h>
 #include <vtkActor2D.h>
+#include <vtkAppendPolyData.h>
 #include <vtkBoxRepresentation.h>
 #include <vtkBoxWidget2.h>
 #include <vtkCallbackCommand.h>
@@ -42,6 +44,7 @@
 #include <vtkRenderer.h>
 #include <vtkTransform.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace
@@ -49,6 +52,80 @@ namespace
 
 const int PartIndexRole = Qt::UserRole + 1; // as qCwStudioWindow's part tree
 const int ResultRole = Qt::UserRole + 7;
+
+/// Several polylines as one polydata (each closed when asked).
+vtkSmartPointer<vtkPolyData> Polylines(
+  const std::vector<std::vector<std::array<double, 3>>>& lines, bool closed)
+{
+  vtkNew<vtkAppendPolyData> append;
+  for (const auto& l : lines)
+  {
+    append->AddInputData(cw::OverlayPolyline(l, closed));
+  }
+  if (lines.empty())
+  {
+    return cw::OverlayPolyline({}, closed);
+  }
+  append->Update();
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->ShallowCopy(append->GetOutput());
+  return pd;
+}
+
+/// A line overlay on the meshes (no lighting, never picked).
+vtkSmartPointer<vtkActor> LineActor(double r, double g, double b, double width)
+{
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(cw::OverlayPolyline({}, true));
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(r, g, b);
+  actor->GetProperty()->SetLineWidth(width);
+  actor->GetProperty()->LightingOff();
+  actor->PickableOff();
+  return actor;
+}
+
+/// A surface overlay drawn over the part it lies on (polygon offset towards the eye).
+vtkSmartPointer<vtkActor> SurfaceActor(double r, double g, double b)
+{
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetResolveCoincidentTopologyToPolygonOffset();
+  mapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(-2, -2);
+  mapper->ScalarVisibilityOff();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(r, g, b);
+  actor->PickableOff();
+  return actor;
+}
+
+/// The flagged triangles of a part, fanned as cw::SurfaceFromModel counts them.
+void AppendFlaggedTriangles(
+  vtkPolyData* mesh, const std::vector<std::uint8_t>& flags, vtkPoints* points, vtkCellArray* polys)
+{
+  vtkCellArray* cells = mesh->GetPolys();
+  vtkIdType npts = 0;
+  const vtkIdType* pts = nullptr;
+  std::size_t t = 0;
+  for (cells->InitTraversal(); cells->GetNextCell(npts, pts);)
+  {
+    for (vtkIdType k = 1; k + 1 < npts; ++k, ++t)
+    {
+      if (t < flags.size() && flags[t])
+      {
+        vtkIdType ids[3];
+        for (int j = 0; j < 3; ++j)
+        {
+          double p[3];
+          mesh->GetPoint(pts[j == 0 ? 0 : k + j - 1], p);
+          ids[j] = points->InsertNextPoint(p);
+        }
+        polys->InsertNextCell(3, ids);
+      }
+    }
+  }
+}
 
 } // namespace
 
@@ -102,6 +179,21 @@ qCwModelingPanel::qCwModelingPanel(qCwStudioWindow* window)
   this->CutLine->GetProperty()->SetLineWidth(4);
   this->CutLine->GetProperty()->LightingOff();
   this->CutLine->PickableOff();
+  this->LaserLine = LineActor(0.9, 0.1, 0.6, 4);
+  this->LoopActor = LineActor(0.45, 0.45, 0.45, 3);
+  this->ChosenLoopActor = LineActor(0.1, 0.7, 0.2, 5);
+  this->FaceActor = SurfaceActor(1.0, 0.55, 0.0);
+  this->JoinActor = SurfaceActor(0.35, 0.8, 0.45);
+  connect(this->Modeling, &qCwModelingController::joinPreviewChanged, this,
+    [this]()
+    {
+      const bool on = this->Modeling->hasJoinPreview();
+      this->AcceptJoinButton->setEnabled(on);
+      this->CancelJoinButton->setEnabled(on);
+      this->refreshOverlays();
+    });
+  connect(this->Modeling, &qCwModelingController::faceSelectionChanged, this,
+    &qCwModelingPanel::refreshOverlays);
 
   this->ViewObserver = vtkSmartPointer<vtkCallbackCommand>::New();
   this->ViewObserver->SetCallback(&qCwModelingPanel::OnViewEvent);
@@ -173,21 +265,36 @@ void qCwModelingPanel::buildSearch(QVBoxLayout* layout)
   v->addLayout(row);
 
   auto* similar = new QHBoxLayout();
-  auto* like = new QPushButton(tr("Models with a part like the selected"), box);
+  auto* like = new QPushButton(tr("Models with parts like the selected"), box);
   like->setObjectName("similarParts");
   this->Weight = new QDoubleSpinBox(box);
   this->Weight->setObjectName("searchWeight");
   this->Weight->setRange(1.0, 1000.0);
   this->Weight->setValue(10.0);
-  this->Weight->setToolTip(tr("Weight of the selected part's faces (section 7.2)"));
+  this->Weight->setToolTip(tr("Weight of the selected parts' and painted faces (section 7.2)"));
+  like->setToolTip(tr("The whole model as the query, the parts selected in the Parts tree "
+                      "(Ctrl-click there or in the view) and the painted faces weighted"));
   connect(like, &QPushButton::clicked, this,
-    [this]() {
-      this->Modeling->searchSimilarToPart(unsigned(this->selectedPart()), this->Weight->value());
-    });
+    [this]()
+    { this->Modeling->searchSimilarToSelection(this->selectedParts(), this->Weight->value()); });
   similar->addWidget(like, 1);
   similar->addWidget(new QLabel(tr("weight"), box));
   similar->addWidget(this->Weight);
   v->addLayout(similar);
+
+  auto* facesRow = new QHBoxLayout();
+  this->FaceBrushButton = new QPushButton(tr("Select faces"), box);
+  this->FaceBrushButton->setObjectName("selectFaces");
+  this->FaceBrushButton->setCheckable(true);
+  this->FaceBrushButton->setToolTip(
+    tr("Paint over the faces the query should weight (the brush's radius); Shift-paint clears"));
+  auto* clearFaces = new QPushButton(tr("Clear faces"), box);
+  clearFaces->setObjectName("clearFaces");
+  connect(
+    clearFaces, &QPushButton::clicked, this->Modeling, &qCwModelingController::clearFaceSelection);
+  facesRow->addWidget(this->FaceBrushButton);
+  facesRow->addWidget(clearFaces);
+  v->addLayout(facesRow);
 
   this->Results = new QListWidget(box);
   this->Results->setObjectName("searchResults");
@@ -336,13 +443,86 @@ void qCwModelingPanel::buildTools(QVBoxLayout* layout)
       align->setEnabled(!m->isAligning());
       cancelAlign->setEnabled(m->isAligning());
     });
-  connect(join, &QPushButton::clicked, this,
-    [this, m]() { m->joinParts(this->selectedPart(), this->OtherPart->currentIndex()); });
+  this->Mirror = new QCheckBox(tr("mirror"), box);
+  this->Mirror->setObjectName("allowMirror");
+  this->Mirror->setChecked(m->allowMirror());
+  this->Mirror->setToolTip(tr("Also try the mirrored part (section 6.1)"));
+  connect(this->Mirror, &QCheckBox::toggled, m, &qCwModelingController::setAllowMirror);
   row2->addWidget(align);
+  row2->addWidget(this->Mirror);
   row2->addWidget(cancelAlign);
-  row2->addWidget(join);
   row2->addWidget(this->OtherPart, 1);
   grid->addLayout(row2);
+
+  // Join (section 6.2): blending, the loops chosen by click, a preview until Accept.
+  auto* joinRow = new QHBoxLayout();
+  join->setToolTip(tr("Preview the join of the selected part with the other part"));
+  connect(join, &QPushButton::clicked, this,
+    [this, m]()
+    {
+      m->previewJoin(unsigned(this->selectedPart()), unsigned(this->OtherPart->currentIndex()),
+        this->joinParameters());
+    });
+  this->BlendDistance = new QDoubleSpinBox(box);
+  this->BlendDistance->setObjectName("blendDistance");
+  this->BlendDistance->setRange(0.0, 1e6);
+  this->BlendDistance->setDecimals(3);
+  this->BlendDistance->setSingleStep(0.05);
+  this->BlendDistance->setToolTip(
+    tr("Vertices within this distance of the seam are blended (model units; 0: none)"));
+  this->BlendWeight = new QDoubleSpinBox(box);
+  this->BlendWeight->setObjectName("blendWeight");
+  this->BlendWeight->setRange(0.0, 1.0);
+  this->BlendWeight->setSingleStep(0.1);
+  this->BlendWeight->setValue(0.5);
+  this->BlendWeight->setToolTip(tr("Weight of the neighbours' average per blending step"));
+  this->BlendIterations = new QSpinBox(box);
+  this->BlendIterations->setObjectName("blendIterations");
+  this->BlendIterations->setRange(0, 1000);
+  this->BlendIterations->setValue(10);
+  this->BlendIterations->setToolTip(tr("Blending steps"));
+  joinRow->addWidget(join);
+  joinRow->addWidget(new QLabel(tr("blend"), box));
+  joinRow->addWidget(this->BlendDistance);
+  joinRow->addWidget(new QLabel(tr("w"), box));
+  joinRow->addWidget(this->BlendWeight);
+  joinRow->addWidget(this->BlendIterations);
+  grid->addLayout(joinRow);
+  auto* joinRow2 = new QHBoxLayout();
+  this->PickLoopsButton = button("pickLoops", tr("Choose loops"));
+  this->PickLoopsButton->setCheckable(true);
+  this->PickLoopsButton->setToolTip(
+    tr("Click near an open boundary of the selected or the other part to join along it"));
+  connect(
+    this->PickLoopsButton, &QPushButton::toggled, this, [this]() { this->refreshOverlays(); });
+  this->AcceptJoinButton = button("acceptJoin", tr("Accept join"));
+  this->CancelJoinButton = button("cancelJoin", tr("Cancel join"));
+  this->AcceptJoinButton->setEnabled(false);
+  this->CancelJoinButton->setEnabled(false);
+  connect(this->AcceptJoinButton, &QPushButton::clicked, m, &qCwModelingController::acceptJoin);
+  connect(this->CancelJoinButton, &QPushButton::clicked, m, &qCwModelingController::cancelJoin);
+  joinRow2->addWidget(this->PickLoopsButton);
+  joinRow2->addWidget(this->AcceptJoinButton);
+  joinRow2->addWidget(this->CancelJoinButton);
+  grid->addLayout(joinRow2);
+  // The chosen loops apply while the same parts are A and B (joinParameters() checks the
+  // names); an edit of the model numbers its loops anew.
+  auto redrawLoops = [this]()
+  {
+    if (this->PickLoopsButton->isChecked())
+    {
+      this->refreshOverlays();
+    }
+  };
+  connect(this->Window->partTree(), &QTreeWidget::currentItemChanged, this, redrawLoops);
+  connect(this->OtherPart, qOverload<int>(&QComboBox::currentIndexChanged), this, redrawLoops);
+  connect(this->Window->controller(), &qCwStudioController::partsChanged, this,
+    [this]()
+    {
+      this->LoopA = this->LoopB = -1;
+      this->LoopPartA.clear();
+      this->LoopPartB.clear();
+    });
 
   auto* row3 = new QHBoxLayout();
   this->GizmoButton = button("gizmo", tr("Transform"));
@@ -414,7 +594,148 @@ void qCwModelingPanel::buildTools(QVBoxLayout* layout)
   row4->addWidget(this->AcceptButton);
   row4->addWidget(cancel);
   grid->addLayout(row4);
+
+  // Laser mode (Fig. 3) and the cost weights of section 4.1 (exponents of c_ang, c_dist,
+  // c_vis, c_dot), applied from the next first stroke.
+  auto* row5 = new QHBoxLayout();
+  this->LaserBox = new QCheckBox(tr("laser"), box);
+  this->LaserBox->setObjectName("laserMode");
+  this->LaserBox->setToolTip(tr("A stroke cuts through everything under it (Fig. 3)"));
+  connect(this->LaserBox, &QCheckBox::toggled, m, &qCwModelingController::setLaserMode);
+  row5->addWidget(this->LaserBox);
+  const char* names[4] = { "scissorAlpha", "scissorBeta", "scissorGamma", "scissorDelta" };
+  const QString labels[4] = { tr("ang"), tr("dist"), tr("vis"), tr("dot") };
+  const QString tips[4] = { tr("alpha: exponent of the dihedral-angle cost c_ang"),
+    tr("beta: exponent of the distance-to-centreline cost c_dist"),
+    tr("gamma: exponent of the visibility cost c_vis"),
+    tr("delta: exponent of the facing cost c_dot") };
+  const cw::ScissorParameters defaults = m->scissorParameters();
+  const double values[4] = { defaults.Alpha, defaults.Beta, defaults.Gamma, defaults.Delta };
+  for (int k = 0; k < 4; ++k)
+  {
+    auto* w = new QDoubleSpinBox(box);
+    w->setObjectName(names[k]);
+    w->setRange(0.0, 10.0);
+    w->setSingleStep(0.25);
+    w->setValue(values[k]);
+    w->setToolTip(tips[k]);
+    connect(w, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+      [this]() { this->readScissorWeights(); });
+    this->ScissorWeights[std::size_t(k)] = w;
+    row5->addWidget(new QLabel(labels[k], box));
+    row5->addWidget(w);
+  }
+  grid->addLayout(row5);
   layout->addWidget(box);
+
+  // One view tool at a time: scissors, face brush, loop picking.
+  const std::array<QPushButton*, 3> tools{ { this->ScissorsButton, this->FaceBrushButton,
+    this->PickLoopsButton } };
+  for (QPushButton* t : tools)
+  {
+    connect(t, &QPushButton::toggled, this,
+      [tools, t](bool on)
+      {
+        for (QPushButton* o : tools)
+        {
+          if (on && o != t && o->isChecked())
+          {
+            o->setChecked(false);
+          }
+        }
+      });
+  }
+  connect(
+    this->FaceBrushButton, &QPushButton::toggled, this, [this]() { this->refreshOverlays(); });
+}
+
+void qCwModelingPanel::readScissorWeights()
+{
+  cw::ScissorParameters p = this->Modeling->scissorParameters();
+  p.Alpha = this->ScissorWeights[0]->value();
+  p.Beta = this->ScissorWeights[1]->value();
+  p.Gamma = this->ScissorWeights[2]->value();
+  p.Delta = this->ScissorWeights[3]->value();
+  this->Modeling->setScissorParameters(p);
+}
+
+cw::JoinParameters qCwModelingPanel::joinParameters() const
+{
+  cw::JoinParameters p;
+  p.SmoothingDistance = this->BlendDistance->value();
+  p.SmoothingWeight = this->BlendWeight->value();
+  p.SmoothingIterations = this->BlendIterations->value();
+  const int a = this->selectedPart();
+  qCwStudioController* c = this->Window->controller();
+  p.LoopA = a >= 0 && c->partName(unsigned(a)) == this->LoopPartA ? this->LoopA : -1;
+  p.LoopB = this->OtherPart->currentText() == this->LoopPartB ? this->LoopB : -1;
+  return p;
+}
+
+std::vector<unsigned int> qCwModelingPanel::selectedParts() const
+{
+  std::vector<unsigned int> parts;
+  for (QTreeWidgetItem* item : this->Window->partTree()->selectedItems())
+  {
+    if (item->data(0, PartIndexRole).isValid())
+    {
+      parts.push_back(item->data(0, PartIndexRole).toUInt());
+    }
+  }
+  if (parts.empty() && this->selectedPart() >= 0)
+  {
+    parts.push_back(unsigned(this->selectedPart()));
+  }
+  std::sort(parts.begin(), parts.end());
+  parts.erase(std::unique(parts.begin(), parts.end()), parts.end());
+  return parts;
+}
+
+void qCwModelingPanel::pickLoop(const std::array<double, 2>& display)
+{
+  qCwStudioController* c = this->Window->controller();
+  const int a = this->selectedPart();
+  const int b = this->OtherPart->currentIndex();
+  const int* size = this->Window->renderWindow()->GetSize();
+  const double x = display[0], y = double(size[1] - 1) - display[1];
+  const double maxPixels = 15.0;
+  double da = 1e300, db = 1e300;
+  const cw::CameraParameters cam = this->viewCamera();
+  const int la = a >= 0
+    ? this->Modeling->nearestLoop(unsigned(a), cam, size[0], size[1], x, y, maxPixels, &da)
+    : -1;
+  const int lb = b >= 0 && b != a
+    ? this->Modeling->nearestLoop(unsigned(b), cam, size[0], size[1], x, y, maxPixels, &db)
+    : -1;
+  if (la < 0 && lb < 0)
+  {
+    emit this->Modeling->statusMessage(
+      tr("No open boundary of %1 or %2 within %3 px of the click")
+        .arg(a >= 0 ? c->partName(unsigned(a)) : tr("(no part)"), this->OtherPart->currentText())
+        .arg(maxPixels));
+    return;
+  }
+  if (la >= 0 && (lb < 0 || da <= db))
+  {
+    this->LoopA = la;
+    this->LoopPartA = c->partName(unsigned(a));
+  }
+  else
+  {
+    this->LoopB = lb;
+    this->LoopPartB = this->OtherPart->currentText();
+  }
+  emit this->Modeling->statusMessage(
+    tr("Join along loop %1 of %2 and loop %3 of %4")
+      .arg(this->LoopA < 0 ? tr("(closest)") : QString::number(this->LoopA))
+      .arg(a >= 0 ? c->partName(unsigned(a)) : QString())
+      .arg(this->LoopB < 0 ? tr("(closest)") : QString::number(this->LoopB))
+      .arg(this->OtherPart->currentText()));
+  if (this->Modeling->hasJoinPreview())
+  {
+    this->Modeling->previewJoin(unsigned(a), unsigned(b), this->joinParameters());
+  }
+  this->refreshOverlays();
 }
 
 int qCwModelingPanel::selectedPart() const
@@ -499,7 +820,9 @@ void qCwModelingPanel::refreshOverlays()
   // comes through here) with none shown, the window's frame is the picture already.
   bool changed = false;
   for (vtkProp* p : { static_cast<vtkProp*>(this->Brush), static_cast<vtkProp*>(this->StrokeLine),
-         static_cast<vtkProp*>(this->CutLine) })
+         static_cast<vtkProp*>(this->CutLine), static_cast<vtkProp*>(this->LaserLine),
+         static_cast<vtkProp*>(this->FaceActor), static_cast<vtkProp*>(this->JoinActor),
+         static_cast<vtkProp*>(this->LoopActor), static_cast<vtkProp*>(this->ChosenLoopActor) })
   {
     if (ren->HasViewProp(p))
     {
@@ -507,7 +830,9 @@ void qCwModelingPanel::refreshOverlays()
       changed = true;
     }
   }
-  if (on)
+  qCwStudioController* c = this->Window->controller();
+  vtkPartitionedDataSetCollection* model = c->sourceModel();
+  if (on || this->FaceBrushButton->isChecked())
   {
     ren->AddViewProp(this->Brush);
     ren->AddViewProp(this->StrokeLine);
@@ -537,6 +862,67 @@ void qCwModelingPanel::refreshOverlays()
     static_cast<vtkPolyDataMapper*>(this->CutLine->GetMapper())
       ->SetInputData(cw::OverlayPolyline(cut, true));
     ren->AddViewProp(this->CutLine);
+    changed = true;
+  }
+  if (!this->Modeling->proposedLaser().empty())
+  {
+    static_cast<vtkPolyDataMapper*>(this->LaserLine->GetMapper())
+      ->SetInputData(Polylines(this->Modeling->proposedLaser(), false));
+    ren->AddViewProp(this->LaserLine);
+    changed = true;
+  }
+  // Brushed faces (orange), over their parts.
+  if (model && this->Modeling->selectedFaceCount() > 0)
+  {
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkCellArray> polys;
+    for (unsigned int i = 0; i < c->partCount(); ++i)
+    {
+      const std::vector<std::uint8_t> flags = this->Modeling->selectedFaces(i);
+      if (!flags.empty() && c->isPartVisible(i))
+      {
+        AppendFlaggedTriangles(cw::GetPartMesh(model, i), flags, points, polys);
+      }
+    }
+    vtkNew<vtkPolyData> faces;
+    faces->SetPoints(points);
+    faces->SetPolys(polys);
+    static_cast<vtkPolyDataMapper*>(this->FaceActor->GetMapper())->SetInputData(faces);
+    ren->AddViewProp(this->FaceActor);
+    changed = true;
+  }
+  // The join preview (green) until Accept or Cancel.
+  if (vtkPolyData* preview = this->Modeling->joinPreview())
+  {
+    static_cast<vtkPolyDataMapper*>(this->JoinActor->GetMapper())->SetInputData(preview);
+    ren->AddViewProp(this->JoinActor);
+    changed = true;
+  }
+  // Choose loops: the open loops of A and B (grey), the chosen ones (green).
+  if (this->PickLoopsButton->isChecked() && model)
+  {
+    const cw::JoinParameters jp = this->joinParameters();
+    std::vector<std::vector<std::array<double, 3>>> all, chosen;
+    const int parts[2] = { this->selectedPart(), this->OtherPart->currentIndex() };
+    for (int k = 0; k < 2; ++k)
+    {
+      if (parts[k] < 0 || (k == 1 && parts[1] == parts[0]))
+      {
+        continue;
+      }
+      const auto loops = this->Modeling->boundaryLoops(unsigned(parts[k]));
+      const int pick = k == 0 ? jp.LoopA : jp.LoopB;
+      for (std::size_t l = 0; l < loops.size(); ++l)
+      {
+        (int(l) == pick ? chosen : all).push_back(loops[l]);
+      }
+    }
+    static_cast<vtkPolyDataMapper*>(this->LoopActor->GetMapper())
+      ->SetInputData(Polylines(all, true));
+    static_cast<vtkPolyDataMapper*>(this->ChosenLoopActor->GetMapper())
+      ->SetInputData(Polylines(chosen, true));
+    ren->AddViewProp(this->LoopActor);
+    ren->AddViewProp(this->ChosenLoopActor);
     changed = true;
   }
   if (this->GizmoButton->isChecked())
@@ -600,13 +986,27 @@ void qCwModelingPanel::OnViewEvent(vtkObject*, unsigned long event, void* self, 
 
 void qCwModelingPanel::viewEvent(unsigned long event)
 {
-  if (!this->ScissorsButton->isChecked())
+  const bool faces = this->FaceBrushButton->isChecked();
+  if (!this->ScissorsButton->isChecked() && !faces && !this->PickLoopsButton->isChecked())
   {
     return;
   }
   vtkRenderWindowInteractor* iren = this->Window->renderWindow()->GetInteractor();
   const int* pos = iren->GetEventPosition();
   this->Mouse = { { double(pos[0]), double(pos[1]) } };
+  if (this->PickLoopsButton->isChecked())
+  {
+    // A click picks a loop; the camera does not move meanwhile (drags do nothing).
+    if (event == vtkCommand::LeftButtonReleaseEvent)
+    {
+      this->pickLoop(this->Mouse);
+    }
+    if (event != vtkCommand::MouseMoveEvent)
+    {
+      this->ViewObserver->SetAbortFlag(1);
+    }
+    return;
+  }
   if (event == vtkCommand::LeftButtonPressEvent)
   {
     this->Drawing = true;
@@ -639,6 +1039,15 @@ void qCwModelingPanel::viewEvent(unsigned long event)
       s.Points.push_back({ { p[0], double(size[1] - 1) - p[1] } }); // top-left origin, y down
     }
     this->Stroke = s;
+    if (faces)
+    {
+      this->Points.clear();
+      cw::SetOverlay2DLine(this->StrokeLine, {});
+      this->Modeling->brushFaces(s, iren->GetShiftKey() != 0); // redraws through its signal
+      this->ViewObserver->SetAbortFlag(1);
+      this->Window->renderWindow()->Render();
+      return;
+    }
     int part = this->selectedPart();
     if (part < 0 && this->Window->controller()->partCount() == 1)
     {

@@ -1496,7 +1496,16 @@ int qCwStudioWindow::pickAt(int x, int y)
   const int part = cw::FindPart(c->sourceModel(), cw::GetPartName(shown, id));
   if (QTreeWidgetItem* item = this->partItem(part))
   {
-    this->PartTree->setCurrentItem(item);
+    // Ctrl-click adds the part to the tree's selection or takes it out (several parts for a
+    // part-in-whole query, the bevel), as a Ctrl-click in the tree does.
+    if (this->RenderWindow->GetInteractor()->GetControlKey())
+    {
+      this->PartTree->setCurrentItem(item, 0, QItemSelectionModel::Toggle);
+    }
+    else
+    {
+      this->PartTree->setCurrentItem(item);
+    }
     this->PartTree->scrollToItem(item);
   }
   this->statusBar()->showMessage(c->partName(part), 5000);

@@ -7,6 +7,7 @@ find_package(Threads REQUIRED)
 add_library(cwscissors
   cwIntelligentScissors.cxx
   cwScissorGraph.cxx
+  cwStrokeFaces.cxx
   cwStrokeView.cxx
   vtkCwScissorCut.cxx
   )

@@ -19,14 +19,17 @@
 #include "qCwStudioWindow.h"
 
 #include <QApplication>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDockWidget>
+#include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFileInfo>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QPushButton>
 #include <QSettings>
+#include <QSpinBox>
 #include <QSurfaceFormat>
 #include <QTest>
 #include <QTreeWidget>
@@ -38,6 +41,7 @@
 #include <vtkCubeSource.h>
 #include <vtkCylinderSource.h>
 #include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkIdList.h>
 #include <vtkOpenGLRenderWindow.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -51,11 +55,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <functional>
 #include <iostream>
+#include <map>
 #include <thread>
 #include <unistd.h>
 
@@ -171,6 +177,171 @@ Eigen::Vector3d PrincipalAxis(vtkPolyData* mesh)
   return eig.eigenvectors().col(2);
 }
 
+/// A tube along y of radius r from y0 to y1, `rings` segments along and `around` around,
+/// outward triangles, each end closed by a flat fan cap when asked (an open end is a boundary
+/// loop for a join).
+vtkSmartPointer<vtkPolyData> RingTube(double radius, double y0, double y1, int rings, int around,
+  bool capBottom, bool capTop, double x = 0.0)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  for (int i = 0; i <= rings; ++i)
+  {
+    for (int j = 0; j < around; ++j)
+    {
+      const double t = 2 * M_PI * j / around;
+      points->InsertNextPoint(
+        x + radius * std::cos(t), y0 + (y1 - y0) * i / rings, radius * std::sin(t));
+    }
+  }
+  auto id = [around](int i, int j) { return vtkIdType(i * around + (j % around)); };
+  vtkNew<vtkCellArray> polys;
+  for (int i = 0; i < rings; ++i)
+  {
+    for (int j = 0; j < around; ++j)
+    {
+      const vtkIdType a[3] = { id(i, j), id(i + 1, j), id(i, j + 1) };
+      const vtkIdType b[3] = { id(i + 1, j), id(i + 1, j + 1), id(i, j + 1) };
+      polys->InsertNextCell(3, a);
+      polys->InsertNextCell(3, b);
+    }
+  }
+  for (int end = 0; end < 2; ++end)
+  {
+    if (end == 0 ? !capBottom : !capTop)
+    {
+      continue;
+    }
+    const vtkIdType c = points->InsertNextPoint(x, end == 0 ? y0 : y1, 0);
+    const int i = end == 0 ? 0 : rings;
+    for (int j = 0; j < around; ++j)
+    {
+      const vtkIdType t[3] = { c, end == 0 ? id(i, j) : id(i, j + 1),
+        end == 0 ? id(i, j + 1) : id(i, j) };
+      polys->InsertNextCell(3, t);
+    }
+  }
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->SetPoints(points);
+  pd->SetPolys(polys);
+  return pd;
+}
+
+vtkSmartPointer<vtkPolyData> Box(
+  const std::array<double, 3>& centre, const std::array<double, 3>& size)
+{
+  vtkNew<vtkCubeSource> cube;
+  cube->SetCenter(centre[0], centre[1], centre[2]);
+  cube->SetXLength(size[0]);
+  cube->SetYLength(size[1]);
+  cube->SetZLength(size[2]);
+  return Triangles(cube);
+}
+
+/// A model's geometry exactly: per part its name, point coordinates and triangles' ids.
+struct ModelSnapshot
+{
+  std::vector<std::string> Names;
+  std::vector<std::vector<double>> Points;
+  std::vector<std::vector<vtkIdType>> Cells;
+  bool operator==(const ModelSnapshot& o) const
+  {
+    return this->Names == o.Names && this->Points == o.Points && this->Cells == o.Cells;
+  }
+};
+
+ModelSnapshot Snap(vtkPartitionedDataSetCollection* model)
+{
+  ModelSnapshot s;
+  for (unsigned int i = 0; i < cw::GetNumberOfParts(model); ++i)
+  {
+    vtkPolyData* m = cw::GetPartMesh(model, i);
+    s.Names.push_back(cw::GetPartName(model, i));
+    s.Points.emplace_back();
+    for (vtkIdType p = 0; p < m->GetNumberOfPoints(); ++p)
+    {
+      double x[3];
+      m->GetPoint(p, x);
+      s.Points.back().insert(s.Points.back().end(), x, x + 3);
+    }
+    s.Cells.emplace_back();
+    vtkIdType n = 0;
+    const vtkIdType* ids = nullptr;
+    vtkCellArray* polys = m->GetPolys();
+    for (polys->InitTraversal(); polys->GetNextCell(n, ids);)
+    {
+      s.Cells.back().push_back(n);
+      s.Cells.back().insert(s.Cells.back().end(), ids, ids + n);
+    }
+  }
+  return s;
+}
+
+/// Edges of a triangle mesh: every undirected edge used by exactly two triangles, once in each
+/// direction (closed and consistently oriented), or the first problem.
+std::string WatertightProblem(vtkPolyData* mesh)
+{
+  std::map<std::pair<vtkIdType, vtkIdType>, int> directed;
+  vtkIdType n = 0;
+  const vtkIdType* ids = nullptr;
+  vtkCellArray* polys = mesh->GetPolys();
+  for (polys->InitTraversal(); polys->GetNextCell(n, ids);)
+  {
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      ++directed[{ ids[k], ids[(k + 1) % n] }];
+    }
+  }
+  for (const auto& [e, count] : directed)
+  {
+    const auto back = directed.find({ e.second, e.first });
+    if (count != 1 || back == directed.end() || back->second != 1)
+    {
+      return "edge " + std::to_string(e.first) + "-" + std::to_string(e.second) + " used " +
+        std::to_string(count) + " time(s) this way, " +
+        std::to_string(back == directed.end() ? 0 : back->second) + " the other";
+    }
+  }
+  return {};
+}
+
+/// The largest dihedral angle (degrees, between the two triangles' normals) over the edges
+/// whose midpoint's y lies in [y0, y1].
+double MaxDihedral(vtkPolyData* mesh, double y0, double y1)
+{
+  std::map<std::pair<vtkIdType, vtkIdType>, std::vector<Eigen::Vector3d>> faces;
+  vtkIdType n = 0;
+  const vtkIdType* ids = nullptr;
+  vtkCellArray* polys = mesh->GetPolys();
+  auto P = [mesh](vtkIdType i)
+  {
+    double p[3];
+    mesh->GetPoint(i, p);
+    return Eigen::Vector3d(p[0], p[1], p[2]);
+  };
+  for (polys->InitTraversal(); polys->GetNextCell(n, ids);)
+  {
+    const Eigen::Vector3d normal =
+      (P(ids[1]) - P(ids[0])).cross(P(ids[2]) - P(ids[0])).normalized();
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      const vtkIdType a = ids[k], b = ids[(k + 1) % n];
+      faces[{ std::min(a, b), std::max(a, b) }].push_back(normal);
+    }
+  }
+  double worst = 0;
+  for (const auto& [e, normals] : faces)
+  {
+    const double y = 0.5 * (P(e.first).y() + P(e.second).y());
+    if (normals.size() == 2 && y >= y0 && y <= y1)
+    {
+      worst =
+        std::max(worst, std::acos(std::clamp(normals[0].dot(normals[1]), -1.0, 1.0)) * 180 / M_PI);
+    }
+  }
+  return worst;
+}
+
 int LeafCount(QTreeWidget* tree)
 {
   int n = 0;
@@ -223,6 +394,27 @@ protected:
     QTreeWidgetItem* item = this->Window->partItem(part);
     ASSERT_NE(item, nullptr);
     this->Window->partTree()->setCurrentItem(item);
+  }
+  /// The widget pixel of a world point in the view (for clicks and strokes).
+  QPoint ToWidget(const Eigen::Vector3d& p)
+  {
+    vtkRenderer* ren = this->Window->renderer();
+    ren->SetWorldPoint(p.x(), p.y(), p.z(), 1);
+    ren->WorldToDisplay();
+    const double* d = ren->GetDisplayPoint();
+    const int h = this->Window->renderWindow()->GetSize()[1];
+    return QPoint(int(std::lround(d[0])), h - 1 - int(std::lround(d[1])));
+  }
+  void Stroke(const std::vector<QPoint>& stroke, Qt::KeyboardModifiers mods = Qt::NoModifier)
+  {
+    QWidget* view = this->Window->view();
+    QTest::mousePress(view, Qt::LeftButton, mods, stroke.front());
+    for (const QPoint& p : stroke)
+    {
+      QMouseEvent move(QEvent::MouseMove, p, Qt::NoButton, Qt::LeftButton, mods);
+      QCoreApplication::sendEvent(view, &move);
+    }
+    QTest::mouseRelease(view, Qt::LeftButton, mods, stroke.back());
   }
   void Undo() { QTest::keyClick(this->Window.get(), Qt::Key_Z, Qt::ControlModifier); }
   void Redo()
@@ -292,7 +484,9 @@ TEST_F(Modeling, PasteAlignToBoxJoinUndoSaveReload)
   const vtkIdType legTris = cw::GetPartMesh(this->C()->sourceModel(), 1)->GetNumberOfPolys();
   this->Select(0);
   this->Window->findChild<QComboBox*>("otherPart")->setCurrentIndex(1);
-  QTest::mouseClick(this->Button("joinParts"), Qt::LeftButton);
+  QTest::mouseClick(this->Button("joinParts"), Qt::LeftButton); // a preview first
+  EXPECT_EQ(this->C()->partCount(), 2u);
+  QTest::mouseClick(this->Button("acceptJoin"), Qt::LeftButton);
   ASSERT_EQ(this->C()->partCount(), 1u) << this->C()->lastError().toStdString();
   Step("join", this->M()->lastSeconds());
   EXPECT_EQ(this->C()->partName(0), "body");
@@ -759,6 +953,400 @@ TEST_F(Modeling, AlignCancelLeavesThePartAndAppliesNoLateResult)
   ASSERT_TRUE(WaitFor([this]() { return !this->M()->isAligning(); }));
   EXPECT_TRUE(finishedOk);
   EXPECT_EQ(this->C()->undoStack()->count(), undoSteps + 1);
+}
+
+// Issue 23 item 4, Fig. 2 (b): two parts selected (the first in the Parts tree, the second by
+// a Ctrl-click in the view) and a part-in-whole query over both (weight 10, section 7.2): the
+// model holding both boxes comes first, ahead of one that shares box A and the unselected cone
+// exactly but has a ball of box B's area in its place. That one wins when the cone is selected
+// instead, and for the whole model unweighted: the selection decides the order. The face
+// brush paints the faces under a stroke, only visible ones of the part under it.
+TEST_F(Modeling, PartInWholeQueryFromTwoSelectedPartsFindsTheModelWithBoth)
+{
+  const std::filesystem::path root = this->Tmp.Path / "models";
+  std::filesystem::create_directories(root);
+  const std::array<double, 3> aAt{ { -2, 0, 0 } }, aSize{ { 1.6, 0.5, 0.5 } };
+  const std::array<double, 3> bAt{ { 0, 0, 0 } }, bSize{ { 0.6, 1.6, 0.6 } };
+  vtkNew<vtkConeSource> cone;
+  cone->SetResolution(24);
+  cone->SetHeight(1.2);
+  cone->SetRadius(0.5);
+  cone->SetCenter(2, 0, 0);
+  cone->SetDirection(0, 1, 0);
+  vtkNew<vtkSphereSource> ball;
+  ball->SetThetaResolution(24);
+  ball->SetPhiResolution(16);
+  ball->SetRadius(0.55);
+  ball->SetCenter(2, 0, 0);
+  vtkNew<vtkCylinderSource> rod;
+  rod->SetResolution(24);
+  rod->SetRadius(0.3);
+  rod->SetHeight(1.6);
+  WriteParts((root / "BenchWithBall.glb").string(),
+    { { "a", Box(aAt, aSize) }, { "b", Box(bAt, bSize) }, { "ball", Triangles(ball) } });
+  vtkNew<vtkSphereSource> round; // in place of box B, its area and centre
+  round->SetThetaResolution(24);
+  round->SetPhiResolution(16);
+  round->SetRadius(0.6);
+  WriteParts((root / "BarRoundCone.glb").string(),
+    { { "a", Box(aAt, aSize) }, { "round", Triangles(round) }, { "cone", Triangles(cone) } });
+  WriteParts((root / "Ball.glb").string(), { { "ball", Triangles(ball) } });
+  WriteParts((root / "Cone.glb").string(), { { "cone", Triangles(cone) } });
+  vtkNew<vtkTransform> up;
+  up->Translate(0, 1.5, 0);
+  WriteParts(
+    (root / "Tower.glb").string(), { { "b", Box(bAt, bSize) }, { "rod", Triangles(rod, up) } });
+  cw::ShapeIndexOptions o;
+  o.Root = root.string();
+  o.Database = (this->Tmp.Path / "db").string();
+  o.Dimensions = 3;
+  ASSERT_EQ(cw::BuildShapeIndex(o).Computed, 5u);
+  ASSERT_TRUE(this->M()->openDatabase(QString::fromStdString(o.Database)));
+
+  // The query: box A, box B and a cone (not in the database as such).
+  const std::string query = this->Tmp.File("query.glb");
+  WriteParts(query,
+    { { "boxA", Box(aAt, aSize) }, { "boxB", Box(bAt, bSize) }, { "cone", Triangles(cone) } });
+  ASSERT_TRUE(this->Window->openFile(QString::fromStdString(query)));
+  cw::CameraParameters cam;
+  cam.Position = { { 0, 0, 25 } }; // the whole model in the narrow view
+  this->C()->moveCamera(cam);
+  QCoreApplication::processEvents();
+  this->Select(0);
+  // Ctrl-click on box B in the view adds it to the selection.
+  QTest::mouseClick(this->Window->view(), Qt::LeftButton, Qt::ControlModifier,
+    this->ToWidget(Eigen::Vector3d(0, 0.4, 0.3)));
+  ASSERT_EQ(this->Panel->selectedParts(), (std::vector<unsigned int>{ 0, 1 }));
+  QTest::mouseClick(this->Button("similarParts"), Qt::LeftButton);
+  QListWidget* grid = this->Panel->resultGrid();
+  ASSERT_GE(grid->count(), 2) << this->C()->lastError().toStdString();
+  Step("part_in_whole_two_parts", this->M()->lastSeconds());
+  auto rank = [grid](const char* name)
+  {
+    for (int i = 0; i < grid->count(); ++i)
+    {
+      if (grid->item(i)->text() == name)
+      {
+        return i;
+      }
+    }
+    return 1000;
+  };
+  EXPECT_EQ(grid->item(0)->text(), "BenchWithBall");
+  std::cout << "two boxes selected:";
+  for (std::size_t r = 0; r < this->M()->results().size(); ++r)
+  {
+    std::cout << " " << grid->item(int(r))->text().toStdString() << " "
+              << this->M()->results()[r].Distance;
+  }
+  std::cout << "\n";
+  Screenshot(this->Window.get(), "16-part-in-whole-two-parts");
+
+  // The cone alone selected (a plain click clears the selection): the model with that cone
+  // wins over the one with the two boxes.
+  this->Select(0);
+  QTest::mouseClick(this->Window->view(), Qt::LeftButton, Qt::NoModifier,
+    this->ToWidget(Eigen::Vector3d(2, -0.2, 0.3)));
+  ASSERT_EQ(this->Panel->selectedParts(), (std::vector<unsigned int>{ 2 }));
+  QTest::mouseClick(this->Button("similarParts"), Qt::LeftButton);
+  EXPECT_LT(rank("BarRoundCone"), rank("BenchWithBall"));
+  // And so does the whole model unweighted: the two boxes' weight put BenchWithBall first.
+  ASSERT_TRUE(this->M()->searchSimilarToSelection({ 0, 1 }, 1.0));
+  EXPECT_LT(rank("BarRoundCone"), rank("BenchWithBall"));
+
+  // Face brush: a stroke across the front of box B paints only B's faces that face the eye.
+  QTest::mouseClick(this->Panel->faceBrushButton(), Qt::LeftButton);
+  ASSERT_TRUE(this->Panel->faceBrushButton()->isChecked());
+  this->Panel->brushRadius()->setValue(6);
+  std::vector<QPoint> stroke;
+  for (int i = 0; i <= 10; ++i)
+  {
+    stroke.push_back(this->ToWidget(Eigen::Vector3d(0, -0.5 + 0.1 * i, 0.3)));
+  }
+  this->Stroke(stroke);
+  ASSERT_GT(this->M()->selectedFaceCount(), 0u) << this->C()->lastError().toStdString();
+  for (unsigned int other : { 0u, 2u })
+  {
+    const std::vector<std::uint8_t> flags = this->M()->selectedFaces(other);
+    EXPECT_EQ(std::count(flags.begin(), flags.end(), 1), 0) << "part " << other;
+  }
+  {
+    vtkPolyData* b = cw::GetPartMesh(this->C()->sourceModel(), 1);
+    const std::vector<std::uint8_t> flags = this->M()->selectedFaces(1);
+    ASSERT_EQ(flags.size(), std::size_t(b->GetNumberOfPolys()));
+    for (vtkIdType t = 0; t < b->GetNumberOfPolys(); ++t)
+    {
+      if (flags[std::size_t(t)])
+      {
+        vtkNew<vtkIdList> ids;
+        b->GetCellPoints(t, ids);
+        double p[3][3];
+        for (int k = 0; k < 3; ++k)
+        {
+          b->GetPoint(ids->GetId(k), p[k]);
+        }
+        EXPECT_NEAR(p[0][2], 0.3, 1e-6); // the front face, z = 0.3
+        EXPECT_NEAR(p[1][2], 0.3, 1e-6);
+        EXPECT_NEAR(p[2][2], 0.3, 1e-6);
+      }
+    }
+  }
+  Screenshot(this->Window.get(), "17-face-brush");
+  // Shift-paint clears them again.
+  this->Stroke(stroke, Qt::ShiftModifier);
+  EXPECT_EQ(this->M()->selectedFaceCount(), 0u);
+}
+
+// Issue 23 item 4, section 6.2: a narrow leg joined to a wide body with blending. Join with
+// previews (the model is unchanged; Cancel leaves it so), Accept commits the previewed surface.
+// The result is watertight (every edge in two triangles, once each way) and its seam smooth:
+// across the band y in [0.3, 2.0] (the fillet, the blended rings either side and two rings
+// beyond) the largest dihedral angle is below 15 degrees: the tubes' own facets bend
+// 360 / 32 = 11.25 degrees around, so the bound leaves under 4 degrees of bend to the seam,
+// against more than 30 unblended (the fillet's cone meets the tubes at atan(0.2 / 0.3) =
+// 33.7 degrees). Undo returns the two parts exactly.
+TEST_F(Modeling, JoinWithBlendingPreviewsThenGivesAWatertightSmoothSeam)
+{
+  const std::string file = this->Tmp.File("body-leg.glb");
+  WriteParts(file,
+    { { "body", RingTube(0.5, -1.0, 1.0, 20, 32, true, false) },
+      { "leg", RingTube(0.3, 1.3, 2.5, 12, 32, false, true) } });
+  ASSERT_TRUE(this->Window->openFile(QString::fromStdString(file)));
+  const ModelSnapshot before = Snap(this->C()->sourceModel());
+  vtkPartitionedDataSetCollection* model = this->C()->sourceModel();
+  const int steps = this->C()->undoStack()->count();
+  this->Select(0);
+  this->Window->findChild<QComboBox*>("otherPart")->setCurrentIndex(1);
+
+  // Unblended preview: a crease where the fillet meets the tubes.
+  this->Window->findChild<QDoubleSpinBox*>("blendDistance")->setValue(0.0);
+  QTest::mouseClick(this->Button("joinParts"), Qt::LeftButton);
+  ASSERT_TRUE(this->M()->hasJoinPreview()) << this->C()->lastError().toStdString();
+  EXPECT_EQ(this->C()->sourceModel(), model);
+  EXPECT_EQ(this->C()->undoStack()->count(), steps);
+  EXPECT_TRUE(this->Button("acceptJoin")->isEnabled());
+  const double sharp = MaxDihedral(this->M()->joinPreview(), 0.3, 2.0);
+  EXPECT_GT(sharp, 30.0);
+  QTest::mouseClick(this->Button("cancelJoin"), Qt::LeftButton);
+  EXPECT_FALSE(this->M()->hasJoinPreview());
+  EXPECT_FALSE(this->Button("acceptJoin")->isEnabled());
+  EXPECT_EQ(this->C()->sourceModel(), model);
+  EXPECT_EQ(Snap(this->C()->sourceModel()), before);
+
+  // Blended over 0.5 (five rings of the body, five of the leg), weight 0.5, 10 steps.
+  this->Window->findChild<QDoubleSpinBox*>("blendDistance")->setValue(0.5);
+  this->Window->findChild<QDoubleSpinBox*>("blendWeight")->setValue(0.5);
+  this->Window->findChild<QSpinBox*>("blendIterations")->setValue(10);
+  QTest::mouseClick(this->Button("joinParts"), Qt::LeftButton);
+  ASSERT_TRUE(this->M()->hasJoinPreview()) << this->C()->lastError().toStdString();
+  EXPECT_GT(this->M()->joinPreviewResult().SmoothedVertices, 0);
+  vtkSmartPointer<vtkPolyData> preview = this->M()->joinPreview();
+  this->C()->moveCamera(cw::DefaultCamera(this->C()->sourceModel()));
+  Screenshot(this->Window.get(), "18-join-preview");
+  QTest::mouseClick(this->Button("acceptJoin"), Qt::LeftButton);
+  ASSERT_EQ(this->C()->partCount(), 1u) << this->C()->lastError().toStdString();
+  EXPECT_FALSE(this->M()->hasJoinPreview());
+  EXPECT_EQ(this->C()->undoStack()->count(), steps + 1);
+  vtkPolyData* joined = cw::GetPartMesh(this->C()->sourceModel(), 0);
+  ASSERT_EQ(joined->GetNumberOfPoints(), preview->GetNumberOfPoints());
+  ASSERT_EQ(joined->GetNumberOfPolys(), preview->GetNumberOfPolys());
+  for (vtkIdType i = 0; i < joined->GetNumberOfPoints(); ++i)
+  {
+    double p[3], q[3];
+    joined->GetPoint(i, p);
+    preview->GetPoint(i, q);
+    ASSERT_TRUE(p[0] == q[0] && p[1] == q[1] && p[2] == q[2]) << "point " << i;
+  }
+  EXPECT_EQ(WatertightProblem(joined), "");
+  const double smooth = MaxDihedral(joined, 0.3, 2.0);
+  std::cout << "seam max dihedral: unblended " << sharp << " deg, blended " << smooth << " deg\n";
+  ::testing::Test::RecordProperty("seam_dihedral_unblended", std::to_string(sharp));
+  ::testing::Test::RecordProperty("seam_dihedral_blended", std::to_string(smooth));
+  EXPECT_LT(smooth, 15.0);
+  this->C()->moveCamera(cw::DefaultCamera(this->C()->sourceModel()));
+  Screenshot(this->Window.get(), "19-join-blended");
+
+  this->Undo();
+  EXPECT_EQ(Snap(this->C()->sourceModel()), before);
+}
+
+// Issue 23 item 4: a part with two open loops (a tube open at both ends) joins along the loop
+// the user clicks (Choose loops), not the closest one.
+TEST_F(Modeling, JoinAlongTheLoopChosenByClick)
+{
+  const std::string file = this->Tmp.File("pipe-cap.glb");
+  WriteParts(file,
+    { { "pipe", RingTube(0.5, -1.0, 1.0, 10, 24, false, false) },
+      { "cap", RingTube(0.5, 1.2, 1.8, 3, 24, false, true) } });
+  ASSERT_TRUE(this->Window->openFile(QString::fromStdString(file)));
+  cw::CameraParameters cam;
+  cam.Position = { { 0, 0.4, 7 } };
+  cam.FocalPoint = { { 0, 0.4, 0 } };
+  this->C()->moveCamera(cam);
+  QCoreApplication::processEvents();
+  this->Select(0);
+  this->Window->findChild<QComboBox*>("otherPart")->setCurrentIndex(1);
+  ASSERT_EQ(this->M()->boundaryLoops(0).size(), 2u);
+  int bottom = -1;
+  for (std::size_t l = 0; l < 2; ++l)
+  {
+    if (this->M()->boundaryLoops(0)[l][0][1] < 0)
+    {
+      bottom = int(l);
+    }
+  }
+  ASSERT_GE(bottom, 0);
+  QTest::mouseClick(this->Panel->pickLoopsButton(), Qt::LeftButton);
+  // A click a few pixels off the front of the bottom rim.
+  QTest::mouseClick(this->Window->view(), Qt::LeftButton, Qt::NoModifier,
+    this->ToWidget(Eigen::Vector3d(0.1, -1.0, 0.5)) + QPoint(0, 3));
+  EXPECT_EQ(this->Panel->chosenLoopA(), bottom);
+  EXPECT_EQ(this->Panel->chosenLoopB(), -1);
+  Screenshot(this->Window.get(), "20-join-loop-chosen");
+  QTest::mouseClick(this->Button("joinParts"), Qt::LeftButton);
+  ASSERT_TRUE(this->M()->hasJoinPreview()) << this->C()->lastError().toStdString();
+  // The fillet's vertices from the pipe lie on its bottom rim.
+  const cw::JoinResult& r = this->M()->joinPreviewResult();
+  int fromPipe = 0;
+  for (std::size_t t = 0; t < r.Mesh.Triangles.size(); ++t)
+  {
+    if (r.Origin[t] != 2)
+    {
+      continue;
+    }
+    for (int v : r.Mesh.Triangles[t])
+    {
+      if (r.Mesh.Points[std::size_t(v)][1] < 1.1)
+      {
+        EXPECT_NEAR(r.Mesh.Points[std::size_t(v)][1], -1.0, 1e-9);
+        ++fromPipe;
+      }
+    }
+  }
+  EXPECT_GT(fromPipe, 0);
+  QTest::mouseClick(this->Button("cancelJoin"), Qt::LeftButton);
+  // Without a chosen loop the closest pair is joined: the top rim.
+  QTest::mouseClick(this->Panel->pickLoopsButton(), Qt::LeftButton);
+  this->Select(1);
+  this->Select(0); // another part selected and back: the choice is kept for the same pair
+  EXPECT_EQ(this->Panel->joinParameters().LoopA, bottom);
+}
+
+// Issue 23 item 4: every modeling step is one undo step, and undoing it returns the model
+// before it (same parts, points and triangles); redo goes forward again. The mirror toggle and
+// the scissors' weights reach the controller; a laser stroke cuts a tube in two.
+TEST_F(Modeling, EveryModelingStepUndoesToThePreviousModel)
+{
+  const std::string file = this->Tmp.File("steps.glb");
+  WriteParts(file,
+    { { "body", RingTube(0.5, -1.0, 1.0, 20, 24, true, false) },
+      { "leg", RingTube(0.3, 1.3, 2.3, 10, 24, false, true, 0.1) } });
+  ASSERT_TRUE(this->Window->openFile(QString::fromStdString(file)));
+  cw::CameraParameters cam;
+  cam.Position = { { 0, 0.5, 8 } };
+  cam.FocalPoint = { { 0, 0.5, 0 } };
+  this->C()->moveCamera(cam);
+  QCoreApplication::processEvents();
+
+  auto step = [this](const char* name, const std::function<bool()>& run)
+  {
+    SCOPED_TRACE(name);
+    const ModelSnapshot before = Snap(this->C()->sourceModel());
+    const int steps = this->C()->undoStack()->count();
+    ASSERT_TRUE(run()) << this->C()->lastError().toStdString();
+    const ModelSnapshot after = Snap(this->C()->sourceModel());
+    ASSERT_FALSE(after == before);
+    EXPECT_EQ(this->C()->undoStack()->count(), steps + 1);
+    this->Undo();
+    EXPECT_EQ(Snap(this->C()->sourceModel()), before);
+    this->Redo();
+    EXPECT_EQ(Snap(this->C()->sourceModel()), after);
+  };
+
+  // Mirror off: the alignment of a copy then is a rotation.
+  QCheckBox* mirror = this->Panel->mirrorBox();
+  ASSERT_TRUE(mirror->isChecked());
+  mirror->click();
+  EXPECT_FALSE(this->M()->allowMirror());
+  // Scissors weights from the panel.
+  this->Window->findChild<QDoubleSpinBox*>("scissorAlpha")->setValue(2.0);
+  this->Window->findChild<QDoubleSpinBox*>("scissorDelta")->setValue(0.5);
+  EXPECT_EQ(this->M()->scissorParameters().Alpha, 2.0);
+  EXPECT_EQ(this->M()->scissorParameters().Delta, 0.5);
+
+  step("copy and paste",
+    [this]()
+    {
+      this->Select(1);
+      QTest::mouseClick(this->Button("copyPart"), Qt::LeftButton);
+      QTest::mouseClick(this->Button("pastePart"), Qt::LeftButton);
+      return this->C()->partCount() == 3;
+    });
+  step("transform",
+    [this]()
+    {
+      std::array<double, 16> m{ { 0, -1, 0, 3, 1, 0, 0, 0, 0, 0, 1, 0.5, 0, 0, 0, 1 } };
+      return this->M()->transformPart(2, m);
+    });
+  step("insert box",
+    [this]() {
+      return this->M()->insertBox({ { 3, 3, 0 } }, { { 1, 1, 1 } }) == 3;
+    });
+  step("align",
+    [this]()
+    {
+      this->Select(2);
+      this->Window->findChild<QComboBox*>("otherPart")->setCurrentIndex(1);
+      QTest::mouseClick(this->Button("alignPart"), Qt::LeftButton);
+      return WaitFor([this]() { return !this->M()->isAligning(); }) &&
+        !this->M()->lastAlignment().Mirror;
+    });
+  step("remove", [this]() { return this->M()->removePart(3); });
+  step("remove the pasted leg", [this]() { return this->M()->removePart(2); });
+  ASSERT_EQ(this->C()->partCount(), 2u);
+  step("join with blending",
+    [this]()
+    {
+      this->Select(0);
+      this->Window->findChild<QComboBox*>("otherPart")->setCurrentIndex(1);
+      this->Window->findChild<QDoubleSpinBox*>("blendDistance")->setValue(0.3);
+      QTest::mouseClick(this->Button("joinParts"), Qt::LeftButton);
+      QTest::mouseClick(this->Button("acceptJoin"), Qt::LeftButton);
+      return this->C()->partCount() == 1;
+    });
+  QString error;
+  QObject::connect(this->M(), &qCwModelingController::errorOccurred,
+    [&](const QString&, const QString& m) { error = m; });
+  step("laser cut",
+    [this, &error]()
+    {
+      this->Select(0);
+      // The eye at the stroke's height: the front and the back of the tube project to the
+      // same rows, so the laser cuts both between the same rings.
+      cw::CameraParameters level;
+      level.Position = { { 0, -0.05, 8 } };
+      level.FocalPoint = { { 0, -0.05, 0 } };
+      this->C()->moveCamera(level);
+      QCoreApplication::processEvents();
+      this->Panel->laserBox()->setChecked(true);
+      QTest::mouseClick(this->Panel->scissorsButton(), Qt::LeftButton);
+      std::vector<QPoint> stroke;
+      for (int i = 0; i <= 20; ++i)
+      {
+        stroke.push_back(this->ToWidget(Eigen::Vector3d(-0.9 + 0.09 * i, -0.05, 0.5)));
+      }
+      this->Stroke(stroke);
+      if (!this->M()->hasProposedCut() || this->M()->proposedLaser().empty())
+      {
+        ADD_FAILURE() << "no laser cut: " << error.toStdString();
+        return false;
+      }
+      Screenshot(this->Window.get(), "21-laser-proposed");
+      QTest::mouseClick(this->Panel->acceptCutButton(), Qt::LeftButton);
+      QTest::mouseClick(this->Panel->scissorsButton(), Qt::LeftButton);
+      EXPECT_EQ(this->C()->partCount(), 2u) << error.toStdString();
+      return this->C()->partCount() == 2;
+    });
 }
 
 int main(int argc, char** argv)
