@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace cw
 {
@@ -11,16 +12,54 @@ namespace cw
 namespace
 {
 
-double Cross2(const ProjectedPoint& a, const ProjectedPoint& b, double x, double y)
+using P2 = std::array<double, 2>;
+
+double Cross2(const P2& a, const P2& b, const P2& c)
 {
-  return (b.X - a.X) * (y - a.Y) - (b.Y - a.Y) * (x - a.X);
+  return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
 }
 
-bool Inside(
-  const ProjectedPoint& a, const ProjectedPoint& b, const ProjectedPoint& c, double x, double y)
+double PointSegment(const P2& p, const P2& a, const P2& b)
 {
-  const double d0 = Cross2(a, b, x, y), d1 = Cross2(b, c, x, y), d2 = Cross2(c, a, x, y);
+  const double dx = b[0] - a[0], dy = b[1] - a[1];
+  const double l2 = dx * dx + dy * dy;
+  const double t =
+    l2 > 0 ? std::clamp(((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / l2, 0.0, 1.0) : 0.0;
+  return std::hypot(a[0] + t * dx - p[0], a[1] + t * dy - p[1]);
+}
+
+bool Inside(const P2& p, const std::array<P2, 3>& t)
+{
+  const double d0 = Cross2(t[0], t[1], p), d1 = Cross2(t[1], t[2], p), d2 = Cross2(t[2], t[0], p);
   return (d0 >= 0 && d1 >= 0 && d2 >= 0) || (d0 <= 0 && d1 <= 0 && d2 <= 0);
+}
+
+bool SegmentsCross(const P2& a, const P2& b, const P2& c, const P2& d)
+{
+  const double d1 = Cross2(c, d, a), d2 = Cross2(c, d, b), d3 = Cross2(a, b, c),
+               d4 = Cross2(a, b, d);
+  return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0));
+}
+
+/// Distance in the plane between the segment a-b and the (filled) triangle t; 0 where they meet.
+double SegmentTriangle(const P2& a, const P2& b, const std::array<P2, 3>& t)
+{
+  if (Inside(a, t) || Inside(b, t))
+  {
+    return 0.0;
+  }
+  double d = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 3; ++k)
+  {
+    const P2& e0 = t[std::size_t(k)];
+    const P2& e1 = t[std::size_t((k + 1) % 3)];
+    if (SegmentsCross(a, b, e0, e1))
+    {
+      return 0.0;
+    }
+    d = std::min({ d, PointSegment(e0, a, b), PointSegment(a, e0, e1), PointSegment(b, e0, e1) });
+  }
+  return d;
 }
 
 } // namespace
@@ -98,12 +137,13 @@ std::vector<std::vector<std::uint8_t>> FacesUnderStroke(
       {
         continue;
       }
-      bool under = view.DistanceToCentreline(g.X, g.Y) < r ||
-        view.DistanceToCentreline(a.X, a.Y) < r || view.DistanceToCentreline(b.X, b.Y) < r ||
-        view.DistanceToCentreline(c.X, c.Y) < r;
-      for (std::size_t k = 0; !under && k < stroke.Points.size(); ++k)
+      // The filled triangle within r of the centreline (exact, segment by segment).
+      const std::array<P2, 3> tri2{ { { { a.X, a.Y } }, { { b.X, b.Y } }, { { c.X, c.Y } } } };
+      bool under = false;
+      const auto& line = stroke.Points;
+      for (std::size_t k = 0; !under && k < line.size(); ++k)
       {
-        under = Inside(a, b, c, stroke.Points[k][0], stroke.Points[k][1]);
+        under = SegmentTriangle(line[k], line[k + 1 < line.size() ? k + 1 : k], tri2) < r;
       }
       out[i][t] = under ? 1 : 0;
     }

@@ -1,10 +1,9 @@
 // Faces under a paint stroke (Funkhouser et al. 2004, section 7.2 and Fig. 2 (b)): the user
 // paints over the faces that a part-in-whole query should weight. A face is under the stroke
-// when its projection meets the stroke's corridor (a vertex or its centroid within the radius r
-// of the centreline, or a centreline point inside it) and its centroid is not hidden by any of
-// the meshes (so back faces of closed meshes are out, whatever their orientation) (a software depth
-// buffer of all of them, as the scissors' "visible when drawn", cwStrokeView.h). VTK-free; the
-// studio's face brush uses it.
+// when its projection (the filled triangle) comes within the radius r of the stroke's
+// centreline and its centroid is not hidden by any of the meshes (one software depth buffer
+// of all of them, as the scissors' "visible when drawn", cwStrokeView.h), so the back faces
+// of closed meshes are out whatever their orientation. VTK-free; the studio's face brush.
 #ifndef cwStrokeFaces_h
 #define cwStrokeFaces_h
 

@@ -6,6 +6,7 @@
 #include "cwResourceLimits.h"
 #include "cwScissorShapes.h"
 #include "cwStroke.h"
+#include "cwStrokeFaces.h"
 #include "cwTestUtil.h"
 #include "vtkCwScissorCut.h"
 
@@ -816,4 +817,70 @@ TEST(IntelligentScissors, CancelFlagStopsTheSearchBetweenDijkstraRuns)
   cw::GlobalCancel().Reset();
   EXPECT_NO_THROW(sc.Cut(stroke));
   EXPECT_FALSE(sc.GetContour().empty());
+}
+
+// The studio's face brush (Funkhouser 2004 Fig. 2 (b)): a stroke across a grid of small
+// squares (z = 0) half covered by a nearer square (z = 1) selects the grid's faces along the
+// stroke where they show (the left half) and both triangles of the square, nothing hidden,
+// nothing far from the stroke.
+TEST(FacesUnderStroke, SelectsTheVisibleFacesAlongTheStroke)
+{
+  cw::IndexedMesh grid;
+  const int n = 10;
+  for (int j = 0; j <= n; ++j)
+  {
+    for (int i = 0; i <= n; ++i)
+    {
+      grid.Points.push_back({ { -1.0 + 2.0 * i / n, -1.0 + 2.0 * j / n, 0.0 } });
+    }
+  }
+  for (int j = 0; j < n; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const int a = j * (n + 1) + i, b = a + 1, c = a + n + 2, d = a + n + 1;
+      grid.Triangles.push_back({ { a, b, c } });
+      grid.Triangles.push_back({ { a, c, d } });
+    }
+  }
+  cw::IndexedMesh cover;
+  cover.Points = { { { 0, -1, 1 } }, { { 1, -1, 1 } }, { { 1, 1, 1 } }, { { 0, 1, 1 } } };
+  cover.Triangles = { { { 0, 1, 2 } }, { { 0, 2, 3 } } };
+
+  cw::Stroke s = cwtest::FrontView(200, 200, 10.0, 4.0);
+  s.Points = cwtest::Project(s, { { { -0.9, 0, 0 } }, { { 0.9, 0, 0 } } }, 0, 0);
+  const auto flags = cw::FacesUnderStroke({ grid, cover }, s);
+  ASSERT_EQ(flags.size(), 2u);
+  ASSERT_EQ(flags[0].size(), grid.Triangles.size());
+  int selected = 0;
+  for (std::size_t t = 0; t < grid.Triangles.size(); ++t)
+  {
+    double x = 0, y = 0;
+    for (int v : grid.Triangles[t])
+    {
+      x += grid.Points[std::size_t(v)][0] / 3;
+      y += grid.Points[std::size_t(v)][1] / 3;
+    }
+    if (flags[0][t])
+    {
+      ++selected;
+      EXPECT_LT(x, 0.0) << "hidden behind the cover";
+      EXPECT_LT(std::abs(y), 0.2) << "far from the stroke";
+    }
+    else if (x < -0.1 && x > -0.8 && std::abs(y) < 0.1)
+    {
+      ADD_FAILURE() << "triangle " << t << " under the stroke, not selected";
+    }
+  }
+  EXPECT_GE(selected, 16);
+  EXPECT_EQ(flags[1], (std::vector<std::uint8_t>{ 1, 1 }));
+
+  // Over empty space: nothing.
+  s.Points = cwtest::Project(s, { { { -2.5, 2, 0 } }, { { 2.5, 2, 0 } } }, 0, 0);
+  for (const auto& f : cw::FacesUnderStroke({ grid, cover }, s))
+  {
+    EXPECT_EQ(std::count(f.begin(), f.end(), 1), 0);
+  }
+  s.Radius = 0;
+  EXPECT_THROW(cw::FacesUnderStroke({ grid }, s), std::invalid_argument);
 }
