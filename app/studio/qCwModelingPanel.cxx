@@ -12,12 +12,14 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
+#include <QFrame>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSpinBox>
 #include <QTreeWidget>
 #include <QVBoxLayout>
@@ -140,7 +142,15 @@ qCwModelingPanel::qCwModelingPanel(qCwStudioWindow* window)
   this->buildSearch(layout);
   this->buildTools(layout);
   layout->addStretch(1);
-  this->setWidget(body);
+  // In a scroll area: the panel's many controls must not widen the dock it shares with the
+  // pipeline and targets (the 3D view lost most of its width to them).
+  auto* scroll = new QScrollArea(this);
+  scroll->setObjectName("modelingScroll");
+  scroll->setWidget(body);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
+  this->setWidget(scroll);
 
   qCwStudioController* c = window->controller();
   connect(

@@ -234,6 +234,20 @@ std::map<unsigned int, cw::PartCut> qCwStudioClickCuts::layersAboveCuts(
   // until they clear its opening by its inset (terraces); bottom up, the down-propagation of
   // each upper layer's smaller opening would shrink the ones below it closed again. Closing:
   // each layer's down-propagation closes what it held open below it.
+  // Closing takes every layer above the part, not only those in front of it along the rays:
+  // the opening's up-propagation also opened layers above those (terraces), and the second
+  // click must give back the cuts of before the first.
+  if (clear)
+  {
+    above.clear();
+    for (int q : problem.Graph.Ancestors(int(part)))
+    {
+      if (problem.Mappings[size_t(q)].IsCuttable() && !before.Cuts[size_t(q)].Removed)
+      {
+        above.push_back(q);
+      }
+    }
+  }
   std::stable_sort(above.begin(), above.end(),
     [&problem](int a, int b)
     { return problem.Graph.Layer[size_t(a)] < problem.Graph.Layer[size_t(b)]; });

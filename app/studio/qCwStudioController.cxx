@@ -15,6 +15,7 @@
 #include "cwStudioEdits.h"
 #include "cwWindowSketch.h"
 
+#include <QEventLoop>
 #include <QFileInfo>
 #include <QUndoCommand>
 
@@ -32,6 +33,7 @@
 #include <cstring>
 #include <limits>
 #include <malloc.h>
+#include <thread>
 
 /// One edit: the document before and after. The first redo (on push) is a no-op because the
 /// controller has already applied "after" to check it.
@@ -140,17 +142,64 @@ bool qCwStudioController::openModel(const QString& path)
     this->fail(tr("Open model"), tr("Wait for the auto-rig to finish or cancel it first."));
     return false;
   }
-  vtkSmartPointer<vtkPartitionedDataSetCollection> model;
-  cw::Diagnostics diag;
-  try
+  if (this->Opening)
   {
-    model = cw::ReadModel(path.toStdString(), &diag);
-  }
-  catch (const std::exception& e)
-  {
-    this->fail(tr("Cannot open model"), QString::fromStdString(e.what()));
+    this->fail(tr("Open model"), tr("Another model is being opened."));
     return false;
   }
+  // The read runs on a worker thread while this one keeps the event loop turning (issue 19,
+  // item 5): the window repaints and its progress dialog's Cancel (openStarted, cancelOpen)
+  // answers; the read polls the flag between files and parts. The document is replaced only
+  // when the read has succeeded, so a cancelled or failed open leaves the old one as it was.
+  struct OpenJob
+  {
+    vtkSmartPointer<vtkPartitionedDataSetCollection> Model;
+    cw::Diagnostics Diag;
+    std::string Error;
+    bool Cancelled = false;
+  };
+  auto job = std::make_shared<OpenJob>();
+  this->OpenCancel = std::make_shared<cw::CancelFlag>();
+  {
+    QEventLoop loop;
+    std::thread reader(
+      [job, cancel = this->OpenCancel, file = path.toStdString(), &loop]()
+      {
+        try
+        {
+          cw::ReadOptions options;
+          options.Cancel = cancel.get();
+          job->Model = cw::ReadModel(file, &job->Diag, options);
+        }
+        catch (const cw::Cancelled&)
+        {
+          job->Cancelled = true;
+        }
+        catch (const std::exception& e)
+        {
+          job->Error = e.what();
+        }
+        QMetaObject::invokeMethod(&loop, "quit", Qt::QueuedConnection);
+      });
+    this->Opening = true;
+    emit this->openStarted(path);
+    loop.exec();
+    reader.join();
+    this->Opening = false;
+    emit this->openFinished();
+  }
+  if (job->Cancelled || this->OpenCancel->IsCancelled())
+  {
+    emit this->statusMessage(tr("Open cancelled: %1 was not opened").arg(path));
+    return false;
+  }
+  if (!job->Error.empty())
+  {
+    this->fail(tr("Cannot open model"), QString::fromStdString(job->Error));
+    return false;
+  }
+  const vtkSmartPointer<vtkPartitionedDataSetCollection> model = job->Model;
+  const cw::Diagnostics& diag = job->Diag;
   this->ModelPath = Absolute(path);
   this->Source = model;
   this->LoadWarnings.clear();
@@ -180,6 +229,14 @@ bool qCwStudioController::openModel(const QString& path)
       .arg(cw::GetNumberOfTriangles(model))
       .arg(diag.Warnings.empty() ? QString() : tr(", %1 warnings").arg(diag.Warnings.size())));
   return true;
+}
+
+void qCwStudioController::cancelOpen()
+{
+  if (this->Opening && this->OpenCancel)
+  {
+    this->OpenCancel->Cancel();
+  }
 }
 
 unsigned int qCwStudioController::partCount() const

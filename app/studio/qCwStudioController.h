@@ -17,6 +17,7 @@
 #include "cwGuide.h"
 #include "cwInputError.h"
 #include "cwPipeline.h"
+#include "cwResourceLimits.h"
 #include "cwRig.h"
 #include "cwStroke.h"
 
@@ -65,8 +66,13 @@ public:
 
   // --- model ------------------------------------------------------------------------------
   /// Reads a model (any format ReadModel knows); resets rig, pipeline and undo history.
-  /// false (and errorOccurred) when it cannot be read.
+  /// false (and errorOccurred) when it cannot be read; false (and a status message) when
+  /// cancelled (cancelOpen), the old document kept. The read runs on a worker thread while
+  /// this call turns the event loop (openStarted, openFinished around it).
   bool openModel(const QString& path);
+  /// Stops an open in progress between files or parts (the window's progress dialog).
+  void cancelOpen();
+  bool isOpening() const { return this->Opening; }
   bool hasModel() const { return this->Source != nullptr; }
   QString modelPath() const { return this->ModelPath; }
   /// The model as read.
@@ -249,6 +255,8 @@ signals:
   void pipelineChanged();
   void cameraChanged(); ///< the controller moved the camera (new model, view, pipeline)
   void cameraStored();  ///< the view stored its camera (setCamera): autosave takes it
+  void openStarted(const QString& path); ///< openModel's read began (it may take seconds)
+  void openFinished();                   ///< ... and ended (read, failed or cancelled)
   void rigProgress(int done, int total);
   void rigFinished(bool ok); ///< false: cancelled or failed
   void errorOccurred(const QString& title, const QString& message);
@@ -290,6 +298,8 @@ private:
 
   std::unique_ptr<std::thread> Worker;
   std::shared_ptr<std::atomic<bool>> Cancel;
+  std::shared_ptr<cw::CancelFlag> OpenCancel; ///< the open in progress (cancelOpen)
+  bool Opening = false;
 
   std::unique_ptr<qCwStudioCutCache> CutCache;
   bool Previewing = false;

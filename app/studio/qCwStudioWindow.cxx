@@ -318,6 +318,28 @@ qCwStudioWindow::qCwStudioWindow(QWidget* parent)
   connect(c, &qCwStudioController::errorOccurred, this, &qCwStudioWindow::showError);
   connect(c, &qCwStudioController::statusMessage, this,
     [this](const QString& m) { this->statusBar()->showMessage(m, 8000); });
+  // Opening a model reads on a worker thread (the controller turns the event loop meanwhile):
+  // a window-modal progress dialog after 0.4 s, whose Cancel stops the read between files.
+  connect(c, &qCwStudioController::openStarted, this,
+    [this](const QString& path)
+    {
+      auto* dialog = new QProgressDialog(
+        tr("Opening %1...").arg(QFileInfo(path).fileName()), tr("Cancel"), 0, 0, this);
+      dialog->setObjectName("openProgress");
+      dialog->setWindowModality(Qt::WindowModal);
+      dialog->setMinimumDuration(400);
+      dialog->setAutoClose(false);
+      dialog->setAutoReset(false);
+      connect(
+        dialog, &QProgressDialog::canceled, this->Controller, &qCwStudioController::cancelOpen);
+      this->OpenDialog = dialog;
+    });
+  connect(c, &qCwStudioController::openFinished, this,
+    [this]()
+    {
+      delete this->OpenDialog; // emitted by openModel after its loop: no handler of it runs
+      this->OpenDialog = nullptr;
+    });
   connect(c, &qCwStudioController::rigProgress, this, &qCwStudioWindow::onRigProgress);
   connect(c, &qCwStudioController::rigFinished, this, &qCwStudioWindow::onRigFinished);
   connect(this->CancelButton, &QPushButton::clicked, this->Exposer, &qCwStudioExposer::cancel);
@@ -1382,7 +1404,8 @@ void qCwStudioWindow::interactionEnded()
   if (std::abs(p[0] - this->PressedAt[0]) + std::abs(p[1] - this->PressedAt[1]) <= 2)
   {
     this->PressedAt = { { -1000, -1000 } };
-    const int part = this->pickAt(p[0], p[1]); // a click, not a drag
+    const int part = this->pickAt(p[0], p[1], // a click, not a drag
+      this->RenderWindow->GetInteractor()->GetControlKey() != 0);
     if (part >= 0 && this->TubeAxisClick->isChecked())
     {
       this->storeCamera();
@@ -1500,7 +1523,7 @@ void qCwStudioWindow::relayoutLabels()
   ++this->LabelLayouts;
 }
 
-int qCwStudioWindow::pickAt(int x, int y)
+int qCwStudioWindow::pickAt(int x, int y, bool toggleSelection)
 {
   qCwStudioController* c = this->Controller;
   vtkPartitionedDataSetCollection* shown = c->shownModel();
@@ -1529,9 +1552,10 @@ int qCwStudioWindow::pickAt(int x, int y)
   const int part = cw::FindPart(c->sourceModel(), cw::GetPartName(shown, id));
   if (QTreeWidgetItem* item = this->partItem(part))
   {
-    // Ctrl-click adds the part to the tree's selection or takes it out (several parts for a
-    // part-in-whole query, the bevel), as a Ctrl-click in the tree does.
-    if (this->RenderWindow->GetInteractor()->GetControlKey())
+    // A Ctrl-click adds the part to the tree's selection or takes it out (several parts for a
+    // part-in-whole query, the bevel), as a Ctrl-click in the tree does; not the Cut tool's
+    // press, whose Ctrl means a free drag.
+    if (toggleSelection)
     {
       this->PartTree->setCurrentItem(item, 0, QItemSelectionModel::Toggle);
     }

@@ -12,6 +12,7 @@
 #include "qCwStudioController.h"
 
 #include <QMainWindow>
+#include <QPointer>
 
 #include <map>
 #include <memory>
@@ -32,6 +33,7 @@ class QLineEdit;
 class QListWidget;
 class QMenu;
 class QProgressBar;
+class QProgressDialog;
 class QSlider;
 class QPushButton;
 class QTreeWidget;
@@ -87,7 +89,7 @@ public:
   void rebuildSceneNow() { this->rebuildScene(); }
   /// Picks the part drawn at the view pixel (x, y) (VTK's lower-left origin): selects it in the
   /// tree and emits partPicked. Returns its index in the model, or -1 for the background.
-  int pickAt(int x, int y);
+  int pickAt(int x, int y, bool toggleSelection = false);
   void leftButtonPressed(int x, int y);
   /// A VTK error message (vtkOutputWindow) shown like every other error.
   void showVtkError(const QString& message);
@@ -241,6 +243,7 @@ private:
   QLineEdit* ViewName = nullptr;
   QPushButton* SaveViewButton = nullptr;
   QProgressBar* Progress = nullptr;
+  QPointer<QProgressDialog> OpenDialog; ///< while a model is being opened
   QPushButton* CancelButton = nullptr;
   QMenu* RecentMenu = nullptr;
   QAction* ShowMappings = nullptr;

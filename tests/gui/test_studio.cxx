@@ -2,6 +2,7 @@
 // with synthesized key and mouse events (QTest). No sleeps: events are processed until a
 // condition holds, with a timeout that fails the test. Screenshots of each state go to
 // build/test-output/gui/.
+#include "cwCancelPoll.h"
 #include "cwCliRun.h"
 #include "cwDisplay.h"
 #include "cwIllustrationRenderer.h"
@@ -29,6 +30,7 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QProgressBar>
+#include <QProgressDialog>
 #include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
@@ -36,6 +38,7 @@
 #include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QTest>
+#include <QTimer>
 #include <QTreeWidget>
 #include <QUrl>
 
@@ -54,10 +57,13 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <memory>
+#include <thread>
 #include <unistd.h>
 
 namespace
@@ -1006,4 +1012,81 @@ int main(int argc, char** argv)
   std::error_code ec;
   std::filesystem::remove_all(settings, ec);
   return result;
+}
+
+TEST_F(Studio, OpeningReadsOnAWorkerWhileTheWindowKeepsAnswering)
+{
+  // The read blocks at its first poll until an event the window's event loop delivers has been
+  // handled: only an open that reads off the GUI thread can finish. The progress dialog
+  // exists during the read, and is gone after.
+  std::atomic<bool> delivered{ false }, dialogSeen{ false };
+  QTimer::singleShot(0, this->Window.get(),
+    [this, &delivered, &dialogSeen]()
+    {
+      dialogSeen = this->Window->findChild<QProgressDialog*>("openProgress") != nullptr;
+      delivered = true;
+    });
+  std::atomic<bool> waited{ false };
+  cw::SetCancelPollHook(
+    [&](const char* what, const cw::CancelFlag&)
+    {
+      if (std::string(what) == "reading" && !waited.exchange(true))
+      {
+        QElapsedTimer t;
+        t.start();
+        while (!delivered && t.elapsed() < 10000)
+        {
+          std::this_thread::sleep_for(std::chrono::milliseconds(2));
+        }
+      }
+    });
+  const bool ok = this->Window->openFile(QString::fromStdString(Knee));
+  cw::SetCancelPollHook({});
+  ASSERT_TRUE(ok) << this->C()->lastError().toStdString();
+  EXPECT_TRUE(waited);
+  EXPECT_TRUE(delivered) << "the event loop did not turn while the model was read";
+  EXPECT_TRUE(dialogSeen) << "no progress dialog during the open";
+  EXPECT_EQ(this->Window->findChild<QProgressDialog*>("openProgress"), nullptr);
+  EXPECT_EQ(this->C()->partCount(), 18u);
+}
+
+TEST_F(Studio, CancelledOpenKeepsTheDocumentItReplacedNothing)
+{
+  this->OpenKnee();
+  ASSERT_TRUE(this->C()->setPartVisible(3, false));
+  const QString before = this->C()->modelPath();
+  // Cancel from the dialog as a user would, at the read's first poll; the read then stops.
+  cw::SetCancelPollHook(
+    [this](const char* what, const cw::CancelFlag& flag)
+    {
+      if (std::string(what) != "reading" || flag.IsCancelled())
+      {
+        return;
+      }
+      QMetaObject::invokeMethod(this->Window.get(),
+        [this]()
+        {
+          auto* dialog = this->Window->findChild<QProgressDialog*>("openProgress");
+          if (auto* button = dialog ? dialog->findChild<QPushButton*>() : nullptr)
+          {
+            button->click(); // its Cancel button, as a user would
+          }
+        });
+      QElapsedTimer t;
+      t.start();
+      while (!flag.IsCancelled() && t.elapsed() < 10000)
+      {
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      }
+    });
+  const bool ok = this->Window->openFile(QString::fromStdString(Subset));
+  cw::SetCancelPollHook({});
+  EXPECT_FALSE(ok);
+  EXPECT_TRUE(this->Window->statusBar()->currentMessage().contains("cancelled"))
+    << this->Window->statusBar()->currentMessage().toStdString();
+  EXPECT_EQ(this->Window->findChild<QMessageBox*>("errorDialog"), nullptr) << "no error for it";
+  EXPECT_EQ(this->C()->modelPath(), before);
+  EXPECT_EQ(this->C()->partCount(), 18u);
+  EXPECT_FALSE(this->C()->isPartVisible(3)) << "the document's edits are kept";
+  EXPECT_TRUE(this->C()->undoStack()->canUndo());
 }
