@@ -1,9 +1,12 @@
-// `cutaway pipeline run FILE.json -o OUT.png [--size WxH]`: runs a pipeline file (a model, filter
-// steps, a view; io/cwPipeline.h) headless and renders its view offscreen — the regression
-// render of what the studio's pipeline browser shows. `cutaway pipeline filters [--json]` lists
+// `cutaway pipeline run FILE.json [-o OUT.png] [--size WxH] [--export DIR]`: runs a pipeline
+// file (a model, filter steps, a view; io/cwPipeline.h) headless and renders its view offscreen
+// — the regression render of what the studio's pipeline browser shows — and/or exports the
+// view's parts as `cutaway cut --export` does (io/cwCutExport.h: hidden and emptied parts
+// listed as removed). `cutaway pipeline filters [--json]` lists
 // the filters a step may name, with their parameters.
 #include "cwCli.h"
 
+#include "cwCutExport.h"
 #include "cwFilterRegistry.h"
 #include "cwModelReader.h"
 #include "cwPipelineView.h"
@@ -12,6 +15,7 @@
 
 #include <iostream>
 #include <memory>
+#include <set>
 
 namespace cwcli
 {
@@ -58,7 +62,7 @@ Command RegisterPipeline(CLI::App& app)
 {
   struct Args
   {
-    std::string File, Output, Size;
+    std::string File, Output, Size, Export;
     bool Json = false;
   };
   auto a = std::make_shared<Args>();
@@ -66,8 +70,10 @@ Command RegisterPipeline(CLI::App& app)
   sub->require_subcommand(1);
   CLI::App* run = sub->add_subcommand("run", "Run a pipeline file headless and render its view");
   run->add_option("FILE", a->File, "Pipeline JSON file")->required();
-  run->add_option("-o,--output", a->Output, "Output PNG")->required();
+  run->add_option("-o,--output", a->Output, "Output PNG");
   run->add_option("--size", a->Size, "Image size WxH (default: the file's view size)");
+  run->add_option("--export", a->Export,
+    "Write each shown part as a VTP and parts.json here (as `cutaway cut --export`)");
   CLI::App* filters = sub->add_subcommand("filters", "List the filters a step may name");
   filters->add_flag("--json", a->Json, "As JSON, with every parameter description");
 
@@ -122,7 +128,11 @@ Command RegisterPipeline(CLI::App& app)
         return static_cast<int>(ExitOk);
       }
       (void)run;
-      if (cw::LowerExtension(a->Output) != ".png")
+      if (a->Output.empty() && a->Export.empty())
+      {
+        throw UsageError("nothing to write: give -o OUT.png and/or --export DIR");
+      }
+      if (!a->Output.empty() && cw::LowerExtension(a->Output) != ".png")
       {
         throw UsageError("-o must name a .png file, not '" + a->Output + "'");
       }
@@ -135,6 +145,34 @@ Command RegisterPipeline(CLI::App& app)
       for (const std::string& w : result.Warnings.Warnings)
       {
         std::cerr << "cutaway: warning: " << w << "\n";
+      }
+      if (!a->Export.empty())
+      {
+        const std::set<std::string> hidden(
+          pipeline.View.Hidden.begin(), pipeline.View.Hidden.end());
+        cw::CutExport out;
+        for (unsigned int i = 0; i < cw::GetNumberOfParts(result.Model); ++i)
+        {
+          const std::string name = cw::GetPartName(result.Model, i);
+          vtkPolyData* mesh = cw::GetPartMesh(result.Model, i);
+          if (hidden.count(name) || !mesh || mesh->GetNumberOfCells() == 0)
+          {
+            out.Removed.push_back(name);
+            continue;
+          }
+          out.Parts.emplace_back(name, mesh);
+        }
+        out.HasCamera = pipeline.View.Camera.has_value();
+        if (out.HasCamera)
+        {
+          out.Camera = *pipeline.View.Camera;
+        }
+        cw::WriteCutExport(out, a->Export);
+        std::cout << a->Export << "\n";
+      }
+      if (a->Output.empty())
+      {
+        return static_cast<int>(ExitOk);
       }
       const std::string why = PrepareRendering();
       if (!why.empty())

@@ -1,13 +1,11 @@
 #include "cwFilterRegistry.h"
 
-#include "cwBevel.h"
 #include "cwCuttingVolume.h"
 #include "cwCuttingVolumeData.h"
 #include "cwModelReader.h"
 #include "cwModelRenderer.h"
-#include "cwPartMapping.h"
+#include "cwPartCuttingVolume.h"
 #include "cwPartNames.h"
-#include "cwRigWindow.h"
 #include "cwVtkErrorCapture.h"
 #include "vtkCwCutFilter.h"
 
@@ -25,6 +23,7 @@
 #include <vtkTriangleFilter.h>
 #include <vtkWindowedSincPolyDataFilter.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -111,26 +110,6 @@ vtkSmartPointer<vtkPolyData> Execute(vtkPolyDataAlgorithm* algo, vtkPolyData* me
     out->GetFieldData()->AddArray(mesh->GetFieldData()->GetArray("Color"));
   }
   return out;
-}
-
-vtkSmartPointer<vtkPolyData> ToPolyData(const TriangleMesh& mesh)
-{
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  for (const auto& p : mesh.Points)
-  {
-    points->InsertNextPoint(p.x(), p.y(), p.z());
-  }
-  vtkNew<vtkCellArray> polys;
-  for (const auto& t : mesh.Triangles)
-  {
-    const vtkIdType ids[3] = { t[0], t[1], t[2] };
-    polys->InsertNextCell(3, ids);
-  }
-  auto pd = vtkSmartPointer<vtkPolyData>::New();
-  pd->SetPoints(points);
-  pd->SetPolys(polys);
-  return pd;
 }
 
 std::vector<FilterDescription> MakeRegistry()
@@ -348,29 +327,22 @@ std::vector<FilterDescription> MakeRegistry()
       {
         return vtkSmartPointer<vtkPolyData>(mesh); // a closed cut removes nothing
       }
+      // Exact, else (corefinement refuses self-intersecting parts, common in atlases and CAD
+      // exports) the interactive cut, capped as well (cwCappedCut.h, as `cutaway cut` does).
       vtkNew<vtkCwCutFilter> cut;
-      cut->SetCuttingVolumeData(ToPolyData(cv.Mesh));
+      cut->SetMethodToExactElseInteractive();
+      cut->SetCuttingVolumeData(CuttingVolumeToPolyData(cv));
       try
       {
         return Execute(cut, mesh);
       }
-      catch (const std::runtime_error& exact)
+      catch (const std::runtime_error&)
       {
         if (cut->GetCancelled())
         {
           CancelFlag::Throw("cut"); // mid-cut cancel: cw::Cancelled (the CLI's exit 130)
         }
-        // Corefinement refuses self-intersecting parts (common in atlases and CAD exports);
-        // the interactive path clips triangles against the volume's convex cells and caps by
-        // winding numbers, which needs no manifold input: the same picture up to tessellation.
-        if (std::string(exact.what()).find("self-intersect") == std::string::npos)
-        {
-          throw;
-        }
-        vtkNew<vtkCwCutFilter> interactive;
-        interactive->SetMethodToInteractive();
-        interactive->SetCuttingVolumeData(CuttingVolumeToPolyData(cv));
-        return Execute(interactive, mesh);
+        throw;
       }
     };
     r.push_back(f);
@@ -710,9 +682,35 @@ PipelineResult EvaluatePipeline(const Pipeline& pipeline, const std::string& fil
   return r;
 }
 
+void WriteCutStep(
+  PipelineStep& step, const ParameterRange& range, double phase, bool open, bool mapping)
+{
+  ParameterRange r = range;
+  if (!open)
+  {
+    // Closed: the empty u range at the middle of the range (opening grows from there).
+    r.U0 = r.U1 = 0.5 * (r.U0 + r.U1);
+  }
+  auto set = [&step](const char* name, double x)
+  { step.Parameters[name] = PipelineValue::FromNumber(std::clamp(x, 0.0, 1.0)); };
+  set("u0", r.U0);
+  set("u1", r.U1);
+  set("v0", r.V0);
+  set("v1", r.V1);
+  set("w0", r.W0);
+  set("w1", r.W1);
+  if (mapping)
+  {
+    step.Parameters["volume"] = PipelineValue::FromString("mapping");
+    set("phase", phase);
+  }
+}
+
 CuttingVolume CutStepVolume(
   const ParameterValues& v, const RigPart& mapping, bool* closed, vtkPolyData* mesh)
 {
+  // The step's parameters as a request for the one cutting-volume path
+  // (filters/cutting/cwPartCuttingVolume.h), which `cutaway cut` and Expose use too.
   auto num = [&v](const char* name)
   {
     const auto it = v.find(name);
@@ -723,123 +721,31 @@ CuttingVolume CutStepVolume(
     const ParameterDescription* p = FindFilter("cut")->FindParameter(name);
     return p ? p->Default.Number : 0.0;
   };
-  ParameterRange range;
-  range.U0 = num("u0");
-  range.U1 = num("u1");
-  range.V0 = num("v0");
-  range.V1 = num("v1");
-  range.W0 = num("w0");
-  range.W1 = num("w1");
-  if (range.U0 > range.U1 || range.V0 > range.V1 || range.W0 > range.W1)
+  PartVolumeRequest request;
+  request.Range.U0 = num("u0");
+  request.Range.U1 = num("u1");
+  request.Range.V0 = num("v0");
+  request.Range.V1 = num("v1");
+  request.Range.W0 = num("w0");
+  request.Range.W1 = num("w1");
+  request.Phase = num("phase");
+  const auto found = v.find("volume");
+  const std::string kind = found != v.end() ? found->second.String : "auto";
+  if (!ParseCuttingVolumeKind(kind, request.Kind))
   {
-    throw std::runtime_error("each lower bound (u0, v0, w0) must not exceed its upper one");
+    throw std::runtime_error("unknown cutting volume '" + kind + "'");
   }
+  request.BevelDegrees = std::max(0.0, num("bevel"));
+  const auto view = v.find("bevel_view");
+  const Vec3 d = view != v.end() ? view->second.Vector : Vec3{ { 0.0, 0.0, 1.0 } };
+  request.ViewDirection = Eigen::Vector3d(d[0], d[1], d[2]);
+  bool empty = false;
+  const CuttingVolume cv = PartCuttingVolume(mapping, request, mesh, &empty);
   if (closed)
   {
-    *closed = false;
+    *closed = empty;
   }
-  if (range.U0 == range.U1 || range.V0 == range.V1 || range.W0 == range.W1)
-  {
-    if (closed)
-    {
-      *closed = true;
-    }
-    return {}; // a closed cut removes nothing
-  }
-  const auto found = v.find("volume");
-  std::string volume = found != v.end() ? found->second.String : "auto";
-  const bool tube = mapping.Type == PartType::LongTube || mapping.Type == PartType::ShortTube;
-  if (volume == "auto" || (volume == "mapping" && mapping.HasWindow))
-  {
-    // "mapping" on a window: the solver's window (cwPartMapping.h), [0, u1] when freeform, the
-    // rectangle of the window's (u, v) when four-sided.
-    volume = tube ? "transverse" : (mapping.HasWindow ? "window" : "box");
-  }
-  CuttingVolume cv;
-  if (volume == "window")
-  {
-    if (!mapping.HasWindow)
-    {
-      throw std::runtime_error(std::string("a window cut needs a window mapping; the part is a ") +
-        PartTypeName(mapping.Type) + " without one (`cutaway rig --window` attaches one)");
-    }
-    if (!mesh)
-    {
-      throw std::runtime_error("a window cut needs the part's surface");
-    }
-    const auto window = CachedRigWindow(mapping, mesh);
-    if (!window->IsValid())
-    {
-      throw std::runtime_error(window->Error());
-    }
-    cv = window->Volume(range);
-    if (!cv.IsValid())
-    {
-      if (closed && RigWindowCut::Erosion(range) >= 1.0)
-      {
-        *closed = true;
-        return {};
-      }
-      throw std::runtime_error(
-        "the window's region misses the part's surface for this range (or it is closed)");
-    }
-  }
-  else if (volume == "mapping")
-  {
-    // The inset solver's cutting volumes (cwPartMapping.h), so an automatic cutaway saved as
-    // cut steps cuts exactly what the solver planned.
-    const PartMapping m(mapping);
-    if (!m.IsCuttable())
-    {
-      throw std::runtime_error(std::string("the part's mapping cannot be cut (a ") +
-        PartTypeName(mapping.Type) + " without a frame or a degenerate axis)");
-    }
-    PartCut cut;
-    cut.Open = true;
-    cut.Range = range;
-    cut.Phase = num("phase");
-    cv = m.Volume(cut);
-  }
-  else if (volume == "box")
-  {
-    if (!mapping.HasFrame)
-    {
-      throw std::runtime_error(
-        std::string("a box cut needs a box frame; the part is a ") + PartTypeName(mapping.Type));
-    }
-    cv = BoxCuttingVolume(mapping.Frame, range);
-  }
-  else
-  {
-    if (!tube)
-    {
-      throw std::runtime_error(std::string("a ") + volume +
-        " cut needs a tube mapping; the part is a " + PartTypeName(mapping.Type));
-    }
-    const RigTubeAxis axis =
-      mapping.Type == PartType::LongTube ? mapping.Tube : TubeAxisOfCylinder(mapping.Cylinder);
-    cv = volume == "wedge" ? WedgeCuttingVolume(axis, range)
-                           : TransverseTubeCuttingVolume(axis, range);
-  }
-  if (!cv.IsValid())
-  {
-    throw std::runtime_error("no cutting volume for this range and mapping");
-  }
-  const auto bevel = v.find("bevel");
-  if (bevel != v.end() && bevel->second.Number > 0.0)
-  {
-    const auto view = v.find("bevel_view");
-    const Vec3 d = view != v.end() ? view->second.Vector : Vec3{ { 0.0, 0.0, 1.0 } };
-    BevelResult bevelled =
-      BevelCuttingVolumeWithStatus(cv, Eigen::Vector3d(d[0], d[1], d[2]), bevel->second.Number);
-    if (!bevelled.Complete)
-    {
-      throw std::runtime_error(
-        "the bevelled cutting volume could not be built: " + bevelled.Problem);
-    }
-    cv = std::move(bevelled.Volume);
-  }
-  return cv;
+  return cv; // empty: invalid, a closed cut removes nothing
 }
 
 } // namespace cw

@@ -94,14 +94,22 @@ CWPIPELINE_EXPORT vtkSmartPointer<vtkPartitionedDataSetCollection> RunPipeline(
   vtkPartitionedDataSetCollection* model, const Pipeline& pipeline, const Rig* rig,
   const std::string& source, const StepRunner& runner = {});
 
-/// The cutting volume of a "cut" step's parameters (volume, u0..w1, phase; missing ones take
-/// their defaults) for a part's mapping. closed (optional) is set when the range is empty:
+/// The cutting volume of a "cut" step's parameters (volume, u0..w1, phase, bevel; missing ones
+/// take their defaults) for a part's mapping: a thin adapter of cw::PartCuttingVolume
+/// (filters/cutting/cwPartCuttingVolume.h, the path `cutaway cut` and Expose use), tube
+/// volumes fitted to mesh's points. closed (optional) is set when the range is empty:
 /// then the volume is invalid and the step leaves the part whole. mesh: the part's surface,
 /// needed for a window (a shell's window mapping, built on it and cached:
 /// filters/cutting/cwRigWindow.h). Throws std::runtime_error with a sentence for a reversed
 /// range or a volume the mapping cannot make.
 CWPIPELINE_EXPORT CuttingVolume CutStepVolume(const ParameterValues& values, const RigPart& mapping,
   bool* closed = nullptr, vtkPolyData* mesh = nullptr);
+
+/// Writes a cut into a "cut" step's parameters (u0..w1, each clamped to [0, 1]; a closed cut,
+/// open false, as the empty u range at the middle of range); mapping: volume "mapping" and the
+/// phase too (the inset solver's volumes: how the studio's Expose saves a cutaway as steps).
+CWPIPELINE_EXPORT void WriteCutStep(
+  PipelineStep& step, const ParameterRange& range, double phase, bool open, bool mapping);
 
 /// What the view shows of a model: the parts not in view.Hidden, with view.Colors over their
 /// own colours (names unknown to the model are ignored); parts without a colour get the palette

@@ -184,7 +184,7 @@ vtkSmartPointer<vtkPolyData> qCwStudioCutEditor::interactiveCut(const std::strin
     return nullptr;
   }
   bool closed = false;
-  const cw::CuttingVolume volume = cw::CutStepVolume(values, mapping, &closed);
+  const cw::CuttingVolume volume = cw::CutStepVolume(values, mapping, &closed, mesh);
   if (closed || !volume.IsValid())
   {
     return nullptr; // nothing to cut: the exact path returns the mesh at once
@@ -425,25 +425,7 @@ void qCwStudioCutEditor::setCut(
 
 void qCwStudioCutEditor::writeCut(cw::PipelineStep& step, const cw::PartCut& cut, bool mapping)
 {
-  cw::ParameterRange r = cut.Range;
-  if (!cut.Open)
-  {
-    // Closed: the empty u range at the middle of the range (opening grows from there).
-    r.U0 = r.U1 = 0.5 * (r.U0 + r.U1);
-  }
-  auto set = [&step](const char* name, double x)
-  { step.Parameters[name] = cw::PipelineValue::FromNumber(std::clamp(x, 0.0, 1.0)); };
-  set("u0", r.U0);
-  set("u1", r.U1);
-  set("v0", r.V0);
-  set("v1", r.V1);
-  set("w0", r.W0);
-  set("w1", r.W1);
-  if (mapping)
-  {
-    step.Parameters["volume"] = cw::PipelineValue::FromString("mapping");
-    set("phase", cut.Phase);
-  }
+  cw::WriteCutStep(step, cut.Range, cut.Phase, cut.Open, mapping);
 }
 
 vtkSmartPointer<vtkPolyData> qCwStudioCutEditor::stepInput(unsigned int part, int step) const
@@ -737,24 +719,30 @@ vtkPolyData* qCwStudioCutEditor::recut(unsigned int part, const cw::PartCut& cut
   {
     return input;
   }
+  // The step's volume, else the solver's (kind "mapping", as Expose's commit writes it): both
+  // through the one cutting-volume path, fitted to the part (cwPartCuttingVolume.h).
+  const bool fromStep = stepVolume && step >= 0 && !this->Propagated.count(part);
+  cw::PipelineStep s =
+    fromStep ? this->Controller->pipeline().Steps[size_t(step)] : cw::PipelineStep{};
+  writeCut(s, cut, !fromStep);
+  cw::ParameterValues values(s.Parameters.begin(), s.Parameters.end());
+  bool closed = false;
   cw::CuttingVolume volume;
-  if (stepVolume && step >= 0 && !this->Propagated.count(part))
+  try
   {
-    cw::PipelineStep s = this->Controller->pipeline().Steps[size_t(step)];
-    writeCut(s, cut, false);
-    cw::ParameterValues values(s.Parameters.begin(), s.Parameters.end());
-    bool closed = false;
     volume = cw::CutStepVolume(values, *m, &closed, input);
-    if (closed)
-    {
-      return input;
-    }
   }
-  else
+  catch (const std::exception&)
   {
-    volume =
-      (m->HasWindow ? cw::PartMapping(*m, cw::CachedRigWindow(*m, input)) : cw::PartMapping(*m))
-        .Volume(cut);
+    if (fromStep)
+    {
+      throw;
+    }
+    return input; // no volume for the solver's range: the part stays whole in the preview
+  }
+  if (closed)
+  {
+    return input;
   }
   if (!volume.IsValid())
   {

@@ -270,8 +270,8 @@ bool qCwStudioExposer::start(
             }
             if (cut.Open && !cut.Removed && !r.Cut.Removed[i] && !solution->Exact[i])
             {
-              // Clipped without caps (corefinement refused it), a window or a range the step
-              // cannot store: the cut step cuts it its own way.
+              // Cut on the interactive path (corefinement refused it), a window or a range the
+              // step cannot store: the cut step cuts it again (cw::CutPartCapped, as Expose).
               solution->Recut << QString::fromStdString(cw::GetPartName(r.Cut.Model, i));
             }
           }

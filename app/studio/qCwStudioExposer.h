@@ -43,8 +43,8 @@ public:
   /// The last solve: per target, the visibility ratio the verification render measured.
   const std::vector<double>& lastVisibility() const { return this->Visibility; }
   /// The last Expose's open cuts its exact cuts did not serve (the commit cut them again): the
-  /// parts its verification clipped without caps (corefinement refused them, the cut step cuts
-  /// them on the interactive path), window mappings and ranges a cut step cannot store. The
+  /// parts its verification cut on the interactive path (corefinement refused them; the cut
+  /// step cuts them the same way), window mappings and ranges a cut step cannot store. The
   /// others' cut steps take the worker's exact cuts (qCwStudioCutCache::Given).
   const QStringList& recutParts() const { return this->Recut; }
 

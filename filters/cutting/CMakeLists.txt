@@ -9,17 +9,20 @@ find_package(CGAL REQUIRED)
 add_library(cwcutting
   cwCut.cxx
   cwBevel.cxx
+  cwCappedCut.cxx
   cwCutModel.cxx
   cwCuttingVolume.cxx
   cwCuttingVolumeData.cxx
   cwFastWindingNumber.cxx
   cwFourSidedWindow.cxx
   cwInteractiveCut.cxx
+  cwPartCuttingVolume.cxx
   cwRigWindow.cxx
   cwSurfaceWindow.cxx
   cwWindowCut.cxx
   cwWindowSketch.cxx
   vtkCwCutFilter.cxx
+  vtkCwCuttingVolumeSource.cxx
   vtkCwWindowCutVolume.cxx
   )
 generate_export_header(cwcutting BASE_NAME cwcutting

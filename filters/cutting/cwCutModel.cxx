@@ -1,10 +1,8 @@
 #include "cwCutModel.h"
 #include "cwResourceLimits.h"
 
-#include "cwBevel.h"
 #include "cwCuttingVolumeData.h"
 #include "cwModel.h"
-#include "cwRigWindow.h"
 #include "vtkCwCutFilter.h"
 
 #include <vtkCommand.h>
@@ -44,93 +42,6 @@ struct ErrorText : public vtkCommand
   std::string Text;
 };
 } // namespace
-
-CuttingVolume PartCuttingVolume(const RigPart& part, const CutRequest& cut,
-  const CutModelOptions& options, vtkPolyData* mesh, std::vector<std::string>* warnings)
-{
-  CuttingVolume volume;
-  std::string what;
-  if (cut.Volume)
-  {
-    if (!cut.Volume->IsValid())
-    {
-      throw CutModelError(part.Name,
-        "the window cutting volume of part '" + part.Name +
-          "' is empty (a closed window, or a window that misses the part)");
-    }
-    volume = *cut.Volume;
-  }
-  else
-  {
-    switch (part.Type)
-    {
-      case PartType::Box:
-        volume = BoxCuttingVolume(part.Frame, cut.Range, options.Box);
-        what = "box";
-        break;
-      case PartType::Shell:
-        if (part.HasWindow)
-        {
-          if (!mesh)
-          {
-            throw CutModelError(
-              part.Name, "part '" + part.Name + "': a window cut needs the part's surface");
-          }
-          const auto window = CachedRigWindow(part, mesh);
-          if (!window->IsValid())
-          {
-            throw CutModelError(part.Name, window->Error());
-          }
-          volume = window->Volume(cut.Range);
-          what = window->IsFourSided() ? "four-sided window" : "freeform window";
-          break;
-        }
-        if (!part.HasFrame)
-        {
-          throw CutModelError(part.Name,
-            "part '" + part.Name +
-              "' is a shell with neither a window nor a frame in the rig: no cut for it "
-              "(`cutaway rig --window` attaches a window)");
-        }
-        volume = BoxCuttingVolume(part.Frame, cut.Range, options.Box);
-        what = "box (shell frame)";
-        break;
-      case PartType::LongTube:
-      case PartType::ShortTube:
-      {
-        const RigTubeAxis axis =
-          part.Type == PartType::LongTube ? part.Tube : TubeAxisOfCylinder(part.Cylinder);
-        TubeCutParameters tube = options.Tube;
-        if (part.Type == PartType::ShortTube)
-        {
-          tube.Radius = part.Cylinder.Radius;
-        }
-        volume = cut.HasVW ? WedgeCuttingVolume(axis, cut.Range, tube)
-                           : TransverseTubeCuttingVolume(axis, cut.Range, tube);
-        what = cut.HasVW ? "wedge" : "transverse tube";
-        break;
-      }
-    }
-  }
-  if (!volume.IsValid())
-  {
-    throw CutModelError(part.Name,
-      "no " + what + " cutting volume for part '" + part.Name +
-        "' with that range (empty range, a full-turn ring, a closed window, a window that "
-        "misses the part, or a degenerate mapping)");
-  }
-  if (options.BevelDegrees > 0.0)
-  {
-    BevelResult bevel =
-      BevelCuttingVolumeWithStatus(volume, options.ViewDirection, options.BevelDegrees);
-    if (!bevel.Complete && warnings)
-    {
-      warnings->push_back("part '" + part.Name + "': " + what + " bevel: " + bevel.Problem);
-    }
-    volume = std::move(bevel.Volume);
-  }
-  return volume;
-}
 
 CutModelResult CutModel(vtkPartitionedDataSetCollection* model, const Rig& rig,
   const std::vector<CutRequest>& cuts, const CutModelOptions& options)
@@ -176,47 +87,47 @@ CutModelResult CutModel(vtkPartitionedDataSetCollection* model, const Rig& rig,
     vtkSmartPointer<vtkPolyData> current = mesh;
     for (const CutRequest* cut : entry.second)
     {
+      PartVolumeRequest request;
+      request.Range = cut->Range;
+      // A range giving v and w cuts a tube with a wedge (a box or shell ignores them).
+      request.Kind =
+        cut->HasVW && (rigPart.Type == PartType::LongTube || rigPart.Type == PartType::ShortTube)
+        ? CuttingVolumeKind::Wedge
+        : CuttingVolumeKind::Auto;
+      request.Box = options.Box;
+      request.Tube = options.Tube;
+      request.BevelDegrees = options.BevelDegrees;
+      request.ViewDirection = options.ViewDirection;
+      request.Given = cut->Volume;
       const CuttingVolume volume =
-        PartCuttingVolume(rigPart, *cut, options, mesh, &result.Warnings);
+        PartCuttingVolume(rigPart, request, mesh, nullptr, &result.Warnings);
       // The exact path refuses self-intersecting parts (CGAL corefinement) and gives up past
-      // its time limit; the interactive path has neither, so it stands in, with a warning.
-      std::string error;
-      vtkSmartPointer<vtkPolyData> cutMesh;
-      for (const bool interactive : { options.Interactive, true })
+      // its time limit; the interactive path has neither, so it stands in (cwCappedCut.h),
+      // with a warning.
+      vtkNew<vtkCwCutFilter> filter;
+      vtkNew<ErrorText> errors;
+      filter->AddObserver(vtkCommand::ErrorEvent, errors);
+      filter->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
+      filter->SetMethod(
+        options.Interactive ? vtkCwCutFilter::Interactive : vtkCwCutFilter::ExactElseInteractive);
+      filter->SetTimeLimit(options.ExactTimeLimit);
+      filter->SetInputData(current);
+      filter->SetCuttingVolumeData(CuttingVolumeToPolyData(volume));
+      filter->Update();
+      if (filter->GetCancelled())
       {
-        vtkNew<vtkCwCutFilter> filter;
-        vtkNew<ErrorText> errors;
-        filter->AddObserver(vtkCommand::ErrorEvent, errors);
-        filter->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
-        filter->SetMethod(interactive ? vtkCwCutFilter::Interactive : vtkCwCutFilter::Exact);
-        filter->SetTimeLimit(options.ExactTimeLimit);
-        filter->SetInputData(current);
-        filter->SetCuttingVolumeData(CuttingVolumeToPolyData(volume));
-        filter->Update();
-        if (filter->GetCancelled())
-        {
-          CancelFlag::Throw("cut"); // Ctrl-C mid-cut: no interactive stand-in, no output
-        }
-        if (errors->Text.empty())
-        {
-          cutMesh = filter->GetOutput();
-          if (interactive && !options.Interactive)
-          {
-            result.Warnings.push_back(
-              "part '" + name + "': " + error + "; cut on the interactive path instead");
-          }
-          break;
-        }
-        error = errors->Text;
-        if (interactive)
-        {
-          break;
-        }
+        CancelFlag::Throw("cut"); // Ctrl-C mid-cut: no interactive stand-in, no output
       }
-      if (!cutMesh)
+      if (!errors->Text.empty())
       {
-        throw CutModelError(name, "cutting part '" + name + "' failed: " + error);
+        throw CutModelError(name, "cutting part '" + name + "' failed: " + errors->Text);
       }
+      if (!filter->GetFallback().empty())
+      {
+        result.Warnings.push_back("part '" + name + "': the cut failed: " + filter->GetFallback() +
+          "; cut on the interactive path instead");
+      }
+      vtkPolyData* cutMesh = filter->GetOutput();
       current = vtkSmartPointer<vtkPolyData>::New();
       current->ShallowCopy(cutMesh);
       if (current->GetNumberOfCells() == 0)

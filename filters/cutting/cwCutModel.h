@@ -1,12 +1,14 @@
 // Cuts applied to a whole model (Li et al. 2007, section 5.1): each cut names a part and a
-// range in its rig mapping; the part's cutting volume (box for box parts and framed shells,
-// the window for shells with a window mapping, transverse or wedge for long and short tubes) is
-// made and subtracted with caps. Used by `cutaway cut` and, later, the studio's controller; the
-// rendering stays in widgets/render.
+// range in its rig mapping; the part's cutting volume (cw::PartCuttingVolume: box for box
+// parts and framed shells, the window for shells with a window mapping, transverse or wedge
+// for long and short tubes, fitted to the part) is made and subtracted with caps (exactly,
+// else on the interactive path: cwCappedCut.h). Used by `cutaway cut` and, later, the studio's
+// controller; the rendering stays in widgets/render.
 #ifndef cwCutModel_h
 #define cwCutModel_h
 
 #include "cwCuttingVolume.h"
+#include "cwPartCuttingVolume.h" // cw::CutModelError, the volumes
 #include "cwRig.h"
 #include "cwcutting_export.h"
 
@@ -38,17 +40,6 @@ struct CWCUTTING_EXPORT CutRequest
   std::shared_ptr<const CuttingVolume> Volume;
 };
 
-/// A part's cut could not be made: no such part, no rig entry, no mapping for the cut.
-struct CWCUTTING_EXPORT CutModelError : std::runtime_error
-{
-  CutModelError(std::string part, const std::string& problem)
-    : std::runtime_error(problem)
-    , Part(std::move(part))
-  {
-  }
-  std::string Part;
-};
-
 struct CWCUTTING_EXPORT CutModelOptions
 {
   /// The interactive path (convex clipping) instead of the exact one (CGAL corefinement).
@@ -77,14 +68,6 @@ struct CWCUTTING_EXPORT CutModelResult
   /// each.
   std::vector<std::string> Warnings;
 };
-
-/// The cutting volume of a part's rig mapping for a range. A shell with a window mapping opens
-/// its window (cwRigWindow.h: freeform eroded by U0 + 1 - U1, four-sided the (U, V)
-/// rectangle), built on mesh (the part's surface; needed then). Throws CutModelError. A bevel
-/// that could not be built as asked (cwBevel.h) adds a line naming the part to warnings.
-CWCUTTING_EXPORT CuttingVolume PartCuttingVolume(const RigPart& part, const CutRequest& cut,
-  const CutModelOptions& options = {}, vtkPolyData* mesh = nullptr,
-  std::vector<std::string>* warnings = nullptr);
 
 /// Applies the cuts (several on one part apply in turn). Throws CutModelError for a part the
 /// model or the rig lacks, a range with no volume, or a cut that fails on both paths (naming

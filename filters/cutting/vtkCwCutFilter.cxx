@@ -1,4 +1,5 @@
 #include "vtkCwCutFilter.h"
+#include "cwCappedCut.h"
 
 #include "cwCut.h"
 #include "cwCuttingVolumeData.h"
@@ -38,7 +39,11 @@ void vtkCwCutFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "WindingThreshold: " << this->WindingThreshold << "\n";
-  os << indent << "Method: " << (this->Method == Exact ? "Exact" : "Interactive") << "\n";
+  os << indent << "Method: "
+     << (this->Method == Exact            ? "Exact"
+            : this->Method == Interactive ? "Interactive"
+                                          : "ExactElseInteractive")
+     << "\n";
   os << indent << "TimeLimit: " << this->TimeLimit << "\n";
 }
 
@@ -70,10 +75,20 @@ int vtkCwCutFilter::RequestData(
   parameters.Abort = [this]() { return this->GetAbortExecute() != 0; };
   parameters.Cancel = this->CancelFlag;
   this->Cancelled = false;
+  this->Fallback.clear();
   cw::CutResult cut;
   try
   {
-    if (this->Method == Interactive)
+    if (this->Method == ExactElseInteractive)
+    {
+      // The interactive cutter (its winding-number hierarchy) is made only when the exact cut
+      // fails, unless an interactive run already made it for this part.
+      const bool cached =
+        this->Cutter && this->CutterPart == part && this->CutterTime == part->GetMTime();
+      cut = cw::CutPartCapped(cw::ToTriangleMesh(part), cw::CuttingVolumeFromPolyData(volume),
+        parameters, &this->Fallback, cached ? this->Cutter.get() : nullptr);
+    }
+    else if (this->Method == Interactive)
     {
       const cw::CuttingVolume cells = cw::CuttingVolumeFromPolyData(volume);
       if (cells.Cells.empty())

@@ -19,7 +19,11 @@
  * faces (cwInteractiveCut.h), fast enough to drag a cut (section 7.1). Both give the same
  * picture up to tessellation. The interactive path needs the volume's convex cells in field
  * data (cw::CuttingVolumeToPolyData) or a convex volume; it keeps the part's winding-number
- * hierarchy between runs while the part (pointer and MTime) is unchanged.
+ * hierarchy between runs while the part (pointer and MTime) is unchanged. A third method,
+ * ExactElseInteractive, cuts exactly and, when corefinement refuses the part (self-
+ * intersecting) or gives up (TimeLimit), on the interactive path instead, capped
+ * (cwCappedCut.h); GetFallback() then says why (cw::CutModel and pipeline cut steps warn
+ * with it).
  */
 #ifndef vtkCwCutFilter_h
 #define vtkCwCutFilter_h
@@ -30,6 +34,7 @@
 #include <vtkPolyDataAlgorithm.h>
 
 #include <memory>
+#include <string>
 
 namespace cw
 {
@@ -81,18 +86,28 @@ public:
   enum Methods
   {
     Exact = 0,
-    Interactive = 1
+    Interactive = 1,
+    ExactElseInteractive = 2
   };
   ///@{
   /**
-   * Exact (CGAL corefinement; closed parts give closed results) or Interactive (convex
-   * clipping; for dragging). Default Exact.
+   * Exact (CGAL corefinement; closed parts give closed results), Interactive (convex
+   * clipping; for dragging) or ExactElseInteractive (exact, the interactive cut standing in
+   * where corefinement refuses the part or gives up; needs the volume's convex cells).
+   * Default Exact.
    */
-  vtkSetClampMacro(Method, int, Exact, Interactive);
+  vtkSetClampMacro(Method, int, Exact, ExactElseInteractive);
   vtkGetMacro(Method, int);
   void SetMethodToExact() { this->SetMethod(Exact); }
   void SetMethodToInteractive() { this->SetMethod(Interactive); }
+  void SetMethodToExactElseInteractive() { this->SetMethod(ExactElseInteractive); }
   ///@}
+
+  /**
+   * ExactElseInteractive: why the last run's exact cut was not made and the interactive one
+   * stood in; empty when the exact cut was made (or another method ran).
+   */
+  const std::string& GetFallback() const { return this->Fallback; }
 
 protected:
   vtkCwCutFilter();
@@ -105,6 +120,7 @@ protected:
   double TimeLimit = 0.0;
   const cw::CancelFlag* CancelFlag = nullptr;
   bool Cancelled = false;
+  std::string Fallback;
 
 private:
   std::unique_ptr<cw::InteractiveCutter> Cutter; ///< for CutterPart at CutterTime

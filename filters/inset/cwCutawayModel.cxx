@@ -1,6 +1,7 @@
 #include "cwCutawayModel.h"
 
 #include "cwCancelPoll.h"
+#include "cwCappedCut.h"
 #include "cwCut.h"
 #include "cwInteractiveCut.h"
 #include "cwModel.h"
@@ -136,52 +137,6 @@ vtkSmartPointer<vtkPolyData> ToPolyData(const CutResult& r)
   }
   out->GetCellData()->AddArray(cut);
   return out;
-}
-
-CutResult ClipWithoutCaps(const TriangleMesh& part, const PartMapping& mapping, const PartCut& cut)
-{
-  CutResult r;
-  r.Ok = true;
-  std::vector<char> inside(part.Points.size());
-  for (size_t k = 0; k < part.Points.size(); ++k)
-  {
-    inside[k] = mapping.Contains(cut, part.Points[k]);
-  }
-  std::vector<int> remap(part.Points.size(), -1);
-  for (const auto& t : part.Triangles)
-  {
-    // CAD triangles can span the whole opening with every corner outside it: a barycentric
-    // grid of samples decides.
-    bool touches = inside[t[0]] || inside[t[1]] || inside[t[2]];
-    const int k = 6;
-    for (int a = 0; a <= k && !touches; ++a)
-    {
-      for (int b = 0; a + b <= k && !touches; ++b)
-      {
-        const Eigen::Vector3d q =
-          (a * part.Points[t[0]] + b * part.Points[t[1]] + (k - a - b) * part.Points[t[2]]) /
-          static_cast<double>(k);
-        touches = mapping.Contains(cut, q);
-      }
-    }
-    if (touches)
-    {
-      continue;
-    }
-    std::array<int, 3> n;
-    for (int c = 0; c < 3; ++c)
-    {
-      if (remap[t[c]] < 0)
-      {
-        remap[t[c]] = static_cast<int>(r.Mesh.Points.size());
-        r.Mesh.Points.push_back(part.Points[t[c]]);
-      }
-      n[c] = remap[t[c]];
-    }
-    r.Mesh.Triangles.push_back(n);
-    r.CutSurface.push_back(0);
-  }
-  return r;
 }
 
 int Find(std::vector<int>& parent, int i)
@@ -342,15 +297,24 @@ CutawayModel ApplyCutaway(vtkPartitionedDataSetCollection* model,
     const TriangleMesh part = ToTriangleMesh(mesh);
     CutParameters exact;
     exact.Cancel = parameters.Cancel;
-    CutResult r =
-      parameters.Interactive ? CutPartInteractive(part, volume) : CutPart(part, volume.Mesh, exact);
+    // Corefinement refuses self-intersecting parts (common in CAD exports and atlases): the
+    // interactive cut stands in, capped, as in `cutaway cut` and pipeline cut steps
+    // (cwCappedCut.h), so no opening is left uncapped.
+    std::string fallback;
+    CutResult r = parameters.Interactive ? CutPartInteractive(part, volume)
+                                         : CutPartCapped(part, volume, exact, &fallback);
     if (!r.Ok)
     {
-      // Corefinement refuses self-intersecting parts (common in CAD exports). Removing the
-      // part would throw away its context, so it is clipped instead: every triangle touching
-      // the cut goes, and the opening stays uncapped.
-      out.Errors.push_back(GetPartName(model, i) + ": " + r.Error + "; clipped without caps");
-      r = ClipWithoutCaps(part, mappings[i], c);
+      // Left whole it would cover the targets: removed instead, and said so.
+      out.Errors.push_back(GetPartName(model, i) + ": " + r.Error + "; removed");
+      meshes[i] = vtkSmartPointer<vtkPolyData>::New();
+      out.Removed[i] = 1;
+      continue;
+    }
+    if (!fallback.empty())
+    {
+      out.Errors.push_back(
+        GetPartName(model, i) + ": " + fallback + "; cut on the interactive path instead");
     }
     out.Cut[i] = 1;
     meshes[i] = ToPolyData(r);

@@ -1,5 +1,6 @@
 // The cut model of a solved cutaway (Li et al. 2007, end of section 7.2): every open cut
-// applied exactly (cw::CutPart, capped, cells "cut_surface" = 1), then the model partitioned
+// applied exactly (cw::CutPartCapped: corefinement, else the interactive cut; capped, cells
+// "cut_surface" = 1), then the model partitioned
 // into connected components of touching parts, and the small components that the cuts
 // separated from the rest (bounding-box volume below a fraction of the whole model's, 10% by
 // default) removed. Components that were already apart in the uncut model are left alone.
@@ -52,9 +53,10 @@ struct CWINSET_EXPORT CutawayModel
   std::vector<char> Cut;      ///< per part: an open cut was applied
   std::vector<char> Removed;  ///< per part: cut away whole, removed by its cut, or cut loose
   std::vector<char> CutLoose; ///< per part: in a small component the cuts separated
-  /// Parts whose exact cut failed, with why. A part corefinement refuses (self-intersecting)
-  /// is clipped instead: the triangles touching the cut removed, the opening left uncapped; a
-  /// part with no cutting volume is removed.
+  /// Parts whose exact cut failed, with why ("NAME: why; ..."). A part corefinement refuses
+  /// (self-intersecting) is cut on the interactive path instead, capped (cwCappedCut.h, as
+  /// `cutaway cut` does); a part with no cutting volume, or that neither path can cut, is
+  /// removed.
   std::vector<std::string> Errors;
   double CutSeconds = 0.0;
   double ComponentSeconds = 0.0;

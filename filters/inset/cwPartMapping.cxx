@@ -1,6 +1,7 @@
 #include "cwPartMapping.h"
 
 #include "cwFourSidedWindow.h"
+#include "cwPartCuttingVolume.h"
 #include "cwWindowCut.h"
 
 #include <Eigen/Eigenvalues>
@@ -112,7 +113,9 @@ PartCut InterpolateCut(const PartCut& from, const PartCut& to, double t)
 }
 
 PartMapping::PartMapping(const RigPart& part)
+  : Part(part)
 {
+  this->Part.HasWindow = false; // until a window is made (the frame, when there is one)
   if (part.Type == PartType::LongTube || part.Type == PartType::ShortTube)
   {
     this->Axis = part.Type == PartType::LongTube ? part.Tube : TubeAxisOfCylinder(part.Cylinder);
@@ -296,6 +299,7 @@ PartMapping::PartMapping(const RigPart& part, std::shared_ptr<const RigWindowCut
     }
     this->Grid = std::move(grid);
     this->FourSided = std::move(window);
+    this->Part.HasWindow = true;
     this->Tube = false;
     this->Cuttable = true;
     this->Lengths = { lu, lv, thickness };
@@ -363,6 +367,7 @@ PartMapping::PartMapping(const RigPart& part, std::shared_ptr<const RigWindowCut
     return;
   }
   this->Window = std::move(window);
+  this->Part.HasWindow = true;
   this->Tube = false;
   this->Cuttable = true;
   this->Lengths = Eigen::Vector3d::Constant(this->WindowRadius);
@@ -554,43 +559,27 @@ CuttingVolume PartMapping::Volume(const PartCut& cut) const
   {
     return {};
   }
-  if (this->Grid)
-  {
-    return this->FourSided->Volume(cut.Range); // the rectangle of the window's (u, v)
-  }
+  // The one cutting-volume path (cwPartCuttingVolume.h), with this mapping's window and fit.
+  PartVolumeRequest request;
+  request.Kind = CuttingVolumeKind::Mapping;
+  request.Range = cut.Range;
   if (this->Window)
   {
-    ParameterRange r = cut.Range;
-    r.U0 = 0.0; // the window eroded by 1 - U1
-    return this->Window->Volume(r);
+    request.Range.U0 = 0.0; // the window eroded by 1 - U1
   }
-  if (!this->Tube)
+  request.Phase = cut.Phase;
+  request.Window = this->Window ? this->Window : this->FourSided;
+  request.FitToPart = false; // fitted once, by FitVolumeToPoints
+  request.Tube.EndMargin = this->EndMargin;
+  request.Tube.OuterRadiusScale = this->OuterRadiusScale;
+  try
   {
-    return BoxCuttingVolume(this->Frame, cut.Range);
+    return PartCuttingVolume(this->Part, request);
   }
-  // The phase turns the frame about the tangent, so the wedge starts where the range does.
-  RigTubeAxis axis = this->Axis;
-  const double a = 2.0 * M_PI * cut.Phase;
-  for (size_t i = 0; i < axis.Points.size(); ++i)
+  catch (const CutModelError&)
   {
-    const Eigen::Vector3d n = V(axis.Normals[i]), b = V(axis.Binormals[i]);
-    const Eigen::Vector3d rn = std::cos(a) * n + std::sin(a) * b;
-    const Eigen::Vector3d rb = -std::sin(a) * n + std::cos(a) * b;
-    axis.Normals[i] = { { rn.x(), rn.y(), rn.z() } };
-    axis.Binormals[i] = { { rb.x(), rb.y(), rb.z() } };
+    return {}; // no volume for this range (a ring, a window closed or missing the part)
   }
-  TubeCutParameters parameters;
-  parameters.Radius = this->Radius;
-  parameters.EndMargin = this->EndMargin;
-  parameters.OuterRadiusScale = this->OuterRadiusScale;
-  ParameterRange r = cut.Range;
-  if (r.V1 - r.V0 >= 1.0 - 1e-12)
-  {
-    r.V0 = 0.0;
-    r.V1 = 1.0;
-    r.W0 = 0.0;
-  }
-  return WedgeCuttingVolume(axis, r, parameters);
 }
 
 void PartMapping::FitVolumeToPoints(const std::vector<Eigen::Vector3d>& points)
@@ -599,30 +588,9 @@ void PartMapping::FitVolumeToPoints(const std::vector<Eigen::Vector3d>& points)
   {
     return;
   }
-  const size_t n = this->Axis.Points.size();
-  const Eigen::Vector3d first = V(this->Axis.Points[0]), last = V(this->Axis.Points[n - 1]);
-  const Eigen::Vector3d t0 = (V(this->Axis.Points[1]) - first).normalized();
-  const Eigen::Vector3d t1 = (last - V(this->Axis.Points[n - 2])).normalized();
-  double overshoot = 0.0, radial = 0.0;
-  for (const Eigen::Vector3d& p : points)
-  {
-    // Distance to the axis polyline (past an end: to the end point, an over-estimate of the
-    // distance from the extended end's tangent line).
-    double best = std::numeric_limits<double>::infinity();
-    for (size_t i = 0; i + 1 < n; ++i)
-    {
-      const Eigen::Vector3d a = V(this->Axis.Points[i]), b = V(this->Axis.Points[i + 1]);
-      const Eigen::Vector3d ab = b - a;
-      const double len2 = ab.squaredNorm();
-      const double s = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-      best = std::min(best, (a + s * ab - p).squaredNorm());
-    }
-    radial = std::max(radial, std::sqrt(best));
-    overshoot = std::max({ overshoot, (first - p).dot(t0), (p - last).dot(t1) });
-  }
-  const double length = this->ArcLength.back();
-  this->EndMargin = std::clamp(std::max(0.05, 1.05 * overshoot / length), 0.0, 1.0);
-  this->OuterRadiusScale = std::clamp(std::max(1.5, 1.05 * radial / this->Radius), 1.0, 100.0);
+  const TubeCutFit fit = FitTubeCut(this->Axis, this->Radius, points);
+  this->EndMargin = fit.EndMargin;
+  this->OuterRadiusScale = fit.OuterRadiusScale;
 }
 
 } // namespace cw

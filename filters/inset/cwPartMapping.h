@@ -79,7 +79,9 @@ public:
   Eigen::Vector3d ToParameterDistance(double d) const;
   /// Whether a model point lies in the cut (its parameters inside the range).
   bool Contains(const PartCut& cut, const Eigen::Vector3d& p) const;
-  /// The model-space cutting volume of an open cut (section 5.1); invalid when closed.
+  /// The model-space cutting volume of an open cut (section 5.1), made by cw::PartCuttingVolume
+  /// (kind "mapping", this mapping's window, the fit below); invalid when closed or when the
+  /// range has no volume.
   CuttingVolume Volume(const PartCut& cut) const;
   /// Beyond the paper: widens a tube's cutting volumes so that they reach every one of the
   /// part's points. A part poorly fitted as a tube has points past the axis' ends or outside
@@ -109,6 +111,8 @@ private:
   std::shared_ptr<const FourSidedGrid> Grid;
   std::shared_ptr<const RigWindowCut> FourSided;
   Eigen::Vector3d FourSidedParameters(const Eigen::Vector3d& p) const;
+  /// The part's mapping for cw::PartCuttingVolume (HasWindow only when a window was made).
+  RigPart Part;
   RigBoxFrame Frame;
   RigTubeAxis Axis;
   std::vector<double> ArcLength; ///< cumulative, per axis point

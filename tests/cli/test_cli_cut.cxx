@@ -3,6 +3,9 @@
 // and camera.json; -o renders; --bevel and --interactive run; a part the model lacks exits 3
 // naming it, malformed cuts and ranges exit 2, with one stderr line and no outputs.
 #include "cwCliRun.h"
+#include "cwFilterRegistry.h"
+#include "cwModel.h"
+#include "cwModelReader.h"
 #include "cwTestUtil.h"
 
 #include <vtkCell.h>
@@ -14,9 +17,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <vector>
 
 namespace
 {
@@ -431,3 +437,124 @@ TEST(CliCut, RigAutomaticWindowsFromTheView)
 }
 
 } // namespace
+
+namespace
+{
+
+/// The points and polygons of a VTP, exactly.
+struct Surface
+{
+  std::vector<std::array<double, 3>> Points;
+  std::vector<std::vector<vtkIdType>> Polys;
+  bool operator==(const Surface& o) const { return Points == o.Points && Polys == o.Polys; }
+};
+
+Surface ReadSurface(vtkPolyData* mesh)
+{
+  Surface s;
+  for (vtkIdType k = 0; mesh && k < mesh->GetNumberOfPoints(); ++k)
+  {
+    std::array<double, 3> p;
+    mesh->GetPoint(k, p.data());
+    s.Points.push_back(p);
+  }
+  for (vtkIdType c = 0; mesh && c < mesh->GetNumberOfCells(); ++c)
+  {
+    vtkCell* cell = mesh->GetCell(c);
+    std::vector<vtkIdType> ids;
+    for (vtkIdType k = 0; k < cell->GetNumberOfPoints(); ++k)
+    {
+      ids.push_back(cell->GetPointId(k));
+    }
+    s.Polys.push_back(ids);
+  }
+  return s;
+}
+
+Surface ReadSurface(const std::string& vtp)
+{
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName(vtp.c_str());
+  reader->Update();
+  return ReadSurface(reader->GetOutput());
+}
+
+} // namespace
+
+TEST(CliCut, CutPipelineRunAndTheStudiosCommitGiveTheSameMeshes)
+{
+  // Issue 19, item 2: one rig, one set of ranges, three front ends, one cutting-volume path. A
+  // box or shell range, a tube's transverse range, and a (u, v, w) range (a tube's wedge).
+  const nlohmann::json rig = nlohmann::json::parse(cwtest::ReadText(KneeRig()));
+  std::map<std::string, std::string> types;
+  for (const auto& p : rig.at("parts"))
+  {
+    types[p.at("name").get<std::string>()] = p.at("type").get<std::string>();
+  }
+  const std::vector<std::pair<std::string, std::vector<double>>> cuts = {
+    { "Model_96_tibia", { 0.5, 1 } }, { "Model_71_popliteal_artery", { 0.3, 0.6 } },
+    { "Model_98_patella", { 0.2, 0.8, 0, 0.6, 0.3, 1 } },
+    { "Model_97_fibula", { 0.1, 0.9, 0.2, 0.7, 0, 1 } }
+  };
+  std::string cutFlags;
+  nlohmann::json steps = nlohmann::json::array();
+  const char* names[] = { "u0", "u1", "v0", "v1", "w0", "w1" };
+  for (const auto& [part, range] : cuts)
+  {
+    std::string flag = " --cut " + part + ":";
+    nlohmann::json parameters;
+    for (size_t k = 0; k < range.size(); ++k)
+    {
+      flag += (k ? "," : "") + std::to_string(range[k]);
+      parameters[names[k]] = range[k];
+    }
+    const bool tube = types.at(part) == "long_tube" || types.at(part) == "short_tube";
+    parameters["volume"] = range.size() == 6 && tube ? "wedge" : "auto";
+    cutFlags += flag;
+    steps.push_back({ { "type", "cut" }, { "parts", { part } }, { "parameters", parameters } });
+  }
+  int tubes = 0;
+  for (const auto& c : cuts)
+  {
+    tubes += types.at(c.first) == "long_tube" || types.at(c.first) == "short_tube";
+  }
+  EXPECT_GE(tubes, 1) << "the ranges should cut a tube (fitted volumes)";
+
+  cwtest::TempDir dir;
+  const auto cut = RunCutaway(
+    "cut " + KneeSample + " --rig " + KneeRig() + cutFlags + " --export " + dir.File("cut"));
+  ASSERT_EQ(cut.Code, 0) << cut.Err;
+  const nlohmann::json file = { { "version", 1 }, { "source", { { "model", KneeSample } } },
+    { "rig", KneeRig() }, { "steps", steps }, { "view", nlohmann::json::object() } };
+  const std::string pipelineFile = cwtest::WriteText(dir.File("cut.pipeline.json"), file.dump());
+  const auto run = RunCutaway("pipeline run " + pipelineFile + " --export " + dir.File("run"));
+  ASSERT_EQ(run.Code, 0) << run.Err;
+  // The studio's commit: the document's pipeline run on the model with the rig.
+  cw::Rig studioRig = cw::ReadRig(KneeRig());
+  auto committed = cw::RunPipeline(
+    cw::ReadModel(KneeSample), cw::ReadPipeline(pipelineFile), &studioRig, pipelineFile);
+
+  const nlohmann::json a = nlohmann::json::parse(cwtest::ReadText(dir.File("cut") + "/parts.json"));
+  const nlohmann::json b = nlohmann::json::parse(cwtest::ReadText(dir.File("run") + "/parts.json"));
+  EXPECT_EQ(a.at("removed"), b.at("removed"));
+  ASSERT_EQ(a.at("parts").size(), b.at("parts").size());
+  int compared = 0;
+  for (const auto& [part, range] : cuts)
+  {
+    if (!a["parts"].contains(part))
+    {
+      continue; // removed by its cut (the same in both: checked above)
+    }
+    const Surface fromCut =
+      ReadSurface(dir.File("cut") + "/" + a["parts"].at(part).get<std::string>());
+    const Surface fromRun =
+      ReadSurface(dir.File("run") + "/" + b["parts"].at(part).get<std::string>());
+    const Surface fromCommit =
+      ReadSurface(cw::GetPartMesh(committed, cw::FindPart(committed, part)));
+    EXPECT_GT(fromCut.Polys.size(), 0u) << part;
+    EXPECT_TRUE(fromCut == fromRun) << part << ": cut --export vs pipeline run --export";
+    EXPECT_TRUE(fromCut == fromCommit) << part << ": cut --export vs the studio's commit";
+    ++compared;
+  }
+  EXPECT_GE(compared, 3);
+}

@@ -582,7 +582,7 @@ TEST_F(StudioCuts, ExposeRevealsTheTargetAndUndoReturnsToTheUncutModel)
   EXPECT_FALSE(this->C()->pipeline().Steps.empty());
   EXPECT_EQ(this->C()->pipeline().View.Style, "illustrative");
   // Committed with Expose's own exact cuts: only the parts its verification could not cut
-  // exactly (clipped without caps: the step cuts them on the interactive path) missed the cache
+  // exactly (cut on the interactive path, as the step cuts them) missed the cache
   // and were cut again, on the worker; each cut part is byte for byte the exact cut of its step.
   qCwStudioCutEditor* editor = this->Window->cutEditor();
   const QStringList recut = this->Window->exposer()->recutParts();

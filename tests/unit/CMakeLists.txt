@@ -26,6 +26,7 @@ cw_add_gtest(test_limits SOURCES test_limits.cxx LIBS cwcutting cwrigging cwshap
 cw_add_gtest(test_occlusion SOURCES test_occlusion.cxx LIBS cwocclusion LABELS unit)
 cw_add_gtest(test_fragment_buffer SOURCES test_fragment_buffer.cxx LIBS cwocclusion LABELS unit)
 cw_add_gtest(test_inset SOURCES test_inset.cxx LIBS cwinset LABELS unit)
+cw_add_gtest(test_one_cutting_path SOURCES test_one_cutting_path.cxx LIBS cwexpose cwpipeline cwinset cwcutting cwrigging cwio VTK::FiltersSources VTK::FiltersCore LABELS unit) # issue 19, items 2 and 3: one cutting-volume path, no uncapped holes
 cw_add_gtest(test_expose_cancel SOURCES test_expose_cancel.cxx LIBS cwexpose cwrigging cwio LABELS unit) # issue 11: Expose cancellable in every phase
 cw_add_gtest(test_expose_cancel_shared SOURCES test_expose_cancel_shared.cxx LIBS cwexpose cwrigging cwio LABELS shared) # issue 11: cancel granularity on the engine
 cw_add_gtest(test_automatic_window SOURCES test_automatic_window.cxx LIBS cwinset cwio LABELS unit) # issue 4
