@@ -309,7 +309,7 @@ std::vector<FilterDescription> MakeRegistry()
       Number("w0", Kind::Double, 0.0, 0.0, 1.0, "Range start, third parameter"),
       Number("w1", Kind::Double, 1.0, 0.0, 1.0, "Range end, third parameter"),
       Number("phase", Kind::Double, 0.0, 0.0, 1.0,
-        "volume mapping, tubes: the angle where the v range starts, in turns"),
+        "volume mapping or wedge, tubes: the angle where the v range starts, in turns"),
       Number("bevel", Kind::Double, 0.0, 0.0, 60.0,
         "Li 2007 5.1 bevelled cuts: faces seen nearly edge-on turn toward the viewer by this "
         "angle, in degrees (0: none)"),

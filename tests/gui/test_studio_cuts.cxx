@@ -1187,6 +1187,14 @@ TEST(StudioCutsAtlas, OpenRigExposeDragUndo)
   const unsigned int part = unsigned(largest->first);
   const auto [x, y] = largest->second[largest->second.size() / 2];
   const cw::PipelineStep before = c->pipeline().Steps[size_t(w->cutEditor()->stepOf(part))];
+  // The parts the commit cuts again (exposer()->recutParts()) land on their own: the picture
+  // the undo must give back is the settled one (their interactive stand-in differed by a pixel).
+  QSignalSpy landed(w->cutEditor(), &qCwStudioCutEditor::exactLanded);
+  while (w->cutEditor()->exactPending())
+  {
+    ASSERT_TRUE(landed.wait(600000));
+  }
+  QCoreApplication::processEvents();
   const auto image = w->grabView();
   const int undo = c->undoStack()->count();
   w->cutToolAction()->setChecked(true);
