@@ -26,8 +26,8 @@ class InteractiveCutter;
 /// another, appended as one part) has them cut exactly (in groups whose boxes do not overlap),
 /// so each stays closed, and only components that are refused themselves go the interactive
 /// way; a part with an open component there is cut on the interactive path whole (its exact
-/// cut would be slow and has no closedness to keep). fallback (optional): set to why part or all of the cut was made on the
-/// interactive path (empty when the cut is exact throughout).
+/// cut would be slow and has no closedness to keep). fallback (optional): set to why part or all of
+/// the cut was made on the interactive path (empty when the cut is exact throughout).
 /// parameters.Cancel set mid-cut throws cw::Cancelled (no fallback); a cut abandoned through
 /// parameters.Abort is returned as is (not Ok). Not Ok only when both paths fail (Error says
 /// both). cutter: an InteractiveCutter of part to reuse (null: one is made when needed).
