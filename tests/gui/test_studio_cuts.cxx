@@ -621,7 +621,7 @@ TEST_F(StudioCuts, ExposeRevealsTheTargetAndUndoReturnsToTheUncutModel)
   EXPECT_FALSE(this->C()->pipeline().Steps.empty());
   EXPECT_EQ(this->C()->pipeline().View.Style, "illustrative");
   // Committed with Expose's own exact cuts: only the parts its verification could not cut
-  // exactly (clipped without caps: the step cuts them on the interactive path) missed the cache
+  // exactly (cut on the interactive path, as the step cuts them) missed the cache
   // and were cut again, on the worker; each cut part is byte for byte the exact cut of its step.
   qCwStudioCutEditor* editor = this->Window->cutEditor();
   const QStringList recut = this->Window->exposer()->recutParts();
@@ -1403,6 +1403,14 @@ TEST(StudioCutsAtlas, OpenRigExposeDragUndo)
   const unsigned int part = unsigned(largest->first);
   const auto [x, y] = largest->second[largest->second.size() / 2];
   const cw::PipelineStep before = c->pipeline().Steps[size_t(w->cutEditor()->stepOf(part))];
+  // The parts the commit cuts again (exposer()->recutParts()) land on their own: the picture
+  // the undo must give back is the settled one (their interactive stand-in differed by a pixel).
+  QSignalSpy landed(w->cutEditor(), &qCwStudioCutEditor::exactLanded);
+  while (w->cutEditor()->exactPending())
+  {
+    ASSERT_TRUE(landed.wait(600000));
+  }
+  QCoreApplication::processEvents();
   const auto image = w->grabView();
   const int undo = c->undoStack()->count();
   w->cutToolAction()->setChecked(true);
