@@ -12,6 +12,8 @@
 #include "cwFourSidedWindow.h"
 #include "cwInteractiveCut.h"
 #include "cwModelReader.h"
+#include "cwPartCuttingVolume.h"
+#include "cwPartCuttingVolume.h"
 #include "cwRigModel.h"
 #include "cwWindowCut.h"
 
@@ -681,6 +683,7 @@ struct RealPart
 {
   std::string Label;
   cw::TriangleMesh Mesh;
+  vtkSmartPointer<vtkPolyData> Surface; ///< the tube volumes are fitted to it, as `cut` does
   cw::RigPart Rig;
   cw::CutRequest Cut;
 };
@@ -700,7 +703,13 @@ void RealCut(benchmark::State& state, std::shared_ptr<RealPart> part, bool inter
     cut.Range.U0 += shift;
     cut.Range.U1 += shift;
     shift = shift > 0.05 ? 0.0 : shift + 0.0137;
-    const cw::CuttingVolume volume = cw::PartCuttingVolume(part->Rig, cut);
+    cw::PartVolumeRequest request; // as cw::CutModel asks (`cutaway cut`)
+    request.Range = cut.Range;
+    request.Kind = cut.HasVW &&
+        (part->Rig.Type == cw::PartType::LongTube || part->Rig.Type == cw::PartType::ShortTube)
+      ? cw::CuttingVolumeKind::Wedge
+      : cw::CuttingVolumeKind::Auto;
+    const cw::CuttingVolume volume = cw::PartCuttingVolume(part->Rig, request, part->Surface);
     const cw::CutResult r =
       interactive ? cutter->Cut(volume) : cw::CutPart(part->Mesh, volume.Mesh);
     if (!r.Ok)
@@ -779,7 +788,8 @@ void RegisterModel(const std::string& label, const std::string& path,
     }
     auto part = std::make_shared<RealPart>();
     part->Rig = rig.Parts[best];
-    part->Mesh = cw::ToTriangleMesh(cw::GetPartMesh(model, cw::FindPart(model, part->Rig.Name)));
+    part->Surface = cw::GetPartMesh(model, cw::FindPart(model, part->Rig.Name));
+    part->Mesh = cw::ToTriangleMesh(part->Surface);
     part->Cut = kind.Cut;
     part->Cut.Part = part->Rig.Name;
     for (const bool interactive : { true, false })
