@@ -13,7 +13,6 @@
 #include "cwInteractiveCut.h"
 #include "cwModelReader.h"
 #include "cwPartCuttingVolume.h"
-#include "cwPartCuttingVolume.h"
 #include "cwRigModel.h"
 #include "cwWindowCut.h"
 
