@@ -80,6 +80,25 @@ void SilenceVtkMessages(vtkAlgorithm* algorithm)
   }
 }
 
+ExitCode PreparePlot(const std::string& plot)
+{
+  if (plot.empty())
+  {
+    return ExitOk;
+  }
+  if (cw::LowerExtension(plot) != ".png")
+  {
+    throw UsageError("--plot must name a .png file, not '" + plot + "'");
+  }
+  const std::string why = PrepareRendering();
+  if (!why.empty())
+  {
+    std::cerr << "cutaway: cannot draw --plot " << plot << ": " << why << "\n";
+    return ExitNoDisplay;
+  }
+  return ExitOk;
+}
+
 std::string PrepareRendering()
 {
   const std::string why = cw::EnsureDisplay();

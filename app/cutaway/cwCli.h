@@ -54,6 +54,11 @@ std::pair<int, int> ParseSize(const std::string& text);
 /// reports as one line of its own.
 void SilenceVtkMessages(vtkAlgorithm* algorithm);
 
+/// For a --plot PNG (eval-align, eval-retrieval; drawn with vtkChartXY, which needs OpenGL),
+/// checked before the work: "" (no plot) or a .png name, else a UsageError; then a display.
+/// ExitOk, or ExitNoDisplay after saying why on stderr.
+ExitCode PreparePlot(const std::string& plot);
+
 /// Starts Xvfb when needed and selects llvmpipe; "" or the reason nothing can be rendered.
 std::string PrepareRendering();
 

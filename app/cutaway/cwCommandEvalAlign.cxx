@@ -105,19 +105,9 @@ Command RegisterEvalAlign(CLI::App& app)
     [a]()
     {
       namespace fs = std::filesystem;
-      if (!a->Plot.empty() && cw::LowerExtension(a->Plot) != ".png")
+      if (PreparePlot(a->Plot) != ExitOk)
       {
-        throw UsageError("--plot must name a .png file, not '" + a->Plot + "'");
-      }
-      if (!a->Plot
-             .empty()) // the plot is drawn with vtkChartXY (OpenGL): a display, before the work
-      {
-        const std::string why = PrepareRendering();
-        if (!why.empty())
-        {
-          std::cerr << "cutaway: cannot draw --plot " << a->Plot << ": " << why << "\n";
-          return static_cast<int>(ExitNoDisplay);
-        }
+        return static_cast<int>(ExitNoDisplay);
       }
       std::vector<std::string> files;
       if (!a->Labels.empty())

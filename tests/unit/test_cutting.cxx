@@ -1378,24 +1378,11 @@ TEST(FreeformWindow, InteractiveCutClassifiesTheSheetsByRegionAsFaceByFace)
     ASSERT_TRUE(byFace.Ok) << byFace.Error;
     EXPECT_EQ(byRegion.NumberOfCapTriangles, byFace.NumberOfCapTriangles);
     EXPECT_EQ(byRegion.Mesh.Triangles.size(), byFace.Mesh.Triangles.size());
-    auto capArea = [](const cw::CutResult& cut)
-    {
-      double a = 0.0;
-      for (size_t i = 0; i < cut.Mesh.Triangles.size(); ++i)
-      {
-        const auto& t = cut.Mesh.Triangles[i];
-        const Vector3d& p = cut.Mesh.Points[t[0]];
-        a += cut.CutSurface[i]
-          ? 0.5 * (cut.Mesh.Points[t[1]] - p).cross(cut.Mesh.Points[t[2]] - p).norm()
-          : 0.0;
-      }
-      return a;
-    };
-    EXPECT_NEAR(capArea(byRegion), capArea(byFace), 1e-12);
+    EXPECT_NEAR(CapArea(byRegion), CapArea(byFace), 1e-12);
     if (offset < 0.04)
     {
       // The inner sheet lies in the shell's thickness: a cap about the window's size.
-      EXPECT_GT(capArea(byRegion), 0.5 * window.PlanarArea(0.2));
+      EXPECT_GT(CapArea(byRegion), 0.5 * window.PlanarArea(0.2));
     }
   }
 }
@@ -2510,19 +2497,6 @@ TEST(FreeformWindow, InteractiveCapsOfABumpyShellWeldAcrossTheWindowsFaces)
     std::printf(
       "cracks: %zu with the volume's mesh, %zu with the cells' polygons\n", welded, before);
     EXPECT_LT(welded, before / 4);
-    auto capArea = [](const cw::CutResult& r)
-    {
-      double area = 0.0;
-      for (size_t i = 0; i < r.Mesh.Triangles.size(); ++i)
-      {
-        const auto& t = r.Mesh.Triangles[i];
-        const Vector3d& p = r.Mesh.Points[t[0]];
-        area += r.CutSurface[i]
-          ? 0.5 * (r.Mesh.Points[t[1]] - p).cross(r.Mesh.Points[t[2]] - p).norm()
-          : 0.0;
-      }
-      return area;
-    };
-    EXPECT_NEAR(capArea(cut), capArea(cracked), 0.01 * capArea(cracked));
+    EXPECT_NEAR(CapArea(cut), CapArea(cracked), 0.01 * CapArea(cracked));
   }
 }
