@@ -24,6 +24,8 @@
 #include "vtkCwCutFilter.h"
 #include "vtkCwCuttingVolumeSource.h"
 
+#include "cwTestUtil.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -431,6 +433,9 @@ TEST(OneCuttingVolume, SavedExposePipelineReproducesTheExposeCutsOfAPoorlyFitted
 
 TEST(OneCuttingVolume, SavedExposePipelineReproducesTheExposeCutsOfTheKnee)
 {
+  // An expose of the knee sample and nine exact re-cuts: 98 s unoptimized; the poorly fitted
+  // tube above runs the same path under the sanitizers.
+  CW_SKIP_UNDER_SANITIZERS("an expose and nine exact re-cuts of the knee, 98 s there");
   vtkSmartPointer<vtkPartitionedDataSetCollection> model = cw::ReadModel(Knee);
   cw::Rig rig = cw::RigModel(model, "knee-sample");
   rig.Views.push_back({ "anterolateral", cw::ReadCamera(Camera) });
