@@ -10,6 +10,7 @@
 #include "cwInteractiveCut.h"
 #include "cwSkeletalCurve.h"
 #include "cwSurfaceWindow.h"
+#include "cwTestUtil.h"
 #include "cwWindowCut.h"
 #include "vtkCwCutFilter.h"
 #include "vtkCwWindowCutVolume.h"
