@@ -51,6 +51,6 @@ cw_add_gtest(test_cli_smooth SOURCES test_cli_smooth.cxx LIBS cwio LABELS cli) #
 target_compile_definitions(test_cli_smooth PRIVATE CUTAWAY_EXE="$<TARGET_FILE:cutaway>")
 add_dependencies(test_cli_smooth cutaway)
 # The progress line on a terminal (a pseudo-terminal: forkpty, libutil), -q, pipes (issue 19).
-cw_add_gtest(test_cli_progress SOURCES test_cli_progress.cxx LIBS util LABELS cli)
+cw_add_gtest(test_cli_progress SOURCES test_cli_progress.cxx LIBS cwio VTK::FiltersSources VTK::FiltersCore util LABELS cli)
 target_compile_definitions(test_cli_progress PRIVATE CUTAWAY_EXE="$<TARGET_FILE:cutaway>")
 add_dependencies(test_cli_progress cutaway)

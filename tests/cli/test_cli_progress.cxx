@@ -1,9 +1,18 @@
 // The CLI's progress line (issue 19, item 5; app/cutaway/cwProgressLine.h) as a user sees it:
-// on a terminal (a pseudo-terminal here) `cutaway rig` shows one line rewritten in place that
-// names the part being rigged with a percentage, and erases it at the end; -q silences it; a
-// pipe never gets it, so scripts read stderr as before.
+// on a terminal (a pseudo-terminal here) `cutaway rig` of a small generated model shows one line
+// rewritten in place that names the part being rigged with a percentage, and erases it at the end;
+// -q silences it; a pipe never gets it, so scripts read stderr as before.
 #include "cwCliRun.h"
+#include "cwModel.h"
+#include "cwModelWriter.h"
 #include "cwTestUtil.h"
+
+#include <vtkCubeSource.h>
+#include <vtkCylinderSource.h>
+#include <vtkNew.h>
+#include <vtkPolyDataAlgorithm.h>
+#include <vtkSphereSource.h>
+#include <vtkTriangleFilter.h>
 
 #include <gtest/gtest.h>
 
@@ -20,7 +29,43 @@
 namespace
 {
 
-const std::string KneeSample = std::string(CUTAWAY_RESOURCES) + "/knee-sample/knee-sample.mrml";
+/// A small model (a ball inside an open-topped box of three slabs, a rod beside them), so that
+/// rigging and exposing it take a moment even unoptimized under the sanitizers: the line's
+/// behaviour, not the work, is under test.
+std::string SmallModel(const cwtest::TempDir& dir)
+{
+  std::vector<cw::RawPart> parts;
+  auto add = [&parts](const std::string& name, vtkPolyDataAlgorithm* source)
+  {
+    vtkNew<vtkTriangleFilter> triangles;
+    triangles->SetInputConnection(source->GetOutputPort());
+    triangles->Update();
+    cw::RawPart p;
+    p.Name = name;
+    p.Mesh = triangles->GetOutput();
+    parts.push_back(p);
+  };
+  vtkNew<vtkSphereSource> ball;
+  ball->SetRadius(1.0);
+  add("ball", ball);
+  const double slabs[3][6] = { { -2, 2, -2, 2, -2.2, -1.8 }, { -2.2, -1.8, -2, 2, -2, 2 },
+    { 1.8, 2.2, -2, 2, -2, 2 } };
+  for (int k = 0; k < 3; ++k)
+  {
+    vtkNew<vtkCubeSource> slab;
+    slab->SetBounds(slabs[k]);
+    add("slab" + std::to_string(k), slab);
+  }
+  vtkNew<vtkCylinderSource> rod;
+  rod->SetRadius(0.3);
+  rod->SetHeight(6.0);
+  rod->SetCenter(4, 0, 0);
+  rod->SetResolution(24);
+  add("rod", rod);
+  const std::string path = dir.File("small.glb");
+  cw::WriteModel(cw::BuildModel(parts), path);
+  return path;
+}
 
 struct TerminalRun
 {
@@ -85,8 +130,9 @@ TerminalRun RunOnTerminal(const std::vector<std::string>& args, const std::strin
 TEST(CliProgress, RigShowsOneLineNamingThePartAndErasesIt)
 {
   cwtest::TempDir dir;
+  const std::string model = SmallModel(dir);
   const TerminalRun run =
-    RunOnTerminal({ "rig", KneeSample, "-o", dir.File("rig.json") }, dir.File("out.txt"));
+    RunOnTerminal({ "rig", model, "-o", dir.File("rig.json") }, dir.File("out.txt"));
   ASSERT_EQ(run.Code, 0) << run.Terminal;
   const std::string& t = run.Terminal;
   EXPECT_NE(t.find("\rcutaway rig: rigging "), std::string::npos) << t;
@@ -107,12 +153,13 @@ TEST(CliProgress, RigShowsOneLineNamingThePartAndErasesIt)
 TEST(CliProgress, QuietOrAPipeGetsNoProgressLine)
 {
   cwtest::TempDir dir;
+  const std::string model = SmallModel(dir);
   const TerminalRun quiet =
-    RunOnTerminal({ "-q", "rig", KneeSample, "-o", dir.File("rig.json") }, dir.File("out.txt"));
+    RunOnTerminal({ "-q", "rig", model, "-o", dir.File("rig.json") }, dir.File("out.txt"));
   ASSERT_EQ(quiet.Code, 0) << quiet.Terminal;
   EXPECT_EQ(quiet.Terminal.find("cutaway rig:"), std::string::npos) << quiet.Terminal;
   const auto piped = cwtest::RunCommand("env CUTAWAY_PROGRESS_AFTER=0 " + std::string(CUTAWAY_EXE) +
-    " rig " + KneeSample + " -o " + dir.File("rig2.json"));
+    " rig " + model + " -o " + dir.File("rig2.json"));
   ASSERT_EQ(piped.Code, 0) << piped.Err;
   EXPECT_EQ(piped.Err.find('\r'), std::string::npos) << piped.Err;
   EXPECT_EQ(cwtest::ReadText(dir.File("rig.json")), cwtest::ReadText(dir.File("rig2.json")));
@@ -121,10 +168,10 @@ TEST(CliProgress, QuietOrAPipeGetsNoProgressLine)
 TEST(CliProgress, ExposeNamesItsStepsTheViewsAndThenClears)
 {
   cwtest::TempDir dir;
-  const TerminalRun run =
-    RunOnTerminal({ "expose", KneeSample, "--target", "Model_31_anterior_cruciate_ligament",
-                    "--size", "256x256", "-o", dir.File("e.png") },
-      dir.File("out.txt"));
+  const std::string model = SmallModel(dir);
+  const TerminalRun run = RunOnTerminal(
+    { "expose", model, "--target", "ball", "--size", "256x256", "-o", dir.File("e.png") },
+    dir.File("out.txt"));
   ASSERT_EQ(run.Code, 0) << run.Terminal;
   const std::string& t = run.Terminal;
   EXPECT_NE(t.find("cutaway expose: rigging "), std::string::npos) << t;
