@@ -1,5 +1,6 @@
 #include "qCwModelingController.h"
 
+#include "cwAlignmentEvaluation.h"
 #include "cwModel.h"
 #include "cwModelReader.h"
 #include "cwModelWriter.h"
@@ -17,6 +18,7 @@
 #include <QDir>
 #include <QFileInfo>
 
+#include <Eigen/Dense>
 #include <vtkAppendPolyData.h>
 #include <vtkCellArray.h>
 #include <vtkDataArray.h>
@@ -650,22 +652,97 @@ bool qCwModelingController::startAlign(unsigned int part, unsigned int target)
     std::make_shared<cw::SurfaceMesh>(cw::SurfaceFromPolyData(cw::GetPartMesh(model, part)));
   auto goal =
     std::make_shared<cw::SurfaceMesh>(cw::SurfaceFromPolyData(cw::GetPartMesh(model, target)));
-  vtkSmartPointer<vtkPartitionedDataSetCollection> keep = model;
-  const auto start = std::chrono::steady_clock::now();
   emit this->statusMessage(
     tr("Aligning %1 to %2...").arg(this->Studio->partName(part), this->Studio->partName(target)));
+  return this->launchAlign(part, target, source, goal, false);
+}
+
+bool qCwModelingController::canNextAlignment() const
+{
+  return !this->Worker && this->Aligned.Source && this->Aligned.Model &&
+    this->Aligned.Model.GetPointer() == this->Studio->sourceModel();
+}
+
+bool qCwModelingController::startNextAlignment()
+{
+  const QString title = tr("Next alignment");
+  if (this->Worker)
+  {
+    this->fail(title, tr("An alignment is running."));
+    return false;
+  }
+  if (!this->Aligned.Source)
+  {
+    this->fail(title, tr("Align a part first: the next alignment is another placement of it."));
+    return false;
+  }
+  if (!this->canNextAlignment())
+  {
+    this->fail(title,
+      tr("The model changed since %1 was aligned; align it again.")
+        .arg(this->Studio->partName(this->Aligned.Part)));
+    return false;
+  }
+  if (!this->Aligned.Alternatives.empty())
+  {
+    const int n = int(this->Aligned.Alternatives.size());
+    const bool ok = this->applyAlternative((this->Aligned.Index + 1) % n);
+    emit this->alignmentFinished(ok);
+    return ok;
+  }
+  emit this->statusMessage(tr("Finding the other placements of %1 on %2...")
+                             .arg(this->Studio->partName(this->Aligned.Part),
+                               this->Studio->partName(this->Aligned.Target)));
+  return this->launchAlign(
+    this->Aligned.Part, this->Aligned.Target, this->Aligned.Source, this->Aligned.Goal, true);
+}
+
+bool qCwModelingController::nextAlignment()
+{
+  bool ok = false;
+  bool done = false;
+  auto c = connect(this, &qCwModelingController::alignmentFinished, this,
+    [&](bool success)
+    {
+      ok = success;
+      done = true;
+    });
+  if (this->startNextAlignment())
+  {
+    while (!done)
+    {
+      QCoreApplication::processEvents(QEventLoop::AllEvents | QEventLoop::WaitForMoreEvents, 50);
+    }
+  }
+  disconnect(c);
+  return ok;
+}
+
+bool qCwModelingController::launchAlign(unsigned int part, unsigned int target,
+  std::shared_ptr<const cw::SurfaceMesh> source, std::shared_ptr<const cw::SurfaceMesh> goal,
+  bool alternatives)
+{
+  vtkSmartPointer<vtkPartitionedDataSetCollection> keep = this->Studio->sourceModel();
+  const auto start = std::chrono::steady_clock::now();
   auto cancel = std::make_shared<cw::CancelFlag>();
   this->AlignCancel = cancel;
   cw::AlignmentParameters parameters = this->AlignParameters;
   parameters.Cancel = cancel.get(); // the worker owns a reference: the flag outlives it
   this->Worker = std::make_unique<std::thread>(
-    [this, source, goal, part, keep, start, parameters, cancel]()
+    [this, source, goal, part, target, keep, start, parameters, cancel, alternatives]()
     {
-      auto result = std::make_shared<cw::AlignmentResult>();
+      auto results = std::make_shared<std::vector<cw::AlignmentResult>>();
       QString error;
       try
       {
-        *result = cw::AlignOptimal(*source, *goal, parameters);
+        if (alternatives)
+        {
+          *results = cw::AlignAlternatives(*source, *goal, AlternativesWanted, parameters);
+        }
+        else
+        {
+          results->push_back(cw::AlignOptimal(*source, *goal, parameters));
+        }
       }
       catch (const cw::Cancelled&)
       {
@@ -678,24 +755,63 @@ bool qCwModelingController::startAlign(unsigned int part, unsigned int target)
       const double seconds = Since(start);
       QMetaObject::invokeMethod(
         this,
-        [this, part, result, error, keep, seconds]()
+        [this, part, target, source, goal, results, error, keep, seconds, alternatives]()
         {
           this->LastSeconds = seconds;
-          this->finishAlign(part, result, error, keep);
+          AlignedPart aligned;
+          aligned.Part = part;
+          aligned.Target = target;
+          aligned.Source = source;
+          aligned.Goal = goal;
+          this->finishAlign(std::move(aligned), results, error, keep, alternatives);
         },
         Qt::QueuedConnection);
     });
   return true;
 }
 
-void qCwModelingController::finishAlign(unsigned int part,
-  std::shared_ptr<cw::AlignmentResult> result, const QString& error,
-  vtkPartitionedDataSetCollection* model)
+bool qCwModelingController::applyAlternative(int index)
 {
+  AlignedPart& a = this->Aligned;
+  const cw::AlignmentResult& next = a.Alternatives[size_t(index)];
+  // The part now is Applied(source); Next(source) = Next * Applied^-1 (part now).
+  using RowMajor = Eigen::Matrix<double, 4, 4, Eigen::RowMajor>;
+  const RowMajor step = Eigen::Map<const RowMajor>(next.Matrix.data()) *
+    Eigen::Map<const RowMajor>(a.Applied.data()).inverse();
+  std::array<double, 16> move;
+  Eigen::Map<RowMajor>(move.data()) = step;
+  const int n = int(a.Alternatives.size());
+  if (!this->transformPart(a.Part, move,
+        tr("Next alignment of %1 (%2 of %3)")
+          .arg(this->Studio->partName(a.Part))
+          .arg(index + 1)
+          .arg(n)))
+  {
+    return false;
+  }
+  a.Applied = next.Matrix;
+  a.Index = index;
+  a.Model = this->Studio->sourceModel();
+  this->LastAlignment = next;
+  emit this->statusMessage(tr("Placement %1 of %2 of %3: SSD distance %4%5")
+                             .arg(index + 1)
+                             .arg(n)
+                             .arg(this->Studio->partName(a.Part))
+                             .arg(next.Distance, 0, 'g', 3)
+                             .arg(next.Mirror ? tr(", mirrored") : QString()));
+  return true;
+}
+
+void qCwModelingController::finishAlign(AlignedPart aligned,
+  std::shared_ptr<std::vector<cw::AlignmentResult>> results, const QString& error,
+  vtkPartitionedDataSetCollection* model, bool alternatives)
+{
+  const unsigned int part = aligned.Part;
   this->Worker->join();
   this->Worker.reset();
   const bool cancelled = this->AlignCancel->IsCancelled();
   this->AlignCancel.reset();
+  const QString title = alternatives ? tr("Next alignment") : tr("Align");
   bool ok = error.isEmpty();
   if (cancelled)
   {
@@ -707,25 +823,67 @@ void qCwModelingController::finishAlign(unsigned int part,
   }
   else if (!ok)
   {
-    this->fail(tr("Align"), error);
+    this->fail(title, error);
   }
   else if (model != this->Studio->sourceModel())
   {
-    this->fail(tr("Align"), tr("The model changed while aligning; align again."));
+    this->fail(title, tr("The model changed while aligning; align again."));
     ok = false;
+  }
+  else if (alternatives)
+  {
+    // The placement applied now is one of the alternatives (within their distinctness) or, if
+    // none is near it, goes first; the part moves to the one after it.
+    AlignedPart& a = this->Aligned;
+    a.Alternatives = *results;
+    int current = -1;
+    double nearest = 0.05; // cw::AlignAlternatives' default distinctness, RMS radii
+    for (size_t k = 0; k < a.Alternatives.size(); ++k)
+    {
+      const double e = cw::PlacementError(*a.Source, a.Alternatives[k].Matrix, a.Applied);
+      if (e < nearest)
+      {
+        nearest = e;
+        current = int(k);
+      }
+    }
+    if (current < 0)
+    {
+      cw::AlignmentResult applied = this->LastAlignment;
+      applied.Matrix = a.Applied;
+      a.Alternatives.insert(a.Alternatives.begin(), applied);
+      current = 0;
+    }
+    a.Index = current;
+    if (a.Alternatives.size() < 2)
+    {
+      emit this->statusMessage(
+        tr("%1 has no other distinct placement on %2")
+          .arg(this->Studio->partName(a.Part), this->Studio->partName(a.Target)));
+      ok = false;
+    }
+    else
+    {
+      ok = this->applyAlternative((current + 1) % int(a.Alternatives.size()));
+    }
   }
   else
   {
-    this->LastAlignment = *result;
-    ok = this->transformPart(part, result->Matrix,
-      tr("Align %1 (distance %2)").arg(this->Studio->partName(part)).arg(result->Distance));
+    const cw::AlignmentResult& result = results->front();
+    this->LastAlignment = result;
+    ok = this->transformPart(part, result.Matrix,
+      tr("Align %1 (distance %2)").arg(this->Studio->partName(part)).arg(result.Distance));
     if (ok)
     {
+      // What Next alignment starts from.
+      this->Aligned = std::move(aligned);
+      this->Aligned.Applied = result.Matrix;
+      this->Aligned.Model = this->Studio->sourceModel();
       emit this->statusMessage(tr("Aligned %1: SSD distance %2, scale %3%4, %5 s")
                                  .arg(this->Studio->partName(part))
-                                 .arg(result->Distance, 0, 'g', 3)
-                                 .arg(result->Scale, 0, 'g', 3)
-                                 .arg(result->Mirror ? tr(", mirrored") : QString())
+                                 .arg(result.Distance, 0, 'g', 3)
+                                 .arg(result.Scale, 0, 'g', 3)
+                                 .arg(result.Mirror ? tr(", mirrored") : QString())
                                  .arg(this->LastSeconds, 0, 'f', 2));
     }
   }

@@ -24,6 +24,7 @@
 #include <vtkPartitionedDataSetCollection.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
+#include <vtkWeakPointer.h>
 
 #include <array>
 #include <atomic>
@@ -107,6 +108,21 @@ public:
   /// Runs startAlign and waits for it (the CLI-like path for tests and scripts).
   bool alignPart(unsigned int part, unsigned int target);
   const cw::AlignmentResult& lastAlignment() const { return this->LastAlignment; }
+  /// "Next alignment" (issue 23): a symmetric target has several equally good placements; this
+  /// moves the part last aligned to the next of the best distinct ones onto the same target
+  /// (cw::AlignAlternatives, AlternativesWanted of them, best first, wrapping round). The first
+  /// call computes them on the worker (alignmentFinished reports, Cancel works as for Align);
+  /// later calls move the part at once. Each move is one undoable edit. Refused, with a message,
+  /// when no alignment was made or the model changed since the last one (an edit, an undo).
+  bool startNextAlignment();
+  /// Runs startNextAlignment and waits for it.
+  bool nextAlignment();
+  /// Whether startNextAlignment would be taken now.
+  bool canNextAlignment() const;
+  /// The distinct placements found (0 before the first next alignment) and the one applied.
+  int alternativeCount() const { return int(this->Aligned.Alternatives.size()); }
+  int alternativeIndex() const { return this->Aligned.Index; }
+  static constexpr int AlternativesWanted = 4;
   /// Parameters of the alignments that follow (default: cw::AlignmentParameters{}, 64^3, B 16).
   void setAlignmentParameters(const cw::AlignmentParameters& p) { this->AlignParameters = p; }
   const cw::AlignmentParameters& alignmentParameters() const { return this->AlignParameters; }
@@ -190,8 +206,11 @@ private:
     const std::vector<std::pair<std::string, vtkSmartPointer<vtkPolyData>>>& append) const;
   bool validPart(unsigned int part, const QString& title);
   void fail(const QString& title, const QString& message);
-  void finishAlign(unsigned int part, std::shared_ptr<cw::AlignmentResult> result,
-    const QString& error, vtkPartitionedDataSetCollection* model);
+  /// The worker of Align and Next alignment: AlignOptimal, or AlignAlternatives when
+  /// `alternatives`, of the two surfaces; finishAlign applies the result on the GUI thread.
+  bool launchAlign(unsigned int part, unsigned int target,
+    std::shared_ptr<const cw::SurfaceMesh> source, std::shared_ptr<const cw::SurfaceMesh> goal,
+    bool alternatives);
 
   qCwStudioController* Studio;
   std::unique_ptr<cw::ShapeIndex> Index;
@@ -214,6 +233,22 @@ private:
   /// Brushed faces by part name, with the mesh they were painted on (dropped when it changes).
   std::map<std::string, std::pair<vtkPolyData*, std::vector<std::uint8_t>>> Faces;
   cw::AlignmentResult LastAlignment;
+  /// The last alignment, for Next alignment: the surfaces it was computed on (the part before
+  /// it moved), the placement applied to that surface now, and the model it is valid for.
+  struct AlignedPart
+  {
+    unsigned int Part = 0, Target = 0;
+    std::shared_ptr<const cw::SurfaceMesh> Source, Goal;
+    std::array<double, 16> Applied{};
+    vtkWeakPointer<vtkPartitionedDataSetCollection> Model;
+    std::vector<cw::AlignmentResult> Alternatives;
+    int Index = 0;
+  };
+  AlignedPart Aligned;
+  void finishAlign(AlignedPart aligned, std::shared_ptr<std::vector<cw::AlignmentResult>> results,
+    const QString& error, vtkPartitionedDataSetCollection* model, bool alternatives);
+  /// Moves the aligned part from its applied placement to Aligned.Alternatives[index].
+  bool applyAlternative(int index);
   cw::AlignmentParameters AlignParameters;
   double LastSeconds = 0.0;
   std::unique_ptr<std::thread> Worker;

@@ -453,12 +453,35 @@ void qCwModelingPanel::buildTools(QVBoxLayout* layout)
       align->setEnabled(!m->isAligning());
       cancelAlign->setEnabled(m->isAligning());
     });
+  // Next alignment (issue 23): a symmetric target has several equally good placements; each
+  // click moves the part to the next distinct one (the first click computes them on the worker).
+  QPushButton* next = button("nextAlignment", tr("Next"));
+  next->setToolTip(tr("Move the aligned part to the next best distinct placement on the same "
+                      "target (a symmetric target has several)"));
+  next->setEnabled(false);
+  connect(next, &QPushButton::clicked, m,
+    [align, cancelAlign, next, m]()
+    {
+      if (m->startNextAlignment())
+      {
+        const bool running = m->isAligning();
+        align->setEnabled(!running);
+        next->setEnabled(!running && m->canNextAlignment());
+        cancelAlign->setEnabled(running);
+      }
+    });
+  auto updateNext = [next, m]() { next->setEnabled(m->canNextAlignment()); };
+  connect(m, &qCwModelingController::alignmentFinished, next, updateNext);
+  connect(this->Window->controller(), &qCwStudioController::modelChanged, next, updateNext);
+  connect(this->Window->controller(), &qCwStudioController::partsChanged, next, updateNext);
+  connect(align, &QPushButton::clicked, next, [next]() { next->setEnabled(false); });
   this->Mirror = new QCheckBox(tr("mirror"), box);
   this->Mirror->setObjectName("allowMirror");
   this->Mirror->setChecked(m->allowMirror());
   this->Mirror->setToolTip(tr("Also try the mirrored part (section 6.1)"));
   connect(this->Mirror, &QCheckBox::toggled, m, &qCwModelingController::setAllowMirror);
   row2->addWidget(align);
+  row2->addWidget(next);
   row2->addWidget(this->Mirror);
   row2->addWidget(cancelAlign);
   row2->addWidget(this->OtherPart, 1);

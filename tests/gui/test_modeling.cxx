@@ -35,6 +35,7 @@
 #include <QTreeWidget>
 
 #include <QVTKOpenGLNativeWidget.h>
+#include <vtkAppendPolyData.h>
 #include <vtkBoxRepresentation.h>
 #include <vtkCellArray.h>
 #include <vtkConeSource.h>
@@ -1382,4 +1383,98 @@ int main(int argc, char** argv)
   std::error_code ec;
   std::filesystem::remove_all(settings, ec);
   return result;
+}
+
+// Issue 23, "next alignment": a slab with a cube on one corner aligned into a box of twice its
+// size. The box's symmetries give several equally good placements (the cube in different
+// corners); Next moves the part to each in turn, wrapping round, every move undoable; after an
+// undo the old alternatives no longer apply and Next is off.
+TEST_F(Modeling, NextAlignmentStepsThroughTheDistinctPlacementsInABox)
+{
+  vtkNew<vtkAppendPolyData> piece;
+  piece->AddInputData(Box({ { 0, 0, 0 } }, { { 3, 2, 1 } }));
+  piece->AddInputData(Box({ { 1.2, 0.7, 0.7 } }, { { 0.6, 0.6, 0.6 } }));
+  piece->Update();
+  auto part = vtkSmartPointer<vtkPolyData>::New();
+  part->DeepCopy(piece->GetOutput());
+  const std::string file = this->Tmp.File("slab-and-box.glb");
+  WriteParts(file, { { "slab", part }, { "box", Box({ { 10, 0, 0 } }, { { 6, 4, 2 } }) } });
+  ASSERT_TRUE(this->Window->openFile(QString::fromStdString(file)));
+  QPushButton* next = this->Button("nextAlignment");
+  EXPECT_FALSE(next->isEnabled()); // nothing aligned yet
+  this->Window->findChild<QComboBox*>("otherPart")->setCurrentIndex(1);
+  this->Select(0);
+  QTest::mouseClick(this->Button("alignPart"), Qt::LeftButton);
+  ASSERT_TRUE(WaitFor([this]() { return !this->M()->isAligning(); }));
+  EXPECT_TRUE(next->isEnabled());
+  auto points = [this]()
+  {
+    vtkPolyData* m = cw::GetPartMesh(this->C()->sourceModel(), 0);
+    std::vector<Eigen::Vector3d> p(size_t(m->GetNumberOfPoints()));
+    for (vtkIdType i = 0; i < m->GetNumberOfPoints(); ++i)
+    {
+      m->GetPoint(i, p[size_t(i)].data());
+    }
+    return p;
+  };
+  auto rms = [](const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b)
+  {
+    double s = 0.0;
+    for (size_t i = 0; i < a.size(); ++i)
+    {
+      s += (a[i] - b[i]).squaredNorm();
+    }
+    return std::sqrt(s / double(a.size()));
+  };
+  // In the box: centred on it, its long sides along the box's (axis-aligned, about twice the size).
+  auto inTheBox = [this]()
+  {
+    vtkPolyData* m = cw::GetPartMesh(this->C()->sourceModel(), 0);
+    double b[6];
+    m->GetBounds(b);
+    std::array<double, 3> e = { { b[1] - b[0], b[3] - b[2], b[5] - b[4] } };
+    const Eigen::Vector3d centre(0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]));
+    EXPECT_LT((centre - Eigen::Vector3d(10, 0, 0)).norm(), 0.6);
+    EXPECT_NEAR(e[0], 6.0, 0.6);
+    EXPECT_NEAR(e[1], 4.0, 0.6);
+    EXPECT_NEAR(e[2], 2.0 + 0.4, 0.6); // the cube stands 0.2 x 2 above the slab
+  };
+  inTheBox();
+  const auto first = points();
+  const ModelSnapshot aligned = Snap(this->C()->sourceModel());
+
+  QTest::mouseClick(next, Qt::LeftButton); // computes the alternatives on the worker
+  ASSERT_TRUE(WaitFor([this]() { return !this->M()->isAligning(); }));
+  const int n = this->M()->alternativeCount();
+  ASSERT_GE(n, 3) << "a box has several distinct placements of an asymmetric part";
+  inTheBox();
+  std::vector<std::vector<Eigen::Vector3d>> seen = { first, points() };
+  const double radius = 2.0; // about the placed part's RMS radius
+  EXPECT_GT(rms(seen[0], seen[1]), 0.25 * radius) << "a different placement";
+  const ModelSnapshot second = Snap(this->C()->sourceModel());
+
+  for (int k = 2; k < n; ++k) // the others, each a new placement
+  {
+    QTest::mouseClick(next, Qt::LeftButton);
+    ASSERT_FALSE(this->M()->isAligning()); // computed once
+    inTheBox();
+    seen.push_back(points());
+    for (size_t j = 0; j + 1 < seen.size(); ++j)
+    {
+      EXPECT_GT(rms(seen.back(), seen[j]), 0.25 * radius) << k << " vs " << j;
+    }
+  }
+  QTest::mouseClick(next, Qt::LeftButton); // round to the first again
+  EXPECT_LT(rms(points(), first), 0.1 * radius);
+
+  // Each move is an edit: undo back to the second placement's model, then to the first.
+  for (int k = 2; k <= n; ++k)
+  {
+    this->Undo();
+  }
+  EXPECT_TRUE(Snap(this->C()->sourceModel()) == second);
+  EXPECT_FALSE(next->isEnabled()); // the model is no longer the one the alternatives were for
+  this->Undo();
+  EXPECT_TRUE(Snap(this->C()->sourceModel()) == aligned);
+  EXPECT_FALSE(this->M()->startNextAlignment()); // refused, with the reason
 }
