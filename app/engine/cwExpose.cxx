@@ -178,14 +178,15 @@ const std::vector<ExposeView>& ExposeSession::Views()
   return this->Views_;
 }
 
-void ExposeSession::Prepare()
+void ExposeSession::PrepareViews()
 {
-  if (this->Prepared)
+  if (this->ViewsPrepared)
   {
     return;
   }
   const cw::CancelFlag* cancel = this->Options.Cancel;
   cw::PollCancel(cancel, "expose");
+  // The rays' caster (Prepare) is built here, where the session's polls have always built it.
   this->Caster = std::make_unique<cw::ModelRayCaster>(this->Model_);
   const int w = this->Options.Width, h = this->Options.Height;
   cw::PollCancel(cancel, "expose");
@@ -199,7 +200,7 @@ void ExposeSession::Prepare()
     cw::PollCancel(cancel, "expose");
     this->Report("occlusion graph of view " + v.Name + " (" + std::to_string(k + 1) + "/" +
         std::to_string(this->Views_.size()) + ")",
-      0.05 + 0.4 * k / this->Views_.size());
+      0.05 + (ViewsPreparedFraction - 0.05) * k / this->Views_.size());
     auto t0 = std::chrono::steady_clock::now();
     std::shared_ptr<cw::VisibilityMeasurement> m = Measure(
       this->Model_, v.Camera, w, h, this->Options.RenderedMeasurement, &this->UncutMeshes, cancel);
@@ -212,7 +213,19 @@ void ExposeSession::Prepare()
     }
     v.GraphSeconds = Since(t0);
   }
-  this->Report("view rays", 0.45);
+  this->ViewsPrepared = true;
+}
+
+void ExposeSession::Prepare()
+{
+  if (this->Prepared)
+  {
+    return;
+  }
+  this->PrepareViews();
+  const cw::CancelFlag* cancel = this->Options.Cancel;
+  const int w = this->Options.Width, h = this->Options.Height;
+  this->Report("view rays", ViewsPreparedFraction);
   // The view rays of every view on both cores: each view's cast reads the caster's triangles and
   // writes only its own rays (the measurements above run on their own thread pool).
   cw::RunJobs(this->Views_.size(), 0, cancel, "view rays",
@@ -237,18 +250,14 @@ void ExposeSession::Prepare()
   this->Prepared = true;
 }
 
-ExposeResult ExposeSession::Expose(const std::vector<int>& targets)
+ViewSelection ExposeSession::SelectViews(const std::vector<int>& targets)
 {
-  this->Prepare();
-  ExposeResult result;
-  result.Targets = targets;
+  this->PrepareViews();
+  ViewSelection selection;
   const int w = this->Options.Width, h = this->Options.Height;
   const long window = static_cast<long>(w) * h;
-  const int n = static_cast<int>(cw::GetNumberOfParts(this->Model_));
-
   // View selection (5.2.2): a_v the union of the targets' footprints drawn alone.
   auto t0 = std::chrono::steady_clock::now();
-  std::vector<std::vector<int>> footprints;
   for (ExposeView& v : this->Views_)
   {
     std::shared_ptr<cw::VisibilityMeasurement> m = v.Measurement;
@@ -257,35 +266,47 @@ ExposeResult ExposeSession::Expose(const std::vector<int>& targets)
       m = Measure(this->Model_, v.Camera, w, h, true); // ID renders: not kept between calls
     }
     const long area = cw::TargetPixels(*m, targets);
-    result.Energies.push_back(cw::ComputeViewEnergy(v.Graph, targets, area, window));
+    selection.Energies.push_back(cw::ComputeViewEnergy(v.Graph, targets, area, window));
   }
   // Beyond the paper: a view that shows the targets much smaller than the best one does (a
   // few pixels of a bolt seen end-on) cannot expose them legibly, whatever its occluders.
   long best = 0;
-  for (const auto& e : result.Energies)
+  for (const auto& e : selection.Energies)
   {
     best = std::max(best, e.TargetPixels);
   }
-  for (auto& e : result.Energies)
+  for (auto& e : selection.Energies)
   {
     if (e.TargetPixels < this->Options.MinimumAreaFraction * best)
     {
       e.Energy = std::numeric_limits<double>::infinity();
     }
   }
-  result.SelectSeconds = Since(t0);
+  selection.Seconds = Since(t0);
   // The lowest-energy view first; when its cutaway leaves a target covered or cut loose from
   // its neighbours, the next ones (beyond the paper), keeping the first that succeeds.
-  std::vector<int> order;
-  for (size_t v = 0; v < result.Energies.size(); ++v)
+  std::vector<int>& order = selection.Order;
+  for (size_t v = 0; v < selection.Energies.size(); ++v)
   {
-    if (std::isfinite(result.Energies[v].Energy))
+    if (std::isfinite(selection.Energies[v].Energy))
     {
       order.push_back(static_cast<int>(v));
     }
   }
   std::stable_sort(order.begin(), order.end(),
-    [&](int a, int b) { return result.Energies[a].Energy < result.Energies[b].Energy; });
+    [&](int a, int b) { return selection.Energies[a].Energy < selection.Energies[b].Energy; });
+  return selection;
+}
+
+ExposeResult ExposeSession::Expose(const std::vector<int>& targets)
+{
+  this->Prepare();
+  ExposeResult result;
+  result.Targets = targets;
+  const ViewSelection selection = this->SelectViews(targets);
+  result.Energies = selection.Energies;
+  result.SelectSeconds = selection.Seconds;
+  const std::vector<int>& order = selection.Order;
   if (order.empty())
   {
     return result;

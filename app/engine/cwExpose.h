@@ -80,6 +80,23 @@ struct ExposeView
   double GraphSeconds = 0.0, RaySeconds = 0.0;
 };
 
+/// View selection (section 5.2.2) for some targets: E_v of every view and the order in which
+/// Expose tries them.
+struct ViewSelection
+{
+  /// Per view (in the order of ExposeSession::Views()). A view that shows the targets in less
+  /// than ExposeOptions::MinimumAreaFraction of the best view's pixels, or not at all, has an
+  /// infinite energy: it is never chosen.
+  std::vector<cw::ViewEnergy> Energies;
+  std::vector<int> Order; ///< the views of finite energy, lowest first (ties: session order)
+  double Seconds = 0.0;
+};
+
+/// The session's progress fraction when every view's occlusion graph is measured (the mapping
+/// takes [0, 0.05], the graphs [0.05, 0.45], the rays and contacts up to 0.5, the views tried
+/// the rest): what a view selection alone reaches.
+constexpr double ViewsPreparedFraction = 0.45;
+
 struct ExposeResult
 {
   std::vector<int> Targets;
@@ -111,9 +128,16 @@ public:
   ~ExposeSession();
 
   const std::vector<ExposeView>& Views();
-  /// Occlusion graphs and rays of every view (computed on first use). Cancelled (throws
-  /// cw::Cancelled): the session stays unprepared, and the next call starts again.
+  /// Occlusion graphs of every view (computed on first use): all that view selection needs.
+  /// Cancelled (throws cw::Cancelled): the next call starts again.
+  void PrepareViews();
+  /// PrepareViews(), then the view rays of every view and the uncut model's contacts (computed
+  /// on first use). Cancelled (throws cw::Cancelled): the session stays unprepared, and the
+  /// next call starts again.
   void Prepare();
+  /// View selection for targets (part indices): E_v of every view and the order Expose tries
+  /// them in (calls PrepareViews()). vtkCwViewSelectionFilter reports it. Throws cw::Cancelled.
+  ViewSelection SelectViews(const std::vector<int>& targets);
   /// The cutaway exposing targets (part indices). Throws cw::Cancelled (see
   /// ExposeOptions::Cancel).
   ExposeResult Expose(const std::vector<int>& targets);
@@ -131,7 +155,7 @@ private:
   ExposeOptions Options;
   std::vector<cw::PartMapping> Mappings_;
   std::vector<ExposeView> Views_;
-  bool Prepared = false, FromRig = false;
+  bool ViewsPrepared = false, Prepared = false, FromRig = false;
   std::unique_ptr<cw::ModelRayCaster> Caster;
   std::vector<std::pair<int, int>> UncutTouching;
   std::vector<cw::RasterMesh> UncutMeshes; ///< the model's triangles, for the fragment measurement
