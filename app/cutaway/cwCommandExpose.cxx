@@ -11,14 +11,21 @@
 #include "cwAtomicFile.h"
 #include "cwCutExport.h"
 #include "cwExpose.h"
+#include "cwExposeFilterInputs.h" // ExposeInputError
+#include "cwExposeReport.h"
 #include "cwIllustrationRenderer.h"
 #include "cwModelReader.h"
 #include "cwPartNames.h"
 #include "cwPictureFlags.h"
 #include "cwProgressLine.h"
-#include "cwRigModel.h"
+#include "vtkCwExposeFilter.h"
+#include "vtkCwRigFilter.h"
 
 #include <nlohmann/json.hpp>
+
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkNew.h>
 
 #include <algorithm>
 #include <chrono>
@@ -27,51 +34,6 @@
 
 namespace cwcli
 {
-namespace
-{
-nlohmann::ordered_json CutJson(const cw::PartCut& c)
-{
-  nlohmann::ordered_json j;
-  j["open"] = c.Open && !c.Removed;
-  j["removed"] = c.Removed;
-  if (c.Open && !c.Removed)
-  {
-    j["u"] = { c.Range.U0, c.Range.U1 };
-    j["v"] = { c.Range.V0, c.Range.V1 };
-    j["w"] = { c.Range.W0, c.Range.W1 };
-    j["phase"] = c.Phase;
-  }
-  return j;
-}
-
-nlohmann::ordered_json CameraJson(const cw::CameraParameters& c)
-{
-  return nlohmann::ordered_json::parse(cw::CameraToJson(c));
-}
-} // namespace
-
-nlohmann::ordered_json GraphJson(
-  vtkPartitionedDataSetCollection* model, const cw::OcclusionGraph& g)
-{
-  nlohmann::ordered_json j;
-  j["layers"] = nlohmann::ordered_json::array();
-  for (const auto& layer : g.Layers)
-  {
-    nlohmann::ordered_json names = nlohmann::ordered_json::array();
-    for (int p : layer)
-    {
-      names.push_back(cw::GetPartName(model, p));
-    }
-    j["layers"].push_back(names);
-  }
-  j["edges"] = nlohmann::ordered_json::array();
-  for (const auto& e : g.Edges)
-  {
-    j["edges"].push_back({ { "occluder", cw::GetPartName(model, e.Occluder) },
-      { "occluded", cw::GetPartName(model, e.Occluded) }, { "pixels", e.Pixels } });
-  }
-  return j;
-}
 
 Command RegisterExpose(CLI::App& app)
 {
@@ -111,7 +73,7 @@ Command RegisterExpose(CLI::App& app)
     [a]()
     {
       const auto start = std::chrono::steady_clock::now();
-      ExposeOptions options;
+      ExposeOptions options; // the filter's settings (vtkCwExposeFilter)
       std::tie(options.Width, options.Height) = ParseSize(a->Size);
       options.RayStride = a->RayStride;
       options.CutModel.Interactive = a->InteractiveCuts;
@@ -150,11 +112,21 @@ Command RegisterExpose(CLI::App& app)
         return static_cast<int>(ExitNoDisplay);
       }
       ProgressLine progress("expose"); // on a terminal only (cwProgressLine.h)
-      auto t0 = std::chrono::steady_clock::now();
-      cw::Rig rig;
+      // The pipeline (issue 19): the model -> vtkCwRigFilter (without --rig) ->
+      // vtkCwExposeFilter, one Update, observed by the progress line.
+      vtkNew<vtkCwRigFilter> rigging;
+      vtkNew<vtkCwExposeFilter> expose;
+      SilenceVtkMessages(expose); // its errors come back as one line (main.cxx)
+      struct RigClock
+      {
+        std::chrono::steady_clock::time_point Start;
+        double Seconds = 0.0;
+      } rigClock;
+      vtkNew<vtkCallbackCommand> timer;
       if (!a->Rig.empty())
       {
-        rig = cw::ReadRig(a->Rig);
+        const auto t0 = std::chrono::steady_clock::now();
+        cw::Rig rig = cw::ReadRig(a->Rig);
         for (const auto& p : rig.Parts)
         {
           if (cw::FindPart(model, p.Name) < 0)
@@ -163,34 +135,75 @@ Command RegisterExpose(CLI::App& app)
               a->Rig, p.Name, "the rig names a part the model " + a->Model + " does not have");
           }
         }
+        rigClock.Seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        expose->SetRig(rig);
+        expose->SetInputDataObject(model);
       }
       else
       {
-        cw::RigModelOptions rigging;
-        rigging.Progress = [&](unsigned int done, unsigned int count)
-        {
-          progress.Report(done < count ? "rigging " + cw::PartDisplayName(model, done) : "rigged",
-            0.1 * done / std::max(1u, count));
-        };
-        rig = cw::RigModel(model, a->Model, rigging);
+        rigging->SetInputDataObject(model);
+        rigging->SetModelName(a->Model.c_str());
+        SilenceVtkMessages(rigging);
+        // The rig's share of the progress line: a tenth.
+        rigging->SetProgressShiftScale(0.0, 0.1);
+        expose->SetProgressShiftScale(0.1, 0.9);
+        progress.Observe(rigging);
+        // The rigging's seconds, between its start and end.
+        timer->SetClientData(&rigClock);
+        timer->SetCallback(
+          [](vtkObject*, unsigned long event, void* clock, void*)
+          {
+            auto* c = static_cast<RigClock*>(clock);
+            if (event == vtkCommand::StartEvent)
+            {
+              c->Start = std::chrono::steady_clock::now();
+            }
+            else
+            {
+              c->Seconds =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - c->Start).count();
+            }
+          });
+        rigging->AddObserver(vtkCommand::StartEvent, timer);
+        rigging->AddObserver(vtkCommand::EndEvent, timer);
+        expose->SetInputConnection(rigging->GetOutputPort(0));
       }
-      const double rigSeconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-
-      const double rigShare = a->Rig.empty() ? 0.1 : 0.0; // of the progress line
-      options.Progress = [&](const std::string& step, double fraction)
-      { progress.Report(step, fraction < 0.0 ? -1.0 : rigShare + (1.0 - rigShare) * fraction); };
-      ExposeSession session(model, rig, options);
-      t0 = std::chrono::steady_clock::now();
-      session.Prepare();
-      const double prepareSeconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      const ExposeResult r = session.Expose(targets);
-      if (r.View < 0)
+      progress.Observe(expose);
+      expose->SetWidth(options.Width);
+      expose->SetHeight(options.Height);
+      expose->SetRayStride(options.RayStride);
+      expose->SetInteractiveCuts(options.CutModel.Interactive);
+      expose->SetRenderedMeasurement(options.RenderedMeasurement);
+      for (const std::string& t : a->Targets)
       {
-        throw cw::InputError(a->Model, a->Targets.front(), "no view shows the targets");
+        expose->AddTarget(t.c_str());
       }
-      const ExposeView& view = session.Views()[r.View];
+      expose->Update();
+      if (a->Rig.empty() && *rigging->GetLastError())
+      {
+        if (rigging->GetCancelled())
+        {
+          throw cw::Cancelled(rigging->GetLastError());
+        }
+        throw cw::InputError(a->Model, "", rigging->GetLastError());
+      }
+      if (std::exception_ptr failure = expose->GetLastException())
+      {
+        try
+        {
+          std::rethrow_exception(failure);
+        }
+        catch (const ExposeInputError& e) // the CLI checked the rest: "no view shows the targets"
+        {
+          throw cw::InputError(a->Model, a->Targets.front(), e.what());
+        }
+      }
+      const double rigSeconds = rigClock.Seconds;
+      const ExposeResult& r = expose->GetResult();
+      const double prepareSeconds = expose->GetPrepareSeconds();
+      const ExposeView& view = expose->GetViews()[r.View];
+      vtkPartitionedDataSetCollection* cutModel = expose->GetOutput();
       progress.Finish(); // before the warnings
       for (const std::string& e : r.Cut.Errors)
       {
@@ -198,7 +211,7 @@ Command RegisterExpose(CLI::App& app)
       }
 
       progress.Report("drawing the picture");
-      t0 = std::chrono::steady_clock::now();
+      const auto t0 = std::chrono::steady_clock::now();
       // The picture's camera: the chosen view's, framed on the targets (style.Framing).
       cw::CameraParameters pictureCamera = view.Camera;
       cw::IllustrationReport picture;
@@ -209,21 +222,20 @@ Command RegisterExpose(CLI::App& app)
         ro.Height = options.Height;
         ro.Camera = view.Camera;
         cw::WritePng(
-          cw::RenderIllustration(r.Cut.Model, ro, style, picture, &pictureCamera), a->Output);
+          cw::RenderIllustration(cutModel, ro, style, picture, &pictureCamera), a->Output);
       }
       if (!a->Export.empty())
       {
         cw::CutExport ex;
-        for (unsigned int i = 0; i < cw::GetNumberOfParts(r.Cut.Model); ++i)
+        for (unsigned int i = 0; i < cw::GetNumberOfParts(cutModel); ++i)
         {
           if (r.Cut.Removed[i])
           {
-            ex.Removed.push_back(cw::GetPartName(r.Cut.Model, i));
+            ex.Removed.push_back(cw::GetPartName(cutModel, i));
           }
           else
           {
-            ex.Parts.push_back(
-              { cw::GetPartName(r.Cut.Model, i), cw::GetPartMesh(r.Cut.Model, i) });
+            ex.Parts.push_back({ cw::GetPartName(cutModel, i), cw::GetPartMesh(cutModel, i) });
           }
         }
         ex.HasCamera = true;
@@ -237,39 +249,21 @@ Command RegisterExpose(CLI::App& app)
       report["model"] = a->Model;
       report["rig"] = a->Rig.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(a->Rig);
       report["targets"] = a->Targets;
-      report["view"] = { { "name", view.Name }, { "camera", CameraJson(view.Camera) },
-        { "from_rig", session.ViewsFromRig() } };
-      report["views"] = nlohmann::ordered_json::array();
-      for (size_t v = 0; v < session.Views().size(); ++v)
+      // The exposure as the filter reports it (cwExposeReport.h), with what the picture shows
+      // of each target and the picture itself after the targets.
+      const nlohmann::ordered_json exposure =
+        ExposeJson(model, expose->GetViews(), expose->GetViewsFromRig(), r, a->Targets);
+      for (const auto& [key, value] : exposure.items())
       {
-        const auto& e = r.Energies[v];
-        report["views"].push_back({ { "name", session.Views()[v].Name },
-          { "energy",
-            std::isfinite(e.Energy) ? nlohmann::ordered_json(e.Energy) : nlohmann::ordered_json() },
-          { "mean_occluders", e.MeanOccluders }, { "target_pixels", e.TargetPixels },
-          { "window_pixels", e.WindowPixels }, { "chosen", static_cast<int>(v) == r.View } });
-      }
-      report["parts"] = nlohmann::ordered_json::array();
-      for (unsigned int i = 0; i < cw::GetNumberOfParts(model); ++i)
-      {
-        nlohmann::ordered_json p;
-        p["name"] = cw::GetPartName(model, i);
-        p["layer"] = view.Graph.Layer[i];
-        p["cut"] = CutJson(r.Solution.Final.Cuts[i]);
-        p["initial"] = CutJson(r.Solution.Initial.Cuts[i]);
-        p["removed"] = static_cast<bool>(r.Cut.Removed[i]);
-        p["cut_loose"] = static_cast<bool>(r.Cut.CutLoose[i]);
-        report["parts"].push_back(p);
-      }
-      report["target_visibility"] = nlohmann::ordered_json::array();
-      for (size_t k = 0; k < targets.size(); ++k)
-      {
-        nlohmann::ordered_json t = { { "name", a->Targets[k] }, { "visibility", r.Visibility[k] },
-          { "pixels", r.TargetPixels[k] },
-          { "cut_loose", static_cast<bool>(r.TargetCutLoose[k]) } };
-        if (k < picture.Targets.size())
+        report[key] = value;
+        if (key != "target_visibility")
+        {
+          continue;
+        }
+        for (size_t k = 0; k < targets.size() && k < picture.Targets.size(); ++k)
         {
           // What a viewer sees in the picture written (issue 18).
+          nlohmann::ordered_json& t = report["target_visibility"][k];
           t["contrast"] = picture.Targets[k].Contrast;
           t["extent"] = picture.Targets[k].Extent;
           t["callout"] = std::find(picture.CalloutTargets.begin(), picture.CalloutTargets.end(),
@@ -282,36 +276,19 @@ Command RegisterExpose(CLI::App& app)
           }
           t["labelled"] = labelled;
         }
-        report["target_visibility"].push_back(t);
+        if (!a->Output.empty())
+        {
+          report["picture"] = { { "camera", CameraJson(pictureCamera) },
+            { "framing_zoom", picture.FramingZoom },
+            { "labels",
+              static_cast<int>(
+                std::count_if(picture.Labels.Placements.begin(), picture.Labels.Placements.end(),
+                  [](const cw::LabelPlacement& p) { return p.Placed; })) },
+            { "callouts", static_cast<int>(picture.Callouts.size()) } };
+        }
       }
-      if (!a->Output.empty())
-      {
-        report["picture"] = { { "camera", CameraJson(pictureCamera) },
-          { "framing_zoom", picture.FramingZoom },
-          { "labels",
-            static_cast<int>(
-              std::count_if(picture.Labels.Placements.begin(), picture.Labels.Placements.end(),
-                [](const cw::LabelPlacement& p) { return p.Placed; })) },
-          { "callouts", static_cast<int>(picture.Callouts.size()) } };
-      }
-      report["covered_by"] = nlohmann::ordered_json::array();
-      for (const auto& c : r.CoveredBy)
-      {
-        report["covered_by"].push_back(
-          { { "part", c.first >= 0 ? cw::GetPartName(model, c.first) : "" },
-            { "pixels", c.second } });
-      }
-      report["removed_whole"] = nlohmann::ordered_json::array();
-      for (int q : r.RemovedWhole)
-      {
-        report["removed_whole"].push_back(cw::GetPartName(model, q));
-      }
-      report["context_kept"] = r.ContextKept;
-      report["repair_rounds"] = r.RepairRoundsUsed;
-      report["views_tried"] = r.ViewsTried;
-      report["occlusion_graph"] = GraphJson(model, view.Graph);
       double graphSeconds = 0, raySeconds = 0;
-      for (const auto& v : session.Views())
+      for (const auto& v : expose->GetViews())
       {
         graphSeconds += v.GraphSeconds;
         raySeconds += v.RaySeconds;

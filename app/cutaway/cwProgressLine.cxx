@@ -40,9 +40,12 @@ ProgressLine::ProgressLine(std::string command)
 
 ProgressLine::~ProgressLine()
 {
-  if (this->Observed)
+  for (auto& [algorithm, tag] : this->Observed)
   {
-    this->Observed->RemoveObserver(this->Observer);
+    if (algorithm)
+    {
+      algorithm->RemoveObserver(tag);
+    }
   }
   this->Finish();
 }
@@ -52,10 +55,6 @@ void ProgressLine::Observe(vtkAlgorithm* algorithm)
   if (!this->Active || !algorithm)
   {
     return;
-  }
-  if (this->Observed)
-  {
-    this->Observed->RemoveObserver(this->Observer);
   }
   vtkNew<vtkCallbackCommand> callback;
   callback->SetClientData(this);
@@ -67,8 +66,8 @@ void ProgressLine::Observe(vtkAlgorithm* algorithm)
       static_cast<ProgressLine*>(self)->Report(
         text ? text : algorithm->GetClassName(), algorithm->GetProgress());
     });
-  this->Observer = algorithm->AddObserver(vtkCommand::ProgressEvent, callback);
-  this->Observed = algorithm;
+  this->Observed.emplace_back(
+    algorithm, algorithm->AddObserver(vtkCommand::ProgressEvent, callback));
 }
 
 void ProgressLine::Report(const std::string& text, double fraction)

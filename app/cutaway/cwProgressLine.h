@@ -11,8 +11,12 @@
 #ifndef cwProgressLine_h
 #define cwProgressLine_h
 
+#include <vtkWeakPointer.h>
+
 #include <chrono>
 #include <string>
+#include <utility>
+#include <vector>
 
 class vtkAlgorithm;
 
@@ -31,7 +35,8 @@ public:
   ProgressLine(const ProgressLine&) = delete;
   ProgressLine& operator=(const ProgressLine&) = delete;
 
-  /// Shows algorithm's progress (ProgressEvent) until this line is destroyed or Finish()ed.
+  /// Shows algorithm's progress (ProgressEvent: its progress text and GetProgress()) until this
+  /// line is destroyed; several algorithms (a pipeline's filters) may be observed at once.
   void Observe(vtkAlgorithm* algorithm);
   /// Shows text and a fraction in [0, 1] (a negative fraction: no percentage).
   void Report(const std::string& text, double fraction = -1.0);
@@ -48,8 +53,8 @@ private:
   double After = 1.0;
   bool Throttle = true;
   std::chrono::steady_clock::time_point Start, Last;
-  unsigned long Observer = 0;
-  vtkAlgorithm* Observed = nullptr;
+  /// The algorithms observed and their observers' tags (weak: one may go first).
+  std::vector<std::pair<vtkWeakPointer<vtkAlgorithm>, unsigned long>> Observed;
 };
 
 } // namespace cwcli

@@ -1,0 +1,154 @@
+/**
+ * @class vtkCwViewSelectionFilter
+ * @brief Ranks a model's views for exposing target parts (Li et al. 2007, section 5.2.2: view
+ * selection by E_v = 2 o_v + (A_max - a_v) / A_max), as `cutaway expose` chooses its view.
+ *
+ * Input 0: the model (vtkPartitionedDataSetCollection, one partition per part, named as
+ * cw::GetPartName reads them). The rig: SetRigJson (the rig file's text), else the input's
+ * field-data string array "CutawayRig" (vtkCwRigFilter's output 0). The views are the rig's
+ * saved views, or 14 candidate views around the model when it has none.
+ *
+ * Output 0: a vtkTable, one row per view, ranked: "rank" (1 = the view `cutaway expose` tries
+ * first; 0 = never chosen: the targets unseen there, or shown in less than
+ * MinimumAreaFraction of the best view's pixels), "view" (the view's index in the rig's or
+ * the candidates' order), "name", "energy" (E_v; inf when never chosen), "mean_occluders"
+ * (o_v), "target_pixels" (a_v), "window_pixels" (A_max), "position", "focal_point",
+ * "view_up" (3 components each), "view_angle" (degrees), "targets_visible" (how many targets
+ * the uncut model shows there) and per target "visible:NAME" (its pixels the uncut model
+ * shows). Ranked rows first, by rank; then the others in view order.
+ *
+ * The work is cwcli::ExposeSession::SelectViews (cwExpose.h), the session `cutaway expose`
+ * runs: one computation, this filter adapts it.
+ *
+ * Progress: UpdateProgress per view's occlusion graph, the text naming it. Cancel:
+ * SetAbortExecute(1) from a progress observer is seen at the next step; the cancel flag
+ * (SetCancelFlag; default cw::GlobalCancel(), the CLI's Ctrl-C) inside every phase. A
+ * cancelled run ends with an empty output and a warning, GetCancelled() true and RequestData
+ * returning 1 (an abort, not an error); call Modified() before running again. Errors (an empty
+ * model, no targets, a target the model lacks, no rig, a rig of another model) are reported with
+ * vtkErrorMacro and kept in GetLastError(); the output is then empty.
+ */
+#ifndef vtkCwViewSelectionFilter_h
+#define vtkCwViewSelectionFilter_h
+
+#include "cwexpose_export.h"
+
+#include <vtkTableAlgorithm.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#ifndef __VTK_WRAP__
+#include "cwExpose.h"
+#include <optional>
+#endif
+
+class vtkStringArray;
+
+class CWEXPOSE_EXPORT vtkCwViewSelectionFilter : public vtkTableAlgorithm
+{
+public:
+  static vtkCwViewSelectionFilter* New();
+  vtkTypeMacro(vtkCwViewSelectionFilter, vtkTableAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /** The parts to expose, by name (vtkCompositeDataSet::NAME()). None by default: an error. */
+  void AddTarget(const char* name);
+  void RemoveAllTargets();
+  /** Replaces the targets by the array's values. */
+  void SetTargets(vtkStringArray* names);
+  int GetNumberOfTargets() const { return static_cast<int>(this->Targets.size()); }
+  const char* GetTarget(int i) const;
+  ///@}
+
+  ///@{
+  /**
+   * The rig as JSON (the text of a rig file, cw::RigToJson). Default "": the input's field-data
+   * array "CutawayRig" (vtkCwRigFilter's output).
+   */
+  vtkSetStdStringFromCharMacro(RigJson);
+  vtkGetCharFromStdStringMacro(RigJson);
+  ///@}
+
+  ///@{
+  /** Pixels of the occlusion measurement. Default 512 x 512; range [1, 100000]. */
+  vtkSetClampMacro(Width, int, 1, 100000);
+  vtkGetMacro(Width, int);
+  vtkSetClampMacro(Height, int, 1, 100000);
+  vtkGetMacro(Height, int);
+  ///@}
+
+  ///@{
+  /**
+   * Views showing the targets in less than this fraction of the best view's pixels are never
+   * chosen (beyond the paper). Default 0.2; range [0, 1].
+   */
+  vtkSetClampMacro(MinimumAreaFraction, double, 0.0, 1.0);
+  vtkGetMacro(MinimumAreaFraction, double);
+  ///@}
+
+  ///@{
+  /**
+   * Measure by ID renders on the GPU (a display needed) instead of one software rasterization
+   * per view (cwFragmentBuffer.h). Default off.
+   */
+  vtkSetMacro(RenderedMeasurement, bool);
+  vtkGetMacro(RenderedMeasurement, bool);
+  vtkBooleanMacro(RenderedMeasurement, bool);
+  ///@}
+
+  /** Whether the last run was cancelled. */
+  vtkGetMacro(Cancelled, bool);
+  /** The last run's error ("" when it succeeded). */
+  const char* GetLastError() const { return this->LastError.c_str(); }
+
+#ifndef __VTK_WRAP__
+  /** The rig (C++): wins over SetRigJson and the input's field data until ClearRig(). */
+  void SetRig(const cw::Rig& rig);
+  void ClearRig();
+  /** The cancel flag polled in every phase; null (default): cw::GlobalCancel(). */
+  void SetCancelFlag(const cw::CancelFlag* flag)
+  {
+    this->Cancel = flag;
+  }
+  /** The last run's view selection (energies and order, in the session's view order). */
+  const cwcli::ViewSelection& GetSelection() const
+  {
+    return this->Selection;
+  }
+  /** The last run's views (names, cameras, occlusion graphs). */
+  const std::vector<cwcli::ExposeView>& GetViews() const
+  {
+    return this->Views;
+  }
+#endif
+
+protected:
+  vtkCwViewSelectionFilter();
+  ~vtkCwViewSelectionFilter() override;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  std::vector<std::string> Targets;
+  std::string RigJson;
+  int Width = 512;
+  int Height = 512;
+  double MinimumAreaFraction = 0.2;
+  bool RenderedMeasurement = false;
+  bool Cancelled = false;
+  std::string LastError;
+#ifndef __VTK_WRAP__
+  std::optional<cw::Rig> GivenRig;
+  const cw::CancelFlag* Cancel = nullptr;
+  cwcli::ViewSelection Selection;
+  std::vector<cwcli::ExposeView> Views;
+#endif
+
+private:
+  vtkCwViewSelectionFilter(const vtkCwViewSelectionFilter&) = delete;
+  void operator=(const vtkCwViewSelectionFilter&) = delete;
+};
+
+#endif
