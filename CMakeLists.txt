@@ -45,8 +45,13 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
 include(GenerateExportHeader)
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(CutawayLibrary) # cw_add_library()
 
 add_subdirectory(io)
+# Position independent like the filter libraries (cw_add_library): linked into the Python
+# extension too.
+set_target_properties(cwio PROPERTIES POSITION_INDEPENDENT_CODE ON)
 if(CUTAWAY_FUZZ)
   add_subdirectory(filters/shape_search)
   add_subdirectory(tests/fuzz)

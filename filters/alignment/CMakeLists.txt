@@ -7,19 +7,15 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 find_package(CGAL REQUIRED)
 
-add_library(cwalignment
-  cwAlignmentEvaluation.cxx
-  cwOptimalAlignment.cxx
-  cwSo3Correlation.cxx
-  cwSurfaceIcp.cxx
-  vtkCwOptimalAligner.cxx
-  )
-generate_export_header(cwalignment BASE_NAME cwalignment
-  EXPORT_FILE_NAME ${CMAKE_CURRENT_BINARY_DIR}/cwalignment_export.h)
-target_include_directories(cwalignment PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(cwalignment
+cw_add_library(cwalignment
+  SOURCES
+    cwAlignmentEvaluation.cxx
+    cwOptimalAlignment.cxx
+    cwSo3Correlation.cxx
+    cwSurfaceIcp.cxx
+    vtkCwOptimalAligner.cxx
   PUBLIC
-    cwshapesearch
-    VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
+    cwshapesearch VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   PRIVATE
-    Eigen3::Eigen CGAL::CGAL PkgConfig::FFTW3)
+    Eigen3::Eigen CGAL::CGAL PkgConfig::FFTW3
+)

@@ -6,34 +6,31 @@
 # and cw::CutModel. Links no Qt and no rendering module.
 find_package(CGAL REQUIRED)
 
-add_library(cwcutting
-  cwCut.cxx
-  cwBevel.cxx
-  cwCappedCut.cxx
-  cwCutModel.cxx
-  cwCuttingVolume.cxx
-  cwCuttingVolumeData.cxx
-  cwFastWindingNumber.cxx
-  cwFourSidedWindow.cxx
-  cwInteractiveCut.cxx
-  cwPartCuttingVolume.cxx
-  cwRigWindow.cxx
-  cwSurfaceWindow.cxx
-  cwWindowCut.cxx
-  cwWindowSketch.cxx
-  vtkCwCutFilter.cxx
-  vtkCwCuttingVolumeSource.cxx
-  vtkCwWindowCutVolume.cxx
-  )
-generate_export_header(cwcutting BASE_NAME cwcutting
-  EXPORT_FILE_NAME ${CMAKE_CURRENT_BINARY_DIR}/cwcutting_export.h)
-target_include_directories(cwcutting PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(cwcutting
+cw_add_library(cwcutting
+  SOURCES
+    cwCut.cxx
+    cwBevel.cxx
+    cwCappedCut.cxx
+    cwCutModel.cxx
+    cwCuttingVolume.cxx
+    cwCuttingVolumeData.cxx
+    cwFastWindingNumber.cxx
+    cwFourSidedWindow.cxx
+    cwInteractiveCut.cxx
+    cwPartCuttingVolume.cxx
+    cwRigWindow.cxx
+    cwSurfaceWindow.cxx
+    cwWindowCut.cxx
+    cwWindowSketch.cxx
+    vtkCwCutFilter.cxx
+    vtkCwCuttingVolumeSource.cxx
+    vtkCwWindowCutVolume.cxx
   PUBLIC
-    cwrigging cwio Eigen3::Eigen
-    VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
+    cwrigging cwio Eigen3::Eigen VTK::CommonCore
+    VTK::CommonDataModel VTK::CommonExecutionModel
   PRIVATE
-    cwscissors CGAL::CGAL)
+    cwscissors CGAL::CGAL
+)
 # The exact geodesics (CGAL::Surface_mesh_shortest_path, surface and four-sided windows, window
 # sketching) without CGAL's debug assertions in every build type: on an inexact kernel (Epick)
 # its cone-expansion checks (t within [0, 1] +- 1e-5, function_objects.h) trip on rounding and

@@ -5,23 +5,20 @@
 # Links no Qt and no rendering module.
 find_package(CGAL REQUIRED)
 
-add_library(cwrigging
-  cwBoxMapping.cxx
-  cwCylinderFit.cxx
-  cwPartRigging.cxx
-  cwPartTyping.cxx
-  cwRiggingMesh.cxx
-  cwRigModel.cxx
-  cwSkeletalCurve.cxx
-  vtkCwTubeAxisFilter.cxx
-  vtkCwRigFilter.cxx
-  )
-generate_export_header(cwrigging BASE_NAME cwrigging
-  EXPORT_FILE_NAME ${CMAKE_CURRENT_BINARY_DIR}/cwrigging_export.h)
-target_include_directories(cwrigging PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(cwrigging
+cw_add_library(cwrigging
+  SOURCES
+    cwBoxMapping.cxx
+    cwCylinderFit.cxx
+    cwPartRigging.cxx
+    cwPartTyping.cxx
+    cwRiggingMesh.cxx
+    cwRigModel.cxx
+    cwSkeletalCurve.cxx
+    vtkCwTubeAxisFilter.cxx
+    vtkCwRigFilter.cxx
   PUBLIC
-    cwio Eigen3::Eigen
-    VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
+    cwio Eigen3::Eigen VTK::CommonCore VTK::CommonDataModel
+    VTK::CommonExecutionModel
   PRIVATE
-    CGAL::CGAL)
+    CGAL::CGAL
+)

@@ -4,19 +4,15 @@
 # buffer), and its VTK adaptor vtkCwScissorCut. Links no Qt and no rendering module.
 find_package(Threads REQUIRED)
 
-add_library(cwscissors
-  cwIntelligentScissors.cxx
-  cwScissorGraph.cxx
-  cwStrokeFaces.cxx
-  cwStrokeView.cxx
-  vtkCwScissorCut.cxx
-  )
-generate_export_header(cwscissors BASE_NAME cwscissors
-  EXPORT_FILE_NAME ${CMAKE_CURRENT_BINARY_DIR}/cwscissors_export.h)
-target_include_directories(cwscissors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(cwscissors
+cw_add_library(cwscissors
+  SOURCES
+    cwIntelligentScissors.cxx
+    cwScissorGraph.cxx
+    cwStrokeFaces.cxx
+    cwStrokeView.cxx
+    vtkCwScissorCut.cxx
   PUBLIC
-    cwio
-    VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
+    cwio VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   PRIVATE
-    Threads::Threads)
+    Threads::Threads
+)

@@ -5,22 +5,19 @@
 # module: thumbnails come in through a callback (see cwShapeIndex.h).
 find_package(Threads REQUIRED)
 
-add_library(cwshapesearch
-  cwDistanceTransform.cxx
-  cwRetrievalEvaluation.cxx
-  cwShapeDistribution.cxx
-  cwShapeIndex.cxx
-  cwShapeSearchModel.cxx
-  cwSsdCompression.cxx
-  cwSsdDescriptor.cxx
-  vtkCwSsdDescriptor.cxx
-  )
-generate_export_header(cwshapesearch BASE_NAME cwshapesearch
-  EXPORT_FILE_NAME ${CMAKE_CURRENT_BINARY_DIR}/cwshapesearch_export.h)
-target_include_directories(cwshapesearch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(cwshapesearch
+cw_add_library(cwshapesearch
+  SOURCES
+    cwDistanceTransform.cxx
+    cwRetrievalEvaluation.cxx
+    cwShapeDistribution.cxx
+    cwShapeIndex.cxx
+    cwShapeSearchModel.cxx
+    cwSsdCompression.cxx
+    cwSsdDescriptor.cxx
+    vtkCwSsdDescriptor.cxx
   PUBLIC
-    cwio Eigen3::Eigen
-    VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
+    cwio Eigen3::Eigen VTK::CommonCore VTK::CommonDataModel
+    VTK::CommonExecutionModel
   PRIVATE
-    nlohmann_json::nlohmann_json Threads::Threads)
+    nlohmann_json::nlohmann_json Threads::Threads
+)
