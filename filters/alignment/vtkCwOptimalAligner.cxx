@@ -9,6 +9,7 @@
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkIntArray.h>
+#include <vtkMatrix4x4.h>
 #include <vtkObjectFactory.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -26,6 +27,14 @@ vtkCwOptimalAligner::vtkCwOptimalAligner()
 {
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(1);
+}
+
+void vtkCwOptimalAligner::GetMatrix(vtkMatrix4x4* matrix) const
+{
+  if (matrix)
+  {
+    matrix->DeepCopy(this->Result.Matrix.data());
+  }
 }
 
 void vtkCwOptimalAligner::PrintSelf(ostream& os, vtkIndent indent)

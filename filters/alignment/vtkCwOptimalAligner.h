@@ -22,6 +22,8 @@
 
 #include <array>
 
+class vtkMatrix4x4;
+
 class CWALIGNMENT_EXPORT vtkCwOptimalAligner : public vtkPolyDataAlgorithm
 {
 public:
@@ -76,7 +78,10 @@ public:
 
   /// Results of the last update (identity, distance 0 before the first or for empty input).
   const cw::AlignmentResult& GetResult() const { return this->Result; }
-  const double* GetMatrix() const { return this->Result.Matrix.data(); }
+  /// The row-major 4 x 4 source-to-target matrix (16 numbers; a tuple in Python).
+  const double* GetMatrix() const VTK_SIZEHINT(16) { return this->Result.Matrix.data(); }
+  /// The same matrix into a vtkMatrix4x4 (for vtkTransform, vtkTransformPolyDataFilter).
+  void GetMatrix(vtkMatrix4x4* matrix) const;
   double GetDistance() const { return this->Result.Distance; }
   bool GetMirror() const { return this->Result.Mirror; }
 

@@ -8,6 +8,9 @@
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
 
+#include <exception>
+#include <string>
+
 vtkStandardNewMacro(vtkCwCuttingVolumeSource);
 
 vtkCwCuttingVolumeSource::vtkCwCuttingVolumeSource()
@@ -19,6 +22,35 @@ void vtkCwCuttingVolumeSource::SetMapping(const cw::RigPart& mapping)
 {
   this->Part = mapping;
   this->Modified();
+}
+
+bool vtkCwCuttingVolumeSource::SetMappingFromRigJson(const char* rigJson, const char* part)
+{
+  const std::string name = part ? part : "";
+  try
+  {
+    const cw::Rig rig = cw::ParseRig(rigJson ? rigJson : "", "rig JSON");
+    for (const cw::RigPart& p : rig.Parts)
+    {
+      if (p.Name == name)
+      {
+        this->SetMapping(p);
+        return true;
+      }
+    }
+    std::string names;
+    for (const cw::RigPart& p : rig.Parts)
+    {
+      names += (names.empty() ? "" : ", ") + p.Name;
+    }
+    vtkErrorMacro(<< "SetMappingFromRigJson: no part named '" << name << "' in the rig (its "
+                  << rig.Parts.size() << " parts: " << names << ")");
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< "SetMappingFromRigJson: " << e.what());
+  }
+  return false;
 }
 
 int vtkCwCuttingVolumeSource::FillInputPortInformation(int, vtkInformation* info)

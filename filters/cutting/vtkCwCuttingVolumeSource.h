@@ -35,6 +35,13 @@ public:
   /** The part's rig mapping (a copy is kept; setting it re-executes). */
   void SetMapping(const cw::RigPart& mapping);
   const cw::RigPart& GetMapping() const { return this->Part; }
+  /**
+   * The mapping of the part named `part` in a rig given as rig JSON (cwRig.h; what
+   * vtkCwRigFilter leaves in its "CutawayRig" field data), for wrapped languages. Malformed
+   * JSON, or a part the rig lacks (the message names it and the rig's parts), is an error
+   * (vtkErrorMacro) and returns false, the mapping unchanged.
+   */
+  bool SetMappingFromRigJson(const char* rigJson, const char* part);
 
   ///@{
   /**

@@ -7,6 +7,7 @@
 #include <vtkInformationVector.h>
 #include <vtkObjectFactory.h>
 
+#include <exception>
 #include <map>
 
 vtkStandardNewMacro(vtkCwInsetSolver);
@@ -36,6 +37,63 @@ void vtkCwInsetSolver::SetTargets(const std::vector<std::string>& targets)
 {
   this->Targets = targets;
   this->Modified();
+}
+
+bool vtkCwInsetSolver::SetRigJson(const char* json)
+{
+  try
+  {
+    this->SetRig(cw::ParseRig(json ? json : "", "rig JSON"));
+    return true;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< "SetRigJson: " << e.what());
+    return false;
+  }
+}
+
+bool vtkCwInsetSolver::SetCameraJson(const char* json)
+{
+  try
+  {
+    this->SetCamera(cw::ParseCamera(json ? json : "", "camera JSON"));
+    return true;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< "SetCameraJson: " << e.what());
+    return false;
+  }
+}
+
+void vtkCwInsetSolver::SetCamera(
+  const double position[3], const double focalPoint[3], const double viewUp[3], double viewAngle)
+{
+  cw::CameraParameters camera;
+  for (int i = 0; i < 3; ++i)
+  {
+    camera.Position[i] = position[i];
+    camera.FocalPoint[i] = focalPoint[i];
+    camera.ViewUp[i] = viewUp[i];
+  }
+  camera.ViewAngle = viewAngle;
+  this->SetCamera(camera);
+}
+
+void vtkCwInsetSolver::AddTarget(const char* name)
+{
+  this->Targets.emplace_back(name ? name : "");
+  this->Modified();
+}
+
+void vtkCwInsetSolver::RemoveAllTargets()
+{
+  if (!this->Targets.empty())
+  {
+    this->Targets.clear();
+    this->Modified();
+  }
 }
 
 void vtkCwInsetSolver::PrintSelf(ostream& os, vtkIndent indent)

@@ -14,6 +14,11 @@
  * inset constraints, the targets are still exposed), the targets by name (SetTargets).
  * The occlusion graph needs pictures, so it comes from outside (widgets/render,
  * cw::ComputeVisibilityGraph); the solver itself renders nothing.
+ *
+ * Wrapped languages (Python) give the rig and the camera as JSON (cwRig.h, cwCamera.h: the
+ * files `cutaway rig` and `--camera` use; vtkCwRigFilter's "CutawayRig" field data holds the
+ * former) or the camera as numbers (a vtkCamera's GetPosition(), ...), and the targets one
+ * by one (AddTarget). The occlusion graph has no wrapped setter yet.
  */
 #ifndef vtkCwInsetSolver_h
 #define vtkCwInsetSolver_h
@@ -45,6 +50,21 @@ public:
   void SetOcclusionGraph(const cw::OcclusionGraph& graph);
   /** Target part names; at least one, each a part of the input. */
   void SetTargets(const std::vector<std::string>& targets);
+
+  /**
+   * The rig as rig JSON. Malformed JSON or a bad field is an error (vtkErrorMacro naming the
+   * part and field) and returns false, the rig unchanged.
+   */
+  bool SetRigJson(const char* json);
+  /** The view as camera JSON; an error (false, view unchanged) as SetRigJson. */
+  bool SetCameraJson(const char* json);
+  /** The view as a vtkCamera states it; view angle in degrees (vertical), in (0, 180). */
+  void SetCamera(
+    const double position[3], const double focalPoint[3], const double viewUp[3], double viewAngle);
+  /** Adds one target part name. */
+  void AddTarget(const char* name);
+  void RemoveAllTargets();
+  int GetNumberOfTargets() const { return static_cast<int>(this->Targets.size()); }
 
   ///@{
   /** Image size the rays are cast for, pixels. Default 512 x 512; range [1, 8192]. */

@@ -36,6 +36,39 @@ void vtkCwScissorCut::AddOverDrawStroke(const cw::Stroke& stroke)
   this->Modified();
 }
 
+bool vtkCwScissorCut::SetStrokeJson(const char* json)
+{
+  try
+  {
+    this->SetStroke(cw::ParseStroke(json ? json : "", "stroke JSON"));
+    return true;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< "SetStrokeJson: " << e.what());
+    return false;
+  }
+}
+
+bool vtkCwScissorCut::AddOverDrawStrokeJson(const char* json)
+{
+  try
+  {
+    this->AddOverDrawStroke(cw::ParseStroke(json ? json : "", "over-draw stroke JSON"));
+    return true;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< "AddOverDrawStrokeJson: " << e.what());
+    return false;
+  }
+}
+
+const char* vtkCwScissorCut::GetWarning(int i) const
+{
+  return i >= 0 && i < this->GetNumberOfWarnings() ? this->Warnings[i].c_str() : "";
+}
+
 void vtkCwScissorCut::RemoveAllOverDrawStrokes()
 {
   if (!this->OverDraw.empty())

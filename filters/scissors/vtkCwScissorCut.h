@@ -7,7 +7,9 @@
  * Input 0: a vtkPolyData surface (polygons and triangle strips are triangulated; vertices and
  * lines are ignored). The stroke is a parameter: SetStroke() (the first stroke) and
  * AddOverDrawStroke(), each a cw::Stroke (io/cwStroke.h: camera, viewport size, centreline in
- * pixels with origin top-left, radius in pixels); the setters call Modified().
+ * pixels with origin top-left, radius in pixels); the setters call Modified(). From Python
+ * (or any wrapped language) the same strokes are given as stroke JSON, the format of
+ * `cutaway scissors --stroke` files (cwStroke.h): SetStrokeJson(), AddOverDrawStrokeJson().
  *
  * Output 0: the input geometry with a cell array "part" (int): the part of each cell, 0 for
  * the largest part, -1 for vertices, lines and cells without area. Output 1: the cut as
@@ -49,11 +51,18 @@ public:
   void SetStroke(const cw::Stroke& stroke);
   const cw::Stroke& GetStroke() const { return this->Stroke; }
   bool HasStroke() const { return this->StrokeSet; }
+  /**
+   * The first stroke as stroke JSON (cwStroke.h). Malformed JSON or a bad field is an error
+   * (vtkErrorMacro naming the field) and returns false, the stroke unchanged.
+   */
+  bool SetStrokeJson(const char* json);
   ///@}
 
   ///@{
   /** Over-draw strokes (section 4.3), applied in order after the first stroke. */
   void AddOverDrawStroke(const cw::Stroke& stroke);
+  /** An over-draw stroke as stroke JSON; an error (false, nothing added) as SetStrokeJson. */
+  bool AddOverDrawStrokeJson(const char* json);
   void RemoveAllOverDrawStrokes();
   int GetNumberOfOverDrawStrokes() const { return static_cast<int>(this->OverDraw.size()); }
   ///@}
@@ -136,6 +145,9 @@ public:
   int GetNumberOfParts() const { return this->NumberOfParts; }
   double GetContourCost() const { return this->ContourCost; }
   const std::vector<std::string>& GetWarnings() const { return this->Warnings; }
+  int GetNumberOfWarnings() const { return static_cast<int>(this->Warnings.size()); }
+  /** Warning i of the last execution, "" out of range. */
+  const char* GetWarning(int i) const;
 
   vtkPolyData* GetContourOutput();
 

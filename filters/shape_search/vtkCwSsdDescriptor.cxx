@@ -11,7 +11,9 @@
 #include <vtkPolyData.h>
 #include <vtkTable.h>
 
+#include <cmath>
 #include <exception>
+#include <string>
 
 vtkStandardNewMacro(vtkCwSsdDescriptor);
 
@@ -28,6 +30,61 @@ void vtkCwSsdDescriptor::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Weight: " << this->Weight << "\n";
   os << indent << "TwiceRmsRadius: " << this->TwiceRmsRadius << "\n";
   os << indent << "SelectionArrayName: " << this->SelectionArrayName << "\n";
+}
+
+namespace
+{
+/// The descriptor held in an output table, or a description of what is wrong with it.
+bool TableToDescriptor(vtkTable* table, cw::SsdDescriptor& d, std::string& problem)
+{
+  if (!table)
+  {
+    problem = "no table";
+    return false;
+  }
+  auto* r = vtkFloatArray::SafeDownCast(table->GetColumnByName("R"));
+  auto* e = vtkFloatArray::SafeDownCast(table->GetColumnByName("E"));
+  if (!r || !e)
+  {
+    problem = "no float columns R and E (not a vtkCwSsdDescriptor output, or an empty one)";
+    return false;
+  }
+  const vtkIdType size = r->GetNumberOfValues();
+  const long half = std::lround(std::cbrt(static_cast<double>(size) / 8.0));
+  if (size == 0 || e->GetNumberOfValues() != size || 8 * half * half * half != size)
+  {
+    problem = "columns R and E of " + std::to_string(size) + " and " +
+      std::to_string(e->GetNumberOfValues()) + " values, not 8 (GridSize/2)^3 each";
+    return false;
+  }
+  d.GridSize = static_cast<int>(2 * half);
+  d.R.assign(r->GetPointer(0), r->GetPointer(0) + size);
+  d.E.assign(e->GetPointer(0), e->GetPointer(0) + size);
+  return true;
+}
+} // namespace
+
+double vtkCwSsdDescriptor::ComputeDistance(vtkTable* a, vtkTable* b)
+{
+  cw::SsdDescriptor da, db;
+  std::string problem;
+  if (!TableToDescriptor(a, da, problem))
+  {
+    vtkErrorMacro(<< "ComputeDistance: first table: " << problem);
+    return -1.0;
+  }
+  if (!TableToDescriptor(b, db, problem))
+  {
+    vtkErrorMacro(<< "ComputeDistance: second table: " << problem);
+    return -1.0;
+  }
+  if (da.GridSize != db.GridSize)
+  {
+    vtkErrorMacro(<< "ComputeDistance: descriptors of grid " << da.GridSize << " and "
+                  << db.GridSize << "; compute both with the same GridSize");
+    return -1.0;
+  }
+  return cw::SsdDistance(da, db).Distance;
 }
 
 int vtkCwSsdDescriptor::FillInputPortInformation(int, vtkInformation* info)

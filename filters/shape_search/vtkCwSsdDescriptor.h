@@ -11,6 +11,9 @@
  *
  * Part-in-whole queries: cells whose value in the cell array SelectionArrayName is non-zero
  * are the selected faces, rasterized with Weight instead of 1.
+ *
+ * Ranking (a search by example): ComputeDistance() of two output tables is the SSD distance
+ * minimized over axial flips, the number cw::SsdDistance gives; 0 for a model and itself.
  */
 #ifndef vtkCwSsdDescriptor_h
 #define vtkCwSsdDescriptor_h
@@ -19,6 +22,8 @@
 #include "cwshapesearch_export.h"
 
 #include <vtkTableAlgorithm.h>
+
+class vtkTable;
 
 #include <string>
 
@@ -56,6 +61,14 @@ public:
 
   /// The descriptor of the last update (GridSize 0 before the first, or for empty input).
   const cw::SsdDescriptor& GetDescriptor() const { return this->Descriptor; }
+
+  /**
+   * The SSD distance between two descriptors given as this filter's output tables (copies of
+   * them, from filters with the same GridSize), minimized over the 8 axial flips. A table
+   * without float columns "R" and "E" of one grid's size, or two of different grids, is an
+   * error (vtkErrorMacro) and gives -1.
+   */
+  double ComputeDistance(vtkTable* a, vtkTable* b);
 
 protected:
   vtkCwSsdDescriptor();
