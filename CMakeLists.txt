@@ -16,6 +16,8 @@ option(CUTAWAY_BUILD_TESTS "Build the test suite" ON)
 option(CUTAWAY_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(CUTAWAY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CUTAWAY_FUZZ "Build only io/, the shape database and the libFuzzer targets of tests/fuzz (clang)" OFF)
+# CUTAWAY_PYTHON (the `cutaway` Python module, python/) is declared below, once VTK's
+# wrapping tools and Python have been looked for.
 
 if(CUTAWAY_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
@@ -32,7 +34,18 @@ endif()
 
 # Before VTK: VTK::GUISupportQt's link interface names Qt5::OpenGL (the studio, issue 7).
 find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets OpenGL Test)
-find_package(VTK 9.1 REQUIRED COMPONENTS
+# The Python module (issue 20) is built for the python3 Debian's python3-vtk9 belongs to:
+# /usr/bin/python3. A pyenv shim or a venv's python3 first on PATH has no vtk, so it is not
+# looked for there (-DPython3_EXECUTABLE=... picks another). The sanitizer and fuzz builds have
+# no Python module: an instrumented extension cannot load into an uninstrumented python3.
+set(_cw_vtk_python_components)
+if(NOT CUTAWAY_SANITIZE AND NOT CUTAWAY_FUZZ)
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the cutaway module is built for")
+  endif()
+  set(_cw_vtk_python_components OPTIONAL_COMPONENTS Python WrappingPythonCore)
+endif()
+find_package(VTK 9.1 REQUIRED ${_cw_vtk_python_components} COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
   FiltersCore FiltersGeneral FiltersSources
   IOCore IOLegacy IOXML IOXMLParser IOGeometry IOPLY IOImage
@@ -48,6 +61,27 @@ include(GenerateExportHeader)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(CutawayLibrary) # cw_add_library()
 
+# The Python module: on by default where VTK's wrapping tools, VTK's Python support and a
+# python3 that imports vtkmodules are all present (Debian: python3-vtk9, python3-dev).
+set(_cw_python_default OFF)
+if(_cw_vtk_python_components AND VTK_WRAP_PYTHON AND TARGET VTK::WrapPython
+    AND TARGET VTK::WrappingPythonCore AND TARGET Python3::Module AND Python3_EXECUTABLE)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import vtkmodules.vtkCommonCore"
+    RESULT_VARIABLE _cw_python_vtk OUTPUT_QUIET ERROR_QUIET)
+  if(_cw_python_vtk EQUAL 0)
+    set(_cw_python_default ON)
+  endif()
+endif()
+option(CUTAWAY_PYTHON "Build the cutaway Python module (VTK wrapping of the vtkCw filters)"
+  ${_cw_python_default})
+if(CUTAWAY_PYTHON AND NOT _cw_python_default AND (CUTAWAY_SANITIZE OR CUTAWAY_FUZZ))
+  message(STATUS "CUTAWAY_PYTHON: not built in the sanitizer or fuzz builds")
+  set(CUTAWAY_PYTHON OFF)
+elseif(CUTAWAY_PYTHON AND NOT _cw_python_default)
+  message(FATAL_ERROR "CUTAWAY_PYTHON needs VTK's Python wrapping (python3-vtk9), Python 3 "
+    "headers (python3-dev) and a python3 that imports vtkmodules (${Python3_EXECUTABLE})")
+endif()
+
 add_subdirectory(io)
 # Position independent like the filter libraries (cw_add_library): linked into the Python
 # extension too.
@@ -61,8 +95,14 @@ add_subdirectory(filters)
 add_subdirectory(widgets)
 add_subdirectory(app)
 add_subdirectory(tools)
+if(CUTAWAY_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(CUTAWAY_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  if(CUTAWAY_PYTHON)
+    add_subdirectory(examples/python)
+  endif()
 endif()

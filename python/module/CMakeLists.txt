@@ -1,0 +1,23 @@
+# python/module: the VTK module Cutaway::Filters (vtk.module). Its wrapped headers are the
+# vtkCw filter headers of filters/*; its library is a static one holding vtkCwVersion and
+# linking the filter libraries, so the Python extension built from it (python/CMakeLists.txt)
+# holds the filters' code. The cw:: kernels are not wrapped: only the headers listed here are.
+set(_cw_filter_headers
+  alignment/vtkCwOptimalAligner.h
+  attach/vtkCwJoinParts.h
+  cutting/vtkCwCutFilter.h
+  cutting/vtkCwCuttingVolumeSource.h
+  cutting/vtkCwWindowCutVolume.h
+  inset/vtkCwInsetSolver.h
+  rigging/vtkCwRigFilter.h
+  rigging/vtkCwTubeAxisFilter.h
+  scissors/vtkCwScissorCut.h
+  shape_search/vtkCwSsdDescriptor.h)
+list(TRANSFORM _cw_filter_headers PREPEND ${PROJECT_SOURCE_DIR}/filters/)
+
+vtk_module_add_module(Cutaway::Filters FORCE_STATIC
+  CLASSES vtkCwVersion
+  HEADERS ${_cw_filter_headers})
+vtk_module_definitions(Cutaway::Filters PRIVATE CUTAWAY_VERSION="${PROJECT_VERSION}")
+vtk_module_link(Cutaway::Filters
+  PUBLIC cwalignment cwattach cwcutting cwinset cwrigging cwscissors cwshapesearch)
