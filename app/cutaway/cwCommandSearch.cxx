@@ -1,8 +1,12 @@
 // `cutaway search DB (--query MESH [--select-part NAME]... [--select-faces FILE.json]
-//  [--weight W] | --text "words") [--top K] [--json]`: shape search by example, whole-object or
-// part-in-whole (Funkhouser et al. 2004, section 5), or text search over the keywords.
-// JSON: {"results":[{"model","distance","thumbnail"}],"seconds"}; a model of the index
-// queried with itself comes first at distance 0, whatever its selection.
+//  [--weight W] | --text "words" | --text "words" --query MESH ...) [--top K] [--json]`:
+// shape search by example, whole-object or part-in-whole (Funkhouser et al. 2004, section 5),
+// text search (stemmed, case-folded words ranked by TF-IDF; cwTextSearch.h), or both: the
+// text filters, the shape ranks (cw::ShapeIndex::SearchTextAndShape). The ranking is the
+// kernel's; this only parses, reads the query and prints.
+// JSON: {"results":[{"model","distance","thumbnail"[,"label"]}],"seconds"}; a model of the
+// index queried with itself comes first at distance 0, whatever its selection. Text results'
+// distance is 1 - the TF-IDF cosine; combined results' is the SSD distance.
 //
 // --select-faces FILE.json: [i, j, ...] (triangle indices over all parts, in part order) or
 // {"part": "NAME", "faces": [...]} (indices within that part) or a list of such objects.
@@ -10,6 +14,7 @@
 
 #include "cwShapeIndex.h"
 #include "cwShapeSearchModel.h"
+#include "cwTextSearch.h"
 
 #include <nlohmann/json.hpp>
 
@@ -121,8 +126,9 @@ Command RegisterSearch(CLI::App& app)
   CLI::App* sub = app.add_subcommand("search", "Search a shape index by example mesh or by text");
   sub->add_option("DB", a->Database, "Database folder made by `cutaway index`")->required();
   auto* query = sub->add_option("--query", a->Query, "Example model (any format `info` reads)");
-  auto* text = sub->add_option("--text", a->Text, "Words to find in file, folder and part names");
-  query->excludes(text);
+  auto* text = sub->add_option("--text", a->Text,
+    "Words to find in file, folder, label and part names (with --query: only these models, "
+    "ranked by shape)");
   sub->add_option("--select-part", a->Parts, "Part of the query to emphasize (repeatable)")
     ->needs(query);
   sub->add_option("--select-faces", a->Faces, "JSON file of query faces to emphasize")
@@ -140,11 +146,16 @@ Command RegisterSearch(CLI::App& app)
   sub->add_flag("--json", a->Json, "Print JSON");
 
   return { sub,
-    [a]()
+    [a, text]()
     {
-      if (a->Query.empty() == a->Text.empty())
+      const bool byText = text->count() > 0;
+      if (a->Query.empty() && !byText)
       {
-        throw UsageError("search needs exactly one of --query MESH or --text WORDS");
+        throw UsageError("search needs --query MESH, --text WORDS or both");
+      }
+      if (byText && cw::TextTerms(a->Text).empty())
+      {
+        throw UsageError("--text '" + a->Text + "' holds no word (letters or digits)");
       }
       const auto start = std::chrono::steady_clock::now();
       std::unique_ptr<cw::ShapeIndex> index;
@@ -157,7 +168,7 @@ Command RegisterSearch(CLI::App& app)
         throw cw::InputError(a->Database, "", WithoutPrefix(e.what(), a->Database));
       }
       std::vector<cw::ShapeSearchResult> results;
-      if (!a->Text.empty())
+      if (a->Query.empty())
       {
         results = index->SearchText(a->Text, a->Top);
       }
@@ -198,7 +209,9 @@ Command RegisterSearch(CLI::App& app)
         }
         try
         {
-          results = index->SearchShape(grid, a->Top, std::max(64, 4 * a->Top), a->Threads);
+          const int rerank = std::max(64, 4 * a->Top);
+          results = byText ? index->SearchTextAndShape(a->Text, grid, a->Top, rerank, a->Threads)
+                           : index->SearchShape(grid, a->Top, rerank, a->Threads);
         }
         catch (const std::runtime_error& e)
         {

@@ -4,6 +4,8 @@
 # retrieval evaluation; the VTK adaptor vtkCwSsdDescriptor. Links no Qt and no rendering
 # module: thumbnails come in through a callback (see cwShapeIndex.h).
 find_package(Threads REQUIRED)
+find_library(CUTAWAY_STEMMER_LIBRARY stemmer REQUIRED) # Snowball stemmers: Debian's libstemmer-dev
+find_path(CUTAWAY_STEMMER_INCLUDE_DIR libstemmer.h REQUIRED)
 
 add_library(cwshapesearch
   cwDistanceTransform.cxx
@@ -13,14 +15,16 @@ add_library(cwshapesearch
   cwShapeSearchModel.cxx
   cwSsdCompression.cxx
   cwSsdDescriptor.cxx
+  cwTextSearch.cxx
   vtkCwSsdDescriptor.cxx
   )
 generate_export_header(cwshapesearch BASE_NAME cwshapesearch
   EXPORT_FILE_NAME ${CMAKE_CURRENT_BINARY_DIR}/cwshapesearch_export.h)
 target_include_directories(cwshapesearch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+target_include_directories(cwshapesearch PRIVATE ${CUTAWAY_STEMMER_INCLUDE_DIR})
 target_link_libraries(cwshapesearch
   PUBLIC
     cwio Eigen3::Eigen
     VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   PRIVATE
-    nlohmann_json::nlohmann_json Threads::Threads)
+    nlohmann_json::nlohmann_json Threads::Threads ${CUTAWAY_STEMMER_LIBRARY})

@@ -4,6 +4,7 @@
 #include "cwModelReader.h"
 #include "cwParallelJobs.h"
 #include "cwShapeSearchModel.h"
+#include "cwTextSearch.h"
 
 #include <nlohmann/json.hpp>
 
@@ -1062,7 +1063,13 @@ long ShapeIndex::Find(const std::string& model) const
 std::vector<ShapeSearchResult> ShapeIndex::SearchShape(
   const SsdGrid& query, int top, int rerank, int threads) const
 {
-  const std::size_t N = this->Entries_.size();
+  return this->RankByShape(query, nullptr, top, rerank, threads);
+}
+
+std::vector<ShapeSearchResult> ShapeIndex::RankByShape(const SsdGrid& query,
+  const std::vector<std::size_t>* candidates, int top, int rerank, int threads) const
+{
+  const std::size_t N = candidates ? candidates->size() : this->Entries_.size();
   if (N == 0)
   {
     return {};
@@ -1073,23 +1080,34 @@ std::vector<ShapeSearchResult> ShapeIndex::SearchShape(
   }
   const std::vector<float> q = CompressSsd(this->Basis(), ToComponents(query));
   std::vector<double> d(N);
-  std::vector<int> flips(N);
-  CompressedSsdDistances(
-    q.data(), this->Compressed_.data(), N, this->Dimensions_, d.data(), flips.data(), threads);
+  if (candidates)
+  {
+    for (std::size_t k = 0; k < N; ++k)
+    {
+      CompressedSsdDistances(
+        q.data(), this->Compressed((*candidates)[k]), 1, this->Dimensions_, &d[k], nullptr, 1);
+    }
+  }
+  else
+  {
+    CompressedSsdDistances(
+      q.data(), this->Compressed_.data(), N, this->Dimensions_, d.data(), nullptr, threads);
+  }
+  const auto entry = [&](std::size_t k) { return candidates ? (*candidates)[k] : k; };
   std::vector<std::size_t> order(N);
   std::iota(order.begin(), order.end(), std::size_t(0));
-  const std::size_t candidates =
+  const std::size_t exact =
     std::min<std::size_t>(N, static_cast<std::size_t>(std::max(top, rerank)));
-  std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(candidates),
-    order.end(),
-    [&](std::size_t a, std::size_t b) { return d[a] < d[b] || (d[a] == d[b] && a < b); });
-  std::vector<ShapeSearchResult> results(candidates);
-  ParallelFor(candidates, threads,
+  std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(exact), order.end(),
+    [&](std::size_t a, std::size_t b)
+    { return d[a] < d[b] || (d[a] == d[b] && entry(a) < entry(b)); });
+  std::vector<ShapeSearchResult> results(exact);
+  ParallelFor(exact, threads,
     [&](std::size_t k)
     {
-      const std::size_t i = order[k];
-      const FlipDistance exact = SsdDistance(query, this->Grid(i));
-      results[k] = { i, exact.Distance, exact.Flip };
+      const std::size_t i = entry(order[k]);
+      const FlipDistance best = SsdDistance(query, this->Grid(i));
+      results[k] = { i, best.Distance, best.Flip };
     });
   std::sort(results.begin(), results.end(),
     [](const ShapeSearchResult& a, const ShapeSearchResult& b)
@@ -1098,43 +1116,76 @@ std::vector<ShapeSearchResult> ShapeIndex::SearchShape(
   return results;
 }
 
+std::vector<std::string> ShapeIndexTextTerms(const ShapeIndexEntry& entry)
+{
+  std::vector<std::string> words;
+  const fs::path rel(entry.Model);
+  for (const auto& folder : rel.parent_path())
+  {
+    for (auto& t : KeywordTokens(folder.string()))
+    {
+      words.push_back(std::move(t));
+    }
+  }
+  for (auto& t : KeywordTokens(rel.stem().string()))
+  {
+    words.push_back(std::move(t));
+  }
+  const std::set<std::string> fromPath(words.begin(), words.end());
+  for (auto& t : KeywordTokens(entry.Label))
+  {
+    words.push_back(std::move(t));
+  }
+  for (const auto& k : entry.Keywords)
+  {
+    if (!fromPath.count(k))
+    {
+      words.push_back(k); // a part or group name (the record keeps each once)
+    }
+  }
+  for (auto& w : words)
+  {
+    w = StemWord(w);
+  }
+  return words;
+}
+
+const TextIndex& ShapeIndex::Text() const
+{
+  // Built on first use (stemming every model's words is wasted on shape-only searches);
+  // two threads racing here both build it and one copy wins.
+  auto text = std::atomic_load(&this->Text_);
+  if (!text)
+  {
+    std::vector<std::vector<std::string>> documents;
+    documents.reserve(this->Entries_.size());
+    for (const auto& e : this->Entries_)
+    {
+      documents.push_back(ShapeIndexTextTerms(e));
+    }
+    text = std::make_shared<const TextIndex>(documents);
+    std::shared_ptr<const TextIndex> expected;
+    if (!std::atomic_compare_exchange_strong(&this->Text_, &expected, text))
+    {
+      text = expected;
+    }
+  }
+  return *text;
+}
+
 std::vector<ShapeSearchResult> ShapeIndex::SearchText(const std::string& text, int top) const
 {
-  std::vector<std::string> words = KeywordTokens(text);
-  std::sort(words.begin(), words.end());
-  words.erase(std::unique(words.begin(), words.end()), words.end());
-  if (words.empty())
+  const std::vector<std::string> terms = TextTerms(text);
+  if (terms.empty())
   {
     return {};
   }
-  const double N = static_cast<double>(this->Entries_.size());
-  std::vector<double> idf(words.size());
-  double total = 0.0;
-  for (std::size_t w = 0; w < words.size(); ++w)
-  {
-    std::size_t df = 0;
-    for (const auto& e : this->Entries_)
-    {
-      df += std::binary_search(e.Keywords.begin(), e.Keywords.end(), words[w]) ? 1 : 0;
-    }
-    idf[w] = std::log((N + 1.0) / (df + 0.5));
-    total += idf[w];
-  }
   std::vector<ShapeSearchResult> results;
-  for (std::size_t i = 0; i < this->Entries_.size(); ++i)
+  for (const auto& m : this->Text().Search(terms))
   {
-    const auto& k = this->Entries_[i].Keywords;
-    double matched = 0.0;
-    for (std::size_t w = 0; w < words.size(); ++w)
-    {
-      matched += std::binary_search(k.begin(), k.end(), words[w]) ? idf[w] : 0.0;
-    }
-    if (matched > 0.0)
-    {
-      results.push_back({ i, 1.0 - matched / total, 0 });
-    }
+    results.push_back({ m.Document, 1.0 - m.Score, 0 });
   }
-  std::sort(results.begin(), results.end(),
+  std::stable_sort(results.begin(), results.end(),
     [&](const ShapeSearchResult& a, const ShapeSearchResult& b)
     {
       return a.Distance < b.Distance ||
@@ -1142,6 +1193,19 @@ std::vector<ShapeSearchResult> ShapeIndex::SearchText(const std::string& text, i
     });
   results.resize(std::min<std::size_t>(results.size(), static_cast<std::size_t>(std::max(0, top))));
   return results;
+}
+
+std::vector<ShapeSearchResult> ShapeIndex::SearchTextAndShape(
+  const std::string& text, const SsdGrid& query, int top, int rerank, int threads) const
+{
+  const auto matches = this->SearchText(text, static_cast<int>(this->Entries_.size()));
+  std::vector<std::size_t> candidates;
+  for (const auto& m : matches)
+  {
+    candidates.push_back(m.Index);
+  }
+  std::sort(candidates.begin(), candidates.end());
+  return this->RankByShape(query, &candidates, top, rerank, threads);
 }
 
 } // namespace cw

@@ -29,6 +29,8 @@
 namespace cw
 {
 
+class TextIndex;
+
 /// One model of the index, as the catalog lists it.
 struct CWSHAPESEARCH_EXPORT ShapeIndexEntry
 {
@@ -157,11 +159,24 @@ public:
   std::vector<ShapeSearchResult> SearchShape(
     const SsdGrid& query, int top = 10, int rerank = 64, int threads = 1) const;
 
-  /// Text search: models whose keywords contain words of the text, by
-  /// 1 - (idf of matched words / idf of all words) (0 = every word matched).
+  /// Text search (cwTextSearch.h): the models holding at least one term of the text
+  /// (stemmed, case-folded), ranked by the TF-IDF cosine of ShapeIndexTextTerms against
+  /// the text's terms; Distance = 1 - cosine (0: the model's words in the query's
+  /// proportions). A text without a letter or digit finds nothing.
   std::vector<ShapeSearchResult> SearchText(const std::string& text, int top = 10) const;
 
+  /// Text filters, shape ranks: among the models SearchText finds (all of them, whatever
+  /// top), the top by SSD distance to the query grid, as SearchShape ranks them
+  /// (compressed, then the first max(rerank, top) exactly). Empty when no model matches
+  /// the text. Throws as SearchShape does.
+  std::vector<ShapeSearchResult> SearchTextAndShape(const std::string& text, const SsdGrid& query,
+    int top = 10, int rerank = 64, int threads = 1) const;
+
 private:
+  std::vector<ShapeSearchResult> RankByShape(const SsdGrid& query,
+    const std::vector<std::size_t>* candidates, int top, int rerank, int threads) const;
+  const TextIndex& Text() const;
+
   std::string Database_;
   std::string Root_;
   int Dimensions_ = 0;
@@ -172,7 +187,13 @@ private:
   std::vector<float> Compressed_;
   std::vector<float> D2_;
   mutable std::shared_ptr<SsdBasis> Basis_;
+  mutable std::shared_ptr<const TextIndex> Text_; ///< built on first text search
 };
+
+/// The document a model is to text search: the words of its folder names and file stem
+/// with repeats ("chair/chair_chair.obj": chair x 3), of its label, and once each its other
+/// keywords (part and group names), every word stemmed (TextTerms).
+CWSHAPESEARCH_EXPORT std::vector<std::string> ShapeIndexTextTerms(const ShapeIndexEntry& entry);
 
 /// Rows "class,relpath" after a header line; relpath -> class. Throws std::runtime_error.
 CWSHAPESEARCH_EXPORT std::vector<std::pair<std::string, std::string>> ReadShapeLabels(

@@ -1,0 +1,169 @@
+// `cutaway search` end to end (issue 22, item 4): stemmed, case-folded text search, the
+// combined --text + --query (the text filters, the shape ranks), and bad input (a text with
+// no word: exit 2; a folder that is no index: exit 3, naming it).
+#include "cwTestUtil.h"
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <sys/wait.h>
+
+namespace
+{
+
+struct Result
+{
+  int Code = -1;
+  std::string Out, Err;
+};
+
+Result Cutaway(const std::string& arguments)
+{
+  cwtest::TempDir dir;
+  const std::string errFile = dir.File("stderr.txt");
+  const std::string cmd = std::string(CUTAWAY_EXE) + " " + arguments + " 2>" + errFile;
+  Result r;
+  FILE* p = ::popen(cmd.c_str(), "r");
+  if (!p)
+  {
+    return r;
+  }
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0)
+  {
+    r.Out.append(buf.data(), n);
+  }
+  const int status = ::pclose(p);
+  r.Code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.Err = cwtest::ReadText(errFile);
+  return r;
+}
+
+using Box = std::array<double, 6>; // x0 y0 z0 x1 y1 z1
+
+void WriteBoxes(const std::filesystem::path& path, const std::vector<Box>& boxes)
+{
+  std::filesystem::create_directories(path.parent_path());
+  std::ofstream out(path);
+  int base = 1;
+  for (const auto& b : boxes)
+  {
+    for (int i = 0; i < 8; ++i)
+    {
+      out << "v " << (i & 1 ? b[3] : b[0]) << " " << (i & 2 ? b[4] : b[1]) << " "
+          << (i & 4 ? b[5] : b[2]) << "\n";
+    }
+    const int quads[6][4] = { { 0, 2, 3, 1 }, { 4, 5, 7, 6 }, { 0, 1, 5, 4 }, { 2, 6, 7, 3 },
+      { 0, 4, 6, 2 }, { 1, 3, 7, 5 } };
+    for (const auto& q : quads)
+    {
+      out << "f " << base + q[0] << " " << base + q[1] << " " << base + q[2] << " " << base + q[3]
+          << "\n";
+    }
+    base += 8;
+  }
+}
+
+const std::vector<Box> Seat = { { 0, 0, 0, 2, 2, 0.3 }, { 0, 0, 0.3, 2, 0.3, 2.5 },
+  { 0, 0, -2, 0.3, 0.3, 0 } };
+
+std::vector<std::string> Models(const nlohmann::json& j)
+{
+  std::vector<std::string> m;
+  for (const auto& r : j.at("results"))
+  {
+    m.push_back(r.at("model").get<std::string>());
+  }
+  return m;
+}
+
+nlohmann::json Json(const Result& r)
+{
+  EXPECT_EQ(r.Code, 0) << r.Err;
+  try
+  {
+    return nlohmann::json::parse(r.Out);
+  }
+  catch (const nlohmann::json::exception& e)
+  {
+    ADD_FAILURE() << "not JSON: " << e.what() << "\n" << r.Out;
+    return { { "results", nlohmann::json::array() } };
+  }
+}
+
+} // namespace
+
+TEST(CliSearch, TextStemmedCombinedAndBadInput)
+{
+  cwtest::TempDir tmp;
+  const auto dir = tmp.Path / "models";
+  WriteBoxes(dir / "chairs" / "Chair.obj", Seat);
+  WriteBoxes(dir / "chairs" / "ArmChair.obj", { { 0, 0, 0, 3, 1, 1 }, { 0, 1, 0, 1, 4, 1 } });
+  WriteBoxes(dir / "chairs" / "TallChair.obj", { { 0, 0, 0, 1, 1, 5 }, { 0, 0, 0, 2, 2, 0.5 } });
+  WriteBoxes(dir / "tables" / "Table.obj", { { 0, 0, 0, 5, 0.6, 0.4 } });
+  WriteBoxes(dir / "tables" / "SeatLike.obj", Seat); // a chair's shape, a table's words
+  const std::string db = (tmp.Path / "db").string();
+  const Result indexed = Cutaway("index " + dir.string() + " -o " + db + " --no-thumbnails -q");
+  ASSERT_EQ(indexed.Code, 0) << indexed.Err;
+
+  // "chairs", "Chair" and "CHAIR" are one term; every model of the chairs folder matches,
+  // the one whose name is only "Chair" first (distance 1 - cosine, ascending).
+  const auto chairs = Json(Cutaway("search " + db + " --text chairs --json"));
+  const auto Chair = Json(Cutaway("search " + db + " --text Chair --json"));
+  const auto CHAIR = Json(Cutaway("search " + db + " --text CHAIR --json"));
+  EXPECT_EQ(Models(chairs),
+    (std::vector<std::string>{ "chairs/Chair.obj", "chairs/ArmChair.obj", "chairs/TallChair.obj" }))
+    << chairs.dump();
+  EXPECT_EQ(Models(Chair), Models(chairs));
+  EXPECT_EQ(Models(CHAIR), Models(chairs));
+  // Multi-word: "tall chairs" puts the tall chair first, then the other chairs.
+  const auto tall = Json(Cutaway("search " + db + " --text \"tall chairs\" --json"));
+  ASSERT_EQ(Models(tall).size(), 3u);
+  EXPECT_EQ(Models(tall)[0], "chairs/TallChair.obj");
+
+  // Combined: by shape alone the table-named twin ties the chair at 0; with --text only
+  // the chairs, by SSD distance, the seat first at 0.
+  const std::string query = (dir / "chairs" / "Chair.obj").string();
+  const auto shape = Json(Cutaway("search " + db + " --query " + query + " --top 5 --json"));
+  ASSERT_EQ(shape.at("results").size(), 5u);
+  EXPECT_EQ(shape["results"][1]["distance"].get<double>(), 0.0);
+  const auto both =
+    Json(Cutaway("search " + db + " --text chair --query " + query + " --top 5 --json"));
+  const auto m = Models(both);
+  ASSERT_EQ(m.size(), 3u) << both.dump();
+  EXPECT_EQ(m[0], "chairs/Chair.obj");
+  EXPECT_EQ(both["results"][0]["distance"].get<double>(), 0.0);
+  for (std::size_t k = 0; k < m.size(); ++k)
+  {
+    EXPECT_EQ(m[k].rfind("chairs/", 0), 0u) << m[k];
+    if (k > 0)
+    {
+      EXPECT_LE(both["results"][k - 1]["distance"].get<double>(),
+        both["results"][k]["distance"].get<double>());
+    }
+  }
+  const auto none = Json(Cutaway("search " + db + " --text zebra --query " + query + " --json"));
+  EXPECT_TRUE(none.at("results").empty());
+
+  // Bad input: documented exit codes, one clear line.
+  const Result empty = Cutaway("search " + db + " --text \"  \"");
+  EXPECT_EQ(empty.Code, 2) << empty.Err;
+  EXPECT_NE(empty.Err.find("holds no word"), std::string::npos) << empty.Err;
+  const Result emptyCombined = Cutaway("search " + db + " --text \"\" --query " + query);
+  EXPECT_EQ(emptyCombined.Code, 2) << emptyCombined.Err;
+  const Result neither = Cutaway("search " + db);
+  EXPECT_EQ(neither.Code, 2) << neither.Err;
+  const std::string missing = (tmp.Path / "no-such-index").string();
+  const Result unknown = Cutaway("search " + missing + " --text chair");
+  EXPECT_EQ(unknown.Code, 3) << unknown.Err;
+  EXPECT_NE(unknown.Err.find(missing), std::string::npos) << unknown.Err;
+  EXPECT_NE(unknown.Err.find("not a shape index"), std::string::npos) << unknown.Err;
+  EXPECT_EQ(unknown.Err.find('\n'), unknown.Err.size() - 1) << unknown.Err; // one line
+}
