@@ -1,10 +1,18 @@
-// `cutaway eval-retrieval DB --labels labels.csv [--plot PR.png] [--exact] [--json]`: every
-// labelled model of the index queries all the others; prints nearest neighbour, first tier,
-// second tier and DCG (Princeton Shape Benchmark definitions) for the SSD descriptor
+// `cutaway eval-retrieval DB --labels labels.csv [--folds K] [--plot PR.png] [--exact] [--json]`:
+// every labelled model of the index queries all the others; prints nearest neighbour, first
+// tier, second tier and DCG (Princeton Shape Benchmark definitions) for the SSD descriptor
 // (Funkhouser et al. 2004, section 5; compressed as in 7.2, or --exact for the full grids)
 // and for the D2 shape distribution, and draws their precision-recall curves.
+//
+// Two protocols for the compressed SSD (issue 22): "SSD" uses the index's own basis, which
+// was trained on the models being evaluated; "SSD-HELDOUT" compresses each query, and what
+// it is compared with, in a basis trained without the query's class (leave one class out,
+// or --folds K: k-fold by class; cw::ComputeHeldOutSsdDistances). The held-out figures are
+// the honest ones. They need every model's full descriptor in memory (2 MB at 64^3).
 #include "cwChartPlot.h"
 #include "cwCli.h"
+
+#include "cwHeldOutRetrieval.h"
 
 #include "cwModelReader.h"
 #include "cwModelRenderer.h"
@@ -43,6 +51,7 @@ Command RegisterEvalRetrieval(CLI::App& app)
     std::string Database, Labels, Plot;
     bool Exact = false, Json = false;
     int Threads = 2;
+    int Folds = 0;
   };
   auto a = std::make_shared<Args>();
   CLI::App* sub =
@@ -54,6 +63,11 @@ Command RegisterEvalRetrieval(CLI::App& app)
   sub->add_option("--plot", a->Plot, "Write the precision-recall curves as a PNG");
   sub->add_flag(
     "--exact", a->Exact, "Rank with the full SSD grids too (slow), besides the compressed");
+  sub
+    ->add_option(
+      "--folds", a->Folds, "Held-out protocol: 0 = leave one class out, K >= 2 = k-fold by class")
+    ->capture_default_str()
+    ->check(CLI::Range(0, 100000));
   sub->add_option("--threads", a->Threads, "Threads")
     ->capture_default_str()
     ->check(CLI::Range(1, 256));
@@ -62,6 +76,11 @@ Command RegisterEvalRetrieval(CLI::App& app)
   return { sub,
     [a]()
     {
+      if (a->Folds == 1)
+      {
+        throw UsageError("--folds 1 would hold out every class at once: use 0 (leave one "
+                         "class out) or K >= 2");
+      }
       if (PreparePlot(a->Plot) != ExitOk)
       {
         return static_cast<int>(ExitNoDisplay);
@@ -119,13 +138,86 @@ Command RegisterEvalRetrieval(CLI::App& app)
       };
       std::vector<Row> table;
       table.push_back({ "SSD", cw::EvaluateRetrieval(ssd, classes), { { 200, 30, 30 } } });
+
+      // The full grids, from the records (E recomputed), in parallel.
+      std::vector<cw::SsdGrid> grids(N);
+      {
+        std::vector<std::string> errors(static_cast<std::size_t>(a->Threads));
+        std::vector<std::thread> pool;
+        for (int t = 0; t < a->Threads; ++t)
+        {
+          pool.emplace_back(
+            [&, t]()
+            {
+              try
+              {
+                for (std::size_t i = t; i < N; i += a->Threads)
+                {
+                  grids[i] = index->Grid(i);
+                }
+              }
+              catch (const std::exception& e)
+              {
+                errors[t] = e.what();
+              }
+            });
+        }
+        for (auto& th : pool)
+        {
+          th.join();
+        }
+        for (const auto& e : errors)
+        {
+          if (!e.empty())
+          {
+            throw cw::InputError(a->Database, "", WithoutPrefix(e, a->Database));
+          }
+        }
+      }
+      const auto heldOutStart = std::chrono::steady_clock::now();
+      cw::HeldOutDistances held;
+      {
+        std::vector<cw::SsdDescriptor> descriptors(N);
+        std::vector<std::thread> pool;
+        for (int t = 0; t < a->Threads; ++t)
+        {
+          pool.emplace_back(
+            [&, t]()
+            {
+              for (std::size_t i = t; i < N; i += a->Threads)
+              {
+                descriptors[i] = cw::ToComponents(grids[i]);
+              }
+            });
+        }
+        for (auto& th : pool)
+        {
+          th.join();
+        }
+        std::vector<const cw::SsdDescriptor*> pointers;
+        for (const auto& d : descriptors)
+        {
+          pointers.push_back(&d);
+        }
+        cw::HeldOutOptions ho;
+        ho.Folds = a->Folds;
+        ho.Dimensions = index->Dimensions();
+        ho.Threads = a->Threads;
+        try
+        {
+          held = cw::ComputeHeldOutSsdDistances(pointers, classes, ho);
+        }
+        catch (const std::invalid_argument& e)
+        {
+          throw cw::InputError(a->Labels, "", e.what());
+        }
+      }
+      const double heldOutSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - heldOutStart).count();
+      table.push_back(
+        { "SSD-HELDOUT", cw::EvaluateRetrieval(held.Distances, classes), { { 120, 0, 160 } } });
       if (a->Exact)
       {
-        std::vector<cw::SsdGrid> grids(N);
-        for (std::size_t i = 0; i < N; ++i)
-        {
-          grids[i] = index->Grid(i);
-        }
         std::vector<double> exact(N * N);
         std::vector<std::thread> pool;
         for (int t = 0; t < a->Threads; ++t)
@@ -169,6 +261,9 @@ Command RegisterEvalRetrieval(CLI::App& app)
         out["labelled"] = labelled;
         out["classes"] = classId.size();
         out["seconds"] = seconds;
+        out["held_out"] = { { "protocol",
+                              a->Folds == 0 ? "leave-one-class-out" : "k-fold-by-class" },
+          { "folds", held.Folds.size() }, { "seconds", heldOutSeconds } };
         for (const auto& r : table)
         {
           out["descriptors"][r.Name] = { { "nearest_neighbor", r.Scores.NearestNeighbor },
@@ -181,10 +276,14 @@ Command RegisterEvalRetrieval(CLI::App& app)
       else
       {
         std::printf("%zu models, %zu labelled in %zu classes\n", N, labelled, classId.size());
-        std::printf("%-10s %8s %8s %8s %8s\n", "descriptor", "NN", "1st-tier", "2nd-tier", "DCG");
+        std::printf("SSD: the index's basis (trained on these models); SSD-HELDOUT: each query "
+                    "in a basis trained without its class (%s, %zu folds)\n",
+          a->Folds == 0 ? "leave one class out" : "k-fold by class", held.Folds.size());
+        std::printf("held-out bases: %.1f s; all rankings: %.1f s\n", heldOutSeconds, seconds);
+        std::printf("%-12s %8s %8s %8s %8s\n", "descriptor", "NN", "1st-tier", "2nd-tier", "DCG");
         for (const auto& r : table)
         {
-          std::printf("%-10s %7.1f%% %7.1f%% %7.1f%% %7.1f%%\n", r.Name.c_str(),
+          std::printf("%-12s %7.1f%% %7.1f%% %7.1f%% %7.1f%%\n", r.Name.c_str(),
             100 * r.Scores.NearestNeighbor, 100 * r.Scores.FirstTier, 100 * r.Scores.SecondTier,
             100 * r.Scores.Dcg);
         }

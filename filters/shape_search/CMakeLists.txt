@@ -9,6 +9,7 @@ find_path(CUTAWAY_STEMMER_INCLUDE_DIR libstemmer.h REQUIRED)
 
 add_library(cwshapesearch
   cwDistanceTransform.cxx
+  cwHeldOutRetrieval.cxx
   cwRetrievalEvaluation.cxx
   cwShapeDistribution.cxx
   cwShapeIndex.cxx

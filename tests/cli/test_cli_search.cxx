@@ -1,6 +1,7 @@
 // `cutaway search` end to end (issue 22, item 4): stemmed, case-folded text search, the
 // combined --text + --query (the text filters, the shape ranks), and bad input (a text with
-// no word: exit 2; a folder that is no index: exit 3, naming it).
+// no word: exit 2; a folder that is no index: exit 3, naming it). And `cutaway
+// eval-retrieval` on the same index reports both protocols (item 1).
 #include "cwTestUtil.h"
 
 #include <nlohmann/json.hpp>
@@ -166,4 +167,37 @@ TEST(CliSearch, TextStemmedCombinedAndBadInput)
   EXPECT_NE(unknown.Err.find(missing), std::string::npos) << unknown.Err;
   EXPECT_NE(unknown.Err.find("not a shape index"), std::string::npos) << unknown.Err;
   EXPECT_EQ(unknown.Err.find('\n'), unknown.Err.size() - 1) << unknown.Err; // one line
+}
+
+TEST(CliSearch, EvalRetrievalReportsTheIndexBasisAndTheHeldOutBasis)
+{
+  cwtest::TempDir tmp;
+  const auto dir = tmp.Path / "models";
+  WriteBoxes(dir / "bars" / "a.obj", { { 0, 0, 0, 5, 0.6, 0.4 } });
+  WriteBoxes(dir / "bars" / "b.obj", { { 0, 0, 0, 5.5, 0.7, 0.4 } });
+  WriteBoxes(dir / "ells" / "a.obj", { { 0, 0, 0, 3, 1, 1 }, { 0, 1, 0, 1, 4, 1 } });
+  WriteBoxes(dir / "ells" / "b.obj", { { 0, 0, 0, 3.4, 1, 1 }, { 0, 1, 0, 1, 4, 1 } });
+  WriteBoxes(dir / "seats" / "a.obj", Seat);
+  cwtest::WriteText(tmp.File("labels.csv"),
+    "class,relpath\nbar,bars/a.obj\nbar,bars/b.obj\nell,ells/a.obj\nell,ells/b.obj\n"
+    "seat,seats/a.obj\n");
+  const std::string db = (tmp.Path / "db").string();
+  ASSERT_EQ(Cutaway("index " + dir.string() + " -o " + db + " --no-thumbnails -q").Code, 0);
+  const auto j =
+    Json(Cutaway("eval-retrieval " + db + " --labels " + tmp.File("labels.csv") + " --json"));
+  ASSERT_TRUE(j.contains("descriptors")) << j.dump();
+  for (const char* name : { "SSD", "SSD-HELDOUT", "D2" })
+  {
+    ASSERT_TRUE(j["descriptors"].contains(name)) << name;
+    EXPECT_EQ(j["descriptors"][name]["queries"].get<int>(), 4) << name; // the seat is alone
+  }
+  EXPECT_EQ(j["held_out"]["protocol"].get<std::string>(), "leave-one-class-out");
+  EXPECT_EQ(j["held_out"]["folds"].get<int>(), 3);
+  const auto k = Json(
+    Cutaway("eval-retrieval " + db + " --labels " + tmp.File("labels.csv") + " --folds 2 --json"));
+  EXPECT_EQ(k["held_out"]["folds"].get<int>(), 2);
+  const Result one =
+    Cutaway("eval-retrieval " + db + " --labels " + tmp.File("labels.csv") + " --folds 1");
+  EXPECT_EQ(one.Code, 2) << one.Err;
+  EXPECT_NE(one.Err.find("--folds"), std::string::npos) << one.Err;
 }

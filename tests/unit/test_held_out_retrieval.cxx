@@ -1,0 +1,224 @@
+// The honest retrieval protocol (issue 22, item 1): each query is compressed in a basis
+// trained without its class. Checked through ComputeHeldOutSsdDistances on a small generated
+// database (4 classes of box models, 16^3): each fold's training set excludes the fold's
+// models, its distance rows are those of a basis TrainSsdBasis trains on that set, and a
+// query is no longer reconstructed exactly (its compressed self-match, exact when it is in
+// the basis, is not).
+#include "cwHeldOutRetrieval.h"
+#include "cwRetrievalEvaluation.h"
+#include "cwSsdCompression.h"
+#include "cwSsdDescriptor.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+namespace
+{
+
+using Box = std::array<double, 6>; // x0 y0 z0 x1 y1 z1
+
+cw::SurfaceMesh Boxes(const std::vector<Box>& boxes)
+{
+  cw::SurfaceMesh m;
+  for (const auto& b : boxes)
+  {
+    const auto base = static_cast<std::uint32_t>(m.Points.size());
+    for (int i = 0; i < 8; ++i)
+    {
+      m.Points.push_back({ { i & 1 ? b[3] : b[0], i & 2 ? b[4] : b[1], i & 4 ? b[5] : b[2] } });
+    }
+    const int quads[6][4] = { { 0, 2, 3, 1 }, { 4, 5, 7, 6 }, { 0, 1, 5, 4 }, { 2, 6, 7, 3 },
+      { 0, 4, 6, 2 }, { 1, 3, 7, 5 } };
+    for (const auto& q : quads)
+    {
+      m.Triangles.push_back({ { base + q[0], base + q[1], base + q[2] } });
+      m.Triangles.push_back({ { base + q[0], base + q[2], base + q[3] } });
+    }
+  }
+  return m;
+}
+
+/// 4 classes x 3 models (bars, ells, tees, posts on plates), sizes varied within a class.
+struct Database
+{
+  std::vector<cw::SsdDescriptor> Descriptors;
+  std::vector<int> Classes;
+
+  std::vector<const cw::SsdDescriptor*> Pointers() const
+  {
+    std::vector<const cw::SsdDescriptor*> p;
+    for (const auto& d : this->Descriptors)
+    {
+      p.push_back(&d);
+    }
+    return p;
+  }
+};
+
+Database MakeDatabase()
+{
+  cw::SsdParameters p;
+  p.GridSize = 16;
+  p.TwiceRmsRadius = 8.0;
+  Database db;
+  for (int k = 0; k < 3; ++k)
+  {
+    const double s = 1.0 + 0.15 * k;
+    const std::vector<std::vector<Box>> kinds = {
+      { { 0, 0, 0, 5 * s, 0.6, 0.4 } },
+      { { 0, 0, 0, 3 * s, 1, 1 }, { 0, 1, 0, 1, 4, 1 } },
+      { { 0, 0, 0, 4 * s, 0.8, 0.8 }, { 1.6 * s, 0.8, 0, 2.4 * s, 3.5, 0.8 } },
+      { { 0, 0, 0, 3, 2 * s, 0.2 }, { 1, 0.8, 0.2, 1.4, 1.2, 2.5 * s } },
+    };
+    for (int c = 0; c < 4; ++c)
+    {
+      db.Descriptors.push_back(cw::ComputeSsdDescriptor(Boxes(kinds[c]), p));
+      db.Classes.push_back(c);
+    }
+  }
+  return db;
+}
+
+/// The fold's rows are those of the basis TrainSsdBasis trains on its training set.
+void ExpectRowsOfTheTrainingSetsBasis(const cw::HeldOutDistances& held, const cw::HeldOutFold& fold,
+  const std::vector<const cw::SsdDescriptor*>& models, int dimensions)
+{
+  const std::size_t N = models.size();
+  std::vector<const cw::SsdDescriptor*> sample;
+  for (std::size_t t : fold.Training)
+  {
+    sample.push_back(models[t]);
+  }
+  const cw::SsdBasis basis = cw::TrainSsdBasis(sample, dimensions);
+  EXPECT_EQ(basis.Dimensions, fold.Dimensions);
+  std::vector<float> all;
+  for (const auto* m : models)
+  {
+    const auto v = cw::CompressSsd(basis, *m);
+    all.insert(all.end(), v.begin(), v.end());
+  }
+  for (std::size_t q : fold.Evaluated)
+  {
+    std::vector<double> row(N);
+    cw::CompressedSsdDistances(
+      all.data() + q * basis.CompressedSize(), all.data(), N, basis.Dimensions, row.data());
+    for (std::size_t i = 0; i < N; ++i)
+    {
+      EXPECT_NEAR(held.Distances[q * N + i], row[i], 1e-4) << "query " << q << ", model " << i;
+    }
+  }
+}
+
+} // namespace
+
+TEST(HeldOutRetrieval, LeaveOneClassOutTrainsEachBasisWithoutItsClass)
+{
+  const Database db = MakeDatabase();
+  const std::size_t N = db.Descriptors.size();
+  const auto models = db.Pointers();
+  cw::HeldOutOptions o;
+  o.Dimensions = 100; // more than any training set: a basis spans all it was trained on
+  const cw::HeldOutDistances held = cw::ComputeHeldOutSsdDistances(models, db.Classes, o);
+  ASSERT_EQ(held.Folds.size(), 4u);
+  ASSERT_EQ(held.Distances.size(), N * N);
+  std::vector<int> evaluated(N, 0);
+  for (const auto& fold : held.Folds)
+  {
+    ASSERT_EQ(fold.Classes.size(), 1u);
+    EXPECT_EQ(fold.Evaluated.size(), 3u);
+    EXPECT_EQ(fold.Training.size(), N - 3);
+    for (std::size_t q : fold.Evaluated)
+    {
+      EXPECT_EQ(db.Classes[q], fold.Classes[0]);
+      ++evaluated[q];
+      // The model's own vectors are not in the basis that evaluates it.
+      EXPECT_EQ(std::count(fold.Training.begin(), fold.Training.end(), q), 0);
+    }
+    for (std::size_t t : fold.Training)
+    {
+      EXPECT_NE(db.Classes[t], fold.Classes[0]);
+    }
+    ExpectRowsOfTheTrainingSetsBasis(held, fold, models, o.Dimensions);
+  }
+  for (std::size_t q = 0; q < N; ++q)
+  {
+    EXPECT_EQ(evaluated[q], 1) << "model " << q << " is evaluated once";
+  }
+
+  // What leaking looks like: in a basis trained on every model (as the index's is) a
+  // model's E lies in the span, so its compressed self-distance is ~0; held out it is not.
+  const cw::SsdBasis everything = cw::TrainSsdBasis(models, o.Dimensions);
+  for (std::size_t q = 0; q < N; ++q)
+  {
+    const auto v = cw::CompressSsd(everything, *models[q]);
+    double self = 0.0;
+    cw::CompressedSsdDistances(v.data(), v.data(), 1, everything.Dimensions, &self);
+    EXPECT_LT(std::abs(self), 1e-6) << "model " << q; // float round-off (1e-8 here)
+    EXPECT_GT(std::abs(held.Distances[q * N + q]), 1e-4) << "model " << q; // 1.7e-3 at least
+  }
+  // And the scores are computed over these rows like any distance matrix.
+  const auto scores = cw::EvaluateRetrieval(held.Distances, db.Classes);
+  EXPECT_EQ(scores.Queries, N);
+}
+
+TEST(HeldOutRetrieval, KFoldByClassAndUnlabelledModels)
+{
+  Database db = MakeDatabase();
+  db.Classes[5] = -1; // unlabelled: never a query, always trained on
+  const std::size_t N = db.Descriptors.size();
+  cw::HeldOutOptions o;
+  o.Folds = 2;
+  o.Dimensions = 4;
+  o.TrainingSample = 5; // fewer than a fold's 6 or 7 candidates: evenly spaced
+  o.Threads = 2;
+  const auto models = db.Pointers();
+  const auto held = cw::ComputeHeldOutSsdDistances(models, db.Classes, o);
+  ASSERT_EQ(held.Folds.size(), 2u);
+  EXPECT_EQ(held.Folds[0].Classes, (std::vector<int>{ 0, 2 }));
+  EXPECT_EQ(held.Folds[1].Classes, (std::vector<int>{ 1, 3 }));
+  for (const auto& fold : held.Folds)
+  {
+    EXPECT_EQ(fold.Training.size(), 5u);
+    ExpectRowsOfTheTrainingSetsBasis(held, fold, models, o.Dimensions);
+    const std::set<int> out(fold.Classes.begin(), fold.Classes.end());
+    for (std::size_t t : fold.Training)
+    {
+      EXPECT_EQ(out.count(db.Classes[t]), 0u) << "model " << t;
+    }
+    for (std::size_t q : fold.Evaluated)
+    {
+      EXPECT_EQ(out.count(db.Classes[q]), 1u);
+    }
+  }
+  EXPECT_EQ(held.Folds[0].Evaluated.size() + held.Folds[1].Evaluated.size(), N - 1);
+  for (std::size_t i = 0; i < N; ++i)
+  {
+    EXPECT_TRUE(std::isinf(held.Distances[5 * N + i])); // no row for the unlabelled model
+    EXPECT_TRUE(std::isfinite(held.Distances[0 * N + i]));
+  }
+}
+
+TEST(HeldOutRetrieval, BadInputIsReported)
+{
+  const Database db = MakeDatabase();
+  const auto models = db.Pointers();
+  EXPECT_THROW(cw::ComputeHeldOutSsdDistances(models, { 0, 1 }), std::invalid_argument);
+  EXPECT_THROW(cw::ComputeHeldOutSsdDistances(models, std::vector<int>(models.size(), -1)),
+    std::invalid_argument);
+  cw::HeldOutOptions one;
+  one.Folds = 1;
+  EXPECT_THROW(cw::ComputeHeldOutSsdDistances(models, db.Classes, one), std::invalid_argument);
+  // One class and nothing else: no model is left to train on.
+  try
+  {
+    cw::ComputeHeldOutSsdDistances(models, std::vector<int>(models.size(), 0));
+    ADD_FAILURE() << "accepted";
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("nothing is left to train"), std::string::npos);
+  }
+}
