@@ -1,4 +1,5 @@
-// `cutaway eval-retrieval DB --labels labels.csv [--folds K] [--plot PR.png] [--exact] [--json]`:
+// `cutaway eval-retrieval DB --labels labels.csv [--folds K] [--axis-permutations R]
+//  [--plot PR.png] [--exact] [--json]`:
 // every labelled model of the index queries all the others; prints nearest neighbour, first
 // tier, second tier and DCG (Princeton Shape Benchmark definitions) for the SSD descriptor
 // (Funkhouser et al. 2004, section 5; compressed as in 7.2, or --exact for the full grids)
@@ -9,9 +10,12 @@
 // it is compared with, in a basis trained without the query's class (leave one class out,
 // or --folds K: k-fold by class; cw::ComputeHeldOutSsdDistances). The held-out figures are
 // the honest ones. They need every model's full descriptor in memory (2 MB at 64^3).
+// --axis-permutations R adds "SSD-HELDOUT-PERM": the same, also searching the axis
+// permutations that near-degenerate principal variances (ratio >= R) allow.
 #include "cwChartPlot.h"
 #include "cwCli.h"
 
+#include "cwAxisPermutation.h"
 #include "cwHeldOutRetrieval.h"
 
 #include "cwModelReader.h"
@@ -52,6 +56,7 @@ Command RegisterEvalRetrieval(CLI::App& app)
     bool Exact = false, Json = false;
     int Threads = 2;
     int Folds = 0;
+    double Permutations = 0.0;
   };
   auto a = std::make_shared<Args>();
   CLI::App* sub =
@@ -68,6 +73,11 @@ Command RegisterEvalRetrieval(CLI::App& app)
       "--folds", a->Folds, "Held-out protocol: 0 = leave one class out, K >= 2 = k-fold by class")
     ->capture_default_str()
     ->check(CLI::Range(0, 100000));
+  sub
+    ->add_option("--axis-permutations", a->Permutations,
+      "Held-out protocol also searching axis permutations where two principal variances are "
+      "within this ratio (0 < R <= 1; row SSD-HELDOUT-PERM)")
+    ->check(CLI::Range(0.0, 1.0));
   sub->add_option("--threads", a->Threads, "Threads")
     ->capture_default_str()
     ->check(CLI::Range(1, 256));
@@ -203,6 +213,14 @@ Command RegisterEvalRetrieval(CLI::App& app)
         ho.Folds = a->Folds;
         ho.Dimensions = index->Dimensions();
         ho.Threads = a->Threads;
+        if (a->Permutations > 0.0)
+        {
+          ho.DegenerateRatio = a->Permutations;
+          for (const auto& g : grids)
+          {
+            ho.AxisVariances.push_back(cw::BoundaryAxisVariances(g));
+          }
+        }
         try
         {
           held = cw::ComputeHeldOutSsdDistances(pointers, classes, ho);
@@ -216,6 +234,11 @@ Command RegisterEvalRetrieval(CLI::App& app)
         std::chrono::duration<double>(std::chrono::steady_clock::now() - heldOutStart).count();
       table.push_back(
         { "SSD-HELDOUT", cw::EvaluateRetrieval(held.Distances, classes), { { 120, 0, 160 } } });
+      if (!held.PermutedDistances.empty())
+      {
+        table.push_back({ "SSD-HELDOUT-PERM",
+          cw::EvaluateRetrieval(held.PermutedDistances, classes), { { 0, 150, 60 } } });
+      }
       if (a->Exact)
       {
         std::vector<double> exact(N * N);
@@ -280,10 +303,10 @@ Command RegisterEvalRetrieval(CLI::App& app)
                     "in a basis trained without its class (%s, %zu folds)\n",
           a->Folds == 0 ? "leave one class out" : "k-fold by class", held.Folds.size());
         std::printf("held-out bases: %.1f s; all rankings: %.1f s\n", heldOutSeconds, seconds);
-        std::printf("%-12s %8s %8s %8s %8s\n", "descriptor", "NN", "1st-tier", "2nd-tier", "DCG");
+        std::printf("%-16s %8s %8s %8s %8s\n", "descriptor", "NN", "1st-tier", "2nd-tier", "DCG");
         for (const auto& r : table)
         {
-          std::printf("%-12s %7.1f%% %7.1f%% %7.1f%% %7.1f%%\n", r.Name.c_str(),
+          std::printf("%-16s %7.1f%% %7.1f%% %7.1f%% %7.1f%%\n", r.Name.c_str(),
             100 * r.Scores.NearestNeighbor, 100 * r.Scores.FirstTier, 100 * r.Scores.SecondTier,
             100 * r.Scores.Dcg);
         }

@@ -8,6 +8,7 @@ find_library(CUTAWAY_STEMMER_LIBRARY stemmer REQUIRED) # Snowball stemmers: Debi
 find_path(CUTAWAY_STEMMER_INCLUDE_DIR libstemmer.h REQUIRED)
 
 add_library(cwshapesearch
+  cwAxisPermutation.cxx
   cwDistanceTransform.cxx
   cwHeldOutRetrieval.cxx
   cwRetrievalEvaluation.cxx

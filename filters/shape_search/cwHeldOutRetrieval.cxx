@@ -1,5 +1,6 @@
 #include "cwHeldOutRetrieval.h"
 
+#include "cwAxisPermutation.h"
 #include "cwSsdCompression.h"
 
 #include <Eigen/Dense>
@@ -131,10 +132,31 @@ HeldOutDistances ComputeHeldOutSsdDistances(const std::vector<const SsdDescripto
     }
   }
 
-  // Dot products of every pair, per component, in double (see TrainSsdBasis).
+  // Axis permutations each model allows; permutation p is searched when any model allows it.
+  if (!o.AxisVariances.empty() && o.AxisVariances.size() != N)
+  {
+    throw std::invalid_argument("held-out retrieval: axis variances for " +
+      std::to_string(o.AxisVariances.size()) + " of " + std::to_string(N) + " models");
+  }
+  if (!o.AxisVariances.empty() && !(o.DegenerateRatio > 0.0 && o.DegenerateRatio <= 1.0))
+  {
+    throw std::invalid_argument("held-out retrieval: the degenerate ratio must be in (0, 1]");
+  }
+  std::vector<unsigned> allowed(N, 1u);
+  unsigned searched = 1u;
+  for (std::size_t i = 0; i < o.AxisVariances.size(); ++i)
+  {
+    allowed[i] = NearDegeneratePermutations(o.AxisVariances[i], o.DegenerateRatio);
+    searched |= allowed[i];
+  }
+  const auto& permutations = AxisPermutations();
+
+  // Dot products of every pair, per component, in double (see TrainSsdBasis); for the
+  // permutations, of every model's E with every model's permuted R and E.
   const auto n = static_cast<Eigen::Index>(N);
   const auto d = static_cast<Eigen::Index>(D);
   std::array<Eigen::MatrixXd, 8> EE, ER; // EE(i, j) = <E_i, E_j>, ER(i, j) = <E_i, R_j>
+  std::array<std::array<Eigen::MatrixXd, 8>, 6> EEP, ERP; // <E_i, P E_j>, <E_i, P R_j>
   ParallelFor(8, o.Threads,
     [&](std::size_t c)
     {
@@ -148,9 +170,40 @@ HeldOutDistances ComputeHeldOutSsdDistances(const std::vector<const SsdDescripto
       }
       EE[c] = XE.transpose() * XE;
       ER[c] = XE.transpose() * XR;
+      Eigen::VectorXf block(d);
+      for (std::size_t p = 1; p < permutations.size(); ++p)
+      {
+        if (!(searched & (1u << p)))
+        {
+          continue;
+        }
+        int source = 0; // the component that permutation p turns into component c
+        while (PermutedComponent(source, permutations[p]) != static_cast<int>(c))
+        {
+          ++source;
+        }
+        for (Eigen::Index j = 0; j < n; ++j)
+        {
+          PermuteOctantBlock(
+            models[j]->EComponent(source), grid / 2, permutations[p], block.data());
+          XR.col(j) = block.cast<double>(); // XR is done with: it holds P E, then P R
+        }
+        EEP[p][c] = XE.transpose() * XR;
+        for (Eigen::Index j = 0; j < n; ++j)
+        {
+          PermuteOctantBlock(
+            models[j]->RComponent(source), grid / 2, permutations[p], block.data());
+          XR.col(j) = block.cast<double>();
+        }
+        ERP[p][c] = XE.transpose() * XR;
+      }
     });
 
   out.Distances.assign(N * N, std::numeric_limits<double>::infinity());
+  if (!o.AxisVariances.empty())
+  {
+    out.PermutedDistances.assign(N * N, std::numeric_limits<double>::infinity());
+  }
   ParallelFor(K, o.Threads,
     [&](std::size_t f)
     {
@@ -159,6 +212,7 @@ HeldOutDistances ComputeHeldOutSsdDistances(const std::vector<const SsdDescripto
       const auto M = static_cast<Eigen::Index>(T.size());
       const int want = std::max(1, std::min<int>(o.Dimensions, static_cast<int>(M)));
       std::array<Eigen::MatrixXd, 8> PR, PE; // k_c x N: every model in this fold's basis
+      std::array<Eigen::MatrixXd, 8> A;      // L^(-1/2) V^T per component
       int width = 0;
       for (int c = 0; c < 8; ++c)
       {
@@ -166,7 +220,7 @@ HeldOutDistances ComputeHeldOutSsdDistances(const std::vector<const SsdDescripto
         Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(G);
         const Eigen::VectorXd& lambda = eig.eigenvalues(); // ascending
         const double top = std::max(lambda[M - 1], 0.0);
-        Eigen::MatrixXd A(want, M); // L^(-1/2) V^T
+        A[c].resize(want, M);
         int k = 0;
         for (; k < want; ++k)
         {
@@ -175,10 +229,11 @@ HeldOutDistances ComputeHeldOutSsdDistances(const std::vector<const SsdDescripto
           {
             break; // rank-deficient (as TrainSsdBasis)
           }
-          A.row(k) = eig.eigenvectors().col(M - 1 - k).transpose() / std::sqrt(l);
+          A[c].row(k) = eig.eigenvectors().col(M - 1 - k).transpose() / std::sqrt(l);
         }
-        PE[c] = A.topRows(k) * EE[c](T, Eigen::all);
-        PR[c] = A.topRows(k) * ER[c](T, Eigen::all);
+        A[c].conservativeResize(k, M);
+        PE[c] = A[c] * EE[c](T, Eigen::all);
+        PR[c] = A[c] * ER[c](T, Eigen::all);
         width = std::max(width, k);
       }
       fold.Dimensions = width;
@@ -201,6 +256,53 @@ HeldOutDistances ComputeHeldOutSsdDistances(const std::vector<const SsdDescripto
       {
         CompressedSsdDistances(rows.data() + q * stride, rows.data(), N, width,
           out.Distances.data() + q * N, nullptr, 1);
+      }
+      // The queries with their axes permuted, in the same basis, against the same rows.
+      if (o.AxisVariances.empty())
+      {
+        return;
+      }
+      for (std::size_t q : fold.Evaluated)
+      {
+        std::copy_n(out.Distances.data() + q * N, N, out.PermutedDistances.data() + q * N);
+      }
+      const std::vector<Eigen::Index> Q(fold.Evaluated.begin(), fold.Evaluated.end());
+      std::vector<float> permuted(stride, 0.0f);
+      std::vector<double> row(N);
+      for (std::size_t p = 1; p < permutations.size(); ++p)
+      {
+        if (!(searched & (1u << p)) || Q.empty())
+        {
+          continue;
+        }
+        std::array<Eigen::MatrixXd, 8> QR, QE; // k_c x |Q|
+        for (int c = 0; c < 8; ++c)
+        {
+          QE[c] = A[c] * EEP[p][c](T, Q);
+          QR[c] = A[c] * ERP[p][c](T, Q);
+        }
+        for (std::size_t j = 0; j < Q.size(); ++j)
+        {
+          const std::size_t q = fold.Evaluated[j];
+          const auto col = static_cast<Eigen::Index>(j);
+          for (int c = 0; c < 8; ++c)
+          {
+            for (Eigen::Index i = 0; i < QR[c].rows(); ++i)
+            {
+              permuted[c * width + i] = static_cast<float>(QR[c](i, col));
+              permuted[(8 + c) * width + i] = static_cast<float>(QE[c](i, col));
+            }
+          }
+          CompressedSsdDistances(permuted.data(), rows.data(), N, width, row.data(), nullptr, 1);
+          double* best = out.PermutedDistances.data() + q * N;
+          for (std::size_t t = 0; t < N; ++t)
+          {
+            if (((allowed[q] | allowed[t]) >> p) & 1u)
+            {
+              best[t] = std::min(best[t], row[t]);
+            }
+          }
+        }
       }
     });
   return out;

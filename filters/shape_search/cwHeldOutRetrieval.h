@@ -2,7 +2,7 @@
 // Funkhouser et al. 2004, section 7.2 compresses with a PCA basis of the database). An index's
 // basis is trained on the models it holds, so evaluating that index with its own models as
 // queries lets every query's own distance transform span the subspace it is compressed in
-// (its compressed self-match is exact, and its class-mates helped choose the axes). Here
+// (its compressed self-match is all but exact, and its class-mates helped choose the axes). Here
 // each query is compressed, with every model it is compared against, in a basis trained
 // WITHOUT its class: leave one class out (a fold per class), or k-fold by class.
 //
@@ -14,12 +14,18 @@
 // each fold's basis and compressed vectors come from sub-blocks of them: exactly what
 // TrainSsdBasis + CompressSsd give for T (in double precision), at the cost of one
 // training rather than one per fold.
+//
+// Axis permutations (optional, HeldOutOptions::AxisVariances): a query's permuted
+// descriptors are compressed in its fold's basis the same way, from the dot products of
+// every model's E with every model's permuted R and E (5 more such products per
+// component), and compared with the unpermuted database rows.
 #ifndef cwHeldOutRetrieval_h
 #define cwHeldOutRetrieval_h
 
 #include "cwSsdDescriptor.h"
 #include "cwshapesearch_export.h"
 
+#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -38,6 +44,13 @@ struct CWSHAPESEARCH_EXPORT HeldOutOptions
   /// the index trains (ShapeIndexOptions::PcaSample). Default 512; >= 1.
   int TrainingSample = 512;
   int Threads = 1; ///< >= 1
+  /// Axis permutations (cwAxisPermutation.h): the principal variances of every model
+  /// (BoundaryAxisVariances of its grid); query q is then also compared with model t with
+  /// its axes permuted, by every permutation NearDegeneratePermutations(.., DegenerateRatio)
+  /// allows for q or for t (HeldOutDistances::PermutedDistances). Empty (default): the 8
+  /// axial flips only.
+  std::vector<std::array<double, 3>> AxisVariances;
+  double DegenerateRatio = 0.9; ///< (0, 1]; 1: only exactly equal variances
 };
 
 struct CWSHAPESEARCH_EXPORT HeldOutFold
@@ -54,6 +67,9 @@ struct CWSHAPESEARCH_EXPORT HeldOutDistances
   /// query q to every model, all compressed in the basis of q's fold. Rows of models in no
   /// fold (class < 0) are +infinity; EvaluateRetrieval leaves such models out.
   std::vector<double> Distances;
+  /// With HeldOutOptions::AxisVariances: the same, minimized also over the axis
+  /// permutations allowed for each pair; empty otherwise.
+  std::vector<double> PermutedDistances;
   std::vector<HeldOutFold> Folds;
 };
 

@@ -196,6 +196,11 @@ TEST(CliSearch, EvalRetrievalReportsTheIndexBasisAndTheHeldOutBasis)
   const auto k = Json(
     Cutaway("eval-retrieval " + db + " --labels " + tmp.File("labels.csv") + " --folds 2 --json"));
   EXPECT_EQ(k["held_out"]["folds"].get<int>(), 2);
+  EXPECT_FALSE(k["descriptors"].contains("SSD-HELDOUT-PERM"));
+  const auto perm = Json(Cutaway("eval-retrieval " + db + " --labels " + tmp.File("labels.csv") +
+    " --axis-permutations 0.75 --json"));
+  ASSERT_TRUE(perm["descriptors"].contains("SSD-HELDOUT-PERM")) << perm.dump();
+  EXPECT_EQ(perm["descriptors"]["SSD-HELDOUT-PERM"]["queries"].get<int>(), 4);
   const Result one =
     Cutaway("eval-retrieval " + db + " --labels " + tmp.File("labels.csv") + " --folds 1");
   EXPECT_EQ(one.Code, 2) << one.Err;

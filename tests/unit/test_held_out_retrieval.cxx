@@ -4,6 +4,7 @@
 // models, its distance rows are those of a basis TrainSsdBasis trains on that set, and a
 // query is no longer reconstructed exactly (its compressed self-match, exact when it is in
 // the basis, is not).
+#include "cwAxisPermutation.h"
 #include "cwHeldOutRetrieval.h"
 #include "cwRetrievalEvaluation.h"
 #include "cwSsdCompression.h"
@@ -39,6 +40,15 @@ cw::SurfaceMesh Boxes(const std::vector<Box>& boxes)
     }
   }
   return m;
+}
+
+cw::SsdGrid Grid16(const cw::SurfaceMesh& mesh)
+{
+  cw::SsdParameters p;
+  p.GridSize = 16;
+  p.TwiceRmsRadius = 8.0;
+  return cw::ComputeSsdGrid(
+    cw::RasterizeSurface(mesh, cw::ComputeSsdNormalization(mesh, p), p), 1.0);
 }
 
 /// 4 classes x 3 models (bars, ells, tees, posts on plates), sizes varied within a class.
@@ -221,4 +231,109 @@ TEST(HeldOutRetrieval, BadInputIsReported)
   {
     EXPECT_NE(std::string(e.what()).find("nothing is left to train"), std::string::npos);
   }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Axis permutations
+
+TEST(AxisPermutation, ComponentFormEqualsPermutingTheGrid)
+{
+  cw::SsdParameters p;
+  p.GridSize = 16;
+  p.TwiceRmsRadius = 8.0;
+  const auto mesh = Boxes({ { 0, 0, 0, 4, 0.8, 0.8 }, { 1.6, 0.8, 0, 2.4, 3.5, 0.6 } });
+  const auto n = cw::ComputeSsdNormalization(mesh, p);
+  const cw::SsdGrid grid = cw::ComputeSsdGrid(cw::RasterizeSurface(mesh, n, p), 1.0);
+  const auto descriptor = cw::ToComponents(grid);
+  const int N = grid.GridSize;
+  for (const auto& perm : cw::AxisPermutations())
+  {
+    // The permuted grid, voxel by voxel: G'(u) = G(v), v[perm[k]] = u[k].
+    cw::SsdGrid permuted = grid;
+    permuted.Voxels.clear();
+    permuted.Values.clear();
+    std::vector<std::pair<std::uint32_t, float>> r;
+    const auto move = [&](std::uint32_t i)
+    {
+      const std::uint32_t v[3] = { i % N, (i / N) % N, i / (N * N) };
+      const std::uint32_t u[3] = { v[perm[0]], v[perm[1]], v[perm[2]] };
+      return u[0] + N * (u[1] + N * u[2]);
+    };
+    for (std::size_t k = 0; k < grid.Voxels.size(); ++k)
+    {
+      r.push_back({ move(grid.Voxels[k]), grid.Values[k] });
+    }
+    std::sort(r.begin(), r.end());
+    for (const auto& [voxel, value] : r)
+    {
+      permuted.Voxels.push_back(voxel);
+      permuted.Values.push_back(value);
+    }
+    for (std::uint32_t i = 0; i < grid.E.size(); ++i)
+    {
+      permuted.E[move(i)] = grid.E[i];
+    }
+    const auto expected = cw::ToComponents(permuted);
+    const auto actual = cw::PermuteAxes(descriptor, perm);
+    ASSERT_EQ(actual.E.size(), expected.E.size());
+    double worst = 0.0;
+    for (std::size_t i = 0; i < actual.E.size(); ++i)
+    {
+      worst = std::max<double>(worst, std::abs(actual.E[i] - expected.E[i]));
+      worst = std::max<double>(worst, std::abs(actual.R[i] - expected.R[i]));
+    }
+    EXPECT_LT(worst, 1e-6) << perm[0] << perm[1] << perm[2];
+    // Permuting both models leaves the distance as it was.
+    const auto other =
+      cw::ToComponents(Grid16(Boxes({ { 0, 0, 0, 3, 1, 1 }, { 0, 1, 0, 1, 4, 1 } })));
+    EXPECT_NEAR(cw::SsdDistance(actual, cw::PermuteAxes(other, perm)).Distance,
+      cw::SsdDistance(descriptor, other).Distance, 1e-5);
+    // The variances follow the axes.
+    const auto v = cw::BoundaryAxisVariances(grid), w = cw::BoundaryAxisVariances(permuted);
+    for (int k = 0; k < 3; ++k)
+    {
+      EXPECT_NEAR(w[k], v[perm[k]], 1e-9);
+    }
+  }
+  EXPECT_EQ(cw::NearDegeneratePermutations({ { 9, 4, 1 } }, 0.9), 1u);
+  EXPECT_EQ(cw::NearDegeneratePermutations({ { 4, 3.8, 1 } }, 0.9), 0b11u);   // swap x, y
+  EXPECT_EQ(cw::NearDegeneratePermutations({ { 4, 1.02, 1 } }, 0.9), 0b101u); // swap y, z
+  EXPECT_EQ(cw::NearDegeneratePermutations({ { 1, 1, 1 } }, 1.0), 0b111111u); // all six
+  EXPECT_EQ(cw::NearDegeneratePermutations({ { 4, 3.8, 1 } }, 0.99), 1u);
+}
+
+TEST(HeldOutRetrieval, AxisPermutationsFindAModelWithItsAxesSwapped)
+{
+  Database db = MakeDatabase();
+  // Model 1 (an ell) and its copy with x and y exchanged, in the same class: at the 8 flips
+  // they differ; with the swap searched the copy is the query itself, in the same basis.
+  const std::size_t X = 1, Y = db.Descriptors.size();
+  db.Descriptors.push_back(cw::PermuteAxes(db.Descriptors[X], cw::AxisPermutations()[1]));
+  db.Classes.push_back(db.Classes[X]);
+  const std::size_t N = db.Descriptors.size();
+  cw::HeldOutOptions o;
+  o.Dimensions = 100;
+  o.AxisVariances.assign(N, { { 3, 2, 1 } }); // no degenerate pair...
+  o.AxisVariances[X] = { { 1, 1, 0.5 } };     // ...but for these two
+  o.AxisVariances[Y] = { { 1, 1, 0.5 } };
+  const auto held = cw::ComputeHeldOutSsdDistances(db.Pointers(), db.Classes, o);
+  ASSERT_EQ(held.PermutedDistances.size(), N * N);
+  const double flipsOnly = held.Distances[X * N + Y];
+  const double permuted = held.PermutedDistances[X * N + Y];
+  EXPECT_NEAR(permuted, std::min(flipsOnly, held.Distances[Y * N + Y]), 1e-5);
+  EXPECT_LT(permuted, flipsOnly - 1e-3);
+  for (std::size_t q = 0; q < N; ++q)
+  {
+    for (std::size_t t = 0; t < N; ++t)
+    {
+      const double a = held.Distances[q * N + t], b = held.PermutedDistances[q * N + t];
+      EXPECT_LE(b, a); // a minimum over more alignments
+      if (q != X && q != Y && t != X && t != Y)
+      {
+        EXPECT_EQ(a, b) << q << " " << t; // neither axis pair is near-degenerate
+      }
+    }
+  }
+  const auto flips = cw::ComputeHeldOutSsdDistances(db.Pointers(), db.Classes, {});
+  EXPECT_TRUE(flips.PermutedDistances.empty());
 }
