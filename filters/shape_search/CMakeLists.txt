@@ -4,20 +4,26 @@
 # retrieval evaluation; the VTK adaptor vtkCwSsdDescriptor. Links no Qt and no rendering
 # module: thumbnails come in through a callback (see cwShapeIndex.h).
 find_package(Threads REQUIRED)
+find_library(CUTAWAY_STEMMER_LIBRARY stemmer REQUIRED) # Snowball stemmers: Debian's libstemmer-dev
+find_path(CUTAWAY_STEMMER_INCLUDE_DIR libstemmer.h REQUIRED)
 
 cw_add_library(cwshapesearch
   SOURCES
+    cwAxisPermutation.cxx
     cwDistanceTransform.cxx
+    cwHeldOutRetrieval.cxx
     cwRetrievalEvaluation.cxx
     cwShapeDistribution.cxx
     cwShapeIndex.cxx
     cwShapeSearchModel.cxx
     cwSsdCompression.cxx
     cwSsdDescriptor.cxx
+    cwTextSearch.cxx
     vtkCwSsdDescriptor.cxx
   PUBLIC
     cwio Eigen3::Eigen VTK::CommonCore VTK::CommonDataModel
     VTK::CommonExecutionModel
   PRIVATE
-    nlohmann_json::nlohmann_json Threads::Threads
+    nlohmann_json::nlohmann_json Threads::Threads ${CUTAWAY_STEMMER_LIBRARY}
 )
+target_include_directories(cwshapesearch PRIVATE ${CUTAWAY_STEMMER_INCLUDE_DIR})
