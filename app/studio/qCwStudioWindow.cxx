@@ -1,6 +1,8 @@
 #include "qCwStudioWindow.h"
 
 #include "qCwModelingPanel.h"
+#include "qCwPartTreeWidget.h"
+#include "qCwPipelineBrowserWidget.h"
 
 #include "cwFilterRegistry.h"
 #include "cwIllustrationRenderer.h"
@@ -139,9 +141,6 @@ private:
 };
 vtkStandardNewMacro(StudioOutputWindow);
 
-const int PartIndexRole = Qt::UserRole + 1;
-const int PartNameRole = Qt::UserRole + 2;  ///< a part item's identifier (its text: display name)
-const int GroupPathRole = Qt::UserRole + 3; ///< a group item's path, "Body/Legs/Left"
 const int MaxRecent = 8;
 
 /// The Targets filter box matches a part's display name or its identifier.
@@ -149,13 +148,6 @@ bool TargetMatches(const QListWidgetItem* item, const QString& text)
 {
   return item->text().contains(text, Qt::CaseInsensitive) ||
     item->data(Qt::UserRole).toString().contains(text, Qt::CaseInsensitive);
-}
-
-QIcon Swatch(const std::array<double, 3>& rgb)
-{
-  QPixmap pm(14, 14);
-  pm.fill(QColor::fromRgbF(rgb[0], rgb[1], rgb[2]));
-  return QIcon(pm);
 }
 
 void OnEndInteraction(vtkObject*, unsigned long, void* clientData, void*)
@@ -186,19 +178,21 @@ void OnLeftButtonPress(vtkObject* caller, unsigned long, void* clientData, void*
   static_cast<qCwStudioWindow*>(clientData)->leftButtonPressed(p[0], p[1]);
 }
 
-QString ValueText(const cw::PipelineValue& v)
+/// The registry's descriptions as the Pipeline browser shows them (widgets/ knows no registry).
+std::vector<qCwPipelineBrowserWidget::Filter> BrowserFilters()
 {
-  switch (v.Type)
+  std::vector<qCwPipelineBrowserWidget::Filter> out;
+  for (const cw::FilterDescription& f : cw::FilterRegistry())
   {
-    case cw::PipelineValue::Kind::Bool:
-      return v.Bool ? "true" : "false";
-    case cw::PipelineValue::Kind::String:
-      return QString::fromStdString(v.String);
-    case cw::PipelineValue::Kind::Vector:
-      return QString("%1 %2 %3").arg(v.Vector[0]).arg(v.Vector[1]).arg(v.Vector[2]);
-    default:
-      return QString::number(v.Number);
+    qCwPipelineBrowserWidget::Filter b{ f.Type, f.Label, f.VtkClass, f.Help, f.NeedsRig, {} };
+    for (const cw::ParameterDescription& p : f.Parameters)
+    {
+      b.Parameters.push_back({ p.Name, qCwPipelineBrowserWidget::Parameter::Kind(int(p.Type)),
+        p.Default, p.Min, p.Max, p.Choices, p.Help });
+    }
+    out.push_back(std::move(b));
   }
+  return out;
 }
 
 } // namespace
@@ -591,9 +585,9 @@ void qCwStudioWindow::buildActions()
   connect(this->EditMapping, &QAction::toggled, this->MappingEditor,
     [this](bool on)
     {
-      if (QTreeWidgetItem* item = this->PartTree->currentItem(); item && on)
+      if (const int part = this->PartTree->currentPart(); part >= 0 && on)
       {
-        this->MappingEditor->setPart(item->data(0, PartIndexRole).toInt());
+        this->MappingEditor->setPart(part);
       }
       this->MappingEditor->setActive(on);
       this->updateSeeThrough();
@@ -655,15 +649,15 @@ void qCwStudioWindow::buildActions()
   // Section 6: orient the view along the tube, select (click) the part, set its axis.
   auto tubeAxis = [this, c](qCwStudioController::AxisAnchor anchor)
   {
-    QTreeWidgetItem* item = this->PartTree->currentItem();
-    if (!item || !item->data(0, PartIndexRole).isValid())
+    const int part = this->PartTree->currentPart();
+    if (part < 0)
     {
       this->showError(
         tr("Tube axis"), tr("Select a part first (click it in the view or the tree)."));
       return;
     }
     this->storeCamera();
-    c->setTubeAxisFromView(item->data(0, PartIndexRole).toUInt(), anchor);
+    c->setTubeAxisFromView(unsigned(part), anchor);
   };
   connect(
     add(rig, "actionTubeAxisPart", tr("Tube axis along the view, through the &part's centroid")),
@@ -794,109 +788,60 @@ void qCwStudioWindow::buildDocks()
   qCwStudioController* c = this->Controller;
 
   // Parts: hierarchy, visibility, colour, type with confidence.
-  this->PartTree = new QTreeWidget(this);
-  this->PartTree->setObjectName("partTree");
-  this->PartTree->setHeaderLabels({ tr("Part"), tr("Type"), tr("Confidence") });
-  this->PartTree->setContextMenuPolicy(Qt::CustomContextMenu);
-  // Several parts may be selected (Ctrl/Shift-click): the bevel slider sets their cuts.
-  this->PartTree->setSelectionMode(QAbstractItemView::ExtendedSelection);
-  this->PartTree->header()->setStretchLastSection(false);
-  this->PartTree->header()->setSectionResizeMode(0, QHeaderView::Stretch);
-  this->PartTree->header()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
-  this->PartTree->header()->setSectionResizeMode(2, QHeaderView::ResizeToContents);
-  connect(this->PartTree, &QTreeWidget::itemChanged, this, &qCwStudioWindow::onPartItemChanged);
-  connect(this->PartTree, &QWidget::customContextMenuRequested, this,
-    &qCwStudioWindow::onPartContextMenu);
+  this->PartTree = new qCwPartTreeWidget(this);
+  connect(this->PartTree, &qCwPartTreeWidget::partVisibilityToggled, c,
+    [c](unsigned int i, bool visible)
+    {
+      if (visible != c->isPartVisible(i))
+      {
+        c->setPartVisible(i, visible);
+      }
+    });
+  connect(this->PartTree, &qCwPartTreeWidget::partColorChosen, c,
+    [c](unsigned int i, const QColor& q) {
+      c->setPartColor(i, { { q.redF(), q.greenF(), q.blueF() } });
+    });
+  connect(this->PartTree, &qCwPartTreeWidget::partTypeChosen, c, &qCwStudioController::setPartType);
+  connect(this->PartTree, &qCwPartTreeWidget::exposeGroupRequested, this,
+    &qCwStudioWindow::exposeSelectedGroup);
   auto* parts = new QDockWidget(tr("Parts"), this);
   parts->setObjectName("dockParts");
   parts->setWidget(this->PartTree);
   this->addDockWidget(Qt::LeftDockWidgetArea, parts);
 
   // Pipeline browser: source, steps (checked = enabled), add/remove/reorder, properties.
-  auto* pipe = new QWidget(this);
-  auto* pl = new QVBoxLayout(pipe);
-  this->SourceLabel = new QLabel(tr("Source: (no model)"), pipe);
-  pl->addWidget(this->SourceLabel);
-  this->StepList = new QListWidget(pipe);
-  this->StepList->setObjectName("stepList");
-  pl->addWidget(this->StepList);
-  auto* row = new QHBoxLayout();
-  this->FilterChooser = new QComboBox(pipe);
-  this->FilterChooser->setObjectName("filterChooser");
-  for (const cw::FilterDescription& f : cw::FilterRegistry())
-  {
-    this->FilterChooser->addItem(QString::fromStdString(f.Label), QString::fromStdString(f.Type));
-    this->FilterChooser->setItemData(this->FilterChooser->count() - 1,
-      QString::fromStdString(f.VtkClass + ": " + f.Help), Qt::ToolTipRole);
-  }
-  this->AddStepButton = new QPushButton(tr("Add"), pipe);
-  this->AddStepButton->setObjectName("addStep");
-  auto* remove = new QPushButton(tr("Remove"), pipe);
-  remove->setObjectName("removeStep");
-  auto* up = new QPushButton(tr("Up"), pipe);
-  up->setObjectName("stepUp");
-  auto* down = new QPushButton(tr("Down"), pipe);
-  down->setObjectName("stepDown");
-  row->addWidget(this->FilterChooser, 1);
-  row->addWidget(this->AddStepButton);
-  pl->addLayout(row);
-  auto* row2 = new QHBoxLayout();
-  row2->addWidget(remove);
-  row2->addWidget(up);
-  row2->addWidget(down);
-  pl->addLayout(row2);
-  this->Properties = new QWidget(pipe);
-  this->Properties->setObjectName("properties");
-  this->PropertiesLayout = new QFormLayout(this->Properties);
-  pl->addWidget(this->Properties);
-  pl->addStretch(1);
-  connect(this->AddStepButton, &QPushButton::clicked, this,
-    [this, c]()
+  this->Pipeline = new qCwPipelineBrowserWidget(this);
+  this->Pipeline->setFilters(BrowserFilters());
+  qCwPipelineBrowserWidget* pipe = this->Pipeline;
+  connect(pipe, &qCwPipelineBrowserWidget::addStepRequested, this,
+    [this, c, pipe](const QString& type, int at, bool needsRig)
     {
-      const int at = this->currentStep() < 0 ? -1 : this->currentStep() + 1;
       // A filter that needs mappings (a cut) starts on the part selected in the tree.
-      const QString type = this->FilterChooser->currentData().toString();
-      const cw::FilterDescription* f = cw::FindFilter(type.toStdString());
       QStringList parts;
-      QTreeWidgetItem* selected = this->PartTree->currentItem();
-      if (f && f->NeedsRig && selected && selected->data(0, PartIndexRole).isValid())
+      if (needsRig && this->PartTree->currentPart() >= 0)
       {
-        parts << selected->data(0, PartNameRole).toString();
+        parts << c->partName(unsigned(this->PartTree->currentPart()));
       }
       if (c->addStep(type, at, parts))
       {
-        this->StepList->setCurrentRow(at < 0 ? this->StepList->count() - 1 : at);
-      }
-    });
-  connect(remove, &QPushButton::clicked, this, [this, c]() { c->removeStep(this->currentStep()); });
-  connect(up, &QPushButton::clicked, this,
-    [this, c]()
-    {
-      const int i = this->currentStep();
-      if (c->moveStep(i, i - 1))
-      {
-        this->StepList->setCurrentRow(i - 1);
-      }
-    });
-  connect(down, &QPushButton::clicked, this,
-    [this, c]()
-    {
-      const int i = this->currentStep();
-      if (c->moveStep(i, i + 1))
-      {
-        this->StepList->setCurrentRow(i + 1);
+        pipe->setCurrentStep(at < 0 ? pipe->stepList()->count() - 1 : at);
       }
     });
   connect(
-    this->StepList, &QListWidget::currentRowChanged, this, &qCwStudioWindow::refreshProperties);
-  connect(this->StepList, &QListWidget::itemChanged, this,
-    [this, c](QListWidgetItem* item)
+    pipe, &qCwPipelineBrowserWidget::removeStepRequested, c, &qCwStudioController::removeStep);
+  connect(pipe, &qCwPipelineBrowserWidget::moveStepRequested, this,
+    [c, pipe](int from, int to)
     {
-      if (!this->Refreshing)
+      if (c->moveStep(from, to))
       {
-        c->setStepEnabled(this->StepList->row(item), item->checkState() == Qt::Checked);
+        pipe->setCurrentStep(to);
       }
     });
+  connect(
+    pipe, &qCwPipelineBrowserWidget::stepEnabledChanged, c, &qCwStudioController::setStepEnabled);
+  connect(pipe, &qCwPipelineBrowserWidget::stepParameterChanged, c,
+    &qCwStudioController::setStepParameter);
+  connect(pipe, &qCwPipelineBrowserWidget::stepPartsChanged, c, &qCwStudioController::setStepParts);
   auto* pipeDock = new QDockWidget(tr("Pipeline"), this);
   pipeDock->setObjectName("dockPipeline");
   pipeDock->setWidget(pipe);
@@ -988,59 +933,38 @@ void qCwStudioWindow::buildDocks()
   this->resizeDocks({ parts, viewDock }, { 560, 200 }, Qt::Vertical);
 }
 
+QListWidget* qCwStudioWindow::stepList()
+{
+  return this->Pipeline->stepList();
+}
+
+QWidget* qCwStudioWindow::propertiesPanel()
+{
+  return this->Pipeline->propertiesPanel();
+}
+
+QComboBox* qCwStudioWindow::filterChooser()
+{
+  return this->Pipeline->filterChooser();
+}
+
+QPushButton* qCwStudioWindow::addStepButton()
+{
+  return this->Pipeline->addStepButton();
+}
+
 QTreeWidgetItem* qCwStudioWindow::partItem(unsigned int i) const
 {
-  for (QTreeWidgetItemIterator it(this->PartTree); *it; ++it)
-  {
-    if ((*it)->data(0, PartIndexRole).isValid() && (*it)->data(0, PartIndexRole).toUInt() == i)
-    {
-      return *it;
-    }
-  }
-  return nullptr;
+  return this->PartTree->partItem(i);
 }
 
 void qCwStudioWindow::refreshTree()
 {
-  this->Refreshing = true;
-  this->PartTree->clear();
   qCwStudioController* c = this->Controller;
-  std::map<QString, QTreeWidgetItem*> groups;
-  for (unsigned int i = 0; i < c->partCount(); ++i)
-  {
-    QTreeWidgetItem* parent = nullptr;
-    QString key;
-    for (const std::string& g : cw::GetPartGroups(c->sourceModel(), i))
-    {
-      key += "/" + QString::fromStdString(g);
-      auto found = groups.find(key);
-      if (found == groups.end())
-      {
-        auto* item = parent ? new QTreeWidgetItem(parent) : new QTreeWidgetItem(this->PartTree);
-        item->setText(0, QString::fromStdString(g));
-        item->setData(0, GroupPathRole, key.mid(1));
-        item->setToolTip(0, tr("Group %1 (right-click: Expose group)").arg(key.mid(1)));
-        item->setExpanded(true);
-        found = groups.emplace(key, item).first;
-      }
-      parent = found->second;
-    }
-    auto* item = parent ? new QTreeWidgetItem(parent) : new QTreeWidgetItem(this->PartTree);
-    // The display name (the atlas's annotation, else the readable file name); the identifier
-    // stays in the data and the tooltip.
-    item->setText(0, QString::fromStdString(cw::PartDisplayName(c->sourceModel(), i)));
-    item->setToolTip(0, c->partName(i));
-    item->setData(0, PartIndexRole, i);
-    item->setData(0, PartNameRole, c->partName(i));
-    item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
-    item->setCheckState(0, c->isPartVisible(i) ? Qt::Checked : Qt::Unchecked);
-    item->setIcon(0, Swatch(c->partColor(i)));
-  }
-  this->PartTree->expandAll();
-  this->SourceLabel->setText(tr("Source: %1").arg(QFileInfo(c->modelPath()).fileName()));
+  this->PartTree->setModel(c->sourceModel());
+  this->Pipeline->setSourceName(QFileInfo(c->modelPath()).fileName());
   this->setWindowTitle(tr("Cutaway Studio - %1[*]").arg(QFileInfo(c->modelPath()).fileName()));
   this->setWindowModified(c->isModified());
-  this->Refreshing = false;
   this->refreshTreeTypes();
 }
 
@@ -1050,28 +974,19 @@ void qCwStudioWindow::refreshTreeTypes()
   qCwStudioController* c = this->Controller;
   for (unsigned int i = 0; i < c->partCount(); ++i)
   {
-    QTreeWidgetItem* item = this->partItem(i);
-    if (!item)
-    {
-      continue;
-    }
-    item->setCheckState(0, c->isPartVisible(i) ? Qt::Checked : Qt::Unchecked);
-    item->setIcon(0, Swatch(c->partColor(i)));
-    item->setText(1, QString());
-    item->setText(2, QString());
-    if (!c->rig())
-    {
-      continue;
-    }
-    for (const cw::RigPart& p : c->rig()->Parts)
+    this->PartTree->setPartState(i, c->isPartVisible(i), c->partColor(i));
+    QString type, confidence;
+    for (const cw::RigPart& p : c->rig() ? c->rig()->Parts : std::vector<cw::RigPart>())
     {
       if (QString::fromStdString(p.Name) == c->partName(i))
       {
-        item->setText(1, QString(cw::PartTypeName(p.Type)) + (p.Auto ? "" : tr(" (user)")));
-        item->setText(2, QString::number(p.Confidence, 'f', 2));
+        type = QString(cw::PartTypeName(p.Type)) + (p.Auto ? "" : tr(" (user)"));
+        confidence = QString::number(p.Confidence, 'f', 2);
       }
     }
+    this->PartTree->setPartType(i, type, confidence);
   }
+  this->PartTree->setTypesEditable(bool(c->rig()));
   if (this->Illustrative->isChecked() != (c->pipeline().View.Style == "illustrative"))
   {
     QSignalBlocker b(this->Illustrative);
@@ -1094,239 +1009,9 @@ void qCwStudioWindow::refreshTreeTypes()
   this->Refreshing = false;
 }
 
-void qCwStudioWindow::onPartItemChanged(QTreeWidgetItem* item, int column)
-{
-  if (this->Refreshing || column != 0 || !item->data(0, PartIndexRole).isValid())
-  {
-    return;
-  }
-  const unsigned int i = item->data(0, PartIndexRole).toUInt();
-  const bool visible = item->checkState(0) == Qt::Checked;
-  if (visible != this->Controller->isPartVisible(i))
-  {
-    this->Controller->setPartVisible(i, visible);
-  }
-}
-
-void qCwStudioWindow::onPartContextMenu(const QPoint& pos)
-{
-  QTreeWidgetItem* item = this->PartTree->itemAt(pos);
-  if (item && item->data(0, GroupPathRole).isValid())
-  {
-    this->PartTree->setCurrentItem(item);
-    QMenu menu(this);
-    QAction* expose = menu.addAction(tr("Expose group"));
-    expose->setObjectName("actionExposeGroup");
-    if (menu.exec(this->PartTree->viewport()->mapToGlobal(pos)) == expose)
-    {
-      this->exposeSelectedGroup();
-    }
-    return;
-  }
-  if (!item || !item->data(0, PartIndexRole).isValid())
-  {
-    return;
-  }
-  const unsigned int i = item->data(0, PartIndexRole).toUInt();
-  qCwStudioController* c = this->Controller;
-  QMenu menu(this);
-  QAction* color = menu.addAction(tr("Colour..."));
-  QMenu* type = menu.addMenu(tr("Type"));
-  for (const char* t : { "box", "long_tube", "short_tube", "shell", "auto" })
-  {
-    QAction* a = type->addAction(QString::fromLatin1(t));
-    connect(
-      a, &QAction::triggered, this, [c, i, t]() { c->setPartType(i, QString::fromLatin1(t)); });
-  }
-  type->setEnabled(bool(c->rig()));
-  QAction* chosen = menu.exec(this->PartTree->viewport()->mapToGlobal(pos));
-  if (chosen == color)
-  {
-    const auto rgb = c->partColor(i);
-    const QColor q = QColorDialog::getColor(QColor::fromRgbF(rgb[0], rgb[1], rgb[2]), this);
-    if (q.isValid())
-    {
-      c->setPartColor(i, { { q.redF(), q.greenF(), q.blueF() } });
-    }
-  }
-}
-
-int qCwStudioWindow::currentStep() const
-{
-  return this->StepList->currentRow();
-}
-
 void qCwStudioWindow::refreshSteps()
 {
-  this->Refreshing = true;
-  const int current = this->StepList->currentRow();
-  this->StepList->clear();
-  for (const cw::PipelineStep& s : this->Controller->pipeline().Steps)
-  {
-    const cw::FilterDescription* f = cw::FindFilter(s.Type);
-    QString text = f ? QString::fromStdString(f->Label) : QString::fromStdString(s.Type);
-    if (!s.Parts.empty())
-    {
-      text += tr(" (%1 parts)").arg(s.Parts.size());
-    }
-    auto* item = new QListWidgetItem(text, this->StepList);
-    item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
-    item->setCheckState(s.Enabled ? Qt::Checked : Qt::Unchecked);
-  }
-  this->StepList->setCurrentRow(std::min(current, this->StepList->count() - 1));
-  this->Refreshing = false;
-  this->refreshProperties();
-}
-
-void qCwStudioWindow::refreshProperties()
-{
-  // Deferred deletion: this runs from the editingFinished of one of these editors.
-  while (this->PropertiesLayout->rowCount() > 0)
-  {
-    const QFormLayout::TakeRowResult row = this->PropertiesLayout->takeRow(0);
-    for (QLayoutItem* item : { row.labelItem, row.fieldItem })
-    {
-      if (item && item->widget())
-      {
-        item->widget()->hide();
-        item->widget()->setParent(nullptr); // out of findChild's reach at once
-        item->widget()->deleteLater();
-      }
-      delete item;
-    }
-  }
-  const int index = this->currentStep();
-  const auto& steps = this->Controller->pipeline().Steps;
-  if (index < 0 || index >= int(steps.size()))
-  {
-    return;
-  }
-  const cw::PipelineStep& step = steps[index];
-  const cw::FilterDescription* f = cw::FindFilter(step.Type);
-  if (!f)
-  {
-    return;
-  }
-  qCwStudioController* c = this->Controller;
-  auto* title =
-    new QLabel(QString("<b>%1</b> (%2)")
-                 .arg(QString::fromStdString(f->Label), QString::fromStdString(f->VtkClass)));
-  title->setToolTip(QString::fromStdString(f->Help));
-  this->PropertiesLayout->addRow(title);
-  for (const cw::ParameterDescription& p : f->Parameters)
-  {
-    const auto given = step.Parameters.find(p.Name);
-    const cw::PipelineValue v = given != step.Parameters.end() ? given->second : p.Default;
-    const QString name = QString::fromStdString(p.Name);
-    QWidget* editor = nullptr;
-    using K = cw::ParameterDescription::Kind;
-    switch (p.Type)
-    {
-      case K::Bool:
-      {
-        auto* box = new QCheckBox();
-        box->setChecked(v.Bool);
-        connect(box, &QCheckBox::toggled, this,
-          [c, index, name](bool on)
-          { c->setStepParameter(index, name, cw::PipelineValue::FromBool(on)); });
-        editor = box;
-        break;
-      }
-      case K::Int:
-      {
-        auto* spin = new QSpinBox();
-        spin->setRange(int(p.Min), int(p.Max));
-        spin->setValue(int(v.Number));
-        spin->setKeyboardTracking(false);
-        connect(spin, &QSpinBox::editingFinished, this,
-          [c, index, name, spin]()
-          { c->setStepParameter(index, name, cw::PipelineValue::FromNumber(spin->value())); });
-        editor = spin;
-        break;
-      }
-      case K::Double:
-      {
-        auto* spin = new QDoubleSpinBox();
-        spin->setDecimals(4);
-        spin->setRange(p.Min, p.Max);
-        spin->setSingleStep((p.Max - p.Min) / 100.0);
-        spin->setValue(v.Number);
-        spin->setKeyboardTracking(false);
-        connect(spin, &QDoubleSpinBox::editingFinished, this,
-          [c, index, name, spin]()
-          { c->setStepParameter(index, name, cw::PipelineValue::FromNumber(spin->value())); });
-        editor = spin;
-        break;
-      }
-      case K::Vector:
-      {
-        auto* w = new QWidget();
-        auto* h = new QHBoxLayout(w);
-        h->setContentsMargins(0, 0, 0, 0);
-        std::array<QDoubleSpinBox*, 3> spins{};
-        for (int k = 0; k < 3; ++k)
-        {
-          spins[k] = new QDoubleSpinBox(w);
-          spins[k]->setDecimals(3);
-          spins[k]->setRange(-1e6, 1e6);
-          spins[k]->setValue(v.Vector[k]);
-          spins[k]->setKeyboardTracking(false);
-          h->addWidget(spins[k]);
-        }
-        for (int k = 0; k < 3; ++k)
-        {
-          connect(spins[k], &QDoubleSpinBox::editingFinished, this,
-            [c, index, name, spins]()
-            {
-              c->setStepParameter(index, name,
-                cw::PipelineValue::FromVector(
-                  { { spins[0]->value(), spins[1]->value(), spins[2]->value() } }));
-            });
-        }
-        editor = w;
-        break;
-      }
-      case K::Choice:
-      {
-        auto* combo = new QComboBox();
-        for (const std::string& choice : p.Choices)
-        {
-          combo->addItem(QString::fromStdString(choice));
-        }
-        combo->setCurrentText(QString::fromStdString(v.String));
-        connect(combo, &QComboBox::textActivated, this,
-          [c, index, name](const QString& t)
-          { c->setStepParameter(index, name, cw::PipelineValue::FromString(t.toStdString())); });
-        editor = combo;
-        break;
-      }
-    }
-    editor->setObjectName(name);
-    editor->setToolTip(
-      QString::fromStdString(p.Help) + tr(" (default %1)").arg(ValueText(p.Default)));
-    this->PropertiesLayout->addRow(name, editor);
-  }
-  auto* partsEdit = new QLineEdit();
-  partsEdit->setObjectName("parts");
-  QStringList names;
-  for (const std::string& s : step.Parts)
-  {
-    names << QString::fromStdString(s);
-  }
-  partsEdit->setText(names.join(", "));
-  partsEdit->setPlaceholderText(tr("all parts"));
-  partsEdit->setToolTip(tr("Comma-separated part names the step applies to; empty = all"));
-  connect(partsEdit, &QLineEdit::editingFinished, this,
-    [c, index, partsEdit]()
-    {
-      QStringList list;
-      for (const QString& s : partsEdit->text().split(',', Qt::SkipEmptyParts))
-      {
-        list << s.trimmed();
-      }
-      c->setStepParts(index, list);
-    });
-  this->PropertiesLayout->addRow(tr("parts"), partsEdit);
+  this->Pipeline->setSteps(this->Controller->pipeline().Steps);
 }
 
 void qCwStudioWindow::refreshTargets()
@@ -1550,20 +1235,12 @@ int qCwStudioWindow::pickAt(int x, int y, bool toggleSelection)
     return -1;
   }
   const int part = cw::FindPart(c->sourceModel(), cw::GetPartName(shown, id));
-  if (QTreeWidgetItem* item = this->partItem(part))
+  // A Ctrl-click adds the part to the tree's selection or takes it out (several parts for a
+  // part-in-whole query, the bevel), as a Ctrl-click in the tree does; not the Cut tool's
+  // press, whose Ctrl means a free drag.
+  if (part >= 0)
   {
-    // A Ctrl-click adds the part to the tree's selection or takes it out (several parts for a
-    // part-in-whole query, the bevel), as a Ctrl-click in the tree does; not the Cut tool's
-    // press, whose Ctrl means a free drag.
-    if (toggleSelection)
-    {
-      this->PartTree->setCurrentItem(item, 0, QItemSelectionModel::Toggle);
-    }
-    else
-    {
-      this->PartTree->setCurrentItem(item);
-    }
-    this->PartTree->scrollToItem(item);
+    this->PartTree->selectPart(unsigned(part), toggleSelection);
   }
   this->statusBar()->showMessage(c->partName(part), 5000);
   emit this->partPicked(part);
@@ -1749,12 +1426,11 @@ bool qCwStudioWindow::setBevel(int degrees)
 std::vector<std::string> qCwStudioWindow::selectedPartNames() const
 {
   std::vector<std::string> out;
-  for (QTreeWidgetItem* item : this->PartTree->selectedItems())
+  for (unsigned int i : this->PartTree->selectedParts())
   {
-    const QVariant i = item->data(0, PartIndexRole);
-    if (i.isValid() && i.toUInt() < this->Controller->partCount())
+    if (i < this->Controller->partCount())
     {
-      out.push_back(this->Controller->partName(i.toUInt()).toStdString());
+      out.push_back(this->Controller->partName(i).toStdString());
     }
   }
   return out;
@@ -1808,21 +1484,7 @@ bool qCwStudioWindow::exposeTargets()
 
 int qCwStudioWindow::selectedGroup() const
 {
-  const QTreeWidgetItem* item = this->PartTree->currentItem();
-  vtkPartitionedDataSetCollection* model = this->Controller->sourceModel();
-  if (!item || !model || !item->data(0, GroupPathRole).isValid())
-  {
-    return -1;
-  }
-  const std::string path = item->data(0, GroupPathRole).toString().toStdString();
-  for (int node : cw::FindGroups(model, item->text(0).toStdString()))
-  {
-    if (cw::GroupPath(model, node) == path)
-    {
-      return node;
-    }
-  }
-  return -1;
+  return this->Controller->sourceModel() ? this->PartTree->currentGroup() : -1;
 }
 
 bool qCwStudioWindow::exposeSelectedGroup()

@@ -9,6 +9,7 @@
 
 #include "cwIllustrationRenderer.h"
 #include "cwPartMapping.h"
+#include "qCwPartTreeWidget.h"
 #include "qCwStudioController.h"
 
 #include <QMainWindow>
@@ -39,6 +40,7 @@ class QPushButton;
 class QTreeWidget;
 class QTreeWidgetItem;
 class QVTKOpenGLNativeWidget;
+class qCwPipelineBrowserWidget;
 class qCwStudioClickCuts;
 class qCwStudioCutEditor;
 class qCwStudioMappingEditor;
@@ -59,11 +61,12 @@ public:
   QVTKOpenGLNativeWidget* view() { return this->View; }
   vtkRenderer* renderer() { return this->Renderer; }
   vtkGenericOpenGLRenderWindow* renderWindow() { return this->RenderWindow; }
-  QTreeWidget* partTree() { return this->PartTree; }
-  QListWidget* stepList() { return this->StepList; }
-  QWidget* propertiesPanel() { return this->Properties; }
-  QComboBox* filterChooser() { return this->FilterChooser; }
-  QPushButton* addStepButton() { return this->AddStepButton; }
+  qCwPartTreeWidget* partTree() { return this->PartTree; }
+  qCwPipelineBrowserWidget* pipelineBrowser() { return this->Pipeline; }
+  QListWidget* stepList();
+  QWidget* propertiesPanel();
+  QComboBox* filterChooser();
+  QPushButton* addStepButton();
   QListWidget* viewList() { return this->ViewList; }
   QListWidget* targetList() { return this->TargetList; }
   QLineEdit* targetFilter() { return this->TargetFilter; }
@@ -208,13 +211,10 @@ private slots:
   void refreshTree();
   void refreshTreeTypes();
   void refreshSteps();
-  void refreshProperties();
   void refreshViews();
   void refreshTargets();
   void applyControllerCamera();
   void showError(const QString& title, const QString& message);
-  void onPartItemChanged(QTreeWidgetItem* item, int column);
-  void onPartContextMenu(const QPoint& pos);
   void onRigProgress(int done, int total);
   void onRigFinished(bool ok);
 
@@ -223,20 +223,14 @@ private:
   void buildDocks();
   void addRecentFile(const QString& path);
   void refreshRecentMenu();
-  int currentStep() const;
   void storeCamera();
 
   qCwStudioController* Controller = nullptr;
   QVTKOpenGLNativeWidget* View = nullptr;
   vtkSmartPointer<vtkGenericOpenGLRenderWindow> RenderWindow;
   vtkSmartPointer<vtkRenderer> Renderer;
-  QTreeWidget* PartTree = nullptr;
-  QListWidget* StepList = nullptr;
-  QLabel* SourceLabel = nullptr;
-  QComboBox* FilterChooser = nullptr;
-  QPushButton* AddStepButton = nullptr;
-  QWidget* Properties = nullptr;
-  QFormLayout* PropertiesLayout = nullptr;
+  qCwPartTreeWidget* PartTree = nullptr;
+  qCwPipelineBrowserWidget* Pipeline = nullptr;
   QListWidget* ViewList = nullptr;
   QListWidget* TargetList = nullptr;
   QLineEdit* TargetFilter = nullptr;
