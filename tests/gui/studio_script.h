@@ -6,7 +6,7 @@
 #ifndef studio_script_h
 #define studio_script_h
 
-#include "cwGuiTestEvents.h"
+#include "cwGuiTestFixture.h"
 #include "cwIllustrationRenderer.h"
 #include "cwModelRenderer.h"
 #include "qCwStudioCutEditor.h"

@@ -6,6 +6,7 @@
 // property) for the session figures.
 #include "cwCancelPoll.h"
 #include "cwDisplay.h"
+#include "cwGuiTestFixture.h"
 #include "cwModel.h"
 #include "cwModelReader.h"
 #include "cwModelRenderer.h"
@@ -68,41 +69,16 @@
 namespace
 {
 
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool Sanitized = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool Sanitized = true;
-#else
-constexpr bool Sanitized = false;
-#endif
-#else
-constexpr bool Sanitized = false;
-#endif
+using cwtest::Sanitized;
 
 const std::string OutputDir = std::string(CUTAWAY_BINARY_DIR) + "/test-output/gui";
 
 bool WaitFor(const std::function<bool()>& done, int timeoutMs = 60000)
 {
-  QElapsedTimer t;
-  t.start();
-  while (!done())
-  {
-    if (t.elapsed() > timeoutMs)
-    {
-      return false;
-    }
-    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-  }
-  return true;
+  return cwtest::WaitFor(done, timeoutMs);
 }
 
-void Screenshot(QWidget* w, const std::string& name)
-{
-  std::filesystem::create_directories(OutputDir);
-  QCoreApplication::processEvents();
-  EXPECT_TRUE(w->grab().save(QString::fromStdString(OutputDir + "/" + name + ".png")));
-}
+using cwtest::Screenshot;
 
 void Step(const char* name, double seconds)
 {
@@ -1349,37 +1325,4 @@ TEST_F(Modeling, EveryModelingStepUndoesToThePreviousModel)
     });
 }
 
-int main(int argc, char** argv)
-{
-  ::testing::InitGoogleTest(&argc, argv);
-  bool listing = false;
-  for (int i = 1; i < argc; ++i)
-  {
-    listing = listing || std::string(argv[i]).rfind("--gtest_list_tests", 0) == 0;
-  }
-  if (listing)
-  {
-    return RUN_ALL_TESTS();
-  }
-  const std::string why = cw::EnsureDisplay();
-  if (!why.empty())
-  {
-    std::cerr << "test_modeling: " << why << "\n";
-    return 1;
-  }
-  cw::UseSoftwareRendering();
-  vtkOpenGLRenderWindow::SetGlobalMaximumNumberOfMultiSamples(0);
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
-  const std::string settings =
-    std::string(CUTAWAY_BINARY_DIR) + "/test-tmp/gui-settings-" + std::to_string(::getpid());
-  QSettings::setDefaultFormat(QSettings::IniFormat);
-  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, QString::fromStdString(settings));
-  QApplication app(argc, argv);
-  QApplication::setOrganizationName("CutawayTest");
-  QApplication::setApplicationName("ModelingGuiTest");
-  QSettings().clear();
-  const int result = RUN_ALL_TESTS();
-  std::error_code ec;
-  std::filesystem::remove_all(settings, ec);
-  return result;
-}
+CW_GUI_TEST_MAIN("test_modeling", "ModelingGuiTest", "gui")

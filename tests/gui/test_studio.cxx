@@ -5,6 +5,7 @@
 #include "cwCancelPoll.h"
 #include "cwCliRun.h"
 #include "cwDisplay.h"
+#include "cwGuiTestFixture.h"
 #include "cwIllustrationRenderer.h"
 #include "cwImageCompare.h"
 #include "cwModelReader.h"
@@ -71,69 +72,14 @@ namespace
 
 const std::string Knee = std::string(CUTAWAY_RESOURCES) + "/knee-sample/knee-sample.mrml";
 
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool Sanitized = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool Sanitized = true;
-#else
-constexpr bool Sanitized = false;
-#endif
-#else
-constexpr bool Sanitized = false;
-#endif
+using cwtest::Sanitized;
 const std::string OutputDir = std::string(CUTAWAY_BINARY_DIR) + "/test-output/gui";
 
-/// Processes events until done() or timeoutMs; false on timeout.
-bool WaitFor(const std::function<bool()>& done, int timeoutMs = 30000)
-{
-  QElapsedTimer t;
-  t.start();
-  while (!done())
-  {
-    if (t.elapsed() > timeoutMs)
-    {
-      return false;
-    }
-    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-  }
-  return true;
-}
+using cwtest::WaitFor;
 
-void Screenshot(QWidget* w, const std::string& name)
-{
-  std::filesystem::create_directories(OutputDir);
-  QCoreApplication::processEvents(); // widgets added to layouts are shown by queued calls
-  EXPECT_TRUE(w->grab().save(QString::fromStdString(OutputDir + "/" + name + ".png")));
-}
+using cwtest::Screenshot;
 
-/// Pixels whose RGB differ by more than 30 in some channel.
-long DifferentPixels(vtkImageData* a, vtkImageData* b)
-{
-  int da[3], db[3];
-  a->GetDimensions(da);
-  b->GetDimensions(db);
-  if (da[0] != db[0] || da[1] != db[1])
-  {
-    return -1;
-  }
-  const auto* pa = static_cast<unsigned char*>(a->GetScalarPointer());
-  const auto* pb = static_cast<unsigned char*>(b->GetScalarPointer());
-  const int na = a->GetNumberOfScalarComponents(), nb = b->GetNumberOfScalarComponents();
-  long n = 0;
-  for (long i = 0; i < long(da[0]) * da[1]; ++i)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      if (std::abs(int(pa[i * na + k]) - int(pb[i * nb + k])) > 30)
-      {
-        ++n;
-        break;
-      }
-    }
-  }
-  return n;
-}
+using cwtest::DifferentPixels;
 
 int LeafCount(QTreeWidget* tree)
 {
@@ -977,43 +923,6 @@ TEST_F(Studio, StudyGuideIsTheGuideTheCliMakes)
   EXPECT_FALSE(std::filesystem::exists(cancelled + "/Model_1_left_femur.png"));
 }
 
-int main(int argc, char** argv)
-{
-  ::testing::InitGoogleTest(&argc, argv);
-  bool listing = false;
-  for (int i = 1; i < argc; ++i)
-  {
-    listing = listing || std::string(argv[i]).rfind("--gtest_list_tests", 0) == 0;
-  }
-  if (listing)
-  {
-    return RUN_ALL_TESTS();
-  }
-  const std::string why = cw::EnsureDisplay();
-  if (!why.empty())
-  {
-    std::cerr << "test_studio: " << why << "\n";
-    return 1;
-  }
-  cw::UseSoftwareRendering();
-  vtkOpenGLRenderWindow::SetGlobalMaximumNumberOfMultiSamples(0);
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
-  // Settings of the tests never touch the user's: their own names, in the build tree, one
-  // folder per process (ctest -j runs the tests of this program in parallel processes).
-  const std::string settings =
-    std::string(CUTAWAY_BINARY_DIR) + "/test-tmp/gui-settings-" + std::to_string(::getpid());
-  QSettings::setDefaultFormat(QSettings::IniFormat);
-  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, QString::fromStdString(settings));
-  QApplication app(argc, argv);
-  QApplication::setOrganizationName("CutawayTest");
-  QApplication::setApplicationName("StudioGuiTest");
-  QSettings().clear();
-  const int result = RUN_ALL_TESTS();
-  std::error_code ec;
-  std::filesystem::remove_all(settings, ec);
-  return result;
-}
-
 TEST_F(Studio, OpeningReadsOnAWorkerWhileTheWindowKeepsAnswering)
 {
   // The read blocks at its first poll until an event the window's event loop delivers has been
@@ -1090,3 +999,5 @@ TEST_F(Studio, CancelledOpenKeepsTheDocumentItReplacedNothing)
   EXPECT_FALSE(this->C()->isPartVisible(3)) << "the document's edits are kept";
   EXPECT_TRUE(this->C()->undoStack()->canUndo());
 }
+
+CW_GUI_TEST_MAIN("test_studio", "StudioGuiTest", "gui")

@@ -7,6 +7,7 @@
 #include "cwAtomicFile.h"
 #include "cwCamera.h"
 #include "cwDisplay.h"
+#include "cwGuiTestFixture.h"
 #include "cwModelReader.h"
 #include "cwModelWriter.h"
 #include "cwPipeline.h"
@@ -51,20 +52,7 @@ namespace
 const std::string Knee = std::string(CUTAWAY_RESOURCES) + "/knee-sample/knee-sample.mrml";
 const std::string OutputDir = std::string(CUTAWAY_BINARY_DIR) + "/test-output/gui-autosave";
 
-bool WaitFor(const std::function<bool()>& done, int timeoutMs = 30000)
-{
-  QElapsedTimer t;
-  t.start();
-  while (!done())
-  {
-    if (t.elapsed() > timeoutMs)
-    {
-      return false;
-    }
-    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-  }
-  return true;
-}
+using cwtest::WaitFor;
 
 std::string Bytes(const std::string& path)
 {
@@ -497,40 +485,6 @@ TEST_F(StudioAutosave, FailedSaveKeepsTheOldFileAndSaysSo)
   EXPECT_EQ(cw::ReadPipeline(path).View.Hidden.size(), 2u);
 }
 
-int main(int argc, char** argv)
-{
-  ::testing::InitGoogleTest(&argc, argv);
-  bool listing = false;
-  for (int i = 1; i < argc; ++i)
-  {
-    listing = listing || std::string(argv[i]).rfind("--gtest_list_tests", 0) == 0;
-  }
-  if (listing)
-  {
-    return RUN_ALL_TESTS();
-  }
-  const std::string why = cw::EnsureDisplay();
-  if (!why.empty())
-  {
-    std::cerr << "test_studio_autosave: " << why << "\n";
-    return 1;
-  }
-  cw::UseSoftwareRendering();
-  vtkOpenGLRenderWindow::SetGlobalMaximumNumberOfMultiSamples(0);
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
-  const std::string settings = std::string(CUTAWAY_BINARY_DIR) +
-    "/test-tmp/gui-autosave-settings-" + std::to_string(::getpid());
-  QSettings::setDefaultFormat(QSettings::IniFormat);
-  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, QString::fromStdString(settings));
-  QApplication app(argc, argv);
-  QApplication::setOrganizationName("CutawayTest");
-  QApplication::setApplicationName("StudioAutosaveTest");
-  const int result = RUN_ALL_TESTS();
-  std::error_code ec;
-  std::filesystem::remove_all(settings, ec);
-  return result;
-}
-
 // An edited model (the Modeling dock: here an inserted box) is autosaved beside the document as
 // a .glb and recovered with it; a newer model replaces the older file only after the autosave
 // naming it is written; a clean exit removes it.
@@ -602,3 +556,5 @@ TEST_F(StudioAutosave, AnEditedModelIsAutosavedAndRecovered)
   saver.finish();
   EXPECT_FALSE(QFile::exists(second));
 }
+
+CW_GUI_TEST_MAIN("test_studio_autosave", "StudioAutosaveTest", "gui-autosave", false)

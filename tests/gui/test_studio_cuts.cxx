@@ -9,7 +9,7 @@
 #include "cwCamera.h"
 #include "cwCliRun.h"
 #include "cwDisplay.h"
-#include "cwGuiTestEvents.h"
+#include "cwGuiTestFixture.h"
 #include "cwIllustrationRenderer.h"
 #include "cwModelReader.h"
 #include "cwModelRenderer.h"
@@ -66,50 +66,11 @@ const std::string OutputDir = std::string(CUTAWAY_BINARY_DIR) + "/test-output/gu
 const unsigned int Tibia = 15;
 const char* Acl = "Model_31_anterior_cruciate_ligament";
 
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool Sanitized = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool Sanitized = true;
-#else
-constexpr bool Sanitized = false;
-#endif
-#else
-constexpr bool Sanitized = false;
-#endif
+using cwtest::Sanitized;
 
-void Screenshot(QWidget* w, const std::string& name)
-{
-  std::filesystem::create_directories(OutputDir);
-  QCoreApplication::processEvents();
-  EXPECT_TRUE(w->grab().save(QString::fromStdString(OutputDir + "/" + name + ".png")));
-}
+using cwtest::Screenshot;
 
-long DifferentPixels(vtkImageData* a, vtkImageData* b)
-{
-  int da[3], db[3];
-  a->GetDimensions(da);
-  b->GetDimensions(db);
-  if (da[0] != db[0] || da[1] != db[1])
-  {
-    return -1;
-  }
-  const auto* pa = static_cast<unsigned char*>(a->GetScalarPointer());
-  const auto* pb = static_cast<unsigned char*>(b->GetScalarPointer());
-  long n = 0;
-  for (long i = 0; i < long(da[0]) * da[1] * 3; i += 3)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      if (std::abs(int(pa[i + k]) - int(pb[i + k])) > 30)
-      {
-        ++n;
-        break;
-      }
-    }
-  }
-  return n;
-}
+using cwtest::DifferentPixels;
 
 /// The largest difference of two cameras' numbers (withoutUp: the view up left out).
 double CameraDifference(
@@ -1437,37 +1398,4 @@ TEST(StudioCutsAtlas, OpenRigExposeDragUndo)
   w->close();
 }
 
-int main(int argc, char** argv)
-{
-  ::testing::InitGoogleTest(&argc, argv);
-  bool listing = false;
-  for (int i = 1; i < argc; ++i)
-  {
-    listing = listing || std::string(argv[i]).rfind("--gtest_list_tests", 0) == 0;
-  }
-  if (listing)
-  {
-    return RUN_ALL_TESTS();
-  }
-  const std::string why = cw::EnsureDisplay();
-  if (!why.empty())
-  {
-    std::cerr << "test_studio_cuts: " << why << "\n";
-    return 1;
-  }
-  cw::UseSoftwareRendering();
-  vtkOpenGLRenderWindow::SetGlobalMaximumNumberOfMultiSamples(0);
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
-  const std::string settings =
-    std::string(CUTAWAY_BINARY_DIR) + "/test-tmp/gui-cuts-settings-" + std::to_string(::getpid());
-  QSettings::setDefaultFormat(QSettings::IniFormat);
-  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, QString::fromStdString(settings));
-  QApplication app(argc, argv);
-  QApplication::setOrganizationName("CutawayTest");
-  QApplication::setApplicationName("StudioCutsGuiTest");
-  QSettings().clear();
-  const int result = RUN_ALL_TESTS();
-  std::error_code ec;
-  std::filesystem::remove_all(settings, ec);
-  return result;
-}
+CW_GUI_TEST_MAIN("test_studio_cuts", "StudioCutsGuiTest", "gui-cuts")

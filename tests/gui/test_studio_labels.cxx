@@ -4,6 +4,7 @@
 // their parts, no overlapping labels, no crossing leaders, >= 20 labels (32 spheres, each a part).
 // The targets' outline (issue 18) follows the camera the same way.
 #include "cwDisplay.h"
+#include "cwGuiTestFixture.h"
 #include "cwIllustrationMath.h"
 #include "cwIllustrationRenderer.h"
 #include "cwLegibility.h"
@@ -252,36 +253,4 @@ TEST(StudioLiveLabels, TargetOutlineIsLiveAndDrawsThePicturesPixels)
   EXPECT_EQ(w.outlinePixels(), 0);
 }
 
-int main(int argc, char** argv)
-{
-  ::testing::InitGoogleTest(&argc, argv);
-  bool listing = false;
-  for (int i = 1; i < argc; ++i)
-  {
-    listing = listing || std::string(argv[i]).rfind("--gtest_list_tests", 0) == 0;
-  }
-  if (listing)
-  {
-    return RUN_ALL_TESTS();
-  }
-  const std::string why = cw::EnsureDisplay();
-  if (!why.empty())
-  {
-    std::cerr << "test_studio_labels: " << why << "\n";
-    return 1;
-  }
-  cw::UseSoftwareRendering();
-  vtkOpenGLRenderWindow::SetGlobalMaximumNumberOfMultiSamples(0);
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
-  const std::string settings =
-    std::string(CUTAWAY_BINARY_DIR) + "/test-tmp/gui-labels-settings-" + std::to_string(::getpid());
-  QSettings::setDefaultFormat(QSettings::IniFormat);
-  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, QString::fromStdString(settings));
-  QApplication app(argc, argv);
-  QApplication::setOrganizationName("CutawayTest");
-  QApplication::setApplicationName("StudioLabelsTest");
-  const int result = RUN_ALL_TESTS();
-  std::error_code ec;
-  std::filesystem::remove_all(settings, ec);
-  return result;
-}
+CW_GUI_TEST_MAIN("test_studio_labels", "StudioLabelsTest", "gui-labels", false)

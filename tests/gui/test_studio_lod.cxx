@@ -4,7 +4,7 @@
 // (fewer triangles than the threshold) while the mouse moves, and end in exactly the picture and
 // the document the same gestures give without it; the setting is remembered.
 #include "cwDisplay.h"
-#include "cwGuiTestEvents.h"
+#include "cwGuiTestFixture.h"
 #include "cwIllustrationRenderer.h"
 #include "cwModelReader.h"
 #include "cwRig.h"
@@ -51,21 +51,7 @@ constexpr int Threshold = 20000;
 /// Pixels (RGB) that differ at all.
 long DifferentPixels(vtkImageData* a, vtkImageData* b)
 {
-  int da[3], db[3];
-  a->GetDimensions(da);
-  b->GetDimensions(db);
-  if (da[0] != db[0] || da[1] != db[1])
-  {
-    return -1;
-  }
-  const auto* pa = static_cast<unsigned char*>(a->GetScalarPointer());
-  const auto* pb = static_cast<unsigned char*>(b->GetScalarPointer());
-  long n = 0;
-  for (long i = 0; i < long(da[0]) * da[1] * 3; i += 3)
-  {
-    n += pa[i] != pb[i] || pa[i + 1] != pb[i + 1] || pa[i + 2] != pb[i + 2];
-  }
-  return n;
+  return cwtest::DifferentPixels(a, b, 0);
 }
 
 class StudioLod : public ::testing::Test
@@ -465,37 +451,4 @@ TEST_F(StudioLod, SettingIsRemembered)
   EXPECT_FALSE(this->Window->lodActive()); // 72k triangles, under 123,456
 }
 
-int main(int argc, char** argv)
-{
-  ::testing::InitGoogleTest(&argc, argv);
-  bool listing = false;
-  for (int i = 1; i < argc; ++i)
-  {
-    listing = listing || std::string(argv[i]).rfind("--gtest_list_tests", 0) == 0;
-  }
-  if (listing)
-  {
-    return RUN_ALL_TESTS();
-  }
-  const std::string why = cw::EnsureDisplay();
-  if (!why.empty())
-  {
-    std::cerr << "test_studio_lod: " << why << "\n";
-    return 1;
-  }
-  cw::UseSoftwareRendering();
-  vtkOpenGLRenderWindow::SetGlobalMaximumNumberOfMultiSamples(0);
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
-  const std::string settings =
-    std::string(CUTAWAY_BINARY_DIR) + "/test-tmp/gui-lod-settings-" + std::to_string(::getpid());
-  QSettings::setDefaultFormat(QSettings::IniFormat);
-  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, QString::fromStdString(settings));
-  QApplication app(argc, argv);
-  QApplication::setOrganizationName("CutawayTest");
-  QApplication::setApplicationName("StudioLodGuiTest");
-  QSettings().clear();
-  const int result = RUN_ALL_TESTS();
-  std::error_code ec;
-  std::filesystem::remove_all(settings, ec);
-  return result;
-}
+CW_GUI_TEST_MAIN("test_studio_lod", "StudioLodGuiTest", "gui-lod")

@@ -1,13 +1,13 @@
 // GUI test of Rig > Sketch window / Sketch four-sided window (issue 7; Li et al. 2007, section
 // 5.1, last paragraph, Figure 11): the real main window under the private Xvfb, synthesized
-// mouse events on the VTK widget (QMouseEvents sent directly, tests/gui/cwGuiTestEvents.h), a
-// generated dome shell part. A closed loop drawn over the dome gives the part a freeform window
-// whose points lie on the dome and are seen inside the loop, as one undo step; undo removes it;
-// Esc drops a pending first stroke; two strokes give a four-sided window with four corners; a
-// stroke beside the part is refused with the reason in the status bar. The screenshot goes to
-// build/test-output/gui/.
+// mouse events on the VTK widget (QMouseEvents sent directly, cwtest::MoveMouse in
+// tests/gui/cwGuiTestFixture.h), a generated dome shell part. A closed loop drawn over the dome
+// gives the part a freeform window whose points lie on the dome and are seen inside the loop, as
+// one undo step; undo removes it; Esc drops a pending first stroke; two strokes give a four-sided
+// window with four corners; a stroke beside the part is refused with the reason in the status bar.
+// The screenshot goes to build/test-output/gui/.
 #include "cwDisplay.h"
-#include "cwGuiTestEvents.h"
+#include "cwGuiTestFixture.h"
 #include "cwModel.h"
 #include "cwModelRenderer.h"
 #include "cwTestUtil.h"
@@ -401,37 +401,4 @@ TEST_F(StudioWindowSketch, TwoStrokesGiveAFourSidedWindowEscCancels)
 
 } // namespace
 
-int main(int argc, char** argv)
-{
-  ::testing::InitGoogleTest(&argc, argv);
-  bool listing = false;
-  for (int i = 1; i < argc; ++i)
-  {
-    listing = listing || std::string(argv[i]).rfind("--gtest_list_tests", 0) == 0;
-  }
-  if (listing)
-  {
-    return RUN_ALL_TESTS();
-  }
-  const std::string why = cw::EnsureDisplay();
-  if (!why.empty())
-  {
-    std::cerr << "test_studio_window_sketch: " << why << "\n";
-    return 1;
-  }
-  cw::UseSoftwareRendering();
-  vtkOpenGLRenderWindow::SetGlobalMaximumNumberOfMultiSamples(0);
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
-  const std::string settings =
-    std::string(CUTAWAY_BINARY_DIR) + "/test-tmp/gui-settings-" + std::to_string(::getpid());
-  QSettings::setDefaultFormat(QSettings::IniFormat);
-  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, QString::fromStdString(settings));
-  QApplication app(argc, argv);
-  QApplication::setOrganizationName("CutawayTest");
-  QApplication::setApplicationName("WindowSketchGuiTest");
-  QSettings().clear();
-  const int result = RUN_ALL_TESTS();
-  std::error_code ec;
-  std::filesystem::remove_all(settings, ec);
-  return result;
-}
+CW_GUI_TEST_MAIN("test_studio_window_sketch", "WindowSketchGuiTest", "gui")
