@@ -121,9 +121,11 @@ int qCwPartTreeWidget::currentPart() const
 std::vector<unsigned int> qCwPartTreeWidget::selectedParts() const
 {
   std::vector<unsigned int> out;
-  for (QTreeWidgetItem* item : this->selectedItems())
+  for (QTreeWidgetItemIterator it(
+         const_cast<qCwPartTreeWidget*>(this), QTreeWidgetItemIterator::Selected);
+       *it; ++it)
   {
-    const QVariant i = item->data(0, PartIndexRole);
+    const QVariant i = (*it)->data(0, PartIndexRole);
     if (i.isValid())
     {
       out.push_back(i.toUInt());

@@ -37,6 +37,7 @@ qCwPipelineBrowserWidget::qCwPipelineBrowserWidget(QWidget* parent)
   : QWidget(parent)
 {
   this->setObjectName("pipelineBrowser");
+  qRegisterMetaType<cw::PipelineValue>();
   auto* pl = new QVBoxLayout(this);
   this->SourceLabel = new QLabel(tr("Source: (no model)"), this);
   pl->addWidget(this->SourceLabel);

@@ -13,6 +13,7 @@
 #include "cwPipeline.h"
 #include "cwwidgets_export.h"
 
+#include <QMetaType>
 #include <QStringList>
 #include <QWidget>
 
@@ -102,5 +103,8 @@ private:
   QFormLayout* PropertiesLayout = nullptr;
   bool Refreshing = false;
 };
+
+// A step parameter's value travels in signals (queued connections, QSignalSpy).
+Q_DECLARE_METATYPE(cw::PipelineValue)
 
 #endif
