@@ -11,13 +11,17 @@ target_link_libraries(cwstudiologic PUBLIC cwinset cwio Eigen3::Eigen)
 add_library(cwstudio STATIC
   qCwStudioController.cxx
   qCwStudioWindow.cxx
+  qCwStudioWindowLayout.cxx
   qCwModelingController.cxx
   qCwModelingPanel.cxx
   qCwAutosave.cxx
   qCwStudioCutEditor.cxx
   qCwStudioLod.cxx
+  qCwRecentFiles.cxx
+  qCwStudioScene.cxx
   qCwStudioExposer.cxx
   vtkCwStudioInteractorStyle.cxx
+  vtkCwStudioOutputWindow.cxx
   qCwStudioClickCuts.cxx
   qCwStudioCutAnimation.cxx
   qCwStudioMappingEditor.cxx

@@ -52,8 +52,7 @@
 namespace
 {
 
-const int PartIndexRole = Qt::UserRole + 1; // as qCwStudioWindow's part tree
-const int ResultRole = Qt::UserRole + 7;
+constexpr int PartIndexRole = qCwPartTreeWidget::PartIndexRole;
 
 /// Several polylines as one polydata (each closed when asked).
 vtkSmartPointer<vtkPolyData> Polylines(
@@ -306,31 +305,22 @@ void qCwModelingPanel::buildSearch(QVBoxLayout* layout)
   facesRow->addWidget(clearFaces);
   v->addLayout(facesRow);
 
-  this->Results = new QListWidget(box);
-  this->Results->setObjectName("searchResults");
-  this->Results->setViewMode(QListView::IconMode);
-  this->Results->setIconSize(QSize(120, 90));
-  this->Results->setGridSize(QSize(132, 116));
-  this->Results->setResizeMode(QListView::Adjust);
-  this->Results->setMovement(QListView::Static);
-  this->Results->setMinimumHeight(260);
+  this->Results = new qCwSearchResultGrid(box);
   v->addWidget(this->Results, 1);
-  connect(this->Results, &QListWidget::itemDoubleClicked, this,
-    [this](QListWidgetItem* item)
-    { this->Modeling->openResult(std::size_t(item->data(ResultRole).toInt())); });
-  connect(this->Results, &QListWidget::currentItemChanged, this,
-    [this](QListWidgetItem* item)
+  connect(this->Results, &qCwSearchResultGrid::resultActivated, this,
+    [this](int rank) { this->Modeling->openResult(std::size_t(rank)); });
+  connect(this->Results, &qCwSearchResultGrid::currentResultChanged, this,
+    [this](int rank)
     {
       this->ResultParts->clear();
-      if (!item)
+      if (rank < 0)
       {
         return;
       }
       try
       {
         auto model =
-          cw::ReadModel(this->Modeling->resultModelPath(std::size_t(item->data(ResultRole).toInt()))
-                          .toStdString());
+          cw::ReadModel(this->Modeling->resultModelPath(std::size_t(rank)).toStdString());
         for (unsigned int i = 0; i < cw::GetNumberOfParts(model); ++i)
         {
           this->ResultParts->addItem(QString::fromStdString(cw::GetPartName(model, i)));
@@ -348,9 +338,9 @@ void qCwModelingPanel::buildSearch(QVBoxLayout* layout)
   connect(openResult, &QPushButton::clicked, this,
     [this]()
     {
-      if (QListWidgetItem* item = this->Results->currentItem())
+      if (this->Results->currentResult() >= 0)
       {
-        this->Modeling->openResult(std::size_t(item->data(ResultRole).toInt()));
+        this->Modeling->openResult(std::size_t(this->Results->currentResult()));
       }
     });
   this->ResultParts = new QComboBox(box);
@@ -360,10 +350,10 @@ void qCwModelingPanel::buildSearch(QVBoxLayout* layout)
   connect(copy, &QPushButton::clicked, this,
     [this]()
     {
-      if (QListWidgetItem* item = this->Results->currentItem())
+      if (this->Results->currentResult() >= 0)
       {
         this->Modeling->copyPartFromFile(
-          this->Modeling->resultModelPath(std::size_t(item->data(ResultRole).toInt())),
+          this->Modeling->resultModelPath(std::size_t(this->Results->currentResult())),
           this->ResultParts->currentText());
       }
     });
@@ -771,20 +761,14 @@ cw::CameraParameters qCwModelingPanel::viewCamera() const
 
 void qCwModelingPanel::refreshResults()
 {
-  this->Results->clear();
+  std::vector<qCwSearchResultGrid::Result> rows;
   const auto& results = this->Modeling->results();
   for (std::size_t r = 0; r < results.size(); ++r)
   {
-    const QString model = this->Modeling->resultModelPath(r);
-    auto* item = new QListWidgetItem(QFileInfo(model).completeBaseName(), this->Results);
-    const QString thumb = this->Modeling->resultThumbnail(r);
-    if (!thumb.isEmpty())
-    {
-      item->setIcon(QIcon(thumb));
-    }
-    item->setToolTip(tr("%1\ndistance %2").arg(model).arg(results[r].Distance));
-    item->setData(ResultRole, int(r));
+    rows.push_back({ this->Modeling->resultModelPath(r), this->Modeling->resultThumbnail(r),
+      results[r].Distance });
   }
+  this->Results->setResults(rows);
 }
 
 void qCwModelingPanel::refreshPartChoices()

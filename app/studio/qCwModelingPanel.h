@@ -9,6 +9,7 @@
 #define qCwModelingPanel_h
 
 #include "qCwModelingController.h"
+#include "qCwSearchResultGrid.h"
 
 #include <QDockWidget>
 
@@ -41,7 +42,7 @@ public:
 
   qCwModelingController* modeling() { return this->Modeling; }
   QLineEdit* searchEdit() { return this->SearchEdit; }
-  QListWidget* resultGrid() { return this->Results; }
+  qCwSearchResultGrid* resultGrid() { return this->Results; }
   QPushButton* scissorsButton() { return this->ScissorsButton; }
   QPushButton* acceptCutButton() { return this->AcceptButton; }
   QSpinBox* brushRadius() { return this->BrushRadius; }
@@ -86,7 +87,7 @@ private:
   qCwStudioWindow* Window;
   qCwModelingController* Modeling;
   QLineEdit* SearchEdit = nullptr;
-  QListWidget* Results = nullptr;
+  qCwSearchResultGrid* Results = nullptr;
   QComboBox* ResultParts = nullptr;
   QDoubleSpinBox* Weight = nullptr;
   QComboBox* OtherPart = nullptr;

@@ -11,6 +11,7 @@
 #include "cwPartMapping.h"
 #include "qCwPartTreeWidget.h"
 #include "qCwStudioController.h"
+#include "qCwStudioScene.h"
 
 #include <QMainWindow>
 #include <QPointer>
@@ -41,6 +42,9 @@ class QTreeWidget;
 class QTreeWidgetItem;
 class QVTKOpenGLNativeWidget;
 class qCwPipelineBrowserWidget;
+class qCwSavedViewsWidget;
+class qCwTargetListWidget;
+class qCwRecentFiles;
 class qCwStudioClickCuts;
 class qCwStudioCutEditor;
 class qCwStudioMappingEditor;
@@ -67,11 +71,11 @@ public:
   QWidget* propertiesPanel();
   QComboBox* filterChooser();
   QPushButton* addStepButton();
-  QListWidget* viewList() { return this->ViewList; }
-  QListWidget* targetList() { return this->TargetList; }
-  QLineEdit* targetFilter() { return this->TargetFilter; }
-  QLineEdit* viewNameEdit() { return this->ViewName; }
-  QPushButton* saveViewButton() { return this->SaveViewButton; }
+  QListWidget* viewList();
+  QListWidget* targetList();
+  QLineEdit* targetFilter();
+  QLineEdit* viewNameEdit();
+  QPushButton* saveViewButton();
   QProgressBar* progressBar() { return this->Progress; }
   QPushButton* cancelButton() { return this->CancelButton; }
   /// The tree item of part i.
@@ -86,7 +90,7 @@ public:
   /// The view as drawn now (renders first), RGB, lower-left origin like VTK's images.
   vtkSmartPointer<vtkImageData> grabView();
   /// Number of part actors the view draws now.
-  int visiblePartActors() const { return this->PartActors; }
+  int visiblePartActors() const { return this->Scene->partActors(); }
   QStringList recentFiles() const;
   /// Redraws from the controller's document now (what sceneChanged triggers).
   void rebuildSceneNow() { this->rebuildScene(); }
@@ -102,16 +106,16 @@ public:
   void cameraMovedDuringInteraction();
   /// Lays the labels out again for the view's camera (an ID render of the shown parts, then
   /// the two-column layout); removes them when labels are off. Does not render.
-  void relayoutLabels(); ///< the labels and the targets' outline, for the current camera
+  void relayoutLabels() { this->Scene->relayoutLabels(); }
   /// Whether labels or the targets' outline are laid out again at each camera move.
-  bool overlaysFollowCamera() const;
+  bool overlaysFollowCamera() const { return this->Scene->overlaysFollowCamera(); }
   /// The last label layout: what was placed, and how long it took (ID render, layout), in ms.
-  const cw::LabelReport& labelReport() const { return this->LastLabels; }
-  double labelIdRenderMs() const { return this->LabelIdMs; }
-  double labelLayoutMs() const { return this->LabelLayoutMs; }
-  int labelLayouts() const { return this->LabelLayouts; }
+  const cw::LabelReport& labelReport() const { return this->Scene->labelReport(); }
+  double labelIdRenderMs() const { return this->Scene->labelIdRenderMs(); }
+  double labelLayoutMs() const { return this->Scene->labelLayoutMs(); }
+  int labelLayouts() const { return this->Scene->labelLayouts(); }
   /// Pixels of the targets' live outline (0: none drawn), from the last layout.
-  long outlinePixels() const { return this->OutlinePixels; }
+  long outlinePixels() const { return this->Scene->outlinePixels(); }
 
   // --- direct manipulation and Expose (section 7; qCwStudioCutEditor, qCwStudioExposer) ---
   qCwStudioCutEditor* cutEditor() { return this->CutEditor; }
@@ -138,7 +142,7 @@ public:
   /// Sets the bevel of the selected parts' cut steps (all when none is selected;
   /// cw::BevelSteps) toward the current view (one undo step).
   bool setBevel(int degrees);
-  QPushButton* exposeButton() { return this->ExposeButton; }
+  QPushButton* exposeButton();
   /// The view ray through the view pixel (x, y) (VTK's lower-left origin), model coordinates.
   void viewRay(int x, int y, double origin[3], double direction[3]);
   /// The Cut tool's gestures (vtkCwStudioInteractorStyle calls them; tests may too).
@@ -157,8 +161,8 @@ public:
   /// While Edit mapping is on, the edited part is drawn at this opacity so its axis and handles
   /// inside it show (as Slicer draws markups inside models); its own opacity comes back exactly
   /// when editing ends or another part is edited. The actor drawn see-through now (or null).
-  static constexpr double EditedPartOpacity = 0.35;
-  vtkActor* seeThroughActor() const { return this->SeeThrough; }
+  static constexpr double EditedPartOpacity = qCwStudioScene::EditedPartOpacity;
+  vtkActor* seeThroughActor() const { return this->Scene->seeThroughActor(); }
   /// Rig > Sketch window / Sketch four-sided window (qCwStudioWindowSketcher).
   qCwStudioWindowSketcher* windowSketcher() { return this->WindowSketcher; }
   /// Exposes the checked targets from the best view or the current one (View > Expose from;
@@ -179,23 +183,25 @@ public:
   // --- level of detail while interacting (qCwStudioLod; View menu, remembered) ---
   /// View > Level of detail while interacting (checkable).
   QAction* lodAction() { return this->LodAction; }
-  qCwStudioLod* lod() { return this->Lod; }
+  qCwStudioLod* lod() { return this->Scene->lod(); }
+  /// What the view draws (part actors, labels, level of detail).
+  qCwStudioScene* scene() { return this->Scene; }
   /// Above this many shown triangles, gestures draw decimated copies (about half as many
   /// triangles in all); default 50,000.
-  int lodThreshold() const { return this->LodThreshold; }
+  int lodThreshold() const { return this->Scene->lodThreshold(); }
   void setLodThreshold(int triangles);
   /// A gesture runs (camera orbit, Cut-tool drag): the level of detail is drawn when it is on
   /// and the scene is above the threshold; false draws the full meshes again (no render).
-  void setInteracting(bool on);
-  bool isInteracting() const { return this->Interacting; }
+  void setInteracting(bool on) { this->Scene->setInteracting(on); }
+  bool isInteracting() const { return this->Scene->isInteracting(); }
   /// The level of detail is in use for the next gesture (on, and the scene above threshold).
-  bool lodActive() const;
+  bool lodActive() const { return this->Scene->lodActive(); }
   /// The decimated copy target of a mesh (0: drawn in full while interacting too).
-  vtkIdType lodTarget(vtkPolyData* mesh) const;
+  vtkIdType lodTarget(vtkPolyData* mesh) const { return this->Scene->lodTarget(mesh); }
   /// Requests the copies now (not after the frame) and waits for them (tests, benchmarks).
-  void finishLodCopies();
+  void finishLodCopies() { this->Scene->finishLodCopies(); }
   /// Triangles the part actors draw now (their mappers' inputs).
-  long long drawnTriangles() const;
+  long long drawnTriangles() const { return this->Scene->drawnTriangles(); }
 
 signals:
   /// A click in the view picked part i (the hook for "click a part to open or close its cut").
@@ -221,8 +227,6 @@ private slots:
 private:
   void buildActions();
   void buildDocks();
-  void addRecentFile(const QString& path);
-  void refreshRecentMenu();
   void storeCamera();
 
   qCwStudioController* Controller = nullptr;
@@ -231,61 +235,22 @@ private:
   vtkSmartPointer<vtkRenderer> Renderer;
   qCwPartTreeWidget* PartTree = nullptr;
   qCwPipelineBrowserWidget* Pipeline = nullptr;
-  QListWidget* ViewList = nullptr;
-  QListWidget* TargetList = nullptr;
-  QLineEdit* TargetFilter = nullptr;
-  QLineEdit* ViewName = nullptr;
-  QPushButton* SaveViewButton = nullptr;
+  qCwSavedViewsWidget* Views = nullptr;
+  qCwTargetListWidget* Targets = nullptr;
   QProgressBar* Progress = nullptr;
   QPointer<QProgressDialog> OpenDialog; ///< while a model is being opened
   QPushButton* CancelButton = nullptr;
-  QMenu* RecentMenu = nullptr;
+  qCwRecentFiles* Recent = nullptr;
   QAction* ShowMappings = nullptr;
   QAction* Illustrative = nullptr;
   QAction* Labels = nullptr;
   QList<QAction*> EmphasisModes; ///< View > Target emphasis: auto, colour, outline, none
-  /// Plain-style part actors by the arrays of their mesh (shallow copies share them).
-  using MeshKey = std::tuple<void*, void*, void*>;
-  struct CachedActor
-  {
-    vtkSmartPointer<vtkPolyData> Mesh; ///< keeps the arrays (and so the key) alive
-    vtkSmartPointer<vtkActor> Actor;
-    std::string Part; ///< the part's name: a new mesh of the same part takes the actor over
-  };
-  /// The plain style's actor of each part of shown (null where it has no mesh): the cached
-  /// one of its mesh, else the actor of the same part whose mesh left the scene with its mesh
-  /// swapped (a drag frame's re-cut part keeps its mapper, shaders and buffers), else a new one.
-  std::vector<CachedActor> planActors(vtkPartitionedDataSetCollection* shown);
-  /// The camera's clipping range for shown (during a gesture from the meshes' bounds).
-  void resetClippingRange(vtkPartitionedDataSetCollection* shown);
-  /// A part actor the level of detail may draw: its full mapper and its copy's.
-  struct LodSlot
-  {
-    vtkSmartPointer<vtkActor> Actor;
-    vtkSmartPointer<vtkPolyData> Mesh;
-    vtkSmartPointer<vtkMapper> Full;      ///< the full-resolution mapper (the still picture)
-    vtkSmartPointer<vtkMapper> LodMapper; ///< the decimated copy's, once it is ready
-    vtkPolyData* LodMesh = nullptr;
-  };
-  std::map<vtkActor*, LodSlot> LodSlots;
-  /// The actors of the new scene (with their meshes) become the slots; dropped ones get
-  /// their full mapper back and release both.
-  void setLodActors(const std::vector<std::pair<vtkActor*, vtkPolyData*>>& drawn);
-  /// Gives the slots' actors their LOD mappers (requesting the copies when asked), then puts the
-  /// LOD or the full mapper on each as the interaction state says.
-  void updateLod(bool request);
-  std::map<MeshKey, CachedActor> ActorCache;
-  /// The illustrative style's actors, by mesh (cw::AddIllustrationActors).
-  cw::IllustrationActorCache IllustrationActors;
   std::array<int, 2> PressedAt{ { -1000, -1000 } };
   qCwStudioCutEditor* CutEditor = nullptr;
   qCwStudioExposer* Exposer = nullptr;
   qCwStudioClickCuts* ClickCuts = nullptr;
   qCwStudioMappingEditor* MappingEditor = nullptr;
-  /// The edited part's actor drawn see-through and the opacity it had before.
-  vtkSmartPointer<vtkActor> SeeThrough;
-  double SeeThroughWas = 1.0;
-  void updateSeeThrough(bool render = true);
+  void updateSeeThrough(bool render = true) { this->Scene->updateSeeThrough(render); }
   qCwStudioWindowSketcher* WindowSketcher = nullptr;
   QAction* EditMapping = nullptr;
   QAction* CutTool = nullptr;
@@ -298,33 +263,16 @@ private:
   /// The bevel scope label and the slider's value, from the selection and the pipeline.
   void refreshBevel();
   QAction* LayerMode = nullptr;
-  QPushButton* ExposeButton = nullptr;
   vtkCwStudioInteractorStyle* Style = nullptr;
   int CutPart = -1; ///< the part under the Cut tool's press
   std::map<unsigned int, cw::PartCut> LastOpenCut;
   bool Refreshing = false;
-  int PartActors = 0;
-  /// The label props in the renderer (text actors, leader lines), for the live re-layout.
-  std::vector<vtkSmartPointer<vtkProp>> LabelProps;
-  cw::LabelReport LastLabels;
-  std::unique_ptr<cw::PartIdRenderer> LabelIds; ///< kept between layouts (live labels)
-  double LabelIdMs = 0, LabelLayoutMs = 0;
-  int LabelLayouts = 0;
-  long OutlinePixels = 0; ///< pixels of the live outline overlay (0: none drawn)
-  qCwStudioLod* Lod = nullptr;
+  qCwStudioScene* Scene = nullptr;
   QAction* LodAction = nullptr;
-  int LodThreshold = 50000;
-  bool Interacting = false;
-  bool LodRequestQueued = false;
-  /// Requests the copies of the shown and the source meshes (queued after a rebuild's frame).
-  void requestLods();
-  int Rebuilds = 0;
   /// While openFile runs: a new camera waits for the rebuild that the new scene's sceneChanged
   /// makes (one rebuild and one frame per open, not two).
   bool Opening = false;
   bool CameraRebuildPending = false;
-  vtkIdType ShownTriangles = 0;  ///< of the still scene
-  vtkIdType SourceTriangles = 0; ///< of the model as opened (the copies' targets)
 };
 
 #endif
