@@ -102,3 +102,10 @@ target_compile_definitions(test_studio_window_sketch PRIVATE
   CUTAWAY_SHARED_DATA="${CUTAWAY_SHARED_DATA}")
 vtk_module_autoinit(TARGETS test_studio_window_sketch MODULES ${VTK_LIBRARIES})
 gtest_discover_tests(test_studio_window_sketch DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui TIMEOUT 300)
+# The Qt widgets of widgets/qt (and the studio's recent files) on their own: rows from a small
+# generated model, the signals of a user's edits. Label gui.
+add_executable(test_widgets test_widgets.cxx)
+target_link_libraries(test_widgets PRIVATE cwguitest cwwidgets cwstudio Qt5::Test GTest::gtest)
+target_compile_definitions(test_widgets PRIVATE CUTAWAY_BINARY_DIR="${CMAKE_BINARY_DIR}")
+vtk_module_autoinit(TARGETS test_widgets MODULES ${VTK_LIBRARIES})
+gtest_discover_tests(test_widgets DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui TIMEOUT 120)
