@@ -5,8 +5,8 @@
 # display and settings set-up, and the helpers the test files share.
 add_library(cwguitest STATIC cwGuiTestFixture.cxx)
 target_include_directories(cwguitest PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cwguitest PUBLIC cwrender Qt5::Widgets GTest::gtest VTK::GUISupportQt
-  VTK::RenderingOpenGL2 VTK::CommonDataModel)
+target_link_libraries(cwguitest PUBLIC cwrender cwrigging cwio Qt5::Widgets Qt5::Test GTest::gtest
+  VTK::GUISupportQt VTK::RenderingOpenGL2 VTK::CommonDataModel)
 target_compile_definitions(cwguitest PRIVATE CUTAWAY_BINARY_DIR="${CMAKE_BINARY_DIR}")
 add_executable(test_studio test_studio.cxx)
 target_link_libraries(test_studio PRIVATE cwguitest cwstudio cwrigging Qt5::Test GTest::gtest VTK::FiltersSources VTK::FiltersCore nlohmann_json::nlohmann_json)

@@ -1,10 +1,16 @@
 #include "cwGuiTestFixture.h"
 
 #include "cwDisplay.h"
+#include "cwModel.h"
+#include "cwModelReader.h"
+#include "cwModelWriter.h"
+#include "cwRig.h"
+#include "cwRigModel.h"
 
 #include <QElapsedTimer>
 #include <QSettings>
 #include <QSurfaceFormat>
+#include <QTest>
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkOpenGLRenderWindow.h>
@@ -111,6 +117,37 @@ bool WaitFor(const std::function<bool()>& done, int timeoutMs)
     QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
   }
   return true;
+}
+
+bool ShowActive(QWidget* w, int width, int height)
+{
+  w->resize(width, height);
+  w->show();
+  if (!QTest::qWaitForWindowExposed(w))
+  {
+    return false;
+  }
+  QApplication::setActiveWindow(w);
+  return true;
+}
+
+void WriteKneeSubset(
+  const std::string& knee, const std::string& dir, std::string* model, std::string* rig)
+{
+  std::filesystem::create_directories(dir);
+  auto source = cw::ReadModel(knee);
+  std::vector<cw::RawPart> parts;
+  for (unsigned int i : { 2u, 15u, 17u })
+  {
+    cw::RawPart p;
+    p.Name = cw::GetPartName(source, i);
+    p.Mesh = cw::GetPartMesh(source, i);
+    parts.push_back(p);
+  }
+  *model = dir + "/knee-subset.glb";
+  cw::WriteModel(cw::BuildModel(parts), *model);
+  *rig = dir + "/knee-subset.rig.json";
+  cw::WriteRig(cw::RigModel(cw::ReadModel(*model), *model), *rig);
 }
 
 } // namespace cwtest

@@ -58,6 +58,17 @@ long DifferentPixels(vtkImageData* a, vtkImageData* b, int tolerance = 30);
 /// Processes events until done() or timeoutMs; false on timeout.
 bool WaitFor(const std::function<bool()>& done, int timeoutMs = 30000);
 
+/// Resizes w, shows it, waits until it is exposed and makes it the active window (Xvfb has no
+/// window manager to activate it; window shortcuts such as Ctrl+Z need an active window).
+/// False when it was not exposed in time.
+bool ShowActive(QWidget* w, int width, int height);
+
+/// Three parts of the knee sample (2, 15, 17: a tube and two boxes) as their own model
+/// dir/knee-subset.glb, and its rig dir/knee-subset.rig.json made by the library the CLI uses:
+/// a rigged document that is quick to load (and to auto-rig under the sanitizers).
+void WriteKneeSubset(
+  const std::string& knee, const std::string& dir, std::string* model, std::string* rig);
+
 /// A mouse move to pos (widget coordinates) with buttons held. QTest::mouseMove on a QWidget in
 /// Qt 5 moves the real cursor (QCursor::setPos) and lets the X server deliver the motion: on a
 /// busy machine the motion can arrive after the release, so a drag became a click (a flaky

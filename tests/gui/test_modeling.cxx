@@ -334,10 +334,7 @@ protected:
   void SetUp() override
   {
     this->Window = std::make_unique<qCwStudioWindow>();
-    this->Window->resize(1200, 760);
-    this->Window->show();
-    ASSERT_TRUE(QTest::qWaitForWindowExposed(this->Window.get()));
-    QApplication::setActiveWindow(this->Window.get());
+    ASSERT_TRUE(cwtest::ShowActive(this->Window.get(), 1200, 760));
     this->Panel = this->Window->findChild<qCwModelingPanel*>();
     ASSERT_NE(this->Panel, nullptr);
     if (Sanitized)

@@ -100,30 +100,13 @@ protected:
     // made by the library the CLI uses: the tests that start from a rigged knee load it (a rig
     // may cover some parts only), and sanitizer builds auto-rig this instead of all 18 parts
     // (rigging unoptimized under ASan takes minutes).
-    std::filesystem::create_directories(OutputDir);
-    auto knee = cw::ReadModel(Knee);
-    std::vector<cw::RawPart> parts;
-    for (unsigned int i : { 2u, 15u, 17u })
-    {
-      cw::RawPart p;
-      p.Name = cw::GetPartName(knee, i);
-      p.Mesh = cw::GetPartMesh(knee, i);
-      parts.push_back(p);
-    }
-    Subset = OutputDir + "/knee-subset.glb";
-    cw::WriteModel(cw::BuildModel(parts), Subset);
-    RigFile = OutputDir + "/knee-subset.rig.json";
-    cw::WriteRig(cw::RigModel(cw::ReadModel(Subset), Subset), RigFile);
+    cwtest::WriteKneeSubset(Knee, OutputDir, &Subset, &RigFile);
   }
 
   void SetUp() override
   {
     this->Window = std::make_unique<qCwStudioWindow>();
-    this->Window->resize(1100, 700);
-    this->Window->show();
-    ASSERT_TRUE(QTest::qWaitForWindowExposed(this->Window.get()));
-    // Xvfb has no window manager to activate it; window shortcuts (Ctrl+Z) need an active window.
-    QApplication::setActiveWindow(this->Window.get());
+    ASSERT_TRUE(cwtest::ShowActive(this->Window.get(), 1100, 700));
   }
 
   void TearDown() override

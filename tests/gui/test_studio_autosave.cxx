@@ -97,29 +97,13 @@ protected:
   {
     // Three knee parts as their own model and their rig (as tests/gui/test_studio.cxx does):
     // a document with a rig, steps and view edits, quick to rig and load.
-    std::filesystem::create_directories(OutputDir);
-    auto knee = cw::ReadModel(Knee);
-    std::vector<cw::RawPart> parts;
-    for (unsigned int i : { 2u, 15u, 17u })
-    {
-      cw::RawPart p;
-      p.Name = cw::GetPartName(knee, i);
-      p.Mesh = cw::GetPartMesh(knee, i);
-      parts.push_back(p);
-    }
-    Subset = OutputDir + "/knee-subset.glb";
-    cw::WriteModel(cw::BuildModel(parts), Subset);
-    RigFile = OutputDir + "/knee-subset.rig.json";
-    cw::WriteRig(cw::RigModel(cw::ReadModel(Subset), Subset), RigFile);
+    cwtest::WriteKneeSubset(Knee, OutputDir, &Subset, &RigFile);
   }
 
   void SetUp() override
   {
     this->Window = std::make_unique<qCwStudioWindow>();
-    this->Window->resize(900, 600);
-    this->Window->show();
-    ASSERT_TRUE(QTest::qWaitForWindowExposed(this->Window.get()));
-    QApplication::setActiveWindow(this->Window.get());
+    ASSERT_TRUE(cwtest::ShowActive(this->Window.get(), 900, 600));
     this->Autosave = std::make_unique<qCwAutosave>(this->C());
     this->Autosave->setDirectory(QString::fromStdString(this->Tmp.File("autosave")));
   }

@@ -134,10 +134,7 @@ protected:
   void SetUp() override
   {
     this->Window = std::make_unique<qCwStudioWindow>();
-    this->Window->resize(1000, 700);
-    this->Window->show();
-    ASSERT_TRUE(QTest::qWaitForWindowExposed(this->Window.get()));
-    QApplication::setActiveWindow(this->Window.get());
+    ASSERT_TRUE(cwtest::ShowActive(this->Window.get(), 1000, 700));
     ASSERT_TRUE(this->Window->openFile(QString::fromStdString(Knee)));
     ASSERT_TRUE(this->Window->openFile(QString::fromStdString(RigFile)));
     QCoreApplication::processEvents();
