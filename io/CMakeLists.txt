@@ -14,6 +14,7 @@ add_library(cwio
   cwMeshInfo.cxx
   cwModel.cxx
   cwModelReader.cxx
+  vtkCwModelReader.cxx # issue 19: the model as a pipeline source
   cwModelWriter.cxx
   cwMrmlReader.cxx
   cwObjReader.cxx

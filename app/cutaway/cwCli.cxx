@@ -4,40 +4,60 @@
 
 #include "cwDisplay.h"
 #include "cwModelReader.h"
-#include "cwSmoothModel.h"
+#include "vtkCwModelReader.h"
+#include "vtkCwSmoothModelFilter.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>
 #include <vtkExecutive.h>
 #include <vtkNew.h>
 
+#include <exception>
 #include <iostream>
 #include <regex>
 
 namespace cwcli
 {
 
-vtkSmartPointer<vtkPartitionedDataSetCollection> LoadModel(
-  const std::string& path, cw::Diagnostics& diag, bool quiet)
+vtkSmartPointer<vtkAlgorithm> OpenModel(const std::string& path, cw::Diagnostics& diag, bool quiet)
 {
-  auto model = cw::ReadModel(path, &diag);
+  vtkNew<vtkCwModelReader> reader;
+  reader->SetFileName(path.c_str());
+  SilenceVtkMessages(reader); // its error comes back as the exception below
+  reader->Update();
+  if (std::exception_ptr failure = reader->GetLastException())
+  {
+    std::rethrow_exception(failure);
+  }
+  const std::vector<std::string>& warnings = reader->GetDiagnostics().Warnings;
+  diag.Warnings.insert(diag.Warnings.end(), warnings.begin(), warnings.end());
   if (!quiet)
   {
-    for (const auto& w : diag.Warnings)
+    for (const auto& w : warnings)
     {
       std::cerr << "cutaway: warning: " << w << "\n";
     }
   }
-  if (SmoothOnLoad())
+  if (!SmoothOnLoad())
   {
-    const cw::SmoothReport r = cw::SmoothModel(model);
-    if (!quiet && r.Smoothed == 0)
-    {
-      std::cerr << "cutaway: warning: --smooth: no part of " << path
-                << " is uniformly triangulated (a segmentation's surface); nothing smoothed\n";
-    }
+    return reader;
   }
-  return model;
+  vtkNew<vtkCwSmoothModelFilter> smooth;
+  smooth->SetInputConnection(reader->GetOutputPort());
+  smooth->Update();
+  if (!quiet && smooth->GetSmoothed() == 0)
+  {
+    std::cerr << "cutaway: warning: --smooth: no part of " << path
+              << " is uniformly triangulated (a segmentation's surface); nothing smoothed\n";
+  }
+  return smooth;
+}
+
+vtkSmartPointer<vtkPartitionedDataSetCollection> LoadModel(
+  const std::string& path, cw::Diagnostics& diag, bool quiet)
+{
+  return vtkPartitionedDataSetCollection::SafeDownCast(
+    OpenModel(path, diag, quiet)->GetOutputDataObject(0));
 }
 
 bool& SmoothOnLoad()

@@ -37,9 +37,17 @@ struct Command
   std::function<int()> Run;
 };
 
-/// Reads a model; prints its warnings to stderr unless quiet. With the global --smooth
-/// (SmoothOnLoad()), smooths its segmentation-derived parts (cw::SmoothModel) before any command
-/// uses it, so cuts are made from the smoothed surfaces. Throws cw::InputError.
+/// The model as a pipeline's source (issue 19): a vtkCwModelReader of path, followed under the
+/// global --smooth (SmoothOnLoad()) by a vtkCwSmoothModelFilter (segmentation-derived parts
+/// smoothed before any command uses them, so cuts are made from the smoothed surfaces), already
+/// updated: connect its output port 0 to the next filter. Adds the read's warnings to diag and
+/// prints them to stderr unless quiet. A failed or cancelled read rethrows the reader's
+/// exception (cw::InputError: exit code 3; cw::Cancelled: 130), so messages and exit codes are
+/// the reader's own.
+vtkSmartPointer<vtkAlgorithm> OpenModel(
+  const std::string& path, cw::Diagnostics& diag, bool quiet = false);
+
+/// OpenModel's output model, for commands that do not run a pipeline.
 vtkSmartPointer<vtkPartitionedDataSetCollection> LoadModel(
   const std::string& path, cw::Diagnostics& diag, bool quiet = false);
 

@@ -87,7 +87,10 @@ Command RegisterExpose(CLI::App& app)
         throw UsageError("give a part to expose: --target NAME or --target-group NAME");
       }
       cw::Diagnostics diag;
-      auto model = LoadModel(a->Model, diag, false);
+      // The pipeline's source, read here: the targets are looked up in the model first.
+      const vtkSmartPointer<vtkAlgorithm> source = OpenModel(a->Model, diag, false);
+      const vtkSmartPointer<vtkPartitionedDataSetCollection> model =
+        vtkPartitionedDataSetCollection::SafeDownCast(source->GetOutputDataObject(0));
       for (std::string& t : a->Targets)
       {
         t = PartIdentifier(model, t, "--target");
@@ -112,8 +115,8 @@ Command RegisterExpose(CLI::App& app)
         return static_cast<int>(ExitNoDisplay);
       }
       ProgressLine progress("expose"); // on a terminal only (cwProgressLine.h)
-      // The pipeline (issue 19): the model -> vtkCwRigFilter (without --rig) ->
-      // vtkCwExposeFilter, one Update, observed by the progress line.
+      // The pipeline (issue 19): vtkCwModelReader (up to date already) -> vtkCwRigFilter
+      // (without --rig) -> vtkCwExposeFilter, one Update, observed by the progress line.
       vtkNew<vtkCwRigFilter> rigging;
       vtkNew<vtkCwExposeFilter> expose;
       SilenceVtkMessages(expose); // its errors come back as one line (main.cxx)
@@ -138,11 +141,11 @@ Command RegisterExpose(CLI::App& app)
         rigClock.Seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         expose->SetRig(rig);
-        expose->SetInputDataObject(model);
+        expose->SetInputConnection(source->GetOutputPort());
       }
       else
       {
-        rigging->SetInputDataObject(model);
+        rigging->SetInputConnection(source->GetOutputPort());
         rigging->SetModelName(a->Model.c_str());
         SilenceVtkMessages(rigging);
         // The rig's share of the progress line: a tenth.

@@ -176,7 +176,11 @@ Command RegisterRig(CLI::App& app)
         options.Types[windows.back().first] = cw::PartType::Shell;
       }
       cw::Diagnostics diag;
-      auto model = LoadModel(a->Model, diag, a->Json);
+      // The pipeline (issue 19): vtkCwModelReader (read here, so that the options are checked
+      // against the model's parts before any rigging) -> vtkCwRigFilter.
+      const vtkSmartPointer<vtkAlgorithm> source = OpenModel(a->Model, diag, a->Json);
+      const vtkSmartPointer<vtkPartitionedDataSetCollection> model =
+        vtkPartitionedDataSetCollection::SafeDownCast(source->GetOutputDataObject(0));
       for (const auto& entry : options.Types)
       {
         if (cw::FindPart(model, entry.first) < 0)
@@ -209,7 +213,7 @@ Command RegisterRig(CLI::App& app)
       }
       // The rigging filter (vtkCwRigFilter), observed by the progress line.
       vtkNew<vtkCwRigFilter> rigging;
-      rigging->SetInputDataObject(model);
+      rigging->SetInputConnection(source->GetOutputPort());
       SilenceVtkMessages(rigging); // its error comes back as one line below
       rigging->SetModelName(a->Model.c_str());
       rigging->SetFrameMode(

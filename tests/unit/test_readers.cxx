@@ -5,10 +5,15 @@
 #include "cwModelReader.h"
 #include "cwModelWriter.h"
 #include "cwTestUtil.h"
+#include "vtkCwModelReader.h"
 
 #include <algorithm>
+#include <vtkCommand.h>
+#include <vtkExecutive.h>
+#include <vtkFieldData.h>
 #include <vtkNew.h>
 #include <vtkPLYWriter.h>
+#include <vtkPartitionedDataSetCollection.h>
 #include <vtkPolyDataWriter.h>
 #include <vtkSTLWriter.h>
 #include <vtkSphereSource.h>
@@ -18,6 +23,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <exception>
 #include <random>
 
 #include <sys/stat.h>
@@ -944,4 +950,147 @@ TEST(Readers, StlAsciiSolidsAndBinaryDetection)
                                "solid x\nfacet normal 0 0 1\n outer loop\n  vertex 0 zero 0\n"))
               .find("line 4"),
     std::string::npos);
+}
+
+namespace
+{
+struct EventCounter : vtkCommand
+{
+  static EventCounter* New() { return new EventCounter; }
+  void Execute(vtkObject*, unsigned long, void* data) override
+  {
+    ++this->Count;
+    this->Last = data ? static_cast<const char*>(data) : "";
+  }
+  int Count = 0;
+  std::string Last;
+};
+} // namespace
+
+// vtkCwModelReader (issue 19, item 5): ReadModel as a pipeline source.
+TEST(ModelReader, GivesWhatReadModelGivesWithItsWarnings)
+{
+  cwtest::TempDir dir;
+  Write(Sphere(), dir.File("b_ball.vtp"));
+  Write(Sphere(6), dir.File("a_ball.stl"));
+  cwtest::WriteText(dir.File("notes.txt"), "not a mesh");
+  cw::Diagnostics diag;
+  auto expected = cw::ReadModel(dir.Path.string(), &diag);
+
+  vtkNew<vtkCwModelReader> reader;
+  vtkNew<EventCounter> errors;
+  reader->AddObserver(vtkCommand::ErrorEvent, errors);
+  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
+  reader->SetFileName(dir.Path.string().c_str());
+  reader->SetNumberOfThreads(1);
+  EXPECT_EQ(reader->GetExecutive()->Update(), 1);
+  EXPECT_EQ(errors->Count, 0) << errors->Last;
+  EXPECT_STREQ(reader->GetLastError(), "");
+  EXPECT_EQ(reader->GetLastException(), nullptr);
+  vtkPartitionedDataSetCollection* model = reader->GetOutput();
+  ASSERT_EQ(cw::GetNumberOfParts(model), 2u);
+  for (unsigned int i = 0; i < 2; ++i)
+  {
+    EXPECT_EQ(cw::GetPartName(model, i), cw::GetPartName(expected, i));
+    EXPECT_EQ(cw::GetPartMesh(model, i)->GetNumberOfPoints(),
+      cw::GetPartMesh(expected, i)->GetNumberOfPoints());
+    EXPECT_EQ(cw::GetPartMesh(model, i)->GetNumberOfPolys(),
+      cw::GetPartMesh(expected, i)->GetNumberOfPolys());
+  }
+  // The warning, as ReadModel's diagnostics, a vtkStringArray and the output's field data.
+  ASSERT_EQ(diag.Warnings.size(), 1u);
+  EXPECT_EQ(reader->GetDiagnostics().Warnings, diag.Warnings);
+  ASSERT_EQ(reader->GetWarnings()->GetNumberOfValues(), 1);
+  EXPECT_EQ(reader->GetWarnings()->GetValue(0), diag.Warnings[0]);
+  auto* field =
+    vtkStringArray::SafeDownCast(model->GetFieldData()->GetAbstractArray("CutawayReadWarnings"));
+  ASSERT_NE(field, nullptr);
+  ASSERT_EQ(field->GetNumberOfValues(), 1);
+  EXPECT_NE(field->GetValue(0).find("notes.txt: not a mesh file"), std::string::npos);
+
+  // Up to date: a second Update does not read again; a new file name does.
+  const vtkMTimeType t = model->GetMTime();
+  reader->Update();
+  EXPECT_EQ(reader->GetOutput()->GetMTime(), t);
+  reader->SetFileName(dir.File("a_ball.stl").c_str());
+  reader->Update();
+  ASSERT_EQ(cw::GetNumberOfParts(reader->GetOutput()), 1u);
+  EXPECT_EQ(reader->GetWarnings()->GetNumberOfValues(), 0);
+  EXPECT_EQ(reader->GetOutput()->GetFieldData()->GetAbstractArray("CutawayReadWarnings"), nullptr);
+}
+
+TEST(ModelReader, MissingBrokenAndUnnamedFilesAreNamedErrorsAndEmptyOutputs)
+{
+  cwtest::TempDir dir;
+  const std::string missing = dir.File("absent.obj");
+  const std::string broken = cwtest::WriteText(dir.File("broken.stl"), "garbage");
+  const std::string good = Write(Sphere(6), dir.File("ball.stl"));
+  vtkNew<vtkCwModelReader> reader;
+  vtkNew<EventCounter> errors, executiveErrors;
+  reader->AddObserver(vtkCommand::ErrorEvent, errors);
+  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, executiveErrors);
+  for (const std::string& file : { missing, broken })
+  {
+    reader->SetFileName(file.c_str());
+    const int before = errors->Count;
+    EXPECT_EQ(reader->GetExecutive()->Update(), 0) << file;
+    EXPECT_EQ(errors->Count, before + 1);
+    EXPECT_NE(errors->Last.find(file), std::string::npos) << errors->Last;
+    EXPECT_EQ(std::string(reader->GetLastError()).rfind(file + ": ", 0), 0u)
+      << reader->GetLastError();
+    EXPECT_FALSE(reader->GetCancelled());
+    EXPECT_EQ(cw::GetNumberOfParts(reader->GetOutput()), 0u);
+    ASSERT_NE(reader->GetLastException(), nullptr);
+    try
+    {
+      std::rethrow_exception(reader->GetLastException());
+    }
+    catch (const cw::InputError& e)
+    {
+      EXPECT_EQ(e.File(), file);
+      EXPECT_FALSE(e.Problem().empty());
+    }
+  }
+  EXPECT_NE(std::string(reader->GetLastError()).find("broken.stl"), std::string::npos);
+  EXPECT_GE(executiveErrors->Count, 2); // RequestData returned 0 both times
+  // A good file after the broken ones reads.
+  reader->SetFileName(good.c_str());
+  EXPECT_EQ(reader->GetExecutive()->Update(), 1);
+  EXPECT_STREQ(reader->GetLastError(), "");
+  EXPECT_EQ(cw::GetNumberOfParts(reader->GetOutput()), 1u);
+
+  vtkNew<vtkCwModelReader> unnamed;
+  vtkNew<EventCounter> unnamedErrors;
+  unnamed->AddObserver(vtkCommand::ErrorEvent, unnamedErrors);
+  unnamed->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, unnamedErrors);
+  EXPECT_EQ(unnamed->GetExecutive()->Update(), 0);
+  EXPECT_NE(std::string(unnamed->GetLastError()).find("SetFileName"), std::string::npos);
+  EXPECT_EQ(cw::GetNumberOfParts(unnamed->GetOutput()), 0u);
+}
+
+TEST(ModelReader, CancelledReadIsAnAbortWithAnEmptyOutput)
+{
+  cwtest::TempDir dir;
+  const std::string file = Write(Sphere(6), dir.File("ball.stl"));
+  cw::CancelFlag cancel;
+  cancel.Cancel();
+  vtkNew<vtkCwModelReader> reader;
+  vtkNew<EventCounter> errors, warnings;
+  reader->AddObserver(vtkCommand::ErrorEvent, errors);
+  reader->AddObserver(vtkCommand::WarningEvent, warnings);
+  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
+  reader->SetFileName(file.c_str());
+  reader->SetCancelFlag(&cancel);
+  EXPECT_EQ(reader->GetExecutive()->Update(), 1); // an abort, not an error
+  EXPECT_TRUE(reader->GetCancelled());
+  EXPECT_EQ(errors->Count, 0) << errors->Last;
+  EXPECT_EQ(warnings->Count, 1);
+  EXPECT_NE(std::string(reader->GetLastError()).find("cancelled"), std::string::npos);
+  EXPECT_EQ(cw::GetNumberOfParts(reader->GetOutput()), 0u);
+  EXPECT_THROW(std::rethrow_exception(reader->GetLastException()), cw::Cancelled);
+  cancel.Reset();
+  reader->Modified();
+  reader->Update();
+  EXPECT_FALSE(reader->GetCancelled());
+  EXPECT_EQ(cw::GetNumberOfParts(reader->GetOutput()), 1u);
 }

@@ -3,11 +3,13 @@
 // parameters are refused.
 #include "cwModel.h"
 #include "cwSmoothModel.h"
+#include "vtkCwSmoothModelFilter.h"
 
 #include <vtkCylinderSource.h>
 #include <vtkFeatureEdges.h>
 #include <vtkImageData.h>
 #include <vtkMarchingCubes.h>
+#include <vtkPartitionedDataSetCollection.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkTriangleFilter.h>
@@ -151,4 +153,41 @@ TEST(Smoothing, BadParametersAreRefused)
   p.PassBand = 0;
   EXPECT_THROW(cw::SmoothModel(nullptr, p), std::invalid_argument);
   EXPECT_EQ(cw::SmoothModel(nullptr).Smoothed, 0); // nothing to do is no error
+}
+
+// vtkCwSmoothModelFilter: the CLI's --smooth as a pipeline step gives SmoothModel's points and
+// leaves its input as it was.
+TEST(Smoothing, FilterGivesSmoothModelsPointsAndKeepsItsInput)
+{
+  std::vector<cw::RawPart> parts(1);
+  parts[0].Name = "ball";
+  parts[0].Mesh = StaircaseBall();
+  auto model = cw::BuildModel(parts);
+  auto copy = cw::BuildModel(parts);
+  copy->DeepCopy(model);
+  cw::SmoothModel(copy);
+  const double before = SphereError(cw::GetPartMesh(model, 0));
+
+  vtkNew<vtkCwSmoothModelFilter> filter;
+  filter->SetInputDataObject(model);
+  filter->Update();
+  EXPECT_EQ(filter->GetSmoothed(), 1);
+  EXPECT_EQ(filter->GetSkipped(), 0);
+  vtkPartitionedDataSetCollection* out = filter->GetOutput();
+  ASSERT_EQ(cw::GetNumberOfParts(out), 1u);
+  EXPECT_EQ(cw::GetPartName(out, 0), "ball");
+  vtkPolyData* smoothed = cw::GetPartMesh(out, 0);
+  vtkPolyData* expected = cw::GetPartMesh(copy, 0);
+  ASSERT_EQ(smoothed->GetNumberOfPoints(), expected->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < smoothed->GetNumberOfPoints(); ++i)
+  {
+    double p[3], q[3];
+    smoothed->GetPoint(i, p);
+    expected->GetPoint(i, q);
+    ASSERT_EQ(p[0], q[0]);
+    ASSERT_EQ(p[1], q[1]);
+    ASSERT_EQ(p[2], q[2]);
+  }
+  EXPECT_LT(SphereError(smoothed), 0.5 * before);
+  EXPECT_EQ(SphereError(cw::GetPartMesh(model, 0)), before) << "the input was changed";
 }
