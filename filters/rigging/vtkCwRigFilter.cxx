@@ -24,6 +24,7 @@ vtkCwRigFilter::vtkCwRigFilter()
 {
   this->SetNumberOfInputPorts(1);
   this->SetNumberOfOutputPorts(2);
+  this->SetProgressText("rigging"); // what the executive's first ProgressEvent shows
 }
 
 void vtkCwRigFilter::SetPartType(const char* part, const char* type)
@@ -85,6 +86,7 @@ int vtkCwRigFilter::RequestData(
       this->LastError = "part '" + part + "': the type must be box, long_tube, short_tube or " +
         "shell, not '" + typeName + "'";
       vtkErrorMacro(<< this->LastError);
+      output->Initialize();
       return 0;
     }
     options.Types[part] = type;
@@ -114,13 +116,19 @@ int vtkCwRigFilter::RequestData(
   {
     this->Cancelled = true;
     this->LastError = e.what();
+    this->Rig = {};
+    this->Details.clear();
     vtkWarningMacro(<< this->LastError);
-    return 0;
+    output->Initialize();
+    return 1; // an abort, not a failure: the output is empty (the vtkCw filters' rule)
   }
   catch (const std::exception& e)
   {
     this->LastError = e.what();
+    this->Rig = {};
+    this->Details.clear();
     vtkErrorMacro(<< this->LastError);
+    output->Initialize();
     return 0;
   }
 

@@ -15,11 +15,13 @@
  * Input with SetInputDataObject or SetInputConnection.
  *
  * Progress: UpdateProgress after each part, the progress text naming the next part
- * ("rigging NAME"). Cancel: SetAbortExecute(1) from a progress observer, or the cancel flag
- * (SetCancelFlag; default cw::GlobalCancel(), the CLI's Ctrl-C), is seen between parts; the
- * run then ends with an error and GetCancelled() is true. Errors (a type given for a part the
+ * ("rigging NAME"; "rigging" before the first). Cancel: SetAbortExecute(1) from a progress
+ * observer, or the cancel flag (SetCancelFlag; default cw::GlobalCancel(), the CLI's Ctrl-C), is
+ * seen between parts; the run then ends as the other vtkCw filters' cancelled runs do: empty
+ * outputs, a warning, GetCancelled() true and RequestData returning 1 (an abort, not an
+ * executive error); call Modified() before running again. Errors (a type given for a part the
  * model lacks, a bad type name) are reported with vtkErrorMacro, named, and kept in
- * GetLastError().
+ * GetLastError(); the outputs are then empty and RequestData returns 0.
  *
  * The work is done by cw::RigModel (cwRigModel.h); this filter converts and reports.
  */

@@ -1193,33 +1193,60 @@ TEST(RigFilter, GivesTheKernelsRigAsFieldDataAndATableAndReportsProgress)
   EXPECT_NE(std::find(log->Texts.begin(), log->Texts.end(), "rigging block"), log->Texts.end());
 }
 
-TEST(RigFilter, AbortBetweenPartsAndBadTypesEndWithANamedError)
+TEST(RigFilter, AbortBetweenPartsEndsEmptyWithoutAnErrorAndBadTypesEndWithANamedError)
 {
   auto model = ArcAndBlock();
   vtkNew<vtkCwRigFilter> filter;
   filter->SetInputDataObject(model);
-  vtkNew<ErrorCounter> errors;
+  vtkNew<ErrorCounter> errors, warnings;
   filter->AddObserver(vtkCommand::ErrorEvent, errors);
-  filter->AddObserver(vtkCommand::WarningEvent, errors);
+  filter->AddObserver(vtkCommand::WarningEvent, warnings);
   filter->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
   vtkNew<ProgressLog> log;
   log->AbortAt = 1; // after the first part
   filter->AddObserver(vtkCommand::ProgressEvent, log);
   filter->Update();
+  // The vtkCw filters' one cancel rule: an abort is no error (RequestData returned 1, so the
+  // executive raised none); both outputs are empty, one warning says it was cancelled.
   EXPECT_TRUE(filter->GetCancelled());
   EXPECT_NE(std::string(filter->GetLastError()).find("cancelled"), std::string::npos);
   EXPECT_TRUE(filter->GetRig().Parts.empty());
+  EXPECT_TRUE(filter->GetPartRigging().empty());
+  EXPECT_EQ(errors->Count, 0);
+  EXPECT_EQ(warnings->Count, 1);
+  auto* out = vtkPartitionedDataSetCollection::SafeDownCast(filter->GetOutputDataObject(0));
+  ASSERT_NE(out, nullptr);
+  EXPECT_EQ(out->GetNumberOfPartitionedDataSets(), 0u);
+  EXPECT_EQ(out->GetFieldData()->GetAbstractArray("CutawayRig"), nullptr);
+  auto* table = vtkTable::SafeDownCast(filter->GetOutputDataObject(1));
+  ASSERT_NE(table, nullptr);
+  EXPECT_EQ(table->GetNumberOfRows(), 0);
+  // The first ProgressEvent (the executive's, before any part) already has a text of the
+  // filter's own, not its class name.
+  ASSERT_FALSE(log->Texts.empty());
+  EXPECT_EQ(log->Texts.front().rfind("rigging", 0), 0u) << log->Texts.front();
 
-  filter->RemoveAllObservers();
-  filter->AddObserver(vtkCommand::ErrorEvent, errors);
+  // After AbortExecuteOff and Modified the run completes.
+  filter->RemoveObserver(log);
   filter->SetAbortExecute(0);
+  filter->Modified();
+  filter->Update();
+  EXPECT_FALSE(filter->GetCancelled());
+  EXPECT_STREQ(filter->GetLastError(), "");
+  EXPECT_EQ(filter->GetRig().Parts.size(), 2u);
+  EXPECT_EQ(cw::GetNumberOfParts(filter->GetOutput()), 2u);
+  EXPECT_EQ(errors->Count, 0);
+
   filter->SetPartType("block", "cone");
   filter->Update();
   EXPECT_FALSE(filter->GetCancelled());
   EXPECT_NE(std::string(filter->GetLastError()).find("block"), std::string::npos);
   EXPECT_NE(std::string(filter->GetLastError()).find("cone"), std::string::npos);
+  EXPECT_GE(errors->Count, 1);
+  EXPECT_EQ(cw::GetNumberOfParts(filter->GetOutput()), 0u); // an error: an empty output
   filter->RemoveAllPartTypes();
   filter->SetPartType("nope", "box");
   filter->Update();
   EXPECT_NE(std::string(filter->GetLastError()).find("nope"), std::string::npos);
+  EXPECT_EQ(cw::GetNumberOfParts(filter->GetOutput()), 0u);
 }
