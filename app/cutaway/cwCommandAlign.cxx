@@ -18,6 +18,7 @@
 #include "cwModelReader.h"
 #include "cwModelWriter.h"
 #include "cwOptimalAlignment.h"
+#include "cwProgressLine.h"
 #include "cwShapeSearchModel.h"
 #include "vtkCwOptimalAligner.h"
 
@@ -192,6 +193,9 @@ Command RegisterAlign(CLI::App& app)
       const auto start = std::chrono::steady_clock::now();
       cw::AlignmentResult r;
       std::vector<cw::AlignmentResult> alternatives;
+      ProgressLine progress("align"); // on a terminal only (cwProgressLine.h)
+      p.Progress = [&progress](const std::string& step, double fraction)
+      { progress.Report(step, fraction); };
       try
       {
         if (a->Alternatives > 0)
@@ -209,6 +213,7 @@ Command RegisterAlign(CLI::App& app)
         throw cw::InputError(
           a->Source + " / " + (a->Target.empty() ? "--box" : a->Target), "", e.what());
       }
+      progress.Finish(); // before any output
       const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       if (!a->Out.empty())

@@ -21,6 +21,7 @@
 // lacks, a curve file that cannot be read, or a window that cannot be made (naming the part).
 #include "cwCli.h"
 #include "cwPictureFlags.h"
+#include "cwProgressLine.h"
 
 #include "cwAutomaticWindow.h"
 #include "cwCamera.h"
@@ -447,14 +448,18 @@ Command RegisterCut(CLI::App& app)
           return static_cast<int>(ExitNoDisplay);
         }
       }
+      ProgressLine progress("cut"); // on a terminal only (cwProgressLine.h)
       for (const WindowRequest& w : windows)
       {
+        progress.Report("finding the window of " + w.Part);
         cuts.push_back(
           WindowCut(model, a->Model, w, turned, options.Width, options.Height, a->WindowOffset,
             a->WindowErosion == "surface"    ? cw::FreeformWindowParameters::Surface
               : a->WindowErosion == "planar" ? cw::FreeformWindowParameters::Planar
                                              : cw::FreeformWindowParameters::Auto));
       }
+      cutOptions.Progress = [&progress](const std::string& step, double fraction)
+      { progress.Report(step, fraction); };
       cw::CutModelResult result;
       try
       {
@@ -464,6 +469,8 @@ Command RegisterCut(CLI::App& app)
       {
         throw cw::InputError(a->Rig, e.Part, e.what());
       }
+      cutOptions.Progress = nullptr;
+      progress.Finish(); // before the warnings
       for (const std::string& warning : result.Warnings)
       {
         std::cerr << "cutaway: warning: " << warning << "\n";
@@ -487,7 +494,9 @@ Command RegisterCut(CLI::App& app)
       }
       if (!a->Output.empty())
       {
+        progress.Report("drawing the picture");
         cw::WritePng(cw::RenderIllustration(result.Model, options, style), a->Output);
+        progress.Finish();
       }
       for (const std::string& name : result.CutParts)
       {

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 namespace cw
 {
@@ -87,6 +88,15 @@ struct PreparedSurface
   SsdGrid Grid;
   std::vector<Eigen::Vector3d> Points; ///< voxel centres relative to the grid centre
 };
+
+// Tells parameters.Progress, when set, the step and its share of the whole.
+void Tell(const AlignmentParameters& parameters, const std::string& step, double fraction)
+{
+  if (parameters.Progress)
+  {
+    parameters.Progress(step, std::min(1.0, std::max(0.0, fraction)));
+  }
+}
 
 PreparedSurface Prepare(const SurfaceMesh& mesh, const AlignmentParameters& p)
 {
@@ -379,13 +389,16 @@ Correlated Correlate(const SurfaceMesh& source, const SurfaceMesh& target,
   const CancelFlag* cancel = parameters.Cancel;
   Correlated c;
   PollCancel(cancel, "align");
+  Tell(parameters, "rasterizing the source", 0.0);
   c.A = Prepare(source, parameters);
   PollCancel(cancel, "align");
+  Tell(parameters, "rasterizing the target", 0.1);
   c.B = Prepare(target, parameters);
   const int n = parameters.GridSize;
   const int B = parameters.Bandwidth;
 
   PollCancel(cancel, "align");
+  Tell(parameters, "spherical harmonics", 0.2);
   const ShellHarmonics ra = SparseShellHarmonics(c.A.Grid.Voxels, c.A.Grid.Values, n, B);
   PollCancel(cancel, "align");
   const ShellHarmonics ea = DenseShellHarmonics(c.A.Grid.E, n, B);
@@ -402,6 +415,8 @@ Correlated Correlate(const SurfaceMesh& source, const SurfaceMesh& target,
     }
     // C(g) = <R_A o g^-1, E_B> + <E_A o g^-1, R_B>, the reflected source's with mirror.
     PollCancel(cancel, "align");
+    Tell(parameters, mirror ? "correlating mirrored rotations" : "correlating rotations",
+      mirror ? 0.4 : 0.3);
     std::vector<std::complex<double>> terms;
     AccumulateCorrelationTerms(mirror ? ReflectX(ra) : ra, eb, terms);
     AccumulateCorrelationTerms(mirror ? ReflectX(ea) : ea, rb, terms);
@@ -425,6 +440,10 @@ std::vector<std::pair<double, Mat3>> CoarseRefine(
   std::vector<std::pair<double, Mat3>> refined;
   for (const Candidate& k : c.Candidates)
   {
+    const std::size_t i = refined.size();
+    Tell(parameters,
+      "refining rotation " + std::to_string(i + 1) + "/" + std::to_string(c.Candidates.size()),
+      0.5 + 0.2 * static_cast<double>(i) / static_cast<double>(c.Candidates.size()));
     Mat3 G = k.G;
     const double d = Refine(c.A, c.B, G, 0.5 * spacing, std::max(1.0, parameters.RefineTolerance),
       200, parameters.Cancel);
@@ -508,9 +527,12 @@ AlignmentResult AlignOptimal(
   const auto refined = CoarseRefine(c, parameters);
   // The best two (or Finish) to the tolerance, lowest first.
   std::vector<std::pair<double, Mat3>> fine;
-  for (std::size_t i = 0; i < refined.size() && i < std::max<std::size_t>(2, parameters.Finish);
-       ++i)
+  const std::size_t fineCount =
+    std::min(refined.size(), std::max<std::size_t>(2, parameters.Finish));
+  for (std::size_t i = 0; i < fineCount; ++i)
   {
+    Tell(parameters, "fine refinement " + std::to_string(i + 1) + "/" + std::to_string(fineCount),
+      0.7 + 0.1 * static_cast<double>(i) / static_cast<double>(fineCount));
     Mat3 G = refined[i].second;
     const double d = Refine(c.A, c.B, G, 1.0, parameters.RefineTolerance, 400, parameters.Cancel);
     fine.emplace_back(d, G);
@@ -520,8 +542,11 @@ AlignmentResult AlignOptimal(
   // The first Finish of them through the surface ICP; the lowest SSD distance wins.
   AlignmentResult best;
   best.Distance = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < fine.size() && i < static_cast<std::size_t>(parameters.Finish); ++i)
+  const std::size_t finishCount =
+    std::min(fine.size(), static_cast<std::size_t>(parameters.Finish));
+  for (std::size_t i = 0; i < finishCount; ++i)
   {
+    Tell(parameters, "surface ICP", 0.8 + 0.2 * static_cast<double>(i) / finishCount);
     AlignmentResult r = Finish(source, target, c, fine[i].second, fine[i].first, parameters);
     if (i == 0 || r.Distance < best.Distance)
     {
@@ -533,6 +558,7 @@ AlignmentResult AlignOptimal(
     best = Finish(
       source, target, c, Mat3::Identity(), std::numeric_limits<double>::infinity(), parameters);
   }
+  Tell(parameters, "aligned", 1.0);
   return best;
 }
 
@@ -548,8 +574,12 @@ std::vector<AlignmentResult> AlignAlternatives(const SurfaceMesh& source, const 
     Correlate(source, target, parameters, std::min(64, std::max(parameters.Candidates, 4 * count)));
   const auto refined = CoarseRefine(c, parameters);
   std::vector<AlignmentResult> finished;
-  for (std::size_t i = 0; i < refined.size() && i < static_cast<std::size_t>(3 * count + 3); ++i)
+  const std::size_t finishCount = std::min(refined.size(), static_cast<std::size_t>(3 * count + 3));
+  for (std::size_t i = 0; i < finishCount; ++i)
   {
+    Tell(parameters,
+      "finishing placement " + std::to_string(i + 1) + "/" + std::to_string(finishCount),
+      0.7 + 0.3 * static_cast<double>(i) / static_cast<double>(finishCount));
     Mat3 G = refined[i].second;
     const double d = Refine(c.A, c.B, G, 1.0, parameters.RefineTolerance, 400, parameters.Cancel);
     finished.push_back(Finish(source, target, c, G, d, parameters));
@@ -576,6 +606,7 @@ std::vector<AlignmentResult> AlignAlternatives(const SurfaceMesh& source, const 
       break;
     }
   }
+  Tell(parameters, "aligned", 1.0);
   return out;
 }
 
@@ -583,12 +614,16 @@ AlignmentResult AlignPca(
   const SurfaceMesh& source, const SurfaceMesh& target, const AlignmentParameters& parameters)
 {
   CheckParameters(parameters);
+  Tell(parameters, "rasterizing the source", 0.0);
   const PreparedSurface a = Prepare(source, parameters);
+  Tell(parameters, "rasterizing the target", 0.4);
   const PreparedSurface b = Prepare(target, parameters);
+  Tell(parameters, "principal axes", 0.8);
   const Mat3 G = PcaFrame(target, b.Normalization).transpose() * PcaFrame(source, a.Normalization);
   AlignmentResult r = Compose(a, b, G, 0.0);
   r.Distance = SsdDistanceAt(source, b, r.Matrix, parameters);
   r.CorrelationDistance = r.Distance;
+  Tell(parameters, "aligned", 1.0);
   return r;
 }
 

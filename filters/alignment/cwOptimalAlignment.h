@@ -28,6 +28,8 @@
 #include "cwSsdDescriptor.h"
 
 #include <array>
+#include <functional>
+#include <string>
 #include <vector>
 
 namespace cw
@@ -70,6 +72,11 @@ struct CWALIGNMENT_EXPORT AlignmentParameters
   /// the defaults. When set, AlignOptimal throws cw::Cancelled("align cancelled"). Null
   /// (default): cw::GlobalCancel() (the CLI's Ctrl-C).
   const CancelFlag* Cancel = nullptr;
+  /// Told what the alignment does (rasterizing each surface, the harmonic expansions, the
+  /// correlations, each candidate's refinement, the surface ICP) with a rough fraction of the
+  /// whole in [0, 1] (fixed shares of the stages, rising, 1 at the end), on the calling thread
+  /// (the CLI's progress line). Empty (default): nothing is told.
+  std::function<void(const std::string& step, double fraction)> Progress;
 };
 
 /// p_target = Scale * Rotation * p_source + Translation; Matrix is the same as a row-major

@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <exception>
+#include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkCwOptimalAligner);
@@ -26,6 +27,7 @@ vtkCwOptimalAligner::vtkCwOptimalAligner()
 {
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(1);
+  this->SetProgressText("aligning"); // what the executive's first ProgressEvent shows
 }
 
 void vtkCwOptimalAligner::PrintSelf(ostream& os, vtkIndent indent)
@@ -116,6 +118,11 @@ int vtkCwOptimalAligner::RequestData(
   p.Bandwidth = this->Bandwidth;
   p.AllowMirror = this->AllowMirror;
   p.Anisotropic = this->Anisotropic;
+  p.Progress = [this](const std::string& step, double fraction)
+  {
+    this->SetProgressText(step.c_str());
+    this->UpdateProgress(0.1 + 0.9 * fraction);
+  };
   try
   {
     const cw::SurfaceMesh a = cw::SurfaceFromPolyData(source);

@@ -10,6 +10,10 @@
  * "AlignmentMatrix" (16 doubles, row-major 4 x 4 source-to-target), "AlignmentDistance" (the
  * SSD distance at the result), "AlignmentMirror" (0 or 1). The same numbers come from
  * GetMatrix(), GetDistance(), GetMirror() and GetResult().
+ *
+ * Progress: 0.1 once the surfaces are converted, then the kernel's stages
+ * (cw::AlignmentParameters::Progress: rasterizing, harmonics, correlations, each candidate's
+ * refinement, the surface ICP) in the remaining 0.9, the progress text naming the stage.
  */
 #ifndef vtkCwOptimalAligner_h
 #define vtkCwOptimalAligner_h

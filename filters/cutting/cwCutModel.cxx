@@ -3,8 +3,10 @@
 
 #include "cwCuttingVolumeData.h"
 #include "cwModel.h"
+#include "cwPartNames.h"
 #include "vtkCwCutFilter.h"
 
+#include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
 #include <vtkExecutive.h>
 #include <vtkFieldData.h>
@@ -65,6 +67,25 @@ CutModelResult CutModel(vtkPartitionedDataSetCollection* model, const Rig& rig,
 
   result.Model = vtkSmartPointer<vtkPartitionedDataSetCollection>::New();
   result.Model->ShallowCopy(model);
+  // Progress: each cut one share, its filter's progress within it.
+  struct Share
+  {
+    const CutModelOptions* Options;
+    std::string Step;
+    double Done = 0.0, Total = 1.0;
+    void Tell(double fraction) const
+    {
+      if (this->Options->Progress)
+      {
+        this->Options->Progress(
+          this->Step, std::min(1.0, (this->Done + std::min(1.0, fraction)) / this->Total));
+      }
+    }
+  } share{ &options, "", 0.0, static_cast<double>(std::max<std::size_t>(1, cuts.size())) };
+  vtkNew<vtkCallbackCommand> forward;
+  forward->SetClientData(&share);
+  forward->SetCallback([](vtkObject* caller, unsigned long, void* data, void*)
+    { static_cast<Share*>(data)->Tell(static_cast<vtkAlgorithm*>(caller)->GetProgress()); });
   for (const auto& entry : byPart)
   {
     const std::string name = GetPartName(model, entry.first);
@@ -85,8 +106,10 @@ CutModelResult CutModel(vtkPartitionedDataSetCollection* model, const Rig& rig,
       throw CutModelError(name, "part '" + name + "' has no surface");
     }
     vtkSmartPointer<vtkPolyData> current = mesh;
+    share.Step = "cutting " + PartDisplayName(model, static_cast<unsigned int>(entry.first));
     for (const CutRequest* cut : entry.second)
     {
+      share.Tell(0.0);
       PartVolumeRequest request;
       request.Range = cut->Range;
       // A range giving v and w cuts a tube with a wedge (a box or shell ignores them).
@@ -111,6 +134,10 @@ CutModelResult CutModel(vtkPartitionedDataSetCollection* model, const Rig& rig,
       filter->SetMethod(
         options.Interactive ? vtkCwCutFilter::Interactive : vtkCwCutFilter::ExactElseInteractive);
       filter->SetTimeLimit(options.ExactTimeLimit);
+      if (options.Progress)
+      {
+        filter->AddObserver(vtkCommand::ProgressEvent, forward);
+      }
       filter->SetInputData(current);
       filter->SetCuttingVolumeData(CuttingVolumeToPolyData(volume));
       filter->Update();
@@ -127,6 +154,7 @@ CutModelResult CutModel(vtkPartitionedDataSetCollection* model, const Rig& rig,
         result.Warnings.push_back("part '" + name + "': the cut failed: " + filter->GetFallback() +
           "; cut on the interactive path instead");
       }
+      share.Done += 1.0;
       vtkPolyData* cutMesh = filter->GetOutput();
       current = vtkSmartPointer<vtkPolyData>::New();
       current->ShallowCopy(cutMesh);
@@ -145,6 +173,10 @@ CutModelResult CutModel(vtkPartitionedDataSetCollection* model, const Rig& rig,
     {
       result.Removed.push_back(name);
     }
+  }
+  if (options.Progress)
+  {
+    options.Progress("cut", 1.0);
   }
   return result;
 }

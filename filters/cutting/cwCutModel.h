@@ -18,6 +18,7 @@
 
 #include <Eigen/Core>
 
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -54,6 +55,10 @@ struct CWCUTTING_EXPORT CutModelOptions
   double ExactTimeLimit = 30.0;
   BoxCutParameters Box;
   TubeCutParameters Tube;
+  /// Told before each cut ("cutting PART", the part's display name) and as its vtkCwCutFilter
+  /// reports, with the fraction of the cuts done in [0, 1] (1 at the end), on the calling
+  /// thread (the CLI's progress line). Empty (default): nothing is told.
+  std::function<void(const std::string& step, double fraction)> Progress;
 };
 
 struct CWCUTTING_EXPORT CutModelResult

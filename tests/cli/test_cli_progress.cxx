@@ -181,3 +181,74 @@ TEST(CliProgress, ExposeNamesItsStepsTheViewsAndThenClears)
   const std::string out = cwtest::ReadText(dir.File("out.txt"));
   EXPECT_EQ(out.rfind("view ", 0), 0u) << out;
 }
+
+namespace
+{
+/// Whether the terminal output ends erased: its last segment between carriage returns blank.
+bool EndsErased(const std::string& t)
+{
+  if (t.size() < 2 || t.back() != '\r')
+  {
+    return false;
+  }
+  const size_t previous = t.rfind('\r', t.size() - 2);
+  if (previous == std::string::npos)
+  {
+    return false;
+  }
+  const std::string last = t.substr(previous + 1, t.size() - previous - 2);
+  return !last.empty() && last.find_first_not_of(' ') == std::string::npos;
+}
+} // namespace
+
+TEST(CliProgress, CutNamesEachPartItCutsAndErasesTheLine)
+{
+  cwtest::TempDir dir;
+  const std::string model = SmallModel(dir);
+  const std::string rig = dir.File("rig.json");
+  const auto rigged = cwtest::RunCutaway("rig " + model + " -o " + rig);
+  ASSERT_EQ(rigged.Code, 0) << rigged.Err;
+  const TerminalRun run = RunOnTerminal({ "cut", model, "--rig", rig, "--cut", "slab0:0,0.5",
+                                          "--cut", "rod:0.2,0.6", "--export", dir.File("cut") },
+    dir.File("out.txt"));
+  ASSERT_EQ(run.Code, 0) << run.Terminal;
+  const std::string& t = run.Terminal;
+  EXPECT_NE(t.find("\rcutaway cut: cutting slab0"), std::string::npos) << t;
+  EXPECT_NE(t.find("\rcutaway cut: cutting rod"), std::string::npos) << t;
+  EXPECT_NE(t.find(" 50%"), std::string::npos) << "one of two cuts done: " << t;
+  EXPECT_NE(t.find("100%"), std::string::npos) << t;
+  EXPECT_EQ(t.find('\n'), std::string::npos) << "the line is rewritten in place: " << t;
+  EXPECT_TRUE(EndsErased(t)) << t;
+  const std::string out = cwtest::ReadText(dir.File("out.txt"));
+  EXPECT_NE(out.find("cut slab0"), std::string::npos) << out;
+  EXPECT_NE(out.find("cut rod"), std::string::npos) << out;
+  // -q: no line, the same cut.
+  const TerminalRun quiet = RunOnTerminal(
+    { "-q", "cut", model, "--rig", rig, "--cut", "slab0:0,0.5", "--export", dir.File("cut2") },
+    dir.File("out2.txt"));
+  ASSERT_EQ(quiet.Code, 0) << quiet.Terminal;
+  EXPECT_EQ(quiet.Terminal.find("cutaway cut:"), std::string::npos) << quiet.Terminal;
+}
+
+TEST(CliProgress, AlignNamesItsStagesAndErasesTheLine)
+{
+  cwtest::TempDir dir;
+  const std::string model = SmallModel(dir);
+  const TerminalRun run = RunOnTerminal(
+    { "align", model, "--box", "0,0,0,4,4,4", "--bandwidth", "4", "--json" }, dir.File("out.txt"));
+  ASSERT_EQ(run.Code, 0) << run.Terminal;
+  const std::string& t = run.Terminal;
+  for (const char* step :
+    { "\rcutaway align: rasterizing the source", "\rcutaway align: correlating rotations",
+      "\rcutaway align: refining rotation 1/", "\rcutaway align: surface ICP" })
+  {
+    EXPECT_NE(t.find(step), std::string::npos) << step << " in " << t;
+  }
+  EXPECT_NE(t.find("100%"), std::string::npos) << t;
+  EXPECT_EQ(t.find('\n'), std::string::npos) << "the line is rewritten in place: " << t;
+  EXPECT_TRUE(EndsErased(t)) << t;
+  // The JSON report still went to stdout, whole.
+  const std::string out = cwtest::ReadText(dir.File("out.txt"));
+  EXPECT_EQ(out.rfind("{", 0), 0u) << out;
+  EXPECT_NE(out.find("\"matrix\""), std::string::npos) << out;
+}

@@ -8,7 +8,9 @@
 #include "cwSo3Correlation.h"
 #include "vtkCwOptimalAligner.h"
 
+#include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
+#include <vtkCommand.h>
 #include <vtkDoubleArray.h>
 #include <vtkExecutive.h>
 #include <vtkFieldData.h>
@@ -19,10 +21,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstdlib>
 #include <random>
+#include <string>
+#include <vector>
 
 namespace
 {
@@ -560,7 +565,37 @@ TEST(OptimalAligner, FilterMovesTheSourceOntoTheTargetAndReportsTheMatrix)
   aligner->SetTargetData(ToPolyData(target));
   aligner->SetGridSize(32);
   aligner->SetBandwidth(8);
+  struct Log
+  {
+    std::vector<double> Fractions;
+    std::vector<std::string> Texts;
+  } log;
+  vtkNew<vtkCallbackCommand> progress;
+  progress->SetClientData(&log);
+  progress->SetCallback(
+    [](vtkObject* caller, unsigned long, void* data, void*)
+    {
+      auto* algorithm = static_cast<vtkAlgorithm*>(caller);
+      static_cast<Log*>(data)->Fractions.push_back(algorithm->GetProgress());
+      static_cast<Log*>(data)->Texts.emplace_back(
+        algorithm->GetProgressText() ? algorithm->GetProgressText() : "");
+    });
+  aligner->AddObserver(vtkCommand::ProgressEvent, progress);
   aligner->Update();
+  // Progress: the kernel's stages, rising to 1, each named (the CLI's progress line shows them).
+  ASSERT_GE(log.Fractions.size(), 8u);
+  EXPECT_TRUE(std::is_sorted(log.Fractions.begin(), log.Fractions.end()));
+  EXPECT_DOUBLE_EQ(log.Fractions.back(), 1.0);
+  EXPECT_EQ(log.Texts.front(), "aligning");
+  for (const char* step : { "rasterizing the source", "rasterizing the target",
+         "spherical harmonics", "correlating rotations", "correlating mirrored rotations",
+         "refining rotation 1/", "fine refinement 1/", "surface ICP", "aligned" })
+  {
+    EXPECT_TRUE(std::any_of(log.Texts.begin(), log.Texts.end(),
+      [step](const std::string& t) { return t.rfind(step, 0) == 0; }))
+      << step;
+  }
+  aligner->RemoveObserver(progress);
   vtkPolyData* out = aligner->GetOutput();
   ASSERT_EQ(out->GetNumberOfPoints(), static_cast<vtkIdType>(target.Points.size()));
   double worst = 0.0;
