@@ -1,17 +1,23 @@
 #include "qCwStudioExposer.h"
 
 #include "cwExpose.h"
+#include "cwExposeFilterInputs.h" // ExposeInputError
 #include "cwModel.h"
 #include "cwPartNames.h"
 #include "cwRig.h"
 #include "qCwStudioController.h"
 #include "qCwStudioCutAnimation.h"
 #include "qCwStudioCutEditor.h"
+#include "vtkCwExposeFilter.h"
 
+#include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
 #include <vtkCellData.h>
+#include <vtkCommand.h>
 #include <vtkDoubleArray.h>
+#include <vtkExecutive.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkUnsignedCharArray.h>
@@ -22,6 +28,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <exception>
 #include <malloc.h>
 #include <map>
 
@@ -245,53 +252,85 @@ bool qCwStudioExposer::start(
       QString error;
       try
       {
-        cwcli::ExposeSession session(in.Model, in.Rig, in.Options);
-        const cwcli::ExposeResult r = session.Expose(ids);
-        if (r.View < 0)
+        // The engine's expose filter (issue 19), as `cutaway expose` runs it: the worker's
+        // copy of the model in, the rig given, the view given (from this view) or selected.
+        vtkNew<vtkCwExposeFilter> expose;
+        vtkNew<vtkCallbackCommand> quiet; // its errors come back as the error below
+        expose->AddObserver(vtkCommand::ErrorEvent, quiet);
+        expose->AddObserver(vtkCommand::WarningEvent, quiet);
+        expose->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, quiet);
+        expose->SetInputDataObject(in.Model);
+        expose->SetRig(in.Rig);
+        for (const int k : ids)
         {
-          error = tr("No view exposes the targets.");
+          expose->AddTarget(cw::GetPartName(in.Model, static_cast<unsigned int>(k)).c_str());
         }
-        else
+        expose->SetWidth(in.Options.Width);
+        expose->SetHeight(in.Options.Height);
+        if (in.Options.FromView)
         {
-          solution->Targets = targets;
-          const cwcli::ExposeView& view = session.Views()[size_t(r.View)];
-          solution->View.Name = QString::fromStdString(view.Name);
-          solution->View.Camera = view.Camera;
-          solution->View.Given = in.Options.FromView.has_value();
-          solution->View.FromRig = session.ViewsFromRig();
-          solution->View.Considered = int(session.Views().size());
-          solution->View.Width = in.Options.Width;
-          solution->View.Height = in.Options.Height;
-          solution->Cuts = r.Solution.Final.Cuts;
-          solution->Removed = r.Cut.Removed;
-          solution->Visibility = r.Visibility;
-          // The exact cuts of the verification are the commit's (no second exact cut): the
-          // parts cut without error, their ranges in [0, 1] as the cut steps store them.
-          const unsigned int n = cw::GetNumberOfParts(r.Cut.Model);
-          solution->Exact.resize(n);
-          for (unsigned int i = 0; i < n && i < solution->Cuts.size() && i < seen.size(); ++i)
+          const cw::CameraParameters& given = in.Options.FromView->Camera;
+          vtkNew<vtkCamera> camera;
+          camera->SetPosition(given.Position.data());
+          camera->SetFocalPoint(given.FocalPoint.data());
+          camera->SetViewUp(given.ViewUp.data());
+          camera->SetViewAngle(given.ViewAngle);
+          expose->SetCamera(camera);
+          expose->SetCameraName(in.Options.FromView->Name.c_str());
+        }
+        expose->SetCancelFlag(cancelled.get());
+        expose->Update();
+        if (std::exception_ptr failure = expose->GetLastException())
+        {
+          std::rethrow_exception(failure);
+        }
+        const cwcli::ExposeResult& r = expose->GetResult();
+        solution->Targets = targets;
+        const cwcli::ExposeView& view = expose->GetViews()[size_t(r.View)];
+        solution->View.Name = QString::fromStdString(view.Name);
+        // From this view: the user's camera itself (vtkCamera normalizes the view-up, so the
+        // filter's copy of it may differ in the last bit, and the camera must not move).
+        solution->View.Camera = in.Options.FromView ? in.Options.FromView->Camera : view.Camera;
+        solution->View.Given = in.Options.FromView.has_value();
+        solution->View.FromRig = expose->GetViewsFromRig();
+        solution->View.Considered = int(expose->GetViews().size());
+        solution->View.Width = in.Options.Width;
+        solution->View.Height = in.Options.Height;
+        solution->Cuts = r.Solution.Final.Cuts;
+        solution->Removed = r.Cut.Removed;
+        solution->Visibility = r.Visibility;
+        // The exact cuts of the verification are the commit's (no second exact cut): the
+        // parts cut without error, their ranges in [0, 1] as the cut steps store them.
+        const unsigned int n = cw::GetNumberOfParts(r.Cut.Model);
+        solution->Exact.resize(n);
+        for (unsigned int i = 0; i < n && i < solution->Cuts.size() && i < seen.size(); ++i)
+        {
+          const cw::PartCut& cut = solution->Cuts[i];
+          const cw::ParameterRange& g = cut.Range;
+          const std::string prefix = cw::GetPartName(r.Cut.Model, i) + ":";
+          const bool failed = std::any_of(r.Cut.Errors.begin(), r.Cut.Errors.end(),
+            [&prefix](const std::string& e) { return e.rfind(prefix, 0) == 0; });
+          const std::array<double, 7> stored{ { g.U0, g.U1, g.V0, g.V1, g.W0, g.W1, cut.Phase } };
+          const bool inRange = std::all_of(
+            stored.begin(), stored.end(), [](double x) { return x >= 0.0 && x <= 1.0; });
+          if (r.Cut.Cut[i] && !r.Cut.Removed[i] && !cut.Removed && cut.Open && !failed && inRange &&
+            !seen[i].Mapping.empty())
           {
-            const cw::PartCut& cut = solution->Cuts[i];
-            const cw::ParameterRange& g = cut.Range;
-            const std::string prefix = cw::GetPartName(r.Cut.Model, i) + ":";
-            const bool failed = std::any_of(r.Cut.Errors.begin(), r.Cut.Errors.end(),
-              [&prefix](const std::string& e) { return e.rfind(prefix, 0) == 0; });
-            const std::array<double, 7> stored{ { g.U0, g.U1, g.V0, g.V1, g.W0, g.W1, cut.Phase } };
-            const bool inRange = std::all_of(
-              stored.begin(), stored.end(), [](double x) { return x >= 0.0 && x <= 1.0; });
-            if (r.Cut.Cut[i] && !r.Cut.Removed[i] && !cut.Removed && cut.Open && !failed &&
-              inRange && !seen[i].Mapping.empty())
-            {
-              solution->Exact[i] = AsCutStepOutput(cw::GetPartMesh(r.Cut.Model, i));
-            }
-            if (cut.Open && !cut.Removed && !r.Cut.Removed[i] && !solution->Exact[i])
-            {
-              // Cut on the interactive path (corefinement refused it), a window or a range the
-              // step cannot store: the cut step cuts it again (cw::CutPartCapped, as Expose).
-              solution->Recut << QString::fromStdString(cw::GetPartName(r.Cut.Model, i));
-            }
+            solution->Exact[i] = AsCutStepOutput(cw::GetPartMesh(r.Cut.Model, i));
+          }
+          if (cut.Open && !cut.Removed && !r.Cut.Removed[i] && !solution->Exact[i])
+          {
+            // Cut on the interactive path (corefinement refused it), a window or a range the
+            // step cannot store: the cut step cuts it again (cw::CutPartCapped, as Expose).
+            solution->Recut << QString::fromStdString(cw::GetPartName(r.Cut.Model, i));
           }
         }
+      }
+      catch (const cwcli::ExposeInputError& e)
+      {
+        error = std::string(e.what()) == "no view shows the targets"
+          ? tr("No view exposes the targets.")
+          : QString::fromStdString(e.what());
       }
       catch (const std::exception& e)
       {
