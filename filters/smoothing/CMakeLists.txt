@@ -3,8 +3,9 @@
 cw_add_library(cwsmoothing
   SOURCES
     cwSmoothModel.cxx
+    vtkCwSmoothModelFilter.cxx
   PUBLIC
-    cwio VTK::CommonCore VTK::CommonDataModel
+    cwio VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   PRIVATE
     VTK::FiltersCore
 )

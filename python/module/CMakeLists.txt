@@ -12,12 +12,14 @@ set(_cw_filter_headers
   rigging/vtkCwRigFilter.h
   rigging/vtkCwTubeAxisFilter.h
   scissors/vtkCwScissorCut.h
-  shape_search/vtkCwSsdDescriptor.h)
+  shape_search/vtkCwSsdDescriptor.h
+  smoothing/vtkCwSmoothModelFilter.h)
 list(TRANSFORM _cw_filter_headers PREPEND ${PROJECT_SOURCE_DIR}/filters/)
+list(APPEND _cw_filter_headers ${PROJECT_SOURCE_DIR}/io/vtkCwModelReader.h)
 
 vtk_module_add_module(Cutaway::Filters FORCE_STATIC
   CLASSES vtkCwVersion
   HEADERS ${_cw_filter_headers})
 vtk_module_definitions(Cutaway::Filters PRIVATE CUTAWAY_VERSION="${PROJECT_VERSION}")
 vtk_module_link(Cutaway::Filters
-  PUBLIC cwalignment cwattach cwcutting cwinset cwrigging cwscissors cwshapesearch)
+  PUBLIC cwalignment cwattach cwcutting cwinset cwrigging cwscissors cwshapesearch cwsmoothing cwio)
