@@ -7,13 +7,15 @@
 # (model + rig -> ranked views) and vtkCwExposeFilter (model + rig -> cut model), and the JSON
 # of an exposure they and `cutaway expose --json` write (cwExposeReport.h). They live here, not
 # in filters/, because the session measures through widgets/render when asked to (ID renders).
-add_library(cwexpose STATIC cwExpose.cxx cwExposeReport.cxx cwExposeFilterInputs.cxx
-  vtkCwViewSelectionFilter.cxx vtkCwExposeFilter.cxx)
-generate_export_header(cwexpose BASE_NAME cwexpose
-  EXPORT_FILE_NAME ${CMAKE_CURRENT_BINARY_DIR}/cwexpose_export.h)
-target_include_directories(cwexpose PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(cwexpose PUBLIC cwinset cwocclusion cwrender cwio nlohmann_json::nlohmann_json
-  VTK::CommonExecutionModel VTK::RenderingCore)
+# cw_add_library: position independent, because the two filters are also wrapped into the
+# cutaway Python extension (python/module, issue 20); so are the static libraries it links from
+# widgets/render (the filters' ID renders), set here so widgets/ stays untouched.
+cw_add_library(cwexpose
+  SOURCES cwExpose.cxx cwExposeReport.cxx cwExposeFilterInputs.cxx
+    vtkCwViewSelectionFilter.cxx vtkCwExposeFilter.cxx
+  PUBLIC cwinset cwocclusion cwrender cwio nlohmann_json::nlohmann_json
+    VTK::CommonExecutionModel VTK::RenderingCore)
+set_target_properties(cwrender cwillustration PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The study-guide engine (issue 21): `cutaway guide` and the studio's File > Study guide; with it
 # the picture options and the part look-up they use, so both draw the same pictures.
 # cwRequest.h: part and group names as a user types them (every front end reads them so).

@@ -1,5 +1,6 @@
 #include "cwExposeFilterInputs.h"
 
+#include "cwDisplay.h"
 #include "cwModel.h"
 
 #include <vtkAlgorithm.h>
@@ -68,6 +69,15 @@ ExposeInputs ReadExposeInputs(vtkPartitionedDataSetCollection* model,
     in.Targets.push_back(k);
   }
   return in;
+}
+
+void RequireDisplay()
+{
+  const std::string why = cw::EnsureDisplay();
+  if (!why.empty())
+  {
+    throw ExposeInputError("RenderedMeasurement needs an X display: " + why);
+  }
 }
 
 std::function<void(const std::string&, double)> AlgorithmProgress(

@@ -43,6 +43,12 @@ ExposeInputs ReadExposeInputs(vtkPartitionedDataSetCollection* model,
   const std::optional<cw::Rig>& given, const std::string& rigJson,
   const std::vector<std::string>& targets);
 
+/// The rendered measurement (ExposeOptions::RenderedMeasurement) draws ID renders, so it needs
+/// an X server: cw::EnsureDisplay (DISPLAY when it answers, else a private Xvfb). Throws
+/// ExposeInputError saying why there is none; without this check VTK's first render window
+/// aborts the process (the Python interpreter with it). The fragment path needs no display.
+void RequireDisplay();
+
 /// Progress of a session run inside algorithm: the step as the progress text and the fraction
 /// (scaled by 1/scale, clamped; a step of unknown share keeps the last fraction, so that
 /// ProgressEvent stays monotone) through UpdateProgress; an abort (SetAbortExecute from an

@@ -129,6 +129,10 @@ int vtkCwExposeFilter::RequestData(
   {
     const cwcli::ExposeInputs in =
       cwcli::ReadExposeInputs(model, this->GivenRig, this->RigJson, this->Targets);
+    if (this->RenderedMeasurement)
+    {
+      cwcli::RequireDisplay();
+    }
     cwcli::ExposeOptions options;
     options.Width = this->Width;
     options.Height = this->Height;

@@ -102,6 +102,10 @@ int vtkCwViewSelectionFilter::RequestData(
   {
     const cwcli::ExposeInputs in =
       cwcli::ReadExposeInputs(model, this->GivenRig, this->RigJson, this->Targets);
+    if (this->RenderedMeasurement)
+    {
+      cwcli::RequireDisplay();
+    }
     cwcli::ExposeOptions options;
     options.Width = this->Width;
     options.Height = this->Height;

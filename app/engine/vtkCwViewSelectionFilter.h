@@ -91,8 +91,9 @@ public:
 
   ///@{
   /**
-   * Measure by ID renders on the GPU (a display needed) instead of one software rasterization
-   * per view (cwFragmentBuffer.h). Default off.
+   * Measure by ID renders on the GPU instead of one software rasterization
+   * per view (cwFragmentBuffer.h). Default off. It needs an X display: with none answering,
+   * RequestData starts a private Xvfb (cw::EnsureDisplay), or fails naming why (no crash).
    */
   vtkSetMacro(RenderedMeasurement, bool);
   vtkGetMacro(RenderedMeasurement, bool);

@@ -16,10 +16,15 @@ set(_cw_filter_headers
   smoothing/vtkCwSmoothModelFilter.h)
 list(TRANSFORM _cw_filter_headers PREPEND ${PROJECT_SOURCE_DIR}/filters/)
 list(APPEND _cw_filter_headers ${PROJECT_SOURCE_DIR}/io/vtkCwModelReader.h)
+# The expose session's filters (app/engine's cwexpose): model + rig + targets -> ranked views /
+# the cut model. They link widgets/render (ID renders), hence VTK::RenderingCore in vtk.module.
+list(APPEND _cw_filter_headers ${PROJECT_SOURCE_DIR}/app/engine/vtkCwExposeFilter.h
+  ${PROJECT_SOURCE_DIR}/app/engine/vtkCwViewSelectionFilter.h)
 
 vtk_module_add_module(Cutaway::Filters FORCE_STATIC
   CLASSES vtkCwVersion
   HEADERS ${_cw_filter_headers})
 vtk_module_definitions(Cutaway::Filters PRIVATE CUTAWAY_VERSION="${PROJECT_VERSION}")
 vtk_module_link(Cutaway::Filters
-  PUBLIC cwalignment cwattach cwcutting cwinset cwrigging cwscissors cwshapesearch cwsmoothing cwio)
+  PUBLIC cwalignment cwattach cwcutting cwinset cwrigging cwscissors cwshapesearch cwsmoothing cwio
+  cwexpose)
