@@ -7,7 +7,9 @@ set(_cw_python_examples
   scissors_stroke   # vtkCwScissorCut from stroke JSON: two parts along the crease
   align_rotation    # vtkCwOptimalAligner: a known rotation back, as a vtkMatrix4x4
   shape_search      # vtkCwSsdDescriptor: a ranking whose first hit is the query's shape
-  bad_input)        # broken meshes, empty inputs, unknown parts: errors, no crash
+  bad_input         # broken meshes, empty inputs, unknown parts: errors, no crash
+  expose_knee       # reader -> rig -> expose (the knee sample's ACL) -> PNG; view selection
+  engine_bad_input) # the reader's and the expose filters' bad input: errors, no crash
 foreach(example IN LISTS _cw_python_examples)
   add_test(NAME python_${example}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/${example}.py)

@@ -1,0 +1,32 @@
+"""An X display for the examples that render (the engine filters' ID renders, pictures):
+Debian's VTK is X only. ensure() keeps the caller's DISPLAY, else starts a private Xvfb that
+chooses its own display number (-displayfd), points DISPLAY at it and stops it at exit, as
+widgets/render/cwDisplay.h's EnsureDisplay does for the C++ programs; like them it asks Mesa
+for its software renderer. Import it before the first render window is made."""
+import atexit
+import os
+import subprocess
+
+
+def ensure():
+    if os.environ.get("DISPLAY"):
+        return os.environ["DISPLAY"]
+    read, write = os.pipe()
+    try:
+        xvfb = subprocess.Popen(
+            ["Xvfb", "-displayfd", str(write), "-screen", "0", "1280x1024x24", "-nolisten", "tcp"],
+            pass_fds=(write,), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    except FileNotFoundError:
+        raise SystemExit("no DISPLAY and no Xvfb: install the xvfb package or set DISPLAY")
+    finally:
+        os.close(write)
+    with os.fdopen(read) as f:
+        number = f.readline().strip()
+    if not number:
+        xvfb.kill()
+        raise SystemExit(f"no DISPLAY, and Xvfb did not start (exit status {xvfb.wait()})")
+    atexit.register(xvfb.terminate)
+    os.environ["DISPLAY"] = ":" + number
+    os.environ.setdefault("LIBGL_ALWAYS_SOFTWARE", "1")  # cw::UseSoftwareRendering
+    os.environ.setdefault("GALLIUM_DRIVER", "llvmpipe")
+    return os.environ["DISPLAY"]
