@@ -36,6 +36,8 @@
 #include <vtkTrivialProducer.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -514,4 +516,78 @@ TEST(ExposeFilter, BadInputsAreNamedErrorsAndEmptyOutputs)
     EXPECT_NE(std::string(filter->GetLastError()).find("'tibia'"), std::string::npos)
       << filter->GetLastError();
   }
+}
+
+// RenderedMeasurement draws ID renders; with no X server answering and no Xvfb to start, VTK's
+// render window would abort the process (a Python interpreter with it): both filters must
+// fail with an error saying so instead, and run again once the option is off.
+TEST(ExposeFilters, RenderedMeasurementWithNoDisplayIsANamedError)
+{
+  struct SavedEnv
+  {
+    std::string Name;
+    std::optional<std::string> Value;
+    explicit SavedEnv(const char* name)
+      : Name(name)
+    {
+      if (const char* v = std::getenv(name))
+      {
+        this->Value = v;
+      }
+    }
+    ~SavedEnv()
+    {
+      if (this->Value)
+      {
+        ::setenv(this->Name.c_str(), this->Value->c_str(), 1);
+      }
+      else
+      {
+        ::unsetenv(this->Name.c_str());
+      }
+    }
+  } display("DISPLAY"), path("PATH");
+  ::setenv("DISPLAY", ":4711", 1); // answers nobody; EnsureDisplay then looks for Xvfb
+  ::setenv("PATH", "/nonexistent", 1);
+
+  auto model = BoxInShell();
+  const std::string rig = cw::RigToJson(BoxInShellRig());
+  vtkNew<vtkCwViewSelectionFilter> selection;
+  vtkNew<vtkCwExposeFilter> expose;
+  for (vtkAlgorithm* a :
+    { static_cast<vtkAlgorithm*>(selection), static_cast<vtkAlgorithm*>(expose) })
+  {
+    a->SetInputDataObject(model);
+  }
+  selection->SetRigJson(rig.c_str());
+  selection->AddTarget("target");
+  selection->SetWidth(Pixels);
+  selection->SetHeight(Pixels);
+  selection->RenderedMeasurementOn();
+  expose->SetRigJson(rig.c_str());
+  expose->AddTarget("target");
+  expose->SetWidth(Pixels);
+  expose->SetHeight(Pixels);
+  expose->RenderedMeasurementOn();
+  {
+    Observed events(selection);
+    selection->Update();
+    EXPECT_GE(events.Errors->Count, 1);
+    EXPECT_NE(std::string(selection->GetLastError()).find("needs an X display"), std::string::npos)
+      << selection->GetLastError();
+    EXPECT_EQ(selection->GetOutput()->GetNumberOfRows(), 0);
+  }
+  {
+    Observed events(expose);
+    expose->Update();
+    EXPECT_GE(events.Errors->Count, 1);
+    EXPECT_NE(std::string(expose->GetLastError()).find("Xvfb is not installed"), std::string::npos)
+      << expose->GetLastError();
+    EXPECT_EQ(cw::GetNumberOfParts(expose->GetOutput()), 0u);
+  }
+  // The software measurement needs no display.
+  selection->RenderedMeasurementOff();
+  selection->Update();
+  EXPECT_STREQ(selection->GetLastError(), "");
+  EXPECT_GT(selection->GetOutput()->GetNumberOfRows(), 0);
 }
