@@ -18,6 +18,18 @@ option(CUTAWAY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(CUTAWAY_FUZZ "Build only io/, the shape database and the libFuzzer targets of tests/fuzz (clang)" OFF)
 # CUTAWAY_PYTHON (the `cutaway` Python module, python/) is declared below, once VTK's
 # wrapping tools and Python have been looked for.
+# The capability libraries (cw_add_library's and cwio) as shared libraries with a
+# versioned soname (issue 20 item 4). Off: the executables, the tests and the Python extension
+# link them statically, the .deb ships no private library. See cmake/CutawayInstall.cmake.
+option(CUTAWAY_SHARED_LIBS "Build the cw* libraries as shared libraries (versioned sonames)" OFF)
+# Pre-1.0 every minor release may break the ABI: the soname carries major.minor.
+set(CUTAWAY_SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+include(GNUInstallDirs)
+if(CUTAWAY_SHARED_LIBS)
+  # The build tree runs with its own RPATH (CMake's default); installed executables find the
+  # libraries next door, so an unpacked .deb or any prefix works without LD_LIBRARY_PATH.
+  set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+endif()
 
 if(CUTAWAY_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
@@ -82,10 +94,13 @@ elseif(CUTAWAY_PYTHON AND NOT _cw_python_default)
     "headers (python3-dev) and a python3 that imports vtkmodules (${Python3_EXECUTABLE})")
 endif()
 
+set(BUILD_SHARED_LIBS ${CUTAWAY_SHARED_LIBS}) # io/CMakeLists.txt names no library type
 add_subdirectory(io)
+unset(BUILD_SHARED_LIBS) # app/'s untyped libraries (cwpipeline) stay static
 # Position independent like the filter libraries (cw_add_library): linked into the Python
 # extension too.
 set_target_properties(cwio PROPERTIES POSITION_INDEPENDENT_CODE ON)
+cw_install_library(cwio) # versioned, installed with its headers (cmake/CutawayLibrary.cmake)
 if(CUTAWAY_FUZZ)
   add_subdirectory(filters/shape_search)
   add_subdirectory(tests/fuzz)
@@ -98,6 +113,9 @@ add_subdirectory(tools)
 if(CUTAWAY_PYTHON)
   add_subdirectory(python)
 endif()
+
+# install() rules, the CMake package config (find_package(Cutaway)) and CPack's .deb.
+include(CutawayInstall)
 
 if(CUTAWAY_BUILD_TESTS)
   enable_testing()

@@ -36,3 +36,6 @@ endif()
 if(CUTAWAY_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+if(NOT CUTAWAY_SANITIZE)
+  add_subdirectory(package) # label package: the installed tree and the .deb
+endif()

@@ -1,0 +1,16 @@
+# tests/package: the installed tree and the .deb (issue 20 item 4), label `package`.
+#   package_downstream  cmake --install into a temporary prefix, tests/downstream built against
+#                       it with find_package(Cutaway), its cut part's volume checked
+#   package_deb         cpack's cutaway_<version>_<arch>.deb unpacked (dpkg-deb -x) into a
+#                       temporary root; its cutaway, cutaway-studio and Python module run there
+# ./dev package runs both; ./dev test runs them only with CUTAWAY_TEST_PACKAGE=1 (they install
+# and package what the build made: ~1-2 min on this machine, see README.md "Install and package").
+# Not in the sanitizer build (an instrumented library does not link into a plain program).
+add_test(NAME package_downstream
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DSOURCE_DIR=${CUTAWAY_TESTS_DIR}/downstream
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream.cmake)
+add_test(NAME package_deb
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_deb.sh ${PROJECT_BINARY_DIR} ${PROJECT_VERSION}
+    ${CMAKE_CURRENT_BINARY_DIR}/deb)
+set_tests_properties(package_downstream package_deb PROPERTIES LABELS package TIMEOUT 600)
