@@ -32,8 +32,11 @@ function(cw_install_library name)
   list(APPEND _includes "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/cutaway>")
   set_target_properties(${name} PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_includes}")
   if(CUTAWAY_SHARED_LIBS)
+    # No -D<name>_EXPORTS: on ELF both branches of <NAME>_EXPORT are visibility("default"),
+    # and without the define the objects' command lines are the static build's, so switching
+    # CUTAWAY_SHARED_LIBS recompiles nothing (ccache hits) and only relinks.
     set_target_properties(${name} PROPERTIES
-      VERSION ${PROJECT_VERSION} SOVERSION ${CUTAWAY_SOVERSION})
+      VERSION ${PROJECT_VERSION} SOVERSION ${CUTAWAY_SOVERSION} DEFINE_SYMBOL "")
   endif()
   install(TARGETS ${name} EXPORT CutawayTargets
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT runtime

@@ -3,8 +3,8 @@
 #                       it with find_package(Cutaway), its cut part's volume checked
 #   package_deb         cpack's cutaway_<version>_<arch>.deb unpacked (dpkg-deb -x) into a
 #                       temporary root; its cutaway, cutaway-studio and Python module run there
-# ./dev package runs both; ./dev test runs them only with CUTAWAY_TEST_PACKAGE=1 (they install
-# and package what the build made: ~1-2 min on this machine, see README.md "Install and package").
+# ./dev package runs both, and so does ./dev test (~15 s together; CUTAWAY_SKIP_PACKAGE=1
+# leaves them out). package_deb packages what the build made: run it after a build.
 # Not in the sanitizer build (an instrumented library does not link into a plain program).
 add_test(NAME package_downstream
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
