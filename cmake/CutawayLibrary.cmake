@@ -2,10 +2,12 @@
 # export-header / include block in every folder (issue 19 item 6; VTK's vtk_module_add_module
 # is the model).
 #
-#   cw_add_library(<name>
+#   cw_add_library(<name> [INTERNAL]
 #     SOURCES <file>...          the library's .cxx files
 #     [PUBLIC <target>...]       link interface (what its headers need)
 #     [PRIVATE <target>...])     implementation-only links
+#   INTERNAL: not in the C++ package (app/engine's cwexpose links widgets/render, which is not):
+#   no headers, no export; only its shared object is installed when CUTAWAY_SHARED_LIBS is on.
 #
 # The library is built from its folder: <name>_export.h (generate_export_header, macro
 # <NAME>_EXPORT) is generated in the folder's binary directory, and both the folder and that
@@ -25,6 +27,18 @@ include(GNUInstallDirs)
 # its source folder and the generated export header, flat under include/cutaway), its
 # include directories made relocatable. For cw_add_library()'s libraries and for cwio.
 function(cw_install_library name)
+  cmake_parse_arguments(PARSE_ARGV 1 _cwi "INTERNAL" "" "")
+  if(_cwi_INTERNAL)
+    # Not part of the C++ package (it links libraries that are not, e.g. widgets/render): only
+    # the shared object the installed programs and the Python extension load.
+    if(CUTAWAY_SHARED_LIBS)
+      set_target_properties(${name} PROPERTIES
+        VERSION ${PROJECT_VERSION} SOVERSION ${CUTAWAY_SOVERSION} DEFINE_SYMBOL "")
+      install(TARGETS ${name} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT runtime
+        NAMELINK_SKIP)
+    endif()
+    return()
+  endif()
   get_target_property(_source_dir ${name} SOURCE_DIR)
   get_target_property(_binary_dir ${name} BINARY_DIR)
   get_target_property(_includes ${name} INTERFACE_INCLUDE_DIRECTORIES)
@@ -48,7 +62,7 @@ function(cw_install_library name)
 endfunction()
 
 function(cw_add_library name)
-  cmake_parse_arguments(PARSE_ARGV 1 _cw "" "" "SOURCES;PUBLIC;PRIVATE")
+  cmake_parse_arguments(PARSE_ARGV 1 _cw "INTERNAL" "" "SOURCES;PUBLIC;PRIVATE")
   if(_cw_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "cw_add_library(${name}): unknown arguments ${_cw_UNPARSED_ARGUMENTS}")
   endif()
@@ -65,5 +79,9 @@ function(cw_add_library name)
   target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
   target_link_libraries(${name} PUBLIC ${_cw_PUBLIC} PRIVATE ${_cw_PRIVATE})
   set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
-  cw_install_library(${name})
+  if(_cw_INTERNAL)
+    cw_install_library(${name} INTERNAL)
+  else()
+    cw_install_library(${name})
+  endif()
 endfunction()

@@ -10,7 +10,7 @@
 # cw_add_library: position independent, because the two filters are also wrapped into the
 # cutaway Python extension (python/module, issue 20); so are the static libraries it links from
 # widgets/render (the filters' ID renders), set here so widgets/ stays untouched.
-cw_add_library(cwexpose
+cw_add_library(cwexpose INTERNAL
   SOURCES cwExpose.cxx cwExposeReport.cxx cwExposeFilterInputs.cxx
     vtkCwViewSelectionFilter.cxx vtkCwExposeFilter.cxx
   PUBLIC cwinset cwocclusion cwrender cwio nlohmann_json::nlohmann_json
