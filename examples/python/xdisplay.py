@@ -14,7 +14,11 @@ def ensure():
     read, write = os.pipe()
     try:
         xvfb = subprocess.Popen(
-            ["Xvfb", "-displayfd", str(write), "-screen", "0", "1280x1024x24", "-nolisten", "tcp"],
+            ["Xvfb", "-displayfd", str(write), "-screen", "0", "1280x1024x24", "-nolisten", "tcp",
+             # -noreset: without it the server resets when its last client leaves (a render
+             # window closed), and a window opened during the reset gets "bad X server
+             # connection" (seen in 2 of 5 runs). cwDisplay.cxx passes it too.
+             "-noreset"],
             pass_fds=(write,), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     except FileNotFoundError:
         raise SystemExit("no DISPLAY and no Xvfb: install the xvfb package or set DISPLAY")
