@@ -2454,10 +2454,8 @@ size_t Cracks(const cw::TriangleMesh& m, double tol)
 
 TEST(FreeformWindow, InteractiveCapsOfABumpyShellWeldAcrossTheWindowsFaces)
 {
-  // Four window cuts and a crack count of thousands of edges: 95 s unoptimized. The interactive
-  // cut's new paths (the volume's triangles as caps, corners written as its vertices) run
-  // under the sanitizers in every other window test.
-  CW_SKIP_UNDER_SANITIZERS("four window cuts and an edge-by-edge crack count, 95 s there");
+  // Four window cuts and a crack count of thousands of edges (95 s at -O0 under the sanitizers,
+  // which skipped it; the sanitizer build is -O1 since session 9).
   // The window's inner sheet lies in the shell's thickness, so it is the cap; its faces, a
   // prism face per triangle of R, must weld into one watertight cap (cracks between them show
   // as dark dots under the illustrative style's edge shadows). The part is closed, so every

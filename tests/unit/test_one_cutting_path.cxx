@@ -379,9 +379,8 @@ TEST(OneCuttingVolume, SavedExposePipelineReproducesTheExposeCutsOfAPoorlyFitted
 
 TEST(OneCuttingVolume, SavedExposePipelineReproducesTheExposeCutsOfTheKnee)
 {
-  // An expose of the knee sample and nine exact re-cuts: 98 s unoptimized; the poorly fitted
-  // tube above runs the same path under the sanitizers.
-  CW_SKIP_UNDER_SANITIZERS("an expose and nine exact re-cuts of the knee, 98 s there");
+  // An expose of the knee sample and nine exact re-cuts (98 s at -O0 under the sanitizers, which
+  // skipped it; the sanitizer build is -O1 since session 9).
   vtkSmartPointer<vtkPartitionedDataSetCollection> model = cw::ReadModel(Knee);
   cw::Rig rig = cw::RigModel(model, "knee-sample");
   rig.Views.push_back({ "anterolateral", cw::ReadCamera(Camera) });
