@@ -16,6 +16,7 @@ add_library(cwstudio STATIC
   qCwModelingPanel.cxx
   qCwAutosave.cxx
   qCwStudioCutEditor.cxx
+  qCwStudioCutTool.cxx
   qCwStudioLod.cxx
   qCwRecentFiles.cxx
   qCwStudioScene.cxx

@@ -1,6 +1,7 @@
 #include "qCwStudioScene.h"
 
 #include "cwModelRenderer.h"
+#include "cwPartNames.h"
 #include "cwPipelineView.h"
 #include "cwRigRenderer.h"
 #include "qCwStudioController.h"
@@ -23,6 +24,7 @@
 #include <vtkRenderWindow.h>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 qCwStudioScene::qCwStudioScene(qCwStudioController* controller, QVTKOpenGLNativeWidget* view,
@@ -128,6 +130,100 @@ void qCwStudioScene::relayoutLabels()
   }
   this->LabelLayoutMs = timer.nsecsElapsed() * 1e-6;
   ++this->LabelLayouts;
+}
+
+void qCwStudioScene::interactionStarted()
+{
+  if (!this->Style->IsWheeling())
+  {
+    this->setInteracting(true);
+  }
+}
+
+void qCwStudioScene::cameraMoved()
+{
+  if (!this->overlaysFollowCamera() || !this->Controller->shownModel())
+  {
+    if (this->Style->DeferCameraRender)
+    {
+      this->RenderWindow->Render(); // the frame the style did not draw
+    }
+    return;
+  }
+  // The style moved the camera without drawing (DeferCameraRender): lay the labels and the
+  // targets' outline out for the new camera, then draw the frame once.
+  this->storeCamera();
+  this->Renderer->ResetCameraClippingRange();
+  this->relayoutLabels();
+  this->RenderWindow->Render();
+}
+
+void qCwStudioScene::interactionEnded()
+{
+  // The gesture's last frames drew the level of detail: the still picture is the full one.
+  const bool full = this->isInteracting() && this->lodActive();
+  this->setInteracting(false);
+  if (full)
+  {
+    this->Renderer->ResetCameraClippingRange(); // for the full meshes' bounds
+    if (!this->overlaysFollowCamera())
+    {
+      this->RenderWindow->Render(); // (with labels or an outline, the relayout draws)
+    }
+  }
+}
+
+bool qCwStudioScene::partAt(int x, int y, int* part)
+{
+  qCwStudioController* c = this->Controller;
+  vtkPartitionedDataSetCollection* shown = c->shownModel();
+  if (!shown)
+  {
+    return false;
+  }
+  this->storeCamera();
+  const int* size = this->RenderWindow->GetSize();
+  cw::RenderOptions o;
+  o.Width = size[0];
+  o.Height = size[1];
+  o.Camera = c->camera();
+  const cw::PartIdImage ids = cw::RenderPartIds(shown, o);
+  if (x < 0 || y < 0 || x >= ids.Width || y >= ids.Height)
+  {
+    return false;
+  }
+  const int id = ids.Ids[size_t(y) * ids.Width + x];
+  if (id < 0)
+  {
+    return false;
+  }
+  *part = cw::FindPart(c->sourceModel(), cw::GetPartName(shown, id));
+  return true;
+}
+
+void qCwStudioScene::viewRay(int x, int y, double origin[3], double direction[3]) const
+{
+  double near[4], far[4];
+  this->Renderer->SetDisplayPoint(x, y, 0.0);
+  this->Renderer->DisplayToWorld();
+  this->Renderer->GetWorldPoint(near);
+  this->Renderer->SetDisplayPoint(x, y, 1.0);
+  this->Renderer->DisplayToWorld();
+  this->Renderer->GetWorldPoint(far);
+  double len = 0;
+  for (int k = 0; k < 3; ++k)
+  {
+    near[k] /= near[3];
+    far[k] /= far[3];
+    origin[k] = near[k];
+    direction[k] = far[k] - near[k];
+    len += direction[k] * direction[k];
+  }
+  len = std::sqrt(len);
+  for (int k = 0; k < 3 && len > 0; ++k)
+  {
+    direction[k] /= len;
+  }
 }
 
 void qCwStudioScene::storeCamera()

@@ -53,6 +53,20 @@ public:
   int partActors() const { return this->PartActors; }
   /// The view's camera into the controller.
   void storeCamera();
+  /// The camera's gestures (the interactor style's events): a start draws the level of detail
+  /// (not a wheel step's, drawn in full); a move lays the labels and the targets' outline out
+  /// for the new camera and draws the frame the style deferred (live labels, issues 6 and 18);
+  /// an end draws the full meshes again (the overlays' relayout, which follows, draws them).
+  void interactionStarted();
+  void cameraMoved();
+  void interactionEnded();
+  /// The shown part drawn at the view pixel (x, y) (VTK's lower-left origin), by an ID render
+  /// from the view's camera (exactly as the occlusion code sees it: no tolerance, no hidden
+  /// parts): false for the background or no model; else *part is its index in the source
+  /// model (-1 when it has none).
+  bool partAt(int x, int y, int* part);
+  /// The view ray through the view pixel (x, y) (VTK's lower-left origin), model coordinates.
+  void viewRay(int x, int y, double origin[3], double direction[3]) const;
 
   /// Draws the rig's mappings over the model seen through (View > Show mappings).
   void setShowMappings(bool on) { this->ShowMappings = on; }

@@ -13,6 +13,7 @@
 #include "qCwRecentFiles.h"
 #include "qCwStudioClickCuts.h"
 #include "qCwStudioCutEditor.h"
+#include "qCwStudioCutTool.h"
 #include "qCwStudioExposer.h"
 #include "qCwStudioMappingEditor.h"
 #include "qCwStudioWindowSketcher.h"
@@ -46,7 +47,6 @@
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkActor.h>
-#include <vtkCallbackCommand.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkNew.h>
 #include <vtkOutputWindow.h>
@@ -54,39 +54,6 @@
 #include <vtkRenderer.h>
 
 #include <cstring>
-
-namespace
-{
-
-void OnEndInteraction(vtkObject*, unsigned long, void* clientData, void*)
-{
-  static_cast<qCwStudioWindow*>(clientData)->interactionEnded();
-}
-
-void OnStartInteraction(vtkObject* caller, unsigned long, void* clientData, void*)
-{
-  // A wheel step's Start/End pair draws one frame: in full.
-  auto* style = vtkCwStudioInteractorStyle::SafeDownCast(caller);
-  if (!style || !style->IsWheeling())
-  {
-    static_cast<qCwStudioWindow*>(clientData)->setInteracting(true);
-  }
-}
-
-void OnInteraction(vtkObject*, unsigned long, void* clientData, void*)
-{
-  static_cast<qCwStudioWindow*>(clientData)->cameraMovedDuringInteraction();
-}
-
-/// Remembers where the left button went down; interactionEnded() picks when it came up there.
-/// (The interactor style grabs the mouse on press, so the release reaches only the style.)
-void OnLeftButtonPress(vtkObject* caller, unsigned long, void* clientData, void*)
-{
-  const int* p = static_cast<vtkRenderWindowInteractor*>(caller)->GetEventPosition();
-  static_cast<qCwStudioWindow*>(clientData)->leftButtonPressed(p[0], p[1]);
-}
-
-} // namespace
 
 qCwStudioWindow::qCwStudioWindow(QWidget* parent)
   : QMainWindow(parent)
@@ -132,18 +99,6 @@ qCwStudioWindow::qCwStudioWindow(QWidget* parent)
       }
       this->updateSeeThrough();
     });
-  vtkNew<vtkCallbackCommand> end;
-  end->SetCallback(OnEndInteraction);
-  end->SetClientData(this);
-  style->AddObserver(vtkCommand::EndInteractionEvent, end);
-  vtkNew<vtkCallbackCommand> moved;
-  moved->SetCallback(OnInteraction);
-  moved->SetClientData(this);
-  style->AddObserver(vtkCommand::InteractionEvent, moved);
-  vtkNew<vtkCallbackCommand> started;
-  started->SetCallback(OnStartInteraction);
-  started->SetClientData(this);
-  style->AddObserver(vtkCommand::StartInteractionEvent, started);
   // What the view draws, with the level of detail while interacting (copies made on a worker).
   this->Scene = new qCwStudioScene(this->Controller, this->View, this->Renderer, style, this);
   this->Scene->setLodThreshold(QSettings().value("view/lodThreshold", 50000).toInt());
@@ -151,10 +106,22 @@ qCwStudioWindow::qCwStudioWindow(QWidget* parent)
   { return this->MappingEditor->isActive() ? this->MappingEditor->part() : -1; };
   this->CutEditor->setLodProvider(
     [this](vtkPolyData* full) { return this->Scene->gestureCopy(full); });
-  vtkNew<vtkCallbackCommand> click;
-  click->SetCallback(OnLeftButtonPress);
-  click->SetClientData(this);
-  this->RenderWindow->GetInteractor()->AddObserver(vtkCommand::LeftButtonPressEvent, click, 1.0);
+  this->Cuts = new qCwStudioCutTool(this->Controller, this->CutEditor, this->Exposer,
+    this->ClickCuts, this->Scene, this->RenderWindow, this);
+  this->Cuts->Pick = [this](int x, int y) { return this->pickAt(x, y); };
+  this->Cuts->Rebuild = [this]() { this->rebuildScene(); };
+  connect(this->Cuts, &qCwStudioCutTool::message, this,
+    [this](const QString& text) { this->statusBar()->showMessage(text, 8000); });
+  // The camera's gestures: the level of detail from their start (a wheel step's frame is drawn
+  // in full), the labels laid out while the camera moves, a pick when a gesture ends where the
+  // left button went down (the style grabs the mouse on press: the release reaches only it).
+  style->AddObserver(vtkCommand::EndInteractionEvent, this, &qCwStudioWindow::interactionEnded);
+  style->AddObserver(
+    vtkCommand::InteractionEvent, this, &qCwStudioWindow::cameraMovedDuringInteraction);
+  style->AddObserver(
+    vtkCommand::StartInteractionEvent, this->Scene, &qCwStudioScene::interactionStarted);
+  this->RenderWindow->GetInteractor()->AddObserver(
+    vtkCommand::LeftButtonPressEvent, this, &qCwStudioWindow::onLeftButtonPress, 1.0);
   this->setCentralWidget(this->View);
 
   this->buildActions();
@@ -219,34 +186,7 @@ qCwStudioWindow::qCwStudioWindow(QWidget* parent)
     [this](const QString& m) { this->statusBar()->showMessage(m, 8000); });
   connect(c, &qCwStudioController::pipelineChanged, this, &qCwStudioWindow::refreshBevel);
   connect(this->PartTree, &QTreeWidget::itemSelectionChanged, this, &qCwStudioWindow::refreshBevel);
-  connect(this->InsetConstraints, &QAction::toggled, this,
-    [this](bool on)
-    {
-      this->CutEditor->setConstraints(nullptr);
-      if (on)
-      {
-        this->storeCamera();
-        const int* size = this->RenderWindow->GetSize();
-        if (!this->Exposer->prepareConstraints(this->Controller->camera(), size[0], size[1]))
-        {
-          QSignalBlocker b(this->InsetConstraints);
-          this->InsetConstraints->setChecked(false);
-        }
-      }
-    });
-  connect(this->Exposer, &qCwStudioExposer::constraintsReady, this,
-    [this](bool ok)
-    {
-      if (ok && this->InsetConstraints->isChecked())
-      {
-        this->CutEditor->setConstraints(this->Exposer->constraints());
-      }
-      else
-      {
-        QSignalBlocker b(this->InsetConstraints);
-        this->InsetConstraints->setChecked(false);
-      }
-    });
+  this->Cuts->setActions(this->InsetConstraints, this->LayerMode);
   connect(this->Exposer, &qCwStudioExposer::finished, this,
     [this](bool)
     {
@@ -426,19 +366,15 @@ void qCwStudioWindow::leftButtonPressed(int x, int y)
   this->PressedAt = { { x, y } };
 }
 
+void qCwStudioWindow::onLeftButtonPress()
+{
+  const int* p = this->RenderWindow->GetInteractor()->GetEventPosition();
+  this->leftButtonPressed(p[0], p[1]);
+}
+
 void qCwStudioWindow::interactionEnded()
 {
-  // The gesture's last frames drew the level of detail: the still picture is the full one.
-  const bool full = this->isInteracting() && this->lodActive();
-  this->setInteracting(false);
-  if (full)
-  {
-    this->Renderer->ResetCameraClippingRange(); // for the full meshes' bounds
-    if (!this->overlaysFollowCamera())
-    {
-      this->RenderWindow->Render(); // (with labels or an outline, the relayout below draws)
-    }
-  }
+  this->Scene->interactionEnded();
   const int* p = this->RenderWindow->GetInteractor()->GetEventPosition();
   if (std::abs(p[0] - this->PressedAt[0]) + std::abs(p[1] - this->PressedAt[1]) <= 2)
   {
@@ -469,50 +405,16 @@ void qCwStudioWindow::interactionEnded()
 
 void qCwStudioWindow::cameraMovedDuringInteraction()
 {
-  if (!this->overlaysFollowCamera() || !this->Controller->shownModel())
-  {
-    if (this->Style->DeferCameraRender)
-    {
-      this->RenderWindow->Render(); // the frame the style did not draw
-    }
-    return;
-  }
-  // The style moved the camera without drawing (DeferCameraRender): lay the labels and the
-  // targets' outline out for the new camera, then draw the frame once (live labels, issue 6;
-  // the outline, issue 18).
-  this->storeCamera();
-  this->Renderer->ResetCameraClippingRange();
-  this->relayoutLabels();
-  this->RenderWindow->Render();
+  this->Scene->cameraMoved();
 }
 
 int qCwStudioWindow::pickAt(int x, int y, bool toggleSelection)
 {
-  qCwStudioController* c = this->Controller;
-  vtkPartitionedDataSetCollection* shown = c->shownModel();
-  if (!shown)
+  int part = -1;
+  if (!this->Scene->partAt(x, y, &part))
   {
     return -1;
   }
-  // The ID render of the shown parts from the view's camera: the part that owns the pixel,
-  // exactly as the occlusion code sees it (no tolerance, no hidden parts).
-  this->storeCamera();
-  const int* size = this->RenderWindow->GetSize();
-  cw::RenderOptions o;
-  o.Width = size[0];
-  o.Height = size[1];
-  o.Camera = c->camera();
-  const cw::PartIdImage ids = cw::RenderPartIds(shown, o);
-  if (x < 0 || y < 0 || x >= ids.Width || y >= ids.Height)
-  {
-    return -1;
-  }
-  const int id = ids.Ids[size_t(y) * ids.Width + x];
-  if (id < 0)
-  {
-    return -1;
-  }
-  const int part = cw::FindPart(c->sourceModel(), cw::GetPartName(shown, id));
   // A Ctrl-click adds the part to the tree's selection or takes it out (several parts for a
   // part-in-whole query, the bevel), as a Ctrl-click in the tree does; not the Cut tool's
   // press, whose Ctrl means a free drag.
@@ -520,185 +422,39 @@ int qCwStudioWindow::pickAt(int x, int y, bool toggleSelection)
   {
     this->PartTree->selectPart(unsigned(part), toggleSelection);
   }
-  this->statusBar()->showMessage(c->partName(part), 5000);
+  this->statusBar()->showMessage(this->Controller->partName(part), 5000);
   emit this->partPicked(part);
   return part;
 }
 
 void qCwStudioWindow::viewRay(int x, int y, double origin[3], double direction[3])
 {
-  double near[4], far[4];
-  this->Renderer->SetDisplayPoint(x, y, 0.0);
-  this->Renderer->DisplayToWorld();
-  this->Renderer->GetWorldPoint(near);
-  this->Renderer->SetDisplayPoint(x, y, 1.0);
-  this->Renderer->DisplayToWorld();
-  this->Renderer->GetWorldPoint(far);
-  double len = 0;
-  for (int k = 0; k < 3; ++k)
-  {
-    near[k] /= near[3];
-    far[k] /= far[3];
-    origin[k] = near[k];
-    direction[k] = far[k] - near[k];
-    len += direction[k] * direction[k];
-  }
-  len = std::sqrt(len);
-  for (int k = 0; k < 3 && len > 0; ++k)
-  {
-    direction[k] /= len;
-  }
+  this->Scene->viewRay(x, y, origin, direction);
 }
 
 bool qCwStudioWindow::cutPress(int x, int y, int button, bool ctrl)
 {
-  this->CutPart = -1;
-  const int part = this->pickAt(x, y);
-  if (part < 0)
-  {
-    return false; // the background: the camera moves
-  }
-  this->CutPart = part;
-  this->setInteracting(true); // the level of detail until the release
-  if (this->CutEditor->hasConstraints())
-  {
-    // Constraints hold for the view they were computed for.
-    this->storeCamera();
-    const cw::CameraParameters &now = this->Controller->camera(),
-                               &then = this->Exposer->constraintsCamera();
-    if (now.Position != then.Position || now.FocalPoint != then.FocalPoint ||
-      now.ViewUp != then.ViewUp)
-    {
-      this->CutEditor->setConstraints(nullptr);
-      const int* size = this->RenderWindow->GetSize();
-      this->Exposer->prepareConstraints(now, size[0], size[1]);
-      this->statusBar()->showMessage(
-        tr("The view moved: inset constraints are being computed for it again"), 8000);
-    }
-  }
-  double o[3], d[3];
-  this->viewRay(x, y, o, d);
-  QString why;
-  if (!this->CutEditor->begin(unsigned(part), Eigen::Vector3d(o[0], o[1], o[2]),
-        Eigen::Vector3d(d[0], d[1], d[2]),
-        button == 1 ? qCwStudioCutEditor::Gesture::Slide : qCwStudioCutEditor::Gesture::Resize,
-        ctrl, &why))
-  {
-    this->statusBar()->showMessage(why, 8000);
-  }
-  return true; // a gesture on a part never moves the camera
+  return this->Cuts->press(x, y, button, ctrl);
 }
 
 void qCwStudioWindow::cutMove(int x, int y)
 {
-  if (!this->CutEditor->isDragging())
-  {
-    return;
-  }
-  double o[3], d[3];
-  this->viewRay(x, y, o, d);
-  this->CutEditor->move(Eigen::Vector3d(o[0], o[1], o[2]), Eigen::Vector3d(d[0], d[1], d[2]));
+  this->Cuts->move(x, y);
 }
 
 void qCwStudioWindow::cutRelease(int, int, bool click)
 {
-  const int part = this->CutPart;
-  this->CutPart = -1;
-  // Full resolution again; the edit (or the cancelled preview) redraws the scene.
-  // Only a drag drew frames (a click or a refused press drew none).
-  const bool full =
-    this->isInteracting() && this->lodActive() && !click && this->CutEditor->isDragging();
-  this->setInteracting(false);
-  const int rebuilds = this->Scene->rebuilds();
-  if (click)
-  {
-    this->CutEditor->cancel();
-    if (part >= 0)
-    {
-      this->toggleCut(unsigned(part), this->RenderWindow->GetInteractor()->GetShiftKey() != 0);
-    }
-  }
-  else if (this->CutEditor->isDragging())
-  {
-    const cw::PartCut cut = this->CutEditor->currentCut();
-    if (this->CutEditor->end() && cut.Open)
-    {
-      this->LastOpenCut[unsigned(part)] = cut;
-    }
-  }
-  if (full && this->Scene->rebuilds() == rebuilds)
-  {
-    this->rebuildScene(); // nothing redrew it: the full meshes again
-  }
+  this->Cuts->release(click, this->RenderWindow->GetInteractor()->GetShiftKey() != 0);
 }
 
 bool qCwStudioWindow::toggleCut(unsigned int part, bool below)
 {
-  if (this->LayerMode->isChecked())
-  {
-    if (!this->CutEditor->hasConstraints())
-    {
-      this->statusBar()->showMessage(
-        tr("Layer mode needs the inset constraints of this view (View > Inset constraints)"), 8000);
-      return false;
-    }
-    return below ? this->ClickCuts->toggleLayersBelow(part)
-                 : this->ClickCuts->toggleLayersAbove(part);
-  }
-  if (this->CutEditor->hasConstraints())
-  {
-    return this->ClickCuts->openOrClose(part); // as far as the inset constraints allow
-  }
-  const int step = this->CutEditor->stepOf(part);
-  if (step < 0)
-  {
-    this->statusBar()->showMessage(
-      tr("%1 has no cut step: add one (Pipeline dock) or Expose a target")
-        .arg(this->Controller->partName(part)),
-      8000);
-    return false;
-  }
-  cw::PartCut cut = this->CutEditor->cutOf(part);
-  if (cut.Open)
-  {
-    this->LastOpenCut[part] = cut;
-    cut.Open = false;
-  }
-  else
-  {
-    const auto last = this->LastOpenCut.find(part);
-    cut = last != this->LastOpenCut.end() ? last->second : cw::PartCut{ true, {}, 0.0, false };
-    cut.Open = true;
-  }
-  qCwStudioDocument doc = this->Controller->document();
-  qCwStudioCutEditor::writeCut(doc.Pipeline.Steps[size_t(step)], cut, false);
-  return this->Controller->commitDocument(
-    (cut.Open ? tr("Open cut of %1") : tr("Close cut of %1")).arg(this->Controller->partName(part)),
-    doc);
+  return this->Cuts->toggleCut(part, below);
 }
 
 bool qCwStudioWindow::setBevel(int degrees)
 {
-  this->storeCamera();
-  const cw::CameraParameters& cam = this->Controller->camera();
-  std::array<double, 3> view{ { cam.Position[0] - cam.FocalPoint[0],
-    cam.Position[1] - cam.FocalPoint[1], cam.Position[2] - cam.FocalPoint[2] } };
-  const double len = std::sqrt(view[0] * view[0] + view[1] * view[1] + view[2] * view[2]);
-  for (double& x : view)
-  {
-    x /= len > 0 ? len : 1.0;
-  }
-  qCwStudioDocument doc = this->Controller->document();
-  const std::vector<std::string> selected = this->selectedPartNames();
-  const std::vector<int> steps = cw::BevelSteps(doc.Pipeline.Steps, selected);
-  if (cw::SetBevel(doc.Pipeline.Steps, steps, degrees, view) == 0)
-  {
-    return false;
-  }
-  return this->Controller->commitDocument(selected.empty()
-      ? tr("Bevel %1 degrees").arg(degrees)
-      : tr("Bevel %1 degrees (%n selected cut(s))", nullptr, int(steps.size())).arg(degrees),
-    doc);
+  return this->Cuts->setBevel(degrees, this->selectedPartNames());
 }
 
 std::vector<std::string> qCwStudioWindow::selectedPartNames() const

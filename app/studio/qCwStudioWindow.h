@@ -47,6 +47,7 @@ class qCwTargetListWidget;
 class qCwRecentFiles;
 class qCwStudioClickCuts;
 class qCwStudioCutEditor;
+class qCwStudioCutTool;
 class qCwStudioMappingEditor;
 class qCwStudioWindowSketcher;
 class qCwStudioExposer;
@@ -155,6 +156,8 @@ public:
   /// (below: Shift-click).
   bool toggleCut(unsigned int part, bool below = false);
   qCwStudioClickCuts* clickCuts() { return this->ClickCuts; }
+  /// The Cut tool's gestures (press, drag, release), clicks and bevel (qCwStudioCutTool).
+  qCwStudioCutTool* cutTool() { return this->Cuts; }
   /// View > Edit mapping: the selected part's box frame in a box widget (qCwStudioMappingEditor).
   QAction* editMappingAction() { return this->EditMapping; }
   qCwStudioMappingEditor* mappingEditor() { return this->MappingEditor; }
@@ -228,6 +231,8 @@ private:
   void buildActions();
   void buildDocks();
   void storeCamera();
+  /// The interactor's left button press: leftButtonPressed at its event position.
+  void onLeftButtonPress();
 
   qCwStudioController* Controller = nullptr;
   QVTKOpenGLNativeWidget* View = nullptr;
@@ -264,8 +269,7 @@ private:
   void refreshBevel();
   QAction* LayerMode = nullptr;
   vtkCwStudioInteractorStyle* Style = nullptr;
-  int CutPart = -1; ///< the part under the Cut tool's press
-  std::map<unsigned int, cw::PartCut> LastOpenCut;
+  qCwStudioCutTool* Cuts = nullptr; ///< the Cut tool's gestures, clicks and bevel
   bool Refreshing = false;
   qCwStudioScene* Scene = nullptr;
   QAction* LodAction = nullptr;

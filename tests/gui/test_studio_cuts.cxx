@@ -20,6 +20,7 @@
 #include "qCwStudioClickCuts.h"
 #include "qCwStudioController.h"
 #include "qCwStudioCutEditor.h"
+#include "qCwStudioCutTool.h"
 #include "qCwStudioExposer.h"
 #include "qCwStudioWindow.h"
 #include "studio_script.h"
@@ -463,6 +464,92 @@ TEST_F(StudioCuts, CtrlAndFreeDragsFromAClosedCutOpenIt)
   EXPECT_GE(cut.Range.V1, a.Parameters[1]);
   EXPECT_LT(this->PartPixels("Model_96_tibia"), before - 200);
   Screenshot(this->Window.get(), "25-closed-cut-dragged-open");
+}
+
+// The Cut tool's glue on its own (qCwStudioCutTool, called as the interactor style calls it,
+// VTK pixels): a press on the background is no gesture; a press on a closed cut starts a drag
+// on that part, the moves change the editor's cut (cwCutDrag) but commit nothing, the release
+// commits one edit and remembers the range; a click closes the cut and the next click opens it
+// to that range exactly (one edit each); layer mode without the constraints refuses, saying so.
+TEST_F(StudioCuts, CutToolPressDragReleaseCommitsOneEditAndClicksToggle)
+{
+  this->LookAlongTibiaW();
+  this->CutTibia(0.5, 0.5, 0.2, 0.8); // closed: an empty u range
+  ASSERT_FALSE(this->Cut().Open);
+  qCwStudioCutTool* tool = this->Window->cutTool();
+  ASSERT_NE(tool, nullptr);
+  qCwStudioCutEditor* editor = this->Window->cutEditor();
+  QUndoStack* undo = this->C()->undoStack();
+  const int steps = undo->count();
+  // The background: a pixel the ID render of the shown parts leaves empty.
+  const int* size = this->Window->renderWindow()->GetSize();
+  cw::RenderOptions o;
+  o.Width = size[0];
+  o.Height = size[1];
+  o.Camera = this->C()->camera();
+  const cw::PartIdImage ids = cw::RenderPartIds(this->C()->shownModel(), o);
+  const auto empty = std::find(ids.Ids.begin(), ids.Ids.end(), -1);
+  ASSERT_NE(empty, ids.Ids.end());
+  const int bx = int((empty - ids.Ids.begin()) % ids.Width),
+            by = int((empty - ids.Ids.begin()) / ids.Width);
+  EXPECT_FALSE(tool->press(bx, by, 0, false)) << "the background: the camera moves";
+  EXPECT_EQ(tool->pressedPart(), -1);
+  EXPECT_FALSE(editor->isDragging());
+  tool->release(false, false);
+  EXPECT_EQ(undo->count(), steps);
+
+  const auto samples = this->TibiaSamples();
+  ASSERT_GT(samples.size(), 200u);
+  const Sample a = Nearest(samples, 0.5, 0.5, true);
+  const Sample b = Nearest(samples, 0.8, 0.5, false);
+  ASSERT_TRUE(tool->press(a.X, a.Y, 0, true)) << "a press on the tibia is a gesture";
+  EXPECT_EQ(tool->pressedPart(), int(Tibia));
+  ASSERT_TRUE(editor->isDragging());
+  for (int k = 1; k <= 4; ++k)
+  {
+    tool->move(a.X + (b.X - a.X) * k / 4, a.Y + (b.Y - a.Y) * k / 4);
+  }
+  const cw::PartCut dragged = editor->currentCut();
+  EXPECT_TRUE(dragged.Open) << "the drag opened the closed cut";
+  EXPECT_NEAR(dragged.Range.U0, a.Parameters[0], 0.02);
+  EXPECT_NEAR(dragged.Range.U1, b.Parameters[0], 0.02);
+  EXPECT_EQ(undo->count(), steps) << "moves commit nothing";
+  EXPECT_FALSE(this->Cut().Open) << "the document has the closed cut until the release";
+  tool->release(false, false);
+  EXPECT_EQ(tool->pressedPart(), -1);
+  EXPECT_FALSE(editor->isDragging());
+  EXPECT_EQ(undo->count(), steps + 1) << "the release commits one edit";
+  const cw::PartCut committed = this->Cut();
+  ASSERT_TRUE(committed.Open);
+  EXPECT_DOUBLE_EQ(committed.Range.U0, dragged.Range.U0);
+  EXPECT_DOUBLE_EQ(committed.Range.U1, dragged.Range.U1);
+  cw::PartCut last;
+  ASSERT_TRUE(tool->lastOpenCut(Tibia, &last));
+  EXPECT_DOUBLE_EQ(last.Range.U1, committed.Range.U1);
+
+  // A click (press and release where it went down) closes; the next opens to the same range.
+  const auto open = this->TibiaSamples();
+  const Sample c = Nearest(open, 0.9, 0.5, true);
+  ASSERT_TRUE(tool->press(c.X, c.Y, 0, false));
+  tool->release(true, false);
+  EXPECT_FALSE(this->Cut().Open);
+  EXPECT_EQ(undo->count(), steps + 2);
+  ASSERT_TRUE(tool->press(c.X, c.Y, 0, false));
+  tool->release(true, false);
+  ASSERT_TRUE(this->Cut().Open);
+  EXPECT_EQ(undo->count(), steps + 3);
+  EXPECT_DOUBLE_EQ(this->Cut().Range.U0, committed.Range.U0);
+  EXPECT_DOUBLE_EQ(this->Cut().Range.U1, committed.Range.U1);
+  EXPECT_DOUBLE_EQ(this->Cut().Range.V0, committed.Range.V0);
+
+  // Layer mode needs the inset constraints: refused with the reason, nothing committed.
+  QSignalSpy said(tool, &qCwStudioCutTool::message);
+  this->Window->layerModeAction()->setChecked(true);
+  EXPECT_FALSE(tool->toggleCut(Tibia));
+  this->Window->layerModeAction()->setChecked(false);
+  ASSERT_EQ(said.count(), 1);
+  EXPECT_TRUE(said.at(0).at(0).toString().contains("inset constraints"));
+  EXPECT_EQ(undo->count(), steps + 3);
 }
 
 TEST_F(StudioCuts, DragFromAClosedTransverseTubeCutOpensIt)
