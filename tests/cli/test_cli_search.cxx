@@ -2,78 +2,26 @@
 // combined --text + --query (the text filters, the shape ranks), and bad input (a text with
 // no word: exit 2; a folder that is no index: exit 3, naming it). And `cutaway
 // eval-retrieval` on the same index reports both protocols (item 1).
+#include "cwCliRun.h"
+#include "cwSearchTestShapes.h"
 #include "cwTestUtil.h"
 
 #include <nlohmann/json.hpp>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
 
-#include <sys/wait.h>
-
 namespace
 {
 
-struct Result
-{
-  int Code = -1;
-  std::string Out, Err;
-};
+using Result = cwtest::CliResult;
+constexpr auto Cutaway = cwtest::RunCutaway;
 
-Result Cutaway(const std::string& arguments)
-{
-  cwtest::TempDir dir;
-  const std::string errFile = dir.File("stderr.txt");
-  const std::string cmd = std::string(CUTAWAY_EXE) + " " + arguments + " 2>" + errFile;
-  Result r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p)
-  {
-    return r;
-  }
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0)
-  {
-    r.Out.append(buf.data(), n);
-  }
-  const int status = ::pclose(p);
-  r.Code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  r.Err = cwtest::ReadText(errFile);
-  return r;
-}
-
-using Box = std::array<double, 6>; // x0 y0 z0 x1 y1 z1
-
-void WriteBoxes(const std::filesystem::path& path, const std::vector<Box>& boxes)
-{
-  std::filesystem::create_directories(path.parent_path());
-  std::ofstream out(path);
-  int base = 1;
-  for (const auto& b : boxes)
-  {
-    for (int i = 0; i < 8; ++i)
-    {
-      out << "v " << (i & 1 ? b[3] : b[0]) << " " << (i & 2 ? b[4] : b[1]) << " "
-          << (i & 4 ? b[5] : b[2]) << "\n";
-    }
-    const int quads[6][4] = { { 0, 2, 3, 1 }, { 4, 5, 7, 6 }, { 0, 1, 5, 4 }, { 2, 6, 7, 3 },
-      { 0, 4, 6, 2 }, { 1, 3, 7, 5 } };
-    for (const auto& q : quads)
-    {
-      out << "f " << base + q[0] << " " << base + q[1] << " " << base + q[2] << " " << base + q[3]
-          << "\n";
-    }
-    base += 8;
-  }
-}
-
-const std::vector<Box> Seat = { { 0, 0, 0, 2, 2, 0.3 }, { 0, 0, 0.3, 2, 0.3, 2.5 },
-  { 0, 0, -2, 0.3, 0.3, 0 } };
+using cwtest::Box;
+using cwtest::Seat;
+using cwtest::WriteBoxes;
 
 std::vector<std::string> Models(const nlohmann::json& j)
 {

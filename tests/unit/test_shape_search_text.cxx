@@ -1,6 +1,7 @@
 // Text search over a shape index (issue 22, item 4): stemming and case folding, TF-IDF
 // ranking with analytic scores, the document a model is (word counts from its path, label
 // and part names), and the combined query (the text filters, the shape ranks).
+#include "cwSearchTestShapes.h"
 #include "cwShapeIndex.h"
 #include "cwShapeSearchModel.h"
 #include "cwTestUtil.h"
@@ -15,34 +16,9 @@
 namespace
 {
 
-using Box = std::array<double, 6>; // x0 y0 z0 x1 y1 z1
-
-/// Writes boxes as one OBJ model.
-void WriteBoxes(const std::filesystem::path& path, const std::vector<Box>& boxes)
-{
-  std::filesystem::create_directories(path.parent_path());
-  std::ofstream out(path);
-  int base = 1;
-  for (const auto& b : boxes)
-  {
-    for (int i = 0; i < 8; ++i)
-    {
-      out << "v " << (i & 1 ? b[3] : b[0]) << " " << (i & 2 ? b[4] : b[1]) << " "
-          << (i & 4 ? b[5] : b[2]) << "\n";
-    }
-    const int quads[6][4] = { { 0, 2, 3, 1 }, { 4, 5, 7, 6 }, { 0, 1, 5, 4 }, { 2, 6, 7, 3 },
-      { 0, 4, 6, 2 }, { 1, 3, 7, 5 } };
-    for (const auto& q : quads)
-    {
-      out << "f " << base + q[0] << " " << base + q[1] << " " << base + q[2] << " " << base + q[3]
-          << "\n";
-    }
-    base += 8;
-  }
-}
-
-const std::vector<Box> Seat = { { 0, 0, 0, 2, 2, 0.3 }, { 0, 0, 0.3, 2, 0.3, 2.5 },
-  { 0, 0, -2, 0.3, 0.3, 0 } };
+using cwtest::Box;
+using cwtest::Seat;
+using cwtest::WriteBoxes;
 const std::vector<Box> Bar = { { 0, 0, 0, 5, 0.6, 0.4 } };
 const std::vector<Box> Ell = { { 0, 0, 0, 3, 1, 1 }, { 0, 1, 0, 1, 4, 1 } };
 const std::vector<Box> Slab = { { 0, 0, 0, 3, 2, 0.2 }, { 1, 1, 0.2, 1.4, 1.3, 1.8 } };
