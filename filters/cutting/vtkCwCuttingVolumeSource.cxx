@@ -21,11 +21,22 @@ vtkCwCuttingVolumeSource::vtkCwCuttingVolumeSource()
 void vtkCwCuttingVolumeSource::SetMapping(const cw::RigPart& mapping)
 {
   this->Part = mapping;
+  this->MappingSet = true;
   this->Modified();
 }
 
 bool vtkCwCuttingVolumeSource::SetMappingFromRigJson(const char* rigJson, const char* part)
 {
+  if (!rigJson || !*rigJson)
+  {
+    if (this->MappingSet)
+    {
+      this->Part = cw::RigPart();
+      this->MappingSet = false;
+      this->Modified();
+    }
+    return true;
+  }
   const std::string name = part ? part : "";
   try
   {
@@ -63,8 +74,15 @@ int vtkCwCuttingVolumeSource::FillInputPortInformation(int, vtkInformation* info
 void vtkCwCuttingVolumeSource::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Mapping: " << this->Part.Name << " (" << cw::PartTypeName(this->Part.Type)
-     << ")\n";
+  if (this->MappingSet)
+  {
+    os << indent << "Mapping: " << this->Part.Name << " (" << cw::PartTypeName(this->Part.Type)
+       << ")\n";
+  }
+  else
+  {
+    os << indent << "Mapping: (none)\n";
+  }
   os << indent << "Range: (" << this->Range[0] << ", " << this->Range[1] << ", " << this->Range[2]
      << ", " << this->Range[3] << ", " << this->Range[4] << ", " << this->Range[5] << ")\n";
   os << indent << "Phase: " << this->Phase << "\n";
@@ -83,6 +101,12 @@ int vtkCwCuttingVolumeSource::RequestData(
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   output->Initialize();
   this->Closed = false;
+  if (!this->MappingSet)
+  {
+    vtkErrorMacro(<< "no mapping: give the part's rig mapping (SetMapping, or "
+                     "SetMappingFromRigJson with a rig's JSON and the part's name)");
+    return 0;
+  }
   cw::PartVolumeRequest request;
   request.Range = { this->Range[0], this->Range[1], this->Range[2], this->Range[3], this->Range[4],
     this->Range[5] };

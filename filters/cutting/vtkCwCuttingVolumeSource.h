@@ -32,14 +32,19 @@ public:
   vtkTypeMacro(vtkCwCuttingVolumeSource, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /** The part's rig mapping (a copy is kept; setting it re-executes). */
+  /**
+   * The part's rig mapping (a copy is kept; setting it re-executes). None by default: running
+   * without one is an error.
+   */
   void SetMapping(const cw::RigPart& mapping);
   const cw::RigPart& GetMapping() const { return this->Part; }
+  bool HasMapping() const { return this->MappingSet; }
   /**
    * The mapping of the part named `part` in a rig given as rig JSON (cwRig.h; what
    * vtkCwRigFilter leaves in its "CutawayRig" field data), for wrapped languages. Malformed
    * JSON, or a part the rig lacks (the message names it and the rig's parts), is an error
-   * (vtkErrorMacro) and returns false, the mapping unchanged.
+   * (vtkErrorMacro) and returns false, the mapping unchanged. An empty (or null) rig forgets
+   * the mapping, as a new source has none (ParaView sets a text property's empty default so).
    */
   bool SetMappingFromRigJson(const char* rigJson, const char* part);
 
@@ -116,6 +121,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   cw::RigPart Part;
+  bool MappingSet = false;
   double Range[6] = { 0.0, 1.0, 0.0, 1.0, 0.0, 1.0 };
   double Phase = 0.0;
   int VolumeKind = Auto;

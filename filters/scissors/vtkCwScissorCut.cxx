@@ -38,6 +38,16 @@ void vtkCwScissorCut::AddOverDrawStroke(const cw::Stroke& stroke)
 
 bool vtkCwScissorCut::SetStrokeJson(const char* json)
 {
+  if (!json || !*json)
+  {
+    if (this->StrokeSet)
+    {
+      this->Stroke = cw::Stroke();
+      this->StrokeSet = false;
+      this->Modified();
+    }
+    return true;
+  }
   try
   {
     this->SetStroke(cw::ParseStroke(json ? json : "", "stroke JSON"));

@@ -53,7 +53,9 @@ public:
   bool HasStroke() const { return this->StrokeSet; }
   /**
    * The first stroke as stroke JSON (cwStroke.h). Malformed JSON or a bad field is an error
-   * (vtkErrorMacro naming the field) and returns false, the stroke unchanged.
+   * (vtkErrorMacro naming the field) and returns false, the stroke unchanged. Empty (or null)
+   * forgets the stroke, as a new filter has none (ParaView sets a text property's empty
+   * default so).
    */
   bool SetStrokeJson(const char* json);
   ///@}

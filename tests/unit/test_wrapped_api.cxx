@@ -215,3 +215,43 @@ TEST(WrappedApi, SsdDistanceOfOutputTablesIsTheKernelsAndBadTablesAreErrors)
   EXPECT_EQ(a->ComputeDistance(b->GetOutput(), nullptr), -1.0);
   EXPECT_TRUE(errors.Said("second table")) << errors.Messages.back();
 }
+
+// ParaView sets every text property's default when it makes a proxy, an empty string for the
+// stroke and the rig (paraview/plugin/cwFilters.xml): empty text means "none yet", as a new
+// filter has, with no error; running without one is then the error it always was.
+TEST(WrappedApi, EmptyJsonForgetsTheStrokeAndTheMapping)
+{
+  cw::Stroke stroke;
+  stroke.Width = 320;
+  stroke.Height = 200;
+  stroke.Points = { { { 10, 20 } }, { { 30, 40 } } };
+  stroke.Radius = 7;
+  vtkNew<vtkCwScissorCut> cut;
+  ErrorLog cutErrors(cut);
+  EXPECT_TRUE(cut->SetStrokeJson(""));
+  EXPECT_FALSE(cut->HasStroke());
+  ASSERT_TRUE(cut->SetStrokeJson(cw::StrokeToJson(stroke).c_str()));
+  const vtkMTimeType withStroke = cut->GetMTime();
+  EXPECT_TRUE(cut->SetStrokeJson(nullptr));
+  EXPECT_FALSE(cut->HasStroke());
+  EXPECT_GT(cut->GetMTime(), withStroke);
+  EXPECT_TRUE(cutErrors.Messages.empty());
+
+  const std::string json = cw::RigToJson(TwoBoxRig());
+  vtkNew<vtkCwCuttingVolumeSource> volume;
+  ErrorLog errors(volume);
+  EXPECT_TRUE(volume->SetMappingFromRigJson("", ""));
+  EXPECT_FALSE(volume->HasMapping());
+  EXPECT_TRUE(errors.Messages.empty());
+  ASSERT_TRUE(volume->SetMappingFromRigJson(json.c_str(), "femur"));
+  EXPECT_TRUE(volume->HasMapping());
+  volume->Update();
+  EXPECT_GT(volume->GetOutput()->GetNumberOfCells(), 0);
+  EXPECT_TRUE(volume->SetMappingFromRigJson(nullptr, "femur"));
+  EXPECT_FALSE(volume->HasMapping());
+  EXPECT_NE(Printed(volume).find("Mapping: (none)"), std::string::npos);
+  volume->Update(); // no mapping: an error, an empty output
+  ASSERT_EQ(errors.Messages.size(), 1u);
+  EXPECT_TRUE(errors.Said("no mapping")) << errors.Messages[0];
+  EXPECT_EQ(volume->GetOutput()->GetNumberOfCells(), 0);
+}
