@@ -55,6 +55,20 @@ if(NOT CUTAWAY_SANITIZE AND NOT CUTAWAY_FUZZ)
   if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
     set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the cutaway module is built for")
   endif()
+  # That python3's vtkmodules must be Debian's VTK 9.1 (python3-vtk9). Debian's python3-paraview
+  # conflicts with python3-vtk9 and puts ParaView's VTK 9.2 there instead; VTK 9.1's CMake
+  # config then fails on its Python targets' missing files, with a message that does not say
+  # why (paraview/README.md: the plugin is built on a machine of its own).
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c
+      "import vtkmodules.vtkCommonCore as c; print(c.vtkVersion.GetVTKVersion())"
+    OUTPUT_VARIABLE _cw_python_vtk_version OUTPUT_STRIP_TRAILING_WHITESPACE
+    RESULT_VARIABLE _cw_python_vtk_found ERROR_QUIET)
+  if(_cw_python_vtk_found EQUAL 0 AND NOT _cw_python_vtk_version MATCHES "^9\\.1\\.")
+    message(FATAL_ERROR "${Python3_EXECUTABLE}'s vtkmodules is VTK ${_cw_python_vtk_version}, "
+      "not Debian's 9.1: python3-paraview has replaced python3-vtk9 (Debian 12 cannot have both; "
+      "libvtk9-dev needs python3-vtk9). Reinstall libvtk9-dev python3-vtk9, and build the "
+      "ParaView plugin on a machine of its own (paraview/README.md).")
+  endif()
   set(_cw_vtk_python_components OPTIONAL_COMPONENTS Python WrappingPythonCore)
 endif()
 find_package(VTK 9.1 REQUIRED ${_cw_vtk_python_components} COMPONENTS
@@ -113,6 +127,10 @@ add_subdirectory(tools)
 if(CUTAWAY_PYTHON)
   add_subdirectory(python)
 endif()
+
+# The ParaView plugin (paraview/, its own CMake project: ParaView's VTK is not this one),
+# built as an ExternalProject with -DCUTAWAY_PARAVIEW=ON (`./dev paraview`), its test.
+include(CutawayParaView)
 
 # install() rules, the CMake package config (find_package(Cutaway)) and CPack's .deb.
 include(CutawayInstall)
