@@ -26,8 +26,13 @@ include(GNUInstallDirs)
 # cw_install_library(<name>): a library's install rules and its public headers (every .h of
 # its source folder and the generated export header, flat under include/cutaway), its
 # include directories made relocatable. For cw_add_library()'s libraries and for cwio.
+# CUTAWAY_NO_INSTALL: a project that compiles these folders only to link them into something
+# else (the ParaView plugin, paraview/) installs none of them.
 function(cw_install_library name)
   cmake_parse_arguments(PARSE_ARGV 1 _cwi "INTERNAL" "" "")
+  if(CUTAWAY_NO_INSTALL)
+    return()
+  endif()
   if(_cwi_INTERNAL)
     # Not part of the C++ package (it links libraries that are not, e.g. widgets/render): only
     # the shared object the installed programs and the Python extension load.

@@ -2,13 +2,18 @@
 Debian's VTK is X only. ensure() keeps the caller's DISPLAY, else starts a private Xvfb that
 chooses its own display number (-displayfd), points DISPLAY at it and stops it at exit, as
 widgets/render/cwDisplay.h's EnsureDisplay does for the C++ programs; like them it asks Mesa
-for its software renderer. Import it before the first render window is made."""
+for its software renderer. Import it before the first render window is made.
+
+ensure(outlive_interpreter=True) is for pvbatch and pvpython (paraview/tests): ParaView closes
+its render windows after the interpreter's atexit handlers have run, and X's "fatal IO error"
+ends the process with status 1 when the server went first; so the server is stopped by a
+small watcher once this process is gone instead."""
 import atexit
 import os
 import subprocess
 
 
-def ensure():
+def ensure(outlive_interpreter=False):
     if os.environ.get("DISPLAY"):
         return os.environ["DISPLAY"]
     read, write = os.pipe()
@@ -29,7 +34,14 @@ def ensure():
     if not number:
         xvfb.kill()
         raise SystemExit(f"no DISPLAY, and Xvfb did not start (exit status {xvfb.wait()})")
-    atexit.register(xvfb.terminate)
+    if outlive_interpreter:
+        subprocess.Popen(
+            ["sh", "-c", f"while kill -0 {os.getpid()} 2>/dev/null; do sleep 0.2; done; "
+             f"kill {xvfb.pid}"],
+            stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+            start_new_session=True)
+    else:
+        atexit.register(xvfb.terminate)
     os.environ["DISPLAY"] = ":" + number
     os.environ.setdefault("LIBGL_ALWAYS_SOFTWARE", "1")  # cw::UseSoftwareRendering
     os.environ.setdefault("GALLIUM_DRIVER", "llvmpipe")

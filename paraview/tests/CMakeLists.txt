@@ -1,0 +1,13 @@
+# The plugin's test: knee_cut.py in pvbatch (label paraview). Registered here, in the plugin's
+# own project, so that a machine with ParaView's development packages but not the rest of
+# Cutaway's (Debian's python3-paraview conflicts with python3-vtk9, which libvtk9-dev needs:
+# paraview/README.md) builds and tests the plugin alone: ctest --test-dir build-paraview.
+# The main project's CUTAWAY_PARAVIEW runs this ctest as its test paraview_plugin.
+find_program(CUTAWAY_PVBATCH pvbatch HINTS ${ParaView_PREFIX_PATH}/bin REQUIRED)
+add_test(NAME paraview_knee_cut
+  COMMAND ${CUTAWAY_PVBATCH} ${CMAKE_CURRENT_SOURCE_DIR}/knee_cut.py
+    --plugin $<TARGET_FILE:CutawayParaView>
+    --model ${CUTAWAY_SOURCE_DIR}/resources/knee-sample/knee-sample.mrml
+    --baseline ${CMAKE_CURRENT_SOURCE_DIR}/baselines
+    --output ${CMAKE_BINARY_DIR}/test-output)
+set_tests_properties(paraview_knee_cut PROPERTIES LABELS paraview TIMEOUT 300)
