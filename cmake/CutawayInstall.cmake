@@ -16,6 +16,12 @@
 #   share/cutaway/knee-sample/                    the bundled sample (resources/knee-sample)
 #   share/doc/cutaway/copyright                   COPYING
 #   include/cutaway/, <libdir>/libcw*.{a,so*}, <libdir>/cmake/Cutaway/   development
+#   lib/<arch>/paraview-5.11/plugins/CutawayParaView/CutawayParaView.so    paraview
+#
+# With CUTAWAY_PARAVIEW (cmake/CutawayParaView.cmake) the `paraview` component is the plugin,
+# in ParaView's own plugin folder (Debian's layout), and cpack makes a second package,
+# cutaway-paraview_<version>_<arch>.deb: the plugin links ParaView's libraries, so its
+# package depends on paraview (440 MB installed), which the cutaway package must not.
 include_guard(GLOBAL)
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -48,7 +54,19 @@ install(FILES ${PROJECT_BINARY_DIR}/CutawayConfig.cmake
   ${PROJECT_BINARY_DIR}/CutawayConfigVersion.cmake
   DESTINATION ${_cw_cmake_dir} COMPONENT development)
 
-# CPack: one Debian package of the runtime, python and data components.
+if(CUTAWAY_PARAVIEW)
+  # The plugin's path and folder are known once its own project has configured: it writes them
+  # to plugin-location.txt (its .so, then its folder under ParaView's prefix).
+  install(CODE "
+    file(STRINGS \"${CUTAWAY_PARAVIEW_BINARY_DIR}/plugin-location.txt\" _cw_pv)
+    list(GET _cw_pv 0 _cw_pv_plugin)
+    list(GET _cw_pv 2 _cw_pv_dir)
+    file(INSTALL \${_cw_pv_plugin} DESTINATION \${CMAKE_INSTALL_PREFIX}/\${_cw_pv_dir})"
+    COMPONENT paraview)
+endif()
+
+# CPack: one Debian package of the runtime, python and data components (and with
+# CUTAWAY_PARAVIEW a second one of the plugin).
 set(CPACK_PACKAGE_NAME cutaway)
 set(CPACK_PACKAGE_VENDOR "Cutaway")
 set(CPACK_PACKAGE_CONTACT "Cutaway developers <cutaway@localhost>")
@@ -74,4 +92,27 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON) # dpkg-shlibdeps (dpkg-dev): the librarie
 # The Python module imports vtkmodules at run time: no library names it.
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3, python3-vtk9")
 set(CPACK_DEBIAN_PACKAGE_HOMEPAGE "https://localhost/cutaway")
+if(CUTAWAY_PARAVIEW)
+  # Two packages, one per group: cutaway (as above) and cutaway-paraview (the plugin). The
+  # per-group variables take over from the package-wide ones.
+  set(CPACK_COMPONENTS_GROUPING ONE_PER_GROUP)
+  list(APPEND CPACK_COMPONENTS_ALL paraview)
+  foreach(_cw_component IN LISTS CPACK_COMPONENTS_ALL)
+    string(TOUPPER ${_cw_component} _cw_upper)
+    set(CPACK_COMPONENT_${_cw_upper}_GROUP main)
+  endforeach()
+  set(CPACK_COMPONENT_PARAVIEW_GROUP paraview)
+  set(CPACK_DEBIAN_MAIN_PACKAGE_NAME cutaway)
+  set(CPACK_DEBIAN_MAIN_FILE_NAME DEB-DEFAULT)
+  set(CPACK_DEBIAN_MAIN_PACKAGE_DEPENDS "${CPACK_DEBIAN_PACKAGE_DEPENDS}")
+  set(CPACK_DEBIAN_PARAVIEW_PACKAGE_NAME cutaway-paraview)
+  set(CPACK_DEBIAN_PARAVIEW_FILE_NAME DEB-DEFAULT)
+  # pvpython and pvbatch load it; paraview's libraries come from dpkg-shlibdeps.
+  set(CPACK_DEBIAN_PARAVIEW_PACKAGE_DEPENDS "python3-paraview")
+  set(CPACK_DEBIAN_PARAVIEW_DESCRIPTION "The Cutaway filters in ParaView
+ The Cutaway ParaView plugin: the cut, cutting volume, rig, smoothing, scissors, SSD
+ descriptor, alignment, join, view selection and expose filters and the model reader in
+ ParaView's menus and in pvpython / pvbatch (LoadPlugin).")
+  set(CPACK_DEBIAN_PACKAGE_DEPENDS "")
+endif()
 include(CPack)

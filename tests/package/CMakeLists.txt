@@ -10,7 +10,13 @@ add_test(NAME package_downstream
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
     -DSOURCE_DIR=${CUTAWAY_TESTS_DIR}/downstream
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream.cmake)
+# With CUTAWAY_PARAVIEW, package_deb also checks the second package, cutaway-paraview (the
+# plugin loaded in pvpython from the unpacked root).
+set(_cw_package_paraview)
+if(CUTAWAY_PARAVIEW)
+  set(_cw_package_paraview paraview)
+endif()
 add_test(NAME package_deb
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_deb.sh ${PROJECT_BINARY_DIR} ${PROJECT_VERSION}
-    ${CMAKE_CURRENT_BINARY_DIR}/deb)
+    ${CMAKE_CURRENT_BINARY_DIR}/deb ${_cw_package_paraview})
 set_tests_properties(package_downstream package_deb PROPERTIES LABELS package TIMEOUT 600)

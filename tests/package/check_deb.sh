@@ -2,13 +2,16 @@
 # ctest package_deb (tests/package/CMakeLists.txt): make the .deb with cpack, unpack it into a
 # temporary root (dpkg-deb -x, no installation) and run what it holds from there: the CLI's
 # version and `info` on the packaged knee sample, the studio's version, `import cutaway` in
-# /usr/bin/python3. Exits non-zero naming the first check that fails.
+# /usr/bin/python3. With `paraview` (a CUTAWAY_PARAVIEW build) also the second package,
+# cutaway-paraview: the plugin in ParaView's plugin folder, loaded in pvpython from the
+# unpacked root when pvpython is installed. Exits non-zero naming the first check that fails.
 #
-#   tests/package/check_deb.sh BUILD_DIR VERSION WORK_DIR
+#   tests/package/check_deb.sh BUILD_DIR VERSION WORK_DIR [paraview]
 set -euo pipefail
 build=$(realpath "$1")
 version=$2
 work=$3
+with_paraview=${4:-}
 fail() {
   echo "package_deb: $*" >&2
   exit 1
@@ -64,4 +67,44 @@ out=$(cd "$work" && PYTHONPATH="$packaged" PYTHONDONTWRITEBYTECODE=1 /usr/bin/py
 echo "$out"
 [[ "$out" == "$packaged/cutaway/__init__.py $version" ]] ||
   fail "import cutaway did not load the packaged module $version"
+
+if [ "$with_paraview" = paraview ]; then
+  pvdeb="$build/cutaway-paraview_${version}_$(dpkg --print-architecture).deb"
+  [ -f "$pvdeb" ] || fail "cpack made no $pvdeb"
+  echo "package_deb: $pvdeb, $(stat -c %s "$pvdeb") bytes"
+  info=$(dpkg-deb -f "$pvdeb" Package Version Depends)
+  echo "$info"
+  grep -qx "Package: cutaway-paraview" <<<"$info" || fail "the plugin's package is not cutaway-paraview"
+  grep -qx "Version: $version" <<<"$info" || fail "the plugin's package's version is not $version"
+  grep -q "paraview" <<<"$(grep '^Depends' <<<"$info")" || fail "cutaway-paraview depends on no paraview"
+  if dpkg-deb -f "$deb" Depends | grep -q paraview; then
+    fail "the cutaway package depends on paraview (only cutaway-paraview may)"
+  fi
+  pvroot="$work/paraview-root"
+  dpkg-deb -x "$pvdeb" "$pvroot"
+  plugin=$(cd "$pvroot" && find usr -name CutawayParaView.so)
+  [ -n "$plugin" ] || fail "cutaway-paraview holds no CutawayParaView.so"
+  echo "package_deb: /$plugin"
+  case "$plugin" in
+    usr/lib/*/paraview-*/plugins/CutawayParaView/CutawayParaView.so) ;;
+    *) fail "the plugin is not in ParaView's plugin folder (/$plugin)" ;;
+  esac
+  if command -v pvpython >/dev/null; then
+    # A sphere less an overlapping one, through the packaged plugin's Cutaway Cut.
+    out=$(cd "$work" && pvpython --force-offscreen-rendering -c "
+from paraview.simple import *
+LoadPlugin('$pvroot/$plugin', remote=False, ns=globals())
+part = Sphere(ThetaResolution=32, PhiResolution=32)
+tool = Sphere(Center=[0.5, 0, 0], ThetaResolution=32, PhiResolution=32)
+cut = CutawayCut(Input=part, CuttingVolume=tool)
+cut.UpdatePipeline()
+print('cut', cut.GetDataInformation().GetNumberOfCells())" 2>&1) ||
+      { echo "$out"; fail "pvpython could not load /$plugin"; }
+    echo "$out" | tail -1
+    grep -Eq "^cut [1-9][0-9]*$" <<<"$(tail -1 <<<"$out")" ||
+      fail "pvpython's Cutaway Cut from /$plugin gave no cut"
+  else
+    echo "package_deb: SKIPPED: pvpython is not installed; the plugin was not loaded"
+  fi
+fi
 echo "package_deb: the unpacked package runs"
