@@ -12,6 +12,7 @@ cw_add_library(cwshapesearch
     cwAxisPermutation.cxx
     cwDistanceTransform.cxx
     cwHeldOutRetrieval.cxx
+    cwPartInWhole.cxx
     cwRetrievalEvaluation.cxx
     cwShapeDistribution.cxx
     cwShapeIndex.cxx

@@ -32,6 +32,28 @@ struct CWSHAPESEARCH_EXPORT RetrievalScores
 CWSHAPESEARCH_EXPORT RetrievalScores EvaluateRetrieval(
   const std::vector<double>& distances, const std::vector<int>& classes);
 
+/// A precision-recall curve averaged over queries whose relevant sets are given per query
+/// (the part-in-whole experiment, section 8.2: relevant = the models holding a part of the
+/// query part's class), not by one class per model.
+struct CWSHAPESEARCH_EXPORT PrecisionRecallCurve
+{
+  std::vector<double> Recall;    ///< 0.05, 0.10, ..., 1.0
+  std::vector<double> Precision; ///< interpolated precision at each recall, mean over queries
+  std::size_t Queries = 0;       ///< queries with at least one relevant model
+
+  /// Area under the curve: the mean of the 20 interpolated precisions (the step curve's
+  /// area over recall 0..1, each level standing for the 0.05 below it).
+  double Area() const;
+  /// Interpolated precision at one of the 20 recall levels (nearest level).
+  double At(double recall) const;
+};
+
+/// distances and relevance are Q x N, row-major (row = query). relevance: 1 relevant, 0 not,
+/// -1 not ranked at all (the query itself). Queries with nothing relevant are left out. Ties
+/// are broken by the same fixed pseudo-random order as EvaluateRetrieval.
+CWSHAPESEARCH_EXPORT PrecisionRecallCurve EvaluateRankings(const std::vector<double>& distances,
+  const std::vector<signed char>& relevance, std::size_t candidates);
+
 } // namespace cw
 
 #endif

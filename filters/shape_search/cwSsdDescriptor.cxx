@@ -232,6 +232,33 @@ std::vector<float> AxialFlipComponents(const std::vector<float>& grid, int n)
   return out;
 }
 
+void WeightSsdGrid(SsdGrid& grid, const std::vector<std::uint32_t>& selected, double weight)
+{
+  grid.Values.assign(grid.Voxels.size(), 1.0f);
+  const double w = std::max(1.0, weight);
+  // Both lists are sorted: one merge pass marks the selected voxels.
+  std::size_t j = 0;
+  std::size_t marked = 0;
+  for (std::size_t i = 0; i < grid.Voxels.size() && j < selected.size(); ++i)
+  {
+    while (j < selected.size() && selected[j] < grid.Voxels[i])
+    {
+      ++j;
+    }
+    if (j < selected.size() && selected[j] == grid.Voxels[i])
+    {
+      grid.Values[i] = static_cast<float>(w);
+      ++marked;
+    }
+  }
+  const double rNorm = std::sqrt(
+    static_cast<double>(grid.Voxels.size() - marked) + static_cast<double>(marked) * w * w);
+  for (float& v : grid.Values)
+  {
+    v = static_cast<float>(v / rNorm);
+  }
+}
+
 SsdGrid ComputeSsdGrid(const SsdRasterization& raster, double weight)
 {
   const int n = raster.GridSize;
@@ -248,29 +275,7 @@ SsdGrid ComputeSsdGrid(const SsdRasterization& raster, double weight)
   SsdGrid g;
   g.GridSize = n;
   g.Voxels = raster.Boundary;
-  g.Values.assign(g.Voxels.size(), 1.0f);
-  const double w = std::max(1.0, weight);
-  // Both lists are sorted: one merge pass marks the selected voxels.
-  std::size_t j = 0;
-  std::size_t selected = 0;
-  for (std::size_t i = 0; i < g.Voxels.size() && j < raster.Selected.size(); ++i)
-  {
-    while (j < raster.Selected.size() && raster.Selected[j] < g.Voxels[i])
-    {
-      ++j;
-    }
-    if (j < raster.Selected.size() && raster.Selected[j] == g.Voxels[i])
-    {
-      g.Values[i] = static_cast<float>(w);
-      ++selected;
-    }
-  }
-  const double rNorm = std::sqrt(
-    static_cast<double>(g.Voxels.size() - selected) + static_cast<double>(selected) * w * w);
-  for (float& v : g.Values)
-  {
-    v = static_cast<float>(v / rNorm);
-  }
+  WeightSsdGrid(g, raster.Selected, weight);
   g.E = SquaredDistanceTransform(site, n, n, n);
   double eNorm2 = 0.0;
   for (float v : g.E)

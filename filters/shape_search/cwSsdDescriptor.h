@@ -147,6 +147,14 @@ struct CWSHAPESEARCH_EXPORT SsdGrid
 /// empty.
 CWSHAPESEARCH_EXPORT SsdGrid ComputeSsdGrid(const SsdRasterization& raster, double weight = 10.0);
 
+/// Sets R of a grid for a part-in-whole query (section 5): weight on the voxels of selected
+/// (sorted; those not on the boundary are ignored), 1 on the other boundary voxels, scaled to
+/// unit L2 norm. E is untouched (it is the unweighted boundary's), so one grid serves every
+/// selection: ComputeSsdGrid(raster, w) equals ComputeSsdGrid(raster, 1) reweighted with
+/// raster.Selected. weight < 1 counts as 1.
+CWSHAPESEARCH_EXPORT void WeightSsdGrid(
+  SsdGrid& grid, const std::vector<std::uint32_t>& selected, double weight);
+
 /// The 8 axial-flip components of both grids.
 CWSHAPESEARCH_EXPORT SsdDescriptor ToComponents(const SsdGrid& grid);
 
