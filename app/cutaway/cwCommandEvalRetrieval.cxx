@@ -12,11 +12,18 @@
 // the honest ones. They need every model's full descriptor in memory (2 MB at 64^3).
 // --axis-permutations R adds "SSD-HELDOUT-PERM": the same, also searching the axis
 // permutations that near-degenerate principal variances (ratio >= R) allow.
+//
+// `cutaway eval-retrieval --part-in-whole SPEC.json [--weight W] [--plot PR.png] [--json]`:
+// the part-in-whole experiment of section 8.2 (Figure 13) on the wholes and labelled parts of
+// a data file (cw::ReadPartInWholeSpec, cw::RegionWholes, cw::EvaluatePartInWhole): no index,
+// every whole's exact SSD grid computed here; weighted (w = W, default 10) against unweighted
+// precision-recall for "models holding a part of the query part's class".
 #include "cwChartPlot.h"
 #include "cwCli.h"
 
 #include "cwAxisPermutation.h"
 #include "cwHeldOutRetrieval.h"
+#include "cwPartInWhole.h"
 
 #include "cwModelReader.h"
 #include "cwModelRenderer.h"
@@ -28,6 +35,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -46,13 +54,237 @@ std::string WithoutPrefix(const std::string& message, const std::string& databas
   const std::string prefix = database + ": ";
   return message.rfind(prefix, 0) == 0 ? message.substr(prefix.size()) : message;
 }
+// The part-in-whole experiment (section 8.2, Figure 13).
+int RunPartInWhole(const std::string& specPath, const std::string& wholeKind, double weight,
+  int threads, const std::string& plot, bool json)
+{
+  cw::PartInWholeSpec spec;
+  try
+  {
+    spec = cw::ReadPartInWholeSpec(specPath);
+  }
+  catch (const cw::InputError&)
+  {
+    throw;
+  }
+  catch (const std::runtime_error& e)
+  {
+    throw cw::InputError(specPath, "", WithoutPrefix(e.what(), specPath));
+  }
+  std::vector<cw::PartInWholeModel> wholes;
+  std::vector<std::size_t> wholesPerSource;
+  for (std::size_t s = 0; s < spec.Sources.size(); ++s)
+  {
+    auto regions = wholeKind == "variants" ? cw::ClassSubsetWholes(spec.Sources[s], s, spec.Classes)
+                                           : cw::RegionWholes(spec.Sources[s], s);
+    wholesPerSource.push_back(regions.size());
+    wholes.insert(wholes.end(), regions.begin(), regions.end());
+  }
+  cw::PartInWholeOptions options;
+  options.Ssd.Weight = weight;
+  options.Threads = threads;
+  const auto start = std::chrono::steady_clock::now();
+  cw::PartInWholeResult r;
+  try
+  {
+    r = cw::EvaluatePartInWhole(spec.Sources, wholes, options);
+  }
+  catch (const std::invalid_argument& e)
+  {
+    throw cw::InputError(specPath, "", e.what());
+  }
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::vector<double> sorted = r.DescriptorSeconds;
+  std::sort(sorted.begin(), sorted.end());
+  const double median = sorted.empty() ? 0.0 : sorted[sorted.size() / 2];
+  const double slowest = sorted.empty() ? 0.0 : sorted.back();
+  std::size_t ranked = 0;
+  for (const auto& q : r.Queries)
+  {
+    ranked += q.Relevant > 0 ? 1 : 0;
+  }
+  // Per class: the curves of its queries alone.
+  struct ClassRow
+  {
+    std::string Name;
+    std::size_t Queries = 0;
+    double Weighted = 0.0, Unweighted = 0.0;
+  };
+  std::vector<ClassRow> perClass;
+  const std::size_t W = wholes.size();
+  for (std::size_t c = 0; c < spec.Classes.size(); ++c)
+  {
+    std::vector<double> dw, du;
+    std::vector<signed char> rel;
+    for (std::size_t i = 0; i < r.Queries.size(); ++i)
+    {
+      const auto& q = r.Queries[i];
+      if (q.Class != static_cast<int>(c) || q.Relevant == 0)
+      {
+        continue;
+      }
+      dw.insert(dw.end(), r.Weighted.begin() + i * W, r.Weighted.begin() + (i + 1) * W);
+      du.insert(du.end(), r.Unweighted.begin() + i * W, r.Unweighted.begin() + (i + 1) * W);
+      for (std::size_t b = 0; b < W; ++b)
+      {
+        bool holds = false;
+        for (auto p : wholes[b].Parts)
+        {
+          holds = holds || spec.Sources[wholes[b].Source].PartClasses[p] == static_cast<int>(c);
+        }
+        rel.push_back(b == q.Whole ? static_cast<signed char>(-1) : (holds ? 1 : 0));
+      }
+    }
+    ClassRow row;
+    row.Name = spec.Classes[c];
+    if (!rel.empty())
+    {
+      const auto weightedCurve = cw::EvaluateRankings(dw, rel, W);
+      const auto unweightedCurve = cw::EvaluateRankings(du, rel, W);
+      row.Queries = weightedCurve.Queries;
+      row.Weighted = weightedCurve.Area();
+      row.Unweighted = unweightedCurve.Area();
+    }
+    perClass.push_back(row);
+  }
+  char weightedName[64];
+  std::snprintf(weightedName, sizeof(weightedName), "weighted (w = %g)", weight);
+  if (!plot.empty())
+  {
+    std::vector<cw::PlotCurve> curves;
+    curves.push_back(
+      { weightedName, { { 200, 30, 30 } }, r.WeightedCurve.Recall, r.WeightedCurve.Precision });
+    curves.push_back({ "unweighted (w = 1)", { { 30, 60, 200 } }, r.UnweightedCurve.Recall,
+      r.UnweightedCurve.Precision });
+    cw::WritePng(cw::RenderCurvePlot(curves, cw::PlotAxes{}, 640, 480), plot);
+  }
+  if (json)
+  {
+    nlohmann::json out;
+    out["wholes"] = W;
+    out["queries"] = r.Queries.size();
+    out["ranked_queries"] = ranked;
+    out["classes"] = spec.Classes.size();
+    out["weight"] = weight;
+    out["whole_kind"] = wholeKind;
+    out["seconds"] = seconds;
+    out["descriptor_seconds"] = { { "median", median }, { "max", slowest } };
+    for (std::size_t s = 0; s < spec.Sources.size(); ++s)
+    {
+      out["sources"].push_back(
+        { { "name", spec.Sources[s].Name }, { "parts", spec.Sources[s].Parts.size() },
+          { "wholes", wholesPerSource[s] }, { "unlabelled", spec.Unlabelled[s] } });
+    }
+    for (const auto& w : wholes)
+    {
+      out["whole_names"].push_back(w.Name);
+      nlohmann::json parts = nlohmann::json::array();
+      for (auto p : w.Parts)
+      {
+        parts.push_back(spec.Sources[w.Source].PartNames[p]);
+      }
+      out["whole_parts"][w.Name] = parts;
+    }
+    auto curve = [](const cw::PrecisionRecallCurve& c)
+    {
+      return nlohmann::json{ { "area", c.Area() }, { "precision_at_0.25", c.At(0.25) },
+        { "precision_at_0.5", c.At(0.5) }, { "queries", c.Queries }, { "recall", c.Recall },
+        { "precision", c.Precision } };
+    };
+    out["weighted"] = curve(r.WeightedCurve);
+    out["unweighted"] = curve(r.UnweightedCurve);
+    // Every query: its part's share of the whole's voxels, its own curve areas, its top 5.
+    for (std::size_t i = 0; i < r.Queries.size(); ++i)
+    {
+      const auto& q = r.Queries[i];
+      const auto& source = spec.Sources[wholes[q.Whole].Source];
+      nlohmann::json item = { { "whole", wholes[q.Whole].Name },
+        { "part", source.PartNames[q.Part] },
+        { "class", spec.Classes[static_cast<std::size_t>(q.Class)] }, { "relevant", q.Relevant },
+        { "selected_fraction",
+          static_cast<double>(r.SelectedVoxels[i]) /
+            static_cast<double>(std::max<std::size_t>(r.BoundaryVoxels[q.Whole], 1)) } };
+      for (const auto* d : { &r.Weighted, &r.Unweighted })
+      {
+        std::vector<double> row(d->begin() + i * W, d->begin() + (i + 1) * W);
+        std::vector<signed char> rel(W);
+        std::vector<std::size_t> order;
+        for (std::size_t b = 0; b < W; ++b)
+        {
+          bool holds = false;
+          for (auto p : wholes[b].Parts)
+          {
+            holds = holds || spec.Sources[wholes[b].Source].PartClasses[p] == q.Class;
+          }
+          rel[b] = b == q.Whole ? static_cast<signed char>(-1) : (holds ? 1 : 0);
+          if (b != q.Whole)
+          {
+            order.push_back(b);
+          }
+        }
+        std::sort(order.begin(), order.end(),
+          [&](std::size_t x, std::size_t y) { return row[x] < row[y]; });
+        nlohmann::json top = nlohmann::json::array();
+        for (std::size_t k = 0; k < 5 && k < order.size(); ++k)
+        {
+          top.push_back({ wholes[order[k]].Name, rel[order[k]] > 0 });
+        }
+        const char* key = d == &r.Weighted ? "weighted" : "unweighted";
+        item[key] = { { "area", q.Relevant ? cw::EvaluateRankings(row, rel, W).Area() : 0.0 },
+          { "top", top } };
+      }
+      out["query_details"].push_back(item);
+    }
+    for (const auto& row : perClass)
+    {
+      out["per_class"][row.Name] = { { "queries", row.Queries }, { "weighted_area", row.Weighted },
+        { "unweighted_area", row.Unweighted } };
+    }
+    std::cout << out.dump(2) << "\n";
+    return static_cast<int>(ExitOk);
+  }
+  std::printf(
+    "part-in-whole: %zu wholes (%s) from %zu sources (", W, wholeKind.c_str(), spec.Sources.size());
+  for (std::size_t s = 0; s < spec.Sources.size(); ++s)
+  {
+    std::printf("%s%s: %zu parts, %zu wholes", s ? "; " : "", spec.Sources[s].Name.c_str(),
+      spec.Sources[s].Parts.size(), wholesPerSource[s]);
+  }
+  std::printf("), %zu classes\n", spec.Classes.size());
+  std::printf("%zu queries (whole, labelled part); %zu have a relevant whole and are ranked\n",
+    r.Queries.size(), ranked);
+  std::printf("descriptor per whole: median %.1f ms, max %.1f ms; all: %.1f s\n", 1000 * median,
+    1000 * slowest, seconds);
+  std::printf("%-20s %8s %8s %8s\n", "query", "PR-area", "P@R0.25", "P@R0.5");
+  std::printf("%-20s %8.3f %8.3f %8.3f\n", weightedName, r.WeightedCurve.Area(),
+    r.WeightedCurve.At(0.25), r.WeightedCurve.At(0.5));
+  std::printf("%-20s %8.3f %8.3f %8.3f\n", "unweighted (w = 1)", r.UnweightedCurve.Area(),
+    r.UnweightedCurve.At(0.25), r.UnweightedCurve.At(0.5));
+  std::printf(
+    "per class (PR area): %-14s %7s %8s %10s\n", "class", "queries", "weighted", "unweighted");
+  for (const auto& row : perClass)
+  {
+    if (row.Queries > 0)
+    {
+      std::printf("                     %-14s %7zu %8.3f %10.3f\n", row.Name.c_str(), row.Queries,
+        row.Weighted, row.Unweighted);
+    }
+  }
+  if (!plot.empty())
+  {
+    std::printf("precision-recall plot: %s\n", plot.c_str());
+  }
+  return static_cast<int>(ExitOk);
+}
 } // namespace
 
 Command RegisterEvalRetrieval(CLI::App& app)
 {
   struct Args
   {
-    std::string Database, Labels, Plot;
+    std::string Database, Labels, Plot, PartInWhole, Wholes = "regions";
+    double Weight = 10.0;
     bool Exact = false, Json = false;
     int Threads = 2;
     int Folds = 0;
@@ -61,10 +293,23 @@ Command RegisterEvalRetrieval(CLI::App& app)
   auto a = std::make_shared<Args>();
   CLI::App* sub =
     app.add_subcommand("eval-retrieval", "Retrieval scores of SSD and D2 over a labelled index");
-  sub->add_option("DB", a->Database, "Database folder made by `cutaway index`")->required();
+  sub->add_option("DB", a->Database, "Database folder made by `cutaway index`");
   sub->add_option("--labels", a->Labels, "CSV with a header, rows class,relpath")
-    ->required()
     ->check(CLI::ExistingFile);
+  sub
+    ->add_option("--part-in-whole", a->PartInWhole,
+      "Part-in-whole experiment (section 8.2, Fig. 13) on this data file instead of an index: "
+      "weighted vs unweighted precision-recall")
+    ->check(CLI::ExistingFile);
+  sub->add_option("--weight", a->Weight, "--part-in-whole: weight of the query part's faces (>= 1)")
+    ->capture_default_str()
+    ->check(CLI::Range(1.0, 1e6));
+  sub
+    ->add_option("--wholes", a->Wholes,
+      "--part-in-whole: regions (each model, its halves, quarters, eighths) or variants (24 "
+      "copies of each model, each without a random half of its classes)")
+    ->capture_default_str()
+    ->check(CLI::IsMember({ "regions", "variants" }));
   sub->add_option("--plot", a->Plot, "Write the precision-recall curves as a PNG");
   sub->add_flag(
     "--exact", a->Exact, "Rank with the full SSD grids too (slow), besides the compressed");
@@ -86,6 +331,24 @@ Command RegisterEvalRetrieval(CLI::App& app)
   return { sub,
     [a]()
     {
+      if (!a->PartInWhole.empty())
+      {
+        if (!a->Database.empty() || !a->Labels.empty() || a->Exact || a->Folds != 0 ||
+          a->Permutations > 0.0)
+        {
+          throw UsageError("--part-in-whole takes no DB, --labels, --exact, --folds or "
+                           "--axis-permutations");
+        }
+        if (PreparePlot(a->Plot) != ExitOk)
+        {
+          return static_cast<int>(ExitNoDisplay);
+        }
+        return RunPartInWhole(a->PartInWhole, a->Wholes, a->Weight, a->Threads, a->Plot, a->Json);
+      }
+      if (a->Database.empty() || a->Labels.empty())
+      {
+        throw UsageError("eval-retrieval needs DB and --labels (or --part-in-whole SPEC)");
+      }
       if (a->Folds == 1)
       {
         throw UsageError("--folds 1 would hold out every class at once: use 0 (leave one "

@@ -209,6 +209,66 @@ std::vector<PartInWholeModel> RegionWholes(
   return out;
 }
 
+std::vector<PartInWholeModel> ClassSubsetWholes(const PartInWholeSource& source,
+  std::size_t sourceIndex, const std::vector<std::string>& classNames, std::size_t count,
+  std::uint64_t seed, std::size_t minParts)
+{
+  auto mix = [](std::uint64_t x)
+  {
+    // splitmix64's finalizer: a fixed, well-spread hash.
+    x += 0x9E3779B97F4A7C15ull;
+    x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+    x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+    return x ^ (x >> 31);
+  };
+  std::set<int> classes;
+  for (int c : source.PartClasses)
+  {
+    if (c >= 0)
+    {
+      classes.insert(c);
+    }
+  }
+  std::vector<PartInWholeModel> out;
+  std::set<std::vector<std::size_t>> seen;
+  for (std::size_t k = 0; k < count; ++k)
+  {
+    std::set<int> dropped;
+    for (int c : classes)
+    {
+      if (mix(mix(mix(seed) ^ k) ^ static_cast<std::uint64_t>(c)) & 1)
+      {
+        dropped.insert(c);
+      }
+    }
+    if (dropped.empty())
+    {
+      continue;
+    }
+    PartInWholeModel whole;
+    whole.Source = sourceIndex;
+    whole.Name = source.Name + " #" + std::to_string(k);
+    for (int c : dropped)
+    {
+      whole.Name += " -" +
+        (static_cast<std::size_t>(c) < classNames.size() ? classNames[static_cast<std::size_t>(c)]
+                                                         : std::to_string(c));
+    }
+    for (std::size_t i = 0; i < source.Parts.size(); ++i)
+    {
+      if (!dropped.count(source.PartClasses[i]))
+      {
+        whole.Parts.push_back(i);
+      }
+    }
+    if (whole.Parts.size() >= std::max<std::size_t>(minParts, 1) && seen.insert(whole.Parts).second)
+    {
+      out.push_back(std::move(whole));
+    }
+  }
+  return out;
+}
+
 PartInWholeResult EvaluatePartInWhole(const std::vector<PartInWholeSource>& sources,
   const std::vector<PartInWholeModel>& wholes, const PartInWholeOptions& options)
 {
@@ -265,9 +325,8 @@ PartInWholeResult EvaluatePartInWhole(const std::vector<PartInWholeSource>& sour
       raster.GridSize = normalization.GridSize;
       for (auto p : whole.Parts)
       {
-        SurfaceMesh part = source.Parts[p];
-        part.Selected.clear();
-        auto voxels = RasterizeSurface(part, normalization, options.Ssd).Boundary;
+        // (A part's own Selected flags, if any, only fill the unused Selected list.)
+        auto voxels = RasterizeSurface(source.Parts[p], normalization, options.Ssd).Boundary;
         raster.Boundary = SortedUnion(raster.Boundary, voxels);
         partVoxels[w].push_back(std::move(voxels));
       }
@@ -315,6 +374,7 @@ PartInWholeResult EvaluatePartInWhole(const std::vector<PartInWholeSource>& sour
       }
       result.Queries.push_back(q);
       queryPartSlot.push_back(k);
+      result.SelectedVoxels.push_back(partVoxels[w][k].size());
     }
   }
   const std::size_t Q = result.Queries.size();

@@ -16,6 +16,7 @@
 #include "cwshapesearch_export.h"
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,16 @@ struct CWSHAPESEARCH_EXPORT PartInWholeModel
 CWSHAPESEARCH_EXPORT std::vector<PartInWholeModel> RegionWholes(
   const PartInWholeSource& source, std::size_t sourceIndex, std::size_t minParts = 2);
 
+/// Wholes at the paper's premise that a kind of part sits at the same place in every whole
+/// (section 7.4): count copies of the whole source, each keeping every labelled class or
+/// dropping all its parts with probability 1/2 (a fixed hash of seed, copy and class), its
+/// unlabelled parts always kept. Copies with fewer than minParts parts or keeping every
+/// class, and repeats, are dropped. Named "SOURCE #k -CLASS -CLASS ..." (the dropped ones).
+CWSHAPESEARCH_EXPORT std::vector<PartInWholeModel> ClassSubsetWholes(
+  const PartInWholeSource& source, std::size_t sourceIndex,
+  const std::vector<std::string>& classNames, std::size_t count = 24, std::uint64_t seed = 1,
+  std::size_t minParts = 2);
+
 struct CWSHAPESEARCH_EXPORT PartInWholeOptions
 {
   /// Grid, normalization and the query weight (Weight, default 10 as section 7.2).
@@ -79,6 +90,8 @@ struct CWSHAPESEARCH_EXPORT PartInWholeResult
   std::vector<double> DescriptorSeconds;
   /// Per whole: boundary voxels of the unweighted grid.
   std::vector<std::size_t> BoundaryVoxels;
+  /// Per query: voxels of the selected part (weighted w; the rest of the whole's boundary 1).
+  std::vector<std::size_t> SelectedVoxels;
 };
 
 /// Runs the experiment. Throws std::invalid_argument when the wholes name a source or part

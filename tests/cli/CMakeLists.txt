@@ -14,6 +14,9 @@ add_dependencies(test_cli_index_mpi cutaway)
 cw_add_gtest(test_cli_search SOURCES test_cli_search.cxx LIBS nlohmann_json::nlohmann_json LABELS cli) # issue 22: text, text + shape
 target_compile_definitions(test_cli_search PRIVATE CUTAWAY_EXE="$<TARGET_FILE:cutaway>")
 add_dependencies(test_cli_search cutaway)
+cw_add_gtest(test_cli_part_in_whole SOURCES test_cli_part_in_whole.cxx LIBS nlohmann_json::nlohmann_json LABELS cli) # issue 22 item 2: eval-retrieval --part-in-whole
+target_compile_definitions(test_cli_part_in_whole PRIVATE CUTAWAY_EXE="$<TARGET_FILE:cutaway>")
+add_dependencies(test_cli_part_in_whole cutaway)
 cw_add_gtest(test_cli_render SOURCES test_cli_render.cxx LIBS cwio cwrender LABELS cli)
 target_compile_definitions(test_cli_render PRIVATE CUTAWAY_EXE="$<TARGET_FILE:cutaway>")
 add_dependencies(test_cli_render cutaway)

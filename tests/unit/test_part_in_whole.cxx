@@ -279,3 +279,42 @@ TEST(PartInWhole, BadWholesAreReported)
   wholes[0].Parts.clear();
   EXPECT_THROW(cw::EvaluatePartInWhole(db.Sources, wholes, SmallGrid()), std::invalid_argument);
 }
+
+TEST(PartInWhole, ClassSubsetWholesDropWholeClasses)
+{
+  // Eight cubes, four classes (two cubes each) and one unlabelled cube.
+  cw::PartInWholeSource s;
+  s.Name = "cubes";
+  for (int i = 0; i < 9; ++i)
+  {
+    s.Parts.push_back(Boxes({ { 2.0 * i, 0, 0, 2.0 * i + 1, 1, 1 } }));
+    s.PartNames.push_back("cube" + std::to_string(i));
+    s.PartClasses.push_back(i < 8 ? i / 2 : -1);
+  }
+  const std::vector<std::string> names = { "a", "b", "c", "d" };
+  const auto wholes = cw::ClassSubsetWholes(s, 0, names, 24, 7);
+  // 14 subsets can come out (not "drop none", and "drop all" leaves one part); 24 draws
+  // with repeats removed give several of them.
+  ASSERT_GE(wholes.size(), 6u);
+  EXPECT_EQ(cw::ClassSubsetWholes(s, 0, names, 24, 7).size(), wholes.size()); // fixed hash
+  std::set<std::vector<std::size_t>> seen;
+  for (const auto& w : wholes)
+  {
+    EXPECT_TRUE(seen.insert(w.Parts).second) << w.Name;
+    EXPECT_EQ(w.Parts.back(), 8u) << w.Name; // the unlabelled cube is always kept
+    std::set<int> kept;
+    for (auto p : w.Parts)
+    {
+      kept.insert(s.PartClasses[p]);
+    }
+    EXPECT_LT(kept.size(), 5u) << w.Name; // some class is dropped
+    for (int c = 0; c < 4; ++c)
+    {
+      // A class is kept whole or dropped whole, and the name lists the dropped ones.
+      const bool has0 = std::count(w.Parts.begin(), w.Parts.end(), 2 * c) > 0;
+      const bool has1 = std::count(w.Parts.begin(), w.Parts.end(), 2 * c + 1) > 0;
+      EXPECT_EQ(has0, has1) << w.Name;
+      EXPECT_EQ(w.Name.find(" -" + names[c]) != std::string::npos, !has0) << w.Name;
+    }
+  }
+}
