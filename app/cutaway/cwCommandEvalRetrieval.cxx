@@ -169,7 +169,8 @@ int RunPartInWhole(const std::string& specPath, const std::string& wholeKind, do
     out["weight"] = weight;
     out["whole_kind"] = wholeKind;
     out["seconds"] = seconds;
-    out["descriptor_seconds"] = { { "median", median }, { "max", slowest } };
+    out["descriptor_seconds"] = { { "median", median }, { "max", slowest },
+      { "per_whole", r.DescriptorSeconds } };
     for (std::size_t s = 0; s < spec.Sources.size(); ++s)
     {
       out["sources"].push_back(
@@ -254,8 +255,16 @@ int RunPartInWhole(const std::string& specPath, const std::string& wholeKind, do
   std::printf("), %zu classes\n", spec.Classes.size());
   std::printf("%zu queries (whole, labelled part); %zu have a relevant whole and are ranked\n",
     r.Queries.size(), ranked);
-  std::printf("descriptor per whole: median %.1f ms, max %.1f ms; all: %.1f s\n", 1000 * median,
-    1000 * slowest, seconds);
+  std::printf("descriptor per whole: median %.1f ms, max %.1f ms (", 1000 * median, 1000 * slowest);
+  for (std::size_t s = 0, first = 0; s < spec.Sources.size(); first += wholesPerSource[s], ++s)
+  {
+    std::vector<double> own(r.DescriptorSeconds.begin() + static_cast<std::ptrdiff_t>(first),
+      r.DescriptorSeconds.begin() + static_cast<std::ptrdiff_t>(first + wholesPerSource[s]));
+    std::sort(own.begin(), own.end());
+    std::printf("%s%s median %.1f ms", s ? ", " : "", spec.Sources[s].Name.c_str(),
+      own.empty() ? 0.0 : 1000 * own[own.size() / 2]);
+  }
+  std::printf("); all: %.1f s\n", seconds);
   std::printf("%-20s %8s %8s %8s\n", "query", "PR-area", "P@R0.25", "P@R0.5");
   std::printf("%-20s %8.3f %8.3f %8.3f\n", weightedName, r.WeightedCurve.Area(),
     r.WeightedCurve.At(0.25), r.WeightedCurve.At(0.5));

@@ -12,6 +12,7 @@ cw_add_gtest(test_shape_search SOURCES test_shape_search.cxx LIBS cwshapesearch 
 cw_add_gtest(test_shape_search_text SOURCES test_shape_search_text.cxx LIBS cwshapesearch LABELS unit) # issue 22: stemming, TF-IDF, text + shape
 cw_add_gtest(test_held_out_retrieval SOURCES test_held_out_retrieval.cxx LIBS cwshapesearch LABELS unit) # issue 22: basis trained without the evaluated class
 cw_add_gtest(test_part_in_whole SOURCES test_part_in_whole.cxx LIBS cwshapesearch LABELS unit) # issue 22 item 2: weighted vs unweighted part-in-whole
+cw_add_gtest(test_part_in_whole_shared SOURCES test_part_in_whole_shared.cxx LIBS cwshapesearch LABELS shared) # issue 22 item 2: the real engine and knee labels
 cw_add_gtest(test_illustration_math SOURCES test_illustration_math.cxx LIBS cwillustration LABELS unit)
 # Legible cutaways (issue 18): colour differences, emphasis colours, contrast, framing, callouts.
 cw_add_gtest(test_legibility SOURCES test_legibility.cxx LIBS cwillustration LABELS unit)
