@@ -697,8 +697,14 @@ std::vector<RawPart> ReadAtlasParts(
   std::vector<Diagnostics> warnings(wanted.size());
   ReadOptions inner = options;
   inner.Threads = 1;
+  inner.Progress = nullptr; // the atlas's files are the steps
+  ReadProgressCounter progress(options, wanted.size(), 0.0, ReadFilesShare);
   RunJobs(wanted.size(), options.Threads, options.Cancel, "reading",
-    [&](std::size_t i) { read[i] = ReadRawParts(wanted[i].File, warnings[i], inner); });
+    [&](std::size_t i)
+    {
+      read[i] = ReadRawParts(wanted[i].File, warnings[i], inner);
+      progress.Done(wanted[i].File);
+    });
   std::vector<RawPart> parts;
   for (size_t k = 0; k < wanted.size(); ++k)
   {

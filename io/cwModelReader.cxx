@@ -235,6 +235,8 @@ std::vector<RawPart> ReadDirectoryParts(
   std::vector<Diagnostics> warnings(files.size());
   ReadOptions inner = options;
   inner.Threads = 1;
+  inner.Progress = nullptr; // the folder's files are the steps
+  ReadProgressCounter progress(options, files.size(), 0.0, ReadFilesShare);
   RunJobs(files.size(), options.Threads, options.Cancel, "reading",
     [&](std::size_t i)
     {
@@ -245,6 +247,7 @@ std::vector<RawPart> ReadDirectoryParts(
         return;
       }
       read[i] = ReadRawParts(files[i], warnings[i], inner);
+      progress.Done(files[i]);
     });
   std::vector<RawPart> parts;
   for (std::size_t f = 0; f < files.size(); ++f)
@@ -296,6 +299,10 @@ vtkSmartPointer<vtkPartitionedDataSetCollection> ReadModel(
   Diagnostics& diag = diagIn ? *diagIn : local;
   PollCancel(options.Cancel, "reading");
   std::vector<RawPart> raw = ReadRawParts(path, diag, options);
+  if (options.Progress)
+  {
+    options.Progress(ReadFilesShare, path);
+  }
   // The whole model against the triangle cap (the hand-written readers have checked their
   // headers already; this covers VTK, VTP, VRML, scenes and folders of files).
   uint64_t polys = 0;
@@ -306,12 +313,14 @@ vtkSmartPointer<vtkPartitionedDataSetCollection> ReadModel(
   CheckTriangles(path, polys);
   // Validation is per part and independent: on the pool too, warnings kept in part order.
   std::vector<Diagnostics> warnings(raw.size());
+  ReadProgressCounter progress(options, raw.size(), ReadFilesShare, 1.0);
   RunJobs(raw.size(), options.Threads, options.Cancel, "reading",
     [&](std::size_t i)
     {
       RawPart& p = raw[i];
       const std::string& file = p.File.empty() ? path : p.File;
       p.Mesh = CleanPartMesh(p.Mesh, file, p.Name, warnings[i]);
+      progress.Done(p.Name);
     });
   std::vector<RawPart> parts;
   parts.reserve(raw.size());

@@ -11,6 +11,9 @@
 #include "cwResourceLimits.h"
 #include "cwio_export.h"
 
+#include <cstddef>
+#include <functional>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -34,6 +37,45 @@ struct CWIO_EXPORT ReadOptions
   /// Polled between files and parts (cw::CancelRequested, phase "reading"); null =
   /// GlobalCancel(). The readers themselves poll GlobalCancel() inside big files.
   const CancelFlag* Cancel = nullptr;
+  /// Told how far the read is (issue 19: the studio's open dialog): after each file of a
+  /// folder, scene or atlas is read (fraction ReadFilesShare * files done / files, what = the
+  /// file's path) and after each part is validated (the rest up to 1, what = the part's
+  /// name). Called from the pool's threads, one call at a time (under a lock), fractions
+  /// rising. Empty (default): nothing is told.
+  std::function<void(double fraction, const std::string& what)> Progress;
+};
+/// The share of the progress fraction the file reads take (the rest is validation).
+inline constexpr double ReadFilesShare = 0.7;
+
+/// Tells ReadOptions::Progress of the jobs of one phase of a read (n jobs covering the
+/// fractions from..to) as the pool's threads finish them: one call at a time, rising.
+class ReadProgressCounter
+{
+public:
+  ReadProgressCounter(const ReadOptions& options, std::size_t n, double from, double to)
+    : Progress(options.Progress)
+    , N(n)
+    , From(from)
+    , To(to)
+  {
+  }
+  void Done(const std::string& what)
+  {
+    if (!this->Progress || this->N == 0)
+    {
+      return;
+    }
+    std::lock_guard<std::mutex> lock(this->Mutex);
+    ++this->Count;
+    this->Progress(
+      this->From + (this->To - this->From) * double(this->Count) / double(this->N), what);
+  }
+
+private:
+  const std::function<void(double, const std::string&)>& Progress;
+  std::size_t N, Count = 0;
+  double From, To;
+  std::mutex Mutex;
 };
 CWIO_EXPORT vtkSmartPointer<vtkPartitionedDataSetCollection> ReadModel(
   const std::string& path, Diagnostics* diag, const ReadOptions& options);

@@ -362,7 +362,9 @@ std::vector<RawPart> ReadMrmlParts(
   std::vector<std::vector<RawPart>> read(models.size());
   std::vector<Diagnostics> warnings(models.size());
   ReadOptions inner = options;
-  inner.Threads = 1; // a scene naming a scene or a folder: no pool inside the pool
+  inner.Threads = 1;        // a scene naming a scene or a folder: no pool inside the pool
+  inner.Progress = nullptr; // the scene's files are the steps
+  ReadProgressCounter progress(options, models.size(), 0.0, ReadFilesShare);
   RunJobs(models.size(), options.Threads, options.Cancel, "reading",
     [&](std::size_t i)
     {
@@ -370,6 +372,7 @@ std::vector<RawPart> ReadMrmlParts(
       {
         read[i] = ReadRawParts(models[i].File, warnings[i], inner);
       }
+      progress.Done(models[i].File);
     });
 
   std::vector<RawPart> parts;
