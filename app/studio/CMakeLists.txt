@@ -27,6 +27,7 @@ add_library(cwstudio STATIC
   qCwStudioCutAnimation.cxx
   qCwStudioMappingEditor.cxx
   qCwStudioWindowSketcher.cxx
+  qCwStudioProgress.cxx
   cwStudioOverlays.cxx
   )
 set_target_properties(cwstudio PROPERTIES AUTOMOC ON)

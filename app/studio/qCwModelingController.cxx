@@ -32,6 +32,8 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <utility>
 
 namespace
 {
@@ -728,6 +730,23 @@ bool qCwModelingController::launchAlign(unsigned int part, unsigned int target,
   this->AlignCancel = cancel;
   cw::AlignmentParameters parameters = this->AlignParameters;
   parameters.Cancel = cancel.get(); // the worker owns a reference: the flag outlives it
+  // The stages to the window's progress display (queued; at most one per percent or stage).
+  auto last = std::make_shared<std::pair<int, std::string>>(-1, std::string());
+  parameters.Progress = [this, last](const std::string& step, double fraction)
+  {
+    const int percent = int(fraction * 100.0);
+    if (percent == last->first && step == last->second)
+    {
+      return;
+    }
+    *last = { percent, step };
+    const QString text = QString::fromStdString(step);
+    QMetaObject::invokeMethod(
+      this, [this, fraction, text]() { emit this->alignmentProgress(fraction, text); },
+      Qt::QueuedConnection);
+  };
+  emit this->alignmentStarted(
+    (alternatives ? tr("Next alignment of %1") : tr("Align %1")).arg(this->Studio->partName(part)));
   this->Worker = std::make_unique<std::thread>(
     [this, source, goal, part, target, keep, start, parameters, cancel, alternatives]()
     {
@@ -895,6 +914,7 @@ void qCwModelingController::cancelAlign()
   if (this->Worker && this->AlignCancel)
   {
     this->AlignCancel->Cancel();
+    emit this->alignmentCancelling();
     emit this->statusMessage(tr("Cancelling the alignment..."));
   }
 }

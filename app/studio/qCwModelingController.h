@@ -194,8 +194,16 @@ signals:
   void scissorsChanged();      ///< the proposal changed (drawn on the mesh) or was cleared
   void joinPreviewChanged();   ///< a join preview came or went
   void faceSelectionChanged(); ///< brushed faces changed
+  /// An alignment began on the worker ("Align PART", "Next alignment of PART").
+  void alignmentStarted(const QString& title);
+  /// The aligner's stage (cw::AlignmentParameters::Progress: rasterizing, harmonics,
+  /// correlating, refining i/n, ICP) and fraction, queued from the worker.
+  void alignmentProgress(double fraction, const QString& step);
   void alignmentFinished(bool ok);
   void alignmentCancelled(); ///< before alignmentFinished(false), after cancelAlign()
+  /// cancelAlign() was called (the panel's button or the window's progress Cancel); the
+  /// worker stops at its next poll.
+  void alignmentCancelling();
   void errorOccurred(const QString& title, const QString& message);
   void statusMessage(const QString& message);
 

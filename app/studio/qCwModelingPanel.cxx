@@ -429,7 +429,7 @@ void qCwModelingPanel::buildTools(QVBoxLayout* layout)
   cancelAlign->setToolTip(tr("Stop the alignment; the part stays where it is"));
   cancelAlign->setEnabled(false);
   connect(cancelAlign, &QPushButton::clicked, m, &qCwModelingController::cancelAlign);
-  connect(cancelAlign, &QPushButton::clicked, cancelAlign,
+  connect(m, &qCwModelingController::alignmentCancelling, cancelAlign,
     [cancelAlign]() { cancelAlign->setEnabled(false); });
   connect(m, &qCwModelingController::alignmentFinished, align,
     [align, cancelAlign]()

@@ -163,12 +163,26 @@ bool qCwStudioController::openModel(const QString& path)
   {
     QEventLoop loop;
     std::thread reader(
-      [job, cancel = this->OpenCancel, file = path.toStdString(), &loop]()
+      [this, job, cancel = this->OpenCancel, file = path.toStdString(), &loop]()
       {
         try
         {
           cw::ReadOptions options;
           options.Cancel = cancel.get();
+          // Each file read and part checked, to the progress dialog (queued; per percent).
+          int percent = -1;
+          options.Progress = [this, &percent](double fraction, const std::string& what)
+          {
+            if (int(fraction * 100.0) == percent)
+            {
+              return;
+            }
+            percent = int(fraction * 100.0);
+            const QString step = QFileInfo(QString::fromStdString(what)).fileName();
+            QMetaObject::invokeMethod(
+              this, [this, fraction, step]() { emit this->openProgress(fraction, step); },
+              Qt::QueuedConnection);
+          };
           job->Model = cw::ReadModel(file, &job->Diag, options);
         }
         catch (const cw::Cancelled&)
@@ -542,6 +556,20 @@ bool qCwStudioController::sketchWindow(unsigned int i, const std::vector<cw::Str
   const cw::WindowSketchResult sketched = strokes.size() == 1
     ? cw::SketchFreeformWindow(surface, strokes[0])
     : cw::SketchFourSidedWindow(surface, strokes[0], strokes[1]);
+  return this->applySketchedWindow(i, sketched);
+}
+
+bool qCwStudioController::applySketchedWindow(unsigned int i,
+  const cw::WindowSketchResult& sketched,
+  const std::function<bool(const QString&, const qCwStudioDocument&)>& commit)
+{
+  const QString title = tr("Sketch window");
+  if (!this->Source || i >= this->partCount())
+  {
+    this->fail(title, tr("Select the part to draw the window on."));
+    return false;
+  }
+  const std::string name = this->partName(i).toStdString();
   if (!sketched.Ok)
   {
     this->fail(title,
@@ -570,7 +598,8 @@ bool qCwStudioController::sketchWindow(unsigned int i, const std::vector<cw::Str
   it->HasWindow = true;
   it->Window = sketched.Window;
   const QString kind = sketched.Window.Curve.FourSided ? tr("four-sided window") : tr("window");
-  if (!this->commit(tr("Sketch the %1 of %2").arg(kind, QString::fromStdString(name)), doc))
+  const QString text = tr("Sketch the %1 of %2").arg(kind, QString::fromStdString(name));
+  if (!(commit ? commit(text, doc) : this->commit(text, doc)))
   {
     return false;
   }

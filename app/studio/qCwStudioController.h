@@ -49,6 +49,10 @@ struct qCwStudioDocument
 };
 
 class qCwStudioCutCache;
+namespace cw
+{
+struct WindowSketchResult;
+}
 
 class qCwStudioController : public QObject
 {
@@ -137,6 +141,13 @@ public:
   {
     return this->commit(text, after);
   }
+  /// The second half of sketchWindow, for a window made elsewhere (qCwStudioWindowSketcher
+  /// makes it on a worker): the part becomes a shell with that window, one undo step; a
+  /// result that is not Ok is refused with its reason. commit (null: the controller's own)
+  /// pushes the edit: the sketcher passes the cut editor's commitCuts, so that a cut step on
+  /// the part is re-cut exactly on its worker, not in the commit.
+  bool applySketchedWindow(unsigned int part, const cw::WindowSketchResult& sketched,
+    const std::function<bool(const QString&, const qCwStudioDocument&)>& commit = {});
   /// Reports an error of an edit made elsewhere (dialog, status bar, lastError()).
   void reportError(const QString& title, const QString& message) { this->fail(title, message); }
   /// Exact cuts kept between pipeline runs (undo and redo re-cut nothing).
@@ -257,6 +268,9 @@ signals:
   void cameraStored();  ///< the view stored its camera (setCamera): autosave takes it
   void openStarted(const QString& path); ///< openModel's read began (it may take seconds)
   void openFinished();                   ///< ... and ended (read, failed or cancelled)
+  /// How far the read is (cw::ReadOptions::Progress): the fraction and the file or part just
+  /// read; queued from the worker, so one may arrive after openFinished.
+  void openProgress(double fraction, const QString& step);
   void rigProgress(int done, int total);
   void rigFinished(bool ok); ///< false: cancelled or failed
   void errorOccurred(const QString& title, const QString& message);

@@ -217,6 +217,7 @@ void qCwStudioCutEditor::startExact(std::vector<qCwStudioCutCache::Miss> misses)
   }
   job->Results.resize(job->Misses.size());
   this->Job = job;
+  emit this->exactStarted(int(job->Misses.size()));
   this->Worker = std::thread(
     [this, job]()
     {
@@ -225,6 +226,18 @@ void qCwStudioCutEditor::startExact(std::vector<qCwStudioCutCache::Miss> misses)
         try
         {
           const qCwStudioCutCache::Miss& m = job->Misses[i];
+          const QString part = QString::fromStdString(m.Mapping.Name);
+          const int done = int(i), total = int(job->Misses.size());
+          QMetaObject::invokeMethod(
+            this,
+            [this, job, done, total, part]()
+            {
+              if (job == this->Job)
+              {
+                emit this->exactProgress(done, total, part);
+              }
+            },
+            Qt::QueuedConnection);
           job->Results[i] = m.Filter->Run(m.Mesh, m.Values, &m.Mapping);
         }
         catch (const std::exception& e)

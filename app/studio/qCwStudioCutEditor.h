@@ -183,10 +183,17 @@ public:
   void finishExact();
   /// Exact cuts of releases dropped by a newer press (for tests and the status).
   int droppedExactJobs() const { return this->Dropped; }
+  /// Cancel (the window's progress display): the exact cuts in flight are dropped, the
+  /// commit's interactive cuts stay drawn (the worker stops after the part it is cutting).
+  void cancelExact() { this->dropExact(); }
 
 signals:
   /// The exact cuts of a release landed and are shown (true), or were dropped (false).
   void exactLanded(bool shown);
+  /// The worker began the exact cuts of `parts` parts ...
+  void exactStarted(int parts);
+  /// ... and is cutting part done + 1 of total (its name).
+  void exactProgress(int done, int total, const QString& part);
 
 public:
 private:

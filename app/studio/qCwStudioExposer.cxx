@@ -138,6 +138,34 @@ struct PartSeen
   std::string Mapping; ///< cw::RigToJson of a rig of the part alone; empty: none to hand over
 };
 
+/// The expose filter's ProgressEvents, on the worker, as queued stepProgress signals (at
+/// most one per whole percent or new step: the filter reports per step, ~100 in all).
+struct ForwardProgress
+{
+  qCwStudioExposer* Exposer;
+  vtkCwExposeFilter* Filter;
+  int LastPercent = -1;
+  std::string LastStep;
+  void Execute(vtkObject*, unsigned long, void* data)
+  {
+    const double fraction = data ? *static_cast<double*>(data) : this->Filter->GetProgress();
+    const char* text = this->Filter->GetProgressText();
+    const std::string step = text ? text : "";
+    const int percent = int(fraction * 100.0);
+    if (percent == this->LastPercent && step == this->LastStep)
+    {
+      return;
+    }
+    this->LastPercent = percent;
+    this->LastStep = step;
+    qCwStudioExposer* exposer = this->Exposer;
+    const QString qstep = QString::fromStdString(step);
+    QMetaObject::invokeMethod(
+      exposer, [exposer, fraction, qstep]() { emit exposer->stepProgress(fraction, qstep); },
+      Qt::QueuedConnection);
+  }
+};
+
 } // namespace
 
 struct qCwStudioExposer::Solution
@@ -244,6 +272,7 @@ bool qCwStudioExposer::start(
            "solve, cut...")
           .arg(targets.join(", "))
           .arg(c->rig()->Views.empty() ? tr("the candidate") : tr("the rig's")));
+  emit this->started();
   this->Worker = std::make_unique<std::thread>(
     [this, in, ids, targets, cancelled, seen]()
     {
@@ -279,6 +308,9 @@ bool qCwStudioExposer::start(
           expose->SetCameraName(in.Options.FromView->Name.c_str());
         }
         expose->SetCancelFlag(cancelled.get());
+        // Its steps to the window's progress display, queued to the GUI thread.
+        ForwardProgress forward{ this, expose };
+        expose->AddObserver(vtkCommand::ProgressEvent, &forward, &ForwardProgress::Execute);
         expose->Update();
         if (std::exception_ptr failure = expose->GetLastException())
         {

@@ -91,7 +91,13 @@ public:
 
 signals:
   void constraintsReady(bool ok);
+  /// A status line: what Expose is doing, then what it did.
   void progress(const QString& stage);
+  /// start() began an Expose (the window shows its progress and Cancel).
+  void started();
+  /// The engine filter's progress while it solves (vtkCwExposeFilter's ProgressEvents: the
+  /// fraction and the step as its progress text: "occlusion graph 3/14", "solving", ...).
+  void stepProgress(double fraction, const QString& step);
   /// ok: the cutaway was applied (one undo step); false: cancelled or failed.
   void finished(bool ok);
 

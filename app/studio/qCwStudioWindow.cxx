@@ -1,4 +1,5 @@
 #include "qCwStudioWindow.h"
+#include "qCwStudioProgress.h"
 
 #include "qCwModelingPanel.h"
 #include "qCwPartTreeWidget.h"
@@ -53,7 +54,9 @@
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 
+#include <algorithm>
 #include <cstring>
+#include <utility>
 
 qCwStudioWindow::qCwStudioWindow(QWidget* parent)
   : QMainWindow(parent)
@@ -127,17 +130,8 @@ qCwStudioWindow::qCwStudioWindow(QWidget* parent)
   this->buildActions();
   this->buildDocks();
 
-  this->Progress = new QProgressBar(this);
-  this->Progress->setObjectName("rigProgress");
-  this->Progress->setMaximumWidth(200);
-  this->Progress->hide();
-  this->CancelButton = new QPushButton(tr("Cancel"), this);
-  this->CancelButton->setObjectName("cancelRig");
-  this->CancelButton->hide();
-  this->statusBar()->addPermanentWidget(this->Progress);
-  this->statusBar()->addPermanentWidget(this->CancelButton);
-  connect(this->CancelButton, &QPushButton::clicked, this->Controller,
-    &qCwStudioController::cancelAutoRig);
+  // One progress-and-Cancel display for every long operation (issue 19, item 5).
+  this->Tasks = new qCwStudioProgress(this);
 
   qCwStudioController* c = this->Controller;
   connect(c, &qCwStudioController::modelChanged, this, &qCwStudioWindow::refreshTree);
@@ -158,32 +152,54 @@ qCwStudioWindow::qCwStudioWindow(QWidget* parent)
   connect(c, &qCwStudioController::statusMessage, this,
     [this](const QString& m) { this->statusBar()->showMessage(m, 8000); });
   // Opening a model reads on a worker thread (the controller turns the event loop meanwhile):
-  // a window-modal progress dialog after 0.4 s, whose Cancel stops the read between files.
+  // a window-modal progress dialog after 0.4 s with the file or part read, whose Cancel stops
+  // the read between files and parts.
   connect(c, &qCwStudioController::openStarted, this,
     [this](const QString& path)
     {
-      auto* dialog = new QProgressDialog(
-        tr("Opening %1...").arg(QFileInfo(path).fileName()), tr("Cancel"), 0, 0, this);
-      dialog->setObjectName("openProgress");
-      dialog->setWindowModality(Qt::WindowModal);
-      dialog->setMinimumDuration(400);
-      dialog->setAutoClose(false);
-      dialog->setAutoReset(false);
-      connect(
-        dialog, &QProgressDialog::canceled, this->Controller, &qCwStudioController::cancelOpen);
-      this->OpenDialog = dialog;
+      this->OpenTask = this->Tasks->begin(
+        tr("Opening %1").arg(QFileInfo(path).fileName()),
+        [this]() { this->Controller->cancelOpen(); }, qCwStudioProgress::Style::Modal,
+        QStringLiteral("openProgress"));
     });
+  connect(c, &qCwStudioController::openProgress, this,
+    [this](double fraction, const QString& step)
+    { this->Tasks->report(this->OpenTask, fraction, step); });
   connect(c, &qCwStudioController::openFinished, this,
-    [this]()
-    {
-      delete this->OpenDialog; // emitted by openModel after its loop: no handler of it runs
-      this->OpenDialog = nullptr;
-    });
+    [this]() { this->Tasks->end(std::exchange(this->OpenTask, 0)); });
   connect(c, &qCwStudioController::rigProgress, this, &qCwStudioWindow::onRigProgress);
   connect(c, &qCwStudioController::rigFinished, this, &qCwStudioWindow::onRigFinished);
-  connect(this->CancelButton, &QPushButton::clicked, this->Exposer, &qCwStudioExposer::cancel);
   connect(this->Exposer, &qCwStudioExposer::progress, this,
     [this](const QString& m) { this->statusBar()->showMessage(m, 8000); });
+  // Expose: the engine filter's steps and fractions; Cancel drops the result.
+  connect(this->Exposer, &qCwStudioExposer::started, this,
+    [this]()
+    {
+      this->Tasks->end(this->ExposeTask);
+      this->ExposeTask = this->Tasks->begin(tr("Expose"), [this]() { this->Exposer->cancel(); });
+    });
+  connect(this->Exposer, &qCwStudioExposer::stepProgress, this,
+    [this](double fraction, const QString& step)
+    { this->Tasks->report(this->ExposeTask, fraction, step); });
+  // The exact cuts of a commit on the worker: shown when they take longer than half a second;
+  // Cancel keeps the interactive cuts the commit drew (the next pipeline run cuts exactly).
+  connect(this->CutEditor, &qCwStudioCutEditor::exactStarted, this,
+    [this](int parts)
+    {
+      this->Tasks->end(this->ExactTask);
+      this->ExactTask = this->Tasks->begin(
+        tr("Exact cuts"), [this]() { this->CutEditor->cancelExact(); },
+        qCwStudioProgress::Style::StatusBar, QString(), 500);
+      this->Tasks->report(this->ExactTask, 0.0, tr("%n part(s)", nullptr, parts));
+    });
+  connect(this->CutEditor, &qCwStudioCutEditor::exactProgress, this,
+    [this](int done, int total, const QString& part)
+    {
+      this->Tasks->report(this->ExactTask, total > 0 ? double(done) / total : -1.0,
+        tr("%1 (%2 of %3)").arg(part).arg(done + 1).arg(total));
+    });
+  connect(this->CutEditor, &qCwStudioCutEditor::exactLanded, this,
+    [this](bool) { this->Tasks->end(std::exchange(this->ExactTask, 0)); });
   connect(c, &qCwStudioController::pipelineChanged, this, &qCwStudioWindow::refreshBevel);
   connect(this->PartTree, &QTreeWidget::itemSelectionChanged, this, &qCwStudioWindow::refreshBevel);
   this->Cuts->setActions(this->InsetConstraints, this->LayerMode);
@@ -191,8 +207,7 @@ qCwStudioWindow::qCwStudioWindow(QWidget* parent)
     [this](bool)
     {
       this->Targets->exposeButton()->setEnabled(true);
-      this->Progress->hide();
-      this->CancelButton->hide();
+      this->Tasks->end(std::exchange(this->ExposeTask, 0));
     });
 
   // Unsaved edits show in the title ("[*]"); a failed save leaves the mark on.
@@ -205,6 +220,19 @@ qCwStudioWindow::qCwStudioWindow(QWidget* parent)
   connect(c, &qCwStudioController::partsChanged, this, &qCwStudioWindow::refreshTree);
   connect(c, &qCwStudioController::partsChanged, this, &qCwStudioWindow::refreshTargets);
   auto* modelingDock = new qCwModelingPanel(this);
+  // Align and Next alignment: the aligner's stages; Cancel stops it at its next poll.
+  qCwModelingController* modeling = modelingDock->modeling();
+  connect(modeling, &qCwModelingController::alignmentStarted, this,
+    [this, modeling](const QString& title)
+    {
+      this->Tasks->end(this->AlignTask);
+      this->AlignTask = this->Tasks->begin(title, [modeling]() { modeling->cancelAlign(); });
+    });
+  connect(modeling, &qCwModelingController::alignmentProgress, this,
+    [this](double fraction, const QString& step)
+    { this->Tasks->report(this->AlignTask, fraction, step); });
+  connect(modeling, &qCwModelingController::alignmentFinished, this,
+    [this](bool) { this->Tasks->end(std::exchange(this->AlignTask, 0)); });
   this->addDockWidget(Qt::RightDockWidgetArea, modelingDock);
   // A tab beside Pipeline and Targets: the view keeps its width.
   if (auto* pipeDock = this->findChild<QDockWidget*>("dockPipeline"))
@@ -231,6 +259,16 @@ qCwStudioWindow::~qCwStudioWindow()
   {
     vtkOutputWindow::SetInstance(nullptr);
   }
+}
+
+QProgressBar* qCwStudioWindow::progressBar()
+{
+  return this->Tasks->bar();
+}
+
+QPushButton* qCwStudioWindow::cancelButton()
+{
+  return this->Tasks->cancelButton();
 }
 
 QListWidget* qCwStudioWindow::viewList()
@@ -510,9 +548,6 @@ bool qCwStudioWindow::exposeTargets()
     return false;
   }
   this->Targets->exposeButton()->setEnabled(false);
-  this->Progress->setRange(0, 0); // the solver reports no fractions: busy
-  this->Progress->show();
-  this->CancelButton->show();
   return true;
 }
 
@@ -702,17 +737,19 @@ void qCwStudioWindow::showVtkError(const QString& message)
 
 void qCwStudioWindow::onRigProgress(int done, int total)
 {
-  this->Progress->setRange(0, total);
-  this->Progress->setValue(done);
-  this->Progress->show();
-  this->CancelButton->show();
+  if (!this->Tasks->isRunning(this->RigTask))
+  {
+    this->RigTask =
+      this->Tasks->begin(tr("Auto-rig"), [this]() { this->Controller->cancelAutoRig(); });
+  }
+  this->Tasks->report(this->RigTask, total > 0 ? double(done) / total : -1.0,
+    tr("part %1 of %2").arg(std::min(done + 1, total)).arg(total));
   this->statusBar()->showMessage(tr("Rigging part %1 of %2...").arg(done + 1).arg(total));
 }
 
 void qCwStudioWindow::onRigFinished(bool)
 {
-  this->Progress->hide();
-  this->CancelButton->hide();
+  this->Tasks->end(std::exchange(this->RigTask, 0));
 }
 
 QStringList qCwStudioWindow::recentFiles() const

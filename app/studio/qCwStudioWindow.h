@@ -51,6 +51,7 @@ class qCwStudioCutTool;
 class qCwStudioMappingEditor;
 class qCwStudioWindowSketcher;
 class qCwStudioExposer;
+class qCwStudioProgress;
 class qCwStudioLod;
 class vtkMapper;
 class vtkCwStudioInteractorStyle;
@@ -77,8 +78,10 @@ public:
   QLineEdit* targetFilter();
   QLineEdit* viewNameEdit();
   QPushButton* saveViewButton();
-  QProgressBar* progressBar() { return this->Progress; }
-  QPushButton* cancelButton() { return this->CancelButton; }
+  /// The status bar's progress display of long operations (qCwStudioProgress).
+  qCwStudioProgress* progress() { return this->Tasks; }
+  QProgressBar* progressBar();
+  QPushButton* cancelButton();
   /// The tree item of part i.
   QTreeWidgetItem* partItem(unsigned int i) const;
 
@@ -242,9 +245,8 @@ private:
   qCwPipelineBrowserWidget* Pipeline = nullptr;
   qCwSavedViewsWidget* Views = nullptr;
   qCwTargetListWidget* Targets = nullptr;
-  QProgressBar* Progress = nullptr;
-  QPointer<QProgressDialog> OpenDialog; ///< while a model is being opened
-  QPushButton* CancelButton = nullptr;
+  qCwStudioProgress* Tasks = nullptr;
+  int OpenTask = 0, RigTask = 0, ExposeTask = 0, ExactTask = 0, AlignTask = 0; ///< in Tasks
   qCwRecentFiles* Recent = nullptr;
   QAction* ShowMappings = nullptr;
   QAction* Illustrative = nullptr;
