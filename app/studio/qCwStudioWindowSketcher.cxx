@@ -1,10 +1,15 @@
 #include "qCwStudioWindowSketcher.h"
 
 #include "qCwStudioController.h"
+#include "qCwStudioCutEditor.h"
+#include "qCwStudioProgress.h"
 #include "qCwStudioWindow.h"
 
+#include "cwCancelPoll.h"
 #include "cwModel.h"
+#include "cwRigModel.h"
 #include "cwStudioOverlays.h"
+#include "cwWindowSketch.h"
 
 #include <QAction>
 #include <QKeySequence>
@@ -28,6 +33,7 @@
 #include <vtkRenderer.h>
 
 #include <cmath>
+#include <utility>
 
 namespace
 {
@@ -80,9 +86,126 @@ void qCwStudioWindowSketcher::attach()
     &qCwStudioWindowSketcher::refreshOverlays);
 }
 
+struct qCwStudioWindowSketcher::SketchJob
+{
+  unsigned int Part = 0;
+  vtkSmartPointer<vtkPolyData> Mesh; ///< the part's mesh it was made on (still the part's?)
+  cw::TriangleMesh Surface;          ///< the worker's copy
+  std::vector<cw::Stroke> Strokes;
+  cw::WindowSketchResult Result;
+  cw::CancelFlag Cancel;
+  bool Cancelled = false; ///< seen by the worker (skipped or dropped)
+};
+
 qCwStudioWindowSketcher::~qCwStudioWindowSketcher()
 {
   this->Interactor->RemoveObserver(this->Observer);
+  for (auto& [job, thread] : this->Workers)
+  {
+    job->Cancel.Cancel();
+    thread.join();
+  }
+}
+
+bool qCwStudioWindowSketcher::startSketch(unsigned int part, const std::vector<cw::Stroke>& strokes)
+{
+  qCwStudioController* c = this->Window->controller();
+  if (this->Job)
+  {
+    c->reportError(tr("Sketch window"), tr("The last window is still being made."));
+    return false;
+  }
+  vtkPolyData* mesh =
+    c->sourceModel() && part < c->partCount() ? cw::GetPartMesh(c->sourceModel(), part) : nullptr;
+  if (!mesh || mesh->GetNumberOfPolys() == 0 || strokes.empty() || strokes.size() > 2)
+  {
+    return c->sketchWindow(part, strokes); // refuses with the reason
+  }
+  auto job = std::make_shared<SketchJob>();
+  job->Part = part;
+  job->Mesh = mesh;
+  job->Surface = cw::ToTriangleMesh(mesh); // a plain copy: the worker touches no VTK object
+  job->Strokes = strokes;
+  this->Job = job;
+  qCwStudioProgress* progress = this->Window->progress();
+  this->Task = progress->begin(
+    (strokes.size() == 1 ? tr("Sketch window of %1") : tr("Sketch four-sided window of %1"))
+      .arg(c->partName(part)),
+    [this]() { this->cancelSketch(); });
+  progress->report(this->Task, -1.0,
+    strokes.size() == 1 ? tr("projecting the stroke, closing it along the surface")
+                        : tr("projecting the strokes, joining their ends"));
+  std::thread worker(
+    [this, job]()
+    {
+      // A poll before the kernel (which has none inside): a Cancel clicked by then skips it,
+      // one clicked later drops its result.
+      if (!cw::CancelRequested(&job->Cancel, "sketching"))
+      {
+        job->Result = job->Strokes.size() == 1
+          ? cw::SketchFreeformWindow(job->Surface, job->Strokes[0])
+          : cw::SketchFourSidedWindow(job->Surface, job->Strokes[0], job->Strokes[1]);
+      }
+      job->Cancelled = cw::CancelRequested(&job->Cancel, "sketching");
+      QMetaObject::invokeMethod(
+        this, [this, job]() { this->landSketch(job); }, Qt::QueuedConnection);
+    });
+  this->Workers.emplace_back(job, std::move(worker));
+  return true;
+}
+
+void qCwStudioWindowSketcher::cancelSketch()
+{
+  if (!this->Job)
+  {
+    return;
+  }
+  // At once: the rig stays as it is and the next sketch may start; the worker's result, when
+  // it comes, is dropped.
+  this->Job->Cancel.Cancel();
+  this->Job = nullptr;
+  this->Window->progress()->end(std::exchange(this->Task, 0));
+  emit this->message(tr("Sketch window cancelled; the rig is unchanged"));
+  emit this->sketchFinished(false);
+}
+
+void qCwStudioWindowSketcher::landSketch(const std::shared_ptr<SketchJob>& job)
+{
+  for (auto it = this->Workers.begin(); it != this->Workers.end(); ++it)
+  {
+    if (it->first == job)
+    {
+      it->second.join(); // it has posted this as its last act
+      this->Workers.erase(it);
+      break;
+    }
+  }
+  if (job != this->Job)
+  {
+    return; // cancelled
+  }
+  this->Job = nullptr;
+  this->Window->progress()->end(std::exchange(this->Task, 0));
+  qCwStudioController* c = this->Window->controller();
+  if (job->Cancelled)
+  {
+    emit this->sketchFinished(false);
+    return;
+  }
+  if (!c->sourceModel() || job->Part >= c->partCount() ||
+    cw::GetPartMesh(c->sourceModel(), job->Part) != job->Mesh)
+  {
+    c->reportError(
+      tr("Sketch window"), tr("The model changed while the window was made; sketch it again."));
+    emit this->sketchFinished(false);
+    return;
+  }
+  qCwStudioCutEditor* editor = this->Window->cutEditor();
+  const bool ok = c->applySketchedWindow(job->Part, job->Result,
+    [editor](const QString& text, const qCwStudioDocument& doc)
+    { return editor->commitCuts(text, doc); });
+  this->refreshOverlays();
+  emit this->sketchFinished(ok);
 }
 
 void qCwStudioWindowSketcher::addActions(QMenu* menu)
@@ -303,7 +426,6 @@ void qCwStudioWindowSketcher::viewEvent(unsigned long event)
       s.Points.push_back({ { p[0], double(size[1] - 1) - p[1] } }); // top-left origin, y down
     }
     this->Last = s;
-    qCwStudioController* c = this->Window->controller();
     if (this->Current == Mode::FourSided && !this->First)
     {
       this->First = s;
@@ -324,7 +446,7 @@ void qCwStudioWindowSketcher::viewEvent(unsigned long event)
       cw::SetOverlay2DLine(this->FirstLine, {});
       if (this->Part >= 0)
       {
-        c->sketchWindow(unsigned(this->Part), strokes); // errors: the controller's signal
+        this->startSketch(unsigned(this->Part), strokes); // errors: the controller's signal
       }
     }
     this->Points.clear();

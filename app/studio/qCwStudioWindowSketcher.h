@@ -1,11 +1,13 @@
 // Rig > Sketch window / Sketch four-sided window (Li et al. 2007, section 5.1, last paragraph,
 // Figure 11): while a mode is on, a left drag over the selected part (or the part under the
 // press) paints a stroke (the scissors' brush and line overlay); the release hands it, with
-// the view's camera and size, to qCwStudioController::sketchWindow (freeform: one stroke; four-
-// sided: the second stroke completes the first), one undo step. The selected part's window
-// curve is drawn on its surface while a mode is on. Esc cancels a pending first stroke and
-// leaves the mode. No geometry here: the controller calls cw::SketchFreeformWindow /
-// cw::SketchFourSidedWindow.
+// the view's camera and size, to cw::SketchFreeformWindow / cw::SketchFourSidedWindow (freeform:
+// one stroke; four-sided: the second stroke completes the first) on a worker thread over a copy
+// of the part's surface (issue 19: the GUI keeps answering; the window's progress display shows
+// it, busy, with Cancel, which drops the result); when it lands, qCwStudioController::
+// applySketchedWindow makes it one undo step. The selected part's window curve is drawn on its
+// surface while a mode is on. Esc cancels a pending first stroke and leaves the mode. No
+// geometry here.
 #ifndef qCwStudioWindowSketcher_h
 #define qCwStudioWindowSketcher_h
 
@@ -16,7 +18,10 @@
 #include <vtkSmartPointer.h>
 
 #include <array>
+#include <list>
+#include <memory>
 #include <optional>
+#include <thread>
 #include <vector>
 
 class QAction;
@@ -55,11 +60,20 @@ public:
   /// The four-sided mode's first stroke, waiting for the second.
   bool hasPendingStroke() const { return this->First.has_value(); }
   const cw::Stroke& lastStroke() const { return this->Last; }
+  /// Makes the window of part from strokes (one: freeform, two: four-sided) on the worker;
+  /// false (with the reason) when it cannot start. The drag's release calls it.
+  bool startSketch(unsigned int part, const std::vector<cw::Stroke>& strokes);
+  /// A window being made on the worker.
+  bool isSketching() const { return this->Job != nullptr; }
+  /// Cancel (the progress display): the window being made is dropped, the rig unchanged.
+  void cancelSketch();
   QAction* freeformAction() const { return this->FreeformAction; }
   QAction* fourSidedAction() const { return this->FourSidedAction; }
 
 signals:
   void message(const QString& text);
+  /// A window made on the worker landed: applied (true), refused, failed or cancelled (false).
+  void sketchFinished(bool applied);
 
 private:
   static void OnViewEvent(vtkObject*, unsigned long event, void* self, void*);
@@ -82,6 +96,13 @@ private:
   std::optional<cw::Stroke> First;
   std::vector<std::array<double, 2>> FirstPoints;
   cw::Stroke Last;
+
+  struct SketchJob;
+  void landSketch(const std::shared_ptr<SketchJob>& job);
+  std::shared_ptr<SketchJob> Job; ///< the one whose result will be applied
+  /// Every worker not joined yet (a cancelled one runs on until its kernel returns).
+  std::list<std::pair<std::shared_ptr<SketchJob>, std::thread>> Workers;
+  int Task = 0; ///< the progress display's task
 };
 
 #endif

@@ -6,6 +6,7 @@
 // one undo step; undo removes it; Esc drops a pending first stroke; two strokes give a four-sided
 // window with four corners; a stroke beside the part is refused with the reason in the status bar.
 // The screenshot goes to build/test-output/gui/.
+#include "cwCancelPoll.h"
 #include "cwDisplay.h"
 #include "cwGuiTestFixture.h"
 #include "cwModel.h"
@@ -13,16 +14,20 @@
 #include "cwTestUtil.h"
 #include "qCwStudioController.h"
 #include "qCwStudioCutEditor.h"
+#include "qCwStudioProgress.h"
 #include "qCwStudioWindow.h"
 #include "qCwStudioWindowSketcher.h"
 
 #include <QAction>
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QProgressBar>
+#include <QPushButton>
 #include <QSettings>
 #include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QTest>
+#include <QTimer>
 #include <QUndoStack>
 
 #include <QVTKOpenGLNativeWidget.h>
@@ -37,10 +42,13 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <thread>
 #include <unistd.h>
 
 namespace
@@ -148,7 +156,26 @@ protected:
       cwtest::MoveMouse(view, p, Qt::LeftButton);
     }
     QTest::mouseRelease(view, Qt::LeftButton, Qt::NoModifier, stroke.back());
+    // The window is made on a worker (issue 19): wait for it to land.
+    QElapsedTimer t;
+    t.start();
+    while (this->Window->windowSketcher()->isSketching() && t.elapsed() < 30000)
+    {
+      QTest::qWait(2);
+    }
     QCoreApplication::processEvents();
+  }
+  std::vector<QPoint> Loop(double radius)
+  {
+    const QPoint centre = this->ToWidget(0, 0, 1);
+    std::vector<QPoint> loop;
+    for (int k = 0; k <= 90; ++k)
+    {
+      const double a = 2 * M_PI * k / 90;
+      loop.push_back(centre +
+        QPoint(int(std::lround(radius * std::cos(a))), int(std::lround(radius * std::sin(a)))));
+    }
+    return loop;
   }
 
   const cw::RigPart* Dome()
@@ -346,6 +373,90 @@ TEST_F(StudioWindowSketch, RetypingKeepsTheSketchedWindowOfAShellAndSaysWhenItDr
   QCoreApplication::processEvents();
   ASSERT_TRUE(this->Dome()->HasWindow);
   EXPECT_EQ(this->Dome()->Window.Curve.Points, sketched.Points);
+}
+
+TEST_F(StudioWindowSketch, SketchingRunsOnAWorkerWithProgressAndCancelKeepsTheRig)
+{
+  // The window is made on a worker: its poll before the kernel waits until a QTimer has ticked
+  // three times and the sketch's task is shown (the event loop turned meanwhile); then Cancel,
+  // clicked in the status bar while the second sketch's worker waits, leaves the rig and the
+  // undo history as they were.
+  qCwStudioWindowSketcher* sketcher = this->Window->windowSketcher();
+  qCwStudioProgress* progress = this->Window->progress();
+  sketcher->freeformAction()->trigger();
+  std::atomic<bool> taskShown{ false };
+  QString title, step;
+  QObject::connect(progress, &qCwStudioProgress::changed,
+    [&]()
+    {
+      if (progress->title().startsWith("Sketch window of dome"))
+      {
+        title = progress->title();
+        step = progress->step();
+        taskShown = progress->cancelButton()->isVisible() && progress->bar()->isVisible();
+      }
+    });
+  std::atomic<int> ticks{ 0 };
+  QTimer timer;
+  timer.setInterval(5);
+  QObject::connect(&timer, &QTimer::timeout, [&ticks]() { ++ticks; });
+  timer.start();
+  std::atomic<int> calls{ 0 };
+  std::atomic<bool> waited{ false }, cancelPhase{ false };
+  struct Unhook
+  {
+    ~Unhook() { cw::SetCancelPollHook(nullptr); }
+  } unhook;
+  cw::SetCancelPollHook(
+    [&](const char* what, const cw::CancelFlag& flag)
+    {
+      if (std::string(what) != "sketching" || calls++ % 2 != 0) // the poll before the kernel
+      {
+        return;
+      }
+      QElapsedTimer t;
+      t.start();
+      if (!cancelPhase)
+      {
+        while ((ticks < 3 || !taskShown) && t.elapsed() < 10000)
+        {
+          std::this_thread::sleep_for(std::chrono::milliseconds(2));
+        }
+        waited = ticks >= 3 && taskShown;
+        return;
+      }
+      QMetaObject::invokeMethod(this->Window.get(),
+        [this]() { QTest::mouseClick(this->Window->cancelButton(), Qt::LeftButton); });
+      while (!flag.IsCancelled() && t.elapsed() < 10000)
+      {
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      }
+    });
+  QUndoStack* undo = this->Window->controller()->undoStack();
+  const int before = undo->count();
+  this->Drag(this->Loop(50));
+  EXPECT_TRUE(waited) << "the event loop did not turn while the window was made";
+  EXPECT_EQ(title, "Sketch window of dome");
+  EXPECT_FALSE(step.isEmpty());
+  ASSERT_NE(this->Dome(), nullptr) << this->Window->statusBar()->currentMessage().toStdString();
+  ASSERT_TRUE(this->Dome()->HasWindow);
+  EXPECT_EQ(undo->count(), before + 1);
+  EXPECT_EQ(progress->runningCount(), 0);
+  const std::vector<std::array<double, 3>> kept = this->Dome()->Window.Curve.Points;
+
+  cancelPhase = true;
+  this->Drag(this->Loop(30));
+  EXPECT_FALSE(sketcher->isSketching());
+  EXPECT_TRUE(this->Window->statusBar()->currentMessage().contains("cancelled"))
+    << this->Window->statusBar()->currentMessage().toStdString();
+  EXPECT_EQ(undo->count(), before + 1) << "a cancelled sketch is no edit";
+  ASSERT_NE(this->Dome(), nullptr);
+  EXPECT_EQ(this->Dome()->Window.Curve.Points, kept) << "the window is the first sketch's";
+  EXPECT_EQ(progress->runningCount(), 0);
+  EXPECT_FALSE(progress->cancelButton()->isVisible());
+  // The worker of the cancelled sketch has landed (and was dropped) by now or soon.
+  QTest::qWait(50);
+  EXPECT_EQ(this->Dome()->Window.Curve.Points, kept);
 }
 
 TEST_F(StudioWindowSketch, TwoStrokesGiveAFourSidedWindowEscCancels)
