@@ -17,6 +17,7 @@
 #include "cwTestUtil.h"
 #include "qCwModelingPanel.h"
 #include "qCwStudioController.h"
+#include "qCwStudioProgress.h"
 #include "qCwStudioWindow.h"
 
 #include <QApplication>
@@ -897,7 +898,12 @@ TEST_F(Modeling, AlignCancelLeavesThePartAndAppliesNoLateResult)
   }
   this->C()->moveCamera(cw::DefaultCamera(this->C()->sourceModel()));
   Screenshot(this->Window.get(), "12-modeling-aligning-cancel");
-  QTest::mouseClick(cancel, Qt::LeftButton);
+  // The alignment is the task the window's progress display shows; its Cancel (the status
+  // bar's button, the same as the panel's Cancel align) stops it.
+  qCwStudioProgress* progress = this->Window->progress();
+  EXPECT_EQ(progress->title(), "Align leg");
+  ASSERT_TRUE(this->Window->cancelButton()->isVisible());
+  QTest::mouseClick(this->Window->cancelButton(), Qt::LeftButton);
   EXPECT_FALSE(cancel->isEnabled());
   ASSERT_TRUE(WaitFor([this]() { return !this->M()->isAligning(); }));
   // The worker is joined; give any queued call time to arrive.
@@ -922,11 +928,40 @@ TEST_F(Modeling, AlignCancelLeavesThePartAndAppliesNoLateResult)
   EXPECT_EQ(std::string(static_cast<const char*>(nowPts->GetVoidPointer(0)), bytes.size()), bytes);
   Screenshot(this->Window.get(), "13-modeling-align-cancelled");
 
-  // Aligning again afterwards runs to the end and is applied (the flag is per alignment).
+  EXPECT_EQ(progress->runningCount(), 0);
+  EXPECT_FALSE(this->Window->cancelButton()->isVisible());
+
+  // Aligning again afterwards runs to the end and is applied (the flag is per alignment); the
+  // aligner's stages reach the progress display with rising fractions.
+  std::vector<std::pair<double, QString>> seen;
+  QObject::connect(progress, &qCwStudioProgress::changed,
+    [&]()
+    {
+      if (progress->title() == "Align leg")
+      {
+        seen.emplace_back(progress->fraction(), progress->step());
+      }
+    });
   QTest::mouseClick(align, Qt::LeftButton);
   ASSERT_TRUE(WaitFor([this]() { return !this->M()->isAligning(); }));
   EXPECT_TRUE(finishedOk);
   EXPECT_EQ(this->C()->undoStack()->count(), undoSteps + 1);
+  QStringList steps;
+  for (size_t i = 0; i < seen.size(); ++i)
+  {
+    if (i > 0 && seen[i - 1].first >= 0)
+    {
+      EXPECT_GE(seen[i].first, seen[i - 1].first) << i;
+    }
+    if (!seen[i].second.isEmpty() && !steps.contains(seen[i].second))
+    {
+      steps << seen[i].second;
+    }
+  }
+  EXPECT_GE(steps.size(), 3) << steps.join(", ").toStdString();
+  EXPECT_TRUE(std::any_of(seen.begin(), seen.end(),
+    [](const std::pair<double, QString>& s) { return s.first > 0 && s.first < 1; }));
+  EXPECT_EQ(progress->runningCount(), 0);
 }
 
 // Issue 23 item 4, Fig. 2 (b): two parts selected (the first in the Parts tree, the second by

@@ -17,6 +17,7 @@
 #include "cwRigModel.h"
 #include "cwTestUtil.h"
 #include "qCwStudioExposer.h"
+#include "qCwStudioProgress.h"
 #include "qCwStudioWindow.h"
 
 #include <QAction>
@@ -939,6 +940,73 @@ TEST_F(Studio, OpeningReadsOnAWorkerWhileTheWindowKeepsAnswering)
   EXPECT_TRUE(delivered) << "the event loop did not turn while the model was read";
   EXPECT_TRUE(dialogSeen) << "no progress dialog during the open";
   EXPECT_EQ(this->Window->findChild<QProgressDialog*>("openProgress"), nullptr);
+  EXPECT_EQ(this->C()->partCount(), 18u);
+}
+
+TEST_F(Studio, OpenShowsEachFileReadWhileATimerTicks)
+{
+  // The read's progress (cw::ReadOptions::Progress, each file of the scene then each part
+  // checked) reaches the open's task in the window's progress display while a QTimer keeps
+  // ticking: the read blocks at its 7th poll (three files read by then, whatever the pool's
+  // size) until the timer has ticked three times and a file's fraction has been shown.
+  qCwStudioProgress* progress = this->Window->progress();
+  std::vector<std::pair<double, QString>> seen;
+  std::atomic<double> shown{ -1.0 };
+  QObject::connect(progress, &qCwStudioProgress::changed,
+    [&]()
+    {
+      if (progress->title().startsWith("Opening"))
+      {
+        seen.emplace_back(progress->fraction(), progress->step());
+        shown = progress->fraction();
+      }
+    });
+  std::atomic<int> ticks{ 0 };
+  QTimer timer;
+  timer.setInterval(5);
+  QObject::connect(&timer, &QTimer::timeout, [&ticks]() { ++ticks; });
+  timer.start();
+  std::atomic<int> polls{ 0 };
+  std::atomic<bool> waited{ false };
+  cw::SetCancelPollHook(
+    [&](const char* what, const cw::CancelFlag&)
+    {
+      if (std::string(what) != "reading" || polls++ != 6)
+      {
+        return;
+      }
+      QElapsedTimer t;
+      t.start();
+      while ((ticks < 3 || shown.load() <= 0.0) && t.elapsed() < 10000)
+      {
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      }
+      waited = ticks >= 3 && shown.load() > 0.0;
+    });
+  const bool ok = this->Window->openFile(QString::fromStdString(Knee));
+  cw::SetCancelPollHook({});
+  timer.stop();
+  ASSERT_TRUE(ok) << this->C()->lastError().toStdString();
+  EXPECT_TRUE(waited) << "no tick or no file's progress shown while the model was read";
+  ASSERT_FALSE(seen.empty());
+  EXPECT_LT(seen.front().first, 0.0) << "busy until the first file is read";
+  bool file = false, part = false;
+  for (size_t i = 0; i < seen.size(); ++i)
+  {
+    EXPECT_LE(seen[i].first, 1.0);
+    if (i > 0 && seen[i - 1].first >= 0)
+    {
+      EXPECT_GE(seen[i].first, seen[i - 1].first) << i; // rising
+    }
+    file = file ||
+      (seen[i].first > 0 && seen[i].first <= cw::ReadFilesShare + 1e-9 &&
+        seen[i].second.endsWith(".vtp"));
+    part = part || (seen[i].first > cw::ReadFilesShare && seen[i].second.startsWith("Model_"));
+  }
+  EXPECT_TRUE(file) << "no file of the scene named with its fraction";
+  EXPECT_TRUE(part) << "no part checked named with its fraction";
+  EXPECT_EQ(progress->runningCount(), 0) << "the task ends with the open";
+  EXPECT_EQ(progress->dialog(), nullptr);
   EXPECT_EQ(this->C()->partCount(), 18u);
 }
 

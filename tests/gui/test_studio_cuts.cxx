@@ -7,6 +7,7 @@
 // checks that memory does not grow after warm-up; tests/bench/soak_studio runs 1,000.
 // (The short soak: 20 drags.)
 #include "cwCamera.h"
+#include "cwCancelPoll.h"
 #include "cwCliRun.h"
 #include "cwDisplay.h"
 #include "cwGuiTestFixture.h"
@@ -22,6 +23,7 @@
 #include "qCwStudioCutEditor.h"
 #include "qCwStudioCutTool.h"
 #include "qCwStudioExposer.h"
+#include "qCwStudioProgress.h"
 #include "qCwStudioWindow.h"
 #include "studio_script.h"
 
@@ -52,11 +54,14 @@
 #include <vtkRenderer.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <thread>
 #include <unistd.h>
 
 namespace
@@ -638,6 +643,81 @@ TEST_F(StudioCuts, WithoutTheCutToolADragMovesTheCamera)
   EXPECT_EQ(this->Cut().Range.U1, 0.5);
   this->Window->interactionEnded();
   EXPECT_NE(this->C()->camera().Position, position);
+}
+
+TEST_F(StudioCuts, ExposeShowsTheFiltersStepsAndCancelLeavesTheModel)
+{
+  // The engine filter's ProgressEvents reach the window's progress display (its steps as
+  // text, rising fractions); once a step with a fraction above 0 has been shown, the worker
+  // waits at its next poll until Cancel (the status bar's button) has been clicked, so Expose
+  // is cancelled mid-solve: no edit, the pipeline and the view as before, the task gone.
+  this->Window->exposeThisViewAction()->trigger();
+  this->C()->moveCamera(
+    cw::ReadCamera(std::string(CUTAWAY_RESOURCES) + "/knee-sample/anterolateral.camera.json"));
+  ASSERT_TRUE(this->C()->setTargets({ Acl }));
+  QCoreApplication::processEvents();
+  const int undoBefore = this->C()->undoStack()->count();
+  const size_t stepsBefore = this->C()->pipeline().Steps.size();
+  vtkPartitionedDataSetCollection* processedBefore = this->C()->processedModel();
+  qCwStudioProgress* progress = this->Window->progress();
+  std::vector<std::pair<double, QString>> seen;
+  QString label;
+  std::atomic<bool> stepShown{ false }, clicked{ false };
+  QObject::connect(progress, &qCwStudioProgress::changed,
+    [&]()
+    {
+      if (progress->title() != "Expose")
+      {
+        return;
+      }
+      seen.emplace_back(progress->fraction(), progress->step());
+      if (progress->fraction() > 0 && !progress->step().isEmpty() && !stepShown)
+      {
+        label = progress->label()->text();
+        stepShown = true;
+        QTest::mouseClick(this->Window->cancelButton(), Qt::LeftButton);
+        clicked = true;
+      }
+    });
+  const std::thread::id gui = std::this_thread::get_id();
+  struct Unhook
+  {
+    ~Unhook() { cw::SetCancelPollHook(nullptr); }
+  } unhook;
+  cw::SetCancelPollHook(
+    [&](const char*, const cw::CancelFlag&)
+    {
+      if (std::this_thread::get_id() == gui || !stepShown)
+      {
+        return;
+      }
+      for (int i = 0; i < 5000 && !clicked; ++i)
+      {
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      }
+    });
+  QSignalSpy done(this->Window->exposer(), &qCwStudioExposer::finished);
+  QTest::mouseClick(this->Window->exposeButton(), Qt::LeftButton);
+  ASSERT_TRUE(done.wait(120000));
+  cw::SetCancelPollHook(nullptr);
+  EXPECT_FALSE(done.takeFirst().at(0).toBool()) << "cancelled";
+  ASSERT_TRUE(stepShown.load()) << "no step of the filter reached the progress display";
+  EXPECT_TRUE(label.startsWith("Expose: ")) << label.toStdString();
+  EXPECT_GT(label.size(), 8);
+  for (size_t i = 1; i < seen.size(); ++i)
+  {
+    if (seen[i - 1].first >= 0 && seen[i].first >= 0)
+    {
+      EXPECT_GE(seen[i].first, seen[i - 1].first) << i;
+    }
+  }
+  EXPECT_EQ(this->C()->undoStack()->count(), undoBefore) << "a cancelled Expose is no edit";
+  EXPECT_EQ(this->C()->pipeline().Steps.size(), stepsBefore);
+  EXPECT_EQ(this->C()->processedModel(), processedBefore) << "the model shown is unchanged";
+  EXPECT_FALSE(this->C()->isPreviewing());
+  EXPECT_EQ(progress->runningCount(), 0);
+  EXPECT_FALSE(this->Window->cancelButton()->isVisible());
+  EXPECT_TRUE(this->Window->exposeButton()->isEnabled());
 }
 
 TEST_F(StudioCuts, ExposeRevealsTheTargetAndUndoReturnsToTheUncutModel)
