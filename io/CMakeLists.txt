@@ -1,6 +1,7 @@
 # io: the Model (vtkPartitionedDataSetCollection + vtkDataAssembly), its readers and writers,
 # and the JSON file formats (camera, ...). Links no Qt and no rendering module.
 add_library(cwio
+  cwAlgorithmRun.cxx # issue 19: the vtkCw algorithms' rule for a run that threw
   cwAtlasReader.cxx # issue 21: Open Anatomy atlases, Slicer colour tables
   cwAtlasWriter.cxx
   cwAtomicFile.cxx

@@ -1,5 +1,7 @@
 #include "vtkCwModelReader.h"
 
+#include "cwAlgorithmRun.h"
+#include "cwInputError.h"
 #include "cwModelReader.h"
 
 #include <vtkFieldData.h>
@@ -76,33 +78,22 @@ int vtkCwModelReader::RequestData(
     this->UpdateProgress(1.0);
     return 1;
   }
-  catch (const cw::Cancelled& e)
+  catch (...)
   {
-    this->Cancelled = true;
-    this->LastError = e.what();
-    this->LastException = std::current_exception();
-    vtkWarningMacro(<< this->LastError);
-    output->Initialize();
-    return 1; // an abort, not a failure: the output is empty (the vtkCw filters' rule)
+    return cw::FailRun(this, { output }, this->Cancelled, this->LastError, this->LastException,
+      [this](const std::exception& e) -> std::string
+      {
+        if (dynamic_cast<const cw::InputError*>(&e))
+        {
+          return e.what(); // "FILE: part 'PART': PROBLEM"
+        }
+        if (dynamic_cast<const std::bad_alloc*>(&e))
+        {
+          return this->FileName + ": out of memory while reading";
+        }
+        return this->FileName + ": " + e.what();
+      });
   }
-  catch (const cw::InputError& e)
-  {
-    this->LastError = e.what(); // "FILE: part 'PART': PROBLEM"
-    this->LastException = std::current_exception();
-  }
-  catch (const std::bad_alloc&)
-  {
-    this->LastError = this->FileName + ": out of memory while reading";
-    this->LastException = std::current_exception();
-  }
-  catch (const std::exception& e)
-  {
-    this->LastError = this->FileName + ": " + e.what();
-    this->LastException = std::current_exception();
-  }
-  vtkErrorMacro(<< this->LastError);
-  output->Initialize();
-  return 0;
 }
 
 void vtkCwModelReader::PrintSelf(ostream& os, vtkIndent indent)

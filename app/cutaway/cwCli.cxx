@@ -2,14 +2,13 @@
 
 #include "cwResourceLimits.h"
 
+#include "cwAlgorithmRun.h"
 #include "cwDisplay.h"
 #include "cwModelReader.h"
 #include "vtkCwModelReader.h"
 #include "vtkCwSmoothModelFilter.h"
 
 #include <vtkAlgorithm.h>
-#include <vtkCallbackCommand.h>
-#include <vtkExecutive.h>
 #include <vtkNew.h>
 
 #include <exception>
@@ -92,12 +91,7 @@ std::pair<int, int> ParseSize(const std::string& text)
 
 void SilenceVtkMessages(vtkAlgorithm* algorithm)
 {
-  vtkNew<vtkCallbackCommand> swallow; // no callback: the message is dropped
-  for (unsigned long event : { vtkCommand::ErrorEvent, vtkCommand::WarningEvent })
-  {
-    algorithm->AddObserver(event, swallow);
-    algorithm->GetExecutive()->AddObserver(event, swallow);
-  }
+  cw::SilenceMessages(algorithm);
 }
 
 ExitCode PreparePlot(const std::string& plot)

@@ -1,5 +1,6 @@
 #include "vtkCwRigFilter.h"
 
+#include "cwAlgorithmRun.h"
 #include "cwModel.h"
 #include "cwPartNames.h"
 #include "cwRigModel.h"
@@ -24,7 +25,8 @@ vtkCwRigFilter::vtkCwRigFilter()
 {
   this->SetNumberOfInputPorts(1);
   this->SetNumberOfOutputPorts(2);
-  this->SetProgressText("rigging"); // what the executive's first ProgressEvent shows
+  // What the executive's first ProgressEvent of every run shows (not the last run's "rigged").
+  cw::ResetProgressTextAtStart(this, "rigging");
 }
 
 void vtkCwRigFilter::SetPartType(const char* part, const char* type)
@@ -61,6 +63,7 @@ int vtkCwRigFilter::RequestData(
   this->Details.clear();
   this->Cancelled = false;
   this->LastError.clear();
+  this->LastException = nullptr;
   auto* input = vtkPartitionedDataSetCollection::GetData(inputVector[0], 0);
   auto* output = vtkPartitionedDataSetCollection::GetData(outputVector, 0);
   auto* table = vtkTable::GetData(outputVector, 1);
@@ -112,24 +115,12 @@ int vtkCwRigFilter::RequestData(
   {
     this->Rig = cw::RigModel(input, this->ModelName, options, &this->Details);
   }
-  catch (const cw::Cancelled& e)
+  catch (...)
   {
-    this->Cancelled = true;
-    this->LastError = e.what();
     this->Rig = {};
     this->Details.clear();
-    vtkWarningMacro(<< this->LastError);
-    output->Initialize();
-    return 1; // an abort, not a failure: the output is empty (the vtkCw filters' rule)
-  }
-  catch (const std::exception& e)
-  {
-    this->LastError = e.what();
-    this->Rig = {};
-    this->Details.clear();
-    vtkErrorMacro(<< this->LastError);
-    output->Initialize();
-    return 0;
+    return cw::FailRun(
+      this, { output, table }, this->Cancelled, this->LastError, this->LastException);
   }
 
   vtkNew<vtkStringArray> json;

@@ -35,6 +35,7 @@
 
 #include <vtkPartitionedDataSetCollectionAlgorithm.h>
 
+#include <exception>
 #include <map>
 #include <string>
 #include <vector>
@@ -89,6 +90,13 @@ public:
   vtkGetMacro(Cancelled, bool);
   /** The last run's error ("" when it succeeded). */
   const char* GetLastError() const { return this->LastError.c_str(); }
+#ifndef __VTK_WRAP__
+  /** What the last run threw (null when it succeeded), for callers that keep its type. */
+  std::exception_ptr GetLastException() const
+  {
+    return this->LastException;
+  }
+#endif
 
 protected:
   vtkCwRigFilter();
@@ -105,6 +113,7 @@ protected:
   std::vector<cw::PartRigging> Details;
   bool Cancelled = false;
   std::string LastError;
+  std::exception_ptr LastException;
 
 private:
   vtkCwRigFilter(const vtkCwRigFilter&) = delete;
