@@ -12,7 +12,7 @@
 # widgets/render (the filters' ID renders), set here so widgets/ stays untouched.
 cw_add_library(cwexpose INTERNAL
   SOURCES cwExpose.cxx cwExposeReport.cxx cwExposeFilterInputs.cxx
-    vtkCwViewSelectionFilter.cxx vtkCwExposeFilter.cxx
+    vtkCwExposeInputsAlgorithm.cxx vtkCwViewSelectionFilter.cxx vtkCwExposeFilter.cxx
   PUBLIC cwinset cwocclusion cwrender cwio nlohmann_json::nlohmann_json
     VTK::CommonExecutionModel VTK::RenderingCore)
 set_target_properties(cwrender cwillustration PROPERTIES POSITION_INDEPENDENT_CODE ON)

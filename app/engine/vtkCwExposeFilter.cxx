@@ -1,5 +1,6 @@
 #include "vtkCwExposeFilter.h"
 
+#include "cwAlgorithmRun.h"
 #include "cwExposeFilterInputs.h"
 #include "cwExposeReport.h"
 #include "cwModel.h"
@@ -13,71 +14,56 @@
 #include <vtkStringArray.h>
 
 #include <chrono>
+#include <initializer_list>
 
 vtkStandardNewMacro(vtkCwExposeFilter);
 
 vtkCwExposeFilter::vtkCwExposeFilter()
 {
-  this->SetNumberOfInputPorts(1);
-  this->SetNumberOfOutputPorts(1);
-  this->SetProgressText("exposing"); // what the executive's first ProgressEvent shows
+  // What the executive's first ProgressEvent of every run shows.
+  cw::ResetProgressTextAtStart(this, "exposing");
   // The session's defaults, in one place (cwExpose.h).
   const cwcli::ExposeOptions defaults;
-  this->Width = defaults.Width;
-  this->Height = defaults.Height;
   this->RayStride = defaults.RayStride;
   this->VisibilityGoal = defaults.VisibilityGoal;
   this->ViewsToTry = defaults.ViewsToTry;
   this->RepairRounds = defaults.RepairRounds;
-  this->MinimumAreaFraction = defaults.MinimumAreaFraction;
   this->InteractiveCuts = defaults.CutModel.Interactive;
-  this->RenderedMeasurement = defaults.RenderedMeasurement;
 }
 
 vtkCwExposeFilter::~vtkCwExposeFilter() = default;
 
-void vtkCwExposeFilter::AddTarget(const char* name)
+vtkPartitionedDataSetCollection* vtkCwExposeFilter::GetOutput()
 {
-  if (!name)
-  {
-    vtkErrorMacro("AddTarget needs a part name");
-    return;
-  }
-  this->Targets.emplace_back(name);
-  this->Modified();
+  return this->GetOutput(0);
 }
 
-void vtkCwExposeFilter::RemoveAllTargets()
+vtkPartitionedDataSetCollection* vtkCwExposeFilter::GetOutput(int port)
 {
-  if (!this->Targets.empty())
-  {
-    this->Targets.clear();
-    this->Modified();
-  }
+  return vtkPartitionedDataSetCollection::SafeDownCast(this->GetOutputDataObject(port));
 }
 
-void vtkCwExposeFilter::SetTargets(vtkStringArray* names)
+int vtkCwExposeFilter::FillOutputPortInformation(int, vtkInformation* info)
 {
-  this->Targets.clear();
-  for (vtkIdType k = 0; names && k < names->GetNumberOfValues(); ++k)
-  {
-    this->Targets.push_back(names->GetValue(k));
-  }
-  this->Modified();
-}
-
-const char* vtkCwExposeFilter::GetTarget(int i) const
-{
-  return i >= 0 && i < this->GetNumberOfTargets() ? this->Targets[i].c_str() : nullptr;
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkPartitionedDataSetCollection");
+  return 1;
 }
 
 void vtkCwExposeFilter::SetCamera(vtkCamera* camera)
 {
-  if (this->Camera != camera)
+  if (this->Camera != camera || this->GivenCamera)
   {
     this->Camera = camera;
+    this->GivenCamera.reset();
     this->Modified();
   }
+}
+
+void vtkCwExposeFilter::SetCameraParameters(const cw::CameraParameters& camera)
+{
+  this->Camera = nullptr;
+  this->GivenCamera = camera;
+  this->Modified();
 }
 
 vtkCamera* vtkCwExposeFilter::GetCamera()
@@ -91,21 +77,6 @@ vtkMTimeType vtkCwExposeFilter::GetMTime()
   return this->Camera ? std::max(t, this->Camera->GetMTime()) : t;
 }
 
-void vtkCwExposeFilter::SetRig(const cw::Rig& rig)
-{
-  this->GivenRig = rig;
-  this->Modified();
-}
-
-void vtkCwExposeFilter::ClearRig()
-{
-  if (this->GivenRig)
-  {
-    this->GivenRig.reset();
-    this->Modified();
-  }
-}
-
 const std::vector<cwcli::ExposeView>& vtkCwExposeFilter::GetViews() const
 {
   static const std::vector<cwcli::ExposeView> none;
@@ -115,9 +86,7 @@ const std::vector<cwcli::ExposeView>& vtkCwExposeFilter::GetViews() const
 int vtkCwExposeFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  this->Cancelled = false;
-  this->LastError.clear();
-  this->LastException = nullptr;
+  this->ResetRun();
   this->ExposeJson.clear();
   this->Result = {};
   this->Session.reset();
@@ -127,24 +96,21 @@ int vtkCwExposeFilter::RequestData(
   auto* output = vtkPartitionedDataSetCollection::GetData(outputVector, 0);
   try
   {
-    const cwcli::ExposeInputs in =
-      cwcli::ReadExposeInputs(model, this->GivenRig, this->RigJson, this->Targets);
-    if (this->RenderedMeasurement)
-    {
-      cwcli::RequireDisplay();
-    }
-    cwcli::ExposeOptions options;
-    options.Width = this->Width;
-    options.Height = this->Height;
+    const cwcli::ExposeInputs in = this->ReadInputs(model);
+    cwcli::ExposeOptions options = this->InputOptions();
     options.RayStride = this->RayStride;
     options.VisibilityGoal = this->VisibilityGoal;
     options.ViewsToTry = this->ViewsToTry;
     options.RepairRounds = this->RepairRounds;
-    options.MinimumAreaFraction = this->MinimumAreaFraction;
     options.CutModel.Interactive = this->InteractiveCuts;
-    options.RenderedMeasurement = this->RenderedMeasurement;
-    options.Cancel = this->Cancel;
-    if (this->Camera)
+    if (this->GivenCamera)
+    {
+      cw::RigView view;
+      view.Name = this->CameraName;
+      view.Camera = *this->GivenCamera;
+      options.FromView = view;
+    }
+    else if (this->Camera)
     {
       cw::RigView view;
       view.Name = this->CameraName;
@@ -187,53 +153,24 @@ int vtkCwExposeFilter::RequestData(
     this->UpdateProgress(1.0);
     return 1;
   }
-  catch (const cw::Cancelled& e)
+  catch (...)
   {
-    this->Cancelled = true;
-    this->LastError = e.what();
-    this->LastException = std::current_exception();
-    vtkWarningMacro(<< this->LastError);
     this->Result = {};
     this->ExposeJson.clear();
     this->Session.reset();
-    output->Initialize();
-    return 1; // an abort, not a failure: the output is empty (VTK's convention)
+    return this->FailRun({ output });
   }
-  catch (const std::exception& e)
-  {
-    this->LastError = e.what();
-    this->LastException = std::current_exception();
-    vtkErrorMacro(<< this->LastError);
-  }
-  this->Result = {};
-  this->ExposeJson.clear();
-  this->Session.reset();
-  output->Initialize();
-  return 0;
 }
 
 void vtkCwExposeFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Targets:";
-  for (const std::string& t : this->Targets)
-  {
-    os << " " << t;
-  }
-  os << "\n";
-  os << indent << "Rig: "
-     << (this->GivenRig             ? "given"
-            : this->RigJson.empty() ? "from the input"
-                                    : "JSON")
+  os << indent
+     << "Camera: " << (this->Camera || this->GivenCamera ? this->CameraName : std::string("(none)"))
      << "\n";
-  os << indent << "Camera: " << (this->Camera ? this->CameraName : std::string("(none)")) << "\n";
-  os << indent << "Width: " << this->Width << "\n";
-  os << indent << "Height: " << this->Height << "\n";
   os << indent << "RayStride: " << this->RayStride << "\n";
   os << indent << "VisibilityGoal: " << this->VisibilityGoal << "\n";
   os << indent << "ViewsToTry: " << this->ViewsToTry << "\n";
   os << indent << "RepairRounds: " << this->RepairRounds << "\n";
-  os << indent << "MinimumAreaFraction: " << this->MinimumAreaFraction << "\n";
   os << indent << "InteractiveCuts: " << (this->InteractiveCuts ? "On" : "Off") << "\n";
-  os << indent << "RenderedMeasurement: " << (this->RenderedMeasurement ? "On" : "Off") << "\n";
 }

@@ -20,7 +20,9 @@
  * "target_visibility", "covered_by", "removed_whole", "context_kept", "repair_rounds",
  * "views_tried", "occlusion_graph".
  *
- * The work is cwcli::ExposeSession (cwExpose.h); this filter converts, reports and checks.
+ * The work is cwcli::ExposeSession (cwExpose.h); this filter converts, reports and checks. The
+ * inputs it shares with vtkCwViewSelectionFilter (targets, rig, size, area fraction, rendered
+ * measurement, cancel flag, last error) are vtkCwExposeInputsAlgorithm's.
  *
  * Progress: UpdateProgress per step of the session (mapping, each view's occlusion graph, view
  * rays, and per view tried and repair round: solving, cutting, checking), the progress text
@@ -36,54 +38,42 @@
 #define vtkCwExposeFilter_h
 
 #include "cwexpose_export.h"
+#include "vtkCwExposeInputsAlgorithm.h"
 
-#include <vtkPartitionedDataSetCollectionAlgorithm.h>
 #include <vtkSmartPointer.h>
 
 #include <string>
 #include <vector>
 
 #ifndef __VTK_WRAP__
+#include "cwCamera.h"
 #include "cwExpose.h"
-#include <exception>
 #include <memory>
 #include <optional>
 #endif
 
 class vtkCamera;
-class vtkStringArray;
+class vtkPartitionedDataSetCollection;
 
-class CWEXPOSE_EXPORT vtkCwExposeFilter : public vtkPartitionedDataSetCollectionAlgorithm
+class CWEXPOSE_EXPORT vtkCwExposeFilter : public vtkCwExposeInputsAlgorithm
 {
 public:
   static vtkCwExposeFilter* New();
-  vtkTypeMacro(vtkCwExposeFilter, vtkPartitionedDataSetCollectionAlgorithm);
+  vtkTypeMacro(vtkCwExposeFilter, vtkCwExposeInputsAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /** The parts to expose, by name (vtkCompositeDataSet::NAME()). None by default: an error. */
-  void AddTarget(const char* name);
-  void RemoveAllTargets();
-  /** Replaces the targets by the array's values. */
-  void SetTargets(vtkStringArray* names);
-  int GetNumberOfTargets() const { return static_cast<int>(this->Targets.size()); }
-  const char* GetTarget(int i) const;
-  ///@}
-
-  ///@{
-  /**
-   * The rig as JSON (the text of a rig file, cw::RigToJson). Default "": the input's field-data
-   * array "CutawayRig" (vtkCwRigFilter's output).
-   */
-  vtkSetStdStringFromCharMacro(RigJson);
-  vtkGetCharFromStdStringMacro(RigJson);
+  /** The cut model. */
+  vtkPartitionedDataSetCollection* GetOutput();
+  vtkPartitionedDataSetCollection* GetOutput(int port);
   ///@}
 
   ///@{
   /**
    * The view to expose from (the studio's "Expose from this view"): its position, focal point,
    * view-up and view angle. Default null: view selection among the rig's views, else 14
-   * candidate views.
+   * candidate views. The filter reads the camera when it runs (its MTime counts); from C++,
+   * SetCameraParameters gives the numbers themselves. Either replaces the other; null clears both.
    */
   void SetCamera(vtkCamera* camera);
   vtkCamera* GetCamera();
@@ -93,17 +83,6 @@ public:
   /** The given camera's view name in the report. Default "camera". */
   vtkSetStdStringFromCharMacro(CameraName);
   vtkGetCharFromStdStringMacro(CameraName);
-  ///@}
-
-  ///@{
-  /**
-   * Pixels of the occlusion measurement, the view rays and the verification image. Default
-   * 512 x 512 (`cutaway expose` passes --size); range [1, 100000].
-   */
-  vtkSetClampMacro(Width, int, 1, 100000);
-  vtkGetMacro(Width, int);
-  vtkSetClampMacro(Height, int, 1, 100000);
-  vtkGetMacro(Height, int);
   ///@}
 
   ///@{
@@ -135,15 +114,6 @@ public:
 
   ///@{
   /**
-   * Views showing the targets in less than this fraction of the best view's pixels are never
-   * chosen. Default 0.2; range [0, 1].
-   */
-  vtkSetClampMacro(MinimumAreaFraction, double, 0.0, 1.0);
-  vtkGetMacro(MinimumAreaFraction, double);
-  ///@}
-
-  ///@{
-  /**
    * Cut on the interactive path (convex clipping, capped) instead of the exact CGAL one:
    * minutes faster on atlas-sized parts. Default off.
    */
@@ -152,35 +122,17 @@ public:
   vtkBooleanMacro(InteractiveCuts, bool);
   ///@}
 
-  ///@{
-  /**
-   * Measure by ID renders on the GPU instead of one software rasterization
-   * per view. Default off. It needs an X display: with none answering, RequestData starts a
-   * private Xvfb (cw::EnsureDisplay), or fails naming why (no crash).
-   */
-  vtkSetMacro(RenderedMeasurement, bool);
-  vtkGetMacro(RenderedMeasurement, bool);
-  vtkBooleanMacro(RenderedMeasurement, bool);
-  ///@}
-
   /** The last run's exposure as JSON (the output's "CutawayExpose"); "" after a failure. */
   const char* GetExposeJson() const { return this->ExposeJson.c_str(); }
-  /** Whether the last run was cancelled. */
-  vtkGetMacro(Cancelled, bool);
-  /** The last run's error ("" when it succeeded). */
-  const char* GetLastError() const { return this->LastError.c_str(); }
 
   vtkMTimeType GetMTime() override;
 
 #ifndef __VTK_WRAP__
-  /** The rig (C++): wins over SetRigJson and the input's field data until ClearRig(). */
-  void SetRig(const cw::Rig& rig);
-  void ClearRig();
-  /** The cancel flag polled in every phase; null (default): cw::GlobalCancel(). */
-  void SetCancelFlag(const cw::CancelFlag* flag)
-  {
-    this->Cancel = flag;
-  }
+  /**
+   * The view to expose from, as numbers (C++): kept bit for bit (a vtkCamera normalizes the
+   * view-up), so a caller's camera comes back as it gave it. Replaces SetCamera's camera.
+   */
+  void SetCameraParameters(const cw::CameraParameters& camera);
   /** The last run's result (part indices of the input). */
   const cwcli::ExposeResult& GetResult() const
   {
@@ -198,42 +150,28 @@ public:
   {
     return this->PrepareSeconds;
   }
-  /** What the last run threw (null when it succeeded), for callers that keep its type. */
-  std::exception_ptr GetLastException() const
-  {
-    return this->LastException;
-  }
 #endif
 
 protected:
   vtkCwExposeFilter();
   ~vtkCwExposeFilter() override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  std::vector<std::string> Targets;
-  std::string RigJson;
   vtkSmartPointer<vtkCamera> Camera;
   std::string CameraName = "camera";
-  int Width = 512;
-  int Height = 512;
   int RayStride = 4;
   double VisibilityGoal = 0.9;
   int ViewsToTry = 3;
   int RepairRounds = 2;
-  double MinimumAreaFraction = 0.2;
   bool InteractiveCuts = false;
-  bool RenderedMeasurement = false;
   std::string ExposeJson;
-  bool Cancelled = false;
-  std::string LastError;
 #ifndef __VTK_WRAP__
-  std::optional<cw::Rig> GivenRig;
-  const cw::CancelFlag* Cancel = nullptr;
+  std::optional<cw::CameraParameters> GivenCamera;
   cwcli::ExposeResult Result;
   std::unique_ptr<cwcli::ExposeSession> Session; ///< the last run's, for its views
   bool ViewsFromRig = false;
   double PrepareSeconds = 0.0;
-  std::exception_ptr LastException;
 #endif
 
 private:

@@ -1,5 +1,6 @@
 #include "vtkCwViewSelectionFilter.h"
 
+#include "cwAlgorithmRun.h"
 #include "cwExposeFilterInputs.h"
 #include "cwModel.h"
 
@@ -13,105 +14,46 @@
 #include <vtkStringArray.h>
 #include <vtkTable.h>
 
-#include <exception>
 #include <limits>
 
 vtkStandardNewMacro(vtkCwViewSelectionFilter);
 
 vtkCwViewSelectionFilter::vtkCwViewSelectionFilter()
 {
-  this->SetNumberOfInputPorts(1);
-  this->SetNumberOfOutputPorts(1);
-  this->SetProgressText("selecting views"); // what the executive's first ProgressEvent shows
-  // The session's defaults, in one place (cwExpose.h).
-  const cwcli::ExposeOptions defaults;
-  this->Width = defaults.Width;
-  this->Height = defaults.Height;
-  this->MinimumAreaFraction = defaults.MinimumAreaFraction;
-  this->RenderedMeasurement = defaults.RenderedMeasurement;
+  // What the executive's first ProgressEvent of every run shows.
+  cw::ResetProgressTextAtStart(this, "selecting views");
 }
 
 vtkCwViewSelectionFilter::~vtkCwViewSelectionFilter() = default;
 
-void vtkCwViewSelectionFilter::AddTarget(const char* name)
+vtkTable* vtkCwViewSelectionFilter::GetOutput()
 {
-  if (!name)
-  {
-    vtkErrorMacro("AddTarget needs a part name");
-    return;
-  }
-  this->Targets.emplace_back(name);
-  this->Modified();
+  return this->GetOutput(0);
 }
 
-void vtkCwViewSelectionFilter::RemoveAllTargets()
+vtkTable* vtkCwViewSelectionFilter::GetOutput(int port)
 {
-  if (!this->Targets.empty())
-  {
-    this->Targets.clear();
-    this->Modified();
-  }
+  return vtkTable::SafeDownCast(this->GetOutputDataObject(port));
 }
 
-void vtkCwViewSelectionFilter::SetTargets(vtkStringArray* names)
+int vtkCwViewSelectionFilter::FillOutputPortInformation(int, vtkInformation* info)
 {
-  this->Targets.clear();
-  for (vtkIdType k = 0; names && k < names->GetNumberOfValues(); ++k)
-  {
-    this->Targets.push_back(names->GetValue(k));
-  }
-  this->Modified();
-}
-
-const char* vtkCwViewSelectionFilter::GetTarget(int i) const
-{
-  return i >= 0 && i < this->GetNumberOfTargets() ? this->Targets[i].c_str() : nullptr;
-}
-
-void vtkCwViewSelectionFilter::SetRig(const cw::Rig& rig)
-{
-  this->GivenRig = rig;
-  this->Modified();
-}
-
-void vtkCwViewSelectionFilter::ClearRig()
-{
-  if (this->GivenRig)
-  {
-    this->GivenRig.reset();
-    this->Modified();
-  }
-}
-
-int vtkCwViewSelectionFilter::FillInputPortInformation(int, vtkInformation* info)
-{
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPartitionedDataSetCollection");
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkTable");
   return 1;
 }
 
 int vtkCwViewSelectionFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  this->Cancelled = false;
-  this->LastError.clear();
+  this->ResetRun();
   this->Selection = {};
   this->Views.clear();
   auto* model = vtkPartitionedDataSetCollection::GetData(inputVector[0], 0);
   vtkTable* table = vtkTable::GetData(outputVector, 0);
   try
   {
-    const cwcli::ExposeInputs in =
-      cwcli::ReadExposeInputs(model, this->GivenRig, this->RigJson, this->Targets);
-    if (this->RenderedMeasurement)
-    {
-      cwcli::RequireDisplay();
-    }
-    cwcli::ExposeOptions options;
-    options.Width = this->Width;
-    options.Height = this->Height;
-    options.MinimumAreaFraction = this->MinimumAreaFraction;
-    options.RenderedMeasurement = this->RenderedMeasurement;
-    options.Cancel = this->Cancel;
+    const cwcli::ExposeInputs in = this->ReadInputs(model);
+    cwcli::ExposeOptions options = this->InputOptions();
     // The session reports its fractions of a whole expose: the graphs end at
     // ViewsPreparedFraction, all that view selection does.
     options.Progress =
@@ -207,45 +149,17 @@ int vtkCwViewSelectionFilter::RequestData(
     }
     return 1;
   }
-  catch (const cw::Cancelled& e)
+  catch (...)
   {
-    this->Cancelled = true;
-    this->LastError = e.what();
-    vtkWarningMacro(<< this->LastError);
     this->Selection = {};
     this->Views.clear();
-    table->Initialize();
-    return 1; // an abort, not a failure: the output is empty (VTK's convention)
+    return this->FailRun({ table });
   }
-  catch (const std::exception& e)
-  {
-    this->LastError = e.what();
-    vtkErrorMacro(<< this->LastError);
-  }
-  this->Selection = {};
-  this->Views.clear();
-  table->Initialize();
-  return 0;
 }
 
 void vtkCwViewSelectionFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Targets:";
-  for (const std::string& t : this->Targets)
-  {
-    os << " " << t;
-  }
-  os << "\n";
-  os << indent << "Rig: "
-     << (this->GivenRig             ? "given"
-            : this->RigJson.empty() ? "from the input"
-                                    : "JSON")
-     << "\n";
-  os << indent << "Width: " << this->Width << "\n";
-  os << indent << "Height: " << this->Height << "\n";
-  os << indent << "MinimumAreaFraction: " << this->MinimumAreaFraction << "\n";
-  os << indent << "RenderedMeasurement: " << (this->RenderedMeasurement ? "On" : "Off") << "\n";
   os << indent << "Views ranked: " << this->Selection.Order.size() << " of " << this->Views.size()
      << "\n";
 }

@@ -18,7 +18,8 @@
  * shows). Ranked rows first, by rank; then the others in view order.
  *
  * The work is cwcli::ExposeSession::SelectViews (cwExpose.h), the session `cutaway expose`
- * runs: one computation, this filter adapts it.
+ * runs: one computation, this filter adapts it. Its inputs (targets, rig, size, area fraction,
+ * rendered measurement, cancel flag, last error) are vtkCwExposeInputsAlgorithm's.
  *
  * Progress: UpdateProgress per view's occlusion graph, the text naming it. Cancel:
  * SetAbortExecute(1) from a progress observer is seen at the next step; the cancel flag
@@ -32,88 +33,30 @@
 #define vtkCwViewSelectionFilter_h
 
 #include "cwexpose_export.h"
+#include "vtkCwExposeInputsAlgorithm.h"
 
-#include <vtkTableAlgorithm.h>
-
-#include <memory>
-#include <string>
 #include <vector>
 
 #ifndef __VTK_WRAP__
 #include "cwExpose.h"
-#include <optional>
 #endif
 
-class vtkStringArray;
+class vtkTable;
 
-class CWEXPOSE_EXPORT vtkCwViewSelectionFilter : public vtkTableAlgorithm
+class CWEXPOSE_EXPORT vtkCwViewSelectionFilter : public vtkCwExposeInputsAlgorithm
 {
 public:
   static vtkCwViewSelectionFilter* New();
-  vtkTypeMacro(vtkCwViewSelectionFilter, vtkTableAlgorithm);
+  vtkTypeMacro(vtkCwViewSelectionFilter, vtkCwExposeInputsAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /** The parts to expose, by name (vtkCompositeDataSet::NAME()). None by default: an error. */
-  void AddTarget(const char* name);
-  void RemoveAllTargets();
-  /** Replaces the targets by the array's values. */
-  void SetTargets(vtkStringArray* names);
-  int GetNumberOfTargets() const { return static_cast<int>(this->Targets.size()); }
-  const char* GetTarget(int i) const;
+  /** The ranked views. */
+  vtkTable* GetOutput();
+  vtkTable* GetOutput(int port);
   ///@}
-
-  ///@{
-  /**
-   * The rig as JSON (the text of a rig file, cw::RigToJson). Default "": the input's field-data
-   * array "CutawayRig" (vtkCwRigFilter's output).
-   */
-  vtkSetStdStringFromCharMacro(RigJson);
-  vtkGetCharFromStdStringMacro(RigJson);
-  ///@}
-
-  ///@{
-  /** Pixels of the occlusion measurement. Default 512 x 512; range [1, 100000]. */
-  vtkSetClampMacro(Width, int, 1, 100000);
-  vtkGetMacro(Width, int);
-  vtkSetClampMacro(Height, int, 1, 100000);
-  vtkGetMacro(Height, int);
-  ///@}
-
-  ///@{
-  /**
-   * Views showing the targets in less than this fraction of the best view's pixels are never
-   * chosen (beyond the paper). Default 0.2; range [0, 1].
-   */
-  vtkSetClampMacro(MinimumAreaFraction, double, 0.0, 1.0);
-  vtkGetMacro(MinimumAreaFraction, double);
-  ///@}
-
-  ///@{
-  /**
-   * Measure by ID renders on the GPU instead of one software rasterization
-   * per view (cwFragmentBuffer.h). Default off. It needs an X display: with none answering,
-   * RequestData starts a private Xvfb (cw::EnsureDisplay), or fails naming why (no crash).
-   */
-  vtkSetMacro(RenderedMeasurement, bool);
-  vtkGetMacro(RenderedMeasurement, bool);
-  vtkBooleanMacro(RenderedMeasurement, bool);
-  ///@}
-
-  /** Whether the last run was cancelled. */
-  vtkGetMacro(Cancelled, bool);
-  /** The last run's error ("" when it succeeded). */
-  const char* GetLastError() const { return this->LastError.c_str(); }
 
 #ifndef __VTK_WRAP__
-  /** The rig (C++): wins over SetRigJson and the input's field data until ClearRig(). */
-  void SetRig(const cw::Rig& rig);
-  void ClearRig();
-  /** The cancel flag polled in every phase; null (default): cw::GlobalCancel(). */
-  void SetCancelFlag(const cw::CancelFlag* flag)
-  {
-    this->Cancel = flag;
-  }
   /** The last run's view selection (energies and order, in the session's view order). */
   const cwcli::ViewSelection& GetSelection() const
   {
@@ -129,20 +72,10 @@ public:
 protected:
   vtkCwViewSelectionFilter();
   ~vtkCwViewSelectionFilter() override;
-  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  std::vector<std::string> Targets;
-  std::string RigJson;
-  int Width = 512;
-  int Height = 512;
-  double MinimumAreaFraction = 0.2;
-  bool RenderedMeasurement = false;
-  bool Cancelled = false;
-  std::string LastError;
 #ifndef __VTK_WRAP__
-  std::optional<cw::Rig> GivenRig;
-  const cw::CancelFlag* Cancel = nullptr;
   cwcli::ViewSelection Selection;
   std::vector<cwcli::ExposeView> Views;
 #endif

@@ -17,8 +17,10 @@ set(_cw_filter_headers
 list(TRANSFORM _cw_filter_headers PREPEND ${PROJECT_SOURCE_DIR}/filters/)
 list(APPEND _cw_filter_headers ${PROJECT_SOURCE_DIR}/io/vtkCwModelReader.h)
 # The expose session's filters (app/engine's cwexpose): model + rig + targets -> ranked views /
-# the cut model. They link widgets/render (ID renders), hence VTK::RenderingCore in vtk.module.
-list(APPEND _cw_filter_headers ${PROJECT_SOURCE_DIR}/app/engine/vtkCwExposeFilter.h
+# the cut model, and their base vtkCwExposeInputsAlgorithm (targets, rig, size, last error). They
+# link widgets/render (ID renders), hence VTK::RenderingCore in vtk.module.
+list(APPEND _cw_filter_headers ${PROJECT_SOURCE_DIR}/app/engine/vtkCwExposeInputsAlgorithm.h
+  ${PROJECT_SOURCE_DIR}/app/engine/vtkCwExposeFilter.h
   ${PROJECT_SOURCE_DIR}/app/engine/vtkCwViewSelectionFilter.h)
 
 vtk_module_add_module(Cutaway::Filters FORCE_STATIC

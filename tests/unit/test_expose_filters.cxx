@@ -3,7 +3,10 @@
 // gives (the same points and triangles). The model is analytic: a unit cube (the target) inside
 // an open box of side 4 (the shell: five walls, the +y side open). Seen from +y nothing covers
 // the target; from -y or +x the shell's wall does. Bad inputs are errors, never crashes;
-// progress is reported monotonically; AbortExecute cancels and a re-run completes.
+// progress is reported monotonically; AbortExecute cancels and a re-run completes; a given
+// camera is kept bit for bit; each run's progress starts with the filter's own text; the
+// filters' rule for a run that threw (cw::FailRun, io/cwAlgorithmRun.h).
+#include "cwAlgorithmRun.h"
 #include "cwExpose.h"
 #include "cwModel.h"
 #include "cwRigModel.h"
@@ -38,7 +41,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <optional>
+#include <stdexcept>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace
@@ -590,4 +595,141 @@ TEST(ExposeFilters, RenderedMeasurementWithNoDisplayIsANamedError)
   selection->Update();
   EXPECT_STREQ(selection->GetLastError(), "");
   EXPECT_GT(selection->GetOutput()->GetNumberOfRows(), 0);
+}
+
+TEST(ExposeFilter, CameraParametersAreKeptBitForBit)
+{
+  // A view-up that is neither unit nor orthogonal to the view direction: vtkCamera normalizes
+  // it, SetCameraParameters keeps the caller's numbers (the studio's "from this view").
+  auto model = BoxInShell();
+  cw::CameraParameters given = View("back", 0, -30, 0).Camera;
+  given.ViewUp = { { 0.0, 0.3, 2.0 } };
+  given.ViewAngle = 30.0;
+  vtkSmartPointer<vtkCwExposeFilter> filter = BackExpose(model);
+  filter->SetCameraParameters(given);
+  EXPECT_EQ(filter->GetCamera(), nullptr) << "the numbers replace the vtkCamera";
+  filter->Update();
+  ASSERT_STREQ(filter->GetLastError(), "");
+  const cwcli::ExposeResult& r = filter->GetResult();
+  ASSERT_EQ(r.View, 0);
+  const cw::CameraParameters& used = filter->GetViews()[0].Camera;
+  EXPECT_EQ(used.Position, given.Position);
+  EXPECT_EQ(used.FocalPoint, given.FocalPoint);
+  EXPECT_EQ(used.ViewUp, given.ViewUp) << "bit for bit";
+  EXPECT_EQ(used.ViewAngle, given.ViewAngle);
+  EXPECT_GE(r.Visibility.at(0), 0.9);
+
+  // Through a vtkCamera the same numbers come back normalized (why the overload exists), and
+  // SetCamera replaces the numbers.
+  vtkNew<vtkCamera> camera;
+  camera->SetPosition(given.Position.data());
+  camera->SetFocalPoint(given.FocalPoint.data());
+  camera->SetViewUp(given.ViewUp.data());
+  camera->SetViewAngle(given.ViewAngle);
+  filter->SetCamera(camera);
+  filter->Update();
+  ASSERT_STREQ(filter->GetLastError(), "");
+  EXPECT_NE(filter->GetViews().at(0).Camera.ViewUp, given.ViewUp);
+  EXPECT_NEAR(filter->GetViews().at(0).Camera.ViewUp[2], 2.0 / std::hypot(0.3, 2.0), 1e-12);
+}
+
+namespace
+{
+
+/// Every ProgressEvent's text.
+struct ProgressTexts : vtkCommand
+{
+  static ProgressTexts* New() { return new ProgressTexts; }
+  void Execute(vtkObject* caller, unsigned long, void*) override
+  {
+    const char* text = static_cast<vtkAlgorithm*>(caller)->GetProgressText();
+    this->Texts.emplace_back(text ? text : "");
+  }
+  std::vector<std::string> Texts;
+};
+
+} // namespace
+
+TEST(ExposeFilters, EachRunsProgressStartsWithItsOwnTextNotTheLastRunsEnd)
+{
+  // The executive's first ProgressEvent of a run comes before RequestData sets a text; it
+  // showed the last run's "rigged" / "exposed".
+  auto model = BoxInShell();
+  vtkNew<vtkCwRigFilter> rigging;
+  rigging->SetInputDataObject(model);
+  vtkSmartPointer<vtkCwExposeFilter> expose = BackExpose(model);
+  for (auto [algorithm, first, last] :
+    { std::make_tuple(static_cast<vtkAlgorithm*>(rigging.Get()), "rigging", "rigged"),
+      std::make_tuple(static_cast<vtkAlgorithm*>(expose.Get()), "exposing", "exposed") })
+  {
+    for (int run = 0; run < 2; ++run)
+    {
+      vtkNew<ProgressTexts> texts;
+      const unsigned long tag = algorithm->AddObserver(vtkCommand::ProgressEvent, texts);
+      algorithm->Modified();
+      algorithm->Update();
+      algorithm->RemoveObserver(tag);
+      ASSERT_GE(texts->Texts.size(), 2u) << first;
+      EXPECT_EQ(texts->Texts.front(), first) << "run " << run;
+      EXPECT_EQ(texts->Texts.back(), last) << "run " << run;
+    }
+  }
+  EXPECT_TRUE(expose->IsA("vtkCwExposeInputsAlgorithm"));
+  vtkNew<vtkCwViewSelectionFilter> selection;
+  EXPECT_TRUE(selection->IsA("vtkCwExposeInputsAlgorithm"));
+}
+
+TEST(AlgorithmRun, FailRunIsTheFiltersRuleForAThrownRun)
+{
+  vtkNew<vtkTrivialProducer> algorithm;
+  Observed events(algorithm);
+  auto output = UnitCube();
+  bool cancelled = false;
+  std::string error;
+  std::exception_ptr kept;
+  int rc = -1;
+  try
+  {
+    throw cw::Cancelled("rigging cancelled");
+  }
+  catch (...)
+  {
+    rc = cw::FailRun(algorithm, { output, nullptr }, cancelled, error, kept);
+  }
+  EXPECT_EQ(rc, 1) << "an abort, not an executive error";
+  EXPECT_TRUE(cancelled);
+  EXPECT_EQ(error, "rigging cancelled");
+  EXPECT_EQ(events.Warnings->Count, 1);
+  EXPECT_EQ(events.Errors->Count, 0);
+  EXPECT_EQ(output->GetNumberOfPoints(), 0) << "the output emptied";
+  EXPECT_THROW(std::rethrow_exception(kept), cw::Cancelled);
+
+  cancelled = false;
+  output = UnitCube();
+  try
+  {
+    throw std::runtime_error("bad mapping");
+  }
+  catch (...)
+  {
+    rc = cw::FailRun(algorithm, { output }, cancelled, error, kept,
+      [](const std::exception& e) { return std::string("part 'tibia': ") + e.what(); });
+  }
+  EXPECT_EQ(rc, 0);
+  EXPECT_FALSE(cancelled);
+  EXPECT_EQ(error, "part 'tibia': bad mapping");
+  EXPECT_EQ(events.Errors->Count, 1);
+  EXPECT_EQ(output->GetNumberOfPoints(), 0);
+  EXPECT_THROW(std::rethrow_exception(kept), std::runtime_error);
+
+  try
+  {
+    throw 42;
+  }
+  catch (...)
+  {
+    rc = cw::FailRun(algorithm, {}, cancelled, error, kept);
+  }
+  EXPECT_EQ(rc, 0);
+  EXPECT_EQ(error, "unknown error");
 }
