@@ -5,6 +5,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <vtkDataObject.h>
+#include <vtkFieldData.h>
+#include <vtkStringArray.h>
+
 #include <cmath>
 #include <set>
 
@@ -594,6 +598,27 @@ std::string RigToJson(const Rig& rig)
 void WriteRig(const Rig& rig, const std::string& path)
 {
   AtomicWriteBytes(path, RigToJson(rig));
+}
+
+std::optional<Rig> FilterInputRig(vtkDataObject* input, const std::optional<Rig>& given,
+  const std::string& json, const std::string& jsonSource)
+{
+  if (given)
+  {
+    return given;
+  }
+  if (!json.empty())
+  {
+    return ParseRig(json, jsonSource);
+  }
+  auto* array = input && input->GetFieldData()
+    ? vtkStringArray::SafeDownCast(input->GetFieldData()->GetAbstractArray("CutawayRig"))
+    : nullptr;
+  if (!array || array->GetNumberOfValues() < 1)
+  {
+    return std::nullopt;
+  }
+  return ParseRig(array->GetValue(0), "the input's CutawayRig field data");
 }
 
 } // namespace cw

@@ -45,8 +45,11 @@
 #include "cwio_export.h"
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
+
+class vtkDataObject;
 
 namespace cw
 {
@@ -153,6 +156,13 @@ CWIO_EXPORT Rig ReadRig(const std::string& path);
 CWIO_EXPORT std::string RigToJson(const Rig& rig);
 /// Atomic write (cw::AtomicWriteBytes); throws WriteError.
 CWIO_EXPORT void WriteRig(const Rig& rig, const std::string& path);
+
+/// The rig a vtkCw filter runs with (the filters that take a model and its rig: the cut-model,
+/// view-selection and expose filters): given (C++), else json (a rig file's text, parsed with
+/// jsonSource naming it in errors), else the input's field-data string array "CutawayRig"
+/// (vtkCwRigFilter's output 0). nullopt when there is none; throws InputError for bad JSON.
+CWIO_EXPORT std::optional<Rig> FilterInputRig(vtkDataObject* input, const std::optional<Rig>& given,
+  const std::string& json, const std::string& jsonSource);
 
 } // namespace cw
 

@@ -4,8 +4,6 @@
 #include "cwModel.h"
 
 #include <vtkAlgorithm.h>
-#include <vtkFieldData.h>
-#include <vtkStringArray.h>
 
 #include <algorithm>
 #include <memory>
@@ -26,26 +24,13 @@ ExposeInputs ReadExposeInputs(vtkPartitionedDataSetCollection* model,
     throw ExposeInputError("the model is empty: it has no parts to expose");
   }
   ExposeInputs in;
-  if (given)
+  std::optional<cw::Rig> rig = cw::FilterInputRig(model, given, rigJson, "the rig (SetRigJson)");
+  if (!rig)
   {
-    in.Rig = *given;
+    throw ExposeInputError("no rig: connect the input to a vtkCwRigFilter (its output carries "
+                           "the rig as field data \"CutawayRig\") or give one with SetRigJson");
   }
-  else if (!rigJson.empty())
-  {
-    in.Rig = cw::ParseRig(rigJson, "the rig (SetRigJson)");
-  }
-  else
-  {
-    auto* array = model->GetFieldData()
-      ? vtkStringArray::SafeDownCast(model->GetFieldData()->GetAbstractArray("CutawayRig"))
-      : nullptr;
-    if (!array || array->GetNumberOfValues() < 1)
-    {
-      throw ExposeInputError("no rig: connect the input to a vtkCwRigFilter (its output carries "
-                             "the rig as field data \"CutawayRig\") or give one with SetRigJson");
-    }
-    in.Rig = cw::ParseRig(array->GetValue(0), "the input's CutawayRig field data");
-  }
+  in.Rig = std::move(*rig);
   for (const cw::RigPart& p : in.Rig.Parts)
   {
     if (cw::FindPart(model, p.Name) < 0)

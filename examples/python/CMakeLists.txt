@@ -9,6 +9,7 @@ set(_cw_python_examples
   shape_search      # vtkCwSsdDescriptor: a ranking whose first hit is the query's shape
   bad_input         # broken meshes, empty inputs, unknown parts: errors, no crash
   expose_knee       # reader -> rig -> expose (the knee sample's ACL) -> PNG; view selection
+  cut_model         # reader -> rig -> vtkCwCutModelFilter: `cutaway cut` as a pipeline
   engine_bad_input) # the reader's and the expose filters' bad input: errors, no crash
 foreach(example IN LISTS _cw_python_examples)
   add_test(NAME python_${example}

@@ -23,13 +23,14 @@ cw_add_library(cwcutting
     cwWindowCut.cxx
     cwWindowSketch.cxx
     vtkCwCutFilter.cxx
+    vtkCwCutModelFilter.cxx
     vtkCwCuttingVolumeSource.cxx
     vtkCwWindowCutVolume.cxx
   PUBLIC
     cwrigging cwio Eigen3::Eigen VTK::CommonCore
     VTK::CommonDataModel VTK::CommonExecutionModel
   PRIVATE
-    cwscissors CGAL::CGAL
+    cwscissors CGAL::CGAL nlohmann_json::nlohmann_json
 )
 # The exact geodesics (CGAL::Surface_mesh_shortest_path, surface and four-sided windows, window
 # sketching) without CGAL's debug assertions in every build type: on an inexact kernel (Epick)

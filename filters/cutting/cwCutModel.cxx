@@ -45,6 +45,24 @@ struct ErrorText : public vtkCommand
 };
 } // namespace
 
+PartVolumeRequest CutVolumeRequest(
+  const RigPart& rigPart, const CutRequest& cut, const CutModelOptions& options)
+{
+  PartVolumeRequest request;
+  request.Range = cut.Range;
+  // A range giving v and w cuts a tube with a wedge (a box or shell ignores them).
+  request.Kind =
+    cut.HasVW && (rigPart.Type == PartType::LongTube || rigPart.Type == PartType::ShortTube)
+    ? CuttingVolumeKind::Wedge
+    : CuttingVolumeKind::Auto;
+  request.Box = options.Box;
+  request.Tube = options.Tube;
+  request.BevelDegrees = options.BevelDegrees;
+  request.ViewDirection = options.ViewDirection;
+  request.Given = cut.Volume;
+  return request;
+}
+
 CutModelResult CutModel(vtkPartitionedDataSetCollection* model, const Rig& rig,
   const std::vector<CutRequest>& cuts, const CutModelOptions& options)
 {
@@ -110,20 +128,8 @@ CutModelResult CutModel(vtkPartitionedDataSetCollection* model, const Rig& rig,
     for (const CutRequest* cut : entry.second)
     {
       share.Tell(0.0);
-      PartVolumeRequest request;
-      request.Range = cut->Range;
-      // A range giving v and w cuts a tube with a wedge (a box or shell ignores them).
-      request.Kind =
-        cut->HasVW && (rigPart.Type == PartType::LongTube || rigPart.Type == PartType::ShortTube)
-        ? CuttingVolumeKind::Wedge
-        : CuttingVolumeKind::Auto;
-      request.Box = options.Box;
-      request.Tube = options.Tube;
-      request.BevelDegrees = options.BevelDegrees;
-      request.ViewDirection = options.ViewDirection;
-      request.Given = cut->Volume;
-      const CuttingVolume volume =
-        PartCuttingVolume(rigPart, request, mesh, nullptr, &result.Warnings);
+      const CuttingVolume volume = PartCuttingVolume(
+        rigPart, CutVolumeRequest(rigPart, *cut, options), mesh, nullptr, &result.Warnings);
       // The exact path refuses self-intersecting parts (CGAL corefinement) and gives up past
       // its time limit; the interactive path has neither, so it stands in (cwCappedCut.h),
       // with a warning.

@@ -74,6 +74,12 @@ struct CWCUTTING_EXPORT CutModelResult
   std::vector<std::string> Warnings;
 };
 
+/// The volume request of cut on a part with mapping rigPart (cw::PartCuttingVolume's input): the
+/// range, a tube's wedge when the cut gives v and w, the options' box, tube and bevel, a given
+/// window volume. What CutModel cuts with, and cw::Document::CutVolume shows.
+CWCUTTING_EXPORT PartVolumeRequest CutVolumeRequest(
+  const RigPart& rigPart, const CutRequest& cut, const CutModelOptions& options);
+
 /// Applies the cuts (several on one part apply in turn). Throws CutModelError for a part the
 /// model or the rig lacks, a range with no volume, or a cut that fails on both paths (naming
 /// the part).

@@ -6,6 +6,7 @@ set(_cw_filter_headers
   alignment/vtkCwOptimalAligner.h
   attach/vtkCwJoinParts.h
   cutting/vtkCwCutFilter.h
+  cutting/vtkCwCutModelFilter.h
   cutting/vtkCwCuttingVolumeSource.h
   cutting/vtkCwWindowCutVolume.h
   inset/vtkCwInsetSolver.h
