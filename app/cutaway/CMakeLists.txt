@@ -21,7 +21,7 @@ add_executable(cutaway
   )
 target_sources(cutaway PRIVATE cwCommandExpose.cxx cwCommandEvalExpose.cxx) # issue 5
 target_sources(cutaway PRIVATE cwCommandGuide.cxx) # issue 21: study guides
-target_link_libraries(cutaway PRIVATE cwguide cwexpose cwinset cwocclusion)
+target_link_libraries(cutaway PRIVATE cwguide cwexpose cwdocument cwinset cwocclusion)
 # MPI only for the scale-out of `cutaway index` (cwMpi.h); Debian's VTK needs it anyway.
 find_package(MPI REQUIRED COMPONENTS C)
 target_link_libraries(cutaway PRIVATE cwio cwrender cwrigging cwscissors cwshapesearch cwalignment cwattach cwcutting nlohmann_json::nlohmann_json CLI11::CLI11 MPI::MPI_C)

@@ -17,6 +17,7 @@
 // [u0,u1] x [v0,v1] of its geodesic grid (default the whole window; one number u shrinks it to
 // [u/2, 1 - u/2]^2). --window-offset sets how far the window volume reaches to each side of the
 // surface (default the part's mean edge length; a solid part needs its thickness).
+// The command adapts the engine's document (cw::Document): reader -> vtkCwCutModelFilter.
 // Exit codes: 2 for a malformed --cut, --window or range, 3 for a part the model or the rig
 // lacks, a curve file that cannot be read, or a window that cannot be made (naming the part).
 #include "cwCli.h"
@@ -27,6 +28,7 @@
 #include "cwCamera.h"
 #include "cwCutExport.h"
 #include "cwCutModel.h"
+#include "cwDocument.h"
 #include "cwFourSidedWindow.h"
 #include "cwIllustrationRenderer.h"
 #include "cwModelReader.h"
@@ -406,9 +408,13 @@ Command RegisterCut(CLI::App& app)
       options.Azimuth = a->Azimuth;
       options.Elevation = a->Elevation;
 
+      // The engine's document (app/engine/cwDocument.h): the model as the reader's pipeline
+      // (reader -> [smoother]), the rig, the cuts; cut by reader -> vtkCwCutModelFilter.
       cw::Diagnostics diag;
-      auto model = LoadModel(a->Model, diag);
-      const cw::Rig rig = cw::ReadRig(a->Rig);
+      cw::Document doc;
+      doc.SetModelSource(OpenModel(a->Model, diag), a->Model);
+      vtkPartitionedDataSetCollection* model = doc.GetModel();
+      doc.LoadRig(a->Rig);
       for (cw::CutRequest& cut : cuts)
       {
         cut.Part = PartIdentifier(model, cut.Part, "--cut");
@@ -460,10 +466,11 @@ Command RegisterCut(CLI::App& app)
       }
       cutOptions.Progress = [&progress](const std::string& step, double fraction)
       { progress.Report(step, fraction); };
+      doc.SetCuts(cuts);
       cw::CutModelResult result;
       try
       {
-        result = cw::CutModel(model, rig, cuts, cutOptions);
+        result = doc.Cut(cutOptions);
       }
       catch (const cw::CutModelError& e)
       {

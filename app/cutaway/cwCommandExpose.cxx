@@ -10,6 +10,7 @@
 
 #include "cwAtomicFile.h"
 #include "cwCutExport.h"
+#include "cwDocument.h"
 #include "cwExpose.h"
 #include "cwExposeFilterInputs.h" // ExposeInputError
 #include "cwExposeReport.h"
@@ -88,9 +89,11 @@ Command RegisterExpose(CLI::App& app)
       }
       cw::Diagnostics diag;
       // The pipeline's source, read here: the targets are looked up in the model first.
+      // The engine's document (cwDocument.h) holds the model (its source: the reader) and rig.
+      cw::Document doc;
       const vtkSmartPointer<vtkAlgorithm> source = OpenModel(a->Model, diag, false);
-      const vtkSmartPointer<vtkPartitionedDataSetCollection> model =
-        vtkPartitionedDataSetCollection::SafeDownCast(source->GetOutputDataObject(0));
+      doc.SetModelSource(source, a->Model);
+      vtkPartitionedDataSetCollection* model = doc.GetModel();
       for (std::string& t : a->Targets)
       {
         t = PartIdentifier(model, t, "--target");
@@ -129,18 +132,11 @@ Command RegisterExpose(CLI::App& app)
       if (!a->Rig.empty())
       {
         const auto t0 = std::chrono::steady_clock::now();
-        cw::Rig rig = cw::ReadRig(a->Rig);
-        for (const auto& p : rig.Parts)
-        {
-          if (cw::FindPart(model, p.Name) < 0)
-          {
-            throw cw::InputError(
-              a->Rig, p.Name, "the rig names a part the model " + a->Model + " does not have");
-          }
-        }
+        doc.LoadRig(a->Rig);
+        doc.CheckRigParts();
         rigClock.Seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        expose->SetRig(rig);
+        expose->SetRig(doc.GetRig());
         expose->SetInputConnection(source->GetOutputPort());
       }
       else

@@ -19,6 +19,7 @@
 #include "cwCli.h"
 #include "cwResourceLimits.h"
 
+#include "cwDocument.h"
 #include "cwExpose.h"
 
 #include "cwAutomaticWindow.h"
@@ -178,9 +179,11 @@ Command RegisterRig(CLI::App& app)
       cw::Diagnostics diag;
       // The pipeline (issue 19): vtkCwModelReader (read here, so that the options are checked
       // against the model's parts before any rigging) -> vtkCwRigFilter.
+      // The engine's document (cwDocument.h) holds the model and, once made, the rig it saves.
+      cw::Document doc;
       const vtkSmartPointer<vtkAlgorithm> source = OpenModel(a->Model, diag, a->Json);
-      const vtkSmartPointer<vtkPartitionedDataSetCollection> model =
-        vtkPartitionedDataSetCollection::SafeDownCast(source->GetOutputDataObject(0));
+      doc.SetModelSource(source, a->Model);
+      vtkPartitionedDataSetCollection* model = doc.GetModel();
       for (const auto& entry : options.Types)
       {
         if (cw::FindPart(model, entry.first) < 0)
@@ -359,7 +362,8 @@ Command RegisterRig(CLI::App& app)
         rig.Views.insert(rig.Views.end(), proposed.begin(), proposed.end());
       }
       cw::CheckCancelled("rig"); // Ctrl-C during the last part: write nothing
-      cw::WriteRig(rig, a->Out);
+      doc.SetRig(rig);
+      doc.SaveRig(a->Out);
       if (!a->Render.empty())
       {
         cw::WritePng(cw::RenderRig(model, rig, render), a->Render);

@@ -23,3 +23,9 @@ add_library(cwguide STATIC cwGuide.cxx cwPictureOptions.cxx cwRequest.cxx)
 target_include_directories(cwguide PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cwguide PUBLIC cwexpose cwrender cwio
   PRIVATE cwrigging VTK::ImagingCore nlohmann_json::nlohmann_json)
+# The engine's document (issue 19, item 1): model, rig, cuts and saved views, load and save, the
+# one path to every cut's volume and the cut pipeline (-> vtkCwCutModelFilter). `cutaway cut`
+# adapts it; no Qt, no CLI11.
+add_library(cwdocument STATIC cwDocument.cxx)
+target_include_directories(cwdocument PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cwdocument PUBLIC cwcutting cwio)

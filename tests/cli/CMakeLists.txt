@@ -20,7 +20,7 @@ add_dependencies(test_cli_render cutaway)
 cw_add_gtest(test_cli_align SOURCES test_cli_align.cxx LIBS cwio cwalignment cwattach nlohmann_json::nlohmann_json LABELS cli)
 target_compile_definitions(test_cli_align PRIVATE CUTAWAY_EXE="$<TARGET_FILE:cutaway>")
 add_dependencies(test_cli_align cutaway)
-cw_add_gtest(test_cli_cut SOURCES test_cli_cut.cxx LIBS cwio cwpipeline VTK::IOXML nlohmann_json::nlohmann_json LABELS cli)
+cw_add_gtest(test_cli_cut SOURCES test_cli_cut.cxx LIBS cwio cwdocument cwcutting cwpipeline VTK::IOXML nlohmann_json::nlohmann_json LABELS cli)
 target_compile_definitions(test_cli_cut PRIVATE CUTAWAY_EXE="$<TARGET_FILE:cutaway>")
 add_dependencies(test_cli_cut cutaway)
 cw_add_gtest(test_cli_pipeline SOURCES test_cli_pipeline.cxx LIBS cwrender nlohmann_json::nlohmann_json LABELS cli) # issue 7

@@ -1,12 +1,17 @@
 // `cutaway cut` end to end on the bundled knee sample: --export writes a VTP per remaining part
 // with caps marked, parts.json in the issue's format ({"parts":{name:file},"removed":[...]})
 // and camera.json; -o renders; --bevel and --interactive run; a part the model lacks exits 3
-// naming it, malformed cuts and ranges exit 2, with one stderr line and no outputs.
+// naming it, malformed cuts and ranges exit 2, with one stderr line and no outputs; the export
+// is the engine document's cut, reader -> vtkCwCutModelFilter's and cw::CutModel's.
 #include "cwCliRun.h"
+#include "cwCutModel.h"
+#include "cwDocument.h"
 #include "cwFilterRegistry.h"
 #include "cwModel.h"
 #include "cwModelReader.h"
 #include "cwTestUtil.h"
+#include "vtkCwCutModelFilter.h"
+#include "vtkCwModelReader.h"
 
 #include <vtkCell.h>
 #include <vtkCellData.h>
@@ -557,4 +562,87 @@ TEST(CliCut, CutPipelineRunAndTheStudiosCommitGiveTheSameMeshes)
     ++compared;
   }
   EXPECT_GE(compared, 3);
+}
+
+TEST(CliCut, ExportIsTheDocumentsAndTheCutModelFiltersCut)
+{
+  // Issue 19, items 1 and 5: `cutaway cut` is the engine's document cutting through the pipeline
+  // reader -> vtkCwCutModelFilter; its export is what that pipeline (rig from a file's JSON),
+  // cw::Document and cw::CutModel (the kernel the command called before) give, mesh for mesh.
+  const std::vector<std::pair<std::string, std::vector<double>>> cuts = {
+    { "Model_96_tibia", { 0.5, 1 } }, { "Model_71_popliteal_artery", { 0.3, 0.6 } },
+    { "Model_97_fibula", { 0.1, 0.9, 0.2, 0.7, 0, 1 } }
+  };
+  std::string flags;
+  std::vector<cw::CutRequest> requests;
+  vtkNew<vtkCwModelReader> reader;
+  reader->SetFileName(KneeSample.c_str());
+  vtkNew<vtkCwCutModelFilter> filter;
+  filter->SetInputConnection(reader->GetOutputPort());
+  filter->SetRigJson(cwtest::ReadText(KneeRig()).c_str());
+  for (const auto& [part, range] : cuts)
+  {
+    flags += " --cut " + part + ":";
+    for (size_t k = 0; k < range.size(); ++k)
+    {
+      flags += (k ? "," : "") + std::to_string(range[k]);
+    }
+    cw::CutRequest cut;
+    cut.Part = part;
+    cut.Range.U0 = std::stod(std::to_string(range[0])); // the numbers the flag gives
+    cut.Range.U1 = std::stod(std::to_string(range[1]));
+    if (range.size() == 6)
+    {
+      cut.HasVW = true;
+      cut.Range.V0 = std::stod(std::to_string(range[2]));
+      cut.Range.V1 = std::stod(std::to_string(range[3]));
+      cut.Range.W0 = std::stod(std::to_string(range[4]));
+      cut.Range.W1 = std::stod(std::to_string(range[5]));
+      filter->AddCut(part.c_str(), cut.Range.U0, cut.Range.U1, cut.Range.V0, cut.Range.V1,
+        cut.Range.W0, cut.Range.W1);
+    }
+    else
+    {
+      filter->AddCut(part.c_str(), cut.Range.U0, cut.Range.U1);
+    }
+    requests.push_back(cut);
+  }
+  cwtest::TempDir dir;
+  const auto run = RunCutaway(
+    "cut " + KneeSample + " --rig " + KneeRig() + flags + " --export " + dir.File("cut"));
+  ASSERT_EQ(run.Code, 0) << run.Err;
+
+  // The command's view direction (its default camera), for the bevel: none here.
+  filter->Update();
+  ASSERT_STREQ(filter->GetLastError(), "");
+  cw::Document doc;
+  doc.Load(KneeSample);
+  doc.LoadRig(KneeRig());
+  doc.SetCuts(requests);
+  const cw::CutModelResult fromDocument = doc.Cut();
+  const cw::CutModelResult kernel = cw::CutModel(doc.GetModel(), doc.GetRig(), requests);
+
+  const nlohmann::json parts =
+    nlohmann::json::parse(cwtest::ReadText(dir.File("cut") + "/parts.json"));
+  EXPECT_EQ(parts.at("removed").get<std::vector<std::string>>(), kernel.Removed);
+  vtkPartitionedDataSetCollection* piped = filter->GetOutput();
+  ASSERT_EQ(cw::GetNumberOfParts(piped), cw::GetNumberOfParts(kernel.Model));
+  int compared = 0;
+  for (unsigned int i = 0; i < cw::GetNumberOfParts(kernel.Model); ++i)
+  {
+    const std::string name = cw::GetPartName(kernel.Model, i);
+    if (!parts["parts"].contains(name))
+    {
+      continue; // removed: the same list, checked above
+    }
+    const Surface exported =
+      ReadSurface(dir.File("cut") + "/" + parts["parts"].at(name).get<std::string>());
+    EXPECT_TRUE(exported == ReadSurface(cw::GetPartMesh(kernel.Model, i))) << name << ": kernel";
+    EXPECT_TRUE(exported == ReadSurface(cw::GetPartMesh(piped, i))) << name << ": the filter";
+    EXPECT_TRUE(exported == ReadSurface(cw::GetPartMesh(fromDocument.Model, i)))
+      << name << ": the document";
+    ++compared;
+  }
+  EXPECT_EQ(compared, 18 - static_cast<int>(kernel.Removed.size())) << "every part, cut or not";
+  EXPECT_EQ(kernel.CutParts.size(), 3u);
 }

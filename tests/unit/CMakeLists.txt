@@ -42,4 +42,5 @@ cw_add_gtest(test_parallel_read SOURCES test_parallel_read.cxx LIBS cwio LABELS 
 cw_add_gtest(test_atlas SOURCES test_atlas.cxx LIBS cwio LABELS unit) # issue 21: Open Anatomy atlases, colour tables, display names and lookup
 cw_add_gtest(test_cut_drag SOURCES test_cut_drag.cxx LIBS cwstudiologic LABELS unit) # issue 24: the Cut tool's drags, closed cuts opened
 cw_add_gtest(test_studio_edits SOURCES test_studio_edits.cxx LIBS cwstudiologic LABELS unit) # issue 24: the bevel's scope, re-typing keeps the user's mappings
+cw_add_gtest(test_document SOURCES test_document.cxx LIBS cwdocument cwcutting cwrigging cwio nlohmann_json::nlohmann_json VTK::FiltersSources VTK::FiltersCore LABELS unit) # issue 19, item 1: the engine's document and the model-level cut filter
 cw_add_gtest(test_expose_filters SOURCES test_expose_filters.cxx LIBS cwexpose cwrigging cwio nlohmann_json::nlohmann_json VTK::FiltersSources VTK::FiltersCore LABELS unit) # issue 19, item 5: view selection and expose as VTK filters
