@@ -10,6 +10,7 @@ set(_cw_filter_headers
   alignment/vtkCwOptimalAligner.h
   attach/vtkCwJoinParts.h
   cutting/vtkCwCutFilter.h
+  cutting/vtkCwCutModelFilter.h
   cutting/vtkCwCuttingVolumeSource.h
   cutting/vtkCwWindowCutVolume.h
   inset/vtkCwInsetSolver.h
@@ -21,8 +22,10 @@ set(_cw_filter_headers
 list(TRANSFORM _cw_filter_headers PREPEND ${_cw_root}/filters/)
 list(APPEND _cw_filter_headers ${_cw_root}/io/vtkCwModelReader.h)
 # The expose session's filters (app/engine's cwexpose): model + rig + targets -> ranked views /
-# the cut model. They link widgets/render (ID renders), hence VTK::RenderingCore in vtk.module.
-list(APPEND _cw_filter_headers ${_cw_root}/app/engine/vtkCwExposeFilter.h
+# the cut model, and their base vtkCwExposeInputsAlgorithm (targets, rig, size, last error). They
+# link widgets/render (ID renders), hence VTK::RenderingCore in vtk.module.
+list(APPEND _cw_filter_headers ${_cw_root}/app/engine/vtkCwExposeInputsAlgorithm.h
+  ${_cw_root}/app/engine/vtkCwExposeFilter.h
   ${_cw_root}/app/engine/vtkCwViewSelectionFilter.h)
 
 vtk_module_add_module(Cutaway::Filters FORCE_STATIC
