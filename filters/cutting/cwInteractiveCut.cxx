@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <cstring>
 #include <map>
+#include <mutex>
 #include <numeric>
 #include <unordered_map>
 
@@ -79,6 +80,8 @@ void Split(const Polygon& p, const Vector4d& plane, Polygon& in, Polygon& out)
   in.clear();
   out.clear();
   const size_t n = p.size();
+  in.reserve(n + 2); // kept between calls: a re-cut splits ~10^5 polygons
+  out.reserve(n + 2);
   double sa = Side(plane, p[0]);
   for (size_t i = 0; i < n; ++i)
   {
@@ -124,9 +127,10 @@ Polygon CellFace(const ConvexCell& cell, size_t k, const Vector3d& center, doubl
   const Vector3d e1 = n.cross(helper).normalized();
   const Vector3d e2 = n.cross(e1);
   const Vector3d o = center - Side(cell.Planes[k], center) * n;
-  Polygon face = { o - size * e1 - size * e2, o + size * e1 - size * e2, o + size * e1 + size * e2,
-    o - size * e1 + size * e2 };
-  Polygon in, out;
+  // Scratch polygons kept between calls (each cut makes a face per plane of every cell).
+  thread_local Polygon face, in, out;
+  face.assign({ o - size * e1 - size * e2, o + size * e1 - size * e2, o + size * e1 + size * e2,
+    o - size * e1 + size * e2 });
   for (size_t j = 0; j < cell.Planes.size() && face.size() >= 3; ++j)
   {
     if (j != k)
@@ -263,7 +267,8 @@ struct Output
 /// Appends to kept the pieces of p outside the convex cell; false when that is p itself.
 bool Subtract(const Polygon& p, const ConvexCell& cell, std::vector<Polygon>& kept)
 {
-  Polygon current = p, in, out;
+  thread_local Polygon current, in, out; // scratch kept between calls
+  current = p;
   bool split = false;
   for (const Vector4d& plane : cell.Planes)
   {
@@ -276,7 +281,7 @@ bool Subtract(const Polygon& p, const ConvexCell& cell, std::vector<Polygon>& ke
     }
     if (allOut)
     {
-      kept.push_back(std::move(current));
+      kept.push_back(current);
       return split;
     }
     if (allIn)
@@ -298,15 +303,101 @@ bool Subtract(const Polygon& p, const ConvexCell& cell, std::vector<Polygon>& ke
   return true; // what is left lies inside the cell: cut away
 }
 
-/// The caps on face k of a cell: the face triangulated with the part's cross-section as
-/// constraints; triangles inside the part kept.
+/// The prepared cells' boxes in a uniform grid (about one grid cell per cell), for the
+/// InsideOtherCell test of every cap triangle: a window volume has thousands of prisms, and a
+/// solid part's cap on its inner sheet thousands of triangles (the test was quadratic).
+struct CellGrid
+{
+  const std::vector<PreparedCell>* Cells = nullptr;
+  Vector3d Lo = Vector3d::Zero(), Step = Vector3d::Ones();
+  Eigen::Array3i Size = Eigen::Array3i::Ones();
+  std::vector<int> Offsets, Ids; ///< grid cell g holds Ids[Offsets[g] .. Offsets[g + 1])
+
+  explicit CellGrid(const std::vector<PreparedCell>& cells)
+    : Cells(&cells)
+  {
+    Vector3d lo = Vector3d::Constant(HUGE_VAL), hi = -lo;
+    size_t valid = 0;
+    for (const PreparedCell& c : cells)
+    {
+      if ((c.Lo.array() <= c.Hi.array()).all())
+      {
+        lo = lo.cwiseMin(c.Lo);
+        hi = hi.cwiseMax(c.Hi);
+        ++valid;
+      }
+    }
+    if (valid == 0)
+    {
+      this->Offsets.assign(2, 0);
+      return;
+    }
+    const Vector3d extent = (hi - lo).cwiseMax(Vector3d::Constant(1e-300));
+    const double cell = std::cbrt(extent.prod() / double(valid));
+    for (int a = 0; a < 3; ++a)
+    {
+      this->Size[a] = std::clamp(int(std::ceil(extent[a] / std::max(cell, 1e-300))), 1, 256);
+      this->Step[a] = extent[a] / this->Size[a];
+    }
+    this->Lo = lo;
+    const size_t total = size_t(this->Size.prod());
+    std::vector<int> count(total + 1, 0);
+    auto each = [&](const PreparedCell& c, auto&& visit)
+    {
+      const Eigen::Array3i a = this->Index(c.Lo), b = this->Index(c.Hi);
+      for (int z = a.z(); z <= b.z(); ++z)
+        for (int y = a.y(); y <= b.y(); ++y)
+          for (int x = a.x(); x <= b.x(); ++x)
+            visit(size_t((z * this->Size.y() + y) * this->Size.x() + x));
+    };
+    for (const PreparedCell& c : cells)
+    {
+      if ((c.Lo.array() <= c.Hi.array()).all())
+      {
+        each(c, [&](size_t g) { ++count[g + 1]; });
+      }
+    }
+    for (size_t g = 0; g < total; ++g)
+    {
+      count[g + 1] += count[g];
+    }
+    this->Offsets = count;
+    this->Ids.resize(size_t(count[total]));
+    for (size_t c = 0; c < cells.size(); ++c)
+    {
+      if ((cells[c].Lo.array() <= cells[c].Hi.array()).all())
+      {
+        each(cells[c], [&](size_t g) { this->Ids[size_t(count[g]++)] = int(c); });
+      }
+    }
+  }
+  Eigen::Array3i Index(const Vector3d& p) const
+  {
+    Eigen::Array3i i;
+    for (int a = 0; a < 3; ++a)
+    {
+      i[a] =
+        std::clamp(int(std::floor((p[a] - this->Lo[a]) / this->Step[a])), 0, this->Size[a] - 1);
+    }
+    return i;
+  }
+};
+
 /// True when p lies strictly inside one of the cells other than skip. Asked for a point just
 /// outside a boundary face of cell skip: the face is then covered by another cell (a bevel
 /// cell on an end face, sections of a sharply bent axis) and not on the volume's boundary.
-bool InsideOtherCell(const std::vector<PreparedCell>& cells, size_t skip, const Vector3d& p)
+bool InsideOtherCell(const CellGrid& grid, size_t skip, const Vector3d& p)
 {
-  for (size_t c = 0; c < cells.size(); ++c)
+  const std::vector<PreparedCell>& cells = *grid.Cells;
+  if (cells.size() <= 1 || grid.Ids.empty())
   {
+    return false;
+  }
+  const Eigen::Array3i i = grid.Index(p);
+  const size_t g = size_t((i.z() * grid.Size.y() + i.y()) * grid.Size.x() + i.x());
+  for (int k = grid.Offsets[g]; k < grid.Offsets[g + 1]; ++k)
+  {
+    const size_t c = size_t(grid.Ids[size_t(k)]);
     if (c == skip || (p.array() < cells[c].Lo.array()).any() ||
       (p.array() > cells[c].Hi.array()).any())
     {
@@ -468,8 +559,9 @@ struct FaceMesh
 /// wholly outside: w (the part's winding number there) says which; inside, it is a cap.
 /// Where the volume says which of its triangles lie on the face (faceMesh), they are the cap
 /// instead of the face's polygon.
-void FreeFaceCaps(const std::vector<PreparedCell>& cells, size_t cellIndex, size_t k, double w,
-  const CutParameters& parameters, double tolerance, const FaceMesh& faceMesh, Output& output)
+void FreeFaceCaps(const std::vector<PreparedCell>& cells, const CellGrid& grid, size_t cellIndex,
+  size_t k, double w, const CutParameters& parameters, double tolerance, const FaceMesh& faceMesh,
+  Output& output)
 {
   const Polygon& face = cells[cellIndex].Faces[k];
   const Vector3d n = cells[cellIndex].Cell->Planes[k].head<3>();
@@ -486,7 +578,7 @@ void FreeFaceCaps(const std::vector<PreparedCell>& cells, size_t cellIndex, size
       const Vector3d &a = mesh->Points[size_t(tri[0])], &b = mesh->Points[size_t(tri[1])],
                      &c = mesh->Points[size_t(tri[2])];
       const Vector3d centroid = (a + b + c) / 3.0;
-      if (cells.size() > 1 && InsideOtherCell(cells, cellIndex, centroid + 1e6 * tolerance * n))
+      if (InsideOtherCell(grid, cellIndex, centroid + 1e6 * tolerance * n))
       {
         continue;
       }
@@ -508,7 +600,7 @@ void FreeFaceCaps(const std::vector<PreparedCell>& cells, size_t cellIndex, size
   for (size_t j = 1; j + 1 < face.size(); ++j)
   {
     const Vector3d centroid = (face[0] + face[j] + face[j + 1]) / 3.0;
-    if (cells.size() > 1 && InsideOtherCell(cells, cellIndex, centroid + 1e6 * tolerance * n))
+    if (InsideOtherCell(grid, cellIndex, centroid + 1e6 * tolerance * n))
     {
       continue;
     }
@@ -524,9 +616,11 @@ void FreeFaceCaps(const std::vector<PreparedCell>& cells, size_t cellIndex, size
   }
 }
 
+/// The caps on face k of a cell: the face triangulated with the part's cross-section as
+/// constraints; triangles inside the part kept.
 /// freeFaces: where given, a face without cross-section is listed there (cell, plane) instead of
 /// classified, for ClassifyFreeFaces to classify by region.
-void Caps(const std::vector<PreparedCell>& cells, size_t cellIndex, size_t k,
+void Caps(const std::vector<PreparedCell>& cells, const CellGrid& grid, size_t cellIndex, size_t k,
   const std::vector<int>& candidates, const InteractiveCutter& cutter,
   const CutParameters& parameters, double tolerance, const FaceMesh& faceMesh, Output& output,
   std::vector<std::pair<size_t, size_t>>* freeFaces)
@@ -546,31 +640,11 @@ void Caps(const std::vector<PreparedCell>& cells, size_t cellIndex, size_t k,
   const Vector3d o = face[0];
   auto flat = [&](const Vector3d& p) { return Kernel::Point_2(e1.dot(p - o), e2.dot(p - o)); };
 
-  Cdt cdt;
-
-  // Points closer than snap are one vertex: a part vertex lying on the plane up to rounding
-  // gives cross-section segments of length ~1e-16 that must not leave a gap in the outline
-  // of a region (the flood below would leak through it).
-  const double snap = 1000.0 * tolerance;
-  std::map<std::array<long long, 3>, Vector3d> snapped;
-  // at: the point written for the vertex (a face corner: the volume mesh's vertex there).
-  auto vertexAt = [&](const Vector3d& p0, const Vector3d& at)
-  {
-    const std::array<long long, 3> key{ { std::llround(p0.x() / snap), std::llround(p0.y() / snap),
-      std::llround(p0.z() / snap) } };
-    const Vector3d p = snapped.emplace(key, p0).first->second;
-    Cdt::Vertex_handle v = cdt.insert(flat(p));
-    if (v->info().Id == 0)
-    {
-      v->info().Id = 1 + output.Point(p == p0 ? at : p);
-    }
-    return v;
-  };
-  auto vertex = [&](const Vector3d& p0) { return vertexAt(p0, p0); };
-  // The part's cross-section in this plane, clipped to the face.
+  // The part's cross-section in this plane, clipped to the face: segment ends, and the normal
+  // of the part's triangle each comes from (for the winding number's jump across it).
   const TriangleMesh& part = cutter.Winding().Mesh();
-  std::vector<std::pair<Cdt::Vertex_handle, Cdt::Vertex_handle>> segments;
-  std::vector<Vector3d> ends3;
+  thread_local std::vector<std::array<Vector3d, 3>> raw; // (end, end, normal); scratch
+  raw.clear();
   for (int id : candidates)
   {
     const auto& t = part.Triangles[id];
@@ -608,20 +682,78 @@ void Caps(const std::vector<PreparedCell>& cells, size_t cellIndex, size_t k,
         ends[outer] = Crossing(ends[0], s0, ends[1], s1);
       }
     }
-    if (!inside)
+    if (inside)
     {
-      continue;
-    }
-    const Cdt::Vertex_handle a = vertex(ends[0]), b = vertex(ends[1]);
-    if (a != b)
-    {
-      segments.emplace_back(a, b);
-      ends3.push_back(ends[0]);
-      ends3.push_back(ends[1]);
+      raw.push_back({ { ends[0], ends[1], (*v[1] - *v[0]).cross(*v[2] - *v[0]) } });
     }
   }
   // No cross-section on this face: it lies wholly inside the part or wholly outside; one
-  // winding number says which, and no triangulation is needed.
+  // winding number says which, and no triangulation is needed (nor made: a CDT allocates).
+  if (raw.empty())
+  {
+    if (freeFaces)
+    {
+      freeFaces->emplace_back(cellIndex, k);
+      return;
+    }
+    FreeFaceCaps(cells, grid, cellIndex, k, cutter.Winding()(FaceCenter(face)), parameters,
+      tolerance, faceMesh, output);
+    return;
+  }
+
+  Cdt cdt;
+
+  // Points closer than snap are one vertex: a part vertex lying on the plane up to rounding
+  // gives cross-section segments of length ~1e-16 that must not leave a gap in the outline
+  // of a region (the flood below would leak through it).
+  const double snap = 1000.0 * tolerance;
+  std::map<std::array<long long, 3>, Vector3d> snapped;
+  // at: the point written for the vertex (a face corner: the volume mesh's vertex there).
+  auto vertexAt = [&](const Vector3d& p0, const Vector3d& at)
+  {
+    const std::array<long long, 3> key{ { std::llround(p0.x() / snap), std::llround(p0.y() / snap),
+      std::llround(p0.z() / snap) } };
+    const Vector3d p = snapped.emplace(key, p0).first->second;
+    Cdt::Vertex_handle v = cdt.insert(flat(p));
+    if (v->info().Id == 0)
+    {
+      v->info().Id = 1 + output.Point(p == p0 ? at : p);
+    }
+    return v;
+  };
+  auto vertex = [&](const Vector3d& p0) { return vertexAt(p0, p0); };
+  std::vector<std::pair<Cdt::Vertex_handle, Cdt::Vertex_handle>> segments;
+  std::vector<Vector3d> ends3;
+  // Per segment (its ends' handles, ordered): the in-plane part of its triangle's normal, summed
+  // over the triangles giving the same segment. Crossing a closed part's surface against its
+  // normal raises the winding number by exactly 1.
+  std::map<std::pair<Cdt::Vertex_handle, Cdt::Vertex_handle>, std::pair<Vector3d, int>> normals;
+  for (const auto& r : raw)
+  {
+    const Cdt::Vertex_handle a = vertex(r[0]), b = vertex(r[1]);
+    if (a != b)
+    {
+      segments.emplace_back(a, b);
+      ends3.push_back(r[0]);
+      ends3.push_back(r[1]);
+      const Vector3d inPlane = r[2] - r[2].dot(n) * n;
+      auto& entry = normals.emplace(std::minmax(a, b), std::make_pair(Vector3d::Zero().eval(), 0))
+                      .first->second;
+      if (!(inPlane.norm() > 1e-6 * r[2].norm()))
+      {
+        entry.second = -1000; // the triangle lies (nearly) in the plane: no side known
+      }
+      else if (entry.second >= 0 && (entry.second == 0 || entry.first.dot(inPlane) > 0.0))
+      {
+        entry.first += inPlane;
+        ++entry.second;
+      }
+      else
+      {
+        entry.second = -1000; // opposite triangles on one segment: no jump known
+      }
+    }
+  }
   if (segments.empty())
   {
     if (freeFaces)
@@ -629,8 +761,8 @@ void Caps(const std::vector<PreparedCell>& cells, size_t cellIndex, size_t k,
       freeFaces->emplace_back(cellIndex, k);
       return;
     }
-    FreeFaceCaps(cells, cellIndex, k, cutter.Winding()(FaceCenter(face)), parameters, tolerance,
-      faceMesh, output);
+    FreeFaceCaps(cells, grid, cellIndex, k, cutter.Winding()(FaceCenter(face)), parameters,
+      tolerance, faceMesh, output);
     return;
   }
   // The outline, through the segment ends clipped onto it: an end a rounding error off the
@@ -748,10 +880,88 @@ void Caps(const std::vector<PreparedCell>& cells, size_t cellIndex, size_t k,
     }
   }
   const double threshold = parameters.WindingThreshold;
+  // A closed part's winding number is constant on each region and changes by exactly the
+  // number of its sheets crossed (+1 against a sheet's normal) from one region to the next:
+  // one region sampled, its neighbours across segments that are one CDT edge each follow
+  // without a query (the queries, next to the part's surface, were most of a window's re-cut).
+  std::vector<double> regionWinding(regions.size(), 0.0);
+  std::vector<char> known(regions.size(), 0);
+  const bool jumps = parameters.ClassifyByRegion && cutter.IsClosed() && regions.size() > 1;
+  auto follow = [&](size_t start)
+  {
+    std::vector<size_t> queue = { start };
+    for (size_t next = 0; next < queue.size(); ++next)
+    {
+      const size_t r = queue[next];
+      for (Cdt::Face_handle f : regions[r])
+      {
+        for (int i = 0; i < 3; ++i)
+        {
+          const Cdt::Face_handle g = f->neighbor(i);
+          if (cdt.is_infinite(g) || g->info().Region == int(r) ||
+            !cdt.is_constrained(std::make_pair(f, i)))
+          {
+            continue;
+          }
+          const auto found = normals.find(std::minmax(f->vertex(f->cw(i)), f->vertex(f->ccw(i))));
+          if (found == normals.end() || found->second.second <= 0)
+          {
+            continue;
+          }
+          const double side =
+            found->second.first.dot(centroidOf(f) - lift(f->vertex(f->cw(i))->point()));
+          if (side == 0.0)
+          {
+            continue;
+          }
+          const double w = regionWinding[r] + (side > 0.0 ? 1 : -1) * found->second.second;
+          const size_t h = size_t(g->info().Region);
+          if (!known[h])
+          {
+            known[h] = 1;
+            regionWinding[h] = w;
+            queue.push_back(h);
+          }
+          else if (std::abs(regionWinding[h] - w) > 0.5)
+          {
+            return false; // inconsistent (a crossing not seen as a segment): sample them all
+          }
+        }
+      }
+    }
+    return true;
+  };
   for (auto& faces : regions)
   {
     std::sort(faces.begin(), faces.end(),
       [&](Cdt::Face_handle x, Cdt::Face_handle y) { return areaOf(x) > areaOf(y); });
+  }
+  bool followed = jumps;
+  // Region r sampled as w: its neighbours follow; false (and no more jumps: every region
+  // sampled again from the first) where they disagree.
+  auto start = [&](size_t r, double w)
+  {
+    known[r] = 1;
+    regionWinding[r] = w;
+    if (follow(r))
+    {
+      return true;
+    }
+    followed = false;
+    std::fill(known.begin(), known.end(), 0);
+    return false;
+  };
+  for (size_t r = 0; r < regions.size(); ++r)
+  {
+    auto& faces = regions[r];
+    if (followed && known[r])
+    {
+      for (Cdt::Face_handle f : faces)
+      {
+        f->info().Winding = regionWinding[r];
+      }
+      continue;
+    }
     if (!closedSection)
     {
       // Open: each triangle alone, unless the part's boundary is far enough from the region
@@ -793,9 +1003,15 @@ void Caps(const std::vector<PreparedCell>& cells, size_t cellIndex, size_t k,
           }
         },
         w);
+      bool uniform = true;
       for (size_t i = 0; i < faces.size(); ++i)
       {
         faces[i]->info().Winding = w[i];
+        uniform = uniform && std::abs(w[i] - w[0]) < 1e-9;
+      }
+      if (followed && uniform && !start(r, w[0]))
+      {
+        r = size_t(-1);
       }
       continue;
     }
@@ -817,6 +1033,10 @@ void Caps(const std::vector<PreparedCell>& cells, size_t cellIndex, size_t k,
     {
       faces[i]->info().Winding = agree ? w0 : cutter.Winding()(centroidOf(faces[i]));
     }
+    if (followed && agree && !start(r, w0))
+    {
+      r = size_t(-1);
+    }
   }
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
   {
@@ -825,7 +1045,7 @@ void Caps(const std::vector<PreparedCell>& cells, size_t cellIndex, size_t k,
     {
       continue;
     }
-    if (cells.size() > 1 && InsideOtherCell(cells, cellIndex, centroidOf(f) + 1e6 * tolerance * n))
+    if (InsideOtherCell(grid, cellIndex, centroidOf(f) + 1e6 * tolerance * n))
     {
       continue;
     }
@@ -858,9 +1078,10 @@ void Caps(const std::vector<PreparedCell>& cells, size_t cellIndex, size_t k,
 /// which face each triangle lies on) are one region, classified by its three largest faces
 /// (each face alone where they disagree, as for regions of a face's triangulation). A window
 /// volume's two sheets, a prism face per triangle of R, are then a few queries, not thousands.
-void ClassifyFreeFaces(const std::vector<PreparedCell>& cells, const CuttingVolume& volume,
-  const std::vector<std::pair<size_t, size_t>>& freeFaces, const InteractiveCutter& cutter,
-  const CutParameters& parameters, double tolerance, const FaceMesh& faceMesh, Output& output)
+void ClassifyFreeFaces(const std::vector<PreparedCell>& cells, const CellGrid& grid,
+  const CuttingVolume& volume, const std::vector<std::pair<size_t, size_t>>& freeFaces,
+  const InteractiveCutter& cutter, const CutParameters& parameters, double tolerance,
+  const FaceMesh& faceMesh, Output& output)
 {
   std::vector<size_t> offset(cells.size() + 1, 0);
   for (size_t c = 0; c < cells.size(); ++c)
@@ -918,6 +1139,21 @@ void ClassifyFreeFaces(const std::vector<PreparedCell>& cells, const CuttingVolu
   }
   auto faceOf = [&](int i) -> const Polygon&
   { return cells[freeFaces[i].first].Faces[freeFaces[i].second]; };
+  // Where a face is classified: the centroid of the volume's first triangle on it, which is the
+  // same point, bit for bit, at the next re-cut wherever the volume is the same (a drag of a
+  // window's erosion changes its prisms along the rim only), so the cutter's remembered
+  // winding numbers answer it; else the face's centre.
+  auto sampleOf = [&](int i)
+  {
+    if (const std::vector<int>* on = faceMesh.On(freeFaces[i].first, freeFaces[i].second))
+    {
+      const auto& t = volume.Mesh.Triangles[size_t(on->front())];
+      return Vector3d((volume.Mesh.Points[size_t(t[0])] + volume.Mesh.Points[size_t(t[1])] +
+                        volume.Mesh.Points[size_t(t[2])]) /
+        3.0);
+    }
+    return FaceCenter(faceOf(i));
+  };
   auto area = [&](int i)
   {
     const Polygon& p = faceOf(i);
@@ -959,7 +1195,7 @@ void ClassifyFreeFaces(const std::vector<PreparedCell>& cells, const CuttingVolu
       std::vector<double> w(bySize.size(), 0.0);
       Propagate(
         bySize.size(), order, bySize.size() > 4 ? cutter.WindingGradientBound(lo, hi) : HUGE_VAL,
-        threshold, [&](size_t k) { return cutter.Winding()(FaceCenter(faceOf(bySize[k].second))); },
+        threshold, [&](size_t k) { return cutter.RememberedWinding(sampleOf(bySize[k].second)); },
         [&](size_t k, auto&& visit)
         {
           const int i = bySize[k].second;
@@ -986,7 +1222,7 @@ void ClassifyFreeFaces(const std::vector<PreparedCell>& cells, const CuttingVolu
     for (size_t j = 0; j < samples; ++j)
     {
       const int i = bySize[j].second;
-      const double w = cutter.Winding()(FaceCenter(faceOf(i)));
+      const double w = cutter.RememberedWinding(sampleOf(i));
       winding[size_t(i)] = w;
       if (j == 0)
       {
@@ -998,13 +1234,13 @@ void ClassifyFreeFaces(const std::vector<PreparedCell>& cells, const CuttingVolu
     for (size_t j = samples; j < bySize.size(); ++j)
     {
       const int i = bySize[j].second;
-      winding[size_t(i)] = agree ? w0 : cutter.Winding()(FaceCenter(faceOf(i)));
+      winding[size_t(i)] = agree ? w0 : cutter.RememberedWinding(sampleOf(i));
     }
   }
   for (size_t i = 0; i < freeFaces.size(); ++i)
   {
-    FreeFaceCaps(cells, freeFaces[i].first, freeFaces[i].second, winding[i], parameters, tolerance,
-      faceMesh, output);
+    FreeFaceCaps(cells, grid, freeFaces[i].first, freeFaces[i].second, winding[i], parameters,
+      tolerance, faceMesh, output);
   }
 }
 
@@ -1016,8 +1252,15 @@ std::vector<Eigen::Vector3d> ConvexCellFace(
   return k < cell.Planes.size() ? CellFace(cell, k, center, size) : Polygon();
 }
 
+struct InteractiveCutter::Memory
+{
+  std::mutex Mutex;
+  std::unordered_map<Vector3d, double, PointHash, PointEqual> Values;
+};
+
 InteractiveCutter::InteractiveCutter(const TriangleMesh& part)
   : Hierarchy(part)
+  , Remembered(std::make_shared<Memory>())
 {
   const double diagonal = BoundingDiagonal(part.Points);
   this->Tolerance = 1e-12 * diagonal;
@@ -1047,6 +1290,26 @@ InteractiveCutter::InteractiveCutter(const TriangleMesh& part)
     }
   }
   this->Closed = this->Boundary.empty() && !part.Triangles.empty();
+}
+
+double InteractiveCutter::RememberedWinding(const Eigen::Vector3d& p) const
+{
+  {
+    const std::lock_guard<std::mutex> lock(this->Remembered->Mutex);
+    const auto found = this->Remembered->Values.find(p);
+    if (found != this->Remembered->Values.end())
+    {
+      return found->second;
+    }
+  }
+  const double w = this->Hierarchy(p);
+  const std::lock_guard<std::mutex> lock(this->Remembered->Mutex);
+  if (this->Remembered->Values.size() >= (size_t(1) << 20))
+  {
+    this->Remembered->Values.clear(); // bounded: ~40 MB
+  }
+  this->Remembered->Values.emplace(p, w);
+  return w;
 }
 
 double InteractiveCutter::WindingGradientBound(
@@ -1201,6 +1464,7 @@ CutResult InteractiveCutter::Cut(const CuttingVolume& volume, const CutParameter
     volume.TriangleFaces.size() == volume.Mesh.Triangles.size();
   std::vector<std::pair<size_t, size_t>> freeFaces;
   const FaceMesh faceMesh(cells, volume);
+  const CellGrid grid(cells);
   try
   {
     for (size_t c = 0; c < cells.size(); ++c)
@@ -1213,15 +1477,15 @@ CutResult InteractiveCutter::Cut(const CuttingVolume& volume, const CutParameter
       {
         if (cells[c].Cell->Boundary[k])
         {
-          Caps(cells, c, k, candidates[c], *this, parameters, this->Tolerance, faceMesh, output,
-            byRegion ? &freeFaces : nullptr);
+          Caps(cells, grid, c, k, candidates[c], *this, parameters, this->Tolerance, faceMesh,
+            output, byRegion ? &freeFaces : nullptr);
         }
       }
     }
     if (!freeFaces.empty())
     {
       ClassifyFreeFaces(
-        cells, volume, freeFaces, *this, parameters, this->Tolerance, faceMesh, output);
+        cells, grid, volume, freeFaces, *this, parameters, this->Tolerance, faceMesh, output);
     }
   }
   catch (const std::exception& e)

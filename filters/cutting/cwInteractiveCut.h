@@ -53,8 +53,14 @@ public:
   /// a closed part): on an open part, where a region is far from the part's holes and cracks,
   /// neighbouring faces or triangles are classified together.
   double WindingGradientBound(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) const;
+  /// The part's winding number at p, remembered (by p's exact coordinates, up to 2^20 points,
+  /// thread-safe) for the next cuts: a drag re-cuts a window volume that is the same away from
+  /// its rim, and the faces of its sheets are classified at the same points again (most of a
+  /// re-cut's time on an open atlas part went to those queries). Copies of the cutter share it.
+  double RememberedWinding(const Eigen::Vector3d& p) const;
 
 private:
+  struct Memory;
   struct BoundaryEdge
   {
     Eigen::Vector3d A, B;
@@ -64,6 +70,7 @@ private:
   std::vector<BoundaryEdge> Boundary;
   bool Closed = false;
   double Tolerance = 0.0;
+  std::shared_ptr<Memory> Remembered;
 };
 
 /// The face of a convex cell on its plane k, counter-clockwise about the plane's normal:

@@ -2503,3 +2503,67 @@ TEST(FreeformWindow, InteractiveCapsOfABumpyShellWeldAcrossTheWindowsFaces)
     EXPECT_NEAR(CapArea(cut), CapArea(cracked), 0.01 * CapArea(cracked));
   }
 }
+
+TEST(FreeformWindow, DraggedReCutsGiveTheFullRebuildsCut)
+{
+  // A drag of a surface window's erosion re-cuts with one cutter, which remembers the winding
+  // numbers of the faces of the volume's sheets between cuts (the prisms away from the rim are
+  // the same, bit for bit) and, on a closed part, follows a crossed face's regions by the winding
+  // number's jumps across the cross-section. Each re-cut must be the cut a fresh cutter makes
+  // (the full rebuild): the same triangles, the same removed and cap area to 1e-9 of them;
+  // and the cut classified face by face (every face and region sampled) the same caps.
+  cw::TriangleMesh closed = HemisphericalShell(0.92, 24, 64);
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> bump(-0.01, 0.01);
+  for (Vector3d& p : closed.Points)
+  {
+    p *= 1.0 + bump(random);
+  }
+  cw::TriangleMesh open = closed;
+  open.Triangles.resize(open.Triangles.size() - 16); // the last rim quads: a hole
+  const double polar = 35.0 * M_PI / 180.0;
+  std::vector<Vector3d> curve;
+  for (int j = 0; j < 48; ++j)
+  {
+    const double a = 2 * M_PI * (j + 0.3) / 48;
+    curve.emplace_back(
+      std::sin(polar) * std::cos(a), std::sin(polar) * std::sin(a), std::cos(polar));
+  }
+  for (const cw::TriangleMesh* shell : { &closed, &open })
+  {
+    SCOPED_TRACE(shell == &closed ? "closed" : "open");
+    const double total = Area(*shell);
+    for (const double offset : { 0.02, 0.1 }) // the inner sheet in the thickness; through it
+    {
+      SCOPED_TRACE(offset);
+      cw::FreeformWindowParameters parameters;
+      parameters.Offset = offset;
+      parameters.Erosion = cw::FreeformWindowParameters::Surface;
+      const cw::FreeformWindow window(*shell, curve, parameters);
+      ASSERT_TRUE(window.IsValid());
+      const cw::InteractiveCutter dragged(*shell);
+      ASSERT_EQ(dragged.IsClosed(), shell == &closed);
+      cw::CutParameters faceByFace;
+      faceByFace.ClassifyByRegion = false;
+      for (const double u : { 0.0, 0.07, 0.14, 0.21, 0.28, 0.21, 0.35, 0.5, 0.0 })
+      {
+        SCOPED_TRACE(u);
+        const cw::CuttingVolume volume = window.Volume(u);
+        ASSERT_TRUE(volume.IsValid());
+        const cw::CutResult cut = dragged.Cut(volume);
+        const cw::CutResult rebuilt = cw::InteractiveCutter(*shell).Cut(volume);
+        const cw::CutResult sampled = cw::InteractiveCutter(*shell).Cut(volume, faceByFace);
+        ASSERT_TRUE(cut.Ok && rebuilt.Ok && sampled.Ok);
+        EXPECT_GT(cut.NumberOfCapTriangles, 0);
+        EXPECT_EQ(cut.Mesh.Triangles.size(), rebuilt.Mesh.Triangles.size());
+        EXPECT_EQ(cut.NumberOfCapTriangles, rebuilt.NumberOfCapTriangles);
+        const double removed = total - Area(cut.Mesh, &cut.CutSurface);
+        EXPECT_GT(removed, 0.0);
+        EXPECT_NEAR(removed, total - Area(rebuilt.Mesh, &rebuilt.CutSurface), 1e-9 * total);
+        EXPECT_NEAR(CapArea(cut), CapArea(rebuilt), 1e-9 * total);
+        EXPECT_EQ(cut.NumberOfCapTriangles, sampled.NumberOfCapTriangles);
+        EXPECT_NEAR(CapArea(cut), CapArea(sampled), 1e-9 * total);
+      }
+    }
+  }
+}
