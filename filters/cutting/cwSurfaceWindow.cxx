@@ -19,6 +19,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <mutex>
 #include <queue>
 #include <unordered_map>
 
@@ -87,15 +88,37 @@ struct SurfaceWindow::Internal
   std::vector<double> S;                 ///< per point: signed distance (+ inside)
   double Max = 0.0, MeanEdge = 0.0;
   bool Valid = false;
+  // What the geodesic field is made from, kept until it is made (MakeField): the sides, the
+  // straight distances to the curve (signed: the field before the geodesics), the curve.
+  std::vector<signed char> Side;
+  signed char Inside = 1;
+  std::vector<double> Straight;
+  std::vector<Vector3d> Curve;
+  std::vector<std::vector<int>> Neighbours;
+  double Band = 0.0;
+  std::once_flag FieldOnce;
 
-  SurfaceRegion Region(double u) const
+  void MakeField();
+  void Field()
+  {
+    std::call_once(this->FieldOnce, [this] { this->MakeField(); });
+  }
+
+  SurfaceRegion Region(double u)
+  {
+    this->Field();
+    return this->RegionOf(u, this->S, this->Max);
+  }
+
+  /// R at erosion u * max of the field S (0 <= S < max inside).
+  SurfaceRegion RegionOf(double u, const std::vector<double>& field, double max) const
   {
     SurfaceRegion r;
     if (!this->Valid || !(u < 1.0))
     {
       return r;
     }
-    const double e = std::max(0.0, u) * this->Max;
+    const double e = std::max(0.0, u) * max;
     // Values within delta of the level move to delta from it, on their own side (the region
     // neither grows nor shrinks on average), so that no contour point falls near a vertex: R
     // has no slivers along its rim, which a bevel's moved rim would fold (Bevel.
@@ -103,7 +126,7 @@ struct SurfaceWindow::Internal
     const double delta = 0.15 * this->MeanEdge;
     auto value = [&](int v)
     {
-      const double s = this->S[v];
+      const double s = field[v];
       return std::abs(s - e) < delta ? (s < e ? e - delta : e + delta) : s;
     };
     std::unordered_map<int, int> pointOf;
@@ -443,16 +466,55 @@ SurfaceWindow::SurfaceWindow(const TriangleMesh& shell, const std::vector<Vector
   const signed char inside =
     dir.norm() > 0 ? (facing[0] >= facing[1] ? 1 : -1) : (area[0] <= area[1] ? 1 : -1);
 
-  // The inside (and the faces crossing the curve) as a CGAL mesh for exact geodesics from the
-  // curve's samples.
-  std::vector<std::array<int, 3>> domain;
+  // The window's faces (inside, and those crossing the curve) and the field before the
+  // geodesics: the straight distance to the curve, signed by side. Enough for the opening R at
+  // u = 0 (Opening), which is all that the auto mode's choice looks at; the geodesic field, most
+  // of the cost (650 ms of a 137k-triangle atlas muscle), is made when first needed.
   for (const auto& f : faces)
   {
     if (side[f[0]] == inside || side[f[1]] == inside || side[f[2]] == inside)
     {
-      domain.push_back(f);
+      d.Faces.push_back(f);
     }
   }
+  d.Straight.assign(np, 0.0);
+  double straightMax = 0.0;
+  for (int v = 0; v < np; ++v)
+  {
+    d.Straight[v] = side[v] == inside ? euclid[v] : -euclid[v];
+    straightMax = std::max(straightMax, d.Straight[v]);
+  }
+  d.Side = std::move(side);
+  d.Inside = inside;
+  d.Curve = curve;
+  d.Neighbours = std::move(neighbours);
+  d.Band = band;
+  d.Valid = straightMax > 0.0;
+  d.Valid = d.Valid && !d.RegionOf(0.0, d.Straight, straightMax).Empty();
+}
+
+void SurfaceWindow::Internal::MakeField()
+{
+  Internal& d = *this;
+  if (!d.Valid)
+  {
+    return;
+  }
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  const int np = static_cast<int>(d.Points.size());
+  const std::vector<signed char>& side = d.Side;
+  const signed char inside = d.Inside;
+  const std::vector<Vector3d>& curve = d.Curve;
+  const std::vector<std::vector<int>>& neighbours = d.Neighbours;
+  const double band = d.Band;
+  std::vector<double> euclid(np);
+  for (int v = 0; v < np; ++v)
+  {
+    euclid[v] = std::abs(d.Straight[v]);
+  }
+  const std::vector<std::array<int, 3>>& domain = d.Faces;
+  // The inside (and the faces crossing the curve) as a CGAL mesh for exact geodesics from the
+  // curve's samples.
   std::vector<int> local(np, -1), global;
   std::vector<Point> domainPoints;
   std::vector<std::vector<std::size_t>> domainFaces;
@@ -532,7 +594,7 @@ SurfaceWindow::SurfaceWindow(const TriangleMesh& shell, const std::vector<Vector
     }
   }
   // Smoothing away from the curve: rounds the contours where the fronts meet.
-  for (int pass = 0; pass < std::clamp(parameters.SmoothingIterations, 0, 50); ++pass)
+  for (int pass = 0; pass < std::clamp(d.Parameters.SmoothingIterations, 0, 50); ++pass)
   {
     std::vector<double> next = d.S;
     for (int v = 0; v < np; ++v)
@@ -550,9 +612,7 @@ SurfaceWindow::SurfaceWindow(const TriangleMesh& shell, const std::vector<Vector
     }
     d.S.swap(next);
   }
-  d.Faces = std::move(domain);
-  d.Valid = d.Max > 0.0;
-  d.Valid = d.Valid && !d.Region(0.0).Empty();
+  d.Max = std::max(d.Max, 0.0);
 }
 
 SurfaceWindow::~SurfaceWindow() = default;
@@ -564,7 +624,24 @@ bool SurfaceWindow::IsValid() const
 
 double SurfaceWindow::MaximumErosion() const
 {
+  this->Impl->Field();
   return this->Impl->Max;
+}
+
+SurfaceRegion SurfaceWindow::Opening() const
+{
+  const Internal& d = *this->Impl;
+  double max = 0.0;
+  for (const double s : d.Straight)
+  {
+    max = std::max(max, s);
+  }
+  return d.RegionOf(0.0, d.Straight, max);
+}
+
+void SurfaceWindow::MakeField() const
+{
+  this->Impl->Field();
 }
 
 double SurfaceWindow::MeanEdgeLength() const
@@ -612,8 +689,7 @@ std::vector<Vector3d> SurfaceWindow::Boundary(double u) const
 
 CuttingVolume SurfaceWindow::Volume(double u) const
 {
-  const Internal& d = *this->Impl;
-  const SurfaceRegion r = d.Region(u);
+  const SurfaceRegion r = this->Impl->Region(u);
   if (r.Empty())
   {
     return {};

@@ -81,6 +81,15 @@ public:
   double Offset() const;
   /// R at erosion u * MaximumErosion(), u in [0, 1]: u = 0 the whole window, 1 closed (empty).
   SurfaceRegion Region(double u) const;
+  /// R at u = 0 from the sides of the curve and the straight distances to it alone, before the
+  /// geodesic field (which the constructor does not make: it is made, once and thread-safely,
+  /// by the first call that needs it, MakeField or any of the erosion's: MaximumErosion, Region,
+  /// Area, Boundary, Volume). Region(0) up to where the rim crosses edges farther than two mean
+  /// edges from the curve; what the auto mode's SurfaceSheetFold and ThroughFraction look at,
+  /// so that a window it gives to the planar erosion never pays for the geodesics.
+  SurfaceRegion Opening() const;
+  /// Makes the geodesic field now (a no-op when made).
+  void MakeField() const;
   /// R's area at u.
   double Area(double u) const;
   /// The longest boundary loop of R at u (empty when closed).

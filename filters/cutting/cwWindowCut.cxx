@@ -304,7 +304,9 @@ FreeformWindow::FreeformWindow(const TriangleMesh& shell, const std::vector<Vect
     bool thin = false;
     if (window->IsValid())
     {
-      const SurfaceRegion region = window->Region(0.0);
+      // The opening before the geodesic field: a window given to the planar erosion below
+      // never makes it (issue 24: auto paid 650 ms for it on a 137k-triangle muscle).
+      const SurfaceRegion region = window->Opening();
       d.Fold = SurfaceSheetFold(region, window->Offset());
       if (parameters.Erosion == FreeformWindowParameters::Auto && parameters.Direction.norm() > 0)
       {
@@ -317,6 +319,7 @@ FreeformWindow::FreeformWindow(const TriangleMesh& shell, const std::vector<Vect
     if (take)
     {
       d.Surface = std::move(window);
+      d.Surface->MakeField(); // here, not at the first drag
       d.Valid = d.Surface->IsValid();
       return;
     }

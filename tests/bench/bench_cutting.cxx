@@ -583,11 +583,34 @@ void FreeformPrecompute(benchmark::State& state, std::shared_ptr<WindowCase> w)
   }
 }
 
+/// Making an auto window whose surface window folds (an offset of half the part's bounding
+/// diagonal, through its depth), so that auto takes the planar erosion: it no longer makes the
+/// surface window's geodesic field (issue 24), only the sides and the fold test before the
+/// planar levels. Counter planar = 1 when auto chose the planar erosion.
+void FreeformAutoPlanarPrecompute(benchmark::State& state, std::shared_ptr<WindowCase> w)
+{
+  cw::FreeformWindowParameters parameters;
+  parameters.Erosion = cw::FreeformWindowParameters::Auto;
+  parameters.Offset = 0.5 * cw::BoundingDiagonal(w->Shell.Points);
+  bool planar = false;
+  for (auto _ : state)
+  {
+    const cw::FreeformWindow window(w->Shell, w->Curve, parameters);
+    planar = window.Mode() == cw::FreeformWindowParameters::Planar;
+    benchmark::DoNotOptimize(window.IsValid());
+  }
+  state.counters["planar"] = planar;
+}
+
 void RegisterFreeform(const std::string& label, std::shared_ptr<WindowCase> w)
 {
   using E = cw::FreeformWindowParameters;
   benchmark::RegisterBenchmark(
     ("FreeformWindow/" + label + "/surface/precompute").c_str(), FreeformPrecompute, w)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+  benchmark::RegisterBenchmark(("FreeformWindow/" + label + "/auto-planar/precompute").c_str(),
+    FreeformAutoPlanarPrecompute, w)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
   for (const auto& [mode, name] :
