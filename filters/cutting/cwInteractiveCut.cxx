@@ -1413,7 +1413,25 @@ CutResult InteractiveCutter::Cut(const CuttingVolume& volume, const CutParameter
       }
     }
   }
-  std::sort(pairs.begin(), pairs.end());
+  {
+    // By triangle, cells ascending within one (they were made cell by cell): a counting sort,
+    // the order std::sort gave (the comparison sort was a tenth of a window re-cut).
+    std::vector<int> first(part.Triangles.size() + 1, 0);
+    for (const auto& p : pairs)
+    {
+      ++first[size_t(p.first) + 1];
+    }
+    for (size_t t = 0; t < part.Triangles.size(); ++t)
+    {
+      first[t + 1] += first[t];
+    }
+    std::vector<std::pair<int, int>> sorted(pairs.size());
+    for (const auto& p : pairs)
+    {
+      sorted[size_t(first[size_t(p.first)]++)] = p;
+    }
+    pairs.swap(sorted);
+  }
 
   // 1. The part's triangles minus the cells.
   output.Reserve(part.Points.size() + 2 * pairs.size());
