@@ -1,2 +1,3 @@
 add_subdirectory(render)
 add_subdirectory(qt)
+add_subdirectory(vtk)

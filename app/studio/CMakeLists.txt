@@ -3,9 +3,9 @@
 
 find_package(VTK 9.1 REQUIRED COMPONENTS GUISupportQt RenderingOpenGL2 InteractionStyle
   InteractionWidgets FiltersCore FiltersGeneral)
-# The studio's logic that needs no Qt (the Cut tool's drag arithmetic, the bevel's scope,
-# re-typing): unit-tested in tests/unit without a display.
-add_library(cwstudiologic STATIC cwCutDrag.cxx cwStudioEdits.cxx)
+# The studio's logic that needs no Qt (the bevel's scope, re-typing): unit-tested in
+# tests/unit without a display. The Cut tool's drag arithmetic is widgets/vtk's (cwvtkwidgets).
+add_library(cwstudiologic STATIC cwStudioEdits.cxx)
 target_include_directories(cwstudiologic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cwstudiologic PUBLIC cwinset cwio Eigen3::Eigen)
 add_library(cwstudio STATIC
@@ -32,7 +32,7 @@ add_library(cwstudio STATIC
 set_target_properties(cwstudio PROPERTIES AUTOMOC ON)
 target_include_directories(cwstudio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cwstudio
-  PUBLIC cwstudiologic cwwidgets cwpipeline cwexpose cwguide cwinset cwrender cwrigging cwio Qt5::Widgets
+  PUBLIC cwstudiologic cwwidgets cwvtkwidgets cwpipeline cwexpose cwguide cwinset cwrender cwrigging cwio Qt5::Widgets
     VTK::GUISupportQt
     VTK::RenderingOpenGL2
   PRIVATE VTK::InteractionStyle VTK::RenderingCore VTK::FiltersCore VTK::FiltersGeneral

@@ -82,3 +82,11 @@ add_executable(test_chart_plot test_chart_plot.cxx)
 target_link_libraries(test_chart_plot PRIVATE cwrender GTest::gtest)
 vtk_module_autoinit(TARGETS test_chart_plot MODULES ${VTK_LIBRARIES})
 gtest_discover_tests(test_chart_plot DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render)
+
+# The Cut tool's widget pair (widgets/vtk, issue 19 item 6) driven by synthetic interactor
+# events on an offscreen render window: a drag of N pixels changes a box part's cut as predicted.
+add_executable(test_cut_widget test_cut_widget.cxx)
+target_link_libraries(test_cut_widget PRIVATE cwvtkwidgets cwrender VTK::FiltersSources
+  VTK::FiltersCore VTK::InteractionStyle VTK::RenderingOpenGL2 GTest::gtest)
+vtk_module_autoinit(TARGETS test_cut_widget MODULES ${VTK_LIBRARIES})
+gtest_discover_tests(test_cut_widget DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render)

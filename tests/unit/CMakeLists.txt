@@ -40,6 +40,6 @@ cw_add_gtest(test_rig_window SOURCES test_rig_window.cxx LIBS cwpipeline cwinset
 cw_add_gtest(test_window_sketch SOURCES test_window_sketch.cxx LIBS cwcutting cwscissors cwrigging cwio LABELS unit) # issue 7: sketched window boundaries
 cw_add_gtest(test_parallel_read SOURCES test_parallel_read.cxx LIBS cwio LABELS unit) # issue 7: scenes and folders read on a thread pool
 cw_add_gtest(test_atlas SOURCES test_atlas.cxx LIBS cwio LABELS unit) # issue 21: Open Anatomy atlases, colour tables, display names and lookup
-cw_add_gtest(test_cut_drag SOURCES test_cut_drag.cxx LIBS cwstudiologic LABELS unit) # issue 24: the Cut tool's drags, closed cuts opened
+cw_add_gtest(test_cut_drag SOURCES test_cut_drag.cxx LIBS cwvtkwidgets VTK::FiltersSources VTK::FiltersCore LABELS unit) # issues 24, 19: the Cut tool's drags (cwCutDrag, cwCutDragger), closed cuts opened
 cw_add_gtest(test_studio_edits SOURCES test_studio_edits.cxx LIBS cwstudiologic LABELS unit) # issue 24: the bevel's scope, re-typing keeps the user's mappings
 cw_add_gtest(test_expose_filters SOURCES test_expose_filters.cxx LIBS cwexpose cwrigging cwio nlohmann_json::nlohmann_json VTK::FiltersSources VTK::FiltersCore LABELS unit) # issue 19, item 5: view selection and expose as VTK filters

@@ -1,6 +1,14 @@
-// The Cut tool's drag arithmetic (app/studio/cwCutDrag.h; Li et al. 2007, section 7.1): the
-// range a drag gives, open or closed, free or constrained (Ctrl), box or transverse tube cut.
+// The Cut tool's drag arithmetic (widgets/vtk/cwCutDrag.h, cwCutDragger.h; Li et al. 2007,
+// section 7.1): the range a drag gives, open or closed, free or constrained (Ctrl), box or
+// transverse tube cut; and from view rays: a drag of N pixels across a box seen through a
+// parallel projection of known pixel size changes the range by N pixels in parameter units.
 #include "cwCutDrag.h"
+#include "cwCutDragger.h"
+
+#include <vtkCubeSource.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkTriangleFilter.h>
 
 #include <gtest/gtest.h>
 
@@ -150,4 +158,142 @@ TEST(CutDrag, TubeVOffsetsWrapTheShortWayRound)
   const cw::PartCut c = cw::DragCut(d, { 0.5, 0.95, 0.5 });
   EXPECT_NEAR(c.Range.V0, 0.0, 1e-12);
   EXPECT_NEAR(c.Range.V1, 0.2, 1e-12);
+}
+
+namespace
+{
+
+/// A 10 x 20 x 5 box from the origin, its box mapping (u = x / 10, v = y / 20, w = z / 5), seen
+/// from above through a parallel projection of Pixel model units a pixel: pixel (i, j) is the
+/// ray down -z through (i * Pixel, j * Pixel).
+struct BoxView
+{
+  static constexpr double Pixel = 0.05;
+  cw::CutTarget Target;
+
+  explicit BoxView(const cw::PartCut& cut)
+  {
+    vtkNew<vtkCubeSource> cube;
+    cube->SetBounds(0, 10, 0, 20, 0, 5);
+    vtkNew<vtkTriangleFilter> triangles;
+    triangles->SetInputConnection(cube->GetOutputPort());
+    triangles->Update();
+    cw::RigPart part;
+    part.Name = "box";
+    part.Type = cw::PartType::Box;
+    part.HasFrame = true;
+    part.Frame.ExtentMax = { { 10, 20, 5 } };
+    this->Target.Mesh = triangles->GetOutput();
+    this->Target.Mapping = cw::PartMapping(part);
+    this->Target.Cut = cut;
+  }
+  static Eigen::Vector3d Origin(double i, double j) { return { i * Pixel, j * Pixel, 100.0 }; }
+  static Eigen::Vector3d Down() { return { 0.0, 0.0, -1.0 }; }
+};
+
+} // namespace
+
+TEST(CutDragger, SlideByNPixelsMovesTheRangeByNPixelsInParameterUnits)
+{
+  // Pressed at x = 5, y = 10 (pixel 100, 200): u 0.5, v 0.5 on the top face (w = 1, the depth).
+  BoxView view(Box(0.2, 0.6, 0.3, 0.7));
+  cw::CutDragger drag;
+  ASSERT_TRUE(drag.Begin(
+    view.Target, BoxView::Origin(100, 200), BoxView::Down(), cw::CutGesture::Slide, false));
+  EXPECT_EQ(drag.Drag().DepthAxis, 2) << "looking down z: w is the depth";
+  EXPECT_NEAR(drag.PressedPoint().z(), 5.0, 1e-9);
+  for (const int n : { 10, 40, -30 })
+  {
+    // n pixels along x: n * 0.05 model units, n * 0.005 of u; v stays.
+    const cw::PartCut c = drag.Move(BoxView::Origin(100 + n, 200), BoxView::Down());
+    EXPECT_NEAR(c.Range.U0, 0.2 + n * 0.005, 1e-9) << n;
+    EXPECT_NEAR(c.Range.U1, 0.6 + n * 0.005, 1e-9) << n;
+    EXPECT_NEAR(c.Range.V0, 0.3, 1e-9) << n;
+    EXPECT_NEAR(c.Range.V1, 0.7, 1e-9) << n;
+    EXPECT_DOUBLE_EQ(c.Range.W0, 0.0);
+    EXPECT_DOUBLE_EQ(c.Range.W1, 1.0);
+  }
+  // n pixels along y: n * 0.05 / 20 of v.
+  const cw::PartCut c = drag.Move(BoxView::Origin(100, 200 + 80), BoxView::Down());
+  EXPECT_NEAR(c.Range.V0, 0.3 + 80 * 0.0025, 1e-9);
+  EXPECT_NEAR(c.Range.V1, 0.7 + 80 * 0.0025, 1e-9);
+  EXPECT_NEAR(c.Range.U0, 0.2, 1e-9);
+}
+
+TEST(CutDragger, ResizeSnapsTheNearestFaceToThePixelAndClampsToTheUnitRange)
+{
+  // Pressed at u 0.55 (x 5.5, pixel 110), nearest the u1 = 0.6 face (0.5 model units; v's
+  // faces are 4 away): it follows the mouse's u.
+  BoxView view(Box(0.2, 0.6, 0.3, 0.7));
+  cw::CutDragger drag;
+  ASSERT_TRUE(drag.Begin(
+    view.Target, BoxView::Origin(110, 200), BoxView::Down(), cw::CutGesture::Resize, true));
+  EXPECT_EQ(drag.Drag().FaceAxis, 0);
+  EXPECT_EQ(drag.Drag().FaceSide, 1);
+  cw::PartCut c = drag.Move(BoxView::Origin(110 + 30, 200), BoxView::Down());
+  EXPECT_NEAR(c.Range.U1, 0.55 + 30 * 0.005, 1e-9);
+  EXPECT_NEAR(c.Range.U0, 0.2, 1e-9);
+  EXPECT_TRUE(c.Open);
+  // Past the box (x 15: the ray misses, the point at the pressed depth): u clamped to 1.
+  c = drag.Move(BoxView::Origin(300, 200), BoxView::Down());
+  EXPECT_DOUBLE_EQ(c.Range.U1, 1.0);
+  // Down past the other face: the range empties at u0 (closed), never below 0.
+  c = drag.Move(BoxView::Origin(-100, 200), BoxView::Down());
+  EXPECT_DOUBLE_EQ(c.Range.U1, 0.2);
+  EXPECT_FALSE(c.Open);
+  // A slide far off keeps the width inside [0, 1].
+  BoxView slid(Box(0.2, 0.6, 0.3, 0.7));
+  ASSERT_TRUE(drag.Begin(
+    slid.Target, BoxView::Origin(100, 200), BoxView::Down(), cw::CutGesture::Slide, false));
+  c = drag.Move(BoxView::Origin(1000, -1000), BoxView::Down());
+  EXPECT_DOUBLE_EQ(c.Range.U1, 1.0);
+  EXPECT_NEAR(c.Range.U0, 0.6, 1e-12);
+  EXPECT_DOUBLE_EQ(c.Range.V0, 0.0);
+  EXPECT_NEAR(c.Range.V1, 0.4, 1e-12);
+}
+
+TEST(CutDragger, CtrlDragFromAClosedCutOpensIt)
+{
+  // Issue 24 item 5: a press-drag from a closed cut opens it, Ctrl included. Pressed at u 0.3
+  // (pixel 60), v 0.5, dragged 60 pixels (3 model units, 0.3 of u) along x: Ctrl, a slab u
+  // [0.3, 0.6] across the whole v; free, the square: v widened about 0.5 by 1.5 / 20.
+  for (const bool ctrl : { true, false })
+  {
+    BoxView view(Closed());
+    cw::CutDragger drag;
+    ASSERT_TRUE(drag.Begin(
+      view.Target, BoxView::Origin(60, 200), BoxView::Down(), cw::CutGesture::Resize, ctrl));
+    EXPECT_FALSE(drag.Current().Open) << "closed until it moves";
+    const cw::PartCut c = drag.Move(BoxView::Origin(120, 200), BoxView::Down());
+    ASSERT_TRUE(c.Open) << (ctrl ? "Ctrl" : "free");
+    EXPECT_NEAR(c.Range.U0, 0.3, 1e-9);
+    EXPECT_NEAR(c.Range.U1, 0.6, 1e-9);
+    EXPECT_NEAR(c.Range.V0, ctrl ? 0.0 : 0.5 - 0.075, 1e-9);
+    EXPECT_NEAR(c.Range.V1, ctrl ? 1.0 : 0.5 + 0.075, 1e-9);
+    EXPECT_DOUBLE_EQ(c.Range.W0, 0.0);
+    EXPECT_DOUBLE_EQ(c.Range.W1, 1.0);
+  }
+}
+
+TEST(CutDragger, ThePressMissingThePartStartsNoDragAndTheDepthFollowsTheView)
+{
+  BoxView view(Box(0.2, 0.6, 0.3, 0.7));
+  cw::CutDragger drag;
+  EXPECT_FALSE(drag.Begin(
+    view.Target, BoxView::Origin(-20, 200), BoxView::Down(), cw::CutGesture::Resize, false));
+  EXPECT_FALSE(drag.IsDragging());
+  cw::CutTarget empty = view.Target;
+  empty.Mesh = vtkSmartPointer<vtkPolyData>::New();
+  EXPECT_FALSE(
+    drag.Begin(empty, BoxView::Origin(100, 200), BoxView::Down(), cw::CutGesture::Resize, false));
+  // Seen along -x (from x = 100): u is the depth, a drag along y changes v.
+  ASSERT_TRUE(drag.Begin(
+    view.Target, { 100.0, 10.0, 2.5 }, { -1.0, 0.0, 0.0 }, cw::CutGesture::Slide, false));
+  EXPECT_EQ(drag.Drag().DepthAxis, 0);
+  const cw::PartCut c = drag.Move({ 100.0, 12.0, 2.5 }, { -1.0, 0.0, 0.0 });
+  EXPECT_NEAR(c.Range.V0, 0.3 + 0.1, 1e-9);
+  EXPECT_NEAR(c.Range.U0, 0.2, 1e-9) << "the depth is left alone";
+  drag.End();
+  EXPECT_FALSE(drag.IsDragging());
+  EXPECT_NEAR(drag.Current().Range.V0, 0.4, 1e-9) << "the last cut stays";
 }

@@ -1,7 +1,8 @@
 // The arithmetic of the Cut tool's drags (Li et al. 2007, section 7.1), free of Qt and VTK:
 // from the parameters of the pressed surface point and of the point under the mouse now, the
-// cut the drag gives. qCwStudioCutEditor finds those points (ray casts, cw::PartMapping) and
-// re-cuts; this says what the range becomes. Tests: tests/unit/test_cut_drag.cxx.
+// cut the drag gives. cw::CutDragger (cwCutDragger.h) finds those points (ray casts,
+// cw::PartMapping) for vtkCwCutRepresentation; this says what the range becomes. Tests:
+// tests/unit/test_cut_drag.cxx.
 //
 //  - An open cut, Resize (left-drag): the range bound nearest to the pressed point (model
 //    units) among the screen parameters (the depth parameter, the one most along the view ray,
