@@ -1,6 +1,5 @@
 #include "qCwStudioCutEditor.h"
 
-#include "cwCutDrag.h"
 #include "cwCuttingVolumeData.h"
 #include "cwModel.h"
 #include "cwPartNames.h"
@@ -9,9 +8,7 @@
 
 #include <QPointer>
 
-#include <vtkCellLocator.h>
 #include <vtkFieldData.h>
-#include <vtkGenericCell.h>
 #include <vtkNew.h>
 
 #include <algorithm>
@@ -458,35 +455,8 @@ vtkSmartPointer<vtkPolyData> qCwStudioCutEditor::stepInput(unsigned int part, in
   return cw::GetPartMesh(out, 0);
 }
 
-bool qCwStudioCutEditor::hit(
-  const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, Eigen::Vector3d& point)
+bool qCwStudioCutEditor::target(unsigned int part, cw::CutTarget* target, QString* error) const
 {
-  if (!this->Locator)
-  {
-    return false;
-  }
-  const double length = 1e3 * std::max(1.0, this->Input->GetLength());
-  Eigen::Vector3d end = origin + length * direction.normalized();
-  double t = 0, x[3], pc[3];
-  int sub = 0;
-  vtkIdType cell = -1;
-  vtkNew<vtkGenericCell> gc;
-  // A small tolerance relative to the part's size: with none the locator misses rays running
-  // exactly along a mesh edge (a dome's meridians seen from above), both triangles rejecting it.
-  const double tolerance = 1e-6 * std::max(this->Input->GetLength(), 1e-300);
-  if (this->Locator->IntersectWithLine(
-        origin.data(), end.data(), tolerance, t, x, pc, sub, cell, gc.GetPointer()) == 0)
-  {
-    return false;
-  }
-  point = Eigen::Vector3d(x[0], x[1], x[2]);
-  return true;
-}
-
-bool qCwStudioCutEditor::begin(unsigned int part, const Eigen::Vector3d& origin,
-  const Eigen::Vector3d& direction, Gesture gesture, bool constrained, QString* error)
-{
-  this->cancel();
   auto fail = [error](const QString& why)
   {
     if (error)
@@ -502,76 +472,86 @@ bool qCwStudioCutEditor::begin(unsigned int part, const Eigen::Vector3d& origin,
     return fail(tr("%1 has no cut: add a cut step for it (Pipeline dock) or Expose a target")
                   .arg(this->Controller->partName(part)));
   }
+  vtkSmartPointer<vtkPolyData> input;
   try
   {
-    this->Input = this->stepInput(part, step);
+    input = this->stepInput(part, step);
   }
   catch (const std::exception& e)
   {
     return fail(QString::fromStdString(e.what()));
   }
-  if (!this->Input || this->Input->GetNumberOfCells() == 0)
+  if (!input || input->GetNumberOfCells() == 0)
   {
     return fail(tr("%1 is empty before its cut").arg(this->Controller->partName(part)));
   }
   // A shell's window on the surface its step cuts (u radial: the drag opens or erodes it).
-  const cw::PartMapping mapping =
-    m->HasWindow ? cw::PartMapping(*m, cw::CachedRigWindow(*m, this->Input)) : cw::PartMapping(*m);
+  cw::PartMapping mapping =
+    m->HasWindow ? cw::PartMapping(*m, cw::CachedRigWindow(*m, input)) : cw::PartMapping(*m);
   if (!mapping.IsCuttable())
   {
-    this->Input = nullptr;
     return fail(
       tr("%1 cannot be cut (its mapping is degenerate)").arg(this->Controller->partName(part)));
   }
-  this->Locator = vtkSmartPointer<vtkCellLocator>::New();
-  this->Locator->SetDataSet(this->Input);
-  this->Locator->BuildLocator();
-  Eigen::Vector3d p;
-  if (!this->hit(origin, direction, p))
+  target->Mesh = input;
+  target->Mapping = std::move(mapping);
+  target->Cut = this->cutOf(part);
+  target->Transverse = this->volumeOf(part) == "transverse";
+  return true;
+}
+
+void qCwStudioCutEditor::start(
+  unsigned int part, const cw::CutTarget& target, Gesture gesture, bool constrained)
+{
+  if (this->Part >= 0)
   {
-    this->Locator = nullptr;
-    return fail(tr("No surface of %1 under the mouse").arg(this->Controller->partName(part)));
+    this->cancel(); // a drag still running (its ray-API dragger goes with it)
   }
   this->Part = int(part);
-  this->Step = step;
+  this->Step = this->stepOf(part);
   this->Mode = gesture;
   this->Constrained = constrained;
-  this->Mapping = mapping;
-  const std::string volume = this->volumeOf(part);
-  this->Transverse = volume == "transverse";
-  this->Start = this->Current = this->cutOf(part);
-  this->PressedPoint = p;
-  this->Pressed = mapping.ToParameters(p, this->Start.Phase);
-  // The depth parameter: the one that changes most (in model units) along the view ray.
-  const double eps = 1e-3 * std::max(1e-9, this->Input->GetLength());
-  const Eigen::Vector3d q =
-    mapping.ToParameters(p + eps * direction.normalized(), this->Start.Phase);
-  Eigen::Vector3d along = (q - this->Pressed).cwiseAbs().cwiseProduct(mapping.AxisLengths());
-  if (mapping.IsTube() && std::abs(q[1] - this->Pressed[1]) > 0.5)
+  this->Input = target.Mesh;
+  this->Start = this->Current = target.Cut;
+}
+
+bool qCwStudioCutEditor::begin(unsigned int part, const Eigen::Vector3d& origin,
+  const Eigen::Vector3d& direction, Gesture gesture, bool constrained, QString* error)
+{
+  this->cancel();
+  cw::CutTarget t;
+  if (!this->target(part, &t, error))
   {
-    along[1] = (1.0 - std::abs(q[1] - this->Pressed[1])) * mapping.AxisLengths()[1];
+    return false;
   }
-  along.maxCoeff(&this->DepthAxis);
-  this->Drag = cw::BeginCutDrag(this->Start, this->Pressed, this->DepthAxis, mapping.AxisLengths(),
-    gesture == Gesture::Slide ? cw::CutGesture::Slide : cw::CutGesture::Resize, constrained,
-    this->Transverse, mapping.IsTube());
+  if (!this->Dragger.Begin(t, origin, direction,
+        gesture == Gesture::Slide ? cw::CutGesture::Slide : cw::CutGesture::Resize, constrained))
+  {
+    if (error)
+    {
+      *error = tr("No surface of %1 under the mouse").arg(this->Controller->partName(part));
+    }
+    return false;
+  }
+  this->start(part, t, gesture, constrained);
   return true;
 }
 
 bool qCwStudioCutEditor::move(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction)
 {
+  if (this->Part < 0 || !this->Dragger.IsDragging())
+  {
+    return false;
+  }
+  return this->preview(this->Dragger.Move(origin, direction));
+}
+
+bool qCwStudioCutEditor::preview(const cw::PartCut& cut)
+{
   if (this->Part < 0)
   {
     return false;
   }
-  Eigen::Vector3d p;
-  if (!this->hit(origin, direction, p))
-  {
-    // Off the part: the point of the ray at the pressed point's depth.
-    const Eigen::Vector3d d = direction.normalized();
-    p = origin + d * (this->PressedPoint - origin).dot(d);
-  }
-  const cw::PartCut cut = cw::DragCut(this->Drag, this->Mapping.ToParameters(p, this->Start.Phase));
   this->Current = cut;
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<std::pair<unsigned int, cw::PartCut>> cuts{ { unsigned(this->Part), cut } };
@@ -622,7 +602,7 @@ bool qCwStudioCutEditor::end()
   const cw::PartCut cut = this->Current;
   const bool mode = this->Mode == Gesture::Slide;
   this->Part = -1;
-  this->Locator = nullptr;
+  this->Dragger.End();
   this->Input = nullptr;
   qCwStudioDocument doc = this->Controller->document();
   cw::PipelineStep& s = doc.Pipeline.Steps[size_t(step)];
@@ -685,7 +665,7 @@ void qCwStudioCutEditor::cancel()
       this->Controller->refreshPipeline(); // exact cuts landed during the gesture
     }
   }
-  this->Locator = nullptr;
+  this->Dragger.End();
   this->Input = nullptr;
 }
 

@@ -9,7 +9,8 @@
 //    point under the mouse as it moves. Free, the range also grows along the other screen
 //    parameter to contain the point; constrained (Ctrl at the press), only the face moves. A
 //    closed cut opens from the pressed point (Ctrl or not, a transverse tube cut too).
-//    The arithmetic is cw::BeginCutDrag / cw::DragCut (cwCutDrag.h, Qt-free).
+//    The arithmetic is cw::CutDragger (widgets/vtk/cwCutDragger.h, Qt-free), which the Cut
+//    tool's widget (vtkCwCutRepresentation) drags with; the editor previews and commits.
 //  - Slide (middle-drag): the range keeps its widths and moves by the parameter offset of the
 //    point under the mouse from the point pressed (one parameter when constrained).
 //  - While dragging only the dragged part is re-cut, on the interactive path (vtkCwCutFilter,
@@ -22,7 +23,7 @@
 #ifndef qCwStudioCutEditor_h
 #define qCwStudioCutEditor_h
 
-#include "cwCutDrag.h"
+#include "cwCutDragger.h"
 #include "cwFilterRegistry.h"
 #include "cwInsetSolver.h"
 #include "cwPartMapping.h"
@@ -46,7 +47,6 @@
 
 class qCwStudioController;
 struct qCwStudioDocument;
-class vtkCellLocator;
 class vtkCwCutFilter;
 
 /// The exact cuts of the pipeline's cut steps, least recently used dropped past Capacity.
@@ -116,12 +116,23 @@ public:
   /// The volume kind the part's step cuts with ("box", "transverse", "wedge", "mapping").
   std::string volumeOf(unsigned int part) const;
 
-  /// Starts a drag on part at the ray origin + t direction (model coordinates: the view ray
-  /// under the mouse). False (and why in error) when the part has no cut step, no mapping, or
-  /// the ray misses it.
+  /// What a press on part drags (cw::CutTarget: the part's mesh as its cut step sees it, its
+  /// mapping, its cut, whether it is transverse). False (and why in error) when the part has no
+  /// cut step, no mapping, or cannot be cut.
+  bool target(unsigned int part, cw::CutTarget* target, QString* error = nullptr) const;
+  /// Starts a drag on part (its target) whose cut the caller's cw::CutDragger computes: the
+  /// Cut tool's widget (vtkCwCutRepresentation). preview() shows each cut, end() commits.
+  void start(unsigned int part, const cw::CutTarget& target, Gesture gesture, bool constrained);
+  /// The drag's cut is cut now: the part is re-cut (interactive path), with the inset
+  /// constraints' propagation when they are on.
+  bool preview(const cw::PartCut& cut);
+
+  /// The same drag from view rays (model coordinates), with the editor's own cw::CutDragger
+  /// (benchmarks and tests drive it so): begin at the ray origin + t direction; false (and why
+  /// in error) as target() or when the ray misses the part.
   bool begin(unsigned int part, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
     Gesture gesture, bool constrained, QString* error = nullptr);
-  /// The mouse is over the ray now: the cut follows and the part is re-cut (interactive path).
+  /// The mouse is over the ray now: the cut follows (preview).
   bool move(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction);
   /// Commits the drag as one undoable edit (nothing when the cut did not change).
   bool end();
@@ -194,20 +205,13 @@ private:
   vtkSmartPointer<vtkPolyData> stepInput(unsigned int part, int step) const;
   const cw::RigPart* rigPart(unsigned int part) const;
   vtkPolyData* recut(unsigned int part, const cw::PartCut& cut, bool useStepVolume);
-  bool hit(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, Eigen::Vector3d& p);
 
   qCwStudioController* Controller;
   int Part = -1, Step = -1;
   Gesture Mode = Gesture::Resize;
   bool Constrained = false;
-  cw::PartMapping Mapping;
-  bool Transverse = false;
   cw::PartCut Start, Current;
-  Eigen::Vector3d Pressed = Eigen::Vector3d::Zero(); ///< parameters of the pressed point
-  Eigen::Vector3d PressedPoint = Eigen::Vector3d::Zero();
-  int DepthAxis = 2;
-  cw::CutDrag Drag; ///< the drag's arithmetic (cwCutDrag.h)
-  vtkSmartPointer<vtkCellLocator> Locator;
+  cw::CutDragger Dragger; ///< begin()/move()'s drag (the widget has its own)
   vtkSmartPointer<vtkPolyData> Input;
   /// One interactive cutter per part (keeps its hierarchy while the part's input is the same).
   std::map<unsigned int, std::pair<vtkSmartPointer<vtkPolyData>, vtkSmartPointer<vtkCwCutFilter>>>

@@ -6,11 +6,17 @@
 #include "qCwStudioCutEditor.h"
 #include "qCwStudioExposer.h"
 #include "qCwStudioScene.h"
+#include "vtkCwCutRepresentation.h"
+#include "vtkCwCutWidget.h"
 
 #include <QAction>
 #include <QSignalBlocker>
 
+#include <vtkCommand.h>
 #include <vtkRenderWindow.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkRenderer.h>
+#include <vtkRendererCollection.h>
 
 #include <cmath>
 
@@ -25,6 +31,54 @@ qCwStudioCutTool::qCwStudioCutTool(qCwStudioController* controller, qCwStudioCut
   , Scene(scene)
   , RenderWindow(renderWindow)
 {
+  this->Widget = vtkSmartPointer<vtkCwCutWidget>::New();
+  this->Widget->SetInteractor(renderWindow->GetInteractor());
+  vtkRenderer* renderer = renderWindow->GetRenderers()->GetFirstRenderer();
+  this->Widget->SetDefaultRenderer(renderer);
+  // Between the window's press observer (1.0) and the trackball style (0.0): a press on a
+  // part is the widget's, one on the background goes on to the camera.
+  this->Widget->SetPriority(0.5);
+  vtkCwCutRepresentation* rep = this->Widget->GetCutRepresentation();
+  rep->SetRenderer(renderer); // picks and view rays with the Cut tool off too (press())
+  rep->PickPart = [this](int x, int y) { return this->Pick(x, y); };
+  rep->TargetOf = [this](unsigned int part, cw::CutTarget* target)
+  {
+    this->PressRefused.clear();
+    if (!this->CutEditor->target(part, target, &this->PressRefused))
+    {
+      return false;
+    }
+    this->Target = *target;
+    return true;
+  };
+  this->Widget->AddObserver(
+    vtkCommand::StartInteractionEvent, this, &qCwStudioCutTool::gestureStarted);
+  this->Widget->AddObserver(vtkCommand::InteractionEvent, this, &qCwStudioCutTool::gestureMoved);
+  this->Widget->AddObserver(vtkCommand::EndInteractionEvent, this, &qCwStudioCutTool::gestureEnded);
+}
+
+qCwStudioCutTool::~qCwStudioCutTool()
+{
+  this->Widget->EnabledOff();
+}
+
+void qCwStudioCutTool::setEnabled(bool on)
+{
+  if (!on)
+  {
+    this->CutEditor->cancel(); // a drag running is dropped, not committed
+  }
+  this->Widget->SetEnabled(on ? 1 : 0);
+}
+
+vtkCwCutWidget* qCwStudioCutTool::widget() const
+{
+  return this->Widget;
+}
+
+bool qCwStudioCutTool::isEnabled() const
+{
+  return this->Widget->GetEnabled() != 0;
 }
 
 void qCwStudioCutTool::setActions(QAction* insetConstraints, QAction* layerMode)
@@ -64,11 +118,29 @@ void qCwStudioCutTool::setActions(QAction* insetConstraints, QAction* layerMode)
 bool qCwStudioCutTool::press(int x, int y, int button, bool ctrl)
 {
   this->CutPart = -1;
-  const int part = this->Pick(x, y);
-  if (part < 0)
+  return this->Widget->StartGesture(x, y, button, ctrl);
+}
+
+void qCwStudioCutTool::move(int x, int y)
+{
+  this->Widget->MoveGesture(x, y);
+}
+
+void qCwStudioCutTool::release(bool click, bool below)
+{
+  if (this->Widget->GetWidgetState() == vtkCwCutWidget::Active)
   {
-    return false; // the background: the camera moves
+    this->Widget->EndGesture(click, below); // gestureEnded finishes it
+    return;
   }
+  this->finish(click, below);
+}
+
+void qCwStudioCutTool::gestureStarted()
+{
+  // The widget picked a part (Pick: the window selects it) and asked the editor for its cut.
+  vtkCwCutRepresentation* rep = this->Widget->GetCutRepresentation();
+  const int part = rep->GetPart();
   this->CutPart = part;
   this->Scene->setInteracting(true); // the level of detail until the release
   if (this->CutEditor->hasConstraints())
@@ -86,31 +158,39 @@ bool qCwStudioCutTool::press(int x, int y, int button, bool ctrl)
       emit this->message(tr("The view moved: inset constraints are being computed for it again"));
     }
   }
-  double o[3], d[3];
-  this->Scene->viewRay(x, y, o, d);
-  QString why;
-  if (!this->CutEditor->begin(unsigned(part), Eigen::Vector3d(o[0], o[1], o[2]),
-        Eigen::Vector3d(d[0], d[1], d[2]),
-        button == 1 ? qCwStudioCutEditor::Gesture::Slide : qCwStudioCutEditor::Gesture::Resize,
-        ctrl, &why))
+  const qCwStudioCutEditor::Gesture gesture = rep->GetGesture() == cw::CutGesture::Slide
+    ? qCwStudioCutEditor::Gesture::Slide
+    : qCwStudioCutEditor::Gesture::Resize;
+  if (rep->IsDragging())
   {
-    emit this->message(why);
+    // The editor re-cuts the mesh the representation drags on (TargetOf's).
+    this->CutEditor->start(unsigned(part), this->Target, gesture, rep->GetConstrained());
   }
-  return true; // a gesture on a part never moves the camera
+  else
+  {
+    this->CutEditor->cancel();
+    emit this->message(!this->PressRefused.isEmpty()
+        ? this->PressRefused
+        : tr("No surface of %1 under the mouse").arg(this->Controller->partName(unsigned(part))));
+  }
+  this->PressRefused.clear();
+  this->Target = cw::CutTarget{};
 }
 
-void qCwStudioCutTool::move(int x, int y)
+void qCwStudioCutTool::gestureMoved()
 {
-  if (!this->CutEditor->isDragging())
+  if (this->CutEditor->isDragging())
   {
-    return;
+    this->CutEditor->preview(this->Widget->GetCutRepresentation()->GetCut());
   }
-  double o[3], d[3];
-  this->Scene->viewRay(x, y, o, d);
-  this->CutEditor->move(Eigen::Vector3d(o[0], o[1], o[2]), Eigen::Vector3d(d[0], d[1], d[2]));
 }
 
-void qCwStudioCutTool::release(bool click, bool below)
+void qCwStudioCutTool::gestureEnded()
+{
+  this->finish(this->Widget->GetClick(), this->Widget->GetBelow());
+}
+
+void qCwStudioCutTool::finish(bool click, bool below)
 {
   const int part = this->CutPart;
   this->CutPart = -1;

@@ -1,18 +1,22 @@
-// The Cut tool's gestures in the view (Li et al. 2007, section 7.1): the glue between the
-// interactor style (vtkCwStudioInteractorStyle's Press/Move/Release) and the cut editor
-// (qCwStudioCutEditor: the drag arithmetic of cwCutDrag, the commit), the click cuts
+// The Cut tool's gestures in the view (Li et al. 2007, section 7.1): the Qt adapter of the VTK
+// widget pair vtkCwCutWidget + vtkCwCutRepresentation (widgets/vtk: the events, the picking,
+// the drag arithmetic of cw::CutDragger), which it owns on the view's interactor, to the cut
+// editor (qCwStudioCutEditor: the preview, the commit with undo), the click cuts
 // (qCwStudioClickCuts) and the inset constraints (qCwStudioExposer). A press on a part starts
-// a drag (left or right: the nearest cutting face follows the surface under the mouse; middle:
-// the cut slides; Ctrl: one parameter only), a move follows it, the release commits it (one
-// undo step) or, for a click, opens or closes the part's cut. qCwStudioWindow makes it and
-// wires it; it knows no widget but two actions.
+// a drag (left: the nearest cutting face follows the surface under the mouse; middle: the cut
+// slides; Ctrl: one parameter only), a move follows it (the widget's InteractionEvent), the
+// release commits it (EndInteractionEvent: one undo step) or, for a click, opens or closes the
+// part's cut. qCwStudioWindow makes it and wires it; it knows no widget but two actions.
 #ifndef qCwStudioCutTool_h
 #define qCwStudioCutTool_h
 
+#include "cwCutDragger.h"
 #include "cwPartMapping.h"
 
 #include <QObject>
 #include <QString>
+
+#include <vtkSmartPointer.h>
 
 #include <functional>
 #include <map>
@@ -25,6 +29,7 @@ class qCwStudioController;
 class qCwStudioCutEditor;
 class qCwStudioExposer;
 class qCwStudioScene;
+class vtkCwCutWidget;
 class vtkRenderWindow;
 
 class qCwStudioCutTool : public QObject
@@ -34,6 +39,7 @@ public:
   qCwStudioCutTool(qCwStudioController* controller, qCwStudioCutEditor* editor,
     qCwStudioExposer* exposer, qCwStudioClickCuts* clickCuts, qCwStudioScene* scene,
     vtkRenderWindow* renderWindow, QObject* parent = nullptr);
+  ~qCwStudioCutTool() override;
 
   /// Picks the part at the view pixel (the window's pickAt: selects it, emits partPicked);
   /// returns its index or -1.
@@ -45,9 +51,16 @@ public:
   /// the exposer cannot) and View > Layer mode.
   void setActions(QAction* insetConstraints, QAction* layerMode);
 
-  /// The gestures (x, y: VTK's lower-left origin). press returns whether it was on a part
-  /// (then the camera does not move); button as the style numbers them (0 left, 1 middle,
-  /// 2 right): the middle slides the range, the others resize it; ctrl: one parameter.
+  /// The Cut tool on (the widget takes the presses on parts) or off (the camera has them all).
+  void setEnabled(bool on);
+  bool isEnabled() const;
+  /// The widget (its representation picks with Pick and drags the editor's targets).
+  vtkCwCutWidget* widget() const;
+
+  /// The gestures as the widget's events run them (x, y: VTK's lower-left origin), for
+  /// callers without mouse events (tests). press returns whether it was on a part (then the
+  /// camera does not move); button 0 left, 1 middle (the middle slides the range, the left
+  /// resizes it); ctrl: one parameter.
   bool press(int x, int y, int button, bool ctrl);
   void move(int x, int y);
   /// click: the button came up where it went down; below: layer mode's Shift-click.
@@ -70,6 +83,11 @@ signals:
   void message(const QString& text);
 
 private:
+  void gestureStarted();
+  void gestureMoved();
+  void gestureEnded();
+  void finish(bool click, bool below);
+
   qCwStudioController* Controller;
   qCwStudioCutEditor* CutEditor;
   qCwStudioExposer* Exposer;
@@ -78,7 +96,10 @@ private:
   vtkRenderWindow* RenderWindow;
   QAction* InsetConstraints = nullptr;
   QAction* LayerMode = nullptr;
-  int CutPart = -1; ///< the part under the press
+  vtkSmartPointer<vtkCwCutWidget> Widget;
+  int CutPart = -1;     ///< the part under the press
+  QString PressRefused; ///< why the pressed part has no cut to drag
+  cw::CutTarget Target; ///< what the press drags, from the press to gestureStarted
   std::map<unsigned int, cw::PartCut> LastOpenCut;
 };
 

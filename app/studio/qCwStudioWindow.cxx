@@ -74,11 +74,9 @@ qCwStudioWindow::qCwStudioWindow(QWidget* parent)
   this->Renderer = vtkSmartPointer<vtkRenderer>::New();
   this->Renderer->SetBackground(1, 1, 1);
   this->RenderWindow->AddRenderer(this->Renderer);
-  vtkNew<vtkCwStudioInteractorStyle> style; // trackball camera + the Cut tool's gestures
+  // The trackball camera (the Cut tool's gestures are qCwStudioCutTool's widget's).
+  vtkNew<vtkCwStudioInteractorStyle> style;
   this->Style = style;
-  style->Press = [this](int x, int y, int b, bool ctrl) { return this->cutPress(x, y, b, ctrl); };
-  style->Move = [this](int x, int y) { this->cutMove(x, y); };
-  style->Release = [this](int x, int y, bool click) { this->cutRelease(x, y, click); };
   this->RenderWindow->GetInteractor()->SetInteractorStyle(style);
   this->CutEditor = new qCwStudioCutEditor(this->Controller, this);
   this->Exposer = new qCwStudioExposer(this->Controller, this->CutEditor, this);

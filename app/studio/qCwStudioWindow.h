@@ -146,7 +146,7 @@ public:
   QPushButton* exposeButton();
   /// The view ray through the view pixel (x, y) (VTK's lower-left origin), model coordinates.
   void viewRay(int x, int y, double origin[3], double direction[3]);
-  /// The Cut tool's gestures (vtkCwStudioInteractorStyle calls them; tests may too).
+  /// The Cut tool's gestures (qCwStudioCutTool's; its widget's events run them).
   bool cutPress(int x, int y, int button, bool ctrl);
   void cutMove(int x, int y);
   void cutRelease(int x, int y, bool click);

@@ -13,11 +13,11 @@
 #include "qCwRecentFiles.h"
 #include "qCwSavedViewsWidget.h"
 #include "qCwStudioCutEditor.h"
+#include "qCwStudioCutTool.h"
 #include "qCwStudioExposer.h"
 #include "qCwStudioMappingEditor.h"
 #include "qCwStudioWindowSketcher.h"
 #include "qCwTargetListWidget.h"
-#include "vtkCwStudioInteractorStyle.h"
 
 #include <QAction>
 #include <QActionGroup>
@@ -420,7 +420,7 @@ void qCwStudioWindow::buildActions()
   connect(this->CutTool, &QAction::toggled, this,
     [this](bool on)
     {
-      this->Style->CutTool = on;
+      this->Cuts->setEnabled(on);
       if (!on)
       {
         this->CutEditor->cancel();

@@ -64,6 +64,15 @@ void vtkCwCutWidget::CreateDefaultRepresentation()
   }
 }
 
+void vtkCwCutWidget::SetEnabled(int enabling)
+{
+  if (!enabling && this->WidgetState == Active)
+  {
+    this->EndGesture(false, false);
+  }
+  this->Superclass::SetEnabled(enabling);
+}
+
 bool vtkCwCutWidget::StartGesture(int x, int y, int button, bool constrained)
 {
   vtkCwCutRepresentation* rep = this->GetCutRepresentation();

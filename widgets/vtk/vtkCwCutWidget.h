@@ -42,6 +42,9 @@ public:
   void SetRepresentation(vtkCwCutRepresentation* rep);
   vtkCwCutRepresentation* GetCutRepresentation();
   void CreateDefaultRepresentation() override;
+  /// Disabled during a gesture: the gesture ends first (EndInteractionEvent, not a click), so
+  /// the mouse is not left grabbed by a widget that no longer listens.
+  void SetEnabled(int enabling) override;
 
   /// The widget's own events, past VTK's (the constrained presses).
   enum WidgetEventIds
