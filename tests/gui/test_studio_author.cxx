@@ -545,7 +545,11 @@ TEST_F(StudioAuthor, LayerModeAboveAnimatesAndKeepsEveryInset)
   const double worst = this->WorstViolation(*problem);
   EXPECT_LT(worst, 1e-6) << "an inset broken by " << worst << " model units";
   EXPECT_GT(this->DrawnPixels()[part].size(), pixels[part].size() + 50) << "the part revealed";
-  // The second click closes them, animated too: the uncut picture again.
+  // The second click closes them, animated too: the uncut picture again. The first commit's exact
+  // cuts land first: landing inside the click's event processing (a pipeline run and a redraw
+  // before the 150 ms animation's first tick) made it jump to its end there, before done.wait().
+  this->Window->cutEditor()->finishExact();
+  QCoreApplication::processEvents();
   this->Click(x, y);
   EXPECT_TRUE(clicks->isAnimating());
   ASSERT_TRUE(done.wait(10000));
