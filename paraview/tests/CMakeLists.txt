@@ -10,4 +10,8 @@ add_test(NAME paraview_knee_cut
     --model ${CUTAWAY_SOURCE_DIR}/resources/knee-sample/knee-sample.mrml
     --baseline ${CMAKE_CURRENT_SOURCE_DIR}/baselines
     --output ${CMAKE_BINARY_DIR}/test-output)
-set_tests_properties(paraview_knee_cut PROPERTIES LABELS paraview TIMEOUT 300)
+# pvbatch's Python takes ParaView's vtkmodules (VTK 9.2) and paraview packages from ParaView's
+# prefix first: /usr, or the private prefix paraview/private-root.sh makes where python3-vtk9
+# (Debian's VTK 9.1, the rest of Cutaway's) owns /usr/lib/python3/dist-packages/vtkmodules.
+set_tests_properties(paraview_knee_cut PROPERTIES LABELS paraview TIMEOUT 300
+  ENVIRONMENT "PYTHONPATH=${ParaView_PREFIX_PATH}/${PARAVIEW_PYTHONPATH}")
