@@ -20,3 +20,9 @@ add_test(NAME package_deb
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_deb.sh ${PROJECT_BINARY_DIR} ${PROJECT_VERSION}
     ${CMAKE_CURRENT_BINARY_DIR}/deb ${_cw_package_paraview})
 set_tests_properties(package_downstream package_deb PROPERTIES LABELS package TIMEOUT 600)
+if(CUTAWAY_PARAVIEW_ROOT)
+  # python3-paraview unpacked, not installed (cmake/CutawayParaView.cmake): its pvpython, with
+  # its dist-packages first (python3-vtk9's vtkmodules is /usr's).
+  set_tests_properties(package_deb PROPERTIES ENVIRONMENT
+    "CUTAWAY_PVPYTHON=${CUTAWAY_PARAVIEW_ROOT}/usr/bin/pvpython;CUTAWAY_PARAVIEW_PYTHONPATH=${CUTAWAY_PARAVIEW_PYTHONPATH}")
+endif()

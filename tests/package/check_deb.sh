@@ -89,9 +89,13 @@ if [ "$with_paraview" = paraview ]; then
     usr/lib/*/paraview-*/plugins/CutawayParaView/CutawayParaView.so) ;;
     *) fail "the plugin is not in ParaView's plugin folder (/$plugin)" ;;
   esac
-  if command -v pvpython >/dev/null; then
+  # pvpython: python3-paraview's, or the one unpacked from it (CUTAWAY_PVPYTHON, with its
+  # dist-packages in CUTAWAY_PARAVIEW_PYTHONPATH: cmake/CutawayParaView.cmake).
+  pvpython=${CUTAWAY_PVPYTHON:-$(command -v pvpython || true)}
+  if [ -n "$pvpython" ] && [ -x "$pvpython" ]; then
     # A sphere less an overlapping one, through the packaged plugin's Cutaway Cut.
-    out=$(cd "$work" && pvpython --force-offscreen-rendering -c "
+    out=$(cd "$work" && PYTHONPATH=${CUTAWAY_PARAVIEW_PYTHONPATH:-${PYTHONPATH:-}} \
+      "$pvpython" --force-offscreen-rendering -c "
 from paraview.simple import *
 LoadPlugin('$pvroot/$plugin', remote=False, ns=globals())
 part = Sphere(ThetaResolution=32, PhiResolution=32)
