@@ -70,6 +70,10 @@ endforeach()
 add_subdirectory(${CUTAWAY_SOURCE_DIR}/widgets/render widgets/render EXCLUDE_FROM_ALL)
 add_subdirectory(${CUTAWAY_SOURCE_DIR}/app/engine app/engine EXCLUDE_FROM_ALL)
 set(BUILD_SHARED_LIBS ON)
+# No RUNPATH: ParaView's libraries are the system's (/usr/lib/<arch>), and where ParaView's
+# prefix is private-root.sh's (links to them) the build tree's RUNPATH would name that folder,
+# and the main project's install copies the .so as built (into the .deb).
+set(CMAKE_SKIP_BUILD_RPATH ON)
 
 # Debian's ParaView looks for plugins in <libdir>/paraview-5.11/plugins/<Name>/<Name>.so; the
 # build tree has the same layout under lib/ (build/paraview/lib/paraview-5.11/plugins/...).
