@@ -1,4 +1,6 @@
 # The `cutaway` CLI: one file per subcommand (cwCommand<Name>.cxx), registered in main.cxx.
+# The version `--version` prints is the project's (CMakeLists.txt), on main.cxx alone.
+set_source_files_properties(main.cxx PROPERTIES COMPILE_DEFINITIONS CUTAWAY_VERSION="${PROJECT_VERSION}")
 add_executable(cutaway
   main.cxx
   cwCli.cxx

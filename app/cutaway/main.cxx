@@ -58,7 +58,7 @@ int main(int argc, char** argv)
     "before any cut");
   app.add_flag("-q,--quiet", Quiet(),
     "No progress line on stderr (shown only on a terminal, for work over about a second)");
-  app.set_version_flag("--version", "cutaway 0.1.0");
+  app.set_version_flag("--version", "cutaway " CUTAWAY_VERSION);
   const std::vector<Command> commands = { RegisterInfo(app), RegisterRender(app),
     RegisterConvert(app), RegisterRig(app), RegisterScissor(app), RegisterIndex(app),
     RegisterSearch(app), RegisterEvalRetrieval(app), RegisterAlign(app), RegisterEvalAlign(app),

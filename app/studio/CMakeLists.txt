@@ -43,5 +43,7 @@ target_link_libraries(cwstudio
 target_link_libraries(cwstudio PUBLIC cwshapesearch cwalignment cwattach cwscissors
   PRIVATE VTK::InteractionWidgets VTK::FiltersCore)
 add_executable(cutaway-studio main.cxx)
+# The version `--version` prints is the project's (CMakeLists.txt).
+set_source_files_properties(main.cxx PROPERTIES COMPILE_DEFINITIONS CUTAWAY_VERSION="${PROJECT_VERSION}")
 target_link_libraries(cutaway-studio PRIVATE cwstudio)
 vtk_module_autoinit(TARGETS cutaway-studio MODULES ${VTK_LIBRARIES})

@@ -102,7 +102,7 @@ int main(int argc, char** argv)
   cw::KeepFreedMemoryForReuse(std::size_t(256) << 20);
   QCoreApplication::setOrganizationName("Cutaway");
   QCoreApplication::setApplicationName("Cutaway Studio");
-  QCoreApplication::setApplicationVersion("0.1.0");
+  QCoreApplication::setApplicationVersion(CUTAWAY_VERSION);
   // The command line first, with no GUI (QApplication aborts without a display).
   QCommandLineParser parser;
   StudioOptions options;
