@@ -5,6 +5,7 @@
 // selected at w = 10, the tip does. Relevant = the wholes with the query's kind of tip.
 // Also: reweighting a grid equals rasterizing the selection, the precision-recall of a known
 // ranking, the region wholes of eight cubes, and bad wholes.
+#include "cwBoxMesh.h"
 #include "cwPartInWhole.h"
 #include "cwRetrievalEvaluation.h"
 #include "cwSsdDescriptor.h"
@@ -18,28 +19,9 @@
 namespace
 {
 
-using Box = std::array<double, 6>; // x0 y0 z0 x1 y1 z1
+using Box = cwtest::BoxBounds;
 
-cw::SurfaceMesh Boxes(const std::vector<Box>& boxes)
-{
-  cw::SurfaceMesh m;
-  for (const auto& b : boxes)
-  {
-    const auto base = static_cast<std::uint32_t>(m.Points.size());
-    for (int i = 0; i < 8; ++i)
-    {
-      m.Points.push_back({ { i & 1 ? b[3] : b[0], i & 2 ? b[4] : b[1], i & 4 ? b[5] : b[2] } });
-    }
-    const int quads[6][4] = { { 0, 2, 3, 1 }, { 4, 5, 7, 6 }, { 0, 1, 5, 4 }, { 2, 6, 7, 3 },
-      { 0, 4, 6, 2 }, { 1, 3, 7, 5 } };
-    for (const auto& q : quads)
-    {
-      m.Triangles.push_back({ { base + q[0], base + q[1], base + q[2] } });
-      m.Triangles.push_back({ { base + q[0], base + q[2], base + q[3] } });
-    }
-  }
-  return m;
-}
+using cwtest::Boxes;
 
 // The slab; the handles stand on its x = 0 end over one side (so that no flip maps one whole
 // onto another) and differ by 0.8 over a large area; the tips are thin poles (0.2 thick, 2
