@@ -258,6 +258,51 @@ TEST(Legibility, LabelsNeverCoverTheTarget)
   }
 }
 
+TEST(Legibility, NoOtherLeaderCrossesTheTarget)
+{
+  // A wall filling the picture, the target ball on the left and a plate just left of the
+  // middle at the ball's height: the plate's leader to the left column (its anchor's side)
+  // would run over the ball. It goes to the right column instead, and still gets its label.
+  const cw::Rgb grey = { 0.72, 0.72, 0.72 };
+  std::vector<cw::RawPart> parts = { Box("wall", -30, 30, 2, 3, -30, 30, { 0.78, 0.78, 0.78 }),
+    Box("plate", -4, 1.5, -1, 1.5, -1, 1, { 0.66, 0.66, 0.66 }),
+    Ball("target ball", -9, 0, 0, 1.5, grey) };
+  auto model = cw::BuildModel(parts);
+  cw::IllustrationStyle s = Emphasize("target ball");
+  s.Labels.Enabled = true;
+  s.Labels.Emphasized = { "target ball" };
+  s.Labels.BackgroundOpacity = 0.8;
+  cw::IllustrationReport r;
+  cw::CameraParameters used;
+  cw::RenderIllustration(model, Front(), s, r, &used);
+  cw::RenderOptions again = Front();
+  again.Camera = used;
+  const cw::PartIdImage ids = cw::RenderPartIds(model, again);
+  ASSERT_EQ(r.Labels.Parts.size(), 3u);
+  int plate = -1;
+  for (size_t k = 0; k < r.Labels.Parts.size(); ++k)
+  {
+    const cw::LabelPlacement& p = r.Labels.Placements[k];
+    if (r.Labels.Texts[k] == "plate")
+    {
+      plate = static_cast<int>(k);
+      // The premise: its anchor is left of the middle (so its own side is the left column).
+      EXPECT_LT(r.Labels.Anchors[k].X, 200);
+      EXPECT_TRUE(p.Placed);
+      EXPECT_FALSE(p.Left);
+    }
+    if (!p.Placed || r.Labels.Parts[k] == 2)
+    {
+      continue;
+    }
+    EXPECT_EQ(cw::SegmentPixelsOnParts(
+                ids, { 2 }, r.Labels.Anchors[k].X, r.Labels.Anchors[k].Y, p.LeaderX, p.LeaderY),
+      0)
+      << "the leader of " << r.Labels.Texts[k] << " crosses the target";
+  }
+  EXPECT_GE(plate, 0);
+}
+
 int main(int argc, char** argv)
 {
   ::testing::InitGoogleTest(&argc, argv);

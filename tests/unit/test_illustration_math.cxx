@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+
 #include <cmath>
 #include <random>
 
@@ -239,6 +241,103 @@ TEST(LabelLayout, LabelsSitOutsideTheSilhouetteAndNearTheirAnchors)
   EXPECT_DOUBLE_EQ(out[1].LeaderX, 500 + par.Gap);
   EXPECT_DOUBLE_EQ(out[0].LeaderY, 200);
   EXPECT_DOUBLE_EQ(out[1].LeaderY, 400);
+}
+
+TEST(LabelLayout, ARequestedSideIsKeptThroughBalancingAndExchanges)
+{
+  // Random anchors, a third of them bound to the column away from their anchor: every bound
+  // label lands in its column, and the layout stays valid (no overlap, no crossing).
+  std::mt19937 rng(2007);
+  std::uniform_real_distribution<double> ux(200, 600), uy(60, 540), uw(40, 160);
+  cw::LabelLayoutParameters par;
+  for (int trial = 0; trial < 100; ++trial)
+  {
+    std::vector<cw::LabelRequest> req(12 + trial % 9);
+    for (size_t i = 0; i < req.size(); ++i)
+    {
+      req[i].AnchorX = ux(rng);
+      req[i].AnchorY = uy(rng);
+      req[i].Width = uw(rng);
+      req[i].Height = 14;
+      if (i % 3 == 0)
+      {
+        req[i].Side = req[i].AnchorX < 400 ? 1 : 0;
+      }
+    }
+    auto out = cw::LayoutLabels(req, nullptr, par);
+    for (size_t i = 0; i < req.size(); ++i)
+    {
+      ASSERT_TRUE(out[i].Placed);
+      EXPECT_TRUE(req[i].Side < 0 || out[i].Left == (req[i].Side == 0)) << "label " << i;
+      for (size_t j = i + 1; j < req.size(); ++j)
+      {
+        EXPECT_FALSE(cw::LabelsOverlap(out[i], out[j])) << "labels " << i << " and " << j;
+        // Exchanges that keep the sides undo every crossing but one of a bound label's leader
+        // with a label of the other column (the only exchange that would undo it is barred).
+        if (out[i].Left == out[j].Left || (req[i].Side < 0 && req[j].Side < 0))
+        {
+          EXPECT_FALSE(cw::SegmentsCross(req[i].AnchorX, req[i].AnchorY, out[i].LeaderX,
+            out[i].LeaderY, req[j].AnchorX, req[j].AnchorY, out[j].LeaderX, out[j].LeaderY))
+            << "leaders " << i << " and " << j << " cross";
+        }
+      }
+    }
+    if (HasFailure())
+    {
+      FAIL() << "trial " << trial;
+    }
+  }
+  // A column asked for by more labels than it holds keeps the first ones (priority order).
+  par.ImageHeight = 100; // 5 per column
+  std::vector<cw::LabelRequest> req(8);
+  for (size_t i = 0; i < req.size(); ++i)
+  {
+    req[i] = { 300.0 + i, 50.0, 60, 14, 1 };
+  }
+  auto out = cw::LayoutLabels(req, nullptr, par);
+  ExpectValidLayout(req, out, par, 5);
+  for (size_t i = 0; i < req.size(); ++i)
+  {
+    EXPECT_EQ(out[i].Placed, i < 5);
+    EXPECT_TRUE(!out[i].Placed || !out[i].Left);
+  }
+}
+
+TEST(LabelLayout, LeaderEndsAndThePixelsALeaderPassesOver)
+{
+  cw::LabelPlacement p;
+  p.Placed = true;
+  p.X = 100;
+  p.Y = 50;
+  p.Width = 40;
+  p.Height = 10;
+  p.LeaderX = 100;
+  p.LeaderY = 55;
+  EXPECT_EQ(cw::LeaderEnd(p, 20, 30), (std::array<double, 2>{ 100, 55 }));  // left of it
+  EXPECT_EQ(cw::LeaderEnd(p, 200, 30), (std::array<double, 2>{ 140, 55 })); // right of it
+  EXPECT_EQ(cw::LeaderEnd(p, 120, 10), (std::array<double, 2>{ 120, 50 })); // below it
+  EXPECT_EQ(cw::LeaderEnd(p, 120, 90), (std::array<double, 2>{ 120, 60 })); // above it
+  EXPECT_EQ(cw::LeaderEnd(p, 120, 55), (std::array<double, 2>{ 100, 55 })); // under it
+
+  // A 20 x 8 image with part 1 in columns 5..9 and part 2 in columns 12..13: a horizontal
+  // segment across row 3 passes over 5 and 2 of their pixels; a vertical one over none of 1.
+  cw::PartIdImage ids;
+  ids.Width = 20;
+  ids.Height = 8;
+  ids.Ids.assign(160, 0);
+  for (int y = 0; y < 8; ++y)
+  {
+    for (int x = 5; x <= 9; ++x)
+    {
+      ids.Ids[y * 20 + x] = 1;
+    }
+    ids.Ids[y * 20 + 12] = ids.Ids[y * 20 + 13] = 2;
+  }
+  EXPECT_EQ(cw::SegmentPixelsOnParts(ids, { 1 }, 0.5, 3.5, 19.5, 3.5), 5);
+  EXPECT_EQ(cw::SegmentPixelsOnParts(ids, { 2 }, 0.5, 3.5, 19.5, 3.5), 2);
+  EXPECT_EQ(cw::SegmentPixelsOnParts(ids, { 1, 2 }, 19.5, 3.5, 0.5, 3.5), 7);
+  EXPECT_EQ(cw::SegmentPixelsOnParts(ids, { 1 }, 2.5, 0.5, 2.5, 7.5), 0);
+  EXPECT_EQ(cw::SegmentPixelsOnParts(ids, { 1 }, -50, 3.5, -10, 3.5), 0); // off the image
 }
 
 TEST(LabelLayout, EmptyInput)

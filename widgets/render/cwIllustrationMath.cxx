@@ -279,6 +279,49 @@ bool SegmentsCross(
   return ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
 }
 
+std::array<double, 2> LeaderEnd(const LabelPlacement& lp, double ax, double ay)
+{
+  if (ax >= lp.X && ax <= lp.X + lp.Width && ay >= lp.Y && ay <= lp.Y + lp.Height)
+  {
+    return { lp.LeaderX, lp.LeaderY }; // the anchor under the label: the layout's leader
+  }
+  if (ax < lp.X)
+  {
+    return { lp.X, lp.LeaderY };
+  }
+  if (ax > lp.X + lp.Width)
+  {
+    return { lp.X + lp.Width, lp.LeaderY };
+  }
+  return { ax, ay < lp.Y ? lp.Y : lp.Y + lp.Height };
+}
+
+int SegmentPixelsOnParts(
+  const PartIdImage& ids, const std::vector<int>& parts, double ax, double ay, double bx, double by)
+{
+  const double length = std::hypot(bx - ax, by - ay);
+  const int steps = std::max(1, static_cast<int>(std::ceil(length)));
+  int count = 0, lastX = -1, lastY = -1;
+  for (int i = 0; i <= steps; ++i)
+  {
+    const double t = static_cast<double>(i) / steps;
+    const int x = static_cast<int>(std::floor(ax + t * (bx - ax)));
+    const int y = static_cast<int>(std::floor(ay + t * (by - ay)));
+    if ((x == lastX && y == lastY) || x < 0 || y < 0 || x >= ids.Width || y >= ids.Height)
+    {
+      continue;
+    }
+    lastX = x;
+    lastY = y;
+    const int id = ids.At(x, y);
+    if (id >= 0 && std::find(parts.begin(), parts.end(), id) != parts.end())
+    {
+      ++count;
+    }
+  }
+  return count;
+}
+
 bool LabelsOverlap(const LabelPlacement& a, const LabelPlacement& b)
 {
   const double eps = 1e-9;
@@ -354,6 +397,45 @@ std::vector<LabelPlacement> LayoutLabels(const std::vector<LabelRequest>& reques
     split = 0.5 * (requests[byX[k - 1]].AnchorX + requests[byX[k]].AnchorX);
   }
 
+  // A request with a side goes to that column; a column over its capacity then gives its
+  // free members nearest the split to the other, and drops its last requests (by priority)
+  // if only requests bound to it are left.
+  std::vector<size_t> columns[2];
+  for (size_t i = 0; i < m; ++i)
+  {
+    const size_t r = byX[i];
+    const int side =
+      requests[r].Side == 0 || requests[r].Side == 1 ? requests[r].Side : (i < k ? 0 : 1);
+    columns[side].push_back(r);
+  }
+  for (int side = 0; side < 2; ++side)
+  {
+    std::vector<size_t>& column = columns[side];
+    while (column.size() > capacity)
+    {
+      auto freeNearest = column.end();
+      for (auto it = column.begin(); it != column.end(); ++it)
+      {
+        if (requests[*it].Side != side &&
+          (freeNearest == column.end() ||
+            (side == 0 ? requests[*it].AnchorX > requests[*freeNearest].AnchorX
+                       : requests[*it].AnchorX < requests[*freeNearest].AnchorX)))
+        {
+          freeNearest = it;
+        }
+      }
+      if (freeNearest != column.end() && columns[1 - side].size() < capacity)
+      {
+        columns[1 - side].push_back(*freeNearest);
+        column.erase(freeNearest);
+      }
+      else
+      {
+        column.erase(std::max_element(column.begin(), column.end()));
+      }
+    }
+  }
+
   // Slots: (leader x, centre y) per column.
   struct Slot
   {
@@ -385,8 +467,7 @@ std::vector<LabelPlacement> LayoutLabels(const std::vector<LabelRequest>& reques
   for (int side = 0; side < 2; ++side)
   {
     const bool left = side == 0;
-    std::vector<size_t> members(
-      left ? byX.begin() : byX.begin() + k, left ? byX.begin() + k : byX.end());
+    std::vector<size_t> members = columns[side];
     std::stable_sort(members.begin(), members.end(),
       [&](size_t a, size_t b) { return requests[a].AnchorY < requests[b].AnchorY; });
     std::vector<double> desired;
@@ -432,7 +513,11 @@ std::vector<LabelPlacement> LayoutLabels(const std::vector<LabelRequest>& reques
     {
       for (size_t j = i + 1; j < slots.size() && swaps < cap; ++j)
       {
-        if (crosses(i, j))
+        const int sideI = requests[assigned[i]].Side, sideJ = requests[assigned[j]].Side;
+        const bool keepsSides = slots[i].Left == slots[j].Left ||
+          ((sideI < 0 || sideI == (slots[j].Left ? 0 : 1)) &&
+            (sideJ < 0 || sideJ == (slots[i].Left ? 0 : 1)));
+        if (keepsSides && crosses(i, j))
         {
           std::swap(assigned[i], assigned[j]);
           ++swaps;

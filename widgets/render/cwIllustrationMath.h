@@ -88,6 +88,9 @@ struct CWILLUSTRATION_EXPORT LabelRequest
 {
   double AnchorX = 0, AnchorY = 0; ///< pixels
   double Width = 0, Height = 0;    ///< of the text box, pixels
+  /// The column: -1 the layout's choice (by anchor x), 0 the left one, 1 the right one (a
+  /// caller moves a label whose leader would cross what it must not).
+  int Side = -1;
 };
 
 struct CWILLUSTRATION_EXPORT LabelLayoutParameters
@@ -116,6 +119,17 @@ struct CWILLUSTRATION_EXPORT LabelPlacement
 CWILLUSTRATION_EXPORT std::vector<LabelPlacement> LayoutLabels(
   const std::vector<LabelRequest>& requests, const SilhouetteProfile* profile,
   const LabelLayoutParameters& parameters);
+
+/// Where a placed label's leader ends when drawn from the anchor (ax, ay): the label's edge
+/// nearest the anchor (its inner edge in a column; above or below it when the anchor is under
+/// the label's width; the layout's leader point when the anchor is under the label).
+CWILLUSTRATION_EXPORT std::array<double, 2> LeaderEnd(
+  const LabelPlacement& placement, double ax, double ay);
+
+/// Pixels of the given parts that the segment (ax, ay)-(bx, by) passes over (sampled once per
+/// pixel of its length, the end points included).
+CWILLUSTRATION_EXPORT int SegmentPixelsOnParts(const PartIdImage& ids,
+  const std::vector<int>& parts, double ax, double ay, double bx, double by);
 
 /// True when segments ab and cd cross at a point interior to both (touching ends or collinear
 /// overlaps are not crossings).

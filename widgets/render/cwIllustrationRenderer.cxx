@@ -875,7 +875,7 @@ LabelReport AddLabels(vtkRenderer* renderer, vtkPartitionedDataSetCollection* mo
     }
     return false;
   };
-  const SilhouetteProfile profile = ComputeSilhouetteProfile(ids);
+  SilhouetteProfile profile = ComputeSilhouetteProfile(ids);
   std::vector<LabelPlacement> placed = LayoutLabels(requests, &profile, par);
   if (std::any_of(placed.begin(), placed.end(),
         [&](const LabelPlacement& q) { return q.Placed && coversTarget(q); }))
@@ -888,14 +888,45 @@ LabelReport AddLabels(vtkRenderer* renderer, vtkPartitionedDataSetCollection* mo
         id = -1;
       }
     }
-    const SilhouetteProfile targetProfile = ComputeSilhouetteProfile(only);
-    placed = LayoutLabels(requests, &targetProfile, par);
+    profile = ComputeSilhouetteProfile(only);
+    placed = LayoutLabels(requests, &profile, par);
   }
-  for (LabelPlacement& q : placed)
+  // Nor does another part's leader cross a target (a line over the part the picture is about
+  // reads as an edge of it): such a label moves to the other column, and is dropped if its
+  // leader still crosses a target there.
+  auto crossesTarget = [&](size_t q)
   {
-    if (q.Placed && coversTarget(q))
+    if (!placed[q].Placed || targets.empty() ||
+      std::find(targets.begin(), targets.end(), report.Parts[requestOf[q]]) != targets.end())
     {
-      q.Placed = false;
+      return false;
+    }
+    const double ax = requests[q].AnchorX, ay = requests[q].AnchorY;
+    const std::array<double, 2> end = LeaderEnd(placed[q], ax, ay);
+    return SegmentPixelsOnParts(ids, targets, ax, ay, end[0], end[1]) > 0;
+  };
+  for (int round = 0; round < 3; ++round) // a move can bring another leader over a target
+  {
+    bool moved = false;
+    for (size_t q = 0; q < placed.size(); ++q)
+    {
+      if (requests[q].Side < 0 && crossesTarget(q))
+      {
+        requests[q].Side = placed[q].Left ? 1 : 0;
+        moved = true;
+      }
+    }
+    if (!moved)
+    {
+      break;
+    }
+    placed = LayoutLabels(requests, &profile, par);
+  }
+  for (size_t q = 0; q < placed.size(); ++q)
+  {
+    if (placed[q].Placed && (coversTarget(placed[q]) || crossesTarget(q)))
+    {
+      placed[q].Placed = false;
     }
   }
   // An emphasized label the columns could not take (a target filling the picture's width)
@@ -953,27 +984,9 @@ LabelReport AddLabels(vtkRenderer* renderer, vtkPartitionedDataSetCollection* mo
     labelActors.push_back(label);
     // The leader meets the label's edge nearest its anchor (a label over the model, in a
     // framed picture, may have its anchor beside or below it rather than inwards).
-    const LabelPlacement& lp = placed[q];
-    double lx = lp.LeaderX, ly = lp.LeaderY;
     const double ax = requests[q].AnchorX, ay = requests[q].AnchorY;
-    if (ax < lp.X)
-    {
-      lx = lp.X;
-    }
-    else if (ax > lp.X + lp.Width)
-    {
-      lx = lp.X + lp.Width;
-    }
-    else
-    {
-      lx = ax;
-      ly = ay < lp.Y ? lp.Y : lp.Y + lp.Height;
-    }
-    if (ax >= lp.X && ax <= lp.X + lp.Width && ay >= lp.Y && ay <= lp.Y + lp.Height)
-    {
-      lx = lp.LeaderX; // the anchor under the label: the layout's leader
-      ly = lp.LeaderY;
-    }
+    const std::array<double, 2> end = LeaderEnd(placed[q], ax, ay);
+    const double lx = end[0], ly = end[1];
     report.Placements[k].LeaderX = lx;
     report.Placements[k].LeaderY = ly;
     const vtkIdType a = points->InsertNextPoint(ax, ay, 0);
