@@ -17,9 +17,10 @@
 // held-out (and --exact) row: each query's K nearest re-ranked by the rotation-invariant
 // distance (cw::RerankByRotationInvariantSsd, the SO(3) correlation of the full grids).
 //
-// `cutaway eval-retrieval --part-in-whole SPEC.json [--weight W] [--plot PR.png] [--json]`:
-// the part-in-whole experiment of section 8.2 (Figure 13) on the wholes and labelled parts of
-// a data file (cw::ReadPartInWholeSpec, cw::RegionWholes, cw::EvaluatePartInWhole): no index,
+// `cutaway eval-retrieval --part-in-whole SPEC.json [--wholes regions|variants|models]
+// [--weight W] [--plot PR.png] [--json]`: the part-in-whole experiment of section 8.2
+// (Figure 13) on the wholes and labelled parts of a data file (cw::ReadPartInWholeSpec;
+// cw::RegionWholes, cw::ClassSubsetWholes or cw::ModelWholes; cw::EvaluatePartInWhole): no index,
 // every whole's exact SSD grid computed here; weighted (w = W, default 10) against unweighted
 // precision-recall for "models holding a part of the query part's class".
 #include "cwChartPlot.h"
@@ -81,8 +82,11 @@ int RunPartInWhole(const std::string& specPath, const std::string& wholeKind, do
   std::vector<std::size_t> wholesPerSource;
   for (std::size_t s = 0; s < spec.Sources.size(); ++s)
   {
-    auto regions = wholeKind == "variants" ? cw::ClassSubsetWholes(spec.Sources[s], s, spec.Classes)
-                                           : cw::RegionWholes(spec.Sources[s], s);
+    // models: the paper's protocol, each source one whole (its own model).
+    auto regions = wholeKind == "models"
+      ? std::vector<cw::PartInWholeModel>{ cw::ModelWholes(spec.Sources)[s] }
+      : wholeKind == "variants" ? cw::ClassSubsetWholes(spec.Sources[s], s, spec.Classes)
+                                : cw::RegionWholes(spec.Sources[s], s);
     wholesPerSource.push_back(regions.size());
     wholes.insert(wholes.end(), regions.begin(), regions.end());
   }
@@ -324,10 +328,11 @@ Command RegisterEvalRetrieval(CLI::App& app)
     ->check(CLI::Range(1.0, 1e6));
   sub
     ->add_option("--wholes", a->Wholes,
-      "--part-in-whole: regions (each model, its halves, quarters, eighths) or variants (24 "
-      "copies of each model, each without a random half of its classes)")
+      "--part-in-whole: regions (each model, its halves, quarters, eighths), variants (24 "
+      "copies of each model, each without a random half of its classes) or models (each "
+      "model one whole, the paper's protocol)")
     ->capture_default_str()
-    ->check(CLI::IsMember({ "regions", "variants" }));
+    ->check(CLI::IsMember({ "regions", "variants", "models" }));
   sub->add_option("--plot", a->Plot, "Write the precision-recall curves as a PNG");
   sub->add_flag(
     "--exact", a->Exact, "Rank with the full SSD grids too (slow), besides the compressed");

@@ -129,6 +129,94 @@ void ParallelFor(std::size_t count, int threads, const Body& body)
 
 } // namespace
 
+std::vector<PartInWholeModel> ModelWholes(const std::vector<PartInWholeSource>& sources)
+{
+  std::vector<PartInWholeModel> out;
+  for (std::size_t s = 0; s < sources.size(); ++s)
+  {
+    PartInWholeModel whole;
+    whole.Name = sources[s].Name;
+    whole.Source = s;
+    for (std::size_t p = 0; p < sources[s].Parts.size(); ++p)
+    {
+      whole.Parts.push_back(p);
+    }
+    out.push_back(std::move(whole));
+  }
+  return out;
+}
+
+std::vector<SurfaceMesh> ConnectedComponents(const SurfaceMesh& mesh)
+{
+  // Points of identical coordinates get one id; union-find over ids by triangle.
+  std::map<std::array<double, 3>, std::uint32_t> ids;
+  std::vector<std::uint32_t> id(mesh.Points.size());
+  for (std::size_t i = 0; i < mesh.Points.size(); ++i)
+  {
+    id[i] = ids.emplace(mesh.Points[i], static_cast<std::uint32_t>(ids.size())).first->second;
+  }
+  std::vector<std::uint32_t> parent(ids.size());
+  for (std::size_t i = 0; i < parent.size(); ++i)
+  {
+    parent[i] = static_cast<std::uint32_t>(i);
+  }
+  auto find = [&](std::uint32_t a)
+  {
+    while (parent[a] != a)
+    {
+      a = parent[a] = parent[parent[a]];
+    }
+    return a;
+  };
+  for (std::size_t t = 0; t < mesh.Triangles.size(); ++t)
+  {
+    for (auto v : mesh.Triangles[t])
+    {
+      if (v >= mesh.Points.size())
+      {
+        throw std::invalid_argument("triangle " + std::to_string(t) + " uses point " +
+          std::to_string(v) + " of " + std::to_string(mesh.Points.size()));
+      }
+    }
+    const auto a = find(id[mesh.Triangles[t][0]]);
+    parent[find(id[mesh.Triangles[t][1]])] = a;
+    parent[find(id[mesh.Triangles[t][2]])] = a;
+  }
+  std::map<std::uint32_t, std::size_t> component; // root -> index, by first triangle
+  std::vector<SurfaceMesh> out;
+  std::vector<std::map<std::uint32_t, std::uint32_t>> local;
+  const bool selected = mesh.Selected.size() == mesh.Triangles.size();
+  for (std::size_t t = 0; t < mesh.Triangles.size(); ++t)
+  {
+    const auto root = find(id[mesh.Triangles[t][0]]);
+    const auto it = component.emplace(root, out.size()).first;
+    if (it->second == out.size())
+    {
+      out.emplace_back();
+      local.emplace_back();
+    }
+    SurfaceMesh& c = out[it->second];
+    std::array<std::uint32_t, 3> tri{};
+    for (int k = 0; k < 3; ++k)
+    {
+      const auto v = mesh.Triangles[t][static_cast<std::size_t>(k)];
+      const auto inserted =
+        local[it->second].emplace(v, static_cast<std::uint32_t>(c.Points.size()));
+      if (inserted.second)
+      {
+        c.Points.push_back(mesh.Points[v]);
+      }
+      tri[static_cast<std::size_t>(k)] = inserted.first->second;
+    }
+    c.Triangles.push_back(tri);
+    if (selected)
+    {
+      c.Selected.push_back(mesh.Selected[t]);
+    }
+  }
+  return out;
+}
+
 std::vector<PartInWholeModel> RegionWholes(
   const PartInWholeSource& source, std::size_t sourceIndex, std::size_t minParts)
 {
@@ -418,6 +506,144 @@ namespace
   throw std::runtime_error(path + ": " + problem);
 }
 
+// One entry of "components": an index or an inclusive range "A-B" (A <= B).
+std::vector<std::size_t> ComponentIndices(
+  const std::string& path, const std::string& source, const nlohmann::json& item, std::size_t count)
+{
+  std::size_t first = 0, last = 0;
+  if (item.is_number_unsigned())
+  {
+    first = last = item.get<std::size_t>();
+  }
+  else if (item.is_string())
+  {
+    const std::string text = item.get<std::string>();
+    std::smatch m;
+    if (!std::regex_match(text, m, std::regex("^([0-9]{1,9})-([0-9]{1,9})$")))
+    {
+      Fail(
+        path, "source '" + source + "': component '" + text + "' is not an index or a range A-B");
+    }
+    first = std::stoul(m[1].str());
+    last = std::stoul(m[2].str());
+    if (first > last)
+    {
+      Fail(path, "source '" + source + "': component range '" + text + "' runs backwards");
+    }
+  }
+  else
+  {
+    Fail(path,
+      "source '" + source + "': component " + item.dump() +
+        " is not an index (>= 0) or a range \"A-B\"");
+  }
+  if (last >= count)
+  {
+    Fail(path,
+      "source '" + source + "': component " + std::to_string(last) +
+        " does not exist (the model has " + std::to_string(count) + " connected components, 0-" +
+        std::to_string(count - 1) + ")");
+  }
+  std::vector<std::size_t> out;
+  for (std::size_t i = first; i <= last; ++i)
+  {
+    out.push_back(i);
+  }
+  return out;
+}
+
+// A source cut into connected components (the model's meshes appended in order), its entries
+// naming components by index; unnamed components stay unlabelled ("component N").
+void ReadComponentSource(const std::string& path, const nlohmann::json& s,
+  vtkPartitionedDataSetCollection* collection, const std::string& model,
+  const std::map<std::string, int>& classId, PartInWholeSource& source, PartInWholeSpec& spec)
+{
+  SurfaceMesh all;
+  for (unsigned int i = 0; i < GetNumberOfParts(collection); ++i)
+  {
+    Append(SurfaceFromPolyData(GetPartMesh(collection, i)), all);
+  }
+  const auto components = ConnectedComponents(all);
+  if (components.empty())
+  {
+    Fail(path, "source '" + source.Name + "': model " + model + " has no triangle");
+  }
+  std::vector<int> owner(components.size(), -1);
+  int entryIndex = 0;
+  for (const auto& entry : s.at("parts"))
+  {
+    if (entry.contains("meshes"))
+    {
+      Fail(path,
+        "source '" + source.Name +
+          "' is split into components: its entries name \"components\", not \"meshes\"");
+    }
+    const std::string cls = entry.at("class").get<std::string>();
+    const auto it = classId.find(cls);
+    if (it == classId.end())
+    {
+      Fail(path, "source '" + source.Name + "': unknown class '" + cls + "'");
+    }
+    std::vector<std::size_t> matched;
+    for (const auto& item : entry.at("components"))
+    {
+      for (auto i : ComponentIndices(path, source.Name, item, components.size()))
+      {
+        if (owner[i] >= 0)
+        {
+          Fail(path,
+            "source '" + source.Name + "': component " + std::to_string(i) + " is labelled twice");
+        }
+        owner[i] = entryIndex;
+        matched.push_back(i);
+      }
+    }
+    if (matched.empty())
+    {
+      Fail(
+        path, "source '" + source.Name + "': an entry of class '" + cls + "' names no component");
+    }
+    if (entry.contains("part"))
+    {
+      SurfaceMesh part;
+      for (auto i : matched)
+      {
+        Append(components[i], part);
+      }
+      source.PartNames.push_back(entry["part"].get<std::string>());
+      source.Parts.push_back(std::move(part));
+      source.PartClasses.push_back(it->second);
+    }
+    else
+    {
+      for (auto i : matched)
+      {
+        source.PartNames.push_back("component " + std::to_string(i));
+        source.Parts.push_back(components[i]);
+        source.PartClasses.push_back(it->second);
+      }
+    }
+    ++entryIndex;
+  }
+  std::vector<std::string> unlabelled;
+  for (std::size_t i = 0; i < components.size(); ++i)
+  {
+    if (owner[i] < 0)
+    {
+      unlabelled.push_back("component " + std::to_string(i));
+      source.PartNames.push_back(unlabelled.back());
+      source.Parts.push_back(components[i]);
+      source.PartClasses.push_back(-1);
+    }
+  }
+  for (auto& p : source.Parts)
+  {
+    p.Selected.clear();
+  }
+  spec.Sources.push_back(std::move(source));
+  spec.Unlabelled.push_back(std::move(unlabelled));
+}
+
 } // namespace
 
 PartInWholeSpec ReadPartInWholeSpec(const std::string& path)
@@ -461,6 +687,13 @@ PartInWholeSpec ReadPartInWholeSpec(const std::string& path)
     {
       PartInWholeSource source;
       source.Name = s.at("name").get<std::string>();
+      for (const auto& earlier : spec.Sources)
+      {
+        if (earlier.Name == source.Name)
+        {
+          Fail(path, "source '" + source.Name + "' is listed twice");
+        }
+      }
       std::filesystem::path model = s.at("model").get<std::string>();
       if (model.is_relative())
       {
@@ -480,6 +713,18 @@ PartInWholeSpec ReadPartInWholeSpec(const std::string& path)
       }
       Diagnostics diag;
       auto collection = ReadModel(model.string(), &diag);
+      const std::string split = s.value("split", "meshes");
+      if (split == "components")
+      {
+        ReadComponentSource(path, s, collection, model.string(), classId, source, spec);
+        continue;
+      }
+      if (split != "meshes")
+      {
+        Fail(path,
+          "source '" + source.Name + "': \"split\" is '" + split +
+            "'; it is \"meshes\" (the default) or \"components\"");
+      }
       const unsigned int meshes = GetNumberOfParts(collection);
       std::vector<std::string> meshNames(meshes);
       for (unsigned int i = 0; i < meshes; ++i)
@@ -490,6 +735,12 @@ PartInWholeSpec ReadPartInWholeSpec(const std::string& path)
       int entryIndex = 0;
       for (const auto& entry : s.at("parts"))
       {
+        if (entry.contains("components"))
+        {
+          Fail(path,
+            "source '" + source.Name +
+              "': \"components\" needs the source's \"split\": \"components\"");
+        }
         const std::string cls = entry.at("class").get<std::string>();
         const auto it = classId.find(cls);
         if (it == classId.end())

@@ -5,9 +5,12 @@
 // over the queries. The descriptor and distance are section 5's SSD (exact grids, the 8 axial
 // flips), so a query model's one unweighted grid serves all its selections (WeightSsdGrid).
 //
-// The paper had 116 chairs of one collection. Here the wholes are sub-assemblies of a few big
-// multi-part models (RegionWholes: each model, its halves, quarters and eighths), with their
-// parts labelled by shape kind in a data file (ReadPartInWholeSpec).
+// The paper had 116 chairs of one collection, each a whole with its labelled parts
+// (ModelWholes: one whole per model; parts of a model without groups are its connected
+// components, ConnectedComponents). The wholes can also be sub-assemblies of a few big
+// multi-part models (RegionWholes: each model, its halves, quarters and eighths; or
+// ClassSubsetWholes), with their parts labelled by shape kind in a data file
+// (ReadPartInWholeSpec).
 #ifndef cwPartInWhole_h
 #define cwPartInWhole_h
 
@@ -43,6 +46,19 @@ struct CWSHAPESEARCH_EXPORT PartInWholeModel
   std::size_t Source = 0;
   std::vector<std::size_t> Parts; ///< indices into the source's parts, ascending
 };
+
+/// The paper's wholes (section 8.2): every source is one whole model holding all its parts
+/// (named as the source).
+CWSHAPESEARCH_EXPORT std::vector<PartInWholeModel> ModelWholes(
+  const std::vector<PartInWholeSource>& sources);
+
+/// Connected components of a surface after merging points of identical coordinates (two
+/// triangles sharing a merged point are connected). Deterministic order, a function of the
+/// triangle order alone: component 0 holds triangle 0, component k + 1 the first triangle in
+/// no earlier component. Each component has its own points, in the order its triangles first
+/// use them; Selected is carried per triangle when the input has it. Triangles with an index
+/// past Points throw std::invalid_argument.
+CWSHAPESEARCH_EXPORT std::vector<SurfaceMesh> ConnectedComponents(const SurfaceMesh& mesh);
 
 /// The source itself, its halves along each axis, its quarters in each pair of axes and its
 /// eighths (27 regions), about the middle of the source's bounding box; a part belongs to the
@@ -112,9 +128,12 @@ struct CWSHAPESEARCH_EXPORT PartInWholeSpec
 };
 
 /// Reads the data file and the models it names (relative model paths are relative to the
-/// data file's folder), grouping the models' mesh parts into labelled parts. Throws
-/// std::runtime_error naming the file and the problem: unreadable JSON, a missing model, an
-/// unknown class, a name or pattern matching no part, a part labelled twice.
+/// data file's folder), grouping the models' mesh parts into labelled parts; a source with
+/// "split": "components" is cut into its connected components (ConnectedComponents of all
+/// its meshes in order) and its entries name them by index ("components": [0, "2-5"]).
+/// Throws std::runtime_error naming the file, the source and the problem: unreadable JSON, a
+/// missing model, an unknown class, a name or pattern matching no part, a component index out
+/// of range, a part labelled twice.
 CWSHAPESEARCH_EXPORT PartInWholeSpec ReadPartInWholeSpec(const std::string& path);
 
 } // namespace cw

@@ -4,16 +4,20 @@
 // Unweighted, the handle (most of the surface) decides which wholes are near; with the tip
 // selected at w = 10, the tip does. Relevant = the wholes with the query's kind of tip.
 // Also: reweighting a grid equals rasterizing the selection, the precision-recall of a known
-// ranking, the region wholes of eight cubes, and bad wholes.
+// ranking, the region wholes of eight cubes, and bad wholes; the paper's wholes (each model
+// one whole) read from OBJ files without groups, their parts named as connected components,
+// and the data file's errors for them.
 #include "cwBoxMesh.h"
 #include "cwPartInWhole.h"
 #include "cwRetrievalEvaluation.h"
 #include "cwSsdDescriptor.h"
+#include "cwTestUtil.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <set>
 
 namespace
@@ -299,4 +303,207 @@ TEST(PartInWhole, ClassSubsetWholesDropWholeClasses)
       EXPECT_EQ(w.Name.find(" -" + names[c]) != std::string::npos, !has0) << w.Name;
     }
   }
+}
+
+namespace
+{
+
+// Writes the meshes as one OBJ with no groups (one mesh, as the retrieval-dev OBJs are).
+void WriteObj(const std::string& path, const std::vector<cw::SurfaceMesh>& meshes)
+{
+  std::ofstream out(path);
+  std::size_t base = 1;
+  for (const auto& m : meshes)
+  {
+    for (const auto& p : m.Points)
+    {
+      out << "v " << p[0] << " " << p[1] << " " << p[2] << "\n";
+    }
+    for (const auto& t : m.Triangles)
+    {
+      out << "f " << base + t[0] << " " << base + t[1] << " " << base + t[2] << "\n";
+    }
+    base += m.Points.size();
+  }
+}
+
+// The same mesh with every triangle given its own three points (as exporters that split
+// vertices by normal write them).
+cw::SurfaceMesh Soup(const cw::SurfaceMesh& m)
+{
+  cw::SurfaceMesh out;
+  for (const auto& t : m.Triangles)
+  {
+    const auto base = static_cast<std::uint32_t>(out.Points.size());
+    for (auto v : t)
+    {
+      out.Points.push_back(m.Points[v]);
+    }
+    out.Triangles.push_back({ { base, base + 1, base + 2 } });
+  }
+  return out;
+}
+
+} // namespace
+
+TEST(PartInWhole, ConnectedComponentsMergeIdenticalPointsInFirstTriangleOrder)
+{
+  // Triangles in the order: box B, box A (as a triangle soup), box C touching A at one corner
+  // point, box B again. A and C are one component (the shared corner, once merged); B is
+  // another; B comes first because triangle 0 is B's.
+  const auto a = Soup(Boxes({ { 0, 0, 0, 1, 1, 1 } }));
+  const auto b = Boxes({ { 5, 0, 0, 6, 1, 1 } });
+  const auto c = Boxes({ { 1, 1, 1, 2, 2, 2 } });
+  const auto b2 = Boxes({ { 5, 0, 2, 6, 1, 3 } }); // separate from everything
+  cw::SurfaceMesh mesh;
+  for (const auto* part : { &b, &a, &c, &b2 })
+  {
+    const auto base = static_cast<std::uint32_t>(mesh.Points.size());
+    mesh.Points.insert(mesh.Points.end(), part->Points.begin(), part->Points.end());
+    for (const auto& t : part->Triangles)
+    {
+      mesh.Triangles.push_back({ { t[0] + base, t[1] + base, t[2] + base } });
+    }
+  }
+  mesh.Selected.assign(mesh.Triangles.size(), 0);
+  mesh.Selected[12] = 1; // A's first triangle
+  const auto parts = cw::ConnectedComponents(mesh);
+  ASSERT_EQ(parts.size(), 3u);
+  EXPECT_EQ(parts[0].Triangles.size(), 12u); // B
+  EXPECT_EQ(parts[0].Points.size(), 8u);
+  EXPECT_EQ(parts[1].Triangles.size(), 24u); // A (soup: 36 points) and C (8)
+  EXPECT_EQ(parts[1].Points.size(), 36u + 8u);
+  EXPECT_EQ(parts[2].Triangles.size(), 12u); // B2
+  EXPECT_EQ(parts[2].Points[0][2], 2.0);
+  ASSERT_EQ(parts[1].Selected.size(), 24u);
+  EXPECT_EQ(parts[1].Selected[0], 1);
+  EXPECT_EQ(std::count(parts[1].Selected.begin(), parts[1].Selected.end(), 1), 1);
+  // Every triangle keeps its corners.
+  for (std::size_t k = 0; k < 12; ++k)
+  {
+    for (int v = 0; v < 3; ++v)
+    {
+      EXPECT_EQ(parts[0].Points[parts[0].Triangles[k][v]], b.Points[b.Triangles[k][v]]);
+    }
+  }
+  EXPECT_TRUE(cw::ConnectedComponents(cw::SurfaceMesh()).empty());
+  mesh.Triangles.push_back({ { 0, 1, 999 } });
+  EXPECT_THROW(cw::ConnectedComponents(mesh), std::invalid_argument);
+}
+
+TEST(PartInWhole, ModelWholesFromComponentsWeightingFindsTheSharedPart)
+{
+  // The nine tip/handle wholes above, each an OBJ without groups: the handle shares its corner
+  // (0, 0, 1) with the slab, so slab + handle are component 0 and the tip component 1. The
+  // data file labels only the tip, by component index; each model is one whole.
+  cwtest::TempDir dir;
+  std::string sources;
+  for (std::size_t t = 0; t < Tips.size(); ++t)
+  {
+    for (std::size_t h = 0; h < Handles.size(); ++h)
+    {
+      const std::string name = "tip" + std::to_string(t) + "-handle" + std::to_string(h);
+      WriteObj(dir.File(name + ".obj"), { Boxes({ Slab }), Boxes(Handles[h]), Boxes(Tips[t]) });
+      sources += std::string(sources.empty() ? "" : ",") + R"({"name": ")" + name +
+        R"(", "model": ")" + name + R"(.obj", "split": "components", "parts": [{"class": "tip)" +
+        std::to_string(t) + R"(", "components": [1], "part": "tip"}]})";
+    }
+  }
+  const std::string spec = cwtest::WriteText(dir.File("spec.json"),
+    R"({"format": "cutaway-part-in-whole", "version": 1, "classes": [{"name": "tip0"},
+      {"name": "tip1"}, {"name": "tip2"}], "sources": [)" +
+      sources + "]}");
+  const auto read = cw::ReadPartInWholeSpec(spec);
+  ASSERT_EQ(read.Sources.size(), 9u);
+  for (std::size_t s = 0; s < 9; ++s)
+  {
+    const auto& src = read.Sources[s];
+    ASSERT_EQ(src.Parts.size(), 2u) << src.Name; // the tip, then component 0 unlabelled
+    EXPECT_EQ(src.PartNames, (std::vector<std::string>{ "tip", "component 0" }));
+    EXPECT_EQ(src.PartClasses, (std::vector<int>{ static_cast<int>(s / 3), -1 }));
+    EXPECT_EQ(src.Parts[0].Triangles.size(), 12u);
+    EXPECT_EQ(src.Parts[1].Triangles.size(), 24u);
+    EXPECT_EQ(read.Unlabelled[s], (std::vector<std::string>{ "component 0" }));
+  }
+  const auto wholes = cw::ModelWholes(read.Sources);
+  ASSERT_EQ(wholes.size(), 9u);
+  for (std::size_t w = 0; w < 9; ++w)
+  {
+    EXPECT_EQ(wholes[w].Source, w);
+    EXPECT_EQ(wholes[w].Name, read.Sources[w].Name);
+    EXPECT_EQ(wholes[w].Parts, (std::vector<std::size_t>{ 0, 1 }));
+  }
+  const auto r = cw::EvaluatePartInWhole(read.Sources, wholes, SmallGrid());
+  ASSERT_EQ(r.Queries.size(), 9u);
+  for (std::size_t i = 0; i < 9; ++i)
+  {
+    EXPECT_EQ(r.Queries[i].Relevant, 2u);
+    const auto weighted = Ranking(r.Weighted, i, 9, i);
+    EXPECT_EQ(weighted[0] / 3, i / 3)
+      << wholes[i].Name << " weighted nearest " << wholes[weighted[0]].Name;
+    EXPECT_EQ(weighted[1] / 3, i / 3) << wholes[i].Name;
+  }
+  EXPECT_DOUBLE_EQ(r.WeightedCurve.Area(), 1.0);
+  EXPECT_LT(r.UnweightedCurve.Area(), 0.6);
+}
+
+TEST(PartInWhole, ComponentDataFileErrorsNameTheProblem)
+{
+  cwtest::TempDir dir;
+  WriteObj(dir.File("two.obj"), { Boxes({ Slab }), Boxes(Tips[0]) }); // components 0 and 1
+  WriteObj(dir.File("cubes.obj"), { Boxes({ Slab }) });
+  const auto expectError =
+    [&](const std::string& sourceFields, const std::string& parts, const std::string& message)
+  {
+    const std::string spec = cwtest::WriteText(dir.File("bad.json"),
+      R"({"format": "cutaway-part-in-whole", "version": 1, "classes": [{"name": "a"}],
+        "sources": [{"name": "two", "model": "two.obj")" +
+        sourceFields + R"(, "parts": [)" + parts + "]}]}");
+    try
+    {
+      cw::ReadPartInWholeSpec(spec);
+      ADD_FAILURE() << "no error for " << parts;
+    }
+    catch (const std::runtime_error& e)
+    {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("bad.json"), std::string::npos) << what;
+      EXPECT_NE(what.find(message), std::string::npos) << what;
+    }
+  };
+  const std::string split = R"(, "split": "components")";
+  expectError(split, R"({"class": "a", "components": [2]})",
+    "source 'two': component 2 does not exist (the model has 2 connected components, 0-1)");
+  expectError(split, R"({"class": "a", "components": ["0-5"]})", "component 5 does not exist");
+  expectError(split, R"({"class": "a", "components": [0]}, {"class": "a", "components": ["0-1"]})",
+    "component 0 is labelled twice");
+  expectError(split, R"({"class": "a", "components": ["1-0"]})", "runs backwards");
+  expectError(split, R"({"class": "a", "components": ["legs"]})", "is not an index or a range");
+  expectError(split, R"({"class": "a", "components": [-1]})", "is not an index");
+  expectError(split, R"({"class": "a", "components": []})", "names no component");
+  expectError(split, R"({"class": "b", "components": [0]})", "unknown class 'b'");
+  expectError(split, R"({"class": "a", "meshes": ["x"]})", "its entries name \"components\"");
+  expectError("", R"({"class": "a", "components": [0]})",
+    "\"components\" needs the source's \"split\": \"components\"");
+  expectError(
+    R"(, "split": "groups")", R"({"class": "a", "components": [0]})", "\"split\" is 'groups'");
+  // A source named twice (its model's whole would be ambiguous).
+  const std::string twice = cwtest::WriteText(dir.File("twice.json"),
+    R"({"format": "cutaway-part-in-whole", "version": 1, "classes": [{"name": "a"}],
+      "sources": [{"name": "s", "model": "two.obj", "split": "components", "parts": []},
+                  {"name": "s", "model": "cubes.obj", "split": "components", "parts": []}]})");
+  EXPECT_THROW(
+    {
+      try
+      {
+        cw::ReadPartInWholeSpec(twice);
+      }
+      catch (const std::runtime_error& e)
+      {
+        EXPECT_NE(std::string(e.what()).find("source 's' is listed twice"), std::string::npos)
+          << e.what();
+        throw;
+      }
+    },
+    std::runtime_error);
 }
