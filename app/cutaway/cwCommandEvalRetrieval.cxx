@@ -255,9 +255,20 @@ int RunPartInWhole(const std::string& specPath, const std::string& wholeKind, do
     std::cout << out.dump(2) << "\n";
     return static_cast<int>(ExitOk);
   }
+  // Per source only for a few sources (the models protocol has one whole per source).
+  const bool perSource = wholeKind != "models";
+  std::size_t partCount = 0;
+  for (const auto& source : spec.Sources)
+  {
+    partCount += source.Parts.size();
+  }
   std::printf(
     "part-in-whole: %zu wholes (%s) from %zu sources (", W, wholeKind.c_str(), spec.Sources.size());
-  for (std::size_t s = 0; s < spec.Sources.size(); ++s)
+  if (!perSource)
+  {
+    std::printf("%zu parts", partCount);
+  }
+  for (std::size_t s = 0; perSource && s < spec.Sources.size(); ++s)
   {
     std::printf("%s%s: %zu parts, %zu wholes", s ? "; " : "", spec.Sources[s].Name.c_str(),
       spec.Sources[s].Parts.size(), wholesPerSource[s]);
@@ -265,8 +276,10 @@ int RunPartInWhole(const std::string& specPath, const std::string& wholeKind, do
   std::printf("), %zu classes\n", spec.Classes.size());
   std::printf("%zu queries (whole, labelled part); %zu have a relevant whole and are ranked\n",
     r.Queries.size(), ranked);
-  std::printf("descriptor per whole: median %.1f ms, max %.1f ms (", 1000 * median, 1000 * slowest);
-  for (std::size_t s = 0, first = 0; s < spec.Sources.size(); first += wholesPerSource[s], ++s)
+  std::printf("descriptor per whole: median %.1f ms, max %.1f ms%s", 1000 * median, 1000 * slowest,
+    perSource ? " (" : "");
+  for (std::size_t s = 0, first = 0; perSource && s < spec.Sources.size();
+       first += wholesPerSource[s], ++s)
   {
     std::vector<double> own(r.DescriptorSeconds.begin() + static_cast<std::ptrdiff_t>(first),
       r.DescriptorSeconds.begin() + static_cast<std::ptrdiff_t>(first + wholesPerSource[s]));
@@ -274,7 +287,7 @@ int RunPartInWhole(const std::string& specPath, const std::string& wholeKind, do
     std::printf("%s%s median %.1f ms", s ? ", " : "", spec.Sources[s].Name.c_str(),
       own.empty() ? 0.0 : 1000 * own[own.size() / 2]);
   }
-  std::printf("); all: %.1f s\n", seconds);
+  std::printf("%sall: %.1f s\n", perSource ? "); " : "; ", seconds);
   std::printf("%-20s %8s %8s %8s\n", "query", "PR-area", "P@R0.25", "P@R0.5");
   std::printf("%-20s %8.3f %8.3f %8.3f\n", weightedName, r.WeightedCurve.Area(),
     r.WeightedCurve.At(0.25), r.WeightedCurve.At(0.5));

@@ -12,6 +12,7 @@
 
 #include <filesystem>
 #include <map>
+#include <set>
 
 namespace
 {
@@ -81,4 +82,70 @@ TEST(PartInWholeShared, EveryPartLabelledAndTheEngineRegionsRun)
     changed += std::abs(r.Weighted[i] - r.Unweighted[i]) > 1e-6 ? 1 : 0;
   }
   EXPECT_GT(changed, r.Weighted.size() / 2);
+}
+
+// The paper's protocol on real models (resources/part-in-whole/furniture.json): 26 chairs,
+// sofas and tables of ../shared/data/retrieval-dev, each one whole, parts named as connected
+// components. The component counts and triangle counts below were read off the renderings
+// the labels were made from (a changed component order would move them); the curve areas
+// are the figures filters/shape_search/README.md reports.
+TEST(PartInWholeShared, FurnitureComponentLabelsParseAndRun)
+{
+  if (cwtest::SharedData("retrieval-dev/labels.csv").empty())
+  {
+    GTEST_SKIP() << "SKIPPED: needs ../shared/data/retrieval-dev";
+  }
+  const auto spec = cw::ReadPartInWholeSpec(CUTAWAY_RESOURCES "/part-in-whole/furniture.json");
+  ASSERT_EQ(spec.Sources.size(), 26u);
+  std::map<std::string, int> members;
+  std::map<std::string, const cw::PartInWholeSource*> byName;
+  for (std::size_t s = 0; s < spec.Sources.size(); ++s)
+  {
+    byName[spec.Sources[s].Name] = &spec.Sources[s];
+    std::set<int> classes;
+    for (int c : spec.Sources[s].PartClasses)
+    {
+      if (c >= 0)
+      {
+        EXPECT_TRUE(classes.insert(c).second) << spec.Sources[s].Name << ": a class twice";
+        ++members[spec.Classes[static_cast<std::size_t>(c)]];
+      }
+    }
+  }
+  const std::map<std::string, int> expected = { { "four legs", 13 }, { "solid back", 9 },
+    { "seat", 8 }, { "round top", 6 }, { "swivel base", 5 }, { "rectangular top", 5 },
+    { "apron", 4 }, { "slatted back", 3 }, { "stretchers", 3 }, { "seat shell", 3 }, { "arms", 3 },
+    { "seat cushions", 3 }, { "upholstered base", 3 }, { "sofa arms", 3 }, { "short feet", 2 },
+    { "pedestal base", 2 }, { "tubular frame", 1 } };
+  EXPECT_EQ(members, expected);
+  const auto triangles = [&](const std::string& model, const std::string& part)
+  {
+    const auto* s = byName.at(model);
+    for (std::size_t i = 0; i < s->Parts.size(); ++i)
+    {
+      if (s->PartNames[i] == part)
+      {
+        return s->Parts[i].Triangles.size();
+      }
+    }
+    ADD_FAILURE() << model << " has no part " << part;
+    return std::size_t(0);
+  };
+  EXPECT_EQ(triangles("NonWheelChair/D00185", "seat"), 84u);               // component 7
+  EXPECT_EQ(triangles("NonWheelChair/D00480", "four legs"), 4u * 276);     // components 7-10
+  EXPECT_EQ(triangles("RoundTable/D00083", "round top"), 124u);            // component 1
+  EXPECT_EQ(triangles("RoundTable/D00083", "pedestal base"), 444u + 1472); // 0 and 2
+  EXPECT_EQ(triangles("WheelChair/D00274", "solid back"), 732u);           // component 20
+  EXPECT_EQ(byName.at("WheelChair/D00274")->Parts.size(), 4u + 9);         // 38 components
+  EXPECT_EQ(byName.at("NonWheelChair/D00037")->Parts.size(), 3u + 11);     // 17 components
+
+  const auto wholes = cw::ModelWholes(spec.Sources);
+  ASSERT_EQ(wholes.size(), 26u);
+  cw::PartInWholeOptions o; // the default 64^3 grid and w = 10, as the README's figures
+  o.Threads = 2;
+  const auto r = cw::EvaluatePartInWhole(spec.Sources, wholes, o);
+  EXPECT_EQ(r.Queries.size(), 76u);
+  EXPECT_EQ(r.WeightedCurve.Queries, 75u); // the tubular frame has no other model
+  EXPECT_NEAR(r.WeightedCurve.Area(), 0.672, 0.005);
+  EXPECT_NEAR(r.UnweightedCurve.Area(), 0.666, 0.005);
 }
