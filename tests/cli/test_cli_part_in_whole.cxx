@@ -163,3 +163,53 @@ TEST(CliPartInWhole, BadDataFilesAndUsage)
   EXPECT_EQ(none.Code, 2);
   EXPECT_NE(none.Err.find("--part-in-whole"), std::string::npos) << none.Err;
 }
+
+TEST(CliPartInWhole, ModelWholesOfComponentSources)
+{
+  // The eight cubes read as one mesh (the groups ignored) split into connected components:
+  // the cubes share no point, so component i is cube i. Two sources on the same file label
+  // different components; --wholes models makes each source one whole.
+  cwtest::TempDir dir;
+  WriteCubes(dir);
+  const std::string spec = cwtest::WriteText(dir.File("models.json"),
+    R"({"format": "cutaway-part-in-whole", "version": 1,
+  "classes": [{"name": "low"}, {"name": "high"}, {"name": "corner"}],
+  "sources": [
+    {"name": "A", "model": "cubes.obj", "split": "components",
+     "parts": [{"class": "low", "components": ["0-3"], "part": "low cubes"},
+               {"class": "corner", "components": [7]}]},
+    {"name": "B", "model": "cubes.obj", "split": "components",
+     "parts": [{"class": "low", "components": [0, 1]}, {"class": "high", "components": ["4-6"]}]}]})");
+  const auto r = Cutaway("-q eval-retrieval --part-in-whole " + spec + " --wholes models --json");
+  ASSERT_EQ(r.Code, 0) << r.Err;
+  const auto j = nlohmann::json::parse(r.Out);
+  EXPECT_EQ(j.at("whole_kind"), "models");
+  EXPECT_EQ(j.at("wholes").get<int>(), 2);
+  EXPECT_EQ(j.at("whole_names"), nlohmann::json::array({ "A", "B" }));
+  // A: "low cubes" (one part of four), component 7, unlabelled 4-6; B: components 0, 1
+  // ("low", a part each), 4, 5, 6 ("high"), unlabelled 2, 3, 7.
+  EXPECT_EQ(j.at("whole_parts").at("A"),
+    nlohmann::json::array(
+      { "low cubes", "component 7", "component 4", "component 5", "component 6" }));
+  EXPECT_EQ(j.at("sources").at(1).at("unlabelled"),
+    nlohmann::json::array({ "component 2", "component 3", "component 7" }));
+  // Queries: A's 2 labelled parts, B's 5; only "low" is in the other whole.
+  EXPECT_EQ(j.at("queries").get<int>(), 7);
+  EXPECT_EQ(j.at("ranked_queries").get<int>(), 3);
+  // The text output names the protocol and counts the parts (A 5, B 8).
+  const auto t = Cutaway("-q eval-retrieval --part-in-whole " + spec + " --wholes models");
+  ASSERT_EQ(t.Code, 0) << t.Err;
+  EXPECT_NE(t.Out.find("2 wholes (models) from 2 sources (13 parts)"), std::string::npos) << t.Out;
+
+  const auto bad = Cutaway("-q eval-retrieval --part-in-whole " +
+    cwtest::WriteText(dir.File("bad.json"),
+      R"({"format": "cutaway-part-in-whole", "classes": [{"name": "a"}], "sources": [{"name":
+      "A", "model": "cubes.obj", "split": "components", "parts": [{"class": "a",
+      "components": [8]}]}]})") +
+    " --wholes models");
+  EXPECT_EQ(bad.Code, 3);
+  EXPECT_NE(bad.Err.find("bad.json"), std::string::npos) << bad.Err;
+  EXPECT_NE(bad.Err.find("component 8 does not exist (the model has 8 connected components"),
+    std::string::npos)
+    << bad.Err;
+}
