@@ -18,8 +18,8 @@
 // distance (cw::RerankByRotationInvariantSsd, the SO(3) correlation of the full grids).
 //
 // `cutaway eval-retrieval --part-in-whole SPEC.json [--wholes regions|variants|models]
-// [--weight W] [--plot PR.png] [--json]`: the part-in-whole experiment of section 8.2
-// (Figure 13) on the wholes and labelled parts of a data file (cw::ReadPartInWholeSpec;
+// [--sources REGEX] [--weight W] [--plot PR.png] [--json]`: the part-in-whole experiment of
+// section 8.2 (Figure 13) on the wholes and labelled parts of a data file (cw::ReadPartInWholeSpec;
 // cw::RegionWholes, cw::ClassSubsetWholes or cw::ModelWholes; cw::EvaluatePartInWhole): no index,
 // every whole's exact SSD grid computed here; weighted (w = W, default 10) against unweighted
 // precision-recall for "models holding a part of the query part's class".
@@ -48,6 +48,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <regex>
 #include <thread>
 
 namespace cwcli
@@ -62,9 +63,18 @@ std::string WithoutPrefix(const std::string& message, const std::string& databas
   return message.rfind(prefix, 0) == 0 ? message.substr(prefix.size()) : message;
 }
 // The part-in-whole experiment (section 8.2, Figure 13).
-int RunPartInWhole(const std::string& specPath, const std::string& wholeKind, double weight,
-  int threads, const std::string& plot, bool json)
+int RunPartInWhole(const std::string& specPath, const std::string& wholeKind,
+  const std::string& sourcePattern, double weight, int threads, const std::string& plot, bool json)
 {
+  std::regex re;
+  try
+  {
+    re = std::regex(sourcePattern);
+  }
+  catch (const std::regex_error& e)
+  {
+    throw UsageError("--sources '" + sourcePattern + "' is not a regular expression: " + e.what());
+  }
   cw::PartInWholeSpec spec;
   try
   {
@@ -77,6 +87,27 @@ int RunPartInWhole(const std::string& specPath, const std::string& wholeKind, do
   catch (const std::runtime_error& e)
   {
     throw cw::InputError(specPath, "", WithoutPrefix(e.what(), specPath));
+  }
+  if (!sourcePattern.empty())
+  {
+    // --sources: only the sources whose names match (a subset of one data file).
+    cw::PartInWholeSpec kept = spec;
+    kept.Sources.clear();
+    kept.Unlabelled.clear();
+    for (std::size_t s = 0; s < spec.Sources.size(); ++s)
+    {
+      if (std::regex_search(spec.Sources[s].Name, re))
+      {
+        kept.Sources.push_back(std::move(spec.Sources[s]));
+        kept.Unlabelled.push_back(std::move(spec.Unlabelled[s]));
+      }
+    }
+    if (kept.Sources.empty())
+    {
+      throw cw::InputError(
+        specPath, "", "no source name matches --sources '" + sourcePattern + "'");
+    }
+    spec = std::move(kept);
   }
   std::vector<cw::PartInWholeModel> wholes;
   std::vector<std::size_t> wholesPerSource;
@@ -315,7 +346,7 @@ Command RegisterEvalRetrieval(CLI::App& app)
 {
   struct Args
   {
-    std::string Database, Labels, Plot, PartInWhole, Wholes = "regions";
+    std::string Database, Labels, Plot, PartInWhole, Wholes = "regions", Sources;
     double Weight = 10.0;
     bool Exact = false, Json = false;
     int Threads = 2;
@@ -346,6 +377,8 @@ Command RegisterEvalRetrieval(CLI::App& app)
       "model one whole, the paper's protocol)")
     ->capture_default_str()
     ->check(CLI::IsMember({ "regions", "variants", "models" }));
+  sub->add_option("--sources", a->Sources,
+    "--part-in-whole: only the data file's sources whose names match this regular expression");
   sub->add_option("--plot", a->Plot, "Write the precision-recall curves as a PNG");
   sub->add_flag(
     "--exact", a->Exact, "Rank with the full SSD grids too (slow), besides the compressed");
@@ -396,7 +429,8 @@ Command RegisterEvalRetrieval(CLI::App& app)
         {
           return static_cast<int>(ExitNoDisplay);
         }
-        return RunPartInWhole(a->PartInWhole, a->Wholes, a->Weight, a->Threads, a->Plot, a->Json);
+        return RunPartInWhole(
+          a->PartInWhole, a->Wholes, a->Sources, a->Weight, a->Threads, a->Plot, a->Json);
       }
       if (a->Database.empty() || a->Labels.empty())
       {

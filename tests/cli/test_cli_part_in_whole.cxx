@@ -201,6 +201,19 @@ TEST(CliPartInWhole, ModelWholesOfComponentSources)
   ASSERT_EQ(t.Code, 0) << t.Err;
   EXPECT_NE(t.Out.find("2 wholes (models) from 2 sources (13 parts)"), std::string::npos) << t.Out;
 
+  // --sources keeps the matching sources only; no match is a data error, a bad pattern usage.
+  const auto onlyB =
+    Cutaway("-q eval-retrieval --part-in-whole " + spec + " --wholes models --sources ^B$ --json");
+  ASSERT_EQ(onlyB.Code, 0) << onlyB.Err;
+  const auto jb = nlohmann::json::parse(onlyB.Out);
+  EXPECT_EQ(jb.at("whole_names"), nlohmann::json::array({ "B" }));
+  EXPECT_EQ(jb.at("queries").get<int>(), 5);
+  EXPECT_EQ(jb.at("ranked_queries").get<int>(), 0); // no other whole
+  const auto none = Cutaway("-q eval-retrieval --part-in-whole " + spec + " --sources ^C$");
+  EXPECT_EQ(none.Code, 3);
+  EXPECT_NE(none.Err.find("no source name matches --sources '^C$'"), std::string::npos) << none.Err;
+  EXPECT_EQ(Cutaway("-q eval-retrieval --part-in-whole " + spec + " --sources '('").Code, 2);
+
   const auto bad = Cutaway("-q eval-retrieval --part-in-whole " +
     cwtest::WriteText(dir.File("bad.json"),
       R"({"format": "cutaway-part-in-whole", "classes": [{"name": "a"}], "sources": [{"name":

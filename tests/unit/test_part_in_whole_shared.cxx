@@ -84,10 +84,10 @@ TEST(PartInWholeShared, EveryPartLabelledAndTheEngineRegionsRun)
   EXPECT_GT(changed, r.Weighted.size() / 2);
 }
 
-// The paper's protocol on real models (resources/part-in-whole/furniture.json): 26 chairs,
-// sofas and tables of ../shared/data/retrieval-dev, each one whole, parts named as connected
-// components. The component counts and triangle counts below were read off the renderings
-// the labels were made from (a changed component order would move them); the curve areas
+// The paper's protocol on real models (resources/part-in-whole/furniture.json): 44 chairs,
+// sofas, tables, beds and lamps of ../shared/data/retrieval-dev, each one whole, parts named
+// as connected components. The component counts and triangle counts below were read off the
+// renderings the labels were made from (a changed component order would move them); the curve areas
 // are the figures filters/shape_search/README.md reports.
 TEST(PartInWholeShared, FurnitureComponentLabelsParseAndRun)
 {
@@ -96,7 +96,7 @@ TEST(PartInWholeShared, FurnitureComponentLabelsParseAndRun)
     GTEST_SKIP() << "SKIPPED: needs ../shared/data/retrieval-dev";
   }
   const auto spec = cw::ReadPartInWholeSpec(CUTAWAY_RESOURCES "/part-in-whole/furniture.json");
-  ASSERT_EQ(spec.Sources.size(), 26u);
+  ASSERT_EQ(spec.Sources.size(), 44u);
   std::map<std::string, int> members;
   std::map<std::string, const cw::PartInWholeSource*> byName;
   for (std::size_t s = 0; s < spec.Sources.size(); ++s)
@@ -113,10 +113,12 @@ TEST(PartInWholeShared, FurnitureComponentLabelsParseAndRun)
     }
   }
   const std::map<std::string, int> expected = { { "four legs", 13 }, { "solid back", 9 },
-    { "seat", 8 }, { "round top", 6 }, { "swivel base", 5 }, { "rectangular top", 5 },
-    { "apron", 4 }, { "slatted back", 3 }, { "stretchers", 3 }, { "seat shell", 3 }, { "arms", 3 },
-    { "seat cushions", 3 }, { "upholstered base", 3 }, { "sofa arms", 3 }, { "short feet", 2 },
-    { "pedestal base", 2 }, { "tubular frame", 1 } };
+    { "seat", 8 }, { "round base", 8 }, { "round top", 6 }, { "mattress", 6 }, { "cone shade", 6 },
+    { "swivel base", 5 }, { "rectangular top", 5 }, { "bed base", 5 }, { "dome shade", 5 },
+    { "straight stem", 5 }, { "short feet", 4 }, { "apron", 4 }, { "end boards", 4 },
+    { "pillows", 4 }, { "slatted back", 3 }, { "stretchers", 3 }, { "seat shell", 3 },
+    { "arms", 3 }, { "seat cushions", 3 }, { "upholstered base", 3 }, { "sofa arms", 3 },
+    { "pedestal base", 3 }, { "curved arm", 3 }, { "vase body", 3 }, { "tubular frame", 2 } };
   EXPECT_EQ(members, expected);
   const auto triangles = [&](const std::string& model, const std::string& part)
   {
@@ -140,12 +142,29 @@ TEST(PartInWholeShared, FurnitureComponentLabelsParseAndRun)
   EXPECT_EQ(byName.at("NonWheelChair/D00037")->Parts.size(), 3u + 11);     // 17 components
 
   const auto wholes = cw::ModelWholes(spec.Sources);
-  ASSERT_EQ(wholes.size(), 26u);
+  ASSERT_EQ(wholes.size(), 44u);
   cw::PartInWholeOptions o; // the default 64^3 grid and w = 10, as the README's figures
   o.Threads = 2;
   const auto r = cw::EvaluatePartInWhole(spec.Sources, wholes, o);
-  EXPECT_EQ(r.Queries.size(), 76u);
-  EXPECT_EQ(r.WeightedCurve.Queries, 75u); // the tubular frame has no other model
-  EXPECT_NEAR(r.WeightedCurve.Area(), 0.672, 0.005);
-  EXPECT_NEAR(r.UnweightedCurve.Area(), 0.666, 0.005);
+  EXPECT_EQ(r.Queries.size(), 129u);
+  EXPECT_EQ(r.WeightedCurve.Queries, 129u);
+  EXPECT_NEAR(r.WeightedCurve.Area(), 0.582, 0.005);
+  EXPECT_NEAR(r.UnweightedCurve.Area(), 0.584, 0.005);
+
+  // The chairs alone (the paper's database was chairs): 15 models, one part has no other.
+  std::vector<cw::PartInWholeSource> chairs;
+  for (const auto& s : spec.Sources)
+  {
+    const std::string kind = s.Name.substr(0, s.Name.find('/'));
+    if (kind == "NonWheelChair" || kind == "WheelChair" || kind == "MultiSeat")
+    {
+      chairs.push_back(s);
+    }
+  }
+  ASSERT_EQ(chairs.size(), 15u);
+  const auto c = cw::EvaluatePartInWhole(chairs, cw::ModelWholes(chairs), o);
+  EXPECT_EQ(c.Queries.size(), 51u);
+  EXPECT_EQ(c.WeightedCurve.Queries, 50u);
+  EXPECT_NEAR(c.WeightedCurve.Area(), 0.746, 0.005);
+  EXPECT_NEAR(c.UnweightedCurve.Area(), 0.735, 0.005);
 }
