@@ -84,7 +84,7 @@ TEST(PartInWholeShared, EveryPartLabelledAndTheEngineRegionsRun)
   EXPECT_GT(changed, r.Weighted.size() / 2);
 }
 
-// The paper's protocol on real models (resources/part-in-whole/furniture.json): 44 chairs,
+// The paper's protocol on real models (resources/part-in-whole/furniture.json): 46 chairs,
 // sofas, tables, beds and lamps of ../shared/data/retrieval-dev, each one whole, parts named
 // as connected components. The component counts and triangle counts below were read off the
 // renderings the labels were made from (a changed component order would move them); the curve areas
@@ -96,7 +96,7 @@ TEST(PartInWholeShared, FurnitureComponentLabelsParseAndRun)
     GTEST_SKIP() << "SKIPPED: needs ../shared/data/retrieval-dev";
   }
   const auto spec = cw::ReadPartInWholeSpec(CUTAWAY_RESOURCES "/part-in-whole/furniture.json");
-  ASSERT_EQ(spec.Sources.size(), 44u);
+  ASSERT_EQ(spec.Sources.size(), 46u);
   std::map<std::string, int> members;
   std::map<std::string, const cw::PartInWholeSource*> byName;
   for (std::size_t s = 0; s < spec.Sources.size(); ++s)
@@ -112,12 +112,12 @@ TEST(PartInWholeShared, FurnitureComponentLabelsParseAndRun)
       }
     }
   }
-  const std::map<std::string, int> expected = { { "four legs", 13 }, { "solid back", 9 },
+  const std::map<std::string, int> expected = { { "four legs", 13 }, { "solid back", 11 },
     { "seat", 8 }, { "round base", 8 }, { "round top", 6 }, { "mattress", 6 }, { "cone shade", 6 },
     { "swivel base", 5 }, { "rectangular top", 5 }, { "bed base", 5 }, { "dome shade", 5 },
     { "straight stem", 5 }, { "short feet", 4 }, { "apron", 4 }, { "end boards", 4 },
     { "pillows", 4 }, { "slatted back", 3 }, { "stretchers", 3 }, { "seat shell", 3 },
-    { "arms", 3 }, { "seat cushions", 3 }, { "upholstered base", 3 }, { "sofa arms", 3 },
+    { "arms", 3 }, { "seat cushions", 5 }, { "upholstered base", 5 }, { "sofa arms", 5 },
     { "pedestal base", 3 }, { "curved arm", 3 }, { "vase body", 3 }, { "tubular frame", 2 } };
   EXPECT_EQ(members, expected);
   const auto triangles = [&](const std::string& model, const std::string& part)
@@ -140,18 +140,20 @@ TEST(PartInWholeShared, FurnitureComponentLabelsParseAndRun)
   EXPECT_EQ(triangles("WheelChair/D00274", "solid back"), 732u);           // component 20
   EXPECT_EQ(byName.at("WheelChair/D00274")->Parts.size(), 4u + 9);         // 38 components
   EXPECT_EQ(byName.at("NonWheelChair/D00037")->Parts.size(), 3u + 11);     // 17 components
+  EXPECT_EQ(byName.at("MultiSeat/D00586")->Parts.size(), 4u + 3);          // 12; 3-5 unlabelled
+  EXPECT_EQ(triangles("MultiSeat/D00586", "seat cushions"), 900u + 1360 + 1360); // 1, 2, 9
 
   const auto wholes = cw::ModelWholes(spec.Sources);
-  ASSERT_EQ(wholes.size(), 44u);
+  ASSERT_EQ(wholes.size(), 46u);
   cw::PartInWholeOptions o; // the default 64^3 grid and w = 10, as the README's figures
   o.Threads = 2;
   const auto r = cw::EvaluatePartInWhole(spec.Sources, wholes, o);
-  EXPECT_EQ(r.Queries.size(), 129u);
-  EXPECT_EQ(r.WeightedCurve.Queries, 129u);
-  EXPECT_NEAR(r.WeightedCurve.Area(), 0.582, 0.005);
-  EXPECT_NEAR(r.UnweightedCurve.Area(), 0.584, 0.005);
+  EXPECT_EQ(r.Queries.size(), 137u);
+  EXPECT_EQ(r.WeightedCurve.Queries, 137u);
+  EXPECT_NEAR(r.WeightedCurve.Area(), 0.610, 0.005);
+  EXPECT_NEAR(r.UnweightedCurve.Area(), 0.607, 0.005);
 
-  // The chairs alone (the paper's database was chairs): 15 models, one part has no other.
+  // The chairs alone (the paper's database was chairs): 17 models, one part has no other.
   std::vector<cw::PartInWholeSource> chairs;
   for (const auto& s : spec.Sources)
   {
@@ -161,10 +163,10 @@ TEST(PartInWholeShared, FurnitureComponentLabelsParseAndRun)
       chairs.push_back(s);
     }
   }
-  ASSERT_EQ(chairs.size(), 15u);
+  ASSERT_EQ(chairs.size(), 17u);
   const auto c = cw::EvaluatePartInWhole(chairs, cw::ModelWholes(chairs), o);
-  EXPECT_EQ(c.Queries.size(), 51u);
-  EXPECT_EQ(c.WeightedCurve.Queries, 50u);
-  EXPECT_NEAR(c.WeightedCurve.Area(), 0.746, 0.005);
-  EXPECT_NEAR(c.UnweightedCurve.Area(), 0.735, 0.005);
+  EXPECT_EQ(c.Queries.size(), 59u);
+  EXPECT_EQ(c.WeightedCurve.Queries, 58u);
+  EXPECT_NEAR(c.WeightedCurve.Area(), 0.789, 0.005);
+  EXPECT_NEAR(c.UnweightedCurve.Area(), 0.775, 0.005);
 }
