@@ -133,7 +133,7 @@ struct CWSHAPESEARCH_EXPORT PartInWholeSpec
 /// its meshes in order) and its entries name them by index ("components": [0, "2-5"]).
 /// Throws std::runtime_error naming the file, the source and the problem: unreadable JSON, a
 /// missing model, an unknown class, a name or pattern matching no part, a component index out
-/// of range, a part labelled twice.
+/// of range, a part labelled twice, a source name listed twice.
 CWSHAPESEARCH_EXPORT PartInWholeSpec ReadPartInWholeSpec(const std::string& path);
 
 } // namespace cw
