@@ -17,9 +17,10 @@
 // held-out (and --exact) row: each query's K nearest re-ranked by the rotation-invariant
 // distance (cw::RerankByRotationInvariantSsd, the SO(3) correlation of the full grids).
 //
-// `cutaway eval-retrieval --part-in-whole SPEC.json [--weight W] [--plot PR.png] [--json]`:
-// the part-in-whole experiment of section 8.2 (Figure 13) on the wholes and labelled parts of
-// a data file (cw::ReadPartInWholeSpec, cw::RegionWholes, cw::EvaluatePartInWhole): no index,
+// `cutaway eval-retrieval --part-in-whole SPEC.json [--wholes regions|variants|models]
+// [--sources REGEX] [--weight W] [--plot PR.png] [--json]`: the part-in-whole experiment of
+// section 8.2 (Figure 13) on the wholes and labelled parts of a data file (cw::ReadPartInWholeSpec;
+// cw::RegionWholes, cw::ClassSubsetWholes or cw::ModelWholes; cw::EvaluatePartInWhole): no index,
 // every whole's exact SSD grid computed here; weighted (w = W, default 10) against unweighted
 // precision-recall for "models holding a part of the query part's class".
 #include "cwChartPlot.h"
@@ -47,6 +48,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <regex>
 #include <thread>
 
 namespace cwcli
@@ -61,9 +63,18 @@ std::string WithoutPrefix(const std::string& message, const std::string& databas
   return message.rfind(prefix, 0) == 0 ? message.substr(prefix.size()) : message;
 }
 // The part-in-whole experiment (section 8.2, Figure 13).
-int RunPartInWhole(const std::string& specPath, const std::string& wholeKind, double weight,
-  int threads, const std::string& plot, bool json)
+int RunPartInWhole(const std::string& specPath, const std::string& wholeKind,
+  const std::string& sourcePattern, double weight, int threads, const std::string& plot, bool json)
 {
+  std::regex re;
+  try
+  {
+    re = std::regex(sourcePattern);
+  }
+  catch (const std::regex_error& e)
+  {
+    throw UsageError("--sources '" + sourcePattern + "' is not a regular expression: " + e.what());
+  }
   cw::PartInWholeSpec spec;
   try
   {
@@ -77,12 +88,36 @@ int RunPartInWhole(const std::string& specPath, const std::string& wholeKind, do
   {
     throw cw::InputError(specPath, "", WithoutPrefix(e.what(), specPath));
   }
+  if (!sourcePattern.empty())
+  {
+    // --sources: only the sources whose names match (a subset of one data file).
+    cw::PartInWholeSpec kept = spec;
+    kept.Sources.clear();
+    kept.Unlabelled.clear();
+    for (std::size_t s = 0; s < spec.Sources.size(); ++s)
+    {
+      if (std::regex_search(spec.Sources[s].Name, re))
+      {
+        kept.Sources.push_back(std::move(spec.Sources[s]));
+        kept.Unlabelled.push_back(std::move(spec.Unlabelled[s]));
+      }
+    }
+    if (kept.Sources.empty())
+    {
+      throw cw::InputError(
+        specPath, "", "no source name matches --sources '" + sourcePattern + "'");
+    }
+    spec = std::move(kept);
+  }
   std::vector<cw::PartInWholeModel> wholes;
   std::vector<std::size_t> wholesPerSource;
   for (std::size_t s = 0; s < spec.Sources.size(); ++s)
   {
-    auto regions = wholeKind == "variants" ? cw::ClassSubsetWholes(spec.Sources[s], s, spec.Classes)
-                                           : cw::RegionWholes(spec.Sources[s], s);
+    // models: the paper's protocol, each source one whole (its own model).
+    auto regions = wholeKind == "models"
+      ? std::vector<cw::PartInWholeModel>{ cw::ModelWholes(spec.Sources)[s] }
+      : wholeKind == "variants" ? cw::ClassSubsetWholes(spec.Sources[s], s, spec.Classes)
+                                : cw::RegionWholes(spec.Sources[s], s);
     wholesPerSource.push_back(regions.size());
     wholes.insert(wholes.end(), regions.begin(), regions.end());
   }
@@ -251,9 +286,20 @@ int RunPartInWhole(const std::string& specPath, const std::string& wholeKind, do
     std::cout << out.dump(2) << "\n";
     return static_cast<int>(ExitOk);
   }
+  // Per source only for a few sources (the models protocol has one whole per source).
+  const bool perSource = wholeKind != "models";
+  std::size_t partCount = 0;
+  for (const auto& source : spec.Sources)
+  {
+    partCount += source.Parts.size();
+  }
   std::printf(
     "part-in-whole: %zu wholes (%s) from %zu sources (", W, wholeKind.c_str(), spec.Sources.size());
-  for (std::size_t s = 0; s < spec.Sources.size(); ++s)
+  if (!perSource)
+  {
+    std::printf("%zu parts", partCount);
+  }
+  for (std::size_t s = 0; perSource && s < spec.Sources.size(); ++s)
   {
     std::printf("%s%s: %zu parts, %zu wholes", s ? "; " : "", spec.Sources[s].Name.c_str(),
       spec.Sources[s].Parts.size(), wholesPerSource[s]);
@@ -261,8 +307,10 @@ int RunPartInWhole(const std::string& specPath, const std::string& wholeKind, do
   std::printf("), %zu classes\n", spec.Classes.size());
   std::printf("%zu queries (whole, labelled part); %zu have a relevant whole and are ranked\n",
     r.Queries.size(), ranked);
-  std::printf("descriptor per whole: median %.1f ms, max %.1f ms (", 1000 * median, 1000 * slowest);
-  for (std::size_t s = 0, first = 0; s < spec.Sources.size(); first += wholesPerSource[s], ++s)
+  std::printf("descriptor per whole: median %.1f ms, max %.1f ms%s", 1000 * median, 1000 * slowest,
+    perSource ? " (" : "");
+  for (std::size_t s = 0, first = 0; perSource && s < spec.Sources.size();
+       first += wholesPerSource[s], ++s)
   {
     std::vector<double> own(r.DescriptorSeconds.begin() + static_cast<std::ptrdiff_t>(first),
       r.DescriptorSeconds.begin() + static_cast<std::ptrdiff_t>(first + wholesPerSource[s]));
@@ -270,7 +318,7 @@ int RunPartInWhole(const std::string& specPath, const std::string& wholeKind, do
     std::printf("%s%s median %.1f ms", s ? ", " : "", spec.Sources[s].Name.c_str(),
       own.empty() ? 0.0 : 1000 * own[own.size() / 2]);
   }
-  std::printf("); all: %.1f s\n", seconds);
+  std::printf("%sall: %.1f s\n", perSource ? "); " : "; ", seconds);
   std::printf("%-20s %8s %8s %8s\n", "query", "PR-area", "P@R0.25", "P@R0.5");
   std::printf("%-20s %8.3f %8.3f %8.3f\n", weightedName, r.WeightedCurve.Area(),
     r.WeightedCurve.At(0.25), r.WeightedCurve.At(0.5));
@@ -298,7 +346,7 @@ Command RegisterEvalRetrieval(CLI::App& app)
 {
   struct Args
   {
-    std::string Database, Labels, Plot, PartInWhole, Wholes = "regions";
+    std::string Database, Labels, Plot, PartInWhole, Wholes = "regions", Sources;
     double Weight = 10.0;
     bool Exact = false, Json = false;
     int Threads = 2;
@@ -324,10 +372,13 @@ Command RegisterEvalRetrieval(CLI::App& app)
     ->check(CLI::Range(1.0, 1e6));
   sub
     ->add_option("--wholes", a->Wholes,
-      "--part-in-whole: regions (each model, its halves, quarters, eighths) or variants (24 "
-      "copies of each model, each without a random half of its classes)")
+      "--part-in-whole: regions (each model, its halves, quarters, eighths), variants (24 "
+      "copies of each model, each without a random half of its classes) or models (each "
+      "model one whole, the paper's protocol)")
     ->capture_default_str()
-    ->check(CLI::IsMember({ "regions", "variants" }));
+    ->check(CLI::IsMember({ "regions", "variants", "models" }));
+  sub->add_option("--sources", a->Sources,
+    "--part-in-whole: only the data file's sources whose names match this regular expression");
   sub->add_option("--plot", a->Plot, "Write the precision-recall curves as a PNG");
   sub->add_flag(
     "--exact", a->Exact, "Rank with the full SSD grids too (slow), besides the compressed");
@@ -378,7 +429,8 @@ Command RegisterEvalRetrieval(CLI::App& app)
         {
           return static_cast<int>(ExitNoDisplay);
         }
-        return RunPartInWhole(a->PartInWhole, a->Wholes, a->Weight, a->Threads, a->Plot, a->Json);
+        return RunPartInWhole(
+          a->PartInWhole, a->Wholes, a->Sources, a->Weight, a->Threads, a->Plot, a->Json);
       }
       if (a->Database.empty() || a->Labels.empty())
       {
