@@ -7,7 +7,9 @@
 #include "vtkCwCutFilter.h"
 
 #include <vtkCallbackCommand.h>
+#include <vtkCellData.h>
 #include <vtkCommand.h>
+#include <vtkDataArray.h>
 #include <vtkExecutive.h>
 #include <vtkFieldData.h>
 #include <vtkNew.h>
@@ -170,6 +172,16 @@ CutModelResult CutModel(vtkPartitionedDataSetCollection* model, const Rig& rig,
       }
     }
     current->GetFieldData()->PassData(mesh->GetFieldData()); // colour, source
+    // The cut's "Normals" stay a cell array but not the active normals: VTK 9.1's
+    // vtkCompositePolyDataMapper2 (ParaView's, and any pipeline's, renderer of a whole model)
+    // leaves out a block with cell normals among blocks with point normals (ParaView shades
+    // it and its neighbours with wrong normals). Without them the mapper shades the cut part
+    // flat, which is exact on the caps; the illustrative renderer computes its own normals.
+    if (vtkSmartPointer<vtkDataArray> cellNormals = current->GetCellData()->GetNormals())
+    {
+      current->GetCellData()->SetNormals(nullptr);
+      current->GetCellData()->AddArray(cellNormals);
+    }
     auto parts = vtkSmartPointer<vtkPartitionedDataSet>::New();
     parts->SetNumberOfPartitions(1);
     parts->SetPartition(0, current);

@@ -63,8 +63,10 @@ struct CWCUTTING_EXPORT CutModelOptions
 
 struct CWCUTTING_EXPORT CutModelResult
 {
-  /// The model with the cut parts replaced by their cut surfaces (cells "cut_surface"); the
-  /// other parts shared with the input.
+  /// The model with the cut parts replaced by their cut surfaces (cells "cut_surface", and
+  /// vtkCwCutFilter's cell "Normals" as a plain array, not the active normals: VTK 9.1's
+  /// composite mapper leaves such a block out among parts with point normals); the other parts
+  /// shared with the input.
   vtkSmartPointer<vtkPartitionedDataSetCollection> Model;
   std::vector<std::string> CutParts; ///< parts that were cut, model order
   std::vector<std::string> Removed;  ///< parts with nothing left, model order

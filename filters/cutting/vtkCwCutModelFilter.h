@@ -16,7 +16,8 @@
  * window's volume included). Several cuts on one part apply in turn.
  *
  * Output 0: the cut model, the same parts (names, colours, display names, groups) in the same
- * order, each cut part replaced by its cut mesh (caps: cell array "cut_surface" = 1) and each
+ * order, each cut part replaced by its cut mesh (caps: cell array "cut_surface" = 1; its cell
+ * array "Normals" is not the active normals, see cw::CutModelResult::Model) and each
  * part with nothing left by an empty mesh; its field data keeps the input's arrays and adds the
  * string array "CutawayCut": {"cut":[parts cut],"removed":[parts with nothing left],
  * "warnings":[...]}.

@@ -16,19 +16,30 @@
 #include "cwRigModel.h"
 #include "cwWindowCut.h"
 
+#include <vtkActor.h>
+#include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkCompositeDataDisplayAttributes.h>
+#include <vtkCompositePolyDataMapper2.h>
 #include <vtkCylinderSource.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkImageData.h>
+#include <vtkMultiBlockDataSet.h>
 #include <vtkPartitionedDataSet.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
 #include <vtkSphereSource.h>
 #include <vtkTransform.h>
 #include <vtkTransformPolyDataFilter.h>
 #include <vtkTriangleFilter.h>
 #include <vtkUnsignedCharArray.h>
+#include <vtkWindowToImageFilter.h>
 
 #include <gtest/gtest.h>
 
@@ -169,6 +180,90 @@ TEST(CutRender, KneeBoxCutThroughTheTibia)
   cam.ViewUp = { 0, 0, 1 };
   auto image = cw::RenderIllustration(cut.Model, Options(cam, -90, 10), Illustrative());
   ExpectMatchesBaseline(image, "cut-knee-tibia");
+}
+
+TEST(CutRender, ACutModelRendersWholeInVtksCompositeMapper)
+{
+  // Three balls with point normals (vtkSphereSource's), the middle one cut in half: drawn by
+  // one vtkCompositePolyDataMapper2 (how ParaView and a VTK pipeline draw a whole model), the
+  // cut ball is there, as much of it as drawn alone. VTK 9.1 leaves out a block whose active
+  // normals are cell normals among blocks with point normals (issue 20's black cap in
+  // ParaView).
+  std::vector<cw::RawPart> parts;
+  for (int i = 0; i < 3; ++i)
+  {
+    vtkNew<vtkSphereSource> ball;
+    ball->SetCenter(3.0 * i, 0, 0);
+    ball->SetRadius(1.2);
+    ball->SetThetaResolution(48);
+    ball->SetPhiResolution(24);
+    vtkNew<vtkTriangleFilter> tri;
+    tri->SetInputConnection(ball->GetOutputPort());
+    tri->Update();
+    cw::RawPart p;
+    p.Name = "ball " + std::to_string(i);
+    p.Mesh = tri->GetOutput();
+    parts.push_back(p);
+  }
+  auto model = cw::BuildModel(parts);
+  const cw::Rig rig = cw::RigModel(model, "balls", {});
+  cw::CutModelOptions interactive;
+  interactive.Interactive = true;
+  const cw::CutModelResult cut =
+    cw::CutModel(model, rig, { Cut("ball 1", { 0.5, 1 }) }, interactive);
+  ASSERT_GT(CapCells(cut.Model, "ball 1"), 0);
+  vtkPolyData* cutBall = cw::GetPartMesh(cut.Model, 1);
+  ASSERT_NE(cutBall, nullptr);
+  EXPECT_NE(cutBall->GetCellData()->GetArray("Normals"), nullptr); // kept, as an array
+  ASSERT_NE(cw::GetPartMesh(cut.Model, 0)->GetPointData()->GetNormals(), nullptr);
+
+  // Red pixels of the cut ball, drawn with the others by one composite mapper or alone.
+  auto redPixels = [&](bool all)
+  {
+    vtkNew<vtkMultiBlockDataSet> blocks;
+    for (unsigned int i = 0; i < 3; ++i)
+    {
+      blocks->SetBlock(i, all || i == 1 ? cw::GetPartMesh(cut.Model, i) : nullptr);
+    }
+    vtkNew<vtkCompositePolyDataMapper2> mapper;
+    mapper->SetInputDataObject(blocks);
+    mapper->ScalarVisibilityOff();
+    vtkNew<vtkCompositeDataDisplayAttributes> attributes;
+    mapper->SetCompositeDataDisplayAttributes(attributes);
+    mapper->SetBlockColor(2, 1.0, 0.0, 0.0); // flat index 2: the second block
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(0.8, 0.8, 0.8);
+    vtkNew<vtkRenderer> renderer;
+    renderer->AddActor(actor);
+    renderer->SetBackground(0, 0, 0);
+    renderer->GetActiveCamera()->SetFocalPoint(3, 0, 0);
+    renderer->GetActiveCamera()->SetPosition(3, -14, 0);
+    renderer->GetActiveCamera()->SetViewUp(0, 0, 1);
+    renderer->ResetCameraClippingRange();
+    vtkNew<vtkRenderWindow> window;
+    window->SetOffScreenRendering(1);
+    window->SetMultiSamples(0);
+    window->SetSize(300, 120);
+    window->AddRenderer(renderer);
+    window->Render();
+    vtkNew<vtkWindowToImageFilter> grab;
+    grab->SetInput(window);
+    grab->Update();
+    vtkImageData* image = grab->GetOutput();
+    const auto* px = static_cast<const unsigned char*>(image->GetScalarPointer());
+    const int comps = image->GetNumberOfScalarComponents();
+    long red = 0;
+    for (long i = 0; i < 300L * 120; ++i)
+    {
+      red += px[i * comps] > 40 && px[i * comps] > 2 * px[i * comps + 1] + 10 ? 1 : 0;
+    }
+    return red;
+  };
+  const long alone = redPixels(false), together = redPixels(true);
+  std::printf("cut ball: %ld red pixels alone, %ld among the others\n", alone, together);
+  EXPECT_GT(alone, 500);
+  EXPECT_GT(together, 0.9 * alone);
 }
 
 TEST(CutRender, KneeWindowCutThroughTheInfrapatellarFatBody)
