@@ -1217,6 +1217,7 @@ std::vector<ShapeSearchResult> ShapeIndex::RerankExactly(const SsdGrid& query,
   const std::size_t keep = std::min<std::size_t>(candidates.size(), std::max(0, top));
   std::vector<ShapeSearchResult> results(candidates.size());
   std::vector<char> computed(candidates.size(), 0);
+  const SsdFlippedQuery prepared(query);
   const auto exact = [&](std::size_t k, SsdGrid* boundary)
   {
     const std::size_t i = candidates[k].Index;
@@ -1232,7 +1233,7 @@ std::vector<ShapeSearchResult> ShapeIndex::RerankExactly(const SsdGrid& query,
     {
       grid = this->Grid(i);
     }
-    const FlipDistance best = SsdDistance(query, grid);
+    const FlipDistance best = prepared.Distance(grid);
     results[k] = { i, best.Distance, best.Flip };
     computed[k] = 1;
   };
@@ -1268,7 +1269,7 @@ std::vector<ShapeSearchResult> ShapeIndex::RerankExactly(const SsdGrid& query,
     [&](std::size_t j)
     {
       boundaries[j] = this->Boundary(candidates[keep + j].Index);
-      lower[j] = SsdDistanceLowerBound(query, boundaries[j]);
+      lower[j] = prepared.LowerBound(boundaries[j]);
     });
   std::vector<std::size_t> order(rest);
   std::iota(order.begin(), order.end(), std::size_t(0));

@@ -363,33 +363,69 @@ SsdGrid ComputeSsdGrid(
   g.GridSize = n;
   g.Voxels = raster.Boundary;
   WeightSsdGrid(g, raster.Selected, weight);
-  g.E = SquaredDistanceTransform(site, n, n, n);
-  if (transform.Type != SsdDistanceTransform::Squared)
+  const bool squared = transform.Type == SsdDistanceTransform::Squared;
+  // Squared distances between voxel centres are integers (exact in float, at most 3 n^2): a
+  // bounded transform is applied once per value, then looked up per voxel (the index applies
+  // it to every model's 262,144 voxels, a search to every candidate it re-ranks).
+  std::vector<float> table;
+  float cap = std::numeric_limits<float>::infinity();
+  if (!squared)
   {
-    // Squared distances between voxel centres are integers (exact in float, at most 3 n^2):
-    // the transform once per value, then a table look-up per voxel (the index applies it to
-    // every model's 262,144 voxels twice).
-    std::vector<float> table(3 * static_cast<std::size_t>(n) * n + 1);
+    table.resize(3 * static_cast<std::size_t>(n) * n + 1);
     for (std::size_t d2 = 0; d2 < table.size(); ++d2)
     {
       table[d2] = static_cast<float>(transform.Apply(static_cast<double>(d2)));
     }
+    // Where the table no longer changes (a truncated E at W^2, a Gaussian where it rounds to
+    // 1), the distance transform need not search further: capped there, E is the same.
+    std::size_t flat = table.size() - 1;
+    while (flat > 0 && table[flat - 1] == table.back())
+    {
+      --flat;
+    }
+    cap = static_cast<float>(flat);
+  }
+  g.E = SquaredDistanceTransform(site, n, n, n, cap);
+  if (!squared)
+  {
+    const auto size = static_cast<std::int32_t>(table.size());
     for (float& v : g.E)
     {
-      const auto d2 = static_cast<std::size_t>(v);
-      v = d2 < table.size() && static_cast<float>(d2) == v ? table[d2]
-                                                           : static_cast<float>(transform.Apply(v));
+      // Every value is an integer at most the cap (the +infinity of an empty grid cannot
+      // occur: the boundary is not empty), so the look-up is all but certain.
+      const auto d2 = v < static_cast<float>(size) ? static_cast<std::int32_t>(v) : size;
+      v = d2 < size && static_cast<float>(d2) == v ? table[d2]
+                                                   : static_cast<float>(transform.Apply(v));
     }
   }
+  // ||E||^2 in 8 interleaved partial sums, added pairwise: a fixed order (the same result on
+  // every run and machine) that vectorizes, where one running sum waits on every addition.
+  constexpr std::size_t Lanes = 8;
+  std::array<double, Lanes> partial{};
+  std::size_t i = 0;
+  for (; i + Lanes <= g.E.size(); i += Lanes)
+  {
+    for (std::size_t l = 0; l < Lanes; ++l)
+    {
+      partial[l] += static_cast<double>(g.E[i + l]) * g.E[i + l];
+    }
+  }
+  for (; i < g.E.size(); ++i)
+  {
+    partial[i % Lanes] += static_cast<double>(g.E[i]) * g.E[i];
+  }
+  for (std::size_t half = Lanes / 2; half > 0; half /= 2)
+  {
+    for (std::size_t l = 0; l < half; ++l)
+    {
+      partial[l] += partial[l + half];
+    }
+  }
+  const double eNorm2 = partial[0];
   if (transform.Scale == SsdDistanceTransform::Mean)
   {
     ScaleToUnitSum(g.Values);
     return g;
-  }
-  double eNorm2 = 0.0;
-  for (float v : g.E)
-  {
-    eNorm2 += static_cast<double>(v) * v;
   }
   const double eScale = eNorm2 > 0 ? 1.0 / std::sqrt(eNorm2) : 1.0;
   for (float& v : g.E)
@@ -421,45 +457,71 @@ SsdDescriptor ComputeSsdDescriptor(const SsdRasterization& raster, double weight
 
 namespace
 {
-// Voxel index under flip s (bit k reflects axis k about the grid centre).
-inline std::uint32_t FlipVoxel(std::uint32_t v, int s, int n)
+// The voxels under each of the 8 flips, flip s at [s * m, (s + 1) * m): index arithmetic once
+// per voxel (its coordinates), not once per voxel and flip.
+std::vector<std::uint32_t> FlippedVoxels(const std::vector<std::uint32_t>& voxels, int n)
 {
-  std::uint32_t x = v % n, y = (v / n) % n, z = v / (static_cast<std::uint32_t>(n) * n);
-  if (s & 1)
+  const std::size_t m = voxels.size();
+  std::vector<std::uint32_t> out(8 * m);
+  const auto un = static_cast<std::uint32_t>(n);
+  for (std::size_t i = 0; i < m; ++i)
   {
-    x = n - 1 - x;
+    const std::uint32_t v = voxels[i];
+    const std::uint32_t x = v % un, y = (v / un) % un, z = v / (un * un);
+    // The shift of the index when each axis is reflected about the grid centre (bit k of the
+    // flip reflects axis k).
+    const std::int64_t dx = static_cast<std::int64_t>(un - 1 - x) - x;
+    const std::int64_t dy = (static_cast<std::int64_t>(un - 1 - y) - y) * un;
+    const std::int64_t dz = (static_cast<std::int64_t>(un - 1 - z) - z) * un * un;
+    for (int f = 0; f < 8; ++f)
+    {
+      out[f * m + i] =
+        static_cast<std::uint32_t>(v + (f & 1 ? dx : 0) + (f & 2 ? dy : 0) + (f & 4 ? dz : 0));
+    }
   }
-  if (s & 2)
-  {
-    y = n - 1 - y;
-  }
-  if (s & 4)
-  {
-    z = n - 1 - z;
-  }
-  return x + n * (y + n * z);
+  return out;
 }
-} // namespace
 
-FlipDistance SsdDistance(const SsdGrid& a, const SsdGrid& b)
+// sum_i values[i] * e[flipped[i]], i in order (the sums SsdDistance always took).
+inline double Gather(const std::vector<float>& values, const std::uint32_t* flipped, const float* e)
+{
+  double d = 0.0;
+  for (std::size_t i = 0; i < values.size(); ++i)
+  {
+    d += static_cast<double>(values[i]) * e[flipped[i]];
+  }
+  return d;
+}
+
+void CheckSameSize(const SsdGrid& a, const SsdGrid& b)
 {
   if (a.GridSize != b.GridSize)
   {
     throw std::invalid_argument("SSD grids of different sizes");
   }
-  const int n = a.GridSize;
+}
+} // namespace
+
+SsdFlippedQuery::SsdFlippedQuery(const SsdGrid& a)
+  : Query(a)
+  , Flipped(FlippedVoxels(a.Voxels, a.GridSize))
+{
+}
+
+FlipDistance SsdFlippedQuery::Distance(const SsdGrid& b) const
+{
+  CheckSameSize(this->Query, b);
+  const std::vector<std::uint32_t> flippedB = FlippedVoxels(b.Voxels, b.GridSize);
+  const std::size_t ma = this->Query.Voxels.size(), mb = b.Voxels.size();
   FlipDistance best;
   best.Distance = std::numeric_limits<double>::infinity();
   for (int s = 0; s < 8; ++s)
   {
-    double d = 0.0;
-    for (std::size_t i = 0; i < a.Voxels.size(); ++i)
+    double d = Gather(this->Query.Values, this->Flipped.data() + s * ma, b.E.data());
+    // Continues the same sum (not a second one added): the order SsdDistance always had.
+    for (std::size_t i = 0; i < mb; ++i)
     {
-      d += static_cast<double>(a.Values[i]) * b.E[FlipVoxel(a.Voxels[i], s, n)];
-    }
-    for (std::size_t i = 0; i < b.Voxels.size(); ++i)
-    {
-      d += static_cast<double>(b.Values[i]) * a.E[FlipVoxel(b.Voxels[i], s, n)];
+      d += static_cast<double>(b.Values[i]) * this->Query.E[flippedB[s * mb + i]];
     }
     if (d < best.Distance)
     {
@@ -468,6 +530,25 @@ FlipDistance SsdDistance(const SsdGrid& a, const SsdGrid& b)
     }
   }
   return best;
+}
+
+double SsdFlippedQuery::LowerBound(const SsdGrid& b) const
+{
+  CheckSameSize(this->Query, b);
+  const std::vector<std::uint32_t> flippedB = FlippedVoxels(b.Voxels, b.GridSize);
+  const std::size_t mb = b.Voxels.size();
+  double best = std::numeric_limits<double>::infinity();
+  for (int s = 0; s < 8; ++s)
+  {
+    best = std::min(best, Gather(b.Values, flippedB.data() + s * mb, this->Query.E.data()));
+  }
+  return best;
+}
+
+FlipDistance SsdDistance(const SsdGrid& a, const SsdGrid& b)
+{
+  CheckSameSize(a, b);
+  return SsdFlippedQuery(a).Distance(b);
 }
 
 SsdGrid WithDistanceTransform(const SsdGrid& grid, const SsdDistanceTransform& transform)
@@ -486,22 +567,8 @@ SsdGrid WithDistanceTransform(const SsdGrid& grid, const SsdDistanceTransform& t
 
 double SsdDistanceLowerBound(const SsdGrid& a, const SsdGrid& b)
 {
-  if (a.GridSize != b.GridSize)
-  {
-    throw std::invalid_argument("SSD grids of different sizes");
-  }
-  const int n = a.GridSize;
-  double best = std::numeric_limits<double>::infinity();
-  for (int s = 0; s < 8; ++s)
-  {
-    double d = 0.0;
-    for (std::size_t i = 0; i < b.Voxels.size(); ++i)
-    {
-      d += static_cast<double>(b.Values[i]) * a.E[FlipVoxel(b.Voxels[i], s, n)];
-    }
-    best = std::min(best, d);
-  }
-  return best;
+  CheckSameSize(a, b);
+  return SsdFlippedQuery(a).LowerBound(b);
 }
 
 SsdDescriptor ComputeSsdDescriptor(

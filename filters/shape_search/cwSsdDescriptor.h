@@ -220,6 +220,22 @@ CWSHAPESEARCH_EXPORT FlipDistance SsdDistance(const SsdGrid& a, const SsdGrid& b
 /// bound is already above the distances it keeps.
 CWSHAPESEARCH_EXPORT double SsdDistanceLowerBound(const SsdGrid& a, const SsdGrid& b);
 
+/// A query grid prepared for many distances (the exact re-rank of a search): its voxels'
+/// indices under the 8 flips are computed once. Distance and LowerBound equal SsdDistance and
+/// SsdDistanceLowerBound (the same sums in the same order). Holds a reference to the grid,
+/// which must outlive it.
+class CWSHAPESEARCH_EXPORT SsdFlippedQuery
+{
+public:
+  explicit SsdFlippedQuery(const SsdGrid& a);
+  FlipDistance Distance(const SsdGrid& b) const;
+  double LowerBound(const SsdGrid& b) const;
+
+private:
+  const SsdGrid& Query;
+  std::vector<std::uint32_t> Flipped; ///< flip s of voxel i at [s * m + i]
+};
+
 /// min over the 8 flips s of sum_c chi_c(s) p_c.
 CWSHAPESEARCH_EXPORT FlipDistance MinimumOverFlips(const std::array<double, 8>& componentDots);
 

@@ -6,7 +6,9 @@
 //    round). Over synthetic databases of N = 10,000 and 100,000 models
 //    (cw::WriteSyntheticShapeIndex: each a perturbed copy of a real model's compressed
 //    descriptor, its record a link to the real one's). Goals: <= 100 ms at 10k, <= 1 s at 100k.
-//    Counters: each stage's median ms over the queries.
+//    Counters: each stage's median wall ms over the queries; query_cpu_ms and rerank_cpu_ms
+//    the median CPU time of one query and of its re-rank (this thread's: one core). The
+//    Time and CPU columns are per iteration, which is 10 queries.
 //  - Open/<N>: opening the index (catalog, descriptor file, basis).
 //  - Million/<dimensions>: 1,000,000 synthetic compressed vectors in memory (dimensions per
 //    flip component, 32 by default: 512 floats, 2 GB; 100 would be 6.4 GB), the queries
@@ -36,6 +38,8 @@
 #include <random>
 #include <set>
 
+#include <time.h>
+
 namespace fs = std::filesystem;
 
 namespace
@@ -46,6 +50,14 @@ const fs::path Work = fs::temp_directory_path() / "cutaway-bench-search";
 double Ms(std::chrono::steady_clock::time_point t)
 {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
+// CPU time of the calling thread, ms: what "one core" means whatever the machine's load.
+double ThreadCpuMs()
+{
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
 }
 
 double Median(std::vector<double> v)
@@ -139,11 +151,12 @@ void EndToEnd(benchmark::State& state)
     ? cw::FaissFlatSearch(index, 1)
     : cw::CompressedSearch(
         [&](const float* q, std::size_t count) { return index.ScanCompressed(q, count, 1); });
-  std::vector<double> total, descriptor, projection, compressed, rerank;
+  std::vector<double> total, descriptor, projection, compressed, rerank, cpu, rerankCpu;
   for (auto _ : state)
   {
     for (const auto& mesh : Queries())
     {
+      const double c0 = ThreadCpuMs();
       const auto t0 = std::chrono::steady_clock::now();
       cw::SsdParameters p;
       p.GridSize = index.GridSize();
@@ -157,9 +170,12 @@ void EndToEnd(benchmark::State& state)
       const auto candidates = engine(q.data(), 64);
       compressed.push_back(Ms(t));
       t = std::chrono::steady_clock::now();
+      const double c1 = ThreadCpuMs();
       const auto results = index.RerankExactly(grid, candidates, 10, 1);
       rerank.push_back(Ms(t));
       total.push_back(Ms(t0));
+      rerankCpu.push_back(ThreadCpuMs() - c1);
+      cpu.push_back(ThreadCpuMs() - c0);
       benchmark::DoNotOptimize(results.data());
     }
   }
@@ -169,6 +185,9 @@ void EndToEnd(benchmark::State& state)
   state.counters["projection_ms"] = Median(projection);
   state.counters["compressed_ms"] = Median(compressed);
   state.counters["rerank_ms"] = Median(rerank);
+  // One core's work per query whatever the load: the figures the goals are read against.
+  state.counters["query_cpu_ms"] = Median(cpu);
+  state.counters["rerank_cpu_ms"] = Median(rerankCpu);
 }
 
 void Open(benchmark::State& state)

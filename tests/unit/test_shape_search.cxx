@@ -188,6 +188,76 @@ TEST(DistanceTransform, OneDimensionalEnvelopeWithInfinities)
   }
 }
 
+// The vectorized row envelope (issue 22 item 3: the re-rank's inner loop) against the scalar
+// parabola envelope of each line along x, then y, then z (the transform as it was), on a
+// 64^3 grid holding a surface (a sphere shell and a box, as the descriptor sees a model) plus
+// scattered sites, and on grids whose x rows are not whole blocks of 64. Capped transforms are
+// min(d^2, cap) of the full one.
+TEST(DistanceTransform, RowEnvelopeEqualsTheLineByLineEnvelopeAndCapsExactly)
+{
+  const float inf = std::numeric_limits<float>::infinity();
+  auto lineByLine = [&](const std::vector<std::uint8_t>& site, int nx, int ny, int nz)
+  {
+    std::vector<float> g(site.size());
+    for (std::size_t i = 0; i < g.size(); ++i)
+      g[i] = site[i] ? 0.0f : inf;
+    const int dims[3] = { nx, ny, nz };
+    const std::size_t strides[3] = { 1, static_cast<std::size_t>(nx),
+      static_cast<std::size_t>(nx) * ny };
+    const int nmax = std::max({ nx, ny, nz });
+    std::vector<float> f(nmax), d(nmax);
+    std::vector<int> v(nmax);
+    std::vector<double> z(nmax + 1);
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      for (std::size_t start = 0; start < g.size(); ++start)
+      {
+        // start is the first voxel of a line along `axis` when its coordinate there is 0.
+        if ((start / strides[axis]) % dims[axis] != 0)
+          continue;
+        for (int k = 0; k < dims[axis]; ++k)
+          f[k] = g[start + k * strides[axis]];
+        cw::SquaredDistanceTransform1D(f.data(), d.data(), dims[axis], v.data(), z.data());
+        for (int k = 0; k < dims[axis]; ++k)
+          g[start + k * strides[axis]] = d[k];
+      }
+    }
+    return g;
+  };
+  std::mt19937 rng(11);
+  const int sizes[][3] = { { 64, 64, 64 }, { 70, 33, 20 }, { 20, 40, 9 }, { 1, 64, 3 } };
+  for (const auto& s : sizes)
+  {
+    const int nx = s[0], ny = s[1], nz = s[2];
+    std::vector<std::uint8_t> site(static_cast<std::size_t>(nx) * ny * nz, 0);
+    std::bernoulli_distribution scatter(0.0005);
+    for (int z = 0; z < nz; ++z)
+      for (int y = 0; y < ny; ++y)
+        for (int x = 0; x < nx; ++x)
+        {
+          const double r = std::hypot(x - 0.4 * nx, y - 0.5 * ny, z - 0.45 * nz);
+          const bool shell = std::abs(r - 0.25 * std::min({ nx, ny, nz })) < 0.5;
+          const bool box = x >= nx / 2 && x < nx / 2 + 5 && y == ny / 4 && z >= nz / 3;
+          site[x + nx * (y + static_cast<std::size_t>(ny) * z)] = shell || box || scatter(rng);
+        }
+    const auto expect = lineByLine(site, nx, ny, nz);
+    const auto got = cw::SquaredDistanceTransform(site, nx, ny, nz);
+    ASSERT_EQ(got.size(), expect.size());
+    for (std::size_t i = 0; i < got.size(); ++i)
+      ASSERT_EQ(got[i], expect[i]) << nx << "x" << ny << "x" << nz << " voxel " << i;
+    for (float cap : { 0.0f, 1.0f, 16.0f, 555.0f, 1e9f })
+    {
+      const auto capped = cw::SquaredDistanceTransform(site, nx, ny, nz, cap);
+      for (std::size_t i = 0; i < got.size(); ++i)
+        ASSERT_EQ(capped[i], std::min(expect[i], cap)) << "cap " << cap << " voxel " << i;
+    }
+  }
+  // No site at all: +infinity everywhere, capped or not.
+  const std::vector<std::uint8_t> empty(64 * 4 * 4, 0);
+  for (float v : cw::SquaredDistanceTransform(empty, 64, 4, 4))
+    ASSERT_EQ(v, inf);
+}
+
 // Bounded distance transforms (issue 22): E of a plane and of a single voxel, against the
 // analytic distances (|z - z0| to the plane z = z0; the Euclidean distance to the voxel).
 TEST(DistanceTransform, BoundedTransformsOfAPlaneAndAPointAreAnalytic)
@@ -368,6 +438,69 @@ TEST(SsdDescriptor, ComponentFormEqualsGridFormAtEveryFlip)
   }
   const auto best = cw::SsdDistance(a, b);
   EXPECT_NEAR(cw::MinimumOverFlips(p).Distance, best.Distance, 1e-6);
+}
+
+// The prepared query of the re-rank (SsdFlippedQuery) against the definition written out: at
+// each flip s, sum_v R_A(v) E_B(s v) + sum_u R_B(u) E_A(s u) with the reflected coordinates,
+// in that order, so the distances are equal to the last bit; on a grid side (10) that is not a
+// power of two.
+TEST(SsdDescriptor, PreparedQueryGivesTheDefinitionsDistanceAndBound)
+{
+  const int n = 10;
+  std::mt19937 rng(5);
+  auto grid = [&](double density)
+  {
+    cw::SsdRasterization r;
+    r.GridSize = n;
+    std::bernoulli_distribution on(density);
+    for (std::uint32_t v = 0; v < static_cast<std::uint32_t>(n * n * n); ++v)
+      if (on(rng))
+        r.Boundary.push_back(v);
+    cw::SsdDistanceTransform t;
+    t.Type = cw::SsdDistanceTransform::Gaussian;
+    t.Width = 2.0;
+    return cw::ComputeSsdGrid(r, 1.0, t);
+  };
+  const auto a = grid(0.03);
+  const cw::SsdFlippedQuery prepared(a);
+  auto flip = [&](std::uint32_t v, int s)
+  {
+    int x = v % n, y = (v / n) % n, z = v / (n * n);
+    x = s & 1 ? n - 1 - x : x;
+    y = s & 2 ? n - 1 - y : y;
+    z = s & 4 ? n - 1 - z : z;
+    return x + n * (y + n * z);
+  };
+  for (double density : { 0.01, 0.05, 0.2 })
+  {
+    const auto b = grid(density);
+    double best = std::numeric_limits<double>::infinity(), bound = best;
+    int bestFlip = -1;
+    for (int s = 0; s < 8; ++s)
+    {
+      double d = 0.0, second = 0.0;
+      for (std::size_t i = 0; i < a.Voxels.size(); ++i)
+        d += static_cast<double>(a.Values[i]) * b.E[flip(a.Voxels[i], s)];
+      for (std::size_t i = 0; i < b.Voxels.size(); ++i)
+      {
+        d += static_cast<double>(b.Values[i]) * a.E[flip(b.Voxels[i], s)];
+        second += static_cast<double>(b.Values[i]) * a.E[flip(b.Voxels[i], s)];
+      }
+      if (d < best)
+      {
+        best = d;
+        bestFlip = s;
+      }
+      bound = std::min(bound, second);
+    }
+    const auto got = prepared.Distance(b);
+    EXPECT_EQ(got.Distance, best) << density;
+    EXPECT_EQ(got.Flip, bestFlip) << density;
+    EXPECT_EQ(cw::SsdDistance(a, b).Distance, best) << density;
+    EXPECT_EQ(prepared.LowerBound(b), bound) << density;
+    EXPECT_EQ(cw::SsdDistanceLowerBound(a, b), bound) << density;
+    EXPECT_LE(bound, best);
+  }
 }
 
 // The tolerance: the normalization is exact (moments are integrals, not samples), so a moved,
