@@ -11,10 +11,11 @@
 //
 // --engine (issue 22 item 3) chooses the compressed stage: scan (the plain scan), faiss-flat
 // (FAISS, exact: the same results), faiss-ivfpq (FAISS IVF-PQ, approximate; built by `cutaway
-// index --ivfpq`); the exact re-rank of the first max(64, 4 top) follows either way. Under
-// mpirun each rank opens and scans its shard of the compressed rows (scan or faiss-flat), rank
-// 0 reads the query, broadcasts its compressed vector, merges the ranks' top lists (MPI
-// Allgather), re-ranks and prints: the results of one process.
+// index --ivfpq`; --refine x as many candidates as the re-rank takes, re-scored by the exact
+// compressed distance over the rows in memory); the exact re-rank of the first max(64, 4 top)
+// follows either way. Under mpirun each rank opens and scans its shard of the compressed rows (scan
+// or faiss-flat), rank 0 reads the query, broadcasts its compressed vector, merges the ranks' top
+// lists (MPI Allgather), re-ranks and prints: the results of one process.
 //
 // --so3-rerank K (issue 22): the first K shape results re-ranked by the rotation-invariant
 // SSD distance (cw::RotationInvariantSsdDistance: the SO(3) correlation minimum, mirrors
@@ -140,6 +141,7 @@ Command RegisterSearch(CLI::App& app)
     int Threads = 2;
     int So3Rerank = 0;
     int Probes = 32;
+    int Refine = 16; // cw::DefaultIvfPqRefine (cwFaissSearch.h, present only with FAISS)
     std::string Engine = "scan";
     bool Json = false;
   };
@@ -178,6 +180,11 @@ Command RegisterSearch(CLI::App& app)
   sub->add_option("--probes", a->Probes, "faiss-ivfpq: inverted lists visited per query")
     ->capture_default_str()
     ->check(CLI::Range(1, 1 << 20));
+  sub
+    ->add_option("--refine", a->Refine,
+      "faiss-ivfpq: candidates per result re-scored by the exact compressed distance (1: none)")
+    ->capture_default_str()
+    ->check(CLI::Range(1, 1 << 16));
   sub->add_flag("--json", a->Json, "Print JSON");
 
   return { sub,
@@ -262,7 +269,7 @@ Command RegisterSearch(CLI::App& app)
         }
         else if (a->Engine == "faiss-ivfpq")
         {
-          local = cw::FaissIvfPqSearch(*index, a->Probes, a->Threads);
+          local = cw::FaissIvfPqSearch(*index, a->Probes, a->Threads, a->Refine);
         }
 #endif
       }

@@ -1,5 +1,6 @@
 #include "cwFaissSearch.h"
 
+#include "cwSsdCompression.h"
 #include "cwSsdDescriptor.h"
 
 #include <faiss/IndexFlat.h>
@@ -207,10 +208,12 @@ int FaissIvfPq::Dimensions() const
   return static_cast<int>(this->Index_->d / 16);
 }
 
-std::vector<ShapeSearchResult> FaissIvfPq::Search(
-  const float* query, std::size_t count, int probes, int threads) const
+std::vector<ShapeSearchResult> FaissIvfPq::Search(const float* query, std::size_t count, int probes,
+  int threads, const float* rows, int refine) const
 {
-  const std::size_t k = std::min(count, this->Size());
+  const bool refined = rows && refine > 1;
+  const std::size_t k =
+    std::min(refined ? count * static_cast<std::size_t>(refine) : count, this->Size());
   if (k == 0)
   {
     return {};
@@ -223,7 +226,39 @@ std::vector<ShapeSearchResult> FaissIvfPq::Search(
   omp_set_num_threads(std::max(1, threads));
   this->Index_->search(
     8, x.data(), static_cast<faiss::Index::idx_t>(k), scores.data(), ids.data(), &params);
-  return MergeFlips(scores, ids, k, count, 0);
+  if (!refined)
+  {
+    return MergeFlips(scores, ids, k, count, 0);
+  }
+  std::vector<faiss::Index::idx_t> candidates;
+  candidates.reserve(ids.size());
+  for (const auto id : ids)
+  {
+    if (id >= 0)
+    {
+      candidates.push_back(id);
+    }
+  }
+  std::sort(candidates.begin(), candidates.end());
+  candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+  const int dimensions = this->Dimensions();
+  const std::size_t stride = 16 * static_cast<std::size_t>(dimensions);
+  std::vector<ShapeSearchResult> out(candidates.size());
+  for (std::size_t j = 0; j < candidates.size(); ++j)
+  {
+    const auto i = static_cast<std::size_t>(candidates[j]);
+    double d;
+    int flip;
+    CompressedSsdDistances(query, rows + i * stride, 1, dimensions, &d, &flip, 1);
+    out[j] = { i, d, flip };
+  }
+  const auto nearer = [](const ShapeSearchResult& a, const ShapeSearchResult& b)
+  { return a.Distance < b.Distance || (a.Distance == b.Distance && a.Index < b.Index); };
+  const std::size_t keep = std::min(count, out.size());
+  std::partial_sort(
+    out.begin(), out.begin() + static_cast<std::ptrdiff_t>(keep), out.end(), nearer);
+  out.resize(keep);
+  return out;
 }
 
 std::string FaissIvfPqPath(const ShapeIndex& index)
@@ -242,8 +277,17 @@ void BuildFaissIvfPq(const ShapeIndex& index, const IvfPqParameters& p)
     .Save(FaissIvfPqPath(index));
 }
 
-CompressedSearch FaissIvfPqSearch(const ShapeIndex& index, int probes, int threads)
+CompressedSearch FaissIvfPqSearch(const ShapeIndex& index, int probes, int threads, int refine)
 {
+  if (refine < 1)
+  {
+    throw std::invalid_argument("IVF-PQ refinement: " + std::to_string(refine) +
+      " candidates per result (1 for none, or more)");
+  }
+  if (index.RowBegin() != 0 || index.RowEnd() != index.Size())
+  {
+    throw std::invalid_argument("an IVF-PQ searches the whole index, not a shard");
+  }
   const std::string path = FaissIvfPqPath(index);
   std::error_code ec;
   if (!std::filesystem::exists(path, ec))
@@ -260,8 +304,9 @@ CompressedSearch FaissIvfPqSearch(const ShapeIndex& index, int probes, int threa
       " of " + std::to_string(index.Dimensions()) +
       ": rebuild it with `cutaway index ... --ivfpq LISTS`");
   }
-  return [ivf, probes, threads](const float* query, std::size_t count)
-  { return ivf->Search(query, count, probes, threads); };
+  const float* rows = index.CompressedMatrix().data();
+  return [ivf, probes, threads, rows, refine](const float* query, std::size_t count)
+  { return ivf->Search(query, count, probes, threads, rows, refine); };
 }
 
 } // namespace cw

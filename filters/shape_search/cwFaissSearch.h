@@ -85,8 +85,14 @@ public:
   std::size_t Size() const;
   int Dimensions() const;
   /// The approximate top `count`; Distance is the PQ estimate of the compressed distance.
-  std::vector<ShapeSearchResult> Search(
-    const float* query, std::size_t count, int probes, int threads = 1) const;
+  /// Refined (rows: the Size() compressed descriptors it was built from, model i = row i;
+  /// refine > 1): each folded query asks refine x count candidates, and their union is
+  /// re-scored by the exact compressed distance (CompressedSsdDistances: min over the 8 flips,
+  /// as the scan scores it), the first `count` by (distance, index) returned with exact
+  /// distances. This is what FAISS's IndexRefineFlat does, over the rows the ShapeIndex already
+  /// holds instead of the second copy of every vector IndexRefineFlat would store (and save).
+  std::vector<ShapeSearchResult> Search(const float* query, std::size_t count, int probes,
+    int threads = 1, const float* rows = nullptr, int refine = 1) const;
 
 private:
   std::unique_ptr<faiss::Index> Index_;
@@ -99,11 +105,16 @@ CWSHAPESEARCHFAISS_EXPORT std::string FaissIvfPqPath(const ShapeIndex& index);
 /// Builds and saves the index's IVF-PQ (a whole index, not a shard). Throws.
 CWSHAPESEARCHFAISS_EXPORT void BuildFaissIvfPq(const ShapeIndex& index, const IvfPqParameters& p);
 
-/// The saved IVF-PQ as an engine. Throws std::runtime_error naming the database when it has
-/// none for its current descriptor file, or one of another size ("build it with `cutaway
-/// index DIR -o DB --ivfpq`").
+/// Candidates per result the faiss-ivfpq engine re-scores exactly by default (FaissIvfPq::
+/// Search's refine; filters/shape_search/README.md has the recall it buys).
+constexpr int DefaultIvfPqRefine = 16;
+
+/// The saved IVF-PQ as an engine, refined over the index's rows (refine 1: the PQ estimates
+/// alone). Throws std::runtime_error naming the database when it has none for its current
+/// descriptor file, or one of another size ("build it with `cutaway index DIR -o DB
+/// --ivfpq`"), std::invalid_argument for refine < 1 or an index opened as a shard.
 CWSHAPESEARCHFAISS_EXPORT CompressedSearch FaissIvfPqSearch(
-  const ShapeIndex& index, int probes, int threads = 1);
+  const ShapeIndex& index, int probes, int threads = 1, int refine = DefaultIvfPqRefine);
 
 } // namespace cw
 

@@ -10,12 +10,14 @@
 //    the median CPU time of one query and of its re-rank (this thread's: one core). The
 //    Time and CPU columns are per iteration, which is 10 queries.
 //  - Open/<N>: opening the index (catalog, descriptor file, basis).
-//  - Million/<dimensions>: 1,000,000 synthetic compressed vectors in memory (dimensions per
-//    flip component, 32 by default: 512 floats, 2 GB; 100 would be 6.4 GB), the queries
-//    likewise: per query the plain scan and FAISS flat (one core), then FAISS IVF-PQ (1024
-//    lists, 64 sub-quantizers of 8 floats, trained on 65,536) at 8, 32 and 128 probes: recall
-//    of the flat top 10 in IVF-PQ's top 10 (recall@10) and in its top 64 (what the exact
-//    re-rank then sees), and the build times.
+//  - IvfRecall/<N>/<dimensions>: N (100,000 or 1,000,000) synthetic compressed vectors in
+//    memory (dimensions per flip component, 32: 512 floats, 2 GB at 1M; 100 would be 6.4 GB),
+//    the queries likewise: per query the plain scan and FAISS flat (one core), then FAISS
+//    IVF-PQ (256 lists at 100k, 1024 at 1M; 64 sub-quantizers of 8 floats, trained on 65,536)
+//    at 8, 32 and 128 probes, unrefined and refined (4 or 16 x 64 candidates a folded query
+//    re-scored by the exact compressed distance): recall of the flat top 10 in its top 10
+//    (recall@10) and in its top 64 (what the exact re-rank then sees), ms a query, build time.
+//    Run one size at a time: --benchmark_filter=IvfRecall/models:100000
 // The real models: CUTAWAY_BENCH_SEARCH_SOURCE (a `cutaway index` database of them), else
 // ../shared/data/retrieval-dev indexed once into $TMPDIR/cutaway-bench-search/source. The
 // synthetic databases stay in $TMPDIR/cutaway-bench-search (10k: 67 MB, 100k: 0.7 GB).
@@ -218,15 +220,15 @@ std::vector<float> Truncate(const float* v, int from, int dims)
   return out;
 }
 
-void Million(benchmark::State& state)
+void IvfRecall(benchmark::State& state)
 {
   if (!Source())
   {
     state.SkipWithError("no source index");
     return;
   }
-  const std::size_t N = 1000000, Q = 20;
-  const int dims = static_cast<int>(state.range(0));
+  const std::size_t N = static_cast<std::size_t>(state.range(0)), Q = 20;
+  const int dims = static_cast<int>(state.range(1));
   const cw::ShapeIndex& s = *Source();
   if (dims > s.Dimensions())
   {
@@ -289,39 +291,46 @@ void Million(benchmark::State& state)
   state.counters["faiss_flat_ms"] = Median(flatMs);
   state.counters["vectors_GB"] = N * stride * 4.0 / 1e9;
 
+  // About sqrt(N) lists (FAISS's rule of thumb), the default 2 dimensions sub-quantizers.
   cw::IvfPqParameters p;
-  p.Lists = 1024;
+  p.Lists = N >= 1000000 ? 1024 : 256;
   p.TrainingSample = 65536;
-  p.Threads = 2;
+  p.Threads = 1;
   const auto t = std::chrono::steady_clock::now();
   cw::FaissIvfPq ivf(db.data(), N, dims, p);
+  state.counters["ivfpq_lists"] = p.Lists;
   state.counters["ivfpq_build_s"] = Ms(t) / 1000.0;
+  // recall10: flat top 10 in the top 10; 10in64: flat top 10 in the top 64 (what the exact
+  // re-rank sees); refine r: r x 64 candidates a folded query, re-scored exactly.
   for (int probes : { 8, 32, 128 })
   {
-    double r10 = 0.0, r64 = 0.0;
-    std::vector<double> ms;
-    for (std::size_t j = 0; j < Q; ++j)
+    for (int refine : { 1, 4, 16 })
     {
-      const auto t1 = std::chrono::steady_clock::now();
-      const auto got = ivf.Search(queries.data() + j * stride, 64, probes, 1);
-      ms.push_back(Ms(t1));
-      std::set<std::size_t> top10, top64;
-      for (std::size_t k = 0; k < got.size(); ++k)
+      double r10 = 0.0, r64 = 0.0;
+      std::vector<double> ms;
+      for (std::size_t j = 0; j < Q; ++j)
       {
-        (k < 10 ? top10 : top64).insert(got[k].Index);
-        if (k < 10)
-          top64.insert(got[k].Index);
+        const auto t1 = std::chrono::steady_clock::now();
+        const auto got = ivf.Search(queries.data() + j * stride, 64, probes, 1, db.data(), refine);
+        ms.push_back(Ms(t1));
+        std::set<std::size_t> top10, top64;
+        for (std::size_t k = 0; k < got.size(); ++k)
+        {
+          (k < 10 ? top10 : top64).insert(got[k].Index);
+          if (k < 10)
+            top64.insert(got[k].Index);
+        }
+        for (std::size_t k = 0; k < 10; ++k)
+        {
+          r10 += top10.count(truth[j][k].Index) / 10.0 / Q;
+          r64 += top64.count(truth[j][k].Index) / 10.0 / Q;
+        }
       }
-      for (std::size_t k = 0; k < 10; ++k)
-      {
-        r10 += top10.count(truth[j][k].Index) / 10.0 / Q;
-        r64 += top64.count(truth[j][k].Index) / 10.0 / Q;
-      }
+      const std::string at = "_p" + std::to_string(probes) + "_r" + std::to_string(refine);
+      state.counters["recall10" + at] = r10;
+      state.counters["10in64" + at] = r64;
+      state.counters["ms" + at] = Median(ms);
     }
-    const std::string at = "_p" + std::to_string(probes);
-    state.counters["ivfpq_recall10" + at] = r10;
-    state.counters["ivfpq_10in64" + at] = r64;
-    state.counters["ivfpq_ms" + at] = Median(ms);
   }
 }
 
@@ -333,6 +342,11 @@ BENCHMARK(EndToEnd)
   ->Unit(benchmark::kMillisecond)
   ->Iterations(2);
 BENCHMARK(Open)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->Iterations(2);
-BENCHMARK(Million)->Arg(32)->ArgName("dimensions")->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(IvfRecall)
+  ->Args({ 100000, 32 })
+  ->Args({ 1000000, 32 })
+  ->ArgNames({ "models", "dimensions" })
+  ->Unit(benchmark::kSecond)
+  ->Iterations(1);
 
 BENCHMARK_MAIN();

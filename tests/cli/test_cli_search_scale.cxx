@@ -149,9 +149,19 @@ TEST(CliSearchScale, IvfPqWhereBuiltAndBadInput)
   cw::IvfPqParameters p;
   p.Lists = 2;
   cw::BuildFaissIvfPq(cw::ShapeIndex(d.Synthetic), p);
-  const nlohmann::json ivf = Json(RunCutaway(search + " --engine faiss-ivfpq --probes 2"));
+  const nlohmann::json ivf =
+    Json(RunCutaway(search + " --engine faiss-ivfpq --probes 2 --refine 1"));
   EXPECT_EQ(ivf["engine"], "faiss-ivfpq");
   EXPECT_EQ(ivf["results"].size(), 10u);
+  // Refined (the default: 16 x the 64 candidates, every model here, re-scored by the exact
+  // compressed distance): the plain scan's results (the unit test refines fewer, from fewer
+  // lists).
+  const nlohmann::json plain = Json(RunCutaway(search));
+  ExpectSameResults(
+    Json(RunCutaway(search + " --engine faiss-ivfpq --probes 2")), plain, "refined IVF-PQ");
+  r = RunCutaway(search + " --engine faiss-ivfpq --refine 0");
+  EXPECT_EQ(r.Code, 2) << r.Out << r.Err;
+  EXPECT_NE(r.Err.find("--refine"), std::string::npos) << r.Err;
   if (!HaveMpirun())
   {
     GTEST_SKIP() << "\n\n*** mpirun is NOT INSTALLED: the MPI search's errors are UNTESTED ***\n";

@@ -224,8 +224,8 @@ TEST(ShapeSearchScale, RerankPruningKeepsTheExactTopTen)
 }
 
 // IVF-PQ: approximate, but with every list probed most of the flat top 10 is in its top 64
-// (a wrong folding, or a sign, finds next to none); saved and read back it answers the same;
-// a database without one says how to build it.
+// (a wrong folding, or a sign, finds next to none); refined, it is the flat top 10; saved and
+// read back it answers the same; a database without one says how to build it.
 TEST(ShapeSearchScale, IvfPqFindsTheFlatTopTenAndBadInputIsReported)
 {
   auto& f = Shared();
@@ -249,7 +249,7 @@ TEST(ShapeSearchScale, IvfPqFindsTheFlatTopTenAndBadInputIsReported)
   p.Lists = 4;
   p.SubQuantizers = 16; // 4 floats each
   cw::BuildFaissIvfPq(index, p);
-  const auto ivf = cw::FaissIvfPqSearch(index, 4);
+  const auto ivf = cw::FaissIvfPqSearch(index, 4, 1, 1); // the PQ estimates alone
   const auto got = ivf(q.data(), 64);
   ASSERT_EQ(got.size(), 64u);
   std::set<std::size_t> found;
@@ -262,6 +262,19 @@ TEST(ShapeSearchScale, IvfPqFindsTheFlatTopTenAndBadInputIsReported)
   const cw::FaissIvfPq reread(cw::FaissIvfPqPath(index));
   EXPECT_EQ(reread.Size(), 300u);
   ExpectSameRanking(reread.Search(q.data(), 64, 4), got, 0.0, "read back");
+  // Refined (FaissIvfPq::Search's refine): 4 x 10 PQ candidates a folded query, re-scored by
+  // the exact compressed distance, give the scan's top 10 itself: the same models, order,
+  // flips and distances (the scan's own arithmetic), from 2 of the 4 lists.
+  const auto scan10 = index.ScanCompressed(q.data(), 10);
+  const auto refined = cw::FaissIvfPqSearch(index, 2, 1, 4)(q.data(), 10);
+  ExpectSameRanking(refined, scan10, 0.0, "refined x4");
+  ExpectSameRanking(
+    reread.Search(q.data(), 10, 2, 1, index.CompressedMatrix().data(), 4), scan10, 0.0, "reread");
+  // The default engine is refined too; refine 1 is the PQ estimates alone.
+  ExpectSameRanking(cw::FaissIvfPqSearch(index, 2)(q.data(), 10), scan10, 0.0, "default refine");
+  ExpectSameRanking(cw::FaissIvfPqSearch(index, 4, 1, 1)(q.data(), 64), got, 0.0, "refine 1");
+  EXPECT_THROW(cw::FaissIvfPqSearch(index, 4, 1, 0), std::invalid_argument);
+  EXPECT_THROW(cw::FaissIvfPqSearch(cw::ShapeIndex(f.Synthetic, 0, 2), 4), std::invalid_argument);
   p.Lists = 100; // needs 3900 training vectors
   EXPECT_THROW(cw::BuildFaissIvfPq(index, p), std::invalid_argument);
   EXPECT_THROW(cw::WriteSyntheticShapeIndex(index, f.Synthetic, 10), std::runtime_error);
