@@ -388,14 +388,12 @@ SsdGrid ComputeSsdGrid(
   g.E = SquaredDistanceTransform(site, n, n, n, cap);
   if (!squared)
   {
-    const auto size = static_cast<std::int32_t>(table.size());
+    // Every value is an integer from 0 to the cap (exact squared distances; not +infinity,
+    // since the boundary is not empty), and the cap indexes the table.
+    const auto last = static_cast<std::int32_t>(table.size() - 1);
     for (float& v : g.E)
     {
-      // Every value is an integer at most the cap (the +infinity of an empty grid cannot
-      // occur: the boundary is not empty), so the look-up is all but certain.
-      const auto d2 = v < static_cast<float>(size) ? static_cast<std::int32_t>(v) : size;
-      v = d2 < size && static_cast<float>(d2) == v ? table[d2]
-                                                   : static_cast<float>(transform.Apply(v));
+      v = table[std::min(static_cast<std::int32_t>(v), last)];
     }
   }
   // ||E||^2 in 8 interleaved partial sums, added pairwise: a fixed order (the same result on

@@ -17,7 +17,7 @@
 //    at 8, 32 and 128 probes, unrefined and refined (4 or 16 x 64 candidates a folded query
 //    re-scored by the exact compressed distance): recall of the flat top 10 in its top 10
 //    (recall@10) and in its top 64 (what the exact re-rank then sees), ms a query, build time.
-//    Run one size at a time: --benchmark_filter=IvfRecall/models:100000
+//    Run one size at a time: --benchmark_filter=IvfRecall/models:100000/ (the slash keeps 1M out)
 // The real models: CUTAWAY_BENCH_SEARCH_SOURCE (a `cutaway index` database of them), else
 // ../shared/data/retrieval-dev indexed once into $TMPDIR/cutaway-bench-search/source. The
 // synthetic databases stay in $TMPDIR/cutaway-bench-search (10k: 67 MB, 100k: 0.7 GB).
