@@ -27,6 +27,7 @@
 
 #include "cwAxisPermutation.h"
 #include "cwHeldOutRetrieval.h"
+#include "cwLightField.h"
 #include "cwPartInWhole.h"
 #include "cwRobustScale.h"
 #include "cwRotationInvariantSsd.h"
@@ -43,10 +44,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <memory>
+#include <set>
 #include <thread>
 
 namespace cwcli
@@ -307,6 +312,9 @@ Command RegisterEvalRetrieval(CLI::App& app)
     std::string Transforms;
     int So3Rerank = 0, So3Bandwidth = 16;
     bool RobustScale = false;
+    bool LightField = false;
+    double LightFieldWeight = 1.0;
+    std::string LightFieldWeights;
   };
   auto a = std::make_shared<Args>();
   CLI::App* sub =
@@ -358,6 +366,19 @@ Command RegisterEvalRetrieval(CLI::App& app)
   sub->add_flag("--robust-scale", a->RobustScale,
     "Held-out row SSD-HELDOUT-robust-scale: each rasterization rescaled so that its median "
     "boundary radius is 16 voxels (the RMS radius's place), the index's E");
+  sub->add_flag("--light-field", a->LightField,
+    "Rows LFD (the light field descriptor alone), SSD-HELDOUT+LFD (each distance over its "
+    "median to the query, the light field's times --light-field-weight) and "
+    "SSD-HELDOUT+LFD-LOCO (the weight chosen for each class on the other classes' queries); "
+    "with --so3-rerank also SSD-HELDOUT+LFD+SO3 and SSD-HELDOUT+LFD+SO3+LFD");
+  sub->add_option("--light-field-weight", a->LightFieldWeight, "--light-field: the fixed weight")
+    ->capture_default_str()
+    ->check(CLI::Range(0.0, 1.0e6));
+  sub
+    ->add_option("--light-field-weights", a->LightFieldWeights,
+      "--light-field: the weights swept (comma-separated; a row SSD-HELDOUT+LFD:W each) and "
+      "the LOCO choice's candidates (default 0,0.25,0.5,1,2,4)")
+    ->expected(1);
   sub->add_option("--threads", a->Threads, "Threads")
     ->capture_default_str()
     ->check(CLI::Range(1, 256));
@@ -369,10 +390,11 @@ Command RegisterEvalRetrieval(CLI::App& app)
       if (!a->PartInWhole.empty())
       {
         if (!a->Database.empty() || !a->Labels.empty() || a->Exact || a->Folds != 0 ||
-          a->Permutations > 0.0 || !a->Transforms.empty() || a->So3Rerank > 0)
+          a->Permutations > 0.0 || !a->Transforms.empty() || a->So3Rerank > 0 || a->LightField)
         {
           throw UsageError("--part-in-whole takes no DB, --labels, --exact, --folds, "
-                           "--axis-permutations, --distance-transform or --so3-rerank");
+                           "--axis-permutations, --distance-transform, --so3-rerank or "
+                           "--light-field");
         }
         if (PreparePlot(a->Plot) != ExitOk)
         {
@@ -402,6 +424,26 @@ Command RegisterEvalRetrieval(CLI::App& app)
         {
           throw UsageError(std::string("--distance-transform: ") + e.what());
         }
+        begin = end + 1;
+      }
+      std::vector<double> sweep;
+      if (!a->LightFieldWeights.empty() && !a->LightField)
+      {
+        throw UsageError("--light-field-weights needs --light-field");
+      }
+      for (std::size_t begin = 0;
+           !a->LightFieldWeights.empty() && begin <= a->LightFieldWeights.size();)
+      {
+        const std::size_t end =
+          std::min(a->LightFieldWeights.find(',', begin), a->LightFieldWeights.size());
+        const std::string item = a->LightFieldWeights.substr(begin, end - begin);
+        char* stop = nullptr;
+        const double w = std::strtod(item.c_str(), &stop);
+        if (item.empty() || *stop != '\0' || !(w >= 0.0))
+        {
+          throw UsageError("--light-field-weights: '" + item + "' is not a weight >= 0");
+        }
+        sweep.push_back(w);
         begin = end + 1;
       }
       if (PreparePlot(a->Plot) != ExitOk)
@@ -548,18 +590,18 @@ Command RegisterEvalRetrieval(CLI::App& app)
         { { 110, 110, 110 } } } };
       std::size_t colours = 0;
       auto nextColour = [&]() { return palette[colours++ % palette.size()]; };
-      // --so3-rerank: the row's K nearest per query re-ranked by the rotation-invariant
-      // distance of the same grids.
-      std::vector<std::pair<std::string, double>> so3Seconds;
-      auto so3Row = [&](const std::string& name, const std::vector<cw::SsdGrid>& g,
-                      const std::vector<double>& distances)
+      // Each set of grids' SO(3) harmonics, computed once (the light field rows re-rank the
+      // index's grids again).
+      std::map<const std::vector<cw::SsdGrid>*, std::vector<cw::SsdShellHarmonics>> harmonicsCache;
+      auto harmonicsOf =
+        [&](const std::vector<cw::SsdGrid>& g) -> const std::vector<cw::SsdShellHarmonics>&
       {
-        if (a->So3Rerank <= 0)
+        auto& harmonics = harmonicsCache[&g];
+        if (harmonics.size() == N)
         {
-          return;
+          return harmonics;
         }
-        const auto so3Start = std::chrono::steady_clock::now();
-        std::vector<cw::SsdShellHarmonics> harmonics(N);
+        harmonics.assign(N, {});
         std::vector<std::thread> pool;
         for (int t = 0; t < a->Threads; ++t)
         {
@@ -576,6 +618,20 @@ Command RegisterEvalRetrieval(CLI::App& app)
         {
           th.join();
         }
+        return harmonics;
+      };
+      // --so3-rerank: the row's K nearest per query re-ranked by the rotation-invariant
+      // distance of the same grids.
+      std::vector<std::pair<std::string, double>> so3Seconds;
+      auto so3Row = [&](const std::string& name, const std::vector<cw::SsdGrid>& g,
+                      const std::vector<double>& distances)
+      {
+        if (a->So3Rerank <= 0)
+        {
+          return;
+        }
+        const auto so3Start = std::chrono::steady_clock::now();
+        const auto& harmonics = harmonicsOf(g);
         const auto reranked =
           cw::RerankByRotationInvariantSsd(harmonics, distances, a->So3Rerank, a->Threads);
         table.push_back({ name + "+SO3", cw::EvaluateRetrieval(reranked, classes), nextColour() });
@@ -608,6 +664,241 @@ Command RegisterEvalRetrieval(CLI::App& app)
         table.push_back({ name, cw::EvaluateRetrieval(exact, classes), nextColour() });
         so3Row(name, g, exact);
       };
+      // --light-field (issue 22): the light field of every model from its record's boundary
+      // voxels (what the index stores), the LFD matrix, and its combinations with the held-out
+      // SSD rows.
+      std::vector<double> lightFieldMs;
+      double lightFieldMatrixSeconds = 0.0;
+      std::vector<std::pair<double, cw::RetrievalScores>> weightRows;
+      std::vector<double> chosenWeights; // LOCO: the weight of each query's class
+      auto lightFieldRows = [&](const std::vector<double>& ssdHeld)
+      {
+        std::vector<cw::LightField> fields(N);
+        lightFieldMs.assign(N, 0.0);
+        {
+          std::vector<std::thread> pool;
+          for (int t = 0; t < a->Threads; ++t)
+          {
+            pool.emplace_back(
+              [&, t]()
+              {
+                for (std::size_t i = t; i < N; i += a->Threads)
+                {
+                  const auto t0 = std::chrono::steady_clock::now();
+                  fields[i] = cw::ComputeLightField(grids[i].Voxels, grids[i].GridSize);
+                  lightFieldMs[i] = 1000.0 *
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                }
+              });
+          }
+          for (auto& th : pool)
+          {
+            th.join();
+          }
+        }
+        const auto matrixStart = std::chrono::steady_clock::now();
+        std::vector<double> lfd(N * N);
+        {
+          std::vector<std::thread> pool;
+          for (int t = 0; t < a->Threads; ++t)
+          {
+            pool.emplace_back(
+              [&, t]()
+              {
+                for (std::size_t q = t; q < N; q += a->Threads)
+                {
+                  for (std::size_t i = 0; i < N; ++i)
+                  {
+                    lfd[q * N + i] = cw::LightFieldDistance(fields[q], fields[i]);
+                  }
+                }
+              });
+          }
+          for (auto& th : pool)
+          {
+            th.join();
+          }
+        }
+        lightFieldMatrixSeconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - matrixStart).count();
+        table.push_back({ "LFD", cw::EvaluateRetrieval(lfd, classes), nextColour() });
+        // Per query: the median of each descriptor's distances to the other models.
+        std::vector<double> ssdScale(N), lfdScale(N);
+        for (std::size_t q = 0; q < N; ++q)
+        {
+          ssdScale[q] = cw::RowMedian(ssdHeld.data() + q * N, N, q);
+          lfdScale[q] = cw::RowMedian(lfd.data() + q * N, N, q);
+        }
+        auto combine = [&](const std::vector<double>& weightOf)
+        {
+          std::vector<double> c(N * N);
+          for (std::size_t q = 0; q < N; ++q)
+          {
+            for (std::size_t i = 0; i < N; ++i)
+            {
+              c[q * N + i] = cw::CombineDistances(
+                ssdHeld[q * N + i], ssdScale[q], lfd[q * N + i], lfdScale[q], weightOf[q]);
+            }
+          }
+          return c;
+        };
+        const std::vector<double> fixedWeight(N, a->LightFieldWeight);
+        const auto fixed = combine(fixedWeight);
+        char name[64];
+        table.push_back({ "SSD-HELDOUT+LFD", cw::EvaluateRetrieval(fixed, classes), nextColour() });
+        // The sweep, and per query its NN + first tier under each weight (for LOCO).
+        const std::vector<double> candidates =
+          sweep.empty() ? std::vector<double>{ 0.0, 0.25, 0.5, 1.0, 2.0, 4.0 } : sweep;
+        std::vector<std::vector<double>> perQuery(candidates.size(), std::vector<double>(N, 0.0));
+        std::map<int, std::size_t> classSize;
+        for (int c : classes)
+        {
+          classSize[c] += c >= 0 ? 1 : 0;
+        }
+        for (std::size_t w = 0; w < candidates.size(); ++w)
+        {
+          const auto c = combine(std::vector<double>(N, candidates[w]));
+          if (!sweep.empty())
+          {
+            std::snprintf(name, sizeof name, "SSD-HELDOUT+LFD:%g", candidates[w]);
+            weightRows.emplace_back(candidates[w], cw::EvaluateRetrieval(c, classes));
+            table.push_back({ name, weightRows.back().second, nextColour() });
+          }
+          for (std::size_t q = 0; q < N; ++q)
+          {
+            if (classes[q] < 0 || classSize[classes[q]] < 2)
+            {
+              continue;
+            }
+            std::vector<std::size_t> order;
+            for (std::size_t i = 0; i < N; ++i)
+            {
+              if (i != q && classes[i] >= 0)
+              {
+                order.push_back(i);
+              }
+            }
+            const double* row = c.data() + q * N;
+            std::sort(order.begin(), order.end(),
+              [&](std::size_t x, std::size_t y)
+              { return row[x] < row[y] || (row[x] == row[y] && x < y); });
+            const std::size_t relevant = classSize[classes[q]] - 1;
+            std::size_t hits = 0;
+            for (std::size_t k = 0; k < relevant && k < order.size(); ++k)
+            {
+              hits += classes[order[k]] == classes[q] ? 1 : 0;
+            }
+            perQuery[w][q] = (classes[order[0]] == classes[q] ? 1.0 : 0.0) +
+              static_cast<double>(hits) / static_cast<double>(relevant);
+          }
+        }
+        // LOCO: each class's queries use the weight that scores best (sum of NN + first tier)
+        // on the queries of every other class; ties to the smaller weight.
+        chosenWeights.assign(N, a->LightFieldWeight);
+        std::map<int, double> weightOfClass;
+        for (const auto& [cls, size] : classSize)
+        {
+          if (cls < 0)
+          {
+            continue;
+          }
+          double best = -1.0;
+          for (std::size_t w = 0; w < candidates.size(); ++w)
+          {
+            double score = 0.0;
+            for (std::size_t q = 0; q < N; ++q)
+            {
+              score += classes[q] >= 0 && classes[q] != cls ? perQuery[w][q] : 0.0;
+            }
+            if (score > best + 1e-12)
+            {
+              best = score;
+              weightOfClass[cls] = candidates[w];
+            }
+          }
+        }
+        for (std::size_t q = 0; q < N; ++q)
+        {
+          if (classes[q] >= 0)
+          {
+            chosenWeights[q] = weightOfClass[classes[q]];
+          }
+        }
+        const auto loco = combine(chosenWeights);
+        table.push_back(
+          { "SSD-HELDOUT+LFD-LOCO", cw::EvaluateRetrieval(loco, classes), nextColour() });
+        if (a->So3Rerank > 0)
+        {
+          // The fixed-weight combination's K nearest re-ranked by SO(3) alone, and by SO(3)
+          // (in SSD's units: over the query's SSD median) plus the weighted light field.
+          const auto so3Start = std::chrono::steady_clock::now();
+          const auto& harmonics = harmonicsOf(grids);
+          table.push_back({ "SSD-HELDOUT+LFD+SO3",
+            cw::EvaluateRetrieval(
+              cw::RerankByRotationInvariantSsd(harmonics, fixed, a->So3Rerank, a->Threads),
+              classes),
+            nextColour() });
+          std::vector<double> out = fixed;
+          std::vector<std::thread> pool;
+          for (int t = 0; t < a->Threads; ++t)
+          {
+            pool.emplace_back(
+              [&, t]()
+              {
+                for (std::size_t q = t; q < N; q += a->Threads)
+                {
+                  const double* d = fixed.data() + q * N;
+                  std::vector<std::size_t> order;
+                  for (std::size_t i = 0; i < N; ++i)
+                  {
+                    if (i != q && std::isfinite(d[i]))
+                    {
+                      order.push_back(i);
+                    }
+                  }
+                  const std::size_t K =
+                    std::min(order.size(), static_cast<std::size_t>(a->So3Rerank));
+                  if (K == 0)
+                  {
+                    continue;
+                  }
+                  std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(K),
+                    order.end(),
+                    [&](std::size_t x, std::size_t y)
+                    { return d[x] < d[y] || (d[x] == d[y] && x < y); });
+                  std::vector<double> value(K);
+                  double largest = -std::numeric_limits<double>::infinity();
+                  for (std::size_t k = 0; k < K; ++k)
+                  {
+                    const std::size_t i = order[k];
+                    value[k] = cw::CombineDistances(
+                      cw::RotationInvariantSsdDistance(harmonics[q], harmonics[i]).Distance,
+                      ssdScale[q], lfd[q * N + i], lfdScale[q], a->LightFieldWeight);
+                    largest = std::max(largest, value[k]);
+                  }
+                  double rest = std::numeric_limits<double>::infinity();
+                  for (std::size_t k = K; k < order.size(); ++k)
+                  {
+                    rest = std::min(rest, d[order[k]]);
+                  }
+                  const double shift = (std::isfinite(rest) ? rest : 0.0) - largest - 1.0;
+                  for (std::size_t k = 0; k < K; ++k)
+                  {
+                    out[q * N + order[k]] = value[k] + shift;
+                  }
+                }
+              });
+          }
+          for (auto& th : pool)
+          {
+            th.join();
+          }
+          table.push_back(
+            { "SSD-HELDOUT+LFD+SO3+LFD", cw::EvaluateRetrieval(out, classes), nextColour() });
+          so3Seconds.emplace_back("SSD-HELDOUT+LFD (both rows)",
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - so3Start).count());
+        }
+      };
       const auto heldOutStart = std::chrono::steady_clock::now();
       cw::HeldOutDistances held = heldOut(grids, true);
       const double heldOutSeconds =
@@ -620,6 +911,10 @@ Command RegisterEvalRetrieval(CLI::App& app)
         table.push_back({ "SSD-HELDOUT-PERM",
           cw::EvaluateRetrieval(held.PermutedDistances, classes), nextColour() });
         held.PermutedDistances = {};
+      }
+      if (a->LightField)
+      {
+        lightFieldRows(held.Distances);
       }
       held.Distances = {};
       if (a->Exact)
@@ -691,6 +986,27 @@ Command RegisterEvalRetrieval(CLI::App& app)
         out["classes"] = classId.size();
         out["seconds"] = seconds;
         out["distance_transform"] = index->DistanceTransform().Name();
+        if (a->LightField)
+        {
+          std::vector<double> sorted = lightFieldMs;
+          std::sort(sorted.begin(), sorted.end());
+          out["light_field"] = { { "weight", a->LightFieldWeight },
+            { "descriptor_ms_median", sorted.empty() ? 0.0 : sorted[sorted.size() / 2] },
+            { "matrix_seconds", lightFieldMatrixSeconds } };
+          std::map<std::string, double> chosen;
+          for (const auto& [cls, id] : classId)
+          {
+            for (std::size_t q = 0; q < N; ++q)
+            {
+              if (classes[q] == id)
+              {
+                chosen[cls] = chosenWeights[q];
+                break;
+              }
+            }
+          }
+          out["light_field"]["loco_weights"] = chosen;
+        }
         out["held_out"] = { { "protocol",
                               a->Folds == 0 ? "leave-one-class-out" : "k-fold-by-class" },
           { "folds", held.Folds.size() }, { "seconds", heldOutSeconds } };
@@ -714,6 +1030,29 @@ Command RegisterEvalRetrieval(CLI::App& app)
         for (const auto& [name, t] : transformSeconds)
         {
           std::printf("%s: %.1f s (grids and held-out bases)\n", name.c_str(), t);
+        }
+        if (a->LightField)
+        {
+          std::vector<double> sorted = lightFieldMs;
+          std::sort(sorted.begin(), sorted.end());
+          std::map<double, std::size_t> chosen;
+          std::set<int> counted;
+          for (std::size_t i = 0; i < N; ++i)
+          {
+            if (classes[i] >= 0 && counted.insert(classes[i]).second)
+            {
+              ++chosen[chosenWeights[i]];
+            }
+          }
+          std::printf("light field: %.2f ms a model (median, from the records), LFD matrix %.1f s; "
+                      "SSD-HELDOUT+LFD weight %g; LOCO weights chosen:",
+            sorted.empty() ? 0.0 : sorted[sorted.size() / 2], lightFieldMatrixSeconds,
+            a->LightFieldWeight);
+          for (const auto& [w, n] : chosen)
+          {
+            std::printf(" %g (%zu classes)", w, n);
+          }
+          std::printf("\n");
         }
         for (const auto& [name, t] : so3Seconds)
         {

@@ -67,7 +67,7 @@ Command RegisterIndex(CLI::App& app)
   {
     std::string Root, Database, Labels, Transform = cw::DefaultIndexDistanceTransform().Name();
     int Jobs = 1, Dimensions = 100, IvfPq = 0;
-    bool Retrain = false, NoThumbnails = false, Quiet = false;
+    bool Retrain = false, NoThumbnails = false, Quiet = false, NoLightField = false;
   };
   auto a = std::make_shared<Args>();
   CLI::App* sub =
@@ -100,6 +100,8 @@ Command RegisterIndex(CLI::App& app)
     ->check(CLI::Range(1, 1 << 20));
   sub->add_flag("--retrain", a->Retrain, "Retrain the PCA basis even if the old one still fits");
   sub->add_flag("--no-thumbnails", a->NoThumbnails, "Do not render thumbnails");
+  sub->add_flag("--no-light-field", a->NoLightField,
+    "Do not store light fields (search then ranks by SSD alone)");
   sub->add_flag("-q,--quiet", a->Quiet, "No progress bar");
 
   return { sub,
@@ -112,6 +114,7 @@ Command RegisterIndex(CLI::App& app)
       o.Jobs = a->Jobs;
       o.Dimensions = a->Dimensions;
       o.Retrain = a->Retrain;
+      o.LightField = !a->NoLightField;
       try
       {
         o.DistanceTransform = cw::ParseSsdDistanceTransform(a->Transform);

@@ -20,11 +20,19 @@
 // SSD distance (cw::RotationInvariantSsdDistance: the SO(3) correlation minimum, mirrors
 // included), which is then the distance printed for them.
 //
+// The light field (issue 22): when the index holds light fields (cwLightField.h), a
+// whole-object --query on one process with the scan engine ranks by SSD and light field
+// combined (cw::SearchShapeWithLightField: each distance over its median to the query, the
+// light field's times --light-field-weight, default 1), the distance printed the combination;
+// --no-light-field, a part selection, --text, another engine or mpirun rank by SSD alone.
+// JSON "light_field": whether it did.
+//
 // --select-faces FILE.json: [i, j, ...] (triangle indices over all parts, in part order) or
 // {"part": "NAME", "faces": [...]} (indices within that part) or a list of such objects.
 #include "cwCli.h"
 #include "cwMpi.h"
 
+#include "cwLightFieldSearch.h"
 #include "cwRotationInvariantSsd.h"
 #ifdef CUTAWAY_HAVE_FAISS
 #include "cwFaissSearch.h"
@@ -142,6 +150,8 @@ Command RegisterSearch(CLI::App& app)
     int Probes = 32;
     std::string Engine = "scan";
     bool Json = false;
+    bool NoLightField = false;
+    double LightFieldWeight = 1.0;
   };
   auto a = std::make_shared<Args>();
   CLI::App* sub = app.add_subcommand("search", "Search a shape index by example mesh or by text");
@@ -178,6 +188,14 @@ Command RegisterSearch(CLI::App& app)
   sub->add_option("--probes", a->Probes, "faiss-ivfpq: inverted lists visited per query")
     ->capture_default_str()
     ->check(CLI::Range(1, 1 << 20));
+  sub->add_flag("--no-light-field", a->NoLightField,
+    "Rank by SSD alone even when the index holds light fields");
+  sub
+    ->add_option("--light-field-weight", a->LightFieldWeight,
+      "Weight of the light field distance against SSD's, each divided by its median distance "
+      "to the query (index with light fields, whole-object --query, scan engine)")
+    ->capture_default_str()
+    ->check(CLI::Range(0.0, 1.0e6));
   sub->add_flag("--json", a->Json, "Print JSON");
 
   return { sub,
@@ -356,6 +374,7 @@ Command RegisterSearch(CLI::App& app)
       };
       std::vector<cw::ShapeSearchResult> results;
       double querySeconds = 0.0, searchSeconds = 0.0;
+      bool lightField = false; // ranked by SSD and the light field
       try
       {
         if (a->Query.empty())
@@ -404,7 +423,17 @@ Command RegisterSearch(CLI::App& app)
           {
             const int top = std::max(a->Top, a->So3Rerank);
             const int rerank = std::max(64, 4 * top);
+            // SSD and the light field (cwLightFieldSearch.h) for a whole-object query on one
+            // process with the scan; SSD alone otherwise.
+            lightField = index->HasLightField() && !a->NoLightField && !byText && !sharded &&
+              a->Engine == "scan" && a->Parts.empty() && a->Faces.empty();
+            cw::LightFieldSearchOptions lf;
+            lf.Weight = a->LightFieldWeight;
+            lf.Top = top;
+            lf.Rerank = rerank;
+            lf.Threads = a->Threads;
             results = byText ? index->SearchTextAndShape(a->Text, grid, top, rerank, a->Threads)
+              : lightField   ? cw::SearchShapeWithLightField(*index, grid, lf)
                              : index->SearchShape(grid, top, rerank, a->Threads, engine);
             if (a->So3Rerank > 0 && !results.empty())
             {
@@ -457,6 +486,7 @@ Command RegisterSearch(CLI::App& app)
         out["seconds"] = seconds;
         out["engine"] = a->Query.empty() ? "text" : byText ? "scan" : a->Engine;
         out["ranks"] = sharded ? mpi.Size() : 1;
+        out["light_field"] = lightField;
         out["timings"] = { { "open", openSeconds }, { "query", querySeconds },
           { "compressed", compressedSeconds }, { "search", searchSeconds } };
         std::cout << out.dump(2) << "\n";

@@ -13,6 +13,8 @@ cw_add_library(cwshapesearch
     cwRobustScale.cxx
     cwDistanceTransform.cxx
     cwHeldOutRetrieval.cxx
+    cwLightField.cxx
+    cwLightFieldSearch.cxx
     cwPartInWhole.cxx
     cwRetrievalEvaluation.cxx
     cwShapeDistribution.cxx

@@ -936,6 +936,24 @@ ShapeIndexReport FinalizeShapeIndex(const ShapeIndexOptions& o)
   }
   const std::string descriptorsFile = "descriptors-" + std::to_string(generation) + ".bin";
   WriteDescriptorFile((db / descriptorsFile).string(), out);
+  // The light fields (cwLightField.h), from the records' boundary voxels.
+  std::string lightFieldFile;
+  if (o.LightField && N > 0)
+  {
+    std::vector<float> fields(N * static_cast<std::size_t>(LightFieldSize), 0.0f);
+    ParallelFor(N, jobs,
+      [&](std::size_t i)
+      {
+        if (!records[i].Raster.Boundary.empty())
+        {
+          const LightField f =
+            ComputeLightField(records[i].Raster.Boundary, records[i].Raster.GridSize);
+          std::copy(f.begin(), f.end(), fields.begin() + i * LightFieldSize);
+        }
+      });
+    lightFieldFile = "lightfield-" + std::to_string(generation) + ".bin";
+    WriteLightFieldFile((db / lightFieldFile).string(), fields);
+  }
 
   nlohmann::json catalog;
   catalog["format"] = CatalogFormat;
@@ -952,6 +970,10 @@ ShapeIndexReport FinalizeShapeIndex(const ShapeIndexOptions& o)
   catalog["models_at_training"] = modelsAtTraining;
   catalog["basis"] = basis ? basisFile : std::string();
   catalog["descriptors"] = descriptorsFile;
+  if (!lightFieldFile.empty())
+  {
+    catalog["light_field"] = lightFieldFile; // absent: no light fields (an older index)
+  }
   catalog["models"] = nlohmann::json::array();
   for (const auto& r : records)
   {
@@ -969,8 +991,8 @@ ShapeIndexReport FinalizeShapeIndex(const ShapeIndexOptions& o)
     const std::string name = it->path().filename().string();
     // ivfpq-*: a FAISS IVF-PQ of an older descriptor file (cwFaissSearch.h).
     const bool derived = (name.rfind("descriptors-", 0) == 0 || name.rfind("basis-", 0) == 0 ||
-                           name.rfind("ivfpq-", 0) == 0) &&
-      name != descriptorsFile && name != basisFile;
+                           name.rfind("ivfpq-", 0) == 0 || name.rfind("lightfield-", 0) == 0) &&
+      name != descriptorsFile && name != basisFile && name != lightFieldFile;
     if (derived)
     {
       fs::remove(it->path(), rm);
@@ -1056,6 +1078,14 @@ ShapeIndex::ShapeIndex(const std::string& database, int shard, int shards)
     }
     this->Compressed_ = std::move(d.Compressed);
     this->D2_ = std::move(d.D2);
+    // Light fields (optional; not read by a shard).
+    const std::string lightField = c.Json.value("light_field", "");
+    if (!lightField.empty() && shards == 1 &&
+      !ReadLightFieldFile(
+        (fs::path(database) / lightField).string(), this->Entries_.size(), this->LightField_))
+    {
+      throw std::runtime_error(lightField + " is missing or corrupt: rerun `cutaway index`");
+    }
   }
   catch (const nlohmann::json::exception& e)
   {

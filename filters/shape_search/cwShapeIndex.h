@@ -13,6 +13,7 @@
 #ifndef cwShapeIndex_h
 #define cwShapeIndex_h
 
+#include "cwLightField.h"
 #include "cwShapeDistribution.h"
 #include "cwSsdCompression.h"
 #include "cwSsdDescriptor.h"
@@ -98,6 +99,11 @@ struct CWSHAPESEARCH_EXPORT ShapeIndexOptions
   /// recomputed (records, which hold the rasterization, are reused).
   SsdDistanceTransform DistanceTransform = DefaultIndexDistanceTransform();
   ShapeDistributionParameters D2;
+  /// Store every model's light field (cwLightField.h: silhouettes of its rasterization from
+  /// the dodecahedron's vertices, Zernike magnitudes) in "lightfield-<G>.bin", computed in
+  /// the finalization from the records (about 1-2 ms a model). Default on
+  /// (`cutaway index --no-light-field` turns it off); an index without it searches by SSD.
+  bool LightField = true;
   /// Renders the thumbnail of a model into a PNG path (throws on failure); called on the
   /// thread that runs BuildShapeIndex. Empty: no thumbnails.
   std::function<void(vtkPartitionedDataSetCollection*, const std::string&)> Thumbnail;
@@ -184,6 +190,15 @@ public:
   std::size_t Stride() const { return 16 * static_cast<std::size_t>(this->Dimensions_); }
   /// The descriptor file's name in the database folder ("descriptors-<G>.bin").
   const std::string& DescriptorFile() const { return this->DescriptorFile_; }
+  /// Whether the index holds every model's light field (catalog "light_field"). Indexes made
+  /// before issue 22's light field, or with ShapeIndexOptions::LightField off, do not; nor
+  /// does a shard (the MPI search ranks by SSD).
+  bool HasLightField() const { return !this->LightField_.empty(); }
+  /// Model i's light field (LightFieldSize floats), when HasLightField().
+  const float* LightField(std::size_t i) const
+  {
+    return this->LightField_.data() + i * static_cast<std::size_t>(LightFieldSize);
+  }
   /// D2 histogram of model i, RowBegin() <= i < RowEnd().
   std::vector<float> D2(std::size_t i) const;
   /// The basis (loaded on first use: it is large).
@@ -255,6 +270,7 @@ private:
   std::vector<ShapeIndexEntry> Entries_;
   std::vector<float> Compressed_;
   std::vector<float> D2_;
+  std::vector<float> LightField_; ///< Size() x LightFieldSize, or empty
   mutable std::shared_ptr<SsdBasis> Basis_;
   mutable std::shared_ptr<const TextIndex> Text_; ///< built on first text search
 };

@@ -187,3 +187,84 @@ TEST(CliSearch, EvalRetrievalReportsTheIndexBasisAndTheHeldOutBasis)
   EXPECT_EQ(one.Code, 2) << one.Err;
   EXPECT_NE(one.Err.find("--folds"), std::string::npos) << one.Err;
 }
+
+TEST(CliSearch, LightFieldIsStoredSearchedAndEvaluated)
+{
+  // Issue 22 item 1: `cutaway index` stores every model's light field; search ranks by SSD and
+  // light field (--no-light-field: SSD alone); eval-retrieval adds the light field rows; an
+  // index without light fields still opens, searches and evaluates.
+  cwtest::TempDir tmp;
+  const auto dir = tmp.Path / "models";
+  WriteBoxes(dir / "bars" / "a.obj", { { 0, 0, 0, 5, 0.6, 0.4 } });
+  WriteBoxes(dir / "bars" / "b.obj", { { 0, 0, 0, 5.5, 0.7, 0.4 } });
+  WriteBoxes(dir / "ells" / "a.obj", { { 0, 0, 0, 3, 1, 1 }, { 0, 1, 0, 1, 4, 1 } });
+  WriteBoxes(dir / "ells" / "b.obj", { { 0, 0, 0, 3.4, 1, 1 }, { 0, 1, 0, 1, 4, 1 } });
+  WriteBoxes(dir / "seats" / "a.obj", Seat);
+  const std::string labels = tmp.File("labels.csv");
+  cwtest::WriteText(labels,
+    "class,relpath\nbar,bars/a.obj\nbar,bars/b.obj\nell,ells/a.obj\nell,ells/b.obj\n"
+    "seat,seats/a.obj\n");
+  const std::string db = (tmp.Path / "db").string(), old = (tmp.Path / "old").string();
+  ASSERT_EQ(Cutaway("index " + dir.string() + " -o " + db + " --no-thumbnails -q").Code, 0);
+  ASSERT_EQ(
+    Cutaway("index " + dir.string() + " -o " + old + " --no-thumbnails -q --no-light-field").Code,
+    0);
+  std::ifstream catalogFile(std::filesystem::path(db) / "catalog.json");
+  const auto catalog = nlohmann::json::parse(catalogFile);
+  ASSERT_TRUE(catalog.contains("light_field")) << catalog.dump();
+  const std::string lightField = catalog["light_field"].get<std::string>();
+  EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(db) / lightField));
+
+  const std::string query = (dir / "ells" / "a.obj").string();
+  const auto both = Json(Cutaway("search " + db + " --query " + query + " --top 3 --json"));
+  EXPECT_TRUE(both["light_field"].get<bool>());
+  ASSERT_EQ(both["results"].size(), 3u) << both.dump();
+  EXPECT_EQ(both["results"][0]["model"].get<std::string>(), "ells/a.obj");
+  EXPECT_EQ(both["results"][0]["distance"].get<double>(), 0.0);
+  EXPECT_EQ(both["results"][1]["model"].get<std::string>(), "ells/b.obj");
+  EXPECT_GT(both["results"][1]["distance"].get<double>(), 0.0);
+  const auto ssd =
+    Json(Cutaway("search " + db + " --query " + query + " --top 3 --no-light-field --json"));
+  EXPECT_FALSE(ssd["light_field"].get<bool>());
+  EXPECT_EQ(ssd["results"][0]["distance"].get<double>(), 0.0);
+  // The index without light fields: SSD alone, the same results as --no-light-field.
+  const auto plain = Json(Cutaway("search " + old + " --query " + query + " --top 3 --json"));
+  EXPECT_FALSE(plain["light_field"].get<bool>());
+  EXPECT_EQ(Models(plain), Models(ssd));
+
+  const std::string eval = "eval-retrieval --labels " + labels +
+    " --light-field --light-field-weights 0,1 --so3-rerank 2 --so3-bandwidth 8 --json ";
+  for (const std::string& which : { db, old })
+  {
+    const auto j = Json(Cutaway(eval + which));
+    for (const char* name : { "LFD", "SSD-HELDOUT+LFD", "SSD-HELDOUT+LFD:0", "SSD-HELDOUT+LFD:1",
+           "SSD-HELDOUT+LFD-LOCO", "SSD-HELDOUT+LFD+SO3", "SSD-HELDOUT+LFD+SO3+LFD" })
+    {
+      ASSERT_TRUE(j["descriptors"].contains(name)) << name << " " << j.dump();
+      EXPECT_EQ(j["descriptors"][name]["queries"].get<int>(), 4) << name;
+    }
+    // Weight 0 ranks as SSD-HELDOUT (each row only divided by its median); weight 1 is the
+    // default fixed weight's row.
+    for (const char* score : { "nearest_neighbor", "first_tier", "dcg" })
+    {
+      EXPECT_EQ(j["descriptors"]["SSD-HELDOUT+LFD:0"][score].get<double>(),
+        j["descriptors"]["SSD-HELDOUT"][score].get<double>())
+        << score;
+      EXPECT_EQ(j["descriptors"]["SSD-HELDOUT+LFD:1"][score].get<double>(),
+        j["descriptors"]["SSD-HELDOUT+LFD"][score].get<double>())
+        << score;
+    }
+    // The bars and the ells look alike to nothing else: the light field alone tells them apart.
+    EXPECT_EQ(j["descriptors"]["LFD"]["nearest_neighbor"].get<double>(), 1.0) << j.dump();
+    EXPECT_GT(j["light_field"]["descriptor_ms_median"].get<double>(), 0.0);
+    EXPECT_EQ(j["light_field"]["loco_weights"].size(), 3u);
+  }
+  const Result badWeights = Cutaway(
+    "eval-retrieval " + db + " --labels " + labels + " --light-field --light-field-weights 1,x");
+  EXPECT_EQ(badWeights.Code, 2) << badWeights.Err;
+  // A corrupt light field file: a clear error naming it, exit 3.
+  cwtest::WriteText((std::filesystem::path(db) / lightField).string(), "not a light field");
+  const Result corrupt = Cutaway("search " + db + " --query " + query);
+  EXPECT_EQ(corrupt.Code, 3) << corrupt.Err;
+  EXPECT_NE(corrupt.Err.find(lightField), std::string::npos) << corrupt.Err;
+}

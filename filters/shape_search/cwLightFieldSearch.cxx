@@ -1,0 +1,74 @@
+#include "cwLightFieldSearch.h"
+
+#include <algorithm>
+#include <numeric>
+#include <stdexcept>
+
+namespace cw
+{
+
+std::vector<ShapeSearchResult> SearchShapeWithLightField(
+  const ShapeIndex& index, const SsdGrid& given, const LightFieldSearchOptions& options)
+{
+  if (!index.HasLightField())
+  {
+    throw std::invalid_argument(index.Database() +
+      ": the index holds no light fields (made before them, with --no-light-field, or opened as "
+      "a shard): rerun `cutaway index`, or search without the light field");
+  }
+  if (options.Top < 1 || options.Rerank < 1 || options.Threads < 1 || !(options.Weight >= 0.0))
+  {
+    throw std::invalid_argument("light field search: top, rerank and threads >= 1, weight >= 0");
+  }
+  const std::size_t N = index.Size();
+  if (N == 0)
+  {
+    return {};
+  }
+  const SsdGrid query = index.QueryGrid(given);
+  const std::vector<float> q = index.CompressQuery(query);
+  const LightField field = ComputeLightField(query.Voxels, query.GridSize);
+  std::vector<double> ssd(N), lfd(N);
+  std::vector<int> flip(N);
+  for (const auto& r : index.ScanCompressed(q.data(), N, options.Threads))
+  {
+    ssd[r.Index] = r.Distance;
+    flip[r.Index] = r.Flip;
+  }
+  for (std::size_t i = 0; i < N; ++i)
+  {
+    lfd[i] = LightFieldDistance(field.data(), index.LightField(i));
+  }
+  const double ssdScale = RowMedian(ssd.data(), N, N), lfdScale = RowMedian(lfd.data(), N, N);
+  auto combined = [&](std::size_t i, double s)
+  { return CombineDistances(s, ssdScale, lfd[i], lfdScale, options.Weight); };
+  std::vector<std::size_t> order(N);
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  const std::size_t C =
+    std::min<std::size_t>(N, static_cast<std::size_t>(std::max(options.Top, options.Rerank)));
+  std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(C), order.end(),
+    [&](std::size_t a, std::size_t b)
+    {
+      const double x = combined(a, ssd[a]), y = combined(b, ssd[b]);
+      return x < y || (x == y && a < b);
+    });
+  std::vector<ShapeSearchResult> candidates(C);
+  for (std::size_t k = 0; k < C; ++k)
+  {
+    candidates[k] = { order[k], ssd[order[k]], flip[order[k]] };
+  }
+  // Every candidate's exact SSD (top = all of them: no pruning against a top-k).
+  std::vector<ShapeSearchResult> out =
+    index.RerankExactly(query, candidates, static_cast<int>(C), options.Threads);
+  for (auto& r : out)
+  {
+    r.Distance = combined(r.Index, r.Distance);
+  }
+  std::sort(out.begin(), out.end(),
+    [](const ShapeSearchResult& a, const ShapeSearchResult& b)
+    { return a.Distance < b.Distance || (a.Distance == b.Distance && a.Index < b.Index); });
+  out.resize(std::min<std::size_t>(out.size(), static_cast<std::size_t>(options.Top)));
+  return out;
+}
+
+} // namespace cw

@@ -1,0 +1,38 @@
+// Shape search with two descriptors (issue 22 item 1): SSD (Funkhouser et al. 2004, section 7)
+// and the light field (Chen et al. 2003, cwLightField.h), each distance divided by the median
+// of the query's distances to the database, the light field's weighted and added
+// (cw::CombineDistances). What `cutaway search` runs when the index holds light fields.
+#ifndef cwLightFieldSearch_h
+#define cwLightFieldSearch_h
+
+#include "cwShapeIndex.h"
+#include "cwshapesearch_export.h"
+
+#include <vector>
+
+namespace cw
+{
+
+struct CWSHAPESEARCH_EXPORT LightFieldSearchOptions
+{
+  /// The light field's weight against SSD's (both in units of their median distance to the
+  /// query). Default 1 (equal shares, chosen a priori; filters/shape_search/README.md has the
+  /// held-out figures of other weights); >= 0.
+  double Weight = 1.0;
+  int Top = 10;    ///< results, >= 1
+  int Rerank = 64; ///< candidates re-ranked with the exact SSD, as SearchShape's; >= 1
+  int Threads = 1; ///< >= 1
+};
+
+/// Every model of the index ranked by the combined compressed SSD and light field distance,
+/// the first max(Rerank, Top) re-ranked by the combined exact SSD and light field distance;
+/// the first Top returned, Distance the combined distance (0 for a model queried with its own
+/// grid), Flip the SSD's. The scales are the medians of the compressed SSD and the light field
+/// distances of the query to every model. Throws std::invalid_argument when the index holds no
+/// light fields or is a shard, or as SearchShape does.
+CWSHAPESEARCH_EXPORT std::vector<ShapeSearchResult> SearchShapeWithLightField(
+  const ShapeIndex& index, const SsdGrid& query, const LightFieldSearchOptions& options = {});
+
+} // namespace cw
+
+#endif
