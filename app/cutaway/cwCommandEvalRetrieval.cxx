@@ -315,6 +315,9 @@ Command RegisterEvalRetrieval(CLI::App& app)
     bool LightField = false;
     double LightFieldWeight = 1.0;
     std::string LightFieldWeights;
+    int LightFieldImage = 64, LightFieldRotations = 1;
+    double LightFieldRadius = 32.0;
+    bool LightFieldNormalize = false;
   };
   auto a = std::make_shared<Args>();
   CLI::App* sub =
@@ -379,6 +382,24 @@ Command RegisterEvalRetrieval(CLI::App& app)
       "--light-field: the weights swept (comma-separated; a row SSD-HELDOUT+LFD:W each) and "
       "the LOCO choice's candidates (default 0,0.25,0.5,1,2,4)")
     ->expected(1);
+  sub
+    ->add_option("--light-field-image", a->LightFieldImage,
+      "--light-field: silhouette pixels per side (the index stores 64)")
+    ->capture_default_str()
+    ->check(CLI::Range(8, 512));
+  sub
+    ->add_option("--light-field-radius", a->LightFieldRadius,
+      "--light-field: radius of the silhouettes' disk in voxels of 64^3 (the index: 32)")
+    ->capture_default_str()
+    ->check(CLI::Range(4.0, 64.0));
+  sub
+    ->add_option("--light-field-rotations", a->LightFieldRotations,
+      "--light-field: light fields per query, differently rotated (Chen et al.: 10), each "
+      "against the model's one")
+    ->capture_default_str()
+    ->check(CLI::Range(1, 64));
+  sub->add_flag("--light-field-normalize", a->LightFieldNormalize,
+    "--light-field: each Zernike coefficient divided by its mean over the models and views");
   sub->add_option("--threads", a->Threads, "Threads")
     ->capture_default_str()
     ->check(CLI::Range(1, 256));
@@ -674,6 +695,10 @@ Command RegisterEvalRetrieval(CLI::App& app)
       auto lightFieldRows = [&](const std::vector<double>& ssdHeld)
       {
         std::vector<cw::LightField> fields(N);
+        std::vector<std::vector<cw::LightField>> queryFields(N);
+        cw::LightFieldParameters lp;
+        lp.ImageSize = a->LightFieldImage;
+        lp.Radius = a->LightFieldRadius;
         lightFieldMs.assign(N, 0.0);
         {
           std::vector<std::thread> pool;
@@ -685,7 +710,9 @@ Command RegisterEvalRetrieval(CLI::App& app)
                 for (std::size_t i = t; i < N; i += a->Threads)
                 {
                   const auto t0 = std::chrono::steady_clock::now();
-                  fields[i] = cw::ComputeLightField(grids[i].Voxels, grids[i].GridSize);
+                  queryFields[i] = cw::ComputeRotatedLightFields(
+                    grids[i].Voxels, grids[i].GridSize, a->LightFieldRotations, lp);
+                  fields[i] = queryFields[i][0];
                   lightFieldMs[i] = 1000.0 *
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
                 }
@@ -694,6 +721,39 @@ Command RegisterEvalRetrieval(CLI::App& app)
           for (auto& th : pool)
           {
             th.join();
+          }
+        }
+        if (a->LightFieldNormalize)
+        {
+          std::array<double, cw::ZernikeCoefficients> mean{};
+          for (const auto& f : fields)
+          {
+            for (int k = 0; k < cw::LightFieldSize; ++k)
+            {
+              mean[k % cw::ZernikeCoefficients] += f[k];
+            }
+          }
+          for (auto* list : { &fields })
+          {
+            for (auto& f : *list)
+            {
+              for (int k = 0; k < cw::LightFieldSize; ++k)
+              {
+                const double m = mean[k % cw::ZernikeCoefficients];
+                f[k] = static_cast<float>(m > 0 ? f[k] * N * cw::LightFieldViews / m : 0.0);
+              }
+            }
+          }
+          for (auto& q : queryFields)
+          {
+            for (auto& f : q)
+            {
+              for (int k = 0; k < cw::LightFieldSize; ++k)
+              {
+                const double m = mean[k % cw::ZernikeCoefficients];
+                f[k] = static_cast<float>(m > 0 ? f[k] * N * cw::LightFieldViews / m : 0.0);
+              }
+            }
           }
         }
         const auto matrixStart = std::chrono::steady_clock::now();
@@ -709,7 +769,8 @@ Command RegisterEvalRetrieval(CLI::App& app)
                 {
                   for (std::size_t i = 0; i < N; ++i)
                   {
-                    lfd[q * N + i] = cw::LightFieldDistance(fields[q], fields[i]);
+                    lfd[q * N + i] =
+                      i == q ? 0.0 : cw::LightFieldDistance(queryFields[q], fields[i].data());
                   }
                 }
               });

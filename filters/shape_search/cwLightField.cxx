@@ -355,8 +355,10 @@ LightField ComputeLightField(
   return field;
 }
 
-LightField ComputeLightField(
-  const std::vector<std::uint32_t>& boundary, int gridSize, LightFieldParameters parameters)
+namespace
+{
+std::vector<std::array<double, 3>> VoxelCentres(
+  const std::vector<std::uint32_t>& boundary, int gridSize)
 {
   if (gridSize < 2 || boundary.empty())
   {
@@ -373,38 +375,63 @@ LightField ComputeLightField(
     points.push_back({ static_cast<double>(v % n) + 0.5 - c,
       static_cast<double>((v / n) % n) + 0.5 - c, static_cast<double>(v / (n * n)) + 0.5 - c });
   }
-  parameters.Radius = c;
-  return ComputeLightField(points, parameters);
+  return points;
+}
+} // namespace
+
+LightField ComputeLightField(
+  const std::vector<std::uint32_t>& boundary, int gridSize, const LightFieldParameters& parameters)
+{
+  LightFieldParameters p = parameters;
+  p.Radius = parameters.Radius * gridSize / 64.0;
+  return ComputeLightField(VoxelCentres(boundary, gridSize), p);
 }
 
-double LightFieldDistance(const float* a, const float* b)
+std::vector<LightField> ComputeRotatedLightFields(const std::vector<std::uint32_t>& boundary,
+  int gridSize, int count, const LightFieldParameters& parameters)
 {
-  std::array<double, LightFieldViews * LightFieldViews> cost{};
-  for (int v = 0; v < LightFieldViews; ++v)
+  if (count < 1 || count > 64)
   {
-    for (int w = 0; w < LightFieldViews; ++w)
-    {
-      const float* x = a + v * ZernikeCoefficients;
-      const float* y = b + w * ZernikeCoefficients;
-      double s = 0.0;
-      for (int k = 0; k < ZernikeCoefficients; ++k)
-      {
-        s += std::abs(static_cast<double>(x[k]) - y[k]);
-      }
-      cost[v * LightFieldViews + w] = s;
-    }
+    throw std::invalid_argument(
+      "light field: 1..64 rotated light fields (got " + std::to_string(count) + ")");
   }
-  double best = std::numeric_limits<double>::infinity();
-  for (const auto& p : DodecahedronViewPermutations())
+  LightFieldParameters p = parameters;
+  p.Radius = parameters.Radius * gridSize / 64.0;
+  const auto points = VoxelCentres(boundary, gridSize);
+  // Uniform random unit quaternions (Shoemake) from a fixed seed: the same list everywhere.
+  std::uint64_t state = 0x2545F4914F6CDD1Dull;
+  auto uniform = [&]()
   {
-    double s = 0.0;
-    for (int v = 0; v < LightFieldViews; ++v)
+    state ^= state << 13;
+    state ^= state >> 7;
+    state ^= state << 17;
+    return static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  std::vector<LightField> out;
+  std::vector<std::array<double, 3>> turned(points.size());
+  for (int r = 0; r < count; ++r)
+  {
+    if (r == 0)
     {
-      s += cost[v * LightFieldViews + p[v]];
+      out.push_back(ComputeLightField(points, p));
+      continue;
     }
-    best = std::min(best, s);
+    const double u1 = uniform(), u2 = 2 * M_PI * uniform(), u3 = 2 * M_PI * uniform();
+    const double a = std::sqrt(1 - u1), b = std::sqrt(u1);
+    const double w = a * std::sin(u2), x = a * std::cos(u2), y = b * std::sin(u3),
+                 z = b * std::cos(u3);
+    const std::array<double, 9> g{ 1 - 2 * (y * y + z * z), 2 * (x * y - z * w),
+      2 * (x * z + y * w), 2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w),
+      2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y) };
+    for (std::size_t i = 0; i < points.size(); ++i)
+    {
+      const auto& q = points[i];
+      turned[i] = { g[0] * q[0] + g[1] * q[1] + g[2] * q[2],
+        g[3] * q[0] + g[4] * q[1] + g[5] * q[2], g[6] * q[0] + g[7] * q[1] + g[8] * q[2] };
+    }
+    out.push_back(ComputeLightField(turned, p));
   }
-  return best;
+  return out;
 }
 
 namespace
@@ -471,6 +498,46 @@ bool ReadLightFieldFile(const std::string& path, std::size_t count, std::vector<
     std::memcpy(fields.data(), buf.data() + head, body);
   }
   return true;
+}
+
+double LightFieldDistance(const float* a, const float* b)
+{
+  std::array<double, LightFieldViews * LightFieldViews> cost{};
+  for (int v = 0; v < LightFieldViews; ++v)
+  {
+    for (int w = 0; w < LightFieldViews; ++w)
+    {
+      const float* x = a + v * ZernikeCoefficients;
+      const float* y = b + w * ZernikeCoefficients;
+      double s = 0.0;
+      for (int k = 0; k < ZernikeCoefficients; ++k)
+      {
+        s += std::abs(static_cast<double>(x[k]) - y[k]);
+      }
+      cost[v * LightFieldViews + w] = s;
+    }
+  }
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& p : DodecahedronViewPermutations())
+  {
+    double s = 0.0;
+    for (int v = 0; v < LightFieldViews; ++v)
+    {
+      s += cost[v * LightFieldViews + p[v]];
+    }
+    best = std::min(best, s);
+  }
+  return best;
+}
+
+double LightFieldDistance(const std::vector<LightField>& a, const float* b)
+{
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& f : a)
+  {
+    best = std::min(best, LightFieldDistance(f.data(), b));
+  }
+  return best;
 }
 
 double RowMedian(const double* row, std::size_t size, std::size_t skip)

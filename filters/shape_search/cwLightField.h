@@ -71,8 +71,8 @@ struct CWSHAPESEARCH_EXPORT LightFieldParameters
 {
   /// Pixels per side of each silhouette. Default 64; 8..512.
   int ImageSize = 64;
-  /// Radius of the image's disk in point units (voxels for a rasterization: GridSize / 2
-  /// by default there). Default 32; > 0.
+  /// Radius of the image's disk in point units; for a rasterization in voxels of a 64^3 grid
+  /// (scaled with the grid: the default is the grid's inscribed disk). Default 32; > 0.
   double Radius = 32.0;
   /// Radius of the disk each point is drawn as, point units. Default sqrt(3)/2 (half a
   /// voxel's diagonal); >= 0.
@@ -95,10 +95,19 @@ CWSHAPESEARCH_EXPORT LightField ComputeLightField(
   const std::vector<std::array<double, 3>>& points, const LightFieldParameters& parameters = {});
 
 /// The light field of a rasterization's boundary voxels: voxel centres about the grid centre,
-/// the image disk the grid's inscribed one (parameters.Radius is set to gridSize / 2). Throws
+/// the image disk of radius parameters.Radius * gridSize / 64 voxels. Throws
 /// std::invalid_argument naming the problem for an empty rasterization.
-CWSHAPESEARCH_EXPORT LightField ComputeLightField(
-  const std::vector<std::uint32_t>& boundary, int gridSize, LightFieldParameters parameters = {});
+CWSHAPESEARCH_EXPORT LightField ComputeLightField(const std::vector<std::uint32_t>& boundary,
+  int gridSize, const LightFieldParameters& parameters = {});
+
+/// Chen et al.'s several light fields of one model: the first `count` of a fixed list of
+/// rotations (the identity first, then rotations spread over SO(3) by a fixed seed) applied to
+/// the voxel centres, a light field each. A query's several fields against a database model's
+/// one cover rotations the 60 of the dodecahedron miss (LightFieldDistance of a list).
+/// count 1..64. Throws as ComputeLightField does.
+CWSHAPESEARCH_EXPORT std::vector<LightField> ComputeRotatedLightFields(
+  const std::vector<std::uint32_t>& boundary, int gridSize, int count,
+  const LightFieldParameters& parameters = {});
 
 /// min over the 60 dodecahedral rotations of sum_v |a_v - b_perm(v)|_1 (Chen et al. 2003,
 /// section 4). 0 for a model and itself; symmetric.
@@ -107,6 +116,9 @@ inline double LightFieldDistance(const LightField& a, const LightField& b)
 {
   return LightFieldDistance(a.data(), b.data());
 }
+
+/// min over the fields of a of LightFieldDistance(a_r, b).
+CWSHAPESEARCH_EXPORT double LightFieldDistance(const std::vector<LightField>& a, const float* b);
 
 /// The light fields of an index (filters/shape_search/README.md, "lightfield-<G>.bin"):
 /// "CWLFDESC", u32 version (1), u32 count, u32 views, u32 coefficients, count x views x

@@ -260,12 +260,12 @@ TEST(LightField, ZernikeMagnitudesAreRotationAndMirrorInvariant)
 
 TEST(LightField, DistanceIsZeroToItselfAndUnderTheDodecahedralRotations)
 {
-  const auto points = BoxSurfacePoints(Asymmetric, 0.25);
+  const auto points = BoxSurfacePoints(Asymmetric, 0.5);
   const cw::LightField a = cw::ComputeLightField(points);
   EXPECT_EQ(cw::LightFieldDistance(a, a), 0.0);
   // A different model, for scale.
   const cw::LightField other =
-    cw::ComputeLightField(BoxSurfacePoints({ { -14, -14, -14, 14, 14, 14 } }, 0.25));
+    cw::ComputeLightField(BoxSurfacePoints({ { -14, -14, -14, 14, 14, 14 } }, 0.5));
   const double apart = cw::LightFieldDistance(a, other);
   EXPECT_GT(apart, 0.0);
   EXPECT_NEAR(cw::LightFieldDistance(other, a), apart, 1e-9 * apart);
@@ -284,6 +284,21 @@ TEST(LightField, DistanceIsZeroToItselfAndUnderTheDodecahedralRotations)
     x * z * (1 - c) + y * s, y * x * (1 - c) + z * s, c + y * y * (1 - c), y * z * (1 - c) - x * s,
     z * x * (1 - c) - y * s, z * y * (1 - c) + x * s, c + z * z * (1 - c) };
   EXPECT_GT(cw::LightFieldDistance(a, cw::ComputeLightField(Rotated(points, turn))), 2.0 * worst);
+}
+
+TEST(LightField, RotatedLightFieldsStartWithTheModelsOwn)
+{
+  const auto m = Mesh(Chair(1.0, 1.2, 1.0, 0.1));
+  const auto raster = cw::RasterizeSurface(m, cw::ComputeSsdNormalization(m));
+  const auto own = cw::ComputeLightField(raster.Boundary, raster.GridSize);
+  const auto fields = cw::ComputeRotatedLightFields(raster.Boundary, raster.GridSize, 4);
+  ASSERT_EQ(fields.size(), 4u);
+  EXPECT_EQ(fields[0], own);
+  EXPECT_EQ(cw::LightFieldDistance(fields, own.data()), 0.0);
+  EXPECT_GT(cw::LightFieldDistance(fields[1], own), 0.0); // a turned model's other views
+  EXPECT_EQ(cw::ComputeRotatedLightFields(raster.Boundary, raster.GridSize, 4), fields); // fixed
+  EXPECT_THROW(
+    cw::ComputeRotatedLightFields(raster.Boundary, raster.GridSize, 0), std::invalid_argument);
 }
 
 TEST(LightField, AChairIsNearerAChairThanATable)
