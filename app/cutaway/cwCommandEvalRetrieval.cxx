@@ -16,6 +16,12 @@
 // truncated:W, gaussian:W), held out the same way. --so3-rerank K adds "<row>+SO3" for every
 // held-out (and --exact) row: each query's K nearest re-ranked by the rotation-invariant
 // distance (cw::RerankByRotationInvariantSsd, the SO(3) correlation of the full grids).
+// --light-field adds the light field descriptor (cwLightField.h, from the records): "LFD"
+// alone, "SSD-HELDOUT+LFD" (each distance over its median to the query, the light field's
+// times --light-field-weight, default 1), ":W" rows per --light-field-weights, "-LOCO" (each
+// class's weight chosen on the other classes' queries, by their NN + first tier), and with
+// --so3-rerank "+SO3" (the combination's K nearest by SO(3) alone) and "+SO3+LFD[:W|-LOCO]"
+// (by the SO(3) distance over SSD's median plus the weighted light field).
 //
 // `cutaway eval-retrieval --part-in-whole SPEC.json [--weight W] [--plot PR.png] [--json]`:
 // the part-in-whole experiment of section 8.2 (Figure 13) on the wholes and labelled parts of
@@ -606,9 +612,10 @@ Command RegisterEvalRetrieval(CLI::App& app)
           throw cw::InputError(a->Labels, "", e.what());
         }
       };
-      const std::array<std::array<unsigned char, 3>, 6> palette{ { { { 0, 150, 60 } },
+      const std::array<std::array<unsigned char, 3>, 10> palette{ { { { 0, 150, 60 } },
         { { 230, 140, 0 } }, { { 0, 160, 170 } }, { { 150, 90, 40 } }, { { 220, 0, 140 } },
-        { { 110, 110, 110 } } } };
+        { { 110, 110, 110 } }, { { 120, 200, 0 } }, { { 0, 0, 0 } }, { { 255, 90, 90 } },
+        { { 90, 150, 255 } } } };
       std::size_t colours = 0;
       auto nextColour = [&]() { return palette[colours++ % palette.size()]; };
       // Each set of grids' SO(3) harmonics, computed once (the light field rows re-rank the
@@ -691,7 +698,8 @@ Command RegisterEvalRetrieval(CLI::App& app)
       std::vector<double> lightFieldMs;
       double lightFieldMatrixSeconds = 0.0;
       std::vector<std::pair<double, cw::RetrievalScores>> weightRows;
-      std::vector<double> chosenWeights; // LOCO: the weight of each query's class
+      std::vector<double> chosenWeights;    // LOCO: the weight of each query's class
+      std::vector<double> so3ChosenWeights; // the same for the SO(3) + light field re-rank
       auto lightFieldRows = [&](const std::vector<double>& ssdHeld)
       {
         std::vector<cw::LightField> fields(N);
@@ -810,21 +818,14 @@ Command RegisterEvalRetrieval(CLI::App& app)
         // The sweep, and per query its NN + first tier under each weight (for LOCO).
         const std::vector<double> candidates =
           sweep.empty() ? std::vector<double>{ 0.0, 0.25, 0.5, 1.0, 2.0, 4.0 } : sweep;
-        std::vector<std::vector<double>> perQuery(candidates.size(), std::vector<double>(N, 0.0));
         std::map<int, std::size_t> classSize;
         for (int c : classes)
         {
           classSize[c] += c >= 0 ? 1 : 0;
         }
-        for (std::size_t w = 0; w < candidates.size(); ++w)
+        auto scoreQueries = [&](const std::vector<double>& c)
         {
-          const auto c = combine(std::vector<double>(N, candidates[w]));
-          if (!sweep.empty())
-          {
-            std::snprintf(name, sizeof name, "SSD-HELDOUT+LFD:%g", candidates[w]);
-            weightRows.emplace_back(candidates[w], cw::EvaluateRetrieval(c, classes));
-            table.push_back({ name, weightRows.back().second, nextColour() });
-          }
+          std::vector<double> score(N, 0.0);
           for (std::size_t q = 0; q < N; ++q)
           {
             if (classes[q] < 0 || classSize[classes[q]] < 2)
@@ -849,42 +850,60 @@ Command RegisterEvalRetrieval(CLI::App& app)
             {
               hits += classes[order[k]] == classes[q] ? 1 : 0;
             }
-            perQuery[w][q] = (classes[order[0]] == classes[q] ? 1.0 : 0.0) +
+            score[q] = (classes[order[0]] == classes[q] ? 1.0 : 0.0) +
               static_cast<double>(hits) / static_cast<double>(relevant);
           }
-        }
+          return score;
+        };
         // LOCO: each class's queries use the weight that scores best (sum of NN + first tier)
-        // on the queries of every other class; ties to the smaller weight.
-        chosenWeights.assign(N, a->LightFieldWeight);
-        std::map<int, double> weightOfClass;
-        for (const auto& [cls, size] : classSize)
+        // on the queries of every other class; ties to the first candidate.
+        auto chooseLoco = [&](const std::vector<std::vector<double>>& perQuery)
         {
-          if (cls < 0)
+          std::vector<double> chosen(N, a->LightFieldWeight);
+          std::map<int, double> weightOfClass;
+          for (const auto& [cls, size] : classSize)
           {
-            continue;
+            if (cls < 0)
+            {
+              continue;
+            }
+            double best = -1.0;
+            for (std::size_t w = 0; w < candidates.size(); ++w)
+            {
+              double score = 0.0;
+              for (std::size_t q = 0; q < N; ++q)
+              {
+                score += classes[q] >= 0 && classes[q] != cls ? perQuery[w][q] : 0.0;
+              }
+              if (score > best + 1e-12)
+              {
+                best = score;
+                weightOfClass[cls] = candidates[w];
+              }
+            }
           }
-          double best = -1.0;
-          for (std::size_t w = 0; w < candidates.size(); ++w)
+          for (std::size_t q = 0; q < N; ++q)
           {
-            double score = 0.0;
-            for (std::size_t q = 0; q < N; ++q)
+            if (classes[q] >= 0)
             {
-              score += classes[q] >= 0 && classes[q] != cls ? perQuery[w][q] : 0.0;
-            }
-            if (score > best + 1e-12)
-            {
-              best = score;
-              weightOfClass[cls] = candidates[w];
+              chosen[q] = weightOfClass[classes[q]];
             }
           }
-        }
-        for (std::size_t q = 0; q < N; ++q)
+          return chosen;
+        };
+        std::vector<std::vector<double>> perQuery;
+        for (std::size_t w = 0; w < candidates.size(); ++w)
         {
-          if (classes[q] >= 0)
+          const auto c = combine(std::vector<double>(N, candidates[w]));
+          if (!sweep.empty())
           {
-            chosenWeights[q] = weightOfClass[classes[q]];
+            std::snprintf(name, sizeof name, "SSD-HELDOUT+LFD:%g", candidates[w]);
+            weightRows.emplace_back(candidates[w], cw::EvaluateRetrieval(c, classes));
+            table.push_back({ name, weightRows.back().second, nextColour() });
           }
+          perQuery.push_back(scoreQueries(c));
         }
+        chosenWeights = chooseLoco(perQuery);
         const auto loco = combine(chosenWeights);
         table.push_back(
           { "SSD-HELDOUT+LFD-LOCO", cw::EvaluateRetrieval(loco, classes), nextColour() });
@@ -899,7 +918,12 @@ Command RegisterEvalRetrieval(CLI::App& app)
               cw::RerankByRotationInvariantSsd(harmonics, fixed, a->So3Rerank, a->Threads),
               classes),
             nextColour() });
-          std::vector<double> out = fixed;
+          // The SO(3) distance of each query's K nearest (by the fixed-weight combination),
+          // computed once; then a row per weight of the light field beside it.
+          const std::size_t K = static_cast<std::size_t>(a->So3Rerank);
+          std::vector<std::vector<std::size_t>> nearest(N);
+          std::vector<std::vector<double>> so3(N);
+          std::vector<double> rest(N, std::numeric_limits<double>::infinity());
           std::vector<std::thread> pool;
           for (int t = 0; t < a->Threads; ++t)
           {
@@ -917,36 +941,22 @@ Command RegisterEvalRetrieval(CLI::App& app)
                       order.push_back(i);
                     }
                   }
-                  const std::size_t K =
-                    std::min(order.size(), static_cast<std::size_t>(a->So3Rerank));
-                  if (K == 0)
-                  {
-                    continue;
-                  }
-                  std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(K),
+                  const std::size_t k = std::min(order.size(), K);
+                  std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(k),
                     order.end(),
                     [&](std::size_t x, std::size_t y)
                     { return d[x] < d[y] || (d[x] == d[y] && x < y); });
-                  std::vector<double> value(K);
-                  double largest = -std::numeric_limits<double>::infinity();
-                  for (std::size_t k = 0; k < K; ++k)
+                  for (std::size_t j = k; j < order.size(); ++j)
                   {
-                    const std::size_t i = order[k];
-                    value[k] = cw::CombineDistances(
-                      cw::RotationInvariantSsdDistance(harmonics[q], harmonics[i]).Distance,
-                      ssdScale[q], lfd[q * N + i], lfdScale[q], a->LightFieldWeight);
-                    largest = std::max(largest, value[k]);
+                    rest[q] = std::min(rest[q], d[order[j]]);
                   }
-                  double rest = std::numeric_limits<double>::infinity();
-                  for (std::size_t k = K; k < order.size(); ++k)
+                  order.resize(k);
+                  for (const std::size_t i : order)
                   {
-                    rest = std::min(rest, d[order[k]]);
+                    so3[q].push_back(
+                      cw::RotationInvariantSsdDistance(harmonics[q], harmonics[i]).Distance);
                   }
-                  const double shift = (std::isfinite(rest) ? rest : 0.0) - largest - 1.0;
-                  for (std::size_t k = 0; k < K; ++k)
-                  {
-                    out[q * N + order[k]] = value[k] + shift;
-                  }
+                  nearest[q] = std::move(order);
                 }
               });
           }
@@ -954,9 +964,46 @@ Command RegisterEvalRetrieval(CLI::App& app)
           {
             th.join();
           }
-          table.push_back(
-            { "SSD-HELDOUT+LFD+SO3+LFD", cw::EvaluateRetrieval(out, classes), nextColour() });
-          so3Seconds.emplace_back("SSD-HELDOUT+LFD (both rows)",
+          // The K re-ranked by SO(3) / SSD scale + w LFD / LFD scale, below the rest of the row.
+          auto rerankRow = [&](const std::vector<double>& weightOf)
+          {
+            std::vector<double> out = fixed;
+            for (std::size_t q = 0; q < N; ++q)
+            {
+              std::vector<double> value(nearest[q].size());
+              double largest = -std::numeric_limits<double>::infinity();
+              for (std::size_t k = 0; k < value.size(); ++k)
+              {
+                const std::size_t i = nearest[q][k];
+                value[k] = cw::CombineDistances(
+                  so3[q][k], ssdScale[q], lfd[q * N + i], lfdScale[q], weightOf[q]);
+                largest = std::max(largest, value[k]);
+              }
+              const double shift = (std::isfinite(rest[q]) ? rest[q] : 0.0) - largest - 1.0;
+              for (std::size_t k = 0; k < value.size(); ++k)
+              {
+                out[q * N + nearest[q][k]] = value[k] + shift;
+              }
+            }
+            return out;
+          };
+          table.push_back({ "SSD-HELDOUT+LFD+SO3+LFD",
+            cw::EvaluateRetrieval(rerankRow(fixedWeight), classes), nextColour() });
+          std::vector<std::vector<double>> so3PerQuery;
+          for (const double w : candidates)
+          {
+            const auto c = rerankRow(std::vector<double>(N, w));
+            if (!sweep.empty())
+            {
+              std::snprintf(name, sizeof name, "SSD-HELDOUT+LFD+SO3+LFD:%g", w);
+              table.push_back({ name, cw::EvaluateRetrieval(c, classes), nextColour() });
+            }
+            so3PerQuery.push_back(scoreQueries(c));
+          }
+          so3ChosenWeights = chooseLoco(so3PerQuery);
+          table.push_back({ "SSD-HELDOUT+LFD+SO3+LFD-LOCO",
+            cw::EvaluateRetrieval(rerankRow(so3ChosenWeights), classes), nextColour() });
+          so3Seconds.emplace_back("SSD-HELDOUT+LFD",
             std::chrono::duration<double>(std::chrono::steady_clock::now() - so3Start).count());
         }
       };
@@ -1062,6 +1109,10 @@ Command RegisterEvalRetrieval(CLI::App& app)
               if (classes[q] == id)
               {
                 chosen[cls] = chosenWeights[q];
+                if (!so3ChosenWeights.empty())
+                {
+                  out["light_field"]["so3_loco_weights"][cls] = so3ChosenWeights[q];
+                }
                 break;
               }
             }
@@ -1112,6 +1163,23 @@ Command RegisterEvalRetrieval(CLI::App& app)
           for (const auto& [w, n] : chosen)
           {
             std::printf(" %g (%zu classes)", w, n);
+          }
+          if (!so3ChosenWeights.empty())
+          {
+            std::map<double, std::size_t> so3Chosen;
+            std::set<int> so3Counted;
+            for (std::size_t i = 0; i < N; ++i)
+            {
+              if (classes[i] >= 0 && so3Counted.insert(classes[i]).second)
+              {
+                ++so3Chosen[so3ChosenWeights[i]];
+              }
+            }
+            std::printf("; +SO3+LFD LOCO:");
+            for (const auto& [w, n] : so3Chosen)
+            {
+              std::printf(" %g (%zu classes)", w, n);
+            }
           }
           std::printf("\n");
         }

@@ -1559,6 +1559,7 @@ void WriteSyntheticShapeIndex(const ShapeIndex& source, const std::string& datab
   std::ofstream cat((db / "catalog.json").string(), std::ios::trunc);
   nlohmann::json head = sc.Json;
   head.erase("models");
+  head.erase("light_field"); // a synthetic index holds no light fields: searched by SSD
   head["failed"] = nlohmann::json::array();
   head["generation"] = 1;
   head["basis"] = basis;

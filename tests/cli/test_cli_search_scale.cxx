@@ -95,7 +95,10 @@ TEST(CliSearchScale, FaissFlatAndMpiShardsGiveThePlainScansTopTen)
   auto& d = Shared();
   for (const std::string& db : { d.Real, d.Synthetic })
   {
-    const std::string args = " search " + db + " --query " + d.Query + " --top 10 --json";
+    // SSD alone: the light field combination (the default on the real index) runs only with
+    // the scan on one process.
+    const std::string args =
+      " search " + db + " --query " + d.Query + " --top 10 --json --no-light-field";
     const nlohmann::json plain = Json(RunCutaway(args));
     ASSERT_EQ(plain["results"].size(), 10u) << plain.dump();
     EXPECT_EQ(plain["engine"], "scan");
