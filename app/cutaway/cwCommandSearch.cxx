@@ -24,8 +24,9 @@
 // whole-object --query on one process with the scan engine ranks by SSD and light field
 // combined (cw::SearchShapeWithLightField: each distance over its median to the query, the
 // light field's times --light-field-weight, default 1), the distance printed the combination;
-// --no-light-field, a part selection, --text, another engine or mpirun rank by SSD alone.
-// JSON "light_field": whether it did.
+// --no-light-field, a part selection, --text, another engine or mpirun rank by SSD alone;
+// with --so3-rerank K the first K by the SO(3) distance over SSD's median plus the weighted
+// light field. JSON "light_field": whether it did.
 //
 // --select-faces FILE.json: [i, j, ...] (triangle indices over all parts, in part order) or
 // {"part": "NAME", "faces": [...]} (indices within that part) or a list of such objects.
@@ -432,20 +433,28 @@ Command RegisterSearch(CLI::App& app)
             lf.Top = top;
             lf.Rerank = rerank;
             lf.Threads = a->Threads;
+            cw::LightFieldSearchScales scales;
             results = byText ? index->SearchTextAndShape(a->Text, grid, top, rerank, a->Threads)
-              : lightField   ? cw::SearchShapeWithLightField(*index, grid, lf)
+              : lightField   ? cw::SearchShapeWithLightField(*index, grid, lf, &scales)
                              : index->SearchShape(grid, top, rerank, a->Threads, engine);
             if (a->So3Rerank > 0 && !results.empty())
             {
               // The first K re-ranked by the rotation-invariant distance, the query's E as the
-              // index's (its R weights kept).
+              // index's (its R weights kept); with the light field, by that distance in SSD's
+              // scale plus the weighted light field (eval-retrieval's SSD-HELDOUT+LFD+SO3+LFD).
               const auto hq = cw::ComputeSsdShellHarmonics(index->QueryGrid(grid));
               const std::size_t K =
                 std::min(results.size(), static_cast<std::size_t>(a->So3Rerank));
               for (std::size_t k = 0; k < K; ++k)
               {
-                const auto h = cw::ComputeSsdShellHarmonics(index->Grid(results[k].Index));
-                results[k].Distance = cw::RotationInvariantSsdDistance(hq, h).Distance;
+                const std::size_t i = results[k].Index;
+                const auto h = cw::ComputeSsdShellHarmonics(index->Grid(i));
+                const double so3 = cw::RotationInvariantSsdDistance(hq, h).Distance;
+                results[k].Distance = lightField
+                  ? cw::CombineDistances(so3, scales.SsdScale,
+                      cw::LightFieldDistance(scales.Query.data(), index->LightField(i)),
+                      scales.LfdScale, a->LightFieldWeight)
+                  : so3;
               }
               std::stable_sort(results.begin(), results.begin() + static_cast<std::ptrdiff_t>(K),
                 [](const cw::ShapeSearchResult& x, const cw::ShapeSearchResult& y)

@@ -7,8 +7,8 @@
 namespace cw
 {
 
-std::vector<ShapeSearchResult> SearchShapeWithLightField(
-  const ShapeIndex& index, const SsdGrid& given, const LightFieldSearchOptions& options)
+std::vector<ShapeSearchResult> SearchShapeWithLightField(const ShapeIndex& index,
+  const SsdGrid& given, const LightFieldSearchOptions& options, LightFieldSearchScales* scales)
 {
   if (!index.HasLightField())
   {
@@ -40,6 +40,10 @@ std::vector<ShapeSearchResult> SearchShapeWithLightField(
     lfd[i] = LightFieldDistance(field.data(), index.LightField(i));
   }
   const double ssdScale = RowMedian(ssd.data(), N, N), lfdScale = RowMedian(lfd.data(), N, N);
+  if (scales)
+  {
+    *scales = { ssdScale, lfdScale, field };
+  }
   auto combined = [&](std::size_t i, double s)
   { return CombineDistances(s, ssdScale, lfd[i], lfdScale, options.Weight); };
   std::vector<std::size_t> order(N);

@@ -24,14 +24,25 @@ struct CWSHAPESEARCH_EXPORT LightFieldSearchOptions
   int Threads = 1; ///< >= 1
 };
 
+/// What a light field search scaled by, for a later re-rank in the same units (the SO(3)
+/// re-rank of `cutaway search`: its distance over SsdScale plus Weight LFD over LfdScale).
+struct CWSHAPESEARCH_EXPORT LightFieldSearchScales
+{
+  double SsdScale = 1.0; ///< median compressed SSD distance of the query to the models
+  double LfdScale = 1.0; ///< median light field distance of the query to the models
+  LightField Query{};    ///< the query's light field
+};
+
 /// Every model of the index ranked by the combined compressed SSD and light field distance,
 /// the first max(Rerank, Top) re-ranked by the combined exact SSD and light field distance;
 /// the first Top returned, Distance the combined distance (0 for a model queried with its own
 /// grid), Flip the SSD's. The scales are the medians of the compressed SSD and the light field
 /// distances of the query to every model. Throws std::invalid_argument when the index holds no
 /// light fields or is a shard, or as SearchShape does.
+/// scales (optional) receives the scales and the query's light field.
 CWSHAPESEARCH_EXPORT std::vector<ShapeSearchResult> SearchShapeWithLightField(
-  const ShapeIndex& index, const SsdGrid& query, const LightFieldSearchOptions& options = {});
+  const ShapeIndex& index, const SsdGrid& query, const LightFieldSearchOptions& options = {},
+  LightFieldSearchScales* scales = nullptr);
 
 } // namespace cw
 

@@ -223,6 +223,18 @@ TEST(CliSearch, LightFieldIsStoredSearchedAndEvaluated)
   EXPECT_EQ(both["results"][0]["distance"].get<double>(), 0.0);
   EXPECT_EQ(both["results"][1]["model"].get<std::string>(), "ells/b.obj");
   EXPECT_GT(both["results"][1]["distance"].get<double>(), 0.0);
+  // --so3-rerank with the light field: SO(3) in SSD's scale plus the light field, still
+  // itself first and the other ell second, ascending.
+  const auto so3 =
+    Json(Cutaway("search " + db + " --query " + query + " --top 3 --so3-rerank 4 --json"));
+  EXPECT_TRUE(so3["light_field"].get<bool>());
+  ASSERT_EQ(so3["results"].size(), 3u) << so3.dump();
+  EXPECT_EQ(so3["results"][0]["model"].get<std::string>(), "ells/a.obj");
+  EXPECT_EQ(so3["results"][1]["model"].get<std::string>(), "ells/b.obj");
+  EXPECT_LE(
+    so3["results"][0]["distance"].get<double>(), so3["results"][1]["distance"].get<double>());
+  EXPECT_LE(
+    so3["results"][1]["distance"].get<double>(), so3["results"][2]["distance"].get<double>());
   const auto ssd =
     Json(Cutaway("search " + db + " --query " + query + " --top 3 --no-light-field --json"));
   EXPECT_FALSE(ssd["light_field"].get<bool>());
