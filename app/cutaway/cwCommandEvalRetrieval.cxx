@@ -324,6 +324,7 @@ Command RegisterEvalRetrieval(CLI::App& app)
     int LightFieldImage = 64, LightFieldRotations = 1;
     double LightFieldRadius = 32.0;
     bool LightFieldNormalize = false;
+    double LightFieldFourier = 0.0;
   };
   auto a = std::make_shared<Args>();
   CLI::App* sub =
@@ -404,6 +405,11 @@ Command RegisterEvalRetrieval(CLI::App& app)
       "against the model's one")
     ->capture_default_str()
     ->check(CLI::Range(1, 64));
+  sub
+    ->add_option("--light-field-fourier", a->LightFieldFourier,
+      "--light-field: append each view's Fourier descriptor of its radial signature (10 "
+      "coefficients, times this weight) to its Zernike magnitudes (one light field per model)")
+    ->check(CLI::Range(0.0, 1.0e6));
   sub->add_flag("--light-field-normalize", a->LightFieldNormalize,
     "--light-field: each Zernike coefficient divided by its mean over the models and views");
   sub->add_option("--threads", a->Threads, "Threads")
@@ -764,6 +770,43 @@ Command RegisterEvalRetrieval(CLI::App& app)
             }
           }
         }
+        // --light-field-fourier: per view the Zernike magnitudes, then the weighted Fourier
+        // descriptor of the radial signature.
+        const int perView = cw::ZernikeCoefficients + cw::FourierCoefficients;
+        std::vector<std::vector<float>> extended;
+        if (a->LightFieldFourier > 0.0)
+        {
+          extended.assign(N, std::vector<float>(cw::LightFieldViews * perView, 0.0f));
+          std::vector<std::thread> pool;
+          for (int t = 0; t < a->Threads; ++t)
+          {
+            pool.emplace_back(
+              [&, t]()
+              {
+                for (std::size_t i = t; i < N; i += a->Threads)
+                {
+                  const auto images =
+                    cw::LightFieldSilhouettes(grids[i].Voxels, grids[i].GridSize, lp);
+                  for (int v = 0; v < cw::LightFieldViews; ++v)
+                  {
+                    float* out = extended[i].data() + v * perView;
+                    std::copy_n(
+                      fields[i].data() + v * cw::ZernikeCoefficients, cw::ZernikeCoefficients, out);
+                    const auto fd = cw::SilhouetteFourierDescriptor(images[v], lp.ImageSize);
+                    for (int k = 0; k < cw::FourierCoefficients; ++k)
+                    {
+                      out[cw::ZernikeCoefficients + k] =
+                        static_cast<float>(a->LightFieldFourier * fd[k]);
+                    }
+                  }
+                }
+              });
+          }
+          for (auto& th : pool)
+          {
+            th.join();
+          }
+        }
         const auto matrixStart = std::chrono::steady_clock::now();
         std::vector<double> lfd(N * N);
         {
@@ -777,8 +820,10 @@ Command RegisterEvalRetrieval(CLI::App& app)
                 {
                   for (std::size_t i = 0; i < N; ++i)
                   {
-                    lfd[q * N + i] =
-                      i == q ? 0.0 : cw::LightFieldDistance(queryFields[q], fields[i].data());
+                    lfd[q * N + i] = i == q ? 0.0
+                      : extended.empty()
+                      ? cw::LightFieldDistance(queryFields[q], fields[i].data())
+                      : cw::LightFieldDistance(extended[q].data(), extended[i].data(), perView);
                   }
                 }
               });

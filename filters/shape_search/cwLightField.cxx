@@ -355,6 +355,62 @@ LightField ComputeLightField(
   return field;
 }
 
+std::array<float, FourierCoefficients> SilhouetteFourierDescriptor(
+  const std::vector<std::uint8_t>& image, int size)
+{
+  std::array<float, FourierCoefficients> out{};
+  double cx = 0.0, cy = 0.0;
+  std::size_t count = 0;
+  for (int j = 0; j < size; ++j)
+  {
+    for (int i = 0; i < size; ++i)
+    {
+      if (image[static_cast<std::size_t>(j) * size + i])
+      {
+        cx += i + 0.5;
+        cy += j + 0.5;
+        ++count;
+      }
+    }
+  }
+  if (count == 0)
+  {
+    return out;
+  }
+  cx /= count;
+  cy /= count;
+  constexpr int sectors = 64;
+  std::array<double, sectors> r{};
+  for (int j = 0; j < size; ++j)
+  {
+    for (int i = 0; i < size; ++i)
+    {
+      if (image[static_cast<std::size_t>(j) * size + i])
+      {
+        const double dx = i + 0.5 - cx, dy = j + 0.5 - cy;
+        int s = static_cast<int>(std::floor((std::atan2(dy, dx) + M_PI) / (2 * M_PI) * sectors));
+        s = std::min(sectors - 1, std::max(0, s));
+        r[s] = std::max(r[s], std::hypot(dx, dy) / (size / 2.0));
+      }
+    }
+  }
+  std::array<double, FourierCoefficients + 1> magnitude{};
+  for (int k = 0; k <= FourierCoefficients; ++k)
+  {
+    std::complex<double> f = 0.0;
+    for (int s = 0; s < sectors; ++s)
+    {
+      f += r[s] * std::polar(1.0, -2 * M_PI * k * s / sectors);
+    }
+    magnitude[k] = std::abs(f);
+  }
+  for (int k = 1; k <= FourierCoefficients; ++k)
+  {
+    out[k - 1] = static_cast<float>(magnitude[0] > 0 ? magnitude[k] / magnitude[0] : 0.0);
+  }
+  return out;
+}
+
 namespace
 {
 std::vector<std::array<double, 3>> VoxelCentres(
@@ -385,6 +441,20 @@ LightField ComputeLightField(
   LightFieldParameters p = parameters;
   p.Radius = parameters.Radius * gridSize / 64.0;
   return ComputeLightField(VoxelCentres(boundary, gridSize), p);
+}
+
+std::vector<std::vector<std::uint8_t>> LightFieldSilhouettes(
+  const std::vector<std::uint32_t>& boundary, int gridSize, const LightFieldParameters& parameters)
+{
+  LightFieldParameters p = parameters;
+  p.Radius = parameters.Radius * gridSize / 64.0;
+  const auto points = VoxelCentres(boundary, gridSize);
+  std::vector<std::vector<std::uint8_t>> out;
+  for (const auto& d : LightFieldDirections())
+  {
+    out.push_back(Silhouette(points, d, p));
+  }
+  return out;
 }
 
 std::vector<LightField> ComputeRotatedLightFields(const std::vector<std::uint32_t>& boundary,
@@ -502,15 +572,20 @@ bool ReadLightFieldFile(const std::string& path, std::size_t count, std::vector<
 
 double LightFieldDistance(const float* a, const float* b)
 {
+  return LightFieldDistance(a, b, ZernikeCoefficients);
+}
+
+double LightFieldDistance(const float* a, const float* b, int perView)
+{
   std::array<double, LightFieldViews * LightFieldViews> cost{};
   for (int v = 0; v < LightFieldViews; ++v)
   {
     for (int w = 0; w < LightFieldViews; ++w)
     {
-      const float* x = a + v * ZernikeCoefficients;
-      const float* y = b + w * ZernikeCoefficients;
+      const float* x = a + v * perView;
+      const float* y = b + w * perView;
       double s = 0.0;
-      for (int k = 0; k < ZernikeCoefficients; ++k)
+      for (int k = 0; k < perView; ++k)
       {
         s += std::abs(static_cast<double>(x[k]) - y[k]);
       }

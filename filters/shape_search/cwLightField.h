@@ -67,6 +67,14 @@ CWSHAPESEARCH_EXPORT std::vector<std::complex<double>> ZernikeMoments(
 CWSHAPESEARCH_EXPORT std::array<float, ZernikeCoefficients> ZernikeMagnitudes(
   const std::vector<std::uint8_t>& image, int size);
 
+/// Chen et al.'s second image descriptor, in a simple form: the silhouette's radial signature
+/// (the farthest inside pixel from its centroid in each of 64 angular sectors, in unit-disk
+/// units) and the magnitudes |F_k| / |F_0|, k = 1..10, of its discrete Fourier transform
+/// (invariant to turning and mirroring the image). All 0 for an empty image.
+constexpr int FourierCoefficients = 10;
+CWSHAPESEARCH_EXPORT std::array<float, FourierCoefficients> SilhouetteFourierDescriptor(
+  const std::vector<std::uint8_t>& image, int size);
+
 struct CWSHAPESEARCH_EXPORT LightFieldParameters
 {
   /// Pixels per side of each silhouette. Default 64; 8..512.
@@ -116,6 +124,16 @@ inline double LightFieldDistance(const LightField& a, const LightField& b)
 {
   return LightFieldDistance(a.data(), b.data());
 }
+
+/// The same distance for per-view descriptors of any length (e.g. Zernike magnitudes followed
+/// by SilhouetteFourierDescriptor): views x perView floats each.
+CWSHAPESEARCH_EXPORT double LightFieldDistance(const float* a, const float* b, int perView);
+
+/// The silhouettes of a rasterization's boundary voxels (as ComputeLightField sees them), one
+/// per view, each parameters.ImageSize^2.
+CWSHAPESEARCH_EXPORT std::vector<std::vector<std::uint8_t>> LightFieldSilhouettes(
+  const std::vector<std::uint32_t>& boundary, int gridSize,
+  const LightFieldParameters& parameters = {});
 
 /// min over the fields of a of LightFieldDistance(a_r, b).
 CWSHAPESEARCH_EXPORT double LightFieldDistance(const std::vector<LightField>& a, const float* b);
