@@ -271,6 +271,11 @@ TEST(CliSearch, LightFieldIsStoredSearchedAndEvaluated)
     EXPECT_GT(j["light_field"]["descriptor_ms_median"].get<double>(), 0.0);
     EXPECT_EQ(j["light_field"]["loco_weights"].size(), 3u);
   }
+  // The light field variants of eval-retrieval run and keep telling the classes apart.
+  const auto variants = Json(Cutaway("eval-retrieval " + db + " --labels " + labels +
+    " --light-field --light-field-fourier 1 --light-field-rotations 3 --light-field-normalize "
+    "--json"));
+  EXPECT_EQ(variants["descriptors"]["LFD"]["queries"].get<int>(), 4) << variants.dump();
   const Result badWeights = Cutaway(
     "eval-retrieval " + db + " --labels " + labels + " --light-field --light-field-weights 1,x");
   EXPECT_EQ(badWeights.Code, 2) << badWeights.Err;

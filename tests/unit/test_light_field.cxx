@@ -258,6 +258,51 @@ TEST(LightField, ZernikeMagnitudesAreRotationAndMirrorInvariant)
   EXPECT_GT(momentDiff, 0.3 * total); // the moments themselves did turn
 }
 
+TEST(LightField, FourierDescriptorOfTheRadialSignature)
+{
+  // A centred disk: a constant signature, no harmonic. An off-centre L turned by 90 degrees
+  // (exact on the pixel grid) and mirrored: the same magnitudes; an empty image: zeros.
+  const int S = 128;
+  std::vector<std::uint8_t> disk(S * S, 0), ell(S * S, 0), turned(S * S, 0), mirrored(S * S, 0);
+  for (int j = 0; j < S; ++j)
+  {
+    for (int i = 0; i < S; ++i)
+    {
+      const double x = (i + 0.5 - S / 2.0) / (S / 2.0), y = (j + 0.5 - S / 2.0) / (S / 2.0);
+      disk[j * S + i] = x * x + y * y <= 0.36 ? 1 : 0;
+      ell[j * S + i] = (x > -0.5 && x < 0.6 && y > -0.3 && y < -0.1) ||
+          (x > 0.4 && x < 0.6 && y >= -0.1 && y < 0.5)
+        ? 1
+        : 0;
+    }
+  }
+  for (int j = 0; j < S; ++j)
+  {
+    for (int i = 0; i < S; ++i)
+    {
+      turned[i * S + (S - 1 - j)] = ell[j * S + i];
+      mirrored[j * S + (S - 1 - i)] = ell[j * S + i];
+    }
+  }
+  const auto d = cw::SilhouetteFourierDescriptor(disk, S);
+  const auto a = cw::SilhouetteFourierDescriptor(ell, S);
+  const auto b = cw::SilhouetteFourierDescriptor(turned, S);
+  const auto m = cw::SilhouetteFourierDescriptor(mirrored, S);
+  double sum = 0.0;
+  for (int k = 0; k < cw::FourierCoefficients; ++k)
+  {
+    EXPECT_LT(d[k], 0.02) << k;
+    EXPECT_NEAR(a[k], b[k], 1e-4) << k;
+    EXPECT_NEAR(a[k], m[k], 1e-4) << k;
+    sum += a[k];
+  }
+  EXPECT_GT(sum, 0.1); // the L is no disk
+  for (float v : cw::SilhouetteFourierDescriptor(std::vector<std::uint8_t>(S * S, 0), S))
+  {
+    EXPECT_EQ(v, 0.0f);
+  }
+}
+
 TEST(LightField, DistanceIsZeroToItselfAndUnderTheDodecahedralRotations)
 {
   const auto points = BoxSurfacePoints(Asymmetric, 0.5);
