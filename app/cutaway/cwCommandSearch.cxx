@@ -21,11 +21,20 @@
 // SSD distance (cw::RotationInvariantSsdDistance: the SO(3) correlation minimum, mirrors
 // included), which is then the distance printed for them.
 //
+// The light field (issue 22): when the index holds light fields (cwLightField.h), a
+// whole-object --query on one process with the scan engine ranks by SSD and light field
+// combined (cw::SearchShapeWithLightField: each distance over its median to the query, the
+// light field's times --light-field-weight, default 1), the distance printed the combination;
+// --no-light-field, a part selection, --text, another engine or mpirun rank by SSD alone;
+// with --so3-rerank K the first K by the SO(3) distance over SSD's median plus the weighted
+// light field. JSON "light_field": whether it did.
+//
 // --select-faces FILE.json: [i, j, ...] (triangle indices over all parts, in part order) or
 // {"part": "NAME", "faces": [...]} (indices within that part) or a list of such objects.
 #include "cwCli.h"
 #include "cwMpi.h"
 
+#include "cwLightFieldSearch.h"
 #include "cwRotationInvariantSsd.h"
 #ifdef CUTAWAY_HAVE_FAISS
 #include "cwFaissSearch.h"
@@ -144,6 +153,8 @@ Command RegisterSearch(CLI::App& app)
     int Refine = 16; // cw::DefaultIvfPqRefine (cwFaissSearch.h, present only with FAISS)
     std::string Engine = "scan";
     bool Json = false;
+    bool NoLightField = false;
+    double LightFieldWeight = 1.0;
   };
   auto a = std::make_shared<Args>();
   CLI::App* sub = app.add_subcommand("search", "Search a shape index by example mesh or by text");
@@ -185,6 +196,14 @@ Command RegisterSearch(CLI::App& app)
       "faiss-ivfpq: candidates per result re-scored by the exact compressed distance (1: none)")
     ->capture_default_str()
     ->check(CLI::Range(1, 1 << 16));
+  sub->add_flag("--no-light-field", a->NoLightField,
+    "Rank by SSD alone even when the index holds light fields");
+  sub
+    ->add_option("--light-field-weight", a->LightFieldWeight,
+      "Weight of the light field distance against SSD's, each divided by its median distance "
+      "to the query (index with light fields, whole-object --query, scan engine)")
+    ->capture_default_str()
+    ->check(CLI::Range(0.0, 1.0e6));
   sub->add_flag("--json", a->Json, "Print JSON");
 
   return { sub,
@@ -363,6 +382,7 @@ Command RegisterSearch(CLI::App& app)
       };
       std::vector<cw::ShapeSearchResult> results;
       double querySeconds = 0.0, searchSeconds = 0.0;
+      bool lightField = false; // ranked by SSD and the light field
       try
       {
         if (a->Query.empty())
@@ -411,19 +431,37 @@ Command RegisterSearch(CLI::App& app)
           {
             const int top = std::max(a->Top, a->So3Rerank);
             const int rerank = std::max(64, 4 * top);
+            // SSD and the light field (cwLightFieldSearch.h) for a whole-object query on one
+            // process with the scan; SSD alone otherwise.
+            lightField = index->HasLightField() && !a->NoLightField && !byText && !sharded &&
+              a->Engine == "scan" && a->Parts.empty() && a->Faces.empty();
+            cw::LightFieldSearchOptions lf;
+            lf.Weight = a->LightFieldWeight;
+            lf.Top = top;
+            lf.Rerank = rerank;
+            lf.Threads = a->Threads;
+            cw::LightFieldSearchScales scales;
             results = byText ? index->SearchTextAndShape(a->Text, grid, top, rerank, a->Threads)
+              : lightField   ? cw::SearchShapeWithLightField(*index, grid, lf, &scales)
                              : index->SearchShape(grid, top, rerank, a->Threads, engine);
             if (a->So3Rerank > 0 && !results.empty())
             {
               // The first K re-ranked by the rotation-invariant distance, the query's E as the
-              // index's (its R weights kept).
+              // index's (its R weights kept); with the light field, by that distance in SSD's
+              // scale plus the weighted light field (eval-retrieval's SSD-HELDOUT+LFD+SO3+LFD).
               const auto hq = cw::ComputeSsdShellHarmonics(index->QueryGrid(grid));
               const std::size_t K =
                 std::min(results.size(), static_cast<std::size_t>(a->So3Rerank));
               for (std::size_t k = 0; k < K; ++k)
               {
-                const auto h = cw::ComputeSsdShellHarmonics(index->Grid(results[k].Index));
-                results[k].Distance = cw::RotationInvariantSsdDistance(hq, h).Distance;
+                const std::size_t i = results[k].Index;
+                const auto h = cw::ComputeSsdShellHarmonics(index->Grid(i));
+                const double so3 = cw::RotationInvariantSsdDistance(hq, h).Distance;
+                results[k].Distance = lightField
+                  ? cw::CombineDistances(so3, scales.SsdScale,
+                      cw::LightFieldDistance(scales.Query.data(), index->LightField(i)),
+                      scales.LfdScale, a->LightFieldWeight)
+                  : so3;
               }
               std::stable_sort(results.begin(), results.begin() + static_cast<std::ptrdiff_t>(K),
                 [](const cw::ShapeSearchResult& x, const cw::ShapeSearchResult& y)
@@ -464,6 +502,7 @@ Command RegisterSearch(CLI::App& app)
         out["seconds"] = seconds;
         out["engine"] = a->Query.empty() ? "text" : byText ? "scan" : a->Engine;
         out["ranks"] = sharded ? mpi.Size() : 1;
+        out["light_field"] = lightField;
         out["timings"] = { { "open", openSeconds }, { "query", querySeconds },
           { "compressed", compressedSeconds }, { "search", searchSeconds } };
         std::cout << out.dump(2) << "\n";
