@@ -45,6 +45,7 @@
 #include "cwShapeIndex.h"
 
 #include <vtkImageData.h>
+#include <vtkSMPTools.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <nlohmann/json.hpp>
@@ -54,19 +55,54 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <iostream>
 #include <limits>
 #include <map>
 #include <memory>
 #include <regex>
 #include <set>
-#include <thread>
 
 namespace cwcli
 {
 
 namespace
 {
+
+/// body(i) for each i in [0, n), on at most threads threads (`--threads`; vtkSMPTools). Each i
+/// runs once and writes only its own results, so they do not depend on the thread count. The
+/// exception of the lowest i that threw is rethrown once all have run.
+template <typename Body>
+void ForEachIndex(std::size_t n, int threads, const Body& body)
+{
+  std::vector<std::exception_ptr> errors(n);
+  vtkSMPTools::LocalScope(vtkSMPTools::Config{ std::max(1, threads) },
+    [&]()
+    {
+      vtkSMPTools::For(0, static_cast<vtkIdType>(n), 1,
+        [&](vtkIdType begin, vtkIdType end)
+        {
+          for (vtkIdType i = begin; i < end; ++i)
+          {
+            try
+            {
+              body(static_cast<std::size_t>(i));
+            }
+            catch (...)
+            {
+              errors[static_cast<std::size_t>(i)] = std::current_exception();
+            }
+          }
+        });
+    });
+  for (const std::exception_ptr& e : errors)
+  {
+    if (e)
+    {
+      std::rethrow_exception(e);
+    }
+  }
+}
 // The index's messages start with the database path; InputError adds it again.
 std::string WithoutPrefix(const std::string& message, const std::string& database)
 {
@@ -592,58 +628,21 @@ Command RegisterEvalRetrieval(CLI::App& app)
       // The full grids, from the records (E recomputed), in parallel.
       std::vector<cw::SsdGrid> grids(N);
       {
-        std::vector<std::string> errors(static_cast<std::size_t>(a->Threads));
-        std::vector<std::thread> pool;
-        for (int t = 0; t < a->Threads; ++t)
+        try
         {
-          pool.emplace_back(
-            [&, t]()
-            {
-              try
-              {
-                for (std::size_t i = t; i < N; i += a->Threads)
-                {
-                  grids[i] = index->Grid(i);
-                }
-              }
-              catch (const std::exception& e)
-              {
-                errors[t] = e.what();
-              }
-            });
+          ForEachIndex(N, a->Threads, [&](std::size_t i) { grids[i] = index->Grid(i); });
         }
-        for (auto& th : pool)
+        catch (const std::exception& e)
         {
-          th.join();
-        }
-        for (const auto& e : errors)
-        {
-          if (!e.empty())
-          {
-            throw cw::InputError(a->Database, "", WithoutPrefix(e, a->Database));
-          }
+          throw cw::InputError(a->Database, "", WithoutPrefix(e.what(), a->Database));
         }
       }
       // The held-out protocol on one set of grids (the index's, or a bounded transform's).
       auto heldOut = [&](const std::vector<cw::SsdGrid>& g, bool permutations)
       {
         std::vector<cw::SsdDescriptor> descriptors(N);
-        std::vector<std::thread> pool;
-        for (int t = 0; t < a->Threads; ++t)
-        {
-          pool.emplace_back(
-            [&, t]()
-            {
-              for (std::size_t i = t; i < N; i += a->Threads)
-              {
-                descriptors[i] = cw::ToComponents(g[i]);
-              }
-            });
-        }
-        for (auto& th : pool)
-        {
-          th.join();
-        }
+        ForEachIndex(
+          N, a->Threads, [&](std::size_t i) { descriptors[i] = cw::ToComponents(g[i]); });
         std::vector<const cw::SsdDescriptor*> pointers;
         for (const auto& d : descriptors)
         {
@@ -688,22 +687,9 @@ Command RegisterEvalRetrieval(CLI::App& app)
           return harmonics;
         }
         harmonics.assign(N, {});
-        std::vector<std::thread> pool;
-        for (int t = 0; t < a->Threads; ++t)
-        {
-          pool.emplace_back(
-            [&, t]()
-            {
-              for (std::size_t i = t; i < N; i += a->Threads)
-              {
-                harmonics[i] = cw::ComputeSsdShellHarmonics(g[i], a->So3Bandwidth);
-              }
-            });
-        }
-        for (auto& th : pool)
-        {
-          th.join();
-        }
+        ForEachIndex(N, a->Threads,
+          [&](std::size_t i)
+          { harmonics[i] = cw::ComputeSsdShellHarmonics(g[i], a->So3Bandwidth); });
         return harmonics;
       };
       // --so3-rerank: the row's K nearest per query re-ranked by the rotation-invariant
@@ -728,25 +714,14 @@ Command RegisterEvalRetrieval(CLI::App& app)
       auto exactRow = [&](const std::string& name, const std::vector<cw::SsdGrid>& g)
       {
         std::vector<double> exact(N * N);
-        std::vector<std::thread> pool;
-        for (int t = 0; t < a->Threads; ++t)
-        {
-          pool.emplace_back(
-            [&, t]()
+        ForEachIndex(N, a->Threads,
+          [&](std::size_t q)
+          {
+            for (std::size_t i = 0; i < N; ++i)
             {
-              for (std::size_t q = t; q < N; q += a->Threads)
-              {
-                for (std::size_t i = 0; i < N; ++i)
-                {
-                  exact[q * N + i] = cw::SsdDistance(g[q], g[i]).Distance;
-                }
-              }
-            });
-        }
-        for (auto& th : pool)
-        {
-          th.join();
-        }
+              exact[q * N + i] = cw::SsdDistance(g[q], g[i]).Distance;
+            }
+          });
         table.push_back({ name, cw::EvaluateRetrieval(exact, classes), nextColour() });
         so3Row(name, g, exact);
       };
@@ -767,27 +742,16 @@ Command RegisterEvalRetrieval(CLI::App& app)
         lp.Radius = a->LightFieldRadius;
         lightFieldMs.assign(N, 0.0);
         {
-          std::vector<std::thread> pool;
-          for (int t = 0; t < a->Threads; ++t)
-          {
-            pool.emplace_back(
-              [&, t]()
-              {
-                for (std::size_t i = t; i < N; i += a->Threads)
-                {
-                  const auto t0 = std::chrono::steady_clock::now();
-                  queryFields[i] = cw::ComputeRotatedLightFields(
-                    grids[i].Voxels, grids[i].GridSize, a->LightFieldRotations, lp);
-                  fields[i] = queryFields[i][0];
-                  lightFieldMs[i] = 1000.0 *
-                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-                }
-              });
-          }
-          for (auto& th : pool)
-          {
-            th.join();
-          }
+          ForEachIndex(N, a->Threads,
+            [&](std::size_t i)
+            {
+              const auto t0 = std::chrono::steady_clock::now();
+              queryFields[i] = cw::ComputeRotatedLightFields(
+                grids[i].Voxels, grids[i].GridSize, a->LightFieldRotations, lp);
+              fields[i] = queryFields[i][0];
+              lightFieldMs[i] = 1000.0 *
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            });
         }
         if (a->LightFieldNormalize)
         {
@@ -829,61 +793,38 @@ Command RegisterEvalRetrieval(CLI::App& app)
         if (a->LightFieldFourier > 0.0)
         {
           extended.assign(N, std::vector<float>(cw::LightFieldViews * perView, 0.0f));
-          std::vector<std::thread> pool;
-          for (int t = 0; t < a->Threads; ++t)
-          {
-            pool.emplace_back(
-              [&, t]()
+          ForEachIndex(N, a->Threads,
+            [&](std::size_t i)
+            {
+              const auto images = cw::LightFieldSilhouettes(grids[i].Voxels, grids[i].GridSize, lp);
+              for (int v = 0; v < cw::LightFieldViews; ++v)
               {
-                for (std::size_t i = t; i < N; i += a->Threads)
+                float* out = extended[i].data() + v * perView;
+                std::copy_n(
+                  fields[i].data() + v * cw::ZernikeCoefficients, cw::ZernikeCoefficients, out);
+                const auto fd = cw::SilhouetteFourierDescriptor(images[v], lp.ImageSize);
+                for (int k = 0; k < cw::FourierCoefficients; ++k)
                 {
-                  const auto images =
-                    cw::LightFieldSilhouettes(grids[i].Voxels, grids[i].GridSize, lp);
-                  for (int v = 0; v < cw::LightFieldViews; ++v)
-                  {
-                    float* out = extended[i].data() + v * perView;
-                    std::copy_n(
-                      fields[i].data() + v * cw::ZernikeCoefficients, cw::ZernikeCoefficients, out);
-                    const auto fd = cw::SilhouetteFourierDescriptor(images[v], lp.ImageSize);
-                    for (int k = 0; k < cw::FourierCoefficients; ++k)
-                    {
-                      out[cw::ZernikeCoefficients + k] =
-                        static_cast<float>(a->LightFieldFourier * fd[k]);
-                    }
-                  }
+                  out[cw::ZernikeCoefficients + k] =
+                    static_cast<float>(a->LightFieldFourier * fd[k]);
                 }
-              });
-          }
-          for (auto& th : pool)
-          {
-            th.join();
-          }
+              }
+            });
         }
         const auto matrixStart = std::chrono::steady_clock::now();
         std::vector<double> lfd(N * N);
         {
-          std::vector<std::thread> pool;
-          for (int t = 0; t < a->Threads; ++t)
-          {
-            pool.emplace_back(
-              [&, t]()
+          ForEachIndex(N, a->Threads,
+            [&](std::size_t q)
+            {
+              for (std::size_t i = 0; i < N; ++i)
               {
-                for (std::size_t q = t; q < N; q += a->Threads)
-                {
-                  for (std::size_t i = 0; i < N; ++i)
-                  {
-                    lfd[q * N + i] = i == q ? 0.0
-                      : extended.empty()
-                      ? cw::LightFieldDistance(queryFields[q], fields[i].data())
-                      : cw::LightFieldDistance(extended[q].data(), extended[i].data(), perView);
-                  }
-                }
-              });
-          }
-          for (auto& th : pool)
-          {
-            th.join();
-          }
+                lfd[q * N + i] = i == q ? 0.0
+                  : extended.empty()
+                  ? cw::LightFieldDistance(queryFields[q], fields[i].data())
+                  : cw::LightFieldDistance(extended[q].data(), extended[i].data(), perView);
+              }
+            });
         }
         lightFieldMatrixSeconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - matrixStart).count();
@@ -1021,46 +962,35 @@ Command RegisterEvalRetrieval(CLI::App& app)
           std::vector<std::vector<std::size_t>> nearest(N);
           std::vector<std::vector<double>> so3(N);
           std::vector<double> rest(N, std::numeric_limits<double>::infinity());
-          std::vector<std::thread> pool;
-          for (int t = 0; t < a->Threads; ++t)
-          {
-            pool.emplace_back(
-              [&, t]()
+          ForEachIndex(N, a->Threads,
+            [&](std::size_t q)
+            {
+              const double* d = fixed.data() + q * N;
+              std::vector<std::size_t> order;
+              for (std::size_t i = 0; i < N; ++i)
               {
-                for (std::size_t q = t; q < N; q += a->Threads)
+                if (i != q && std::isfinite(d[i]))
                 {
-                  const double* d = fixed.data() + q * N;
-                  std::vector<std::size_t> order;
-                  for (std::size_t i = 0; i < N; ++i)
-                  {
-                    if (i != q && std::isfinite(d[i]))
-                    {
-                      order.push_back(i);
-                    }
-                  }
-                  const std::size_t k = std::min(order.size(), K);
-                  std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(k),
-                    order.end(),
-                    [&](std::size_t x, std::size_t y)
-                    { return d[x] < d[y] || (d[x] == d[y] && x < y); });
-                  for (std::size_t j = k; j < order.size(); ++j)
-                  {
-                    rest[q] = std::min(rest[q], d[order[j]]);
-                  }
-                  order.resize(k);
-                  for (const std::size_t i : order)
-                  {
-                    so3[q].push_back(
-                      cw::RotationInvariantSsdDistance(harmonics[q], harmonics[i]).Distance);
-                  }
-                  nearest[q] = std::move(order);
+                  order.push_back(i);
                 }
-              });
-          }
-          for (auto& th : pool)
-          {
-            th.join();
-          }
+              }
+              const std::size_t k = std::min(order.size(), K);
+              std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(k),
+                order.end(),
+                [&](std::size_t x, std::size_t y)
+                { return d[x] < d[y] || (d[x] == d[y] && x < y); });
+              for (std::size_t j = k; j < order.size(); ++j)
+              {
+                rest[q] = std::min(rest[q], d[order[j]]);
+              }
+              order.resize(k);
+              for (const std::size_t i : order)
+              {
+                so3[q].push_back(
+                  cw::RotationInvariantSsdDistance(harmonics[q], harmonics[i]).Distance);
+              }
+              nearest[q] = std::move(order);
+            });
           // The K re-ranked by SO(3) / SSD scale + w LFD / LFD scale, below the rest of the row.
           auto rerankRow = [&](const std::vector<double>& weightOf)
           {
@@ -1137,26 +1067,15 @@ Command RegisterEvalRetrieval(CLI::App& app)
           robust ? index->DistanceTransform() : transforms[v];
         const auto transformStart = std::chrono::steady_clock::now();
         std::vector<cw::SsdGrid> bounded(N);
-        std::vector<std::thread> pool;
-        for (int t = 0; t < a->Threads; ++t)
-        {
-          pool.emplace_back(
-            [&, t]()
-            {
-              for (std::size_t i = t; i < N; i += a->Threads)
-              {
-                cw::SsdRasterization raster;
-                raster.GridSize = grids[i].GridSize;
-                raster.Boundary = grids[i].Voxels;
-                bounded[i] = cw::ComputeSsdGrid(
-                  robust ? cw::RobustlyScaledRasterization(raster, 16.0) : raster, 1.0, transform);
-              }
-            });
-        }
-        for (auto& th : pool)
-        {
-          th.join();
-        }
+        ForEachIndex(N, a->Threads,
+          [&](std::size_t i)
+          {
+            cw::SsdRasterization raster;
+            raster.GridSize = grids[i].GridSize;
+            raster.Boundary = grids[i].Voxels;
+            bounded[i] = cw::ComputeSsdGrid(
+              robust ? cw::RobustlyScaledRasterization(raster, 16.0) : raster, 1.0, transform);
+          });
         const std::string suffix = robust ? "robust-scale" : transform.Name();
         const std::string name = "SSD-HELDOUT-" + suffix;
         const auto distances = heldOut(bounded, false).Distances;
