@@ -1,5 +1,6 @@
 #include "cwLightField.h"
 #include "cwAtomicFile.h"
+#include "cwIndexFileCodec.h"
 
 #include <algorithm>
 #include <cmath>
@@ -509,21 +510,8 @@ namespace
 constexpr char LightFieldMagic[8] = { 'C', 'W', 'L', 'F', 'D', 'E', 'S', 'C' };
 constexpr std::uint32_t LightFieldFileVersion = 1;
 
-std::uint64_t Fnv1a(const char* data, std::size_t n)
-{
-  std::uint64_t h = 1469598103934665603ull;
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    h ^= static_cast<unsigned char>(data[i]);
-    h *= 1099511628211ull;
-  }
-  return h;
-}
-template <typename T>
-void Put(std::string& out, const T& v)
-{
-  out.append(reinterpret_cast<const char*>(&v), sizeof v);
-}
+using indexfile::Fnv1a;
+using indexfile::Put;
 } // namespace
 
 void WriteLightFieldFile(const std::string& path, const std::vector<float>& fields)

@@ -1,6 +1,7 @@
 #include "cwShapeIndex.h"
 
 #include "cwAtomicFile.h"
+#include "cwIndexFileCodec.h"
 #include "cwModelReader.h"
 #include "cwParallelJobs.h"
 #include "cwShapeSearchModel.h"
@@ -49,21 +50,8 @@ constexpr std::uint32_t DescriptorVersion = 1;
 constexpr int CatalogVersion = 2;
 const char* const CatalogFormat = "cutaway-shape-index";
 
-std::uint64_t Fnv1a(const char* data, std::size_t n, std::uint64_t h = 1469598103934665603ull)
-{
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    h ^= static_cast<unsigned char>(data[i]);
-    h *= 1099511628211ull;
-  }
-  return h;
-}
-
-template <typename T>
-void Put(std::string& out, const T& v)
-{
-  out.append(reinterpret_cast<const char*>(&v), sizeof v);
-}
+using indexfile::Fnv1a;
+using indexfile::Put;
 
 template <typename T>
 void PutArray(std::string& out, const std::vector<T>& v)
