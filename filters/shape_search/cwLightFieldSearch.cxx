@@ -1,6 +1,7 @@
 #include "cwLightFieldSearch.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <stdexcept>
 
@@ -61,9 +62,20 @@ std::vector<ShapeSearchResult> SearchShapeWithLightField(const ShapeIndex& index
   {
     candidates[k] = { order[k], ssd[order[k]], flip[order[k]] };
   }
-  // Every candidate's exact SSD (top = all of them: no pruning against a top-k).
-  std::vector<ShapeSearchResult> out =
-    index.RerankExactly(query, candidates, static_cast<int>(C), options.Threads);
+  // The candidates' exact SSD, ranked by the combined distance: a candidate whose SSD lower
+  // bound plus its (known) light field term already ranks it behind the first Top is not
+  // computed (RerankExactly's pruning, with the light field as each candidate's offset).
+  ShapeIndex::RerankKey key;
+  key.Divisor = ssdScale;
+  for (const ShapeSearchResult& c : candidates)
+  {
+    key.Offset.push_back(CombineDistances(0.0, 1.0, lfd[c.Index], lfdScale, options.Weight));
+  }
+  const bool keyed = ssdScale > 0.0 && std::isfinite(ssdScale) &&
+    std::all_of(key.Offset.begin(), key.Offset.end(), [](double o) { return std::isfinite(o); });
+  std::vector<ShapeSearchResult> out = keyed
+    ? index.RerankExactly(query, candidates, options.Top, options.Threads, &key)
+    : index.RerankExactly(query, candidates, static_cast<int>(C), options.Threads);
   for (auto& r : out)
   {
     r.Distance = combined(r.Index, r.Distance);

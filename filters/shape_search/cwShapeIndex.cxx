@@ -1225,8 +1225,21 @@ std::vector<ShapeSearchResult> ShapeIndex::ScanCompressed(
 }
 
 std::vector<ShapeSearchResult> ShapeIndex::RerankExactly(const SsdGrid& query,
-  const std::vector<ShapeSearchResult>& candidates, int top, int threads) const
+  const std::vector<ShapeSearchResult>& candidates, int top, int threads,
+  const RerankKey* key) const
 {
+  if (key &&
+    (!(key->Divisor > 0.0) || !std::isfinite(key->Divisor) ||
+      key->Offset.size() != candidates.size() ||
+      !std::all_of(
+        key->Offset.begin(), key->Offset.end(), [](double o) { return std::isfinite(o); })))
+  {
+    throw std::invalid_argument(
+      "re-rank key: a finite divisor > 0 and one finite offset per candidate");
+  }
+  // What ranks candidate k at SSD distance d (d itself without a key); increasing in d.
+  const auto rank = [&](std::size_t k, double d)
+  { return key ? d / key->Divisor + key->Offset[k] : d; };
   // Exact distances need each candidate's distance transform (the cost of the re-rank). The
   // first `top` candidates (the compressed stage's best) are computed; every later one only
   // when its lower bound from the boundary alone (SsdDistanceLowerBound) does not already
@@ -1264,7 +1277,7 @@ std::vector<ShapeSearchResult> ShapeIndex::RerankExactly(const SsdGrid& query,
     {
       if (computed[k])
       {
-        d.push_back(results[k].Distance);
+        d.push_back(rank(k, results[k].Distance));
       }
     }
     std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(keep - 1), d.end());
@@ -1287,7 +1300,7 @@ std::vector<ShapeSearchResult> ShapeIndex::RerankExactly(const SsdGrid& query,
     [&](std::size_t j)
     {
       boundaries[j] = this->Boundary(candidates[keep + j].Index);
-      lower[j] = prepared.LowerBound(boundaries[j]);
+      lower[j] = rank(keep + j, prepared.LowerBound(boundaries[j]));
     });
   std::vector<std::size_t> order(rest);
   std::iota(order.begin(), order.end(), std::size_t(0));
@@ -1310,16 +1323,25 @@ std::vector<ShapeSearchResult> ShapeIndex::RerankExactly(const SsdGrid& query,
         exact(keep + r, &boundaries[r]);
       });
   }
-  std::vector<ShapeSearchResult> out;
+  std::vector<std::size_t> done;
   for (std::size_t k = 0; k < candidates.size(); ++k)
   {
     if (computed[k])
     {
-      out.push_back(results[k]);
+      done.push_back(k);
     }
   }
-  std::sort(out.begin(), out.end(), Nearer);
-  out.resize(std::min(out.size(), keep));
+  std::sort(done.begin(), done.end(),
+    [&](std::size_t x, std::size_t y)
+    {
+      const double a = rank(x, results[x].Distance), b = rank(y, results[y].Distance);
+      return a < b || (a == b && results[x].Index < results[y].Index);
+    });
+  std::vector<ShapeSearchResult> out;
+  for (std::size_t j = 0; j < std::min(done.size(), keep); ++j)
+  {
+    out.push_back(results[done[j]]);
+  }
   return out;
 }
 

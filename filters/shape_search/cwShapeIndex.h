@@ -234,10 +234,22 @@ public:
   /// the first `count` by (distance, index). A CompressedSearch.
   std::vector<ShapeSearchResult> ScanCompressed(
     const float* query, std::size_t count, int threads = 1) const;
+  /// How RerankExactly ranks when a search adds a known term to SSD (the light field,
+  /// cwLightFieldSearch.h): candidate k by distance / Divisor + Offset[k] (CombineDistances'
+  /// arithmetic), Divisor > 0 and finite, one finite Offset per candidate.
+  struct RerankKey
+  {
+    double Divisor = 1.0;
+    std::vector<double> Offset;
+  };
   /// The exact stage: every candidate's exact distance from its record (SsdDistance), the
-  /// first `top` by (distance, index). Throws std::runtime_error for a missing record.
+  /// first `top` by (distance, index), or by (key, index) when key is given (Distance stays the
+  /// exact SSD). A candidate whose lower bound already ranks it behind the first `top` is not
+  /// computed; the results are those of computing all. Throws std::runtime_error for a
+  /// missing record, std::invalid_argument for a key of the wrong size or scale.
   std::vector<ShapeSearchResult> RerankExactly(const SsdGrid& query,
-    const std::vector<ShapeSearchResult>& candidates, int top, int threads = 1) const;
+    const std::vector<ShapeSearchResult>& candidates, int top, int threads = 1,
+    const RerankKey* key = nullptr) const;
 
   /// Text search (cwTextSearch.h): the models holding at least one term of the text
   /// (stemmed, case-folded), ranked by the TF-IDF cosine of ShapeIndexTextTerms against

@@ -451,3 +451,86 @@ TEST(LightFieldIndex, StoredOptionalAndSearched)
     EXPECT_NE(std::string(e.what()).find("no light fields"), std::string::npos) << e.what();
   }
 }
+
+TEST(LightFieldIndex, PrunedCombinedReRankEqualsComputingEveryCandidate)
+{
+  // Eight models of boxes; each queried for its first 1..3 by SSD + light field: the re-rank
+  // that skips candidates by their SSD lower bound plus their light field term gives the
+  // models, flips and distances of computing every candidate's exact SSD.
+  cwtest::TempDir tmp;
+  const auto dir = tmp.Path / "models";
+  for (int i = 0; i < 8; ++i)
+  {
+    const double l = 2.0 + 0.45 * i, w = 0.5 + 0.15 * (i % 3);
+    std::vector<std::array<double, 6>> boxes = { { 0, 0, 0, l, w, 0.4 } };
+    if (i % 2)
+    {
+      boxes.push_back({ 0, w, 0, 0.5, 1.5 + 0.2 * i, 0.4 });
+    }
+    cwtest::WriteBoxes(dir / ("m" + std::to_string(i) + ".obj"), boxes);
+  }
+  cw::ShapeIndexOptions o;
+  o.Root = dir.string();
+  o.Database = (tmp.Path / "db").string();
+  o.Dimensions = 6;
+  cw::BuildShapeIndex(o);
+  const cw::ShapeIndex index(o.Database);
+  ASSERT_EQ(index.Size(), 8u);
+  for (std::size_t q = 0; q < index.Size(); ++q)
+  {
+    for (int top = 1; top <= 3; ++top)
+    {
+      cw::LightFieldSearchOptions lf;
+      lf.Top = top;
+      lf.Rerank = 8; // every model a candidate
+      lf.Weight = 0.5 + 0.5 * top;
+      cw::LightFieldSearchScales scales;
+      const auto got = cw::SearchShapeWithLightField(index, index.Grid(q), lf, &scales);
+      // Every model's exact combined distance.
+      const cw::SsdGrid query = index.QueryGrid(index.Grid(q));
+      std::vector<cw::ShapeSearchResult> all;
+      for (std::size_t i = 0; i < index.Size(); ++i)
+      {
+        const cw::FlipDistance d = cw::SsdDistance(query, index.Grid(i));
+        all.push_back({ i,
+          cw::CombineDistances(d.Distance, scales.SsdScale,
+            cw::LightFieldDistance(scales.Query.data(), index.LightField(i)), scales.LfdScale,
+            lf.Weight),
+          d.Flip });
+      }
+      std::sort(all.begin(), all.end(),
+        [](const cw::ShapeSearchResult& a, const cw::ShapeSearchResult& b)
+        { return a.Distance < b.Distance || (a.Distance == b.Distance && a.Index < b.Index); });
+      ASSERT_EQ(got.size(), static_cast<std::size_t>(top));
+      // RerankExactly with the key on the worst possible candidate order (farthest first),
+      // so that the first top computed are the farthest and the pruning has most to skip.
+      std::vector<cw::ShapeSearchResult> reversed(all.rbegin(), all.rend());
+      cw::ShapeIndex::RerankKey key;
+      key.Divisor = scales.SsdScale;
+      for (const auto& c : reversed)
+      {
+        key.Offset.push_back(cw::CombineDistances(0.0, 1.0,
+          cw::LightFieldDistance(scales.Query.data(), index.LightField(c.Index)), scales.LfdScale,
+          lf.Weight));
+      }
+      const auto keyed = index.RerankExactly(query, reversed, top, 1, &key);
+      ASSERT_EQ(keyed.size(), static_cast<std::size_t>(top));
+      for (int k = 0; k < top; ++k)
+      {
+        EXPECT_EQ(got[k].Index, all[k].Index) << "query " << q << ", top " << top << ", " << k;
+        EXPECT_EQ(got[k].Distance, all[k].Distance) << "query " << q << ", " << k;
+        EXPECT_EQ(got[k].Flip, all[k].Flip) << "query " << q << ", " << k;
+        EXPECT_EQ(keyed[k].Index, all[k].Index) << "reversed: query " << q << ", " << k;
+      }
+    }
+  }
+  // A key of the wrong size, or a divisor that is not positive, is refused.
+  const cw::SsdGrid query = index.QueryGrid(index.Grid(0));
+  std::vector<cw::ShapeSearchResult> candidates = { { 1, 0.0, 0 }, { 2, 0.0, 0 } };
+  cw::ShapeIndex::RerankKey key;
+  key.Offset = { 0.0 };
+  EXPECT_THROW(index.RerankExactly(query, candidates, 1, 1, &key), std::invalid_argument);
+  key.Offset = { 0.0, 1.0 };
+  key.Divisor = 0.0;
+  EXPECT_THROW(index.RerankExactly(query, candidates, 1, 1, &key), std::invalid_argument);
+}
