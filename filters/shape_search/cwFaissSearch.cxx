@@ -16,12 +16,26 @@
 #include <limits>
 #include <stdexcept>
 #include <unordered_map>
+#include <utility>
 
 namespace cw
 {
 
 namespace
 {
+
+/// The first count results by (distance, index), in that order.
+std::vector<ShapeSearchResult> FirstByDistance(
+  std::vector<ShapeSearchResult> out, std::size_t count)
+{
+  const auto nearer = [](const ShapeSearchResult& a, const ShapeSearchResult& b)
+  { return a.Distance < b.Distance || (a.Distance == b.Distance && a.Index < b.Index); };
+  const std::size_t keep = std::min(count, out.size());
+  std::partial_sort(
+    out.begin(), out.begin() + static_cast<std::ptrdiff_t>(keep), out.end(), nearer);
+  out.resize(keep);
+  return out;
+}
 
 // The 8 per-flip top-k lists (scores -d_s, ids, -1 for none) -> the first `count` models by
 // their minimum distance over the flips, ties by index.
@@ -55,13 +69,7 @@ std::vector<ShapeSearchResult> MergeFlips(const std::vector<float>& scores,
   {
     out.push_back(r);
   }
-  const auto nearer = [](const ShapeSearchResult& a, const ShapeSearchResult& b)
-  { return a.Distance < b.Distance || (a.Distance == b.Distance && a.Index < b.Index); };
-  const std::size_t keep = std::min(count, out.size());
-  std::partial_sort(
-    out.begin(), out.begin() + static_cast<std::ptrdiff_t>(keep), out.end(), nearer);
-  out.resize(keep);
-  return out;
+  return FirstByDistance(std::move(out), count);
 }
 
 } // namespace
@@ -252,13 +260,7 @@ std::vector<ShapeSearchResult> FaissIvfPq::Search(const float* query, std::size_
     CompressedSsdDistances(query, rows + i * stride, 1, dimensions, &d, &flip, 1);
     out[j] = { i, d, flip };
   }
-  const auto nearer = [](const ShapeSearchResult& a, const ShapeSearchResult& b)
-  { return a.Distance < b.Distance || (a.Distance == b.Distance && a.Index < b.Index); };
-  const std::size_t keep = std::min(count, out.size());
-  std::partial_sort(
-    out.begin(), out.begin() + static_cast<std::ptrdiff_t>(keep), out.end(), nearer);
-  out.resize(keep);
-  return out;
+  return FirstByDistance(std::move(out), count);
 }
 
 std::string FaissIvfPqPath(const ShapeIndex& index)

@@ -8,6 +8,7 @@
 //    thumbnails (these render under Xvfb).
 // Run: build-ss/tests/bench/bench_shape_search --benchmark_filter=Descriptor
 #include "cwDisplay.h"
+#include "cwLightField.h"
 #include "cwModelReader.h"
 #include "cwModelRenderer.h"
 #include "cwShapeDistribution.h"
@@ -127,6 +128,82 @@ void Search(benchmark::State& state)
   state.counters["descriptors"] = static_cast<double>(N);
 }
 
+// The light field (issue 22; cwLightField.h) of every dev model, from its SSD rasterization
+// (as the index computes it from the records), computed once.
+const std::vector<cw::SsdRasterization>& DevRasters()
+{
+  static const std::vector<cw::SsdRasterization> rasters = []()
+  {
+    std::vector<cw::SsdRasterization> r;
+    cw::SsdParameters p;
+    for (const auto& m : DevMeshes())
+    {
+      r.push_back(cw::RasterizeSurface(m, cw::ComputeSsdNormalization(m, p), p));
+    }
+    return r;
+  }();
+  return rasters;
+}
+
+/// Time per model of the light field descriptor alone (the rasterization is SSD's, made once):
+/// counters median_ms, p90_ms.
+void LightFieldDescriptor(benchmark::State& state)
+{
+  if (!std::filesystem::exists(DevSet + "/labels.csv"))
+  {
+    state.SkipWithError("../shared/data/retrieval-dev is absent");
+    return;
+  }
+  const auto& rasters = DevRasters();
+  std::vector<double> ms;
+  for (auto _ : state)
+  {
+    ms.clear();
+    for (const auto& r : rasters)
+    {
+      const auto start = std::chrono::steady_clock::now();
+      auto f = cw::ComputeLightField(r.Boundary, r.GridSize);
+      benchmark::DoNotOptimize(f.data());
+      ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+          .count());
+    }
+  }
+  std::sort(ms.begin(), ms.end());
+  state.counters["models"] = static_cast<double>(ms.size());
+  state.counters["median_ms"] = ms[ms.size() / 2];
+  state.counters["p90_ms"] = ms[ms.size() * 9 / 10];
+}
+
+/// The light field term of a search (cw::SearchShapeWithLightField): one query's distance to
+/// 10,000 models (the dev models' light fields, repeated), one thread. Counter us_per_model.
+void LightFieldDistances(benchmark::State& state)
+{
+  if (!std::filesystem::exists(DevSet + "/labels.csv"))
+  {
+    state.SkipWithError("../shared/data/retrieval-dev is absent");
+    return;
+  }
+  const auto& rasters = DevRasters();
+  std::vector<cw::LightField> fields;
+  for (const auto& r : rasters)
+  {
+    fields.push_back(cw::ComputeLightField(r.Boundary, r.GridSize));
+  }
+  const std::size_t N = 10000;
+  std::vector<double> d(N);
+  for (auto _ : state)
+  {
+    for (std::size_t i = 0; i < N; ++i)
+    {
+      d[i] = cw::LightFieldDistance(fields[0].data(), fields[(i + 1) % fields.size()].data());
+    }
+    benchmark::DoNotOptimize(d.data());
+  }
+  state.counters["us_per_model"] = benchmark::Counter(static_cast<double>(N) * 1e-6,
+    benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 void Index(benchmark::State& state)
 {
   if (!std::filesystem::exists(DevSet + "/labels.csv"))
@@ -178,6 +255,8 @@ void Index(benchmark::State& state)
 BENCHMARK(Descriptor)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(ShapeDistribution)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(Search)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(LightFieldDescriptor)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(LightFieldDistances)->Unit(benchmark::kMillisecond);
 BENCHMARK(Index)
   ->ArgsProduct({ { 1, 2 }, { 0, 1 } })
   ->ArgNames({ "jobs", "thumbnails" })

@@ -92,6 +92,25 @@ cw::IllustrationStyle Emphasize(const std::string& target)
   return s;
 }
 
+/// The target emphasized and labelled, labels on a paper box.
+cw::IllustrationStyle Labelled(const std::string& target)
+{
+  cw::IllustrationStyle s = Emphasize(target);
+  s.Labels.Enabled = true;
+  s.Labels.Emphasized = { target };
+  s.Labels.BackgroundOpacity = 0.8;
+  return s;
+}
+
+/// The part ids of the picture as drawn from the camera the illustration used.
+cw::PartIdImage PartIdsSeenFrom(
+  vtkPartitionedDataSetCollection* model, const cw::CameraParameters& used)
+{
+  cw::RenderOptions again = Front();
+  again.Camera = used;
+  return cw::RenderPartIds(model, again);
+}
+
 } // namespace
 
 TEST(Legibility, GreyTargetAmongGreyContextReadsWithEmphasis)
@@ -175,9 +194,7 @@ TEST(Legibility, FramingMakesASmallTargetAFifthOfThePicture)
   EXPECT_GE(framed.Targets[0].Extent, 0.2);
   EXPECT_LE(framed.Targets[0].Extent, 0.7);
   // The camera given back is the framed one: an ID render from it shows the same extent.
-  cw::RenderOptions again = Front();
-  again.Camera = used;
-  const cw::PartIdImage ids = cw::RenderPartIds(model, again);
+  const cw::PartIdImage ids = PartIdsSeenFrom(model, used);
   const cw::ScreenRect r = cw::PartsScreenRect(ids, { 3 });
   EXPECT_NEAR(std::max(r.Width() / 400, r.Height() / 400), framed.Targets[0].Extent, 0.01);
 }
@@ -227,11 +244,8 @@ TEST(Legibility, TinyTargetGetsACallout)
 TEST(Legibility, LabelsNeverCoverTheTarget)
 {
   auto model = GreyScene(1.2);
-  cw::IllustrationStyle s = Emphasize("target ball");
+  cw::IllustrationStyle s = Labelled("target ball");
   s.Framing.Mode = cw::FramingStyle::FramingMode::Targets;
-  s.Labels.Enabled = true;
-  s.Labels.Emphasized = { "target ball" };
-  s.Labels.BackgroundOpacity = 0.8;
   cw::IllustrationReport r;
   cw::CameraParameters used;
   cw::RenderIllustration(model, Front(), s, r, &used);
@@ -239,9 +253,7 @@ TEST(Legibility, LabelsNeverCoverTheTarget)
   EXPECT_EQ(r.Labels.Parts[0], 3); // the target's label first
   EXPECT_TRUE(r.Labels.Placements[0].Placed);
   EXPECT_EQ(r.Labels.Texts[0], "target ball");
-  cw::RenderOptions again = Front();
-  again.Camera = used;
-  const cw::PartIdImage ids = cw::RenderPartIds(model, again);
+  const cw::PartIdImage ids = PartIdsSeenFrom(model, used);
   for (const cw::LabelPlacement& p : r.Labels.Placements)
   {
     if (!p.Placed)
@@ -268,16 +280,11 @@ TEST(Legibility, NoOtherLeaderCrossesTheTarget)
     Box("plate", -4, 1.5, -1, 1.5, -1, 1, { 0.66, 0.66, 0.66 }),
     Ball("target ball", -9, 0, 0, 1.5, grey) };
   auto model = cw::BuildModel(parts);
-  cw::IllustrationStyle s = Emphasize("target ball");
-  s.Labels.Enabled = true;
-  s.Labels.Emphasized = { "target ball" };
-  s.Labels.BackgroundOpacity = 0.8;
+  cw::IllustrationStyle s = Labelled("target ball");
   cw::IllustrationReport r;
   cw::CameraParameters used;
   cw::RenderIllustration(model, Front(), s, r, &used);
-  cw::RenderOptions again = Front();
-  again.Camera = used;
-  const cw::PartIdImage ids = cw::RenderPartIds(model, again);
+  const cw::PartIdImage ids = PartIdsSeenFrom(model, used);
   ASSERT_EQ(r.Labels.Parts.size(), 3u);
   int plate = -1;
   for (size_t k = 0; k < r.Labels.Parts.size(); ++k)

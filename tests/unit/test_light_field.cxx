@@ -4,6 +4,7 @@
 // model turned by a dodecahedral rotation, not ~0 turned otherwise), a chair nearer a chair than
 // a table, and the errors of empty input; the index stores light fields (optional: an index
 // without them opens and searches) and SearchShapeWithLightField ranks by both descriptors.
+#include "cwBoxMesh.h"
 #include "cwLightField.h"
 #include "cwLightFieldSearch.h"
 #include "cwSearchTestShapes.h"
@@ -68,27 +69,6 @@ std::vector<Vec> Rotated(const std::vector<Vec>& points, const std::array<double
 // An asymmetric model about its centre, about 40 units across: a slab, a post, an arm.
 const std::vector<Box> Asymmetric = { { -18, -10, -4, 18, 10, 0 }, { 8, 2, 0, 14, 8, 16 },
   { -18, -10, 0, -12, 0, 6 } };
-
-cw::SurfaceMesh Mesh(const std::vector<Box>& boxes)
-{
-  cw::SurfaceMesh m;
-  for (const auto& b : boxes)
-  {
-    const auto base = static_cast<std::uint32_t>(m.Points.size());
-    for (int i = 0; i < 8; ++i)
-    {
-      m.Points.push_back({ { i & 1 ? b[3] : b[0], i & 2 ? b[4] : b[1], i & 4 ? b[5] : b[2] } });
-    }
-    const int quads[6][4] = { { 0, 2, 3, 1 }, { 4, 5, 7, 6 }, { 0, 1, 5, 4 }, { 2, 6, 7, 3 },
-      { 0, 4, 6, 2 }, { 1, 3, 7, 5 } };
-    for (const auto& q : quads)
-    {
-      m.Triangles.push_back({ { base + q[0], base + q[1], base + q[2] } });
-      m.Triangles.push_back({ { base + q[0], base + q[2], base + q[3] } });
-    }
-  }
-  return m;
-}
 
 cw::LightField FieldOfMesh(const cw::SurfaceMesh& m)
 {
@@ -333,7 +313,7 @@ TEST(LightField, DistanceIsZeroToItselfAndUnderTheDodecahedralRotations)
 
 TEST(LightField, RotatedLightFieldsStartWithTheModelsOwn)
 {
-  const auto m = Mesh(Chair(1.0, 1.2, 1.0, 0.1));
+  const auto m = cwtest::Boxes(Chair(1.0, 1.2, 1.0, 0.1));
   const auto raster = cw::RasterizeSurface(m, cw::ComputeSsdNormalization(m));
   const auto own = cw::ComputeLightField(raster.Boundary, raster.GridSize);
   const auto fields = cw::ComputeRotatedLightFields(raster.Boundary, raster.GridSize, 4);
@@ -348,9 +328,9 @@ TEST(LightField, RotatedLightFieldsStartWithTheModelsOwn)
 
 TEST(LightField, AChairIsNearerAChairThanATable)
 {
-  const auto chair = FieldOfMesh(Mesh(Chair(1.0, 1.2, 1.0, 0.1)));
-  const auto otherChair = FieldOfMesh(Mesh(Chair(1.1, 1.0, 0.9, 0.12)));
-  const auto table = FieldOfMesh(Mesh(Table(2.0, 1.2, 1.0, 0.1)));
+  const auto chair = FieldOfMesh(cwtest::Boxes(Chair(1.0, 1.2, 1.0, 0.1)));
+  const auto otherChair = FieldOfMesh(cwtest::Boxes(Chair(1.1, 1.0, 0.9, 0.12)));
+  const auto table = FieldOfMesh(cwtest::Boxes(Table(2.0, 1.2, 1.0, 0.1)));
   const double chairs = cw::LightFieldDistance(chair, otherChair);
   EXPECT_LT(chairs, cw::LightFieldDistance(chair, table));
   EXPECT_LT(chairs, cw::LightFieldDistance(otherChair, table));
