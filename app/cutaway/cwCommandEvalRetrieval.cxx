@@ -21,7 +21,10 @@
 // times --light-field-weight, default 1), ":W" rows per --light-field-weights, "-LOCO" (each
 // class's weight chosen on the other classes' queries, by their NN + first tier), and with
 // --so3-rerank "+SO3" (the combination's K nearest by SO(3) alone) and "+SO3+LFD[:W|-LOCO]"
-// (by the SO(3) distance over SSD's median plus the weighted light field).
+// (by the SO(3) distance over SSD's median plus the weighted light field). Each of the last
+// two also "+CTX" (the contextual dissimilarity measure, cwNeighbourhoodScale.h: every
+// model's distance times its neighbourhood factor, the radii from the LFD matrix, k =
+// --context-neighbours, default 10; further values give "+CTX:k" rows, a sensitivity sweep).
 //
 // `cutaway eval-retrieval --part-in-whole SPEC.json [--wholes regions|variants|models]
 // [--sources REGEX] [--weight W] [--plot PR.png] [--json]`: the part-in-whole experiment of
@@ -35,6 +38,7 @@
 #include "cwAxisPermutation.h"
 #include "cwHeldOutRetrieval.h"
 #include "cwLightField.h"
+#include "cwNeighbourhoodScale.h"
 #include "cwPartInWhole.h"
 #include "cwRobustScale.h"
 #include "cwRotationInvariantSsd.h"
@@ -405,6 +409,7 @@ Command RegisterEvalRetrieval(CLI::App& app)
     bool LightField = false;
     double LightFieldWeight = 1.0;
     std::string LightFieldWeights;
+    std::vector<int> ContextNeighbours{ 10 };
     int LightFieldImage = 64, LightFieldRotations = 1;
     double LightFieldRadius = 32.0;
     bool LightFieldNormalize = false;
@@ -457,6 +462,13 @@ Command RegisterEvalRetrieval(CLI::App& app)
       "Re-rank each query's K nearest in every held-out row by the rotation-invariant SSD "
       "distance (SO(3) correlation; row <row>+SO3)")
     ->check(CLI::Range(1, 100000));
+  sub
+    ->add_option("--context-neighbours", a->ContextNeighbours,
+      "--light-field: k of the neighbourhood radii of the +CTX rows (the first; more values "
+      "add +CTX:k rows)")
+    ->delimiter(',')
+    ->capture_default_str()
+    ->check(CLI::Range(1, 1000));
   sub->add_option("--so3-bandwidth", a->So3Bandwidth, "--so3-rerank: SO(3) bandwidth B (4..32)")
     ->capture_default_str()
     ->check(CLI::Range(4, 32));
@@ -853,6 +865,38 @@ Command RegisterEvalRetrieval(CLI::App& app)
         const auto fixed = combine(fixedWeight);
         char name[64];
         table.push_back({ "SSD-HELDOUT+LFD", cw::EvaluateRetrieval(fixed, classes), nextColour() });
+        // The neighbourhood factors of each --context-neighbours k (cwNeighbourhoodScale.h),
+        // the radii from the LFD matrix: the light field has no basis, so no radius carries
+        // the evaluated class in through one. Row name: "+CTX" for the first k, "+CTX:k" after.
+        std::vector<std::vector<double>> contextFactors;
+        for (const int k : a->ContextNeighbours)
+        {
+          std::vector<float> radii(N);
+          for (std::size_t i = 0; i < N; ++i)
+          {
+            radii[i] = static_cast<float>(cw::MeanOfNearest(lfd.data() + i * N, N, i, k));
+          }
+          contextFactors.push_back(cw::NeighbourhoodFactors(radii));
+        }
+        auto contextName = [&](const std::string& base, std::size_t c) {
+          return c == 0 ? base + "+CTX" : base + "+CTX:" + std::to_string(a->ContextNeighbours[c]);
+        };
+        auto scaledBy = [&](std::vector<double> m, const std::vector<double>& factor)
+        {
+          for (std::size_t q = 0; q < N; ++q)
+          {
+            for (std::size_t i = 0; i < N; ++i)
+            {
+              m[q * N + i] *= factor[i];
+            }
+          }
+          return m;
+        };
+        for (std::size_t c = 0; c < contextFactors.size(); ++c)
+        {
+          table.push_back({ contextName("SSD-HELDOUT+LFD", c),
+            cw::EvaluateRetrieval(scaledBy(fixed, contextFactors[c]), classes), nextColour() });
+        }
         // The sweep, and per query its NN + first tier under each weight (for LOCO).
         const std::vector<double> candidates =
           sweep.empty() ? std::vector<double>{ 0.0, 0.25, 0.5, 1.0, 2.0, 4.0 } : sweep;
@@ -956,66 +1000,96 @@ Command RegisterEvalRetrieval(CLI::App& app)
               cw::RerankByRotationInvariantSsd(harmonics, fixed, a->So3Rerank, a->Threads),
               classes),
             nextColour() });
-          // The SO(3) distance of each query's K nearest (by the fixed-weight combination),
-          // computed once; then a row per weight of the light field beside it.
+          // The SO(3) distance of each query's K nearest by a matrix (the fixed-weight
+          // combination; with +CTX scaled by the factors), each pair computed once; then a
+          // row per weight of the light field beside it.
           const std::size_t K = static_cast<std::size_t>(a->So3Rerank);
-          std::vector<std::vector<std::size_t>> nearest(N);
-          std::vector<std::vector<double>> so3(N);
-          std::vector<double> rest(N, std::numeric_limits<double>::infinity());
-          ForEachIndex(N, a->Threads,
-            [&](std::size_t q)
-            {
-              const double* d = fixed.data() + q * N;
-              std::vector<std::size_t> order;
-              for (std::size_t i = 0; i < N; ++i)
-              {
-                if (i != q && std::isfinite(d[i]))
-                {
-                  order.push_back(i);
-                }
-              }
-              const std::size_t k = std::min(order.size(), K);
-              std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(k),
-                order.end(),
-                [&](std::size_t x, std::size_t y)
-                { return d[x] < d[y] || (d[x] == d[y] && x < y); });
-              for (std::size_t j = k; j < order.size(); ++j)
-              {
-                rest[q] = std::min(rest[q], d[order[j]]);
-              }
-              order.resize(k);
-              for (const std::size_t i : order)
-              {
-                so3[q].push_back(
-                  cw::RotationInvariantSsdDistance(harmonics[q], harmonics[i]).Distance);
-              }
-              nearest[q] = std::move(order);
-            });
-          // The K re-ranked by SO(3) / SSD scale + w LFD / LFD scale, below the rest of the row.
-          auto rerankRow = [&](const std::vector<double>& weightOf)
+          std::vector<std::map<std::size_t, double>> so3Of(N);
+          struct Nearest
           {
-            std::vector<double> out = fixed;
+            std::vector<std::vector<std::size_t>> Index;
+            std::vector<double> Rest; // the smallest value of the row after the K nearest
+          };
+          auto nearestBy = [&](const std::vector<double>& by)
+          {
+            Nearest n;
+            n.Index.resize(N);
+            n.Rest.assign(N, std::numeric_limits<double>::infinity());
+            ForEachIndex(N, a->Threads,
+              [&](std::size_t q)
+              {
+                const double* d = by.data() + q * N;
+                std::vector<std::size_t> order;
+                for (std::size_t i = 0; i < N; ++i)
+                {
+                  if (i != q && std::isfinite(d[i]))
+                  {
+                    order.push_back(i);
+                  }
+                }
+                const std::size_t k = std::min(order.size(), K);
+                std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(k),
+                  order.end(),
+                  [&](std::size_t x, std::size_t y)
+                  { return d[x] < d[y] || (d[x] == d[y] && x < y); });
+                for (std::size_t j = k; j < order.size(); ++j)
+                {
+                  n.Rest[q] = std::min(n.Rest[q], d[order[j]]);
+                }
+                order.resize(k);
+                for (const std::size_t i : order)
+                {
+                  if (!so3Of[q].count(i))
+                  {
+                    so3Of[q][i] =
+                      cw::RotationInvariantSsdDistance(harmonics[q], harmonics[i]).Distance;
+                  }
+                }
+                n.Index[q] = std::move(order);
+              });
+            return n;
+          };
+          const Nearest nearest = nearestBy(fixed);
+          // The K re-ranked by (SO(3) / SSD scale + w LFD / LFD scale) factor, below the rest of
+          // the row (by: the matrix they were chosen by; factor: none, or the +CTX factors).
+          auto rerankBy = [&](const std::vector<double>& by, const Nearest& n,
+                            const std::vector<double>& weightOf, const std::vector<double>* factor)
+          {
+            std::vector<double> out = by;
             for (std::size_t q = 0; q < N; ++q)
             {
-              std::vector<double> value(nearest[q].size());
+              std::vector<double> value(n.Index[q].size());
               double largest = -std::numeric_limits<double>::infinity();
               for (std::size_t k = 0; k < value.size(); ++k)
               {
-                const std::size_t i = nearest[q][k];
-                value[k] = cw::CombineDistances(
-                  so3[q][k], ssdScale[q], lfd[q * N + i], lfdScale[q], weightOf[q]);
+                const std::size_t i = n.Index[q][k];
+                value[k] = cw::CombineDistances(so3Of[q].at(i), ssdScale[q], lfd[q * N + i],
+                             lfdScale[q], weightOf[q]) *
+                  (factor ? (*factor)[i] : 1.0);
                 largest = std::max(largest, value[k]);
               }
-              const double shift = (std::isfinite(rest[q]) ? rest[q] : 0.0) - largest - 1.0;
+              const double shift = (std::isfinite(n.Rest[q]) ? n.Rest[q] : 0.0) - largest - 1.0;
               for (std::size_t k = 0; k < value.size(); ++k)
               {
-                out[q * N + nearest[q][k]] = value[k] + shift;
+                out[q * N + n.Index[q][k]] = value[k] + shift;
               }
             }
             return out;
           };
+          auto rerankRow = [&](const std::vector<double>& weightOf)
+          { return rerankBy(fixed, nearest, weightOf, nullptr); };
           table.push_back({ "SSD-HELDOUT+LFD+SO3+LFD",
             cw::EvaluateRetrieval(rerankRow(fixedWeight), classes), nextColour() });
+          // +CTX: the K nearest by the scaled combination, re-ranked and scaled the same way
+          // (what `cutaway search --so3-rerank K` does on an index with the radii).
+          for (std::size_t c = 0; c < contextFactors.size(); ++c)
+          {
+            const auto by = scaledBy(fixed, contextFactors[c]);
+            table.push_back({ contextName("SSD-HELDOUT+LFD+SO3+LFD", c),
+              cw::EvaluateRetrieval(
+                rerankBy(by, nearestBy(by), fixedWeight, &contextFactors[c]), classes),
+              nextColour() });
+          }
           std::vector<std::vector<double>> so3PerQuery;
           for (const double w : candidates)
           {
@@ -1204,10 +1278,10 @@ Command RegisterEvalRetrieval(CLI::App& app)
           std::printf("%s+SO3: %.1f s (harmonics and %d re-ranked per query)\n", name.c_str(), t,
             a->So3Rerank);
         }
-        std::printf("%-28s %8s %8s %8s %8s\n", "descriptor", "NN", "1st-tier", "2nd-tier", "DCG");
+        std::printf("%-34s %8s %8s %8s %8s\n", "descriptor", "NN", "1st-tier", "2nd-tier", "DCG");
         for (const auto& r : table)
         {
-          std::printf("%-28s %7.1f%% %7.1f%% %7.1f%% %7.1f%%\n", r.Name.c_str(),
+          std::printf("%-34s %7.1f%% %7.1f%% %7.1f%% %7.1f%%\n", r.Name.c_str(),
             100 * r.Scores.NearestNeighbor, 100 * r.Scores.FirstTier, 100 * r.Scores.SecondTier,
             100 * r.Scores.Dcg);
         }

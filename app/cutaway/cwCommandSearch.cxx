@@ -29,6 +29,11 @@
 // with --so3-rerank K the first K by the SO(3) distance over SSD's median plus the weighted
 // light field. JSON "light_field": whether it did.
 //
+// The neighbourhood scale (issue 22): with the light field, each model's distance is multiplied
+// by its neighbourhood factor (cwNeighbourhoodScale.h, the contextual dissimilarity measure of
+// Jégou et al. 2007) when the index holds the radii (indexes made since session 13), the SO(3)
+// re-rank's too; --no-context turns it off. JSON "context": whether it did.
+//
 // --select-faces FILE.json: [i, j, ...] (triangle indices over all parts, in part order) or
 // {"part": "NAME", "faces": [...]} (indices within that part) or a list of such objects.
 #include "cwCli.h"
@@ -154,6 +159,7 @@ Command RegisterSearch(CLI::App& app)
     std::string Engine = "scan";
     bool Json = false;
     bool NoLightField = false;
+    bool NoContext = false;
     double LightFieldWeight = 1.0;
   };
   auto a = std::make_shared<Args>();
@@ -196,6 +202,9 @@ Command RegisterSearch(CLI::App& app)
       "faiss-ivfpq: candidates per result re-scored by the exact compressed distance (1: none)")
     ->capture_default_str()
     ->check(CLI::Range(1, 1 << 16));
+  sub->add_flag("--no-context", a->NoContext,
+    "With the light field: do not scale each model's distance by its neighbourhood factor "
+    "(the contextual dissimilarity measure; on by default when the index holds the radii)");
   sub->add_flag("--no-light-field", a->NoLightField,
     "Rank by SSD alone even when the index holds light fields");
   sub
@@ -383,6 +392,7 @@ Command RegisterSearch(CLI::App& app)
       std::vector<cw::ShapeSearchResult> results;
       double querySeconds = 0.0, searchSeconds = 0.0;
       bool lightField = false; // ranked by SSD and the light field
+      bool context = false;    // and scaled by the neighbourhood factors
       try
       {
         if (a->Query.empty())
@@ -440,10 +450,12 @@ Command RegisterSearch(CLI::App& app)
             lf.Top = top;
             lf.Rerank = rerank;
             lf.Threads = a->Threads;
+            lf.Context = !a->NoContext;
             cw::LightFieldSearchScales scales;
             results = byText ? index->SearchTextAndShape(a->Text, grid, top, rerank, a->Threads)
               : lightField   ? cw::SearchShapeWithLightField(*index, grid, lf, &scales)
                              : index->SearchShape(grid, top, rerank, a->Threads, engine);
+            context = lightField && scales.Context;
             if (a->So3Rerank > 0 && !results.empty())
             {
               // The first K re-ranked by the rotation-invariant distance, the query's E as the
@@ -460,7 +472,8 @@ Command RegisterSearch(CLI::App& app)
                 results[k].Distance = lightField
                   ? cw::CombineDistances(so3, scales.SsdScale,
                       cw::LightFieldDistance(scales.Query.data(), index->LightField(i)),
-                      scales.LfdScale, a->LightFieldWeight)
+                      scales.LfdScale, a->LightFieldWeight) *
+                    (scales.Context ? index->NeighbourhoodFactor(i) : 1.0)
                   : so3;
               }
               std::stable_sort(results.begin(), results.begin() + static_cast<std::ptrdiff_t>(K),
@@ -503,6 +516,7 @@ Command RegisterSearch(CLI::App& app)
         out["engine"] = a->Query.empty() ? "text" : byText ? "scan" : a->Engine;
         out["ranks"] = sharded ? mpi.Size() : 1;
         out["light_field"] = lightField;
+        out["context"] = context;
         out["timings"] = { { "open", openSeconds }, { "query", querySeconds },
           { "compressed", compressedSeconds }, { "search", searchSeconds } };
         std::cout << out.dump(2) << "\n";

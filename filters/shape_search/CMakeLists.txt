@@ -15,6 +15,7 @@ cw_add_library(cwshapesearch
     cwHeldOutRetrieval.cxx
     cwLightField.cxx
     cwLightFieldSearch.cxx
+    cwNeighbourhoodScale.cxx
     cwPartInWhole.cxx
     cwRetrievalEvaluation.cxx
     cwShapeDistribution.cxx

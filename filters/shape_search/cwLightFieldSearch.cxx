@@ -41,12 +41,14 @@ std::vector<ShapeSearchResult> SearchShapeWithLightField(const ShapeIndex& index
     lfd[i] = LightFieldDistance(field.data(), index.LightField(i));
   }
   const double ssdScale = RowMedian(ssd.data(), N, N), lfdScale = RowMedian(lfd.data(), N, N);
+  const bool context = options.Context && index.HasNeighbourhood();
   if (scales)
   {
-    *scales = { ssdScale, lfdScale, field };
+    *scales = { ssdScale, lfdScale, field, context };
   }
+  auto factor = [&](std::size_t i) { return context ? index.NeighbourhoodFactor(i) : 1.0; };
   auto combined = [&](std::size_t i, double s)
-  { return CombineDistances(s, ssdScale, lfd[i], lfdScale, options.Weight); };
+  { return CombineDistances(s, ssdScale, lfd[i], lfdScale, options.Weight) * factor(i); };
   std::vector<std::size_t> order(N);
   std::iota(order.begin(), order.end(), std::size_t(0));
   const std::size_t C =
@@ -70,6 +72,10 @@ std::vector<ShapeSearchResult> SearchShapeWithLightField(const ShapeIndex& index
   for (const ShapeSearchResult& c : candidates)
   {
     key.Offset.push_back(CombineDistances(0.0, 1.0, lfd[c.Index], lfdScale, options.Weight));
+    if (context)
+    {
+      key.Factor.push_back(factor(c.Index));
+    }
   }
   const bool keyed = ssdScale > 0.0 && std::isfinite(ssdScale) &&
     std::all_of(key.Offset.begin(), key.Offset.end(), [](double o) { return std::isfinite(o); });

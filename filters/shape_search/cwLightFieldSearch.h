@@ -1,7 +1,8 @@
 // Shape search with two descriptors (issue 22 item 1): SSD (Funkhouser et al. 2004, section 7)
 // and the light field (Chen et al. 2003, cwLightField.h), each distance divided by the median
 // of the query's distances to the database, the light field's weighted and added
-// (cw::CombineDistances). What `cutaway search` runs when the index holds light fields.
+// (cw::CombineDistances), then scaled by each model's neighbourhood factor
+// (cwNeighbourhoodScale.h). What `cutaway search` runs when the index holds light fields.
 #ifndef cwLightFieldSearch_h
 #define cwLightFieldSearch_h
 
@@ -22,6 +23,10 @@ struct CWSHAPESEARCH_EXPORT LightFieldSearchOptions
   int Top = 10;    ///< results, >= 1
   int Rerank = 64; ///< candidates re-ranked with the exact SSD, as SearchShape's; >= 1
   int Threads = 1; ///< >= 1
+  /// Scale each model's combined distance by its neighbourhood factor (the contextual
+  /// dissimilarity measure, cwNeighbourhoodScale.h) when the index holds the radii
+  /// (ShapeIndex::HasNeighbourhood); `cutaway search --no-context` turns it off.
+  bool Context = true;
 };
 
 /// What a light field search scaled by, for a later re-rank in the same units (the SO(3)
@@ -31,12 +36,14 @@ struct CWSHAPESEARCH_EXPORT LightFieldSearchScales
   double SsdScale = 1.0; ///< median compressed SSD distance of the query to the models
   double LfdScale = 1.0; ///< median light field distance of the query to the models
   LightField Query{};    ///< the query's light field
+  bool Context = false;  ///< whether the distances were scaled by the neighbourhood factors
 };
 
 /// Every model of the index ranked by the combined compressed SSD and light field distance,
 /// the first max(Rerank, Top) re-ranked by the combined exact SSD and light field distance;
 /// the first Top returned, Distance the combined distance (0 for a model queried with its own
-/// grid), Flip the SSD's. The scales are the medians of the compressed SSD and the light field
+/// grid) times the model's neighbourhood factor when options.Context and the index has them,
+/// Flip the SSD's. The scales are the medians of the compressed SSD and the light field
 /// distances of the query to every model. Throws std::invalid_argument when the index holds no
 /// light fields or is a shard, or as SearchShape does.
 /// scales (optional) receives the scales and the query's light field.

@@ -3,6 +3,7 @@
 #include "cwAtomicFile.h"
 #include "cwIndexFileCodec.h"
 #include "cwModelReader.h"
+#include "cwNeighbourhoodScale.h"
 #include "cwParallelJobs.h"
 #include "cwShapeSearchModel.h"
 #include "cwTextSearch.h"
@@ -925,7 +926,7 @@ ShapeIndexReport FinalizeShapeIndex(const ShapeIndexOptions& o)
   const std::string descriptorsFile = "descriptors-" + std::to_string(generation) + ".bin";
   WriteDescriptorFile((db / descriptorsFile).string(), out);
   // The light fields (cwLightField.h), from the records' boundary voxels.
-  std::string lightFieldFile;
+  std::string lightFieldFile, neighbourhoodFile;
   if (o.LightField && N > 0)
   {
     std::vector<float> fields(N * static_cast<std::size_t>(LightFieldSize), 0.0f);
@@ -941,6 +942,12 @@ ShapeIndexReport FinalizeShapeIndex(const ShapeIndexOptions& o)
       });
     lightFieldFile = "lightfield-" + std::to_string(generation) + ".bin";
     WriteLightFieldFile((db / lightFieldFile).string(), fields);
+    // Each model's neighbourhood radius by the light field (cwNeighbourhoodScale.h: the
+    // contextual dissimilarity measure that cutaway search scales by).
+    const NeighbourhoodParameters np;
+    neighbourhoodFile = "neighbourhood-" + std::to_string(generation) + ".bin";
+    WriteNeighbourhoodFile(
+      (db / neighbourhoodFile).string(), LightFieldNeighbourhoodRadii(fields, N, np, jobs), np);
   }
 
   nlohmann::json catalog;
@@ -960,7 +967,8 @@ ShapeIndexReport FinalizeShapeIndex(const ShapeIndexOptions& o)
   catalog["descriptors"] = descriptorsFile;
   if (!lightFieldFile.empty())
   {
-    catalog["light_field"] = lightFieldFile; // absent: no light fields (an older index)
+    catalog["light_field"] = lightFieldFile;      // absent: no light fields (an older index)
+    catalog["neighbourhood"] = neighbourhoodFile; // absent: an index of session 12 or older
   }
   catalog["models"] = nlohmann::json::array();
   for (const auto& r : records)
@@ -979,8 +987,10 @@ ShapeIndexReport FinalizeShapeIndex(const ShapeIndexOptions& o)
     const std::string name = it->path().filename().string();
     // ivfpq-*: a FAISS IVF-PQ of an older descriptor file (cwFaissSearch.h).
     const bool derived = (name.rfind("descriptors-", 0) == 0 || name.rfind("basis-", 0) == 0 ||
-                           name.rfind("ivfpq-", 0) == 0 || name.rfind("lightfield-", 0) == 0) &&
-      name != descriptorsFile && name != basisFile && name != lightFieldFile;
+                           name.rfind("ivfpq-", 0) == 0 || name.rfind("lightfield-", 0) == 0 ||
+                           name.rfind("neighbourhood-", 0) == 0) &&
+      name != descriptorsFile && name != basisFile && name != lightFieldFile &&
+      name != neighbourhoodFile;
     if (derived)
     {
       fs::remove(it->path(), rm);
@@ -1073,6 +1083,18 @@ ShapeIndex::ShapeIndex(const std::string& database, int shard, int shards)
         (fs::path(database) / lightField).string(), this->Entries_.size(), this->LightField_))
     {
       throw std::runtime_error(lightField + " is missing or corrupt: rerun `cutaway index`");
+    }
+    // Neighbourhood radii (optional, with the light fields; cwNeighbourhoodScale.h).
+    const std::string neighbourhood = c.Json.value("neighbourhood", "");
+    if (!neighbourhood.empty() && !this->LightField_.empty())
+    {
+      std::vector<float> radii;
+      if (!ReadNeighbourhoodFile(
+            (fs::path(database) / neighbourhood).string(), this->Entries_.size(), radii))
+      {
+        throw std::runtime_error(neighbourhood + " is missing or corrupt: rerun `cutaway index`");
+      }
+      this->NeighbourhoodFactors_ = NeighbourhoodFactors(radii);
     }
   }
   catch (const nlohmann::json::exception& e)
@@ -1232,14 +1254,21 @@ std::vector<ShapeSearchResult> ShapeIndex::RerankExactly(const SsdGrid& query,
     (!(key->Divisor > 0.0) || !std::isfinite(key->Divisor) ||
       key->Offset.size() != candidates.size() ||
       !std::all_of(
-        key->Offset.begin(), key->Offset.end(), [](double o) { return std::isfinite(o); })))
+        key->Offset.begin(), key->Offset.end(), [](double o) { return std::isfinite(o); }) ||
+      (!key->Factor.empty() &&
+        (key->Factor.size() != candidates.size() ||
+          !std::all_of(key->Factor.begin(), key->Factor.end(),
+            [](double f) { return f > 0.0 && std::isfinite(f); })))))
   {
-    throw std::invalid_argument(
-      "re-rank key: a finite divisor > 0 and one finite offset per candidate");
+    throw std::invalid_argument("re-rank key: a finite divisor > 0, one finite offset per "
+                                "candidate and none or one finite factor > 0 per candidate");
   }
   // What ranks candidate k at SSD distance d (d itself without a key); increasing in d.
   const auto rank = [&](std::size_t k, double d)
-  { return key ? d / key->Divisor + key->Offset[k] : d; };
+  {
+    return key ? (d / key->Divisor + key->Offset[k]) * (key->Factor.empty() ? 1.0 : key->Factor[k])
+               : d;
+  };
   // Exact distances need each candidate's distance transform (the cost of the re-rank). The
   // first `top` candidates (the compressed stage's best) are computed; every later one only
   // when its lower bound from the boundary alone (SsdDistanceLowerBound) does not already
@@ -1571,6 +1600,7 @@ void WriteSyntheticShapeIndex(const ShapeIndex& source, const std::string& datab
   nlohmann::json head = sc.Json;
   head.erase("models");
   head.erase("light_field"); // a synthetic index holds no light fields: searched by SSD
+  head.erase("neighbourhood");
   head["failed"] = nlohmann::json::array();
   head["generation"] = 1;
   head["basis"] = basis;

@@ -199,6 +199,12 @@ public:
   {
     return this->LightField_.data() + i * static_cast<std::size_t>(LightFieldSize);
   }
+  /// Whether the index holds every model's neighbourhood radius by the light field (catalog
+  /// "neighbourhood", cwNeighbourhoodScale.h; indexes made before session 13 do not).
+  bool HasNeighbourhood() const { return !this->NeighbourhoodFactors_.empty(); }
+  /// The factor model i's distances to a query are multiplied by (NeighbourhoodFactors of
+  /// the stored radii), when HasNeighbourhood().
+  double NeighbourhoodFactor(std::size_t i) const { return this->NeighbourhoodFactors_[i]; }
   /// D2 histogram of model i, RowBegin() <= i < RowEnd().
   std::vector<float> D2(std::size_t i) const;
   /// The basis (loaded on first use: it is large).
@@ -235,12 +241,15 @@ public:
   std::vector<ShapeSearchResult> ScanCompressed(
     const float* query, std::size_t count, int threads = 1) const;
   /// How RerankExactly ranks when a search adds a known term to SSD (the light field,
-  /// cwLightFieldSearch.h): candidate k by distance / Divisor + Offset[k] (CombineDistances'
-  /// arithmetic), Divisor > 0 and finite, one finite Offset per candidate.
+  /// cwLightFieldSearch.h): candidate k by (distance / Divisor + Offset[k]) Factor[k]
+  /// (CombineDistances' arithmetic), Divisor > 0 and finite, one finite Offset per candidate.
   struct RerankKey
   {
     double Divisor = 1.0;
     std::vector<double> Offset;
+    /// Optional: candidate k's key multiplied by Factor[k] (> 0 and finite; the neighbourhood
+    /// factor, cwNeighbourhoodScale.h). Empty: 1.
+    std::vector<double> Factor;
   };
   /// The exact stage: every candidate's exact distance from its record (SsdDistance), the
   /// first `top` by (distance, index), or by (key, index) when key is given (Distance stays the
@@ -282,7 +291,8 @@ private:
   std::vector<ShapeIndexEntry> Entries_;
   std::vector<float> Compressed_;
   std::vector<float> D2_;
-  std::vector<float> LightField_; ///< Size() x LightFieldSize, or empty
+  std::vector<float> LightField_;            ///< Size() x LightFieldSize, or empty
+  std::vector<double> NeighbourhoodFactors_; ///< Size(), or empty
   mutable std::shared_ptr<SsdBasis> Basis_;
   mutable std::shared_ptr<const TextIndex> Text_; ///< built on first text search
 };

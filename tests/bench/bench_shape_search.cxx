@@ -11,6 +11,7 @@
 #include "cwLightField.h"
 #include "cwModelReader.h"
 #include "cwModelRenderer.h"
+#include "cwNeighbourhoodScale.h"
 #include "cwShapeDistribution.h"
 #include "cwShapeIndex.h"
 #include "cwShapeSearchModel.h"
@@ -204,6 +205,34 @@ void LightFieldDistances(benchmark::State& state)
     benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
+/// The neighbourhood radii an index's finalization computes (cwNeighbourhoodScale.h): the dev
+/// models' light fields repeated to range(0) models, one thread, the default sample of 2048
+/// (every model below it). Counter ms_per_model.
+void NeighbourhoodRadii(benchmark::State& state)
+{
+  if (!std::filesystem::exists(DevSet + "/labels.csv"))
+  {
+    state.SkipWithError("../shared/data/retrieval-dev is absent");
+    return;
+  }
+  const auto& rasters = DevRasters();
+  const std::size_t N = static_cast<std::size_t>(state.range(0));
+  std::vector<float> fields;
+  for (std::size_t i = 0; i < N; ++i)
+  {
+    const auto& r = rasters[i % rasters.size()];
+    const auto f = cw::ComputeLightField(r.Boundary, r.GridSize);
+    fields.insert(fields.end(), f.begin(), f.end());
+  }
+  for (auto _ : state)
+  {
+    auto radii = cw::LightFieldNeighbourhoodRadii(fields, N, {}, 1);
+    benchmark::DoNotOptimize(radii.data());
+  }
+  state.counters["ms_per_model"] = benchmark::Counter(static_cast<double>(N) * 1e-3,
+    benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 void Index(benchmark::State& state)
 {
   if (!std::filesystem::exists(DevSet + "/labels.csv"))
@@ -257,6 +286,12 @@ BENCHMARK(ShapeDistribution)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(Search)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(LightFieldDescriptor)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(LightFieldDistances)->Unit(benchmark::kMillisecond);
+BENCHMARK(NeighbourhoodRadii)
+  ->Arg(380)
+  ->Arg(2048)
+  ->Arg(10000)
+  ->Unit(benchmark::kSecond)
+  ->Iterations(1);
 BENCHMARK(Index)
   ->ArgsProduct({ { 1, 2 }, { 0, 1 } })
   ->ArgNames({ "jobs", "thumbnails" })

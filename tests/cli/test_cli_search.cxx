@@ -214,10 +214,14 @@ TEST(CliSearch, LightFieldIsStoredSearchedAndEvaluated)
   ASSERT_TRUE(catalog.contains("light_field")) << catalog.dump();
   const std::string lightField = catalog["light_field"].get<std::string>();
   EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(db) / lightField));
+  ASSERT_TRUE(catalog.contains("neighbourhood")) << catalog.dump();
+  const std::string neighbourhood = catalog["neighbourhood"].get<std::string>();
+  EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(db) / neighbourhood));
 
   const std::string query = (dir / "ells" / "a.obj").string();
   const auto both = Json(Cutaway("search " + db + " --query " + query + " --top 3 --json"));
   EXPECT_TRUE(both["light_field"].get<bool>());
+  EXPECT_TRUE(both["context"].get<bool>()); // scaled by the neighbourhood factors
   ASSERT_EQ(both["results"].size(), 3u) << both.dump();
   EXPECT_EQ(both["results"][0]["model"].get<std::string>(), "ells/a.obj");
   EXPECT_EQ(both["results"][0]["distance"].get<double>(), 0.0);
@@ -235,9 +239,17 @@ TEST(CliSearch, LightFieldIsStoredSearchedAndEvaluated)
     so3["results"][0]["distance"].get<double>(), so3["results"][1]["distance"].get<double>());
   EXPECT_LE(
     so3["results"][1]["distance"].get<double>(), so3["results"][2]["distance"].get<double>());
+  // --no-context: the light field unscaled; still itself first at 0, the other ell second.
+  const auto unscaled =
+    Json(Cutaway("search " + db + " --query " + query + " --top 3 --no-context --json"));
+  EXPECT_TRUE(unscaled["light_field"].get<bool>());
+  EXPECT_FALSE(unscaled["context"].get<bool>());
+  EXPECT_EQ(unscaled["results"][0]["distance"].get<double>(), 0.0);
+  EXPECT_EQ(unscaled["results"][1]["model"].get<std::string>(), "ells/b.obj");
   const auto ssd =
     Json(Cutaway("search " + db + " --query " + query + " --top 3 --no-light-field --json"));
   EXPECT_FALSE(ssd["light_field"].get<bool>());
+  EXPECT_FALSE(ssd["context"].get<bool>());
   EXPECT_EQ(ssd["results"][0]["distance"].get<double>(), 0.0);
   // The index without light fields: SSD alone, the same results as --no-light-field.
   const auto plain = Json(Cutaway("search " + old + " --query " + query + " --top 3 --json"));
@@ -245,12 +257,15 @@ TEST(CliSearch, LightFieldIsStoredSearchedAndEvaluated)
   EXPECT_EQ(Models(plain), Models(ssd));
 
   const std::string eval = "eval-retrieval --labels " + labels +
-    " --light-field --light-field-weights 0,1 --so3-rerank 2 --so3-bandwidth 8 --json ";
+    " --light-field --light-field-weights 0,1 --so3-rerank 2 --so3-bandwidth 8 "
+    "--context-neighbours 1,2 --json ";
   for (const std::string& which : { db, old })
   {
     const auto j = Json(Cutaway(eval + which));
-    for (const char* name : { "LFD", "SSD-HELDOUT+LFD", "SSD-HELDOUT+LFD:0", "SSD-HELDOUT+LFD:1",
-           "SSD-HELDOUT+LFD-LOCO", "SSD-HELDOUT+LFD+SO3", "SSD-HELDOUT+LFD+SO3+LFD" })
+    for (const char* name :
+      { "LFD", "SSD-HELDOUT+LFD", "SSD-HELDOUT+LFD:0", "SSD-HELDOUT+LFD:1", "SSD-HELDOUT+LFD-LOCO",
+        "SSD-HELDOUT+LFD+SO3", "SSD-HELDOUT+LFD+SO3+LFD", "SSD-HELDOUT+LFD+CTX",
+        "SSD-HELDOUT+LFD+CTX:2", "SSD-HELDOUT+LFD+SO3+LFD+CTX", "SSD-HELDOUT+LFD+SO3+LFD+CTX:2" })
     {
       ASSERT_TRUE(j["descriptors"].contains(name)) << name << " " << j.dump();
       EXPECT_EQ(j["descriptors"][name]["queries"].get<int>(), 4) << name;
@@ -279,6 +294,23 @@ TEST(CliSearch, LightFieldIsStoredSearchedAndEvaluated)
   const Result badWeights = Cutaway(
     "eval-retrieval " + db + " --labels " + labels + " --light-field --light-field-weights 1,x");
   EXPECT_EQ(badWeights.Code, 2) << badWeights.Err;
+  const Result badNeighbours = Cutaway(
+    "eval-retrieval " + db + " --labels " + labels + " --light-field --context-neighbours 0");
+  EXPECT_EQ(badNeighbours.Code, 2) << badNeighbours.Err;
+  // A corrupt neighbourhood file: a clear error naming it, exit 3; the search runs again once
+  // it is back.
+  const auto neighbourhoodPath = (std::filesystem::path(db) / neighbourhood).string();
+  std::string radii;
+  {
+    std::ifstream in(neighbourhoodPath, std::ios::binary);
+    radii.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  cwtest::WriteText(neighbourhoodPath, "not radii");
+  const Result badRadii = Cutaway("search " + db + " --query " + query);
+  EXPECT_EQ(badRadii.Code, 3) << badRadii.Err;
+  EXPECT_NE(badRadii.Err.find(neighbourhood), std::string::npos) << badRadii.Err;
+  cwtest::WriteText(neighbourhoodPath, radii);
+  EXPECT_EQ(Cutaway("search " + db + " --query " + query).Code, 0);
   // A corrupt light field file: a clear error naming it, exit 3.
   cwtest::WriteText((std::filesystem::path(db) / lightField).string(), "not a light field");
   const Result corrupt = Cutaway("search " + db + " --query " + query);

@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <stdexcept>
 
@@ -412,6 +413,7 @@ TEST(LightFieldIndex, StoredOptionalAndSearched)
   cw::LightFieldSearchOptions ssdOnly;
   ssdOnly.Weight = 0.0;
   ssdOnly.Top = 4;
+  ssdOnly.Context = false; // not scaled by the neighbourhood factors (cwNeighbourhoodScale.h)
   const auto a = cw::SearchShapeWithLightField(index, index.Grid(2), ssdOnly);
   const auto b = index.SearchShape(index.Grid(2), 4);
   ASSERT_EQ(a.size(), b.size());
@@ -434,9 +436,10 @@ TEST(LightFieldIndex, StoredOptionalAndSearched)
 
 TEST(LightFieldIndex, PrunedCombinedReRankEqualsComputingEveryCandidate)
 {
-  // Eight models of boxes; each queried for its first 1..3 by SSD + light field: the re-rank
-  // that skips candidates by their SSD lower bound plus their light field term gives the
-  // models, flips and distances of computing every candidate's exact SSD.
+  // Eight models of boxes; each queried for its first 1..3 by SSD + light field, scaled by the
+  // neighbourhood factors (cwNeighbourhoodScale.h) and not: the re-rank that skips candidates
+  // by their SSD lower bound plus their light field term gives the models, flips and distances
+  // of computing every candidate's exact SSD.
   cwtest::TempDir tmp;
   const auto dir = tmp.Path / "models";
   for (int i = 0; i < 8; ++i)
@@ -456,16 +459,21 @@ TEST(LightFieldIndex, PrunedCombinedReRankEqualsComputingEveryCandidate)
   cw::BuildShapeIndex(o);
   const cw::ShapeIndex index(o.Database);
   ASSERT_EQ(index.Size(), 8u);
+  ASSERT_TRUE(index.HasNeighbourhood());
   for (std::size_t q = 0; q < index.Size(); ++q)
   {
-    for (int top = 1; top <= 3; ++top)
+    for (int top = 1; top <= 6; ++top)
     {
       cw::LightFieldSearchOptions lf;
-      lf.Top = top;
+      lf.Top = (top - 1) % 3 + 1;
       lf.Rerank = 8; // every model a candidate
-      lf.Weight = 0.5 + 0.5 * top;
+      lf.Weight = 0.5 + 0.5 * lf.Top;
+      lf.Context = top > 3;
       cw::LightFieldSearchScales scales;
       const auto got = cw::SearchShapeWithLightField(index, index.Grid(q), lf, &scales);
+      ASSERT_EQ(scales.Context, lf.Context);
+      const auto factor = [&](std::size_t i)
+      { return lf.Context ? index.NeighbourhoodFactor(i) : 1.0; };
       // Every model's exact combined distance.
       const cw::SsdGrid query = index.QueryGrid(index.Grid(q));
       std::vector<cw::ShapeSearchResult> all;
@@ -475,13 +483,14 @@ TEST(LightFieldIndex, PrunedCombinedReRankEqualsComputingEveryCandidate)
         all.push_back({ i,
           cw::CombineDistances(d.Distance, scales.SsdScale,
             cw::LightFieldDistance(scales.Query.data(), index.LightField(i)), scales.LfdScale,
-            lf.Weight),
+            lf.Weight) *
+            factor(i),
           d.Flip });
       }
       std::sort(all.begin(), all.end(),
         [](const cw::ShapeSearchResult& a, const cw::ShapeSearchResult& b)
         { return a.Distance < b.Distance || (a.Distance == b.Distance && a.Index < b.Index); });
-      ASSERT_EQ(got.size(), static_cast<std::size_t>(top));
+      ASSERT_EQ(got.size(), static_cast<std::size_t>(lf.Top));
       // RerankExactly with the key on the worst possible candidate order (farthest first),
       // so that the first top computed are the farthest and the pruning has most to skip.
       std::vector<cw::ShapeSearchResult> reversed(all.rbegin(), all.rend());
@@ -492,10 +501,14 @@ TEST(LightFieldIndex, PrunedCombinedReRankEqualsComputingEveryCandidate)
         key.Offset.push_back(cw::CombineDistances(0.0, 1.0,
           cw::LightFieldDistance(scales.Query.data(), index.LightField(c.Index)), scales.LfdScale,
           lf.Weight));
+        if (lf.Context)
+        {
+          key.Factor.push_back(factor(c.Index));
+        }
       }
-      const auto keyed = index.RerankExactly(query, reversed, top, 1, &key);
-      ASSERT_EQ(keyed.size(), static_cast<std::size_t>(top));
-      for (int k = 0; k < top; ++k)
+      const auto keyed = index.RerankExactly(query, reversed, lf.Top, 1, &key);
+      ASSERT_EQ(keyed.size(), static_cast<std::size_t>(lf.Top));
+      for (int k = 0; k < lf.Top; ++k)
       {
         EXPECT_EQ(got[k].Index, all[k].Index) << "query " << q << ", top " << top << ", " << k;
         EXPECT_EQ(got[k].Distance, all[k].Distance) << "query " << q << ", " << k;
@@ -513,4 +526,14 @@ TEST(LightFieldIndex, PrunedCombinedReRankEqualsComputingEveryCandidate)
   key.Offset = { 0.0, 1.0 };
   key.Divisor = 0.0;
   EXPECT_THROW(index.RerankExactly(query, candidates, 1, 1, &key), std::invalid_argument);
+  // Factors: none or one per candidate, each finite and > 0.
+  key.Divisor = 1.0;
+  key.Factor = { 1.0 };
+  EXPECT_THROW(index.RerankExactly(query, candidates, 1, 1, &key), std::invalid_argument);
+  key.Factor = { 1.0, 0.0 };
+  EXPECT_THROW(index.RerankExactly(query, candidates, 1, 1, &key), std::invalid_argument);
+  key.Factor = { 1.0, std::numeric_limits<double>::infinity() };
+  EXPECT_THROW(index.RerankExactly(query, candidates, 1, 1, &key), std::invalid_argument);
+  key.Factor = { 1.0, 2.0 };
+  EXPECT_EQ(index.RerankExactly(query, candidates, 1, 1, &key).size(), 1u);
 }
