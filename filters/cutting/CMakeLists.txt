@@ -40,3 +40,11 @@ cw_add_library(cwcutting
 # computes what users get.
 set_source_files_properties(cwSurfaceWindow.cxx cwFourSidedWindow.cxx cwWindowSketch.cxx
   PROPERTIES COMPILE_DEFINITIONS CGAL_NDEBUG)
+# The sanitizer build (`./dev test`'s ASan + UBSan stage): cwBevel.cxx and cwCut.cxx are mostly
+# CGAL's corefinement on exact constructions, instantiated; UBSan's instrumentation of those
+# templates nearly doubles their compile time (measured -O1 -g1, one core: cwBevel 77 s plain,
+# 141 s with ASan, 257 s with ASan + UBSan; cwCut 58 s with ASan, 96 s with both), the longest
+# pole of CI's sanitizer build. ASan stays on for them; UBSan checks every other file.
+if(CUTAWAY_SANITIZE)
+  set_source_files_properties(cwBevel.cxx cwCut.cxx PROPERTIES COMPILE_OPTIONS -fno-sanitize=undefined)
+endif()

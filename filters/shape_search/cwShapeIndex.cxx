@@ -1507,7 +1507,7 @@ std::vector<ShapeSearchResult> ShapeIndex::SearchTextAndShape(
 }
 
 void WriteSyntheticShapeIndex(const ShapeIndex& source, const std::string& database,
-  std::size_t count, double noise, std::uint32_t seed)
+  std::size_t count, double noise, std::uint32_t seed, bool lightField)
 {
   const std::size_t S = source.Size();
   if (S == 0 || source.RowBegin() != 0 || source.RowEnd() != S)
@@ -1599,8 +1599,32 @@ void WriteSyntheticShapeIndex(const ShapeIndex& source, const std::string& datab
   std::ofstream cat((db / "catalog.json").string(), std::ios::trunc);
   nlohmann::json head = sc.Json;
   head.erase("models");
-  head.erase("light_field"); // a synthetic index holds no light fields: searched by SSD
+  head.erase("light_field"); // without lightField: no light fields, searched by SSD
   head.erase("neighbourhood");
+  if (lightField && source.HasLightField())
+  {
+    std::vector<float> fields(count * LightFieldSize);
+    for (std::size_t j = 0; j < count; ++j)
+    {
+      std::copy_n(source.LightField(j % S), LightFieldSize, fields.begin() + j * LightFieldSize);
+    }
+    WriteLightFieldFile((db / "lightfield-1.bin").string(), fields);
+    head["light_field"] = "lightfield-1.bin";
+    std::vector<float> radii;
+    NeighbourhoodParameters np;
+    const std::string neighbourhood = sc.Json.value("neighbourhood", "");
+    if (!neighbourhood.empty() &&
+      ReadNeighbourhoodFile((src / neighbourhood).string(), S, radii, &np))
+    {
+      std::vector<float> copies(count);
+      for (std::size_t j = 0; j < count; ++j)
+      {
+        copies[j] = radii[j % S];
+      }
+      WriteNeighbourhoodFile((db / "neighbourhood-1.bin").string(), copies, np);
+      head["neighbourhood"] = "neighbourhood-1.bin";
+    }
+  }
   head["failed"] = nlohmann::json::array();
   head["generation"] = 1;
   head["basis"] = basis;

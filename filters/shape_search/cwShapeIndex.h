@@ -308,10 +308,14 @@ CWSHAPESEARCH_EXPORT std::vector<std::string> ShapeIndexTextTerms(const ShapeInd
 /// deviation over the source's models, its D2 histogram, and as its record a hard link to the
 /// source model's (so the exact re-rank reads a real record from disk; a copy where links
 /// fail). Writes catalog.json, the descriptor file (streamed: memory stays small), the basis
-/// (linked) and records into `database`, which must not exist; no light fields (searched by
-/// SSD alone). Throws std::runtime_error.
+/// (linked) and records into `database`, which must not exist. No light fields (searched by
+/// SSD alone) unless lightField and the source has them: then model j's light field is its
+/// source model's (exact: its record is that model's) and its neighbourhood radius too (a
+/// copy, not recomputed: a database for timing the search, not for its quality).
+/// Throws std::runtime_error.
 CWSHAPESEARCH_EXPORT void WriteSyntheticShapeIndex(const ShapeIndex& source,
-  const std::string& database, std::size_t count, double noise = 0.25, std::uint32_t seed = 1);
+  const std::string& database, std::size_t count, double noise = 0.25, std::uint32_t seed = 1,
+  bool lightField = false);
 
 /// Rows "class,relpath" after a header line; relpath -> class. Throws std::runtime_error.
 CWSHAPESEARCH_EXPORT std::vector<std::pair<std::string, std::string>> ReadShapeLabels(

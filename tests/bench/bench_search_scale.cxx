@@ -9,6 +9,11 @@
 //    Counters: each stage's median wall ms over the queries; query_cpu_ms and rerank_cpu_ms
 //    the median CPU time of one query and of its re-rank (this thread's: one core). The
 //    Time and CPU columns are per iteration, which is 10 queries.
+//  - EndToEndLightField/<N>: the same query through cw::SearchShapeWithLightField, what a
+//    default `cutaway search` runs on an index with light fields (SSD and light field
+//    combined, scaled by the neighbourhood factors): the synthetic database then carries
+//    its models' light fields and radii (WriteSyntheticShapeIndex's lightField). Counters
+//    query_cpu_ms (one core) and query_ms.
 //  - Open/<N>: opening the index (catalog, descriptor file, basis).
 //  - IvfRecall/<N>/<dimensions>: N (100,000 or 1,000,000) synthetic compressed vectors in
 //    memory (dimensions per flip component, 32: 512 floats, 2 GB at 1M; 100 would be 6.4 GB),
@@ -23,6 +28,7 @@
 // synthetic databases stay in $TMPDIR/cutaway-bench-search (10k: 67 MB, 100k: 0.7 GB).
 // Run: build/tests/bench/bench_search_scale --benchmark_filter=EndToEnd
 #include "cwFaissSearch.h"
+#include "cwLightFieldSearch.h"
 #include "cwModelReader.h"
 #include "cwShapeIndex.h"
 #include "cwShapeSearchModel.h"
@@ -120,17 +126,17 @@ const std::vector<cw::SurfaceMesh>& Queries()
   return queries;
 }
 
-const cw::ShapeIndex& Synthetic(std::size_t n)
+const cw::ShapeIndex& Synthetic(std::size_t n, bool lightField = false)
 {
-  static std::map<std::size_t, std::unique_ptr<cw::ShapeIndex>> opened;
-  auto& slot = opened[n];
+  static std::map<std::pair<std::size_t, bool>, std::unique_ptr<cw::ShapeIndex>> opened;
+  auto& slot = opened[{ n, lightField }];
   if (!slot)
   {
-    const fs::path db = Work / ("synthetic-" + std::to_string(n));
+    const fs::path db = Work / ((lightField ? "synthetic-lf-" : "synthetic-") + std::to_string(n));
     if (!fs::exists(db / "catalog.json"))
     {
       fs::remove_all(db);
-      cw::WriteSyntheticShapeIndex(*Source(), db.string(), n);
+      cw::WriteSyntheticShapeIndex(*Source(), db.string(), n, 0.25, 1, lightField);
     }
     slot = std::make_unique<cw::ShapeIndex>(db.string());
   }
@@ -190,6 +196,41 @@ void EndToEnd(benchmark::State& state)
   // One core's work per query whatever the load: the figures the goals are read against.
   state.counters["query_cpu_ms"] = Median(cpu);
   state.counters["rerank_cpu_ms"] = Median(rerankCpu);
+}
+
+void EndToEndLightField(benchmark::State& state)
+{
+  if (!Source() || !Source()->HasLightField())
+  {
+    state.SkipWithError("no source index with light fields: set CUTAWAY_BENCH_SEARCH_SOURCE or "
+                        "provide ../shared/data/retrieval-dev (and remove an old source index)");
+    return;
+  }
+  const std::size_t n = static_cast<std::size_t>(state.range(0));
+  const cw::ShapeIndex& index = Synthetic(n, true);
+  index.Basis();
+  std::vector<double> total, cpu;
+  for (auto _ : state)
+  {
+    for (const auto& mesh : Queries())
+    {
+      const double c0 = ThreadCpuMs();
+      const auto t0 = std::chrono::steady_clock::now();
+      cw::SsdParameters p;
+      p.GridSize = index.GridSize();
+      const auto grid = cw::ComputeSsdGrid(
+        cw::RasterizeSurface(mesh, cw::ComputeSsdNormalization(mesh, p), p), p.Weight);
+      cw::LightFieldSearchOptions lf; // cutaway search's: top 10, 64 re-ranked, one thread
+      const auto results = cw::SearchShapeWithLightField(index, grid, lf);
+      total.push_back(Ms(t0));
+      cpu.push_back(ThreadCpuMs() - c0);
+      benchmark::DoNotOptimize(results.data());
+    }
+  }
+  state.counters["models"] = static_cast<double>(n);
+  state.counters["context"] = index.HasNeighbourhood() ? 1.0 : 0.0;
+  state.counters["query_ms"] = Median(total);
+  state.counters["query_cpu_ms"] = Median(cpu);
 }
 
 void Open(benchmark::State& state)
@@ -339,6 +380,12 @@ void IvfRecall(benchmark::State& state)
 BENCHMARK(EndToEnd)
   ->ArgsProduct({ { 10000, 100000 }, { 0, 1 } })
   ->ArgNames({ "models", "faiss" })
+  ->Unit(benchmark::kMillisecond)
+  ->Iterations(2);
+BENCHMARK(EndToEndLightField)
+  ->Arg(10000)
+  ->Arg(100000)
+  ->ArgNames({ "models" })
   ->Unit(benchmark::kMillisecond)
   ->Iterations(2);
 BENCHMARK(Open)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->Iterations(2);

@@ -1,8 +1,9 @@
 // Shape search at scale (issue 22 item 3): the FAISS engines and the sharded scan against the
 // plain scan on a small synthetic database (300 models made from 10 real box models), the
-// flip folding's algebra, the re-rank's pruning against computing every candidate, and bad
-// input.
+// flip folding's algebra, the re-rank's pruning against computing every candidate, bad
+// input, and a synthetic database with the light fields and radii of its source.
 #include "cwFaissSearch.h"
+#include "cwLightFieldSearch.h"
 #include "cwModelReader.h"
 #include "cwSearchTestShapes.h"
 #include "cwShapeIndex.h"
@@ -278,4 +279,46 @@ TEST(ShapeSearchScale, IvfPqFindsTheFlatTopTenAndBadInputIsReported)
   p.Lists = 100; // needs 3900 training vectors
   EXPECT_THROW(cw::BuildFaissIvfPq(index, p), std::invalid_argument);
   EXPECT_THROW(cw::WriteSyntheticShapeIndex(index, f.Synthetic, 10), std::runtime_error);
+}
+
+TEST(ShapeSearchScale, SyntheticIndexWithLightFieldsCarriesTheSourcesFieldsAndRadii)
+{
+  // The light field search's benchmark database (bench_search_scale EndToEndLightField): model
+  // j's light field and neighbourhood radius are its source model's; the search runs on it.
+  auto& f = Shared();
+  const cw::ShapeIndex real(f.Real);
+  ASSERT_TRUE(real.HasLightField());
+  ASSERT_TRUE(real.HasNeighbourhood());
+  const std::string db = (f.Tmp.Path / "synthetic-lf").string();
+  cw::WriteSyntheticShapeIndex(real, db, 40, 0.5, 3, true);
+  const cw::ShapeIndex synthetic(db);
+  ASSERT_EQ(synthetic.Size(), 40u);
+  ASSERT_TRUE(synthetic.HasLightField());
+  ASSERT_TRUE(synthetic.HasNeighbourhood());
+  const std::size_t S = real.Size();
+  for (std::size_t j = 0; j < synthetic.Size(); ++j)
+  {
+    for (int k = 0; k < cw::LightFieldSize; ++k)
+    {
+      ASSERT_EQ(synthetic.LightField(j)[k], real.LightField(j % S)[k]) << j << " " << k;
+    }
+  }
+  // The factors are of the copied radii: 4 copies of each source model shift the median by
+  // nothing (each radius as often as the others).
+  for (std::size_t j = 0; j < synthetic.Size(); ++j)
+  {
+    EXPECT_DOUBLE_EQ(synthetic.NeighbourhoodFactor(j), real.NeighbourhoodFactor(j % S)) << j;
+  }
+  // Every copy of model 3 is it exactly (its record): the first results, at distance 0.
+  cw::LightFieldSearchOptions lf;
+  lf.Top = 4;
+  const auto r = cw::SearchShapeWithLightField(synthetic, real.Grid(3), lf);
+  ASSERT_EQ(r.size(), 4u);
+  for (const auto& x : r)
+  {
+    EXPECT_EQ(x.Index % S, 3u);
+    EXPECT_EQ(x.Distance, 0.0);
+  }
+  // Without the flag (the default): no light fields, as before.
+  EXPECT_FALSE(cw::ShapeIndex(f.Synthetic).HasLightField());
 }
