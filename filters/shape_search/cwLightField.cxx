@@ -620,7 +620,7 @@ double LightFieldDistance(const std::vector<LightField>& a, const float* b)
   return best;
 }
 
-double RowMedian(const double* row, std::size_t size, std::size_t skip)
+std::vector<double> FiniteValuesExcept(const double* row, std::size_t size, std::size_t skip)
 {
   std::vector<double> values;
   values.reserve(size);
@@ -631,6 +631,12 @@ double RowMedian(const double* row, std::size_t size, std::size_t skip)
       values.push_back(row[i]);
     }
   }
+  return values;
+}
+
+double RowMedian(const double* row, std::size_t size, std::size_t skip)
+{
+  std::vector<double> values = FiniteValuesExcept(row, size, skip);
   if (values.empty())
   {
     return 1.0;

@@ -148,6 +148,10 @@ CWSHAPESEARCH_EXPORT void WriteLightFieldFile(
 CWSHAPESEARCH_EXPORT bool ReadLightFieldFile(
   const std::string& path, std::size_t count, std::vector<float>& fields);
 
+/// The finite values of row[0, size) other than index skip (skip >= size: none), in order.
+CWSHAPESEARCH_EXPORT std::vector<double> FiniteValuesExcept(
+  const double* row, std::size_t size, std::size_t skip);
+
 /// The median of the finite values of a row other than index skip (skip >= size: none);
 /// 1 when there is none or it is 0. The scale that makes two descriptors' distances
 /// comparable (CombineDistances).

@@ -31,15 +31,7 @@ double MeanOfNearest(const double* row, std::size_t size, std::size_t skip, int 
   {
     throw std::invalid_argument("MeanOfNearest: k >= 1");
   }
-  std::vector<double> v;
-  v.reserve(size);
-  for (std::size_t i = 0; i < size; ++i)
-  {
-    if (i != skip && std::isfinite(row[i]))
-    {
-      v.push_back(row[i]);
-    }
-  }
+  std::vector<double> v = FiniteValuesExcept(row, size, skip);
   if (v.empty())
   {
     return 0.0;

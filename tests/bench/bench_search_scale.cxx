@@ -143,6 +143,15 @@ const cw::ShapeIndex& Synthetic(std::size_t n, bool lightField = false)
   return *slot;
 }
 
+// A query mesh's SSD grid at the index's grid size (squared E, as `cutaway search` makes it).
+cw::SsdGrid MeshGrid(const cw::ShapeIndex& index, const cw::SurfaceMesh& mesh)
+{
+  cw::SsdParameters p;
+  p.GridSize = index.GridSize();
+  return cw::ComputeSsdGrid(
+    cw::RasterizeSurface(mesh, cw::ComputeSsdNormalization(mesh, p), p), p.Weight);
+}
+
 void EndToEnd(benchmark::State& state)
 {
   if (!Source())
@@ -166,10 +175,7 @@ void EndToEnd(benchmark::State& state)
     {
       const double c0 = ThreadCpuMs();
       const auto t0 = std::chrono::steady_clock::now();
-      cw::SsdParameters p;
-      p.GridSize = index.GridSize();
-      const auto grid = index.QueryGrid(cw::ComputeSsdGrid(
-        cw::RasterizeSurface(mesh, cw::ComputeSsdNormalization(mesh, p), p), p.Weight));
+      const auto grid = index.QueryGrid(MeshGrid(index, mesh));
       descriptor.push_back(Ms(t0));
       auto t = std::chrono::steady_clock::now();
       const auto q = index.CompressQuery(grid);
@@ -216,10 +222,7 @@ void EndToEndLightField(benchmark::State& state)
     {
       const double c0 = ThreadCpuMs();
       const auto t0 = std::chrono::steady_clock::now();
-      cw::SsdParameters p;
-      p.GridSize = index.GridSize();
-      const auto grid = cw::ComputeSsdGrid(
-        cw::RasterizeSurface(mesh, cw::ComputeSsdNormalization(mesh, p), p), p.Weight);
+      const auto grid = MeshGrid(index, mesh);
       cw::LightFieldSearchOptions lf; // cutaway search's: top 10, 64 re-ranked, one thread
       const auto results = cw::SearchShapeWithLightField(index, grid, lf);
       total.push_back(Ms(t0));
