@@ -9,6 +9,9 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 namespace cw
@@ -33,6 +36,32 @@ template <typename T>
 void Put(std::string& out, const T& v)
 {
   out.append(reinterpret_cast<const char*>(&v), sizeof v);
+}
+
+/// A file laid out as magic (8 bytes), four u32 header words, `body` bytes and the u64 FNV-1a
+/// of everything before it (the light field and neighbourhood files): true, with the bytes in
+/// buf and the header words in header, when it opens, has exactly that size and magic and
+/// its checksum holds; false otherwise.
+inline bool ReadChecksummedFile(const std::string& path, const char (&magic)[8], std::size_t body,
+  std::uint32_t (&header)[4], std::string& buf)
+{
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+  {
+    return false;
+  }
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  buf = ss.str();
+  const std::size_t head = 8 + sizeof header;
+  if (buf.size() != head + body + 8 || std::memcmp(buf.data(), magic, 8) != 0)
+  {
+    return false;
+  }
+  std::memcpy(header, buf.data() + 8, sizeof header);
+  std::uint64_t stored;
+  std::memcpy(&stored, buf.data() + head + body, 8);
+  return stored == Fnv1a(buf.data(), head + body);
 }
 
 } // namespace indexfile

@@ -528,32 +528,19 @@ void WriteLightFieldFile(const std::string& path, const std::vector<float>& fiel
 
 bool ReadLightFieldFile(const std::string& path, std::size_t count, std::vector<float>& fields)
 {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-  {
-    return false;
-  }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  const std::string buf = ss.str();
-  const std::size_t head = 8 + 16, body = sizeof(float) * count * LightFieldSize;
-  if (buf.size() != head + body + 8 || std::memcmp(buf.data(), LightFieldMagic, 8) != 0)
-  {
-    return false;
-  }
+  const std::size_t body = sizeof(float) * count * LightFieldSize;
   std::uint32_t h[4];
-  std::memcpy(h, buf.data() + 8, sizeof h);
-  std::uint64_t stored;
-  std::memcpy(&stored, buf.data() + head + body, 8);
-  if (h[0] != LightFieldFileVersion || h[1] != count || h[2] != LightFieldViews ||
-    h[3] != ZernikeCoefficients || stored != Fnv1a(buf.data(), head + body))
+  std::string buf;
+  if (!indexfile::ReadChecksummedFile(path, LightFieldMagic, body, h, buf) ||
+    h[0] != LightFieldFileVersion || h[1] != count || h[2] != LightFieldViews ||
+    h[3] != ZernikeCoefficients)
   {
     return false;
   }
   fields.resize(count * LightFieldSize);
   if (body > 0)
   {
-    std::memcpy(fields.data(), buf.data() + head, body);
+    std::memcpy(fields.data(), buf.data() + 24, body);
   }
   return true;
 }

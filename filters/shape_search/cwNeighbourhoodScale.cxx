@@ -10,8 +10,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 namespace cw
@@ -144,32 +142,18 @@ void WriteNeighbourhoodFile(
 bool ReadNeighbourhoodFile(const std::string& path, std::size_t count, std::vector<float>& radii,
   NeighbourhoodParameters* parameters)
 {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-  {
-    return false;
-  }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  const std::string buf = ss.str();
-  const std::size_t head = 8 + 16, body = sizeof(float) * count;
-  if (buf.size() != head + body + 8 || std::memcmp(buf.data(), NeighbourhoodMagic, 8) != 0)
-  {
-    return false;
-  }
+  const std::size_t body = sizeof(float) * count;
   std::uint32_t h[4];
-  std::memcpy(h, buf.data() + 8, sizeof h);
-  std::uint64_t stored;
-  std::memcpy(&stored, buf.data() + head + body, 8);
-  if (h[0] != NeighbourhoodFileVersion || h[1] != count || h[2] < 1 ||
-    stored != Fnv1a(buf.data(), head + body))
+  std::string buf;
+  if (!indexfile::ReadChecksummedFile(path, NeighbourhoodMagic, body, h, buf) ||
+    h[0] != NeighbourhoodFileVersion || h[1] != count || h[2] < 1)
   {
     return false;
   }
   radii.resize(count);
   if (body > 0)
   {
-    std::memcpy(radii.data(), buf.data() + head, body);
+    std::memcpy(radii.data(), buf.data() + 24, body);
   }
   if (parameters)
   {
