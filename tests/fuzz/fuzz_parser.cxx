@@ -4,9 +4,10 @@
 //   stroke  — scissors stroke JSON (cw::ParseStroke)
 //   shapedb — the shape database (filters/shape_search/README.md): at start-up a real
 //             database of two generated models is built at grid 16; each input replaces one
-//             of its files — its first byte picks catalog.json, the descriptors, a record or
-//             the basis — and the database is then opened, searched by text and by shape,
-//             and every record read. Seeds (tests/fuzz/seeds/shapedb) are the real files.
+//             of its files — its first byte picks catalog.json, the descriptors, a record,
+//             the basis, the light fields or the neighbourhood radii — and the database is
+//             then opened, searched by text, by shape and by shape with the light field, and
+//             every record read. Seeds (tests/fuzz/seeds/shapedb) are the real files.
 // A parse must end in a value or a std::runtime_error (cw::InputError is one); anything else
 // — a crash, a sanitizer report, a hang, another exception type — is a finding.
 #include "cwCamera.h"
@@ -14,6 +15,7 @@
 #include "cwStroke.h"
 
 #ifdef CW_FUZZ_SHAPEDB
+#include "cwLightFieldSearch.h"
 #include "cwShapeIndex.h"
 
 #include <vtkAppendPolyData.h>
@@ -143,6 +145,13 @@ void FuzzShapeDatabase(const std::string& input)
     index.ThumbnailPath(i);
     const cw::SsdGrid grid = index.Grid(i);
     index.SearchShape(grid, 2, 2);
+    if (index.HasLightField())
+    {
+      cw::LightFieldSearchOptions lf; // the light fields and the neighbourhood radii
+      lf.Top = 2;
+      lf.Rerank = 2;
+      cw::SearchShapeWithLightField(index, grid, lf);
+    }
   }
 }
 #endif
