@@ -105,7 +105,7 @@ if(NOT CUTAWAY_PARAVIEW_ALL_SOURCES)
   cw_plugin_skip_sources(cwcutting cwWindowSketch.cxx)
   cw_plugin_skip_sources(cwinset cwAutomaticWindow.cxx)
   cw_plugin_skip_sources(cwscissors cwStrokeFaces.cxx)
-  cw_plugin_skip_sources(cwshapesearch cwAxisPermutation.cxx cwHeldOutRetrieval.cxx
+  cw_plugin_skip_sources(cwshapesearch cwAxisPermutation.cxx cwCylindricalExtent.cxx cwHeldOutRetrieval.cxx
     cwLightField.cxx cwLightFieldSearch.cxx cwNeighbourhoodScale.cxx cwPartInWhole.cxx
     cwRetrievalEvaluation.cxx cwRobustScale.cxx cwShapeDistribution.cxx cwShapeIndex.cxx
     cwSsdCompression.cxx cwTextSearch.cxx)

@@ -25,6 +25,9 @@
 // two also "+CTX" (the contextual dissimilarity measure, cwNeighbourhoodScale.h: every
 // model's distance times its neighbourhood factor, the radii from the LFD matrix, k =
 // --context-neighbours, default 10; further values give "+CTX:k" rows, a sensitivity sweep).
+// --cylindrical-extent (with --light-field) adds a third descriptor (cwCylindricalExtent.h, a
+// PANORAMA-like prototype, from the records): "CYL" alone, "SSD-HELDOUT+LFD+CYL" (each of the
+// three over its median to the query, weights 1) and "SSD-HELDOUT+LFD+CYL+CTX".
 //
 // `cutaway eval-retrieval --part-in-whole SPEC.json [--wholes regions|variants|models]
 // [--sources REGEX] [--weight W] [--plot PR.png] [--json]`: the part-in-whole experiment of
@@ -36,6 +39,7 @@
 #include "cwCli.h"
 
 #include "cwAxisPermutation.h"
+#include "cwCylindricalExtent.h"
 #include "cwHeldOutRetrieval.h"
 #include "cwLightField.h"
 #include "cwNeighbourhoodScale.h"
@@ -410,6 +414,7 @@ Command RegisterEvalRetrieval(CLI::App& app)
     double LightFieldWeight = 1.0;
     std::string LightFieldWeights;
     std::vector<int> ContextNeighbours{ 10 };
+    bool CylindricalExtent = false;
     int LightFieldImage = 64, LightFieldRotations = 1;
     double LightFieldRadius = 32.0;
     bool LightFieldNormalize = false;
@@ -469,6 +474,9 @@ Command RegisterEvalRetrieval(CLI::App& app)
     ->delimiter(',')
     ->capture_default_str()
     ->check(CLI::Range(1, 1000));
+  sub->add_flag("--cylindrical-extent", a->CylindricalExtent,
+    "--light-field: rows CYL (a PANORAMA-like cylindrical-extent descriptor), "
+    "SSD-HELDOUT+LFD+CYL and SSD-HELDOUT+LFD+CYL+CTX");
   sub->add_option("--so3-bandwidth", a->So3Bandwidth, "--so3-rerank: SO(3) bandwidth B (4..32)")
     ->capture_default_str()
     ->check(CLI::Range(4, 32));
@@ -896,6 +904,38 @@ Command RegisterEvalRetrieval(CLI::App& app)
         {
           table.push_back({ contextName("SSD-HELDOUT+LFD", c),
             cw::EvaluateRetrieval(scaledBy(fixed, contextFactors[c]), classes), nextColour() });
+        }
+        // --cylindrical-extent: the third descriptor, each term over its median to the query.
+        if (a->CylindricalExtent)
+        {
+          std::vector<std::vector<float>> cyl(N);
+          ForEachIndex(N, a->Threads,
+            [&](std::size_t i)
+            { cyl[i] = cw::ComputeCylindricalExtent(grids[i].Voxels, grids[i].GridSize); });
+          std::vector<double> d(N * N);
+          ForEachIndex(N, a->Threads,
+            [&](std::size_t q)
+            {
+              for (std::size_t i = 0; i < N; ++i)
+              {
+                d[q * N + i] =
+                  i == q ? 0.0 : cw::CylindricalExtentDistance(cyl[q].data(), cyl[i].data());
+              }
+            });
+          table.push_back({ "CYL", cw::EvaluateRetrieval(d, classes), nextColour() });
+          std::vector<double> three = fixed;
+          for (std::size_t q = 0; q < N; ++q)
+          {
+            const double scale = cw::RowMedian(d.data() + q * N, N, q);
+            for (std::size_t i = 0; i < N; ++i)
+            {
+              three[q * N + i] += d[q * N + i] / scale;
+            }
+          }
+          table.push_back(
+            { "SSD-HELDOUT+LFD+CYL", cw::EvaluateRetrieval(three, classes), nextColour() });
+          table.push_back({ "SSD-HELDOUT+LFD+CYL+CTX",
+            cw::EvaluateRetrieval(scaledBy(three, contextFactors[0]), classes), nextColour() });
         }
         // The sweep, and per query its NN + first tier under each weight (for LOCO).
         const std::vector<double> candidates =

@@ -11,6 +11,7 @@ cw_add_library(cwshapesearch
   SOURCES
     cwAxisPermutation.cxx
     cwRobustScale.cxx
+    cwCylindricalExtent.cxx
     cwDistanceTransform.cxx
     cwHeldOutRetrieval.cxx
     cwLightField.cxx

@@ -289,8 +289,13 @@ TEST(CliSearch, LightFieldIsStoredSearchedAndEvaluated)
   // The light field variants of eval-retrieval run and keep telling the classes apart.
   const auto variants = Json(Cutaway("eval-retrieval " + db + " --labels " + labels +
     " --light-field --light-field-fourier 1 --light-field-rotations 3 --light-field-normalize "
-    "--json"));
+    "--cylindrical-extent --json"));
   EXPECT_EQ(variants["descriptors"]["LFD"]["queries"].get<int>(), 4) << variants.dump();
+  for (const char* name : { "CYL", "SSD-HELDOUT+LFD+CYL", "SSD-HELDOUT+LFD+CYL+CTX" })
+  {
+    ASSERT_TRUE(variants["descriptors"].contains(name)) << name << " " << variants.dump();
+    EXPECT_EQ(variants["descriptors"][name]["queries"].get<int>(), 4) << name;
+  }
   const Result badWeights = Cutaway(
     "eval-retrieval " + db + " --labels " + labels + " --light-field --light-field-weights 1,x");
   EXPECT_EQ(badWeights.Code, 2) << badWeights.Err;
