@@ -415,6 +415,8 @@ Command RegisterEvalRetrieval(CLI::App& app)
     std::string LightFieldWeights;
     std::vector<int> ContextNeighbours{ 10 };
     bool CylindricalExtent = false;
+    int CylindricalFrequencies = cw::CylindricalExtentParameters{}.Frequencies;
+    bool CylindricalOuterOnly = false;
     int LightFieldImage = 64, LightFieldRotations = 1;
     double LightFieldRadius = 32.0;
     bool LightFieldNormalize = false;
@@ -477,6 +479,13 @@ Command RegisterEvalRetrieval(CLI::App& app)
   sub->add_flag("--cylindrical-extent", a->CylindricalExtent,
     "--light-field: rows CYL (a PANORAMA-like cylindrical-extent descriptor), "
     "SSD-HELDOUT+LFD+CYL and SSD-HELDOUT+LFD+CYL+CTX");
+  sub
+    ->add_option("--cylindrical-frequencies", a->CylindricalFrequencies,
+      "--cylindrical-extent: Fourier coefficients per image side")
+    ->capture_default_str()
+    ->check(CLI::Range(1, 32));
+  sub->add_flag("--cylindrical-outer-only", a->CylindricalOuterOnly,
+    "--cylindrical-extent: the outer extent images alone (no inner ones)");
   sub->add_option("--so3-bandwidth", a->So3Bandwidth, "--so3-rerank: SO(3) bandwidth B (4..32)")
     ->capture_default_str()
     ->check(CLI::Range(4, 32));
@@ -908,18 +917,22 @@ Command RegisterEvalRetrieval(CLI::App& app)
         // --cylindrical-extent: the third descriptor, each term over its median to the query.
         if (a->CylindricalExtent)
         {
+          cw::CylindricalExtentParameters cp;
+          cp.Frequencies = a->CylindricalFrequencies;
+          cp.Inner = !a->CylindricalOuterOnly;
           std::vector<std::vector<float>> cyl(N);
           ForEachIndex(N, a->Threads,
             [&](std::size_t i)
-            { cyl[i] = cw::ComputeCylindricalExtent(grids[i].Voxels, grids[i].GridSize); });
+            { cyl[i] = cw::ComputeCylindricalExtent(grids[i].Voxels, grids[i].GridSize, cp); });
           std::vector<double> d(N * N);
           ForEachIndex(N, a->Threads,
             [&](std::size_t q)
             {
               for (std::size_t i = 0; i < N; ++i)
               {
-                d[q * N + i] =
-                  i == q ? 0.0 : cw::CylindricalExtentDistance(cyl[q].data(), cyl[i].data());
+                d[q * N + i] = i == q
+                  ? 0.0
+                  : cw::CylindricalExtentDistance(cyl[q].data(), cyl[i].data(), cyl[q].size());
               }
             });
           table.push_back({ "CYL", cw::EvaluateRetrieval(d, classes), nextColour() });

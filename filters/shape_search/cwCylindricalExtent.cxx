@@ -13,7 +13,7 @@ constexpr double Pi = 3.14159265358979323846;
 } // namespace
 
 std::vector<double> CylindricalExtentImage(
-  const std::vector<std::uint32_t>& boundary, int gridSize, int axis)
+  const std::vector<std::uint32_t>& boundary, int gridSize, int axis, bool inner)
 {
   if (gridSize < 2 || axis < 0 || axis > 2)
   {
@@ -38,7 +38,8 @@ std::vector<double> CylindricalExtentImage(
     // frame (which map voxel centres on the diagonals onto each other) map cells onto cells.
     const int a = static_cast<int>(std::floor((std::atan2(y, x) + Pi) / (2.0 * Pi) * A + 0.5)) % A;
     double& cell = image[static_cast<std::size_t>(h) * A + a];
-    cell = std::max(cell, std::sqrt(x * x + y * y) / c);
+    const double r = std::sqrt(x * x + y * y) / c; // < sqrt(2): the inner value 2 - r > 0
+    cell = std::max(cell, inner ? 2.0 - r : r);
   }
   return image;
 }
@@ -95,23 +96,28 @@ std::vector<float> LowFourierMagnitudes(
 }
 
 std::vector<float> ComputeCylindricalExtent(
-  const std::vector<std::uint32_t>& boundary, int gridSize)
+  const std::vector<std::uint32_t>& boundary, int gridSize, const CylindricalExtentParameters& p)
 {
-  std::vector<float> out;
-  out.reserve(CylindricalExtentSize);
-  for (int axis = 0; axis < 3; ++axis)
+  if (p.Frequencies < 1 || p.Frequencies > 32)
   {
-    const auto m = LowFourierMagnitudes(CylindricalExtentImage(boundary, gridSize, axis),
-      CylindricalExtentHeights, CylindricalExtentAngles, CylindricalExtentFrequencies);
+    throw std::invalid_argument("cylindrical extent: frequencies in 1..32");
+  }
+  std::vector<float> out;
+  out.reserve(static_cast<std::size_t>(p.Size()));
+  for (int image = 0; image < (p.Inner ? 6 : 3); ++image)
+  {
+    const auto m =
+      LowFourierMagnitudes(CylindricalExtentImage(boundary, gridSize, image % 3, image >= 3),
+        CylindricalExtentHeights, CylindricalExtentAngles, p.Frequencies);
     out.insert(out.end(), m.begin(), m.end());
   }
   return out;
 }
 
-double CylindricalExtentDistance(const float* a, const float* b)
+double CylindricalExtentDistance(const float* a, const float* b, std::size_t size)
 {
   double s = 0.0;
-  for (int k = 0; k < CylindricalExtentSize; ++k)
+  for (std::size_t k = 0; k < size; ++k)
   {
     s += std::abs(static_cast<double>(a[k]) - b[k]);
   }

@@ -296,6 +296,14 @@ TEST(CliSearch, LightFieldIsStoredSearchedAndEvaluated)
     ASSERT_TRUE(variants["descriptors"].contains(name)) << name << " " << variants.dump();
     EXPECT_EQ(variants["descriptors"][name]["queries"].get<int>(), 4) << name;
   }
+  const auto outerOnly = Json(Cutaway("eval-retrieval " + db + " --labels " + labels +
+    " --light-field --cylindrical-extent --cylindrical-outer-only --cylindrical-frequencies 5 "
+    "--json"));
+  EXPECT_EQ(outerOnly["descriptors"]["CYL"]["queries"].get<int>(), 4) << outerOnly.dump();
+  EXPECT_EQ(Cutaway("eval-retrieval " + db + " --labels " + labels +
+              " --light-field --cylindrical-extent --cylindrical-frequencies 40")
+              .Code,
+    2);
   const Result badWeights = Cutaway(
     "eval-retrieval " + db + " --labels " + labels + " --light-field --light-field-weights 1,x");
   EXPECT_EQ(badWeights.Code, 2) << badWeights.Err;

@@ -1,8 +1,9 @@
 // The cylindrical-extent descriptor (a PANORAMA-like prototype, issue 22 item 1;
 // cwCylindricalExtent.h): the low Fourier magnitudes of a constant and of a cosine image
 // (analytic) and their invariance to shifting and mirroring the angle and mirroring the height;
-// one voxel's extent image; the descriptor unchanged by flipping any axis of the frame and its
-// x and y blocks exchanged by a quarter turn about z; the distance; bad input.
+// one voxel's extent image, and two on one ray in the outer and inner images (a box inside a
+// shell seen by the inner images); the descriptor unchanged by flipping any axis of the frame
+// and its x and y blocks exchanged by a quarter turn about z; the distance; bad input.
 #include "cwCylindricalExtent.h"
 
 #include <gtest/gtest.h>
@@ -147,33 +148,105 @@ TEST(CylindricalExtent, OneVoxelFillsOneCell)
 
 TEST(CylindricalExtent, DescriptorIgnoresFlipsAndATurnExchangesTheAxes)
 {
-  const int n = 16, F2 = cw::CylindricalExtentFrequencies * cw::CylindricalExtentFrequencies;
+  const int n = 16;
+  const cw::CylindricalExtentParameters p; // 13 frequencies, outer and inner images
+  const int F2 = p.Frequencies * p.Frequencies;
   const auto d = cw::ComputeCylindricalExtent(Blob(n, 0, 0), n);
-  ASSERT_EQ(d.size(), static_cast<std::size_t>(cw::CylindricalExtentSize));
+  ASSERT_EQ(d.size(), static_cast<std::size_t>(p.Size()));
+  ASSERT_EQ(p.Size(), 6 * F2);
   for (int flip = 1; flip < 8; ++flip)
   {
     const auto f = cw::ComputeCylindricalExtent(Blob(n, 0, flip), n);
-    EXPECT_NEAR(cw::CylindricalExtentDistance(d.data(), f.data()), 0.0, 1e-4) << flip;
+    EXPECT_NEAR(cw::CylindricalExtentDistance(d.data(), f.data(), d.size()), 0.0, 1e-4) << flip;
   }
-  // A quarter turn about z: the z block is the same, the x and y blocks exchange.
+  // A quarter turn about z: the z blocks are the same, the x and y blocks exchange (outer
+  // blocks 0-2, inner 3-5).
   const auto t = cw::ComputeCylindricalExtent(Blob(n, 1, 0), n);
-  for (int k = 0; k < F2; ++k)
+  for (int inner = 0; inner < 2; ++inner)
   {
-    EXPECT_NEAR(t[2 * F2 + k], d[2 * F2 + k], 1e-5) << "z " << k;
-    EXPECT_NEAR(t[k], d[F2 + k], 1e-5) << "x <- y " << k;
-    EXPECT_NEAR(t[F2 + k], d[k], 1e-5) << "y <- x " << k;
+    const int o = 3 * F2 * inner;
+    for (int k = 0; k < F2; ++k)
+    {
+      EXPECT_NEAR(t[o + 2 * F2 + k], d[o + 2 * F2 + k], 1e-5) << "z " << inner << " " << k;
+      EXPECT_NEAR(t[o + k], d[o + F2 + k], 1e-5) << "x <- y " << inner << " " << k;
+      EXPECT_NEAR(t[o + F2 + k], d[o + k], 1e-5) << "y <- x " << inner << " " << k;
+    }
+  }
+  // The outer images alone are the first half of the descriptor.
+  cw::CylindricalExtentParameters outer;
+  outer.Inner = false;
+  const auto od = cw::ComputeCylindricalExtent(Blob(n, 0, 0), n, outer);
+  ASSERT_EQ(od.size(), static_cast<std::size_t>(3 * F2));
+  for (int k = 0; k < 3 * F2; ++k)
+  {
+    EXPECT_EQ(od[k], d[k]) << k;
   }
   // The distance: 0 to itself, symmetric, positive to another shape.
   const auto other = cw::ComputeCylindricalExtent({ Voxel(2, 2, 2, n), Voxel(13, 2, 2, n) }, n);
-  EXPECT_EQ(cw::CylindricalExtentDistance(d.data(), d.data()), 0.0);
-  EXPECT_EQ(cw::CylindricalExtentDistance(d.data(), other.data()),
-    cw::CylindricalExtentDistance(other.data(), d.data()));
-  EXPECT_GT(cw::CylindricalExtentDistance(d.data(), other.data()), 1e-3);
+  EXPECT_EQ(cw::CylindricalExtentDistance(d.data(), d.data(), d.size()), 0.0);
+  EXPECT_EQ(cw::CylindricalExtentDistance(d.data(), other.data(), d.size()),
+    cw::CylindricalExtentDistance(other.data(), d.data(), d.size()));
+  EXPECT_GT(cw::CylindricalExtentDistance(d.data(), other.data(), d.size()), 1e-3);
+}
+
+TEST(CylindricalExtent, TheInnerImageSeesWhatTheOuterHides)
+{
+  // Two voxels on one ray from the z axis (centres (1.5, 0.5) and (4.5, 1.5) about the grid
+  // centre, the same height): one cell, the outer image holding the far one's distance, the
+  // inner image 2 minus the near one's.
+  const int n = 16;
+  const std::vector<std::uint32_t> two = { Voxel(9, 8, 3, n), Voxel(12, 9, 3, n) };
+  const auto outer = cw::CylindricalExtentImage(two, n, 2);
+  const auto inner = cw::CylindricalExtentImage(two, n, 2, true);
+  const std::size_t cell = static_cast<std::size_t>((3 + 0.5) / n * cw::CylindricalExtentHeights) *
+      cw::CylindricalExtentAngles +
+    static_cast<std::size_t>(
+      std::floor((std::atan2(0.5, 1.5) + Pi) / (2.0 * Pi) * cw::CylindricalExtentAngles + 0.5));
+  int filled = 0;
+  for (std::size_t k = 0; k < outer.size(); ++k)
+  {
+    filled += outer[k] != 0.0 ? 1 : 0;
+  }
+  EXPECT_EQ(filled, 1);
+  EXPECT_DOUBLE_EQ(outer[cell], std::sqrt(4.5 * 4.5 + 1.5 * 1.5) / 8.0);
+  EXPECT_DOUBLE_EQ(inner[cell], 2.0 - std::sqrt(1.5 * 1.5 + 0.5 * 0.5) / 8.0);
+  // A box shell, and the same with a box inside: the inner images tell them apart beyond what
+  // the outer ones do (the descriptor is the outer magnitudes followed by the inner ones).
+  std::vector<std::uint32_t> shell, nested;
+  for (int x = 2; x <= 13; ++x)
+  {
+    for (int y = 2; y <= 13; ++y)
+    {
+      for (int z = 2; z <= 13; ++z)
+      {
+        const bool onShell = x == 2 || x == 13 || y == 2 || y == 13 || z == 2 || z == 13;
+        const bool inBox = x >= 6 && x <= 9 && y >= 6 && y <= 9 && z >= 6 && z <= 9;
+        const bool onBox = inBox && (x == 6 || x == 9 || y == 6 || y == 9 || z == 6 || z == 9);
+        if (onShell)
+        {
+          shell.push_back(Voxel(x, y, z, n));
+        }
+        if (onShell || onBox)
+        {
+          nested.push_back(Voxel(x, y, z, n));
+        }
+      }
+    }
+  }
+  const auto a = cw::ComputeCylindricalExtent(shell, n);
+  const auto b = cw::ComputeCylindricalExtent(nested, n);
+  const std::size_t half = a.size() / 2;
+  const double outerPart = cw::CylindricalExtentDistance(a.data(), b.data(), half);
+  const double innerPart = cw::CylindricalExtentDistance(a.data() + half, b.data() + half, half);
+  EXPECT_GT(innerPart, 2.0 * outerPart) << "outer " << outerPart << ", inner " << innerPart;
 }
 
 TEST(CylindricalExtent, BadInputIsAClearError)
 {
   EXPECT_THROW(cw::ComputeCylindricalExtent({}, 16), std::invalid_argument);
+  cw::CylindricalExtentParameters bad;
+  bad.Frequencies = 0;
+  EXPECT_THROW(cw::ComputeCylindricalExtent({ 0 }, 16, bad), std::invalid_argument);
   EXPECT_THROW(cw::CylindricalExtentImage({ 0 }, 16, 3), std::invalid_argument);
   EXPECT_THROW(cw::CylindricalExtentImage({ 0 }, 1, 0), std::invalid_argument);
   EXPECT_THROW(cw::LowFourierMagnitudes(std::vector<double>(10), 4, 4, 2), std::invalid_argument);
