@@ -581,6 +581,10 @@ Command RegisterEvalRetrieval(CLI::App& app)
       {
         throw UsageError("--light-field-weights needs --light-field");
       }
+      if (a->CylindricalExtent && !a->LightField)
+      {
+        throw UsageError("--cylindrical-extent needs --light-field");
+      }
       for (std::size_t begin = 0;
            !a->LightFieldWeights.empty() && begin <= a->LightFieldWeights.size();)
       {

@@ -469,12 +469,7 @@ Command RegisterSearch(CLI::App& app)
                 const std::size_t i = results[k].Index;
                 const auto h = cw::ComputeSsdShellHarmonics(index->Grid(i));
                 const double so3 = cw::RotationInvariantSsdDistance(hq, h).Distance;
-                results[k].Distance = lightField
-                  ? cw::CombineDistances(so3, scales.SsdScale,
-                      cw::LightFieldDistance(scales.Query.data(), index->LightField(i)),
-                      scales.LfdScale, a->LightFieldWeight) *
-                    (scales.Context ? index->NeighbourhoodFactor(i) : 1.0)
-                  : so3;
+                results[k].Distance = lightField ? scales.Combined(*index, i, so3) : so3;
               }
               std::stable_sort(results.begin(), results.begin() + static_cast<std::ptrdiff_t>(K),
                 [](const cw::ShapeSearchResult& x, const cw::ShapeSearchResult& y)

@@ -38,6 +38,9 @@ void Put(std::string& out, const T& v)
   out.append(reinterpret_cast<const char*>(&v), sizeof v);
 }
 
+/// Bytes before the body of a ReadChecksummedFile file: the magic and four u32 header words.
+constexpr std::size_t ChecksummedHead = 8 + 4 * sizeof(std::uint32_t);
+
 /// A file laid out as magic (8 bytes), four u32 header words, `body` bytes and the u64 FNV-1a
 /// of everything before it (the light field and neighbourhood files): true, with the bytes in
 /// buf and the header words in header, when it opens, has exactly that size and magic and
@@ -53,7 +56,7 @@ inline bool ReadChecksummedFile(const std::string& path, const char (&magic)[8],
   std::ostringstream ss;
   ss << in.rdbuf();
   buf = ss.str();
-  const std::size_t head = 8 + sizeof header;
+  const std::size_t head = ChecksummedHead;
   if (buf.size() != head + body + 8 || std::memcmp(buf.data(), magic, 8) != 0)
   {
     return false;

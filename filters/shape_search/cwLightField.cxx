@@ -540,7 +540,7 @@ bool ReadLightFieldFile(const std::string& path, std::size_t count, std::vector<
   fields.resize(count * LightFieldSize);
   if (body > 0)
   {
-    std::memcpy(fields.data(), buf.data() + 24, body);
+    std::memcpy(fields.data(), buf.data() + indexfile::ChecksummedHead, body);
   }
   return true;
 }

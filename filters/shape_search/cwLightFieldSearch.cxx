@@ -8,6 +8,14 @@
 namespace cw
 {
 
+double LightFieldSearchScales::Combined(
+  const ShapeIndex& index, std::size_t i, double ssd, double lfd) const
+{
+  const double l = lfd >= 0.0 ? lfd : LightFieldDistance(this->Query.data(), index.LightField(i));
+  return CombineDistances(ssd, this->SsdScale, l, this->LfdScale, this->Weight) *
+    (this->Context ? index.NeighbourhoodFactor(i) : 1.0);
+}
+
 std::vector<ShapeSearchResult> SearchShapeWithLightField(const ShapeIndex& index,
   const SsdGrid& given, const LightFieldSearchOptions& options, LightFieldSearchScales* scales)
 {
@@ -41,14 +49,13 @@ std::vector<ShapeSearchResult> SearchShapeWithLightField(const ShapeIndex& index
     lfd[i] = LightFieldDistance(field.data(), index.LightField(i));
   }
   const double ssdScale = RowMedian(ssd.data(), N, N), lfdScale = RowMedian(lfd.data(), N, N);
-  const bool context = options.Context && index.HasNeighbourhood();
+  const LightFieldSearchScales scale = { ssdScale, lfdScale, field, options.Weight,
+    options.Context && index.HasNeighbourhood() };
   if (scales)
   {
-    *scales = { ssdScale, lfdScale, field, context };
+    *scales = scale;
   }
-  auto factor = [&](std::size_t i) { return context ? index.NeighbourhoodFactor(i) : 1.0; };
-  auto combined = [&](std::size_t i, double s)
-  { return CombineDistances(s, ssdScale, lfd[i], lfdScale, options.Weight) * factor(i); };
+  auto combined = [&](std::size_t i, double s) { return scale.Combined(index, i, s, lfd[i]); };
   std::vector<std::size_t> order(N);
   std::iota(order.begin(), order.end(), std::size_t(0));
   const std::size_t C =
@@ -72,9 +79,9 @@ std::vector<ShapeSearchResult> SearchShapeWithLightField(const ShapeIndex& index
   for (const ShapeSearchResult& c : candidates)
   {
     key.Offset.push_back(CombineDistances(0.0, 1.0, lfd[c.Index], lfdScale, options.Weight));
-    if (context)
+    if (scale.Context)
     {
-      key.Factor.push_back(factor(c.Index));
+      key.Factor.push_back(index.NeighbourhoodFactor(c.Index));
     }
   }
   const bool keyed = ssdScale > 0.0 && std::isfinite(ssdScale) &&

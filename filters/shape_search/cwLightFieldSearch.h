@@ -36,7 +36,14 @@ struct CWSHAPESEARCH_EXPORT LightFieldSearchScales
   double SsdScale = 1.0; ///< median compressed SSD distance of the query to the models
   double LfdScale = 1.0; ///< median light field distance of the query to the models
   LightField Query{};    ///< the query's light field
+  double Weight = 1.0;   ///< the light field's weight
   bool Context = false;  ///< whether the distances were scaled by the neighbourhood factors
+
+  /// Model i's distance in the search's units for an SSD-like distance ssd (the exact SSD, or
+  /// the SO(3) distance of `cutaway search --so3-rerank`): ssd / SsdScale + Weight lfd /
+  /// LfdScale, times its neighbourhood factor when Context. lfd: its light field distance to
+  /// the query (computed from Query when negative).
+  double Combined(const ShapeIndex& index, std::size_t i, double ssd, double lfd = -1.0) const;
 };
 
 /// Every model of the index ranked by the combined compressed SSD and light field distance,

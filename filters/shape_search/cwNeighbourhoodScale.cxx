@@ -153,7 +153,7 @@ bool ReadNeighbourhoodFile(const std::string& path, std::size_t count, std::vect
   radii.resize(count);
   if (body > 0)
   {
-    std::memcpy(radii.data(), buf.data() + 24, body);
+    std::memcpy(radii.data(), buf.data() + indexfile::ChecksummedHead, body);
   }
   if (parameters)
   {

@@ -146,6 +146,21 @@ const std::vector<cw::SsdRasterization>& DevRasters()
   return rasters;
 }
 
+// The dev models' light fields (from DevRasters), computed once.
+const std::vector<cw::LightField>& DevLightFields()
+{
+  static const std::vector<cw::LightField> fields = []()
+  {
+    std::vector<cw::LightField> f;
+    for (const auto& r : DevRasters())
+    {
+      f.push_back(cw::ComputeLightField(r.Boundary, r.GridSize));
+    }
+    return f;
+  }();
+  return fields;
+}
+
 /// Time per model of the light field descriptor alone (the rasterization is SSD's, made once):
 /// counters median_ms, p90_ms.
 void LightFieldDescriptor(benchmark::State& state)
@@ -185,12 +200,7 @@ void LightFieldDistances(benchmark::State& state)
     state.SkipWithError("../shared/data/retrieval-dev is absent");
     return;
   }
-  const auto& rasters = DevRasters();
-  std::vector<cw::LightField> fields;
-  for (const auto& r : rasters)
-  {
-    fields.push_back(cw::ComputeLightField(r.Boundary, r.GridSize));
-  }
+  const auto& fields = DevLightFields();
   const std::size_t N = 10000;
   std::vector<double> d(N);
   for (auto _ : state)
@@ -215,14 +225,12 @@ void NeighbourhoodRadii(benchmark::State& state)
     state.SkipWithError("../shared/data/retrieval-dev is absent");
     return;
   }
-  const auto& rasters = DevRasters();
+  const auto& dev = DevLightFields();
   const std::size_t N = static_cast<std::size_t>(state.range(0));
   std::vector<float> fields;
   for (std::size_t i = 0; i < N; ++i)
   {
-    const auto& r = rasters[i % rasters.size()];
-    const auto f = cw::ComputeLightField(r.Boundary, r.GridSize);
-    fields.insert(fields.end(), f.begin(), f.end());
+    fields.insert(fields.end(), dev[i % dev.size()].begin(), dev[i % dev.size()].end());
   }
   for (auto _ : state)
   {

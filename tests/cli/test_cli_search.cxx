@@ -310,6 +310,10 @@ TEST(CliSearch, LightFieldIsStoredSearchedAndEvaluated)
   const Result badNeighbours = Cutaway(
     "eval-retrieval " + db + " --labels " + labels + " --light-field --context-neighbours 0");
   EXPECT_EQ(badNeighbours.Code, 2) << badNeighbours.Err;
+  const Result cylinderAlone =
+    Cutaway("eval-retrieval " + db + " --labels " + labels + " --cylindrical-extent");
+  EXPECT_EQ(cylinderAlone.Code, 2) << cylinderAlone.Err;
+  EXPECT_NE(cylinderAlone.Err.find("--light-field"), std::string::npos) << cylinderAlone.Err;
   // A corrupt neighbourhood file: a clear error naming it, exit 3; the search runs again once
   // it is back.
   const auto neighbourhoodPath = (std::filesystem::path(db) / neighbourhood).string();
